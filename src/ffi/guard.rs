@@ -1,0 +1,95 @@
+//! The panic boundary and the pointer helpers every export uses.
+
+use super::status::rigid_status;
+use super::status::rigid_status::*;
+use nalgebra::SMatrix;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+pub(crate) type FfiResult<T> = Result<T, rigid_status>;
+
+/// Runs an export's body; a panic becomes `RIGID_STATUS_PANIC` instead of
+/// unwinding into C.
+pub(crate) fn guard(body: impl FnOnce() -> FfiResult<()>) -> rigid_status {
+    match catch_unwind(AssertUnwindSafe(body)) {
+        Ok(Ok(())) => RIGID_STATUS_OK,
+        Ok(Err(s)) => s,
+        Err(_) => RIGID_STATUS_PANIC,
+    }
+}
+
+/// Copies `*p` (any alignment), so later writes through aliasing outputs cannot
+/// change an input.
+pub(crate) unsafe fn read<T: Copy>(p: *const T) -> FfiResult<T> {
+    if p.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    Ok(unsafe { p.read_unaligned() })
+}
+
+/// Copies `N` doubles from `p` and checks they are finite.
+pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f64; N]> {
+    let a = unsafe { read(p.cast::<[f64; N]>())? };
+    finite(&a)?;
+    Ok(a)
+}
+
+pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
+    if values.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
+}
+
+/// A required output must not be NULL.
+pub(crate) fn required<T>(p: *mut T) -> FfiResult<()> {
+    if p.is_null() { Err(RIGID_STATUS_NULL_ARGUMENT) } else { Ok(()) }
+}
+
+/// A 0/1 integer flag.
+pub(crate) fn flag(v: i32) -> FfiResult<bool> {
+    match v {
+        0 => Ok(false),
+        1 => Ok(true),
+        _ => Err(RIGID_STATUS_INVALID_ARGUMENT),
+    }
+}
+
+pub(crate) unsafe fn write<T>(p: *mut T, v: T) {
+    unsafe { p.write_unaligned(v) }
+}
+
+/// Writes `m` row-major to `p` (R·C doubles, any alignment).
+pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(
+    p: *mut f64,
+    m: &SMatrix<f64, R, C>,
+) {
+    for r in 0..R {
+        for c in 0..C {
+            unsafe { p.add(r * C + c).write_unaligned(m[(r, c)]) };
+        }
+    }
+}
+
+/// Writes `m` row-major if `p` is not NULL.
+pub(crate) unsafe fn write_optional<const R: usize, const C: usize>(
+    p: *mut f64,
+    m: &SMatrix<f64, R, C>,
+) {
+    if !p.is_null() {
+        unsafe { write_matrix(p, m) }
+    }
+}
+
+/// Reads a row-major R×C matrix of finite doubles.
+pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(
+    p: *const f64,
+) -> FfiResult<SMatrix<f64, R, C>> {
+    if p.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    let mut m = SMatrix::<f64, R, C>::zeros();
+    for r in 0..R {
+        for c in 0..C {
+            m[(r, c)] = unsafe { p.add(r * C + c).read_unaligned() };
+        }
+    }
+    finite(m.as_slice())?;
+    Ok(m)
+}

@@ -1,0 +1,376 @@
+//! Exports for `rigid_pose3d` (MRPT `CPose3D`).
+
+use super::guard::{FfiResult, finite, flag, guard, read_finite, required, write, write_matrix, write_optional};
+use super::status::rigid_status;
+use super::types::*;
+use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
+
+unsafe fn write_pose(out: *mut rigid_pose3d, p: &Pose3D) {
+    unsafe { write(out, rigid_pose3d::from_core(p)) }
+}
+
+/// Pose from translation and yaw, pitch, roll in radians, R = Rz(yaw)·Ry(pitch)·Rx(roll)
+/// (MRPT `CPose3D(x,y,z,yaw,pitch,roll)` / `setFromValues`; tutorial eq. 2.18).
+/// The angles are wrapped to [−π, π) exactly as MRPT's `wrapToPi` and read back
+/// by `rigid_pose3d_get_yaw_pitch_roll`; pitch is not folded into [−π/2, π/2].
+/// Statuses: OK, NULL_ARGUMENT (out), NON_FINITE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_from_xyz_yaw_pitch_roll(
+    x: f64,
+    y: f64,
+    z: f64,
+    yaw: f64,
+    pitch: f64,
+    roll: f64,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        finite(&[x, y, z, yaw, pitch, roll])?;
+        unsafe { write_pose(out, &Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll)) };
+        Ok(())
+    })
+}
+
+/// Pose from a row-major 4x4 homogeneous matrix `m` (16 doubles) (MRPT
+/// `CPose3D(const CMatrixDouble44&)` / `FromHomogeneousMatrix`). The rotation is
+/// stored as given, not re-orthonormalized. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, NOT_A_ROTATION (|RᵀR − I| or |det R − 1| beyond 1e-9),
+/// INVALID_ARGUMENT (last row not (0,0,0,1) within 1e-9).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_from_homogeneous_matrix(
+    m: *const f64,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let (rot, t) = unsafe { read_homogeneous(m)? };
+        unsafe { write_pose(out, &Pose3D::from_rotation_translation(rot, t)) };
+        Ok(())
+    })
+}
+
+/// Pose from a row-major 3x3 rotation `rot` (9 doubles) and a translation `t`
+/// (3 doubles) (MRPT `CPose3D(rot, xyz)` / `FromRotationAndTranslation`).
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION (tolerance 1e-9).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_from_rotation_and_translation(
+    rot: *const f64,
+    t: *const f64,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let r = unsafe { read_rotation(rot)? };
+        let t = unsafe { read_finite::<3>(t)? };
+        unsafe { write_pose(out, &Pose3D::from_rotation_translation(r, Vec3::from(t))) };
+        Ok(())
+    })
+}
+
+/// Pose from a quaternion pose, R = R(q/‖q‖) directly (MRPT
+/// `CPose3D(const CPose3DQuat&)`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_from_pose3d_quat(
+    p: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let p = unsafe { read_pose3d_quat(p)? };
+        unsafe { write_pose(out, &Pose3D::from_pose3d_quat(&p)) };
+        Ok(())
+    })
+}
+
+/// Pose from quaternion `q` (any norm) and translation (MRPT
+/// `CPose3D::FromQuaternionAndTranslation(q, x, y, z)`). Deviation: MRPT goes
+/// q → YPR → R and is off by up to 6e-3 rad within 0.37° of pitch ±90°; rigid
+/// takes R = R(q/‖q‖) and caches the accurate YPR of q. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_from_quaternion_and_translation(
+    q: *const rigid_quaternion,
+    x: f64,
+    y: f64,
+    z: f64,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let q = unsafe { read_rotation_quaternion(q)? };
+        finite(&[x, y, z])?;
+        let p = Pose3D::from_quaternion_translation(&q, Vec3::new(x, y, z));
+        unsafe { write_pose(out, &p) };
+        Ok(())
+    })
+}
+
+/// Yaw, pitch, roll in radians (MRPT `yaw()`, `pitch()`, `roll()`): the angles
+/// the pose was built from when cached, else derived from R through Shepperd's
+/// quaternion (accurate at gimbal lock; yaw, roll in (−π, π], pitch in
+/// [−π/2, π/2]; at the exact lock roll = 0). Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT (ypr_cached not 0 or 1).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
+    p: *const rigid_pose3d,
+    yaw: *mut f64,
+    pitch: *mut f64,
+    roll: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(yaw)?;
+        required(pitch)?;
+        required(roll)?;
+        let a = unsafe { read_pose3d(p)? }.yaw_pitch_roll();
+        unsafe {
+            write(yaw, a[0]);
+            write(pitch, a[1]);
+            write(roll, a[2]);
+        }
+        Ok(())
+    })
+}
+
+/// The row-major 4x4 homogeneous matrix `[R t; 0 0 0 1]` into `out` (16
+/// doubles) (MRPT `getHomogeneousMatrix`). Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(
+    p: *const rigid_pose3d,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let m = unsafe { read_pose3d(p)? }.homogeneous_matrix();
+        unsafe { write_matrix(out, &m) };
+        Ok(())
+    })
+}
+
+/// The row-major 4x4 inverse `[Rᵀ −Rᵀt; 0 0 0 1]` into `out` (16 doubles)
+/// (MRPT `getInverseHomogeneousMatrix`; tutorial eq. 6.5). Statuses: as
+/// `rigid_pose3d_get_homogeneous_matrix`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
+    p: *const rigid_pose3d,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let m = unsafe { read_pose3d(p)? }.inverse_homogeneous_matrix();
+        unsafe { write_matrix(out, &m) };
+        Ok(())
+    })
+}
+
+/// The quaternion of the pose from its yaw, pitch, roll (MRPT `getAsQuaternion`;
+/// tutorial eq. 2.3–2.6); qr may be negative, as in MRPT. If `out_dq_dr` is not
+/// NULL it receives the row-major 4x3 Jacobian ∂(qr,qx,qy,qz)/∂(yaw,pitch,roll)
+/// (eq. 2.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
+    p: *const rigid_pose3d,
+    out: *mut rigid_quaternion,
+    out_dq_dr: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let p = unsafe { read_pose3d(p)? };
+        let mut j = Mat4x3::zeros();
+        let q = p.as_quaternion((!out_dq_dr.is_null()).then_some(&mut j));
+        unsafe {
+            write(out, rigid_quaternion::from_core(&q));
+            write_optional(out_dq_dr, &j);
+        }
+        Ok(())
+    })
+}
+
+/// `global = p ⊕ local = R·local + t` (MRPT `composePoint`; tutorial eq. 3.1).
+/// Optional row-major Jacobians, each skipped when NULL:
+/// `out_df_dpoint` 3x3 = R (eq. 3.3);
+/// `out_df_dpose` 3x6, columns (x, y, z, yaw, pitch, roll), eq. 3.2 at the pose's
+/// yaw/pitch/roll, or with `use_small_rot_approx` = 1 its value at yaw = pitch =
+/// roll = 0 (eq. 3.4, as MRPT);
+/// `out_df_dse3` 3x6 = [I | −[global]×], the left increment e^ε ⊕ p ⊕ local,
+/// ε = (t, ω) (eq. 10.23).
+/// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// INVALID_ARGUMENT (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_compose_point(
+    p: *const rigid_pose3d,
+    local: *const rigid_point3d,
+    out_global: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+    out_df_dse3: *mut f64,
+    use_small_rot_approx: i32,
+) -> rigid_status {
+    guard(|| {
+        required(out_global)?;
+        let small = flag(use_small_rot_approx)?;
+        let p = unsafe { read_pose3d(p)? };
+        let l = unsafe { read_point(local)? };
+        let (mut j1, mut j2, mut j3) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
+        let g = p.compose_point(
+            &l,
+            (!out_df_dpoint.is_null()).then_some(&mut j1),
+            (!out_df_dpose.is_null()).then_some(&mut j2),
+            (!out_df_dse3.is_null()).then_some(&mut j3),
+            small,
+        );
+        unsafe {
+            write(out_global, rigid_point3d::from_vec(&g));
+            write_optional(out_df_dpoint, &j1);
+            write_optional(out_df_dpose, &j2);
+            write_optional(out_df_dse3, &j3);
+        }
+        Ok(())
+    })
+}
+
+/// `local = global ⊖ p = Rᵀ(global − t)` (MRPT `inverseComposePoint`; tutorial
+/// eq. 4.1). Optional row-major Jacobians, each skipped when NULL:
+/// `out_df_dpoint` 3x3 = Rᵀ;
+/// `out_df_dpose` 3x6 = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)·(global − t)];
+/// `out_df_dse3` 3x6 = [−I | [local]×]: MRPT's convention, the right increment
+/// (p ⊕ e^ε)⁻¹ ⊕ global, not the left one of eq. 10.25.
+/// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_inverse_compose_point(
+    p: *const rigid_pose3d,
+    global: *const rigid_point3d,
+    out_local: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+    out_df_dse3: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out_local)?;
+        let p = unsafe { read_pose3d(p)? };
+        let g = unsafe { read_point(global)? };
+        let (mut j1, mut j2, mut j3) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
+        let l = p.inverse_compose_point(
+            &g,
+            (!out_df_dpoint.is_null()).then_some(&mut j1),
+            (!out_df_dpose.is_null()).then_some(&mut j2),
+            (!out_df_dse3.is_null()).then_some(&mut j3),
+        );
+        unsafe {
+            write(out_local, rigid_point3d::from_vec(&l));
+            write_optional(out_df_dpoint, &j1);
+            write_optional(out_df_dpose, &j2);
+            write_optional(out_df_dse3, &j3);
+        }
+        Ok(())
+    })
+}
+
+unsafe fn binary(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+    op: fn(&Pose3D, &Pose3D) -> Pose3D,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let (a, b) = unsafe { (read_pose3d(a)?, read_pose3d(b)?) };
+        unsafe { write_pose(out, &op(&a, &b)) };
+        Ok(())
+    })
+}
+
+/// `out = a ⊕ b = [R_a R_b | R_a t_b + t_a]` (MRPT `composeFrom(a, b)` /
+/// `operator+`; tutorial eq. 5.1). `out` may alias `a` or `b`. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_compose_from(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    unsafe { binary(a, b, out, Pose3D::compose) }
+}
+
+/// `out = a ⊖ b = b⁻¹ ⊕ a = [R_bᵀ R_a | R_bᵀ(t_a − t_b)]` (MRPT
+/// `inverseComposeFrom(a, b)` / `operator-`). `out` may alias `a` or `b`.
+/// Statuses: as `rigid_pose3d_compose_from`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    unsafe { binary(a, b, out, Pose3D::inverse_compose) }
+}
+
+/// `out = p⁻¹ = [Rᵀ | −Rᵀt]` (MRPT `inverse()`; tutorial eq. 6.5). `out` may
+/// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_inverse(
+    p: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let p = unsafe { read_pose3d(p)? };
+        unsafe { write_pose(out, &p.inverse()) };
+        Ok(())
+    })
+}
+
+unsafe fn vector_op(
+    p: *const rigid_pose3d,
+    v: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    op: fn(&Pose3D, &Vec3) -> Vec3,
+) -> rigid_status {
+    guard(|| -> FfiResult<()> {
+        required(out)?;
+        let p = unsafe { read_pose3d(p)? };
+        let v = unsafe { read_point(v)? };
+        unsafe { write(out, rigid_point3d::from_vec(&op(&p, &v))) };
+        Ok(())
+    })
+}
+
+/// `out = R·v`, the rotation alone (MRPT `rotateVector`). `out` may alias `v`.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_rotate_vector(
+    p: *const rigid_pose3d,
+    v: *const rigid_point3d,
+    out: *mut rigid_point3d,
+) -> rigid_status {
+    unsafe { vector_op(p, v, out, Pose3D::rotate_vector) }
+}
+
+/// `out = Rᵀ·v` (MRPT `inverseRotateVector`). `out` may alias `v`. Statuses: as
+/// `rigid_pose3d_rotate_vector`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_inverse_rotate_vector(
+    p: *const rigid_pose3d,
+    v: *const rigid_point3d,
+    out: *mut rigid_point3d,
+) -> rigid_status {
+    unsafe { vector_op(p, v, out, Pose3D::inverse_rotate_vector) }
+}

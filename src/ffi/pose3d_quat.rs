@@ -1,0 +1,216 @@
+//! Exports for `rigid_pose3d_quat` (MRPT `CPose3DQuat`).
+//!
+//! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
+
+use super::guard::{finite, guard, required, write, write_matrix, write_optional};
+use super::status::rigid_status;
+use super::status::rigid_status::*;
+use super::types::*;
+use crate::{Mat3, Mat3x7, Pose3DQuat, Vec3};
+
+unsafe fn write_pose(out: *mut rigid_pose3d_quat, p: &Pose3DQuat) {
+    unsafe { write(out, rigid_pose3d_quat::from_core(p)) }
+}
+
+/// Quaternion pose from a YPR pose (MRPT `CPose3DQuat(const CPose3D&)`): q by
+/// tutorial eq. 2.3–2.6 from the pose's yaw, pitch, roll; qr may be negative, as
+/// in MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_from_pose3d(
+    p: *const rigid_pose3d,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let p = unsafe { read_pose3d(p)? };
+        unsafe { write_pose(out, &Pose3DQuat::from_pose3d(&p)) };
+        Ok(())
+    })
+}
+
+/// Quaternion pose from a row-major 4x4 homogeneous matrix `m` (16 doubles)
+/// (MRPT `CPose3DQuat(const CMatrixDouble44&)`). Deviation: MRPT goes matrix →
+/// YPR → q; rigid uses Shepperd's method, accurate at gimbal lock, with qr ≥ 0.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT
+/// (last row not (0,0,0,1)).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_from_homogeneous_matrix(
+    m: *const f64,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let (rot, t) = unsafe { read_homogeneous(m)? };
+        unsafe { write_pose(out, &Pose3DQuat::from_rotation_translation(&rot, t)) };
+        Ok(())
+    })
+}
+
+/// Quaternion pose from translation and quaternion `q` of any non-zero norm
+/// (MRPT `CPose3DQuat(x, y, z, q)`): q is normalized with qr ≥ 0. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
+    x: f64,
+    y: f64,
+    z: f64,
+    q: *const rigid_quaternion,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        finite(&[x, y, z])?;
+        let q = unsafe { read_rotation_quaternion(q)? };
+        let p = Pose3DQuat::from_xyz_quaternion(Vec3::new(x, y, z), &q)
+            .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        unsafe { write_pose(out, &p) };
+        Ok(())
+    })
+}
+
+/// The row-major 4x4 homogeneous matrix into `out` (16 doubles) (MRPT
+/// `getHomogeneousMatrix`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_get_homogeneous_matrix(
+    p: *const rigid_pose3d_quat,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let m = unsafe { read_pose3d_quat(p)? }.homogeneous_matrix();
+        unsafe { write_matrix(out, &m) };
+        Ok(())
+    })
+}
+
+type PointOp = fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>;
+
+unsafe fn point_op(
+    p: *const rigid_pose3d_quat,
+    input: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+    op: PointOp,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let p = unsafe { read_pose3d_quat(p)? };
+        let v = unsafe { read_point(input)? };
+        let (mut j1, mut j2) = (Mat3::zeros(), Mat3x7::zeros());
+        let r = op(
+            &p,
+            &v,
+            (!out_df_dpoint.is_null()).then_some(&mut j1),
+            (!out_df_dpose.is_null()).then_some(&mut j2),
+        )
+        .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        unsafe {
+            write(out, rigid_point3d::from_vec(&r));
+            write_optional(out_df_dpoint, &j1);
+            write_optional(out_df_dpose, &j2);
+        }
+        Ok(())
+    })
+}
+
+/// `global = p ⊕ local = q·local·q* + t` (MRPT `CPose3DQuat::composePoint`;
+/// tutorial eq. 3.6 as corrected). Optional row-major Jacobians, skipped when
+/// NULL: `out_df_dpoint` 3x3 = R(q) (eq. 3.10); `out_df_dpose` 3x7 over
+/// (x, y, z, qr, qx, qy, qz) = [I | ∂(R l)/∂q · J_norm(q)] (eq. 3.8–3.9), the
+/// derivative with respect to the raw, unnormalized 7 numbers. `out_global` may
+/// alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
+    p: *const rigid_pose3d_quat,
+    local: *const rigid_point3d,
+    out_global: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+) -> rigid_status {
+    unsafe { point_op(p, local, out_global, out_df_dpoint, out_df_dpose, Pose3DQuat::compose_point) }
+}
+
+/// `local = global ⊖ p = R(q)ᵀ(global − t)` (MRPT
+/// `CPose3DQuat::inverseComposePoint`; tutorial eq. 4.1 as corrected: the seed
+/// prints R(q) instead of R(q)ᵀ). Optional row-major Jacobians, skipped when
+/// NULL: `out_df_dpoint` 3x3 = R(q)ᵀ (eq. 4.3); `out_df_dpose` 3x7 =
+/// [−R(q)ᵀ | ∂(Rᵀd)/∂q · J_norm(q)] (eq. 4.4–4.5 as corrected). `out_local` may
+/// alias `global`. Statuses: as `rigid_pose3d_quat_compose_point`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
+    p: *const rigid_pose3d_quat,
+    global: *const rigid_point3d,
+    out_local: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+) -> rigid_status {
+    unsafe {
+        point_op(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point)
+    }
+}
+
+unsafe fn binary(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+    op: fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let (a, b) = unsafe { (read_pose3d_quat(a)?, read_pose3d_quat(b)?) };
+        let r = op(&a, &b).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        unsafe { write_pose(out, &r) };
+        Ok(())
+    })
+}
+
+/// `out = a ⊕ b = [t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`, qr ≥ 0 (MRPT
+/// `CPose3DQuat::composeFrom` / `operator+`; tutorial eq. 5.5). `out` may alias
+/// `a` or `b`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
+    unsafe { binary(a, b, out, Pose3DQuat::compose) }
+}
+
+/// `out = a ⊖ b = b⁻¹ ⊕ a = [R(q_b)ᵀ(t_a − t_b) ; normalize(q_b* ⊗ q_a)]`
+/// (MRPT `CPose3DQuat::inverseComposeFrom` / `operator-`). `out` may alias `a`
+/// or `b`. Statuses: as `rigid_pose3d_quat_compose_from`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_from(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
+    unsafe { binary(a, b, out, Pose3DQuat::inverse_compose) }
+}
+
+/// `out = p⁻¹ = [−R(q)ᵀt ; q*]`, the sign of qr kept (MRPT
+/// `CPose3DQuat::inverse()`; tutorial eq. 6.1 with eq. 4.1 corrected). `out`
+/// may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_inverse(
+    p: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let p = unsafe { read_pose3d_quat(p)? };
+        unsafe { write_pose(out, &p.inverse()) };
+        Ok(())
+    })
+}

@@ -1,0 +1,239 @@
+//! Exports for `rigid_quaternion` (MRPT `mrpt::math::CQuaternion`).
+//!
+//! Functions that use a quaternion as a rotation take the rotation of `q/‖q‖`
+//! and return ZERO_QUATERNION for (0, 0, 0, 0).
+
+use super::guard::{finite, guard, read, read_finite, required, write, write_matrix, write_optional};
+use super::status::rigid_status;
+use super::status::rigid_status::*;
+use super::types::*;
+use crate::{Quaternion, Vec3};
+
+unsafe fn write_quat(out: *mut rigid_quaternion, q: &Quaternion) {
+    unsafe { write(out, rigid_quaternion::from_core(q)) }
+}
+
+/// `out = q/‖q‖` with qr ≥ 0 (MRPT `CQuaternion::normalize`; tutorial eq. 1.6).
+/// `out` may alias `q`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_normalize(
+    q: *const rigid_quaternion,
+    out: *mut rigid_quaternion,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let q = unsafe { read_rotation_quaternion(q)? };
+        let n = q.normalize().ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        unsafe { write_quat(out, &n) };
+        Ok(())
+    })
+}
+
+/// The row-major 4x4 Jacobian ∂(q/‖q‖)/∂q = (‖q‖²I − qqᵀ)/‖q‖³ into `out` (16
+/// doubles) (MRPT `CQuaternion::normalizationJacobian`; tutorial eq. 1.7). At
+/// ‖q‖ = 1 it is I − qqᵀ, not I. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// ZERO_QUATERNION, INVALID_ARGUMENT (‖q‖³ overflows or underflows).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
+    q: *const rigid_quaternion,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let q = unsafe { read(q)? }.to_core();
+        finite(&q.to_array())?;
+        if q.norm_sqr() == 0.0 && q.to_array().iter().all(|v| *v == 0.0) {
+            return Err(RIGID_STATUS_ZERO_QUATERNION);
+        }
+        let j = q.normalization_jacobian();
+        finite(j.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+        unsafe { write_matrix(out, &j) };
+        Ok(())
+    })
+}
+
+/// `out = normalize(a ⊗ b)` (Hamilton product), qr ≥ 0 (MRPT
+/// `CQuaternion::crossProduct`). `out` may alias `a` or `b`. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_cross_product(
+    a: *const rigid_quaternion,
+    b: *const rigid_quaternion,
+    out: *mut rigid_quaternion,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let (a, b) = unsafe { (read_rotation_quaternion(a)?, read_rotation_quaternion(b)?) };
+        let r = Quaternion::cross_product(&a, &b).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        unsafe { write_quat(out, &r) };
+        Ok(())
+    })
+}
+
+unsafe fn point_op(
+    q: *const rigid_quaternion,
+    p: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    op: fn(&Quaternion, &Vec3) -> Vec3,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let q = unsafe { read_rotation_quaternion(q)? };
+        let p = unsafe { read_point(p)? };
+        unsafe { write(out, rigid_point3d::from_vec(&op(&q, &p))) };
+        Ok(())
+    })
+}
+
+/// `out = q p q*`, the rotation of `p` by `q/‖q‖` (MRPT `CQuaternion::rotatePoint`).
+/// `out` may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_rotate_point(
+    q: *const rigid_quaternion,
+    p: *const rigid_point3d,
+    out: *mut rigid_point3d,
+) -> rigid_status {
+    unsafe { point_op(q, p, out, Quaternion::rotate_point) }
+}
+
+/// `out = q* p q`, the inverse rotation (MRPT `CQuaternion::inverseRotatePoint`).
+/// `out` may alias `p`. Statuses: as `rigid_quaternion_rotate_point`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
+    q: *const rigid_quaternion,
+    p: *const rigid_point3d,
+    out: *mut rigid_point3d,
+) -> rigid_status {
+    unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) }
+}
+
+/// The row-major 3x3 rotation matrix of `q/‖q‖` into `out` (9 doubles) (MRPT
+/// `CQuaternion::rotationMatrix`; tutorial eq. 2.19 with entry (1,1) corrected to
+/// qr²+qx²−qy²−qz²). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(
+    q: *const rigid_quaternion,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let q = unsafe { read_rotation_quaternion(q)? };
+        unsafe { write_matrix(out, &q.rotation_matrix()) };
+        Ok(())
+    })
+}
+
+/// The unit quaternion (qr ≥ 0) of a row-major 3x3 rotation `rot` (9 doubles),
+/// by Shepperd's method: accurate at θ = π and at gimbal lock, where the
+/// trace-only formula and the tutorial's §2.6 YPR route lose digits (errata N4).
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION (tolerance 1e-9).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_from_rotation_matrix(
+    rot: *const f64,
+    out: *mut rigid_quaternion,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let m = unsafe { read_rotation(rot)? };
+        unsafe { write_quat(out, &Quaternion::from_rotation_matrix(&m)) };
+        Ok(())
+    })
+}
+
+/// Roll, pitch, yaw of `q/‖q‖` in radians, in MRPT's argument order (MRPT
+/// `CQuaternion::rpy_and_jacobian(roll, pitch, yaw, dr_dq)`; tutorial eq.
+/// 2.9–2.10 with atan2). Accurate everywhere, no tolerance band: MRPT snaps to
+/// pitch = ±π/2 within 0.37° of the lock (error up to 6e-3 rad); rigid uses the
+/// half-angle form (errata N3). At the exact lock roll = 0.
+/// If `out_dr_dq` is not NULL it receives the row-major 3x4 Jacobian, rows
+/// (yaw, pitch, roll), columns (qr, qx, qy, qz), as MRPT defines it for a unit q
+/// (multiply by `rigid_quaternion_normalization_jacobian` for a raw q); at the
+/// exact lock it is finite: row yaw = (±2qx, ∓2qr, 0, 0)/(qr²+qx²), others 0
+/// (MRPT 2.5.8 returns inf there, bug #1289). Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_rpy_and_jacobian(
+    q: *const rigid_quaternion,
+    roll: *mut f64,
+    pitch: *mut f64,
+    yaw: *mut f64,
+    out_dr_dq: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(roll)?;
+        required(pitch)?;
+        required(yaw)?;
+        let q = unsafe { read_rotation_quaternion(q)? };
+        let (ypr, j) = q.rpy_and_jacobian().ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        unsafe {
+            write(yaw, ypr[0]);
+            write(pitch, ypr[1]);
+            write(roll, ypr[2]);
+            write_optional(out_dr_dq, &j);
+        }
+        Ok(())
+    })
+}
+
+/// `out = (qr, −qx, −qy, −qz)` (MRPT `CQuaternion::conj`). `out` may alias `q`.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_conj(
+    q: *const rigid_quaternion,
+    out: *mut rigid_quaternion,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let q = unsafe { read(q)? }.to_core();
+        finite(&q.to_array())?;
+        unsafe { write_quat(out, &q.conj()) };
+        Ok(())
+    })
+}
+
+/// The rotation vector θ·u of `q/‖q‖` into `out` (3 doubles), θ = 2·atan2(‖q_v‖, qr)
+/// in [0, 2π] (MRPT `CQuaternion::ln`, which returns this vector, twice the
+/// quaternion logarithm). Deviation: MRPT uses acos (relative error 4e-5 at
+/// θ = 1e-6) and returns 2·q_v for ‖q_v‖ < 1e-7 even when qr < 0; rigid is
+/// accurate to the last digits everywhere. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, ZERO_QUATERNION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_ln(
+    q: *const rigid_quaternion,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let q = unsafe { read_rotation_quaternion(q)? };
+        let w = q.ln();
+        unsafe { write(out.cast::<[f64; 3]>(), [w.x, w.y, w.z]) };
+        Ok(())
+    })
+}
+
+/// The unit quaternion (cos(θ/2), sin(θ/2)·ω/θ) of the rotation vector `w` (3
+/// doubles), θ = ‖w‖ (MRPT `CQuaternion::exp` / `fromRodriguesVector`). qr ≥ 0
+/// for θ ≤ π. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_exp(
+    w: *const f64,
+    out: *mut rigid_quaternion,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let w = unsafe { read_finite::<3>(w)? };
+        unsafe { write_quat(out, &Quaternion::exp(&Vec3::from(w))) };
+        Ok(())
+    })
+}

@@ -1,0 +1,73 @@
+//! `rigid_status`, the result of every export that takes a pointer.
+
+use std::ffi::c_char;
+
+/// Result of a rigid call. `RIGID_STATUS_OK` is 0; the other codes are fixed
+/// and never reused. On any status but OK the outputs are left untouched.
+#[repr(i32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum rigid_status {
+    /// Success; every requested output was written.
+    RIGID_STATUS_OK = 0,
+    /// A required pointer argument was NULL.
+    RIGID_STATUS_NULL_ARGUMENT = 1,
+    /// An input contained NaN or an infinity.
+    RIGID_STATUS_NON_FINITE = 2,
+    /// A quaternion input was (0, 0, 0, 0), or an operation produced one.
+    RIGID_STATUS_ZERO_QUATERNION = 3,
+    /// A matrix input is not a proper rotation: `RᵀR − I` or `det R − 1` has an
+    /// entry beyond 1e-9 in absolute value.
+    RIGID_STATUS_NOT_A_ROTATION = 4,
+    /// A covariance input is not symmetric positive semi-definite.
+    RIGID_STATUS_NOT_SYMMETRIC_PSD = 5,
+    /// An argument is out of its documented range (a flag not 0 or 1, a
+    /// homogeneous matrix whose last row is not (0, 0, 0, 1), ...).
+    RIGID_STATUS_INVALID_ARGUMENT = 6,
+    /// A bug in rigid: a Rust panic was caught at the ABI boundary.
+    RIGID_STATUS_PANIC = 7,
+}
+
+impl rigid_status {
+    /// The static message of a status.
+    pub fn message(self) -> &'static str {
+        match self {
+            rigid_status::RIGID_STATUS_OK => "ok\0",
+            rigid_status::RIGID_STATUS_NULL_ARGUMENT => "a required pointer argument is NULL\0",
+            rigid_status::RIGID_STATUS_NON_FINITE => "an input contains NaN or infinity\0",
+            rigid_status::RIGID_STATUS_ZERO_QUATERNION => "zero quaternion\0",
+            rigid_status::RIGID_STATUS_NOT_A_ROTATION => {
+                "matrix is not a rotation (orthonormality or det beyond 1e-9)\0"
+            }
+            rigid_status::RIGID_STATUS_NOT_SYMMETRIC_PSD => {
+                "covariance is not symmetric positive semi-definite\0"
+            }
+            rigid_status::RIGID_STATUS_INVALID_ARGUMENT => "argument out of its documented range\0",
+            rigid_status::RIGID_STATUS_PANIC => "internal error: panic caught at the C ABI\0",
+        }
+    }
+
+    /// The status with code `code`, if there is one.
+    pub fn from_code(code: i32) -> Option<rigid_status> {
+        use rigid_status::*;
+        [
+            RIGID_STATUS_OK,
+            RIGID_STATUS_NULL_ARGUMENT,
+            RIGID_STATUS_NON_FINITE,
+            RIGID_STATUS_ZERO_QUATERNION,
+            RIGID_STATUS_NOT_A_ROTATION,
+            RIGID_STATUS_NOT_SYMMETRIC_PSD,
+            RIGID_STATUS_INVALID_ARGUMENT,
+            RIGID_STATUS_PANIC,
+        ]
+        .into_iter()
+        .find(|s| *s as i32 == code)
+    }
+}
+
+/// A static, NUL-terminated English message for a status code; "unknown status"
+/// for a code that is not a `rigid_status`. Never NULL; do not free.
+#[unsafe(no_mangle)]
+pub extern "C" fn rigid_status_str(status: i32) -> *const c_char {
+    let msg = rigid_status::from_code(status).map_or("unknown status\0", |s| s.message());
+    msg.as_ptr().cast()
+}

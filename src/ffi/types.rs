@@ -1,0 +1,207 @@
+//! The `#[repr(C)]` types of the ABI and their one conversion each to the core.
+
+use super::guard::{FfiResult, finite, read};
+use super::status::rigid_status::*;
+use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
+
+/// A 3D point or vector (MRPT `TPoint3D`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct rigid_point3d {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+
+/// A quaternion `qr + qx i + qy j + qz k`, scalar first (MRPT `CQuaternionDouble`).
+/// Functions that use it as a rotation take the rotation of `q/‖q‖`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct rigid_quaternion {
+    pub qr: f64,
+    pub qx: f64,
+    pub qy: f64,
+    pub qz: f64,
+}
+
+/// A 3D pose `[R | t]` (MRPT `CPose3D`). `x, y, z` and the row-major rotation
+/// `rot` are the pose. `yaw, pitch, roll` and `ypr_cached` are internal: the
+/// angles the pose was built from, read back exactly when `ypr_cached` is 1
+/// (MRPT's YPR cache). A caller that fills `rot` directly must set `ypr_cached`
+/// to 0; a value other than 0 or 1 is `RIGID_STATUS_INVALID_ARGUMENT`. Build
+/// poses with the `rigid_pose3d_from_*` functions.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct rigid_pose3d {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    /// Rotation matrix, row-major 3x3.
+    pub rot: [f64; 9],
+    pub yaw: f64,
+    pub pitch: f64,
+    pub roll: f64,
+    pub ypr_cached: u32,
+    /// Zero; reserved.
+    pub reserved: u32,
+}
+
+/// A 3D pose as translation and quaternion `[x y z qr qx qy qz]` (MRPT
+/// `CPose3DQuat`). rigid's constructors store a unit quaternion.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct rigid_pose3d_quat {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub qr: f64,
+    pub qx: f64,
+    pub qy: f64,
+    pub qz: f64,
+}
+
+const _: () = {
+    use std::mem::{align_of, size_of};
+    assert!(size_of::<rigid_point3d>() == 24 && align_of::<rigid_point3d>() == 8);
+    assert!(size_of::<rigid_quaternion>() == 32 && align_of::<rigid_quaternion>() == 8);
+    assert!(size_of::<rigid_pose3d>() == 128 && align_of::<rigid_pose3d>() == 8);
+    assert!(size_of::<rigid_pose3d_quat>() == 56 && align_of::<rigid_pose3d_quat>() == 8);
+};
+
+impl rigid_point3d {
+    pub fn from_vec(v: &Vec3) -> Self {
+        rigid_point3d { x: v.x, y: v.y, z: v.z }
+    }
+    pub fn to_vec(&self) -> Vec3 {
+        Vec3::new(self.x, self.y, self.z)
+    }
+}
+
+impl rigid_quaternion {
+    pub fn from_core(q: &Quaternion) -> Self {
+        rigid_quaternion { qr: q.r, qx: q.x, qy: q.y, qz: q.z }
+    }
+    pub fn to_core(&self) -> Quaternion {
+        Quaternion::new(self.qr, self.qx, self.qy, self.qz)
+    }
+}
+
+impl rigid_pose3d {
+    pub fn from_core(p: &Pose3D) -> Self {
+        let mut rot = [0.0; 9];
+        for r in 0..3 {
+            for c in 0..3 {
+                rot[3 * r + c] = p.rot[(r, c)];
+            }
+        }
+        let (ypr, cached) = match p.ypr {
+            Some(a) => (a, 1),
+            None => ([0.0; 3], 0),
+        };
+        rigid_pose3d {
+            x: p.t.x,
+            y: p.t.y,
+            z: p.t.z,
+            rot,
+            yaw: ypr[0],
+            pitch: ypr[1],
+            roll: ypr[2],
+            ypr_cached: cached,
+            reserved: 0,
+        }
+    }
+    pub fn to_core(&self) -> FfiResult<Pose3D> {
+        finite(&[self.x, self.y, self.z])?;
+        finite(&self.rot)?;
+        let ypr = match self.ypr_cached {
+            0 => None,
+            1 => {
+                finite(&[self.yaw, self.pitch, self.roll])?;
+                Some([self.yaw, self.pitch, self.roll])
+            }
+            _ => return Err(RIGID_STATUS_INVALID_ARGUMENT),
+        };
+        Ok(Pose3D {
+            rot: Mat3::from_row_slice(&self.rot),
+            t: Vec3::new(self.x, self.y, self.z),
+            ypr,
+        })
+    }
+}
+
+impl rigid_pose3d_quat {
+    pub fn from_core(p: &Pose3DQuat) -> Self {
+        rigid_pose3d_quat { x: p.t.x, y: p.t.y, z: p.t.z, qr: p.q.r, qx: p.q.x, qy: p.q.y, qz: p.q.z }
+    }
+    pub fn to_core(&self) -> FfiResult<Pose3DQuat> {
+        finite(&[self.x, self.y, self.z])?;
+        let q = rotation_quaternion(&rigid_quaternion {
+            qr: self.qr,
+            qx: self.qx,
+            qy: self.qy,
+            qz: self.qz,
+        })?;
+        Ok(Pose3DQuat { t: Vec3::new(self.x, self.y, self.z), q })
+    }
+}
+
+/// A quaternion used as a rotation: finite and non-zero. A quaternion whose
+/// squared norm would overflow or underflow is rescaled by a power of two
+/// (exact), which leaves the rotation unchanged.
+pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion> {
+    let q = q.to_core();
+    let a = q.to_array();
+    finite(&a)?;
+    let m = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if m == 0.0 {
+        return Err(RIGID_STATUS_ZERO_QUATERNION);
+    }
+    if (1e-150..=1e150).contains(&m) {
+        return Ok(q);
+    }
+    let s = 2f64.powi(-(m.log2().round() as i32));
+    Ok(Quaternion::from_array(a.map(|v| v * s)))
+}
+
+pub(crate) unsafe fn read_point(p: *const rigid_point3d) -> FfiResult<Vec3> {
+    let v = unsafe { read(p)? };
+    finite(&[v.x, v.y, v.z])?;
+    Ok(v.to_vec())
+}
+
+pub(crate) unsafe fn read_pose3d(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
+    unsafe { read(p)? }.to_core()
+}
+
+pub(crate) unsafe fn read_pose3d_quat(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
+    unsafe { read(p)? }.to_core()
+}
+
+pub(crate) unsafe fn read_rotation_quaternion(p: *const rigid_quaternion) -> FfiResult<Quaternion> {
+    rotation_quaternion(&unsafe { read(p)? })
+}
+
+/// A row-major 3x3 rotation (checked by [`crate::so3::is_rotation`]).
+pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
+    let m = unsafe { super::guard::read_matrix::<3, 3>(p)? };
+    if !crate::so3::is_rotation(&m) {
+        return Err(RIGID_STATUS_NOT_A_ROTATION);
+    }
+    Ok(m)
+}
+
+/// A row-major 4x4 rigid transform `[R t; 0 0 0 1]`: the last row must be
+/// (0, 0, 0, 1) within the rotation tolerance, else `INVALID_ARGUMENT`.
+pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> {
+    let m = unsafe { super::guard::read_matrix::<4, 4>(p)? };
+    let tol = crate::tolerance::ROTATION_TOLERANCE;
+    let last = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)] - 1.0];
+    if last.iter().any(|v| v.abs() > tol) {
+        return Err(RIGID_STATUS_INVALID_ARGUMENT);
+    }
+    let rot: Mat3 = m.fixed_view::<3, 3>(0, 0).into_owned();
+    if !crate::so3::is_rotation(&rot) {
+        return Err(RIGID_STATUS_NOT_A_ROTATION);
+    }
+    Ok((rot, Vec3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)])))
+}

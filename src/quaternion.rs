@@ -1,0 +1,326 @@
+//! Unit quaternions `(qr, qx, qy, qz)`, Hamilton product, scalar first
+//! (tutorial §1.2, §2; MRPT `mrpt::math::CQuaternion`).
+//!
+//! Every function that maps a quaternion to a rotation treats `q` as the
+//! rotation of `q/‖q‖`: an unnormalized input is not an error (MRPT instead
+//! assumes ‖q‖ = 1 and returns a scaled, non-rotation result).
+#![forbid(unsafe_code)]
+
+use crate::tolerance::{QUAT_EXP_SERIES_BELOW, QUAT_LN_SERIES_BELOW};
+use crate::{Mat3, Mat3x4, Mat4, Mat4x3, Vec3};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// A quaternion `qr + qx i + qy j + qz k`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quaternion {
+    pub r: f64,
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+
+impl Quaternion {
+    pub const IDENTITY: Quaternion = Quaternion { r: 1.0, x: 0.0, y: 0.0, z: 0.0 };
+
+    pub const fn new(r: f64, x: f64, y: f64, z: f64) -> Self {
+        Quaternion { r, x, y, z }
+    }
+
+    pub fn to_array(&self) -> [f64; 4] {
+        [self.r, self.x, self.y, self.z]
+    }
+
+    pub fn from_array(a: [f64; 4]) -> Self {
+        Quaternion::new(a[0], a[1], a[2], a[3])
+    }
+
+    pub fn norm_sqr(&self) -> f64 {
+        self.r * self.r + self.x * self.x + self.y * self.y + self.z * self.z
+    }
+
+    pub fn norm(&self) -> f64 {
+        self.norm_sqr().sqrt()
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.to_array().iter().all(|v| v.is_finite())
+    }
+
+    fn scaled(&self, s: f64) -> Self {
+        Quaternion::new(self.r * s, self.x * s, self.y * s, self.z * s)
+    }
+
+    /// `q/‖q‖`, keeping the sign; `None` for the zero quaternion.
+    pub fn unit(&self) -> Option<Self> {
+        let n = self.norm();
+        (n > 0.0 && n.is_finite()).then(|| self.scaled(1.0 / n))
+    }
+
+    /// MRPT `CQuaternion::normalize`: `q/‖q‖` with `qr ≥ 0` (tutorial eq. 1.6).
+    pub fn normalize(&self) -> Option<Self> {
+        let u = self.unit()?;
+        Some(if u.r < 0.0 { u.scaled(-1.0) } else { u })
+    }
+
+    /// MRPT `CQuaternion::conj`: `(qr, −qx, −qy, −qz)`.
+    pub fn conj(&self) -> Self {
+        Quaternion::new(self.r, -self.x, -self.y, -self.z)
+    }
+
+    /// Raw Hamilton product `a ⊗ b`, not normalized.
+    pub fn hamilton(a: &Self, b: &Self) -> Self {
+        Quaternion::new(
+            a.r * b.r - a.x * b.x - a.y * b.y - a.z * b.z,
+            a.r * b.x + a.x * b.r + a.y * b.z - a.z * b.y,
+            a.r * b.y - a.x * b.z + a.y * b.r + a.z * b.x,
+            a.r * b.z + a.x * b.y - a.y * b.x + a.z * b.r,
+        )
+    }
+
+    /// MRPT `CQuaternion::crossProduct`: `normalize(a ⊗ b)`, so `qr ≥ 0`
+    /// (tutorial eq. 5.5, quaternion rows). `None` if the product is zero.
+    pub fn cross_product(a: &Self, b: &Self) -> Option<Self> {
+        Self::hamilton(a, b).normalize()
+    }
+
+    /// Normalization Jacobian `∂(q/‖q‖)/∂q = (‖q‖² I − q qᵀ)/‖q‖³` (tutorial eq. 1.7;
+    /// MRPT `CQuaternion::normalizationJacobian`). At ‖q‖ = 1 it is `I − qqᵀ`, not `I`.
+    pub fn normalization_jacobian(&self) -> Mat4 {
+        let q = nalgebra::Vector4::from(self.to_array());
+        let n2 = self.norm_sqr();
+        (Mat4::identity() * n2 - q * q.transpose()) / (n2 * n2.sqrt())
+    }
+
+    /// Rotation matrix of `q/‖q‖` (tutorial eq. 2.19 as corrected, errata: entry
+    /// (1,1) is `qr²+qx²−qy²−qz²`; MRPT `CQuaternion::rotationMatrix`).
+    pub fn rotation_matrix(&self) -> Mat3 {
+        let s = 2.0 / self.norm_sqr();
+        let (r, x, y, z) = (self.r, self.x, self.y, self.z);
+        Mat3::new(
+            1.0 - s * (y * y + z * z),
+            s * (x * y - r * z),
+            s * (x * z + r * y),
+            s * (x * y + r * z),
+            1.0 - s * (x * x + z * z),
+            s * (y * z - r * x),
+            s * (x * z - r * y),
+            s * (y * z + r * x),
+            1.0 - s * (x * x + y * y),
+        )
+    }
+
+    /// MRPT `CQuaternion::rotatePoint`: `q p q*` for `q/‖q‖`.
+    pub fn rotate_point(&self, p: &Vec3) -> Vec3 {
+        self.rotation_matrix() * p
+    }
+
+    /// MRPT `CQuaternion::inverseRotatePoint`: `q* p q` for `q/‖q‖`.
+    pub fn inverse_rotate_point(&self, p: &Vec3) -> Vec3 {
+        self.rotation_matrix().transpose() * p
+    }
+
+    /// Matrix → quaternion by Shepperd's method, pivoting on the largest of
+    /// `tr R, R11, R22, R33`; returns `qr ≥ 0`, unit (errata N4; the tutorial's
+    /// §2.6 route through YPR loses accuracy at gimbal lock).
+    pub fn from_rotation_matrix(m: &Mat3) -> Self {
+        let tr = m[(0, 0)] + m[(1, 1)] + m[(2, 2)];
+        let q = if tr >= m[(0, 0)] && tr >= m[(1, 1)] && tr >= m[(2, 2)] {
+            let s = 2.0 * (1.0 + tr).sqrt();
+            Quaternion::new(
+                0.25 * s,
+                (m[(2, 1)] - m[(1, 2)]) / s,
+                (m[(0, 2)] - m[(2, 0)]) / s,
+                (m[(1, 0)] - m[(0, 1)]) / s,
+            )
+        } else if m[(0, 0)] >= m[(1, 1)] && m[(0, 0)] >= m[(2, 2)] {
+            let s = 2.0 * (1.0 + m[(0, 0)] - m[(1, 1)] - m[(2, 2)]).sqrt();
+            Quaternion::new(
+                (m[(2, 1)] - m[(1, 2)]) / s,
+                0.25 * s,
+                (m[(0, 1)] + m[(1, 0)]) / s,
+                (m[(0, 2)] + m[(2, 0)]) / s,
+            )
+        } else if m[(1, 1)] >= m[(2, 2)] {
+            let s = 2.0 * (1.0 + m[(1, 1)] - m[(0, 0)] - m[(2, 2)]).sqrt();
+            Quaternion::new(
+                (m[(0, 2)] - m[(2, 0)]) / s,
+                (m[(0, 1)] + m[(1, 0)]) / s,
+                0.25 * s,
+                (m[(1, 2)] + m[(2, 1)]) / s,
+            )
+        } else {
+            let s = 2.0 * (1.0 + m[(2, 2)] - m[(0, 0)] - m[(1, 1)]).sqrt();
+            Quaternion::new(
+                (m[(1, 0)] - m[(0, 1)]) / s,
+                (m[(0, 2)] + m[(2, 0)]) / s,
+                (m[(1, 2)] + m[(2, 1)]) / s,
+                0.25 * s,
+            )
+        };
+        // A finite rotation gives ‖q‖ ≈ 1, never 0.
+        q.normalize().unwrap_or(Quaternion::IDENTITY)
+    }
+
+    /// YPR → quaternion by half angles (tutorial eq. 2.3–2.6; MRPT
+    /// `TPose3D::getAsQuaternion`). No sign normalization: `qr` may be negative,
+    /// as in MRPT. Optionally the 4x3 Jacobian `∂q/∂(yaw, pitch, roll)` (eq. 2.8).
+    pub fn from_ypr(yaw: f64, pitch: f64, roll: f64, dq_dypr: Option<&mut Mat4x3>) -> Self {
+        let (sy, cy) = (0.5 * yaw).sin_cos();
+        let (sp, cp) = (0.5 * pitch).sin_cos();
+        let (sr, cr) = (0.5 * roll).sin_cos();
+        let (ccc, ccs, csc, css) = (cr * cp * cy, cr * cp * sy, cr * sp * cy, cr * sp * sy);
+        let (scc, scs, ssc, sss) = (sr * cp * cy, sr * cp * sy, sr * sp * cy, sr * sp * sy);
+        if let Some(j) = dq_dypr {
+            *j = 0.5
+                * Mat4x3::new(
+                    ssc - ccs, scs - csc, css - scc, //
+                    -csc - scs, -ccs - ssc, ccc + sss, //
+                    scc - css, ccc - sss, ccs - ssc, //
+                    ccc + sss, -css - scc, -csc - scs,
+                );
+        }
+        Quaternion::new(ccc + sss, scc - css, csc + scs, ccs - ssc)
+    }
+
+    /// Quaternion → (yaw, pitch, roll), accurate everywhere including gimbal lock
+    /// (errata N3: half-angle form, scale-invariant, no tolerance band). Angles in
+    /// (−π, π], pitch in [−π/2, π/2]. At the exact lock `roll = 0` (tutorial eq. 2.10).
+    pub fn rpy(&self) -> [f64; 3] {
+        self.rpy_parts().0
+    }
+
+    /// (yaw, pitch, roll) and `b = √(1−sin χ)`, `a = √(1+sin χ)` (times ‖q‖).
+    fn rpy_parts(&self) -> ([f64; 3], f64, f64) {
+        let (r, x, y, z) = (self.r, self.x, self.y, self.z);
+        let a = (r + y).hypot(x - z);
+        let b = (r - y).hypot(x + z);
+        let pitch = 2.0 * a.atan2(b) - FRAC_PI_2;
+        let h_minus = (z - x).atan2(r + y);
+        let h_plus = (z + x).atan2(r - y);
+        let ypr = if b == 0.0 {
+            [wrap_half_open(2.0 * h_minus), FRAC_PI_2, 0.0]
+        } else if a == 0.0 {
+            [wrap_half_open(2.0 * h_plus), -FRAC_PI_2, 0.0]
+        } else {
+            [wrap_half_open(h_plus + h_minus), pitch, wrap_half_open(h_plus - h_minus)]
+        };
+        (ypr, a, b)
+    }
+
+    /// MRPT `CQuaternion::rpy_and_jacobian`: (yaw, pitch, roll) as [`Self::rpy`] and
+    /// the 3x4 Jacobian, rows (yaw, pitch, roll), columns (qr, qx, qy, qz), of
+    /// the tutorial's formulas (eq. 2.9–2.10, errata 2.13) at `n = q/‖q‖`, as MRPT
+    /// returns it for a unit `q`. Multiply by [`Self::normalization_jacobian`] for
+    /// the derivative with respect to a raw `q`. At the exact lock the rows are
+    /// `(±2qx, ∓2qr, 0, 0)/(qr²+qx²)`, 0, 0 (errata 2.13; MRPT #1290). Near the lock
+    /// the entries grow as 1/cos(pitch), which is inherent.
+    pub fn rpy_and_jacobian(&self) -> Option<([f64; 3], Mat3x4)> {
+        let n = self.unit()?;
+        let (ypr, a, b) = n.rpy_parts();
+        let (r, x, y, z) = (n.r, n.x, n.y, n.z);
+        let mut j = Mat3x4::zeros();
+        if b == 0.0 || a == 0.0 {
+            let s = if b == 0.0 { 1.0 } else { -1.0 };
+            let d = r * r + x * x;
+            j[(0, 0)] = s * 2.0 * x / d;
+            j[(0, 1)] = -s * 2.0 * r / d;
+        } else {
+            // cos(pitch) = a·b for unit q, without the cancellation of √(1−4Δ²).
+            let cp = a * b;
+            let (syaw, cyaw) = ypr[0].sin_cos();
+            let (sroll, croll) = ypr[2].sin_cos();
+            let dn1 = [2.0 * z, 2.0 * y, 2.0 * x, 2.0 * r];
+            let dd1 = [0.0, 0.0, -4.0 * y, -4.0 * z];
+            let dpitch = [2.0 * y, -2.0 * z, 2.0 * r, -2.0 * x];
+            let dn3 = [2.0 * x, 2.0 * r, 2.0 * z, 2.0 * y];
+            let dd3 = [0.0, -4.0 * x, -4.0 * y, 0.0];
+            for c in 0..4 {
+                j[(0, c)] = (cyaw * dn1[c] - syaw * dd1[c]) / cp;
+                j[(1, c)] = dpitch[c] / cp;
+                j[(2, c)] = (croll * dn3[c] - sroll * dd3[c]) / cp;
+            }
+        }
+        Some((ypr, j))
+    }
+
+    /// MRPT `CQuaternion::ln`: the rotation vector θ·u of `q/‖q‖` (twice the
+    /// quaternion logarithm), θ = 2·atan2(‖q_v‖, qr) ∈ [0, 2π] (errata N1 step 4;
+    /// MRPT uses acos, which loses digits near the identity).
+    pub fn ln(&self) -> Vec3 {
+        let v = Vec3::new(self.x, self.y, self.z);
+        let nv = v.norm();
+        if nv < QUAT_LN_SERIES_BELOW * self.r.abs() && self.r > 0.0 {
+            let t = nv / self.r;
+            return v * ((2.0 / self.r) * (1.0 - t * t / 3.0));
+        }
+        if nv == 0.0 {
+            return Vec3::zeros();
+        }
+        v * (2.0 * nv.atan2(self.r) / nv)
+    }
+
+    /// MRPT `CQuaternion::exp` / `fromRodriguesVector`: the unit quaternion
+    /// `(cos(θ/2), sin(θ/2)/θ · ω)` of the rotation vector ω, θ = ‖ω‖.
+    pub fn exp(w: &Vec3) -> Self {
+        let th = w.norm();
+        let k = if th < QUAT_EXP_SERIES_BELOW {
+            let t2 = th * th;
+            0.5 - t2 / 48.0 + t2 * t2 / 3840.0
+        } else {
+            (0.5 * th).sin() / th
+        };
+        Quaternion::new((0.5 * th).cos(), k * w.x, k * w.y, k * w.z)
+    }
+
+    /// `∂(R_h(q)·l)/∂q` (3x4) of the homogeneous quadratic form of tutorial
+    /// eq. 3.6, i.e. the polynomial matrix of eq. 3.9 before `J_norm`.
+    pub(crate) fn rotate_point_polynomial_jacobian(&self, l: &Vec3) -> Mat3x4 {
+        let (r, x, y, z) = (self.r, self.x, self.y, self.z);
+        let (lx, ly, lz) = (l.x, l.y, l.z);
+        2.0 * Mat3x4::new(
+            r * lx - z * ly + y * lz,
+            x * lx + y * ly + z * lz,
+            -y * lx + x * ly + r * lz,
+            -z * lx - r * ly + x * lz,
+            z * lx + r * ly - x * lz,
+            y * lx - x * ly - r * lz,
+            x * lx + y * ly + z * lz,
+            r * lx - z * ly + y * lz,
+            -y * lx + x * ly + r * lz,
+            z * lx + r * ly - x * lz,
+            -r * lx + z * ly - y * lz,
+            x * lx + y * ly + z * lz,
+        )
+    }
+
+    /// `∂(R(q/‖q‖)·l)/∂q` (3x4): eq. 3.9 = polynomial matrix × `J_norm`.
+    /// Uses `P(n)·n = 2R(n)l` (Euler, degree 2) to apply `J_norm = (I − nnᵀ)/‖q‖`.
+    pub fn rotate_point_jacobian(&self, l: &Vec3) -> Option<Mat3x4> {
+        let norm = self.norm();
+        let n = self.unit()?;
+        let p = n.rotate_point_polynomial_jacobian(l);
+        let rl = n.rotate_point(l);
+        let nrow = nalgebra::RowVector4::from(n.to_array());
+        Some((p - 2.0 * rl * nrow) / norm)
+    }
+
+    /// `∂(R(q/‖q‖)ᵀ·d)/∂q` (3x4): tutorial eq. 4.5 as corrected (errata 4.5).
+    pub fn inverse_rotate_point_jacobian(&self, d: &Vec3) -> Option<Mat3x4> {
+        let mut j = self.conj().rotate_point_jacobian(d)?;
+        for c in 1..4 {
+            j.column_mut(c).neg_mut();
+        }
+        Some(j)
+    }
+}
+
+/// Wraps an angle in (−2π, 2π] to (−π, π] without rounding in-range values.
+pub(crate) fn wrap_half_open(a: f64) -> f64 {
+    if a > PI {
+        a - 2.0 * PI
+    } else if a <= -PI {
+        a + 2.0 * PI
+    } else {
+        a
+    }
+}

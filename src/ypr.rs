@@ -1,0 +1,87 @@
+//! Yaw/pitch/roll: `R = Rz(yaw)·Ry(pitch)·Rx(roll)` (tutorial eq. 2.14–2.23, with
+//! eq. 2.17's Ry corrected; MRPT `SO<3>::fromYPR`, `TPose3D::SO3_to_yaw_pitch_roll`).
+#![forbid(unsafe_code)]
+
+use crate::quaternion::Quaternion;
+use crate::Mat3;
+
+/// MRPT `mrpt::math::wrapToPi`: maps to [−π, π) with MRPT's exact arithmetic
+/// (`fmod(a + π, 2π) − π`), so a wrapped angle equals MRPT's bit for bit.
+/// Note `wrap_to_pi(π) = −π`, and in-range angles may move by an ulp.
+pub fn wrap_to_pi(a: f64) -> f64 {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let b = a + std::f64::consts::PI;
+    let was_neg = b < 0.0;
+    let mut w = b % two_pi;
+    if was_neg {
+        w += two_pi;
+    }
+    w - std::f64::consts::PI
+}
+
+/// Rotation matrix from yaw, pitch, roll (tutorial eq. 2.18).
+pub fn rotation_from_ypr(yaw: f64, pitch: f64, roll: f64) -> Mat3 {
+    let (sy, cy) = yaw.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    let (sr, cr) = roll.sin_cos();
+    Mat3::new(
+        cy * cp,
+        cy * sp * sr - sy * cr,
+        cy * sp * cr + sy * sr,
+        sy * cp,
+        sy * sp * sr + cy * cr,
+        sy * sp * cr - cy * sr,
+        -sp,
+        cp * sr,
+        cp * cr,
+    )
+}
+
+/// `∂R/∂yaw`, `∂R/∂pitch`, `∂R/∂roll` of eq. 2.18.
+pub fn rotation_ypr_derivatives(yaw: f64, pitch: f64, roll: f64) -> [Mat3; 3] {
+    let (sy, cy) = yaw.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    let (sr, cr) = roll.sin_cos();
+    [
+        Mat3::new(
+            -sy * cp,
+            -sy * sp * sr - cy * cr,
+            -sy * sp * cr + cy * sr,
+            cy * cp,
+            cy * sp * sr - sy * cr,
+            cy * sp * cr + sy * sr,
+            0.0,
+            0.0,
+            0.0,
+        ),
+        Mat3::new(
+            -cy * sp,
+            cy * cp * sr,
+            cy * cp * cr,
+            -sy * sp,
+            sy * cp * sr,
+            sy * cp * cr,
+            -cp,
+            -sp * sr,
+            -sp * cr,
+        ),
+        Mat3::new(
+            0.0,
+            cy * sp * cr + sy * sr,
+            -cy * sp * sr + sy * cr,
+            0.0,
+            sy * sp * cr - cy * sr,
+            -sy * sp * sr - cy * cr,
+            0.0,
+            cp * cr,
+            -cp * sr,
+        ),
+    ]
+}
+
+/// Matrix → (yaw, pitch, roll) through Shepperd's quaternion and the half-angle
+/// formulas (errata N4: eq. 2.20–2.23 applied directly lose yaw∓roll near the
+/// lock for noisy input). Yaw and roll in (−π, π], pitch in [−π/2, π/2].
+pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
+    Quaternion::from_rotation_matrix(m).rpy()
+}

@@ -1,0 +1,27 @@
+//! The checked-in `include/rigid.h` must equal what the pinned cbindgen
+//! generates from the sources now.
+
+use std::path::Path;
+
+#[test]
+fn header_is_fresh() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let config = cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml");
+    let mut generated = Vec::new();
+    cbindgen::Builder::new()
+        .with_crate(root)
+        .with_config(config)
+        .generate()
+        .expect("cbindgen failed")
+        .write(&mut generated);
+    let path = root.join("include/rigid.h");
+    if std::env::var_os("RIGID_BLESS_HEADER").is_some() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, &generated).unwrap();
+    }
+    let current = std::fs::read(&path).unwrap_or_default();
+    assert!(
+        current == generated,
+        "include/rigid.h is stale; regenerate it with: RIGID_BLESS_HEADER=1 cargo test --test header"
+    );
+}
