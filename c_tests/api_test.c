@@ -1,0 +1,357 @@
+/* Strict-C99 tests of rigid's C ABI contract: version macros, layout, NULL
+ * arguments, bad input, outputs untouched on error, aliasing of outputs and
+ * inputs. Built by `cargo test` (tests/c_api.rs) and by CMake (with ASan/UBSan
+ * and under valgrind). Prints "N passed, N failed" and exits non-zero on any
+ * failure. */
+#include "rigid.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#if defined(__STDC_VERSION__) && __STDC_VERSION__ >= 201112L
+#define STATIC_ASSERT(cond, name) _Static_assert(cond, #name)
+#else
+#define STATIC_ASSERT(cond, name) typedef char static_assert_##name[(cond) ? 1 : -1]
+#endif
+
+STATIC_ASSERT(sizeof(rigid_point3d) == 24, point_size);
+STATIC_ASSERT(sizeof(rigid_quaternion) == 32, quaternion_size);
+STATIC_ASSERT(sizeof(rigid_pose3d) == 128, pose3d_size);
+STATIC_ASSERT(sizeof(rigid_pose3d_quat) == 56, pose3d_quat_size);
+STATIC_ASSERT(offsetof(rigid_pose3d, rot) == 24, pose3d_rot_offset);
+STATIC_ASSERT(offsetof(rigid_pose3d, yaw) == 96, pose3d_yaw_offset);
+STATIC_ASSERT(offsetof(rigid_pose3d, ypr_cached) == 120, pose3d_flag_offset);
+STATIC_ASSERT(offsetof(rigid_pose3d_quat, qr) == 24, pose3d_quat_qr_offset);
+STATIC_ASSERT(offsetof(rigid_quaternion, qz) == 24, quaternion_qz_offset);
+STATIC_ASSERT(sizeof(rigid_status) == 4, status_size);
+STATIC_ASSERT(RIGID_STATUS_OK == 0, ok_is_zero);
+
+static int passed = 0, failed = 0;
+
+#define CHECK(cond)                                                   \
+  do {                                                                \
+    if (cond) {                                                       \
+      passed++;                                                       \
+    } else {                                                          \
+      failed++;                                                       \
+      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
+    }                                                                 \
+  } while (0)
+
+#define SENTINEL 0x5A
+
+static int untouched(const void *p, size_t n) {
+  const unsigned char *c = (const unsigned char *)p;
+  size_t i;
+  for (i = 0; i < n; i++)
+    if (c[i] != SENTINEL) return 0;
+  return 1;
+}
+
+static double maxdiff(const double *a, const double *b, int n) {
+  double m = 0;
+  int i;
+  for (i = 0; i < n; i++) {
+    double d = fabs(a[i] - b[i]);
+    if (d > m) m = d;
+  }
+  return m;
+}
+
+static rigid_pose3d make_pose(double x, double y, double z, double yaw, double pitch, double roll) {
+  rigid_pose3d p;
+  rigid_status s = rigid_pose3d_from_xyz_yaw_pitch_roll(x, y, z, yaw, pitch, roll, &p);
+  CHECK(s == RIGID_STATUS_OK);
+  return p;
+}
+
+static void test_version(void) {
+  char expect[64];
+  sprintf(expect, "%d.%d.%d", RIGID_VERSION_MAJOR, RIGID_VERSION_MINOR, RIGID_VERSION_PATCH);
+  CHECK(strcmp(rigid_version(), expect) == 0);
+}
+
+static void test_status_str(void) {
+  int c;
+  for (c = 0; c <= RIGID_STATUS_PANIC; c++) {
+    const char *m = rigid_status_str(c);
+    CHECK(m != NULL && strlen(m) > 0 && strcmp(m, "unknown status") != 0);
+  }
+  CHECK(strcmp(rigid_status_str(0), "ok") == 0);
+  CHECK(strcmp(rigid_status_str(-1), "unknown status") == 0);
+  CHECK(strcmp(rigid_status_str(1000), "unknown status") == 0);
+}
+
+static void test_null_arguments(void) {
+  rigid_pose3d p = make_pose(1, 2, 3, 0.1, 0.2, 0.3), out;
+  rigid_pose3d_quat pq, outq;
+  rigid_point3d pt = {1, 2, 3}, ptout;
+  rigid_quaternion q = {1, 0, 0, 0}, qout;
+  double m[16], a, b, c;
+  CHECK(rigid_pose3d_quat_from_pose3d(&p, &pq) == RIGID_STATUS_OK);
+  memset(&out, SENTINEL, sizeof out);
+  memset(&outq, SENTINEL, sizeof outq);
+  memset(&ptout, SENTINEL, sizeof ptout);
+  memset(&qout, SENTINEL, sizeof qout);
+  memset(m, SENTINEL, sizeof m);
+
+  CHECK(rigid_pose3d_from_xyz_yaw_pitch_roll(0, 0, 0, 0, 0, 0, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_from_homogeneous_matrix(NULL, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_from_rotation_and_translation(NULL, m, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_from_pose3d_quat(NULL, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_from_quaternion_and_translation(NULL, 0, 0, 0, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_from_quaternion_and_translation(&q, 0, 0, 0, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_get_yaw_pitch_roll(&p, &a, NULL, &c) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_get_yaw_pitch_roll(NULL, &a, &b, &c) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_get_homogeneous_matrix(&p, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_get_homogeneous_matrix(NULL, m) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_get_inverse_homogeneous_matrix(NULL, m) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_get_as_quaternion(&p, NULL, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_compose_point(&p, NULL, &ptout, NULL, NULL, NULL, 0) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_compose_point(&p, &pt, NULL, m, NULL, NULL, 0) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_inverse_compose_point(NULL, &pt, &ptout, NULL, NULL, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_compose_from(&p, NULL, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_inverse_compose_from(NULL, &p, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_inverse(&p, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_rotate_vector(&p, NULL, &ptout) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_inverse_rotate_vector(NULL, &pt, &ptout) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_from_pose3d(NULL, &outq) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_from_homogeneous_matrix(NULL, &outq) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_from_xyz_quaternion(0, 0, 0, NULL, &outq) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_get_homogeneous_matrix(&pq, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_compose_point(&pq, &pt, NULL, NULL, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_inverse_compose_point(NULL, &pt, &ptout, NULL, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_compose_from(&pq, NULL, &outq) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_inverse_compose_from(NULL, &pq, &outq) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_inverse(NULL, &outq) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_normalize(NULL, &qout) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_normalization_jacobian(&q, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_cross_product(&q, NULL, &qout) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_rotate_point(&q, &pt, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_inverse_rotate_point(NULL, &pt, &ptout) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_rotation_matrix(NULL, m) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_from_rotation_matrix(NULL, &qout) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_rpy_and_jacobian(&q, &a, &b, NULL, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_conj(NULL, &qout) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_ln(&q, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_quaternion_exp(NULL, &qout) == RIGID_STATUS_NULL_ARGUMENT);
+
+  CHECK(untouched(&out, sizeof out));
+  CHECK(untouched(&outq, sizeof outq));
+  CHECK(untouched(&ptout, sizeof ptout));
+  CHECK(untouched(&qout, sizeof qout));
+  CHECK(untouched(m, sizeof m));
+}
+
+static void test_bad_input(void) {
+  const double nan = strtod("nan", NULL), inf = strtod("inf", NULL);
+  rigid_pose3d p = make_pose(1, 2, 3, 0.1, 0.2, 0.3), out, bad;
+  rigid_pose3d_quat outq, badq = {1, 2, 3, 0, 0, 0, 0};
+  rigid_point3d pt = {1, nan, 3}, ptout;
+  rigid_quaternion zero = {0, 0, 0, 0}, qnan = {1, 0, inf, 0}, qout;
+  double m[16], jac[18];
+  double scaled[9] = {2, 0, 0, 0, 2, 0, 0, 0, 2};
+  double reflect[9] = {1, 0, 0, 0, 1, 0, 0, 0, -1};
+  double shear[9] = {1, 1e-6, 0, 0, 1, 0, 0, 0, 1};
+  double ok_rot[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1}, t[3] = {1, 2, 3};
+  double hm[16] = {1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1};
+  double a, b, c, w[3] = {0.1, inf, 0};
+  memset(&out, SENTINEL, sizeof out);
+  memset(&outq, SENTINEL, sizeof outq);
+  memset(&ptout, SENTINEL, sizeof ptout);
+  memset(&qout, SENTINEL, sizeof qout);
+  memset(m, SENTINEL, sizeof m);
+  memset(jac, SENTINEL, sizeof jac);
+  a = b = c = 0;
+
+  CHECK(rigid_pose3d_from_xyz_yaw_pitch_roll(0, 0, 0, nan, 0, 0, &out) == RIGID_STATUS_NON_FINITE);
+  CHECK(rigid_pose3d_from_xyz_yaw_pitch_roll(inf, 0, 0, 0, 0, 0, &out) == RIGID_STATUS_NON_FINITE);
+  CHECK(rigid_pose3d_from_rotation_and_translation(scaled, t, &out) == RIGID_STATUS_NOT_A_ROTATION);
+  CHECK(rigid_pose3d_from_rotation_and_translation(reflect, t, &out) == RIGID_STATUS_NOT_A_ROTATION);
+  CHECK(rigid_pose3d_from_rotation_and_translation(shear, t, &out) == RIGID_STATUS_NOT_A_ROTATION);
+  t[1] = nan;
+  CHECK(rigid_pose3d_from_rotation_and_translation(ok_rot, t, &out) == RIGID_STATUS_NON_FINITE);
+  hm[15] = 2;
+  CHECK(rigid_pose3d_from_homogeneous_matrix(hm, &out) == RIGID_STATUS_INVALID_ARGUMENT);
+  CHECK(rigid_pose3d_quat_from_homogeneous_matrix(hm, &outq) == RIGID_STATUS_INVALID_ARGUMENT);
+  hm[15] = 1;
+  hm[0] = 1.001;
+  CHECK(rigid_pose3d_from_homogeneous_matrix(hm, &out) == RIGID_STATUS_NOT_A_ROTATION);
+  CHECK(rigid_pose3d_quat_from_homogeneous_matrix(hm, &outq) == RIGID_STATUS_NOT_A_ROTATION);
+  hm[0] = nan;
+  CHECK(rigid_pose3d_from_homogeneous_matrix(hm, &out) == RIGID_STATUS_NON_FINITE);
+  CHECK(rigid_pose3d_from_quaternion_and_translation(&zero, 0, 0, 0, &out) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_pose3d_from_quaternion_and_translation(&qnan, 0, 0, 0, &out) == RIGID_STATUS_NON_FINITE);
+  CHECK(rigid_pose3d_from_pose3d_quat(&badq, &out) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_pose3d_compose_point(&p, &pt, &ptout, NULL, NULL, NULL, 0) == RIGID_STATUS_NON_FINITE);
+  pt.y = 2;
+  CHECK(rigid_pose3d_compose_point(&p, &pt, &ptout, NULL, jac, NULL, 2) == RIGID_STATUS_INVALID_ARGUMENT);
+  bad = p;
+  bad.ypr_cached = 7;
+  CHECK(rigid_pose3d_compose_point(&bad, &pt, &ptout, NULL, jac, NULL, 0) == RIGID_STATUS_INVALID_ARGUMENT);
+  CHECK(rigid_pose3d_get_yaw_pitch_roll(&bad, &a, &b, &c) == RIGID_STATUS_INVALID_ARGUMENT);
+  bad = p;
+  bad.rot[4] = nan;
+  CHECK(rigid_pose3d_inverse(&bad, &out) == RIGID_STATUS_NON_FINITE);
+  CHECK(rigid_pose3d_compose_from(&p, &bad, &out) == RIGID_STATUS_NON_FINITE);
+  bad = p;
+  bad.pitch = inf;
+  CHECK(rigid_pose3d_get_as_quaternion(&bad, &qout, NULL) == RIGID_STATUS_NON_FINITE);
+  CHECK(rigid_pose3d_quat_from_xyz_quaternion(0, 0, 0, &zero, &outq) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_pose3d_quat_compose_point(&badq, &pt, &ptout, NULL, jac) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_pose3d_quat_compose_from(&badq, &badq, &outq) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_pose3d_quat_inverse(&badq, &outq) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_quaternion_normalize(&zero, &qout) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_quaternion_normalization_jacobian(&zero, m) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_quaternion_rotation_matrix(&zero, m) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_quaternion_rpy_and_jacobian(&zero, &a, &b, &c, jac) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_quaternion_ln(&zero, w) == RIGID_STATUS_ZERO_QUATERNION);
+  CHECK(rigid_quaternion_cross_product(&qnan, &zero, &qout) == RIGID_STATUS_NON_FINITE);
+  CHECK(rigid_quaternion_from_rotation_matrix(reflect, &qout) == RIGID_STATUS_NOT_A_ROTATION);
+  CHECK(rigid_quaternion_exp(w, &qout) == RIGID_STATUS_NON_FINITE);
+
+  CHECK(untouched(&out, sizeof out));
+  CHECK(untouched(&outq, sizeof outq));
+  CHECK(untouched(&ptout, sizeof ptout));
+  CHECK(untouched(&qout, sizeof qout));
+  CHECK(untouched(m, sizeof m));
+  CHECK(untouched(jac, sizeof jac));
+  CHECK(a == 0 && b == 0 && c == 0);
+}
+
+static void test_extreme_quaternions(void) {
+  /* Rotation of q/|q| whatever the scale, without overflow. */
+  rigid_quaternion big = {1e300, 1e300, 0, 0}, tiny = {1e-300, 1e-300, 0, 0}, qout;
+  rigid_point3d pt = {0, 1, 0}, g;
+  CHECK(rigid_quaternion_rotate_point(&big, &pt, &g) == RIGID_STATUS_OK);
+  CHECK(fabs(g.x) < 1e-15 && fabs(g.y) < 1e-15 && fabs(g.z - 1) < 1e-15);
+  CHECK(rigid_quaternion_rotate_point(&tiny, &pt, &g) == RIGID_STATUS_OK);
+  CHECK(fabs(g.z - 1) < 1e-15);
+  CHECK(rigid_quaternion_normalize(&big, &qout) == RIGID_STATUS_OK);
+  CHECK(fabs(qout.qr - sqrt(0.5)) < 2.3e-16 && fabs(qout.qx - sqrt(0.5)) < 2.3e-16);
+}
+
+static void test_aliasing(void) {
+  rigid_pose3d a = make_pose(1, 2, 3, 0.1, -0.7, 2.5), b = make_pose(-4, 0.5, 9, -2.0, 0.4, 0.3);
+  rigid_pose3d ref, tmp;
+  rigid_pose3d_quat qa, qb, qref, qtmp;
+  rigid_point3d pt = {0.3, -4, 7}, ref_pt, io;
+  rigid_quaternion q = {3, -1, 2, 0.5}, r = {0.2, 0.1, -0.4, 0.9}, qres, qio;
+
+  CHECK(rigid_pose3d_compose_from(&a, &b, &ref) == RIGID_STATUS_OK);
+  tmp = a;
+  CHECK(rigid_pose3d_compose_from(&tmp, &b, &tmp) == RIGID_STATUS_OK);
+  CHECK(memcmp(&tmp, &ref, sizeof ref) == 0);
+  tmp = b;
+  CHECK(rigid_pose3d_compose_from(&a, &tmp, &tmp) == RIGID_STATUS_OK);
+  CHECK(memcmp(&tmp, &ref, sizeof ref) == 0);
+  tmp = a;
+  CHECK(rigid_pose3d_compose_from(&tmp, &tmp, &tmp) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_compose_from(&a, &a, &ref) == RIGID_STATUS_OK);
+  CHECK(memcmp(&tmp, &ref, sizeof ref) == 0);
+  CHECK(rigid_pose3d_inverse_compose_from(&a, &b, &ref) == RIGID_STATUS_OK);
+  tmp = b;
+  CHECK(rigid_pose3d_inverse_compose_from(&a, &tmp, &tmp) == RIGID_STATUS_OK);
+  CHECK(memcmp(&tmp, &ref, sizeof ref) == 0);
+  CHECK(rigid_pose3d_inverse(&a, &ref) == RIGID_STATUS_OK);
+  tmp = a;
+  CHECK(rigid_pose3d_inverse(&tmp, &tmp) == RIGID_STATUS_OK);
+  CHECK(memcmp(&tmp, &ref, sizeof ref) == 0);
+
+  CHECK(rigid_pose3d_compose_point(&a, &pt, &ref_pt, NULL, NULL, NULL, 0) == RIGID_STATUS_OK);
+  io = pt;
+  CHECK(rigid_pose3d_compose_point(&a, &io, &io, NULL, NULL, NULL, 0) == RIGID_STATUS_OK);
+  CHECK(memcmp(&io, &ref_pt, sizeof io) == 0);
+  CHECK(rigid_pose3d_inverse_compose_point(&a, &pt, &ref_pt, NULL, NULL, NULL) == RIGID_STATUS_OK);
+  io = pt;
+  CHECK(rigid_pose3d_inverse_compose_point(&a, &io, &io, NULL, NULL, NULL) == RIGID_STATUS_OK);
+  CHECK(memcmp(&io, &ref_pt, sizeof io) == 0);
+  {
+    /* A Jacobian output over the pose's own rotation storage. */
+    rigid_pose3d p2 = a;
+    double jref[9];
+    CHECK(rigid_pose3d_compose_point(&a, &pt, &ref_pt, jref, NULL, NULL, 0) == RIGID_STATUS_OK);
+    CHECK(rigid_pose3d_compose_point(&p2, &pt, &io, p2.rot, NULL, NULL, 0) == RIGID_STATUS_OK);
+    CHECK(memcmp(p2.rot, jref, sizeof jref) == 0 && memcmp(&io, &ref_pt, sizeof io) == 0);
+  }
+
+  CHECK(rigid_pose3d_quat_from_pose3d(&a, &qa) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_from_pose3d(&b, &qb) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_compose_from(&qa, &qb, &qref) == RIGID_STATUS_OK);
+  qtmp = qa;
+  CHECK(rigid_pose3d_quat_compose_from(&qtmp, &qb, &qtmp) == RIGID_STATUS_OK);
+  CHECK(memcmp(&qtmp, &qref, sizeof qref) == 0);
+  CHECK(rigid_pose3d_quat_inverse_compose_from(&qa, &qb, &qref) == RIGID_STATUS_OK);
+  qtmp = qb;
+  CHECK(rigid_pose3d_quat_inverse_compose_from(&qa, &qtmp, &qtmp) == RIGID_STATUS_OK);
+  CHECK(memcmp(&qtmp, &qref, sizeof qref) == 0);
+  CHECK(rigid_pose3d_quat_inverse(&qa, &qref) == RIGID_STATUS_OK);
+  qtmp = qa;
+  CHECK(rigid_pose3d_quat_inverse(&qtmp, &qtmp) == RIGID_STATUS_OK);
+  CHECK(memcmp(&qtmp, &qref, sizeof qref) == 0);
+  CHECK(rigid_pose3d_quat_compose_point(&qa, &pt, &ref_pt, NULL, NULL) == RIGID_STATUS_OK);
+  io = pt;
+  CHECK(rigid_pose3d_quat_compose_point(&qa, &io, &io, NULL, NULL) == RIGID_STATUS_OK);
+  CHECK(memcmp(&io, &ref_pt, sizeof io) == 0);
+
+  CHECK(rigid_quaternion_cross_product(&q, &r, &qres) == RIGID_STATUS_OK);
+  qio = q;
+  CHECK(rigid_quaternion_cross_product(&qio, &r, &qio) == RIGID_STATUS_OK);
+  CHECK(memcmp(&qio, &qres, sizeof qio) == 0);
+  CHECK(rigid_quaternion_normalize(&q, &qres) == RIGID_STATUS_OK);
+  qio = q;
+  CHECK(rigid_quaternion_normalize(&qio, &qio) == RIGID_STATUS_OK);
+  CHECK(memcmp(&qio, &qres, sizeof qio) == 0);
+  CHECK(rigid_quaternion_conj(&q, &qres) == RIGID_STATUS_OK);
+  qio = q;
+  CHECK(rigid_quaternion_conj(&qio, &qio) == RIGID_STATUS_OK);
+  CHECK(memcmp(&qio, &qres, sizeof qio) == 0);
+}
+
+static void test_values(void) {
+  /* Optional Jacobians: NULL skips; requested ones are written. */
+  rigid_pose3d p = make_pose(1, 2, 3, 0.5, -0.2, 0.1), inv, id;
+  rigid_point3d l = {10, 11, 12}, g, back;
+  double dpt[9], dpose[18], dse3[18], hm[16], hinv[16], prod[16];
+  double yaw, pitch, roll;
+  int i, j, k;
+  CHECK(rigid_pose3d_compose_point(&p, &l, &g, dpt, dpose, dse3, 0) == RIGID_STATUS_OK);
+  CHECK(maxdiff(dpt, p.rot, 9) == 0);
+  CHECK(dpose[0] == 1 && dpose[7] == 1 && dpose[14] == 1);
+  CHECK(dse3[3] == 0 && dse3[4] == g.z && dse3[5] == -g.y);
+  CHECK(rigid_pose3d_inverse_compose_point(&p, &g, &back, NULL, NULL, NULL) == RIGID_STATUS_OK);
+  CHECK(fabs(back.x - l.x) < 1e-13 && fabs(back.y - l.y) < 1e-13 && fabs(back.z - l.z) < 1e-13);
+  CHECK(rigid_pose3d_get_yaw_pitch_roll(&p, &yaw, &pitch, &roll) == RIGID_STATUS_OK);
+  CHECK(yaw == p.yaw && pitch == p.pitch && roll == p.roll && fabs(yaw - 0.5) < 1e-15);
+  CHECK(rigid_pose3d_inverse(&p, &inv) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_compose_from(&p, &inv, &id) == RIGID_STATUS_OK);
+  CHECK(fabs(id.x) < 1e-15 && fabs(id.rot[0] - 1) < 1e-15 && id.ypr_cached == 0);
+  CHECK(rigid_pose3d_get_homogeneous_matrix(&p, hm) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_get_inverse_homogeneous_matrix(&p, hinv) == RIGID_STATUS_OK);
+  for (i = 0; i < 4; i++)
+    for (j = 0; j < 4; j++) {
+      prod[4 * i + j] = 0;
+      for (k = 0; k < 4; k++) prod[4 * i + j] += hm[4 * i + k] * hinv[4 * k + j];
+    }
+  for (i = 0; i < 16; i++) CHECK(fabs(prod[i] - (i % 5 == 0 ? 1 : 0)) < 1e-14);
+  {
+    rigid_pose3d fromm;
+    CHECK(rigid_pose3d_from_homogeneous_matrix(hm, &fromm) == RIGID_STATUS_OK);
+    CHECK(maxdiff(fromm.rot, p.rot, 9) == 0 && fromm.x == 1 && fromm.ypr_cached == 0);
+  }
+}
+
+int main(void) {
+  test_version();
+  test_status_str();
+  test_null_arguments();
+  test_bad_input();
+  test_extreme_quaternions();
+  test_aliasing();
+  test_values();
+  printf("api_test: %d passed, %d failed\n", passed, failed);
+  return failed == 0 ? 0 : 1;
+}
