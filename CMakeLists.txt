@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.16)
+project(rigid VERSION 0.1.0 LANGUAGES C CXX)
+
+# rigid is built by cargo; CMake drives it and exposes imported targets:
+#   rigid::rigid  (shared, librigid.so with soname librigid.so.0.<minor>)
+#   rigid::static (librigid.a)
+option(RIGID_BUILD_TESTS "Build the C/C++ tests (the MRPT comparisons need mrpt-poses and Eigen3)" ON)
+option(RIGID_SANITIZE "Build the C/C++ tests with gcc's AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RIGID_VALGRIND "Also run every C/C++ test under valgrind --error-exitcode=1" OFF)
+
+find_program(CARGO cargo REQUIRED)
+set(RIGID_CARGO_TARGET_DIR "${CMAKE_BINARY_DIR}/cargo")
+set(RIGID_LIB_DIR "${RIGID_CARGO_TARGET_DIR}/release")
+set(RIGID_SONAME "librigid.so.${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
+file(GLOB_RECURSE RIGID_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.rs")
+
+add_custom_command(
+  OUTPUT "${RIGID_LIB_DIR}/librigid.a" "${RIGID_LIB_DIR}/librigid.so" "${RIGID_LIB_DIR}/${RIGID_SONAME}"
+  COMMAND "${CARGO}" build --release --locked --lib --target-dir "${RIGID_CARGO_TARGET_DIR}"
+  COMMAND ${CMAKE_COMMAND} -E create_symlink librigid.so "${RIGID_LIB_DIR}/${RIGID_SONAME}"
+  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
+  DEPENDS ${RIGID_RUST_SOURCES} "${CMAKE_SOURCE_DIR}/Cargo.toml" "${CMAKE_SOURCE_DIR}/Cargo.lock"
+          "${CMAKE_SOURCE_DIR}/build.rs"
+  COMMENT "cargo build --release (librigid)"
+  USES_TERMINAL)
+add_custom_target(rigid_cargo ALL DEPENDS "${RIGID_LIB_DIR}/librigid.a" "${RIGID_LIB_DIR}/librigid.so")
+
+find_package(Threads REQUIRED)
+add_library(rigid_static STATIC IMPORTED GLOBAL)
+set_target_properties(rigid_static PROPERTIES
+  IMPORTED_LOCATION "${RIGID_LIB_DIR}/librigid.a"
+  INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_SOURCE_DIR}/include"
+  INTERFACE_LINK_LIBRARIES "Threads::Threads;${CMAKE_DL_LIBS};m")
+add_dependencies(rigid_static rigid_cargo)
+add_library(rigid::static ALIAS rigid_static)
+
+add_library(rigid_shared SHARED IMPORTED GLOBAL)
+set_target_properties(rigid_shared PROPERTIES
+  IMPORTED_LOCATION "${RIGID_LIB_DIR}/${RIGID_SONAME}"
+  IMPORTED_SONAME "${RIGID_SONAME}"
+  INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_SOURCE_DIR}/include")
+add_dependencies(rigid_shared rigid_cargo)
+add_library(rigid::rigid ALIAS rigid_shared)
+
+# The example: a C program using the shared library.
+add_executable(rigid_example c_tests/example.c)
+set_target_properties(rigid_example PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(rigid_example PRIVATE -Wall -Wextra -pedantic -Werror)
+target_link_libraries(rigid_example PRIVATE rigid::rigid m)
+
+# Installation: libraries, header, pkg-config file and CMake package.
+include(GNUInstallDirs)
+install(FILES "${RIGID_LIB_DIR}/librigid.so" DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+        RENAME "librigid.so.${PROJECT_VERSION}")
+install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink librigid.so.${PROJECT_VERSION}
+  \$ENV{DESTDIR}${CMAKE_INSTALL_FULL_LIBDIR}/${RIGID_SONAME})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink ${RIGID_SONAME}
+  \$ENV{DESTDIR}${CMAKE_INSTALL_FULL_LIBDIR}/librigid.so)")
+install(FILES "${RIGID_LIB_DIR}/librigid.a" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(FILES include/rigid.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+configure_file(cmake/rigid.pc.in rigid.pc @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/rigid.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/rigidConfig.cmake.in rigidConfig.cmake
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rigid")
+write_basic_package_version_file(rigidConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/rigidConfig.cmake" "${CMAKE_BINARY_DIR}/rigidConfigVersion.cmake"
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rigid")
+
+if(RIGID_BUILD_TESTS)
+  enable_testing()
+  set(RIGID_TEST_FLAGS -Wall -Wextra -Werror)
+  set(RIGID_TEST_LINK_FLAGS)
+  if(RIGID_SANITIZE)
+    list(APPEND RIGID_TEST_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    list(APPEND RIGID_TEST_LINK_FLAGS -fsanitize=address,undefined)
+  endif()
+
+  function(rigid_add_test name)
+    add_test(NAME ${name} COMMAND ${name})
+    if(RIGID_VALGRIND)
+      find_program(VALGRIND valgrind REQUIRED)
+      add_test(NAME valgrind_${name}
+               COMMAND ${VALGRIND} --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite
+                       --quiet $<TARGET_FILE:${name}>)
+    endif()
+  endfunction()
+
+  # Strict-C99 API tests, against the static and the shared library.
+  foreach(kind static shared)
+    add_executable(api_test_${kind} c_tests/api_test.c)
+    set_target_properties(api_test_${kind} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    target_compile_options(api_test_${kind} PRIVATE ${RIGID_TEST_FLAGS} -pedantic)
+    target_link_options(api_test_${kind} PRIVATE ${RIGID_TEST_LINK_FLAGS})
+    rigid_add_test(api_test_${kind})
+  endforeach()
+  target_link_libraries(api_test_static PRIVATE rigid::static m)
+  target_link_libraries(api_test_shared PRIVATE rigid::rigid m)
+  rigid_add_test(rigid_example)
+
+  find_package(mrpt-poses CONFIG)
+  find_package(Eigen3 CONFIG)
+  if(mrpt-poses_FOUND AND Eigen3_FOUND)
+    foreach(family cpose3d cpose3dquat cquaternion conversions)
+      add_executable(mrpt_${family} c_tests/mrpt/mrpt_${family}.cpp)
+      set_target_properties(mrpt_${family} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+      target_compile_options(mrpt_${family} PRIVATE ${RIGID_TEST_FLAGS} -Wno-deprecated-declarations)
+      target_link_options(mrpt_${family} PRIVATE ${RIGID_TEST_LINK_FLAGS})
+      target_link_libraries(mrpt_${family} PRIVATE rigid::static mrpt::poses Eigen3::Eigen)
+      rigid_add_test(mrpt_${family})
+    endforeach()
+  else()
+    message(WARNING "mrpt-poses or Eigen3 not found: the MRPT equivalence tests are not built "
+                    "(apt-get install libmrpt-poses-dev libeigen3-dev)")
+  endif()
+endif()
