@@ -225,8 +225,9 @@ impl Quaternion {
             j[(0, 0)] = s * 2.0 * x / d;
             j[(0, 1)] = -s * 2.0 * r / d;
         } else {
-            // cos(pitch) = a·b for unit q, without the cancellation of √(1−4Δ²).
-            let cp = a * b;
+            // cos(pitch) = 2ab/(a² + b²) (= a·b at ‖q‖ = 1): no cancellation, unlike
+            // √(1−4Δ²), and exact whatever rounding left in ‖n‖.
+            let cp = 2.0 * a * b / (a * a + b * b);
             let (syaw, cyaw) = ypr[0].sin_cos();
             let (sroll, croll) = ypr[2].sin_cos();
             let dn1 = [2.0 * z, 2.0 * y, 2.0 * x, 2.0 * r];
