@@ -7,6 +7,8 @@
 #include <mrpt/poses/CPose3DQuat.h>
 #include <mrpt/math/CQuaternion.h>
 
+#include <quadmath.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -19,6 +21,17 @@ extern "C" {
 }
 
 namespace cmp {
+
+// High-precision references are computed in __float128 (113-bit, in software):
+// long double would not do, valgrind runs x87 arithmetic at 64 bits.
+using hp = __float128;
+inline hp hp_sqrt(hp x) { return sqrtq(x); }
+inline hp hp_atan2(hp y, hp x) { return atan2q(y, x); }
+inline hp hp_hypot(hp x, hp y) { return hypotq(x, y); }
+inline hp hp_asin(hp x) { return asinq(x); }
+inline hp hp_sin(hp x) { return sinq(x); }
+inline hp hp_cos(hp x) { return cosq(x); }
+inline hp hp_abs(hp x) { return fabsq(x); }
 
 constexpr double TOL = 1e-12;  // |rigid − MRPT| ≤ TOL·max(1, |MRPT|)
 constexpr int N_RANDOM = 10000;
@@ -159,21 +172,21 @@ class Report {
     for (int i = 0; i < 4; i++) s[i] = dot < 0 ? -a[i] : a[i];
     values(name + " (up to sign)", s, b, 4);
   }
-  // Where MRPT is within TOL of a high-precision reference `ref`, rigid is
+  // Where MRPT is within TOL of a high-precision (__float128) reference `ref`, rigid is
   // compared with MRPT as in `values`; elsewhere MRPT has lost digits and rigid
   // is checked against `ref` instead, as deviation `dev`.
   void with_reference(const std::string& name, const std::string& dev, const double* a, const double* b,
-                      const long double* ref, int n) {
+                      const hp* ref, int n) {
     double ea = 0, eb = 0;
     for (int i = 0; i < n; i++) {
-      double s = std::fmax(1.0, std::fabs(double(ref[i])));
-      ea = std::fmax(ea, double(std::fabs(a[i] - ref[i])) / s);
-      eb = std::fmax(eb, double(std::fabs(b[i] - ref[i])) / s);
+      double s = std::fmax(1.0, double(hp_abs(ref[i])));
+      ea = std::fmax(ea, double(hp_abs(a[i] - ref[i])) / s);
+      eb = std::fmax(eb, double(hp_abs(b[i] - ref[i])) / s);
     }
     if (eb <= TOL)
       values(name, a, b, n);
     else
-      deviation(dev, "long-double reference", ea, TOL, eb);
+      deviation(dev, "float128 reference", ea, TOL, eb);
   }
   // rigid returned OK.
   void ok(const std::string& what, rigid_status st) {

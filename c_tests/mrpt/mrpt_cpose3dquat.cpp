@@ -96,7 +96,7 @@ int main() {
     CPose3DQuat mm(M);
     double a[4] = {pm.qr, pm.qx, pm.qy, pm.qz}, b[4] = {mm.quat().r(), mm.quat().x(), mm.quat().y(), mm.quat().z()};
     // The exact quaternion of hm is p's own (to rounding of hm): align signs to it.
-    long double ref[4] = {p.qr, p.qx, p.qy, p.qz};
+    hp ref[4] = {p.qr, p.qx, p.qy, p.qz};
     for (double* v : {a, b})
       if (v[0] * p.qr + v[1] * p.qx + v[2] * p.qy + v[3] * p.qz < 0)
         for (int k = 0; k < 4; k++) v[k] = -v[k];

@@ -22,25 +22,25 @@ static CQuaternionDouble mq(const rigid_quaternion& q) {
 }
 
 // MRPT's q->YPR formulas (tutorial 2.9-2.10, non-degenerate) and their raw
-// Jacobian (errata 2.13) in long double at q/|q|: the exact values.
-static long double rpy_reference(const rigid_quaternion& q, long double ypr[3], long double J[12]) {
-  long double r = q.qr, x = q.qx, y = q.qy, z = q.qz;
-  long double n = std::sqrt(r * r + x * x + y * y + z * z);  // exactly unit, as the formulas assume
+// Jacobian (errata 2.13) in __float128 at q/|q|: the exact values.
+static hp rpy_reference(const rigid_quaternion& q, hp ypr[3], hp J[12]) {
+  hp r = q.qr, x = q.qx, y = q.qy, z = q.qz;
+  hp n = hp_sqrt(r * r + x * x + y * y + z * z);  // exactly unit, as the formulas assume
   r /= n;
   x /= n;
   y /= n;
   z /= n;
-  long double n1 = 2 * (r * z + x * y), d1 = 1 - 2 * (y * y + z * z);
-  long double n3 = 2 * (r * x + y * z), d3 = 1 - 2 * (x * x + y * y);
-  long double dl = r * y - x * z;
+  hp n1 = 2 * (r * z + x * y), d1 = 1 - 2 * (y * y + z * z);
+  hp n3 = 2 * (r * x + y * z), d3 = 1 - 2 * (x * x + y * y);
+  hp dl = r * y - x * z;
   // cos(pitch) = sqrt(1 - 4 dl^2), written without its cancellation near the lock.
-  long double a = std::hypot(r + y, x - z), b = std::hypot(r - y, x + z), cp = 2 * a * b / (a * a + b * b);
-  ypr[0] = std::atan2(n1, d1);
-  ypr[1] = std::asin(2 * dl);
-  ypr[2] = std::atan2(n3, d3);
-  long double dn1[4] = {2 * z, 2 * y, 2 * x, 2 * r}, dd1[4] = {0, 0, -4 * y, -4 * z};
-  long double dn3[4] = {2 * x, 2 * r, 2 * z, 2 * y}, dd3[4] = {0, -4 * x, -4 * y, 0};
-  long double dp[4] = {2 * y, -2 * z, 2 * r, -2 * x};
+  hp a = hp_hypot(r + y, x - z), b = hp_hypot(r - y, x + z), cp = 2 * a * b / (a * a + b * b);
+  ypr[0] = hp_atan2(n1, d1);
+  ypr[1] = hp_asin(2 * dl);
+  ypr[2] = hp_atan2(n3, d3);
+  hp dn1[4] = {2 * z, 2 * y, 2 * x, 2 * r}, dd1[4] = {0, 0, -4 * y, -4 * z};
+  hp dn3[4] = {2 * x, 2 * r, 2 * z, 2 * y}, dd3[4] = {0, -4 * x, -4 * y, 0};
+  hp dp[4] = {2 * y, -2 * z, 2 * r, -2 * x};
   for (int c = 0; c < 4; c++) {
     J[c] = (d1 * dn1[c] - n1 * dd1[c]) / (n1 * n1 + d1 * d1);
     J[4 + c] = dp[c] / cp;
@@ -71,15 +71,15 @@ static void unit_ops(const rigid_quaternion& q) {
   double mca[4] = {mc.r(), mc.x(), mc.y(), mc.z()};
   rep.values("conj", &c.qr, mca, 4);
 
-  // ln: MRPT uses 2·acos(qr)/|v|; the reference is 2·atan2(|v|, qr)/|v| in long double.
+  // ln: MRPT uses 2·acos(qr)/|v|; the reference is 2·atan2(|v|, qr)/|v| in hp.
   double w[3];
   rep.ok("ln", rigid_quaternion_ln(&q, w));
   mrpt::math::CVectorFixedDouble<3> mw;
   m.ln(mw);
   double mwa[3] = {mw[0], mw[1], mw[2]};
-  long double vx = q.qx, vy = q.qy, vz = q.qz, nv = std::sqrt(vx * vx + vy * vy + vz * vz);
-  long double k = nv == 0 ? 2.0L : 2 * std::atan2(nv, (long double)q.qr) / nv;
-  long double wref[3] = {k * vx, k * vy, k * vz};
+  hp vx = q.qx, vy = q.qy, vz = q.qz, nv = hp_sqrt(vx * vx + vy * vy + vz * vz);
+  hp k = nv == 0 ? hp(2) : 2 * hp_atan2(nv, hp(q.qr)) / nv;
+  hp wref[3] = {k * vx, k * vy, k * vz};
   rep.with_reference("ln (rotation vector)", "ln: MRPT's acos loses digits", w, mwa, wref, 3);
 
   // q -> YPR and its Jacobian.
@@ -95,8 +95,8 @@ static void unit_ops(const rigid_quaternion& q) {
   rep.ok("rotation_matrix", rigid_quaternion_rotation_matrix(&q, exact));
   ypr_matrix(ypr[0], ypr[1], ypr[2], ra);
   ypr_matrix(my, mp, mr, rm);
-  long double yref[3], Jref[12];
-  long double cos_pitch = rpy_reference(q, yref, Jref);
+  hp yref[3], Jref[12];
+  hp cos_pitch = rpy_reference(q, yref, Jref);
   if (std::fabs(dl) <= 0.49999) {
     for (int i = 0; i < 3; i++) rep.angle("rpy_and_jacobian: yaw/pitch/roll", ypr[i], mypr[i]);
     rep.with_reference("rpy_and_jacobian: dr_dq 3x4", "rpy Jacobian: MRPT's sqrt(1-4D^2) cancels", J, mJa, Jref, 12);
@@ -107,16 +107,15 @@ static void unit_ops(const rigid_quaternion& q) {
     bool mfinite = true;
     for (double v : mJa) mfinite = mfinite && std::isfinite(v);
     if (delta > 0) {
-      // The exact Jacobian of the formulas. Yaw and roll are ill-conditioned there (error ~eps/delta in any
-      // method), and so is the Jacobian built from them.
+      // The exact Jacobian of the formulas (its entries grow as 1/delta).
       double scale = 0, e = 0, em = 0;
-      for (int i = 0; i < 12; i++) scale = std::fmax(scale, std::fabs(double(Jref[i])));
+      for (int i = 0; i < 12; i++) scale = std::fmax(scale, double(hp_abs(Jref[i])));
       for (int i = 0; i < 12; i++) {
-        e = std::fmax(e, double(std::fabs(J[i] - Jref[i])) / scale);
-        em = std::fmax(em, mfinite ? double(std::fabs(mJa[i] - Jref[i])) / scale : INFINITY);
+        e = std::fmax(e, double(hp_abs(J[i] - Jref[i])) / scale);
+        em = std::fmax(em, mfinite ? double(hp_abs(mJa[i] - Jref[i])) / scale : INFINITY);
       }
-      rep.deviation("rpy Jacobian in MRPT's band (MRPT: degenerate branch)", "long-double ref, 4e-15/delta rel",
-                    e, 4e-15 / delta, em);
+      rep.deviation("rpy Jacobian in MRPT's band (MRPT: degenerate branch)", "float128 ref, 1e-14 rel", e, 1e-14,
+                    em);
     } else {
       // Exact lock: yaw row (+-2qx, -+2qr, 0, 0)/(qr^2+qx^2), other rows 0 (errata 2.13, MRPT #1290).
       double sg = ypr[1] > 0 ? 1 : -1, d = q.qr * q.qr + q.qx * q.qx, e = 0;
@@ -205,9 +204,9 @@ int main() {
     for (int k = 0; k < 3; k++) mv[k] = v[k];
     CQuaternionDouble m = CQuaternionDouble::exp(mv);
     double ma[4] = {m.r(), m.x(), m.y(), m.z()};
-    long double th = std::sqrt((long double)v[0] * v[0] + (long double)v[1] * v[1] + (long double)v[2] * v[2]);
-    long double k = th == 0 ? 0.5L : std::sin(th / 2) / th;
-    long double ref[4] = {std::cos(th / 2), k * v[0], k * v[1], k * v[2]};
+    hp th = hp_sqrt(hp(v[0]) * v[0] + hp(v[1]) * v[1] + hp(v[2]) * v[2]);
+    hp k = th == 0 ? hp(0.5) : hp_sin(th / 2) / th;
+    hp ref[4] = {hp_cos(th / 2), k * v[0], k * v[1], k * v[2]};
     rep.with_reference("exp", "exp: MRPT's Taylor branch (theta < 1e-6)", &q.qr, ma, ref, 4);
   }
   return rep.finish();

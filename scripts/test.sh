@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Runs every test of rigid on a Debian machine, installing what it needs:
+#   1. cargo test: Rust tests (finite differences, round trips, errata), the
+#      header freshness test and the strict-C99 API tests built with `cc`;
+#   2. CMake + ctest, Release: the C API tests and the C++ programs that compare
+#      rigid with MRPT 2.5.8, each also under valgrind --error-exitcode=1;
+#   3. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ pkg-config libmrpt-poses-dev libeigen3-dev valgrind)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+jobs="$(nproc)"
+target="$PWD/target"
+
+echo "== cargo test =="
+cargo test --locked
+
+echo "== ctest (Release, and under valgrind) =="
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DRIGID_VALGRIND=ON -DRIGID_CARGO_TARGET_DIR="$target"
+cmake --build build/release -j "$jobs"
+ctest --test-dir build/release --output-on-failure -j "$jobs"
+
+echo "== ctest (ASan + UBSan) =="
+cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DRIGID_SANITIZE=ON -DRIGID_CARGO_TARGET_DIR="$target"
+cmake --build build/sanitize -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
