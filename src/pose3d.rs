@@ -20,6 +20,7 @@ pub struct Pose3D {
 }
 
 impl Pose3D {
+    #[inline]
     pub fn identity() -> Self {
         Pose3D { rot: Mat3::identity(), t: Vec3::zeros(), ypr: Some([0.0; 3]) }
     }
@@ -27,6 +28,7 @@ impl Pose3D {
     /// MRPT `CPose3D(x, y, z, yaw, pitch, roll)` / `setFromValues`: angles wrapped
     /// by [`wrap_to_pi`] and cached; `R` by eq. 2.18. Pitch is not folded into
     /// [−π/2, π/2], as in MRPT.
+    #[inline]
     pub fn from_xyz_ypr(x: f64, y: f64, z: f64, yaw: f64, pitch: f64, roll: f64) -> Self {
         let ypr = [wrap_to_pi(yaw), wrap_to_pi(pitch), wrap_to_pi(roll)];
         Pose3D {
@@ -37,6 +39,7 @@ impl Pose3D {
     }
 
     /// MRPT `CPose3D(rot, xyz)` / `FromRotationAndTranslation` / the 4x4 ctor.
+    #[inline]
     pub fn from_rotation_translation(rot: Mat3, t: Vec3) -> Self {
         Pose3D { rot, t, ypr: None }
     }
@@ -45,22 +48,26 @@ impl Pose3D {
     /// q → `rpy()` → R and so loses up to 6e-3 rad within 0.37° of gimbal lock
     /// (mrpt-notes §2.4); here R comes from q directly and the cached angles from
     /// the accurate [`Quaternion::rpy`].
+    #[inline]
     pub fn from_quaternion_translation(q: &Quaternion, t: Vec3) -> Self {
         Pose3D { rot: q.rotation_matrix(), t, ypr: Some(q.rpy()) }
     }
 
     /// MRPT `CPose3D(const CPose3DQuat&)`: R from q directly.
+    #[inline]
     pub fn from_pose3d_quat(p: &Pose3DQuat) -> Self {
         Pose3D { rot: p.q.rotation_matrix(), t: p.t, ypr: None }
     }
 
     /// MRPT `yaw()`, `pitch()`, `roll()`: the cached angles, else derived from R
     /// with [`ypr_from_rotation`] (accurate at gimbal lock, errata N3/N4).
+    #[inline]
     pub fn yaw_pitch_roll(&self) -> [f64; 3] {
         self.ypr.unwrap_or_else(|| ypr_from_rotation(&self.rot))
     }
 
     /// MRPT `getHomogeneousMatrix`.
+    #[inline]
     pub fn homogeneous_matrix(&self) -> Mat4 {
         let mut m = Mat4::identity();
         m.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.rot);
@@ -69,6 +76,7 @@ impl Pose3D {
     }
 
     /// MRPT `getInverseHomogeneousMatrix`: `[Rᵀ | −Rᵀt]` (tutorial eq. 6.5).
+    #[inline]
     pub fn inverse_homogeneous_matrix(&self) -> Mat4 {
         self.inverse().homogeneous_matrix()
     }
@@ -76,6 +84,7 @@ impl Pose3D {
     /// MRPT `getAsQuaternion`: q from the (cached or derived) yaw/pitch/roll by
     /// eq. 2.3–2.6, `qr` not made positive; optionally `∂q/∂(yaw,pitch,roll)`
     /// (4x3, eq. 2.8).
+    #[inline]
     pub fn as_quaternion(&self, dq_dypr: Option<&mut Mat4x3>) -> Quaternion {
         let [y, p, r] = self.yaw_pitch_roll();
         Quaternion::from_ypr(y, p, r, dq_dypr)
@@ -86,6 +95,7 @@ impl Pose3D {
     /// roll, eq. 3.2 at the cached angles, or eq. 3.4's value at yaw = pitch =
     /// roll = 0 when `small_rot`); `df_dse3 = [I | −[g]×]` (3x6, left increment
     /// `e^ε ⊕ P ⊕ l`, ε = (t, ω), eq. 10.23).
+    #[inline]
     pub fn compose_point(
         &self,
         l: &Vec3,
@@ -125,6 +135,7 @@ impl Pose3D {
     /// Jacobians: `df_dpoint = Rᵀ` (3x3); `df_dpose = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)
     /// (g − t)]` (3x6); `df_dse3 = [−I | [l]×]` (3x6): MRPT's convention, the
     /// *right* increment `(P ⊕ e^ε)⁻¹ ⊕ g`, not eq. 10.25's left one (errata N6).
+    #[inline]
     pub fn inverse_compose_point(
         &self,
         g: &Vec3,
@@ -154,27 +165,32 @@ impl Pose3D {
 
     /// MRPT `composeFrom` / `operator+`: `self ⊕ b = [R_a R_b | R_a t_b + t_a]`
     /// (tutorial eq. 5.1). Not re-orthonormalized, as in MRPT.
+    #[inline]
     pub fn compose(&self, b: &Pose3D) -> Pose3D {
         Pose3D { rot: self.rot * b.rot, t: self.rot * b.t + self.t, ypr: None }
     }
 
     /// MRPT `inverseComposeFrom` / `operator-`: `self ⊖ b = b⁻¹ ⊕ self`
     /// = `[R_bᵀ R_a | R_bᵀ (t_a − t_b)]`.
+    #[inline]
     pub fn inverse_compose(&self, b: &Pose3D) -> Pose3D {
         Pose3D { rot: b.rot.tr_mul(&self.rot), t: b.rot.tr_mul(&(self.t - b.t)), ypr: None }
     }
 
     /// MRPT `inverse()`: `[Rᵀ | −Rᵀt]` (tutorial eq. 6.5).
+    #[inline]
     pub fn inverse(&self) -> Pose3D {
         Pose3D { rot: self.rot.transpose(), t: -self.rot.tr_mul(&self.t), ypr: None }
     }
 
     /// MRPT `rotateVector`: `R v`.
+    #[inline]
     pub fn rotate_vector(&self, v: &Vec3) -> Vec3 {
         self.rot * v
     }
 
     /// MRPT `inverseRotateVector`: `Rᵀ v`.
+    #[inline]
     pub fn inverse_rotate_vector(&self, v: &Vec3) -> Vec3 {
         self.rot.tr_mul(v)
     }

@@ -14,29 +14,34 @@ pub struct Pose3DQuat {
 }
 
 impl Pose3DQuat {
+    #[inline]
     pub fn identity() -> Self {
         Pose3DQuat { t: Vec3::zeros(), q: Quaternion::IDENTITY }
     }
 
     /// MRPT `CPose3DQuat(x, y, z, q)`: q normalized with `qr ≥ 0`; `None` for a
     /// zero quaternion.
+    #[inline]
     pub fn from_xyz_quaternion(t: Vec3, q: &Quaternion) -> Option<Self> {
         Some(Pose3DQuat { t, q: q.normalize()? })
     }
 
     /// MRPT `CPose3DQuat(const CPose3D&)`: q = `p.getAsQuaternion()` (eq. 2.3–2.6),
     /// `qr` may be negative, as in MRPT.
+    #[inline]
     pub fn from_pose3d(p: &Pose3D) -> Self {
         Pose3DQuat { t: p.t, q: p.as_quaternion(None) }
     }
 
     /// MRPT `CPose3DQuat(const CMatrixDouble44&)`. MRPT goes matrix → YPR → q;
     /// here Shepperd's method (errata N4), `qr ≥ 0`.
+    #[inline]
     pub fn from_rotation_translation(rot: &Mat3, t: Vec3) -> Self {
         Pose3DQuat { t, q: Quaternion::from_rotation_matrix(rot) }
     }
 
     /// MRPT `getHomogeneousMatrix`.
+    #[inline]
     pub fn homogeneous_matrix(&self) -> Mat4 {
         Pose3D::from_pose3d_quat(self).homogeneous_matrix()
     }
@@ -44,6 +49,7 @@ impl Pose3DQuat {
     /// MRPT `composePoint`: `g = q l q* + t` (tutorial eq. 3.6 as corrected).
     /// Optional Jacobians: `df_dpoint = R(q)` (3x3, eq. 3.10) and `df_dpose`
     /// (3x7 over `[x y z qr qx qy qz]`) `= [I | ∂(R l)/∂q · J_norm]` (eq. 3.8–3.9).
+    #[inline]
     pub fn compose_point(
         &self,
         l: &Vec3,
@@ -65,6 +71,7 @@ impl Pose3DQuat {
     /// corrected: `R(q)ᵀ (g − t)`). Optional Jacobians: `df_dpoint = R(q)ᵀ` (3x3,
     /// eq. 4.3) and `df_dpose = [−Rᵀ | ∂(Rᵀ d)/∂q · J_norm]` (3x7, eq. 4.4–4.5 as
     /// corrected).
+    #[inline]
     pub fn inverse_compose_point(
         &self,
         g: &Vec3,
@@ -85,6 +92,7 @@ impl Pose3DQuat {
 
     /// MRPT `composeFrom` / `operator+`: `[t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`
     /// (tutorial eq. 5.5), `qr ≥ 0`.
+    #[inline]
     pub fn compose(&self, b: &Pose3DQuat) -> Option<Pose3DQuat> {
         Some(Pose3DQuat {
             t: self.q.rotate_point(&b.t) + self.t,
@@ -94,6 +102,7 @@ impl Pose3DQuat {
 
     /// MRPT `inverseComposeFrom` / `operator-`: `self ⊖ b = b⁻¹ ⊕ self`
     /// = `[R(q_b)ᵀ (t_a − t_b) ; normalize(q_b* ⊗ q_a)]`.
+    #[inline]
     pub fn inverse_compose(&self, b: &Pose3DQuat) -> Option<Pose3DQuat> {
         Some(Pose3DQuat {
             t: b.q.inverse_rotate_point(&(self.t - b.t)),
@@ -103,6 +112,7 @@ impl Pose3DQuat {
 
     /// MRPT `inverse()`: `[−R(q)ᵀ t ; q*]` (tutorial eq. 6.1 as corrected); the
     /// sign of `qr` is kept, as in MRPT.
+    #[inline]
     pub fn inverse(&self) -> Pose3DQuat {
         Pose3DQuat { t: -self.q.inverse_rotate_point(&self.t), q: self.q.conj() }
     }

@@ -26,22 +26,27 @@ impl Quaternion {
         Quaternion { r, x, y, z }
     }
 
+    #[inline]
     pub fn to_array(&self) -> [f64; 4] {
         [self.r, self.x, self.y, self.z]
     }
 
+    #[inline]
     pub fn from_array(a: [f64; 4]) -> Self {
         Quaternion::new(a[0], a[1], a[2], a[3])
     }
 
+    #[inline]
     pub fn norm_sqr(&self) -> f64 {
         self.r * self.r + self.x * self.x + self.y * self.y + self.z * self.z
     }
 
+    #[inline]
     pub fn norm(&self) -> f64 {
         self.norm_sqr().sqrt()
     }
 
+    #[inline]
     pub fn is_finite(&self) -> bool {
         self.to_array().iter().all(|v| v.is_finite())
     }
@@ -51,23 +56,27 @@ impl Quaternion {
     }
 
     /// `q/‖q‖`, keeping the sign; `None` for the zero quaternion.
+    #[inline]
     pub fn unit(&self) -> Option<Self> {
         let n = self.norm();
         (n > 0.0 && n.is_finite()).then(|| self.scaled(1.0 / n))
     }
 
     /// MRPT `CQuaternion::normalize`: `q/‖q‖` with `qr ≥ 0` (tutorial eq. 1.6).
+    #[inline]
     pub fn normalize(&self) -> Option<Self> {
         let u = self.unit()?;
         Some(if u.r < 0.0 { u.scaled(-1.0) } else { u })
     }
 
     /// MRPT `CQuaternion::conj`: `(qr, −qx, −qy, −qz)`.
+    #[inline]
     pub fn conj(&self) -> Self {
         Quaternion::new(self.r, -self.x, -self.y, -self.z)
     }
 
     /// Raw Hamilton product `a ⊗ b`, not normalized.
+    #[inline]
     pub fn hamilton(a: &Self, b: &Self) -> Self {
         Quaternion::new(
             a.r * b.r - a.x * b.x - a.y * b.y - a.z * b.z,
@@ -79,12 +88,14 @@ impl Quaternion {
 
     /// MRPT `CQuaternion::crossProduct`: `normalize(a ⊗ b)`, so `qr ≥ 0`
     /// (tutorial eq. 5.5, quaternion rows). `None` if the product is zero.
+    #[inline]
     pub fn cross_product(a: &Self, b: &Self) -> Option<Self> {
         Self::hamilton(a, b).normalize()
     }
 
     /// Normalization Jacobian `∂(q/‖q‖)/∂q = (‖q‖² I − q qᵀ)/‖q‖³` (tutorial eq. 1.7;
     /// MRPT `CQuaternion::normalizationJacobian`). At ‖q‖ = 1 it is `I − qqᵀ`, not `I`.
+    #[inline]
     pub fn normalization_jacobian(&self) -> Mat4 {
         let q = nalgebra::Vector4::from(self.to_array());
         let n2 = self.norm_sqr();
@@ -93,6 +104,7 @@ impl Quaternion {
 
     /// Rotation matrix of `q/‖q‖` (tutorial eq. 2.19 as corrected, errata: entry
     /// (1,1) is `qr²+qx²−qy²−qz²`; MRPT `CQuaternion::rotationMatrix`).
+    #[inline]
     pub fn rotation_matrix(&self) -> Mat3 {
         let s = 2.0 / self.norm_sqr();
         let (r, x, y, z) = (self.r, self.x, self.y, self.z);
@@ -110,11 +122,13 @@ impl Quaternion {
     }
 
     /// MRPT `CQuaternion::rotatePoint`: `q p q*` for `q/‖q‖`.
+    #[inline]
     pub fn rotate_point(&self, p: &Vec3) -> Vec3 {
         self.rotation_matrix() * p
     }
 
     /// MRPT `CQuaternion::inverseRotatePoint`: `q* p q` for `q/‖q‖`.
+    #[inline]
     pub fn inverse_rotate_point(&self, p: &Vec3) -> Vec3 {
         self.rotation_matrix().transpose() * p
     }
@@ -122,6 +136,7 @@ impl Quaternion {
     /// Matrix → quaternion by Shepperd's method, pivoting on the largest of
     /// `tr R, R11, R22, R33`; returns `qr ≥ 0`, unit (errata N4; the tutorial's
     /// §2.6 route through YPR loses accuracy at gimbal lock).
+    #[inline]
     pub fn from_rotation_matrix(m: &Mat3) -> Self {
         let tr = m[(0, 0)] + m[(1, 1)] + m[(2, 2)];
         let q = if tr >= m[(0, 0)] && tr >= m[(1, 1)] && tr >= m[(2, 2)] {
@@ -164,6 +179,7 @@ impl Quaternion {
     /// YPR → quaternion by half angles (tutorial eq. 2.3–2.6; MRPT
     /// `TPose3D::getAsQuaternion`). No sign normalization: `qr` may be negative,
     /// as in MRPT. Optionally the 4x3 Jacobian `∂q/∂(yaw, pitch, roll)` (eq. 2.8).
+    #[inline]
     pub fn from_ypr(yaw: f64, pitch: f64, roll: f64, dq_dypr: Option<&mut Mat4x3>) -> Self {
         let (sy, cy) = (0.5 * yaw).sin_cos();
         let (sp, cp) = (0.5 * pitch).sin_cos();
@@ -185,6 +201,7 @@ impl Quaternion {
     /// Quaternion → (yaw, pitch, roll), accurate everywhere including gimbal lock
     /// (errata N3: half-angle form, scale-invariant, no tolerance band). Angles in
     /// (−π, π], pitch in [−π/2, π/2]. At the exact lock `roll = 0` (tutorial eq. 2.10).
+    #[inline]
     pub fn rpy(&self) -> [f64; 3] {
         self.rpy_parts().0
     }
@@ -214,6 +231,7 @@ impl Quaternion {
     /// the derivative with respect to a raw `q`. At the exact lock the rows are
     /// `(±2qx, ∓2qr, 0, 0)/(qr²+qx²)`, 0, 0 (errata 2.13; MRPT #1290). Near the lock
     /// the entries grow as 1/cos(pitch), which is inherent.
+    #[inline]
     pub fn rpy_and_jacobian(&self) -> Option<([f64; 3], Mat3x4)> {
         let n = self.unit()?;
         let (ypr, a, b) = n.rpy_parts();
@@ -247,6 +265,7 @@ impl Quaternion {
     /// MRPT `CQuaternion::ln`: the rotation vector θ·u of `q/‖q‖` (twice the
     /// quaternion logarithm), θ = 2·atan2(‖q_v‖, qr) ∈ [0, 2π] (errata N1 step 4;
     /// MRPT uses acos, which loses digits near the identity).
+    #[inline]
     pub fn ln(&self) -> Vec3 {
         let v = Vec3::new(self.x, self.y, self.z);
         let nv = v.norm();
@@ -262,6 +281,7 @@ impl Quaternion {
 
     /// MRPT `CQuaternion::exp` / `fromRodriguesVector`: the unit quaternion
     /// `(cos(θ/2), sin(θ/2)/θ · ω)` of the rotation vector ω, θ = ‖ω‖.
+    #[inline]
     pub fn exp(w: &Vec3) -> Self {
         let th = w.norm();
         let k = if th < QUAT_EXP_SERIES_BELOW {
@@ -275,6 +295,7 @@ impl Quaternion {
 
     /// `∂(R_h(q)·l)/∂q` (3x4) of the homogeneous quadratic form of tutorial
     /// eq. 3.6, i.e. the polynomial matrix of eq. 3.9 before `J_norm`.
+    #[inline]
     pub(crate) fn rotate_point_polynomial_jacobian(&self, l: &Vec3) -> Mat3x4 {
         let (r, x, y, z) = (self.r, self.x, self.y, self.z);
         let (lx, ly, lz) = (l.x, l.y, l.z);
@@ -296,6 +317,7 @@ impl Quaternion {
 
     /// `∂(R(q/‖q‖)·l)/∂q` (3x4): eq. 3.9 = polynomial matrix × `J_norm`.
     /// Uses `P(n)·n = 2R(n)l` (Euler, degree 2) to apply `J_norm = (I − nnᵀ)/‖q‖`.
+    #[inline]
     pub fn rotate_point_jacobian(&self, l: &Vec3) -> Option<Mat3x4> {
         let norm = self.norm();
         let n = self.unit()?;
@@ -306,6 +328,7 @@ impl Quaternion {
     }
 
     /// `∂(R(q/‖q‖)ᵀ·d)/∂q` (3x4): tutorial eq. 4.5 as corrected (errata 4.5).
+    #[inline]
     pub fn inverse_rotate_point_jacobian(&self, d: &Vec3) -> Option<Mat3x4> {
         let mut j = self.conj().rotate_point_jacobian(d)?;
         for c in 1..4 {
@@ -316,6 +339,7 @@ impl Quaternion {
 }
 
 /// Wraps an angle in (−2π, 2π] to (−π, π] without rounding in-range values.
+#[inline]
 pub(crate) fn wrap_half_open(a: f64) -> f64 {
     if a > PI {
         a - 2.0 * PI

@@ -8,6 +8,7 @@ use crate::Mat3;
 /// MRPT `mrpt::math::wrapToPi`: maps to [−π, π) with MRPT's exact arithmetic
 /// (`fmod(a + π, 2π) − π`), so a wrapped angle equals MRPT's bit for bit.
 /// Note `wrap_to_pi(π) = −π`, and in-range angles may move by an ulp.
+#[inline]
 pub fn wrap_to_pi(a: f64) -> f64 {
     let two_pi = 2.0 * std::f64::consts::PI;
     let b = a + std::f64::consts::PI;
@@ -20,6 +21,7 @@ pub fn wrap_to_pi(a: f64) -> f64 {
 }
 
 /// Rotation matrix from yaw, pitch, roll (tutorial eq. 2.18).
+#[inline]
 pub fn rotation_from_ypr(yaw: f64, pitch: f64, roll: f64) -> Mat3 {
     let (sy, cy) = yaw.sin_cos();
     let (sp, cp) = pitch.sin_cos();
@@ -38,6 +40,7 @@ pub fn rotation_from_ypr(yaw: f64, pitch: f64, roll: f64) -> Mat3 {
 }
 
 /// `∂R/∂yaw`, `∂R/∂pitch`, `∂R/∂roll` of eq. 2.18.
+#[inline]
 pub fn rotation_ypr_derivatives(yaw: f64, pitch: f64, roll: f64) -> [Mat3; 3] {
     let (sy, cy) = yaw.sin_cos();
     let (sp, cp) = pitch.sin_cos();
@@ -82,6 +85,7 @@ pub fn rotation_ypr_derivatives(yaw: f64, pitch: f64, roll: f64) -> [Mat3; 3] {
 /// Matrix → (yaw, pitch, roll) through Shepperd's quaternion and the half-angle
 /// formulas (errata N4: eq. 2.20–2.23 applied directly lose yaw∓roll near the
 /// lock for noisy input). Yaw and roll in (−π, π], pitch in [−π/2, π/2].
+#[inline]
 pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
     Quaternion::from_rotation_matrix(m).rpy()
 }

@@ -9,6 +9,7 @@ pub(crate) type FfiResult<T> = Result<T, rigid_status>;
 
 /// Runs an export's body; a panic becomes `RIGID_STATUS_PANIC` instead of
 /// unwinding into C.
+#[inline(always)]
 pub(crate) fn guard(body: impl FnOnce() -> FfiResult<()>) -> rigid_status {
     match catch_unwind(AssertUnwindSafe(body)) {
         Ok(Ok(())) => RIGID_STATUS_OK,
@@ -19,6 +20,7 @@ pub(crate) fn guard(body: impl FnOnce() -> FfiResult<()>) -> rigid_status {
 
 /// Copies `*p` (any alignment), so later writes through aliasing outputs cannot
 /// change an input.
+#[inline(always)]
 pub(crate) unsafe fn read<T: Copy>(p: *const T) -> FfiResult<T> {
     if p.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
@@ -27,22 +29,28 @@ pub(crate) unsafe fn read<T: Copy>(p: *const T) -> FfiResult<T> {
 }
 
 /// Copies `N` doubles from `p` and checks they are finite.
+#[inline(always)]
 pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f64; N]> {
     let a = unsafe { read(p.cast::<[f64; N]>())? };
     finite(&a)?;
     Ok(a)
 }
 
+#[inline(always)]
+/// `v − v` is 0 for a finite `v` and NaN otherwise: one branch for the slice.
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
-    if values.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
+    let s = values.iter().fold(0.0, |s, v| s + (v - v));
+    if s == 0.0 { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
 }
 
 /// A required output must not be NULL.
+#[inline(always)]
 pub(crate) fn required<T>(p: *mut T) -> FfiResult<()> {
     if p.is_null() { Err(RIGID_STATUS_NULL_ARGUMENT) } else { Ok(()) }
 }
 
 /// A 0/1 integer flag.
+#[inline(always)]
 pub(crate) fn flag(v: i32) -> FfiResult<bool> {
     match v {
         0 => Ok(false),
@@ -51,11 +59,13 @@ pub(crate) fn flag(v: i32) -> FfiResult<bool> {
     }
 }
 
+#[inline(always)]
 pub(crate) unsafe fn write<T>(p: *mut T, v: T) {
     unsafe { p.write_unaligned(v) }
 }
 
 /// Writes `m` row-major to `p` (R·C doubles, any alignment).
+#[inline(always)]
 pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(
     p: *mut f64,
     m: &SMatrix<f64, R, C>,
@@ -68,6 +78,7 @@ pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(
 }
 
 /// Writes `m` row-major if `p` is not NULL.
+#[inline(always)]
 pub(crate) unsafe fn write_optional<const R: usize, const C: usize>(
     p: *mut f64,
     m: &SMatrix<f64, R, C>,
@@ -78,6 +89,7 @@ pub(crate) unsafe fn write_optional<const R: usize, const C: usize>(
 }
 
 /// Reads a row-major R×C matrix of finite doubles.
+#[inline(always)]
 pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(
     p: *const f64,
 ) -> FfiResult<SMatrix<f64, R, C>> {

@@ -5,6 +5,7 @@ use super::status::rigid_status;
 use super::types::*;
 use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
 
+#[inline(always)]
 unsafe fn write_pose(out: *mut rigid_pose3d, p: &Pose3D) {
     unsafe { write(out, rigid_pose3d::from_core(p)) }
 }
@@ -280,11 +281,12 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_point(
     })
 }
 
+#[inline(always)]
 unsafe fn binary(
     a: *const rigid_pose3d,
     b: *const rigid_pose3d,
     out: *mut rigid_pose3d,
-    op: fn(&Pose3D, &Pose3D) -> Pose3D,
+    op: impl Fn(&Pose3D, &Pose3D) -> Pose3D,
 ) -> rigid_status {
     guard(|| {
         required(out)?;
@@ -336,11 +338,12 @@ pub unsafe extern "C" fn rigid_pose3d_inverse(
     })
 }
 
+#[inline(always)]
 unsafe fn vector_op(
     p: *const rigid_pose3d,
     v: *const rigid_point3d,
     out: *mut rigid_point3d,
-    op: fn(&Pose3D, &Vec3) -> Vec3,
+    op: impl Fn(&Pose3D, &Vec3) -> Vec3,
 ) -> rigid_status {
     guard(|| -> FfiResult<()> {
         required(out)?;

@@ -8,6 +8,7 @@ use super::status::rigid_status::*;
 use super::types::*;
 use crate::{Mat3, Mat3x7, Pose3DQuat, Vec3};
 
+#[inline(always)]
 unsafe fn write_pose(out: *mut rigid_pose3d_quat, p: &Pose3DQuat) {
     unsafe { write(out, rigid_pose3d_quat::from_core(p)) }
 }
@@ -88,15 +89,14 @@ pub unsafe extern "C" fn rigid_pose3d_quat_get_homogeneous_matrix(
     })
 }
 
-type PointOp = fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>;
-
+#[inline(always)]
 unsafe fn point_op(
     p: *const rigid_pose3d_quat,
     input: *const rigid_point3d,
     out: *mut rigid_point3d,
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
-    op: PointOp,
+    op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
 ) -> rigid_status {
     guard(|| {
         required(out)?;
@@ -157,11 +157,12 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
     }
 }
 
+#[inline(always)]
 unsafe fn binary(
     a: *const rigid_pose3d_quat,
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
-    op: fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>,
+    op: impl Fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>,
 ) -> rigid_status {
     guard(|| {
         required(out)?;

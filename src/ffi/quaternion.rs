@@ -9,6 +9,7 @@ use super::status::rigid_status::*;
 use super::types::*;
 use crate::{Quaternion, Vec3};
 
+#[inline(always)]
 unsafe fn write_quat(out: *mut rigid_quaternion, q: &Quaternion) {
     unsafe { write(out, rigid_quaternion::from_core(q)) }
 }
@@ -73,11 +74,12 @@ pub unsafe extern "C" fn rigid_quaternion_cross_product(
     })
 }
 
+#[inline(always)]
 unsafe fn point_op(
     q: *const rigid_quaternion,
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
-    op: fn(&Quaternion, &Vec3) -> Vec3,
+    op: impl Fn(&Quaternion, &Vec3) -> Vec3,
 ) -> rigid_status {
     guard(|| {
         required(out)?;

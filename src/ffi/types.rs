@@ -69,24 +69,29 @@ const _: () = {
 };
 
 impl rigid_point3d {
+    #[inline(always)]
     pub fn from_vec(v: &Vec3) -> Self {
         rigid_point3d { x: v.x, y: v.y, z: v.z }
     }
+    #[inline(always)]
     pub fn to_vec(&self) -> Vec3 {
         Vec3::new(self.x, self.y, self.z)
     }
 }
 
 impl rigid_quaternion {
+    #[inline(always)]
     pub fn from_core(q: &Quaternion) -> Self {
         rigid_quaternion { qr: q.r, qx: q.x, qy: q.y, qz: q.z }
     }
+    #[inline(always)]
     pub fn to_core(&self) -> Quaternion {
         Quaternion::new(self.qr, self.qx, self.qy, self.qz)
     }
 }
 
 impl rigid_pose3d {
+    #[inline(always)]
     pub fn from_core(p: &Pose3D) -> Self {
         let mut rot = [0.0; 9];
         for r in 0..3 {
@@ -110,6 +115,7 @@ impl rigid_pose3d {
             reserved: 0,
         }
     }
+    #[inline(always)]
     pub fn to_core(&self) -> FfiResult<Pose3D> {
         finite(&[self.x, self.y, self.z])?;
         finite(&self.rot)?;
@@ -130,9 +136,11 @@ impl rigid_pose3d {
 }
 
 impl rigid_pose3d_quat {
+    #[inline(always)]
     pub fn from_core(p: &Pose3DQuat) -> Self {
         rigid_pose3d_quat { x: p.t.x, y: p.t.y, z: p.t.z, qr: p.q.r, qx: p.q.x, qy: p.q.y, qz: p.q.z }
     }
+    #[inline(always)]
     pub fn to_core(&self) -> FfiResult<Pose3DQuat> {
         finite(&[self.x, self.y, self.z])?;
         let q = rotation_quaternion(&rigid_quaternion {
@@ -148,6 +156,7 @@ impl rigid_pose3d_quat {
 /// A quaternion used as a rotation: finite and non-zero. A quaternion whose
 /// squared norm would overflow or underflow is rescaled by a power of two
 /// (exact), which leaves the rotation unchanged.
+#[inline(always)]
 pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion> {
     let q = q.to_core();
     let a = q.to_array();
@@ -163,25 +172,30 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     Ok(Quaternion::from_array(a.map(|v| v * s)))
 }
 
+#[inline(always)]
 pub(crate) unsafe fn read_point(p: *const rigid_point3d) -> FfiResult<Vec3> {
     let v = unsafe { read(p)? };
     finite(&[v.x, v.y, v.z])?;
     Ok(v.to_vec())
 }
 
+#[inline(always)]
 pub(crate) unsafe fn read_pose3d(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
     unsafe { read(p)? }.to_core()
 }
 
+#[inline(always)]
 pub(crate) unsafe fn read_pose3d_quat(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
     unsafe { read(p)? }.to_core()
 }
 
+#[inline(always)]
 pub(crate) unsafe fn read_rotation_quaternion(p: *const rigid_quaternion) -> FfiResult<Quaternion> {
     rotation_quaternion(&unsafe { read(p)? })
 }
 
 /// A row-major 3x3 rotation (checked by [`crate::so3::is_rotation`]).
+#[inline(always)]
 pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
     let m = unsafe { super::guard::read_matrix::<3, 3>(p)? };
     if !crate::so3::is_rotation(&m) {
@@ -192,6 +206,7 @@ pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
 
 /// A row-major 4x4 rigid transform `[R t; 0 0 0 1]`: the last row must be
 /// (0, 0, 0, 1) within the rotation tolerance, else `INVALID_ARGUMENT`.
+#[inline(always)]
 pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> {
     let m = unsafe { super::guard::read_matrix::<4, 4>(p)? };
     let tol = crate::tolerance::ROTATION_TOLERANCE;
