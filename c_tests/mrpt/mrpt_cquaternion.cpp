@@ -208,6 +208,21 @@ int main() {
     hp k = th == 0 ? hp(0.5) : hp_sin(th / 2) / th;
     hp ref[4] = {hp_cos(th / 2), k * v[0], k * v[1], k * v[2]};
     rep.with_reference("exp", "exp: MRPT's Taylor branch (theta < 1e-6)", &q.qr, ma, ref, 4);
+    // ln near the identity, and of -q (qr < 0, same rotation).
+    for (double sg : {1.0, -1.0}) {
+      rigid_quaternion qs = {sg * q.qr, sg * q.qx, sg * q.qy, sg * q.qz};
+      double w[3];
+      rep.ok("ln", rigid_quaternion_ln(&qs, w));
+      mrpt::math::CVectorFixedDouble<3> mw;
+      mq(qs).ln(mw);
+      double mwa[3] = {mw[0], mw[1], mw[2]};
+      hp vx = qs.qx, vy = qs.qy, vz = qs.qz, nv = hp_sqrt(vx * vx + vy * vy + vz * vz);
+      hp kk = nv == 0 ? hp(2) : 2 * hp_atan2(nv, hp(qs.qr)) / nv;
+      hp wref[3] = {kk * vx, kk * vy, kk * vz};
+      rep.with_reference(sg > 0 ? "ln of exp(v)" : "ln of -exp(v) (qr < 0)",
+                         sg > 0 ? "ln near the identity: MRPT's acos" : "ln, qr < 0, |q_v| < 1e-7: MRPT returns 2 q_v",
+                         w, mwa, wref, 3);
+    }
   }
   return rep.finish();
 }

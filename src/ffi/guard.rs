@@ -105,3 +105,27 @@ pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(
     finite(m.as_slice())?;
     Ok(m)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_becomes_a_status() {
+        let prev = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let s = guard(|| panic!("boom"));
+        std::panic::set_hook(prev);
+        assert_eq!(s, RIGID_STATUS_PANIC);
+        assert_eq!(guard(|| Ok(())), RIGID_STATUS_OK);
+        assert_eq!(guard(|| Err(RIGID_STATUS_NON_FINITE)), RIGID_STATUS_NON_FINITE);
+    }
+
+    #[test]
+    fn finite_rejects_nan_and_infinities() {
+        assert!(finite(&[0.0, -1e308, 5e-324]).is_ok());
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(finite(&[1.0, bad, 2.0]), Err(RIGID_STATUS_NON_FINITE));
+        }
+    }
+}

@@ -71,3 +71,20 @@ pub extern "C" fn rigid_status_str(status: i32) -> *const c_char {
     let msg = rigid_status::from_code(status).map_or("unknown status\0", |s| s.message());
     msg.as_ptr().cast()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn codes_are_fixed_and_messages_static() {
+        for code in 0..8 {
+            let s = rigid_status::from_code(code).unwrap();
+            assert_eq!(s as i32, code);
+            assert!(s.message().ends_with('\0') && s.message().len() > 1);
+        }
+        assert!(rigid_status::from_code(8).is_none());
+        let unknown = unsafe { std::ffi::CStr::from_ptr(rigid_status_str(-5)) };
+        assert_eq!(unknown.to_str().unwrap(), "unknown status");
+    }
+}

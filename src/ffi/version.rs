@@ -15,3 +15,14 @@ pub const RIGID_VERSION_PATCH: u32 = 0;
 pub extern "C" fn rigid_version() -> *const c_char {
     concat!(env!("CARGO_PKG_VERSION"), "\0").as_ptr().cast()
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn macros_match_the_package_version() {
+        let v = format!("{}.{}.{}", super::RIGID_VERSION_MAJOR, super::RIGID_VERSION_MINOR, super::RIGID_VERSION_PATCH);
+        assert_eq!(v, env!("CARGO_PKG_VERSION"));
+        let s = unsafe { std::ffi::CStr::from_ptr(super::rigid_version()) };
+        assert_eq!(s.to_str().unwrap(), v);
+    }
+}
