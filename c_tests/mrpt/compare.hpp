@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -102,6 +103,34 @@ inline std::vector<Ypr6> all_poses(uint64_t seed) {
   return v;
 }
 
+// The quaternion of (yaw, pitch, roll) by rigid's eq. 2.3-2.6 (qr of either sign).
+inline rigid_quaternion quaternion_of(double yaw, double pitch, double roll) {
+  rigid_pose3d p;
+  rigid_quaternion q;
+  if (rigid_pose3d_from_xyz_yaw_pitch_roll(0, 0, 0, yaw, pitch, roll, &p) != RIGID_STATUS_OK ||
+      rigid_pose3d_get_as_quaternion(&p, &q, nullptr) != RIGID_STATUS_OK)
+    std::abort();
+  return q;
+}
+
+// A uniformly random unit quaternion, qr of either sign; edge quaternions after.
+inline rigid_quaternion random_unit_quaternion(Rng& rng) {
+  double v[4], n = 0;
+  for (double& x : v) {
+    x = rng.uniform(-1, 1);
+    n += x * x;
+  }
+  n = std::sqrt(n);
+  return {v[0] / n, v[1] / n, v[2] / n, v[3] / n};
+}
+
+// Identity (both signs), 180° turns about axes and a diagonal, the exact locks.
+inline std::vector<rigid_quaternion> edge_quaternions() {
+  const double h = std::sqrt(0.5);
+  return {{1, 0, 0, 0}, {-1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0},        {0, 0, 0, 1},
+          {0, h, h, 0}, {h, 0, h, 0},  {h, 0, -h, 0}, {-0.5, 0.5, -0.5, 0.5}, {0.5, 0.5, 0.5, -0.5}};
+}
+
 inline std::vector<rigid_point3d> mrpt_points() {
   return {{10, 11, 12}, {-5, 1, 2}, {5, -1, 2}, {5, 1, -2}, {0, 0, 0}, {-5, -15, 8}, {10, 20, 30}, {1, 2, 3}};
 }
@@ -152,7 +181,7 @@ class Report {
                        b[i], s.cases);
         s.bad++;
       }
-      s.max_abs = std::fmax(s.max_abs, e);
+      s.max_abs = std::isnan(e) ? INFINITY : std::fmax(s.max_abs, e);
       if (std::fabs(b[i]) >= 1e-8) s.max_rel = std::fmax(s.max_rel, e / std::fabs(b[i]));
       s.n++;
     }
@@ -180,8 +209,9 @@ class Report {
     double ea = 0, eb = 0;
     for (int i = 0; i < n; i++) {
       double s = std::fmax(1.0, double(hp_abs(ref[i])));
-      ea = std::fmax(ea, double(hp_abs(a[i] - ref[i])) / s);
-      eb = std::fmax(eb, double(hp_abs(b[i] - ref[i])) / s);
+      double da = double(hp_abs(a[i] - ref[i])) / s, db = double(hp_abs(b[i] - ref[i])) / s;
+      ea = da <= ea ? ea : (std::isnan(da) ? INFINITY : da);  // NaN counts as an infinite error
+      eb = db <= eb ? eb : (std::isnan(db) ? INFINITY : db);
     }
     if (eb <= TOL)
       values(name, a, b, n);

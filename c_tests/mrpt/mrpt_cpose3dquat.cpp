@@ -50,25 +50,13 @@ int main() {
   // unit quaternions of either sign.
   std::vector<std::array<double, 7>> inputs;
   for (auto& s : all_poses(77)) {
-    rigid_pose3d p;
-    rigid_quaternion q;
-    rep.ok("pose", rigid_pose3d_from_xyz_yaw_pitch_roll(s.x, s.y, s.z, s.yaw, s.pitch, s.roll, &p));
-    rep.ok("q", rigid_pose3d_get_as_quaternion(&p, &q, nullptr));
+    rigid_quaternion q = quaternion_of(s.yaw, s.pitch, s.roll);
     inputs.push_back({s.x, s.y, s.z, q.qr, q.qx, q.qy, q.qz});
   }
-  const double h = std::sqrt(0.5);
-  const double edge_q[][4] = {{1, 0, 0, 0}, {-1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1},
-                              {0, h, h, 0}, {h, 0, h, 0},  {h, 0, -h, 0}, {-0.5, 0.5, -0.5, 0.5}};
-  for (auto& e : edge_q) inputs.push_back({1, -2, 3, e[0], e[1], e[2], e[3]});
+  for (auto& e : edge_quaternions()) inputs.push_back({1, -2, 3, e.qr, e.qx, e.qy, e.qz});
   for (int i = 0; i < N_RANDOM; i++) {
-    double q[4], n = 0;
-    for (double& v : q) {
-      v = rng.uniform(-1, 1);
-      n += v * v;
-    }
-    n = std::sqrt(n);
-    inputs.push_back({rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10), q[0] / n, q[1] / n, q[2] / n,
-                      q[3] / n});
+    rigid_quaternion q = random_unit_quaternion(rng);
+    inputs.push_back({rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10), q.qr, q.qx, q.qy, q.qz});
   }
 
   std::vector<rigid_pose3d_quat> rp;

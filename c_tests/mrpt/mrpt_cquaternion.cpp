@@ -99,7 +99,12 @@ static void unit_ops(const rigid_quaternion& q) {
   hp cos_pitch = rpy_reference(q, yref, Jref);
   if (std::fabs(dl) <= 0.49999) {
     for (int i = 0; i < 3; i++) rep.angle("rpy_and_jacobian: yaw/pitch/roll", ypr[i], mypr[i]);
-    rep.with_reference("rpy_and_jacobian: dr_dq 3x4", "rpy Jacobian: MRPT's sqrt(1-4D^2) cancels", J, mJa, Jref, 12);
+    bool mfinite = true;
+    for (double v : mJa) mfinite = mfinite && std::isfinite(v);
+    rep.with_reference("rpy_and_jacobian: dr_dq 3x4",
+                       mfinite ? "rpy Jacobian near the band: MRPT's sqrt(1-4D^2) cancels"
+                               : "rpy Jacobian NaN at yaw or roll = +-90 deg (MRPT divides by 0)",
+                       J, mJa, Jref, 12);
   } else {
     rep.deviation("rpy in MRPT's 0.49999 band: angles", "R(ypr) vs R(q), 2e-15 rad", rotation_distance(ra, exact),
                   2e-15, rotation_distance(rm, exact));
@@ -130,37 +135,14 @@ static void unit_ops(const rigid_quaternion& q) {
 int main() {
   Rng rng(31337);
   std::vector<rigid_quaternion> unit;
-  for (auto& s : all_poses(5)) {
-    rigid_pose3d p;
-    rigid_quaternion q;
-    rep.ok("pose", rigid_pose3d_from_xyz_yaw_pitch_roll(0, 0, 0, s.yaw, s.pitch, s.roll, &p));
-    rep.ok("q", rigid_pose3d_get_as_quaternion(&p, &q, nullptr));
-    unit.push_back(q);
-  }
+  for (auto& s : all_poses(5)) unit.push_back(quaternion_of(s.yaw, s.pitch, s.roll));
   // The band: pitch within 0.37 deg of the lock, and the exact lock.
   for (int i = 0; i < 500; i++) {
-    double d = std::pow(10.0, rng.uniform(-12, -2.2));
-    rigid_pose3d p;
-    rigid_quaternion q;
-    double s = i % 2 ? 1 : -1;
-    rep.ok("pose", rigid_pose3d_from_xyz_yaw_pitch_roll(0, 0, 0, rng.uniform(-3, 3), s * (M_PI / 2 - d),
-                                                        rng.uniform(-3, 3), &p));
-    rep.ok("q", rigid_pose3d_get_as_quaternion(&p, &q, nullptr));
-    unit.push_back(q);
+    double d = std::pow(10.0, rng.uniform(-12, -2.2)), s = i % 2 ? 1 : -1;
+    unit.push_back(quaternion_of(rng.uniform(-3, 3), s * (M_PI / 2 - d), rng.uniform(-3, 3)));
   }
-  const double h = std::sqrt(0.5);
-  unit.push_back({h, 0, h, 0});
-  unit.push_back({h, 0, -h, 0});
-  unit.push_back({0.5, 0.5, 0.5, -0.5});
-  for (int i = 0; i < N_RANDOM; i++) {
-    double v[4], n = 0;
-    for (double& x : v) {
-      x = rng.uniform(-1, 1);
-      n += x * x;
-    }
-    n = std::sqrt(n);
-    unit.push_back({v[0] / n, v[1] / n, v[2] / n, v[3] / n});
-  }
+  for (auto& e : edge_quaternions()) unit.push_back(e);
+  for (int i = 0; i < N_RANDOM; i++) unit.push_back(random_unit_quaternion(rng));
   for (auto& q : unit) unit_ops(q);
 
   // Any norm: normalize, normalizationJacobian; products.
