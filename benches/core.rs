@@ -99,6 +99,13 @@ fn bench(c: &mut Criterion, name: &str, mut f: impl FnMut(usize)) {
     });
 }
 
+/// Times a core function and keeps its result.
+fn bench_core<T>(c: &mut Criterion, name: &str, mut f: impl FnMut(usize) -> T) {
+    bench(c, name, |i| {
+        black_box(f(i));
+    })
+}
+
 fn ok(s: rigid_status) {
     debug_assert_eq!(s, rigid_status::RIGID_STATUS_OK);
     black_box(s);
@@ -251,6 +258,16 @@ fn pose3d(c: &mut Criterion) {
         ok(unsafe { rigid_pose3d_inverse(&d.c_poses[i], &mut out) });
         black_box(out);
     });
+    bench_core(c, "core/pose3d_from_rotation_translation", |i| Pose3D::from_rotation_translation(d.poses[i].rot, d.points[i]));
+    bench_core(c, "core/pose3d_homogeneous_matrix", |i| d.poses[i].homogeneous_matrix());
+    bench_core(c, "core/pose3d_inverse_homogeneous_matrix", |i| d.poses[i].inverse_homogeneous_matrix());
+    bench_core(c, "core/pose3d_inverse_compose_point+3 jacobians", |i| {
+        let (mut a, mut b, mut e) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
+        let l = d.poses[i].inverse_compose_point(&d.points[n(i)], Some(&mut a), Some(&mut b), Some(&mut e));
+        (l, a, b, e)
+    });
+    bench_core(c, "core/pose3d_rotate_vector", |i| d.poses[i].rotate_vector(&d.points[n(i)]));
+    bench_core(c, "core/pose3d_inverse_rotate_vector", |i| d.poses[i].inverse_rotate_vector(&d.points[n(i)]));
     bench(c, "ffi/rigid_pose3d_rotate_vector", |i| {
         let mut g = rigid_point3d::default();
         ok(unsafe { rigid_pose3d_rotate_vector(&d.c_poses[i], &d.c_points[n(i)], &mut g) });
@@ -347,6 +364,18 @@ fn pose3d_quat(c: &mut Criterion) {
         ok(unsafe { rigid_pose3d_quat_inverse_compose_from(&d.c_quat_poses[i], &d.c_quat_poses[n(i)], &mut out) });
         black_box(out);
     });
+    bench_core(c, "core/pose3d_quat_from_rotation_translation", |i| {
+        Pose3DQuat::from_rotation_translation(&d.poses[i].rot, d.points[i])
+    });
+    bench_core(c, "core/pose3d_quat_from_xyz_quaternion", |i| Pose3DQuat::from_xyz_quaternion(d.points[i], &d.quat_poses[i].q));
+    bench_core(c, "core/pose3d_quat_homogeneous_matrix", |i| d.quat_poses[i].homogeneous_matrix());
+    bench_core(c, "core/pose3d_quat_inverse_compose_point+2 jacobians", |i| {
+        let (mut a, mut b) = (Mat3::zeros(), Mat3x7::zeros());
+        let l = d.quat_poses[i].inverse_compose_point(&d.points[n(i)], Some(&mut a), Some(&mut b));
+        (l, a, b)
+    });
+    bench_core(c, "core/pose3d_quat_inverse_compose", |i| d.quat_poses[i].inverse_compose(&d.quat_poses[n(i)]));
+    bench_core(c, "core/pose3d_quat_inverse", |i| d.quat_poses[i].inverse());
     bench(c, "ffi/rigid_pose3d_quat_inverse", |i| {
         let mut out = rigid_pose3d_quat::default();
         ok(unsafe { rigid_pose3d_quat_inverse(&d.c_quat_poses[i], &mut out) });
@@ -357,6 +386,16 @@ fn pose3d_quat(c: &mut Criterion) {
 fn quaternion(c: &mut Criterion) {
     let d = inputs();
     let n = |i: usize| (i + 1) % RING;
+    let q = |i: usize| d.quat_poses[i].q;
+    bench_core(c, "core/quaternion_normalize", |i| q(i).normalize());
+    bench_core(c, "core/quaternion_normalization_jacobian", |i| q(i).normalization_jacobian());
+    bench_core(c, "core/quaternion_cross_product", |i| Quaternion::cross_product(&q(i), &q(n(i))));
+    bench_core(c, "core/quaternion_rotate_point", |i| q(i).rotate_point(&d.points[n(i)]));
+    bench_core(c, "core/quaternion_inverse_rotate_point", |i| q(i).inverse_rotate_point(&d.points[n(i)]));
+    bench_core(c, "core/quaternion_rotation_matrix", |i| q(i).rotation_matrix());
+    bench_core(c, "core/quaternion_conj", |i| q(i).conj());
+    bench_core(c, "core/quaternion_ln", |i| q(i).ln());
+    bench_core(c, "core/quaternion_exp", |i| Quaternion::exp(&Vec3::new(d.ypr[i][3], d.ypr[i][4], d.ypr[i][5])));
     bench(c, "ffi/rigid_quaternion_normalize", |i| {
         let mut out = rigid_quaternion::default();
         ok(unsafe { rigid_quaternion_normalize(&d.c_quats[i], &mut out) });
@@ -395,9 +434,7 @@ fn quaternion(c: &mut Criterion) {
         ok(unsafe { rigid_quaternion_from_rotation_matrix(d.rotations[i].as_ptr(), &mut out) });
         black_box(out);
     });
-    bench(c, "core/quaternion_rpy_and_jacobian", |i| {
-        black_box(d.quat_poses[i].q.rpy_and_jacobian().map(|(a, j): ([f64; 3], Mat3x4)| (a, j)));
-    });
+    bench_core(c, "core/quaternion_rpy_and_jacobian", |i| -> Option<([f64; 3], Mat3x4)> { q(i).rpy_and_jacobian() });
     bench(c, "ffi/rigid_quaternion_rpy_and_jacobian", |i| {
         let (mut r, mut p, mut y) = (0.0, 0.0, 0.0);
         let mut j = [0.0; 12];

@@ -15,8 +15,17 @@ fn profile_dir() -> PathBuf {
     exe.parent().unwrap().parent().unwrap().to_path_buf()
 }
 
+/// The host triple, from `rustc -vV` (the `cc` crate needs it outside a build script).
+fn host_triple() -> String {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = Command::new(rustc).arg("-vV").output().expect("rustc -vV");
+    let text = String::from_utf8(out.stdout).unwrap();
+    text.lines().find_map(|l| l.strip_prefix("host: ")).expect("no host line").trim().to_string()
+}
+
 fn compiler(cpp: bool) -> cc::Tool {
-    let target = env!("RIGID_TARGET");
+    let target = host_triple();
+    let target = target.as_str();
     cc::Build::new()
         .cpp(cpp)
         .target(target)
