@@ -9,10 +9,25 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// `target/<profile>`, where cargo put `librigid.a` before building this test.
+/// `target/debug` (this test binary lives in `target/debug/deps`).
 fn profile_dir() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     exe.parent().unwrap().parent().unwrap().to_path_buf()
+}
+
+/// `librigid.a`, built by `cargo build --lib` once per run: `cargo test` itself
+/// does not reliably leave the staticlib in `target/debug`.
+fn static_lib() -> PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let target_dir = profile_dir().parent().unwrap().to_path_buf();
+            let mut cmd = Command::new(env!("CARGO"));
+            cmd.current_dir(root()).args(["build", "--lib", "--locked", "--target-dir"]).arg(&target_dir);
+            run(cmd);
+            target_dir.join("debug/librigid.a")
+        })
+        .clone()
 }
 
 /// The host triple, from `rustc -vV` (the `cc` crate needs it outside a build script).
@@ -53,7 +68,7 @@ fn build_and_run(std: &str) {
         .arg("-I")
         .arg(root().join("include"))
         .arg(root().join("c_tests/api_test.c"))
-        .arg(profile_dir().join("librigid.a"))
+        .arg(static_lib())
         .args(["-lpthread", "-ldl", "-lm", "-o"])
         .arg(&exe);
     run(cmd);
