@@ -52,10 +52,11 @@ target_link_libraries(rigid_example PRIVATE rigid::rigid m)
 include(GNUInstallDirs)
 install(FILES "${RIGID_LIB_DIR}/librigid.so" DESTINATION "${CMAKE_INSTALL_LIBDIR}"
         RENAME "librigid.so.${PROJECT_VERSION}")
-install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink librigid.so.${PROJECT_VERSION}
-  \$ENV{DESTDIR}${CMAKE_INSTALL_FULL_LIBDIR}/${RIGID_SONAME})
-  execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink ${RIGID_SONAME}
-  \$ENV{DESTDIR}${CMAKE_INSTALL_FULL_LIBDIR}/librigid.so)")
+install(CODE "
+  set(_rigid_libdir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}\")
+  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink librigid.so.${PROJECT_VERSION}
+                          \${_rigid_libdir}/${RIGID_SONAME})
+  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink ${RIGID_SONAME} \${_rigid_libdir}/librigid.so)")
 install(FILES "${RIGID_LIB_DIR}/librigid.a" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(FILES include/rigid.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 configure_file(cmake/rigid.pc.in rigid.pc @ONLY)
