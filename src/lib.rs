@@ -9,6 +9,7 @@
 pub mod pose3d;
 pub mod pose3d_quat;
 pub mod quaternion;
+pub mod se3;
 pub mod so3;
 pub mod tolerance;
 pub mod ypr;

@@ -1,7 +1,18 @@
-//! SO(3) basics used by the pose types (tutorial §8–9).
+//! SO(3): hat/vee, generators, exp/log and their Jacobians (tutorial §8–10;
+//! MRPT `Lie::SO<3>`), accurate at θ → 0 and θ → π (errata N1, N2, N5).
+//!
+//! With θ = ‖ω‖ and W = [ω]×, every map here is written with four
+//! coefficient functions, evaluated by series below [`SERIES_BELOW`]:
+//! R = I + A·W + B·W², J_l = V = I + B·W + C·W², J_l⁻¹ = V⁻¹ = I − ½W + D·W².
 #![forbid(unsafe_code)]
 
+use crate::tolerance::{LOG_SERIES_BELOW, SERIES_BELOW};
 use crate::{Mat3, Vec3};
+
+/// 9x3 matrix (d vec(R)/dω, vec column-major).
+pub type Mat9x3 = nalgebra::SMatrix<f64, 9, 3>;
+/// 3x9 matrix (dω/d vec(R)).
+pub type Mat3x9 = nalgebra::SMatrix<f64, 3, 9>;
 
 /// Skew-symmetric matrix `[v]×` with `[v]× w = v × w` (tutorial eq. 9.7;
 /// MRPT `mrpt::math::skew_symmetric3`).
@@ -10,9 +21,25 @@ pub fn hat(v: &Vec3) -> Mat3 {
     Mat3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }
 
+/// `[M]∇`, the vector of a skew-symmetric matrix: (M₃₂, M₁₃, M₂₁) (tutorial §9).
+#[inline]
+pub fn vee(m: &Mat3) -> Vec3 {
+    Vec3::new(m[(2, 1)], m[(0, 2)], m[(1, 0)])
+}
+
+/// `[R − Rᵀ]∇` (MRPT `SO<3>::vee_RmRt`), ≈ 2ω for small rotations.
+#[inline]
+pub fn vee_r_minus_rt(r: &Mat3) -> Vec3 {
+    Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)])
+}
+
+/// The generators `G_i = [e_i]×` of so(3) (tutorial eq. 9.6).
+pub fn generators() -> [Mat3; 3] {
+    [hat(&Vec3::x()), hat(&Vec3::y()), hat(&Vec3::z())]
+}
+
 /// Whether `m` is a proper rotation within [`crate::tolerance::ROTATION_TOLERANCE`]:
 /// finite, `RᵀR ≈ I` entry-wise and `det R ≈ 1`.
-#[inline]
 pub fn is_rotation(m: &Mat3) -> bool {
     let tol = crate::tolerance::ROTATION_TOLERANCE;
     if !m.iter().all(|v| v.is_finite()) {
@@ -20,4 +47,162 @@ pub fn is_rotation(m: &Mat3) -> bool {
     }
     let e = m.transpose() * m - Mat3::identity();
     e.iter().all(|v| v.abs() <= tol) && (m.determinant() - 1.0).abs() <= tol
+}
+
+/// The coefficient functions of θ (errata N2):
+/// A = sin θ/θ, B = (1 − cos θ)/θ² = 2 sin²(θ/2)/θ², C = (θ − sin θ)/θ³,
+/// D = (1 − (θ/2)·cot(θ/2))/θ² (finite up to θ = π, where D = 1/π²).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coefficients {
+    pub a: f64,
+    pub b: f64,
+    pub c: f64,
+    pub d: f64,
+}
+
+impl Coefficients {
+    #[inline]
+    pub fn of(theta: f64) -> Self {
+        let t2 = theta * theta;
+        if theta < SERIES_BELOW {
+            // Truncation below 1e-18 relative at the switch.
+            Coefficients {
+                a: 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)),
+                b: 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)),
+                c: 1.0 / 6.0 - t2 / 120.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)),
+                d: 1.0 / 12.0 + t2 / 720.0 * (1.0 + t2 / 42.0 * (1.0 + t2 / 40.0)),
+            }
+        } else {
+            let s = theta.sin();
+            let (sh, ch) = (0.5 * theta).sin_cos();
+            Coefficients {
+                a: s / theta,
+                b: 2.0 * sh * sh / t2,
+                c: (theta - s) / (t2 * theta),
+                d: (1.0 - 0.5 * theta * ch / sh) / t2,
+            }
+        }
+    }
+}
+
+/// `e^[ω]×` by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`), exact at ω = 0.
+#[inline]
+pub fn exp(w: &Vec3) -> Mat3 {
+    let k = Coefficients::of(w.norm());
+    let m = hat(w);
+    Mat3::identity() + m * k.a + m * m * k.b
+}
+
+/// The rotation vector ω of R with ‖ω‖ = θ ∈ [0, π] (tutorial eq. 9.19, made
+/// robust as errata N1: θ = atan2(½‖[R−Rᵀ]∇‖, ½(tr R − 1)), the axis from the
+/// symmetric part when cos θ < 0). At exactly θ = π the sign is arbitrary.
+/// MRPT `SO<3>::log` goes R → YPR → q and snaps to π within 2e-7.
+pub fn log(r: &Mat3) -> Vec3 {
+    let v = vee_r_minus_rt(r);
+    let s = 0.5 * v.norm();
+    let c = 0.5 * (r.trace() - 1.0);
+    let theta = s.atan2(c);
+    if c >= 0.0 {
+        let k = if theta < LOG_SERIES_BELOW {
+            let t2 = theta * theta;
+            0.5 + t2 / 12.0 + 7.0 * t2 * t2 / 720.0
+        } else {
+            theta / (2.0 * s)
+        };
+        return v * k;
+    }
+    // B = ½(R + Rᵀ) − cI = (1 − c) n nᵀ.
+    let b = 0.5 * (r + r.transpose()) - Mat3::identity() * c;
+    let i = (0..3).max_by(|&x, &y| b[(x, x)].total_cmp(&b[(y, y)])).unwrap_or(0);
+    let mut n: Vec3 = b.column(i).into_owned();
+    let nn = n.norm();
+    if nn > 0.0 {
+        n /= nn;
+    }
+    if n.dot(&v) < 0.0 {
+        n = -n;
+    }
+    n * theta
+}
+
+/// Left Jacobian `J_l(ω) = V(ω) = I + B·W + C·W²` (tutorial eq. 9.24):
+/// `exp(ω + δ) ≈ exp(J_l δ)·exp(ω)`.
+#[inline]
+pub fn left_jacobian(w: &Vec3) -> Mat3 {
+    let k = Coefficients::of(w.norm());
+    let m = hat(w);
+    Mat3::identity() + m * k.b + m * m * k.c
+}
+
+/// Right Jacobian `J_r(ω) = J_l(−ω)`: `exp(ω + δ) ≈ exp(ω)·exp(J_r δ)`.
+#[inline]
+pub fn right_jacobian(w: &Vec3) -> Mat3 {
+    left_jacobian(&-w)
+}
+
+/// `J_l⁻¹(ω) = V⁻¹(ω) = I − ½W + D·W²` (tutorial eq. 9.27, closed form of
+/// errata 9.27; robust cot form of N2/N5).
+#[inline]
+pub fn left_jacobian_inverse(w: &Vec3) -> Mat3 {
+    let k = Coefficients::of(w.norm());
+    let m = hat(w);
+    Mat3::identity() - m * 0.5 + m * m * k.d
+}
+
+/// `J_r⁻¹(ω) = J_l⁻¹(−ω)`.
+#[inline]
+pub fn right_jacobian_inverse(w: &Vec3) -> Mat3 {
+    left_jacobian_inverse(&-w)
+}
+
+/// `∂ vec(e^[ω]×)/∂ω` (9x3, vec column-major) at any ω: blocks `−[r_i]×·J_l(ω)`
+/// for the columns r_i of R. At ω = 0 it is the generator stack of tutorial
+/// eq. 10.10 (MRPT `SO<3>::jacob_dexpe_de`, which returns that value for every ω).
+pub fn jacob_dexp_dw(w: &Vec3) -> Mat9x3 {
+    let r = exp(w);
+    let jl = left_jacobian(w);
+    let mut out = Mat9x3::zeros();
+    for i in 0..3 {
+        let col: Vec3 = r.column(i).into_owned();
+        out.fixed_view_mut::<3, 3>(3 * i, 0).copy_from(&(-hat(&col) * jl));
+    }
+    out
+}
+
+/// Tutorial eq. 10.11 as corrected (row 1 = (a1 0 0 | 0 a1 b | 0 −b a1)): the
+/// 3x9 formal derivative of ω = θ/(2 sin θ)·[R−Rᵀ]∇ with respect to vec(R)
+/// (column-major) (MRPT `SO<3>::jacob_dlogv_dv`). θ = atan2 as in [`log`];
+/// below [`SERIES_BELOW`] the series of errata N5. Near θ = π it grows as
+/// 1/(π−θ)² and is infinite at π; use [`left_jacobian_inverse`] on the manifold.
+pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
+    let v = vee_r_minus_rt(r);
+    let s = 0.5 * v.norm();
+    let c = 0.5 * (r.trace() - 1.0);
+    let theta = s.atan2(c);
+    let (ka, b) = if theta < SERIES_BELOW {
+        let t2 = theta * theta;
+        (
+            -(1.0 / 12.0 + t2 / 30.0 + t2 * t2 / 126.0 + t2 * t2 * t2 / 675.0),
+            0.5 + t2 / 12.0 + 7.0 * t2 * t2 / 720.0 + 31.0 * t2 * t2 * t2 / 30240.0,
+        )
+    } else {
+        let st = theta.sin();
+        ((theta * c - st) / (4.0 * st * st * st), theta / (2.0 * st))
+    };
+    let a = v * ka;
+    let mut j = Mat3x9::zeros();
+    for i in 0..3 {
+        for d in [0, 4, 8] {
+            j[(i, d)] = a[i];
+        }
+    }
+    // vec index of R(row, col) is 3·col + row.
+    let idx = |row: usize, col: usize| 3 * col + row;
+    j[(0, idx(2, 1))] = b;
+    j[(0, idx(1, 2))] = -b;
+    j[(1, idx(0, 2))] = b;
+    j[(1, idx(2, 0))] = -b;
+    j[(2, idx(1, 0))] = b;
+    j[(2, idx(0, 1))] = -b;
+    j
 }

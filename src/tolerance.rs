@@ -16,3 +16,19 @@ pub const QUAT_LN_SERIES_BELOW: f64 = 1e-8;
 /// Below this rotation angle the quaternion exponential uses the series
 /// sin(θ/2)/θ = ½ − θ²/48 + θ⁴/3840; truncation < 1e-26 relative.
 pub const QUAT_EXP_SERIES_BELOW: f64 = 1e-4;
+
+/// Below this θ the SO(3)/SE(3) coefficient functions A, B, C, D (and those of
+/// the SE(3) Jacobian) use their series (errata N2: truncation < 1e-18 at the
+/// switch; above it the closed forms lose at most ~eps relative to the term they
+/// scale).
+pub const SERIES_BELOW: f64 = 1e-2;
+
+/// Below this θ the SO(3) log uses k = ½ + θ²/12 + 7θ⁴/720 for θ/(2 sin θ)
+/// (errata N1 step 2: there is no cancellation, the series only guards 0/0).
+pub const LOG_SERIES_BELOW: f64 = 1e-4;
+
+/// Below this θ the coefficients c₁, c₂, c₃ of the SE(3) Jacobian's Q block use
+/// their 10-term series (truncation < 1e-19 relative at θ = 1). Their closed
+/// forms cancel as eps/θ², eps/θ⁴ and eps/θ⁴ relative, which at θ = 1e-2 put
+/// 1.4e-14 into J_l; at θ ≥ 1 the loss is below eps.
+pub const Q_SERIES_BELOW: f64 = 1.0;

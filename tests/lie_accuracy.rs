@@ -1,0 +1,136 @@
+//! SO(3) and SE(3) exp, log, V, V⁻¹, J_l, J_l⁻¹ against references computed at
+//! 80 digits by `scripts/lie_reference.py` (power series, independent of the
+//! closed forms), at θ = 0, 10⁻¹²…10⁻¹, the bulk, π − 10⁻ᵏ (k = 1..12), π and
+//! both series switch points. Prints the accuracy table (`--nocapture`).
+//!
+//! Error measure: max |rigid − ref| / max |ref| over the entries (for log:
+//! ‖Δω‖/‖ω‖); bound 1e-15, and 2e-15 absolute for θ > 3 (near π).
+
+#[allow(dead_code)]
+mod data {
+    include!("data/lie_reference.rs");
+}
+use data::{SE3, SO3};
+use rigid::se3::{self, Vec6};
+use rigid::{Mat3, Pose3D, Vec3, so3};
+use std::collections::BTreeMap;
+
+fn rel(a: &[f64], r: &[f64]) -> f64 {
+    let scale = r.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+    a.iter().zip(r).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / scale
+}
+
+fn regime(theta: f64) -> &'static str {
+    if theta == 0.0 {
+        "θ = 0"
+    } else if theta <= 0.1 {
+        "1e-12 ≤ θ ≤ 0.1"
+    } else if theta <= 3.0 {
+        "bulk"
+    } else if theta < std::f64::consts::PI {
+        "π − 10⁻ᵏ"
+    } else {
+        "π"
+    }
+}
+
+fn bound(theta: f64) -> f64 {
+    if theta > 3.0 { 2e-15 } else { 1e-15 }
+}
+
+fn mat(a: &[f64]) -> Mat3 {
+    Mat3::from_row_slice(a)
+}
+
+fn row_major<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<f64> {
+    (0..R).flat_map(|r| (0..C).map(move |c| m[(r, c)])).collect()
+}
+
+#[derive(Default)]
+struct Table(BTreeMap<(String, &'static str), f64>);
+
+impl Table {
+    fn add(&mut self, name: &str, theta: f64, err: f64) {
+        let e = self.0.entry((name.to_string(), regime(theta))).or_insert(0.0);
+        *e = e.max(err);
+        assert!(err <= bound(theta), "{name} at θ = {theta:e}: error {err:e}");
+    }
+    fn print(&self) {
+        let regimes = ["θ = 0", "1e-12 ≤ θ ≤ 0.1", "bulk", "π − 10⁻ᵏ", "π"];
+        println!("\n{:<18} {}", "function", regimes.map(|r| format!("{r:>18}")).join(""));
+        let names: Vec<&String> = self.0.keys().map(|(n, _)| n).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+        for n in names {
+            let row: String = regimes
+                .iter()
+                .map(|r| self.0.get(&(n.clone(), *r)).map_or(format!("{:>18}", "-"), |e| format!("{e:>18.2e}")))
+                .collect();
+            println!("{n:<18} {row}");
+        }
+    }
+}
+
+#[test]
+fn so3_and_se3_accuracy_table() {
+    let mut t = Table::default();
+    for c in SO3 {
+        let w = Vec3::from(c.w);
+        let th = w.norm();
+        t.add("SO3 exp", th, rel(&row_major(&so3::exp(&w)), &c.exp));
+        t.add("SO3 V = J_l", th, rel(&row_major(&so3::left_jacobian(&w)), &c.jl));
+        t.add("SO3 V⁻¹ = J_l⁻¹", th, rel(&row_major(&so3::left_jacobian_inverse(&w)), &c.jl_inv));
+        // J_r(ω) = J_l(−ω) = J_l(ω)ᵀ.
+        t.add("SO3 J_r", th, rel(&row_major(&so3::right_jacobian(&w).transpose()), &c.jl));
+        t.add("SO3 J_r⁻¹", th, rel(&row_major(&so3::right_jacobian_inverse(&w).transpose()), &c.jl_inv));
+        // log of the exactly rounded exp(ω) returns ω; at exactly π either sign.
+        let l = so3::log(&mat(&c.exp));
+        let e = if th == 0.0 {
+            l.norm()
+        } else if th > 3.0 {
+            (l - w).norm().min(if th == std::f64::consts::PI { (l + w).norm() } else { f64::INFINITY })
+        } else {
+            (l - w).norm() / th
+        };
+        t.add("SO3 log", th, e);
+    }
+    for c in SE3 {
+        let xi = Vec6::from(c.xi);
+        let th = Vec3::new(c.xi[3], c.xi[4], c.xi[5]).norm();
+        let p = se3::exp(&xi);
+        let mut e = row_major(&p.rot);
+        e.extend([p.t.x, p.t.y, p.t.z]);
+        t.add("SE3 exp", th, rel(&e, &c.exp));
+        t.add("SE3 J_l", th, rel(&row_major(&se3::left_jacobian(&xi)), &c.jl));
+        t.add("SE3 J_l⁻¹", th, rel(&row_major(&se3::left_jacobian_inverse(&xi)), &c.jl_inv));
+        let r = Pose3D::from_rotation_translation(mat(&c.exp[..9]), Vec3::new(c.exp[9], c.exp[10], c.exp[11]));
+        let l = se3::log(&r);
+        let err = if th == std::f64::consts::PI {
+            // Either sign of ω; the translation follows it.
+            let flip = Vec6::from([c.xi[0], c.xi[1], c.xi[2], -c.xi[3], -c.xi[4], -c.xi[5]]);
+            let back = se3::exp(&l);
+            (l - xi).amax().min((l - flip).amax()).min(rel(&row_major(&back.homogeneous_matrix()), &row_major(&r.homogeneous_matrix())))
+        } else {
+            (l - xi).norm() / xi.norm().max(1.0)
+        };
+        t.add("SE3 log", th, err);
+    }
+    t.print();
+}
+
+#[test]
+fn log_of_exp_is_identity_on_random_rotation_vectors() {
+    let mut s = 0x1234_5678u64;
+    let mut u = || {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..10_000 {
+        let axis = Vec3::new(u() - 0.5, u() - 0.5, u() - 0.5).normalize();
+        let th = std::f64::consts::PI * u();
+        let w = axis * th;
+        let l = so3::log(&so3::exp(&w));
+        assert!((l - w).norm() <= 2e-15 * th.max(1.0), "θ = {th}: {:e}", (l - w).norm());
+        let xi = Vec6::new(u() * 4.0 - 2.0, u() * 4.0 - 2.0, u() * 4.0 - 2.0, w.x, w.y, w.z);
+        let back = se3::log(&se3::exp(&xi));
+        assert!((back - xi).norm() <= 4e-15 * xi.norm(), "{:e}", (back - xi).norm());
+    }
+}
