@@ -14,6 +14,8 @@ pub mod so3;
 pub mod tolerance;
 pub mod ypr;
 
+pub mod jacobians;
+
 pub mod ffi;
 
 pub use pose3d::Pose3D;
