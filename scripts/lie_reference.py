@@ -56,7 +56,7 @@ def main():
     thetas = [0.0] + [10.0**-k for k in range(12, 0, -1)]
     thetas += [0.3, 1.0, 2.0, 2.5, 3.0]
     thetas += [math.pi - 10.0**-k for k in range(1, 13)] + [math.pi]
-    for s in (1e-2, 1e-4):  # series switch points: just below, at, just above
+    for s in (1e-4, 1e-2, 1.0):  # series switch points: just below, at, just above
         thetas += [s * (1 - 1e-12), s, s * (1 + 1e-12)]
     t = (1.0, -2.0, 0.5)
     so3, se3 = [], []

@@ -5,7 +5,8 @@
 #![forbid(unsafe_code)]
 
 use crate::so3;
-use crate::tolerance::Q_SERIES_BELOW;
+use crate::so3::horner;
+use crate::tolerance::LONG_SERIES_BELOW;
 use crate::{Mat3, Mat4, Pose3D, Vec3};
 
 pub type Vec6 = nalgebra::SVector<f64, 6>;
@@ -74,19 +75,6 @@ pub fn adjoint(p: &Pose3D) -> Mat6 {
     m
 }
 
-/// c₁ = Σₖ≥₁ (−1)^(k+1) θ^(2k−2)/(2k+1)!
-const C1_SERIES: [f64; 10] = [
-    1.0 / 6.0,
-    -1.0 / 120.0,
-    1.0 / 5040.0,
-    -1.0 / 362880.0,
-    1.0 / 39916800.0,
-    -1.0 / 6227020800.0,
-    1.0 / 1307674368000.0,
-    -1.0 / 355687428096000.0,
-    1.0 / 121645100408832000.0,
-    -1.0 / 51090942171709440000.0,
-];
 /// c₂ = Σₖ≥₂ (−1)^k θ^(2k−4)/(2k)!
 const C2_SERIES: [f64; 10] = [
     1.0 / 24.0,
@@ -114,29 +102,22 @@ const C3_SERIES: [f64; 10] = [
     -10.0 / 25852016738884976640000.0,
 ];
 
-/// Σ coeffs[i]·x^i by Horner.
-fn horner(coeffs: &[f64], x: f64) -> f64 {
-    coeffs.iter().rev().fold(0.0, |acc, c| acc * x + c)
-}
 
 /// The coupling block Q(t, ω) of the SE(3) left Jacobian (Barfoot's closed form,
-/// 10-term series below [`Q_SERIES_BELOW`]):
+/// 10-term series below [`LONG_SERIES_BELOW`]):
 /// Q = ½T + c₁(WT + TW + WTW) + c₂(W²T + TW² − 3WTW) + c₃(WTW² + W²TW),
 /// T = [t]×, W = [ω]×, c₁ = (θ − sin θ)/θ³, c₂ = (θ² + 2cos θ − 2)/(2θ⁴),
 /// c₃ = (2θ − 3 sin θ + θ cos θ)/(2θ⁵).
 fn q_block(t: &Vec3, w: &Vec3) -> Mat3 {
     let theta = w.norm();
     let t2 = theta * theta;
-    let (c1, c2, c3) = if theta < Q_SERIES_BELOW {
-        (horner(&C1_SERIES, t2), horner(&C2_SERIES, t2), horner(&C3_SERIES, t2))
+    let c1 = so3::Coefficients::of(theta).c;
+    let (c2, c3) = if theta < LONG_SERIES_BELOW {
+        (horner(&C2_SERIES, t2), horner(&C3_SERIES, t2))
     } else {
         let (s, c) = theta.sin_cos();
         let sh = (0.5 * theta).sin();
-        (
-            (theta - s) / (t2 * theta),
-            (t2 - 4.0 * sh * sh) / (2.0 * t2 * t2),
-            (2.0 * theta - 3.0 * s + theta * c) / (2.0 * t2 * t2 * theta),
-        )
+        ((t2 - 4.0 * sh * sh) / (2.0 * t2 * t2), (2.0 * theta - 3.0 * s + theta * c) / (2.0 * t2 * t2 * theta))
     };
     let tm = so3::hat(t);
     let wm = so3::hat(w);

@@ -6,7 +6,7 @@
 //! R = I + A·W + B·W², J_l = V = I + B·W + C·W², J_l⁻¹ = V⁻¹ = I − ½W + D·W².
 #![forbid(unsafe_code)]
 
-use crate::tolerance::{LOG_SERIES_BELOW, SERIES_BELOW};
+use crate::tolerance::{LOG_SERIES_BELOW, LONG_SERIES_BELOW, SERIES_BELOW};
 use crate::{Mat3, Vec3};
 
 /// 9x3 matrix (d vec(R)/dω, vec column-major).
@@ -49,6 +49,38 @@ pub fn is_rotation(m: &Mat3) -> bool {
     e.iter().all(|v| v.abs() <= tol) && (m.determinant() - 1.0).abs() <= tol
 }
 
+/// c₁ = Σₖ≥₁ (−1)^(k+1) θ^(2k−2)/(2k+1)!
+const C1_SERIES: [f64; 10] = [
+    1.0 / 6.0,
+    -1.0 / 120.0,
+    1.0 / 5040.0,
+    -1.0 / 362880.0,
+    1.0 / 39916800.0,
+    -1.0 / 6227020800.0,
+    1.0 / 1307674368000.0,
+    -1.0 / 355687428096000.0,
+    1.0 / 121645100408832000.0,
+    -1.0 / 51090942171709440000.0,
+];
+/// D = Σₙ≥₁ |B₂ₙ|/(2n)!·θ^(2n−2) (B₂ₙ the Bernoulli numbers).
+const D_SERIES: [f64; 10] = [
+    1.0 / 12.0,
+    1.0 / 720.0,
+    1.0 / 30240.0,
+    1.0 / 1209600.0,
+    1.0 / 47900160.0,
+    691.0 / 1307674368000.0,
+    1.0 / 74724249600.0,
+    3617.0 / 10670622842880000.0,
+    43867.0 / 5109094217170944000.0,
+    174611.0 / 802857662698291200000.0,
+];
+
+/// Σ coeffs[i]·x^i by Horner.
+pub(crate) fn horner(coeffs: &[f64], x: f64) -> f64 {
+    coeffs.iter().rev().fold(0.0, |acc, c| acc * x + c)
+}
+
 /// The coefficient functions of θ (errata N2):
 /// A = sin θ/θ, B = (1 − cos θ)/θ² = 2 sin²(θ/2)/θ², C = (θ − sin θ)/θ³,
 /// D = (1 − (θ/2)·cot(θ/2))/θ² (finite up to θ = π, where D = 1/π²).
@@ -61,27 +93,25 @@ pub struct Coefficients {
 }
 
 impl Coefficients {
+    /// A and B by their series below [`SERIES_BELOW`]; C and D, whose closed
+    /// forms cancel, by 10-term series below [`LONG_SERIES_BELOW`].
     #[inline]
     pub fn of(theta: f64) -> Self {
         let t2 = theta * theta;
-        if theta < SERIES_BELOW {
+        let (a, b) = if theta < SERIES_BELOW {
             // Truncation below 1e-18 relative at the switch.
-            Coefficients {
-                a: 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)),
-                b: 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)),
-                c: 1.0 / 6.0 - t2 / 120.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)),
-                d: 1.0 / 12.0 + t2 / 720.0 * (1.0 + t2 / 42.0 * (1.0 + t2 / 40.0)),
-            }
+            (1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)), 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)))
         } else {
-            let s = theta.sin();
+            let sh = (0.5 * theta).sin();
+            (theta.sin() / theta, 2.0 * sh * sh / t2)
+        };
+        let (c, d) = if theta < LONG_SERIES_BELOW {
+            (horner(&C1_SERIES, t2), horner(&D_SERIES, t2))
+        } else {
             let (sh, ch) = (0.5 * theta).sin_cos();
-            Coefficients {
-                a: s / theta,
-                b: 2.0 * sh * sh / t2,
-                c: (theta - s) / (t2 * theta),
-                d: (1.0 - 0.5 * theta * ch / sh) / t2,
-            }
-        }
+            ((theta - theta.sin()) / (t2 * theta), (1.0 - 0.5 * theta * ch / sh) / t2)
+        };
+        Coefficients { a, b, c, d }
     }
 }
 

@@ -27,8 +27,8 @@ pub const SERIES_BELOW: f64 = 1e-2;
 /// (errata N1 step 2: there is no cancellation, the series only guards 0/0).
 pub const LOG_SERIES_BELOW: f64 = 1e-4;
 
-/// Below this θ the coefficients c₁, c₂, c₃ of the SE(3) Jacobian's Q block use
-/// their 10-term series (truncation < 1e-19 relative at θ = 1). Their closed
-/// forms cancel as eps/θ², eps/θ⁴ and eps/θ⁴ relative, which at θ = 1e-2 put
-/// 1.4e-14 into J_l; at θ ≥ 1 the loss is below eps.
-pub const Q_SERIES_BELOW: f64 = 1.0;
+/// Below this θ the coefficients C = (θ − sin θ)/θ³ and D of SO(3), and c₂, c₃
+/// of the SE(3) Jacobian's Q block, use 10-term series (truncation < 1e-17
+/// relative at θ = 1). Their closed forms cancel as eps/θ², eps/θ² and eps/θ⁴:
+/// at θ = 1e-2 that put 1.4e-14 into the SE(3) J_l and 2e-15 into D(0.5).
+pub const LONG_SERIES_BELOW: f64 = 1.0;

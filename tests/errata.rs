@@ -209,3 +209,125 @@ fn mrpt_notes_3_9_golden_values() {
     let l = p1.inverse_compose_point(&Vec3::new(10.0, 11.0, 12.0), None, None, None);
     assert!((l - Vec3::new(10.5446180771246, 11.1717831031657, 2.64618440464746)).abs().max() < 1e-12);
 }
+
+// ---- Lie-group errata (tutorial §9–10, errata N1, N2, N5, T1–T15) ----
+
+use rigid::se3::{self, Vec6};
+use rigid::{jacobians, so3};
+
+#[test]
+fn erratum_9_19_t1_log_near_pi() {
+    let r = Mat3::new(-1.0, -1.0000000000000001e-09, 0.0, 1.0000000000000001e-09, -1.0, 0.0, 0.0, 0.0, 1.0);
+    let w = so3::log(&r);
+    assert!((w - Vec3::new(0.0, 0.0, 3.1415926525897930)).norm() <= 1e-15, "{w}");
+}
+
+#[test]
+fn erratum_9_19_t2_log_at_exactly_pi() {
+    let w = so3::log(&Mat3::new(0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0));
+    let e = Vec3::new(2.2214414690791831, 2.2214414690791831, 0.0);
+    assert!((w - e).norm().min((w + e).norm()) <= 1e-15, "{w}");
+}
+
+#[test]
+fn erratum_9_19_t3_log_near_zero() {
+    let r = Mat3::new(
+        1.0, -3.0000000000999999e-10, -1.9999999998499999e-10,
+        2.9999999999000000e-10, 1.0, -1.0000000003000000e-10,
+        2.0000000001500000e-10, 9.9999999969999998e-11, 1.0,
+    );
+    let w = so3::log(&r);
+    let e = Vec3::new(9.9999999999999991e-11, -1.9999999999999998e-10, 3.0000000000000000e-10);
+    assert!((w - e).norm() <= 1e-15 * e.norm(), "{w}");
+}
+
+#[test]
+fn erratum_9_27_t4_se3_log_small_rotation() {
+    let rot = Mat3::new(
+        0.99999999999993505, 3.0000000999999298e-07, 1.9999998499999533e-07,
+        -2.9999998999999302e-07, 0.99999999999995004, -1.0000002999999767e-07,
+        -2.0000001499999533e-07, 9.9999969999997663e-08, 0.99999999999997502,
+    );
+    let t = Vec3::new(0.99999974999996921, -2.0000001749999683, 0.49999980000001082);
+    let v = se3::log(&Pose3D::from_rotation_translation(rot, t));
+    let e = [1.0, -2.0, 0.5, 9.9999999999999995e-08, 1.9999999999999999e-07, -2.9999999999999999e-07];
+    for i in 0..6 {
+        assert!(close(v[i], e[i], 1e-14), "{i}: {}", v[i]);
+    }
+}
+
+#[test]
+fn erratum_9_16_t5_exp_at_exactly_zero() {
+    assert_eq!(so3::exp(&Vec3::zeros()), Mat3::identity());
+    assert_eq!(so3::left_jacobian(&Vec3::zeros()), Mat3::identity());
+    let p = se3::exp(&Vec6::new(1.0, 2.0, 3.0, 0.0, 0.0, 0.0));
+    assert_eq!(p.rot, Mat3::identity());
+    assert_eq!(p.t, Vec3::new(1.0, 2.0, 3.0));
+}
+
+#[test]
+fn erratum_9_24_t6_se3_exp_tiny_rotation() {
+    let p = se3::exp(&Vec6::new(1.0, 0.0, 0.0, 0.0, 0.0, 1e-9));
+    assert!(close(p.t.x, 1.0, 1e-16) && close(p.t.y, 5.0000000000000003e-10, 1e-25) && p.t.z == 0.0, "{}", p.t);
+}
+
+#[test]
+fn erratum_10_11_t10_row_1_has_b_at_position_6() {
+    let r = Mat3::new(
+        0.51888412962373565, -0.53207696984048070, -0.66906902348710673,
+        0.28698020568653471, 0.84567981516233026, -0.44996445611972630,
+        0.80523389246152111, 0.041469849196482944, 0.59150539307675665,
+    );
+    let j = so3::jacob_dlogv_dv(&r);
+    let (b, a1) = (0.61045799358058150, -0.066305266070330465);
+    let row = [a1, 0.0, 0.0, 0.0, a1, b, 0.0, -b, a1];
+    for c in 0..9 {
+        assert!(close(j[(0, c)], row[c], 1e-14), "col {c}: {}", j[(0, c)]);
+    }
+    assert!(close(j[(1, 0)], 0.19891579821099140, 1e-14) && close(j[(2, 0)], -0.11050877678388411, 1e-14));
+}
+
+#[test]
+fn erratum_10_11_t10b_no_constant_branch_near_zero() {
+    // θ = 0.01 sits at the series switch (closed form); just below it the series.
+    for w in [0.01, 0.01 * (1.0 - 1e-12)] {
+        let j = so3::jacob_dlogv_dv(&so3::exp(&Vec3::new(w, 0.0, 0.0)));
+        assert!(close(j[(0, 5)], 0.50000833343055662, 2e-15), "{}", j[(0, 5)]);
+        assert!(close(j[(0, 0)], -0.0016667055561706433, 2e-15), "{}", j[(0, 0)]);
+    }
+}
+
+#[test]
+fn erratum_10_19_t13_sign_of_the_first_block() {
+    let d = Pose3D::from_rotation_translation(rotation_from_ypr(FRAC_PI_2, 0.0, 0.0), Vec3::new(1.0, 2.0, 3.0));
+    let j = jacobians::jacob_ddexpe_de(&d);
+    for r in 0..3 {
+        for c in 0..6 {
+            let e = if (r, c) == (0, 5) || (r, c) == (2, 4) { -1.0 } else { 0.0 };
+            assert!(close(j[(r, c)], e, 1e-15), "({r},{c}) = {}", j[(r, c)]);
+        }
+    }
+}
+
+#[test]
+fn erratum_9_27_t14_v_inverse_coefficient() {
+    for (t, d) in [
+        (1e-8, 0.083333333333333329),
+        (1e-3, 0.083333334722222249),
+        (0.5, 0.083682635354059898),
+        (PI - 1e-6, 0.10132116856794056),
+        (PI, 0.10132118364233778),
+    ] {
+        let got = so3::Coefficients::of(t).d;
+        assert!((got - d).abs() <= 2e-16 * d, "θ = {t}: {got}");
+    }
+}
+
+#[test]
+fn erratum_n5_t15_jl_inverse_near_pi() {
+    let j = so3::left_jacobian_inverse(&Vec3::new(0.0, 0.0, PI - 1e-6));
+    let e = [7.8539791339751381e-07, 1.5707958267948967, 0.0, -1.5707958267948967, 7.8539791339751381e-07, 0.0, 0.0, 0.0, 1.0];
+    for i in 0..9 {
+        assert!(close(j[(i / 3, i % 3)], e[i], 1e-15), "{i}: {}", j[(i / 3, i % 3)]);
+    }
+}
