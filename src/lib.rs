@@ -14,7 +14,9 @@ pub mod so3;
 pub mod tolerance;
 pub mod ypr;
 
+pub mod camera;
 pub mod jacobians;
+pub mod manifold;
 
 pub mod ffi;
 
