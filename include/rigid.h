@@ -14,12 +14,16 @@
 #ifndef RIGID_H
 #define RIGID_H
 
+#include <stddef.h>
 #include <stdint.h>
 #if defined(__GNUC__) || defined(__clang__)
 #define RIGID_MUST_USE __attribute__((warn_unused_result))
 #else
 #define RIGID_MUST_USE
 #endif
+
+// Largest number of entries of any matrix these functions write (2²⁴).
+#define RIGID_MAX_MATRIX_ENTRIES (1 << 24)
 
 // Major version of the header this library was built with.
 #define RIGID_VERSION_MAJOR 0
@@ -55,6 +59,8 @@ enum rigid_status
   RIGID_STATUS_INVALID_ARGUMENT = 6,
   // A bug in rigid: a Rust panic was caught at the ABI boundary.
   RIGID_STATUS_PANIC = 7,
+  // A point to project is not in front of the camera (z ≤ 0).
+  RIGID_STATUS_BEHIND_CAMERA = 8,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -63,6 +69,21 @@ typedef enum rigid_status rigid_status;
 typedef int32_t rigid_status;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
+
+// Pinhole intrinsics in pixels: u = fx·x/z + cx, v = fy·y/z + cy.
+typedef struct rigid_pinhole {
+  double fx;
+  double fy;
+  double cx;
+  double cy;
+} rigid_pinhole;
+
+// A 3D point or vector (MRPT `TPoint3D`).
+typedef struct rigid_point3d {
+  double x;
+  double y;
+  double z;
+} rigid_point3d;
 
 // A 3D pose `[R | t]` (MRPT `CPose3D`). `x, y, z` and the row-major rotation
 // `rot` are the pose. `yaw, pitch, roll` and `ypr_cached` are internal: the
@@ -105,18 +126,90 @@ typedef struct rigid_quaternion {
   double qz;
 } rigid_quaternion;
 
-// A 3D point or vector (MRPT `TPoint3D`).
-typedef struct rigid_point3d {
-  double x;
-  double y;
-  double z;
-} rigid_point3d;
-
 
 
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+// `out_pixel` (2) = h(p) (tutorial eq. A.2) of a point in the camera frame;
+// optional row-major Jacobians ∂h/∂p (2x3, eq. A.3) and ∂h/∂(fx, fy, cx, cy)
+// (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, BEHIND_CAMERA (z ≤ 0).
+RIGID_MUST_USE
+rigid_status rigid_pinhole_project(const struct rigid_pinhole *camera,
+                                   const struct rigid_point3d *p,
+                                   double *out_pixel,
+                                   double *out_d_point,
+                                   double *out_d_intrinsics);
+
+// `out_pixel` (2) = h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera pose; optional
+// row-major Jacobians w.r.t. p (2x3, eq. A.6), ε = (t, ω) (2x6, eq. A.8) and the
+// intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+// BEHIND_CAMERA.
+RIGID_MUST_USE
+rigid_status rigid_pinhole_project_composed(const struct rigid_pinhole *camera,
+                                            const struct rigid_pose3d *a,
+                                            const struct rigid_point3d *p,
+                                            double *out_pixel,
+                                            double *out_d_point,
+                                            double *out_d_se3,
+                                            double *out_d_intrinsics);
+
+// `out_pixel` (2) = h(p ⊖ (e^ε ⊕ A)) at ε = 0, A the camera pose in the world;
+// optional row-major Jacobians w.r.t. p (2x3, eq. A.11, at l = p ⊖ A), ε (2x6,
+// eq. A.13) and the intrinsics (2x4). Statuses: as `rigid_pinhole_project_composed`.
+RIGID_MUST_USE
+rigid_status rigid_pinhole_project_inverse_composed(const struct rigid_pinhole *camera,
+                                                    const struct rigid_pose3d *a,
+                                                    const struct rigid_point3d *p,
+                                                    double *out_pixel,
+                                                    double *out_d_point,
+                                                    double *out_d_se3,
+                                                    double *out_d_intrinsics);
+
+// Ceres `Manifold::Plus`: `out` (7) = x ⊞ δ: t' = R(ω)t + V(ω)t_δ, q' = q(ω) ⊗ q
+// (‖q‖ kept, so x ⊞ 0 = x). `out` may alias `x`. Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, ZERO_QUATERNION.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_manifold_plus(const double *x,
+                                             const double *delta,
+                                             double *out);
+
+// Ceres `Manifold::PlusJacobian`: `out` (7x6) = ∂(x ⊞ δ)/∂δ at δ = 0 =
+// [[I, −[t]×], [0, ½·Q_R(q)[:, 1..4]]]. Statuses: as `rigid_pose3d_quat_manifold_plus`.
+RIGID_MUST_USE rigid_status rigid_pose3d_quat_manifold_plus_jacobian(const double *x, double *out);
+
+// Ceres `Manifold::Minus`: `out` (6) = y ⊟ x = log(y·x⁻¹), so that
+// x ⊞ (y ⊟ x) = y. Statuses: as `rigid_pose3d_quat_manifold_plus`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_manifold_minus(const double *y,
+                                              const double *x,
+                                              double *out);
+
+// Ceres `Manifold::MinusJacobian`: `out` (6x7) = ∂(y ⊟ x)/∂y at y = x; for a unit
+// q, MinusJacobian·PlusJacobian = I₆. Statuses: as `rigid_pose3d_quat_manifold_plus`.
+RIGID_MUST_USE rigid_status rigid_pose3d_quat_manifold_minus_jacobian(const double *x, double *out);
+
+// `out` (rows·cols) = vec(M), the columns of the row-major `rows`×`cols` `m`
+// stacked (tutorial eq. 7.1). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// INVALID_ARGUMENT (a zero size, more than 2²⁴ entries, `out` overlapping `m`).
+RIGID_MUST_USE rigid_status rigid_vec(const double *m, size_t rows, size_t cols, double *out);
+
+// `out` ((ra·rb)×(ca·cb), row-major) = A ⊗ B for row-major A (ra×ca) and B
+// (rb×cb) (tutorial eq. 7.2). Statuses: as `rigid_vec`.
+RIGID_MUST_USE
+rigid_status rigid_kronecker(const double *a,
+                             size_t ra,
+                             size_t ca,
+                             const double *b,
+                             size_t rb,
+                             size_t cb,
+                             double *out);
+
+// `out` ((mn)×(mn), row-major) = T(m,n), the permutation with vec(Aᵀ) =
+// T(m,n)·vec(A) for any m×n A (tutorial eq. 7.3). Statuses: OK, NULL_ARGUMENT,
+// INVALID_ARGUMENT (a zero size or more than 2²⁴ entries).
+RIGID_MUST_USE rigid_status rigid_transposition_permutation(size_t m, size_t n, double *out);
 
 // Pose from translation and yaw, pitch, roll in radians, R = Rz(yaw)·Ry(pitch)·Rx(roll)
 // (MRPT `CPose3D(x,y,z,yaw,pitch,roll)` / `setFromValues`; tutorial eq. 2.18).
@@ -442,6 +535,195 @@ RIGID_MUST_USE rigid_status rigid_quaternion_ln(const struct rigid_quaternion *q
 // doubles), θ = ‖w‖ (MRPT `CQuaternion::exp` / `fromRodriguesVector`). qr ≥ 0
 // for θ ≤ π. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
 RIGID_MUST_USE rigid_status rigid_quaternion_exp(const double *w, struct rigid_quaternion *out);
+
+// `out` (4x4) = ξ^ = [[ω]× t; 0 0] (tutorial eq. 9.21). Statuses: OK,
+// NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_se3_hat(const double *xi, double *out);
+
+// `out` (6) = (m₀₃, m₁₃, m₂₃, [½(W − Wᵀ)]∇) of the row-major 4x4 `m`, W its
+// top-left 3x3. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_se3_vee(const double *m, double *out);
+
+// `out` = e^ξ = [e^[ω]×, V(ω)·t; 0 1], the true exponential of SE(3)
+// (tutorial eq. 9.23–9.24). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_se3_exp(const double *xi, struct rigid_pose3d *out);
+
+// `out` (6) = log(p) = (V⁻¹(ω)·t, ω) with ω = log R (tutorial eq. 9.25–9.27,
+// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_log(const struct rigid_pose3d *p, double *out);
+
+// `out` = (e^[ω]×, t): MRPT's `Lie::SE<3>::exp`, the translation passed through
+// (not the exponential of SE(3)). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_se3_pseudo_exp(const double *xi, struct rigid_pose3d *out);
+
+// `out` (6) = (t, log R): MRPT's `Lie::SE<3>::log`. Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_pseudo_log(const struct rigid_pose3d *p, double *out);
+
+// `out` (6x6) = Ad_p = [[R, [t]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
+// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_adjoint(const struct rigid_pose3d *p, double *out);
+
+// `out` (6x6) = J_l(ξ) = [[J_l(ω), Q(t, ω)], [0, J_l(ω)]]: e^(ξ+δ) ≈ e^(J_l δ)·e^ξ.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_se3_left_jacobian(const double *xi, double *out);
+
+// `out` (6x6) = J_r(ξ) = J_l(−ξ): e^(ξ+δ) ≈ e^ξ·e^(J_r δ). Statuses: as
+// `rigid_se3_left_jacobian`.
+RIGID_MUST_USE rigid_status rigid_se3_right_jacobian(const double *xi, double *out);
+
+// `out` (6x6) = J_l⁻¹(ξ). Singular at ‖ω‖ = 2π (INVALID_ARGUMENT). Statuses: OK,
+// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_left_jacobian_inverse(const double *xi, double *out);
+
+// `out` (6x6) = J_r⁻¹(ξ) = J_l⁻¹(−ξ). Statuses: as `rigid_se3_left_jacobian_inverse`.
+RIGID_MUST_USE rigid_status rigid_se3_right_jacobian_inverse(const double *xi, double *out);
+
+// `out` (12x6) = ∂vec(e^ε)/∂ε at ε = 0 (tutorial eq. 10.10; MRPT
+// `SE<3>::jacob_dexpe_de` at 0). Rows: vec([R | t]) column-major. Statuses: OK,
+// NULL_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_jacob_dexpe_de(double *out);
+
+// `out` (12x6) = ∂vec(e^ε·D)/∂ε at 0, left increment (tutorial eq. 10.15; MRPT
+// `jacob_dexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_jacob_dexped_de(const struct rigid_pose3d *d, double *out);
+
+// `out` (12x6) = ∂vec(D·e^ε)/∂ε at 0, right increment (tutorial eq. 10.18–10.19
+// as corrected; MRPT `jacob_dDexpe_de`). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE rigid_status rigid_se3_jacob_ddexpe_de(const struct rigid_pose3d *d, double *out);
+
+// `out` (12x6) = ∂vec(A·e^ε·D)/∂ε at 0 (tutorial eq. 10.26–10.28; MRPT
+// `jacob_dAexpeD_de`). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_daexped_de(const struct rigid_pose3d *a,
+                                        const struct rigid_pose3d *d,
+                                        double *out);
+
+// `out` (12x12) = ∂vec(A·B)/∂vec(A) = T_Bᵀ ⊗ I₃ (tutorial eq. 7.11; MRPT
+// `jacob_dAB_dA`). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_dab_da(const struct rigid_pose3d *a,
+                                    const struct rigid_pose3d *b,
+                                    double *out);
+
+// `out` (12x12) = ∂vec(A·B)/∂vec(B) = I₄ ⊗ R_A (tutorial eq. 7.12; MRPT
+// `jacob_dAB_dB`). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_dab_db(const struct rigid_pose3d *a,
+                                    const struct rigid_pose3d *b,
+                                    double *out);
+
+// `out` (12x12) = ∂vec(A⁻¹)/∂vec(A) (tutorial eq. 7.15 as corrected). Statuses:
+// as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE rigid_status rigid_se3_jacob_dinv_da(const struct rigid_pose3d *a, double *out);
+
+// `out` (3x12) = ∂(A ⊕ p)/∂vec(A) = (pᵀ 1) ⊗ I₃ (tutorial eq. 7.14). Statuses:
+// OK, NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_se3_jacob_dap_da(const struct rigid_point3d *p, double *out);
+
+// `out` (3x12) = ∂(p ⊖ A)/∂vec(A) = [I₃ ⊗ (p − t_A)ᵀ | −R_Aᵀ] (tutorial eq.
+// 7.16–7.18). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_dpa_da(const struct rigid_pose3d *a,
+                                    const struct rigid_point3d *p,
+                                    double *out);
+
+// `out` (3x6) = ∂(e^ε ⊕ D ⊕ p)/∂ε at 0 = [I₃ | −[D ⊕ p]×] (tutorial eq.
+// 10.20–10.23). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_dexpedp_de(const struct rigid_pose3d *d,
+                                        const struct rigid_point3d *p,
+                                        double *out);
+
+// `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (tutorial eq.
+// 10.24–10.25, left increment; `rigid_pose3d_inverse_compose_point`'s df_dse3 is
+// MRPT's right one). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_dp_inv_expd_de(const struct rigid_pose3d *d,
+                                            const struct rigid_point3d *p,
+                                            double *out);
+
+// `out` (3x6) = ∂(A ⊕ e^ε ⊕ D ⊕ p)/∂ε at 0 = R_A·[I₃ | −[D ⊕ p]×] (tutorial eq.
+// 10.29–10.30). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_daexpedp_de(const struct rigid_pose3d *a,
+                                         const struct rigid_pose3d *d,
+                                         const struct rigid_point3d *p,
+                                         double *out);
+
+// `out` (3x6) = ∂(p ⊖ (A ⊕ e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p ⊖ A]×]
+// (tutorial eq. 10.31–10.32 as corrected). Statuses: as `rigid_se3_jacob_dexped_de`.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_dp_inv_aexpd_de(const struct rigid_pose3d *a,
+                                             const struct rigid_pose3d *d,
+                                             const struct rigid_point3d *p,
+                                             double *out);
+
+// `out` (6x12) = ∂ pseudo-log(p)/∂vec(p) (MRPT `SE<3>::jacob_dlogv_dv`): rows t =
+// [0 | I₃], rows ω = [eq. 10.11 | 0]. Statuses: as `rigid_so3_jacob_dlogv_dv`.
+RIGID_MUST_USE rigid_status rigid_se3_jacob_dlogv_dv(const struct rigid_pose3d *p, double *out);
+
+// MRPT `SE<3>::jacob_dDinvP1invP2_de1e2(Dinv, P1, P2, df_de1, df_de2)`: the 6x6
+// derivatives of pseudo-log(Dinv·(P1·e^ε₁)⁻¹·(P2·e^ε₂)) w.r.t. ε₁ and ε₂ at 0
+// (right increments; the first argument is D⁻¹). Either output may be NULL.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_se3_jacob_ddinvp1invp2_de1e2(const struct rigid_pose3d *dinv,
+                                                const struct rigid_pose3d *p1,
+                                                const struct rigid_pose3d *p2,
+                                                double *out_df_de1,
+                                                double *out_df_de2);
+
+// `out` (3x3) = [w]×, the skew matrix with [w]× v = w × v (tutorial eq. 9.7).
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_so3_hat(const double *w, double *out);
+
+// `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
+// (tutorial §9). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_so3_vee(const double *m, double *out);
+
+// `out` (3x3) = e^[w]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),
+// accurate to 1 ulp-level at every θ, exact at 0. Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_so3_exp(const double *w, double *out);
+
+// `out` (3) = the rotation vector of `rot`, ‖ω‖ ∈ [0, π] (tutorial eq. 9.19
+// made robust, errata N1: atan2 angle, axis from the symmetric part near π;
+// either sign at exactly π). Deviation: MRPT `SO<3>::log` goes through YPR and
+// snaps to π within 2e-7 rad. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// NOT_A_ROTATION.
+RIGID_MUST_USE rigid_status rigid_so3_log(const double *rot, double *out);
+
+// `out` (3x3) = J_l(w) = V(w) = I + B[w]× + C[w]×² (tutorial eq. 9.24): e^(w+δ) ≈
+// e^(J_l δ)·e^w. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_so3_left_jacobian(const double *w, double *out);
+
+// `out` (3x3) = J_r(w) = J_l(−w): e^(w+δ) ≈ e^w·e^(J_r δ). Statuses: as
+// `rigid_so3_left_jacobian`.
+RIGID_MUST_USE rigid_status rigid_so3_right_jacobian(const double *w, double *out);
+
+// `out` (3x3) = J_l⁻¹(w) = V⁻¹(w) = I − ½[w]× + D[w]×² (tutorial eq. 9.27; the
+// on-manifold replacement of eq. 10.11, errata N5). Singular at ‖w‖ = 2π
+// (INVALID_ARGUMENT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_so3_left_jacobian_inverse(const double *w, double *out);
+
+// `out` (3x3) = J_r⁻¹(w) = J_l⁻¹(−w). Statuses: as `rigid_so3_left_jacobian_inverse`.
+RIGID_MUST_USE rigid_status rigid_so3_right_jacobian_inverse(const double *w, double *out);
+
+// `out` (9x3, rows vec(R) column-major) = ∂vec(e^[w]×)/∂w at any w: blocks
+// −[r_i]×·J_l(w); at w = 0 the generators of tutorial eq. 10.10. Deviation: MRPT
+// `SO<3>::jacob_dexpe_de(x)` returns the w = 0 value whatever x. Statuses: OK,
+// NULL_ARGUMENT, NON_FINITE.
+RIGID_MUST_USE rigid_status rigid_so3_jacob_dexpe_de(const double *w, double *out);
+
+// `out` (3x9, columns vec(R) column-major) = tutorial eq. 10.11 as corrected:
+// the formal derivative of ω = θ/(2 sin θ)·[R − Rᵀ]∇ (MRPT `SO<3>::jacob_dlogv_dv`),
+// series below θ = 1e-2 (MRPT uses a constant for θ < 4.5e-3). Infinite at
+// θ = π (INVALID_ARGUMENT); prefer `rigid_so3_left_jacobian_inverse` on the
+// manifold. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_so3_jacob_dlogv_dv(const double *rot, double *out);
 
 // A static, NUL-terminated English message for a status code; "unknown status"
 // for a code that is not a `rigid_status`. Never NULL; do not free.

@@ -88,6 +88,23 @@ pub(crate) unsafe fn write_optional<const R: usize, const C: usize>(
     }
 }
 
+/// The common export shape: check `out`, run `f` inside the guard, write its
+/// R×C result row-major. A non-finite result is `INVALID_ARGUMENT` (a
+/// singular point of the function), never written.
+#[inline(always)]
+pub(crate) fn matrix_out<const R: usize, const C: usize>(
+    out: *mut f64,
+    f: impl FnOnce() -> FfiResult<SMatrix<f64, R, C>>,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let m = f()?;
+        finite(m.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+        unsafe { write_matrix(out, &m) };
+        Ok(())
+    })
+}
+
 /// Reads a row-major R×C matrix of finite doubles.
 #[inline(always)]
 pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(

@@ -3,13 +3,19 @@
 //! arguments, calls the safe core, and writes its outputs only on success.
 #![allow(non_camel_case_types, clippy::missing_safety_doc)]
 
+pub mod camera;
 mod guard;
+pub mod manifold;
+pub mod matrix;
 pub mod pose3d;
 pub mod pose3d_quat;
 pub mod quaternion;
+pub mod se3;
+pub mod so3;
 pub mod status;
 pub mod types;
 pub mod version;
 
 pub use status::rigid_status;
+pub use camera::rigid_pinhole;
 pub use types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat, rigid_quaternion};

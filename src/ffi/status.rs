@@ -25,6 +25,8 @@ pub enum rigid_status {
     RIGID_STATUS_INVALID_ARGUMENT = 6,
     /// A bug in rigid: a Rust panic was caught at the ABI boundary.
     RIGID_STATUS_PANIC = 7,
+    /// A point to project is not in front of the camera (z ≤ 0).
+    RIGID_STATUS_BEHIND_CAMERA = 8,
 }
 
 impl rigid_status {
@@ -43,6 +45,7 @@ impl rigid_status {
             }
             rigid_status::RIGID_STATUS_INVALID_ARGUMENT => "argument out of its documented range\0",
             rigid_status::RIGID_STATUS_PANIC => "internal error: panic caught at the C ABI\0",
+            rigid_status::RIGID_STATUS_BEHIND_CAMERA => "point is not in front of the camera (z <= 0)\0",
         }
     }
 
@@ -58,6 +61,7 @@ impl rigid_status {
             RIGID_STATUS_NOT_SYMMETRIC_PSD,
             RIGID_STATUS_INVALID_ARGUMENT,
             RIGID_STATUS_PANIC,
+            RIGID_STATUS_BEHIND_CAMERA,
         ]
         .into_iter()
         .find(|s| *s as i32 == code)
@@ -78,12 +82,12 @@ mod tests {
 
     #[test]
     fn codes_are_fixed_and_messages_static() {
-        for code in 0..8 {
+        for code in 0..9 {
             let s = rigid_status::from_code(code).unwrap();
             assert_eq!(s as i32, code);
             assert!(s.message().ends_with('\0') && s.message().len() > 1);
         }
-        assert!(rigid_status::from_code(8).is_none());
+        assert!(rigid_status::from_code(9).is_none());
         let unknown = unsafe { std::ffi::CStr::from_ptr(rigid_status_str(-5)) };
         assert_eq!(unknown.to_str().unwrap(), "unknown status");
     }

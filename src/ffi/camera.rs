@@ -1,0 +1,113 @@
+//! Exports for the pinhole camera (tutorial §11 / appendix A).
+
+use super::guard::{finite, guard, read, required, write, write_optional};
+use super::status::rigid_status;
+use super::status::rigid_status::*;
+use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
+use crate::camera::{Pinhole, Projection};
+
+/// Pinhole intrinsics in pixels: u = fx·x/z + cx, v = fy·y/z + cy.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct rigid_pinhole {
+    pub fx: f64,
+    pub fy: f64,
+    pub cx: f64,
+    pub cy: f64,
+}
+
+const _: () = assert!(std::mem::size_of::<rigid_pinhole>() == 32);
+
+unsafe fn camera_in(c: *const rigid_pinhole) -> Result<Pinhole, rigid_status> {
+    let c = unsafe { read(c)? };
+    finite(&[c.fx, c.fy, c.cx, c.cy])?;
+    Ok(Pinhole { fx: c.fx, fy: c.fy, cx: c.cx, cy: c.cy })
+}
+
+unsafe fn write_projection(
+    p: &Projection,
+    out_pixel: *mut f64,
+    out_d_point: *mut f64,
+    out_d_se3: *mut f64,
+    out_d_intrinsics: *mut f64,
+) {
+    unsafe {
+        write(out_pixel.cast::<[f64; 2]>(), [p.pixel.x, p.pixel.y]);
+        write_optional(out_d_point, &p.d_point);
+        write_optional(out_d_se3, &p.d_se3);
+        write_optional(out_d_intrinsics, &p.d_intrinsics);
+    }
+}
+
+/// `out_pixel` (2) = h(p) (tutorial eq. A.2) of a point in the camera frame;
+/// optional row-major Jacobians ∂h/∂p (2x3, eq. A.3) and ∂h/∂(fx, fy, cx, cy)
+/// (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, BEHIND_CAMERA (z ≤ 0).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pinhole_project(
+    camera: *const rigid_pinhole,
+    p: *const rigid_point3d,
+    out_pixel: *mut f64,
+    out_d_point: *mut f64,
+    out_d_intrinsics: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out_pixel)?;
+        let (cam, p) = unsafe { (camera_in(camera)?, read_point(p)?) };
+        let px = cam.project(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
+        let (j, ji) = (cam.jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?, cam.intrinsics_jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?);
+        unsafe {
+            write(out_pixel.cast::<[f64; 2]>(), [px.x, px.y]);
+            write_optional(out_d_point, &j);
+            write_optional(out_d_intrinsics, &ji);
+        }
+        Ok(())
+    })
+}
+
+/// `out_pixel` (2) = h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera pose; optional
+/// row-major Jacobians w.r.t. p (2x3, eq. A.6), ε = (t, ω) (2x6, eq. A.8) and the
+/// intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+/// BEHIND_CAMERA.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pinhole_project_composed(
+    camera: *const rigid_pinhole,
+    a: *const rigid_pose3d,
+    p: *const rigid_point3d,
+    out_pixel: *mut f64,
+    out_d_point: *mut f64,
+    out_d_se3: *mut f64,
+    out_d_intrinsics: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out_pixel)?;
+        let (cam, a, p) = unsafe { (camera_in(camera)?, read_pose3d(a)?, read_point(p)?) };
+        let r = cam.project_composed(&a, &p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
+        unsafe { write_projection(&r, out_pixel, out_d_point, out_d_se3, out_d_intrinsics) };
+        Ok(())
+    })
+}
+
+/// `out_pixel` (2) = h(p ⊖ (e^ε ⊕ A)) at ε = 0, A the camera pose in the world;
+/// optional row-major Jacobians w.r.t. p (2x3, eq. A.11, at l = p ⊖ A), ε (2x6,
+/// eq. A.13) and the intrinsics (2x4). Statuses: as `rigid_pinhole_project_composed`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pinhole_project_inverse_composed(
+    camera: *const rigid_pinhole,
+    a: *const rigid_pose3d,
+    p: *const rigid_point3d,
+    out_pixel: *mut f64,
+    out_d_point: *mut f64,
+    out_d_se3: *mut f64,
+    out_d_intrinsics: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out_pixel)?;
+        let (cam, a, p) = unsafe { (camera_in(camera)?, read_pose3d(a)?, read_point(p)?) };
+        let r = cam.project_inverse_composed(&a, &p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
+        unsafe { write_projection(&r, out_pixel, out_d_point, out_d_se3, out_d_intrinsics) };
+        Ok(())
+    })
+}

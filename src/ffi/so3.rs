@@ -1,0 +1,109 @@
+//! Exports for SO(3) (tutorial §8–10; MRPT `Lie::SO<3>`). Rotations are
+//! row-major 3x3 arrays, rotation vectors ω are 3 doubles.
+
+use super::guard::{FfiResult, matrix_out, read_finite};
+use super::status::rigid_status;
+use super::types::read_rotation;
+use crate::{Vec3, so3};
+use nalgebra::SMatrix;
+
+unsafe fn w_in(w: *const f64) -> FfiResult<Vec3> {
+    Ok(Vec3::from(unsafe { read_finite::<3>(w)? }))
+}
+
+fn col(v: Vec3) -> SMatrix<f64, 3, 1> {
+    v
+}
+
+/// `out` (3x3) = [w]×, the skew matrix with [w]× v = w × v (tutorial eq. 9.7).
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_hat(w: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(so3::hat(&unsafe { w_in(w)? })))
+}
+
+/// `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
+/// (tutorial §9). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || {
+        let m = unsafe { super::guard::read_matrix::<3, 3>(m)? };
+        Ok(col(so3::vee(&((m - m.transpose()) * 0.5))))
+    })
+}
+
+/// `out` (3x3) = e^[w]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),
+/// accurate to 1 ulp-level at every θ, exact at 0. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_exp(w: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(so3::exp(&unsafe { w_in(w)? })))
+}
+
+/// `out` (3) = the rotation vector of `rot`, ‖ω‖ ∈ [0, π] (tutorial eq. 9.19
+/// made robust, errata N1: atan2 angle, axis from the symmetric part near π;
+/// either sign at exactly π). Deviation: MRPT `SO<3>::log` goes through YPR and
+/// snaps to π within 2e-7 rad. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_A_ROTATION.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_log(rot: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(col(so3::log(&unsafe { read_rotation(rot)? }))))
+}
+
+/// `out` (3x3) = J_l(w) = V(w) = I + B[w]× + C[w]×² (tutorial eq. 9.24): e^(w+δ) ≈
+/// e^(J_l δ)·e^w. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_left_jacobian(w: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(so3::left_jacobian(&unsafe { w_in(w)? })))
+}
+
+/// `out` (3x3) = J_r(w) = J_l(−w): e^(w+δ) ≈ e^w·e^(J_r δ). Statuses: as
+/// `rigid_so3_left_jacobian`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_right_jacobian(w: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(so3::right_jacobian(&unsafe { w_in(w)? })))
+}
+
+/// `out` (3x3) = J_l⁻¹(w) = V⁻¹(w) = I − ½[w]× + D[w]×² (tutorial eq. 9.27; the
+/// on-manifold replacement of eq. 10.11, errata N5). Singular at ‖w‖ = 2π
+/// (INVALID_ARGUMENT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_left_jacobian_inverse(w: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(so3::left_jacobian_inverse(&unsafe { w_in(w)? })))
+}
+
+/// `out` (3x3) = J_r⁻¹(w) = J_l⁻¹(−w). Statuses: as `rigid_so3_left_jacobian_inverse`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_right_jacobian_inverse(w: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(so3::right_jacobian_inverse(&unsafe { w_in(w)? })))
+}
+
+/// `out` (9x3, rows vec(R) column-major) = ∂vec(e^[w]×)/∂w at any w: blocks
+/// −[r_i]×·J_l(w); at w = 0 the generators of tutorial eq. 10.10. Deviation: MRPT
+/// `SO<3>::jacob_dexpe_de(x)` returns the w = 0 value whatever x. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(so3::jacob_dexp_dw(&unsafe { w_in(w)? })))
+}
+
+/// `out` (3x9, columns vec(R) column-major) = tutorial eq. 10.11 as corrected:
+/// the formal derivative of ω = θ/(2 sin θ)·[R − Rᵀ]∇ (MRPT `SO<3>::jacob_dlogv_dv`),
+/// series below θ = 1e-2 (MRPT uses a constant for θ < 4.5e-3). Infinite at
+/// θ = π (INVALID_ARGUMENT); prefer `rigid_so3_left_jacobian_inverse` on the
+/// manifold. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_jacob_dlogv_dv(rot: *const f64, out: *mut f64) -> rigid_status {
+    matrix_out(out, || Ok(so3::jacob_dlogv_dv(&unsafe { read_rotation(rot)? })))
+}
