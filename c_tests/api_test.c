@@ -28,6 +28,7 @@ STATIC_ASSERT(offsetof(rigid_pose3d_quat, qr) == 24, pose3d_quat_qr_offset);
 STATIC_ASSERT(offsetof(rigid_quaternion, qz) == 24, quaternion_qz_offset);
 STATIC_ASSERT(sizeof(rigid_status) == 4, status_size);
 STATIC_ASSERT(RIGID_STATUS_OK == 0, ok_is_zero);
+STATIC_ASSERT(sizeof(rigid_pinhole) == 32, pinhole_size);
 
 static int passed = 0, failed = 0;
 
@@ -76,7 +77,7 @@ static void test_version(void) {
 
 static void test_status_str(void) {
   int c;
-  for (c = 0; c <= RIGID_STATUS_PANIC; c++) {
+  for (c = 0; c <= RIGID_STATUS_BEHIND_CAMERA; c++) {
     const char *m = rigid_status_str(c);
     CHECK(m != NULL && strlen(m) > 0 && strcmp(m, "unknown status") != 0);
   }
@@ -344,6 +345,109 @@ static void test_values(void) {
   }
 }
 
+
+static void test_lie(void) {
+  const double nan = strtod("nan", NULL);
+  double w[3] = {0.3, -0.9, 0.5}, r[9], back[9], j[144], xi[6] = {1, -2, 0.5, 0.3, -0.9, 0.5}, v[6];
+  double scaled[9] = {2, 0, 0, 0, 2, 0, 0, 0, 2}, pi_rot[9] = {-1, 0, 0, 0, -1, 0, 0, 0, 1};
+  double buf[9];
+  rigid_pose3d p, q;
+  int i;
+  CHECK(rigid_so3_exp(w, r) == RIGID_STATUS_OK);
+  CHECK(rigid_so3_log(r, back) == RIGID_STATUS_OK);
+  CHECK(maxdiff(back, w, 3) < 1e-15);
+  memcpy(buf, r, sizeof r);
+  CHECK(rigid_so3_log(buf, buf) == RIGID_STATUS_OK); /* output over its input */
+  CHECK(maxdiff(buf, w, 3) < 1e-15);
+  memset(back, SENTINEL, sizeof back);
+  CHECK(rigid_so3_log(scaled, back) == RIGID_STATUS_NOT_A_ROTATION);
+  CHECK(rigid_so3_log(NULL, back) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_so3_log(r, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  buf[0] = nan;
+  CHECK(rigid_so3_exp(buf, back) == RIGID_STATUS_NON_FINITE);
+  CHECK(rigid_so3_jacob_dlogv_dv(pi_rot, back) == RIGID_STATUS_INVALID_ARGUMENT); /* infinite at pi */
+  CHECK(untouched(back, sizeof back));
+  CHECK(rigid_so3_left_jacobian_inverse(pi_rot, j) == RIGID_STATUS_OK);
+  CHECK(rigid_so3_hat(w, j) == RIGID_STATUS_OK && j[1] == -w[2] && j[5] == -w[0]);
+  CHECK(rigid_so3_vee(j, back) == RIGID_STATUS_OK && maxdiff(back, w, 3) == 0);
+
+  CHECK(rigid_se3_exp(xi, &p) == RIGID_STATUS_OK && p.ypr_cached == 0);
+  CHECK(rigid_se3_log(&p, v) == RIGID_STATUS_OK && maxdiff(v, xi, 6) < 1e-15);
+  CHECK(rigid_se3_pseudo_exp(xi, &q) == RIGID_STATUS_OK && q.x == 1 && q.y == -2 && q.z == 0.5);
+  CHECK(rigid_se3_pseudo_log(&q, v) == RIGID_STATUS_OK && maxdiff(v, xi, 6) < 1e-15);
+  CHECK(rigid_se3_adjoint(&p, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_left_jacobian(xi, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_left_jacobian_inverse(xi, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_dexpe_de(j) == RIGID_STATUS_OK && j[6 * 9] == 1 && j[1 * 6 + 5] == 1);
+  CHECK(rigid_se3_jacob_dexped_de(&p, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_ddexpe_de(&p, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_daexped_de(&p, &q, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_dab_da(&p, &q, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_dab_db(&p, &q, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_dinv_da(&p, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_dlogv_dv(&p, j) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_ddinvp1invp2_de1e2(&p, &q, &p, NULL, NULL) == RIGID_STATUS_OK);
+  CHECK(rigid_se3_jacob_ddinvp1invp2_de1e2(&p, NULL, &p, j, j) == RIGID_STATUS_NULL_ARGUMENT);
+  {
+    rigid_point3d pt = {1, 2, 3};
+    CHECK(rigid_se3_jacob_dap_da(&pt, j) == RIGID_STATUS_OK);
+    CHECK(rigid_se3_jacob_dpa_da(&p, &pt, j) == RIGID_STATUS_OK);
+    CHECK(rigid_se3_jacob_dexpedp_de(&p, &pt, j) == RIGID_STATUS_OK);
+    CHECK(rigid_se3_jacob_dp_inv_expd_de(&p, &pt, j) == RIGID_STATUS_OK);
+    CHECK(rigid_se3_jacob_daexpedp_de(&p, &q, &pt, j) == RIGID_STATUS_OK);
+    CHECK(rigid_se3_jacob_dp_inv_aexpd_de(&p, &q, &pt, j) == RIGID_STATUS_OK);
+    CHECK(rigid_se3_jacob_dp_inv_aexpd_de(&p, &q, &pt, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  }
+
+  /* Section 7: vec(A^T) = T(2,3) vec(A); Kronecker; bad sizes and overlap. */
+  {
+    double a[6] = {1, 2, 3, 4, 5, 6}, at[6] = {1, 4, 2, 5, 3, 6}, va[6], vat[6], t[36], tv[6], k[36];
+    CHECK(rigid_vec(a, 2, 3, va) == RIGID_STATUS_OK);
+    CHECK(rigid_vec(at, 3, 2, vat) == RIGID_STATUS_OK);
+    CHECK(rigid_transposition_permutation(2, 3, t) == RIGID_STATUS_OK);
+    for (i = 0; i < 6; i++) {
+      int c;
+      tv[i] = 0;
+      for (c = 0; c < 6; c++) tv[i] += t[6 * i + c] * va[c];
+    }
+    CHECK(maxdiff(tv, vat, 6) == 0);
+    CHECK(rigid_kronecker(a, 2, 3, at, 3, 2, k) == RIGID_STATUS_OK && k[0] == 1 && k[35] == 36);
+    CHECK(rigid_kronecker(a, 2, 3, at, 3, 2, a) == RIGID_STATUS_INVALID_ARGUMENT);
+    CHECK(rigid_vec(a, 0, 3, va) == RIGID_STATUS_INVALID_ARGUMENT);
+    CHECK(rigid_transposition_permutation((size_t)1 << 40, 2, t) == RIGID_STATUS_INVALID_ARGUMENT);
+  }
+
+  /* Manifold (Ceres shape): x [+] 0 = x, (x [+] d) [-] x = d, zero quaternion. */
+  {
+    double x[7] = {1, 2, 3, 0.5, -0.5, 0.5, 0.5}, d[6] = {0.1, -0.2, 0.3, 0.01, 0.02, -0.03}, y[7], m[6], z[6] = {0};
+    double zero[7] = {1, 2, 3, 0, 0, 0, 0}, jp[42], jm[42];
+    CHECK(rigid_pose3d_quat_manifold_plus(x, z, y) == RIGID_STATUS_OK && maxdiff(x, y, 7) == 0);
+    CHECK(rigid_pose3d_quat_manifold_plus(x, d, y) == RIGID_STATUS_OK);
+    CHECK(rigid_pose3d_quat_manifold_minus(y, x, m) == RIGID_STATUS_OK && maxdiff(m, d, 6) < 1e-15);
+    CHECK(rigid_pose3d_quat_manifold_plus_jacobian(x, jp) == RIGID_STATUS_OK);
+    CHECK(rigid_pose3d_quat_manifold_minus_jacobian(x, jm) == RIGID_STATUS_OK);
+    CHECK(rigid_pose3d_quat_manifold_plus(zero, d, y) == RIGID_STATUS_ZERO_QUATERNION);
+    memcpy(y, x, sizeof x);
+    CHECK(rigid_pose3d_quat_manifold_plus(y, d, y) == RIGID_STATUS_OK); /* in place */
+  }
+
+  /* Pinhole: behind the camera is a status, outputs untouched. */
+  {
+    rigid_pinhole cam = {500, 500, 320, 240};
+    rigid_point3d front = {0.1, -0.2, 2}, behind = {0.1, 0.2, -1}, on = {1, 1, 0};
+    double px[2], dp[6], de[12], dk[8];
+    CHECK(rigid_pinhole_project(&cam, &front, px, dp, dk) == RIGID_STATUS_OK);
+    CHECK(fabs(px[0] - 345) < 1e-12 && fabs(px[1] - 190) < 1e-12);
+    memset(px, SENTINEL, sizeof px);
+    CHECK(rigid_pinhole_project(&cam, &behind, px, dp, dk) == RIGID_STATUS_BEHIND_CAMERA);
+    CHECK(rigid_pinhole_project(&cam, &on, px, NULL, NULL) == RIGID_STATUS_BEHIND_CAMERA);
+    CHECK(untouched(px, sizeof px));
+    CHECK(rigid_pinhole_project_composed(&cam, &p, &front, px, dp, de, dk) != RIGID_STATUS_PANIC);
+    CHECK(rigid_pinhole_project_inverse_composed(&cam, &p, &front, px, dp, de, dk) != RIGID_STATUS_PANIC);
+    CHECK(rigid_pinhole_project(NULL, &front, px, NULL, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  }
+}
+
 int main(void) {
   test_version();
   test_status_str();
@@ -352,6 +456,7 @@ int main(void) {
   test_extreme_quaternions();
   test_aliasing();
   test_values();
+  test_lie();
   printf("api_test: %d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }

@@ -216,7 +216,9 @@ pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
             0.5 + t2 / 12.0 + 7.0 * t2 * t2 / 720.0 + 31.0 * t2 * t2 * t2 / 30240.0,
         )
     } else {
-        let st = theta.sin();
+        // s = 0 here means θ = π exactly, where the formal derivative is infinite
+        // (sin π rounds to 1.2e-16, which would give a finite but meaningless 1e16).
+        let st = if s == 0.0 { 0.0 } else { theta.sin() };
         ((theta * c - st) / (4.0 * st * st * st), theta / (2.0 * st))
     };
     let a = v * ka;
