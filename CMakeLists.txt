@@ -110,6 +110,11 @@ if(RIGID_BUILD_TESTS)
       target_link_libraries(mrpt_${family} PRIVATE rigid::static mrpt::poses Eigen3::Eigen quadmath)
       rigid_add_test(mrpt_${family})
     endforeach()
+    # Side-by-side timing against MRPT (not a test: scripts/bench.sh runs it).
+    add_executable(bench_vs_mrpt c_tests/mrpt/bench_vs_mrpt.cpp)
+    set_target_properties(bench_vs_mrpt PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+    target_compile_options(bench_vs_mrpt PRIVATE -O2 -Wno-deprecated-declarations)
+    target_link_libraries(bench_vs_mrpt PRIVATE rigid::static mrpt::poses Eigen3::Eigen quadmath)
   else()
     message(WARNING "mrpt-poses or Eigen3 not found: the MRPT equivalence tests are not built "
                     "(apt-get install libmrpt-poses-dev libeigen3-dev)")

@@ -459,6 +459,44 @@ fn quaternion(c: &mut Criterion) {
     });
 }
 
+fn lie(c: &mut Criterion) {
+    let d = inputs();
+    let xi: Vec<rigid::se3::Vec6> = d.poses.iter().map(rigid::se3::log).collect();
+    bench_core(c, "core/so3_log", |i| rigid::so3::log(&d.poses[i].rot));
+    bench_core(c, "core/so3_exp", |i| rigid::so3::exp(&Vec3::new(xi[i][3], xi[i][4], xi[i][5])));
+    bench_core(c, "core/se3_log", |i| rigid::se3::log(&d.poses[i]));
+    bench_core(c, "core/se3_exp", |i| rigid::se3::exp(&xi[i]));
+    bench_core(c, "core/se3_pseudo_log", |i| rigid::se3::pseudo_log(&d.poses[i]));
+    bench_core(c, "core/se3_pseudo_exp", |i| rigid::se3::pseudo_exp(&xi[i]));
+    bench(c, "ffi/rigid_se3_log", |i| {
+        let mut v = [0.0; 6];
+        ok(unsafe { rigid::ffi::se3::rigid_se3_log(&d.c_poses[i], v.as_mut_ptr()) });
+        black_box(v);
+    });
+    bench(c, "ffi/rigid_se3_pseudo_log", |i| {
+        let mut v = [0.0; 6];
+        ok(unsafe { rigid::ffi::se3::rigid_se3_pseudo_log(&d.c_poses[i], v.as_mut_ptr()) });
+        black_box(v);
+    });
+    bench(c, "ffi/rigid_se3_exp", |i| {
+        let mut p = rigid_pose3d::default();
+        ok(unsafe { rigid::ffi::se3::rigid_se3_exp(xi[i].as_ptr(), &mut p) });
+        black_box(p);
+    });
+    bench(c, "ffi/rigid_so3_log", |i| {
+        let mut w = [0.0; 3];
+        ok(unsafe { rigid::ffi::so3::rigid_so3_log(d.rotations[i].as_ptr(), w.as_mut_ptr()) });
+        black_box(w);
+    });
+    bench_core(c, "core/se3_left_jacobian", |i| rigid::se3::left_jacobian(&xi[i]));
+    bench_core(c, "core/so3_jacob_dlogv_dv", |i| rigid::so3::jacob_dlogv_dv(&d.poses[i].rot));
+    bench_core(c, "core/jacob_dab_da", |i| rigid::jacobians::jacob_dab_da(&d.poses[i], &d.poses[n1(i)]));
+}
+
+fn n1(i: usize) -> usize {
+    (i + 1) % RING
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .warm_up_time(Duration::from_millis(300))
@@ -466,5 +504,5 @@ fn config() -> Criterion {
         .sample_size(20)
 }
 
-criterion_group! { name = benches; config = config(); targets = pose3d, pose3d_quat, quaternion }
+criterion_group! { name = benches; config = config(); targets = pose3d, pose3d_quat, quaternion, lie }
 criterion_main!(benches);

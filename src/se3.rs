@@ -42,6 +42,7 @@ pub fn generators() -> [Mat4; 6] {
 }
 
 /// The true exponential `e^ξ = [e^[ω]×, V(ω)·t; 0 1]` (tutorial eq. 9.23–9.24).
+#[inline(always)]
 pub fn exp(xi: &Vec6) -> Pose3D {
     let (t, w) = split(xi);
     Pose3D::from_rotation_translation(so3::exp(&w), so3::left_jacobian(&w) * t)
@@ -49,6 +50,7 @@ pub fn exp(xi: &Vec6) -> Pose3D {
 
 /// The true logarithm: ω = log R, t = V⁻¹(ω)·t' (tutorial eq. 9.25–9.27, with
 /// the robust SO(3) log and V⁻¹ of errata N1, N2).
+#[inline(always)]
 pub fn log(p: &Pose3D) -> Vec6 {
     let w = so3::log(&p.rot);
     join(&(so3::left_jacobian_inverse(&w) * p.t), &w)
@@ -56,12 +58,14 @@ pub fn log(p: &Pose3D) -> Vec6 {
 
 /// MRPT's `Lie::SE<3>::exp`: `(e^[ω]×, t)`, the translation passed through
 /// unchanged (not the exponential of SE(3); equal to it to first order at 0).
+#[inline(always)]
 pub fn pseudo_exp(xi: &Vec6) -> Pose3D {
     let (t, w) = split(xi);
     Pose3D::from_rotation_translation(so3::exp(&w), t)
 }
 
 /// MRPT's `Lie::SE<3>::log`: `(t, log R)`.
+#[inline(always)]
 pub fn pseudo_log(p: &Pose3D) -> Vec6 {
     join(&p.t, &so3::log(&p.rot))
 }
@@ -111,7 +115,7 @@ const C3_SERIES: [f64; 10] = [
 fn q_block(t: &Vec3, w: &Vec3) -> Mat3 {
     let theta = w.norm();
     let t2 = theta * theta;
-    let c1 = so3::Coefficients::of(theta).c;
+    let c1 = so3::coefficient_c(theta);
     let (c2, c3) = if theta < LONG_SERIES_BELOW {
         (horner(&C2_SERIES, t2), horner(&C3_SERIES, t2))
     } else {

@@ -28,7 +28,7 @@ pub fn vee(m: &Mat3) -> Vec3 {
 }
 
 /// `[R − Rᵀ]∇` (MRPT `SO<3>::vee_RmRt`), ≈ 2ω for small rotations.
-#[inline]
+#[inline(always)]
 pub fn vee_r_minus_rt(r: &Mat3) -> Vec3 {
     Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)])
 }
@@ -97,36 +97,59 @@ impl Coefficients {
     /// forms cancel, by 10-term series below [`LONG_SERIES_BELOW`].
     #[inline]
     pub fn of(theta: f64) -> Self {
-        let t2 = theta * theta;
-        let (a, b) = if theta < SERIES_BELOW {
-            // Truncation below 1e-18 relative at the switch.
-            (1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)), 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)))
-        } else {
-            let sh = (0.5 * theta).sin();
-            (theta.sin() / theta, 2.0 * sh * sh / t2)
-        };
-        let (c, d) = if theta < LONG_SERIES_BELOW {
-            (horner(&C1_SERIES, t2), horner(&D_SERIES, t2))
-        } else {
-            let (sh, ch) = (0.5 * theta).sin_cos();
-            ((theta - theta.sin()) / (t2 * theta), (1.0 - 0.5 * theta * ch / sh) / t2)
-        };
-        Coefficients { a, b, c, d }
+        let (a, b) = coefficients_ab(theta);
+        Coefficients { a, b, c: coefficient_c(theta), d: coefficient_d(theta) }
+    }
+}
+
+/// (A, B) of [`Coefficients`].
+#[inline(always)]
+pub fn coefficients_ab(theta: f64) -> (f64, f64) {
+    let t2 = theta * theta;
+    if theta < SERIES_BELOW {
+        // Truncation below 1e-18 relative at the switch.
+        (1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)), 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)))
+    } else {
+        let (s, c) = theta.sin_cos();
+        // 1 − cos θ without cancellation from one sin_cos: sin²θ/(1 + cos θ) while
+        // cos θ > 0, else 1 − cos θ directly (errata N2: never 1 − cos θ near 0).
+        let one_minus_cos = if c > 0.0 { s * s / (1.0 + c) } else { 1.0 - c };
+        (s / theta, one_minus_cos / t2)
+    }
+}
+
+/// C = (θ − sin θ)/θ³ of [`Coefficients`].
+#[inline(always)]
+pub fn coefficient_c(theta: f64) -> f64 {
+    let t2 = theta * theta;
+    if theta < LONG_SERIES_BELOW { horner(&C1_SERIES, t2) } else { (theta - theta.sin()) / (t2 * theta) }
+}
+
+/// D = (1 − (θ/2)·cot(θ/2))/θ² of [`Coefficients`].
+#[inline(always)]
+pub fn coefficient_d(theta: f64) -> f64 {
+    let t2 = theta * theta;
+    if theta < LONG_SERIES_BELOW {
+        horner(&D_SERIES, t2)
+    } else {
+        let (sh, ch) = (0.5 * theta).sin_cos();
+        (1.0 - 0.5 * theta * ch / sh) / t2
     }
 }
 
 /// `e^[ω]×` by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`), exact at ω = 0.
-#[inline]
+#[inline(always)]
 pub fn exp(w: &Vec3) -> Mat3 {
-    let k = Coefficients::of(w.norm());
+    let (a, b) = coefficients_ab(w.norm());
     let m = hat(w);
-    Mat3::identity() + m * k.a + m * m * k.b
+    Mat3::identity() + m * a + m * m * b
 }
 
 /// The rotation vector ω of R with ‖ω‖ = θ ∈ [0, π] (tutorial eq. 9.19, made
 /// robust as errata N1: θ = atan2(½‖[R−Rᵀ]∇‖, ½(tr R − 1)), the axis from the
 /// symmetric part when cos θ < 0). At exactly θ = π the sign is arbitrary.
 /// MRPT `SO<3>::log` goes R → YPR → q and snaps to π within 2e-7.
+#[inline(always)]
 pub fn log(r: &Mat3) -> Vec3 {
     let v = vee_r_minus_rt(r);
     let s = 0.5 * v.norm();
@@ -159,9 +182,9 @@ pub fn log(r: &Mat3) -> Vec3 {
 /// `exp(ω + δ) ≈ exp(J_l δ)·exp(ω)`.
 #[inline]
 pub fn left_jacobian(w: &Vec3) -> Mat3 {
-    let k = Coefficients::of(w.norm());
+    let theta = w.norm();
     let m = hat(w);
-    Mat3::identity() + m * k.b + m * m * k.c
+    Mat3::identity() + m * coefficients_ab(theta).1 + m * m * coefficient_c(theta)
 }
 
 /// Right Jacobian `J_r(ω) = J_l(−ω)`: `exp(ω + δ) ≈ exp(ω)·exp(J_r δ)`.
@@ -174,9 +197,8 @@ pub fn right_jacobian(w: &Vec3) -> Mat3 {
 /// errata 9.27; robust cot form of N2/N5).
 #[inline]
 pub fn left_jacobian_inverse(w: &Vec3) -> Mat3 {
-    let k = Coefficients::of(w.norm());
     let m = hat(w);
-    Mat3::identity() - m * 0.5 + m * m * k.d
+    Mat3::identity() - m * 0.5 + m * m * coefficient_d(w.norm())
 }
 
 /// `J_r⁻¹(ω) = J_l⁻¹(−ω)`.
