@@ -675,6 +675,10 @@ rigid_status rigid_se3_jacob_ddinvp1invp2_de1e2(const struct rigid_pose3d *dinv,
                                                 double *out_df_de1,
                                                 double *out_df_de2);
 
+// `out` (6 row-major 4x4 matrices, 96 doubles) = the generators G_i = (e_i)^ of
+// se(3), i over (t, ω) (tutorial eq. 9.22). Statuses: OK, NULL_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_generators(double *out);
+
 // `out` (3x3) = [w]×, the skew matrix with [w]× v = w × v (tutorial eq. 9.7).
 // Statuses: OK, NULL_ARGUMENT, NON_FINITE.
 RIGID_MUST_USE rigid_status rigid_so3_hat(const double *w, double *out);
@@ -724,6 +728,10 @@ RIGID_MUST_USE rigid_status rigid_so3_jacob_dexpe_de(const double *w, double *ou
 // manifold. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 // INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_so3_jacob_dlogv_dv(const double *rot, double *out);
+
+// `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = [e_i]× of
+// so(3) (tutorial eq. 9.6). Statuses: OK, NULL_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_so3_generators(double *out);
 
 // A static, NUL-terminated English message for a status code; "unknown status"
 // for a code that is not a `rigid_status`. Never NULL; do not free.

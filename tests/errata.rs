@@ -290,7 +290,7 @@ fn erratum_10_11_t10_row_1_has_b_at_position_6() {
 #[test]
 fn erratum_10_11_t10b_no_constant_branch_near_zero() {
     // θ = 0.01 sits at the series switch (closed form); just below it the series.
-    for w in [0.01, 0.01 * (1.0 - 1e-12)] {
+    for w in [0.01 * (1.0 - 1e-12), 0.01, 0.01 * (1.0 + 1e-12)] {
         let j = so3::jacob_dlogv_dv(&so3::exp(&Vec3::new(w, 0.0, 0.0)));
         assert!(close(j[(0, 5)], 0.50000833343055662, 2e-15), "{}", j[(0, 5)]);
         assert!(close(j[(0, 0)], -0.0016667055561706433, 2e-15), "{}", j[(0, 0)]);

@@ -287,3 +287,17 @@ pub unsafe extern "C" fn rigid_se3_jacob_ddinvp1invp2_de1e2(
         Ok(())
     })
 }
+
+/// `out` (6 row-major 4x4 matrices, 96 doubles) = the generators G_i = (e_i)^ of
+/// se(3), i over (t, ω) (tutorial eq. 9.22). Statuses: OK, NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_se3_generators(out: *mut f64) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        for (i, g) in se3::generators().iter().enumerate() {
+            unsafe { super::guard::write_matrix(out.add(16 * i), g) };
+        }
+        Ok(())
+    })
+}

@@ -107,3 +107,17 @@ pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) 
 pub unsafe extern "C" fn rigid_so3_jacob_dlogv_dv(rot: *const f64, out: *mut f64) -> rigid_status {
     matrix_out(out, || Ok(so3::jacob_dlogv_dv(&unsafe { read_rotation(rot)? })))
 }
+
+/// `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = [e_i]× of
+/// so(3) (tutorial eq. 9.6). Statuses: OK, NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_generators(out: *mut f64) -> rigid_status {
+    super::guard::guard(|| {
+        super::guard::required(out)?;
+        for (i, g) in so3::generators().iter().enumerate() {
+            unsafe { super::guard::write_matrix(out.add(9 * i), g) };
+        }
+        Ok(())
+    })
+}
