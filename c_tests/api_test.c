@@ -370,7 +370,7 @@ static void test_lie(void) {
   CHECK(rigid_so3_left_jacobian_inverse(pi_rot, j) == RIGID_STATUS_OK);
   CHECK(rigid_so3_hat(w, j) == RIGID_STATUS_OK && j[1] == -w[2] && j[5] == -w[0]);
   CHECK(rigid_so3_vee(j, back) == RIGID_STATUS_OK && maxdiff(back, w, 3) == 0);
-  CHECK(rigid_so3_generators(j) == RIGID_STATUS_OK && j[7] == -1 && j[9 + 2] == 1 && j[18 + 3] == 1);
+  CHECK(rigid_so3_generators(j) == RIGID_STATUS_OK && j[5] == -1 && j[7] == 1 && j[9 + 2] == 1 && j[18 + 3] == 1);
   CHECK(rigid_se3_generators(j) == RIGID_STATUS_OK && j[3] == 1 && j[16 + 7] == 1 && j[48 + 9] == 1);
 
   CHECK(rigid_se3_exp(xi, &p) == RIGID_STATUS_OK && p.ypr_cached == 0);
