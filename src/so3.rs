@@ -6,7 +6,7 @@
 //! R = I + A·W + B·W², J_l = V = I + B·W + C·W², J_l⁻¹ = V⁻¹ = I − ½W + D·W².
 #![forbid(unsafe_code)]
 
-use crate::tolerance::{LOG_SERIES_BELOW, LONG_SERIES_BELOW, SERIES_BELOW};
+use crate::tolerance::{DLOGV_SERIES_BELOW, LOG_SERIES_BELOW, LONG_SERIES_BELOW, SERIES_BELOW};
 use crate::{Mat3, Vec3};
 
 /// 9x3 matrix (d vec(R)/dω, vec column-major).
@@ -80,6 +80,22 @@ const D_SERIES: [f64; 10] = [
 pub(crate) fn horner(coeffs: &[f64], x: f64) -> f64 {
     coeffs.iter().rev().fold(0.0, |acc, c| acc * x + c)
 }
+
+/// k_a(θ) = (θ cos θ − sin θ)/(4 sin³θ) of eq. 10.11 = Σ cₙ θ^(2n) (exact
+/// rational coefficients; radius π, truncation < 2e-18 relative at θ = 0.5).
+const KA_SERIES: [f64; 11] = [
+    -1.0 / 12.0,
+    -1.0 / 30.0,
+    -1.0 / 126.0,
+    -1.0 / 675.0,
+    -1.0 / 4158.0,
+    -691.0 / 19348875.0,
+    -1.0 / 200475.0,
+    -7234.0 / 10854718875.0,
+    -43867.0 / 509533274250.0,
+    -174611.0 / 16119257529375.0,
+    -77683.0 / 58215830911875.0,
+];
 
 /// The coefficient functions of θ (errata N2):
 /// A = sin θ/θ, B = (1 − cos θ)/θ² = 2 sin²(θ/2)/θ², C = (θ − sin θ)/θ³,
@@ -224,24 +240,28 @@ pub fn jacob_dexp_dw(w: &Vec3) -> Mat9x3 {
 /// Tutorial eq. 10.11 as corrected (row 1 = (a1 0 0 | 0 a1 b | 0 −b a1)): the
 /// 3x9 formal derivative of ω = θ/(2 sin θ)·[R−Rᵀ]∇ with respect to vec(R)
 /// (column-major) (MRPT `SO<3>::jacob_dlogv_dv`). θ = atan2 as in [`log`];
-/// below [`SERIES_BELOW`] the series of errata N5. Near θ = π it grows as
+/// the series of errata N5 (extended) below [`DLOGV_SERIES_BELOW`]. Near θ = π it grows as
 /// 1/(π−θ)² and is infinite at π; use [`left_jacobian_inverse`] on the manifold.
 pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
     let v = vee_r_minus_rt(r);
     let s = 0.5 * v.norm();
     let c = 0.5 * (r.trace() - 1.0);
     let theta = s.atan2(c);
-    let (ka, b) = if theta < SERIES_BELOW {
-        let t2 = theta * theta;
-        (
-            -(1.0 / 12.0 + t2 / 30.0 + t2 * t2 / 126.0 + t2 * t2 * t2 / 675.0),
-            0.5 + t2 / 12.0 + 7.0 * t2 * t2 / 720.0 + 31.0 * t2 * t2 * t2 / 30240.0,
-        )
+    let t2 = theta * theta;
+    let ka = if theta < DLOGV_SERIES_BELOW {
+        horner(&KA_SERIES, t2)
     } else {
         // s = 0 here means θ = π exactly, where the formal derivative is infinite
         // (sin π rounds to 1.2e-16, which would give a finite but meaningless 1e16).
         let st = if s == 0.0 { 0.0 } else { theta.sin() };
-        ((theta * c - st) / (4.0 * st * st * st), theta / (2.0 * st))
+        (theta * c - st) / (4.0 * st * st * st)
+    };
+    let b = if theta < SERIES_BELOW {
+        0.5 + t2 / 12.0 + 7.0 * t2 * t2 / 720.0 + 31.0 * t2 * t2 * t2 / 30240.0
+    } else if s == 0.0 {
+        f64::INFINITY
+    } else {
+        theta / (2.0 * theta.sin())
     };
     let a = v * ka;
     let mut j = Mat3x9::zeros();

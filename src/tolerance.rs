@@ -32,3 +32,8 @@ pub const LOG_SERIES_BELOW: f64 = 1e-4;
 /// relative at θ = 1). Their closed forms cancel as eps/θ², eps/θ² and eps/θ⁴:
 /// at θ = 1e-2 that put 1.4e-14 into the SE(3) J_l and 2e-15 into D(0.5).
 pub const LONG_SERIES_BELOW: f64 = 1.0;
+
+/// Below this θ the a-coefficient of eq. 10.11, (θ cos θ − sin θ)/(4 sin³θ),
+/// uses its 11-term series: the closed form cancels as 3·eps/θ² relative
+/// (7e-12 at θ = 1e-2, errata T10b), the series truncates below 2e-18 here.
+pub const DLOGV_SERIES_BELOW: f64 = 0.5;
