@@ -65,6 +65,28 @@ pub unsafe extern "C" fn rigid_pinhole_project(
     })
 }
 
+type ProjectFn = fn(&Pinhole, &crate::Pose3D, &crate::Vec3) -> Option<Projection>;
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn project_with_pose(
+    camera: *const rigid_pinhole,
+    a: *const rigid_pose3d,
+    p: *const rigid_point3d,
+    out_pixel: *mut f64,
+    out_d_point: *mut f64,
+    out_d_se3: *mut f64,
+    out_d_intrinsics: *mut f64,
+    project: ProjectFn,
+) -> rigid_status {
+    guard(|| {
+        required(out_pixel)?;
+        let (cam, a, p) = unsafe { (camera_in(camera)?, read_pose3d(a)?, read_point(p)?) };
+        let r = project(&cam, &a, &p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
+        unsafe { write_projection(&r, out_pixel, out_d_point, out_d_se3, out_d_intrinsics) };
+        Ok(())
+    })
+}
+
 /// `out_pixel` (2) = h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera pose; optional
 /// row-major Jacobians w.r.t. p (2x3, eq. A.6), ε = (t, ω) (2x6, eq. A.8) and the
 /// intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
@@ -80,13 +102,9 @@ pub unsafe extern "C" fn rigid_pinhole_project_composed(
     out_d_se3: *mut f64,
     out_d_intrinsics: *mut f64,
 ) -> rigid_status {
-    guard(|| {
-        required(out_pixel)?;
-        let (cam, a, p) = unsafe { (camera_in(camera)?, read_pose3d(a)?, read_point(p)?) };
-        let r = cam.project_composed(&a, &p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
-        unsafe { write_projection(&r, out_pixel, out_d_point, out_d_se3, out_d_intrinsics) };
-        Ok(())
-    })
+    unsafe {
+        project_with_pose(camera, a, p, out_pixel, out_d_point, out_d_se3, out_d_intrinsics, Pinhole::project_composed)
+    }
 }
 
 /// `out_pixel` (2) = h(p ⊖ (e^ε ⊕ A)) at ε = 0, A the camera pose in the world;
@@ -103,11 +121,7 @@ pub unsafe extern "C" fn rigid_pinhole_project_inverse_composed(
     out_d_se3: *mut f64,
     out_d_intrinsics: *mut f64,
 ) -> rigid_status {
-    guard(|| {
-        required(out_pixel)?;
-        let (cam, a, p) = unsafe { (camera_in(camera)?, read_pose3d(a)?, read_point(p)?) };
-        let r = cam.project_inverse_composed(&a, &p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
-        unsafe { write_projection(&r, out_pixel, out_d_point, out_d_se3, out_d_intrinsics) };
-        Ok(())
-    })
+    unsafe {
+        project_with_pose(camera, a, p, out_pixel, out_d_point, out_d_se3, out_d_intrinsics, Pinhole::project_inverse_composed)
+    }
 }
