@@ -19,6 +19,11 @@ using namespace cmp;
 constexpr int RING = 256, ITERS = 2000000, ROUNDS = 7;
 static volatile double sink;
 
+// Every rigid call must succeed; the branch is predictable and costs nothing measurable.
+static inline void chk(rigid_status s) {
+  if (s != RIGID_STATUS_OK) std::abort();
+}
+
 static double time_ns(const std::function<double(int)>& f) {
   double best = 1e300;
   for (int r = 0; r < ROUNDS; r++) {
@@ -72,13 +77,13 @@ int main() {
   };
 
   add("CPose3D a+b / rigid_pose3d_compose_from", [&](int i) { CPose3D c = mp[i] + mp[n(i)]; return c.x(); },
-      [&](int i) { rigid_pose3d c; (void)rigid_pose3d_compose_from(&rp[i], &rp[n(i)], &c); return c.x; });
+      [&](int i) { rigid_pose3d c; chk(rigid_pose3d_compose_from(&rp[i], &rp[n(i)], &c)); return c.x; });
   add("CPose3D a-b / rigid_pose3d_inverse_compose_from", [&](int i) { CPose3D c = mp[i] - mp[n(i)]; return c.x(); },
-      [&](int i) { rigid_pose3d c; (void)rigid_pose3d_inverse_compose_from(&rp[i], &rp[n(i)], &c); return c.x; });
+      [&](int i) { rigid_pose3d c; chk(rigid_pose3d_inverse_compose_from(&rp[i], &rp[n(i)], &c)); return c.x; });
   add("CPose3D::inverse / rigid_pose3d_inverse", [&](int i) { CPose3D c = mp[i]; c.inverse(); return c.x(); },
-      [&](int i) { rigid_pose3d c; (void)rigid_pose3d_inverse(&rp[i], &c); return c.x; });
+      [&](int i) { rigid_pose3d c; chk(rigid_pose3d_inverse(&rp[i], &c)); return c.x; });
   add("CPose3D::composePoint", [&](int i) { double x, y, z; mp[i].composePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z); return x; },
-      [&](int i) { rigid_point3d g; (void)rigid_pose3d_compose_point(&rp[i], &pts[i], &g, nullptr, nullptr, nullptr, 0); return g.x; });
+      [&](int i) { rigid_point3d g; chk(rigid_pose3d_compose_point(&rp[i], &pts[i], &g, nullptr, nullptr, nullptr, 0)); return g.x; });
   add("CPose3D::composePoint + 3 Jacobians",
       [&](int i) {
         double x, y, z;
@@ -90,44 +95,44 @@ int main() {
       [&](int i) {
         rigid_point3d g;
         double a[9], b[18], c[18];
-        (void)rigid_pose3d_compose_point(&rp[i], &pts[i], &g, a, b, c, 0);
+        chk(rigid_pose3d_compose_point(&rp[i], &pts[i], &g, a, b, c, 0));
         return g.x + b[3];
       });
   add("CPose3D::inverseComposePoint", [&](int i) { double x, y, z; mp[i].inverseComposePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z); return x; },
-      [&](int i) { rigid_point3d g; (void)rigid_pose3d_inverse_compose_point(&rp[i], &pts[i], &g, nullptr, nullptr, nullptr); return g.x; });
+      [&](int i) { rigid_point3d g; chk(rigid_pose3d_inverse_compose_point(&rp[i], &pts[i], &g, nullptr, nullptr, nullptr)); return g.x; });
   add("CPose3DQuat a+b", [&](int i) { CPose3DQuat c = mq[i] + mq[n(i)]; return c.x(); },
-      [&](int i) { rigid_pose3d_quat c; (void)rigid_pose3d_quat_compose_from(&rq[i], &rq[n(i)], &c); return c.x; });
+      [&](int i) { rigid_pose3d_quat c; chk(rigid_pose3d_quat_compose_from(&rq[i], &rq[n(i)], &c)); return c.x; });
   add("CPose3DQuat::composePoint", [&](int i) { double x, y, z; mq[i].composePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z); return x; },
-      [&](int i) { rigid_point3d g; (void)rigid_pose3d_quat_compose_point(&rq[i], &pts[i], &g, nullptr, nullptr); return g.x; });
+      [&](int i) { rigid_point3d g; chk(rigid_pose3d_quat_compose_point(&rq[i], &pts[i], &g, nullptr, nullptr)); return g.x; });
   add("CPose3DQuat::inverseComposePoint", [&](int i) { double x, y, z; mq[i].inverseComposePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z); return x; },
-      [&](int i) { rigid_point3d g; (void)rigid_pose3d_quat_inverse_compose_point(&rq[i], &pts[i], &g, nullptr, nullptr); return g.x; });
+      [&](int i) { rigid_point3d g; chk(rigid_pose3d_quat_inverse_compose_point(&rq[i], &pts[i], &g, nullptr, nullptr)); return g.x; });
   add("CPose3DQuat(CPose3D) / rigid_pose3d_quat_from_pose3d", [&](int i) { CPose3DQuat q(mp[i]); return q.x(); },
-      [&](int i) { rigid_pose3d_quat q; (void)rigid_pose3d_quat_from_pose3d(&rp[i], &q); return q.qr; });
+      [&](int i) { rigid_pose3d_quat q; chk(rigid_pose3d_quat_from_pose3d(&rp[i], &q)); return q.qr; });
   add("CPose3D(CPose3DQuat) / rigid_pose3d_from_pose3d_quat", [&](int i) { CPose3D p(mq[i]); return p.x(); },
-      [&](int i) { rigid_pose3d p; (void)rigid_pose3d_from_pose3d_quat(&rq[i], &p); return p.rot[0]; });
+      [&](int i) { rigid_pose3d p; chk(rigid_pose3d_from_pose3d_quat(&rq[i], &p)); return p.rot[0]; });
   add("setFromValues / rigid_pose3d_from_xyz_yaw_pitch_roll",
       [&](int i) { CPose3D p; p.setFromValues(pts[i].x, pts[i].y, pts[i].z, xi[i][3], xi[i][4], xi[i][5]); return p.x(); },
-      [&](int i) { rigid_pose3d p; (void)rigid_pose3d_from_xyz_yaw_pitch_roll(pts[i].x, pts[i].y, pts[i].z, xi[i][3], xi[i][4], xi[i][5], &p); return p.rot[0]; });
+      [&](int i) { rigid_pose3d p; chk(rigid_pose3d_from_xyz_yaw_pitch_roll(pts[i].x, pts[i].y, pts[i].z, xi[i][3], xi[i][4], xi[i][5], &p)); return p.rot[0]; });
   add("getYawPitchRoll (from R) / rigid_pose3d_get_yaw_pitch_roll",
       [&](int i) { double y, p, r; mp[i].getYawPitchRoll(y, p, r); return y; },
-      [&](int i) { double y, p, r; (void)rigid_pose3d_get_yaw_pitch_roll(&rpm[i], &y, &p, &r); return y; });
+      [&](int i) { double y, p, r; chk(rigid_pose3d_get_yaw_pitch_roll(&rpm[i], &y, &p, &r)); return y; });
   add("Lie::SO<3>::exp / rigid_so3_exp",
       [&](int i) { mrpt::math::CVectorFixedDouble<3> w; w[0] = xi[i][3]; w[1] = xi[i][4]; w[2] = xi[i][5]; return SO3::exp(w)(0, 0); },
-      [&](int i) { double r[9]; (void)rigid_so3_exp(&xi[i][3], r); return r[0]; });
+      [&](int i) { double r[9]; chk(rigid_so3_exp(&xi[i][3], r)); return r[0]; });
   add("Lie::SO<3>::log / rigid_so3_log", [&](int i) { return SO3::log(mp[i].getRotationMatrix())[0]; },
-      [&](int i) { double w[3]; (void)rigid_so3_log(rp[i].rot, w); return w[0]; });
+      [&](int i) { double w[3]; chk(rigid_so3_log(rp[i].rot, w)); return w[0]; });
   add("Lie::SE<3>::exp / rigid_se3_pseudo_exp", [&](int i) { return SE3::exp(mxi[i]).x(); },
-      [&](int i) { rigid_pose3d p; (void)rigid_se3_pseudo_exp(xi[i].data(), &p); return p.x; });
+      [&](int i) { rigid_pose3d p; chk(rigid_se3_pseudo_exp(xi[i].data(), &p)); return p.x; });
   add("Lie::SE<3>::exp / rigid_se3_exp (true exp)", [&](int i) { return SE3::exp(mxi[i]).x(); },
-      [&](int i) { rigid_pose3d p; (void)rigid_se3_exp(xi[i].data(), &p); return p.x; });
+      [&](int i) { rigid_pose3d p; chk(rigid_se3_exp(xi[i].data(), &p)); return p.x; });
   add("Lie::SE<3>::log / rigid_se3_pseudo_log", [&](int i) { return SE3::log(mp[i])[3]; },
-      [&](int i) { double v[6]; (void)rigid_se3_pseudo_log(&rp[i], v); return v[3]; });
+      [&](int i) { double v[6]; chk(rigid_se3_pseudo_log(&rp[i], v)); return v[3]; });
   add("Lie::SE<3>::log / rigid_se3_log (true log)", [&](int i) { return SE3::log(mp[i])[3]; },
-      [&](int i) { double v[6]; (void)rigid_se3_log(&rp[i], v); return v[3]; });
+      [&](int i) { double v[6]; chk(rigid_se3_log(&rp[i], v)); return v[3]; });
   add("Lie::SE<3>::jacob_dexpeD_de", [&](int i) { return SE3::jacob_dexpeD_de(mp[i])(0, 4); },
-      [&](int i) { double j[72]; (void)rigid_se3_jacob_dexped_de(&rp[i], j); return j[4]; });
+      [&](int i) { double j[72]; chk(rigid_se3_jacob_dexped_de(&rp[i], j)); return j[4]; });
   add("Lie::SE<3>::jacob_dAB_dA", [&](int i) { return SE3::jacob_dAB_dA(mp[i], mp[n(i)])(0, 0); },
-      [&](int i) { double j[144]; (void)rigid_se3_jacob_dab_da(&rp[i], &rp[n(i)], j); return j[0]; });
+      [&](int i) { double j[144]; chk(rigid_se3_jacob_dab_da(&rp[i], &rp[n(i)], j)); return j[0]; });
 
   std::printf("%-62s | %9s | %9s | %6s\n", "operation", "MRPT ns", "rigid ns", "ratio");
   for (auto& r : rows) std::printf("%-62s | %9.2f | %9.2f | %6.3f\n", r.op.c_str(), r.mrpt, r.rigid, r.rigid / r.mrpt);
