@@ -70,21 +70,6 @@ typedef int32_t rigid_status;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-// Pinhole intrinsics in pixels: u = fx·x/z + cx, v = fy·y/z + cy.
-typedef struct rigid_pinhole {
-  double fx;
-  double fy;
-  double cx;
-  double cy;
-} rigid_pinhole;
-
-// A 3D point or vector (MRPT `TPoint3D`).
-typedef struct rigid_point3d {
-  double x;
-  double y;
-  double z;
-} rigid_point3d;
-
 // A 3D pose `[R | t]` (MRPT `CPose3D`). `x, y, z` and the row-major rotation
 // `rot` are the pose. `yaw, pitch, roll` and `ypr_cached` are internal: the
 // angles the pose was built from, read back exactly when `ypr_cached` is 1
@@ -105,6 +90,24 @@ typedef struct rigid_pose3d {
   uint32_t reserved;
 } rigid_pose3d;
 
+// A read-only strided view of N points (see the module doc).
+typedef struct rigid_points {
+  const double *x;
+  const double *y;
+  const double *z;
+  // Distance in doubles between consecutive points.
+  size_t stride;
+} rigid_points;
+
+// A writable strided view of N points.
+typedef struct rigid_points_mut {
+  double *x;
+  double *y;
+  double *z;
+  // Distance in doubles between consecutive points.
+  size_t stride;
+} rigid_points_mut;
+
 // A 3D pose as translation and quaternion `[x y z qr qx qy qz]` (MRPT
 // `CPose3DQuat`). rigid's constructors store a unit quaternion.
 typedef struct rigid_pose3d_quat {
@@ -116,6 +119,21 @@ typedef struct rigid_pose3d_quat {
   double qy;
   double qz;
 } rigid_pose3d_quat;
+
+// Pinhole intrinsics in pixels: u = fx·x/z + cx, v = fy·y/z + cy.
+typedef struct rigid_pinhole {
+  double fx;
+  double fy;
+  double cx;
+  double cy;
+} rigid_pinhole;
+
+// A 3D point or vector (MRPT `TPoint3D`).
+typedef struct rigid_point3d {
+  double x;
+  double y;
+  double z;
+} rigid_point3d;
 
 // A quaternion `qr + qx i + qy j + qz k`, scalar first (MRPT `CQuaternionDouble`).
 // Functions that use it as a rotation take the rotation of `q/‖q‖`.
@@ -131,6 +149,94 @@ typedef struct rigid_quaternion {
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+// `out[k] = p ⊕ in[k]` for k < n (MRPT `composePoint` in a loop). Optional
+// contiguous per-point Jacobians: `out_df_dpoint` n×(3x3) and `out_df_dpose`
+// n×(3x6), row-major, as `rigid_pose3d_compose_point` (df_dpoint is R for every
+// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), INVALID_ARGUMENT
+// (strides, overlap, `ypr_cached`).
+RIGID_MUST_USE
+rigid_status rigid_pose3d_compose_points(const struct rigid_pose3d *p,
+                                         size_t n,
+                                         const struct rigid_points *input,
+                                         const struct rigid_points_mut *output,
+                                         double *out_df_dpoint,
+                                         double *out_df_dpose);
+
+// `out[k] = in[k] ⊖ p` for k < n (MRPT `inverseComposePoint` in a loop), with
+// optional n×(3x3) and n×(3x6) Jacobians as `rigid_pose3d_inverse_compose_point`.
+// Statuses: as `rigid_pose3d_compose_points`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_inverse_compose_points(const struct rigid_pose3d *p,
+                                                 size_t n,
+                                                 const struct rigid_points *input,
+                                                 const struct rigid_points_mut *output,
+                                                 double *out_df_dpoint,
+                                                 double *out_df_dpose);
+
+// `out[k] = p ⊕ in[k]` for the quaternion pose, k < n (MRPT
+// `CPose3DQuat::composePoint` in a loop), optional n×(3x3) and n×(3x7)
+// Jacobians. Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), ZERO_QUATERNION,
+// INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_compose_points(const struct rigid_pose3d_quat *p,
+                                              size_t n,
+                                              const struct rigid_points *input,
+                                              const struct rigid_points_mut *output,
+                                              double *out_df_dpoint,
+                                              double *out_df_dpose);
+
+// `out[k] = in[k] ⊖ p` for the quaternion pose, k < n. Statuses: as
+// `rigid_pose3d_quat_compose_points`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_inverse_compose_points(const struct rigid_pose3d_quat *p,
+                                                      size_t n,
+                                                      const struct rigid_points *input,
+                                                      const struct rigid_points_mut *output,
+                                                      double *out_df_dpoint,
+                                                      double *out_df_dpose);
+
+// `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
+// per element). `out` may be exactly `a` or `b` (in place); any other overlap is
+// INVALID_ARGUMENT. On a bad pose (NON_FINITE, INVALID_ARGUMENT) nothing is
+// written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_compose_from_n(const struct rigid_pose3d *a,
+                                         const struct rigid_pose3d *b,
+                                         struct rigid_pose3d *out,
+                                         size_t n);
+
+// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
+// (`rigid_pose3d_quat_compose_from` per element). Aliasing and statuses as
+// `rigid_pose3d_compose_from_n`, plus ZERO_QUATERNION.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_compose_from_n(const struct rigid_pose3d_quat *a,
+                                              const struct rigid_pose3d_quat *b,
+                                              struct rigid_pose3d_quat *out,
+                                              size_t n);
+
+// `out[k] = e^ξₖ` for k < n, ξ an n×6 array (`rigid_se3_exp` per element; the
+// true exponential). `xi` and `out` must not overlap. On a non-finite ξ nothing
+// is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_exp_n(const double *xi, struct rigid_pose3d *out, size_t n);
+
+// `out[6k..6k+6] = log(p[k])` for k < n (`rigid_se3_log` per element; the true
+// logarithm). `p` and `out` must not overlap. Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_se3_log_n(const struct rigid_pose3d *p, double *out, size_t n);
+
+// Pinhole projections of n camera-frame points: `out_pixels` n×2, optional
+// `out_d_point` n×(2x3) (`rigid_pinhole_project` per point). A point with z ≤ 0
+// gets NaN pixels (and NaN Jacobian) and is counted in `*out_n_behind` (may be
+// NULL); the call still returns OK. Statuses: OK, NULL_ARGUMENT, NON_FINITE
+// (camera), INVALID_ARGUMENT (strides, overlap).
+RIGID_MUST_USE
+rigid_status rigid_pinhole_project_n(const struct rigid_pinhole *camera,
+                                     size_t n,
+                                     const struct rigid_points *input,
+                                     double *out_pixels,
+                                     double *out_d_point,
+                                     size_t *out_n_behind);
 
 // `out_pixel` (2) = h(p) (tutorial eq. A.2) of a point in the camera frame;
 // optional row-major Jacobians ∂h/∂p (2x3, eq. A.3) and ∂h/∂(fx, fy, cx, cy)

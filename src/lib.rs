@@ -14,6 +14,7 @@ pub mod so3;
 pub mod tolerance;
 pub mod ypr;
 
+pub mod batch;
 pub mod camera;
 pub mod jacobians;
 pub mod manifold;

@@ -3,6 +3,7 @@
 //! arguments, calls the safe core, and writes its outputs only on success.
 #![allow(non_camel_case_types, clippy::missing_safety_doc)]
 
+pub mod batch;
 pub mod camera;
 mod guard;
 pub mod manifold;

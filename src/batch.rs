@@ -1,0 +1,113 @@
+//! Batch operations over many points or poses: the single-call core functions
+//! applied in a loop, so every result is bit-for-bit the single call's (no
+//! reassociation: Rust does not contract or reorder floating point).
+//! Allocation-free; the caller owns every buffer.
+#![forbid(unsafe_code)]
+
+use crate::{Mat3, Mat3x6, Mat3x7, Pose3D, Pose3DQuat, Vec3};
+
+/// A point source: `get(i)` is the i-th point.
+pub trait PointSource {
+    fn len(&self) -> usize;
+    fn get(&self, i: usize) -> Vec3;
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// A point sink: `set(i, p)` writes the i-th point.
+pub trait PointSink {
+    fn set(&mut self, i: usize, p: &Vec3);
+}
+
+/// Points stored with a stride (in doubles) in three coordinate slices, covering
+/// AoS (`x = &a[0..]`, `y = &a[1..]`, `z = &a[2..]`, stride 3 or 4) and SoA (stride 1).
+pub struct Strided<'a> {
+    pub x: &'a [f64],
+    pub y: &'a [f64],
+    pub z: &'a [f64],
+    pub stride: usize,
+    pub n: usize,
+}
+
+impl PointSource for Strided<'_> {
+    fn len(&self) -> usize {
+        self.n
+    }
+    #[inline(always)]
+    fn get(&self, i: usize) -> Vec3 {
+        let k = i * self.stride;
+        Vec3::new(self.x[k], self.y[k], self.z[k])
+    }
+}
+
+/// `out[i] = pose ⊕ points[i]` with optional per-point Jacobians (as
+/// [`Pose3D::compose_point`]); `jac(i, df_dpoint, df_dpose)` receives them.
+#[inline(always)]
+pub fn pose3d_compose_points(
+    pose: &Pose3D,
+    points: &impl PointSource,
+    out: &mut impl PointSink,
+    mut jac: Option<&mut dyn FnMut(usize, &Mat3, &Mat3x6)>,
+) {
+    let (mut jp, mut jx) = (Mat3::zeros(), Mat3x6::zeros());
+    for i in 0..points.len() {
+        let l = points.get(i);
+        if let Some(f) = jac.as_mut() {
+            let g = pose.compose_point(&l, Some(&mut jp), Some(&mut jx), None, false);
+            f(i, &jp, &jx);
+            out.set(i, &g);
+        } else {
+            out.set(i, &pose.compose_point(&l, None, None, None, false));
+        }
+    }
+}
+
+/// `out[i] = points[i] ⊖ pose` with optional per-point Jacobians (as
+/// [`Pose3D::inverse_compose_point`]).
+#[inline(always)]
+pub fn pose3d_inverse_compose_points(
+    pose: &Pose3D,
+    points: &impl PointSource,
+    out: &mut impl PointSink,
+    mut jac: Option<&mut dyn FnMut(usize, &Mat3, &Mat3x6)>,
+) {
+    let (mut jp, mut jx) = (Mat3::zeros(), Mat3x6::zeros());
+    for i in 0..points.len() {
+        let g = points.get(i);
+        if let Some(f) = jac.as_mut() {
+            let l = pose.inverse_compose_point(&g, Some(&mut jp), Some(&mut jx), None);
+            f(i, &jp, &jx);
+            out.set(i, &l);
+        } else {
+            out.set(i, &pose.inverse_compose_point(&g, None, None, None));
+        }
+    }
+}
+
+/// `out[i] = pose ⊕ points[i]` for the quaternion pose (as
+/// [`Pose3DQuat::compose_point`]); `None` for a zero quaternion.
+#[inline(always)]
+pub fn pose3d_quat_compose_points(
+    pose: &Pose3DQuat,
+    points: &impl PointSource,
+    out: &mut impl PointSink,
+    inverse: bool,
+    mut jac: Option<&mut dyn FnMut(usize, &Mat3, &Mat3x7)>,
+) -> Option<()> {
+    let (mut jp, mut jx) = (Mat3::zeros(), Mat3x7::zeros());
+    for i in 0..points.len() {
+        let p = points.get(i);
+        let want = jac.is_some();
+        let r = if inverse {
+            pose.inverse_compose_point(&p, want.then_some(&mut jp), want.then_some(&mut jx))?
+        } else {
+            pose.compose_point(&p, want.then_some(&mut jp), want.then_some(&mut jx))?
+        };
+        if let Some(f) = jac.as_mut() {
+            f(i, &jp, &jx);
+        }
+        out.set(i, &r);
+    }
+    Some(())
+}

@@ -1,0 +1,239 @@
+//! Batch exports against N single calls, bit for bit: AoS (stride 3), padded
+//! (stride 4), SoA (stride 1), in place, unaligned buffers, N = 1 and N = 0,
+//! plus bad strides and overlapping outputs.
+
+mod common;
+use common::*;
+use rigid::ffi::batch::*;
+use rigid::ffi::camera::{rigid_pinhole, rigid_pinhole_project};
+use rigid::ffi::pose3d::*;
+use rigid::ffi::pose3d_quat::*;
+use rigid::ffi::se3::{rigid_se3_exp, rigid_se3_log};
+use rigid::ffi::status::rigid_status::{self, *};
+use rigid::ffi::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
+
+fn pose(rng: &mut Rng) -> rigid_pose3d {
+    rigid_pose3d::from_core(&rng.pose())
+}
+
+/// n points as AoS with `stride` doubles per point, starting `offset` bytes
+/// into a byte buffer (offset 1 makes every double unaligned).
+struct Buf {
+    bytes: Vec<u8>,
+    offset: usize,
+    stride: usize,
+}
+
+impl Buf {
+    fn new(n: usize, stride: usize, offset: usize) -> Self {
+        Buf { bytes: vec![0u8; 8 * stride * n.max(1) + 16], offset, stride }
+    }
+    fn ptr(&mut self, coord: usize) -> *mut f64 {
+        unsafe { self.bytes.as_mut_ptr().add(self.offset + 8 * coord).cast::<f64>() }
+    }
+    fn set(&mut self, k: usize, p: [f64; 3]) {
+        for c in 0..3 {
+            unsafe { self.ptr(c).add(k * self.stride).write_unaligned(p[c]) };
+        }
+    }
+    fn get(&mut self, k: usize) -> [f64; 3] {
+        std::array::from_fn(|c| unsafe { self.ptr(c).add(k * self.stride).read_unaligned() })
+    }
+    fn view(&mut self) -> rigid_points {
+        rigid_points { x: self.ptr(0), y: self.ptr(1), z: self.ptr(2), stride: self.stride }
+    }
+    fn view_mut(&mut self) -> rigid_points_mut {
+        rigid_points_mut { x: self.ptr(0), y: self.ptr(1), z: self.ptr(2), stride: self.stride }
+    }
+}
+
+fn single(p: &rigid_pose3d, l: [f64; 3], inverse: bool) -> ([f64; 3], [f64; 9], [f64; 18]) {
+    let (mut g, mut a, mut b) = (rigid_point3d::default(), [0.0; 9], [0.0; 18]);
+    let l = rigid_point3d { x: l[0], y: l[1], z: l[2] };
+    let s = unsafe {
+        if inverse {
+            rigid_pose3d_inverse_compose_point(p, &l, &mut g, a.as_mut_ptr(), b.as_mut_ptr(), std::ptr::null_mut())
+        } else {
+            rigid_pose3d_compose_point(p, &l, &mut g, a.as_mut_ptr(), b.as_mut_ptr(), std::ptr::null_mut(), 0)
+        }
+    };
+    assert_eq!(s, RIGID_STATUS_OK);
+    ([g.x, g.y, g.z], a, b)
+}
+
+#[test]
+fn pose3d_points_equal_single_calls_bit_for_bit() {
+    let mut rng = Rng::new(600);
+    for &(n, stride, offset) in &[(1usize, 3usize, 0usize), (257, 3, 0), (300, 4, 0), (301, 3, 1), (64, 4, 3)] {
+        for inverse in [false, true] {
+            let p = pose(&mut rng);
+            let mut input = Buf::new(n, stride, offset);
+            for k in 0..n {
+                let v = rng.vec3(10.0);
+                input.set(k, [v.x, v.y, v.z]);
+            }
+            let mut out = Buf::new(n, stride, offset);
+            let (mut ja, mut jb) = (vec![0.0; 9 * n], vec![0.0; 18 * n]);
+            let f = if inverse { rigid_pose3d_inverse_compose_points } else { rigid_pose3d_compose_points };
+            let s = unsafe { f(&p, n, &input.view(), &out.view_mut(), ja.as_mut_ptr(), jb.as_mut_ptr()) };
+            assert_eq!(s, RIGID_STATUS_OK);
+            for k in 0..n {
+                let (g, a, b) = single(&p, input.get(k), inverse);
+                assert_eq!(out.get(k).map(f64::to_bits), g.map(f64::to_bits), "n={n} stride={stride} k={k}");
+                assert_eq!(ja[9 * k..9 * k + 9], a);
+                assert_eq!(jb[18 * k..18 * k + 18], b);
+            }
+            // In place, without Jacobians.
+            let mut io = Buf::new(n, stride, offset);
+            for k in 0..n {
+                let v = input.get(k);
+                io.set(k, v);
+            }
+            let view = io.view();
+            let view_mut = io.view_mut();
+            let s = unsafe { f(&p, n, &view, &view_mut, std::ptr::null_mut(), std::ptr::null_mut()) };
+            assert_eq!(s, RIGID_STATUS_OK);
+            for k in 0..n {
+                assert_eq!(io.get(k), out.get(k));
+            }
+        }
+    }
+}
+
+#[test]
+fn soa_views_and_quaternion_poses() {
+    let mut rng = Rng::new(601);
+    let n = 500;
+    let (xs, ys, zs): (Vec<f64>, Vec<f64>, Vec<f64>) =
+        (0..n).map(|_| { let v = rng.vec3(10.0); (v.x, (v.y, v.z)) }).map(|(a, (b, c))| (a, b, c)).fold(
+            (vec![], vec![], vec![]),
+            |(mut a, mut b, mut c), (x, y, z)| { a.push(x); b.push(y); c.push(z); (a, b, c) },
+        );
+    let input = rigid_points { x: xs.as_ptr(), y: ys.as_ptr(), z: zs.as_ptr(), stride: 1 };
+    let (mut ox, mut oy, mut oz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let out = rigid_points_mut { x: ox.as_mut_ptr(), y: oy.as_mut_ptr(), z: oz.as_mut_ptr(), stride: 1 };
+    let q = rigid_pose3d_quat::from_core(&rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() });
+    for inverse in [false, true] {
+        let mut jb = vec![0.0; 21 * n];
+        let f = if inverse { rigid_pose3d_quat_inverse_compose_points } else { rigid_pose3d_quat_compose_points };
+        assert_eq!(unsafe { f(&q, n, &input, &out, std::ptr::null_mut(), jb.as_mut_ptr()) }, RIGID_STATUS_OK);
+        for k in 0..n {
+            let l = rigid_point3d { x: xs[k], y: ys[k], z: zs[k] };
+            let (mut g, mut b) = (rigid_point3d::default(), [0.0; 21]);
+            let s = unsafe {
+                if inverse {
+                    rigid_pose3d_quat_inverse_compose_point(&q, &l, &mut g, std::ptr::null_mut(), b.as_mut_ptr())
+                } else {
+                    rigid_pose3d_quat_compose_point(&q, &l, &mut g, std::ptr::null_mut(), b.as_mut_ptr())
+                }
+            };
+            assert_eq!(s, RIGID_STATUS_OK);
+            assert_eq!([ox[k], oy[k], oz[k]].map(f64::to_bits), [g.x, g.y, g.z].map(f64::to_bits));
+            assert_eq!(jb[21 * k..21 * k + 21], b);
+        }
+    }
+}
+
+#[test]
+fn bad_strides_overlap_and_empty_batches() {
+    let mut rng = Rng::new(602);
+    let p = pose(&mut rng);
+    let mut a = vec![1.0; 40];
+    let mut b = vec![0.0; 40];
+    let bp = b.as_mut_ptr();
+    let view = |v: &mut Vec<f64>, s: usize| rigid_points { x: v.as_ptr(), y: unsafe { v.as_ptr().add(1) }, z: unsafe { v.as_ptr().add(2) }, stride: s };
+    let view_mut = |p: *mut f64, s: usize| rigid_points_mut { x: p, y: unsafe { p.add(1) }, z: unsafe { p.add(2) }, stride: s };
+    let null = std::ptr::null_mut();
+    let call = |i: &rigid_points, o: &rigid_points_mut, n: usize, j: *mut f64| -> rigid_status {
+        unsafe { rigid_pose3d_compose_points(&p, n, i, o, j, null) }
+    };
+    // N = 0: OK, nothing touched, NULL views allowed.
+    assert_eq!(unsafe { rigid_pose3d_compose_points(&p, 0, std::ptr::null(), std::ptr::null(), null, null) }, RIGID_STATUS_OK);
+    // Stride 0, or outputs that share elements (stride 2 interleaves x with z).
+    assert_eq!(call(&view(&mut a, 0), &view_mut(bp, 3), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
+    assert_eq!(call(&view(&mut a, 3), &view_mut(bp, 0), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
+    assert_eq!(call(&view(&mut a, 3), &view_mut(bp, 2), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
+    // Output shifted over the input (not exactly in place).
+    let ap = a.as_mut_ptr();
+    assert_eq!(call(&view(&mut a, 3), &view_mut(unsafe { ap.add(3) }, 3), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
+    // A Jacobian array over the output points.
+    assert_eq!(call(&view(&mut a, 3), &view_mut(bp, 3), 4, bp), RIGID_STATUS_INVALID_ARGUMENT);
+    assert!(b.iter().all(|v| *v == 0.0), "nothing written on error");
+    // Overflowing N·stride.
+    assert_eq!(call(&view(&mut a, usize::MAX / 4), &view_mut(bp, 3), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
+    // A bad pose is reported before any point is written.
+    let mut bad = p;
+    bad.rot[0] = f64::NAN;
+    assert_eq!(unsafe { rigid_pose3d_compose_points(&bad, 10, &view(&mut a, 3), &view_mut(bp, 3), null, null) }, RIGID_STATUS_NON_FINITE);
+    assert!(b.iter().all(|v| *v == 0.0));
+}
+
+#[test]
+fn pairwise_compositions_exp_log_and_projections() {
+    let mut rng = Rng::new(603);
+    let n = 200;
+    let a: Vec<rigid_pose3d> = (0..n).map(|_| pose(&mut rng)).collect();
+    let b: Vec<rigid_pose3d> = (0..n).map(|_| pose(&mut rng)).collect();
+    let mut out = vec![rigid_pose3d::default(); n];
+    assert_eq!(unsafe { rigid_pose3d_compose_from_n(a.as_ptr(), b.as_ptr(), out.as_mut_ptr(), n) }, RIGID_STATUS_OK);
+    let mut inplace = a.clone();
+    let ip = inplace.as_mut_ptr();
+    assert_eq!(unsafe { rigid_pose3d_compose_from_n(ip, b.as_ptr(), ip, n) }, RIGID_STATUS_OK);
+    for k in 0..n {
+        let mut s = rigid_pose3d::default();
+        assert_eq!(unsafe { rigid_pose3d_compose_from(&a[k], &b[k], &mut s) }, RIGID_STATUS_OK);
+        assert_eq!(out[k], s);
+        assert_eq!(inplace[k], s);
+    }
+    assert_eq!(unsafe { rigid_pose3d_compose_from_n(a.as_ptr(), b.as_ptr(), a.as_ptr().cast_mut().wrapping_add(1), n - 1) }, RIGID_STATUS_INVALID_ARGUMENT);
+    let qa: Vec<rigid_pose3d_quat> = (0..n).map(|_| rigid_pose3d_quat::from_core(&rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() })).collect();
+    let mut qo = vec![rigid_pose3d_quat::default(); n];
+    assert_eq!(unsafe { rigid_pose3d_quat_compose_from_n(qa.as_ptr(), qa.as_ptr(), qo.as_mut_ptr(), n) }, RIGID_STATUS_OK);
+    for k in 0..n {
+        let mut s = rigid_pose3d_quat::default();
+        assert_eq!(unsafe { rigid_pose3d_quat_compose_from(&qa[k], &qa[k], &mut s) }, RIGID_STATUS_OK);
+        assert_eq!(qo[k], s);
+    }
+    // exp/log of N tangent vectors.
+    let xi: Vec<f64> = (0..6 * n).map(|_| rng.uniform(-2.0, 2.0)).collect();
+    let mut poses = vec![rigid_pose3d::default(); n];
+    assert_eq!(unsafe { rigid_se3_exp_n(xi.as_ptr(), poses.as_mut_ptr(), n) }, RIGID_STATUS_OK);
+    let mut logs = vec![0.0; 6 * n];
+    assert_eq!(unsafe { rigid_se3_log_n(poses.as_ptr(), logs.as_mut_ptr(), n) }, RIGID_STATUS_OK);
+    for k in 0..n {
+        let mut s = rigid_pose3d::default();
+        assert_eq!(unsafe { rigid_se3_exp(xi[6 * k..].as_ptr(), &mut s) }, RIGID_STATUS_OK);
+        assert_eq!(poses[k], s);
+        let mut l = [0.0; 6];
+        assert_eq!(unsafe { rigid_se3_log(&s, l.as_mut_ptr()) }, RIGID_STATUS_OK);
+        assert_eq!(logs[6 * k..6 * k + 6], l);
+    }
+    // N pinhole projections; points behind the camera become NaN and are counted.
+    let cam = rigid_pinhole { fx: 500.0, fy: 510.0, cx: 320.0, cy: 240.0 };
+    let mut pts = Buf::new(n, 4, 0);
+    for k in 0..n {
+        let v = rng.vec3(5.0);
+        pts.set(k, [v.x, v.y, v.z]);
+    }
+    let (mut px, mut jac, mut behind) = (vec![0.0; 2 * n], vec![0.0; 6 * n], 0usize);
+    assert_eq!(unsafe { rigid_pinhole_project_n(&cam, n, &pts.view(), px.as_mut_ptr(), jac.as_mut_ptr(), &mut behind) }, RIGID_STATUS_OK);
+    let mut count = 0;
+    for k in 0..n {
+        let v = pts.get(k);
+        let p = rigid_point3d { x: v[0], y: v[1], z: v[2] };
+        let (mut s, mut j) = ([0.0; 2], [0.0; 6]);
+        match unsafe { rigid_pinhole_project(&cam, &p, s.as_mut_ptr(), j.as_mut_ptr(), std::ptr::null_mut()) } {
+            RIGID_STATUS_OK => {
+                assert_eq!(px[2 * k..2 * k + 2], s);
+                assert_eq!(jac[6 * k..6 * k + 6], j);
+            }
+            RIGID_STATUS_BEHIND_CAMERA => {
+                count += 1;
+                assert!(px[2 * k].is_nan() && px[2 * k + 1].is_nan());
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+    assert_eq!(behind, count);
+    assert!(count > 0);
+}
