@@ -6,6 +6,7 @@
 #include <mrpt/poses/Lie/SO.h>
 
 #include <chrono>
+#include <cstring>
 #include <functional>
 
 #include "compare.hpp"
@@ -133,6 +134,48 @@ int main() {
       [&](int i) { double j[72]; chk(rigid_se3_jacob_dexped_de(&rp[i], j)); return j[4]; });
   add("Lie::SE<3>::jacob_dAB_dA", [&](int i) { return SE3::jacob_dAB_dA(mp[i], mp[n(i)])(0, 0); },
       [&](int i) { double j[144]; chk(rigid_se3_jacob_dab_da(&rp[i], &rp[n(i)], j)); return j[0]; });
+
+  // Batches: 1e6 points, ns per point; memcpy of the same input and output bytes
+  // is the physical limit.
+  {
+    const size_t N = 1000000;
+    std::vector<double> in(3 * N), out(3 * N), in4(4 * N), out4(4 * N), sx(N), sy(N), sz(N), ox(N), oy(N), oz(N);
+    for (size_t k = 0; k < 3 * N; k++) in[k] = rng.uniform(-10, 10);
+    for (size_t k = 0; k < N; k++) {
+      for (int c = 0; c < 3; c++) in4[4 * k + c] = in[3 * k + c];
+      sx[k] = in[3 * k];
+      sy[k] = in[3 * k + 1];
+      sz[k] = in[3 * k + 2];
+    }
+    auto batch_ns = [&](const std::function<void()>& f) {
+      double best = 1e300;
+      for (int r = 0; r < 5; r++) {
+        auto t0 = std::chrono::steady_clock::now();
+        f();
+        auto t1 = std::chrono::steady_clock::now();
+        best = std::fmin(best, std::chrono::duration<double, std::nano>(t1 - t0).count() / N);
+      }
+      return best;
+    };
+    double mrpt_loop = batch_ns([&] {
+      for (size_t k = 0; k < N; k++) mp[0].composePoint(in[3 * k], in[3 * k + 1], in[3 * k + 2], out[3 * k], out[3 * k + 1], out[3 * k + 2]);
+      sink = out[7];
+    });
+    double memcpy_ns = batch_ns([&] { std::memcpy(out.data(), in.data(), 3 * N * sizeof(double)); sink = out[5]; });
+    rigid_points aos{in.data(), in.data() + 1, in.data() + 2, 3};
+    rigid_points_mut aos_out{out.data(), out.data() + 1, out.data() + 2, 3};
+    double aos_ns = batch_ns([&] { chk(rigid_pose3d_compose_points(&rp[0], N, &aos, &aos_out, nullptr, nullptr)); sink = out[7]; });
+    rigid_points pad{in4.data(), in4.data() + 1, in4.data() + 2, 4};
+    rigid_points_mut pad_out{out4.data(), out4.data() + 1, out4.data() + 2, 4};
+    double pad_ns = batch_ns([&] { chk(rigid_pose3d_compose_points(&rp[0], N, &pad, &pad_out, nullptr, nullptr)); sink = out4[7]; });
+    rigid_points soa{sx.data(), sy.data(), sz.data(), 1};
+    rigid_points_mut soa_out{ox.data(), oy.data(), oz.data(), 1};
+    double soa_ns = batch_ns([&] { chk(rigid_pose3d_compose_points(&rp[0], N, &soa, &soa_out, nullptr, nullptr)); sink = ox[7]; });
+    rows.push_back({"1e6 points: composePoint loop / compose_points AoS (per point)", mrpt_loop, aos_ns});
+    rows.push_back({"1e6 points: composePoint loop / compose_points stride 4", mrpt_loop, pad_ns});
+    rows.push_back({"1e6 points: composePoint loop / compose_points SoA", mrpt_loop, soa_ns});
+    rows.push_back({"1e6 points: memcpy (MRPT column) / compose_points AoS", memcpy_ns, aos_ns});
+  }
 
   std::printf("%-62s | %9s | %9s | %6s\n", "operation", "MRPT ns", "rigid ns", "ratio");
   for (auto& r : rows) std::printf("%-62s | %9.2f | %9.2f | %6.3f\n", r.op.c_str(), r.mrpt, r.rigid, r.rigid / r.mrpt);
