@@ -199,8 +199,9 @@ impl Quaternion {
     }
 
     /// Quaternion → (yaw, pitch, roll), accurate everywhere including gimbal lock
-    /// (errata N3: half-angle form, scale-invariant, no tolerance band). Angles in
-    /// (−π, π], pitch in [−π/2, π/2]. At the exact lock `roll = 0` (tutorial eq. 2.10).
+    /// (errata N3: half-angle form, scale-invariant for 1e-150 ≤ ‖q‖ ≤ 1e150, no
+    /// tolerance band). Angles in (−π, π], pitch in [−π/2, π/2]. At the exact lock
+    /// `roll = 0` (tutorial eq. 2.10).
     #[inline]
     pub fn rpy(&self) -> [f64; 3] {
         self.rpy_parts().0
@@ -209,8 +210,13 @@ impl Quaternion {
     /// (yaw, pitch, roll) and `b = √(1−sin χ)`, `a = √(1+sin χ)` (times ‖q‖).
     fn rpy_parts(&self) -> ([f64; 3], f64, f64) {
         let (r, x, y, z) = (self.r, self.x, self.y, self.z);
-        let a = (r + y).hypot(x - z);
-        let b = (r - y).hypot(x + z);
+        // √(u² + v²) rather than libm's hypot (3x slower): the components are
+        // O(‖q‖) and the C ABI rescales ‖q‖ into [1e-150, 1e150], so nothing
+        // overflows or underflows.
+        let (u, v) = (r + y, x - z);
+        let a = (u * u + v * v).sqrt();
+        let (u, v) = (r - y, x + z);
+        let b = (u * u + v * v).sqrt();
         let pitch = 2.0 * a.atan2(b) - FRAC_PI_2;
         let h_minus = (z - x).atan2(r + y);
         let h_plus = (z + x).atan2(r - y);
