@@ -36,11 +36,18 @@ pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f6
     Ok(a)
 }
 
+/// All of `values` finite, with one branch. Short slices (the inputs: 3 to 15
+/// values) use `v − v`, which is 0 exactly for finite v; long ones (Jacobian
+/// outputs up to 144 values) an integer OR of the exponent test, which the
+/// compiler vectorizes: the serial floating-point sum cost 190 ns on a 12x12.
 #[inline(always)]
-/// `v − v` is 0 for a finite `v` and NaN otherwise: one branch for the slice.
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
-    let s = values.iter().fold(0.0, |s, v| s + (v - v));
-    if s == 0.0 { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
+    let ok = if values.len() <= 16 {
+        values.iter().fold(0.0, |s, v| s + (v - v)) == 0.0
+    } else {
+        values.iter().fold(0u64, |b, v| b | u64::from((v.to_bits() >> 52) & 0x7FF == 0x7FF)) == 0
+    };
+    if ok { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
 }
 
 /// A required output must not be NULL.
