@@ -1,6 +1,7 @@
 // Side-by-side timing of rigid (through its C ABI) and MRPT 2.5.8 on the same
 // inputs in one run: a ring of 256 poses/points from a fixed seed, each
-// operation looped 2e6 times, best of 7 rounds, ns per call. Not a test: run it
+// operation looped 1e6 times per round, 21 alternating rounds per side, best
+// round, ns per call. Not a test: run it
 // with scripts/bench.sh. Prints `operation | MRPT ns | rigid ns | ratio`.
 #include <mrpt/poses/Lie/SE.h>
 #include <mrpt/poses/Lie/SO.h>
@@ -17,7 +18,7 @@ using SE3 = mrpt::poses::Lie::SE<3>;
 using SO3 = mrpt::poses::Lie::SO<3>;
 using namespace cmp;
 
-constexpr int RING = 256, ITERS = 2000000, ROUNDS = 7;
+constexpr int RING = 256, ITERS = 1000000, ROUNDS = 21;
 static volatile double sink;
 
 // Every rigid call must succeed; the branch is predictable and costs nothing measurable.
@@ -25,17 +26,13 @@ static inline void chk(rigid_status s) {
   if (s != RIGID_STATUS_OK) std::abort();
 }
 
-static double time_ns(const std::function<double(int)>& f) {
-  double best = 1e300;
-  for (int r = 0; r < ROUNDS; r++) {
-    double acc = 0;
-    auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < ITERS; i++) acc += f(i & (RING - 1));
-    auto t1 = std::chrono::steady_clock::now();
-    sink = acc;
-    best = std::fmin(best, std::chrono::duration<double, std::nano>(t1 - t0).count() / ITERS);
-  }
-  return best;
+static double round_ns(const std::function<double(int)>& f) {
+  double acc = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < ITERS; i++) acc += f(i & (RING - 1));
+  auto t1 = std::chrono::steady_clock::now();
+  sink = acc;
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / ITERS;
 }
 
 struct Row {
@@ -73,8 +70,15 @@ int main() {
   }
   auto n = [](int i) { return (i + 1) & (RING - 1); };
   std::vector<Row> rows;
+  // MRPT and rigid rounds alternate, so a slow spell of this shared machine hits
+  // both sides; each keeps its best round.
   auto add = [&](const std::string& op, const std::function<double(int)>& m, const std::function<double(int)>& r) {
-    rows.push_back({op, time_ns(m), time_ns(r)});
+    double bm = 1e300, br = 1e300;
+    for (int k = 0; k < ROUNDS; k++) {
+      bm = std::fmin(bm, round_ns(m));
+      br = std::fmin(br, round_ns(r));
+    }
+    rows.push_back({op, bm, br});
   };
 
   add("CPose3D a+b / rigid_pose3d_compose_from", [&](int i) { CPose3D c = mp[i] + mp[n(i)]; return c.x(); },
