@@ -159,6 +159,11 @@ impl rigid_pose3d_quat {
 #[inline(always)]
 pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion> {
     let q = q.to_core();
+    // Fast path: ‖q‖² in [1e-300, 1e300] means every component is finite, q is
+    // not zero and no component exceeds 1e150 (NaN and ∞ fail the range test).
+    if (1e-300..=1e300).contains(&q.norm_sqr()) {
+        return Ok(q);
+    }
     let a = q.to_array();
     finite(&a)?;
     let m = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
