@@ -6,6 +6,9 @@
 
 use crate::{Mat3, Mat3x6, Mat3x7, Pose3D, Pose3DQuat, Vec3};
 
+/// Receives the per-point Jacobians (df_dpoint, df_dpose) of point i.
+pub type JacobianFn<'a, J> = &'a mut dyn FnMut(usize, &Mat3, &J);
+
 /// A point source: `get(i)` is the i-th point.
 pub trait PointSource {
     fn len(&self) -> usize;
@@ -48,7 +51,7 @@ pub fn pose3d_compose_points(
     pose: &Pose3D,
     points: &impl PointSource,
     out: &mut impl PointSink,
-    mut jac: Option<&mut dyn FnMut(usize, &Mat3, &Mat3x6)>,
+    mut jac: Option<JacobianFn<'_, Mat3x6>>,
 ) {
     let (mut jp, mut jx) = (Mat3::zeros(), Mat3x6::zeros());
     for i in 0..points.len() {
@@ -70,7 +73,7 @@ pub fn pose3d_inverse_compose_points(
     pose: &Pose3D,
     points: &impl PointSource,
     out: &mut impl PointSink,
-    mut jac: Option<&mut dyn FnMut(usize, &Mat3, &Mat3x6)>,
+    mut jac: Option<JacobianFn<'_, Mat3x6>>,
 ) {
     let (mut jp, mut jx) = (Mat3::zeros(), Mat3x6::zeros());
     for i in 0..points.len() {
@@ -93,7 +96,7 @@ pub fn pose3d_quat_compose_points(
     points: &impl PointSource,
     out: &mut impl PointSink,
     inverse: bool,
-    mut jac: Option<&mut dyn FnMut(usize, &Mat3, &Mat3x7)>,
+    mut jac: Option<JacobianFn<'_, Mat3x7>>,
 ) -> Option<()> {
     let (mut jp, mut jx) = (Mat3::zeros(), Mat3x7::zeros());
     for i in 0..points.len() {

@@ -22,7 +22,8 @@ use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
 use crate::batch::{self, PointSink, PointSource};
-use crate::{Mat3, Mat3x6, Mat3x7, Vec3};
+use crate::{Mat3, Vec3};
+use nalgebra::SMatrix;
 
 /// A read-only strided view of N points (see the module doc).
 #[repr(C)]
@@ -197,6 +198,35 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_points(
     unsafe { pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, true) }
 }
 
+/// The per-point Jacobian writer of the batch point functions: df_dpoint (3x3)
+/// and df_dpose (3xC) of point k into their contiguous arrays, each if not NULL.
+type JacobianSink<'a, const C: usize> = &'a mut dyn FnMut(usize, &Mat3, &SMatrix<f64, 3, C>);
+
+/// The body shared by the four batch point functions: validate, then run `op`
+/// over the views with the Jacobian sink when a Jacobian is requested.
+#[inline(always)]
+unsafe fn points_op<const C: usize>(
+    n: usize,
+    input: *const rigid_points,
+    output: *const rigid_points_mut,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+    op: impl FnOnce(&RawIn, &mut RawOut, Option<JacobianSink<'_, C>>) -> FfiResult<()>,
+) -> FfiResult<()> {
+    let (i, o) = unsafe { views(input, output)? };
+    check(n, &i, &o, &[(out_df_dpoint, 9), (out_df_dpose, 3 * C)])?;
+    let mut write_jac = |k: usize, a: &Mat3, b: &SMatrix<f64, 3, C>| unsafe {
+        if !out_df_dpoint.is_null() {
+            write_matrix(out_df_dpoint.add(9 * k), a);
+        }
+        if !out_df_dpose.is_null() {
+            write_matrix(out_df_dpose.add(3 * C * k), b);
+        }
+    };
+    let want = !out_df_dpoint.is_null() || !out_df_dpose.is_null();
+    op(&RawIn(i, n), &mut RawOut(o), want.then_some(&mut write_jac))
+}
+
 #[inline(always)]
 unsafe fn pose_points(
     p: *const rigid_pose3d,
@@ -212,26 +242,16 @@ unsafe fn pose_points(
             return Ok(());
         }
         let pose = unsafe { read_pose3d(p)? };
-        let (i, o) = unsafe { views(input, output)? };
-        check(n, &i, &o, &[(out_df_dpoint, 9), (out_df_dpose, 18)])?;
-        let src = RawIn(i, n);
-        let mut dst = RawOut(o);
-        let mut write_jac = |k: usize, a: &Mat3, b: &Mat3x6| unsafe {
-            if !out_df_dpoint.is_null() {
-                write_matrix(out_df_dpoint.add(9 * k), a);
-            }
-            if !out_df_dpose.is_null() {
-                write_matrix(out_df_dpose.add(18 * k), b);
-            }
-        };
-        let jac: Option<&mut dyn FnMut(usize, &Mat3, &Mat3x6)> =
-            (!out_df_dpoint.is_null() || !out_df_dpose.is_null()).then_some(&mut write_jac);
-        if inverse {
-            batch::pose3d_inverse_compose_points(&pose, &src, &mut dst, jac);
-        } else {
-            batch::pose3d_compose_points(&pose, &src, &mut dst, jac);
+        unsafe {
+            points_op::<6>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
+                if inverse {
+                    batch::pose3d_inverse_compose_points(&pose, src, dst, jac);
+                } else {
+                    batch::pose3d_compose_points(&pose, src, dst, jac);
+                }
+                Ok(())
+            })
         }
-        Ok(())
     })
 }
 
@@ -282,21 +302,11 @@ unsafe fn quat_points(
             return Ok(());
         }
         let pose = unsafe { read_pose3d_quat(p)? };
-        let (i, o) = unsafe { views(input, output)? };
-        check(n, &i, &o, &[(out_df_dpoint, 9), (out_df_dpose, 21)])?;
-        let src = RawIn(i, n);
-        let mut dst = RawOut(o);
-        let mut write_jac = |k: usize, a: &Mat3, b: &Mat3x7| unsafe {
-            if !out_df_dpoint.is_null() {
-                write_matrix(out_df_dpoint.add(9 * k), a);
-            }
-            if !out_df_dpose.is_null() {
-                write_matrix(out_df_dpose.add(21 * k), b);
-            }
-        };
-        let jac: Option<&mut dyn FnMut(usize, &Mat3, &Mat3x7)> =
-            (!out_df_dpoint.is_null() || !out_df_dpose.is_null()).then_some(&mut write_jac);
-        batch::pose3d_quat_compose_points(&pose, &src, &mut dst, inverse, jac).ok_or(RIGID_STATUS_ZERO_QUATERNION)
+        unsafe {
+            points_op::<7>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
+                batch::pose3d_quat_compose_points(&pose, src, dst, inverse, jac).ok_or(RIGID_STATUS_ZERO_QUATERNION)
+            })
+        }
     })
 }
 
