@@ -37,3 +37,8 @@ pub const LONG_SERIES_BELOW: f64 = 1.0;
 /// uses its 11-term series: the closed form cancels as 3·eps/θ² relative
 /// (7e-12 at θ = 1e-2, errata T10b), the series truncates below 2e-18 here.
 pub const DLOGV_SERIES_BELOW: f64 = 0.5;
+
+/// R → YPR uses eq. 2.20/2.22 directly while |sin pitch| = |R₃₁| is below this
+/// (cos pitch > 0.14, so the atan2 arguments keep their relative precision), and
+/// the Shepperd + half-angle route (errata N3, N4) above it.
+pub const YPR_DIRECT_BELOW: f64 = 0.99;

@@ -3,6 +3,7 @@
 #![forbid(unsafe_code)]
 
 use crate::quaternion::Quaternion;
+use crate::tolerance::YPR_DIRECT_BELOW;
 use crate::Mat3;
 
 /// MRPT `mrpt::math::wrapToPi`: maps to [−π, π) with MRPT's exact arithmetic
@@ -82,10 +83,17 @@ pub fn rotation_ypr_derivatives(yaw: f64, pitch: f64, roll: f64) -> [Mat3; 3] {
     ]
 }
 
-/// Matrix → (yaw, pitch, roll) through Shepperd's quaternion and the half-angle
-/// formulas (errata N4: eq. 2.20–2.23 applied directly lose yaw∓roll near the
-/// lock for noisy input). Yaw and roll in (−π, π], pitch in [−π/2, π/2].
+/// Matrix → (yaw, pitch, roll). Away from the lock (|R₃₁| < [`YPR_DIRECT_BELOW`])
+/// by tutorial eq. 2.20 and 2.22 directly, whose atan2 arguments are then of
+/// size ≥ 0.14 and lose nothing; near it through Shepperd's quaternion and the
+/// half-angle formulas (errata N4: eq. 2.20–2.23 lose yaw∓roll there for noisy
+/// input). Yaw and roll in (−π, π], pitch in [−π/2, π/2].
 #[inline]
 pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
+    let s = -m[(2, 0)];
+    if s.abs() < YPR_DIRECT_BELOW {
+        let c = (m[(0, 0)] * m[(0, 0)] + m[(1, 0)] * m[(1, 0)]).sqrt();
+        return [m[(1, 0)].atan2(m[(0, 0)]), s.atan2(c), m[(2, 1)].atan2(m[(2, 2)])];
+    }
     Quaternion::from_rotation_matrix(m).rpy()
 }
