@@ -368,9 +368,10 @@ rigid_status rigid_pose3d_from_quaternion_and_translation(const struct rigid_qua
                                                           struct rigid_pose3d *out);
 
 // Yaw, pitch, roll in radians (MRPT `yaw()`, `pitch()`, `roll()`): the angles
-// the pose was built from when cached, else derived from R through Shepperd's
-// quaternion (accurate at gimbal lock; yaw, roll in (−π, π], pitch in
-// [−π/2, π/2]; at the exact lock roll = 0). Statuses: OK, NULL_ARGUMENT,
+// the pose was built from when cached, else derived from R: eq. 2.20/2.22 while
+// |pitch| < 81.9°, Shepperd's quaternion and half angles beyond (accurate at
+// gimbal lock; yaw, roll in (−π, π], pitch in [−π/2, π/2]; at the exact lock
+// roll = 0). Statuses: OK, NULL_ARGUMENT,
 // NON_FINITE, INVALID_ARGUMENT (ypr_cached not 0 or 1).
 RIGID_MUST_USE
 rigid_status rigid_pose3d_get_yaw_pitch_roll(const struct rigid_pose3d *p,

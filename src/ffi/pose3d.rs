@@ -114,9 +114,10 @@ pub unsafe extern "C" fn rigid_pose3d_from_quaternion_and_translation(
 }
 
 /// Yaw, pitch, roll in radians (MRPT `yaw()`, `pitch()`, `roll()`): the angles
-/// the pose was built from when cached, else derived from R through Shepperd's
-/// quaternion (accurate at gimbal lock; yaw, roll in (−π, π], pitch in
-/// [−π/2, π/2]; at the exact lock roll = 0). Statuses: OK, NULL_ARGUMENT,
+/// the pose was built from when cached, else derived from R: eq. 2.20/2.22 while
+/// |pitch| < 81.9°, Shepperd's quaternion and half angles beyond (accurate at
+/// gimbal lock; yaw, roll in (−π, π], pitch in [−π/2, π/2]; at the exact lock
+/// roll = 0). Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, INVALID_ARGUMENT (ypr_cached not 0 or 1).
 #[must_use]
 #[unsafe(no_mangle)]
