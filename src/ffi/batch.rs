@@ -316,17 +316,17 @@ fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> bool {
     a0 < b1 && b0 < a1
 }
 
-/// `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
-/// per element). `out` may be exactly `a` or `b` (in place); any other overlap is
-/// INVALID_ARGUMENT. On a bad pose (NON_FINITE, INVALID_ARGUMENT) nothing is
-/// written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
-#[must_use]
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
-    a: *const rigid_pose3d,
-    b: *const rigid_pose3d,
-    out: *mut rigid_pose3d,
+/// The body of the pairwise compositions: `out[k] = op(a[k], b[k])`, every input
+/// read (and so validated) before anything is written; `out` may be exactly `a`
+/// or `b`.
+#[inline(always)]
+unsafe fn pairwise<C: Copy, T>(
+    a: *const C,
+    b: *const C,
+    out: *mut C,
     n: usize,
+    read: unsafe fn(*const C) -> FfiResult<T>,
+    op: impl Fn(&T, &T) -> FfiResult<C>,
 ) -> rigid_status {
     guard(|| {
         if n == 0 {
@@ -342,14 +342,29 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
             }
         }
         for k in 0..n {
-            unsafe { (read_pose3d(a.add(k))?, read_pose3d(b.add(k))?) };
+            unsafe { (read(a.add(k))?, read(b.add(k))?) };
         }
         for k in 0..n {
-            let r = unsafe { read_pose3d(a.add(k))?.compose(&read_pose3d(b.add(k))?) };
-            unsafe { write(out.add(k), rigid_pose3d::from_core(&r)) };
+            let r = unsafe { op(&read(a.add(k))?, &read(b.add(k))?)? };
+            unsafe { write(out.add(k), r) };
         }
         Ok(())
     })
+}
+
+/// `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
+/// per element). `out` may be exactly `a` or `b` (in place); any other overlap is
+/// INVALID_ARGUMENT. On a bad pose (NON_FINITE, INVALID_ARGUMENT) nothing is
+/// written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+    n: usize,
+) -> rigid_status {
+    unsafe { pairwise(a, b, out, n, read_pose3d, |x, y| Ok(rigid_pose3d::from_core(&x.compose(y)))) }
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
@@ -363,29 +378,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from_n(
     out: *mut rigid_pose3d_quat,
     n: usize,
 ) -> rigid_status {
-    guard(|| {
-        if n == 0 {
-            return Ok(());
-        }
-        required(out)?;
-        if a.is_null() || b.is_null() {
-            return Err(RIGID_STATUS_NULL_ARGUMENT);
-        }
-        for src in [a, b] {
-            if src != out as *const _ && array_overlap(src, n, out, n) {
-                return Err(RIGID_STATUS_INVALID_ARGUMENT);
-            }
-        }
-        for k in 0..n {
-            unsafe { (read_pose3d_quat(a.add(k))?, read_pose3d_quat(b.add(k))?) };
-        }
-        for k in 0..n {
-            let r = unsafe { read_pose3d_quat(a.add(k))?.compose(&read_pose3d_quat(b.add(k))?) }
-                .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-            unsafe { write(out.add(k), rigid_pose3d_quat::from_core(&r)) };
-        }
-        Ok(())
-    })
+    unsafe {
+        pairwise(a, b, out, n, read_pose3d_quat, |x, y| {
+            Ok(rigid_pose3d_quat::from_core(&x.compose(y).ok_or(RIGID_STATUS_ZERO_QUATERNION)?))
+        })
+    }
 }
 
 /// `out[k] = e^ξₖ` for k < n, ξ an n×6 array (`rigid_se3_exp` per element; the
@@ -465,9 +462,7 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
             return Ok(());
         }
         required(out_pixels)?;
-        let c = unsafe { super::guard::read(camera)? };
-        super::guard::finite(&[c.fx, c.fy, c.cx, c.cy])?;
-        let cam = crate::camera::Pinhole { fx: c.fx, fy: c.fy, cx: c.cx, cy: c.cy };
+        let cam = unsafe { super::camera::camera_in(camera)? };
         let i = unsafe { super::guard::read(input)? };
         let ins = streams(i.x, i.y, i.z, i.stride, n)?;
         let px = contiguous(out_pixels, n.checked_mul(2).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?)?;

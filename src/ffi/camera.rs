@@ -18,7 +18,7 @@ pub struct rigid_pinhole {
 
 const _: () = assert!(std::mem::size_of::<rigid_pinhole>() == 32);
 
-unsafe fn camera_in(c: *const rigid_pinhole) -> Result<Pinhole, rigid_status> {
+pub(crate) unsafe fn camera_in(c: *const rigid_pinhole) -> Result<Pinhole, rigid_status> {
     let c = unsafe { read(c)? };
     finite(&[c.fx, c.fy, c.cx, c.cy])?;
     Ok(Pinhole { fx: c.fx, fy: c.fy, cx: c.cx, cy: c.cy })
