@@ -12,17 +12,9 @@ use std::time::Duration;
 
 const RING: usize = 256;
 
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
 
 struct Inputs {
     poses: Vec<Pose3D>,
@@ -39,7 +31,7 @@ struct Inputs {
 }
 
 fn inputs() -> Inputs {
-    let mut rng = Rng(0x5EED);
+    let mut rng = Rng::new(0x5EED);
     let ypr: Vec<[f64; 6]> = (0..RING)
         .map(|_| {
             [

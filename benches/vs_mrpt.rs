@@ -50,17 +50,9 @@ impl Shim {
     }
 }
 
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
 
 fn ok(s: rigid_status) {
     assert_eq!(s, rigid_status::RIGID_STATUS_OK);
@@ -76,7 +68,7 @@ fn mean_ns(group: &str, function: &str) -> Option<f64> {
 }
 
 fn main() {
-    let mut rng = Rng(20261214);
+    let mut rng = Rng::new(20261214);
     let ypr6: Vec<f64> = (0..RING)
         .flat_map(|_| {
             [
