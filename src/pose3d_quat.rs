@@ -56,15 +56,14 @@ impl Pose3DQuat {
         df_dpoint: Option<&mut Mat3>,
         df_dpose: Option<&mut Mat3x7>,
     ) -> Option<Vec3> {
-        let rot = self.q.rotation_matrix();
         if let Some(j) = df_dpose {
             j.fixed_view_mut::<3, 3>(0, 0).copy_from(&Mat3::identity());
             j.fixed_view_mut::<3, 4>(0, 3).copy_from(&self.q.rotate_point_jacobian(l)?);
         }
         if let Some(j) = df_dpoint {
-            *j = rot;
+            *j = self.q.rotation_matrix();
         }
-        Some(rot * l + self.t)
+        Some(self.q.rotate_point(l) + self.t)
     }
 
     /// MRPT `inverseComposePoint`: `l = q* (g − t) q` (tutorial eq. 4.1 as
@@ -78,16 +77,18 @@ impl Pose3DQuat {
         df_dpoint: Option<&mut Mat3>,
         df_dpose: Option<&mut Mat3x7>,
     ) -> Option<Vec3> {
-        let rot = self.q.rotation_matrix();
         let d = g - self.t;
-        if let Some(j) = df_dpose {
-            j.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-rot.transpose()));
-            j.fixed_view_mut::<3, 4>(0, 3).copy_from(&self.q.inverse_rotate_point_jacobian(&d)?);
+        if df_dpose.is_some() || df_dpoint.is_some() {
+            let rt = self.q.rotation_matrix().transpose();
+            if let Some(j) = df_dpose {
+                j.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-rt));
+                j.fixed_view_mut::<3, 4>(0, 3).copy_from(&self.q.inverse_rotate_point_jacobian(&d)?);
+            }
+            if let Some(j) = df_dpoint {
+                *j = rt;
+            }
         }
-        if let Some(j) = df_dpoint {
-            *j = rot.transpose();
-        }
-        Some(rot.tr_mul(&d))
+        Some(self.q.inverse_rotate_point(&d))
     }
 
     /// MRPT `composeFrom` / `operator+`: `[t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`

@@ -6,7 +6,7 @@
 //! assumes ‖q‖ = 1 and returns a scaled, non-rotation result).
 #![forbid(unsafe_code)]
 
-use crate::tolerance::{QUAT_EXP_SERIES_BELOW, QUAT_LN_SERIES_BELOW};
+use crate::tolerance::{NEWTON_UNIT_BAND, QUAT_EXP_SERIES_BELOW, QUAT_LN_SERIES_BELOW};
 use crate::{Mat3, Mat3x4, Mat4, Mat4x3, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -39,6 +39,16 @@ impl Quaternion {
     #[inline]
     pub fn norm_sqr(&self) -> f64 {
         self.r * self.r + self.x * self.x + self.y * self.y + self.z * self.z
+    }
+
+    /// `1/‖q‖²`. Within 2⁻²⁸ of unit norm it is one Newton step `2 − ‖q‖²`
+    /// (error (1 − ‖q‖²)² ≤ 2⁻⁵⁶, under half an ulp), which spares the division
+    /// on the unit quaternions rigid stores; else the division.
+    #[inline(always)]
+    pub fn inv_norm_sqr(&self) -> f64 {
+        let n2 = self.norm_sqr();
+        let e = 1.0 - n2;
+        if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / n2 }
     }
 
     #[inline]
@@ -106,7 +116,7 @@ impl Quaternion {
     /// (1,1) is `qr²+qx²−qy²−qz²`; MRPT `CQuaternion::rotationMatrix`).
     #[inline]
     pub fn rotation_matrix(&self) -> Mat3 {
-        let s = 2.0 / self.norm_sqr();
+        let s = 2.0 * self.inv_norm_sqr();
         let (r, x, y, z) = (self.r, self.x, self.y, self.z);
         Mat3::new(
             1.0 - s * (y * y + z * z),
@@ -124,13 +134,23 @@ impl Quaternion {
     /// MRPT `CQuaternion::rotatePoint`: `q p q*` for `q/‖q‖`.
     #[inline]
     pub fn rotate_point(&self, p: &Vec3) -> Vec3 {
-        self.rotation_matrix() * p
+        self.rotate_scaled(p, 1.0)
+    }
+
+    /// `R(q/‖q‖)·p` or, with `sign` = −1, `R(q/‖q‖)ᵀ·p` without forming R:
+    /// `p + (2/‖q‖²)(±r·(u×p) + u×(u×p))`, u = (x, y, z) (tutorial eq. 2.19 as
+    /// corrected, expanded; one division, no square root).
+    #[inline(always)]
+    fn rotate_scaled(&self, p: &Vec3, sign: f64) -> Vec3 {
+        let u = Vec3::new(self.x, self.y, self.z);
+        let c = u.cross(p);
+        p + (c * (sign * self.r) + u.cross(&c)) * (2.0 * self.inv_norm_sqr())
     }
 
     /// MRPT `CQuaternion::inverseRotatePoint`: `q* p q` for `q/‖q‖`.
     #[inline]
     pub fn inverse_rotate_point(&self, p: &Vec3) -> Vec3 {
-        self.rotation_matrix().transpose() * p
+        self.rotate_scaled(p, -1.0)
     }
 
     /// Matrix → quaternion by Shepperd's method, pivoting on the largest of

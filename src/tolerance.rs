@@ -42,3 +42,7 @@ pub const DLOGV_SERIES_BELOW: f64 = 0.5;
 /// (cos pitch > 0.14, so the atan2 arguments keep their relative precision), and
 /// the Shepperd + half-angle route (errata N3, N4) above it.
 pub const YPR_DIRECT_BELOW: f64 = 0.99;
+
+/// `|1 − ‖q‖²|` below which `1/‖q‖²` is taken as `2 − ‖q‖²` (2⁻²⁸; the
+/// neglected term is under 2⁻⁵⁶).
+pub const NEWTON_UNIT_BAND: f64 = 3.725_290_298_461_914e-9;

@@ -173,3 +173,27 @@ fn quaternion_exp_ln_near_zero_and_pi() {
         }
     }
 }
+
+#[test]
+fn inverse_squared_norm_is_within_an_ulp_of_the_division() {
+    let mut rng = Rng::new(107);
+    let band = rigid::tolerance::NEWTON_UNIT_BAND;
+    for k in 0..20000 {
+        // Near-unit quaternions (inside and just outside the band) and arbitrary ones.
+        let u = rng.quaternion().unit().unwrap();
+        let s = match k % 3 {
+            0 => 1.0 + band * rng.uniform(-0.49, 0.49),
+            1 => 1.0 + band * rng.uniform(0.51, 2.0) * if k % 2 == 0 { 1.0 } else { -1.0 },
+            _ => rng.uniform(0.1, 10.0),
+        };
+        let q = Quaternion::new(u.r * s, u.x * s, u.y * s, u.z * s);
+        let exact = 1.0 / q.norm_sqr();
+        let got = q.inv_norm_sqr();
+        assert!((got - exact).abs() <= f64::EPSILON * exact, "{q:?}: {got} vs {exact}");
+        // Rotating without R equals rotating with R(q/‖q‖), both directions.
+        let p = Vec3::new(rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0));
+        let m = u.rotation_matrix();
+        assert!((q.rotate_point(&p) - m * p).amax() < 1e-14 * 10.0);
+        assert!((q.inverse_rotate_point(&p) - m.transpose() * p).amax() < 1e-14 * 10.0);
+    }
+}

@@ -7,6 +7,7 @@
 #include <mrpt/poses/Lie/SO.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 
@@ -72,7 +73,11 @@ int main() {
   std::vector<Row> rows;
   // MRPT and rigid rounds alternate, so a slow spell of this shared machine hits
   // both sides; each keeps its best round.
+  // RIGID_BENCH_ONLY=<substring> times only the matching rows.
+  const char* only = std::getenv("RIGID_BENCH_ONLY");
+  auto wanted = [&](const std::string& op) { return !only || op.find(only) != std::string::npos; };
   auto add = [&](const std::string& op, const std::function<double(int)>& m, const std::function<double(int)>& r) {
+    if (!wanted(op)) return;
     double bm = 1e300, br = 1e300;
     for (int k = 0; k < ROUNDS; k++) {
       bm = std::fmin(bm, round_ns(m));
@@ -141,7 +146,7 @@ int main() {
 
   // Batches: 1e6 points, ns per point; memcpy of the same input and output bytes
   // is the physical limit.
-  {
+  if (wanted("1e6 points")) {
     const size_t N = 1000000;
     std::vector<double> in(3 * N), out(3 * N), in4(4 * N), out4(4 * N), sx(N), sy(N), sz(N), ox(N), oy(N), oz(N);
     for (size_t k = 0; k < 3 * N; k++) in[k] = rng.uniform(-10, 10);

@@ -43,7 +43,13 @@ pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f6
 #[inline(always)]
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     let ok = if values.len() <= 16 {
-        values.iter().fold(0.0, |s, v| s + (v - v)) == 0.0
+        // Four independent sums: a single serial chain of 12 dependent adds held
+        // the reorder buffer of a whole pose composition (16 -> ? ns).
+        let mut acc = [0.0f64; 4];
+        for (i, v) in values.iter().enumerate() {
+            acc[i % 4] += v - v;
+        }
+        (acc[0] + acc[1]) + (acc[2] + acc[3]) == 0.0
     } else {
         values.iter().fold(0u64, |b, v| b | u64::from((v.to_bits() >> 52) & 0x7FF == 0x7FF)) == 0
     };
