@@ -17,6 +17,7 @@ pub mod ypr;
 pub mod batch;
 pub mod camera;
 pub mod jacobians;
+pub mod gaussian;
 pub mod manifold;
 
 pub mod ffi;

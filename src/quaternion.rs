@@ -96,6 +96,26 @@ impl Quaternion {
         )
     }
 
+    /// The Jacobians of the raw product `a ⊗ b`: `(∂/∂a, ∂/∂b) = (Q_R(b), Q_L(a))`
+    /// (tutorial eq. 5.6–5.7; the 4x4 blocks of MRPT's
+    /// `CPose3DQuatPDF::jacobiansPoseComposition` before `J_norm`).
+    #[inline]
+    pub fn hamilton_jacobians(a: &Self, b: &Self) -> (Mat4, Mat4) {
+        let d_da = Mat4::new(
+            b.r, -b.x, -b.y, -b.z, //
+            b.x, b.r, b.z, -b.y, //
+            b.y, -b.z, b.r, b.x, //
+            b.z, b.y, -b.x, b.r,
+        );
+        let d_db = Mat4::new(
+            a.r, -a.x, -a.y, -a.z, //
+            a.x, a.r, -a.z, a.y, //
+            a.y, a.z, a.r, -a.x, //
+            a.z, -a.y, a.x, a.r,
+        );
+        (d_da, d_db)
+    }
+
     /// MRPT `CQuaternion::crossProduct`: `normalize(a ⊗ b)`, so `qr ≥ 0`
     /// (tutorial eq. 5.5, quaternion rows). `None` if the product is zero.
     #[inline]

@@ -46,3 +46,7 @@ pub const YPR_DIRECT_BELOW: f64 = 0.99;
 /// `|1 − ‖q‖²|` below which `1/‖q‖²` is taken as `2 − ‖q‖²` (2⁻²⁸; the
 /// neglected term is under 2⁻⁵⁶).
 pub const NEWTON_UNIT_BAND: f64 = 3.725_290_298_461_914e-9;
+
+/// Relative tolerance of a covariance or information matrix: symmetric within
+/// this times its largest diagonal entry, and no eigenvalue below minus that.
+pub const COVARIANCE_TOLERANCE: f64 = 1e-9;

@@ -1,0 +1,191 @@
+//! `Pose3DGaussian` (MRPT `CPose3DPDFGaussian`) and its information form
+//! `Pose3DGaussianInf` (MRPT `CPose3DPDFGaussianInf`): a `Pose3D` mean and a
+//! 6x6 matrix over `x y z yaw pitch roll`.
+
+use super::conversion::pose3d_vector;
+use super::{CovarianceError, Mat12, Mat6, cholesky_psd, sandwich, spd_inverse};
+use crate::quaternion::Quaternion;
+use crate::{Mat3x6, Mat4x3, Pose3D, Vec3};
+use nalgebra::{SMatrix, SVector};
+
+/// A Gaussian 3D pose: mean and covariance over `x y z yaw pitch roll`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose3DGaussian {
+    pub mean: Pose3D,
+    pub cov: Mat6,
+}
+
+/// A Gaussian 3D pose in information form: mean and `cov⁻¹`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose3DGaussianInf {
+    pub mean: Pose3D,
+    pub info: Mat6,
+}
+
+/// `∂ypr(R_x R_u)` chain pieces at the composed quaternion: `A·J_norm` (3x4).
+#[inline]
+fn composed_angle_jacobian(q: &Quaternion) -> crate::Mat3x4 {
+    super::conversion::ypr_of_quaternion_jacobian(q).map(|(_, j)| j).unwrap_or_else(crate::Mat3x4::zeros)
+}
+
+/// MRPT `CPose3DPDF::jacobiansPoseComposition(x, u)`: the 6x6 Jacobians of
+/// `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x` and of `u` (tutorial
+/// eq. 5.2–5.4, through quaternions as MRPT: `diag(I, ∂ypr/∂q)·J₇·diag(I, ∂q/∂ypr)`,
+/// block by block). At pitch ±90° of `x`, `u` or `x ⊕ u` the angles are not
+/// differentiable; the result is the limit the quaternion route gives there.
+pub fn composition_jacobians(x: &Pose3D, u: &Pose3D) -> (Mat6, Mat6) {
+    let ax = x.yaw_pitch_roll();
+    let au = u.yaw_pitch_roll();
+    let (mut dqx, mut dqu) = (Mat4x3::zeros(), Mat4x3::zeros());
+    let qx = Quaternion::from_ypr(ax[0], ax[1], ax[2], Some(&mut dqx));
+    let qu = Quaternion::from_ypr(au[0], au[1], au[2], Some(&mut dqu));
+    let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&qx, &qu);
+    let a = composed_angle_jacobian(&Quaternion::hamilton(&qx, &qu));
+    let mut jt = Mat3x6::zeros();
+    x.compose_point(&u.t, None, Some(&mut jt), None, false);
+    let mut df_dx = Mat6::identity();
+    df_dx.fixed_view_mut::<3, 3>(0, 3).copy_from(&jt.fixed_view::<3, 3>(0, 3));
+    df_dx.fixed_view_mut::<3, 3>(3, 3).copy_from(&(a * d_dqx * dqx));
+    let mut df_du = Mat6::zeros();
+    df_du.fixed_view_mut::<3, 3>(0, 0).copy_from(&x.rot);
+    df_du.fixed_view_mut::<3, 3>(3, 3).copy_from(&(a * d_dqu * dqu));
+    (df_dx, df_du)
+}
+
+/// The 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)` (MRPT's
+/// `inverse()` goes `0 ⊖ p` through 7D; this is the same chain).
+pub fn inverse_jacobian(p: &Pose3D) -> Mat6 {
+    let a = p.yaw_pitch_roll();
+    let mut dq = Mat4x3::zeros();
+    let q = Quaternion::from_ypr(a[0], a[1], a[2], Some(&mut dq));
+    let mut jt = Mat3x6::zeros();
+    p.inverse_compose_point(&Vec3::zeros(), None, Some(&mut jt), None);
+    let mut conj_dq = q.normalization_jacobian() * dq;
+    for r in 1..4 {
+        conj_dq.row_mut(r).neg_mut();
+    }
+    let mut j = Mat6::zeros();
+    j.fixed_view_mut::<3, 6>(0, 0).copy_from(&jt);
+    j.fixed_view_mut::<3, 3>(3, 3).copy_from(&(composed_angle_jacobian(&q.conj()) * conj_dq));
+    j
+}
+
+impl Pose3DGaussian {
+    /// MRPT `operator+` / `+=` with a Gaussian: `x ⊕ u` for independent `x`, `u`,
+    /// `C = J_x C_x J_xᵀ + J_u C_u J_uᵀ` (tutorial eq. 5.2). MRPT goes
+    /// 6D → 7D → 6D; rigid composes in 6D with the same Jacobians.
+    pub fn compose(&self, u: &Pose3DGaussian) -> Pose3DGaussian {
+        let (jx, ju) = composition_jacobians(&self.mean, &u.mean);
+        Pose3DGaussian { mean: self.mean.compose(&u.mean), cov: sandwich(&jx, &self.cov) + sandwich(&ju, &u.cov) }
+    }
+
+    /// MRPT `operator+=(const CPose3D&)`: `x ⊕ u` for a fixed `u`, `C = J_x C J_xᵀ`.
+    pub fn compose_pose(&self, u: &Pose3D) -> Pose3DGaussian {
+        let (jx, _) = composition_jacobians(&self.mean, u);
+        Pose3DGaussian { mean: self.mean.compose(u), cov: sandwich(&jx, &self.cov) }
+    }
+
+    /// MRPT `changeCoordinatesReference(base)`: `base ⊕ x`, `C = J_u C J_uᵀ`.
+    pub fn change_coordinates_reference(&self, base: &Pose3D) -> Pose3DGaussian {
+        let (_, ju) = composition_jacobians(base, &self.mean);
+        Pose3DGaussian { mean: base.compose(&self.mean), cov: sandwich(&ju, &self.cov) }
+    }
+
+    /// MRPT `inverse()` / unary `operator-`: `x⁻¹`, `C = J C Jᵀ` (eq. 6.5).
+    pub fn inverse(&self) -> Pose3DGaussian {
+        Pose3DGaussian { mean: self.mean.inverse(), cov: sandwich(&inverse_jacobian(&self.mean), &self.cov) }
+    }
+
+    /// MRPT `operator-` / `-=`: `self ⊖ b = b⁻¹ ⊕ self`, independent.
+    pub fn inverse_compose(&self, b: &Pose3DGaussian) -> Pose3DGaussian {
+        b.inverse().compose(self)
+    }
+
+    /// `x ⊕ u` for two correlated poses from their joint 12x12 covariance over
+    /// `[x; u]`: `C = [J_x J_u] Σ [J_x J_u]ᵀ` (beyond MRPT, which assumes
+    /// independence).
+    pub fn compose_correlated(x: &Pose3D, u: &Pose3D, joint: &Mat12) -> Pose3DGaussian {
+        let (jx, ju) = composition_jacobians(x, u);
+        let mut j = SMatrix::<f64, 6, 12>::zeros();
+        j.fixed_view_mut::<6, 6>(0, 0).copy_from(&jx);
+        j.fixed_view_mut::<6, 6>(0, 6).copy_from(&ju);
+        Pose3DGaussian { mean: x.compose(u), cov: sandwich(&j, joint) }
+    }
+
+    /// MRPT `mahalanobisDistanceTo`: `√(Δᵀ (C₁ + C₂)⁻¹ Δ)`, Δ the raw difference
+    /// of the 6-vectors (angles not wrapped, as MRPT). A dimension of zero
+    /// variance counts only if Δ is non-zero there (then +∞).
+    pub fn mahalanobis_distance_to(&self, other: &Pose3DGaussian) -> Result<f64, CovarianceError> {
+        let mut c = self.cov + other.cov;
+        let d = pose3d_vector(&other.mean) - pose3d_vector(&self.mean);
+        for i in 0..6 {
+            if c[(i, i)] == 0.0 {
+                if d[i] != 0.0 {
+                    return Ok(f64::INFINITY);
+                }
+                c[(i, i)] = 1.0;
+            }
+        }
+        let inv = spd_inverse(&c)?;
+        Ok((d.transpose() * inv * d)[0].max(0.0).sqrt())
+    }
+
+    /// One sample from caller-supplied standard-normal draws `z` (MRPT
+    /// `drawSingleSample`): `[t; ypr] = μ + L z`, `L Lᵀ = C`, angles wrapped.
+    pub fn sample(&self, z: &[f64; 6]) -> Pose3D {
+        let v = pose3d_vector(&self.mean) + cholesky_psd(&self.cov) * SVector::<f64, 6>::from(*z);
+        Pose3D::from_xyz_ypr(v[0], v[1], v[2], v[3], v[4], v[5])
+    }
+}
+
+impl Pose3DGaussianInf {
+    /// The information form of `g` (`cov⁻¹`); `Singular` if `cov` is not
+    /// positive definite (MRPT `copyFrom` inverts without checking).
+    pub fn from_gaussian(g: &Pose3DGaussian) -> Result<Self, CovarianceError> {
+        Ok(Pose3DGaussianInf { mean: g.mean, info: spd_inverse(&g.cov)? })
+    }
+
+    /// The covariance form (`info⁻¹`, MRPT `getCovarianceAndMean`).
+    pub fn to_gaussian(&self) -> Result<Pose3DGaussian, CovarianceError> {
+        Ok(Pose3DGaussian { mean: self.mean, cov: spd_inverse(&self.info)? })
+    }
+
+    /// `Λ' = J⁻ᵀ Λ J⁻¹` for a map with invertible Jacobian `J`.
+    fn pull(info: &Mat6, j: &Mat6) -> Result<Mat6, CovarianceError> {
+        let ji = j.try_inverse().ok_or(CovarianceError::Singular)?;
+        let r = ji.transpose() * info * ji;
+        if r.iter().all(|v| v.is_finite()) { Ok(r.symmetric_part()) } else { Err(CovarianceError::Singular) }
+    }
+
+    /// MRPT `operator+=(const CPose3D&)`, corrected: MRPT applies the covariance
+    /// formula `J Λ Jᵀ` to the information matrix; the right one is `J⁻ᵀ Λ J⁻¹`.
+    pub fn compose_pose(&self, u: &Pose3D) -> Result<Self, CovarianceError> {
+        let (jx, _) = composition_jacobians(&self.mean, u);
+        Ok(Pose3DGaussianInf { mean: self.mean.compose(u), info: Self::pull(&self.info, &jx)? })
+    }
+
+    /// MRPT `inverse()`, corrected: MRPT inverts a zero matrix and returns NaN;
+    /// rigid gives `J⁻ᵀ Λ J⁻¹` with the inverse's Jacobian.
+    pub fn inverse(&self) -> Result<Self, CovarianceError> {
+        let j = inverse_jacobian(&self.mean);
+        Ok(Pose3DGaussianInf { mean: self.mean.inverse(), info: Self::pull(&self.info, &j)? })
+    }
+
+    /// MRPT `changeCoordinatesReference(base)` (through the covariance form in
+    /// MRPT; here `J_u⁻ᵀ Λ J_u⁻¹` directly).
+    pub fn change_coordinates_reference(&self, base: &Pose3D) -> Result<Self, CovarianceError> {
+        let (_, ju) = composition_jacobians(base, &self.mean);
+        Ok(Pose3DGaussianInf { mean: base.compose(&self.mean), info: Self::pull(&self.info, &ju)? })
+    }
+
+    /// MRPT `operator+=(const CPose3DPDFGaussianInf&)`: through the covariance
+    /// forms of both.
+    pub fn compose(&self, u: &Pose3DGaussianInf) -> Result<Self, CovarianceError> {
+        Self::from_gaussian(&self.to_gaussian()?.compose(&u.to_gaussian()?))
+    }
+
+    /// MRPT `operator-=`: `self ⊖ b` through the covariance forms.
+    pub fn inverse_compose(&self, b: &Pose3DGaussianInf) -> Result<Self, CovarianceError> {
+        Self::from_gaussian(&self.to_gaussian()?.inverse_compose(&b.to_gaussian()?))
+    }
+}

@@ -1,0 +1,118 @@
+//! `Pose3DQuatGaussian` (MRPT `CPose3DQuatPDFGaussian`): a `Pose3DQuat` mean and
+//! a 7x7 covariance over `x y z qr qx qy qz`.
+
+use super::conversion::pose3d_quat_vector;
+use super::{CovarianceError, Mat7, cholesky_psd, sandwich, spd_inverse};
+use crate::{Mat3x7, Pose3DQuat, Quaternion, Vec3};
+use nalgebra::SVector;
+
+/// A Gaussian quaternion pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose3DQuatGaussian {
+    pub mean: Pose3DQuat,
+    pub cov: Mat7,
+}
+
+/// MRPT `CPose3DQuatPDF::jacobiansPoseComposition(x, u)`: `x ⊕ u` and the 7x7
+/// Jacobians of it with respect to `x` and `u` (tutorial eq. 5.8–5.10):
+/// `df_dx = [I₃, ∂(R(q_x)t_u)/∂q_x; 0, s·J_norm(q_x⊗q_u)·Q_R(q_u)]`,
+/// `df_du = [R(q_x), 0; 0, s·J_norm(q_x⊗q_u)·Q_L(q_x)]`, where `s = −1` when the
+/// product's `qr < 0` is flipped to make the output's `qr ≥ 0` (MRPT omits `s`).
+/// `None` if a quaternion is zero.
+pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(Mat7, Mat7, Pose3DQuat)> {
+    let raw = Quaternion::hamilton(&x.q, &u.q);
+    let out = x.compose(u)?;
+    let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&x.q, &u.q);
+    let s = if raw.r < 0.0 { -1.0 } else { 1.0 };
+    let jn = raw.normalization_jacobian() * s;
+    let mut df_dx = Mat7::identity();
+    df_dx.fixed_view_mut::<3, 4>(0, 3).copy_from(&x.q.rotate_point_jacobian(&u.t)?);
+    df_dx.fixed_view_mut::<4, 4>(3, 3).copy_from(&(jn * d_dqx));
+    let mut df_du = Mat7::zeros();
+    df_du.fixed_view_mut::<3, 3>(0, 0).copy_from(&x.q.rotation_matrix());
+    df_du.fixed_view_mut::<4, 4>(3, 3).copy_from(&(jn * d_dqu));
+    Some((df_dx, df_du, out))
+}
+
+/// MRPT `CPose3DQuatPDFGaussian::inverseJacobian`: the 7x7 Jacobian of
+/// `p⁻¹ = (−R(q)ᵀt, q*)`: `[∂(R(q)ᵀ(0 − t))/∂(t, q); 0, diag(1,−1,−1,−1)·J_norm(q)]`.
+pub fn inverse_jacobian(p: &Pose3DQuat) -> Option<Mat7> {
+    let mut jt = Mat3x7::zeros();
+    p.inverse_compose_point(&Vec3::zeros(), None, Some(&mut jt))?;
+    let mut jq = p.q.normalization_jacobian();
+    for r in 1..4 {
+        jq.row_mut(r).neg_mut();
+    }
+    let mut j = Mat7::zeros();
+    j.fixed_view_mut::<3, 7>(0, 0).copy_from(&jt);
+    j.fixed_view_mut::<4, 4>(3, 3).copy_from(&jq);
+    Some(j)
+}
+
+impl Pose3DQuatGaussian {
+    /// MRPT `operator+` / `+=`: `x ⊕ u`, independent, `C = J_x C_x J_xᵀ + J_u C_u J_uᵀ`.
+    pub fn compose(&self, u: &Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian> {
+        let (jx, ju, mean) = composition_jacobians(&self.mean, &u.mean)?;
+        Some(Pose3DQuatGaussian { mean, cov: sandwich(&jx, &self.cov) + sandwich(&ju, &u.cov) })
+    }
+
+    /// MRPT `operator+=(const CPose3DQuat&)`: `x ⊕ u` for a fixed `u`.
+    pub fn compose_pose(&self, u: &Pose3DQuat) -> Option<Pose3DQuatGaussian> {
+        let (jx, _, mean) = composition_jacobians(&self.mean, u)?;
+        Some(Pose3DQuatGaussian { mean, cov: sandwich(&jx, &self.cov) })
+    }
+
+    /// MRPT `changeCoordinatesReference(base)`: `base ⊕ x`, `C = J_u C J_uᵀ`.
+    pub fn change_coordinates_reference(&self, base: &Pose3DQuat) -> Option<Pose3DQuatGaussian> {
+        let (_, ju, mean) = composition_jacobians(base, &self.mean)?;
+        Some(Pose3DQuatGaussian { mean, cov: sandwich(&ju, &self.cov) })
+    }
+
+    /// MRPT `inverse()` / unary `operator-`: `(−R(q)ᵀt, q*)`, the sign of qr kept.
+    pub fn inverse(&self) -> Option<Pose3DQuatGaussian> {
+        Some(Pose3DQuatGaussian { mean: self.mean.inverse(), cov: sandwich(&inverse_jacobian(&self.mean)?, &self.cov) })
+    }
+
+    /// MRPT `operator-` / `-=`: `self ⊖ b = b⁻¹ ⊕ self`, independent.
+    pub fn inverse_compose(&self, b: &Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian> {
+        b.inverse()?.compose(self)
+    }
+
+    /// MRPT `inverseCompositionCrossCorrelation(pose_to)`: the displacement
+    /// `d = self⁻¹ ⊕ pose_to` when `pose_to = self ⊕ d` is correlated with `self`
+    /// through that composition (MRPT PR #1243): the independent `⊖` plus the
+    /// cross terms `H₂ (H₁ᵢ C) J_invᵀ H₁ᵀ` and their transpose.
+    pub fn inverse_composition_cross_correlation(&self, pose_to: &Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian> {
+        let inv = self.inverse()?;
+        let jinv = inverse_jacobian(&self.mean)?;
+        let (mut hc1, mut hc2, _) = composition_jacobians(&inv.mean, &pose_to.mean)?;
+        let b1 = hc1.fixed_view::<4, 4>(3, 3) * inv.mean.q.normalization_jacobian();
+        hc1.fixed_view_mut::<4, 4>(3, 3).copy_from(&b1);
+        let b2 = hc2.fixed_view::<4, 4>(3, 3) * pose_to.mean.q.normalization_jacobian();
+        hc2.fixed_view_mut::<4, 4>(3, 3).copy_from(&b2);
+        let mut d = inv.compose(pose_to)?;
+        let (mut hc1i, _, _) = composition_jacobians(&self.mean, &d.mean)?;
+        let b1i = hc1i.fixed_view::<4, 4>(3, 3) * self.mean.q.normalization_jacobian();
+        hc1i.fixed_view_mut::<4, 4>(3, 3).copy_from(&b1i);
+        let cross = hc2 * (hc1i * self.cov) * jinv.transpose() * hc1.transpose();
+        d.cov += cross + cross.transpose();
+        Some(d)
+    }
+
+    /// MRPT `mahalanobisDistanceTo`: `√(Δᵀ (C₁ + C₂)⁻¹ Δ)` over the raw
+    /// 7-vectors. A 7x7 converted from 6D has rank ≤ 6: then `Singular` (MRPT
+    /// inverts it anyway and returns a meaningless number).
+    pub fn mahalanobis_distance_to(&self, other: &Pose3DQuatGaussian) -> Result<f64, CovarianceError> {
+        let d = pose3d_quat_vector(&self.mean) - pose3d_quat_vector(&other.mean);
+        let inv = spd_inverse(&(self.cov + other.cov))?;
+        Ok((d.transpose() * inv * d)[0].max(0.0).sqrt())
+    }
+
+    /// One sample from caller-supplied standard-normal draws (MRPT
+    /// `drawSingleSample`): the 7-vector `μ + L z`, `L Lᵀ = C`; its quaternion
+    /// is not renormalized (as MRPT), rigid reads it as the rotation of `q/‖q‖`.
+    pub fn sample(&self, z: &[f64; 7]) -> Pose3DQuat {
+        let v = pose3d_quat_vector(&self.mean) + cholesky_psd(&self.cov) * SVector::<f64, 7>::from(*z);
+        Pose3DQuat { t: Vec3::new(v[0], v[1], v[2]), q: Quaternion::new(v[3], v[4], v[5], v[6]) }
+    }
+}
