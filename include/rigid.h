@@ -25,6 +25,12 @@
 // Largest number of entries of any matrix these functions write (2²⁴).
 #define RIGID_MAX_MATRIX_ENTRIES (1 << 24)
 
+// `method` of the 6D ↔ 7D conversions: first-order, `C' = J C Jᵀ`.
+#define RIGID_CONVERSION_LINEAR 0
+
+// `method` of the 6D ↔ 7D conversions: the scaled unscented transform.
+#define RIGID_CONVERSION_UNSCENTED 1
+
 // Major version of the header this library was built with.
 #define RIGID_VERSION_MAJOR 0
 
@@ -61,6 +67,9 @@ enum rigid_status
   RIGID_STATUS_PANIC = 7,
   // A point to project is not in front of the camera (z ≤ 0).
   RIGID_STATUS_BEHIND_CAMERA = 8,
+  // A matrix that must be inverted (a covariance, an information matrix or a
+  // Jacobian) is singular.
+  RIGID_STATUS_SINGULAR = 9,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -143,6 +152,51 @@ typedef struct rigid_quaternion {
   double qy;
   double qz;
 } rigid_quaternion;
+
+// A Gaussian 3D pose (MRPT `CPose3DPDFGaussian`): `mean` and the row-major 6x6
+// covariance `cov` over `x y z yaw pitch roll` (m², m·rad, rad²).
+typedef struct rigid_pose3d_pdf_gaussian {
+  struct rigid_pose3d mean;
+  double cov[36];
+} rigid_pose3d_pdf_gaussian;
+
+// A Gaussian quaternion pose (MRPT `CPose3DQuatPDFGaussian`): `mean` and the
+// row-major 7x7 covariance over `x y z qr qx qy qz`.
+typedef struct rigid_pose3d_quat_pdf_gaussian {
+  struct rigid_pose3d_quat mean;
+  double cov[49];
+} rigid_pose3d_quat_pdf_gaussian;
+
+// Parameters of the scaled unscented transform (MRPT
+// `transform_gaussian_unscented`): `alpha > 0`, `kappa > −n` (n = input
+// dimension), `beta`. A NULL pointer means MRPT's 1e-3, 0, 2.
+typedef struct rigid_sut_parameters {
+  double alpha;
+  double kappa;
+  double beta;
+} rigid_sut_parameters;
+
+// A Gaussian 3D point (MRPT `CPoint3DPDFGaussian`): `mean` and the row-major
+// 3x3 covariance.
+typedef struct rigid_point3d_pdf_gaussian {
+  struct rigid_point3d mean;
+  double cov[9];
+} rigid_point3d_pdf_gaussian;
+
+// A Gaussian 3D pose in information form (MRPT `CPose3DPDFGaussianInf`):
+// `mean` and the row-major 6x6 information matrix `cov_inv` (the inverse
+// covariance over `x y z yaw pitch roll`).
+typedef struct rigid_pose3d_pdf_gaussian_inf {
+  struct rigid_pose3d mean;
+  double cov_inv[36];
+} rigid_pose3d_pdf_gaussian_inf;
+
+// A Gaussian quaternion pose in information form (MRPT
+// `CPose3DQuatPDFGaussianInf`): `mean` and the row-major 7x7 `cov_inv`.
+typedef struct rigid_pose3d_quat_pdf_gaussian_inf {
+  struct rigid_pose3d_quat mean;
+  double cov_inv[49];
+} rigid_pose3d_quat_pdf_gaussian_inf;
 
 
 
@@ -473,6 +527,171 @@ rigid_status rigid_pose3d_inverse_rotate_vector(const struct rigid_pose3d *p,
                                                 const struct rigid_point3d *v,
                                                 struct rigid_point3d *out);
 
+// `out = a ⊕ b` for independent Gaussians (MRPT `operator+` / `+=`; tutorial
+// eq. 5.2): `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
+// `rigid_pose3d_pdf_jacobians_pose_composition`. MRPT converts to 7D, composes
+// and converts back; rigid composes in 6D (equal to ≤ 1e-10 relative outside
+// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_compose(const struct rigid_pose3d_pdf_gaussian *a,
+                                               const struct rigid_pose3d_pdf_gaussian *b,
+                                               struct rigid_pose3d_pdf_gaussian *out);
+
+// `out = a ⊕ u` for a fixed pose `u` (MRPT `operator+=(const CPose3D&)`):
+// `C = J_a C_a J_aᵀ`. Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_compose_pose(const struct rigid_pose3d_pdf_gaussian *a,
+                                                    const struct rigid_pose3d *u,
+                                                    struct rigid_pose3d_pdf_gaussian *out);
+
+// `out = a ⊖ b = b⁻¹ ⊕ a` for independent Gaussians (MRPT `operator-` / `-=`).
+// Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inverse_compose(const struct rigid_pose3d_pdf_gaussian *a,
+                                                       const struct rigid_pose3d_pdf_gaussian *b,
+                                                       struct rigid_pose3d_pdf_gaussian *out);
+
+// `out = a⁻¹`, `C = J C Jᵀ` with `rigid_pose3d_pdf_inverse_jacobian` (MRPT
+// `inverse()` / unary `operator-`; tutorial eq. 6.5). Statuses: as
+// `rigid_pose3d_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inverse(const struct rigid_pose3d_pdf_gaussian *a,
+                                               struct rigid_pose3d_pdf_gaussian *out);
+
+// `out = base ⊕ a`, `C = J_u C Jᵤᵀ` (MRPT `changeCoordinatesReference`).
+// Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_change_coordinates_reference(const struct rigid_pose3d_pdf_gaussian *a,
+                                                                    const struct rigid_pose3d *base,
+                                                                    struct rigid_pose3d_pdf_gaussian *out);
+
+// `out = x ⊕ u` for correlated poses: means `x`, `u` and their joint row-major
+// 12x12 covariance `joint_cov` over `[x; u]` (each `x y z yaw pitch roll`):
+// `C = [J_x J_u] Σ [J_x J_u]ᵀ`. Beyond MRPT, which assumes independence.
+// Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_compose_correlated(const struct rigid_pose3d *x,
+                                                          const struct rigid_pose3d *u,
+                                                          const double *joint_cov,
+                                                          struct rigid_pose3d_pdf_gaussian *out);
+
+// Mahalanobis distance `√(Δᵀ (C_a + C_b)⁻¹ Δ)` into `out`, Δ the raw difference
+// of the 6-vectors, angles not wrapped (MRPT `mahalanobisDistanceTo`). A
+// dimension where `C_a + C_b` has zero variance counts only if Δ is non-zero
+// there, and then the distance is +∞. Statuses: as
+// `rigid_pose3d_pdf_gaussian_compose`, and SINGULAR.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(const struct rigid_pose3d_pdf_gaussian *a,
+                                                               const struct rigid_pose3d_pdf_gaussian *b,
+                                                               double *out);
+
+// One sample into `out` from 6 caller-supplied standard-normal draws `z`
+// (MRPT `drawSingleSample`, with no generator inside): `[t; ypr] = μ + L z`,
+// `L Lᵀ = C` (Cholesky; a zero-variance direction gets no noise), angles
+// wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: as
+// `rigid_pose3d_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_draw_single_sample(const struct rigid_pose3d_pdf_gaussian *a,
+                                                          const double *z,
+                                                          struct rigid_pose3d *out);
+
+// 7D → 6D (MRPT `CPose3DPDFGaussian(const CPose3DQuatPDFGaussian&)` /
+// `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (angles of q/‖q‖,
+// `C = J C Jᵀ`, J = diag(I, ∂ypr/∂q)) or `RIGID_CONVERSION_UNSCENTED` with
+// `sut` (NULL: MRPT's parameters), chosen per call where MRPT reads the global
+// `USE_SUT_QUAT2EULER_CONVERSION`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// ZERO_QUATERNION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (method, sut).
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(const struct rigid_pose3d_quat_pdf_gaussian *g,
+                                                                     int32_t method,
+                                                                     const struct rigid_sut_parameters *sut,
+                                                                     struct rigid_pose3d_pdf_gaussian *out);
+
+// The 6x6 Jacobians of `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x`
+// (`df_dx`) and of `u` (`df_du`), row-major, both required (MRPT
+// `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK,
+// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_jacobians_pose_composition(const struct rigid_pose3d *x,
+                                                         const struct rigid_pose3d *u,
+                                                         double *df_dx,
+                                                         double *df_du);
+
+// The row-major 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)`
+// (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK,
+// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_inverse_jacobian(const struct rigid_pose3d *p,
+                                               double *out);
+
+// `out = p ⊕ l`, pose and point independent Gaussians: `C = J_p C_p J_pᵀ +
+// R C_l Rᵀ` (tutorial eq. 3.1–3.3). Beyond MRPT, whose point PDFs take a
+// fixed pose. Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_compose_point(const struct rigid_pose3d_pdf_gaussian *p,
+                                                     const struct rigid_point3d_pdf_gaussian *l,
+                                                     struct rigid_point3d_pdf_gaussian *out);
+
+// `out = g ⊖ p = Rᵀ(g − t)`, independent Gaussians (tutorial eq. 4.1–4.2).
+// Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inverse_compose_point(const struct rigid_pose3d_pdf_gaussian *p,
+                                                             const struct rigid_point3d_pdf_gaussian *g,
+                                                             struct rigid_point3d_pdf_gaussian *out);
+
+// Information form of `g` (MRPT `CPose3DPDFGaussianInf::copyFrom`):
+// `cov_inv = cov⁻¹`. Statuses: as `rigid_pose3d_pdf_gaussian_compose`, and
+// SINGULAR (cov not positive definite).
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(const struct rigid_pose3d_pdf_gaussian *g,
+                                                                    struct rigid_pose3d_pdf_gaussian_inf *out);
+
+// Covariance form of `g` (MRPT `CPose3DPDFGaussianInf::getCovarianceAndMean`).
+// Statuses: as `rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(const struct rigid_pose3d_pdf_gaussian_inf *g,
+                                                                  struct rigid_pose3d_pdf_gaussian *out);
+
+// `out = a ⊕ b` in information form (MRPT `CPose3DPDFGaussianInf::operator+=`,
+// through the covariance forms). Statuses: as
+// `rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inf_compose(const struct rigid_pose3d_pdf_gaussian_inf *a,
+                                                   const struct rigid_pose3d_pdf_gaussian_inf *b,
+                                                   struct rigid_pose3d_pdf_gaussian_inf *out);
+
+// `out = a ⊖ b` in information form (MRPT `operator-=`). Statuses: as
+// `rigid_pose3d_pdf_gaussian_inf_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inf_inverse_compose(const struct rigid_pose3d_pdf_gaussian_inf *a,
+                                                           const struct rigid_pose3d_pdf_gaussian_inf *b,
+                                                           struct rigid_pose3d_pdf_gaussian_inf *out);
+
+// `out = a ⊕ u`, `u` fixed: `Λ' = J⁻ᵀ Λ J⁻¹`. Deviation: MRPT
+// `CPose3DPDFGaussianInf::operator+=(const CPose3D&)` applies `J Λ Jᵀ`, the
+// covariance formula, to the information matrix. Statuses: as
+// `rigid_pose3d_pdf_gaussian_inf_compose` (SINGULAR: J not invertible, at
+// pitch ±90°).
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inf_compose_pose(const struct rigid_pose3d_pdf_gaussian_inf *a,
+                                                        const struct rigid_pose3d *u,
+                                                        struct rigid_pose3d_pdf_gaussian_inf *out);
+
+// `out = a⁻¹`: `Λ' = J⁻ᵀ Λ J⁻¹`. Deviation: MRPT
+// `CPose3DPDFGaussianInf::inverse()` inverts a zero matrix and returns NaN.
+// Statuses: as `rigid_pose3d_pdf_gaussian_inf_compose_pose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inf_inverse(const struct rigid_pose3d_pdf_gaussian_inf *a,
+                                                   struct rigid_pose3d_pdf_gaussian_inf *out);
+
+// `out = base ⊕ a`: `Λ' = J_u⁻ᵀ Λ J_u⁻¹` (MRPT `changeCoordinatesReference`).
+// Statuses: as `rigid_pose3d_pdf_gaussian_inf_compose_pose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference(const struct rigid_pose3d_pdf_gaussian_inf *a,
+                                                                        const struct rigid_pose3d *base,
+                                                                        struct rigid_pose3d_pdf_gaussian_inf *out);
+
 // Quaternion pose from a YPR pose (MRPT `CPose3DQuat(const CPose3D&)`): q by
 // tutorial eq. 2.3–2.6 from the pose's yaw, pitch, roll; qr may be negative, as
 // in MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
@@ -554,6 +773,155 @@ rigid_status rigid_pose3d_quat_inverse_compose_from(const struct rigid_pose3d_qu
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_inverse(const struct rigid_pose3d_quat *p,
                                        struct rigid_pose3d_quat *out);
+
+// `out = a ⊕ b`, independent (MRPT `operator+` / `+=`; tutorial eq. 5.8–5.10):
+// `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
+// `rigid_pose3d_quat_pdf_jacobians_pose_composition`; the mean's qr ≥ 0.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD,
+// INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_compose(const struct rigid_pose3d_quat_pdf_gaussian *a,
+                                                    const struct rigid_pose3d_quat_pdf_gaussian *b,
+                                                    struct rigid_pose3d_quat_pdf_gaussian *out);
+
+// `out = a ⊕ u`, `u` fixed (MRPT `operator+=(const CPose3DQuat&)`). Statuses:
+// as `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_compose_pose(const struct rigid_pose3d_quat_pdf_gaussian *a,
+                                                         const struct rigid_pose3d_quat *u,
+                                                         struct rigid_pose3d_quat_pdf_gaussian *out);
+
+// `out = a ⊖ b = b⁻¹ ⊕ a`, independent (MRPT `operator-` / `-=`). Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inverse_compose(const struct rigid_pose3d_quat_pdf_gaussian *a,
+                                                            const struct rigid_pose3d_quat_pdf_gaussian *b,
+                                                            struct rigid_pose3d_quat_pdf_gaussian *out);
+
+// `out = a⁻¹ = (−R(q)ᵀt, q*)`, `C = J C Jᵀ` with
+// `rigid_pose3d_quat_pdf_inverse_jacobian` (MRPT `inverse()` / unary
+// `operator-`). Statuses: as `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inverse(const struct rigid_pose3d_quat_pdf_gaussian *a,
+                                                    struct rigid_pose3d_quat_pdf_gaussian *out);
+
+// `out = base ⊕ a` (MRPT `changeCoordinatesReference(const CPose3DQuat&)`).
+// Statuses: as `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(const struct rigid_pose3d_quat_pdf_gaussian *a,
+                                                                         const struct rigid_pose3d_quat *base,
+                                                                         struct rigid_pose3d_quat_pdf_gaussian *out);
+
+// The displacement `d = a⁻¹ ⊕ pose_to` when `pose_to = a ⊕ d` is correlated
+// with `a` through that composition (MRPT
+// `inverseCompositionCrossCorrelation`, PR #1243). Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(const struct rigid_pose3d_quat_pdf_gaussian *a,
+                                                                                  const struct rigid_pose3d_quat_pdf_gaussian *pose_to,
+                                                                                  struct rigid_pose3d_quat_pdf_gaussian *out);
+
+// Mahalanobis distance `√(Δᵀ (C_a + C_b)⁻¹ Δ)` over the raw 7-vectors into
+// `out` (MRPT `mahalanobisDistanceTo`). Deviation: a rank-deficient `C_a + C_b`
+// (every covariance converted from 6D has rank ≤ 6) is SINGULAR, where MRPT
+// returns a meaningless number. Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_compose`, and SINGULAR.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(const struct rigid_pose3d_quat_pdf_gaussian *a,
+                                                                    const struct rigid_pose3d_quat_pdf_gaussian *b,
+                                                                    double *out);
+
+// One sample into `out` from 7 caller-supplied standard-normal draws `z`
+// (MRPT `drawSingleSample`): the 7-vector `μ + L z`, `L Lᵀ = C`; the quaternion
+// is not renormalized (as MRPT). Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_draw_single_sample(const struct rigid_pose3d_quat_pdf_gaussian *a,
+                                                               const double *z,
+                                                               struct rigid_pose3d_quat *out);
+
+// 6D → 7D (MRPT `CPose3DQuatPDFGaussian(const CPose3DPDFGaussian&)` /
+// `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (q from the angles, qr may
+// be negative as in MRPT, `C = J C Jᵀ`, J = diag(I, ∂q/∂ypr), rank ≤ 6) or
+// `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters), chosen per
+// call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses:
+// OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(const struct rigid_pose3d_pdf_gaussian *g,
+                                                                     int32_t method,
+                                                                     const struct rigid_sut_parameters *sut,
+                                                                     struct rigid_pose3d_quat_pdf_gaussian *out);
+
+// `x ⊕ u` and the row-major 7x7 Jacobians of it with respect to `x` (`df_dx`)
+// and `u` (`df_du`) (MRPT `CPose3DQuatPDF::jacobiansPoseComposition`; tutorial
+// eq. 5.8–5.10). `out_x_oplus_u` may be NULL. Deviation: when the product's qr
+// is negative and flipped to make the output's qr ≥ 0, the quaternion rows
+// carry that sign (MRPT omits it, so its cross-covariance of t and q has the
+// wrong sign there). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+// INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_jacobians_pose_composition(const struct rigid_pose3d_quat *x,
+                                                              const struct rigid_pose3d_quat *u,
+                                                              double *df_dx,
+                                                              double *df_du,
+                                                              struct rigid_pose3d_quat *out_x_oplus_u);
+
+// The row-major 7x7 Jacobian of `p⁻¹ = (−R(q/‖q‖)ᵀt, (q/‖q‖)*)` (MRPT
+// `CPose3DQuatPDFGaussian::inverseJacobian`, which reads only the mean).
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_inverse_jacobian(const struct rigid_pose3d_quat *p,
+                                                    double *out);
+
+// Information form of `g`: `cov_inv = cov⁺`, the pseudo-inverse (MRPT
+// `CPose3DQuatPDFGaussianInf::copyFrom` inverts: a rank-6 covariance gives
+// entries of 1e8 or NaN). Statuses: as `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(const struct rigid_pose3d_quat_pdf_gaussian *g,
+                                                                              struct rigid_pose3d_quat_pdf_gaussian_inf *out);
+
+// Covariance form of `g`: `cov = cov_inv⁺`. Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(const struct rigid_pose3d_quat_pdf_gaussian_inf *g,
+                                                                            struct rigid_pose3d_quat_pdf_gaussian *out);
+
+// `out = a ⊕ b` in information form, through the covariance forms with
+// pseudo-inverses. Deviation: MRPT inverts the rank-6 result (NaN at identity
+// rotation, garbage elsewhere). Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inf_compose(const struct rigid_pose3d_quat_pdf_gaussian_inf *a,
+                                                        const struct rigid_pose3d_quat_pdf_gaussian_inf *b,
+                                                        struct rigid_pose3d_quat_pdf_gaussian_inf *out);
+
+// `out = a ⊖ b` in information form. Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_inf_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inf_inverse_compose(const struct rigid_pose3d_quat_pdf_gaussian_inf *a,
+                                                                const struct rigid_pose3d_quat_pdf_gaussian_inf *b,
+                                                                struct rigid_pose3d_quat_pdf_gaussian_inf *out);
+
+// `out = a ⊕ u`, `u` fixed, in information form. Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_inf_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inf_compose_pose(const struct rigid_pose3d_quat_pdf_gaussian_inf *a,
+                                                             const struct rigid_pose3d_quat *u,
+                                                             struct rigid_pose3d_quat_pdf_gaussian_inf *out);
+
+// `out = a⁻¹` in information form, with the `J_norm` factor MRPT's
+// `CPose3DQuatPDFGaussianInf::inverse()` omits. Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_inf_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inf_inverse(const struct rigid_pose3d_quat_pdf_gaussian_inf *a,
+                                                        struct rigid_pose3d_quat_pdf_gaussian_inf *out);
+
+// `out = base ⊕ a` in information form. Statuses: as
+// `rigid_pose3d_quat_pdf_gaussian_inf_compose`.
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference(const struct rigid_pose3d_quat_pdf_gaussian_inf *a,
+                                                                             const struct rigid_pose3d_quat *base,
+                                                                             struct rigid_pose3d_quat_pdf_gaussian_inf *out);
 
 // `out = q/‖q‖` with qr ≥ 0 (MRPT `CQuaternion::normalize`; tutorial eq. 1.6).
 // `out` may alias `q`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.

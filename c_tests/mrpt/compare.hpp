@@ -171,11 +171,11 @@ class Report {
   explicit Report(std::string family) : family_(std::move(family)) {}
 
   // rigid's `a` against MRPT's `b`, n values.
-  void values(const std::string& name, const double* a, const double* b, int n) {
+  void values(const std::string& name, const double* a, const double* b, int n, double tol = TOL) {
     Stat& s = stat(name);
     for (int i = 0; i < n; i++) {
       double e = std::fabs(a[i] - b[i]);
-      if (!(e <= TOL * std::fmax(1.0, std::fabs(b[i])))) {
+      if (!(e <= tol * std::fmax(1.0, std::fabs(b[i])))) {
         if (s.bad == 0)
           std::fprintf(stderr, "%s: %s[%d] rigid %.17g MRPT %.17g (case %zu)\n", family_.c_str(), name.c_str(), i, a[i],
                        b[i], s.cases);
@@ -188,6 +188,18 @@ class Report {
     s.cases++;
   }
   void value(const std::string& name, double a, double b) { values(name, &a, &b, 1); }
+  // Matrices compared relative to their largest MRPT entry: |a − b| ≤ tol·max|b|.
+  void matrix(const std::string& name, const double* a, const double* b, int n, double tol) {
+    double scale = 0;
+    for (int i = 0; i < n; i++) scale = std::fmax(scale, std::fabs(b[i]));
+    if (scale == 0) scale = 1;
+    std::vector<double> as(a, a + n), bs(b, b + n);
+    for (int i = 0; i < n; i++) {
+      as[i] /= scale;
+      bs[i] /= scale;
+    }
+    values(name, as.data(), bs.data(), n, tol);
+  }
   // Angles compared modulo 2π.
   void angle(const std::string& name, double a, double b) {
     double d = wrap(a - b);

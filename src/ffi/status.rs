@@ -27,6 +27,9 @@ pub enum rigid_status {
     RIGID_STATUS_PANIC = 7,
     /// A point to project is not in front of the camera (z ≤ 0).
     RIGID_STATUS_BEHIND_CAMERA = 8,
+    /// A matrix that must be inverted (a covariance, an information matrix or a
+    /// Jacobian) is singular.
+    RIGID_STATUS_SINGULAR = 9,
 }
 
 impl rigid_status {
@@ -46,6 +49,7 @@ impl rigid_status {
             rigid_status::RIGID_STATUS_INVALID_ARGUMENT => "argument out of its documented range\0",
             rigid_status::RIGID_STATUS_PANIC => "internal error: panic caught at the C ABI\0",
             rigid_status::RIGID_STATUS_BEHIND_CAMERA => "point is not in front of the camera (z <= 0)\0",
+            rigid_status::RIGID_STATUS_SINGULAR => "a matrix that must be inverted is singular\0",
         }
     }
 
@@ -62,6 +66,7 @@ impl rigid_status {
             RIGID_STATUS_INVALID_ARGUMENT,
             RIGID_STATUS_PANIC,
             RIGID_STATUS_BEHIND_CAMERA,
+            RIGID_STATUS_SINGULAR,
         ]
         .into_iter()
         .find(|s| *s as i32 == code)
@@ -82,12 +87,12 @@ mod tests {
 
     #[test]
     fn codes_are_fixed_and_messages_static() {
-        for code in 0..9 {
+        for code in 0..10 {
             let s = rigid_status::from_code(code).unwrap();
             assert_eq!(s as i32, code);
             assert!(s.message().ends_with('\0') && s.message().len() > 1);
         }
-        assert!(rigid_status::from_code(9).is_none());
+        assert!(rigid_status::from_code(10).is_none());
         let unknown = unsafe { std::ffi::CStr::from_ptr(rigid_status_str(-5)) };
         assert_eq!(unknown.to_str().unwrap(), "unknown status");
     }

@@ -13,7 +13,7 @@ pub mod pose3d_quat;
 pub use conversion::{Conversion, SutParameters, pose3d_to_quat, quat_to_pose3d};
 pub use point::Point3DGaussian;
 pub use pose3d::{Pose3DGaussian, Pose3DGaussianInf};
-pub use pose3d_quat::Pose3DQuatGaussian;
+pub use pose3d_quat::{Pose3DQuatGaussian, Pose3DQuatGaussianInf};
 
 use crate::tolerance::COVARIANCE_TOLERANCE;
 use nalgebra::SMatrix;
@@ -131,4 +131,16 @@ pub fn spd_inverse<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<SMatrix<f64
     let ch = nalgebra::Cholesky::new(c.symmetric_part()).ok_or(CovarianceError::Singular)?;
     let inv = ch.inverse();
     if inv.iter().all(|v| v.is_finite()) { Ok(inv.symmetric_part()) } else { Err(CovarianceError::Singular) }
+}
+
+/// The Moore–Penrose pseudo-inverse of a symmetric PSD matrix: eigenvalues
+/// below `COVARIANCE_TOLERANCE · λ_max` count as zero. For a 7D quaternion-pose
+/// covariance of rank 6 (every one propagated with `J_norm`) it is the
+/// information on the unit-quaternion tangent, with none along `q`.
+pub fn psd_pseudo_inverse(c: &Mat7) -> Mat7 {
+    let e = nalgebra::SymmetricEigen::new(c.symmetric_part());
+    let top = e.eigenvalues.iter().fold(0.0f64, |m, v| m.max(*v));
+    let inv = e.eigenvalues.map(|v| if v > COVARIANCE_TOLERANCE * top { 1.0 / v } else { 0.0 });
+    let m = e.eigenvectors * Mat7::from_diagonal(&inv) * e.eigenvectors.transpose();
+    m.symmetric_part()
 }

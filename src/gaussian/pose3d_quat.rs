@@ -2,7 +2,7 @@
 //! a 7x7 covariance over `x y z qr qx qy qz`.
 
 use super::conversion::pose3d_quat_vector;
-use super::{CovarianceError, Mat7, cholesky_psd, sandwich, spd_inverse};
+use super::{CovarianceError, Mat7, cholesky_psd, psd_pseudo_inverse, sandwich, spd_inverse};
 use crate::{Mat3x7, Pose3DQuat, Quaternion, Vec3};
 use nalgebra::SVector;
 
@@ -114,5 +114,56 @@ impl Pose3DQuatGaussian {
     pub fn sample(&self, z: &[f64; 7]) -> Pose3DQuat {
         let v = pose3d_quat_vector(&self.mean) + cholesky_psd(&self.cov) * SVector::<f64, 7>::from(*z);
         Pose3DQuat { t: Vec3::new(v[0], v[1], v[2]), q: Quaternion::new(v[3], v[4], v[5], v[6]) }
+    }
+}
+
+/// A Gaussian quaternion pose in information form (MRPT
+/// `CPose3DQuatPDFGaussianInf`). Conversions use the pseudo-inverse: a 7x7
+/// covariance propagated with `J_norm` has rank 6, and MRPT's plain inverse of
+/// it gives NaN or entries of 1e19 (mrpt-notes §4 item 4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose3DQuatGaussianInf {
+    pub mean: Pose3DQuat,
+    pub info: Mat7,
+}
+
+impl Pose3DQuatGaussianInf {
+    /// MRPT `copyFrom(const CPose3DQuatPDF&)`: `info = cov⁺`.
+    pub fn from_gaussian(g: &Pose3DQuatGaussian) -> Self {
+        Pose3DQuatGaussianInf { mean: g.mean, info: psd_pseudo_inverse(&g.cov) }
+    }
+
+    /// MRPT `getCovarianceAndMean`: `cov = info⁺`.
+    pub fn to_gaussian(&self) -> Pose3DQuatGaussian {
+        Pose3DQuatGaussian { mean: self.mean, cov: psd_pseudo_inverse(&self.info) }
+    }
+
+    fn through(&self, op: impl FnOnce(&Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian>) -> Option<Self> {
+        Some(Self::from_gaussian(&op(&self.to_gaussian())?))
+    }
+
+    /// MRPT `operator+=(const CPose3DQuatPDFGaussianInf&)`, through covariances.
+    pub fn compose(&self, u: &Pose3DQuatGaussianInf) -> Option<Self> {
+        self.through(|g| g.compose(&u.to_gaussian()))
+    }
+
+    /// MRPT `operator+=(const CPose3DQuat&)`.
+    pub fn compose_pose(&self, u: &Pose3DQuat) -> Option<Self> {
+        self.through(|g| g.compose_pose(u))
+    }
+
+    /// MRPT `operator-=`: `self ⊖ b`.
+    pub fn inverse_compose(&self, b: &Pose3DQuatGaussianInf) -> Option<Self> {
+        self.through(|g| g.inverse_compose(&b.to_gaussian()))
+    }
+
+    /// MRPT `inverse()`, with the `J_norm` factor MRPT's Inf version omits.
+    pub fn inverse(&self) -> Option<Self> {
+        self.through(|g| g.inverse())
+    }
+
+    /// MRPT `changeCoordinatesReference(base)`.
+    pub fn change_coordinates_reference(&self, base: &Pose3DQuat) -> Option<Self> {
+        self.through(|g| g.change_coordinates_reference(base))
     }
 }
