@@ -29,6 +29,14 @@ STATIC_ASSERT(offsetof(rigid_quaternion, qz) == 24, quaternion_qz_offset);
 STATIC_ASSERT(sizeof(rigid_status) == 4, status_size);
 STATIC_ASSERT(RIGID_STATUS_OK == 0, ok_is_zero);
 STATIC_ASSERT(sizeof(rigid_pinhole) == 32, pinhole_size);
+STATIC_ASSERT(sizeof(rigid_pose3d_pdf_gaussian) == 416, pdf6_size);
+STATIC_ASSERT(offsetof(rigid_pose3d_pdf_gaussian, cov) == 128, pdf6_cov_offset);
+STATIC_ASSERT(sizeof(rigid_pose3d_pdf_gaussian_inf) == 416, pdf6_inf_size);
+STATIC_ASSERT(sizeof(rigid_pose3d_quat_pdf_gaussian) == 448, pdf7_size);
+STATIC_ASSERT(offsetof(rigid_pose3d_quat_pdf_gaussian, cov) == 56, pdf7_cov_offset);
+STATIC_ASSERT(sizeof(rigid_pose3d_quat_pdf_gaussian_inf) == 448, pdf7_inf_size);
+STATIC_ASSERT(sizeof(rigid_point3d_pdf_gaussian) == 96, point_pdf_size);
+STATIC_ASSERT(sizeof(rigid_sut_parameters) == 24, sut_size);
 
 static int passed = 0, failed = 0;
 
@@ -450,6 +458,155 @@ static void test_lie(void) {
   }
 }
 
+static rigid_pose3d_pdf_gaussian make_pdf6(double x, double y, double z, double yaw, double pitch, double roll) {
+  rigid_pose3d_pdf_gaussian g;
+  int i;
+  g.mean = make_pose(x, y, z, yaw, pitch, roll);
+  for (i = 0; i < 36; i++) g.cov[i] = 0;
+  for (i = 0; i < 6; i++) g.cov[7 * i] = i < 3 ? 0.01 : 1e-4;
+  g.cov[1] = g.cov[6] = 0.002;
+  return g;
+}
+
+static void test_gaussian(void) {
+  rigid_pose3d_pdf_gaussian a = make_pdf6(1, 2, 3, 0.5, 0.2, -0.3), b = make_pdf6(4, -5, 6, 2.9, 0.7, 2.5);
+  rigid_pose3d_pdf_gaussian out, bad, copy;
+  rigid_pose3d_quat_pdf_gaussian q, qb, qout;
+  rigid_pose3d_pdf_gaussian_inf ia, iout;
+  rigid_pose3d_quat_pdf_gaussian_inf qia, qiout;
+  rigid_point3d_pdf_gaussian l, lout;
+  rigid_pose3d pose;
+  rigid_pose3d_quat qpose;
+  rigid_sut_parameters sut = {1e-3, 0, 2};
+  double d, z[7] = {0.1, -0.2, 0.3, -0.4, 0.5, -0.6, 0.7}, j1[49], j2[49], joint[144];
+  int i, k;
+
+  /* Every export succeeds on good input. */
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&a, &b, &out) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_compose_pose(&a, &b.mean, &out) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inverse_compose(&a, &b, &out) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inverse(&a, &out) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_change_coordinates_reference(&a, &b.mean, &out) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(&a, &b, &d) == RIGID_STATUS_OK && d > 0);
+  CHECK(rigid_pose3d_pdf_gaussian_draw_single_sample(&a, z, &pose) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_jacobians_pose_composition(&a.mean, &b.mean, j1, j2) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_inverse_jacobian(&a.mean, j1) == RIGID_STATUS_OK);
+  for (i = 0; i < 144; i++) joint[i] = 0;
+  for (i = 0; i < 6; i++)
+    for (k = 0; k < 6; k++) {
+      joint[i * 12 + k] = a.cov[i * 6 + k];
+      joint[(6 + i) * 12 + 6 + k] = b.cov[i * 6 + k];
+    }
+  CHECK(rigid_pose3d_pdf_gaussian_compose_correlated(&a.mean, &b.mean, joint, &copy) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&a, &b, &out) == RIGID_STATUS_OK);
+  CHECK(maxdiff(copy.cov, out.cov, 36) < 1e-15); /* no cross terms: the independent composition */
+  CHECK(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&a, RIGID_CONVERSION_LINEAR, NULL, &q) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&b, RIGID_CONVERSION_UNSCENTED, &sut, &qb) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(&q, RIGID_CONVERSION_LINEAR, NULL, &out) == RIGID_STATUS_OK);
+  CHECK(maxdiff(out.cov, a.cov, 36) < 1e-15);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_compose(&q, &qb, &qout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_compose_pose(&q, &qb.mean, &qout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inverse_compose(&q, &qb, &qout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inverse(&q, &qout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(&q, &qb.mean, &qout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(&q, &qb, &qout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_draw_single_sample(&q, z, &qpose) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_jacobians_pose_composition(&q.mean, &qb.mean, j1, j2, NULL) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_inverse_jacobian(&q.mean, j1) == RIGID_STATUS_OK);
+  /* A 7x7 from 6D by linearization has rank 6: the Mahalanobis distance needs an
+   * inverse. The unscented one has full rank. */
+  CHECK(rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(&q, &q, &d) == RIGID_STATUS_SINGULAR);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(&qb, &qb, &d) == RIGID_STATUS_OK && d == 0);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(&a, &ia) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(&ia, &out) == RIGID_STATUS_OK);
+  CHECK(maxdiff(out.cov, a.cov, 36) < 1e-15);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_compose(&ia, &ia, &iout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_inverse_compose(&ia, &ia, &iout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_compose_pose(&ia, &b.mean, &iout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_inverse(&ia, &iout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference(&ia, &b.mean, &iout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(&q, &qia) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(&qia, &qout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inf_compose(&qia, &qia, &qiout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inf_inverse_compose(&qia, &qia, &qiout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inf_compose_pose(&qia, &qb.mean, &qiout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inf_inverse(&qia, &qiout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference(&qia, &qb.mean, &qiout) == RIGID_STATUS_OK);
+  l.mean.x = 10; l.mean.y = 11; l.mean.z = 12;
+  for (i = 0; i < 9; i++) l.cov[i] = i % 4 == 0 ? 0.04 : 0;
+  CHECK(rigid_pose3d_pdf_gaussian_compose_point(&a, &l, &lout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inverse_compose_point(&a, &l, &lout) == RIGID_STATUS_OK);
+
+  /* NULL arguments. */
+  CHECK(rigid_pose3d_pdf_gaussian_compose(NULL, &b, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&a, NULL, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&a, &b, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_pdf_gaussian_draw_single_sample(&a, NULL, &pose) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_pdf_gaussian_compose_correlated(&a.mean, &b.mean, NULL, &out) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_pdf_jacobians_pose_composition(&a.mean, &b.mean, NULL, j2) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_pdf_jacobians_pose_composition(&q.mean, &qb.mean, j1, NULL, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inverse(NULL, &qout) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_inverse(&ia, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(&a, &b, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+
+  /* Bad covariances and selectors; outputs untouched. */
+  memset(&out, SENTINEL, sizeof out);
+  memset(&qout, SENTINEL, sizeof qout);
+  memset(&iout, SENTINEL, sizeof iout);
+  bad = a;
+  bad.cov[1] += 1e-3; /* not symmetric */
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&bad, &b, &out) == RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  bad = a;
+  bad.cov[0] = -0.01; /* negative variance */
+  CHECK(rigid_pose3d_pdf_gaussian_inverse(&bad, &out) == RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  bad = a;
+  bad.cov[1] = bad.cov[6] = 0.5; /* |corr| > 1: an eigenvalue < 0 */
+  CHECK(rigid_pose3d_pdf_gaussian_inverse(&bad, &out) == RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  bad = a;
+  bad.cov[14] = NAN;
+  CHECK(rigid_pose3d_pdf_gaussian_compose_pose(&bad, &b.mean, &out) == RIGID_STATUS_NON_FINITE);
+  bad = a;
+  bad.mean.x = INFINITY;
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&a, &bad, &out) == RIGID_STATUS_NON_FINITE);
+  bad = a;
+  for (i = 0; i < 36; i++) bad.cov[i] = 0; /* zero covariance: valid, but no information form */
+  CHECK(rigid_pose3d_pdf_gaussian_inverse(&bad, &copy) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(&bad, &iout) == RIGID_STATUS_SINGULAR);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&a, 2, NULL, &qout) == RIGID_STATUS_INVALID_ARGUMENT);
+  sut.alpha = 0;
+  CHECK(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&a, RIGID_CONVERSION_UNSCENTED, &sut, &qout) ==
+        RIGID_STATUS_INVALID_ARGUMENT);
+  sut.alpha = 1e-3;
+  sut.kappa = -6;
+  CHECK(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&a, RIGID_CONVERSION_UNSCENTED, &sut, &qout) ==
+        RIGID_STATUS_INVALID_ARGUMENT);
+  qb = q;
+  qb.mean.qr = qb.mean.qx = qb.mean.qy = qb.mean.qz = 0;
+  CHECK(rigid_pose3d_quat_pdf_gaussian_compose(&q, &qb, &qout) == RIGID_STATUS_ZERO_QUATERNION);
+  for (i = 0; i < 144; i++) joint[i] = 0;
+  joint[1] = joint[12] = 1; /* a covariance between two zero variances */
+  CHECK(rigid_pose3d_pdf_gaussian_compose_correlated(&a.mean, &b.mean, joint, &out) == RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  CHECK(untouched(&out, sizeof out));
+  CHECK(untouched(&qout, sizeof qout));
+  CHECK(untouched(&iout, sizeof iout));
+
+  /* Aliasing: out may be an input. */
+  copy = a;
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&a, &b, &out) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&copy, &b, &copy) == RIGID_STATUS_OK);
+  CHECK(memcmp(&copy, &out, sizeof out) == 0);
+  copy = b;
+  CHECK(rigid_pose3d_pdf_gaussian_compose(&a, &copy, &copy) == RIGID_STATUS_OK);
+  CHECK(memcmp(&copy, &out, sizeof out) == 0);
+  qout = q;
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inverse(&qout, &qout) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_quat_pdf_gaussian_inverse(&q, &qb) == RIGID_STATUS_OK);
+  CHECK(memcmp(&qout, &qb, sizeof qb) == 0);
+  /* The Jacobian may be written over the pose's own cov. */
+  copy = a;
+  CHECK(rigid_pose3d_pdf_jacobians_pose_composition(&copy.mean, &b.mean, copy.cov, j2) == RIGID_STATUS_OK);
+}
+
 int main(void) {
   test_version();
   test_status_str();
@@ -459,6 +616,7 @@ int main(void) {
   test_aliasing();
   test_values();
   test_lie();
+  test_gaussian();
   printf("api_test: %d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }

@@ -219,6 +219,24 @@ fn pose3d_compositions_match_monte_carlo() {
     assert_close_to_mc("x ⊖ u", &r.cov, &mc);
 }
 
+/// A pair whose quaternion product has qr < 0 (MRPT flips it to qr ≥ 0 and
+/// gets the sign of its Jacobian's angle rows wrong): rigid's covariance is the
+/// Monte Carlo one.
+#[test]
+fn pose3d_composition_with_a_flipped_quaternion_product_matches_monte_carlo() {
+    let mut rng = Rng::new(317);
+    let x = Pose3DGaussian { mean: pose6(&[1.0, 2.0, 3.0, 2.5, 0.2, 2.0]), cov: random_cov(&mut rng, &S6) };
+    let u = Pose3DGaussian { mean: pose6(&[4.0, -5.0, 6.0, 2.9, 0.7, 2.5]), cov: random_cov(&mut rng, &S6) };
+    let q = |p: &Pose3D| p.as_quaternion(None);
+    assert!(Quaternion::hamilton(&q(&x.mean), &q(&u.mean)).r < 0.0);
+    let r = x.compose(&u);
+    let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.sample(&normals(&mut rng)))), &vec6(&r.mean), &[3, 4, 5]);
+    assert_close_to_mc("x ⊕ u, flipped product", &r.cov, &mc);
+    let r = x.compose_pose(&u.mean);
+    let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.mean)), &vec6(&r.mean), &[3, 4, 5]);
+    assert_close_to_mc("x ⊕ fixed u, flipped product", &r.cov, &mc);
+}
+
 #[test]
 fn correlated_composition_matches_monte_carlo() {
     let mut rng = Rng::new(311);
@@ -254,7 +272,7 @@ fn correlated_composition_matches_monte_carlo() {
 fn pose3d_quat_compositions_match_monte_carlo() {
     let mut rng = Rng::new(312);
     let g6 = |rng: &mut Rng, v: &[f64]| Pose3DGaussian { mean: pose6(v), cov: random_cov(rng, &S6) };
-    let x = pose3d_to_quat(&g6(&mut rng, &[1.0, 2.0, 3.0, 0.5, 0.2, -0.3]), Conversion::Linear);
+    let x = pose3d_to_quat(&g6(&mut rng, &[1.0, 2.0, 3.0, 2.5, 0.2, 2.0]), Conversion::Linear);
     let u = pose3d_to_quat(&g6(&mut rng, &[4.0, -5.0, 6.0, 2.9, 0.7, 2.5]), Conversion::Linear);
     // Samples of a rank-6 7D Gaussian: through the 6D parameterization, so the
     // quaternions stay unit (the linearized 7D covariance lives on that tangent).
@@ -267,6 +285,8 @@ fn pose3d_quat_compositions_match_monte_carlo() {
         let dot: f64 = (3..7).map(|k| v[k] * reference[k]).sum();
         if dot < 0.0 { [v[0], v[1], v[2], -v[3], -v[4], -v[5], -v[6]] } else { v }
     };
+    // The product's qr < 0 is flipped: the case MRPT's Jacobian gets wrong.
+    assert!(Quaternion::hamilton(&x.mean.q, &u.mean.q).r < 0.0);
     let r = x.compose(&u).unwrap();
     let c = vec7(&r.mean);
     let (_, mc) = sample_cov(&mut || sign(draw7(&x, &mut rng).compose(&draw7(&u, &mut rng)).unwrap(), &c), &c, &[]);
@@ -478,4 +498,29 @@ fn samples_have_the_mean_and_covariance() {
     }
     let z = [0.0; 6];
     assert_eq!(vec6(&g.sample(&z)), vec6(&pose6(&vec6(&g.mean))));
+}
+
+/// The 7D information form: pseudo-inverses, so the rank-6 covariances every
+/// 7D operation produces have an information matrix (MRPT inverts them and
+/// returns NaN at identity rotation).
+#[test]
+fn quaternion_information_form_uses_the_pseudo_inverse() {
+    use rigid::gaussian::Pose3DQuatGaussianInf;
+    let mut rng = Rng::new(324);
+    for k in 0..300 {
+        let mean = if k == 0 { Pose3D::identity() } else { random_pose_away_from_lock(&mut rng) };
+        let g = pose3d_to_quat(&Pose3DGaussian { mean, cov: random_cov(&mut rng, &S6) }, Conversion::Linear);
+        let h = pose3d_to_quat(&Pose3DGaussian { mean: random_pose_away_from_lock(&mut rng), cov: random_cov(&mut rng, &S6) }, Conversion::Linear);
+        let (gi, hi) = (Pose3DQuatGaussianInf::from_gaussian(&g), Pose3DQuatGaussianInf::from_gaussian(&h));
+        assert!(gi.info.iter().all(|v| v.is_finite()));
+        // Moore–Penrose: C Λ C = C and Λ C Λ = Λ.
+        let rel = |a: &SMatrix<f64, 7, 7>, b: &SMatrix<f64, 7, 7>| (a - b).amax() / b.amax();
+        assert!(rel(&(g.cov * gi.info * g.cov), &g.cov) < 1e-7);
+        assert!(rel(&(gi.info * g.cov * gi.info), &gi.info) < 1e-7);
+        assert!(rel(&gi.to_gaussian().cov, &g.cov) < 1e-6);
+        let c = gi.compose(&hi).unwrap().to_gaussian();
+        assert!(rel(&c.cov, &g.compose(&h).unwrap().cov) < 1e-6);
+        let i = gi.inverse().unwrap().to_gaussian();
+        assert!(rel(&i.cov, &g.inverse().unwrap().cov) < 1e-6);
+    }
 }

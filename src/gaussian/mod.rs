@@ -15,7 +15,7 @@ pub use point::Point3DGaussian;
 pub use pose3d::{Pose3DGaussian, Pose3DGaussianInf};
 pub use pose3d_quat::{Pose3DQuatGaussian, Pose3DQuatGaussianInf};
 
-use crate::tolerance::COVARIANCE_TOLERANCE;
+use crate::tolerance::{COVARIANCE_TOLERANCE, SINGULAR_PIVOT_RATIO};
 use nalgebra::SMatrix;
 
 /// 6x6 matrix (covariance over `x y z yaw pitch roll`).
@@ -127,8 +127,16 @@ pub fn cholesky_psd<const N: usize>(c: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N
 
 /// The inverse of a symmetric positive-definite matrix (covariance ↔
 /// information), symmetrized; `Singular` if it is not positive definite.
+/// A Cholesky pivot below `SINGULAR_PIVOT_RATIO · Cᵢᵢ` (twelve digits lost) makes
+/// the matrix singular: a rank-deficient covariance rounds to tiny positive
+/// pivots, whose inverse would be finite garbage.
 pub fn spd_inverse<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<SMatrix<f64, N, N>, CovarianceError> {
-    let ch = nalgebra::Cholesky::new(c.symmetric_part()).ok_or(CovarianceError::Singular)?;
+    let s = c.symmetric_part();
+    let ch = nalgebra::Cholesky::new(s).ok_or(CovarianceError::Singular)?;
+    let l = ch.l_dirty();
+    if (0..N).any(|i| !(l[(i, i)] * l[(i, i)] > SINGULAR_PIVOT_RATIO * s[(i, i)])) {
+        return Err(CovarianceError::Singular);
+    }
     let inv = ch.inverse();
     if inv.iter().all(|v| v.is_finite()) { Ok(inv.symmetric_part()) } else { Err(CovarianceError::Singular) }
 }
