@@ -97,3 +97,38 @@ pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
     }
     Quaternion::from_rotation_matrix(m).rpy()
 }
+
+/// `E(yaw, R)`, the map from (yaw, pitch, roll) rates to the world-frame angular
+/// velocity of `R = Rz(yaw)·Ry(pitch)·Rx(roll)`: columns `ẑ`, `Rz(yaw)·ŷ`, `R·x̂`
+/// (∂R/∂yaw = [ẑ]×R, ∂R/∂pitch = [Rz ŷ]×R, ∂R/∂roll = [R x̂]×R).
+#[inline]
+pub fn euler_rate_matrix(yaw: f64, rot: &Mat3) -> Mat3 {
+    let (sy, cy) = yaw.sin_cos();
+    Mat3::new(
+        0.0, -sy, rot[(0, 0)], //
+        0.0, cy, rot[(1, 0)], //
+        1.0, 0.0, rot[(2, 0)],
+    )
+}
+
+/// `E⁻¹` at the angles of `rot` (those of [`ypr_from_rotation`]), from its first
+/// column without trigonometry: rows `(cy·tan p, sy·tan p, 1)`, `(−sy, cy, 0)`,
+/// `(cy, sy, 0)/cos p`. `None` within the lock zone `|R₃₁| ≥ YPR_DIRECT_BELOW`,
+/// where the entries grow as 1/cos(pitch) and the caller takes the quaternion
+/// route instead.
+#[inline]
+pub fn euler_rate_inverse(rot: &Mat3) -> Option<Mat3> {
+    let sp = -rot[(2, 0)];
+    if sp.abs() >= YPR_DIRECT_BELOW {
+        return None;
+    }
+    let (c0, c1) = (rot[(0, 0)], rot[(1, 0)]);
+    let cp = (c0 * c0 + c1 * c1).sqrt();
+    let (cy, sy) = (c0 / cp, c1 / cp);
+    let tp = sp / cp;
+    Some(Mat3::new(
+        cy * tp, sy * tp, 1.0, //
+        -sy, cy, 0.0, //
+        cy / cp, sy / cp, 0.0,
+    ))
+}

@@ -123,6 +123,7 @@ fn pose3d_composition_jacobians_match_finite_differences() {
     }
     for (x, u) in &cases {
         let (jx, ju) = pose3d::composition_jacobians(x, u);
+        let (jx, ju) = (jx.to_matrix::<6>(), ju.to_matrix::<6>());
         let c = vec6(&x.compose(u));
         let (vx, vu) = (vec6(x), vec6(u));
         let fx = |v: &[f64]| wrap6(vec6(&pose6(v).compose(u)).to_vec(), &c);
@@ -136,6 +137,36 @@ fn pose3d_composition_jacobians_match_finite_differences() {
     }
 }
 
+/// Composed pitch in the lock zone (|sin p| ≥ 0.99), where the angle rows take
+/// the quaternion route: up to 0.57° from the lock (FD loses its digits closer).
+#[test]
+fn pose3d_composition_jacobians_in_the_lock_zone_match_finite_differences() {
+    let mut rng = Rng::new(305);
+    let mut checked = 0;
+    for k in 0..400 {
+        let theta = std::f64::consts::FRAC_PI_2 - [0.1, 0.03, 0.01][k % 3] * if k % 2 == 0 { 1.0 } else { -1.0 };
+        let theta = if k % 4 < 2 { theta } else { -theta };
+        let p1 = rng.uniform(-0.6, 0.6);
+        let x = pose6(&[1.0, 2.0, 3.0, rng.uniform(-3.0, 3.0), p1, 0.0]);
+        let u = pose6(&[-4.0, 5.0, 6.0, 0.0, theta - p1, 0.0]);
+        let c = vec6(&x.compose(&u));
+        assert!((c[4].sin().abs()) >= rigid::tolerance::YPR_DIRECT_BELOW);
+        let (jx, ju) = pose3d::composition_jacobians(&x, &u);
+        let fx = |v: &[f64]| wrap6(vec6(&pose6(v).compose(&u)).to_vec(), &c);
+        let fu = |v: &[f64]| wrap6(vec6(&x.compose(&pose6(v))).to_vec(), &c);
+        assert_jacobian("df_dx (lock zone)", &jx.to_matrix::<6>(), &fx, &vec6(&x), 1e-6);
+        assert_jacobian("df_du (lock zone)", &ju.to_matrix::<6>(), &fu, &vec6(&u), 1e-6);
+        // A pose whose inverse is in the lock zone: R₁₃ = sin θ·cos(roll).
+        let p = pose6(&[1.0, 2.0, 3.0, 0.0, theta, rng.uniform(-0.05, 0.05)]);
+        let ci = vec6(&p.inverse());
+        assert!(ci[4].sin().abs() >= rigid::tolerance::YPR_DIRECT_BELOW);
+        let fi = |v: &[f64]| wrap6(vec6(&pose6(v).inverse()).to_vec(), &ci);
+        assert_jacobian("inverse (lock zone)", &pose3d::inverse_jacobian(&p).to_matrix::<6>(), &fi, &vec6(&p), 1e-6);
+        checked += 1;
+    }
+    assert_eq!(checked, 400);
+}
+
 #[test]
 fn pose3d_inverse_jacobian_matches_finite_differences() {
     let mut rng = Rng::new(302);
@@ -146,7 +177,7 @@ fn pose3d_inverse_jacobian_matches_finite_differences() {
             continue;
         }
         let f = |v: &[f64]| wrap6(vec6(&pose6(v).inverse()).to_vec(), &c);
-        assert_jacobian("inverse", &pose3d::inverse_jacobian(&p), &f, &vec6(&p), 2e-6);
+        assert_jacobian("inverse", &pose3d::inverse_jacobian(&p).to_matrix::<6>(), &f, &vec6(&p), 2e-6);
     }
 }
 
@@ -166,6 +197,7 @@ fn pose3d_quat_composition_jacobians_match_finite_differences() {
         }
         flipped += usize::from(raw.r < 0.0);
         let (jx, ju, out) = pose3d_quat::composition_jacobians(&x, &u).unwrap();
+        let (jx, ju) = (jx.to_matrix::<7>(), ju.to_matrix::<7>());
         assert_eq!(vec7(&out), vec7(&x.compose(&u).unwrap()));
         let fx = |v: &[f64]| vec7(&pose7(v).compose(&u).unwrap()).to_vec();
         let fu = |v: &[f64]| vec7(&x.compose(&pose7(v)).unwrap()).to_vec();
@@ -186,7 +218,7 @@ fn pose3d_quat_inverse_jacobian_matches_finite_differences() {
             let inv = Pose3DQuat { t: Vec3::new(v[0], v[1], v[2]), q }.inverse();
             vec7(&inv).to_vec()
         };
-        assert_jacobian("inverse (7D)", &pose3d_quat::inverse_jacobian(&p).unwrap(), &f, &vec7(&p), 1e-7);
+        assert_jacobian("inverse (7D)", &pose3d_quat::inverse_jacobian(&p).unwrap().to_matrix::<7>(), &f, &vec7(&p), 1e-7);
     }
 }
 

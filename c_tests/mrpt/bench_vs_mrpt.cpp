@@ -3,6 +3,8 @@
 // operation looped 1e6 times per round, 21 alternating rounds per side, best
 // round, ns per call. Not a test: run it
 // with scripts/bench.sh. Prints `operation | MRPT ns | rigid ns | ratio`.
+#include <mrpt/poses/CPose3DPDFGaussian.h>
+#include <mrpt/poses/CPose3DQuatPDFGaussian.h>
 #include <mrpt/poses/Lie/SE.h>
 #include <mrpt/poses/Lie/SO.h>
 
@@ -143,6 +145,46 @@ int main() {
       [&](int i) { double j[72]; chk(rigid_se3_jacob_dexped_de(&rp[i], j)); return j[4]; });
   add("Lie::SE<3>::jacob_dAB_dA", [&](int i) { return SE3::jacob_dAB_dA(mp[i], mp[n(i)])(0, 0); },
       [&](int i) { double j[144]; chk(rigid_se3_jacob_dab_da(&rp[i], &rp[n(i)], j)); return j[0]; });
+
+  // Gaussian poses: the same means with a fixed SPD covariance.
+  {
+    std::vector<mrpt::poses::CPose3DPDFGaussian> mg;
+    std::vector<mrpt::poses::CPose3DQuatPDFGaussian> mgq;
+    std::vector<rigid_pose3d_pdf_gaussian> rg;
+    std::vector<rigid_pose3d_quat_pdf_gaussian> rgq;
+    mrpt::math::CMatrixDouble66 C;
+    const double sd[6] = {0.1, 0.2, 0.3, 0.01, 0.02, 0.03};
+    for (int r = 0; r < 6; r++)
+      for (int c = 0; c < 6; c++) C(r, c) = r == c ? sd[r] * sd[r] : 0;
+    C(0, 1) = C(1, 0) = 0.005;
+    C(3, 5) = C(5, 3) = 1e-4;
+    for (int i = 0; i < RING; i++) {
+      mg.emplace_back(mp[i], C);
+      mgq.emplace_back(mg.back());
+      rigid_pose3d_pdf_gaussian g;
+      g.mean = rp[i];
+      to_array(C, g.cov);
+      rg.push_back(g);
+      rigid_pose3d_quat_pdf_gaussian q;
+      if (rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&g, RIGID_CONVERSION_LINEAR, nullptr, &q)) return 1;
+      rgq.push_back(q);
+    }
+    add("CPose3DPDFGaussian a+b / rigid_pose3d_pdf_gaussian_compose",
+        [&](int i) { auto c = mg[i] + mg[n(i)]; return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian c; chk(rigid_pose3d_pdf_gaussian_compose(&rg[i], &rg[n(i)], &c)); return c.cov[0]; });
+    add("CPose3DPDFGaussian += CPose3D / rigid_pose3d_pdf_gaussian_compose_pose",
+        [&](int i) { auto c = mg[i]; c += mp[n(i)]; return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian c; chk(rigid_pose3d_pdf_gaussian_compose_pose(&rg[i], &rp[n(i)], &c)); return c.cov[0]; });
+    add("CPose3DPDFGaussian unary - / rigid_pose3d_pdf_gaussian_inverse",
+        [&](int i) { auto c = -mg[i]; return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian c; chk(rigid_pose3d_pdf_gaussian_inverse(&rg[i], &c)); return c.cov[0]; });
+    add("CPose3DQuatPDFGaussian(CPose3DPDFGaussian) / rigid_..._from_pose3d_pdf_gaussian",
+        [&](int i) { mrpt::poses::CPose3DQuatPDFGaussian q(mg[i]); return q.cov(0, 0); },
+        [&](int i) { rigid_pose3d_quat_pdf_gaussian q; chk(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&rg[i], RIGID_CONVERSION_LINEAR, nullptr, &q)); return q.cov[0]; });
+    add("CPose3DQuatPDFGaussian a+b / rigid_pose3d_quat_pdf_gaussian_compose",
+        [&](int i) { auto c = mgq[i] + mgq[n(i)]; return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_quat_pdf_gaussian c; chk(rigid_pose3d_quat_pdf_gaussian_compose(&rgq[i], &rgq[n(i)], &c)); return c.cov[0]; });
+  }
 
   // Batches: 1e6 points, ns per point; memcpy of the same input and output bytes
   // is the physical limit.

@@ -2,7 +2,8 @@
 //! `CPose3DQuatPDFGaussian`, their `Inf` twins, `CPoint3DPDFGaussian`) and their
 //! one conversion each to the core. Matrices are row-major.
 
-use super::guard::{FfiResult, finite};
+use super::guard::{FfiResult, finite, read, read_matrix, write, write_matrix};
+use std::ptr::{addr_of, addr_of_mut};
 use super::status::rigid_status::{self, *};
 use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
 use crate::gaussian::{
@@ -111,49 +112,9 @@ fn pose3d_quat_out(p: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {
     Ok(o)
 }
 
-impl rigid_pose3d_pdf_gaussian {
-    pub fn to_core(&self) -> FfiResult<Pose3DGaussian> {
-        Ok(Pose3DGaussian { mean: self.mean.to_core()?, cov: covariance_in::<6>(&self.cov)? })
-    }
-    pub fn from_core(g: &Pose3DGaussian) -> FfiResult<Self> {
-        let mut o = rigid_pose3d_pdf_gaussian { mean: pose3d_out(&g.mean)?, cov: [0.0; 36] };
-        matrix_rows::<6>(&g.cov, &mut o.cov)?;
-        Ok(o)
-    }
-}
 
-impl rigid_pose3d_pdf_gaussian_inf {
-    pub fn to_core(&self) -> FfiResult<Pose3DGaussianInf> {
-        Ok(Pose3DGaussianInf { mean: self.mean.to_core()?, info: covariance_in::<6>(&self.cov_inv)? })
-    }
-    pub fn from_core(g: &Pose3DGaussianInf) -> FfiResult<Self> {
-        let mut o = rigid_pose3d_pdf_gaussian_inf { mean: pose3d_out(&g.mean)?, cov_inv: [0.0; 36] };
-        matrix_rows::<6>(&g.info, &mut o.cov_inv)?;
-        Ok(o)
-    }
-}
 
-impl rigid_pose3d_quat_pdf_gaussian {
-    pub fn to_core(&self) -> FfiResult<Pose3DQuatGaussian> {
-        Ok(Pose3DQuatGaussian { mean: self.mean.to_core()?, cov: covariance_in::<7>(&self.cov)? })
-    }
-    pub fn from_core(g: &Pose3DQuatGaussian) -> FfiResult<Self> {
-        let mut o = rigid_pose3d_quat_pdf_gaussian { mean: pose3d_quat_out(&g.mean)?, cov: [0.0; 49] };
-        matrix_rows::<7>(&g.cov, &mut o.cov)?;
-        Ok(o)
-    }
-}
 
-impl rigid_pose3d_quat_pdf_gaussian_inf {
-    pub fn to_core(&self) -> FfiResult<Pose3DQuatGaussianInf> {
-        Ok(Pose3DQuatGaussianInf { mean: self.mean.to_core()?, info: covariance_in::<7>(&self.cov_inv)? })
-    }
-    pub fn from_core(g: &Pose3DQuatGaussianInf) -> FfiResult<Self> {
-        let mut o = rigid_pose3d_quat_pdf_gaussian_inf { mean: pose3d_quat_out(&g.mean)?, cov_inv: [0.0; 49] };
-        matrix_rows::<7>(&g.info, &mut o.cov_inv)?;
-        Ok(o)
-    }
-}
 
 impl rigid_point3d_pdf_gaussian {
     pub fn to_core(&self) -> FfiResult<Point3DGaussian> {
@@ -170,3 +131,38 @@ impl rigid_point3d_pdf_gaussian {
     }
 }
 
+
+/// `read_*`: a Gaussian's mean and row-major matrix, field by field (no copy
+/// of the whole struct), both checked. `write_*`: the reverse.
+macro_rules! pdf_io {
+    ($read:ident, $write:ident, $ty:ty, $core:ident, $field:ident, $n:literal, $core_field:ident, $mean_out:ident) => {
+        #[inline(always)]
+        pub(crate) unsafe fn $read(p: *const $ty) -> FfiResult<$core> {
+            if p.is_null() {
+                return Err(RIGID_STATUS_NULL_ARGUMENT);
+            }
+            let mean = unsafe { read(addr_of!((*p).mean))? }.to_core()?;
+            let m = unsafe { read_matrix::<$n, $n>(addr_of!((*p).$field).cast::<f64>())? };
+            check_covariance(&m)?;
+            Ok($core { mean, $core_field: m })
+        }
+
+        /// Writes `g` (all checks first, so `out` is untouched on error and may
+        /// alias an input that was read before).
+        #[inline(always)]
+        pub(crate) unsafe fn $write(out: *mut $ty, g: &$core) -> FfiResult<()> {
+            let mean = $mean_out(&g.mean)?;
+            finite(g.$core_field.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+            unsafe {
+                write(addr_of_mut!((*out).mean), mean);
+                write_matrix(addr_of_mut!((*out).$field).cast::<f64>(), &g.$core_field);
+            }
+            Ok(())
+        }
+    };
+}
+
+pdf_io!(read_pdf6, write_pdf6, rigid_pose3d_pdf_gaussian, Pose3DGaussian, cov, 6, cov, pose3d_out);
+pdf_io!(read_pdf6_inf, write_pdf6_inf, rigid_pose3d_pdf_gaussian_inf, Pose3DGaussianInf, cov_inv, 6, info, pose3d_out);
+pdf_io!(read_pdf7, write_pdf7, rigid_pose3d_quat_pdf_gaussian, Pose3DQuatGaussian, cov, 7, cov, pose3d_quat_out);
+pdf_io!(read_pdf7_inf, write_pdf7_inf, rigid_pose3d_quat_pdf_gaussian_inf, Pose3DQuatGaussianInf, cov_inv, 7, info, pose3d_quat_out);

@@ -8,6 +8,7 @@
 
 use super::guard::{FfiResult, guard, read, read_finite, required, write};
 use super::pdf_types::*;
+use super::pdf_types::{read_pdf6 as in6, read_pdf6_inf as in6i, write_pdf6 as out6, write_pdf6_inf as out6i};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -46,30 +47,6 @@ pub(crate) unsafe fn conversion_in(method: i32, sut: *const rigid_sut_parameters
         }
         _ => Err(RIGID_STATUS_INVALID_ARGUMENT),
     }
-}
-
-#[inline(always)]
-pub(crate) unsafe fn in6(p: *const rigid_pose3d_pdf_gaussian) -> FfiResult<Pose3DGaussian> {
-    unsafe { read(p)? }.to_core()
-}
-
-#[inline(always)]
-pub(crate) unsafe fn out6(out: *mut rigid_pose3d_pdf_gaussian, g: &Pose3DGaussian) -> FfiResult<()> {
-    let o = rigid_pose3d_pdf_gaussian::from_core(g)?;
-    unsafe { write(out, o) };
-    Ok(())
-}
-
-#[inline(always)]
-unsafe fn in6i(p: *const rigid_pose3d_pdf_gaussian_inf) -> FfiResult<Pose3DGaussianInf> {
-    unsafe { read(p)? }.to_core()
-}
-
-#[inline(always)]
-unsafe fn out6i(out: *mut rigid_pose3d_pdf_gaussian_inf, g: &Pose3DGaussianInf) -> FfiResult<()> {
-    let o = rigid_pose3d_pdf_gaussian_inf::from_core(g)?;
-    unsafe { write(out, o) };
-    Ok(())
 }
 
 /// `out = a ⊕ b` for independent Gaussians (MRPT `operator+` / `+=`; tutorial
@@ -235,7 +212,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian
     guard(|| {
         required(out)?;
         let m = unsafe { conversion_in(method, sut, 7.0)? };
-        let g = unsafe { read(g)? }.to_core()?;
+        let g = unsafe { read_pdf7(g)? };
         let r = crate::gaussian::quat_to_pose3d(&g, m).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         unsafe { out6(out, &r) }
     })
@@ -259,8 +236,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
         let (x, u) = unsafe { (read_pose3d(x)?, read_pose3d(u)?) };
         let (jx, ju) = pose3d::composition_jacobians(&x, &u);
         let (mut ax, mut au) = ([0.0; 36], [0.0; 36]);
-        matrix_rows::<6>(&jx, &mut ax)?;
-        matrix_rows::<6>(&ju, &mut au)?;
+        matrix_rows::<6>(&jx.to_matrix(), &mut ax)?;
+        matrix_rows::<6>(&ju.to_matrix(), &mut au)?;
         unsafe {
             write(df_dx.cast::<[f64; 36]>(), ax);
             write(df_du.cast::<[f64; 36]>(), au);
@@ -275,7 +252,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_inverse_jacobian(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    super::guard::matrix_out(out, || Ok(pose3d::inverse_jacobian(&unsafe { read_pose3d(p)? })))
+    super::guard::matrix_out(out, || Ok(pose3d::inverse_jacobian(&unsafe { read_pose3d(p)? }).to_matrix::<6>()))
 }
 
 /// `out = p ⊕ l`, pose and point independent Gaussians: `C = J_p C_p J_pᵀ +

@@ -2,36 +2,25 @@
 //! and its information form. Inputs are checked as in `pose3d_pdf`; the mean's
 //! quaternion is the rotation of `q/‖q‖`.
 
-use super::guard::{FfiResult, guard, read, read_finite, required, write};
+use super::guard::{FfiResult, guard, read_finite, required, write};
 use super::pdf_types::*;
-use super::pose3d_pdf::{conversion_in, in6, rigid_sut_parameters};
+use super::pdf_types::read_pdf6 as in6;
+use super::pose3d_pdf::{conversion_in, rigid_sut_parameters};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
 use crate::gaussian::{Pose3DQuatGaussian, Pose3DQuatGaussianInf, pose3d_quat};
 
-#[inline(always)]
-unsafe fn in7(p: *const rigid_pose3d_quat_pdf_gaussian) -> FfiResult<Pose3DQuatGaussian> {
-    unsafe { read(p)? }.to_core()
-}
+use super::pdf_types::{read_pdf7 as in7, read_pdf7_inf as in7i};
 
 #[inline(always)]
 unsafe fn out7(out: *mut rigid_pose3d_quat_pdf_gaussian, g: Option<Pose3DQuatGaussian>) -> FfiResult<()> {
-    let o = rigid_pose3d_quat_pdf_gaussian::from_core(&g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?)?;
-    unsafe { write(out, o) };
-    Ok(())
-}
-
-#[inline(always)]
-unsafe fn in7i(p: *const rigid_pose3d_quat_pdf_gaussian_inf) -> FfiResult<Pose3DQuatGaussianInf> {
-    unsafe { read(p)? }.to_core()
+    unsafe { write_pdf7(out, &g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?) }
 }
 
 #[inline(always)]
 unsafe fn out7i(out: *mut rigid_pose3d_quat_pdf_gaussian_inf, g: Option<Pose3DQuatGaussianInf>) -> FfiResult<()> {
-    let o = rigid_pose3d_quat_pdf_gaussian_inf::from_core(&g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?)?;
-    unsafe { write(out, o) };
-    Ok(())
+    unsafe { write_pdf7_inf(out, &g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?) }
 }
 
 /// `out = a ⊕ b`, independent (MRPT `operator+` / `+=`; tutorial eq. 5.8–5.10):
@@ -220,8 +209,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
         let (x, u) = unsafe { (read_pose3d_quat(x)?, read_pose3d_quat(u)?) };
         let (jx, ju, c) = pose3d_quat::composition_jacobians(&x, &u).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         let (mut ax, mut au) = ([0.0; 49], [0.0; 49]);
-        matrix_rows::<7>(&jx, &mut ax)?;
-        matrix_rows::<7>(&ju, &mut au)?;
+        matrix_rows::<7>(&jx.to_matrix(), &mut ax)?;
+        matrix_rows::<7>(&ju.to_matrix(), &mut au)?;
         unsafe {
             write(df_dx.cast::<[f64; 49]>(), ax);
             write(df_du.cast::<[f64; 49]>(), au);
@@ -243,7 +232,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
     out: *mut f64,
 ) -> rigid_status {
     super::guard::matrix_out(out, || {
-        pose3d_quat::inverse_jacobian(&unsafe { read_pose3d_quat(p)? }).ok_or(RIGID_STATUS_ZERO_QUATERNION)
+        pose3d_quat::inverse_jacobian(&unsafe { read_pose3d_quat(p)? }).map(|j| j.to_matrix::<7>()).ok_or(RIGID_STATUS_ZERO_QUATERNION)
     })
 }
 

@@ -15,6 +15,7 @@ pub use point::Point3DGaussian;
 pub use pose3d::{Pose3DGaussian, Pose3DGaussianInf};
 pub use pose3d_quat::{Pose3DQuatGaussian, Pose3DQuatGaussianInf};
 
+use crate::Mat3;
 use crate::tolerance::{COVARIANCE_TOLERANCE, SINGULAR_PIVOT_RATIO};
 use nalgebra::SMatrix;
 
@@ -34,6 +35,64 @@ pub enum CovarianceError {
     Singular,
 }
 
+/// A Jacobian with the block structure of every pose-PDF propagation,
+/// `[[T, A], [0, B]]` over (translation, rotation) coordinates: `T` 3x3
+/// (`None`: identity), `A` 3xM (`None`: zero), `B` MxM; M = 3 (yaw pitch roll)
+/// or 4 (quaternion).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlockJacobian<const M: usize> {
+    pub t: Option<Mat3>,
+    pub a: Option<SMatrix<f64, 3, M>>,
+    pub b: SMatrix<f64, M, M>,
+}
+
+impl<const M: usize> BlockJacobian<M> {
+    /// The full (3+M)x(3+M) matrix; `D` must be 3 + M.
+    pub fn to_matrix<const D: usize>(&self) -> SMatrix<f64, D, D> {
+        assert_eq!(D, 3 + M);
+        let mut j = SMatrix::<f64, D, D>::zeros();
+        j.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.t.unwrap_or_else(Mat3::identity));
+        if let Some(a) = &self.a {
+            j.fixed_view_mut::<3, M>(0, 3).copy_from(a);
+        }
+        j.fixed_view_mut::<M, M>(3, 3).copy_from(&self.b);
+        j
+    }
+
+    /// `J C Jᵀ` block by block: with `C = [[P, Q], [Qᵀ, S]]`, `U = T Q + A S`,
+    /// the blocks are `T P Tᵀ + A Qᵀ Tᵀ + U Aᵀ`, `U Bᵀ` and `B S Bᵀ` (162
+    /// multiplications for 6D where the full product takes 432).
+    pub fn sandwich<const D: usize>(&self, c: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
+        assert_eq!(D, 3 + M);
+        let p: Mat3 = c.fixed_view::<3, 3>(0, 0).into_owned();
+        let q: SMatrix<f64, 3, M> = c.fixed_view::<3, M>(0, 3).into_owned();
+        let s: SMatrix<f64, M, M> = c.fixed_view::<M, M>(3, 3).into_owned();
+        let (tp, tq) = match &self.t {
+            Some(t) => (t * p, t * q),
+            None => (p, q),
+        };
+        let (u, v) = match &self.a {
+            Some(a) => (tq + a * s, tp + a * q.transpose()),
+            None => (tq, tp),
+        };
+        let mut tl = match &self.t {
+            Some(t) => v * t.transpose(),
+            None => v,
+        };
+        if let Some(a) = &self.a {
+            tl += u * a.transpose();
+        }
+        let tr = u * self.b.transpose();
+        let br = self.b * s * self.b.transpose();
+        let mut out = SMatrix::<f64, D, D>::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&tl);
+        out.fixed_view_mut::<3, M>(0, 3).copy_from(&tr);
+        out.fixed_view_mut::<M, 3>(3, 0).copy_from(&tr.transpose());
+        out.fixed_view_mut::<M, M>(3, 3).copy_from(&br);
+        out
+    }
+}
+
 /// `J C Jᵀ` (MRPT `multiply_HCHt`).
 #[inline]
 pub fn sandwich<const R: usize, const C: usize>(
@@ -50,48 +109,56 @@ pub fn sandwich<const R: usize, const C: usize>(
 pub fn check_covariance<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
     let scale = (0..N).fold(0.0f64, |m, i| m.max(c[(i, i)]));
     let tol = COVARIANCE_TOLERANCE * scale;
+    let mut a = [[0.0f64; N]; N];
+    let mut bad = false;
     for i in 0..N {
-        if c[(i, i)] < -tol {
-            return Err(CovarianceError::NotSymmetricPsd);
+        for j in 0..N {
+            let (x, y) = (c[(i, j)], c[(j, i)]);
+            bad |= (x - y).abs() > tol;
+            a[i][j] = 0.5 * (x + y);
         }
-        for j in 0..i {
-            if (c[(i, j)] - c[(j, i)]).abs() > tol {
-                return Err(CovarianceError::NotSymmetricPsd);
-            }
-        }
+        bad |= c[(i, i)] < -tol;
+        a[i][i] += tol;
+    }
+    if bad {
+        return Err(CovarianceError::NotSymmetricPsd);
     }
     if scale == 0.0 {
         // All diagonal entries ≤ 0 and none below −0: PSD only if C = 0.
         return if c.iter().all(|v| *v == 0.0) { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) };
     }
-    let mut shifted = c.symmetric_part();
-    for i in 0..N {
-        shifted[(i, i)] += tol;
+    // Gershgorin: every eigenvalue of the shifted matrix is ≥ min over rows of
+    // (aᵢᵢ − Σⱼ≠ᵢ |aᵢⱼ|). That bound settles the common near-diagonal covariance
+    // without the LDLᵀ, whose column-by-column divisions form a 70 ns chain.
+    let mut margin = f64::INFINITY;
+    for (i, row) in a.iter().enumerate() {
+        let off: f64 = row.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, v)| v.abs()).sum();
+        margin = margin.min(row[i] - off);
     }
-    if ldlt_pivots_positive(&shifted) { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) }
+    if margin > 0.0 || ldlt_pivots_positive(&mut a) { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) }
 }
 
-/// LDLᵀ without pivoting of a symmetric matrix; true if every pivot is > 0
-/// (Sylvester: the matrix is positive definite).
-fn ldlt_pivots_positive<const N: usize>(a: &SMatrix<f64, N, N>) -> bool {
-    let mut l = SMatrix::<f64, N, N>::zeros();
-    let mut d = [0.0f64; N];
+/// LDLᵀ without pivoting of a symmetric matrix (right-looking: each pivot
+/// updates the trailing lower triangle at once, so the next pivot is one
+/// multiply-subtract after the division); true if every pivot is > 0
+/// (Sylvester: positive definite).
+fn ldlt_pivots_positive<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
     for j in 0..N {
-        let mut dj = a[(j, j)];
-        for k in 0..j {
-            dj -= l[(j, k)] * l[(j, k)] * d[k];
-        }
-        // `!(dj > 0)` also catches NaN.
-        if !(dj > 0.0) {
+        let d = a[j][j];
+        // `!(d > 0)` also catches NaN.
+        if !(d > 0.0) {
             return false;
         }
-        d[j] = dj;
+        let inv = 1.0 / d;
+        let mut col = [0.0f64; N];
         for i in j + 1..N {
-            let mut v = a[(i, j)];
-            for k in 0..j {
-                v -= l[(i, k)] * l[(j, k)] * d[k];
+            col[i] = a[i][j];
+        }
+        for i in j + 1..N {
+            let l = col[i] * inv;
+            for k in j + 1..=i {
+                a[i][k] -= l * col[k];
             }
-            l[(i, j)] = v / dj;
         }
     }
     true

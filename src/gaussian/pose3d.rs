@@ -3,9 +3,11 @@
 //! 6x6 matrix over `x y z yaw pitch roll`.
 
 use super::conversion::pose3d_vector;
-use super::{CovarianceError, Mat12, Mat6, cholesky_psd, sandwich, spd_inverse};
+use super::{BlockJacobian, CovarianceError, Mat12, Mat6, cholesky_psd, sandwich, spd_inverse};
+use crate::so3::hat;
+use crate::ypr::{euler_rate_inverse, euler_rate_matrix};
 use crate::quaternion::Quaternion;
-use crate::{Mat3x6, Mat4x3, Pose3D, Vec3};
+use crate::{Mat3, Mat4x3, Pose3D};
 use nalgebra::{SMatrix, SVector};
 
 /// A Gaussian 3D pose: mean and covariance over `x y z yaw pitch roll`.
@@ -22,52 +24,66 @@ pub struct Pose3DGaussianInf {
     pub info: Mat6,
 }
 
-/// `∂ypr(R_x R_u)` chain pieces at the composed quaternion: `A·J_norm` (3x4).
+/// `∂ypr/∂q` of `q/‖q‖` (3x4) at the composed quaternion.
 #[inline]
 fn composed_angle_jacobian(q: &Quaternion) -> crate::Mat3x4 {
     super::conversion::ypr_of_quaternion_jacobian(q).map(|(_, j)| j).unwrap_or_else(crate::Mat3x4::zeros)
 }
 
-/// MRPT `CPose3DPDF::jacobiansPoseComposition(x, u)`: the 6x6 Jacobians of
-/// `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x` and of `u` (tutorial
-/// eq. 5.2–5.4, through quaternions as MRPT: `diag(I, ∂ypr/∂q)·J₇·diag(I, ∂q/∂ypr)`,
-/// block by block). At pitch ±90° of `x`, `u` or `x ⊕ u` the angles are not
-/// differentiable; the result is the limit the quaternion route gives there.
-pub fn composition_jacobians(x: &Pose3D, u: &Pose3D) -> (Mat6, Mat6) {
-    let ax = x.yaw_pitch_roll();
-    let au = u.yaw_pitch_roll();
+/// The angle rows of the composition Jacobians through quaternions, as MRPT:
+/// `∂ypr/∂q(q_x⊗q_u)·Q_R(q_u)·∂q_x/∂ypr` and `…·Q_L(q_x)·∂q_u/∂ypr`. Used where
+/// the composed pitch is within the lock zone; its limit at the exact lock is
+/// finite (errata 2.13).
+fn angle_rows_by_quaternions(ax: &[f64; 3], au: &[f64; 3]) -> (Mat3, Mat3) {
     let (mut dqx, mut dqu) = (Mat4x3::zeros(), Mat4x3::zeros());
     let qx = Quaternion::from_ypr(ax[0], ax[1], ax[2], Some(&mut dqx));
     let qu = Quaternion::from_ypr(au[0], au[1], au[2], Some(&mut dqu));
     let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&qx, &qu);
     let a = composed_angle_jacobian(&Quaternion::hamilton(&qx, &qu));
-    let mut jt = Mat3x6::zeros();
-    x.compose_point(&u.t, None, Some(&mut jt), None, false);
-    let mut df_dx = Mat6::identity();
-    df_dx.fixed_view_mut::<3, 3>(0, 3).copy_from(&jt.fixed_view::<3, 3>(0, 3));
-    df_dx.fixed_view_mut::<3, 3>(3, 3).copy_from(&(a * d_dqx * dqx));
-    let mut df_du = Mat6::zeros();
-    df_du.fixed_view_mut::<3, 3>(0, 0).copy_from(&x.rot);
-    df_du.fixed_view_mut::<3, 3>(3, 3).copy_from(&(a * d_dqu * dqu));
-    (df_dx, df_du)
+    (a * d_dqx * dqx, a * d_dqu * dqu)
 }
 
-/// The 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)` (MRPT's
-/// `inverse()` goes `0 ⊖ p` through 7D; this is the same chain).
-pub fn inverse_jacobian(p: &Pose3D) -> Mat6 {
+/// MRPT `CPose3DPDF::jacobiansPoseComposition(x, u)`: the Jacobians of
+/// `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x` and of `u` (tutorial
+/// eq. 5.2–5.4): `df_dx = [I, −[R_x t_u]× E_x; 0, E_c⁻¹ E_x]`,
+/// `df_du = [R_x, 0; 0, E_c⁻¹ R_x E_u]`, E the Euler-rate matrix
+/// ([`crate::ypr::euler_rate_matrix`]) of `x`, `u` and `c = x ⊕ u`. Within the
+/// lock zone of `c` the angle rows go through quaternions as MRPT's; at the
+/// exact lock they are that route's finite limit.
+pub fn composition_jacobians(x: &Pose3D, u: &Pose3D) -> (BlockJacobian<3>, BlockJacobian<3>) {
+    let ax = x.yaw_pitch_roll();
+    let au = u.yaw_pitch_roll();
+    let ex = euler_rate_matrix(ax[0], &x.rot);
+    let a = -hat(&(x.rot * u.t)) * ex;
+    let (b, d) = match euler_rate_inverse(&(x.rot * u.rot)) {
+        Some(ec_inv) => (ec_inv * ex, ec_inv * x.rot * euler_rate_matrix(au[0], &u.rot)),
+        None => angle_rows_by_quaternions(&ax, &au),
+    };
+    (BlockJacobian { t: None, a: Some(a), b }, BlockJacobian { t: Some(x.rot), a: None, b: d })
+}
+
+/// The Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)` (MRPT's
+/// `inverse()` goes `0 ⊖ p` through 7D; same derivative): `[−Rᵀ, [t']× Rᵀ E;
+/// 0, −E'⁻¹ Rᵀ E]`, `t' = −Rᵀt`, E' at the angles of Rᵀ (quaternion route in
+/// its lock zone).
+pub fn inverse_jacobian(p: &Pose3D) -> BlockJacobian<3> {
     let a = p.yaw_pitch_roll();
-    let mut dq = Mat4x3::zeros();
-    let q = Quaternion::from_ypr(a[0], a[1], a[2], Some(&mut dq));
-    let mut jt = Mat3x6::zeros();
-    p.inverse_compose_point(&Vec3::zeros(), None, Some(&mut jt), None);
-    let mut conj_dq = q.normalization_jacobian() * dq;
-    for r in 1..4 {
-        conj_dq.row_mut(r).neg_mut();
-    }
-    let mut j = Mat6::zeros();
-    j.fixed_view_mut::<3, 6>(0, 0).copy_from(&jt);
-    j.fixed_view_mut::<3, 3>(3, 3).copy_from(&(composed_angle_jacobian(&q.conj()) * conj_dq));
-    j
+    let e = euler_rate_matrix(a[0], &p.rot);
+    let rt = p.rot.transpose();
+    let t_inv = -(rt * p.t);
+    let b = match euler_rate_inverse(&rt) {
+        Some(ei) => -(ei * rt * e),
+        None => {
+            let mut dq = Mat4x3::zeros();
+            let q = Quaternion::from_ypr(a[0], a[1], a[2], Some(&mut dq));
+            let mut conj_dq = q.normalization_jacobian() * dq;
+            for r in 1..4 {
+                conj_dq.row_mut(r).neg_mut();
+            }
+            composed_angle_jacobian(&q.conj()) * conj_dq
+        }
+    };
+    BlockJacobian { t: Some(-rt), a: Some(hat(&t_inv) * rt * e), b }
 }
 
 impl Pose3DGaussian {
@@ -76,24 +92,24 @@ impl Pose3DGaussian {
     /// 6D → 7D → 6D; rigid composes in 6D with the same Jacobians.
     pub fn compose(&self, u: &Pose3DGaussian) -> Pose3DGaussian {
         let (jx, ju) = composition_jacobians(&self.mean, &u.mean);
-        Pose3DGaussian { mean: self.mean.compose(&u.mean), cov: sandwich(&jx, &self.cov) + sandwich(&ju, &u.cov) }
+        Pose3DGaussian { mean: self.mean.compose(&u.mean), cov: jx.sandwich(&self.cov) + ju.sandwich(&u.cov) }
     }
 
     /// MRPT `operator+=(const CPose3D&)`: `x ⊕ u` for a fixed `u`, `C = J_x C J_xᵀ`.
     pub fn compose_pose(&self, u: &Pose3D) -> Pose3DGaussian {
         let (jx, _) = composition_jacobians(&self.mean, u);
-        Pose3DGaussian { mean: self.mean.compose(u), cov: sandwich(&jx, &self.cov) }
+        Pose3DGaussian { mean: self.mean.compose(u), cov: jx.sandwich(&self.cov) }
     }
 
     /// MRPT `changeCoordinatesReference(base)`: `base ⊕ x`, `C = J_u C J_uᵀ`.
     pub fn change_coordinates_reference(&self, base: &Pose3D) -> Pose3DGaussian {
         let (_, ju) = composition_jacobians(base, &self.mean);
-        Pose3DGaussian { mean: base.compose(&self.mean), cov: sandwich(&ju, &self.cov) }
+        Pose3DGaussian { mean: base.compose(&self.mean), cov: ju.sandwich(&self.cov) }
     }
 
     /// MRPT `inverse()` / unary `operator-`: `x⁻¹`, `C = J C Jᵀ` (eq. 6.5).
     pub fn inverse(&self) -> Pose3DGaussian {
-        Pose3DGaussian { mean: self.mean.inverse(), cov: sandwich(&inverse_jacobian(&self.mean), &self.cov) }
+        Pose3DGaussian { mean: self.mean.inverse(), cov: inverse_jacobian(&self.mean).sandwich(&self.cov) }
     }
 
     /// MRPT `operator-` / `-=`: `self ⊖ b = b⁻¹ ⊕ self`, independent.
@@ -107,8 +123,8 @@ impl Pose3DGaussian {
     pub fn compose_correlated(x: &Pose3D, u: &Pose3D, joint: &Mat12) -> Pose3DGaussian {
         let (jx, ju) = composition_jacobians(x, u);
         let mut j = SMatrix::<f64, 6, 12>::zeros();
-        j.fixed_view_mut::<6, 6>(0, 0).copy_from(&jx);
-        j.fixed_view_mut::<6, 6>(0, 6).copy_from(&ju);
+        j.fixed_view_mut::<6, 6>(0, 0).copy_from(&jx.to_matrix::<6>());
+        j.fixed_view_mut::<6, 6>(0, 6).copy_from(&ju.to_matrix::<6>());
         Pose3DGaussian { mean: x.compose(u), cov: sandwich(&j, joint) }
     }
 
@@ -161,21 +177,21 @@ impl Pose3DGaussianInf {
     /// formula `J Λ Jᵀ` to the information matrix; the right one is `J⁻ᵀ Λ J⁻¹`.
     pub fn compose_pose(&self, u: &Pose3D) -> Result<Self, CovarianceError> {
         let (jx, _) = composition_jacobians(&self.mean, u);
-        Ok(Pose3DGaussianInf { mean: self.mean.compose(u), info: Self::pull(&self.info, &jx)? })
+        Ok(Pose3DGaussianInf { mean: self.mean.compose(u), info: Self::pull(&self.info, &jx.to_matrix())? })
     }
 
     /// MRPT `inverse()`, corrected: MRPT inverts a zero matrix and returns NaN;
     /// rigid gives `J⁻ᵀ Λ J⁻¹` with the inverse's Jacobian.
     pub fn inverse(&self) -> Result<Self, CovarianceError> {
         let j = inverse_jacobian(&self.mean);
-        Ok(Pose3DGaussianInf { mean: self.mean.inverse(), info: Self::pull(&self.info, &j)? })
+        Ok(Pose3DGaussianInf { mean: self.mean.inverse(), info: Self::pull(&self.info, &j.to_matrix())? })
     }
 
     /// MRPT `changeCoordinatesReference(base)` (through the covariance form in
     /// MRPT; here `J_u⁻ᵀ Λ J_u⁻¹` directly).
     pub fn change_coordinates_reference(&self, base: &Pose3D) -> Result<Self, CovarianceError> {
         let (_, ju) = composition_jacobians(base, &self.mean);
-        Ok(Pose3DGaussianInf { mean: base.compose(&self.mean), info: Self::pull(&self.info, &ju)? })
+        Ok(Pose3DGaussianInf { mean: base.compose(&self.mean), info: Self::pull(&self.info, &ju.to_matrix())? })
     }
 
     /// MRPT `operator+=(const CPose3DPDFGaussianInf&)`: through the covariance

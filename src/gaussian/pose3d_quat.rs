@@ -2,8 +2,8 @@
 //! a 7x7 covariance over `x y z qr qx qy qz`.
 
 use super::conversion::pose3d_quat_vector;
-use super::{CovarianceError, Mat7, cholesky_psd, psd_pseudo_inverse, sandwich, spd_inverse};
-use crate::{Mat3x7, Pose3DQuat, Quaternion, Vec3};
+use super::{BlockJacobian, CovarianceError, Mat7, cholesky_psd, psd_pseudo_inverse, spd_inverse};
+use crate::{Pose3DQuat, Quaternion, Vec3};
 use nalgebra::SVector;
 
 /// A Gaussian quaternion pose.
@@ -19,58 +19,50 @@ pub struct Pose3DQuatGaussian {
 /// `df_du = [R(q_x), 0; 0, s·J_norm(q_x⊗q_u)·Q_L(q_x)]`, where `s = −1` when the
 /// product's `qr < 0` is flipped to make the output's `qr ≥ 0` (MRPT omits `s`).
 /// `None` if a quaternion is zero.
-pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(Mat7, Mat7, Pose3DQuat)> {
+pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJacobian<4>, BlockJacobian<4>, Pose3DQuat)> {
     let raw = Quaternion::hamilton(&x.q, &u.q);
-    let out = x.compose(u)?;
+    let out = Pose3DQuat { t: x.q.rotate_point(&u.t) + x.t, q: raw.normalize()? };
     let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&x.q, &u.q);
     let s = if raw.r < 0.0 { -1.0 } else { 1.0 };
     let jn = raw.normalization_jacobian() * s;
-    let mut df_dx = Mat7::identity();
-    df_dx.fixed_view_mut::<3, 4>(0, 3).copy_from(&x.q.rotate_point_jacobian(&u.t)?);
-    df_dx.fixed_view_mut::<4, 4>(3, 3).copy_from(&(jn * d_dqx));
-    let mut df_du = Mat7::zeros();
-    df_du.fixed_view_mut::<3, 3>(0, 0).copy_from(&x.q.rotation_matrix());
-    df_du.fixed_view_mut::<4, 4>(3, 3).copy_from(&(jn * d_dqu));
+    let df_dx = BlockJacobian { t: None, a: Some(x.q.rotate_point_jacobian(&u.t)?), b: jn * d_dqx };
+    let df_du = BlockJacobian { t: Some(x.q.rotation_matrix()), a: None, b: jn * d_dqu };
     Some((df_dx, df_du, out))
 }
 
-/// MRPT `CPose3DQuatPDFGaussian::inverseJacobian`: the 7x7 Jacobian of
-/// `p⁻¹ = (−R(q)ᵀt, q*)`: `[∂(R(q)ᵀ(0 − t))/∂(t, q); 0, diag(1,−1,−1,−1)·J_norm(q)]`.
-pub fn inverse_jacobian(p: &Pose3DQuat) -> Option<Mat7> {
-    let mut jt = Mat3x7::zeros();
-    p.inverse_compose_point(&Vec3::zeros(), None, Some(&mut jt))?;
+/// MRPT `CPose3DQuatPDFGaussian::inverseJacobian`: the Jacobian of
+/// `p⁻¹ = (−R(q)ᵀt, q*)`: `[−R(q)ᵀ, ∂(R(q)ᵀ(0 − t))/∂q; 0, diag(1,−1,−1,−1)·J_norm(q)]`.
+pub fn inverse_jacobian(p: &Pose3DQuat) -> Option<BlockJacobian<4>> {
     let mut jq = p.q.normalization_jacobian();
     for r in 1..4 {
         jq.row_mut(r).neg_mut();
     }
-    let mut j = Mat7::zeros();
-    j.fixed_view_mut::<3, 7>(0, 0).copy_from(&jt);
-    j.fixed_view_mut::<4, 4>(3, 3).copy_from(&jq);
-    Some(j)
+    let a = p.q.inverse_rotate_point_jacobian(&(-p.t))?;
+    Some(BlockJacobian { t: Some(-p.q.rotation_matrix().transpose()), a: Some(a), b: jq })
 }
 
 impl Pose3DQuatGaussian {
     /// MRPT `operator+` / `+=`: `x ⊕ u`, independent, `C = J_x C_x J_xᵀ + J_u C_u J_uᵀ`.
     pub fn compose(&self, u: &Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian> {
         let (jx, ju, mean) = composition_jacobians(&self.mean, &u.mean)?;
-        Some(Pose3DQuatGaussian { mean, cov: sandwich(&jx, &self.cov) + sandwich(&ju, &u.cov) })
+        Some(Pose3DQuatGaussian { mean, cov: jx.sandwich(&self.cov) + ju.sandwich(&u.cov) })
     }
 
     /// MRPT `operator+=(const CPose3DQuat&)`: `x ⊕ u` for a fixed `u`.
     pub fn compose_pose(&self, u: &Pose3DQuat) -> Option<Pose3DQuatGaussian> {
         let (jx, _, mean) = composition_jacobians(&self.mean, u)?;
-        Some(Pose3DQuatGaussian { mean, cov: sandwich(&jx, &self.cov) })
+        Some(Pose3DQuatGaussian { mean, cov: jx.sandwich(&self.cov) })
     }
 
     /// MRPT `changeCoordinatesReference(base)`: `base ⊕ x`, `C = J_u C J_uᵀ`.
     pub fn change_coordinates_reference(&self, base: &Pose3DQuat) -> Option<Pose3DQuatGaussian> {
         let (_, ju, mean) = composition_jacobians(base, &self.mean)?;
-        Some(Pose3DQuatGaussian { mean, cov: sandwich(&ju, &self.cov) })
+        Some(Pose3DQuatGaussian { mean, cov: ju.sandwich(&self.cov) })
     }
 
     /// MRPT `inverse()` / unary `operator-`: `(−R(q)ᵀt, q*)`, the sign of qr kept.
     pub fn inverse(&self) -> Option<Pose3DQuatGaussian> {
-        Some(Pose3DQuatGaussian { mean: self.mean.inverse(), cov: sandwich(&inverse_jacobian(&self.mean)?, &self.cov) })
+        Some(Pose3DQuatGaussian { mean: self.mean.inverse(), cov: inverse_jacobian(&self.mean)?.sandwich(&self.cov) })
     }
 
     /// MRPT `operator-` / `-=`: `self ⊖ b = b⁻¹ ⊕ self`, independent.
@@ -84,14 +76,15 @@ impl Pose3DQuatGaussian {
     /// cross terms `H₂ (H₁ᵢ C) J_invᵀ H₁ᵀ` and their transpose.
     pub fn inverse_composition_cross_correlation(&self, pose_to: &Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian> {
         let inv = self.inverse()?;
-        let jinv = inverse_jacobian(&self.mean)?;
-        let (mut hc1, mut hc2, _) = composition_jacobians(&inv.mean, &pose_to.mean)?;
+        let jinv = inverse_jacobian(&self.mean)?.to_matrix::<7>();
+        let (hc1, hc2, _) = composition_jacobians(&inv.mean, &pose_to.mean)?;
+        let (mut hc1, mut hc2) = (hc1.to_matrix::<7>(), hc2.to_matrix::<7>());
         let b1 = hc1.fixed_view::<4, 4>(3, 3) * inv.mean.q.normalization_jacobian();
         hc1.fixed_view_mut::<4, 4>(3, 3).copy_from(&b1);
         let b2 = hc2.fixed_view::<4, 4>(3, 3) * pose_to.mean.q.normalization_jacobian();
         hc2.fixed_view_mut::<4, 4>(3, 3).copy_from(&b2);
         let mut d = inv.compose(pose_to)?;
-        let (mut hc1i, _, _) = composition_jacobians(&self.mean, &d.mean)?;
+        let mut hc1i = composition_jacobians(&self.mean, &d.mean)?.0.to_matrix::<7>();
         let b1i = hc1i.fixed_view::<4, 4>(3, 3) * self.mean.q.normalization_jacobian();
         hc1i.fixed_view_mut::<4, 4>(3, 3).copy_from(&b1i);
         let cross = hc2 * (hc1i * self.cov) * jinv.transpose() * hc1.transpose();
