@@ -7,7 +7,7 @@ use std::ptr::{addr_of, addr_of_mut};
 use super::status::rigid_status::{self, *};
 use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
 use crate::gaussian::{
-    CovarianceError, Point3DGaussian, Pose3DGaussian, Pose3DGaussianInf, Pose3DQuatGaussian,
+    CovarianceError, Point3DGaussian, check_covariance_pair, Pose3DGaussian, Pose3DGaussianInf, Pose3DQuatGaussian,
     Pose3DQuatGaussianInf, check_covariance,
 };
 use crate::{Pose3D, Pose3DQuat};
@@ -132,19 +132,60 @@ impl rigid_point3d_pdf_gaussian {
 }
 
 
+/// The mean (unconverted) and finite matrix of a Gaussian, read field by field.
+#[inline(always)]
+unsafe fn unchecked<T: HasMean, const N: usize>(
+    p: *const T,
+    matrix: impl FnOnce(*const T) -> *const f64,
+) -> FfiResult<(T::Mean, SMatrix<f64, N, N>)> {
+    if p.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    let mean = unsafe { read(T::mean_ptr(p))? };
+    let m = unsafe { read_matrix::<N, N>(matrix(p))? };
+    Ok((mean, m))
+}
+
+/// The `mean` field of the Gaussian types.
+pub(crate) trait HasMean {
+    type Mean: Copy;
+    unsafe fn mean_ptr(p: *const Self) -> *const Self::Mean;
+}
+
+macro_rules! has_mean {
+    ($ty:ty, $mean:ty) => {
+        impl HasMean for $ty {
+            type Mean = $mean;
+            unsafe fn mean_ptr(p: *const Self) -> *const $mean {
+                unsafe { addr_of!((*p).mean) }
+            }
+        }
+    };
+}
+has_mean!(rigid_pose3d_pdf_gaussian, rigid_pose3d);
+has_mean!(rigid_pose3d_pdf_gaussian_inf, rigid_pose3d);
+has_mean!(rigid_pose3d_quat_pdf_gaussian, rigid_pose3d_quat);
+has_mean!(rigid_pose3d_quat_pdf_gaussian_inf, rigid_pose3d_quat);
+
 /// `read_*`: a Gaussian's mean and row-major matrix, field by field (no copy
 /// of the whole struct), both checked. `write_*`: the reverse.
 macro_rules! pdf_io {
-    ($read:ident, $write:ident, $ty:ty, $core:ident, $field:ident, $n:literal, $core_field:ident, $mean_out:ident) => {
+    ($read:ident, $read_pair:ident, $write:ident, $ty:ty, $core:ident, $field:ident, $n:literal, $core_field:ident, $mean_out:ident) => {
         #[inline(always)]
         pub(crate) unsafe fn $read(p: *const $ty) -> FfiResult<$core> {
-            if p.is_null() {
-                return Err(RIGID_STATUS_NULL_ARGUMENT);
-            }
-            let mean = unsafe { read(addr_of!((*p).mean))? }.to_core()?;
-            let m = unsafe { read_matrix::<$n, $n>(addr_of!((*p).$field).cast::<f64>())? };
-            check_covariance(&m)?;
-            Ok($core { mean, $core_field: m })
+            let g = unsafe { unchecked::<$ty, $n>(p, |p| addr_of!((*p).$field).cast::<f64>())? };
+            check_covariance(&g.1)?;
+            Ok($core { mean: g.0.to_core()?, $core_field: g.1 })
+        }
+
+        /// Two Gaussians, their matrices checked together ([`check_covariance_pair`]).
+        #[inline(always)]
+        pub(crate) unsafe fn $read_pair(p: *const $ty, q: *const $ty) -> FfiResult<($core, $core)> {
+            let a = unsafe { unchecked::<$ty, $n>(p, |p| addr_of!((*p).$field).cast::<f64>())? };
+            let b = unsafe { unchecked::<$ty, $n>(q, |p| addr_of!((*p).$field).cast::<f64>())? };
+            let (ma, mb) = (a.0.to_core()?, b.0.to_core()?);
+            check_covariance_pair(&a.1, &b.1)?;
+            Ok(($core { mean: ma, $core_field: a.1 }, $core { mean: mb, $core_field: b.1 }))
         }
 
         /// Writes `g` (all checks first, so `out` is untouched on error and may
@@ -162,7 +203,7 @@ macro_rules! pdf_io {
     };
 }
 
-pdf_io!(read_pdf6, write_pdf6, rigid_pose3d_pdf_gaussian, Pose3DGaussian, cov, 6, cov, pose3d_out);
-pdf_io!(read_pdf6_inf, write_pdf6_inf, rigid_pose3d_pdf_gaussian_inf, Pose3DGaussianInf, cov_inv, 6, info, pose3d_out);
-pdf_io!(read_pdf7, write_pdf7, rigid_pose3d_quat_pdf_gaussian, Pose3DQuatGaussian, cov, 7, cov, pose3d_quat_out);
-pdf_io!(read_pdf7_inf, write_pdf7_inf, rigid_pose3d_quat_pdf_gaussian_inf, Pose3DQuatGaussianInf, cov_inv, 7, info, pose3d_quat_out);
+pdf_io!(read_pdf6, read_pdf6_pair, write_pdf6, rigid_pose3d_pdf_gaussian, Pose3DGaussian, cov, 6, cov, pose3d_out);
+pdf_io!(read_pdf6_inf, read_pdf6_inf_pair, write_pdf6_inf, rigid_pose3d_pdf_gaussian_inf, Pose3DGaussianInf, cov_inv, 6, info, pose3d_out);
+pdf_io!(read_pdf7, read_pdf7_pair, write_pdf7, rigid_pose3d_quat_pdf_gaussian, Pose3DQuatGaussian, cov, 7, cov, pose3d_quat_out);
+pdf_io!(read_pdf7_inf, read_pdf7_inf_pair, write_pdf7_inf, rigid_pose3d_quat_pdf_gaussian_inf, Pose3DQuatGaussianInf, cov_inv, 7, info, pose3d_quat_out);

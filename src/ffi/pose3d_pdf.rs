@@ -64,7 +64,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in6(a)?, in6(b)?) };
+        let (a, b) = unsafe { read_pdf6_pair(a, b)? };
         unsafe { out6(out, &a.compose(&b)) }
     })
 }
@@ -96,7 +96,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in6(a)?, in6(b)?) };
+        let (a, b) = unsafe { read_pdf6_pair(a, b)? };
         unsafe { out6(out, &a.inverse_compose(&b)) }
     })
 }
@@ -167,7 +167,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in6(a)?, in6(b)?) };
+        let (a, b) = unsafe { read_pdf6_pair(a, b)? };
         let d = a.mahalanobis_distance_to(&b)?;
         unsafe { write(out, d) };
         Ok(())
@@ -335,7 +335,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in6i(a)?, in6i(b)?) };
+        let (a, b) = unsafe { read_pdf6_inf_pair(a, b)? };
         unsafe { out6i(out, &a.compose(&b)?) }
     })
 }
@@ -351,7 +351,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in6i(a)?, in6i(b)?) };
+        let (a, b) = unsafe { read_pdf6_inf_pair(a, b)? };
         unsafe { out6i(out, &a.inverse_compose(&b)?) }
     })
 }

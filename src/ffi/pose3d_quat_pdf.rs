@@ -11,7 +11,7 @@ use super::status::rigid_status::*;
 use super::types::*;
 use crate::gaussian::{Pose3DQuatGaussian, Pose3DQuatGaussianInf, pose3d_quat};
 
-use super::pdf_types::{read_pdf7 as in7, read_pdf7_inf as in7i};
+use super::pdf_types::{read_pdf7 as in7, read_pdf7_inf as in7i, read_pdf7_inf_pair, read_pdf7_pair};
 
 #[inline(always)]
 unsafe fn out7(out: *mut rigid_pose3d_quat_pdf_gaussian, g: Option<Pose3DQuatGaussian>) -> FfiResult<()> {
@@ -37,7 +37,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in7(a)?, in7(b)?) };
+        let (a, b) = unsafe { read_pdf7_pair(a, b)? };
         unsafe { out7(out, a.compose(&b)) }
     })
 }
@@ -69,7 +69,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in7(a)?, in7(b)?) };
+        let (a, b) = unsafe { read_pdf7_pair(a, b)? };
         unsafe { out7(out, a.inverse_compose(&b)) }
     })
 }
@@ -119,7 +119,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_composition_cros
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, to) = unsafe { (in7(a)?, in7(pose_to)?) };
+        let (a, to) = unsafe { read_pdf7_pair(a, pose_to)? };
         unsafe { out7(out, a.inverse_composition_cross_correlation(&to)) }
     })
 }
@@ -138,7 +138,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in7(a)?, in7(b)?) };
+        let (a, b) = unsafe { read_pdf7_pair(a, b)? };
         let d = a.mahalanobis_distance_to(&b)?;
         unsafe { write(out, d) };
         Ok(())
@@ -280,7 +280,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in7i(a)?, in7i(b)?) };
+        let (a, b) = unsafe { read_pdf7_inf_pair(a, b)? };
         unsafe { out7i(out, a.compose(&b)) }
     })
 }
@@ -296,7 +296,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (in7i(a)?, in7i(b)?) };
+        let (a, b) = unsafe { read_pdf7_inf_pair(a, b)? };
         unsafe { out7i(out, a.inverse_compose(&b)) }
     })
 }

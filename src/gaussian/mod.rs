@@ -46,6 +46,37 @@ pub struct BlockJacobian<const M: usize> {
     pub b: SMatrix<f64, M, M>,
 }
 
+/// `a·b` for small fixed sizes, as loops the compiler unrolls in place
+/// (nalgebra's generic product stayed an out-of-line call here).
+#[inline(always)]
+fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, K, C>) -> SMatrix<f64, R, C> {
+    let mut o = SMatrix::<f64, R, C>::zeros();
+    for c in 0..C {
+        for k in 0..K {
+            let bkc = b[(k, c)];
+            for r in 0..R {
+                o[(r, c)] += a[(r, k)] * bkc;
+            }
+        }
+    }
+    o
+}
+
+/// `a·bᵀ`, as [`mul`].
+#[inline(always)]
+fn mul_t<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, C, K>) -> SMatrix<f64, R, C> {
+    let mut o = SMatrix::<f64, R, C>::zeros();
+    for c in 0..C {
+        for k in 0..K {
+            let bck = b[(c, k)];
+            for r in 0..R {
+                o[(r, c)] += a[(r, k)] * bck;
+            }
+        }
+    }
+    o
+}
+
 impl<const M: usize> BlockJacobian<M> {
     /// The full (3+M)x(3+M) matrix; `D` must be 3 + M.
     pub fn to_matrix<const D: usize>(&self) -> SMatrix<f64, D, D> {
@@ -68,22 +99,22 @@ impl<const M: usize> BlockJacobian<M> {
         let q: SMatrix<f64, 3, M> = c.fixed_view::<3, M>(0, 3).into_owned();
         let s: SMatrix<f64, M, M> = c.fixed_view::<M, M>(3, 3).into_owned();
         let (tp, tq) = match &self.t {
-            Some(t) => (t * p, t * q),
+            Some(t) => (mul(t, &p), mul(t, &q)),
             None => (p, q),
         };
         let (u, v) = match &self.a {
-            Some(a) => (tq + a * s, tp + a * q.transpose()),
+            Some(a) => (tq + mul(a, &s), tp + mul_t(a, &q)),
             None => (tq, tp),
         };
         let mut tl = match &self.t {
-            Some(t) => v * t.transpose(),
+            Some(t) => mul_t(&v, t),
             None => v,
         };
         if let Some(a) = &self.a {
-            tl += u * a.transpose();
+            tl += mul_t(&u, a);
         }
-        let tr = u * self.b.transpose();
-        let br = self.b * s * self.b.transpose();
+        let tr = mul_t(&u, &self.b);
+        let br = mul_t(&mul(&self.b, &s), &self.b);
         let mut out = SMatrix::<f64, D, D>::zeros();
         out.fixed_view_mut::<3, 3>(0, 0).copy_from(&tl);
         out.fixed_view_mut::<3, M>(0, 3).copy_from(&tr);
@@ -107,35 +138,67 @@ pub fn sandwich<const R: usize, const C: usize>(
 /// checked as: `C + tol·max Cᵢᵢ·I` has positive LDLᵀ pivots). The zero matrix
 /// passes.
 pub fn check_covariance<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
-    let scale = (0..N).fold(0.0f64, |m, i| m.max(c[(i, i)]));
-    let tol = COVARIANCE_TOLERANCE * scale;
     let mut a = [[0.0f64; N]; N];
+    if prepare(c, &mut a)? && !ldlt_pivots_positive(&mut a) {
+        return Err(CovarianceError::NotSymmetricPsd);
+    }
+    Ok(())
+}
+
+/// [`check_covariance`] of two matrices, their LDLᵀ interleaved: the two
+/// chains of pivot divisions overlap instead of running one after the other.
+pub fn check_covariance_pair<const N: usize>(c1: &SMatrix<f64, N, N>, c2: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
+    let (mut a, mut b) = ([[0.0f64; N]; N], [[0.0f64; N]; N]);
+    let ok = match (prepare(c1, &mut a)?, prepare(c2, &mut b)?) {
+        (false, false) => true,
+        (true, false) => ldlt_pivots_positive(&mut a),
+        (false, true) => ldlt_pivots_positive(&mut b),
+        (true, true) => ldlt_pivots_positive_pair(&mut a, &mut b),
+    };
+    if ok { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) }
+}
+
+/// The checks of [`check_covariance`] short of the LDLᵀ; true when the LDLᵀ of
+/// the shifted symmetric part, left in `a`, must settle it.
+fn prepare<const N: usize>(c: &SMatrix<f64, N, N>, a: &mut [[f64; N]; N]) -> Result<bool, CovarianceError> {
+    let mut scale = 0.0f64;
     let mut bad = false;
     for i in 0..N {
-        for j in 0..N {
+        scale = scale.max(c[(i, i)]);
+        a[i][i] = c[(i, i)];
+    }
+    let tol = COVARIANCE_TOLERANCE * scale;
+    // One pass over the strict lower triangle: symmetry, the symmetric part and
+    // the Gershgorin row sums.
+    let mut off = [0.0f64; N];
+    for j in 0..N {
+        bad |= c[(j, j)] < -tol;
+        for i in j + 1..N {
             let (x, y) = (c[(i, j)], c[(j, i)]);
             bad |= (x - y).abs() > tol;
-            a[i][j] = 0.5 * (x + y);
+            let v = 0.5 * (x + y);
+            a[i][j] = v;
+            a[j][i] = v;
+            off[i] += v.abs();
+            off[j] += v.abs();
         }
-        bad |= c[(i, i)] < -tol;
-        a[i][i] += tol;
     }
     if bad {
         return Err(CovarianceError::NotSymmetricPsd);
     }
     if scale == 0.0 {
         // All diagonal entries ≤ 0 and none below −0: PSD only if C = 0.
-        return if c.iter().all(|v| *v == 0.0) { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) };
+        return if c.iter().all(|v| *v == 0.0) { Ok(false) } else { Err(CovarianceError::NotSymmetricPsd) };
     }
     // Gershgorin: every eigenvalue of the shifted matrix is ≥ min over rows of
-    // (aᵢᵢ − Σⱼ≠ᵢ |aᵢⱼ|). That bound settles the common near-diagonal covariance
-    // without the LDLᵀ, whose column-by-column divisions form a 70 ns chain.
+    // (aᵢᵢ + tol − Σⱼ≠ᵢ |aᵢⱼ|). That bound settles the common near-diagonal
+    // covariance without the LDLᵀ, whose column-by-column divisions form a chain.
     let mut margin = f64::INFINITY;
-    for (i, row) in a.iter().enumerate() {
-        let off: f64 = row.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, v)| v.abs()).sum();
-        margin = margin.min(row[i] - off);
+    for i in 0..N {
+        a[i][i] += tol;
+        margin = margin.min(a[i][i] - off[i]);
     }
-    if margin > 0.0 || ldlt_pivots_positive(&mut a) { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) }
+    Ok(margin <= 0.0)
 }
 
 /// LDLᵀ without pivoting of a symmetric matrix (right-looking: each pivot
@@ -158,6 +221,30 @@ fn ldlt_pivots_positive<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
             let l = col[i] * inv;
             for k in j + 1..=i {
                 a[i][k] -= l * col[k];
+            }
+        }
+    }
+    true
+}
+
+/// [`ldlt_pivots_positive`] of two matrices in one loop.
+fn ldlt_pivots_positive_pair<const N: usize>(a: &mut [[f64; N]; N], b: &mut [[f64; N]; N]) -> bool {
+    for j in 0..N {
+        let (da, db) = (a[j][j], b[j][j]);
+        if !(da > 0.0 && db > 0.0) {
+            return false;
+        }
+        let (ia, ib) = (1.0 / da, 1.0 / db);
+        let (mut ca, mut cb) = ([0.0f64; N], [0.0f64; N]);
+        for i in j + 1..N {
+            ca[i] = a[i][j];
+            cb[i] = b[i][j];
+        }
+        for i in j + 1..N {
+            let (la, lb) = (ca[i] * ia, cb[i] * ib);
+            for k in j + 1..=i {
+                a[i][k] -= la * ca[k];
+                b[i][k] -= lb * cb[k];
             }
         }
     }

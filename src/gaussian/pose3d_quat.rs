@@ -4,7 +4,7 @@
 use super::conversion::pose3d_quat_vector;
 use super::{BlockJacobian, CovarianceError, Mat7, cholesky_psd, psd_pseudo_inverse, spd_inverse};
 use crate::{Pose3DQuat, Quaternion, Vec3};
-use nalgebra::SVector;
+use nalgebra::{SVector, Vector4};
 
 /// A Gaussian quaternion pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -23,10 +23,15 @@ pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJac
     let raw = Quaternion::hamilton(&x.q, &u.q);
     let out = Pose3DQuat { t: x.q.rotate_point(&u.t) + x.t, q: raw.normalize()? };
     let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&x.q, &u.q);
-    let s = if raw.r < 0.0 { -1.0 } else { 1.0 };
-    let jn = raw.normalization_jacobian() * s;
-    let df_dx = BlockJacobian { t: None, a: Some(x.q.rotate_point_jacobian(&u.t)?), b: jn * d_dqx };
-    let df_du = BlockJacobian { t: Some(x.q.rotation_matrix()), a: None, b: jn * d_dqu };
+    // J_norm(q)·Q_R(q_u) = (‖q‖² Q_R − ‖q_u‖² q q_xᵀ)/‖q‖³ since Q_R(q_u)ᵀ q = ‖q_u‖² q_x
+    // (and the same for Q_L with the roles swapped): no 4x4 product.
+    let n2 = raw.norm_sqr();
+    let k = (if raw.r < 0.0 { -1.0 } else { 1.0 }) / (n2 * n2.sqrt());
+    let q = Vector4::from(raw.to_array());
+    let b_x = (d_dqx * n2 - q * Vector4::from(x.q.to_array()).transpose() * u.q.norm_sqr()) * k;
+    let b_u = (d_dqu * n2 - q * Vector4::from(u.q.to_array()).transpose() * x.q.norm_sqr()) * k;
+    let df_dx = BlockJacobian { t: None, a: Some(x.q.rotate_point_jacobian(&u.t)?), b: b_x };
+    let df_du = BlockJacobian { t: Some(x.q.rotation_matrix()), a: None, b: b_u };
     Some((df_dx, df_du, out))
 }
 
