@@ -1,4 +1,4 @@
-//! Criterion benches of every issue-2 operation, twice: the safe Rust core and
+//! Criterion benches of every issue-2 operation (and the Gaussian compositions), twice: the safe Rust core and
 //! the exported C symbol. Inputs are a ring of 256 built once from a fixed seed.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -485,6 +485,45 @@ fn lie(c: &mut Criterion) {
     bench_core(c, "core/jacob_dab_da", |i| rigid::jacobians::jacob_dab_da(&d.poses[i], &d.poses[n1(i)]));
 }
 
+fn gaussian(c: &mut Criterion) {
+    use rigid::ffi::pdf_types::*;
+    use rigid::gaussian::{Conversion, Mat6, Pose3DGaussian, pose3d_to_quat};
+    let d = inputs();
+    // MRPT's golden PDF covariance (mrpt-notes §3.9) on every mean.
+    let mut cov = Mat6::zeros();
+    for (i, s) in [0.1, 0.2, 0.3, 0.01, 0.02, 0.03].iter().enumerate() {
+        cov[(i, i)] = s * s;
+    }
+    cov[(0, 1)] = 0.005;
+    cov[(1, 0)] = 0.005;
+    cov[(3, 5)] = 1e-4;
+    cov[(5, 3)] = 1e-4;
+    let g6: Vec<Pose3DGaussian> = d.poses.iter().map(|p| Pose3DGaussian { mean: *p, cov }).collect();
+    let g7: Vec<_> = g6.iter().map(|g| pose3d_to_quat(g, Conversion::Linear)).collect();
+    let rows = |m: &Mat6| std::array::from_fn::<f64, 36, _>(|k| m[(k / 6, k % 6)]);
+    let c6: Vec<rigid_pose3d_pdf_gaussian> =
+        g6.iter().zip(&d.c_poses).map(|(g, p)| rigid_pose3d_pdf_gaussian { mean: *p, cov: rows(&g.cov) }).collect();
+    let c7: Vec<rigid_pose3d_quat_pdf_gaussian> = g7
+        .iter()
+        .map(|g| rigid_pose3d_quat_pdf_gaussian {
+            mean: rigid_pose3d_quat::from_core(&g.mean),
+            cov: std::array::from_fn(|k| g.cov[(k / 7, k % 7)]),
+        })
+        .collect();
+    bench_core(c, "core/pose3d_pdf_gaussian_compose", |i| g6[i].compose(&g6[n1(i)]));
+    bench_core(c, "core/pose3d_quat_pdf_gaussian_compose", |i| g7[i].compose(&g7[n1(i)]));
+    bench(c, "ffi/rigid_pose3d_pdf_gaussian_compose", |i| {
+        let mut o = c6[i];
+        ok(unsafe { rigid::ffi::pose3d_pdf::rigid_pose3d_pdf_gaussian_compose(&c6[i], &c6[n1(i)], &mut o) });
+        black_box(o);
+    });
+    bench(c, "ffi/rigid_pose3d_quat_pdf_gaussian_compose", |i| {
+        let mut o = c7[i];
+        ok(unsafe { rigid::ffi::pose3d_quat_pdf::rigid_pose3d_quat_pdf_gaussian_compose(&c7[i], &c7[n1(i)], &mut o) });
+        black_box(o);
+    });
+}
+
 fn n1(i: usize) -> usize {
     (i + 1) % RING
 }
@@ -496,5 +535,5 @@ fn config() -> Criterion {
         .sample_size(20)
 }
 
-criterion_group! { name = benches; config = config(); targets = pose3d, pose3d_quat, quaternion, lie }
+criterion_group! { name = benches; config = config(); targets = pose3d, pose3d_quat, quaternion, lie, gaussian }
 criterion_main!(benches);
