@@ -66,6 +66,26 @@ impl Pose3D {
         self.ypr.unwrap_or_else(|| ypr_from_rotation(&self.rot))
     }
 
+    /// `(sin, cos)` of [`Self::yaw_pitch_roll`]'s yaw without trigonometry while
+    /// cos(pitch) is not small: R's first column is `cos p·(cos y, sin y, ·)`,
+    /// the sign of cos p read off the angles (a cached pitch beyond ±π/2 is
+    /// kept, as MRPT keeps it).
+    #[inline]
+    pub fn yaw_sin_cos(&self) -> (f64, f64) {
+        let (c0, c1) = (self.rot[(0, 0)], self.rot[(1, 0)]);
+        let cp2 = c0 * c0 + c1 * c1;
+        if cp2 > 0.01 {
+            let inv = 1.0 / cp2.sqrt();
+            let k = match self.ypr {
+                Some([_, p, _]) if p.abs() > std::f64::consts::FRAC_PI_2 => -inv,
+                _ => inv,
+            };
+            (c1 * k, c0 * k)
+        } else {
+            self.yaw_pitch_roll()[0].sin_cos()
+        }
+    }
+
     /// MRPT `getHomogeneousMatrix`.
     #[inline]
     pub fn homogeneous_matrix(&self) -> Mat4 {

@@ -121,6 +121,14 @@ fn pose3d_composition_jacobians_match_finite_differences() {
     ] {
         cases.push((pose6(&[a[0], a[1], a[2], a[3] * d, a[4] * d, a[5] * d]), pose6(&[b[0], b[1], b[2], b[3] * d, b[4] * d, b[5] * d])));
     }
+    // Cached angles with |pitch| > π/2 (MRPT keeps them unfolded) and matrix-built
+    // poses (angles derived from R).
+    for _ in 0..200 {
+        let mut a = vec6(&random_pose_away_from_lock(&mut rng));
+        a[4] = rng.uniform(1.65, 3.0) * if rng.uniform(0.0, 1.0) < 0.5 { 1.0 } else { -1.0 };
+        let b = random_pose_away_from_lock(&mut rng);
+        cases.push((pose6(&a), Pose3D::from_rotation_translation(b.rot, b.t)));
+    }
     for (x, u) in &cases {
         let (jx, ju) = pose3d::composition_jacobians(x, u);
         let (jx, ju) = (jx.to_matrix::<6>(), ju.to_matrix::<6>());

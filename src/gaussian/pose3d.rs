@@ -51,13 +51,11 @@ fn angle_rows_by_quaternions(ax: &[f64; 3], au: &[f64; 3]) -> (Mat3, Mat3) {
 /// lock zone of `c` the angle rows go through quaternions as MRPT's; at the
 /// exact lock they are that route's finite limit.
 pub fn composition_jacobians(x: &Pose3D, u: &Pose3D) -> (BlockJacobian<3>, BlockJacobian<3>) {
-    let ax = x.yaw_pitch_roll();
-    let au = u.yaw_pitch_roll();
-    let ex = euler_rate_matrix(ax[0], &x.rot);
+    let ex = euler_rate_matrix(x.yaw_sin_cos(), &x.rot);
     let a = -hat(&(x.rot * u.t)) * ex;
     let (b, d) = match euler_rate_inverse(&(x.rot * u.rot)) {
-        Some(ec_inv) => (ec_inv * ex, ec_inv * x.rot * euler_rate_matrix(au[0], &u.rot)),
-        None => angle_rows_by_quaternions(&ax, &au),
+        Some(ec_inv) => (ec_inv * ex, ec_inv * x.rot * euler_rate_matrix(u.yaw_sin_cos(), &u.rot)),
+        None => angle_rows_by_quaternions(&x.yaw_pitch_roll(), &u.yaw_pitch_roll()),
     };
     (BlockJacobian { t: None, a: Some(a), b }, BlockJacobian { t: Some(x.rot), a: None, b: d })
 }
@@ -67,13 +65,13 @@ pub fn composition_jacobians(x: &Pose3D, u: &Pose3D) -> (BlockJacobian<3>, Block
 /// 0, −E'⁻¹ Rᵀ E]`, `t' = −Rᵀt`, E' at the angles of Rᵀ (quaternion route in
 /// its lock zone).
 pub fn inverse_jacobian(p: &Pose3D) -> BlockJacobian<3> {
-    let a = p.yaw_pitch_roll();
-    let e = euler_rate_matrix(a[0], &p.rot);
+    let e = euler_rate_matrix(p.yaw_sin_cos(), &p.rot);
     let rt = p.rot.transpose();
     let t_inv = -(rt * p.t);
     let b = match euler_rate_inverse(&rt) {
         Some(ei) => -(ei * rt * e),
         None => {
+            let a = p.yaw_pitch_roll();
             let mut dq = Mat4x3::zeros();
             let q = Quaternion::from_ypr(a[0], a[1], a[2], Some(&mut dq));
             let mut conj_dq = q.normalization_jacobian() * dq;
