@@ -448,6 +448,27 @@ static void compose7(const double* xu, double* out) {
   for (int k = 0; k < 7; k++) out[k] = v[k];
 }
 
+static void vec7(const CPose3DQuat& c, double* out) {
+  double v[7] = {c.x(), c.y(), c.z(), c.quat().r(), c.quat().x(), c.quat().y(), c.quat().z()};
+  for (int k = 0; k < 7; k++) out[k] = v[k];
+}
+static CPose3DQuat pose7(const double* v) {
+  return CPose3DQuat(v[0], v[1], v[2], mrpt::math::CQuaternionDouble(v[3], v[4], v[5], v[6]));
+}
+
+// One 7D operation: rigid against MRPT, or, where MRPT's Jacobian misses the
+// flip of the product to qr ≥ 0, against the linearization of MRPT's own
+// composition `f` (n = 7 or 14 inputs).
+static void op7(const std::string& op, const rigid_pose3d_quat_pdf_gaussian& r, const CPose3DQuatPDFGaussian& m,
+                bool flip, const std::function<void(const double*, double*)>& f, int n, const double* x, const double* C) {
+  if (!flip) return compare7(op, r, m);
+  double ref[49], mc[49];
+  fd_propagate(f, n, 7, x, C, {}, ref);
+  to_array(m.cov, mc);
+  rep.deviation(op + " when the product has qr < 0 (MRPT's Jacobian misses the flip)", "FD of MRPT's composition",
+                rel_err(r.cov, ref, 49), 1e-6, rel_err(mc, ref, 49));
+}
+
 static void test_pose3d_quat(const std::vector<Case>& cs) {
   for (size_t i = 0; i < cs.size(); i++) {
     CPose3DQuatPDFGaussian ma(m6(cs[i])), mb(m6(cs[(i + 1) % cs.size()]));
@@ -483,27 +504,36 @@ static void test_pose3d_quat(const std::vector<Case>& cs) {
       compare7("7D a + b", out, msum);
     } else {
       // MRPT flips q_x⊗q_u to qr ≥ 0 but not its Jacobian's quaternion rows.
-      double x14[14], Cj[196], ref[49], mc[49];
+      double y14[14], Cy[196], ref[49], mc[49];
       for (int k = 0; k < 7; k++) {
-        x14[k] = (&ra.mean.x)[k];
-        x14[7 + k] = (&rb.mean.x)[k];
+        y14[k] = (&ra.mean.x)[k];
+        y14[7 + k] = (&rb.mean.x)[k];
       }
-      joint(ra.cov, rb.cov, 7, Cj);
-      fd_propagate(compose7, 14, 7, x14, Cj, {}, ref);
+      joint(ra.cov, rb.cov, 7, Cy);
+      fd_propagate(compose7, 14, 7, y14, Cy, {}, ref);
       to_array(msum.cov, mc);
       rep.deviation("7D a + b when q_a*q_b has qr < 0 (MRPT's Jacobian misses the flip)",
                     "FD of MRPT's composition", rel_err(out.cov, ref, 49), 1e-6, rel_err(mc, ref, 49));
     }
     // += pose, changeCoordinatesReference (composition with the pose first / second)
-    bool flip_ccr = raw_r(mb.mean, ma.mean) < 0;
+    double xa[7], x14[14], Cj[196];
+    vec7(ma.mean, xa);
+    for (int k = 0; k < 7; k++) {
+      x14[k] = xa[k];
+      x14[7 + k] = (&rb.mean.x)[k];
+    }
+    joint(ra.cov, rb.cov, 7, Cj);
+    const CPose3DQuat& pb = mb.mean;
     CPose3DQuatPDFGaussian m = ma;
-    m += mb.mean;
+    m += pb;
     check(rigid_pose3d_quat_pdf_gaussian_compose_pose(&ra, &rb.mean, &out), "compose_pose7");
-    if (!flip) compare7("7D a += pose", out, m);
+    op7("7D a += pose", out, m, flip, [&](const double* x, double* o) { vec7(pose7(x) + pb, o); }, 7, xa, ra.cov);
     m = ma;
-    m.changeCoordinatesReference(mb.mean);
+    m.changeCoordinatesReference(pb);
     check(rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(&ra, &rb.mean, &out), "ccr7");
-    if (!flip_ccr && std::fabs(raw_r(mb.mean, ma.mean)) > 1e-6) compare7("7D changeCoordinatesReference", out, m);
+    if (std::fabs(raw_r(pb, ma.mean)) > 1e-6)
+      op7("7D changeCoordinatesReference", out, m, raw_r(pb, ma.mean) < 0,
+          [&](const double* x, double* o) { vec7(pb + pose7(x), o); }, 7, xa, ra.cov);
     // inverse, inverseJacobian
     check(rigid_pose3d_quat_pdf_gaussian_inverse(&ra, &out), "inverse7");
     compare7("7D -a (inverse)", out, -ma);
@@ -515,7 +545,9 @@ static void test_pose3d_quat(const std::vector<Case>& cs) {
     CPose3DQuatPDFGaussian minus = -mb;
     bool flip_m = raw_r(minus.mean, ma.mean) < 0;
     check(rigid_pose3d_quat_pdf_gaussian_inverse_compose(&ra, &rb, &out), "inverse_compose7");
-    if (!flip_m && std::fabs(raw_r(minus.mean, ma.mean)) > 1e-6) compare7("7D a - b", out, ma - mb);
+    if (std::fabs(raw_r(minus.mean, ma.mean)) > 1e-6)
+      op7("7D a - b", out, ma - mb, flip_m, [](const double* x, double* o) { vec7(pose7(x) - pose7(x + 7), o); }, 14, x14,
+          Cj);
     // inverseCompositionCrossCorrelation(pose_to = a ⊕ b)
     if (!flip) {
       CPose3DQuatPDFGaussian mi = ma.inverseCompositionCrossCorrelation(msum);
