@@ -99,7 +99,17 @@ typedef struct rigid_pose3d {
   uint32_t reserved;
 } rigid_pose3d;
 
-// A read-only strided view of N points (see the module doc).
+// A read-only strided view of N points: coordinate x of point k is
+// `x[k·stride]` (likewise y, z). AoS `double[N][3]` is `{p, p+1, p+2, 3}`,
+// PCL-style padded points `{p, p+1, p+2, 4}`, SoA `{X, Y, Z, 1}`; no alignment
+// needed. Contract of every batch function: N = 0 returns OK and touches
+// nothing (pointers may then be NULL); a stride of 0 or N·stride overflowing
+// is INVALID_ARGUMENT; output coordinates must not share an element with each
+// other nor with the input unless the output view is exactly the input view
+// (in place), and Jacobian or pixel arrays must not overlap any view, else
+// INVALID_ARGUMENT; the pose is checked as in the single calls, the points are
+// not scanned for NaN (a non-finite point gives non-finite results for that
+// point only). Results are bit-for-bit those of N single calls.
 typedef struct rigid_points {
   const double *x;
   const double *y;

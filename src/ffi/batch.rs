@@ -25,7 +25,17 @@ use crate::batch::{self, PointSink, PointSource};
 use crate::{Mat3, Vec3};
 use nalgebra::SMatrix;
 
-/// A read-only strided view of N points (see the module doc).
+/// A read-only strided view of N points: coordinate x of point k is
+/// `x[k·stride]` (likewise y, z). AoS `double[N][3]` is `{p, p+1, p+2, 3}`,
+/// PCL-style padded points `{p, p+1, p+2, 4}`, SoA `{X, Y, Z, 1}`; no alignment
+/// needed. Contract of every batch function: N = 0 returns OK and touches
+/// nothing (pointers may then be NULL); a stride of 0 or N·stride overflowing
+/// is INVALID_ARGUMENT; output coordinates must not share an element with each
+/// other nor with the input unless the output view is exactly the input view
+/// (in place), and Jacobian or pixel arrays must not overlap any view, else
+/// INVALID_ARGUMENT; the pose is checked as in the single calls, the points are
+/// not scanned for NaN (a non-finite point gives non-finite results for that
+/// point only). Results are bit-for-bit those of N single calls.
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct rigid_points {
