@@ -477,6 +477,27 @@ fn covariance_checks() {
         let m = e.eigenvectors * Mat6::from_diagonal(&vals) * e.eigenvectors.transpose();
         assert_eq!(check_covariance(&m.symmetric_part()).is_ok(), ok, "λ = {lambda}");
     }
+    // Random spectra, 6x6 and 7x7, decided like the eigenvalue criterion away
+    // from its ±tol band: λ_min = ±10·tol·λ_max.
+    for k in 0..2000 {
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let a: Mat6 = random_cov(&mut rng, &S6);
+        let e = a.symmetric_eigen();
+        let mut vals = e.eigenvalues.map(|v| v.abs() + 1e-30);
+        let top = vals.max();
+        let kmin = vals.imin();
+        vals[kmin] = sign * 10.0 * rigid::tolerance::COVARIANCE_TOLERANCE * top * (1.0 + rng.uniform(0.0, 1.0));
+        let m = (e.eigenvectors * Mat6::from_diagonal(&vals) * e.eigenvectors.transpose()).symmetric_part();
+        // The diagonal's max bounds λ_max from below, so the band is narrower than ±10 tol.
+        assert_eq!(check_covariance(&m).is_ok(), sign > 0.0, "6x6 case {k}: λ = {:e}", vals[kmin]);
+        // The interleaved pair decides each matrix the same, in either slot.
+        assert_eq!(rigid::gaussian::check_covariance_pair(&m, &a).is_ok(), sign > 0.0);
+        assert_eq!(rigid::gaussian::check_covariance_pair(&a, &m).is_ok(), sign > 0.0);
+        let g = pose3d_to_quat(&Pose3DGaussian { mean: rng.pose(), cov: m.map(|v| v) }, Conversion::Linear);
+        if sign > 0.0 {
+            assert!(check_covariance(&g.cov).is_ok(), "7x7 rank 6 from a PSD 6x6");
+        }
+    }
     let mut neg_diag = Mat6::zeros();
     neg_diag[(2, 2)] = -1e-30;
     assert!(check_covariance(&neg_diag).is_err());

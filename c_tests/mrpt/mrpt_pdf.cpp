@@ -249,7 +249,7 @@ static double raw_r6(const CPose3D& a, const CPose3D& b, bool conj_a = false) {
 // composition `f` at `x` with input covariance `C` (n = 6 or 12).
 static void op6(const std::string& op, const rigid_pose3d_pdf_gaussian& r, const CPose3DPDFGaussian& m, bool flip,
                 const std::function<void(const double*, double*)>& f, int n, const double* x, const double* C,
-                bool band_in = false) {
+                bool band_in = false, const char* product = "q_a*q_b") {
   bool band = band_in || in_band(pitch_of(r.mean));
   if (!flip && !band) return compare6(op, r, m);
   if (std::fabs(std::cos(pitch_of(r.mean))) < 1e-5) {
@@ -263,7 +263,8 @@ static void op6(const std::string& op, const rigid_pose3d_pdf_gaussian& r, const
   double ref[36], mc[36];
   fd_propagate(f, n, 6, x, C, {3, 4, 5}, ref);
   to_array(m.cov, mc);
-  rep.deviation(op + (band ? " in MRPT's q->YPR band (|pitch| > 89.63 deg)" : " when q_a*q_b has qr < 0 (MRPT's Jacobian misses the flip)"),
+  rep.deviation(op + (band ? std::string(" in MRPT's q->YPR band (|pitch| > 89.63 deg)")
+                           : " when " + std::string(product) + " has qr < 0 (MRPT's Jacobian misses the flip)"),
                 "FD of exact composition", rel_err(r.cov, ref, 36), 1e-6, rel_err(mc, ref, 36));
 }
 
@@ -330,18 +331,18 @@ static void test_pose3d(const std::vector<Case>& cs) {
     auto base_plus = [&](const double* x, double* o) {
       vec6(pb + CPose3D(x[0], x[1], x[2], x[3], x[4], x[5]), o);
     };
-    op6("changeCoordinatesReference", out, m, flip_ba, base_plus, 6, x12, a.C);
+    op6("changeCoordinatesReference", out, m, flip_ba, base_plus, 6, x12, a.C, false, "q_base*q_a");
     // a - b, unary -
     check(rigid_pose3d_pdf_gaussian_inverse_compose(&ra, &rb, &out), "inverse_compose");
     auto minus = [](const double* xu, double* o) {
       vec6(CPose3D(xu[0], xu[1], xu[2], xu[3], xu[4], xu[5]) - CPose3D(xu[6], xu[7], xu[8], xu[9], xu[10], xu[11]), o);
     };
-    op6("a - b", out, ma - mb, flip_minus, minus, 12, x12, Cj);
+    op6("a - b", out, ma - mb, flip_minus, minus, 12, x12, Cj, false, "conj(q_b)*q_a");
     check(rigid_pose3d_pdf_gaussian_inverse(&ra, &out), "inverse");
     auto inv = [](const double* x, double* o) {
       vec6(CPose3D() - CPose3D(x[0], x[1], x[2], x[3], x[4], x[5]), o);
     };
-    op6("-a (inverse)", out, -ma, flip_inv, inv, 6, x12, a.C);
+    op6("-a (inverse)", out, -ma, flip_inv, inv, 6, x12, a.C, false, "conj(q_a)");
     // mahalanobisDistanceTo
     double d;
     check(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(&ra, &rb, &d), "mahalanobis");
