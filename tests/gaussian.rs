@@ -585,3 +585,22 @@ fn quaternion_information_form_uses_the_pseudo_inverse() {
         assert!(rel(&i.cov, &g.inverse().unwrap().cov) < 1e-6);
     }
 }
+
+/// The unscented conversion near yaw = ±π: sigma points straddle the wrap; the
+/// mean yaw stays at ±π (not 0) and the variance is the input's, as linear.
+#[test]
+fn unscented_conversion_is_wrap_safe() {
+    let mut rng = Rng::new(325);
+    let sut = Conversion::Unscented(SutParameters { alpha: 1.0, kappa: 0.0, beta: 2.0 });
+    for yaw in [std::f64::consts::PI - 1e-3, -std::f64::consts::PI + 1e-3] {
+        let g = Pose3DGaussian { mean: pose6(&[1.0, 2.0, 3.0, yaw, 0.2, 3.1]), cov: random_cov(&mut rng, &S6) };
+        let q = pose3d_to_quat(&g, Conversion::Linear);
+        let back = quat_to_pose3d(&q, sut).unwrap();
+        let lin = quat_to_pose3d(&q, Conversion::Linear).unwrap();
+        let (a, b) = (vec6(&back.mean), vec6(&g.mean));
+        for k in 3..6 {
+            assert!(angle_diff(a[k], b[k]).abs() < 1e-3, "angle {k}: {} vs {}", a[k], b[k]);
+        }
+        assert!((back.cov - lin.cov).amax() < 0.05 * lin.cov.amax(), "{:e}", (back.cov - lin.cov).amax());
+    }
+}
