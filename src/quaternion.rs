@@ -61,7 +61,7 @@ impl Quaternion {
         self.to_array().iter().all(|v| v.is_finite())
     }
 
-    fn scaled(&self, s: f64) -> Self {
+    pub(crate) fn scaled(&self, s: f64) -> Self {
         Quaternion::new(self.r * s, self.x * s, self.y * s, self.z * s)
     }
 
@@ -366,11 +366,15 @@ impl Quaternion {
     #[inline]
     pub fn rotate_point_jacobian(&self, l: &Vec3) -> Option<Mat3x4> {
         let norm = self.norm();
-        let n = self.unit()?;
+        if !(norm > 0.0 && norm.is_finite()) {
+            return None;
+        }
+        let inv = 1.0 / norm;
+        let n = self.scaled(inv);
         let p = n.rotate_point_polynomial_jacobian(l);
         let rl = n.rotate_point(l);
         let nrow = nalgebra::RowVector4::from(n.to_array());
-        Some((p - 2.0 * rl * nrow) / norm)
+        Some((p - 2.0 * rl * nrow) * inv)
     }
 
     /// `∂(R(q/‖q‖)ᵀ·d)/∂q` (3x4): tutorial eq. 4.5 as corrected (errata 4.5).

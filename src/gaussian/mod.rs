@@ -77,6 +77,24 @@ fn mul_t<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>,
     o
 }
 
+/// `a·bᵀ` where the result is known to be symmetric: the lower triangle,
+/// mirrored (exactly symmetric output, 40 % fewer products at 4x4).
+#[inline(always)]
+fn mul_t_sym<const R: usize, const K: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, R, K>) -> SMatrix<f64, R, R> {
+    let mut o = SMatrix::<f64, R, R>::zeros();
+    for c in 0..R {
+        for r in c..R {
+            let mut v = 0.0;
+            for k in 0..K {
+                v += a[(r, k)] * b[(c, k)];
+            }
+            o[(r, c)] = v;
+            o[(c, r)] = v;
+        }
+    }
+    o
+}
+
 impl<const M: usize> BlockJacobian<M> {
     /// The full (3+M)x(3+M) matrix; `D` must be 3 + M.
     pub fn to_matrix<const D: usize>(&self) -> SMatrix<f64, D, D> {
@@ -106,15 +124,17 @@ impl<const M: usize> BlockJacobian<M> {
             Some(a) => (tq + mul(a, &s), tp + mul_t(a, &q)),
             None => (tq, tp),
         };
-        let mut tl = match &self.t {
-            Some(t) => mul_t(&v, t),
-            None => v,
+        // T P Tᵀ alone (A = 0) is symmetric; with A only the whole sum is.
+        let mut tl = match (&self.t, &self.a) {
+            (Some(t), None) => mul_t_sym(&v, t),
+            (Some(t), Some(_)) => mul_t(&v, t),
+            (None, _) => v,
         };
         if let Some(a) = &self.a {
             tl += mul_t(&u, a);
         }
         let tr = mul_t(&u, &self.b);
-        let br = mul_t(&mul(&self.b, &s), &self.b);
+        let br = mul_t_sym(&mul(&self.b, &s), &self.b);
         let mut out = SMatrix::<f64, D, D>::zeros();
         out.fixed_view_mut::<3, 3>(0, 0).copy_from(&tl);
         out.fixed_view_mut::<3, M>(0, 3).copy_from(&tr);

@@ -21,12 +21,18 @@ pub struct Pose3DQuatGaussian {
 /// `None` if a quaternion is zero.
 pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJacobian<4>, BlockJacobian<4>, Pose3DQuat)> {
     let raw = Quaternion::hamilton(&x.q, &u.q);
-    let out = Pose3DQuat { t: x.q.rotate_point(&u.t) + x.t, q: raw.normalize()? };
+    let n2 = raw.norm_sqr();
+    let n = n2.sqrt();
+    if !(n > 0.0 && n.is_finite()) {
+        return None;
+    }
+    // `normalize`: q/‖q‖ with qr ≥ 0 (the same rounding as `Pose3DQuat::compose`).
+    let s = if raw.r < 0.0 { -1.0 } else { 1.0 };
+    let out = Pose3DQuat { t: x.q.rotate_point(&u.t) + x.t, q: raw.scaled(s * (1.0 / n)) };
     let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&x.q, &u.q);
     // J_norm(q)·Q_R(q_u) = (‖q‖² Q_R − ‖q_u‖² q q_xᵀ)/‖q‖³ since Q_R(q_u)ᵀ q = ‖q_u‖² q_x
     // (and the same for Q_L with the roles swapped): no 4x4 product.
-    let n2 = raw.norm_sqr();
-    let k = (if raw.r < 0.0 { -1.0 } else { 1.0 }) / (n2 * n2.sqrt());
+    let k = s / (n2 * n);
     let q = Vector4::from(raw.to_array());
     let b_x = (d_dqx * n2 - q * Vector4::from(x.q.to_array()).transpose() * u.q.norm_sqr()) * k;
     let b_u = (d_dqu * n2 - q * Vector4::from(u.q.to_array()).transpose() * x.q.norm_sqr()) * k;
