@@ -43,8 +43,8 @@ pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f6
 #[inline(always)]
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     let ok = if values.len() <= 16 {
-        // Four independent sums: a single serial chain of 12 dependent adds held
-        // the reorder buffer of a whole pose composition (16 -> ? ns).
+        // Four independent sums rather than one serial chain (no measurable
+        // change on this machine; kept for the shorter dependency chain).
         let mut acc = [0.0f64; 4];
         for (i, v) in values.iter().enumerate() {
             acc[i % 4] += v - v;
