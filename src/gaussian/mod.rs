@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 pub mod conversion;
+mod ldlt_unrolled;
 pub mod point;
 pub mod pose3d;
 pub mod pose3d_quat;
@@ -226,6 +227,17 @@ fn prepare<const N: usize>(c: &SMatrix<f64, N, N>, a: &mut [[f64; N]; N]) -> Res
 /// multiply-subtract after the division); true if every pivot is > 0
 /// (Sylvester: positive definite).
 fn ldlt_pivots_positive<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
+    // N = 6 and 7 (the pose covariances) as straight-line code with every
+    // index constant (scripts/gen_ldlt.py), the same arithmetic: the loops
+    // below stay scalar with index arithmetic (7x7 check 73 -> 62 ns).
+    match N {
+        6 => ldlt_unrolled::ldlt_positive_6(a.as_flattened()),
+        7 => ldlt_unrolled::ldlt_positive_7(a.as_flattened()),
+        _ => ldlt_pivots_positive_loops(a),
+    }
+}
+
+fn ldlt_pivots_positive_loops<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
     for j in 0..N {
         let d = a[j][j];
         // `!(d > 0)` also catches NaN.
@@ -249,6 +261,11 @@ fn ldlt_pivots_positive<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
 
 /// [`ldlt_pivots_positive`] of two matrices in one loop.
 fn ldlt_pivots_positive_pair<const N: usize>(a: &mut [[f64; N]; N], b: &mut [[f64; N]; N]) -> bool {
+    if N == 6 || N == 7 {
+        // Straight-line and independent: the two overlap as they are.
+        let (x, y) = (ldlt_pivots_positive(a), ldlt_pivots_positive(b));
+        return x && y;
+    }
     for j in 0..N {
         let (da, db) = (a[j][j], b[j][j]);
         if !(da > 0.0 && db > 0.0) {
