@@ -456,6 +456,10 @@ fn cross_correlated_inverse_composition_recovers_the_displacement() {
 
 // ---------------------------------------------------------------- checks, information forms
 
+fn c_ok(rng: &mut Rng) -> Mat6 {
+    random_cov(rng, &S6)
+}
+
 #[test]
 fn covariance_checks() {
     let mut rng = Rng::new(320);
@@ -496,6 +500,17 @@ fn covariance_checks() {
         let g = pose3d_to_quat(&Pose3DGaussian { mean: rng.pose(), cov: m.map(|v| v) }, Conversion::Linear);
         if sign > 0.0 {
             assert!(check_covariance(&g.cov).is_ok(), "7x7 rank 6 from a PSD 6x6");
+        }
+    }
+    // NaN and ±∞ anywhere fail (the C ABI then reports NON_FINITE).
+    for (r, c) in [(0, 0), (2, 2), (0, 1), (1, 0), (5, 3)] {
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut m = c_ok(&mut rng);
+            m[(r, c)] = bad;
+            if r != c {
+                m[(c, r)] = bad;
+            }
+            assert!(check_covariance(&m).is_err(), "{bad} at ({r},{c})");
         }
     }
     let mut neg_diag = Mat6::zeros();

@@ -123,6 +123,16 @@ pub(crate) fn matrix_out<const R: usize, const C: usize>(
 pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(
     p: *const f64,
 ) -> FfiResult<SMatrix<f64, R, C>> {
+    let m = unsafe { read_matrix_any::<R, C>(p)? };
+    finite(m.as_slice())?;
+    Ok(m)
+}
+
+/// Reads a row-major R×C matrix, finite or not (the caller's check covers it).
+#[inline(always)]
+pub(crate) unsafe fn read_matrix_any<const R: usize, const C: usize>(
+    p: *const f64,
+) -> FfiResult<SMatrix<f64, R, C>> {
     if p.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
@@ -132,7 +142,6 @@ pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(
             m[(r, c)] = unsafe { p.add(r * C + c).read_unaligned() };
         }
     }
-    finite(m.as_slice())?;
     Ok(m)
 }
 

@@ -2,7 +2,7 @@
 //! `CPose3DQuatPDFGaussian`, their `Inf` twins, `CPoint3DPDFGaussian`) and their
 //! one conversion each to the core. Matrices are row-major.
 
-use super::guard::{FfiResult, finite, read, read_matrix, write, write_matrix};
+use super::guard::{FfiResult, finite, read, read_matrix_any, write, write_matrix};
 use std::ptr::{addr_of, addr_of_mut};
 use super::status::rigid_status::{self, *};
 use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
@@ -142,8 +142,16 @@ unsafe fn unchecked<T: HasMean, const N: usize>(
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
     let mean = unsafe { read(T::mean_ptr(p))? };
-    let m = unsafe { read_matrix::<N, N>(matrix(p))? };
+    let m = unsafe { read_matrix_any::<N, N>(matrix(p))? };
     Ok((mean, m))
+}
+
+/// The status of a failed covariance check: NON_FINITE if a matrix has a NaN
+/// or ∞ (the check fails on those too, so finiteness is only scanned here, on
+/// the error path), else NOT_SYMMETRIC_PSD.
+#[cold]
+fn covariance_status<const N: usize>(e: CovarianceError, ms: &[&SMatrix<f64, N, N>]) -> rigid_status {
+    if ms.iter().any(|m| finite(m.as_slice()).is_err()) { RIGID_STATUS_NON_FINITE } else { e.into() }
 }
 
 /// The `mean` field of the Gaussian types.
@@ -174,8 +182,9 @@ macro_rules! pdf_io {
         #[inline(always)]
         pub(crate) unsafe fn $read(p: *const $ty) -> FfiResult<$core> {
             let g = unsafe { unchecked::<$ty, $n>(p, |p| addr_of!((*p).$field).cast::<f64>())? };
-            check_covariance(&g.1)?;
-            Ok($core { mean: g.0.to_core()?, $core_field: g.1 })
+            let mean = g.0.to_core()?;
+            check_covariance(&g.1).map_err(|e| covariance_status(e, &[&g.1]))?;
+            Ok($core { mean, $core_field: g.1 })
         }
 
         /// Two Gaussians, their matrices checked together ([`check_covariance_pair`]).
@@ -184,7 +193,7 @@ macro_rules! pdf_io {
             let a = unsafe { unchecked::<$ty, $n>(p, |p| addr_of!((*p).$field).cast::<f64>())? };
             let b = unsafe { unchecked::<$ty, $n>(q, |p| addr_of!((*p).$field).cast::<f64>())? };
             let (ma, mb) = (a.0.to_core()?, b.0.to_core()?);
-            check_covariance_pair(&a.1, &b.1)?;
+            check_covariance_pair(&a.1, &b.1).map_err(|e| covariance_status(e, &[&a.1, &b.1]))?;
             Ok(($core { mean: ma, $core_field: a.1 }, $core { mean: mb, $core_field: b.1 }))
         }
 

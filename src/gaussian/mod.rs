@@ -157,7 +157,7 @@ pub fn sandwich<const R: usize, const C: usize>(
 /// A covariance: symmetric within `COVARIANCE_TOLERANCE · max Cᵢᵢ` and positive
 /// semi-definite within the same tolerance (every eigenvalue ≥ −tol·max Cᵢᵢ,
 /// checked as: `C + tol·max Cᵢᵢ·I` has positive LDLᵀ pivots). The zero matrix
-/// passes.
+/// passes; a NaN or infinite entry fails.
 pub fn check_covariance<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
     let mut a = [[0.0f64; N]; N];
     if prepare(c, &mut a)? && !ldlt_pivots_positive(&mut a) {
@@ -192,11 +192,14 @@ fn prepare<const N: usize>(c: &SMatrix<f64, N, N>, a: &mut [[f64; N]; N]) -> Res
     // One pass over the strict lower triangle: symmetry, the symmetric part and
     // the Gershgorin row sums.
     let mut off = [0.0f64; N];
+    // Written so that NaN and ±∞ entries fail too (a NaN fails every `<=`; an
+    // infinite diagonal makes `scale` infinite).
+    bad |= !(scale < f64::INFINITY);
     for j in 0..N {
-        bad |= c[(j, j)] < -tol;
+        bad |= !(c[(j, j)] >= -tol);
         for i in j + 1..N {
             let (x, y) = (c[(i, j)], c[(j, i)]);
-            bad |= (x - y).abs() > tol;
+            bad |= !((x - y).abs() <= tol);
             let v = 0.5 * (x + y);
             a[i][j] = v;
             a[j][i] = v;
