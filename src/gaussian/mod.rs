@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 pub mod conversion;
+mod compose_unrolled;
 mod ldlt_unrolled;
 pub mod point;
 pub mod pose3d;
@@ -143,6 +144,26 @@ impl<const M: usize> BlockJacobian<M> {
         out.fixed_view_mut::<M, M>(3, 3).copy_from(&br);
         out
     }
+}
+
+/// `J_x C_x J_xᵀ + J_u C_u J_uᵀ` for a composition's Jacobian pair (shapes
+/// `[[I, A], [0, B_x]]` and `[[R, 0], [0, B_u]]`) as generated straight-line
+/// code (scripts/gen_compose_cov.py: 7D 93 -> ? ns); other shapes by blocks.
+pub fn composition_covariance<const M: usize, const D: usize>(
+    jx: &BlockJacobian<M>,
+    cx: &SMatrix<f64, D, D>,
+    ju: &BlockJacobian<M>,
+    cu: &SMatrix<f64, D, D>,
+) -> SMatrix<f64, D, D> {
+    if let (None, Some(a), Some(r), None) = (&jx.t, &jx.a, &ju.t, &ju.a) {
+        let (a, bx, cx, r, bu, cu) = (a.as_slice(), jx.b.as_slice(), cx.as_slice(), r.as_slice(), ju.b.as_slice(), cu.as_slice());
+        match M {
+            3 => return SMatrix::from_column_slice(&compose_unrolled::compose_cov_6(a, bx, cx, r, bu, cu)),
+            4 => return SMatrix::from_column_slice(&compose_unrolled::compose_cov_7(a, bx, cx, r, bu, cu)),
+            _ => {}
+        }
+    }
+    jx.sandwich(cx) + ju.sandwich(cu)
 }
 
 /// `J C Jᵀ` (MRPT `multiply_HCHt`).

@@ -3,7 +3,7 @@
 //! 6x6 matrix over `x y z yaw pitch roll`.
 
 use super::conversion::pose3d_vector;
-use super::{BlockJacobian, CovarianceError, Mat12, Mat6, cholesky_psd, sandwich, spd_inverse};
+use super::{BlockJacobian, CovarianceError, composition_covariance, Mat12, Mat6, cholesky_psd, sandwich, spd_inverse};
 use crate::so3::hat;
 use crate::ypr::{euler_rate_inverse, euler_rate_matrix};
 use crate::quaternion::Quaternion;
@@ -90,7 +90,7 @@ impl Pose3DGaussian {
     /// 6D → 7D → 6D; rigid composes in 6D with the same Jacobians.
     pub fn compose(&self, u: &Pose3DGaussian) -> Pose3DGaussian {
         let (jx, ju) = composition_jacobians(&self.mean, &u.mean);
-        Pose3DGaussian { mean: self.mean.compose(&u.mean), cov: jx.sandwich(&self.cov) + ju.sandwich(&u.cov) }
+        Pose3DGaussian { mean: self.mean.compose(&u.mean), cov: composition_covariance(&jx, &self.cov, &ju, &u.cov) }
     }
 
     /// MRPT `operator+=(const CPose3D&)`: `x ⊕ u` for a fixed `u`, `C = J_x C J_xᵀ`.

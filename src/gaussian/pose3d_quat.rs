@@ -2,7 +2,7 @@
 //! a 7x7 covariance over `x y z qr qx qy qz`.
 
 use super::conversion::pose3d_quat_vector;
-use super::{BlockJacobian, CovarianceError, Mat7, cholesky_psd, psd_pseudo_inverse, spd_inverse};
+use super::{BlockJacobian, CovarianceError, composition_covariance, Mat7, cholesky_psd, psd_pseudo_inverse, spd_inverse};
 use crate::{Pose3DQuat, Quaternion, Vec3};
 use nalgebra::{SVector, Vector4};
 
@@ -56,7 +56,7 @@ impl Pose3DQuatGaussian {
     /// MRPT `operator+` / `+=`: `x ⊕ u`, independent, `C = J_x C_x J_xᵀ + J_u C_u J_uᵀ`.
     pub fn compose(&self, u: &Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian> {
         let (jx, ju, mean) = composition_jacobians(&self.mean, &u.mean)?;
-        Some(Pose3DQuatGaussian { mean, cov: jx.sandwich(&self.cov) + ju.sandwich(&u.cov) })
+        Some(Pose3DQuatGaussian { mean, cov: composition_covariance(&jx, &self.cov, &ju, &u.cov) })
     }
 
     /// MRPT `operator+=(const CPose3DQuat&)`: `x ⊕ u` for a fixed `u`.
