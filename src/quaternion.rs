@@ -365,6 +365,12 @@ impl Quaternion {
     /// Uses `P(n)·n = 2R(n)l` (Euler, degree 2) to apply `J_norm = (I − nnᵀ)/‖q‖`.
     #[inline]
     pub fn rotate_point_jacobian(&self, l: &Vec3) -> Option<Mat3x4> {
+        self.rotate_point_jacobian_at(l, &self.rotate_point(l))
+    }
+
+    /// [`Self::rotate_point_jacobian`] given `rl = R(q/‖q‖)·l` already computed.
+    #[inline]
+    pub(crate) fn rotate_point_jacobian_at(&self, l: &Vec3, rl: &Vec3) -> Option<Mat3x4> {
         let norm = self.norm();
         if !(norm > 0.0 && norm.is_finite()) {
             return None;
@@ -372,7 +378,6 @@ impl Quaternion {
         let inv = 1.0 / norm;
         let n = self.scaled(inv);
         let p = n.rotate_point_polynomial_jacobian(l);
-        let rl = n.rotate_point(l);
         let nrow = nalgebra::RowVector4::from(n.to_array());
         Some((p - 2.0 * rl * nrow) * inv)
     }

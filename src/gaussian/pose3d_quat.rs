@@ -28,7 +28,8 @@ pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJac
     }
     // `normalize`: q/‖q‖ with qr ≥ 0 (the same rounding as `Pose3DQuat::compose`).
     let s = if raw.r < 0.0 { -1.0 } else { 1.0 };
-    let out = Pose3DQuat { t: x.q.rotate_point(&u.t) + x.t, q: raw.scaled(s * (1.0 / n)) };
+    let rt = x.q.rotate_point(&u.t);
+    let out = Pose3DQuat { t: rt + x.t, q: raw.scaled(s * (1.0 / n)) };
     let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&x.q, &u.q);
     // J_norm(q)·Q_R(q_u) = (‖q‖² Q_R − ‖q_u‖² q q_xᵀ)/‖q‖³ since Q_R(q_u)ᵀ q = ‖q_u‖² q_x
     // (and the same for Q_L with the roles swapped): no 4x4 product.
@@ -36,7 +37,7 @@ pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJac
     let q = Vector4::from(raw.to_array());
     let b_x = (d_dqx * n2 - q * Vector4::from(x.q.to_array()).transpose() * u.q.norm_sqr()) * k;
     let b_u = (d_dqu * n2 - q * Vector4::from(u.q.to_array()).transpose() * x.q.norm_sqr()) * k;
-    let df_dx = BlockJacobian { t: None, a: Some(x.q.rotate_point_jacobian(&u.t)?), b: b_x };
+    let df_dx = BlockJacobian { t: None, a: Some(x.q.rotate_point_jacobian_at(&u.t, &rt)?), b: b_x };
     let df_du = BlockJacobian { t: Some(x.q.rotation_matrix()), a: None, b: b_u };
     Some((df_dx, df_du, out))
 }
