@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 source scripts/lib/packages.sh
-ensure_packages cmake g++ pkg-config libmrpt-poses-dev libeigen3-dev valgrind
+ensure_packages cmake g++ pkg-config python3 libmrpt-poses-dev libeigen3-dev valgrind
 
 jobs="$(nproc)"
 target="$PWD/target"
