@@ -1,5 +1,6 @@
 /* rigid's main job in one C program: compose poses, transform points with
- * their Jacobians, and convert between the parameterizations. Run it with
+ * their Jacobians, convert between the parameterizations, and propagate
+ * uncertainty through a composition. Run it with
  * the README's first command. */
 #include "rigid.h"
 
@@ -94,6 +95,37 @@ int main(void) {
     check(rigid_pose3d_quat_compose_point(&qa, &local, &global, NULL, dpose7), "quat compose_point");
     printf("qa (+) point = (%.9f, %.9f, %.9f)\n", global.x, global.y, global.z);
     print_matrix("d/d pose (x y z qr qx qy qz)", dpose7, 3, 7);
+  }
+
+  printf("\n-- uncertain poses (MRPT CPose3DPDFGaussian) --\n");
+  {
+    /* MRPT's golden case: C = diag(0.1,0.2,0.3,0.01,0.02,0.03)^2, C01 = 0.005, C35 = 1e-4. */
+    const double sd[6] = {0.1, 0.2, 0.3, 0.01, 0.02, 0.03};
+    rigid_pose3d_pdf_gaussian ga, gb, gab;
+    rigid_pose3d_quat_pdf_gaussian g7;
+    rigid_point3d_pdf_gaussian lp, gp;
+    double d;
+    int i;
+    ga.mean = a;
+    gb.mean = b;
+    for (i = 0; i < 36; i++) ga.cov[i] = i % 7 == 0 ? sd[i / 7] * sd[i / 7] : 0;
+    ga.cov[1] = ga.cov[6] = 0.005;
+    ga.cov[3 * 6 + 5] = ga.cov[5 * 6 + 3] = 1e-4;
+    for (i = 0; i < 36; i++) gb.cov[i] = ga.cov[i];
+    check(rigid_pose3d_pdf_gaussian_compose(&ga, &gb, &gab), "pdf compose");
+    print_pose("A (+) B", &gab.mean);
+    printf("cov diag  ");
+    for (i = 0; i < 6; i++) printf(" %.9g", gab.cov[7 * i]);
+    printf("\n");
+    check(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(&ga, &gb, &d), "mahalanobis");
+    printf("Mahalanobis distance A to B = %.6f\n", d);
+    check(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&ga, RIGID_CONVERSION_LINEAR, NULL, &g7), "6D -> 7D");
+    printf("A as 7D: var(qr qx qy qz) = %.6g %.6g %.6g %.6g\n", g7.cov[24], g7.cov[32], g7.cov[40], g7.cov[48]);
+    lp.mean = local;
+    for (i = 0; i < 9; i++) lp.cov[i] = i % 4 == 0 ? 0.01 : 0;
+    check(rigid_pose3d_pdf_gaussian_compose_point(&ga, &lp, &gp), "pose (+) point");
+    printf("A (+) uncertain point = (%.6f, %.6f, %.6f), std (%.4f, %.4f, %.4f)\n", gp.mean.x, gp.mean.y, gp.mean.z,
+           sqrt(gp.cov[0]), sqrt(gp.cov[4]), sqrt(gp.cov[8]));
   }
   return 0;
 }
