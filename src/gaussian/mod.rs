@@ -188,17 +188,13 @@ pub fn check_covariance<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<(), Co
     Ok(())
 }
 
-/// [`check_covariance`] of two matrices, their LDLᵀ interleaved: the two
-/// chains of pivot divisions overlap instead of running one after the other.
+/// [`check_covariance`] of two matrices: both prepared, then factored; the two
+/// factorizations are independent, so the processor overlaps them.
 pub fn check_covariance_pair<const N: usize>(c1: &SMatrix<f64, N, N>, c2: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
     let (mut a, mut b) = ([[0.0f64; N]; N], [[0.0f64; N]; N]);
-    let ok = match (prepare(c1, &mut a)?, prepare(c2, &mut b)?) {
-        (false, false) => true,
-        (true, false) => ldlt_pivots_positive(&mut a),
-        (false, true) => ldlt_pivots_positive(&mut b),
-        (true, true) => ldlt_pivots_positive_pair(&mut a, &mut b),
-    };
-    if ok { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) }
+    let (la, lb) = (prepare(c1, &mut a)?, prepare(c2, &mut b)?);
+    let (oa, ob) = (!la || ldlt_pivots_positive(&mut a), !lb || ldlt_pivots_positive(&mut b));
+    if oa && ob { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) }
 }
 
 /// The checks of [`check_covariance`] short of the LDLᵀ; true when the LDLᵀ of
@@ -278,35 +274,6 @@ fn ldlt_pivots_positive_loops<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
             let l = col[i] * inv;
             for k in j + 1..=i {
                 a[i][k] -= l * col[k];
-            }
-        }
-    }
-    true
-}
-
-/// [`ldlt_pivots_positive`] of two matrices in one loop.
-fn ldlt_pivots_positive_pair<const N: usize>(a: &mut [[f64; N]; N], b: &mut [[f64; N]; N]) -> bool {
-    if N == 6 || N == 7 {
-        // Straight-line and independent: the two overlap as they are.
-        let (x, y) = (ldlt_pivots_positive(a), ldlt_pivots_positive(b));
-        return x && y;
-    }
-    for j in 0..N {
-        let (da, db) = (a[j][j], b[j][j]);
-        if !(da > 0.0 && db > 0.0) {
-            return false;
-        }
-        let (ia, ib) = (1.0 / da, 1.0 / db);
-        let (mut ca, mut cb) = ([0.0f64; N], [0.0f64; N]);
-        for i in j + 1..N {
-            ca[i] = a[i][j];
-            cb[i] = b[i][j];
-        }
-        for i in j + 1..N {
-            let (la, lb) = (ca[i] * ia, cb[i] * ib);
-            for k in j + 1..=i {
-                a[i][k] -= la * ca[k];
-                b[i][k] -= lb * cb[k];
             }
         }
     }

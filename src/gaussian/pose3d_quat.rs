@@ -89,16 +89,14 @@ impl Pose3DQuatGaussian {
     pub fn inverse_composition_cross_correlation(&self, pose_to: &Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian> {
         let inv = self.inverse()?;
         let jinv = inverse_jacobian(&self.mean)?.to_matrix::<7>();
-        let (hc1, hc2, _) = composition_jacobians(&inv.mean, &pose_to.mean)?;
-        let (mut hc1, mut hc2) = (hc1.to_matrix::<7>(), hc2.to_matrix::<7>());
-        let b1 = hc1.fixed_view::<4, 4>(3, 3) * inv.mean.q.normalization_jacobian();
-        hc1.fixed_view_mut::<4, 4>(3, 3).copy_from(&b1);
-        let b2 = hc2.fixed_view::<4, 4>(3, 3) * pose_to.mean.q.normalization_jacobian();
-        hc2.fixed_view_mut::<4, 4>(3, 3).copy_from(&b2);
+        // MRPT right-multiplies each quaternion block by J_norm of the input.
+        let (mut hc1, mut hc2, _) = composition_jacobians(&inv.mean, &pose_to.mean)?;
+        hc1.b *= inv.mean.q.normalization_jacobian();
+        hc2.b *= pose_to.mean.q.normalization_jacobian();
         let mut d = inv.compose(pose_to)?;
-        let mut hc1i = composition_jacobians(&self.mean, &d.mean)?.0.to_matrix::<7>();
-        let b1i = hc1i.fixed_view::<4, 4>(3, 3) * self.mean.q.normalization_jacobian();
-        hc1i.fixed_view_mut::<4, 4>(3, 3).copy_from(&b1i);
+        let mut hc1i = composition_jacobians(&self.mean, &d.mean)?.0;
+        hc1i.b *= self.mean.q.normalization_jacobian();
+        let (hc1, hc2, hc1i) = (hc1.to_matrix::<7>(), hc2.to_matrix::<7>(), hc1i.to_matrix::<7>());
         let cross = hc2 * (hc1i * self.cov) * jinv.transpose() * hc1.transpose();
         d.cov += cross + cross.transpose();
         Some(d)
