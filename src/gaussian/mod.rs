@@ -150,6 +150,7 @@ impl<const M: usize> BlockJacobian<M> {
 /// `[[I, A], [0, B_x]]` and `[[R, 0], [0, B_u]]`) as generated straight-line
 /// code (scripts/gen_compose_cov.py; the 7D ⊕ went from 345 to 326 ns);
 /// other shapes by blocks.
+#[inline(always)]
 pub fn composition_covariance<const M: usize, const D: usize>(
     jx: &BlockJacobian<M>,
     cx: &SMatrix<f64, D, D>,

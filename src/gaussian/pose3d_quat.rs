@@ -19,6 +19,7 @@ pub struct Pose3DQuatGaussian {
 /// `df_du = [R(q_x), 0; 0, s·J_norm(q_x⊗q_u)·Q_L(q_x)]`, where `s = −1` when the
 /// product's `qr < 0` is flipped to make the output's `qr ≥ 0` (MRPT omits `s`).
 /// `None` if a quaternion is zero.
+#[inline(always)]
 pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJacobian<4>, BlockJacobian<4>, Pose3DQuat)> {
     let raw = Quaternion::hamilton(&x.q, &u.q);
     let n2 = raw.norm_sqr();
