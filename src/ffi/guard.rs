@@ -43,13 +43,12 @@ pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f6
 #[inline(always)]
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     let ok = if values.len() <= 16 {
-        // Four independent sums rather than one serial chain (no measurable
-        // change on this machine; kept for the shorter dependency chain).
-        let mut acc = [0.0f64; 4];
-        for (i, v) in values.iter().enumerate() {
-            acc[i % 4] += v - v;
-        }
-        (acc[0] + acc[1]) + (acc[2] + acc[3]) == 0.0
+        // `v − v` is +0 for finite v and NaN otherwise; summed pairwise from the
+        // first difference (no `0.0 +` the compiler must keep).
+        let d = |v: &f64| v - v;
+        let mut it = values.chunks(2).map(|c| c.iter().map(d).fold(-0.0, |a, b| a + b));
+        let first = it.next().unwrap_or(0.0);
+        it.fold(first, |a, b| a + b) == 0.0
     } else {
         values.iter().fold(0u64, |b, v| b | u64::from((v.to_bits() >> 52) & 0x7FF == 0x7FF)) == 0
     };

@@ -98,6 +98,29 @@ unsafe fn point_op(
     out_df_dpose: *mut f64,
     op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
 ) -> rigid_status {
+    if out_df_dpoint.is_null() && out_df_dpose.is_null() {
+        // The point alone: no Jacobian code or zeroed scratch in this frame.
+        return guard(|| {
+            required(out)?;
+            let p = unsafe { read_pose3d_quat(p)? };
+            let v = unsafe { read_point(input)? };
+            let r = op(&p, &v, None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+            unsafe { write(out, rigid_point3d::from_vec(&r)) };
+            Ok(())
+        });
+    }
+    unsafe { point_op_jacobians(p, input, out, out_df_dpoint, out_df_dpose, op) }
+}
+
+#[inline(never)]
+unsafe fn point_op_jacobians(
+    p: *const rigid_pose3d_quat,
+    input: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+    op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
+) -> rigid_status {
     guard(|| {
         required(out)?;
         let p = unsafe { read_pose3d_quat(p)? };

@@ -3,7 +3,7 @@
 //! `CPose3DPDFGaussian::copyFrom(CPose3DQuatPDFGaussian)`; MRPT picks the method
 //! by a global flag, rigid per call).
 
-use super::{Pose3DGaussian, Pose3DQuatGaussian, cholesky_psd, sandwich};
+use super::{Pose3DGaussian, Pose3DQuatGaussian, cholesky_psd, diag_sandwich};
 use crate::ypr::wrap_to_pi;
 use crate::{Pose3D, Pose3DQuat, Quaternion, Vec3};
 use nalgebra::{SMatrix, SVector};
@@ -109,10 +109,7 @@ pub fn pose3d_to_quat(g: &Pose3DGaussian, method: Conversion) -> Pose3DQuatGauss
         Conversion::Linear => {
             let mut dq = crate::Mat4x3::zeros();
             let q = g.mean.as_quaternion(Some(&mut dq));
-            let mut j = SMatrix::<f64, 7, 6>::zeros();
-            j.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
-            j.fixed_view_mut::<4, 3>(3, 3).copy_from(&dq);
-            Pose3DQuatGaussian { mean: Pose3DQuat { t: g.mean.t, q }, cov: sandwich(&j, &g.cov) }
+            Pose3DQuatGaussian { mean: Pose3DQuat { t: g.mean.t, q }, cov: diag_sandwich(&g.cov, &dq) }
         }
         Conversion::Unscented(p) => {
             let (m, c) = unscented(&pose3d_vector(&g.mean), &g.cov, &p, [false; 7], |x| {
@@ -142,11 +139,8 @@ pub fn quat_to_pose3d(g: &Pose3DQuatGaussian, method: Conversion) -> Option<Pose
     match method {
         Conversion::Linear => {
             let (a, h) = ypr_of_quaternion_jacobian(&g.mean.q)?;
-            let mut j = SMatrix::<f64, 6, 7>::zeros();
-            j.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
-            j.fixed_view_mut::<3, 4>(3, 3).copy_from(&h);
             let t = g.mean.t;
-            Some(Pose3DGaussian { mean: Pose3D::from_xyz_ypr(t.x, t.y, t.z, a[0], a[1], a[2]), cov: sandwich(&j, &g.cov) })
+            Some(Pose3DGaussian { mean: Pose3D::from_xyz_ypr(t.x, t.y, t.z, a[0], a[1], a[2]), cov: diag_sandwich(&g.cov, &h) })
         }
         Conversion::Unscented(p) => {
             let mut zero = false;

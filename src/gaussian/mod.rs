@@ -168,6 +168,28 @@ pub fn composition_covariance<const M: usize, const D: usize>(
     jx.sandwich(cx) + ju.sandwich(cu)
 }
 
+/// `J C Jᵀ` for `J = diag(I₃, H)` (the 6D ↔ 7D conversions, H = ∂q/∂ypr or
+/// ∂ypr/∂q): `[[P, Q Hᵀ], [H Qᵀ, H S Hᵀ]]` for `C = [[P, Q], [Qᵀ, S]]`
+/// (102 multiplications from 6D to 7D where the dense 7x6 product takes 546).
+/// `DI` must be 3 + K and `DO` 3 + M.
+#[inline(always)]
+pub(crate) fn diag_sandwich<const K: usize, const M: usize, const DI: usize, const DO: usize>(
+    c: &SMatrix<f64, DI, DI>,
+    h: &SMatrix<f64, M, K>,
+) -> SMatrix<f64, DO, DO> {
+    assert!(DI == 3 + K && DO == 3 + M);
+    let q: SMatrix<f64, 3, K> = c.fixed_view::<3, K>(0, 3).into_owned();
+    let s: SMatrix<f64, K, K> = c.fixed_view::<K, K>(3, 3).into_owned();
+    let tr = mul_t(&q, h);
+    let br = mul_t_sym(&mul(h, &s), h);
+    let mut out = SMatrix::<f64, DO, DO>::zeros();
+    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&c.fixed_view::<3, 3>(0, 0));
+    out.fixed_view_mut::<3, M>(0, 3).copy_from(&tr);
+    out.fixed_view_mut::<M, 3>(3, 0).copy_from(&tr.transpose());
+    out.fixed_view_mut::<M, M>(3, 3).copy_from(&br);
+    out
+}
+
 /// `J C Jᵀ` (MRPT `multiply_HCHt`).
 #[inline]
 pub fn sandwich<const R: usize, const C: usize>(

@@ -50,6 +50,7 @@ fn angle_rows_by_quaternions(ax: &[f64; 3], au: &[f64; 3]) -> (Mat3, Mat3) {
 /// ([`crate::ypr::euler_rate_matrix`]) of `x`, `u` and `c = x ⊕ u`. Within the
 /// lock zone of `c` the angle rows go through quaternions as MRPT's; at the
 /// exact lock they are that route's finite limit.
+#[inline(always)]
 pub fn composition_jacobians(x: &Pose3D, u: &Pose3D) -> (BlockJacobian<3>, BlockJacobian<3>) {
     let ex = euler_rate_matrix(x.yaw_sin_cos(), &x.rot);
     let a = -hat(&(x.rot * u.t)) * ex;
