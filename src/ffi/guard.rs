@@ -55,6 +55,22 @@ pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     if ok { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
 }
 
+/// The finiteness check of inputs that reach every output through sums and
+/// products only, so that a NaN or ∞ input makes some output NaN or ∞: the
+/// `out` values are scanned, and `inputs` (the full checked reads again) only
+/// when one of them is not finite: NON_FINITE for a non-finite input; finite
+/// inputs that overflow are written as before.
+#[inline(always)]
+pub(crate) fn finite_through(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
+    if finite(out).is_ok() { Ok(()) } else { cold_inputs(inputs) }
+}
+
+#[cold]
+#[inline(never)]
+fn cold_inputs(inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
+    inputs()
+}
+
 /// A required output must not be NULL.
 #[inline(always)]
 pub(crate) fn required<T>(p: *mut T) -> FfiResult<()> {

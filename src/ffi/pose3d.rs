@@ -1,6 +1,6 @@
 //! Exports for `rigid_pose3d` (MRPT `CPose3D`).
 
-use super::guard::{FfiResult, finite, flag, guard, read_finite, required, write, write_matrix, write_optional};
+use super::guard::{FfiResult, finite, finite_through, flag, guard, read, read_finite, required, write, write_matrix, write_optional};
 use super::status::rigid_status;
 use super::types::*;
 use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
@@ -220,6 +220,31 @@ pub unsafe extern "C" fn rigid_pose3d_compose_point(
     out_df_dse3: *mut f64,
     use_small_rot_approx: i32,
 ) -> rigid_status {
+    if out_df_dpoint.is_null() && out_df_dpose.is_null() && out_df_dse3.is_null() {
+        return guard(|| {
+            required(out_global)?;
+            flag(use_small_rot_approx)?;
+            let pose = unsafe { read_pose3d_deferred(p)? };
+            let l = unsafe { read(local)? };
+            let g = pose.compose_point(&l.to_vec(), None, None, None, false);
+            finite_through(g.as_slice(), || unsafe { read_pose3d(p).and(read_point(local)).map(drop) })?;
+            unsafe { write(out_global, rigid_point3d::from_vec(&g)) };
+            Ok(())
+        });
+    }
+    unsafe { compose_point_jacobians(p, local, out_global, out_df_dpoint, out_df_dpose, out_df_dse3, use_small_rot_approx) }
+}
+
+#[inline(never)]
+unsafe fn compose_point_jacobians(
+    p: *const rigid_pose3d,
+    local: *const rigid_point3d,
+    out_global: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+    out_df_dse3: *mut f64,
+    use_small_rot_approx: i32,
+) -> rigid_status {
     guard(|| {
         required(out_global)?;
         let small = flag(use_small_rot_approx)?;
@@ -261,6 +286,29 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_point(
     out_df_dpose: *mut f64,
     out_df_dse3: *mut f64,
 ) -> rigid_status {
+    if out_df_dpoint.is_null() && out_df_dpose.is_null() && out_df_dse3.is_null() {
+        return guard(|| {
+            required(out_local)?;
+            let pose = unsafe { read_pose3d_deferred(p)? };
+            let g = unsafe { read(global)? };
+            let l = pose.inverse_compose_point(&g.to_vec(), None, None, None);
+            finite_through(l.as_slice(), || unsafe { read_pose3d(p).and(read_point(global)).map(drop) })?;
+            unsafe { write(out_local, rigid_point3d::from_vec(&l)) };
+            Ok(())
+        });
+    }
+    unsafe { inverse_compose_point_jacobians(p, global, out_local, out_df_dpoint, out_df_dpose, out_df_dse3) }
+}
+
+#[inline(never)]
+unsafe fn inverse_compose_point_jacobians(
+    p: *const rigid_pose3d,
+    global: *const rigid_point3d,
+    out_local: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+    out_df_dse3: *mut f64,
+) -> rigid_status {
     guard(|| {
         required(out_local)?;
         let p = unsafe { read_pose3d(p)? };
@@ -289,10 +337,16 @@ unsafe fn binary(
     out: *mut rigid_pose3d,
     op: impl Fn(&Pose3D, &Pose3D) -> Pose3D,
 ) -> rigid_status {
+    // Every entry of both inputs reaches the result through sums and products.
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (read_pose3d(a)?, read_pose3d(b)?) };
-        unsafe { write_pose(out, &op(&a, &b)) };
+        let (pa, pb) = unsafe { (read_pose3d_deferred(a)?, read_pose3d_deferred(b)?) };
+        let c = op(&pa, &pb);
+        let mut v = [0.0; 12];
+        v[..9].copy_from_slice(c.rot.as_slice());
+        v[9..].copy_from_slice(c.t.as_slice());
+        finite_through(&v, || unsafe { read_pose3d(a).and(read_pose3d(b)).map(drop) })?;
+        unsafe { write_pose(out, &c) };
         Ok(())
     })
 }

@@ -2,7 +2,7 @@
 //!
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
-use super::guard::{finite, guard, required, write, write_matrix, write_optional};
+use super::guard::{finite, finite_through, guard, read, required, write, write_matrix, write_optional};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -100,11 +100,13 @@ unsafe fn point_op(
 ) -> rigid_status {
     if out_df_dpoint.is_null() && out_df_dpose.is_null() {
         // The point alone: no Jacobian code or zeroed scratch in this frame.
+        // t and the point reach the result through sums and products.
         return guard(|| {
             required(out)?;
-            let p = unsafe { read_pose3d_quat(p)? };
-            let v = unsafe { read_point(input)? };
-            let r = op(&p, &v, None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+            let pose = unsafe { read_pose3d_quat_deferred(p)? };
+            let v = unsafe { read(input)? };
+            let r = op(&pose, &v.to_vec(), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+            finite_through(r.as_slice(), || unsafe { read_pose3d_quat(p).and(read_point(input)).map(drop) })?;
             unsafe { write(out, rigid_point3d::from_vec(&r)) };
             Ok(())
         });
@@ -187,10 +189,12 @@ unsafe fn binary(
     out: *mut rigid_pose3d_quat,
     op: impl Fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>,
 ) -> rigid_status {
+    // Both translations reach the result's through sums and products.
     guard(|| {
         required(out)?;
-        let (a, b) = unsafe { (read_pose3d_quat(a)?, read_pose3d_quat(b)?) };
-        let r = op(&a, &b).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        let (pa, pb) = unsafe { (read_pose3d_quat_deferred(a)?, read_pose3d_quat_deferred(b)?) };
+        let r = op(&pa, &pb).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        finite_through(r.t.as_slice(), || unsafe { read_pose3d_quat(a).and(read_pose3d_quat(b)).map(drop) })?;
         unsafe { write_pose(out, &r) };
         Ok(())
     })

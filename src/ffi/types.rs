@@ -119,6 +119,12 @@ impl rigid_pose3d {
     pub fn to_core(&self) -> FfiResult<Pose3D> {
         finite(&[self.x, self.y, self.z])?;
         finite(&self.rot)?;
+        self.to_core_deferred()
+    }
+    /// [`Self::to_core`] without the finiteness of `x, y, z, rot`: for exports
+    /// that check them through their output ([`super::guard::finite_through`]).
+    #[inline(always)]
+    pub fn to_core_deferred(&self) -> FfiResult<Pose3D> {
         let ypr = match self.ypr_cached {
             0 => None,
             1 => {
@@ -143,6 +149,12 @@ impl rigid_pose3d_quat {
     #[inline(always)]
     pub fn to_core(&self) -> FfiResult<Pose3DQuat> {
         finite(&[self.x, self.y, self.z])?;
+        self.to_core_deferred()
+    }
+    /// [`Self::to_core`] without the finiteness of `x, y, z` (the quaternion
+    /// is checked): see [`rigid_pose3d::to_core_deferred`].
+    #[inline(always)]
+    pub fn to_core_deferred(&self) -> FfiResult<Pose3DQuat> {
         let q = rotation_quaternion(&rigid_quaternion {
             qr: self.qr,
             qx: self.qx,
@@ -175,6 +187,17 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     }
     let s = 2f64.powi(-(m.log2().round() as i32));
     Ok(Quaternion::from_array(a.map(|v| v * s)))
+}
+
+/// A pose whose `x, y, z, rot` are checked later ([`rigid_pose3d::to_core_deferred`]).
+#[inline(always)]
+pub(crate) unsafe fn read_pose3d_deferred(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
+    unsafe { read(p)? }.to_core_deferred()
+}
+
+#[inline(always)]
+pub(crate) unsafe fn read_pose3d_quat_deferred(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
+    unsafe { read(p)? }.to_core_deferred()
 }
 
 #[inline(always)]
