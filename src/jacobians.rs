@@ -66,6 +66,7 @@ fn homogeneous_col(p: &Pose3D, c: usize) -> [f64; 4] {
 }
 
 /// ∂vec(A·B)/∂vec(A) = T_Bᵀ ⊗ I₃ (12x12, tutorial eq. 7.11; MRPT `jacob_dAB_dA`).
+#[inline]
 pub fn jacob_dab_da(_a: &Pose3D, b: &Pose3D) -> Mat12 {
     let mut j = Mat12::zeros();
     for r in 0..4 {
@@ -80,6 +81,7 @@ pub fn jacob_dab_da(_a: &Pose3D, b: &Pose3D) -> Mat12 {
 }
 
 /// ∂vec(A·B)/∂vec(B) = I₄ ⊗ R_A (12x12, tutorial eq. 7.12; MRPT `jacob_dAB_dB`).
+#[inline]
 pub fn jacob_dab_db(a: &Pose3D, _b: &Pose3D) -> Mat12 {
     let mut j = Mat12::zeros();
     for k in 0..4 {
@@ -89,6 +91,7 @@ pub fn jacob_dab_db(a: &Pose3D, _b: &Pose3D) -> Mat12 {
 }
 
 /// ∂(A ⊕ p)/∂vec(A) = (pᵀ 1) ⊗ I₃ (3x12, tutorial eq. 7.14); ∂/∂p is R_A (7.13).
+#[inline]
 pub fn jacob_dap_da(p: &Vec3) -> Mat3x12 {
     let ph = [p.x, p.y, p.z, 1.0];
     let mut j = Mat3x12::zeros();
@@ -100,6 +103,7 @@ pub fn jacob_dap_da(p: &Vec3) -> Mat3x12 {
 
 /// ∂vec(A⁻¹)/∂vec(A) = [[T₃,₃, 0₉ₓ₃], [I₃ ⊗ (−t_Aᵀ), −R_Aᵀ]] (12x12, tutorial
 /// eq. 7.15 as corrected).
+#[inline]
 pub fn jacob_dinv_da(a: &Pose3D) -> Mat12 {
     let mut j = Mat12::zeros();
     for r in 0..3 {
@@ -118,6 +122,7 @@ pub fn jacob_dinv_da(a: &Pose3D) -> Mat12 {
 
 /// ∂(p ⊖ A)/∂vec(A) = [I₃ ⊗ (p − t_A)ᵀ | −R_Aᵀ] (3x12, tutorial eq. 7.18);
 /// ∂/∂p is R_Aᵀ (7.16).
+#[inline]
 pub fn jacob_dpa_da(a: &Pose3D, p: &Vec3) -> Mat3x12 {
     let d = p - a.t;
     let mut j = Mat3x12::zeros();
@@ -131,12 +136,14 @@ pub fn jacob_dpa_da(a: &Pose3D, p: &Vec3) -> Mat3x12 {
 }
 
 /// ∂vec(e^ε)/∂ε at ε = 0 (12x6, tutorial eq. 10.10; MRPT `jacob_dexpe_de(0)`).
+#[inline]
 pub fn jacob_dexpe_de() -> Mat12x6 {
     jacob_dexped_de(&Pose3D::identity())
 }
 
 /// ∂vec(e^ε·D)/∂ε at 0, left increment (12x6, tutorial eq. 10.15; MRPT
 /// `jacob_dexpeD_de`): blocks [0 | −[d_ci]×] and [I₃ | −[t_D]×].
+#[inline]
 pub fn jacob_dexped_de(d: &Pose3D) -> Mat12x6 {
     let mut j = Mat12x6::zeros();
     for i in 0..3 {
@@ -150,6 +157,7 @@ pub fn jacob_dexped_de(d: &Pose3D) -> Mat12x6 {
 
 /// ∂vec(D·e^ε)/∂ε at 0, right increment (12x6, tutorial eq. 10.18–10.19 as
 /// corrected; MRPT `jacob_dDexpe_de`): blocks [0 | −R_D[e_i]×] and [R_D | 0].
+#[inline]
 pub fn jacob_ddexpe_de(d: &Pose3D) -> Mat12x6 {
     let g = so3::generators();
     let mut j = Mat12x6::zeros();
@@ -162,6 +170,7 @@ pub fn jacob_ddexpe_de(d: &Pose3D) -> Mat12x6 {
 
 /// ∂vec(A·e^ε·D)/∂ε at 0 (12x6, tutorial eq. 10.26–10.28; MRPT `jacob_dAexpeD_de`):
 /// blocks [0 | −R_A[d_ci]×] and [R_A | −R_A[t_D]×].
+#[inline]
 pub fn jacob_daexped_de(a: &Pose3D, d: &Pose3D) -> Mat12x6 {
     let mut j = jacob_dexped_de(d);
     for k in 0..4 {
@@ -172,6 +181,7 @@ pub fn jacob_daexped_de(a: &Pose3D, d: &Pose3D) -> Mat12x6 {
 }
 
 /// ∂(e^ε ⊕ D ⊕ p)/∂ε at 0 = [I₃ | −[D ⊕ p]×] (3x6, tutorial eq. 10.20–10.23).
+#[inline]
 pub fn jacob_dexpedp_de(d: &Pose3D, p: &Vec3) -> Mat3x6 {
     let mut j = Mat3x6::zeros();
     d.compose_point(p, None, None, Some(&mut j), false);
@@ -180,6 +190,7 @@ pub fn jacob_dexpedp_de(d: &Pose3D, p: &Vec3) -> Mat3x6 {
 
 /// ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (3x6, tutorial eq. 10.24–10.25,
 /// left increment; MRPT's `inverseComposePoint` `df_dse3` is the right one).
+#[inline]
 pub fn jacob_dp_inv_expd_de(d: &Pose3D, p: &Vec3) -> Mat3x6 {
     let rt = d.rot.transpose();
     let mut j = Mat3x6::zeros();
@@ -189,18 +200,21 @@ pub fn jacob_dp_inv_expd_de(d: &Pose3D, p: &Vec3) -> Mat3x6 {
 }
 
 /// ∂(A ⊕ e^ε ⊕ D ⊕ p)/∂ε at 0 = R_A·[I₃ | −[D ⊕ p]×] (3x6, tutorial eq. 10.29–10.30).
+#[inline]
 pub fn jacob_daexpedp_de(a: &Pose3D, d: &Pose3D, p: &Vec3) -> Mat3x6 {
     a.rot * jacob_dexpedp_de(d, p)
 }
 
 /// ∂(p ⊖ (A ⊕ e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p ⊖ A]×] (3x6, tutorial eq.
 /// 10.31–10.32 as corrected: t_AD and R(A) in the second factor).
+#[inline]
 pub fn jacob_dp_inv_aexpd_de(a: &Pose3D, d: &Pose3D, p: &Vec3) -> Mat3x6 {
     jacob_dp_inv_expd_de(d, &a.inverse_compose_point(p, None, None, None))
 }
 
 /// ∂ pseudo-log(P)/∂vec(P) (6x12, MRPT `SE<3>::jacob_dlogv_dv`):
 /// rows t = [0₃ₓ₉ I₃], rows ω = [eq. 10.11 (3x9) | 0].
+#[inline]
 pub fn jacob_dlogv_dv(p: &Pose3D) -> Mat6x12 {
     let mut j = Mat6x12::zeros();
     j.fixed_view_mut::<3, 3>(0, 9).copy_from(&Mat3::identity());
@@ -212,6 +226,7 @@ pub fn jacob_dlogv_dv(p: &Pose3D) -> Mat6x12 {
 /// pseudo-log(D⁻¹·(P1·e^ε₁)⁻¹·(P2·e^ε₂)) with respect to ε₁ and ε₂ at 0 (right
 /// increments on P1 and P2; the first argument is D⁻¹). With M = D⁻¹P1⁻¹P2:
 /// J₂ = dlog(M)·∂vec(M e^ε)/∂ε and J₁ = −dlog(M)·∂vec(D⁻¹ e^ε P1⁻¹P2)/∂ε.
+#[inline]
 pub fn jacob_ddinvp1invp2_de1e2(dinv: &Pose3D, p1: &Pose3D, p2: &Pose3D) -> (Mat6, Mat6) {
     let p1ip2 = p2.inverse_compose(p1);
     let m = dinv.compose(&p1ip2);

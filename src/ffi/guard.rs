@@ -37,9 +37,10 @@ pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f6
 }
 
 /// All of `values` finite, with one branch. Short slices (the inputs: 3 to 15
-/// values) use `v − v`, which is 0 exactly for finite v; long ones (Jacobian
-/// outputs up to 144 values) an integer OR of the exponent test, which the
-/// compiler vectorizes: the serial floating-point sum cost 190 ns on a 12x12.
+/// values) sum `v − v`, which is +0 exactly for finite v and NaN otherwise,
+/// pairwise; long ones (outputs up to 144 values) OR the exponent test as
+/// integers, which the compiler vectorizes (a serial floating-point sum cost
+/// 190 ns on a 12x12; four floating-point lanes were 5 % slower on the 6D ⊕).
 #[inline(always)]
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     let ok = if values.len() <= 16 {
@@ -128,6 +129,22 @@ pub(crate) fn matrix_out<const R: usize, const C: usize>(
         required(out)?;
         let m = f()?;
         finite(m.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+        unsafe { write_matrix(out, &m) };
+        Ok(())
+    })
+}
+
+/// [`matrix_out`] for a result whose entries are input entries (copied,
+/// negated, permuted) or constants: finite inputs make them finite, so the
+/// output scan is skipped.
+#[inline(always)]
+pub(crate) fn exact_matrix_out<const R: usize, const C: usize>(
+    out: *mut f64,
+    f: impl FnOnce() -> FfiResult<SMatrix<f64, R, C>>,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let m = f()?;
         unsafe { write_matrix(out, &m) };
         Ok(())
     })

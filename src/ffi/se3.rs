@@ -1,7 +1,7 @@
 //! Exports for SE(3) (tutorial §9–10; MRPT `Lie::SE<3>`). Poses are
 //! `rigid_pose3d`; tangent vectors ξ = (t, ω) are 6 doubles, translation first.
 
-use super::guard::{FfiResult, guard, matrix_out, read_finite, read_matrix, required, write};
+use super::guard::{FfiResult, guard, exact_matrix_out, matrix_out, read_finite, read_matrix, required, write};
 use super::status::rigid_status;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
 use crate::jacobians as jac;
@@ -26,7 +26,7 @@ unsafe fn pose_out(out: *mut rigid_pose3d, f: impl FnOnce() -> FfiResult<Pose3D>
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_hat(xi: *const f64, out: *mut f64) -> rigid_status {
-    matrix_out(out, || Ok(se3::hat(&unsafe { xi_in(xi)? })))
+    exact_matrix_out(out, || Ok(se3::hat(&unsafe { xi_in(xi)? })))
 }
 
 /// `out` (6) = (m₀₃, m₁₃, m₂₃, [½(W − Wᵀ)]∇) of the row-major 4x4 `m`, W its
@@ -120,7 +120,7 @@ pub unsafe extern "C" fn rigid_se3_right_jacobian_inverse(xi: *const f64, out: *
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexpe_de(out: *mut f64) -> rigid_status {
-    matrix_out(out, || Ok(jac::jacob_dexpe_de()))
+    exact_matrix_out(out, || Ok(jac::jacob_dexpe_de()))
 }
 
 /// `out` (12x6) = ∂vec(e^ε·D)/∂ε at 0, left increment (tutorial eq. 10.15; MRPT
@@ -128,7 +128,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpe_de(out: *mut f64) -> rigid_status
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexped_de(d: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    matrix_out(out, || Ok(jac::jacob_dexped_de(&unsafe { read_pose3d(d)? })))
+    exact_matrix_out(out, || Ok(jac::jacob_dexped_de(&unsafe { read_pose3d(d)? })))
 }
 
 /// `out` (12x6) = ∂vec(D·e^ε)/∂ε at 0, right increment (tutorial eq. 10.18–10.19
@@ -136,7 +136,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexped_de(d: *const rigid_pose3d, out: 
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_ddexpe_de(d: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    matrix_out(out, || Ok(jac::jacob_ddexpe_de(&unsafe { read_pose3d(d)? })))
+    exact_matrix_out(out, || Ok(jac::jacob_ddexpe_de(&unsafe { read_pose3d(d)? })))
 }
 
 /// `out` (12x6) = ∂vec(A·e^ε·D)/∂ε at 0 (tutorial eq. 10.26–10.28; MRPT
@@ -160,7 +160,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_da(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || unsafe { Ok(jac::jacob_dab_da(&read_pose3d(a)?, &read_pose3d(b)?)) })
+    exact_matrix_out(out, || unsafe { Ok(jac::jacob_dab_da(&read_pose3d(a)?, &read_pose3d(b)?)) })
 }
 
 /// `out` (12x12) = ∂vec(A·B)/∂vec(B) = I₄ ⊗ R_A (tutorial eq. 7.12; MRPT
@@ -172,7 +172,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_db(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || unsafe { Ok(jac::jacob_dab_db(&read_pose3d(a)?, &read_pose3d(b)?)) })
+    exact_matrix_out(out, || unsafe { Ok(jac::jacob_dab_db(&read_pose3d(a)?, &read_pose3d(b)?)) })
 }
 
 /// `out` (12x12) = ∂vec(A⁻¹)/∂vec(A) (tutorial eq. 7.15 as corrected). Statuses:
@@ -180,7 +180,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_db(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dinv_da(a: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    matrix_out(out, || Ok(jac::jacob_dinv_da(&unsafe { read_pose3d(a)? })))
+    exact_matrix_out(out, || Ok(jac::jacob_dinv_da(&unsafe { read_pose3d(a)? })))
 }
 
 /// `out` (3x12) = ∂(A ⊕ p)/∂vec(A) = (pᵀ 1) ⊗ I₃ (tutorial eq. 7.14). Statuses:
@@ -188,7 +188,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dinv_da(a: *const rigid_pose3d, out: *m
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dap_da(p: *const rigid_point3d, out: *mut f64) -> rigid_status {
-    matrix_out(out, || Ok(jac::jacob_dap_da(&unsafe { read_point(p)? })))
+    exact_matrix_out(out, || Ok(jac::jacob_dap_da(&unsafe { read_point(p)? })))
 }
 
 /// `out` (3x12) = ∂(p ⊖ A)/∂vec(A) = [I₃ ⊗ (p − t_A)ᵀ | −R_Aᵀ] (tutorial eq.

@@ -1,7 +1,7 @@
 //! Exports for SO(3) (tutorial §8–10; MRPT `Lie::SO<3>`). Rotations are
 //! row-major 3x3 arrays, rotation vectors ω are 3 doubles.
 
-use super::guard::{FfiResult, matrix_out, read_finite};
+use super::guard::{FfiResult, exact_matrix_out, matrix_out, read_finite};
 use super::status::rigid_status;
 use super::types::read_rotation;
 use crate::{Vec3, so3};
@@ -20,7 +20,7 @@ fn col(v: Vec3) -> SMatrix<f64, 3, 1> {
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_hat(w: *const f64, out: *mut f64) -> rigid_status {
-    matrix_out(out, || Ok(so3::hat(&unsafe { w_in(w)? })))
+    exact_matrix_out(out, || Ok(so3::hat(&unsafe { w_in(w)? })))
 }
 
 /// `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
