@@ -45,7 +45,10 @@ pub fn generators() -> [Mat4; 6] {
 #[inline(always)]
 pub fn exp(xi: &Vec6) -> Pose3D {
     let (t, w) = split(xi);
-    Pose3D::from_rotation_translation(so3::exp(&w), so3::left_jacobian(&w) * t)
+    let (a, b, c) = so3::coefficients_abc(w.norm());
+    // V t = t + B ω×t + C ω×(ω×t), V = J_l(ω) = I + B[ω]× + C[ω]×².
+    let wt = w.cross(&t);
+    Pose3D::from_rotation_translation(so3::rodrigues(&w, a, b), t + wt * b + w.cross(&wt) * c)
 }
 
 /// The true logarithm: ω = log R, t = V⁻¹(ω)·t' (tutorial eq. 9.25–9.27, with

@@ -157,8 +157,35 @@ pub fn coefficient_d(theta: f64) -> f64 {
 #[inline(always)]
 pub fn exp(w: &Vec3) -> Mat3 {
     let (a, b) = coefficients_ab(w.norm());
-    let m = hat(w);
-    Mat3::identity() + m * a + m * m * b
+    rodrigues(w, a, b)
+}
+
+/// `I + A·[ω]× + B·[ω]×²` entry by entry, with `[ω]×² = ωωᵀ − θ²I` (the same
+/// sums and products as the matrix expression, so the same rounding).
+#[inline(always)]
+pub(crate) fn rodrigues(w: &Vec3, a: f64, b: f64) -> Mat3 {
+    let (x, y, z) = (w.x, w.y, w.z);
+    let (xy, xz, yz) = (b * (y * x), b * (z * x), b * (z * y));
+    let (ax, ay, az) = (a * x, a * y, a * z);
+    Mat3::new(
+        1.0 - b * (z * z + y * y), xy - az, xz + ay, //
+        xy + az, 1.0 - b * (z * z + x * x), yz - ax, //
+        xz - ay, yz + ax, 1.0 - b * (y * y + x * x),
+    )
+}
+
+/// (A, B, C) of [`Coefficients`] from one `sin_cos`, each as its own function
+/// computes it.
+#[inline(always)]
+pub(crate) fn coefficients_abc(theta: f64) -> (f64, f64, f64) {
+    if theta < LONG_SERIES_BELOW {
+        let (a, b) = coefficients_ab(theta);
+        return (a, b, horner(&C1_SERIES, theta * theta));
+    }
+    let t2 = theta * theta;
+    let (s, c) = theta.sin_cos();
+    let one_minus_cos = if c > 0.0 { s * s / (1.0 + c) } else { 1.0 - c };
+    (s / theta, one_minus_cos / t2, (theta - s) / (t2 * theta))
 }
 
 /// The rotation vector ω of R with ‖ω‖ = θ ∈ [0, π] (tutorial eq. 9.19, made

@@ -88,7 +88,7 @@ pub fn rotation_ypr_derivatives(yaw: f64, pitch: f64, roll: f64) -> [Mat3; 3] {
 /// size ≥ 0.14 and lose nothing; near it through Shepperd's quaternion and the
 /// half-angle formulas (errata N4: eq. 2.20–2.23 lose yaw∓roll there for noisy
 /// input). Yaw and roll in (−π, π], pitch in [−π/2, π/2].
-#[inline]
+#[inline(always)]
 pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
     let s = -m[(2, 0)];
     if s.abs() < YPR_DIRECT_BELOW {
