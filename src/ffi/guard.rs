@@ -45,7 +45,8 @@ pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f6
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     let ok = if values.len() <= 16 {
         // `v − v` is +0 for finite v and NaN otherwise; summed pairwise from the
-        // first difference (no `0.0 +` the compiler must keep).
+        // first difference (no `0.0 +` the compiler must keep). A plain sum
+        // `s − s` with an exact retry on overflow was slower (a longer chain).
         let d = |v: &f64| v - v;
         let mut it = values.chunks(2).map(|c| c.iter().map(d).fold(-0.0, |a, b| a + b));
         let first = it.next().unwrap_or(0.0);
@@ -63,7 +64,10 @@ pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
 /// inputs that overflow are written as before.
 #[inline(always)]
 pub(crate) fn finite_through(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
-    if finite(out).is_ok() { Ok(()) } else { cold_inputs(inputs) }
+    // The plain sum is NaN or ±∞ if a value is (or if finite values overflow,
+    // which only sends a valid call down the cold path).
+    let s = out.iter().fold(-0.0, |a, v| a + v);
+    if s - s == 0.0 { Ok(()) } else { cold_inputs(inputs) }
 }
 
 #[cold]

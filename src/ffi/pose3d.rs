@@ -337,14 +337,14 @@ unsafe fn binary(
     out: *mut rigid_pose3d,
     op: impl Fn(&Pose3D, &Pose3D) -> Pose3D,
 ) -> rigid_status {
-    // Every entry of both inputs reaches the result through sums and products.
+    // A non-finite entry of a rotation factor spoils a whole row or column of
+    // the product (∞·0 is NaN), so the product's diagonal, with the
+    // translation (which every translation entry reaches), shows any of them.
     guard(|| {
         required(out)?;
         let (pa, pb) = unsafe { (read_pose3d_deferred(a)?, read_pose3d_deferred(b)?) };
         let c = op(&pa, &pb);
-        let mut v = [0.0; 12];
-        v[..9].copy_from_slice(c.rot.as_slice());
-        v[9..].copy_from_slice(c.t.as_slice());
+        let v = [c.rot[(0, 0)], c.rot[(1, 1)], c.rot[(2, 2)], c.t.x, c.t.y, c.t.z];
         finite_through(&v, || unsafe { read_pose3d(a).and(read_pose3d(b)).map(drop) })?;
         unsafe { write_pose(out, &c) };
         Ok(())
