@@ -75,8 +75,15 @@ impl Quaternion {
     /// MRPT `CQuaternion::normalize`: `q/‖q‖` with `qr ≥ 0` (tutorial eq. 1.6).
     #[inline]
     pub fn normalize(&self) -> Option<Self> {
-        let u = self.unit()?;
-        Some(if u.r < 0.0 { u.scaled(-1.0) } else { u })
+        let n = self.norm();
+        if !(n > 0.0 && n.is_finite()) {
+            return None;
+        }
+        // The sign folded into the scale by its bit, without a branch: the sign
+        // of a product's qr is a coin toss, which a branch mispredicts.
+        let k = 1.0 / n;
+        let flip = u64::from(self.r * k < 0.0) << 63;
+        Some(self.scaled(f64::from_bits(k.to_bits() ^ flip)))
     }
 
     /// MRPT `CQuaternion::conj`: `(qr, −qx, −qy, −qz)`.

@@ -173,7 +173,10 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     let q = q.to_core();
     // Fast path: ‖q‖² in [1e-300, 1e300] means every component is finite, q is
     // not zero and no component exceeds 1e150 (NaN and ∞ fail the range test).
-    if (1e-300..=1e300).contains(&q.norm_sqr()) {
+    // The unit band first: the same test as `Quaternion::inv_norm_sqr`, which
+    // the compiler then knows the answer of (one branch for a stored unit q).
+    let n2 = q.norm_sqr();
+    if (1.0 - n2).abs() < crate::tolerance::NEWTON_UNIT_BAND || (1e-300..=1e300).contains(&n2) {
         return Ok(q);
     }
     let a = q.to_array();
