@@ -88,6 +88,53 @@ pub fn pose3d_inverse_compose_points(
     }
 }
 
+/// Packed AoS points (`double[N][3]`) as plain slices of 3N doubles, read
+/// from `input` or, with `None`, in place: the layout the batch functions run
+/// without Jacobians as a loop free of index arithmetic.
+pub struct Packed<'a> {
+    pub input: Option<&'a [f64]>,
+    pub out: &'a mut [f64],
+}
+
+impl Packed<'_> {
+    /// `out[k] = f(point k)`; `f` is a single-point call, so the same rounding.
+    #[inline(always)]
+    fn map(self, f: impl Fn(&Vec3) -> Vec3) {
+        match self.input {
+            Some(input) => {
+                for (i, o) in input.chunks_exact(3).zip(self.out.chunks_exact_mut(3)) {
+                    o.copy_from_slice(f(&Vec3::new(i[0], i[1], i[2])).as_slice());
+                }
+            }
+            None => {
+                for o in self.out.chunks_exact_mut(3) {
+                    let g = f(&Vec3::new(o[0], o[1], o[2]));
+                    o.copy_from_slice(g.as_slice());
+                }
+            }
+        }
+    }
+}
+
+/// [`pose3d_compose_points`] (or the inverse) without Jacobians on packed points.
+pub fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: Packed<'_>) {
+    if inverse {
+        points.map(|l| pose.inverse_compose_point(l, None, None, None));
+    } else {
+        points.map(|l| pose.compose_point(l, None, None, None, false));
+    }
+}
+
+/// [`pose3d_quat_compose_points`] without Jacobians on packed points (the
+/// quaternion is non-zero: the point calls cannot fail).
+pub fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: Packed<'_>) {
+    if inverse {
+        points.map(|l| pose.q.inverse_rotate_point(&(l - pose.t)));
+    } else {
+        points.map(|l| pose.q.rotate_point(l) + pose.t);
+    }
+}
+
 /// `out[i] = pose ⊕ points[i]` for the quaternion pose (as
 /// [`Pose3DQuat::compose_point`]); `None` for a zero quaternion.
 #[inline(always)]

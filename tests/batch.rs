@@ -237,3 +237,62 @@ fn pairwise_compositions_exp_log_and_projections() {
     assert_eq!(behind, count);
     assert!(count > 0);
 }
+
+/// Without Jacobians, packed AoS (`double[N][3]` on aligned memory) runs a
+/// slice loop of its own: disjoint and in place, both pose types and
+/// directions, against single calls bit for bit; unaligned and padded layouts
+/// (the strided loop) alongside.
+#[test]
+fn packed_aos_without_jacobians_equals_single_calls() {
+    let mut rng = Rng::new(603);
+    let null = std::ptr::null_mut();
+    for &(n, stride, offset) in &[(1usize, 3usize, 0usize), (1000, 3, 0), (999, 3, 8), (333, 3, 1), (200, 4, 0)] {
+        let p = pose(&mut rng);
+        let q = rigid_pose3d_quat::from_core(&rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() });
+        let mut input = Buf::new(n, stride, offset);
+        if offset % 8 == 0 {
+            assert!(input.ptr(0).is_aligned(), "the packed case needs an aligned buffer");
+        }
+        for k in 0..n {
+            let v = rng.vec3(10.0);
+            input.set(k, [v.x, v.y, v.z]);
+        }
+        for (quat, inverse) in [(false, false), (false, true), (true, false), (true, true)] {
+            let expect = |l: [f64; 3]| -> [u64; 3] {
+                let (l, mut g) = (rigid_point3d { x: l[0], y: l[1], z: l[2] }, rigid_point3d::default());
+                let s = unsafe {
+                    match (quat, inverse) {
+                        (false, false) => rigid_pose3d_compose_point(&p, &l, &mut g, null, null, null, 0),
+                        (false, true) => rigid_pose3d_inverse_compose_point(&p, &l, &mut g, null, null, null),
+                        (true, false) => rigid_pose3d_quat_compose_point(&q, &l, &mut g, null, null),
+                        (true, true) => rigid_pose3d_quat_inverse_compose_point(&q, &l, &mut g, null, null),
+                    }
+                };
+                assert_eq!(s, RIGID_STATUS_OK);
+                [g.x, g.y, g.z].map(f64::to_bits)
+            };
+            let run = |i: &rigid_points, o: &rigid_points_mut| unsafe {
+                match (quat, inverse) {
+                    (false, false) => rigid_pose3d_compose_points(&p, n, i, o, null, null),
+                    (false, true) => rigid_pose3d_inverse_compose_points(&p, n, i, o, null, null),
+                    (true, false) => rigid_pose3d_quat_compose_points(&q, n, i, o, null, null),
+                    (true, true) => rigid_pose3d_quat_inverse_compose_points(&q, n, i, o, null, null),
+                }
+            };
+            let mut out = Buf::new(n, stride, offset);
+            assert_eq!(run(&input.view(), &out.view_mut()), RIGID_STATUS_OK);
+            let mut io = Buf::new(n, stride, offset);
+            for k in 0..n {
+                let v = input.get(k);
+                io.set(k, v);
+            }
+            let (view, view_mut) = (io.view(), io.view_mut());
+            assert_eq!(run(&view, &view_mut), RIGID_STATUS_OK);
+            for k in 0..n {
+                let e = expect(input.get(k));
+                assert_eq!(out.get(k).map(f64::to_bits), e, "n={n} stride={stride} offset={offset} quat={quat} inverse={inverse} k={k}");
+                assert_eq!(io.get(k).map(f64::to_bits), e, "in place, k={k}");
+            }
+        }
+    }
+}
