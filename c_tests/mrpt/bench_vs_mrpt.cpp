@@ -5,6 +5,8 @@
 // with scripts/bench.sh. Prints `operation | MRPT ns | rigid ns | ratio`.
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPose3DQuatPDFGaussian.h>
+#include <mrpt/poses/CPose3DPDFGaussianInf.h>
+#include <mrpt/poses/CPose3DQuatPDFGaussianInf.h>
 #include <mrpt/poses/Lie/SE.h>
 #include <mrpt/poses/Lie/SO.h>
 
@@ -24,18 +26,27 @@ using namespace cmp;
 constexpr int RING = 256, ITERS = 1000000, ROUNDS = 21;
 static volatile double sink;
 
+// MRPT's header-inline code (quaternion templates, constructors) would be
+// trimmed to the one value the lambda returns; `kept` makes the whole result
+// live in memory, as rigid's is behind its pointer.
+template <class T>
+static inline double kept(const T& v, double r) {
+  asm volatile("" : : "r"(&v) : "memory");
+  return r;
+}
+
 // Every rigid call must succeed; the branch is predictable and costs nothing measurable.
 static inline void chk(rigid_status s) {
   if (s != RIGID_STATUS_OK) std::abort();
 }
 
-static double round_ns(const std::function<double(int)>& f) {
+static double round_ns(const std::function<double(int)>& f, int iters) {
   double acc = 0;
   auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < ITERS; i++) acc += f(i & (RING - 1));
+  for (int i = 0; i < iters; i++) acc += f(i & (RING - 1));
   auto t1 = std::chrono::steady_clock::now();
   sink = acc;
-  return std::chrono::duration<double, std::nano>(t1 - t0).count() / ITERS;
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / iters;
 }
 
 struct Row {
@@ -78,23 +89,26 @@ int main() {
   // RIGID_BENCH_ONLY=<substring> times only the matching rows.
   const char* only = std::getenv("RIGID_BENCH_ONLY");
   auto wanted = [&](const std::string& op) { return !only || op.find(only) != std::string::npos; };
-  auto add = [&](const std::string& op, const std::function<double(int)>& m, const std::function<double(int)>& r) {
+  // `iters` calls per round (fewer for the slow operations); `per` operations
+  // per call (the batch rows), so the table is in ns per operation.
+  auto add = [&](const std::string& op, const std::function<double(int)>& m, const std::function<double(int)>& r,
+                 int iters = ITERS, int per = 1) {
     if (!wanted(op)) return;
     double bm = 1e300, br = 1e300;
     for (int k = 0; k < ROUNDS; k++) {
-      bm = std::fmin(bm, round_ns(m));
-      br = std::fmin(br, round_ns(r));
+      bm = std::fmin(bm, round_ns(m, iters));
+      br = std::fmin(br, round_ns(r, iters));
     }
-    rows.push_back({op, bm, br});
+    rows.push_back({op, bm / per, br / per});
   };
 
-  add("CPose3D a+b / rigid_pose3d_compose_from", [&](int i) { CPose3D c = mp[i] + mp[n(i)]; return c.x(); },
+  add("CPose3D a+b / rigid_pose3d_compose_from", [&](int i) { CPose3D c = mp[i] + mp[n(i)]; return kept(c, c.x()); },
       [&](int i) { rigid_pose3d c; chk(rigid_pose3d_compose_from(&rp[i], &rp[n(i)], &c)); return c.x; });
-  add("CPose3D a-b / rigid_pose3d_inverse_compose_from", [&](int i) { CPose3D c = mp[i] - mp[n(i)]; return c.x(); },
+  add("CPose3D a-b / rigid_pose3d_inverse_compose_from", [&](int i) { CPose3D c = mp[i] - mp[n(i)]; return kept(c, c.x()); },
       [&](int i) { rigid_pose3d c; chk(rigid_pose3d_inverse_compose_from(&rp[i], &rp[n(i)], &c)); return c.x; });
-  add("CPose3D::inverse / rigid_pose3d_inverse", [&](int i) { CPose3D c = mp[i]; c.inverse(); return c.x(); },
+  add("CPose3D::inverse / rigid_pose3d_inverse", [&](int i) { CPose3D c = mp[i]; c.inverse(); return kept(c, c.x()); },
       [&](int i) { rigid_pose3d c; chk(rigid_pose3d_inverse(&rp[i], &c)); return c.x; });
-  add("CPose3D::composePoint", [&](int i) { double x, y, z; mp[i].composePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z); return x; },
+  add("CPose3D::composePoint", [&](int i) { double g[3]; mp[i].composePoint(pts[i].x, pts[i].y, pts[i].z, g[0], g[1], g[2]); return kept(g, g[0]); },
       [&](int i) { rigid_point3d g; chk(rigid_pose3d_compose_point(&rp[i], &pts[i], &g, nullptr, nullptr, nullptr, 0)); return g.x; });
   add("CPose3D::composePoint + 3 Jacobians",
       [&](int i) {
@@ -110,32 +124,32 @@ int main() {
         chk(rigid_pose3d_compose_point(&rp[i], &pts[i], &g, a, b, c, 0));
         return g.x + b[3];
       });
-  add("CPose3D::inverseComposePoint", [&](int i) { double x, y, z; mp[i].inverseComposePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z); return x; },
+  add("CPose3D::inverseComposePoint", [&](int i) { double g[3]; mp[i].inverseComposePoint(pts[i].x, pts[i].y, pts[i].z, g[0], g[1], g[2]); return kept(g, g[0]); },
       [&](int i) { rigid_point3d g; chk(rigid_pose3d_inverse_compose_point(&rp[i], &pts[i], &g, nullptr, nullptr, nullptr)); return g.x; });
-  add("CPose3DQuat a+b", [&](int i) { CPose3DQuat c = mq[i] + mq[n(i)]; return c.x(); },
+  add("CPose3DQuat a+b", [&](int i) { CPose3DQuat c = mq[i] + mq[n(i)]; return kept(c, c.x()); },
       [&](int i) { rigid_pose3d_quat c; chk(rigid_pose3d_quat_compose_from(&rq[i], &rq[n(i)], &c)); return c.x; });
-  add("CPose3DQuat::composePoint", [&](int i) { double x, y, z; mq[i].composePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z); return x; },
+  add("CPose3DQuat::composePoint", [&](int i) { double g[3]; mq[i].composePoint(pts[i].x, pts[i].y, pts[i].z, g[0], g[1], g[2]); return kept(g, g[0]); },
       [&](int i) { rigid_point3d g; chk(rigid_pose3d_quat_compose_point(&rq[i], &pts[i], &g, nullptr, nullptr)); return g.x; });
-  add("CPose3DQuat::inverseComposePoint", [&](int i) { double x, y, z; mq[i].inverseComposePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z); return x; },
+  add("CPose3DQuat::inverseComposePoint", [&](int i) { double g[3]; mq[i].inverseComposePoint(pts[i].x, pts[i].y, pts[i].z, g[0], g[1], g[2]); return kept(g, g[0]); },
       [&](int i) { rigid_point3d g; chk(rigid_pose3d_quat_inverse_compose_point(&rq[i], &pts[i], &g, nullptr, nullptr)); return g.x; });
-  add("CPose3DQuat(CPose3D) / rigid_pose3d_quat_from_pose3d", [&](int i) { CPose3DQuat q(mp[i]); return q.x(); },
+  add("CPose3DQuat(CPose3D) / rigid_pose3d_quat_from_pose3d", [&](int i) { CPose3DQuat q(mp[i]); return kept(q, q.x()); },
       [&](int i) { rigid_pose3d_quat q; chk(rigid_pose3d_quat_from_pose3d(&rp[i], &q)); return q.qr; });
-  add("CPose3D(CPose3DQuat) / rigid_pose3d_from_pose3d_quat", [&](int i) { CPose3D p(mq[i]); return p.x(); },
+  add("CPose3D(CPose3DQuat) / rigid_pose3d_from_pose3d_quat", [&](int i) { CPose3D p(mq[i]); return kept(p, p.x()); },
       [&](int i) { rigid_pose3d p; chk(rigid_pose3d_from_pose3d_quat(&rq[i], &p)); return p.rot[0]; });
   add("setFromValues / rigid_pose3d_from_xyz_yaw_pitch_roll",
-      [&](int i) { CPose3D p; p.setFromValues(pts[i].x, pts[i].y, pts[i].z, xi[i][3], xi[i][4], xi[i][5]); return p.x(); },
+      [&](int i) { CPose3D p; p.setFromValues(pts[i].x, pts[i].y, pts[i].z, xi[i][3], xi[i][4], xi[i][5]); return kept(p, p.x()); },
       [&](int i) { rigid_pose3d p; chk(rigid_pose3d_from_xyz_yaw_pitch_roll(pts[i].x, pts[i].y, pts[i].z, xi[i][3], xi[i][4], xi[i][5], &p)); return p.rot[0]; });
   add("getYawPitchRoll (from R) / rigid_pose3d_get_yaw_pitch_roll",
-      [&](int i) { double y, p, r; mp[i].getYawPitchRoll(y, p, r); return y; },
+      [&](int i) { double a[3]; mp[i].getYawPitchRoll(a[0], a[1], a[2]); return kept(a, a[0]); },
       [&](int i) { double y, p, r; chk(rigid_pose3d_get_yaw_pitch_roll(&rpm[i], &y, &p, &r)); return y; });
   add("Lie::SO<3>::exp / rigid_so3_exp",
-      [&](int i) { mrpt::math::CVectorFixedDouble<3> w; w[0] = xi[i][3]; w[1] = xi[i][4]; w[2] = xi[i][5]; return SO3::exp(w)(0, 0); },
+      [&](int i) { mrpt::math::CVectorFixedDouble<3> w; w[0] = xi[i][3]; w[1] = xi[i][4]; w[2] = xi[i][5]; auto r = SO3::exp(w); return kept(r, r(0, 0)); },
       [&](int i) { double r[9]; chk(rigid_so3_exp(&xi[i][3], r)); return r[0]; });
   add("Lie::SO<3>::log / rigid_so3_log", [&](int i) { return SO3::log(mp[i].getRotationMatrix())[0]; },
       [&](int i) { double w[3]; chk(rigid_so3_log(rp[i].rot, w)); return w[0]; });
-  add("Lie::SE<3>::exp / rigid_se3_pseudo_exp", [&](int i) { return SE3::exp(mxi[i]).x(); },
+  add("Lie::SE<3>::exp / rigid_se3_pseudo_exp", [&](int i) { auto p = SE3::exp(mxi[i]); return kept(p, p.x()); },
       [&](int i) { rigid_pose3d p; chk(rigid_se3_pseudo_exp(xi[i].data(), &p)); return p.x; });
-  add("Lie::SE<3>::exp / rigid_se3_exp (true exp)", [&](int i) { return SE3::exp(mxi[i]).x(); },
+  add("Lie::SE<3>::exp / rigid_se3_exp (true exp)", [&](int i) { auto p = SE3::exp(mxi[i]); return kept(p, p.x()); },
       [&](int i) { rigid_pose3d p; chk(rigid_se3_exp(xi[i].data(), &p)); return p.x; });
   add("Lie::SE<3>::log / rigid_se3_pseudo_log", [&](int i) { return SE3::log(mp[i])[3]; },
       [&](int i) { double v[6]; chk(rigid_se3_pseudo_log(&rp[i], v)); return v[3]; });
@@ -145,6 +159,163 @@ int main() {
       [&](int i) { double j[72]; chk(rigid_se3_jacob_dexped_de(&rp[i], j)); return j[4]; });
   add("Lie::SE<3>::jacob_dAB_dA", [&](int i) { return SE3::jacob_dAB_dA(mp[i], mp[n(i)])(0, 0); },
       [&](int i) { double j[144]; chk(rigid_se3_jacob_dab_da(&rp[i], &rp[n(i)], j)); return j[0]; });
+
+  // The rest of the exports with an MRPT counterpart.
+  using mrpt::math::CMatrixDouble33;
+  using mrpt::math::CMatrixDouble44;
+  using mrpt::math::CQuaternionDouble;
+  std::vector<CMatrixDouble33> mR;
+  std::vector<CMatrixDouble44> mH;
+  std::vector<std::array<double, 16>> rH;
+  std::vector<CQuaternionDouble> mqq;
+  std::vector<rigid_quaternion> rqq;
+  for (int i = 0; i < RING; i++) {
+    mR.push_back(mp[i].getRotationMatrix());
+    mH.push_back(mp[i].getHomogeneousMatrixVal<CMatrixDouble44>());
+    std::array<double, 16> h;
+    to_array(mH.back(), h.data());
+    rH.push_back(h);
+    mqq.push_back(mq[i].quat());
+    rqq.push_back({rq[i].qr, rq[i].qx, rq[i].qy, rq[i].qz});
+  }
+  add("CPose3D(R, t) / rigid_pose3d_from_rotation_and_translation",
+      [&](int i) { CPose3D p(mR[i], mrpt::math::CVectorFixedDouble<3>({pts[i].x, pts[i].y, pts[i].z})); return kept(p, p.x()); },
+      [&](int i) { rigid_pose3d p; chk(rigid_pose3d_from_rotation_and_translation(rp[i].rot, &pts[i].x, &p)); return p.x; });
+  add("CPose3D(CMatrixDouble44) / rigid_pose3d_from_homogeneous_matrix", [&](int i) { CPose3D p(mH[i]); return kept(p, p.x()); },
+      [&](int i) { rigid_pose3d p; chk(rigid_pose3d_from_homogeneous_matrix(rH[i].data(), &p)); return p.x; });
+  add("CPose3D(q, x, y, z) / rigid_pose3d_from_quaternion_and_translation",
+      [&](int i) { CPose3D p(mqq[i], pts[i].x, pts[i].y, pts[i].z); return kept(p, p.x()); },
+      [&](int i) { rigid_pose3d p; chk(rigid_pose3d_from_quaternion_and_translation(&rqq[i], pts[i].x, pts[i].y, pts[i].z, &p)); return p.x; });
+  add("CPose3D::getAsQuaternion", [&](int i) { CQuaternionDouble q; mp[i].getAsQuaternion(q); return kept(q, q.r()); },
+      [&](int i) { rigid_quaternion q; chk(rigid_pose3d_get_as_quaternion(&rp[i], &q, nullptr)); return q.qr; });
+  add("CPose3D::getAsQuaternion + dq_dr",
+      [&](int i) { CQuaternionDouble q; mrpt::math::CMatrixDouble43 j; mp[i].getAsQuaternion(q, j); return kept(j, kept(q, q.r() + j(0, 0))); },
+      [&](int i) { rigid_quaternion q; double j[12]; chk(rigid_pose3d_get_as_quaternion(&rp[i], &q, j)); return q.qr + j[0]; });
+  add("CPose3D::getHomogeneousMatrix", [&](int i) { CMatrixDouble44 m; mp[i].getHomogeneousMatrix(m); return kept(m, m(0, 3)); },
+      [&](int i) { double m[16]; chk(rigid_pose3d_get_homogeneous_matrix(&rp[i], m)); return m[3]; });
+  add("CPose3D::getInverseHomogeneousMatrix", [&](int i) { CMatrixDouble44 m; mp[i].getInverseHomogeneousMatrix(m); return kept(m, m(0, 3)); },
+      [&](int i) { double m[16]; chk(rigid_pose3d_get_inverse_homogeneous_matrix(&rp[i], m)); return m[3]; });
+  add("CPose3D::rotateVector", [&](int i) { auto v = mp[i].rotateVector({pts[i].x, pts[i].y, pts[i].z}); return kept(v, v.x); },
+      [&](int i) { rigid_point3d v; chk(rigid_pose3d_rotate_vector(&rp[i], &pts[i], &v)); return v.x; });
+  add("CPose3D::inverseRotateVector", [&](int i) { auto v = mp[i].inverseRotateVector({pts[i].x, pts[i].y, pts[i].z}); return kept(v, v.x); },
+      [&](int i) { rigid_point3d v; chk(rigid_pose3d_inverse_rotate_vector(&rp[i], &pts[i], &v)); return v.x; });
+  add("CPose3D::inverseComposePoint + 3 Jacobians",
+      [&](int i) {
+        double x, y, z;
+        CMatrixDouble33 a;
+        mrpt::math::CMatrixDouble36 b, c;
+        mp[i].inverseComposePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z, a, b, c);
+        return x + b(0, 3);
+      },
+      [&](int i) {
+        rigid_point3d g;
+        double a[9], b[18], c[18];
+        chk(rigid_pose3d_inverse_compose_point(&rp[i], &pts[i], &g, a, b, c));
+        return g.x + b[3];
+      });
+  add("CPose3DQuat a-b / rigid_pose3d_quat_inverse_compose_from", [&](int i) { CPose3DQuat c = mq[i] - mq[n(i)]; return kept(c, c.x()); },
+      [&](int i) { rigid_pose3d_quat c; chk(rigid_pose3d_quat_inverse_compose_from(&rq[i], &rq[n(i)], &c)); return c.x; });
+  add("CPose3DQuat::inverse / rigid_pose3d_quat_inverse", [&](int i) { CPose3DQuat c = mq[i]; c.inverse(); return kept(c, c.x()); },
+      [&](int i) { rigid_pose3d_quat c; chk(rigid_pose3d_quat_inverse(&rq[i], &c)); return c.x; });
+  add("CPose3DQuat::composePoint + 2 Jacobians",
+      [&](int i) {
+        double x, y, z;
+        mrpt::math::CMatrixFixed<double, 3, 3> a;
+        mrpt::math::CMatrixFixed<double, 3, 7> b;
+        mq[i].composePoint(pts[i].x, pts[i].y, pts[i].z, x, y, z, &a, &b);
+        return x + b(0, 3);
+      },
+      [&](int i) {
+        rigid_point3d g;
+        double a[9], b[21];
+        chk(rigid_pose3d_quat_compose_point(&rq[i], &pts[i], &g, a, b));
+        return g.x + b[3];
+      });
+  add("CPose3DQuat(x, y, z, q) / rigid_pose3d_quat_from_xyz_quaternion",
+      [&](int i) { CPose3DQuat q(pts[i].x, pts[i].y, pts[i].z, mqq[i]); return kept(q, q.x()); },
+      [&](int i) { rigid_pose3d_quat q; chk(rigid_pose3d_quat_from_xyz_quaternion(pts[i].x, pts[i].y, pts[i].z, &rqq[i], &q)); return q.qr; });
+  add("CPose3DQuat(CMatrixDouble44) / rigid_pose3d_quat_from_homogeneous_matrix", [&](int i) { CPose3DQuat q(mH[i]); return kept(q, q.x()); },
+      [&](int i) { rigid_pose3d_quat q; chk(rigid_pose3d_quat_from_homogeneous_matrix(rH[i].data(), &q)); return q.qr; });
+  add("CPose3DQuat::getHomogeneousMatrix", [&](int i) { CMatrixDouble44 m; mq[i].getHomogeneousMatrix(m); return kept(m, m(0, 3)); },
+      [&](int i) { double m[16]; chk(rigid_pose3d_quat_get_homogeneous_matrix(&rq[i], m)); return m[3]; });
+  add("CQuaternion::rotatePoint",
+      [&](int i) { double g[3]; mqq[i].rotatePoint(pts[i].x, pts[i].y, pts[i].z, g[0], g[1], g[2]); return kept(g, g[0]); },
+      [&](int i) { rigid_point3d g; chk(rigid_quaternion_rotate_point(&rqq[i], &pts[i], &g)); return g.x; });
+  add("CQuaternion::inverseRotatePoint",
+      [&](int i) { double g[3]; mqq[i].inverseRotatePoint(pts[i].x, pts[i].y, pts[i].z, g[0], g[1], g[2]); return kept(g, g[0]); },
+      [&](int i) { rigid_point3d g; chk(rigid_quaternion_inverse_rotate_point(&rqq[i], &pts[i], &g)); return g.x; });
+  add("CQuaternion::rotationMatrix", [&](int i) { CMatrixDouble33 m; mqq[i].rotationMatrix(m); return kept(m, m(0, 1)); },
+      [&](int i) { double m[9]; chk(rigid_quaternion_rotation_matrix(&rqq[i], m)); return m[1]; });
+  add("CQuaternion::crossProduct", [&](int i) { CQuaternionDouble c; c.crossProduct(mqq[i], mqq[n(i)]); return kept(c, c.r()); },
+      [&](int i) { rigid_quaternion c; chk(rigid_quaternion_cross_product(&rqq[i], &rqq[n(i)], &c)); return c.qr; });
+  add("CQuaternion::normalize", [&](int i) { CQuaternionDouble c = mqq[i]; c.normalize(); return kept(c, c.r()); },
+      [&](int i) { rigid_quaternion c; chk(rigid_quaternion_normalize(&rqq[i], &c)); return c.qr; });
+  add("CQuaternion::conj", [&](int i) { CQuaternionDouble c; mqq[i].conj(c); return kept(c, c.x()); },
+      [&](int i) { rigid_quaternion c; chk(rigid_quaternion_conj(&rqq[i], &c)); return c.qx; });
+  add("CQuaternion::normalizationJacobian",
+      [&](int i) { mrpt::math::CMatrixDouble44 j; mqq[i].normalizationJacobian(j); return kept(j, j(0, 1)); },
+      [&](int i) { double j[16]; chk(rigid_quaternion_normalization_jacobian(&rqq[i], j)); return j[1]; });
+  add("CQuaternion::rpy_and_jacobian",
+      [&](int i) { double a[3]; mrpt::math::CMatrixDouble34 j; mqq[i].rpy_and_jacobian(a[0], a[1], a[2], &j, false); return kept(a, kept(j, a[2] + j(0, 0))); },
+      [&](int i) { double r, p, y, j[12]; chk(rigid_quaternion_rpy_and_jacobian(&rqq[i], &r, &p, &y, j)); return y + j[0]; });
+  add("CQuaternion::ln", [&](int i) { mrpt::math::CVectorFixedDouble<3> w; mqq[i].ln(w); return kept(w, w[0]); },
+      [&](int i) { double w[3]; chk(rigid_quaternion_ln(&rqq[i], w)); return w[0]; });
+  add("CQuaternion::exp",
+      [&](int i) { mrpt::math::CVectorFixedDouble<3> w; w[0] = xi[i][3]; w[1] = xi[i][4]; w[2] = xi[i][5]; auto q = CQuaternionDouble::exp(w); return kept(q, q.r()); },
+      [&](int i) { rigid_quaternion q; chk(rigid_quaternion_exp(&xi[i][3], &q)); return q.qr; });
+  add("Lie::SO<3>::jacob_dlogv_dv", [&](int i) { return SO3::jacob_dlogv_dv(mR[i])(0, 0); },
+      [&](int i) { double j[27]; chk(rigid_so3_jacob_dlogv_dv(rp[i].rot, j)); return j[0]; });
+  add("Lie::SO<3>::jacob_dexpe_de (MRPT: at 0 only; rigid: at ω)",
+      [&](int i) { mrpt::math::CVectorFixedDouble<3> w; w[0] = xi[i][3]; w[1] = xi[i][4]; w[2] = xi[i][5]; return SO3::jacob_dexpe_de(w)(1, 0); },
+      [&](int i) { double j[27]; chk(rigid_so3_jacob_dexpe_de(&xi[i][3], j)); return j[3]; });
+  add("Lie::SE<3>::jacob_dDexpe_de", [&](int i) { return SE3::jacob_dDexpe_de(mp[i])(0, 4); },
+      [&](int i) { double j[72]; chk(rigid_se3_jacob_ddexpe_de(&rp[i], j)); return j[4]; });
+  add("Lie::SE<3>::jacob_dAexpeD_de", [&](int i) { return SE3::jacob_dAexpeD_de(mp[i], mp[n(i)])(0, 4); },
+      [&](int i) { double j[72]; chk(rigid_se3_jacob_daexped_de(&rp[i], &rp[n(i)], j)); return j[4]; });
+  add("Lie::SE<3>::jacob_dAB_dB", [&](int i) { return SE3::jacob_dAB_dB(mp[i], mp[n(i)])(0, 0); },
+      [&](int i) { double j[144]; chk(rigid_se3_jacob_dab_db(&rp[i], &rp[n(i)], j)); return j[0]; });
+  add("Lie::SE<3>::jacob_dlogv_dv (rigid: of the true log)", [&](int i) { return SE3::jacob_dlogv_dv(mp[i])(3, 0); },
+      [&](int i) { double j[72]; chk(rigid_se3_jacob_dlogv_dv(&rp[i], j)); return j[36]; });
+  add("Lie::SE<3>::jacob_dDinvP1invP2_de1e2",
+      [&](int i) {
+        mrpt::math::CMatrixDouble66 a, b;
+        SE3::jacob_dDinvP1invP2_de1e2(mp[i], mp[n(i)], mp[n(n(i))], a, b);
+        return a(0, 0) + b(0, 0);
+      },
+      [&](int i) {
+        double a[36], b[36];
+        chk(rigid_se3_jacob_ddinvp1invp2_de1e2(&rp[i], &rp[n(i)], &rp[n(n(i))], a, b));
+        return a[0] + b[0];
+      },
+      ITERS / 5);
+  // The pairwise batches, 256 per call (ns per pair): MRPT in a loop.
+  {
+    std::vector<CPose3D> mout(RING);
+    std::vector<CPose3DQuat> mqout(RING);
+    std::vector<rigid_pose3d> rout(RING), rshift(RING);
+    std::vector<rigid_pose3d_quat> rqout(RING), rqshift(RING);
+    for (int i = 0; i < RING; i++) {
+      rshift[i] = rp[n(i)];
+      rqshift[i] = rq[n(i)];
+    }
+    add("256 pairs: CPose3D a+b loop / rigid_pose3d_compose_from_n",
+        [&](int) { for (int k = 0; k < RING; k++) mout[k].composeFrom(mp[k], mp[n(k)]); return mout[7].x(); },
+        [&](int) { chk(rigid_pose3d_compose_from_n(rp.data(), rshift.data(), rout.data(), RING)); return rout[7].x; },
+        ITERS / RING, RING);
+    add("256 pairs: CPose3DQuat a+b loop / rigid_pose3d_quat_compose_from_n",
+        [&](int) { for (int k = 0; k < RING; k++) mqout[k] = mq[k] + mq[n(k)]; return mqout[7].x(); },
+        [&](int) { chk(rigid_pose3d_quat_compose_from_n(rq.data(), rqshift.data(), rqout.data(), RING)); return rqout[7].x; },
+        ITERS / RING, RING);
+    std::vector<double> xflat(6 * RING), lout(6 * RING);
+    for (int k = 0; k < RING; k++)
+      for (int c = 0; c < 6; c++) xflat[6 * k + c] = xi[k][c];
+    add("256 tangents: SE<3>::exp loop / rigid_se3_exp_n (true exp)",
+        [&](int) { for (int k = 0; k < RING; k++) mout[k] = SE3::exp(mxi[k]); return mout[7].x(); },
+        [&](int) { chk(rigid_se3_exp_n(xflat.data(), rout.data(), RING)); return rout[7].x; }, ITERS / RING, RING);
+    add("256 poses: SE<3>::log loop / rigid_se3_log_n (true log)",
+        [&](int) { double a = 0; for (int k = 0; k < RING; k++) a += SE3::log(mp[k])[3]; return a; },
+        [&](int) { chk(rigid_se3_log_n(rp.data(), lout.data(), RING)); return lout[3]; }, ITERS / RING, RING);
+  }
 
   // Gaussian poses: the same means with a fixed SPD covariance.
   {
@@ -184,6 +355,90 @@ int main() {
     add("CPose3DQuatPDFGaussian a+b / rigid_pose3d_quat_pdf_gaussian_compose",
         [&](int i) { auto c = mgq[i] + mgq[n(i)]; return c.cov(0, 0); },
         [&](int i) { rigid_pose3d_quat_pdf_gaussian c; chk(rigid_pose3d_quat_pdf_gaussian_compose(&rgq[i], &rgq[n(i)], &c)); return c.cov[0]; });
+    constexpr int PDF_ITERS = ITERS / 20;
+    add("CPose3DPDFGaussian a-b / rigid_pose3d_pdf_gaussian_inverse_compose",
+        [&](int i) { auto c = mg[i] - mg[n(i)]; return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian c; chk(rigid_pose3d_pdf_gaussian_inverse_compose(&rg[i], &rg[n(i)], &c)); return c.cov[0]; },
+        PDF_ITERS);
+    add("CPose3DPDFGaussian::changeCoordinatesReference",
+        [&](int i) { auto c = mg[i]; c.changeCoordinatesReference(mp[n(i)]); return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian c; chk(rigid_pose3d_pdf_gaussian_change_coordinates_reference(&rg[i], &rp[n(i)], &c)); return c.cov[0]; },
+        PDF_ITERS);
+    add("CPose3DPDFGaussian::mahalanobisDistanceTo", [&](int i) { return mg[i].mahalanobisDistanceTo(mg[n(i)]); },
+        [&](int i) { double d; chk(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(&rg[i], &rg[n(i)], &d)); return d; }, PDF_ITERS);
+    add("CPose3DPDF::jacobiansPoseComposition (6x6 pair)",
+        [&](int i) { mrpt::math::CMatrixDouble66 a, b; mrpt::poses::CPose3DPDF::jacobiansPoseComposition(mp[i], mp[n(i)], a, b); return a(3, 3); },
+        [&](int i) { double a[36], b[36]; chk(rigid_pose3d_pdf_jacobians_pose_composition(&rp[i], &rp[n(i)], a, b)); return a[21]; },
+        PDF_ITERS);
+    add("CPose3DPDFGaussian(CPose3DQuatPDFGaussian) / rigid_..._from_pose3d_quat_pdf_gaussian",
+        [&](int i) { mrpt::poses::CPose3DPDFGaussian g(mgq[i]); return g.cov(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian g; chk(rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(&rgq[i], RIGID_CONVERSION_LINEAR, nullptr, &g)); return g.cov[0]; },
+        PDF_ITERS);
+    add("CPose3DQuatPDF::jacobiansPoseComposition (7x7 pair)",
+        [&](int i) { mrpt::math::CMatrixDouble77 a, b; mrpt::poses::CPose3DQuatPDF::jacobiansPoseComposition(mq[i], mq[n(i)], a, b); return a(3, 3); },
+        [&](int i) { double a[49], b[49]; chk(rigid_pose3d_quat_pdf_jacobians_pose_composition(&rq[i], &rq[n(i)], a, b, nullptr)); return a[24]; },
+        PDF_ITERS);
+    add("CPose3DQuatPDFGaussian += CPose3DQuat / rigid_pose3d_quat_pdf_gaussian_compose_pose",
+        [&](int i) { auto c = mgq[i]; c += mq[n(i)]; return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_quat_pdf_gaussian c; chk(rigid_pose3d_quat_pdf_gaussian_compose_pose(&rgq[i], &rq[n(i)], &c)); return c.cov[0]; },
+        PDF_ITERS);
+    add("CPose3DQuatPDFGaussian::changeCoordinatesReference",
+        [&](int i) { auto c = mgq[i]; c.changeCoordinatesReference(mq[n(i)]); return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_quat_pdf_gaussian c; chk(rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(&rgq[i], &rq[n(i)], &c)); return c.cov[0]; },
+        PDF_ITERS);
+    add("CPose3DQuatPDFGaussian unary - / rigid_pose3d_quat_pdf_gaussian_inverse",
+        [&](int i) { auto c = -mgq[i]; return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_quat_pdf_gaussian c; chk(rigid_pose3d_quat_pdf_gaussian_inverse(&rgq[i], &c)); return c.cov[0]; },
+        PDF_ITERS);
+    add("CPose3DQuatPDFGaussian a-b / rigid_pose3d_quat_pdf_gaussian_inverse_compose",
+        [&](int i) { auto c = mgq[i] - mgq[n(i)]; return c.cov(0, 0); },
+        [&](int i) { rigid_pose3d_quat_pdf_gaussian c; chk(rigid_pose3d_quat_pdf_gaussian_inverse_compose(&rgq[i], &rgq[n(i)], &c)); return c.cov[0]; },
+        PDF_ITERS);
+    add("CPose3DQuatPDFGaussian::inverseJacobian", [&](int i) { return mgq[i].inverseJacobian()(0, 3); },
+        [&](int i) { double j[49]; chk(rigid_pose3d_quat_pdf_inverse_jacobian(&rq[i], j)); return j[3]; }, PDF_ITERS);
+    {
+      std::vector<mrpt::poses::CPose3DQuatPDFGaussian> msum;
+      std::vector<rigid_pose3d_quat_pdf_gaussian> rsum;
+      for (int i = 0; i < RING; i++) {
+        msum.push_back(mgq[i] + mgq[n(i)]);
+        rigid_pose3d_quat_pdf_gaussian c;
+        if (rigid_pose3d_quat_pdf_gaussian_compose(&rgq[i], &rgq[n(i)], &c)) return 1;
+        rsum.push_back(c);
+      }
+      add("CPose3DQuatPDFGaussian::inverseCompositionCrossCorrelation",
+          [&](int i) { return mgq[i].inverseCompositionCrossCorrelation(msum[i]).cov(0, 0); },
+          [&](int i) { rigid_pose3d_quat_pdf_gaussian c; chk(rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(&rgq[i], &rsum[i], &c)); return c.cov[0]; },
+          PDF_ITERS);
+    }
+    std::vector<mrpt::poses::CPose3DPDFGaussianInf> mi;
+    std::vector<rigid_pose3d_pdf_gaussian_inf> ri;
+    for (int i = 0; i < RING; i++) {
+      mi.emplace_back();
+      mi.back().copyFrom(mg[i]);
+      rigid_pose3d_pdf_gaussian_inf g;
+      if (rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(&rg[i], &g)) return 1;
+      ri.push_back(g);
+    }
+    add("CPose3DPDFGaussianInf::copyFrom(CPose3DPDFGaussian) / rigid_..._inf_from_pose3d_pdf_gaussian",
+        [&](int i) { mrpt::poses::CPose3DPDFGaussianInf g; g.copyFrom(mg[i]); return g.cov_inv(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian_inf g; chk(rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(&rg[i], &g)); return g.cov_inv[0]; },
+        PDF_ITERS);
+    add("CPose3DPDFGaussianInf += Inf / rigid_pose3d_pdf_gaussian_inf_compose",
+        [&](int i) { auto c = mi[i]; c += mi[n(i)]; return c.cov_inv(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian_inf c; chk(rigid_pose3d_pdf_gaussian_inf_compose(&ri[i], &ri[n(i)], &c)); return c.cov_inv[0]; },
+        PDF_ITERS);
+    add("CPose3DPDFGaussianInf += CPose3D (MRPT: wrong formula)",
+        [&](int i) { auto c = mi[i]; c += mp[n(i)]; return c.cov_inv(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian_inf c; chk(rigid_pose3d_pdf_gaussian_inf_compose_pose(&ri[i], &rp[n(i)], &c)); return c.cov_inv[0]; },
+        PDF_ITERS);
+    add("CPose3DPDFGaussianInf::inverse (MRPT: NaN)",
+        [&](int i) { mrpt::poses::CPose3DPDFGaussianInf c; mi[i].inverse(c); return c.cov_inv(0, 0); },
+        [&](int i) { rigid_pose3d_pdf_gaussian_inf c; chk(rigid_pose3d_pdf_gaussian_inf_inverse(&ri[i], &c)); return c.cov_inv[0]; },
+        PDF_ITERS);
+    add("CPose3DQuatPDFGaussianInf::copyFrom (rigid: pseudo-inverse of the rank-6 7x7)",
+        [&](int i) { mrpt::poses::CPose3DQuatPDFGaussianInf g; g.copyFrom(mgq[i]); return g.cov_inv(0, 0); },
+        [&](int i) { rigid_pose3d_quat_pdf_gaussian_inf g; chk(rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(&rgq[i], &g)); return g.cov_inv[0]; },
+        PDF_ITERS);
   }
 
   // Batches: 1e6 points, ns per point; memcpy of the same input and output bytes
