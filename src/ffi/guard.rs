@@ -36,11 +36,11 @@ pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f6
     Ok(a)
 }
 
-/// All of `values` finite, with one branch. Short slices (the inputs: 3 to 15
-/// values) sum `v − v`, which is +0 exactly for finite v and NaN otherwise,
-/// pairwise; long ones (outputs up to 144 values) OR the exponent test as
-/// integers, which the compiler vectorizes (a serial floating-point sum cost
-/// 190 ns on a 12x12; four floating-point lanes were 5 % slower on the 6D ⊕).
+/// All of `values` finite, with one branch: `v − v` is +0 exactly for finite
+/// v and NaN otherwise. Short slices (the inputs: 3 to 15 values) sum it
+/// pairwise; long ones (outputs up to 144 values) OR its bits, which the
+/// compiler vectorizes (a serial floating-point sum cost 190 ns on a 12x12, an
+/// integer exponent test per value 25 ns on a 12x6).
 #[inline(always)]
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     let ok = if values.len() <= 16 {
@@ -52,7 +52,8 @@ pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
         let first = it.next().unwrap_or(0.0);
         it.fold(first, |a, b| a + b) == 0.0
     } else {
-        values.iter().fold(0u64, |b, v| b | u64::from((v.to_bits() >> 52) & 0x7FF == 0x7FF)) == 0
+        // The bits of `v − v` ORed: zero exactly when every difference is +0.
+        values.iter().fold(0u64, |b, v| b | (v - v).to_bits()) == 0
     };
     if ok { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
 }
