@@ -296,3 +296,62 @@ fn packed_aos_without_jacobians_equals_single_calls() {
         }
     }
 }
+
+/// The pairwise batches test every input before writing: one bad pose among
+/// 100 (each kind of bad value, at each end and in the middle) gives the single
+/// call's status with the output untouched; a pose valid only after the single
+/// call's adjustment (a quaternion scaled by 2¹⁰⁰⁰) or with ignored garbage
+/// (NaN angles with `ypr_cached` = 0) gives the single calls' results.
+#[test]
+fn pairwise_batches_validate_before_writing() {
+    let mut rng = Rng::new(604);
+    let n = 100;
+    let a: Vec<rigid_pose3d> = (0..n).map(|_| pose(&mut rng)).collect();
+    let b: Vec<rigid_pose3d> = (0..n).map(|_| pose(&mut rng)).collect();
+    let sentinel = rigid_pose3d { x: 7.0, ..Default::default() };
+    for k in [0, 37, n - 1] {
+        let corrupt: [(fn(&mut rigid_pose3d), rigid_status); 4] = [
+            (|p| p.rot[4] = f64::NAN, RIGID_STATUS_NON_FINITE),
+            (|p| p.z = f64::INFINITY, RIGID_STATUS_NON_FINITE),
+            (|p| { p.ypr_cached = 1; p.pitch = f64::NAN }, RIGID_STATUS_NON_FINITE),
+            (|p| p.ypr_cached = 2, RIGID_STATUS_INVALID_ARGUMENT),
+        ];
+        for (f, status) in corrupt {
+            for side in 0..2 {
+                let (mut x, mut y) = (a.clone(), b.clone());
+                f(if side == 0 { &mut x[k] } else { &mut y[k] });
+                let mut out = vec![sentinel; n];
+                assert_eq!(unsafe { rigid_pose3d_compose_from_n(x.as_ptr(), y.as_ptr(), out.as_mut_ptr(), n) }, status, "k={k}");
+                assert!(out.iter().all(|o| *o == sentinel), "written before the bad pose {k}");
+            }
+        }
+    }
+    // Ignored garbage: NaN angles that are not cached.
+    let mut x = a.clone();
+    x[5].ypr_cached = 0;
+    x[5].yaw = f64::NAN;
+    let mut out = vec![sentinel; n];
+    assert_eq!(unsafe { rigid_pose3d_compose_from_n(x.as_ptr(), b.as_ptr(), out.as_mut_ptr(), n) }, RIGID_STATUS_OK);
+    for k in 0..n {
+        let mut s = rigid_pose3d::default();
+        assert_eq!(unsafe { rigid_pose3d_compose_from(&x[k], &b[k], &mut s) }, RIGID_STATUS_OK);
+        assert_eq!(out[k], s);
+    }
+    // Quaternion poses: a zero quaternion fails; one scaled by 2¹⁰⁰⁰ is rescaled as in the single call.
+    let qa: Vec<rigid_pose3d_quat> = (0..n).map(|_| rigid_pose3d_quat::from_core(&rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() })).collect();
+    let sq = rigid_pose3d_quat { x: 7.0, ..Default::default() };
+    let mut bad = qa.clone();
+    (bad[50].qr, bad[50].qx, bad[50].qy, bad[50].qz) = (0.0, 0.0, 0.0, 0.0);
+    let mut qo = vec![sq; n];
+    assert_eq!(unsafe { rigid_pose3d_quat_compose_from_n(qa.as_ptr(), bad.as_ptr(), qo.as_mut_ptr(), n) }, RIGID_STATUS_ZERO_QUATERNION);
+    assert!(qo.iter().all(|o| *o == sq));
+    let mut big = qa.clone();
+    let s = 2f64.powi(1000);
+    (big[3].qr, big[3].qx, big[3].qy, big[3].qz) = (big[3].qr * s, big[3].qx * s, big[3].qy * s, big[3].qz * s);
+    assert_eq!(unsafe { rigid_pose3d_quat_compose_from_n(big.as_ptr(), qa.as_ptr(), qo.as_mut_ptr(), n) }, RIGID_STATUS_OK);
+    for k in 0..n {
+        let mut r = rigid_pose3d_quat::default();
+        assert_eq!(unsafe { rigid_pose3d_quat_compose_from(&big[k], &qa[k], &mut r) }, RIGID_STATUS_OK);
+        assert_eq!(qo[k], r, "k={k}");
+    }
+}

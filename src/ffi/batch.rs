@@ -360,17 +360,50 @@ fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> bool {
     a0 < b1 && b0 < a1
 }
 
+/// A pose array element: the branch-free validity test and the conversion of
+/// a valid element (the pairwise batches' first and second pass).
+pub(crate) trait Element: Copy {
+    type Core;
+    fn is_valid(&self) -> bool;
+    fn to_core_valid(&self) -> Self::Core;
+}
+
+impl Element for rigid_pose3d {
+    type Core = crate::Pose3D;
+    #[inline(always)]
+    fn is_valid(&self) -> bool {
+        rigid_pose3d::is_valid(self)
+    }
+    #[inline(always)]
+    fn to_core_valid(&self) -> crate::Pose3D {
+        rigid_pose3d::to_core_valid(self)
+    }
+}
+
+impl Element for rigid_pose3d_quat {
+    type Core = crate::Pose3DQuat;
+    #[inline(always)]
+    fn is_valid(&self) -> bool {
+        rigid_pose3d_quat::is_valid(self)
+    }
+    #[inline(always)]
+    fn to_core_valid(&self) -> crate::Pose3DQuat {
+        rigid_pose3d_quat::to_core_valid(self)
+    }
+}
+
 /// The body of the pairwise compositions: `out[k] = op(a[k], b[k])`, every input
-/// read (and so validated) before anything is written; `out` may be exactly `a`
-/// or `b`.
+/// validated before anything is written; `out` may be exactly `a` or `b`. The
+/// first pass tests all 2n inputs without a branch per element; only if one
+/// fails do they go through the single calls' checked reads.
 #[inline(always)]
-unsafe fn pairwise<C: Copy, T>(
+unsafe fn pairwise<C: Element>(
     a: *const C,
     b: *const C,
     out: *mut C,
     n: usize,
-    read: unsafe fn(*const C) -> FfiResult<T>,
-    op: impl Fn(&T, &T) -> FfiResult<C>,
+    read: unsafe fn(*const C) -> FfiResult<C::Core>,
+    op: impl Fn(&C::Core, &C::Core) -> FfiResult<C>,
 ) -> rigid_status {
     guard(|| {
         if n == 0 {
@@ -385,12 +418,28 @@ unsafe fn pairwise<C: Copy, T>(
                 return Err(RIGID_STATUS_INVALID_ARGUMENT);
             }
         }
-        for k in 0..n {
-            unsafe { (read(a.add(k))?, read(b.add(k))?) };
+        // SAFETY (both passes): the caller provides n elements behind a and b.
+        let valid = (0..n).fold(true, |ok, k| unsafe {
+            ok & a.add(k).read_unaligned().is_valid() & b.add(k).read_unaligned().is_valid()
+        });
+        if !valid {
+            // A bad element (its status is returned) or one `read` adjusts (a
+            // quaternion rescaled by a power of two).
+            for k in 0..n {
+                unsafe { (read(a.add(k))?, read(b.add(k))?) };
+            }
         }
+        // One call site of `op`, so that it inlines into the loop (out of line,
+        // each element paid a store-to-load stall: 20 ns per pair).
         for k in 0..n {
-            let r = unsafe { op(&read(a.add(k))?, &read(b.add(k))?)? };
-            unsafe { write(out.add(k), r) };
+            let (x, y) = unsafe {
+                if valid {
+                    (a.add(k).read_unaligned().to_core_valid(), b.add(k).read_unaligned().to_core_valid())
+                } else {
+                    (read(a.add(k))?, read(b.add(k))?)
+                }
+            };
+            unsafe { write(out.add(k), op(&x, &y)?) };
         }
         Ok(())
     })
