@@ -347,6 +347,40 @@ pub fn spd_inverse<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<SMatrix<f64
     if inv.iter().all(|v| v.is_finite()) { Ok(inv.symmetric_part()) } else { Err(CovarianceError::Singular) }
 }
 
+/// `dᵀ C⁻¹ d` for a symmetric positive-definite `C` (Mahalanobis), by a
+/// Cholesky factorization and one forward substitution instead of the inverse;
+/// `Singular` under the same pivot test as [`spd_inverse`].
+pub fn spd_quadratic_form<const N: usize>(c: &SMatrix<f64, N, N>, d: &nalgebra::SVector<f64, N>) -> Result<f64, CovarianceError> {
+    let s = c.symmetric_part();
+    let mut l = [[0.0f64; N]; N];
+    let mut y = [0.0f64; N];
+    for j in 0..N {
+        let mut djj = s[(j, j)];
+        for k in 0..j {
+            djj -= l[j][k] * l[j][k];
+        }
+        if !(djj > SINGULAR_PIVOT_RATIO * s[(j, j)]) {
+            return Err(CovarianceError::Singular);
+        }
+        let ljj = djj.sqrt();
+        let inv = 1.0 / ljj;
+        for i in j + 1..N {
+            let mut v = s[(i, j)];
+            for k in 0..j {
+                v -= l[i][k] * l[j][k];
+            }
+            l[i][j] = v * inv;
+        }
+        let mut v = d[j];
+        for k in 0..j {
+            v -= l[j][k] * y[k];
+        }
+        y[j] = v * inv;
+    }
+    let q: f64 = y.iter().map(|v| v * v).sum();
+    if q.is_finite() { Ok(q) } else { Err(CovarianceError::Singular) }
+}
+
 /// The Moore–Penrose pseudo-inverse of a symmetric PSD matrix: eigenvalues
 /// below `COVARIANCE_TOLERANCE · λ_max` count as zero. For a 7D quaternion-pose
 /// covariance of rank 6 (every one propagated with `J_norm`) it is the

@@ -3,7 +3,7 @@
 //! 6x6 matrix over `x y z yaw pitch roll`.
 
 use super::conversion::pose3d_vector;
-use super::{BlockJacobian, CovarianceError, composition_covariance, Mat12, Mat6, cholesky_psd, sandwich, spd_inverse};
+use super::{BlockJacobian, CovarianceError, composition_covariance, Mat12, Mat6, cholesky_psd, sandwich, spd_inverse, spd_quadratic_form};
 use crate::so3::hat;
 use crate::ypr::{euler_rate_inverse, euler_rate_matrix};
 use crate::quaternion::Quaternion;
@@ -141,8 +141,7 @@ impl Pose3DGaussian {
                 c[(i, i)] = 1.0;
             }
         }
-        let inv = spd_inverse(&c)?;
-        Ok((d.transpose() * inv * d)[0].max(0.0).sqrt())
+        Ok(spd_quadratic_form(&c, &d)?.sqrt())
     }
 
     /// One sample from caller-supplied standard-normal draws `z` (MRPT

@@ -2,7 +2,7 @@
 //! a 7x7 covariance over `x y z qr qx qy qz`.
 
 use super::conversion::pose3d_quat_vector;
-use super::{BlockJacobian, CovarianceError, composition_covariance, Mat7, cholesky_psd, psd_pseudo_inverse, spd_inverse};
+use super::{BlockJacobian, CovarianceError, composition_covariance, Mat7, cholesky_psd, psd_pseudo_inverse, spd_quadratic_form};
 use crate::{Pose3DQuat, Quaternion, Vec3};
 use nalgebra::{SVector, Vector4};
 
@@ -108,8 +108,7 @@ impl Pose3DQuatGaussian {
     /// inverts it anyway and returns a meaningless number).
     pub fn mahalanobis_distance_to(&self, other: &Pose3DQuatGaussian) -> Result<f64, CovarianceError> {
         let d = pose3d_quat_vector(&self.mean) - pose3d_quat_vector(&other.mean);
-        let inv = spd_inverse(&(self.cov + other.cov))?;
-        Ok((d.transpose() * inv * d)[0].max(0.0).sqrt())
+        Ok(spd_quadratic_form(&(self.cov + other.cov), &d)?.sqrt())
     }
 
     /// One sample from caller-supplied standard-normal draws (MRPT
