@@ -299,8 +299,13 @@ impl Quaternion {
             // cos(pitch) = 2ab/(a² + b²) (= a·b at ‖q‖ = 1): no cancellation, unlike
             // √(1−4Δ²), and exact whatever rounding left in ‖n‖.
             let cp = 2.0 * a * b / (a * a + b * b);
-            let (syaw, cyaw) = ypr[0].sin_cos();
-            let (sroll, croll) = ypr[2].sin_cos();
+            // yaw = h₊ + h₋ and roll = h₊ − h₋ with the half-angle atan2s of
+            // `rpy_parts`, whose cos/sin are their arguments over a and b: the
+            // sines and cosines of yaw and roll without trigonometry.
+            let (cm, sm) = ((r + y) / a, (z - x) / a);
+            let (cpl, spl) = ((r - y) / b, (z + x) / b);
+            let (cyaw, syaw) = (cpl * cm - spl * sm, spl * cm + cpl * sm);
+            let (croll, sroll) = (cpl * cm + spl * sm, spl * cm - cpl * sm);
             let dn1 = [2.0 * z, 2.0 * y, 2.0 * x, 2.0 * r];
             let dd1 = [0.0, 0.0, -4.0 * y, -4.0 * z];
             let dpitch = [2.0 * y, -2.0 * z, 2.0 * r, -2.0 * x];

@@ -139,8 +139,10 @@ pub fn quat_to_pose3d(g: &Pose3DQuatGaussian, method: Conversion) -> Option<Pose
     match method {
         Conversion::Linear => {
             let (a, h) = ypr_of_quaternion_jacobian(&g.mean.q)?;
-            let t = g.mean.t;
-            Some(Pose3DGaussian { mean: Pose3D::from_xyz_ypr(t.x, t.y, t.z, a[0], a[1], a[2]), cov: diag_sandwich(&g.cov, &h) })
+            // R from q (no trigonometry; as `Pose3D::from_quaternion_translation`),
+            // the angles cached.
+            let mean = Pose3D { rot: g.mean.q.rotation_matrix(), t: g.mean.t, ypr: Some(a) };
+            Some(Pose3DGaussian { mean, cov: diag_sandwich(&g.cov, &h) })
         }
         Conversion::Unscented(p) => {
             let mut zero = false;
