@@ -338,13 +338,51 @@ pub fn cholesky_psd<const N: usize>(c: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N
 /// pivots, whose inverse would be finite garbage.
 pub fn spd_inverse<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<SMatrix<f64, N, N>, CovarianceError> {
     let s = c.symmetric_part();
-    let ch = nalgebra::Cholesky::new(s).ok_or(CovarianceError::Singular)?;
-    let l = ch.l_dirty();
-    if (0..N).any(|i| !(l[(i, i)] * l[(i, i)] > SINGULAR_PIVOT_RATIO * s[(i, i)])) {
-        return Err(CovarianceError::Singular);
+    // Cholesky L Lᵀ = S, then M = L⁻¹ (lower triangular), then S⁻¹ = Mᵀ M from
+    // its lower triangle: fixed-size loops (nalgebra's solve-based inverse took
+    // 2x as long at 6x6).
+    let mut l = [[0.0f64; N]; N];
+    for j in 0..N {
+        let mut djj = s[(j, j)];
+        for k in 0..j {
+            djj -= l[j][k] * l[j][k];
+        }
+        if !(djj > SINGULAR_PIVOT_RATIO * s[(j, j)]) {
+            return Err(CovarianceError::Singular);
+        }
+        let ljj = djj.sqrt();
+        l[j][j] = ljj;
+        for i in j + 1..N {
+            let mut v = s[(i, j)];
+            for k in 0..j {
+                v -= l[i][k] * l[j][k];
+            }
+            l[i][j] = v / ljj;
+        }
     }
-    let inv = ch.inverse();
-    if inv.iter().all(|v| v.is_finite()) { Ok(inv.symmetric_part()) } else { Err(CovarianceError::Singular) }
+    let mut m = [[0.0f64; N]; N];
+    for j in 0..N {
+        m[j][j] = 1.0 / l[j][j];
+        for i in j + 1..N {
+            let mut v = 0.0;
+            for k in j..i {
+                v -= l[i][k] * m[k][j];
+            }
+            m[i][j] = v / l[i][i];
+        }
+    }
+    let mut inv = SMatrix::<f64, N, N>::zeros();
+    for j in 0..N {
+        for i in j..N {
+            let mut v = 0.0;
+            for k in i..N {
+                v += m[k][i] * m[k][j];
+            }
+            inv[(i, j)] = v;
+            inv[(j, i)] = v;
+        }
+    }
+    if inv.iter().all(|v| v.is_finite()) { Ok(inv) } else { Err(CovarianceError::Singular) }
 }
 
 /// `dᵀ C⁻¹ d` for a symmetric positive-definite `C` (Mahalanobis), by a
