@@ -275,12 +275,13 @@ pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
     let c = 0.5 * (r.trace() - 1.0);
     let theta = s.atan2(c);
     let t2 = theta * theta;
+    // sin θ of θ = atan2(s, c) without the sine: s/√(s² + c²).
+    let st = s / (s * s + c * c).sqrt();
     let ka = if theta < DLOGV_SERIES_BELOW {
         horner(&KA_SERIES, t2)
     } else {
         // s = 0 here means θ = π exactly, where the formal derivative is infinite
         // (sin π rounds to 1.2e-16, which would give a finite but meaningless 1e16).
-        let st = if s == 0.0 { 0.0 } else { theta.sin() };
         (theta * c - st) / (4.0 * st * st * st)
     };
     let b = if theta < SERIES_BELOW {
@@ -288,7 +289,7 @@ pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
     } else if s == 0.0 {
         f64::INFINITY
     } else {
-        theta / (2.0 * theta.sin())
+        theta / (2.0 * st)
     };
     let a = v * ka;
     let mut j = Mat3x9::zeros();
