@@ -159,10 +159,17 @@ pub fn jacob_dexped_de(d: &Pose3D) -> Mat12x6 {
 /// corrected; MRPT `jacob_dDexpe_de`): blocks [0 | −R_D[e_i]×] and [R_D | 0].
 #[inline]
 pub fn jacob_ddexpe_de(d: &Pose3D) -> Mat12x6 {
-    let g = so3::generators();
+    // −R_D[e_i]× column by column: [e_i]× e_j = e_i × e_j, so its columns are
+    // R_D's columns, negated or zero (no products).
+    let c = |k: usize| -> Vec3 { d.rot.column(k).into_owned() };
+    let blocks = [[None, Some(-c(2)), Some(c(1))], [Some(c(2)), None, Some(-c(0))], [Some(-c(1)), Some(c(0)), None]];
     let mut j = Mat12x6::zeros();
-    for (i, gi) in g.iter().enumerate() {
-        j.fixed_view_mut::<3, 3>(3 * i, 3).copy_from(&(-d.rot * gi));
+    for (i, cols) in blocks.iter().enumerate() {
+        for (k, col) in cols.iter().enumerate() {
+            if let Some(v) = col {
+                j.fixed_view_mut::<3, 1>(3 * i, 3 + k).copy_from(v);
+            }
+        }
     }
     j.fixed_view_mut::<3, 3>(9, 0).copy_from(&d.rot);
     j
