@@ -1,7 +1,7 @@
 // Side-by-side timing of rigid (through its C ABI) and MRPT 2.5.8 on the same
 // inputs in one run: a ring of 256 poses/points from a fixed seed, each
 // operation looped 1e6 times per round, 21 alternating rounds per side, best
-// round, ns per call. Not a test: run it
+// round (fewer calls for the slow rows; ns per operation). Not a test: run it
 // with scripts/bench.sh. Prints `operation | MRPT ns | rigid ns | ratio`.
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPose3DQuatPDFGaussian.h>
@@ -455,7 +455,7 @@ int main() {
     }
     auto batch_ns = [&](const std::function<void()>& f) {
       double best = 1e300;
-      for (int r = 0; r < 5; r++) {
+      for (int r = 0; r < 15; r++) {
         auto t0 = std::chrono::steady_clock::now();
         f();
         auto t1 = std::chrono::steady_clock::now();
