@@ -130,13 +130,7 @@ pub(crate) fn matrix_out<const R: usize, const C: usize>(
     out: *mut f64,
     f: impl FnOnce() -> FfiResult<SMatrix<f64, R, C>>,
 ) -> rigid_status {
-    guard(|| {
-        required(out)?;
-        let m = f()?;
-        finite(m.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
-        unsafe { write_matrix(out, &m) };
-        Ok(())
-    })
+    checked_matrix_out::<true, R, C>(out, f)
 }
 
 /// [`matrix_out`] for a result whose entries are input entries (copied,
@@ -147,9 +141,20 @@ pub(crate) fn exact_matrix_out<const R: usize, const C: usize>(
     out: *mut f64,
     f: impl FnOnce() -> FfiResult<SMatrix<f64, R, C>>,
 ) -> rigid_status {
+    checked_matrix_out::<false, R, C>(out, f)
+}
+
+#[inline(always)]
+fn checked_matrix_out<const SCAN: bool, const R: usize, const C: usize>(
+    out: *mut f64,
+    f: impl FnOnce() -> FfiResult<SMatrix<f64, R, C>>,
+) -> rigid_status {
     guard(|| {
         required(out)?;
         let m = f()?;
+        if SCAN {
+            finite(m.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+        }
         unsafe { write_matrix(out, &m) };
         Ok(())
     })

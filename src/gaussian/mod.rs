@@ -337,29 +337,10 @@ pub fn cholesky_psd<const N: usize>(c: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N
 /// the matrix singular: a rank-deficient covariance rounds to tiny positive
 /// pivots, whose inverse would be finite garbage.
 pub fn spd_inverse<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<SMatrix<f64, N, N>, CovarianceError> {
-    let s = c.symmetric_part();
     // Cholesky L Lᵀ = S, then M = L⁻¹ (lower triangular), then S⁻¹ = Mᵀ M from
     // its lower triangle: fixed-size loops (nalgebra's solve-based inverse took
     // 2x as long at 6x6).
-    let mut l = [[0.0f64; N]; N];
-    for j in 0..N {
-        let mut djj = s[(j, j)];
-        for k in 0..j {
-            djj -= l[j][k] * l[j][k];
-        }
-        if !(djj > SINGULAR_PIVOT_RATIO * s[(j, j)]) {
-            return Err(CovarianceError::Singular);
-        }
-        let ljj = djj.sqrt();
-        l[j][j] = ljj;
-        for i in j + 1..N {
-            let mut v = s[(i, j)];
-            for k in 0..j {
-                v -= l[i][k] * l[j][k];
-            }
-            l[i][j] = v / ljj;
-        }
-    }
+    let l = cholesky_spd(&c.symmetric_part())?;
     let mut m = [[0.0f64; N]; N];
     for j in 0..N {
         m[j][j] = 1.0 / l[j][j];
@@ -389,9 +370,23 @@ pub fn spd_inverse<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<SMatrix<f64
 /// Cholesky factorization and one forward substitution instead of the inverse;
 /// `Singular` under the same pivot test as [`spd_inverse`].
 pub fn spd_quadratic_form<const N: usize>(c: &SMatrix<f64, N, N>, d: &nalgebra::SVector<f64, N>) -> Result<f64, CovarianceError> {
-    let s = c.symmetric_part();
-    let mut l = [[0.0f64; N]; N];
+    let l = cholesky_spd(&c.symmetric_part())?;
     let mut y = [0.0f64; N];
+    for j in 0..N {
+        let mut v = d[j];
+        for k in 0..j {
+            v -= l[j][k] * y[k];
+        }
+        y[j] = v / l[j][j];
+    }
+    let q: f64 = y.iter().map(|v| v * v).sum();
+    if q.is_finite() { Ok(q) } else { Err(CovarianceError::Singular) }
+}
+
+/// The Cholesky factor `L` (`L Lᵀ = S`, row-indexed `l[i][j]`, i ≥ j) of a
+/// symmetric `S`; `Singular` when a pivot is not above `SINGULAR_PIVOT_RATIO · Sⱼⱼ`.
+fn cholesky_spd<const N: usize>(s: &SMatrix<f64, N, N>) -> Result<[[f64; N]; N], CovarianceError> {
+    let mut l = [[0.0f64; N]; N];
     for j in 0..N {
         let mut djj = s[(j, j)];
         for k in 0..j {
@@ -401,22 +396,16 @@ pub fn spd_quadratic_form<const N: usize>(c: &SMatrix<f64, N, N>, d: &nalgebra::
             return Err(CovarianceError::Singular);
         }
         let ljj = djj.sqrt();
-        let inv = 1.0 / ljj;
+        l[j][j] = ljj;
         for i in j + 1..N {
             let mut v = s[(i, j)];
             for k in 0..j {
                 v -= l[i][k] * l[j][k];
             }
-            l[i][j] = v * inv;
+            l[i][j] = v / ljj;
         }
-        let mut v = d[j];
-        for k in 0..j {
-            v -= l[j][k] * y[k];
-        }
-        y[j] = v * inv;
     }
-    let q: f64 = y.iter().map(|v| v * v).sum();
-    if q.is_finite() { Ok(q) } else { Err(CovarianceError::Singular) }
+    Ok(l)
 }
 
 /// The Moore–Penrose pseudo-inverse of a symmetric PSD matrix: eigenvalues
