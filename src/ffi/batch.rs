@@ -279,14 +279,15 @@ unsafe fn pose_points(
 /// for any other layout.
 unsafe fn packed_aos<'a>(n: usize, input: *const rigid_points, output: *const rigid_points_mut) -> FfiResult<Option<batch::Packed<'a>>> {
     let (i, o) = unsafe { views(input, output)? };
-    check(n, &i, &o, &[])?;
     let packed = |x: *const f64, y: *const f64, z: *const f64, stride: usize| {
         stride == 3 && y == x.wrapping_add(1) && z == x.wrapping_add(2) && x.is_aligned()
     };
     let len = 3 * n;
+    // Another layout goes to the strided loop, which runs `check` itself.
     if !(packed(i.x, i.y, i.z, i.stride) && packed(o.x, o.y, o.z, o.stride)) || len > isize::MAX as usize / 8 {
         return Ok(None);
     }
+    check(n, &i, &o, &[])?;
     // SAFETY: `check` validated 3n doubles behind each view and that the output
     // is disjoint from the input unless it is exactly the input; both aligned.
     let input = (i.x != o.x as *const f64).then(|| unsafe { std::slice::from_raw_parts(i.x, len) });
