@@ -104,9 +104,20 @@ pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(
     p: *mut f64,
     m: &SMatrix<f64, R, C>,
 ) {
-    for r in 0..R {
+    // Row by row for the small matrices; column by column (contiguous reads)
+    // for the 12x12s, which the row order left on the stack and copied one
+    // entry at a time (jacob_dAB_dB 47 -> 21 ns; the 12x6s were 30 % slower so).
+    if R * C > 100 {
         for c in 0..C {
-            unsafe { p.add(r * C + c).write_unaligned(m[(r, c)]) };
+            for r in 0..R {
+                unsafe { p.add(r * C + c).write_unaligned(m[(r, c)]) };
+            }
+        }
+    } else {
+        for r in 0..R {
+            for c in 0..C {
+                unsafe { p.add(r * C + c).write_unaligned(m[(r, c)]) };
+            }
         }
     }
 }
