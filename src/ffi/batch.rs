@@ -23,7 +23,7 @@
 use super::guard::{FfiResult, guard, required, write, write_matrix};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
-use super::types::{read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
+use super::types::{Element, read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
 use crate::batch::{self, PointSink, PointSource};
 use crate::{Mat3, Vec3};
 use nalgebra::SMatrix;
@@ -359,38 +359,6 @@ fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> bool {
     let (a0, b0) = (a as usize, b as usize);
     let (a1, b1) = (a0 + na * size_of::<A>(), b0 + nb * size_of::<B>());
     a0 < b1 && b0 < a1
-}
-
-/// A pose array element: the branch-free validity test and the conversion of
-/// a valid element (the pairwise batches' first and second pass).
-pub(crate) trait Element: Copy {
-    type Core;
-    fn is_valid(&self) -> bool;
-    fn to_core_valid(&self) -> Self::Core;
-}
-
-impl Element for rigid_pose3d {
-    type Core = crate::Pose3D;
-    #[inline(always)]
-    fn is_valid(&self) -> bool {
-        rigid_pose3d::is_valid(self)
-    }
-    #[inline(always)]
-    fn to_core_valid(&self) -> crate::Pose3D {
-        rigid_pose3d::to_core_valid(self)
-    }
-}
-
-impl Element for rigid_pose3d_quat {
-    type Core = crate::Pose3DQuat;
-    #[inline(always)]
-    fn is_valid(&self) -> bool {
-        rigid_pose3d_quat::is_valid(self)
-    }
-    #[inline(always)]
-    fn to_core_valid(&self) -> crate::Pose3DQuat {
-        rigid_pose3d_quat::to_core_valid(self)
-    }
 }
 
 /// The body of the pairwise compositions: `out[k] = op(a[k], b[k])`, every input

@@ -121,45 +121,16 @@ impl rigid_pose3d {
         finite(&self.rot)?;
         self.to_core_deferred()
     }
-    /// Whether [`Self::to_core`] would succeed, without branches: `v − v` (+0
-    /// or NaN) summed over the pose's doubles (and the angles when cached).
-    #[inline(always)]
-    pub fn is_valid(&self) -> bool {
-        let d = |v: f64| v - v;
-        let r = &self.rot;
-        let s = ((d(self.x) + d(self.y)) + (d(self.z) + d(r[0])))
-            + ((d(r[1]) + d(r[2])) + (d(r[3]) + d(r[4])))
-            + ((d(r[5]) + d(r[6])) + (d(r[7]) + d(r[8])));
-        let angles = (d(self.yaw) + d(self.pitch)) + d(self.roll);
-        let s = s + if self.ypr_cached == 1 { angles } else { 0.0 };
-        (s == 0.0) & (self.ypr_cached <= 1)
-    }
-    /// [`Self::to_core`] of a pose that [`Self::is_valid`] accepted.
-    #[inline(always)]
-    pub fn to_core_valid(&self) -> Pose3D {
-        Pose3D {
-            rot: Mat3::from_row_slice(&self.rot),
-            t: Vec3::new(self.x, self.y, self.z),
-            ypr: (self.ypr_cached == 1).then_some([self.yaw, self.pitch, self.roll]),
-        }
-    }
     /// [`Self::to_core`] without the finiteness of `x, y, z, rot`: for exports
     /// that check them through their output ([`super::guard::finite_through`]).
     #[inline(always)]
     pub fn to_core_deferred(&self) -> FfiResult<Pose3D> {
-        let ypr = match self.ypr_cached {
-            0 => None,
-            1 => {
-                finite(&[self.yaw, self.pitch, self.roll])?;
-                Some([self.yaw, self.pitch, self.roll])
-            }
+        match self.ypr_cached {
+            0 => {}
+            1 => finite(&[self.yaw, self.pitch, self.roll])?,
             _ => return Err(RIGID_STATUS_INVALID_ARGUMENT),
-        };
-        Ok(Pose3D {
-            rot: Mat3::from_row_slice(&self.rot),
-            t: Vec3::new(self.x, self.y, self.z),
-            ypr,
-        })
+        }
+        Ok(self.to_core_valid())
     }
 }
 
@@ -173,19 +144,6 @@ impl rigid_pose3d_quat {
         finite(&[self.x, self.y, self.z])?;
         self.to_core_deferred()
     }
-    /// Whether [`Self::to_core`] would return the quaternion as stored (finite
-    /// `x, y, z`, ‖q‖² in [1e-300, 1e300]: no rescaling), without branches.
-    #[inline(always)]
-    pub fn is_valid(&self) -> bool {
-        let s = (self.x - self.x) + (self.y - self.y) + (self.z - self.z);
-        let n2 = self.qr * self.qr + self.qx * self.qx + self.qy * self.qy + self.qz * self.qz;
-        (s == 0.0) & (n2 >= 1e-300) & (n2 <= 1e300)
-    }
-    /// [`Self::to_core`] of a pose that [`Self::is_valid`] accepted.
-    #[inline(always)]
-    pub fn to_core_valid(&self) -> Pose3DQuat {
-        Pose3DQuat { t: Vec3::new(self.x, self.y, self.z), q: Quaternion::new(self.qr, self.qx, self.qy, self.qz) }
-    }
     /// [`Self::to_core`] without the finiteness of `x, y, z` (the quaternion
     /// is checked): see [`rigid_pose3d::to_core_deferred`].
     #[inline(always)]
@@ -197,6 +155,58 @@ impl rigid_pose3d_quat {
             qz: self.qz,
         })?;
         Ok(Pose3DQuat { t: Vec3::new(self.x, self.y, self.z), q })
+    }
+}
+
+/// A pose record read without per-field branches: the validity test of
+/// [`rigid_pose3d::to_core`] / [`rigid_pose3d_quat::to_core`] as one boolean, and the
+/// conversion of a record that passed it (the pairwise batches' two passes).
+pub(crate) trait Element: Copy {
+    type Core;
+    fn is_valid(&self) -> bool;
+    fn to_core_valid(&self) -> Self::Core;
+}
+
+impl Element for rigid_pose3d {
+    type Core = Pose3D;
+    /// Whether [`Self::to_core`] would succeed, without branches: `v − v` (+0
+    /// or NaN) summed over the pose's doubles (and the angles when cached).
+    #[inline(always)]
+    fn is_valid(&self) -> bool {
+        let d = |v: f64| v - v;
+        let r = &self.rot;
+        let s = ((d(self.x) + d(self.y)) + (d(self.z) + d(r[0])))
+            + ((d(r[1]) + d(r[2])) + (d(r[3]) + d(r[4])))
+            + ((d(r[5]) + d(r[6])) + (d(r[7]) + d(r[8])));
+        let angles = (d(self.yaw) + d(self.pitch)) + d(self.roll);
+        let s = s + if self.ypr_cached == 1 { angles } else { 0.0 };
+        (s == 0.0) & (self.ypr_cached <= 1)
+    }
+    /// [`Self::to_core`] of a pose that [`Self::is_valid`] accepted.
+    #[inline(always)]
+    fn to_core_valid(&self) -> Pose3D {
+        Pose3D {
+            rot: Mat3::from_row_slice(&self.rot),
+            t: Vec3::new(self.x, self.y, self.z),
+            ypr: (self.ypr_cached == 1).then_some([self.yaw, self.pitch, self.roll]),
+        }
+    }
+}
+
+impl Element for rigid_pose3d_quat {
+    type Core = Pose3DQuat;
+    /// Whether [`Self::to_core`] would return the quaternion as stored (finite
+    /// `x, y, z`, ‖q‖² in [1e-300, 1e300]: no rescaling), without branches.
+    #[inline(always)]
+    fn is_valid(&self) -> bool {
+        let s = (self.x - self.x) + (self.y - self.y) + (self.z - self.z);
+        let n2 = self.qr * self.qr + self.qx * self.qx + self.qy * self.qy + self.qz * self.qz;
+        (s == 0.0) & (n2 >= 1e-300) & (n2 <= 1e300)
+    }
+    /// [`Self::to_core`] of a pose that [`Self::is_valid`] accepted.
+    #[inline(always)]
+    fn to_core_valid(&self) -> Pose3DQuat {
+        Pose3DQuat { t: Vec3::new(self.x, self.y, self.z), q: Quaternion::new(self.qr, self.qx, self.qy, self.qz) }
     }
 }
 
