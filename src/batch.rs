@@ -1,6 +1,7 @@
 //! Batch operations over many points or poses: the single-call core functions
 //! applied in a loop, so every result is bit-for-bit the single call's (no
-//! reassociation: Rust does not contract or reorder floating point).
+//! reassociation: Rust does not contract or reorder floating point, also where
+//! the compiler vectorizes the packed loops over points).
 //! Allocation-free; the caller owns every buffer.
 #![forbid(unsafe_code)]
 
@@ -88,36 +89,64 @@ pub fn pose3d_inverse_compose_points(
     }
 }
 
-/// Packed AoS points (`double[N][3]`) as plain slices of 3N doubles, read
-/// from `input` or, with `None`, in place: the layout the batch functions run
-/// without Jacobians as a loop free of index arithmetic.
-pub struct Packed<'a> {
+/// AoS points packed at a stride of `S` doubles (`double[N][3]`, or
+/// PCL-style `double[N][4]` with the 4th double untouched), as plain slices of
+/// `S·(N−1) + 3` doubles, read from `input` or, with `None`, in place: the
+/// layouts the batch functions run without Jacobians as a loop free of index
+/// arithmetic, which the compiler vectorizes.
+pub struct Packed<'a, const S: usize> {
     pub input: Option<&'a [f64]>,
     pub out: &'a mut [f64],
 }
 
-impl Packed<'_> {
+impl<const S: usize> Packed<'_, S> {
     /// `out[k] = f(point k)`; `f` is a single-point call, so the same rounding.
     #[inline(always)]
     fn map(self, f: impl Fn(&Vec3) -> Vec3) {
+        // Whole strides, then the last point (its padding may lie past the buffer).
+        let head = self.out.len() - 3;
+        let (body, last) = self.out.split_at_mut(head);
         match self.input {
             Some(input) => {
-                for (i, o) in input.chunks_exact(3).zip(self.out.chunks_exact_mut(3)) {
-                    o.copy_from_slice(f(&Vec3::new(i[0], i[1], i[2])).as_slice());
+                for (i, o) in input.chunks_exact(S).zip(body.chunks_exact_mut(S)) {
+                    map_point(&f, [i[0], i[1], i[2]], o);
                 }
+                map_point(&f, [input[head], input[head + 1], input[head + 2]], last);
             }
             None => {
-                for o in self.out.chunks_exact_mut(3) {
-                    let g = f(&Vec3::new(o[0], o[1], o[2]));
-                    o.copy_from_slice(g.as_slice());
+                for o in body.chunks_exact_mut(S) {
+                    map_point(&f, [o[0], o[1], o[2]], o);
                 }
+                map_point(&f, [last[0], last[1], last[2]], last);
             }
         }
     }
 }
 
+#[inline(always)]
+fn map_point(f: &impl Fn(&Vec3) -> Vec3, i: [f64; 3], o: &mut [f64]) {
+    o[..3].copy_from_slice(f(&Vec3::from(i)).as_slice());
+}
+
+/// Packed AoS at stride 3 or 4.
+pub enum PackedAos<'a> {
+    Stride3(Packed<'a, 3>),
+    Stride4(Packed<'a, 4>),
+}
+
+impl PackedAos<'_> {
+    #[inline(always)]
+    fn map(self, f: impl Fn(&Vec3) -> Vec3) {
+        match self {
+            PackedAos::Stride3(p) => p.map(f),
+            PackedAos::Stride4(p) => p.map(f),
+        }
+    }
+}
+
 /// [`pose3d_compose_points`] (or the inverse) without Jacobians on packed points.
-pub fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: Packed<'_>) {
+#[inline(always)]
+pub fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: PackedAos<'_>) {
     if inverse {
         points.map(|l| pose.inverse_compose_point(l, None, None, None));
     } else {
@@ -127,12 +156,29 @@ pub fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: Packed<'_>) {
 
 /// [`pose3d_quat_compose_points`] without Jacobians on packed points (the
 /// quaternion is non-zero: the point calls cannot fail).
-pub fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: Packed<'_>) {
+#[inline(always)]
+pub fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: PackedAos<'_>) {
     if inverse {
         points.map(|l| pose.q.inverse_rotate_point(&(l - pose.t)));
     } else {
         points.map(|l| pose.q.rotate_point(l) + pose.t);
     }
+}
+
+/// [`pose3d_points_packed`] compiled for AVX2: the same code, which the
+/// compiler vectorizes over points (no reassociation and no FMA contraction,
+/// so the same results bit for bit).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+pub fn pose3d_points_packed_avx2(pose: &Pose3D, inverse: bool, points: PackedAos<'_>) {
+    pose3d_points_packed(pose, inverse, points)
+}
+
+/// [`pose3d_quat_points_packed`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+pub fn pose3d_quat_points_packed_avx2(pose: &Pose3DQuat, inverse: bool, points: PackedAos<'_>) {
+    pose3d_quat_points_packed(pose, inverse, points)
 }
 
 /// `out[i] = pose ⊕ points[i]` for the quaternion pose (as

@@ -355,3 +355,168 @@ fn pairwise_batches_validate_before_writing() {
         assert_eq!(qo[k], r, "k={k}");
     }
 }
+
+/// Packed stride-4 points in a buffer that ends at the last point's z (its
+/// padding is past the end): every point equals the single call bit for bit
+/// and every padding double is left as it was, disjoint and in place.
+#[test]
+fn packed_stride4_keeps_padding_and_stops_at_the_last_z() {
+    let mut rng = Rng::new(605);
+    let null = std::ptr::null_mut();
+    for n in [1usize, 2, 5, 1001] {
+        let p = pose(&mut rng);
+        let len = 4 * (n - 1) + 3;
+        let pad = |k: usize| -1000.0 - k as f64;
+        let mut input = vec![0.0; len];
+        for k in 0..n {
+            let v = rng.vec3(10.0);
+            input[4 * k..4 * k + 3].copy_from_slice(&[v.x, v.y, v.z]);
+            if k + 1 < n {
+                input[4 * k + 3] = pad(k);
+            }
+        }
+        for inverse in [false, true] {
+            let run = |i: &rigid_points, o: &rigid_points_mut| unsafe {
+                if inverse {
+                    rigid_pose3d_inverse_compose_points(&p, n, i, o, null, null)
+                } else {
+                    rigid_pose3d_compose_points(&p, n, i, o, null, null)
+                }
+            };
+            let mut out = vec![0.0; len];
+            for k in 0..n - 1 {
+                out[4 * k + 3] = pad(k) * 2.0;
+            }
+            let mut io = input.clone();
+            let iv = rigid_points {
+                x: input.as_ptr(),
+                y: input[1..].as_ptr(),
+                z: input[2..].as_ptr(),
+                stride: 4,
+            };
+            let ov = rigid_points_mut {
+                x: out.as_mut_ptr(),
+                y: out[1..].as_mut_ptr(),
+                z: out[2..].as_mut_ptr(),
+                stride: 4,
+            };
+            assert_eq!(run(&iv, &ov), RIGID_STATUS_OK, "n={n}");
+            let (x, y, z) = (io.as_mut_ptr(), io[1..].as_mut_ptr(), io[2..].as_mut_ptr());
+            let (v, vm) = (
+                rigid_points { x, y, z, stride: 4 },
+                rigid_points_mut { x, y, z, stride: 4 },
+            );
+            assert_eq!(run(&v, &vm), RIGID_STATUS_OK, "n={n} in place");
+            for k in 0..n {
+                let (g, _, _) = single(
+                    &p,
+                    [input[4 * k], input[4 * k + 1], input[4 * k + 2]],
+                    inverse,
+                );
+                let bits = |s: &[f64]| [s[0], s[1], s[2]].map(f64::to_bits);
+                assert_eq!(bits(&out[4 * k..]), g.map(f64::to_bits), "n={n} k={k}");
+                assert_eq!(
+                    bits(&io[4 * k..]),
+                    g.map(f64::to_bits),
+                    "n={n} k={k} in place"
+                );
+                if k + 1 < n {
+                    assert_eq!(out[4 * k + 3], pad(k) * 2.0, "padding written, k={k}");
+                    assert_eq!(io[4 * k + 3], pad(k), "padding written in place, k={k}");
+                }
+            }
+        }
+    }
+}
+
+/// The packed loops the C ABI picks between at run time, the portable one and
+/// the same code compiled for AVX2, against the core's single-point calls bit
+/// for bit (the C ABI runs only the one this CPU supports).
+#[test]
+fn packed_loops_scalar_and_avx2_equal_single_points() {
+    use rigid::batch::{Packed, PackedAos};
+    let mut rng = Rng::new(606);
+    let n = 1003;
+    let pose = rng.pose();
+    let qpose = rigid::Pose3DQuat {
+        t: rng.vec3(5.0),
+        q: rng.quaternion(),
+    };
+    let mut input = vec![0.0; 4 * n];
+    for v in input.iter_mut() {
+        *v = rng.uniform(-10.0, 10.0);
+    }
+    for stride in [3usize, 4] {
+        let len = stride * (n - 1) + 3;
+        let src = &input[..len];
+        for (quat, inverse) in [(false, false), (false, true), (true, false), (true, true)] {
+            let single = |l: rigid::Vec3| -> rigid::Vec3 {
+                match (quat, inverse) {
+                    (false, false) => pose.compose_point(&l, None, None, None, false),
+                    (false, true) => pose.inverse_compose_point(&l, None, None, None),
+                    (true, false) => qpose.compose_point(&l, None, None).unwrap(),
+                    (true, true) => qpose.inverse_compose_point(&l, None, None).unwrap(),
+                }
+            };
+            let mut outs = Vec::new();
+            for avx2 in [false, true] {
+                #[cfg(target_arch = "x86_64")]
+                if avx2 && !std::arch::is_x86_feature_detected!("avx2") {
+                    continue;
+                }
+                #[cfg(not(target_arch = "x86_64"))]
+                if avx2 {
+                    continue;
+                }
+                let mut out = src.to_vec();
+                let pts = if stride == 3 {
+                    PackedAos::Stride3(Packed {
+                        input: Some(src),
+                        out: &mut out,
+                    })
+                } else {
+                    PackedAos::Stride4(Packed {
+                        input: Some(src),
+                        out: &mut out,
+                    })
+                };
+                match (quat, avx2) {
+                    (false, false) => rigid::batch::pose3d_points_packed(&pose, inverse, pts),
+                    (true, false) => rigid::batch::pose3d_quat_points_packed(&qpose, inverse, pts),
+                    #[cfg(target_arch = "x86_64")]
+                    (false, true) => unsafe {
+                        rigid::batch::pose3d_points_packed_avx2(&pose, inverse, pts)
+                    },
+                    #[cfg(target_arch = "x86_64")]
+                    (true, true) => unsafe {
+                        rigid::batch::pose3d_quat_points_packed_avx2(&qpose, inverse, pts)
+                    },
+                    #[cfg(not(target_arch = "x86_64"))]
+                    _ => unreachable!(),
+                }
+                outs.push(out);
+            }
+            assert!(!outs.is_empty());
+            for out in &outs {
+                for k in 0..n {
+                    let l =
+                        rigid::Vec3::new(src[stride * k], src[stride * k + 1], src[stride * k + 2]);
+                    let g = single(l);
+                    let got = [out[stride * k], out[stride * k + 1], out[stride * k + 2]];
+                    assert_eq!(
+                        got.map(f64::to_bits),
+                        [g.x, g.y, g.z].map(f64::to_bits),
+                        "stride={stride} quat={quat} inverse={inverse} k={k}"
+                    );
+                    if stride == 4 && k + 1 < n {
+                        assert_eq!(
+                            out[4 * k + 3].to_bits(),
+                            src[4 * k + 3].to_bits(),
+                            "padding written"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

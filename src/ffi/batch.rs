@@ -1,14 +1,17 @@
 //! Batch exports: one call for N points or poses, allocation-free, every result
 //! bit-for-bit equal to the single call's (the same core function runs per
-//! element; no SIMD reassociation).
+//! element; SIMD without reassociation or FMA).
 //!
 //! Points are read and written through strided views (`rigid_points`,
 //! `rigid_points_mut`): coordinate i of point k is at `x[k·stride]`, … . AoS
 //! `double[N][3]` is `{p, p+1, p+2, 3}`, PCL-style padded points `{p, p+1, p+2, 4}`,
-//! SoA `{X, Y, Z, 1}`. Pointers need no alignment; packed AoS on 8-byte-aligned
-//! memory without Jacobians runs as a loop over slices (no index arithmetic:
-//! within 1.1–1.3× of `memcpy` at 10⁶ points), every other layout as a
-//! strided loop; both call the single-point function.
+//! SoA `{X, Y, Z, 1}`. Pointers need no alignment; packed AoS (stride 3 or 4,
+//! in and out alike) on 8-byte-aligned memory without Jacobians runs as a loop
+//! over slices, which the compiler vectorizes over 4 points, compiled for AVX2
+//! on CPUs that have it (chosen at run time; 1.1–1.3× the time of `memcpy` at
+//! 10⁶ points); every other layout runs as a strided loop. All call the
+//! single-point function. The padding double of stride-4 points is neither
+//! read nor written.
 //!
 //! Contract of every batch function:
 //! - N = 0: returns OK and touches nothing (pointers may then be NULL).
@@ -257,7 +260,10 @@ unsafe fn pose_points(
         let pose = unsafe { read_pose3d(p)? };
         if out_df_dpoint.is_null() && out_df_dpose.is_null() {
             if let Some(points) = unsafe { packed_aos(n, input, output)? } {
-                batch::pose3d_points_packed(&pose, inverse, points);
+                packed_run(points, |p| batch::pose3d_points_packed(&pose, inverse, p), |p| {
+                    // SAFETY: `packed_run` calls this only on a CPU with AVX2.
+                    unsafe { batch::pose3d_points_packed_avx2(&pose, inverse, p) }
+                });
                 return Ok(());
             }
         }
@@ -274,24 +280,51 @@ unsafe fn pose_points(
     })
 }
 
-/// Both views as slices when they are packed AoS (`{p, p+1, p+2, 3}` on
-/// 8-byte-aligned memory), in place or disjoint as `check` validated; `None`
-/// for any other layout.
-unsafe fn packed_aos<'a>(n: usize, input: *const rigid_points, output: *const rigid_points_mut) -> FfiResult<Option<batch::Packed<'a>>> {
+/// Both views as slices when they are packed AoS (`{p, p+1, p+2, S}`, S = 3
+/// or 4 on both sides, on 8-byte-aligned memory), in place or disjoint as
+/// `check` validated; `None` for any other layout.
+unsafe fn packed_aos<'a>(
+    n: usize,
+    input: *const rigid_points,
+    output: *const rigid_points_mut,
+) -> FfiResult<Option<batch::PackedAos<'a>>> {
     let (i, o) = unsafe { views(input, output)? };
-    let packed = |x: *const f64, y: *const f64, z: *const f64, stride: usize| {
-        stride == 3 && y == x.wrapping_add(1) && z == x.wrapping_add(2) && x.is_aligned()
-    };
-    let len = 3 * n;
+    let packed =
+        |x: *const f64, y: *const f64, z: *const f64| y == x.wrapping_add(1) && z == x.wrapping_add(2) && x.is_aligned();
+    let stride = i.stride;
     // Another layout goes to the strided loop, which runs `check` itself.
-    if !(packed(i.x, i.y, i.z, i.stride) && packed(o.x, o.y, o.z, o.stride)) || len > isize::MAX as usize / 8 {
+    if !((stride == 3 || stride == 4) && o.stride == stride && packed(i.x, i.y, i.z) && packed(o.x, o.y, o.z))
+        || n > isize::MAX as usize / 32
+    {
         return Ok(None);
     }
     check(n, &i, &o, &[])?;
-    // SAFETY: `check` validated 3n doubles behind each view and that the output
-    // is disjoint from the input unless it is exactly the input; both aligned.
+    let len = stride * (n - 1) + 3;
+    // SAFETY: `check` validated the `len` doubles from each view's x and that the
+    // output is disjoint from the input unless it is exactly the input; both aligned.
     let input = (i.x != o.x as *const f64).then(|| unsafe { std::slice::from_raw_parts(i.x, len) });
-    Ok(Some(batch::Packed { input, out: unsafe { std::slice::from_raw_parts_mut(o.x, len) } }))
+    let out = unsafe { std::slice::from_raw_parts_mut(o.x, len) };
+    Ok(Some(if stride == 3 {
+        batch::PackedAos::Stride3(batch::Packed { input, out })
+    } else {
+        batch::PackedAos::Stride4(batch::Packed { input, out })
+    }))
+}
+
+/// Runs `avx2` (the same code as `scalar` compiled for AVX2: the same results)
+/// where the CPU has AVX2, else `scalar`.
+#[inline(always)]
+fn packed_run<'a>(
+    points: batch::PackedAos<'a>,
+    scalar: impl FnOnce(batch::PackedAos<'a>),
+    avx2: impl FnOnce(batch::PackedAos<'a>),
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        return avx2(points);
+    }
+    let _ = avx2;
+    scalar(points)
 }
 
 /// `out[k] = p ⊕ in[k]` for the quaternion pose, k < n (MRPT
@@ -343,7 +376,10 @@ unsafe fn quat_points(
         let pose = unsafe { read_pose3d_quat(p)? };
         if out_df_dpoint.is_null() && out_df_dpose.is_null() {
             if let Some(points) = unsafe { packed_aos(n, input, output)? } {
-                batch::pose3d_quat_points_packed(&pose, inverse, points);
+                packed_run(points, |p| batch::pose3d_quat_points_packed(&pose, inverse, p), |p| {
+                    // SAFETY: `packed_run` calls this only on a CPU with AVX2.
+                    unsafe { batch::pose3d_quat_points_packed_avx2(&pose, inverse, p) }
+                });
                 return Ok(());
             }
         }
