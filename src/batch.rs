@@ -168,6 +168,9 @@ pub fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: Packe
 /// [`pose3d_points_packed`] compiled for AVX2: the same code, which the
 /// compiler vectorizes over points (no reassociation and no FMA contraction,
 /// so the same results bit for bit).
+///
+/// # Safety
+/// The CPU has AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 pub fn pose3d_points_packed_avx2(pose: &Pose3D, inverse: bool, points: PackedAos<'_>) {
@@ -175,6 +178,9 @@ pub fn pose3d_points_packed_avx2(pose: &Pose3D, inverse: bool, points: PackedAos
 }
 
 /// [`pose3d_quat_points_packed`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU has AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 pub fn pose3d_quat_points_packed_avx2(pose: &Pose3DQuat, inverse: bool, points: PackedAos<'_>) {

@@ -15,6 +15,7 @@ pub mod pose3d_quat;
 pub mod pose3d_quat_pdf;
 pub mod quaternion;
 pub mod se3;
+mod simd;
 pub mod so3;
 pub mod status;
 pub mod types;

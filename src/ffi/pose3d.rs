@@ -361,6 +361,22 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from(
     b: *const rigid_pose3d,
     out: *mut rigid_pose3d,
 ) -> rigid_status {
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() {
+        return guard(|| unsafe {
+            required(out)?;
+            check_pose3d_deferred(a)?;
+            check_pose3d_deferred(b)?;
+            // SAFETY: the CPU has AVX2; the pointers are not NULL.
+            super::simd::pose3d_compose(a, b, out, || read_pose3d(a).and(read_pose3d(b)).map(drop))
+        });
+    }
+    unsafe { binary(a, b, out, Pose3D::compose) }
+}
+
+/// [`rigid_pose3d_compose_from`] without the SIMD kernel: what other CPUs run.
+#[doc(hidden)]
+pub unsafe fn compose_from_portable(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d) -> rigid_status {
     unsafe { binary(a, b, out, Pose3D::compose) }
 }
 

@@ -125,12 +125,31 @@ impl rigid_pose3d {
     /// that check them through their output ([`super::guard::finite_through`]).
     #[inline(always)]
     pub fn to_core_deferred(&self) -> FfiResult<Pose3D> {
-        match self.ypr_cached {
-            0 => {}
-            1 => finite(&[self.yaw, self.pitch, self.roll])?,
-            _ => return Err(RIGID_STATUS_INVALID_ARGUMENT),
-        }
+        check_ypr_cache(self.ypr_cached, [self.yaw, self.pitch, self.roll])?;
         Ok(self.to_core_valid())
+    }
+}
+
+/// The YPR cache of a `rigid_pose3d`: `ypr_cached` 0, or 1 with finite angles.
+#[inline(always)]
+fn check_ypr_cache(cached: u32, angles: [f64; 3]) -> FfiResult<()> {
+    match cached {
+        0 => Ok(()),
+        1 => finite(&angles),
+        _ => Err(RIGID_STATUS_INVALID_ARGUMENT),
+    }
+}
+
+/// [`rigid_pose3d::to_core_deferred`]'s checks of `*p` without copying the
+/// record: not NULL, a valid YPR cache.
+#[inline(always)]
+pub(crate) unsafe fn check_pose3d_deferred(p: *const rigid_pose3d) -> FfiResult<()> {
+    if p.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    unsafe {
+        let angles = (&raw const (*p).yaw).cast::<[f64; 3]>().read_unaligned();
+        check_ypr_cache((&raw const (*p).ypr_cached).read_unaligned(), angles)
     }
 }
 

@@ -1,0 +1,129 @@
+//! Exports with an x86-64 SIMD kernel (`src/ffi/simd.rs`) against their
+//! portable path, which other CPUs run: the same status and the same output
+//! bits on random poses, the edge angles, signed zeros, non-orthogonal and huge
+//! entries (overflow to ±∞ from finite inputs), NaN/±∞ in every double, bad
+//! YPR caches, NULLs and aliasing; on error the output is untouched.
+
+mod common;
+use common::{Rng, edge_ypr};
+use rigid::ffi::pose3d::*;
+use rigid::ffi::rigid_status::*;
+use rigid::ffi::rigid_pose3d;
+
+const SENTINEL: f64 = 12345.0;
+
+fn from_ypr(t: [f64; 3], a: [f64; 3]) -> rigid_pose3d {
+    let mut p = rigid_pose3d::default();
+    assert_eq!(unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(t[0], t[1], t[2], a[0], a[1], a[2], &mut p) }, RIGID_STATUS_OK);
+    p
+}
+
+/// Random, edge and hand-made poses, each as built (angles cached) and with
+/// the cache off.
+fn poses(rng: &mut Rng) -> Vec<rigid_pose3d> {
+    let mut v = Vec::new();
+    for _ in 0..2000 {
+        let t = rng.vec3(10.0);
+        v.push(from_ypr([t.x, t.y, t.z], rng.ypr()));
+    }
+    for a in edge_ypr() {
+        v.push(from_ypr([0.0, -0.0, 1.0], a));
+    }
+    let mut signed = from_ypr([-0.0, -0.0, -0.0], [0.0, 0.0, 0.0]);
+    signed.rot = [1.0, -0.0, -0.0, -0.0, 1.0, -0.0, -0.0, -0.0, 1.0];
+    v.push(signed);
+    let mut mixed = signed;
+    mixed.rot = [1.0, -0.0, 0.0, 0.0, 1.0, -0.0, -0.0, 0.0, 1.0];
+    v.push(mixed);
+    let mut sheared = from_ypr([1.0, 2.0, 3.0], [0.3, 0.2, 0.1]);
+    sheared.rot = [1.0, 0.5, -0.0, 1e-300, 2.0, 3.0, -4.0, 1e300, -1e300];
+    sheared.ypr_cached = 0;
+    v.push(sheared);
+    let mut huge = from_ypr([1e308, -1e308, 1e308], [1.0, -1.0, 2.0]);
+    huge.rot = huge.rot.map(|r| r * 1e300);
+    huge.ypr_cached = 0;
+    v.push(huge);
+    let uncached: Vec<_> = v.iter().map(|p| rigid_pose3d { ypr_cached: 0, ..*p }).collect();
+    v.extend(uncached);
+    v
+}
+
+/// One double of the pose data (x, y, z, rot, angles) set to NaN, ∞ or −∞, and
+/// the bad caches: a flag of 2, NaN angles with the flag 0 (ignored) and 1.
+fn corrupted(p: &rigid_pose3d) -> Vec<rigid_pose3d> {
+    let mut v = Vec::new();
+    for k in 0..15 {
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut c = *p;
+            unsafe { (&mut c as *mut rigid_pose3d as *mut f64).add(k).write(bad) };
+            v.push(c);
+        }
+    }
+    v.push(rigid_pose3d { ypr_cached: 2, ..*p });
+    v.push(rigid_pose3d { ypr_cached: 0, pitch: f64::NAN, ..*p });
+    v.push(rigid_pose3d { ypr_cached: 1, roll: f64::NAN, ..*p });
+    v
+}
+
+type Binary = unsafe extern "C" fn(*const rigid_pose3d, *const rigid_pose3d, *mut rigid_pose3d) -> rigid::ffi::rigid_status;
+type Portable = unsafe fn(*const rigid_pose3d, *const rigid_pose3d, *mut rigid_pose3d) -> rigid::ffi::rigid_status;
+
+fn bits(p: &rigid_pose3d) -> [u64; 16] {
+    unsafe { std::mem::transmute_copy(p) }
+}
+
+fn same_binary(f: Binary, g: Portable, a: &rigid_pose3d, b: &rigid_pose3d, what: &str) {
+    let fill = rigid_pose3d { x: SENTINEL, rot: [SENTINEL; 9], ..Default::default() };
+    let (mut x, mut y) = (fill, fill);
+    let (s, t) = unsafe { (f(a, b, &mut x), g(a, b, &mut y)) };
+    assert_eq!(s, t, "{what}: status");
+    assert_eq!(bits(&x), bits(&y), "{what}: output");
+    if s != RIGID_STATUS_OK {
+        assert_eq!(bits(&x), bits(&fill), "{what}: written on error");
+    }
+    // In place on either side.
+    let (mut a1, mut a2, mut b1, mut b2) = (*a, *a, *b, *b);
+    let (s1, t1) = unsafe { (f(&a1, b, &mut a1), g(&a2, b, &mut a2)) };
+    let (s2, t2) = unsafe { (f(a, &b1, &mut b1), g(a, &b2, &mut b2)) };
+    assert_eq!((s1, bits(&a1)), (t1, bits(&a2)), "{what}: out = a");
+    assert_eq!((s2, bits(&b1)), (t2, bits(&b2)), "{what}: out = b");
+}
+
+#[test]
+fn pose3d_compose_from_kernel_equals_portable_path() {
+    let mut rng = Rng::new(700);
+    let v = poses(&mut rng);
+    let f: Binary = rigid_pose3d_compose_from;
+    let g: Portable = compose_from_portable;
+    for (i, a) in v.iter().enumerate() {
+        let b = &v[(i * 7 + 3) % v.len()];
+        same_binary(f, g, a, b, &format!("pair {i}"));
+        if i % 97 == 0 {
+            for c in corrupted(a) {
+                same_binary(f, g, &c, b, &format!("pair {i}, a corrupted"));
+                same_binary(f, g, b, &c, &format!("pair {i}, b corrupted"));
+                same_binary(f, g, &c, &c, &format!("pair {i}, both corrupted"));
+            }
+        }
+    }
+    // The hand-made poses (signed zeros, shear, huge) and the edges with each other.
+    let special = &v[2000..v.len() / 2];
+    for (i, a) in special.iter().enumerate() {
+        for (j, b) in special.iter().enumerate() {
+            same_binary(f, g, a, b, &format!("special {i} {j}"));
+        }
+    }
+    let p = v[0];
+    let mut out = p;
+    let null = std::ptr::null::<rigid_pose3d>();
+    for (a, b, o) in [(null, &p as *const _, &mut out as *mut _), (&p, null, &mut out), (&p, &p, std::ptr::null_mut())] {
+        assert_eq!(unsafe { (f(a, b, o), g(a, b, o)) }, (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT));
+    }
+    // Precedence: a bad cache of `a` before a NULL `b` or bad values of `b`.
+    let bad_flag = rigid_pose3d { ypr_cached: 7, ..p };
+    let nan_rot = rigid_pose3d { rot: [f64::NAN; 9], ..p };
+    for (a, b) in [(&bad_flag as *const _, null), (&nan_rot, &bad_flag), (&bad_flag, &nan_rot)] {
+        let (mut x, mut y) = (p, p);
+        assert_eq!(unsafe { f(a, b, &mut x) }, unsafe { g(a, b, &mut y) });
+    }
+}
