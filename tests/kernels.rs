@@ -127,3 +127,58 @@ fn pose3d_compose_from_kernel_equals_portable_path() {
         assert_eq!(unsafe { f(a, b, &mut x) }, unsafe { g(a, b, &mut y) });
     }
 }
+
+/// `rigid_pose3d_compose_from_n` (AVX2 validation pass and kernel) against its
+/// portable path: 301 random pairs (odd: the last record is the validation
+/// pass's tail), the same with one bad record of each kind
+/// at the start, in the middle and at the end of either side, in place on
+/// either side, and n = 1, 2, 3 (the validation pass takes records in twos).
+#[test]
+fn pose3d_compose_from_n_kernel_equals_portable_path() {
+    use rigid::ffi::batch::{compose_from_n_portable, rigid_pose3d_compose_from_n};
+    let mut rng = Rng::new(701);
+    let all = poses(&mut rng);
+    let n = 301;
+    let a: Vec<_> = (0..n).map(|k| all[(k * 13) % all.len()]).collect();
+    let b: Vec<_> = (0..n).map(|k| all[(k * 29 + 5) % all.len()]).collect();
+    let fill = rigid_pose3d { x: SENTINEL, ..Default::default() };
+    let run = |x: &[rigid_pose3d], y: &[rigid_pose3d], m: usize, what: &str| {
+        let (mut o1, mut o2) = (vec![fill; m], vec![fill; m]);
+        let s1 = unsafe { rigid_pose3d_compose_from_n(x.as_ptr(), y.as_ptr(), o1.as_mut_ptr(), m) };
+        let s2 = unsafe { compose_from_n_portable(x.as_ptr(), y.as_ptr(), o2.as_mut_ptr(), m) };
+        assert_eq!(s1, s2, "{what}: status");
+        for k in 0..m {
+            assert_eq!(bits(&o1[k]), bits(&o2[k]), "{what}: pair {k}");
+        }
+        for (side, mut z1) in [(0, x.to_vec()), (1, y.to_vec())] {
+            let mut z2 = z1.clone();
+            let (s1, s2) = unsafe {
+                if side == 0 {
+                    (rigid_pose3d_compose_from_n(z1.as_ptr(), y.as_ptr(), z1.as_mut_ptr(), m),
+                     compose_from_n_portable(z2.as_ptr(), y.as_ptr(), z2.as_mut_ptr(), m))
+                } else {
+                    (rigid_pose3d_compose_from_n(x.as_ptr(), z1.as_ptr(), z1.as_mut_ptr(), m),
+                     compose_from_n_portable(x.as_ptr(), z2.as_ptr(), z2.as_mut_ptr(), m))
+                }
+            };
+            assert_eq!(s1, s2, "{what}: in place {side}");
+            assert!(z1.iter().zip(&z2).all(|(u, v)| bits(u) == bits(v)), "{what}: in place {side}");
+        }
+        s1
+    };
+    assert_eq!(run(&a, &b, n, "clean"), RIGID_STATUS_OK);
+    for m in 1..4 {
+        run(&a, &b, m, &format!("n = {m}"));
+    }
+    let mut failures = 0;
+    for pos in [0, 1, n / 2, n - 2, n - 1] {
+        for c in corrupted(&a[pos]) {
+            for side in 0..2 {
+                let (mut x, mut y) = (a.clone(), b.clone());
+                if side == 0 { x[pos] = c } else { y[pos] = c }
+                failures += (run(&x, &y, n, &format!("bad record at {pos} on side {side}")) != RIGID_STATUS_OK) as usize;
+            }
+        }
+    }
+    assert!(failures > 200, "the corruptions must mostly fail: {failures}");
+}

@@ -28,7 +28,7 @@ use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{Element, read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
 use crate::batch::{self, PointSink, PointSource};
-use crate::{Mat3, Vec3};
+use crate::{Mat3, Pose3D, Vec3};
 use nalgebra::SMatrix;
 
 /// A read-only strided view of N points: coordinate x of point k is
@@ -410,7 +410,22 @@ unsafe fn pairwise<C: Element>(
     read: unsafe fn(*const C) -> FfiResult<C::Core>,
     op: impl Fn(&C::Core, &C::Core) -> FfiResult<C>,
 ) -> rigid_status {
-    guard(|| {
+    let all_valid = |p: *const C| (0..n).fold(true, |ok, k| ok & unsafe { p.add(k).read_unaligned() }.is_valid());
+    guard(|| unsafe { pairwise_body(a, b, out, n, read, op, all_valid, None) })
+}
+
+#[inline(always)]
+unsafe fn pairwise_body<C: Element>(
+    a: *const C,
+    b: *const C,
+    out: *mut C,
+    n: usize,
+    read: unsafe fn(*const C) -> FfiResult<C::Core>,
+    op: impl Fn(&C::Core, &C::Core) -> FfiResult<C>,
+    all_valid: impl Fn(*const C) -> bool,
+    kernel: Option<unsafe fn(*const C, *const C, *mut C, usize)>,
+) -> FfiResult<()> {
+    {
         if n == 0 {
             return Ok(());
         }
@@ -424,9 +439,12 @@ unsafe fn pairwise<C: Element>(
             }
         }
         // SAFETY (both passes): the caller provides n elements behind a and b.
-        let valid = (0..n).fold(true, |ok, k| unsafe {
-            ok & a.add(k).read_unaligned().is_valid() & b.add(k).read_unaligned().is_valid()
-        });
+        let valid = all_valid(a) & all_valid(b);
+        if let (true, Some(kernel)) = (valid, kernel) {
+            // SAFETY: as for the loop below; every input passed.
+            unsafe { kernel(a, b, out, n) };
+            return Ok(());
+        }
         if !valid {
             // A bad element (its status is returned) or one `read` adjusts (a
             // quaternion rescaled by a power of two).
@@ -447,7 +465,7 @@ unsafe fn pairwise<C: Element>(
             unsafe { write(out.add(k), op(&x, &y)?) };
         }
         Ok(())
-    })
+    }
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
@@ -462,7 +480,34 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
     out: *mut rigid_pose3d,
     n: usize,
 ) -> rigid_status {
-    unsafe { pairwise(a, b, out, n, read_pose3d, |x, y| Ok(rigid_pose3d::from_core(&x.compose(y)))) }
+    let op = |x: &Pose3D, y: &Pose3D| Ok(rigid_pose3d::from_core(&x.compose(y)));
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() {
+        return guard(|| unsafe { pose3d_compose_n_avx2(a, b, out, n) });
+    }
+    unsafe { pairwise(a, b, out, n, read_pose3d, op) }
+}
+
+/// [`rigid_pose3d_compose_from_n`] without the SIMD kernels: what other CPUs run.
+#[doc(hidden)]
+pub unsafe fn compose_from_n_portable(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+    n: usize,
+) -> rigid_status {
+    unsafe { pairwise(a, b, out, n, read_pose3d, |x: &Pose3D, y: &Pose3D| Ok(rigid_pose3d::from_core(&x.compose(y)))) }
+}
+
+/// [`rigid_pose3d_compose_from_n`] compiled for AVX2 (the validation pass
+/// vectorizes), computing with the SIMD kernel of `rigid_pose3d_compose_from`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn pose3d_compose_n_avx2(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d, n: usize) -> FfiResult<()> {
+    let op = |x: &Pose3D, y: &Pose3D| Ok(rigid_pose3d::from_core(&x.compose(y)));
+    use super::simd::{pose3d_all_valid, pose3d_compose_n};
+    let all_valid = |p| unsafe { pose3d_all_valid(p, n) };
+    unsafe { pairwise_body(a, b, out, n, read_pose3d, op, all_valid, Some(pose3d_compose_n)) }
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n

@@ -41,6 +41,77 @@ pub(crate) unsafe fn pose3d_compose(
     inputs: impl FnOnce() -> FfiResult<()>,
 ) -> FfiResult<()> {
     unsafe {
+        let r = compose_rows(a, b);
+        // Every entry of the product and the translation, summed: NaN or ±∞ if
+        // one is (or on overflow, which only sends a valid call down the cold path).
+        let s = _mm256_add_pd(_mm256_add_pd(r[0], r[1]), r[2]);
+        let ok = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(s, s), _mm256_setzero_pd()));
+        if ok != 0b1111 {
+            cold(inputs)?;
+        }
+        store_rows(out, r);
+        Ok(())
+    }
+}
+
+/// `out[k] = a[k] ⊕ b[k]` for k < n by [`pose3d_compose`]'s arithmetic, for
+/// inputs already validated (`rigid_pose3d_compose_from_n`).
+///
+/// # Safety
+/// The CPU has AVX2; n records behind each pointer; `out` is disjoint from
+/// `a` and `b` or exactly one of them.
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn pose3d_compose_n(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d, n: usize) {
+    for k in 0..n {
+        unsafe { store_rows(out.add(k), compose_rows(a.add(k), b.add(k))) };
+    }
+}
+
+/// Whether all n records pass [`super::types::Element::is_valid`]: x, y, z,
+/// `rot` finite, `ypr_cached` 0 or 1, and the angles finite where it is 1.
+/// `v − v` (+0, or NaN for NaN and ±∞) is summed over the records (a sum of
+/// zeros cannot overflow).
+///
+/// # Safety
+/// The CPU has AVX2; n records behind `p`.
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn pose3d_all_valid(p: *const rigid_pose3d, n: usize) -> bool {
+    let (mut nan, mut flags) = (_mm256_setzero_pd(), _mm256_setzero_si256());
+    let (low32, one, lane3) = (_mm256_set1_epi64x(0xFFFF_FFFF), _mm256_set1_epi64x(1), _mm256_set_epi64x(-1, 0, 0, 0));
+    // The `v − v` sum of record k and its flag test (lane 3: `ypr_cached` in
+    // the low 32 bits of the last 4 doubles).
+    let record = |k: usize| unsafe {
+        let r = p.add(k).cast::<f64>();
+        let d = |i: usize| {
+            let v = _mm256_loadu_pd(r.add(4 * i));
+            _mm256_sub_pd(v, v)
+        };
+        let flag = _mm256_and_si256(_mm256_castpd_si256(_mm256_loadu_pd(r.add(YAW))), low32);
+        let cached = _mm256_permute4x64_epi64::<0xFF>(_mm256_cmpeq_epi64(flag, one));
+        let angles = _mm256_and_pd(d(3), _mm256_andnot_pd(_mm256_castsi256_pd(lane3), _mm256_castsi256_pd(cached)));
+        let sum = _mm256_add_pd(_mm256_add_pd(d(0), d(1)), _mm256_add_pd(d(2), angles));
+        (sum, _mm256_and_si256(_mm256_cmpgt_epi64(flag, one), lane3))
+    };
+    // Two records per step: one add per pair of records on the accumulator's chain.
+    for k in (0..n / 2).map(|k| 2 * k) {
+        let ((s0, f0), (s1, f1)) = (record(k), record(k + 1));
+        nan = _mm256_add_pd(nan, _mm256_add_pd(s0, s1));
+        flags = _mm256_or_si256(flags, _mm256_or_si256(f0, f1));
+    }
+    if n % 2 == 1 {
+        let (s, f) = record(n - 1);
+        nan = _mm256_add_pd(nan, s);
+        flags = _mm256_or_si256(flags, f);
+    }
+    let zero = _mm256_cmp_pd::<_CMP_EQ_OQ>(nan, _mm256_setzero_pd());
+    (_mm256_movemask_pd(zero) == 0b1111) & (_mm256_testz_si256(flags, flags) == 1)
+}
+
+/// The rows `[R_a R_b | R_a t_b + t_a]` (see [`pose3d_compose`]).
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn compose_rows(a: *const rigid_pose3d, b: *const rigid_pose3d) -> [__m256d; 3] {
+    unsafe {
         let (at, bt) = (a.cast::<f64>(), b.cast::<f64>());
         let (ar, br) = (at.add(ROT), bt.add(ROT));
         let one = |p: *const f64| _mm256_set1_pd(p.read_unaligned());
@@ -55,25 +126,25 @@ pub(crate) unsafe fn pose3d_compose(
             let r = _mm256_add_pd(r, _mm256_mul_pd(c(2), b2));
             _mm256_add_pd(r, _mm256_blend_pd::<0b1000>(neg0, one(at.add(i))))
         };
-        let (r0, r1, r2) = (row(0), row(1), row(2));
-        // Every entry of the product and the translation, summed: NaN or ±∞ if
-        // one is (or on overflow, which only sends a valid call down the cold path).
-        let s = _mm256_add_pd(_mm256_add_pd(r0, r1), r2);
-        let ok = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(s, s), _mm256_setzero_pd()));
-        if ok != 0b1111 {
-            cold(inputs)?;
-        }
+        [row(0), row(1), row(2)]
+    }
+}
+
+/// Writes the rows `[R | t]` as a `rigid_pose3d` with an empty YPR cache.
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn store_rows(out: *mut rigid_pose3d, r: [__m256d; 3]) {
+    unsafe {
         let o = out.cast::<f64>();
         let orot = o.add(ROT);
         // Rows overlap by one lane, stored in order: row 2's lane 3 lands on
         // `yaw`, which the zeros below overwrite with the empty YPR cache.
-        _mm256_storeu_pd(orot, r0);
-        _mm256_storeu_pd(orot.add(3), r1);
-        _mm256_storeu_pd(orot.add(6), r2);
-        _mm_storeu_pd(o, _mm256_extractf128_pd::<1>(_mm256_unpackhi_pd(r0, r1)));
-        _mm_storeh_pd(o.add(2), _mm256_extractf128_pd::<1>(r2));
+        _mm256_storeu_pd(orot, r[0]);
+        _mm256_storeu_pd(orot.add(3), r[1]);
+        _mm256_storeu_pd(orot.add(6), r[2]);
+        _mm_storeu_pd(o, _mm256_extractf128_pd::<1>(_mm256_unpackhi_pd(r[0], r[1])));
+        _mm_storeh_pd(o.add(2), _mm256_extractf128_pd::<1>(r[2]));
         _mm256_storeu_pd(o.add(YAW), _mm256_setzero_pd());
-        Ok(())
     }
 }
 
