@@ -76,11 +76,15 @@ fn pose3d_point_ops() {
             let mut o = sentinel;
             expect(unsafe { rigid_pose3d_compose_point(&bad, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) }, &o, &sentinel, "compose_point pose");
             expect(unsafe { rigid_pose3d_inverse_compose_point(&bad, &l, &mut o, null_mut(), null_mut(), null_mut()) }, &o, &sentinel, "inverse_compose_point pose");
+            expect(unsafe { rigid_pose3d_rotate_vector(&bad, &l, &mut o) }, &o, &sentinel, "rotate_vector pose");
+            expect(unsafe { rigid_pose3d_inverse_rotate_vector(&bad, &l, &mut o) }, &o, &sentinel, "inverse_rotate_vector pose");
         }
         for bad in corrupt(&l, 3) {
             let mut o = sentinel;
             expect(unsafe { rigid_pose3d_compose_point(&p, &bad, &mut o, null_mut(), null_mut(), null_mut(), 0) }, &o, &sentinel, "compose_point point");
             expect(unsafe { rigid_pose3d_inverse_compose_point(&p, &bad, &mut o, null_mut(), null_mut(), null_mut()) }, &o, &sentinel, "inverse_compose_point point");
+            expect(unsafe { rigid_pose3d_rotate_vector(&p, &bad, &mut o) }, &o, &sentinel, "rotate_vector vector");
+            expect(unsafe { rigid_pose3d_inverse_rotate_vector(&p, &bad, &mut o) }, &o, &sentinel, "inverse_rotate_vector vector");
         }
     }
 }
@@ -134,5 +138,8 @@ fn overflow_is_written_as_before() {
     let l = rigid_point3d { x: 1e308, y: 0.0, z: 0.0 };
     let mut o = rigid_point3d::default();
     assert_eq!(unsafe { rigid_pose3d_compose_point(&p, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) }, RIGID_STATUS_OK);
+    assert_eq!(o.x, f64::INFINITY);
+    let huge = rigid_pose3d { rot: [1e308, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], ypr_cached: 0, ..p };
+    assert_eq!(unsafe { rigid_pose3d_rotate_vector(&huge, &l, &mut o) }, RIGID_STATUS_OK);
     assert_eq!(o.x, f64::INFINITY);
 }

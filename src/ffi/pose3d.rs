@@ -416,11 +416,14 @@ unsafe fn vector_op(
     out: *mut rigid_point3d,
     op: impl Fn(&Pose3D, &Vec3) -> Vec3,
 ) -> rigid_status {
+    // R and v reach R·v through sums and products; the translation does not.
     guard(|| -> FfiResult<()> {
         required(out)?;
-        let p = unsafe { read_pose3d(p)? };
-        let v = unsafe { read_point(v)? };
-        unsafe { write(out, rigid_point3d::from_vec(&op(&p, &v))) };
+        let pose = unsafe { read_pose3d_deferred(p)? };
+        finite(pose.t.as_slice())?;
+        let r = op(&pose, &unsafe { read(v)? }.to_vec());
+        finite_through(r.as_slice(), || unsafe { read_pose3d(p).and(read_point(v)).map(drop) })?;
+        unsafe { write(out, rigid_point3d::from_vec(&r)) };
         Ok(())
     })
 }
