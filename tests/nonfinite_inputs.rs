@@ -129,6 +129,27 @@ fn pose3d_quat_ops() {
     }
 }
 
+#[test]
+fn quaternion_point_ops() {
+    use rigid::ffi::quaternion::{rigid_quaternion_inverse_rotate_point, rigid_quaternion_rotate_point};
+    let mut rng = Rng::new(44);
+    let sp = rigid_point3d { x: 7.0, y: 7.0, z: 7.0 };
+    for case in 0..48 {
+        let (a, l) = (quat(&mut rng, case), point(&mut rng, case));
+        let q = rigid::ffi::rigid_quaternion { qr: a.qr, qx: a.qx, qy: a.qy, qz: a.qz };
+        for bad in corrupt(&q, 4) {
+            let mut o = sp;
+            expect(unsafe { rigid_quaternion_rotate_point(&bad, &l, &mut o) }, &o, &sp, "rotate_point q");
+            expect(unsafe { rigid_quaternion_inverse_rotate_point(&bad, &l, &mut o) }, &o, &sp, "inverse_rotate_point q");
+        }
+        for bad in corrupt(&l, 3) {
+            let mut o = sp;
+            expect(unsafe { rigid_quaternion_rotate_point(&q, &bad, &mut o) }, &o, &sp, "rotate_point p");
+            expect(unsafe { rigid_quaternion_inverse_rotate_point(&q, &bad, &mut o) }, &o, &sp, "inverse_rotate_point p");
+        }
+    }
+}
+
 /// Finite inputs whose result overflows are still computed and written (the
 /// cold path finds the inputs finite).
 #[test]
