@@ -330,6 +330,17 @@ unsafe fn inverse_compose_point_jacobians(
     })
 }
 
+/// Every check of [`binary`] in its order, for a kernel that folds them.
+#[cfg(target_arch = "x86_64")]
+unsafe fn binary_checks(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d) -> FfiResult<()> {
+    required(out)?;
+    unsafe {
+        read_pose3d_deferred(a)?;
+        read_pose3d_deferred(b)?;
+        read_pose3d(a).and(read_pose3d(b)).map(drop)
+    }
+}
+
 #[inline(always)]
 unsafe fn binary(
     a: *const rigid_pose3d,
@@ -363,13 +374,8 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from(
 ) -> rigid_status {
     #[cfg(target_arch = "x86_64")]
     if super::simd::available() {
-        return guard(|| unsafe {
-            required(out)?;
-            check_pose3d_deferred(a)?;
-            check_pose3d_deferred(b)?;
-            // SAFETY: the CPU has AVX2; the pointers are not NULL.
-            super::simd::pose3d_compose(a, b, out, || read_pose3d(a).and(read_pose3d(b)).map(drop))
-        });
+        // SAFETY: the CPU has AVX2.
+        return guard(|| unsafe { super::simd::pose3d_compose(a, b, out, || binary_checks(a, b, out)) });
     }
     unsafe { binary(a, b, out, Pose3D::compose) }
 }

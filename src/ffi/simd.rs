@@ -24,15 +24,16 @@ pub(crate) fn available() -> bool {
 /// `out = a ⊕ b` as [`crate::Pose3D::compose`]: row i of `[R_a R_b | R_a t_b + t_a]`
 /// is `(a_i0·B_0 + a_i1·B_1) + a_i2·B_2 + (−0, −0, −0, t_a,i)` with
 /// `B_k = (R_b,k0, R_b,k1, R_b,k2, t_b,k)`, as nalgebra's product and `+ t_a`
-/// (adding −0 is exact, signed zeros included). The finiteness of the inputs
-/// is read from the result ([`super::guard::finite_through`]: ∞·0 is NaN, so
-/// a non-finite entry spoils the product): `inputs` runs the full checks only
-/// when a result entry is not finite, and decides (its error, or the result
-/// when finite inputs overflowed). Nothing is written on error.
+/// (adding −0 is exact, signed zeros included). The checks are folded into
+/// one test: every result entry finite (∞·0 is NaN, so a non-finite input
+/// entry spoils the product, as in [`super::guard::finite_through`]), the
+/// cached angles finite, both cache flags 0 or 1, no NULL. When it fails,
+/// `inputs` (the portable export's checks in its order) decides: its error,
+/// or the result when finite inputs overflowed. Nothing is written on error.
 ///
 /// # Safety
-/// The CPU has AVX2; `a`, `b` are readable and `out` writable `rigid_pose3d`s
-/// (any alignment, `out` may alias either).
+/// The CPU has AVX2; `a`, `b` are NULL or readable and `out` NULL or writable
+/// `rigid_pose3d`s (any alignment, `out` may alias either).
 #[target_feature(enable = "avx2")]
 pub(crate) unsafe fn pose3d_compose(
     a: *const rigid_pose3d,
@@ -40,13 +41,27 @@ pub(crate) unsafe fn pose3d_compose(
     out: *mut rigid_pose3d,
     inputs: impl FnOnce() -> FfiResult<()>,
 ) -> FfiResult<()> {
+    if a.is_null() | b.is_null() | out.is_null() {
+        return cold(inputs);
+    }
     unsafe {
         let r = compose_rows(a, b);
-        // Every entry of the product and the translation, summed: NaN or ±∞ if
-        // one is (or on overflow, which only sends a valid call down the cold path).
-        let s = _mm256_add_pd(_mm256_add_pd(r[0], r[1]), r[2]);
+        let (fa, fb) = (flag(a), flag(b));
+        // `v − v` of the cached angles (lane 3 cleared), +0 or NaN each.
+        let angles = |p: *const rigid_pose3d, f: u32| {
+            if f == 1 {
+                let v = _mm256_loadu_pd(p.cast::<f64>().add(YAW));
+                _mm256_blend_pd::<0b1000>(_mm256_sub_pd(v, v), _mm256_setzero_pd())
+            } else {
+                _mm256_setzero_pd()
+            }
+        };
+        // Every entry of the product and the translation, with the angle
+        // differences: NaN or ±∞ if one is (or on overflow, which only sends
+        // a valid call down the cold path).
+        let s = _mm256_add_pd(_mm256_add_pd(r[0], r[1]), _mm256_add_pd(r[2], _mm256_add_pd(angles(a, fa), angles(b, fb))));
         let ok = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(s, s), _mm256_setzero_pd()));
-        if ok != 0b1111 {
+        if (ok != 0b1111) | ((fa | fb) > 1) {
             cold(inputs)?;
         }
         store_rows(out, r);
@@ -128,6 +143,12 @@ unsafe fn compose_rows(a: *const rigid_pose3d, b: *const rigid_pose3d) -> [__m25
         };
         [row(0), row(1), row(2)]
     }
+}
+
+/// `ypr_cached` of the record at `p`.
+#[inline(always)]
+unsafe fn flag(p: *const rigid_pose3d) -> u32 {
+    unsafe { (&raw const (*p).ypr_cached).read_unaligned() }
 }
 
 /// Writes the rows `[R | t]` as a `rigid_pose3d` with an empty YPR cache.

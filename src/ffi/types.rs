@@ -140,19 +140,6 @@ fn check_ypr_cache(cached: u32, angles: [f64; 3]) -> FfiResult<()> {
     }
 }
 
-/// [`rigid_pose3d::to_core_deferred`]'s checks of `*p` without copying the
-/// record: not NULL, a valid YPR cache.
-#[inline(always)]
-pub(crate) unsafe fn check_pose3d_deferred(p: *const rigid_pose3d) -> FfiResult<()> {
-    if p.is_null() {
-        return Err(RIGID_STATUS_NULL_ARGUMENT);
-    }
-    unsafe {
-        let angles = (&raw const (*p).yaw).cast::<[f64; 3]>().read_unaligned();
-        check_ypr_cache((&raw const (*p).ypr_cached).read_unaligned(), angles)
-    }
-}
-
 impl rigid_pose3d_quat {
     #[inline(always)]
     pub fn from_core(p: &Pose3DQuat) -> Self {
