@@ -182,3 +182,95 @@ fn pose3d_compose_from_n_kernel_equals_portable_path() {
     }
     assert!(failures > 200, "the corruptions must mostly fail: {failures}");
 }
+
+/// Quaternion poses: unit and raw quaternions (norms 0.5–2, both signs of qr),
+/// the unit band's edges, norms near the 1e±300 range ends and beyond (the
+/// portable path rescales those), zero, signed zeros, quarter and half turns,
+/// huge translations.
+fn quat_poses(rng: &mut Rng) -> Vec<rigid::ffi::rigid_pose3d_quat> {
+    use rigid::ffi::rigid_pose3d_quat as Q;
+    let mut v = Vec::new();
+    for k in 0..2000 {
+        let t = rng.vec3(10.0);
+        let q = if k % 2 == 0 { rng.quaternion().normalize().unwrap() } else { rng.quaternion() };
+        v.push(Q { x: t.x, y: t.y, z: t.z, qr: q.r, qx: q.x, qy: q.y, qz: q.z });
+    }
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let edges = [
+        [1.0, 0.0, 0.0, 0.0],
+        [-1.0, -0.0, 0.0, -0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [h, 0.0, 0.0, h],
+        [0.0, -0.0, -h, h],
+        [1.0 + 3.7e-9, 0.0, 0.0, 0.0],
+        [1.0 + 1.9e-9, 0.0, 0.0, 0.0],
+        [1e-150, 1e-151, 0.0, 0.0],
+        [1.1e-150, 0.0, 0.0, 0.0],
+        [1e150, 0.0, -1e149, 0.0],
+        [0.9e150, 0.0, 0.0, 0.0],
+        [1e-200, 1e-200, 0.0, 0.0],
+        [1e-152, 0.0, 3e-153, 0.0],
+        [1e-158, 2e-159, 0.0, -1e-159],
+        [1e200, 0.0, 1e200, 0.0],
+        [0.0, 0.0, 0.0, 0.0],
+    ];
+    for q in edges {
+        for t in [[0.0, -0.0, 0.0], [1.0, 2.0, 3.0], [1e308, -1e308, 1e308]] {
+            v.push(Q { x: t[0], y: t[1], z: t[2], qr: q[0], qx: q[1], qy: q[2], qz: q[3] });
+        }
+    }
+    v
+}
+
+fn quat_bits(p: &rigid::ffi::rigid_pose3d_quat) -> [u64; 7] {
+    [p.x, p.y, p.z, p.qr, p.qx, p.qy, p.qz].map(f64::to_bits)
+}
+
+#[test]
+fn pose3d_quat_compose_from_kernel_equals_portable_path() {
+    use rigid::ffi::pose3d_quat::{quat_compose_from_portable, rigid_pose3d_quat_compose_from};
+    use rigid::ffi::rigid_pose3d_quat as Q;
+    let mut rng = Rng::new(702);
+    let v = quat_poses(&mut rng);
+    let fill = Q { x: SENTINEL, qr: SENTINEL, ..Default::default() };
+    let same = |a: &Q, b: &Q, what: &str| {
+        let (mut x, mut y) = (fill, fill);
+        let (s, t) = unsafe { (rigid_pose3d_quat_compose_from(a, b, &mut x), quat_compose_from_portable(a, b, &mut y)) };
+        assert_eq!(s, t, "{what}: status");
+        assert_eq!(quat_bits(&x), quat_bits(&y), "{what}: output");
+        if s != RIGID_STATUS_OK {
+            assert_eq!(quat_bits(&x), quat_bits(&fill), "{what}: written on error");
+        }
+        let (mut a1, mut a2, mut b1, mut b2) = (*a, *a, *b, *b);
+        let r = unsafe {
+            [rigid_pose3d_quat_compose_from(&a1, b, &mut a1), quat_compose_from_portable(&a2, b, &mut a2),
+             rigid_pose3d_quat_compose_from(a, &b1, &mut b1), quat_compose_from_portable(a, &b2, &mut b2)]
+        };
+        assert_eq!((r[0], quat_bits(&a1)), (r[1], quat_bits(&a2)), "{what}: out = a");
+        assert_eq!((r[2], quat_bits(&b1)), (r[3], quat_bits(&b2)), "{what}: out = b");
+    };
+    for (i, a) in v.iter().enumerate() {
+        same(a, &v[(i * 7 + 3) % v.len()], &format!("pair {i}"));
+    }
+    let special = &v[2000..];
+    for (i, a) in special.iter().enumerate() {
+        for (j, b) in special.iter().enumerate() {
+            same(a, b, &format!("special {i} {j}"));
+        }
+    }
+    for (i, a) in v.iter().enumerate().step_by(97) {
+        for k in 0..7 {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut c = *a;
+                unsafe { (&mut c as *mut Q as *mut f64).add(k).write(bad) };
+                same(&c, &v[i + 1], &format!("pair {i}, a[{k}] = {bad}"));
+                same(&v[i + 1], &c, &format!("pair {i}, b[{k}] = {bad}"));
+            }
+        }
+    }
+    let null = std::ptr::null::<Q>();
+    let mut out = fill;
+    for (a, b, o) in [(null, &v[0] as *const Q, &mut out as *mut Q), (&v[0], null, &mut out), (&v[0], &v[1], std::ptr::null_mut())] {
+        assert_eq!(unsafe { (rigid_pose3d_quat_compose_from(a, b, o), quat_compose_from_portable(a, b, o)) }, (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT));
+    }
+}

@@ -210,6 +210,21 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
+    // SAFETY: the kernel runs only where the CPU has AVX2.
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() && unsafe { super::simd::pose3d_quat_compose(a, b, out) } {
+        return RIGID_STATUS_OK;
+    }
+    unsafe { binary(a, b, out, Pose3DQuat::compose) }
+}
+
+/// [`rigid_pose3d_quat_compose_from`] without the SIMD kernel: what other CPUs run.
+#[doc(hidden)]
+pub unsafe fn quat_compose_from_portable(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
     unsafe { binary(a, b, out, Pose3DQuat::compose) }
 }
 

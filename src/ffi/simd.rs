@@ -5,7 +5,8 @@
 #![cfg(target_arch = "x86_64")]
 
 use super::guard::FfiResult;
-use super::types::rigid_pose3d;
+use super::types::{rigid_pose3d, rigid_pose3d_quat};
+use crate::tolerance::NEWTON_UNIT_BAND;
 use std::arch::x86_64::*;
 use std::mem::offset_of;
 
@@ -166,6 +167,80 @@ unsafe fn store_rows(out: *mut rigid_pose3d, r: [__m256d; 3]) {
         _mm_storeu_pd(o, _mm256_extractf128_pd::<1>(_mm256_unpackhi_pd(r[0], r[1])));
         _mm_storeh_pd(o.add(2), _mm256_extractf128_pd::<1>(r[2]));
         _mm256_storeu_pd(o.add(YAW), _mm256_setzero_pd());
+    }
+}
+
+/// `out = a ⊕ b` for quaternion poses as [`crate::Pose3DQuat::compose`], when
+/// it is the plain case: no NULL, both ‖q‖² in [1e-300, 1e300] (the range the
+/// portable path takes the stored q in), a finite non-zero product and a
+/// finite translation. Returns false, having written nothing, for any other
+/// input: the portable path then decides. Lanes hold (x, y, z, ·) and
+/// (qr, qx, qy, qz); every lane computes its scalar formula's operations in
+/// their order: the cross products `u × p` of nalgebra, `p + (c·qr + u × c)·k`
+/// with `k = 2/‖q_a‖²` (Newton's `2 − ‖q‖²` in the unit band, as
+/// [`crate::Quaternion::inv_norm_sqr`]), the Hamilton product
+/// `((a_r·b + a_x·B₁) + a_y·B₂) + a_z·B₃` (B_k: b permuted, signs flipped:
+/// `x − y·z` is `x + y·(−z)` exactly) and its normalization, qr ≥ 0.
+///
+/// # Safety
+/// The CPU has AVX2; `a`, `b` are NULL or readable and `out` NULL or writable
+/// (any alignment; `out` may alias either).
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn pose3d_quat_compose(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+) -> bool {
+    if a.is_null() | b.is_null() | out.is_null() {
+        return false;
+    }
+    unsafe {
+        let (a, b, o) = (a.cast::<f64>(), b.cast::<f64>(), out.cast::<f64>());
+        let (qa, qb) = (_mm256_loadu_pd(a.add(3)), _mm256_loadu_pd(b.add(3)));
+        let norm_sqr = |q: __m256d| {
+            let s = _mm256_mul_pd(q, q);
+            let hi = _mm256_extractf128_pd::<1>(s);
+            let lo = _mm256_castpd256_pd128(s);
+            ((_mm_cvtsd_f64(lo) + _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo))) + _mm_cvtsd_f64(hi))
+                + _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi))
+        };
+        let (na, nb) = (norm_sqr(qa), norm_sqr(qb));
+        if !((1e-300..=1e300).contains(&na) & (1e-300..=1e300).contains(&nb)) {
+            return false;
+        }
+        // R(q_a) t_b + t_a.
+        let e = 1.0 - na;
+        let k = 2.0 * if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / na };
+        let p = _mm256_loadu_pd(b);
+        let yzx = |v: __m256d| _mm256_permute4x64_pd::<0b11_00_10_01>(v);
+        let zxy = |v: __m256d| _mm256_permute4x64_pd::<0b11_01_00_10>(v);
+        let u = _mm256_permute4x64_pd::<0b00_11_10_01>(qa);
+        let cross = |v: __m256d| _mm256_sub_pd(_mm256_mul_pd(yzx(u), zxy(v)), _mm256_mul_pd(zxy(u), yzx(v)));
+        let c = cross(p);
+        let ar = _mm256_set1_pd(a.add(3).read_unaligned());
+        let w = _mm256_add_pd(_mm256_mul_pd(c, ar), cross(c));
+        let g = _mm256_add_pd(p, _mm256_mul_pd(w, _mm256_set1_pd(k)));
+        let t = _mm256_add_pd(g, _mm256_loadu_pd(a));
+        // q_a ⊗ q_b.
+        let flip = |v: __m256d, m: [f64; 4]| _mm256_xor_pd(v, _mm256_setr_pd(m[0], m[1], m[2], m[3]));
+        let b1 = flip(_mm256_permute_pd::<0b0101>(qb), [-0.0, 0.0, -0.0, 0.0]);
+        let b2 = flip(_mm256_permute4x64_pd::<0b01_00_11_10>(qb), [-0.0, 0.0, 0.0, -0.0]);
+        let b3 = flip(_mm256_permute4x64_pd::<0b00_01_10_11>(qb), [-0.0, -0.0, 0.0, 0.0]);
+        let c = |i: usize| _mm256_set1_pd(a.add(3 + i).read_unaligned());
+        let h = _mm256_add_pd(_mm256_mul_pd(c(0), qb), _mm256_mul_pd(c(1), b1));
+        let h = _mm256_add_pd(_mm256_add_pd(h, _mm256_mul_pd(c(2), b2)), _mm256_mul_pd(c(3), b3));
+        let n = norm_sqr(h).sqrt();
+        let finite_t = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(t, t), _mm256_setzero_pd()));
+        if !((n > 0.0) & n.is_finite() & (finite_t & 0b111 == 0b111)) {
+            return false;
+        }
+        let inv = 1.0 / n;
+        let sign = u64::from(_mm_cvtsd_f64(_mm256_castpd256_pd128(h)) * inv < 0.0) << 63;
+        let q = _mm256_mul_pd(h, _mm256_set1_pd(f64::from_bits(inv.to_bits() ^ sign)));
+        // (x, y, z, ·) then (qr, qx, qy, qz) over lane 3.
+        _mm256_storeu_pd(o, t);
+        _mm256_storeu_pd(o.add(3), q);
+        true
     }
 }
 
