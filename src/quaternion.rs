@@ -75,15 +75,27 @@ impl Quaternion {
     /// MRPT `CQuaternion::normalize`: `q/‖q‖` with `qr ≥ 0` (tutorial eq. 1.6).
     #[inline]
     pub fn normalize(&self) -> Option<Self> {
-        let n = self.norm();
-        if !(n > 0.0 && n.is_finite()) {
-            return None;
-        }
+        let k = self.inv_norm()?;
         // The sign folded into the scale by its bit, without a branch: the sign
         // of a product's qr is a coin toss, which a branch mispredicts.
-        let k = 1.0 / n;
         let flip = u64::from(self.r * k < 0.0) << 63;
         Some(self.scaled(f64::from_bits(k.to_bits() ^ flip)))
+    }
+
+    /// `1/‖q‖`, `None` for zero or non-finite. Within 2⁻²⁸ of unit norm it is
+    /// `1 + e/2 + 3e²/8`, e = 1 − ‖q‖² (exact there): the neglected 5e³/16 is
+    /// under 2⁻⁸⁵, so this is within half an ulp plus 2⁻⁷⁹, closer than
+    /// `1/√‖q‖²` with its two roundings, and it spares the square root and
+    /// the division on the products of unit quaternions.
+    #[inline(always)]
+    pub fn inv_norm(&self) -> Option<f64> {
+        let n2 = self.norm_sqr();
+        let e = 1.0 - n2;
+        if e.abs() < NEWTON_UNIT_BAND {
+            return Some(1.0 + e * (0.5 + 0.375 * e));
+        }
+        let n = n2.sqrt();
+        (n > 0.0 && n.is_finite()).then(|| 1.0 / n)
     }
 
     /// MRPT `CQuaternion::conj`: `(qr, −qx, −qy, −qz)`.

@@ -44,7 +44,8 @@ pub const DLOGV_SERIES_BELOW: f64 = 0.5;
 pub const YPR_DIRECT_BELOW: f64 = 0.99;
 
 /// `|1 − ‖q‖²|` below which `1/‖q‖²` is taken as `2 − ‖q‖²` (2⁻²⁸; the
-/// neglected term is under 2⁻⁵⁶).
+/// neglected term is under 2⁻⁵⁶) and `1/‖q‖` as `1 + e/2 + 3e²/8` (neglected
+/// under 2⁻⁸⁵), e = 1 − ‖q‖².
 pub const NEWTON_UNIT_BAND: f64 = 3.725_290_298_461_914e-9;
 
 /// Relative tolerance of a covariance or information matrix: symmetric within

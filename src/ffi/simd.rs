@@ -229,14 +229,25 @@ pub(crate) unsafe fn pose3d_quat_compose(
         let c = |i: usize| _mm256_set1_pd(a.add(3 + i).read_unaligned());
         let h = _mm256_add_pd(_mm256_mul_pd(c(0), qb), _mm256_mul_pd(c(1), b1));
         let h = _mm256_add_pd(_mm256_add_pd(h, _mm256_mul_pd(c(2), b2)), _mm256_mul_pd(c(3), b3));
-        let n = norm_sqr(h).sqrt();
+        let n2 = norm_sqr(h);
         let finite_t = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(t, t), _mm256_setzero_pd()));
-        if !((n > 0.0) & n.is_finite() & (finite_t & 0b111 == 0b111)) {
+        let e = 1.0 - n2;
+        let inv = if e.abs() < NEWTON_UNIT_BAND {
+            1.0 + e * (0.5 + 0.375 * e)
+        } else {
+            let n = n2.sqrt();
+            if !((n > 0.0) & n.is_finite()) {
+                return false;
+            }
+            1.0 / n
+        };
+        if finite_t & 0b111 != 0b111 {
             return false;
         }
-        let inv = 1.0 / n;
-        let sign = u64::from(_mm_cvtsd_f64(_mm256_castpd256_pd128(h)) * inv < 0.0) << 63;
-        let q = _mm256_mul_pd(h, _mm256_set1_pd(f64::from_bits(inv.to_bits() ^ sign)));
+        // q·(±k) with the sign of qr·k, flipped exactly by the sign bit.
+        let q = _mm256_mul_pd(h, _mm256_set1_pd(inv));
+        let neg = _mm256_permute4x64_pd::<0>(_mm256_cmp_pd::<_CMP_LT_OQ>(q, _mm256_setzero_pd()));
+        let q = _mm256_xor_pd(q, _mm256_and_pd(neg, _mm256_set1_pd(-0.0)));
         // (x, y, z, ·) then (qr, qx, qy, qz) over lane 3.
         _mm256_storeu_pd(o, t);
         _mm256_storeu_pd(o.add(3), q);
