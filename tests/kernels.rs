@@ -274,3 +274,56 @@ fn pose3d_quat_compose_from_kernel_equals_portable_path() {
         assert_eq!(unsafe { (rigid_pose3d_quat_compose_from(a, b, o), quat_compose_from_portable(a, b, o)) }, (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT));
     }
 }
+
+#[test]
+fn pose3d_quat_point_kernels_equal_portable_path() {
+    use rigid::ffi::pose3d_quat::{quat_point_portable, rigid_pose3d_quat_compose_point, rigid_pose3d_quat_inverse_compose_point};
+    use rigid::ffi::{rigid_point3d as P, rigid_pose3d_quat as Q};
+    let mut rng = Rng::new(703);
+    let v = quat_poses(&mut rng);
+    let mut points: Vec<P> = (0..500).map(|_| { let l = rng.vec3(20.0); P { x: l.x, y: l.y, z: l.z } }).collect();
+    for w in [[0.0, -0.0, 0.0], [1e308, 1e308, -1e308], [-0.0, -0.0, -0.0], [f64::NAN, 0.0, 1.0], [0.0, f64::INFINITY, 1.0], [1.0, 2.0, f64::NEG_INFINITY]] {
+        points.push(P { x: w[0], y: w[1], z: w[2] });
+    }
+    let fill = P { x: SENTINEL, y: SENTINEL, z: SENTINEL };
+    let bits = |p: &P| [p.x, p.y, p.z].map(f64::to_bits);
+    let null = std::ptr::null_mut();
+    for inverse in [false, true] {
+        let kernel = |p: *const Q, l: *const P, o: *mut P| unsafe {
+            if inverse { rigid_pose3d_quat_inverse_compose_point(p, l, o, null, null) } else { rigid_pose3d_quat_compose_point(p, l, o, null, null) }
+        };
+        let same = |p: &Q, l: &P, what: &str| {
+            let (mut x, mut y) = (fill, fill);
+            let (s, t) = (kernel(p, l, &mut x), unsafe { quat_point_portable(p, l, &mut y, inverse) });
+            assert_eq!(s, t, "{what}: status");
+            assert_eq!(bits(&x), bits(&y), "{what}: output");
+            if s != RIGID_STATUS_OK {
+                assert_eq!(bits(&x), bits(&fill), "{what}: written on error");
+            }
+            let (mut l1, mut l2) = (*l, *l);
+            let (s1, s2) = (kernel(p, &l1, &mut l1), unsafe { quat_point_portable(p, &l2, &mut l2, inverse) });
+            assert_eq!((s1, bits(&l1)), (s2, bits(&l2)), "{what}: in place");
+        };
+        for (i, p) in v.iter().enumerate() {
+            same(p, &points[i % points.len()], &format!("inverse={inverse} pose {i}"));
+        }
+        for (i, p) in v[2000..].iter().enumerate() {
+            for (j, l) in points[495..].iter().enumerate() {
+                same(p, l, &format!("inverse={inverse} special {i} point {j}"));
+            }
+        }
+        for (i, p) in v.iter().enumerate().step_by(101) {
+            for k in 0..7 {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut c = *p;
+                    unsafe { (&mut c as *mut Q as *mut f64).add(k).write(bad) };
+                    same(&c, &points[i % 400], &format!("inverse={inverse} pose {i}, [{k}] = {bad}"));
+                }
+            }
+        }
+        let mut o = fill;
+        for (p, l, out) in [(std::ptr::null(), &points[0] as *const P, &mut o as *mut P), (&v[0], std::ptr::null(), &mut o), (&v[0], &points[0], std::ptr::null_mut())] {
+            assert_eq!((kernel(p, l, out), unsafe { quat_point_portable(p, l, out, inverse) }), (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT));
+        }
+    }
+}

@@ -159,6 +159,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the kernel runs only where the CPU has AVX2.
+    #[cfg(target_arch = "x86_64")]
+    if out_df_dpoint.is_null()
+        && out_df_dpose.is_null()
+        && super::simd::available()
+        && unsafe { super::simd::pose3d_quat_point::<false>(p, local, out_global) }
+    {
+        return RIGID_STATUS_OK;
+    }
     unsafe { point_op(p, local, out_global, out_df_dpoint, out_df_dpose, Pose3DQuat::compose_point) }
 }
 
@@ -177,8 +186,36 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the kernel runs only where the CPU has AVX2.
+    #[cfg(target_arch = "x86_64")]
+    if out_df_dpoint.is_null()
+        && out_df_dpose.is_null()
+        && super::simd::available()
+        && unsafe { super::simd::pose3d_quat_point::<true>(p, global, out_local) }
+    {
+        return RIGID_STATUS_OK;
+    }
     unsafe {
         point_op(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point)
+    }
+}
+
+/// [`rigid_pose3d_quat_compose_point`] / [`rigid_pose3d_quat_inverse_compose_point`]
+/// without Jacobians and without the SIMD kernel: what other CPUs run.
+#[doc(hidden)]
+pub unsafe fn quat_point_portable(
+    p: *const rigid_pose3d_quat,
+    l: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    inverse: bool,
+) -> rigid_status {
+    let null = std::ptr::null_mut();
+    unsafe {
+        if inverse {
+            point_op(p, l, out, null, null, Pose3DQuat::inverse_compose_point)
+        } else {
+            point_op(p, l, out, null, null, Pose3DQuat::compose_point)
+        }
     }
 }
 

@@ -5,7 +5,7 @@
 #![cfg(target_arch = "x86_64")]
 
 use super::guard::FfiResult;
-use super::types::{rigid_pose3d, rigid_pose3d_quat};
+use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
 use crate::tolerance::NEWTON_UNIT_BAND;
 use std::arch::x86_64::*;
 use std::mem::offset_of;
@@ -197,13 +197,6 @@ pub(crate) unsafe fn pose3d_quat_compose(
     unsafe {
         let (a, b, o) = (a.cast::<f64>(), b.cast::<f64>(), out.cast::<f64>());
         let (qa, qb) = (_mm256_loadu_pd(a.add(3)), _mm256_loadu_pd(b.add(3)));
-        let norm_sqr = |q: __m256d| {
-            let s = _mm256_mul_pd(q, q);
-            let hi = _mm256_extractf128_pd::<1>(s);
-            let lo = _mm256_castpd256_pd128(s);
-            ((_mm_cvtsd_f64(lo) + _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo))) + _mm_cvtsd_f64(hi))
-                + _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi))
-        };
         let (na, nb) = (norm_sqr(qa), norm_sqr(qb));
         if !((1e-300..=1e300).contains(&na) & (1e-300..=1e300).contains(&nb)) {
             return false;
@@ -212,14 +205,8 @@ pub(crate) unsafe fn pose3d_quat_compose(
         let e = 1.0 - na;
         let k = 2.0 * if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / na };
         let p = _mm256_loadu_pd(b);
-        let yzx = |v: __m256d| _mm256_permute4x64_pd::<0b11_00_10_01>(v);
-        let zxy = |v: __m256d| _mm256_permute4x64_pd::<0b11_01_00_10>(v);
-        let u = _mm256_permute4x64_pd::<0b00_11_10_01>(qa);
-        let cross = |v: __m256d| _mm256_sub_pd(_mm256_mul_pd(yzx(u), zxy(v)), _mm256_mul_pd(zxy(u), yzx(v)));
-        let c = cross(p);
         let ar = _mm256_set1_pd(a.add(3).read_unaligned());
-        let w = _mm256_add_pd(_mm256_mul_pd(c, ar), cross(c));
-        let g = _mm256_add_pd(p, _mm256_mul_pd(w, _mm256_set1_pd(k)));
+        let g = _mm256_add_pd(p, _mm256_mul_pd(rotation_term(qa, p, ar), _mm256_set1_pd(k)));
         let t = _mm256_add_pd(g, _mm256_loadu_pd(a));
         // q_a ⊗ q_b.
         let flip = |v: __m256d, m: [f64; 4]| _mm256_xor_pd(v, _mm256_setr_pd(m[0], m[1], m[2], m[3]));
@@ -253,6 +240,77 @@ pub(crate) unsafe fn pose3d_quat_compose(
         _mm256_storeu_pd(o.add(3), q);
         true
     }
+}
+
+/// `out = p ⊕ l = R(q) l + t` (or, `INVERSE`, `l ⊖ p = R(q)ᵀ(l − t)`) as
+/// [`crate::Pose3DQuat::compose_point`] (`inverse_compose_point`) without
+/// Jacobians, when it is the plain case: no NULL, ‖q‖² in [1e-300, 1e300], a
+/// finite result. Returns false, having written nothing, otherwise: the
+/// portable path decides. Lanes as in [`pose3d_quat_compose`]:
+/// `x + (c·(±qr) + u × c)·k`, c = u × x, k = 2/‖q‖².
+///
+/// # Safety
+/// The CPU has AVX2; `p`, `l` NULL or readable, `out` NULL or writable (any
+/// alignment; `out` may alias `l`).
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn pose3d_quat_point<const INVERSE: bool>(
+    p: *const rigid_pose3d_quat,
+    l: *const rigid_point3d,
+    out: *mut rigid_point3d,
+) -> bool {
+    if p.is_null() | l.is_null() | out.is_null() {
+        return false;
+    }
+    unsafe {
+        let p = p.cast::<f64>();
+        let q = _mm256_loadu_pd(p.add(3));
+        let n2 = norm_sqr(q);
+        if !(1e-300..=1e300).contains(&n2) {
+            return false;
+        }
+        let e = 1.0 - n2;
+        let k = 2.0 * if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / n2 };
+        // The point's three doubles (lane 3 zero), t with qr in lane 3.
+        let l = l.cast::<f64>();
+        let v = _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(_mm_loadu_pd(l)), _mm_load_sd(l.add(2)));
+        let t = _mm256_loadu_pd(p);
+        let x = if INVERSE { _mm256_sub_pd(v, t) } else { v };
+        let r = _mm256_set1_pd(if INVERSE { -p.add(3).read_unaligned() } else { p.add(3).read_unaligned() });
+        let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(q, x, r), _mm256_set1_pd(k)));
+        let g = if INVERSE { g } else { _mm256_add_pd(g, t) };
+        let finite = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(g, g), _mm256_setzero_pd()));
+        if finite & 0b111 != 0b111 {
+            return false;
+        }
+        // Plain stores (a masked store would not forward to the caller's loads).
+        let o = out.cast::<f64>();
+        _mm_storeu_pd(o, _mm256_castpd256_pd128(g));
+        _mm_store_sd(o.add(2), _mm256_extractf128_pd::<1>(g));
+        true
+    }
+}
+
+/// `((qr² + qx²) + qy²) + qz²` of the lanes (qr, qx, qy, qz), as
+/// [`crate::Quaternion::norm_sqr`].
+#[inline]
+#[target_feature(enable = "avx2")]
+fn norm_sqr(q: __m256d) -> f64 {
+    let s = _mm256_mul_pd(q, q);
+    let (lo, hi) = (_mm256_castpd256_pd128(s), _mm256_extractf128_pd::<1>(s));
+    ((_mm_cvtsd_f64(lo) + _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo))) + _mm_cvtsd_f64(hi)) + _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi))
+}
+
+/// `c·r + u × c` with `c = u × x`, u the vector part of the lanes
+/// (qr, qx, qy, qz) of `q`, in nalgebra's cross-product order per lane.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn rotation_term(q: __m256d, x: __m256d, r: __m256d) -> __m256d {
+    let yzx = |v: __m256d| _mm256_permute4x64_pd::<0b11_00_10_01>(v);
+    let zxy = |v: __m256d| _mm256_permute4x64_pd::<0b11_01_00_10>(v);
+    let u = _mm256_permute4x64_pd::<0b00_11_10_01>(q);
+    let cross = |v: __m256d| _mm256_sub_pd(_mm256_mul_pd(yzx(u), zxy(v)), _mm256_mul_pd(zxy(u), yzx(v)));
+    let c = cross(x);
+    _mm256_add_pd(_mm256_mul_pd(c, r), cross(c))
 }
 
 #[cold]
