@@ -40,13 +40,16 @@ pub fn generators() -> [Mat3; 3] {
 
 /// Whether `m` is a proper rotation within [`crate::tolerance::ROTATION_TOLERANCE`]:
 /// finite, `RᵀR ≈ I` entry-wise and `det R ≈ 1`.
+/// `RᵀR` is symmetric entry for entry (the same products summed in the same
+/// order), so its upper triangle is checked. A NaN or ±∞ entry makes a
+/// diagonal entry of `RᵀR` NaN or ∞, which fails its comparison: no separate
+/// finiteness pass, and no branch per entry.
+#[inline]
 pub fn is_rotation(m: &Mat3) -> bool {
     let tol = crate::tolerance::ROTATION_TOLERANCE;
-    if !m.iter().all(|v| v.is_finite()) {
-        return false;
-    }
-    let e = m.transpose() * m - Mat3::identity();
-    e.iter().all(|v| v.abs() <= tol) && (m.determinant() - 1.0).abs() <= tol
+    let d = |i: usize, j: usize| m[(0, i)] * m[(0, j)] + m[(1, i)] * m[(1, j)] + m[(2, i)] * m[(2, j)];
+    let e = [d(0, 0) - 1.0, d(1, 1) - 1.0, d(2, 2) - 1.0, d(0, 1), d(0, 2), d(1, 2), m.determinant() - 1.0];
+    e.iter().fold(true, |ok, v| ok & (v.abs() <= tol))
 }
 
 /// c₁ = Σₖ≥₁ (−1)^(k+1) θ^(2k−2)/(2k+1)!

@@ -197,3 +197,33 @@ fn inverse_squared_norm_is_within_an_ulp_of_the_division() {
         assert!((q.inverse_rotate_point(&p) - m.transpose() * p).amax() < 1e-14 * 10.0);
     }
 }
+
+/// The rotation test of `rigid_pose3d_from_rotation_and_translation` and the
+/// homogeneous-matrix constructors: every rotation of the edge list is
+/// accepted, also with each entry moved by 1e-11 (drift, 12 printed digits);
+/// each entry moved by 1e-8, NaN or ±∞ in each entry, a reflection, a scale of
+/// 1 + 4e-9 and a shear are rejected.
+#[test]
+fn the_rotation_test_accepts_rotations_and_rejects_the_rest() {
+    use rigid::so3::is_rotation;
+    for r in all_rotations() {
+        assert!(is_rotation(&r), "{r}");
+        for k in 0..9 {
+            let (mut near, mut off) = (r, r);
+            near[k] += 1e-11;
+            off[k] += 1e-8;
+            assert!(is_rotation(&near), "entry {k} moved by 1e-11");
+            assert!(!is_rotation(&off), "entry {k} moved by 1e-8");
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut b = r;
+                b[k] = bad;
+                assert!(!is_rotation(&b), "entry {k} = {bad}");
+            }
+        }
+        assert!(!is_rotation(&(-r)), "reflection");
+        assert!(!is_rotation(&(r * (1.0 + 4e-9))), "scaled");
+        let mut shear = r;
+        shear.set_column(1, &(r.column(1) + r.column(0) * 1e-6));
+        assert!(!is_rotation(&shear), "shear");
+    }
+}

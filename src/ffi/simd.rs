@@ -1,7 +1,8 @@
 //! x86-64 AVX2 kernels of the hottest single-call exports, chosen at run time
 //! where the CPU has AVX2. Each computes its core function's result with the
 //! same operations in the same order (no FMA, no reassociation), so it is bit
-//! for bit the same: `tests/simd.rs` checks each against the core.
+//! for bit the same as the portable path, which `tests/kernels.rs` checks
+//! on random, edge and invalid inputs.
 #![cfg(target_arch = "x86_64")]
 
 use super::guard::FfiResult;
