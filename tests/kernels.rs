@@ -327,3 +327,66 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
         }
     }
 }
+
+#[test]
+fn quaternion_kernels_equal_portable_path() {
+    use rigid::ffi::quaternion::*;
+    use rigid::ffi::{rigid_point3d as P, rigid_quaternion as R};
+    let mut rng = Rng::new(704);
+    let quats: Vec<R> = quat_poses(&mut rng).iter().map(|p| R { qr: p.qr, qx: p.qx, qy: p.qy, qz: p.qz }).collect();
+    let mut points: Vec<P> = (0..500).map(|_| { let l = rng.vec3(20.0); P { x: l.x, y: l.y, z: l.z } }).collect();
+    for w in [[0.0, -0.0, 0.0], [1e308, 1e308, -1e308], [-0.0, -0.0, -0.0], [f64::NAN, 0.0, 1.0], [0.0, f64::INFINITY, 1.0]] {
+        points.push(P { x: w[0], y: w[1], z: w[2] });
+    }
+    let qbits = |q: &R| [q.qr, q.qx, q.qy, q.qz].map(f64::to_bits);
+    let pbits = |p: &P| [p.x, p.y, p.z].map(f64::to_bits);
+    let qfill = R { qr: SENTINEL, ..Default::default() };
+    let pfill = P { x: SENTINEL, y: SENTINEL, z: SENTINEL };
+    let mut corrupted = Vec::new();
+    for q in quats.iter().step_by(211) {
+        for k in 0..4 {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut c = *q;
+                unsafe { (&mut c as *mut R as *mut f64).add(k).write(bad) };
+                corrupted.push(c);
+            }
+        }
+    }
+    let all: Vec<R> = quats.iter().chain(&corrupted).copied().collect();
+    for (i, a) in all.iter().enumerate() {
+        let b = &all[(i * 7 + 3) % all.len()];
+        for (x, y) in [(a, b), (b, a)] {
+            let (mut o1, mut o2) = (qfill, qfill);
+            let s = unsafe { (rigid_quaternion_cross_product(x, y, &mut o1), cross_product_portable(x, y, &mut o2)) };
+            assert_eq!((s.0, qbits(&o1)), (s.1, qbits(&o2)), "cross product {i}");
+            if s.0 != RIGID_STATUS_OK {
+                assert_eq!(qbits(&o1), qbits(&qfill), "cross product {i}: written on error");
+            }
+        }
+        let (mut a1, mut a2) = (*a, *a);
+        let s = unsafe { (rigid_quaternion_cross_product(&a1, b, &mut a1), cross_product_portable(&a2, b, &mut a2)) };
+        assert_eq!((s.0, qbits(&a1)), (s.1, qbits(&a2)), "cross product {i} in place");
+        for inverse in [false, true] {
+            let f = if inverse { rigid_quaternion_inverse_rotate_point } else { rigid_quaternion_rotate_point };
+            let l = &points[i % points.len()];
+            let (mut o1, mut o2) = (pfill, pfill);
+            let s = unsafe { (f(a, l, &mut o1), rotate_point_portable(a, l, &mut o2, inverse)) };
+            assert_eq!((s.0, pbits(&o1)), (s.1, pbits(&o2)), "rotate point {i} inverse={inverse}");
+            if s.0 != RIGID_STATUS_OK {
+                assert_eq!(pbits(&o1), pbits(&pfill), "rotate point {i}: written on error");
+            }
+            let (mut l1, mut l2) = (*l, *l);
+            let s = unsafe { (f(a, &l1, &mut l1), rotate_point_portable(a, &l2, &mut l2, inverse)) };
+            assert_eq!((s.0, pbits(&l1)), (s.1, pbits(&l2)), "rotate point {i} in place");
+        }
+    }
+    let null = std::ptr::null_mut::<R>();
+    let (mut o, mut p) = (qfill, pfill);
+    unsafe {
+        assert_eq!(rigid_quaternion_cross_product(null, &quats[0], &mut o), cross_product_portable(null, &quats[0], &mut o));
+        assert_eq!(rigid_quaternion_cross_product(&quats[0], &quats[1], null), RIGID_STATUS_NULL_ARGUMENT);
+        assert_eq!(rigid_quaternion_rotate_point(null, &points[0], &mut p), RIGID_STATUS_NULL_ARGUMENT);
+        assert_eq!(rigid_quaternion_rotate_point(&quats[0], std::ptr::null(), &mut p), RIGID_STATUS_NULL_ARGUMENT);
+        assert_eq!(rigid_quaternion_inverse_rotate_point(&quats[0], &points[0], std::ptr::null_mut()), RIGID_STATUS_NULL_ARGUMENT);
+    }
+}

@@ -65,6 +65,21 @@ pub unsafe extern "C" fn rigid_quaternion_cross_product(
     b: *const rigid_quaternion,
     out: *mut rigid_quaternion,
 ) -> rigid_status {
+    // SAFETY: the kernel runs only where the CPU has AVX2.
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() && unsafe { super::simd::quaternion_cross_product(a, b, out) } {
+        return RIGID_STATUS_OK;
+    }
+    unsafe { cross_product_portable(a, b, out) }
+}
+
+/// [`rigid_quaternion_cross_product`] without the SIMD kernel: what other CPUs run.
+#[doc(hidden)]
+pub unsafe fn cross_product_portable(
+    a: *const rigid_quaternion,
+    b: *const rigid_quaternion,
+    out: *mut rigid_quaternion,
+) -> rigid_status {
     guard(|| {
         required(out)?;
         let (a, b) = unsafe { (read_rotation_quaternion(a)?, read_rotation_quaternion(b)?) };
@@ -99,6 +114,11 @@ pub unsafe extern "C" fn rigid_quaternion_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
+    // SAFETY: the kernel runs only where the CPU has AVX2.
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() && unsafe { super::simd::quaternion_rotate_point::<false>(q, p, out) } {
+        return RIGID_STATUS_OK;
+    }
     unsafe { point_op(q, p, out, Quaternion::rotate_point) }
 }
 
@@ -111,7 +131,24 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
+    // SAFETY: the kernel runs only where the CPU has AVX2.
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::available() && unsafe { super::simd::quaternion_rotate_point::<true>(q, p, out) } {
+        return RIGID_STATUS_OK;
+    }
     unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) }
+}
+
+/// [`rigid_quaternion_rotate_point`] / [`rigid_quaternion_inverse_rotate_point`]
+/// without the SIMD kernel: what other CPUs run.
+#[doc(hidden)]
+pub unsafe fn rotate_point_portable(
+    q: *const rigid_quaternion,
+    p: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    inverse: bool,
+) -> rigid_status {
+    unsafe { point_op(q, p, out, if inverse { Quaternion::inverse_rotate_point } else { Quaternion::rotate_point }) }
 }
 
 /// The row-major 3x3 rotation matrix of `q/‖q‖` into `out` (9 doubles) (MRPT

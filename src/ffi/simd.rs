@@ -6,7 +6,7 @@
 #![cfg(target_arch = "x86_64")]
 
 use super::guard::FfiResult;
-use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
+use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat, rigid_quaternion};
 use crate::tolerance::NEWTON_UNIT_BAND;
 use std::arch::x86_64::*;
 use std::mem::offset_of;
@@ -203,39 +203,15 @@ pub(crate) unsafe fn pose3d_quat_compose(
             return false;
         }
         // R(q_a) t_b + t_a.
-        let e = 1.0 - na;
-        let k = 2.0 * if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / na };
         let p = _mm256_loadu_pd(b);
         let ar = _mm256_set1_pd(a.add(3).read_unaligned());
-        let g = _mm256_add_pd(p, _mm256_mul_pd(rotation_term(qa, p, ar), _mm256_set1_pd(k)));
+        let g = _mm256_add_pd(p, _mm256_mul_pd(rotation_term(qa, p, ar), _mm256_set1_pd(twice_inv_norm_sqr(na))));
         let t = _mm256_add_pd(g, _mm256_loadu_pd(a));
-        // q_a ⊗ q_b.
-        let flip = |v: __m256d, m: [f64; 4]| _mm256_xor_pd(v, _mm256_setr_pd(m[0], m[1], m[2], m[3]));
-        let b1 = flip(_mm256_permute_pd::<0b0101>(qb), [-0.0, 0.0, -0.0, 0.0]);
-        let b2 = flip(_mm256_permute4x64_pd::<0b01_00_11_10>(qb), [-0.0, 0.0, 0.0, -0.0]);
-        let b3 = flip(_mm256_permute4x64_pd::<0b00_01_10_11>(qb), [-0.0, -0.0, 0.0, 0.0]);
-        let c = |i: usize| _mm256_set1_pd(a.add(3 + i).read_unaligned());
-        let h = _mm256_add_pd(_mm256_mul_pd(c(0), qb), _mm256_mul_pd(c(1), b1));
-        let h = _mm256_add_pd(_mm256_add_pd(h, _mm256_mul_pd(c(2), b2)), _mm256_mul_pd(c(3), b3));
-        let n2 = norm_sqr(h);
         let finite_t = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(t, t), _mm256_setzero_pd()));
-        let e = 1.0 - n2;
-        let inv = if e.abs() < NEWTON_UNIT_BAND {
-            1.0 + e * (0.5 + 0.375 * e)
-        } else {
-            let n = n2.sqrt();
-            if !((n > 0.0) & n.is_finite()) {
-                return false;
-            }
-            1.0 / n
-        };
+        let Some(q) = normalize(hamilton(a.add(3), qb)) else { return false };
         if finite_t & 0b111 != 0b111 {
             return false;
         }
-        // q·(±k) with the sign of qr·k, flipped exactly by the sign bit.
-        let q = _mm256_mul_pd(h, _mm256_set1_pd(inv));
-        let neg = _mm256_permute4x64_pd::<0>(_mm256_cmp_pd::<_CMP_LT_OQ>(q, _mm256_setzero_pd()));
-        let q = _mm256_xor_pd(q, _mm256_and_pd(neg, _mm256_set1_pd(-0.0)));
         // (x, y, z, ·) then (qr, qx, qy, qz) over lane 3.
         _mm256_storeu_pd(o, t);
         _mm256_storeu_pd(o.add(3), q);
@@ -269,26 +245,144 @@ pub(crate) unsafe fn pose3d_quat_point<const INVERSE: bool>(
         if !(1e-300..=1e300).contains(&n2) {
             return false;
         }
-        let e = 1.0 - n2;
-        let k = 2.0 * if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / n2 };
-        // The point's three doubles (lane 3 zero), t with qr in lane 3.
-        let l = l.cast::<f64>();
-        let v = _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(_mm_loadu_pd(l)), _mm_load_sd(l.add(2)));
+        let k = twice_inv_norm_sqr(n2);
+        // t with qr in lane 3.
+        let v = load_point(l);
         let t = _mm256_loadu_pd(p);
         let x = if INVERSE { _mm256_sub_pd(v, t) } else { v };
         let r = _mm256_set1_pd(if INVERSE { -p.add(3).read_unaligned() } else { p.add(3).read_unaligned() });
         let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(q, x, r), _mm256_set1_pd(k)));
-        let g = if INVERSE { g } else { _mm256_add_pd(g, t) };
-        let finite = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(g, g), _mm256_setzero_pd()));
-        if finite & 0b111 != 0b111 {
+        store_point(out, if INVERSE { g } else { _mm256_add_pd(g, t) })
+    }
+}
+
+/// `2/‖q‖²` as `2.0 * Quaternion::inv_norm_sqr`.
+#[inline(always)]
+fn twice_inv_norm_sqr(n2: f64) -> f64 {
+    let e = 1.0 - n2;
+    2.0 * if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / n2 }
+}
+
+/// The Hamilton product `a ⊗ b` as [`crate::Quaternion::hamilton`]:
+/// `((a_r·b + a_x·B₁) + a_y·B₂) + a_z·B₃`, B_k the lanes of b permuted with
+/// signs flipped (`x − y·z` is `x + y·(−z)` exactly); `a` points at qr.
+///
+/// # Safety
+/// Four doubles readable at `a`.
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn hamilton(a: *const f64, b: __m256d) -> __m256d {
+    let flip = |v: __m256d, m: [f64; 4]| _mm256_xor_pd(v, _mm256_setr_pd(m[0], m[1], m[2], m[3]));
+    let b1 = flip(_mm256_permute_pd::<0b0101>(b), [-0.0, 0.0, -0.0, 0.0]);
+    let b2 = flip(_mm256_permute4x64_pd::<0b01_00_11_10>(b), [-0.0, 0.0, 0.0, -0.0]);
+    let b3 = flip(_mm256_permute4x64_pd::<0b00_01_10_11>(b), [-0.0, -0.0, 0.0, 0.0]);
+    let c = |i: usize| _mm256_set1_pd(unsafe { a.add(i).read_unaligned() });
+    let h = _mm256_add_pd(_mm256_mul_pd(c(0), b), _mm256_mul_pd(c(1), b1));
+    _mm256_add_pd(_mm256_add_pd(h, _mm256_mul_pd(c(2), b2)), _mm256_mul_pd(c(3), b3))
+}
+
+/// [`crate::Quaternion::normalize`] of the lanes (qr, qx, qy, qz): `q·(±k)`,
+/// k = [`crate::Quaternion::inv_norm`], the sign of `qr·k` flipped exactly by
+/// the sign bit; `None` for zero or non-finite.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn normalize(h: __m256d) -> Option<__m256d> {
+    let n2 = norm_sqr(h);
+    let e = 1.0 - n2;
+    let k = if e.abs() < NEWTON_UNIT_BAND {
+        1.0 + e * (0.5 + 0.375 * e)
+    } else {
+        let n = n2.sqrt();
+        if !((n > 0.0) & n.is_finite()) {
+            return None;
+        }
+        1.0 / n
+    };
+    let q = _mm256_mul_pd(h, _mm256_set1_pd(k));
+    let neg = _mm256_permute4x64_pd::<0>(_mm256_cmp_pd::<_CMP_LT_OQ>(q, _mm256_setzero_pd()));
+    Some(_mm256_xor_pd(q, _mm256_and_pd(neg, _mm256_set1_pd(-0.0))))
+}
+
+/// `out = normalize(a ⊗ b)` as `rigid_quaternion_cross_product` when both
+/// ‖q‖² are in [1e-300, 1e300] and the product is non-zero and finite; false,
+/// nothing written, otherwise (the portable path decides).
+///
+/// # Safety
+/// The CPU has AVX2; `a`, `b` NULL or readable, `out` NULL or writable.
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn quaternion_cross_product(
+    a: *const rigid_quaternion,
+    b: *const rigid_quaternion,
+    out: *mut rigid_quaternion,
+) -> bool {
+    if a.is_null() | b.is_null() | out.is_null() {
+        return false;
+    }
+    unsafe {
+        let (a, b) = (a.cast::<f64>(), b.cast::<f64>());
+        let (qa, qb) = (_mm256_loadu_pd(a), _mm256_loadu_pd(b));
+        if !((1e-300..=1e300).contains(&norm_sqr(qa)) & (1e-300..=1e300).contains(&norm_sqr(qb))) {
             return false;
         }
-        // Plain stores (a masked store would not forward to the caller's loads).
-        let o = out.cast::<f64>();
-        _mm_storeu_pd(o, _mm256_castpd256_pd128(g));
-        _mm_store_sd(o.add(2), _mm256_extractf128_pd::<1>(g));
+        let Some(q) = normalize(hamilton(a, qb)) else { return false };
+        _mm256_storeu_pd(out.cast::<f64>(), q);
         true
     }
+}
+
+/// `out = R(q) p` (or, `INVERSE`, `R(q)ᵀ p`) as `rigid_quaternion_rotate_point`
+/// when ‖q‖² is in [1e-300, 1e300] and the result is finite; false, nothing
+/// written, otherwise.
+///
+/// # Safety
+/// The CPU has AVX2; `q`, `p` NULL or readable, `out` NULL or writable (`out`
+/// may alias `p`).
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn quaternion_rotate_point<const INVERSE: bool>(
+    q: *const rigid_quaternion,
+    p: *const rigid_point3d,
+    out: *mut rigid_point3d,
+) -> bool {
+    if q.is_null() | p.is_null() | out.is_null() {
+        return false;
+    }
+    unsafe {
+        let qp = q.cast::<f64>();
+        let q = _mm256_loadu_pd(qp);
+        let n2 = norm_sqr(q);
+        if !(1e-300..=1e300).contains(&n2) {
+            return false;
+        }
+        let x = load_point(p);
+        let r = _mm256_set1_pd(if INVERSE { -qp.read_unaligned() } else { qp.read_unaligned() });
+        let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(q, x, r), _mm256_set1_pd(twice_inv_norm_sqr(n2))));
+        store_point(out, g)
+    }
+}
+
+/// A point's three doubles in lanes 0–2 (lane 3 zero; nothing past it read).
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn load_point(p: *const rigid_point3d) -> __m256d {
+    let p = p.cast::<f64>();
+    unsafe { _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p.add(2))) }
+}
+
+/// Writes lanes 0–2 when they are finite (plain stores: a masked store would
+/// not forward to the caller's loads); false, nothing written, otherwise.
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn store_point(out: *mut rigid_point3d, g: __m256d) -> bool {
+    let finite = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(g, g), _mm256_setzero_pd()));
+    if finite & 0b111 != 0b111 {
+        return false;
+    }
+    let o = out.cast::<f64>();
+    unsafe {
+        _mm_storeu_pd(o, _mm256_castpd256_pd128(g));
+        _mm_store_sd(o.add(2), _mm256_extractf128_pd::<1>(g));
+    }
+    true
 }
 
 /// `((qr² + qx²) + qy²) + qz²` of the lanes (qr, qx, qy, qz), as
