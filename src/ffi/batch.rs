@@ -28,7 +28,7 @@ use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{Element, read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
 use crate::batch::{self, PointSink, PointSource};
-use crate::{Mat3, Pose3D, Vec3};
+use crate::{Mat3, Pose3D, Pose3DQuat, Vec3};
 use nalgebra::SMatrix;
 
 /// A read-only strided view of N points: coordinate x of point k is
@@ -423,7 +423,7 @@ unsafe fn pairwise_body<C: Element>(
     read: unsafe fn(*const C) -> FfiResult<C::Core>,
     op: impl Fn(&C::Core, &C::Core) -> FfiResult<C>,
     all_valid: impl Fn(*const C) -> bool,
-    kernel: Option<unsafe fn(*const C, *const C, *mut C, usize)>,
+    kernel: Option<unsafe fn(*const C, *const C, *mut C, usize) -> usize>,
 ) -> FfiResult<()> {
     {
         if n == 0 {
@@ -440,11 +440,12 @@ unsafe fn pairwise_body<C: Element>(
         }
         // SAFETY (both passes): the caller provides n elements behind a and b.
         let valid = all_valid(a) & all_valid(b);
-        if let (true, Some(kernel)) = (valid, kernel) {
+        // A kernel computes the valid pairs it can; the loop below, the rest.
+        let done = match (valid, kernel) {
             // SAFETY: as for the loop below; every input passed.
-            unsafe { kernel(a, b, out, n) };
-            return Ok(());
-        }
+            (true, Some(kernel)) => unsafe { kernel(a, b, out, n) },
+            _ => 0,
+        };
         if !valid {
             // A bad element (its status is returned) or one `read` adjusts (a
             // quaternion rescaled by a power of two).
@@ -454,7 +455,7 @@ unsafe fn pairwise_body<C: Element>(
         }
         // One call site of `op`, so that it inlines into the loop (out of line,
         // each element paid a store-to-load stall: 20 ns per pair).
-        for k in 0..n {
+        for k in done..n {
             let (x, y) = unsafe {
                 if valid {
                     (a.add(k).read_unaligned().to_core_valid(), b.add(k).read_unaligned().to_core_valid())
@@ -521,11 +522,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from_n(
     out: *mut rigid_pose3d_quat,
     n: usize,
 ) -> rigid_status {
-    unsafe {
-        pairwise(a, b, out, n, read_pose3d_quat, |x, y| {
-            Ok(rigid_pose3d_quat::from_core(&x.compose(y).ok_or(RIGID_STATUS_ZERO_QUATERNION)?))
-        })
-    }
+    unsafe { pairwise(a, b, out, n, read_pose3d_quat, quat_op) }
+}
+
+fn quat_op(x: &Pose3DQuat, y: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {
+    Ok(rigid_pose3d_quat::from_core(&x.compose(y).ok_or(RIGID_STATUS_ZERO_QUATERNION)?))
 }
 
 /// `out[k] = e^ξₖ` for k < n, ξ an n×6 array (`rigid_se3_exp` per element; the

@@ -78,10 +78,11 @@ pub(crate) unsafe fn pose3d_compose(
 /// The CPU has AVX2; n records behind each pointer; `out` is disjoint from
 /// `a` and `b` or exactly one of them.
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn pose3d_compose_n(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d, n: usize) {
+pub(crate) unsafe fn pose3d_compose_n(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d, n: usize) -> usize {
     for k in 0..n {
         unsafe { store_rows(out.add(k), compose_rows(a.add(k), b.add(k))) };
     }
+    n
 }
 
 /// Whether all n records pass [`super::types::Element::is_valid`]: x, y, z,
