@@ -236,25 +236,8 @@ pub(crate) unsafe fn pose3d_quat_point<const INVERSE: bool>(
     l: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> bool {
-    if p.is_null() | l.is_null() | out.is_null() {
-        return false;
-    }
-    unsafe {
-        let p = p.cast::<f64>();
-        let q = _mm256_loadu_pd(p.add(3));
-        let n2 = norm_sqr(q);
-        if !(1e-300..=1e300).contains(&n2) {
-            return false;
-        }
-        let k = twice_inv_norm_sqr(n2);
-        // t with qr in lane 3.
-        let v = load_point(l);
-        let t = _mm256_loadu_pd(p);
-        let x = if INVERSE { _mm256_sub_pd(v, t) } else { v };
-        let r = _mm256_set1_pd(if INVERSE { -p.add(3).read_unaligned() } else { p.add(3).read_unaligned() });
-        let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(q, x, r), _mm256_set1_pd(k)));
-        store_point(out, if INVERSE { g } else { _mm256_add_pd(g, t) })
-    }
+    // t with qr in lane 3.
+    !p.is_null() && unsafe { rotate_point::<INVERSE>(p.cast::<f64>().add(3), Some(_mm256_loadu_pd(p.cast())), l, out) }
 }
 
 /// `2/‖q‖²` as `2.0 * Quaternion::inv_norm_sqr`.
@@ -344,20 +327,41 @@ pub(crate) unsafe fn quaternion_rotate_point<const INVERSE: bool>(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> bool {
-    if q.is_null() | p.is_null() | out.is_null() {
+    !q.is_null() && unsafe { rotate_point::<INVERSE>(q.cast(), None, p, out) }
+}
+
+/// `R(q) l (+ t)` or `R(q)ᵀ(l (− t))` for the quaternion at `q` (qr first).
+///
+/// # Safety
+/// The CPU has AVX2; four doubles readable at `q`; `l`, `out` as the callers'.
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn rotate_point<const INVERSE: bool>(
+    q: *const f64,
+    t: Option<__m256d>,
+    l: *const rigid_point3d,
+    out: *mut rigid_point3d,
+) -> bool {
+    if l.is_null() | out.is_null() {
         return false;
     }
     unsafe {
-        let qp = q.cast::<f64>();
-        let q = _mm256_loadu_pd(qp);
-        let n2 = norm_sqr(q);
+        let qv = _mm256_loadu_pd(q);
+        let n2 = norm_sqr(qv);
         if !(1e-300..=1e300).contains(&n2) {
             return false;
         }
-        let x = load_point(p);
-        let r = _mm256_set1_pd(if INVERSE { -qp.read_unaligned() } else { qp.read_unaligned() });
-        let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(q, x, r), _mm256_set1_pd(twice_inv_norm_sqr(n2))));
-        store_point(out, g)
+        let v = load_point(l);
+        let x = match (INVERSE, t) {
+            (true, Some(t)) => _mm256_sub_pd(v, t),
+            _ => v,
+        };
+        let r = _mm256_set1_pd(if INVERSE { -q.read_unaligned() } else { q.read_unaligned() });
+        let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(qv, x, r), _mm256_set1_pd(twice_inv_norm_sqr(n2))));
+        store_point(out, match (INVERSE, t) {
+            (false, Some(t)) => _mm256_add_pd(g, t),
+            _ => g,
+        })
     }
 }
 
