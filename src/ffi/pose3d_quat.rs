@@ -2,7 +2,7 @@
 //!
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
-use super::guard::{finite, finite_through, guard, read, required, write, write_matrix, write_optional};
+use super::guard::{finite, finite_through, guard, kernel_took, read, required, write, write_matrix, write_optional};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -164,7 +164,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
     if out_df_dpoint.is_null()
         && out_df_dpose.is_null()
         && super::simd::available()
-        && unsafe { super::simd::pose3d_quat_point::<false>(p, local, out_global) }
+        && kernel_took(|| unsafe { super::simd::pose3d_quat_point::<false>(p, local, out_global) })
     {
         return RIGID_STATUS_OK;
     }
@@ -191,7 +191,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
     if out_df_dpoint.is_null()
         && out_df_dpose.is_null()
         && super::simd::available()
-        && unsafe { super::simd::pose3d_quat_point::<true>(p, global, out_local) }
+        && kernel_took(|| unsafe { super::simd::pose3d_quat_point::<true>(p, global, out_local) })
     {
         return RIGID_STATUS_OK;
     }
@@ -249,7 +249,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
 ) -> rigid_status {
     // SAFETY: the kernel runs only where the CPU has AVX2.
     #[cfg(target_arch = "x86_64")]
-    if super::simd::available() && unsafe { super::simd::pose3d_quat_compose(a, b, out) } {
+    if super::simd::available() && kernel_took(|| unsafe { super::simd::pose3d_quat_compose(a, b, out) }) {
         return RIGID_STATUS_OK;
     }
     unsafe { binary(a, b, out, Pose3DQuat::compose) }
