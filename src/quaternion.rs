@@ -75,11 +75,16 @@ impl Quaternion {
     /// MRPT `CQuaternion::normalize`: `q/‖q‖` with `qr ≥ 0` (tutorial eq. 1.6).
     #[inline]
     pub fn normalize(&self) -> Option<Self> {
-        let k = self.inv_norm()?;
+        Some(self.normalized_by(self.inv_norm()?))
+    }
+
+    /// `q·(±k)` with the sign of `qr·k` (k = [`Self::inv_norm`]: [`Self::normalize`]).
+    #[inline(always)]
+    pub(crate) fn normalized_by(&self, k: f64) -> Self {
         // The sign folded into the scale by its bit, without a branch: the sign
         // of a product's qr is a coin toss, which a branch mispredicts.
         let flip = u64::from(self.r * k < 0.0) << 63;
-        Some(self.scaled(f64::from_bits(k.to_bits() ^ flip)))
+        self.scaled(f64::from_bits(k.to_bits() ^ flip))
     }
 
     /// `1/‖q‖`, `None` for zero or non-finite. Within 2⁻²⁸ of unit norm it is
@@ -89,7 +94,12 @@ impl Quaternion {
     /// the division on the products of unit quaternions.
     #[inline(always)]
     pub fn inv_norm(&self) -> Option<f64> {
-        let n2 = self.norm_sqr();
+        Self::inv_norm_of(self.norm_sqr())
+    }
+
+    /// [`Self::inv_norm`] of a quaternion whose ‖q‖² is `n2`.
+    #[inline(always)]
+    pub(crate) fn inv_norm_of(n2: f64) -> Option<f64> {
         let e = 1.0 - n2;
         if e.abs() < NEWTON_UNIT_BAND {
             return Some(1.0 + e * (0.5 + 0.375 * e));

@@ -29,8 +29,8 @@ pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJac
     }
     let s = if raw.r < 0.0 { -1.0 } else { 1.0 };
     let rt = x.q.rotate_point(&u.t);
-    // As `Pose3DQuat::compose`, bit for bit.
-    let out = Pose3DQuat { t: rt + x.t, q: raw.normalize()? };
+    // As `Pose3DQuat::compose` (`normalize`), bit for bit.
+    let out = Pose3DQuat { t: rt + x.t, q: raw.normalized_by(Quaternion::inv_norm_of(n2)?) };
     let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&x.q, &u.q);
     // J_norm(q)·Q_R(q_u) = (‖q‖² Q_R − ‖q_u‖² q q_xᵀ)/‖q‖³ since Q_R(q_u)ᵀ q = ‖q_u‖² q_x
     // (and the same for Q_L with the roles swapped): no 4x4 product.
