@@ -520,3 +520,52 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
         }
     }
 }
+
+/// A cloud large enough for the streaming path of packed AoS (≥ 2¹⁶ points,
+/// disjoint output: non-temporal stores from the first 32-byte-aligned point),
+/// at each output alignment mod 32 and an odd count (head and tail points
+/// run the single-point call): bit for bit the single-point core call, signed zeros,
+/// NaN, ±∞ and overflowing points included; the doubles around the output
+/// untouched.
+#[test]
+fn large_packed_cloud_equals_single_calls() {
+    let mut rng = Rng::new(607);
+    let null = std::ptr::null_mut();
+    let n = (1 << 16) + 3;
+    let core = rng.pose();
+    let p = rigid_pose3d::from_core(&core);
+    let mut input = vec![0.0; 3 * n];
+    for v in input.iter_mut() {
+        *v = rng.uniform(-10.0, 10.0);
+    }
+    let specials = [[0.0, -0.0, 0.0], [-0.0, -0.0, -0.0], [f64::NAN, 1.0, 2.0], [1.0, f64::INFINITY, 0.0], [1e308, 1e308, -1e308]];
+    for (k, s) in specials.iter().enumerate() {
+        for at in [k, 100 + k, n / 2 + k, n - 1 - k] {
+            input[3 * at..3 * at + 3].copy_from_slice(s);
+        }
+    }
+    let expect: Vec<u64> = input
+        .chunks_exact(3)
+        .flat_map(|l| {
+            // The core call (the export would refuse the NaN points, which the
+            // batch passes through).
+            let g = core.compose_point(&rigid::Vec3::new(l[0], l[1], l[2]), None, None, None, false);
+            [g.x, g.y, g.z].map(f64::to_bits)
+        })
+        .collect();
+    let mut buf = vec![7.0f64; 3 * n + 16];
+    for misalign in 0..4 {
+        buf.fill(7.0);
+        let base = buf.as_ptr() as usize;
+        let start = (0..8).find(|s| (base + 8 * (s + 2)) % 32 == 8 * misalign).unwrap() + 2;
+        let out = &mut buf[start..start + 3 * n];
+        let iv = rigid_points { x: input.as_ptr(), y: input[1..].as_ptr(), z: input[2..].as_ptr(), stride: 3 };
+        let ov = rigid_points_mut { x: out.as_mut_ptr(), y: out[1..].as_mut_ptr(), z: out[2..].as_mut_ptr(), stride: 3 };
+        assert_eq!(unsafe { rigid_pose3d_compose_points(&p, n, &iv, &ov, null, null) }, RIGID_STATUS_OK);
+        let got: Vec<u64> = out.iter().map(|v| v.to_bits()).collect();
+        if let Some(k) = (0..3 * n).find(|&k| got[k] != expect[k]) {
+            panic!("misalign {misalign}: double {k} (point {}) differs", k / 3);
+        }
+        assert!(buf[..start].iter().chain(&buf[start + 3 * n..]).all(|v| *v == 7.0), "written outside the output");
+    }
+}

@@ -260,6 +260,21 @@ unsafe fn pose_points(
         let pose = unsafe { read_pose3d(p)? };
         if out_df_dpoint.is_null() && out_df_dpose.is_null() {
             if let Some(points) = unsafe { packed_aos(n, input, output)? } {
+                #[cfg(target_arch = "x86_64")]
+                let points = match points {
+                    // Disjoint only: in place, the lines are read anyway.
+                    batch::PackedAos::Stride3(batch::Packed { input: Some(input), out })
+                        if !inverse && n >= super::simd::STREAM_MIN_POINTS && super::simd::available() =>
+                    {
+                        let (i, o) = (input.as_ptr(), out.as_mut_ptr());
+                        let single = |l: &Vec3| pose.compose_point(l, None, None, None, false);
+                        // SAFETY: the CPU has AVX2; `packed_aos` validated 3n doubles
+                        // behind both, aligned, in place or disjoint.
+                        unsafe { super::simd::pose3d_points_stream(&pose, i, o, n, single) };
+                        return Ok(());
+                    }
+                    other => other,
+                };
                 packed_run(points, |p| batch::pose3d_points_packed(&pose, inverse, p), |p| {
                     // SAFETY: `packed_run` calls this only on a CPU with AVX2.
                     unsafe { batch::pose3d_points_packed_avx2(&pose, inverse, p) }

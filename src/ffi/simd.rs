@@ -413,6 +413,73 @@ fn rotation_term(q: __m256d, x: __m256d, r: __m256d) -> __m256d {
     _mm256_add_pd(_mm256_mul_pd(c, r), cross(c))
 }
 
+/// Points at and beyond which the packed AoS batch writes with non-temporal
+/// stores (1.5 MiB of output, beyond a core's L2): a large cloud's output then
+/// goes to memory without being read first, as `memcpy` does (`rep movsb`);
+/// smaller batches stay in the cache for their reader.
+pub(crate) const STREAM_MIN_POINTS: usize = 1 << 16;
+
+/// `out[k] = R l_k + t` for packed AoS points (`double[n][3]`) as
+/// [`crate::Pose3D::compose_point`] per point: lanes hold 4
+/// points' x (y, z) after an exact 3x4 transpose, `((r_i0·x + r_i1·y) +
+/// r_i2·z) + t_i` as nalgebra's product and sum. The groups of 4 points are
+/// written with non-temporal stores from the first 32-byte-aligned point on;
+/// `single` (the core call) does the points before and after.
+///
+/// # Safety
+/// The CPU has AVX2; `3n` doubles readable at `input` and writable at `out`,
+/// which is 8-byte aligned and disjoint from them.
+#[target_feature(enable = "avx2")]
+pub(crate) unsafe fn pose3d_points_stream(
+    pose: &crate::Pose3D,
+    input: *const f64,
+    out: *mut f64,
+    n: usize,
+    single: impl Fn(&crate::Vec3) -> crate::Vec3,
+) {
+    let point = |k: usize| unsafe {
+        let i = input.add(3 * k);
+        let g = single(&crate::Vec3::new(i.read(), i.add(1).read(), i.add(2).read()));
+        let o = out.add(3 * k);
+        (o.write(g.x), o.add(1).write(g.y), o.add(2).write(g.z));
+    };
+    // Points until `out + 3k` is 32-byte aligned (24k ≡ −out mod 32).
+    let head = ((out as usize % 32) / 8).min(n);
+    (0..head).for_each(point);
+    let groups = (n - head) / 4;
+    let r = |i: usize, j: usize| _mm256_set1_pd(pose.rot[(i, j)]);
+    let t = |i: usize| _mm256_set1_pd(pose.t[i]);
+    let (r0, r1, r2) = ([r(0, 0), r(0, 1), r(0, 2)], [r(1, 0), r(1, 1), r(1, 2)], [r(2, 0), r(2, 1), r(2, 2)]);
+    let (tx, ty, tz) = (t(0), t(1), t(2));
+    for g in 0..groups {
+        unsafe {
+            let k = head + 4 * g;
+            let (i, o) = (input.add(3 * k), out.add(3 * k));
+            // (x0 y0 z0 x1) (y1 z1 x2 y2) (z2 x3 y3 z3) → x, y, z of the 4 points.
+            let (a, b, c) = (_mm256_loadu_pd(i), _mm256_loadu_pd(i.add(4)), _mm256_loadu_pd(i.add(8)));
+            let m1 = _mm256_permute2f128_pd::<0x30>(a, b);
+            let m2 = _mm256_permute2f128_pd::<0x21>(a, c);
+            let m3 = _mm256_permute2f128_pd::<0x30>(b, c);
+            let x = _mm256_shuffle_pd::<0b1010>(m1, m2);
+            let y = _mm256_shuffle_pd::<0b0101>(m1, m3);
+            let z = _mm256_shuffle_pd::<0b1010>(m2, m3);
+            let row = |r: [__m256d; 3], t: __m256d| {
+                let s = _mm256_add_pd(_mm256_mul_pd(r[0], x), _mm256_mul_pd(r[1], y));
+                _mm256_add_pd(_mm256_add_pd(s, _mm256_mul_pd(r[2], z)), t)
+            };
+            let (gx, gy, gz) = (row(r0, tx), row(r1, ty), row(r2, tz));
+            let m1 = _mm256_unpacklo_pd(gx, gy);
+            let m2 = _mm256_shuffle_pd::<0b1010>(gz, gx);
+            let m3 = _mm256_unpackhi_pd(gy, gz);
+            _mm256_stream_pd(o, _mm256_permute2f128_pd::<0x20>(m1, m2));
+            _mm256_stream_pd(o.add(4), _mm256_permute2f128_pd::<0x30>(m3, m1));
+            _mm256_stream_pd(o.add(8), _mm256_permute2f128_pd::<0x31>(m2, m3));
+        }
+    }
+    _mm_sfence();
+    (head + 4 * groups..n).for_each(point);
+}
+
 #[cold]
 #[inline(never)]
 fn cold(inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
