@@ -9,9 +9,11 @@
 //! in and out alike) on 8-byte-aligned memory without Jacobians runs as a loop
 //! over slices, which the compiler vectorizes over 4 points, compiled for AVX2
 //! on CPUs that have it (chosen at run time; 1.1–1.3× the time of `memcpy` at
-//! 10⁶ points); every other layout runs as a strided loop. All call the
-//! single-point function. The padding double of stride-4 points is neither
-//! read nor written.
+//! 10⁶ points); from 2¹⁶ disjoint `double[N][3]` points on, a YPR pose's
+//! compose writes with non-temporal stores (`simd::pose3d_points_stream`).
+//! Every other layout runs as a strided loop. All call the single-point
+//! function or compute what it computes. The padding double of stride-4
+//! points is neither read nor written.
 //!
 //! Contract of every batch function:
 //! - N = 0: returns OK and touches nothing (pointers may then be NULL).
