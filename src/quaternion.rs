@@ -94,12 +94,7 @@ impl Quaternion {
     /// the division on the products of unit quaternions.
     #[inline(always)]
     pub fn inv_norm(&self) -> Option<f64> {
-        Self::inv_norm_of(self.norm_sqr())
-    }
-
-    /// [`Self::inv_norm`] of a quaternion whose ‖q‖² is `n2`.
-    #[inline(always)]
-    pub(crate) fn inv_norm_of(n2: f64) -> Option<f64> {
+        let n2 = self.norm_sqr();
         let e = 1.0 - n2;
         if e.abs() < NEWTON_UNIT_BAND {
             return Some(1.0 + e * (0.5 + 0.375 * e));

@@ -29,8 +29,12 @@ pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJac
     }
     let s = if raw.r < 0.0 { -1.0 } else { 1.0 };
     let rt = x.q.rotate_point(&u.t);
-    // As `Pose3DQuat::compose` (`normalize`), bit for bit.
-    let out = Pose3DQuat { t: rt + x.t, q: raw.normalized_by(Quaternion::inv_norm_of(n2)?) };
+    // As `Pose3DQuat::compose` (`normalize`, `Quaternion::inv_norm`), bit for
+    // bit, with the unit band as a select (n is at hand: a branch here cost 10 ns).
+    let e = 1.0 - n2;
+    let newton = 1.0 + e * (0.5 + 0.375 * e);
+    let k = if e.abs() < crate::tolerance::NEWTON_UNIT_BAND { newton } else { 1.0 / n };
+    let out = Pose3DQuat { t: rt + x.t, q: raw.normalized_by(k) };
     let (d_dqx, d_dqu) = Quaternion::hamilton_jacobians(&x.q, &u.q);
     // J_norm(q)·Q_R(q_u) = (‖q‖² Q_R − ‖q_u‖² q q_xᵀ)/‖q‖³ since Q_R(q_u)ᵀ q = ‖q_u‖² q_x
     // (and the same for Q_L with the roles swapped): no 4x4 product.
