@@ -114,6 +114,25 @@ unsafe fn point_op(
     unsafe { point_op_jacobians(p, input, out, out_df_dpoint, out_df_dpose, op) }
 }
 
+/// The AVX2 point kernel, when no Jacobian is asked for and the CPU has AVX2:
+/// whether it took the call.
+#[inline(always)]
+fn point_kernel<const INVERSE: bool>(
+    p: *const rigid_pose3d_quat,
+    input: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    out_df_dpoint: *mut f64,
+    out_df_dpose: *mut f64,
+) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if out_df_dpoint.is_null() && out_df_dpose.is_null() && super::simd::available() {
+        // SAFETY: the CPU has AVX2.
+        return kernel_took(|| unsafe { super::simd::pose3d_quat_point::<INVERSE>(p, input, out) });
+    }
+    let _ = (p, input, out, out_df_dpoint, out_df_dpose);
+    false
+}
+
 #[inline(never)]
 unsafe fn point_op_jacobians(
     p: *const rigid_pose3d_quat,
@@ -159,13 +178,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the kernel runs only where the CPU has AVX2.
-    #[cfg(target_arch = "x86_64")]
-    if out_df_dpoint.is_null()
-        && out_df_dpose.is_null()
-        && super::simd::available()
-        && kernel_took(|| unsafe { super::simd::pose3d_quat_point::<false>(p, local, out_global) })
-    {
+    if point_kernel::<false>(p, local, out_global, out_df_dpoint, out_df_dpose) {
         return RIGID_STATUS_OK;
     }
     unsafe { point_op(p, local, out_global, out_df_dpoint, out_df_dpose, Pose3DQuat::compose_point) }
@@ -186,13 +199,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the kernel runs only where the CPU has AVX2.
-    #[cfg(target_arch = "x86_64")]
-    if out_df_dpoint.is_null()
-        && out_df_dpose.is_null()
-        && super::simd::available()
-        && kernel_took(|| unsafe { super::simd::pose3d_quat_point::<true>(p, global, out_local) })
-    {
+    if point_kernel::<true>(p, global, out_local, out_df_dpoint, out_df_dpose) {
         return RIGID_STATUS_OK;
     }
     unsafe {

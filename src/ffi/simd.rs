@@ -198,18 +198,13 @@ pub(crate) unsafe fn pose3d_quat_compose(
     }
     unsafe {
         let (a, b, o) = (a.cast::<f64>(), b.cast::<f64>(), out.cast::<f64>());
-        let (qa, qb) = (_mm256_loadu_pd(a.add(3)), _mm256_loadu_pd(b.add(3)));
-        let (na, nb) = (norm_sqr(qa), norm_sqr(qb));
-        if !((1e-300..=1e300).contains(&na) & (1e-300..=1e300).contains(&nb)) {
-            return false;
-        }
+        let Some((na, qa, q)) = unit_product(a.add(3), b.add(3)) else { return false };
         // R(q_a) t_b + t_a.
         let p = _mm256_loadu_pd(b);
         let ar = _mm256_set1_pd(a.add(3).read_unaligned());
         let g = _mm256_add_pd(p, _mm256_mul_pd(rotation_term(qa, p, ar), _mm256_set1_pd(twice_inv_norm_sqr(na))));
         let t = _mm256_add_pd(g, _mm256_loadu_pd(a));
         let finite_t = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(t, t), _mm256_setzero_pd()));
-        let Some(q) = normalize(hamilton(a.add(3), qb)) else { return false };
         if finite_t & 0b111 != 0b111 {
             return false;
         }
@@ -238,6 +233,23 @@ pub(crate) unsafe fn pose3d_quat_point<const INVERSE: bool>(
 ) -> bool {
     // t with qr in lane 3.
     !p.is_null() && unsafe { rotate_point::<INVERSE>(p.cast::<f64>().add(3), Some(_mm256_loadu_pd(p.cast())), l, out) }
+}
+
+/// `(‖q_a‖², q_a, normalize(q_a ⊗ q_b))` for the quaternions at `a`, `b` (qr
+/// first), when both ‖q‖² are in [1e-300, 1e300] (the range the portable path
+/// takes a stored q in unchanged) and the product is non-zero and finite.
+///
+/// # Safety
+/// Four doubles readable at each.
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn unit_product(a: *const f64, b: *const f64) -> Option<(f64, __m256d, __m256d)> {
+    let (qa, qb) = unsafe { (_mm256_loadu_pd(a), _mm256_loadu_pd(b)) };
+    let na = norm_sqr(qa);
+    if !((1e-300..=1e300).contains(&na) & (1e-300..=1e300).contains(&norm_sqr(qb))) {
+        return None;
+    }
+    Some((na, qa, normalize(unsafe { hamilton(a, qb) })?))
 }
 
 /// `2/‖q‖²` as `2.0 * Quaternion::inv_norm_sqr`.
@@ -303,12 +315,7 @@ pub(crate) unsafe fn quaternion_cross_product(
         return false;
     }
     unsafe {
-        let (a, b) = (a.cast::<f64>(), b.cast::<f64>());
-        let (qa, qb) = (_mm256_loadu_pd(a), _mm256_loadu_pd(b));
-        if !((1e-300..=1e300).contains(&norm_sqr(qa)) & (1e-300..=1e300).contains(&norm_sqr(qb))) {
-            return false;
-        }
-        let Some(q) = normalize(hamilton(a, qb)) else { return false };
+        let Some((_, _, q)) = unit_product(a.cast(), b.cast()) else { return false };
         _mm256_storeu_pd(out.cast::<f64>(), q);
         true
     }
