@@ -271,7 +271,7 @@ unsafe fn pose_points(
                         let (i, o) = (input.as_ptr(), out.as_mut_ptr());
                         let single = |l: &Vec3| pose.compose_point(l, None, None, None, false);
                         // SAFETY: the CPU has AVX2; `packed_aos` validated 3n doubles
-                        // behind both, aligned, in place or disjoint.
+                        // behind both, aligned; this arm has them disjoint.
                         unsafe { super::simd::pose3d_points_stream(&pose, i, o, n, single) };
                         return Ok(());
                     }
@@ -337,7 +337,7 @@ fn packed_run<'a>(
     avx2: impl FnOnce(batch::PackedAos<'a>),
 ) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
+    if super::simd::available() {
         return avx2(points);
     }
     let _ = avx2;
@@ -498,12 +498,15 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
     out: *mut rigid_pose3d,
     n: usize,
 ) -> rigid_status {
-    let op = |x: &Pose3D, y: &Pose3D| Ok(rigid_pose3d::from_core(&x.compose(y)));
     #[cfg(target_arch = "x86_64")]
     if super::simd::available() {
         return guard(|| unsafe { pose3d_compose_n_avx2(a, b, out, n) });
     }
-    unsafe { pairwise(a, b, out, n, read_pose3d, op) }
+    unsafe { compose_from_n_portable(a, b, out, n) }
+}
+
+fn pose3d_op(x: &Pose3D, y: &Pose3D) -> FfiResult<rigid_pose3d> {
+    Ok(rigid_pose3d::from_core(&x.compose(y)))
 }
 
 /// [`rigid_pose3d_compose_from_n`] without the SIMD kernels: what other CPUs run.
@@ -514,7 +517,7 @@ pub unsafe fn compose_from_n_portable(
     out: *mut rigid_pose3d,
     n: usize,
 ) -> rigid_status {
-    unsafe { pairwise(a, b, out, n, read_pose3d, |x: &Pose3D, y: &Pose3D| Ok(rigid_pose3d::from_core(&x.compose(y)))) }
+    unsafe { pairwise(a, b, out, n, read_pose3d, pose3d_op) }
 }
 
 /// [`rigid_pose3d_compose_from_n`] compiled for AVX2 (the validation pass
@@ -522,10 +525,9 @@ pub unsafe fn compose_from_n_portable(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn pose3d_compose_n_avx2(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d, n: usize) -> FfiResult<()> {
-    let op = |x: &Pose3D, y: &Pose3D| Ok(rigid_pose3d::from_core(&x.compose(y)));
     use super::simd::{pose3d_all_valid, pose3d_compose_n};
     let all_valid = |p| unsafe { pose3d_all_valid(p, n) };
-    unsafe { pairwise_body(a, b, out, n, read_pose3d, op, all_valid, Some(pose3d_compose_n)) }
+    unsafe { pairwise_body(a, b, out, n, read_pose3d, pose3d_op, all_valid, Some(pose3d_compose_n)) }
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n

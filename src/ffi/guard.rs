@@ -79,9 +79,10 @@ pub(crate) fn finite_through(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>
     if s - s == 0.0 { Ok(()) } else { cold_inputs(inputs) }
 }
 
+/// Runs `inputs` off the hot path (the checks that decide a failed fast test).
 #[cold]
 #[inline(never)]
-fn cold_inputs(inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
+pub(crate) fn cold_inputs(inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
     inputs()
 }
 

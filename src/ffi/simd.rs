@@ -5,7 +5,7 @@
 //! on random, edge and invalid inputs.
 #![cfg(target_arch = "x86_64")]
 
-use super::guard::FfiResult;
+use super::guard::{FfiResult, cold_inputs};
 use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat, rigid_quaternion};
 use crate::tolerance::NEWTON_UNIT_BAND;
 use std::arch::x86_64::*;
@@ -44,7 +44,7 @@ pub(crate) unsafe fn pose3d_compose(
     inputs: impl FnOnce() -> FfiResult<()>,
 ) -> FfiResult<()> {
     if a.is_null() | b.is_null() | out.is_null() {
-        return cold(inputs);
+        return cold_inputs(inputs);
     }
     unsafe {
         let r = compose_rows(a, b);
@@ -64,7 +64,7 @@ pub(crate) unsafe fn pose3d_compose(
         let s = _mm256_add_pd(_mm256_add_pd(r[0], r[1]), _mm256_add_pd(r[2], _mm256_add_pd(angles(a, fa), angles(b, fb))));
         let ok = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(s, s), _mm256_setzero_pd()));
         if (ok != 0b1111) | ((fa | fb) > 1) {
-            cold(inputs)?;
+            cold_inputs(inputs)?;
         }
         store_rows(out, r);
         Ok(())
@@ -485,10 +485,4 @@ pub(crate) unsafe fn pose3d_points_stream(
     }
     _mm_sfence();
     (head + 4 * groups..n).for_each(point);
-}
-
-#[cold]
-#[inline(never)]
-fn cold(inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
-    inputs()
 }
