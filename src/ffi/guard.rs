@@ -18,12 +18,14 @@ pub(crate) fn guard(body: impl FnOnce() -> FfiResult<()>) -> rigid_status {
     }
 }
 
-/// Runs a SIMD kernel that reports whether it took the call, inside the panic
-/// guard like every export body: a panic (a rigid bug) counts as not taken,
-/// and the export's guarded portable path runs (kernels write last).
+/// Runs a SIMD kernel where the CPU has AVX2, inside the panic guard like
+/// every export body, and reports whether it took the call: a panic (a rigid
+/// bug) counts as not taken, and the export's guarded portable path runs
+/// (kernels write last).
+#[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(crate) fn kernel_took(kernel: impl FnOnce() -> bool) -> bool {
-    catch_unwind(AssertUnwindSafe(kernel)).unwrap_or(false)
+    super::simd::available() && catch_unwind(AssertUnwindSafe(kernel)).unwrap_or(false)
 }
 
 /// Copies `*p` (any alignment), so later writes through aliasing outputs cannot

@@ -2,7 +2,9 @@
 //!
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
-use super::guard::{finite, finite_through, guard, kernel_took, read, required, write, write_matrix, write_optional};
+use super::guard::{finite, finite_through, guard, read, required, write, write_matrix, write_optional};
+#[cfg(target_arch = "x86_64")]
+use super::guard::kernel_took;
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -125,8 +127,8 @@ fn point_kernel<const INVERSE: bool>(
     out_df_dpose: *mut f64,
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
-    if out_df_dpoint.is_null() && out_df_dpose.is_null() && super::simd::available() {
-        // SAFETY: the CPU has AVX2.
+    if out_df_dpoint.is_null() && out_df_dpose.is_null() {
+        // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
         return kernel_took(|| unsafe { super::simd::pose3d_quat_point::<INVERSE>(p, input, out) });
     }
     let _ = (p, input, out, out_df_dpoint, out_df_dpose);
@@ -254,9 +256,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
-    // SAFETY: the kernel runs only where the CPU has AVX2.
+    // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
     #[cfg(target_arch = "x86_64")]
-    if super::simd::available() && kernel_took(|| unsafe { super::simd::pose3d_quat_compose(a, b, out) }) {
+    if kernel_took(|| unsafe { super::simd::pose3d_quat_compose(a, b, out) }) {
         return RIGID_STATUS_OK;
     }
     unsafe { binary(a, b, out, Pose3DQuat::compose) }

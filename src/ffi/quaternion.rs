@@ -3,7 +3,9 @@
 //! Functions that use a quaternion as a rotation take the rotation of `q/‖q‖`
 //! and return ZERO_QUATERNION for (0, 0, 0, 0).
 
-use super::guard::{finite, guard, kernel_took, read, read_finite, required, write, write_matrix, write_optional};
+use super::guard::{finite, guard, read, read_finite, required, write, write_matrix, write_optional};
+#[cfg(target_arch = "x86_64")]
+use super::guard::kernel_took;
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -65,9 +67,9 @@ pub unsafe extern "C" fn rigid_quaternion_cross_product(
     b: *const rigid_quaternion,
     out: *mut rigid_quaternion,
 ) -> rigid_status {
-    // SAFETY: the kernel runs only where the CPU has AVX2.
+    // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
     #[cfg(target_arch = "x86_64")]
-    if super::simd::available() && kernel_took(|| unsafe { super::simd::quaternion_cross_product(a, b, out) }) {
+    if kernel_took(|| unsafe { super::simd::quaternion_cross_product(a, b, out) }) {
         return RIGID_STATUS_OK;
     }
     unsafe { cross_product_portable(a, b, out) }
@@ -114,9 +116,9 @@ pub unsafe extern "C" fn rigid_quaternion_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    // SAFETY: the kernel runs only where the CPU has AVX2.
+    // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
     #[cfg(target_arch = "x86_64")]
-    if super::simd::available() && kernel_took(|| unsafe { super::simd::quaternion_rotate_point::<false>(q, p, out) }) {
+    if kernel_took(|| unsafe { super::simd::quaternion_rotate_point::<false>(q, p, out) }) {
         return RIGID_STATUS_OK;
     }
     unsafe { point_op(q, p, out, Quaternion::rotate_point) }
@@ -131,9 +133,9 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    // SAFETY: the kernel runs only where the CPU has AVX2.
+    // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
     #[cfg(target_arch = "x86_64")]
-    if super::simd::available() && kernel_took(|| unsafe { super::simd::quaternion_rotate_point::<true>(q, p, out) }) {
+    if kernel_took(|| unsafe { super::simd::quaternion_rotate_point::<true>(q, p, out) }) {
         return RIGID_STATUS_OK;
     }
     unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) }
