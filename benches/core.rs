@@ -50,10 +50,8 @@ fn inputs() -> Inputs {
         .map(|_| Vec3::new(rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0)))
         .collect();
     let c_poses: Vec<rigid_pose3d> = poses.iter().map(rigid_pose3d::from_core).collect();
-    let c_matrix_poses = poses
-        .iter()
-        .map(|p| rigid_pose3d::from_core(&Pose3D::from_rotation_translation(p.rot, p.t)))
-        .collect();
+    let c_matrix_poses =
+        poses.iter().map(|p| rigid_pose3d::from_core(&Pose3D::from_rotation_translation(p.rot, p.t))).collect();
     let c_quat_poses = quat_poses.iter().map(rigid_pose3d_quat::from_core).collect();
     let c_points = points.iter().map(rigid_point3d::from_vec).collect();
     let c_quats = quat_poses.iter().map(|p| rigid_quaternion::from_core(&p.q)).collect();
@@ -250,7 +248,9 @@ fn pose3d(c: &mut Criterion) {
         ok(unsafe { rigid_pose3d_inverse(&d.c_poses[i], &mut out) });
         black_box(out);
     });
-    bench_core(c, "core/pose3d_from_rotation_translation", |i| Pose3D::from_rotation_translation(d.poses[i].rot, d.points[i]));
+    bench_core(c, "core/pose3d_from_rotation_translation", |i| {
+        Pose3D::from_rotation_translation(d.poses[i].rot, d.points[i])
+    });
     bench_core(c, "core/pose3d_homogeneous_matrix", |i| d.poses[i].homogeneous_matrix());
     bench_core(c, "core/pose3d_inverse_homogeneous_matrix", |i| d.poses[i].inverse_homogeneous_matrix());
     bench_core(c, "core/pose3d_inverse_compose_point+3 jacobians", |i| {
@@ -316,7 +316,13 @@ fn pose3d_quat(c: &mut Criterion) {
         let mut g = rigid_point3d::default();
         let (mut a, mut b) = ([0.0; 9], [0.0; 21]);
         ok(unsafe {
-            rigid_pose3d_quat_compose_point(&d.c_quat_poses[i], &d.c_points[n(i)], &mut g, a.as_mut_ptr(), b.as_mut_ptr())
+            rigid_pose3d_quat_compose_point(
+                &d.c_quat_poses[i],
+                &d.c_points[n(i)],
+                &mut g,
+                a.as_mut_ptr(),
+                b.as_mut_ptr(),
+            )
         });
         black_box((g, a, b));
     });
@@ -326,7 +332,9 @@ fn pose3d_quat(c: &mut Criterion) {
     bench(c, "ffi/rigid_pose3d_quat_inverse_compose_point", |i| {
         let mut g = rigid_point3d::default();
         let null = std::ptr::null_mut();
-        ok(unsafe { rigid_pose3d_quat_inverse_compose_point(&d.c_quat_poses[i], &d.c_points[n(i)], &mut g, null, null) });
+        ok(unsafe {
+            rigid_pose3d_quat_inverse_compose_point(&d.c_quat_poses[i], &d.c_points[n(i)], &mut g, null, null)
+        });
         black_box(g);
     });
     bench(c, "ffi/rigid_pose3d_quat_inverse_compose_point+2 jacobians", |i| {
@@ -359,7 +367,9 @@ fn pose3d_quat(c: &mut Criterion) {
     bench_core(c, "core/pose3d_quat_from_rotation_translation", |i| {
         Pose3DQuat::from_rotation_translation(&d.poses[i].rot, d.points[i])
     });
-    bench_core(c, "core/pose3d_quat_from_xyz_quaternion", |i| Pose3DQuat::from_xyz_quaternion(d.points[i], &d.quat_poses[i].q));
+    bench_core(c, "core/pose3d_quat_from_xyz_quaternion", |i| {
+        Pose3DQuat::from_xyz_quaternion(d.points[i], &d.quat_poses[i].q)
+    });
     bench_core(c, "core/pose3d_quat_homogeneous_matrix", |i| d.quat_poses[i].homogeneous_matrix());
     bench_core(c, "core/pose3d_quat_inverse_compose_point+2 jacobians", |i| {
         let (mut a, mut b) = (Mat3::zeros(), Mat3x7::zeros());

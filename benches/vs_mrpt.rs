@@ -103,7 +103,8 @@ fn main() {
             q
         })
         .collect();
-    let points: Vec<rigid_point3d> = (0..RING).map(|i| rigid_point3d { x: pts[3 * i], y: pts[3 * i + 1], z: pts[3 * i + 2] }).collect();
+    let points: Vec<rigid_point3d> =
+        (0..RING).map(|i| rigid_point3d { x: pts[3 * i], y: pts[3 * i + 1], z: pts[3 * i + 2] }).collect();
     let xi: Vec<[f64; 6]> = poses
         .iter()
         .map(|p| {
@@ -126,107 +127,225 @@ fn main() {
         let f = shim.op(shim_fn);
         let mut g = c.benchmark_group(&group);
         let mut i = 0usize;
-        g.bench_function("mrpt", |b| b.iter(|| { i = (i + 1) % RING; black_box(unsafe { f(shim.ctx, black_box(i) as i32) }) }));
-        g.bench_function("rigid", |b| b.iter(|| { i = (i + 1) % RING; black_box(rigid(black_box(i))) }));
+        g.bench_function("mrpt", |b| {
+            b.iter(|| {
+                i = (i + 1) % RING;
+                black_box(unsafe { f(shim.ctx, black_box(i) as i32) })
+            })
+        });
+        g.bench_function("rigid", |b| {
+            b.iter(|| {
+                i = (i + 1) % RING;
+                black_box(rigid(black_box(i)))
+            })
+        });
         g.finish();
         rows.push((group, Box::leak(name.to_string().into_boxed_str())));
     };
 
-    pair(&mut c, "compose_from (CPose3D a+b)", "shim_compose_from", Box::new(|i| {
-        let mut o = rigid_pose3d::default();
-        ok(unsafe { rigid_pose3d_compose_from(&poses[i], &poses[n(i)], &mut o) });
-        o.x
-    }));
-    pair(&mut c, "inverse_compose_from (CPose3D a-b)", "shim_inverse_compose_from", Box::new(|i| {
-        let mut o = rigid_pose3d::default();
-        ok(unsafe { rigid_pose3d_inverse_compose_from(&poses[i], &poses[n(i)], &mut o) });
-        o.x
-    }));
-    pair(&mut c, "inverse", "shim_inverse", Box::new(|i| {
-        let mut o = rigid_pose3d::default();
-        ok(unsafe { rigid_pose3d_inverse(&poses[i], &mut o) });
-        o.x
-    }));
-    pair(&mut c, "compose_point", "shim_compose_point", Box::new(|i| {
-        let mut g = rigid_point3d::default();
-        ok(unsafe { rigid_pose3d_compose_point(&poses[i], &points[i], &mut g, null, null, null, 0) });
-        g.x
-    }));
-    pair(&mut c, "compose_point + 3 Jacobians", "shim_compose_point_jacobians", Box::new(|i| {
-        let mut g = rigid_point3d::default();
-        let (mut a, mut b, mut e) = ([0.0; 9], [0.0; 18], [0.0; 18]);
-        ok(unsafe { rigid_pose3d_compose_point(&poses[i], &points[i], &mut g, a.as_mut_ptr(), b.as_mut_ptr(), e.as_mut_ptr(), 0) });
-        g.x + b[3]
-    }));
-    pair(&mut c, "inverse_compose_point", "shim_inverse_compose_point", Box::new(|i| {
-        let mut g = rigid_point3d::default();
-        ok(unsafe { rigid_pose3d_inverse_compose_point(&poses[i], &points[i], &mut g, null, null, null) });
-        g.x
-    }));
-    pair(&mut c, "quat compose_from", "shim_quat_compose_from", Box::new(|i| {
-        let mut o = rigid_pose3d_quat::default();
-        ok(unsafe { rigid_pose3d_quat_compose_from(&quats[i], &quats[n(i)], &mut o) });
-        o.x
-    }));
-    pair(&mut c, "quat compose_point", "shim_quat_compose_point", Box::new(|i| {
-        let mut g = rigid_point3d::default();
-        ok(unsafe { rigid_pose3d_quat_compose_point(&quats[i], &points[i], &mut g, null, null) });
-        g.x
-    }));
-    pair(&mut c, "quat inverse_compose_point", "shim_quat_inverse_compose_point", Box::new(|i| {
-        let mut g = rigid_point3d::default();
-        ok(unsafe { rigid_pose3d_quat_inverse_compose_point(&quats[i], &points[i], &mut g, null, null) });
-        g.x
-    }));
-    pair(&mut c, "pose3d -> pose3d_quat", "shim_pose_to_quat", Box::new(|i| {
-        let mut q = rigid_pose3d_quat::default();
-        ok(unsafe { rigid_pose3d_quat_from_pose3d(&poses[i], &mut q) });
-        q.qr
-    }));
-    pair(&mut c, "pose3d_quat -> pose3d", "shim_quat_to_pose", Box::new(|i| {
-        let mut p = rigid_pose3d::default();
-        ok(unsafe { rigid_pose3d_from_pose3d_quat(&quats[i], &mut p) });
-        p.rot[0]
-    }));
-    pair(&mut c, "from_xyz_yaw_pitch_roll (setFromValues)", "shim_from_ypr", Box::new(|i| {
-        let mut p = rigid_pose3d::default();
-        ok(unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(points[i].x, points[i].y, points[i].z, xi[i][3], xi[i][4], xi[i][5], &mut p) });
-        p.rot[0]
-    }));
-    pair(&mut c, "get_yaw_pitch_roll from R", "shim_get_ypr", Box::new(|i| {
-        let (mut y, mut p, mut r) = (0.0, 0.0, 0.0);
-        ok(unsafe { rigid_pose3d_get_yaw_pitch_roll(&matrix_poses[i], &mut y, &mut p, &mut r) });
-        y
-    }));
-    pair(&mut c, "so3_exp", "shim_so3_exp", Box::new(|i| {
-        let mut r = [0.0; 9];
-        ok(unsafe { rigid_so3_exp(xi[i][3..].as_ptr(), r.as_mut_ptr()) });
-        r[0]
-    }));
-    pair(&mut c, "so3_log", "shim_so3_log", Box::new(|i| {
-        let mut w = [0.0; 3];
-        ok(unsafe { rigid_so3_log(poses[i].rot.as_ptr(), w.as_mut_ptr()) });
-        w[0]
-    }));
-    pair(&mut c, "se3 exp (pseudo, as MRPT)", "shim_se3_exp", Box::new(|i| {
-        let mut p = rigid_pose3d::default();
-        ok(unsafe { rigid_se3_pseudo_exp(xi[i].as_ptr(), &mut p) });
-        p.x
-    }));
-    pair(&mut c, "se3 log (pseudo, as MRPT)", "shim_se3_log", Box::new(|i| {
-        let mut v = [0.0; 6];
-        ok(unsafe { rigid_se3_pseudo_log(&poses[i], v.as_mut_ptr()) });
-        v[3]
-    }));
+    pair(
+        &mut c,
+        "compose_from (CPose3D a+b)",
+        "shim_compose_from",
+        Box::new(|i| {
+            let mut o = rigid_pose3d::default();
+            ok(unsafe { rigid_pose3d_compose_from(&poses[i], &poses[n(i)], &mut o) });
+            o.x
+        }),
+    );
+    pair(
+        &mut c,
+        "inverse_compose_from (CPose3D a-b)",
+        "shim_inverse_compose_from",
+        Box::new(|i| {
+            let mut o = rigid_pose3d::default();
+            ok(unsafe { rigid_pose3d_inverse_compose_from(&poses[i], &poses[n(i)], &mut o) });
+            o.x
+        }),
+    );
+    pair(
+        &mut c,
+        "inverse",
+        "shim_inverse",
+        Box::new(|i| {
+            let mut o = rigid_pose3d::default();
+            ok(unsafe { rigid_pose3d_inverse(&poses[i], &mut o) });
+            o.x
+        }),
+    );
+    pair(
+        &mut c,
+        "compose_point",
+        "shim_compose_point",
+        Box::new(|i| {
+            let mut g = rigid_point3d::default();
+            ok(unsafe { rigid_pose3d_compose_point(&poses[i], &points[i], &mut g, null, null, null, 0) });
+            g.x
+        }),
+    );
+    pair(
+        &mut c,
+        "compose_point + 3 Jacobians",
+        "shim_compose_point_jacobians",
+        Box::new(|i| {
+            let mut g = rigid_point3d::default();
+            let (mut a, mut b, mut e) = ([0.0; 9], [0.0; 18], [0.0; 18]);
+            ok(unsafe {
+                rigid_pose3d_compose_point(
+                    &poses[i],
+                    &points[i],
+                    &mut g,
+                    a.as_mut_ptr(),
+                    b.as_mut_ptr(),
+                    e.as_mut_ptr(),
+                    0,
+                )
+            });
+            g.x + b[3]
+        }),
+    );
+    pair(
+        &mut c,
+        "inverse_compose_point",
+        "shim_inverse_compose_point",
+        Box::new(|i| {
+            let mut g = rigid_point3d::default();
+            ok(unsafe { rigid_pose3d_inverse_compose_point(&poses[i], &points[i], &mut g, null, null, null) });
+            g.x
+        }),
+    );
+    pair(
+        &mut c,
+        "quat compose_from",
+        "shim_quat_compose_from",
+        Box::new(|i| {
+            let mut o = rigid_pose3d_quat::default();
+            ok(unsafe { rigid_pose3d_quat_compose_from(&quats[i], &quats[n(i)], &mut o) });
+            o.x
+        }),
+    );
+    pair(
+        &mut c,
+        "quat compose_point",
+        "shim_quat_compose_point",
+        Box::new(|i| {
+            let mut g = rigid_point3d::default();
+            ok(unsafe { rigid_pose3d_quat_compose_point(&quats[i], &points[i], &mut g, null, null) });
+            g.x
+        }),
+    );
+    pair(
+        &mut c,
+        "quat inverse_compose_point",
+        "shim_quat_inverse_compose_point",
+        Box::new(|i| {
+            let mut g = rigid_point3d::default();
+            ok(unsafe { rigid_pose3d_quat_inverse_compose_point(&quats[i], &points[i], &mut g, null, null) });
+            g.x
+        }),
+    );
+    pair(
+        &mut c,
+        "pose3d -> pose3d_quat",
+        "shim_pose_to_quat",
+        Box::new(|i| {
+            let mut q = rigid_pose3d_quat::default();
+            ok(unsafe { rigid_pose3d_quat_from_pose3d(&poses[i], &mut q) });
+            q.qr
+        }),
+    );
+    pair(
+        &mut c,
+        "pose3d_quat -> pose3d",
+        "shim_quat_to_pose",
+        Box::new(|i| {
+            let mut p = rigid_pose3d::default();
+            ok(unsafe { rigid_pose3d_from_pose3d_quat(&quats[i], &mut p) });
+            p.rot[0]
+        }),
+    );
+    pair(
+        &mut c,
+        "from_xyz_yaw_pitch_roll (setFromValues)",
+        "shim_from_ypr",
+        Box::new(|i| {
+            let mut p = rigid_pose3d::default();
+            ok(unsafe {
+                rigid_pose3d_from_xyz_yaw_pitch_roll(
+                    points[i].x,
+                    points[i].y,
+                    points[i].z,
+                    xi[i][3],
+                    xi[i][4],
+                    xi[i][5],
+                    &mut p,
+                )
+            });
+            p.rot[0]
+        }),
+    );
+    pair(
+        &mut c,
+        "get_yaw_pitch_roll from R",
+        "shim_get_ypr",
+        Box::new(|i| {
+            let (mut y, mut p, mut r) = (0.0, 0.0, 0.0);
+            ok(unsafe { rigid_pose3d_get_yaw_pitch_roll(&matrix_poses[i], &mut y, &mut p, &mut r) });
+            y
+        }),
+    );
+    pair(
+        &mut c,
+        "so3_exp",
+        "shim_so3_exp",
+        Box::new(|i| {
+            let mut r = [0.0; 9];
+            ok(unsafe { rigid_so3_exp(xi[i][3..].as_ptr(), r.as_mut_ptr()) });
+            r[0]
+        }),
+    );
+    pair(
+        &mut c,
+        "so3_log",
+        "shim_so3_log",
+        Box::new(|i| {
+            let mut w = [0.0; 3];
+            ok(unsafe { rigid_so3_log(poses[i].rot.as_ptr(), w.as_mut_ptr()) });
+            w[0]
+        }),
+    );
+    pair(
+        &mut c,
+        "se3 exp (pseudo, as MRPT)",
+        "shim_se3_exp",
+        Box::new(|i| {
+            let mut p = rigid_pose3d::default();
+            ok(unsafe { rigid_se3_pseudo_exp(xi[i].as_ptr(), &mut p) });
+            p.x
+        }),
+    );
+    pair(
+        &mut c,
+        "se3 log (pseudo, as MRPT)",
+        "shim_se3_log",
+        Box::new(|i| {
+            let mut v = [0.0; 6];
+            ok(unsafe { rigid_se3_pseudo_log(&poses[i], v.as_mut_ptr()) });
+            v[3]
+        }),
+    );
 
     // 10^6 points: MRPT's composePoint in a loop, rigid's batch call, and memcpy
     // of the same input and output bytes, all per point.
     let input: Vec<f64> = (0..3 * BATCH).map(|k| pts[k % (3 * RING)] + k as f64 * 1e-9).collect();
     let mut output = vec![0.0; 3 * BATCH];
-    let batch: BatchFn = unsafe { std::mem::transmute(Shim::sym(shim.lib, "shim_compose_points").expect("shim_compose_points")) };
+    let batch: BatchFn =
+        unsafe { std::mem::transmute(Shim::sym(shim.lib, "shim_compose_points").expect("shim_compose_points")) };
     let mut g = c.benchmark_group("vs_mrpt_batch_1e6");
     g.sample_size(10);
-    g.bench_function("mrpt", |b| b.iter(|| unsafe { batch(shim.ctx, input.as_ptr(), output.as_mut_ptr(), BATCH as i64) }));
+    g.bench_function("mrpt", |b| {
+        b.iter(|| unsafe { batch(shim.ctx, input.as_ptr(), output.as_mut_ptr(), BATCH as i64) })
+    });
     g.bench_function("rigid", |b| {
         b.iter(|| {
             let iv = rigid_points { x: input.as_ptr(), y: input[1..].as_ptr(), z: input[2..].as_ptr(), stride: 3 };

@@ -50,7 +50,12 @@ impl Pinhole {
         (p.z > 0.0).then(|| Mat2x4::new(p.x / p.z, 0.0, 1.0, 0.0, 0.0, p.y / p.z, 0.0, 1.0))
     }
 
-    fn with(&self, c: &Vec3, d_point: impl Fn(&Mat2x3) -> Mat2x3, d_pose: impl Fn(&Mat2x3) -> Mat2x6) -> Option<Projection> {
+    fn with(
+        &self,
+        c: &Vec3,
+        d_point: impl Fn(&Mat2x3) -> Mat2x3,
+        d_pose: impl Fn(&Mat2x3) -> Mat2x6,
+    ) -> Option<Projection> {
         let jh = self.jacobian(c)?;
         Some(Projection {
             pixel: self.project(c)?,

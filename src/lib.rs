@@ -16,8 +16,8 @@ pub mod ypr;
 
 pub mod batch;
 pub mod camera;
-pub mod jacobians;
 pub mod gaussian;
+pub mod jacobians;
 pub mod manifold;
 
 pub mod ffi;

@@ -31,11 +31,7 @@ impl Pose3D {
     #[inline]
     pub fn from_xyz_ypr(x: f64, y: f64, z: f64, yaw: f64, pitch: f64, roll: f64) -> Self {
         let ypr = [wrap_to_pi(yaw), wrap_to_pi(pitch), wrap_to_pi(roll)];
-        Pose3D {
-            rot: rotation_from_ypr(ypr[0], ypr[1], ypr[2]),
-            t: Vec3::new(x, y, z),
-            ypr: Some(ypr),
-        }
+        Pose3D { rot: rotation_from_ypr(ypr[0], ypr[1], ypr[2]), t: Vec3::new(x, y, z), ypr: Some(ypr) }
     }
 
     /// MRPT `CPose3D(rot, xyz)` / `FromRotationAndTranslation` / the 4x4 ctor.

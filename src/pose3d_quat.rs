@@ -50,12 +50,7 @@ impl Pose3DQuat {
     /// Optional Jacobians: `df_dpoint = R(q)` (3x3, eq. 3.10) and `df_dpose`
     /// (3x7 over `[x y z qr qx qy qz]`) `= [I | ∂(R l)/∂q · J_norm]` (eq. 3.8–3.9).
     #[inline]
-    pub fn compose_point(
-        &self,
-        l: &Vec3,
-        df_dpoint: Option<&mut Mat3>,
-        df_dpose: Option<&mut Mat3x7>,
-    ) -> Option<Vec3> {
+    pub fn compose_point(&self, l: &Vec3, df_dpoint: Option<&mut Mat3>, df_dpose: Option<&mut Mat3x7>) -> Option<Vec3> {
         if let Some(j) = df_dpose {
             j.fixed_view_mut::<3, 3>(0, 0).copy_from(&Mat3::identity());
             j.fixed_view_mut::<3, 4>(0, 3).copy_from(&self.q.rotate_point_jacobian(l)?);
@@ -95,10 +90,7 @@ impl Pose3DQuat {
     /// (tutorial eq. 5.5), `qr ≥ 0`.
     #[inline]
     pub fn compose(&self, b: &Pose3DQuat) -> Option<Pose3DQuat> {
-        Some(Pose3DQuat {
-            t: self.q.rotate_point(&b.t) + self.t,
-            q: Quaternion::cross_product(&self.q, &b.q)?,
-        })
+        Some(Pose3DQuat { t: self.q.rotate_point(&b.t) + self.t, q: Quaternion::cross_product(&self.q, &b.q)? })
     }
 
     /// MRPT `inverseComposeFrom` / `operator-`: `self ⊖ b = b⁻¹ ⊕ self`

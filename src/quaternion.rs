@@ -253,10 +253,18 @@ impl Quaternion {
         if let Some(j) = dq_dypr {
             *j = 0.5
                 * Mat4x3::new(
-                    ssc - ccs, scs - csc, css - scc, //
-                    -csc - scs, -ccs - ssc, ccc + sss, //
-                    scc - css, ccc - sss, ccs - ssc, //
-                    ccc + sss, -css - scc, -csc - scs,
+                    ssc - ccs,
+                    scs - csc,
+                    css - scc, //
+                    -csc - scs,
+                    -ccs - ssc,
+                    ccc + sss, //
+                    scc - css,
+                    ccc - sss,
+                    ccs - ssc, //
+                    ccc + sss,
+                    -css - scc,
+                    -csc - scs,
                 );
         }
         Quaternion::new(ccc + sss, scc - css, csc + scs, ccs - ssc)

@@ -109,7 +109,6 @@ const C3_SERIES: [f64; 10] = [
     -10.0 / 25852016738884976640000.0,
 ];
 
-
 /// The coupling block Q(t, ω) of the SE(3) left Jacobian (Barfoot's closed form,
 /// 10-term series below [`LONG_SERIES_BELOW`]):
 /// Q = ½T + c₁(WT + TW + WTW) + c₂(W²T + TW² − 3WTW) + c₃(WTW² + W²TW),

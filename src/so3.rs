@@ -127,7 +127,10 @@ pub fn coefficients_ab(theta: f64) -> (f64, f64) {
     let t2 = theta * theta;
     if theta < SERIES_BELOW {
         // Truncation below 1e-18 relative at the switch.
-        (1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)), 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)))
+        (
+            1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)),
+            0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)),
+        )
     } else {
         let (s, c) = theta.sin_cos();
         // 1 − cos θ without cancellation from one sin_cos: sin²θ/(1 + cos θ) while
@@ -171,9 +174,15 @@ pub(crate) fn rodrigues(w: &Vec3, a: f64, b: f64) -> Mat3 {
     let (xy, xz, yz) = (b * (y * x), b * (z * x), b * (z * y));
     let (ax, ay, az) = (a * x, a * y, a * z);
     Mat3::new(
-        1.0 - b * (z * z + y * y), xy - az, xz + ay, //
-        xy + az, 1.0 - b * (z * z + x * x), yz - ax, //
-        xz - ay, yz + ax, 1.0 - b * (y * y + x * x),
+        1.0 - b * (z * z + y * y),
+        xy - az,
+        xz + ay, //
+        xy + az,
+        1.0 - b * (z * z + x * x),
+        yz - ax, //
+        xz - ay,
+        yz + ax,
+        1.0 - b * (y * y + x * x),
     )
 }
 

@@ -2,9 +2,9 @@
 //! eq. 2.17's Ry corrected; MRPT `SO<3>::fromYPR`, `TPose3D::SO3_to_yaw_pitch_roll`).
 #![forbid(unsafe_code)]
 
+use crate::Mat3;
 use crate::quaternion::Quaternion;
 use crate::tolerance::YPR_DIRECT_BELOW;
-use crate::Mat3;
 
 /// MRPT `mrpt::math::wrapToPi`: maps to [−π, π) with MRPT's exact arithmetic
 /// (`fmod(a + π, 2π) − π`), so a wrapped angle equals MRPT's bit for bit.
@@ -58,17 +58,7 @@ pub fn rotation_ypr_derivatives(yaw: f64, pitch: f64, roll: f64) -> [Mat3; 3] {
             0.0,
             0.0,
         ),
-        Mat3::new(
-            -cy * sp,
-            cy * cp * sr,
-            cy * cp * cr,
-            -sy * sp,
-            sy * cp * sr,
-            sy * cp * cr,
-            -cp,
-            -sp * sr,
-            -sp * cr,
-        ),
+        Mat3::new(-cy * sp, cy * cp * sr, cy * cp * cr, -sy * sp, sy * cp * sr, sy * cp * cr, -cp, -sp * sr, -sp * cr),
         Mat3::new(
             0.0,
             cy * sp * cr + sy * sr,
@@ -105,9 +95,15 @@ pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
 #[inline]
 pub fn euler_rate_matrix((sy, cy): (f64, f64), rot: &Mat3) -> Mat3 {
     Mat3::new(
-        0.0, -sy, rot[(0, 0)], //
-        0.0, cy, rot[(1, 0)], //
-        1.0, 0.0, rot[(2, 0)],
+        0.0,
+        -sy,
+        rot[(0, 0)], //
+        0.0,
+        cy,
+        rot[(1, 0)], //
+        1.0,
+        0.0,
+        rot[(2, 0)],
     )
 }
 
@@ -127,8 +123,14 @@ pub fn euler_rate_inverse(rot: &Mat3) -> Option<Mat3> {
     let (cy, sy) = (c0 / cp, c1 / cp);
     let tp = sp / cp;
     Some(Mat3::new(
-        cy * tp, sy * tp, 1.0, //
-        -sy, cy, 0.0, //
-        cy / cp, sy / cp, 0.0,
+        cy * tp,
+        sy * tp,
+        1.0, //
+        -sy,
+        cy,
+        0.0, //
+        cy / cp,
+        sy / cp,
+        0.0,
     ))
 }

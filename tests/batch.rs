@@ -104,11 +104,18 @@ fn pose3d_points_equal_single_calls_bit_for_bit() {
 fn soa_views_and_quaternion_poses() {
     let mut rng = Rng::new(601);
     let n = 500;
-    let (xs, ys, zs): (Vec<f64>, Vec<f64>, Vec<f64>) =
-        (0..n).map(|_| { let v = rng.vec3(10.0); (v.x, (v.y, v.z)) }).map(|(a, (b, c))| (a, b, c)).fold(
-            (vec![], vec![], vec![]),
-            |(mut a, mut b, mut c), (x, y, z)| { a.push(x); b.push(y); c.push(z); (a, b, c) },
-        );
+    let (xs, ys, zs): (Vec<f64>, Vec<f64>, Vec<f64>) = (0..n)
+        .map(|_| {
+            let v = rng.vec3(10.0);
+            (v.x, (v.y, v.z))
+        })
+        .map(|(a, (b, c))| (a, b, c))
+        .fold((vec![], vec![], vec![]), |(mut a, mut b, mut c), (x, y, z)| {
+            a.push(x);
+            b.push(y);
+            c.push(z);
+            (a, b, c)
+        });
     let input = rigid_points { x: xs.as_ptr(), y: ys.as_ptr(), z: zs.as_ptr(), stride: 1 };
     let (mut ox, mut oy, mut oz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let out = rigid_points_mut { x: ox.as_mut_ptr(), y: oy.as_mut_ptr(), z: oz.as_mut_ptr(), stride: 1 };
@@ -141,14 +148,23 @@ fn bad_strides_overlap_and_empty_batches() {
     let mut a = vec![1.0; 40];
     let mut b = vec![0.0; 40];
     let bp = b.as_mut_ptr();
-    let view = |v: &mut Vec<f64>, s: usize| rigid_points { x: v.as_ptr(), y: unsafe { v.as_ptr().add(1) }, z: unsafe { v.as_ptr().add(2) }, stride: s };
-    let view_mut = |p: *mut f64, s: usize| rigid_points_mut { x: p, y: unsafe { p.add(1) }, z: unsafe { p.add(2) }, stride: s };
+    let view = |v: &mut Vec<f64>, s: usize| rigid_points {
+        x: v.as_ptr(),
+        y: unsafe { v.as_ptr().add(1) },
+        z: unsafe { v.as_ptr().add(2) },
+        stride: s,
+    };
+    let view_mut =
+        |p: *mut f64, s: usize| rigid_points_mut { x: p, y: unsafe { p.add(1) }, z: unsafe { p.add(2) }, stride: s };
     let null = std::ptr::null_mut();
     let call = |i: &rigid_points, o: &rigid_points_mut, n: usize, j: *mut f64| -> rigid_status {
         unsafe { rigid_pose3d_compose_points(&p, n, i, o, j, null) }
     };
     // N = 0: OK, nothing touched, NULL views allowed.
-    assert_eq!(unsafe { rigid_pose3d_compose_points(&p, 0, std::ptr::null(), std::ptr::null(), null, null) }, RIGID_STATUS_OK);
+    assert_eq!(
+        unsafe { rigid_pose3d_compose_points(&p, 0, std::ptr::null(), std::ptr::null(), null, null) },
+        RIGID_STATUS_OK
+    );
     // Stride 0, or outputs that share elements (stride 2 interleaves x with z).
     assert_eq!(call(&view(&mut a, 0), &view_mut(bp, 3), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
     assert_eq!(call(&view(&mut a, 3), &view_mut(bp, 0), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
@@ -164,7 +180,10 @@ fn bad_strides_overlap_and_empty_batches() {
     // A bad pose is reported before any point is written.
     let mut bad = p;
     bad.rot[0] = f64::NAN;
-    assert_eq!(unsafe { rigid_pose3d_compose_points(&bad, 10, &view(&mut a, 3), &view_mut(bp, 3), null, null) }, RIGID_STATUS_NON_FINITE);
+    assert_eq!(
+        unsafe { rigid_pose3d_compose_points(&bad, 10, &view(&mut a, 3), &view_mut(bp, 3), null, null) },
+        RIGID_STATUS_NON_FINITE
+    );
     assert!(b.iter().all(|v| *v == 0.0));
 }
 
@@ -185,10 +204,18 @@ fn pairwise_compositions_exp_log_and_projections() {
         assert_eq!(out[k], s);
         assert_eq!(inplace[k], s);
     }
-    assert_eq!(unsafe { rigid_pose3d_compose_from_n(a.as_ptr(), b.as_ptr(), a.as_ptr().cast_mut().wrapping_add(1), n - 1) }, RIGID_STATUS_INVALID_ARGUMENT);
-    let qa: Vec<rigid_pose3d_quat> = (0..n).map(|_| rigid_pose3d_quat::from_core(&rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() })).collect();
+    assert_eq!(
+        unsafe { rigid_pose3d_compose_from_n(a.as_ptr(), b.as_ptr(), a.as_ptr().cast_mut().wrapping_add(1), n - 1) },
+        RIGID_STATUS_INVALID_ARGUMENT
+    );
+    let qa: Vec<rigid_pose3d_quat> = (0..n)
+        .map(|_| rigid_pose3d_quat::from_core(&rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() }))
+        .collect();
     let mut qo = vec![rigid_pose3d_quat::default(); n];
-    assert_eq!(unsafe { rigid_pose3d_quat_compose_from_n(qa.as_ptr(), qa.as_ptr(), qo.as_mut_ptr(), n) }, RIGID_STATUS_OK);
+    assert_eq!(
+        unsafe { rigid_pose3d_quat_compose_from_n(qa.as_ptr(), qa.as_ptr(), qo.as_mut_ptr(), n) },
+        RIGID_STATUS_OK
+    );
     for k in 0..n {
         let mut s = rigid_pose3d_quat::default();
         assert_eq!(unsafe { rigid_pose3d_quat_compose_from(&qa[k], &qa[k], &mut s) }, RIGID_STATUS_OK);
@@ -216,7 +243,10 @@ fn pairwise_compositions_exp_log_and_projections() {
         pts.set(k, [v.x, v.y, v.z]);
     }
     let (mut px, mut jac, mut behind) = (vec![0.0; 2 * n], vec![0.0; 6 * n], 0usize);
-    assert_eq!(unsafe { rigid_pinhole_project_n(&cam, n, &pts.view(), px.as_mut_ptr(), jac.as_mut_ptr(), &mut behind) }, RIGID_STATUS_OK);
+    assert_eq!(
+        unsafe { rigid_pinhole_project_n(&cam, n, &pts.view(), px.as_mut_ptr(), jac.as_mut_ptr(), &mut behind) },
+        RIGID_STATUS_OK
+    );
     let mut count = 0;
     for k in 0..n {
         let v = pts.get(k);
@@ -290,7 +320,11 @@ fn packed_aos_without_jacobians_equals_single_calls() {
             assert_eq!(run(&view, &view_mut), RIGID_STATUS_OK);
             for k in 0..n {
                 let e = expect(input.get(k));
-                assert_eq!(out.get(k).map(f64::to_bits), e, "n={n} stride={stride} offset={offset} quat={quat} inverse={inverse} k={k}");
+                assert_eq!(
+                    out.get(k).map(f64::to_bits),
+                    e,
+                    "n={n} stride={stride} offset={offset} quat={quat} inverse={inverse} k={k}"
+                );
                 assert_eq!(io.get(k).map(f64::to_bits), e, "in place, k={k}");
             }
         }
@@ -313,7 +347,13 @@ fn pairwise_batches_validate_before_writing() {
         let corrupt: [(fn(&mut rigid_pose3d), rigid_status); 4] = [
             (|p| p.rot[4] = f64::NAN, RIGID_STATUS_NON_FINITE),
             (|p| p.z = f64::INFINITY, RIGID_STATUS_NON_FINITE),
-            (|p| { p.ypr_cached = 1; p.pitch = f64::NAN }, RIGID_STATUS_NON_FINITE),
+            (
+                |p| {
+                    p.ypr_cached = 1;
+                    p.pitch = f64::NAN
+                },
+                RIGID_STATUS_NON_FINITE,
+            ),
             (|p| p.ypr_cached = 2, RIGID_STATUS_INVALID_ARGUMENT),
         ];
         for (f, status) in corrupt {
@@ -321,7 +361,11 @@ fn pairwise_batches_validate_before_writing() {
                 let (mut x, mut y) = (a.clone(), b.clone());
                 f(if side == 0 { &mut x[k] } else { &mut y[k] });
                 let mut out = vec![sentinel; n];
-                assert_eq!(unsafe { rigid_pose3d_compose_from_n(x.as_ptr(), y.as_ptr(), out.as_mut_ptr(), n) }, status, "k={k}");
+                assert_eq!(
+                    unsafe { rigid_pose3d_compose_from_n(x.as_ptr(), y.as_ptr(), out.as_mut_ptr(), n) },
+                    status,
+                    "k={k}"
+                );
                 assert!(out.iter().all(|o| *o == sentinel), "written before the bad pose {k}");
             }
         }
@@ -338,17 +382,25 @@ fn pairwise_batches_validate_before_writing() {
         assert_eq!(out[k], s);
     }
     // Quaternion poses: a zero quaternion fails; one scaled by 2¹⁰⁰⁰ is rescaled as in the single call.
-    let qa: Vec<rigid_pose3d_quat> = (0..n).map(|_| rigid_pose3d_quat::from_core(&rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() })).collect();
+    let qa: Vec<rigid_pose3d_quat> = (0..n)
+        .map(|_| rigid_pose3d_quat::from_core(&rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() }))
+        .collect();
     let sq = rigid_pose3d_quat { x: 7.0, ..Default::default() };
     let mut bad = qa.clone();
     (bad[50].qr, bad[50].qx, bad[50].qy, bad[50].qz) = (0.0, 0.0, 0.0, 0.0);
     let mut qo = vec![sq; n];
-    assert_eq!(unsafe { rigid_pose3d_quat_compose_from_n(qa.as_ptr(), bad.as_ptr(), qo.as_mut_ptr(), n) }, RIGID_STATUS_ZERO_QUATERNION);
+    assert_eq!(
+        unsafe { rigid_pose3d_quat_compose_from_n(qa.as_ptr(), bad.as_ptr(), qo.as_mut_ptr(), n) },
+        RIGID_STATUS_ZERO_QUATERNION
+    );
     assert!(qo.iter().all(|o| *o == sq));
     let mut big = qa.clone();
     let s = 2f64.powi(1000);
     (big[3].qr, big[3].qx, big[3].qy, big[3].qz) = (big[3].qr * s, big[3].qx * s, big[3].qy * s, big[3].qz * s);
-    assert_eq!(unsafe { rigid_pose3d_quat_compose_from_n(big.as_ptr(), qa.as_ptr(), qo.as_mut_ptr(), n) }, RIGID_STATUS_OK);
+    assert_eq!(
+        unsafe { rigid_pose3d_quat_compose_from_n(big.as_ptr(), qa.as_ptr(), qo.as_mut_ptr(), n) },
+        RIGID_STATUS_OK
+    );
     for k in 0..n {
         let mut r = rigid_pose3d_quat::default();
         assert_eq!(unsafe { rigid_pose3d_quat_compose_from(&big[k], &qa[k], &mut r) }, RIGID_STATUS_OK);
@@ -388,38 +440,18 @@ fn packed_stride4_keeps_padding_and_stops_at_the_last_z() {
                 out[4 * k + 3] = pad(k) * 2.0;
             }
             let mut io = input.clone();
-            let iv = rigid_points {
-                x: input.as_ptr(),
-                y: input[1..].as_ptr(),
-                z: input[2..].as_ptr(),
-                stride: 4,
-            };
-            let ov = rigid_points_mut {
-                x: out.as_mut_ptr(),
-                y: out[1..].as_mut_ptr(),
-                z: out[2..].as_mut_ptr(),
-                stride: 4,
-            };
+            let iv = rigid_points { x: input.as_ptr(), y: input[1..].as_ptr(), z: input[2..].as_ptr(), stride: 4 };
+            let ov =
+                rigid_points_mut { x: out.as_mut_ptr(), y: out[1..].as_mut_ptr(), z: out[2..].as_mut_ptr(), stride: 4 };
             assert_eq!(run(&iv, &ov), RIGID_STATUS_OK, "n={n}");
             let (x, y, z) = (io.as_mut_ptr(), io[1..].as_mut_ptr(), io[2..].as_mut_ptr());
-            let (v, vm) = (
-                rigid_points { x, y, z, stride: 4 },
-                rigid_points_mut { x, y, z, stride: 4 },
-            );
+            let (v, vm) = (rigid_points { x, y, z, stride: 4 }, rigid_points_mut { x, y, z, stride: 4 });
             assert_eq!(run(&v, &vm), RIGID_STATUS_OK, "n={n} in place");
             for k in 0..n {
-                let (g, _, _) = single(
-                    &p,
-                    [input[4 * k], input[4 * k + 1], input[4 * k + 2]],
-                    inverse,
-                );
+                let (g, _, _) = single(&p, [input[4 * k], input[4 * k + 1], input[4 * k + 2]], inverse);
                 let bits = |s: &[f64]| [s[0], s[1], s[2]].map(f64::to_bits);
                 assert_eq!(bits(&out[4 * k..]), g.map(f64::to_bits), "n={n} k={k}");
-                assert_eq!(
-                    bits(&io[4 * k..]),
-                    g.map(f64::to_bits),
-                    "n={n} k={k} in place"
-                );
+                assert_eq!(bits(&io[4 * k..]), g.map(f64::to_bits), "n={n} k={k} in place");
                 if k + 1 < n {
                     assert_eq!(out[4 * k + 3], pad(k) * 2.0, "padding written, k={k}");
                     assert_eq!(io[4 * k + 3], pad(k), "padding written in place, k={k}");
@@ -438,10 +470,7 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
     let mut rng = Rng::new(606);
     let n = 1003;
     let pose = rng.pose();
-    let qpose = rigid::Pose3DQuat {
-        t: rng.vec3(5.0),
-        q: rng.quaternion(),
-    };
+    let qpose = rigid::Pose3DQuat { t: rng.vec3(5.0), q: rng.quaternion() };
     let mut input = vec![0.0; 4 * n];
     for v in input.iter_mut() {
         *v = rng.uniform(-10.0, 10.0);
@@ -470,27 +499,17 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
                 }
                 let mut out = src.to_vec();
                 let pts = if stride == 3 {
-                    PackedAos::Stride3(Packed {
-                        input: Some(src),
-                        out: &mut out,
-                    })
+                    PackedAos::Stride3(Packed { input: Some(src), out: &mut out })
                 } else {
-                    PackedAos::Stride4(Packed {
-                        input: Some(src),
-                        out: &mut out,
-                    })
+                    PackedAos::Stride4(Packed { input: Some(src), out: &mut out })
                 };
                 match (quat, avx2) {
                     (false, false) => rigid::batch::pose3d_points_packed(&pose, inverse, pts),
                     (true, false) => rigid::batch::pose3d_quat_points_packed(&qpose, inverse, pts),
                     #[cfg(target_arch = "x86_64")]
-                    (false, true) => unsafe {
-                        rigid::batch::pose3d_points_packed_avx2(&pose, inverse, pts)
-                    },
+                    (false, true) => unsafe { rigid::batch::pose3d_points_packed_avx2(&pose, inverse, pts) },
                     #[cfg(target_arch = "x86_64")]
-                    (true, true) => unsafe {
-                        rigid::batch::pose3d_quat_points_packed_avx2(&qpose, inverse, pts)
-                    },
+                    (true, true) => unsafe { rigid::batch::pose3d_quat_points_packed_avx2(&qpose, inverse, pts) },
                     #[cfg(not(target_arch = "x86_64"))]
                     _ => unreachable!(),
                 }
@@ -499,8 +518,7 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
             assert!(!outs.is_empty());
             for out in &outs {
                 for k in 0..n {
-                    let l =
-                        rigid::Vec3::new(src[stride * k], src[stride * k + 1], src[stride * k + 2]);
+                    let l = rigid::Vec3::new(src[stride * k], src[stride * k + 1], src[stride * k + 2]);
                     let g = single(l);
                     let got = [out[stride * k], out[stride * k + 1], out[stride * k + 2]];
                     assert_eq!(
@@ -509,11 +527,7 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
                         "stride={stride} quat={quat} inverse={inverse} k={k}"
                     );
                     if stride == 4 && k + 1 < n {
-                        assert_eq!(
-                            out[4 * k + 3].to_bits(),
-                            src[4 * k + 3].to_bits(),
-                            "padding written"
-                        );
+                        assert_eq!(out[4 * k + 3].to_bits(), src[4 * k + 3].to_bits(), "padding written");
                     }
                 }
             }
@@ -538,7 +552,8 @@ fn large_packed_cloud_equals_single_calls() {
     for v in input.iter_mut() {
         *v = rng.uniform(-10.0, 10.0);
     }
-    let specials = [[0.0, -0.0, 0.0], [-0.0, -0.0, -0.0], [f64::NAN, 1.0, 2.0], [1.0, f64::INFINITY, 0.0], [1e308, 1e308, -1e308]];
+    let specials =
+        [[0.0, -0.0, 0.0], [-0.0, -0.0, -0.0], [f64::NAN, 1.0, 2.0], [1.0, f64::INFINITY, 0.0], [1e308, 1e308, -1e308]];
     for (k, s) in specials.iter().enumerate() {
         for at in [k, 100 + k, n / 2 + k, n - 1 - k] {
             input[3 * at..3 * at + 3].copy_from_slice(s);
@@ -560,7 +575,8 @@ fn large_packed_cloud_equals_single_calls() {
         let start = (0..8).find(|s| (base + 8 * (s + 2)) % 32 == 8 * misalign).unwrap() + 2;
         let out = &mut buf[start..start + 3 * n];
         let iv = rigid_points { x: input.as_ptr(), y: input[1..].as_ptr(), z: input[2..].as_ptr(), stride: 3 };
-        let ov = rigid_points_mut { x: out.as_mut_ptr(), y: out[1..].as_mut_ptr(), z: out[2..].as_mut_ptr(), stride: 3 };
+        let ov =
+            rigid_points_mut { x: out.as_mut_ptr(), y: out[1..].as_mut_ptr(), z: out[2..].as_mut_ptr(), stride: 3 };
         assert_eq!(unsafe { rigid_pose3d_compose_points(&p, n, &iv, &ov, null, null) }, RIGID_STATUS_OK);
         let got: Vec<u64> = out.iter().map(|v| v.to_bits()).collect();
         if let Some(k) = (0..3 * n).find(|&k| got[k] != expect[k]) {

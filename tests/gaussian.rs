@@ -8,8 +8,8 @@ mod common;
 use common::*;
 use nalgebra::{SMatrix, SVector};
 use rigid::gaussian::{
-    Conversion, CovarianceError, Mat6, Mat12, Point3DGaussian, Pose3DGaussian, Pose3DGaussianInf,
-    Pose3DQuatGaussian, SutParameters, check_covariance, pose3d, pose3d_quat, pose3d_to_quat, quat_to_pose3d,
+    Conversion, CovarianceError, Mat6, Mat12, Point3DGaussian, Pose3DGaussian, Pose3DGaussianInf, Pose3DQuatGaussian,
+    SutParameters, check_covariance, pose3d, pose3d_quat, pose3d_to_quat, quat_to_pose3d,
 };
 use rigid::{Pose3D, Pose3DQuat, Quaternion, Vec3};
 
@@ -63,7 +63,11 @@ fn random_pose_away_from_lock(rng: &mut Rng) -> Pose3D {
 
 /// Sample covariance of `n`-vectors produced by `draw`, angles (indices in
 /// `angles`) taken relative to `center` and wrapped.
-fn sample_cov<const N: usize>(draw: &mut dyn FnMut() -> [f64; N], center: &[f64; N], angles: &[usize]) -> (SVector<f64, N>, SMatrix<f64, N, N>) {
+fn sample_cov<const N: usize>(
+    draw: &mut dyn FnMut() -> [f64; N],
+    center: &[f64; N],
+    angles: &[usize],
+) -> (SVector<f64, N>, SMatrix<f64, N, N>) {
     let mut sum = SVector::<f64, N>::zeros();
     let mut sq = SMatrix::<f64, N, N>::zeros();
     for _ in 0..SAMPLES {
@@ -109,7 +113,8 @@ const S6: [f64; 6] = [0.05, 0.08, 0.03, 0.02, 0.015, 0.025];
 #[test]
 fn pose3d_composition_jacobians_match_finite_differences() {
     let mut rng = Rng::new(301);
-    let mut cases: Vec<(Pose3D, Pose3D)> = (0..1000).map(|_| (random_pose_away_from_lock(&mut rng), random_pose_away_from_lock(&mut rng))).collect();
+    let mut cases: Vec<(Pose3D, Pose3D)> =
+        (0..1000).map(|_| (random_pose_away_from_lock(&mut rng), random_pose_away_from_lock(&mut rng))).collect();
     // MRPT's CompositionJacobian pairs (degrees).
     let d = std::f64::consts::PI / 180.0;
     for (a, b) in [
@@ -119,7 +124,10 @@ fn pose3d_composition_jacobians_match_finite_differences() {
         ([1.0, 2.0, 3.0, 20.0, -80.0, 70.0], [-8.0, 45.0, 10.0, 50.0, -10.0, 30.0]),
         ([1.0, 2.0, 3.0, 20.0, 80.0, -70.0], [-8.0, 45.0, 10.0, -50.0, 10.0, -30.0]),
     ] {
-        cases.push((pose6(&[a[0], a[1], a[2], a[3] * d, a[4] * d, a[5] * d]), pose6(&[b[0], b[1], b[2], b[3] * d, b[4] * d, b[5] * d])));
+        cases.push((
+            pose6(&[a[0], a[1], a[2], a[3] * d, a[4] * d, a[5] * d]),
+            pose6(&[b[0], b[1], b[2], b[3] * d, b[4] * d, b[5] * d]),
+        ));
     }
     // Cached angles with |pitch| > π/2 (MRPT keeps them unfolded) and matrix-built
     // poses (angles derived from R).
@@ -226,7 +234,13 @@ fn pose3d_quat_inverse_jacobian_matches_finite_differences() {
             let inv = Pose3DQuat { t: Vec3::new(v[0], v[1], v[2]), q }.inverse();
             vec7(&inv).to_vec()
         };
-        assert_jacobian("inverse (7D)", &pose3d_quat::inverse_jacobian(&p).unwrap().to_matrix::<7>(), &f, &vec7(&p), 1e-7);
+        assert_jacobian(
+            "inverse (7D)",
+            &pose3d_quat::inverse_jacobian(&p).unwrap().to_matrix::<7>(),
+            &f,
+            &vec7(&p),
+            1e-7,
+        );
     }
 }
 
@@ -239,7 +253,8 @@ fn pose3d_compositions_match_monte_carlo() {
     let u = Pose3DGaussian { mean: pose6(&[4.0, -5.0, 6.0, -0.35, 0.7, 0.09]), cov: random_cov(&mut rng, &S6) };
     let r = x.compose(&u);
     let c = vec6(&r.mean);
-    let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.sample(&normals(&mut rng)))), &c, &[3, 4, 5]);
+    let (_, mc) =
+        sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.sample(&normals(&mut rng)))), &c, &[3, 4, 5]);
     assert_close_to_mc("x ⊕ u", &r.cov, &mc);
 
     let r = x.compose_pose(&u.mean);
@@ -255,7 +270,11 @@ fn pose3d_compositions_match_monte_carlo() {
     assert_close_to_mc("x⁻¹", &r.cov, &mc);
 
     let r = x.inverse_compose(&u);
-    let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).inverse_compose(&u.sample(&normals(&mut rng)))), &vec6(&r.mean), &[3, 4, 5]);
+    let (_, mc) = sample_cov(
+        &mut || vec6(&x.sample(&normals(&mut rng)).inverse_compose(&u.sample(&normals(&mut rng)))),
+        &vec6(&r.mean),
+        &[3, 4, 5],
+    );
     assert_close_to_mc("x ⊖ u", &r.cov, &mc);
 }
 
@@ -270,7 +289,11 @@ fn pose3d_composition_with_a_flipped_quaternion_product_matches_monte_carlo() {
     let q = |p: &Pose3D| p.as_quaternion(None);
     assert!(Quaternion::hamilton(&q(&x.mean), &q(&u.mean)).r < 0.0);
     let r = x.compose(&u);
-    let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.sample(&normals(&mut rng)))), &vec6(&r.mean), &[3, 4, 5]);
+    let (_, mc) = sample_cov(
+        &mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.sample(&normals(&mut rng)))),
+        &vec6(&r.mean),
+        &[3, 4, 5],
+    );
     assert_close_to_mc("x ⊕ u, flipped product", &r.cov, &mc);
     let r = x.compose_pose(&u.mean);
     let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.mean)), &vec6(&r.mean), &[3, 4, 5]);
@@ -397,7 +420,12 @@ fn unscented_is_at_least_as_close_as_linear_when_strongly_nonlinear() {
     let cov_err = |p: &Pose3DQuatGaussian| (p.cov - mc).norm();
     println!(
         "mean error: linear {:.3e}, SUT(α=1) {:.3e}, SUT(MRPT α=1e-3) {:.3e}; cov error: {:.3e}, {:.3e}, {:.3e}",
-        mean_err(&lin), mean_err(&sut), mean_err(&sut_mrpt), cov_err(&lin), cov_err(&sut), cov_err(&sut_mrpt)
+        mean_err(&lin),
+        mean_err(&sut),
+        mean_err(&sut_mrpt),
+        cov_err(&lin),
+        cov_err(&sut),
+        cov_err(&sut_mrpt)
     );
     assert!(mean_err(&sut) < 0.5 * mean_err(&lin));
     assert!(cov_err(&sut) < cov_err(&lin));
@@ -441,9 +469,16 @@ fn point_propagation_matches_monte_carlo() {
 fn cross_correlated_inverse_composition_recovers_the_displacement() {
     let mut rng = Rng::new(316);
     for _ in 0..200 {
-        let from = pose3d_to_quat(&Pose3DGaussian { mean: random_pose_away_from_lock(&mut rng), cov: random_cov(&mut rng, &S6) }, Conversion::Linear);
-        let d = pose3d_to_quat(&Pose3DGaussian { mean: random_pose_away_from_lock(&mut rng), cov: random_cov(&mut rng, &S6) }, Conversion::Linear);
-        let from = Pose3DQuatGaussian { mean: Pose3DQuat { t: from.mean.t, q: from.mean.q.normalize().unwrap() }, ..from };
+        let from = pose3d_to_quat(
+            &Pose3DGaussian { mean: random_pose_away_from_lock(&mut rng), cov: random_cov(&mut rng, &S6) },
+            Conversion::Linear,
+        );
+        let d = pose3d_to_quat(
+            &Pose3DGaussian { mean: random_pose_away_from_lock(&mut rng), cov: random_cov(&mut rng, &S6) },
+            Conversion::Linear,
+        );
+        let from =
+            Pose3DQuatGaussian { mean: Pose3DQuat { t: from.mean.t, q: from.mean.q.normalize().unwrap() }, ..from };
         let d = Pose3DQuatGaussian { mean: Pose3DQuat { t: d.mean.t, q: d.mean.q.normalize().unwrap() }, ..d };
         let to = from.compose(&d).unwrap();
         let got = from.inverse_composition_cross_correlation(&to).unwrap();
@@ -530,7 +565,12 @@ fn information_forms_are_the_inverse_of_the_covariance_results() {
         let inv = |m: &Mat6| m.try_inverse().unwrap();
         assert!(rel(&gi.compose_pose(&h.mean).unwrap().info, &inv(&g.compose_pose(&h.mean).cov)) < 1e-8);
         assert!(rel(&gi.inverse().unwrap().info, &inv(&g.inverse().cov)) < 1e-8);
-        assert!(rel(&gi.change_coordinates_reference(&h.mean).unwrap().info, &inv(&g.change_coordinates_reference(&h.mean).cov)) < 1e-8);
+        assert!(
+            rel(
+                &gi.change_coordinates_reference(&h.mean).unwrap().info,
+                &inv(&g.change_coordinates_reference(&h.mean).cov)
+            ) < 1e-8
+        );
         assert!(rel(&gi.compose(&hi).unwrap().info, &inv(&g.compose(&h).cov)) < 1e-8);
         assert!(rel(&gi.inverse_compose(&hi).unwrap().info, &inv(&g.inverse_compose(&h).cov)) < 1e-8);
         assert!(rel(&gi.to_gaussian().unwrap().cov, &g.cov) < 1e-12);
@@ -586,7 +626,10 @@ fn quaternion_information_form_uses_the_pseudo_inverse() {
     for k in 0..300 {
         let mean = if k == 0 { Pose3D::identity() } else { random_pose_away_from_lock(&mut rng) };
         let g = pose3d_to_quat(&Pose3DGaussian { mean, cov: random_cov(&mut rng, &S6) }, Conversion::Linear);
-        let h = pose3d_to_quat(&Pose3DGaussian { mean: random_pose_away_from_lock(&mut rng), cov: random_cov(&mut rng, &S6) }, Conversion::Linear);
+        let h = pose3d_to_quat(
+            &Pose3DGaussian { mean: random_pose_away_from_lock(&mut rng), cov: random_cov(&mut rng, &S6) },
+            Conversion::Linear,
+        );
         let (gi, hi) = (Pose3DQuatGaussianInf::from_gaussian(&g), Pose3DQuatGaussianInf::from_gaussian(&h));
         assert!(gi.info.iter().all(|v| v.is_finite()));
         // Moore–Penrose: C Λ C = C and Λ C Λ = Λ.

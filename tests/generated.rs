@@ -6,7 +6,11 @@ use std::process::Command;
 
 fn fresh(script: &str, checked_in: &str) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let out = std::env::temp_dir().join(format!("rigid-{}-{}", std::process::id(), Path::new(checked_in).file_name().unwrap().to_str().unwrap()));
+    let out = std::env::temp_dir().join(format!(
+        "rigid-{}-{}",
+        std::process::id(),
+        Path::new(checked_in).file_name().unwrap().to_str().unwrap()
+    ));
     let status = Command::new("python3").arg(root.join(script)).arg(&out).status().expect("python3 runs the generator");
     assert!(status.success(), "{script} failed");
     let generated = std::fs::read_to_string(&out).unwrap();

@@ -10,10 +10,8 @@ const TOL: f64 = 1e-6;
 
 fn poses(seed: u64) -> Vec<Pose3D> {
     let mut rng = Rng::new(seed);
-    let mut v: Vec<Pose3D> = edge_ypr()
-        .into_iter()
-        .map(|[y, p, r]| Pose3D::from_xyz_ypr(1.0, -2.0, 3.0, y, p, r))
-        .collect();
+    let mut v: Vec<Pose3D> =
+        edge_ypr().into_iter().map(|[y, p, r]| Pose3D::from_xyz_ypr(1.0, -2.0, 3.0, y, p, r)).collect();
     v.extend((0..N).map(|_| rng.pose()));
     v
 }
@@ -42,8 +40,20 @@ fn pose3d_compose_point_jacobians() {
         let l = rng.vec3(10.0);
         let (mut jp, mut jx, mut je) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
         let g = p.compose_point(&l, Some(&mut jp), Some(&mut jx), Some(&mut je), false);
-        assert_jacobian("df_dpoint", &jp, &|v| vec_of(&p.compose_point(&Vec3::from_column_slice(v), None, None, None, false)), &vec_of(&l), TOL);
-        assert_jacobian("df_dpose", &jx, &|v| vec_of(&pose_from(v).compose_point(&l, None, None, None, false)), &pose_vector(&p), TOL);
+        assert_jacobian(
+            "df_dpoint",
+            &jp,
+            &|v| vec_of(&p.compose_point(&Vec3::from_column_slice(v), None, None, None, false)),
+            &vec_of(&l),
+            TOL,
+        );
+        assert_jacobian(
+            "df_dpose",
+            &jx,
+            &|v| vec_of(&pose_from(v).compose_point(&l, None, None, None, false)),
+            &pose_vector(&p),
+            TOL,
+        );
         let left = |e: &[f64]| vec_of(&(so3_exp(&Vec3::new(e[3], e[4], e[5])) * g + Vec3::new(e[0], e[1], e[2])));
         assert_jacobian("df_dse3 (left)", &je, &left, &[0.0; 6], TOL);
     }
@@ -71,11 +81,24 @@ fn pose3d_inverse_compose_point_jacobians() {
         let g = rng.vec3(10.0);
         let (mut jp, mut jx, mut je) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
         p.inverse_compose_point(&g, Some(&mut jp), Some(&mut jx), Some(&mut je));
-        assert_jacobian("df_dpoint", &jp, &|v| vec_of(&p.inverse_compose_point(&Vec3::from_column_slice(v), None, None, None)), &vec_of(&g), TOL);
-        assert_jacobian("df_dpose", &jx, &|v| vec_of(&pose_from(v).inverse_compose_point(&g, None, None, None)), &pose_vector(&p), TOL);
+        assert_jacobian(
+            "df_dpoint",
+            &jp,
+            &|v| vec_of(&p.inverse_compose_point(&Vec3::from_column_slice(v), None, None, None)),
+            &vec_of(&g),
+            TOL,
+        );
+        assert_jacobian(
+            "df_dpose",
+            &jx,
+            &|v| vec_of(&pose_from(v).inverse_compose_point(&g, None, None, None)),
+            &pose_vector(&p),
+            TOL,
+        );
         // MRPT's convention: right increment (p ⊕ e^ε)⁻¹ ⊕ g.
         let right = |e: &[f64]| {
-            let inc = Pose3D::from_rotation_translation(so3_exp(&Vec3::new(e[3], e[4], e[5])), Vec3::new(e[0], e[1], e[2]));
+            let inc =
+                Pose3D::from_rotation_translation(so3_exp(&Vec3::new(e[3], e[4], e[5])), Vec3::new(e[0], e[1], e[2]));
             vec_of(&p.compose(&inc).inverse_compose_point(&g, None, None, None))
         };
         assert_jacobian("df_dse3 (right)", &je, &right, &[0.0; 6], TOL);
@@ -95,11 +118,35 @@ fn pose3d_quat_point_jacobians_include_normalization() {
         let a = rng.vec3(10.0);
         let (mut jp, mut jx) = (Mat3::zeros(), Mat3x7::zeros());
         p.compose_point(&a, Some(&mut jp), Some(&mut jx)).unwrap();
-        assert_jacobian("compose df_dpoint", &jp, &|v| vec_of(&p.compose_point(&Vec3::from_column_slice(v), None, None).unwrap()), &vec_of(&a), TOL);
-        assert_jacobian("compose df_dpose", &jx, &|v| vec_of(&pose_quat_from(v).compose_point(&a, None, None).unwrap()), &x, TOL);
+        assert_jacobian(
+            "compose df_dpoint",
+            &jp,
+            &|v| vec_of(&p.compose_point(&Vec3::from_column_slice(v), None, None).unwrap()),
+            &vec_of(&a),
+            TOL,
+        );
+        assert_jacobian(
+            "compose df_dpose",
+            &jx,
+            &|v| vec_of(&pose_quat_from(v).compose_point(&a, None, None).unwrap()),
+            &x,
+            TOL,
+        );
         p.inverse_compose_point(&a, Some(&mut jp), Some(&mut jx)).unwrap();
-        assert_jacobian("inverse df_dpoint", &jp, &|v| vec_of(&p.inverse_compose_point(&Vec3::from_column_slice(v), None, None).unwrap()), &vec_of(&a), TOL);
-        assert_jacobian("inverse df_dpose", &jx, &|v| vec_of(&pose_quat_from(v).inverse_compose_point(&a, None, None).unwrap()), &x, TOL);
+        assert_jacobian(
+            "inverse df_dpoint",
+            &jp,
+            &|v| vec_of(&p.inverse_compose_point(&Vec3::from_column_slice(v), None, None).unwrap()),
+            &vec_of(&a),
+            TOL,
+        );
+        assert_jacobian(
+            "inverse df_dpose",
+            &jx,
+            &|v| vec_of(&pose_quat_from(v).inverse_compose_point(&a, None, None).unwrap()),
+            &x,
+            TOL,
+        );
     }
 }
 
@@ -149,7 +196,12 @@ fn quaternion_rpy_jacobian_times_jnorm_is_derivative_of_rpy() {
         let scale = fd.iter().flatten().fold(1.0f64, |m, v| m.max(v.abs()));
         for r in 0..3 {
             for c in 0..4 {
-                assert!((jq[(r, c)] - fd[r][c]).abs() <= 1e-5 * scale, "q={q:?} r={r} c={c}: {} vs {}", jq[(r, c)], fd[r][c]);
+                assert!(
+                    (jq[(r, c)] - fd[r][c]).abs() <= 1e-5 * scale,
+                    "q={q:?} r={r} c={c}: {} vs {}",
+                    jq[(r, c)],
+                    fd[r][c]
+                );
             }
         }
     }
@@ -169,7 +221,12 @@ fn quaternion_rpy_jacobian_near_gimbal_lock() {
             let scale = fd.iter().flatten().fold(1.0f64, |m, v| m.max(v.abs()));
             for r in 0..3 {
                 for c in 0..4 {
-                    assert!((jq[(r, c)] - fd[r][c]).abs() <= 1e-4 * scale, "k={k} r={r} c={c}: {} vs {}", jq[(r, c)], fd[r][c]);
+                    assert!(
+                        (jq[(r, c)] - fd[r][c]).abs() <= 1e-4 * scale,
+                        "k={k} r={r} c={c}: {} vs {}",
+                        jq[(r, c)],
+                        fd[r][c]
+                    );
                 }
             }
         }

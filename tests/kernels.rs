@@ -7,14 +7,17 @@
 mod common;
 use common::{Rng, edge_ypr};
 use rigid::ffi::pose3d::*;
-use rigid::ffi::rigid_status::*;
 use rigid::ffi::rigid_pose3d;
+use rigid::ffi::rigid_status::*;
 
 const SENTINEL: f64 = 12345.0;
 
 fn from_ypr(t: [f64; 3], a: [f64; 3]) -> rigid_pose3d {
     let mut p = rigid_pose3d::default();
-    assert_eq!(unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(t[0], t[1], t[2], a[0], a[1], a[2], &mut p) }, RIGID_STATUS_OK);
+    assert_eq!(
+        unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(t[0], t[1], t[2], a[0], a[1], a[2], &mut p) },
+        RIGID_STATUS_OK
+    );
     p
 }
 
@@ -65,7 +68,8 @@ fn corrupted(p: &rigid_pose3d) -> Vec<rigid_pose3d> {
     v
 }
 
-type Binary = unsafe extern "C" fn(*const rigid_pose3d, *const rigid_pose3d, *mut rigid_pose3d) -> rigid::ffi::rigid_status;
+type Binary =
+    unsafe extern "C" fn(*const rigid_pose3d, *const rigid_pose3d, *mut rigid_pose3d) -> rigid::ffi::rigid_status;
 type Portable = unsafe fn(*const rigid_pose3d, *const rigid_pose3d, *mut rigid_pose3d) -> rigid::ffi::rigid_status;
 
 fn bits(p: &rigid_pose3d) -> [u64; 16] {
@@ -116,7 +120,8 @@ fn pose3d_compose_from_kernel_equals_portable_path() {
     let p = v[0];
     let mut out = p;
     let null = std::ptr::null::<rigid_pose3d>();
-    for (a, b, o) in [(null, &p as *const _, &mut out as *mut _), (&p, null, &mut out), (&p, &p, std::ptr::null_mut())] {
+    for (a, b, o) in [(null, &p as *const _, &mut out as *mut _), (&p, null, &mut out), (&p, &p, std::ptr::null_mut())]
+    {
         assert_eq!(unsafe { (f(a, b, o), g(a, b, o)) }, (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT));
     }
     // Precedence: a bad cache of `a` before a NULL `b` or bad values of `b`.
@@ -154,11 +159,15 @@ fn pose3d_compose_from_n_kernel_equals_portable_path() {
             let mut z2 = z1.clone();
             let (s1, s2) = unsafe {
                 if side == 0 {
-                    (rigid_pose3d_compose_from_n(z1.as_ptr(), y.as_ptr(), z1.as_mut_ptr(), m),
-                     compose_from_n_portable(z2.as_ptr(), y.as_ptr(), z2.as_mut_ptr(), m))
+                    (
+                        rigid_pose3d_compose_from_n(z1.as_ptr(), y.as_ptr(), z1.as_mut_ptr(), m),
+                        compose_from_n_portable(z2.as_ptr(), y.as_ptr(), z2.as_mut_ptr(), m),
+                    )
                 } else {
-                    (rigid_pose3d_compose_from_n(x.as_ptr(), z1.as_ptr(), z1.as_mut_ptr(), m),
-                     compose_from_n_portable(x.as_ptr(), z2.as_ptr(), z2.as_mut_ptr(), m))
+                    (
+                        rigid_pose3d_compose_from_n(x.as_ptr(), z1.as_ptr(), z1.as_mut_ptr(), m),
+                        compose_from_n_portable(x.as_ptr(), z2.as_ptr(), z2.as_mut_ptr(), m),
+                    )
                 }
             };
             assert_eq!(s1, s2, "{what}: in place {side}");
@@ -175,8 +184,13 @@ fn pose3d_compose_from_n_kernel_equals_portable_path() {
         for c in corrupted(&a[pos]) {
             for side in 0..2 {
                 let (mut x, mut y) = (a.clone(), b.clone());
-                if side == 0 { x[pos] = c } else { y[pos] = c }
-                failures += (run(&x, &y, n, &format!("bad record at {pos} on side {side}")) != RIGID_STATUS_OK) as usize;
+                if side == 0 {
+                    x[pos] = c
+                } else {
+                    y[pos] = c
+                }
+                failures +=
+                    (run(&x, &y, n, &format!("bad record at {pos} on side {side}")) != RIGID_STATUS_OK) as usize;
             }
         }
     }
@@ -235,7 +249,8 @@ fn pose3d_quat_compose_from_kernel_equals_portable_path() {
     let fill = Q { x: SENTINEL, qr: SENTINEL, ..Default::default() };
     let same = |a: &Q, b: &Q, what: &str| {
         let (mut x, mut y) = (fill, fill);
-        let (s, t) = unsafe { (rigid_pose3d_quat_compose_from(a, b, &mut x), quat_compose_from_portable(a, b, &mut y)) };
+        let (s, t) =
+            unsafe { (rigid_pose3d_quat_compose_from(a, b, &mut x), quat_compose_from_portable(a, b, &mut y)) };
         assert_eq!(s, t, "{what}: status");
         assert_eq!(quat_bits(&x), quat_bits(&y), "{what}: output");
         if s != RIGID_STATUS_OK {
@@ -243,8 +258,12 @@ fn pose3d_quat_compose_from_kernel_equals_portable_path() {
         }
         let (mut a1, mut a2, mut b1, mut b2) = (*a, *a, *b, *b);
         let r = unsafe {
-            [rigid_pose3d_quat_compose_from(&a1, b, &mut a1), quat_compose_from_portable(&a2, b, &mut a2),
-             rigid_pose3d_quat_compose_from(a, &b1, &mut b1), quat_compose_from_portable(a, &b2, &mut b2)]
+            [
+                rigid_pose3d_quat_compose_from(&a1, b, &mut a1),
+                quat_compose_from_portable(&a2, b, &mut a2),
+                rigid_pose3d_quat_compose_from(a, &b1, &mut b1),
+                quat_compose_from_portable(a, &b2, &mut b2),
+            ]
         };
         assert_eq!((r[0], quat_bits(&a1)), (r[1], quat_bits(&a2)), "{what}: out = a");
         assert_eq!((r[2], quat_bits(&b1)), (r[3], quat_bits(&b2)), "{what}: out = b");
@@ -270,19 +289,38 @@ fn pose3d_quat_compose_from_kernel_equals_portable_path() {
     }
     let null = std::ptr::null::<Q>();
     let mut out = fill;
-    for (a, b, o) in [(null, &v[0] as *const Q, &mut out as *mut Q), (&v[0], null, &mut out), (&v[0], &v[1], std::ptr::null_mut())] {
-        assert_eq!(unsafe { (rigid_pose3d_quat_compose_from(a, b, o), quat_compose_from_portable(a, b, o)) }, (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT));
+    for (a, b, o) in
+        [(null, &v[0] as *const Q, &mut out as *mut Q), (&v[0], null, &mut out), (&v[0], &v[1], std::ptr::null_mut())]
+    {
+        assert_eq!(
+            unsafe { (rigid_pose3d_quat_compose_from(a, b, o), quat_compose_from_portable(a, b, o)) },
+            (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT)
+        );
     }
 }
 
 #[test]
 fn pose3d_quat_point_kernels_equal_portable_path() {
-    use rigid::ffi::pose3d_quat::{quat_point_portable, rigid_pose3d_quat_compose_point, rigid_pose3d_quat_inverse_compose_point};
+    use rigid::ffi::pose3d_quat::{
+        quat_point_portable, rigid_pose3d_quat_compose_point, rigid_pose3d_quat_inverse_compose_point,
+    };
     use rigid::ffi::{rigid_point3d as P, rigid_pose3d_quat as Q};
     let mut rng = Rng::new(703);
     let v = quat_poses(&mut rng);
-    let mut points: Vec<P> = (0..500).map(|_| { let l = rng.vec3(20.0); P { x: l.x, y: l.y, z: l.z } }).collect();
-    for w in [[0.0, -0.0, 0.0], [1e308, 1e308, -1e308], [-0.0, -0.0, -0.0], [f64::NAN, 0.0, 1.0], [0.0, f64::INFINITY, 1.0], [1.0, 2.0, f64::NEG_INFINITY]] {
+    let mut points: Vec<P> = (0..500)
+        .map(|_| {
+            let l = rng.vec3(20.0);
+            P { x: l.x, y: l.y, z: l.z }
+        })
+        .collect();
+    for w in [
+        [0.0, -0.0, 0.0],
+        [1e308, 1e308, -1e308],
+        [-0.0, -0.0, -0.0],
+        [f64::NAN, 0.0, 1.0],
+        [0.0, f64::INFINITY, 1.0],
+        [1.0, 2.0, f64::NEG_INFINITY],
+    ] {
         points.push(P { x: w[0], y: w[1], z: w[2] });
     }
     let fill = P { x: SENTINEL, y: SENTINEL, z: SENTINEL };
@@ -290,7 +328,11 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
     let null = std::ptr::null_mut();
     for inverse in [false, true] {
         let kernel = |p: *const Q, l: *const P, o: *mut P| unsafe {
-            if inverse { rigid_pose3d_quat_inverse_compose_point(p, l, o, null, null) } else { rigid_pose3d_quat_compose_point(p, l, o, null, null) }
+            if inverse {
+                rigid_pose3d_quat_inverse_compose_point(p, l, o, null, null)
+            } else {
+                rigid_pose3d_quat_compose_point(p, l, o, null, null)
+            }
         };
         let same = |p: &Q, l: &P, what: &str| {
             let (mut x, mut y) = (fill, fill);
@@ -322,8 +364,15 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
             }
         }
         let mut o = fill;
-        for (p, l, out) in [(std::ptr::null(), &points[0] as *const P, &mut o as *mut P), (&v[0], std::ptr::null(), &mut o), (&v[0], &points[0], std::ptr::null_mut())] {
-            assert_eq!((kernel(p, l, out), unsafe { quat_point_portable(p, l, out, inverse) }), (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT));
+        for (p, l, out) in [
+            (std::ptr::null(), &points[0] as *const P, &mut o as *mut P),
+            (&v[0], std::ptr::null(), &mut o),
+            (&v[0], &points[0], std::ptr::null_mut()),
+        ] {
+            assert_eq!(
+                (kernel(p, l, out), unsafe { quat_point_portable(p, l, out, inverse) }),
+                (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT)
+            );
         }
     }
 }
@@ -334,8 +383,15 @@ fn quaternion_kernels_equal_portable_path() {
     use rigid::ffi::{rigid_point3d as P, rigid_quaternion as R};
     let mut rng = Rng::new(704);
     let quats: Vec<R> = quat_poses(&mut rng).iter().map(|p| R { qr: p.qr, qx: p.qx, qy: p.qy, qz: p.qz }).collect();
-    let mut points: Vec<P> = (0..500).map(|_| { let l = rng.vec3(20.0); P { x: l.x, y: l.y, z: l.z } }).collect();
-    for w in [[0.0, -0.0, 0.0], [1e308, 1e308, -1e308], [-0.0, -0.0, -0.0], [f64::NAN, 0.0, 1.0], [0.0, f64::INFINITY, 1.0]] {
+    let mut points: Vec<P> = (0..500)
+        .map(|_| {
+            let l = rng.vec3(20.0);
+            P { x: l.x, y: l.y, z: l.z }
+        })
+        .collect();
+    for w in
+        [[0.0, -0.0, 0.0], [1e308, 1e308, -1e308], [-0.0, -0.0, -0.0], [f64::NAN, 0.0, 1.0], [0.0, f64::INFINITY, 1.0]]
+    {
         points.push(P { x: w[0], y: w[1], z: w[2] });
     }
     let qbits = |q: &R| [q.qr, q.qx, q.qy, q.qz].map(f64::to_bits);
@@ -383,10 +439,16 @@ fn quaternion_kernels_equal_portable_path() {
     let null = std::ptr::null_mut::<R>();
     let (mut o, mut p) = (qfill, pfill);
     unsafe {
-        assert_eq!(rigid_quaternion_cross_product(null, &quats[0], &mut o), cross_product_portable(null, &quats[0], &mut o));
+        assert_eq!(
+            rigid_quaternion_cross_product(null, &quats[0], &mut o),
+            cross_product_portable(null, &quats[0], &mut o)
+        );
         assert_eq!(rigid_quaternion_cross_product(&quats[0], &quats[1], null), RIGID_STATUS_NULL_ARGUMENT);
         assert_eq!(rigid_quaternion_rotate_point(null, &points[0], &mut p), RIGID_STATUS_NULL_ARGUMENT);
         assert_eq!(rigid_quaternion_rotate_point(&quats[0], std::ptr::null(), &mut p), RIGID_STATUS_NULL_ARGUMENT);
-        assert_eq!(rigid_quaternion_inverse_rotate_point(&quats[0], &points[0], std::ptr::null_mut()), RIGID_STATUS_NULL_ARGUMENT);
+        assert_eq!(
+            rigid_quaternion_inverse_rotate_point(&quats[0], &points[0], std::ptr::null_mut()),
+            RIGID_STATUS_NULL_ARGUMENT
+        );
     }
 }

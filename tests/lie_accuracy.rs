@@ -58,7 +58,8 @@ impl Table {
     fn print(&self) {
         let regimes = ["θ = 0", "1e-12 ≤ θ ≤ 0.1", "bulk", "π − 10⁻ᵏ", "π"];
         println!("\n{:<18} {}", "function", regimes.map(|r| format!("{r:>18}")).join(""));
-        let names: Vec<&String> = self.0.keys().map(|(n, _)| n).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+        let names: Vec<&String> =
+            self.0.keys().map(|(n, _)| n).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
         for n in names {
             let row: String = regimes
                 .iter()
@@ -107,7 +108,10 @@ fn so3_and_se3_accuracy_table() {
             // Either sign of ω; the translation follows it.
             let flip = Vec6::from([c.xi[0], c.xi[1], c.xi[2], -c.xi[3], -c.xi[4], -c.xi[5]]);
             let back = se3::exp(&l);
-            (l - xi).amax().min((l - flip).amax()).min(rel(&row_major(&back.homogeneous_matrix()), &row_major(&r.homogeneous_matrix())))
+            (l - xi)
+                .amax()
+                .min((l - flip).amax())
+                .min(rel(&row_major(&back.homogeneous_matrix()), &row_major(&r.homogeneous_matrix())))
         } else {
             (l - xi).norm() / xi.norm().max(1.0)
         };

@@ -14,10 +14,24 @@ const TOL: f64 = 1e-6;
 fn rotation_vectors() -> Vec<Vec3> {
     let mut rng = Rng::new(400);
     let axis = Vec3::new(0.3, -0.8, 0.52).normalize();
-    let mut v: Vec<Vec3> = [0.0, 1e-12, 1e-8, 1e-4 * (1.0 - 1e-9), 1e-4, 1e-2 * (1.0 - 1e-9), 1e-2, 1e-2 * (1.0 + 1e-9), 0.5, 1.0, 2.0, PI - 1e-2, PI - 1e-3]
-        .iter()
-        .map(|t| axis * *t)
-        .collect();
+    let mut v: Vec<Vec3> = [
+        0.0,
+        1e-12,
+        1e-8,
+        1e-4 * (1.0 - 1e-9),
+        1e-4,
+        1e-2 * (1.0 - 1e-9),
+        1e-2,
+        1e-2 * (1.0 + 1e-9),
+        0.5,
+        1.0,
+        2.0,
+        PI - 1e-2,
+        PI - 1e-3,
+    ]
+    .iter()
+    .map(|t| axis * *t)
+    .collect();
     v.extend((0..1000).map(|_| {
         let a = rng.vec3(1.0).normalize();
         a * rng.uniform(0.0, PI - 1e-3)
@@ -27,14 +41,21 @@ fn rotation_vectors() -> Vec<Vec3> {
 
 fn poses() -> Vec<Pose3D> {
     let mut rng = Rng::new(401);
-    let mut v: Vec<Pose3D> = edge_ypr().iter().map(|a| Pose3D::from_xyz_ypr(1.0, -2.0, 0.5, a[0], a[1], a[2])).collect();
+    let mut v: Vec<Pose3D> =
+        edge_ypr().iter().map(|a| Pose3D::from_xyz_ypr(1.0, -2.0, 0.5, a[0], a[1], a[2])).collect();
     v.extend((0..1000).map(|_| rng.pose()));
     v
 }
 
 fn tangents() -> Vec<Vec6> {
     let mut rng = Rng::new(402);
-    rotation_vectors().iter().map(|w| { let t = rng.vec3(3.0); Vec6::new(t.x, t.y, t.z, w.x, w.y, w.z) }).collect()
+    rotation_vectors()
+        .iter()
+        .map(|w| {
+            let t = rng.vec3(3.0);
+            Vec6::new(t.x, t.y, t.z, w.x, w.y, w.z)
+        })
+        .collect()
 }
 
 fn v3(x: &[f64]) -> Vec3 {
@@ -127,11 +148,15 @@ fn matrix_calculus_section_7() {
         assert_jacobian("7.11", &jac::jacob_dab_da(&a, &b), &dab_da, &s12(&va), TOL);
         let dab_db = |x: &[f64]| s12(&jac::vec12(&a.compose(&jac::from_vec12(&Vec12::from_column_slice(x)))));
         assert_jacobian("7.12", &jac::jacob_dab_db(&a, &b), &dab_db, &s12(&vb), TOL);
-        let dap = |x: &[f64]| vec_of(&jac::from_vec12(&Vec12::from_column_slice(x)).compose_point(&p, None, None, None, false));
+        let dap = |x: &[f64]| {
+            vec_of(&jac::from_vec12(&Vec12::from_column_slice(x)).compose_point(&p, None, None, None, false))
+        };
         assert_jacobian("7.14", &jac::jacob_dap_da(&p), &dap, &s12(&va), TOL);
         let dinv = |x: &[f64]| s12(&jac::vec12(&jac::from_vec12(&Vec12::from_column_slice(x)).inverse()));
         assert_jacobian("7.15", &jac::jacob_dinv_da(&a), &dinv, &s12(&va), TOL);
-        let dpa = |x: &[f64]| vec_of(&jac::from_vec12(&Vec12::from_column_slice(x)).inverse_compose_point(&p, None, None, None));
+        let dpa = |x: &[f64]| {
+            vec_of(&jac::from_vec12(&Vec12::from_column_slice(x)).inverse_compose_point(&p, None, None, None))
+        };
         assert_jacobian("7.18", &jac::jacob_dpa_da(&a, &p), &dpa, &s12(&va), TOL);
         // 7.18 = 7.14 · 7.15.
         assert!((jac::jacob_dpa_da(&a, &p) - jac::jacob_dap_da(&p) * jac::jacob_dinv_da(&a)).abs().max() < 1e-12);
@@ -150,11 +175,41 @@ fn on_manifold_jacobians_section_10() {
         assert_jacobian("10.10", &jac::jacob_dexpe_de(), &|x: &[f64]| s12(&jac::vec12(&e(x))), &z, TOL);
         assert_jacobian("10.15", &jac::jacob_dexped_de(&d), &|x: &[f64]| s12(&jac::vec12(&e(x).compose(&d))), &z, TOL);
         assert_jacobian("10.19", &jac::jacob_ddexpe_de(&d), &|x: &[f64]| s12(&jac::vec12(&d.compose(&e(x)))), &z, TOL);
-        assert_jacobian("10.28", &jac::jacob_daexped_de(&a, &d), &|x: &[f64]| s12(&jac::vec12(&a.compose(&e(x)).compose(&d))), &z, TOL);
-        assert_jacobian("10.23", &jac::jacob_dexpedp_de(&d, &p), &|x: &[f64]| vec_of(&e(x).compose(&d).compose_point(&p, None, None, None, false)), &z, TOL);
-        assert_jacobian("10.25", &jac::jacob_dp_inv_expd_de(&d, &p), &|x: &[f64]| vec_of(&e(x).compose(&d).inverse_compose_point(&p, None, None, None)), &z, TOL);
-        assert_jacobian("10.30", &jac::jacob_daexpedp_de(&a, &d, &p), &|x: &[f64]| vec_of(&a.compose(&e(x)).compose(&d).compose_point(&p, None, None, None, false)), &z, TOL);
-        assert_jacobian("10.32", &jac::jacob_dp_inv_aexpd_de(&a, &d, &p), &|x: &[f64]| vec_of(&a.compose(&e(x)).compose(&d).inverse_compose_point(&p, None, None, None)), &z, TOL);
+        assert_jacobian(
+            "10.28",
+            &jac::jacob_daexped_de(&a, &d),
+            &|x: &[f64]| s12(&jac::vec12(&a.compose(&e(x)).compose(&d))),
+            &z,
+            TOL,
+        );
+        assert_jacobian(
+            "10.23",
+            &jac::jacob_dexpedp_de(&d, &p),
+            &|x: &[f64]| vec_of(&e(x).compose(&d).compose_point(&p, None, None, None, false)),
+            &z,
+            TOL,
+        );
+        assert_jacobian(
+            "10.25",
+            &jac::jacob_dp_inv_expd_de(&d, &p),
+            &|x: &[f64]| vec_of(&e(x).compose(&d).inverse_compose_point(&p, None, None, None)),
+            &z,
+            TOL,
+        );
+        assert_jacobian(
+            "10.30",
+            &jac::jacob_daexpedp_de(&a, &d, &p),
+            &|x: &[f64]| vec_of(&a.compose(&e(x)).compose(&d).compose_point(&p, None, None, None, false)),
+            &z,
+            TOL,
+        );
+        assert_jacobian(
+            "10.32",
+            &jac::jacob_dp_inv_aexpd_de(&a, &d, &p),
+            &|x: &[f64]| vec_of(&a.compose(&e(x)).compose(&d).inverse_compose_point(&p, None, None, None)),
+            &z,
+            TOL,
+        );
         let p2 = ps[(k + 3) % ps.len()];
         let (j1, j2) = jac::jacob_ddinvp1invp2_de1e2(&d, &a, &p2);
         let f1 = |x: &[f64]| s6(&se3::pseudo_log(&d.compose(&a.compose(&e(x)).inverse()).compose(&p2)));

@@ -14,10 +14,8 @@ fn x_of(p: &Pose3DQuat) -> [f64; 7] {
 
 fn points() -> Vec<[f64; 7]> {
     let mut rng = Rng::new(500);
-    let mut v: Vec<[f64; 7]> = edge_quaternions()
-        .iter()
-        .map(|q| x_of(&Pose3DQuat { t: Vec3::new(1.0, -2.0, 0.5), q: *q }))
-        .collect();
+    let mut v: Vec<[f64; 7]> =
+        edge_quaternions().iter().map(|q| x_of(&Pose3DQuat { t: Vec3::new(1.0, -2.0, 0.5), q: *q })).collect();
     v.extend((0..1000).map(|_| x_of(&Pose3DQuat { t: rng.vec3(10.0), q: rng.quaternion() })));
     v
 }
@@ -57,22 +55,40 @@ fn pinhole_projections_and_jacobians() {
         let e = |x: &[f64]| se3::exp(&Vec6::from_column_slice(x));
         // Finite differences need the point well in front of the camera (z ≥ 0.5).
         let front = |z: f64| z >= 0.5;
-        if let Some(pr) = cam.project_composed(&a, &p).filter(|_| front(a.compose_point(&p, None, None, None, false).z)) {
-            let f = |v: &[f64]| cam.project(&a.compose_point(&Vec3::from_column_slice(v), None, None, None, false)).unwrap().as_slice().to_vec();
+        if let Some(pr) = cam.project_composed(&a, &p).filter(|_| front(a.compose_point(&p, None, None, None, false).z))
+        {
+            let f = |v: &[f64]| {
+                cam.project(&a.compose_point(&Vec3::from_column_slice(v), None, None, None, false))
+                    .unwrap()
+                    .as_slice()
+                    .to_vec()
+            };
             assert_jacobian("A.6", &pr.d_point, &f, &vec_of(&p), 1e-6);
-            let g = |x: &[f64]| cam.project(&e(x).compose(&a).compose_point(&p, None, None, None, false)).unwrap().as_slice().to_vec();
+            let g = |x: &[f64]| {
+                cam.project(&e(x).compose(&a).compose_point(&p, None, None, None, false)).unwrap().as_slice().to_vec()
+            };
             assert_jacobian("A.8", &pr.d_se3, &g, &[0.0; 6], 1e-6);
             let c = a.compose_point(&p, None, None, None, false);
-            let h = |k: &[f64]| Pinhole { fx: k[0], fy: k[1], cx: k[2], cy: k[3] }.project(&c).unwrap().as_slice().to_vec();
+            let h =
+                |k: &[f64]| Pinhole { fx: k[0], fy: k[1], cx: k[2], cy: k[3] }.project(&c).unwrap().as_slice().to_vec();
             assert_jacobian("intrinsics", &pr.d_intrinsics, &h, &[cam.fx, cam.fy, cam.cx, cam.cy], 1e-6);
         } else {
             assert!(a.compose_point(&p, None, None, None, false).z < 0.5);
         }
         assert_eq!(cam.project_composed(&a, &p).is_some(), a.compose_point(&p, None, None, None, false).z > 0.0);
-        if let Some(pr) = cam.project_inverse_composed(&a, &p).filter(|_| front(a.inverse_compose_point(&p, None, None, None).z)) {
-            let f = |v: &[f64]| cam.project(&a.inverse_compose_point(&Vec3::from_column_slice(v), None, None, None)).unwrap().as_slice().to_vec();
+        if let Some(pr) =
+            cam.project_inverse_composed(&a, &p).filter(|_| front(a.inverse_compose_point(&p, None, None, None).z))
+        {
+            let f = |v: &[f64]| {
+                cam.project(&a.inverse_compose_point(&Vec3::from_column_slice(v), None, None, None))
+                    .unwrap()
+                    .as_slice()
+                    .to_vec()
+            };
             assert_jacobian("A.11", &pr.d_point, &f, &vec_of(&p), 1e-6);
-            let g = |x: &[f64]| cam.project(&e(x).compose(&a).inverse_compose_point(&p, None, None, None)).unwrap().as_slice().to_vec();
+            let g = |x: &[f64]| {
+                cam.project(&e(x).compose(&a).inverse_compose_point(&p, None, None, None)).unwrap().as_slice().to_vec()
+            };
             assert_jacobian("A.13", &pr.d_se3, &g, &[0.0; 6], 1e-6);
         }
     }

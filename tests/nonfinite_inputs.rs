@@ -22,7 +22,10 @@ fn pose(rng: &mut Rng, case: usize) -> rigid_pose3d {
         _ => ([rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0)], rng.ypr()),
     };
     let mut p = rigid_pose3d::default();
-    assert_eq!(unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(t[0], t[1], t[2], a[0], a[1], a[2], &mut p) }, RIGID_STATUS_OK);
+    assert_eq!(
+        unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(t[0], t[1], t[2], a[0], a[1], a[2], &mut p) },
+        RIGID_STATUS_OK
+    );
     if case % 3 == 0 {
         p.ypr_cached = 0;
     }
@@ -74,17 +77,47 @@ fn pose3d_point_ops() {
         let (p, l) = (pose(&mut rng, case), point(&mut rng, case));
         for bad in corrupt(&p, slots(&p)) {
             let mut o = sentinel;
-            expect(unsafe { rigid_pose3d_compose_point(&bad, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) }, &o, &sentinel, "compose_point pose");
-            expect(unsafe { rigid_pose3d_inverse_compose_point(&bad, &l, &mut o, null_mut(), null_mut(), null_mut()) }, &o, &sentinel, "inverse_compose_point pose");
+            expect(
+                unsafe { rigid_pose3d_compose_point(&bad, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) },
+                &o,
+                &sentinel,
+                "compose_point pose",
+            );
+            expect(
+                unsafe { rigid_pose3d_inverse_compose_point(&bad, &l, &mut o, null_mut(), null_mut(), null_mut()) },
+                &o,
+                &sentinel,
+                "inverse_compose_point pose",
+            );
             expect(unsafe { rigid_pose3d_rotate_vector(&bad, &l, &mut o) }, &o, &sentinel, "rotate_vector pose");
-            expect(unsafe { rigid_pose3d_inverse_rotate_vector(&bad, &l, &mut o) }, &o, &sentinel, "inverse_rotate_vector pose");
+            expect(
+                unsafe { rigid_pose3d_inverse_rotate_vector(&bad, &l, &mut o) },
+                &o,
+                &sentinel,
+                "inverse_rotate_vector pose",
+            );
         }
         for bad in corrupt(&l, 3) {
             let mut o = sentinel;
-            expect(unsafe { rigid_pose3d_compose_point(&p, &bad, &mut o, null_mut(), null_mut(), null_mut(), 0) }, &o, &sentinel, "compose_point point");
-            expect(unsafe { rigid_pose3d_inverse_compose_point(&p, &bad, &mut o, null_mut(), null_mut(), null_mut()) }, &o, &sentinel, "inverse_compose_point point");
+            expect(
+                unsafe { rigid_pose3d_compose_point(&p, &bad, &mut o, null_mut(), null_mut(), null_mut(), 0) },
+                &o,
+                &sentinel,
+                "compose_point point",
+            );
+            expect(
+                unsafe { rigid_pose3d_inverse_compose_point(&p, &bad, &mut o, null_mut(), null_mut(), null_mut()) },
+                &o,
+                &sentinel,
+                "inverse_compose_point point",
+            );
             expect(unsafe { rigid_pose3d_rotate_vector(&p, &bad, &mut o) }, &o, &sentinel, "rotate_vector vector");
-            expect(unsafe { rigid_pose3d_inverse_rotate_vector(&p, &bad, &mut o) }, &o, &sentinel, "inverse_rotate_vector vector");
+            expect(
+                unsafe { rigid_pose3d_inverse_rotate_vector(&p, &bad, &mut o) },
+                &o,
+                &sentinel,
+                "inverse_rotate_vector vector",
+            );
         }
     }
 }
@@ -98,9 +131,19 @@ fn pose3d_compositions() {
         for bad in corrupt(&a, slots(&a)) {
             let mut o = sentinel;
             expect(unsafe { rigid_pose3d_compose_from(&bad, &b, &mut o) }, &o, &sentinel, "compose_from a");
-            expect(unsafe { rigid_pose3d_inverse_compose_from(&bad, &b, &mut o) }, &o, &sentinel, "inverse_compose_from a");
+            expect(
+                unsafe { rigid_pose3d_inverse_compose_from(&bad, &b, &mut o) },
+                &o,
+                &sentinel,
+                "inverse_compose_from a",
+            );
             expect(unsafe { rigid_pose3d_compose_from(&b, &bad, &mut o) }, &o, &sentinel, "compose_from b");
-            expect(unsafe { rigid_pose3d_inverse_compose_from(&b, &bad, &mut o) }, &o, &sentinel, "inverse_compose_from b");
+            expect(
+                unsafe { rigid_pose3d_inverse_compose_from(&b, &bad, &mut o) },
+                &o,
+                &sentinel,
+                "inverse_compose_from b",
+            );
         }
     }
 }
@@ -114,17 +157,47 @@ fn pose3d_quat_ops() {
         let (a, b, l) = (quat(&mut rng, case), quat(&mut rng, case / 4 + 1), point(&mut rng, case));
         for bad in corrupt(&a, 7) {
             let (mut o, mut oq) = (sp, sq);
-            expect(unsafe { rigid_pose3d_quat_compose_point(&bad, &l, &mut o, null_mut(), null_mut()) }, &o, &sp, "quat compose_point pose");
-            expect(unsafe { rigid_pose3d_quat_inverse_compose_point(&bad, &l, &mut o, null_mut(), null_mut()) }, &o, &sp, "quat inverse_compose_point pose");
+            expect(
+                unsafe { rigid_pose3d_quat_compose_point(&bad, &l, &mut o, null_mut(), null_mut()) },
+                &o,
+                &sp,
+                "quat compose_point pose",
+            );
+            expect(
+                unsafe { rigid_pose3d_quat_inverse_compose_point(&bad, &l, &mut o, null_mut(), null_mut()) },
+                &o,
+                &sp,
+                "quat inverse_compose_point pose",
+            );
             expect(unsafe { rigid_pose3d_quat_compose_from(&bad, &b, &mut oq) }, &oq, &sq, "quat compose_from a");
             expect(unsafe { rigid_pose3d_quat_compose_from(&b, &bad, &mut oq) }, &oq, &sq, "quat compose_from b");
-            expect(unsafe { rigid_pose3d_quat_inverse_compose_from(&bad, &b, &mut oq) }, &oq, &sq, "quat inverse_compose_from a");
-            expect(unsafe { rigid_pose3d_quat_inverse_compose_from(&b, &bad, &mut oq) }, &oq, &sq, "quat inverse_compose_from b");
+            expect(
+                unsafe { rigid_pose3d_quat_inverse_compose_from(&bad, &b, &mut oq) },
+                &oq,
+                &sq,
+                "quat inverse_compose_from a",
+            );
+            expect(
+                unsafe { rigid_pose3d_quat_inverse_compose_from(&b, &bad, &mut oq) },
+                &oq,
+                &sq,
+                "quat inverse_compose_from b",
+            );
         }
         for bad in corrupt(&l, 3) {
             let mut o = sp;
-            expect(unsafe { rigid_pose3d_quat_compose_point(&a, &bad, &mut o, null_mut(), null_mut()) }, &o, &sp, "quat compose_point point");
-            expect(unsafe { rigid_pose3d_quat_inverse_compose_point(&a, &bad, &mut o, null_mut(), null_mut()) }, &o, &sp, "quat inverse_compose_point point");
+            expect(
+                unsafe { rigid_pose3d_quat_compose_point(&a, &bad, &mut o, null_mut(), null_mut()) },
+                &o,
+                &sp,
+                "quat compose_point point",
+            );
+            expect(
+                unsafe { rigid_pose3d_quat_inverse_compose_point(&a, &bad, &mut o, null_mut(), null_mut()) },
+                &o,
+                &sp,
+                "quat inverse_compose_point point",
+            );
         }
     }
 }
@@ -140,12 +213,22 @@ fn quaternion_point_ops() {
         for bad in corrupt(&q, 4) {
             let mut o = sp;
             expect(unsafe { rigid_quaternion_rotate_point(&bad, &l, &mut o) }, &o, &sp, "rotate_point q");
-            expect(unsafe { rigid_quaternion_inverse_rotate_point(&bad, &l, &mut o) }, &o, &sp, "inverse_rotate_point q");
+            expect(
+                unsafe { rigid_quaternion_inverse_rotate_point(&bad, &l, &mut o) },
+                &o,
+                &sp,
+                "inverse_rotate_point q",
+            );
         }
         for bad in corrupt(&l, 3) {
             let mut o = sp;
             expect(unsafe { rigid_quaternion_rotate_point(&q, &bad, &mut o) }, &o, &sp, "rotate_point p");
-            expect(unsafe { rigid_quaternion_inverse_rotate_point(&q, &bad, &mut o) }, &o, &sp, "inverse_rotate_point p");
+            expect(
+                unsafe { rigid_quaternion_inverse_rotate_point(&q, &bad, &mut o) },
+                &o,
+                &sp,
+                "inverse_rotate_point p",
+            );
         }
     }
 }
@@ -155,10 +238,16 @@ fn quaternion_point_ops() {
 #[test]
 fn overflow_is_written_as_before() {
     let mut p = rigid_pose3d::default();
-    assert_eq!(unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(1e308, 0.0, 0.0, 0.0, 0.0, 0.0, &mut p) }, RIGID_STATUS_OK);
+    assert_eq!(
+        unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(1e308, 0.0, 0.0, 0.0, 0.0, 0.0, &mut p) },
+        RIGID_STATUS_OK
+    );
     let l = rigid_point3d { x: 1e308, y: 0.0, z: 0.0 };
     let mut o = rigid_point3d::default();
-    assert_eq!(unsafe { rigid_pose3d_compose_point(&p, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) }, RIGID_STATUS_OK);
+    assert_eq!(
+        unsafe { rigid_pose3d_compose_point(&p, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) },
+        RIGID_STATUS_OK
+    );
     assert_eq!(o.x, f64::INFINITY);
     let huge = rigid_pose3d { rot: [1e308, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], ypr_cached: 0, ..p };
     assert_eq!(unsafe { rigid_pose3d_rotate_vector(&huge, &l, &mut o) }, RIGID_STATUS_OK);

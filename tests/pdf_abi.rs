@@ -14,7 +14,8 @@ use rigid::ffi::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
 fn value(rng: &mut Rng) -> f64 {
     match rng.next_u64() % 10 {
         0 => f64::from_bits(rng.next_u64()),
-        1 => [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0, -0.0, 5e-324, 1e300, -1e300, 1e-300][(rng.next_u64() % 9) as usize],
+        1 => [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0, -0.0, 5e-324, 1e300, -1e300, 1e-300]
+            [(rng.next_u64() % 9) as usize],
         _ => rng.uniform(-2.0, 2.0),
     }
 }
@@ -23,8 +24,13 @@ fn pose(rng: &mut Rng) -> rigid_pose3d {
     let mut p = rigid_pose3d::default();
     let ok = unsafe {
         rigid::ffi::pose3d::rigid_pose3d_from_xyz_yaw_pitch_roll(
-            rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0), rng.uniform(-9.0, 9.0),
-            rng.uniform(-3.0, 3.0), rng.uniform(-1.5, 1.5), rng.uniform(-3.0, 3.0), &mut p,
+            rng.uniform(-9.0, 9.0),
+            rng.uniform(-9.0, 9.0),
+            rng.uniform(-9.0, 9.0),
+            rng.uniform(-3.0, 3.0),
+            rng.uniform(-1.5, 1.5),
+            rng.uniform(-3.0, 3.0),
+            &mut p,
         )
     };
     assert_eq!(ok, RIGID_STATUS_OK);
@@ -104,45 +110,88 @@ fn gaussian_exports_survive_garbage() {
         let z: Vec<f64> = (0..7).map(|_| value(&mut rng)).collect();
         let mut joint = [0.0; 144];
         matrix::<12>(&mut rng, &mut joint);
-        let l = rigid_point3d_pdf_gaussian { mean: rigid_point3d { x: value(&mut rng), y: 1.0, z: 2.0 }, cov: [0.01, 0.0, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0, 0.01] };
+        let l = rigid_point3d_pdf_gaussian {
+            mean: rigid_point3d { x: value(&mut rng), y: 1.0, z: 2.0 },
+            cov: [0.01, 0.0, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0, 0.01],
+        };
         let method = (rng.next_u64() % 3) as i32;
         unsafe {
-            ok += (call::<rigid_pose3d_pdf_gaussian>("compose", |o| rigid_pose3d_pdf_gaussian_compose(&a, &b, o)) == RIGID_STATUS_OK) as u32;
+            ok += (call::<rigid_pose3d_pdf_gaussian>("compose", |o| rigid_pose3d_pdf_gaussian_compose(&a, &b, o))
+                == RIGID_STATUS_OK) as u32;
             call::<rigid_pose3d_pdf_gaussian>("compose_pose", |o| rigid_pose3d_pdf_gaussian_compose_pose(&a, &p, o));
-            call::<rigid_pose3d_pdf_gaussian>("inverse_compose", |o| rigid_pose3d_pdf_gaussian_inverse_compose(&a, &b, o));
+            call::<rigid_pose3d_pdf_gaussian>("inverse_compose", |o| {
+                rigid_pose3d_pdf_gaussian_inverse_compose(&a, &b, o)
+            });
             call::<rigid_pose3d_pdf_gaussian>("inverse", |o| rigid_pose3d_pdf_gaussian_inverse(&a, o));
-            call::<rigid_pose3d_pdf_gaussian>("ccr", |o| rigid_pose3d_pdf_gaussian_change_coordinates_reference(&a, &p, o));
-            call::<rigid_pose3d_pdf_gaussian>("correlated", |o| rigid_pose3d_pdf_gaussian_compose_correlated(&a.mean, &b.mean, joint.as_ptr(), o));
+            call::<rigid_pose3d_pdf_gaussian>("ccr", |o| {
+                rigid_pose3d_pdf_gaussian_change_coordinates_reference(&a, &p, o)
+            });
+            call::<rigid_pose3d_pdf_gaussian>("correlated", |o| {
+                rigid_pose3d_pdf_gaussian_compose_correlated(&a.mean, &b.mean, joint.as_ptr(), o)
+            });
             call::<f64>("mahalanobis", |o| rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(&a, &b, o));
             call::<rigid_pose3d>("sample", |o| rigid_pose3d_pdf_gaussian_draw_single_sample(&a, z.as_ptr(), o));
-            call::<rigid_pose3d_pdf_gaussian>("from 7D", |o| rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(&qa, method, std::ptr::null(), o));
-            call::<[f64; 36]>("jacobians", |o| rigid_pose3d_pdf_jacobians_pose_composition(&a.mean, &b.mean, o.cast(), [0.0f64; 36].as_mut_ptr()));
+            call::<rigid_pose3d_pdf_gaussian>("from 7D", |o| {
+                rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(&qa, method, std::ptr::null(), o)
+            });
+            call::<[f64; 36]>("jacobians", |o| {
+                rigid_pose3d_pdf_jacobians_pose_composition(&a.mean, &b.mean, o.cast(), [0.0f64; 36].as_mut_ptr())
+            });
             call::<rigid_point3d_pdf_gaussian>("compose_point", |o| rigid_pose3d_pdf_gaussian_compose_point(&a, &l, o));
-            call::<rigid_point3d_pdf_gaussian>("inverse_compose_point", |o| rigid_pose3d_pdf_gaussian_inverse_compose_point(&a, &l, o));
-            call::<rigid_pose3d_quat_pdf_gaussian>("7D compose", |o| rigid_pose3d_quat_pdf_gaussian_compose(&qa, &qb, o));
-            call::<rigid_pose3d_quat_pdf_gaussian>("7D compose_pose", |o| rigid_pose3d_quat_pdf_gaussian_compose_pose(&qa, &qb.mean, o));
-            call::<rigid_pose3d_quat_pdf_gaussian>("7D inverse_compose", |o| rigid_pose3d_quat_pdf_gaussian_inverse_compose(&qa, &qb, o));
+            call::<rigid_point3d_pdf_gaussian>("inverse_compose_point", |o| {
+                rigid_pose3d_pdf_gaussian_inverse_compose_point(&a, &l, o)
+            });
+            call::<rigid_pose3d_quat_pdf_gaussian>("7D compose", |o| {
+                rigid_pose3d_quat_pdf_gaussian_compose(&qa, &qb, o)
+            });
+            call::<rigid_pose3d_quat_pdf_gaussian>("7D compose_pose", |o| {
+                rigid_pose3d_quat_pdf_gaussian_compose_pose(&qa, &qb.mean, o)
+            });
+            call::<rigid_pose3d_quat_pdf_gaussian>("7D inverse_compose", |o| {
+                rigid_pose3d_quat_pdf_gaussian_inverse_compose(&qa, &qb, o)
+            });
             call::<rigid_pose3d_quat_pdf_gaussian>("7D inverse", |o| rigid_pose3d_quat_pdf_gaussian_inverse(&qa, o));
-            call::<rigid_pose3d_quat_pdf_gaussian>("7D ccr", |o| rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(&qa, &qb.mean, o));
-            call::<rigid_pose3d_quat_pdf_gaussian>("7D xcorr", |o| rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(&qa, &qb, o));
+            call::<rigid_pose3d_quat_pdf_gaussian>("7D ccr", |o| {
+                rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(&qa, &qb.mean, o)
+            });
+            call::<rigid_pose3d_quat_pdf_gaussian>("7D xcorr", |o| {
+                rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(&qa, &qb, o)
+            });
             call::<f64>("7D mahalanobis", |o| rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(&qa, &qb, o));
-            call::<rigid_pose3d_quat>("7D sample", |o| rigid_pose3d_quat_pdf_gaussian_draw_single_sample(&qa, z.as_ptr(), o));
-            call::<rigid_pose3d_quat_pdf_gaussian>("from 6D", |o| rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&a, method, std::ptr::null(), o));
+            call::<rigid_pose3d_quat>("7D sample", |o| {
+                rigid_pose3d_quat_pdf_gaussian_draw_single_sample(&qa, z.as_ptr(), o)
+            });
+            call::<rigid_pose3d_quat_pdf_gaussian>("from 6D", |o| {
+                rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&a, method, std::ptr::null(), o)
+            });
             call::<[f64; 49]>("7D inverse jacobian", |o| rigid_pose3d_quat_pdf_inverse_jacobian(&qa.mean, o.cast()));
             let mut ia = std::mem::MaybeUninit::<rigid_pose3d_pdf_gaussian_inf>::uninit();
             if rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(&a, ia.as_mut_ptr()) == RIGID_STATUS_OK {
                 let ia = ia.assume_init();
-                call::<rigid_pose3d_pdf_gaussian_inf>("inf compose", |o| rigid_pose3d_pdf_gaussian_inf_compose(&ia, &ia, o));
-                call::<rigid_pose3d_pdf_gaussian_inf>("inf compose_pose", |o| rigid_pose3d_pdf_gaussian_inf_compose_pose(&ia, &p, o));
+                call::<rigid_pose3d_pdf_gaussian_inf>("inf compose", |o| {
+                    rigid_pose3d_pdf_gaussian_inf_compose(&ia, &ia, o)
+                });
+                call::<rigid_pose3d_pdf_gaussian_inf>("inf compose_pose", |o| {
+                    rigid_pose3d_pdf_gaussian_inf_compose_pose(&ia, &p, o)
+                });
                 call::<rigid_pose3d_pdf_gaussian_inf>("inf inverse", |o| rigid_pose3d_pdf_gaussian_inf_inverse(&ia, o));
-                call::<rigid_pose3d_pdf_gaussian>("inf to", |o| rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(&ia, o));
+                call::<rigid_pose3d_pdf_gaussian>("inf to", |o| {
+                    rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(&ia, o)
+                });
             }
             let mut qi = std::mem::MaybeUninit::<rigid_pose3d_quat_pdf_gaussian_inf>::uninit();
-            if rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(&qa, qi.as_mut_ptr()) == RIGID_STATUS_OK {
+            if rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(&qa, qi.as_mut_ptr()) == RIGID_STATUS_OK
+            {
                 let qi = qi.assume_init();
-                call::<rigid_pose3d_quat_pdf_gaussian_inf>("7D inf compose", |o| rigid_pose3d_quat_pdf_gaussian_inf_compose(&qi, &qi, o));
-                call::<rigid_pose3d_quat_pdf_gaussian_inf>("7D inf inverse", |o| rigid_pose3d_quat_pdf_gaussian_inf_inverse(&qi, o));
-                call::<rigid_pose3d_quat_pdf_gaussian>("7D inf to", |o| rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(&qi, o));
+                call::<rigid_pose3d_quat_pdf_gaussian_inf>("7D inf compose", |o| {
+                    rigid_pose3d_quat_pdf_gaussian_inf_compose(&qi, &qi, o)
+                });
+                call::<rigid_pose3d_quat_pdf_gaussian_inf>("7D inf inverse", |o| {
+                    rigid_pose3d_quat_pdf_gaussian_inf_inverse(&qi, o)
+                });
+                call::<rigid_pose3d_quat_pdf_gaussian>("7D inf to", |o| {
+                    rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(&qi, o)
+                });
             }
         }
     }

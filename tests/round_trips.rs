@@ -93,7 +93,10 @@ fn ypr_given_by_the_user_reads_back_exactly() {
         assert_eq!(p.yaw_pitch_roll(), a.map(wrap_to_pi));
     }
     // MRPT's wrapToPi maps π to −π and does not fold pitch into [−π/2, π/2].
-    assert_eq!(Pose3D::from_xyz_ypr(0.0, 0.0, 0.0, PI, 2.0, 0.0).yaw_pitch_roll(), [-PI, wrap_to_pi(2.0), wrap_to_pi(0.0)]);
+    assert_eq!(
+        Pose3D::from_xyz_ypr(0.0, 0.0, 0.0, PI, 2.0, 0.0).yaw_pitch_roll(),
+        [-PI, wrap_to_pi(2.0), wrap_to_pi(0.0)]
+    );
 }
 
 #[test]
@@ -120,7 +123,9 @@ fn group_laws_hold_for_both_pose_types() {
         assert!((back.rot - b.rot).abs().max() < 1e-14 && (back.t - b.t).abs().max() < 1e-13);
         let i = a.compose(&a.inverse());
         assert!((i.rot - Mat3::identity()).abs().max() < 1e-15 && i.t.abs().max() < 1e-14);
-        assert!((a.inverse_homogeneous_matrix() * a.homogeneous_matrix() - rigid::Mat4::identity()).abs().max() < 1e-14);
+        assert!(
+            (a.inverse_homogeneous_matrix() * a.homogeneous_matrix() - rigid::Mat4::identity()).abs().max() < 1e-14
+        );
         // The quaternion pose agrees with the matrix pose.
         let (qa, qb) = (Pose3DQuat::from_pose3d(&a), Pose3DQuat::from_pose3d(&b));
         let qab = qa.compose(&qb).unwrap();

@@ -126,9 +126,13 @@ fn check(n: usize, input: &rigid_points, output: &rigid_points_mut, extra: &[(*m
     if !in_place {
         disjoint(&o, &i)?;
     }
-    let extras: [Option<Stream>; 2] = [0, 1].map(|k| extra.get(k).filter(|e| !e.0.is_null()).map(|e| (e.0, e.1)).map(
-        |(p, per)| Stream { addr: p as usize, stride: 1, n: per * n },
-    ));
+    let extras: [Option<Stream>; 2] = [0, 1].map(|k| {
+        extra.get(k).filter(|e| !e.0.is_null()).map(|e| (e.0, e.1)).map(|(p, per)| Stream {
+            addr: p as usize,
+            stride: 1,
+            n: per * n,
+        })
+    });
     for (k, e) in extras.iter().enumerate() {
         if let Some(e) = e {
             e.n.checked_mul(8).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
@@ -157,7 +161,11 @@ impl PointSource for RawIn {
         let k = i * self.0.stride;
         // SAFETY: `check` validated the views for the n points iterated.
         unsafe {
-            Vec3::new(self.0.x.add(k).read_unaligned(), self.0.y.add(k).read_unaligned(), self.0.z.add(k).read_unaligned())
+            Vec3::new(
+                self.0.x.add(k).read_unaligned(),
+                self.0.y.add(k).read_unaligned(),
+                self.0.z.add(k).read_unaligned(),
+            )
         }
     }
 }
@@ -277,10 +285,14 @@ unsafe fn pose_points(
                     }
                     other => other,
                 };
-                packed_run(points, |p| batch::pose3d_points_packed(&pose, inverse, p), |p| {
-                    // SAFETY: `packed_run` calls this only on a CPU with AVX2.
-                    unsafe { batch::pose3d_points_packed_avx2(&pose, inverse, p) }
-                });
+                packed_run(
+                    points,
+                    |p| batch::pose3d_points_packed(&pose, inverse, p),
+                    |p| {
+                        // SAFETY: `packed_run` calls this only on a CPU with AVX2.
+                        unsafe { batch::pose3d_points_packed_avx2(&pose, inverse, p) }
+                    },
+                );
                 return Ok(());
             }
         }
@@ -306,8 +318,9 @@ unsafe fn packed_aos<'a>(
     output: *const rigid_points_mut,
 ) -> FfiResult<Option<batch::PackedAos<'a>>> {
     let (i, o) = unsafe { views(input, output)? };
-    let packed =
-        |x: *const f64, y: *const f64, z: *const f64| y == x.wrapping_add(1) && z == x.wrapping_add(2) && x.is_aligned();
+    let packed = |x: *const f64, y: *const f64, z: *const f64| {
+        y == x.wrapping_add(1) && z == x.wrapping_add(2) && x.is_aligned()
+    };
     let stride = i.stride;
     // Another layout goes to the strided loop, which runs `check` itself.
     if !((stride == 3 || stride == 4) && o.stride == stride && packed(i.x, i.y, i.z) && packed(o.x, o.y, o.z))
@@ -393,10 +406,14 @@ unsafe fn quat_points(
         let pose = unsafe { read_pose3d_quat(p)? };
         if out_df_dpoint.is_null() && out_df_dpose.is_null() {
             if let Some(points) = unsafe { packed_aos(n, input, output)? } {
-                packed_run(points, |p| batch::pose3d_quat_points_packed(&pose, inverse, p), |p| {
-                    // SAFETY: `packed_run` calls this only on a CPU with AVX2.
-                    unsafe { batch::pose3d_quat_points_packed_avx2(&pose, inverse, p) }
-                });
+                packed_run(
+                    points,
+                    |p| batch::pose3d_quat_points_packed(&pose, inverse, p),
+                    |p| {
+                        // SAFETY: `packed_run` calls this only on a CPU with AVX2.
+                        unsafe { batch::pose3d_quat_points_packed_avx2(&pose, inverse, p) }
+                    },
+                );
                 return Ok(());
             }
         }
@@ -524,7 +541,12 @@ pub unsafe fn compose_from_n_portable(
 /// vectorizes), computing with the SIMD kernel of `rigid_pose3d_compose_from`.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn pose3d_compose_n_avx2(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d, n: usize) -> FfiResult<()> {
+unsafe fn pose3d_compose_n_avx2(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+    n: usize,
+) -> FfiResult<()> {
     use super::simd::{pose3d_all_valid, pose3d_compose_n};
     let all_valid = |p| unsafe { pose3d_all_valid(p, n) };
     unsafe { pairwise_body(a, b, out, n, read_pose3d, pose3d_op, all_valid, Some(pose3d_compose_n)) }

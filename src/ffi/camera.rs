@@ -55,7 +55,10 @@ pub unsafe extern "C" fn rigid_pinhole_project(
         required(out_pixel)?;
         let (cam, p) = unsafe { (camera_in(camera)?, read_point(p)?) };
         let px = cam.project(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
-        let (j, ji) = (cam.jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?, cam.intrinsics_jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?);
+        let (j, ji) = (
+            cam.jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?,
+            cam.intrinsics_jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?,
+        );
         unsafe {
             write(out_pixel.cast::<[f64; 2]>(), [px.x, px.y]);
             write_optional(out_d_point, &j);
@@ -122,6 +125,15 @@ pub unsafe extern "C" fn rigid_pinhole_project_inverse_composed(
     out_d_intrinsics: *mut f64,
 ) -> rigid_status {
     unsafe {
-        project_with_pose(camera, a, p, out_pixel, out_d_point, out_d_se3, out_d_intrinsics, Pinhole::project_inverse_composed)
+        project_with_pose(
+            camera,
+            a,
+            p,
+            out_pixel,
+            out_d_point,
+            out_d_se3,
+            out_d_intrinsics,
+            Pinhole::project_inverse_composed,
+        )
     }
 }

@@ -111,10 +111,7 @@ pub(crate) unsafe fn write<T>(p: *mut T, v: T) {
 
 /// Writes `m` row-major to `p` (R·C doubles, any alignment).
 #[inline(always)]
-pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(
-    p: *mut f64,
-    m: &SMatrix<f64, R, C>,
-) {
+pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(p: *mut f64, m: &SMatrix<f64, R, C>) {
     // Row by row for the small matrices; column by column (contiguous reads)
     // for the 12x12s, which the row order left on the stack and copied one
     // entry at a time (jacob_dAB_dB 47 -> 21 ns; the 12x6s were 30 % slower so).
@@ -135,10 +132,7 @@ pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(
 
 /// Writes `m` row-major if `p` is not NULL.
 #[inline(always)]
-pub(crate) unsafe fn write_optional<const R: usize, const C: usize>(
-    p: *mut f64,
-    m: &SMatrix<f64, R, C>,
-) {
+pub(crate) unsafe fn write_optional<const R: usize, const C: usize>(p: *mut f64, m: &SMatrix<f64, R, C>) {
     if !p.is_null() {
         unsafe { write_matrix(p, m) }
     }
@@ -184,9 +178,7 @@ fn checked_matrix_out<const SCAN: bool, const R: usize, const C: usize>(
 
 /// Reads a row-major R×C matrix of finite doubles.
 #[inline(always)]
-pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(
-    p: *const f64,
-) -> FfiResult<SMatrix<f64, R, C>> {
+pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(p: *const f64) -> FfiResult<SMatrix<f64, R, C>> {
     let m = unsafe { read_matrix_any::<R, C>(p)? };
     finite(m.as_slice())?;
     Ok(m)
@@ -194,9 +186,7 @@ pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(
 
 /// Reads a row-major R×C matrix, finite or not (the caller's check covers it).
 #[inline(always)]
-pub(crate) unsafe fn read_matrix_any<const R: usize, const C: usize>(
-    p: *const f64,
-) -> FfiResult<SMatrix<f64, R, C>> {
+pub(crate) unsafe fn read_matrix_any<const R: usize, const C: usize>(p: *const f64) -> FfiResult<SMatrix<f64, R, C>> {
     if p.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }

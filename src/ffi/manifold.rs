@@ -47,11 +47,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus_jacobian(x: *const f64,
 /// x ⊞ (y ⊟ x) = y. Statuses: as `rigid_pose3d_quat_manifold_plus`.
 #[must_use]
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_pose3d_quat_manifold_minus(
-    y: *const f64,
-    x: *const f64,
-    out: *mut f64,
-) -> rigid_status {
+pub unsafe extern "C" fn rigid_pose3d_quat_manifold_minus(y: *const f64, x: *const f64, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
         let (y, x) = unsafe { (x_in(y)?, x_in(x)?) };

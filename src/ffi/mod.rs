@@ -21,6 +21,6 @@ pub mod status;
 pub mod types;
 pub mod version;
 
-pub use status::rigid_status;
 pub use camera::rigid_pinhole;
+pub use status::rigid_status;
 pub use types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat, rigid_quaternion};

@@ -3,15 +3,15 @@
 //! one conversion each to the core. Matrices are row-major.
 
 use super::guard::{FfiResult, finite, read, read_matrix_any, write, write_matrix};
-use std::ptr::{addr_of, addr_of_mut};
 use super::status::rigid_status::{self, *};
 use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
 use crate::gaussian::{
-    CovarianceError, Point3DGaussian, check_covariance_pair, Pose3DGaussian, Pose3DGaussianInf, Pose3DQuatGaussian,
-    Pose3DQuatGaussianInf, check_covariance,
+    CovarianceError, Point3DGaussian, Pose3DGaussian, Pose3DGaussianInf, Pose3DQuatGaussian, Pose3DQuatGaussianInf,
+    check_covariance, check_covariance_pair,
 };
 use crate::{Pose3D, Pose3DQuat};
 use nalgebra::SMatrix;
+use std::ptr::{addr_of, addr_of_mut};
 
 /// A Gaussian 3D pose (MRPT `CPose3DPDFGaussian`): `mean` and the row-major 6x6
 /// covariance `cov` over `x y z yaw pitch roll` (m², m·rad, rad²).
@@ -112,10 +112,6 @@ fn pose3d_quat_out(p: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {
     Ok(o)
 }
 
-
-
-
-
 impl rigid_point3d_pdf_gaussian {
     pub fn to_core(&self) -> FfiResult<Point3DGaussian> {
         let m = self.mean;
@@ -130,7 +126,6 @@ impl rigid_point3d_pdf_gaussian {
         Ok(o)
     }
 }
-
 
 /// The mean (unconverted) and finite matrix of a Gaussian, read field by field.
 #[inline(always)]
@@ -213,6 +208,36 @@ macro_rules! pdf_io {
 }
 
 pdf_io!(read_pdf6, read_pdf6_pair, write_pdf6, rigid_pose3d_pdf_gaussian, Pose3DGaussian, cov, 6, cov, pose3d_out);
-pdf_io!(read_pdf6_inf, read_pdf6_inf_pair, write_pdf6_inf, rigid_pose3d_pdf_gaussian_inf, Pose3DGaussianInf, cov_inv, 6, info, pose3d_out);
-pdf_io!(read_pdf7, read_pdf7_pair, write_pdf7, rigid_pose3d_quat_pdf_gaussian, Pose3DQuatGaussian, cov, 7, cov, pose3d_quat_out);
-pdf_io!(read_pdf7_inf, read_pdf7_inf_pair, write_pdf7_inf, rigid_pose3d_quat_pdf_gaussian_inf, Pose3DQuatGaussianInf, cov_inv, 7, info, pose3d_quat_out);
+pdf_io!(
+    read_pdf6_inf,
+    read_pdf6_inf_pair,
+    write_pdf6_inf,
+    rigid_pose3d_pdf_gaussian_inf,
+    Pose3DGaussianInf,
+    cov_inv,
+    6,
+    info,
+    pose3d_out
+);
+pdf_io!(
+    read_pdf7,
+    read_pdf7_pair,
+    write_pdf7,
+    rigid_pose3d_quat_pdf_gaussian,
+    Pose3DQuatGaussian,
+    cov,
+    7,
+    cov,
+    pose3d_quat_out
+);
+pdf_io!(
+    read_pdf7_inf,
+    read_pdf7_inf_pair,
+    write_pdf7_inf,
+    rigid_pose3d_quat_pdf_gaussian_inf,
+    Pose3DQuatGaussianInf,
+    cov_inv,
+    7,
+    info,
+    pose3d_quat_out
+);

@@ -1,6 +1,8 @@
 //! Exports for `rigid_pose3d` (MRPT `CPose3D`).
 
-use super::guard::{FfiResult, finite, finite_through, flag, guard, read, read_finite, required, write, write_matrix, write_optional};
+use super::guard::{
+    FfiResult, finite, finite_through, flag, guard, read, read_finite, required, write, write_matrix, write_optional,
+};
 use super::status::rigid_status;
 use super::types::*;
 use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
@@ -41,10 +43,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_xyz_yaw_pitch_roll(
 /// INVALID_ARGUMENT (last row not (0,0,0,1) within 1e-9).
 #[must_use]
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_pose3d_from_homogeneous_matrix(
-    m: *const f64,
-    out: *mut rigid_pose3d,
-) -> rigid_status {
+pub unsafe extern "C" fn rigid_pose3d_from_homogeneous_matrix(m: *const f64, out: *mut rigid_pose3d) -> rigid_status {
     guard(|| {
         required(out)?;
         let (rot, t) = unsafe { read_homogeneous(m)? };
@@ -146,10 +145,7 @@ pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
 /// NON_FINITE, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(
-    p: *const rigid_pose3d,
-    out: *mut f64,
-) -> rigid_status {
+pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
         let m = unsafe { read_pose3d(p)? }.homogeneous_matrix();
@@ -232,7 +228,9 @@ pub unsafe extern "C" fn rigid_pose3d_compose_point(
             Ok(())
         });
     }
-    unsafe { compose_point_jacobians(p, local, out_global, out_df_dpoint, out_df_dpose, out_df_dse3, use_small_rot_approx) }
+    unsafe {
+        compose_point_jacobians(p, local, out_global, out_df_dpoint, out_df_dpose, out_df_dse3, use_small_rot_approx)
+    }
 }
 
 #[inline(never)]
@@ -382,7 +380,11 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from(
 
 /// [`rigid_pose3d_compose_from`] without the SIMD kernel: what other CPUs run.
 #[doc(hidden)]
-pub unsafe fn compose_from_portable(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d) -> rigid_status {
+pub unsafe fn compose_from_portable(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
     unsafe { binary(a, b, out, Pose3D::compose) }
 }
 
@@ -403,10 +405,7 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
 /// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_pose3d_inverse(
-    p: *const rigid_pose3d,
-    out: *mut rigid_pose3d,
-) -> rigid_status {
+pub unsafe extern "C" fn rigid_pose3d_inverse(p: *const rigid_pose3d, out: *mut rigid_pose3d) -> rigid_status {
     guard(|| {
         required(out)?;
         let p = unsafe { read_pose3d(p)? };

@@ -406,4 +406,3 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_change_coordinates_refere
         unsafe { out6i(out, &a.change_coordinates_reference(&base)?) }
     })
 }
-

@@ -2,9 +2,9 @@
 //!
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
-use super::guard::{finite, finite_through, guard, read, required, write, write_matrix, write_optional};
 #[cfg(target_arch = "x86_64")]
 use super::guard::kernel_took;
+use super::guard::{finite, finite_through, guard, read, required, write, write_matrix, write_optional};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -67,8 +67,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
         required(out)?;
         finite(&[x, y, z])?;
         let q = unsafe { read_rotation_quaternion(q)? };
-        let p = Pose3DQuat::from_xyz_quaternion(Vec3::new(x, y, z), &q)
-            .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        let p = Pose3DQuat::from_xyz_quaternion(Vec3::new(x, y, z), &q).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         unsafe { write_pose(out, &p) };
         Ok(())
     })
@@ -149,13 +148,8 @@ unsafe fn point_op_jacobians(
         let p = unsafe { read_pose3d_quat(p)? };
         let v = unsafe { read_point(input)? };
         let (mut j1, mut j2) = (Mat3::zeros(), Mat3x7::zeros());
-        let r = op(
-            &p,
-            &v,
-            (!out_df_dpoint.is_null()).then_some(&mut j1),
-            (!out_df_dpose.is_null()).then_some(&mut j2),
-        )
-        .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        let r = op(&p, &v, (!out_df_dpoint.is_null()).then_some(&mut j1), (!out_df_dpose.is_null()).then_some(&mut j2))
+            .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         unsafe {
             write(out, rigid_point3d::from_vec(&r));
             write_optional(out_df_dpoint, &j1);
@@ -204,9 +198,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
     if point_kernel::<true>(p, global, out_local, out_df_dpoint, out_df_dpose) {
         return RIGID_STATUS_OK;
     }
-    unsafe {
-        point_op(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point)
-    }
+    unsafe { point_op(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point) }
 }
 
 /// [`rigid_pose3d_quat_compose_point`] / [`rigid_pose3d_quat_inverse_compose_point`]

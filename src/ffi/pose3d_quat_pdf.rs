@@ -3,8 +3,8 @@
 //! quaternion is the rotation of `q/‖q‖`.
 
 use super::guard::{FfiResult, guard, read_finite, required, write};
-use super::pdf_types::*;
 use super::pdf_types::read_pdf6 as in6;
+use super::pdf_types::*;
 use super::pose3d_pdf::{conversion_in, rigid_sut_parameters};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -232,7 +232,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
     out: *mut f64,
 ) -> rigid_status {
     super::guard::matrix_out(out, || {
-        pose3d_quat::inverse_jacobian(&unsafe { read_pose3d_quat(p)? }).map(|j| j.to_matrix::<7>()).ok_or(RIGID_STATUS_ZERO_QUATERNION)
+        pose3d_quat::inverse_jacobian(&unsafe { read_pose3d_quat(p)? })
+            .map(|j| j.to_matrix::<7>())
+            .ok_or(RIGID_STATUS_ZERO_QUATERNION)
     })
 }
 

@@ -3,9 +3,9 @@
 //! Functions that use a quaternion as a rotation take the rotation of `q/‖q‖`
 //! and return ZERO_QUATERNION for (0, 0, 0, 0).
 
-use super::guard::{finite, guard, read, read_finite, required, write, write_matrix, write_optional};
 #[cfg(target_arch = "x86_64")]
 use super::guard::kernel_took;
+use super::guard::{finite, guard, read, read_finite, required, write, write_matrix, write_optional};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -158,10 +158,7 @@ pub unsafe fn rotate_point_portable(
 /// qr²+qx²−qy²−qz²). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
 #[must_use]
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(
-    q: *const rigid_quaternion,
-    out: *mut f64,
-) -> rigid_status {
+pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
         let q = unsafe { read_rotation_quaternion(q)? };
@@ -228,10 +225,7 @@ pub unsafe extern "C" fn rigid_quaternion_rpy_and_jacobian(
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
 #[must_use]
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_quaternion_conj(
-    q: *const rigid_quaternion,
-    out: *mut rigid_quaternion,
-) -> rigid_status {
+pub unsafe extern "C" fn rigid_quaternion_conj(q: *const rigid_quaternion, out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
         let q = unsafe { read(q)? }.to_core();
@@ -249,10 +243,7 @@ pub unsafe extern "C" fn rigid_quaternion_conj(
 /// NON_FINITE, ZERO_QUATERNION.
 #[must_use]
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_quaternion_ln(
-    q: *const rigid_quaternion,
-    out: *mut f64,
-) -> rigid_status {
+pub unsafe extern "C" fn rigid_quaternion_ln(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
         let q = unsafe { read_rotation_quaternion(q)? };
@@ -267,10 +258,7 @@ pub unsafe extern "C" fn rigid_quaternion_ln(
 /// for θ ≤ π. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
 #[must_use]
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn rigid_quaternion_exp(
-    w: *const f64,
-    out: *mut rigid_quaternion,
-) -> rigid_status {
+pub unsafe extern "C" fn rigid_quaternion_exp(w: *const f64, out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
         let w = unsafe { read_finite::<3>(w)? };

@@ -1,12 +1,12 @@
 //! Exports for SE(3) (tutorial §9–10; MRPT `Lie::SE<3>`). Poses are
 //! `rigid_pose3d`; tangent vectors ξ = (t, ω) are 6 doubles, translation first.
 
-use super::guard::{FfiResult, guard, exact_matrix_out, matrix_out, read_finite, read_matrix, required, write};
+use super::guard::{FfiResult, exact_matrix_out, guard, matrix_out, read_finite, read_matrix, required, write};
 use super::status::rigid_status;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
+use crate::Pose3D;
 use crate::jacobians as jac;
 use crate::se3::{self, Vec6};
-use crate::Pose3D;
 
 unsafe fn xi_in(xi: *const f64) -> FfiResult<Vec6> {
     Ok(Vec6::from(unsafe { read_finite::<6>(xi)? }))
@@ -278,7 +278,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_ddinvp1invp2_de1e2(
     guard(|| {
         let (d, a, b) = unsafe { (read_pose3d(dinv)?, read_pose3d(p1)?, read_pose3d(p2)?) };
         let (j1, j2) = jac::jacob_ddinvp1invp2_de1e2(&d, &a, &b);
-        super::guard::finite(j1.as_slice()).and(super::guard::finite(j2.as_slice()))
+        super::guard::finite(j1.as_slice())
+            .and(super::guard::finite(j2.as_slice()))
             .map_err(|_| rigid_status::RIGID_STATUS_INVALID_ARGUMENT)?;
         unsafe {
             super::guard::write_optional(out_df_de1, &j1);

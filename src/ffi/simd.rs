@@ -61,7 +61,8 @@ pub(crate) unsafe fn pose3d_compose(
         // Every entry of the product and the translation, with the angle
         // differences: NaN or ±∞ if one is (or on overflow, which only sends
         // a valid call down the cold path).
-        let s = _mm256_add_pd(_mm256_add_pd(r[0], r[1]), _mm256_add_pd(r[2], _mm256_add_pd(angles(a, fa), angles(b, fb))));
+        let s =
+            _mm256_add_pd(_mm256_add_pd(r[0], r[1]), _mm256_add_pd(r[2], _mm256_add_pd(angles(a, fa), angles(b, fb))));
         let ok = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(s, s), _mm256_setzero_pd()));
         if (ok != 0b1111) | ((fa | fb) > 1) {
             cold_inputs(inputs)?;
@@ -78,7 +79,12 @@ pub(crate) unsafe fn pose3d_compose(
 /// The CPU has AVX2; n records behind each pointer; `out` is disjoint from
 /// `a` and `b` or exactly one of them.
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn pose3d_compose_n(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d, n: usize) -> usize {
+pub(crate) unsafe fn pose3d_compose_n(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+    n: usize,
+) -> usize {
     for k in 0..n {
         unsafe { store_rows(out.add(k), compose_rows(a.add(k), b.add(k))) };
     }
@@ -365,10 +371,13 @@ unsafe fn rotate_point<const INVERSE: bool>(
         };
         let r = _mm256_set1_pd(if INVERSE { -q.read_unaligned() } else { q.read_unaligned() });
         let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(qv, x, r), _mm256_set1_pd(twice_inv_norm_sqr(n2))));
-        store_point(out, match (INVERSE, t) {
-            (false, Some(t)) => _mm256_add_pd(g, t),
-            _ => g,
-        })
+        store_point(
+            out,
+            match (INVERSE, t) {
+                (false, Some(t)) => _mm256_add_pd(g, t),
+                _ => g,
+            },
+        )
     }
 }
 
@@ -404,7 +413,8 @@ unsafe fn store_point(out: *mut rigid_point3d, g: __m256d) -> bool {
 fn norm_sqr(q: __m256d) -> f64 {
     let s = _mm256_mul_pd(q, q);
     let (lo, hi) = (_mm256_castpd256_pd128(s), _mm256_extractf128_pd::<1>(s));
-    ((_mm_cvtsd_f64(lo) + _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo))) + _mm_cvtsd_f64(hi)) + _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi))
+    ((_mm_cvtsd_f64(lo) + _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo))) + _mm_cvtsd_f64(hi))
+        + _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi))
 }
 
 /// `c·r + u × c` with `c = u × x`, u the vector part of the lanes

@@ -43,9 +43,7 @@ impl rigid_status {
             rigid_status::RIGID_STATUS_NOT_A_ROTATION => {
                 "matrix is not a rotation (orthonormality or det beyond 1e-9)\0"
             }
-            rigid_status::RIGID_STATUS_NOT_SYMMETRIC_PSD => {
-                "covariance is not symmetric positive semi-definite\0"
-            }
+            rigid_status::RIGID_STATUS_NOT_SYMMETRIC_PSD => "covariance is not symmetric positive semi-definite\0",
             rigid_status::RIGID_STATUS_INVALID_ARGUMENT => "argument out of its documented range\0",
             rigid_status::RIGID_STATUS_PANIC => "internal error: panic caught at the C ABI\0",
             rigid_status::RIGID_STATUS_BEHIND_CAMERA => "point is not in front of the camera (z <= 0)\0",

@@ -154,12 +154,7 @@ impl rigid_pose3d_quat {
     /// is checked): see [`rigid_pose3d::to_core_deferred`].
     #[inline(always)]
     pub fn to_core_deferred(&self) -> FfiResult<Pose3DQuat> {
-        let q = rotation_quaternion(&rigid_quaternion {
-            qr: self.qr,
-            qx: self.qx,
-            qy: self.qy,
-            qz: self.qz,
-        })?;
+        let q = rotation_quaternion(&rigid_quaternion { qr: self.qr, qx: self.qx, qy: self.qy, qz: self.qz })?;
         Ok(Pose3DQuat { t: Vec3::new(self.x, self.y, self.z), q })
     }
 }

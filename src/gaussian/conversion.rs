@@ -146,12 +146,13 @@ pub fn quat_to_pose3d(g: &Pose3DQuatGaussian, method: Conversion) -> Option<Pose
         }
         Conversion::Unscented(p) => {
             let mut zero = false;
-            let (m, c) = unscented(&pose3d_quat_vector(&g.mean), &g.cov, &p, [false, false, false, true, true, true], |x| {
-                let q = Quaternion::new(x[3], x[4], x[5], x[6]);
-                zero |= q.unit().is_none();
-                let a = q.rpy();
-                SVector::<f64, 6>::from([x[0], x[1], x[2], a[0], a[1], a[2]])
-            });
+            let (m, c) =
+                unscented(&pose3d_quat_vector(&g.mean), &g.cov, &p, [false, false, false, true, true, true], |x| {
+                    let q = Quaternion::new(x[3], x[4], x[5], x[6]);
+                    zero |= q.unit().is_none();
+                    let a = q.rpy();
+                    SVector::<f64, 6>::from([x[0], x[1], x[2], a[0], a[1], a[2]])
+                });
             if zero || !c.iter().all(|v| v.is_finite()) {
                 return None;
             }

@@ -5,8 +5,8 @@
 //! 6D ↔ 7D conversions.
 #![forbid(unsafe_code)]
 
-pub mod conversion;
 mod compose_unrolled;
+pub mod conversion;
 mod ldlt_unrolled;
 pub mod point;
 pub mod pose3d;
@@ -51,7 +51,10 @@ pub struct BlockJacobian<const M: usize> {
 /// `a·b` for small fixed sizes, as loops the compiler unrolls in place
 /// (nalgebra's generic product stayed an out-of-line call here).
 #[inline(always)]
-fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, K, C>) -> SMatrix<f64, R, C> {
+fn mul<const R: usize, const K: usize, const C: usize>(
+    a: &SMatrix<f64, R, K>,
+    b: &SMatrix<f64, K, C>,
+) -> SMatrix<f64, R, C> {
     let mut o = SMatrix::<f64, R, C>::zeros();
     for c in 0..C {
         for k in 0..K {
@@ -66,7 +69,10 @@ fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b
 
 /// `a·bᵀ`, as [`mul`].
 #[inline(always)]
-fn mul_t<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, C, K>) -> SMatrix<f64, R, C> {
+fn mul_t<const R: usize, const K: usize, const C: usize>(
+    a: &SMatrix<f64, R, K>,
+    b: &SMatrix<f64, C, K>,
+) -> SMatrix<f64, R, C> {
     let mut o = SMatrix::<f64, R, C>::zeros();
     for c in 0..C {
         for k in 0..K {
@@ -158,7 +164,8 @@ pub fn composition_covariance<const M: usize, const D: usize>(
     cu: &SMatrix<f64, D, D>,
 ) -> SMatrix<f64, D, D> {
     if let (None, Some(a), Some(r), None) = (&jx.t, &jx.a, &ju.t, &ju.a) {
-        let (a, bx, cx, r, bu, cu) = (a.as_slice(), jx.b.as_slice(), cx.as_slice(), r.as_slice(), ju.b.as_slice(), cu.as_slice());
+        let (a, bx, cx, r, bu, cu) =
+            (a.as_slice(), jx.b.as_slice(), cx.as_slice(), r.as_slice(), ju.b.as_slice(), cu.as_slice());
         match M {
             3 => return SMatrix::from_column_slice(&compose_unrolled::compose_cov_6(a, bx, cx, r, bu, cu)),
             4 => return SMatrix::from_column_slice(&compose_unrolled::compose_cov_7(a, bx, cx, r, bu, cu)),
@@ -192,10 +199,7 @@ pub(crate) fn diag_sandwich<const K: usize, const M: usize, const DI: usize, con
 
 /// `J C Jᵀ` (MRPT `multiply_HCHt`).
 #[inline]
-pub fn sandwich<const R: usize, const C: usize>(
-    j: &SMatrix<f64, R, C>,
-    c: &SMatrix<f64, C, C>,
-) -> SMatrix<f64, R, R> {
+pub fn sandwich<const R: usize, const C: usize>(j: &SMatrix<f64, R, C>, c: &SMatrix<f64, C, C>) -> SMatrix<f64, R, R> {
     j * c * j.transpose()
 }
 
@@ -213,7 +217,10 @@ pub fn check_covariance<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<(), Co
 
 /// [`check_covariance`] of two matrices: both prepared, then factored; the two
 /// factorizations are independent, so the processor overlaps them.
-pub fn check_covariance_pair<const N: usize>(c1: &SMatrix<f64, N, N>, c2: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
+pub fn check_covariance_pair<const N: usize>(
+    c1: &SMatrix<f64, N, N>,
+    c2: &SMatrix<f64, N, N>,
+) -> Result<(), CovarianceError> {
     let (mut a, mut b) = ([[0.0f64; N]; N], [[0.0f64; N]; N]);
     let (la, lb) = (prepare(c1, &mut a)?, prepare(c2, &mut b)?);
     let (oa, ob) = (!la || ldlt_pivots_positive(&mut a), !lb || ldlt_pivots_positive(&mut b));
@@ -369,7 +376,10 @@ pub fn spd_inverse<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<SMatrix<f64
 /// `dᵀ C⁻¹ d` for a symmetric positive-definite `C` (Mahalanobis), by a
 /// Cholesky factorization and one forward substitution instead of the inverse;
 /// `Singular` under the same pivot test as [`spd_inverse`].
-pub fn spd_quadratic_form<const N: usize>(c: &SMatrix<f64, N, N>, d: &nalgebra::SVector<f64, N>) -> Result<f64, CovarianceError> {
+pub fn spd_quadratic_form<const N: usize>(
+    c: &SMatrix<f64, N, N>,
+    d: &nalgebra::SVector<f64, N>,
+) -> Result<f64, CovarianceError> {
     let l = cholesky_spd(&c.symmetric_part())?;
     let mut y = [0.0f64; N];
     for j in 0..N {

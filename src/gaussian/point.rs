@@ -28,4 +28,3 @@ impl Point3DGaussian {
         Point3DGaussian { mean: l, cov: sandwich(&jp, &p.cov) + sandwich(&jg, &g.cov) }
     }
 }
-

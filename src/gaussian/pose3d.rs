@@ -3,10 +3,13 @@
 //! 6x6 matrix over `x y z yaw pitch roll`.
 
 use super::conversion::pose3d_vector;
-use super::{BlockJacobian, CovarianceError, composition_covariance, Mat12, Mat6, cholesky_psd, sandwich, spd_inverse, spd_quadratic_form};
+use super::{
+    BlockJacobian, CovarianceError, Mat6, Mat12, cholesky_psd, composition_covariance, sandwich, spd_inverse,
+    spd_quadratic_form,
+};
+use crate::quaternion::Quaternion;
 use crate::so3::hat;
 use crate::ypr::{euler_rate_inverse, euler_rate_matrix};
-use crate::quaternion::Quaternion;
 use crate::{Mat3, Mat4x3, Pose3D};
 use nalgebra::{SMatrix, SVector};
 

@@ -2,7 +2,9 @@
 //! a 7x7 covariance over `x y z qr qx qy qz`.
 
 use super::conversion::pose3d_quat_vector;
-use super::{BlockJacobian, CovarianceError, composition_covariance, Mat7, cholesky_psd, psd_pseudo_inverse, spd_quadratic_form};
+use super::{
+    BlockJacobian, CovarianceError, Mat7, cholesky_psd, composition_covariance, psd_pseudo_inverse, spd_quadratic_form,
+};
 use crate::{Pose3DQuat, Quaternion, Vec3};
 use nalgebra::{SVector, Vector4};
 
@@ -20,7 +22,10 @@ pub struct Pose3DQuatGaussian {
 /// product's `qr < 0` is flipped to make the output's `qr ≥ 0` (MRPT omits `s`).
 /// `None` if a quaternion is zero.
 #[inline(always)]
-pub fn composition_jacobians(x: &Pose3DQuat, u: &Pose3DQuat) -> Option<(BlockJacobian<4>, BlockJacobian<4>, Pose3DQuat)> {
+pub fn composition_jacobians(
+    x: &Pose3DQuat,
+    u: &Pose3DQuat,
+) -> Option<(BlockJacobian<4>, BlockJacobian<4>, Pose3DQuat)> {
     let raw = Quaternion::hamilton(&x.q, &u.q);
     let n2 = raw.norm_sqr();
     let n = n2.sqrt();

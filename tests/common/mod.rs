@@ -43,7 +43,8 @@ impl Rng {
     /// Random quaternion of random norm in [0.5, 2) and either sign of qr.
     pub fn quaternion(&mut self) -> Quaternion {
         loop {
-            let a = [self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0)];
+            let a =
+                [self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0)];
             let n = a.iter().map(|v| v * v).sum::<f64>().sqrt();
             if n > 0.1 && n < 1.0 {
                 let s = self.uniform(0.5, 2.0) / n;
@@ -155,5 +156,11 @@ pub fn so3_exp(w: &Vec3) -> Mat3 {
 /// Angle difference wrapped to (−π, π].
 pub fn angle_diff(a: f64, b: f64) -> f64 {
     let d = (a - b) % (2.0 * PI);
-    if d > PI { d - 2.0 * PI } else if d <= -PI { d + 2.0 * PI } else { d }
+    if d > PI {
+        d - 2.0 * PI
+    } else if d <= -PI {
+        d + 2.0 * PI
+    } else {
+        d
+    }
 }
