@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Runs every test of rigid on a Debian machine, installing what it needs:
+#   0. the lint gate: cargo fmt --check, cargo clippy --all-targets -D warnings;
 #   1. cargo test: Rust tests (finite differences, round trips, errata), the
 #      header freshness test and the strict-C99 API tests built with `cc`;
 #   2. CMake + ctest, Release: the C API tests and the C++ programs that compare
@@ -13,6 +14,10 @@ ensure_packages cmake g++ pkg-config python3 libmrpt-poses-dev libeigen3-dev val
 
 jobs="$(nproc)"
 target="$PWD/target"
+
+echo "== lint: cargo fmt --check, cargo clippy -D warnings =="
+cargo fmt --check
+cargo clippy --locked --all-targets -- -D warnings
 
 echo "== cargo test =="
 cargo test --locked

@@ -24,27 +24,6 @@ pub trait PointSink {
     fn set(&mut self, i: usize, p: &Vec3);
 }
 
-/// Points stored with a stride (in doubles) in three coordinate slices, covering
-/// AoS (`x = &a[0..]`, `y = &a[1..]`, `z = &a[2..]`, stride 3 or 4) and SoA (stride 1).
-pub struct Strided<'a> {
-    pub x: &'a [f64],
-    pub y: &'a [f64],
-    pub z: &'a [f64],
-    pub stride: usize,
-    pub n: usize,
-}
-
-impl PointSource for Strided<'_> {
-    fn len(&self) -> usize {
-        self.n
-    }
-    #[inline(always)]
-    fn get(&self, i: usize) -> Vec3 {
-        let k = i * self.stride;
-        Vec3::new(self.x[k], self.y[k], self.z[k])
-    }
-}
-
 /// `out[i] = pose ⊕ points[i]` with optional per-point Jacobians (as
 /// [`Pose3D::compose_point`]); `jac(i, df_dpoint, df_dpose)` receives them.
 #[inline(always)]

@@ -2,7 +2,6 @@
 //! (tutorial §2.2, §3.1, §4.1, §5.1, §6.1; MRPT `CPose3D`).
 #![forbid(unsafe_code)]
 
-use crate::pose3d_quat::Pose3DQuat;
 use crate::quaternion::Quaternion;
 use crate::so3::hat;
 use crate::ypr::{rotation_from_ypr, rotation_ypr_derivatives, wrap_to_pi, ypr_from_rotation};
@@ -47,12 +46,6 @@ impl Pose3D {
     #[inline]
     pub fn from_quaternion_translation(q: &Quaternion, t: Vec3) -> Self {
         Pose3D { rot: q.rotation_matrix(), t, ypr: Some(q.rpy()) }
-    }
-
-    /// MRPT `CPose3D(const CPose3DQuat&)`: R from q directly.
-    #[inline]
-    pub fn from_pose3d_quat(p: &Pose3DQuat) -> Self {
-        Pose3D { rot: p.q.rotation_matrix(), t: p.t, ypr: None }
     }
 
     /// MRPT `yaw()`, `pitch()`, `roll()`: the cached angles, else derived from R

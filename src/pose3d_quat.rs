@@ -6,6 +6,16 @@ use crate::pose3d::Pose3D;
 use crate::quaternion::Quaternion;
 use crate::{Mat3, Mat3x7, Mat4, Vec3};
 
+/// The conversions between the two pose types live here, so that this module
+/// depends on [`crate::pose3d`] and not the other way round.
+impl Pose3D {
+    /// MRPT `CPose3D(const CPose3DQuat&)`: R from q directly.
+    #[inline]
+    pub fn from_pose3d_quat(p: &Pose3DQuat) -> Self {
+        Pose3D { rot: p.q.rotation_matrix(), t: p.t, ypr: None }
+    }
+}
+
 /// Translation `t` and rotation `q` (applied as `q/‖q‖`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose3DQuat {

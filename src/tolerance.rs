@@ -1,4 +1,5 @@
-//! Every tolerance and series switch point of the library, with where it comes from.
+//! Every tolerance, range and series switch point of the library, with where it
+//! comes from, and the finiteness probe the inputs are checked with.
 #![forbid(unsafe_code)]
 
 /// A matrix is accepted as a rotation when every entry of `RᵀR − I` and `det R − 1`
@@ -56,3 +57,22 @@ pub const COVARIANCE_TOLERANCE: f64 = 1e-9;
 /// its diagonal entry (cond ≳ 1e12: the inverse would have no correct digit
 /// left after the rounding of a rank-deficient matrix).
 pub const SINGULAR_PIVOT_RATIO: f64 = 1e-12;
+
+/// The squared norms ‖q‖² a quaternion is used at as stored: inside this range
+/// every component is finite, q is not zero and no product of two components
+/// overflows or underflows to zero. Outside it (and outside the unit band) the
+/// C ABI rescales q by a power of two, which leaves the rotation unchanged.
+pub const QUAT_NORM_SQR_RANGE: std::ops::RangeInclusive<f64> = 1e-300..=1e300;
+
+/// The largest component magnitude a quaternion is used at without rescaling
+/// when its ‖q‖² is outside [`QUAT_NORM_SQR_RANGE`].
+pub const QUAT_COMPONENT_RANGE: std::ops::RangeInclusive<f64> = 1e-150..=1e150;
+
+/// The finiteness probe `v − v`: +0 exactly for finite `v`, NaN for NaN and
+/// ±∞. Summed or ORed over many values it tests them all with one branch and
+/// vectorizes, which `is_finite` per value does not.
+#[inline(always)]
+#[allow(clippy::eq_op, reason = "v − v is the probe: +0 for finite v, NaN otherwise")]
+pub fn nan_probe(v: f64) -> f64 {
+    v - v
+}

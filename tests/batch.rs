@@ -32,8 +32,8 @@ impl Buf {
         unsafe { self.bytes.as_mut_ptr().add(self.offset + 8 * coord).cast::<f64>() }
     }
     fn set(&mut self, k: usize, p: [f64; 3]) {
-        for c in 0..3 {
-            unsafe { self.ptr(c).add(k * self.stride).write_unaligned(p[c]) };
+        for (c, v) in p.into_iter().enumerate() {
+            unsafe { self.ptr(c).add(k * self.stride).write_unaligned(v) };
         }
     }
     fn get(&mut self, k: usize) -> [f64; 3] {
@@ -331,6 +331,9 @@ fn packed_aos_without_jacobians_equals_single_calls() {
     }
 }
 
+/// A way to spoil a pose record, and the status it must give.
+type Corruption = (fn(&mut rigid_pose3d), rigid_status);
+
 /// The pairwise batches test every input before writing: one bad pose among
 /// 100 (each kind of bad value, at each end and in the middle) gives the single
 /// call's status with the output untouched; a pose valid only after the single
@@ -344,7 +347,7 @@ fn pairwise_batches_validate_before_writing() {
     let b: Vec<rigid_pose3d> = (0..n).map(|_| pose(&mut rng)).collect();
     let sentinel = rigid_pose3d { x: 7.0, ..Default::default() };
     for k in [0, 37, n - 1] {
-        let corrupt: [(fn(&mut rigid_pose3d), rigid_status); 4] = [
+        let corrupt: [Corruption; 4] = [
             (|p| p.rot[4] = f64::NAN, RIGID_STATUS_NON_FINITE),
             (|p| p.z = f64::INFINITY, RIGID_STATUS_NON_FINITE),
             (

@@ -1,5 +1,10 @@
 //! One named regression test per erratum of tutorial §1–6 (shared/errata.md),
 //! with the errata's own test vectors; each fails on the printed formula.
+#![allow(
+    clippy::excessive_precision,
+    clippy::approx_constant,
+    reason = "the test vectors are the errata's 17-digit values, as printed"
+)]
 
 mod common;
 use common::*;

@@ -7,6 +7,7 @@
 //! ‖Δω‖/‖ω‖); bound 1e-15, and 2e-15 absolute for θ > 3 (near π).
 
 #[allow(dead_code)]
+#[allow(clippy::approx_constant, reason = "mpmath values of the test angles, not the constants")]
 mod data {
     include!("data/lie_reference.rs");
 }

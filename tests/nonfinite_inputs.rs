@@ -26,7 +26,7 @@ fn pose(rng: &mut Rng, case: usize) -> rigid_pose3d {
         unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(t[0], t[1], t[2], a[0], a[1], a[2], &mut p) },
         RIGID_STATUS_OK
     );
-    if case % 3 == 0 {
+    if case.is_multiple_of(3) {
         p.ypr_cached = 0;
     }
     p

@@ -34,7 +34,7 @@ fn pose(rng: &mut Rng) -> rigid_pose3d {
         )
     };
     assert_eq!(ok, RIGID_STATUS_OK);
-    if rng.next_u64() % 4 == 0 {
+    if rng.next_u64().is_multiple_of(4) {
         // Corrupt one field of the pose.
         let k = (rng.next_u64() % 16) as usize;
         let v = value(rng);
@@ -74,7 +74,7 @@ fn pdf7(rng: &mut Rng) -> rigid_pose3d_quat_pdf_gaussian {
     if unsafe { rigid::ffi::pose3d_quat::rigid_pose3d_quat_from_pose3d(&p, &mut q) } != RIGID_STATUS_OK {
         q = rigid_pose3d_quat { x: 1.0, y: 2.0, z: 3.0, qr: 1.0, qx: 0.0, qy: 0.0, qz: 0.0 };
     }
-    if rng.next_u64() % 8 == 0 {
+    if rng.next_u64().is_multiple_of(8) {
         q.qr = 0.0;
         q.qx = 0.0;
         q.qy = 0.0;

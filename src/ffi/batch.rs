@@ -86,7 +86,7 @@ impl Stream {
             return true;
         }
         let d = self.addr.abs_diff(o.addr);
-        d % 8 != 0 || (d / 8) % self.stride == 0
+        !d.is_multiple_of(8) || (d / 8).is_multiple_of(self.stride)
     }
 }
 
@@ -119,9 +119,9 @@ fn check(n: usize, input: &rigid_points, output: &rigid_points_mut, extra: &[(*m
     let o = streams(output.x as *const f64, output.y as *const f64, output.z as *const f64, output.stride, n)?;
     disjoint(&o[0..1], &o[1..3])?;
     disjoint(&o[1..2], &o[2..3])?;
-    let in_place = input.x == output.x as *const f64
-        && input.y == output.y as *const f64
-        && input.z == output.z as *const f64
+    let in_place = std::ptr::eq(input.x, output.x)
+        && std::ptr::eq(input.y, output.y)
+        && std::ptr::eq(input.z, output.z)
         && input.stride == output.stride;
     if !in_place {
         disjoint(&o, &i)?;
@@ -138,10 +138,10 @@ fn check(n: usize, input: &rigid_points, output: &rigid_points_mut, extra: &[(*m
             e.n.checked_mul(8).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
             disjoint(&[*e], &i)?;
             disjoint(&[*e], &o)?;
-            if k == 1 {
-                if let Some(e0) = &extras[0] {
-                    disjoint(&[*e], &[*e0])?;
-                }
+            if k == 1
+                && let Some(e0) = &extras[0]
+            {
+                disjoint(&[*e], &[*e0])?;
             }
         }
     }
@@ -187,6 +187,7 @@ unsafe fn views(
     input: *const rigid_points,
     output: *const rigid_points_mut,
 ) -> FfiResult<(rigid_points, rigid_points_mut)> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     unsafe { Ok((super::guard::read(input)?, super::guard::read(output)?)) }
 }
 
@@ -205,6 +206,7 @@ pub unsafe extern "C" fn rigid_pose3d_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, false) }
 }
 
@@ -221,6 +223,7 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, true) }
 }
 
@@ -239,8 +242,10 @@ unsafe fn points_op<const C: usize>(
     out_df_dpose: *mut f64,
     op: impl FnOnce(&RawIn, &mut RawOut, Option<JacobianSink<'_, C>>) -> FfiResult<()>,
 ) -> FfiResult<()> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let (i, o) = unsafe { views(input, output)? };
     check(n, &i, &o, &[(out_df_dpoint, 9), (out_df_dpose, 3 * C)])?;
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     let mut write_jac = |k: usize, a: &Mat3, b: &SMatrix<f64, 3, C>| unsafe {
         if !out_df_dpoint.is_null() {
             write_matrix(out_df_dpoint.add(9 * k), a);
@@ -267,35 +272,39 @@ unsafe fn pose_points(
         if n == 0 {
             return Ok(());
         }
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let pose = unsafe { read_pose3d(p)? };
-        if out_df_dpoint.is_null() && out_df_dpose.is_null() {
-            if let Some(points) = unsafe { packed_aos(n, input, output)? } {
-                #[cfg(target_arch = "x86_64")]
-                let points = match points {
-                    // Disjoint only: in place, the lines are read anyway.
-                    batch::PackedAos::Stride3(batch::Packed { input: Some(input), out })
-                        if !inverse && n >= super::simd::STREAM_MIN_POINTS && super::simd::available() =>
-                    {
-                        let (i, o) = (input.as_ptr(), out.as_mut_ptr());
-                        let single = |l: &Vec3| pose.compose_point(l, None, None, None, false);
-                        // SAFETY: the CPU has AVX2; `packed_aos` validated 3n doubles
-                        // behind both, aligned; this arm has them disjoint.
-                        unsafe { super::simd::pose3d_points_stream(&pose, i, o, n, single) };
-                        return Ok(());
-                    }
-                    other => other,
-                };
-                packed_run(
-                    points,
-                    |p| batch::pose3d_points_packed(&pose, inverse, p),
-                    |p| {
-                        // SAFETY: `packed_run` calls this only on a CPU with AVX2.
-                        unsafe { batch::pose3d_points_packed_avx2(&pose, inverse, p) }
-                    },
-                );
-                return Ok(());
-            }
+        if out_df_dpoint.is_null()
+            && out_df_dpose.is_null()
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+            && let Some(points) = unsafe { packed_aos(n, input, output)? }
+        {
+            #[cfg(target_arch = "x86_64")]
+            let points = match points {
+                // Disjoint only: in place, the lines are read anyway.
+                batch::PackedAos::Stride3(batch::Packed { input: Some(input), out })
+                    if !inverse && n >= super::simd::STREAM_MIN_POINTS && super::simd::available() =>
+                {
+                    let (i, o) = (input.as_ptr(), out.as_mut_ptr());
+                    let single = |l: &Vec3| pose.compose_point(l, None, None, None, false);
+                    // SAFETY: the CPU has AVX2; `packed_aos` validated 3n doubles
+                    // behind both, aligned; this arm has them disjoint.
+                    unsafe { super::simd::pose3d_points_stream(&pose, i, o, n, single) };
+                    return Ok(());
+                }
+                other => other,
+            };
+            packed_run(
+                points,
+                |p| batch::pose3d_points_packed(&pose, inverse, p),
+                |p| {
+                    // SAFETY: `packed_run` calls this only on a CPU with AVX2.
+                    unsafe { batch::pose3d_points_packed_avx2(&pose, inverse, p) }
+                },
+            );
+            return Ok(());
         }
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             points_op::<6>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
                 if inverse {
@@ -317,6 +326,7 @@ unsafe fn packed_aos<'a>(
     input: *const rigid_points,
     output: *const rigid_points_mut,
 ) -> FfiResult<Option<batch::PackedAos<'a>>> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let (i, o) = unsafe { views(input, output)? };
     let packed = |x: *const f64, y: *const f64, z: *const f64| {
         y == x.wrapping_add(1) && z == x.wrapping_add(2) && x.is_aligned()
@@ -332,7 +342,8 @@ unsafe fn packed_aos<'a>(
     let len = stride * (n - 1) + 3;
     // SAFETY: `check` validated the `len` doubles from each view's x and that the
     // output is disjoint from the input unless it is exactly the input; both aligned.
-    let input = (i.x != o.x as *const f64).then(|| unsafe { std::slice::from_raw_parts(i.x, len) });
+    let input = (!std::ptr::eq(i.x, o.x)).then(|| unsafe { std::slice::from_raw_parts(i.x, len) });
+    // SAFETY: `check` validated the `len` doubles from each view's x (ffi contract 1, 3).
     let out = unsafe { std::slice::from_raw_parts_mut(o.x, len) };
     Ok(Some(if stride == 3 {
         batch::PackedAos::Stride3(batch::Packed { input, out })
@@ -371,6 +382,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, false) }
 }
 
@@ -386,6 +398,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, true) }
 }
 
@@ -403,20 +416,24 @@ unsafe fn quat_points(
         if n == 0 {
             return Ok(());
         }
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let pose = unsafe { read_pose3d_quat(p)? };
-        if out_df_dpoint.is_null() && out_df_dpose.is_null() {
-            if let Some(points) = unsafe { packed_aos(n, input, output)? } {
-                packed_run(
-                    points,
-                    |p| batch::pose3d_quat_points_packed(&pose, inverse, p),
-                    |p| {
-                        // SAFETY: `packed_run` calls this only on a CPU with AVX2.
-                        unsafe { batch::pose3d_quat_points_packed_avx2(&pose, inverse, p) }
-                    },
-                );
-                return Ok(());
-            }
+        if out_df_dpoint.is_null()
+            && out_df_dpose.is_null()
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+            && let Some(points) = unsafe { packed_aos(n, input, output)? }
+        {
+            packed_run(
+                points,
+                |p| batch::pose3d_quat_points_packed(&pose, inverse, p),
+                |p| {
+                    // SAFETY: `packed_run` calls this only on a CPU with AVX2.
+                    unsafe { batch::pose3d_quat_points_packed_avx2(&pose, inverse, p) }
+                },
+            );
+            return Ok(());
         }
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             points_op::<7>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
                 batch::pose3d_quat_compose_points(&pose, src, dst, inverse, jac).ok_or(RIGID_STATUS_ZERO_QUATERNION)
@@ -444,22 +461,34 @@ unsafe fn pairwise<C: Element>(
     read: unsafe fn(*const C) -> FfiResult<C::Core>,
     op: impl Fn(&C::Core, &C::Core) -> FfiResult<C>,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let all_valid = |p: *const C| (0..n).fold(true, |ok, k| ok & unsafe { p.add(k).read_unaligned() }.is_valid());
-    guard(|| unsafe { pairwise_body(a, b, out, n, read, op, all_valid, None) })
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    guard(|| unsafe { pairwise_body(Pairs { a, b, out, n }, read, op, all_valid, None) })
 }
 
-#[inline(always)]
-unsafe fn pairwise_body<C: Element>(
+/// The arrays of a pairwise batch: `out[k] = op(a[k], b[k])` for k < n.
+#[derive(Clone, Copy)]
+struct Pairs<C> {
     a: *const C,
     b: *const C,
     out: *mut C,
     n: usize,
+}
+
+/// A kernel over validated pairs: computes a prefix of them, returns its length.
+type PairKernel<C> = unsafe fn(*const C, *const C, *mut C, usize) -> usize;
+
+#[inline(always)]
+unsafe fn pairwise_body<C: Element>(
+    pairs: Pairs<C>,
     read: unsafe fn(*const C) -> FfiResult<C::Core>,
     op: impl Fn(&C::Core, &C::Core) -> FfiResult<C>,
     all_valid: impl Fn(*const C) -> bool,
-    kernel: Option<unsafe fn(*const C, *const C, *mut C, usize) -> usize>,
+    kernel: Option<PairKernel<C>>,
 ) -> FfiResult<()> {
     {
+        let Pairs { a, b, out, n } = pairs;
         if n == 0 {
             return Ok(());
         }
@@ -468,7 +497,7 @@ unsafe fn pairwise_body<C: Element>(
             return Err(RIGID_STATUS_NULL_ARGUMENT);
         }
         for src in [a, b] {
-            if src != out as *const _ && array_overlap(src, n, out, n) {
+            if !std::ptr::eq(src, out) && array_overlap(src, n, out, n) {
                 return Err(RIGID_STATUS_INVALID_ARGUMENT);
             }
         }
@@ -484,12 +513,14 @@ unsafe fn pairwise_body<C: Element>(
             // A bad element (its status is returned) or one `read` adjusts (a
             // quaternion rescaled by a power of two).
             for k in 0..n {
+                // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
                 unsafe { (read(a.add(k))?, read(b.add(k))?) };
             }
         }
         // One call site of `op`, so that it inlines into the loop (out of line,
         // each element paid a store-to-load stall: 20 ns per pair).
         for k in done..n {
+            // SAFETY: k < n elements behind `a` and `b` (ffi contract 3), each read once as a copy.
             let (x, y) = unsafe {
                 if valid {
                     (a.add(k).read_unaligned().to_core_valid(), b.add(k).read_unaligned().to_core_valid())
@@ -497,6 +528,7 @@ unsafe fn pairwise_body<C: Element>(
                     (read(a.add(k))?, read(b.add(k))?)
                 }
             };
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { write(out.add(k), op(&x, &y)?) };
         }
         Ok(())
@@ -517,8 +549,10 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
 ) -> rigid_status {
     #[cfg(target_arch = "x86_64")]
     if super::simd::available() {
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         return guard(|| unsafe { pose3d_compose_n_avx2(a, b, out, n) });
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { compose_from_n_portable(a, b, out, n) }
 }
 
@@ -534,6 +568,7 @@ pub unsafe fn compose_from_n_portable(
     out: *mut rigid_pose3d,
     n: usize,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     unsafe { pairwise(a, b, out, n, read_pose3d, pose3d_op) }
 }
 
@@ -548,8 +583,10 @@ unsafe fn pose3d_compose_n_avx2(
     n: usize,
 ) -> FfiResult<()> {
     use super::simd::{pose3d_all_valid, pose3d_compose_n};
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     let all_valid = |p| unsafe { pose3d_all_valid(p, n) };
-    unsafe { pairwise_body(a, b, out, n, read_pose3d, pose3d_op, all_valid, Some(pose3d_compose_n)) }
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    unsafe { pairwise_body(Pairs { a, b, out, n }, read_pose3d, pose3d_op, all_valid, Some(pose3d_compose_n)) }
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
@@ -563,6 +600,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from_n(
     out: *mut rigid_pose3d_quat,
     n: usize,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     unsafe { pairwise(a, b, out, n, read_pose3d_quat, quat_op) }
 }
 
@@ -586,10 +624,13 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
         for k in 0..n {
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             unsafe { super::guard::read_finite::<6>(xi.add(6 * k))? };
         }
         for k in 0..n {
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let v = crate::se3::Vec6::from(unsafe { super::guard::read_finite::<6>(xi.add(6 * k))? });
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { write(out.add(k), rigid_pose3d::from_core(&crate::se3::exp(&v))) };
         }
         Ok(())
@@ -614,10 +655,13 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
         for k in 0..n {
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             unsafe { read_pose3d(p.add(k))? };
         }
         for k in 0..n {
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let v = crate::se3::log(&unsafe { read_pose3d(p.add(k))? });
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { write(out.add(6 * k).cast::<[f64; 6]>(), [v[0], v[1], v[2], v[3], v[4], v[5]]) };
         }
         Ok(())
@@ -642,12 +686,15 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
     guard(|| {
         if n == 0 {
             if !out_n_behind.is_null() {
+                // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
                 unsafe { write(out_n_behind, 0) };
             }
             return Ok(());
         }
         required(out_pixels)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let cam = unsafe { super::camera::camera_in(camera)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let i = unsafe { super::guard::read(input)? };
         let ins = streams(i.x, i.y, i.z, i.stride, n)?;
         let px = contiguous(out_pixels, n.checked_mul(2).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?)?;
@@ -668,6 +715,7 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
                     ([f64::NAN; 2], crate::camera::Mat2x3::from_element(f64::NAN))
                 }
             };
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             unsafe {
                 write(out_pixels.add(2 * k).cast::<[f64; 2]>(), pixel);
                 if !out_d_point.is_null() {
@@ -676,6 +724,7 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
             }
         }
         if !out_n_behind.is_null() {
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { write(out_n_behind, behind) };
         }
         Ok(())

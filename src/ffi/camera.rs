@@ -19,6 +19,7 @@ pub struct rigid_pinhole {
 const _: () = assert!(std::mem::size_of::<rigid_pinhole>() == 32);
 
 pub(crate) unsafe fn camera_in(c: *const rigid_pinhole) -> Result<Pinhole, rigid_status> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let c = unsafe { read(c)? };
     finite(&[c.fx, c.fy, c.cx, c.cy])?;
     Ok(Pinhole { fx: c.fx, fy: c.fy, cx: c.cx, cy: c.cy })
@@ -31,6 +32,7 @@ unsafe fn write_projection(
     out_d_se3: *mut f64,
     out_d_intrinsics: *mut f64,
 ) {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
         write(out_pixel.cast::<[f64; 2]>(), [p.pixel.x, p.pixel.y]);
         write_optional(out_d_point, &p.d_point);
@@ -53,12 +55,14 @@ pub unsafe extern "C" fn rigid_pinhole_project(
 ) -> rigid_status {
     guard(|| {
         required(out_pixel)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (cam, p) = unsafe { (camera_in(camera)?, read_point(p)?) };
         let px = cam.project(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
         let (j, ji) = (
             cam.jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?,
             cam.intrinsics_jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?,
         );
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out_pixel.cast::<[f64; 2]>(), [px.x, px.y]);
             write_optional(out_d_point, &j);
@@ -83,8 +87,10 @@ unsafe fn project_with_pose(
 ) -> rigid_status {
     guard(|| {
         required(out_pixel)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (cam, a, p) = unsafe { (camera_in(camera)?, read_pose3d(a)?, read_point(p)?) };
         let r = project(&cam, &a, &p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_projection(&r, out_pixel, out_d_point, out_d_se3, out_d_intrinsics) };
         Ok(())
     })
@@ -105,6 +111,7 @@ pub unsafe extern "C" fn rigid_pinhole_project_composed(
     out_d_se3: *mut f64,
     out_d_intrinsics: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
         project_with_pose(camera, a, p, out_pixel, out_d_point, out_d_se3, out_d_intrinsics, Pinhole::project_composed)
     }
@@ -124,6 +131,7 @@ pub unsafe extern "C" fn rigid_pinhole_project_inverse_composed(
     out_d_se3: *mut f64,
     out_d_intrinsics: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
         project_with_pose(
             camera,

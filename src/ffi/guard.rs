@@ -2,6 +2,7 @@
 
 use super::status::rigid_status;
 use super::status::rigid_status::*;
+use crate::tolerance::nan_probe;
 use nalgebra::SMatrix;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -35,35 +36,35 @@ pub(crate) unsafe fn read<T: Copy>(p: *const T) -> FfiResult<T> {
     if p.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
+    // SAFETY: `p` is not NULL (checked above) and is valid for reads of the value (ffi contract 1).
     Ok(unsafe { p.read_unaligned() })
 }
 
 /// Copies `N` doubles from `p` and checks they are finite.
 #[inline(always)]
 pub(crate) unsafe fn read_finite<const N: usize>(p: *const f64) -> FfiResult<[f64; N]> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let a = unsafe { read(p.cast::<[f64; N]>())? };
     finite(&a)?;
     Ok(a)
 }
 
-/// All of `values` finite, with one branch: `v − v` is +0 exactly for finite
-/// v and NaN otherwise. Short slices (the inputs: 3 to 15 values) sum it
-/// pairwise; long ones (outputs up to 144 values) OR its bits, which the
-/// compiler vectorizes (a serial floating-point sum cost 190 ns on a 12x12, an
-/// integer exponent test per value 25 ns on a 12x6).
+/// All of `values` finite, with one branch on [`nan_probe`]: short slices
+/// (the inputs: 3 to 15 values) sum it pairwise; long ones (outputs up to 144
+/// values) OR its bits, which the compiler vectorizes where a serial sum or an
+/// exponent test per value does not.
 #[inline(always)]
 pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     let ok = if values.len() <= 16 {
-        // `v − v` is +0 for finite v and NaN otherwise; summed pairwise from the
-        // first difference (no `0.0 +` the compiler must keep). A plain sum
-        // `s − s` with an exact retry on overflow was slower (a longer chain).
-        let d = |v: &f64| v - v;
+        // Summed pairwise from the first probe (no `0.0 +` the compiler must
+        // keep), a shorter dependency chain than one serial sum.
+        let d = |v: &f64| nan_probe(*v);
         let mut it = values.chunks(2).map(|c| c.iter().map(d).fold(-0.0, |a, b| a + b));
         let first = it.next().unwrap_or(0.0);
         it.fold(first, |a, b| a + b) == 0.0
     } else {
-        // The bits of `v − v` ORed: zero exactly when every difference is +0.
-        values.iter().fold(0u64, |b, v| b | (v - v).to_bits()) == 0
+        // The probes' bits ORed: zero exactly when every probe is +0.
+        values.iter().fold(0u64, |b, v| b | nan_probe(*v).to_bits()) == 0
     };
     if ok { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
 }
@@ -78,7 +79,7 @@ pub(crate) fn finite_through(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>
     // The plain sum is NaN or ±∞ if a value is (or if finite values overflow,
     // which only sends a valid call down the cold path).
     let s = out.iter().fold(-0.0, |a, v| a + v);
-    if s - s == 0.0 { Ok(()) } else { cold_inputs(inputs) }
+    if nan_probe(s) == 0.0 { Ok(()) } else { cold_inputs(inputs) }
 }
 
 /// Runs `inputs` off the hot path (the checks that decide a failed fast test).
@@ -106,6 +107,7 @@ pub(crate) fn flag(v: i32) -> FfiResult<bool> {
 
 #[inline(always)]
 pub(crate) unsafe fn write<T>(p: *mut T, v: T) {
+    // SAFETY: the caller passes `p` not NULL and valid for writes of the value (ffi contract 1).
     unsafe { p.write_unaligned(v) }
 }
 
@@ -118,12 +120,14 @@ pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(p: *mut f64, m
     if R * C > 100 {
         for c in 0..C {
             for r in 0..R {
+                // SAFETY: the caller passes `p` not NULL and valid for writes of the value (ffi contract 1).
                 unsafe { p.add(r * C + c).write_unaligned(m[(r, c)]) };
             }
         }
     } else {
         for r in 0..R {
             for c in 0..C {
+                // SAFETY: the caller passes `p` not NULL and valid for writes of the value (ffi contract 1).
                 unsafe { p.add(r * C + c).write_unaligned(m[(r, c)]) };
             }
         }
@@ -134,6 +138,7 @@ pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(p: *mut f64, m
 #[inline(always)]
 pub(crate) unsafe fn write_optional<const R: usize, const C: usize>(p: *mut f64, m: &SMatrix<f64, R, C>) {
     if !p.is_null() {
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(p, m) }
     }
 }
@@ -171,6 +176,7 @@ fn checked_matrix_out<const SCAN: bool, const R: usize, const C: usize>(
         if SCAN {
             finite(m.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
         }
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &m) };
         Ok(())
     })
@@ -179,6 +185,7 @@ fn checked_matrix_out<const SCAN: bool, const R: usize, const C: usize>(
 /// Reads a row-major R×C matrix of finite doubles.
 #[inline(always)]
 pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(p: *const f64) -> FfiResult<SMatrix<f64, R, C>> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let m = unsafe { read_matrix_any::<R, C>(p)? };
     finite(m.as_slice())?;
     Ok(m)
@@ -193,6 +200,7 @@ pub(crate) unsafe fn read_matrix_any<const R: usize, const C: usize>(p: *const f
     let mut m = SMatrix::<f64, R, C>::zeros();
     for r in 0..R {
         for c in 0..C {
+            // SAFETY: `p` is not NULL (checked above) and is valid for reads of the value (ffi contract 1).
             m[(r, c)] = unsafe { p.add(r * C + c).read_unaligned() };
         }
     }

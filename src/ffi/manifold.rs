@@ -9,6 +9,7 @@ use crate::manifold;
 use crate::quaternion::Quaternion;
 
 unsafe fn x_in(x: *const f64) -> Result<[f64; 7], rigid_status> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let x = unsafe { read_finite::<7>(x)? };
     if Quaternion::new(x[3], x[4], x[5], x[6]).to_array().iter().all(|v| *v == 0.0) {
         return Err(RIGID_STATUS_ZERO_QUATERNION);
@@ -28,8 +29,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (x, d) = unsafe { (x_in(x)?, read_finite::<6>(delta)?) };
         let r = manifold::plus(&x, &d).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out.cast::<[f64; 7]>(), r) };
         Ok(())
     })
@@ -40,6 +43,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus_jacobian(x: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(manifold::plus_jacobian(&unsafe { x_in(x)? })))
 }
 
@@ -50,8 +54,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus_jacobian(x: *const f64,
 pub unsafe extern "C" fn rigid_pose3d_quat_manifold_minus(y: *const f64, x: *const f64, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         let (y, x) = unsafe { (x_in(y)?, x_in(x)?) };
         let r = manifold::minus(&y, &x).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out.cast::<[f64; 6]>(), r) };
         Ok(())
     })
@@ -62,5 +68,6 @@ pub unsafe extern "C" fn rigid_pose3d_quat_manifold_minus(y: *const f64, x: *con
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_manifold_minus_jacobian(x: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || manifold::minus_jacobian(&unsafe { x_in(x)? }).ok_or(RIGID_STATUS_ZERO_QUATERNION))
 }

@@ -24,6 +24,7 @@ fn disjoint(a: *const f64, na: usize, b: *const f64, nb: usize) -> Result<(), ri
 
 fn all_finite(p: *const f64, n: usize) -> Result<(), rigid_status> {
     for i in 0..n {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         if !unsafe { p.add(i).read_unaligned() }.is_finite() {
             return Err(RIGID_STATUS_NON_FINITE);
         }
@@ -47,6 +48,7 @@ pub unsafe extern "C" fn rigid_vec(m: *const f64, rows: usize, cols: usize, out:
         all_finite(m, n)?;
         for c in 0..cols {
             for r in 0..rows {
+                // SAFETY: pointers NULL (rejected) or valid (ffi contract 1); the inputs are copied before the write (2).
                 unsafe { out.add(c * rows + r).write_unaligned(m.add(r * cols + c).read_unaligned()) };
             }
         }
@@ -80,10 +82,13 @@ pub unsafe extern "C" fn rigid_kronecker(
         let cols = ca * cb;
         for i in 0..ra {
             for j in 0..ca {
+                // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
                 let aij = unsafe { a.add(i * ca + j).read_unaligned() };
                 for k in 0..rb {
                     for l in 0..cb {
+                        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
                         let v = aij * unsafe { b.add(k * cb + l).read_unaligned() };
+                        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
                         unsafe { out.add((i * rb + k) * cols + j * cb + l).write_unaligned(v) };
                     }
                 }
@@ -104,10 +109,12 @@ pub unsafe extern "C" fn rigid_transposition_permutation(m: usize, n: usize, out
         let k = entries(&[m, n])?;
         entries(&[k, k])?;
         for i in 0..k * k {
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { out.add(i).write_unaligned(0.0) };
         }
         for r in 0..m {
             for c in 0..n {
+                // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
                 unsafe { out.add((r * n + c) * k + c * m + r).write_unaligned(1.0) };
             }
         }

@@ -1,7 +1,32 @@
 //! The C ABI: `#[repr(C)]` types, the status enum and every `extern "C"` export.
 //! All `unsafe` code of the crate is here; each export checks and copies its
 //! arguments, calls the safe core, and writes its outputs only on success.
-#![allow(non_camel_case_types, clippy::missing_safety_doc)]
+//!
+//! # Safety: the contract of every export
+//! The exports are `unsafe extern "C"` functions; the caller promises, and
+//! every `SAFETY:` comment in this module relies on, this contract (stated
+//! once here rather than on each function):
+//! 1. **Pointers.** Every pointer argument is NULL or valid for the access its
+//!    documentation gives: reads of the documented count of its type for an
+//!    input (`const`), writes of it for an output; any alignment (every access
+//!    is `read_unaligned` / `write_unaligned`). NULL is checked before any
+//!    access and is `RIGID_STATUS_NULL_ARGUMENT` (or skipped, for an optional
+//!    output).
+//! 2. **Aliasing.** An output may alias an input; nothing else may write the
+//!    memory during the call. Every input is copied before the first output is
+//!    written, so aliasing never changes a result. The batches name the
+//!    overlaps they accept, and check for the others.
+//! 3. **Counts.** A count `n` with its arrays means `n` elements behind each
+//!    (for a strided view, the elements its stride reaches).
+//! 4. **No unwinding.** Every body runs inside [`guard::guard`]; a panic becomes
+//!    `RIGID_STATUS_PANIC` and never crosses into C.
+//! 5. **Kernels.** A SIMD kernel runs only after `simd::available()` saw the
+//!    CPU feature it is compiled for.
+#![allow(non_camel_case_types)]
+#![allow(
+    clippy::missing_safety_doc,
+    reason = "the exports share one safety contract, written once in this module's documentation"
+)]
 
 pub mod batch;
 pub mod camera;

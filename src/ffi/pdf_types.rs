@@ -136,7 +136,9 @@ unsafe fn unchecked<T: HasMean, const N: usize>(
     if p.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let mean = unsafe { read(T::mean_ptr(p))? };
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let m = unsafe { read_matrix_any::<N, N>(matrix(p))? };
     Ok((mean, m))
 }
@@ -160,6 +162,7 @@ macro_rules! has_mean {
         impl HasMean for $ty {
             type Mean = $mean;
             unsafe fn mean_ptr(p: *const Self) -> *const $mean {
+                // SAFETY: `p` is not NULL (checked by the caller); `addr_of!` takes the field's address without a read.
                 unsafe { addr_of!((*p).mean) }
             }
         }
@@ -176,6 +179,7 @@ macro_rules! pdf_io {
     ($read:ident, $read_pair:ident, $write:ident, $ty:ty, $core:ident, $field:ident, $n:literal, $core_field:ident, $mean_out:ident) => {
         #[inline(always)]
         pub(crate) unsafe fn $read(p: *const $ty) -> FfiResult<$core> {
+            // SAFETY: `p` is not NULL (checked by the caller); `addr_of!` takes the field's address without a read.
             let g = unsafe { unchecked::<$ty, $n>(p, |p| addr_of!((*p).$field).cast::<f64>())? };
             let mean = g.0.to_core()?;
             check_covariance(&g.1).map_err(|e| covariance_status(e, &[&g.1]))?;
@@ -185,7 +189,9 @@ macro_rules! pdf_io {
         /// Two Gaussians, their matrices checked together ([`check_covariance_pair`]).
         #[inline(always)]
         pub(crate) unsafe fn $read_pair(p: *const $ty, q: *const $ty) -> FfiResult<($core, $core)> {
+            // SAFETY: `p` is not NULL (checked by the caller); `addr_of!` takes the field's address without a read.
             let a = unsafe { unchecked::<$ty, $n>(p, |p| addr_of!((*p).$field).cast::<f64>())? };
+            // SAFETY: `p` is not NULL (checked by the caller); `addr_of!` takes the field's address without a read.
             let b = unsafe { unchecked::<$ty, $n>(q, |p| addr_of!((*p).$field).cast::<f64>())? };
             let (ma, mb) = (a.0.to_core()?, b.0.to_core()?);
             check_covariance_pair(&a.1, &b.1).map_err(|e| covariance_status(e, &[&a.1, &b.1]))?;
@@ -198,6 +204,7 @@ macro_rules! pdf_io {
         pub(crate) unsafe fn $write(out: *mut $ty, g: &$core) -> FfiResult<()> {
             let mean = $mean_out(&g.mean)?;
             finite(g.$core_field.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             unsafe {
                 write(addr_of_mut!((*out).mean), mean);
                 write_matrix(addr_of_mut!((*out).$field).cast::<f64>(), &g.$core_field);

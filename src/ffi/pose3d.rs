@@ -9,6 +9,7 @@ use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
 
 #[inline(always)]
 unsafe fn write_pose(out: *mut rigid_pose3d, p: &Pose3D) {
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe { write(out, rigid_pose3d::from_core(p)) }
 }
 
@@ -31,6 +32,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_xyz_yaw_pitch_roll(
     guard(|| {
         required(out)?;
         finite(&[x, y, z, yaw, pitch, roll])?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll)) };
         Ok(())
     })
@@ -46,7 +48,9 @@ pub unsafe extern "C" fn rigid_pose3d_from_xyz_yaw_pitch_roll(
 pub unsafe extern "C" fn rigid_pose3d_from_homogeneous_matrix(m: *const f64, out: *mut rigid_pose3d) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (rot, t) = unsafe { read_homogeneous(m)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &Pose3D::from_rotation_translation(rot, t)) };
         Ok(())
     })
@@ -64,8 +68,11 @@ pub unsafe extern "C" fn rigid_pose3d_from_rotation_and_translation(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let r = unsafe { read_rotation(rot)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let t = unsafe { read_finite::<3>(t)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &Pose3D::from_rotation_translation(r, Vec3::from(t))) };
         Ok(())
     })
@@ -82,7 +89,9 @@ pub unsafe extern "C" fn rigid_pose3d_from_pose3d_quat(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d_quat(p)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &Pose3D::from_pose3d_quat(&p)) };
         Ok(())
     })
@@ -104,9 +113,11 @@ pub unsafe extern "C" fn rigid_pose3d_from_quaternion_and_translation(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read_rotation_quaternion(q)? };
         finite(&[x, y, z])?;
         let p = Pose3D::from_quaternion_translation(&q, Vec3::new(x, y, z));
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &p) };
         Ok(())
     })
@@ -130,7 +141,9 @@ pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
         required(yaw)?;
         required(pitch)?;
         required(roll)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let a = unsafe { read_pose3d(p)? }.yaw_pitch_roll();
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(yaw, a[0]);
             write(pitch, a[1]);
@@ -148,7 +161,9 @@ pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
 pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { read_pose3d(p)? }.homogeneous_matrix();
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &m) };
         Ok(())
     })
@@ -165,7 +180,9 @@ pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { read_pose3d(p)? }.inverse_homogeneous_matrix();
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &m) };
         Ok(())
     })
@@ -184,9 +201,11 @@ pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d(p)? };
         let mut j = Mat4x3::zeros();
         let q = p.as_quaternion((!out_dq_dr.is_null()).then_some(&mut j));
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out, rigid_quaternion::from_core(&q));
             write_optional(out_dq_dr, &j);
@@ -220,14 +239,19 @@ pub unsafe extern "C" fn rigid_pose3d_compose_point(
         return guard(|| {
             required(out_global)?;
             flag(use_small_rot_approx)?;
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let pose = unsafe { read_pose3d_deferred(p)? };
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let l = unsafe { read(local)? };
             let g = pose.compose_point(&l.to_vec(), None, None, None, false);
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             finite_through(g.as_slice(), || unsafe { read_pose3d(p).and(read_point(local)).map(drop) })?;
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { write(out_global, rigid_point3d::from_vec(&g)) };
             Ok(())
         });
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
         compose_point_jacobians(p, local, out_global, out_df_dpoint, out_df_dpose, out_df_dse3, use_small_rot_approx)
     }
@@ -246,7 +270,9 @@ unsafe fn compose_point_jacobians(
     guard(|| {
         required(out_global)?;
         let small = flag(use_small_rot_approx)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d(p)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let l = unsafe { read_point(local)? };
         let (mut j1, mut j2, mut j3) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
         let g = p.compose_point(
@@ -256,6 +282,7 @@ unsafe fn compose_point_jacobians(
             (!out_df_dse3.is_null()).then_some(&mut j3),
             small,
         );
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out_global, rigid_point3d::from_vec(&g));
             write_optional(out_df_dpoint, &j1);
@@ -287,14 +314,19 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_point(
     if out_df_dpoint.is_null() && out_df_dpose.is_null() && out_df_dse3.is_null() {
         return guard(|| {
             required(out_local)?;
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let pose = unsafe { read_pose3d_deferred(p)? };
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let g = unsafe { read(global)? };
             let l = pose.inverse_compose_point(&g.to_vec(), None, None, None);
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             finite_through(l.as_slice(), || unsafe { read_pose3d(p).and(read_point(global)).map(drop) })?;
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { write(out_local, rigid_point3d::from_vec(&l)) };
             Ok(())
         });
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { inverse_compose_point_jacobians(p, global, out_local, out_df_dpoint, out_df_dpose, out_df_dse3) }
 }
 
@@ -309,7 +341,9 @@ unsafe fn inverse_compose_point_jacobians(
 ) -> rigid_status {
     guard(|| {
         required(out_local)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d(p)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { read_point(global)? };
         let (mut j1, mut j2, mut j3) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
         let l = p.inverse_compose_point(
@@ -318,6 +352,7 @@ unsafe fn inverse_compose_point_jacobians(
             (!out_df_dpose.is_null()).then_some(&mut j2),
             (!out_df_dse3.is_null()).then_some(&mut j3),
         );
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out_local, rigid_point3d::from_vec(&l));
             write_optional(out_df_dpoint, &j1);
@@ -332,6 +367,7 @@ unsafe fn inverse_compose_point_jacobians(
 #[cfg(target_arch = "x86_64")]
 unsafe fn binary_checks(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d) -> FfiResult<()> {
     required(out)?;
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
         read_pose3d_deferred(a)?;
         read_pose3d_deferred(b)?;
@@ -351,10 +387,13 @@ unsafe fn binary(
     // translation (which every translation entry reaches), shows any of them.
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (pa, pb) = unsafe { (read_pose3d_deferred(a)?, read_pose3d_deferred(b)?) };
         let c = op(&pa, &pb);
         let v = [c.rot[(0, 0)], c.rot[(1, 1)], c.rot[(2, 2)], c.t.x, c.t.y, c.t.z];
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         finite_through(&v, || unsafe { read_pose3d(a).and(read_pose3d(b)).map(drop) })?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &c) };
         Ok(())
     })
@@ -375,6 +414,7 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from(
         // SAFETY: the CPU has AVX2.
         return guard(|| unsafe { super::simd::pose3d_compose(a, b, out, || binary_checks(a, b, out)) });
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { binary(a, b, out, Pose3D::compose) }
 }
 
@@ -385,6 +425,7 @@ pub unsafe fn compose_from_portable(
     b: *const rigid_pose3d,
     out: *mut rigid_pose3d,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { binary(a, b, out, Pose3D::compose) }
 }
 
@@ -398,6 +439,7 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
     b: *const rigid_pose3d,
     out: *mut rigid_pose3d,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { binary(a, b, out, Pose3D::inverse_compose) }
 }
 
@@ -408,7 +450,9 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
 pub unsafe extern "C" fn rigid_pose3d_inverse(p: *const rigid_pose3d, out: *mut rigid_pose3d) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d(p)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &p.inverse()) };
         Ok(())
     })
@@ -424,10 +468,14 @@ unsafe fn vector_op(
     // R and v reach R·v through sums and products; the translation does not.
     guard(|| -> FfiResult<()> {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let pose = unsafe { read_pose3d_deferred(p)? };
         finite(pose.t.as_slice())?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let r = op(&pose, &unsafe { read(v)? }.to_vec());
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         finite_through(r.as_slice(), || unsafe { read_pose3d(p).and(read_point(v)).map(drop) })?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, rigid_point3d::from_vec(&r)) };
         Ok(())
     })
@@ -442,6 +490,7 @@ pub unsafe extern "C" fn rigid_pose3d_rotate_vector(
     v: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { vector_op(p, v, out, Pose3D::rotate_vector) }
 }
 
@@ -454,5 +503,6 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_rotate_vector(
     v: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { vector_op(p, v, out, Pose3D::inverse_rotate_vector) }
 }

@@ -38,6 +38,7 @@ pub(crate) unsafe fn conversion_in(method: i32, sut: *const rigid_sut_parameters
             if sut.is_null() {
                 return Ok(Conversion::Unscented(SutParameters::default()));
             }
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let s = unsafe { read(sut)? };
             super::guard::finite(&[s.alpha, s.kappa, s.beta])?;
             if !(s.alpha > 0.0 && s.kappa > -n) {
@@ -64,7 +65,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf6_pair(a, b)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6(out, &a.compose(&b)) }
     })
 }
@@ -80,7 +83,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_pose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, u) = unsafe { (in6(a)?, read_pose3d(u)?) };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6(out, &a.compose_pose(&u)) }
     })
 }
@@ -96,7 +101,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf6_pair(a, b)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6(out, &a.inverse_compose(&b)) }
     })
 }
@@ -112,7 +119,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let a = unsafe { in6(a)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6(out, &a.inverse()) }
     })
 }
@@ -128,7 +137,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_change_coordinates_reference(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, base) = unsafe { (in6(a)?, read_pose3d(base)?) };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6(out, &a.change_coordinates_reference(&base)) }
     })
 }
@@ -147,8 +158,11 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_correlated(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (x, u) = unsafe { (read_pose3d(x)?, read_pose3d(u)?) };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let joint = covariance_in::<12>(&unsafe { read_finite::<144>(joint_cov)? })?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6(out, &Pose3DGaussian::compose_correlated(&x, &u, &joint)) }
     })
 }
@@ -167,8 +181,10 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf6_pair(a, b)? };
         let d = a.mahalanobis_distance_to(&b)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, d) };
         Ok(())
     })
@@ -188,8 +204,11 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let a = unsafe { in6(a)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let z = unsafe { read_finite::<6>(z)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, rigid_pose3d::from_core(&a.sample(&z))) };
         Ok(())
     })
@@ -211,9 +230,12 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { conversion_in(method, sut, 7.0)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { read_pdf7(g)? };
         let r = crate::gaussian::quat_to_pose3d(&g, m).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6(out, &r) }
     })
 }
@@ -233,11 +255,13 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
     guard(|| {
         required(df_dx)?;
         required(df_du)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (x, u) = unsafe { (read_pose3d(x)?, read_pose3d(u)?) };
         let (jx, ju) = pose3d::composition_jacobians(&x, &u);
         let (mut ax, mut au) = ([0.0; 36], [0.0; 36]);
         matrix_rows::<6>(&jx.to_matrix(), &mut ax)?;
         matrix_rows::<6>(&ju.to_matrix(), &mut au)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(df_dx.cast::<[f64; 36]>(), ax);
             write(df_du.cast::<[f64; 36]>(), au);
@@ -252,6 +276,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_inverse_jacobian(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     super::guard::matrix_out(out, || Ok(pose3d::inverse_jacobian(&unsafe { read_pose3d(p)? }).to_matrix::<6>()))
 }
 
@@ -267,8 +292,10 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_point(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (p, l) = unsafe { (in6(p)?, read(l)?.to_core()?) };
         let o = rigid_point3d_pdf_gaussian::from_core(&crate::gaussian::Point3DGaussian::compose_from(&p, &l))?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, o) };
         Ok(())
     })
@@ -285,8 +312,10 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose_point(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (p, g) = unsafe { (in6(p)?, read(g)?.to_core()?) };
         let o = rigid_point3d_pdf_gaussian::from_core(&crate::gaussian::Point3DGaussian::inverse_compose_from(&g, &p))?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, o) };
         Ok(())
     })
@@ -303,7 +332,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { in6(g)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6i(out, &Pose3DGaussianInf::from_gaussian(&g)?) }
     })
 }
@@ -318,7 +349,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { in6i(g)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6(out, &g.to_gaussian()?) }
     })
 }
@@ -335,7 +368,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf6_inf_pair(a, b)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6i(out, &a.compose(&b)?) }
     })
 }
@@ -351,7 +386,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf6_inf_pair(a, b)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6i(out, &a.inverse_compose(&b)?) }
     })
 }
@@ -370,7 +407,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose_pose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, u) = unsafe { (in6i(a)?, read_pose3d(u)?) };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6i(out, &a.compose_pose(&u)?) }
     })
 }
@@ -386,7 +425,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let a = unsafe { in6i(a)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6i(out, &a.inverse()?) }
     })
 }
@@ -402,7 +443,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_change_coordinates_refere
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, base) = unsafe { (in6i(a)?, read_pose3d(base)?) };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out6i(out, &a.change_coordinates_reference(&base)?) }
     })
 }

@@ -12,6 +12,7 @@ use crate::{Mat3, Mat3x7, Pose3DQuat, Vec3};
 
 #[inline(always)]
 unsafe fn write_pose(out: *mut rigid_pose3d_quat, p: &Pose3DQuat) {
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe { write(out, rigid_pose3d_quat::from_core(p)) }
 }
 
@@ -26,7 +27,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_pose3d(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d(p)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &Pose3DQuat::from_pose3d(&p)) };
         Ok(())
     })
@@ -45,7 +48,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_homogeneous_matrix(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (rot, t) = unsafe { read_homogeneous(m)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &Pose3DQuat::from_rotation_translation(&rot, t)) };
         Ok(())
     })
@@ -66,8 +71,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
     guard(|| {
         required(out)?;
         finite(&[x, y, z])?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read_rotation_quaternion(q)? };
         let p = Pose3DQuat::from_xyz_quaternion(Vec3::new(x, y, z), &q).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &p) };
         Ok(())
     })
@@ -84,7 +91,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_get_homogeneous_matrix(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { read_pose3d_quat(p)? }.homogeneous_matrix();
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &m) };
         Ok(())
     })
@@ -104,14 +113,19 @@ unsafe fn point_op(
         // t and the point reach the result through sums and products.
         return guard(|| {
             required(out)?;
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let pose = unsafe { read_pose3d_quat_deferred(p)? };
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let v = unsafe { read(input)? };
             let r = op(&pose, &v.to_vec(), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             finite_through(r.as_slice(), || unsafe { read_pose3d_quat(p).and(read_point(input)).map(drop) })?;
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { write(out, rigid_point3d::from_vec(&r)) };
             Ok(())
         });
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { point_op_jacobians(p, input, out, out_df_dpoint, out_df_dpose, op) }
 }
 
@@ -145,11 +159,14 @@ unsafe fn point_op_jacobians(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d_quat(p)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let v = unsafe { read_point(input)? };
         let (mut j1, mut j2) = (Mat3::zeros(), Mat3x7::zeros());
         let r = op(&p, &v, (!out_df_dpoint.is_null()).then_some(&mut j1), (!out_df_dpose.is_null()).then_some(&mut j2))
             .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out, rigid_point3d::from_vec(&r));
             write_optional(out_df_dpoint, &j1);
@@ -177,6 +194,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
     if point_kernel::<false>(p, local, out_global, out_df_dpoint, out_df_dpose) {
         return RIGID_STATUS_OK;
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { point_op(p, local, out_global, out_df_dpoint, out_df_dpose, Pose3DQuat::compose_point) }
 }
 
@@ -198,6 +216,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
     if point_kernel::<true>(p, global, out_local, out_df_dpoint, out_df_dpose) {
         return RIGID_STATUS_OK;
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { point_op(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point) }
 }
 
@@ -211,6 +230,7 @@ pub unsafe fn quat_point_portable(
     inverse: bool,
 ) -> rigid_status {
     let null = std::ptr::null_mut();
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
         if inverse {
             point_op(p, l, out, null, null, Pose3DQuat::inverse_compose_point)
@@ -230,9 +250,12 @@ unsafe fn binary(
     // Both translations reach the result's through sums and products.
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (pa, pb) = unsafe { (read_pose3d_quat_deferred(a)?, read_pose3d_quat_deferred(b)?) };
         let r = op(&pa, &pb).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         finite_through(r.t.as_slice(), || unsafe { read_pose3d_quat(a).and(read_pose3d_quat(b)).map(drop) })?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &r) };
         Ok(())
     })
@@ -253,6 +276,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
     if kernel_took(|| unsafe { super::simd::pose3d_quat_compose(a, b, out) }) {
         return RIGID_STATUS_OK;
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { binary(a, b, out, Pose3DQuat::compose) }
 }
 
@@ -263,6 +287,7 @@ pub unsafe fn quat_compose_from_portable(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { binary(a, b, out, Pose3DQuat::compose) }
 }
 
@@ -276,6 +301,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_from(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { binary(a, b, out, Pose3DQuat::inverse_compose) }
 }
 
@@ -290,7 +316,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d_quat(p)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &p.inverse()) };
         Ok(())
     })

@@ -15,11 +15,13 @@ use super::pdf_types::{read_pdf7 as in7, read_pdf7_inf as in7i, read_pdf7_inf_pa
 
 #[inline(always)]
 unsafe fn out7(out: *mut rigid_pose3d_quat_pdf_gaussian, g: Option<Pose3DQuatGaussian>) -> FfiResult<()> {
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe { write_pdf7(out, &g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?) }
 }
 
 #[inline(always)]
 unsafe fn out7i(out: *mut rigid_pose3d_quat_pdf_gaussian_inf, g: Option<Pose3DQuatGaussianInf>) -> FfiResult<()> {
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe { write_pdf7_inf(out, &g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?) }
 }
 
@@ -37,7 +39,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf7_pair(a, b)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7(out, a.compose(&b)) }
     })
 }
@@ -53,7 +57,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose_pose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, u) = unsafe { (in7(a)?, read_pose3d_quat(u)?) };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7(out, a.compose_pose(&u)) }
     })
 }
@@ -69,7 +75,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf7_pair(a, b)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7(out, a.inverse_compose(&b)) }
     })
 }
@@ -85,7 +93,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let a = unsafe { in7(a)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7(out, a.inverse()) }
     })
 }
@@ -101,7 +111,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_change_coordinates_refer
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, base) = unsafe { (in7(a)?, read_pose3d_quat(base)?) };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7(out, a.change_coordinates_reference(&base)) }
     })
 }
@@ -119,7 +131,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_composition_cros
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, to) = unsafe { read_pdf7_pair(a, pose_to)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7(out, a.inverse_composition_cross_correlation(&to)) }
     })
 }
@@ -138,8 +152,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf7_pair(a, b)? };
         let d = a.mahalanobis_distance_to(&b)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, d) };
         Ok(())
     })
@@ -158,8 +174,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let a = unsafe { in7(a)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let z = unsafe { read_finite::<7>(z)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, rigid_pose3d_quat::from_core(&a.sample(&z))) };
         Ok(())
     })
@@ -181,8 +200,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { conversion_in(method, sut, 6.0)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { in6(g)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7(out, Some(crate::gaussian::pose3d_to_quat(&g, m))) }
     })
 }
@@ -206,11 +228,13 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
     guard(|| {
         required(df_dx)?;
         required(df_du)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (x, u) = unsafe { (read_pose3d_quat(x)?, read_pose3d_quat(u)?) };
         let (jx, ju, c) = pose3d_quat::composition_jacobians(&x, &u).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         let (mut ax, mut au) = ([0.0; 49], [0.0; 49]);
         matrix_rows::<7>(&jx.to_matrix(), &mut ax)?;
         matrix_rows::<7>(&ju.to_matrix(), &mut au)?;
+        // SAFETY: the outputs are not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe {
             write(df_dx.cast::<[f64; 49]>(), ax);
             write(df_du.cast::<[f64; 49]>(), au);
@@ -232,6 +256,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
     out: *mut f64,
 ) -> rigid_status {
     super::guard::matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         pose3d_quat::inverse_jacobian(&unsafe { read_pose3d_quat(p)? })
             .map(|j| j.to_matrix::<7>())
             .ok_or(RIGID_STATUS_ZERO_QUATERNION)
@@ -249,7 +274,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { in7(g)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7i(out, Some(Pose3DQuatGaussianInf::from_gaussian(&g))) }
     })
 }
@@ -264,7 +291,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_g
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { in7i(g)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7(out, Some(g.to_gaussian())) }
     })
 }
@@ -282,7 +311,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf7_inf_pair(a, b)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7i(out, a.compose(&b)) }
     })
 }
@@ -298,7 +329,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { read_pdf7_inf_pair(a, b)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7i(out, a.inverse_compose(&b)) }
     })
 }
@@ -314,7 +347,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_compose_pose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, u) = unsafe { (in7i(a)?, read_pose3d_quat(u)?) };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7i(out, a.compose_pose(&u)) }
     })
 }
@@ -330,7 +365,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let a = unsafe { in7i(a)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7i(out, a.inverse()) }
     })
 }
@@ -346,7 +383,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_r
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, base) = unsafe { (in7i(a)?, read_pose3d_quat(base)?) };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { out7i(out, a.change_coordinates_reference(&base)) }
     })
 }

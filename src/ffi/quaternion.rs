@@ -13,6 +13,7 @@ use crate::{Quaternion, Vec3};
 
 #[inline(always)]
 unsafe fn write_quat(out: *mut rigid_quaternion, q: &Quaternion) {
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe { write(out, rigid_quaternion::from_core(q)) }
 }
 
@@ -26,8 +27,10 @@ pub unsafe extern "C" fn rigid_quaternion_normalize(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read_rotation_quaternion(q)? };
         let n = q.normalize().ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_quat(out, &n) };
         Ok(())
     })
@@ -45,6 +48,7 @@ pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read(q)? }.to_core();
         finite(&q.to_array())?;
         if q.norm_sqr() == 0.0 && q.to_array().iter().all(|v| *v == 0.0) {
@@ -52,6 +56,7 @@ pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
         }
         let j = q.normalization_jacobian();
         finite(j.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &j) };
         Ok(())
     })
@@ -72,6 +77,7 @@ pub unsafe extern "C" fn rigid_quaternion_cross_product(
     if kernel_took(|| unsafe { super::simd::quaternion_cross_product(a, b, out) }) {
         return RIGID_STATUS_OK;
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { cross_product_portable(a, b, out) }
 }
 
@@ -84,8 +90,10 @@ pub unsafe fn cross_product_portable(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (a, b) = unsafe { (read_rotation_quaternion(a)?, read_rotation_quaternion(b)?) };
         let r = Quaternion::cross_product(&a, &b).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_quat(out, &r) };
         Ok(())
     })
@@ -100,8 +108,11 @@ unsafe fn point_op(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read_rotation_quaternion(q)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_point(p)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, rigid_point3d::from_vec(&op(&q, &p))) };
         Ok(())
     })
@@ -121,6 +132,7 @@ pub unsafe extern "C" fn rigid_quaternion_rotate_point(
     if kernel_took(|| unsafe { super::simd::quaternion_rotate_point::<false>(q, p, out) }) {
         return RIGID_STATUS_OK;
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { point_op(q, p, out, Quaternion::rotate_point) }
 }
 
@@ -138,6 +150,7 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
     if kernel_took(|| unsafe { super::simd::quaternion_rotate_point::<true>(q, p, out) }) {
         return RIGID_STATUS_OK;
     }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) }
 }
 
@@ -150,6 +163,7 @@ pub unsafe fn rotate_point_portable(
     out: *mut rigid_point3d,
     inverse: bool,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { point_op(q, p, out, if inverse { Quaternion::inverse_rotate_point } else { Quaternion::rotate_point }) }
 }
 
@@ -161,7 +175,9 @@ pub unsafe fn rotate_point_portable(
 pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read_rotation_quaternion(q)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &q.rotation_matrix()) };
         Ok(())
     })
@@ -179,7 +195,9 @@ pub unsafe extern "C" fn rigid_quaternion_from_rotation_matrix(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { read_rotation(rot)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_quat(out, &Quaternion::from_rotation_matrix(&m)) };
         Ok(())
     })
@@ -209,8 +227,10 @@ pub unsafe extern "C" fn rigid_quaternion_rpy_and_jacobian(
         required(roll)?;
         required(pitch)?;
         required(yaw)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read_rotation_quaternion(q)? };
         let (ypr, j) = q.rpy_and_jacobian().ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(yaw, ypr[0]);
             write(pitch, ypr[1]);
@@ -228,8 +248,10 @@ pub unsafe extern "C" fn rigid_quaternion_rpy_and_jacobian(
 pub unsafe extern "C" fn rigid_quaternion_conj(q: *const rigid_quaternion, out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read(q)? }.to_core();
         finite(&q.to_array())?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_quat(out, &q.conj()) };
         Ok(())
     })
@@ -246,8 +268,10 @@ pub unsafe extern "C" fn rigid_quaternion_conj(q: *const rigid_quaternion, out: 
 pub unsafe extern "C" fn rigid_quaternion_ln(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read_rotation_quaternion(q)? };
         let w = q.ln();
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out.cast::<[f64; 3]>(), [w.x, w.y, w.z]) };
         Ok(())
     })
@@ -261,7 +285,9 @@ pub unsafe extern "C" fn rigid_quaternion_ln(q: *const rigid_quaternion, out: *m
 pub unsafe extern "C" fn rigid_quaternion_exp(w: *const f64, out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let w = unsafe { read_finite::<3>(w)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_quat(out, &Quaternion::exp(&Vec3::from(w))) };
         Ok(())
     })

@@ -9,6 +9,7 @@ use crate::jacobians as jac;
 use crate::se3::{self, Vec6};
 
 unsafe fn xi_in(xi: *const f64) -> FfiResult<Vec6> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     Ok(Vec6::from(unsafe { read_finite::<6>(xi)? }))
 }
 
@@ -16,6 +17,7 @@ unsafe fn pose_out(out: *mut rigid_pose3d, f: impl FnOnce() -> FfiResult<Pose3D>
     guard(|| {
         required(out)?;
         let p = f()?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, rigid_pose3d::from_core(&p)) };
         Ok(())
     })
@@ -26,6 +28,7 @@ unsafe fn pose_out(out: *mut rigid_pose3d, f: impl FnOnce() -> FfiResult<Pose3D>
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_hat(xi: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     exact_matrix_out(out, || Ok(se3::hat(&unsafe { xi_in(xi)? })))
 }
 
@@ -35,6 +38,7 @@ pub unsafe extern "C" fn rigid_se3_hat(xi: *const f64, out: *mut f64) -> rigid_s
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_vee(m: *const f64, out: *mut f64) -> rigid_status {
     matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let mut m = unsafe { read_matrix::<4, 4>(m)? };
         let w = m.fixed_view::<3, 3>(0, 0).into_owned();
         m.fixed_view_mut::<3, 3>(0, 0).copy_from(&((w - w.transpose()) * 0.5));
@@ -47,6 +51,7 @@ pub unsafe extern "C" fn rigid_se3_vee(m: *const f64, out: *mut f64) -> rigid_st
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_exp(xi: *const f64, out: *mut rigid_pose3d) -> rigid_status {
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe { pose_out(out, || Ok(se3::exp(&xi_in(xi)?))) }
 }
 
@@ -56,6 +61,7 @@ pub unsafe extern "C" fn rigid_se3_exp(xi: *const f64, out: *mut rigid_pose3d) -
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_log(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || Ok(se3::log(&unsafe { read_pose3d(p)? })))
 }
 
@@ -64,6 +70,7 @@ pub unsafe extern "C" fn rigid_se3_log(p: *const rigid_pose3d, out: *mut f64) ->
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_pseudo_exp(xi: *const f64, out: *mut rigid_pose3d) -> rigid_status {
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe { pose_out(out, || Ok(se3::pseudo_exp(&xi_in(xi)?))) }
 }
 
@@ -72,6 +79,7 @@ pub unsafe extern "C" fn rigid_se3_pseudo_exp(xi: *const f64, out: *mut rigid_po
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_pseudo_log(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || Ok(se3::pseudo_log(&unsafe { read_pose3d(p)? })))
 }
 
@@ -80,6 +88,7 @@ pub unsafe extern "C" fn rigid_se3_pseudo_log(p: *const rigid_pose3d, out: *mut 
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_adjoint(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || Ok(se3::adjoint(&unsafe { read_pose3d(p)? })))
 }
 
@@ -88,6 +97,7 @@ pub unsafe extern "C" fn rigid_se3_adjoint(p: *const rigid_pose3d, out: *mut f64
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_left_jacobian(xi: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(se3::left_jacobian(&unsafe { xi_in(xi)? })))
 }
 
@@ -96,6 +106,7 @@ pub unsafe extern "C" fn rigid_se3_left_jacobian(xi: *const f64, out: *mut f64) 
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_right_jacobian(xi: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(se3::right_jacobian(&unsafe { xi_in(xi)? })))
 }
 
@@ -104,6 +115,7 @@ pub unsafe extern "C" fn rigid_se3_right_jacobian(xi: *const f64, out: *mut f64)
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_left_jacobian_inverse(xi: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(se3::left_jacobian_inverse(&unsafe { xi_in(xi)? })))
 }
 
@@ -111,6 +123,7 @@ pub unsafe extern "C" fn rigid_se3_left_jacobian_inverse(xi: *const f64, out: *m
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_right_jacobian_inverse(xi: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(se3::right_jacobian_inverse(&unsafe { xi_in(xi)? })))
 }
 
@@ -128,6 +141,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpe_de(out: *mut f64) -> rigid_status
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexped_de(d: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     exact_matrix_out(out, || Ok(jac::jacob_dexped_de(&unsafe { read_pose3d(d)? })))
 }
 
@@ -136,6 +150,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexped_de(d: *const rigid_pose3d, out: 
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_ddexpe_de(d: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     exact_matrix_out(out, || Ok(jac::jacob_ddexpe_de(&unsafe { read_pose3d(d)? })))
 }
 
@@ -148,6 +163,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_daexped_de(
     d: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || unsafe { Ok(jac::jacob_daexped_de(&read_pose3d(a)?, &read_pose3d(d)?)) })
 }
 
@@ -160,6 +176,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_da(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     exact_matrix_out(out, || unsafe { Ok(jac::jacob_dab_da(&read_pose3d(a)?, &read_pose3d(b)?)) })
 }
 
@@ -172,6 +189,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_db(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     exact_matrix_out(out, || unsafe { Ok(jac::jacob_dab_db(&read_pose3d(a)?, &read_pose3d(b)?)) })
 }
 
@@ -180,6 +198,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_db(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dinv_da(a: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     exact_matrix_out(out, || Ok(jac::jacob_dinv_da(&unsafe { read_pose3d(a)? })))
 }
 
@@ -188,6 +207,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dinv_da(a: *const rigid_pose3d, out: *m
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dap_da(p: *const rigid_point3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     exact_matrix_out(out, || Ok(jac::jacob_dap_da(&unsafe { read_point(p)? })))
 }
 
@@ -200,6 +220,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dpa_da(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || unsafe { Ok(jac::jacob_dpa_da(&read_pose3d(a)?, &read_point(p)?)) })
 }
 
@@ -212,6 +233,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpedp_de(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || unsafe { Ok(jac::jacob_dexpedp_de(&read_pose3d(d)?, &read_point(p)?)) })
 }
 
@@ -225,6 +247,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_expd_de(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || unsafe { Ok(jac::jacob_dp_inv_expd_de(&read_pose3d(d)?, &read_point(p)?)) })
 }
 
@@ -238,6 +261,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_daexpedp_de(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || unsafe { Ok(jac::jacob_daexpedp_de(&read_pose3d(a)?, &read_pose3d(d)?, &read_point(p)?)) })
 }
 
@@ -251,6 +275,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || unsafe { Ok(jac::jacob_dp_inv_aexpd_de(&read_pose3d(a)?, &read_pose3d(d)?, &read_point(p)?)) })
 }
 
@@ -259,6 +284,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dlogv_dv(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || Ok(jac::jacob_dlogv_dv(&unsafe { read_pose3d(p)? })))
 }
 
@@ -276,11 +302,13 @@ pub unsafe extern "C" fn rigid_se3_jacob_ddinvp1invp2_de1e2(
     out_df_de2: *mut f64,
 ) -> rigid_status {
     guard(|| {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (d, a, b) = unsafe { (read_pose3d(dinv)?, read_pose3d(p1)?, read_pose3d(p2)?) };
         let (j1, j2) = jac::jacob_ddinvp1invp2_de1e2(&d, &a, &b);
         super::guard::finite(j1.as_slice())
             .and(super::guard::finite(j2.as_slice()))
             .map_err(|_| rigid_status::RIGID_STATUS_INVALID_ARGUMENT)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             super::guard::write_optional(out_df_de1, &j1);
             super::guard::write_optional(out_df_de2, &j2);
@@ -297,6 +325,7 @@ pub unsafe extern "C" fn rigid_se3_generators(out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
         for (i, g) in se3::generators().iter().enumerate() {
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { super::guard::write_matrix(out.add(16 * i), g) };
         }
         Ok(())

@@ -7,7 +7,7 @@
 
 use super::guard::{FfiResult, cold_inputs};
 use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat, rigid_quaternion};
-use crate::tolerance::NEWTON_UNIT_BAND;
+use crate::tolerance::{NEWTON_UNIT_BAND, QUAT_NORM_SQR_RANGE};
 use std::arch::x86_64::*;
 use std::mem::offset_of;
 
@@ -46,6 +46,7 @@ pub(crate) unsafe fn pose3d_compose(
     if a.is_null() | b.is_null() | out.is_null() {
         return cold_inputs(inputs);
     }
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
         let r = compose_rows(a, b);
         let (fa, fb) = (flag(a), flag(b));
@@ -86,6 +87,7 @@ pub(crate) unsafe fn pose3d_compose_n(
     n: usize,
 ) -> usize {
     for k in 0..n {
+        // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
         unsafe { store_rows(out.add(k), compose_rows(a.add(k), b.add(k))) };
     }
     n
@@ -104,6 +106,7 @@ pub(crate) unsafe fn pose3d_all_valid(p: *const rigid_pose3d, n: usize) -> bool 
     let (low32, one, lane3) = (_mm256_set1_epi64x(0xFFFF_FFFF), _mm256_set1_epi64x(1), _mm256_set_epi64x(-1, 0, 0, 0));
     // The `v − v` sum of record k and its flag test (lane 3: `ypr_cached` in
     // the low 32 bits of the last 4 doubles).
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     let record = |k: usize| unsafe {
         let r = p.add(k).cast::<f64>();
         let d = |i: usize| {
@@ -135,6 +138,7 @@ pub(crate) unsafe fn pose3d_all_valid(p: *const rigid_pose3d, n: usize) -> bool 
 #[inline]
 #[target_feature(enable = "avx2")]
 unsafe fn compose_rows(a: *const rigid_pose3d, b: *const rigid_pose3d) -> [__m256d; 3] {
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
         let (at, bt) = (a.cast::<f64>(), b.cast::<f64>());
         let (ar, br) = (at.add(ROT), bt.add(ROT));
@@ -157,6 +161,7 @@ unsafe fn compose_rows(a: *const rigid_pose3d, b: *const rigid_pose3d) -> [__m25
 /// `ypr_cached` of the record at `p`.
 #[inline(always)]
 unsafe fn flag(p: *const rigid_pose3d) -> u32 {
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe { (&raw const (*p).ypr_cached).read_unaligned() }
 }
 
@@ -164,6 +169,7 @@ unsafe fn flag(p: *const rigid_pose3d) -> u32 {
 #[inline]
 #[target_feature(enable = "avx2")]
 unsafe fn store_rows(out: *mut rigid_pose3d, r: [__m256d; 3]) {
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
         let o = out.cast::<f64>();
         let orot = o.add(ROT);
@@ -202,6 +208,7 @@ pub(crate) unsafe fn pose3d_quat_compose(
     if a.is_null() | b.is_null() | out.is_null() {
         return false;
     }
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
         let (a, b, o) = (a.cast::<f64>(), b.cast::<f64>(), out.cast::<f64>());
         let Some((na, qa, q)) = unit_product(a.add(3), b.add(3)) else { return false };
@@ -238,6 +245,7 @@ pub(crate) unsafe fn pose3d_quat_point<const INVERSE: bool>(
     out: *mut rigid_point3d,
 ) -> bool {
     // t with qr in lane 3.
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     !p.is_null() && unsafe { rotate_point::<INVERSE>(p.cast::<f64>().add(3), Some(_mm256_loadu_pd(p.cast())), l, out) }
 }
 
@@ -250,11 +258,13 @@ pub(crate) unsafe fn pose3d_quat_point<const INVERSE: bool>(
 #[inline]
 #[target_feature(enable = "avx2")]
 unsafe fn unit_product(a: *const f64, b: *const f64) -> Option<(f64, __m256d, __m256d)> {
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     let (qa, qb) = unsafe { (_mm256_loadu_pd(a), _mm256_loadu_pd(b)) };
     let na = norm_sqr(qa);
-    if !((1e-300..=1e300).contains(&na) & (1e-300..=1e300).contains(&norm_sqr(qb))) {
+    if !(QUAT_NORM_SQR_RANGE.contains(&na) & QUAT_NORM_SQR_RANGE.contains(&norm_sqr(qb))) {
         return None;
     }
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     Some((na, qa, normalize(unsafe { hamilton(a, qb) })?))
 }
 
@@ -278,6 +288,7 @@ unsafe fn hamilton(a: *const f64, b: __m256d) -> __m256d {
     let b1 = flip(_mm256_permute_pd::<0b0101>(b), [-0.0, 0.0, -0.0, 0.0]);
     let b2 = flip(_mm256_permute4x64_pd::<0b01_00_11_10>(b), [-0.0, 0.0, 0.0, -0.0]);
     let b3 = flip(_mm256_permute4x64_pd::<0b00_01_10_11>(b), [-0.0, -0.0, 0.0, 0.0]);
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     let c = |i: usize| _mm256_set1_pd(unsafe { a.add(i).read_unaligned() });
     let h = _mm256_add_pd(_mm256_mul_pd(c(0), b), _mm256_mul_pd(c(1), b1));
     _mm256_add_pd(_mm256_add_pd(h, _mm256_mul_pd(c(2), b2)), _mm256_mul_pd(c(3), b3))
@@ -320,6 +331,7 @@ pub(crate) unsafe fn quaternion_cross_product(
     if a.is_null() | b.is_null() | out.is_null() {
         return false;
     }
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
         let Some((_, _, q)) = unit_product(a.cast(), b.cast()) else { return false };
         _mm256_storeu_pd(out.cast::<f64>(), q);
@@ -340,6 +352,7 @@ pub(crate) unsafe fn quaternion_rotate_point<const INVERSE: bool>(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> bool {
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     !q.is_null() && unsafe { rotate_point::<INVERSE>(q.cast(), None, p, out) }
 }
 
@@ -358,10 +371,11 @@ unsafe fn rotate_point<const INVERSE: bool>(
     if l.is_null() | out.is_null() {
         return false;
     }
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
         let qv = _mm256_loadu_pd(q);
         let n2 = norm_sqr(qv);
-        if !(1e-300..=1e300).contains(&n2) {
+        if !QUAT_NORM_SQR_RANGE.contains(&n2) {
             return false;
         }
         let v = load_point(l);
@@ -386,6 +400,7 @@ unsafe fn rotate_point<const INVERSE: bool>(
 #[target_feature(enable = "avx2")]
 unsafe fn load_point(p: *const rigid_point3d) -> __m256d {
     let p = p.cast::<f64>();
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe { _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p.add(2))) }
 }
 
@@ -399,6 +414,7 @@ unsafe fn store_point(out: *mut rigid_point3d, g: __m256d) -> bool {
         return false;
     }
     let o = out.cast::<f64>();
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
         _mm_storeu_pd(o, _mm256_castpd256_pd128(g));
         _mm_store_sd(o.add(2), _mm256_extractf128_pd::<1>(g));
@@ -454,11 +470,14 @@ pub(crate) unsafe fn pose3d_points_stream(
     n: usize,
     single: impl Fn(&crate::Vec3) -> crate::Vec3,
 ) {
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     let point = |k: usize| unsafe {
         let i = input.add(3 * k);
         let g = single(&crate::Vec3::new(i.read(), i.add(1).read(), i.add(2).read()));
         let o = out.add(3 * k);
-        (o.write(g.x), o.add(1).write(g.y), o.add(2).write(g.z));
+        o.write(g.x);
+        o.add(1).write(g.y);
+        o.add(2).write(g.z);
     };
     // Points until `out + 3k` is 32-byte aligned (24k ≡ −out mod 32).
     let head = ((out as usize % 32) / 8).min(n);
@@ -469,6 +488,7 @@ pub(crate) unsafe fn pose3d_points_stream(
     let (r0, r1, r2) = ([r(0, 0), r(0, 1), r(0, 2)], [r(1, 0), r(1, 1), r(1, 2)], [r(2, 0), r(2, 1), r(2, 2)]);
     let (tx, ty, tz) = (t(0), t(1), t(2));
     for g in 0..groups {
+        // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
         unsafe {
             let k = head + 4 * g;
             let (i, o) = (input.add(3 * k), out.add(3 * k));

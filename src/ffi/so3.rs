@@ -8,6 +8,7 @@ use crate::{Vec3, so3};
 use nalgebra::SMatrix;
 
 unsafe fn w_in(w: *const f64) -> FfiResult<Vec3> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     Ok(Vec3::from(unsafe { read_finite::<3>(w)? }))
 }
 
@@ -20,6 +21,7 @@ fn col(v: Vec3) -> SMatrix<f64, 3, 1> {
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_hat(w: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     exact_matrix_out(out, || Ok(so3::hat(&unsafe { w_in(w)? })))
 }
 
@@ -29,6 +31,7 @@ pub unsafe extern "C" fn rigid_so3_hat(w: *const f64, out: *mut f64) -> rigid_st
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_status {
     matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { super::guard::read_matrix::<3, 3>(m)? };
         Ok(col(so3::vee(&((m - m.transpose()) * 0.5))))
     })
@@ -40,6 +43,7 @@ pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_st
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_exp(w: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(so3::exp(&unsafe { w_in(w)? })))
 }
 
@@ -51,6 +55,7 @@ pub unsafe extern "C" fn rigid_so3_exp(w: *const f64, out: *mut f64) -> rigid_st
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_log(rot: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || Ok(col(so3::log(&unsafe { read_rotation(rot)? }))))
 }
 
@@ -59,6 +64,7 @@ pub unsafe extern "C" fn rigid_so3_log(rot: *const f64, out: *mut f64) -> rigid_
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_left_jacobian(w: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(so3::left_jacobian(&unsafe { w_in(w)? })))
 }
 
@@ -67,6 +73,7 @@ pub unsafe extern "C" fn rigid_so3_left_jacobian(w: *const f64, out: *mut f64) -
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_right_jacobian(w: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(so3::right_jacobian(&unsafe { w_in(w)? })))
 }
 
@@ -76,6 +83,7 @@ pub unsafe extern "C" fn rigid_so3_right_jacobian(w: *const f64, out: *mut f64) 
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_left_jacobian_inverse(w: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(so3::left_jacobian_inverse(&unsafe { w_in(w)? })))
 }
 
@@ -83,6 +91,7 @@ pub unsafe extern "C" fn rigid_so3_left_jacobian_inverse(w: *const f64, out: *mu
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_right_jacobian_inverse(w: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(so3::right_jacobian_inverse(&unsafe { w_in(w)? })))
 }
 
@@ -93,6 +102,7 @@ pub unsafe extern "C" fn rigid_so3_right_jacobian_inverse(w: *const f64, out: *m
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || Ok(so3::jacob_dexp_dw(&unsafe { w_in(w)? })))
 }
 
@@ -105,6 +115,7 @@ pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) 
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_jacob_dlogv_dv(rot: *const f64, out: *mut f64) -> rigid_status {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || Ok(so3::jacob_dlogv_dv(&unsafe { read_rotation(rot)? })))
 }
 
@@ -116,6 +127,7 @@ pub unsafe extern "C" fn rigid_so3_generators(out: *mut f64) -> rigid_status {
     super::guard::guard(|| {
         super::guard::required(out)?;
         for (i, g) in so3::generators().iter().enumerate() {
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { super::guard::write_matrix(out.add(9 * i), g) };
         }
         Ok(())

@@ -91,6 +91,7 @@ mod tests {
             assert!(s.message().ends_with('\0') && s.message().len() > 1);
         }
         assert!(rigid_status::from_code(10).is_none());
+        // SAFETY: `rigid_status_str` returns a static NUL-terminated string.
         let unknown = unsafe { std::ffi::CStr::from_ptr(rigid_status_str(-5)) };
         assert_eq!(unknown.to_str().unwrap(), "unknown status");
     }

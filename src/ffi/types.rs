@@ -2,6 +2,7 @@
 
 use super::guard::{FfiResult, finite, read};
 use super::status::rigid_status::*;
+use crate::tolerance::{QUAT_COMPONENT_RANGE, QUAT_NORM_SQR_RANGE, nan_probe};
 use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
 
 /// A 3D point or vector (MRPT `TPoint3D`).
@@ -174,7 +175,7 @@ impl Element for rigid_pose3d {
     /// or NaN) summed over the pose's doubles (and the angles when cached).
     #[inline(always)]
     fn is_valid(&self) -> bool {
-        let d = |v: f64| v - v;
+        let d = nan_probe;
         let r = &self.rot;
         let s = ((d(self.x) + d(self.y)) + (d(self.z) + d(r[0])))
             + ((d(r[1]) + d(r[2])) + (d(r[3]) + d(r[4])))
@@ -200,9 +201,9 @@ impl Element for rigid_pose3d_quat {
     /// `x, y, z`, ‖q‖² in [1e-300, 1e300]: no rescaling), without branches.
     #[inline(always)]
     fn is_valid(&self) -> bool {
-        let s = (self.x - self.x) + (self.y - self.y) + (self.z - self.z);
+        let s = nan_probe(self.x) + nan_probe(self.y) + nan_probe(self.z);
         let n2 = self.qr * self.qr + self.qx * self.qx + self.qy * self.qy + self.qz * self.qz;
-        (s == 0.0) & (n2 >= 1e-300) & (n2 <= 1e300)
+        (s == 0.0) & QUAT_NORM_SQR_RANGE.contains(&n2)
     }
     /// [`Self::to_core`] of a pose that [`Self::is_valid`] accepted.
     #[inline(always)]
@@ -222,7 +223,7 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     // The unit band first: the same test as `Quaternion::inv_norm_sqr`, which
     // the compiler then knows the answer of (one branch for a stored unit q).
     let n2 = q.norm_sqr();
-    if (1.0 - n2).abs() < crate::tolerance::NEWTON_UNIT_BAND || (1e-300..=1e300).contains(&n2) {
+    if (1.0 - n2).abs() < crate::tolerance::NEWTON_UNIT_BAND || QUAT_NORM_SQR_RANGE.contains(&n2) {
         return Ok(q);
     }
     let a = q.to_array();
@@ -231,7 +232,7 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     if m == 0.0 {
         return Err(RIGID_STATUS_ZERO_QUATERNION);
     }
-    if (1e-150..=1e150).contains(&m) {
+    if QUAT_COMPONENT_RANGE.contains(&m) {
         return Ok(q);
     }
     let s = 2f64.powi(-(m.log2().round() as i32));
@@ -241,16 +242,19 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
 /// A pose whose `x, y, z, rot` are checked later ([`rigid_pose3d::to_core_deferred`]).
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d_deferred(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     unsafe { read(p)? }.to_core_deferred()
 }
 
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d_quat_deferred(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     unsafe { read(p)? }.to_core_deferred()
 }
 
 #[inline(always)]
 pub(crate) unsafe fn read_point(p: *const rigid_point3d) -> FfiResult<Vec3> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let v = unsafe { read(p)? };
     finite(&[v.x, v.y, v.z])?;
     Ok(v.to_vec())
@@ -258,22 +262,26 @@ pub(crate) unsafe fn read_point(p: *const rigid_point3d) -> FfiResult<Vec3> {
 
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     unsafe { read(p)? }.to_core()
 }
 
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d_quat(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     unsafe { read(p)? }.to_core()
 }
 
 #[inline(always)]
 pub(crate) unsafe fn read_rotation_quaternion(p: *const rigid_quaternion) -> FfiResult<Quaternion> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     rotation_quaternion(&unsafe { read(p)? })
 }
 
 /// A row-major 3x3 rotation (checked by [`crate::so3::is_rotation`]).
 #[inline(always)]
 pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let m = unsafe { super::guard::read_matrix::<3, 3>(p)? };
     if !crate::so3::is_rotation(&m) {
         return Err(RIGID_STATUS_NOT_A_ROTATION);
@@ -285,6 +293,7 @@ pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
 /// (0, 0, 0, 1) within the rotation tolerance, else `INVALID_ARGUMENT`.
 #[inline(always)]
 pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let m = unsafe { super::guard::read_matrix::<4, 4>(p)? };
     let tol = crate::tolerance::ROTATION_TOLERANCE;
     let last = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)] - 1.0];

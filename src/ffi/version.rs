@@ -22,6 +22,7 @@ mod tests {
     fn macros_match_the_package_version() {
         let v = format!("{}.{}.{}", super::RIGID_VERSION_MAJOR, super::RIGID_VERSION_MINOR, super::RIGID_VERSION_PATCH);
         assert_eq!(v, env!("CARGO_PKG_VERSION"));
+        // SAFETY: `rigid_version` returns a static NUL-terminated string.
         let s = unsafe { std::ffi::CStr::from_ptr(super::rigid_version()) };
         assert_eq!(s.to_str().unwrap(), v);
     }

@@ -4,6 +4,10 @@
 //! Jacobians of each operation, and the scaled unscented transform for the
 //! 6D ↔ 7D conversions.
 #![forbid(unsafe_code)]
+#![allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "the covariance and pivot tests are written `!(x > t)` so that NaN fails them"
+)]
 
 mod compose_unrolled;
 pub mod conversion;
@@ -363,8 +367,8 @@ pub fn spd_inverse<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<SMatrix<f64
     for j in 0..N {
         for i in j..N {
             let mut v = 0.0;
-            for k in i..N {
-                v += m[k][i] * m[k][j];
+            for row in &m[i..] {
+                v += row[i] * row[j];
             }
             inv[(i, j)] = v;
             inv[(j, i)] = v;
@@ -384,8 +388,8 @@ pub fn spd_quadratic_form<const N: usize>(
     let mut y = [0.0f64; N];
     for j in 0..N {
         let mut v = d[j];
-        for k in 0..j {
-            v -= l[j][k] * y[k];
+        for (lk, yk) in l[j][..j].iter().zip(&y[..j]) {
+            v -= lk * yk;
         }
         y[j] = v / l[j][j];
     }
@@ -399,8 +403,8 @@ fn cholesky_spd<const N: usize>(s: &SMatrix<f64, N, N>) -> Result<[[f64; N]; N],
     let mut l = [[0.0f64; N]; N];
     for j in 0..N {
         let mut djj = s[(j, j)];
-        for k in 0..j {
-            djj -= l[j][k] * l[j][k];
+        for v in &l[j][..j] {
+            djj -= v * v;
         }
         if !(djj > SINGULAR_PIVOT_RATIO * s[(j, j)]) {
             return Err(CovarianceError::Singular);
@@ -409,8 +413,8 @@ fn cholesky_spd<const N: usize>(s: &SMatrix<f64, N, N>) -> Result<[[f64; N]; N],
         l[j][j] = ljj;
         for i in j + 1..N {
             let mut v = s[(i, j)];
-            for k in 0..j {
-                v -= l[i][k] * l[j][k];
+            for (lik, ljk) in l[i][..j].iter().zip(&l[j][..j]) {
+                v -= lik * ljk;
             }
             l[i][j] = v / ljj;
         }
