@@ -1,20 +1,13 @@
-//! Every Jacobian of the core against central finite differences, on 1,000
-//! fixed-seed random inputs plus the edge list.
+//! The core's Jacobians outside the Lie-group battery (`tests/lie_groups.rs`)
+//! against central finite differences, on 1,000 fixed-seed random inputs plus
+//! the edge list.
 
 mod common;
 use common::*;
-use rigid::{Mat3, Mat3x4, Mat3x6, Mat3x7, Mat4x3, Pose3D, Pose3DQuat, Quaternion, Vec3};
+use rigid::{Mat3x4, Mat3x6, Mat4x3, Pose3D, Quaternion};
 
 const N: usize = 1000;
 const TOL: f64 = 1e-6;
-
-fn poses(seed: u64) -> Vec<Pose3D> {
-    let mut rng = Rng::new(seed);
-    let mut v: Vec<Pose3D> =
-        edge_ypr().into_iter().map(|[y, p, r]| Pose3D::from_xyz_ypr(1.0, -2.0, 3.0, y, p, r)).collect();
-    v.extend((0..N).map(|_| rng.pose()));
-    v
-}
 
 fn quaternions(seed: u64) -> Vec<Quaternion> {
     let mut rng = Rng::new(seed);
@@ -22,41 +15,6 @@ fn quaternions(seed: u64) -> Vec<Quaternion> {
     v.extend(edge_ypr().into_iter().map(|[y, p, r]| Quaternion::from_ypr(y, p, r, None)));
     v.extend((0..N).map(|_| rng.quaternion()));
     v
-}
-
-fn pose_vector(p: &Pose3D) -> Vec<f64> {
-    let a = p.yaw_pitch_roll();
-    vec![p.t.x, p.t.y, p.t.z, a[0], a[1], a[2]]
-}
-
-fn pose_from(x: &[f64]) -> Pose3D {
-    Pose3D::from_xyz_ypr(x[0], x[1], x[2], x[3], x[4], x[5])
-}
-
-#[test]
-fn pose3d_compose_point_jacobians() {
-    let mut rng = Rng::new(11);
-    for p in poses(1) {
-        let l = rng.vec3(10.0);
-        let (mut jp, mut jx, mut je) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
-        let g = p.compose_point(&l, Some(&mut jp), Some(&mut jx), Some(&mut je), false);
-        assert_jacobian(
-            "df_dpoint",
-            &jp,
-            &|v| vec_of(&p.compose_point(&Vec3::from_column_slice(v), None, None, None, false)),
-            &vec_of(&l),
-            TOL,
-        );
-        assert_jacobian(
-            "df_dpose",
-            &jx,
-            &|v| vec_of(&pose_from(v).compose_point(&l, None, None, None, false)),
-            &pose_vector(&p),
-            TOL,
-        );
-        let left = |e: &[f64]| vec_of(&(so3_exp(&Vec3::new(e[3], e[4], e[5])) * g + Vec3::new(e[0], e[1], e[2])));
-        assert_jacobian("df_dse3 (left)", &je, &left, &[0.0; 6], TOL);
-    }
 }
 
 #[test]
@@ -71,82 +29,6 @@ fn pose3d_compose_point_small_rotation_approximation_is_eq_3_4() {
         q.compose_point(&l, None, Some(&mut approx), None, true);
         // At yaw = pitch = roll = 0 the exact Jacobian equals eq. 3.4, whatever the pose.
         assert!((exact - approx).abs().max() < 1e-14);
-    }
-}
-
-#[test]
-fn pose3d_inverse_compose_point_jacobians() {
-    let mut rng = Rng::new(21);
-    for p in poses(2) {
-        let g = rng.vec3(10.0);
-        let (mut jp, mut jx, mut je) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
-        p.inverse_compose_point(&g, Some(&mut jp), Some(&mut jx), Some(&mut je));
-        assert_jacobian(
-            "df_dpoint",
-            &jp,
-            &|v| vec_of(&p.inverse_compose_point(&Vec3::from_column_slice(v), None, None, None)),
-            &vec_of(&g),
-            TOL,
-        );
-        assert_jacobian(
-            "df_dpose",
-            &jx,
-            &|v| vec_of(&pose_from(v).inverse_compose_point(&g, None, None, None)),
-            &pose_vector(&p),
-            TOL,
-        );
-        // MRPT's convention: right increment (p ⊕ e^ε)⁻¹ ⊕ g.
-        let right = |e: &[f64]| {
-            let inc =
-                Pose3D::from_rotation_translation(so3_exp(&Vec3::new(e[3], e[4], e[5])), Vec3::new(e[0], e[1], e[2]));
-            vec_of(&p.compose(&inc).inverse_compose_point(&g, None, None, None))
-        };
-        assert_jacobian("df_dse3 (right)", &je, &right, &[0.0; 6], TOL);
-    }
-}
-
-fn pose_quat_from(x: &[f64]) -> Pose3DQuat {
-    Pose3DQuat { t: Vec3::new(x[0], x[1], x[2]), q: Quaternion::new(x[3], x[4], x[5], x[6]) }
-}
-
-#[test]
-fn pose3d_quat_point_jacobians_include_normalization() {
-    let mut rng = Rng::new(31);
-    for q in quaternions(3) {
-        let p = Pose3DQuat { t: rng.vec3(10.0), q };
-        let x = [p.t.x, p.t.y, p.t.z, q.r, q.x, q.y, q.z];
-        let a = rng.vec3(10.0);
-        let (mut jp, mut jx) = (Mat3::zeros(), Mat3x7::zeros());
-        p.compose_point(&a, Some(&mut jp), Some(&mut jx)).unwrap();
-        assert_jacobian(
-            "compose df_dpoint",
-            &jp,
-            &|v| vec_of(&p.compose_point(&Vec3::from_column_slice(v), None, None).unwrap()),
-            &vec_of(&a),
-            TOL,
-        );
-        assert_jacobian(
-            "compose df_dpose",
-            &jx,
-            &|v| vec_of(&pose_quat_from(v).compose_point(&a, None, None).unwrap()),
-            &x,
-            TOL,
-        );
-        p.inverse_compose_point(&a, Some(&mut jp), Some(&mut jx)).unwrap();
-        assert_jacobian(
-            "inverse df_dpoint",
-            &jp,
-            &|v| vec_of(&p.inverse_compose_point(&Vec3::from_column_slice(v), None, None).unwrap()),
-            &vec_of(&a),
-            TOL,
-        );
-        assert_jacobian(
-            "inverse df_dpose",
-            &jx,
-            &|v| vec_of(&pose_quat_from(v).inverse_compose_point(&a, None, None).unwrap()),
-            &x,
-            TOL,
-        );
     }
 }
 

@@ -1,6 +1,8 @@
-//! Every SO(3)/SE(3) and §7/§10 Jacobian against central finite differences
-//! on 1,000 fixed-seed random points and at the singular points (θ = 0, tiny θ,
-//! both sides of the series switch, near π, gimbal lock).
+//! The §7 and §10 Jacobians and the SO(3) log derivative (eq. 10.11) against
+//! central finite differences on 1,000 fixed-seed random points and at the
+//! singular points (θ = 0, tiny θ, both sides of the series switch, near π,
+//! gimbal lock). The SO(3)/SE(3) Jacobians and the adjoint are in the
+//! Lie-group battery, `tests/lie_groups.rs`.
 
 mod common;
 use common::*;
@@ -47,20 +49,6 @@ fn poses() -> Vec<Pose3D> {
     v
 }
 
-fn tangents() -> Vec<Vec6> {
-    let mut rng = Rng::new(402);
-    rotation_vectors()
-        .iter()
-        .map(|w| {
-            let t = rng.vec3(3.0);
-            Vec6::new(t.x, t.y, t.z, w.x, w.y, w.z)
-        })
-        .collect()
-}
-
-fn v3(x: &[f64]) -> Vec3 {
-    Vec3::new(x[0], x[1], x[2])
-}
 fn v6(x: &[f64]) -> Vec6 {
     Vec6::from_column_slice(x)
 }
@@ -69,23 +57,6 @@ fn s6(v: &Vec6) -> Vec<f64> {
 }
 fn s12(v: &Vec12) -> Vec<f64> {
     v.iter().copied().collect()
-}
-
-#[test]
-fn so3_jacobians() {
-    for w in rotation_vectors() {
-        let r = so3::exp(&w);
-        let left = |d: &[f64]| vec_of(&so3::log(&(so3::exp(&(w + v3(d))) * r.transpose())));
-        assert_jacobian("SO3 J_l", &so3::left_jacobian(&w), &left, &[0.0; 3], TOL);
-        let right = |d: &[f64]| vec_of(&so3::log(&(r.transpose() * so3::exp(&(w + v3(d))))));
-        assert_jacobian("SO3 J_r", &so3::right_jacobian(&w), &right, &[0.0; 3], TOL);
-        let left_inv = |d: &[f64]| vec_of(&so3::log(&(so3::exp(&v3(d)) * r)));
-        assert_jacobian("SO3 J_l⁻¹", &so3::left_jacobian_inverse(&w), &left_inv, &[0.0; 3], TOL);
-        let right_inv = |d: &[f64]| vec_of(&so3::log(&(r * so3::exp(&v3(d)))));
-        assert_jacobian("SO3 J_r⁻¹", &so3::right_jacobian_inverse(&w), &right_inv, &[0.0; 3], TOL);
-        let dexp = |x: &[f64]| so3::exp(&v3(x)).iter().copied().collect::<Vec<f64>>();
-        assert_jacobian("SO3 d vec(exp)/dω", &so3::jacob_dexp_dw(&w), &dexp, &vec_of(&w), TOL);
-    }
 }
 
 /// The formal ω(R) = acos((tr R − 1)/2)/(2 sin θ)·[R − Rᵀ]∇ on any 9 numbers.
@@ -110,29 +81,6 @@ fn so3_log_jacobian_10_11_is_the_formal_derivative() {
             perturb.fixed_view_mut::<3, 3>(3 * i, 0).copy_from(&(-so3::hat(&col)));
         }
         assert!((so3::jacob_dlogv_dv(&r) * perturb - so3::left_jacobian_inverse(&w)).abs().max() < 1e-9);
-    }
-}
-
-#[test]
-fn se3_jacobians_and_adjoint() {
-    let mut rng = Rng::new(403);
-    for xi in tangents() {
-        let t = se3::exp(&xi);
-        let ti = t.inverse();
-        let left = |d: &[f64]| s6(&se3::log(&se3::exp(&(xi + v6(d))).compose(&ti)));
-        assert_jacobian("SE3 J_l", &se3::left_jacobian(&xi), &left, &[0.0; 6], TOL);
-        let right = |d: &[f64]| s6(&se3::log(&ti.compose(&se3::exp(&(xi + v6(d))))));
-        assert_jacobian("SE3 J_r", &se3::right_jacobian(&xi), &right, &[0.0; 6], TOL);
-        let left_inv = |d: &[f64]| s6(&se3::log(&se3::exp(&v6(d)).compose(&t)));
-        assert_jacobian("SE3 J_l⁻¹", &se3::left_jacobian_inverse(&xi), &left_inv, &[0.0; 6], TOL);
-        let right_inv = |d: &[f64]| s6(&se3::log(&t.compose(&se3::exp(&v6(d)))));
-        assert_jacobian("SE3 J_r⁻¹", &se3::right_jacobian_inverse(&xi), &right_inv, &[0.0; 6], TOL);
-        // T·e^η·T⁻¹ = e^(Ad_T η).
-        let eta = Vec6::from_fn(|_, _| rng.uniform(-0.5, 0.5));
-        let lhs = t.compose(&se3::exp(&eta)).compose(&ti);
-        let rhs = se3::exp(&(se3::adjoint(&t) * eta));
-        assert!((lhs.homogeneous_matrix() - rhs.homogeneous_matrix()).abs().max() < 1e-12);
-        assert!((se3::vee(&se3::hat(&xi)) - xi).amax() == 0.0);
     }
 }
 
