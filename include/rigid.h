@@ -208,8 +208,6 @@ typedef struct rigid_pose3d_quat_pdf_gaussian_inf {
   double cov_inv[49];
 } rigid_pose3d_quat_pdf_gaussian_inf;
 
-
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
