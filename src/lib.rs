@@ -20,6 +20,7 @@ pub mod camera;
 pub mod gaussian;
 pub mod jacobians;
 pub mod manifold;
+pub mod simd;
 
 pub mod ffi;
 

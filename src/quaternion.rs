@@ -19,6 +19,25 @@ pub struct Quaternion {
     pub z: f64,
 }
 
+/// [`Quaternion::inv_norm_sqr`] as a function of `n2 = ‖q‖²` (the SIMD
+/// kernels compute the squared norm in lanes).
+#[inline(always)]
+pub fn inv_of_norm_sqr(n2: f64) -> f64 {
+    let e = 1.0 - n2;
+    if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / n2 }
+}
+
+/// [`Quaternion::inv_norm`] as a function of `n2 = ‖q‖²`.
+#[inline(always)]
+pub fn inv_sqrt_of_norm_sqr(n2: f64) -> Option<f64> {
+    let e = 1.0 - n2;
+    if e.abs() < NEWTON_UNIT_BAND {
+        return Some(1.0 + e * (0.5 + 0.375 * e));
+    }
+    let n = n2.sqrt();
+    (n > 0.0 && n.is_finite()).then(|| 1.0 / n)
+}
+
 impl Quaternion {
     pub const IDENTITY: Quaternion = Quaternion { r: 1.0, x: 0.0, y: 0.0, z: 0.0 };
 
@@ -46,9 +65,7 @@ impl Quaternion {
     /// on the unit quaternions rigid stores; else the division.
     #[inline(always)]
     pub fn inv_norm_sqr(&self) -> f64 {
-        let n2 = self.norm_sqr();
-        let e = 1.0 - n2;
-        if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / n2 }
+        inv_of_norm_sqr(self.norm_sqr())
     }
 
     #[inline]
@@ -94,13 +111,7 @@ impl Quaternion {
     /// the division on the products of unit quaternions.
     #[inline(always)]
     pub fn inv_norm(&self) -> Option<f64> {
-        let n2 = self.norm_sqr();
-        let e = 1.0 - n2;
-        if e.abs() < NEWTON_UNIT_BAND {
-            return Some(1.0 + e * (0.5 + 0.375 * e));
-        }
-        let n = n2.sqrt();
-        (n > 0.0 && n.is_finite()).then(|| 1.0 / n)
+        inv_sqrt_of_norm_sqr(self.norm_sqr())
     }
 
     /// MRPT `CQuaternion::conj`: `(qr, −qx, −qy, −qz)`.

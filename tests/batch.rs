@@ -501,18 +501,19 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
                     continue;
                 }
                 let mut out = src.to_vec();
-                let pts = if stride == 3 {
+                let mut pts = if stride == 3 {
                     PackedAos::Stride3(Packed { input: Some(src), out: &mut out })
                 } else {
                     PackedAos::Stride4(Packed { input: Some(src), out: &mut out })
                 };
+                let pts = &mut pts;
                 match (quat, avx2) {
                     (false, false) => rigid::batch::pose3d_points_packed(&pose, inverse, pts),
                     (true, false) => rigid::batch::pose3d_quat_points_packed(&qpose, inverse, pts),
                     #[cfg(target_arch = "x86_64")]
-                    (false, true) => unsafe { rigid::batch::pose3d_points_packed_avx2(&pose, inverse, pts) },
+                    (false, true) => assert!(unsafe { rigid::simd::pose3d_points_packed(&pose, inverse, pts) }),
                     #[cfg(target_arch = "x86_64")]
-                    (true, true) => unsafe { rigid::batch::pose3d_quat_points_packed_avx2(&qpose, inverse, pts) },
+                    (true, true) => assert!(unsafe { rigid::simd::pose3d_quat_points_packed(&qpose, inverse, pts) }),
                     #[cfg(not(target_arch = "x86_64"))]
                     _ => unreachable!(),
                 }

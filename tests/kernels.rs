@@ -1,14 +1,29 @@
-//! Exports with an x86-64 SIMD kernel (`src/ffi/simd.rs`) against their
-//! portable path, which other CPUs run: the same status and the same output
-//! bits on random poses, the edge angles, signed zeros, non-orthogonal and huge
-//! entries (overflow to ±∞ from finite inputs), NaN/±∞ in every double, bad
-//! YPR caches, NULLs and aliasing; on error the output is untouched.
+//! Exports with an x86-64 SIMD kernel (`src/simd/`) against their portable
+//! path, run explicitly, which other CPUs run: the same status and the same
+//! output bits on random poses, the edge angles, signed zeros, non-orthogonal
+//! and huge entries (overflow to ±∞ from finite inputs), NaN/±∞ in every
+//! double, bad YPR caches, NULLs and aliasing; on error the output is
+//! untouched. On a CPU without AVX2 the exports run the portable path too, so
+//! these tests would compare it with itself: `the_kernels_run_here` fails
+//! there unless `RIGID_NO_SIMD_OK=1` says that is known.
 
 mod common;
 use common::{Rng, edge_ypr};
 use rigid::ffi::pose3d::*;
 use rigid::ffi::rigid_pose3d;
 use rigid::ffi::rigid_status::*;
+
+/// Without AVX2 every other test here compares the portable path with itself.
+#[test]
+fn the_kernels_run_here() {
+    if !rigid::simd::available() {
+        eprintln!("WARNING: this CPU has no AVX2: tests/kernels.rs compares the portable path with itself");
+        assert!(
+            std::env::var_os("RIGID_NO_SIMD_OK").is_some(),
+            "no AVX2 on this CPU: the SIMD kernels are not tested (set RIGID_NO_SIMD_OK=1 to accept)"
+        );
+    }
+}
 
 const SENTINEL: f64 = 12345.0;
 
@@ -144,8 +159,15 @@ fn pose3d_compose_from_n_kernel_equals_portable_path() {
     let mut rng = Rng::new(701);
     let all = poses(&mut rng);
     let n = 301;
-    let a: Vec<_> = (0..n).map(|k| all[(k * 13) % all.len()]).collect();
-    let b: Vec<_> = (0..n).map(|k| all[(k * 29 + 5) % all.len()]).collect();
+    // The hand-made records (signed zeros, shear, huge entries; cached and
+    // not) at the end of each half of `all`, then a spread of the rest.
+    let half = all.len() / 2;
+    let special: Vec<_> = (1..=4).flat_map(|k| [all[half - k], all[all.len() - k]]).collect();
+    let pick = |k: usize, step: usize, shift: usize| {
+        special.get(k).copied().unwrap_or_else(|| all[(k * step + shift) % all.len()])
+    };
+    let a: Vec<_> = (0..n).map(|k| pick(k, 13, 0)).collect();
+    let b: Vec<_> = (0..n).map(|k| pick((k + 3) % n, 29, 5)).collect();
     let fill = rigid_pose3d { x: SENTINEL, ..Default::default() };
     let run = |x: &[rigid_pose3d], y: &[rigid_pose3d], m: usize, what: &str| {
         let (mut o1, mut o2) = (vec![fill; m], vec![fill; m]);

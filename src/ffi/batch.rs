@@ -10,7 +10,7 @@
 //! over slices, which the compiler vectorizes over 4 points, compiled for AVX2
 //! on CPUs that have it (chosen at run time; 1.1–1.3× the time of `memcpy` at
 //! 10⁶ points); from 2¹⁶ disjoint `double[N][3]` points on, a YPR pose's
-//! compose writes with non-temporal stores (`simd::pose3d_points_stream`).
+//! compose writes with non-temporal stores (`crate::simd::pose3d_points_stream`).
 //! Every other layout runs as a strided loop. All call the single-point
 //! function or compute what it computes. The padding double of stride-4
 //! points is neither read nor written.
@@ -25,11 +25,12 @@
 //!   NaN (a memory-bound batch would pay a second pass): a non-finite point gives
 //!   non-finite results for that point only.
 
-use super::guard::{FfiResult, guard, required, write, write_matrix};
+use super::guard::{FfiResult, guard, kernel, required, write, write_matrix};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{Element, read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
 use crate::batch::{self, PointSink, PointSource};
+use crate::simd;
 use crate::{Mat3, Pose3D, Pose3DQuat, Vec3};
 use nalgebra::SMatrix;
 
@@ -279,29 +280,22 @@ unsafe fn pose_points(
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             && let Some(points) = unsafe { packed_aos(n, input, output)? }
         {
+            let mut points = points;
+            // Large disjoint clouds stream their output (in place, the lines are read anyway).
             #[cfg(target_arch = "x86_64")]
-            let points = match points {
-                // Disjoint only: in place, the lines are read anyway.
-                batch::PackedAos::Stride3(batch::Packed { input: Some(input), out })
-                    if !inverse && n >= super::simd::STREAM_MIN_POINTS && super::simd::available() =>
-                {
-                    let (i, o) = (input.as_ptr(), out.as_mut_ptr());
-                    let single = |l: &Vec3| pose.compose_point(l, None, None, None, false);
-                    // SAFETY: the CPU has AVX2; `packed_aos` validated 3n doubles
-                    // behind both, aligned; this arm has them disjoint.
-                    unsafe { super::simd::pose3d_points_stream(&pose, i, o, n, single) };
-                    return Ok(());
-                }
-                other => other,
-            };
-            packed_run(
-                points,
-                |p| batch::pose3d_points_packed(&pose, inverse, p),
-                |p| {
-                    // SAFETY: `packed_run` calls this only on a CPU with AVX2.
-                    unsafe { batch::pose3d_points_packed_avx2(&pose, inverse, p) }
-                },
-            );
+            if let batch::PackedAos::Stride3(batch::Packed { input: Some(input), out }) = &mut points
+                && !inverse
+                && n >= simd::STREAM_MIN_POINTS
+                // SAFETY: `took` runs it only on a CPU with AVX2; `packed_aos` validated
+                // 3n doubles behind both, aligned, and this arm has them disjoint.
+                && simd::took(|| unsafe { simd::pose3d_points_stream(&pose, input.as_ptr(), out.as_mut_ptr(), n) })
+            {
+                return Ok(());
+            }
+            // SAFETY: `took` runs it only on a CPU with AVX2.
+            if !simd::took(kernel!(unsafe { simd::pose3d_points_packed(&pose, inverse, &mut points) })) {
+                batch::pose3d_points_packed(&pose, inverse, &mut points);
+            }
             return Ok(());
         }
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
@@ -350,22 +344,6 @@ unsafe fn packed_aos<'a>(
     } else {
         batch::PackedAos::Stride4(batch::Packed { input, out })
     }))
-}
-
-/// Runs `avx2` (the same code as `scalar` compiled for AVX2: the same results)
-/// where the CPU has AVX2, else `scalar`.
-#[inline(always)]
-fn packed_run<'a>(
-    points: batch::PackedAos<'a>,
-    scalar: impl FnOnce(batch::PackedAos<'a>),
-    avx2: impl FnOnce(batch::PackedAos<'a>),
-) {
-    #[cfg(target_arch = "x86_64")]
-    if super::simd::available() {
-        return avx2(points);
-    }
-    let _ = avx2;
-    scalar(points)
 }
 
 /// `out[k] = p ⊕ in[k]` for the quaternion pose, k < n (MRPT
@@ -423,14 +401,11 @@ unsafe fn quat_points(
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             && let Some(points) = unsafe { packed_aos(n, input, output)? }
         {
-            packed_run(
-                points,
-                |p| batch::pose3d_quat_points_packed(&pose, inverse, p),
-                |p| {
-                    // SAFETY: `packed_run` calls this only on a CPU with AVX2.
-                    unsafe { batch::pose3d_quat_points_packed_avx2(&pose, inverse, p) }
-                },
-            );
+            let mut points = points;
+            // SAFETY: `took` runs it only on a CPU with AVX2.
+            if !simd::took(kernel!(unsafe { simd::pose3d_quat_points_packed(&pose, inverse, &mut points) })) {
+                batch::pose3d_quat_points_packed(&pose, inverse, &mut points);
+            }
             return Ok(());
         }
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
@@ -448,25 +423,6 @@ fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> bool {
     a0 < b1 && b0 < a1
 }
 
-/// The body of the pairwise compositions: `out[k] = op(a[k], b[k])`, every input
-/// validated before anything is written; `out` may be exactly `a` or `b`. The
-/// first pass tests all 2n inputs without a branch per element; only if one
-/// fails do they go through the single calls' checked reads.
-#[inline(always)]
-unsafe fn pairwise<C: Element>(
-    a: *const C,
-    b: *const C,
-    out: *mut C,
-    n: usize,
-    read: unsafe fn(*const C) -> FfiResult<C::Core>,
-    op: impl Fn(&C::Core, &C::Core) -> FfiResult<C>,
-) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let all_valid = |p: *const C| (0..n).fold(true, |ok, k| ok & unsafe { p.add(k).read_unaligned() }.is_valid());
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    guard(|| unsafe { pairwise_body(Pairs { a, b, out, n }, read, op, all_valid, None) })
-}
-
 /// The arrays of a pairwise batch: `out[k] = op(a[k], b[k])` for k < n.
 #[derive(Clone, Copy)]
 struct Pairs<C> {
@@ -476,63 +432,61 @@ struct Pairs<C> {
     n: usize,
 }
 
-/// A kernel over validated pairs: computes a prefix of them, returns its length.
-type PairKernel<C> = unsafe fn(*const C, *const C, *mut C, usize) -> usize;
-
+/// The body of the pairwise compositions: `out[k] = op(a[k], b[k])`, every input
+/// validated before anything is written; `out` may be exactly `a` or `b`. After
+/// the argument checks, `kernel` (which validates and computes all pairs, or
+/// takes nothing) where [`crate::simd::took`] runs it; else a first pass tests
+/// all 2n inputs by [`Element::is_valid`] without a branch per element, and only
+/// if one fails do they go through the single calls' checked reads.
 #[inline(always)]
-unsafe fn pairwise_body<C: Element>(
+unsafe fn pairwise<C: Element>(
     pairs: Pairs<C>,
     read: unsafe fn(*const C) -> FfiResult<C::Core>,
     op: impl Fn(&C::Core, &C::Core) -> FfiResult<C>,
-    all_valid: impl Fn(*const C) -> bool,
-    kernel: Option<PairKernel<C>>,
+    kernel: impl FnOnce() -> bool,
 ) -> FfiResult<()> {
-    {
-        let Pairs { a, b, out, n } = pairs;
-        if n == 0 {
-            return Ok(());
-        }
-        required(out)?;
-        if a.is_null() || b.is_null() {
-            return Err(RIGID_STATUS_NULL_ARGUMENT);
-        }
-        for src in [a, b] {
-            if !std::ptr::eq(src, out) && array_overlap(src, n, out, n) {
-                return Err(RIGID_STATUS_INVALID_ARGUMENT);
-            }
-        }
-        // SAFETY (both passes): the caller provides n elements behind a and b.
-        let valid = all_valid(a) & all_valid(b);
-        // A kernel computes the valid pairs it can; the loop below, the rest.
-        let done = match (valid, kernel) {
-            // SAFETY: as for the loop below; every input passed.
-            (true, Some(kernel)) => unsafe { kernel(a, b, out, n) },
-            _ => 0,
-        };
-        if !valid {
-            // A bad element (its status is returned) or one `read` adjusts (a
-            // quaternion rescaled by a power of two).
-            for k in 0..n {
-                // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-                unsafe { (read(a.add(k))?, read(b.add(k))?) };
-            }
-        }
-        // One call site of `op`, so that it inlines into the loop (out of line,
-        // each element paid a store-to-load stall: 20 ns per pair).
-        for k in done..n {
-            // SAFETY: k < n elements behind `a` and `b` (ffi contract 3), each read once as a copy.
-            let (x, y) = unsafe {
-                if valid {
-                    (a.add(k).read_unaligned().to_core_valid(), b.add(k).read_unaligned().to_core_valid())
-                } else {
-                    (read(a.add(k))?, read(b.add(k))?)
-                }
-            };
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out.add(k), op(&x, &y)?) };
-        }
-        Ok(())
+    let Pairs { a, b, out, n } = pairs;
+    if n == 0 {
+        return Ok(());
     }
+    required(out)?;
+    if a.is_null() || b.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    for src in [a, b] {
+        if !std::ptr::eq(src, out) && array_overlap(src, n, out, n) {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+    }
+    if crate::simd::took(kernel) {
+        return Ok(());
+    }
+    // SAFETY: k < n elements behind `p` (ffi contract 3), each read as a copy.
+    let all_valid = |p: *const C| (0..n).fold(true, |ok, k| ok & unsafe { p.add(k).read_unaligned() }.is_valid());
+    let valid = all_valid(a) & all_valid(b);
+    if !valid {
+        // A bad element (its status is returned) or one `read` adjusts (a
+        // quaternion rescaled by a power of two).
+        for k in 0..n {
+            // SAFETY: k < n elements behind `a` and `b` (ffi contract 3).
+            unsafe { (read(a.add(k))?, read(b.add(k))?) };
+        }
+    }
+    // One call site of `op`, so that it inlines into the loop (out of line,
+    // each element would reload what the previous call stored).
+    for k in 0..n {
+        // SAFETY: k < n elements behind `a` and `b` (ffi contract 3), each read once as a copy.
+        let (x, y) = unsafe {
+            if valid {
+                (a.add(k).read_unaligned().to_core_valid(), b.add(k).read_unaligned().to_core_valid())
+            } else {
+                (read(a.add(k))?, read(b.add(k))?)
+            }
+        };
+        // SAFETY: k < n elements behind `out` (ffi contract 3), written after every input was read (2).
+        unsafe { write(out.add(k), op(&x, &y)?) };
+    }
+    Ok(())
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
@@ -547,20 +501,21 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
     out: *mut rigid_pose3d,
     n: usize,
 ) -> rigid_status {
-    #[cfg(target_arch = "x86_64")]
-    if super::simd::available() {
+    let pairs = Pairs { a, b, out, n };
+    guard(|| {
+        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2, after
+        // `pairwise` checked the arrays; n records behind each (ffi contract 3).
+        let kernel = kernel!(unsafe { simd::pose3d_compose_n(a.cast(), b.cast(), out.cast(), n) });
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        return guard(|| unsafe { pose3d_compose_n_avx2(a, b, out, n) });
-    }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { compose_from_n_portable(a, b, out, n) }
+        unsafe { pairwise(pairs, read_pose3d, pose3d_op, kernel) }
+    })
 }
 
 fn pose3d_op(x: &Pose3D, y: &Pose3D) -> FfiResult<rigid_pose3d> {
     Ok(rigid_pose3d::from_core(&x.compose(y)))
 }
 
-/// [`rigid_pose3d_compose_from_n`] without the SIMD kernels: what other CPUs run.
+/// [`rigid_pose3d_compose_from_n`] without the SIMD kernel: what other CPUs run.
 #[doc(hidden)]
 pub unsafe fn compose_from_n_portable(
     a: *const rigid_pose3d,
@@ -568,25 +523,8 @@ pub unsafe fn compose_from_n_portable(
     out: *mut rigid_pose3d,
     n: usize,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { pairwise(a, b, out, n, read_pose3d, pose3d_op) }
-}
-
-/// [`rigid_pose3d_compose_from_n`] compiled for AVX2 (the validation pass
-/// vectorizes), computing with the SIMD kernel of `rigid_pose3d_compose_from`.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn pose3d_compose_n_avx2(
-    a: *const rigid_pose3d,
-    b: *const rigid_pose3d,
-    out: *mut rigid_pose3d,
-    n: usize,
-) -> FfiResult<()> {
-    use super::simd::{pose3d_all_valid, pose3d_compose_n};
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    let all_valid = |p| unsafe { pose3d_all_valid(p, n) };
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { pairwise_body(Pairs { a, b, out, n }, read_pose3d, pose3d_op, all_valid, Some(pose3d_compose_n)) }
+    guard(|| unsafe { pairwise(Pairs { a, b, out, n }, read_pose3d, pose3d_op, || false) })
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
@@ -601,7 +539,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from_n(
     n: usize,
 ) -> rigid_status {
     // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { pairwise(a, b, out, n, read_pose3d_quat, quat_op) }
+    guard(|| unsafe { pairwise(Pairs { a, b, out, n }, read_pose3d_quat, quat_op, || false) })
 }
 
 fn quat_op(x: &Pose3DQuat, y: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {

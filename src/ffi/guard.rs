@@ -19,15 +19,25 @@ pub(crate) fn guard(body: impl FnOnce() -> FfiResult<()>) -> rigid_status {
     }
 }
 
-/// Runs a SIMD kernel where the CPU has AVX2, inside the panic guard like
-/// every export body, and reports whether it took the call: a panic (a rigid
-/// bug) counts as not taken, and the export's guarded portable path runs
-/// (kernels write last).
-#[cfg(target_arch = "x86_64")]
+/// The body of an export with a SIMD kernel, inside the one panic guard:
+/// `kernel` where [`crate::simd::took`] runs it and it takes the call, else
+/// `portable`, which decides every other case.
 #[inline(always)]
-pub(crate) fn kernel_took(kernel: impl FnOnce() -> bool) -> bool {
-    super::simd::available() && catch_unwind(AssertUnwindSafe(kernel)).unwrap_or(false)
+pub(crate) fn with_kernel(kernel: impl FnOnce() -> bool, portable: impl FnOnce() -> FfiResult<()>) -> rigid_status {
+    guard(|| if crate::simd::took(kernel) { Ok(()) } else { portable() })
 }
+
+/// A kernel call for [`with_kernel`]: the call on x86-64, not taken elsewhere.
+macro_rules! kernel {
+    ($call:expr) => {{
+        #[cfg(target_arch = "x86_64")]
+        let k = || $call;
+        #[cfg(not(target_arch = "x86_64"))]
+        let k = || false;
+        k
+    }};
+}
+pub(crate) use kernel;
 
 /// Copies `*p` (any alignment), so later writes through aliasing outputs cannot
 /// change an input.

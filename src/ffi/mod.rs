@@ -20,8 +20,9 @@
 //!    (for a strided view, the elements its stride reaches).
 //! 4. **No unwinding.** Every body runs inside [`guard::guard`]; a panic becomes
 //!    `RIGID_STATUS_PANIC` and never crosses into C.
-//! 5. **Kernels.** A SIMD kernel runs only after `simd::available()` saw the
-//!    CPU feature it is compiled for.
+//! 5. **Kernels.** A SIMD kernel ([`crate::simd`]) runs only through
+//!    `simd::took`, which checks first that the CPU has the feature it is
+//!    compiled for.
 #![allow(non_camel_case_types)]
 #![allow(
     clippy::missing_safety_doc,
@@ -40,7 +41,6 @@ pub mod pose3d_quat;
 pub mod pose3d_quat_pdf;
 pub mod quaternion;
 pub mod se3;
-mod simd;
 pub mod so3;
 pub mod status;
 pub mod types;

@@ -1,7 +1,8 @@
 //! Exports for `rigid_pose3d` (MRPT `CPose3D`).
 
 use super::guard::{
-    FfiResult, finite, finite_through, flag, guard, read, read_finite, required, write, write_matrix, write_optional,
+    FfiResult, finite, finite_through, flag, guard, kernel, read, read_finite, required, with_kernel, write,
+    write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::types::*;
@@ -363,29 +364,17 @@ unsafe fn inverse_compose_point_jacobians(
     })
 }
 
-/// Every check of [`binary`] in its order, for a kernel that folds them.
-#[cfg(target_arch = "x86_64")]
-unsafe fn binary_checks(a: *const rigid_pose3d, b: *const rigid_pose3d, out: *mut rigid_pose3d) -> FfiResult<()> {
-    required(out)?;
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe {
-        read_pose3d_deferred(a)?;
-        read_pose3d_deferred(b)?;
-        read_pose3d(a).and(read_pose3d(b)).map(drop)
-    }
-}
-
 #[inline(always)]
 unsafe fn binary(
     a: *const rigid_pose3d,
     b: *const rigid_pose3d,
     out: *mut rigid_pose3d,
     op: impl Fn(&Pose3D, &Pose3D) -> Pose3D,
-) -> rigid_status {
+) -> FfiResult<()> {
     // A non-finite entry of a rotation factor spoils a whole row or column of
     // the product (∞·0 is NaN), so the product's diagonal, with the
     // translation (which every translation entry reaches), shows any of them.
-    guard(|| {
+    {
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (pa, pb) = unsafe { (read_pose3d_deferred(a)?, read_pose3d_deferred(b)?) };
@@ -396,7 +385,7 @@ unsafe fn binary(
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &c) };
         Ok(())
-    })
+    }
 }
 
 /// `out = a ⊕ b = [R_a R_b | R_a t_b + t_a]` (MRPT `composeFrom(a, b)` /
@@ -409,13 +398,12 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from(
     b: *const rigid_pose3d,
     out: *mut rigid_pose3d,
 ) -> rigid_status {
-    #[cfg(target_arch = "x86_64")]
-    if super::simd::available() {
-        // SAFETY: the CPU has AVX2.
-        return guard(|| unsafe { super::simd::pose3d_compose(a, b, out, || binary_checks(a, b, out)) });
-    }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { binary(a, b, out, Pose3D::compose) }
+    with_kernel(
+        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
+        kernel!(unsafe { crate::simd::pose3d_compose(a.cast(), b.cast(), out.cast()) }),
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        || unsafe { binary(a, b, out, Pose3D::compose) },
+    )
 }
 
 /// [`rigid_pose3d_compose_from`] without the SIMD kernel: what other CPUs run.
@@ -426,7 +414,7 @@ pub unsafe fn compose_from_portable(
     out: *mut rigid_pose3d,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { binary(a, b, out, Pose3D::compose) }
+    guard(|| unsafe { binary(a, b, out, Pose3D::compose) })
 }
 
 /// `out = a ⊖ b = b⁻¹ ⊕ a = [R_bᵀ R_a | R_bᵀ(t_a − t_b)]` (MRPT
@@ -440,7 +428,7 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
     out: *mut rigid_pose3d,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { binary(a, b, out, Pose3D::inverse_compose) }
+    guard(|| unsafe { binary(a, b, out, Pose3D::inverse_compose) })
 }
 
 /// `out = p⁻¹ = [Rᵀ | −Rᵀt]` (MRPT `inverse()`; tutorial eq. 6.5). `out` may

@@ -2,12 +2,14 @@
 //!
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
-#[cfg(target_arch = "x86_64")]
-use super::guard::kernel_took;
-use super::guard::{finite, finite_through, guard, read, required, write, write_matrix, write_optional};
+use super::guard::{
+    FfiResult, finite, finite_through, guard, kernel, read, required, with_kernel, write, write_matrix, write_optional,
+};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
+#[cfg(target_arch = "x86_64")]
+use crate::simd;
 use crate::{Mat3, Mat3x7, Pose3DQuat, Vec3};
 
 #[inline(always)]
@@ -99,8 +101,32 @@ pub unsafe extern "C" fn rigid_pose3d_quat_get_homogeneous_matrix(
     })
 }
 
+/// The point alone (no Jacobians): no Jacobian code or zeroed scratch in this
+/// frame; t and the point reach the result through sums and products.
 #[inline(always)]
-unsafe fn point_op(
+unsafe fn point_body(
+    p: *const rigid_pose3d_quat,
+    input: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
+) -> FfiResult<()> {
+    required(out)?;
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    let pose = unsafe { read_pose3d_quat_deferred(p)? };
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    let v = unsafe { read(input)? };
+    let r = op(&pose, &v.to_vec(), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    finite_through(r.as_slice(), || unsafe { read_pose3d_quat(p).and(read_point(input)).map(drop) })?;
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+    unsafe { write(out, rigid_point3d::from_vec(&r)) };
+    Ok(())
+}
+
+/// `op` (the point map, or with `INVERSE` its inverse) of the point exports:
+/// without Jacobians, the AVX2 kernel or [`point_body`].
+#[inline(always)]
+unsafe fn point_op<const INVERSE: bool>(
     p: *const rigid_pose3d_quat,
     input: *const rigid_point3d,
     out: *mut rigid_point3d,
@@ -109,43 +135,15 @@ unsafe fn point_op(
     op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
 ) -> rigid_status {
     if out_df_dpoint.is_null() && out_df_dpose.is_null() {
-        // The point alone: no Jacobian code or zeroed scratch in this frame.
-        // t and the point reach the result through sums and products.
-        return guard(|| {
-            required(out)?;
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let pose = unsafe { read_pose3d_quat_deferred(p)? };
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let v = unsafe { read(input)? };
-            let r = op(&pose, &v.to_vec(), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            finite_through(r.as_slice(), || unsafe { read_pose3d_quat(p).and(read_point(input)).map(drop) })?;
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out, rigid_point3d::from_vec(&r)) };
-            Ok(())
-        });
+        return with_kernel(
+            // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
+            kernel!(unsafe { simd::pose3d_quat_point::<INVERSE>(p.cast(), input.cast(), out.cast()) }),
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+            || unsafe { point_body(p, input, out, op) },
+        );
     }
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { point_op_jacobians(p, input, out, out_df_dpoint, out_df_dpose, op) }
-}
-
-/// The AVX2 point kernel, when no Jacobian is asked for and the CPU has AVX2:
-/// whether it took the call.
-#[inline(always)]
-fn point_kernel<const INVERSE: bool>(
-    p: *const rigid_pose3d_quat,
-    input: *const rigid_point3d,
-    out: *mut rigid_point3d,
-    out_df_dpoint: *mut f64,
-    out_df_dpose: *mut f64,
-) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    if out_df_dpoint.is_null() && out_df_dpose.is_null() {
-        // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
-        return kernel_took(|| unsafe { super::simd::pose3d_quat_point::<INVERSE>(p, input, out) });
-    }
-    let _ = (p, input, out, out_df_dpoint, out_df_dpose);
-    false
 }
 
 #[inline(never)]
@@ -191,11 +189,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    if point_kernel::<false>(p, local, out_global, out_df_dpoint, out_df_dpose) {
-        return RIGID_STATUS_OK;
-    }
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op(p, local, out_global, out_df_dpoint, out_df_dpose, Pose3DQuat::compose_point) }
+    unsafe { point_op::<false>(p, local, out_global, out_df_dpoint, out_df_dpose, Pose3DQuat::compose_point) }
 }
 
 /// `local = global ⊖ p = R(q)ᵀ(global − t)` (MRPT
@@ -213,11 +208,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    if point_kernel::<true>(p, global, out_local, out_df_dpoint, out_df_dpose) {
-        return RIGID_STATUS_OK;
-    }
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point) }
+    unsafe { point_op::<true>(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point) }
 }
 
 /// [`rigid_pose3d_quat_compose_point`] / [`rigid_pose3d_quat_inverse_compose_point`]
@@ -229,15 +221,14 @@ pub unsafe fn quat_point_portable(
     out: *mut rigid_point3d,
     inverse: bool,
 ) -> rigid_status {
-    let null = std::ptr::null_mut();
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe {
+    guard(|| unsafe {
         if inverse {
-            point_op(p, l, out, null, null, Pose3DQuat::inverse_compose_point)
+            point_body(p, l, out, Pose3DQuat::inverse_compose_point)
         } else {
-            point_op(p, l, out, null, null, Pose3DQuat::compose_point)
+            point_body(p, l, out, Pose3DQuat::compose_point)
         }
-    }
+    })
 }
 
 #[inline(always)]
@@ -246,9 +237,9 @@ unsafe fn binary(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
     op: impl Fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>,
-) -> rigid_status {
+) -> FfiResult<()> {
     // Both translations reach the result's through sums and products.
-    guard(|| {
+    {
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (pa, pb) = unsafe { (read_pose3d_quat_deferred(a)?, read_pose3d_quat_deferred(b)?) };
@@ -258,7 +249,7 @@ unsafe fn binary(
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &r) };
         Ok(())
-    })
+    }
 }
 
 /// `out = a ⊕ b = [t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`, qr ≥ 0 (MRPT
@@ -271,13 +262,12 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
-    // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
-    #[cfg(target_arch = "x86_64")]
-    if kernel_took(|| unsafe { super::simd::pose3d_quat_compose(a, b, out) }) {
-        return RIGID_STATUS_OK;
-    }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { binary(a, b, out, Pose3DQuat::compose) }
+    with_kernel(
+        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
+        kernel!(unsafe { simd::pose3d_quat_compose(a.cast(), b.cast(), out.cast()) }),
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        || unsafe { binary(a, b, out, Pose3DQuat::compose) },
+    )
 }
 
 /// [`rigid_pose3d_quat_compose_from`] without the SIMD kernel: what other CPUs run.
@@ -288,7 +278,7 @@ pub unsafe fn quat_compose_from_portable(
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { binary(a, b, out, Pose3DQuat::compose) }
+    guard(|| unsafe { binary(a, b, out, Pose3DQuat::compose) })
 }
 
 /// `out = a ⊖ b = b⁻¹ ⊕ a = [R(q_b)ᵀ(t_a − t_b) ; normalize(q_b* ⊗ q_a)]`
@@ -302,7 +292,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_from(
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { binary(a, b, out, Pose3DQuat::inverse_compose) }
+    guard(|| unsafe { binary(a, b, out, Pose3DQuat::inverse_compose) })
 }
 
 /// `out = p⁻¹ = [−R(q)ᵀt ; q*]`, the sign of qr kept (MRPT

@@ -3,12 +3,14 @@
 //! Functions that use a quaternion as a rotation take the rotation of `q/‖q‖`
 //! and return ZERO_QUATERNION for (0, 0, 0, 0).
 
-#[cfg(target_arch = "x86_64")]
-use super::guard::kernel_took;
-use super::guard::{finite, guard, read, read_finite, required, write, write_matrix, write_optional};
+use super::guard::{
+    FfiResult, finite, guard, kernel, read, read_finite, required, with_kernel, write, write_matrix, write_optional,
+};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
+#[cfg(target_arch = "x86_64")]
+use crate::simd;
 use crate::{Quaternion, Vec3};
 
 #[inline(always)]
@@ -72,13 +74,12 @@ pub unsafe extern "C" fn rigid_quaternion_cross_product(
     b: *const rigid_quaternion,
     out: *mut rigid_quaternion,
 ) -> rigid_status {
-    // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
-    #[cfg(target_arch = "x86_64")]
-    if kernel_took(|| unsafe { super::simd::quaternion_cross_product(a, b, out) }) {
-        return RIGID_STATUS_OK;
-    }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { cross_product_portable(a, b, out) }
+    with_kernel(
+        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
+        kernel!(unsafe { simd::quaternion_cross_product(a.cast(), b.cast(), out.cast()) }),
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        || unsafe { cross_product(a, b, out) },
+    )
 }
 
 /// [`rigid_quaternion_cross_product`] without the SIMD kernel: what other CPUs run.
@@ -88,15 +89,23 @@ pub unsafe fn cross_product_portable(
     b: *const rigid_quaternion,
     out: *mut rigid_quaternion,
 ) -> rigid_status {
-    guard(|| {
-        required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read_rotation_quaternion(a)?, read_rotation_quaternion(b)?) };
-        let r = Quaternion::cross_product(&a, &b).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_quat(out, &r) };
-        Ok(())
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    guard(|| unsafe { cross_product(a, b, out) })
+}
+
+#[inline(always)]
+unsafe fn cross_product(
+    a: *const rigid_quaternion,
+    b: *const rigid_quaternion,
+    out: *mut rigid_quaternion,
+) -> FfiResult<()> {
+    required(out)?;
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    let (a, b) = unsafe { (read_rotation_quaternion(a)?, read_rotation_quaternion(b)?) };
+    let r = Quaternion::cross_product(&a, &b).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+    unsafe { write_quat(out, &r) };
+    Ok(())
 }
 
 #[inline(always)]
@@ -105,17 +114,15 @@ unsafe fn point_op(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
     op: impl Fn(&Quaternion, &Vec3) -> Vec3,
-) -> rigid_status {
-    guard(|| {
-        required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read_rotation_quaternion(q)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_point(p)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_point3d::from_vec(&op(&q, &p))) };
-        Ok(())
-    })
+) -> FfiResult<()> {
+    required(out)?;
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    let q = unsafe { read_rotation_quaternion(q)? };
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    let p = unsafe { read_point(p)? };
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+    unsafe { write(out, rigid_point3d::from_vec(&op(&q, &p))) };
+    Ok(())
 }
 
 /// `out = q p q*`, the rotation of `p` by `q/‖q‖` (MRPT `CQuaternion::rotatePoint`).
@@ -127,13 +134,12 @@ pub unsafe extern "C" fn rigid_quaternion_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
-    #[cfg(target_arch = "x86_64")]
-    if kernel_took(|| unsafe { super::simd::quaternion_rotate_point::<false>(q, p, out) }) {
-        return RIGID_STATUS_OK;
-    }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op(q, p, out, Quaternion::rotate_point) }
+    with_kernel(
+        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
+        kernel!(unsafe { simd::quaternion_rotate_point::<false>(q.cast(), p.cast(), out.cast()) }),
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        || unsafe { point_op(q, p, out, Quaternion::rotate_point) },
+    )
 }
 
 /// `out = q* p q`, the inverse rotation (MRPT `CQuaternion::inverseRotatePoint`).
@@ -145,13 +151,12 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    // SAFETY: `kernel_took` runs the kernel only where the CPU has AVX2.
-    #[cfg(target_arch = "x86_64")]
-    if kernel_took(|| unsafe { super::simd::quaternion_rotate_point::<true>(q, p, out) }) {
-        return RIGID_STATUS_OK;
-    }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) }
+    with_kernel(
+        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
+        kernel!(unsafe { simd::quaternion_rotate_point::<true>(q.cast(), p.cast(), out.cast()) }),
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        || unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) },
+    )
 }
 
 /// [`rigid_quaternion_rotate_point`] / [`rigid_quaternion_inverse_rotate_point`]
@@ -164,7 +169,9 @@ pub unsafe fn rotate_point_portable(
     inverse: bool,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op(q, p, out, if inverse { Quaternion::inverse_rotate_point } else { Quaternion::rotate_point }) }
+    guard(|| unsafe {
+        point_op(q, p, out, if inverse { Quaternion::inverse_rotate_point } else { Quaternion::rotate_point })
+    })
 }
 
 /// The row-major 3x3 rotation matrix of `q/‖q‖` into `out` (9 doubles) (MRPT

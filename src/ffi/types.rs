@@ -1,6 +1,6 @@
 //! The `#[repr(C)]` types of the ABI and their one conversion each to the core.
 
-use super::guard::{FfiResult, finite, read};
+use super::guard::{FfiResult, cold_inputs, finite, read};
 use super::status::rigid_status::*;
 use crate::tolerance::{QUAT_COMPONENT_RANGE, QUAT_NORM_SQR_RANGE, nan_probe};
 use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
@@ -62,7 +62,12 @@ pub struct rigid_pose3d_quat {
 }
 
 const _: () = {
-    use std::mem::{align_of, size_of};
+    use crate::simd::layout::*;
+    use std::mem::{align_of, offset_of, size_of};
+    // The record layouts the SIMD kernels read.
+    assert!(offset_of!(rigid_pose3d, rot) == 8 * POSE3D_ROT && offset_of!(rigid_pose3d, yaw) == 8 * POSE3D_YAW);
+    assert!(offset_of!(rigid_pose3d, ypr_cached) == 8 * POSE3D_FLAG && size_of::<rigid_pose3d>() == 8 * POSE3D_LEN);
+    assert!(offset_of!(rigid_pose3d_quat, qr) == 8 * POSE3D_QUAT_Q);
     assert!(size_of::<rigid_point3d>() == 24 && align_of::<rigid_point3d>() == 8);
     assert!(size_of::<rigid_quaternion>() == 32 && align_of::<rigid_quaternion>() == 8);
     assert!(size_of::<rigid_pose3d>() == 128 && align_of::<rigid_pose3d>() == 8);
@@ -116,11 +121,34 @@ impl rigid_pose3d {
             reserved: 0,
         }
     }
+    /// The core pose of a valid record ([`Self::is_valid`]); for another, the
+    /// first failed check's status: NON_FINITE (x, y, z, `rot`), then the
+    /// cache's (`check_ypr_cache`).
     #[inline(always)]
     pub fn to_core(&self) -> FfiResult<Pose3D> {
-        finite(&[self.x, self.y, self.z])?;
-        finite(&self.rot)?;
-        self.to_core_deferred()
+        if !self.is_valid() {
+            cold_inputs(|| {
+                finite(&[self.x, self.y, self.z])?;
+                finite(&self.rot)?;
+                check_ypr_cache(self.ypr_cached, [self.yaw, self.pitch, self.roll])
+            })?;
+        }
+        Ok(self.to_core_valid())
+    }
+    /// The validity rule of a `rigid_pose3d`, the one the portable path, the
+    /// batches and (restated in lanes, tested equal) the SIMD kernels apply:
+    /// `x, y, z` and `rot` finite, `ypr_cached` 0 or 1, and the angles finite
+    /// where it is 1. Without branches: [`nan_probe`] summed over the doubles.
+    #[inline(always)]
+    pub fn is_valid(&self) -> bool {
+        let d = nan_probe;
+        let r = &self.rot;
+        let s = ((d(self.x) + d(self.y)) + (d(self.z) + d(r[0])))
+            + ((d(r[1]) + d(r[2])) + (d(r[3]) + d(r[4])))
+            + ((d(r[5]) + d(r[6])) + (d(r[7]) + d(r[8])));
+        let angles = (d(self.yaw) + d(self.pitch)) + d(self.roll);
+        let s = s + if self.ypr_cached == 1 { angles } else { 0.0 };
+        (s == 0.0) & (self.ypr_cached <= 1)
     }
     /// [`Self::to_core`] without the finiteness of `x, y, z, rot`: for exports
     /// that check them through their output ([`super::guard::finite_through`]).
@@ -171,18 +199,9 @@ pub(crate) trait Element: Copy {
 
 impl Element for rigid_pose3d {
     type Core = Pose3D;
-    /// Whether [`Self::to_core`] would succeed, without branches: `v − v` (+0
-    /// or NaN) summed over the pose's doubles (and the angles when cached).
     #[inline(always)]
     fn is_valid(&self) -> bool {
-        let d = nan_probe;
-        let r = &self.rot;
-        let s = ((d(self.x) + d(self.y)) + (d(self.z) + d(r[0])))
-            + ((d(r[1]) + d(r[2])) + (d(r[3]) + d(r[4])))
-            + ((d(r[5]) + d(r[6])) + (d(r[7]) + d(r[8])));
-        let angles = (d(self.yaw) + d(self.pitch)) + d(self.roll);
-        let s = s + if self.ypr_cached == 1 { angles } else { 0.0 };
-        (s == 0.0) & (self.ypr_cached <= 1)
+        rigid_pose3d::is_valid(self)
     }
     /// [`Self::to_core`] of a pose that [`Self::is_valid`] accepted.
     #[inline(always)]

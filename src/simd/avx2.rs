@@ -1,118 +1,94 @@
-//! x86-64 AVX2 kernels of the hottest single-call exports, chosen at run time
-//! where the CPU has AVX2. Each computes its core function's result with the
-//! same operations in the same order (no FMA, no reassociation), so it is bit
-//! for bit the same as the portable path, which `tests/kernels.rs` checks
-//! on random, edge and invalid inputs.
-#![cfg(target_arch = "x86_64")]
+//! The AVX2 kernels ([`super`] says what they compute and how they are chosen).
 
-use super::guard::{FfiResult, cold_inputs};
-use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat, rigid_quaternion};
-use crate::tolerance::{NEWTON_UNIT_BAND, QUAT_NORM_SQR_RANGE};
+use crate::batch::PackedAos;
+use crate::quaternion::{inv_of_norm_sqr, inv_sqrt_of_norm_sqr};
+use crate::tolerance::QUAT_NORM_SQR_RANGE;
+use crate::{Pose3D, Pose3DQuat, Vec3};
 use std::arch::x86_64::*;
-use std::mem::offset_of;
 
-// Offsets in doubles into `rigid_pose3d`: x, y, z at 0, then `rot`, then
-// `yaw, pitch, roll` and the 8 bytes of `ypr_cached, reserved` (32 bytes).
-const ROT: usize = offset_of!(rigid_pose3d, rot) / 8;
-const YAW: usize = offset_of!(rigid_pose3d, yaw) / 8;
-const _: () = assert!(ROT == 3 && YAW == 12 && std::mem::size_of::<rigid_pose3d>() == 8 * YAW + 32);
+use super::layout::{POSE3D_FLAG, POSE3D_LEN, POSE3D_QUAT_Q, POSE3D_ROT as ROT, POSE3D_YAW as YAW};
 
-/// Whether this CPU runs the kernels (a cached CPUID bit).
-#[inline(always)]
-pub(crate) fn available() -> bool {
-    std::arch::is_x86_feature_detected!("avx2")
-}
-
-/// `out = a ⊕ b` as [`crate::Pose3D::compose`]: row i of `[R_a R_b | R_a t_b + t_a]`
-/// is `(a_i0·B_0 + a_i1·B_1) + a_i2·B_2 + (−0, −0, −0, t_a,i)` with
-/// `B_k = (R_b,k0, R_b,k1, R_b,k2, t_b,k)`, as nalgebra's product and `+ t_a`
-/// (adding −0 is exact, signed zeros included). The checks are folded into
-/// one test: every result entry finite (∞·0 is NaN, so a non-finite input
-/// entry spoils the product, as in [`super::guard::finite_through`]), the
-/// cached angles finite, both cache flags 0 or 1, no NULL. When it fails,
-/// `inputs` (the portable export's checks in its order) decides: its error,
-/// or the result when finite inputs overflowed. Nothing is written on error.
+/// `out = a ⊕ b` for `rigid_pose3d` records as [`crate::Pose3D::compose`]:
+/// row i of `[R_a R_b | R_a t_b + t_a]` is `(a_i0·B_0 + a_i1·B_1) + a_i2·B_2 +
+/// (−0, −0, −0, t_a,i)` with `B_k = (R_b,k0, R_b,k1, R_b,k2, t_b,k)`, as
+/// nalgebra's product and `+ t_a` (adding −0 is exact, signed zeros included).
+/// Takes the call when every result entry is finite (∞·0 is NaN, so a
+/// non-finite input entry spoils the product), the cached angles are finite
+/// and both cache flags are 0 or 1; the output's YPR cache is empty.
 ///
 /// # Safety
 /// The CPU has AVX2; `a`, `b` are NULL or readable and `out` NULL or writable
-/// `rigid_pose3d`s (any alignment, `out` may alias either).
+/// records (any alignment, `out` may alias either).
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn pose3d_compose(
-    a: *const rigid_pose3d,
-    b: *const rigid_pose3d,
-    out: *mut rigid_pose3d,
-    inputs: impl FnOnce() -> FfiResult<()>,
-) -> FfiResult<()> {
+pub unsafe fn pose3d_compose(a: *const f64, b: *const f64, out: *mut f64) -> bool {
     if a.is_null() | b.is_null() | out.is_null() {
-        return cold_inputs(inputs);
+        return false;
     }
-    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
+    // SAFETY: three readable records (this function's contract).
     unsafe {
         let r = compose_rows(a, b);
         let (fa, fb) = (flag(a), flag(b));
-        // `v − v` of the cached angles (lane 3 cleared), +0 or NaN each.
-        let angles = |p: *const rigid_pose3d, f: u32| {
+        // The probes of the cached angles (lane 3 cleared), +0 or NaN each.
+        let angles = |p: *const f64, f: u32| {
             if f == 1 {
-                let v = _mm256_loadu_pd(p.cast::<f64>().add(YAW));
-                _mm256_blend_pd::<0b1000>(_mm256_sub_pd(v, v), _mm256_setzero_pd())
+                let v = _mm256_loadu_pd(p.add(YAW));
+                _mm256_blend_pd::<0b1000>(probe(v), _mm256_setzero_pd())
             } else {
                 _mm256_setzero_pd()
             }
         };
         // Every entry of the product and the translation, with the angle
-        // differences: NaN or ±∞ if one is (or on overflow, which only sends
-        // a valid call down the cold path).
+        // probes: NaN or ±∞ if one is (or on overflow, which only sends a
+        // valid call to the portable path).
         let s =
             _mm256_add_pd(_mm256_add_pd(r[0], r[1]), _mm256_add_pd(r[2], _mm256_add_pd(angles(a, fa), angles(b, fb))));
-        let ok = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(s, s), _mm256_setzero_pd()));
-        if (ok != 0b1111) | ((fa | fb) > 1) {
-            cold_inputs(inputs)?;
+        if !all_zero(probe(s)) | ((fa | fb) > 1) {
+            return false;
         }
         store_rows(out, r);
-        Ok(())
+        true
     }
 }
 
-/// `out[k] = a[k] ⊕ b[k]` for k < n by [`pose3d_compose`]'s arithmetic, for
-/// inputs already validated (`rigid_pose3d_compose_from_n`).
+/// `out[k] = a[k] ⊕ b[k]` for k < n `rigid_pose3d` records by
+/// [`pose3d_compose`]'s arithmetic, when all 2n inputs pass
+/// [`pose3d_all_valid`]; false, nothing written, otherwise.
 ///
 /// # Safety
 /// The CPU has AVX2; n records behind each pointer; `out` is disjoint from
 /// `a` and `b` or exactly one of them.
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn pose3d_compose_n(
-    a: *const rigid_pose3d,
-    b: *const rigid_pose3d,
-    out: *mut rigid_pose3d,
-    n: usize,
-) -> usize {
-    for k in 0..n {
-        // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-        unsafe { store_rows(out.add(k), compose_rows(a.add(k), b.add(k))) };
+pub unsafe fn pose3d_compose_n(a: *const f64, b: *const f64, out: *mut f64, n: usize) -> bool {
+    // SAFETY: n records behind each (this function's contract).
+    unsafe {
+        if !(pose3d_all_valid(a, n) & pose3d_all_valid(b, n)) {
+            return false;
+        }
+        for k in 0..n {
+            let o = POSE3D_LEN * k;
+            store_rows(out.add(o), compose_rows(a.add(o), b.add(o)));
+        }
     }
-    n
+    true
 }
 
-/// Whether all n records pass [`super::types::Element::is_valid`]: x, y, z,
-/// `rot` finite, `ypr_cached` 0 or 1, and the angles finite where it is 1.
-/// `v − v` (+0, or NaN for NaN and ±∞) is summed over the records (a sum of
-/// zeros cannot overflow).
+/// Whether all n `rigid_pose3d` records are valid (the rule of
+/// `rigid_pose3d::is_valid`): x, y, z, `rot` finite, `ypr_cached` 0 or 1, and
+/// the angles finite where it is 1. The probes are summed over the records (a
+/// sum of zeros cannot overflow).
 ///
 /// # Safety
 /// The CPU has AVX2; n records behind `p`.
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn pose3d_all_valid(p: *const rigid_pose3d, n: usize) -> bool {
+unsafe fn pose3d_all_valid(p: *const f64, n: usize) -> bool {
     let (mut nan, mut flags) = (_mm256_setzero_pd(), _mm256_setzero_si256());
     let (low32, one, lane3) = (_mm256_set1_epi64x(0xFFFF_FFFF), _mm256_set1_epi64x(1), _mm256_set_epi64x(-1, 0, 0, 0));
-    // The `v − v` sum of record k and its flag test (lane 3: `ypr_cached` in
+    // The probe sum of record k and its flag test (lane 3: `ypr_cached` in
     // the low 32 bits of the last 4 doubles).
-    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
+    // SAFETY: k < n records behind `p`.
     let record = |k: usize| unsafe {
-        let r = p.add(k).cast::<f64>();
-        let d = |i: usize| {
-            let v = _mm256_loadu_pd(r.add(4 * i));
-            _mm256_sub_pd(v, v)
-        };
+        let r = p.add(POSE3D_LEN * k);
+        let d = |i: usize| probe(_mm256_loadu_pd(r.add(4 * i)));
         let flag = _mm256_and_si256(_mm256_castpd_si256(_mm256_loadu_pd(r.add(YAW))), low32);
         let cached = _mm256_permute4x64_epi64::<0xFF>(_mm256_cmpeq_epi64(flag, one));
         let angles = _mm256_and_pd(d(3), _mm256_andnot_pd(_mm256_castsi256_pd(lane3), _mm256_castsi256_pd(cached)));
@@ -130,17 +106,44 @@ pub(crate) unsafe fn pose3d_all_valid(p: *const rigid_pose3d, n: usize) -> bool 
         nan = _mm256_add_pd(nan, s);
         flags = _mm256_or_si256(flags, f);
     }
-    let zero = _mm256_cmp_pd::<_CMP_EQ_OQ>(nan, _mm256_setzero_pd());
-    (_mm256_movemask_pd(zero) == 0b1111) & (_mm256_testz_si256(flags, flags) == 1)
+    all_zero(nan) & (_mm256_testz_si256(flags, flags) == 1)
+}
+
+/// [`crate::tolerance::nan_probe`] of each lane.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn probe(v: __m256d) -> __m256d {
+    _mm256_sub_pd(v, v)
+}
+
+/// Bit i set where lane i is zero (a probe sum: NaN lanes are not).
+#[inline]
+#[target_feature(enable = "avx2")]
+fn zero_mask(v: __m256d) -> i32 {
+    _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(v, _mm256_setzero_pd()))
+}
+
+/// Whether every lane is zero.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn all_zero(v: __m256d) -> bool {
+    zero_mask(v) == 0b1111
+}
+
+/// Bit i set where lane i is finite.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn finite_mask(v: __m256d) -> i32 {
+    zero_mask(probe(v))
 }
 
 /// The rows `[R_a R_b | R_a t_b + t_a]` (see [`pose3d_compose`]).
 #[inline]
 #[target_feature(enable = "avx2")]
-unsafe fn compose_rows(a: *const rigid_pose3d, b: *const rigid_pose3d) -> [__m256d; 3] {
+unsafe fn compose_rows(a: *const f64, b: *const f64) -> [__m256d; 3] {
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
-        let (at, bt) = (a.cast::<f64>(), b.cast::<f64>());
+        let (at, bt) = (a, b);
         let (ar, br) = (at.add(ROT), bt.add(ROT));
         let one = |p: *const f64| _mm256_set1_pd(p.read_unaligned());
         // Row k of R_b with t_b,k in lane 3 (the 4-wide load of row 2 reads the
@@ -160,27 +163,26 @@ unsafe fn compose_rows(a: *const rigid_pose3d, b: *const rigid_pose3d) -> [__m25
 
 /// `ypr_cached` of the record at `p`.
 #[inline(always)]
-unsafe fn flag(p: *const rigid_pose3d) -> u32 {
+unsafe fn flag(p: *const f64) -> u32 {
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-    unsafe { (&raw const (*p).ypr_cached).read_unaligned() }
+    unsafe { p.add(POSE3D_FLAG).cast::<u32>().read_unaligned() }
 }
 
 /// Writes the rows `[R | t]` as a `rigid_pose3d` with an empty YPR cache.
 #[inline]
 #[target_feature(enable = "avx2")]
-unsafe fn store_rows(out: *mut rigid_pose3d, r: [__m256d; 3]) {
+unsafe fn store_rows(out: *mut f64, r: [__m256d; 3]) {
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
-        let o = out.cast::<f64>();
-        let orot = o.add(ROT);
+        let orot = out.add(ROT);
         // Rows overlap by one lane, stored in order: row 2's lane 3 lands on
         // `yaw`, which the zeros below overwrite with the empty YPR cache.
         _mm256_storeu_pd(orot, r[0]);
         _mm256_storeu_pd(orot.add(3), r[1]);
         _mm256_storeu_pd(orot.add(6), r[2]);
-        _mm_storeu_pd(o, _mm256_extractf128_pd::<1>(_mm256_unpackhi_pd(r[0], r[1])));
-        _mm_storeh_pd(o.add(2), _mm256_extractf128_pd::<1>(r[2]));
-        _mm256_storeu_pd(o.add(YAW), _mm256_setzero_pd());
+        _mm_storeu_pd(out, _mm256_extractf128_pd::<1>(_mm256_unpackhi_pd(r[0], r[1])));
+        _mm_storeh_pd(out.add(2), _mm256_extractf128_pd::<1>(r[2]));
+        _mm256_storeu_pd(out.add(YAW), _mm256_setzero_pd());
     }
 }
 
@@ -200,30 +202,24 @@ unsafe fn store_rows(out: *mut rigid_pose3d, r: [__m256d; 3]) {
 /// The CPU has AVX2; `a`, `b` are NULL or readable and `out` NULL or writable
 /// (any alignment; `out` may alias either).
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn pose3d_quat_compose(
-    a: *const rigid_pose3d_quat,
-    b: *const rigid_pose3d_quat,
-    out: *mut rigid_pose3d_quat,
-) -> bool {
+pub unsafe fn pose3d_quat_compose(a: *const f64, b: *const f64, out: *mut f64) -> bool {
     if a.is_null() | b.is_null() | out.is_null() {
         return false;
     }
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
-        let (a, b, o) = (a.cast::<f64>(), b.cast::<f64>(), out.cast::<f64>());
-        let Some((na, qa, q)) = unit_product(a.add(3), b.add(3)) else { return false };
+        let Some((na, qa, q)) = unit_product(a.add(POSE3D_QUAT_Q), b.add(POSE3D_QUAT_Q)) else { return false };
         // R(q_a) t_b + t_a.
         let p = _mm256_loadu_pd(b);
-        let ar = _mm256_set1_pd(a.add(3).read_unaligned());
-        let g = _mm256_add_pd(p, _mm256_mul_pd(rotation_term(qa, p, ar), _mm256_set1_pd(twice_inv_norm_sqr(na))));
+        let ar = _mm256_set1_pd(a.add(POSE3D_QUAT_Q).read_unaligned());
+        let g = _mm256_add_pd(p, _mm256_mul_pd(rotation_term(qa, p, ar), _mm256_set1_pd(2.0 * inv_of_norm_sqr(na))));
         let t = _mm256_add_pd(g, _mm256_loadu_pd(a));
-        let finite_t = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(t, t), _mm256_setzero_pd()));
-        if finite_t & 0b111 != 0b111 {
+        if finite_mask(t) & 0b111 != 0b111 {
             return false;
         }
         // (x, y, z, ·) then (qr, qx, qy, qz) over lane 3.
-        _mm256_storeu_pd(o, t);
-        _mm256_storeu_pd(o.add(3), q);
+        _mm256_storeu_pd(out, t);
+        _mm256_storeu_pd(out.add(POSE3D_QUAT_Q), q);
         true
     }
 }
@@ -239,14 +235,10 @@ pub(crate) unsafe fn pose3d_quat_compose(
 /// The CPU has AVX2; `p`, `l` NULL or readable, `out` NULL or writable (any
 /// alignment; `out` may alias `l`).
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn pose3d_quat_point<const INVERSE: bool>(
-    p: *const rigid_pose3d_quat,
-    l: *const rigid_point3d,
-    out: *mut rigid_point3d,
-) -> bool {
+pub unsafe fn pose3d_quat_point<const INVERSE: bool>(p: *const f64, l: *const f64, out: *mut f64) -> bool {
     // t with qr in lane 3.
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-    !p.is_null() && unsafe { rotate_point::<INVERSE>(p.cast::<f64>().add(3), Some(_mm256_loadu_pd(p.cast())), l, out) }
+    !p.is_null() && unsafe { rotate_point::<INVERSE>(p.add(POSE3D_QUAT_Q), Some(_mm256_loadu_pd(p)), l, out) }
 }
 
 /// `(‖q_a‖², q_a, normalize(q_a ⊗ q_b))` for the quaternions at `a`, `b` (qr
@@ -266,13 +258,6 @@ unsafe fn unit_product(a: *const f64, b: *const f64) -> Option<(f64, __m256d, __
     }
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     Some((na, qa, normalize(unsafe { hamilton(a, qb) })?))
-}
-
-/// `2/‖q‖²` as `2.0 * Quaternion::inv_norm_sqr`.
-#[inline(always)]
-fn twice_inv_norm_sqr(n2: f64) -> f64 {
-    let e = 1.0 - n2;
-    2.0 * if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / n2 }
 }
 
 /// The Hamilton product `a ⊗ b` as [`crate::Quaternion::hamilton`]:
@@ -300,17 +285,7 @@ unsafe fn hamilton(a: *const f64, b: __m256d) -> __m256d {
 #[inline]
 #[target_feature(enable = "avx2")]
 fn normalize(h: __m256d) -> Option<__m256d> {
-    let n2 = norm_sqr(h);
-    let e = 1.0 - n2;
-    let k = if e.abs() < NEWTON_UNIT_BAND {
-        1.0 + e * (0.5 + 0.375 * e)
-    } else {
-        let n = n2.sqrt();
-        if !((n > 0.0) & n.is_finite()) {
-            return None;
-        }
-        1.0 / n
-    };
+    let k = inv_sqrt_of_norm_sqr(norm_sqr(h))?;
     let q = _mm256_mul_pd(h, _mm256_set1_pd(k));
     let neg = _mm256_permute4x64_pd::<0>(_mm256_cmp_pd::<_CMP_LT_OQ>(q, _mm256_setzero_pd()));
     Some(_mm256_xor_pd(q, _mm256_and_pd(neg, _mm256_set1_pd(-0.0))))
@@ -323,18 +298,14 @@ fn normalize(h: __m256d) -> Option<__m256d> {
 /// # Safety
 /// The CPU has AVX2; `a`, `b` NULL or readable, `out` NULL or writable.
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn quaternion_cross_product(
-    a: *const rigid_quaternion,
-    b: *const rigid_quaternion,
-    out: *mut rigid_quaternion,
-) -> bool {
+pub unsafe fn quaternion_cross_product(a: *const f64, b: *const f64, out: *mut f64) -> bool {
     if a.is_null() | b.is_null() | out.is_null() {
         return false;
     }
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
-        let Some((_, _, q)) = unit_product(a.cast(), b.cast()) else { return false };
-        _mm256_storeu_pd(out.cast::<f64>(), q);
+        let Some((_, _, q)) = unit_product(a, b) else { return false };
+        _mm256_storeu_pd(out, q);
         true
     }
 }
@@ -347,13 +318,9 @@ pub(crate) unsafe fn quaternion_cross_product(
 /// The CPU has AVX2; `q`, `p` NULL or readable, `out` NULL or writable (`out`
 /// may alias `p`).
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn quaternion_rotate_point<const INVERSE: bool>(
-    q: *const rigid_quaternion,
-    p: *const rigid_point3d,
-    out: *mut rigid_point3d,
-) -> bool {
+pub unsafe fn quaternion_rotate_point<const INVERSE: bool>(q: *const f64, p: *const f64, out: *mut f64) -> bool {
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-    !q.is_null() && unsafe { rotate_point::<INVERSE>(q.cast(), None, p, out) }
+    !q.is_null() && unsafe { rotate_point::<INVERSE>(q, None, p, out) }
 }
 
 /// `R(q) l (+ t)` or `R(q)ᵀ(l (− t))` for the quaternion at `q` (qr first).
@@ -362,12 +329,7 @@ pub(crate) unsafe fn quaternion_rotate_point<const INVERSE: bool>(
 /// The CPU has AVX2; four doubles readable at `q`; `l`, `out` as the callers'.
 #[inline]
 #[target_feature(enable = "avx2")]
-unsafe fn rotate_point<const INVERSE: bool>(
-    q: *const f64,
-    t: Option<__m256d>,
-    l: *const rigid_point3d,
-    out: *mut rigid_point3d,
-) -> bool {
+unsafe fn rotate_point<const INVERSE: bool>(q: *const f64, t: Option<__m256d>, l: *const f64, out: *mut f64) -> bool {
     if l.is_null() | out.is_null() {
         return false;
     }
@@ -384,7 +346,7 @@ unsafe fn rotate_point<const INVERSE: bool>(
             _ => v,
         };
         let r = _mm256_set1_pd(if INVERSE { -q.read_unaligned() } else { q.read_unaligned() });
-        let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(qv, x, r), _mm256_set1_pd(twice_inv_norm_sqr(n2))));
+        let g = _mm256_add_pd(x, _mm256_mul_pd(rotation_term(qv, x, r), _mm256_set1_pd(2.0 * inv_of_norm_sqr(n2))));
         store_point(
             out,
             match (INVERSE, t) {
@@ -398,8 +360,7 @@ unsafe fn rotate_point<const INVERSE: bool>(
 /// A point's three doubles in lanes 0–2 (lane 3 zero; nothing past it read).
 #[inline]
 #[target_feature(enable = "avx2")]
-unsafe fn load_point(p: *const rigid_point3d) -> __m256d {
-    let p = p.cast::<f64>();
+unsafe fn load_point(p: *const f64) -> __m256d {
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe { _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p.add(2))) }
 }
@@ -408,16 +369,14 @@ unsafe fn load_point(p: *const rigid_point3d) -> __m256d {
 /// not forward to the caller's loads); false, nothing written, otherwise.
 #[inline]
 #[target_feature(enable = "avx2")]
-unsafe fn store_point(out: *mut rigid_point3d, g: __m256d) -> bool {
-    let finite = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(_mm256_sub_pd(g, g), _mm256_setzero_pd()));
-    if finite & 0b111 != 0b111 {
+unsafe fn store_point(out: *mut f64, g: __m256d) -> bool {
+    if finite_mask(g) & 0b111 != 0b111 {
         return false;
     }
-    let o = out.cast::<f64>();
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
-        _mm_storeu_pd(o, _mm256_castpd256_pd128(g));
-        _mm_store_sd(o.add(2), _mm256_extractf128_pd::<1>(g));
+        _mm_storeu_pd(out, _mm256_castpd256_pd128(g));
+        _mm_store_sd(out.add(2), _mm256_extractf128_pd::<1>(g));
     }
     true
 }
@@ -446,34 +405,52 @@ fn rotation_term(q: __m256d, x: __m256d, r: __m256d) -> __m256d {
     _mm256_add_pd(_mm256_mul_pd(c, r), cross(c))
 }
 
+/// [`crate::batch::pose3d_points_packed`] compiled for AVX2: the core's loop,
+/// which the compiler vectorizes over points (no reassociation and no FMA
+/// contraction, so the same results bit for bit). Always takes the call.
+///
+/// # Safety
+/// The CPU has AVX2.
+#[target_feature(enable = "avx2")]
+pub unsafe fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: &mut PackedAos<'_>) -> bool {
+    crate::batch::pose3d_points_packed(pose, inverse, points);
+    true
+}
+
+/// [`crate::batch::pose3d_quat_points_packed`] compiled for AVX2. Always takes
+/// the call.
+///
+/// # Safety
+/// The CPU has AVX2.
+#[target_feature(enable = "avx2")]
+pub unsafe fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: &mut PackedAos<'_>) -> bool {
+    crate::batch::pose3d_quat_points_packed(pose, inverse, points);
+    true
+}
+
 /// Points at and beyond which the packed AoS batch writes with non-temporal
 /// stores (1.5 MiB of output, beyond a core's L2): a large cloud's output then
 /// goes to memory without being read first, as `memcpy` does (`rep movsb`);
 /// smaller batches stay in the cache for their reader.
-pub(crate) const STREAM_MIN_POINTS: usize = 1 << 16;
+pub const STREAM_MIN_POINTS: usize = 1 << 16;
 
 /// `out[k] = R l_k + t` for packed AoS points (`double[n][3]`) as
 /// [`crate::Pose3D::compose_point`] per point: lanes hold 4
 /// points' x (y, z) after an exact 3x4 transpose, `((r_i0·x + r_i1·y) +
 /// r_i2·z) + t_i` as nalgebra's product and sum. The groups of 4 points are
 /// written with non-temporal stores from the first 32-byte-aligned point on;
-/// `single` (the core call) does the points before and after.
+/// the core's single-point call does the points before and after. Always
+/// takes the call.
 ///
 /// # Safety
 /// The CPU has AVX2; `3n` doubles readable at `input` and writable at `out`,
 /// which is 8-byte aligned and disjoint from them.
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn pose3d_points_stream(
-    pose: &crate::Pose3D,
-    input: *const f64,
-    out: *mut f64,
-    n: usize,
-    single: impl Fn(&crate::Vec3) -> crate::Vec3,
-) {
+pub unsafe fn pose3d_points_stream(pose: &Pose3D, input: *const f64, out: *mut f64, n: usize) -> bool {
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     let point = |k: usize| unsafe {
         let i = input.add(3 * k);
-        let g = single(&crate::Vec3::new(i.read(), i.add(1).read(), i.add(2).read()));
+        let g = pose.compose_point(&Vec3::new(i.read(), i.add(1).read(), i.add(2).read()), None, None, None, false);
         let o = out.add(3 * k);
         o.write(g.x);
         o.add(1).write(g.y);
@@ -515,4 +492,5 @@ pub(crate) unsafe fn pose3d_points_stream(
     }
     _mm_sfence();
     (head + 4 * groups..n).for_each(point);
+    true
 }
