@@ -115,11 +115,6 @@ if(RIGID_BUILD_TESTS)
     set_target_properties(bench_vs_mrpt PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
     target_compile_options(bench_vs_mrpt PRIVATE -O2 -Wno-deprecated-declarations)
     target_link_libraries(bench_vs_mrpt PRIVATE rigid::static mrpt::poses Eigen3::Eigen quadmath)
-    # The MRPT side of `cargo bench --bench vs_mrpt` (dlopened; see scripts/bench.sh).
-    add_library(rigid_mrpt_shim SHARED c_tests/mrpt/shim.cpp)
-    set_target_properties(rigid_mrpt_shim PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-    target_compile_options(rigid_mrpt_shim PRIVATE -O2 -Wno-deprecated-declarations)
-    target_link_libraries(rigid_mrpt_shim PRIVATE mrpt::poses Eigen3::Eigen)
   else()
     message(WARNING "mrpt-poses or Eigen3 not found: the MRPT equivalence tests are not built "
                     "(apt-get install libmrpt-poses-dev libeigen3-dev)")

@@ -288,7 +288,7 @@ RIGID_MUST_USE rigid_status rigid_se3_exp_n(const double *xi, struct rigid_pose3
 RIGID_MUST_USE rigid_status rigid_se3_log_n(const struct rigid_pose3d *p, double *out, size_t n);
 
 // Pinhole projections of n camera-frame points: `out_pixels` n×2, optional
-// `out_d_point` n×(2x3) (`rigid_pinhole_project` per point). A point with z ≤ 0
+// `out_df_dpoint` n×(2x3) (`rigid_pinhole_project` per point). A point with z ≤ 0
 // gets NaN pixels (and NaN Jacobian) and is counted in `*out_n_behind` (may be
 // NULL); the call still returns OK. Statuses: OK, NULL_ARGUMENT, NON_FINITE
 // (camera), INVALID_ARGUMENT (strides, overlap).
@@ -297,7 +297,7 @@ rigid_status rigid_pinhole_project_n(const struct rigid_pinhole *camera,
                                      size_t n,
                                      const struct rigid_points *input,
                                      double *out_pixels,
-                                     double *out_d_point,
+                                     double *out_df_dpoint,
                                      size_t *out_n_behind);
 
 // `out_pixel` (2) = h(p) (tutorial eq. A.2) of a point in the camera frame;
@@ -307,8 +307,8 @@ RIGID_MUST_USE
 rigid_status rigid_pinhole_project(const struct rigid_pinhole *camera,
                                    const struct rigid_point3d *p,
                                    double *out_pixel,
-                                   double *out_d_point,
-                                   double *out_d_intrinsics);
+                                   double *out_df_dpoint,
+                                   double *out_df_dintrinsics);
 
 // `out_pixel` (2) = h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera pose; optional
 // row-major Jacobians w.r.t. p (2x3, eq. A.6), ε = (t, ω) (2x6, eq. A.8) and the
@@ -319,9 +319,9 @@ rigid_status rigid_pinhole_project_composed(const struct rigid_pinhole *camera,
                                             const struct rigid_pose3d *a,
                                             const struct rigid_point3d *p,
                                             double *out_pixel,
-                                            double *out_d_point,
-                                            double *out_d_se3,
-                                            double *out_d_intrinsics);
+                                            double *out_df_dpoint,
+                                            double *out_df_dse3,
+                                            double *out_df_dintrinsics);
 
 // `out_pixel` (2) = h(p ⊖ (e^ε ⊕ A)) at ε = 0, A the camera pose in the world;
 // optional row-major Jacobians w.r.t. p (2x3, eq. A.11, at l = p ⊖ A), ε (2x6,
@@ -331,9 +331,9 @@ rigid_status rigid_pinhole_project_inverse_composed(const struct rigid_pinhole *
                                                     const struct rigid_pose3d *a,
                                                     const struct rigid_point3d *p,
                                                     double *out_pixel,
-                                                    double *out_d_point,
-                                                    double *out_d_se3,
-                                                    double *out_d_intrinsics);
+                                                    double *out_df_dpoint,
+                                                    double *out_df_dse3,
+                                                    double *out_df_dintrinsics);
 
 // Ceres `Manifold::Plus`: `out` (7) = x ⊞ δ: t' = R(ω)t + V(ω)t_δ, q' = q(ω) ⊗ q
 // (‖q‖ kept, so x ⊞ 0 = x). `out` may alias `x`. Statuses: OK, NULL_ARGUMENT,
@@ -617,14 +617,14 @@ rigid_status rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(const struc
                                                                      struct rigid_pose3d_pdf_gaussian *out);
 
 // The 6x6 Jacobians of `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x`
-// (`df_dx`) and of `u` (`df_du`), row-major, both required (MRPT
+// (`out_df_dx`) and of `u` (`out_df_du`), row-major, both required (MRPT
 // `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK,
 // NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_jacobians_pose_composition(const struct rigid_pose3d *x,
                                                          const struct rigid_pose3d *u,
-                                                         double *df_dx,
-                                                         double *df_du);
+                                                         double *out_df_dx,
+                                                         double *out_df_du);
 
 // The row-major 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)`
 // (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK,
@@ -860,8 +860,8 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(const struc
                                                                      const struct rigid_sut_parameters *sut,
                                                                      struct rigid_pose3d_quat_pdf_gaussian *out);
 
-// `x ⊕ u` and the row-major 7x7 Jacobians of it with respect to `x` (`df_dx`)
-// and `u` (`df_du`) (MRPT `CPose3DQuatPDF::jacobiansPoseComposition`; tutorial
+// `x ⊕ u` and the row-major 7x7 Jacobians of it with respect to `x` (`out_df_dx`)
+// and `u` (`out_df_du`) (MRPT `CPose3DQuatPDF::jacobiansPoseComposition`; tutorial
 // eq. 5.8–5.10). `out_x_oplus_u` may be NULL. Deviation: when the product's qr
 // is negative and flipped to make the output's qr ≥ 0, the quaternion rows
 // carry that sign (MRPT omits it, so its cross-covariance of t and q has the
@@ -870,8 +870,8 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(const struc
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_jacobians_pose_composition(const struct rigid_pose3d_quat *x,
                                                               const struct rigid_pose3d_quat *u,
-                                                              double *df_dx,
-                                                              double *df_du,
+                                                              double *out_df_dx,
+                                                              double *out_df_du,
                                                               struct rigid_pose3d_quat *out_x_oplus_u);
 
 // The row-major 7x7 Jacobian of `p⁻¹ = (−R(q/‖q‖)ᵀt, (q/‖q‖)*)` (MRPT

@@ -144,25 +144,44 @@ pub fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: &mut 
     }
 }
 
-/// `out[i] = pose ⊕ points[i]` for the quaternion pose (as
-/// [`Pose3DQuat::compose_point`]); `None` for a zero quaternion.
+/// `out[i] = pose ⊕ points[i]` for the quaternion pose with optional per-point
+/// Jacobians (as [`Pose3DQuat::compose_point`]); `None` for a zero quaternion.
 #[inline(always)]
 pub fn pose3d_quat_compose_points(
     pose: &Pose3DQuat,
     points: &impl PointSource,
     out: &mut impl PointSink,
-    inverse: bool,
+    jac: Option<JacobianFn<'_, Mat3x7>>,
+) -> Option<()> {
+    quat_points(pose, points, out, jac, Pose3DQuat::compose_point)
+}
+
+/// `out[i] = points[i] ⊖ pose` for the quaternion pose with optional per-point
+/// Jacobians (as [`Pose3DQuat::inverse_compose_point`]).
+#[inline(always)]
+pub fn pose3d_quat_inverse_compose_points(
+    pose: &Pose3DQuat,
+    points: &impl PointSource,
+    out: &mut impl PointSink,
+    jac: Option<JacobianFn<'_, Mat3x7>>,
+) -> Option<()> {
+    quat_points(pose, points, out, jac, Pose3DQuat::inverse_compose_point)
+}
+
+/// The loop of the two quaternion-pose point batches.
+#[inline(always)]
+fn quat_points(
+    pose: &Pose3DQuat,
+    points: &impl PointSource,
+    out: &mut impl PointSink,
     mut jac: Option<JacobianFn<'_, Mat3x7>>,
+    op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
 ) -> Option<()> {
     let (mut jp, mut jx) = (Mat3::zeros(), Mat3x7::zeros());
     for i in 0..points.len() {
         let p = points.get(i);
         let want = jac.is_some();
-        let r = if inverse {
-            pose.inverse_compose_point(&p, want.then_some(&mut jp), want.then_some(&mut jx))?
-        } else {
-            pose.compose_point(&p, want.then_some(&mut jp), want.then_some(&mut jx))?
-        };
+        let r = op(pose, &p, want.then_some(&mut jp), want.then_some(&mut jx))?;
         if let Some(f) = jac.as_mut() {
             f(i, &jp, &jx);
         }

@@ -411,7 +411,12 @@ unsafe fn quat_points(
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             points_op::<7>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
-                batch::pose3d_quat_compose_points(&pose, src, dst, inverse, jac).ok_or(RIGID_STATUS_ZERO_QUATERNION)
+                if inverse {
+                    batch::pose3d_quat_inverse_compose_points(&pose, src, dst, jac)
+                } else {
+                    batch::pose3d_quat_compose_points(&pose, src, dst, jac)
+                }
+                .ok_or(RIGID_STATUS_ZERO_QUATERNION)
             })
         }
     })
@@ -607,7 +612,7 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
 }
 
 /// Pinhole projections of n camera-frame points: `out_pixels` n×2, optional
-/// `out_d_point` n×(2x3) (`rigid_pinhole_project` per point). A point with z ≤ 0
+/// `out_df_dpoint` n×(2x3) (`rigid_pinhole_project` per point). A point with z ≤ 0
 /// gets NaN pixels (and NaN Jacobian) and is counted in `*out_n_behind` (may be
 /// NULL); the call still returns OK. Statuses: OK, NULL_ARGUMENT, NON_FINITE
 /// (camera), INVALID_ARGUMENT (strides, overlap).
@@ -618,7 +623,7 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
     n: usize,
     input: *const rigid_points,
     out_pixels: *mut f64,
-    out_d_point: *mut f64,
+    out_df_dpoint: *mut f64,
     out_n_behind: *mut usize,
 ) -> rigid_status {
     guard(|| {
@@ -637,8 +642,8 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
         let ins = streams(i.x, i.y, i.z, i.stride, n)?;
         let px = contiguous(out_pixels, n.checked_mul(2).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?)?;
         disjoint(&[px], &ins)?;
-        if !out_d_point.is_null() {
-            let j = contiguous(out_d_point, n.checked_mul(6).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?)?;
+        if !out_df_dpoint.is_null() {
+            let j = contiguous(out_df_dpoint, n.checked_mul(6).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?)?;
             disjoint(&[j], &ins)?;
             disjoint(&[j], &[px])?;
         }
@@ -656,8 +661,8 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             unsafe {
                 write(out_pixels.add(2 * k).cast::<[f64; 2]>(), pixel);
-                if !out_d_point.is_null() {
-                    write_matrix(out_d_point.add(6 * k), &jac);
+                if !out_df_dpoint.is_null() {
+                    write_matrix(out_df_dpoint.add(6 * k), &jac);
                 }
             }
         }

@@ -28,16 +28,16 @@ pub(crate) unsafe fn camera_in(c: *const rigid_pinhole) -> Result<Pinhole, rigid
 unsafe fn write_projection(
     p: &Projection,
     out_pixel: *mut f64,
-    out_d_point: *mut f64,
-    out_d_se3: *mut f64,
-    out_d_intrinsics: *mut f64,
+    out_df_dpoint: *mut f64,
+    out_df_dse3: *mut f64,
+    out_df_dintrinsics: *mut f64,
 ) {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
         write(out_pixel.cast::<[f64; 2]>(), [p.pixel.x, p.pixel.y]);
-        write_optional(out_d_point, &p.d_point);
-        write_optional(out_d_se3, &p.d_se3);
-        write_optional(out_d_intrinsics, &p.d_intrinsics);
+        write_optional(out_df_dpoint, &p.d_point);
+        write_optional(out_df_dse3, &p.d_se3);
+        write_optional(out_df_dintrinsics, &p.d_intrinsics);
     }
 }
 
@@ -50,8 +50,8 @@ pub unsafe extern "C" fn rigid_pinhole_project(
     camera: *const rigid_pinhole,
     p: *const rigid_point3d,
     out_pixel: *mut f64,
-    out_d_point: *mut f64,
-    out_d_intrinsics: *mut f64,
+    out_df_dpoint: *mut f64,
+    out_df_dintrinsics: *mut f64,
 ) -> rigid_status {
     guard(|| {
         required(out_pixel)?;
@@ -65,8 +65,8 @@ pub unsafe extern "C" fn rigid_pinhole_project(
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out_pixel.cast::<[f64; 2]>(), [px.x, px.y]);
-            write_optional(out_d_point, &j);
-            write_optional(out_d_intrinsics, &ji);
+            write_optional(out_df_dpoint, &j);
+            write_optional(out_df_dintrinsics, &ji);
         }
         Ok(())
     })
@@ -80,9 +80,9 @@ unsafe fn project_with_pose(
     a: *const rigid_pose3d,
     p: *const rigid_point3d,
     out_pixel: *mut f64,
-    out_d_point: *mut f64,
-    out_d_se3: *mut f64,
-    out_d_intrinsics: *mut f64,
+    out_df_dpoint: *mut f64,
+    out_df_dse3: *mut f64,
+    out_df_dintrinsics: *mut f64,
     project: ProjectFn,
 ) -> rigid_status {
     guard(|| {
@@ -91,7 +91,7 @@ unsafe fn project_with_pose(
         let (cam, a, p) = unsafe { (camera_in(camera)?, read_pose3d(a)?, read_point(p)?) };
         let r = project(&cam, &a, &p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_projection(&r, out_pixel, out_d_point, out_d_se3, out_d_intrinsics) };
+        unsafe { write_projection(&r, out_pixel, out_df_dpoint, out_df_dse3, out_df_dintrinsics) };
         Ok(())
     })
 }
@@ -107,13 +107,22 @@ pub unsafe extern "C" fn rigid_pinhole_project_composed(
     a: *const rigid_pose3d,
     p: *const rigid_point3d,
     out_pixel: *mut f64,
-    out_d_point: *mut f64,
-    out_d_se3: *mut f64,
-    out_d_intrinsics: *mut f64,
+    out_df_dpoint: *mut f64,
+    out_df_dse3: *mut f64,
+    out_df_dintrinsics: *mut f64,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
-        project_with_pose(camera, a, p, out_pixel, out_d_point, out_d_se3, out_d_intrinsics, Pinhole::project_composed)
+        project_with_pose(
+            camera,
+            a,
+            p,
+            out_pixel,
+            out_df_dpoint,
+            out_df_dse3,
+            out_df_dintrinsics,
+            Pinhole::project_composed,
+        )
     }
 }
 
@@ -127,9 +136,9 @@ pub unsafe extern "C" fn rigid_pinhole_project_inverse_composed(
     a: *const rigid_pose3d,
     p: *const rigid_point3d,
     out_pixel: *mut f64,
-    out_d_point: *mut f64,
-    out_d_se3: *mut f64,
-    out_d_intrinsics: *mut f64,
+    out_df_dpoint: *mut f64,
+    out_df_dse3: *mut f64,
+    out_df_dintrinsics: *mut f64,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe {
@@ -138,9 +147,9 @@ pub unsafe extern "C" fn rigid_pinhole_project_inverse_composed(
             a,
             p,
             out_pixel,
-            out_d_point,
-            out_d_se3,
-            out_d_intrinsics,
+            out_df_dpoint,
+            out_df_dse3,
+            out_df_dintrinsics,
             Pinhole::project_inverse_composed,
         )
     }

@@ -23,6 +23,12 @@
 //! 5. **Kernels.** A SIMD kernel ([`crate::simd`]) runs only through
 //!    `simd::took`, which checks first that the CPU has the feature it is
 //!    compiled for.
+//!
+//! # Names of the Jacobian outputs
+//! A Jacobian output is `out_d<y>_d<x>`: ∂y/∂x, row-major, with `f` for the
+//! function's value, as MRPT names its optional outputs (`out_df_dpoint`,
+//! `out_df_dpose`, `out_df_dse3`, `out_df_dx`; `out_dq_dr` is ∂q/∂(yaw,
+//! pitch, roll), `out_dr_dq` its converse). An optional one may be NULL.
 #![allow(non_camel_case_types)]
 #![allow(
     clippy::missing_safety_doc,

@@ -241,7 +241,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian
 }
 
 /// The 6x6 Jacobians of `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x`
-/// (`df_dx`) and of `u` (`df_du`), row-major, both required (MRPT
+/// (`out_df_dx`) and of `u` (`out_df_du`), row-major, both required (MRPT
 /// `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 #[must_use]
@@ -249,12 +249,12 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian
 pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
     x: *const rigid_pose3d,
     u: *const rigid_pose3d,
-    df_dx: *mut f64,
-    df_du: *mut f64,
+    out_df_dx: *mut f64,
+    out_df_du: *mut f64,
 ) -> rigid_status {
     guard(|| {
-        required(df_dx)?;
-        required(df_du)?;
+        required(out_df_dx)?;
+        required(out_df_du)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (x, u) = unsafe { (read_pose3d(x)?, read_pose3d(u)?) };
         let (jx, ju) = pose3d::composition_jacobians(&x, &u);
@@ -263,8 +263,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
         matrix_rows::<6>(&ju.to_matrix(), &mut au)?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
-            write(df_dx.cast::<[f64; 36]>(), ax);
-            write(df_du.cast::<[f64; 36]>(), au);
+            write(out_df_dx.cast::<[f64; 36]>(), ax);
+            write(out_df_du.cast::<[f64; 36]>(), au);
         }
         Ok(())
     })

@@ -209,8 +209,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian
     })
 }
 
-/// `x ⊕ u` and the row-major 7x7 Jacobians of it with respect to `x` (`df_dx`)
-/// and `u` (`df_du`) (MRPT `CPose3DQuatPDF::jacobiansPoseComposition`; tutorial
+/// `x ⊕ u` and the row-major 7x7 Jacobians of it with respect to `x` (`out_df_dx`)
+/// and `u` (`out_df_du`) (MRPT `CPose3DQuatPDF::jacobiansPoseComposition`; tutorial
 /// eq. 5.8–5.10). `out_x_oplus_u` may be NULL. Deviation: when the product's qr
 /// is negative and flipped to make the output's qr ≥ 0, the quaternion rows
 /// carry that sign (MRPT omits it, so its cross-covariance of t and q has the
@@ -221,13 +221,13 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
     x: *const rigid_pose3d_quat,
     u: *const rigid_pose3d_quat,
-    df_dx: *mut f64,
-    df_du: *mut f64,
+    out_df_dx: *mut f64,
+    out_df_du: *mut f64,
     out_x_oplus_u: *mut rigid_pose3d_quat,
 ) -> rigid_status {
     guard(|| {
-        required(df_dx)?;
-        required(df_du)?;
+        required(out_df_dx)?;
+        required(out_df_du)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (x, u) = unsafe { (read_pose3d_quat(x)?, read_pose3d_quat(u)?) };
         let (jx, ju, c) = pose3d_quat::composition_jacobians(&x, &u).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
@@ -236,8 +236,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
         matrix_rows::<7>(&ju.to_matrix(), &mut au)?;
         // SAFETY: the outputs are not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe {
-            write(df_dx.cast::<[f64; 49]>(), ax);
-            write(df_du.cast::<[f64; 49]>(), au);
+            write(out_df_dx.cast::<[f64; 49]>(), ax);
+            write(out_df_du.cast::<[f64; 49]>(), au);
             if !out_x_oplus_u.is_null() {
                 write(out_x_oplus_u, rigid_pose3d_quat::from_core(&c));
             }
