@@ -293,7 +293,7 @@ impl Quaternion {
     /// (yaw, pitch, roll) and `b = √(1−sin χ)`, `a = √(1+sin χ)` (times ‖q‖).
     fn rpy_parts(&self) -> ([f64; 3], f64, f64) {
         let (r, x, y, z) = (self.r, self.x, self.y, self.z);
-        // √(u² + v²) rather than libm's hypot (3x slower): the components are
+        // √(u² + v²) rather than libm's slower hypot: the components are
         // O(‖q‖) and the C ABI rescales ‖q‖ into [1e-150, 1e150], so nothing
         // overflows or underflows.
         let (u, v) = (r + y, x - z);

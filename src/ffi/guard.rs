@@ -125,8 +125,8 @@ pub(crate) unsafe fn write<T>(p: *mut T, v: T) {
 #[inline(always)]
 pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(p: *mut f64, m: &SMatrix<f64, R, C>) {
     // Row by row for the small matrices; column by column (contiguous reads)
-    // for the 12x12s, which the row order left on the stack and copied one
-    // entry at a time (jacob_dAB_dB 47 -> 21 ns; the 12x6s were 30 % slower so).
+    // for the 12x12s, which in row order the compiler spills to the stack and
+    // copies one entry at a time (the 12x6s are faster in row order).
     if R * C > 100 {
         for c in 0..C {
             for r in 0..R {

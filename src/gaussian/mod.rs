@@ -158,7 +158,7 @@ impl<const M: usize> BlockJacobian<M> {
 
 /// `J_x C_x J_xᵀ + J_u C_u J_uᵀ` for a composition's Jacobian pair (shapes
 /// `[[I, A], [0, B_x]]` and `[[R, 0], [0, B_u]]`) as generated straight-line
-/// code (scripts/gen_compose_cov.py; the 7D ⊕ went from 345 to 326 ns);
+/// code (scripts/gen_compose_cov.py: every index constant, no loop overhead);
 /// other shapes by blocks.
 #[inline(always)]
 pub fn composition_covariance<const M: usize, const D: usize>(
@@ -284,7 +284,8 @@ fn prepare<const N: usize>(c: &SMatrix<f64, N, N>, a: &mut [[f64; N]; N]) -> Res
 fn ldlt_pivots_positive<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
     // N = 6 and 7 (the pose covariances) as straight-line code with every
     // index constant (scripts/gen_ldlt.py), the same arithmetic: the loops
-    // below stay scalar with index arithmetic (7x7 check 73 -> 62 ns).
+    // below, which the compiler keeps scalar with index arithmetic, serve
+    // the other sizes.
     match N {
         6 => ldlt_unrolled::ldlt_positive_6(a.as_flattened()),
         7 => ldlt_unrolled::ldlt_positive_7(a.as_flattened()),

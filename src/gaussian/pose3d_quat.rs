@@ -35,7 +35,7 @@ pub fn composition_jacobians(
     let s = if raw.r < 0.0 { -1.0 } else { 1.0 };
     let rt = x.q.rotate_point(&u.t);
     // As `Pose3DQuat::compose` (`normalize`, `Quaternion::inv_norm`), bit for
-    // bit, with the unit band as a select (n is at hand: a branch here cost 10 ns).
+    // bit, with the unit band as a select on the n at hand (no branch).
     let e = 1.0 - n2;
     let newton = 1.0 + e * (0.5 + 0.375 * e);
     let k = if e.abs() < crate::tolerance::NEWTON_UNIT_BAND { newton } else { 1.0 / n };

@@ -29,12 +29,14 @@ pub mod layout {
     /// `rigid_pose3d_quat`: x, y, z at 0, qr, qx, qy, qz at `Q`.
     pub const POSE3D_QUAT_Q: usize = 3;
 }
-/// Whether this CPU runs the kernels (a cached CPUID bit).
+/// Whether this CPU runs the kernels (a cached CPUID bit). A build with
+/// `RUSTFLAGS="--cfg rigid_portable"` never does: the portable path
+/// everywhere, to measure what each kernel gains.
 #[inline(always)]
 pub fn available() -> bool {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(target_arch = "x86_64", not(rigid_portable)))]
     return std::arch::is_x86_feature_detected!("avx2");
-    #[cfg(not(target_arch = "x86_64"))]
+    #[cfg(any(not(target_arch = "x86_64"), rigid_portable))]
     false
 }
 
