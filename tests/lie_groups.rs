@@ -59,23 +59,7 @@ fn cases() -> Vec<Case> {
         let q_scale = scales[v.len() % scales.len()];
         v.push(Case { rot, t, q_scale, smooth })
     };
-    let thetas = [
-        0.0,
-        1e-12,
-        1e-8,
-        1e-4 * (1.0 - 1e-9),
-        1e-4,
-        1e-2 * (1.0 - 1e-9),
-        1e-2,
-        1e-2 * (1.0 + 1e-9),
-        0.5,
-        1.0 - 1e-9,
-        1.0,
-        2.0,
-        PI - 1e-2,
-        PI - 1e-3,
-    ];
-    for th in thetas {
+    for th in edge_thetas() {
         push(Rot::Vector(axis * th), rng.vec3(3.0), true, &mut v);
     }
     for th in [PI - 1e-6, PI - 1e-9, PI] {

@@ -16,24 +16,7 @@ const TOL: f64 = 1e-6;
 fn rotation_vectors() -> Vec<Vec3> {
     let mut rng = Rng::new(400);
     let axis = Vec3::new(0.3, -0.8, 0.52).normalize();
-    let mut v: Vec<Vec3> = [
-        0.0,
-        1e-12,
-        1e-8,
-        1e-4 * (1.0 - 1e-9),
-        1e-4,
-        1e-2 * (1.0 - 1e-9),
-        1e-2,
-        1e-2 * (1.0 + 1e-9),
-        0.5,
-        1.0,
-        2.0,
-        PI - 1e-2,
-        PI - 1e-3,
-    ]
-    .iter()
-    .map(|t| axis * *t)
-    .collect();
+    let mut v: Vec<Vec3> = edge_thetas().into_iter().map(|t| axis * t).collect();
     v.extend((0..1000).map(|_| {
         let a = rng.vec3(1.0).normalize();
         a * rng.uniform(0.0, PI - 1e-3)

@@ -79,6 +79,28 @@ pub fn edge_ypr() -> Vec<[f64; 3]> {
     v
 }
 
+/// The rotation angles where the SO(3)/SE(3) formulas change regime: 0, tiny,
+/// both sides of the series switches at 1e-4 and 1e-2 (and of 1), the bulk,
+/// and up to 10⁻³ below π (the log is differentiable there).
+pub fn edge_thetas() -> Vec<f64> {
+    vec![
+        0.0,
+        1e-12,
+        1e-8,
+        1e-4 * (1.0 - 1e-9),
+        1e-4,
+        1e-2 * (1.0 - 1e-9),
+        1e-2,
+        1e-2 * (1.0 + 1e-9),
+        0.5,
+        1.0 - 1e-9,
+        1.0,
+        2.0,
+        PI - 1e-2,
+        PI - 1e-3,
+    ]
+}
+
 /// Edge quaternions: identity, 180° turns about axes and diagonals, exact lock,
 /// negative scalar, unnormalized.
 pub fn edge_quaternions() -> Vec<Quaternion> {
