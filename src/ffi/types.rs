@@ -1,6 +1,6 @@
 //! The `#[repr(C)]` types of the ABI and their one conversion each to the core.
 
-use super::guard::{FfiResult, cold_inputs, finite, read};
+use super::guard::{FfiResult, finite, read};
 use super::status::rigid_status::*;
 use crate::tolerance::{QUAT_COMPONENT_RANGE, QUAT_NORM_SQR_RANGE, nan_probe};
 use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
@@ -121,19 +121,14 @@ impl rigid_pose3d {
             reserved: 0,
         }
     }
-    /// The core pose of a valid record ([`Self::is_valid`]); for another, the
-    /// first failed check's status: NON_FINITE (x, y, z, `rot`), then the
-    /// cache's (`check_ypr_cache`).
+    /// The core pose of a valid record ([`Self::is_valid`], checked in its
+    /// order to give the first failure's status: NON_FINITE for x, y, z,
+    /// `rot`, then the cache's).
     #[inline(always)]
     pub fn to_core(&self) -> FfiResult<Pose3D> {
-        if !self.is_valid() {
-            cold_inputs(|| {
-                finite(&[self.x, self.y, self.z])?;
-                finite(&self.rot)?;
-                check_ypr_cache(self.ypr_cached, [self.yaw, self.pitch, self.roll])
-            })?;
-        }
-        Ok(self.to_core_valid())
+        finite(&[self.x, self.y, self.z])?;
+        finite(&self.rot)?;
+        self.to_core_deferred()
     }
     /// The validity rule of a `rigid_pose3d`, the one the portable path, the
     /// batches and (restated in lanes, tested equal) the SIMD kernels apply:
@@ -324,4 +319,35 @@ pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> 
         return Err(RIGID_STATUS_NOT_A_ROTATION);
     }
     Ok((rot, Vec3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)])))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `to_core`, which checks field by field for the status, applies the rule
+    /// of `is_valid`: NaN or ±∞ in each double, each cache flag.
+    #[test]
+    fn to_core_applies_the_validity_rule() {
+        let good = rigid_pose3d::from_core(&Pose3D::from_xyz_ypr(1.0, -2.0, 3.0, 0.3, -0.2, 0.1));
+        let mut cases = vec![good, rigid_pose3d { ypr_cached: 0, ..good }];
+        for k in 0..15 {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                for flag in [0, 1, 2] {
+                    let mut p = rigid_pose3d { ypr_cached: flag, ..good };
+                    let mut v = [p.x, p.y, p.z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, p.yaw, p.pitch, p.roll];
+                    v[3..12].copy_from_slice(&p.rot);
+                    v[k] = bad;
+                    (p.x, p.y, p.z) = (v[0], v[1], v[2]);
+                    p.rot.copy_from_slice(&v[3..12]);
+                    (p.yaw, p.pitch, p.roll) = (v[12], v[13], v[14]);
+                    cases.push(p);
+                }
+            }
+        }
+        cases.push(rigid_pose3d { ypr_cached: 7, ..good });
+        for p in cases {
+            assert_eq!(p.to_core().is_ok(), p.is_valid(), "{p:?}");
+        }
+    }
 }
