@@ -464,11 +464,9 @@ fn packed_stride4_keeps_padding_and_stops_at_the_last_z() {
     }
 }
 
-/// The packed loops the C ABI picks between at run time, the portable one and
-/// the same code compiled for AVX2, against the core's single-point calls bit
-/// for bit (the C ABI runs only the one this CPU supports).
+/// The core's packed loops, against its single-point calls bit for bit.
 #[test]
-fn packed_loops_scalar_and_avx2_equal_single_points() {
+fn packed_loops_equal_single_points() {
     use rigid::batch::{Packed, PackedAos};
     let mut rng = Rng::new(606);
     let n = 1003;
@@ -491,15 +489,7 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
                 }
             };
             let mut outs = Vec::new();
-            for avx2 in [false, true] {
-                #[cfg(target_arch = "x86_64")]
-                if avx2 && !std::arch::is_x86_feature_detected!("avx2") {
-                    continue;
-                }
-                #[cfg(not(target_arch = "x86_64"))]
-                if avx2 {
-                    continue;
-                }
+            {
                 let mut out = src.to_vec();
                 let mut pts = if stride == 3 {
                     PackedAos::Stride3(Packed { input: Some(src), out: &mut out })
@@ -507,15 +497,10 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
                     PackedAos::Stride4(Packed { input: Some(src), out: &mut out })
                 };
                 let pts = &mut pts;
-                match (quat, avx2) {
-                    (false, false) => rigid::batch::pose3d_points_packed(&pose, inverse, pts),
-                    (true, false) => rigid::batch::pose3d_quat_points_packed(&qpose, inverse, pts),
-                    #[cfg(target_arch = "x86_64")]
-                    (false, true) => assert!(unsafe { rigid::simd::pose3d_points_packed(&pose, inverse, pts) }),
-                    #[cfg(target_arch = "x86_64")]
-                    (true, true) => assert!(unsafe { rigid::simd::pose3d_quat_points_packed(&qpose, inverse, pts) }),
-                    #[cfg(not(target_arch = "x86_64"))]
-                    _ => unreachable!(),
+                if quat {
+                    rigid::batch::pose3d_quat_points_packed(&qpose, inverse, pts)
+                } else {
+                    rigid::batch::pose3d_points_packed(&pose, inverse, pts)
                 }
                 outs.push(out);
             }
@@ -539,10 +524,8 @@ fn packed_loops_scalar_and_avx2_equal_single_points() {
     }
 }
 
-/// A cloud large enough for the streaming path of packed AoS (≥ 2¹⁶ points,
-/// disjoint output: non-temporal stores from the first 32-byte-aligned point),
-/// at each output alignment mod 32 and an odd count (head and tail points
-/// run the single-point call): bit for bit the single-point core call, signed zeros,
+/// A large packed AoS cloud (≥ 2¹⁶ points, disjoint output) at each output
+/// alignment mod 32 and an odd count: bit for bit the single-point core call, signed zeros,
 /// NaN, ±∞ and overflowing points included; the doubles around the output
 /// untouched.
 #[test]

@@ -7,11 +7,8 @@
 //! `double[N][3]` is `{p, p+1, p+2, 3}`, PCL-style padded points `{p, p+1, p+2, 4}`,
 //! SoA `{X, Y, Z, 1}`. Pointers need no alignment; packed AoS (stride 3 or 4,
 //! in and out alike) on 8-byte-aligned memory without Jacobians runs as a loop
-//! over slices, which the compiler vectorizes over 4 points, compiled for AVX2
-//! on CPUs that have it (chosen at run time; 1.1–1.3× the time of `memcpy` at
-//! 10⁶ points); from 2¹⁶ disjoint `double[N][3]` points on, a YPR pose's
-//! compose writes with non-temporal stores (`crate::simd::pose3d_points_stream`).
-//! Every other layout runs as a strided loop. All call the single-point
+//! over slices, which the compiler vectorizes. Every other layout runs as a
+//! strided loop. All call the single-point
 //! function or compute what it computes. The padding double of stride-4
 //! points is neither read nor written.
 //!
@@ -280,22 +277,7 @@ unsafe fn pose_points(
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             && let Some(points) = unsafe { packed_aos(n, input, output)? }
         {
-            let mut points = points;
-            // Large disjoint clouds stream their output (in place, the lines are read anyway).
-            #[cfg(target_arch = "x86_64")]
-            if let batch::PackedAos::Stride3(batch::Packed { input: Some(input), out }) = &mut points
-                && !inverse
-                && n >= simd::STREAM_MIN_POINTS
-                // SAFETY: `took` runs it only on a CPU with AVX2; `packed_aos` validated
-                // 3n doubles behind both, aligned, and this arm has them disjoint.
-                && simd::took(|| unsafe { simd::pose3d_points_stream(&pose, input.as_ptr(), out.as_mut_ptr(), n) })
-            {
-                return Ok(());
-            }
-            // SAFETY: `took` runs it only on a CPU with AVX2.
-            if !simd::took(kernel!(unsafe { simd::pose3d_points_packed(&pose, inverse, &mut points) })) {
-                batch::pose3d_points_packed(&pose, inverse, &mut points);
-            }
+            batch::pose3d_points_packed(&pose, inverse, &mut { points });
             return Ok(());
         }
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
@@ -401,11 +383,7 @@ unsafe fn quat_points(
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             && let Some(points) = unsafe { packed_aos(n, input, output)? }
         {
-            let mut points = points;
-            // SAFETY: `took` runs it only on a CPU with AVX2.
-            if !simd::took(kernel!(unsafe { simd::pose3d_quat_points_packed(&pose, inverse, &mut points) })) {
-                batch::pose3d_quat_points_packed(&pose, inverse, &mut points);
-            }
+            batch::pose3d_quat_points_packed(&pose, inverse, &mut { points });
             return Ok(());
         }
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.

@@ -3,14 +3,10 @@
 //! Functions that use a quaternion as a rotation take the rotation of `q/‖q‖`
 //! and return ZERO_QUATERNION for (0, 0, 0, 0).
 
-use super::guard::{
-    FfiResult, finite, guard, kernel, read, read_finite, required, with_kernel, write, write_matrix, write_optional,
-};
+use super::guard::{FfiResult, finite, guard, read, read_finite, required, write, write_matrix, write_optional};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
-#[cfg(target_arch = "x86_64")]
-use crate::simd;
 use crate::{Quaternion, Vec3};
 
 #[inline(always)]
@@ -74,21 +70,6 @@ pub unsafe extern "C" fn rigid_quaternion_cross_product(
     b: *const rigid_quaternion,
     out: *mut rigid_quaternion,
 ) -> rigid_status {
-    with_kernel(
-        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
-        kernel!(unsafe { simd::quaternion_cross_product(a.cast(), b.cast(), out.cast()) }),
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { cross_product(a, b, out) },
-    )
-}
-
-/// [`rigid_quaternion_cross_product`] without the SIMD kernel: what other CPUs run.
-#[doc(hidden)]
-pub unsafe fn cross_product_portable(
-    a: *const rigid_quaternion,
-    b: *const rigid_quaternion,
-    out: *mut rigid_quaternion,
-) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     guard(|| unsafe { cross_product(a, b, out) })
 }
@@ -134,12 +115,8 @@ pub unsafe extern "C" fn rigid_quaternion_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    with_kernel(
-        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
-        kernel!(unsafe { simd::quaternion_rotate_point::<false>(q.cast(), p.cast(), out.cast()) }),
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { point_op(q, p, out, Quaternion::rotate_point) },
-    )
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    guard(|| unsafe { point_op(q, p, out, Quaternion::rotate_point) })
 }
 
 /// `out = q* p q`, the inverse rotation (MRPT `CQuaternion::inverseRotatePoint`).
@@ -151,27 +128,8 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    with_kernel(
-        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
-        kernel!(unsafe { simd::quaternion_rotate_point::<true>(q.cast(), p.cast(), out.cast()) }),
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) },
-    )
-}
-
-/// [`rigid_quaternion_rotate_point`] / [`rigid_quaternion_inverse_rotate_point`]
-/// without the SIMD kernel: what other CPUs run.
-#[doc(hidden)]
-pub unsafe fn rotate_point_portable(
-    q: *const rigid_quaternion,
-    p: *const rigid_point3d,
-    out: *mut rigid_point3d,
-    inverse: bool,
-) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe {
-        point_op(q, p, out, if inverse { Quaternion::inverse_rotate_point } else { Quaternion::rotate_point })
-    })
+    guard(|| unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) })
 }
 
 /// The row-major 3x3 rotation matrix of `q/‖q‖` into `out` (9 doubles) (MRPT

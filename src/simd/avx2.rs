@@ -1,9 +1,7 @@
 //! The AVX2 kernels ([`super`] says what they compute and how they are chosen).
 
-use crate::batch::PackedAos;
 use crate::quaternion::{inv_of_norm_sqr, inv_sqrt_of_norm_sqr};
 use crate::tolerance::QUAT_NORM_SQR_RANGE;
-use crate::{Pose3D, Pose3DQuat, Vec3};
 use std::arch::x86_64::*;
 
 use super::layout::{POSE3D_FLAG, POSE3D_LEN, POSE3D_QUAT_Q, POSE3D_ROT as ROT, POSE3D_YAW as YAW};
@@ -291,38 +289,6 @@ fn normalize(h: __m256d) -> Option<__m256d> {
     Some(_mm256_xor_pd(q, _mm256_and_pd(neg, _mm256_set1_pd(-0.0))))
 }
 
-/// `out = normalize(a ⊗ b)` as `rigid_quaternion_cross_product` when both
-/// ‖q‖² are in [1e-300, 1e300] and the product is non-zero and finite; false,
-/// nothing written, otherwise (the portable path decides).
-///
-/// # Safety
-/// The CPU has AVX2; `a`, `b` NULL or readable, `out` NULL or writable.
-#[target_feature(enable = "avx2")]
-pub unsafe fn quaternion_cross_product(a: *const f64, b: *const f64, out: *mut f64) -> bool {
-    if a.is_null() | b.is_null() | out.is_null() {
-        return false;
-    }
-    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-    unsafe {
-        let Some((_, _, q)) = unit_product(a, b) else { return false };
-        _mm256_storeu_pd(out, q);
-        true
-    }
-}
-
-/// `out = R(q) p` (or, `INVERSE`, `R(q)ᵀ p`) as `rigid_quaternion_rotate_point`
-/// when ‖q‖² is in [1e-300, 1e300] and the result is finite; false, nothing
-/// written, otherwise.
-///
-/// # Safety
-/// The CPU has AVX2; `q`, `p` NULL or readable, `out` NULL or writable (`out`
-/// may alias `p`).
-#[target_feature(enable = "avx2")]
-pub unsafe fn quaternion_rotate_point<const INVERSE: bool>(q: *const f64, p: *const f64, out: *mut f64) -> bool {
-    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-    !q.is_null() && unsafe { rotate_point::<INVERSE>(q, None, p, out) }
-}
-
 /// `R(q) l (+ t)` or `R(q)ᵀ(l (− t))` for the quaternion at `q` (qr first).
 ///
 /// # Safety
@@ -403,94 +369,4 @@ fn rotation_term(q: __m256d, x: __m256d, r: __m256d) -> __m256d {
     let cross = |v: __m256d| _mm256_sub_pd(_mm256_mul_pd(yzx(u), zxy(v)), _mm256_mul_pd(zxy(u), yzx(v)));
     let c = cross(x);
     _mm256_add_pd(_mm256_mul_pd(c, r), cross(c))
-}
-
-/// [`crate::batch::pose3d_points_packed`] compiled for AVX2: the core's loop,
-/// which the compiler vectorizes over points (no reassociation and no FMA
-/// contraction, so the same results bit for bit). Always takes the call.
-///
-/// # Safety
-/// The CPU has AVX2.
-#[target_feature(enable = "avx2")]
-pub unsafe fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: &mut PackedAos<'_>) -> bool {
-    crate::batch::pose3d_points_packed(pose, inverse, points);
-    true
-}
-
-/// [`crate::batch::pose3d_quat_points_packed`] compiled for AVX2. Always takes
-/// the call.
-///
-/// # Safety
-/// The CPU has AVX2.
-#[target_feature(enable = "avx2")]
-pub unsafe fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: &mut PackedAos<'_>) -> bool {
-    crate::batch::pose3d_quat_points_packed(pose, inverse, points);
-    true
-}
-
-/// Points at and beyond which the packed AoS batch writes with non-temporal
-/// stores (1.5 MiB of output, beyond a core's L2): a large cloud's output then
-/// goes to memory without being read first, as `memcpy` does (`rep movsb`);
-/// smaller batches stay in the cache for their reader.
-pub const STREAM_MIN_POINTS: usize = 1 << 16;
-
-/// `out[k] = R l_k + t` for packed AoS points (`double[n][3]`) as
-/// [`crate::Pose3D::compose_point`] per point: lanes hold 4
-/// points' x (y, z) after an exact 3x4 transpose, `((r_i0·x + r_i1·y) +
-/// r_i2·z) + t_i` as nalgebra's product and sum. The groups of 4 points are
-/// written with non-temporal stores from the first 32-byte-aligned point on;
-/// the core's single-point call does the points before and after. Always
-/// takes the call.
-///
-/// # Safety
-/// The CPU has AVX2; `3n` doubles readable at `input` and writable at `out`,
-/// which is 8-byte aligned and disjoint from them.
-#[target_feature(enable = "avx2")]
-pub unsafe fn pose3d_points_stream(pose: &Pose3D, input: *const f64, out: *mut f64, n: usize) -> bool {
-    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-    let point = |k: usize| unsafe {
-        let i = input.add(3 * k);
-        let g = pose.compose_point(&Vec3::new(i.read(), i.add(1).read(), i.add(2).read()), None, None, None, false);
-        let o = out.add(3 * k);
-        o.write(g.x);
-        o.add(1).write(g.y);
-        o.add(2).write(g.z);
-    };
-    // Points until `out + 3k` is 32-byte aligned (24k ≡ −out mod 32).
-    let head = ((out as usize % 32) / 8).min(n);
-    (0..head).for_each(point);
-    let groups = (n - head) / 4;
-    let r = |i: usize, j: usize| _mm256_set1_pd(pose.rot[(i, j)]);
-    let t = |i: usize| _mm256_set1_pd(pose.t[i]);
-    let (r0, r1, r2) = ([r(0, 0), r(0, 1), r(0, 2)], [r(1, 0), r(1, 1), r(1, 2)], [r(2, 0), r(2, 1), r(2, 2)]);
-    let (tx, ty, tz) = (t(0), t(1), t(2));
-    for g in 0..groups {
-        // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-        unsafe {
-            let k = head + 4 * g;
-            let (i, o) = (input.add(3 * k), out.add(3 * k));
-            // (x0 y0 z0 x1) (y1 z1 x2 y2) (z2 x3 y3 z3) → x, y, z of the 4 points.
-            let (a, b, c) = (_mm256_loadu_pd(i), _mm256_loadu_pd(i.add(4)), _mm256_loadu_pd(i.add(8)));
-            let m1 = _mm256_permute2f128_pd::<0x30>(a, b);
-            let m2 = _mm256_permute2f128_pd::<0x21>(a, c);
-            let m3 = _mm256_permute2f128_pd::<0x30>(b, c);
-            let x = _mm256_shuffle_pd::<0b1010>(m1, m2);
-            let y = _mm256_shuffle_pd::<0b0101>(m1, m3);
-            let z = _mm256_shuffle_pd::<0b1010>(m2, m3);
-            let row = |r: [__m256d; 3], t: __m256d| {
-                let s = _mm256_add_pd(_mm256_mul_pd(r[0], x), _mm256_mul_pd(r[1], y));
-                _mm256_add_pd(_mm256_add_pd(s, _mm256_mul_pd(r[2], z)), t)
-            };
-            let (gx, gy, gz) = (row(r0, tx), row(r1, ty), row(r2, tz));
-            let m1 = _mm256_unpacklo_pd(gx, gy);
-            let m2 = _mm256_shuffle_pd::<0b1010>(gz, gx);
-            let m3 = _mm256_unpackhi_pd(gy, gz);
-            _mm256_stream_pd(o, _mm256_permute2f128_pd::<0x20>(m1, m2));
-            _mm256_stream_pd(o.add(4), _mm256_permute2f128_pd::<0x30>(m3, m1));
-            _mm256_stream_pd(o.add(8), _mm256_permute2f128_pd::<0x31>(m2, m3));
-        }
-    }
-    _mm_sfence();
-    (head + 4 * groups..n).for_each(point);
-    true
 }
