@@ -398,3 +398,47 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
         }
     }
 }
+
+#[test]
+fn quaternion_cross_product_kernel_equals_portable_path() {
+    use rigid::ffi::quaternion::*;
+    use rigid::ffi::rigid_quaternion as R;
+    let mut rng = Rng::new(704);
+    let quats: Vec<R> = quat_poses(&mut rng).iter().map(|p| R { qr: p.qr, qx: p.qx, qy: p.qy, qz: p.qz }).collect();
+    let qbits = |q: &R| [q.qr, q.qx, q.qy, q.qz].map(f64::to_bits);
+    let qfill = R { qr: SENTINEL, ..Default::default() };
+    let mut corrupted = Vec::new();
+    for q in quats.iter().step_by(211) {
+        for k in 0..4 {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut c = [q.qr, q.qx, q.qy, q.qz];
+                c[k] = bad;
+                corrupted.push(R { qr: c[0], qx: c[1], qy: c[2], qz: c[3] });
+            }
+        }
+    }
+    let all: Vec<R> = quats.iter().chain(&corrupted).copied().collect();
+    for (i, a) in all.iter().enumerate() {
+        let b = &all[(i * 7 + 3) % all.len()];
+        for (x, y) in [(a, b), (b, a)] {
+            let (mut o1, mut o2) = (qfill, qfill);
+            let s = unsafe { (rigid_quaternion_cross_product(x, y, &mut o1), cross_product_portable(x, y, &mut o2)) };
+            assert_eq!((s.0, qbits(&o1)), (s.1, qbits(&o2)), "cross product {i}");
+            if s.0 != RIGID_STATUS_OK {
+                assert_eq!(qbits(&o1), qbits(&qfill), "cross product {i}: written on error");
+            }
+        }
+        let (mut a1, mut a2) = (*a, *a);
+        let s = unsafe { (rigid_quaternion_cross_product(&a1, b, &mut a1), cross_product_portable(&a2, b, &mut a2)) };
+        assert_eq!((s.0, qbits(&a1)), (s.1, qbits(&a2)), "cross product {i} in place");
+    }
+    let null = std::ptr::null_mut::<R>();
+    let mut o = qfill;
+    unsafe {
+        assert_eq!(
+            rigid_quaternion_cross_product(null, &quats[0], &mut o),
+            cross_product_portable(null, &quats[0], &mut o)
+        );
+        assert_eq!(rigid_quaternion_cross_product(&quats[0], &quats[1], null), RIGID_STATUS_NULL_ARGUMENT);
+    }
+}

@@ -3,10 +3,14 @@
 //! Functions that use a quaternion as a rotation take the rotation of `q/‖q‖`
 //! and return ZERO_QUATERNION for (0, 0, 0, 0).
 
-use super::guard::{FfiResult, finite, guard, read, read_finite, required, write, write_matrix, write_optional};
+use super::guard::{
+    FfiResult, finite, guard, kernel, read, read_finite, required, with_kernel, write, write_matrix, write_optional,
+};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
+#[cfg(target_arch = "x86_64")]
+use crate::simd;
 use crate::{Quaternion, Vec3};
 
 #[inline(always)]
@@ -66,6 +70,21 @@ pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_cross_product(
+    a: *const rigid_quaternion,
+    b: *const rigid_quaternion,
+    out: *mut rigid_quaternion,
+) -> rigid_status {
+    with_kernel(
+        // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
+        kernel!(unsafe { simd::quaternion_cross_product(a.cast(), b.cast(), out.cast()) }),
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        || unsafe { cross_product(a, b, out) },
+    )
+}
+
+/// [`rigid_quaternion_cross_product`] without the SIMD kernel: what other CPUs run.
+#[doc(hidden)]
+pub unsafe fn cross_product_portable(
     a: *const rigid_quaternion,
     b: *const rigid_quaternion,
     out: *mut rigid_quaternion,

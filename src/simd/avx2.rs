@@ -289,6 +289,25 @@ fn normalize(h: __m256d) -> Option<__m256d> {
     Some(_mm256_xor_pd(q, _mm256_and_pd(neg, _mm256_set1_pd(-0.0))))
 }
 
+/// `out = normalize(a ⊗ b)` as `rigid_quaternion_cross_product` when both
+/// ‖q‖² are in [1e-300, 1e300] and the product is non-zero and finite; false,
+/// nothing written, otherwise (the portable path decides).
+///
+/// # Safety
+/// The CPU has AVX2; `a`, `b` NULL or readable, `out` NULL or writable.
+#[target_feature(enable = "avx2")]
+pub unsafe fn quaternion_cross_product(a: *const f64, b: *const f64, out: *mut f64) -> bool {
+    if a.is_null() | b.is_null() | out.is_null() {
+        return false;
+    }
+    // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
+    unsafe {
+        let Some((_, _, q)) = unit_product(a, b) else { return false };
+        _mm256_storeu_pd(out, q);
+        true
+    }
+}
+
 /// `R(q) l (+ t)` or `R(q)ᵀ(l (− t))` for the quaternion at `q` (qr first).
 ///
 /// # Safety
