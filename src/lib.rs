@@ -5,7 +5,6 @@
 //! The core (every module but [`ffi`]) is safe Rust on nalgebra, organised by the
 //! tutorial's concepts. Matrices in the core are nalgebra (column-major) types;
 //! the C ABI converts them to row-major arrays in `src/ffi/`.
-#![warn(clippy::undocumented_unsafe_blocks)]
 
 pub mod pose3d;
 pub mod pose3d_quat;

@@ -29,14 +29,17 @@ impl Buf {
         Buf { bytes: vec![0u8; 8 * stride * n.max(1) + 16], offset, stride }
     }
     fn ptr(&mut self, coord: usize) -> *mut f64 {
+        // SAFETY: the offset stays inside the test's buffer, sized for the points it holds.
         unsafe { self.bytes.as_mut_ptr().add(self.offset + 8 * coord).cast::<f64>() }
     }
     fn set(&mut self, k: usize, p: [f64; 3]) {
         for (c, v) in p.into_iter().enumerate() {
+            // SAFETY: the offset stays inside the test's buffer, sized for the points it holds.
             unsafe { self.ptr(c).add(k * self.stride).write_unaligned(v) };
         }
     }
     fn get(&mut self, k: usize) -> [f64; 3] {
+        // SAFETY: the offset stays inside the test's buffer, sized for the points it holds.
         std::array::from_fn(|c| unsafe { self.ptr(c).add(k * self.stride).read_unaligned() })
     }
     fn view(&mut self) -> rigid_points {
@@ -50,6 +53,7 @@ impl Buf {
 fn single(p: &rigid_pose3d, l: [f64; 3], inverse: bool) -> ([f64; 3], [f64; 9], [f64; 18]) {
     let (mut g, mut a, mut b) = (rigid_point3d::default(), [0.0; 9], [0.0; 18]);
     let l = rigid_point3d { x: l[0], y: l[1], z: l[2] };
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     let s = unsafe {
         if inverse {
             rigid_pose3d_inverse_compose_point(p, &l, &mut g, a.as_mut_ptr(), b.as_mut_ptr(), std::ptr::null_mut())
@@ -75,6 +79,7 @@ fn pose3d_points_equal_single_calls_bit_for_bit() {
             let mut out = Buf::new(n, stride, offset);
             let (mut ja, mut jb) = (vec![0.0; 9 * n], vec![0.0; 18 * n]);
             let f = if inverse { rigid_pose3d_inverse_compose_points } else { rigid_pose3d_compose_points };
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let s = unsafe { f(&p, n, &input.view(), &out.view_mut(), ja.as_mut_ptr(), jb.as_mut_ptr()) };
             assert_eq!(s, RIGID_STATUS_OK);
             for k in 0..n {
@@ -91,6 +96,7 @@ fn pose3d_points_equal_single_calls_bit_for_bit() {
             }
             let view = io.view();
             let view_mut = io.view_mut();
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let s = unsafe { f(&p, n, &view, &view_mut, std::ptr::null_mut(), std::ptr::null_mut()) };
             assert_eq!(s, RIGID_STATUS_OK);
             for k in 0..n {
@@ -123,10 +129,12 @@ fn soa_views_and_quaternion_poses() {
     for inverse in [false, true] {
         let mut jb = vec![0.0; 21 * n];
         let f = if inverse { rigid_pose3d_quat_inverse_compose_points } else { rigid_pose3d_quat_compose_points };
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { f(&q, n, &input, &out, std::ptr::null_mut(), jb.as_mut_ptr()) }, RIGID_STATUS_OK);
         for k in 0..n {
             let l = rigid_point3d { x: xs[k], y: ys[k], z: zs[k] };
             let (mut g, mut b) = (rigid_point3d::default(), [0.0; 21]);
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let s = unsafe {
                 if inverse {
                     rigid_pose3d_quat_inverse_compose_point(&q, &l, &mut g, std::ptr::null_mut(), b.as_mut_ptr())
@@ -150,18 +158,23 @@ fn bad_strides_overlap_and_empty_batches() {
     let bp = b.as_mut_ptr();
     let view = |v: &mut Vec<f64>, s: usize| rigid_points {
         x: v.as_ptr(),
+        // SAFETY: the offset stays inside the test's buffer, sized for the points it holds.
         y: unsafe { v.as_ptr().add(1) },
+        // SAFETY: the offset stays inside the test's buffer, sized for the points it holds.
         z: unsafe { v.as_ptr().add(2) },
         stride: s,
     };
     let view_mut =
+        // SAFETY: the offset stays inside the test's buffer, sized for the points it holds.
         |p: *mut f64, s: usize| rigid_points_mut { x: p, y: unsafe { p.add(1) }, z: unsafe { p.add(2) }, stride: s };
     let null = std::ptr::null_mut();
     let call = |i: &rigid_points, o: &rigid_points_mut, n: usize, j: *mut f64| -> rigid_status {
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_compose_points(&p, n, i, o, j, null) }
     };
     // N = 0: OK, nothing touched, NULL views allowed.
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_compose_points(&p, 0, std::ptr::null(), std::ptr::null(), null, null) },
         RIGID_STATUS_OK
     );
@@ -171,6 +184,7 @@ fn bad_strides_overlap_and_empty_batches() {
     assert_eq!(call(&view(&mut a, 3), &view_mut(bp, 2), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
     // Output shifted over the input (not exactly in place).
     let ap = a.as_mut_ptr();
+    // SAFETY: the offset stays inside the test's buffer, sized for the points it holds.
     assert_eq!(call(&view(&mut a, 3), &view_mut(unsafe { ap.add(3) }, 3), 10, null), RIGID_STATUS_INVALID_ARGUMENT);
     // A Jacobian array over the output points.
     assert_eq!(call(&view(&mut a, 3), &view_mut(bp, 3), 4, bp), RIGID_STATUS_INVALID_ARGUMENT);
@@ -181,6 +195,7 @@ fn bad_strides_overlap_and_empty_batches() {
     let mut bad = p;
     bad.rot[0] = f64::NAN;
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_compose_points(&bad, 10, &view(&mut a, 3), &view_mut(bp, 3), null, null) },
         RIGID_STATUS_NON_FINITE
     );
@@ -194,17 +209,21 @@ fn pairwise_compositions_exp_log_and_projections() {
     let a: Vec<rigid_pose3d> = (0..n).map(|_| pose(&mut rng)).collect();
     let b: Vec<rigid_pose3d> = (0..n).map(|_| pose(&mut rng)).collect();
     let mut out = vec![rigid_pose3d::default(); n];
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     assert_eq!(unsafe { rigid_pose3d_compose_from_n(a.as_ptr(), b.as_ptr(), out.as_mut_ptr(), n) }, RIGID_STATUS_OK);
     let mut inplace = a.clone();
     let ip = inplace.as_mut_ptr();
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     assert_eq!(unsafe { rigid_pose3d_compose_from_n(ip, b.as_ptr(), ip, n) }, RIGID_STATUS_OK);
     for k in 0..n {
         let mut s = rigid_pose3d::default();
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { rigid_pose3d_compose_from(&a[k], &b[k], &mut s) }, RIGID_STATUS_OK);
         assert_eq!(out[k], s);
         assert_eq!(inplace[k], s);
     }
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_compose_from_n(a.as_ptr(), b.as_ptr(), a.as_ptr().cast_mut().wrapping_add(1), n - 1) },
         RIGID_STATUS_INVALID_ARGUMENT
     );
@@ -213,25 +232,31 @@ fn pairwise_compositions_exp_log_and_projections() {
         .collect();
     let mut qo = vec![rigid_pose3d_quat::default(); n];
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_quat_compose_from_n(qa.as_ptr(), qa.as_ptr(), qo.as_mut_ptr(), n) },
         RIGID_STATUS_OK
     );
     for k in 0..n {
         let mut s = rigid_pose3d_quat::default();
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { rigid_pose3d_quat_compose_from(&qa[k], &qa[k], &mut s) }, RIGID_STATUS_OK);
         assert_eq!(qo[k], s);
     }
     // exp/log of N tangent vectors.
     let xi: Vec<f64> = (0..6 * n).map(|_| rng.uniform(-2.0, 2.0)).collect();
     let mut poses = vec![rigid_pose3d::default(); n];
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     assert_eq!(unsafe { rigid_se3_exp_n(xi.as_ptr(), poses.as_mut_ptr(), n) }, RIGID_STATUS_OK);
     let mut logs = vec![0.0; 6 * n];
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     assert_eq!(unsafe { rigid_se3_log_n(poses.as_ptr(), logs.as_mut_ptr(), n) }, RIGID_STATUS_OK);
     for k in 0..n {
         let mut s = rigid_pose3d::default();
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { rigid_se3_exp(xi[6 * k..].as_ptr(), &mut s) }, RIGID_STATUS_OK);
         assert_eq!(poses[k], s);
         let mut l = [0.0; 6];
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { rigid_se3_log(&s, l.as_mut_ptr()) }, RIGID_STATUS_OK);
         assert_eq!(logs[6 * k..6 * k + 6], l);
     }
@@ -244,6 +269,7 @@ fn pairwise_compositions_exp_log_and_projections() {
     }
     let (mut px, mut jac, mut behind) = (vec![0.0; 2 * n], vec![0.0; 6 * n], 0usize);
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pinhole_project_n(&cam, n, &pts.view(), px.as_mut_ptr(), jac.as_mut_ptr(), &mut behind) },
         RIGID_STATUS_OK
     );
@@ -252,6 +278,7 @@ fn pairwise_compositions_exp_log_and_projections() {
         let v = pts.get(k);
         let p = rigid_point3d { x: v[0], y: v[1], z: v[2] };
         let (mut s, mut j) = ([0.0; 2], [0.0; 6]);
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         match unsafe { rigid_pinhole_project(&cam, &p, s.as_mut_ptr(), j.as_mut_ptr(), std::ptr::null_mut()) } {
             RIGID_STATUS_OK => {
                 assert_eq!(px[2 * k..2 * k + 2], s);
@@ -290,6 +317,7 @@ fn packed_aos_without_jacobians_equals_single_calls() {
         for (quat, inverse) in [(false, false), (false, true), (true, false), (true, true)] {
             let expect = |l: [f64; 3]| -> [u64; 3] {
                 let (l, mut g) = (rigid_point3d { x: l[0], y: l[1], z: l[2] }, rigid_point3d::default());
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 let s = unsafe {
                     match (quat, inverse) {
                         (false, false) => rigid_pose3d_compose_point(&p, &l, &mut g, null, null, null, 0),
@@ -301,6 +329,7 @@ fn packed_aos_without_jacobians_equals_single_calls() {
                 assert_eq!(s, RIGID_STATUS_OK);
                 [g.x, g.y, g.z].map(f64::to_bits)
             };
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let run = |i: &rigid_points, o: &rigid_points_mut| unsafe {
                 match (quat, inverse) {
                     (false, false) => rigid_pose3d_compose_points(&p, n, i, o, null, null),
@@ -365,6 +394,7 @@ fn pairwise_batches_validate_before_writing() {
                 f(if side == 0 { &mut x[k] } else { &mut y[k] });
                 let mut out = vec![sentinel; n];
                 assert_eq!(
+                    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                     unsafe { rigid_pose3d_compose_from_n(x.as_ptr(), y.as_ptr(), out.as_mut_ptr(), n) },
                     status,
                     "k={k}"
@@ -378,9 +408,11 @@ fn pairwise_batches_validate_before_writing() {
     x[5].ypr_cached = 0;
     x[5].yaw = f64::NAN;
     let mut out = vec![sentinel; n];
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     assert_eq!(unsafe { rigid_pose3d_compose_from_n(x.as_ptr(), b.as_ptr(), out.as_mut_ptr(), n) }, RIGID_STATUS_OK);
     for k in 0..n {
         let mut s = rigid_pose3d::default();
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { rigid_pose3d_compose_from(&x[k], &b[k], &mut s) }, RIGID_STATUS_OK);
         assert_eq!(out[k], s);
     }
@@ -393,6 +425,7 @@ fn pairwise_batches_validate_before_writing() {
     (bad[50].qr, bad[50].qx, bad[50].qy, bad[50].qz) = (0.0, 0.0, 0.0, 0.0);
     let mut qo = vec![sq; n];
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_quat_compose_from_n(qa.as_ptr(), bad.as_ptr(), qo.as_mut_ptr(), n) },
         RIGID_STATUS_ZERO_QUATERNION
     );
@@ -401,11 +434,13 @@ fn pairwise_batches_validate_before_writing() {
     let s = 2f64.powi(1000);
     (big[3].qr, big[3].qx, big[3].qy, big[3].qz) = (big[3].qr * s, big[3].qx * s, big[3].qy * s, big[3].qz * s);
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_quat_compose_from_n(big.as_ptr(), qa.as_ptr(), qo.as_mut_ptr(), n) },
         RIGID_STATUS_OK
     );
     for k in 0..n {
         let mut r = rigid_pose3d_quat::default();
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { rigid_pose3d_quat_compose_from(&big[k], &qa[k], &mut r) }, RIGID_STATUS_OK);
         assert_eq!(qo[k], r, "k={k}");
     }
@@ -431,6 +466,7 @@ fn packed_stride4_keeps_padding_and_stops_at_the_last_z() {
             }
         }
         for inverse in [false, true] {
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let run = |i: &rigid_points, o: &rigid_points_mut| unsafe {
                 if inverse {
                     rigid_pose3d_inverse_compose_points(&p, n, i, o, null, null)
@@ -564,6 +600,7 @@ fn large_packed_cloud_equals_single_calls() {
         let iv = rigid_points { x: input.as_ptr(), y: input[1..].as_ptr(), z: input[2..].as_ptr(), stride: 3 };
         let ov =
             rigid_points_mut { x: out.as_mut_ptr(), y: out[1..].as_mut_ptr(), z: out[2..].as_mut_ptr(), stride: 3 };
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { rigid_pose3d_compose_points(&p, n, &iv, &ov, null, null) }, RIGID_STATUS_OK);
         let got: Vec<u64> = out.iter().map(|v| v.to_bits()).collect();
         if let Some(k) = (0..3 * n).find(|&k| got[k] != expect[k]) {

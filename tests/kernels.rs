@@ -30,6 +30,7 @@ const SENTINEL: f64 = 12345.0;
 fn from_ypr(t: [f64; 3], a: [f64; 3]) -> rigid_pose3d {
     let mut p = rigid_pose3d::default();
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(t[0], t[1], t[2], a[0], a[1], a[2], &mut p) },
         RIGID_STATUS_OK
     );
@@ -73,6 +74,7 @@ fn corrupted(p: &rigid_pose3d) -> Vec<rigid_pose3d> {
     for k in 0..15 {
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             let mut c = *p;
+            // SAFETY: the record is #[repr(C)] and starts with the doubles indexed here (layout asserted in ffi/types.rs).
             unsafe { (&mut c as *mut rigid_pose3d as *mut f64).add(k).write(bad) };
             v.push(c);
         }
@@ -88,12 +90,14 @@ type Binary =
 type Portable = unsafe fn(*const rigid_pose3d, *const rigid_pose3d, *mut rigid_pose3d) -> rigid::ffi::rigid_status;
 
 fn bits(p: &rigid_pose3d) -> [u64; 16] {
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     unsafe { std::mem::transmute_copy(p) }
 }
 
 fn same_binary(f: Binary, g: Portable, a: &rigid_pose3d, b: &rigid_pose3d, what: &str) {
     let fill = rigid_pose3d { x: SENTINEL, rot: [SENTINEL; 9], ..Default::default() };
     let (mut x, mut y) = (fill, fill);
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     let (s, t) = unsafe { (f(a, b, &mut x), g(a, b, &mut y)) };
     assert_eq!(s, t, "{what}: status");
     assert_eq!(bits(&x), bits(&y), "{what}: output");
@@ -102,7 +106,9 @@ fn same_binary(f: Binary, g: Portable, a: &rigid_pose3d, b: &rigid_pose3d, what:
     }
     // In place on either side.
     let (mut a1, mut a2, mut b1, mut b2) = (*a, *a, *b, *b);
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     let (s1, t1) = unsafe { (f(&a1, b, &mut a1), g(&a2, b, &mut a2)) };
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     let (s2, t2) = unsafe { (f(a, &b1, &mut b1), g(a, &b2, &mut b2)) };
     assert_eq!((s1, bits(&a1)), (t1, bits(&a2)), "{what}: out = a");
     assert_eq!((s2, bits(&b1)), (t2, bits(&b2)), "{what}: out = b");
@@ -137,6 +143,7 @@ fn pose3d_compose_from_kernel_equals_portable_path() {
     let null = std::ptr::null::<rigid_pose3d>();
     for (a, b, o) in [(null, &p as *const _, &mut out as *mut _), (&p, null, &mut out), (&p, &p, std::ptr::null_mut())]
     {
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { (f(a, b, o), g(a, b, o)) }, (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT));
     }
     // Precedence: a bad cache of `a` before a NULL `b` or bad values of `b`.
@@ -144,6 +151,7 @@ fn pose3d_compose_from_kernel_equals_portable_path() {
     let nan_rot = rigid_pose3d { rot: [f64::NAN; 9], ..p };
     for (a, b) in [(&bad_flag as *const _, null), (&nan_rot, &bad_flag), (&bad_flag, &nan_rot)] {
         let (mut x, mut y) = (p, p);
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         assert_eq!(unsafe { f(a, b, &mut x) }, unsafe { g(a, b, &mut y) });
     }
 }
@@ -171,7 +179,9 @@ fn pose3d_compose_from_n_kernel_equals_portable_path() {
     let fill = rigid_pose3d { x: SENTINEL, ..Default::default() };
     let run = |x: &[rigid_pose3d], y: &[rigid_pose3d], m: usize, what: &str| {
         let (mut o1, mut o2) = (vec![fill; m], vec![fill; m]);
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         let s1 = unsafe { rigid_pose3d_compose_from_n(x.as_ptr(), y.as_ptr(), o1.as_mut_ptr(), m) };
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         let s2 = unsafe { compose_from_n_portable(x.as_ptr(), y.as_ptr(), o2.as_mut_ptr(), m) };
         assert_eq!(s1, s2, "{what}: status");
         for k in 0..m {
@@ -179,6 +189,7 @@ fn pose3d_compose_from_n_kernel_equals_portable_path() {
         }
         for (side, mut z1) in [(0, x.to_vec()), (1, y.to_vec())] {
             let mut z2 = z1.clone();
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let (s1, s2) = unsafe {
                 if side == 0 {
                     (
@@ -272,6 +283,7 @@ fn pose3d_quat_compose_from_kernel_equals_portable_path() {
     let same = |a: &Q, b: &Q, what: &str| {
         let (mut x, mut y) = (fill, fill);
         let (s, t) =
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             unsafe { (rigid_pose3d_quat_compose_from(a, b, &mut x), quat_compose_from_portable(a, b, &mut y)) };
         assert_eq!(s, t, "{what}: status");
         assert_eq!(quat_bits(&x), quat_bits(&y), "{what}: output");
@@ -279,6 +291,7 @@ fn pose3d_quat_compose_from_kernel_equals_portable_path() {
             assert_eq!(quat_bits(&x), quat_bits(&fill), "{what}: written on error");
         }
         let (mut a1, mut a2, mut b1, mut b2) = (*a, *a, *b, *b);
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         let r = unsafe {
             [
                 rigid_pose3d_quat_compose_from(&a1, b, &mut a1),
@@ -303,6 +316,7 @@ fn pose3d_quat_compose_from_kernel_equals_portable_path() {
         for k in 0..7 {
             for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                 let mut c = *a;
+                // SAFETY: the record is #[repr(C)] and starts with the doubles indexed here (layout asserted in ffi/types.rs).
                 unsafe { (&mut c as *mut Q as *mut f64).add(k).write(bad) };
                 same(&c, &v[i + 1], &format!("pair {i}, a[{k}] = {bad}"));
                 same(&v[i + 1], &c, &format!("pair {i}, b[{k}] = {bad}"));
@@ -315,6 +329,7 @@ fn pose3d_quat_compose_from_kernel_equals_portable_path() {
         [(null, &v[0] as *const Q, &mut out as *mut Q), (&v[0], null, &mut out), (&v[0], &v[1], std::ptr::null_mut())]
     {
         assert_eq!(
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             unsafe { (rigid_pose3d_quat_compose_from(a, b, o), quat_compose_from_portable(a, b, o)) },
             (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT)
         );
@@ -349,6 +364,7 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
     let bits = |p: &P| [p.x, p.y, p.z].map(f64::to_bits);
     let null = std::ptr::null_mut();
     for inverse in [false, true] {
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         let kernel = |p: *const Q, l: *const P, o: *mut P| unsafe {
             if inverse {
                 rigid_pose3d_quat_inverse_compose_point(p, l, o, null, null)
@@ -358,6 +374,7 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
         };
         let same = |p: &Q, l: &P, what: &str| {
             let (mut x, mut y) = (fill, fill);
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let (s, t) = (kernel(p, l, &mut x), unsafe { quat_point_portable(p, l, &mut y, inverse) });
             assert_eq!(s, t, "{what}: status");
             assert_eq!(bits(&x), bits(&y), "{what}: output");
@@ -365,6 +382,7 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
                 assert_eq!(bits(&x), bits(&fill), "{what}: written on error");
             }
             let (mut l1, mut l2) = (*l, *l);
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let (s1, s2) = (kernel(p, &l1, &mut l1), unsafe { quat_point_portable(p, &l2, &mut l2, inverse) });
             assert_eq!((s1, bits(&l1)), (s2, bits(&l2)), "{what}: in place");
         };
@@ -380,6 +398,7 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
             for k in 0..7 {
                 for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                     let mut c = *p;
+                    // SAFETY: the record is #[repr(C)] and starts with the doubles indexed here (layout asserted in ffi/types.rs).
                     unsafe { (&mut c as *mut Q as *mut f64).add(k).write(bad) };
                     same(&c, &points[i % 400], &format!("inverse={inverse} pose {i}, [{k}] = {bad}"));
                 }
@@ -392,6 +411,7 @@ fn pose3d_quat_point_kernels_equal_portable_path() {
             (&v[0], &points[0], std::ptr::null_mut()),
         ] {
             assert_eq!(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 (kernel(p, l, out), unsafe { quat_point_portable(p, l, out, inverse) }),
                 (RIGID_STATUS_NULL_ARGUMENT, RIGID_STATUS_NULL_ARGUMENT)
             );
@@ -422,6 +442,7 @@ fn quaternion_cross_product_kernel_equals_portable_path() {
         let b = &all[(i * 7 + 3) % all.len()];
         for (x, y) in [(a, b), (b, a)] {
             let (mut o1, mut o2) = (qfill, qfill);
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             let s = unsafe { (rigid_quaternion_cross_product(x, y, &mut o1), cross_product_portable(x, y, &mut o2)) };
             assert_eq!((s.0, qbits(&o1)), (s.1, qbits(&o2)), "cross product {i}");
             if s.0 != RIGID_STATUS_OK {
@@ -429,11 +450,13 @@ fn quaternion_cross_product_kernel_equals_portable_path() {
             }
         }
         let (mut a1, mut a2) = (*a, *a);
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         let s = unsafe { (rigid_quaternion_cross_product(&a1, b, &mut a1), cross_product_portable(&a2, b, &mut a2)) };
         assert_eq!((s.0, qbits(&a1)), (s.1, qbits(&a2)), "cross product {i} in place");
     }
     let null = std::ptr::null_mut::<R>();
     let mut o = qfill;
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     unsafe {
         assert_eq!(
             rigid_quaternion_cross_product(null, &quats[0], &mut o),

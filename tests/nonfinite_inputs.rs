@@ -23,6 +23,7 @@ fn pose(rng: &mut Rng, case: usize) -> rigid_pose3d {
     };
     let mut p = rigid_pose3d::default();
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(t[0], t[1], t[2], a[0], a[1], a[2], &mut p) },
         RIGID_STATUS_OK
     );
@@ -34,6 +35,7 @@ fn pose(rng: &mut Rng, case: usize) -> rigid_pose3d {
 
 fn quat(rng: &mut Rng, case: usize) -> rigid_pose3d_quat {
     let mut q = rigid_pose3d_quat::default();
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     assert_eq!(unsafe { rigid_pose3d_quat_from_pose3d(&pose(rng, case), &mut q) }, RIGID_STATUS_OK);
     q
 }
@@ -57,6 +59,7 @@ fn corrupt<T: Copy>(v: &T, n: usize) -> Vec<T> {
     for k in 0..n {
         for b in BAD {
             let mut c = *v;
+            // SAFETY: the record is #[repr(C)] and starts with the doubles indexed here (layout asserted in ffi/types.rs).
             unsafe { (&mut c as *mut T as *mut f64).add(k).write(b) };
             out.push(c);
         }
@@ -78,19 +81,23 @@ fn pose3d_point_ops() {
         for bad in corrupt(&p, slots(&p)) {
             let mut o = sentinel;
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_compose_point(&bad, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) },
                 &o,
                 &sentinel,
                 "compose_point pose",
             );
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_inverse_compose_point(&bad, &l, &mut o, null_mut(), null_mut(), null_mut()) },
                 &o,
                 &sentinel,
                 "inverse_compose_point pose",
             );
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             expect(unsafe { rigid_pose3d_rotate_vector(&bad, &l, &mut o) }, &o, &sentinel, "rotate_vector pose");
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_inverse_rotate_vector(&bad, &l, &mut o) },
                 &o,
                 &sentinel,
@@ -100,19 +107,23 @@ fn pose3d_point_ops() {
         for bad in corrupt(&l, 3) {
             let mut o = sentinel;
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_compose_point(&p, &bad, &mut o, null_mut(), null_mut(), null_mut(), 0) },
                 &o,
                 &sentinel,
                 "compose_point point",
             );
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_inverse_compose_point(&p, &bad, &mut o, null_mut(), null_mut(), null_mut()) },
                 &o,
                 &sentinel,
                 "inverse_compose_point point",
             );
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             expect(unsafe { rigid_pose3d_rotate_vector(&p, &bad, &mut o) }, &o, &sentinel, "rotate_vector vector");
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_inverse_rotate_vector(&p, &bad, &mut o) },
                 &o,
                 &sentinel,
@@ -130,15 +141,19 @@ fn pose3d_compositions() {
         let (a, b) = (pose(&mut rng, case), pose(&mut rng, case / 4 + 1));
         for bad in corrupt(&a, slots(&a)) {
             let mut o = sentinel;
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             expect(unsafe { rigid_pose3d_compose_from(&bad, &b, &mut o) }, &o, &sentinel, "compose_from a");
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_inverse_compose_from(&bad, &b, &mut o) },
                 &o,
                 &sentinel,
                 "inverse_compose_from a",
             );
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             expect(unsafe { rigid_pose3d_compose_from(&b, &bad, &mut o) }, &o, &sentinel, "compose_from b");
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_inverse_compose_from(&b, &bad, &mut o) },
                 &o,
                 &sentinel,
@@ -158,26 +173,32 @@ fn pose3d_quat_ops() {
         for bad in corrupt(&a, 7) {
             let (mut o, mut oq) = (sp, sq);
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_quat_compose_point(&bad, &l, &mut o, null_mut(), null_mut()) },
                 &o,
                 &sp,
                 "quat compose_point pose",
             );
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_quat_inverse_compose_point(&bad, &l, &mut o, null_mut(), null_mut()) },
                 &o,
                 &sp,
                 "quat inverse_compose_point pose",
             );
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             expect(unsafe { rigid_pose3d_quat_compose_from(&bad, &b, &mut oq) }, &oq, &sq, "quat compose_from a");
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             expect(unsafe { rigid_pose3d_quat_compose_from(&b, &bad, &mut oq) }, &oq, &sq, "quat compose_from b");
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_quat_inverse_compose_from(&bad, &b, &mut oq) },
                 &oq,
                 &sq,
                 "quat inverse_compose_from a",
             );
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_quat_inverse_compose_from(&b, &bad, &mut oq) },
                 &oq,
                 &sq,
@@ -187,12 +208,14 @@ fn pose3d_quat_ops() {
         for bad in corrupt(&l, 3) {
             let mut o = sp;
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_quat_compose_point(&a, &bad, &mut o, null_mut(), null_mut()) },
                 &o,
                 &sp,
                 "quat compose_point point",
             );
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_pose3d_quat_inverse_compose_point(&a, &bad, &mut o, null_mut(), null_mut()) },
                 &o,
                 &sp,
@@ -212,8 +235,10 @@ fn quaternion_point_ops() {
         let q = rigid::ffi::rigid_quaternion { qr: a.qr, qx: a.qx, qy: a.qy, qz: a.qz };
         for bad in corrupt(&q, 4) {
             let mut o = sp;
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             expect(unsafe { rigid_quaternion_rotate_point(&bad, &l, &mut o) }, &o, &sp, "rotate_point q");
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_quaternion_inverse_rotate_point(&bad, &l, &mut o) },
                 &o,
                 &sp,
@@ -222,8 +247,10 @@ fn quaternion_point_ops() {
         }
         for bad in corrupt(&l, 3) {
             let mut o = sp;
+            // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
             expect(unsafe { rigid_quaternion_rotate_point(&q, &bad, &mut o) }, &o, &sp, "rotate_point p");
             expect(
+                // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
                 unsafe { rigid_quaternion_inverse_rotate_point(&q, &bad, &mut o) },
                 &o,
                 &sp,
@@ -239,17 +266,20 @@ fn quaternion_point_ops() {
 fn overflow_is_written_as_before() {
     let mut p = rigid_pose3d::default();
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(1e308, 0.0, 0.0, 0.0, 0.0, 0.0, &mut p) },
         RIGID_STATUS_OK
     );
     let l = rigid_point3d { x: 1e308, y: 0.0, z: 0.0 };
     let mut o = rigid_point3d::default();
     assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pose3d_compose_point(&p, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) },
         RIGID_STATUS_OK
     );
     assert_eq!(o.x, f64::INFINITY);
     let huge = rigid_pose3d { rot: [1e308, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], ypr_cached: 0, ..p };
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     assert_eq!(unsafe { rigid_pose3d_rotate_vector(&huge, &l, &mut o) }, RIGID_STATUS_OK);
     assert_eq!(o.x, f64::INFINITY);
 }

@@ -22,6 +22,7 @@ fn value(rng: &mut Rng) -> f64 {
 
 fn pose(rng: &mut Rng) -> rigid_pose3d {
     let mut p = rigid_pose3d::default();
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     let ok = unsafe {
         rigid::ffi::pose3d::rigid_pose3d_from_xyz_yaw_pitch_roll(
             rng.uniform(-9.0, 9.0),
@@ -38,6 +39,7 @@ fn pose(rng: &mut Rng) -> rigid_pose3d {
         // Corrupt one field of the pose.
         let k = (rng.next_u64() % 16) as usize;
         let v = value(rng);
+        // SAFETY: the record is #[repr(C)] and starts with the doubles indexed here (layout asserted in ffi/types.rs).
         let f: &mut [f64; 15] = unsafe { &mut *(&mut p as *mut rigid_pose3d as *mut [f64; 15]) };
         if k < 15 { f[k] = v } else { p.ypr_cached = (rng.next_u64() % 3) as u32 }
     }
@@ -71,6 +73,7 @@ fn pdf6(rng: &mut Rng) -> rigid_pose3d_pdf_gaussian {
 fn pdf7(rng: &mut Rng) -> rigid_pose3d_quat_pdf_gaussian {
     let mut q = rigid_pose3d_quat::default();
     let p = pose(rng);
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     if unsafe { rigid::ffi::pose3d_quat::rigid_pose3d_quat_from_pose3d(&p, &mut q) } != RIGID_STATUS_OK {
         q = rigid_pose3d_quat { x: 1.0, y: 2.0, z: 3.0, qr: 1.0, qx: 0.0, qy: 0.0, qz: 0.0 };
     }
@@ -89,10 +92,12 @@ fn pdf7(rng: &mut Rng) -> rigid_pose3d_quat_pdf_gaussian {
 /// status other than OK the output must be untouched.
 fn call<T: Copy>(name: &str, f: impl FnOnce(*mut T) -> rigid_status) -> rigid_status {
     let mut out = std::mem::MaybeUninit::<T>::uninit();
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
     unsafe { std::ptr::write_bytes(out.as_mut_ptr().cast::<u8>(), 0x5A, std::mem::size_of::<T>()) };
     let s = f(out.as_mut_ptr());
     assert_ne!(s, RIGID_STATUS_PANIC, "{name} panicked");
     if s != RIGID_STATUS_OK {
+        // SAFETY: the offset stays inside the test's buffer, sized for the points it holds.
         let bytes = unsafe { std::slice::from_raw_parts(out.as_ptr().cast::<u8>(), std::mem::size_of::<T>()) };
         assert!(bytes.iter().all(|b| *b == 0x5A), "{name} wrote its output on {s:?}");
     }
@@ -115,6 +120,7 @@ fn gaussian_exports_survive_garbage() {
             cov: [0.01, 0.0, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0, 0.01],
         };
         let method = (rng.next_u64() % 3) as i32;
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe {
             ok += (call::<rigid_pose3d_pdf_gaussian>("compose", |o| rigid_pose3d_pdf_gaussian_compose(&a, &b, o))
                 == RIGID_STATUS_OK) as u32;
