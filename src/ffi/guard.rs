@@ -19,12 +19,17 @@ pub(crate) fn guard(body: impl FnOnce() -> FfiResult<()>) -> rigid_status {
     }
 }
 
-/// The body of an export with a SIMD kernel, inside the one panic guard:
-/// `kernel` where [`crate::simd::took`] runs it and it takes the call, else
-/// `portable`, which decides every other case.
+/// An export with a SIMD kernel: `kernel`, inside the panic guard, where
+/// [`crate::simd::took`] runs it and it takes the call; else `portable` (the
+/// guarded portable export), which decides every other case. The portable
+/// path stays out of the kernel's frame.
 #[inline(always)]
-pub(crate) fn with_kernel(kernel: impl FnOnce() -> bool, portable: impl FnOnce() -> FfiResult<()>) -> rigid_status {
-    guard(|| if crate::simd::took(kernel) { Ok(()) } else { portable() })
+pub(crate) fn with_kernel(kernel: impl FnOnce() -> bool, portable: impl FnOnce() -> rigid_status) -> rigid_status {
+    match catch_unwind(AssertUnwindSafe(|| crate::simd::took(kernel))) {
+        Ok(true) => RIGID_STATUS_OK,
+        Ok(false) => portable(),
+        Err(_) => RIGID_STATUS_PANIC,
+    }
 }
 
 /// A kernel call for [`with_kernel`]: the call on x86-64, not taken elsewhere.

@@ -402,7 +402,7 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from(
         // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
         kernel!(unsafe { crate::simd::pose3d_compose(a.cast(), b.cast(), out.cast()) }),
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { binary(a, b, out, Pose3D::compose) },
+        || unsafe { compose_from_portable(a, b, out) },
     )
 }
 

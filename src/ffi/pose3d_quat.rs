@@ -139,7 +139,7 @@ unsafe fn point_op<const INVERSE: bool>(
             // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
             kernel!(unsafe { simd::pose3d_quat_point::<INVERSE>(p.cast(), input.cast(), out.cast()) }),
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            || unsafe { point_body(p, input, out, op) },
+            || guard(|| unsafe { point_body(p, input, out, op) }),
         );
     }
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
@@ -266,7 +266,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
         // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
         kernel!(unsafe { simd::pose3d_quat_compose(a.cast(), b.cast(), out.cast()) }),
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { binary(a, b, out, Pose3DQuat::compose) },
+        || unsafe { quat_compose_from_portable(a, b, out) },
     )
 }
 

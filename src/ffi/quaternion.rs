@@ -78,7 +78,7 @@ pub unsafe extern "C" fn rigid_quaternion_cross_product(
         // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
         kernel!(unsafe { simd::quaternion_cross_product(a.cast(), b.cast(), out.cast()) }),
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { cross_product(a, b, out) },
+        || unsafe { cross_product_portable(a, b, out) },
     )
 }
 
