@@ -81,7 +81,7 @@ pub struct Packed<'a, const S: usize> {
 impl<const S: usize> Packed<'_, S> {
     /// `out[k] = f(point k)`; `f` is a single-point call, so the same rounding.
     #[inline(always)]
-    fn map(&mut self, f: impl Fn(&Vec3) -> Vec3) {
+    fn map(self, f: impl Fn(&Vec3) -> Vec3) {
         // Whole strides, then the last point (its padding may lie past the buffer).
         let head = self.out.len() - 3;
         let (body, last) = self.out.split_at_mut(head);
@@ -115,7 +115,7 @@ pub enum PackedAos<'a> {
 
 impl PackedAos<'_> {
     #[inline(always)]
-    fn map(&mut self, f: impl Fn(&Vec3) -> Vec3) {
+    fn map(self, f: impl Fn(&Vec3) -> Vec3) {
         match self {
             PackedAos::Stride3(p) => p.map(f),
             PackedAos::Stride4(p) => p.map(f),
@@ -125,7 +125,7 @@ impl PackedAos<'_> {
 
 /// [`pose3d_compose_points`] (or the inverse) without Jacobians on packed points.
 #[inline(always)]
-pub fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: &mut PackedAos<'_>) {
+pub fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: PackedAos<'_>) {
     if inverse {
         points.map(|l| pose.inverse_compose_point(l, None, None, None));
     } else {
@@ -136,7 +136,7 @@ pub fn pose3d_points_packed(pose: &Pose3D, inverse: bool, points: &mut PackedAos
 /// [`pose3d_quat_compose_points`] without Jacobians on packed points (the
 /// quaternion is non-zero: the point calls cannot fail).
 #[inline(always)]
-pub fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: &mut PackedAos<'_>) {
+pub fn pose3d_quat_points_packed(pose: &Pose3DQuat, inverse: bool, points: PackedAos<'_>) {
     if inverse {
         points.map(|l| pose.q.inverse_rotate_point(&(l - pose.t)));
     } else {

@@ -524,36 +524,28 @@ fn packed_loops_equal_single_points() {
                     (true, true) => qpose.inverse_compose_point(&l, None, None).unwrap(),
                 }
             };
-            let mut outs = Vec::new();
-            {
-                let mut out = src.to_vec();
-                let mut pts = if stride == 3 {
-                    PackedAos::Stride3(Packed { input: Some(src), out: &mut out })
-                } else {
-                    PackedAos::Stride4(Packed { input: Some(src), out: &mut out })
-                };
-                let pts = &mut pts;
-                if quat {
-                    rigid::batch::pose3d_quat_points_packed(&qpose, inverse, pts)
-                } else {
-                    rigid::batch::pose3d_points_packed(&pose, inverse, pts)
-                }
-                outs.push(out);
+            let mut out = src.to_vec();
+            let pts = if stride == 3 {
+                PackedAos::Stride3(Packed { input: Some(src), out: &mut out })
+            } else {
+                PackedAos::Stride4(Packed { input: Some(src), out: &mut out })
+            };
+            if quat {
+                rigid::batch::pose3d_quat_points_packed(&qpose, inverse, pts)
+            } else {
+                rigid::batch::pose3d_points_packed(&pose, inverse, pts)
             }
-            assert!(!outs.is_empty());
-            for out in &outs {
-                for k in 0..n {
-                    let l = rigid::Vec3::new(src[stride * k], src[stride * k + 1], src[stride * k + 2]);
-                    let g = single(l);
-                    let got = [out[stride * k], out[stride * k + 1], out[stride * k + 2]];
-                    assert_eq!(
-                        got.map(f64::to_bits),
-                        [g.x, g.y, g.z].map(f64::to_bits),
-                        "stride={stride} quat={quat} inverse={inverse} k={k}"
-                    );
-                    if stride == 4 && k + 1 < n {
-                        assert_eq!(out[4 * k + 3].to_bits(), src[4 * k + 3].to_bits(), "padding written");
-                    }
+            for k in 0..n {
+                let l = rigid::Vec3::new(src[stride * k], src[stride * k + 1], src[stride * k + 2]);
+                let g = single(l);
+                let got = [out[stride * k], out[stride * k + 1], out[stride * k + 2]];
+                assert_eq!(
+                    got.map(f64::to_bits),
+                    [g.x, g.y, g.z].map(f64::to_bits),
+                    "stride={stride} quat={quat} inverse={inverse} k={k}"
+                );
+                if stride == 4 && k + 1 < n {
+                    assert_eq!(out[4 * k + 3].to_bits(), src[4 * k + 3].to_bits(), "padding written");
                 }
             }
         }

@@ -277,7 +277,7 @@ unsafe fn pose_points(
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             && let Some(points) = unsafe { packed_aos(n, input, output)? }
         {
-            batch::pose3d_points_packed(&pose, inverse, &mut { points });
+            batch::pose3d_points_packed(&pose, inverse, points);
             return Ok(());
         }
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
@@ -383,7 +383,7 @@ unsafe fn quat_points(
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             && let Some(points) = unsafe { packed_aos(n, input, output)? }
         {
-            batch::pose3d_quat_points_packed(&pose, inverse, &mut { points });
+            batch::pose3d_quat_points_packed(&pose, inverse, points);
             return Ok(());
         }
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
