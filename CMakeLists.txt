@@ -99,6 +99,22 @@ if(RIGID_BUILD_TESTS)
   target_link_libraries(api_test_shared PRIVATE rigid::rigid m)
   rigid_add_test(rigid_example)
 
+  # The ABI contract of every export and its documented statuses, driven from
+  # the table generated out of the header (no valgrind run: ~4e5 calls).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_custom_command(
+    OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/abi_table.h"
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_abi_table.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/include/rigid.h" "${CMAKE_CURRENT_BINARY_DIR}/abi_table.h"
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_abi_table.py" "${CMAKE_CURRENT_SOURCE_DIR}/include/rigid.h")
+  add_executable(abi_contract c_tests/abi_contract.c "${CMAKE_CURRENT_BINARY_DIR}/abi_table.h")
+  set_target_properties(abi_contract PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_include_directories(abi_contract PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+  target_compile_options(abi_contract PRIVATE ${RIGID_TEST_FLAGS} -pedantic)
+  target_link_options(abi_contract PRIVATE ${RIGID_TEST_LINK_FLAGS})
+  target_link_libraries(abi_contract PRIVATE rigid::static m)
+  add_test(NAME abi_contract COMMAND abi_contract)
+
   find_package(mrpt-poses CONFIG)
   find_package(Eigen3 CONFIG)
   if(mrpt-poses_FOUND AND Eigen3_FOUND)

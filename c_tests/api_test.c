@@ -85,7 +85,7 @@ static void test_version(void) {
 
 static void test_status_str(void) {
   int c;
-  for (c = 0; c <= RIGID_STATUS_SINGULAR; c++) {
+  for (c = 0; c <= RIGID_STATUS_NOT_REPRESENTABLE; c++) {
     const char *m = rigid_status_str(c);
     CHECK(m != NULL && strlen(m) > 0 && strcmp(m, "unknown status") != 0);
   }

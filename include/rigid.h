@@ -70,6 +70,11 @@ enum rigid_status
   // A matrix that must be inverted (a covariance, an information matrix or a
   // Jacobian) is singular.
   RIGID_STATUS_SINGULAR = 9,
+  // The result is not representable: finite inputs overflowed the double
+  // range in the result or on the way to it (a product beyond 1.8e308, a
+  // division by an underflowed value). Nothing is written: no export
+  // returns OK with a NaN or an infinite output.
+  RIGID_STATUS_NOT_REPRESENTABLE = 10,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -215,8 +220,8 @@ extern "C" {
 // `out[k] = p ⊕ in[k]` for k < n (MRPT `composePoint` in a loop). Optional
 // contiguous per-point Jacobians: `out_df_dpoint` n×(3x3) and `out_df_dpose`
 // n×(3x6), row-major, as `rigid_pose3d_compose_point` (df_dpoint is R for every
-// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), INVALID_ARGUMENT
-// (strides, overlap, `ypr_cached`).
+// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), INVALID_ARGUMENT (strides, overlap,
+// `ypr_cached`), NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_compose_points(const struct rigid_pose3d *p,
                                          size_t n,
@@ -248,8 +253,8 @@ rigid_status rigid_pose3d_quat_compose_points(const struct rigid_pose3d_quat *p,
                                               double *out_df_dpoint,
                                               double *out_df_dpose);
 
-// `out[k] = in[k] ⊖ p` for the quaternion pose, k < n. Statuses: as
-// `rigid_pose3d_quat_compose_points`.
+// `out[k] = in[k] ⊖ p` for the quaternion pose, k < n. Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_inverse_compose_points(const struct rigid_pose3d_quat *p,
                                                       size_t n,
@@ -260,8 +265,8 @@ rigid_status rigid_pose3d_quat_inverse_compose_points(const struct rigid_pose3d_
 
 // `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
 // per element). `out` may be exactly `a` or `b` (in place); any other overlap is
-// INVALID_ARGUMENT. On a bad pose (NON_FINITE, INVALID_ARGUMENT) nothing is
-// written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// INVALID_ARGUMENT. Every pair is checked before anything is written.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_compose_from_n(const struct rigid_pose3d *a,
                                          const struct rigid_pose3d *b,
@@ -269,8 +274,9 @@ rigid_status rigid_pose3d_compose_from_n(const struct rigid_pose3d *a,
                                          size_t n);
 
 // `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
-// (`rigid_pose3d_quat_compose_from` per element). Aliasing and statuses as
-// `rigid_pose3d_compose_from_n`, plus ZERO_QUATERNION.
+// (`rigid_pose3d_quat_compose_from` per element). Aliasing as
+// `rigid_pose3d_compose_from_n`. Statuses: as `rigid_pose3d_compose_from_n`,
+// plus ZERO_QUATERNION.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_compose_from_n(const struct rigid_pose3d_quat *a,
                                               const struct rigid_pose3d_quat *b,
@@ -278,20 +284,27 @@ rigid_status rigid_pose3d_quat_compose_from_n(const struct rigid_pose3d_quat *a,
                                               size_t n);
 
 // `out[k] = e^ξₖ` for k < n, ξ an n×6 array (`rigid_se3_exp` per element; the
-// true exponential). `xi` and `out` must not overlap. On a non-finite ξ nothing
-// is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// true exponential). `xi` and `out` must not overlap. Every ξ is checked
+// before anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// INVALID_ARGUMENT (overlap, n, ‖ω‖ > 1e150), NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_exp_n(const double *xi, struct rigid_pose3d *out, size_t n);
 
 // `out[6k..6k+6] = log(p[k])` for k < n (`rigid_se3_log` per element; the true
-// logarithm). `p` and `out` must not overlap. Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT.
+// logarithm). `p` and `out` must not overlap. Every pose is checked before
+// anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (overlap, n,
+// `ypr_cached`).
 RIGID_MUST_USE rigid_status rigid_se3_log_n(const struct rigid_pose3d *p, double *out, size_t n);
 
 // Pinhole projections of n camera-frame points: `out_pixels` n×2, optional
-// `out_df_dpoint` n×(2x3) (`rigid_pinhole_project` per point). A point with z ≤ 0
-// gets NaN pixels (and NaN Jacobian) and is counted in `*out_n_behind` (may be
-// NULL); the call still returns OK. Statuses: OK, NULL_ARGUMENT, NON_FINITE
-// (camera), INVALID_ARGUMENT (strides, overlap).
+// `out_df_dpoint` n×(2x3) (`rigid_pinhole_project` per point). A point with
+// z ≤ 0 is counted in `*out_n_behind` (may be NULL) and its pixels and
+// Jacobian are not written (they keep what the caller put there, NaN say, to
+// mark it); the call still returns OK. The points are checked before anything
+// is written: a non-finite point is NON_FINITE, a point whose projection (or
+// requested Jacobian) overflows NOT_REPRESENTABLE. `out_n_behind` must not
+// overlap the views or the arrays. n = 0 touches nothing. Statuses: OK,
+// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (strides, overlap),
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pinhole_project_n(const struct rigid_pinhole *camera,
                                      size_t n,
@@ -302,7 +315,8 @@ rigid_status rigid_pinhole_project_n(const struct rigid_pinhole *camera,
 
 // `out_pixel` (2) = h(p) (tutorial eq. A.2) of a point in the camera frame;
 // optional row-major Jacobians ∂h/∂p (2x3, eq. A.3) and ∂h/∂(fx, fy, cx, cy)
-// (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, BEHIND_CAMERA (z ≤ 0).
+// (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, BEHIND_CAMERA (z ≤ 0),
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pinhole_project(const struct rigid_pinhole *camera,
                                    const struct rigid_point3d *p,
@@ -313,7 +327,7 @@ rigid_status rigid_pinhole_project(const struct rigid_pinhole *camera,
 // `out_pixel` (2) = h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera pose; optional
 // row-major Jacobians w.r.t. p (2x3, eq. A.6), ε = (t, ω) (2x6, eq. A.8) and the
 // intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-// BEHIND_CAMERA.
+// BEHIND_CAMERA, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pinhole_project_composed(const struct rigid_pinhole *camera,
                                             const struct rigid_pose3d *a,
@@ -336,26 +350,29 @@ rigid_status rigid_pinhole_project_inverse_composed(const struct rigid_pinhole *
                                                     double *out_df_dintrinsics);
 
 // Ceres `Manifold::Plus`: `out` (7) = x ⊞ δ: t' = R(ω)t + V(ω)t_δ, q' = q(ω) ⊗ q
-// (‖q‖ kept, so x ⊞ 0 = x). `out` may alias `x`. Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, ZERO_QUATERNION.
+// (‖q‖ kept, so x ⊞ 0 = x). `out` may alias `x`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// ZERO_QUATERNION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_manifold_plus(const double *x,
                                              const double *delta,
                                              double *out);
 
 // Ceres `Manifold::PlusJacobian`: `out` (7x6) = ∂(x ⊞ δ)/∂δ at δ = 0 =
-// [[I, −[t]×], [0, ½·Q_R(q)[:, 1..4]]]. Statuses: as `rigid_pose3d_quat_manifold_plus`.
+// [[I, −[t]×], [0, ½·Q_R(q)[:, 1..4]]]. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// ZERO_QUATERNION.
 RIGID_MUST_USE rigid_status rigid_pose3d_quat_manifold_plus_jacobian(const double *x, double *out);
 
 // Ceres `Manifold::Minus`: `out` (6) = y ⊟ x = log(y·x⁻¹), so that
-// x ⊞ (y ⊟ x) = y. Statuses: as `rigid_pose3d_quat_manifold_plus`.
+// x ⊞ (y ⊟ x) = y. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_manifold_minus(const double *y,
                                               const double *x,
                                               double *out);
 
 // Ceres `Manifold::MinusJacobian`: `out` (6x7) = ∂(y ⊟ x)/∂y at y = x; for a unit
-// q, MinusJacobian·PlusJacobian = I₆. Statuses: as `rigid_pose3d_quat_manifold_plus`.
+// q, MinusJacobian·PlusJacobian = I₆. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// ZERO_QUATERNION, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_pose3d_quat_manifold_minus_jacobian(const double *x, double *out);
 
 // `out` (rows·cols) = vec(M), the columns of the row-major `rows`×`cols` `m`
@@ -364,7 +381,8 @@ RIGID_MUST_USE rigid_status rigid_pose3d_quat_manifold_minus_jacobian(const doub
 RIGID_MUST_USE rigid_status rigid_vec(const double *m, size_t rows, size_t cols, double *out);
 
 // `out` ((ra·rb)×(ca·cb), row-major) = A ⊗ B for row-major A (ra×ca) and B
-// (rb×cb) (tutorial eq. 7.2). Statuses: as `rigid_vec`.
+// (rb×cb) (tutorial eq. 7.2). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_kronecker(const double *a,
                              size_t ra,
@@ -449,8 +467,8 @@ rigid_status rigid_pose3d_get_homogeneous_matrix(const struct rigid_pose3d *p,
                                                  double *out);
 
 // The row-major 4x4 inverse `[Rᵀ −Rᵀt; 0 0 0 1]` into `out` (16 doubles)
-// (MRPT `getInverseHomogeneousMatrix`; tutorial eq. 6.5). Statuses: as
-// `rigid_pose3d_get_homogeneous_matrix`.
+// (MRPT `getInverseHomogeneousMatrix`; tutorial eq. 6.5). Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_get_inverse_homogeneous_matrix(const struct rigid_pose3d *p,
                                                          double *out);
@@ -472,8 +490,8 @@ rigid_status rigid_pose3d_get_as_quaternion(const struct rigid_pose3d *p,
 // roll = 0 (eq. 3.4, as MRPT);
 // `out_df_dse3` 3x6 = [I | −[global]×], the left increment e^ε ⊕ p ⊕ local,
 // ε = (t, ω) (eq. 10.23).
-// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// INVALID_ARGUMENT (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`).
+// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
+// (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`), NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_compose_point(const struct rigid_pose3d *p,
                                         const struct rigid_point3d *local,
@@ -489,8 +507,8 @@ rigid_status rigid_pose3d_compose_point(const struct rigid_pose3d *p,
 // `out_df_dpose` 3x6 = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)·(global − t)];
 // `out_df_dse3` 3x6 = [−I | [local]×]: MRPT's convention, the right increment
 // (p ⊕ e^ε)⁻¹ ⊕ global, not the left one of eq. 10.25.
-// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// INVALID_ARGUMENT.
+// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_inverse_compose_point(const struct rigid_pose3d *p,
                                                 const struct rigid_point3d *global,
@@ -500,8 +518,8 @@ rigid_status rigid_pose3d_inverse_compose_point(const struct rigid_pose3d *p,
                                                 double *out_df_dse3);
 
 // `out = a ⊕ b = [R_a R_b | R_a t_b + t_a]` (MRPT `composeFrom(a, b)` /
-// `operator+`; tutorial eq. 5.1). `out` may alias `a` or `b`. Statuses: OK,
-// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// `operator+`; tutorial eq. 5.1). `out` may alias `a` or `b`. Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_compose_from(const struct rigid_pose3d *a,
                                        const struct rigid_pose3d *b,
@@ -516,13 +534,13 @@ rigid_status rigid_pose3d_inverse_compose_from(const struct rigid_pose3d *a,
                                                struct rigid_pose3d *out);
 
 // `out = p⁻¹ = [Rᵀ | −Rᵀt]` (MRPT `inverse()`; tutorial eq. 6.5). `out` may
-// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_inverse(const struct rigid_pose3d *p,
                                   struct rigid_pose3d *out);
 
 // `out = R·v`, the rotation alone (MRPT `rotateVector`). `out` may alias `v`.
-// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_rotate_vector(const struct rigid_pose3d *p,
                                         const struct rigid_point3d *v,
@@ -539,8 +557,8 @@ rigid_status rigid_pose3d_inverse_rotate_vector(const struct rigid_pose3d *p,
 // eq. 5.2): `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
 // `rigid_pose3d_pdf_jacobians_pose_composition`. MRPT converts to 7D, composes
 // and converts back; rigid composes in 6D (equal to ≤ 1e-10 relative outside
-// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD,
+// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_compose(const struct rigid_pose3d_pdf_gaussian *a,
                                                const struct rigid_pose3d_pdf_gaussian *b,
@@ -587,8 +605,8 @@ rigid_status rigid_pose3d_pdf_gaussian_compose_correlated(const struct rigid_pos
 // Mahalanobis distance `√(Δᵀ (C_a + C_b)⁻¹ Δ)` into `out`, Δ the raw difference
 // of the 6-vectors, angles not wrapped (MRPT `mahalanobisDistanceTo`). A
 // dimension where `C_a + C_b` has zero variance counts only if Δ is non-zero
-// there, and then the distance is +∞. Statuses: as
-// `rigid_pose3d_pdf_gaussian_compose`, and SINGULAR.
+// there, and then the distance is +∞. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(const struct rigid_pose3d_pdf_gaussian *a,
                                                                const struct rigid_pose3d_pdf_gaussian *b,
@@ -597,8 +615,8 @@ rigid_status rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(const struct rigi
 // One sample into `out` from 6 caller-supplied standard-normal draws `z`
 // (MRPT `drawSingleSample`, with no generator inside): `[t; ypr] = μ + L z`,
 // `L Lᵀ = C` (Cholesky; a zero-variance direction gets no noise), angles
-// wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: as
-// `rigid_pose3d_pdf_gaussian_compose`.
+// wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_draw_single_sample(const struct rigid_pose3d_pdf_gaussian *a,
                                                           const double *z,
@@ -608,8 +626,8 @@ rigid_status rigid_pose3d_pdf_gaussian_draw_single_sample(const struct rigid_pos
 // `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (angles of q/‖q‖,
 // `C = J C Jᵀ`, J = diag(I, ∂ypr/∂q)) or `RIGID_CONVERSION_UNSCENTED` with
 // `sut` (NULL: MRPT's parameters), chosen per call where MRPT reads the global
-// `USE_SUT_QUAT2EULER_CONVERSION`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// ZERO_QUATERNION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (method, sut).
+// `USE_SUT_QUAT2EULER_CONVERSION`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (method, sut), NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(const struct rigid_pose3d_quat_pdf_gaussian *g,
                                                                      int32_t method,
@@ -618,8 +636,8 @@ rigid_status rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(const struc
 
 // The 6x6 Jacobians of `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x`
 // (`out_df_dx`) and of `u` (`out_df_du`), row-major, both required (MRPT
-// `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK,
-// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_jacobians_pose_composition(const struct rigid_pose3d *x,
                                                          const struct rigid_pose3d *u,
@@ -627,8 +645,8 @@ rigid_status rigid_pose3d_pdf_jacobians_pose_composition(const struct rigid_pose
                                                          double *out_df_du);
 
 // The row-major 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)`
-// (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK,
-// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_inverse_jacobian(const struct rigid_pose3d *p,
                                                double *out);
@@ -649,8 +667,8 @@ rigid_status rigid_pose3d_pdf_gaussian_inverse_compose_point(const struct rigid_
                                                              struct rigid_point3d_pdf_gaussian *out);
 
 // Information form of `g` (MRPT `CPose3DPDFGaussianInf::copyFrom`):
-// `cov_inv = cov⁻¹`. Statuses: as `rigid_pose3d_pdf_gaussian_compose`, and
-// SINGULAR (cov not positive definite).
+// `cov_inv = cov⁻¹`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD,
+// INVALID_ARGUMENT, SINGULAR (cov not positive definite).
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(const struct rigid_pose3d_pdf_gaussian *g,
                                                                     struct rigid_pose3d_pdf_gaussian_inf *out);
@@ -678,9 +696,8 @@ rigid_status rigid_pose3d_pdf_gaussian_inf_inverse_compose(const struct rigid_po
 
 // `out = a ⊕ u`, `u` fixed: `Λ' = J⁻ᵀ Λ J⁻¹`. Deviation: MRPT
 // `CPose3DPDFGaussianInf::operator+=(const CPose3D&)` applies `J Λ Jᵀ`, the
-// covariance formula, to the information matrix. Statuses: as
-// `rigid_pose3d_pdf_gaussian_inf_compose` (SINGULAR: J not invertible, at
-// pitch ±90°).
+// covariance formula, to the information matrix. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_inf_compose_pose(const struct rigid_pose3d_pdf_gaussian_inf *a,
                                                         const struct rigid_pose3d *u,
@@ -738,7 +755,7 @@ rigid_status rigid_pose3d_quat_get_homogeneous_matrix(const struct rigid_pose3d_
 // NULL: `out_df_dpoint` 3x3 = R(q) (eq. 3.10); `out_df_dpose` 3x7 over
 // (x, y, z, qr, qx, qy, qz) = [I | ∂(R l)/∂q · J_norm(q)] (eq. 3.8–3.9), the
 // derivative with respect to the raw, unnormalized 7 numbers. `out_global` may
-// alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+// alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_compose_point(const struct rigid_pose3d_quat *p,
                                              const struct rigid_point3d *local,
@@ -761,7 +778,7 @@ rigid_status rigid_pose3d_quat_inverse_compose_point(const struct rigid_pose3d_q
 
 // `out = a ⊕ b = [t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`, qr ≥ 0 (MRPT
 // `CPose3DQuat::composeFrom` / `operator+`; tutorial eq. 5.5). `out` may alias
-// `a` or `b`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+// `a` or `b`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_compose_from(const struct rigid_pose3d_quat *a,
                                             const struct rigid_pose3d_quat *b,
@@ -777,7 +794,7 @@ rigid_status rigid_pose3d_quat_inverse_compose_from(const struct rigid_pose3d_qu
 
 // `out = p⁻¹ = [−R(q)ᵀt ; q*]`, the sign of qr kept (MRPT
 // `CPose3DQuat::inverse()`; tutorial eq. 6.1 with eq. 4.1 corrected). `out`
-// may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+// may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_inverse(const struct rigid_pose3d_quat *p,
                                        struct rigid_pose3d_quat *out);
@@ -786,7 +803,7 @@ rigid_status rigid_pose3d_quat_inverse(const struct rigid_pose3d_quat *p,
 // `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
 // `rigid_pose3d_quat_pdf_jacobians_pose_composition`; the mean's qr ≥ 0.
 // Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD,
-// INVALID_ARGUMENT.
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_compose(const struct rigid_pose3d_quat_pdf_gaussian *a,
                                                     const struct rigid_pose3d_quat_pdf_gaussian *b,
@@ -832,8 +849,8 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlatio
 // Mahalanobis distance `√(Δᵀ (C_a + C_b)⁻¹ Δ)` over the raw 7-vectors into
 // `out` (MRPT `mahalanobisDistanceTo`). Deviation: a rank-deficient `C_a + C_b`
 // (every covariance converted from 6D has rank ≤ 6) is SINGULAR, where MRPT
-// returns a meaningless number. Statuses: as
-// `rigid_pose3d_quat_pdf_gaussian_compose`, and SINGULAR.
+// returns a meaningless number. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+// NOT_SYMMETRIC_PSD, SINGULAR.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(const struct rigid_pose3d_quat_pdf_gaussian *a,
                                                                     const struct rigid_pose3d_quat_pdf_gaussian *b,
@@ -841,8 +858,8 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(const struct
 
 // One sample into `out` from 7 caller-supplied standard-normal draws `z`
 // (MRPT `drawSingleSample`): the 7-vector `μ + L z`, `L Lᵀ = C`; the quaternion
-// is not renormalized (as MRPT). Statuses: as
-// `rigid_pose3d_quat_pdf_gaussian_compose`.
+// is not renormalized (as MRPT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+// NOT_SYMMETRIC_PSD.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_draw_single_sample(const struct rigid_pose3d_quat_pdf_gaussian *a,
                                                                const double *z,
@@ -852,8 +869,8 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_draw_single_sample(const struct rigi
 // `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (q from the angles, qr may
 // be negative as in MRPT, `C = J C Jᵀ`, J = diag(I, ∂q/∂ypr), rank ≤ 6) or
 // `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters), chosen per
-// call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses:
-// OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+// call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses: OK,
+// NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(const struct rigid_pose3d_pdf_gaussian *g,
                                                                      int32_t method,
@@ -866,7 +883,7 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(const struc
 // is negative and flipped to make the output's qr ≥ 0, the quaternion rows
 // carry that sign (MRPT omits it, so its cross-covariance of t and q has the
 // wrong sign there). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
-// INVALID_ARGUMENT.
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_jacobians_pose_composition(const struct rigid_pose3d_quat *x,
                                                               const struct rigid_pose3d_quat *u,
@@ -876,14 +893,15 @@ rigid_status rigid_pose3d_quat_pdf_jacobians_pose_composition(const struct rigid
 
 // The row-major 7x7 Jacobian of `p⁻¹ = (−R(q/‖q‖)ᵀt, (q/‖q‖)*)` (MRPT
 // `CPose3DQuatPDFGaussian::inverseJacobian`, which reads only the mean).
-// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_inverse_jacobian(const struct rigid_pose3d_quat *p,
                                                     double *out);
 
 // Information form of `g`: `cov_inv = cov⁺`, the pseudo-inverse (MRPT
 // `CPose3DQuatPDFGaussianInf::copyFrom` inverts: a rank-6 covariance gives
-// entries of 1e8 or NaN). Statuses: as `rigid_pose3d_quat_pdf_gaussian_compose`.
+// entries of 1e8 or NaN). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+// NOT_SYMMETRIC_PSD.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(const struct rigid_pose3d_quat_pdf_gaussian *g,
                                                                               struct rigid_pose3d_quat_pdf_gaussian_inf *out);
@@ -940,7 +958,8 @@ rigid_status rigid_quaternion_normalize(const struct rigid_quaternion *q,
 // The row-major 4x4 Jacobian ∂(q/‖q‖)/∂q = (‖q‖²I − qqᵀ)/‖q‖³ into `out` (16
 // doubles) (MRPT `CQuaternion::normalizationJacobian`; tutorial eq. 1.7). At
 // ‖q‖ = 1 it is I − qqᵀ, not I. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// ZERO_QUATERNION, INVALID_ARGUMENT (‖q‖³ overflows or underflows).
+// ZERO_QUATERNION, NOT_REPRESENTABLE (‖q‖ below ~1e-308: entries beyond the
+// double range).
 RIGID_MUST_USE
 rigid_status rigid_quaternion_normalization_jacobian(const struct rigid_quaternion *q,
                                                      double *out);
@@ -954,7 +973,8 @@ rigid_status rigid_quaternion_cross_product(const struct rigid_quaternion *a,
                                             struct rigid_quaternion *out);
 
 // `out = q p q*`, the rotation of `p` by `q/‖q‖` (MRPT `CQuaternion::rotatePoint`).
-// `out` may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+// `out` may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_quaternion_rotate_point(const struct rigid_quaternion *q,
                                            const struct rigid_point3d *p,
@@ -1016,7 +1036,7 @@ RIGID_MUST_USE rigid_status rigid_quaternion_ln(const struct rigid_quaternion *q
 
 // The unit quaternion (cos(θ/2), sin(θ/2)·ω/θ) of the rotation vector `w` (3
 // doubles), θ = ‖w‖ (MRPT `CQuaternion::exp` / `fromRodriguesVector`). qr ≥ 0
-// for θ ≤ π. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+// for θ ≤ π. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_quaternion_exp(const double *w, struct rigid_quaternion *out);
 
 // `out` (4x4) = ξ^ = [[ω]× t; 0 0] (tutorial eq. 9.21). Statuses: OK,
@@ -1028,16 +1048,17 @@ RIGID_MUST_USE rigid_status rigid_se3_hat(const double *xi, double *out);
 RIGID_MUST_USE rigid_status rigid_se3_vee(const double *m, double *out);
 
 // `out` = e^ξ = [e^[ω]×, V(ω)·t; 0 1], the true exponential of SE(3)
-// (tutorial eq. 9.23–9.24). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+// (tutorial eq. 9.23–9.24). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_exp(const double *xi, struct rigid_pose3d *out);
 
 // `out` (6) = log(p) = (V⁻¹(ω)·t, ω) with ω = log R (tutorial eq. 9.25–9.27,
-// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// INVALID_ARGUMENT.
+// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_log(const struct rigid_pose3d *p, double *out);
 
 // `out` = (e^[ω]×, t): MRPT's `Lie::SE<3>::exp`, the translation passed through
-// (not the exponential of SE(3)). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+// (not the exponential of SE(3)). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_se3_pseudo_exp(const double *xi, struct rigid_pose3d *out);
 
 // `out` (6) = (t, log R): MRPT's `Lie::SE<3>::log`. Statuses: OK, NULL_ARGUMENT,
@@ -1045,19 +1066,20 @@ RIGID_MUST_USE rigid_status rigid_se3_pseudo_exp(const double *xi, struct rigid_
 RIGID_MUST_USE rigid_status rigid_se3_pseudo_log(const struct rigid_pose3d *p, double *out);
 
 // `out` (6x6) = Ad_p = [[R, [t]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
-// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_adjoint(const struct rigid_pose3d *p, double *out);
 
 // `out` (6x6) = J_l(ξ) = [[J_l(ω), Q(t, ω)], [0, J_l(ω)]]: e^(ξ+δ) ≈ e^(J_l δ)·e^ξ.
-// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_left_jacobian(const double *xi, double *out);
 
 // `out` (6x6) = J_r(ξ) = J_l(−ξ): e^(ξ+δ) ≈ e^ξ·e^(J_r δ). Statuses: as
 // `rigid_se3_left_jacobian`.
 RIGID_MUST_USE rigid_status rigid_se3_right_jacobian(const double *xi, double *out);
 
-// `out` (6x6) = J_l⁻¹(ξ). Singular at ‖ω‖ = 2π (INVALID_ARGUMENT). Statuses: OK,
-// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// `out` (6x6) = J_l⁻¹(ξ). Singular at ‖ω‖ = 2πk, k ≥ 1: INVALID_ARGUMENT
+// within a relative 1e-8 of one, as `rigid_so3_left_jacobian_inverse`.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_left_jacobian_inverse(const double *xi, double *out);
 
 // `out` (6x6) = J_r⁻¹(ξ) = J_l⁻¹(−ξ). Statuses: as `rigid_se3_left_jacobian_inverse`.
@@ -1077,7 +1099,8 @@ RIGID_MUST_USE rigid_status rigid_se3_jacob_dexped_de(const struct rigid_pose3d 
 RIGID_MUST_USE rigid_status rigid_se3_jacob_ddexpe_de(const struct rigid_pose3d *d, double *out);
 
 // `out` (12x6) = ∂vec(A·e^ε·D)/∂ε at 0 (tutorial eq. 10.26–10.28; MRPT
-// `jacob_dAexpeD_de`). Statuses: as `rigid_se3_jacob_dexped_de`.
+// `jacob_dAexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_daexped_de(const struct rigid_pose3d *a,
                                         const struct rigid_pose3d *d,
@@ -1113,7 +1136,7 @@ rigid_status rigid_se3_jacob_dpa_da(const struct rigid_pose3d *a,
                                     double *out);
 
 // `out` (3x6) = ∂(e^ε ⊕ D ⊕ p)/∂ε at 0 = [I₃ | −[D ⊕ p]×] (tutorial eq.
-// 10.20–10.23). Statuses: as `rigid_se3_jacob_dexped_de`.
+// 10.20–10.23). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_dexpedp_de(const struct rigid_pose3d *d,
                                         const struct rigid_point3d *p,
@@ -1121,14 +1144,15 @@ rigid_status rigid_se3_jacob_dexpedp_de(const struct rigid_pose3d *d,
 
 // `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (tutorial eq.
 // 10.24–10.25, left increment; `rigid_pose3d_inverse_compose_point`'s df_dse3 is
-// MRPT's right one). Statuses: as `rigid_se3_jacob_dexped_de`.
+// MRPT's right one). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_dp_inv_expd_de(const struct rigid_pose3d *d,
                                             const struct rigid_point3d *p,
                                             double *out);
 
 // `out` (3x6) = ∂(A ⊕ e^ε ⊕ D ⊕ p)/∂ε at 0 = R_A·[I₃ | −[D ⊕ p]×] (tutorial eq.
-// 10.29–10.30). Statuses: as `rigid_se3_jacob_dexped_de`.
+// 10.29–10.30). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_daexpedp_de(const struct rigid_pose3d *a,
                                          const struct rigid_pose3d *d,
@@ -1136,7 +1160,8 @@ rigid_status rigid_se3_jacob_daexpedp_de(const struct rigid_pose3d *a,
                                          double *out);
 
 // `out` (3x6) = ∂(p ⊖ (A ⊕ e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p ⊖ A]×]
-// (tutorial eq. 10.31–10.32 as corrected). Statuses: as `rigid_se3_jacob_dexped_de`.
+// (tutorial eq. 10.31–10.32 as corrected). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_dp_inv_aexpd_de(const struct rigid_pose3d *a,
                                              const struct rigid_pose3d *d,
@@ -1144,7 +1169,9 @@ rigid_status rigid_se3_jacob_dp_inv_aexpd_de(const struct rigid_pose3d *a,
                                              double *out);
 
 // `out` (6x12) = ∂ pseudo-log(p)/∂vec(p) (MRPT `SE<3>::jacob_dlogv_dv`): rows t =
-// [0 | I₃], rows ω = [eq. 10.11 | 0]. Statuses: as `rigid_so3_jacob_dlogv_dv`.
+// [0 | I₃], rows ω = [eq. 10.11 | 0]; INVALID_ARGUMENT within a relative 1e-8
+// below θ = π, as `rigid_so3_jacob_dlogv_dv`. Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, INVALID_ARGUMENT (θ, `ypr_cached`), NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_jacob_dlogv_dv(const struct rigid_pose3d *p, double *out);
 
 // MRPT `SE<3>::jacob_dDinvP1invP2_de1e2(Dinv, P1, P2, df_de1, df_de2)`: the 6x6
@@ -1167,12 +1194,12 @@ RIGID_MUST_USE rigid_status rigid_se3_generators(double *out);
 RIGID_MUST_USE rigid_status rigid_so3_hat(const double *w, double *out);
 
 // `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
-// (tutorial §9). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+// (tutorial §9). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_so3_vee(const double *m, double *out);
 
 // `out` (3x3) = e^[w]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),
-// accurate to 1 ulp-level at every θ, exact at 0. Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE.
+// accurate to 1 ulp-level at every θ, exact at 0. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_so3_exp(const double *w, double *out);
 
 // `out` (3) = the rotation vector of `rot`, ‖ω‖ ∈ [0, π] (tutorial eq. 9.19
@@ -1183,7 +1210,7 @@ RIGID_MUST_USE rigid_status rigid_so3_exp(const double *w, double *out);
 RIGID_MUST_USE rigid_status rigid_so3_log(const double *rot, double *out);
 
 // `out` (3x3) = J_l(w) = V(w) = I + B[w]× + C[w]×² (tutorial eq. 9.24): e^(w+δ) ≈
-// e^(J_l δ)·e^w. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+// e^(J_l δ)·e^w. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_so3_left_jacobian(const double *w, double *out);
 
 // `out` (3x3) = J_r(w) = J_l(−w): e^(w+δ) ≈ e^w·e^(J_r δ). Statuses: as
@@ -1191,8 +1218,10 @@ RIGID_MUST_USE rigid_status rigid_so3_left_jacobian(const double *w, double *out
 RIGID_MUST_USE rigid_status rigid_so3_right_jacobian(const double *w, double *out);
 
 // `out` (3x3) = J_l⁻¹(w) = V⁻¹(w) = I − ½[w]× + D[w]×² (tutorial eq. 9.27; the
-// on-manifold replacement of eq. 10.11, errata N5). Singular at ‖w‖ = 2π
-// (INVALID_ARGUMENT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// on-manifold replacement of eq. 10.11, errata N5). Singular at ‖w‖ = 2πk,
+// k ≥ 1: INVALID_ARGUMENT within a relative 1e-8 of one (entries beyond ~1e8,
+// condition number beyond 1e8; so for every ‖w‖ above ~3e8) and for
+// ‖w‖ > 1e150. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_so3_left_jacobian_inverse(const double *w, double *out);
 
 // `out` (3x3) = J_r⁻¹(w) = J_l⁻¹(−w). Statuses: as `rigid_so3_left_jacobian_inverse`.
@@ -1200,17 +1229,19 @@ RIGID_MUST_USE rigid_status rigid_so3_right_jacobian_inverse(const double *w, do
 
 // `out` (9x3, rows vec(R) column-major) = ∂vec(e^[w]×)/∂w at any w: blocks
 // −[r_i]×·J_l(w); at w = 0 the generators of tutorial eq. 10.10. Deviation: MRPT
-// `SO<3>::jacob_dexpe_de(x)` returns the w = 0 value whatever x. Statuses: OK,
-// NULL_ARGUMENT, NON_FINITE.
+// `SO<3>::jacob_dexpe_de(x)` returns the w = 0 value whatever x. Statuses: OK, NULL_ARGUMENT,
+// NON_FINITE, INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_so3_jacob_dexpe_de(const double *w, double *out);
 
 // `out` (3x9, columns vec(R) column-major) = tutorial eq. 10.11 as corrected:
 // the formal derivative of ω = θ/(2 sin θ)·[R − Rᵀ]∇ (MRPT `SO<3>::jacob_dlogv_dv`),
 // series below θ = 1e-2 (MRPT uses a constant for θ < 4.5e-3). Infinite at
-// θ = π (INVALID_ARGUMENT); prefer `rigid_so3_left_jacobian_inverse` on the
-// manifold. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// θ = π: INVALID_ARGUMENT within a relative 1e-8 below π; prefer
+// `rigid_so3_left_jacobian_inverse` on the manifold. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 // INVALID_ARGUMENT.
-RIGID_MUST_USE rigid_status rigid_so3_jacob_dlogv_dv(const double *rot, double *out);
+RIGID_MUST_USE
+rigid_status rigid_so3_jacob_dlogv_dv(const double *rot,
+                                      double *out);
 
 // `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = [e_i]× of
 // so(3) (tutorial eq. 9.6). Statuses: OK, NULL_ARGUMENT.

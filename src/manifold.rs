@@ -51,10 +51,9 @@ pub fn plus_jacobian(x: &[f64; 7]) -> Mat7x6 {
 
 /// y ⊟ x = log(y·x⁻¹) (6), rotations of q/‖q‖; x ⊞ (y ⊟ x) = y.
 pub fn minus(y: &[f64; 7], x: &[f64; 7]) -> Option<[f64; 6]> {
-    let (py, px) = (pose(y), pose(x));
+    let (mut py, mut px) = (pose(y), pose(x));
+    (py.q, px.q) = (py.q.in_range()?, px.q.in_range()?);
     let d = Pose3D::from_pose3d_quat(&py).compose(&Pose3D::from_pose3d_quat(&px).inverse());
-    px.q.unit()?;
-    py.q.unit()?;
     let v = se3::log(&d);
     Some([v[0], v[1], v[2], v[3], v[4], v[5]])
 }

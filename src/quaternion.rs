@@ -6,7 +6,7 @@
 //! assumes ‖q‖ = 1 and returns a scaled, non-rotation result).
 #![forbid(unsafe_code)]
 
-use crate::tolerance::{NEWTON_UNIT_BAND, QUAT_EXP_SERIES_BELOW, QUAT_LN_SERIES_BELOW};
+use crate::tolerance::{NEWTON_UNIT_BAND, QUAT_EXP_SERIES_BELOW, QUAT_LN_SERIES_BELOW, QUAT_NORM_SQR_RANGE};
 use crate::{Mat3, Mat3x4, Mat4, Mat4x3, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -27,15 +27,34 @@ pub fn inv_of_norm_sqr(n2: f64) -> f64 {
     if e.abs() < NEWTON_UNIT_BAND { 1.0 + e } else { 1.0 / n2 }
 }
 
-/// [`Quaternion::inv_norm`] as a function of `n2 = ‖q‖²`.
+/// [`Quaternion::inv_norm`] as a function of `n2 = ‖q‖²`: `None` unless `n2`
+/// is a normal double (zero, subnormal, ∞ and NaN have lost the norm's digits).
 #[inline(always)]
 pub fn inv_sqrt_of_norm_sqr(n2: f64) -> Option<f64> {
     let e = 1.0 - n2;
     if e.abs() < NEWTON_UNIT_BAND {
         return Some(1.0 + e * (0.5 + 0.375 * e));
     }
-    let n = n2.sqrt();
-    (n > 0.0 && n.is_finite()).then(|| 1.0 / n)
+    norm_sqr_is_normal(n2).then(|| 1.0 / n2.sqrt())
+}
+
+/// Whether a squared norm kept its digits: neither zero, subnormal, ∞ nor NaN.
+#[inline(always)]
+fn norm_sqr_is_normal(n2: f64) -> bool {
+    (f64::MIN_POSITIVE..=f64::MAX).contains(&n2)
+}
+
+/// 2^k for k in [−1022, 1023].
+#[inline(always)]
+fn pow2(k: i32) -> f64 {
+    f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// `v · 2^k` for |k| ≤ 2044, in two steps whose factors are normal doubles
+/// (exact unless the result is subnormal or beyond the range).
+fn times_pow2(v: f64, k: i32) -> f64 {
+    let k1 = k / 2;
+    v * pow2(k1) * pow2(k - k1)
 }
 
 impl Quaternion {
@@ -82,17 +101,59 @@ impl Quaternion {
         Quaternion::new(self.r * s, self.x * s, self.y * s, self.z * s)
     }
 
-    /// `q/‖q‖`, keeping the sign; `None` for the zero quaternion.
-    #[inline]
-    pub fn unit(&self) -> Option<Self> {
-        let n = self.norm();
-        (n > 0.0 && n.is_finite()).then(|| self.scaled(1.0 / n))
+    /// `q` times the power of two that brings its largest component into
+    /// [1, 2): the same rotation, exactly (components more than 2¹⁰⁷⁴ below
+    /// the largest may round to subnormals or zero, far below its rounding),
+    /// with a normal ‖q‖². `None` for zero or a non-finite component.
+    #[cold]
+    #[inline(never)]
+    pub fn rescaled(&self) -> Option<Self> {
+        Some(self.rescaled_parts()?.0)
     }
 
-    /// MRPT `CQuaternion::normalize`: `q/‖q‖` with `qr ≥ 0` (tutorial eq. 1.6).
+    /// `q` as stored where ‖q‖² is in [`QUAT_NORM_SQR_RANGE`], else
+    /// [`Self::rescaled`]: the same rotation, usable by every formula here.
+    #[inline]
+    pub fn in_range(&self) -> Option<Self> {
+        if QUAT_NORM_SQR_RANGE.contains(&self.norm_sqr()) { Some(*self) } else { self.rescaled() }
+    }
+
+    /// [`Self::rescaled`] and the exponent `k` with `q = rescaled · 2^k`.
+    fn rescaled_parts(&self) -> Option<(Self, i32)> {
+        let m = self.to_array().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(m > 0.0 && m.is_finite() && self.is_finite()) {
+            return None;
+        }
+        // Subnormal m: scale up by 2⁶⁰⁰ first (exact), so its exponent is read.
+        let (q, m, k0) =
+            if m < f64::MIN_POSITIVE { (self.scaled(pow2(600)), m * pow2(600), -600) } else { (*self, m, 0) };
+        let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        Some((Quaternion::from_array(q.to_array().map(|v| times_pow2(v, -e))), e + k0))
+    }
+
+    /// `q/‖q‖`, keeping the sign; `None` for zero or a non-finite component.
+    /// Every non-zero finite `q` is normalized, whatever its magnitude.
+    #[inline]
+    pub fn unit(&self) -> Option<Self> {
+        let n2 = self.norm_sqr();
+        if norm_sqr_is_normal(n2) {
+            return Some(self.scaled(1.0 / n2.sqrt()));
+        }
+        let q = self.rescaled()?;
+        Some(q.scaled(1.0 / q.norm()))
+    }
+
+    /// MRPT `CQuaternion::normalize`: `q/‖q‖` with `qr ≥ 0` (tutorial eq. 1.6),
+    /// for every non-zero finite `q`; `None` for zero or a non-finite component.
     #[inline]
     pub fn normalize(&self) -> Option<Self> {
-        Some(self.normalized_by(self.inv_norm()?))
+        match self.inv_norm() {
+            Some(k) => Some(self.normalized_by(k)),
+            None => {
+                let q = self.rescaled()?;
+                Some(q.normalized_by(q.inv_norm()?))
+            }
+        }
     }
 
     /// `q·(±k)` with the sign of `qr·k` (k = [`Self::inv_norm`]: [`Self::normalize`]).
@@ -165,6 +226,20 @@ impl Quaternion {
         let q = nalgebra::Vector4::from(self.to_array());
         let n2 = self.norm_sqr();
         (Mat4::identity() * n2 - q * q.transpose()) / (n2 * n2.sqrt())
+    }
+
+    /// [`Self::normalization_jacobian`] for every non-zero finite `q`: where
+    /// ‖q‖³ leaves the double range, `(I − nnᵀ)/‖q‖` with `n = q/‖q‖`, through
+    /// the exact rescaling. `None` for zero or a non-finite component; entries
+    /// beyond the double range (‖q‖ below ~1e-308) are ∞.
+    pub fn normalization_jacobian_any(&self) -> Option<Mat4> {
+        let j = self.normalization_jacobian();
+        if j.iter().all(|v| v.is_finite()) && norm_sqr_is_normal(self.norm_sqr()) {
+            return Some(j);
+        }
+        let (q, k) = self.rescaled_parts()?;
+        let n = nalgebra::Vector4::from(q.unit()?.to_array());
+        Some((Mat4::identity() - n * n.transpose()).map(|v| times_pow2(v / q.norm(), -k)))
     }
 
     /// Rotation matrix of `q/‖q‖` (tutorial eq. 2.19 as corrected, errata: entry

@@ -233,6 +233,12 @@ pub fn log(r: &Mat3) -> Vec3 {
     n * theta
 }
 
+/// The rotation angle θ ∈ [0, π] of R, as [`log`] computes it.
+#[inline]
+pub fn angle(r: &Mat3) -> f64 {
+    (0.5 * vee_r_minus_rt(r).norm()).atan2(0.5 * (r.trace() - 1.0))
+}
+
 /// Left Jacobian `J_l(ω) = V(ω) = I + B·W + C·W²` (tutorial eq. 9.24):
 /// `exp(ω + δ) ≈ exp(J_l δ)·exp(ω)`.
 #[inline]

@@ -68,6 +68,18 @@ pub const QUAT_NORM_SQR_RANGE: std::ops::RangeInclusive<f64> = 1e-300..=1e300;
 /// when its ‖q‖² is outside [`QUAT_NORM_SQR_RANGE`].
 pub const QUAT_COMPONENT_RANGE: std::ops::RangeInclusive<f64> = 1e-150..=1e150;
 
+/// The largest ‖ω‖ of a rotation vector (and of the ω part of an se(3)
+/// vector) any function accepts; beyond it `INVALID_ARGUMENT`. ω·ω and the
+/// products of the Jacobians stay in the double range up to here, and the angle
+/// carries no digit of a rotation long before (ulp(1e17) > 2π).
+pub const ROTATION_VECTOR_NORM_MAX: f64 = 1e150;
+
+/// A singular point of a function of θ (J⁻¹ at θ = 2πk, ∂log/∂R at θ = π) is
+/// rejected with `INVALID_ARGUMENT` within this relative distance: there the
+/// result's condition number exceeds 1e8, so half its digits or fewer are
+/// determined by the input's rounding, and its entries exceed ~1e8.
+pub const SINGULAR_BAND: f64 = 1e-8;
+
 /// The finiteness probe `v − v`: +0 exactly for finite `v`, NaN for NaN and
 /// ±∞. Summed or ORed over many values it tests them all with one branch and
 /// vectorizes, which `is_finite` per value does not.

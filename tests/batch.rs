@@ -260,14 +260,15 @@ fn pairwise_compositions_exp_log_and_projections() {
         assert_eq!(unsafe { rigid_se3_log(&s, l.as_mut_ptr()) }, RIGID_STATUS_OK);
         assert_eq!(logs[6 * k..6 * k + 6], l);
     }
-    // N pinhole projections; points behind the camera become NaN and are counted.
+    // N pinhole projections; points behind the camera are counted and not
+    // written (the caller's marker stays).
     let cam = rigid_pinhole { fx: 500.0, fy: 510.0, cx: 320.0, cy: 240.0 };
     let mut pts = Buf::new(n, 4, 0);
     for k in 0..n {
         let v = rng.vec3(5.0);
         pts.set(k, [v.x, v.y, v.z]);
     }
-    let (mut px, mut jac, mut behind) = (vec![0.0; 2 * n], vec![0.0; 6 * n], 0usize);
+    let (mut px, mut jac, mut behind) = (vec![-7.5; 2 * n], vec![-7.5; 6 * n], 0usize);
     assert_eq!(
         // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
         unsafe { rigid_pinhole_project_n(&cam, n, &pts.view(), px.as_mut_ptr(), jac.as_mut_ptr(), &mut behind) },
@@ -286,7 +287,8 @@ fn pairwise_compositions_exp_log_and_projections() {
             }
             RIGID_STATUS_BEHIND_CAMERA => {
                 count += 1;
-                assert!(px[2 * k].is_nan() && px[2 * k + 1].is_nan());
+                assert_eq!(px[2 * k..2 * k + 2], [-7.5; 2]);
+                assert_eq!(jac[6 * k..6 * k + 6], [-7.5; 6]);
             }
             other => panic!("{other:?}"),
         }

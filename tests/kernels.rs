@@ -208,6 +208,13 @@ fn pose3d_compose_from_n_kernel_equals_portable_path() {
         }
         s1
     };
+    // The huge and sheared records overflow against some partners: both paths
+    // reject the whole batch before writing. Without them, every pair is OK.
+    assert_eq!(run(&a, &b, n, "overflowing"), RIGID_STATUS_NOT_REPRESENTABLE);
+    let tame = |r: &rigid_pose3d| r.rot.iter().chain(&[r.x, r.y, r.z]).all(|v| v.abs() < 1e150);
+    let (a, b): (Vec<_>, Vec<_>) = a.iter().zip(&b).filter(|(x, y)| tame(x) && tame(y)).map(|(x, y)| (*x, *y)).unzip();
+    let n = a.len();
+    assert!(n > 250);
     assert_eq!(run(&a, &b, n, "clean"), RIGID_STATUS_OK);
     for m in 1..4 {
         run(&a, &b, m, &format!("n = {m}"));

@@ -22,12 +22,14 @@
 //!   NaN (a memory-bound batch would pay a second pass): a non-finite point gives
 //!   non-finite results for that point only.
 
-use super::guard::{FfiResult, guard, kernel, required, write, write_matrix};
+use super::guard::{FfiResult, finite, guard, kernel, required, write, write_matrix};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{Element, read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
 use crate::batch::{self, PointSink, PointSource};
+use crate::camera::Vec2;
 use crate::simd;
+use crate::tolerance::nan_probe;
 use crate::{Mat3, Pose3D, Pose3DQuat, Vec3};
 use nalgebra::SMatrix;
 
@@ -75,16 +77,48 @@ impl Stream {
     fn end(&self) -> usize {
         self.addr + 8 * (self.stride * (self.n - 1) + 1)
     }
-    /// Whether the two streams share (part of) an element.
+    /// Whether the two streams share (a byte of) an element: some i < n,
+    /// j < m with |a + i·S − (b + j·T)| < 8 (S, T the byte strides), found
+    /// exactly: i·S − j·T runs over the multiples of g = gcd(S, T), so at most
+    /// 15/g + 1 ≤ 2 candidates c lie in the window, each a linear Diophantine
+    /// equation whose solutions i = i₀ + k·T/g, j = j₀ + k·S/g are tested
+    /// against the bounds.
     fn collides(&self, o: &Stream) -> bool {
         if self.end() <= o.addr || o.end() <= self.addr {
             return false;
         }
-        if self.stride != o.stride || self.stride == 1 {
-            return true;
+        let (s, t) = (8 * self.stride as i128, 8 * o.stride as i128);
+        let delta = o.addr as i128 - self.addr as i128;
+        let (g, x, _) = ext_gcd(s, t);
+        let (tg, sg) = (t / g, s / g);
+        let mut c = (delta - 7).div_euclid(g) * g;
+        if c < delta - 7 {
+            c += g;
         }
-        let d = self.addr.abs_diff(o.addr);
-        !d.is_multiple_of(8) || (d / 8).is_multiple_of(self.stride)
+        while c <= delta + 7 {
+            // i₀ ≡ x·c/g (mod T/g), the least such i ≥ 0; then j₀ from i₀·S − j₀·T = c.
+            let i0 = (x.rem_euclid(tg) * (c / g).rem_euclid(tg)).rem_euclid(tg);
+            let j0 = (i0 * s - c) / t;
+            // k ≥ 0 keeps i ≥ 0; i < n and 0 ≤ j < m bound k.
+            let k_max_i = (self.n as i128 - 1 - i0).div_euclid(tg);
+            let k_min_j = (-j0 + sg - 1).div_euclid(sg);
+            let k_max_j = (o.n as i128 - 1 - j0).div_euclid(sg);
+            if k_min_j.max(0) <= k_max_i.min(k_max_j) {
+                return true;
+            }
+            c += g;
+        }
+        false
+    }
+}
+
+/// (g, x, y) with a·x + b·y = g = gcd(a, b), for a, b > 0.
+fn ext_gcd(a: i128, b: i128) -> (i128, i128, i128) {
+    if b == 0 {
+        (a, 1, 0)
+    } else {
+        let (g, x, y) = ext_gcd(b, a % b);
+        (g, y, x - (a / b) * y)
     }
 }
 
@@ -92,7 +126,7 @@ fn streams<T>(x: *const T, y: *const T, z: *const T, stride: usize, n: usize) ->
     if x.is_null() || y.is_null() || z.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
-    if stride == 0 || stride.checked_mul(n).and_then(|v| v.checked_mul(8)).is_none() {
+    if stride == 0 || !fits(stride.checked_mul(n)) {
         return Err(RIGID_STATUS_INVALID_ARGUMENT);
     }
     Ok([x as usize, y as usize, z as usize].map(|addr| Stream { addr, stride, n }))
@@ -102,8 +136,21 @@ fn contiguous(p: *const f64, len: usize) -> FfiResult<Stream> {
     if p.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
-    len.checked_mul(8).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
+    if !fits(Some(len)) {
+        return Err(RIGID_STATUS_INVALID_ARGUMENT);
+    }
     Ok(Stream { addr: p as usize, stride: 1, n: len })
+}
+
+/// Whether a count of doubles (`None`: its product overflowed) can be one
+/// allocation: at most `isize::MAX` bytes.
+fn fits(doubles: Option<usize>) -> bool {
+    doubles.is_some_and(|d| d <= isize::MAX as usize / 8)
+}
+
+/// The doubles of `n` elements of `per` doubles, if they can be one allocation.
+fn doubles_of(n: usize, per: usize) -> FfiResult<usize> {
+    n.checked_mul(per).filter(|d| fits(Some(*d))).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
 }
 
 fn disjoint(a: &[Stream], b: &[Stream]) -> FfiResult<()> {
@@ -128,12 +175,12 @@ fn check(n: usize, input: &rigid_points, output: &rigid_points_mut, extra: &[(*m
         extra.get(k).filter(|e| !e.0.is_null()).map(|e| (e.0, e.1)).map(|(p, per)| Stream {
             addr: p as usize,
             stride: 1,
-            n: per * n,
+            n: per.wrapping_mul(n),
         })
     });
     for (k, e) in extras.iter().enumerate() {
         if let Some(e) = e {
-            e.n.checked_mul(8).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
+            doubles_of(n, extra[k].1)?;
             disjoint(&[*e], &i)?;
             disjoint(&[*e], &o)?;
             if k == 1
@@ -192,8 +239,8 @@ unsafe fn views(
 /// `out[k] = p ⊕ in[k]` for k < n (MRPT `composePoint` in a loop). Optional
 /// contiguous per-point Jacobians: `out_df_dpoint` n×(3x3) and `out_df_dpose`
 /// n×(3x6), row-major, as `rigid_pose3d_compose_point` (df_dpoint is R for every
-/// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), INVALID_ARGUMENT
-/// (strides, overlap, `ypr_cached`).
+/// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), INVALID_ARGUMENT (strides, overlap,
+/// `ypr_cached`), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_points(
@@ -256,6 +303,51 @@ unsafe fn points_op<const C: usize>(
     op(&RawIn(i, n), &mut RawOut(o), want.then_some(&mut write_jac))
 }
 
+/// The pre-pass of a point batch whose pose is not plain
+/// ([`Element::is_plain`]): the batch runs into this sink, which notes a point
+/// below 1e150 in magnitude whose result or requested Jacobian is not finite,
+/// so that the call returns NOT_REPRESENTABLE before writing anything. (With a
+/// plain pose such points cannot overflow; the others are not scanned.)
+struct OverflowCheck<'a> {
+    src: &'a RawIn,
+    bad: &'a std::cell::Cell<bool>,
+}
+
+fn point_is_plain(p: &Vec3) -> bool {
+    p.iter().all(|v| v.abs() < 1e150)
+}
+
+impl PointSink for OverflowCheck<'_> {
+    fn set(&mut self, i: usize, p: &Vec3) {
+        if point_is_plain(&self.src.get(i)) && finite(p.as_slice()).is_err() {
+            self.bad.set(true);
+        }
+    }
+}
+
+/// Runs `op` over the validated views into an [`OverflowCheck`] (and its
+/// Jacobian check, if Jacobians are requested); NOT_REPRESENTABLE if it noted one.
+unsafe fn overflow_prepass<const C: usize>(
+    n: usize,
+    input: *const rigid_points,
+    output: *const rigid_points_mut,
+    extra: [(*mut f64, usize); 2],
+    op: impl FnOnce(&RawIn, &mut OverflowCheck, Option<JacobianSink<'_, C>>) -> FfiResult<()>,
+) -> FfiResult<()> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    let (i, o) = unsafe { views(input, output)? };
+    check(n, &i, &o, &extra)?;
+    let (src, bad) = (RawIn(i, n), std::cell::Cell::new(false));
+    let mut jac = |k: usize, a: &Mat3, b: &SMatrix<f64, 3, C>| {
+        if point_is_plain(&src.get(k)) && (finite(a.as_slice()).is_err() || finite(b.as_slice()).is_err()) {
+            bad.set(true);
+        }
+    };
+    let want = extra.iter().any(|e| !e.0.is_null());
+    op(&src, &mut OverflowCheck { src: &src, bad: &bad }, want.then_some(&mut jac))?;
+    if bad.get() { Err(RIGID_STATUS_NOT_REPRESENTABLE) } else { Ok(()) }
+}
+
 #[inline(always)]
 unsafe fn pose_points(
     p: *const rigid_pose3d,
@@ -271,7 +363,22 @@ unsafe fn pose_points(
             return Ok(());
         }
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let pose = unsafe { read_pose3d(p)? };
+        let record = unsafe { super::guard::read(p)? };
+        let pose = record.to_core()?;
+        if !record.is_plain() {
+            let extra = [(out_df_dpoint, 9), (out_df_dpose, 18)];
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+            unsafe {
+                overflow_prepass::<6>(n, input, output, extra, |src, dst, jac| {
+                    if inverse {
+                        batch::pose3d_inverse_compose_points(&pose, src, dst, jac);
+                    } else {
+                        batch::pose3d_compose_points(&pose, src, dst, jac);
+                    }
+                    Ok(())
+                })?
+            };
+        }
         if out_df_dpoint.is_null()
             && out_df_dpose.is_null()
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
@@ -346,8 +453,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_points(
     unsafe { quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, false) }
 }
 
-/// `out[k] = in[k] ⊖ p` for the quaternion pose, k < n. Statuses: as
-/// `rigid_pose3d_quat_compose_points`.
+/// `out[k] = in[k] ⊖ p` for the quaternion pose, k < n. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_points(
@@ -377,7 +484,22 @@ unsafe fn quat_points(
             return Ok(());
         }
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let pose = unsafe { read_pose3d_quat(p)? };
+        let record = unsafe { super::guard::read(p)? };
+        let pose = record.to_core()?;
+        if !record.is_plain() {
+            let extra = [(out_df_dpoint, 9), (out_df_dpose, 21)];
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+            unsafe {
+                overflow_prepass::<7>(n, input, output, extra, |src, dst, jac| {
+                    if inverse {
+                        batch::pose3d_quat_inverse_compose_points(&pose, src, dst, jac)
+                    } else {
+                        batch::pose3d_quat_compose_points(&pose, src, dst, jac)
+                    }
+                    .ok_or(RIGID_STATUS_ZERO_QUATERNION)
+                })?
+            };
+        }
         if out_df_dpoint.is_null()
             && out_df_dpose.is_null()
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
@@ -400,10 +522,15 @@ unsafe fn quat_points(
     })
 }
 
-fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> bool {
+/// Whether the arrays `a[0..na]` and `b[0..nb]` overlap; INVALID_ARGUMENT
+/// for a count whose byte size could not be one allocation (it overflows).
+fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> FfiResult<bool> {
+    let bytes = |n: usize, size: usize| {
+        n.checked_mul(size).filter(|v| *v <= isize::MAX as usize).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
+    };
     let (a0, b0) = (a as usize, b as usize);
-    let (a1, b1) = (a0 + na * size_of::<A>(), b0 + nb * size_of::<B>());
-    a0 < b1 && b0 < a1
+    let (a1, b1) = (a0 + bytes(na, size_of::<A>())?, b0 + bytes(nb, size_of::<B>())?);
+    Ok(a0 < b1 && b0 < a1)
 }
 
 /// The arrays of a pairwise batch: `out[k] = op(a[k], b[k])` for k < n.
@@ -419,8 +546,9 @@ struct Pairs<C> {
 /// validated before anything is written; `out` may be exactly `a` or `b`. After
 /// the argument checks, `kernel` (which validates and computes all pairs, or
 /// takes nothing) where [`crate::simd::took`] runs it; else a first pass tests
-/// all 2n inputs by [`Element::is_valid`] without a branch per element, and only
-/// if one fails do they go through the single calls' checked reads.
+/// all 2n inputs by [`Element::is_plain`] without a branch per element, and only
+/// if one fails do they go through the single calls' checked reads, and their
+/// results through a check before the pass that writes.
 #[inline(always)]
 unsafe fn pairwise<C: Element>(
     pairs: Pairs<C>,
@@ -437,7 +565,7 @@ unsafe fn pairwise<C: Element>(
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
     for src in [a, b] {
-        if !std::ptr::eq(src, out) && array_overlap(src, n, out, n) {
+        if array_overlap(src, n, out, n)? && !std::ptr::eq(src, out) {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
     }
@@ -445,14 +573,18 @@ unsafe fn pairwise<C: Element>(
         return Ok(());
     }
     // SAFETY: k < n elements behind `p` (ffi contract 3), each read as a copy.
-    let all_valid = |p: *const C| (0..n).fold(true, |ok, k| ok & unsafe { p.add(k).read_unaligned() }.is_valid());
-    let valid = all_valid(a) & all_valid(b);
+    let all_plain = |p: *const C| (0..n).fold(true, |ok, k| ok & unsafe { p.add(k).read_unaligned() }.is_plain());
+    let valid = all_plain(a) & all_plain(b);
     if !valid {
-        // A bad element (its status is returned) or one `read` adjusts (a
-        // quaternion rescaled by a power of two).
+        // A bad element (its status is returned), one `read` adjusts (a
+        // quaternion rescaled by a power of two) or one whose result may
+        // overflow: every result is computed and checked before any is written.
         for k in 0..n {
             // SAFETY: k < n elements behind `a` and `b` (ffi contract 3).
-            unsafe { (read(a.add(k))?, read(b.add(k))?) };
+            let (x, y) = unsafe { (read(a.add(k))?, read(b.add(k))?) };
+            if !op(&x, &y)?.is_valid() {
+                return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+            }
         }
     }
     // One call site of `op`, so that it inlines into the loop (out of line,
@@ -474,8 +606,8 @@ unsafe fn pairwise<C: Element>(
 
 /// `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
 /// per element). `out` may be exactly `a` or `b` (in place); any other overlap is
-/// INVALID_ARGUMENT. On a bad pose (NON_FINITE, INVALID_ARGUMENT) nothing is
-/// written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// INVALID_ARGUMENT. Every pair is checked before anything is written.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
@@ -511,8 +643,9 @@ pub unsafe fn compose_from_n_portable(
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
-/// (`rigid_pose3d_quat_compose_from` per element). Aliasing and statuses as
-/// `rigid_pose3d_compose_from_n`, plus ZERO_QUATERNION.
+/// (`rigid_pose3d_quat_compose_from` per element). Aliasing as
+/// `rigid_pose3d_compose_from_n`. Statuses: as `rigid_pose3d_compose_from_n`,
+/// plus ZERO_QUATERNION.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_compose_from_n(
@@ -530,8 +663,9 @@ fn quat_op(x: &Pose3DQuat, y: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {
 }
 
 /// `out[k] = e^ξₖ` for k < n, ξ an n×6 array (`rigid_se3_exp` per element; the
-/// true exponential). `xi` and `out` must not overlap. On a non-finite ξ nothing
-/// is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// true exponential). `xi` and `out` must not overlap. Every ξ is checked
+/// before anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// INVALID_ARGUMENT (overlap, n, ‖ω‖ > 1e150), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d, n: usize) -> rigid_status {
@@ -540,13 +674,17 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
             return Ok(());
         }
         required(out)?;
-        contiguous(xi, n.checked_mul(6).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?)?;
-        if array_overlap(xi, 6 * n, out, n) {
+        contiguous(xi, doubles_of(n, 6)?)?;
+        if array_overlap(xi, 6 * n, out, n)? {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
         for k in 0..n {
             // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            unsafe { super::guard::read_finite::<6>(xi.add(6 * k))? };
+            let v = unsafe { super::guard::read_finite::<6>(xi.add(6 * k))? };
+            super::guard::rotation_vector(&v[3..])?;
+            if !exp_is_plain(&v) && !rigid_pose3d::from_core(&crate::se3::exp(&crate::se3::Vec6::from(v))).is_valid() {
+                return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+            }
         }
         for k in 0..n {
             // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
@@ -558,9 +696,18 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
     })
 }
 
+/// Whether e^ξ is finite without computing it: |tᵢ| < 2⁵⁰⁰ and |ωᵢ| < 2²⁵⁰
+/// keep ω×(ω×t) in range (the probe of `v·2^(1024 − bound)` is NaN beyond).
+fn exp_is_plain(v: &[f64; 6]) -> bool {
+    let (kt, kw) = (f64::from_bits((1023 + 524) << 52), f64::from_bits((1023 + 774) << 52));
+    let d = |i: usize, k: f64| nan_probe(v[i] * k);
+    ((d(0, kt) + d(1, kt)) + (d(2, kt) + d(3, kw))) + (d(4, kw) + d(5, kw)) == 0.0
+}
+
 /// `out[6k..6k+6] = log(p[k])` for k < n (`rigid_se3_log` per element; the true
-/// logarithm). `p` and `out` must not overlap. Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT.
+/// logarithm). `p` and `out` must not overlap. Every pose is checked before
+/// anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (overlap, n,
+/// `ypr_cached`).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, n: usize) -> rigid_status {
@@ -572,12 +719,17 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
         if p.is_null() {
             return Err(RIGID_STATUS_NULL_ARGUMENT);
         }
-        if array_overlap(p, n, out, n.checked_mul(6).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?) {
+        if array_overlap(p, n, out, doubles_of(n, 6)?)? {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
         for k in 0..n {
             // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            unsafe { read_pose3d(p.add(k))? };
+            let pose = unsafe { read_pose3d(p.add(k))? };
+            // SAFETY: k < n records behind `p` (ffi contract 3).
+            let plain = unsafe { p.add(k).read_unaligned() }.is_plain();
+            if !plain && finite(crate::se3::log(&pose).as_slice()).is_err() {
+                return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+            }
         }
         for k in 0..n {
             // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
@@ -590,10 +742,15 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
 }
 
 /// Pinhole projections of n camera-frame points: `out_pixels` n×2, optional
-/// `out_df_dpoint` n×(2x3) (`rigid_pinhole_project` per point). A point with z ≤ 0
-/// gets NaN pixels (and NaN Jacobian) and is counted in `*out_n_behind` (may be
-/// NULL); the call still returns OK. Statuses: OK, NULL_ARGUMENT, NON_FINITE
-/// (camera), INVALID_ARGUMENT (strides, overlap).
+/// `out_df_dpoint` n×(2x3) (`rigid_pinhole_project` per point). A point with
+/// z ≤ 0 is counted in `*out_n_behind` (may be NULL) and its pixels and
+/// Jacobian are not written (they keep what the caller put there, NaN say, to
+/// mark it); the call still returns OK. The points are checked before anything
+/// is written: a non-finite point is NON_FINITE, a point whose projection (or
+/// requested Jacobian) overflows NOT_REPRESENTABLE. `out_n_behind` must not
+/// overlap the views or the arrays. n = 0 touches nothing. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (strides, overlap),
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pinhole_project_n(
@@ -606,10 +763,6 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
 ) -> rigid_status {
     guard(|| {
         if n == 0 {
-            if !out_n_behind.is_null() {
-                // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-                unsafe { write(out_n_behind, 0) };
-            }
             return Ok(());
         }
         required(out_pixels)?;
@@ -618,28 +771,51 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let i = unsafe { super::guard::read(input)? };
         let ins = streams(i.x, i.y, i.z, i.stride, n)?;
-        let px = contiguous(out_pixels, n.checked_mul(2).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?)?;
+        let px = contiguous(out_pixels, doubles_of(n, 2)?)?;
+        let mut jac_stream = None;
         disjoint(&[px], &ins)?;
         if !out_df_dpoint.is_null() {
-            let j = contiguous(out_df_dpoint, n.checked_mul(6).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?)?;
+            let j = contiguous(out_df_dpoint, doubles_of(n, 6)?)?;
             disjoint(&[j], &ins)?;
             disjoint(&[j], &[px])?;
+            jac_stream = Some(j);
+        }
+        if !out_n_behind.is_null() {
+            let c = Stream { addr: out_n_behind as usize, stride: 1, n: 1 };
+            disjoint(&[c], &ins)?;
+            disjoint(&[c], &[px])?;
+            if let Some(j) = jac_stream {
+                disjoint(&[c], &[j])?;
+            }
         }
         let src = RawIn(i, n);
+        let want_jacobian = !out_df_dpoint.is_null();
+        // The projection of point k, None behind the camera; the first pass
+        // checks them all, the second writes.
+        let project = |k: usize| -> FfiResult<Option<(Vec2, crate::camera::Mat2x3)>> {
+            let p = src.get(k);
+            finite(p.as_slice())?;
+            let Some(pixel) = cam.project(&p) else { return Ok(None) };
+            let jac = cam.jacobian(&p).unwrap_or_default();
+            finite(pixel.as_slice()).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+            if want_jacobian {
+                finite(jac.as_slice()).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+            }
+            Ok(Some((pixel, jac)))
+        };
+        for k in 0..n {
+            project(k)?;
+        }
         let mut behind = 0usize;
         for k in 0..n {
-            let p = src.get(k);
-            let (pixel, jac) = match (cam.project(&p), cam.jacobian(&p)) {
-                (Some(a), Some(b)) => ([a.x, a.y], b),
-                _ => {
-                    behind += 1;
-                    ([f64::NAN; 2], crate::camera::Mat2x3::from_element(f64::NAN))
-                }
+            let Some((pixel, jac)) = project(k)? else {
+                behind += 1;
+                continue;
             };
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             unsafe {
-                write(out_pixels.add(2 * k).cast::<[f64; 2]>(), pixel);
-                if !out_df_dpoint.is_null() {
+                write(out_pixels.add(2 * k).cast::<[f64; 2]>(), [pixel.x, pixel.y]);
+                if want_jacobian {
                     write_matrix(out_df_dpoint.add(6 * k), &jac);
                 }
             }

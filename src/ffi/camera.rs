@@ -1,6 +1,6 @@
 //! Exports for the pinhole camera (tutorial §11 / appendix A).
 
-use super::guard::{finite, guard, read, required, write, write_optional};
+use super::guard::{finite, finite_requested, guard, read, required, write, write_optional};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
@@ -43,7 +43,8 @@ unsafe fn write_projection(
 
 /// `out_pixel` (2) = h(p) (tutorial eq. A.2) of a point in the camera frame;
 /// optional row-major Jacobians ∂h/∂p (2x3, eq. A.3) and ∂h/∂(fx, fy, cx, cy)
-/// (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, BEHIND_CAMERA (z ≤ 0).
+/// (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, BEHIND_CAMERA (z ≤ 0),
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pinhole_project(
@@ -62,6 +63,11 @@ pub unsafe extern "C" fn rigid_pinhole_project(
             cam.jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?,
             cam.intrinsics_jacobian(&p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?,
         );
+        finite_requested(&[
+            (px.as_slice(), true),
+            (j.as_slice(), !out_df_dpoint.is_null()),
+            (ji.as_slice(), !out_df_dintrinsics.is_null()),
+        ])?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out_pixel.cast::<[f64; 2]>(), [px.x, px.y]);
@@ -90,6 +96,12 @@ unsafe fn project_with_pose(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (cam, a, p) = unsafe { (camera_in(camera)?, read_pose3d(a)?, read_point(p)?) };
         let r = project(&cam, &a, &p).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
+        finite_requested(&[
+            (r.pixel.as_slice(), true),
+            (r.d_point.as_slice(), !out_df_dpoint.is_null()),
+            (r.d_se3.as_slice(), !out_df_dse3.is_null()),
+            (r.d_intrinsics.as_slice(), !out_df_dintrinsics.is_null()),
+        ])?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_projection(&r, out_pixel, out_df_dpoint, out_df_dse3, out_df_dintrinsics) };
         Ok(())
@@ -99,7 +111,7 @@ unsafe fn project_with_pose(
 /// `out_pixel` (2) = h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera pose; optional
 /// row-major Jacobians w.r.t. p (2x3, eq. A.6), ε = (t, ω) (2x6, eq. A.8) and the
 /// intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-/// BEHIND_CAMERA.
+/// BEHIND_CAMERA, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pinhole_project_composed(

@@ -2,7 +2,7 @@
 
 use super::status::rigid_status;
 use super::status::rigid_status::*;
-use crate::tolerance::nan_probe;
+use crate::tolerance::{ROTATION_VECTOR_NORM_MAX, SINGULAR_BAND, nan_probe};
 use nalgebra::SMatrix;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -87,21 +87,66 @@ pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
 /// The finiteness check of inputs that reach every output through sums and
 /// products only, so that a NaN or ∞ input makes some output NaN or ∞: the
 /// `out` values are scanned, and `inputs` (the full checked reads again) only
-/// when one of them is not finite: NON_FINITE for a non-finite input; finite
-/// inputs that overflow are written as before.
+/// when one of them is not finite: their status for a bad input, else
+/// NOT_REPRESENTABLE (finite inputs that overflowed).
 #[inline(always)]
 pub(crate) fn finite_through(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
-    // The plain sum is NaN or ±∞ if a value is (or if finite values overflow,
-    // which only sends a valid call down the cold path).
-    let s = out.iter().fold(-0.0, |a, v| a + v);
-    if nan_probe(s) == 0.0 { Ok(()) } else { cold_inputs(inputs) }
+    // The sum is NaN or ±∞ if a value is (or if finite values overflow, which
+    // only sends a valid call down the cold path, to be told apart); summed
+    // in pairs, a shorter dependency chain than one serial sum.
+    let mut it = out.chunks(2).map(|c| c.iter().fold(-0.0, |a, v| a + v));
+    let first = it.next().unwrap_or(0.0);
+    if nan_probe(it.fold(first, |a, b| a + b)) == 0.0 { Ok(()) } else { cold_inputs(out, inputs) }
 }
 
-/// Runs `inputs` off the hot path (the checks that decide a failed fast test).
+/// Off the hot path: the status of a failed fast test of [`finite_through`].
 #[cold]
 #[inline(never)]
-pub(crate) fn cold_inputs(inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
-    inputs()
+fn cold_inputs(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
+    inputs()?;
+    finite(out).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)
+}
+
+/// Outputs computed from checked inputs: all finite, else NOT_REPRESENTABLE.
+#[inline(always)]
+pub(crate) fn finite_out(values: &[f64]) -> FfiResult<()> {
+    finite(values).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)
+}
+
+/// The outputs whose flag is true (the requested ones) finite, else
+/// NOT_REPRESENTABLE.
+#[inline(always)]
+pub(crate) fn finite_requested(parts: &[(&[f64], bool)]) -> FfiResult<()> {
+    parts.iter().filter(|(_, wanted)| *wanted).try_for_each(|(values, _)| finite_out(values))
+}
+
+/// A rotation vector ω (finite, checked before) within
+/// [`ROTATION_VECTOR_NORM_MAX`], else `INVALID_ARGUMENT`.
+#[inline(always)]
+pub(crate) fn rotation_vector(w: &[f64]) -> FfiResult<()> {
+    let n2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    if n2 <= ROTATION_VECTOR_NORM_MAX * ROTATION_VECTOR_NORM_MAX { Ok(()) } else { Err(RIGID_STATUS_INVALID_ARGUMENT) }
+}
+
+/// θ outside the band of [`SINGULAR_BAND`] around the singular points 2πk,
+/// k ≥ 1 (of J⁻¹), else `INVALID_ARGUMENT`. Beyond θ ≈ 3e8 every θ is in
+/// the band: the relative condition number of J⁻¹ exceeds 1e8 everywhere.
+#[inline(always)]
+pub(crate) fn away_from_2pi_k(theta: f64) -> FfiResult<()> {
+    let tau = std::f64::consts::TAU;
+    let k = (theta / tau).round();
+    if k >= 1.0 && (theta - k * tau).abs() <= SINGULAR_BAND * theta {
+        return Err(RIGID_STATUS_INVALID_ARGUMENT);
+    }
+    Ok(())
+}
+
+/// θ ∈ [0, π] outside the band of [`SINGULAR_BAND`] below π (of ∂log/∂R), else
+/// `INVALID_ARGUMENT`.
+#[inline(always)]
+pub(crate) fn away_from_pi(theta: f64) -> FfiResult<()> {
+    let pi = std::f64::consts::PI;
+    if pi - theta <= SINGULAR_BAND * pi { Err(RIGID_STATUS_INVALID_ARGUMENT) } else { Ok(()) }
 }
 
 /// A required output must not be NULL.
@@ -159,8 +204,8 @@ pub(crate) unsafe fn write_optional<const R: usize, const C: usize>(p: *mut f64,
 }
 
 /// The common export shape: check `out`, run `f` inside the guard, write its
-/// R×C result row-major. A non-finite result is `INVALID_ARGUMENT` (a
-/// singular point of the function), never written.
+/// R×C result row-major. A non-finite result is `NOT_REPRESENTABLE`, never
+/// written (singular points are `f`'s to reject first).
 #[inline(always)]
 pub(crate) fn matrix_out<const R: usize, const C: usize>(
     out: *mut f64,
@@ -189,7 +234,7 @@ fn checked_matrix_out<const SCAN: bool, const R: usize, const C: usize>(
         required(out)?;
         let m = f()?;
         if SCAN {
-            finite(m.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+            finite_out(m.as_slice())?;
         }
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &m) };

@@ -57,7 +57,8 @@ pub unsafe extern "C" fn rigid_vec(m: *const f64, rows: usize, cols: usize, out:
 }
 
 /// `out` ((ra·rb)×(ca·cb), row-major) = A ⊗ B for row-major A (ra×ca) and B
-/// (rb×cb) (tutorial eq. 7.2). Statuses: as `rigid_vec`.
+/// (rb×cb) (tutorial eq. 7.2). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_kronecker(
@@ -79,6 +80,13 @@ pub unsafe extern "C" fn rigid_kronecker(
         disjoint(b, nb, out, n)?;
         all_finite(a, na)?;
         all_finite(b, nb)?;
+        // The largest product is that of the largest magnitudes.
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let max_abs =
+            |p: *const f64, n: usize| (0..n).fold(0.0f64, |m, i| m.max(unsafe { p.add(i).read_unaligned() }.abs()));
+        if !(max_abs(a, na) * max_abs(b, nb)).is_finite() {
+            return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+        }
         let cols = ca * cb;
         for i in 0..ra {
             for j in 0..ca {

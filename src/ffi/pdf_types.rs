@@ -86,10 +86,10 @@ pub(crate) fn covariance_in<const N: usize>(rows: &[f64]) -> FfiResult<SMatrix<f
     Ok(m)
 }
 
-/// `m` row-major into `out`; a non-finite entry (overflow) is `INVALID_ARGUMENT`.
+/// `m` row-major into `out`; a non-finite entry (overflow) is `NOT_REPRESENTABLE`.
 #[inline(always)]
 pub(crate) fn matrix_rows<const N: usize>(m: &SMatrix<f64, N, N>, out: &mut [f64]) -> FfiResult<()> {
-    finite(m.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+    finite(m.as_slice()).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
     for r in 0..N {
         for c in 0..N {
             out[r * N + c] = m[(r, c)];
@@ -101,14 +101,14 @@ pub(crate) fn matrix_rows<const N: usize>(m: &SMatrix<f64, N, N>, out: &mut [f64
 #[inline(always)]
 fn pose3d_out(p: &Pose3D) -> FfiResult<rigid_pose3d> {
     let o = rigid_pose3d::from_core(p);
-    finite(&[o.x, o.y, o.z]).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+    finite(&[o.x, o.y, o.z]).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
     Ok(o)
 }
 
 #[inline(always)]
 fn pose3d_quat_out(p: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {
     let o = rigid_pose3d_quat::from_core(p);
-    finite(&[o.x, o.y, o.z, o.qr, o.qx, o.qy, o.qz]).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+    finite(&[o.x, o.y, o.z, o.qr, o.qx, o.qy, o.qz]).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
     Ok(o)
 }
 
@@ -120,7 +120,7 @@ impl rigid_point3d_pdf_gaussian {
     }
     pub fn from_core(g: &Point3DGaussian) -> FfiResult<Self> {
         let mean = rigid_point3d::from_vec(&g.mean);
-        finite(&[mean.x, mean.y, mean.z]).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+        finite(&[mean.x, mean.y, mean.z]).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
         let mut o = rigid_point3d_pdf_gaussian { mean, cov: [0.0; 9] };
         matrix_rows::<3>(&g.cov, &mut o.cov)?;
         Ok(o)
@@ -203,7 +203,7 @@ macro_rules! pdf_io {
         #[inline(always)]
         pub(crate) unsafe fn $write(out: *mut $ty, g: &$core) -> FfiResult<()> {
             let mean = $mean_out(&g.mean)?;
-            finite(g.$core_field.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
+            finite(g.$core_field.as_slice()).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             unsafe {
                 write(addr_of_mut!((*out).mean), mean);

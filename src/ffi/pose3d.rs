@@ -1,17 +1,23 @@
 //! Exports for `rigid_pose3d` (MRPT `CPose3D`).
 
 use super::guard::{
-    FfiResult, finite, finite_through, flag, guard, kernel, read, read_finite, required, with_kernel, write,
-    write_matrix, write_optional,
+    FfiResult, finite, finite_out, finite_requested, finite_through, flag, guard, kernel, read, read_finite, required,
+    with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::types::*;
 use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
 
+/// Writes a pose whose rotation and translation are finite, else
+/// NOT_REPRESENTABLE (nothing written).
 #[inline(always)]
-unsafe fn write_pose(out: *mut rigid_pose3d, p: &Pose3D) {
+unsafe fn write_pose(out: *mut rigid_pose3d, p: &Pose3D) -> FfiResult<()> {
+    let r = rigid_pose3d::from_core(p);
+    finite_out(&[r.x, r.y, r.z])?;
+    finite_out(&r.rot)?;
     // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write(out, rigid_pose3d::from_core(p)) }
+    unsafe { write(out, r) };
+    Ok(())
 }
 
 /// Pose from translation and yaw, pitch, roll in radians, R = Rz(yaw)·Ry(pitch)·Rx(roll)
@@ -34,7 +40,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_xyz_yaw_pitch_roll(
         required(out)?;
         finite(&[x, y, z, yaw, pitch, roll])?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll)) };
+        unsafe { write_pose(out, &Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll))? };
         Ok(())
     })
 }
@@ -52,7 +58,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_homogeneous_matrix(m: *const f64, out
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (rot, t) = unsafe { read_homogeneous(m)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3D::from_rotation_translation(rot, t)) };
+        unsafe { write_pose(out, &Pose3D::from_rotation_translation(rot, t))? };
         Ok(())
     })
 }
@@ -74,7 +80,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_rotation_and_translation(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let t = unsafe { read_finite::<3>(t)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3D::from_rotation_translation(r, Vec3::from(t))) };
+        unsafe { write_pose(out, &Pose3D::from_rotation_translation(r, Vec3::from(t)))? };
         Ok(())
     })
 }
@@ -93,7 +99,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_pose3d_quat(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d_quat(p)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3D::from_pose3d_quat(&p)) };
+        unsafe { write_pose(out, &Pose3D::from_pose3d_quat(&p))? };
         Ok(())
     })
 }
@@ -119,7 +125,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_quaternion_and_translation(
         finite(&[x, y, z])?;
         let p = Pose3D::from_quaternion_translation(&q, Vec3::new(x, y, z));
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &p) };
+        unsafe { write_pose(out, &p)? };
         Ok(())
     })
 }
@@ -171,8 +177,8 @@ pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(p: *const rigid_pos
 }
 
 /// The row-major 4x4 inverse `[Rᵀ −Rᵀt; 0 0 0 1]` into `out` (16 doubles)
-/// (MRPT `getInverseHomogeneousMatrix`; tutorial eq. 6.5). Statuses: as
-/// `rigid_pose3d_get_homogeneous_matrix`.
+/// (MRPT `getInverseHomogeneousMatrix`; tutorial eq. 6.5). Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
@@ -183,6 +189,7 @@ pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { read_pose3d(p)? }.inverse_homogeneous_matrix();
+        finite_out(m.as_slice())?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &m) };
         Ok(())
@@ -206,6 +213,7 @@ pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
         let p = unsafe { read_pose3d(p)? };
         let mut j = Mat4x3::zeros();
         let q = p.as_quaternion((!out_dq_dr.is_null()).then_some(&mut j));
+        finite_out(&q.to_array())?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out, rigid_quaternion::from_core(&q));
@@ -223,8 +231,8 @@ pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
 /// roll = 0 (eq. 3.4, as MRPT);
 /// `out_df_dse3` 3x6 = [I | −[global]×], the left increment e^ε ⊕ p ⊕ local,
 /// ε = (t, ω) (eq. 10.23).
-/// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// INVALID_ARGUMENT (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`).
+/// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
+/// (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_point(
@@ -283,6 +291,12 @@ unsafe fn compose_point_jacobians(
             (!out_df_dse3.is_null()).then_some(&mut j3),
             small,
         );
+        finite_out(g.as_slice())?;
+        finite_requested(&[
+            (j1.as_slice(), !out_df_dpoint.is_null()),
+            (j2.as_slice(), !out_df_dpose.is_null()),
+            (j3.as_slice(), !out_df_dse3.is_null()),
+        ])?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out_global, rigid_point3d::from_vec(&g));
@@ -300,8 +314,8 @@ unsafe fn compose_point_jacobians(
 /// `out_df_dpose` 3x6 = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)·(global − t)];
 /// `out_df_dse3` 3x6 = [−I | [local]×]: MRPT's convention, the right increment
 /// (p ⊕ e^ε)⁻¹ ⊕ global, not the left one of eq. 10.25.
-/// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// INVALID_ARGUMENT.
+/// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse_compose_point(
@@ -353,6 +367,12 @@ unsafe fn inverse_compose_point_jacobians(
             (!out_df_dpose.is_null()).then_some(&mut j2),
             (!out_df_dse3.is_null()).then_some(&mut j3),
         );
+        finite_out(l.as_slice())?;
+        finite_requested(&[
+            (j1.as_slice(), !out_df_dpoint.is_null()),
+            (j2.as_slice(), !out_df_dpose.is_null()),
+            (j3.as_slice(), !out_df_dse3.is_null()),
+        ])?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out_local, rigid_point3d::from_vec(&l));
@@ -379,18 +399,19 @@ unsafe fn binary(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (pa, pb) = unsafe { (read_pose3d_deferred(a)?, read_pose3d_deferred(b)?) };
         let c = op(&pa, &pb);
-        let v = [c.rot[(0, 0)], c.rot[(1, 1)], c.rot[(2, 2)], c.t.x, c.t.y, c.t.z];
+        let r = &c.rot;
+        let v = [r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], c.t.x, c.t.y, c.t.z];
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         finite_through(&v, || unsafe { read_pose3d(a).and(read_pose3d(b)).map(drop) })?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &c) };
+        unsafe { write(out, rigid_pose3d::from_core(&c)) };
         Ok(())
     }
 }
 
 /// `out = a ⊕ b = [R_a R_b | R_a t_b + t_a]` (MRPT `composeFrom(a, b)` /
-/// `operator+`; tutorial eq. 5.1). `out` may alias `a` or `b`. Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// `operator+`; tutorial eq. 5.1). `out` may alias `a` or `b`. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_from(
@@ -432,7 +453,7 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
 }
 
 /// `out = p⁻¹ = [Rᵀ | −Rᵀt]` (MRPT `inverse()`; tutorial eq. 6.5). `out` may
-/// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse(p: *const rigid_pose3d, out: *mut rigid_pose3d) -> rigid_status {
@@ -441,7 +462,7 @@ pub unsafe extern "C" fn rigid_pose3d_inverse(p: *const rigid_pose3d, out: *mut 
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d(p)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &p.inverse()) };
+        unsafe { write_pose(out, &p.inverse())? };
         Ok(())
     })
 }
@@ -470,7 +491,7 @@ unsafe fn vector_op(
 }
 
 /// `out = R·v`, the rotation alone (MRPT `rotateVector`). `out` may alias `v`.
-/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_rotate_vector(

@@ -54,8 +54,8 @@ pub(crate) unsafe fn conversion_in(method: i32, sut: *const rigid_sut_parameters
 /// eq. 5.2): `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
 /// `rigid_pose3d_pdf_jacobians_pose_composition`. MRPT converts to 7D, composes
 /// and converts back; rigid composes in 6D (equal to ≤ 1e-10 relative outside
-/// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+/// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD,
+/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose(
@@ -170,8 +170,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_correlated(
 /// Mahalanobis distance `√(Δᵀ (C_a + C_b)⁻¹ Δ)` into `out`, Δ the raw difference
 /// of the 6-vectors, angles not wrapped (MRPT `mahalanobisDistanceTo`). A
 /// dimension where `C_a + C_b` has zero variance counts only if Δ is non-zero
-/// there, and then the distance is +∞. Statuses: as
-/// `rigid_pose3d_pdf_gaussian_compose`, and SINGULAR.
+/// there, and then the distance is +∞. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
@@ -193,8 +193,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
 /// One sample into `out` from 6 caller-supplied standard-normal draws `z`
 /// (MRPT `drawSingleSample`, with no generator inside): `[t; ypr] = μ + L z`,
 /// `L Lᵀ = C` (Cholesky; a zero-variance direction gets no noise), angles
-/// wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: as
-/// `rigid_pose3d_pdf_gaussian_compose`.
+/// wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
@@ -218,8 +218,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
 /// `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (angles of q/‖q‖,
 /// `C = J C Jᵀ`, J = diag(I, ∂ypr/∂q)) or `RIGID_CONVERSION_UNSCENTED` with
 /// `sut` (NULL: MRPT's parameters), chosen per call where MRPT reads the global
-/// `USE_SUT_QUAT2EULER_CONVERSION`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// ZERO_QUATERNION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (method, sut).
+/// `USE_SUT_QUAT2EULER_CONVERSION`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (method, sut), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(
@@ -242,8 +242,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian
 
 /// The 6x6 Jacobians of `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x`
 /// (`out_df_dx`) and of `u` (`out_df_du`), row-major, both required (MRPT
-/// `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
@@ -271,8 +271,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
 }
 
 /// The row-major 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)`
-/// (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_inverse_jacobian(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -322,8 +322,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose_point(
 }
 
 /// Information form of `g` (MRPT `CPose3DPDFGaussianInf::copyFrom`):
-/// `cov_inv = cov⁻¹`. Statuses: as `rigid_pose3d_pdf_gaussian_compose`, and
-/// SINGULAR (cov not positive definite).
+/// `cov_inv = cov⁻¹`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD,
+/// INVALID_ARGUMENT, SINGULAR (cov not positive definite).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(
@@ -395,9 +395,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse_compose(
 
 /// `out = a ⊕ u`, `u` fixed: `Λ' = J⁻ᵀ Λ J⁻¹`. Deviation: MRPT
 /// `CPose3DPDFGaussianInf::operator+=(const CPose3D&)` applies `J Λ Jᵀ`, the
-/// covariance formula, to the information matrix. Statuses: as
-/// `rigid_pose3d_pdf_gaussian_inf_compose` (SINGULAR: J not invertible, at
-/// pitch ±90°).
+/// covariance formula, to the information matrix. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose_pose(

@@ -3,7 +3,8 @@
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
 use super::guard::{
-    FfiResult, finite, finite_through, guard, kernel, read, required, with_kernel, write, write_matrix, write_optional,
+    FfiResult, finite, finite_out, finite_requested, finite_through, guard, kernel, read, required, with_kernel, write,
+    write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -12,10 +13,14 @@ use super::types::*;
 use crate::simd;
 use crate::{Mat3, Mat3x7, Pose3DQuat, Vec3};
 
+/// Writes a pose whose translation is finite (its quaternion is, from checked
+/// inputs), else NOT_REPRESENTABLE (nothing written).
 #[inline(always)]
-unsafe fn write_pose(out: *mut rigid_pose3d_quat, p: &Pose3DQuat) {
+unsafe fn write_pose(out: *mut rigid_pose3d_quat, p: &Pose3DQuat) -> FfiResult<()> {
+    finite_out(p.t.as_slice())?;
     // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write(out, rigid_pose3d_quat::from_core(p)) }
+    unsafe { write(out, rigid_pose3d_quat::from_core(p)) };
+    Ok(())
 }
 
 /// Quaternion pose from a YPR pose (MRPT `CPose3DQuat(const CPose3D&)`): q by
@@ -32,7 +37,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_pose3d(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d(p)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3DQuat::from_pose3d(&p)) };
+        unsafe { write_pose(out, &Pose3DQuat::from_pose3d(&p))? };
         Ok(())
     })
 }
@@ -53,7 +58,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_homogeneous_matrix(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (rot, t) = unsafe { read_homogeneous(m)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3DQuat::from_rotation_translation(&rot, t)) };
+        unsafe { write_pose(out, &Pose3DQuat::from_rotation_translation(&rot, t))? };
         Ok(())
     })
 }
@@ -77,7 +82,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
         let q = unsafe { read_rotation_quaternion(q)? };
         let p = Pose3DQuat::from_xyz_quaternion(Vec3::new(x, y, z), &q).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &p) };
+        unsafe { write_pose(out, &p)? };
         Ok(())
     })
 }
@@ -164,6 +169,8 @@ unsafe fn point_op_jacobians(
         let (mut j1, mut j2) = (Mat3::zeros(), Mat3x7::zeros());
         let r = op(&p, &v, (!out_df_dpoint.is_null()).then_some(&mut j1), (!out_df_dpose.is_null()).then_some(&mut j2))
             .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        finite_out(r.as_slice())?;
+        finite_requested(&[(j1.as_slice(), !out_df_dpoint.is_null()), (j2.as_slice(), !out_df_dpose.is_null())])?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
             write(out, rigid_point3d::from_vec(&r));
@@ -179,7 +186,7 @@ unsafe fn point_op_jacobians(
 /// NULL: `out_df_dpoint` 3x3 = R(q) (eq. 3.10); `out_df_dpose` 3x7 over
 /// (x, y, z, qr, qx, qy, qz) = [I | ∂(R l)/∂q · J_norm(q)] (eq. 3.8–3.9), the
 /// derivative with respect to the raw, unnormalized 7 numbers. `out_global` may
-/// alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+/// alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
@@ -247,14 +254,14 @@ unsafe fn binary(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         finite_through(r.t.as_slice(), || unsafe { read_pose3d_quat(a).and(read_pose3d_quat(b)).map(drop) })?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &r) };
+        unsafe { write(out, rigid_pose3d_quat::from_core(&r)) };
         Ok(())
     }
 }
 
 /// `out = a ⊕ b = [t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`, qr ≥ 0 (MRPT
 /// `CPose3DQuat::composeFrom` / `operator+`; tutorial eq. 5.5). `out` may alias
-/// `a` or `b`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+/// `a` or `b`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
@@ -297,7 +304,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_from(
 
 /// `out = p⁻¹ = [−R(q)ᵀt ; q*]`, the sign of qr kept (MRPT
 /// `CPose3DQuat::inverse()`; tutorial eq. 6.1 with eq. 4.1 corrected). `out`
-/// may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+/// may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_inverse(
@@ -309,7 +316,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d_quat(p)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &p.inverse()) };
+        unsafe { write_pose(out, &p.inverse())? };
         Ok(())
     })
 }

@@ -29,7 +29,7 @@ unsafe fn out7i(out: *mut rigid_pose3d_quat_pdf_gaussian_inf, g: Option<Pose3DQu
 /// `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
 /// `rigid_pose3d_quat_pdf_jacobians_pose_composition`; the mean's qr ≥ 0.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD,
-/// INVALID_ARGUMENT.
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose(
@@ -141,8 +141,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_composition_cros
 /// Mahalanobis distance `√(Δᵀ (C_a + C_b)⁻¹ Δ)` over the raw 7-vectors into
 /// `out` (MRPT `mahalanobisDistanceTo`). Deviation: a rank-deficient `C_a + C_b`
 /// (every covariance converted from 6D has rank ≤ 6) is SINGULAR, where MRPT
-/// returns a meaningless number. Statuses: as
-/// `rigid_pose3d_quat_pdf_gaussian_compose`, and SINGULAR.
+/// returns a meaningless number. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+/// NOT_SYMMETRIC_PSD, SINGULAR.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(
@@ -163,8 +163,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(
 
 /// One sample into `out` from 7 caller-supplied standard-normal draws `z`
 /// (MRPT `drawSingleSample`): the 7-vector `μ + L z`, `L Lᵀ = C`; the quaternion
-/// is not renormalized (as MRPT). Statuses: as
-/// `rigid_pose3d_quat_pdf_gaussian_compose`.
+/// is not renormalized (as MRPT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+/// NOT_SYMMETRIC_PSD.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
@@ -188,8 +188,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
 /// `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (q from the angles, qr may
 /// be negative as in MRPT, `C = J C Jᵀ`, J = diag(I, ∂q/∂ypr), rank ≤ 6) or
 /// `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters), chosen per
-/// call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses:
-/// OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+/// call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(
@@ -215,7 +215,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian
 /// is negative and flipped to make the output's qr ≥ 0, the quaternion rows
 /// carry that sign (MRPT omits it, so its cross-covariance of t and q has the
 /// wrong sign there). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
-/// INVALID_ARGUMENT.
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
@@ -248,7 +248,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
 
 /// The row-major 7x7 Jacobian of `p⁻¹ = (−R(q/‖q‖)ᵀt, (q/‖q‖)*)` (MRPT
 /// `CPose3DQuatPDFGaussian::inverseJacobian`, which reads only the mean).
-/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
@@ -265,7 +265,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
 
 /// Information form of `g`: `cov_inv = cov⁺`, the pseudo-inverse (MRPT
 /// `CPose3DQuatPDFGaussianInf::copyFrom` inverts: a rank-6 covariance gives
-/// entries of 1e8 or NaN). Statuses: as `rigid_pose3d_quat_pdf_gaussian_compose`.
+/// entries of 1e8 or NaN). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+/// NOT_SYMMETRIC_PSD.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(

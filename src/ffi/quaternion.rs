@@ -4,7 +4,8 @@
 //! and return ZERO_QUATERNION for (0, 0, 0, 0).
 
 use super::guard::{
-    FfiResult, finite, guard, kernel, read, read_finite, required, with_kernel, write, write_matrix, write_optional,
+    FfiResult, finite, finite_out, guard, kernel, matrix_out, read, read_finite, required, rotation_vector,
+    with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -41,26 +42,19 @@ pub unsafe extern "C" fn rigid_quaternion_normalize(
 /// The row-major 4x4 Jacobian ∂(q/‖q‖)/∂q = (‖q‖²I − qqᵀ)/‖q‖³ into `out` (16
 /// doubles) (MRPT `CQuaternion::normalizationJacobian`; tutorial eq. 1.7). At
 /// ‖q‖ = 1 it is I − qqᵀ, not I. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// ZERO_QUATERNION, INVALID_ARGUMENT (‖q‖³ overflows or underflows).
+/// ZERO_QUATERNION, NOT_REPRESENTABLE (‖q‖ below ~1e-308: entries beyond the
+/// double range).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
     q: *const rigid_quaternion,
     out: *mut f64,
 ) -> rigid_status {
-    guard(|| {
-        required(out)?;
+    matrix_out(out, || {
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read(q)? }.to_core();
         finite(&q.to_array())?;
-        if q.norm_sqr() == 0.0 && q.to_array().iter().all(|v| *v == 0.0) {
-            return Err(RIGID_STATUS_ZERO_QUATERNION);
-        }
-        let j = q.normalization_jacobian();
-        finite(j.as_slice()).map_err(|_| RIGID_STATUS_INVALID_ARGUMENT)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &j) };
-        Ok(())
+        q.normalization_jacobian_any().ok_or(RIGID_STATUS_ZERO_QUATERNION)
     })
 }
 
@@ -120,13 +114,16 @@ unsafe fn point_op(
     let q = unsafe { read_rotation_quaternion(q)? };
     // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     let p = unsafe { read_point(p)? };
+    let r = op(&q, &p);
+    finite_out(r.as_slice())?;
     // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write(out, rigid_point3d::from_vec(&op(&q, &p))) };
+    unsafe { write(out, rigid_point3d::from_vec(&r)) };
     Ok(())
 }
 
 /// `out = q p q*`, the rotation of `p` by `q/‖q‖` (MRPT `CQuaternion::rotatePoint`).
-/// `out` may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+/// `out` may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_rotate_point(
@@ -263,7 +260,7 @@ pub unsafe extern "C" fn rigid_quaternion_ln(q: *const rigid_quaternion, out: *m
 
 /// The unit quaternion (cos(θ/2), sin(θ/2)·ω/θ) of the rotation vector `w` (3
 /// doubles), θ = ‖w‖ (MRPT `CQuaternion::exp` / `fromRodriguesVector`). qr ≥ 0
-/// for θ ≤ π. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+/// for θ ≤ π. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_exp(w: *const f64, out: *mut rigid_quaternion) -> rigid_status {
@@ -271,6 +268,7 @@ pub unsafe extern "C" fn rigid_quaternion_exp(w: *const f64, out: *mut rigid_qua
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let w = unsafe { read_finite::<3>(w)? };
+        rotation_vector(&w)?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_quat(out, &Quaternion::exp(&Vec3::from(w))) };
         Ok(())

@@ -1,7 +1,10 @@
 //! Exports for SE(3) (tutorial §9–10; MRPT `Lie::SE<3>`). Poses are
 //! `rigid_pose3d`; tangent vectors ξ = (t, ω) are 6 doubles, translation first.
 
-use super::guard::{FfiResult, exact_matrix_out, guard, matrix_out, read_finite, read_matrix, required, write};
+use super::guard::{
+    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, guard, matrix_out, read_finite, read_matrix, required,
+    rotation_vector, write,
+};
 use super::status::rigid_status;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
 use crate::Pose3D;
@@ -10,15 +13,20 @@ use crate::se3::{self, Vec6};
 
 unsafe fn xi_in(xi: *const f64) -> FfiResult<Vec6> {
     // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    Ok(Vec6::from(unsafe { read_finite::<6>(xi)? }))
+    let xi = unsafe { read_finite::<6>(xi)? };
+    rotation_vector(&xi[3..])?;
+    Ok(Vec6::from(xi))
 }
 
 unsafe fn pose_out(out: *mut rigid_pose3d, f: impl FnOnce() -> FfiResult<Pose3D>) -> rigid_status {
     guard(|| {
         required(out)?;
-        let p = f()?;
+        let p = rigid_pose3d::from_core(&f()?);
+        if !p.is_valid() {
+            return Err(super::status::rigid_status::RIGID_STATUS_NOT_REPRESENTABLE);
+        }
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&p)) };
+        unsafe { write(out, p) };
         Ok(())
     })
 }
@@ -29,7 +37,8 @@ unsafe fn pose_out(out: *mut rigid_pose3d, f: impl FnOnce() -> FfiResult<Pose3D>
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_hat(xi: *const f64, out: *mut f64) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    exact_matrix_out(out, || Ok(se3::hat(&unsafe { xi_in(xi)? })))
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    exact_matrix_out(out, || Ok(se3::hat(&Vec6::from(unsafe { read_finite::<6>(xi)? }))))
 }
 
 /// `out` (6) = (m₀₃, m₁₃, m₂₃, [½(W − Wᵀ)]∇) of the row-major 4x4 `m`, W its
@@ -47,7 +56,8 @@ pub unsafe extern "C" fn rigid_se3_vee(m: *const f64, out: *mut f64) -> rigid_st
 }
 
 /// `out` = e^ξ = [e^[ω]×, V(ω)·t; 0 1], the true exponential of SE(3)
-/// (tutorial eq. 9.23–9.24). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+/// (tutorial eq. 9.23–9.24). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_exp(xi: *const f64, out: *mut rigid_pose3d) -> rigid_status {
@@ -56,8 +66,8 @@ pub unsafe extern "C" fn rigid_se3_exp(xi: *const f64, out: *mut rigid_pose3d) -
 }
 
 /// `out` (6) = log(p) = (V⁻¹(ω)·t, ω) with ω = log R (tutorial eq. 9.25–9.27,
-/// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// INVALID_ARGUMENT.
+/// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_log(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -66,7 +76,7 @@ pub unsafe extern "C" fn rigid_se3_log(p: *const rigid_pose3d, out: *mut f64) ->
 }
 
 /// `out` = (e^[ω]×, t): MRPT's `Lie::SE<3>::exp`, the translation passed through
-/// (not the exponential of SE(3)). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+/// (not the exponential of SE(3)). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_pseudo_exp(xi: *const f64, out: *mut rigid_pose3d) -> rigid_status {
@@ -84,7 +94,7 @@ pub unsafe extern "C" fn rigid_se3_pseudo_log(p: *const rigid_pose3d, out: *mut 
 }
 
 /// `out` (6x6) = Ad_p = [[R, [t]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_adjoint(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -93,7 +103,7 @@ pub unsafe extern "C" fn rigid_se3_adjoint(p: *const rigid_pose3d, out: *mut f64
 }
 
 /// `out` (6x6) = J_l(ξ) = [[J_l(ω), Q(t, ω)], [0, J_l(ω)]]: e^(ξ+δ) ≈ e^(J_l δ)·e^ξ.
-/// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_left_jacobian(xi: *const f64, out: *mut f64) -> rigid_status {
@@ -110,13 +120,19 @@ pub unsafe extern "C" fn rigid_se3_right_jacobian(xi: *const f64, out: *mut f64)
     matrix_out(out, || Ok(se3::right_jacobian(&unsafe { xi_in(xi)? })))
 }
 
-/// `out` (6x6) = J_l⁻¹(ξ). Singular at ‖ω‖ = 2π (INVALID_ARGUMENT). Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// `out` (6x6) = J_l⁻¹(ξ). Singular at ‖ω‖ = 2πk, k ≥ 1: INVALID_ARGUMENT
+/// within a relative 1e-8 of one, as `rigid_so3_left_jacobian_inverse`.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_left_jacobian_inverse(xi: *const f64, out: *mut f64) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(se3::left_jacobian_inverse(&unsafe { xi_in(xi)? })))
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let xi = unsafe { xi_in(xi)? };
+        away_from_2pi_k(xi.fixed_rows::<3>(3).norm())?;
+        Ok(se3::left_jacobian_inverse(&xi))
+    })
 }
 
 /// `out` (6x6) = J_r⁻¹(ξ) = J_l⁻¹(−ξ). Statuses: as `rigid_se3_left_jacobian_inverse`.
@@ -124,7 +140,12 @@ pub unsafe extern "C" fn rigid_se3_left_jacobian_inverse(xi: *const f64, out: *m
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_right_jacobian_inverse(xi: *const f64, out: *mut f64) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(se3::right_jacobian_inverse(&unsafe { xi_in(xi)? })))
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let xi = unsafe { xi_in(xi)? };
+        away_from_2pi_k(xi.fixed_rows::<3>(3).norm())?;
+        Ok(se3::right_jacobian_inverse(&xi))
+    })
 }
 
 /// `out` (12x6) = ∂vec(e^ε)/∂ε at ε = 0 (tutorial eq. 10.10; MRPT
@@ -155,7 +176,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_ddexpe_de(d: *const rigid_pose3d, out: 
 }
 
 /// `out` (12x6) = ∂vec(A·e^ε·D)/∂ε at 0 (tutorial eq. 10.26–10.28; MRPT
-/// `jacob_dAexpeD_de`). Statuses: as `rigid_se3_jacob_dexped_de`.
+/// `jacob_dAexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_daexped_de(
@@ -225,7 +247,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dpa_da(
 }
 
 /// `out` (3x6) = ∂(e^ε ⊕ D ⊕ p)/∂ε at 0 = [I₃ | −[D ⊕ p]×] (tutorial eq.
-/// 10.20–10.23). Statuses: as `rigid_se3_jacob_dexped_de`.
+/// 10.20–10.23). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexpedp_de(
@@ -239,7 +261,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpedp_de(
 
 /// `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (tutorial eq.
 /// 10.24–10.25, left increment; `rigid_pose3d_inverse_compose_point`'s df_dse3 is
-/// MRPT's right one). Statuses: as `rigid_se3_jacob_dexped_de`.
+/// MRPT's right one). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_expd_de(
@@ -252,7 +275,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_expd_de(
 }
 
 /// `out` (3x6) = ∂(A ⊕ e^ε ⊕ D ⊕ p)/∂ε at 0 = R_A·[I₃ | −[D ⊕ p]×] (tutorial eq.
-/// 10.29–10.30). Statuses: as `rigid_se3_jacob_dexped_de`.
+/// 10.29–10.30). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_daexpedp_de(
@@ -266,7 +289,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_daexpedp_de(
 }
 
 /// `out` (3x6) = ∂(p ⊖ (A ⊕ e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p ⊖ A]×]
-/// (tutorial eq. 10.31–10.32 as corrected). Statuses: as `rigid_se3_jacob_dexped_de`.
+/// (tutorial eq. 10.31–10.32 as corrected). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
@@ -280,12 +304,19 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
 }
 
 /// `out` (6x12) = ∂ pseudo-log(p)/∂vec(p) (MRPT `SE<3>::jacob_dlogv_dv`): rows t =
-/// [0 | I₃], rows ω = [eq. 10.11 | 0]. Statuses: as `rigid_so3_jacob_dlogv_dv`.
+/// [0 | I₃], rows ω = [eq. 10.11 | 0]; INVALID_ARGUMENT within a relative 1e-8
+/// below θ = π, as `rigid_so3_jacob_dlogv_dv`. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT (θ, `ypr_cached`), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dlogv_dv(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
     // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || Ok(jac::jacob_dlogv_dv(&unsafe { read_pose3d(p)? })))
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let p = unsafe { read_pose3d(p)? };
+        away_from_pi(crate::so3::angle(&p.rot))?;
+        Ok(jac::jacob_dlogv_dv(&p))
+    })
 }
 
 /// MRPT `SE<3>::jacob_dDinvP1invP2_de1e2(Dinv, P1, P2, df_de1, df_de2)`: the 6x6

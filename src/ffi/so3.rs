@@ -1,15 +1,26 @@
 //! Exports for SO(3) (tutorial §8–10; MRPT `Lie::SO<3>`). Rotations are
 //! row-major 3x3 arrays, rotation vectors ω are 3 doubles.
 
-use super::guard::{FfiResult, exact_matrix_out, matrix_out, read_finite};
+use super::guard::{
+    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, matrix_out, read_finite, rotation_vector,
+};
 use super::status::rigid_status;
 use super::types::read_rotation;
 use crate::{Vec3, so3};
 use nalgebra::SMatrix;
 
-unsafe fn w_in(w: *const f64) -> FfiResult<Vec3> {
+/// ω for the exact maps (hat), without the range of [`w_in`].
+unsafe fn any_w_in(w: *const f64) -> FfiResult<Vec3> {
     // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     Ok(Vec3::from(unsafe { read_finite::<3>(w)? }))
+}
+
+/// ω within the documented range (‖ω‖ ≤ 1e150, else INVALID_ARGUMENT).
+unsafe fn w_in(w: *const f64) -> FfiResult<Vec3> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    let w = unsafe { read_finite::<3>(w)? };
+    rotation_vector(&w)?;
+    Ok(Vec3::from(w))
 }
 
 fn col(v: Vec3) -> SMatrix<f64, 3, 1> {
@@ -22,11 +33,11 @@ fn col(v: Vec3) -> SMatrix<f64, 3, 1> {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_hat(w: *const f64, out: *mut f64) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    exact_matrix_out(out, || Ok(so3::hat(&unsafe { w_in(w)? })))
+    exact_matrix_out(out, || Ok(so3::hat(&unsafe { any_w_in(w)? })))
 }
 
 /// `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
-/// (tutorial §9). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+/// (tutorial §9). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_status {
@@ -38,8 +49,8 @@ pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_st
 }
 
 /// `out` (3x3) = e^[w]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),
-/// accurate to 1 ulp-level at every θ, exact at 0. Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE.
+/// accurate to 1 ulp-level at every θ, exact at 0. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_exp(w: *const f64, out: *mut f64) -> rigid_status {
@@ -60,7 +71,7 @@ pub unsafe extern "C" fn rigid_so3_log(rot: *const f64, out: *mut f64) -> rigid_
 }
 
 /// `out` (3x3) = J_l(w) = V(w) = I + B[w]× + C[w]×² (tutorial eq. 9.24): e^(w+δ) ≈
-/// e^(J_l δ)·e^w. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+/// e^(J_l δ)·e^w. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_left_jacobian(w: *const f64, out: *mut f64) -> rigid_status {
@@ -78,13 +89,20 @@ pub unsafe extern "C" fn rigid_so3_right_jacobian(w: *const f64, out: *mut f64) 
 }
 
 /// `out` (3x3) = J_l⁻¹(w) = V⁻¹(w) = I − ½[w]× + D[w]×² (tutorial eq. 9.27; the
-/// on-manifold replacement of eq. 10.11, errata N5). Singular at ‖w‖ = 2π
-/// (INVALID_ARGUMENT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// on-manifold replacement of eq. 10.11, errata N5). Singular at ‖w‖ = 2πk,
+/// k ≥ 1: INVALID_ARGUMENT within a relative 1e-8 of one (entries beyond ~1e8,
+/// condition number beyond 1e8; so for every ‖w‖ above ~3e8) and for
+/// ‖w‖ > 1e150. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_left_jacobian_inverse(w: *const f64, out: *mut f64) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(so3::left_jacobian_inverse(&unsafe { w_in(w)? })))
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let w = unsafe { w_in(w)? };
+        away_from_2pi_k(w.norm())?;
+        Ok(so3::left_jacobian_inverse(&w))
+    })
 }
 
 /// `out` (3x3) = J_r⁻¹(w) = J_l⁻¹(−w). Statuses: as `rigid_so3_left_jacobian_inverse`.
@@ -92,13 +110,18 @@ pub unsafe extern "C" fn rigid_so3_left_jacobian_inverse(w: *const f64, out: *mu
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_right_jacobian_inverse(w: *const f64, out: *mut f64) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(so3::right_jacobian_inverse(&unsafe { w_in(w)? })))
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let w = unsafe { w_in(w)? };
+        away_from_2pi_k(w.norm())?;
+        Ok(so3::right_jacobian_inverse(&w))
+    })
 }
 
 /// `out` (9x3, rows vec(R) column-major) = ∂vec(e^[w]×)/∂w at any w: blocks
 /// −[r_i]×·J_l(w); at w = 0 the generators of tutorial eq. 10.10. Deviation: MRPT
-/// `SO<3>::jacob_dexpe_de(x)` returns the w = 0 value whatever x. Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE.
+/// `SO<3>::jacob_dexpe_de(x)` returns the w = 0 value whatever x. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) -> rigid_status {
@@ -109,14 +132,19 @@ pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) 
 /// `out` (3x9, columns vec(R) column-major) = tutorial eq. 10.11 as corrected:
 /// the formal derivative of ω = θ/(2 sin θ)·[R − Rᵀ]∇ (MRPT `SO<3>::jacob_dlogv_dv`),
 /// series below θ = 1e-2 (MRPT uses a constant for θ < 4.5e-3). Infinite at
-/// θ = π (INVALID_ARGUMENT); prefer `rigid_so3_left_jacobian_inverse` on the
-/// manifold. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// θ = π: INVALID_ARGUMENT within a relative 1e-8 below π; prefer
+/// `rigid_so3_left_jacobian_inverse` on the manifold. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_jacob_dlogv_dv(rot: *const f64, out: *mut f64) -> rigid_status {
     // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || Ok(so3::jacob_dlogv_dv(&unsafe { read_rotation(rot)? })))
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let r = unsafe { read_rotation(rot)? };
+        away_from_pi(so3::angle(&r))?;
+        Ok(so3::jacob_dlogv_dv(&r))
+    })
 }
 
 /// `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = [e_i]× of

@@ -30,6 +30,11 @@ pub enum rigid_status {
     /// A matrix that must be inverted (a covariance, an information matrix or a
     /// Jacobian) is singular.
     RIGID_STATUS_SINGULAR = 9,
+    /// The result is not representable: finite inputs overflowed the double
+    /// range in the result or on the way to it (a product beyond 1.8e308, a
+    /// division by an underflowed value). Nothing is written: no export
+    /// returns OK with a NaN or an infinite output.
+    RIGID_STATUS_NOT_REPRESENTABLE = 10,
 }
 
 impl rigid_status {
@@ -48,6 +53,7 @@ impl rigid_status {
             rigid_status::RIGID_STATUS_PANIC => "internal error: panic caught at the C ABI\0",
             rigid_status::RIGID_STATUS_BEHIND_CAMERA => "point is not in front of the camera (z <= 0)\0",
             rigid_status::RIGID_STATUS_SINGULAR => "a matrix that must be inverted is singular\0",
+            rigid_status::RIGID_STATUS_NOT_REPRESENTABLE => "the result (or a step to it) is beyond the double range\0",
         }
     }
 
@@ -65,6 +71,7 @@ impl rigid_status {
             RIGID_STATUS_PANIC,
             RIGID_STATUS_BEHIND_CAMERA,
             RIGID_STATUS_SINGULAR,
+            RIGID_STATUS_NOT_REPRESENTABLE,
         ]
         .into_iter()
         .find(|s| *s as i32 == code)
@@ -85,12 +92,12 @@ mod tests {
 
     #[test]
     fn codes_are_fixed_and_messages_static() {
-        for code in 0..10 {
+        for code in 0..11 {
             let s = rigid_status::from_code(code).unwrap();
             assert_eq!(s as i32, code);
             assert!(s.message().ends_with('\0') && s.message().len() > 1);
         }
-        assert!(rigid_status::from_code(10).is_none());
+        assert!(rigid_status::from_code(11).is_none());
         // SAFETY: `rigid_status_str` returns a static NUL-terminated string.
         let unknown = unsafe { std::ffi::CStr::from_ptr(rigid_status_str(-5)) };
         assert_eq!(unknown.to_str().unwrap(), "unknown status");

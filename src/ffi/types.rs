@@ -136,7 +136,19 @@ impl rigid_pose3d {
     /// where it is 1. Without branches: [`nan_probe`] summed over the doubles.
     #[inline(always)]
     pub fn is_valid(&self) -> bool {
-        let d = nan_probe;
+        self.probes_pass(1.0)
+    }
+    /// [`Self::is_valid`] with every double below 2⁵¹⁰ in magnitude (the
+    /// probe of `v·2⁵¹⁴` is NaN beyond): products of two entries and sums of
+    /// three stay finite, so a composition of plain records is finite.
+    #[inline(always)]
+    pub fn is_plain(&self) -> bool {
+        self.probes_pass(PLAIN_SCALE)
+    }
+    /// The probes of every double times `k` sum to zero and the flag is 0 or 1.
+    #[inline(always)]
+    fn probes_pass(&self, k: f64) -> bool {
+        let d = |v: f64| nan_probe(v * k);
         let r = &self.rot;
         let s = ((d(self.x) + d(self.y)) + (d(self.z) + d(r[0])))
             + ((d(r[1]) + d(r[2])) + (d(r[3]) + d(r[4])))
@@ -188,12 +200,23 @@ impl rigid_pose3d_quat {
 /// conversion of a record that passed it (the pairwise batches' two passes).
 pub(crate) trait Element: Copy {
     type Core;
+    /// The record is valid and every composition of two such records is
+    /// finite (the pairwise batches' fast test).
+    fn is_plain(&self) -> bool;
+    /// The record is valid (a finite result, for an output record).
     fn is_valid(&self) -> bool;
     fn to_core_valid(&self) -> Self::Core;
 }
 
+/// 2⁵¹⁴: `v·PLAIN_SCALE` overflows exactly when |v| ≥ 2⁵¹⁰.
+pub(crate) const PLAIN_SCALE: f64 = crate::simd::layout::PLAIN_SCALE;
+
 impl Element for rigid_pose3d {
     type Core = Pose3D;
+    #[inline(always)]
+    fn is_plain(&self) -> bool {
+        rigid_pose3d::is_plain(self)
+    }
     #[inline(always)]
     fn is_valid(&self) -> bool {
         rigid_pose3d::is_valid(self)
@@ -219,6 +242,15 @@ impl Element for rigid_pose3d_quat {
         let n2 = self.qr * self.qr + self.qx * self.qx + self.qy * self.qy + self.qz * self.qz;
         (s == 0.0) & QUAT_NORM_SQR_RANGE.contains(&n2)
     }
+    /// x, y, z below 2⁵¹⁰ and ‖q‖² in [¼, 4] (every quaternion rigid builds
+    /// is unit): the rotation and the product stay finite.
+    #[inline(always)]
+    fn is_plain(&self) -> bool {
+        let d = |v: f64| nan_probe(v * PLAIN_SCALE);
+        let s = d(self.x) + d(self.y) + d(self.z);
+        let n2 = self.qr * self.qr + self.qx * self.qx + self.qy * self.qy + self.qz * self.qz;
+        (s == 0.0) & (0.25..=4.0).contains(&n2)
+    }
     /// [`Self::to_core`] of a pose that [`Self::is_valid`] accepted.
     #[inline(always)]
     fn to_core_valid(&self) -> Pose3DQuat {
@@ -240,6 +272,14 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     if (1.0 - n2).abs() < crate::tolerance::NEWTON_UNIT_BAND || QUAT_NORM_SQR_RANGE.contains(&n2) {
         return Ok(q);
     }
+    cold_rotation_quaternion(q)
+}
+
+/// [`rotation_quaternion`] off the fast path: the checks, and the exact
+/// rescaling of a quaternion whose ‖q‖² is outside [`QUAT_NORM_SQR_RANGE`].
+#[cold]
+#[inline(never)]
+fn cold_rotation_quaternion(q: Quaternion) -> FfiResult<Quaternion> {
     let a = q.to_array();
     finite(&a)?;
     let m = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -249,8 +289,7 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     if QUAT_COMPONENT_RANGE.contains(&m) {
         return Ok(q);
     }
-    let s = 2f64.powi(-(m.log2().round() as i32));
-    Ok(Quaternion::from_array(a.map(|v| v * s)))
+    q.rescaled().ok_or(RIGID_STATUS_ZERO_QUATERNION)
 }
 
 /// A pose whose `x, y, z, rot` are checked later ([`rigid_pose3d::to_core_deferred`]).

@@ -4,7 +4,7 @@ use crate::quaternion::{inv_of_norm_sqr, inv_sqrt_of_norm_sqr};
 use crate::tolerance::QUAT_NORM_SQR_RANGE;
 use std::arch::x86_64::*;
 
-use super::layout::{POSE3D_FLAG, POSE3D_LEN, POSE3D_QUAT_Q, POSE3D_ROT as ROT, POSE3D_YAW as YAW};
+use super::layout::{PLAIN_SCALE, POSE3D_FLAG, POSE3D_LEN, POSE3D_QUAT_Q, POSE3D_ROT as ROT, POSE3D_YAW as YAW};
 
 /// `out = a ⊕ b` for `rigid_pose3d` records as [`crate::Pose3D::compose`]:
 /// row i of `[R_a R_b | R_a t_b + t_a]` is `(a_i0·B_0 + a_i1·B_1) + a_i2·B_2 +
@@ -50,7 +50,7 @@ pub unsafe fn pose3d_compose(a: *const f64, b: *const f64, out: *mut f64) -> boo
 
 /// `out[k] = a[k] ⊕ b[k]` for k < n `rigid_pose3d` records by
 /// [`pose3d_compose`]'s arithmetic, when all 2n inputs pass
-/// [`pose3d_all_valid`]; false, nothing written, otherwise.
+/// [`pose3d_all_plain`]; false, nothing written, otherwise.
 ///
 /// # Safety
 /// The CPU has AVX2; n records behind each pointer; `out` is disjoint from
@@ -59,7 +59,7 @@ pub unsafe fn pose3d_compose(a: *const f64, b: *const f64, out: *mut f64) -> boo
 pub unsafe fn pose3d_compose_n(a: *const f64, b: *const f64, out: *mut f64, n: usize) -> bool {
     // SAFETY: n records behind each (this function's contract).
     unsafe {
-        if !(pose3d_all_valid(a, n) & pose3d_all_valid(b, n)) {
+        if !(pose3d_all_plain(a, n) & pose3d_all_plain(b, n)) {
             return false;
         }
         for k in 0..n {
@@ -70,23 +70,25 @@ pub unsafe fn pose3d_compose_n(a: *const f64, b: *const f64, out: *mut f64, n: u
     true
 }
 
-/// Whether all n `rigid_pose3d` records are valid (the rule of
-/// `rigid_pose3d::is_valid`): x, y, z, `rot` finite, `ypr_cached` 0 or 1, and
-/// the angles finite where it is 1. The probes are summed over the records (a
-/// sum of zeros cannot overflow).
+/// Whether all n `rigid_pose3d` records are plain (the rule of
+/// `rigid_pose3d::is_plain`): x, y, z, `rot` below 2⁵¹⁰ in magnitude,
+/// `ypr_cached` 0 or 1, and the angles so where it is 1. The probes of the
+/// doubles times [`PLAIN_SCALE`] are summed over the records (a sum of zeros
+/// cannot overflow).
 ///
 /// # Safety
 /// The CPU has AVX2; n records behind `p`.
 #[target_feature(enable = "avx2")]
-unsafe fn pose3d_all_valid(p: *const f64, n: usize) -> bool {
+unsafe fn pose3d_all_plain(p: *const f64, n: usize) -> bool {
     let (mut nan, mut flags) = (_mm256_setzero_pd(), _mm256_setzero_si256());
     let (low32, one, lane3) = (_mm256_set1_epi64x(0xFFFF_FFFF), _mm256_set1_epi64x(1), _mm256_set_epi64x(-1, 0, 0, 0));
+    let scale = _mm256_set1_pd(PLAIN_SCALE);
     // The probe sum of record k and its flag test (lane 3: `ypr_cached` in
     // the low 32 bits of the last 4 doubles).
     // SAFETY: k < n records behind `p`.
     let record = |k: usize| unsafe {
         let r = p.add(POSE3D_LEN * k);
-        let d = |i: usize| probe(_mm256_loadu_pd(r.add(4 * i)));
+        let d = |i: usize| probe(_mm256_mul_pd(_mm256_loadu_pd(r.add(4 * i)), scale));
         let flag = _mm256_and_si256(_mm256_castpd_si256(_mm256_loadu_pd(r.add(YAW))), low32);
         let cached = _mm256_permute4x64_epi64::<0xFF>(_mm256_cmpeq_epi64(flag, one));
         let angles = _mm256_and_pd(d(3), _mm256_andnot_pd(_mm256_castsi256_pd(lane3), _mm256_castsi256_pd(cached)));

@@ -28,6 +28,9 @@ pub mod layout {
     pub const POSE3D_LEN: usize = 16;
     /// `rigid_pose3d_quat`: x, y, z at 0, qr, qx, qy, qz at `Q`.
     pub const POSE3D_QUAT_Q: usize = 3;
+    /// 2⁵¹⁴, the scale of the probes of a plain record: `v·PLAIN_SCALE`
+    /// overflows exactly when |v| ≥ 2⁵¹⁰.
+    pub const PLAIN_SCALE: f64 = f64::from_bits((1023 + 514) << 52);
 }
 /// Whether this CPU runs the kernels (a cached CPUID bit). A build with
 /// `RUSTFLAGS="--cfg rigid_portable"` never does: the portable path
