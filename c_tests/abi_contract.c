@@ -115,9 +115,10 @@ static void structural(int fn) {
       run(&c, "half turn");
     }
     if (n > 0) {
-      static const char *what[] = {"zero cov", "rank-one cov", "tiny cov", "negative cov", "asymmetric cov", "huge cov"};
+      static const char *what[] = {"zero cov",       "rank-one cov", "tiny cov",   "negative cov",
+                                   "asymmetric cov", "huge cov",     "DBL_MAX cov"};
       int v;
-      for (v = 0; v < 6; v++) {
+      for (v = 0; v < 7; v++) {
         reset(&c);
         for (i = 0; i < n; i++)
           for (j = 0; j < n; j++) {
@@ -129,6 +130,7 @@ static void structural(int fn) {
             case 3: *m = i == j ? -1 : 0; break;
             case 4: *m += i < j ? 0.5 : 0; break;
             case 5: *m *= 1e300; break;
+            case 6: *m = i == j ? DBL_MAX : 0; break;
             }
           }
         run(&c, what[v]);
@@ -143,7 +145,7 @@ static void structural(int fn) {
     if (kind == ABI_COUNT)
       for (i = 0; i < 7; i++) {
         reset(&c);
-        c.u[k] = BAD_COUNTS[i];
+        c.u[k] = abi_count(e, k, BAD_COUNTS[i]);
         run(&c, "bad count");
       }
     if (kind == ABI_VIEW_IN || kind == ABI_VIEW_OUT) {
@@ -200,6 +202,17 @@ int main(void) {
             snprintf(what, sizeof what, "%s[%d] = %g", e->params[k].name, pos, abi_special(sp));
             run(&c, what);
           }
+        /* Pairs of huge values: opposite signs (differences overflow) and
+         * equal (sums and products overflow). */
+        for (pos = 0; pos < len && pos < 16 && t < 1; pos++)
+          for (j = 0; j < len && j < 16; j++)
+            for (sp = 0; sp < 2; sp++) {
+              if (j == pos) continue;
+              reset(&c);
+              abi_buf[k][pos] = sp ? 1e200 : DBL_MAX;
+              abi_buf[k][j] = sp ? 1e200 : -DBL_MAX;
+              run(&c, "huge pair");
+            }
         if (e->params[k].kind == ABI_DOUBLE && t < 3)
           for (sp = 0; sp < ABI_N_SPECIALS; sp++) {
             reset(&c);

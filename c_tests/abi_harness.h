@@ -139,13 +139,27 @@ static void abi_pose3d_quat(uint64_t *s, double *b) {
   abi_unit_quaternion(s, b + 3);
 }
 
+/* Whether parameter k of e counts the elements of its arrays (a batch's n):
+ * the harness passes it 0..3, or a count whose bytes cannot be one
+ * allocation (never a large valid one, which its buffers do not hold). */
+static int abi_is_batch_count(const abi_export *e, int k) {
+  return e->params[k].kind == ABI_COUNT && abi_name_is(e->params[k].name, "n") &&
+         (strstr(e->name, "_n") || strstr(e->name, "_points"));
+}
+
+/* A count for parameter k: v itself, or 3 where v is a valid count of a
+ * batch that the buffers do not hold. */
+static unsigned long long abi_count(const abi_export *e, int k, unsigned long long v) {
+  return abi_is_batch_count(e, k) && v > 3 && v < (1ull << 60) ? 3 : v;
+}
+
 /* Fills parameter k of export e with a valid value (or, for an output, a
  * pattern) from the generator state s. */
 static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c) {
   const abi_param *p = &e->params[k];
   double *b = abi_buf[k];
   int i;
-  for (i = 0; i < ABI_BUF; i++) b[i] = abi_uniform(s, -1, 1);
+  for (i = 0; i < ABI_BUF; i++) b[i] = i < 160 ? abi_uniform(s, -1, 1) : 0.25;
   switch (p->kind) {
   case ABI_POSE3D: abi_pose3d(s, b); break;
   case ABI_POSE3D_QUAT: abi_pose3d_quat(s, b); break;
@@ -184,10 +198,7 @@ static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c)
   case ABI_FLAG:
     c->u[k] = abi_name_is(p->name, "status") ? abi_next(s) % 12 : abi_next(s) % 2;
     break;
-  case ABI_COUNT:
-    c->u[k] = abi_name_is(p->name, "n") && strstr(e->name, "_n") ? abi_next(s) % 4 : 1 + abi_next(s) % 4;
-    if (abi_name_is(p->name, "n") && strstr(e->name, "_points")) c->u[k] = abi_next(s) % 4;
-    break;
+  case ABI_COUNT: c->u[k] = abi_is_batch_count(e, k) ? 1 + abi_next(s) % 3 : 1 + abi_next(s) % 4; break;
   }
   c->mode[k] = ABI_OWN;
 }
@@ -232,7 +243,7 @@ static int abi_run(const abi_case *c, char *why, size_t whylen) {
       ptr[k] = abi_buf[src];
     }
   }
-  memcpy(abi_before, abi_buf, sizeof abi_buf);
+  memcpy(abi_before, abi_buf, (size_t)e->nparams * sizeof abi_buf[0]);
   status = abi_call(c->fn, ptr, c->u, c->d);
   if (!e->returns_status) return -1;
   if (status < 0 || status > RIGID_STATUS_NOT_REPRESENTABLE || status == RIGID_STATUS_PANIC) {
@@ -240,7 +251,8 @@ static int abi_run(const abi_case *c, char *why, size_t whylen) {
     return status;
   }
   if (status != RIGID_STATUS_OK) {
-    if (memcmp(abi_before, abi_buf, sizeof abi_buf) != 0) snprintf(why, whylen, "wrote an output on status %d", status);
+    if (memcmp(abi_before, abi_buf, (size_t)e->nparams * sizeof abi_buf[0]) != 0)
+      snprintf(why, whylen, "wrote an output on status %d", status);
     return status;
   }
   if (abi_passes_points(e))

@@ -607,8 +607,29 @@ static void test_gaussian(void) {
   CHECK(rigid_pose3d_pdf_jacobians_pose_composition(&copy.mean, &b.mean, copy.cov, j2) == RIGID_STATUS_OK);
 }
 
+/* The identity initializers work in static initializers and equal the
+ * functions' output byte for byte; the zero-initialized pose is rejected. */
+static const rigid_pose3d STATIC_IDENTITY = RIGID_POSE3D_IDENTITY;
+static const rigid_pose3d_quat STATIC_QUAT_IDENTITY = RIGID_POSE3D_QUAT_IDENTITY;
+static const rigid_quaternion STATIC_Q_IDENTITY = RIGID_QUATERNION_IDENTITY;
+
+static void test_identity_initializers(void) {
+  rigid_pose3d p, zero;
+  rigid_pose3d_quat pq;
+  rigid_quaternion q;
+  rigid_point3d l = {1, 2, 3}, g;
+  memset(&zero, 0, sizeof zero);
+  CHECK(rigid_pose3d_identity(&p) == RIGID_STATUS_OK && memcmp(&p, &STATIC_IDENTITY, sizeof p) == 0);
+  CHECK(rigid_pose3d_quat_identity(&pq) == RIGID_STATUS_OK && memcmp(&pq, &STATIC_QUAT_IDENTITY, sizeof pq) == 0);
+  CHECK(rigid_quaternion_identity(&q) == RIGID_STATUS_OK && memcmp(&q, &STATIC_Q_IDENTITY, sizeof q) == 0);
+  CHECK(rigid_pose3d_compose_point(&STATIC_IDENTITY, &l, &g, NULL, NULL, NULL, 0) == RIGID_STATUS_OK);
+  CHECK(g.x == 1 && g.y == 2 && g.z == 3);
+  CHECK(rigid_pose3d_compose_point(&zero, &l, &g, NULL, NULL, NULL, 0) == RIGID_STATUS_NOT_A_ROTATION);
+}
+
 int main(void) {
   test_version();
+  test_identity_initializers();
   test_status_str();
   test_null_arguments();
   test_bad_input();

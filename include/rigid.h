@@ -22,6 +22,14 @@
 #define RIGID_MUST_USE
 #endif
 
+/* Identity initializers, usable in static initializers, equal to what
+ * rigid_pose3d_identity, rigid_pose3d_quat_identity and
+ * rigid_quaternion_identity write. A zero-initialized rigid_pose3d is not a
+ * pose: every function rejects it (RIGID_STATUS_NOT_A_ROTATION). */
+#define RIGID_POSE3D_IDENTITY {0.0, 0.0, 0.0, {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}, 0.0, 0.0, 0.0, 1u, 0u}
+#define RIGID_POSE3D_QUAT_IDENTITY {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0}
+#define RIGID_QUATERNION_IDENTITY {1.0, 0.0, 0.0, 0.0}
+
 // Largest number of entries of any matrix these functions write (2²⁴).
 #define RIGID_MAX_MATRIX_ENTRIES (1 << 24)
 
@@ -88,8 +96,12 @@ typedef int32_t rigid_status;
 // `rot` are the pose. `yaw, pitch, roll` and `ypr_cached` are internal: the
 // angles the pose was built from, read back exactly when `ypr_cached` is 1
 // (MRPT's YPR cache). A caller that fills `rot` directly must set `ypr_cached`
-// to 0; a value other than 0 or 1 is `RIGID_STATUS_INVALID_ARGUMENT`. Build
-// poses with the `rigid_pose3d_from_*` functions.
+// to 0; then the angles are never read (any value, NaN included, is
+// ignored). `ypr_cached` other than 0 or 1, or `reserved` not 0, is
+// `RIGID_STATUS_INVALID_ARGUMENT`; a first row of `rot` that is all zero (a
+// zero-initialized record) is `RIGID_STATUS_NOT_A_ROTATION`. Build poses with
+// `RIGID_POSE3D_IDENTITY` or the `rigid_pose3d_identity` and
+// `rigid_pose3d_from_*` functions.
 typedef struct rigid_pose3d {
   double x;
   double y;
@@ -100,7 +112,7 @@ typedef struct rigid_pose3d {
   double pitch;
   double roll;
   uint32_t ypr_cached;
-  // Zero; reserved.
+  // Zero (checked): reserved for a later version.
   uint32_t reserved;
 } rigid_pose3d;
 
@@ -220,8 +232,8 @@ extern "C" {
 // `out[k] = p ⊕ in[k]` for k < n (MRPT `composePoint` in a loop). Optional
 // contiguous per-point Jacobians: `out_df_dpoint` n×(3x3) and `out_df_dpose`
 // n×(3x6), row-major, as `rigid_pose3d_compose_point` (df_dpoint is R for every
-// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), INVALID_ARGUMENT (strides, overlap,
-// `ypr_cached`), NOT_REPRESENTABLE.
+// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), NOT_A_ROTATION, INVALID_ARGUMENT
+// (strides, overlap, `ypr_cached`), NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_compose_points(const struct rigid_pose3d *p,
                                          size_t n,
@@ -266,7 +278,8 @@ rigid_status rigid_pose3d_quat_inverse_compose_points(const struct rigid_pose3d_
 // `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
 // per element). `out` may be exactly `a` or `b` (in place); any other overlap is
 // INVALID_ARGUMENT. Every pair is checked before anything is written.
-// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_compose_from_n(const struct rigid_pose3d *a,
                                          const struct rigid_pose3d *b,
@@ -275,8 +288,8 @@ rigid_status rigid_pose3d_compose_from_n(const struct rigid_pose3d *a,
 
 // `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
 // (`rigid_pose3d_quat_compose_from` per element). Aliasing as
-// `rigid_pose3d_compose_from_n`. Statuses: as `rigid_pose3d_compose_from_n`,
-// plus ZERO_QUATERNION.
+// `rigid_pose3d_compose_from_n`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_compose_from_n(const struct rigid_pose3d_quat *a,
                                               const struct rigid_pose3d_quat *b,
@@ -291,8 +304,8 @@ RIGID_MUST_USE rigid_status rigid_se3_exp_n(const double *xi, struct rigid_pose3
 
 // `out[6k..6k+6] = log(p[k])` for k < n (`rigid_se3_log` per element; the true
 // logarithm). `p` and `out` must not overlap. Every pose is checked before
-// anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (overlap, n,
-// `ypr_cached`).
+// anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// INVALID_ARGUMENT (overlap, n, `ypr_cached`), NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_log_n(const struct rigid_pose3d *p, double *out, size_t n);
 
 // Pinhole projections of n camera-frame points: `out_pixels` n×2, optional
@@ -326,7 +339,7 @@ rigid_status rigid_pinhole_project(const struct rigid_pinhole *camera,
 
 // `out_pixel` (2) = h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera pose; optional
 // row-major Jacobians w.r.t. p (2x3, eq. A.6), ε = (t, ω) (2x6, eq. A.8) and the
-// intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+// intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
 // BEHIND_CAMERA, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pinhole_project_composed(const struct rigid_pinhole *camera,
@@ -397,6 +410,10 @@ rigid_status rigid_kronecker(const double *a,
 // INVALID_ARGUMENT (a zero size or more than 2²⁴ entries).
 RIGID_MUST_USE rigid_status rigid_transposition_permutation(size_t m, size_t n, double *out);
 
+// `out` = the identity pose, as `RIGID_POSE3D_IDENTITY` (MRPT `CPose3D()`):
+// R = I, t = 0, the YPR cache (0, 0, 0). Statuses: OK, NULL_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_pose3d_identity(struct rigid_pose3d *out);
+
 // Pose from translation and yaw, pitch, roll in radians, R = Rz(yaw)·Ry(pitch)·Rx(roll)
 // (MRPT `CPose3D(x,y,z,yaw,pitch,roll)` / `setFromValues`; tutorial eq. 2.18).
 // The angles are wrapped to [−π, π) exactly as MRPT's `wrapToPi` and read back
@@ -451,8 +468,8 @@ rigid_status rigid_pose3d_from_quaternion_and_translation(const struct rigid_qua
 // the pose was built from when cached, else derived from R: eq. 2.20/2.22 while
 // |pitch| < 81.9°, Shepperd's quaternion and half angles beyond (accurate at
 // gimbal lock; yaw, roll in (−π, π], pitch in [−π/2, π/2]; at the exact lock
-// roll = 0). Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT (ypr_cached not 0 or 1).
+// roll = 0). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT
+// (ypr_cached not 0 or 1).
 RIGID_MUST_USE
 rigid_status rigid_pose3d_get_yaw_pitch_roll(const struct rigid_pose3d *p,
                                              double *yaw,
@@ -460,15 +477,15 @@ rigid_status rigid_pose3d_get_yaw_pitch_roll(const struct rigid_pose3d *p,
                                              double *roll);
 
 // The row-major 4x4 homogeneous matrix `[R t; 0 0 0 1]` into `out` (16
-// doubles) (MRPT `getHomogeneousMatrix`). Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT.
+// doubles) (MRPT `getHomogeneousMatrix`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// NOT_A_ROTATION, INVALID_ARGUMENT.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_get_homogeneous_matrix(const struct rigid_pose3d *p,
                                                  double *out);
 
 // The row-major 4x4 inverse `[Rᵀ −Rᵀt; 0 0 0 1]` into `out` (16 doubles)
 // (MRPT `getInverseHomogeneousMatrix`; tutorial eq. 6.5). Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_get_inverse_homogeneous_matrix(const struct rigid_pose3d *p,
                                                          double *out);
@@ -476,7 +493,7 @@ rigid_status rigid_pose3d_get_inverse_homogeneous_matrix(const struct rigid_pose
 // The quaternion of the pose from its yaw, pitch, roll (MRPT `getAsQuaternion`;
 // tutorial eq. 2.3–2.6); qr may be negative, as in MRPT. If `out_dq_dr` is not
 // NULL it receives the row-major 4x3 Jacobian ∂(qr,qx,qy,qz)/∂(yaw,pitch,roll)
-// (eq. 2.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// (eq. 2.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_get_as_quaternion(const struct rigid_pose3d *p,
                                             struct rigid_quaternion *out,
@@ -490,8 +507,8 @@ rigid_status rigid_pose3d_get_as_quaternion(const struct rigid_pose3d *p,
 // roll = 0 (eq. 3.4, as MRPT);
 // `out_df_dse3` 3x6 = [I | −[global]×], the left increment e^ε ⊕ p ⊕ local,
 // ε = (t, ω) (eq. 10.23).
-// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
-// (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`), NOT_REPRESENTABLE.
+// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// INVALID_ARGUMENT (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`), NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_compose_point(const struct rigid_pose3d *p,
                                         const struct rigid_point3d *local,
@@ -507,8 +524,8 @@ rigid_status rigid_pose3d_compose_point(const struct rigid_pose3d *p,
 // `out_df_dpose` 3x6 = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)·(global − t)];
 // `out_df_dse3` 3x6 = [−I | [local]×]: MRPT's convention, the right increment
 // (p ⊕ e^ε)⁻¹ ⊕ global, not the left one of eq. 10.25.
-// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-// NOT_REPRESENTABLE.
+// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_inverse_compose_point(const struct rigid_pose3d *p,
                                                 const struct rigid_point3d *global,
@@ -519,7 +536,7 @@ rigid_status rigid_pose3d_inverse_compose_point(const struct rigid_pose3d *p,
 
 // `out = a ⊕ b = [R_a R_b | R_a t_b + t_a]` (MRPT `composeFrom(a, b)` /
 // `operator+`; tutorial eq. 5.1). `out` may alias `a` or `b`. Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_compose_from(const struct rigid_pose3d *a,
                                        const struct rigid_pose3d *b,
@@ -534,13 +551,15 @@ rigid_status rigid_pose3d_inverse_compose_from(const struct rigid_pose3d *a,
                                                struct rigid_pose3d *out);
 
 // `out = p⁻¹ = [Rᵀ | −Rᵀt]` (MRPT `inverse()`; tutorial eq. 6.5). `out` may
-// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_inverse(const struct rigid_pose3d *p,
                                   struct rigid_pose3d *out);
 
 // `out = R·v`, the rotation alone (MRPT `rotateVector`). `out` may alias `v`.
-// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_rotate_vector(const struct rigid_pose3d *p,
                                         const struct rigid_point3d *v,
@@ -557,8 +576,8 @@ rigid_status rigid_pose3d_inverse_rotate_vector(const struct rigid_pose3d *p,
 // eq. 5.2): `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
 // `rigid_pose3d_pdf_jacobians_pose_composition`. MRPT converts to 7D, composes
 // and converts back; rigid composes in 6D (equal to ≤ 1e-10 relative outside
-// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD,
-// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_compose(const struct rigid_pose3d_pdf_gaussian *a,
                                                const struct rigid_pose3d_pdf_gaussian *b,
@@ -605,7 +624,7 @@ rigid_status rigid_pose3d_pdf_gaussian_compose_correlated(const struct rigid_pos
 // Mahalanobis distance `√(Δᵀ (C_a + C_b)⁻¹ Δ)` into `out`, Δ the raw difference
 // of the 6-vectors, angles not wrapped (MRPT `mahalanobisDistanceTo`). A
 // dimension where `C_a + C_b` has zero variance counts only if Δ is non-zero
-// there, and then the distance is +∞. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// there, and then the distance is +∞. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 // NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(const struct rigid_pose3d_pdf_gaussian *a,
@@ -616,7 +635,7 @@ rigid_status rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(const struct rigi
 // (MRPT `drawSingleSample`, with no generator inside): `[t; ypr] = μ + L z`,
 // `L Lᵀ = C` (Cholesky; a zero-variance direction gets no noise), angles
 // wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_draw_single_sample(const struct rigid_pose3d_pdf_gaussian *a,
                                                           const double *z,
@@ -625,7 +644,7 @@ rigid_status rigid_pose3d_pdf_gaussian_draw_single_sample(const struct rigid_pos
 // 7D → 6D (MRPT `CPose3DPDFGaussian(const CPose3DQuatPDFGaussian&)` /
 // `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (angles of q/‖q‖,
 // `C = J C Jᵀ`, J = diag(I, ∂ypr/∂q)) or `RIGID_CONVERSION_UNSCENTED` with
-// `sut` (NULL: MRPT's parameters), chosen per call where MRPT reads the global
+// `sut` (NULL: MRPT's parameters; checked whenever not NULL), chosen per call where MRPT reads the global
 // `USE_SUT_QUAT2EULER_CONVERSION`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 // NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (method, sut), NOT_REPRESENTABLE.
 RIGID_MUST_USE
@@ -637,7 +656,7 @@ rigid_status rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(const struc
 // The 6x6 Jacobians of `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x`
 // (`out_df_dx`) and of `u` (`out_df_du`), row-major, both required (MRPT
 // `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_jacobians_pose_composition(const struct rigid_pose3d *x,
                                                          const struct rigid_pose3d *u,
@@ -646,7 +665,7 @@ rigid_status rigid_pose3d_pdf_jacobians_pose_composition(const struct rigid_pose
 
 // The row-major 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)`
 // (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_inverse_jacobian(const struct rigid_pose3d *p,
                                                double *out);
@@ -667,8 +686,8 @@ rigid_status rigid_pose3d_pdf_gaussian_inverse_compose_point(const struct rigid_
                                                              struct rigid_point3d_pdf_gaussian *out);
 
 // Information form of `g` (MRPT `CPose3DPDFGaussianInf::copyFrom`):
-// `cov_inv = cov⁻¹`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD,
-// INVALID_ARGUMENT, SINGULAR (cov not positive definite).
+// `cov_inv = cov⁻¹`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR (cov not positive definite).
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(const struct rigid_pose3d_pdf_gaussian *g,
                                                                     struct rigid_pose3d_pdf_gaussian_inf *out);
@@ -680,8 +699,8 @@ rigid_status rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(const struct r
                                                                   struct rigid_pose3d_pdf_gaussian *out);
 
 // `out = a ⊕ b` in information form (MRPT `CPose3DPDFGaussianInf::operator+=`,
-// through the covariance forms). Statuses: as
-// `rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian`.
+// through the covariance forms). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_inf_compose(const struct rigid_pose3d_pdf_gaussian_inf *a,
                                                    const struct rigid_pose3d_pdf_gaussian_inf *b,
@@ -697,7 +716,7 @@ rigid_status rigid_pose3d_pdf_gaussian_inf_inverse_compose(const struct rigid_po
 // `out = a ⊕ u`, `u` fixed: `Λ' = J⁻ᵀ Λ J⁻¹`. Deviation: MRPT
 // `CPose3DPDFGaussianInf::operator+=(const CPose3D&)` applies `J Λ Jᵀ`, the
 // covariance formula, to the information matrix. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
+// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_inf_compose_pose(const struct rigid_pose3d_pdf_gaussian_inf *a,
                                                         const struct rigid_pose3d *u,
@@ -717,9 +736,13 @@ rigid_status rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference(const st
                                                                         const struct rigid_pose3d *base,
                                                                         struct rigid_pose3d_pdf_gaussian_inf *out);
 
+// `out` = the identity, as `RIGID_POSE3D_QUAT_IDENTITY` (MRPT `CPose3DQuat()`):
+// t = 0, q = (1, 0, 0, 0). Statuses: OK, NULL_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_pose3d_quat_identity(struct rigid_pose3d_quat *out);
+
 // Quaternion pose from a YPR pose (MRPT `CPose3DQuat(const CPose3D&)`): q by
 // tutorial eq. 2.3–2.6 from the pose's yaw, pitch, roll; qr may be negative, as
-// in MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// in MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_from_pose3d(const struct rigid_pose3d *p,
                                            struct rigid_pose3d_quat *out);
@@ -868,9 +891,9 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_draw_single_sample(const struct rigi
 // 6D → 7D (MRPT `CPose3DQuatPDFGaussian(const CPose3DPDFGaussian&)` /
 // `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (q from the angles, qr may
 // be negative as in MRPT, `C = J C Jᵀ`, J = diag(I, ∂q/∂ypr), rank ≤ 6) or
-// `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters), chosen per
+// `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters; checked whenever not NULL), chosen per
 // call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses: OK,
-// NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(const struct rigid_pose3d_pdf_gaussian *g,
                                                                      int32_t method,
@@ -901,7 +924,7 @@ rigid_status rigid_pose3d_quat_pdf_inverse_jacobian(const struct rigid_pose3d_qu
 // Information form of `g`: `cov_inv = cov⁺`, the pseudo-inverse (MRPT
 // `CPose3DQuatPDFGaussianInf::copyFrom` inverts: a rank-6 covariance gives
 // entries of 1e8 or NaN). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
-// NOT_SYMMETRIC_PSD.
+// NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(const struct rigid_pose3d_quat_pdf_gaussian *g,
                                                                               struct rigid_pose3d_quat_pdf_gaussian_inf *out);
@@ -948,6 +971,10 @@ RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference(const struct rigid_pose3d_quat_pdf_gaussian_inf *a,
                                                                              const struct rigid_pose3d_quat *base,
                                                                              struct rigid_pose3d_quat_pdf_gaussian_inf *out);
+
+// `out` = (1, 0, 0, 0), as `RIGID_QUATERNION_IDENTITY` (MRPT `CQuaternion()`).
+// Statuses: OK, NULL_ARGUMENT.
+RIGID_MUST_USE rigid_status rigid_quaternion_identity(struct rigid_quaternion *out);
 
 // `out = q/‖q‖` with qr ≥ 0 (MRPT `CQuaternion::normalize`; tutorial eq. 1.6).
 // `out` may alias `q`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
@@ -1044,7 +1071,7 @@ RIGID_MUST_USE rigid_status rigid_quaternion_exp(const double *w, struct rigid_q
 RIGID_MUST_USE rigid_status rigid_se3_hat(const double *xi, double *out);
 
 // `out` (6) = (m₀₃, m₁₃, m₂₃, [½(W − Wᵀ)]∇) of the row-major 4x4 `m`, W its
-// top-left 3x3. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+// top-left 3x3. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_vee(const double *m, double *out);
 
 // `out` = e^ξ = [e^[ω]×, V(ω)·t; 0 1], the true exponential of SE(3)
@@ -1053,20 +1080,20 @@ RIGID_MUST_USE rigid_status rigid_se3_vee(const double *m, double *out);
 RIGID_MUST_USE rigid_status rigid_se3_exp(const double *xi, struct rigid_pose3d *out);
 
 // `out` (6) = log(p) = (V⁻¹(ω)·t, ω) with ω = log R (tutorial eq. 9.25–9.27,
-// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-// NOT_REPRESENTABLE.
+// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_log(const struct rigid_pose3d *p, double *out);
 
 // `out` = (e^[ω]×, t): MRPT's `Lie::SE<3>::exp`, the translation passed through
 // (not the exponential of SE(3)). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_se3_pseudo_exp(const double *xi, struct rigid_pose3d *out);
 
-// `out` (6) = (t, log R): MRPT's `Lie::SE<3>::log`. Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT.
+// `out` (6) = (t, log R): MRPT's `Lie::SE<3>::log`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_pseudo_log(const struct rigid_pose3d *p, double *out);
 
 // `out` (6x6) = Ad_p = [[R, [t]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
-// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_adjoint(const struct rigid_pose3d *p, double *out);
 
 // `out` (6x6) = J_l(ξ) = [[J_l(ω), Q(t, ω)], [0, J_l(ω)]]: e^(ξ+δ) ≈ e^(J_l δ)·e^ξ.
@@ -1091,7 +1118,8 @@ RIGID_MUST_USE rigid_status rigid_se3_right_jacobian_inverse(const double *xi, d
 RIGID_MUST_USE rigid_status rigid_se3_jacob_dexpe_de(double *out);
 
 // `out` (12x6) = ∂vec(e^ε·D)/∂ε at 0, left increment (tutorial eq. 10.15; MRPT
-// `jacob_dexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// `jacob_dexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// INVALID_ARGUMENT.
 RIGID_MUST_USE rigid_status rigid_se3_jacob_dexped_de(const struct rigid_pose3d *d, double *out);
 
 // `out` (12x6) = ∂vec(D·e^ε)/∂ε at 0, right increment (tutorial eq. 10.18–10.19
@@ -1099,8 +1127,8 @@ RIGID_MUST_USE rigid_status rigid_se3_jacob_dexped_de(const struct rigid_pose3d 
 RIGID_MUST_USE rigid_status rigid_se3_jacob_ddexpe_de(const struct rigid_pose3d *d, double *out);
 
 // `out` (12x6) = ∂vec(A·e^ε·D)/∂ε at 0 (tutorial eq. 10.26–10.28; MRPT
-// `jacob_dAexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-// NOT_REPRESENTABLE.
+// `jacob_dAexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_daexped_de(const struct rigid_pose3d *a,
                                         const struct rigid_pose3d *d,
@@ -1136,7 +1164,8 @@ rigid_status rigid_se3_jacob_dpa_da(const struct rigid_pose3d *a,
                                     double *out);
 
 // `out` (3x6) = ∂(e^ε ⊕ D ⊕ p)/∂ε at 0 = [I₃ | −[D ⊕ p]×] (tutorial eq.
-// 10.20–10.23). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// 10.20–10.23). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_dexpedp_de(const struct rigid_pose3d *d,
                                         const struct rigid_point3d *p,
@@ -1144,15 +1173,16 @@ rigid_status rigid_se3_jacob_dexpedp_de(const struct rigid_pose3d *d,
 
 // `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (tutorial eq.
 // 10.24–10.25, left increment; `rigid_pose3d_inverse_compose_point`'s df_dse3 is
-// MRPT's right one). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-// NOT_REPRESENTABLE.
+// MRPT's right one). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_dp_inv_expd_de(const struct rigid_pose3d *d,
                                             const struct rigid_point3d *p,
                                             double *out);
 
 // `out` (3x6) = ∂(A ⊕ e^ε ⊕ D ⊕ p)/∂ε at 0 = R_A·[I₃ | −[D ⊕ p]×] (tutorial eq.
-// 10.29–10.30). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// 10.29–10.30). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+// NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_daexpedp_de(const struct rigid_pose3d *a,
                                          const struct rigid_pose3d *d,
@@ -1161,7 +1191,7 @@ rigid_status rigid_se3_jacob_daexpedp_de(const struct rigid_pose3d *a,
 
 // `out` (3x6) = ∂(p ⊖ (A ⊕ e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p ⊖ A]×]
 // (tutorial eq. 10.31–10.32 as corrected). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+// NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_dp_inv_aexpd_de(const struct rigid_pose3d *a,
                                              const struct rigid_pose3d *d,
@@ -1170,14 +1200,14 @@ rigid_status rigid_se3_jacob_dp_inv_aexpd_de(const struct rigid_pose3d *a,
 
 // `out` (6x12) = ∂ pseudo-log(p)/∂vec(p) (MRPT `SE<3>::jacob_dlogv_dv`): rows t =
 // [0 | I₃], rows ω = [eq. 10.11 | 0]; INVALID_ARGUMENT within a relative 1e-8
-// below θ = π, as `rigid_so3_jacob_dlogv_dv`. Statuses: OK, NULL_ARGUMENT,
-// NON_FINITE, INVALID_ARGUMENT (θ, `ypr_cached`), NOT_REPRESENTABLE.
+// below θ = π, as `rigid_so3_jacob_dlogv_dv`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+// NOT_A_ROTATION, INVALID_ARGUMENT (θ, `ypr_cached`), NOT_REPRESENTABLE.
 RIGID_MUST_USE rigid_status rigid_se3_jacob_dlogv_dv(const struct rigid_pose3d *p, double *out);
 
 // MRPT `SE<3>::jacob_dDinvP1invP2_de1e2(Dinv, P1, P2, df_de1, df_de2)`: the 6x6
 // derivatives of pseudo-log(Dinv·(P1·e^ε₁)⁻¹·(P2·e^ε₂)) w.r.t. ε₁ and ε₂ at 0
 // (right increments; the first argument is D⁻¹). Either output may be NULL.
-// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
 RIGID_MUST_USE
 rigid_status rigid_se3_jacob_ddinvp1invp2_de1e2(const struct rigid_pose3d *dinv,
                                                 const struct rigid_pose3d *p1,

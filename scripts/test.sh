@@ -3,9 +3,11 @@
 #   0. the lint gate: cargo fmt --check, cargo clippy --all-targets -D warnings;
 #   1. cargo test: Rust tests (finite differences, round trips, errata), the
 #      header freshness test and the strict-C99 API tests built with `cc`;
-#   2. CMake + ctest, Release: the C API tests and the C++ programs that compare
-#      rigid with MRPT 2.5.8, each also under valgrind --error-exitcode=1;
-#   3. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer.
+#   2. CMake + ctest, Release: the C API tests, the ABI contract test of every
+#      export (abi_contract) and the C++ programs that compare rigid with MRPT
+#      2.5.8, each but abi_contract also under valgrind --error-exitcode=1;
+#   3. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer;
+#   4. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 120 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -32,3 +34,6 @@ cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DRIGID_SANITIZE=ON -DRIGI
 cmake --build build/sanitize -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
+
+echo "== fuzz (120 s) =="
+bash scripts/fuzz.sh 120

@@ -9,6 +9,7 @@
 pub mod pose3d;
 pub mod pose3d_quat;
 pub mod quaternion;
+mod scale;
 pub mod se3;
 pub mod so3;
 pub mod tolerance;

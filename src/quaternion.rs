@@ -6,6 +6,7 @@
 //! assumes ‖q‖ = 1 and returns a scaled, non-rotation result).
 #![forbid(unsafe_code)]
 
+use crate::scale::{exponent, times_pow2};
 use crate::tolerance::{NEWTON_UNIT_BAND, QUAT_EXP_SERIES_BELOW, QUAT_LN_SERIES_BELOW, QUAT_NORM_SQR_RANGE};
 use crate::{Mat3, Mat3x4, Mat4, Mat4x3, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -42,19 +43,6 @@ pub fn inv_sqrt_of_norm_sqr(n2: f64) -> Option<f64> {
 #[inline(always)]
 fn norm_sqr_is_normal(n2: f64) -> bool {
     (f64::MIN_POSITIVE..=f64::MAX).contains(&n2)
-}
-
-/// 2^k for k in [−1022, 1023].
-#[inline(always)]
-fn pow2(k: i32) -> f64 {
-    f64::from_bits(((k + 1023) as u64) << 52)
-}
-
-/// `v · 2^k` for |k| ≤ 2044, in two steps whose factors are normal doubles
-/// (exact unless the result is subnormal or beyond the range).
-fn times_pow2(v: f64, k: i32) -> f64 {
-    let k1 = k / 2;
-    v * pow2(k1) * pow2(k - k1)
 }
 
 impl Quaternion {
@@ -124,11 +112,8 @@ impl Quaternion {
         if !(m > 0.0 && m.is_finite() && self.is_finite()) {
             return None;
         }
-        // Subnormal m: scale up by 2⁶⁰⁰ first (exact), so its exponent is read.
-        let (q, m, k0) =
-            if m < f64::MIN_POSITIVE { (self.scaled(pow2(600)), m * pow2(600), -600) } else { (*self, m, 0) };
-        let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-        Some((Quaternion::from_array(q.to_array().map(|v| times_pow2(v, -e))), e + k0))
+        let e = exponent(m);
+        Some((Quaternion::from_array(self.to_array().map(|v| times_pow2(v, -e))), e))
     }
 
     /// `q/‖q‖`, keeping the sign; `None` for zero or a non-finite component.

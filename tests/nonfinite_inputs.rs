@@ -259,27 +259,3 @@ fn quaternion_point_ops() {
         }
     }
 }
-
-/// Finite inputs whose result overflows are still computed and written (the
-/// cold path finds the inputs finite).
-#[test]
-fn overflow_is_written_as_before() {
-    let mut p = rigid_pose3d::default();
-    assert_eq!(
-        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
-        unsafe { rigid_pose3d_from_xyz_yaw_pitch_roll(1e308, 0.0, 0.0, 0.0, 0.0, 0.0, &mut p) },
-        RIGID_STATUS_OK
-    );
-    let l = rigid_point3d { x: 1e308, y: 0.0, z: 0.0 };
-    let mut o = rigid_point3d::default();
-    assert_eq!(
-        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
-        unsafe { rigid_pose3d_compose_point(&p, &l, &mut o, null_mut(), null_mut(), null_mut(), 0) },
-        RIGID_STATUS_OK
-    );
-    assert_eq!(o.x, f64::INFINITY);
-    let huge = rigid_pose3d { rot: [1e308, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], ypr_cached: 0, ..p };
-    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
-    assert_eq!(unsafe { rigid_pose3d_rotate_vector(&huge, &l, &mut o) }, RIGID_STATUS_OK);
-    assert_eq!(o.x, f64::INFINITY);
-}

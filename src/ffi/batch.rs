@@ -239,8 +239,8 @@ unsafe fn views(
 /// `out[k] = p ⊕ in[k]` for k < n (MRPT `composePoint` in a loop). Optional
 /// contiguous per-point Jacobians: `out_df_dpoint` n×(3x3) and `out_df_dpose`
 /// n×(3x6), row-major, as `rigid_pose3d_compose_point` (df_dpoint is R for every
-/// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), INVALID_ARGUMENT (strides, overlap,
-/// `ypr_cached`), NOT_REPRESENTABLE.
+/// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), NOT_A_ROTATION, INVALID_ARGUMENT
+/// (strides, overlap, `ypr_cached`), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_points(
@@ -607,7 +607,8 @@ unsafe fn pairwise<C: Element>(
 /// `out[k] = a[k] ⊕ b[k]` for k < n (arrays of poses; `rigid_pose3d_compose_from`
 /// per element). `out` may be exactly `a` or `b` (in place); any other overlap is
 /// INVALID_ARGUMENT. Every pair is checked before anything is written.
-/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
@@ -644,8 +645,8 @@ pub unsafe fn compose_from_n_portable(
 
 /// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
 /// (`rigid_pose3d_quat_compose_from` per element). Aliasing as
-/// `rigid_pose3d_compose_from_n`. Statuses: as `rigid_pose3d_compose_from_n`,
-/// plus ZERO_QUATERNION.
+/// `rigid_pose3d_compose_from_n`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_compose_from_n(
@@ -706,8 +707,8 @@ fn exp_is_plain(v: &[f64; 6]) -> bool {
 
 /// `out[6k..6k+6] = log(p[k])` for k < n (`rigid_se3_log` per element; the true
 /// logarithm). `p` and `out` must not overlap. Every pose is checked before
-/// anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (overlap, n,
-/// `ypr_cached`).
+/// anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT (overlap, n, `ypr_cached`), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, n: usize) -> rigid_status {
@@ -826,4 +827,35 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
         }
         Ok(())
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Stream;
+
+    /// The exact overlap test against brute force over every pair of
+    /// elements, for small streams at every byte offset and stride.
+    #[test]
+    fn collides_is_exact() {
+        let shares = |a: &Stream, b: &Stream| {
+            (0..a.n).any(|i| (0..b.n).any(|j| (a.addr + 8 * i * a.stride).abs_diff(b.addr + 8 * j * b.stride) < 8))
+        };
+        let mut checked = 0;
+        for sa in 1..7 {
+            for sb in 1..7 {
+                for na in 1..5 {
+                    for nb in 1..5 {
+                        for off in 0..160 {
+                            let a = Stream { addr: 4096, stride: sa, n: na };
+                            let b = Stream { addr: 4096 - 80 + off, stride: sb, n: nb };
+                            assert_eq!(a.collides(&b), shares(&a, &b), "{sa} {sb} {na} {nb} {off}");
+                            assert_eq!(b.collides(&a), shares(&a, &b));
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 36 * 16 * 160);
+    }
 }

@@ -110,7 +110,7 @@ unsafe fn project_with_pose(
 
 /// `out_pixel` (2) = h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera pose; optional
 /// row-major Jacobians w.r.t. p (2x3, eq. A.6), ε = (t, ω) (2x6, eq. A.8) and the
-/// intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
+/// intrinsics (2x4). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
 /// BEHIND_CAMERA, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]

@@ -101,8 +101,7 @@ pub(crate) fn matrix_rows<const N: usize>(m: &SMatrix<f64, N, N>, out: &mut [f64
 #[inline(always)]
 fn pose3d_out(p: &Pose3D) -> FfiResult<rigid_pose3d> {
     let o = rigid_pose3d::from_core(p);
-    finite(&[o.x, o.y, o.z]).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
-    Ok(o)
+    if o.is_valid() { Ok(o) } else { Err(RIGID_STATUS_NOT_REPRESENTABLE) }
 }
 
 #[inline(always)]

@@ -20,6 +20,19 @@ unsafe fn write_pose(out: *mut rigid_pose3d, p: &Pose3D) -> FfiResult<()> {
     Ok(())
 }
 
+/// `out` = the identity pose, as `RIGID_POSE3D_IDENTITY` (MRPT `CPose3D()`):
+/// R = I, t = 0, the YPR cache (0, 0, 0). Statuses: OK, NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_identity(out: *mut rigid_pose3d) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::identity())) };
+        Ok(())
+    })
+}
+
 /// Pose from translation and yaw, pitch, roll in radians, R = Rz(yaw)·Ry(pitch)·Rx(roll)
 /// (MRPT `CPose3D(x,y,z,yaw,pitch,roll)` / `setFromValues`; tutorial eq. 2.18).
 /// The angles are wrapped to [−π, π) exactly as MRPT's `wrapToPi` and read back
@@ -134,8 +147,8 @@ pub unsafe extern "C" fn rigid_pose3d_from_quaternion_and_translation(
 /// the pose was built from when cached, else derived from R: eq. 2.20/2.22 while
 /// |pitch| < 81.9°, Shepperd's quaternion and half angles beyond (accurate at
 /// gimbal lock; yaw, roll in (−π, π], pitch in [−π/2, π/2]; at the exact lock
-/// roll = 0). Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT (ypr_cached not 0 or 1).
+/// roll = 0). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT
+/// (ypr_cached not 0 or 1).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
@@ -161,8 +174,8 @@ pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
 }
 
 /// The row-major 4x4 homogeneous matrix `[R t; 0 0 0 1]` into `out` (16
-/// doubles) (MRPT `getHomogeneousMatrix`). Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT.
+/// doubles) (MRPT `getHomogeneousMatrix`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_A_ROTATION, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -178,7 +191,7 @@ pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(p: *const rigid_pos
 
 /// The row-major 4x4 inverse `[Rᵀ −Rᵀt; 0 0 0 1]` into `out` (16 doubles)
 /// (MRPT `getInverseHomogeneousMatrix`; tutorial eq. 6.5). Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
@@ -199,7 +212,7 @@ pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
 /// The quaternion of the pose from its yaw, pitch, roll (MRPT `getAsQuaternion`;
 /// tutorial eq. 2.3–2.6); qr may be negative, as in MRPT. If `out_dq_dr` is not
 /// NULL it receives the row-major 4x3 Jacobian ∂(qr,qx,qy,qz)/∂(yaw,pitch,roll)
-/// (eq. 2.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// (eq. 2.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
@@ -231,8 +244,8 @@ pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
 /// roll = 0 (eq. 3.4, as MRPT);
 /// `out_df_dse3` 3x6 = [I | −[global]×], the left increment e^ε ⊕ p ⊕ local,
 /// ε = (t, ω) (eq. 10.23).
-/// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
-/// (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`), NOT_REPRESENTABLE.
+/// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_point(
@@ -314,8 +327,8 @@ unsafe fn compose_point_jacobians(
 /// `out_df_dpose` 3x6 = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)·(global − t)];
 /// `out_df_dse3` 3x6 = [−I | [local]×]: MRPT's convention, the right increment
 /// (p ⊕ e^ε)⁻¹ ⊕ global, not the left one of eq. 10.25.
-/// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-/// NOT_REPRESENTABLE.
+/// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse_compose_point(
@@ -411,7 +424,7 @@ unsafe fn binary(
 
 /// `out = a ⊕ b = [R_a R_b | R_a t_b + t_a]` (MRPT `composeFrom(a, b)` /
 /// `operator+`; tutorial eq. 5.1). `out` may alias `a` or `b`. Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_from(
@@ -453,7 +466,8 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
 }
 
 /// `out = p⁻¹ = [Rᵀ | −Rᵀt]` (MRPT `inverse()`; tutorial eq. 6.5). `out` may
-/// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse(p: *const rigid_pose3d, out: *mut rigid_pose3d) -> rigid_status {
@@ -491,7 +505,8 @@ unsafe fn vector_op(
 }
 
 /// `out = R·v`, the rotation alone (MRPT `rotateVector`). `out` may alias `v`.
-/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_rotate_vector(

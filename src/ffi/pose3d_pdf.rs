@@ -30,22 +30,25 @@ pub struct rigid_sut_parameters {
     pub beta: f64,
 }
 
-/// The conversion selected by `method` and `sut` (input dimension `n`).
+/// The conversion selected by `method` and `sut` (input dimension `n`). A
+/// non-NULL `sut` is checked whatever the method (NON_FINITE, or
+/// INVALID_ARGUMENT for alpha ≤ 0 or kappa ≤ −n), though only the unscented
+/// method reads its values: no NaN is accepted anywhere.
 pub(crate) unsafe fn conversion_in(method: i32, sut: *const rigid_sut_parameters, n: f64) -> FfiResult<Conversion> {
+    let params = if sut.is_null() {
+        SutParameters::default()
+    } else {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let s = unsafe { read(sut)? };
+        super::guard::finite(&[s.alpha, s.kappa, s.beta])?;
+        if !(s.alpha > 0.0 && s.kappa > -n) {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        SutParameters { alpha: s.alpha, kappa: s.kappa, beta: s.beta }
+    };
     match method {
         RIGID_CONVERSION_LINEAR => Ok(Conversion::Linear),
-        RIGID_CONVERSION_UNSCENTED => {
-            if sut.is_null() {
-                return Ok(Conversion::Unscented(SutParameters::default()));
-            }
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let s = unsafe { read(sut)? };
-            super::guard::finite(&[s.alpha, s.kappa, s.beta])?;
-            if !(s.alpha > 0.0 && s.kappa > -n) {
-                return Err(RIGID_STATUS_INVALID_ARGUMENT);
-            }
-            Ok(Conversion::Unscented(SutParameters { alpha: s.alpha, kappa: s.kappa, beta: s.beta }))
-        }
+        RIGID_CONVERSION_UNSCENTED => Ok(Conversion::Unscented(params)),
         _ => Err(RIGID_STATUS_INVALID_ARGUMENT),
     }
 }
@@ -54,8 +57,8 @@ pub(crate) unsafe fn conversion_in(method: i32, sut: *const rigid_sut_parameters
 /// eq. 5.2): `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
 /// `rigid_pose3d_pdf_jacobians_pose_composition`. MRPT converts to 7D, composes
 /// and converts back; rigid composes in 6D (equal to ≤ 1e-10 relative outside
-/// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD,
-/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose(
@@ -170,7 +173,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_correlated(
 /// Mahalanobis distance `√(Δᵀ (C_a + C_b)⁻¹ Δ)` into `out`, Δ the raw difference
 /// of the 6-vectors, angles not wrapped (MRPT `mahalanobisDistanceTo`). A
 /// dimension where `C_a + C_b` has zero variance counts only if Δ is non-zero
-/// there, and then the distance is +∞. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// there, and then the distance is +∞. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR.
 #[must_use]
 #[unsafe(no_mangle)]
@@ -194,7 +197,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
 /// (MRPT `drawSingleSample`, with no generator inside): `[t; ypr] = μ + L z`,
 /// `L Lᵀ = C` (Cholesky; a zero-variance direction gets no noise), angles
 /// wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+/// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
@@ -217,7 +220,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
 /// 7D → 6D (MRPT `CPose3DPDFGaussian(const CPose3DQuatPDFGaussian&)` /
 /// `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (angles of q/‖q‖,
 /// `C = J C Jᵀ`, J = diag(I, ∂ypr/∂q)) or `RIGID_CONVERSION_UNSCENTED` with
-/// `sut` (NULL: MRPT's parameters), chosen per call where MRPT reads the global
+/// `sut` (NULL: MRPT's parameters; checked whenever not NULL), chosen per call where MRPT reads the global
 /// `USE_SUT_QUAT2EULER_CONVERSION`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (method, sut), NOT_REPRESENTABLE.
 #[must_use]
@@ -243,7 +246,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian
 /// The 6x6 Jacobians of `[t; ypr](x ⊕ u)` with respect to `[t; ypr]` of `x`
 /// (`out_df_dx`) and of `u` (`out_df_du`), row-major, both required (MRPT
 /// `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
@@ -272,7 +275,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
 
 /// The row-major 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)`
 /// (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_inverse_jacobian(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -322,8 +325,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose_point(
 }
 
 /// Information form of `g` (MRPT `CPose3DPDFGaussianInf::copyFrom`):
-/// `cov_inv = cov⁻¹`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD,
-/// INVALID_ARGUMENT, SINGULAR (cov not positive definite).
+/// `cov_inv = cov⁻¹`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR (cov not positive definite).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(
@@ -357,8 +360,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(
 }
 
 /// `out = a ⊕ b` in information form (MRPT `CPose3DPDFGaussianInf::operator+=`,
-/// through the covariance forms). Statuses: as
-/// `rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian`.
+/// through the covariance forms). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose(
@@ -396,7 +399,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse_compose(
 /// `out = a ⊕ u`, `u` fixed: `Λ' = J⁻ᵀ Λ J⁻¹`. Deviation: MRPT
 /// `CPose3DPDFGaussianInf::operator+=(const CPose3D&)` applies `J Λ Jᵀ`, the
 /// covariance formula, to the information matrix. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
+/// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose_pose(

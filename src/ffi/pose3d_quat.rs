@@ -23,9 +23,22 @@ unsafe fn write_pose(out: *mut rigid_pose3d_quat, p: &Pose3DQuat) -> FfiResult<(
     Ok(())
 }
 
+/// `out` = the identity, as `RIGID_POSE3D_QUAT_IDENTITY` (MRPT `CPose3DQuat()`):
+/// t = 0, q = (1, 0, 0, 0). Statuses: OK, NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_identity(out: *mut rigid_pose3d_quat) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_pose3d_quat::from_core(&Pose3DQuat::identity())) };
+        Ok(())
+    })
+}
+
 /// Quaternion pose from a YPR pose (MRPT `CPose3DQuat(const CPose3D&)`): q by
 /// tutorial eq. 2.3–2.6 from the pose's yaw, pitch, roll; qr may be negative, as
-/// in MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// in MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_from_pose3d(

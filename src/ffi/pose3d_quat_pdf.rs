@@ -187,9 +187,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
 /// 6D → 7D (MRPT `CPose3DQuatPDFGaussian(const CPose3DPDFGaussian&)` /
 /// `copyFrom`): `method` `RIGID_CONVERSION_LINEAR` (q from the angles, qr may
 /// be negative as in MRPT, `C = J C Jᵀ`, J = diag(I, ∂q/∂ypr), rank ≤ 6) or
-/// `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters), chosen per
+/// `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters; checked whenever not NULL), chosen per
 /// call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(
@@ -266,7 +266,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
 /// Information form of `g`: `cov_inv = cov⁺`, the pseudo-inverse (MRPT
 /// `CPose3DQuatPDFGaussianInf::copyFrom` inverts: a rank-6 covariance gives
 /// entries of 1e8 or NaN). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
-/// NOT_SYMMETRIC_PSD.
+/// NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(

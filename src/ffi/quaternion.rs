@@ -20,6 +20,19 @@ unsafe fn write_quat(out: *mut rigid_quaternion, q: &Quaternion) {
     unsafe { write(out, rigid_quaternion::from_core(q)) }
 }
 
+/// `out` = (1, 0, 0, 0), as `RIGID_QUATERNION_IDENTITY` (MRPT `CQuaternion()`).
+/// Statuses: OK, NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_identity(out: *mut rigid_quaternion) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write_quat(out, &Quaternion::IDENTITY) };
+        Ok(())
+    })
+}
+
 /// `out = q/‖q‖` with qr ≥ 0 (MRPT `CQuaternion::normalize`; tutorial eq. 1.6).
 /// `out` may alias `q`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
 #[must_use]

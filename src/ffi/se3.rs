@@ -42,7 +42,7 @@ pub unsafe extern "C" fn rigid_se3_hat(xi: *const f64, out: *mut f64) -> rigid_s
 }
 
 /// `out` (6) = (m₀₃, m₁₃, m₂₃, [½(W − Wᵀ)]∇) of the row-major 4x4 `m`, W its
-/// top-left 3x3. Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+/// top-left 3x3. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_vee(m: *const f64, out: *mut f64) -> rigid_status {
@@ -66,8 +66,8 @@ pub unsafe extern "C" fn rigid_se3_exp(xi: *const f64, out: *mut rigid_pose3d) -
 }
 
 /// `out` (6) = log(p) = (V⁻¹(ω)·t, ω) with ω = log R (tutorial eq. 9.25–9.27,
-/// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-/// NOT_REPRESENTABLE.
+/// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_log(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -84,8 +84,8 @@ pub unsafe extern "C" fn rigid_se3_pseudo_exp(xi: *const f64, out: *mut rigid_po
     unsafe { pose_out(out, || Ok(se3::pseudo_exp(&xi_in(xi)?))) }
 }
 
-/// `out` (6) = (t, log R): MRPT's `Lie::SE<3>::log`. Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT.
+/// `out` (6) = (t, log R): MRPT's `Lie::SE<3>::log`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_pseudo_log(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -94,7 +94,7 @@ pub unsafe extern "C" fn rigid_se3_pseudo_log(p: *const rigid_pose3d, out: *mut 
 }
 
 /// `out` (6x6) = Ad_p = [[R, [t]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_adjoint(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -158,7 +158,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpe_de(out: *mut f64) -> rigid_status
 }
 
 /// `out` (12x6) = ∂vec(e^ε·D)/∂ε at 0, left increment (tutorial eq. 10.15; MRPT
-/// `jacob_dexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// `jacob_dexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexped_de(d: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -176,8 +177,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_ddexpe_de(d: *const rigid_pose3d, out: 
 }
 
 /// `out` (12x6) = ∂vec(A·e^ε·D)/∂ε at 0 (tutorial eq. 10.26–10.28; MRPT
-/// `jacob_dAexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-/// NOT_REPRESENTABLE.
+/// `jacob_dAexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_daexped_de(
@@ -247,7 +248,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_dpa_da(
 }
 
 /// `out` (3x6) = ∂(e^ε ⊕ D ⊕ p)/∂ε at 0 = [I₃ | −[D ⊕ p]×] (tutorial eq.
-/// 10.20–10.23). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// 10.20–10.23). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexpedp_de(
@@ -261,8 +263,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpedp_de(
 
 /// `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (tutorial eq.
 /// 10.24–10.25, left increment; `rigid_pose3d_inverse_compose_point`'s df_dse3 is
-/// MRPT's right one). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
-/// NOT_REPRESENTABLE.
+/// MRPT's right one). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_expd_de(
@@ -275,7 +277,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_expd_de(
 }
 
 /// `out` (3x6) = ∂(A ⊕ e^ε ⊕ D ⊕ p)/∂ε at 0 = R_A·[I₃ | −[D ⊕ p]×] (tutorial eq.
-/// 10.29–10.30). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// 10.29–10.30). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_daexpedp_de(
@@ -290,7 +293,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_daexpedp_de(
 
 /// `out` (3x6) = ∂(p ⊖ (A ⊕ e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p ⊖ A]×]
 /// (tutorial eq. 10.31–10.32 as corrected). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+/// NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
@@ -305,8 +308,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
 
 /// `out` (6x12) = ∂ pseudo-log(p)/∂vec(p) (MRPT `SE<3>::jacob_dlogv_dv`): rows t =
 /// [0 | I₃], rows ω = [eq. 10.11 | 0]; INVALID_ARGUMENT within a relative 1e-8
-/// below θ = π, as `rigid_so3_jacob_dlogv_dv`. Statuses: OK, NULL_ARGUMENT,
-/// NON_FINITE, INVALID_ARGUMENT (θ, `ypr_cached`), NOT_REPRESENTABLE.
+/// below θ = π, as `rigid_so3_jacob_dlogv_dv`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_A_ROTATION, INVALID_ARGUMENT (θ, `ypr_cached`), NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dlogv_dv(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
@@ -322,7 +325,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dlogv_dv(p: *const rigid_pose3d, out: *
 /// MRPT `SE<3>::jacob_dDinvP1invP2_de1e2(Dinv, P1, P2, df_de1, df_de2)`: the 6x6
 /// derivatives of pseudo-log(Dinv·(P1·e^ε₁)⁻¹·(P2·e^ε₂)) w.r.t. ε₁ and ε₂ at 0
 /// (right increments; the first argument is D⁻¹). Either output may be NULL.
-/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_ddinvp1invp2_de1e2(

@@ -29,8 +29,12 @@ pub struct rigid_quaternion {
 /// `rot` are the pose. `yaw, pitch, roll` and `ypr_cached` are internal: the
 /// angles the pose was built from, read back exactly when `ypr_cached` is 1
 /// (MRPT's YPR cache). A caller that fills `rot` directly must set `ypr_cached`
-/// to 0; a value other than 0 or 1 is `RIGID_STATUS_INVALID_ARGUMENT`. Build
-/// poses with the `rigid_pose3d_from_*` functions.
+/// to 0; then the angles are never read (any value, NaN included, is
+/// ignored). `ypr_cached` other than 0 or 1, or `reserved` not 0, is
+/// `RIGID_STATUS_INVALID_ARGUMENT`; a first row of `rot` that is all zero (a
+/// zero-initialized record) is `RIGID_STATUS_NOT_A_ROTATION`. Build poses with
+/// `RIGID_POSE3D_IDENTITY` or the `rigid_pose3d_identity` and
+/// `rigid_pose3d_from_*` functions.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_pose3d {
@@ -43,7 +47,7 @@ pub struct rigid_pose3d {
     pub pitch: f64,
     pub roll: f64,
     pub ypr_cached: u32,
-    /// Zero; reserved.
+    /// Zero (checked): reserved for a later version.
     pub reserved: u32,
 }
 
@@ -155,24 +159,35 @@ impl rigid_pose3d {
             + ((d(r[5]) + d(r[6])) + (d(r[7]) + d(r[8])));
         let angles = (d(self.yaw) + d(self.pitch)) + d(self.roll);
         let s = s + if self.ypr_cached == 1 { angles } else { 0.0 };
-        (s == 0.0) & (self.ypr_cached <= 1)
+        (s == 0.0) & (self.flag_word() <= 1) & !self.zero_first_row()
     }
     /// [`Self::to_core`] without the finiteness of `x, y, z, rot`: for exports
     /// that check them through their output ([`super::guard::finite_through`]).
     #[inline(always)]
     pub fn to_core_deferred(&self) -> FfiResult<Pose3D> {
-        check_ypr_cache(self.ypr_cached, [self.yaw, self.pitch, self.roll])?;
+        match self.flag_word() {
+            0 => {}
+            1 => finite(&[self.yaw, self.pitch, self.roll])?,
+            _ => return Err(RIGID_STATUS_INVALID_ARGUMENT),
+        }
+        if self.zero_first_row() {
+            return Err(RIGID_STATUS_NOT_A_ROTATION);
+        }
         Ok(self.to_core_valid())
     }
-}
-
-/// The YPR cache of a `rigid_pose3d`: `ypr_cached` 0, or 1 with finite angles.
-#[inline(always)]
-fn check_ypr_cache(cached: u32, angles: [f64; 3]) -> FfiResult<()> {
-    match cached {
-        0 => Ok(()),
-        1 => finite(&angles),
-        _ => Err(RIGID_STATUS_INVALID_ARGUMENT),
+    /// `ypr_cached | reserved << 32`: 0 or 1 in a valid record (`reserved`
+    /// must be zero, so that a later version can give it a meaning).
+    #[inline(always)]
+    fn flag_word(&self) -> u64 {
+        u64::from(self.ypr_cached) | u64::from(self.reserved) << 32
+    }
+    /// The first row of `rot` all zero: not a rotation, and what a
+    /// zero-initialized record (`rigid_pose3d p = {0};`) holds. The full
+    /// rotation test is left to the functions that document NOT_A_ROTATION
+    /// for their matrix inputs; this one costs three comparisons.
+    #[inline(always)]
+    fn zero_first_row(&self) -> bool {
+        (self.rot[0] == 0.0) & (self.rot[1] == 0.0) & (self.rot[2] == 0.0)
     }
 }
 

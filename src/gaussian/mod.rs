@@ -212,6 +212,9 @@ pub fn sandwich<const R: usize, const C: usize>(j: &SMatrix<f64, R, C>, c: &SMat
 /// checked as: `C + tol·max Cᵢᵢ·I` has positive LDLᵀ pivots). The zero matrix
 /// passes; a NaN or infinite entry fails.
 pub fn check_covariance<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
+    if let Some(s) = rescaled_if_extreme(c) {
+        return check_covariance(&s);
+    }
     let mut a = [[0.0f64; N]; N];
     if prepare(c, &mut a)? && !ldlt_pivots_positive(&mut a) {
         return Err(CovarianceError::NotSymmetricPsd);
@@ -225,10 +228,34 @@ pub fn check_covariance_pair<const N: usize>(
     c1: &SMatrix<f64, N, N>,
     c2: &SMatrix<f64, N, N>,
 ) -> Result<(), CovarianceError> {
+    if rescaled_if_extreme(c1).is_some() || rescaled_if_extreme(c2).is_some() {
+        return check_covariance(c1).and(check_covariance(c2));
+    }
     let (mut a, mut b) = ([[0.0f64; N]; N], [[0.0f64; N]; N]);
     let (la, lb) = (prepare(c1, &mut a)?, prepare(c2, &mut b)?);
     let (oa, ob) = (!la || ldlt_pivots_positive(&mut a), !lb || ldlt_pivots_positive(&mut b));
     if oa && ob { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) }
+}
+
+/// `c` scaled by the power of two that brings its largest diagonal entry to
+/// [1, 2) when that entry is outside [1e-100, 1e100] (the scale-invariant
+/// check: the products of the LDLᵀ would underflow or overflow), else `None`.
+/// The scaling is exact (a subnormal entry scales up exactly); an entry that
+/// is more than 2¹⁰⁷⁴ below the largest may round, far inside the tolerance.
+#[inline(always)]
+fn rescaled_if_extreme<const N: usize>(c: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
+    let m = (0..N).fold(0.0f64, |m, i| m.max(c[(i, i)]));
+    if !(m > 0.0 && m.is_finite()) || (1e-100..=1e100).contains(&m) {
+        return None;
+    }
+    Some(scaled_to_unit(c, m))
+}
+
+#[cold]
+#[inline(never)]
+fn scaled_to_unit<const N: usize>(c: &SMatrix<f64, N, N>, m: f64) -> SMatrix<f64, N, N> {
+    let e = crate::scale::exponent(m);
+    c.map(|v| crate::scale::times_pow2(v, -e))
 }
 
 /// The checks of [`check_covariance`] short of the LDLᵀ; true when the LDLᵀ of

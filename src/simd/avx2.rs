@@ -27,7 +27,7 @@ pub unsafe fn pose3d_compose(a: *const f64, b: *const f64, out: *mut f64) -> boo
         let r = compose_rows(a, b);
         let (fa, fb) = (flag(a), flag(b));
         // The probes of the cached angles (lane 3 cleared), +0 or NaN each.
-        let angles = |p: *const f64, f: u32| {
+        let angles = |p: *const f64, f: u64| {
             if f == 1 {
                 let v = _mm256_loadu_pd(p.add(YAW));
                 _mm256_blend_pd::<0b1000>(probe(v), _mm256_setzero_pd())
@@ -81,19 +81,33 @@ pub unsafe fn pose3d_compose_n(a: *const f64, b: *const f64, out: *mut f64, n: u
 #[target_feature(enable = "avx2")]
 unsafe fn pose3d_all_plain(p: *const f64, n: usize) -> bool {
     let (mut nan, mut flags) = (_mm256_setzero_pd(), _mm256_setzero_si256());
-    let (low32, one, lane3) = (_mm256_set1_epi64x(0xFFFF_FFFF), _mm256_set1_epi64x(1), _mm256_set_epi64x(-1, 0, 0, 0));
+    let (one, lane3, zero) = (_mm256_set1_epi64x(1), _mm256_set_epi64x(-1, 0, 0, 0), _mm256_setzero_pd());
     let scale = _mm256_set1_pd(PLAIN_SCALE);
-    // The probe sum of record k and its flag test (lane 3: `ypr_cached` in
-    // the low 32 bits of the last 4 doubles).
+    // The probe sum of record k and its flag test (lane 3 of the last 4
+    // doubles: `ypr_cached` | `reserved` << 32, which must be 0 or 1), with
+    // bit 0 of the flag lane set for an all-zero first rotation row.
     // SAFETY: k < n records behind `p`.
     let record = |k: usize| unsafe {
         let r = p.add(POSE3D_LEN * k);
-        let d = |i: usize| probe(_mm256_mul_pd(_mm256_loadu_pd(r.add(4 * i)), scale));
-        let flag = _mm256_and_si256(_mm256_castpd_si256(_mm256_loadu_pd(r.add(YAW))), low32);
+        let v = |i: usize| _mm256_loadu_pd(r.add(4 * i));
+        let d = |i: usize| probe(_mm256_mul_pd(v(i), scale));
+        let flag = _mm256_castpd_si256(v(3));
         let cached = _mm256_permute4x64_epi64::<0xFF>(_mm256_cmpeq_epi64(flag, one));
         let angles = _mm256_and_pd(d(3), _mm256_andnot_pd(_mm256_castsi256_pd(lane3), _mm256_castsi256_pd(cached)));
         let sum = _mm256_add_pd(_mm256_add_pd(d(0), d(1)), _mm256_add_pd(d(2), angles));
-        (sum, _mm256_and_si256(_mm256_cmpgt_epi64(flag, one), lane3))
+        // r₀₀ is lane 3 of the first 4 doubles, r₀₁ and r₀₂ lanes 0 and 1 of the next.
+        let (z0, z1) = (
+            _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(v(0), zero)),
+            _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(v(1), zero)),
+        );
+        let zero_row = ((z0 >> 3) & z1 & (z1 >> 1) & 1) as i64;
+        (
+            sum,
+            _mm256_or_si256(
+                _mm256_and_si256(_mm256_andnot_si256(one, flag), lane3),
+                _mm256_set_epi64x(zero_row, 0, 0, 0),
+            ),
+        )
     };
     // Two records per step: one add per pair of records on the accumulator's chain.
     for k in (0..n / 2).map(|k| 2 * k) {
@@ -161,11 +175,18 @@ unsafe fn compose_rows(a: *const f64, b: *const f64) -> [__m256d; 3] {
     }
 }
 
-/// `ypr_cached` of the record at `p`.
+/// `ypr_cached | reserved << 32` of the record at `p` (0 or 1 in a valid
+/// record), or 2 where its first rotation row is all zero (not a rotation:
+/// the zero-initialized record).
 #[inline(always)]
-unsafe fn flag(p: *const f64) -> u32 {
+unsafe fn flag(p: *const f64) -> u64 {
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-    unsafe { p.add(POSE3D_FLAG).cast::<u32>().read_unaligned() }
+    unsafe {
+        let zero_row = (p.add(ROT).read_unaligned() == 0.0)
+            & (p.add(ROT + 1).read_unaligned() == 0.0)
+            & (p.add(ROT + 2).read_unaligned() == 0.0);
+        p.add(POSE3D_FLAG).cast::<u64>().read_unaligned() | (u64::from(zero_row) << 1)
+    }
 }
 
 /// Writes the rows `[R | t]` as a `rigid_pose3d` with an empty YPR cache.

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Coverage-guided fuzzing of the whole C ABI (fuzz/abi_fuzz.c) on the stable
+# toolchain: librigid.a is built with rustc's SanitizerCoverage pass
+# (`-C passes=sancov-module`, 8-bit counters, PC table, comparison tracing)
+# plus overflow checks and debug assertions, and linked into Debian's clang
+# libFuzzer with AddressSanitizer on the harness.
+#
+#   scripts/fuzz.sh [SECONDS] [CORPUS_DIR]
+#
+# SECONDS (default 120) bounds the run; CORPUS_DIR (default: a scratch copy of
+# fuzz/corpus) receives the new inputs; `-merge=1` into fuzz/corpus keeps it
+# small. Prints libFuzzer's final statistics; exits non-zero on a crash or a
+# broken contract (the reproducer is written to build/fuzz/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/lib/packages.sh
+ensure_packages clang-19 libclang-rt-19-dev libfuzzer-19-dev python3
+seconds="${1:-120}"
+out=build/fuzz
+mkdir -p "$out"
+corpus="${2:-$out/corpus}"
+if [ -z "${2:-}" ]; then
+  rm -rf "$corpus"
+  mkdir -p "$corpus"
+  cp fuzz/corpus/* "$corpus"/ 2>/dev/null || true
+fi
+
+export RUSTFLAGS="-C passes=sancov-module -C llvm-args=-sanitizer-coverage-level=3 \
+  -C llvm-args=-sanitizer-coverage-inline-8bit-counters -C llvm-args=-sanitizer-coverage-pc-table \
+  -C llvm-args=-sanitizer-coverage-trace-compares -C overflow-checks=on -C debug-assertions=on"
+# An explicit --target keeps RUSTFLAGS off the build scripts; the static
+# library alone (the cdylib would not link without the libFuzzer runtime).
+triple="$(rustc -vV | sed -n 's/^host: //p')"
+cargo rustc --locked --release --lib --crate-type staticlib --target "$triple" --target-dir target/fuzz
+python3 scripts/gen_abi_table.py include/rigid.h "$out/abi_table.h"
+clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+  -Iinclude -I"$out" -Ic_tests fuzz/abi_fuzz.c target/fuzz/"$triple"/release/librigid.a -lm -lpthread -ldl \
+  -o "$out/abi_fuzz"
+"$out/abi_fuzz" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
+  -artifact_prefix="$out/" "$corpus"
