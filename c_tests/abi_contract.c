@@ -213,6 +213,16 @@ int main(void) {
               abi_buf[k][j] = sp ? 1e200 : -DBL_MAX;
               run(&c, "huge pair");
             }
+        /* Huge values in two parameters at once (a mean and a draw, say). */
+        for (j = k + 1; j < e->nparams && t < 1; j++)
+          if (abi_kind_is_input(e->params[j].kind) && abi_input_len(e, k) > 0)
+            for (pos = 0; pos < 8 && pos < len; pos++)
+              for (sp = 0; sp < 8 && sp < abi_input_len(e, j); sp++) {
+                reset(&c);
+                abi_buf[k][pos] = DBL_MAX;
+                abi_buf[j][sp] = DBL_MAX;
+                run(&c, "huge in two inputs");
+              }
         if (e->params[k].kind == ABI_DOUBLE && t < 3)
           for (sp = 0; sp < ABI_N_SPECIALS; sp++) {
             reset(&c);

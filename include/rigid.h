@@ -635,7 +635,7 @@ rigid_status rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(const struct rigi
 // (MRPT `drawSingleSample`, with no generator inside): `[t; ypr] = μ + L z`,
 // `L Lᵀ = C` (Cholesky; a zero-variance direction gets no noise), angles
 // wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_pdf_gaussian_draw_single_sample(const struct rigid_pose3d_pdf_gaussian *a,
                                                           const double *z,
@@ -882,7 +882,7 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(const struct
 // One sample into `out` from 7 caller-supplied standard-normal draws `z`
 // (MRPT `drawSingleSample`): the 7-vector `μ + L z`, `L Lᵀ = C`; the quaternion
 // is not renormalized (as MRPT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
-// NOT_SYMMETRIC_PSD.
+// NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_draw_single_sample(const struct rigid_pose3d_quat_pdf_gaussian *a,
                                                                const double *z,

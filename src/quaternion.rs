@@ -227,22 +227,54 @@ impl Quaternion {
         Some((Mat4::identity() - n * n.transpose()).map(|v| times_pow2(v / q.norm(), -k)))
     }
 
+    /// `2/‖q‖²`, the scale of the rotation formulas: within the unit band
+    /// Newton's `2(2 − ‖q‖²)`, else the division by ‖q‖² summed with its
+    /// rounding errors (fused multiply-adds; ≤ 1 ulp), since a rounded
+    /// ‖q‖² put up to ~12 ulp into an unnormalized q's rotation (measured).
+    #[inline(always)]
+    fn rotation_scale(&self) -> f64 {
+        let n2 = self.norm_sqr();
+        let e = 1.0 - n2;
+        if e.abs() < NEWTON_UNIT_BAND { 2.0 * (1.0 + e) } else { 2.0 / self.accurate_norm_sqr() }
+    }
+
+    /// ‖q‖² to within about half an ulp: the squares' rounding errors (by
+    /// FMA) and the sum's (Neumaier) added back.
+    #[cold]
+    #[inline(never)]
+    fn accurate_norm_sqr(&self) -> f64 {
+        let (mut s, mut c) = (0.0f64, 0.0f64);
+        for v in self.to_array() {
+            let p = v * v;
+            c += v.mul_add(v, -p);
+            let t = s + p;
+            c += if s.abs() >= p { (s - t) + p } else { (p - t) + s };
+            s = t;
+        }
+        s + c
+    }
+
     /// Rotation matrix of `q/‖q‖` (tutorial eq. 2.19 as corrected, errata: entry
     /// (1,1) is `qr²+qx²−qy²−qz²`; MRPT `CQuaternion::rotationMatrix`).
     #[inline]
     pub fn rotation_matrix(&self) -> Mat3 {
-        let s = 2.0 * self.inv_norm_sqr();
+        // The diagonal as the homogeneous (qr² + qx² − qy² − qz²)/‖q‖² (the
+        // form of the corrected eq. 2.19): 1 − s(qy² + qz²) rounds s(·) ≈ 2
+        // and loses up to 4 ulp of an entry near −1 (a half turn).
+        let s = self.rotation_scale();
+        let h = 0.5 * s;
         let (r, x, y, z) = (self.r, self.x, self.y, self.z);
+        let (rr, xx, yy, zz) = (r * r, x * x, y * y, z * z);
         Mat3::new(
-            1.0 - s * (y * y + z * z),
+            h * ((rr + xx) - (yy + zz)),
             s * (x * y - r * z),
             s * (x * z + r * y),
             s * (x * y + r * z),
-            1.0 - s * (x * x + z * z),
+            h * ((rr + yy) - (xx + zz)),
             s * (y * z - r * x),
             s * (x * z - r * y),
             s * (y * z + r * x),
-            1.0 - s * (x * x + y * y),
+            h * ((rr + zz) - (xx + yy)),
         )
     }
 
@@ -259,7 +291,7 @@ impl Quaternion {
     fn rotate_scaled(&self, p: &Vec3, sign: f64) -> Vec3 {
         let u = Vec3::new(self.x, self.y, self.z);
         let c = u.cross(p);
-        p + (c * (sign * self.r) + u.cross(&c)) * (2.0 * self.inv_norm_sqr())
+        p + (c * (sign * self.r) + u.cross(&c)) * self.rotation_scale()
     }
 
     /// MRPT `CQuaternion::inverseRotatePoint`: `q* p q` for `q/‖q‖`.
@@ -341,10 +373,17 @@ impl Quaternion {
         Quaternion::new(ccc + sss, scc - css, csc + scs, ccs - ssc)
     }
 
-    /// Quaternion → (yaw, pitch, roll), accurate everywhere including gimbal lock
-    /// (errata N3: half-angle form, scale-invariant for 1e-150 ≤ ‖q‖ ≤ 1e150, no
-    /// tolerance band). Angles in (−π, π], pitch in [−π/2, π/2]. At the exact lock
-    /// `roll = 0` (tutorial eq. 2.10).
+    /// Quaternion → (yaw, pitch, roll), accurate to a few ulp of the largest
+    /// angle everywhere, gimbal lock included (errata N3), for 1e-150 ≤ ‖q‖ ≤
+    /// 1e150 (the C ABI rescales into it). Angles in (−π, π], pitch in
+    /// [−π/2, π/2]. At the exact lock `roll = 0` (tutorial eq. 2.10).
+    ///
+    /// pitch = atan2(2(qr·qy − qx·qz), a·b) with a·b = ‖q‖² cos(pitch) from the
+    /// half-angle norms (no cancellation anywhere). While |sin pitch| < ½, yaw
+    /// and roll by eq. 2.9's atan2 of R's entries times ‖q‖² (relative
+    /// accuracy for small angles, either sign of q); nearer the lock by the
+    /// half-angle atan2s, whose sum and difference are wrapped without
+    /// rounding 2π.
     #[inline]
     pub fn rpy(&self) -> [f64; 3] {
         self.rpy_parts().0
@@ -360,15 +399,23 @@ impl Quaternion {
         let a = (u * u + v * v).sqrt();
         let (u, v) = (r - y, x + z);
         let b = (u * u + v * v).sqrt();
-        let pitch = 2.0 * a.atan2(b) - FRAC_PI_2;
+        // −R₃₁·‖q‖² and cos(pitch)·‖q‖² = a·b.
+        let s = 2.0 * (r * y - x * z);
+        let pitch = s.atan2(a * b);
+        let n2 = (r * r + x * x) + (y * y + z * z);
+        if s.abs() < 0.5 * n2 {
+            let (r11, r21) = ((r * r + x * x) - (y * y + z * z), 2.0 * (x * y + r * z));
+            let (r32, r33) = (2.0 * (y * z + r * x), (r * r + z * z) - (x * x + y * y));
+            return ([r21.atan2(r11), pitch, r32.atan2(r33)], a, b);
+        }
         let h_minus = (z - x).atan2(r + y);
         let h_plus = (z + x).atan2(r - y);
         let ypr = if b == 0.0 {
-            [wrap_half_open(2.0 * h_minus), FRAC_PI_2, 0.0]
+            [wrapped_sum(h_minus, h_minus), FRAC_PI_2, 0.0]
         } else if a == 0.0 {
-            [wrap_half_open(2.0 * h_plus), -FRAC_PI_2, 0.0]
+            [wrapped_sum(h_plus, h_plus), -FRAC_PI_2, 0.0]
         } else {
-            [wrap_half_open(h_plus + h_minus), pitch, wrap_half_open(h_plus - h_minus)]
+            [wrapped_sum(h_plus, h_minus), pitch, wrapped_sum(h_plus, -h_minus)]
         };
         (ypr, a, b)
     }
@@ -382,8 +429,12 @@ impl Quaternion {
     /// the entries grow as 1/cos(pitch), which is inherent.
     #[inline]
     pub fn rpy_and_jacobian(&self) -> Option<([f64; 3], Mat3x4)> {
+        // The angles and the ratios below from q as given (scale-invariant:
+        // normalizing first would round the components the atan2s difference);
+        // the polynomial rows from q/‖q‖.
+        let (ypr, a, b) = self.rpy_parts();
+        let (qr, qx, qy, qz) = (self.r, self.x, self.y, self.z);
         let n = self.unit()?;
-        let (ypr, a, b) = n.rpy_parts();
         let (r, x, y, z) = (n.r, n.x, n.y, n.z);
         let mut j = Mat3x4::zeros();
         if b == 0.0 || a == 0.0 {
@@ -398,8 +449,8 @@ impl Quaternion {
             // yaw = h₊ + h₋ and roll = h₊ − h₋ with the half-angle atan2s of
             // `rpy_parts`, whose cos/sin are their arguments over a and b: the
             // sines and cosines of yaw and roll without trigonometry.
-            let (cm, sm) = ((r + y) / a, (z - x) / a);
-            let (cpl, spl) = ((r - y) / b, (z + x) / b);
+            let (cm, sm) = ((qr + qy) / a, (qz - qx) / a);
+            let (cpl, spl) = ((qr - qy) / b, (qz + qx) / b);
             let (cyaw, syaw) = (cpl * cm - spl * sm, spl * cm + cpl * sm);
             let (croll, sroll) = (cpl * cm + spl * sm, spl * cm - cpl * sm);
             let dn1 = [2.0 * z, 2.0 * y, 2.0 * x, 2.0 * r];
@@ -501,14 +552,18 @@ impl Quaternion {
     }
 }
 
-/// Wraps an angle in (−2π, 2π] to (−π, π] without rounding in-range values.
+/// `a + b` for a, b in [−π, π], wrapped to (−π, π]: beyond ±π as
+/// (a ∓ π) + (b ∓ π) with π in two parts, so that no rounded 2π is
+/// subtracted (the subtractions of π_hi from angles near ±π are exact).
 #[inline]
-pub(crate) fn wrap_half_open(a: f64) -> f64 {
-    if a > PI {
-        a - 2.0 * PI
-    } else if a <= -PI {
-        a + 2.0 * PI
+fn wrapped_sum(a: f64, b: f64) -> f64 {
+    const PI_LO: f64 = 1.2246467991473532e-16;
+    let s = a + b;
+    if s > PI {
+        ((a - PI) - PI_LO) + ((b - PI) - PI_LO)
+    } else if s <= -PI {
+        ((a + PI) + PI_LO) + ((b + PI) + PI_LO)
     } else {
-        a
+        s
     }
 }

@@ -39,10 +39,17 @@ pub const LONG_SERIES_BELOW: f64 = 1.0;
 /// (7e-12 at θ = 1e-2, errata T10b), the series truncates below 2e-18 here.
 pub const DLOGV_SERIES_BELOW: f64 = 0.5;
 
-/// R → YPR uses eq. 2.20/2.22 directly while |sin pitch| = |R₃₁| is below this
-/// (cos pitch > 0.14, so the atan2 arguments keep their relative precision), and
-/// the Shepperd + half-angle route (errata N3, N4) above it.
+/// The YPR rate map E⁻¹ (entries ~1/cos pitch) is formed from R directly
+/// while |sin pitch| = |R₃₁| is below this (cos pitch > 0.14); above it the
+/// callers take the quaternion route.
 pub const YPR_DIRECT_BELOW: f64 = 0.99;
+
+/// R → YPR uses eq. 2.20/2.22 directly (atan2 of the input entries: correctly
+/// rounded for the given matrix) while cos pitch = ‖(R₁₁, R₂₁)‖ is at least
+/// this, and Shepperd's quaternion with the half-angle formulas (errata N3,
+/// N4) below it, where yaw and roll are ill-conditioned and only the rotation
+/// they make is determined.
+pub const YPR_LOCK_COS: f64 = 1e-3;
 
 /// `|1 − ‖q‖²|` below which `1/‖q‖²` is taken as `2 − ‖q‖²` (2⁻²⁸; the
 /// neglected term is under 2⁻⁵⁶) and `1/‖q‖` as `1 + e/2 + 3e²/8` (neglected

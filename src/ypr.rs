@@ -4,7 +4,7 @@
 
 use crate::Mat3;
 use crate::quaternion::Quaternion;
-use crate::tolerance::YPR_DIRECT_BELOW;
+use crate::tolerance::{YPR_DIRECT_BELOW, YPR_LOCK_COS};
 
 /// MRPT `mrpt::math::wrapToPi`: maps to [−π, π) with MRPT's exact arithmetic
 /// (`fmod(a + π, 2π) − π`), so a wrapped angle equals MRPT's bit for bit.
@@ -73,16 +73,17 @@ pub fn rotation_ypr_derivatives(yaw: f64, pitch: f64, roll: f64) -> [Mat3; 3] {
     ]
 }
 
-/// Matrix → (yaw, pitch, roll). Away from the lock (|R₃₁| < [`YPR_DIRECT_BELOW`])
-/// by tutorial eq. 2.20 and 2.22 directly, whose atan2 arguments are then of
-/// size ≥ 0.14 and lose nothing; near it through Shepperd's quaternion and the
-/// half-angle formulas (errata N4: eq. 2.20–2.23 lose yaw∓roll there for noisy
-/// input). Yaw and roll in (−π, π], pitch in [−π/2, π/2].
+/// Matrix → (yaw, pitch, roll). While cos pitch ≥ [`YPR_LOCK_COS`] by
+/// tutorial eq. 2.20 and 2.22 directly: atan2 of the given entries, within an
+/// ulp or two (MRPT's form); within 1e-3 of the lock through Shepperd's
+/// quaternion and the half-angle formulas (errata N4: eq. 2.20–2.23 lose
+/// yaw∓roll there for noisy input), accurate as a rotation. Yaw and roll in
+/// (−π, π], pitch in [−π/2, π/2].
 #[inline(always)]
 pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
     let s = -m[(2, 0)];
-    if s.abs() < YPR_DIRECT_BELOW {
-        let c = (m[(0, 0)] * m[(0, 0)] + m[(1, 0)] * m[(1, 0)]).sqrt();
+    let c = (m[(0, 0)] * m[(0, 0)] + m[(1, 0)] * m[(1, 0)]).sqrt();
+    if c >= YPR_LOCK_COS {
         return [m[(1, 0)].atan2(m[(0, 0)]), s.atan2(c), m[(2, 1)].atan2(m[(2, 2)])];
     }
     Quaternion::from_rotation_matrix(m).rpy()

@@ -123,8 +123,12 @@ int main() {
     rep.deviation("MRPT's Quat_vs_YPR ground truth (7 digits)", "table, 1e-4 as MRPT's test", e, 1e-4, 0);
   }
 
-  // Round trips at gimbal lock on noisy matrices (+-1/2 ulp per entry): rigid within
-  // 2e-15 rad; MRPT's R -> YPR (and so R -> YPR -> q) loses yaw-roll (errata N4).
+  // Round trips at gimbal lock on noisy matrices (+-1/2 ulp per entry). Within 1e-3
+  // of the lock (cos pitch < 1e-3) rigid goes through the quaternion and stays within
+  // 2e-15 rad, where MRPT's R -> YPR (and so R -> YPR -> q) loses yaw-roll (errata
+  // N4). Farther out rigid reads the angles off the entries (eq. 2.20/2.22, exact
+  // for the given entries, as MRPT), so a noisy matrix comes back within its noise
+  // over cos pitch: 3e-16 / cos pitch.
   for (int k = 1; k <= 12; k++) {
     double d = std::pow(10.0, -k);
     for (int i = 0; i < 40; i++) {
@@ -141,7 +145,9 @@ int main() {
       ypr_matrix(b[0], b[1], b[2], rb);
       char name[96];
       std::snprintf(name, sizeof name, "R -> YPR -> R, noisy R, pitch = +-(90 deg - 1e-%d)", k);
-      rep.deviation(name, "R(ypr) vs R, 2e-15 rad", rotation_distance(ra, r), 2e-15, rotation_distance(rb, r));
+      double bound = std::fmax(2e-15, 3e-16 / std::sin(d));
+      rep.deviation(name, "R(ypr) vs R, max(2e-15, 3e-16/cos p) rad", rotation_distance(ra, r), bound,
+                    rotation_distance(rb, r));
       rigid_quaternion q;
       rep.ok("q", rigid_quaternion_from_rotation_matrix(r, &q));
       double rq[9];

@@ -197,7 +197,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
 /// (MRPT `drawSingleSample`, with no generator inside): `[t; ypr] = μ + L z`,
 /// `L Lᵀ = C` (Cholesky; a zero-variance direction gets no noise), angles
 /// wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
-/// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+/// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
@@ -212,7 +212,12 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let z = unsafe { read_finite::<6>(z)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&a.sample(&z))) };
+        let s = rigid_pose3d::from_core(&a.sample(&z));
+        if !s.is_valid() {
+            return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+        }
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, s) };
         Ok(())
     })
 }

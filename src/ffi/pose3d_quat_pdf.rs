@@ -164,7 +164,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(
 /// One sample into `out` from 7 caller-supplied standard-normal draws `z`
 /// (MRPT `drawSingleSample`): the 7-vector `μ + L z`, `L Lᵀ = C`; the quaternion
 /// is not renormalized (as MRPT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
-/// NOT_SYMMETRIC_PSD.
+/// NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
@@ -179,7 +179,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let z = unsafe { read_finite::<7>(z)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d_quat::from_core(&a.sample(&z))) };
+        let s = a.sample(&z);
+        super::guard::finite(&[s.t.x, s.t.y, s.t.z, s.q.r, s.q.x, s.q.y, s.q.z])
+            .map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_pose3d_quat::from_core(&s)) };
         Ok(())
     })
 }

@@ -1,7 +1,14 @@
 //! The AVX2 kernels ([`super`] says what they compute and how they are chosen).
 
 use crate::quaternion::{inv_of_norm_sqr, inv_sqrt_of_norm_sqr};
-use crate::tolerance::QUAT_NORM_SQR_RANGE;
+use crate::tolerance::{NEWTON_UNIT_BAND, QUAT_NORM_SQR_RANGE};
+
+/// Whether ‖q‖² is in the unit band, where the portable rotation formulas take
+/// q as stored (`Quaternion::near_unit`); the portable path normalizes others.
+#[inline(always)]
+fn in_unit_band(n2: f64) -> bool {
+    (1.0 - n2).abs() < NEWTON_UNIT_BAND
+}
 use std::arch::x86_64::*;
 
 use super::layout::{PLAIN_SCALE, POSE3D_FLAG, POSE3D_LEN, POSE3D_QUAT_Q, POSE3D_ROT as ROT, POSE3D_YAW as YAW};
@@ -208,9 +215,9 @@ unsafe fn store_rows(out: *mut f64, r: [__m256d; 3]) {
 }
 
 /// `out = a ⊕ b` for quaternion poses as [`crate::Pose3DQuat::compose`], when
-/// it is the plain case: no NULL, both ‖q‖² in [1e-300, 1e300] (the range the
-/// portable path takes the stored q in), a finite non-zero product and a
-/// finite translation. Returns false, having written nothing, for any other
+/// it is the plain case: no NULL, ‖q_a‖² in the unit band and ‖q_b‖² in
+/// [1e-300, 1e300] (where the portable path takes the stored q), a finite
+/// non-zero product and a finite translation. Returns false, having written nothing, for any other
 /// input: the portable path then decides. Lanes hold (x, y, z, ·) and
 /// (qr, qx, qy, qz); every lane computes its scalar formula's operations in
 /// their order: the cross products `u × p` of nalgebra, `p + (c·qr + u × c)·k`
@@ -230,6 +237,9 @@ pub unsafe fn pose3d_quat_compose(a: *const f64, b: *const f64, out: *mut f64) -
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
     unsafe {
         let Some((na, qa, q)) = unit_product(a.add(POSE3D_QUAT_Q), b.add(POSE3D_QUAT_Q)) else { return false };
+        if !in_unit_band(na) {
+            return false;
+        }
         // R(q_a) t_b + t_a.
         let p = _mm256_loadu_pd(b);
         let ar = _mm256_set1_pd(a.add(POSE3D_QUAT_Q).read_unaligned());
@@ -247,7 +257,7 @@ pub unsafe fn pose3d_quat_compose(a: *const f64, b: *const f64, out: *mut f64) -
 
 /// `out = p ⊕ l = R(q) l + t` (or, `INVERSE`, `l ⊖ p = R(q)ᵀ(l − t)`) as
 /// [`crate::Pose3DQuat::compose_point`] (`inverse_compose_point`) without
-/// Jacobians, when it is the plain case: no NULL, ‖q‖² in [1e-300, 1e300], a
+/// Jacobians, when it is the plain case: no NULL, ‖q‖² in the unit band, a
 /// finite result. Returns false, having written nothing, otherwise: the
 /// portable path decides. Lanes as in [`pose3d_quat_compose`]:
 /// `x + (c·(±qr) + u × c)·k`, c = u × x, k = 2/‖q‖².
@@ -345,7 +355,7 @@ unsafe fn rotate_point<const INVERSE: bool>(q: *const f64, t: Option<__m256d>, l
     unsafe {
         let qv = _mm256_loadu_pd(q);
         let n2 = norm_sqr(qv);
-        if !QUAT_NORM_SQR_RANGE.contains(&n2) {
+        if !in_unit_band(n2) {
             return false;
         }
         let v = load_point(l);

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Writes docs/accuracy.md: the worst error, in ulp of the largest magnitude of
+# each output, of every conversion and pose operation against the committed
+# 80-digit references (tests/data/conversion_reference.txt, written by
+# scripts/conversion_reference.py), as tests/conversion_accuracy.rs measures
+# it (the test also enforces the contract on every run of the test command).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rows="$(mktemp)"
+RIGID_ACCURACY_TABLE="$rows" cargo test --locked --release --test conversion_accuracy -q >/dev/null
+cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
+{
+  echo "# Accuracy of the conversions and pose operations"
+  echo
+  echo "Written by \`bash scripts/accuracy.sh\` on $(date -u +%Y-%m-%d), commit"
+  echo "\`$(git rev-parse --short HEAD)\`, $(uname -m) ($cpu)."
+  echo
+  echo "Each row is the worst error over the committed cases, in ulp of the"
+  echo "largest magnitude of the output (rotation and translation of a pose each"
+  echo "measured against its own), against references computed at 80 digits with"
+  echo "mpmath from the exact double inputs by the textbook formula, not rigid's"
+  echo "algorithm (\`scripts/conversion_reference.py\`). Angles are compared modulo"
+  echo "2π; where they are ill-conditioned (|cos pitch| < 1e-3) they are judged as"
+  echo "the rotation they make (the largest entry of R(angles) − R, in ulp of the"
+  echo "largest angle). The inputs: tiny rotations (10⁻ᵏ rad, k = 1..15, either"
+  echo "quaternion sign), pitch at ±(π/2 − 10⁻ᵏ), yaw and roll at ±(π − 10⁻ᵏ),"
+  echo "unnormalized quaternions (1e-100 … 1e100), a fixed-seed bulk, translations"
+  echo "from 1e-300 to 1e300. The contract, enforced by"
+  echo "\`tests/conversion_accuracy.rs\`: 4 ulp for a conversion, 8 for a"
+  echo "composite pose operation."
+  echo
+  echo "| function | cases | worst (ulp) | bound (ulp) |"
+  echo "|---|---:|---:|---:|"
+  cat "$rows"
+} > docs/accuracy.md
+rm -f "$rows"
+echo "wrote docs/accuracy.md"
