@@ -24,6 +24,18 @@
 //!    `simd::took`, which checks first that the CPU has the feature it is
 //!    compiled for.
 //!
+//! # Values: what every export guarantees
+//! - Every status but OK leaves every output untouched; OK never comes with a
+//!   NaN or infinite output: a result beyond the double range (or a step to
+//!   it) is `RIGID_STATUS_NOT_REPRESENTABLE`. The one exception is the point
+//!   batches' pass-through of a non-finite point (or one beyond 1e150).
+//! - Each export's comment lists exactly the statuses it returns
+//!   (`c_tests/abi_contract.c` proves the lists); `RIGID_STATUS_PANIC` is
+//!   never listed: it is a bug.
+//! - Fields that are not read: the angles of a `rigid_pose3d` whose
+//!   `ypr_cached` is 0. `reserved` must be 0; a first rotation row of zeros
+//!   (a zero-initialized record) is `RIGID_STATUS_NOT_A_ROTATION`.
+//!
 //! # Names of the Jacobian outputs
 //! A Jacobian output is `out_d<y>_d<x>`: ∂y/∂x, row-major, with `f` for the
 //! function's value, as MRPT names its optional outputs (`out_df_dpoint`,

@@ -304,21 +304,37 @@ unsafe fn compose_point_jacobians(
             (!out_df_dse3.is_null()).then_some(&mut j3),
             small,
         );
-        finite_out(g.as_slice())?;
-        finite_requested(&[
-            (j1.as_slice(), !out_df_dpoint.is_null()),
-            (j2.as_slice(), !out_df_dpose.is_null()),
-            (j3.as_slice(), !out_df_dse3.is_null()),
-        ])?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
-            write(out_global, rigid_point3d::from_vec(&g));
-            write_optional(out_df_dpoint, &j1);
-            write_optional(out_df_dpose, &j2);
-            write_optional(out_df_dse3, &j3);
+            write_point_and_jacobians(out_global, &g, (out_df_dpoint, &j1), (out_df_dpose, &j2), (out_df_dse3, &j3))
         }
-        Ok(())
     })
+}
+
+/// Writes a point and its requested Jacobians (df_dpoint 3x3, df_dpose and
+/// df_dse3 3x6), all checked finite first (else NOT_REPRESENTABLE, nothing
+/// written).
+unsafe fn write_point_and_jacobians(
+    out: *mut rigid_point3d,
+    v: &Vec3,
+    (p1, j1): (*mut f64, &Mat3),
+    (p2, j2): (*mut f64, &Mat3x6),
+    (p3, j3): (*mut f64, &Mat3x6),
+) -> FfiResult<()> {
+    finite_out(v.as_slice())?;
+    finite_requested(&[
+        (j1.as_slice(), !p1.is_null()),
+        (j2.as_slice(), !p2.is_null()),
+        (j3.as_slice(), !p3.is_null()),
+    ])?;
+    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+    unsafe {
+        write(out, rigid_point3d::from_vec(v));
+        write_optional(p1, j1);
+        write_optional(p2, j2);
+        write_optional(p3, j3);
+    }
+    Ok(())
 }
 
 /// `local = global ⊖ p = Rᵀ(global − t)` (MRPT `inverseComposePoint`; tutorial
@@ -380,20 +396,10 @@ unsafe fn inverse_compose_point_jacobians(
             (!out_df_dpose.is_null()).then_some(&mut j2),
             (!out_df_dse3.is_null()).then_some(&mut j3),
         );
-        finite_out(l.as_slice())?;
-        finite_requested(&[
-            (j1.as_slice(), !out_df_dpoint.is_null()),
-            (j2.as_slice(), !out_df_dpose.is_null()),
-            (j3.as_slice(), !out_df_dse3.is_null()),
-        ])?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
-            write(out_local, rigid_point3d::from_vec(&l));
-            write_optional(out_df_dpoint, &j1);
-            write_optional(out_df_dpose, &j2);
-            write_optional(out_df_dse3, &j3);
+            write_point_and_jacobians(out_local, &l, (out_df_dpoint, &j1), (out_df_dpose, &j2), (out_df_dse3, &j3))
         }
-        Ok(())
     })
 }
 
