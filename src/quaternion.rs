@@ -93,10 +93,15 @@ impl Quaternion {
     /// [1, 2): the same rotation, exactly (components more than 2¹⁰⁷⁴ below
     /// the largest may round to subnormals or zero, far below its rounding),
     /// with a normal ‖q‖². `None` for zero or a non-finite component.
-    #[cold]
-    #[inline(never)]
+    #[inline]
     pub fn rescaled(&self) -> Option<Self> {
-        Some(self.rescaled_parts()?.0)
+        Some(self.times_pow2(-rescale_exponent(self.r, self.x, self.y, self.z)?))
+    }
+
+    /// Each component times 2^k (|k| ≤ 2044), exact as [`Self::rescaled`] says.
+    #[inline(always)]
+    pub(crate) fn times_pow2(&self, k: i32) -> Self {
+        Quaternion::from_array(self.to_array().map(|v| times_pow2(v, k)))
     }
 
     /// `q` as stored where ‖q‖² is in [`QUAT_NORM_SQR_RANGE`], else
@@ -108,34 +113,30 @@ impl Quaternion {
 
     /// [`Self::rescaled`] and the exponent `k` with `q = rescaled · 2^k`.
     fn rescaled_parts(&self) -> Option<(Self, i32)> {
-        let m = self.to_array().iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if !(m > 0.0 && m.is_finite() && self.is_finite()) {
-            return None;
-        }
-        let e = exponent(m);
-        Some((Quaternion::from_array(self.to_array().map(|v| times_pow2(v, -e))), e))
+        let e = rescale_exponent(self.r, self.x, self.y, self.z)?;
+        Some((self.times_pow2(-e), e))
     }
 
     /// `q/‖q‖`, keeping the sign; `None` for zero or a non-finite component.
     /// Every non-zero finite `q` is normalized, whatever its magnitude.
-    #[inline]
+    #[inline(always)]
     pub fn unit(&self) -> Option<Self> {
         let n2 = self.norm_sqr();
         if norm_sqr_is_normal(n2) {
             return Some(self.scaled(1.0 / n2.sqrt()));
         }
-        let q = self.rescaled()?;
+        let q = self.times_pow2(-rescale_exponent(self.r, self.x, self.y, self.z)?);
         Some(q.scaled(1.0 / q.norm()))
     }
 
     /// MRPT `CQuaternion::normalize`: `q/‖q‖` with `qr ≥ 0` (tutorial eq. 1.6),
     /// for every non-zero finite `q`; `None` for zero or a non-finite component.
-    #[inline]
+    #[inline(always)]
     pub fn normalize(&self) -> Option<Self> {
         match self.inv_norm() {
             Some(k) => Some(self.normalized_by(k)),
             None => {
-                let q = self.rescaled()?;
+                let q = self.times_pow2(-rescale_exponent(self.r, self.x, self.y, self.z)?);
                 Some(q.normalized_by(q.inv_norm()?))
             }
         }
@@ -235,46 +236,33 @@ impl Quaternion {
     fn rotation_scale(&self) -> f64 {
         let n2 = self.norm_sqr();
         let e = 1.0 - n2;
-        if e.abs() < NEWTON_UNIT_BAND { 2.0 * (1.0 + e) } else { 2.0 / self.accurate_norm_sqr() }
-    }
-
-    /// ‖q‖² to within about half an ulp: the squares' rounding errors (by
-    /// FMA) and the sum's (Neumaier) added back.
-    #[cold]
-    #[inline(never)]
-    fn accurate_norm_sqr(&self) -> f64 {
-        let (mut s, mut c) = (0.0f64, 0.0f64);
-        for v in self.to_array() {
-            let p = v * v;
-            c += v.mul_add(v, -p);
-            let t = s + p;
-            c += if s.abs() >= p { (s - t) + p } else { (p - t) + s };
-            s = t;
+        if e.abs() < NEWTON_UNIT_BAND {
+            2.0 * (1.0 + e)
+        } else {
+            2.0 / accurate_norm_sqr(self.r, self.x, self.y, self.z)
         }
-        s + c
     }
 
     /// Rotation matrix of `q/‖q‖` (tutorial eq. 2.19 as corrected, errata: entry
     /// (1,1) is `qr²+qx²−qy²−qz²`; MRPT `CQuaternion::rotationMatrix`).
     #[inline]
     pub fn rotation_matrix(&self) -> Mat3 {
-        // The diagonal as the homogeneous (qr² + qx² − qy² − qz²)/‖q‖² (the
-        // form of the corrected eq. 2.19): 1 − s(qy² + qz²) rounds s(·) ≈ 2
-        // and loses up to 4 ulp of an entry near −1 (a half turn).
-        let s = self.rotation_scale();
-        let h = 0.5 * s;
         let (r, x, y, z) = (self.r, self.x, self.y, self.z);
-        let (rr, xx, yy, zz) = (r * r, x * x, y * y, z * z);
+        let e = 1.0 - self.norm_sqr();
+        if e.abs() >= NEWTON_UNIT_BAND {
+            return rotation_matrix_cold(r, x, y, z);
+        }
+        let s = 2.0 * (1.0 + e);
         Mat3::new(
-            h * ((rr + xx) - (yy + zz)),
+            1.0 - s * (y * y + z * z),
             s * (x * y - r * z),
             s * (x * z + r * y),
             s * (x * y + r * z),
-            h * ((rr + yy) - (xx + zz)),
+            1.0 - s * (x * x + z * z),
             s * (y * z - r * x),
             s * (x * z - r * y),
             s * (y * z + r * x),
-            h * ((rr + zz) - (xx + yy)),
+            1.0 - s * (x * x + y * y),
         )
     }
 
@@ -566,4 +554,56 @@ fn wrapped_sum(a: f64, b: f64) -> f64 {
     } else {
         s
     }
+}
+
+/// ‖q‖² to within about half an ulp: the squares' rounding errors (by FMA) and
+/// the sum's (Neumaier) added back. The components as scalars: a cold call
+/// that took the quaternion by reference would keep the hot path's q in memory.
+#[cold]
+#[inline(never)]
+fn accurate_norm_sqr(r: f64, x: f64, y: f64, z: f64) -> f64 {
+    let (mut s, mut c) = (0.0f64, 0.0f64);
+    for v in [r, x, y, z] {
+        let p = v * v;
+        c += v.mul_add(v, -p);
+        let t = s + p;
+        c += if s.abs() >= p { (s - t) + p } else { (p - t) + s };
+        s = t;
+    }
+    s + c
+}
+
+/// [`Quaternion::rotation_matrix`] of a q outside the unit band: the scale
+/// 2/‖q‖² from the compensated ‖q‖², and the diagonal in the homogeneous form
+/// (qr² + qx² − qy² − qz²)/‖q‖² of the corrected eq. 2.19, since 1 − s(qy² + qz²)
+/// with a rounded s lost up to 5 ulp of an entry near −1 (measured).
+#[cold]
+#[inline(never)]
+fn rotation_matrix_cold(r: f64, x: f64, y: f64, z: f64) -> Mat3 {
+    let h = 1.0 / accurate_norm_sqr(r, x, y, z);
+    let s = 2.0 * h;
+    let (rr, xx, yy, zz) = (r * r, x * x, y * y, z * z);
+    Mat3::new(
+        h * ((rr + xx) - (yy + zz)),
+        s * (x * y - r * z),
+        s * (x * z + r * y),
+        s * (x * y + r * z),
+        h * ((rr + yy) - (xx + zz)),
+        s * (y * z - r * x),
+        s * (x * z - r * y),
+        s * (y * z + r * x),
+        h * ((rr + zz) - (xx + yy)),
+    )
+}
+
+/// The exponent e of the largest component (2^e ≤ m < 2^(e+1)), by which
+/// [`Quaternion::rescaled`] divides; `None` for zero or a non-finite
+/// component. Off the hot path, and given the components as scalars: a cold
+/// call that took or returned the quaternion would keep the caller's q in
+/// memory on the hot path too.
+#[cold]
+#[inline(never)]
+pub(crate) fn rescale_exponent(r: f64, x: f64, y: f64, z: f64) -> Option<i32> {
+    let m = [r, x, y, z].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    (m > 0.0 && m.is_finite() && [r, x, y, z].iter().all(|v| v.is_finite())).then(|| exponent(m))
 }

@@ -142,7 +142,7 @@ impl rigid_pose3d {
     pub fn is_valid(&self) -> bool {
         self.probes_pass(1.0)
     }
-    /// [`Self::is_valid`] with every double below 2⁵¹⁰ in magnitude (the
+    /// [`Self::is_valid`] with x, y, z and `rot` below 2⁵¹⁰ in magnitude (the
     /// probe of `v·2⁵¹⁴` is NaN beyond): products of two entries and sums of
     /// three stay finite, so a composition of plain records is finite.
     #[inline(always)]
@@ -157,7 +157,8 @@ impl rigid_pose3d {
         let s = ((d(self.x) + d(self.y)) + (d(self.z) + d(r[0])))
             + ((d(r[1]) + d(r[2])) + (d(r[3]) + d(r[4])))
             + ((d(r[5]) + d(r[6])) + (d(r[7]) + d(r[8])));
-        let angles = (d(self.yaw) + d(self.pitch)) + d(self.roll);
+        // The cached angles enter no product: finite suffices, unscaled.
+        let angles = (nan_probe(self.yaw) + nan_probe(self.pitch)) + nan_probe(self.roll);
         let s = s + if self.ypr_cached == 1 { angles } else { 0.0 };
         (s == 0.0) & (self.flag_word() <= 1) & !self.zero_first_row()
     }
@@ -287,24 +288,29 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     if (1.0 - n2).abs() < crate::tolerance::NEWTON_UNIT_BAND || QUAT_NORM_SQR_RANGE.contains(&n2) {
         return Ok(q);
     }
-    cold_rotation_quaternion(q)
+    // The cold checks return only whether to rescale (a register): a returned
+    // quaternion would keep the fast path's q in memory.
+    // The cold checks return an exponent (a register): a returned or borrowed
+    // quaternion would keep the fast path's q in memory.
+    Ok(q.times_pow2(-cold_rescaling(q.r, q.x, q.y, q.z)?))
 }
 
-/// [`rotation_quaternion`] off the fast path: the checks, and the exact
-/// rescaling of a quaternion whose ‖q‖² is outside [`QUAT_NORM_SQR_RANGE`].
+/// [`rotation_quaternion`] off the fast path: NON_FINITE, ZERO_QUATERNION, or
+/// the exponent to divide q by: 0 where it is used as stored (its components
+/// in [`QUAT_COMPONENT_RANGE`]), else that of [`Quaternion::rescaled`].
 #[cold]
 #[inline(never)]
-fn cold_rotation_quaternion(q: Quaternion) -> FfiResult<Quaternion> {
-    let a = q.to_array();
+fn cold_rescaling(r: f64, x: f64, y: f64, z: f64) -> FfiResult<i32> {
+    let a = [r, x, y, z];
     finite(&a)?;
     let m = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     if m == 0.0 {
         return Err(RIGID_STATUS_ZERO_QUATERNION);
     }
     if QUAT_COMPONENT_RANGE.contains(&m) {
-        return Ok(q);
+        return Ok(0);
     }
-    q.rescaled().ok_or(RIGID_STATUS_ZERO_QUATERNION)
+    crate::quaternion::rescale_exponent(r, x, y, z).ok_or(RIGID_STATUS_ZERO_QUATERNION)
 }
 
 /// A pose whose `x, y, z, rot` are checked later ([`rigid_pose3d::to_core_deferred`]).

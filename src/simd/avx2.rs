@@ -79,7 +79,8 @@ pub unsafe fn pose3d_compose_n(a: *const f64, b: *const f64, out: *mut f64, n: u
 
 /// Whether all n `rigid_pose3d` records are plain (the rule of
 /// `rigid_pose3d::is_plain`): x, y, z, `rot` below 2⁵¹⁰ in magnitude,
-/// `ypr_cached` 0 or 1, and the angles so where it is 1. The probes of the
+/// `ypr_cached` 0 or 1 (and `reserved` 0), the angles finite where it is 1,
+/// and a non-zero first rotation row. The probes of the
 /// doubles times [`PLAIN_SCALE`] are summed over the records (a sum of zeros
 /// cannot overflow).
 ///
@@ -98,23 +99,23 @@ unsafe fn pose3d_all_plain(p: *const f64, n: usize) -> bool {
         let r = p.add(POSE3D_LEN * k);
         let v = |i: usize| _mm256_loadu_pd(r.add(4 * i));
         let d = |i: usize| probe(_mm256_mul_pd(v(i), scale));
+        // The angles and the flag word unscaled: the flag word, read as a
+        // double, is subnormal, and a product of a subnormal costs a
+        // microcode assist (~4x this loop, measured).
         let flag = _mm256_castpd_si256(v(3));
         let cached = _mm256_permute4x64_epi64::<0xFF>(_mm256_cmpeq_epi64(flag, one));
-        let angles = _mm256_and_pd(d(3), _mm256_andnot_pd(_mm256_castsi256_pd(lane3), _mm256_castsi256_pd(cached)));
+        let angles =
+            _mm256_and_pd(probe(v(3)), _mm256_andnot_pd(_mm256_castsi256_pd(lane3), _mm256_castsi256_pd(cached)));
         let sum = _mm256_add_pd(_mm256_add_pd(d(0), d(1)), _mm256_add_pd(d(2), angles));
-        // r₀₀ is lane 3 of the first 4 doubles, r₀₁ and r₀₂ lanes 0 and 1 of the next.
-        let (z0, z1) = (
-            _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(v(0), zero)),
-            _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_EQ_OQ>(v(1), zero)),
+        // r₀₀ is lane 3 of the first 4 doubles, r₀₁ and r₀₂ lanes 0 and 1 of the
+        // next: their zero masks brought to lane 3 and ANDed, all in vectors.
+        let (z0, z1) = (_mm256_cmp_pd::<_CMP_EQ_OQ>(v(0), zero), _mm256_cmp_pd::<_CMP_EQ_OQ>(v(1), zero));
+        let zero_row = _mm256_and_pd(
+            z0,
+            _mm256_and_pd(_mm256_permute4x64_pd::<0b0000_0000>(z1), _mm256_permute4x64_pd::<0b0101_0101>(z1)),
         );
-        let zero_row = ((z0 >> 3) & z1 & (z1 >> 1) & 1) as i64;
-        (
-            sum,
-            _mm256_or_si256(
-                _mm256_and_si256(_mm256_andnot_si256(one, flag), lane3),
-                _mm256_set_epi64x(zero_row, 0, 0, 0),
-            ),
-        )
+        let bad = _mm256_or_si256(_mm256_andnot_si256(one, flag), _mm256_castpd_si256(zero_row));
+        (sum, _mm256_and_si256(bad, lane3))
     };
     // Two records per step: one add per pair of records on the accumulator's chain.
     for k in (0..n / 2).map(|k| 2 * k) {
