@@ -218,12 +218,20 @@ impl Quaternion {
     /// ‖q‖³ leaves the double range, `(I − nnᵀ)/‖q‖` with `n = q/‖q‖`, through
     /// the exact rescaling. `None` for zero or a non-finite component; entries
     /// beyond the double range (‖q‖ below ~1e-308) are ∞.
+    #[inline]
     pub fn normalization_jacobian_any(&self) -> Option<Mat4> {
-        let j = self.normalization_jacobian();
-        if j.iter().all(|v| v.is_finite()) && norm_sqr_is_normal(self.norm_sqr()) {
-            return Some(j);
+        // ‖q‖³ in [1e-300, 1e300]: the direct formula.
+        if (1e-200..=1e200).contains(&self.norm_sqr()) {
+            return Some(self.normalization_jacobian());
         }
-        let (q, k) = self.rescaled_parts()?;
+        Self::normalization_jacobian_cold(self.r, self.x, self.y, self.z)
+    }
+
+    /// [`Self::normalization_jacobian_any`] outside ‖q‖² ∈ [1e-200, 1e200].
+    #[cold]
+    #[inline(never)]
+    fn normalization_jacobian_cold(r: f64, x: f64, y: f64, z: f64) -> Option<Mat4> {
+        let (q, k) = Quaternion::new(r, x, y, z).rescaled_parts()?;
         let n = nalgebra::Vector4::from(q.unit()?.to_array());
         Some((Mat4::identity() - n * n.transpose()).map(|v| times_pow2(v / q.norm(), -k)))
     }
