@@ -575,31 +575,33 @@ unsafe fn pairwise<C: Element>(
     // SAFETY: k < n elements behind `p` (ffi contract 3), each read as a copy.
     let all_plain = |p: *const C| (0..n).fold(true, |ok, k| ok & unsafe { p.add(k).read_unaligned() }.is_plain());
     let valid = all_plain(a) & all_plain(b);
-    if !valid {
-        // A bad element (its status is returned), one `read` adjusts (a
-        // quaternion rescaled by a power of two) or one whose result may
-        // overflow: every result is computed and checked before any is written.
+    // A bad element (its status is returned), one `read` adjusts (a quaternion
+    // rescaled by a power of two) or one whose result may overflow: then a
+    // first pass computes and checks every result before the pass that
+    // writes. One call site of `op` for both passes, so that it inlines into
+    // the loop (out of line, each element would reload what the previous
+    // call stored).
+    for write_pass in [valid, true] {
         for k in 0..n {
-            // SAFETY: k < n elements behind `a` and `b` (ffi contract 3).
-            let (x, y) = unsafe { (read(a.add(k))?, read(b.add(k))?) };
-            if !op(&x, &y)?.is_valid() {
+            // SAFETY: k < n elements behind `a` and `b` (ffi contract 3), each read as a copy.
+            let (x, y) = unsafe {
+                if valid {
+                    (a.add(k).read_unaligned().to_core_valid(), b.add(k).read_unaligned().to_core_valid())
+                } else {
+                    (read(a.add(k))?, read(b.add(k))?)
+                }
+            };
+            let r = op(&x, &y)?;
+            if write_pass {
+                // SAFETY: k < n elements behind `out` (ffi contract 3), written after every input was read (2).
+                unsafe { write(out.add(k), r) };
+            } else if !r.is_valid() {
                 return Err(RIGID_STATUS_NOT_REPRESENTABLE);
             }
         }
-    }
-    // One call site of `op`, so that it inlines into the loop (out of line,
-    // each element would reload what the previous call stored).
-    for k in 0..n {
-        // SAFETY: k < n elements behind `a` and `b` (ffi contract 3), each read once as a copy.
-        let (x, y) = unsafe {
-            if valid {
-                (a.add(k).read_unaligned().to_core_valid(), b.add(k).read_unaligned().to_core_valid())
-            } else {
-                (read(a.add(k))?, read(b.add(k))?)
-            }
-        };
-        // SAFETY: k < n elements behind `out` (ffi contract 3), written after every input was read (2).
-        unsafe { write(out.add(k), op(&x, &y)?) };
+        if valid {
+            break;
+        }
     }
     Ok(())
 }
