@@ -22,7 +22,7 @@
 //!   NaN (a memory-bound batch would pay a second pass): a non-finite point gives
 //!   non-finite results for that point only.
 
-use super::guard::{FfiResult, finite, guard, kernel, required, write, write_matrix};
+use super::guard::{FfiResult, finite, finite_out, guard, kernel, required, write, write_matrix};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{Element, read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
@@ -702,7 +702,7 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
 /// Whether e^ξ is finite without computing it: |tᵢ| < 2⁵⁰⁰ and |ωᵢ| < 2²⁵⁰
 /// keep ω×(ω×t) in range (the probe of `v·2^(1024 − bound)` is NaN beyond).
 fn exp_is_plain(v: &[f64; 6]) -> bool {
-    let (kt, kw) = (f64::from_bits((1023 + 524) << 52), f64::from_bits((1023 + 774) << 52));
+    let (kt, kw) = (crate::scale::pow2(524), crate::scale::pow2(774));
     let d = |i: usize, k: f64| nan_probe(v[i] * k);
     ((d(0, kt) + d(1, kt)) + (d(2, kt) + d(3, kw))) + (d(4, kw) + d(5, kw)) == 0.0
 }
@@ -800,9 +800,9 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
             finite(p.as_slice())?;
             let Some(pixel) = cam.project(&p) else { return Ok(None) };
             let jac = cam.jacobian(&p).unwrap_or_default();
-            finite(pixel.as_slice()).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+            finite_out(pixel.as_slice())?;
             if want_jacobian {
-                finite(jac.as_slice()).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+                finite_out(jac.as_slice())?;
             }
             Ok(Some((pixel, jac)))
         };

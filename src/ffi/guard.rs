@@ -104,7 +104,7 @@ pub(crate) fn finite_through(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>
 #[inline(never)]
 fn cold_inputs(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
     inputs()?;
-    finite(out).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)
+    finite_out(out)
 }
 
 /// Outputs computed from checked inputs: all finite, else NOT_REPRESENTABLE.

@@ -2,7 +2,7 @@
 //! `CPose3DQuatPDFGaussian`, their `Inf` twins, `CPoint3DPDFGaussian`) and their
 //! one conversion each to the core. Matrices are row-major.
 
-use super::guard::{FfiResult, finite, read, read_matrix_any, write, write_matrix};
+use super::guard::{FfiResult, finite, finite_out, read, read_matrix_any, write, write_matrix};
 use super::status::rigid_status::{self, *};
 use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
 use crate::gaussian::{
@@ -89,7 +89,7 @@ pub(crate) fn covariance_in<const N: usize>(rows: &[f64]) -> FfiResult<SMatrix<f
 /// `m` row-major into `out`; a non-finite entry (overflow) is `NOT_REPRESENTABLE`.
 #[inline(always)]
 pub(crate) fn matrix_rows<const N: usize>(m: &SMatrix<f64, N, N>, out: &mut [f64]) -> FfiResult<()> {
-    finite(m.as_slice()).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+    finite_out(m.as_slice())?;
     for r in 0..N {
         for c in 0..N {
             out[r * N + c] = m[(r, c)];
@@ -107,7 +107,7 @@ fn pose3d_out(p: &Pose3D) -> FfiResult<rigid_pose3d> {
 #[inline(always)]
 fn pose3d_quat_out(p: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {
     let o = rigid_pose3d_quat::from_core(p);
-    finite(&[o.x, o.y, o.z, o.qr, o.qx, o.qy, o.qz]).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+    finite_out(&[o.x, o.y, o.z, o.qr, o.qx, o.qy, o.qz])?;
     Ok(o)
 }
 
@@ -119,7 +119,7 @@ impl rigid_point3d_pdf_gaussian {
     }
     pub fn from_core(g: &Point3DGaussian) -> FfiResult<Self> {
         let mean = rigid_point3d::from_vec(&g.mean);
-        finite(&[mean.x, mean.y, mean.z]).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+        finite_out(&[mean.x, mean.y, mean.z])?;
         let mut o = rigid_point3d_pdf_gaussian { mean, cov: [0.0; 9] };
         matrix_rows::<3>(&g.cov, &mut o.cov)?;
         Ok(o)
@@ -202,7 +202,7 @@ macro_rules! pdf_io {
         #[inline(always)]
         pub(crate) unsafe fn $write(out: *mut $ty, g: &$core) -> FfiResult<()> {
             let mean = $mean_out(&g.mean)?;
-            finite(g.$core_field.as_slice()).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+            finite_out(g.$core_field.as_slice())?;
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             unsafe {
                 write(addr_of_mut!((*out).mean), mean);

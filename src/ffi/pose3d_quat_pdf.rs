@@ -180,8 +180,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
         let z = unsafe { read_finite::<7>(z)? };
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         let s = a.sample(&z);
-        super::guard::finite(&[s.t.x, s.t.y, s.t.z, s.q.r, s.q.x, s.q.y, s.q.z])
-            .map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+        super::guard::finite_out(&[s.t.x, s.t.y, s.t.z, s.q.r, s.q.x, s.q.y, s.q.z])?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, rigid_pose3d_quat::from_core(&s)) };
         Ok(())

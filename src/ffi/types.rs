@@ -310,7 +310,7 @@ fn cold_rescaling(r: f64, x: f64, y: f64, z: f64) -> FfiResult<i32> {
     if QUAT_COMPONENT_RANGE.contains(&m) {
         return Ok(0);
     }
-    crate::quaternion::rescale_exponent(r, x, y, z).ok_or(RIGID_STATUS_ZERO_QUATERNION)
+    Ok(crate::scale::exponent(m))
 }
 
 /// A pose whose `x, y, z, rot` are checked later ([`rigid_pose3d::to_core_deferred`]).
