@@ -220,11 +220,15 @@ impl Quaternion {
     /// beyond the double range (‖q‖ below ~1e-308) are ∞.
     #[inline]
     pub fn normalization_jacobian_any(&self) -> Option<Mat4> {
-        // ‖q‖³ in [1e-300, 1e300]: the direct formula.
-        if (1e-200..=1e200).contains(&self.norm_sqr()) {
-            return Some(self.normalization_jacobian());
-        }
-        Self::normalization_jacobian_cold(self.r, self.x, self.y, self.z)
+        self.normalization_jacobian_direct()
+            .or_else(|| Self::normalization_jacobian_cold(self.r, self.x, self.y, self.z))
+    }
+
+    /// [`Self::normalization_jacobian`] where ‖q‖² ∈ [1e-200, 1e200] (so ‖q‖³
+    /// is in [1e-300, 1e300] and every component finite), else `None`.
+    #[inline(always)]
+    pub(crate) fn normalization_jacobian_direct(&self) -> Option<Mat4> {
+        (1e-200..=1e200).contains(&self.norm_sqr()).then(|| self.normalization_jacobian())
     }
 
     /// [`Self::normalization_jacobian_any`] outside ‖q‖² ∈ [1e-200, 1e200].

@@ -16,6 +16,9 @@
 #include <functional>
 
 #include "compare.hpp"
+#ifdef RIGID_BENCH_AB
+#include "rigid_ab_table.h"
+#endif
 
 using mrpt::poses::CPose3D;
 using mrpt::poses::CPose3DQuat;
@@ -95,8 +98,24 @@ int main() {
                  int iters = ITERS, int per = 1) {
     if (!wanted(op)) return;
     double bm = 1e300, br = 1e300;
-    for (int k = 0; k < ROUNDS; k++) {
+    int rounds = ROUNDS;
+#ifdef RIGID_BENCH_AB
+    // Shorter rounds, more of them: the best round of each side is then far
+    // more often a quiet one (RIGID_AB_SPLIT rounds per normal round).
+    static const int split = std::getenv("RIGID_AB_SPLIT") ? std::atoi(std::getenv("RIGID_AB_SPLIT")) : 20;
+    rounds *= split;
+    iters = std::max(1, iters / split);
+#endif
+    for (int k = 0; k < rounds; k++) {
+#ifdef RIGID_BENCH_AB
+      // bench_ab: the base build of rigid in the first column, not MRPT.
+      (void)m;
+      rigid_ab_select(0);
+      bm = std::fmin(bm, round_ns(r, iters));
+      rigid_ab_select(1);
+#else
       bm = std::fmin(bm, round_ns(m, iters));
+#endif
       br = std::fmin(br, round_ns(r, iters));
     }
     rows.push_back({op, bm / per, br / per});
@@ -463,27 +482,48 @@ int main() {
       }
       return best;
     };
+    rigid_points aos{in.data(), in.data() + 1, in.data() + 2, 3};
+    rigid_points_mut aos_out{out.data(), out.data() + 1, out.data() + 2, 3};
+    auto run_aos = [&] { chk(rigid_pose3d_compose_points(&rp[0], N, &aos, &aos_out, nullptr, nullptr)); sink = out[7]; };
+    rigid_points pad{in4.data(), in4.data() + 1, in4.data() + 2, 4};
+    rigid_points_mut pad_out{out4.data(), out4.data() + 1, out4.data() + 2, 4};
+    auto run_pad = [&] { chk(rigid_pose3d_compose_points(&rp[0], N, &pad, &pad_out, nullptr, nullptr)); sink = out4[7]; };
+    rigid_points soa{sx.data(), sy.data(), sz.data(), 1};
+    rigid_points_mut soa_out{ox.data(), oy.data(), oz.data(), 1};
+    auto run_soa = [&] { chk(rigid_pose3d_compose_points(&rp[0], N, &soa, &soa_out, nullptr, nullptr)); sink = ox[7]; };
+#ifdef RIGID_BENCH_AB
+    auto ab = [&](const char* op, const std::function<void()>& f) {
+      double base = 1e300, now = 1e300;
+      for (int k = 0; k < 3; k++) {
+        rigid_ab_select(0);
+        base = std::fmin(base, batch_ns(f));
+        rigid_ab_select(1);
+        now = std::fmin(now, batch_ns(f));
+      }
+      rows.push_back({op, base, now});
+    };
+    ab("1e6 points: compose_points AoS (per point)", run_aos);
+    ab("1e6 points: compose_points stride 4", run_pad);
+    ab("1e6 points: compose_points SoA", run_soa);
+#else
     double mrpt_loop = batch_ns([&] {
       for (size_t k = 0; k < N; k++) mp[0].composePoint(in[3 * k], in[3 * k + 1], in[3 * k + 2], out[3 * k], out[3 * k + 1], out[3 * k + 2]);
       sink = out[7];
     });
     double memcpy_ns = batch_ns([&] { std::memcpy(out.data(), in.data(), 3 * N * sizeof(double)); sink = out[5]; });
-    rigid_points aos{in.data(), in.data() + 1, in.data() + 2, 3};
-    rigid_points_mut aos_out{out.data(), out.data() + 1, out.data() + 2, 3};
-    double aos_ns = batch_ns([&] { chk(rigid_pose3d_compose_points(&rp[0], N, &aos, &aos_out, nullptr, nullptr)); sink = out[7]; });
-    rigid_points pad{in4.data(), in4.data() + 1, in4.data() + 2, 4};
-    rigid_points_mut pad_out{out4.data(), out4.data() + 1, out4.data() + 2, 4};
-    double pad_ns = batch_ns([&] { chk(rigid_pose3d_compose_points(&rp[0], N, &pad, &pad_out, nullptr, nullptr)); sink = out4[7]; });
-    rigid_points soa{sx.data(), sy.data(), sz.data(), 1};
-    rigid_points_mut soa_out{ox.data(), oy.data(), oz.data(), 1};
-    double soa_ns = batch_ns([&] { chk(rigid_pose3d_compose_points(&rp[0], N, &soa, &soa_out, nullptr, nullptr)); sink = ox[7]; });
+    double aos_ns = batch_ns(run_aos), pad_ns = batch_ns(run_pad), soa_ns = batch_ns(run_soa);
     rows.push_back({"1e6 points: composePoint loop / compose_points AoS (per point)", mrpt_loop, aos_ns});
     rows.push_back({"1e6 points: composePoint loop / compose_points stride 4", mrpt_loop, pad_ns});
     rows.push_back({"1e6 points: composePoint loop / compose_points SoA", mrpt_loop, soa_ns});
     rows.push_back({"1e6 points: memcpy (MRPT column) / compose_points AoS", memcpy_ns, aos_ns});
+#endif
   }
 
+#ifdef RIGID_BENCH_AB
+  std::printf("%-62s | %9s | %9s | %6s\n", "operation", "base ns", "new ns", "ratio");
+#else
   std::printf("%-62s | %9s | %9s | %6s\n", "operation", "MRPT ns", "rigid ns", "ratio");
+#endif
   for (auto& r : rows) std::printf("%-62s | %9.2f | %9.2f | %6.3f\n", r.op.c_str(), r.mrpt, r.rigid, r.rigid / r.mrpt);
   return 0;
 }

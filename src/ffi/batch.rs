@@ -685,7 +685,7 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
             // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
             let v = unsafe { super::guard::read_finite::<6>(xi.add(6 * k))? };
             super::guard::rotation_vector(&v[3..])?;
-            if !exp_is_plain(&v) && !rigid_pose3d::from_core(&crate::se3::exp(&crate::se3::Vec6::from(v))).is_valid() {
+            if !exp_is_plain(&v) && exp_overflows(&v) {
                 return Err(RIGID_STATUS_NOT_REPRESENTABLE);
             }
         }
@@ -697,6 +697,22 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
         }
         Ok(())
     })
+}
+
+/// Whether e^ξ of a ξ that failed [`exp_is_plain`] leaves the double range:
+/// out of line, so that the batch's loop keeps one inlined `se3::exp`.
+#[cold]
+#[inline(never)]
+fn exp_overflows(v: &[f64; 6]) -> bool {
+    !rigid_pose3d::from_core(&crate::se3::exp(&crate::se3::Vec6::from(*v))).is_valid()
+}
+
+/// Whether log(p) of a pose that is not plain leaves the double range, out of
+/// line as [`exp_overflows`].
+#[cold]
+#[inline(never)]
+fn log_overflows(pose: &crate::Pose3D) -> bool {
+    finite(crate::se3::log(pose).as_slice()).is_err()
 }
 
 /// Whether e^ξ is finite without computing it: |tᵢ| < 2⁵⁰⁰ and |ωᵢ| < 2²⁵⁰
@@ -730,7 +746,7 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
             let pose = unsafe { read_pose3d(p.add(k))? };
             // SAFETY: k < n records behind `p` (ffi contract 3).
             let plain = unsafe { p.add(k).read_unaligned() }.is_plain();
-            if !plain && finite(crate::se3::log(&pose).as_slice()).is_err() {
+            if !plain && log_overflows(&pose) {
                 return Err(RIGID_STATUS_NOT_REPRESENTABLE);
             }
         }

@@ -477,12 +477,16 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse(p: *const rigid_pose3d, out: *mut rigid_pose3d) -> rigid_status {
+    // Every entry of R and t reaches −Rᵀt through products and sums, and the
+    // rotation is copied: the new translation is the only check.
     guard(|| {
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d(p)? };
+        let inv = unsafe { read_pose3d_deferred(p)? }.inverse();
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        finite_through(inv.t.as_slice(), || unsafe { read_pose3d(p) }.map(drop))?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &p.inverse())? };
+        unsafe { write(out, rigid_pose3d::from_core(&inv)) };
         Ok(())
     })
 }

@@ -20,6 +20,21 @@ unsafe fn write_quat(out: *mut rigid_quaternion, q: &Quaternion) {
     unsafe { write(out, rigid_quaternion::from_core(q)) }
 }
 
+/// The fast path of the exports that use `q` as a rotation: `q` as stored when
+/// it is not NULL and ‖q‖² is within the unit band (every stored unit
+/// quaternion), where the formulas need no rescaling, no accurate scale and no
+/// result check. `None` sends the call to the export's checked path, a cold
+/// function taking the export's pointers, so the fast path keeps no frame.
+#[inline(always)]
+unsafe fn unit_band(q: *const rigid_quaternion) -> Option<Quaternion> {
+    if q.is_null() {
+        return None;
+    }
+    // SAFETY: `q` is not NULL (checked) and valid for reads (ffi contract 1).
+    let q = unsafe { q.read_unaligned() }.to_core();
+    ((1.0 - q.norm_sqr()).abs() < crate::tolerance::NEWTON_UNIT_BAND).then_some(q)
+}
+
 /// `out` = (1, 0, 0, 0), as `RIGID_QUATERNION_IDENTITY` (MRPT `CQuaternion()`).
 /// Statuses: OK, NULL_ARGUMENT.
 #[must_use]
@@ -41,6 +56,23 @@ pub unsafe extern "C" fn rigid_quaternion_normalize(
     q: *const rigid_quaternion,
     out: *mut rigid_quaternion,
 ) -> rigid_status {
+    // SAFETY: `q` is NULL (not taken) or valid for reads (ffi contract 1).
+    if let Some(v) = unsafe { unit_band(q) }
+        && let Some(n) = v.normalize()
+        && !out.is_null()
+    {
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write_quat(out, &n) };
+        return RIGID_STATUS_OK;
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { normalize_checked(q, out) }
+}
+
+/// [`rigid_quaternion_normalize`] off the fast path.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn normalize_checked(q: *const rigid_quaternion, out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
@@ -63,6 +95,23 @@ pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
     q: *const rigid_quaternion,
     out: *mut f64,
 ) -> rigid_status {
+    if !q.is_null()
+        && !out.is_null()
+        // SAFETY: `q` is not NULL (checked) and valid for reads (ffi contract 1).
+        && let Some(j) = unsafe { q.read_unaligned() }.to_core().normalization_jacobian_direct()
+    {
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write_matrix(out, &j) };
+        return RIGID_STATUS_OK;
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { normalization_jacobian_checked(q, out) }
+}
+
+/// [`rigid_quaternion_normalization_jacobian`] off the fast path.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn normalization_jacobian_checked(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     matrix_out(out, || {
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let q = unsafe { read(q)? }.to_core();
@@ -115,23 +164,53 @@ unsafe fn cross_product(
     Ok(())
 }
 
+/// A point rotation: on the fast path (q in the unit band) the inputs are
+/// checked through the result, which a NaN or ∞ in `p` makes non-finite.
 #[inline(always)]
-unsafe fn point_op(
+unsafe fn point_op<F: Fn(&Quaternion, &Vec3) -> Vec3>(
     q: *const rigid_quaternion,
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
-    op: impl Fn(&Quaternion, &Vec3) -> Vec3,
-) -> FfiResult<()> {
-    required(out)?;
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let q = unsafe { read_rotation_quaternion(q)? };
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let p = unsafe { read_point(p)? };
-    let r = op(&q, &p);
-    finite_out(r.as_slice())?;
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write(out, rigid_point3d::from_vec(&r)) };
-    Ok(())
+    op: F,
+) -> rigid_status {
+    // SAFETY: `q` is NULL (not taken) or valid for reads (ffi contract 1).
+    if let Some(v) = unsafe { unit_band(q) }
+        && !p.is_null()
+        && !out.is_null()
+    {
+        // SAFETY: `p` is not NULL (checked) and valid for reads (ffi contract 1).
+        let r = op(&v, &unsafe { p.read_unaligned() }.to_vec());
+        if crate::tolerance::nan_probe(r.x + r.y + r.z) == 0.0 {
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+            unsafe { write(out, rigid_point3d::from_vec(&r)) };
+            return RIGID_STATUS_OK;
+        }
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { point_op_checked(q, p, out, op) }
+}
+
+/// [`point_op`] off the fast path.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn point_op_checked<F: Fn(&Quaternion, &Vec3) -> Vec3>(
+    q: *const rigid_quaternion,
+    p: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    op: F,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let q = unsafe { read_rotation_quaternion(q)? };
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let p = unsafe { read_point(p)? };
+        let r = op(&q, &p);
+        finite_out(r.as_slice())?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_point3d::from_vec(&r)) };
+        Ok(())
+    })
 }
 
 /// `out = q p q*`, the rotation of `p` by `q/‖q‖` (MRPT `CQuaternion::rotatePoint`).
@@ -145,7 +224,7 @@ pub unsafe extern "C" fn rigid_quaternion_rotate_point(
     out: *mut rigid_point3d,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe { point_op(q, p, out, Quaternion::rotate_point) })
+    unsafe { point_op(q, p, out, Quaternion::rotate_point) }
 }
 
 /// `out = q* p q`, the inverse rotation (MRPT `CQuaternion::inverseRotatePoint`).
@@ -158,7 +237,7 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
     out: *mut rigid_point3d,
 ) -> rigid_status {
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) })
+    unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) }
 }
 
 /// The row-major 3x3 rotation matrix of `q/‖q‖` into `out` (9 doubles) (MRPT
@@ -167,6 +246,22 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
+    // SAFETY: `q` is NULL (not taken) or valid for reads (ffi contract 1).
+    if let Some(v) = unsafe { unit_band(q) }
+        && !out.is_null()
+    {
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write_matrix(out, &v.rotation_matrix()) };
+        return RIGID_STATUS_OK;
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { rotation_matrix_checked(q, out) }
+}
+
+/// [`rigid_quaternion_rotation_matrix`] off the fast path.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn rotation_matrix_checked(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).

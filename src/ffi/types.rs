@@ -188,8 +188,16 @@ impl rigid_pose3d {
     /// for their matrix inputs; this one costs three comparisons.
     #[inline(always)]
     fn zero_first_row(&self) -> bool {
-        (self.rot[0] == 0.0) & (self.rot[1] == 0.0) & (self.rot[2] == 0.0)
+        let r = &self.rot;
+        zero_row_bits(r[0].to_bits(), r[1].to_bits(), r[2].to_bits())
     }
+}
+
+/// Whether three doubles, given by their bits, are all ±0: one integer test
+/// (the sign bits shifted out) instead of three compares of doubles.
+#[inline(always)]
+pub(crate) fn zero_row_bits(a: u64, b: u64, c: u64) -> bool {
+    (a | b | c) << 1 == 0
 }
 
 impl rigid_pose3d_quat {

@@ -47,7 +47,12 @@ pub unsafe fn pose3d_compose(a: *const f64, b: *const f64, out: *mut f64) -> boo
         // valid call to the portable path).
         let s =
             _mm256_add_pd(_mm256_add_pd(r[0], r[1]), _mm256_add_pd(r[2], _mm256_add_pd(angles(a, fa), angles(b, fb))));
-        if !all_zero(probe(s)) | ((fa | fb) > 1) {
+        // A zero first row of R_a gives a zero first row of the product: that
+        // and a zero first row of R_b (the zero-initialized records) are the
+        // portable path's to reject.
+        let row0_zero = |v: __m256d| zero_mask(v) & 0b0111 == 0b0111;
+        let zero_row = row0_zero(r[0]) | row0_zero(_mm256_loadu_pd(b.add(ROT)));
+        if !all_zero(probe(s)) | ((fa | fb) > 1) | zero_row {
             return false;
         }
         store_rows(out, r);
@@ -184,17 +189,11 @@ unsafe fn compose_rows(a: *const f64, b: *const f64) -> [__m256d; 3] {
 }
 
 /// `ypr_cached | reserved << 32` of the record at `p` (0 or 1 in a valid
-/// record), or 2 where its first rotation row is all zero (not a rotation:
-/// the zero-initialized record).
+/// record).
 #[inline(always)]
 unsafe fn flag(p: *const f64) -> u64 {
     // SAFETY: the CPU has AVX2 and the pointers are as this function's `# Safety` requires.
-    unsafe {
-        let zero_row = (p.add(ROT).read_unaligned() == 0.0)
-            & (p.add(ROT + 1).read_unaligned() == 0.0)
-            & (p.add(ROT + 2).read_unaligned() == 0.0);
-        p.add(POSE3D_FLAG).cast::<u64>().read_unaligned() | (u64::from(zero_row) << 1)
-    }
+    unsafe { p.add(POSE3D_FLAG).cast::<u64>().read_unaligned() }
 }
 
 /// Writes the rows `[R | t]` as a `rigid_pose3d` with an empty YPR cache.
