@@ -104,7 +104,7 @@ impl Pose3D {
     /// roll, eq. 3.2 at the cached angles, or eq. 3.4's value at yaw = pitch =
     /// roll = 0 when `small_rot`); `df_dse3 = [I | −[g]×]` (3x6, left increment
     /// `e^ε ⊕ P ⊕ l`, ε = (t, ω), eq. 10.23).
-    #[inline]
+    #[inline(always)]
     pub fn compose_point(
         &self,
         l: &Vec3,
@@ -144,7 +144,7 @@ impl Pose3D {
     /// Jacobians: `df_dpoint = Rᵀ` (3x3); `df_dpose = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)
     /// (g − t)]` (3x6); `df_dse3 = [−I | [l]×]` (3x6): MRPT's convention, the
     /// *right* increment `(P ⊕ e^ε)⁻¹ ⊕ g`, not eq. 10.25's left one (errata N6).
-    #[inline]
+    #[inline(always)]
     pub fn inverse_compose_point(
         &self,
         g: &Vec3,

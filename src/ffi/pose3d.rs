@@ -5,7 +5,9 @@ use super::guard::{
     with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
+use super::status::rigid_status::RIGID_STATUS_OK;
 use super::types::*;
+use crate::tolerance::nan_probe;
 use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
 
 /// Writes a pose whose rotation and translation are finite, else
@@ -70,8 +72,9 @@ pub unsafe extern "C" fn rigid_pose3d_from_homogeneous_matrix(m: *const f64, out
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let (rot, t) = unsafe { read_homogeneous(m)? };
+        // A rotation that passed the test and a finite t: a valid record.
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3D::from_rotation_translation(rot, t))? };
+        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::from_rotation_translation(rot, t))) };
         Ok(())
     })
 }
@@ -92,8 +95,9 @@ pub unsafe extern "C" fn rigid_pose3d_from_rotation_and_translation(
         let r = unsafe { read_rotation(rot)? };
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let t = unsafe { read_finite::<3>(t)? };
+        // A rotation that passed the test and a finite t: a valid record.
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3D::from_rotation_translation(r, Vec3::from(t)))? };
+        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::from_rotation_translation(r, Vec3::from(t)))) };
         Ok(())
     })
 }
@@ -104,6 +108,24 @@ pub unsafe extern "C" fn rigid_pose3d_from_rotation_and_translation(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_from_pose3d_quat(
+    p: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    // SAFETY: `p` is NULL (not taken) or valid for reads (ffi contract 1).
+    if let Some(v) = unsafe { unit_band_pose3d_quat(p) }
+        && !out.is_null()
+    {
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::from_pose3d_quat(&v))) };
+        return RIGID_STATUS_OK;
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { pose3d_from_pose3d_quat_checked(p, out) }
+}
+/// [`rigid_pose3d_from_pose3d_quat`] off the fast path.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn pose3d_from_pose3d_quat_checked(
     p: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d,
 ) -> rigid_status {
@@ -200,9 +222,11 @@ pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // As `rigid_pose3d_inverse`: −Rᵀt is the only check.
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { read_pose3d(p)? }.inverse_homogeneous_matrix();
-        finite_out(m.as_slice())?;
+        let m = unsafe { read_pose3d_deferred(p)? }.inverse_homogeneous_matrix();
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        finite_through(&[m[(0, 3)], m[(1, 3)], m[(2, 3)]], || unsafe { read_pose3d(p) }.map(drop))?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_matrix(out, &m) };
         Ok(())
@@ -304,29 +328,50 @@ unsafe fn compose_point_jacobians(
             (!out_df_dse3.is_null()).then_some(&mut j3),
             small,
         );
+        let bounded = jacobians_bounded(&p.rot, &[&l]);
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
-            write_point_and_jacobians(out_global, &g, (out_df_dpoint, &j1), (out_df_dpose, &j2), (out_df_dse3, &j3))
+            write_point_and_jacobians(
+                out_global,
+                &g,
+                bounded,
+                (out_df_dpoint, &j1),
+                (out_df_dpose, &j2),
+                (out_df_dse3, &j3),
+            )
         }
     })
 }
 
+/// Whether the Jacobians of a point operation are finite without scanning
+/// them: entries of R below 4 and of the levers (the point, and t for the
+/// inverse) below 2¹⁰¹⁵ bound every entry (R, sums of three products of R,
+/// sines and cosines with the levers, the cross-product matrix of a result
+/// that is checked) far inside the double range.
+#[inline(always)]
+fn jacobians_bounded(rot: &Mat3, levers: &[&Vec3]) -> bool {
+    let (kr, kl) = (crate::scale::pow2(1022), crate::scale::pow2(9));
+    let r = rot.iter().fold(0.0, |s, v| s + nan_probe(v * kr));
+    let l = levers.iter().flat_map(|v| v.iter()).fold(0.0, |s, v| s + nan_probe(v * kl));
+    r + l == 0.0
+}
+
 /// Writes a point and its requested Jacobians (df_dpoint 3x3, df_dpose and
 /// df_dse3 3x6), all checked finite first (else NOT_REPRESENTABLE, nothing
-/// written).
+/// written); the Jacobians are scanned only where `bounded` is false.
+#[inline(always)]
 unsafe fn write_point_and_jacobians(
     out: *mut rigid_point3d,
     v: &Vec3,
+    bounded: bool,
     (p1, j1): (*mut f64, &Mat3),
     (p2, j2): (*mut f64, &Mat3x6),
     (p3, j3): (*mut f64, &Mat3x6),
 ) -> FfiResult<()> {
     finite_out(v.as_slice())?;
-    finite_requested(&[
-        (j1.as_slice(), !p1.is_null()),
-        (j2.as_slice(), !p2.is_null()),
-        (j3.as_slice(), !p3.is_null()),
-    ])?;
+    if !bounded {
+        cold_jacobians_finite(j1, j2, j3, !p1.is_null(), !p2.is_null(), !p3.is_null())?;
+    }
     // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe {
         write(out, rigid_point3d::from_vec(v));
@@ -335,6 +380,13 @@ unsafe fn write_point_and_jacobians(
         write_optional(p3, j3);
     }
     Ok(())
+}
+
+/// The scan of [`write_point_and_jacobians`], off the hot path.
+#[cold]
+#[inline(never)]
+fn cold_jacobians_finite(j1: &Mat3, j2: &Mat3x6, j3: &Mat3x6, w1: bool, w2: bool, w3: bool) -> FfiResult<()> {
+    finite_requested(&[(j1.as_slice(), w1), (j2.as_slice(), w2), (j3.as_slice(), w3)])
 }
 
 /// `local = global ⊖ p = Rᵀ(global − t)` (MRPT `inverseComposePoint`; tutorial
@@ -396,9 +448,17 @@ unsafe fn inverse_compose_point_jacobians(
             (!out_df_dpose.is_null()).then_some(&mut j2),
             (!out_df_dse3.is_null()).then_some(&mut j3),
         );
+        let bounded = jacobians_bounded(&p.rot, &[&g, &p.t]);
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe {
-            write_point_and_jacobians(out_local, &l, (out_df_dpoint, &j1), (out_df_dpose, &j2), (out_df_dse3, &j3))
+            write_point_and_jacobians(
+                out_local,
+                &l,
+                bounded,
+                (out_df_dpoint, &j1),
+                (out_df_dpose, &j2),
+                (out_df_dse3, &j3),
+            )
         }
     })
 }

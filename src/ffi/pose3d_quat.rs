@@ -11,6 +11,7 @@ use super::status::rigid_status::*;
 use super::types::*;
 #[cfg(target_arch = "x86_64")]
 use crate::simd;
+use crate::tolerance::nan_probe;
 use crate::{Mat3, Mat3x7, Pose3DQuat, Vec3};
 
 /// Writes a pose whose translation is finite (its quaternion is, from checked
@@ -88,6 +89,29 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
     q: *const rigid_quaternion,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
+    // SAFETY: `q` is NULL (not taken) or valid for reads (ffi contract 1).
+    if let Some(v) = unsafe { unit_band_quaternion(q) }
+        && nan_probe(x) + nan_probe(y) + nan_probe(z) == 0.0
+        && !out.is_null()
+        && let Some(p) = Pose3DQuat::from_xyz_quaternion(Vec3::new(x, y, z), &v)
+    {
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_pose3d_quat::from_core(&p)) };
+        return RIGID_STATUS_OK;
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { pose3d_quat_from_xyz_quaternion_checked(x, y, z, q, out) }
+}
+/// [`rigid_pose3d_quat_from_xyz_quaternion`] off the fast path.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn pose3d_quat_from_xyz_quaternion_checked(
+    x: f64,
+    y: f64,
+    z: f64,
+    q: *const rigid_quaternion,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
     guard(|| {
         required(out)?;
         finite(&[x, y, z])?;
@@ -106,6 +130,24 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_get_homogeneous_matrix(
+    p: *const rigid_pose3d_quat,
+    out: *mut f64,
+) -> rigid_status {
+    // SAFETY: `p` is NULL (not taken) or valid for reads (ffi contract 1).
+    if let Some(v) = unsafe { unit_band_pose3d_quat(p) }
+        && !out.is_null()
+    {
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write_matrix(out, &v.homogeneous_matrix()) };
+        return RIGID_STATUS_OK;
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { pose3d_quat_get_homogeneous_matrix_checked(p, out) }
+}
+/// [`rigid_pose3d_quat_get_homogeneous_matrix`] off the fast path.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn pose3d_quat_get_homogeneous_matrix_checked(
     p: *const rigid_pose3d_quat,
     out: *mut f64,
 ) -> rigid_status {
@@ -321,6 +363,27 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_from(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_inverse(
+    p: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
+    // SAFETY: `p` is NULL (not taken) or valid for reads (ffi contract 1).
+    if let Some(v) = unsafe { unit_band_pose3d_quat(p) }
+        && !out.is_null()
+    {
+        let inv = v.inverse();
+        if nan_probe(inv.t.x + inv.t.y + inv.t.z) == 0.0 {
+            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+            unsafe { write(out, rigid_pose3d_quat::from_core(&inv)) };
+            return RIGID_STATUS_OK;
+        }
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { pose3d_quat_inverse_checked(p, out) }
+}
+/// [`rigid_pose3d_quat_inverse`] off the fast path.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn pose3d_quat_inverse_checked(
     p: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {

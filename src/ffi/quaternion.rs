@@ -20,21 +20,6 @@ unsafe fn write_quat(out: *mut rigid_quaternion, q: &Quaternion) {
     unsafe { write(out, rigid_quaternion::from_core(q)) }
 }
 
-/// The fast path of the exports that use `q` as a rotation: `q` as stored when
-/// it is not NULL and ‖q‖² is within the unit band (every stored unit
-/// quaternion), where the formulas need no rescaling, no accurate scale and no
-/// result check. `None` sends the call to the export's checked path, a cold
-/// function taking the export's pointers, so the fast path keeps no frame.
-#[inline(always)]
-unsafe fn unit_band(q: *const rigid_quaternion) -> Option<Quaternion> {
-    if q.is_null() {
-        return None;
-    }
-    // SAFETY: `q` is not NULL (checked) and valid for reads (ffi contract 1).
-    let q = unsafe { q.read_unaligned() }.to_core();
-    ((1.0 - q.norm_sqr()).abs() < crate::tolerance::NEWTON_UNIT_BAND).then_some(q)
-}
-
 /// `out` = (1, 0, 0, 0), as `RIGID_QUATERNION_IDENTITY` (MRPT `CQuaternion()`).
 /// Statuses: OK, NULL_ARGUMENT.
 #[must_use]
@@ -57,7 +42,7 @@ pub unsafe extern "C" fn rigid_quaternion_normalize(
     out: *mut rigid_quaternion,
 ) -> rigid_status {
     // SAFETY: `q` is NULL (not taken) or valid for reads (ffi contract 1).
-    if let Some(v) = unsafe { unit_band(q) }
+    if let Some(v) = unsafe { unit_band_quaternion(q) }
         && let Some(n) = v.normalize()
         && !out.is_null()
     {
@@ -174,7 +159,7 @@ unsafe fn point_op<F: Fn(&Quaternion, &Vec3) -> Vec3>(
     op: F,
 ) -> rigid_status {
     // SAFETY: `q` is NULL (not taken) or valid for reads (ffi contract 1).
-    if let Some(v) = unsafe { unit_band(q) }
+    if let Some(v) = unsafe { unit_band_quaternion(q) }
         && !p.is_null()
         && !out.is_null()
     {
@@ -247,7 +232,7 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     // SAFETY: `q` is NULL (not taken) or valid for reads (ffi contract 1).
-    if let Some(v) = unsafe { unit_band(q) }
+    if let Some(v) = unsafe { unit_band_quaternion(q) }
         && !out.is_null()
     {
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).

@@ -2,8 +2,8 @@
 //! `rigid_pose3d`; tangent vectors ξ = (t, ω) are 6 doubles, translation first.
 
 use super::guard::{
-    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, guard, matrix_out, read_finite, read_matrix, required,
-    rotation_vector, write,
+    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, finite_out, guard, matrix_out, read_finite,
+    read_matrix, required, rotation_vector, write,
 };
 use super::status::rigid_status;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
@@ -18,13 +18,13 @@ unsafe fn xi_in(xi: *const f64) -> FfiResult<Vec6> {
     Ok(Vec6::from(xi))
 }
 
+/// Writes the pose of an exponential: R = e^[ω]× of a checked ω has entries
+/// in [−1, 1], so its translation is the only check (NOT_REPRESENTABLE).
 unsafe fn pose_out(out: *mut rigid_pose3d, f: impl FnOnce() -> FfiResult<Pose3D>) -> rigid_status {
     guard(|| {
         required(out)?;
         let p = rigid_pose3d::from_core(&f()?);
-        if !p.is_valid() {
-            return Err(super::status::rigid_status::RIGID_STATUS_NOT_REPRESENTABLE);
-        }
+        finite_out(&[p.x, p.y, p.z])?;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, p) };
         Ok(())

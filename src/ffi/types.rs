@@ -282,6 +282,37 @@ impl Element for rigid_pose3d_quat {
     }
 }
 
+/// The fast path of the exports that use `q` as a rotation: `q` as stored when
+/// it is not NULL and ‖q‖² is within the unit band (every stored unit
+/// quaternion), where the formulas need no rescaling, no accurate scale and no
+/// result check. `None` sends the call to the export's checked path, a cold
+/// function taking the export's pointers, so the fast path keeps no frame.
+#[inline(always)]
+pub(crate) unsafe fn unit_band_quaternion(q: *const rigid_quaternion) -> Option<Quaternion> {
+    if q.is_null() {
+        return None;
+    }
+    // SAFETY: `q` is not NULL (checked) and valid for reads (ffi contract 1).
+    let q = unsafe { q.read_unaligned() }.to_core();
+    ((1.0 - q.norm_sqr()).abs() < crate::tolerance::NEWTON_UNIT_BAND).then_some(q)
+}
+
+/// [`unit_band_quaternion`] for a quaternion pose: the pose as stored when
+/// `p` is not NULL, x, y, z are finite and ‖q‖² is within the unit band
+/// (every pose rigid writes); `None` sends the call to the checked path.
+#[inline(always)]
+pub(crate) unsafe fn unit_band_pose3d_quat(p: *const rigid_pose3d_quat) -> Option<Pose3DQuat> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: `p` is not NULL (checked) and valid for reads (ffi contract 1).
+    let r = unsafe { p.read_unaligned() };
+    let q = Quaternion::new(r.qr, r.qx, r.qy, r.qz);
+    let t_finite = nan_probe(r.x) + nan_probe(r.y) + nan_probe(r.z) == 0.0;
+    (t_finite & ((1.0 - q.norm_sqr()).abs() < crate::tolerance::NEWTON_UNIT_BAND))
+        .then(|| Pose3DQuat { t: Vec3::new(r.x, r.y, r.z), q })
+}
+
 /// A quaternion used as a rotation: finite and non-zero. A quaternion whose
 /// squared norm would overflow or underflow is rescaled by a power of two
 /// (exact), which leaves the rotation unchanged.
