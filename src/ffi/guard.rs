@@ -99,6 +99,22 @@ pub(crate) fn finite_through(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>
     if nan_probe(it.fold(first, |a, b| a + b)) == 0.0 { Ok(()) } else { cold_inputs(out, inputs) }
 }
 
+/// Whether every component of the levers (the points and translations a
+/// Jacobian multiplies by bounded factors: rotation entries, sines, cosines)
+/// is below 2¹⁰¹⁵, so that sums of a few such products stay finite.
+#[inline(always)]
+pub(crate) fn levers_bounded(levers: &[&crate::Vec3]) -> bool {
+    let k = crate::scale::pow2(9);
+    levers.iter().flat_map(|v| v.iter()).fold(0.0, |s, v| s + nan_probe(v * k)) == 0.0
+}
+
+/// Runs `f` off the hot path (the checked path of a failed fast test).
+#[cold]
+#[inline(never)]
+pub(crate) fn cold<T>(f: impl FnOnce() -> T) -> T {
+    f()
+}
+
 /// Off the hot path: the status of a failed fast test of [`finite_through`].
 #[cold]
 #[inline(never)]
@@ -141,12 +157,16 @@ pub(crate) fn away_from_2pi_k(theta: f64) -> FfiResult<()> {
     Ok(())
 }
 
-/// θ ∈ [0, π] outside the band of [`SINGULAR_BAND`] below π (of ∂log/∂R), else
-/// `INVALID_ARGUMENT`.
+/// The angle θ ∈ [0, π] of the rotation `r` outside the band of
+/// [`SINGULAR_BAND`] below π (of ∂log/∂R), else `INVALID_ARGUMENT`. The
+/// angle, an atan2, is formed only where cos θ = (tr R − 1)/2 is below −0.9.
 #[inline(always)]
-pub(crate) fn away_from_pi(theta: f64) -> FfiResult<()> {
+pub(crate) fn away_from_pi(r: &crate::Mat3) -> FfiResult<()> {
+    if 0.5 * (r.trace() - 1.0) > -0.9 {
+        return Ok(());
+    }
     let pi = std::f64::consts::PI;
-    if pi - theta <= SINGULAR_BAND * pi { Err(RIGID_STATUS_INVALID_ARGUMENT) } else { Ok(()) }
+    if pi - crate::so3::angle(r) <= SINGULAR_BAND * pi { Err(RIGID_STATUS_INVALID_ARGUMENT) } else { Ok(()) }
 }
 
 /// A required output must not be NULL.

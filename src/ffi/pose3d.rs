@@ -1,13 +1,12 @@
 //! Exports for `rigid_pose3d` (MRPT `CPose3D`).
 
 use super::guard::{
-    FfiResult, finite, finite_out, finite_requested, finite_through, flag, guard, kernel, read, read_finite, required,
-    with_kernel, write, write_matrix, write_optional,
+    FfiResult, cold, finite, finite_out, finite_requested, finite_through, flag, guard, kernel, levers_bounded, read,
+    read_finite, required, with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::RIGID_STATUS_OK;
 use super::types::*;
-use crate::tolerance::nan_probe;
 use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
 
 /// Writes a pose whose rotation and translation are finite, else
@@ -320,57 +319,60 @@ unsafe fn compose_point_jacobians(
         let p = unsafe { read_pose3d(p)? };
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let l = unsafe { read_point(local)? };
-        let (mut j1, mut j2, mut j3) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
-        let g = p.compose_point(
-            &l,
-            (!out_df_dpoint.is_null()).then_some(&mut j1),
-            (!out_df_dpose.is_null()).then_some(&mut j2),
-            (!out_df_dse3.is_null()).then_some(&mut j3),
-            small,
-        );
-        let bounded = jacobians_bounded(&p.rot, &[&l]);
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
-            write_point_and_jacobians(
-                out_global,
-                &g,
-                bounded,
-                (out_df_dpoint, &j1),
-                (out_df_dpose, &j2),
-                (out_df_dse3, &j3),
-            )
+        let outs = (out_global, out_df_dpoint, out_df_dpose, out_df_dse3);
+        // The checks before the Jacobians, so that nothing can fail between
+        // computing and writing them (an exit there costs a third): the
+        // Jacobians are R, sines and cosines times the point, and the
+        // cross-product matrix of the checked result, finite for a bounded
+        // point.
+        if finite((p.rot * l + p.t).as_slice()).is_err() || !levers_bounded(&[&l]) {
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+            return cold(|| unsafe { compose_point_out::<true>(&p, &l, small, outs) });
         }
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { compose_point_out::<false>(&p, &l, small, outs) }
     })
 }
 
-/// Whether the Jacobians of a point operation are finite without scanning
-/// them: entries of R below 4 and of the levers (the point, and t for the
-/// inverse) below 2¹⁰¹⁵ bound every entry (R, sums of three products of R,
-/// sines and cosines with the levers, the cross-product matrix of a result
-/// that is checked) far inside the double range.
+/// The point and the requested Jacobians of `rigid_pose3d_compose_point`,
+/// checked first where `CHECK`.
 #[inline(always)]
-fn jacobians_bounded(rot: &Mat3, levers: &[&Vec3]) -> bool {
-    let (kr, kl) = (crate::scale::pow2(1022), crate::scale::pow2(9));
-    let r = rot.iter().fold(0.0, |s, v| s + nan_probe(v * kr));
-    let l = levers.iter().flat_map(|v| v.iter()).fold(0.0, |s, v| s + nan_probe(v * kl));
-    r + l == 0.0
+unsafe fn compose_point_out<const CHECK: bool>(
+    p: &Pose3D,
+    l: &Vec3,
+    small: bool,
+    (out, d1, d2, d3): (*mut rigid_point3d, *mut f64, *mut f64, *mut f64),
+) -> FfiResult<()> {
+    let (mut j1, mut j2, mut j3) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
+    let g = p.compose_point(
+        l,
+        (!d1.is_null()).then_some(&mut j1),
+        (!d2.is_null()).then_some(&mut j2),
+        (!d3.is_null()).then_some(&mut j3),
+        small,
+    );
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { write_point_and_jacobians::<CHECK>(out, &g, (d1, &j1), (d2, &j2), (d3, &j3)) }
 }
 
 /// Writes a point and its requested Jacobians (df_dpoint 3x3, df_dpose and
-/// df_dse3 3x6), all checked finite first (else NOT_REPRESENTABLE, nothing
-/// written); the Jacobians are scanned only where `bounded` is false.
+/// df_dse3 3x6); where `CHECK`, all checked finite first (else
+/// NOT_REPRESENTABLE, nothing written).
 #[inline(always)]
-unsafe fn write_point_and_jacobians(
+unsafe fn write_point_and_jacobians<const CHECK: bool>(
     out: *mut rigid_point3d,
     v: &Vec3,
-    bounded: bool,
     (p1, j1): (*mut f64, &Mat3),
     (p2, j2): (*mut f64, &Mat3x6),
     (p3, j3): (*mut f64, &Mat3x6),
 ) -> FfiResult<()> {
-    finite_out(v.as_slice())?;
-    if !bounded {
-        cold_jacobians_finite(j1, j2, j3, !p1.is_null(), !p2.is_null(), !p3.is_null())?;
+    if CHECK {
+        finite_out(v.as_slice())?;
+        finite_requested(&[
+            (j1.as_slice(), !p1.is_null()),
+            (j2.as_slice(), !p2.is_null()),
+            (j3.as_slice(), !p3.is_null()),
+        ])?;
     }
     // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe {
@@ -380,13 +382,6 @@ unsafe fn write_point_and_jacobians(
         write_optional(p3, j3);
     }
     Ok(())
-}
-
-/// The scan of [`write_point_and_jacobians`], off the hot path.
-#[cold]
-#[inline(never)]
-fn cold_jacobians_finite(j1: &Mat3, j2: &Mat3x6, j3: &Mat3x6, w1: bool, w2: bool, w3: bool) -> FfiResult<()> {
-    finite_requested(&[(j1.as_slice(), w1), (j2.as_slice(), w2), (j3.as_slice(), w3)])
 }
 
 /// `local = global ⊖ p = Rᵀ(global − t)` (MRPT `inverseComposePoint`; tutorial
@@ -441,26 +436,34 @@ unsafe fn inverse_compose_point_jacobians(
         let p = unsafe { read_pose3d(p)? };
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { read_point(global)? };
-        let (mut j1, mut j2, mut j3) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
-        let l = p.inverse_compose_point(
-            &g,
-            (!out_df_dpoint.is_null()).then_some(&mut j1),
-            (!out_df_dpose.is_null()).then_some(&mut j2),
-            (!out_df_dse3.is_null()).then_some(&mut j3),
-        );
-        let bounded = jacobians_bounded(&p.rot, &[&g, &p.t]);
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
-            write_point_and_jacobians(
-                out_local,
-                &l,
-                bounded,
-                (out_df_dpoint, &j1),
-                (out_df_dpose, &j2),
-                (out_df_dse3, &j3),
-            )
+        let outs = (out_local, out_df_dpoint, out_df_dpose, out_df_dse3);
+        // The checks first, as in `compose_point_jacobians`.
+        if finite(p.rot.tr_mul(&(g - p.t)).as_slice()).is_err() || !levers_bounded(&[&g, &p.t]) {
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+            return cold(|| unsafe { inverse_compose_point_out::<true>(&p, &g, outs) });
         }
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { inverse_compose_point_out::<false>(&p, &g, outs) }
     })
+}
+
+/// The point and the requested Jacobians of
+/// `rigid_pose3d_inverse_compose_point`, checked first where `CHECK`.
+#[inline(always)]
+unsafe fn inverse_compose_point_out<const CHECK: bool>(
+    p: &Pose3D,
+    g: &Vec3,
+    (out, d1, d2, d3): (*mut rigid_point3d, *mut f64, *mut f64, *mut f64),
+) -> FfiResult<()> {
+    let (mut j1, mut j2, mut j3) = (Mat3::zeros(), Mat3x6::zeros(), Mat3x6::zeros());
+    let l = p.inverse_compose_point(
+        g,
+        (!d1.is_null()).then_some(&mut j1),
+        (!d2.is_null()).then_some(&mut j2),
+        (!d3.is_null()).then_some(&mut j3),
+    );
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { write_point_and_jacobians::<CHECK>(out, &l, (d1, &j1), (d2, &j2), (d3, &j3)) }
 }
 
 #[inline(always)]

@@ -3,8 +3,8 @@
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
 use super::guard::{
-    FfiResult, finite, finite_out, finite_requested, finite_through, guard, kernel, read, required, with_kernel, write,
-    write_matrix, write_optional,
+    FfiResult, cold, finite, finite_out, finite_requested, finite_through, guard, kernel, levers_bounded, read,
+    required, with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -221,19 +221,43 @@ unsafe fn point_op_jacobians(
         let p = unsafe { read_pose3d_quat(p)? };
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let v = unsafe { read_point(input)? };
-        let (mut j1, mut j2) = (Mat3::zeros(), Mat3x7::zeros());
-        let r = op(&p, &v, (!out_df_dpoint.is_null()).then_some(&mut j1), (!out_df_dpose.is_null()).then_some(&mut j2))
-            .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        finite_out(r.as_slice())?;
-        finite_requested(&[(j1.as_slice(), !out_df_dpoint.is_null()), (j2.as_slice(), !out_df_dpose.is_null())])?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
-            write(out, rigid_point3d::from_vec(&r));
-            write_optional(out_df_dpoint, &j1);
-            write_optional(out_df_dpose, &j2);
+        let outs = (out, out_df_dpoint, out_df_dpose);
+        // A unit-band q and bounded levers keep the point and the Jacobians
+        // finite: no check between computing and writing them (as in the
+        // YPR pose's `compose_point_jacobians`); the rest is checked off the
+        // hot path.
+        if !(((1.0 - p.q.norm_sqr()).abs() < crate::tolerance::NEWTON_UNIT_BAND) & levers_bounded(&[&v, &p.t])) {
+            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+            return cold(|| unsafe { point_jacobians_out::<true>(&p, &v, outs, &op) });
         }
-        Ok(())
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { point_jacobians_out::<false>(&p, &v, outs, &op) }
     })
+}
+
+/// The point and the requested Jacobians of [`point_op_jacobians`], checked
+/// first where `CHECK`.
+#[inline(always)]
+unsafe fn point_jacobians_out<const CHECK: bool>(
+    p: &Pose3DQuat,
+    v: &Vec3,
+    (out, d1, d2): (*mut rigid_point3d, *mut f64, *mut f64),
+    op: &impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
+) -> FfiResult<()> {
+    let (mut j1, mut j2) = (Mat3::zeros(), Mat3x7::zeros());
+    let r = op(p, v, (!d1.is_null()).then_some(&mut j1), (!d2.is_null()).then_some(&mut j2))
+        .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+    if CHECK {
+        finite_out(r.as_slice())?;
+        finite_requested(&[(j1.as_slice(), !d1.is_null()), (j2.as_slice(), !d2.is_null())])?;
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe {
+        write(out, rigid_point3d::from_vec(&r));
+        write_optional(d1, &j1);
+        write_optional(d2, &j2);
+    }
+    Ok(())
 }
 
 /// `global = p ⊕ local = q·local·q* + t` (MRPT `CPose3DQuat::composePoint`;

@@ -317,7 +317,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dlogv_dv(p: *const rigid_pose3d, out: *
     matrix_out(out, || {
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let p = unsafe { read_pose3d(p)? };
-        away_from_pi(crate::so3::angle(&p.rot))?;
+        away_from_pi(&p.rot)?;
         Ok(jac::jacob_dlogv_dv(&p))
     })
 }

@@ -142,7 +142,7 @@ pub unsafe extern "C" fn rigid_so3_jacob_dlogv_dv(rot: *const f64, out: *mut f64
     matrix_out(out, || {
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let r = unsafe { read_rotation(rot)? };
-        away_from_pi(so3::angle(&r))?;
+        away_from_pi(&r)?;
         Ok(so3::jacob_dlogv_dv(&r))
     })
 }

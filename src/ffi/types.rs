@@ -130,8 +130,9 @@ impl rigid_pose3d {
     /// `rot`, then the cache's).
     #[inline(always)]
     pub fn to_core(&self) -> FfiResult<Pose3D> {
-        finite(&[self.x, self.y, self.z])?;
-        finite(&self.rot)?;
+        // One test of the 12 doubles (either failure is NON_FINITE).
+        let r = &self.rot;
+        finite(&[self.x, self.y, self.z, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]])?;
         self.to_core_deferred()
     }
     /// The validity rule of a `rigid_pose3d`, the one the portable path, the
@@ -188,16 +189,11 @@ impl rigid_pose3d {
     /// for their matrix inputs; this one costs three comparisons.
     #[inline(always)]
     fn zero_first_row(&self) -> bool {
+        // One compare, on the doubles already loaded for the finiteness test
+        // (a sum of magnitudes is zero only if each is).
         let r = &self.rot;
-        zero_row_bits(r[0].to_bits(), r[1].to_bits(), r[2].to_bits())
+        (r[0].abs() + r[1].abs()) + r[2].abs() == 0.0
     }
-}
-
-/// Whether three doubles, given by their bits, are all ±0: one integer test
-/// (the sign bits shifted out) instead of three compares of doubles.
-#[inline(always)]
-pub(crate) fn zero_row_bits(a: u64, b: u64, c: u64) -> bool {
-    (a | b | c) << 1 == 0
 }
 
 impl rigid_pose3d_quat {
