@@ -256,7 +256,7 @@ pub fn right_jacobian(w: &Vec3) -> Mat3 {
 
 /// `J_l⁻¹(ω) = V⁻¹(ω) = I − ½W + D·W²` (tutorial eq. 9.27, closed form of
 /// errata 9.27; robust cot form of N2/N5).
-#[inline]
+#[inline(always)]
 pub fn left_jacobian_inverse(w: &Vec3) -> Mat3 {
     let m = hat(w);
     Mat3::identity() - m * 0.5 + m * m * coefficient_d(w.norm())

@@ -682,11 +682,11 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
         for k in 0..n {
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let v = unsafe { super::guard::read_finite::<6>(xi.add(6 * k))? };
-            super::guard::rotation_vector(&v[3..])?;
-            if !exp_is_plain(&v) && exp_overflows(&v) {
-                return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+            // SAFETY: k < n vectors behind `xi` (ffi contract 3).
+            let v = unsafe { xi.add(6 * k).cast::<[f64; 6]>().read_unaligned() };
+            // A plain ξ is finite, ‖ω‖ is in range and e^ξ finite.
+            if !exp_is_plain(&v) {
+                exp_input_checked(&v)?;
             }
         }
         for k in 0..n {
@@ -699,20 +699,46 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
     })
 }
 
-/// Whether e^ξ of a ξ that failed [`exp_is_plain`] leaves the double range:
-/// out of line, so that the batch's loop keeps one inlined `se3::exp`.
+/// A ξ that failed [`exp_is_plain`]: NON_FINITE, INVALID_ARGUMENT for ‖ω‖
+/// beyond the bound, NOT_REPRESENTABLE where e^ξ leaves the double range. Out
+/// of line, so that the batch's loop keeps one inlined `se3::exp`.
 #[cold]
 #[inline(never)]
-fn exp_overflows(v: &[f64; 6]) -> bool {
-    !rigid_pose3d::from_core(&crate::se3::exp(&crate::se3::Vec6::from(*v))).is_valid()
+fn exp_input_checked(v: &[f64; 6]) -> FfiResult<()> {
+    finite(v)?;
+    super::guard::rotation_vector(&v[3..])?;
+    if rigid_pose3d::from_core(&crate::se3::exp(&crate::se3::Vec6::from(*v))).is_valid() {
+        Ok(())
+    } else {
+        Err(RIGID_STATUS_NOT_REPRESENTABLE)
+    }
 }
 
-/// Whether log(p) of a pose that is not plain leaves the double range, out of
-/// line as [`exp_overflows`].
+/// The first pass of `rigid_se3_log_n`: every pose valid, and its log finite
+/// (computed only for a pose that is not plain). Out of line, so that the
+/// second pass inlines `se3::log` as a loop of its own would.
+///
+/// # Safety
+/// n records behind `p`.
+#[inline(never)]
+unsafe fn log_inputs(p: *const rigid_pose3d, n: usize) -> FfiResult<()> {
+    for k in 0..n {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let pose = unsafe { read_pose3d(p.add(k))? };
+        // SAFETY: k < n records behind `p` (this function's contract).
+        if !unsafe { p.add(k).read_unaligned() }.is_plain() {
+            log_finite(&pose)?;
+        }
+    }
+    Ok(())
+}
+
+/// log(p) of a pose that is not plain finite, else NOT_REPRESENTABLE. Out of
+/// line, as [`exp_input_checked`].
 #[cold]
 #[inline(never)]
-fn log_overflows(pose: &crate::Pose3D) -> bool {
-    finite(crate::se3::log(pose).as_slice()).is_err()
+fn log_finite(pose: &crate::Pose3D) -> FfiResult<()> {
+    finite_out(crate::se3::log(pose).as_slice())
 }
 
 /// Whether e^ξ is finite without computing it: |tᵢ| < 2⁵⁰⁰ and |ωᵢ| < 2²⁵⁰
@@ -741,18 +767,18 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
         if array_overlap(p, n, out, doubles_of(n, 6)?)? {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
-        for k in 0..n {
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let pose = unsafe { read_pose3d(p.add(k))? };
-            // SAFETY: k < n records behind `p` (ffi contract 3).
-            let plain = unsafe { p.add(k).read_unaligned() }.is_plain();
-            if !plain && log_overflows(&pose) {
-                return Err(RIGID_STATUS_NOT_REPRESENTABLE);
-            }
+        // One branch for the common case, every record plain (valid, with a
+        // finite log); else the checks record by record before any write.
+        // SAFETY: k < n records behind `p` (ffi contract 3), each read as a copy.
+        let plain = (0..n).fold(true, |ok, k| ok & unsafe { p.add(k).read_unaligned() }.is_plain());
+        if !plain {
+            // SAFETY: n records behind `p` (ffi contract 3).
+            unsafe { log_inputs(p, n)? };
         }
         for k in 0..n {
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let v = crate::se3::log(&unsafe { read_pose3d(p.add(k))? });
+            // SAFETY: k < n records behind `p` (ffi contract 3), each read as a copy; all were checked.
+            let record = unsafe { p.add(k).read_unaligned() };
+            let v = crate::se3::log(&if plain { record.to_core_valid() } else { record.to_core()? });
             // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
             unsafe { write(out.add(6 * k).cast::<[f64; 6]>(), [v[0], v[1], v[2], v[3], v[4], v[5]]) };
         }
