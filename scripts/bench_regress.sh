@@ -31,7 +31,7 @@ for line in sys.stdin:
     if len(c) == 4 and c[1] != "base ns":
         b, n = best.get(c[0], (1e300, 1e300))
         best[c[0]] = (min(b, float(c[1])), min(n, float(c[2])))
-print(f"{\"operation\":<62} | {\"base ns\":>9} | {\"new ns\":>9} | new/base")
+print("%-62s | %9s | %9s | new/base" % ("operation", "base ns", "new ns"))
 for op, (b, n) in best.items():
     print(f"{op:<62} | {b:9.2f} | {n:9.2f} | {n / b:8.3f}")
 op, (b, n) = max(best.items(), key=lambda kv: kv[1][1] / kv[1][0])

@@ -3,6 +3,9 @@
 // operation looped 1e6 times per round, 21 alternating rounds per side, best
 // round (fewer calls for the slow rows; ns per operation). Not a test: run it
 // with scripts/bench.sh. Prints `operation | MRPT ns | rigid ns | ratio`.
+// Built with RIGID_BENCH_AB (the bench_ab target, scripts/bench_regress.sh) the
+// first column is an earlier build of rigid instead of MRPT, both called through
+// pointers into two shared libraries (scripts/gen_bench_ab.py).
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPose3DQuatPDFGaussian.h>
 #include <mrpt/poses/CPose3DPDFGaussianInf.h>
