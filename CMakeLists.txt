@@ -4,23 +4,30 @@ project(rigid VERSION 0.1.0 LANGUAGES C CXX)
 # rigid is built by cargo; CMake drives it and exposes imported targets:
 #   rigid::rigid  (shared, librigid.so with soname librigid.so.0.<minor>)
 #   rigid::static (librigid.a)
-option(RIGID_BUILD_TESTS "Build the C/C++ tests (the MRPT comparisons need mrpt-poses and Eigen3)" ON)
+# The tests are built by default only when rigid is the top-level project,
+# not as a subproject (add_subdirectory, FetchContent).
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(RIGID_TOP_LEVEL ON)
+else()
+  set(RIGID_TOP_LEVEL OFF)
+endif()
+option(RIGID_BUILD_TESTS "Build the C/C++ tests (the MRPT comparisons need mrpt-poses and Eigen3)" ${RIGID_TOP_LEVEL})
 option(RIGID_SANITIZE "Build the C/C++ tests with gcc's AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIGID_VALGRIND "Also run every C/C++ test under valgrind --error-exitcode=1" OFF)
 
 find_program(CARGO cargo REQUIRED)
-set(RIGID_CARGO_TARGET_DIR "${CMAKE_BINARY_DIR}/cargo" CACHE PATH "cargo --target-dir for the library build")
+set(RIGID_CARGO_TARGET_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo" CACHE PATH "cargo --target-dir for the library build")
 set(RIGID_LIB_DIR "${RIGID_CARGO_TARGET_DIR}/release")
 set(RIGID_SONAME "librigid.so.${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
-file(GLOB_RECURSE RIGID_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.rs")
+file(GLOB_RECURSE RIGID_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
 
 add_custom_command(
   OUTPUT "${RIGID_LIB_DIR}/librigid.a" "${RIGID_LIB_DIR}/librigid.so" "${RIGID_LIB_DIR}/${RIGID_SONAME}"
   COMMAND "${CARGO}" build --release --locked --lib --target-dir "${RIGID_CARGO_TARGET_DIR}"
   COMMAND ${CMAKE_COMMAND} -E create_symlink librigid.so "${RIGID_LIB_DIR}/${RIGID_SONAME}"
-  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
-  DEPENDS ${RIGID_RUST_SOURCES} "${CMAKE_SOURCE_DIR}/Cargo.toml" "${CMAKE_SOURCE_DIR}/Cargo.lock"
-          "${CMAKE_SOURCE_DIR}/build.rs"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+  DEPENDS ${RIGID_RUST_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
+          "${CMAKE_CURRENT_SOURCE_DIR}/build.rs"
   COMMENT "cargo build --release (librigid)"
   USES_TERMINAL)
 add_custom_target(rigid_cargo ALL DEPENDS "${RIGID_LIB_DIR}/librigid.a" "${RIGID_LIB_DIR}/librigid.so")
@@ -29,7 +36,7 @@ find_package(Threads REQUIRED)
 add_library(rigid_static STATIC IMPORTED GLOBAL)
 set_target_properties(rigid_static PROPERTIES
   IMPORTED_LOCATION "${RIGID_LIB_DIR}/librigid.a"
-  INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_SOURCE_DIR}/include"
+  INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/include"
   INTERFACE_LINK_LIBRARIES "Threads::Threads;${CMAKE_DL_LIBS};m")
 add_dependencies(rigid_static rigid_cargo)
 add_library(rigid::static ALIAS rigid_static)
@@ -38,7 +45,7 @@ add_library(rigid_shared SHARED IMPORTED GLOBAL)
 set_target_properties(rigid_shared PROPERTIES
   IMPORTED_LOCATION "${RIGID_LIB_DIR}/${RIGID_SONAME}"
   IMPORTED_SONAME "${RIGID_SONAME}"
-  INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_SOURCE_DIR}/include")
+  INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/include")
 add_dependencies(rigid_shared rigid_cargo)
 add_library(rigid::rigid ALIAS rigid_shared)
 
@@ -59,13 +66,17 @@ install(CODE "
   execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink ${RIGID_SONAME} \${_rigid_libdir}/librigid.so)")
 install(FILES "${RIGID_LIB_DIR}/librigid.a" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(FILES include/rigid.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+# The .pc finds the prefix from its own folder, however deep the libdir is
+# (lib, lib64, lib/x86_64-linux-gnu): relocatable under any prefix or DESTDIR.
+file(RELATIVE_PATH RIGID_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+string(REGEX REPLACE "/$" "" RIGID_PC_TO_PREFIX "${RIGID_PC_TO_PREFIX}")
 configure_file(cmake/rigid.pc.in rigid.pc @ONLY)
-install(FILES "${CMAKE_BINARY_DIR}/rigid.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rigid.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/rigidConfig.cmake.in rigidConfig.cmake
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rigid")
 write_basic_package_version_file(rigidConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-install(FILES "${CMAKE_BINARY_DIR}/rigidConfig.cmake" "${CMAKE_BINARY_DIR}/rigidConfigVersion.cmake"
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rigidConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/rigidConfigVersion.cmake"
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rigid")
 
 if(RIGID_BUILD_TESTS)
