@@ -7,7 +7,10 @@
 #      export (abi_contract) and the C++ programs that compare rigid with MRPT
 #      2.5.8, each but abi_contract also under valgrind --error-exitcode=1;
 #   3. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer;
-#   4. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 120 s).
+#   4. the consumer projects (scripts/consumers.sh): find_package after an
+#      install with libdir lib/x86_64-linux-gnu, pkg-config, add_subdirectory,
+#      FetchContent, each with the shared and the static library;
+#   5. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 120 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -34,6 +37,9 @@ cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DRIGID_SANITIZE=ON -DRIGI
 cmake --build build/sanitize -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
+
+echo "== consumers =="
+bash scripts/consumers.sh
 
 echo "== fuzz (120 s) =="
 bash scripts/fuzz.sh 120
