@@ -57,14 +57,30 @@ target_link_libraries(rigid_example PRIVATE rigid::rigid m)
 
 # Installation: libraries, header, pkg-config file and CMake package.
 include(GNUInstallDirs)
-install(FILES "${RIGID_LIB_DIR}/librigid.so" DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-        RENAME "librigid.so.${PROJECT_VERSION}")
+# The shared library as installed, the file and its two links, staged in the
+# build tree so that all three are installed as files (and listed in
+# install_manifest.txt).
+set(RIGID_STAGE "${CMAKE_CURRENT_BINARY_DIR}/stage")
+set(RIGID_REAL "librigid.so.${PROJECT_VERSION}")
+add_custom_command(
+  OUTPUT "${RIGID_STAGE}/${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}" "${RIGID_STAGE}/librigid.so"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${RIGID_STAGE}"
+  COMMAND ${CMAKE_COMMAND} -E copy "${RIGID_LIB_DIR}/librigid.so" "${RIGID_STAGE}/${RIGID_REAL}"
+  COMMAND ${CMAKE_COMMAND} -E create_symlink "${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}"
+  COMMAND ${CMAKE_COMMAND} -E create_symlink "${RIGID_SONAME}" "${RIGID_STAGE}/librigid.so"
+  DEPENDS "${RIGID_LIB_DIR}/librigid.so")
+add_custom_target(rigid_stage ALL DEPENDS "${RIGID_STAGE}/${RIGID_REAL}")
+install(FILES "${RIGID_STAGE}/${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}" "${RIGID_STAGE}/librigid.so"
+              "${RIGID_LIB_DIR}/librigid.a"
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+# `cmake --install --strip`: the libraries come from cargo, not install(TARGETS),
+# so the strip is run here (the debug info removed).
 install(CODE "
-  set(_rigid_libdir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}\")
-  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink librigid.so.${PROJECT_VERSION}
-                          \${_rigid_libdir}/${RIGID_SONAME})
-  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink ${RIGID_SONAME} \${_rigid_libdir}/librigid.so)")
-install(FILES "${RIGID_LIB_DIR}/librigid.a" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  if(CMAKE_INSTALL_DO_STRIP)
+    set(_rigid_libdir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}\")
+    execute_process(COMMAND \"${CMAKE_STRIP}\" --strip-unneeded \"\${_rigid_libdir}/${RIGID_REAL}\" COMMAND_ERROR_IS_FATAL ANY)
+    execute_process(COMMAND \"${CMAKE_STRIP}\" --strip-debug \"\${_rigid_libdir}/librigid.a\" COMMAND_ERROR_IS_FATAL ANY)
+  endif()")
 install(FILES include/rigid.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 # The .pc finds the prefix from its own folder, however deep the libdir is
 # (lib, lib64, lib/x86_64-linux-gnu): relocatable under any prefix or DESTDIR.

@@ -21,8 +21,17 @@ run() { # name, command...
 cmake -S . -B "$root/lib" -DCMAKE_BUILD_TYPE=Release -DRIGID_BUILD_TESTS=OFF -DCMAKE_INSTALL_PREFIX=/usr \
   -DCMAKE_INSTALL_LIBDIR=$libdir -DRIGID_CARGO_TARGET_DIR="$target" > /dev/null
 cmake --build "$root/lib" -j "$(nproc)" > /dev/null
-DESTDIR="$root/dest" cmake --install "$root/lib" > /dev/null
+DESTDIR="$root/dest" cmake --install "$root/lib" --strip > /dev/null
 prefix="$root/dest/usr"
+# The three names of the shared library are installed (and listed), stripped.
+for f in librigid.so.0.1.0 librigid.so.0.1 librigid.so librigid.a; do
+  grep -q "/$libdir/$f\$" "$root/lib/install_manifest.txt" || { echo "FAIL  $f not in install_manifest.txt"; exit 1; }
+done
+[ -L "$prefix/$libdir/librigid.so" ] && [ -L "$prefix/$libdir/librigid.so.0.1" ] || { echo "FAIL  links"; exit 1; }
+for f in librigid.so.0.1.0 librigid.a; do
+  if readelf -S "$prefix/$libdir/$f" | grep -q '\.debug_'; then echo "FAIL  $f has debug info after --strip"; exit 1; fi
+done
+echo "ok    cmake --install --strip: librigid.so $(stat -c %s "$prefix/$libdir/librigid.so.0.1.0") B, librigid.a $(stat -c %s "$prefix/$libdir/librigid.a") B"
 
 # find_package: the shared and the static library.
 cmake -S tests/consumer -B "$root/package" -DCMAKE_PREFIX_PATH="$prefix" > /dev/null
@@ -42,6 +51,7 @@ gcc -std=c99 -o "$root/pc_static" tests/consumer/main.c $(pkg-config --cflags ri
   ${libs/-lrigid/-Wl,-Bstatic -lrigid -Wl,-Bdynamic}
 if ldd "$root/pc_static" | grep -q librigid; then echo "FAIL  pkg-config --static: linked librigid.so"; exit 1; fi
 run "pkg-config --static rigid" "$root/pc_static"
+echo "      static consumer: $(stat -c %s "$root/pc_static") B"
 
 # add_subdirectory and FetchContent (from this clone's committed HEAD).
 cmake -S tests/consumer -B "$root/subdir" -DRIGID_CONSUME=subdirectory -DRIGID_SOURCE="$PWD" \
