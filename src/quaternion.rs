@@ -20,6 +20,14 @@ pub struct Quaternion {
     pub z: f64,
 }
 
+/// Whether `n2 = ‖q‖²` is within the unit band [`NEWTON_UNIT_BAND`], where
+/// the rotation formulas take q as stored (Newton's 1/‖q‖², no rescaling):
+/// every stored unit quaternion. False for NaN and ∞.
+#[inline(always)]
+pub(crate) fn in_unit_band(n2: f64) -> bool {
+    (1.0 - n2).abs() < NEWTON_UNIT_BAND
+}
+
 /// [`Quaternion::inv_norm_sqr`] as a function of `n2 = ‖q‖²` (the SIMD
 /// kernels compute the squared norm in lanes).
 #[inline(always)]

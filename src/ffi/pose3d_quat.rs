@@ -226,7 +226,7 @@ unsafe fn point_op_jacobians(
         // finite: no check between computing and writing them (as in the
         // YPR pose's `compose_point_jacobians`); the rest is checked off the
         // hot path.
-        if !(((1.0 - p.q.norm_sqr()).abs() < crate::tolerance::NEWTON_UNIT_BAND) & levers_bounded(&[&v, &p.t])) {
+        if !(crate::quaternion::in_unit_band(p.q.norm_sqr()) & levers_bounded(&[&v, &p.t])) {
             // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
             return cold(|| unsafe { point_jacobians_out::<true>(&p, &v, outs, &op) });
         }

@@ -2,6 +2,7 @@
 
 use super::guard::{FfiResult, finite, read};
 use super::status::rigid_status::*;
+use crate::quaternion::in_unit_band;
 use crate::tolerance::{QUAT_COMPONENT_RANGE, QUAT_NORM_SQR_RANGE, nan_probe};
 use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
 
@@ -290,7 +291,7 @@ pub(crate) unsafe fn unit_band_quaternion(q: *const rigid_quaternion) -> Option<
     }
     // SAFETY: `q` is not NULL (checked) and valid for reads (ffi contract 1).
     let q = unsafe { q.read_unaligned() }.to_core();
-    ((1.0 - q.norm_sqr()).abs() < crate::tolerance::NEWTON_UNIT_BAND).then_some(q)
+    in_unit_band(q.norm_sqr()).then_some(q)
 }
 
 /// [`unit_band_quaternion`] for a quaternion pose: the pose as stored when
@@ -305,8 +306,7 @@ pub(crate) unsafe fn unit_band_pose3d_quat(p: *const rigid_pose3d_quat) -> Optio
     let r = unsafe { p.read_unaligned() };
     let q = Quaternion::new(r.qr, r.qx, r.qy, r.qz);
     let t_finite = nan_probe(r.x) + nan_probe(r.y) + nan_probe(r.z) == 0.0;
-    (t_finite & ((1.0 - q.norm_sqr()).abs() < crate::tolerance::NEWTON_UNIT_BAND))
-        .then(|| Pose3DQuat { t: Vec3::new(r.x, r.y, r.z), q })
+    (t_finite & in_unit_band(q.norm_sqr())).then(|| Pose3DQuat { t: Vec3::new(r.x, r.y, r.z), q })
 }
 
 /// A quaternion used as a rotation: finite and non-zero. A quaternion whose
@@ -320,7 +320,7 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     // The unit band first: the same test as `Quaternion::inv_norm_sqr`, which
     // the compiler then knows the answer of (one branch for a stored unit q).
     let n2 = q.norm_sqr();
-    if (1.0 - n2).abs() < crate::tolerance::NEWTON_UNIT_BAND || QUAT_NORM_SQR_RANGE.contains(&n2) {
+    if in_unit_band(n2) || QUAT_NORM_SQR_RANGE.contains(&n2) {
         return Ok(q);
     }
     // The cold checks return only whether to rescale (a register): a returned

@@ -1,14 +1,7 @@
 //! The AVX2 kernels ([`super`] says what they compute and how they are chosen).
 
-use crate::quaternion::{inv_of_norm_sqr, inv_sqrt_of_norm_sqr};
-use crate::tolerance::{NEWTON_UNIT_BAND, QUAT_NORM_SQR_RANGE};
-
-/// Whether ‖q‖² is in the unit band, where the portable rotation formulas take
-/// q as stored (`Quaternion::near_unit`); the portable path normalizes others.
-#[inline(always)]
-fn in_unit_band(n2: f64) -> bool {
-    (1.0 - n2).abs() < NEWTON_UNIT_BAND
-}
+use crate::quaternion::{in_unit_band, inv_of_norm_sqr, inv_sqrt_of_norm_sqr};
+use crate::tolerance::QUAT_NORM_SQR_RANGE;
 use std::arch::x86_64::*;
 
 use super::layout::{PLAIN_SCALE, POSE3D_FLAG, POSE3D_LEN, POSE3D_QUAT_Q, POSE3D_ROT as ROT, POSE3D_YAW as YAW};
