@@ -100,12 +100,7 @@ pub(crate) fn matrix_rows<const N: usize>(m: &SMatrix<f64, N, N>, out: &mut [f64
 
 #[inline(always)]
 fn pose3d_out(p: &Pose3D) -> FfiResult<rigid_pose3d> {
-    // The record's flag and cached angles come from the core (0 or 1, atan2s):
-    // its 12 doubles are the check, in one sum.
-    let o = rigid_pose3d::from_core(p);
-    let r = &o.rot;
-    finite_out(&[o.x, o.y, o.z, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]])?;
-    Ok(o)
+    rigid_pose3d::checked_from_core(p)
 }
 
 #[inline(always)]

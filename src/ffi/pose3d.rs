@@ -13,9 +13,7 @@ use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
 /// NOT_REPRESENTABLE (nothing written).
 #[inline(always)]
 unsafe fn write_pose(out: *mut rigid_pose3d, p: &Pose3D) -> FfiResult<()> {
-    let r = rigid_pose3d::from_core(p);
-    finite_out(&[r.x, r.y, r.z])?;
-    finite_out(&r.rot)?;
+    let r = rigid_pose3d::checked_from_core(p)?;
     // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
     unsafe { write(out, r) };
     Ok(())

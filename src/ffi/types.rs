@@ -132,9 +132,24 @@ impl rigid_pose3d {
     #[inline(always)]
     pub fn to_core(&self) -> FfiResult<Pose3D> {
         // One test of the 12 doubles (either failure is NON_FINITE).
-        let r = &self.rot;
-        finite(&[self.x, self.y, self.z, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]])?;
+        finite(&self.doubles())?;
         self.to_core_deferred()
+    }
+    /// The record of a computed pose whose 12 doubles are finite, else
+    /// NOT_REPRESENTABLE (its flag and cached angles come from the core: 0 or
+    /// 1, and atan2s of finite entries).
+    #[inline(always)]
+    pub(crate) fn checked_from_core(p: &Pose3D) -> FfiResult<Self> {
+        let o = Self::from_core(p);
+        super::guard::finite_out(&o.doubles())?;
+        Ok(o)
+    }
+    /// `x, y, z` and `rot`: the doubles a finiteness test of the record covers
+    /// (the cached angles are the flag's to decide).
+    #[inline(always)]
+    pub(crate) fn doubles(&self) -> [f64; 12] {
+        let r = &self.rot;
+        [self.x, self.y, self.z, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]]
     }
     /// The validity rule of a `rigid_pose3d`, the one the portable path, the
     /// batches and (restated in lanes, tested equal) the SIMD kernels apply:
