@@ -101,7 +101,7 @@ impl Quaternion {
     /// [1, 2): the same rotation, exactly (components more than 2¹⁰⁷⁴ below
     /// the largest may round to subnormals or zero, far below its rounding),
     /// with a normal ‖q‖². `None` for zero or a non-finite component.
-    #[inline]
+    #[inline(always)]
     pub fn rescaled(&self) -> Option<Self> {
         Some(self.times_pow2(-rescale_exponent(self.r, self.x, self.y, self.z)?))
     }
@@ -133,7 +133,7 @@ impl Quaternion {
         if norm_sqr_is_normal(n2) {
             return Some(self.scaled(1.0 / n2.sqrt()));
         }
-        let q = self.times_pow2(-rescale_exponent(self.r, self.x, self.y, self.z)?);
+        let q = self.rescaled()?;
         Some(q.scaled(1.0 / q.norm()))
     }
 
@@ -144,7 +144,7 @@ impl Quaternion {
         match self.inv_norm() {
             Some(k) => Some(self.normalized_by(k)),
             None => {
-                let q = self.times_pow2(-rescale_exponent(self.r, self.x, self.y, self.z)?);
+                let q = self.rescaled()?;
                 Some(q.normalized_by(q.inv_norm()?))
             }
         }

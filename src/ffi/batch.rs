@@ -723,10 +723,10 @@ fn exp_input_checked(v: &[f64; 6]) -> FfiResult<()> {
 #[inline(never)]
 unsafe fn log_inputs(p: *const rigid_pose3d, n: usize) -> FfiResult<()> {
     for k in 0..n {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let pose = unsafe { read_pose3d(p.add(k))? };
-        // SAFETY: k < n records behind `p` (this function's contract).
-        if !unsafe { p.add(k).read_unaligned() }.is_plain() {
+        // SAFETY: k < n records behind `p` (this function's contract), read once as a copy.
+        let record = unsafe { p.add(k).read_unaligned() };
+        let pose = record.to_core()?;
+        if !record.is_plain() {
             log_finite(&pose)?;
         }
     }

@@ -119,6 +119,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_pose3d_quat(
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { pose3d_from_pose3d_quat_checked(p, out) }
 }
+
 /// [`rigid_pose3d_from_pose3d_quat`] off the fast path.
 #[cold]
 #[inline(never)]

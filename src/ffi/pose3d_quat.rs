@@ -102,6 +102,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { pose3d_quat_from_xyz_quaternion_checked(x, y, z, q, out) }
 }
+
 /// [`rigid_pose3d_quat_from_xyz_quaternion`] off the fast path.
 #[cold]
 #[inline(never)]
@@ -144,6 +145,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_get_homogeneous_matrix(
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { pose3d_quat_get_homogeneous_matrix_checked(p, out) }
 }
+
 /// [`rigid_pose3d_quat_get_homogeneous_matrix`] off the fast path.
 #[cold]
 #[inline(never)]
@@ -404,6 +406,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse(
     // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     unsafe { pose3d_quat_inverse_checked(p, out) }
 }
+
 /// [`rigid_pose3d_quat_inverse`] off the fast path.
 #[cold]
 #[inline(never)]

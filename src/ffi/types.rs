@@ -202,7 +202,7 @@ impl rigid_pose3d {
     /// The first row of `rot` all zero: not a rotation, and what a
     /// zero-initialized record (`rigid_pose3d p = {0};`) holds. The full
     /// rotation test is left to the functions that document NOT_A_ROTATION
-    /// for their matrix inputs; this one costs three comparisons.
+    /// for their matrix inputs; this one costs one comparison.
     #[inline(always)]
     fn zero_first_row(&self) -> bool {
         // One compare, on the doubles already loaded for the finiteness test
@@ -338,8 +338,6 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     if in_unit_band(n2) || QUAT_NORM_SQR_RANGE.contains(&n2) {
         return Ok(q);
     }
-    // The cold checks return only whether to rescale (a register): a returned
-    // quaternion would keep the fast path's q in memory.
     // The cold checks return an exponent (a register): a returned or borrowed
     // quaternion would keep the fast path's q in memory.
     Ok(q.times_pow2(-cold_rescaling(q.r, q.x, q.y, q.z)?))
