@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.16)
-project(rigid VERSION 0.1.0 LANGUAGES C CXX)
+# The version has one source, Cargo.toml; the header's RIGID_VERSION_* macros,
+# the soname, the package version and rigid.pc all follow it.
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/Cargo.toml" RIGID_CARGO_VERSION REGEX "^version = \"[0-9]+\\.[0-9]+\\.[0-9]+\"$" LIMIT_COUNT 1)
+string(REGEX REPLACE "^version = \"(.*)\"$" "\\1" RIGID_CARGO_VERSION "${RIGID_CARGO_VERSION}")
+project(rigid VERSION ${RIGID_CARGO_VERSION} LANGUAGES C CXX)
 
 # rigid is built by cargo; CMake drives it and exposes imported targets:
 #   rigid::rigid  (shared, librigid.so with soname librigid.so.0.<minor>)
@@ -21,21 +25,44 @@ set(RIGID_LIB_DIR "${RIGID_CARGO_TARGET_DIR}/release")
 set(RIGID_SONAME "librigid.so.${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 file(GLOB_RECURSE RIGID_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
 
+# Build paths are kept out of the binaries (panic messages name source files).
+if(DEFINED ENV{CARGO_HOME})
+  set(RIGID_CARGO_HOME "$ENV{CARGO_HOME}")
+else()
+  set(RIGID_CARGO_HOME "$ENV{HOME}/.cargo")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/cargo-config.toml"
+  "build.rustflags = ['--remap-path-prefix=${CMAKE_CURRENT_SOURCE_DIR}=rigid', '--remap-path-prefix=${RIGID_CARGO_HOME}=cargo']\n")
 add_custom_command(
-  OUTPUT "${RIGID_LIB_DIR}/librigid.a" "${RIGID_LIB_DIR}/librigid.so" "${RIGID_LIB_DIR}/${RIGID_SONAME}"
-  COMMAND "${CARGO}" build --release --locked --lib --target-dir "${RIGID_CARGO_TARGET_DIR}"
-  COMMAND ${CMAKE_COMMAND} -E create_symlink librigid.so "${RIGID_LIB_DIR}/${RIGID_SONAME}"
+  OUTPUT "${RIGID_LIB_DIR}/librigid.a"
+  COMMAND "${CARGO}" build --release --locked --lib --target-dir "${RIGID_CARGO_TARGET_DIR}" --config "${CMAKE_CURRENT_BINARY_DIR}/cargo-config.toml"
   WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
   DEPENDS ${RIGID_RUST_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
           "${CMAKE_CURRENT_SOURCE_DIR}/build.rs"
   COMMENT "cargo build --release (librigid)"
   USES_TERMINAL)
-add_custom_target(rigid_cargo ALL DEPENDS "${RIGID_LIB_DIR}/librigid.a" "${RIGID_LIB_DIR}/librigid.so")
+
+# The libraries as installed, made from cargo's staticlib by
+# cmake/rigid_libs.cmake (exports rigid_* alone, a version script on the .so),
+# staged in the build tree with the .so's two links, so that the tests use
+# what is installed and all three names are listed in install_manifest.txt.
+set(RIGID_STAGE "${CMAKE_CURRENT_BINARY_DIR}/stage")
+set(RIGID_REAL "librigid.so.${PROJECT_VERSION}")
+configure_file(cmake/rigid.map.in rigid.map @ONLY)
+add_custom_command(
+  OUTPUT "${RIGID_STAGE}/librigid.a" "${RIGID_STAGE}/${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}" "${RIGID_STAGE}/librigid.so"
+  COMMAND ${CMAKE_COMMAND} "-DIN=${RIGID_LIB_DIR}/librigid.a" "-DOUT=${RIGID_STAGE}"
+          "-DMAP=${CMAKE_CURRENT_BINARY_DIR}/rigid.map" "-DSONAME=${RIGID_SONAME}" "-DREAL=${RIGID_REAL}"
+          "-DLD=${CMAKE_LINKER}" "-DOBJCOPY=${CMAKE_OBJCOPY}" "-DNM=${CMAKE_NM}" "-DAR=${CMAKE_AR}" "-DCC=${CMAKE_C_COMPILER}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/rigid_libs.cmake"
+  DEPENDS "${RIGID_LIB_DIR}/librigid.a" "${CMAKE_CURRENT_SOURCE_DIR}/cmake/rigid_libs.cmake" "${CMAKE_CURRENT_BINARY_DIR}/rigid.map"
+  COMMENT "librigid.a and librigid.so: rigid_* exports only")
+add_custom_target(rigid_cargo ALL DEPENDS "${RIGID_STAGE}/librigid.a" "${RIGID_STAGE}/${RIGID_REAL}")
 
 find_package(Threads REQUIRED)
 add_library(rigid_static STATIC IMPORTED GLOBAL)
 set_target_properties(rigid_static PROPERTIES
-  IMPORTED_LOCATION "${RIGID_LIB_DIR}/librigid.a"
+  IMPORTED_LOCATION "${RIGID_STAGE}/librigid.a"
   INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/include"
   INTERFACE_LINK_LIBRARIES "Threads::Threads;${CMAKE_DL_LIBS};m")
 add_dependencies(rigid_static rigid_cargo)
@@ -43,7 +70,7 @@ add_library(rigid::static ALIAS rigid_static)
 
 add_library(rigid_shared SHARED IMPORTED GLOBAL)
 set_target_properties(rigid_shared PROPERTIES
-  IMPORTED_LOCATION "${RIGID_LIB_DIR}/${RIGID_SONAME}"
+  IMPORTED_LOCATION "${RIGID_STAGE}/${RIGID_SONAME}"
   IMPORTED_SONAME "${RIGID_SONAME}"
   INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/include")
 add_dependencies(rigid_shared rigid_cargo)
@@ -57,43 +84,63 @@ target_link_libraries(rigid_example PRIVATE rigid::rigid m)
 
 # Installation: libraries, header, pkg-config file and CMake package.
 include(GNUInstallDirs)
-# The shared library as installed, the file and its two links, staged in the
-# build tree so that all three are installed as files (and listed in
-# install_manifest.txt).
-set(RIGID_STAGE "${CMAKE_CURRENT_BINARY_DIR}/stage")
-set(RIGID_REAL "librigid.so.${PROJECT_VERSION}")
-add_custom_command(
-  OUTPUT "${RIGID_STAGE}/${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}" "${RIGID_STAGE}/librigid.so"
-  COMMAND ${CMAKE_COMMAND} -E make_directory "${RIGID_STAGE}"
-  COMMAND ${CMAKE_COMMAND} -E copy "${RIGID_LIB_DIR}/librigid.so" "${RIGID_STAGE}/${RIGID_REAL}"
-  COMMAND ${CMAKE_COMMAND} -E create_symlink "${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}"
-  COMMAND ${CMAKE_COMMAND} -E create_symlink "${RIGID_SONAME}" "${RIGID_STAGE}/librigid.so"
-  DEPENDS "${RIGID_LIB_DIR}/librigid.so")
-add_custom_target(rigid_stage ALL DEPENDS "${RIGID_STAGE}/${RIGID_REAL}")
-install(FILES "${RIGID_STAGE}/${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}" "${RIGID_STAGE}/librigid.so"
-              "${RIGID_LIB_DIR}/librigid.a"
-        DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-# `cmake --install --strip`: the libraries come from cargo, not install(TARGETS),
-# so the strip is run here (the debug info removed).
-install(CODE "
-  if(CMAKE_INSTALL_DO_STRIP)
-    set(_rigid_libdir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}\")
-    execute_process(COMMAND \"${CMAKE_STRIP}\" --strip-unneeded \"\${_rigid_libdir}/${RIGID_REAL}\" COMMAND_ERROR_IS_FATAL ANY)
-    execute_process(COMMAND \"${CMAKE_STRIP}\" --strip-debug \"\${_rigid_libdir}/librigid.a\" COMMAND_ERROR_IS_FATAL ANY)
-  endif()")
-install(FILES include/rigid.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+# Two components, packaged as librigid0 (runtime) and librigid-dev.
+install(FILES "${RIGID_STAGE}/${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}"
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime)
+install(FILES "${RIGID_STAGE}/librigid.so" "${RIGID_STAGE}/librigid.a"
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT development)
+# `cmake --install --strip` (and CPack): the libraries are not install(TARGETS),
+# so the strip is run here; the debug info and the symbol table go.
+foreach(_rigid_strip IN ITEMS "runtime;${RIGID_REAL};--strip-unneeded" "development;librigid.a;--strip-debug")
+  list(GET _rigid_strip 0 _component)
+  list(GET _rigid_strip 1 _file)
+  list(GET _rigid_strip 2 _how)
+  install(CODE "
+    if(CMAKE_INSTALL_DO_STRIP)
+      execute_process(COMMAND \"${CMAKE_STRIP}\" ${_how}
+        \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${_file}\" COMMAND_ERROR_IS_FATAL ANY)
+    endif()" COMPONENT ${_component})
+endforeach()
+install(FILES include/rigid.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" COMPONENT development)
 # The .pc finds the prefix from its own folder, however deep the libdir is
 # (lib, lib64, lib/x86_64-linux-gnu): relocatable under any prefix or DESTDIR.
 file(RELATIVE_PATH RIGID_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 string(REGEX REPLACE "/$" "" RIGID_PC_TO_PREFIX "${RIGID_PC_TO_PREFIX}")
 configure_file(cmake/rigid.pc.in rigid.pc @ONLY)
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rigid.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rigid.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig" COMPONENT development)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/rigidConfig.cmake.in rigidConfig.cmake
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rigid")
 write_basic_package_version_file(rigidConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rigidConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/rigidConfigVersion.cmake"
-        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rigid")
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/rigid" COMPONENT development)
+
+# Debian packages (cpack -G DEB), made only when rigid is the top-level project.
+if(RIGID_TOP_LEVEL)
+  set(CPACK_PACKAGE_NAME rigid)
+  set(CPACK_PACKAGE_VENDOR rigid)
+  set(CPACK_PACKAGE_CONTACT "rigid developers <rigid@localhost>")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "SE(3) rigid-body transforms with a C ABI, mirroring MRPT's CPose3D")
+  set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+  set(CPACK_RESOURCE_FILE_LICENSE "${CMAKE_CURRENT_SOURCE_DIR}/LICENSE")
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_STRIP_FILES ON)
+  set(CPACK_PACKAGING_INSTALL_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  set(CPACK_COMPONENTS_ALL runtime development)
+  set(CPACK_DEB_COMPONENT_INSTALL ON)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SECTION libs)
+  set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME librigid0)
+  set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+  set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY ">=")
+  set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME librigid-dev)
+  set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+  set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "librigid0 (= ${PROJECT_VERSION})")
+  set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "rigid mirrors MRPT 2.5.8's CPose3D, CPose3DQuat and CQuaternion.\nThis package holds the shared library librigid.so.${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}.")
+  set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION "rigid mirrors MRPT 2.5.8's CPose3D, CPose3DQuat and CQuaternion.\nThis package holds rigid.h, librigid.a, the CMake package rigid and rigid.pc.")
+  include(CPack)
+endif()
 
 if(RIGID_BUILD_TESTS)
   enable_testing()

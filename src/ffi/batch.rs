@@ -47,8 +47,11 @@ use nalgebra::SMatrix;
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct rigid_points {
+    /// First x coordinate.
     pub x: *const f64,
+    /// First y coordinate.
     pub y: *const f64,
+    /// First z coordinate.
     pub z: *const f64,
     /// Distance in doubles between consecutive points.
     pub stride: usize,
@@ -58,8 +61,11 @@ pub struct rigid_points {
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct rigid_points_mut {
+    /// First x coordinate.
     pub x: *mut f64,
+    /// First y coordinate.
     pub y: *mut f64,
+    /// First z coordinate.
     pub z: *mut f64,
     /// Distance in doubles between consecutive points.
     pub stride: usize,

@@ -10,9 +10,13 @@ use crate::camera::{Pinhole, Projection};
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_pinhole {
+    /// Focal length along u (px).
     pub fx: f64,
+    /// Focal length along v (px).
     pub fy: f64,
+    /// Principal point, u (px).
     pub cx: f64,
+    /// Principal point, v (px).
     pub cy: f64,
 }
 

@@ -18,7 +18,9 @@ use std::ptr::{addr_of, addr_of_mut};
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_pdf_gaussian {
+    /// Mean pose.
     pub mean: rigid_pose3d,
+    /// Covariance, row-major 6x6 over `x y z yaw pitch roll`.
     pub cov: [f64; 36],
 }
 
@@ -28,7 +30,9 @@ pub struct rigid_pose3d_pdf_gaussian {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_pdf_gaussian_inf {
+    /// Mean pose.
     pub mean: rigid_pose3d,
+    /// Information matrix, row-major 6x6 over `x y z yaw pitch roll`.
     pub cov_inv: [f64; 36],
 }
 
@@ -37,7 +41,9 @@ pub struct rigid_pose3d_pdf_gaussian_inf {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_quat_pdf_gaussian {
+    /// Mean pose.
     pub mean: rigid_pose3d_quat,
+    /// Covariance, row-major 7x7 over `x y z qr qx qy qz`.
     pub cov: [f64; 49],
 }
 
@@ -46,7 +52,9 @@ pub struct rigid_pose3d_quat_pdf_gaussian {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_quat_pdf_gaussian_inf {
+    /// Mean pose.
     pub mean: rigid_pose3d_quat,
+    /// Information matrix, row-major 7x7 over `x y z qr qx qy qz`.
     pub cov_inv: [f64; 49],
 }
 
@@ -55,7 +63,9 @@ pub struct rigid_pose3d_quat_pdf_gaussian_inf {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_point3d_pdf_gaussian {
+    /// Mean point.
     pub mean: rigid_point3d,
+    /// Covariance, row-major 3x3.
     pub cov: [f64; 9],
 }
 

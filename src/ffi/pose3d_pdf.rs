@@ -25,8 +25,11 @@ pub const RIGID_CONVERSION_UNSCENTED: i32 = 1;
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_sut_parameters {
+    /// Spread of the sigma points, `> 0`.
     pub alpha: f64,
+    /// Secondary scaling, `> −n`.
     pub kappa: f64,
+    /// Prior knowledge of the distribution (2 for a Gaussian).
     pub beta: f64,
 }
 

@@ -10,8 +10,11 @@ use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_point3d {
+    /// x coordinate.
     pub x: f64,
+    /// y coordinate.
     pub y: f64,
+    /// z coordinate.
     pub z: f64,
 }
 
@@ -20,9 +23,13 @@ pub struct rigid_point3d {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_quaternion {
+    /// Scalar part.
     pub qr: f64,
+    /// i component.
     pub qx: f64,
+    /// j component.
     pub qy: f64,
+    /// k component.
     pub qz: f64,
 }
 
@@ -39,14 +46,21 @@ pub struct rigid_quaternion {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_pose3d {
+    /// Translation, x.
     pub x: f64,
+    /// Translation, y.
     pub y: f64,
+    /// Translation, z.
     pub z: f64,
     /// Rotation matrix, row-major 3x3.
     pub rot: [f64; 9],
+    /// Cached yaw (rad), read only when `ypr_cached` is 1.
     pub yaw: f64,
+    /// Cached pitch (rad), read only when `ypr_cached` is 1.
     pub pitch: f64,
+    /// Cached roll (rad), read only when `ypr_cached` is 1.
     pub roll: f64,
+    /// 1 when `yaw, pitch, roll` are the angles `rot` was built from, else 0.
     pub ypr_cached: u32,
     /// Zero (checked): reserved for a later version.
     pub reserved: u32,
@@ -57,12 +71,19 @@ pub struct rigid_pose3d {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_pose3d_quat {
+    /// Translation, x.
     pub x: f64,
+    /// Translation, y.
     pub y: f64,
+    /// Translation, z.
     pub z: f64,
+    /// Quaternion, scalar part.
     pub qr: f64,
+    /// Quaternion, i component.
     pub qx: f64,
+    /// Quaternion, j component.
     pub qy: f64,
+    /// Quaternion, k component.
     pub qz: f64,
 }
 
