@@ -200,6 +200,15 @@ if(RIGID_BUILD_TESTS)
       target_link_libraries(mrpt_${family} PRIVATE rigid::static mrpt::poses Eigen3::Eigen quadmath)
       rigid_add_test(mrpt_${family})
     endforeach()
+    # rigid, MRPT and Eigen near each singularity, against mpmath references
+    # (its CSV is plotted by scripts/docs.sh).
+    add_executable(singularity_sweep c_tests/mrpt/singularity_sweep.cpp)
+    set_target_properties(singularity_sweep PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+    target_compile_options(singularity_sweep PRIVATE ${RIGID_TEST_FLAGS} -Wno-deprecated-declarations)
+    target_link_options(singularity_sweep PRIVATE ${RIGID_TEST_LINK_FLAGS})
+    target_link_libraries(singularity_sweep PRIVATE rigid::static mrpt::poses Eigen3::Eigen quadmath)
+    add_test(NAME singularity_sweep
+             COMMAND singularity_sweep "${CMAKE_CURRENT_SOURCE_DIR}/tests/data/singularity_reference.txt")
     # Side-by-side timing against MRPT (not a test: scripts/bench.sh runs it).
     add_executable(bench_vs_mrpt c_tests/mrpt/bench_vs_mrpt.cpp)
     set_target_properties(bench_vs_mrpt PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)

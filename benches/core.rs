@@ -36,7 +36,7 @@ fn inputs() -> Inputs {
         .collect();
     let poses: Vec<Pose3D> = ypr.iter().map(|a| Pose3D::from_xyz_ypr(a[0], a[1], a[2], a[3], a[4], a[5])).collect();
     let points = (0..RING).map(|_| rng.vec3(10.0)).collect();
-    // MRPT's golden PDF covariance (mrpt-notes §3.9) on every mean.
+    // The golden PDF covariance of c_tests/mrpt/mrpt_pdf.cpp on every mean.
     let mut cov = Mat6::from_diagonal(&se3::Vec6::new(0.01, 0.04, 0.09, 1e-4, 4e-4, 9e-4));
     (cov[(0, 1)], cov[(1, 0)], cov[(3, 5)], cov[(5, 3)]) = (0.005, 0.005, 1e-4, 1e-4);
     Inputs {

@@ -7,7 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rows="$(mktemp)"
+lie="$(mktemp)"
 RIGID_ACCURACY_TABLE="$rows" cargo test --locked --release --test conversion_accuracy -q >/dev/null
+RIGID_LIE_TABLE="$lie" cargo test --locked --release --test lie_accuracy -q >/dev/null
 cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
 {
   echo "# Accuracy of the conversions and pose operations"
@@ -29,9 +31,22 @@ cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
   echo "\`tests/conversion_accuracy.rs\`: 4 ulp for a conversion, 8 for a"
   echo "composite pose operation."
   echo
+  echo "Near each singularity, beside MRPT and Eigen: docs/deviations.md."
+  echo
   echo "| function | cases | worst (ulp) | bound (ulp) |"
   echo "|---|---:|---:|---:|"
   cat "$rows"
+  echo
+  echo "## SO(3) and SE(3)"
+  echo
+  echo "The exponentials, logarithms and Jacobians against references computed at"
+  echo "80 digits by \`scripts/lie_reference.py\` (mpmath power series, independent"
+  echo "of the closed forms; \`tests/data/lie_reference.rs\`), as"
+  echo "\`tests/lie_accuracy.rs\` measures them: the worst max |rigid − ref| / max"
+  echo "|ref| over the entries (log: ‖Δω‖/‖ω‖) in each regime of θ = ‖ω‖. The"
+  echo "contract: 1e-15, and 2e-15 absolute near π."
+  echo
+  cat "$lie"
 } > docs/accuracy.md
-rm -f "$rows"
+rm -f "$rows" "$lie"
 echo "wrote docs/accuracy.md"

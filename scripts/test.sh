@@ -7,10 +7,15 @@
 #      export (abi_contract) and the C++ programs that compare rigid with MRPT
 #      2.5.8, each but abi_contract also under valgrind --error-exitcode=1;
 #   3. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer;
-#   4. the consumer projects (scripts/consumers.sh): find_package after an
-#      install with libdir lib/x86_64-linux-gnu, pkg-config, add_subdirectory,
-#      FetchContent, each with the shared and the static library;
-#   5. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 120 s).
+#   4. the consumer projects and packages (scripts/consumers.sh): the
+#      installed files and their exports (nm), find_package and pkg-config
+#      after an install with libdir lib/x86_64-linux-gnu and from the .deb
+#      packages, add_subdirectory, FetchContent, each shared and static;
+#   5. the code blocks of README.md and docs/ marked as programs, compiled and
+#      run as written against that install (scripts/doc_blocks.py);
+#   6. the docs build (scripts/docs.sh): the pictures redrawn, every reference
+#      checked, Doxygen with warnings as errors;
+#   7. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 120 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -40,6 +45,13 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 
 echo "== consumers =="
 bash scripts/consumers.sh
+
+echo "== the code blocks of the docs =="
+rm -rf build/doc_blocks
+python3 scripts/doc_blocks.py build/consumers/dest/usr lib/x86_64-linux-gnu build/doc_blocks
+
+echo "== docs build =="
+bash scripts/docs.sh
 
 echo "== fuzz (120 s) =="
 bash scripts/fuzz.sh 120

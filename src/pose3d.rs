@@ -41,7 +41,7 @@ impl Pose3D {
 
     /// MRPT `CPose3D(q, x, y, z)` / `FromQuaternionAndTranslation`. MRPT goes
     /// q → `rpy()` → R and so loses up to 6e-3 rad within 0.37° of gimbal lock
-    /// (mrpt-notes §2.4); here R comes from q directly and the cached angles from
+    /// (docs/deviations.md); here R comes from q directly and the cached angles from
     /// the accurate [`Quaternion::rpy`].
     #[inline]
     pub fn from_quaternion_translation(q: &Quaternion, t: Vec3) -> Self {

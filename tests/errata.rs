@@ -1,4 +1,4 @@
-//! One named regression test per erratum of tutorial §1–6 (shared/errata.md),
+//! One named regression test per erratum of tutorial §1–6 (docs/errata.md),
 //! with the errata's own test vectors; each fails on the printed formula.
 #![allow(
     clippy::excessive_precision,
@@ -204,8 +204,8 @@ fn erratum_6_5_fast_homogeneous_inverse() {
 }
 
 #[test]
-fn mrpt_notes_3_9_golden_values() {
-    // MRPT 2.5.8 outputs quoted in mrpt-notes.md §3.9, from an independent run.
+fn mrpt_golden_values() {
+    // MRPT 2.5.8 outputs printed by an independent C++ run (docs/errata.md, test vectors).
     let d = PI / 180.0;
     let p1 = Pose3D::from_xyz_ypr(1.0, 2.0, 3.0, 30.0 * d, 10.0 * d, 60.0 * d);
     let p2 = Pose3D::from_xyz_ypr(4.0, -5.0, 6.0, -20.0 * d, 40.0 * d, 5.0 * d);

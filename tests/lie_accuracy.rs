@@ -56,17 +56,24 @@ impl Table {
         *e = e.max(err);
         assert!(err <= bound(theta), "{name} at θ = {theta:e}: error {err:e}");
     }
+    /// Prints the table; with `RIGID_LIE_TABLE=path` also writes it there as
+    /// Markdown rows (scripts/accuracy.sh puts them in docs/accuracy.md).
     fn print(&self) {
         let regimes = ["θ = 0", "1e-12 ≤ θ ≤ 0.1", "bulk", "π − 10⁻ᵏ", "π"];
         println!("\n{:<18} {}", "function", regimes.map(|r| format!("{r:>18}")).join(""));
         let names: Vec<&String> =
             self.0.keys().map(|(n, _)| n).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+        let mut markdown = format!("| function | {} |\n|---|{}\n", regimes.join(" | "), "---:|".repeat(regimes.len()));
         for n in names {
-            let row: String = regimes
+            let cells: Vec<String> = regimes
                 .iter()
-                .map(|r| self.0.get(&(n.clone(), *r)).map_or(format!("{:>18}", "-"), |e| format!("{e:>18.2e}")))
+                .map(|r| self.0.get(&(n.clone(), *r)).map_or("-".into(), |e| format!("{e:.1e}")))
                 .collect();
-            println!("{n:<18} {row}");
+            println!("{n:<18} {}", cells.iter().map(|c| format!("{c:>18}")).collect::<String>());
+            markdown += &format!("| {n} | {} |\n", cells.join(" | "));
+        }
+        if let Some(path) = std::env::var_os("RIGID_LIE_TABLE") {
+            std::fs::write(path, markdown).expect("RIGID_LIE_TABLE");
         }
     }
 }

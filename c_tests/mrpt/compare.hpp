@@ -54,7 +54,7 @@ struct Ypr6 {
   double x, y, z, yaw, pitch, roll;
 };
 
-// MRPT's CPose3D unit-test list (mrpt-notes §3.1), degrees.
+// MRPT's CPose3D unit-test list (libs/poses/src/CPose3D_unittest.cpp), degrees.
 inline std::vector<Ypr6> mrpt_pose_list() {
   const double v[][6] = {{0, 0, 0, 0, 0, 0},    {1, 2, 3, 0, 0, 0},      {1, 2, 3, 10, 0, 0},
                          {1, 2, 3, 0, 1, 0},    {1, 2, 3, 0, 0, 1},      {1, 2, 3, 80, 5, 5},

@@ -1,5 +1,5 @@
 // rigid_so3_* / rigid_se3_* against mrpt::poses::Lie::SO<3> and Lie::SE<3> on
-// MRPT's Lie unit-test poses (mrpt-notes §3.6, all 13³ triples for
+// MRPT's Lie unit-test poses (libs/poses/src/Lie/LieTraits_unittest.cpp, all 13³ triples for
 // jacob_dDinvP1invP2_de1e2), the edge list of angles and 10,000 fixed-seed
 // random inputs. Where MRPT is wrong (its log snapping to π within 2e-7, its
 // constant 10.11 branch below θ = 4.5e-3, jacob_dexpe_de ignoring its argument,

@@ -1,8 +1,8 @@
 // rigid_pose3d_pdf_gaussian_* / rigid_pose3d_quat_pdf_gaussian_* and their
 // information forms against MRPT 2.5.8's CPose3DPDFGaussian,
 // CPose3DQuatPDFGaussian, CPose3DPDFGaussianInf and CPose3DQuatPDFGaussianInf:
-// MRPT's PDF unit-test poses (mrpt-notes §3.3, §3.4) with std 0.1 and 0.2, the
-// golden PDF case of §3.9, the edge list and 2,000 fixed-seed random means with
+// MRPT's PDF unit-test poses (libs/poses/src/CPose3D{,Quat}PDFGaussian_unittest.cpp)
+// with std 0.1 and 0.2, a golden PDF case (MRPT's output printed by a separate run), the edge list and 2,000 fixed-seed random means with
 // random SPD covariances. Means and covariances must agree to 1e-10 relative
 // (matrices: relative to their largest entry). Where MRPT is wrong (its q→YPR
 // band near pitch ±90°, the missing sign of its 7D composition Jacobian when
@@ -77,7 +77,7 @@ static std::vector<Case> cases() {
       diag(s, s, c.C);
       v.push_back(c);
     }
-  // §3.9 golden case: C = diag(0.1,0.2,0.3,0.01,0.02,0.03)² + C01 = 0.005, C35 = 1e-4.
+  // The golden case: C = diag(0.1,0.2,0.3,0.01,0.02,0.03)² + C01 = 0.005, C35 = 1e-4.
   for (auto p : {Ypr6{1, 2, 3, 30 * DEG, 10 * DEG, 60 * DEG}, Ypr6{4, -5, 6, -20 * DEG, 40 * DEG, 5 * DEG}}) {
     Case c{p, {}};
     const double sd[6] = {0.1, 0.2, 0.3, 0.01, 0.02, 0.03};
@@ -244,7 +244,7 @@ static double raw_r6(const CPose3D& a, const CPose3D& b, bool conj_a = false) {
 
 // One 6D operation: rigid against MRPT where MRPT is right; where MRPT's
 // composition Jacobian misses the flip of q_a⊗q_b to qr ≥ 0 (its 6D operations
-// go through the 7D ones, mrpt-notes §1.7), or its q→YPR band is involved, rigid
+// go through the 7D ones), or its q→YPR band is involved, rigid
 // against the linearization (central differences) of MRPT's exact matrix
 // composition `f` at `x` with input covariance `C` (n = 6 or 12).
 static void op6(const std::string& op, const rigid_pose3d_pdf_gaussian& r, const CPose3DPDFGaussian& m, bool flip,
@@ -386,7 +386,7 @@ static void test_pose3d(const std::vector<Case>& cs) {
     mc += pb;
     to_array(mc.cov.inverse_LLt(), ref);
     to_array(mo.cov_inv, mci);
-    rep.deviation("Inf += CPose3D: MRPT applies J*Inf*J^T (mrpt-notes 4.2)", "inverse of MRPT's 6D cov result",
+    rep.deviation("Inf += CPose3D: MRPT applies J*Inf*J^T", "inverse of MRPT's 6D cov result",
                   rel_err(io.cov_inv, ref, 36), 1e-8, rel_err(mci, ref, 36));
     // MRPT defect: inverse() inverts a zero matrix (NaN).
     CPose3DPDFGaussianInf minv;
@@ -394,7 +394,7 @@ static void test_pose3d(const std::vector<Case>& cs) {
     check(rigid_pose3d_pdf_gaussian_inf_inverse(&ia, &io), "inf inverse");
     to_array((-ma).cov.inverse_LLt(), ref);
     to_array(minv.cov_inv, mci);
-    rep.deviation("Inf inverse(): MRPT returns NaN (mrpt-notes 4.3)", "inverse of MRPT's -a cov",
+    rep.deviation("Inf inverse(): MRPT returns NaN", "inverse of MRPT's -a cov",
                   rel_err(io.cov_inv, ref, 36), 1e-8, rel_err(mci, ref, 36));
   }
 }
@@ -588,7 +588,7 @@ static void test_pose3d_quat_inf(const std::vector<Case>& cs) {
     }
     if (!qa) continue;
     // The pseudo-inverse round trip loses eps·cond(C) (cond up to 1e8 here).
-    rep.deviation("7D Inf a += b: MRPT inverts a rank-6 7x7 (mrpt-notes 4.4)", "pinv round trip = MRPT's 7D cov",
+    rep.deviation("7D Inf a += b: MRPT inverts a rank-6 7x7", "pinv round trip = MRPT's 7D cov",
                   rel_err(rc.cov, ref, 49), 1e-6, rel_err(mrc, ref, 49));
   }
 }

@@ -132,7 +132,7 @@ impl Pose3DQuatGaussian {
 /// A Gaussian quaternion pose in information form (MRPT
 /// `CPose3DQuatPDFGaussianInf`). Conversions use the pseudo-inverse: a 7x7
 /// covariance propagated with `J_norm` has rank 6, and MRPT's plain inverse of
-/// it gives NaN or entries of 1e19 (mrpt-notes §4 item 4).
+/// it gives NaN or entries of 1e19 (docs/deviations.md).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose3DQuatGaussianInf {
     pub mean: Pose3DQuat,
