@@ -11,7 +11,7 @@ Families, at distance d = 10^-k from the singularity, k = 1, 1.5, ..., 16:
   lnneg  q = −(cos d/2, sin(d/2) n) rounded (qr < 0) → ln q; exact: R(q/|q|),
          against which exp(ln q) is judged as a rotation
   logpi  ω = (π − d) n, R = exp(ω) rounded → log R; exact: ω (θ → π; k ≤ 15)
-  pitch  q(yaw 0.3, pitch π/2 − d, roll −0.2) rounded → yaw, pitch, roll;
+  pitch  q(yaw 0.3, pitch ±(π/2 − d), roll −0.2) rounded → yaw, pitch, roll;
          exact: R(q/|q|), against which R(yaw, pitch, roll) is judged
 Line format: `family k input... | exact...` (shortest round-trip doubles).
 Run: python3 scripts/singularity_reference.py > tests/data/singularity_reference.txt
@@ -73,8 +73,9 @@ def main():
         if k <= 15:  # at 1e-16 the skew part of R is at the rounding of R: the sign of ω is not in it
             w = [(mp.pi - dist) * c for c in n]
             print("logpi", ks, *map(d, exp_so3(w)), "|", *map(d, w))
-        qp = [mp.mpf(float(c)) for c in ypr_quat(mp.mpf("0.3"), mp.pi / 2 - dist, mp.mpf("-0.2"))]
-        print("pitch", ks, *map(d, qp), "|", *map(d, quat_matrix(qp)))
+        for sign in (1, -1):
+            qp = [mp.mpf(float(c)) for c in ypr_quat(mp.mpf("0.3"), sign * (mp.pi / 2 - dist), mp.mpf("-0.2"))]
+            print("pitch", ks, *map(d, qp), "|", *map(d, quat_matrix(qp)))
 
 
 main()

@@ -5,7 +5,7 @@
 //   lnneg  θ → 0 with qr < 0: ln q judged as the rotation exp(ln q) against
 //          R(q), max |ΔR|;
 //   logpi  θ → π: log R, ‖Δω‖;
-//   pitch  pitch → 90°: q → yaw, pitch, roll judged as the rotation
+//   pitch  pitch → ±90°: q → yaw, pitch, roll judged as the rotation
 //          R(yaw, pitch, roll) against R(q), max |ΔR|.
 // Usage: singularity_sweep REFERENCE [CSV]. Writes one CSV row per case
 // (family, k, rigid, mrpt, eigen; k = −log10 of the distance) and fails if
@@ -166,8 +166,8 @@ int main(int argc, char** argv) {
   for (auto& f : worst)
     std::printf("%-6s %6d %12.3g %12.3g %12.3g\n", f.first.c_str(), f.second.n, f.second.rigid, f.second.mrpt,
                 f.second.eigen);
-  if (cases != 122) {
-    std::fprintf(stderr, "FAIL: %d cases read, 122 expected\n", cases);
+  if (cases != 153) {
+    std::fprintf(stderr, "FAIL: %d cases read, 153 expected\n", cases);
     return 1;
   }
   return failures ? 1 : 0;

@@ -21,7 +21,7 @@ PANELS = [
     ("ln0", "θ → 0: ln q", "relative error ‖Δω‖/‖ω‖", "θ"),
     ("lnneg", "θ → 0 with qr < 0: ln q", "rotation error of exp(ln q), max |ΔR|", "θ"),
     ("logpi", "θ → π: log R", "error ‖Δω‖ (rad)", "π − θ"),
-    ("pitch", "pitch → 90°: q → yaw, pitch, roll", "rotation error of R(ypr), max |ΔR|", "90° − pitch (rad)"),
+    ("pitch", "pitch → ±90°: q → yaw, pitch, roll", "rotation error of R(ypr), max |ΔR|", "90° − |pitch| (rad)"),
 ]
 STYLE = {"rigid": ("o-", "tab:blue"), "mrpt": ("s--", "tab:red"), "eigen": ("^:", "tab:green")}
 LABEL = {"rigid": "rigid", "mrpt": "MRPT 2.5.8", "eigen": "Eigen 3.4"}
@@ -36,10 +36,12 @@ def singularities(path, out):
     rows = list(csv.DictReader(open(path)))
     fig, axes = plt.subplots(2, 2, figsize=(11, 8), constrained_layout=True)
     for ax, (family, title, ylabel, xlabel) in zip(axes.flat, PANELS):
-        sel = [r for r in rows if r["family"] == family]
-        dist = [10 ** -float(r["k"]) for r in sel]
+        ks = sorted({float(r["k"]) for r in rows if r["family"] == family})
+        dist = [10**-k for k in ks]
         for lib, (style, color) in STYLE.items():
-            ax.loglog(dist, [max(float(r[lib]), FLOOR) for r in sel], style, color=color, label=LABEL[lib], ms=4)
+            # The worst of the cases at each distance (pitch: +90° and −90°).
+            worst = [max(float(r[lib]) for r in rows if r["family"] == family and float(r["k"]) == k) for k in ks]
+            ax.loglog(dist, [max(e, FLOOR) for e in worst], style, color=color, label=LABEL[lib], ms=4)
         ax.axhline(2.22e-16, color="gray", lw=0.8)
         ax.text(0.98, 2.22e-16 * 1.6, "2.2e-16 (1 ulp of 1)", color="gray", fontsize=8, ha="right",
                 transform=ax.get_yaxis_transform())
