@@ -5,6 +5,7 @@
  * failure. */
 #include "rigid.h"
 
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -378,6 +379,15 @@ static void test_lie(void) {
   CHECK(rigid_so3_left_jacobian_inverse(pi_rot, j) == RIGID_STATUS_OK);
   CHECK(rigid_so3_hat(w, j) == RIGID_STATUS_OK && j[1] == -w[2] && j[5] == -w[0]);
   CHECK(rigid_so3_vee(j, back) == RIGID_STATUS_OK && maxdiff(back, w, 3) == 0);
+  CHECK(rigid_so3_vee_rmrt(j, back) == RIGID_STATUS_OK && back[0] == 2 * w[0] && back[1] == 2 * w[1] &&
+        back[2] == 2 * w[2]);
+  {
+    /* vee(R - R^T) overflows: DBL_MAX - (-DBL_MAX). */
+    double big[9] = {0, -DBL_MAX, 0, DBL_MAX, 0, 0, 0, 0, 0};
+    memset(back, SENTINEL, sizeof back);
+    CHECK(rigid_so3_vee_rmrt(big, back) == RIGID_STATUS_NOT_REPRESENTABLE && untouched(back, sizeof back));
+    CHECK(rigid_so3_vee(big, back) == RIGID_STATUS_OK && back[2] == DBL_MAX);
+  }
   CHECK(rigid_so3_generators(j) == RIGID_STATUS_OK && j[5] == -1 && j[7] == 1 && j[9 + 2] == 1 && j[18 + 3] == 1);
   CHECK(rigid_se3_generators(j) == RIGID_STATUS_OK && j[3] == 1 && j[16 + 7] == 1 && j[48 + 9] == 1);
 

@@ -1676,9 +1676,19 @@ RIGID_MUST_USE rigid_status rigid_so3_hat(const double *w, double *out);
 
 /**
  * `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
- * (tutorial §9). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
+ * (tutorial §9); finite for every finite `m`. MRPT's `SO<3>::vee_RmRt` is
+ * twice it (`rigid_so3_vee_rmrt`). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
  */
 RIGID_MUST_USE rigid_status rigid_so3_vee(const double *m, double *out);
+
+/**
+ * `out` (3) = [M − Mᵀ]∇ = (m₂₁ − m₁₂, m₀₂ − m₂₀, m₁₀ − m₀₁) of the row-major
+ * 3x3 `m` (MRPT `SO<3>::vee_RmRt`): twice `rigid_so3_vee`, ≈ 2ω for a small
+ * rotation. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_so3_vee_rmrt(const double *m,
+                                double *out);
 
 /**
  * `out` (3x3) = e^[w]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),

@@ -33,6 +33,17 @@ pub fn vee_r_minus_rt(r: &Mat3) -> Vec3 {
     Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)])
 }
 
+/// `[½(M − Mᵀ)]∇`, the vee of the skew part of any 3x3 `m`: half of
+/// [`vee_r_minus_rt`], exact wherever the difference overflows and its half
+/// does not.
+pub fn vee_skew_part(m: &Mat3) -> Vec3 {
+    let half = |a: f64, b: f64| {
+        let d = a - b;
+        if d.is_finite() { 0.5 * d } else { 0.5 * a - 0.5 * b }
+    };
+    Vec3::new(half(m[(2, 1)], m[(1, 2)]), half(m[(0, 2)], m[(2, 0)]), half(m[(1, 0)], m[(0, 1)]))
+}
+
 /// The generators `G_i = [e_i]×` of so(3) (tutorial eq. 9.6).
 pub fn generators() -> [Mat3; 3] {
     [hat(&Vec3::x()), hat(&Vec3::y()), hat(&Vec3::z())]
@@ -325,4 +336,19 @@ pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
     j[(2, idx(1, 0))] = b;
     j[(2, idx(0, 1))] = -b;
     j
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn vee_skew_part_is_half_of_vee_r_minus_rt_and_exact_at_overflow() {
+        let m = Mat3::new(0.3, -1.25, 2.5, 4.0, -0.5, 0.75, -3.0, 6.5, 1.0);
+        assert_eq!(vee_skew_part(&m) * 2.0, vee_r_minus_rt(&m));
+        assert_eq!(vee_skew_part(&m), vee(&((m - m.transpose()) * 0.5)));
+        let big = Mat3::new(0.0, -f64::MAX, f64::MAX, f64::MAX, 0.0, -f64::MAX, -f64::MAX, f64::MAX, 0.0);
+        assert_eq!(vee_skew_part(&big), Vec3::repeat(f64::MAX));
+        assert!(!vee_r_minus_rt(&big).x.is_finite());
+    }
 }

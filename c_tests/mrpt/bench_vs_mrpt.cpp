@@ -169,6 +169,10 @@ int main() {
       [&](int i) { double r[9]; chk(rigid_so3_exp(&xi[i][3], r)); return r[0]; });
   add("Lie::SO<3>::log / rigid_so3_log", [&](int i) { return SO3::log(mp[i].getRotationMatrix())[0]; },
       [&](int i) { double w[3]; chk(rigid_so3_log(rp[i].rot, w)); return w[0]; });
+#ifndef RIGID_BENCH_AB  // not in the base build of bench_ab
+  add("Lie::SO<3>::vee_RmRt / rigid_so3_vee_rmrt", [&](int i) { return SO3::vee_RmRt(mp[i].getRotationMatrix())[0]; },
+      [&](int i) { double v[3]; chk(rigid_so3_vee_rmrt(rp[i].rot, v)); return v[0]; });
+#endif
   add("Lie::SE<3>::exp / rigid_se3_pseudo_exp", [&](int i) { auto p = SE3::exp(mxi[i]); return kept(p, p.x()); },
       [&](int i) { rigid_pose3d p; chk(rigid_se3_pseudo_exp(xi[i].data(), &p)); return p.x; });
   add("Lie::SE<3>::exp / rigid_se3_exp (true exp)", [&](int i) { auto p = SE3::exp(mxi[i]); return kept(p, p.x()); },

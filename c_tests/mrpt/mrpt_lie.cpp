@@ -105,6 +105,11 @@ static void so3_case(const double* w, bool reference_checks) {
   to_array(SO3::exp(mw), mr);
   // MRPT's exp goes through its quaternion; below 1e-6 its Taylor branch is off by <1e-12.
   rep.values("so3_exp (SO<3>::exp)", r, mr, 9);
+  double vr[3];
+  rep.ok("so3_vee_rmrt", rigid_so3_vee_rmrt(mr, vr));
+  auto mv = SO3::vee_RmRt(SO3::exp(mw));
+  double mva[3] = {mv[0], mv[1], mv[2]};
+  rep.values("so3_vee_rmrt (SO<3>::vee_RmRt) of exp(w)", vr, mva, 3);
 
   // log of the same matrix (MRPT's): MRPT snaps the angle to pi within 2e-7.
   rep.ok("so3_log", rigid_so3_log(mr, l));
@@ -192,6 +197,20 @@ int main() {
     ws.push_back({a[0] / n * t, a[1] / n * t, a[2] / n * t});
   }
   for (size_t i = 0; i < ws.size(); i++) so3_case(ws[i].data(), i < 600);
+  // vee_RmRt of any matrix (MRPT takes any 3x3): 10,000 matrices, entries of
+  // magnitude 1e-300 to 1e300, and the zero and identity matrices.
+  for (int i = 0; i < N_RANDOM + 2; i++) {
+    double m[9], v[3];
+    mrpt::math::CMatrixDouble33 mm;
+    for (int k = 0; k < 9; k++) {
+      m[k] = i == N_RANDOM ? 0.0 : i == N_RANDOM + 1 ? (k % 4 == 0) : rng.uniform(-1, 1) * std::pow(10.0, rng.uniform(-300, 300));
+      mm(k / 3, k % 3) = m[k];
+    }
+    rep.ok("so3_vee_rmrt", rigid_so3_vee_rmrt(m, v));
+    auto mv = SO3::vee_RmRt(mm);
+    double mva[3] = {mv[0], mv[1], mv[2]};
+    rep.values("so3_vee_rmrt (SO<3>::vee_RmRt) of any 3x3", v, mva, 3);
+  }
 
   // SE(3): the pseudo exp/log are MRPT's; rigid_se3_exp is the true exponential.
   std::vector<CPose3D> poses = lie_poses();

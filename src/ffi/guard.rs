@@ -235,8 +235,8 @@ pub(crate) fn matrix_out<const R: usize, const C: usize>(
 }
 
 /// [`matrix_out`] for a result whose entries are input entries (copied,
-/// negated, permuted) or constants: finite inputs make them finite, so the
-/// output scan is skipped.
+/// negated, permuted), constants, or otherwise finite for finite inputs
+/// (`so3::vee_skew_part`), so the output scan is skipped.
 #[inline(always)]
 pub(crate) fn exact_matrix_out<const R: usize, const C: usize>(
     out: *mut f64,

@@ -4,8 +4,9 @@
 use super::guard::{
     FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, matrix_out, read_finite, rotation_vector,
 };
-use super::status::rigid_status;
+use super::status::rigid_status::{self, RIGID_STATUS_OK};
 use super::types::read_rotation;
+use crate::tolerance::nan_probe;
 use crate::{Vec3, so3};
 use nalgebra::SMatrix;
 
@@ -37,14 +38,48 @@ pub unsafe extern "C" fn rigid_so3_hat(w: *const f64, out: *mut f64) -> rigid_st
 }
 
 /// `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
-/// (tutorial §9). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
+/// (tutorial §9); finite for every finite `m`. MRPT's `SO<3>::vee_RmRt` is
+/// twice it (`rigid_so3_vee_rmrt`). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_status {
+    exact_matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let m = unsafe { super::guard::read_matrix::<3, 3>(m)? };
+        Ok(col(so3::vee_skew_part(&m)))
+    })
+}
+
+/// `out` (3) = [M − Mᵀ]∇ = (m₂₁ − m₁₂, m₀₂ − m₂₀, m₁₀ − m₀₁) of the row-major
+/// 3x3 `m` (MRPT `SO<3>::vee_RmRt`): twice `rigid_so3_vee`, ≈ 2ω for a small
+/// rotation. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_so3_vee_rmrt(m: *const f64, out: *mut f64) -> rigid_status {
+    if !m.is_null() && !out.is_null() {
+        // SAFETY: `m` is not NULL (checked) and valid for reads of 9 doubles (ffi contract 1).
+        let a = unsafe { m.cast::<[f64; 9]>().read_unaligned() };
+        let v = so3::vee_r_minus_rt(&crate::Mat3::from_row_slice(&a));
+        // The inputs' probes and the outputs' ORed: zero exactly when all are finite.
+        let probe = a.iter().chain(v.iter()).fold(0u64, |b, x| b | nan_probe(*x).to_bits());
+        if probe == 0 {
+            // SAFETY: `out` is not NULL (checked) and valid for writes of 3 doubles (ffi contract 1); the input was read before (2).
+            unsafe { out.cast::<[f64; 3]>().write_unaligned([v.x, v.y, v.z]) };
+            return RIGID_STATUS_OK;
+        }
+    }
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { so3_vee_rmrt_checked(m, out) }
+}
+
+/// [`rigid_so3_vee_rmrt`] off the fast path: the status of what failed.
+#[cold]
+#[inline(never)]
+unsafe extern "C" fn so3_vee_rmrt_checked(m: *const f64, out: *mut f64) -> rigid_status {
     matrix_out(out, || {
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let m = unsafe { super::guard::read_matrix::<3, 3>(m)? };
-        Ok(col(so3::vee(&((m - m.transpose()) * 0.5))))
+        Ok(col(so3::vee_r_minus_rt(&m)))
     })
 }
 
