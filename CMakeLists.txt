@@ -101,7 +101,7 @@ foreach(_rigid_strip IN ITEMS "runtime;${RIGID_REAL};--strip-unneeded" "developm
         \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${_file}\" COMMAND_ERROR_IS_FATAL ANY)
     endif()" COMPONENT ${_component})
 endforeach()
-install(FILES include/rigid.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" COMPONENT development)
+install(FILES include/rigid.h include/rigid.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" COMPONENT development)
 # The .pc finds the prefix from its own folder, however deep the libdir is
 # (lib, lib64, lib/x86_64-linux-gnu): relocatable under any prefix or DESTDIR.
 file(RELATIVE_PATH RIGID_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
@@ -200,6 +200,21 @@ if(RIGID_BUILD_TESTS)
       target_link_libraries(mrpt_${family} PRIVATE rigid::static mrpt::poses Eigen3::Eigen quadmath)
       rigid_add_test(mrpt_${family})
     endforeach()
+    # The drop-in proof: one program against MRPT and against rigid.hpp, the
+    # outputs compared (scripts/compare_dropin.py).
+    add_executable(dropin_mrpt c_tests/dropin/dropin.cpp)
+    target_compile_definitions(dropin_mrpt PRIVATE RIGID_DROPIN_MRPT)
+    target_compile_options(dropin_mrpt PRIVATE -Wno-array-bounds)  # a gcc 12 false positive inside MRPT's CMatrixFixed
+    target_link_libraries(dropin_mrpt PRIVATE mrpt::poses)
+    add_executable(dropin_rigid c_tests/dropin/dropin.cpp)
+    target_link_libraries(dropin_rigid PRIVATE rigid::static)
+    foreach(t dropin_mrpt dropin_rigid)
+      set_target_properties(${t} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+      target_compile_options(${t} PRIVATE ${RIGID_TEST_FLAGS} -Wno-deprecated-declarations)
+      target_link_options(${t} PRIVATE ${RIGID_TEST_LINK_FLAGS})
+    endforeach()
+    add_test(NAME dropin COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_dropin.py"
+                                 $<TARGET_FILE:dropin_mrpt> $<TARGET_FILE:dropin_rigid>)
     # rigid, MRPT and Eigen near each singularity, against mpmath references
     # (its CSV is plotted by scripts/docs.sh).
     add_executable(singularity_sweep c_tests/mrpt/singularity_sweep.cpp)

@@ -1,0 +1,236 @@
+// One C++ program, compiled twice: against MRPT 2.5.8 (-DRIGID_DROPIN_MRPT)
+// and against rigid.hpp. It uses only MRPT's names (CPose3D, CPose3DQuat,
+// CQuaternionDouble, TPoint3D, CMatrixDouble44, ...) through two namespace
+// aliases, prints every result, and scripts/compare_dropin.py requires the
+// two outputs to agree line for line (labels equal, numbers within 1e-12
+// relative). Its cases follow MRPT's unit tests of these classes
+// (libs/poses/src/CPose3D_unittest.cpp, CPose3DQuat_unittest.cpp,
+// CQuaternion_unittest.cpp: their pose list, compositions, inverses, point
+// compositions with Jacobians, conversions), written from MRPT's documented
+// behaviour, plus 2,000 fixed-seed random poses. Inputs where rigid is
+// documented to differ from MRPT (docs/deviations.md: within 0.37° of gimbal
+// lock, unnormalized quaternions) are left out.
+#ifdef RIGID_DROPIN_MRPT
+#include <mrpt/math/CMatrixFixed.h>
+#include <mrpt/math/CQuaternion.h>
+#include <mrpt/math/TPoint3D.h>
+#include <mrpt/poses/CPose3D.h>
+#include <mrpt/poses/CPose3DQuat.h>
+namespace P = mrpt::poses;
+namespace M = mrpt::math;
+#else
+#include "rigid.hpp"
+namespace P = rigid::poses;
+namespace M = rigid::math;
+#endif
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+static const double DEG = M_PI / 180.0;
+
+static void out(const char* label, std::initializer_list<double> v) {
+  std::printf("%s", label);
+  for (double x : v) std::printf(" %.17g", x);
+  std::printf("\n");
+}
+
+template <class MAT>
+static void out_matrix(const char* label, const MAT& m, int rows, int cols) {
+  std::printf("%s", label);
+  for (int r = 0; r < rows; r++)
+    for (int c = 0; c < cols; c++) std::printf(" %.17g", m(r, c));
+  std::printf("\n");
+}
+
+static void out_pose(const char* label, const P::CPose3D& p) {
+  M::CMatrixDouble44 h;
+  p.getHomogeneousMatrix(h);
+  out_matrix(label, h, 3, 4);
+}
+
+static void out_quat_pose(const char* label, const P::CPose3DQuat& p) {
+  out(label, {p.x(), p.y(), p.z(), p.quat().r(), p.quat().x(), p.quat().y(), p.quat().z()});
+}
+
+// The same fixed-seed sequence in both builds.
+struct Lcg {
+  uint64_t s;
+  double uniform(double a, double b) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return a + (b - a) * double(s >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+
+static bool away_from_lock(double pitch) { return std::fabs(std::fabs(pitch) - M_PI / 2) > 1.0 * DEG; }
+
+static void pose_pair(const P::CPose3D& a, const P::CPose3D& b) {
+  out_pose("a+b", a + b);
+  out_pose("a-b", a - b);
+  out_pose("-a", -a);
+  P::CPose3D c = a;
+  c += b;
+  out_pose("a+=b", c);
+  c.composeFrom(a, b);
+  out_pose("composeFrom", c);
+  c.inverseComposeFrom(a, b);
+  out_pose("inverseComposeFrom", c);
+  c = a;
+  c.inverse();
+  out_pose("inverse", c);
+  out("a==b a==a a!=b", {double(a == b), double(a == a), double(a != b)});
+
+  double gx, gy, gz, lx, ly, lz;
+  M::CMatrixDouble33 dp;
+  M::CMatrixDouble36 dpose, dse3;
+  a.composePoint(b.x(), b.y(), b.z(), gx, gy, gz, dp, dpose, dse3);
+  out("composePoint", {gx, gy, gz});
+  out_matrix("composePoint df_dpoint", dp, 3, 3);
+  out_matrix("composePoint df_dpose", dpose, 3, 6);
+  out_matrix("composePoint df_dse3", dse3, 3, 6);
+  a.composePoint(b.x(), b.y(), b.z(), gx, gy, gz, std::nullopt, dpose, std::nullopt, true);
+  out_matrix("composePoint small_rot df_dpose", dpose, 3, 6);
+  a.inverseComposePoint(b.x(), b.y(), b.z(), lx, ly, lz, dp, dpose, dse3);
+  out("inverseComposePoint", {lx, ly, lz});
+  out_matrix("inverseComposePoint df_dpoint", dp, 3, 3);
+  out_matrix("inverseComposePoint df_dpose", dpose, 3, 6);
+  out_matrix("inverseComposePoint df_dse3", dse3, 3, 6);
+  M::TPoint3D g = a.composePoint(M::TPoint3D(b.x(), b.y(), b.z()));
+  M::TPoint3D l = a.inverseComposePoint(g);
+  out("composePoint TPoint3D, back", {g.x, g.y, g.z, l.x, l.y, l.z});
+  M::TVector3D v = a.rotateVector(M::TVector3D(1, -2, 0.5)), w = a.inverseRotateVector(v);
+  out("rotateVector, inverseRotateVector", {v.x, v.y, v.z, w.x, w.y, w.z});
+
+  M::CMatrixDouble44 hi;
+  a.getInverseHomogeneousMatrix(hi);
+  out_matrix("getInverseHomogeneousMatrix", hi, 4, 4);
+  M::CMatrixDouble33 r = a.getRotationMatrix();
+  out_matrix("getRotationMatrix", r, 3, 3);
+  M::CQuaternionDouble q;
+  M::CMatrixDouble43 dq;
+  a.getAsQuaternion(q, dq);
+  out("getAsQuaternion", {q.r(), q.x(), q.y(), q.z()});
+  out_matrix("getAsQuaternion dq_dr", dq, 4, 3);
+  out("yaw pitch roll", {a.yaw(), a.pitch(), a.roll()});
+  out("operator[]", {a[0], a[1], a[2], a[3], a[4], a[5]});
+  P::CPose3D ab = a + b;
+  if (away_from_lock(ab.pitch())) {
+    double y, p, ro;
+    ab.getYawPitchRoll(y, p, ro);
+    out("getYawPitchRoll of a+b", {y, p, ro});
+  }
+  P::CPose3D fromh(a.getHomogeneousMatrixVal<M::CMatrixDouble44>());
+  out_pose("CPose3D(CMatrixDouble44)", fromh);
+  if (away_from_lock(a.pitch())) out_pose("CPose3D(q, x, y, z)", P::CPose3D(q, a.x(), a.y(), a.z()));
+
+  // The quaternion pose.
+  P::CPose3DQuat qa(a), qb(b);
+  out_quat_pose("CPose3DQuat(CPose3D)", qa);
+  out_quat_pose("qa+qb", qa + qb);
+  out_quat_pose("qa-qb", qa - qb);
+  out_quat_pose("-qa", -qa);
+  P::CPose3DQuat qc = qa;
+  qc += qb;
+  out_quat_pose("qa+=qb", qc);
+  qc = qa;
+  qc -= qb;
+  out_quat_pose("qa-=qb", qc);
+  qc = qa;
+  qc.inverse();
+  out_quat_pose("qa.inverse()", qc);
+  out("qa==qb qa==qa qa!=qb", {double(qa == qb), double(qa == qa), double(qa != qb)});
+  M::CMatrixFixed<double, 3, 3> qdp;
+  M::CMatrixFixed<double, 3, 7> qdpose;
+  qa.composePoint(b.x(), b.y(), b.z(), gx, gy, gz, &qdp, &qdpose);
+  out("CPose3DQuat::composePoint", {gx, gy, gz});
+  out_matrix("CPose3DQuat::composePoint df_dpoint", qdp, 3, 3);
+  out_matrix("CPose3DQuat::composePoint df_dpose", qdpose, 3, 7);
+  qa.inverseComposePoint(gx, gy, gz, lx, ly, lz, &qdp, &qdpose);
+  out("CPose3DQuat::inverseComposePoint", {lx, ly, lz});
+  out_matrix("CPose3DQuat::inverseComposePoint df_dpoint", qdp, 3, 3);
+  out_matrix("CPose3DQuat::inverseComposePoint df_dpose", qdpose, 3, 7);
+  M::CMatrixDouble44 qh;
+  qa.getHomogeneousMatrix(qh);
+  out_matrix("CPose3DQuat::getHomogeneousMatrix", qh, 4, 4);
+  out_pose("CPose3D(CPose3DQuat)", P::CPose3D(qa));
+  M::TPoint3D qg = qa + M::TPoint3D(1, 2, 3);
+  out("CPose3DQuat + TPoint3D", {qg.x, qg.y, qg.z});
+
+  // The quaternion.
+  M::CQuaternionDouble qq = qa.quat(), qbq = qb.quat(), x;
+  x.crossProduct(qq, qbq);
+  out("crossProduct", {x.r(), x.x(), x.y(), x.z()});
+  qq.rotatePoint(1, 2, 3, gx, gy, gz);
+  qq.inverseRotatePoint(gx, gy, gz, lx, ly, lz);
+  out("rotatePoint, inverseRotatePoint", {gx, gy, gz, lx, ly, lz});
+  out_matrix("rotationMatrix", qq.rotationMatrix<M::CMatrixDouble33>(), 3, 3);
+  M::CQuaternionDouble cj = qq.conj();
+  out("conj", {cj.r(), cj.x(), cj.y(), cj.z()});
+  if (away_from_lock(a.pitch())) {
+    double ro, pi, ya;
+    M::CMatrixFixed<double, 3, 4> dr;
+    qq.rpy_and_jacobian(ro, pi, ya, &dr, false);
+    out("rpy_and_jacobian", {ro, pi, ya});
+    out_matrix("rpy_and_jacobian dr_dq", dr, 3, 4);
+    qq.rpy(ro, pi, ya);
+    out("rpy", {ro, pi, ya});
+  }
+  M::CMatrixFixed<double, 4, 4> nj;
+  qq.normalizationJacobian(nj);
+  out_matrix("normalizationJacobian", nj, 4, 4);
+  std::vector<double> lnv(3);
+  qq.ln(lnv);
+  if (std::sqrt(lnv[0] * lnv[0] + lnv[1] * lnv[1] + lnv[2] * lnv[2]) > 1e-2) {  // MRPT's acos loses digits below
+    out("ln", {lnv[0], lnv[1], lnv[2]});
+    M::CQuaternionDouble e = M::CQuaternionDouble::exp(lnv);
+    out("exp(ln)", {e.r(), e.x(), e.y(), e.z()});
+  }
+}
+
+int main() {
+  const double list[][6] = {{0, 0, 0, 0, 0, 0},       {1, 2, 3, 0, 0, 0},        {1, 2, 3, 10, 0, 0},
+                            {1, 2, 3, 0, 1, 0},       {1, 2, 3, 0, 0, 1},        {1, 2, 3, 80, 5, 5},
+                            {1, 2, 3, -20, -30, -40}, {1, 2, 3, -45, 10, 70},    {1, 2, 3, 40, -5, 25},
+                            {1, 2, 3, 40, 20, -15},   {-6, 2, 3, 40, 20, 15},    {6, -5, 3, 40, 20, 15},
+                            {6, 2, -9, 40, 20, 15},   {0, 8, 5, -45, 10, 70},    {1, 0, 5, -45, 10, 70},
+                            {1, 8, 0, -45, 10, 70},   {1, 2, 3, 90, 0, 0},       {1, 2, 3, -30, 10, 60},
+                            {1, 2, 3, 179, 0, 60},    {1, 2, 3, -179, 0, 60},    {2, -5, 8, 40, -5, 25},
+                            {-10, 4, -8, 20, 9, 0},   {1, 2, 3, 10, -50, -40},   {0, 0, 0, 10, 30, -20},
+                            {0, 0, 0, 30, -20, 10},   {0, 0, 0, 20, 30, 40},     {0, 0, 0, -30, 10, 60},
+                            {0, 0, 0, -10, -20, -30}, {1, 2, 3, 200, -100, 400}};
+  std::vector<P::CPose3D> poses;
+  for (auto& v : list) poses.emplace_back(v[0], v[1], v[2], v[3] * DEG, v[4] * DEG, v[5] * DEG);
+  Lcg rng{2025};
+  for (int i = 0; i < 2000; i++) {
+    double x = rng.uniform(-10, 10), y = rng.uniform(-10, 10), z = rng.uniform(-10, 10);
+    double yaw = rng.uniform(-M_PI, M_PI), pitch = rng.uniform(-1.5, 1.5), roll = rng.uniform(-M_PI, M_PI);
+    poses.emplace_back(x, y, z, yaw, pitch, roll);
+  }
+  for (size_t i = 0; i < poses.size(); i++) pose_pair(poses[i], poses[(i * 7 + 3) % poses.size()]);
+
+  // Constructors and statics.
+  out_pose("Identity", P::CPose3D::Identity());
+  out_pose("FromXYZYawPitchRoll", P::CPose3D::FromXYZYawPitchRoll(1, 2, 3, 0.1, 0.2, 0.3));
+  out_pose("FromYawPitchRoll", P::CPose3D::FromYawPitchRoll(0.1, -0.2, 0.3));
+  out_pose("FromTranslation", P::CPose3D::FromTranslation(1, 2, 3));
+  P::CPose3D s;
+  s.setFromValues(1, 2, 3, 4, 5, 6);  // wrapped
+  out("setFromValues wrapped", {s.yaw(), s.pitch(), s.roll()});
+  s.x(7);
+  s.y() = 8;
+  out("x(v), y() =", {s.x(), s.y(), s.z()});
+  M::CQuaternionDouble qn(-0.5, 0.5, -0.5, 0.5);  // r < 0 is flipped
+  out("CQuaternion(r < 0)", {qn.r(), qn.x(), qn.y(), qn.z()});
+  out_quat_pose("CPose3DQuat(x, y, z, q)", P::CPose3DQuat(1, 2, 3, qn));
+  out_quat_pose("CPose3DQuat()", P::CPose3DQuat());
+  try {
+    M::CQuaternionDouble bad(2, 0, 0, 0);
+    out("CQuaternion(2, 0, 0, 0) did not throw", {bad.r()});
+  } catch (const std::logic_error&) {
+    out("CQuaternion(2, 0, 0, 0) throws std::logic_error", {});
+  }
+  return 0;
+}

@@ -1,0 +1,645 @@
+/**
+ * \file rigid.hpp
+ * rigid's C++17 face with MRPT 2.5.8's names: `rigid::poses::CPose3D`,
+ * `CPose3DQuat` and `rigid::math::CQuaternionDouble`, `TPoint3D`,
+ * `CMatrixFixed`, header-only, each member an inline call of one C function
+ * of rigid.h. A program written against `mrpt::poses` / `mrpt::math` builds
+ * against these with the namespaces changed (c_tests/dropin/dropin.cpp is
+ * compiled both ways and the outputs compared). A status other than OK
+ * throws `rigid::status_error` (a `std::logic_error`, as MRPT's asserts).
+ * Where rigid's result differs from MRPT's (docs/deviations.md), these give
+ * rigid's. Covered so far: the members of the three classes that the C ABI
+ * has (docs/mrpt-mapping.md).
+ */
+#ifndef RIGID_HPP
+#define RIGID_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "rigid.h"
+
+namespace rigid {
+
+/** A rigid call that did not return OK: its status and message. */
+class status_error : public std::logic_error {
+ public:
+  /** The error of status `s`, with its message (`rigid_status_str`). */
+  explicit status_error(rigid_status s) : std::logic_error(rigid_status_str(s)), status_(s) {}
+  /** The status the call returned. */
+  rigid_status status() const noexcept { return status_; }
+
+ private:
+  rigid_status status_;
+};
+
+/** Throws `status_error` unless `s` is OK. */
+inline void check(rigid_status s) {
+  if (s != RIGID_STATUS_OK) throw status_error(s);
+}
+
+/** An optional output by reference (MRPT's `mrpt::optional_ref`). */
+template <class T>
+using optional_ref = std::optional<std::reference_wrapper<T>>;
+
+namespace math {
+
+/** A fixed-size row-major matrix (MRPT `CMatrixFixed<double, R, C>`). */
+template <typename T, std::size_t R, std::size_t C>
+class CMatrixFixed {
+  static_assert(std::is_same<T, double>::value, "rigid's matrices hold doubles");
+
+ public:
+  /** Zero-initialized. */
+  CMatrixFixed() : m_data{} {}
+  /** Entry (r, c). */
+  double& operator()(std::size_t r, std::size_t c) { return m_data[r * C + c]; }
+  /** Entry (r, c). */
+  double operator()(std::size_t r, std::size_t c) const { return m_data[r * C + c]; }
+  /** Number of rows. */
+  static constexpr std::size_t rows() { return R; }
+  /** Number of columns. */
+  static constexpr std::size_t cols() { return C; }
+  /** The R·C entries, row-major. */
+  double* data() { return m_data; }
+  /** The R·C entries, row-major. */
+  const double* data() const { return m_data; }
+  /** All entries zero. */
+  void setZero() {
+    for (double& v : m_data) v = 0;
+  }
+  /** The identity (ones on the diagonal). */
+  void setIdentity() {
+    setZero();
+    for (std::size_t i = 0; i < (R < C ? R : C); i++) (*this)(i, i) = 1;
+  }
+#ifdef EIGEN_WORLD_VERSION
+  /** A view as an Eigen matrix (Eigen included before this header). */
+  Eigen::Map<Eigen::Matrix<double, R, C, (C == 1 ? Eigen::ColMajor : Eigen::RowMajor)>> asEigen() {
+    return Eigen::Map<Eigen::Matrix<double, R, C, (C == 1 ? Eigen::ColMajor : Eigen::RowMajor)>>(m_data);
+  }
+#endif
+
+ private:
+  double m_data[R * C];
+};
+
+/** 3x3 (MRPT `CMatrixDouble33`). */
+using CMatrixDouble33 = CMatrixFixed<double, 3, 3>;
+/** 4x4 (MRPT `CMatrixDouble44`). */
+using CMatrixDouble44 = CMatrixFixed<double, 4, 4>;
+/** 3x6 (MRPT `CMatrixDouble36`). */
+using CMatrixDouble36 = CMatrixFixed<double, 3, 6>;
+/** 4x3 (MRPT `CMatrixDouble43`). */
+using CMatrixDouble43 = CMatrixFixed<double, 4, 3>;
+/** A 3-vector (MRPT `CVectorFixedDouble<3>`). */
+using CVectorFixedDouble3 = CMatrixFixed<double, 3, 1>;
+
+/** A 3D point (MRPT `TPoint3D`). */
+struct TPoint3D {
+  double x = 0; /**< x coordinate. */
+  double y = 0; /**< y coordinate. */
+  double z = 0; /**< z coordinate. */
+  TPoint3D() = default;
+  /** (x, y, z). */
+  TPoint3D(double x_, double y_, double z_) : x(x_), y(y_), z(z_) {}
+};
+/** A 3D vector (MRPT `TVector3D`). */
+using TVector3D = TPoint3D;
+
+/** MRPT's flag for an uninitialized quaternion. */
+enum TConstructorFlags_Quaternions { UNINITIALIZED_QUATERNION = 0 };
+
+/** A quaternion `r + x i + y j + z k` (MRPT `CQuaternion<double>`). */
+template <typename T>
+class CQuaternion {
+  static_assert(std::is_same<T, double>::value, "rigid's quaternions hold doubles");
+
+ public:
+  /** The identity (1, 0, 0, 0). */
+  CQuaternion() : m_q{1, 0, 0, 0} {}
+  /** Uninitialized, as MRPT's (here zero). */
+  explicit CQuaternion(TConstructorFlags_Quaternions) : m_q{0, 0, 0, 0} {}
+  /** (r, x, y, z), flipped to r ≥ 0; throws unless |‖q‖² − 1| < 1e-3, as MRPT. */
+  CQuaternion(double r_, double x_, double y_, double z_) : m_q{r_, x_, y_, z_} {
+    ensurePositiveRealPart();
+    if (!(std::fabs(normSqr() - 1.0) < 1e-3))
+      throw std::logic_error("Initialization data for quaternion is not normalized");
+  }
+  /** Scalar part. */
+  double r() const { return m_q.qr; }
+  /** Scalar part (MRPT's alias). */
+  double w() const { return m_q.qr; }
+  /** i component. */
+  double x() const { return m_q.qx; }
+  /** j component. */
+  double y() const { return m_q.qy; }
+  /** k component. */
+  double z() const { return m_q.qz; }
+  /** Sets the scalar part. */
+  void r(double v) { m_q.qr = v; }
+  /** Sets the scalar part. */
+  void w(double v) { m_q.qr = v; }
+  /** Sets the i component. */
+  void x(double v) { m_q.qx = v; }
+  /** Sets the j component. */
+  void y(double v) { m_q.qy = v; }
+  /** Sets the k component. */
+  void z(double v) { m_q.qz = v; }
+  /** Component i in the order r, x, y, z. */
+  double operator[](std::size_t i) const { return (&m_q.qr)[i]; }
+  /** Negates every component if r < 0 (r = 0 left alone). */
+  void ensurePositiveRealPart() {
+    if (m_q.qr < 0) m_q = {-m_q.qr, -m_q.qx, -m_q.qy, -m_q.qz};
+  }
+  /** ‖q‖². */
+  double normSqr() const { return m_q.qr * m_q.qr + m_q.qx * m_q.qx + m_q.qy * m_q.qy + m_q.qz * m_q.qz; }
+  /** q/‖q‖ with r ≥ 0 (`rigid_quaternion_normalize`). */
+  void normalize() { check(rigid_quaternion_normalize(&m_q, &m_q)); }
+  /** `this = normalize(q1 ⊗ q2)`, r ≥ 0 (`rigid_quaternion_cross_product`). */
+  void crossProduct(const CQuaternion& q1, const CQuaternion& q2) {
+    check(rigid_quaternion_cross_product(&q1.m_q, &q2.m_q, &m_q));
+  }
+  /** `g = R(q/‖q‖) l` (`rigid_quaternion_rotate_point`). */
+  void rotatePoint(double lx, double ly, double lz, double& gx, double& gy, double& gz) const {
+    rigid_point3d l = {lx, ly, lz}, g;
+    check(rigid_quaternion_rotate_point(&m_q, &l, &g));
+    gx = g.x, gy = g.y, gz = g.z;
+  }
+  /** `l = R(q/‖q‖)ᵀ g` (`rigid_quaternion_inverse_rotate_point`). */
+  void inverseRotatePoint(double gx, double gy, double gz, double& lx, double& ly, double& lz) const {
+    rigid_point3d g = {gx, gy, gz}, l;
+    check(rigid_quaternion_inverse_rotate_point(&m_q, &g, &l));
+    lx = l.x, ly = l.y, lz = l.z;
+  }
+  /** R(q/‖q‖) (`rigid_quaternion_rotation_matrix`). */
+  void rotationMatrix(CMatrixDouble33& m) const { check(rigid_quaternion_rotation_matrix(&m_q, m.data())); }
+  /** R(q/‖q‖) (`rigid_quaternion_rotation_matrix`). */
+  template <class MATRIX = CMatrixDouble33>
+  MATRIX rotationMatrix() const {
+    MATRIX m;
+    rotationMatrix(m);
+    return m;
+  }
+  /** (r, −x, −y, −z). */
+  void conj(CQuaternion& out) const { check(rigid_quaternion_conj(&m_q, &out.m_q)); }
+  /** (r, −x, −y, −z). */
+  CQuaternion conj() const {
+    CQuaternion out(UNINITIALIZED_QUATERNION);
+    conj(out);
+    return out;
+  }
+  /** roll, pitch, yaw of q/‖q‖, MRPT's argument order (`rigid_quaternion_rpy_and_jacobian`). */
+  void rpy(double& roll, double& pitch, double& yaw) const {
+    check(rigid_quaternion_rpy_and_jacobian(&m_q, &roll, &pitch, &yaw, nullptr));
+  }
+  /** roll, pitch, yaw and the 3x4 Jacobian, rows (yaw, pitch, roll) (`rigid_quaternion_rpy_and_jacobian`). */
+  template <class MATRIX = CMatrixFixed<double, 3, 4>>
+  void rpy_and_jacobian(double& roll, double& pitch, double& yaw, MATRIX* out_dr_dq = nullptr,
+                        bool /*resize_out_dr_dq_to3x4*/ = true) const {
+    check(rigid_quaternion_rpy_and_jacobian(&m_q, &roll, &pitch, &yaw, out_dr_dq ? out_dr_dq->data() : nullptr));
+  }
+  /** The rotation vector θu (`rigid_quaternion_ln`). */
+  template <class ARRAYLIKE3>
+  void ln(ARRAYLIKE3& out) const {
+    double w[3];
+    check(rigid_quaternion_ln(&m_q, w));
+    out[0] = w[0], out[1] = w[1], out[2] = w[2];
+  }
+  /** The rotation vector θu (`rigid_quaternion_ln`). */
+  template <class ARRAYLIKE3>
+  ARRAYLIKE3 ln() const {
+    ARRAYLIKE3 out;
+    ln(out);
+    return out;
+  }
+  /** `this = exp(v)` (`rigid_quaternion_exp`). */
+  template <class ARRAYLIKE3>
+  void fromRodriguesVector(const ARRAYLIKE3& v) {
+    const double w[3] = {v[0], v[1], v[2]};
+    check(rigid_quaternion_exp(w, &m_q));
+  }
+  /** exp(v) (`rigid_quaternion_exp`). */
+  template <class ARRAYLIKE3>
+  static CQuaternion exp(const ARRAYLIKE3& v) {
+    CQuaternion q(UNINITIALIZED_QUATERNION);
+    q.fromRodriguesVector(v);
+    return q;
+  }
+  /** ∂(q/‖q‖)/∂q, 4x4 (`rigid_quaternion_normalization_jacobian`). */
+  template <class MATRIX>
+  void normalizationJacobian(MATRIX& J) const {
+    check(rigid_quaternion_normalization_jacobian(&m_q, J.data()));
+  }
+  /** The C record. */
+  const rigid_quaternion& c() const { return m_q; }
+  /** From the C record, as it is. */
+  static CQuaternion from_c(const rigid_quaternion& q) {
+    CQuaternion out(UNINITIALIZED_QUATERNION);
+    out.m_q = q;
+    return out;
+  }
+
+ private:
+  rigid_quaternion m_q;
+};
+
+/** MRPT `CQuaternionDouble`. */
+using CQuaternionDouble = CQuaternion<double>;
+
+}  // namespace math
+
+namespace poses {
+
+using math::CMatrixDouble33;
+using math::CMatrixDouble36;
+using math::CMatrixDouble43;
+using math::CMatrixDouble44;
+using math::CQuaternionDouble;
+using math::TPoint3D;
+
+class CPose3DQuat;
+
+/** A 3D pose `[R | t]` (MRPT `CPose3D`), over `rigid_pose3d`. */
+class CPose3D {
+ public:
+  /** The identity. */
+  CPose3D() : m_p(RIGID_POSE3D_IDENTITY_VALUE()) {}
+  /** From translation and yaw, pitch, roll (rad), wrapped and cached as MRPT's `setFromValues`. */
+  CPose3D(double x, double y, double z, double yaw = 0, double pitch = 0, double roll = 0) {
+    setFromValues(x, y, z, yaw, pitch, roll);
+  }
+  /** From q (any non-zero norm) and t; R = R(q/‖q‖) directly (MRPT goes through yaw/pitch/roll). */
+  CPose3D(const CQuaternionDouble& q, double x, double y, double z) {
+    check(rigid_pose3d_from_quaternion_and_translation(&q.c(), x, y, z, &m_p));
+  }
+  /** From a 4x4 homogeneous matrix; rejects a non-rotation (MRPT does not check). */
+  explicit CPose3D(const CMatrixDouble44& m) { check(rigid_pose3d_from_homogeneous_matrix(m.data(), &m_p)); }
+  /** From a quaternion pose: R = R(q) directly. */
+  explicit CPose3D(const CPose3DQuat& p);
+  /** The identity. */
+  static CPose3D Identity() { return CPose3D(); }
+  /** From translation and yaw, pitch, roll. */
+  static CPose3D FromXYZYawPitchRoll(double x, double y, double z, double yaw, double pitch, double roll) {
+    return CPose3D(x, y, z, yaw, pitch, roll);
+  }
+  /** A pure rotation. */
+  static CPose3D FromYawPitchRoll(double yaw, double pitch, double roll) { return CPose3D(0, 0, 0, yaw, pitch, roll); }
+  /** A pure translation. */
+  static CPose3D FromTranslation(double x, double y, double z) { return CPose3D(x, y, z); }
+  /** A pure translation. */
+  static CPose3D FromTranslation(const TPoint3D& t) { return CPose3D(t.x, t.y, t.z); }
+  /** A pure rotation by q. */
+  static CPose3D FromQuaternion(const CQuaternionDouble& q) { return CPose3D(q, 0, 0, 0); }
+  /** From q and t. */
+  static CPose3D FromQuaternionAndTranslation(const CQuaternionDouble& q, double x, double y, double z) {
+    return CPose3D(q, x, y, z);
+  }
+  /** From a 4x4 homogeneous matrix. */
+  static CPose3D FromHomogeneousMatrix(const CMatrixDouble44& m) { return CPose3D(m); }
+
+  /** Translation x. */
+  double x() const { return m_p.x; }
+  /** Translation y. */
+  double y() const { return m_p.y; }
+  /** Translation z. */
+  double z() const { return m_p.z; }
+  /** Translation x, writable. */
+  double& x() { return m_p.x; }
+  /** Translation y, writable. */
+  double& y() { return m_p.y; }
+  /** Translation z, writable. */
+  double& z() { return m_p.z; }
+  /** Sets x. */
+  void x(double v) { m_p.x = v; }
+  /** Sets y. */
+  void y(double v) { m_p.y = v; }
+  /** Sets z. */
+  void z(double v) { m_p.z = v; }
+  /** Yaw (rad): the cached angle, or from R. */
+  double yaw() const { return ypr(0); }
+  /** Pitch (rad): the cached angle, or from R. */
+  double pitch() const { return ypr(1); }
+  /** Roll (rad): the cached angle, or from R. */
+  double roll() const { return ypr(2); }
+  /** Yaw, pitch, roll (`rigid_pose3d_get_yaw_pitch_roll`: the cached angles when the pose has them). */
+  void getYawPitchRoll(double& yaw, double& pitch, double& roll) const {
+    check(rigid_pose3d_get_yaw_pitch_roll(&m_p, &yaw, &pitch, &roll));
+  }
+  /** Component i of `[x y z yaw pitch roll]`. */
+  double operator[](unsigned i) const { return i < 3 ? (&m_p.x)[i] : ypr(i - 3); }
+  /** Sets translation and angles, wrapped to [−π, π) and cached (`rigid_pose3d_from_xyz_yaw_pitch_roll`). */
+  void setFromValues(double x0, double y0, double z0, double yaw = 0, double pitch = 0, double roll = 0) {
+    check(rigid_pose3d_from_xyz_yaw_pitch_roll(x0, y0, z0, yaw, pitch, roll, &m_p));
+  }
+  /** Sets the angles, keeping the translation. */
+  void setYawPitchRoll(double yaw, double pitch, double roll) { setFromValues(m_p.x, m_p.y, m_p.z, yaw, pitch, roll); }
+  /** The rotation matrix. */
+  CMatrixDouble33 getRotationMatrix() const {
+    CMatrixDouble33 r;
+    getRotationMatrix(r);
+    return r;
+  }
+  /** The rotation matrix. */
+  void getRotationMatrix(CMatrixDouble33& r) const {
+    for (int i = 0; i < 9; i++) r.data()[i] = m_p.rot[i];
+  }
+  /** The 4x4 homogeneous matrix (`rigid_pose3d_get_homogeneous_matrix`). */
+  void getHomogeneousMatrix(CMatrixDouble44& m) const { check(rigid_pose3d_get_homogeneous_matrix(&m_p, m.data())); }
+  /** The 4x4 homogeneous matrix. */
+  template <class MATRIX44 = CMatrixDouble44>
+  MATRIX44 getHomogeneousMatrixVal() const {
+    MATRIX44 m;
+    getHomogeneousMatrix(m);
+    return m;
+  }
+  /** `[Rᵀ | −Rᵀt]` (`rigid_pose3d_get_inverse_homogeneous_matrix`). */
+  void getInverseHomogeneousMatrix(CMatrixDouble44& m) const {
+    check(rigid_pose3d_get_inverse_homogeneous_matrix(&m_p, m.data()));
+  }
+  /** `[Rᵀ | −Rᵀt]`. */
+  template <class MATRIX44 = CMatrixDouble44>
+  MATRIX44 getInverseHomogeneousMatrixVal() const {
+    MATRIX44 m;
+    getInverseHomogeneousMatrix(m);
+    return m;
+  }
+  /** q from yaw, pitch, roll and the optional 4x3 ∂q/∂(yaw, pitch, roll) (`rigid_pose3d_get_as_quaternion`). */
+  void getAsQuaternion(CQuaternionDouble& q, optional_ref<CMatrixDouble43> out_dq_dr = std::nullopt) const {
+    rigid_quaternion c;
+    check(rigid_pose3d_get_as_quaternion(&m_p, &c, out_dq_dr ? out_dq_dr->get().data() : nullptr));
+    q = CQuaternionDouble::from_c(c);
+  }
+  /** `g = R l + t` and the optional Jacobians (`rigid_pose3d_compose_point`). */
+  void composePoint(double lx, double ly, double lz, double& gx, double& gy, double& gz,
+                    optional_ref<CMatrixDouble33> out_jacobian_df_dpoint = std::nullopt,
+                    optional_ref<CMatrixDouble36> out_jacobian_df_dpose = std::nullopt,
+                    optional_ref<CMatrixDouble36> out_jacobian_df_dse3 = std::nullopt,
+                    bool use_small_rot_approx = false) const {
+    rigid_point3d l = {lx, ly, lz}, g;
+    check(rigid_pose3d_compose_point(&m_p, &l, &g, data_of(out_jacobian_df_dpoint), data_of(out_jacobian_df_dpose),
+                                     data_of(out_jacobian_df_dse3), use_small_rot_approx ? 1 : 0));
+    gx = g.x, gy = g.y, gz = g.z;
+  }
+  /** `g = R l + t`. */
+  void composePoint(const TPoint3D& l, TPoint3D& g) const { composePoint(l.x, l.y, l.z, g.x, g.y, g.z); }
+  /** `R l + t`. */
+  TPoint3D composePoint(const TPoint3D& l) const {
+    TPoint3D g;
+    composePoint(l, g);
+    return g;
+  }
+  /** `l = Rᵀ(g − t)` and the optional Jacobians (`rigid_pose3d_inverse_compose_point`). */
+  void inverseComposePoint(double gx, double gy, double gz, double& lx, double& ly, double& lz,
+                           optional_ref<CMatrixDouble33> out_jacobian_df_dpoint = std::nullopt,
+                           optional_ref<CMatrixDouble36> out_jacobian_df_dpose = std::nullopt,
+                           optional_ref<CMatrixDouble36> out_jacobian_df_dse3 = std::nullopt) const {
+    rigid_point3d g = {gx, gy, gz}, l;
+    check(rigid_pose3d_inverse_compose_point(&m_p, &g, &l, data_of(out_jacobian_df_dpoint),
+                                             data_of(out_jacobian_df_dpose), data_of(out_jacobian_df_dse3)));
+    lx = l.x, ly = l.y, lz = l.z;
+  }
+  /** `l = Rᵀ(g − t)`. */
+  void inverseComposePoint(const TPoint3D& g, TPoint3D& l) const { inverseComposePoint(g.x, g.y, g.z, l.x, l.y, l.z); }
+  /** `Rᵀ(g − t)`. */
+  TPoint3D inverseComposePoint(const TPoint3D& g) const {
+    TPoint3D l;
+    inverseComposePoint(g, l);
+    return l;
+  }
+  /** `R v` (`rigid_pose3d_rotate_vector`). */
+  math::TVector3D rotateVector(const math::TVector3D& v) const {
+    rigid_point3d in = {v.x, v.y, v.z}, out;
+    check(rigid_pose3d_rotate_vector(&m_p, &in, &out));
+    return {out.x, out.y, out.z};
+  }
+  /** `Rᵀ v` (`rigid_pose3d_inverse_rotate_vector`). */
+  math::TVector3D inverseRotateVector(const math::TVector3D& v) const {
+    rigid_point3d in = {v.x, v.y, v.z}, out;
+    check(rigid_pose3d_inverse_rotate_vector(&m_p, &in, &out));
+    return {out.x, out.y, out.z};
+  }
+  /** `this = A ⊕ B` (`rigid_pose3d_compose_from`). */
+  void composeFrom(const CPose3D& A, const CPose3D& B) { check(rigid_pose3d_compose_from(&A.m_p, &B.m_p, &m_p)); }
+  /** `this = A ⊖ B = B⁻¹ ⊕ A` (`rigid_pose3d_inverse_compose_from`). */
+  void inverseComposeFrom(const CPose3D& A, const CPose3D& B) {
+    check(rigid_pose3d_inverse_compose_from(&A.m_p, &B.m_p, &m_p));
+  }
+  /** `this = this⁻¹` (`rigid_pose3d_inverse`). */
+  void inverse() { check(rigid_pose3d_inverse(&m_p, &m_p)); }
+  /** `this = p ⊕ this`. */
+  void changeCoordinatesReference(const CPose3D& p) { composeFrom(p, *this); }
+  /** `this ⊕ b`. */
+  CPose3D operator+(const CPose3D& b) const {
+    CPose3D out;
+    out.composeFrom(*this, b);
+    return out;
+  }
+  /** `this = this ⊕ b`. */
+  CPose3D& operator+=(const CPose3D& b) {
+    composeFrom(*this, b);
+    return *this;
+  }
+  /** `this ⊖ b`. */
+  CPose3D operator-(const CPose3D& b) const {
+    CPose3D out;
+    out.inverseComposeFrom(*this, b);
+    return out;
+  }
+  /** `this ⊕ l`, a point. */
+  TPoint3D operator+(const TPoint3D& l) const { return composePoint(l); }
+  /** The C record. */
+  const rigid_pose3d& c() const { return m_p; }
+
+ private:
+  static rigid_pose3d RIGID_POSE3D_IDENTITY_VALUE() {
+    rigid_pose3d p = RIGID_POSE3D_IDENTITY;
+    return p;
+  }
+  template <class M>
+  static double* data_of(optional_ref<M>& m) {
+    return m ? m->get().data() : nullptr;
+  }
+  double ypr(int i) const {
+    double a[3];
+    getYawPitchRoll(a[0], a[1], a[2]);
+    return a[i];
+  }
+  rigid_pose3d m_p;
+  friend class CPose3DQuat;
+};
+
+/** `−p`, the inverse pose. */
+inline CPose3D operator-(const CPose3D& p) {
+  CPose3D out = p;
+  out.inverse();
+  return out;
+}
+
+/** MRPT's equality: translations exactly equal, rotations within 1e-6 entry-wise. */
+inline bool operator==(const CPose3D& a, const CPose3D& b) {
+  if (a.x() != b.x() || a.y() != b.y() || a.z() != b.z()) return false;
+  for (int i = 0; i < 9; i++)
+    if (!(std::fabs(a.c().rot[i] - b.c().rot[i]) < 1e-6)) return false;
+  return true;
+}
+/** Not `==`. */
+inline bool operator!=(const CPose3D& a, const CPose3D& b) { return !(a == b); }
+
+/** A 3D pose as translation and unit quaternion (MRPT `CPose3DQuat`). */
+class CPose3DQuat {
+ public:
+  /** The identity. */
+  CPose3DQuat() : m_x(0), m_y(0), m_z(0) {}
+  /** From t and q, normalized with r ≥ 0 (`rigid_pose3d_quat_from_xyz_quaternion`). */
+  CPose3DQuat(double x, double y, double z, const CQuaternionDouble& q) {
+    rigid_pose3d_quat p;
+    check(rigid_pose3d_quat_from_xyz_quaternion(x, y, z, &q.c(), &p));
+    set(p);
+  }
+  /** From a YPR pose; r may be negative, as MRPT's (`rigid_pose3d_quat_from_pose3d`). */
+  explicit CPose3DQuat(const CPose3D& p) {
+    rigid_pose3d_quat q;
+    check(rigid_pose3d_quat_from_pose3d(&p.m_p, &q));
+    set(q);
+  }
+  /** From a 4x4 homogeneous matrix (`rigid_pose3d_quat_from_homogeneous_matrix`). */
+  explicit CPose3DQuat(const CMatrixDouble44& m) {
+    rigid_pose3d_quat q;
+    check(rigid_pose3d_quat_from_homogeneous_matrix(m.data(), &q));
+    set(q);
+  }
+  /** Translation x. */
+  double x() const { return m_x; }
+  /** Translation y. */
+  double y() const { return m_y; }
+  /** Translation z. */
+  double z() const { return m_z; }
+  /** Translation x, writable. */
+  double& x() { return m_x; }
+  /** Translation y, writable. */
+  double& y() { return m_y; }
+  /** Translation z, writable. */
+  double& z() { return m_z; }
+  /** The quaternion. */
+  const CQuaternionDouble& quat() const { return m_quat; }
+  /** The quaternion, writable. */
+  CQuaternionDouble& quat() { return m_quat; }
+  /** Component i of `[x y z qr qx qy qz]`. */
+  double operator[](unsigned i) const { return i < 3 ? (i == 0 ? m_x : i == 1 ? m_y : m_z) : m_quat[i - 3]; }
+  /** Number of components, 7. */
+  static constexpr std::size_t size() { return 7; }
+  /** The 4x4 homogeneous matrix (`rigid_pose3d_quat_get_homogeneous_matrix`). */
+  void getHomogeneousMatrix(CMatrixDouble44& m) const {
+    rigid_pose3d_quat p = c();
+    check(rigid_pose3d_quat_get_homogeneous_matrix(&p, m.data()));
+  }
+  /** `this = A ⊕ B` (`rigid_pose3d_quat_compose_from`). */
+  void composeFrom(const CPose3DQuat& A, const CPose3DQuat& B) {
+    rigid_pose3d_quat a = A.c(), b = B.c(), out;
+    check(rigid_pose3d_quat_compose_from(&a, &b, &out));
+    set(out);
+  }
+  /** `this = A ⊖ B` (`rigid_pose3d_quat_inverse_compose_from`). */
+  void inverseComposeFrom(const CPose3DQuat& A, const CPose3DQuat& B) {
+    rigid_pose3d_quat a = A.c(), b = B.c(), out;
+    check(rigid_pose3d_quat_inverse_compose_from(&a, &b, &out));
+    set(out);
+  }
+  /** `this = this⁻¹` (`rigid_pose3d_quat_inverse`). */
+  void inverse() {
+    rigid_pose3d_quat p = c(), out;
+    check(rigid_pose3d_quat_inverse(&p, &out));
+    set(out);
+  }
+  /** `this ⊕ b`. */
+  CPose3DQuat operator+(const CPose3DQuat& b) const {
+    CPose3DQuat out;
+    out.composeFrom(*this, b);
+    return out;
+  }
+  /** `this = this ⊕ b`. */
+  CPose3DQuat& operator+=(const CPose3DQuat& b) {
+    composeFrom(*this, b);
+    return *this;
+  }
+  /** `this ⊖ b`. */
+  CPose3DQuat operator-(const CPose3DQuat& b) const {
+    CPose3DQuat out;
+    out.inverseComposeFrom(*this, b);
+    return out;
+  }
+  /** `this = this ⊖ b`. */
+  CPose3DQuat& operator-=(const CPose3DQuat& b) {
+    inverseComposeFrom(*this, b);
+    return *this;
+  }
+  /** `g = R(q/‖q‖) l + t` and the optional Jacobians (`rigid_pose3d_quat_compose_point`). */
+  void composePoint(double lx, double ly, double lz, double& gx, double& gy, double& gz,
+                    math::CMatrixFixed<double, 3, 3>* out_jacobian_df_dpoint = nullptr,
+                    math::CMatrixFixed<double, 3, 7>* out_jacobian_df_dpose = nullptr) const {
+    rigid_pose3d_quat p = c();
+    rigid_point3d l = {lx, ly, lz}, g;
+    check(rigid_pose3d_quat_compose_point(&p, &l, &g, out_jacobian_df_dpoint ? out_jacobian_df_dpoint->data() : nullptr,
+                                          out_jacobian_df_dpose ? out_jacobian_df_dpose->data() : nullptr));
+    gx = g.x, gy = g.y, gz = g.z;
+  }
+  /** `l = R(q/‖q‖)ᵀ(g − t)` and the optional Jacobians (`rigid_pose3d_quat_inverse_compose_point`). */
+  void inverseComposePoint(double gx, double gy, double gz, double& lx, double& ly, double& lz,
+                           math::CMatrixFixed<double, 3, 3>* out_jacobian_df_dpoint = nullptr,
+                           math::CMatrixFixed<double, 3, 7>* out_jacobian_df_dpose = nullptr) const {
+    rigid_pose3d_quat p = c();
+    rigid_point3d g = {gx, gy, gz}, l;
+    check(rigid_pose3d_quat_inverse_compose_point(&p, &g, &l,
+                                                  out_jacobian_df_dpoint ? out_jacobian_df_dpoint->data() : nullptr,
+                                                  out_jacobian_df_dpose ? out_jacobian_df_dpose->data() : nullptr));
+    lx = l.x, ly = l.y, lz = l.z;
+  }
+  /** `this ⊕ l`, a point. */
+  TPoint3D operator+(const TPoint3D& l) const {
+    TPoint3D g;
+    composePoint(l.x, l.y, l.z, g.x, g.y, g.z);
+    return g;
+  }
+  /** The C record. */
+  rigid_pose3d_quat c() const { return {m_x, m_y, m_z, m_quat.r(), m_quat.x(), m_quat.y(), m_quat.z()}; }
+
+ private:
+  void set(const rigid_pose3d_quat& p) {
+    m_x = p.x, m_y = p.y, m_z = p.z;
+    m_quat = CQuaternionDouble::from_c({p.qr, p.qx, p.qy, p.qz});
+  }
+  double m_x, m_y, m_z;
+  CQuaternionDouble m_quat;
+};
+
+/** `−p`, the inverse pose. */
+inline CPose3DQuat operator-(const CPose3DQuat& p) {
+  CPose3DQuat out = p;
+  out.inverse();
+  return out;
+}
+
+/** MRPT's equality: all 7 numbers exactly equal. */
+inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
+  for (unsigned i = 0; i < 7; i++)
+    if (a[i] != b[i]) return false;
+  return true;
+}
+/** Not `==`. */
+inline bool operator!=(const CPose3DQuat& a, const CPose3DQuat& b) { return !(a == b); }
+
+inline CPose3D::CPose3D(const CPose3DQuat& p) {
+  rigid_pose3d_quat q = p.c();
+  check(rigid_pose3d_from_pose3d_quat(&q, &m_p));
+}
+
+}  // namespace poses
+}  // namespace rigid
+
+#endif  // RIGID_HPP
