@@ -1,8 +1,8 @@
 /**
  * \file rigid.hpp
  * rigid's C++17 face with MRPT 2.5.8's names: `rigid::poses::CPose3D`,
- * `CPose3DQuat` and `rigid::math::CQuaternionDouble`, `TPoint3D`,
- * `CMatrixFixed`, header-only, each member an inline call of one C function
+ * `CPose3DQuat`, `Lie::SO<3>`, `Lie::SE<3>` and `rigid::math::CQuaternionDouble`,
+ * `TPoint3D`, `CMatrixFixed`, header-only, each member an inline call of one C function
  * of rigid.h. A program written against `mrpt::poses` / `mrpt::math` builds
  * against these with the namespaces changed (c_tests/dropin/dropin.cpp is
  * compiled both ways and the outputs compared). A status other than OK
@@ -61,6 +61,16 @@ class CMatrixFixed {
   double& operator()(std::size_t r, std::size_t c) { return m_data[r * C + c]; }
   /** Entry (r, c). */
   double operator()(std::size_t r, std::size_t c) const { return m_data[r * C + c]; }
+  /** Entry i of a vector (R or C is 1). */
+  double& operator[](std::size_t i) {
+    static_assert(R == 1 || C == 1, "operator[] is for vectors");
+    return m_data[i];
+  }
+  /** Entry i of a vector (R or C is 1). */
+  double operator[](std::size_t i) const {
+    static_assert(R == 1 || C == 1, "operator[] is for vectors");
+    return m_data[i];
+  }
   /** Number of rows. */
   static constexpr std::size_t rows() { return R; }
   /** Number of columns. */
@@ -97,8 +107,11 @@ using CMatrixDouble44 = CMatrixFixed<double, 4, 4>;
 using CMatrixDouble36 = CMatrixFixed<double, 3, 6>;
 /** 4x3 (MRPT `CMatrixDouble43`). */
 using CMatrixDouble43 = CMatrixFixed<double, 4, 3>;
-/** A 3-vector (MRPT `CVectorFixedDouble<3>`). */
-using CVectorFixedDouble3 = CMatrixFixed<double, 3, 1>;
+/** 6x6 (MRPT `CMatrixDouble66`). */
+using CMatrixDouble66 = CMatrixFixed<double, 6, 6>;
+/** A fixed-size column vector (MRPT `CVectorFixedDouble<N>`). */
+template <std::size_t N>
+using CVectorFixedDouble = CMatrixFixed<double, N, 1>;
 
 /** A 3D point (MRPT `TPoint3D`). */
 struct TPoint3D {
@@ -455,6 +468,12 @@ class CPose3D {
   TPoint3D operator+(const TPoint3D& l) const { return composePoint(l); }
   /** The C record. */
   const rigid_pose3d& c() const { return m_p; }
+  /** From a C record (as it is). */
+  static CPose3D from_c(const rigid_pose3d& p) {
+    CPose3D out;
+    out.m_p = p;
+    return out;
+  }
 
  private:
   static rigid_pose3d RIGID_POSE3D_IDENTITY_VALUE() {
@@ -639,6 +658,155 @@ inline CPose3D::CPose3D(const CPose3DQuat& p) {
   check(rigid_pose3d_from_pose3d_quat(&q, &m_p));
 }
 
+/** MRPT's Lie groups (`mrpt::poses::Lie`). */
+namespace Lie {
+
+/** SO(N); rigid has N = 3. */
+template <unsigned int N>
+struct SO;
+/** SE(N); rigid has N = 3. */
+template <unsigned int N>
+struct SE;
+
+/** SO(3) (MRPT `Lie::SO<3>`): rotation matrices, tangent ω. */
+template <>
+struct SO<3> {
+  /** Degrees of freedom. */
+  static constexpr std::size_t DOFs = 3;
+  /** A rotation matrix. */
+  using type = math::CMatrixDouble33;
+  /** ω. */
+  using tangent_vector = math::CVectorFixedDouble<3>;
+  /** 9x3, rows vec(R) column-major. */
+  using tang2mat_jacob = math::CMatrixFixed<double, 9, 3>;
+  /** 3x9, columns vec(R) column-major. */
+  using mat2tang_jacob = math::CMatrixFixed<double, 3, 9>;
+
+  /** e^[x]× (`rigid_so3_exp`). */
+  static type exp(const tangent_vector& x) {
+    type r;
+    check(rigid_so3_exp(x.data(), r.data()));
+    return r;
+  }
+  /** The rotation vector of R, ‖ω‖ in [0, π] (`rigid_so3_log`; MRPT snaps to π within 2e-7). */
+  static tangent_vector log(const type& R) {
+    tangent_vector w;
+    check(rigid_so3_log(R.data(), w.data()));
+    return w;
+  }
+  /** Rz(yaw)·Ry(pitch)·Rx(roll). */
+  static type fromYPR(double yaw, double pitch, double roll) { return CPose3D(0, 0, 0, yaw, pitch, roll).getRotationMatrix(); }
+  /** vee(R − Rᵀ) (`rigid_so3_vee_rmrt`). */
+  static tangent_vector vee_RmRt(const type& R) {
+    tangent_vector w;
+    check(rigid_so3_vee_rmrt(R.data(), w.data()));
+    return w;
+  }
+  /** ∂vec(e^[x]×)/∂x at x (`rigid_so3_jacob_dexpe_de`; MRPT's is the x = 0 value for every x). */
+  static tang2mat_jacob jacob_dexpe_de(const tangent_vector& x) {
+    tang2mat_jacob j;
+    check(rigid_so3_jacob_dexpe_de(x.data(), j.data()));
+    return j;
+  }
+  /** ∂log(R)/∂vec(R) (`rigid_so3_jacob_dlogv_dv`, tutorial eq. 10.11 as corrected). */
+  static mat2tang_jacob jacob_dlogv_dv(const type& R) {
+    mat2tang_jacob j;
+    check(rigid_so3_jacob_dlogv_dv(R.data(), j.data()));
+    return j;
+  }
+};
+
+/** SE(3) (MRPT `Lie::SE<3>`): poses, tangent (t, ω); MRPT's pseudo exp/log. */
+template <>
+struct SE<3> {
+  /** Degrees of freedom. */
+  static constexpr std::size_t DOFs = 6;
+  /** A pose. */
+  using type = CPose3D;
+  /** (t, ω). */
+  using tangent_vector = math::CVectorFixedDouble<6>;
+  /** 12x6, rows vec([R | t]) column-major. */
+  using tang2mat_jacob = math::CMatrixFixed<double, 12, 6>;
+  /** 6x12. */
+  using mat2tang_jacob = math::CMatrixFixed<double, 6, 12>;
+  /** 6x6. */
+  using matrix_TxT = math::CMatrixDouble66;
+  /** 12x12. */
+  using matrix_MxM = math::CMatrixFixed<double, 12, 12>;
+
+  /** (e^[ω]×, t), translation passed through (`rigid_se3_pseudo_exp`). */
+  static type exp(const tangent_vector& x);
+  /** (t, log R) (`rigid_se3_pseudo_log`). */
+  static tangent_vector log(const type& P);
+  /** ∂vec(e^ε)/∂ε at 0 (`rigid_se3_jacob_dexpe_de`); MRPT's ignores x the same way. */
+  static tang2mat_jacob jacob_dexpe_de(const tangent_vector& /*x*/) {
+    tang2mat_jacob j;
+    check(rigid_se3_jacob_dexpe_de(j.data()));
+    return j;
+  }
+  /** ∂vec(e^ε·D)/∂ε at 0 (`rigid_se3_jacob_dexped_de`). */
+  static tang2mat_jacob jacob_dexpeD_de(const CPose3D& D);
+  /** ∂vec(D·e^ε)/∂ε at 0 (`rigid_se3_jacob_ddexpe_de`). */
+  static tang2mat_jacob jacob_dDexpe_de(const CPose3D& D);
+  /** ∂vec(A·e^ε·D)/∂ε at 0 (`rigid_se3_jacob_daexped_de`). */
+  static tang2mat_jacob jacob_dAexpeD_de(const CPose3D& A, const CPose3D& D);
+  /** ∂vec(A·B)/∂vec(A) (`rigid_se3_jacob_dab_da`). */
+  static matrix_MxM jacob_dAB_dA(const type& A, const type& B);
+  /** ∂vec(A·B)/∂vec(B) (`rigid_se3_jacob_dab_db`). */
+  static matrix_MxM jacob_dAB_dB(const type& A, const type& B);
+  /** ∂ pseudo-log(P)/∂vec(P) (`rigid_se3_jacob_dlogv_dv`). */
+  static mat2tang_jacob jacob_dlogv_dv(const type& P);
+  /** ∂ pseudo-log(Dinv·(P1·e^ε₁)⁻¹·(P2·e^ε₂))/∂ε₁, ∂ε₂ at 0 (`rigid_se3_jacob_ddinvp1invp2_de1e2`). */
+  static void jacob_dDinvP1invP2_de1e2(const type& Dinv, const type& P1, const type& P2,
+                                       optional_ref<matrix_TxT> df_de1 = std::nullopt,
+                                       optional_ref<matrix_TxT> df_de2 = std::nullopt) {
+    check(rigid_se3_jacob_ddinvp1invp2_de1e2(&Dinv.c(), &P1.c(), &P2.c(), df_de1 ? df_de1->get().data() : nullptr,
+                                             df_de2 ? df_de2->get().data() : nullptr));
+  }
+};
+
+inline CPose3D SE<3>::exp(const tangent_vector& x) {
+  rigid_pose3d p;
+  check(rigid_se3_pseudo_exp(x.data(), &p));
+  return CPose3D::from_c(p);
+}
+inline SE<3>::tangent_vector SE<3>::log(const type& P) {
+  tangent_vector v;
+  check(rigid_se3_pseudo_log(&P.c(), v.data()));
+  return v;
+}
+inline SE<3>::tang2mat_jacob SE<3>::jacob_dexpeD_de(const CPose3D& D) {
+  tang2mat_jacob j;
+  check(rigid_se3_jacob_dexped_de(&D.c(), j.data()));
+  return j;
+}
+inline SE<3>::tang2mat_jacob SE<3>::jacob_dDexpe_de(const CPose3D& D) {
+  tang2mat_jacob j;
+  check(rigid_se3_jacob_ddexpe_de(&D.c(), j.data()));
+  return j;
+}
+inline SE<3>::tang2mat_jacob SE<3>::jacob_dAexpeD_de(const CPose3D& A, const CPose3D& D) {
+  tang2mat_jacob j;
+  check(rigid_se3_jacob_daexped_de(&A.c(), &D.c(), j.data()));
+  return j;
+}
+inline SE<3>::matrix_MxM SE<3>::jacob_dAB_dA(const type& A, const type& B) {
+  matrix_MxM j;
+  check(rigid_se3_jacob_dab_da(&A.c(), &B.c(), j.data()));
+  return j;
+}
+inline SE<3>::matrix_MxM SE<3>::jacob_dAB_dB(const type& A, const type& B) {
+  matrix_MxM j;
+  check(rigid_se3_jacob_dab_db(&A.c(), &B.c(), j.data()));
+  return j;
+}
+inline SE<3>::mat2tang_jacob SE<3>::jacob_dlogv_dv(const type& P) {
+  mat2tang_jacob j;
+  check(rigid_se3_jacob_dlogv_dv(&P.c(), j.data()));
+  return j;
+}
+
+}  // namespace Lie
 }  // namespace poses
 }  // namespace rigid
 

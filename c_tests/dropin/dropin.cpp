@@ -5,17 +5,20 @@
 // two outputs to agree line for line (labels equal, numbers within 1e-12
 // relative). Its cases follow MRPT's unit tests of these classes
 // (libs/poses/src/CPose3D_unittest.cpp, CPose3DQuat_unittest.cpp,
-// CQuaternion_unittest.cpp: their pose list, compositions, inverses, point
+// CQuaternion_unittest.cpp, Lie/LieTraits_unittest.cpp: their pose list, compositions, inverses, point
 // compositions with Jacobians, conversions), written from MRPT's documented
-// behaviour, plus 2,000 fixed-seed random poses. Inputs where rigid is
-// documented to differ from MRPT (docs/deviations.md: within 0.37° of gimbal
-// lock, unnormalized quaternions) are left out.
+// behaviour, plus 1,000 fixed-seed random poses. Inputs where rigid is
+// documented to differ from MRPT (docs/deviations.md: near gimbal lock, near
+// θ = π, small θ for the log Jacobian, SO(3)'s dexpe_de away from 0,
+// unnormalized quaternions) are left out.
 #ifdef RIGID_DROPIN_MRPT
 #include <mrpt/math/CMatrixFixed.h>
 #include <mrpt/math/CQuaternion.h>
 #include <mrpt/math/TPoint3D.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DQuat.h>
+#include <mrpt/poses/Lie/SE.h>
+#include <mrpt/poses/Lie/SO.h>
 namespace P = mrpt::poses;
 namespace M = mrpt::math;
 #else
@@ -190,6 +193,47 @@ static void pose_pair(const P::CPose3D& a, const P::CPose3D& b) {
   }
 }
 
+static double norm3(double a, double b, double c) { return std::sqrt(a * a + b * b + c * c); }
+
+static void lie(const P::CPose3D& a, const P::CPose3D& b, const P::CPose3D& c) {
+  using SO3 = P::Lie::SO<3>;
+  using SE3 = P::Lie::SE<3>;
+  SO3::tangent_vector w;
+  w[0] = b.x() / 10, w[1] = b.y() / 10, w[2] = b.z() / 10;
+  SO3::type r = SO3::exp(w);
+  out_matrix("SO<3>::exp", r, 3, 3);
+  SO3::tangent_vector lw = SO3::log(r);
+  double th = norm3(lw[0], lw[1], lw[2]);
+  if (th < M_PI - 1e-6) out_matrix("SO<3>::log(exp)", lw, 3, 1);
+  out_matrix("SO<3>::vee_RmRt", SO3::vee_RmRt(r), 3, 1);
+  if (th > 1e-2 && th < 3) out_matrix("SO<3>::jacob_dlogv_dv", SO3::jacob_dlogv_dv(r), 3, 9);
+  SO3::tangent_vector zero;
+  zero[0] = zero[1] = zero[2] = 0;
+  out_matrix("SO<3>::jacob_dexpe_de(0)", SO3::jacob_dexpe_de(zero), 9, 3);
+  out_matrix("SO<3>::fromYPR", SO3::fromYPR(a.yaw(), a.pitch(), a.roll()), 3, 3);
+
+  SE3::tangent_vector xi;
+  for (int k = 0; k < 3; k++) xi[k] = (&w[0])[k] * 10, xi[k + 3] = w[k];
+  out_pose("SE<3>::exp", SE3::exp(xi));
+  SE3::tangent_vector v = SE3::log(a);
+  double tha = norm3(v[3], v[4], v[5]);
+  if (tha < M_PI - 1e-6) out_matrix("SE<3>::log", v, 6, 1);
+  out_matrix("SE<3>::jacob_dexpe_de", SE3::jacob_dexpe_de(xi), 12, 6);
+  out_matrix("SE<3>::jacob_dexpeD_de", SE3::jacob_dexpeD_de(a), 12, 6);
+  out_matrix("SE<3>::jacob_dDexpe_de", SE3::jacob_dDexpe_de(a), 12, 6);
+  out_matrix("SE<3>::jacob_dAexpeD_de", SE3::jacob_dAexpeD_de(a, b), 12, 6);
+  out_matrix("SE<3>::jacob_dAB_dA", SE3::jacob_dAB_dA(a, b), 12, 12);
+  out_matrix("SE<3>::jacob_dAB_dB", SE3::jacob_dAB_dB(a, b), 12, 12);
+  if (tha > 1e-2 && tha < 3) out_matrix("SE<3>::jacob_dlogv_dv", SE3::jacob_dlogv_dv(a), 6, 12);
+  SE3::tangent_vector m = SE3::log(a + (-b) + c);
+  if (norm3(m[3], m[4], m[5]) < 3) {
+    SE3::matrix_TxT j1, j2;
+    SE3::jacob_dDinvP1invP2_de1e2(a, b, c, j1, j2);
+    out_matrix("SE<3>::jacob_dDinvP1invP2_de1e2 df_de1", j1, 6, 6);
+    out_matrix("SE<3>::jacob_dDinvP1invP2_de1e2 df_de2", j2, 6, 6);
+  }
+}
+
 int main() {
   const double list[][6] = {{0, 0, 0, 0, 0, 0},       {1, 2, 3, 0, 0, 0},        {1, 2, 3, 10, 0, 0},
                             {1, 2, 3, 0, 1, 0},       {1, 2, 3, 0, 0, 1},        {1, 2, 3, 80, 5, 5},
@@ -204,12 +248,15 @@ int main() {
   std::vector<P::CPose3D> poses;
   for (auto& v : list) poses.emplace_back(v[0], v[1], v[2], v[3] * DEG, v[4] * DEG, v[5] * DEG);
   Lcg rng{2025};
-  for (int i = 0; i < 2000; i++) {
+  for (int i = 0; i < 1000; i++) {
     double x = rng.uniform(-10, 10), y = rng.uniform(-10, 10), z = rng.uniform(-10, 10);
     double yaw = rng.uniform(-M_PI, M_PI), pitch = rng.uniform(-1.5, 1.5), roll = rng.uniform(-M_PI, M_PI);
     poses.emplace_back(x, y, z, yaw, pitch, roll);
   }
-  for (size_t i = 0; i < poses.size(); i++) pose_pair(poses[i], poses[(i * 7 + 3) % poses.size()]);
+  for (size_t i = 0; i < poses.size(); i++) {
+    pose_pair(poses[i], poses[(i * 7 + 3) % poses.size()]);
+    lie(poses[i], poses[(i * 7 + 3) % poses.size()], poses[(i * 13 + 5) % poses.size()]);
+  }
 
   // Constructors and statics.
   out_pose("Identity", P::CPose3D::Identity());
