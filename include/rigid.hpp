@@ -1,7 +1,8 @@
 /**
  * \file rigid.hpp
  * rigid's C++17 face with MRPT 2.5.8's names: `rigid::poses::CPose3D`,
- * `CPose3DQuat`, `Lie::SO<3>`, `Lie::SE<3>` and `rigid::math::CQuaternionDouble`,
+ * `CPose3DQuat`, `CPose3DPDFGaussian`, `CPose3DQuatPDFGaussian`, `Lie::SO<3>`,
+ * `Lie::SE<3>` and `rigid::math::CQuaternionDouble`,
  * `TPoint3D`, `CMatrixFixed`, header-only, each member an inline call of one C function
  * of rigid.h. A program written against `mrpt::poses` / `mrpt::math` builds
  * against these with the namespaces changed (c_tests/dropin/dropin.cpp is
@@ -627,6 +628,12 @@ class CPose3DQuat {
   }
   /** The C record. */
   rigid_pose3d_quat c() const { return {m_x, m_y, m_z, m_quat.r(), m_quat.x(), m_quat.y(), m_quat.z()}; }
+  /** From a C record (as it is). */
+  static CPose3DQuat from_c(const rigid_pose3d_quat& p) {
+    CPose3DQuat out;
+    out.set(p);
+    return out;
+  }
 
  private:
   void set(const rigid_pose3d_quat& p) {
@@ -656,6 +663,215 @@ inline bool operator!=(const CPose3DQuat& a, const CPose3DQuat& b) { return !(a 
 inline CPose3D::CPose3D(const CPose3DQuat& p) {
   rigid_pose3d_quat q = p.c();
   check(rigid_pose3d_from_pose3d_quat(&q, &m_p));
+}
+
+class CPose3DQuatPDFGaussian;
+
+/** A Gaussian 3D pose (MRPT `CPose3DPDFGaussian`): `mean` and the 6x6 `cov` over
+ * `x y z yaw pitch roll`; first-order propagation over the C functions. */
+class CPose3DPDFGaussian {
+ public:
+  /** The mean. */
+  CPose3D mean;
+  /** The covariance. */
+  math::CMatrixDouble66 cov;
+
+  /** Identity mean, zero covariance. */
+  CPose3DPDFGaussian() = default;
+  /** `init_Mean`, zero covariance. */
+  explicit CPose3DPDFGaussian(const CPose3D& init_Mean) : mean(init_Mean) {}
+  /** `init_Mean` and `init_Cov`. */
+  CPose3DPDFGaussian(const CPose3D& init_Mean, const math::CMatrixDouble66& init_Cov) : mean(init_Mean), cov(init_Cov) {}
+  /** From a quaternion-pose Gaussian, linearized (MRPT's default). */
+  explicit CPose3DPDFGaussian(const CPose3DQuatPDFGaussian& o) { copyFrom(o); }
+  /** From a quaternion-pose Gaussian, linearized (`rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian`). */
+  void copyFrom(const CPose3DQuatPDFGaussian& o);
+  /** The mean. */
+  void getMean(CPose3D& p) const { p = mean; }
+  /** The mean. */
+  CPose3D getMeanVal() const { return mean; }
+  /** `this = this ⊕ Ap` for a fixed pose (`rigid_pose3d_pdf_gaussian_compose_pose`). */
+  void operator+=(const CPose3D& Ap) {
+    rigid_pose3d_pdf_gaussian a = c(), out;
+    check(rigid_pose3d_pdf_gaussian_compose_pose(&a, &Ap.c(), &out));
+    set(out);
+  }
+  /** `this = this ⊕ Ap`, independent (`rigid_pose3d_pdf_gaussian_compose`). */
+  void operator+=(const CPose3DPDFGaussian& Ap) {
+    rigid_pose3d_pdf_gaussian a = c(), b = Ap.c(), out;
+    check(rigid_pose3d_pdf_gaussian_compose(&a, &b, &out));
+    set(out);
+  }
+  /** `this = this ⊖ Ap`, independent (`rigid_pose3d_pdf_gaussian_inverse_compose`). */
+  void operator-=(const CPose3DPDFGaussian& Ap) {
+    rigid_pose3d_pdf_gaussian a = c(), b = Ap.c(), out;
+    check(rigid_pose3d_pdf_gaussian_inverse_compose(&a, &b, &out));
+    set(out);
+  }
+  /** `o = this⁻¹` (`rigid_pose3d_pdf_gaussian_inverse`). */
+  void inverse(CPose3DPDFGaussian& o) const {
+    rigid_pose3d_pdf_gaussian a = c(), out;
+    check(rigid_pose3d_pdf_gaussian_inverse(&a, &out));
+    o.set(out);
+  }
+  /** `this⁻¹`. */
+  CPose3DPDFGaussian operator-() const {
+    CPose3DPDFGaussian o;
+    inverse(o);
+    return o;
+  }
+  /** `this = base ⊕ this` (`rigid_pose3d_pdf_gaussian_change_coordinates_reference`). */
+  void changeCoordinatesReference(const CPose3D& base) {
+    rigid_pose3d_pdf_gaussian a = c(), out;
+    check(rigid_pose3d_pdf_gaussian_change_coordinates_reference(&a, &base.c(), &out));
+    set(out);
+  }
+  /** Mahalanobis distance of the means under the summed covariance (`rigid_pose3d_pdf_gaussian_mahalanobis_distance_to`). */
+  double mahalanobisDistanceTo(const CPose3DPDFGaussian& theOther) const {
+    rigid_pose3d_pdf_gaussian a = c(), b = theOther.c();
+    double d;
+    check(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(&a, &b, &d));
+    return d;
+  }
+  /** The C record. */
+  rigid_pose3d_pdf_gaussian c() const {
+    rigid_pose3d_pdf_gaussian g;
+    g.mean = mean.c();
+    for (int i = 0; i < 36; i++) g.cov[i] = cov.data()[i];
+    return g;
+  }
+
+ private:
+  void set(const rigid_pose3d_pdf_gaussian& g) {
+    mean = CPose3D::from_c(g.mean);
+    for (int i = 0; i < 36; i++) cov.data()[i] = g.cov[i];
+  }
+  friend class CPose3DQuatPDFGaussian;
+};
+
+/** `x ⊕ u`, independent. */
+inline CPose3DPDFGaussian operator+(const CPose3DPDFGaussian& x, const CPose3DPDFGaussian& u) {
+  CPose3DPDFGaussian r = x;
+  r += u;
+  return r;
+}
+/** `x ⊖ u`, independent. */
+inline CPose3DPDFGaussian operator-(const CPose3DPDFGaussian& x, const CPose3DPDFGaussian& u) {
+  CPose3DPDFGaussian r = x;
+  r -= u;
+  return r;
+}
+
+/** A Gaussian quaternion pose (MRPT `CPose3DQuatPDFGaussian`): `mean` and the 7x7
+ * `cov` over `x y z qr qx qy qz`. */
+class CPose3DQuatPDFGaussian {
+ public:
+  /** The mean. */
+  CPose3DQuat mean;
+  /** The covariance. */
+  math::CMatrixFixed<double, 7, 7> cov;
+
+  /** Identity mean, zero covariance. */
+  CPose3DQuatPDFGaussian() = default;
+  /** `init_Mean`, zero covariance. */
+  explicit CPose3DQuatPDFGaussian(const CPose3DQuat& init_Mean) : mean(init_Mean) {}
+  /** `init_Mean` and `init_Cov`. */
+  CPose3DQuatPDFGaussian(const CPose3DQuat& init_Mean, const math::CMatrixFixed<double, 7, 7>& init_Cov)
+      : mean(init_Mean), cov(init_Cov) {}
+  /** From a YPR-pose Gaussian, linearized (MRPT's default). */
+  explicit CPose3DQuatPDFGaussian(const CPose3DPDFGaussian& o) { copyFrom(o); }
+  /** From a YPR-pose Gaussian, linearized (`rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian`). */
+  void copyFrom(const CPose3DPDFGaussian& o) {
+    rigid_pose3d_pdf_gaussian g = o.c();
+    rigid_pose3d_quat_pdf_gaussian out;
+    check(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&g, RIGID_CONVERSION_LINEAR, nullptr, &out));
+    set(out);
+  }
+  /** The mean. */
+  void getMean(CPose3DQuat& p) const { p = mean; }
+  /** The mean. */
+  CPose3DQuat getMeanVal() const { return mean; }
+  /** `this = this ⊕ Ap` for a fixed pose (`rigid_pose3d_quat_pdf_gaussian_compose_pose`). */
+  void operator+=(const CPose3DQuat& Ap) {
+    rigid_pose3d_quat_pdf_gaussian a = c(), out;
+    rigid_pose3d_quat u = Ap.c();
+    check(rigid_pose3d_quat_pdf_gaussian_compose_pose(&a, &u, &out));
+    set(out);
+  }
+  /** `this = this ⊕ Ap`, independent (`rigid_pose3d_quat_pdf_gaussian_compose`). */
+  void operator+=(const CPose3DQuatPDFGaussian& Ap) {
+    rigid_pose3d_quat_pdf_gaussian a = c(), b = Ap.c(), out;
+    check(rigid_pose3d_quat_pdf_gaussian_compose(&a, &b, &out));
+    set(out);
+  }
+  /** `this = this ⊖ Ap`, independent (`rigid_pose3d_quat_pdf_gaussian_inverse_compose`). */
+  void operator-=(const CPose3DQuatPDFGaussian& Ap) {
+    rigid_pose3d_quat_pdf_gaussian a = c(), b = Ap.c(), out;
+    check(rigid_pose3d_quat_pdf_gaussian_inverse_compose(&a, &b, &out));
+    set(out);
+  }
+  /** `o = this⁻¹` (`rigid_pose3d_quat_pdf_gaussian_inverse`). */
+  void inverse(CPose3DQuatPDFGaussian& o) const {
+    rigid_pose3d_quat_pdf_gaussian a = c(), out;
+    check(rigid_pose3d_quat_pdf_gaussian_inverse(&a, &out));
+    o.set(out);
+  }
+  /** `this⁻¹`. */
+  CPose3DQuatPDFGaussian operator-() const {
+    CPose3DQuatPDFGaussian o;
+    inverse(o);
+    return o;
+  }
+  /** The 7x7 Jacobian of the inverse at the mean (`rigid_pose3d_quat_pdf_inverse_jacobian`). */
+  math::CMatrixFixed<double, 7, 7> inverseJacobian() const {
+    math::CMatrixFixed<double, 7, 7> j;
+    rigid_pose3d_quat m = mean.c();
+    check(rigid_pose3d_quat_pdf_inverse_jacobian(&m, j.data()));
+    return j;
+  }
+  /** `this = base ⊕ this` (`rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference`). */
+  void changeCoordinatesReference(const CPose3DQuat& base) {
+    rigid_pose3d_quat_pdf_gaussian a = c(), out;
+    rigid_pose3d_quat b = base.c();
+    check(rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(&a, &b, &out));
+    set(out);
+  }
+  /** `this = base ⊕ this`, base a YPR pose. */
+  void changeCoordinatesReference(const CPose3D& base) { changeCoordinatesReference(CPose3DQuat(base)); }
+  /** The C record. */
+  rigid_pose3d_quat_pdf_gaussian c() const {
+    rigid_pose3d_quat_pdf_gaussian g;
+    g.mean = mean.c();
+    for (int i = 0; i < 49; i++) g.cov[i] = cov.data()[i];
+    return g;
+  }
+
+ private:
+  void set(const rigid_pose3d_quat_pdf_gaussian& g) {
+    mean = CPose3DQuat::from_c(g.mean);
+    for (int i = 0; i < 49; i++) cov.data()[i] = g.cov[i];
+  }
+  friend class CPose3DPDFGaussian;
+};
+
+/** `x ⊕ u`, independent. */
+inline CPose3DQuatPDFGaussian operator+(const CPose3DQuatPDFGaussian& x, const CPose3DQuatPDFGaussian& u) {
+  CPose3DQuatPDFGaussian r = x;
+  r += u;
+  return r;
+}
+/** `x ⊖ u`, independent. */
+inline CPose3DQuatPDFGaussian operator-(const CPose3DQuatPDFGaussian& x, const CPose3DQuatPDFGaussian& u) {
+  CPose3DQuatPDFGaussian r = x;
+  r -= u;
+  return r;
+}
+
+inline void CPose3DPDFGaussian::copyFrom(const CPose3DQuatPDFGaussian& o) {
+  rigid_pose3d_quat_pdf_gaussian g = o.c();
+  rigid_pose3d_pdf_gaussian out;
+  check(rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(&g, RIGID_CONVERSION_LINEAR, nullptr, &out));
+  set(out);
 }
 
 /** MRPT's Lie groups (`mrpt::poses::Lie`). */

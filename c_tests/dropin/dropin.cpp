@@ -5,18 +5,22 @@
 // two outputs to agree line for line (labels equal, numbers within 1e-12
 // relative). Its cases follow MRPT's unit tests of these classes
 // (libs/poses/src/CPose3D_unittest.cpp, CPose3DQuat_unittest.cpp,
-// CQuaternion_unittest.cpp, Lie/LieTraits_unittest.cpp: their pose list, compositions, inverses, point
+// CQuaternion_unittest.cpp, Lie/LieTraits_unittest.cpp,
+// CPose3D{,Quat}PDFGaussian_unittest.cpp: their pose list, compositions, inverses, point
 // compositions with Jacobians, conversions), written from MRPT's documented
 // behaviour, plus 1,000 fixed-seed random poses. Inputs where rigid is
 // documented to differ from MRPT (docs/deviations.md: near gimbal lock, near
 // θ = π, small θ for the log Jacobian, SO(3)'s dexpe_de away from 0,
-// unnormalized quaternions) are left out.
+// unnormalized quaternions, the Gaussian compositions whose quaternion
+// product has qr < 0) are left out.
 #ifdef RIGID_DROPIN_MRPT
 #include <mrpt/math/CMatrixFixed.h>
 #include <mrpt/math/CQuaternion.h>
 #include <mrpt/math/TPoint3D.h>
 #include <mrpt/poses/CPose3D.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPose3DQuat.h>
+#include <mrpt/poses/CPose3DQuatPDFGaussian.h>
 #include <mrpt/poses/Lie/SE.h>
 #include <mrpt/poses/Lie/SO.h>
 namespace P = mrpt::poses;
@@ -234,6 +238,93 @@ static void lie(const P::CPose3D& a, const P::CPose3D& b, const P::CPose3D& c) {
   }
 }
 
+// A random SPD covariance L·Lᵀ, the same in both builds.
+template <class MAT>
+static MAT random_cov(Lcg& rng, int n, double scale) {
+  double l[7][7] = {};
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j <= i; j++) l[i][j] = i == j ? rng.uniform(0.5, 1.0) * scale : rng.uniform(-0.5, 0.5) * scale;
+  MAT c;
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      double v = 0;
+      for (int k = 0; k < n; k++) v += l[i][k] * l[j][k];
+      c(i, j) = v;
+    }
+  return c;
+}
+
+// qr of the raw product p ⊗ q (MRPT's 7D Jacobians miss the flip when it is < 0).
+static double product_qr(const M::CQuaternionDouble& p, const M::CQuaternionDouble& q) {
+  return p.r() * q.r() - p.x() * q.x() - p.y() * q.y() - p.z() * q.z();
+}
+
+static M::CQuaternionDouble quat_of(const P::CPose3D& p) {
+  M::CQuaternionDouble q;
+  p.getAsQuaternion(q);
+  return q;
+}
+
+static M::CQuaternionDouble conj_of(const M::CQuaternionDouble& q) {
+  M::CQuaternionDouble c = q;
+  c.x(-q.x()), c.y(-q.y()), c.z(-q.z());
+  return c;
+}
+
+static void out_pdf(const char* label, const P::CPose3DPDFGaussian& g) {
+  std::printf("%s mean", label);
+  out_pose("", g.mean);
+  std::printf("%s cov", label);
+  out_matrix("", g.cov, 6, 6);
+}
+
+static void out_qpdf(const char* label, const P::CPose3DQuatPDFGaussian& g) {
+  std::printf("%s mean", label);
+  out_quat_pose("", g.mean);
+  std::printf("%s cov", label);
+  out_matrix("", g.cov, 7, 7);
+}
+
+static void gaussians(Lcg& rng, const P::CPose3D& a, const P::CPose3D& b) {
+  P::CPose3DPDFGaussian A(a, random_cov<M::CMatrixDouble66>(rng, 6, 0.1)), B(b, random_cov<M::CMatrixDouble66>(rng, 6, 0.2));
+  M::CQuaternionDouble qa = quat_of(a), qb = quat_of(b);
+  bool lock = !away_from_lock((a + b).pitch()) || !away_from_lock((b + a).pitch()) || !away_from_lock((a - b).pitch());
+  if (lock || !away_from_lock(a.pitch()) || !away_from_lock(b.pitch())) return;
+  if (product_qr(qa, qb) > 0) {
+    out_pdf("6D a+b", A + B);
+    P::CPose3DPDFGaussian C = A;
+    C += b;
+    out_pdf("6D a+=pose", C);
+  }
+  if (product_qr(conj_of(qb), qa) > 0) out_pdf("6D a-b", A - B);
+  if (qa.r() > 0) out_pdf("6D -a", -A);
+  if (product_qr(qb, qa) > 0) {
+    P::CPose3DPDFGaussian C = A;
+    C.changeCoordinatesReference(b);
+    out_pdf("6D changeCoordinatesReference", C);
+  }
+  out("6D mahalanobisDistanceTo", {A.mahalanobisDistanceTo(B)});
+
+  P::CPose3DQuatPDFGaussian QA(A), QB(B);
+  out_qpdf("7D from 6D", QA);
+  M::CQuaternionDouble pa = QA.mean.quat(), pb = QB.mean.quat();
+  if (product_qr(pa, pb) > 0) {
+    out_qpdf("7D a+b", QA + QB);
+    P::CPose3DQuatPDFGaussian C = QA;
+    C += QB.mean;
+    out_qpdf("7D a+=pose", C);
+    out_pdf("6D from 7D a+b", P::CPose3DPDFGaussian(QA + QB));
+  }
+  if (product_qr(conj_of(pb), pa) > 0) out_qpdf("7D a-b", QA - QB);
+  out_qpdf("7D -a", -QA);
+  out_matrix("7D inverseJacobian", QA.inverseJacobian(), 7, 7);
+  if (product_qr(pb, pa) > 0) {
+    P::CPose3DQuatPDFGaussian C = QA;
+    C.changeCoordinatesReference(QB.mean);
+    out_qpdf("7D changeCoordinatesReference", C);
+  }
+}
+
 int main() {
   const double list[][6] = {{0, 0, 0, 0, 0, 0},       {1, 2, 3, 0, 0, 0},        {1, 2, 3, 10, 0, 0},
                             {1, 2, 3, 0, 1, 0},       {1, 2, 3, 0, 0, 1},        {1, 2, 3, 80, 5, 5},
@@ -256,6 +347,7 @@ int main() {
   for (size_t i = 0; i < poses.size(); i++) {
     pose_pair(poses[i], poses[(i * 7 + 3) % poses.size()]);
     lie(poses[i], poses[(i * 7 + 3) % poses.size()], poses[(i * 13 + 5) % poses.size()]);
+    gaussians(rng, poses[i], poses[(i * 7 + 3) % poses.size()]);
   }
 
   // Constructors and statics.
