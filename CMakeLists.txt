@@ -215,6 +215,11 @@ if(RIGID_BUILD_TESTS)
     endforeach()
     add_test(NAME dropin COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_dropin.py"
                                  $<TARGET_FILE:dropin_mrpt> $<TARGET_FILE:dropin_rigid>)
+    # What rigid.hpp adds over the C calls (not a test: scripts/bench.sh runs it).
+    add_executable(bench_hpp c_tests/dropin/bench_hpp.cpp)
+    set_target_properties(bench_hpp PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+    target_compile_options(bench_hpp PRIVATE -O2)
+    target_link_libraries(bench_hpp PRIVATE rigid::static)
     # rigid, MRPT and Eigen near each singularity, against mpmath references
     # (its CSV is plotted by scripts/docs.sh).
     add_executable(singularity_sweep c_tests/mrpt/singularity_sweep.cpp)

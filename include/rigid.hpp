@@ -50,6 +50,9 @@ using optional_ref = std::optional<std::reference_wrapper<T>>;
 
 namespace math {
 
+/** MRPT's flag for an uninitialized matrix. */
+enum TConstructorFlags_Matrices { UNINITIALIZED_MATRIX = 0 };
+
 /** A fixed-size row-major matrix (MRPT `CMatrixFixed<double, R, C>`). */
 template <typename T, std::size_t R, std::size_t C>
 class CMatrixFixed {
@@ -58,6 +61,8 @@ class CMatrixFixed {
  public:
   /** Zero-initialized. */
   CMatrixFixed() : m_data{} {}
+  /** Uninitialized (MRPT's `UNINITIALIZED_MATRIX`). */
+  explicit CMatrixFixed(TConstructorFlags_Matrices) {}
   /** Entry (r, c). */
   double& operator()(std::size_t r, std::size_t c) { return m_data[r * C + c]; }
   /** Entry (r, c). */
@@ -279,11 +284,16 @@ using math::TPoint3D;
 
 class CPose3DQuat;
 
+/** MRPT's flag for an uninitialized pose. */
+enum TConstructorFlags_Poses { UNINITIALIZED_POSE = 0 };
+
 /** A 3D pose `[R | t]` (MRPT `CPose3D`), over `rigid_pose3d`. */
 class CPose3D {
  public:
   /** The identity. */
   CPose3D() : m_p(RIGID_POSE3D_IDENTITY_VALUE()) {}
+  /** Uninitialized (MRPT's `UNINITIALIZED_POSE`): assign before use. */
+  explicit CPose3D(TConstructorFlags_Poses) {}
   /** From translation and yaw, pitch, roll (rad), wrapped and cached as MRPT's `setFromValues`. */
   CPose3D(double x, double y, double z, double yaw = 0, double pitch = 0, double roll = 0) {
     setFromValues(x, y, z, yaw, pitch, roll);
@@ -450,7 +460,7 @@ class CPose3D {
   void changeCoordinatesReference(const CPose3D& p) { composeFrom(p, *this); }
   /** `this ⊕ b`. */
   CPose3D operator+(const CPose3D& b) const {
-    CPose3D out;
+    CPose3D out(UNINITIALIZED_POSE);
     out.composeFrom(*this, b);
     return out;
   }
@@ -461,7 +471,7 @@ class CPose3D {
   }
   /** `this ⊖ b`. */
   CPose3D operator-(const CPose3D& b) const {
-    CPose3D out;
+    CPose3D out(UNINITIALIZED_POSE);
     out.inverseComposeFrom(*this, b);
     return out;
   }
@@ -471,10 +481,12 @@ class CPose3D {
   const rigid_pose3d& c() const { return m_p; }
   /** From a C record (as it is). */
   static CPose3D from_c(const rigid_pose3d& p) {
-    CPose3D out;
+    CPose3D out(UNINITIALIZED_POSE);
     out.m_p = p;
     return out;
   }
+  /** The C record, writable (rigid's functions write it only on success). */
+  rigid_pose3d* cp() { return &m_p; }
 
  private:
   static rigid_pose3d RIGID_POSE3D_IDENTITY_VALUE() {
@@ -496,8 +508,8 @@ class CPose3D {
 
 /** `−p`, the inverse pose. */
 inline CPose3D operator-(const CPose3D& p) {
-  CPose3D out = p;
-  out.inverse();
+  CPose3D out(UNINITIALIZED_POSE);
+  check(rigid_pose3d_inverse(&p.c(), out.cp()));
   return out;
 }
 
@@ -555,28 +567,17 @@ class CPose3DQuat {
   /** Number of components, 7. */
   static constexpr std::size_t size() { return 7; }
   /** The 4x4 homogeneous matrix (`rigid_pose3d_quat_get_homogeneous_matrix`). */
-  void getHomogeneousMatrix(CMatrixDouble44& m) const {
-    rigid_pose3d_quat p = c();
-    check(rigid_pose3d_quat_get_homogeneous_matrix(&p, m.data()));
-  }
+  void getHomogeneousMatrix(CMatrixDouble44& m) const { check(rigid_pose3d_quat_get_homogeneous_matrix(cp(), m.data())); }
   /** `this = A ⊕ B` (`rigid_pose3d_quat_compose_from`). */
   void composeFrom(const CPose3DQuat& A, const CPose3DQuat& B) {
-    rigid_pose3d_quat a = A.c(), b = B.c(), out;
-    check(rigid_pose3d_quat_compose_from(&a, &b, &out));
-    set(out);
+    check(rigid_pose3d_quat_compose_from(A.cp(), B.cp(), cp()));
   }
   /** `this = A ⊖ B` (`rigid_pose3d_quat_inverse_compose_from`). */
   void inverseComposeFrom(const CPose3DQuat& A, const CPose3DQuat& B) {
-    rigid_pose3d_quat a = A.c(), b = B.c(), out;
-    check(rigid_pose3d_quat_inverse_compose_from(&a, &b, &out));
-    set(out);
+    check(rigid_pose3d_quat_inverse_compose_from(A.cp(), B.cp(), cp()));
   }
   /** `this = this⁻¹` (`rigid_pose3d_quat_inverse`). */
-  void inverse() {
-    rigid_pose3d_quat p = c(), out;
-    check(rigid_pose3d_quat_inverse(&p, &out));
-    set(out);
-  }
+  void inverse() { check(rigid_pose3d_quat_inverse(cp(), cp())); }
   /** `this ⊕ b`. */
   CPose3DQuat operator+(const CPose3DQuat& b) const {
     CPose3DQuat out;
@@ -603,9 +604,8 @@ class CPose3DQuat {
   void composePoint(double lx, double ly, double lz, double& gx, double& gy, double& gz,
                     math::CMatrixFixed<double, 3, 3>* out_jacobian_df_dpoint = nullptr,
                     math::CMatrixFixed<double, 3, 7>* out_jacobian_df_dpose = nullptr) const {
-    rigid_pose3d_quat p = c();
     rigid_point3d l = {lx, ly, lz}, g;
-    check(rigid_pose3d_quat_compose_point(&p, &l, &g, out_jacobian_df_dpoint ? out_jacobian_df_dpoint->data() : nullptr,
+    check(rigid_pose3d_quat_compose_point(cp(), &l, &g, out_jacobian_df_dpoint ? out_jacobian_df_dpoint->data() : nullptr,
                                           out_jacobian_df_dpose ? out_jacobian_df_dpose->data() : nullptr));
     gx = g.x, gy = g.y, gz = g.z;
   }
@@ -613,9 +613,8 @@ class CPose3DQuat {
   void inverseComposePoint(double gx, double gy, double gz, double& lx, double& ly, double& lz,
                            math::CMatrixFixed<double, 3, 3>* out_jacobian_df_dpoint = nullptr,
                            math::CMatrixFixed<double, 3, 7>* out_jacobian_df_dpose = nullptr) const {
-    rigid_pose3d_quat p = c();
     rigid_point3d g = {gx, gy, gz}, l;
-    check(rigid_pose3d_quat_inverse_compose_point(&p, &g, &l,
+    check(rigid_pose3d_quat_inverse_compose_point(cp(), &g, &l,
                                                   out_jacobian_df_dpoint ? out_jacobian_df_dpoint->data() : nullptr,
                                                   out_jacobian_df_dpose ? out_jacobian_df_dpose->data() : nullptr));
     lx = l.x, ly = l.y, lz = l.z;
@@ -634,6 +633,10 @@ class CPose3DQuat {
     out.set(p);
     return out;
   }
+  /** The C record in place: this class has its layout (asserted below). */
+  const rigid_pose3d_quat* cp() const { return reinterpret_cast<const rigid_pose3d_quat*>(this); }
+  /** The C record in place, writable (rigid's functions write it only on success). */
+  rigid_pose3d_quat* cp() { return reinterpret_cast<rigid_pose3d_quat*>(this); }
 
  private:
   void set(const rigid_pose3d_quat& p) {
@@ -691,48 +694,37 @@ class CPose3DPDFGaussian {
   /** The mean. */
   CPose3D getMeanVal() const { return mean; }
   /** `this = this ⊕ Ap` for a fixed pose (`rigid_pose3d_pdf_gaussian_compose_pose`). */
-  void operator+=(const CPose3D& Ap) {
-    rigid_pose3d_pdf_gaussian a = c(), out;
-    check(rigid_pose3d_pdf_gaussian_compose_pose(&a, &Ap.c(), &out));
-    set(out);
-  }
+  void operator+=(const CPose3D& Ap) { check(rigid_pose3d_pdf_gaussian_compose_pose(cp(), &Ap.c(), cp())); }
   /** `this = this ⊕ Ap`, independent (`rigid_pose3d_pdf_gaussian_compose`). */
-  void operator+=(const CPose3DPDFGaussian& Ap) {
-    rigid_pose3d_pdf_gaussian a = c(), b = Ap.c(), out;
-    check(rigid_pose3d_pdf_gaussian_compose(&a, &b, &out));
-    set(out);
-  }
+  void operator+=(const CPose3DPDFGaussian& Ap) { check(rigid_pose3d_pdf_gaussian_compose(cp(), Ap.cp(), cp())); }
   /** `this = this ⊖ Ap`, independent (`rigid_pose3d_pdf_gaussian_inverse_compose`). */
   void operator-=(const CPose3DPDFGaussian& Ap) {
-    rigid_pose3d_pdf_gaussian a = c(), b = Ap.c(), out;
-    check(rigid_pose3d_pdf_gaussian_inverse_compose(&a, &b, &out));
-    set(out);
+    check(rigid_pose3d_pdf_gaussian_inverse_compose(cp(), Ap.cp(), cp()));
   }
   /** `o = this⁻¹` (`rigid_pose3d_pdf_gaussian_inverse`). */
-  void inverse(CPose3DPDFGaussian& o) const {
-    rigid_pose3d_pdf_gaussian a = c(), out;
-    check(rigid_pose3d_pdf_gaussian_inverse(&a, &out));
-    o.set(out);
-  }
+  void inverse(CPose3DPDFGaussian& o) const { check(rigid_pose3d_pdf_gaussian_inverse(cp(), o.cp())); }
   /** `this⁻¹`. */
   CPose3DPDFGaussian operator-() const {
-    CPose3DPDFGaussian o;
+    CPose3DPDFGaussian o(UNINITIALIZED_POSE);
     inverse(o);
     return o;
   }
   /** `this = base ⊕ this` (`rigid_pose3d_pdf_gaussian_change_coordinates_reference`). */
   void changeCoordinatesReference(const CPose3D& base) {
-    rigid_pose3d_pdf_gaussian a = c(), out;
-    check(rigid_pose3d_pdf_gaussian_change_coordinates_reference(&a, &base.c(), &out));
-    set(out);
+    check(rigid_pose3d_pdf_gaussian_change_coordinates_reference(cp(), &base.c(), cp()));
   }
   /** Mahalanobis distance of the means under the summed covariance (`rigid_pose3d_pdf_gaussian_mahalanobis_distance_to`). */
   double mahalanobisDistanceTo(const CPose3DPDFGaussian& theOther) const {
-    rigid_pose3d_pdf_gaussian a = c(), b = theOther.c();
     double d;
-    check(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(&a, &b, &d));
+    check(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(cp(), theOther.cp(), &d));
     return d;
   }
+  /** Uninitialized (MRPT's `UNINITIALIZED_POSE`): assign before use. */
+  explicit CPose3DPDFGaussian(TConstructorFlags_Poses) : mean(UNINITIALIZED_POSE), cov(math::UNINITIALIZED_MATRIX) {}
+  /** The C record in place: this class has its layout (asserted below). */
+  const rigid_pose3d_pdf_gaussian* cp() const { return reinterpret_cast<const rigid_pose3d_pdf_gaussian*>(this); }
+  /** The C record in place, writable (rigid's functions write it only on success). */
+  rigid_pose3d_pdf_gaussian* cp() { return reinterpret_cast<rigid_pose3d_pdf_gaussian*>(this); }
   /** The C record. */
   rigid_pose3d_pdf_gaussian c() const {
     rigid_pose3d_pdf_gaussian g;
@@ -742,23 +734,19 @@ class CPose3DPDFGaussian {
   }
 
  private:
-  void set(const rigid_pose3d_pdf_gaussian& g) {
-    mean = CPose3D::from_c(g.mean);
-    for (int i = 0; i < 36; i++) cov.data()[i] = g.cov[i];
-  }
   friend class CPose3DQuatPDFGaussian;
 };
 
 /** `x ⊕ u`, independent. */
 inline CPose3DPDFGaussian operator+(const CPose3DPDFGaussian& x, const CPose3DPDFGaussian& u) {
-  CPose3DPDFGaussian r = x;
-  r += u;
+  CPose3DPDFGaussian r(UNINITIALIZED_POSE);
+  check(rigid_pose3d_pdf_gaussian_compose(x.cp(), u.cp(), r.cp()));
   return r;
 }
 /** `x ⊖ u`, independent. */
 inline CPose3DPDFGaussian operator-(const CPose3DPDFGaussian& x, const CPose3DPDFGaussian& u) {
-  CPose3DPDFGaussian r = x;
-  r -= u;
+  CPose3DPDFGaussian r(UNINITIALIZED_POSE);
+  check(rigid_pose3d_pdf_gaussian_inverse_compose(x.cp(), u.cp(), r.cp()));
   return r;
 }
 
@@ -782,40 +770,24 @@ class CPose3DQuatPDFGaussian {
   explicit CPose3DQuatPDFGaussian(const CPose3DPDFGaussian& o) { copyFrom(o); }
   /** From a YPR-pose Gaussian, linearized (`rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian`). */
   void copyFrom(const CPose3DPDFGaussian& o) {
-    rigid_pose3d_pdf_gaussian g = o.c();
-    rigid_pose3d_quat_pdf_gaussian out;
-    check(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&g, RIGID_CONVERSION_LINEAR, nullptr, &out));
-    set(out);
+    check(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(o.cp(), RIGID_CONVERSION_LINEAR, nullptr, cp()));
   }
   /** The mean. */
   void getMean(CPose3DQuat& p) const { p = mean; }
   /** The mean. */
   CPose3DQuat getMeanVal() const { return mean; }
   /** `this = this ⊕ Ap` for a fixed pose (`rigid_pose3d_quat_pdf_gaussian_compose_pose`). */
-  void operator+=(const CPose3DQuat& Ap) {
-    rigid_pose3d_quat_pdf_gaussian a = c(), out;
-    rigid_pose3d_quat u = Ap.c();
-    check(rigid_pose3d_quat_pdf_gaussian_compose_pose(&a, &u, &out));
-    set(out);
-  }
+  void operator+=(const CPose3DQuat& Ap) { check(rigid_pose3d_quat_pdf_gaussian_compose_pose(cp(), Ap.cp(), cp())); }
   /** `this = this ⊕ Ap`, independent (`rigid_pose3d_quat_pdf_gaussian_compose`). */
   void operator+=(const CPose3DQuatPDFGaussian& Ap) {
-    rigid_pose3d_quat_pdf_gaussian a = c(), b = Ap.c(), out;
-    check(rigid_pose3d_quat_pdf_gaussian_compose(&a, &b, &out));
-    set(out);
+    check(rigid_pose3d_quat_pdf_gaussian_compose(cp(), Ap.cp(), cp()));
   }
   /** `this = this ⊖ Ap`, independent (`rigid_pose3d_quat_pdf_gaussian_inverse_compose`). */
   void operator-=(const CPose3DQuatPDFGaussian& Ap) {
-    rigid_pose3d_quat_pdf_gaussian a = c(), b = Ap.c(), out;
-    check(rigid_pose3d_quat_pdf_gaussian_inverse_compose(&a, &b, &out));
-    set(out);
+    check(rigid_pose3d_quat_pdf_gaussian_inverse_compose(cp(), Ap.cp(), cp()));
   }
   /** `o = this⁻¹` (`rigid_pose3d_quat_pdf_gaussian_inverse`). */
-  void inverse(CPose3DQuatPDFGaussian& o) const {
-    rigid_pose3d_quat_pdf_gaussian a = c(), out;
-    check(rigid_pose3d_quat_pdf_gaussian_inverse(&a, &out));
-    o.set(out);
-  }
+  void inverse(CPose3DQuatPDFGaussian& o) const { check(rigid_pose3d_quat_pdf_gaussian_inverse(cp(), o.cp())); }
   /** `this⁻¹`. */
   CPose3DQuatPDFGaussian operator-() const {
     CPose3DQuatPDFGaussian o;
@@ -824,20 +796,22 @@ class CPose3DQuatPDFGaussian {
   }
   /** The 7x7 Jacobian of the inverse at the mean (`rigid_pose3d_quat_pdf_inverse_jacobian`). */
   math::CMatrixFixed<double, 7, 7> inverseJacobian() const {
-    math::CMatrixFixed<double, 7, 7> j;
-    rigid_pose3d_quat m = mean.c();
-    check(rigid_pose3d_quat_pdf_inverse_jacobian(&m, j.data()));
+    math::CMatrixFixed<double, 7, 7> j(math::UNINITIALIZED_MATRIX);
+    check(rigid_pose3d_quat_pdf_inverse_jacobian(mean.cp(), j.data()));
     return j;
   }
   /** `this = base ⊕ this` (`rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference`). */
   void changeCoordinatesReference(const CPose3DQuat& base) {
-    rigid_pose3d_quat_pdf_gaussian a = c(), out;
-    rigid_pose3d_quat b = base.c();
-    check(rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(&a, &b, &out));
-    set(out);
+    check(rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(cp(), base.cp(), cp()));
   }
   /** `this = base ⊕ this`, base a YPR pose. */
   void changeCoordinatesReference(const CPose3D& base) { changeCoordinatesReference(CPose3DQuat(base)); }
+  /** The C record in place: this class has its layout (asserted below). */
+  const rigid_pose3d_quat_pdf_gaussian* cp() const {
+    return reinterpret_cast<const rigid_pose3d_quat_pdf_gaussian*>(this);
+  }
+  /** The C record in place, writable (rigid's functions write it only on success). */
+  rigid_pose3d_quat_pdf_gaussian* cp() { return reinterpret_cast<rigid_pose3d_quat_pdf_gaussian*>(this); }
   /** The C record. */
   rigid_pose3d_quat_pdf_gaussian c() const {
     rigid_pose3d_quat_pdf_gaussian g;
@@ -847,32 +821,37 @@ class CPose3DQuatPDFGaussian {
   }
 
  private:
-  void set(const rigid_pose3d_quat_pdf_gaussian& g) {
-    mean = CPose3DQuat::from_c(g.mean);
-    for (int i = 0; i < 49; i++) cov.data()[i] = g.cov[i];
-  }
   friend class CPose3DPDFGaussian;
 };
 
 /** `x ⊕ u`, independent. */
 inline CPose3DQuatPDFGaussian operator+(const CPose3DQuatPDFGaussian& x, const CPose3DQuatPDFGaussian& u) {
-  CPose3DQuatPDFGaussian r = x;
-  r += u;
+  CPose3DQuatPDFGaussian r;
+  check(rigid_pose3d_quat_pdf_gaussian_compose(x.cp(), u.cp(), r.cp()));
   return r;
 }
 /** `x ⊖ u`, independent. */
 inline CPose3DQuatPDFGaussian operator-(const CPose3DQuatPDFGaussian& x, const CPose3DQuatPDFGaussian& u) {
-  CPose3DQuatPDFGaussian r = x;
-  r -= u;
+  CPose3DQuatPDFGaussian r;
+  check(rigid_pose3d_quat_pdf_gaussian_inverse_compose(x.cp(), u.cp(), r.cp()));
   return r;
 }
 
 inline void CPose3DPDFGaussian::copyFrom(const CPose3DQuatPDFGaussian& o) {
-  rigid_pose3d_quat_pdf_gaussian g = o.c();
-  rigid_pose3d_pdf_gaussian out;
-  check(rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(&g, RIGID_CONVERSION_LINEAR, nullptr, &out));
-  set(out);
+  check(rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(o.cp(), RIGID_CONVERSION_LINEAR, nullptr, cp()));
 }
+
+// The classes handed to the C functions in place have the C records' layout.
+static_assert(std::is_standard_layout<CPose3DQuat>::value && sizeof(CPose3DQuat) == sizeof(rigid_pose3d_quat),
+              "CPose3DQuat is laid out as rigid_pose3d_quat");
+static_assert(std::is_standard_layout<CPose3DPDFGaussian>::value &&
+                  sizeof(CPose3DPDFGaussian) == sizeof(rigid_pose3d_pdf_gaussian) &&
+                  offsetof(CPose3DPDFGaussian, cov) == offsetof(rigid_pose3d_pdf_gaussian, cov),
+              "CPose3DPDFGaussian is laid out as rigid_pose3d_pdf_gaussian");
+static_assert(std::is_standard_layout<CPose3DQuatPDFGaussian>::value &&
+                  sizeof(CPose3DQuatPDFGaussian) == sizeof(rigid_pose3d_quat_pdf_gaussian) &&
+                  offsetof(CPose3DQuatPDFGaussian, cov) == offsetof(rigid_pose3d_quat_pdf_gaussian, cov),
+              "CPose3DQuatPDFGaussian is laid out as rigid_pose3d_quat_pdf_gaussian");
 
 /** MRPT's Lie groups (`mrpt::poses::Lie`). */
 namespace Lie {
@@ -900,13 +879,13 @@ struct SO<3> {
 
   /** e^[x]× (`rigid_so3_exp`). */
   static type exp(const tangent_vector& x) {
-    type r;
+    type r(math::UNINITIALIZED_MATRIX);
     check(rigid_so3_exp(x.data(), r.data()));
     return r;
   }
   /** The rotation vector of R, ‖ω‖ in [0, π] (`rigid_so3_log`; MRPT snaps to π within 2e-7). */
   static tangent_vector log(const type& R) {
-    tangent_vector w;
+    tangent_vector w(math::UNINITIALIZED_MATRIX);
     check(rigid_so3_log(R.data(), w.data()));
     return w;
   }
@@ -914,19 +893,19 @@ struct SO<3> {
   static type fromYPR(double yaw, double pitch, double roll) { return CPose3D(0, 0, 0, yaw, pitch, roll).getRotationMatrix(); }
   /** vee(R − Rᵀ) (`rigid_so3_vee_rmrt`). */
   static tangent_vector vee_RmRt(const type& R) {
-    tangent_vector w;
+    tangent_vector w(math::UNINITIALIZED_MATRIX);
     check(rigid_so3_vee_rmrt(R.data(), w.data()));
     return w;
   }
   /** ∂vec(e^[x]×)/∂x at x (`rigid_so3_jacob_dexpe_de`; MRPT's is the x = 0 value for every x). */
   static tang2mat_jacob jacob_dexpe_de(const tangent_vector& x) {
-    tang2mat_jacob j;
+    tang2mat_jacob j(math::UNINITIALIZED_MATRIX);
     check(rigid_so3_jacob_dexpe_de(x.data(), j.data()));
     return j;
   }
   /** ∂log(R)/∂vec(R) (`rigid_so3_jacob_dlogv_dv`, tutorial eq. 10.11 as corrected). */
   static mat2tang_jacob jacob_dlogv_dv(const type& R) {
-    mat2tang_jacob j;
+    mat2tang_jacob j(math::UNINITIALIZED_MATRIX);
     check(rigid_so3_jacob_dlogv_dv(R.data(), j.data()));
     return j;
   }
@@ -956,7 +935,7 @@ struct SE<3> {
   static tangent_vector log(const type& P);
   /** ∂vec(e^ε)/∂ε at 0 (`rigid_se3_jacob_dexpe_de`); MRPT's ignores x the same way. */
   static tang2mat_jacob jacob_dexpe_de(const tangent_vector& /*x*/) {
-    tang2mat_jacob j;
+    tang2mat_jacob j(math::UNINITIALIZED_MATRIX);
     check(rigid_se3_jacob_dexpe_de(j.data()));
     return j;
   }
@@ -982,42 +961,42 @@ struct SE<3> {
 };
 
 inline CPose3D SE<3>::exp(const tangent_vector& x) {
-  rigid_pose3d p;
-  check(rigid_se3_pseudo_exp(x.data(), &p));
-  return CPose3D::from_c(p);
+  CPose3D p(UNINITIALIZED_POSE);
+  check(rigid_se3_pseudo_exp(x.data(), p.cp()));
+  return p;
 }
 inline SE<3>::tangent_vector SE<3>::log(const type& P) {
-  tangent_vector v;
+  tangent_vector v(math::UNINITIALIZED_MATRIX);
   check(rigid_se3_pseudo_log(&P.c(), v.data()));
   return v;
 }
 inline SE<3>::tang2mat_jacob SE<3>::jacob_dexpeD_de(const CPose3D& D) {
-  tang2mat_jacob j;
+  tang2mat_jacob j(math::UNINITIALIZED_MATRIX);
   check(rigid_se3_jacob_dexped_de(&D.c(), j.data()));
   return j;
 }
 inline SE<3>::tang2mat_jacob SE<3>::jacob_dDexpe_de(const CPose3D& D) {
-  tang2mat_jacob j;
+  tang2mat_jacob j(math::UNINITIALIZED_MATRIX);
   check(rigid_se3_jacob_ddexpe_de(&D.c(), j.data()));
   return j;
 }
 inline SE<3>::tang2mat_jacob SE<3>::jacob_dAexpeD_de(const CPose3D& A, const CPose3D& D) {
-  tang2mat_jacob j;
+  tang2mat_jacob j(math::UNINITIALIZED_MATRIX);
   check(rigid_se3_jacob_daexped_de(&A.c(), &D.c(), j.data()));
   return j;
 }
 inline SE<3>::matrix_MxM SE<3>::jacob_dAB_dA(const type& A, const type& B) {
-  matrix_MxM j;
+  matrix_MxM j(math::UNINITIALIZED_MATRIX);
   check(rigid_se3_jacob_dab_da(&A.c(), &B.c(), j.data()));
   return j;
 }
 inline SE<3>::matrix_MxM SE<3>::jacob_dAB_dB(const type& A, const type& B) {
-  matrix_MxM j;
+  matrix_MxM j(math::UNINITIALIZED_MATRIX);
   check(rigid_se3_jacob_dab_db(&A.c(), &B.c(), j.data()));
   return j;
 }
 inline SE<3>::mat2tang_jacob SE<3>::jacob_dlogv_dv(const type& P) {
-  mat2tang_jacob j;
+  mat2tang_jacob j(math::UNINITIALIZED_MATRIX);
   check(rigid_se3_jacob_dlogv_dv(&P.c(), j.data()));
   return j;
 }

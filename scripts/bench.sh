@@ -6,7 +6,9 @@
 #      `operation | MRPT ns | rigid ns | ratio`, batches of 1e6 points and
 #      memcpy included (RIGID_BENCH_ONLY=<substring> runs the matching rows
 #      and writes nothing);
-#   2. with --criterion, cargo bench --bench core: criterion over the safe
+#   2. bench_hpp: what rigid.hpp adds over the C function it calls, per class
+#      (`operation | C ns | C++ ns | difference ns`);
+#   3. with --criterion, cargo bench --bench core: criterion over the safe
 #      Rust core, for Rust-side regressions.
 # `--from FILE` writes the pages from a saved bench_vs_mrpt output instead of
 # running it. Installs its Debian packages. Run it on a quiet machine.
@@ -19,14 +21,15 @@ else
   source scripts/lib/packages.sh
   ensure_packages cmake g++ libmrpt-poses-dev libeigen3-dev
   cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$PWD/target" > /dev/null
-  cmake --build build/bench --target bench_vs_mrpt -j "$(nproc)"
+  cmake --build build/bench --target bench_vs_mrpt bench_hpp -j "$(nproc)"
   ./build/bench/bench_vs_mrpt | tee "$out"
+  [ -n "${RIGID_BENCH_ONLY:-}" ] || ./build/bench/bench_hpp | tee -a "$out"
 fi
 if [ -z "${RIGID_BENCH_ONLY:-}" ]; then
   csv=docs/data/bench_vs_mrpt.csv
   {
     echo "operation,mrpt_ns,rigid_ns,ratio"
-    sed -n '/^operation .*| *MRPT ns/,$p' "$out" | tail -n +2 |
+    sed -n '/^operation .*| *MRPT ns/,/^operation (rigid.hpp/p' "$out" | tail -n +2 | grep -v '^operation (rigid.hpp' |
       awk -F' *[|] *' 'NF == 4 { gsub(/"/, "\"\"", $1); printf "\"%s\",%s,%s,%s\n", $1, $2, $3, $4 }'
   } > "$csv"
   cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
@@ -60,7 +63,21 @@ if [ -z "${RIGID_BENCH_ONLY:-}" ]; then
     echo
     echo "| operation | MRPT ns | rigid ns | ratio |"
     echo "|---|---:|---:|---:|"
-    sed -n '/^operation .*| *MRPT ns/,$p' "$out" | tail -n +2 | awk -F' *[|] *' 'NF == 4 { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }'
+    sed -n '/^operation .*| *MRPT ns/,/^operation (rigid.hpp/p' "$out" | tail -n +2 | grep -v '^operation (rigid.hpp' |
+      awk -F' *[|] *' 'NF == 4 { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }'
+    if grep -q '^operation (rigid.hpp' "$out"; then
+      echo
+      echo "## rigid.hpp over rigid.h"
+      echo
+      echo "The same operation through the C function and through its rigid.hpp"
+      echo "member, alternating rounds, best round (\`c_tests/dropin/bench_hpp.cpp\`);"
+      echo "on this machine a row moves by a few ns between runs."
+      echo
+      echo "| operation | C ns | C++ ns | difference ns |"
+      echo "|---|---:|---:|---:|"
+      sed -n '/^operation (rigid.hpp/,$p' "$out" | tail -n +2 |
+        awk -F' *[|] *' 'NF == 4 { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }'
+    fi
   } > docs/performance.md
   echo "wrote docs/performance.md and $csv"
 fi

@@ -1,0 +1,95 @@
+// What rigid.hpp adds over the C function it calls, per class: the same
+// operation on the same fixed-seed inputs through rigid.h and through
+// rigid.hpp, alternating rounds, best round (scripts/bench.sh runs it and
+// writes the table into docs/performance.md). Prints
+// `operation | C ns | C++ ns | difference ns`.
+#include "rigid.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace rigid::poses;
+using rigid::math::CQuaternionDouble;
+
+constexpr int RING = 256, ROUNDS = 21;
+static volatile double sink;
+
+static void chk(rigid_status s) {
+  if (s != RIGID_STATUS_OK) std::abort();
+}
+
+static double round_ns(const std::function<double(int)>& f, int iters) {
+  double acc = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < iters; i++) acc += f(i & (RING - 1));
+  auto t1 = std::chrono::steady_clock::now();
+  sink = acc;
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / iters;
+}
+
+int main() {
+  uint64_t s = 7;
+  auto uniform = [&](double a, double b) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return a + (b - a) * double(s >> 11) * (1.0 / 9007199254740992.0);
+  };
+  std::vector<CPose3D> p;
+  std::vector<CPose3DQuat> q;
+  std::vector<CPose3DPDFGaussian> g;
+  std::vector<CPose3DQuatPDFGaussian> gq;
+  for (int i = 0; i < RING; i++) {
+    p.emplace_back(uniform(-10, 10), uniform(-10, 10), uniform(-10, 10), uniform(-3, 3), uniform(-1.5, 1.5),
+                   uniform(-3, 3));
+    q.emplace_back(p.back());
+    rigid::math::CMatrixDouble66 c;
+    for (int k = 0; k < 6; k++) c(k, k) = 0.01 * (k + 1);
+    g.emplace_back(p.back(), c);
+    gq.emplace_back(g.back());
+  }
+  auto n = [](int i) { return (i + 1) & (RING - 1); };
+  struct Row {
+    std::string op;
+    std::function<double(int)> c, cpp;
+    int iters;
+  };
+  std::vector<Row> rows = {
+      {"CPose3D a+b / rigid_pose3d_compose_from",
+       [&](int i) { rigid_pose3d o; chk(rigid_pose3d_compose_from(&p[i].c(), &p[n(i)].c(), &o)); return o.x; },
+       [&](int i) { return (p[i] + p[n(i)]).x(); }, 1000000},
+      {"CPose3D::composePoint / rigid_pose3d_compose_point",
+       [&](int i) { rigid_point3d l = {1, 2, 3}, o; chk(rigid_pose3d_compose_point(&p[i].c(), &l, &o, nullptr, nullptr, nullptr, 0)); return o.x; },
+       [&](int i) { double x, y, z; p[i].composePoint(1, 2, 3, x, y, z); return x; }, 1000000},
+      {"CPose3DQuat a+b / rigid_pose3d_quat_compose_from",
+       [&](int i) { rigid_pose3d_quat a = q[i].c(), b = q[n(i)].c(), o; chk(rigid_pose3d_quat_compose_from(&a, &b, &o)); return o.x; },
+       [&](int i) { return (q[i] + q[n(i)]).x(); }, 1000000},
+      {"CQuaternionDouble::crossProduct / rigid_quaternion_cross_product",
+       [&](int i) { rigid_quaternion o; chk(rigid_quaternion_cross_product(&q[i].quat().c(), &q[n(i)].quat().c(), &o)); return o.qr; },
+       [&](int i) { CQuaternionDouble o; o.crossProduct(q[i].quat(), q[n(i)].quat()); return o.r(); }, 1000000},
+      {"Lie::SO<3>::exp / rigid_so3_exp",
+       [&](int i) { double w[3] = {p[i].x() / 10, p[i].y() / 10, p[i].z() / 10}, r[9]; chk(rigid_so3_exp(w, r)); return r[0]; },
+       [&](int i) { Lie::SO<3>::tangent_vector w; w[0] = p[i].x() / 10, w[1] = p[i].y() / 10, w[2] = p[i].z() / 10; return Lie::SO<3>::exp(w)(0, 0); }, 1000000},
+      {"Lie::SE<3>::log / rigid_se3_pseudo_log",
+       [&](int i) { double v[6]; chk(rigid_se3_pseudo_log(&p[i].c(), v)); return v[3]; },
+       [&](int i) { return Lie::SE<3>::log(p[i])[3]; }, 1000000},
+      {"CPose3DPDFGaussian a+b / rigid_pose3d_pdf_gaussian_compose",
+       [&](int i) { rigid_pose3d_pdf_gaussian a = g[i].c(), b = g[n(i)].c(), o; chk(rigid_pose3d_pdf_gaussian_compose(&a, &b, &o)); return o.cov[0]; },
+       [&](int i) { return (g[i] + g[n(i)]).cov(0, 0); }, 50000},
+      {"CPose3DQuatPDFGaussian a+b / rigid_pose3d_quat_pdf_gaussian_compose",
+       [&](int i) { rigid_pose3d_quat_pdf_gaussian a = gq[i].c(), b = gq[n(i)].c(), o; chk(rigid_pose3d_quat_pdf_gaussian_compose(&a, &b, &o)); return o.cov[0]; },
+       [&](int i) { return (gq[i] + gq[n(i)]).cov(0, 0); }, 50000},
+  };
+  std::printf("%-66s | %8s | %8s | %s\n", "operation (rigid.hpp / rigid.h)", "C ns", "C++ ns", "difference ns");
+  for (auto& r : rows) {
+    double bc = 1e300, bcpp = 1e300;
+    for (int k = 0; k < ROUNDS; k++) {
+      bc = std::min(bc, round_ns(r.c, r.iters));
+      bcpp = std::min(bcpp, round_ns(r.cpp, r.iters));
+    }
+    std::printf("%-66s | %8.2f | %8.2f | %+.2f\n", r.op.c_str(), bc, bcpp, bcpp - bc);
+  }
+  return 0;
+}
