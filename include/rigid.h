@@ -848,6 +848,51 @@ rigid_status rigid_pose3d_inverse_rotate_vector(const struct rigid_pose3d *p,
                                                 struct rigid_point3d *out);
 
 /**
+ * `out` = ‖t_a − t_b‖² (MRPT `sqrDistanceTo`). Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_sqr_distance_to(const struct rigid_pose3d *a,
+                                          const struct rigid_pose3d *b,
+                                          double *out);
+
+/**
+ * `out` = ‖t_a − t_b‖ (MRPT `distanceTo`), finite whenever representable.
+ * Statuses: as `rigid_pose3d_sqr_distance_to`.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_distance_to(const struct rigid_pose3d *a,
+                                      const struct rigid_pose3d *b,
+                                      double *out);
+
+/**
+ * `out` = ‖t − (x, y, z)‖ (MRPT `distance3DTo`). Statuses: as
+ * `rigid_pose3d_sqr_distance_to`.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_distance3d_to(const struct rigid_pose3d *p,
+                                        double x,
+                                        double y,
+                                        double z,
+                                        double *out);
+
+/**
+ * `out` = ‖t‖ (MRPT `norm`). Statuses: as `rigid_pose3d_sqr_distance_to`.
+ */
+RIGID_MUST_USE rigid_status rigid_pose3d_norm(const struct rigid_pose3d *p, double *out);
+
+/**
+ * `out` = the distance of the 6-vectors `[x y z yaw pitch roll]`, each angle
+ * difference wrapped to [−π, π) (MRPT `distanceEuclidean6D`; the angles as
+ * `rigid_pose3d_get_yaw_pitch_roll` gives them). Statuses: as
+ * `rigid_pose3d_sqr_distance_to`.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_distance_euclidean_6d(const struct rigid_pose3d *a,
+                                                const struct rigid_pose3d *b,
+                                                double *out);
+
+/**
  * `out = a ⊕ b` for independent Gaussians (MRPT `operator+` / `+=`; tutorial
  * eq. 5.2): `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
  * `rigid_pose3d_pdf_jacobians_pose_composition`. MRPT converts to 7D, composes
@@ -1158,6 +1203,41 @@ rigid_status rigid_pose3d_quat_inverse(const struct rigid_pose3d_quat *p,
                                        struct rigid_pose3d_quat *out);
 
 /**
+ * `out` = ‖t_a − t_b‖² (MRPT `CPose3DQuat::sqrDistanceTo`). Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_sqr_distance_to(const struct rigid_pose3d_quat *a,
+                                               const struct rigid_pose3d_quat *b,
+                                               double *out);
+
+/**
+ * `out` = ‖t_a − t_b‖ (MRPT `CPose3DQuat::distanceTo`), finite whenever
+ * representable. Statuses: as `rigid_pose3d_quat_sqr_distance_to`.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_distance_to(const struct rigid_pose3d_quat *a,
+                                           const struct rigid_pose3d_quat *b,
+                                           double *out);
+
+/**
+ * `out` = ‖t − (x, y, z)‖ (MRPT `CPose3DQuat::distance3DTo`). Statuses: as
+ * `rigid_pose3d_quat_sqr_distance_to`.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_distance3d_to(const struct rigid_pose3d_quat *p,
+                                             double x,
+                                             double y,
+                                             double z,
+                                             double *out);
+
+/**
+ * `out` = ‖t‖ (MRPT `CPose3DQuat::norm`). Statuses: as
+ * `rigid_pose3d_quat_sqr_distance_to`.
+ */
+RIGID_MUST_USE rigid_status rigid_pose3d_quat_norm(const struct rigid_pose3d_quat *p, double *out);
+
+/**
  * `out = a ⊕ b`, independent (MRPT `operator+` / `+=`; tutorial eq. 5.8–5.10):
  * `C = J_a C_a J_aᵀ + J_b C_b J_bᵀ` with the Jacobians of
  * `rigid_pose3d_quat_pdf_jacobians_pose_composition`; the mean's qr ≥ 0.
@@ -1245,7 +1325,8 @@ rigid_status rigid_pose3d_quat_pdf_gaussian_draw_single_sample(const struct rigi
  * be negative as in MRPT, `C = J C Jᵀ`, J = diag(I, ∂q/∂ypr), rank ≤ 6) or
  * `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters; checked whenever not NULL), chosen per
  * call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses: OK,
- * NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+ * NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT,
+ * NOT_REPRESENTABLE (a covariance near the end of the double range).
  */
 RIGID_MUST_USE
 rigid_status rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(const struct rigid_pose3d_pdf_gaussian *g,

@@ -477,6 +477,24 @@ class CPose3D {
   }
   /** `this ⊕ l`, a point. */
   TPoint3D operator+(const TPoint3D& l) const { return composePoint(l); }
+  /** ‖t − b.t‖² (`rigid_pose3d_sqr_distance_to`). */
+  double sqrDistanceTo(const CPose3D& b) const { return scalar(rigid_pose3d_sqr_distance_to, b); }
+  /** ‖t − b.t‖ (`rigid_pose3d_distance_to`). */
+  double distanceTo(const CPose3D& b) const { return scalar(rigid_pose3d_distance_to, b); }
+  /** ‖t − (ax, ay, az)‖ (`rigid_pose3d_distance3d_to`). */
+  double distance3DTo(double ax, double ay, double az) const {
+    double d;
+    check(rigid_pose3d_distance3d_to(&m_p, ax, ay, az, &d));
+    return d;
+  }
+  /** ‖t‖ (`rigid_pose3d_norm`). */
+  double norm() const {
+    double d;
+    check(rigid_pose3d_norm(&m_p, &d));
+    return d;
+  }
+  /** The 6-vectors' distance, angle differences wrapped (`rigid_pose3d_distance_euclidean_6d`). */
+  double distanceEuclidean6D(const CPose3D& o) const { return scalar(rigid_pose3d_distance_euclidean_6d, o); }
   /** The C record. */
   const rigid_pose3d& c() const { return m_p; }
   /** From a C record (as it is). */
@@ -492,6 +510,11 @@ class CPose3D {
   static rigid_pose3d RIGID_POSE3D_IDENTITY_VALUE() {
     rigid_pose3d p = RIGID_POSE3D_IDENTITY;
     return p;
+  }
+  double scalar(rigid_status (*f)(const rigid_pose3d*, const rigid_pose3d*, double*), const CPose3D& b) const {
+    double d;
+    check(f(&m_p, &b.m_p, &d));
+    return d;
   }
   template <class M>
   static double* data_of(optional_ref<M>& m) {
@@ -624,6 +647,30 @@ class CPose3DQuat {
     TPoint3D g;
     composePoint(l.x, l.y, l.z, g.x, g.y, g.z);
     return g;
+  }
+  /** ‖t − b.t‖² (`rigid_pose3d_quat_sqr_distance_to`). */
+  double sqrDistanceTo(const CPose3DQuat& b) const {
+    double d;
+    check(rigid_pose3d_quat_sqr_distance_to(cp(), b.cp(), &d));
+    return d;
+  }
+  /** ‖t − b.t‖ (`rigid_pose3d_quat_distance_to`). */
+  double distanceTo(const CPose3DQuat& b) const {
+    double d;
+    check(rigid_pose3d_quat_distance_to(cp(), b.cp(), &d));
+    return d;
+  }
+  /** ‖t − (ax, ay, az)‖ (`rigid_pose3d_quat_distance3d_to`). */
+  double distance3DTo(double ax, double ay, double az) const {
+    double d;
+    check(rigid_pose3d_quat_distance3d_to(cp(), ax, ay, az, &d));
+    return d;
+  }
+  /** ‖t‖ (`rigid_pose3d_quat_norm`). */
+  double norm() const {
+    double d;
+    check(rigid_pose3d_quat_norm(cp(), &d));
+    return d;
   }
   /** The C record. */
   rigid_pose3d_quat c() const { return {m_x, m_y, m_z, m_quat.r(), m_quat.x(), m_quat.y(), m_quat.z()}; }

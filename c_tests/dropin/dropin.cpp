@@ -89,6 +89,9 @@ static void pose_pair(const P::CPose3D& a, const P::CPose3D& b) {
   c.inverse();
   out_pose("inverse", c);
   out("a==b a==a a!=b", {double(a == b), double(a == a), double(a != b)});
+  out("distanceTo sqrDistanceTo distance3DTo norm",
+      {a.distanceTo(b), a.sqrDistanceTo(b), a.distance3DTo(1, -2, 3), a.norm()});
+  if (away_from_lock(a.pitch()) && away_from_lock(b.pitch())) out("distanceEuclidean6D", {a.distanceEuclidean6D(b)});
 
   double gx, gy, gz, lx, ly, lz;
   M::CMatrixDouble33 dp;
@@ -149,6 +152,8 @@ static void pose_pair(const P::CPose3D& a, const P::CPose3D& b) {
   qc.inverse();
   out_quat_pose("qa.inverse()", qc);
   out("qa==qb qa==qa qa!=qb", {double(qa == qb), double(qa == qa), double(qa != qb)});
+  out("CPose3DQuat distanceTo sqrDistanceTo distance3DTo norm",
+      {qa.distanceTo(qb), qa.sqrDistanceTo(qb), qa.distance3DTo(1, -2, 3), qa.norm()});
   M::CMatrixFixed<double, 3, 3> qdp;
   M::CMatrixFixed<double, 3, 7> qdpose;
   qa.composePoint(b.x(), b.y(), b.z(), gx, gy, gz, &qdp, &qdpose);

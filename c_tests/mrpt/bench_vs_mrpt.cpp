@@ -170,6 +170,11 @@ int main() {
   add("Lie::SO<3>::log / rigid_so3_log", [&](int i) { return SO3::log(mp[i].getRotationMatrix())[0]; },
       [&](int i) { double w[3]; chk(rigid_so3_log(rp[i].rot, w)); return w[0]; });
 #ifndef RIGID_BENCH_AB  // not in the base build of bench_ab
+  add("CPose3D::distanceTo / rigid_pose3d_distance_to", [&](int i) { return mp[i].distanceTo(mp[n(i)]); },
+      [&](int i) { double d; chk(rigid_pose3d_distance_to(&rp[i], &rp[n(i)], &d)); return d; });
+  add("CPose3D::distanceEuclidean6D / rigid_pose3d_distance_euclidean_6d",
+      [&](int i) { return mp[i].distanceEuclidean6D(mp[n(i)]); },
+      [&](int i) { double d; chk(rigid_pose3d_distance_euclidean_6d(&rp[i], &rp[n(i)], &d)); return d; });
   add("Lie::SO<3>::vee_RmRt / rigid_so3_vee_rmrt", [&](int i) { return SO3::vee_RmRt(mp[i].getRotationMatrix())[0]; },
       [&](int i) { double v[3]; chk(rigid_so3_vee_rmrt(rp[i].rot, v)); return v[0]; });
 #endif

@@ -190,6 +190,21 @@ int main() {
     mi.inverse();
     rep.ok("inverse", rigid_pose3d_inverse(&rp[i], &c));
     pose_vs("inverse", c, mi);
+
+    // Distances and norms (CPoseOrPoint's, and distanceEuclidean6D).
+    double d;
+    rep.ok("sqr_distance_to", rigid_pose3d_sqr_distance_to(&rp[i], &rp[j], &d));
+    rep.value("sqr_distance_to (sqrDistanceTo)", d, mp[i].sqrDistanceTo(mp[j]));
+    rep.ok("distance_to", rigid_pose3d_distance_to(&rp[i], &rp[j], &d));
+    rep.value("distance_to (distanceTo)", d, mp[i].distanceTo(mp[j]));
+    rep.ok("distance3d_to", rigid_pose3d_distance3d_to(&rp[i], 1.5, -2, 0.25, &d));
+    rep.value("distance3d_to (distance3DTo)", d, mp[i].distance3DTo(1.5, -2, 0.25));
+    rep.ok("norm", rigid_pose3d_norm(&rp[i], &d));
+    rep.value("norm (norm)", d, mp[i].norm());
+    if (std::cos(mp[i].pitch()) > 1e-3 && std::cos(mp[j].pitch()) > 1e-3) {  // the angles of MRPT's lock band differ
+      rep.ok("distance_euclidean_6d", rigid_pose3d_distance_euclidean_6d(&rp[i], &rp[j], &d));
+      rep.value("distance_euclidean_6d (distanceEuclidean6D)", d, mp[i].distanceEuclidean6D(mp[j]));
+    }
   }
   return rep.finish();
 }

@@ -145,6 +145,17 @@ int main() {
     mi.inverse();
     rep.ok("inverse", rigid_pose3d_quat_inverse(&rp[i], &c));
     pose_vs("inverse", c, mi);
+
+    // Distances and norms (CPoseOrPoint's).
+    double d;
+    rep.ok("sqr_distance_to", rigid_pose3d_quat_sqr_distance_to(&rp[i], &rp[j], &d));
+    rep.value("sqr_distance_to (sqrDistanceTo)", d, mp[i].sqrDistanceTo(mp[j]));
+    rep.ok("distance_to", rigid_pose3d_quat_distance_to(&rp[i], &rp[j], &d));
+    rep.value("distance_to (distanceTo)", d, mp[i].distanceTo(mp[j]));
+    rep.ok("distance3d_to", rigid_pose3d_quat_distance3d_to(&rp[i], 1.5, -2, 0.25, &d));
+    rep.value("distance3d_to (distance3DTo)", d, mp[i].distance3DTo(1.5, -2, 0.25));
+    rep.ok("norm", rigid_pose3d_quat_norm(&rp[i], &d));
+    rep.value("norm (norm)", d, mp[i].norm());
   }
   return rep.finish();
 }

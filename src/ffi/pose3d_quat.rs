@@ -3,8 +3,8 @@
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
 use super::guard::{
-    FfiResult, cold, finite, finite_out, finite_requested, finite_through, guard, kernel, levers_bounded, read,
-    required, with_kernel, write, write_matrix, write_optional,
+    FfiResult, cold, finite, finite_out, finite_requested, finite_through, guard, kernel, levers_bounded, matrix_out,
+    read, required, with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -13,6 +13,7 @@ use super::types::*;
 use crate::simd;
 use crate::tolerance::nan_probe;
 use crate::{Mat3, Mat3x7, Pose3DQuat, Vec3};
+use nalgebra::SMatrix;
 
 /// Writes a pose whose translation is finite (its quaternion is, from checked
 /// inputs), else NOT_REPRESENTABLE (nothing written).
@@ -421,5 +422,68 @@ unsafe extern "C" fn pose3d_quat_inverse_checked(
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write_pose(out, &p.inverse())? };
         Ok(())
+    })
+}
+
+/// `out` = ‖t_a − t_b‖² (MRPT `CPose3DQuat::sqrDistanceTo`). Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_sqr_distance_to(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut f64,
+) -> rigid_status {
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (a, b) = unsafe { (read_pose3d_quat(a)?, read_pose3d_quat(b)?) };
+        Ok(SMatrix::<f64, 1, 1>::new(a.sqr_distance_to(&b)))
+    })
+}
+
+/// `out` = ‖t_a − t_b‖ (MRPT `CPose3DQuat::distanceTo`), finite whenever
+/// representable. Statuses: as `rigid_pose3d_quat_sqr_distance_to`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_distance_to(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut f64,
+) -> rigid_status {
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (a, b) = unsafe { (read_pose3d_quat(a)?, read_pose3d_quat(b)?) };
+        Ok(SMatrix::<f64, 1, 1>::new(a.distance_to(&b)))
+    })
+}
+
+/// `out` = ‖t − (x, y, z)‖ (MRPT `CPose3DQuat::distance3DTo`). Statuses: as
+/// `rigid_pose3d_quat_sqr_distance_to`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_distance3d_to(
+    p: *const rigid_pose3d_quat,
+    x: f64,
+    y: f64,
+    z: f64,
+    out: *mut f64,
+) -> rigid_status {
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let p = unsafe { read_pose3d_quat(p)? };
+        finite(&[x, y, z])?;
+        Ok(SMatrix::<f64, 1, 1>::new(p.distance_3d_to(&Vec3::new(x, y, z))))
+    })
+}
+
+/// `out` = ‖t‖ (MRPT `CPose3DQuat::norm`). Statuses: as
+/// `rigid_pose3d_quat_sqr_distance_to`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_norm(p: *const rigid_pose3d_quat, out: *mut f64) -> rigid_status {
+    matrix_out(out, || {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let p = unsafe { read_pose3d_quat(p)? };
+        Ok(SMatrix::<f64, 1, 1>::new(p.norm()))
     })
 }

@@ -192,7 +192,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
 /// be negative as in MRPT, `C = J C Jᵀ`, J = diag(I, ∂q/∂ypr), rank ≤ 6) or
 /// `RIGID_CONVERSION_UNSCENTED` with `sut` (NULL: MRPT's parameters; checked whenever not NULL), chosen per
 /// call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT.
+/// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT,
+/// NOT_REPRESENTABLE (a covariance near the end of the double range).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(
