@@ -8,6 +8,7 @@
 
 pub mod pose3d;
 pub mod pose3d_quat;
+pub mod pose_or_point;
 pub mod quaternion;
 mod scale;
 pub mod se3;
@@ -24,6 +25,7 @@ pub mod simd;
 
 pub mod ffi;
 
+pub use pose_or_point::PoseOrPoint;
 pub use pose3d::Pose3D;
 pub use pose3d_quat::Pose3DQuat;
 pub use quaternion::Quaternion;

@@ -3,7 +3,7 @@
 #![forbid(unsafe_code)]
 
 use crate::quaternion::Quaternion;
-use crate::scale::{euclidean_norm, norm3};
+use crate::scale::euclidean_norm;
 use crate::so3::hat;
 use crate::ypr::{rotation_from_ypr, rotation_ypr_derivatives, wrap_to_pi, ypr_from_rotation};
 use crate::{Mat3, Mat3x6, Mat4, Mat4x3, Vec3};
@@ -203,30 +203,6 @@ impl Pose3D {
     #[inline]
     pub fn inverse_rotate_vector(&self, v: &Vec3) -> Vec3 {
         self.rot.tr_mul(v)
-    }
-
-    /// ‖t − o.t‖² (MRPT `sqrDistanceTo`).
-    #[inline]
-    pub fn sqr_distance_to(&self, o: &Pose3D) -> f64 {
-        (self.t - o.t).norm_squared()
-    }
-
-    /// ‖t − o.t‖ (MRPT `distanceTo`), finite whenever representable.
-    #[inline]
-    pub fn distance_to(&self, o: &Pose3D) -> f64 {
-        norm3(&(self.t - o.t))
-    }
-
-    /// ‖t − a‖ for a point `a` (MRPT `distance3DTo`).
-    #[inline]
-    pub fn distance_3d_to(&self, a: &Vec3) -> f64 {
-        norm3(&(self.t - a))
-    }
-
-    /// ‖t‖ (MRPT `norm`: the translation's).
-    #[inline]
-    pub fn norm(&self) -> f64 {
-        norm3(&self.t)
     }
 
     /// MRPT `distanceEuclidean6D`: the 6-vectors' distance, each angle

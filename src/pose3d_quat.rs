@@ -4,7 +4,6 @@
 
 use crate::pose3d::Pose3D;
 use crate::quaternion::Quaternion;
-use crate::scale::norm3;
 use crate::{Mat3, Mat3x7, Mat4, Vec3};
 
 /// The conversions between the two pose types live here, so that this module
@@ -119,29 +118,5 @@ impl Pose3DQuat {
     #[inline]
     pub fn inverse(&self) -> Pose3DQuat {
         Pose3DQuat { t: -self.q.inverse_rotate_point(&self.t), q: self.q.conj() }
-    }
-
-    /// ‖t − o.t‖² (MRPT `sqrDistanceTo`).
-    #[inline]
-    pub fn sqr_distance_to(&self, o: &Pose3DQuat) -> f64 {
-        (self.t - o.t).norm_squared()
-    }
-
-    /// ‖t − o.t‖ (MRPT `distanceTo`), finite whenever representable.
-    #[inline]
-    pub fn distance_to(&self, o: &Pose3DQuat) -> f64 {
-        norm3(&(self.t - o.t))
-    }
-
-    /// ‖t − a‖ for a point `a` (MRPT `distance3DTo`).
-    #[inline]
-    pub fn distance_3d_to(&self, a: &Vec3) -> f64 {
-        norm3(&(self.t - a))
-    }
-
-    /// ‖t‖ (MRPT `norm`: the translation's).
-    #[inline]
-    pub fn norm(&self) -> f64 {
-        norm3(&self.t)
     }
 }

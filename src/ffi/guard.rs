@@ -234,6 +234,12 @@ pub(crate) fn matrix_out<const R: usize, const C: usize>(
     checked_matrix_out::<true, R, C>(out, f)
 }
 
+/// One double into `out` (not NULL), finite, else NOT_REPRESENTABLE: [`matrix_out`] of a 1x1.
+#[inline(always)]
+pub(crate) fn scalar_out(out: *mut f64, f: impl FnOnce() -> FfiResult<f64>) -> rigid_status {
+    matrix_out(out, || Ok(SMatrix::<f64, 1, 1>::new(f()?)))
+}
+
 /// [`matrix_out`] for a result whose entries are input entries (copied,
 /// negated, permuted), constants, or otherwise finite for finite inputs
 /// (`so3::vee_skew_part`), so the output scan is skipped.

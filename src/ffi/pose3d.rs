@@ -1,14 +1,13 @@
 //! Exports for `rigid_pose3d` (MRPT `CPose3D`).
 
 use super::guard::{
-    FfiResult, cold, finite, finite_out, finite_requested, finite_through, flag, guard, kernel, levers_bounded,
-    matrix_out, read, read_finite, required, with_kernel, write, write_matrix, write_optional,
+    FfiResult, cold, finite, finite_out, finite_requested, finite_through, flag, guard, kernel, levers_bounded, read,
+    read_finite, required, with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::RIGID_STATUS_OK;
 use super::types::*;
-use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, Vec3};
-use nalgebra::SMatrix;
+use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, PoseOrPoint, Vec3};
 
 /// Writes a pose whose rotation and translation are finite, else
 /// NOT_REPRESENTABLE (nothing written).
@@ -613,11 +612,8 @@ pub unsafe extern "C" fn rigid_pose3d_sqr_distance_to(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read_pose3d(a)?, read_pose3d(b)?) };
-        Ok(SMatrix::<f64, 1, 1>::new(a.sqr_distance_to(&b)))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { scalar_of_pair(a, b, out, read_pose3d, Pose3D::sqr_distance_to) }
 }
 
 /// `out` = ‖t_a − t_b‖ (MRPT `distanceTo`), finite whenever representable.
@@ -629,11 +625,8 @@ pub unsafe extern "C" fn rigid_pose3d_distance_to(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read_pose3d(a)?, read_pose3d(b)?) };
-        Ok(SMatrix::<f64, 1, 1>::new(a.distance_to(&b)))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { scalar_of_pair(a, b, out, read_pose3d, Pose3D::distance_to) }
 }
 
 /// `out` = ‖t − (x, y, z)‖ (MRPT `distance3DTo`). Statuses: as
@@ -647,23 +640,21 @@ pub unsafe extern "C" fn rigid_pose3d_distance3d_to(
     z: f64,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d(p)? };
-        finite(&[x, y, z])?;
-        Ok(SMatrix::<f64, 1, 1>::new(p.distance_3d_to(&Vec3::new(x, y, z))))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe {
+        scalar_of(p, out, read_pose3d, |p| {
+            finite(&[x, y, z])?;
+            Ok(p.distance_3d_to(&Vec3::new(x, y, z)))
+        })
+    }
 }
 
 /// `out` = ‖t‖ (MRPT `norm`). Statuses: as `rigid_pose3d_sqr_distance_to`.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_norm(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d(p)? };
-        Ok(SMatrix::<f64, 1, 1>::new(p.norm()))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { scalar_of(p, out, read_pose3d, |p| Ok(p.norm())) }
 }
 
 /// `out` = the distance of the 6-vectors `[x y z yaw pitch roll]`, each angle
@@ -677,9 +668,6 @@ pub unsafe extern "C" fn rigid_pose3d_distance_euclidean_6d(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read_pose3d(a)?, read_pose3d(b)?) };
-        Ok(SMatrix::<f64, 1, 1>::new(a.distance_euclidean_6d(&b)))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { scalar_of_pair(a, b, out, read_pose3d, Pose3D::distance_euclidean_6d) }
 }

@@ -3,8 +3,8 @@
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
 use super::guard::{
-    FfiResult, cold, finite, finite_out, finite_requested, finite_through, guard, kernel, levers_bounded, matrix_out,
-    read, required, with_kernel, write, write_matrix, write_optional,
+    FfiResult, cold, finite, finite_out, finite_requested, finite_through, guard, kernel, levers_bounded, read,
+    required, with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -12,8 +12,7 @@ use super::types::*;
 #[cfg(target_arch = "x86_64")]
 use crate::simd;
 use crate::tolerance::nan_probe;
-use crate::{Mat3, Mat3x7, Pose3DQuat, Vec3};
-use nalgebra::SMatrix;
+use crate::{Mat3, Mat3x7, Pose3DQuat, PoseOrPoint, Vec3};
 
 /// Writes a pose whose translation is finite (its quaternion is, from checked
 /// inputs), else NOT_REPRESENTABLE (nothing written).
@@ -434,11 +433,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_sqr_distance_to(
     b: *const rigid_pose3d_quat,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read_pose3d_quat(a)?, read_pose3d_quat(b)?) };
-        Ok(SMatrix::<f64, 1, 1>::new(a.sqr_distance_to(&b)))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { scalar_of_pair(a, b, out, read_pose3d_quat, Pose3DQuat::sqr_distance_to) }
 }
 
 /// `out` = ‖t_a − t_b‖ (MRPT `CPose3DQuat::distanceTo`), finite whenever
@@ -450,11 +446,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_distance_to(
     b: *const rigid_pose3d_quat,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read_pose3d_quat(a)?, read_pose3d_quat(b)?) };
-        Ok(SMatrix::<f64, 1, 1>::new(a.distance_to(&b)))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { scalar_of_pair(a, b, out, read_pose3d_quat, Pose3DQuat::distance_to) }
 }
 
 /// `out` = ‖t − (x, y, z)‖ (MRPT `CPose3DQuat::distance3DTo`). Statuses: as
@@ -468,12 +461,13 @@ pub unsafe extern "C" fn rigid_pose3d_quat_distance3d_to(
     z: f64,
     out: *mut f64,
 ) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d_quat(p)? };
-        finite(&[x, y, z])?;
-        Ok(SMatrix::<f64, 1, 1>::new(p.distance_3d_to(&Vec3::new(x, y, z))))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe {
+        scalar_of(p, out, read_pose3d_quat, |p| {
+            finite(&[x, y, z])?;
+            Ok(p.distance_3d_to(&Vec3::new(x, y, z)))
+        })
+    }
 }
 
 /// `out` = ‖t‖ (MRPT `CPose3DQuat::norm`). Statuses: as
@@ -481,9 +475,6 @@ pub unsafe extern "C" fn rigid_pose3d_quat_distance3d_to(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_norm(p: *const rigid_pose3d_quat, out: *mut f64) -> rigid_status {
-    matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d_quat(p)? };
-        Ok(SMatrix::<f64, 1, 1>::new(p.norm()))
-    })
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { scalar_of(p, out, read_pose3d_quat, |p| Ok(p.norm())) }
 }

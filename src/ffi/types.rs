@@ -1,7 +1,7 @@
 //! The `#[repr(C)]` types of the ABI and their one conversion each to the core.
 
-use super::guard::{FfiResult, finite, read};
-use super::status::rigid_status::*;
+use super::guard::{FfiResult, finite, read, scalar_out};
+use super::status::rigid_status::{self, *};
 use crate::quaternion::in_unit_band;
 use crate::tolerance::{QUAT_COMPONENT_RANGE, QUAT_NORM_SQR_RANGE, nan_probe};
 use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
@@ -413,6 +413,42 @@ pub(crate) unsafe fn read_pose3d(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
 pub(crate) unsafe fn read_pose3d_quat(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
     // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     unsafe { read(p)? }.to_core()
+}
+
+/// `out` = `f` of the record at `p`, read by `read` ([`scalar_out`]).
+///
+/// # Safety
+/// `p` and `out` as the ffi contract (1-3) gives an export's pointers.
+#[inline(always)]
+pub(crate) unsafe fn scalar_of<R, T>(
+    p: *const R,
+    out: *mut f64,
+    read: unsafe fn(*const R) -> FfiResult<T>,
+    f: impl FnOnce(&T) -> FfiResult<f64>,
+) -> rigid_status {
+    scalar_out(out, || {
+        // SAFETY: `read` takes a pointer that is NULL (rejected) or valid for reads (ffi contract 1).
+        f(&unsafe { read(p)? })
+    })
+}
+
+/// `out` = `f` of the records at `a` and `b`, read by `read` ([`scalar_out`]).
+///
+/// # Safety
+/// `a`, `b` and `out` as the ffi contract (1-3) gives an export's pointers.
+#[inline(always)]
+pub(crate) unsafe fn scalar_of_pair<R, T>(
+    a: *const R,
+    b: *const R,
+    out: *mut f64,
+    read: unsafe fn(*const R) -> FfiResult<T>,
+    f: impl FnOnce(&T, &T) -> f64,
+) -> rigid_status {
+    scalar_out(out, || {
+        // SAFETY: `read` takes pointers that are NULL (rejected) or valid for reads (ffi contract 1).
+        let (a, b) = unsafe { (read(a)?, read(b)?) };
+        Ok(f(&a, &b))
+    })
 }
 
 #[inline(always)]
