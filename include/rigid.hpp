@@ -553,22 +553,12 @@ class CPose3DQuat {
   CPose3DQuat() : m_x(0), m_y(0), m_z(0) {}
   /** From t and q, normalized with r ≥ 0 (`rigid_pose3d_quat_from_xyz_quaternion`). */
   CPose3DQuat(double x, double y, double z, const CQuaternionDouble& q) {
-    rigid_pose3d_quat p;
-    check(rigid_pose3d_quat_from_xyz_quaternion(x, y, z, &q.c(), &p));
-    set(p);
+    check(rigid_pose3d_quat_from_xyz_quaternion(x, y, z, &q.c(), cp()));
   }
   /** From a YPR pose; r may be negative, as MRPT's (`rigid_pose3d_quat_from_pose3d`). */
-  explicit CPose3DQuat(const CPose3D& p) {
-    rigid_pose3d_quat q;
-    check(rigid_pose3d_quat_from_pose3d(&p.m_p, &q));
-    set(q);
-  }
+  explicit CPose3DQuat(const CPose3D& p) { check(rigid_pose3d_quat_from_pose3d(&p.m_p, cp())); }
   /** From a 4x4 homogeneous matrix (`rigid_pose3d_quat_from_homogeneous_matrix`). */
-  explicit CPose3DQuat(const CMatrixDouble44& m) {
-    rigid_pose3d_quat q;
-    check(rigid_pose3d_quat_from_homogeneous_matrix(m.data(), &q));
-    set(q);
-  }
+  explicit CPose3DQuat(const CMatrixDouble44& m) { check(rigid_pose3d_quat_from_homogeneous_matrix(m.data(), cp())); }
   /** Translation x. */
   double x() const { return m_x; }
   /** Translation y. */
@@ -649,17 +639,9 @@ class CPose3DQuat {
     return g;
   }
   /** ‖t − b.t‖² (`rigid_pose3d_quat_sqr_distance_to`). */
-  double sqrDistanceTo(const CPose3DQuat& b) const {
-    double d;
-    check(rigid_pose3d_quat_sqr_distance_to(cp(), b.cp(), &d));
-    return d;
-  }
+  double sqrDistanceTo(const CPose3DQuat& b) const { return scalar(rigid_pose3d_quat_sqr_distance_to, b); }
   /** ‖t − b.t‖ (`rigid_pose3d_quat_distance_to`). */
-  double distanceTo(const CPose3DQuat& b) const {
-    double d;
-    check(rigid_pose3d_quat_distance_to(cp(), b.cp(), &d));
-    return d;
-  }
+  double distanceTo(const CPose3DQuat& b) const { return scalar(rigid_pose3d_quat_distance_to, b); }
   /** ‖t − (ax, ay, az)‖ (`rigid_pose3d_quat_distance3d_to`). */
   double distance3DTo(double ax, double ay, double az) const {
     double d;
@@ -677,7 +659,7 @@ class CPose3DQuat {
   /** From a C record (as it is). */
   static CPose3DQuat from_c(const rigid_pose3d_quat& p) {
     CPose3DQuat out;
-    out.set(p);
+    *out.cp() = p;
     return out;
   }
   /** The C record in place: this class has its layout (asserted below). */
@@ -686,9 +668,11 @@ class CPose3DQuat {
   rigid_pose3d_quat* cp() { return reinterpret_cast<rigid_pose3d_quat*>(this); }
 
  private:
-  void set(const rigid_pose3d_quat& p) {
-    m_x = p.x, m_y = p.y, m_z = p.z;
-    m_quat = CQuaternionDouble::from_c({p.qr, p.qx, p.qy, p.qz});
+  double scalar(rigid_status (*f)(const rigid_pose3d_quat*, const rigid_pose3d_quat*, double*),
+                const CPose3DQuat& b) const {
+    double d;
+    check(f(cp(), b.cp(), &d));
+    return d;
   }
   double m_x, m_y, m_z;
   CQuaternionDouble m_quat;
@@ -710,10 +694,7 @@ inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
 /** Not `==`. */
 inline bool operator!=(const CPose3DQuat& a, const CPose3DQuat& b) { return !(a == b); }
 
-inline CPose3D::CPose3D(const CPose3DQuat& p) {
-  rigid_pose3d_quat q = p.c();
-  check(rigid_pose3d_from_pose3d_quat(&q, &m_p));
-}
+inline CPose3D::CPose3D(const CPose3DQuat& p) { check(rigid_pose3d_from_pose3d_quat(p.cp(), &m_p)); }
 
 class CPose3DQuatPDFGaussian;
 
