@@ -5,31 +5,16 @@
 // `operation | C ns | C++ ns | difference ns`.
 #include "rigid.hpp"
 
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "../bench_common.hpp"
+
+using namespace bench;
 using namespace rigid::poses;
 using rigid::math::CQuaternionDouble;
-
-constexpr int RING = 256, ROUNDS = 21;
-static volatile double sink;
-
-static void chk(rigid_status s) {
-  if (s != RIGID_STATUS_OK) std::abort();
-}
-
-static double round_ns(const std::function<double(int)>& f, int iters) {
-  double acc = 0;
-  auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < iters; i++) acc += f(i & (RING - 1));
-  auto t1 = std::chrono::steady_clock::now();
-  sink = acc;
-  return std::chrono::duration<double, std::nano>(t1 - t0).count() / iters;
-}
 
 int main() {
   uint64_t s = 7;

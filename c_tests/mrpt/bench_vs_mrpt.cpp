@@ -18,6 +18,7 @@
 #include <cstring>
 #include <functional>
 
+#include "../bench_common.hpp"
 #include "compare.hpp"
 #ifdef RIGID_BENCH_AB
 #include "rigid_ab_table.h"
@@ -27,10 +28,10 @@ using mrpt::poses::CPose3D;
 using mrpt::poses::CPose3DQuat;
 using SE3 = mrpt::poses::Lie::SE<3>;
 using SO3 = mrpt::poses::Lie::SO<3>;
+using namespace bench;
 using namespace cmp;
 
-constexpr int RING = 256, ITERS = 1000000, ROUNDS = 21;
-static volatile double sink;
+constexpr int ITERS = 1000000;
 
 // MRPT's header-inline code (quaternion templates, constructors) would be
 // trimmed to the one value the lambda returns; `kept` makes the whole result
@@ -39,20 +40,6 @@ template <class T>
 static inline double kept(const T& v, double r) {
   asm volatile("" : : "r"(&v) : "memory");
   return r;
-}
-
-// Every rigid call must succeed; the branch is predictable and costs nothing measurable.
-static inline void chk(rigid_status s) {
-  if (s != RIGID_STATUS_OK) std::abort();
-}
-
-static double round_ns(const std::function<double(int)>& f, int iters) {
-  double acc = 0;
-  auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < iters; i++) acc += f(i & (RING - 1));
-  auto t1 = std::chrono::steady_clock::now();
-  sink = acc;
-  return std::chrono::duration<double, std::nano>(t1 - t0).count() / iters;
 }
 
 struct Row {
