@@ -23,7 +23,8 @@ run() { # name, command...
   shift
   if out=$("$@" 2>&1); then echo "ok    $name: $(echo "$out" | tail -1)"; else echo "FAIL  $name"; echo "$out"; exit 1; fi
 }
-version=$(sed -n 's/^version = "\(.*\)"$/\1/p' Cargo.toml | head -1)
+source scripts/lib/version.sh
+version=$(rigid_version)
 soname="librigid.so.${version%.*}"
 node="RIGID_${version%.*}"
 

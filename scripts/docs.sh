@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/packages.sh
 ensure_packages doxygen cmake g++ libmrpt-poses-dev libeigen3-dev python3
-version=$(sed -n 's/^version = "\(.*\)"$/\1/p' Cargo.toml | head -1)
+source scripts/lib/version.sh
+version=$(rigid_version)
 
 # The pictures: matplotlib from a venv (docs/requirements.txt, pinned).
 venv=build/docs-venv
