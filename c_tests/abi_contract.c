@@ -142,6 +142,32 @@ static void structural(int fn) {
         c.u[k] = (unsigned long long)BAD_FLAGS[i];
         run(&c, "bad flag");
       }
+    if (kind == ABI_TEXT_IN) {
+      /* Malformed, beyond the double range (a number, or degrees whose
+       * radians are), a zero quaternion, an embedded NUL, the empty text. */
+      static const char *const texts[] = {"[1 2 3 4 5 oops]", "[1 2 3 4 5 6 7 8]", "[1 2 3 1e400 0 0 0]",
+                                          "[0 0 0 1e308 0 0]", "[1 2 3 0 0 0 0]", "[1 2 3 4 5\0 6]", "",
+                                          "1 2 3 4 5 6", "[1 2 3 nan 0 0 0]", "[1,,2 3 4 5 6]"};
+      static const size_t lens[] = {16, 17, 19, 17, 15, 14, 0, 11, 17, 14};
+      for (i = 0; i < 10; i++) {
+        reset(&c);
+        memcpy(abi_buf[k], texts[i], lens[i] + 1);
+        c.u[k + 1] = lens[i];
+        run(&c, "text");
+      }
+      for (i = 0; i < 3; i++) { /* cut short */
+        reset(&c);
+        c.u[k + 1] = c.u[k + 1] * (unsigned long long)i / 3;
+        run(&c, "text cut short");
+      }
+    }
+    if (kind == ABI_TEXT_SIZE)
+      for (i = 0; i < 4; i++) { /* the query, one byte, one byte short */
+        static const unsigned long long sizes[] = {0, 1, 2, 40};
+        reset(&c);
+        c.u[k] = sizes[i];
+        run(&c, "text buffer size");
+      }
     if (kind == ABI_COUNT)
       for (i = 0; i < 7; i++) {
         reset(&c);
@@ -229,7 +255,7 @@ int main(void) {
             c.d[k] = abi_special(sp);
             run(&c, "special value");
           }
-        if (e->params[k].kind == ABI_OUT)
+        if (e->params[k].kind == ABI_OUT || e->params[k].kind == ABI_TEXT_OUT)
           for (j = 0; j < e->nparams; j++)
             if (abi_kind_is_input(e->params[j].kind) && e->params[j].kind != ABI_VIEW_IN) {
               reset(&c);
@@ -257,7 +283,7 @@ int main(void) {
     if (!e->returns_status || doc == obs) continue;
     bad++;
     fprintf(stderr, "STATUSES %s:", e->name);
-    for (s = 0; s < 11; s++) {
+    for (s = 0; s < 13; s++) {
       if ((obs & ~doc) >> s & 1) fprintf(stderr, " +%s", ABI_STATUS_NAMES[s]);
       if ((doc & ~obs) >> s & 1) fprintf(stderr, " -%s(never seen)", ABI_STATUS_NAMES[s]);
     }

@@ -71,8 +71,12 @@ static double abi_special(int i) {
 }
 #define ABI_N_SPECIALS 28
 
-static int abi_kind_is_input(enum abi_kind k) { return k != ABI_OUT && k != ABI_VIEW_OUT && k != ABI_DOUBLE && k != ABI_FLAG && k != ABI_COUNT; }
-static int abi_kind_is_pointer(enum abi_kind k) { return k != ABI_DOUBLE && k != ABI_FLAG && k != ABI_COUNT; }
+static int abi_kind_is_scalar(enum abi_kind k) {
+  return k == ABI_DOUBLE || k == ABI_FLAG || k == ABI_COUNT || k == ABI_TEXT_LEN || k == ABI_TEXT_SIZE;
+}
+static int abi_kind_is_output(enum abi_kind k) { return k == ABI_OUT || k == ABI_VIEW_OUT || k == ABI_TEXT_OUT; }
+static int abi_kind_is_input(enum abi_kind k) { return !abi_kind_is_output(k) && !abi_kind_is_scalar(k); }
+static int abi_kind_is_pointer(enum abi_kind k) { return !abi_kind_is_scalar(k); }
 static int abi_name_is(const char *a, const char *b) { return strcmp(a, b) == 0; }
 
 /* The doubles of an input the harness varies one at a time. */
@@ -139,6 +143,18 @@ static void abi_pose3d_quat(uint64_t *s, double *b) {
   abi_unit_quaternion(s, b + 3);
 }
 
+/* A valid text for the reader e: a pose "[x y z yaw pitch roll]" (degrees)
+ * or a quaternion pose "[x y z qr qx qy qz]", at the start of buffer b. */
+static void abi_text(const abi_export *e, uint64_t *s, char *b) {
+  if (strstr(e->name, "quat"))
+    snprintf(b, ABI_BUF, "[%.17g %.17g %.17g %.17g %.17g %.17g %.17g]", abi_uniform(s, -5, 5), abi_uniform(s, -5, 5),
+             abi_uniform(s, -5, 5), abi_uniform(s, -1, 1), abi_uniform(s, -1, 1), abi_uniform(s, -1, 1),
+             abi_uniform(s, -1, 1));
+  else
+    snprintf(b, ABI_BUF, " [%.17g, %.17g, %.17g, %.9g %.9g %.9g]\n", abi_uniform(s, -5, 5), abi_uniform(s, -5, 5),
+             abi_uniform(s, -5, 5), abi_uniform(s, -180, 180), abi_uniform(s, -90, 90), abi_uniform(s, -180, 180));
+}
+
 /* Whether parameter k of e counts the elements of its arrays (a batch's n):
  * the harness passes it 0..3, or a count whose bytes cannot be one
  * allocation (never a large valid one, which its buffers do not hold). */
@@ -191,9 +207,12 @@ static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c)
       b[12] = b[13] = b[14] = 0, b[15] = 1;
     }
     break;
-  case ABI_OUT:
+  case ABI_OUT: case ABI_TEXT_OUT:
     memset(b, 0xA5, sizeof abi_buf[k]);
     break;
+  case ABI_TEXT_IN: abi_text(e, s, (char *)b); break;
+  case ABI_TEXT_LEN: c->u[k] = strlen((const char *)abi_buf[k - 1]); break;
+  case ABI_TEXT_SIZE: c->u[k] = sizeof abi_buf[k - 1]; break;
   case ABI_DOUBLE: c->d[k] = abi_uniform(s, -3, 3); break;
   case ABI_FLAG:
     c->u[k] = abi_name_is(p->name, "status") ? abi_next(s) % 12 : abi_next(s) % 2;
@@ -246,7 +265,7 @@ static int abi_run(const abi_case *c, char *why, size_t whylen) {
   memcpy(abi_before, abi_buf, (size_t)e->nparams * sizeof abi_buf[0]);
   status = abi_call(c->fn, ptr, c->u, c->d);
   if (!e->returns_status) return -1;
-  if (status < 0 || status > RIGID_STATUS_NOT_REPRESENTABLE || status == RIGID_STATUS_PANIC) {
+  if (status < 0 || status > RIGID_STATUS_BUFFER_TOO_SMALL || status == RIGID_STATUS_PANIC) {
     snprintf(why, whylen, "returned status %d", status);
     return status;
   }
@@ -263,8 +282,9 @@ static int abi_run(const abi_case *c, char *why, size_t whylen) {
           if (!(fabs(abi_before[src][i]) < 1e150)) points_plain = 0;
       }
   for (k = 0; k < e->nparams; k++) {
-    int is_output = e->params[k].kind == ABI_OUT || e->params[k].kind == ABI_VIEW_OUT;
+    int is_output = abi_kind_is_output(e->params[k].kind);
     if (memcmp(abi_before[k], abi_buf[k], sizeof abi_buf[k]) == 0) continue;
+    if (e->params[k].kind == ABI_TEXT_OUT) continue; /* bytes, not doubles */
     if (!is_output && !aliased[k] && abi_kind_is_input(e->params[k].kind)) {
       snprintf(why, whylen, "changed input %s", e->params[k].name);
       return status;

@@ -86,7 +86,7 @@ static void test_version(void) {
 
 static void test_status_str(void) {
   int c;
-  for (c = 0; c <= RIGID_STATUS_NOT_REPRESENTABLE; c++) {
+  for (c = 0; c <= RIGID_STATUS_BUFFER_TOO_SMALL; c++) {
     const char *m = rigid_status_str(c);
     CHECK(m != NULL && strlen(m) > 0 && strcmp(m, "unknown status") != 0);
   }
@@ -637,8 +637,37 @@ static void test_identity_initializers(void) {
   CHECK(rigid_pose3d_compose_point(&zero, &l, &g, NULL, NULL, NULL, 0) == RIGID_STATUS_NOT_A_ROTATION);
 }
 
+/* Text: the size query, a short buffer left untouched, the exact form read
+ * back, MRPT's example (docs of CPose3D::asString). */
+static void test_text(void) {
+  rigid_pose3d p, back;
+  rigid_pose3d_quat q = {0.02, 1.04, -0.8, 0.5, 0.5, -0.5, 0.5}, qb;
+  char buf[RIGID_TEXT_CAPACITY], small[8];
+  size_t n = 0, q_len = 0;
+  const char *expect = "[1.000000 2.000000 3.000000 28.647890 5.729578 -11.459156]";
+  CHECK(rigid_pose3d_from_xyz_yaw_pitch_roll(1, 2, 3, 0.5, 0.1, -0.2, &p) == RIGID_STATUS_OK);
+  CHECK(rigid_pose3d_as_string(&p, RIGID_TEXT_MRPT, NULL, 0, &q_len) == RIGID_STATUS_OK && q_len == strlen(expect));
+  CHECK(rigid_pose3d_as_string(&p, RIGID_TEXT_MRPT, buf, sizeof buf, &n) == RIGID_STATUS_OK && n == q_len);
+  CHECK(strcmp(buf, expect) == 0);
+  memset(small, SENTINEL, sizeof small);
+  CHECK(rigid_pose3d_as_string(&p, RIGID_TEXT_MRPT, small, sizeof small, &n) == RIGID_STATUS_BUFFER_TOO_SMALL);
+  CHECK(untouched(small, sizeof small));
+  CHECK(rigid_pose3d_as_string(&p, 2, buf, sizeof buf, NULL) == RIGID_STATUS_INVALID_ARGUMENT);
+  CHECK(rigid_pose3d_as_string(&p, RIGID_TEXT_MRPT, NULL, 0, NULL) == RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(rigid_pose3d_from_string(buf, strlen(buf), &back) == RIGID_STATUS_OK && back.x == 1 && back.z == 3);
+  CHECK(rigid_pose3d_quat_as_string(&q, RIGID_TEXT_EXACT, buf, sizeof buf, NULL) == RIGID_STATUS_OK);
+  CHECK(strcmp(buf, "[0.02 1.04 -0.80000000000000004 0.5 0.5 -0.5 0.5]") == 0);
+  CHECK(rigid_pose3d_quat_from_string(buf, strlen(buf), &qb) == RIGID_STATUS_OK && memcmp(&q, &qb, sizeof q) == 0);
+  memset(&back, SENTINEL, sizeof back);
+  CHECK(rigid_pose3d_from_string("[1 2 oops]", 10, &back) == RIGID_STATUS_PARSE_ERROR);
+  CHECK(untouched(&back, sizeof back));
+  /* Only `len` bytes are read: a prefix of a longer text. */
+  CHECK(rigid_pose3d_from_string("[1 2 3 4 5 6]xyz", 13, &back) == RIGID_STATUS_OK && back.y == 2);
+}
+
 int main(void) {
   test_version();
+  test_text();
   test_identity_initializers();
   test_status_str();
   test_null_arguments();

@@ -64,6 +64,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       c.u[k] = abi_count(e, k, COUNTS[arg % 12]);
       break;
     case ABI_DOUBLE: c.d[k] = m & 1 ? double_of(&r) : abi_special((int)arg); break;
+    case ABI_TEXT_LEN: c.u[k] = c.u[k] * (arg % 9) / 8; break; /* a prefix of the text */
+    case ABI_TEXT_SIZE: c.u[k] = arg % 4 == 0 ? c.u[k] : arg % 48; break;
     default:
       if ((m & 7) == 4) c.mode[k] = ABI_NULL;
       else if ((m & 7) == 5) c.mode[k] = ABI_ALIAS + (int)(arg % (unsigned)e->nparams);

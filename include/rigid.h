@@ -62,6 +62,24 @@
 #define RIGID_CONVERSION_UNSCENTED 1
 
 /**
+ * `format` of the text writers: MRPT's `asString`, `"[%f %f ...]"` (6
+ * decimals; a `rigid_pose3d`'s angles in degrees), byte for byte.
+ */
+#define RIGID_TEXT_MRPT 0
+
+/**
+ * `format` of the text writers: every number as C's `%.17g`, so that the
+ * readers return the same doubles (docs/conventions.md says where a pose's
+ * angles cannot: a double of degrees does not name every double of radians).
+ */
+#define RIGID_TEXT_EXACT 1
+
+/**
+ * Bytes, with the terminating NUL, that hold any text the writers produce.
+ */
+#define RIGID_TEXT_CAPACITY 2560
+
+/**
  * Result of a rigid call. `RIGID_STATUS_OK` is 0; the other codes are fixed
  * and never reused. On any status but OK the outputs are left untouched.
  */
@@ -120,6 +138,15 @@ enum rigid_status
    * returns OK with a NaN or an infinite output.
    */
   RIGID_STATUS_NOT_REPRESENTABLE = 10,
+  /**
+   * A text is not in the form the reader documents.
+   */
+  RIGID_STATUS_PARSE_ERROR = 11,
+  /**
+   * The caller's buffer is shorter than the text and its NUL; nothing is
+   * written (query the length with size 0).
+   */
+  RIGID_STATUS_BUFFER_TOO_SMALL = 12,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -1844,6 +1871,63 @@ RIGID_MUST_USE rigid_status rigid_so3_generators(double *out);
  * for a code that is not a `rigid_status`. Never NULL; do not free.
  */
 const char *rigid_status_str(int32_t status);
+
+/**
+ * The text of `p`, `"[x y z yaw pitch roll]"`, angles in degrees (MRPT
+ * `CPose3D::asString`), into `buf`: `size` bytes, NUL included; `out_len`
+ * (optional) gets the length without the NUL. `size` 0 writes only
+ * `*out_len` (required then; `buf` may be NULL): the size query, as
+ * `snprintf(NULL, 0, …)`. `RIGID_TEXT_CAPACITY` bytes always suffice.
+ * `format`: `RIGID_TEXT_MRPT` or `RIGID_TEXT_EXACT`. Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (format,
+ * record), BUFFER_TOO_SMALL (`size` ≤ the length), NOT_REPRESENTABLE (a
+ * cached angle beyond 1e306 rad, whose degrees overflow).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_as_string(const struct rigid_pose3d *p,
+                                    int32_t format,
+                                    char *buf,
+                                    size_t size,
+                                    size_t *out_len);
+
+/**
+ * The text of `p`, `"[x y z qr qx qy qz]"`, the quaternion as stored (MRPT
+ * `CPose3DQuat::asString`), into `buf`, as `rigid_pose3d_as_string`.
+ * Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT
+ * (format), BUFFER_TOO_SMALL.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_as_string(const struct rigid_pose3d_quat *p,
+                                         int32_t format,
+                                         char *buf,
+                                         size_t size,
+                                         size_t *out_len);
+
+/**
+ * The pose of the `len` bytes at `text`, `"[x y z yaw pitch roll]"`,
+ * angles in degrees (MRPT `CPose3D::fromString`: radians `d·π/180`, then as
+ * `rigid_pose3d_from_xyz_yaw_pitch_roll`). Spaces (` \t\r\n`) around and
+ * between the numbers; a comma may separate them too (MRPT takes spaces
+ * only); a number is a decimal as C's `strtod` reads it (no `inf`, `nan`,
+ * hexadecimal); nothing else may follow it (MRPT ignores the rest of a
+ * row: docs/deviations.md). Statuses: OK, NULL_ARGUMENT, PARSE_ERROR,
+ * NOT_REPRESENTABLE (a number, or its radians, beyond the double range).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_from_string(const char *text,
+                                      size_t len,
+                                      struct rigid_pose3d *out);
+
+/**
+ * The quaternion pose of the `len` bytes at `text`, `"[x y z qr qx qy
+ * qz]"`, the quaternion stored as given (MRPT `CPose3DQuat::fromString`;
+ * not normalized). The grammar of `rigid_pose3d_from_string`. Statuses:
+ * OK, NULL_ARGUMENT, PARSE_ERROR, ZERO_QUATERNION, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_from_string(const char *text,
+                                           size_t len,
+                                           struct rigid_pose3d_quat *out);
 
 /**
  * The library version as a static string "MAJOR.MINOR.PATCH", equal to the

@@ -44,6 +44,16 @@ inline void check(rigid_status s) {
   if (s != RIGID_STATUS_OK) throw status_error(s);
 }
 
+/** The text `f(record, format, …)` writes (the C text writers). */
+template <class P>
+std::string text_of(rigid_status (*f)(const P*, int32_t, char*, std::size_t, std::size_t*), const P* p,
+                    int32_t format) {
+  char buf[RIGID_TEXT_CAPACITY];
+  std::size_t n = 0;
+  check(f(p, format, buf, sizeof buf, &n));
+  return std::string(buf, n);
+}
+
 /** An optional output by reference (MRPT's `mrpt::optional_ref`). */
 template <class T>
 using optional_ref = std::optional<std::reference_wrapper<T>>;
@@ -495,6 +505,20 @@ class CPose3D {
   }
   /** The 6-vectors' distance, angle differences wrapped (`rigid_pose3d_distance_euclidean_6d`). */
   double distanceEuclidean6D(const CPose3D& o) const { return scalar(rigid_pose3d_distance_euclidean_6d, o); }
+  /** `"[x y z yaw pitch roll]"`, `%f`, angles in degrees (`rigid_pose3d_as_string`, `RIGID_TEXT_MRPT`). */
+  std::string asString() const { return text_of(rigid_pose3d_as_string, &m_p, RIGID_TEXT_MRPT); }
+  /** The same numbers as `%.17g` (`RIGID_TEXT_EXACT`; beyond MRPT). */
+  std::string asStringExact() const { return text_of(rigid_pose3d_as_string, &m_p, RIGID_TEXT_EXACT); }
+  /** From `"[x y z yaw pitch roll]"`, angles in degrees (`rigid_pose3d_from_string`). */
+  void fromString(const std::string& s) { check(rigid_pose3d_from_string(s.data(), s.size(), &m_p)); }
+  /** `fromString` without the brackets, as MRPT: `fromString("[" + s + "]")`. */
+  void fromStringRaw(const std::string& s) { fromString("[" + s + "]"); }
+  /** The pose of `fromString(s)`. */
+  static CPose3D FromString(const std::string& s) {
+    CPose3D o;
+    o.fromString(s);
+    return o;
+  }
   /** The C record. */
   const rigid_pose3d& c() const { return m_p; }
   /** From a C record (as it is). */
@@ -653,6 +677,20 @@ class CPose3DQuat {
     double d;
     check(rigid_pose3d_quat_norm(cp(), &d));
     return d;
+  }
+  /** `"[x y z qr qx qy qz]"`, `%f` (`rigid_pose3d_quat_as_string`, `RIGID_TEXT_MRPT`). */
+  std::string asString() const { return text_of(rigid_pose3d_quat_as_string, cp(), RIGID_TEXT_MRPT); }
+  /** The same numbers as `%.17g` (`RIGID_TEXT_EXACT`; beyond MRPT): they read back exactly. */
+  std::string asStringExact() const { return text_of(rigid_pose3d_quat_as_string, cp(), RIGID_TEXT_EXACT); }
+  /** From `"[x y z qr qx qy qz]"`, q as given (`rigid_pose3d_quat_from_string`). */
+  void fromString(const std::string& s) { check(rigid_pose3d_quat_from_string(s.data(), s.size(), cp())); }
+  /** `fromString` without the brackets, as MRPT. */
+  void fromStringRaw(const std::string& s) { fromString("[" + s + "]"); }
+  /** The pose of `fromString(s)`. */
+  static CPose3DQuat FromString(const std::string& s) {
+    CPose3DQuat o;
+    o.fromString(s);
+    return o;
   }
   /** The C record. */
   rigid_pose3d_quat c() const { return {m_x, m_y, m_z, m_quat.r(), m_quat.x(), m_quat.y(), m_quat.z()}; }

@@ -13,7 +13,7 @@ import sys
 STATUSES = [
     "OK", "NULL_ARGUMENT", "NON_FINITE", "ZERO_QUATERNION", "NOT_A_ROTATION",
     "NOT_SYMMETRIC_PSD", "INVALID_ARGUMENT", "PANIC", "BEHIND_CAMERA", "SINGULAR",
-    "NOT_REPRESENTABLE",
+    "NOT_REPRESENTABLE", "PARSE_ERROR", "BUFFER_TOO_SMALL",
 ]
 
 # How the harness fills or passes each parameter type.
@@ -46,7 +46,13 @@ KINDS = {
     "double": "DOUBLE",
     "int32_t": "FLAG",
     "size_t": "COUNT",
+    "const char *": "TEXT_IN",
+    "char *": "TEXT_OUT",
 }
+
+# Parameters typed size_t that are not counts: the length of a text input
+# and the size of a text buffer.
+NAMED_KINDS = {("size_t", "len"): "TEXT_LEN", ("size_t", "size"): "TEXT_SIZE"}
 
 
 def parse(header):
@@ -74,6 +80,10 @@ def parse(header):
                 params.append((ctype, pm.group(2)))
         out.append((m.group(3), m.group(2), params, doc))
     return out
+
+
+def kind(ctype, name):
+    return NAMED_KINDS.get((ctype, name), KINDS[ctype])
 
 
 def statuses(name, doc, docs, seen=()):
@@ -113,7 +123,7 @@ def main(header, out_path):
         "#include <rigid.h>",
         "",
         "enum abi_kind {",
-        *[f"  ABI_{k}," for k in sorted(set(KINDS.values()))],
+        *[f"  ABI_{k}," for k in sorted(set(KINDS.values()) | set(NAMED_KINDS.values()))],
         "};",
         "",
         "typedef struct abi_param {",
@@ -141,7 +151,7 @@ def main(header, out_path):
         if is_status:
             for s in statuses(name, doc, docs):
                 bits |= 1 << STATUSES.index(s)
-        ps = ", ".join(f'{{"{t}", "{n}", ABI_{KINDS[t]}}}' for t, n in params) or "{0, 0, ABI_OUT}"
+        ps = ", ".join(f'{{"{t}", "{n}", ABI_{kind(t, n)}}}' for t, n in params) or "{0, 0, ABI_OUT}"
         lines.append(f'  {{"{name}", {int(is_status)}, {len(params)}, {{{ps}}}, 0x{bits:x}u}},')
     lines += [
         "};",
@@ -154,11 +164,11 @@ def main(header, out_path):
     ]
     for i, (name, ret, params, _) in enumerate(fns):
         args = []
-        for k, (t, _) in enumerate(params):
-            kind = KINDS[t]
-            if kind == "DOUBLE":
+        for k, (t, n) in enumerate(params):
+            pk = kind(t, n)
+            if pk == "DOUBLE":
                 args.append(f"d[{k}]")
-            elif kind in ("FLAG", "COUNT"):
+            elif pk in ("FLAG", "COUNT", "TEXT_LEN", "TEXT_SIZE"):
                 args.append(f"({t})u[{k}]")
             else:
                 args.append(f"({t})p[{k}]")

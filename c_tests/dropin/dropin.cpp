@@ -35,6 +35,7 @@ namespace M = rigid::math;
 #include <cstdint>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 static const double DEG = M_PI / 180.0;
@@ -91,7 +92,12 @@ static void pose_pair(const P::CPose3D& a, const P::CPose3D& b) {
   out("a==b a==a a!=b", {double(a == b), double(a == a), double(a != b)});
   out("distanceTo sqrDistanceTo distance3DTo norm",
       {a.distanceTo(b), a.sqrDistanceTo(b), a.distance3DTo(1, -2, 3), a.norm()});
-  if (away_from_lock(a.pitch()) && away_from_lock(b.pitch())) out("distanceEuclidean6D", {a.distanceEuclidean6D(b)});
+  if (away_from_lock(a.pitch()) && away_from_lock(b.pitch())) {
+    out("distanceEuclidean6D", {a.distanceEuclidean6D(b)});
+    // The text is a label: compared byte for byte.
+    out(("asString " + a.asString()).c_str(), {});
+    out_pose("FromString(asString)", P::CPose3D::FromString(a.asString()));
+  }
 
   double gx, gy, gz, lx, ly, lz;
   M::CMatrixDouble33 dp;
@@ -139,6 +145,8 @@ static void pose_pair(const P::CPose3D& a, const P::CPose3D& b) {
   // The quaternion pose.
   P::CPose3DQuat qa(a), qb(b);
   out_quat_pose("CPose3DQuat(CPose3D)", qa);
+  out(("CPose3DQuat asString " + qa.asString()).c_str(), {});
+  out_quat_pose("CPose3DQuat FromString(asString)", P::CPose3DQuat::FromString(qa.asString()));
   out_quat_pose("qa+qb", qa + qb);
   out_quat_pose("qa-qb", qa - qb);
   out_quat_pose("-qa", -qa);
@@ -375,6 +383,26 @@ int main() {
     out("CQuaternion(2, 0, 0, 0) did not throw", {bad.r()});
   } catch (const std::logic_error&) {
     out("CQuaternion(2, 0, 0, 0) throws std::logic_error", {});
+  }
+
+  // Text: MRPT's unit-test strings (CPose3D_unittest FromStringAndHomogeneousMatrixRef).
+  out_pose("FromString([1 2 3 30 10 60])", P::CPose3D::FromString("[1 2 3 30 10 60]"));
+  out_pose("FromString(spaces, tab, newline)", P::CPose3D::FromString(" \t[1  2\t3 30 10 -60]\n"));
+  out_pose("FromString(wrapped degrees)", P::CPose3D::FromString("[1 2 3 400 -100 200.5]"));
+  s.fromStringRaw("4 5 6 -30 45 90");
+  out_pose("fromStringRaw", s);
+  out(("asString(CPose3D(1,2,3,0.5,0.1,-0.2)) " + P::CPose3D(1, 2, 3, 0.5, 0.1, -0.2).asString()).c_str(), {});
+  out_quat_pose("CPose3DQuat::FromString", P::CPose3DQuat::FromString("[0.02 1.04 -0.8 1 0 0 0]"));
+  P::CPose3DQuat qs;
+  qs.fromStringRaw("1 2 3 0.5 0.5 -0.5 0.5");
+  out(("CPose3DQuat fromStringRaw asString " + qs.asString()).c_str(), {});
+  for (const char* t : {"[1 2 oops]", "[1 2 3 30 10]", "1 2 3 30 10 60", "[1 2 3 30 10 60 70]", "[]", "[1 2 3 nan 0 0]"}) {
+    try {
+      s.fromString(t);
+      out((std::string("fromString did not throw: ") + t).c_str(), {});
+    } catch (const std::exception&) {
+      out((std::string("fromString throws: ") + t).c_str(), {});
+    }
   }
   return 0;
 }

@@ -61,6 +61,7 @@ pub mod quaternion;
 pub mod se3;
 pub mod so3;
 pub mod status;
+pub mod text;
 pub mod types;
 pub mod version;
 

@@ -35,6 +35,11 @@ pub enum rigid_status {
     /// division by an underflowed value). Nothing is written: no export
     /// returns OK with a NaN or an infinite output.
     RIGID_STATUS_NOT_REPRESENTABLE = 10,
+    /// A text is not in the form the reader documents.
+    RIGID_STATUS_PARSE_ERROR = 11,
+    /// The caller's buffer is shorter than the text and its NUL; nothing is
+    /// written (query the length with size 0).
+    RIGID_STATUS_BUFFER_TOO_SMALL = 12,
 }
 
 impl rigid_status {
@@ -54,6 +59,8 @@ impl rigid_status {
             rigid_status::RIGID_STATUS_BEHIND_CAMERA => "point is not in front of the camera (z <= 0)\0",
             rigid_status::RIGID_STATUS_SINGULAR => "a matrix that must be inverted is singular\0",
             rigid_status::RIGID_STATUS_NOT_REPRESENTABLE => "the result (or a step to it) is beyond the double range\0",
+            rigid_status::RIGID_STATUS_PARSE_ERROR => "text is not in the documented form\0",
+            rigid_status::RIGID_STATUS_BUFFER_TOO_SMALL => "buffer too small for the text and its NUL\0",
         }
     }
 
@@ -72,6 +79,8 @@ impl rigid_status {
             RIGID_STATUS_BEHIND_CAMERA,
             RIGID_STATUS_SINGULAR,
             RIGID_STATUS_NOT_REPRESENTABLE,
+            RIGID_STATUS_PARSE_ERROR,
+            RIGID_STATUS_BUFFER_TOO_SMALL,
         ]
         .into_iter()
         .find(|s| *s as i32 == code)
@@ -92,12 +101,12 @@ mod tests {
 
     #[test]
     fn codes_are_fixed_and_messages_static() {
-        for code in 0..11 {
+        for code in 0..13 {
             let s = rigid_status::from_code(code).unwrap();
             assert_eq!(s as i32, code);
             assert!(s.message().ends_with('\0') && s.message().len() > 1);
         }
-        assert!(rigid_status::from_code(11).is_none());
+        assert!(rigid_status::from_code(13).is_none());
         // SAFETY: `rigid_status_str` returns a static NUL-terminated string.
         let unknown = unsafe { std::ffi::CStr::from_ptr(rigid_status_str(-5)) };
         assert_eq!(unknown.to_str().unwrap(), "unknown status");
