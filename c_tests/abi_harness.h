@@ -93,6 +93,7 @@ static int abi_input_len(const abi_export *e, int k) {
   case ABI_PINHOLE: return 4;
   case ABI_SUT: return 3;
   case ABI_VIEW_IN: return 9;
+  case ABI_STAMPED: return 28; /* 4 stamped poses */
   case ABI_DOUBLES: return abi_name_is(p->name, "joint_cov") ? 144 : 16;
   default: return 0;
   }
@@ -159,8 +160,9 @@ static void abi_text(const abi_export *e, uint64_t *s, char *b) {
  * the harness passes it 0..3, or a count whose bytes cannot be one
  * allocation (never a large valid one, which its buffers do not hold). */
 static int abi_is_batch_count(const abi_export *e, int k) {
-  return e->params[k].kind == ABI_COUNT && abi_name_is(e->params[k].name, "n") &&
-         (strstr(e->name, "_n") || strstr(e->name, "_points"));
+  if (e->params[k].kind != ABI_COUNT) return 0;
+  if (strstr(e->name, "interpolate")) return abi_name_is(e->params[k].name, "n") || abi_name_is(e->params[k].name, "m");
+  return abi_name_is(e->params[k].name, "n") && (strstr(e->name, "_n") || strstr(e->name, "_points"));
 }
 
 /* A count for parameter k: v itself, or 3 where v is a valid count of a
@@ -197,6 +199,8 @@ static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c)
     if (abi_name_is(p->name, "rot")) abi_random_rotation(s, b);
     else if (abi_name_is(p->name, "joint_cov")) abi_spd(s, b, 12);
     else if (abi_name_is(p->name, "x") || abi_name_is(p->name, "y")) abi_pose3d_quat(s, b);
+    else if (abi_name_is(p->name, "times"))
+      for (i = 0; i < 160; i++) b[i] = abi_uniform(s, 0, 5);
     else if (abi_name_is(p->name, "m") && strstr(e->name, "homogeneous")) {
       struct rigid_pose3d q;
       abi_pose3d(s, (double *)&q);
@@ -211,11 +215,27 @@ static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c)
     memset(b, 0xA5, sizeof abi_buf[k]);
     break;
   case ABI_TEXT_IN: abi_text(e, s, (char *)b); break;
+  case ABI_STAMPED: /* a path: times increasing from 0 in steps of 0.5 to 1.5 */
+    for (i = 0; i < 140; i++) {
+      struct rigid_stamped_pose *sp = (struct rigid_stamped_pose *)b + i;
+      sp->t = (i ? sp[-1].t : abi_uniform(s, -1, 1)) + abi_uniform(s, 0.5, 1.5);
+      sp->x = abi_uniform(s, -5, 5), sp->y = abi_uniform(s, -5, 5), sp->z = abi_uniform(s, -5, 5);
+      sp->yaw = abi_uniform(s, -3, 3), sp->pitch = abi_uniform(s, -1.5, 1.5), sp->roll = abi_uniform(s, -3, 3);
+    }
+    break;
   case ABI_TEXT_LEN: c->u[k] = strlen((const char *)abi_buf[k - 1]); break;
   case ABI_TEXT_SIZE: c->u[k] = sizeof abi_buf[k - 1]; break;
-  case ABI_DOUBLE: c->d[k] = abi_uniform(s, -3, 3); break;
+  case ABI_DOUBLE:
+    /* A query time inside the path; a fraction in [0, 1]; else in [-3, 3]. */
+    c->d[k] = strstr(e->name, "interpolate") && abi_name_is(p->name, "t") ? abi_uniform(s, 0, 4)
+              : abi_name_is(p->name, "t")                                  ? abi_uniform(s, 0, 1)
+              : abi_name_is(p->name, "max_dt")                             ? (abi_next(s) % 2 ? 0 : 1.2)
+                                                                           : abi_uniform(s, -3, 3);
+    break;
   case ABI_FLAG:
-    c->u[k] = abi_name_is(p->name, "status") ? abi_next(s) % 12 : abi_next(s) % 2;
+    c->u[k] = abi_name_is(p->name, "status")   ? abi_next(s) % 12
+              : abi_name_is(p->name, "method") ? abi_next(s) % (strstr(e->name, "interpolate") ? 7 : 2)
+                                               : abi_next(s) % 2;
     break;
   case ABI_COUNT: c->u[k] = abi_is_batch_count(e, k) ? 1 + abi_next(s) % 3 : 1 + abi_next(s) % 4; break;
   }

@@ -47,6 +47,42 @@
 #define RIGID_VERSION_PATCH 0
 
 /**
+ * `method` of the interpolators: MRPT `imSpline` (a cubic spline through
+ * 4 points for each coordinate).
+ */
+#define RIGID_INTERP_SPLINE 0
+
+/**
+ * MRPT `imLinear2Neig`: linear between the two neighbours.
+ */
+#define RIGID_INTERP_LINEAR_2_NEIG 1
+
+/**
+ * MRPT `imLinear4Neig`: the least-squares line of the 4 nearest points.
+ */
+#define RIGID_INTERP_LINEAR_4_NEIG 2
+
+/**
+ * MRPT `imSSLLLL`: spline for x, y; least-squares line for z and the angles.
+ */
+#define RIGID_INTERP_SSLLLL 3
+
+/**
+ * MRPT `imSSLSLL`: spline for x, y, yaw; least-squares line for z, pitch, roll.
+ */
+#define RIGID_INTERP_SSLSLL 4
+
+/**
+ * MRPT `imLinearSlerp` (its default): linear x, y, z; SLERP of the rotation.
+ */
+#define RIGID_INTERP_LINEAR_SLERP 5
+
+/**
+ * MRPT `imSplineSlerp`: spline x, y, z; SLERP of the rotation.
+ */
+#define RIGID_INTERP_SPLINE_SLERP 6
+
+/**
  * Largest number of entries of any matrix these functions write (2²⁴).
  */
 #define RIGID_MAX_MATRIX_ENTRIES (1 << 24)
@@ -360,6 +396,41 @@ typedef struct rigid_quaternion {
 } rigid_quaternion;
 
 /**
+ * A pose at a time, as MRPT's `CPose3DInterpolator` stores it (a
+ * `TPose3D`): `t` (s) and `x y z yaw pitch roll` (m, rad).
+ */
+typedef struct rigid_stamped_pose {
+  /**
+   * Time, s.
+   */
+  double t;
+  /**
+   * Translation, x.
+   */
+  double x;
+  /**
+   * Translation, y.
+   */
+  double y;
+  /**
+   * Translation, z.
+   */
+  double z;
+  /**
+   * Yaw, rad.
+   */
+  double yaw;
+  /**
+   * Pitch, rad.
+   */
+  double pitch;
+  /**
+   * Roll, rad.
+   */
+  double roll;
+} rigid_stamped_pose;
+
+/**
  * A Gaussian 3D pose (MRPT `CPose3DPDFGaussian`): `mean` and the row-major 6x6
  * covariance `cov` over `x y z yaw pitch roll` (m², m·rad, rad²).
  */
@@ -615,6 +686,100 @@ rigid_status rigid_pinhole_project_inverse_composed(const struct rigid_pinhole *
                                                     double *out_df_dpoint,
                                                     double *out_df_dse3,
                                                     double *out_df_dintrinsics);
+
+/**
+ * `out` = the rotation a fraction `t` ∈ [0, 1] of the way from `q0` to
+ * `q1` along the shorter arc, of `q0/‖q0‖` and `q1/‖q1‖` (MRPT
+ * `mrpt::math::slerp`; `q0` itself when they are the same rotation). Exact
+ * at every angle (MRPT blends linearly, unnormalized, below 0.001 rad:
+ * docs/deviations.md). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * ZERO_QUATERNION, INVALID_ARGUMENT (t).
+ */
+RIGID_MUST_USE
+rigid_status rigid_quaternion_slerp(const struct rigid_quaternion *q0,
+                                    const struct rigid_quaternion *q1,
+                                    double t,
+                                    struct rigid_quaternion *out);
+
+/**
+ * `out` = MRPT `slerp(TPose3D p0, TPose3D p1, t, p)`: translation
+ * `(1−t)·t0 + t·t1`, rotation `rigid_quaternion_slerp` of the poses'
+ * quaternions (of their yaw, pitch, roll, eq. 2.3–2.6), stored with its
+ * angles (the accurate `rigid_quaternion_rpy_and_jacobian` ones; MRPT's
+ * `rpy` snaps near gimbal lock). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * NOT_A_ROTATION, INVALID_ARGUMENT (t, record).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_slerp(const struct rigid_pose3d *p0,
+                                const struct rigid_pose3d *p1,
+                                double t,
+                                struct rigid_pose3d *out);
+
+/**
+ * `out` = MRPT `slerp_ypr`: the rotation of `rigid_pose3d_slerp`, with
+ * zero translation. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * NOT_A_ROTATION, INVALID_ARGUMENT (t, record).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_slerp_ypr(const struct rigid_pose3d *p0,
+                                    const struct rigid_pose3d *p1,
+                                    double t,
+                                    struct rigid_pose3d *out);
+
+/**
+ * `out` = the SE(3) geodesic `a·exp(t·log(a⁻¹·b))`, t ∈ [0, 1] (tutorial
+ * §9.4, eq. 10.6's ⊞ along `log(a⁻¹·b)`): the constant-twist motion from
+ * `a` to `b`, the rotation as SLERP, the translation along the screw.
+ * Beyond MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+ * INVALID_ARGUMENT (t, record), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_geodesic(const struct rigid_pose3d *a,
+                                   const struct rigid_pose3d *b,
+                                   double t,
+                                   struct rigid_pose3d *out);
+
+/**
+ * MRPT `CPose3DInterpolator::interpolate(t, out, valid)` on the `n` poses
+ * at `path`, sorted by strictly increasing `t` (MRPT's map): the stored
+ * pose at a stored time; else `method` (`RIGID_INTERP_*`) on the two
+ * neighbours of `t` (and the next ones out, for the 4-point methods), as
+ * the pose of those `x y z yaw pitch roll`. `*out_valid` = 0 and `out` =
+ * the identity (MRPT's zero `TPose3D`) where MRPT's `valid` is false:
+ * before the first or after the last time, without the points the method
+ * needs, or across a gap between them longer than `max_dt` (s; 0 or less:
+ * no limit, MRPT's default). A binary search: the call reads and checks
+ * only the points it uses (finite, increasing; INVALID_ARGUMENT else), so
+ * an unsorted path gives a wrong pose, never a crash; `rigid_pose3d_interpolate_n`
+ * checks the whole path. `path` must be 8-byte aligned. Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (method, path, n),
+ * NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_interpolate(const struct rigid_stamped_pose *path,
+                                      size_t n,
+                                      double t,
+                                      int32_t method,
+                                      double max_dt,
+                                      struct rigid_pose3d *out,
+                                      int32_t *out_valid);
+
+/**
+ * `rigid_pose3d_interpolate` at each of the `m` times `times`, into
+ * `out[k]`, `out_valid[k]`, after one check of the whole path (finite,
+ * strictly increasing) and of every time. The outputs must not overlap the
+ * inputs. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
+ * (method, path, n, m, overlap), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_interpolate_n(const struct rigid_stamped_pose *path,
+                                        size_t n,
+                                        const double *times,
+                                        size_t m,
+                                        int32_t method,
+                                        double max_dt,
+                                        struct rigid_pose3d *out,
+                                        int32_t *out_valid);
 
 /**
  * Ceres `Manifold::Plus`: `out` (7) = x ⊞ δ: t' = R(ω)t + V(ω)t_δ, q' = q(ω) ⊗ q

@@ -47,6 +47,8 @@ KINDS = {
     "int32_t": "FLAG",
     "size_t": "COUNT",
     "const char *": "TEXT_IN",
+    "const struct rigid_stamped_pose *": "STAMPED",
+    "int32_t *": "OUT",
     "char *": "TEXT_OUT",
 }
 

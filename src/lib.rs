@@ -20,6 +20,7 @@ pub mod ypr;
 pub mod batch;
 pub mod camera;
 pub mod gaussian;
+pub mod interpolation;
 pub mod jacobians;
 pub mod manifold;
 pub mod simd;

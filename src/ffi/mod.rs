@@ -50,6 +50,7 @@
 pub mod batch;
 pub mod camera;
 mod guard;
+pub mod interpolation;
 pub mod manifold;
 pub mod matrix;
 pub mod pdf_types;

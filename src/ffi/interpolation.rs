@@ -1,0 +1,347 @@
+//! Exports for SLERP, the SE(3) geodesic and path interpolation (MRPT
+//! `mrpt::math::slerp`, `slerp_ypr`, `CPose3DInterpolator::interpolate`).
+
+use super::guard::{FfiResult, finite, guard, read, required, write};
+use super::status::rigid_status;
+use super::status::rigid_status::*;
+use super::types::*;
+use crate::interpolation::{self, Method, Path, Stamped};
+use crate::{Pose3D, Vec3};
+
+/// A pose at a time, as MRPT's `CPose3DInterpolator` stores it (a
+/// `TPose3D`): `t` (s) and `x y z yaw pitch roll` (m, rad).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct rigid_stamped_pose {
+    /// Time, s.
+    pub t: f64,
+    /// Translation, x.
+    pub x: f64,
+    /// Translation, y.
+    pub y: f64,
+    /// Translation, z.
+    pub z: f64,
+    /// Yaw, rad.
+    pub yaw: f64,
+    /// Pitch, rad.
+    pub pitch: f64,
+    /// Roll, rad.
+    pub roll: f64,
+}
+
+/// `method` of the interpolators: MRPT `imSpline` (a cubic spline through
+/// 4 points for each coordinate).
+pub const RIGID_INTERP_SPLINE: i32 = 0;
+/// MRPT `imLinear2Neig`: linear between the two neighbours.
+pub const RIGID_INTERP_LINEAR_2_NEIG: i32 = 1;
+/// MRPT `imLinear4Neig`: the least-squares line of the 4 nearest points.
+pub const RIGID_INTERP_LINEAR_4_NEIG: i32 = 2;
+/// MRPT `imSSLLLL`: spline for x, y; least-squares line for z and the angles.
+pub const RIGID_INTERP_SSLLLL: i32 = 3;
+/// MRPT `imSSLSLL`: spline for x, y, yaw; least-squares line for z, pitch, roll.
+pub const RIGID_INTERP_SSLSLL: i32 = 4;
+/// MRPT `imLinearSlerp` (its default): linear x, y, z; SLERP of the rotation.
+pub const RIGID_INTERP_LINEAR_SLERP: i32 = 5;
+/// MRPT `imSplineSlerp`: spline x, y, z; SLERP of the rotation.
+pub const RIGID_INTERP_SPLINE_SLERP: i32 = 6;
+
+fn method_of(m: i32) -> FfiResult<Method> {
+    Ok(match m {
+        RIGID_INTERP_SPLINE => Method::Spline,
+        RIGID_INTERP_LINEAR_2_NEIG => Method::Linear2Neig,
+        RIGID_INTERP_LINEAR_4_NEIG => Method::Linear4Neig,
+        RIGID_INTERP_SSLLLL => Method::Ssllll,
+        RIGID_INTERP_SSLSLL => Method::Sslsll,
+        RIGID_INTERP_LINEAR_SLERP => Method::LinearSlerp,
+        RIGID_INTERP_SPLINE_SLERP => Method::SplineSlerp,
+        _ => return Err(RIGID_STATUS_INVALID_ARGUMENT),
+    })
+}
+
+/// A fraction `t` in [0, 1].
+fn fraction(t: f64) -> FfiResult<f64> {
+    finite(&[t])?;
+    if (0.0..=1.0).contains(&t) { Ok(t) } else { Err(RIGID_STATUS_INVALID_ARGUMENT) }
+}
+
+/// `out` = the rotation a fraction `t` ∈ [0, 1] of the way from `q0` to
+/// `q1` along the shorter arc, of `q0/‖q0‖` and `q1/‖q1‖` (MRPT
+/// `mrpt::math::slerp`; `q0` itself when they are the same rotation). Exact
+/// at every angle (MRPT blends linearly, unnormalized, below 0.001 rad:
+/// docs/deviations.md). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// ZERO_QUATERNION, INVALID_ARGUMENT (t).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_quaternion_slerp(
+    q0: *const rigid_quaternion,
+    q1: *const rigid_quaternion,
+    t: f64,
+    out: *mut rigid_quaternion,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (a, b) = unsafe { (read(q0)?, read(q1)?) };
+        let (a, b) = (rotation_quaternion(&a)?, rotation_quaternion(&b)?);
+        let t = fraction(t)?;
+        let q = interpolation::slerp(&a, &b, t).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_quaternion::from_core(&q)) };
+        Ok(())
+    })
+}
+
+/// `[x y z yaw pitch roll]` of a pose (its angles: `rigid_pose3d_get_yaw_pitch_roll`).
+fn tpose(p: &Pose3D) -> [f64; 6] {
+    let [y, pi, r] = p.yaw_pitch_roll();
+    [p.t.x, p.t.y, p.t.z, y, pi, r]
+}
+
+unsafe fn read_two(p0: *const rigid_pose3d, p1: *const rigid_pose3d) -> FfiResult<([f64; 6], [f64; 6])> {
+    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+    let (a, b) = unsafe { (read(p0)?.to_core()?, read(p1)?.to_core()?) };
+    Ok((tpose(&a), tpose(&b)))
+}
+
+/// `out` = MRPT `slerp(TPose3D p0, TPose3D p1, t, p)`: translation
+/// `(1−t)·t0 + t·t1`, rotation `rigid_quaternion_slerp` of the poses'
+/// quaternions (of their yaw, pitch, roll, eq. 2.3–2.6), stored with its
+/// angles (the accurate `rigid_quaternion_rpy_and_jacobian` ones; MRPT's
+/// `rpy` snaps near gimbal lock). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_A_ROTATION, INVALID_ARGUMENT (t, record).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_slerp(
+    p0: *const rigid_pose3d,
+    p1: *const rigid_pose3d,
+    t: f64,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        let (a, b) = unsafe { read_two(p0, p1)? };
+        let [x, y, z, yaw, pitch, roll] = interpolation::slerp_pose(&a, &b, fraction(t)?);
+        let r = rigid_pose3d::from_core(&Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll));
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, r) };
+        Ok(())
+    })
+}
+
+/// `out` = MRPT `slerp_ypr`: the rotation of `rigid_pose3d_slerp`, with
+/// zero translation. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// NOT_A_ROTATION, INVALID_ARGUMENT (t, record).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_slerp_ypr(
+    p0: *const rigid_pose3d,
+    p1: *const rigid_pose3d,
+    t: f64,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        let (a, b) = unsafe { read_two(p0, p1)? };
+        let [yaw, pitch, roll] = interpolation::slerp_ypr(&a, &b, fraction(t)?);
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::from_xyz_ypr(0.0, 0.0, 0.0, yaw, pitch, roll))) };
+        Ok(())
+    })
+}
+
+/// `out` = the SE(3) geodesic `a·exp(t·log(a⁻¹·b))`, t ∈ [0, 1] (tutorial
+/// §9.4, eq. 10.6's ⊞ along `log(a⁻¹·b)`): the constant-twist motion from
+/// `a` to `b`, the rotation as SLERP, the translation along the screw.
+/// Beyond MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT (t, record), NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_geodesic(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    t: f64,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (a, b) = unsafe { (read(a)?.to_core()?, read(b)?.to_core()?) };
+        let t = fraction(t)?;
+        let r = rigid_pose3d::checked_from_core(&interpolation::geodesic(&a, &b, t))?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, r) };
+        Ok(())
+    })
+}
+
+/// A path in the caller's memory: `n` records at `p`, any alignment.
+struct CPath {
+    p: *const rigid_stamped_pose,
+    n: usize,
+}
+
+impl Path for CPath {
+    fn len(&self) -> usize {
+        self.n
+    }
+    fn at(&self, i: usize) -> Stamped {
+        assert!(i < self.n);
+        // SAFETY: i < n records behind `p` (checked by `path_in`; ffi contract 1, 3).
+        let r = unsafe { self.p.add(i).read_unaligned() };
+        (r.t, [r.x, r.y, r.z, r.yaw, r.pitch, r.roll])
+    }
+}
+
+/// The `n` stamped poses at `path` (NULL allowed for n = 0).
+fn path_in(path: *const rigid_stamped_pose, n: usize) -> FfiResult<CPath> {
+    if n > 0 && path.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    if n.checked_mul(size_of::<rigid_stamped_pose>()).is_none_or(|b| b > isize::MAX as usize) {
+        return Err(RIGID_STATUS_INVALID_ARGUMENT);
+    }
+    Ok(CPath { p: path, n })
+}
+
+/// The points in `range` finite and strictly increasing in time.
+fn path_valid(path: &CPath, range: core::ops::Range<usize>) -> FfiResult<()> {
+    let mut prev = f64::NEG_INFINITY;
+    for i in range {
+        let (t, p) = path.at(i);
+        finite(&[t])?;
+        finite(&p)?;
+        if t <= prev {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        prev = t;
+    }
+    Ok(())
+}
+
+/// One query on a checked path: the pose and whether it is valid.
+fn query(path: &CPath, t: f64, method: Method, max_dt: f64) -> FfiResult<(rigid_pose3d, i32)> {
+    match interpolation::interpolate(path, t, method, max_dt) {
+        Ok([x, y, z, yaw, pitch, roll]) => {
+            Ok((rigid_pose3d::checked_from_core(&Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll))?, 1))
+        }
+        Err(_) => {
+            Ok((rigid_pose3d::from_core(&Pose3D::from_rotation_translation(crate::Mat3::identity(), Vec3::zeros())), 0))
+        }
+    }
+}
+
+/// MRPT `CPose3DInterpolator::interpolate(t, out, valid)` on the `n` poses
+/// at `path`, sorted by strictly increasing `t` (MRPT's map): the stored
+/// pose at a stored time; else `method` (`RIGID_INTERP_*`) on the two
+/// neighbours of `t` (and the next ones out, for the 4-point methods), as
+/// the pose of those `x y z yaw pitch roll`. `*out_valid` = 0 and `out` =
+/// the identity (MRPT's zero `TPose3D`) where MRPT's `valid` is false:
+/// before the first or after the last time, without the points the method
+/// needs, or across a gap between them longer than `max_dt` (s; 0 or less:
+/// no limit, MRPT's default). A binary search: the call reads and checks
+/// only the points it uses (finite, increasing; INVALID_ARGUMENT else), so
+/// an unsorted path gives a wrong pose, never a crash; `rigid_pose3d_interpolate_n`
+/// checks the whole path. `path` must be 8-byte aligned. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (method, path, n),
+/// NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_interpolate(
+    path: *const rigid_stamped_pose,
+    n: usize,
+    t: f64,
+    method: i32,
+    max_dt: f64,
+    out: *mut rigid_pose3d,
+    out_valid: *mut i32,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        required(out_valid)?;
+        let method = method_of(method)?;
+        finite(&[t, max_dt])?;
+        let path = path_in(path, n)?;
+        path_valid(&path, interpolation::support(&path, t, method))?;
+        let (p, valid) = query(&path, t, method, max_dt)?;
+        // SAFETY: the outputs are not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe {
+            write(out, p);
+            write(out_valid, valid);
+        }
+        Ok(())
+    })
+}
+
+/// `rigid_pose3d_interpolate` at each of the `m` times `times`, into
+/// `out[k]`, `out_valid[k]`, after one check of the whole path (finite,
+/// strictly increasing) and of every time. The outputs must not overlap the
+/// inputs. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
+/// (method, path, n, m, overlap), NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_interpolate_n(
+    path: *const rigid_stamped_pose,
+    n: usize,
+    times: *const f64,
+    m: usize,
+    method: i32,
+    max_dt: f64,
+    out: *mut rigid_pose3d,
+    out_valid: *mut i32,
+) -> rigid_status {
+    guard(|| {
+        let method = method_of(method)?;
+        finite(&[max_dt])?;
+        let path = path_in(path, n)?;
+        if m == 0 {
+            return Ok(());
+        }
+        required(out)?;
+        required(out_valid)?;
+        if times.is_null() {
+            return Err(RIGID_STATUS_NULL_ARGUMENT);
+        }
+        let bytes = |k: usize, size: usize| k.checked_mul(size).filter(|b| *b <= isize::MAX as usize);
+        let (tb, ob, vb) = (bytes(m, 8), bytes(m, size_of::<rigid_pose3d>()), bytes(m, 4));
+        let (Some(tb), Some(ob), Some(vb)) = (tb, ob, vb) else { return Err(RIGID_STATUS_INVALID_ARGUMENT) };
+        let span = |p: usize, b: usize| p..p.saturating_add(b);
+        let pb = n * size_of::<rigid_stamped_pose>();
+        let ins = [span(path.p as usize, pb), span(times as usize, tb)];
+        let outs = [span(out as usize, ob), span(out_valid as usize, vb)];
+        let meet = |a: &core::ops::Range<usize>, b: &core::ops::Range<usize>| a.start < b.end && b.start < a.end;
+        if meet(&outs[0], &outs[1]) || ins.iter().any(|i| outs.iter().any(|o| meet(i, o))) {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        path_valid(&path, 0..n)?;
+        let time = |k: usize| {
+            // SAFETY: k < m doubles behind `times` (ffi contract 3).
+            unsafe { times.add(k).read_unaligned() }
+        };
+        for k in 0..m {
+            finite(&[time(k)])?;
+        }
+        // Outputs are written only when every query succeeds: a first pass
+        // unless every result is bounded by the path (the linear methods on
+        // times and coordinates within ±1e150 interpolate between two of them).
+        let small = |v: &f64| v.abs() <= 1e150;
+        let bounded = matches!(method, Method::Linear2Neig | Method::LinearSlerp)
+            && (0..n).all(|i| small(&path.at(i).0) && path.at(i).1[..3].iter().all(small))
+            && (0..m).all(|k| small(&time(k)));
+        if !bounded {
+            for k in 0..m {
+                query(&path, time(k), method, max_dt)?;
+            }
+        }
+        for k in 0..m {
+            let (p, valid) = query(&path, time(k), method, max_dt)?;
+            // SAFETY: k < m elements behind each output, which overlap no input (checked) (ffi contract 1, 3).
+            unsafe {
+                write(out.add(k), p);
+                write(out_valid.add(k), valid);
+            }
+        }
+        Ok(())
+    })
+}
