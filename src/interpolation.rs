@@ -11,48 +11,68 @@ use core::f64::consts::PI;
 
 /// MRPT `slerp(q0, q1, t, q)`: the rotation a fraction `t` of the way from
 /// `q0` to `q1` along the shorter arc (`q1` negated when `q0·q1 < 0`), of
-/// the unit quaternions `q0/‖q0‖`, `q1/‖q1‖`. The half angle is
-/// `2·atan2(‖q0 − q1‖, ‖q0 + q1‖)` (accurate at every angle, where MRPT's
-/// `acos` is not, and MRPT switches to an unnormalized linear blend below
-/// 0.001 rad); the weights `sin((1−t)h)/sin h`, `sin(t h)/sin h`. Equal
-/// rotations give `q0`. `None` for a zero quaternion.
+/// the unit quaternions `q0/‖q0‖`, `q1/‖q1‖`. The angle h between them
+/// from `sin h = ‖q0 − q1‖·‖q0 + q1‖/2` and `cos h = q0·q1`, each where it
+/// is well-conditioned (accurate at every angle, where MRPT's `acos` is
+/// not, and MRPT switches to an unnormalized linear blend below 0.001 rad);
+/// the weights `sin((1−t)h)/sin h`, `sin(t h)/sin h`. Equal rotations give
+/// `q0`. `None` for a zero quaternion.
 pub fn slerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Option<Quaternion> {
-    let a = q0.unit()?;
-    let mut b = q1.unit()?;
-    let dot = a.r * b.r + a.x * b.x + a.y * b.y + a.z * b.z;
-    if dot < 0.0 {
+    let unit = |q: &Quaternion| if crate::quaternion::in_unit_band(q.norm_sqr()) { Some(*q) } else { q.unit() };
+    let a = unit(q0)?;
+    let mut b = unit(q1)?;
+    let mut c = a.r * b.r + a.x * b.x + a.y * b.y + a.z * b.z;
+    if c < 0.0 {
         b = b.scaled(-1.0);
+        c = -c;
     }
-    let diff = Quaternion::new(a.r - b.r, a.x - b.x, a.y - b.y, a.z - b.z).norm();
-    let sum = Quaternion::new(a.r + b.r, a.x + b.x, a.y + b.y, a.z + b.z).norm();
-    let h = 2.0 * diff.atan2(sum);
-    if h == 0.0 {
+    // ‖a − b‖ = 2 sin(h/2), ‖a + b‖ = 2 cos(h/2): sin h = ‖a − b‖·‖a + b‖/2
+    // without cancellation, cos h = a·b; h by asin where sin h < cos h
+    // (h < π/4, where acos would lose digits), else by acos.
+    let d2 = Quaternion::new(a.r - b.r, a.x - b.x, a.y - b.y, a.z - b.z).norm_sqr();
+    if d2 == 0.0 {
         return Some(a);
     }
-    let s = h.sin();
-    let (wa, wb) = (((1.0 - t) * h).sin() / s, (t * h).sin() / s);
+    let s2 = Quaternion::new(a.r + b.r, a.x + b.x, a.y + b.y, a.z + b.z).norm_sqr();
+    let sin_h = 0.5 * (d2 * s2).sqrt();
+    let h = if sin_h < c { sin_h.asin() } else { c.min(1.0).acos() };
+    let (st, ct) = (t * h).sin_cos();
+    // sin((1−t)h)/sin h = cos(th) − cos h·sin(th)/sin h.
+    let wb = st / sin_h;
+    let wa = ct - c * wb;
     Some(Quaternion::new(wa * a.r + wb * b.r, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z))
 }
 
-/// MRPT `slerp(TPose3D p0, TPose3D p1, t, p)` on `[x y z yaw pitch roll]`:
-/// the translation `(1−t)·t0 + t·t1`, the rotation by [`slerp`] of the
-/// poses' quaternions (eq. 2.3–2.6), its angles by [`Quaternion::rpy`].
-pub fn slerp_pose(p0: &[f64; 6], p1: &[f64; 6], t: f64) -> [f64; 6] {
-    let [yaw, pitch, roll] = slerp_ypr(p0, p1, t);
+/// MRPT `slerp(TPose3D p0, TPose3D p1, t, p)` on poses: the translation
+/// `(1−t)·t0 + t·t1`, the rotation by [`slerp`] of the poses' quaternions,
+/// R from that quaternion (its angles, MRPT's result, are derived from R
+/// when read: accurate at gimbal lock, where MRPT's `rpy` snaps).
+pub fn slerp_pose(p0: &Pose3D, p1: &Pose3D, t: f64) -> Pose3D {
+    let q = slerp_rotation(p0, p1, t);
     // Between the two ends: a sum that rounds past ±DBL_MAX is ±DBL_MAX.
-    let lerp = |i: usize| {
-        let v = (1.0 - t) * p0[i] + t * p1[i];
+    let lerp = |a: f64, b: f64| {
+        let v = (1.0 - t) * a + t * b;
         if v.is_infinite() { f64::MAX.copysign(v) } else { v }
     };
-    [lerp(0), lerp(1), lerp(2), yaw, pitch, roll]
+    let tr = crate::Vec3::new(lerp(p0.t.x, p1.t.x), lerp(p0.t.y, p1.t.y), lerp(p0.t.z, p1.t.z));
+    from_quaternion(&q, tr)
 }
 
-/// MRPT `slerp_ypr`: the angles of [`slerp_pose`] (MRPT sets x, y, z to 0).
-pub fn slerp_ypr(p0: &[f64; 6], p1: &[f64; 6], t: f64) -> [f64; 3] {
-    let q0 = Quaternion::from_ypr(p0[3], p0[4], p0[5], None);
-    let q1 = Quaternion::from_ypr(p1[3], p1[4], p1[5], None);
-    // Unit quaternions from angles: never zero.
-    slerp(&q0, &q1, t).unwrap_or(q0).rpy()
+/// MRPT `slerp_ypr`: the rotation of [`slerp_pose`], translation 0.
+pub fn slerp_ypr(p0: &Pose3D, p1: &Pose3D, t: f64) -> Pose3D {
+    from_quaternion(&slerp_rotation(p0, p1, t), crate::Vec3::zeros())
+}
+
+fn slerp_rotation(p0: &Pose3D, p1: &Pose3D, t: f64) -> Quaternion {
+    let q0 = Quaternion::from_rotation_matrix(&p0.rot);
+    let q1 = Quaternion::from_rotation_matrix(&p1.rot);
+    // Unit quaternions of rotations: never zero.
+    slerp(&q0, &q1, t).unwrap_or(q0)
+}
+
+/// The pose of the unit rotation `q` and translation `t`.
+fn from_quaternion(q: &Quaternion, t: crate::Vec3) -> Pose3D {
+    Pose3D { rot: q.rotation_matrix(), t, ypr: None }
 }
 
 /// The SE(3) geodesic `a·exp(t·log(a⁻¹·b))` (tutorial eq. 9.25 / 10.6):
@@ -191,24 +211,25 @@ impl Path for [Stamped] {
     }
 }
 
-/// The first index whose time is not below `t` (binary search).
-fn lower_bound(path: &(impl Path + ?Sized), t: f64) -> usize {
-    let (mut lo, mut hi) = (0, path.len());
-    while lo < hi {
-        let mid = lo + (hi - lo) / 2;
-        if path.at(mid).0 < t {
-            lo = mid + 1;
-        } else {
-            hi = mid;
-        }
+/// The first index whose time is not below `t`: a branch-free binary
+/// search (the path must be sorted; any order gives some index ≤ len).
+pub fn locate(path: &(impl Path + ?Sized), t: f64) -> usize {
+    let n = path.len();
+    if n == 0 {
+        return 0;
     }
-    lo
+    let (mut base, mut len) = (0, n);
+    while len > 1 {
+        let half = len / 2;
+        base = if path.at(base + half).0 < t { base + half } else { base };
+        len -= half;
+    }
+    base + usize::from(path.at(base).0 < t)
 }
 
 /// The indices of the points `interpolate` reads at `t` (p1..p4, or the
 /// exact match alone); empty when the result is not valid.
-pub fn support(path: &(impl Path + ?Sized), t: f64, method: Method) -> core::ops::Range<usize> {
-    let i3 = lower_bound(path, t);
+pub fn support(path: &(impl Path + ?Sized), i3: usize, t: f64, method: Method) -> core::ops::Range<usize> {
     if i3 < path.len() && path.at(i3).0 == t {
         return i3..i3 + 1;
     }
@@ -234,10 +255,20 @@ pub enum Invalid {
 /// the neighbours p2 < t < p3 (and p1, p4 for the 4-point methods), `method`
 /// on them, unless a gap between the points it reads exceeds `max_dt`
 /// (`max_dt` ≤ 0: no limit).
-pub fn interpolate(path: &(impl Path + ?Sized), t: f64, method: Method, max_dt: f64) -> Result<[f64; 6], Invalid> {
-    let i3 = lower_bound(path, t);
+pub fn interpolate(path: &(impl Path + ?Sized), t: f64, method: Method, max_dt: f64) -> Result<Interpolated, Invalid> {
+    interpolate_at(path, locate(path, t), t, method, max_dt)
+}
+
+/// [`interpolate`] with `i3 = locate(path, t)` already found.
+pub fn interpolate_at(
+    path: &(impl Path + ?Sized),
+    i3: usize,
+    t: f64,
+    method: Method,
+    max_dt: f64,
+) -> Result<Interpolated, Invalid> {
     if i3 < path.len() && path.at(i3).0 == t {
-        return Ok(path.at(i3).1);
+        return Ok(Interpolated::Angles(path.at(i3).1));
     }
     if i3 == 0 || i3 == path.len() {
         return Err(Invalid::NotValid);
@@ -268,24 +299,27 @@ pub fn interpolate(path: &(impl Path + ?Sized), t: f64, method: Method, max_dt: 
 
 /// MRPT `CPoseInterpolatorBase<3>::impl_interpolation`: `method` at `t` on
 /// the 4 points (the angles unwrapped first).
-fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> [f64; 6] {
+fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated {
     let ts = [p[0].0, p[1].0, p[2].0, p[3].0];
     let col = |k: usize| [p[0].1[k], p[1].1[k], p[2].1[k], p[3].1[k]];
     let (x, y, z) = (col(0), col(1), col(2));
     let (mut yaw, mut pitch, mut roll) = (col(3), col(4), col(5));
-    unwrap_2pi(&mut yaw);
-    unwrap_2pi(&mut pitch);
-    unwrap_2pi(&mut roll);
+    // The slerp methods read the rotations only, which 2π steps keep.
+    if !matches!(method, Method::LinearSlerp | Method::SplineSlerp) {
+        unwrap_2pi(&mut yaw);
+        unwrap_2pi(&mut pitch);
+        unwrap_2pi(&mut roll);
+    }
     let lin = |v: &[f64; 4], wrap| linear(t, ts[1], v[1], ts[2], v[2], wrap);
     let spl = |v: &[f64; 4], wrap| spline(t, &ts, v, wrap);
     let fit = |v: &[f64; 4], wrap| line_fit(t, &ts, v, wrap);
-    let slerp_angles = || {
+    let slerp_rot = || {
         let ratio = (t - ts[1]) / (ts[2] - ts[1]);
-        let a = [0.0, 0.0, 0.0, yaw[1], pitch[1], roll[1]];
-        let b = [0.0, 0.0, 0.0, yaw[2], pitch[2], roll[2]];
-        slerp_ypr(&a, &b, ratio)
+        let a = Quaternion::from_ypr(yaw[1], pitch[1], roll[1], None);
+        let b = Quaternion::from_ypr(yaw[2], pitch[2], roll[2], None);
+        slerp(&a, &b, ratio).unwrap_or(a)
     };
-    match method {
+    Interpolated::Angles(match method {
         Method::Spline => {
             [spl(&x, false), spl(&y, false), spl(&z, false), spl(&yaw, true), spl(&pitch, true), spl(&roll, true)]
         }
@@ -302,12 +336,30 @@ fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> [f64; 6] {
             [spl(&x, false), spl(&y, false), fit(&z, false), spl(&yaw, true), fit(&pitch, true), fit(&roll, true)]
         }
         Method::LinearSlerp => {
-            let [a, b, c] = slerp_angles();
-            [lin(&x, false), lin(&y, false), lin(&z, false), a, b, c]
+            let q = slerp_rot();
+            return Interpolated::Slerped([lin(&x, false), lin(&y, false), lin(&z, false)], q);
         }
         Method::SplineSlerp => {
-            let [a, b, c] = slerp_angles();
-            [spl(&x, false), spl(&y, false), spl(&z, false), a, b, c]
+            let q = slerp_rot();
+            return Interpolated::Slerped([spl(&x, false), spl(&y, false), spl(&z, false)], q);
+        }
+    })
+}
+
+/// An interpolated pose: `[x y z yaw pitch roll]`, or x, y, z and the
+/// rotation the slerp methods give (MRPT's angles are its `rpy`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Interpolated {
+    Angles([f64; 6]),
+    Slerped([f64; 3], Quaternion),
+}
+
+impl Interpolated {
+    /// The pose, as MRPT's `CPose3D(TPose3D)` of the result.
+    pub fn pose(&self) -> Pose3D {
+        match *self {
+            Interpolated::Angles([x, y, z, yaw, pitch, roll]) => Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll),
+            Interpolated::Slerped([x, y, z], q) => from_quaternion(&q, crate::Vec3::new(x, y, z)),
         }
     }
 }
@@ -370,16 +422,21 @@ mod tests {
     fn interpolator_validity_as_mrpt() {
         let path: Vec<Stamped> = (0..5).map(|i| (i as f64, [i as f64, 0.0, 0.0, 0.0, 0.0, 0.0])).collect();
         let at = |t, m| interpolate(&path[..], t, m, 0.0);
-        assert_eq!(at(2.0, Method::Spline), Ok(path[2].1));
+        assert_eq!(at(2.0, Method::Spline), Ok(Interpolated::Angles(path[2].1)));
         assert_eq!(at(-0.5, Method::LinearSlerp), Err(Invalid::NotValid));
         assert_eq!(at(4.5, Method::LinearSlerp), Err(Invalid::NotValid));
-        assert_eq!(at(0.5, Method::LinearSlerp).map(|p| p[0]), Ok(0.5));
+        assert_eq!(at(0.5, Method::LinearSlerp).map(|p| p.pose().t.x), Ok(0.5));
         // The 4-point methods need a point beyond each neighbour.
         assert_eq!(at(0.5, Method::Spline), Err(Invalid::NotValid));
         assert_eq!(at(3.5, Method::Linear4Neig), Err(Invalid::NotValid));
-        assert!((at(1.5, Method::Spline).unwrap()[0] - 1.5).abs() < 1e-15);
+        assert!((at(1.5, Method::Spline).unwrap().pose().t.x - 1.5).abs() < 1e-15);
         // A gap beyond max_dt.
         assert_eq!(interpolate(&path[..], 1.5, Method::LinearSlerp, 0.9), Err(Invalid::NotValid));
         assert!(interpolate(&path[..], 1.5, Method::LinearSlerp, 1.0).is_ok());
+        // The search against a linear scan, times and stored times.
+        for k in 0..=40 {
+            let t = k as f64 / 8.0 - 0.5;
+            assert_eq!(locate(&path[..], t), path.iter().position(|p| p.0 >= t).unwrap_or(path.len()), "{t}");
+        }
     }
 }

@@ -14,7 +14,15 @@ pub fn wrap_to_pi(a: f64) -> f64 {
     let two_pi = 2.0 * std::f64::consts::PI;
     let b = a + std::f64::consts::PI;
     let was_neg = b < 0.0;
-    let mut w = b % two_pi;
+    // fmod(b, 2π) is b itself for |b| < 2π, and b ∓ 2π (exact: Sterbenz)
+    // for 2π ≤ |b| < 4π: the call only beyond.
+    let mut w = if b.abs() < two_pi {
+        b
+    } else if b.abs() < 2.0 * two_pi {
+        b - two_pi.copysign(b)
+    } else {
+        b % two_pi
+    };
     if was_neg {
         w += two_pi;
     }
@@ -134,4 +142,41 @@ pub fn euler_rate_inverse(rot: &Mat3) -> Option<Mat3> {
         sy / cp,
         0.0,
     ))
+}
+
+#[cfg(test)]
+mod wrap_tests {
+    use super::wrap_to_pi;
+    use std::f64::consts::PI;
+
+    /// MRPT's `wrapToPi` as written: `fmod(a + π, 2π)`, + 2π if negative, − π.
+    fn mrpt_wrap(a: f64) -> f64 {
+        let b = a + PI;
+        let mut w = b % (2.0 * PI);
+        if b < 0.0 {
+            w += 2.0 * PI;
+        }
+        w - PI
+    }
+
+    #[test]
+    fn fast_paths_are_fmod_bit_for_bit() {
+        let mut cases = vec![0.0, -0.0, 1e-300, -1e300, 1e300, f64::MAX, -f64::MAX];
+        for k in -8..=8 {
+            let c = k as f64 * PI;
+            for d in [c, c.next_up(), c.next_down(), c.next_up().next_up(), c.next_down().next_down()] {
+                cases.extend([d, d - PI, d + PI]);
+            }
+        }
+        let mut s = 0x2545F4914F6CDD1Du64;
+        for _ in 0..100_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            cases.push(((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 60.0);
+        }
+        for a in cases {
+            assert_eq!(wrap_to_pi(a).to_bits(), mrpt_wrap(a).to_bits(), "{a:e}");
+        }
+    }
 }

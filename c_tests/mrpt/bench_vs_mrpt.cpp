@@ -12,6 +12,8 @@
 #include <mrpt/poses/CPose3DQuatPDFGaussianInf.h>
 #include <mrpt/poses/Lie/SE.h>
 #include <mrpt/poses/Lie/SO.h>
+#include <mrpt/math/slerp.h>
+#include <mrpt/poses/CPose3DInterpolator.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -164,6 +166,82 @@ int main() {
       [&](int i) { double d; chk(rigid_pose3d_distance_euclidean_6d(&rp[i], &rp[n(i)], &d)); return d; });
   add("Lie::SO<3>::vee_RmRt / rigid_so3_vee_rmrt", [&](int i) { return SO3::vee_RmRt(mp[i].getRotationMatrix())[0]; },
       [&](int i) { double v[3]; chk(rigid_so3_vee_rmrt(rp[i].rot, v)); return v[0]; });
+  add("CPose3D::asString / rigid_pose3d_as_string",
+      [&](int i) { return double(mp[i].asString().size()); },
+      [&](int i) { char b[RIGID_TEXT_CAPACITY]; size_t l; chk(rigid_pose3d_as_string(&rp[i], RIGID_TEXT_MRPT, b, sizeof b, &l)); return double(l); },
+      ITERS / 10);
+  {
+    std::vector<std::string> texts;
+    for (int i = 0; i < RING; i++) texts.push_back(mp[i].asString());
+    add("CPose3D::fromString / rigid_pose3d_from_string",
+        [&](int i) { CPose3D p; p.fromString(texts[i]); return kept(p, p.x()); },
+        [&](int i) { rigid_pose3d p; chk(rigid_pose3d_from_string(texts[i].data(), texts[i].size(), &p)); return p.x; },
+        ITERS / 10);
+  }
+  {
+    std::vector<mrpt::math::CQuaternionDouble> mqq(RING);
+    std::vector<rigid_quaternion> rqq(RING);
+    for (int i = 0; i < RING; i++) {
+      mp[i].getAsQuaternion(mqq[i]);
+      rqq[i] = {mqq[i].r(), mqq[i].x(), mqq[i].y(), mqq[i].z()};
+    }
+    add("mrpt::math::slerp(CQuaternion) / rigid_quaternion_slerp",
+        [&](int i) { mrpt::math::CQuaternionDouble q; mrpt::math::slerp(mqq[i], mqq[n(i)], 0.3, q); return kept(q, q.r()); },
+        [&](int i) { rigid_quaternion q; chk(rigid_quaternion_slerp(&rqq[i], &rqq[n(i)], 0.3, &q)); return q.qr; });
+    add("mrpt::math::slerp(TPose3D) / rigid_pose3d_slerp",
+        [&](int i) { mrpt::math::TPose3D p; mrpt::math::slerp(mp[i].asTPose(), mp[n(i)].asTPose(), 0.3, p); return kept(p, p.yaw); },
+        [&](int i) { rigid_pose3d p; chk(rigid_pose3d_slerp(&rp[i], &rp[n(i)], 0.3, &p)); return p.yaw; });
+  }
+  // CPose3DInterpolator: 1e5 random query times in a path of 1e4 poses (ns per query).
+  {
+    constexpr int NP = 10000, NQ = 100000;
+    mrpt::poses::CPose3DInterpolator mi;
+    std::vector<rigid_stamped_pose> path;
+    int64_t tick = 10000000;
+    for (int k = 0; k < NP; k++) {
+      tick += 1000000 + int64_t(rng.next() % 1000000);
+      const auto& v = mp[k & (RING - 1)];
+      mi.insert(mrpt::Clock::time_point(mrpt::Clock::duration(tick)), v.asTPose());
+      path.push_back({double(tick) / 1e7, v.x(), v.y(), v.z(), v.yaw(), v.pitch(), v.roll()});
+    }
+    std::vector<int64_t> qt(NQ);
+    std::vector<double> qd(NQ);
+    for (int k = 0; k < NQ; k++) {
+      qt[k] = 10000000 + int64_t(rng.next() % uint64_t(tick - 10000000));
+      qd[k] = double(qt[k]) / 1e7;
+    }
+    std::vector<rigid_pose3d> out(NQ);
+    std::vector<int32_t> valid(NQ);
+    for (int method : {mrpt::poses::imLinearSlerp, mrpt::poses::imSpline}) {
+      mi.setInterpolationMethod(mrpt::poses::TInterpolatorMethod(method));
+      std::string name = method == mrpt::poses::imSpline ? "imSpline" : "imLinearSlerp";
+      auto mrpt_run = [&](int) {
+        double a = 0;
+        CPose3D p;
+        bool ok;
+        for (int k = 0; k < NQ; k++) {
+          mi.interpolate(mrpt::Clock::time_point(mrpt::Clock::duration(qt[k])), p, ok);
+          a += p.x();
+        }
+        return a;
+      };
+      add("1e5 queries, 1e4 poses: CPose3DInterpolator " + name + " / rigid_pose3d_interpolate", mrpt_run,
+          [&](int) {
+            double a = 0;
+            rigid_pose3d p;
+            int32_t ok;
+            for (int k = 0; k < NQ; k++) {
+              chk(rigid_pose3d_interpolate(path.data(), NP, qd[k], method, 0, &p, &ok));
+              a += p.x;
+            }
+            return a;
+          },
+          2, NQ);
+      add("1e5 queries, 1e4 poses: CPose3DInterpolator " + name + " / rigid_pose3d_interpolate_n", mrpt_run,
+          [&](int) { chk(rigid_pose3d_interpolate_n(path.data(), NP, qd.data(), NQ, method, 0, out.data(), valid.data())); return out[7].x; },
+          2, NQ);
+    }
+  }
 #endif
   add("Lie::SE<3>::exp / rigid_se3_pseudo_exp", [&](int i) { auto p = SE3::exp(mxi[i]); return kept(p, p.x()); },
       [&](int i) { rigid_pose3d p; chk(rigid_se3_pseudo_exp(xi[i].data(), &p)); return p.x; });

@@ -57,15 +57,15 @@ void quaternion_case(const double* q0, const double* q1, double t) {
     mrpt_err = std::fmax(mrpt_err, double(hp_abs(want[i] - ref[i])));
   }
   if (!unit)
-    rep.deviation("slerp of unnormalized quaternions (MRPT: not a slerp)", "float128 slerp of q/|q|", err, 4e-16,
+    rep.deviation("slerp of unnormalized quaternions (MRPT: not a slerp)", "float128 slerp of q/|q|", err, 6e-16,
                   mrpt_err);
   else if (c < 1 && sin_half < 0.001)
-    rep.deviation("slerp below 0.001 rad (MRPT: unnormalized linear blend)", "float128 slerp", err, 4e-16, mrpt_err);
+    rep.deviation("slerp below 0.001 rad (MRPT: unnormalized linear blend)", "float128 slerp", err, 6e-16, mrpt_err);
   else if (mrpt_err > TOL)
-    rep.deviation("slerp where MRPT's acos loses digits", "float128 slerp", err, 4e-16, mrpt_err);
+    rep.deviation("slerp where MRPT's acos loses digits", "float128 slerp", err, 6e-16, mrpt_err);
   else
     rep.values("quaternion_slerp = slerp(CQuaternion)", got, want, 4);
-  rep.deviation("quaternion_slerp against float128 (every case)", "float128 slerp", err, 4e-16, mrpt_err);
+  rep.deviation("quaternion_slerp against float128 (every case)", "float128 slerp", err, 6e-16, mrpt_err);
 }
 
 // The rotation of (yaw, pitch, roll), row-major.

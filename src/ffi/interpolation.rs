@@ -5,8 +5,8 @@ use super::guard::{FfiResult, finite, guard, read, required, write};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
+use crate::Pose3D;
 use crate::interpolation::{self, Method, Path, Stamped};
-use crate::{Pose3D, Vec3};
 
 /// A pose at a time, as MRPT's `CPose3DInterpolator` stores it (a
 /// `TPose3D`): `t` (s) and `x y z yaw pitch roll` (m, rad).
@@ -91,23 +91,16 @@ pub unsafe extern "C" fn rigid_quaternion_slerp(
     })
 }
 
-/// `[x y z yaw pitch roll]` of a pose (its angles: `rigid_pose3d_get_yaw_pitch_roll`).
-fn tpose(p: &Pose3D) -> [f64; 6] {
-    let [y, pi, r] = p.yaw_pitch_roll();
-    [p.t.x, p.t.y, p.t.z, y, pi, r]
-}
-
-unsafe fn read_two(p0: *const rigid_pose3d, p1: *const rigid_pose3d) -> FfiResult<([f64; 6], [f64; 6])> {
+unsafe fn read_two(p0: *const rigid_pose3d, p1: *const rigid_pose3d) -> FfiResult<(Pose3D, Pose3D)> {
     // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let (a, b) = unsafe { (read(p0)?.to_core()?, read(p1)?.to_core()?) };
-    Ok((tpose(&a), tpose(&b)))
+    unsafe { Ok((read(p0)?.to_core()?, read(p1)?.to_core()?)) }
 }
 
 /// `out` = MRPT `slerp(TPose3D p0, TPose3D p1, t, p)`: translation
 /// `(1−t)·t0 + t·t1`, rotation `rigid_quaternion_slerp` of the poses'
-/// quaternions (of their yaw, pitch, roll, eq. 2.3–2.6), stored with its
-/// angles (the accurate `rigid_quaternion_rpy_and_jacobian` ones; MRPT's
-/// `rpy` snaps near gimbal lock). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// rotations, stored as R (`ypr_cached` 0): its angles, MRPT's `TPose3D`
+/// result, read by `rigid_pose3d_get_yaw_pitch_roll`, are accurate at
+/// gimbal lock, where MRPT's `rpy` snaps. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, INVALID_ARGUMENT (t, record).
 #[must_use]
 #[unsafe(no_mangle)]
@@ -121,8 +114,7 @@ pub unsafe extern "C" fn rigid_pose3d_slerp(
         required(out)?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         let (a, b) = unsafe { read_two(p0, p1)? };
-        let [x, y, z, yaw, pitch, roll] = interpolation::slerp_pose(&a, &b, fraction(t)?);
-        let r = rigid_pose3d::from_core(&Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll));
+        let r = rigid_pose3d::from_core(&interpolation::slerp_pose(&a, &b, fraction(t)?));
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe { write(out, r) };
         Ok(())
@@ -144,9 +136,8 @@ pub unsafe extern "C" fn rigid_pose3d_slerp_ypr(
         required(out)?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         let (a, b) = unsafe { read_two(p0, p1)? };
-        let [yaw, pitch, roll] = interpolation::slerp_ypr(&a, &b, fraction(t)?);
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::from_xyz_ypr(0.0, 0.0, 0.0, yaw, pitch, roll))) };
+        unsafe { write(out, rigid_pose3d::from_core(&interpolation::slerp_ypr(&a, &b, fraction(t)?))) };
         Ok(())
     })
 }
@@ -220,15 +211,36 @@ fn path_valid(path: &CPath, range: core::ops::Range<usize>) -> FfiResult<()> {
     Ok(())
 }
 
-/// One query on a checked path: the pose and whether it is valid.
-fn query(path: &CPath, t: f64, method: Method, max_dt: f64) -> FfiResult<(rigid_pose3d, i32)> {
-    match interpolation::interpolate(path, t, method, max_dt) {
-        Ok([x, y, z, yaw, pitch, roll]) => {
-            Ok((rigid_pose3d::checked_from_core(&Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll))?, 1))
+/// The whole path finite and strictly increasing in time (else NON_FINITE,
+/// INVALID_ARGUMENT); and whether it is bounded: coordinates within ±1e50,
+/// times within ±1e100 and every gap in [1e-20, 1e20]. On a bounded path
+/// every method's result is finite: the spline is within 20·Y·R⁴ and the
+/// least-squares line within 600·Y·R² of the largest coordinate Y (R the
+/// ratio of the largest gap to the smallest, at most 1e40), and so are
+/// their intermediate terms.
+fn path_bounded(path: &CPath) -> FfiResult<bool> {
+    let mut prev = f64::NEG_INFINITY;
+    let mut bounded = true;
+    for i in 0..path.len() {
+        let (t, p) = path.at(i);
+        finite(&[t])?;
+        finite(&p)?;
+        if t <= prev {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
-        Err(_) => {
-            Ok((rigid_pose3d::from_core(&Pose3D::from_rotation_translation(crate::Mat3::identity(), Vec3::zeros())), 0))
-        }
+        let gap = t - prev;
+        bounded &= t.abs() <= 1e100 && p.iter().all(|v| v.abs() <= 1e50) && (i == 0 || (1e-20..=1e20).contains(&gap));
+        prev = t;
+    }
+    Ok(bounded)
+}
+
+/// One query on a checked path at index `i3 = locate(path, t)`: the pose
+/// and whether it is valid.
+fn query(path: &CPath, i3: usize, t: f64, method: Method, max_dt: f64) -> FfiResult<(rigid_pose3d, i32)> {
+    match interpolation::interpolate_at(path, i3, t, method, max_dt) {
+        Ok(p) => Ok((rigid_pose3d::checked_from_core(&p.pose())?, 1)),
+        Err(_) => Ok((rigid_pose3d::from_core(&Pose3D::identity()), 0)),
     }
 }
 
@@ -263,8 +275,9 @@ pub unsafe extern "C" fn rigid_pose3d_interpolate(
         let method = method_of(method)?;
         finite(&[t, max_dt])?;
         let path = path_in(path, n)?;
-        path_valid(&path, interpolation::support(&path, t, method))?;
-        let (p, valid) = query(&path, t, method, max_dt)?;
+        let i3 = interpolation::locate(&path, t);
+        path_valid(&path, interpolation::support(&path, i3, t, method))?;
+        let (p, valid) = query(&path, i3, t, method, max_dt)?;
         // SAFETY: the outputs are not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe {
             write(out, p);
@@ -314,28 +327,25 @@ pub unsafe extern "C" fn rigid_pose3d_interpolate_n(
         if meet(&outs[0], &outs[1]) || ins.iter().any(|i| outs.iter().any(|o| meet(i, o))) {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
-        path_valid(&path, 0..n)?;
         let time = |k: usize| {
             // SAFETY: k < m doubles behind `times` (ffi contract 3).
             unsafe { times.add(k).read_unaligned() }
         };
+        let bounded = path_bounded(&path)?;
         for k in 0..m {
             finite(&[time(k)])?;
         }
         // Outputs are written only when every query succeeds: a first pass
-        // unless every result is bounded by the path (the linear methods on
-        // times and coordinates within ±1e150 interpolate between two of them).
-        let small = |v: &f64| v.abs() <= 1e150;
-        let bounded = matches!(method, Method::Linear2Neig | Method::LinearSlerp)
-            && (0..n).all(|i| small(&path.at(i).0) && path.at(i).1[..3].iter().all(small))
-            && (0..m).all(|k| small(&time(k)));
+        // unless the path is bounded (then every result is finite).
         if !bounded {
             for k in 0..m {
-                query(&path, time(k), method, max_dt)?;
+                let t = time(k);
+                query(&path, interpolation::locate(&path, t), t, method, max_dt)?;
             }
         }
         for k in 0..m {
-            let (p, valid) = query(&path, time(k), method, max_dt)?;
+            let t = time(k);
+            let (p, valid) = query(&path, interpolation::locate(&path, t), t, method, max_dt)?;
             // SAFETY: k < m elements behind each output, which overlap no input (checked) (ffi contract 1, 3).
             unsafe {
                 write(out.add(k), p);
