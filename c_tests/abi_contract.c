@@ -161,6 +161,24 @@ static void structural(int fn) {
         run(&c, "text cut short");
       }
     }
+    if (kind == ABI_STAMPED)
+      for (j = 0; j < 7; j++) { /* x alternating ±DBL_MAX along the path, each method */
+        struct rigid_stamped_pose *sp = (struct rigid_stamped_pose *)abi_buf[k];
+        reset(&c);
+        int f;
+        for (i = 0; i < 140; i++) sp[i].x = i % 2 ? DBL_MAX : -DBL_MAX;
+        for (f = 0; f < e->nparams; f++)
+          if (e->params[f].kind == ABI_FLAG) c.u[f] = (unsigned long long)j;
+        run(&c, "path at the double range");
+      }
+    if (kind == ABI_ACC_INOUT) { /* sums at the top of the range, a huge weight */
+      int f;
+      reset(&c);
+      for (i = 0; i < 13; i++) b[i] = DBL_MAX;
+      for (f = 0; f < e->nparams; f++)
+        if (e->params[f].kind == ABI_DOUBLE) c.d[f] = DBL_MAX;
+      run(&c, "sums that overflow");
+    }
     if (kind == ABI_TEXT_SIZE)
       for (i = 0; i < 4; i++) { /* the query, one byte, one byte short */
         static const unsigned long long sizes[] = {0, 1, 2, 40};

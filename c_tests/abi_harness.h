@@ -74,7 +74,9 @@ static double abi_special(int i) {
 static int abi_kind_is_scalar(enum abi_kind k) {
   return k == ABI_DOUBLE || k == ABI_FLAG || k == ABI_COUNT || k == ABI_TEXT_LEN || k == ABI_TEXT_SIZE;
 }
-static int abi_kind_is_output(enum abi_kind k) { return k == ABI_OUT || k == ABI_VIEW_OUT || k == ABI_TEXT_OUT; }
+static int abi_kind_is_output(enum abi_kind k) {
+  return k == ABI_OUT || k == ABI_VIEW_OUT || k == ABI_TEXT_OUT || k == ABI_ACC_INOUT;
+}
 static int abi_kind_is_input(enum abi_kind k) { return !abi_kind_is_output(k) && !abi_kind_is_scalar(k); }
 static int abi_kind_is_pointer(enum abi_kind k) { return !abi_kind_is_scalar(k); }
 static int abi_name_is(const char *a, const char *b) { return strcmp(a, b) == 0; }
@@ -94,6 +96,7 @@ static int abi_input_len(const abi_export *e, int k) {
   case ABI_SUT: return 3;
   case ABI_VIEW_IN: return 9;
   case ABI_STAMPED: return 28; /* 4 stamped poses */
+  case ABI_ACC_IN: case ABI_ACC_INOUT: return 13;
   case ABI_DOUBLES: return abi_name_is(p->name, "joint_cov") ? 144 : 16;
   default: return 0;
   }
@@ -167,8 +170,14 @@ static int abi_is_batch_count(const abi_export *e, int k) {
 
 /* A count for parameter k: v itself, or 3 where v is a valid count of a
  * batch that the buffers do not hold. */
+static unsigned long long abi_capacity(const abi_export *e, int k) {
+  /* A path of stamped poses: the 140 its buffer holds. */
+  return strstr(e->name, "interpolate") && abi_name_is(e->params[k].name, "n") ? 140 : 3;
+}
+
 static unsigned long long abi_count(const abi_export *e, int k, unsigned long long v) {
-  return abi_is_batch_count(e, k) && v > 3 && v < (1ull << 60) ? 3 : v;
+  unsigned long long cap = abi_capacity(e, k);
+  return abi_is_batch_count(e, k) && v > cap && v < (1ull << 60) ? cap : v;
 }
 
 /* Fills parameter k of export e with a valid value (or, for an output, a
@@ -215,6 +224,20 @@ static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c)
     memset(b, 0xA5, sizeof abi_buf[k]);
     break;
   case ABI_TEXT_IN: abi_text(e, s, (char *)b); break;
+  case ABI_ACC_IN: case ABI_ACC_INOUT: /* the sums of 1 to 3 random poses */
+    b[0] = 0;
+    for (i = 1; i < 13; i++) b[i] = 0;
+    {
+      int m = 1 + (int)(abi_next(s) % 3), j, r;
+      for (j = 0; j < m; j++) {
+        double w = abi_uniform(s, 0.5, 2), rot[9];
+        abi_random_rotation(s, rot);
+        b[0] += w;
+        for (r = 0; r < 3; r++) b[1 + r] += w * abi_uniform(s, -5, 5);
+        for (r = 0; r < 9; r++) b[4 + r] += w * rot[r];
+      }
+    }
+    break;
   case ABI_STAMPED: /* a path: times increasing from 0 in steps of 0.5 to 1.5 */
     for (i = 0; i < 140; i++) {
       struct rigid_stamped_pose *sp = (struct rigid_stamped_pose *)b + i;
@@ -237,7 +260,7 @@ static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c)
               : abi_name_is(p->name, "method") ? abi_next(s) % (strstr(e->name, "interpolate") ? 7 : 2)
                                                : abi_next(s) % 2;
     break;
-  case ABI_COUNT: c->u[k] = abi_is_batch_count(e, k) ? 1 + abi_next(s) % 3 : 1 + abi_next(s) % 4; break;
+  case ABI_COUNT: c->u[k] = abi_is_batch_count(e, k) ? 1 + abi_next(s) % abi_capacity(e, k) : 1 + abi_next(s) % 4; break;
   }
   c->mode[k] = ABI_OWN;
 }

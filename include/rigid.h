@@ -193,6 +193,26 @@ typedef int32_t rigid_status;
 #endif // __cplusplus
 
 /**
+ * The running sums of an average (MRPT `SO_average<3>` / `SE_average<3>`):
+ * `count` = Σw, `sum_t` = Σw·t, `sum_rot` = Σw·R (row-major). A
+ * zero-initialized record is the empty average.
+ */
+typedef struct rigid_pose3d_average {
+  /**
+   * Sum of the weights.
+   */
+  double count;
+  /**
+   * Weighted sum of the translations.
+   */
+  double sum_t[3];
+  /**
+   * Weighted sum of the rotation matrices, row-major 3x3.
+   */
+  double sum_rot[9];
+} rigid_pose3d_average;
+
+/**
  * A 3D pose `[R | t]` (MRPT `CPose3D`). `x, y, z` and the row-major rotation
  * `rot` are the pose. `yaw, pitch, roll` and `ypr_cached` are internal: the
  * angles the pose was built from, read back exactly when `ypr_cached` is 1
@@ -531,6 +551,61 @@ extern "C" {
 #endif // __cplusplus
 
 /**
+ * MRPT `SE_average<3>::append(p, weight)`: adds `weight`, `weight·t` and
+ * `weight·R` of `p` to `*acc` (in place; `weight` any finite value, as
+ * MRPT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+ * INVALID_ARGUMENT (record), NOT_REPRESENTABLE (a sum overflows).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_average_append(struct rigid_pose3d_average *acc,
+                                         const struct rigid_pose3d *p,
+                                         double weight);
+
+/**
+ * MRPT `SO_average<3>::append(R, weight)`: adds `weight` and `weight·R`
+ * (row-major 3x3 rotation `rot`) to `*acc`. Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, NOT_A_ROTATION (tolerance 1e-9), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_so3_average_append(struct rigid_pose3d_average *acc,
+                                      const double *rot,
+                                      double weight);
+
+/**
+ * MRPT `SO_average<3>::get_average`: into `out` (row-major 3x3) the
+ * rotation nearest `sum_rot` (maximizing tr(Rᵀ·Σw·R): `U diag(1, 1,
+ * det UVᵀ) Vᵀ` of its SVD, Moakher 2002 eq. 3.7). Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (count ≤ 0, where MRPT
+ * asserts), SINGULAR (Σw·R of rank below 2: no unique average, where MRPT
+ * returns inf or NaN).
+ */
+RIGID_MUST_USE
+rigid_status rigid_so3_average_get(const struct rigid_pose3d_average *acc,
+                                   double *out);
+
+/**
+ * MRPT `SE_average<3>::get_average`: `out` = (R of `rigid_so3_average_get`,
+ * t = `sum_t / count`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * INVALID_ARGUMENT (count ≤ 0), SINGULAR, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_average_get(const struct rigid_pose3d_average *acc,
+                                      struct rigid_pose3d *out);
+
+/**
+ * The average of the `n` poses `poses` with `weights` (n doubles; NULL:
+ * all 1): `rigid_pose3d_average_append` of each, then
+ * `rigid_pose3d_average_get`. `out` may alias an element. Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (n = 0,
+ * n too large, Σw ≤ 0, record), SINGULAR, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_average_n(const struct rigid_pose3d *poses,
+                                    const double *weights,
+                                    size_t n,
+                                    struct rigid_pose3d *out);
+
+/**
  * `out[k] = p ⊕ in[k]` for k < n (MRPT `composePoint` in a loop). Optional
  * contiguous per-point Jacobians: `out_df_dpoint` n×(3x3) and `out_df_dpose`
  * n×(3x6), row-major, as `rigid_pose3d_compose_point` (df_dpoint is R for every
@@ -704,9 +779,9 @@ rigid_status rigid_quaternion_slerp(const struct rigid_quaternion *q0,
 /**
  * `out` = MRPT `slerp(TPose3D p0, TPose3D p1, t, p)`: translation
  * `(1−t)·t0 + t·t1`, rotation `rigid_quaternion_slerp` of the poses'
- * quaternions (of their yaw, pitch, roll, eq. 2.3–2.6), stored with its
- * angles (the accurate `rigid_quaternion_rpy_and_jacobian` ones; MRPT's
- * `rpy` snaps near gimbal lock). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * rotations, stored as R (`ypr_cached` 0): its angles, MRPT's `TPose3D`
+ * result, read by `rigid_pose3d_get_yaw_pitch_roll`, are accurate at
+ * gimbal lock, where MRPT's `rpy` snaps. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
  * NOT_A_ROTATION, INVALID_ARGUMENT (t, record).
  */
 RIGID_MUST_USE

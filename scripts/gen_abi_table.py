@@ -49,6 +49,8 @@ KINDS = {
     "const char *": "TEXT_IN",
     "const struct rigid_stamped_pose *": "STAMPED",
     "int32_t *": "OUT",
+    "struct rigid_pose3d_average *": "ACC_INOUT",
+    "const struct rigid_pose3d_average *": "ACC_IN",
     "char *": "TEXT_OUT",
 }
 

@@ -17,6 +17,7 @@ pub mod text;
 pub mod tolerance;
 pub mod ypr;
 
+pub mod average;
 pub mod batch;
 pub mod camera;
 pub mod gaussian;

@@ -14,6 +14,7 @@
 #include <mrpt/poses/Lie/SO.h>
 #include <mrpt/math/slerp.h>
 #include <mrpt/poses/CPose3DInterpolator.h>
+#include <mrpt/poses/SO_SE_average.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -192,6 +193,22 @@ int main() {
         [&](int i) { mrpt::math::TPose3D p; mrpt::math::slerp(mp[i].asTPose(), mp[n(i)].asTPose(), 0.3, p); return kept(p, p.yaw); },
         [&](int i) { rigid_pose3d p; chk(rigid_pose3d_slerp(&rp[i], &rp[n(i)], 0.3, &p)); return p.yaw; });
   }
+  add("8 poses: SE_average<3> append+get_average / rigid_pose3d_average_n",
+      [&](int i) {
+        mrpt::poses::SE_average<3> a;
+        for (int k = 0; k < 8; k++) a.append(mp[(i + k) & (RING - 1)], 1.0 + 0.1 * k);
+        CPose3D p;
+        a.get_average(p);
+        return kept(p, p.x());
+      },
+      [&](int i) {
+        static const double w[8] = {1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7};
+        rigid_pose3d ps[8], p;
+        for (int k = 0; k < 8; k++) ps[k] = rp[(i + k) & (RING - 1)];
+        chk(rigid_pose3d_average_n(ps, w, 8, &p));
+        return p.x;
+      },
+      ITERS / 10);
   // CPose3DInterpolator: 1e5 random query times in a path of 1e4 poses (ns per query).
   {
     constexpr int NP = 10000, NQ = 100000;

@@ -47,6 +47,7 @@
     reason = "the exports share one safety contract, written once in this module's documentation"
 )]
 
+pub mod average;
 pub mod batch;
 pub mod camera;
 mod guard;
