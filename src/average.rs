@@ -37,7 +37,7 @@ impl Sums {
     /// `M = U S Vᵀ` (MRPT: `M·(MᵀM)^(−½)` with the same sign fix, from an
     /// SVD of MᵀM, which squares M's condition number).
     pub fn rotation(&self) -> Result<Mat3, Undetermined> {
-        if !(self.count > 0.0) {
+        if self.count.is_nan() || self.count <= 0.0 {
             return Err(Undetermined::NoWeight);
         }
         nearest_rotation(&self.rot)
@@ -57,7 +57,7 @@ impl Sums {
 /// scaled Newton iteration; else from the SVD `m = U S Vᵀ`.
 pub fn nearest_rotation(m: &Mat3) -> Result<Mat3, Undetermined> {
     let scale = m.abs().max();
-    if !(scale > 0.0) {
+    if scale.is_nan() || scale <= 0.0 {
         return Err(Undetermined::Rank);
     }
     let x = m / scale;
@@ -70,7 +70,7 @@ pub fn nearest_rotation(m: &Mat3) -> Result<Mat3, Undetermined> {
     let svd = x.svd(true, true);
     let (Some(u), Some(v_t)) = (svd.u, svd.v_t) else { return Err(Undetermined::Rank) };
     let s = svd.singular_values;
-    if !(s[1] > 1e-12 * s[0]) {
+    if s[1].is_nan() || s[1] <= 1e-12 * s[0] {
         return Err(Undetermined::Rank);
     }
     let d = (u * v_t).determinant().signum();
@@ -92,7 +92,7 @@ fn polar_newton(x: &Mat3) -> Option<Mat3> {
         // Columns of the cofactor matrix: cross products of X's columns.
         let cof = Mat3::from_columns(&[c1.cross(&c2), c2.cross(&c0), c0.cross(&c1)]);
         let det = c0.dot(&cof.column(0));
-        if !(det > 0.0) {
+        if det.is_nan() || det <= 0.0 {
             return None;
         }
         let inv_t = cof / det;
