@@ -171,6 +171,11 @@ static void structural(int fn) {
           if (e->params[f].kind == ABI_FLAG) c.u[f] = (unsigned long long)j;
         run(&c, "path at the double range");
       }
+    if (kind == ABI_POINT && strstr(e->name, "spherical")) { /* the point at the pose's origin */
+      reset(&c);
+      memcpy(b, abi_buf[0], 3 * sizeof(double));
+      run(&c, "point at the pose's origin");
+    }
     if (kind == ABI_ACC_INOUT) { /* sums at the top of the range, a huge weight */
       int f;
       reset(&c);

@@ -2107,6 +2107,52 @@ rigid_status rigid_so3_jacob_dlogv_dv(const double *rot,
 RIGID_MUST_USE rigid_status rigid_so3_generators(double *out);
 
 /**
+ * MRPT `CPose3D::sphericalCoordinates(point, range, yaw, pitch)`: of
+ * `l = point ⊖ p` (`rigid_pose3d_inverse_compose_point`), range ‖l‖, yaw
+ * atan2(ly, lx) (0 on the z axis), pitch −atan2(lz, √(lx²+ly²)) (0 at the
+ * origin; MRPT's −asin(lz/range) loses digits within 1e-4 rad of ±90°).
+ * Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT
+ * (record), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_spherical_coordinates(const struct rigid_pose3d *p,
+                                                const struct rigid_point3d *point,
+                                                double *out_range,
+                                                double *out_yaw,
+                                                double *out_pitch);
+
+/**
+ * MRPT `CPose3DQuat::sphericalCoordinates(point, range, yaw, pitch,
+ * out_jacob_dryp_dpoint, out_jacob_dryp_dpose)`: as
+ * `rigid_pose3d_spherical_coordinates` for `l = point ⊖ p`, with the
+ * optional row-major Jacobians `out_dryp_dpoint` 3x3 and `out_dryp_dpose`
+ * 3x7 (over x y z qr qx qy qz): ∂(range, yaw, pitch)/∂l times
+ * `rigid_pose3d_quat_inverse_compose_point`'s. Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT (a Jacobian requested for a
+ * point on the pose's z axis, where yaw has none; MRPT throws at range 0
+ * and divides by zero on the axis), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_spherical_coordinates(const struct rigid_pose3d_quat *p,
+                                                     const struct rigid_point3d *point,
+                                                     double *out_range,
+                                                     double *out_yaw,
+                                                     double *out_pitch,
+                                                     double *out_dryp_dpoint,
+                                                     double *out_dryp_dpose);
+
+/**
+ * MRPT `CPose3D::isHorizontal(tolerance)`: `*out` = 1 when pitch is within
+ * `tolerance` (rad) of 0 or ±π and roll within it of 0 or ±π (the angles of
+ * `rigid_pose3d_get_yaw_pitch_roll`), else 0. Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (record).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_is_horizontal(const struct rigid_pose3d *p,
+                                        double tolerance,
+                                        int32_t *out);
+
+/**
  * A static, NUL-terminated English message for a status code; "unknown status"
  * for a code that is not a `rigid_status`. Never NULL; do not free.
  */

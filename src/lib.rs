@@ -13,6 +13,7 @@ pub mod quaternion;
 mod scale;
 pub mod se3;
 pub mod so3;
+pub mod spherical;
 pub mod text;
 pub mod tolerance;
 pub mod ypr;

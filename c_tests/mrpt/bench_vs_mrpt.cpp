@@ -193,6 +193,24 @@ int main() {
         [&](int i) { mrpt::math::TPose3D p; mrpt::math::slerp(mp[i].asTPose(), mp[n(i)].asTPose(), 0.3, p); return kept(p, p.yaw); },
         [&](int i) { rigid_pose3d p; chk(rigid_pose3d_slerp(&rp[i], &rp[n(i)], 0.3, &p)); return p.yaw; });
   }
+  add("CPose3D::sphericalCoordinates / rigid_pose3d_spherical_coordinates",
+      [&](int i) { double r, y, p; mp[i].sphericalCoordinates(mrpt::math::TPoint3D(pts[i].x, pts[i].y, pts[i].z), r, y, p); return r + y + p; },
+      [&](int i) { double r, y, p; chk(rigid_pose3d_spherical_coordinates(&rp[i], &pts[i], &r, &y, &p)); return r + y + p; });
+  add("CPose3DQuat::sphericalCoordinates + Jacobians / rigid_pose3d_quat_spherical_coordinates",
+      [&](int i) {
+        double r, y, p;
+        mrpt::math::CMatrixFixed<double, 3, 3> a;
+        mrpt::math::CMatrixFixed<double, 3, 7> b;
+        mq[i].sphericalCoordinates(mrpt::math::TPoint3D(pts[i].x, pts[i].y, pts[i].z), r, y, p, &a, &b);
+        return r + a(0, 0) + b(0, 0);
+      },
+      [&](int i) {
+        double r, y, p, a[9], b[21];
+        chk(rigid_pose3d_quat_spherical_coordinates(&rq[i], &pts[i], &r, &y, &p, a, b));
+        return r + a[0] + b[0];
+      });
+  add("CPose3D::isHorizontal / rigid_pose3d_is_horizontal", [&](int i) { return double(mp[i].isHorizontal(0.1)); },
+      [&](int i) { int32_t h; chk(rigid_pose3d_is_horizontal(&rp[i], 0.1, &h)); return double(h); });
   add("8 poses: SE_average<3> append+get_average / rigid_pose3d_average_n",
       [&](int i) {
         mrpt::poses::SE_average<3> a;

@@ -205,6 +205,54 @@ int main() {
       rep.ok("distance_euclidean_6d", rigid_pose3d_distance_euclidean_6d(&rp[i], &rp[j], &d));
       rep.value("distance_euclidean_6d (distanceEuclidean6D)", d, mp[i].distanceEuclidean6D(mp[j]));
     }
+
+    // sphericalCoordinates of a point: MRPT's −asin(z/r) loses digits near
+    // ±90°, so its pitch is compared there with a float128 reference.
+    for (auto& g : {rigid_point3d{mp[j].x() + 0.31, mp[j].y() - 0.17, mp[j].z() + 0.23}, rigid_point3d{1.5, -2, 0.25}}) {
+      double r[3];
+      rep.ok("spherical_coordinates", rigid_pose3d_spherical_coordinates(&rp[i], &g, &r[0], &r[1], &r[2]));
+      double m[3];
+      mp[i].sphericalCoordinates(mrpt::math::TPoint3D(g.x, g.y, g.z), m[0], m[1], m[2]);
+      rigid_point3d l;
+      rep.ok("inverse_compose_point", rigid_pose3d_inverse_compose_point(&rp[i], &g, &l, nullptr, nullptr, nullptr));
+      hp rho = hp_hypot(hp(l.x), hp(l.y)), pitch_ref = -hp_atan2(hp(l.z), rho);
+      rep.values("spherical_coordinates range yaw (sphericalCoordinates)", r, m, 2);
+      if (std::fabs(l.z) < 0.99 * m[0])
+        rep.value("spherical_coordinates pitch (sphericalCoordinates)", r[2], m[2]);
+      else
+        rep.deviation("sphericalCoordinates pitch near ±90° (MRPT: -asin(z/r))", "float128 -atan2(z, rho)",
+                      double(hp_abs(r[2] - pitch_ref)), 4e-16, double(hp_abs(m[2] - pitch_ref)));
+    }
+    // isHorizontal at tolerances around the pose's own pitch and roll.
+    for (double tol : {0.0, 1e-9, 0.05, 0.5, 1.6, 3.2}) {
+      int32_t h = -1;
+      rep.ok("is_horizontal", rigid_pose3d_is_horizontal(&rp[i], tol, &h));
+      double a = h, b = mp[i].isHorizontal(tol);
+      if (std::cos(mp[i].pitch()) > 1e-3) rep.values("is_horizontal (isHorizontal)", &a, &b, 1, 0);
+    }
+  }
+  // isHorizontal on horizontal poses: rolls 0 and ±π, pitch 0 and ±π.
+  for (double roll : {0.0, M_PI, -M_PI, 1e-12})
+    for (double pitch : {0.0, M_PI, -1e-12}) {
+      rigid_pose3d p;
+      rep.ok("from_xyz_yaw_pitch_roll", rigid_pose3d_from_xyz_yaw_pitch_roll(1, 2, 3, 0.7, pitch, roll, &p));
+      for (double tol : {0.0, 1e-11}) {
+        int32_t h = -1;
+        rep.ok("is_horizontal", rigid_pose3d_is_horizontal(&p, tol, &h));
+        double a = h, b = CPose3D(1, 2, 3, 0.7, pitch, roll).isHorizontal(tol);
+        rep.values("is_horizontal (isHorizontal), horizontal poses", &a, &b, 1, 0);
+      }
+    }
+  // A point straight above, and at the pose itself.
+  {
+    rigid_pose3d p = RIGID_POSE3D_IDENTITY;
+    rigid_point3d up = {0, 0, 2}, at = {0, 0, 0};
+    double r[3], m[3];
+    for (auto& g : {up, at}) {
+      rep.ok("spherical_coordinates", rigid_pose3d_spherical_coordinates(&p, &g, &r[0], &r[1], &r[2]));
+      CPose3D().sphericalCoordinates(mrpt::math::TPoint3D(g.x, g.y, g.z), m[0], m[1], m[2]);
+      rep.values("spherical_coordinates on the axis and at the origin", r, m, 3, 0);
+    }
   }
   return rep.finish();
 }

@@ -156,6 +156,42 @@ int main() {
     rep.value("distance3d_to (distance3DTo)", d, mp[i].distance3DTo(1.5, -2, 0.25));
     rep.ok("norm", rigid_pose3d_quat_norm(&rp[i], &d));
     rep.value("norm (norm)", d, mp[i].norm());
+
+    // sphericalCoordinates with both Jacobians, of two points.
+    for (auto& g : {rigid_point3d{mp[j].x() + 0.31, mp[j].y() - 0.17, mp[j].z() + 0.23}, rigid_point3d{1.5, -2, 0.25}}) {
+      double r[3], jp[9], jq[21], m[3];
+      rep.ok("quat_spherical_coordinates",
+             rigid_pose3d_quat_spherical_coordinates(&rp[i], &g, &r[0], &r[1], &r[2], jp, jq));
+      mrpt::math::CMatrixFixed<double, 3, 3> mjp;
+      mrpt::math::CMatrixFixed<double, 3, 7> mjq;
+      mp[i].sphericalCoordinates(mrpt::math::TPoint3D(g.x, g.y, g.z), m[0], m[1], m[2], &mjp, &mjq);
+      double ajp[9], ajq[21];
+      to_array(mjp, ajp);
+      to_array(mjq, ajq);
+      rigid_point3d l;
+      rep.ok("inverse_compose_point", rigid_pose3d_quat_inverse_compose_point(&rp[i], &g, &l, nullptr, nullptr));
+      rep.values("spherical_coordinates range yaw (sphericalCoordinates)", r, m, 2);
+      bool mrpt_finite = true;
+      for (double v : ajq) mrpt_finite = mrpt_finite && std::isfinite(v);
+      if (!mrpt_finite) {
+        // MRPT's yaw row divides by lx²: NaN at lx = 0. rigid's against
+        // central differences of its own (range, yaw, pitch) in the point.
+        double worst = 0;
+        for (int c = 0; c < 3; c++) {
+          rigid_point3d a = g, b = g;
+          (&a.x)[c] += 1e-6, (&b.x)[c] -= 1e-6;
+          double ra[3], rb[3];
+          rep.ok("quat_spherical_coordinates", rigid_pose3d_quat_spherical_coordinates(&rp[i], &a, &ra[0], &ra[1], &ra[2], nullptr, nullptr));
+          rep.ok("quat_spherical_coordinates", rigid_pose3d_quat_spherical_coordinates(&rp[i], &b, &rb[0], &rb[1], &rb[2], nullptr, nullptr));
+          for (int k = 0; k < 3; k++) worst = std::fmax(worst, std::fabs((ra[k] - rb[k]) / 2e-6 - jp[3 * k + c]));
+        }
+        rep.deviation("sphericalCoordinates Jacobian at lx = 0 (MRPT: NaN)", "central differences", worst, 1e-6, INFINITY);
+      } else if (std::fabs(l.z) < 0.99 * m[0]) {
+        rep.value("spherical_coordinates pitch (sphericalCoordinates)", r[2], m[2]);
+        rep.matrix("spherical_coordinates d(r,y,p)/dpoint 3x3", jp, ajp, 9, TOL);
+        rep.matrix("spherical_coordinates d(r,y,p)/dpose 3x7", jq, ajq, 21, TOL);
+      }
+    }
   }
   return rep.finish();
 }
