@@ -2,8 +2,9 @@
  * \file rigid.hpp
  * rigid's C++17 face with MRPT 2.5.8's names: `rigid::poses::CPose3D`,
  * `CPose3DQuat`, `CPose3DPDFGaussian`, `CPose3DQuatPDFGaussian`, `Lie::SO<3>`,
- * `Lie::SE<3>` and `rigid::math::CQuaternionDouble`,
- * `TPoint3D`, `CMatrixFixed`, header-only, each member an inline call of one C function
+ * `Lie::SE<3>`, `SO_average<3>`, `SE_average<3>`, `CPose3DInterpolator` and
+ * `rigid::math::CQuaternionDouble`, `TPoint3D`, `TPose3D`, `slerp`,
+ * `CMatrixFixed`, header-only, each member an inline call of one C function
  * of rigid.h. A program written against `mrpt::poses` / `mrpt::math` builds
  * against these with the namespaces changed (c_tests/dropin/dropin.cpp is
  * compiled both ways and the outputs compared). A status other than OK
@@ -15,13 +16,17 @@
 #ifndef RIGID_HPP
 #define RIGID_HPP
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "rigid.h"
 
@@ -53,6 +58,20 @@ std::string text_of(rigid_status (*f)(const P*, int32_t, char*, std::size_t, std
   check(f(p, format, buf, sizeof buf, &n));
   return std::string(buf, n);
 }
+
+/** MRPT's `mrpt::Clock` types: 100 ns ticks in an `int64_t`. `now()` counts
+ * from the Unix epoch (MRPT's clock may count from another). */
+struct Clock {
+  using rep = int64_t;                             /**< Ticks. */
+  using period = std::ratio<1, 10000000>;          /**< 100 ns. */
+  using duration = std::chrono::duration<rep, period>; /**< A span of ticks. */
+  using time_point = std::chrono::time_point<Clock>;   /**< An instant. */
+  static constexpr bool is_steady = false;         /**< As the system clock. */
+  /** The system clock's time. */
+  static time_point now() noexcept {
+    return time_point(std::chrono::duration_cast<duration>(std::chrono::system_clock::now().time_since_epoch()));
+  }
+};
 
 /** An optional output by reference (MRPT's `mrpt::optional_ref`). */
 template <class T>
@@ -140,6 +159,34 @@ struct TPoint3D {
 };
 /** A 3D vector (MRPT `TVector3D`). */
 using TVector3D = TPoint3D;
+
+/** A pose as x, y, z, yaw, pitch, roll (MRPT `TPose3D`; angles in rad). */
+struct TPose3D {
+  double x = 0;     /**< x coordinate. */
+  double y = 0;     /**< y coordinate. */
+  double z = 0;     /**< z coordinate. */
+  double yaw = 0;   /**< Yaw, rad. */
+  double pitch = 0; /**< Pitch, rad. */
+  double roll = 0;  /**< Roll, rad. */
+  TPose3D() = default;
+  /** (x, y, z, yaw, pitch, roll). */
+  TPose3D(double x_, double y_, double z_, double yaw_, double pitch_, double roll_)
+      : x(x_), y(y_), z(z_), yaw(yaw_), pitch(pitch_), roll(roll_) {}
+};
+
+/** The C pose of `p` (`rigid_pose3d_from_xyz_yaw_pitch_roll`). */
+inline rigid_pose3d pose_of(const TPose3D& p) {
+  rigid_pose3d r;
+  check(rigid_pose3d_from_xyz_yaw_pitch_roll(p.x, p.y, p.z, p.yaw, p.pitch, p.roll, &r));
+  return r;
+}
+
+/** The `TPose3D` of a C pose (its angles: `rigid_pose3d_get_yaw_pitch_roll`). */
+inline TPose3D tpose_of(const rigid_pose3d& p) {
+  TPose3D t(p.x, p.y, p.z, 0, 0, 0);
+  check(rigid_pose3d_get_yaw_pitch_roll(&p, &t.yaw, &t.pitch, &t.roll));
+  return t;
+}
 
 /** MRPT's flag for an uninitialized quaternion. */
 enum TConstructorFlags_Quaternions { UNINITIALIZED_QUATERNION = 0 };
@@ -281,6 +328,30 @@ class CQuaternion {
 /** MRPT `CQuaternionDouble`. */
 using CQuaternionDouble = CQuaternion<double>;
 
+/** MRPT `mrpt::math::slerp(q0, q1, t, q)`, t ∈ [0, 1] (`rigid_quaternion_slerp`). */
+template <typename T>
+void slerp(const CQuaternion<T>& q0, const CQuaternion<T>& q1, double t, CQuaternion<T>& q) {
+  rigid_quaternion r;
+  check(rigid_quaternion_slerp(&q0.c(), &q1.c(), t, &r));
+  q = CQuaternion<T>::from_c(r);
+}
+
+/** MRPT `mrpt::math::slerp(TPose3D, TPose3D, t, TPose3D&)` (`rigid_pose3d_slerp`). */
+inline void slerp(const TPose3D& p0, const TPose3D& p1, double t, TPose3D& p) {
+  const rigid_pose3d a = pose_of(p0), b = pose_of(p1);
+  rigid_pose3d r;
+  check(rigid_pose3d_slerp(&a, &b, t, &r));
+  p = tpose_of(r);
+}
+
+/** MRPT `mrpt::math::slerp_ypr`: the rotation only, x = y = z = 0 (`rigid_pose3d_slerp_ypr`). */
+inline void slerp_ypr(const TPose3D& p0, const TPose3D& p1, double t, TPose3D& p) {
+  const rigid_pose3d a = pose_of(p0), b = pose_of(p1);
+  rigid_pose3d r;
+  check(rigid_pose3d_slerp_ypr(&a, &b, t, &r));
+  p = tpose_of(r);
+}
+
 }  // namespace math
 
 namespace poses {
@@ -291,6 +362,7 @@ using math::CMatrixDouble43;
 using math::CMatrixDouble44;
 using math::CQuaternionDouble;
 using math::TPoint3D;
+using math::TPose3D;
 
 class CPose3DQuat;
 
@@ -316,6 +388,10 @@ class CPose3D {
   explicit CPose3D(const CMatrixDouble44& m) { check(rigid_pose3d_from_homogeneous_matrix(m.data(), &m_p)); }
   /** From a quaternion pose: R = R(q) directly. */
   explicit CPose3D(const CPose3DQuat& p);
+  /** From a `TPose3D` (as `CPose3D(x, y, z, yaw, pitch, roll)`). */
+  explicit CPose3D(const TPose3D& p) : m_p(math::pose_of(p)) {}
+  /** x, y, z and the angles (`rigid_pose3d_get_yaw_pitch_roll`). */
+  TPose3D asTPose() const { return math::tpose_of(m_p); }
   /** The identity. */
   static CPose3D Identity() { return CPose3D(); }
   /** From translation and yaw, pitch, roll. */
@@ -505,6 +581,17 @@ class CPose3D {
   }
   /** The 6-vectors' distance, angle differences wrapped (`rigid_pose3d_distance_euclidean_6d`). */
   double distanceEuclidean6D(const CPose3D& o) const { return scalar(rigid_pose3d_distance_euclidean_6d, o); }
+  /** Range, yaw and pitch of `point` seen from this pose (`rigid_pose3d_spherical_coordinates`). */
+  void sphericalCoordinates(const TPoint3D& point, double& out_range, double& out_yaw, double& out_pitch) const {
+    const rigid_point3d g = {point.x, point.y, point.z};
+    check(rigid_pose3d_spherical_coordinates(&m_p, &g, &out_range, &out_yaw, &out_pitch));
+  }
+  /** Pitch and roll within `tolerance` of 0 or ±π (`rigid_pose3d_is_horizontal`). */
+  bool isHorizontal(double tolerance = 0) const {
+    int32_t h = 0;
+    check(rigid_pose3d_is_horizontal(&m_p, tolerance, &h));
+    return h != 0;
+  }
   /** `"[x y z yaw pitch roll]"`, `%f`, angles in degrees (`rigid_pose3d_as_string`, `RIGID_TEXT_MRPT`). */
   std::string asString() const { return text_of(rigid_pose3d_as_string, &m_p, RIGID_TEXT_MRPT); }
   /** The same numbers as `%.17g` (`RIGID_TEXT_EXACT`; beyond MRPT). */
@@ -678,6 +765,16 @@ class CPose3DQuat {
     check(rigid_pose3d_quat_norm(cp(), &d));
     return d;
   }
+  /** Range, yaw and pitch of `point` seen from this pose, with the optional
+   * 3x3 and 3x7 Jacobians (`rigid_pose3d_quat_spherical_coordinates`). */
+  void sphericalCoordinates(const TPoint3D& point, double& out_range, double& out_yaw, double& out_pitch,
+                            math::CMatrixFixed<double, 3, 3>* out_jacob_dryp_dpoint = nullptr,
+                            math::CMatrixFixed<double, 3, 7>* out_jacob_dryp_dpose = nullptr) const {
+    const rigid_point3d g = {point.x, point.y, point.z};
+    check(rigid_pose3d_quat_spherical_coordinates(cp(), &g, &out_range, &out_yaw, &out_pitch,
+                                                  out_jacob_dryp_dpoint ? out_jacob_dryp_dpoint->data() : nullptr,
+                                                  out_jacob_dryp_dpose ? out_jacob_dryp_dpose->data() : nullptr));
+  }
   /** `"[x y z qr qx qy qz]"`, `%f` (`rigid_pose3d_quat_as_string`, `RIGID_TEXT_MRPT`). */
   std::string asString() const { return text_of(rigid_pose3d_quat_as_string, cp(), RIGID_TEXT_MRPT); }
   /** The same numbers as `%.17g` (`RIGID_TEXT_EXACT`; beyond MRPT): they read back exactly. */
@@ -733,6 +830,162 @@ inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
 inline bool operator!=(const CPose3DQuat& a, const CPose3DQuat& b) { return !(a == b); }
 
 inline CPose3D::CPose3D(const CPose3DQuat& p) { check(rigid_pose3d_from_pose3d_quat(p.cp(), &m_p)); }
+
+/** MRPT `TInterpolatorMethod`, in its order (the `RIGID_INTERP_*` codes). */
+enum TInterpolatorMethod {
+  imSpline = RIGID_INTERP_SPLINE,                  /**< Cubic spline through 4 points. */
+  imLinear2Neig = RIGID_INTERP_LINEAR_2_NEIG,      /**< Linear between the neighbours. */
+  imLinear4Neig = RIGID_INTERP_LINEAR_4_NEIG,      /**< Least-squares line of 4 points. */
+  imSSLLLL = RIGID_INTERP_SSLLLL,                  /**< Spline x, y; line z and angles. */
+  imSSLSLL = RIGID_INTERP_SSLSLL,                  /**< Spline x, y, yaw; line z, pitch, roll. */
+  imLinearSlerp = RIGID_INTERP_LINEAR_SLERP,       /**< Linear x, y, z; SLERP rotation. */
+  imSplineSlerp = RIGID_INTERP_SPLINE_SLERP        /**< Spline x, y, z; SLERP rotation. */
+};
+
+/** MRPT `CPose3DInterpolator`: a time-stamped path (sorted vectors, as
+ * MRPT's map) interpolated by `rigid_pose3d_interpolate`. */
+class CPose3DInterpolator {
+ public:
+  using pose_t = TPose3D;  /**< The stored pose type. */
+  using cpose_t = CPose3D; /**< The pose class. */
+  /** Forgets every pose. */
+  void clear() {
+    m_ticks.clear();
+    m_path.clear();
+  }
+  /** Stores `p` at `t`, replacing a pose at the same time (MRPT `m_path[t] = p`). */
+  void insert(const Clock::time_point& t, const TPose3D& p) {
+    const int64_t k = t.time_since_epoch().count();
+    auto it = std::lower_bound(m_ticks.begin(), m_ticks.end(), k);
+    const std::size_t i = std::size_t(it - m_ticks.begin());
+    const rigid_stamped_pose s = {seconds(t), p.x, p.y, p.z, p.yaw, p.pitch, p.roll};
+    if (it != m_ticks.end() && *it == k) {
+      m_path[i] = s;
+      return;
+    }
+    m_ticks.insert(it, k);
+    m_path.insert(m_path.begin() + std::ptrdiff_t(i), s);
+  }
+  /** Stores `p.asTPose()` at `t`. */
+  void insert(const Clock::time_point& t, const CPose3D& p) { insert(t, p.asTPose()); }
+  /** The pose at `t` (`rigid_pose3d_interpolate`); `out_valid` false and the
+   * identity where MRPT's is. */
+  CPose3D& interpolate(const Clock::time_point& t, CPose3D& out, bool& out_valid) const {
+    int32_t v = 0;
+    check(rigid_pose3d_interpolate(m_path.data(), m_path.size(), seconds(t), m_method, max_seconds(), out.cp(), &v));
+    out_valid = v != 0;
+    return out;
+  }
+  /** As the `CPose3D` overload, as x, y, z and angles; a stored time gives the stored `TPose3D`. */
+  TPose3D& interpolate(const Clock::time_point& t, TPose3D& out, bool& out_valid) const {
+    auto it = std::lower_bound(m_ticks.begin(), m_ticks.end(), t.time_since_epoch().count());
+    if (it != m_ticks.end() && *it == t.time_since_epoch().count()) {
+      const rigid_stamped_pose& s = m_path[std::size_t(it - m_ticks.begin())];
+      out = TPose3D(s.x, s.y, s.z, s.yaw, s.pitch, s.roll);
+      out_valid = true;
+      return out;
+    }
+    CPose3D p(UNINITIALIZED_POSE);
+    interpolate(t, p, out_valid);
+    out = out_valid ? p.asTPose() : TPose3D();
+    return out;
+  }
+  /** Gaps longer than `time` make a query invalid (MRPT asserts time > 0). */
+  void setMaxTimeInterpolation(const Clock::duration& time) {
+    if (!(time.count() > 0)) throw std::logic_error("setMaxTimeInterpolation: time must be positive");
+    m_max = time;
+  }
+  /** The max gap (negative: no limit, the default). */
+  Clock::duration getMaxTimeInterpolation() const { return m_max; }
+  /** The method (default `imLinearSlerp`, as MRPT). */
+  void setInterpolationMethod(TInterpolatorMethod method) { m_method = method; }
+  /** The method. */
+  TInterpolatorMethod getInterpolationMethod() const { return m_method; }
+  /** The number of stored poses. */
+  std::size_t size() const { return m_path.size(); }
+  /** Whether no pose is stored. */
+  bool empty() const { return m_path.empty(); }
+  /** The stored path, sorted by time (the C array `rigid_pose3d_interpolate_n` takes). */
+  const std::vector<rigid_stamped_pose>& path() const { return m_path; }
+
+ private:
+  static double seconds(const Clock::time_point& t) {
+    return std::chrono::duration_cast<std::chrono::duration<double>>(t.time_since_epoch()).count();
+  }
+  double max_seconds() const { return std::chrono::duration_cast<std::chrono::duration<double>>(m_max).count(); }
+  std::vector<int64_t> m_ticks;
+  std::vector<rigid_stamped_pose> m_path;
+  TInterpolatorMethod m_method = imLinearSlerp;
+  Clock::duration m_max = std::chrono::seconds(-1);
+};
+
+template <std::size_t DOF>
+class SO_average;
+template <std::size_t DOF>
+class SE_average;
+
+/** MRPT `SO_average<3>`: the weighted average of rotations (the rotation
+ * nearest Σw·R) over `rigid_pose3d_average`. */
+template <>
+class SO_average<3> {
+ public:
+  SO_average() { clear(); }
+  /** Forgets every rotation. */
+  void clear() { m_acc = rigid_pose3d_average{}; }
+  /** Adds R with weight 1 (`rigid_so3_average_append`). */
+  void append(const CMatrixDouble33& M) { append(M, 1.0); }
+  /** Adds R with `weight` (`rigid_so3_average_append`). */
+  void append(const CMatrixDouble33& M, double weight) { check(rigid_so3_average_append(&m_acc, M.data(), weight)); }
+  /** The average (`rigid_so3_average_get`). Undetermined (Σw·R of rank < 2):
+   * the identity, or `status_error` with `enable_exception_on_undeterminate`. */
+  CMatrixDouble33 get_average() const {
+    CMatrixDouble33 r;
+    rigid_status s = rigid_so3_average_get(&m_acc, r.data());
+    if (s == RIGID_STATUS_SINGULAR && !enable_exception_on_undeterminate) {
+      r.setIdentity();
+      return r;
+    }
+    check(s);
+    return r;
+  }
+  /** Throw, rather than return the identity, when the average is undetermined. */
+  bool enable_exception_on_undeterminate = false;
+
+ private:
+  rigid_pose3d_average m_acc;
+};
+
+/** MRPT `SE_average<3>`: the weighted average of poses (mean translation,
+ * `SO_average<3>` rotation) over `rigid_pose3d_average`. */
+template <>
+class SE_average<3> {
+ public:
+  SE_average() { clear(); }
+  /** Forgets every pose. */
+  void clear() { m_acc = rigid_pose3d_average{}; }
+  /** Adds `p` with weight 1 (`rigid_pose3d_average_append`). */
+  void append(const CPose3D& p) { append(p, 1.0); }
+  /** Adds `p` with `weight` (`rigid_pose3d_average_append`). */
+  void append(const CPose3D& p, double weight) { check(rigid_pose3d_average_append(&m_acc, &p.c(), weight)); }
+  /** Adds `p` with `weight`. */
+  void append(const TPose3D& p, double weight) { append(CPose3D(p), weight); }
+  /** The average (`rigid_pose3d_average_get`); undetermined: as `SO_average<3>`. */
+  void get_average(CPose3D& out_mean) const {
+    rigid_pose3d r;
+    rigid_status s = rigid_pose3d_average_get(&m_acc, &r);
+    if (s == RIGID_STATUS_SINGULAR && !enable_exception_on_undeterminate) {
+      out_mean = CPose3D(m_acc.sum_t[0] / m_acc.count, m_acc.sum_t[1] / m_acc.count, m_acc.sum_t[2] / m_acc.count);
+      return;
+    }
+    check(s);
+    out_mean = CPose3D::from_c(r);
+  }
+  /** Throw, rather than return the identity rotation, when undetermined. */
+  bool enable_exception_on_undeterminate = false;
+
+ private:
+  rigid_pose3d_average m_acc;
+};
 
 class CPose3DQuatPDFGaussian;
 

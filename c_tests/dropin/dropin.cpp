@@ -23,12 +23,17 @@
 #include <mrpt/poses/CPose3DQuatPDFGaussian.h>
 #include <mrpt/poses/Lie/SE.h>
 #include <mrpt/poses/Lie/SO.h>
+#include <mrpt/math/slerp.h>
+#include <mrpt/poses/CPose3DInterpolator.h>
+#include <mrpt/poses/SO_SE_average.h>
 namespace P = mrpt::poses;
 namespace M = mrpt::math;
+namespace K = mrpt;
 #else
 #include "rigid.hpp"
 namespace P = rigid::poses;
 namespace M = rigid::math;
+namespace K = rigid;
 #endif
 
 #include <cmath>
@@ -97,6 +102,42 @@ static void pose_pair(const P::CPose3D& a, const P::CPose3D& b) {
     // The text is a label: compared byte for byte.
     out(("asString " + a.asString()).c_str(), {});
     out_pose("FromString(asString)", P::CPose3D::FromString(a.asString()));
+  }
+
+  // Spherical coordinates of a point off b's position; isHorizontal.
+  const M::TPoint3D sp(b.x() + 0.31, b.y() - 0.17, b.z() + 0.23);
+  double range, yaw, pitch;
+  a.sphericalCoordinates(sp, range, yaw, pitch);
+  out("sphericalCoordinates", {range, yaw, pitch});
+  if (away_from_lock(a.pitch()))
+    out("isHorizontal(0, 0.05, 0.5, 1.6)",
+        {double(a.isHorizontal()), double(a.isHorizontal(0.05)), double(a.isHorizontal(0.5)), double(a.isHorizontal(1.6))});
+  {
+    P::CPose3DQuat qa(a);
+    M::CMatrixFixed<double, 3, 3> jp;
+    M::CMatrixFixed<double, 3, 7> jq;
+    qa.sphericalCoordinates(sp, range, yaw, pitch, &jp, &jq);
+    out("CPose3DQuat::sphericalCoordinates", {range, yaw, pitch});
+    out_matrix("CPose3DQuat::sphericalCoordinates dryp_dpoint", jp, 3, 3);
+    out_matrix("CPose3DQuat::sphericalCoordinates dryp_dpose", jq, 3, 7);
+  }
+  // SLERP of the two rotations, away from MRPT's linear band (|q0·q1| > 1 − 5e-7).
+  {
+    M::CQuaternionDouble q0, q1, q;
+    a.getAsQuaternion(q0);
+    b.getAsQuaternion(q1);
+    double dot = q0.r() * q1.r() + q0.x() * q1.x() + q0.y() * q1.y() + q0.z() * q1.z();
+    if (std::fabs(dot) < 0.999) {
+      M::slerp(q0, q1, 0.3, q);
+      out("slerp(CQuaternion) 0.3", {q.r(), q.x(), q.y(), q.z()});
+      M::TPose3D t, ty;
+      M::slerp(a.asTPose(), b.asTPose(), 0.7, t);
+      M::slerp_ypr(a.asTPose(), b.asTPose(), 0.7, ty);
+      if (away_from_lock(t.pitch)) {
+        out_pose("slerp(TPose3D) 0.7", P::CPose3D(t));
+        out_pose("slerp_ypr 0.7", P::CPose3D(ty));
+      }
+    }
   }
 
   double gx, gy, gz, lx, ly, lz;
@@ -361,6 +402,60 @@ int main() {
     pose_pair(poses[i], poses[(i * 7 + 3) % poses.size()]);
     lie(poses[i], poses[(i * 7 + 3) % poses.size()], poses[(i * 13 + 5) % poses.size()]);
     gaussians(rng, poses[i], poses[(i * 7 + 3) % poses.size()]);
+  }
+
+  // SE_average<3> / SO_average<3> of 5 weighted poses clustered around each
+  // pose (as a filter's particles; a spread set makes Σw·R ill-conditioned,
+  // where MRPT loses digits: docs/deviations.md).
+  for (size_t i = 0; i < poses.size(); i += 3) {
+    P::SE_average<3> se;
+    P::SO_average<3> so;
+    for (size_t k = 0; k < 5; k++) {
+      const double d = 0.05 * (double(k) - 2);
+      const P::CPose3D pk = poses[i] + P::CPose3D(d, -d, 2 * d, 0.3 * d, -0.5 * d, 0.7 * d);
+      se.append(pk, 0.5 + 0.25 * double(k));
+      so.append(pk.getRotationMatrix(), 0.5 + 0.25 * double(k));
+    }
+    P::CPose3D m;
+    se.get_average(m);
+    out_pose("SE_average<3>", m);
+    out_matrix("SO_average<3>", so.get_average(), 3, 3);
+  }
+
+  // CPose3DInterpolator: a path of 400 poses (|pitch| < 1.2), 2,000 queries
+  // per method, with and without a max time step.
+  {
+    Lcg prng{77};
+    std::vector<std::pair<int64_t, M::TPose3D>> path;
+    int64_t tick = 10000000;
+    for (int k = 0; k < 400; k++) {
+      tick += 100000 * (1 + int64_t(prng.uniform(0, 10))) + (k % 40 == 39 ? 30000000 : 0);
+      path.push_back({tick, M::TPose3D(prng.uniform(-10, 10), prng.uniform(-10, 10), prng.uniform(-2, 2),
+                                       prng.uniform(-M_PI, M_PI), prng.uniform(-1.2, 1.2), prng.uniform(-M_PI, M_PI))});
+    }
+    for (int method = 0; method < 7; method++)
+      for (int64_t maxt : {int64_t(0), int64_t(15000000)}) {
+        P::CPose3DInterpolator pi;
+        pi.setInterpolationMethod(P::TInterpolatorMethod(method));
+        if (maxt) pi.setMaxTimeInterpolation(K::Clock::duration(maxt));
+        for (auto& e : path) pi.insert(K::Clock::time_point(K::Clock::duration(e.first)), e.second);
+        // imSplineSlerp away from the first two and the last segments (docs/deviations.md).
+        const int64_t lo = method == 6 ? path[2].first + 1 : path.front().first - 20000000;
+        const int64_t hi = method == 6 ? path[path.size() - 2].first : path.back().first + 20000000;
+        for (int q = 0; q < 2000; q++) {
+          int64_t t = lo + int64_t(prng.uniform(0, double(hi - lo)));
+          if (q % 100 == 0) t = path[size_t(q / 100) * 17 % path.size()].first;  // stored times
+          P::CPose3D ip;
+          bool valid = false;
+          pi.interpolate(K::Clock::time_point(K::Clock::duration(t)), ip, valid);
+          if (valid && !away_from_lock(ip.pitch())) continue;
+          out("interpolate valid", {double(valid)});
+          if (valid) out_pose("interpolate", ip);
+          M::TPose3D tp;
+          pi.interpolate(K::Clock::time_point(K::Clock::duration(t)), tp, valid);
+          if (valid && method < 5) out("interpolate TPose3D x y z", {tp.x, tp.y, tp.z});
+        }
+      }
   }
 
   // Constructors and statics.
