@@ -208,6 +208,8 @@ static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c)
     if (abi_name_is(p->name, "rot")) abi_random_rotation(s, b);
     else if (abi_name_is(p->name, "joint_cov")) abi_spd(s, b, 12);
     else if (abi_name_is(p->name, "x") || abi_name_is(p->name, "y")) abi_pose3d_quat(s, b);
+    else if (abi_name_is(p->name, "v") && strstr(e->name, "12_vector"))
+      abi_random_rotation(s, b); /* by rows: its transpose, by columns, is a rotation too */
     else if (abi_name_is(p->name, "times"))
       for (i = 0; i < 160; i++) b[i] = abi_uniform(s, 0, 5);
     else if (abi_name_is(p->name, "m") && strstr(e->name, "homogeneous")) {

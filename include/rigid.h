@@ -2216,6 +2216,56 @@ rigid_status rigid_pose3d_quat_from_string(const char *text,
                                            struct rigid_pose3d_quat *out);
 
 /**
+ * `out` (6) = `[x y z yaw pitch roll]` (MRPT `CPose3D::asVectorVal` /
+ * `asVector`; the angles of `rigid_pose3d_get_yaw_pitch_roll`). Statuses:
+ * OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+ */
+RIGID_MUST_USE rigid_status rigid_pose3d_as_vector(const struct rigid_pose3d *p, double *out);
+
+/**
+ * `out` (12) = `[r11 r21 r31 r12 r22 r32 r13 r23 r33 tx ty tz]`, R by
+ * columns, then t (MRPT `CPose3D::getAs12Vector`). Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_get_as_12_vector(const struct rigid_pose3d *p,
+                                           double *out);
+
+/**
+ * The pose of a 12-vector in `rigid_pose3d_get_as_12_vector`'s order (MRPT
+ * `CPose3D::setFrom12Vector`, `CPose3D(CVectorFixedDouble<12>)`); R stored
+ * as given. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION (R
+ * beyond the 1e-9 tolerance; MRPT does not check).
+ */
+RIGID_MUST_USE rigid_status rigid_pose3d_from_12_vector(const double *v, struct rigid_pose3d *out);
+
+/**
+ * `*out` = 1 when `a` and `b` are equal: every entry of t within `tol_t`
+ * (≥ 0) and every entry of R less than `tol_rot` (> 0) apart, else 0.
+ * MRPT's `operator==` is `tol_t` = 0, `tol_rot` = 1e-6. Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (a tolerance
+ * out of range, record).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_equal(const struct rigid_pose3d *a,
+                                const struct rigid_pose3d *b,
+                                double tol_t,
+                                double tol_rot,
+                                int32_t *out);
+
+/**
+ * `*out` = 1 when `a` and `b` are equal: tolerance 0, the 7 numbers
+ * exactly (MRPT `operator==`); tolerance > 0, t within it and the
+ * quaternions within it up to sign (the same rotation). Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT (tolerance < 0).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_equal(const struct rigid_pose3d_quat *a,
+                                     const struct rigid_pose3d_quat *b,
+                                     double tolerance,
+                                     int32_t *out);
+
+/**
  * The library version as a static string "MAJOR.MINOR.PATCH", equal to the
  * header's `RIGID_VERSION_MAJOR`, `_MINOR` and `_PATCH`. Never NULL; do not free.
  */

@@ -392,6 +392,30 @@ class CPose3D {
   explicit CPose3D(const TPose3D& p) : m_p(math::pose_of(p)) {}
   /** x, y, z and the angles (`rigid_pose3d_get_yaw_pitch_roll`). */
   TPose3D asTPose() const { return math::tpose_of(m_p); }
+  /** From `[r11 r21 r31 r12 r22 r32 r13 r23 r33 tx ty tz]` (`rigid_pose3d_from_12_vector`). */
+  explicit CPose3D(const math::CVectorFixedDouble<12>& vec12) { setFrom12Vector(vec12); }
+  /** `[r11 r21 r31 r12 … r33 tx ty tz]`, R by columns (`rigid_pose3d_get_as_12_vector`). */
+  template <class ARRAYORVECTOR>
+  void getAs12Vector(ARRAYORVECTOR& vec12) const {
+    double v[12];
+    check(rigid_pose3d_get_as_12_vector(&m_p, v));
+    for (int k = 0; k < 12; k++) vec12[k] = v[k];
+  }
+  /** From a 12-vector in `getAs12Vector`'s order (`rigid_pose3d_from_12_vector`; rejects a non-rotation). */
+  template <class ARRAYORVECTOR>
+  void setFrom12Vector(const ARRAYORVECTOR& vec12) {
+    double v[12];
+    for (int k = 0; k < 12; k++) v[k] = vec12[k];
+    check(rigid_pose3d_from_12_vector(v, &m_p));
+  }
+  /** `[x y z yaw pitch roll]` (`rigid_pose3d_as_vector`). */
+  math::CVectorFixedDouble<6> asVectorVal() const {
+    math::CVectorFixedDouble<6> v;
+    check(rigid_pose3d_as_vector(&m_p, v.data()));
+    return v;
+  }
+  /** `[x y z yaw pitch roll]` into `v` (`rigid_pose3d_as_vector`). */
+  void asVector(math::CVectorFixedDouble<6>& v) const { check(rigid_pose3d_as_vector(&m_p, v.data())); }
   /** The identity. */
   static CPose3D Identity() { return CPose3D(); }
   /** From translation and yaw, pitch, roll. */
@@ -649,10 +673,9 @@ inline CPose3D operator-(const CPose3D& p) {
 
 /** MRPT's equality: translations exactly equal, rotations within 1e-6 entry-wise. */
 inline bool operator==(const CPose3D& a, const CPose3D& b) {
-  if (a.x() != b.x() || a.y() != b.y() || a.z() != b.z()) return false;
-  for (int i = 0; i < 9; i++)
-    if (!(std::fabs(a.c().rot[i] - b.c().rot[i]) < 1e-6)) return false;
-  return true;
+  int32_t e = 0;
+  check(rigid_pose3d_equal(&a.c(), &b.c(), 0, 1e-6, &e));
+  return e != 0;
 }
 /** Not `==`. */
 inline bool operator!=(const CPose3D& a, const CPose3D& b) { return !(a == b); }
@@ -820,11 +843,11 @@ inline CPose3DQuat operator-(const CPose3DQuat& p) {
   return out;
 }
 
-/** MRPT's equality: all 7 numbers exactly equal. */
+/** MRPT's equality: all 7 numbers exactly equal (`rigid_pose3d_quat_equal`, tolerance 0). */
 inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
-  for (unsigned i = 0; i < 7; i++)
-    if (a[i] != b[i]) return false;
-  return true;
+  int32_t e = 0;
+  check(rigid_pose3d_quat_equal(a.cp(), b.cp(), 0, &e));
+  return e != 0;
 }
 /** Not `==`. */
 inline bool operator!=(const CPose3DQuat& a, const CPose3DQuat& b) { return !(a == b); }

@@ -223,6 +223,37 @@ int main() {
         rep.deviation("sphericalCoordinates pitch near ±90° (MRPT: -asin(z/r))", "float128 -atan2(z, rho)",
                       double(hp_abs(r[2] - pitch_ref)), 4e-16, double(hp_abs(m[2] - pitch_ref)));
     }
+    // Vector forms and equality.
+    {
+      double v12[12], m12[12], v6[6];
+      rep.ok("get_as_12_vector", rigid_pose3d_get_as_12_vector(&rp[i], v12));
+      mrpt::math::CVectorFixedDouble<12> mv;
+      mp[i].getAs12Vector(mv);
+      for (int k = 0; k < 12; k++) m12[k] = mv[k];
+      rep.values("get_as_12_vector (getAs12Vector)", v12, m12, 12, 0);
+      rigid_pose3d back;
+      rep.ok("from_12_vector", rigid_pose3d_from_12_vector(m12, &back));
+      CPose3D mb(mv);
+      pose_vs("from_12_vector (CPose3D(vec12))", back, mb);
+      rep.ok("as_vector", rigid_pose3d_as_vector(&rp[i], v6));
+      auto mvv = mp[i].asVectorVal();
+      double m6[6] = {mvv[0], mvv[1], mvv[2], mvv[3], mvv[4], mvv[5]};
+      rep.values("as_vector (asVectorVal)", v6, m6, 6);
+      // MRPT's ==: t exactly, R within 1e-6; a pose rotated by 5e-7 and 2e-6 rad.
+      CPose3D r1 = mp[i] + CPose3D(0, 0, 0, 5e-7, 0, 0), r2 = mp[i] + CPose3D(0, 0, 0, 2e-6, 0, 0);
+      r1.x(mp[i].x()), r1.y(mp[i].y()), r1.z(mp[i].z()), r2.x(mp[i].x()), r2.y(mp[i].y()), r2.z(mp[i].z());
+      rigid_pose3d q1 = rp[i], q2 = rp[i];
+      q1.ypr_cached = q2.ypr_cached = 0;
+      for (int k = 0; k < 9; k++) q1.rot[k] = r1.getRotationMatrix()(k / 3, k % 3), q2.rot[k] = r2.getRotationMatrix()(k / 3, k % 3);
+      int32_t e[4];
+      rep.ok("equal", rigid_pose3d_equal(&rp[i], &rp[j], 0, 1e-6, &e[0]));
+      rep.ok("equal", rigid_pose3d_equal(&rp[i], &rp[i], 0, 1e-6, &e[1]));
+      rep.ok("equal", rigid_pose3d_equal(&rp[i], &q1, 0, 1e-6, &e[2]));
+      rep.ok("equal", rigid_pose3d_equal(&rp[i], &q2, 0, 1e-6, &e[3]));
+      double a[4] = {double(e[0]), double(e[1]), double(e[2]), double(e[3])},
+             b[4] = {double(mp[i] == mp[j]), double(mp[i] == mp[i]), double(mp[i] == r1), double(mp[i] == r2)};
+      rep.values("equal(0, 1e-6) (operator==)", a, b, 4, 0);
+    }
     // isHorizontal at tolerances around the pose's own pitch and roll.
     for (double tol : {0.0, 1e-9, 0.05, 0.5, 1.6, 3.2}) {
       int32_t h = -1;

@@ -157,6 +157,17 @@ int main() {
     rep.ok("norm", rigid_pose3d_quat_norm(&rp[i], &d));
     rep.value("norm (norm)", d, mp[i].norm());
 
+    // Equality: MRPT's exact operator==, and up to the quaternion's sign.
+    {
+      int32_t e[3];
+      rigid_pose3d_quat neg = {rp[i].x, rp[i].y, rp[i].z, -rp[i].qr, -rp[i].qx, -rp[i].qy, -rp[i].qz};
+      rep.ok("quat_equal", rigid_pose3d_quat_equal(&rp[i], &rp[j], 0, &e[0]));
+      rep.ok("quat_equal", rigid_pose3d_quat_equal(&rp[i], &rp[i], 0, &e[1]));
+      rep.ok("quat_equal", rigid_pose3d_quat_equal(&rp[i], &neg, 1e-15, &e[2]));
+      double a[3] = {double(e[0]), double(e[1]), double(e[2])},
+             b[3] = {double(mp[i] == mp[j]), double(mp[i] == mp[i]), 1.0};
+      rep.values("quat_equal (operator==; -q within 1e-15 is the same pose)", a, b, 3, 0);
+    }
     // sphericalCoordinates with both Jacobians, of two points.
     for (auto& g : {rigid_point3d{mp[j].x() + 0.31, mp[j].y() - 0.17, mp[j].z() + 0.23}, rigid_point3d{1.5, -2, 0.25}}) {
       double r[3], jp[9], jq[21], m[3];

@@ -66,6 +66,7 @@ pub mod spherical;
 pub mod status;
 pub mod text;
 pub mod types;
+pub mod vectors;
 pub mod version;
 
 pub use camera::rigid_pinhole;

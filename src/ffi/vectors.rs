@@ -1,0 +1,130 @@
+//! Exports for the vector forms and the equality of the pose types (MRPT
+//! `asVectorVal`, `getAs12Vector`, `setFrom12Vector`, `operator==`).
+
+use super::guard::{guard, read, read_finite, required, write};
+use super::status::rigid_status;
+use super::types::*;
+use crate::{Mat3, Pose3D, Vec3};
+
+/// `out` (6) = `[x y z yaw pitch roll]` (MRPT `CPose3D::asVectorVal` /
+/// `asVector`; the angles of `rigid_pose3d_get_yaw_pitch_roll`). Statuses:
+/// OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_as_vector(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let p = unsafe { read(p)? }.to_core()?;
+        let [y, pi, r] = p.yaw_pitch_roll();
+        // SAFETY: the output is not NULL (checked) and valid for writes of 6 doubles (ffi contract 1); every input was read before (2).
+        unsafe { write(out.cast::<[f64; 6]>(), [p.t.x, p.t.y, p.t.z, y, pi, r]) };
+        Ok(())
+    })
+}
+
+/// `out` (12) = `[r11 r21 r31 r12 r22 r32 r13 r23 r33 tx ty tz]`, R by
+/// columns, then t (MRPT `CPose3D::getAs12Vector`). Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_get_as_12_vector(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let p = unsafe { read(p)? }.to_core()?;
+        let mut v = [0.0; 12];
+        v[..9].copy_from_slice(p.rot.as_slice()); // nalgebra stores by columns
+        v[9..].copy_from_slice(p.t.as_slice());
+        // SAFETY: the output is not NULL (checked) and valid for writes of 12 doubles (ffi contract 1); every input was read before (2).
+        unsafe { write(out.cast::<[f64; 12]>(), v) };
+        Ok(())
+    })
+}
+
+/// The pose of a 12-vector in `rigid_pose3d_get_as_12_vector`'s order (MRPT
+/// `CPose3D::setFrom12Vector`, `CPose3D(CVectorFixedDouble<12>)`); R stored
+/// as given. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION (R
+/// beyond the 1e-9 tolerance; MRPT does not check).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_from_12_vector(v: *const f64, out: *mut rigid_pose3d) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let v = unsafe { read_finite::<12>(v)? };
+        let rot = Mat3::from_column_slice(&v[..9]);
+        if !crate::so3::is_rotation(&rot) {
+            return Err(rigid_status::RIGID_STATUS_NOT_A_ROTATION);
+        }
+        let p = Pose3D::from_rotation_translation(rot, Vec3::new(v[9], v[10], v[11]));
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, rigid_pose3d::from_core(&p)) };
+        Ok(())
+    })
+}
+
+/// `*out` = 1 when `a` and `b` are equal: every entry of t within `tol_t`
+/// (≥ 0) and every entry of R less than `tol_rot` (> 0) apart, else 0.
+/// MRPT's `operator==` is `tol_t` = 0, `tol_rot` = 1e-6. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (a tolerance
+/// out of range, record).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_equal(
+    a: *const rigid_pose3d,
+    b: *const rigid_pose3d,
+    tol_t: f64,
+    tol_rot: f64,
+    out: *mut i32,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (a, b) = unsafe { (read(a)?.to_core()?, read(b)?.to_core()?) };
+        super::guard::finite(&[tol_t, tol_rot])?;
+        if tol_t < 0.0 || tol_rot <= 0.0 {
+            return Err(rigid_status::RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        let t_eq = a.t.iter().zip(b.t.iter()).all(|(p, q)| (p - q).abs() <= tol_t);
+        let r_eq = a.rot.iter().zip(b.rot.iter()).all(|(p, q)| (p - q).abs() < tol_rot);
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1).
+        unsafe { write(out, i32::from(t_eq && r_eq)) };
+        Ok(())
+    })
+}
+
+/// `*out` = 1 when `a` and `b` are equal: tolerance 0, the 7 numbers
+/// exactly (MRPT `operator==`); tolerance > 0, t within it and the
+/// quaternions within it up to sign (the same rotation). Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT (tolerance < 0).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_equal(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    tolerance: f64,
+    out: *mut i32,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (ra, rb) = unsafe { (read(a)?, read(b)?) };
+        ra.to_core()?;
+        rb.to_core()?;
+        super::guard::finite(&[tolerance])?;
+        if tolerance < 0.0 {
+            return Err(rigid_status::RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        let (x, y) = ([ra.x, ra.y, ra.z, ra.qr, ra.qx, ra.qy, ra.qz], [rb.x, rb.y, rb.z, rb.qr, rb.qx, rb.qy, rb.qz]);
+        let eq = if tolerance == 0.0 {
+            x == y
+        } else {
+            let near = |s: f64| (0..7).all(|k| (x[k] - if k < 3 { y[k] } else { s * y[k] }).abs() <= tolerance);
+            near(1.0) || near(-1.0)
+        };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1).
+        unsafe { write(out, i32::from(eq)) };
+        Ok(())
+    })
+}
