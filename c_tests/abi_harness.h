@@ -165,7 +165,8 @@ static void abi_text(const abi_export *e, uint64_t *s, char *b) {
 static int abi_is_batch_count(const abi_export *e, int k) {
   if (e->params[k].kind != ABI_COUNT) return 0;
   if (strstr(e->name, "interpolate")) return abi_name_is(e->params[k].name, "n") || abi_name_is(e->params[k].name, "m");
-  return abi_name_is(e->params[k].name, "n") && (strstr(e->name, "_n") || strstr(e->name, "_points"));
+  return abi_name_is(e->params[k].name, "n") &&
+         (strstr(e->name, "_n") || strstr(e->name, "_points") || strstr(e->name, "_many_"));
 }
 
 /* A count for parameter k: v itself, or 3 where v is a valid count of a

@@ -2216,6 +2216,125 @@ rigid_status rigid_pose3d_quat_from_string(const char *text,
                                            struct rigid_pose3d_quat *out);
 
 /**
+ * The density of `g` at `x` into `out`: the normal density of the 6-vector
+ * `x − μ` (angle differences wrapped to [−π, π)), or with `normalized` 1 its
+ * exponential alone, `exp(−½ dᵀC⁻¹d)` ≤ 1 (MRPT `evaluatePDF` /
+ * `evaluateNormalizedPDF`, which are stubs for `CPose3DPDFGaussian` in MRPT
+ * 2.5.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+ * NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (normalized, record), SINGULAR (C not
+ * positive definite), NOT_REPRESENTABLE (a density beyond the double range).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_evaluate_pdf(const struct rigid_pose3d_pdf_gaussian *g,
+                                                    const struct rigid_pose3d *x,
+                                                    int32_t normalized,
+                                                    double *out);
+
+/**
+ * The density of `g` at `x` over the raw 7-vector `x − μ` (MRPT
+ * `CPose3DQuatPDFGaussian::evaluatePDF`, `evaluateNormalizedPDF` with
+ * `normalized` 1). A covariance converted from 6D has rank 6: SINGULAR
+ * (MRPT returns garbage, 8e13 at the mean). Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT
+ * (normalized), SINGULAR, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(const struct rigid_pose3d_quat_pdf_gaussian *g,
+                                                         const struct rigid_pose3d_quat *x,
+                                                         int32_t normalized,
+                                                         double *out);
+
+/**
+ * `½(6 + 6·ln 2π + ln max(det C, ε))` into `out` (MRPT
+ * `getCovarianceEntropy`, ε the double epsilon as MRPT's floor). Statuses:
+ * OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD,
+ * INVALID_ARGUMENT (record).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_get_covariance_entropy(const struct rigid_pose3d_pdf_gaussian *g,
+                                                              double *out);
+
+/**
+ * `½(7 + 7·ln 2π + ln max(det C, ε))` into `out` (MRPT
+ * `CPose3DQuatPDFGaussian::getCovarianceEntropy`). Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(const struct rigid_pose3d_quat_pdf_gaussian *g,
+                                                                   double *out);
+
+/**
+ * `n` samples into `out[k]` from the caller's standard-normal draws `z`
+ * (n×6, row k for sample k): `rigid_pose3d_pdf_gaussian_draw_single_sample`
+ * of each with one factorization (MRPT `drawManySamples`). `z` and `out`
+ * must not overlap. Every sample is checked before any is written.
+ * Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+ * NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (n, overlap, record), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_pdf_gaussian_draw_many_samples(const struct rigid_pose3d_pdf_gaussian *g,
+                                                         const double *z,
+                                                         size_t n,
+                                                         struct rigid_pose3d *out);
+
+/**
+ * `n` samples of the 7-vector `μ + L zₖ` into `out[k]` from `z` (n×7)
+ * (MRPT `CPose3DQuatPDFGaussian::drawManySamples`; quaternions not
+ * renormalized, as MRPT). `z` and `out` must not overlap. Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD,
+ * INVALID_ARGUMENT (n, overlap), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_draw_many_samples(const struct rigid_pose3d_quat_pdf_gaussian *g,
+                                                              const double *z,
+                                                              size_t n,
+                                                              struct rigid_pose3d_quat *out);
+
+/**
+ * `out = p ⊕ l` for independent Gaussians, the pose a quaternion pose:
+ * `C = J_p C_p J_pᵀ + R C_l Rᵀ`, J_p the 3x7 of
+ * `rigid_pose3d_quat_compose_point` (tutorial eq. 3.8–3.10). Beyond MRPT.
+ * Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+ * NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_compose_point(const struct rigid_pose3d_quat_pdf_gaussian *p,
+                                                          const struct rigid_point3d_pdf_gaussian *l,
+                                                          struct rigid_point3d_pdf_gaussian *out);
+
+/**
+ * `out = g ⊖ p = R(q)ᵀ(g − t)` for independent Gaussians (tutorial eq.
+ * 4.3–4.5). Beyond MRPT. Statuses: as
+ * `rigid_pose3d_quat_pdf_gaussian_compose_point`.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_pdf_gaussian_inverse_compose_point(const struct rigid_pose3d_quat_pdf_gaussian *p,
+                                                                  const struct rigid_point3d_pdf_gaussian *g,
+                                                                  struct rigid_point3d_pdf_gaussian *out);
+
+/**
+ * The 7x6 Jacobian of the 6D → 7D conversion at `p` into `out`
+ * (row-major): `∂[t; q]/∂[t; yaw, pitch, roll] = diag(I₃, ∂q/∂ypr)` (eq.
+ * 2.8), as MRPT's linear `CPose3DQuatPDFGaussian(const CPose3DPDFGaussian&)`
+ * uses. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+ * INVALID_ARGUMENT (record).
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_to_quat_jacobian(const struct rigid_pose3d *p,
+                                           double *out);
+
+/**
+ * The 6x7 Jacobian of the 7D → 6D conversion at `p` into `out`
+ * (row-major): `diag(I₃, ∂ypr/∂q · J_norm(q))`, as MRPT's linear
+ * `CPose3DPDFGaussian(const CPose3DQuatPDFGaussian&)` uses (exact at gimbal
+ * lock, where MRPT's is not). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * ZERO_QUATERNION, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_pose3d_quat_to_pose3d_jacobian(const struct rigid_pose3d_quat *p,
+                                                  double *out);
+
+/**
  * `out` (6) = `[x y z yaw pitch roll]` (MRPT `CPose3D::asVectorVal` /
  * `asVector`; the angles of `rigid_pose3d_get_yaw_pitch_roll`). Statuses:
  * OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.

@@ -17,12 +17,14 @@
 #define RIGID_HPP
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -72,6 +74,25 @@ struct Clock {
     return time_point(std::chrono::duration_cast<duration>(std::chrono::system_clock::now().time_since_epoch()));
   }
 };
+
+/** The standard-normal draws rigid.hpp's `drawSingleSample` /
+ * `drawManySamples` use (MRPT's read its global generator): one engine per
+ * thread; `randomize(seed)` reseeds this thread's. The C ABI has no state:
+ * its samplers take the caller's draws. */
+inline std::mt19937_64& random_engine() {
+  thread_local std::mt19937_64 engine(5489u);
+  return engine;
+}
+/** Reseeds this thread's `random_engine()`. */
+inline void randomize(uint64_t seed) { random_engine().seed(seed); }
+/** `n` standard-normal draws from `random_engine()`. */
+template <std::size_t N>
+std::array<double, N> normal_draws() {
+  std::normal_distribution<double> d(0.0, 1.0);
+  std::array<double, N> z;
+  for (double& v : z) v = d(random_engine());
+  return z;
+}
 
 /** An optional output by reference (MRPT's `mrpt::optional_ref`). */
 template <class T>
@@ -144,6 +165,9 @@ using CMatrixDouble36 = CMatrixFixed<double, 3, 6>;
 using CMatrixDouble43 = CMatrixFixed<double, 4, 3>;
 /** 6x6 (MRPT `CMatrixDouble66`). */
 using CMatrixDouble66 = CMatrixFixed<double, 6, 6>;
+/** A vector of doubles (MRPT `CVectorDouble`: `size`, `resize`, `operator[]`). */
+using CVectorDouble = std::vector<double>;
+
 /** A fixed-size column vector (MRPT `CVectorFixedDouble<N>`). */
 template <std::size_t N>
 using CVectorFixedDouble = CMatrixFixed<double, N, 1>;
@@ -1061,6 +1085,31 @@ class CPose3DPDFGaussian {
     check(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(cp(), theOther.cp(), &d));
     return d;
   }
+  /** The density at `x` (`rigid_pose3d_pdf_gaussian_evaluate_pdf`; a stub in MRPT). */
+  double evaluatePDF(const CPose3D& x) const { return density(x, 0); }
+  /** `exp(−½ dᵀC⁻¹d)` at `x` (`rigid_pose3d_pdf_gaussian_evaluate_pdf`, normalized). */
+  double evaluateNormalizedPDF(const CPose3D& x) const { return density(x, 1); }
+  /** `½(6 + 6 ln 2π + ln det C)` (`rigid_pose3d_pdf_gaussian_get_covariance_entropy`). */
+  double getCovarianceEntropy() const {
+    double e;
+    check(rigid_pose3d_pdf_gaussian_get_covariance_entropy(cp(), &e));
+    return e;
+  }
+  /** A sample with draws from `rigid::random_engine()` (`rigid_pose3d_pdf_gaussian_draw_single_sample`). */
+  void drawSingleSample(CPose3D& outPart) const {
+    const auto z = normal_draws<6>();
+    check(rigid_pose3d_pdf_gaussian_draw_single_sample(cp(), z.data(), outPart.cp()));
+  }
+  /** `N` samples as `[x y z yaw pitch roll]` (`rigid_pose3d_pdf_gaussian_draw_many_samples`). */
+  void drawManySamples(std::size_t N, std::vector<math::CVectorDouble>& outSamples) const {
+    std::vector<double> z(6 * N);
+    std::normal_distribution<double> d(0.0, 1.0);
+    for (double& v : z) v = d(random_engine());
+    std::vector<rigid_pose3d> p(N);
+    check(rigid_pose3d_pdf_gaussian_draw_many_samples(cp(), z.data(), N, p.data()));
+    outSamples.assign(N, math::CVectorDouble(6));
+    for (std::size_t k = 0; k < N; k++) check(rigid_pose3d_as_vector(&p[k], outSamples[k].data()));
+  }
   /** Uninitialized (MRPT's `UNINITIALIZED_POSE`): assign before use. */
   explicit CPose3DPDFGaussian(TConstructorFlags_Poses) : mean(UNINITIALIZED_POSE), cov(math::UNINITIALIZED_MATRIX) {}
   /** The C record in place: this class has its layout (asserted below). */
@@ -1076,6 +1125,11 @@ class CPose3DPDFGaussian {
   }
 
  private:
+  double density(const CPose3D& x, int32_t normalized) const {
+    double v;
+    check(rigid_pose3d_pdf_gaussian_evaluate_pdf(cp(), &x.c(), normalized, &v));
+    return v;
+  }
   friend class CPose3DQuatPDFGaussian;
 };
 
@@ -1148,6 +1202,31 @@ class CPose3DQuatPDFGaussian {
   }
   /** `this = base ⊕ this`, base a YPR pose. */
   void changeCoordinatesReference(const CPose3D& base) { changeCoordinatesReference(CPose3DQuat(base)); }
+  /** The density at `x` over the raw 7-vector (`rigid_pose3d_quat_pdf_gaussian_evaluate_pdf`). */
+  double evaluatePDF(const CPose3DQuat& x) const { return density(x, 0); }
+  /** `exp(−½ dᵀC⁻¹d)` at `x` (`rigid_pose3d_quat_pdf_gaussian_evaluate_pdf`, normalized). */
+  double evaluateNormalizedPDF(const CPose3DQuat& x) const { return density(x, 1); }
+  /** `½(7 + 7 ln 2π + ln det C)` (`rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy`). */
+  double getCovarianceEntropy() const {
+    double e;
+    check(rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(cp(), &e));
+    return e;
+  }
+  /** A sample with draws from `rigid::random_engine()` (`rigid_pose3d_quat_pdf_gaussian_draw_single_sample`). */
+  void drawSingleSample(CPose3DQuat& outPart) const {
+    const auto z = normal_draws<7>();
+    check(rigid_pose3d_quat_pdf_gaussian_draw_single_sample(cp(), z.data(), outPart.cp()));
+  }
+  /** `N` samples as 7-vectors (`rigid_pose3d_quat_pdf_gaussian_draw_many_samples`). */
+  void drawManySamples(std::size_t N, std::vector<math::CVectorDouble>& outSamples) const {
+    std::vector<double> z(7 * N);
+    std::normal_distribution<double> d(0.0, 1.0);
+    for (double& v : z) v = d(random_engine());
+    std::vector<rigid_pose3d_quat> p(N);
+    check(rigid_pose3d_quat_pdf_gaussian_draw_many_samples(cp(), z.data(), N, p.data()));
+    outSamples.assign(N, math::CVectorDouble(7));
+    for (std::size_t k = 0; k < N; k++) std::copy(&p[k].x, &p[k].x + 7, outSamples[k].begin());
+  }
   /** The C record in place: this class has its layout (asserted below). */
   const rigid_pose3d_quat_pdf_gaussian* cp() const {
     return reinterpret_cast<const rigid_pose3d_quat_pdf_gaussian*>(this);
@@ -1163,6 +1242,11 @@ class CPose3DQuatPDFGaussian {
   }
 
  private:
+  double density(const CPose3DQuat& x, int32_t normalized) const {
+    double v;
+    check(rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(cp(), x.cp(), normalized, &v));
+    return v;
+  }
   friend class CPose3DPDFGaussian;
 };
 

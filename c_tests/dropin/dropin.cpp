@@ -358,6 +358,7 @@ static void gaussians(Lcg& rng, const P::CPose3D& a, const P::CPose3D& b) {
     out_pdf("6D changeCoordinatesReference", C);
   }
   out("6D mahalanobisDistanceTo", {A.mahalanobisDistanceTo(B)});
+  out("6D getCovarianceEntropy", {A.getCovarianceEntropy()});
 
   P::CPose3DQuatPDFGaussian QA(A), QB(B);
   out_qpdf("7D from 6D", QA);
@@ -372,6 +373,13 @@ static void gaussians(Lcg& rng, const P::CPose3D& a, const P::CPose3D& b) {
   if (product_qr(conj_of(pb), pa) > 0) out_qpdf("7D a-b", QA - QB);
   out_qpdf("7D -a", -QA);
   out_matrix("7D inverseJacobian", QA.inverseJacobian(), 7, 7);
+  {  // evaluatePDF of a full-rank 7x7 (a converted one has rank 6: docs/deviations.md)
+    P::CPose3DQuatPDFGaussian F(QA.mean, random_cov<M::CMatrixFixed<double, 7, 7>>(rng, 7, 0.1));
+    P::CPose3DQuat x = QB.mean;
+    out("7D evaluatePDF evaluateNormalizedPDF getCovarianceEntropy",
+        {F.evaluatePDF(F.mean), F.evaluateNormalizedPDF(F.mean), F.getCovarianceEntropy()});
+    out("7D evaluateNormalizedPDF elsewhere", {F.evaluateNormalizedPDF(x)});
+  }
   if (product_qr(pb, pa) > 0) {
     P::CPose3DQuatPDFGaussian C = QA;
     C.changeCoordinatesReference(QB.mean);

@@ -9,6 +9,8 @@
 // the product's qr < 0 is flipped, its information-form defects) rigid is
 // checked against a finite-difference linearization of MRPT's own exact
 // (matrix or quaternion) composition instead, as a named deviation.
+#include <Eigen/Dense>
+#include <mrpt/math/distributions.h>
 #include <mrpt/math/transform_gaussian.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPose3DPDFGaussianInf.h>
@@ -18,6 +20,9 @@
 #include <functional>
 
 #include "compare.hpp"
+
+#include <array>
+#include <cstring>
 
 using mrpt::poses::CPose3D;
 using mrpt::poses::CPose3DPDF;
@@ -593,8 +598,132 @@ static void test_pose3d_quat_inf(const std::vector<Case>& cs) {
   }
 }
 
+// The members beyond the algebra: density, entropy, many samples, the
+// uncertain point through a Gaussian quaternion pose, the conversion Jacobians.
+static void test_uncertainty(const std::vector<Case>& cs) {
+  Rng rng(4242);
+  for (size_t i = 0; i < cs.size(); i++) {
+    const Case& c = cs[i];
+    const rigid_pose3d_pdf_gaussian g6 = r6(c);
+    CPose3DPDFGaussian m = m6(c);
+    // Entropy (getCovarianceEntropy).
+    double e;
+    check(rigid_pose3d_pdf_gaussian_get_covariance_entropy(&g6, &e), "entropy6");
+    rep.value("pdf_gaussian_get_covariance_entropy (getCovarianceEntropy)", e, m.getCovarianceEntropy());
+    // 6D density (MRPT's evaluatePDF is a stub): MRPT's normalPDF of the
+    // wrapped 6-vector difference, which is rigid's definition.
+    const Ypr6& q = cs[(i * 7 + 3) % cs.size()].p;
+    Ypr6 xq = {c.p.x + 0.1 * (q.x - c.p.x) / 20, c.p.y + 0.05, c.p.z - 0.02, q.yaw, c.p.pitch + 0.01, c.p.roll - 0.01};
+    rigid_pose3d x = rpose(xq);
+    double v[2];
+    check(rigid_pose3d_pdf_gaussian_evaluate_pdf(&g6, &x, 0, &v[0]), "evaluate_pdf6");
+    check(rigid_pose3d_pdf_gaussian_evaluate_pdf(&g6, &x, 1, &v[1]), "evaluate_pdf6");
+    mrpt::math::CVectorFixedDouble<6> d, zero;
+    double xv[6], mv[6];
+    vec6(mpose(xq), xv);
+    vec6(m.mean, mv);
+    for (int k = 0; k < 6; k++) d[k] = k < 3 ? xv[k] - mv[k] : wrap(xv[k] - mv[k]), zero[k] = 0;
+    M66 C;
+    for (int k = 0; k < 36; k++) C(k / 6, k % 6) = c.C[k];
+    double want[2] = {mrpt::math::normalPDF(d, zero, C), mrpt::math::normalPDF(d, zero, C, true)};
+    rep.values("pdf_gaussian_evaluate_pdf 6D, normalized (normalPDF of the wrapped difference)", v, want, 2);
+    // Many samples = single samples, bit for bit, with one factorization.
+    double z[3 * 6];
+    for (double& w : z) w = rng.uniform(-2, 2);
+    rigid_pose3d many[3];
+    check(rigid_pose3d_pdf_gaussian_draw_many_samples(&g6, z, 3, many), "draw_many_samples");
+    double same = 1;
+    for (int k = 0; k < 3; k++) {
+      rigid_pose3d one;
+      check(rigid_pose3d_pdf_gaussian_draw_single_sample(&g6, z + 6 * k, &one), "draw_single_sample");
+      same = same && std::memcmp(&one, &many[k], sizeof one) == 0;
+    }
+    double yes = 1;
+    rep.values("draw_many_samples = draw_single_sample, bit for bit", &same, &yes, 1, 0);
+
+    // 7D: from the 6D Gaussian (linear, rank 6) and with a full-rank 7x7.
+    rigid_pose3d_quat_pdf_gaussian g7;
+    check(rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(&g6, RIGID_CONVERSION_LINEAR, nullptr, &g7), "to7");
+    // The uncertain point: through the quaternion pose, as through the YPR pose.
+    rigid_point3d_pdf_gaussian l = {{1.5, -2, 0.25}, {0.01, 0.002, 0, 0.002, 0.02, 0.001, 0, 0.001, 0.03}}, a, b;
+    check(rigid_pose3d_quat_pdf_gaussian_compose_point(&g7, &l, &a), "quat compose_point");
+    check(rigid_pose3d_pdf_gaussian_compose_point(&g6, &l, &b), "compose_point");
+    rep.values("quat_pdf_gaussian_compose_point mean = pdf_gaussian_compose_point", &a.mean.x, &b.mean.x, 3);
+    rep.matrix("quat_pdf_gaussian_compose_point cov = pdf_gaussian_compose_point", a.cov, b.cov, 9, TOL);
+    check(rigid_pose3d_quat_pdf_gaussian_inverse_compose_point(&g7, &l, &a), "quat inverse_compose_point");
+    check(rigid_pose3d_pdf_gaussian_inverse_compose_point(&g6, &l, &b), "inverse_compose_point");
+    rep.values("quat_pdf_gaussian_inverse_compose_point mean = pdf_gaussian_inverse_compose_point", &a.mean.x, &b.mean.x, 3);
+    rep.matrix("quat_pdf_gaussian_inverse_compose_point cov = pdf_gaussian_inverse_compose_point", a.cov, b.cov, 9, TOL);
+    // The 7x6 Jacobian against MRPT's getAsQuaternion(q, dq_dr).
+    double j76[42], want76[42] = {0};
+    check(rigid_pose3d_to_quat_jacobian(&g6.mean, j76), "to_quat_jacobian");
+    mrpt::math::CQuaternionDouble mq;
+    mrpt::math::CMatrixFixed<double, 4, 3> dq;
+    m.mean.getAsQuaternion(mq, dq);
+    for (int k = 0; k < 3; k++) want76[6 * k + k] = 1;
+    for (int r = 0; r < 4; r++)
+      for (int k = 0; k < 3; k++) want76[(3 + r) * 6 + 3 + k] = dq(r, k);
+    rep.matrix("to_quat_jacobian 7x6 (diag(I, getAsQuaternion dq_dr))", j76, want76, 42, TOL);
+    // The 6x7 Jacobian against MRPT's rpy_and_jacobian · normalizationJacobian (away from the lock band).
+    if (!in_band(c.p.pitch)) {
+      double j67[42], want67[42] = {0};
+      check(rigid_pose3d_quat_to_pose3d_jacobian(&g7.mean, j67), "to_pose3d_jacobian");
+      mrpt::math::CQuaternionDouble mq7(mrpt::math::UNINITIALIZED_QUATERNION);  // as stored (no sign flip)
+      mq7.r(g7.mean.qr), mq7.x(g7.mean.qx), mq7.y(g7.mean.qy), mq7.z(g7.mean.qz);
+      double roll, pitch, yaw;
+      mrpt::math::CMatrixFixed<double, 3, 4> dr;
+      mrpt::math::CMatrixFixed<double, 4, 4> jn;
+      mq7.rpy_and_jacobian(roll, pitch, yaw, &dr);
+      mq7.normalizationJacobian(jn);
+      for (int k = 0; k < 3; k++) want67[7 * k + k] = 1;
+      for (int r = 0; r < 3; r++)
+        for (int k = 0; k < 4; k++) {
+          double s = 0;
+          for (int t = 0; t < 4; t++) s += dr(r, t) * jn(t, k);
+          want67[(3 + r) * 7 + 3 + k] = s;
+        }
+      rep.matrix("quat_to_pose3d_jacobian 6x7 (rpy_and_jacobian · normalizationJacobian)", j67, want67, 42, TOL);
+    }
+    // evaluatePDF of a full-rank 7x7 against MRPT's; the rank-6 one is SINGULAR.
+    double v7;
+    rep.values("quat evaluate_pdf of a rank-6 covariance is SINGULAR",
+               std::array<double, 1>{double(rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(&g7, &g7.mean, 0, &v7) ==
+                                            RIGID_STATUS_SINGULAR)}.data(),
+               &yes, 1, 0);
+    const double s7[7] = {0.1, 0.1, 0.1, 0.01, 0.01, 0.01, 0.01};
+    random_cov(rng, 7, s7, g7.cov);
+    CPose3DQuatPDFGaussian m7;
+    m7.mean = CPose3DQuat(g7.mean.x, g7.mean.y, g7.mean.z,
+                          mrpt::math::CQuaternionDouble(g7.mean.qr, g7.mean.qx, g7.mean.qy, g7.mean.qz));
+    g7.mean = rquat(m7.mean);
+    for (int k = 0; k < 49; k++) m7.cov(k / 7, k % 7) = g7.cov[k];
+    rigid_pose3d_quat x7 = {g7.mean.x + 0.05, g7.mean.y - 0.1, g7.mean.z, g7.mean.qr + 0.01, g7.mean.qx, g7.mean.qy - 0.01, g7.mean.qz};
+    CPose3DQuat mx7;
+    for (int k = 0; k < 3; k++) mx7[k] = (&x7.x)[k];
+    mx7.quat().r(x7.qr), mx7.quat().x(x7.qx), mx7.quat().y(x7.qy), mx7.quat().z(x7.qz);
+    double w7[2];
+    check(rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(&g7, &x7, 0, &w7[0]), "evaluate_pdf7");
+    check(rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(&g7, &x7, 1, &w7[1]), "evaluate_pdf7");
+    double m7v[2] = {m7.evaluatePDF(mx7), m7.evaluateNormalizedPDF(mx7)};
+    rep.values("quat_pdf_gaussian_evaluate_pdf 7D, normalized (evaluatePDF, evaluateNormalizedPDF)", w7, m7v, 2);
+    check(rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(&g7, &e), "entropy7");
+    rep.value("quat_pdf_gaussian_get_covariance_entropy (getCovarianceEntropy)", e, m7.getCovarianceEntropy());
+    double z7[2 * 7];
+    for (double& w : z7) w = rng.uniform(-2, 2);
+    rigid_pose3d_quat many7[2];
+    check(rigid_pose3d_quat_pdf_gaussian_draw_many_samples(&g7, z7, 2, many7), "draw_many_samples7");
+    for (int k = 0; k < 2; k++) {
+      rigid_pose3d_quat one;
+      check(rigid_pose3d_quat_pdf_gaussian_draw_single_sample(&g7, z7 + 7 * k, &one), "draw_single_sample7");
+      same = std::memcmp(&one, &many7[k], sizeof one) == 0;
+      rep.values("quat draw_many_samples = draw_single_sample, bit for bit", &same, &yes, 1, 0);
+    }
+  }
+}
+
 int main() {
   std::vector<Case> cs = cases();
+  test_uncertainty(cs);
   test_pose3d(cs);
   test_unscented(cs);
   test_pose3d_quat(cs);

@@ -66,6 +66,7 @@ pub mod spherical;
 pub mod status;
 pub mod text;
 pub mod types;
+pub mod uncertainty;
 pub mod vectors;
 pub mod version;
 

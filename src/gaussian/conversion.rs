@@ -160,3 +160,26 @@ pub fn quat_to_pose3d(g: &Pose3DQuatGaussian, method: Conversion) -> Option<Pose
         }
     }
 }
+
+/// The full 7x6 Jacobian of the 6D → 7D conversion at `p`:
+/// `∂[t; q]/∂[t; yaw, pitch, roll] = diag(I₃, ∂q/∂ypr)` (eq. 2.8; MRPT builds
+/// it inside `CPose3DQuatPDFGaussian(const CPose3DPDFGaussian&)`).
+pub fn pose3d_to_quat_jacobian(p: &Pose3D) -> nalgebra::SMatrix<f64, 7, 6> {
+    let mut dq = crate::Mat4x3::zeros();
+    p.as_quaternion(Some(&mut dq));
+    let mut j = nalgebra::SMatrix::<f64, 7, 6>::zeros();
+    j.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
+    j.fixed_view_mut::<4, 3>(3, 3).copy_from(&dq);
+    j
+}
+
+/// The full 6x7 Jacobian of the 7D → 6D conversion at `p`:
+/// `diag(I₃, ∂ypr/∂q · J_norm)` (MRPT's, inside
+/// `CPose3DPDFGaussian(const CPose3DQuatPDFGaussian&)`); `None` for a zero q.
+pub fn quat_to_pose3d_jacobian(p: &Pose3DQuat) -> Option<nalgebra::SMatrix<f64, 6, 7>> {
+    let (_, h) = ypr_of_quaternion_jacobian(&p.q)?;
+    let mut j = nalgebra::SMatrix::<f64, 6, 7>::zeros();
+    j.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
+    j.fixed_view_mut::<3, 4>(3, 3).copy_from(&h);
+    Some(j)
+}

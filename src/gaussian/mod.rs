@@ -425,6 +425,77 @@ pub fn spd_quadratic_form<const N: usize>(
     if q.is_finite() { Ok(q) } else { Err(CovarianceError::Singular) }
 }
 
+/// MRPT `normalPDF(d, C, scaled)`: `exp(−½ dᵀC⁻¹d)`, divided by
+/// `√((2π)ᴺ det C)` unless `scaled` (MRPT's `evaluateNormalizedPDF`, at most
+/// 1); `Singular` when `C` is not positive definite.
+pub fn normal_pdf<const N: usize>(
+    c: &SMatrix<f64, N, N>,
+    d: &nalgebra::SVector<f64, N>,
+    scaled: bool,
+) -> Result<f64, CovarianceError> {
+    let l = cholesky_spd(&c.symmetric_part())?;
+    let mut y = [0.0f64; N];
+    let mut log_det = 0.0;
+    for j in 0..N {
+        let mut v = d[j];
+        for (lk, yk) in l[j][..j].iter().zip(&y[..j]) {
+            v -= lk * yk;
+        }
+        y[j] = v / l[j][j];
+        log_det += 2.0 * l[j][j].ln();
+    }
+    let q: f64 = y.iter().map(|v| v * v).sum();
+    let e = -0.5 * q;
+    if scaled {
+        return Ok(e.exp());
+    }
+    Ok((e - 0.5 * (N as f64 * (2.0 * core::f64::consts::PI).ln() + log_det)).exp())
+}
+
+/// MRPT `getCovarianceEntropy`: `½(N + N·ln 2π + ln max(det C, ε))`, ε the
+/// double epsilon (MRPT's floor for a singular covariance); ln det C from the
+/// pivots, so that a determinant beyond the double range stays finite.
+pub fn covariance_entropy<const N: usize>(c: &SMatrix<f64, N, N>) -> f64 {
+    let n = N as f64;
+    let floor = f64::EPSILON.ln();
+    let log_det = log_determinant(c).map_or(floor, |l| l.max(floor));
+    0.5 * (n + n * (2.0 * core::f64::consts::PI).ln() + log_det)
+}
+
+/// ln det C by Gaussian elimination with partial pivoting (as Eigen's LU),
+/// summing the pivots' logarithms; `None` when det C ≤ 0.
+fn log_determinant<const N: usize>(c: &SMatrix<f64, N, N>) -> Option<f64> {
+    // Scaled by the power of two 2^e nearest its largest entry (exact), so that
+    // no step overflows: ln det C = ln det(C/2^e) + N·e·ln 2.
+    let top = c.abs().max();
+    if top == 0.0 || !top.is_finite() {
+        return None;
+    }
+    let e = top.log2().round() as i32;
+    let mut a = c.map(|v| crate::scale::times_pow2(v, -e));
+    let (mut log_det, mut negative) = (N as f64 * e as f64 * core::f64::consts::LN_2, false);
+    for j in 0..N {
+        let p = (j..N).fold(j, |m, i| if a[(i, j)].abs() > a[(m, j)].abs() { i } else { m });
+        let pivot = a[(p, j)];
+        if pivot == 0.0 {
+            return None;
+        }
+        if p != j {
+            a.swap_rows(p, j);
+            negative = !negative;
+        }
+        negative ^= pivot < 0.0;
+        log_det += pivot.abs().ln();
+        for i in j + 1..N {
+            let f = a[(i, j)] / pivot;
+            for k in j + 1..N {
+                a[(i, k)] -= f * a[(j, k)];
+            }
+        }
+    }
+    if negative { None } else { Some(log_det) }
+}
+
 /// The Cholesky factor `L` (`L Lᵀ = S`, row-indexed `l[i][j]`, i ≥ j) of a
 /// symmetric `S`; `Singular` when a pivot is not above `SINGULAR_PIVOT_RATIO · Sⱼⱼ`.
 fn cholesky_spd<const N: usize>(s: &SMatrix<f64, N, N>) -> Result<[[f64; N]; N], CovarianceError> {

@@ -150,8 +150,25 @@ impl Pose3DGaussian {
     /// One sample from caller-supplied standard-normal draws `z` (MRPT
     /// `drawSingleSample`): `[t; ypr] = μ + L z`, `L Lᵀ = C`, angles wrapped.
     pub fn sample(&self, z: &[f64; 6]) -> Pose3D {
-        let v = pose3d_vector(&self.mean) + cholesky_psd(&self.cov) * SVector::<f64, 6>::from(*z);
+        self.sample_with(&cholesky_psd(&self.cov), z)
+    }
+
+    /// [`Self::sample`] with `L = cholesky_psd(cov)` given (MRPT
+    /// `drawManySamples`: one factorization for every sample).
+    pub fn sample_with(&self, l: &crate::gaussian::Mat6, z: &[f64; 6]) -> Pose3D {
+        let v = pose3d_vector(&self.mean) + l * SVector::<f64, 6>::from(*z);
         Pose3D::from_xyz_ypr(v[0], v[1], v[2], v[3], v[4], v[5])
+    }
+
+    /// The density at `x` (MRPT `evaluatePDF`, a stub in MRPT 2.5.8): the
+    /// normal density of the 6-vector `x − μ`, angle differences wrapped to
+    /// [−π, π); `scaled`: the exponential alone (`evaluateNormalizedPDF`).
+    pub fn evaluate_pdf(&self, x: &Pose3D, scaled: bool) -> Result<f64, CovarianceError> {
+        let mut d = pose3d_vector(x) - pose3d_vector(&self.mean);
+        for i in 3..6 {
+            d[i] = crate::ypr::wrap_to_pi(d[i]);
+        }
+        crate::gaussian::normal_pdf(&self.cov, &d, scaled)
     }
 }
 

@@ -124,8 +124,28 @@ impl Pose3DQuatGaussian {
     /// `drawSingleSample`): the 7-vector `μ + L z`, `L Lᵀ = C`; its quaternion
     /// is not renormalized (as MRPT), rigid reads it as the rotation of `q/‖q‖`.
     pub fn sample(&self, z: &[f64; 7]) -> Pose3DQuat {
-        let v = pose3d_quat_vector(&self.mean) + cholesky_psd(&self.cov) * SVector::<f64, 7>::from(*z);
+        self.sample_with(&cholesky_psd(&self.cov), z)
+    }
+
+    /// [`Self::sample`] with `L = cholesky_psd(cov)` given (`drawManySamples`).
+    pub fn sample_with(&self, l: &Mat7, z: &[f64; 7]) -> Pose3DQuat {
+        let v = pose3d_quat_vector(&self.mean) + l * SVector::<f64, 7>::from(*z);
         Pose3DQuat { t: Vec3::new(v[0], v[1], v[2]), q: Quaternion::new(v[3], v[4], v[5], v[6]) }
+    }
+
+    /// MRPT `evaluatePDF` / `evaluateNormalizedPDF` (`scaled`): the normal
+    /// density of the raw 7-vector `x − μ`. `Singular` for a rank-deficient
+    /// covariance (every one converted from 6D), where MRPT returns garbage.
+    pub fn evaluate_pdf(&self, x: &Pose3DQuat, scaled: bool) -> Result<f64, CovarianceError> {
+        // Rank-deficient within the covariance tolerance (a converted 7x7 has
+        // rank 6 up to rounding, which a Cholesky pivot test can miss).
+        let e = nalgebra::SymmetricEigen::new(self.cov.symmetric_part()).eigenvalues;
+        let (lo, hi) = e.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+        if lo <= crate::tolerance::COVARIANCE_TOLERANCE * hi {
+            return Err(CovarianceError::Singular);
+        }
+        let d = pose3d_quat_vector(x) - pose3d_quat_vector(&self.mean);
+        crate::gaussian::normal_pdf(&self.cov, &d, scaled)
     }
 }
 

@@ -1,0 +1,316 @@
+//! Exports for the remaining members of MRPT's Gaussian pose PDFs: the
+//! density (`evaluatePDF`, `evaluateNormalizedPDF`), the entropy
+//! (`getCovarianceEntropy`), many samples (`drawManySamples`), the uncertain
+//! point through a Gaussian quaternion pose, and the conversion Jacobians.
+
+use super::guard::{FfiResult, finite_out, guard, read, read_finite, required, write, write_matrix};
+use super::pdf_types::*;
+use super::pdf_types::{read_pdf6 as in6, read_pdf7 as in7};
+use super::status::rigid_status;
+use super::status::rigid_status::*;
+use super::types::*;
+use crate::gaussian::{Point3DGaussian, cholesky_psd, conversion, covariance_entropy};
+
+fn scaled_flag(normalized: i32) -> FfiResult<bool> {
+    super::guard::flag(normalized)
+}
+
+/// The density of `g` at `x` into `out`: the normal density of the 6-vector
+/// `x − μ` (angle differences wrapped to [−π, π)), or with `normalized` 1 its
+/// exponential alone, `exp(−½ dᵀC⁻¹d)` ≤ 1 (MRPT `evaluatePDF` /
+/// `evaluateNormalizedPDF`, which are stubs for `CPose3DPDFGaussian` in MRPT
+/// 2.5.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (normalized, record), SINGULAR (C not
+/// positive definite), NOT_REPRESENTABLE (a density beyond the double range).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_evaluate_pdf(
+    g: *const rigid_pose3d_pdf_gaussian,
+    x: *const rigid_pose3d,
+    normalized: i32,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (g, x) = unsafe { (in6(g)?, read(x)?.to_core()?) };
+        let v = g.evaluate_pdf(&x, scaled_flag(normalized)?)?;
+        finite_out(&[v])?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, v) };
+        Ok(())
+    })
+}
+
+/// The density of `g` at `x` over the raw 7-vector `x − μ` (MRPT
+/// `CPose3DQuatPDFGaussian::evaluatePDF`, `evaluateNormalizedPDF` with
+/// `normalized` 1). SINGULAR where the smallest eigenvalue of C is within
+/// 1e-9 of the largest: every covariance converted from 6D has rank 6
+/// (MRPT returns garbage there, 8e13 at the mean). Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT
+/// (normalized), SINGULAR, NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(
+    g: *const rigid_pose3d_quat_pdf_gaussian,
+    x: *const rigid_pose3d_quat,
+    normalized: i32,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (g, xr) = unsafe { (in7(g)?, read(x)?) };
+        xr.to_core()?;
+        let x = crate::Pose3DQuat {
+            t: crate::Vec3::new(xr.x, xr.y, xr.z),
+            q: crate::Quaternion::new(xr.qr, xr.qx, xr.qy, xr.qz),
+        };
+        let v = g.evaluate_pdf(&x, scaled_flag(normalized)?)?;
+        finite_out(&[v])?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, v) };
+        Ok(())
+    })
+}
+
+/// `½(6 + 6·ln 2π + ln max(det C, ε))` into `out` (MRPT
+/// `getCovarianceEntropy`, ε the double epsilon as MRPT's floor). Statuses:
+/// OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD,
+/// INVALID_ARGUMENT (record).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_get_covariance_entropy(
+    g: *const rigid_pose3d_pdf_gaussian,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let g = unsafe { in6(g)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, covariance_entropy(&g.cov)) };
+        Ok(())
+    })
+}
+
+/// `½(7 + 7·ln 2π + ln max(det C, ε))` into `out` (MRPT
+/// `CPose3DQuatPDFGaussian::getCovarianceEntropy`). Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(
+    g: *const rigid_pose3d_quat_pdf_gaussian,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let g = unsafe { in7(g)? };
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, covariance_entropy(&g.cov)) };
+        Ok(())
+    })
+}
+
+/// The byte size of `n` elements of `size` bytes, if one allocation can hold it.
+fn bytes(n: usize, size: usize) -> FfiResult<usize> {
+    n.checked_mul(size).filter(|b| *b <= isize::MAX as usize).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
+}
+
+/// Whether [a, a + na) and [b, b + nb) overlap.
+fn overlap(a: usize, na: usize, b: usize, nb: usize) -> bool {
+    a < b.saturating_add(nb) && b < a.saturating_add(na)
+}
+
+/// `n` samples into `out[k]` from the caller's standard-normal draws `z`
+/// (n×6, row k for sample k): `rigid_pose3d_pdf_gaussian_draw_single_sample`
+/// of each with one factorization (MRPT `drawManySamples`). `z` and `out`
+/// must not overlap. Every sample is checked before any is written.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (n, overlap, record), NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_many_samples(
+    g: *const rigid_pose3d_pdf_gaussian,
+    z: *const f64,
+    n: usize,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let g = unsafe { in6(g)? };
+        if n == 0 {
+            return Ok(());
+        }
+        required(out)?;
+        if z.is_null() {
+            return Err(RIGID_STATUS_NULL_ARGUMENT);
+        }
+        let (zb, ob) = (bytes(n, 48)?, bytes(n, size_of::<rigid_pose3d>())?);
+        if overlap(z as usize, zb, out as usize, ob) {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        let l = cholesky_psd(&g.cov);
+        // SAFETY: k < n rows of 6 doubles behind `z` (ffi contract 1, 3).
+        let draw = |k: usize| unsafe { read_finite::<6>(z.add(6 * k)) };
+        for k in 0..n {
+            if !rigid_pose3d::from_core(&g.sample_with(&l, &draw(k)?)).is_valid() {
+                return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+            }
+        }
+        for k in 0..n {
+            let s = rigid_pose3d::from_core(&g.sample_with(&l, &draw(k)?));
+            // SAFETY: k < n records behind `out`, which overlaps no input (checked) (ffi contract 1, 3).
+            unsafe { write(out.add(k), s) };
+        }
+        Ok(())
+    })
+}
+
+/// `n` samples of the 7-vector `μ + L zₖ` into `out[k]` from `z` (n×7)
+/// (MRPT `CPose3DQuatPDFGaussian::drawManySamples`; quaternions not
+/// renormalized, as MRPT). `z` and `out` must not overlap. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD,
+/// INVALID_ARGUMENT (n, overlap), NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_many_samples(
+    g: *const rigid_pose3d_quat_pdf_gaussian,
+    z: *const f64,
+    n: usize,
+    out: *mut rigid_pose3d_quat,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let g = unsafe { in7(g)? };
+        if n == 0 {
+            return Ok(());
+        }
+        required(out)?;
+        if z.is_null() {
+            return Err(RIGID_STATUS_NULL_ARGUMENT);
+        }
+        let (zb, ob) = (bytes(n, 56)?, bytes(n, size_of::<rigid_pose3d_quat>())?);
+        if overlap(z as usize, zb, out as usize, ob) {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        let l = cholesky_psd(&g.cov);
+        // SAFETY: k < n rows of 7 doubles behind `z` (ffi contract 1, 3).
+        let draw = |k: usize| unsafe { read_finite::<7>(z.add(7 * k)) };
+        let sample = |k: usize| -> FfiResult<rigid_pose3d_quat> {
+            let s = g.sample_with(&l, &draw(k)?);
+            finite_out(&[s.t.x, s.t.y, s.t.z, s.q.r, s.q.x, s.q.y, s.q.z])?;
+            Ok(rigid_pose3d_quat::from_core(&s))
+        };
+        for k in 0..n {
+            sample(k)?;
+        }
+        for k in 0..n {
+            let s = sample(k)?;
+            // SAFETY: k < n records behind `out`, which overlaps no input (checked) (ffi contract 1, 3).
+            unsafe { write(out.add(k), s) };
+        }
+        Ok(())
+    })
+}
+
+/// `out = p ⊕ l` for independent Gaussians, the pose a quaternion pose:
+/// `C = J_p C_p J_pᵀ + R C_l Rᵀ`, J_p the 3x7 of
+/// `rigid_pose3d_quat_compose_point` (tutorial eq. 3.8–3.10). Beyond MRPT.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
+/// NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose_point(
+    p: *const rigid_pose3d_quat_pdf_gaussian,
+    l: *const rigid_point3d_pdf_gaussian,
+    out: *mut rigid_point3d_pdf_gaussian,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (p, l) = unsafe { (in7(p)?, read(l)?.to_core()?) };
+        let g = Point3DGaussian::compose_from_quat(&p, &l).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        let o = rigid_point3d_pdf_gaussian::from_core(&g)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, o) };
+        Ok(())
+    })
+}
+
+/// `out = g ⊖ p = R(q)ᵀ(g − t)` for independent Gaussians (tutorial eq.
+/// 4.3–4.5). Beyond MRPT. Statuses: as
+/// `rigid_pose3d_quat_pdf_gaussian_compose_point`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_compose_point(
+    p: *const rigid_pose3d_quat_pdf_gaussian,
+    g: *const rigid_point3d_pdf_gaussian,
+    out: *mut rigid_point3d_pdf_gaussian,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (p, g) = unsafe { (in7(p)?, read(g)?.to_core()?) };
+        let l = Point3DGaussian::inverse_compose_from_quat(&g, &p).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        let o = rigid_point3d_pdf_gaussian::from_core(&l)?;
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write(out, o) };
+        Ok(())
+    })
+}
+
+/// The 7x6 Jacobian of the 6D → 7D conversion at `p` into `out`
+/// (row-major): `∂[t; q]/∂[t; yaw, pitch, roll] = diag(I₃, ∂q/∂ypr)` (eq.
+/// 2.8), as MRPT's linear `CPose3DQuatPDFGaussian(const CPose3DPDFGaussian&)`
+/// uses. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT (record).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_to_quat_jacobian(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let p = unsafe { read(p)? }.to_core()?;
+        // SAFETY: the output is not NULL (checked) and valid for writes of 42 doubles (ffi contract 1); every input was read before (2).
+        unsafe { write_matrix(out, &conversion::pose3d_to_quat_jacobian(&p)) };
+        Ok(())
+    })
+}
+
+/// The 6x7 Jacobian of the 7D → 6D conversion at `p` into `out`
+/// (row-major): `diag(I₃, ∂ypr/∂q · J_norm(q))`, as MRPT's linear
+/// `CPose3DPDFGaussian(const CPose3DQuatPDFGaussian&)` uses (exact at gimbal
+/// lock, where MRPT's is not). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// ZERO_QUATERNION, NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_pose3d_quat_to_pose3d_jacobian(
+    p: *const rigid_pose3d_quat,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let r = unsafe { read(p)? };
+        let p = r.to_core()?;
+        let mut j = conversion::quat_to_pose3d_jacobian(&p).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        // A quaternion beyond the normal range was rescaled by an exact power
+        // of two s (q_s = s·q): the derivative in q is s times that in q_s.
+        let raw = [r.qr, r.qx, r.qy, r.qz];
+        let i = (0..4).fold(0, |m, k| if raw[k].abs() > raw[m].abs() { k } else { m });
+        let s = [p.q.r, p.q.x, p.q.y, p.q.z][i] / raw[i];
+        if s != 1.0 {
+            for c in 3..7 {
+                for row in 3..6 {
+                    j[(row, c)] *= s;
+                }
+            }
+        }
+        finite_out(j.as_slice())?;
+        // SAFETY: the output is not NULL (checked) and valid for writes of 42 doubles (ffi contract 1); every input was read before (2).
+        unsafe { write_matrix(out, &j) };
+        Ok(())
+    })
+}
