@@ -2,7 +2,8 @@
  * \file rigid.hpp
  * rigid's C++17 face with MRPT 2.5.8's names: `rigid::poses::CPose3D`,
  * `CPose3DQuat`, `CPose3DPDFGaussian`, `CPose3DQuatPDFGaussian`, `Lie::SO<3>`,
- * `Lie::SE<3>`, `SO_average<3>`, `SE_average<3>`, `CPose3DInterpolator` and
+ * `Lie::SE<3>`, `CPose3DPDFGaussianInf`, `CPose3DQuatPDFGaussianInf`,
+ * `SO_average<3>`, `SE_average<3>`, `CPose3DInterpolator` and
  * `rigid::math::CQuaternionDouble`, `TPoint3D`, `TPose3D`, `slerp`,
  * `CMatrixFixed`, header-only, each member an inline call of one C function
  * of rigid.h. A program written against `mrpt::poses` / `mrpt::math` builds
@@ -27,6 +28,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -1267,6 +1269,141 @@ inline void CPose3DPDFGaussian::copyFrom(const CPose3DQuatPDFGaussian& o) {
   check(rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(o.cp(), RIGID_CONVERSION_LINEAR, nullptr, cp()));
 }
 
+/** MRPT `CPose3DPDFGaussianInf`: a Gaussian pose in information form over
+ * `rigid_pose3d_pdf_gaussian_inf` (same layout). */
+class CPose3DPDFGaussianInf {
+ public:
+  /** The mean. */
+  CPose3D mean;
+  /** The information matrix (inverse covariance). */
+  math::CMatrixDouble66 cov_inv;
+
+  /** Identity mean, zero information. */
+  CPose3DPDFGaussianInf() = default;
+  /** `init_Mean`, zero information. */
+  explicit CPose3DPDFGaussianInf(const CPose3D& init_Mean) : mean(init_Mean) {}
+  /** `init_Mean` and `init_CovInv`. */
+  CPose3DPDFGaussianInf(const CPose3D& init_Mean, const math::CMatrixDouble66& init_CovInv)
+      : mean(init_Mean), cov_inv(init_CovInv) {}
+  /** The mean. */
+  void getMean(CPose3D& p) const { p = mean; }
+  /** The mean. */
+  const CPose3D& getPoseMean() const { return mean; }
+  /** (covariance, mean) (`rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian`). */
+  std::tuple<math::CMatrixDouble66, CPose3D> getCovarianceAndMean() const {
+    const CPose3DPDFGaussian g = covariance_form();
+    return {g.cov, g.mean};
+  }
+  /** The covariance and the mean. */
+  void getCovarianceAndMean(math::CMatrixDouble66& c, CPose3D& m) const { std::tie(c, m) = getCovarianceAndMean(); }
+  /** The information matrix. */
+  void getInformationMatrix(math::CMatrixDouble66& inf) const { inf = cov_inv; }
+  /** From a covariance form (`rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian`). */
+  void copyFrom(const CPose3DPDFGaussian& o) { check(rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(o.cp(), cp())); }
+  /** From a quaternion-pose Gaussian, through the 6D covariance form. */
+  void copyFrom(const CPose3DQuatPDFGaussian& o) { copyFrom(CPose3DPDFGaussian(o)); }
+  /** `this = this ⊕ Ap`, Ap fixed (`rigid_pose3d_pdf_gaussian_inf_compose_pose`). */
+  void operator+=(const CPose3D& Ap) { check(rigid_pose3d_pdf_gaussian_inf_compose_pose(cp(), &Ap.c(), cp())); }
+  /** `this = this ⊕ Ap`, independent (`rigid_pose3d_pdf_gaussian_inf_compose`). */
+  void operator+=(const CPose3DPDFGaussianInf& Ap) { check(rigid_pose3d_pdf_gaussian_inf_compose(cp(), Ap.cp(), cp())); }
+  /** `this = this ⊖ Ap`, independent (`rigid_pose3d_pdf_gaussian_inf_inverse_compose`). */
+  void operator-=(const CPose3DPDFGaussianInf& Ap) {
+    check(rigid_pose3d_pdf_gaussian_inf_inverse_compose(cp(), Ap.cp(), cp()));
+  }
+  /** `o = this⁻¹` (`rigid_pose3d_pdf_gaussian_inf_inverse`). */
+  void inverse(CPose3DPDFGaussianInf& o) const { check(rigid_pose3d_pdf_gaussian_inf_inverse(cp(), o.cp())); }
+  /** `this = base ⊕ this` (`rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference`). */
+  void changeCoordinatesReference(const CPose3D& base) {
+    check(rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference(cp(), &base.c(), cp()));
+  }
+  /** The density at `x`, through the covariance form. */
+  double evaluatePDF(const CPose3D& x) const { return covariance_form().evaluatePDF(x); }
+  /** `exp(−½ dᵀΛd)` at `x`, through the covariance form. */
+  double evaluateNormalizedPDF(const CPose3D& x) const { return covariance_form().evaluateNormalizedPDF(x); }
+  /** Mahalanobis distance, through the covariance forms. */
+  double mahalanobisDistanceTo(const CPose3DPDFGaussianInf& o) const {
+    return covariance_form().mahalanobisDistanceTo(o.covariance_form());
+  }
+  /** The C record in place. */
+  const rigid_pose3d_pdf_gaussian_inf* cp() const { return reinterpret_cast<const rigid_pose3d_pdf_gaussian_inf*>(this); }
+  /** The C record in place, writable. */
+  rigid_pose3d_pdf_gaussian_inf* cp() { return reinterpret_cast<rigid_pose3d_pdf_gaussian_inf*>(this); }
+
+ private:
+  CPose3DPDFGaussian covariance_form() const {
+    CPose3DPDFGaussian g;
+    check(rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(cp(), g.cp()));
+    return g;
+  }
+};
+
+/** MRPT `CPose3DQuatPDFGaussianInf`: a Gaussian quaternion pose in
+ * information form over `rigid_pose3d_quat_pdf_gaussian_inf`. rigid's
+ * conversions use the pseudo-inverse (a converted 7x7 has rank 6). */
+class CPose3DQuatPDFGaussianInf {
+ public:
+  /** The mean. */
+  CPose3DQuat mean;
+  /** The information matrix. */
+  math::CMatrixFixed<double, 7, 7> cov_inv;
+
+  /** Identity mean, zero information. */
+  CPose3DQuatPDFGaussianInf() = default;
+  /** `init_Mean` and `init_CovInv`. */
+  CPose3DQuatPDFGaussianInf(const CPose3DQuat& init_Mean, const math::CMatrixFixed<double, 7, 7>& init_CovInv)
+      : mean(init_Mean), cov_inv(init_CovInv) {}
+  /** The mean. */
+  void getMean(CPose3DQuat& p) const { p = mean; }
+  /** (covariance, mean) (`rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian`). */
+  std::tuple<math::CMatrixFixed<double, 7, 7>, CPose3DQuat> getCovarianceAndMean() const {
+    const CPose3DQuatPDFGaussian g = covariance_form();
+    return {g.cov, g.mean};
+  }
+  /** The covariance and the mean. */
+  void getCovarianceAndMean(math::CMatrixFixed<double, 7, 7>& c, CPose3DQuat& m) const {
+    std::tie(c, m) = getCovarianceAndMean();
+  }
+  /** The information matrix. */
+  void getInformationMatrix(math::CMatrixFixed<double, 7, 7>& inf) const { inf = cov_inv; }
+  /** From a covariance form (`rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian`). */
+  void copyFrom(const CPose3DQuatPDFGaussian& o) {
+    check(rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(o.cp(), cp()));
+  }
+  /** `this = this ⊕ Ap`, Ap fixed (`rigid_pose3d_quat_pdf_gaussian_inf_compose_pose`). */
+  void operator+=(const CPose3DQuat& Ap) { check(rigid_pose3d_quat_pdf_gaussian_inf_compose_pose(cp(), Ap.cp(), cp())); }
+  /** `this = this ⊕ Ap`, independent (`rigid_pose3d_quat_pdf_gaussian_inf_compose`). */
+  void operator+=(const CPose3DQuatPDFGaussianInf& Ap) {
+    check(rigid_pose3d_quat_pdf_gaussian_inf_compose(cp(), Ap.cp(), cp()));
+  }
+  /** `this = this ⊖ Ap`, independent (`rigid_pose3d_quat_pdf_gaussian_inf_inverse_compose`). */
+  void operator-=(const CPose3DQuatPDFGaussianInf& Ap) {
+    check(rigid_pose3d_quat_pdf_gaussian_inf_inverse_compose(cp(), Ap.cp(), cp()));
+  }
+  /** `o = this⁻¹` (`rigid_pose3d_quat_pdf_gaussian_inf_inverse`). */
+  void inverse(CPose3DQuatPDFGaussianInf& o) const { check(rigid_pose3d_quat_pdf_gaussian_inf_inverse(cp(), o.cp())); }
+  /** `this = base ⊕ this` (`rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference`). */
+  void changeCoordinatesReference(const CPose3DQuat& base) {
+    check(rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference(cp(), base.cp(), cp()));
+  }
+  /** The density at `x`, through the covariance form. */
+  double evaluatePDF(const CPose3DQuat& x) const { return covariance_form().evaluatePDF(x); }
+  /** `exp(−½ dᵀΛd)` at `x`, through the covariance form. */
+  double evaluateNormalizedPDF(const CPose3DQuat& x) const { return covariance_form().evaluateNormalizedPDF(x); }
+  /** The C record in place. */
+  const rigid_pose3d_quat_pdf_gaussian_inf* cp() const {
+    return reinterpret_cast<const rigid_pose3d_quat_pdf_gaussian_inf*>(this);
+  }
+  /** The C record in place, writable. */
+  rigid_pose3d_quat_pdf_gaussian_inf* cp() { return reinterpret_cast<rigid_pose3d_quat_pdf_gaussian_inf*>(this); }
+
+ private:
+  CPose3DQuatPDFGaussian covariance_form() const {
+    CPose3DQuatPDFGaussian g;
+    check(rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(cp(), g.cp()));
+    return g;
+  }
+};
+
 // The classes handed to the C functions in place have the C records' layout.
 static_assert(std::is_standard_layout<CPose3DQuat>::value && sizeof(CPose3DQuat) == sizeof(rigid_pose3d_quat),
               "CPose3DQuat is laid out as rigid_pose3d_quat");
@@ -1278,6 +1415,14 @@ static_assert(std::is_standard_layout<CPose3DQuatPDFGaussian>::value &&
                   sizeof(CPose3DQuatPDFGaussian) == sizeof(rigid_pose3d_quat_pdf_gaussian) &&
                   offsetof(CPose3DQuatPDFGaussian, cov) == offsetof(rigid_pose3d_quat_pdf_gaussian, cov),
               "CPose3DQuatPDFGaussian is laid out as rigid_pose3d_quat_pdf_gaussian");
+static_assert(std::is_standard_layout<CPose3DPDFGaussianInf>::value &&
+                  sizeof(CPose3DPDFGaussianInf) == sizeof(rigid_pose3d_pdf_gaussian_inf) &&
+                  offsetof(CPose3DPDFGaussianInf, cov_inv) == offsetof(rigid_pose3d_pdf_gaussian_inf, cov_inv),
+              "CPose3DPDFGaussianInf is laid out as rigid_pose3d_pdf_gaussian_inf");
+static_assert(std::is_standard_layout<CPose3DQuatPDFGaussianInf>::value &&
+                  sizeof(CPose3DQuatPDFGaussianInf) == sizeof(rigid_pose3d_quat_pdf_gaussian_inf) &&
+                  offsetof(CPose3DQuatPDFGaussianInf, cov_inv) == offsetof(rigid_pose3d_quat_pdf_gaussian_inf, cov_inv),
+              "CPose3DQuatPDFGaussianInf is laid out as rigid_pose3d_quat_pdf_gaussian_inf");
 
 /** MRPT's Lie groups (`mrpt::poses::Lie`). */
 namespace Lie {

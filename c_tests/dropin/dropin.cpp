@@ -21,6 +21,7 @@
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPose3DQuat.h>
 #include <mrpt/poses/CPose3DQuatPDFGaussian.h>
+#include <mrpt/poses/CPose3DPDFGaussianInf.h>
 #include <mrpt/poses/Lie/SE.h>
 #include <mrpt/poses/Lie/SO.h>
 #include <mrpt/math/slerp.h>
@@ -41,6 +42,7 @@ namespace K = rigid;
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 static const double DEG = M_PI / 180.0;
@@ -359,6 +361,29 @@ static void gaussians(Lcg& rng, const P::CPose3D& a, const P::CPose3D& b) {
   }
   out("6D mahalanobisDistanceTo", {A.mahalanobisDistanceTo(B)});
   out("6D getCovarianceEntropy", {A.getCovarianceEntropy()});
+  {  // The information form where MRPT computes it right (docs/deviations.md).
+    P::CPose3DPDFGaussianInf IA, IB;
+    IA.copyFrom(A);
+    IB.copyFrom(B);
+    out_matrix("6D Inf copyFrom cov_inv", IA.cov_inv, 6, 6);
+    M::CMatrixDouble66 c;
+    P::CPose3D m;
+    std::tie(c, m) = IA.getCovarianceAndMean();
+    out_matrix("6D Inf getCovarianceAndMean cov", c, 6, 6);
+    if (product_qr(qa, qb) > 0) {
+      P::CPose3DPDFGaussianInf S = IA;
+      S += IB;
+      out_pose("6D Inf += mean", S.mean);
+      std::tie(c, m) = S.getCovarianceAndMean();  // the covariance: the inverse's rounding is amplified
+      out_matrix("6D Inf += cov", c, 6, 6);
+    }
+    if (product_qr(qb, qa) > 0) {
+      P::CPose3DPDFGaussianInf S = IA;
+      S.changeCoordinatesReference(b);
+      std::tie(c, m) = S.getCovarianceAndMean();
+      out_matrix("6D Inf changeCoordinatesReference cov", c, 6, 6);
+    }
+  }
 
   P::CPose3DQuatPDFGaussian QA(A), QB(B);
   out_qpdf("7D from 6D", QA);
