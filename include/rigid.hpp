@@ -333,6 +333,23 @@ class CQuaternion {
     q.fromRodriguesVector(v);
     return q;
   }
+  /** `ln` into `out` (MRPT's non-resizing variant). */
+  template <class ARRAYLIKE3>
+  void ln_noresize(ARRAYLIKE3& out) const {
+    ln(out);
+  }
+  /** R(q/‖q‖) into `m` (MRPT's non-resizing variant). */
+  template <class MATRIXLIKE>
+  void rotationMatrixNoResize(MATRIXLIKE& m) const {
+    CMatrixDouble33 r;
+    rotationMatrix(r);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) m(i, j) = r(i, j);
+  }
+  /** The components times `s` (MRPT `operator*`). */
+  CQuaternion operator*(double s) const {
+    return from_c({m_q.qr * s, m_q.qx * s, m_q.qy * s, m_q.qz * s});
+  }
   /** ∂(q/‖q‖)/∂q, 4x4 (`rigid_quaternion_normalization_jacobian`). */
   template <class MATRIX>
   void normalizationJacobian(MATRIX& J) const {
@@ -462,7 +479,82 @@ class CPose3D {
   }
   /** From a 4x4 homogeneous matrix. */
   static CPose3D FromHomogeneousMatrix(const CMatrixDouble44& m) { return CPose3D(m); }
+  /** From R and t (`rigid_pose3d_from_rotation_and_translation`). */
+  template <class VECTOR3>
+  static CPose3D FromRotationAndTranslation(const CMatrixDouble33& rot, const VECTOR3& t) {
+    CPose3D p(UNINITIALIZED_POSE);
+    const double tv[3] = {t[0], t[1], t[2]};
+    check(rigid_pose3d_from_rotation_and_translation(rot.data(), tv, &p.m_p));
+    return p;
+  }
+  /** Sets R, keeping t (`rigid_pose3d_from_rotation_and_translation`; rejects a non-rotation). */
+  void setRotationMatrix(const CMatrixDouble33& rot) {
+    const double t[3] = {m_p.x, m_p.y, m_p.z};
+    check(rigid_pose3d_from_rotation_and_translation(rot.data(), t, &m_p));
+  }
+  /** Sets t and R = R(q) (`rigid_pose3d_from_quaternion_and_translation`). */
+  void setFromXYZQ(const math::CVectorFixedDouble<7>& v) {
+    const math::CQuaternionDouble q = math::CQuaternionDouble::from_c({v[3], v[4], v[5], v[6]});
+    check(rigid_pose3d_from_quaternion_and_translation(&q.c(), v[0], v[1], v[2], &m_p));
+  }
+  /** The translation. */
+  TPoint3D translation() const { return TPoint3D(m_p.x, m_p.y, m_p.z); }
+  /** This pose (MRPT's interface shared with the PDFs). */
+  const CPose3D& getPoseMean() const { return *this; }
+  /** A 3D pose: true. */
+  static constexpr bool is_3D() { return true; }
+  /** Not a PDF: false. */
+  static constexpr bool is_PDF() { return false; }
+  /** Number of components of `[x y z yaw pitch roll]`, 6. */
+  static constexpr std::size_t size() { return 6; }
+  /** Never empty. */
+  static constexpr bool empty() { return false; }
+  /** 6. */
+  static constexpr std::size_t max_size() { return 6; }
+  /** Only 6 is valid (MRPT asserts it). */
+  static void resize(std::size_t n) {
+    if (n != 6) throw std::logic_error("CPose3D has 6 components");
+  }
+  /** The angles are always wrapped to [−π, π): nothing to do. */
+  void normalizeAngles() {}
+  /** `(−x, −y, −z, −yaw, −pitch, −roll)` of the current angles (MRPT reads stale cached ones). */
+  CPose3D getOppositeScalar() const {
+    double a[3];
+    getYawPitchRoll(a[0], a[1], a[2]);
+    return CPose3D(-m_p.x, -m_p.y, -m_p.z, -a[0], -a[1], -a[2]);
+  }
+  /** Adds `p`'s `[x y z yaw pitch roll]` component-wise, angles wrapped (MRPT reads stale angles). */
+  void addComponents(const CPose3D& p) {
+    double a[3], b[3];
+    getYawPitchRoll(a[0], a[1], a[2]);
+    p.getYawPitchRoll(b[0], b[1], b[2]);
+    setFromValues(m_p.x + p.m_p.x, m_p.y + p.m_p.y, m_p.z + p.m_p.z, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+  }
+  /** Scales `[x y z yaw pitch roll]` by `s`, angles wrapped (MRPT leaves them unwrapped). */
+  void operator*=(double s) {
+    double a[3];
+    getYawPitchRoll(a[0], a[1], a[2]);
+    setFromValues(s * m_p.x, s * m_p.y, s * m_p.z, s * a[0], s * a[1], s * a[2]);
+  }
 
+  /** √(Δx² + Δy²) to `b` (MRPT `distance2DTo`). */
+  double distance2DTo(double ax, double ay) const { return std::hypot(x() - ax, y() - ay); }
+  /** Δx² + Δy² to (ax, ay) (MRPT `distance2DToSquare`). */
+  double distance2DToSquare(double ax, double ay) const {
+    return (x() - ax) * (x() - ax) + (y() - ay) * (y() - ay);
+  }
+  /** Δx² + Δy² + Δz² to (ax, ay, az) (MRPT `distance3DToSquare`). */
+  double distance3DToSquare(double ax, double ay, double az) const {
+    return (x() - ax) * (x() - ax) + (y() - ay) * (y() - ay) + (z() - az) * (z() - az);
+  }
+  /** x += v. */
+  void x_incr(double v) { x() += v; }
+  /** y += v. */
+  void y_incr(double v) { y() += v; }
+  /** A 3D pose or point: true. */
+  static constexpr bool is3DPoseOrPoint() { return true; }
+  /** This object (MRPT's CRTP accessor). */
+  const CPose3D& derived() const { return *this; }
   /** Translation x. */
   double x() const { return m_p.x; }
   /** Translation y. */
@@ -719,6 +811,40 @@ class CPose3DQuat {
   explicit CPose3DQuat(const CPose3D& p) { check(rigid_pose3d_quat_from_pose3d(&p.m_p, cp())); }
   /** From a 4x4 homogeneous matrix (`rigid_pose3d_quat_from_homogeneous_matrix`). */
   explicit CPose3DQuat(const CMatrixDouble44& m) { check(rigid_pose3d_quat_from_homogeneous_matrix(m.data(), cp())); }
+  /** √(Δx² + Δy²) to `b` (MRPT `distance2DTo`). */
+  double distance2DTo(double ax, double ay) const { return std::hypot(x() - ax, y() - ay); }
+  /** Δx² + Δy² to (ax, ay) (MRPT `distance2DToSquare`). */
+  double distance2DToSquare(double ax, double ay) const {
+    return (x() - ax) * (x() - ax) + (y() - ay) * (y() - ay);
+  }
+  /** Δx² + Δy² + Δz² to (ax, ay, az) (MRPT `distance3DToSquare`). */
+  double distance3DToSquare(double ax, double ay, double az) const {
+    return (x() - ax) * (x() - ax) + (y() - ay) * (y() - ay) + (z() - az) * (z() - az);
+  }
+  /** x += v. */
+  void x_incr(double v) { x() += v; }
+  /** y += v. */
+  void y_incr(double v) { y() += v; }
+  /** A 3D pose or point: true. */
+  static constexpr bool is3DPoseOrPoint() { return true; }
+  /** This object (MRPT's CRTP accessor). */
+  const CPose3DQuat& derived() const { return *this; }
+  /** The 4x4 homogeneous matrix. */
+  template <class MATRIX44 = CMatrixDouble44>
+  MATRIX44 getHomogeneousMatrixVal() const {
+    MATRIX44 m;
+    getHomogeneousMatrix(m);
+    return m;
+  }
+  /** The inverse 4x4 homogeneous matrix, through the YPR pose of R(q). */
+  void getInverseHomogeneousMatrix(CMatrixDouble44& m) const;
+  /** The inverse 4x4 homogeneous matrix. */
+  template <class MATRIX44 = CMatrixDouble44>
+  MATRIX44 getInverseHomogeneousMatrixVal() const {
+    MATRIX44 m;
+    getInverseHomogeneousMatrix(m);
+    return m;
+  }
   /** Translation x. */
   double x() const { return m_x; }
   /** Translation y. */
@@ -739,6 +865,57 @@ class CPose3DQuat {
   double operator[](unsigned i) const { return i < 3 ? (i == 0 ? m_x : i == 1 ? m_y : m_z) : m_quat[i - 3]; }
   /** Number of components, 7. */
   static constexpr std::size_t size() { return 7; }
+  /** Never empty. */
+  static constexpr bool empty() { return false; }
+  /** 7. */
+  static constexpr std::size_t max_size() { return 7; }
+  /** Only 7 is valid (MRPT asserts it). */
+  static void resize(std::size_t n) {
+    if (n != 7) throw std::logic_error("CPose3DQuat has 7 components");
+  }
+  /** `[x y z qr qx qy qz]`, from the first component (the record's layout). */
+  double* begin() { return &m_x; }
+  /** One past the last component. */
+  double* end() { return &m_x + 7; }
+  /** From the first component. */
+  const double* begin() const { return &m_x; }
+  /** One past the last component. */
+  const double* end() const { return &m_x + 7; }
+  /** From the last component backwards. */
+  std::reverse_iterator<double*> rbegin() { return std::reverse_iterator<double*>(end()); }
+  /** Before the first component. */
+  std::reverse_iterator<double*> rend() { return std::reverse_iterator<double*>(begin()); }
+  /** Sets all 7 components to `v` (MRPT's `assign(N, v)`, N = 7). */
+  void assign(std::size_t N, double v) {
+    resize(N);
+    std::fill(begin(), end(), v);
+  }
+  /** Exchanges the values with `o`. */
+  void swap(CPose3DQuat& o) { std::swap_ranges(begin(), end(), o.begin()); }
+  /** The translation as a 3-vector. */
+  math::CVectorFixedDouble<3> xyz() const {
+    math::CVectorFixedDouble<3> v;
+    v[0] = m_x, v[1] = m_y, v[2] = m_z;
+    return v;
+  }
+  /** `[x y z qr qx qy qz]`. */
+  math::CVectorFixedDouble<7> asVectorVal() const {
+    math::CVectorFixedDouble<7> v;
+    std::copy(begin(), end(), v.data());
+    return v;
+  }
+  /** `[x y z qr qx qy qz]` into `v`. */
+  void asVector(math::CVectorFixedDouble<7>& v) const { v = asVectorVal(); }
+  /** This pose (MRPT's interface shared with the PDFs). */
+  const CPose3DQuat& getPoseMean() const { return *this; }
+  /** A 3D pose: true. */
+  static constexpr bool is_3D() { return true; }
+  /** Not a PDF: false. */
+  static constexpr bool is_PDF() { return false; }
+  /** Scales the 7 components by `s` (MRPT's, a component-wise product). */
+  void operator*=(double s) {
+    for (double* v = begin(); v != end(); ++v) *v *= s;
+  }
   /** The 4x4 homogeneous matrix (`rigid_pose3d_quat_get_homogeneous_matrix`). */
   void getHomogeneousMatrix(CMatrixDouble44& m) const { check(rigid_pose3d_quat_get_homogeneous_matrix(cp(), m.data())); }
   /** `this = A ⊕ B` (`rigid_pose3d_quat_compose_from`). */
@@ -879,6 +1056,9 @@ inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
 inline bool operator!=(const CPose3DQuat& a, const CPose3DQuat& b) { return !(a == b); }
 
 inline CPose3D::CPose3D(const CPose3DQuat& p) { check(rigid_pose3d_from_pose3d_quat(p.cp(), &m_p)); }
+inline void CPose3DQuat::getInverseHomogeneousMatrix(CMatrixDouble44& m) const {
+  CPose3D(*this).getInverseHomogeneousMatrix(m);
+}
 
 /** MRPT `TInterpolatorMethod`, in its order (the `RIGID_INTERP_*` codes). */
 enum TInterpolatorMethod {
@@ -1087,6 +1267,39 @@ class CPose3DPDFGaussian {
     check(rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(cp(), theOther.cp(), &d));
     return d;
   }
+  /** The mean. */
+  const CPose3D& getPoseMean() const { return mean; }
+  /** (covariance, mean). */
+  std::tuple<math::CMatrixDouble66, CPose3D> getCovarianceAndMean() const { return {cov, mean}; }
+  /** The covariance and the mean. */
+  void getCovarianceAndMean(math::CMatrixDouble66& c, CPose3D& m) const { c = cov, m = mean; }
+  /** The 3x3 covariance of (x, y, yaw) (MRPT `getCovSubmatrix2D`). */
+  void getCovSubmatrix2D(math::CMatrixFixed<double, 3, 3>& out_cov) const {
+    const int k[3] = {0, 1, 3};
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) out_cov(i, j) = cov(k[i], k[j]);
+  }
+  /** The covariance. */
+  void getCovariance(math::CMatrixDouble66& c) const { c = cov; }
+  /** The information matrix, `cov⁻¹` (`rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian`). */
+  void getInformationMatrix(math::CMatrixDouble66& inf) const {
+    rigid_pose3d_pdf_gaussian_inf g;
+    check(rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(cp(), &g));
+    std::copy(g.cov_inv, g.cov_inv + 36, inf.data());
+  }
+  /** 6. */
+  static constexpr std::size_t state_length = 6;
+  /** A 3D PDF: true. */
+  static constexpr bool is_3D() { return true; }
+  /** A PDF: true. */
+  static constexpr bool is_PDF() { return true; }
+  /** ∂(x ⊕ u)/∂x and ∂(x ⊕ u)/∂u (`rigid_pose3d_pdf_jacobians_pose_composition`). */
+  static void jacobiansPoseComposition(const CPose3D& x, const CPose3D& u, math::CMatrixDouble66& df_dx,
+                                       math::CMatrixDouble66& df_du) {
+    check(rigid_pose3d_pdf_jacobians_pose_composition(&x.c(), &u.c(), df_dx.data(), df_du.data()));
+  }
+  /** A covariance form: false. */
+  static constexpr bool isInfType() { return false; }
   /** The density at `x` (`rigid_pose3d_pdf_gaussian_evaluate_pdf`; a stub in MRPT). */
   double evaluatePDF(const CPose3D& x) const { return density(x, 0); }
   /** `exp(−½ dᵀC⁻¹d)` at `x` (`rigid_pose3d_pdf_gaussian_evaluate_pdf`, normalized). */
@@ -1204,6 +1417,42 @@ class CPose3DQuatPDFGaussian {
   }
   /** `this = base ⊕ this`, base a YPR pose. */
   void changeCoordinatesReference(const CPose3D& base) { changeCoordinatesReference(CPose3DQuat(base)); }
+  /** The mean. */
+  const CPose3DQuat& getPoseMean() const { return mean; }
+  /** (covariance, mean). */
+  std::tuple<math::CMatrixFixed<double, 7, 7>, CPose3DQuat> getCovarianceAndMean() const { return {cov, mean}; }
+  /** The covariance and the mean. */
+  void getCovarianceAndMean(math::CMatrixFixed<double, 7, 7>& c, CPose3DQuat& m) const { c = cov, m = mean; }
+  /** The covariance. */
+  void getCovariance(math::CMatrixFixed<double, 7, 7>& c) const { c = cov; }
+  /** The information matrix, `cov⁺` (`rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian`). */
+  void getInformationMatrix(math::CMatrixFixed<double, 7, 7>& inf) const {
+    rigid_pose3d_quat_pdf_gaussian_inf g;
+    check(rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(cp(), &g));
+    std::copy(g.cov_inv, g.cov_inv + 49, inf.data());
+  }
+  /** 7. */
+  static constexpr std::size_t state_length = 7;
+  /** ∂(x ⊕ u)/∂x, ∂(x ⊕ u)/∂u and optionally x ⊕ u (`rigid_pose3d_quat_pdf_jacobians_pose_composition`). */
+  static void jacobiansPoseComposition(const CPose3DQuat& x, const CPose3DQuat& u,
+                                       math::CMatrixFixed<double, 7, 7>& df_dx, math::CMatrixFixed<double, 7, 7>& df_du,
+                                       CPose3DQuat* out_x_oplus_u = nullptr) {
+    check(rigid_pose3d_quat_pdf_jacobians_pose_composition(x.cp(), u.cp(), df_dx.data(), df_du.data(),
+                                                           out_x_oplus_u ? out_x_oplus_u->cp() : nullptr));
+  }
+  /** A covariance form: false. */
+  static constexpr bool isInfType() { return false; }
+  /** Mahalanobis distance (`rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to`). */
+  double mahalanobisDistanceTo(const CPose3DQuatPDFGaussian& theOther) const {
+    double d;
+    check(rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(cp(), theOther.cp(), &d));
+    return d;
+  }
+  /** `out = this⁻¹ ⊕ pose_to`, correlated through `pose_to = this ⊕ out`
+   * (`rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation`). */
+  void inverseCompositionCrossCorrelation(const CPose3DQuatPDFGaussian& pose_to, CPose3DQuatPDFGaussian& out) const {
+    check(rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(cp(), pose_to.cp(), out.cp()));
+  }
   /** The density at `x` over the raw 7-vector (`rigid_pose3d_quat_pdf_gaussian_evaluate_pdf`). */
   double evaluatePDF(const CPose3DQuat& x) const { return density(x, 0); }
   /** `exp(−½ dᵀC⁻¹d)` at `x` (`rigid_pose3d_quat_pdf_gaussian_evaluate_pdf`, normalized). */
@@ -1316,6 +1565,43 @@ class CPose3DPDFGaussianInf {
   void changeCoordinatesReference(const CPose3D& base) {
     check(rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference(cp(), &base.c(), cp()));
   }
+  /** The covariance, through the covariance form. */
+  void getCovariance(math::CMatrixDouble66& c) const { c = covariance_form().cov; }
+  /** The entropy, through the covariance form. */
+  double getCovarianceEntropy() const { return covariance_form().getCovarianceEntropy(); }
+  /** The mean. */
+  CPose3D getMeanVal() const { return mean; }
+  /** 6. */
+  static constexpr std::size_t state_length = 6;
+  /** A 3D PDF: true. */
+  static constexpr bool is_3D() { return true; }
+  /** A PDF: true. */
+  static constexpr bool is_PDF() { return true; }
+  /** As `CPose3DPDFGaussian::jacobiansPoseComposition`. */
+  static void jacobiansPoseComposition(const CPose3D& x, const CPose3D& u, math::CMatrixDouble66& df_dx,
+                                       math::CMatrixDouble66& df_du) {
+    CPose3DPDFGaussian::jacobiansPoseComposition(x, u, df_dx, df_du);
+  }
+  /** An information form: true. */
+  static constexpr bool isInfType() { return true; }
+  /** The 3x3 information of (x, y, yaw) (MRPT `getInvCovSubmatrix2D`). */
+  void getInvCovSubmatrix2D(math::CMatrixFixed<double, 3, 3>& out_cov) const {
+    const int k[3] = {0, 1, 3};
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) out_cov(i, j) = cov_inv(k[i], k[j]);
+  }
+  /** A sample, through the covariance form. */
+  void drawSingleSample(CPose3D& outPart) const { covariance_form().drawSingleSample(outPart); }
+  /** `N` samples, through the covariance form. */
+  void drawManySamples(std::size_t N, std::vector<math::CVectorDouble>& outSamples) const {
+    covariance_form().drawManySamples(N, outSamples);
+  }
+  /** `this⁻¹`. */
+  CPose3DPDFGaussianInf operator-() const {
+    CPose3DPDFGaussianInf o;
+    inverse(o);
+    return o;
+  }
   /** The density at `x`, through the covariance form. */
   double evaluatePDF(const CPose3D& x) const { return covariance_form().evaluatePDF(x); }
   /** `exp(−½ dᵀΛd)` at `x`, through the covariance form. */
@@ -1384,6 +1670,36 @@ class CPose3DQuatPDFGaussianInf {
   /** `this = base ⊕ this` (`rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference`). */
   void changeCoordinatesReference(const CPose3DQuat& base) {
     check(rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference(cp(), base.cp(), cp()));
+  }
+  /** The mean. */
+  const CPose3DQuat& getPoseMean() const { return mean; }
+  /** The covariance, through the covariance form. */
+  void getCovariance(math::CMatrixFixed<double, 7, 7>& c) const { c = covariance_form().cov; }
+  /** The entropy, through the covariance form. */
+  double getCovarianceEntropy() const { return covariance_form().getCovarianceEntropy(); }
+  /** The mean. */
+  CPose3DQuat getMeanVal() const { return mean; }
+  /** 7. */
+  static constexpr std::size_t state_length = 7;
+  /** As `CPose3DQuatPDFGaussian::jacobiansPoseComposition`. */
+  static void jacobiansPoseComposition(const CPose3DQuat& x, const CPose3DQuat& u,
+                                       math::CMatrixFixed<double, 7, 7>& df_dx, math::CMatrixFixed<double, 7, 7>& df_du,
+                                       CPose3DQuat* out_x_oplus_u = nullptr) {
+    CPose3DQuatPDFGaussian::jacobiansPoseComposition(x, u, df_dx, df_du, out_x_oplus_u);
+  }
+  /** An information form: true. */
+  static constexpr bool isInfType() { return true; }
+  /** A sample, through the covariance form. */
+  void drawSingleSample(CPose3DQuat& outPart) const { covariance_form().drawSingleSample(outPart); }
+  /** `N` samples, through the covariance form. */
+  void drawManySamples(std::size_t N, std::vector<math::CVectorDouble>& outSamples) const {
+    covariance_form().drawManySamples(N, outSamples);
+  }
+  /** `this⁻¹`. */
+  CPose3DQuatPDFGaussianInf operator-() const {
+    CPose3DQuatPDFGaussianInf o;
+    inverse(o);
+    return o;
   }
   /** The density at `x`, through the covariance form. */
   double evaluatePDF(const CPose3DQuat& x) const { return covariance_form().evaluatePDF(x); }
@@ -1499,6 +1815,18 @@ struct SE<3> {
   using matrix_TxT = math::CMatrixDouble66;
   /** 12x12. */
   using matrix_MxM = math::CMatrixFixed<double, 12, 12>;
+  /** Entries of [R | t]. */
+  static constexpr std::size_t MANIFOLD_DIM = 12;
+  /** vec([R | t]), column-major. */
+  using manifold_vector = math::CVectorFixedDouble<12>;
+  /** vec([R | t]) column-major (`rigid_pose3d_get_as_12_vector`). */
+  static manifold_vector asManifoldVector(const type& pose) {
+    manifold_vector v;
+    pose.getAs12Vector(v);
+    return v;
+  }
+  /** The pose of vec([R | t]) (`rigid_pose3d_from_12_vector`; rejects a non-rotation). */
+  static type fromManifoldVector(const manifold_vector& v) { return type(v); }
 
   /** (e^[ω]×, t), translation passed through (`rigid_se3_pseudo_exp`). */
   static type exp(const tangent_vector& x);

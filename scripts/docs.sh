@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The docs build: redraws the pictures (docs/img/, from the committed data and
-# a fresh run of singularity_sweep), checks that every document refers only
+# a fresh run of singularity_sweep), checks the coverage table of MRPT's
+# members against the headers (scripts/coverage.py), checks that every document refers only
 # to files in the repository, and runs Doxygen over rigid.h, README.md and
 # docs/ with every warning an error (HTML in build/docs/html).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/packages.sh
-ensure_packages doxygen cmake g++ libmrpt-poses-dev libeigen3-dev python3
+ensure_packages doxygen cmake g++ libmrpt-poses-dev libeigen3-dev python3 clang-19
 source scripts/lib/version.sh
 version=$(rigid_version)
 
@@ -23,6 +24,9 @@ mkdir -p docs/img
 MPLCONFIGDIR="$PWD/build/docs-venv/mpl" "$venv/bin/python" scripts/docs/plot.py \
   docs/data/singularity_errors.csv docs/data/bench_vs_mrpt.csv docs/img
 echo "ok    pictures: $(ls docs/img | tr '\n' ' ')"
+
+# The coverage table of MRPT's members (docs/coverage.md) matches the headers and rigid.hpp.
+python3 scripts/coverage.py --check
 
 # References: every relative link, and every backticked path into the tree.
 missing=0

@@ -361,6 +361,17 @@ static void gaussians(Lcg& rng, const P::CPose3D& a, const P::CPose3D& b) {
   }
   out("6D mahalanobisDistanceTo", {A.mahalanobisDistanceTo(B)});
   out("6D getCovarianceEntropy", {A.getCovarianceEntropy()});
+  {
+    M::CMatrixDouble66 inf, dfx, dfu;
+    A.getInformationMatrix(inf);
+    out_matrix("6D getInformationMatrix", inf, 6, 6);
+    // jacobiansPoseComposition: compared in mrpt_pdf, away from the angles
+    // where MRPT's route through 7D flips a sign (docs/deviations.md).
+    P::CPose3DPDFGaussian::jacobiansPoseComposition(a, b, dfx, dfu);
+    if (product_qr(qa, qb) > 0) out_matrix("6D jacobiansPoseComposition df_du", dfu, 6, 6);
+    out("distance2DTo distance2DToSquare distance3DToSquare",
+        {a.distance2DTo(1, 2), a.distance2DToSquare(1, 2), a.distance3DToSquare(1, 2, 3)});
+  }
   {  // The information form where MRPT computes it right (docs/deviations.md).
     P::CPose3DPDFGaussianInf IA, IB;
     IA.copyFrom(A);
