@@ -27,6 +27,8 @@ echo "ok    pictures: $(ls docs/img | tr '\n' ' ')"
 
 # The coverage table of MRPT's members (docs/coverage.md) matches the headers and rigid.hpp.
 python3 scripts/coverage.py --check
+# Every row of the C mapping table names declared functions, each compared with MRPT.
+python3 scripts/mapping_rows.py
 
 # References: every relative link, and every backticked path into the tree.
 missing=0

@@ -5,6 +5,7 @@
 // constant 10.11 branch below θ = 4.5e-3, jacob_dexpe_de ignoring its argument,
 // the pseudo-exponential's translation) rigid is checked against __float128
 // references or finite differences instead.
+#include <mrpt/math/geometry.h>
 #include <mrpt/poses/Lie/SE.h>
 #include <mrpt/poses/Lie/SO.h>
 
@@ -210,6 +211,20 @@ int main() {
     auto mv = SO3::vee_RmRt(mm);
     double mva[3] = {mv[0], mv[1], mv[2]};
     rep.values("so3_vee_rmrt (SO<3>::vee_RmRt) of any 3x3", v, mva, 3);
+    // rigid_so3_vee: the vee of the skew part, half of vee_RmRt (exact in binary).
+    double h[3], half[3] = {mva[0] / 2, mva[1] / 2, mva[2] / 2};
+    if (std::fabs(mva[0]) + std::fabs(mva[1]) + std::fabs(mva[2]) < 1e300) {
+      rep.ok("so3_vee", rigid_so3_vee(m, h));
+      rep.values("so3_vee = SO<3>::vee_RmRt / 2", h, half, 3);
+    }
+  }
+  // skew_symmetric3: the hat of 10,000 vectors.
+  for (int i = 0; i < N_RANDOM; i++) {
+    double w[3] = {rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)}, hat[9], mh[9];
+    rep.ok("so3_hat", rigid_so3_hat(w, hat));
+    auto mm = mrpt::math::skew_symmetric3(mrpt::math::CVectorFixedDouble<3>(w));
+    to_array(mm, mh);
+    rep.values("so3_hat (skew_symmetric3)", hat, mh, 9, 0);
   }
 
   // SE(3): the pseudo exp/log are MRPT's; rigid_se3_exp is the true exponential.

@@ -706,6 +706,16 @@ static void test_uncertainty(const std::vector<Case>& cs) {
     check(rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(&g7, &x7, 1, &w7[1]), "evaluate_pdf7");
     double m7v[2] = {m7.evaluatePDF(mx7), m7.evaluateNormalizedPDF(mx7)};
     rep.values("quat_pdf_gaussian_evaluate_pdf 7D, normalized (evaluatePDF, evaluateNormalizedPDF)", w7, m7v, 2);
+    {  // Mahalanobis distance of two full-rank 7D Gaussians (a rank-6 sum is SINGULAR).
+      rigid_pose3d_quat_pdf_gaussian h7 = g7;
+      h7.mean = x7;
+      CPose3DQuatPDFGaussian n7 = m7;
+      n7.mean = mx7;
+      double dm;
+      check(rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(&g7, &h7, &dm), "mahalanobis7");
+      rep.value("quat_pdf_gaussian_mahalanobis_distance_to (mahalanobisDistanceTo), full rank", dm,
+                m7.mahalanobisDistanceTo(n7));
+    }
     check(rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(&g7, &e), "entropy7");
     rep.value("quat_pdf_gaussian_get_covariance_entropy (getCovarianceEntropy)", e, m7.getCovarianceEntropy());
     double z7[2 * 7];
