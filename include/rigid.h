@@ -2233,8 +2233,9 @@ rigid_status rigid_pose3d_pdf_gaussian_evaluate_pdf(const struct rigid_pose3d_pd
 /**
  * The density of `g` at `x` over the raw 7-vector `x − μ` (MRPT
  * `CPose3DQuatPDFGaussian::evaluatePDF`, `evaluateNormalizedPDF` with
- * `normalized` 1). A covariance converted from 6D has rank 6: SINGULAR
- * (MRPT returns garbage, 8e13 at the mean). Statuses: OK, NULL_ARGUMENT,
+ * `normalized` 1). SINGULAR where the smallest eigenvalue of C is within
+ * 1e-9 of the largest: every covariance converted from 6D has rank 6
+ * (MRPT returns garbage there, 8e13 at the mean). Statuses: OK, NULL_ARGUMENT,
  * NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT
  * (normalized), SINGULAR, NOT_REPRESENTABLE.
  */
