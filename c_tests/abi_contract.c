@@ -278,7 +278,7 @@ int main(void) {
             c.d[k] = abi_special(sp);
             run(&c, "special value");
           }
-        if (e->params[k].kind == ABI_OUT || e->params[k].kind == ABI_TEXT_OUT)
+        if (e->params[k].kind == ABI_OUT || e->params[k].kind == ABI_TEXT_OUT || e->params[k].kind == ABI_INT_OUT)
           for (j = 0; j < e->nparams; j++)
             if (abi_kind_is_input(e->params[j].kind) && e->params[j].kind != ABI_VIEW_IN) {
               reset(&c);

@@ -75,7 +75,7 @@ static int abi_kind_is_scalar(enum abi_kind k) {
   return k == ABI_DOUBLE || k == ABI_FLAG || k == ABI_COUNT || k == ABI_TEXT_LEN || k == ABI_TEXT_SIZE;
 }
 static int abi_kind_is_output(enum abi_kind k) {
-  return k == ABI_OUT || k == ABI_VIEW_OUT || k == ABI_TEXT_OUT || k == ABI_ACC_INOUT;
+  return k == ABI_OUT || k == ABI_VIEW_OUT || k == ABI_TEXT_OUT || k == ABI_INT_OUT || k == ABI_ACC_INOUT;
 }
 static int abi_kind_is_input(enum abi_kind k) { return !abi_kind_is_output(k) && !abi_kind_is_scalar(k); }
 static int abi_kind_is_pointer(enum abi_kind k) { return !abi_kind_is_scalar(k); }
@@ -223,7 +223,7 @@ static void abi_fill_valid(const abi_export *e, int k, uint64_t *s, abi_case *c)
       b[12] = b[13] = b[14] = 0, b[15] = 1;
     }
     break;
-  case ABI_OUT: case ABI_TEXT_OUT:
+  case ABI_OUT: case ABI_TEXT_OUT: case ABI_INT_OUT:
     memset(b, 0xA5, sizeof abi_buf[k]);
     break;
   case ABI_TEXT_IN: abi_text(e, s, (char *)b); break;
@@ -330,7 +330,7 @@ static int abi_run(const abi_case *c, char *why, size_t whylen) {
   for (k = 0; k < e->nparams; k++) {
     int is_output = abi_kind_is_output(e->params[k].kind);
     if (memcmp(abi_before[k], abi_buf[k], sizeof abi_buf[k]) == 0) continue;
-    if (e->params[k].kind == ABI_TEXT_OUT) continue; /* bytes, not doubles */
+    if (e->params[k].kind == ABI_TEXT_OUT || e->params[k].kind == ABI_INT_OUT) continue; /* not doubles */
     if (!is_output && !aliased[k] && abi_kind_is_input(e->params[k].kind)) {
       snprintf(why, whylen, "changed input %s", e->params[k].name);
       return status;

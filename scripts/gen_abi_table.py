@@ -48,7 +48,7 @@ KINDS = {
     "size_t": "COUNT",
     "const char *": "TEXT_IN",
     "const struct rigid_stamped_pose *": "STAMPED",
-    "int32_t *": "OUT",
+    "int32_t *": "INT_OUT",
     "struct rigid_pose3d_average *": "ACC_INOUT",
     "const struct rigid_pose3d_average *": "ACC_IN",
     "char *": "TEXT_OUT",
