@@ -36,6 +36,12 @@ int main() {
     gq.emplace_back(g.back());
   }
   auto n = [](int i) { return (i + 1) & (RING - 1); };
+  std::vector<CPose3DPDFGaussianInf> gi(RING);
+  std::vector<CPose3DQuatPDFGaussianInf> gqi(RING);
+  for (int i = 0; i < RING; i++) gi[i].copyFrom(g[i]), gqi[i].copyFrom(gq[i]);
+  CPose3DInterpolator interp;
+  for (int i = 0; i < RING; i++) interp.insert(rigid::Clock::time_point(rigid::Clock::duration(10000000LL * (i + 1))), p[i]);
+  const std::vector<rigid_stamped_pose>& path = interp.path();
   struct Row {
     std::string op;
     std::function<double(int)> c, cpp;
@@ -66,6 +72,42 @@ int main() {
       {"CPose3DQuatPDFGaussian a+b / rigid_pose3d_quat_pdf_gaussian_compose",
        [&](int i) { rigid_pose3d_quat_pdf_gaussian a = gq[i].c(), b = gq[n(i)].c(), o; chk(rigid_pose3d_quat_pdf_gaussian_compose(&a, &b, &o)); return o.cov[0]; },
        [&](int i) { return (gq[i] + gq[n(i)]).cov(0, 0); }, 50000},
+      {"CPose3DPDFGaussianInf::changeCoordinatesReference / rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference",
+       [&](int i) { rigid_pose3d_pdf_gaussian_inf o = *gi[i].cp(); chk(rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference(&o, &p[n(i)].c(), &o)); return o.cov_inv[0]; },
+       [&](int i) { CPose3DPDFGaussianInf o = gi[i]; o.changeCoordinatesReference(p[n(i)]); return o.cov_inv(0, 0); }, 50000},
+      {"CPose3DQuatPDFGaussianInf::changeCoordinatesReference / rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference",
+       [&](int i) { rigid_pose3d_quat_pdf_gaussian_inf o = *gqi[i].cp(); chk(rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference(&o, q[n(i)].cp(), &o)); return o.cov_inv[0]; },
+       [&](int i) { CPose3DQuatPDFGaussianInf o = gqi[i]; o.changeCoordinatesReference(q[n(i)]); return o.cov_inv(0, 0); }, 20000},
+      {"CPose3D::asString / rigid_pose3d_as_string",
+       [&](int i) { char b[RIGID_TEXT_CAPACITY]; size_t l; chk(rigid_pose3d_as_string(&p[i].c(), RIGID_TEXT_MRPT, b, sizeof b, &l)); return double(l); },
+       [&](int i) { return double(p[i].asString().size()); }, 100000},
+      {"CPose3D::sphericalCoordinates / rigid_pose3d_spherical_coordinates",
+       [&](int i) { rigid_point3d g3 = {1, 2, 3}; double r, y, z; chk(rigid_pose3d_spherical_coordinates(&p[i].c(), &g3, &r, &y, &z)); return r; },
+       [&](int i) { double r, y, z; p[i].sphericalCoordinates(rigid::math::TPoint3D(1, 2, 3), r, y, z); return r; }, 1000000},
+      {"math::slerp(CQuaternionDouble) / rigid_quaternion_slerp",
+       [&](int i) { rigid_quaternion o; chk(rigid_quaternion_slerp(&q[i].quat().c(), &q[n(i)].quat().c(), 0.3, &o)); return o.qr; },
+       [&](int i) { CQuaternionDouble o; rigid::math::slerp(q[i].quat(), q[n(i)].quat(), 0.3, o); return o.r(); }, 1000000},
+      {"SE_average<3> append x2 + get_average / rigid_pose3d_average_*",
+       [&](int i) {
+         rigid_pose3d_average a = {};
+         rigid_pose3d o;
+         chk(rigid_pose3d_average_append(&a, &p[i].c(), 1.0));
+         chk(rigid_pose3d_average_append(&a, &p[n(i)].c(), 2.0));
+         chk(rigid_pose3d_average_get(&a, &o));
+         return o.x;
+       },
+       [&](int i) { SE_average<3> a; CPose3D o; a.append(p[i], 1.0); a.append(p[n(i)], 2.0); a.get_average(o); return o.x(); }, 200000},
+      {"CPose3DInterpolator::interpolate / rigid_pose3d_interpolate",
+       [&](int i) {
+         // The same time, converted from ticks as rigid.hpp converts it.
+         const auto t = rigid::Clock::duration(15000000 + 10000000LL * i);
+         const double ts = std::chrono::duration_cast<std::chrono::duration<double>>(t).count();
+         rigid_pose3d o;
+         int32_t v;
+         chk(rigid_pose3d_interpolate(path.data(), path.size(), ts, RIGID_INTERP_LINEAR_SLERP, -1.0, &o, &v));
+         return o.x;
+       },
+       [&](int i) { CPose3D o; bool v; interp.interpolate(rigid::Clock::time_point(rigid::Clock::duration(15000000 + 10000000LL * i)), o, v); return o.x(); }, 200000},
   };
   std::printf("%-66s | %8s | %8s | %s\n", "operation (rigid.hpp / rigid.h)", "C ns", "C++ ns", "difference ns");
   for (auto& r : rows) {
