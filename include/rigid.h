@@ -826,7 +826,7 @@ rigid_status rigid_pose3d_geodesic(const struct rigid_pose3d *a,
  * no limit, MRPT's default). A binary search: the call reads and checks
  * only the points it uses (finite, increasing; INVALID_ARGUMENT else), so
  * an unsorted path gives a wrong pose, never a crash; `rigid_pose3d_interpolate_n`
- * checks the whole path. `path` must be 8-byte aligned. Statuses: OK,
+ * checks the whole path. Statuses: OK,
  * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (method, path, n),
  * NOT_REPRESENTABLE.
  */

@@ -530,7 +530,7 @@ unsafe fn quat_points(
 
 /// Whether the arrays `a[0..na]` and `b[0..nb]` overlap; INVALID_ARGUMENT
 /// for a count whose byte size could not be one allocation (it overflows).
-fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> FfiResult<bool> {
+pub(crate) fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> FfiResult<bool> {
     let bytes = |n: usize, size: usize| {
         n.checked_mul(size).filter(|v| *v <= isize::MAX as usize).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
     };

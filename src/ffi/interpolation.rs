@@ -1,6 +1,7 @@
 //! Exports for SLERP, the SE(3) geodesic and path interpolation (MRPT
 //! `mrpt::math::slerp`, `slerp_ypr`, `CPose3DInterpolator::interpolate`).
 
+use super::batch::array_overlap;
 use super::guard::{FfiResult, finite, guard, read, required, write};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -196,9 +197,17 @@ fn path_in(path: *const rigid_stamped_pose, n: usize) -> FfiResult<CPath> {
     Ok(CPath { p: path, n })
 }
 
-/// The points in `range` finite and strictly increasing in time.
-fn path_valid(path: &CPath, range: core::ops::Range<usize>) -> FfiResult<()> {
+/// The points in `range` finite and strictly increasing in time (else
+/// NON_FINITE, INVALID_ARGUMENT); and whether they are bounded: coordinates
+/// within ±1e50, times within ±1e100 and every gap in [1e-20, 1e20]. On a
+/// bounded path every method's result is finite: the spline is within
+/// 20·Y·R⁴ and the least-squares line within 600·Y·R² of the largest
+/// coordinate Y (R the ratio of the largest gap to the smallest, at most
+/// 1e40), and so are their intermediate terms.
+fn check_path(path: &CPath, range: core::ops::Range<usize>) -> FfiResult<bool> {
+    let first = range.start;
     let mut prev = f64::NEG_INFINITY;
+    let mut bounded = true;
     for i in range {
         let (t, p) = path.at(i);
         finite(&[t])?;
@@ -206,30 +215,9 @@ fn path_valid(path: &CPath, range: core::ops::Range<usize>) -> FfiResult<()> {
         if t <= prev {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
-        prev = t;
-    }
-    Ok(())
-}
-
-/// The whole path finite and strictly increasing in time (else NON_FINITE,
-/// INVALID_ARGUMENT); and whether it is bounded: coordinates within ±1e50,
-/// times within ±1e100 and every gap in [1e-20, 1e20]. On a bounded path
-/// every method's result is finite: the spline is within 20·Y·R⁴ and the
-/// least-squares line within 600·Y·R² of the largest coordinate Y (R the
-/// ratio of the largest gap to the smallest, at most 1e40), and so are
-/// their intermediate terms.
-fn path_bounded(path: &CPath) -> FfiResult<bool> {
-    let mut prev = f64::NEG_INFINITY;
-    let mut bounded = true;
-    for i in 0..path.len() {
-        let (t, p) = path.at(i);
-        finite(&[t])?;
-        finite(&p)?;
-        if t <= prev {
-            return Err(RIGID_STATUS_INVALID_ARGUMENT);
-        }
         let gap = t - prev;
-        bounded &= t.abs() <= 1e100 && p.iter().all(|v| v.abs() <= 1e50) && (i == 0 || (1e-20..=1e20).contains(&gap));
+        bounded &=
+            t.abs() <= 1e100 && p.iter().all(|v| v.abs() <= 1e50) && (i == first || (1e-20..=1e20).contains(&gap));
         prev = t;
     }
     Ok(bounded)
@@ -255,7 +243,7 @@ fn query(path: &CPath, i3: usize, t: f64, method: Method, max_dt: f64) -> FfiRes
 /// no limit, MRPT's default). A binary search: the call reads and checks
 /// only the points it uses (finite, increasing; INVALID_ARGUMENT else), so
 /// an unsorted path gives a wrong pose, never a crash; `rigid_pose3d_interpolate_n`
-/// checks the whole path. `path` must be 8-byte aligned. Statuses: OK,
+/// checks the whole path. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (method, path, n),
 /// NOT_REPRESENTABLE.
 #[must_use]
@@ -276,7 +264,7 @@ pub unsafe extern "C" fn rigid_pose3d_interpolate(
         finite(&[t, max_dt])?;
         let path = path_in(path, n)?;
         let i3 = interpolation::locate(&path, t);
-        path_valid(&path, interpolation::support(&path, i3, t, method))?;
+        check_path(&path, interpolation::support(&path, i3, t, method))?;
         let (p, valid) = query(&path, i3, t, method, max_dt)?;
         // SAFETY: the outputs are not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
         unsafe {
@@ -316,22 +304,17 @@ pub unsafe extern "C" fn rigid_pose3d_interpolate_n(
         if times.is_null() {
             return Err(RIGID_STATUS_NULL_ARGUMENT);
         }
-        let bytes = |k: usize, size: usize| k.checked_mul(size).filter(|b| *b <= isize::MAX as usize);
-        let (tb, ob, vb) = (bytes(m, 8), bytes(m, size_of::<rigid_pose3d>()), bytes(m, 4));
-        let (Some(tb), Some(ob), Some(vb)) = (tb, ob, vb) else { return Err(RIGID_STATUS_INVALID_ARGUMENT) };
-        let span = |p: usize, b: usize| p..p.saturating_add(b);
-        let pb = n * size_of::<rigid_stamped_pose>();
-        let ins = [span(path.p as usize, pb), span(times as usize, tb)];
-        let outs = [span(out as usize, ob), span(out_valid as usize, vb)];
-        let meet = |a: &core::ops::Range<usize>, b: &core::ops::Range<usize>| a.start < b.end && b.start < a.end;
-        if meet(&outs[0], &outs[1]) || ins.iter().any(|i| outs.iter().any(|o| meet(i, o))) {
+        let outs_meet = array_overlap(out, m, out_valid, m)?;
+        let ins_meet = [array_overlap(path.p, n, out, m)?, array_overlap(path.p, n, out_valid, m)?];
+        let times_meet = [array_overlap(times, m, out, m)?, array_overlap(times, m, out_valid, m)?];
+        if outs_meet || ins_meet.contains(&true) || times_meet.contains(&true) {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
         let time = |k: usize| {
             // SAFETY: k < m doubles behind `times` (ffi contract 3).
             unsafe { times.add(k).read_unaligned() }
         };
-        let bounded = path_bounded(&path)?;
+        let bounded = check_path(&path, 0..n)?;
         for k in 0..m {
             finite(&[time(k)])?;
         }

@@ -3,6 +3,7 @@
 //! (`getCovarianceEntropy`), many samples (`drawManySamples`), the uncertain
 //! point through a Gaussian quaternion pose, and the conversion Jacobians.
 
+use super::batch::array_overlap;
 use super::guard::{FfiResult, finite_out, guard, read, read_finite, required, write, write_matrix};
 use super::pdf_types::*;
 use super::pdf_types::{read_pdf6 as in6, read_pdf7 as in7};
@@ -113,14 +114,36 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(
     })
 }
 
-/// The byte size of `n` elements of `size` bytes, if one allocation can hold it.
-fn bytes(n: usize, size: usize) -> FfiResult<usize> {
-    n.checked_mul(size).filter(|b| *b <= isize::MAX as usize).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
-}
-
-/// Whether [a, a + na) and [b, b + nb) overlap.
-fn overlap(a: usize, na: usize, b: usize, nb: usize) -> bool {
-    a < b.saturating_add(nb) && b < a.saturating_add(na)
+/// The samples `sample(zₖ)` of the `n` rows of D draws at `z` into
+/// `out[k]`: `z` and `out` must not overlap (INVALID_ARGUMENT); every
+/// sample is made and checked before any is written (MRPT `drawManySamples`).
+unsafe fn draw_many<const D: usize, R>(
+    z: *const f64,
+    n: usize,
+    out: *mut R,
+    sample: impl Fn(&[f64; D]) -> FfiResult<R>,
+) -> FfiResult<()> {
+    if n == 0 {
+        return Ok(());
+    }
+    required(out)?;
+    if z.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    if array_overlap(z.cast::<[f64; D]>(), n, out, n)? {
+        return Err(RIGID_STATUS_INVALID_ARGUMENT);
+    }
+    // SAFETY: k < n rows of D doubles behind `z` (ffi contract 1, 3).
+    let draw = |k: usize| unsafe { read_finite::<D>(z.add(D * k)) };
+    for k in 0..n {
+        sample(&draw(k)?)?;
+    }
+    for k in 0..n {
+        let s = sample(&draw(k)?)?;
+        // SAFETY: k < n records behind `out`, which overlaps no input (checked) (ffi contract 1, 3).
+        unsafe { write(out.add(k), s) };
+    }
+    Ok(())
 }
 
 /// `n` samples into `out[k]` from the caller's standard-normal draws `z`
@@ -140,31 +163,13 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_many_samples(
     guard(|| {
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { in6(g)? };
-        if n == 0 {
-            return Ok(());
-        }
-        required(out)?;
-        if z.is_null() {
-            return Err(RIGID_STATUS_NULL_ARGUMENT);
-        }
-        let (zb, ob) = (bytes(n, 48)?, bytes(n, size_of::<rigid_pose3d>())?);
-        if overlap(z as usize, zb, out as usize, ob) {
-            return Err(RIGID_STATUS_INVALID_ARGUMENT);
-        }
         let l = cholesky_psd(&g.cov);
-        // SAFETY: k < n rows of 6 doubles behind `z` (ffi contract 1, 3).
-        let draw = |k: usize| unsafe { read_finite::<6>(z.add(6 * k)) };
-        for k in 0..n {
-            if !rigid_pose3d::from_core(&g.sample_with(&l, &draw(k)?)).is_valid() {
-                return Err(RIGID_STATUS_NOT_REPRESENTABLE);
-            }
-        }
-        for k in 0..n {
-            let s = rigid_pose3d::from_core(&g.sample_with(&l, &draw(k)?));
-            // SAFETY: k < n records behind `out`, which overlaps no input (checked) (ffi contract 1, 3).
-            unsafe { write(out.add(k), s) };
-        }
-        Ok(())
+        let sample = |z: &[f64; 6]| {
+            let s = rigid_pose3d::from_core(&g.sample_with(&l, z));
+            if s.is_valid() { Ok(s) } else { Err(RIGID_STATUS_NOT_REPRESENTABLE) }
+        };
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { draw_many(z, n, out, sample) }
     })
 }
 
@@ -184,34 +189,14 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_many_samples(
     guard(|| {
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let g = unsafe { in7(g)? };
-        if n == 0 {
-            return Ok(());
-        }
-        required(out)?;
-        if z.is_null() {
-            return Err(RIGID_STATUS_NULL_ARGUMENT);
-        }
-        let (zb, ob) = (bytes(n, 56)?, bytes(n, size_of::<rigid_pose3d_quat>())?);
-        if overlap(z as usize, zb, out as usize, ob) {
-            return Err(RIGID_STATUS_INVALID_ARGUMENT);
-        }
         let l = cholesky_psd(&g.cov);
-        // SAFETY: k < n rows of 7 doubles behind `z` (ffi contract 1, 3).
-        let draw = |k: usize| unsafe { read_finite::<7>(z.add(7 * k)) };
-        let sample = |k: usize| -> FfiResult<rigid_pose3d_quat> {
-            let s = g.sample_with(&l, &draw(k)?);
+        let sample = |z: &[f64; 7]| {
+            let s = g.sample_with(&l, z);
             finite_out(&[s.t.x, s.t.y, s.t.z, s.q.r, s.q.x, s.q.y, s.q.z])?;
             Ok(rigid_pose3d_quat::from_core(&s))
         };
-        for k in 0..n {
-            sample(k)?;
-        }
-        for k in 0..n {
-            let s = sample(k)?;
-            // SAFETY: k < n records behind `out`, which overlaps no input (checked) (ffi contract 1, 3).
-            unsafe { write(out.add(k), s) };
-        }
-        Ok(())
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { draw_many(z, n, out, sample) }
     })
 }
 
