@@ -285,6 +285,9 @@ static int abi_run(const abi_case *c, char *why, size_t whylen) {
   const abi_export *e = &ABI_EXPORTS[c->fn];
   void *ptr[ABI_MAX_PARAMS];
   int k, i, status, aliased[ABI_MAX_PARAMS] = {0}, points_plain = 1;
+  /* Doubles of buffer k that a non-double output aliased into it may have
+   * overwritten: index 0 for an int32_t, all of them for a text. */
+  int not_doubles[ABI_MAX_PARAMS] = {0};
   why[0] = 0;
   for (k = 0; k < e->nparams; k++) {
     enum abi_kind kind = e->params[k].kind;
@@ -292,6 +295,8 @@ static int abi_run(const abi_case *c, char *why, size_t whylen) {
     ptr[k] = NULL;
     if (!abi_kind_is_pointer(kind) || c->mode[k] == ABI_NULL) continue;
     if (src != k) aliased[src] = 1;
+    if (src != k && kind == ABI_INT_OUT && not_doubles[src] == 0) not_doubles[src] = 1;
+    if (src != k && kind == ABI_TEXT_OUT) not_doubles[src] = ABI_BUF;
     if (kind == ABI_VIEW_IN || kind == ABI_VIEW_OUT) {
       double *base = abi_buf[src];
       size_t sx = c->vx[k], sy = c->vy[k], sz = c->vz[k], st = c->vstride[k];
@@ -335,7 +340,7 @@ static int abi_run(const abi_case *c, char *why, size_t whylen) {
       snprintf(why, whylen, "changed input %s", e->params[k].name);
       return status;
     }
-    for (i = 0; i < ABI_BUF; i++)
+    for (i = not_doubles[k]; i < ABI_BUF; i++)
       if (memcmp(&abi_before[k][i], &abi_buf[k][i], sizeof(double)) != 0 && !isfinite(abi_buf[k][i]) && points_plain) {
         snprintf(why, whylen, "returned OK with a non-finite %s[%d]", e->params[k].name, i);
         return status;
