@@ -1,0 +1,57 @@
+"""rigid: SE(3) rigid-body transforms mirroring MRPT's CPose3D / CPose3DQuat.
+
+A binding of rigid's C ABI (`include/rigid.h`) with cffi: every call is one
+C function, every status other than OK raises a `RigidError` subclass, and
+nothing is written on error.
+
+    >>> import rigid
+    >>> a = rigid.Pose3D(1, 2, 3, 0.1, 0.2, 0.3)
+    >>> a + rigid.Pose3D(0, 0, 1)   # a ⊕ b, MRPT's text form
+"""
+from . import se3, so3
+from ._core import (
+    INTERPOLATION_METHODS,
+    POSE3D_DTYPE,
+    STAMPED_POSE_DTYPE,
+    Pinhole,
+    Pose3D,
+    Pose3DQuat,
+    PoseInterpolator,
+    Quaternion,
+    average,
+    compose_n,
+    pose_array,
+    pose_at,
+    poses_from_matrices,
+    poses_to_matrices,
+)
+from ._errors import (
+    BehindCameraError,
+    BufferTooSmallError,
+    InvalidArgumentError,
+    NonFiniteError,
+    NotARotationError,
+    NotRepresentableError,
+    NotSymmetricPSDError,
+    NullArgumentError,
+    PanicError,
+    ParseError,
+    RigidError,
+    SingularError,
+    ZeroQuaternionError,
+)
+from ._ffi import ffi, lib
+from .gaussian import Point3DPDFGaussian, Pose3DPDFGaussian, Pose3DQuatPDFGaussian
+
+__version__ = ffi.string(lib.rigid_version()).decode()
+
+__all__ = [
+    "se3", "so3", "Quaternion", "Pose3D", "Pose3DQuat", "Pinhole", "PoseInterpolator",
+    "Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Point3DPDFGaussian",
+    "POSE3D_DTYPE", "STAMPED_POSE_DTYPE", "INTERPOLATION_METHODS",
+    "average", "compose_n", "pose_array", "pose_at", "poses_from_matrices", "poses_to_matrices",
+    "RigidError", "NullArgumentError", "NonFiniteError", "ZeroQuaternionError", "NotARotationError",
+    "NotSymmetricPSDError", "InvalidArgumentError", "PanicError", "BehindCameraError",
+    "SingularError", "NotRepresentableError", "ParseError", "BufferTooSmallError",
+    "ffi", "lib",
+]

@@ -1,0 +1,106 @@
+"""Array plumbing between numpy and the C ABI."""
+import numpy as np
+
+from ._errors import raise_status
+from ._ffi import ffi, lib
+
+F64 = np.dtype(np.float64)
+
+
+def check(function: str, status: int) -> None:
+    if status:
+        raise_status(function, status)
+
+
+def f64(a, shape, name: str) -> np.ndarray:
+    """`a` as a C-contiguous float64 array of exactly `shape` (a copy only if needed)."""
+    try:
+        arr = np.ascontiguousarray(a, dtype=F64)
+    except (TypeError, ValueError) as e:
+        raise TypeError(f"{name}: expected an array of float64 of shape {shape}: {e}") from None
+    if arr.shape != shape:
+        raise ValueError(f"{name}: expected shape {shape}, got {arr.shape}")
+    return arr
+
+
+def ptr(arr: np.ndarray):
+    """A `double *` into a C-contiguous float64 array (the array must stay alive)."""
+    return ffi.from_buffer("double[]", arr)
+
+
+def out_array(out, shape, name: str = "out") -> np.ndarray:
+    """A fresh float64 array of `shape`, or the caller's `out` after checking it."""
+    if out is None:
+        return np.empty(shape, dtype=F64)
+    if not isinstance(out, np.ndarray) or out.dtype != F64:
+        raise TypeError(f"{name}: expected a float64 numpy array")
+    if out.shape != shape:
+        raise ValueError(f"{name}: expected shape {shape}, got {out.shape}")
+    if not out.flags.writeable:
+        raise ValueError(f"{name}: array is read-only")
+    return out
+
+
+def _point_layout(arr: np.ndarray, name: str):
+    """(x, y, z addresses, stride in doubles) of an (N, 3) float64 array, or None."""
+    s0, s1 = arr.strides
+    if s0 < 0 or s1 < 0 or s0 % 8 or s1 % 8:
+        return None
+    base = arr.__array_interface__["data"][0]
+    return base, base + s1, base + 2 * s1, s0 // 8
+
+
+def points_in(points, name: str = "points"):
+    """An (N, 3) array of points as (array, rigid_points view): no copy for float64
+    in any layout with non-negative strides that are whole doubles."""
+    arr = points if isinstance(points, np.ndarray) and points.dtype == F64 else None
+    if arr is None:
+        try:
+            arr = np.asarray(points, dtype=F64)
+        except (TypeError, ValueError) as e:
+            raise TypeError(f"{name}: expected an (N, 3) array of float64: {e}") from None
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise ValueError(f"{name}: expected shape (N, 3), got {arr.shape}")
+    layout = _point_layout(arr, name)
+    if layout is None:
+        arr = np.ascontiguousarray(arr)
+        layout = _point_layout(arr, name)
+    x, y, z, stride = layout
+    view = ffi.new("rigid_points *", (ffi.cast("double *", x), ffi.cast("double *", y),
+                                      ffi.cast("double *", z), stride))
+    return arr, view
+
+
+def points_out(out, n: int, name: str = "out"):
+    """(array, rigid_points_mut view) for n output points: a fresh (n, 3) array, or
+    the caller's float64 (n, 3) `out` in place (any non-negative whole-double strides)."""
+    arr = out_array(out, (n, 3), name)
+    layout = _point_layout(arr, name)
+    if layout is None:
+        raise ValueError(f"{name}: strides must be non-negative multiples of 8 bytes")
+    x, y, z, stride = layout
+    view = ffi.new("rigid_points_mut *", (ffi.cast("double *", x), ffi.cast("double *", y),
+                                          ffi.cast("double *", z), stride))
+    return arr, view
+
+
+def point3d(p, name: str = "point"):
+    """A `rigid_point3d *` from 3 numbers."""
+    try:
+        x, y, z = p
+        return ffi.new("rigid_point3d *", (float(x), float(y), float(z)))
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected 3 numbers") from None
+
+
+def struct_array(arr, dtype: np.dtype, ctype: str, name: str):
+    """A C-contiguous structured array of `dtype` and a `ctype *` to its first element."""
+    if not isinstance(arr, np.ndarray) or arr.dtype != dtype:
+        raise TypeError(f"{name}: expected a numpy array of dtype {ctype} (see rigid.POSE3D_DTYPE)")
+    if arr.ndim != 1:
+        raise ValueError(f"{name}: expected a 1-D array, got shape {arr.shape}")
+    arr = np.ascontiguousarray(arr)
+    return arr, ffi.cast(ctype + " *", ffi.from_buffer(arr))
+
+
+__all__ = ["check", "f64", "ptr", "out_array", "points_in", "points_out", "point3d", "struct_array", "lib", "ffi"]

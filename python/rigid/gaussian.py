@@ -1,0 +1,259 @@
+"""Gaussian poses and points (tutorial §5, MRPT `CPose3DPDFGaussian`,
+`CPose3DQuatPDFGaussian`, `CPoint3DPDFGaussian`), immutable values.
+
+The 6D and 7D pose classes are one template (`_PoseGaussian`) over the C
+functions `rigid_pose3d_pdf_gaussian_*` and `rigid_pose3d_quat_pdf_gaussian_*`.
+`a + b` composes independent Gaussians, `a + pose` composes with an exact
+pose, `a - b` is a ⊖ b, `-a` the inverse, `a + point` an uncertain point.
+"""
+import numpy as np
+
+from ._core import Pose3D, Pose3DQuat
+from ._ffi import ffi, lib
+from ._util import F64, check, f64, ptr
+
+__all__ = ["Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Point3DPDFGaussian"]
+
+_new = ffi.new
+_METHODS = {"linear": lib.RIGID_CONVERSION_LINEAR, "unscented": lib.RIGID_CONVERSION_UNSCENTED}
+
+
+def _fill(c, field, arr):
+    ffi.memmove(getattr(c, field), ffi.from_buffer(arr), arr.nbytes)
+
+
+def _read(c, field, n):
+    return np.frombuffer(ffi.buffer(getattr(c, field)), dtype=F64).reshape(n, n).copy()
+
+
+class Point3DPDFGaussian:
+    """A Gaussian point: mean (3,) and covariance 3x3 (MRPT `CPoint3DPDFGaussian`)."""
+
+    __slots__ = ("_c",)
+
+    def __init__(self, mean, cov):
+        m, c = f64(mean, (3,), "mean"), f64(cov, (3, 3), "cov")
+        self._c = _new("rigid_point3d_pdf_gaussian *")
+        self._c.mean.x, self._c.mean.y, self._c.mean.z = (float(v) for v in m)
+        _fill(self._c, "cov", c)
+
+    @classmethod
+    def _wrap(cls, c):
+        g = object.__new__(cls)
+        g._c = c
+        return g
+
+    @property
+    def mean(self) -> np.ndarray:
+        m = self._c.mean
+        return np.array((m.x, m.y, m.z))
+
+    @property
+    def cov(self) -> np.ndarray:
+        return _read(self._c, "cov", 3)
+
+    def __repr__(self):
+        return f"Point3DPDFGaussian(mean={self.mean.tolist()}, cov={self.cov.tolist()})"
+
+
+class _PoseGaussian:
+    """The template of the 6D and 7D Gaussian poses; see the subclasses."""
+
+    __slots__ = ("_c",)
+    _prefix = ""
+    _ctype = ""
+    _pose = None
+    _dim = 0
+
+    def __init__(self, mean, cov):
+        if not isinstance(mean, self._pose):
+            raise TypeError(f"mean: expected a {self._pose.__name__}")
+        c = f64(cov, (self._dim, self._dim), "cov")
+        self._c = _new(self._ctype + " *")
+        self._c.mean = mean._c[0]
+        _fill(self._c, "cov", c)
+
+    @classmethod
+    def _wrap(cls, c):
+        g = object.__new__(cls)
+        g._c = c
+        return g
+
+    def _call(self, name, *args):
+        out = _new(self._ctype + " *")
+        fn = self._prefix + name
+        check(fn, getattr(lib, fn)(self._c, *args, out))
+        return self._wrap(out)
+
+    @property
+    def mean(self):
+        """The mean pose (a copy)."""
+        c = _new(self._pose._ctype_ptr)
+        c[0] = self._c.mean
+        return self._pose._wrap(c)
+
+    @property
+    def cov(self) -> np.ndarray:
+        return _read(self._c, "cov", self._dim)
+
+    def compose(self, other):
+        """MRPT `operator+`: self ⊕ other, for an independent Gaussian or an exact pose."""
+        if isinstance(other, type(self)):
+            return self._call("_compose", other._c)
+        if isinstance(other, self._pose):
+            return self._call("_compose_pose", other._c)
+        raise TypeError(f"cannot compose {type(self).__name__} with {type(other).__name__}")
+
+    def inverse_compose(self, other):
+        """MRPT `operator-`: self ⊖ other for independent Gaussians."""
+        return self._call("_inverse_compose", other._c)
+
+    def inverse(self):
+        """MRPT `inverse`: the Gaussian of the inverse pose."""
+        return self._call("_inverse")
+
+    def change_coordinates_reference(self, base):
+        """MRPT `changeCoordinatesReference(base)`: base ⊕ self, base exact."""
+        return self._call("_change_coordinates_reference", base._c)
+
+    def compose_point(self, point: Point3DPDFGaussian) -> Point3DPDFGaussian:
+        """The Gaussian of pose ⊕ point (tutorial §5.4; MRPT `CPoint3DPDFGaussian`
+        composition)."""
+        out = _new("rigid_point3d_pdf_gaussian *")
+        fn = self._prefix + "_compose_point"
+        check(fn, getattr(lib, fn)(self._c, point._c, out))
+        return Point3DPDFGaussian._wrap(out)
+
+    def inverse_compose_point(self, point: Point3DPDFGaussian) -> Point3DPDFGaussian:
+        """The Gaussian of point ⊖ pose."""
+        out = _new("rigid_point3d_pdf_gaussian *")
+        fn = self._prefix + "_inverse_compose_point"
+        check(fn, getattr(lib, fn)(self._c, point._c, out))
+        return Point3DPDFGaussian._wrap(out)
+
+    def mahalanobis_distance_to(self, other) -> float:
+        """MRPT `mahalanobisDistanceTo`: over the sum of both covariances."""
+        out = _new("double *")
+        fn = self._prefix + "_mahalanobis_distance_to"
+        check(fn, getattr(lib, fn)(self._c, other._c, out))
+        return out[0]
+
+    def evaluate_pdf(self, x, normalized: bool = False) -> float:
+        """MRPT `evaluatePDF` / `evaluateNormalizedPDF` at the pose `x`."""
+        out = _new("double *")
+        fn = self._prefix + "_evaluate_pdf"
+        check(fn, getattr(lib, fn)(self._c, x._c, 1 if normalized else 0, out))
+        return out[0]
+
+    def entropy(self) -> float:
+        """MRPT `getCovarianceEntropy`: ½·log((2πe)ⁿ det C)."""
+        out = _new("double *")
+        fn = self._prefix + "_get_covariance_entropy"
+        check(fn, getattr(lib, fn)(self._c, out))
+        return out[0]
+
+    def sample(self, z):
+        """MRPT `drawSingleSample` from standard-normal draws `z` (6 or 7,): μ + L·z."""
+        v = f64(z, (self._dim,), "z")
+        out = _new(self._pose._ctype_ptr)
+        fn = self._prefix + "_draw_single_sample"
+        check(fn, getattr(lib, fn)(self._c, ptr(v), out))
+        return self._pose._wrap(out)
+
+    def samples(self, z) -> list:
+        """MRPT `drawManySamples` from an (N, 6 or 7) array of standard-normal draws."""
+        v = np.ascontiguousarray(z, dtype=F64)
+        if v.ndim != 2 or v.shape[1] != self._dim:
+            raise ValueError(f"z: expected shape (N, {self._dim}), got {v.shape}")
+        n = v.shape[0]
+        out = _new(self._pose._ctype_ptr.replace("*", "[]"), max(n, 1))
+        fn = self._prefix + "_draw_many_samples"
+        check(fn, getattr(lib, fn)(self._c, ptr(v) if n else ffi.NULL, n, out))
+        res = []
+        for k in range(n):
+            c = _new(self._pose._ctype_ptr)
+            c[0] = out[k]
+            res.append(self._pose._wrap(c))
+        return res
+
+    def draw(self, rng: np.random.Generator, n: int = None):
+        """Samples with numpy's generator: one pose, or a list of `n`."""
+        if n is None:
+            return self.sample(rng.standard_normal(self._dim))
+        return self.samples(rng.standard_normal((n, self._dim)))
+
+    def __add__(self, other):
+        if isinstance(other, Point3DPDFGaussian):
+            return self.compose_point(other)
+        try:
+            return self.compose(other)
+        except TypeError:
+            return NotImplemented
+
+    def __sub__(self, other):
+        if isinstance(other, type(self)):
+            return self.inverse_compose(other)
+        return NotImplemented
+
+    def __neg__(self):
+        return self.inverse()
+
+    def __repr__(self):
+        return f"{type(self).__name__}(mean={self.mean!r}, cov={self.cov.tolist()})"
+
+
+class Pose3DPDFGaussian(_PoseGaussian):
+    """MRPT `CPose3DPDFGaussian`: a `Pose3D` mean and a 6x6 covariance over
+    (x, y, z, yaw, pitch, roll)."""
+
+    __slots__ = ()
+    _prefix = "rigid_pose3d_pdf_gaussian"
+    _ctype = "rigid_pose3d_pdf_gaussian"
+    _pose = Pose3D
+    _dim = 6
+
+    def to_quat(self, method: str = "linear") -> "Pose3DQuatPDFGaussian":
+        """MRPT `CPose3DQuatPDFGaussian(CPose3DPDFGaussian)`: `method` "linear"
+        (first order) or "unscented" (MRPT's SUT parameters)."""
+        out = _new("rigid_pose3d_quat_pdf_gaussian *")
+        check("rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian",
+              lib.rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(self._c, _METHODS[method], ffi.NULL, out))
+        return Pose3DQuatPDFGaussian._wrap(out)
+
+    def compose_correlated(self, other, joint_cov):
+        """self ⊕ other for poses correlated by the 12x12 `joint_cov` over [self; other]
+        (beyond MRPT, which assumes independence)."""
+        j = f64(joint_cov, (12, 12), "joint_cov")
+        out = _new("rigid_pose3d_pdf_gaussian *")
+        a, b = _new("rigid_pose3d *"), _new("rigid_pose3d *")
+        a[0], b[0] = self._c.mean, other.mean._c[0] if isinstance(other, _PoseGaussian) else other._c[0]
+        check("rigid_pose3d_pdf_gaussian_compose_correlated",
+              lib.rigid_pose3d_pdf_gaussian_compose_correlated(a, b, ptr(j), out))
+        return self._wrap(out)
+
+
+class Pose3DQuatPDFGaussian(_PoseGaussian):
+    """MRPT `CPose3DQuatPDFGaussian`: a `Pose3DQuat` mean and a 7x7 covariance
+    over (x, y, z, qr, qx, qy, qz)."""
+
+    __slots__ = ()
+    _prefix = "rigid_pose3d_quat_pdf_gaussian"
+    _ctype = "rigid_pose3d_quat_pdf_gaussian"
+    _pose = Pose3DQuat
+    _dim = 7
+
+    def to_pose3d(self, method: str = "linear") -> Pose3DPDFGaussian:
+        """MRPT `CPose3DPDFGaussian(CPose3DQuatPDFGaussian)`."""
+        out = _new("rigid_pose3d_pdf_gaussian *")
+        check("rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian",
+              lib.rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(self._c, _METHODS[method], ffi.NULL, out))
+        return Pose3DPDFGaussian._wrap(out)
+
+    def inverse_composition_cross_correlation(self, pose_to):
+        """MRPT `inverseCompositionCrossCorrelation`: the displacement d with
+        pose_to = self ⊕ d, correlated with self through that composition."""
+        return self._call("_inverse_composition_cross_correlation", pose_to._c)
+
+
+Pose3D._ctype_ptr = "rigid_pose3d *"
+Pose3DQuat._ctype_ptr = "rigid_pose3d_quat *"

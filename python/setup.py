@@ -1,0 +1,30 @@
+"""Builds librigid.a with cargo, then the cffi extension that links it (build_ffi.py)."""
+import os
+import shutil
+import subprocess
+import sys
+
+from setuptools import setup
+from setuptools.command.build_ext import build_ext
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import build_ffi  # noqa: E402
+
+
+class CargoBuildExt(build_ext):
+    """Runs `cargo build --release --lib` before compiling the extension."""
+
+    def run(self):
+        cargo = shutil.which("cargo")
+        if cargo is None:
+            raise RuntimeError("building rigid needs the Rust toolchain (cargo on PATH)")
+        subprocess.run(
+            [cargo, "build", "--release", "--lib", "--locked",
+             "--manifest-path", str(build_ffi.ROOT / "Cargo.toml"),
+             "--target-dir", str(build_ffi.target_dir())],
+            check=True,
+        )
+        super().run()
+
+
+setup(cffi_modules=["build_ffi.py:ffibuilder"], cmdclass={"build_ext": CargoBuildExt})
