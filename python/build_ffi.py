@@ -45,11 +45,73 @@ def cdef_source(header: Path = HEADER) -> str:
     return pre + "\n" + "\n".join(f"#define {name} ..." for name in defines) + "\n"
 
 
+# By-value helpers for the per-call hot paths of `Pose3D`: a struct returned
+# by value needs no separate allocation from Python (ffi.new), which is most
+# of the cost of a call. A pose result carries a status other than OK in
+# `reserved` (with `ypr_cached` = 0xffffffff, so it is never a valid record).
+HELPERS_CDEF = """
+typedef struct rigidpy_point { double x; double y; double z; int32_t status; } rigidpy_point;
+rigid_pose3d rigidpy_pose3d_value(const rigid_pose3d *p);
+rigid_pose3d rigidpy_pose3d_compose(rigid_pose3d a, rigid_pose3d b);
+rigid_pose3d rigidpy_pose3d_inverse_compose(rigid_pose3d a, rigid_pose3d b);
+rigid_pose3d rigidpy_pose3d_inverse(rigid_pose3d a);
+rigidpy_point rigidpy_pose3d_compose_point(rigid_pose3d a, double x, double y, double z);
+rigidpy_point rigidpy_pose3d_inverse_compose_point(rigid_pose3d a, double x, double y, double z);
+rigid_pose3d rigidpy_se3_exp(double tx, double ty, double tz, double wx, double wy, double wz);
+"""
+
+HELPERS_SOURCE = r"""
+#include "rigid.h"
+typedef struct rigidpy_point { double x; double y; double z; int32_t status; } rigidpy_point;
+static rigid_pose3d rigidpy_failed(rigid_status s) {
+  rigid_pose3d out = RIGID_POSE3D_IDENTITY;
+  out.ypr_cached = 0xffffffffu;
+  out.reserved = (uint32_t)s;
+  return out;
+}
+static rigid_pose3d rigidpy_pose3d_value(const rigid_pose3d *p) { return *p; }
+static rigid_pose3d rigidpy_pose3d_compose(rigid_pose3d a, rigid_pose3d b) {
+  rigid_pose3d out;
+  rigid_status s = rigid_pose3d_compose_from(&a, &b, &out);
+  return s ? rigidpy_failed(s) : out;
+}
+static rigid_pose3d rigidpy_pose3d_inverse_compose(rigid_pose3d a, rigid_pose3d b) {
+  rigid_pose3d out;
+  rigid_status s = rigid_pose3d_inverse_compose_from(&a, &b, &out);
+  return s ? rigidpy_failed(s) : out;
+}
+static rigid_pose3d rigidpy_pose3d_inverse(rigid_pose3d a) {
+  rigid_pose3d out;
+  rigid_status s = rigid_pose3d_inverse(&a, &out);
+  return s ? rigidpy_failed(s) : out;
+}
+static rigid_pose3d rigidpy_se3_exp(double tx, double ty, double tz, double wx, double wy, double wz) {
+  const double xi[6] = {tx, ty, tz, wx, wy, wz};
+  rigid_pose3d out;
+  rigid_status s = rigid_se3_exp(xi, &out);
+  return s ? rigidpy_failed(s) : out;
+}
+static rigidpy_point rigidpy_pose3d_compose_point(rigid_pose3d a, double x, double y, double z) {
+  rigid_point3d in = {x, y, z}, out = {0.0, 0.0, 0.0};
+  rigidpy_point r;
+  r.status = rigid_pose3d_compose_point(&a, &in, &out, NULL, NULL, NULL, 0);
+  r.x = out.x, r.y = out.y, r.z = out.z;
+  return r;
+}
+static rigidpy_point rigidpy_pose3d_inverse_compose_point(rigid_pose3d a, double x, double y, double z) {
+  rigid_point3d in = {x, y, z}, out = {0.0, 0.0, 0.0};
+  rigidpy_point r;
+  r.status = rigid_pose3d_inverse_compose_point(&a, &in, &out, NULL, NULL, NULL);
+  r.x = out.x, r.y = out.y, r.z = out.z;
+  return r;
+}
+"""
+
 ffibuilder = FFI()
-ffibuilder.cdef(cdef_source())
+ffibuilder.cdef(cdef_source() + HELPERS_CDEF)
 ffibuilder.set_source(
     "rigid._ffi",
-    '#include "rigid.h"',
+    HELPERS_SOURCE,
     include_dirs=[str(ROOT / "include")],
     extra_objects=[str(static_library())],
     libraries=["m", "pthread", "dl"],

@@ -15,7 +15,9 @@
 #      run as written against that install (scripts/doc_blocks.py);
 #   6. the docs build (scripts/docs.sh): the pictures redrawn, every reference
 #      checked, Doxygen with warnings as errors;
-#   7. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 120 s).
+#   7. the Python package (scripts/python.sh): pip wheel, pip install ./python
+#      in a fresh venv, pytest + hypothesis beside scipy and pytransform3d;
+#   8. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 120 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -52,6 +54,9 @@ python3 scripts/doc_blocks.py build/consumers/dest/usr lib/x86_64-linux-gnu buil
 
 echo "== docs build =="
 bash scripts/docs.sh
+
+echo "== Python package =="
+bash scripts/python.sh
 
 echo "== fuzz (120 s) =="
 bash scripts/fuzz.sh 120

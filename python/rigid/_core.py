@@ -17,12 +17,20 @@ _buffer = ffi.buffer
 _from_buffer = ffi.from_buffer
 _frombuffer = np.frombuffer
 _ndarray = np.ndarray
+_array = np.array
 _T_POSE = ffi.typeof("rigid_pose3d *")
 _T_POSEQ = ffi.typeof("rigid_pose3d_quat *")
 _T_POINT = ffi.typeof("rigid_point3d *")
 _T_QUAT = ffi.typeof("rigid_quaternion *")
-_compose_from = lib.rigid_pose3d_compose_from
-_compose_point = lib.rigid_pose3d_compose_point
+_T_POSE_V = ffi.typeof("rigid_pose3d")
+_addr = ffi.addressof
+_typeof = ffi.typeof
+_value = lib.rigidpy_pose3d_value
+_compose = lib.rigidpy_pose3d_compose
+_inverse_compose = lib.rigidpy_pose3d_inverse_compose
+_inverse = lib.rigidpy_pose3d_inverse
+_compose_xyz = lib.rigidpy_pose3d_compose_point
+_inverse_compose_xyz = lib.rigidpy_pose3d_inverse_compose_point
 
 #: The numpy dtype of `struct rigid_pose3d` (batches of poses: `compose_n`, `se3.exp_n`).
 POSE3D_DTYPE = np.dtype([
@@ -59,6 +67,15 @@ def _point_in(p):
     if type(p) is _ndarray and p.dtype == F64 and p.shape == (3,) and p.flags.c_contiguous:
         return _from_buffer(_T_POINT, p)
     return point3d(p)
+
+
+def _xyz(p):
+    """Three floats of a point: a (3,) array, or any 3 numbers."""
+    try:
+        x, y, z = p.tolist() if type(p) is _ndarray else p
+        return float(x), float(y), float(z)
+    except (TypeError, ValueError):
+        raise ValueError("point: expected 3 numbers") from None
 
 
 def _point_out(c):
@@ -218,14 +235,16 @@ class Pose3D:
     def __init__(self, x: float = 0.0, y: float = 0.0, z: float = 0.0,
                  yaw: float = 0.0, pitch: float = 0.0, roll: float = 0.0):
         """MRPT `CPose3D(x, y, z, yaw, pitch, roll)`, angles in radians."""
-        self._c = _new("rigid_pose3d *")
+        out = _new(_T_POSE)
         check("rigid_pose3d_from_xyz_yaw_pitch_roll",
-              lib.rigid_pose3d_from_xyz_yaw_pitch_roll(x, y, z, yaw, pitch, roll, self._c))
+              lib.rigid_pose3d_from_xyz_yaw_pitch_roll(x, y, z, yaw, pitch, roll, out))
+        self._c = _value(out)
 
     @classmethod
     def _wrap(cls, c):
-        p = object.__new__(cls)
-        p._c = c
+        """A Pose3D over a `rigid_pose3d *` result (copied) or a by-value record."""
+        p = _obj(cls)
+        p._c = _value(c) if _typeof(c) is _T_POSE else c
         return p
 
     # -- construction ----------------------------------------------------------
@@ -280,7 +299,7 @@ class Pose3D:
     def ypr(self):
         """MRPT `getYawPitchRoll`: (yaw, pitch, roll), pitch in [−π/2, π/2] (tutorial eq. 2.21)."""
         y, p, r = _new("double *"), _new("double *"), _new("double *")
-        check("rigid_pose3d_get_yaw_pitch_roll", lib.rigid_pose3d_get_yaw_pitch_roll(self._c, y, p, r))
+        check("rigid_pose3d_get_yaw_pitch_roll", lib.rigid_pose3d_get_yaw_pitch_roll(_addr(self._c), y, p, r))
         return y[0], p[0], r[0]
 
     yaw = property(lambda s: s.ypr()[0])
@@ -299,26 +318,26 @@ class Pose3D:
     def as_matrix(self) -> np.ndarray:
         """MRPT `getHomogeneousMatrix`: the 4x4 [R t; 0 1]."""
         out = _mat(4)
-        check("rigid_pose3d_get_homogeneous_matrix", lib.rigid_pose3d_get_homogeneous_matrix(self._c, ptr(out)))
+        check("rigid_pose3d_get_homogeneous_matrix", lib.rigid_pose3d_get_homogeneous_matrix(_addr(self._c), ptr(out)))
         return out
 
     def inverse_matrix(self) -> np.ndarray:
         """MRPT `getInverseHomogeneousMatrix`: [Rᵀ −Rᵀt; 0 1]."""
         out = _mat(4)
         check("rigid_pose3d_get_inverse_homogeneous_matrix",
-              lib.rigid_pose3d_get_inverse_homogeneous_matrix(self._c, ptr(out)))
+              lib.rigid_pose3d_get_inverse_homogeneous_matrix(_addr(self._c), ptr(out)))
         return out
 
     def as_vector(self) -> np.ndarray:
         """MRPT `asVectorVal`: [x y z yaw pitch roll]."""
         out = np.empty(6)
-        check("rigid_pose3d_as_vector", lib.rigid_pose3d_as_vector(self._c, ptr(out)))
+        check("rigid_pose3d_as_vector", lib.rigid_pose3d_as_vector(_addr(self._c), ptr(out)))
         return out
 
     def as_12_vector(self) -> np.ndarray:
         """MRPT `getAs12Vector`: the rotation's columns, then t."""
         out = np.empty(12)
-        check("rigid_pose3d_get_as_12_vector", lib.rigid_pose3d_get_as_12_vector(self._c, ptr(out)))
+        check("rigid_pose3d_get_as_12_vector", lib.rigid_pose3d_get_as_12_vector(_addr(self._c), ptr(out)))
         return out
 
     def as_quaternion(self, jacobians: bool = False):
@@ -327,14 +346,14 @@ class Pose3D:
         out = _new("rigid_quaternion *")
         jac = _mat(4, 3) if jacobians else None
         check("rigid_pose3d_get_as_quaternion", lib.rigid_pose3d_get_as_quaternion(
-            self._c, out, ptr(jac) if jacobians else ffi.NULL))
+            _addr(self._c), out, ptr(jac) if jacobians else ffi.NULL))
         q = Quaternion._wrap(out)
         return (q, jac) if jacobians else q
 
     def to_quat(self) -> "Pose3DQuat":
         """MRPT `CPose3DQuat(CPose3D)`."""
         out = _new("rigid_pose3d_quat *")
-        check("rigid_pose3d_quat_from_pose3d", lib.rigid_pose3d_quat_from_pose3d(self._c, out))
+        check("rigid_pose3d_quat_from_pose3d", lib.rigid_pose3d_quat_from_pose3d(_addr(self._c), out))
         return Pose3DQuat._wrap(out)
 
     # -- algebra ---------------------------------------------------------------
@@ -342,68 +361,75 @@ class Pose3D:
         """MRPT `composeFrom` / `operator+`: self ⊕ other (tutorial eq. 5.1). With
         `jacobians`, also the 6x6 ∂(x ⊕ u)/∂x and ∂(x ⊕ u)/∂u over [t; ypr]
         (MRPT `CPose3DPDF::jacobiansPoseComposition`, eq. 5.3–5.4)."""
-        out = _new(_T_POSE)
-        st = _compose_from(self._c, other._c, out)
-        if st:
-            check("rigid_pose3d_compose_from", st)
         if not jacobians:
+            c = _compose(self._c, other._c)
+            if c.reserved:
+                check("rigid_pose3d_compose_from", c.reserved)
             r = _obj(Pose3D)
-            r._c = out
+            r._c = c
             return r
+        out = _new(_T_POSE)
+        check("rigid_pose3d_compose_from", lib.rigid_pose3d_compose_from(_addr(self._c), _addr(other._c), out))
         ja, jb = _mat(6), _mat(6)
         check("rigid_pose3d_pdf_jacobians_pose_composition",
-              lib.rigid_pose3d_pdf_jacobians_pose_composition(self._c, other._c, ptr(ja), ptr(jb)))
+              lib.rigid_pose3d_pdf_jacobians_pose_composition(_addr(self._c), _addr(other._c), ptr(ja), ptr(jb)))
         return self._wrap(out), ja, jb
 
     def inverse_compose(self, other: "Pose3D") -> "Pose3D":
         """MRPT `inverseComposeFrom` / `operator-`: self ⊖ other = other⁻¹ ⊕ self."""
-        out = _new(_T_POSE)
-        st = lib.rigid_pose3d_inverse_compose_from(self._c, other._c, out)
-        if st:
-            check("rigid_pose3d_inverse_compose_from", st)
+        c = _inverse_compose(self._c, other._c)
+        if c.reserved:
+            check("rigid_pose3d_inverse_compose_from", c.reserved)
         r = _obj(Pose3D)
-        r._c = out
+        r._c = c
         return r
 
-    def inverse(self) -> "Pose3D":
+    def inverse(self, _inverse=_inverse, _obj=_obj) -> "Pose3D":
         """MRPT `inverse` / unary `operator-`: [Rᵀ | −Rᵀt]."""
-        out = _new(_T_POSE)
-        st = lib.rigid_pose3d_inverse(self._c, out)
-        if st:
-            check("rigid_pose3d_inverse", st)
+        c = _inverse(self._c)
+        if c.reserved:
+            check("rigid_pose3d_inverse", c.reserved)
         r = _obj(Pose3D)
-        r._c = out
+        r._c = c
         return r
 
     def compose_point(self, point, jacobians: bool = False, se3_jacobian: bool = False):
         """MRPT `composePoint`: R·p + t (tutorial eq. 3.1). With `jacobians`, also
         ∂/∂point (3x3, eq. 3.3) and ∂/∂pose over [t; ypr] (3x6, eq. 3.2); with
         `se3_jacobian`, ∂/∂ε of e^ε ⊕ pose ⊕ p (3x6, eq. 10.23) last."""
+        if not (jacobians or se3_jacobian):
+            x, y, z = _xyz(point)
+            c = _compose_xyz(self._c, x, y, z)
+            if c.status:
+                check("rigid_pose3d_compose_point", c.status)
+            return _array((c.x, c.y, c.z))
         out = _new(_T_POINT)
         null = ffi.NULL
-        if not (jacobians or se3_jacobian):
-            st = _compose_point(self._c, _point_in(point), out, null, null, null, 0)
-            if st:
-                check("rigid_pose3d_compose_point", st)
-            return _point_out(out)
         jp = _mat(3) if jacobians else None
         jx = _mat(3, 6) if jacobians else None
         je = _mat(3, 6) if se3_jacobian else None
         check("rigid_pose3d_compose_point", lib.rigid_pose3d_compose_point(
-            self._c, _point_in(point), out, ptr(jp) if jacobians else null,
+            _addr(self._c), _point_in(point), out, ptr(jp) if jacobians else null,
             ptr(jx) if jacobians else null, ptr(je) if se3_jacobian else null, 0))
         g = _point_out(out)
         res = (g,) + ((jp, jx) if jacobians else ()) + ((je,) if se3_jacobian else ())
         return res if len(res) > 1 else g
 
     def inverse_compose_point(self, point, jacobians: bool = False):
-        """MRPT `inverseComposePoint`: Rᵀ(p − t); with `jacobians`, ∂/∂point (3x3),
-        ∂/∂pose (3x6) and ∂/∂ε of p ⊖ (e^ε ⊕ pose) (3x6, eq. 10.25)."""
+        """MRPT `inverseComposePoint`: Rᵀ(p − t) (tutorial eq. 4.1); with `jacobians`,
+        ∂/∂point (3x3), ∂/∂pose (3x6) and ∂/∂ε of (pose ⊕ e^ε)⁻¹ ⊕ p (3x6, MRPT's
+        right increment, not the left one of eq. 10.25)."""
+        if not jacobians:
+            x, y, z = _xyz(point)
+            c = _inverse_compose_xyz(self._c, x, y, z)
+            if c.status:
+                check("rigid_pose3d_inverse_compose_point", c.status)
+            return _array((c.x, c.y, c.z))
         out = _new(_T_POINT)
         jac = [_mat(3), _mat(3, 6), _mat(3, 6)] if jacobians else None
         null = ffi.NULL
         check("rigid_pose3d_inverse_compose_point", lib.rigid_pose3d_inverse_compose_point(
-            self._c, _point_in(point), out, *((ptr(j) for j in jac) if jacobians else (null, null, null))))
+            _addr(self._c), _point_in(point), out, *((ptr(j) for j in jac) if jacobians else (null, null, null))))
         g = _point_out(out)
         return (g, *jac) if jacobians else g
 
@@ -413,7 +439,7 @@ class Pose3D:
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_compose_points", lib.rigid_pose3d_compose_points(
-            self._c, src.shape[0], view, oview, ffi.NULL, ffi.NULL))
+            _addr(self._c), src.shape[0], view, oview, ffi.NULL, ffi.NULL))
         return dst
 
     def inverse_compose_points(self, points, out=None) -> np.ndarray:
@@ -421,36 +447,36 @@ class Pose3D:
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_inverse_compose_points", lib.rigid_pose3d_inverse_compose_points(
-            self._c, src.shape[0], view, oview, ffi.NULL, ffi.NULL))
+            _addr(self._c), src.shape[0], view, oview, ffi.NULL, ffi.NULL))
         return dst
 
     def rotate_vector(self, v) -> np.ndarray:
         """MRPT `rotateVector`: R·v."""
         out = _new("rigid_point3d *")
-        check("rigid_pose3d_rotate_vector", lib.rigid_pose3d_rotate_vector(self._c, point3d(v), out))
+        check("rigid_pose3d_rotate_vector", lib.rigid_pose3d_rotate_vector(_addr(self._c), point3d(v), out))
         return np.array((out.x, out.y, out.z))
 
     def inverse_rotate_vector(self, v) -> np.ndarray:
         """MRPT `inverseRotateVector`: Rᵀ·v."""
         out = _new("rigid_point3d *")
-        check("rigid_pose3d_inverse_rotate_vector", lib.rigid_pose3d_inverse_rotate_vector(self._c, point3d(v), out))
+        check("rigid_pose3d_inverse_rotate_vector", lib.rigid_pose3d_inverse_rotate_vector(_addr(self._c), point3d(v), out))
         return np.array((out.x, out.y, out.z))
 
-    def __add__(self, other):
-        if type(other) is Pose3D:
-            out = _new(_T_POSE)
-            st = _compose_from(self._c, other._c, out)
-            if st:
-                check("rigid_pose3d_compose_from", st)
+    def __add__(self, other, _compose=_compose, _obj=_obj, _type=type):
+        # The per-call hot path: its globals bound as defaults (local lookups).
+        if _type(other) is _type(self):
+            c = _compose(self._c, other._c)
+            if c.reserved:
+                check("rigid_pose3d_compose_from", c.reserved)
             r = _obj(Pose3D)
-            r._c = out
+            r._c = c
             return r
         if type(other) is _ndarray and other.shape == (3,):
-            out = _new(_T_POINT)
-            st = _compose_point(self._c, _point_in(other), out, ffi.NULL, ffi.NULL, ffi.NULL, 0)
-            if st:
-                check("rigid_pose3d_compose_point", st)
-            return _point_out(out)
+            x, y, z = _xyz(other)
+            c = _compose_xyz(self._c, x, y, z)
+            if c.status:
+                check("rigid_pose3d_compose_point", c.status)
+            return _array((c.x, c.y, c.z))
         if isinstance(other, Pose3DQuat):
             return self.to_quat() + other
         if _is_batch(other):
@@ -465,59 +491,58 @@ class Pose3D:
             return self.inverse_compose(other)
         return NotImplemented
 
-    def __neg__(self):
-        return self.inverse()
+    __neg__ = inverse
 
     # -- distances, predicates, text --------------------------------------------
     def distance_to(self, other: "Pose3D") -> float:
         """MRPT `distanceTo`: ‖t_a − t_b‖."""
         out = _new("double *")
-        check("rigid_pose3d_distance_to", lib.rigid_pose3d_distance_to(self._c, other._c, out))
+        check("rigid_pose3d_distance_to", lib.rigid_pose3d_distance_to(_addr(self._c), _addr(other._c), out))
         return out[0]
 
     def sqr_distance_to(self, other: "Pose3D") -> float:
         """MRPT `sqrDistanceTo`: ‖t_a − t_b‖²."""
         out = _new("double *")
-        check("rigid_pose3d_sqr_distance_to", lib.rigid_pose3d_sqr_distance_to(self._c, other._c, out))
+        check("rigid_pose3d_sqr_distance_to", lib.rigid_pose3d_sqr_distance_to(_addr(self._c), _addr(other._c), out))
         return out[0]
 
     def distance_3d_to(self, point) -> float:
         """MRPT `distance3DTo(x, y, z)`."""
         x, y, z = (float(v) for v in point)
         out = _new("double *")
-        check("rigid_pose3d_distance3d_to", lib.rigid_pose3d_distance3d_to(self._c, x, y, z, out))
+        check("rigid_pose3d_distance3d_to", lib.rigid_pose3d_distance3d_to(_addr(self._c), x, y, z, out))
         return out[0]
 
     def distance_euclidean_6d(self, other: "Pose3D") -> float:
         """MRPT `distanceEuclidean6D`: over (x, y, z, yaw, pitch, roll)."""
         out = _new("double *")
-        check("rigid_pose3d_distance_euclidean_6d", lib.rigid_pose3d_distance_euclidean_6d(self._c, other._c, out))
+        check("rigid_pose3d_distance_euclidean_6d", lib.rigid_pose3d_distance_euclidean_6d(_addr(self._c), _addr(other._c), out))
         return out[0]
 
     def norm(self) -> float:
         """MRPT `norm`: ‖t‖."""
         out = _new("double *")
-        check("rigid_pose3d_norm", lib.rigid_pose3d_norm(self._c, out))
+        check("rigid_pose3d_norm", lib.rigid_pose3d_norm(_addr(self._c), out))
         return out[0]
 
     def is_horizontal(self, tolerance: float = 0.0) -> bool:
         """MRPT `isHorizontal(tolerance)`."""
         out = _new("int32_t *")
-        check("rigid_pose3d_is_horizontal", lib.rigid_pose3d_is_horizontal(self._c, tolerance, out))
+        check("rigid_pose3d_is_horizontal", lib.rigid_pose3d_is_horizontal(_addr(self._c), tolerance, out))
         return bool(out[0])
 
     def spherical_coordinates(self, point):
         """MRPT `sphericalCoordinates`: (range, yaw, pitch) of `point` seen from the pose."""
         r, y, p = _new("double *"), _new("double *"), _new("double *")
         check("rigid_pose3d_spherical_coordinates",
-              lib.rigid_pose3d_spherical_coordinates(self._c, point3d(point), r, y, p))
+              lib.rigid_pose3d_spherical_coordinates(_addr(self._c), point3d(point), r, y, p))
         return r[0], y[0], p[0]
 
     def allclose(self, other: "Pose3D", tol_t: float = 1e-9, tol_rot: float = 1e-9) -> bool:
         """Translation entries within `tol_t` (≥ 0) and rotation entries less than
         `tol_rot` (> 0) apart (`rigid_pose3d_equal`)."""
         out = _new("int32_t *")
-        check("rigid_pose3d_equal", lib.rigid_pose3d_equal(self._c, other._c, tol_t, tol_rot, out))
+        check("rigid_pose3d_equal", lib.rigid_pose3d_equal(_addr(self._c), _addr(other._c), tol_t, tol_rot, out))
         return bool(out[0])
 
     def __eq__(self, other):
@@ -531,18 +556,18 @@ class Pose3D:
     def slerp(self, other: "Pose3D", t: float) -> "Pose3D":
         """MRPT `mrpt::math::slerp(p0, p1, t)`: linear t, quaternion slerp of R."""
         out = _new("rigid_pose3d *")
-        check("rigid_pose3d_slerp", lib.rigid_pose3d_slerp(self._c, other._c, t, out))
+        check("rigid_pose3d_slerp", lib.rigid_pose3d_slerp(_addr(self._c), _addr(other._c), t, out))
         return self._wrap(out)
 
     def geodesic(self, other: "Pose3D", t: float) -> "Pose3D":
         """The SE(3) geodesic a·exp(t·log(a⁻¹b)) (tutorial §9.4)."""
         out = _new("rigid_pose3d *")
-        check("rigid_pose3d_geodesic", lib.rigid_pose3d_geodesic(self._c, other._c, t, out))
+        check("rigid_pose3d_geodesic", lib.rigid_pose3d_geodesic(_addr(self._c), _addr(other._c), t, out))
         return self._wrap(out)
 
     def to_string(self, exact: bool = False) -> str:
         """MRPT `asString`: "[x y z yaw pitch roll]", degrees, %f; `exact`: %.17g."""
-        return _text(lib.rigid_pose3d_as_string, self._c, exact)
+        return _text(lib.rigid_pose3d_as_string, _addr(self._c), exact)
 
     def __repr__(self):
         return self.to_string()
@@ -556,8 +581,9 @@ class Pose3D:
 
 
 class Pose3DQuat:
-    """An SE(3) pose (x, y, z, qr, qx, qy, qz), MRPT `CPose3DQuat`: the quaternion
-    normalized with qr ≥ 0 on construction. Operators as `Pose3D`."""
+    """An SE(3) pose (x, y, z, qr, qx, qy, qz), MRPT `CPose3DQuat`: the constructor
+    normalizes the quaternion with qr ≥ 0; `Pose3D.to_quat` keeps MRPT's sign
+    (qr may be negative). Operators as `Pose3D`."""
 
     __slots__ = ("_c",)
 
@@ -750,7 +776,7 @@ class Pinhole:
         jac = (_mat(2, 3), _mat(2, 6), _mat(2, 4)) if jacobians else None
         args = (ptr(j) for j in jac) if jacobians else (ffi.NULL,) * 3
         check("rigid_pinhole_project_composed", lib.rigid_pinhole_project_composed(
-            self._c, pose._c, point3d(point), ptr(px), *args))
+            self._c, _addr(pose._c), point3d(point), ptr(px), *args))
         return (px, *jac) if jacobians else px
 
     def project_n(self, points, out=None):
@@ -830,7 +856,7 @@ def pose_array(poses) -> np.ndarray:
     buf = ffi.from_buffer(out, require_writable=True)
     size = ffi.sizeof("rigid_pose3d")
     for k, p in enumerate(poses):
-        ffi.memmove(buf + k * size, p._c, size)
+        ffi.memmove(buf + k * size, _addr(p._c), size)
     return out
 
 

@@ -18,6 +18,16 @@ _new = ffi.new
 _METHODS = {"linear": lib.RIGID_CONVERSION_LINEAR, "unscented": lib.RIGID_CONVERSION_UNSCENTED}
 
 
+def _pointer(pose):
+    """A pointer to the record of a Pose3D (by value) or a Pose3DQuat (a pointer)."""
+    return ffi.addressof(pose._c) if isinstance(pose, Pose3D) else pose._c
+
+
+def _record(pose):
+    """The record of a pose, to assign into a struct field."""
+    return pose._c if isinstance(pose, Pose3D) else pose._c[0]
+
+
 def _fill(c, field, arr):
     ffi.memmove(getattr(c, field), ffi.from_buffer(arr), arr.nbytes)
 
@@ -70,7 +80,7 @@ class _PoseGaussian:
             raise TypeError(f"mean: expected a {self._pose.__name__}")
         c = f64(cov, (self._dim, self._dim), "cov")
         self._c = _new(self._ctype + " *")
-        self._c.mean = mean._c[0]
+        self._c.mean = _record(mean)
         _fill(self._c, "cov", c)
 
     @classmethod
@@ -101,7 +111,7 @@ class _PoseGaussian:
         if isinstance(other, type(self)):
             return self._call("_compose", other._c)
         if isinstance(other, self._pose):
-            return self._call("_compose_pose", other._c)
+            return self._call("_compose_pose", _pointer(other))
         raise TypeError(f"cannot compose {type(self).__name__} with {type(other).__name__}")
 
     def inverse_compose(self, other):
@@ -114,7 +124,7 @@ class _PoseGaussian:
 
     def change_coordinates_reference(self, base):
         """MRPT `changeCoordinatesReference(base)`: base ⊕ self, base exact."""
-        return self._call("_change_coordinates_reference", base._c)
+        return self._call("_change_coordinates_reference", _pointer(base))
 
     def compose_point(self, point: Point3DPDFGaussian) -> Point3DPDFGaussian:
         """The Gaussian of pose ⊕ point (tutorial §5.4; MRPT `CPoint3DPDFGaussian`
@@ -142,7 +152,7 @@ class _PoseGaussian:
         """MRPT `evaluatePDF` / `evaluateNormalizedPDF` at the pose `x`."""
         out = _new("double *")
         fn = self._prefix + "_evaluate_pdf"
-        check(fn, getattr(lib, fn)(self._c, x._c, 1 if normalized else 0, out))
+        check(fn, getattr(lib, fn)(self._c, _pointer(x), 1 if normalized else 0, out))
         return out[0]
 
     def entropy(self) -> float:
@@ -225,8 +235,9 @@ class Pose3DPDFGaussian(_PoseGaussian):
         (beyond MRPT, which assumes independence)."""
         j = f64(joint_cov, (12, 12), "joint_cov")
         out = _new("rigid_pose3d_pdf_gaussian *")
-        a, b = _new("rigid_pose3d *"), _new("rigid_pose3d *")
-        a[0], b[0] = self._c.mean, other.mean._c[0] if isinstance(other, _PoseGaussian) else other._c[0]
+        a = _new("rigid_pose3d *")
+        a[0] = self._c.mean
+        b = _pointer(other.mean if isinstance(other, _PoseGaussian) else other)
         check("rigid_pose3d_pdf_gaussian_compose_correlated",
               lib.rigid_pose3d_pdf_gaussian_compose_correlated(a, b, ptr(j), out))
         return self._wrap(out)

@@ -17,24 +17,34 @@ __all__ = [
 ]
 
 _new = ffi.new
+_addr = ffi.addressof
 
 
 def _tangent(xi):
     return f64(xi, (6,), "xi")
 
 
-def exp(xi) -> Pose3D:
+def exp(xi, _exp=lib.rigidpy_se3_exp, _obj=object.__new__) -> Pose3D:
     """The true exponential e^ξ = [e^[ω]×, V(ω)·t; 0 1] (tutorial eq. 9.23–9.24)."""
-    v = _tangent(xi)
-    out = _new("rigid_pose3d *")
-    check("rigid_se3_exp", lib.rigid_se3_exp(ptr(v), out))
-    return Pose3D._wrap(out)
+    try:
+        v = xi.tolist() if type(xi) is np.ndarray else list(xi)
+        c = _exp(*v) if len(v) == 6 else None
+    except TypeError:
+        c = None
+    if c is None:  # the error of a wrong shape or dtype
+        v = _tangent(xi)
+        c = _exp(*v.tolist())
+    if c.reserved:
+        check("rigid_se3_exp", c.reserved)
+    r = _obj(Pose3D)
+    r._c = c
+    return r
 
 
 def log(pose: Pose3D) -> np.ndarray:
     """The true logarithm (V⁻¹(ω)·t, ω), robust at θ → 0 and θ → π (eq. 9.25–9.27)."""
     out = np.empty(6)
-    check("rigid_se3_log", lib.rigid_se3_log(pose._c, ptr(out)))
+    check("rigid_se3_log", lib.rigid_se3_log(_addr(pose._c), ptr(out)))
     return out
 
 
@@ -49,7 +59,7 @@ def pseudo_exp(xi) -> Pose3D:
 def pseudo_log(pose: Pose3D) -> np.ndarray:
     """MRPT `Lie::SE<3>::log`: (t, log R)."""
     out = np.empty(6)
-    check("rigid_se3_pseudo_log", lib.rigid_se3_pseudo_log(pose._c, ptr(out)))
+    check("rigid_se3_pseudo_log", lib.rigid_se3_pseudo_log(_addr(pose._c), ptr(out)))
     return out
 
 
@@ -72,7 +82,7 @@ def vee(m) -> np.ndarray:
 def adjoint(pose: Pose3D) -> np.ndarray:
     """Ad(T) (6x6), T·e^ξ = e^{Ad(T)ξ}·T, in the (t, ω) order (tutorial §9.4)."""
     out = np.empty((6, 6))
-    check("rigid_se3_adjoint", lib.rigid_se3_adjoint(pose._c, ptr(out)))
+    check("rigid_se3_adjoint", lib.rigid_se3_adjoint(_addr(pose._c), ptr(out)))
     return out
 
 
@@ -113,21 +123,21 @@ def jacob_dexpe_de() -> np.ndarray:
 def jacob_dlogv_dv(pose: Pose3D) -> np.ndarray:
     """MRPT `SE<3>::jacob_dlogv_dv`: 6x12 ∂ pseudo-log(p)/∂vec(p)."""
     out = np.empty((6, 12))
-    check("rigid_se3_jacob_dlogv_dv", lib.rigid_se3_jacob_dlogv_dv(pose._c, ptr(out)))
+    check("rigid_se3_jacob_dlogv_dv", lib.rigid_se3_jacob_dlogv_dv(_addr(pose._c), ptr(out)))
     return out
 
 
 def jacob_dab_da(a: Pose3D, b: Pose3D) -> np.ndarray:
     """MRPT `SE<3>::jacob_dAB_dA`: 12x12 ∂vec(A·B)/∂vec(A) (tutorial eq. 7.11)."""
     out = np.empty((12, 12))
-    check("rigid_se3_jacob_dab_da", lib.rigid_se3_jacob_dab_da(a._c, b._c, ptr(out)))
+    check("rigid_se3_jacob_dab_da", lib.rigid_se3_jacob_dab_da(_addr(a._c), _addr(b._c), ptr(out)))
     return out
 
 
 def jacob_dab_db(a: Pose3D, b: Pose3D) -> np.ndarray:
     """MRPT `SE<3>::jacob_dAB_dB`: 12x12 ∂vec(A·B)/∂vec(B) (tutorial eq. 7.13)."""
     out = np.empty((12, 12))
-    check("rigid_se3_jacob_dab_db", lib.rigid_se3_jacob_dab_db(a._c, b._c, ptr(out)))
+    check("rigid_se3_jacob_dab_db", lib.rigid_se3_jacob_dab_db(_addr(a._c), _addr(b._c), ptr(out)))
     return out
 
 

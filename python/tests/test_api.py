@@ -22,12 +22,17 @@ def c_pose(x, y, z, yaw, pitch, roll):
 
 def c_matrix(p, n=4):
     out = ffi.new("double[]", n * n)
-    assert lib.rigid_pose3d_get_homogeneous_matrix(p, out) == 0
+    assert lib.rigid_pose3d_get_homogeneous_matrix(ptr_of(p), out) == 0
     return np.array(list(out)).reshape(n, n)
 
 
+def ptr_of(c):
+    """A pointer to a record: Pose3D keeps its record by value, the others by pointer."""
+    return ffi.addressof(c) if ffi.typeof(c).kind == "struct" else c
+
+
 def struct_bytes(c):
-    return bytes(ffi.buffer(c))
+    return bytes(ffi.buffer(ptr_of(c)))
 
 
 @pytest.fixture(scope="module")
@@ -65,13 +70,13 @@ def test_points_match_c(cases):
         q = rng.uniform(-10, 10, 3)
         out = ffi.new("rigid_point3d *")
         dfp, dfx, dfe = ffi.new("double[9]"), ffi.new("double[18]"), ffi.new("double[18]")
-        assert lib.rigid_pose3d_compose_point(p._c, ffi.new("rigid_point3d *", tuple(q)), out, dfp, dfx, dfe, 0) == 0
+        assert lib.rigid_pose3d_compose_point(ffi.addressof(p._c), ffi.new("rigid_point3d *", tuple(q)), out, dfp, dfx, dfe, 0) == 0
         g, jp, jx, je = p.compose_point(q, jacobians=True, se3_jacobian=True)
         assert g.tolist() == [out.x, out.y, out.z]
         assert (p + q).tolist() == g.tolist() and (p + tuple(q)).tolist() == g.tolist()
         assert jp.ravel().tolist() == list(dfp) and jx.ravel().tolist() == list(dfx)
         assert je.ravel().tolist() == list(dfe)
-        assert lib.rigid_pose3d_inverse_compose_point(p._c, ffi.new("rigid_point3d *", tuple(q)), out,
+        assert lib.rigid_pose3d_inverse_compose_point(ffi.addressof(p._c), ffi.new("rigid_point3d *", tuple(q)), out,
                                                       dfp, dfx, dfe) == 0
         l, jp, jx, je = p.inverse_compose_point(q, jacobians=True)
         assert l.tolist() == [out.x, out.y, out.z] and je.ravel().tolist() == list(dfe)
@@ -81,7 +86,7 @@ def test_components_and_conversions_match_c(cases):
     for a in cases:
         p = rigid.Pose3D(*a)
         y, pi, r = ffi.new("double *"), ffi.new("double *"), ffi.new("double *")
-        assert lib.rigid_pose3d_get_yaw_pitch_roll(p._c, y, pi, r) == 0
+        assert lib.rigid_pose3d_get_yaw_pitch_roll(ffi.addressof(p._c), y, pi, r) == 0
         assert p.ypr() == (y[0], pi[0], r[0]) == (p.yaw, p.pitch, p.roll)
         assert np.array_equal(np.asarray(p), c_matrix(p._c)) and np.array_equal(p.as_matrix(), c_matrix(p._c))
         assert np.array_equal(p.rotation_matrix, c_matrix(p._c)[:3, :3])
@@ -89,7 +94,7 @@ def test_components_and_conversions_match_c(cases):
         assert rigid.Pose3D.from_matrix(p.as_matrix()).allclose(p, 1e-15, 1e-15)
         assert rigid.Pose3D.from_12_vector(p.as_12_vector()).allclose(p, 0, 5e-324)
         q = ffi.new("rigid_pose3d_quat *")
-        assert lib.rigid_pose3d_quat_from_pose3d(p._c, q) == 0
+        assert lib.rigid_pose3d_quat_from_pose3d(ffi.addressof(p._c), q) == 0
         assert struct_bytes(p.to_quat()._c) == struct_bytes(q)
         back = ffi.new("rigid_pose3d *")
         assert lib.rigid_pose3d_from_pose3d_quat(q, back) == 0
@@ -107,7 +112,7 @@ def test_text_matches_c_and_mrpt_form():
     assert repr(q) == "[1.000000 2.000000 3.000000 1.000000 0.000000 0.000000 0.000000]"
     assert rigid.Pose3DQuat.from_string(q.to_string(exact=True)) == q
     n = ffi.new("size_t *")
-    assert lib.rigid_pose3d_as_string(p._c, lib.RIGID_TEXT_MRPT, ffi.NULL, 0, n) == 0
+    assert lib.rigid_pose3d_as_string(ffi.addressof(p._c), lib.RIGID_TEXT_MRPT, ffi.NULL, 0, n) == 0
     assert n[0] == len(repr(p))
 
 
@@ -116,11 +121,11 @@ def test_distances_match_c(cases):
         pa, pb = rigid.Pose3D(*a), rigid.Pose3D(*b)
         out = ffi.new("double *")
         for name in ("distance_to", "sqr_distance_to", "distance_euclidean_6d"):
-            assert getattr(lib, "rigid_pose3d_" + name)(pa._c, pb._c, out) == 0
+            assert getattr(lib, "rigid_pose3d_" + name)(ffi.addressof(pa._c), ffi.addressof(pb._c), out) == 0
             assert getattr(pa, name)(pb) == out[0]
-        assert lib.rigid_pose3d_distance3d_to(pa._c, 1.0, 2.0, 3.0, out) == 0
+        assert lib.rigid_pose3d_distance3d_to(ffi.addressof(pa._c), 1.0, 2.0, 3.0, out) == 0
         assert pa.distance_3d_to((1, 2, 3)) == out[0]
-        assert lib.rigid_pose3d_norm(pa._c, out) == 0 and pa.norm() == out[0]
+        assert lib.rigid_pose3d_norm(ffi.addressof(pa._c), out) == 0 and pa.norm() == out[0]
 
 
 def test_quaternion_matches_c():
@@ -178,7 +183,7 @@ def test_gaussian_matches_c():
         out = ffi.new("rigid_pose3d_pdf_gaussian *")
         assert lib.rigid_pose3d_pdf_gaussian_compose(ga._c, gb._c, out) == 0
         assert struct_bytes((ga + gb)._c) == struct_bytes(out)
-        assert lib.rigid_pose3d_pdf_gaussian_compose_pose(ga._c, b._c, out) == 0
+        assert lib.rigid_pose3d_pdf_gaussian_compose_pose(ga._c, ffi.addressof(b._c), out) == 0
         assert struct_bytes((ga + b)._c) == struct_bytes(out)
         assert lib.rigid_pose3d_pdf_gaussian_inverse(ga._c, out) == 0
         assert struct_bytes((-ga)._c) == struct_bytes(out)
@@ -190,7 +195,7 @@ def test_gaussian_matches_c():
         d = ffi.new("double *")
         assert lib.rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(ga._c, gb._c, d) == 0
         assert ga.mahalanobis_distance_to(gb) == d[0]
-        assert lib.rigid_pose3d_pdf_gaussian_evaluate_pdf(ga._c, b._c, 1, d) == 0
+        assert lib.rigid_pose3d_pdf_gaussian_evaluate_pdf(ga._c, ffi.addressof(b._c), 1, d) == 0
         assert ga.evaluate_pdf(b, normalized=True) == d[0]
         assert lib.rigid_pose3d_pdf_gaussian_get_covariance_entropy(ga._c, d) == 0
         assert ga.entropy() == d[0]
@@ -337,7 +342,7 @@ def test_every_status_raises_its_class():
     buf = ffi.new("char[4]")
     with pytest.raises(rigid.BufferTooSmallError):
         rigid._util.check("rigid_pose3d_as_string",
-                          lib.rigid_pose3d_as_string(rigid.Pose3D()._c, 0, buf, 4, ffi.new("size_t *")))
+                          lib.rigid_pose3d_as_string(ffi.addressof(rigid.Pose3D()._c), 0, buf, 4, ffi.new("size_t *")))
     with pytest.raises(rigid.PanicError) as e:
         rigid._errors.raise_status("rigid_x", lib.RIGID_STATUS_PANIC)
     assert "panic" in str(e.value).lower()

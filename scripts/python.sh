@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The Python package (python/): `pip wheel` and `pip install ./python` in a
+# fresh virtual environment (cargo builds librigid.a inside the build), then
+# the pytest + hypothesis suite against the installed package, beside scipy
+# and pytransform3d (python/requirements-test.txt).
+#
+#   scripts/python.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/lib/packages.sh
+ensure_packages python3 python3-venv python3-dev
+export RIGID_CARGO_TARGET_DIR="${RIGID_CARGO_TARGET_DIR:-$PWD/target}"
+venv=build/python-venv
+rm -rf "$venv" build/python-wheel
+python3 -m venv "$venv"
+pip=("$venv/bin/pip" install -q --disable-pip-version-check)
+"$venv/bin/pip" wheel -q --disable-pip-version-check --no-deps -w build/python-wheel ./python
+wheel="$(ls build/python-wheel/rigid-*.whl)"
+python3 - "$wheel" <<'PY'
+import sys, zipfile
+names = zipfile.ZipFile(sys.argv[1]).namelist()
+assert any(n.startswith("rigid/_ffi") and n.endswith(".so") for n in names), names
+assert "rigid/py.typed" in names and "rigid/_ffi.pyi" in names, names
+print("wheel:", sys.argv[1], len(names), "files")
+PY
+"${pip[@]}" ./python
+"${pip[@]}" -r python/requirements-test.txt
+# From the repository root, so that `import rigid` is the installed package.
+"$venv/bin/python" -c "import rigid; print(rigid.Pose3D(1, 2, 3, 0.1, 0.2, 0.3) + rigid.Pose3D(0, 0, 1))"
+"$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
