@@ -23,7 +23,9 @@ from ._core import (
     pose_array,
     pose_at,
     poses_from_matrices,
+    poses_from_xyzq,
     poses_to_matrices,
+    poses_to_xyzq,
 )
 from ._errors import (
     BehindCameraError,
@@ -50,6 +52,7 @@ __all__ = [
     "Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Point3DPDFGaussian",
     "POSE3D_DTYPE", "STAMPED_POSE_DTYPE", "INTERPOLATION_METHODS",
     "average", "compose_n", "pose_array", "pose_at", "poses_from_matrices", "poses_to_matrices",
+    "poses_from_xyzq", "poses_to_xyzq",
     "RigidError", "NullArgumentError", "NonFiniteError", "ZeroQuaternionError", "NotARotationError",
     "NotSymmetricPSDError", "InvalidArgumentError", "PanicError", "BehindCameraError",
     "SingularError", "NotRepresentableError", "ParseError", "BufferTooSmallError",

@@ -749,7 +749,12 @@ class Pose3DQuat:
         return m if dtype is None else m.astype(dtype)
 
     def __reduce__(self):
-        return (Pose3DQuat, tuple(self.as_vector()))
+        return (_pose3d_quat_record, tuple(self.as_vector().tolist()))
+
+
+def _pose3d_quat_record(*v) -> Pose3DQuat:
+    """The Pose3DQuat of the 7 numbers of a record, as they are (unpickling)."""
+    return Pose3DQuat._wrap(_new(_T_POSEQ, v))
 
 
 class Pinhole:
@@ -834,6 +839,39 @@ def poses_to_matrices(poses) -> np.ndarray:
     return out
 
 
+def poses_from_xyzq(v) -> np.ndarray:
+    """An (N, 7) array of [x y z qr qx qy qz] as POSE3D_DTYPE records: MRPT
+    `CPose3D(CQuaternionDouble, x, y, z)` per row (`rigid_pose3d_from_quaternion_and_translation`;
+    any non-zero norm, either sign)."""
+    a = np.ascontiguousarray(v, dtype=F64)
+    if a.ndim != 2 or a.shape[1] != 7:
+        raise ValueError(f"expected shape (N, 7), got {a.shape}")
+    out = np.empty(a.shape[0], dtype=POSE3D_DTYPE)
+    dst = ffi.cast("rigid_pose3d *", ffi.from_buffer(out, require_writable=True))
+    q = _new(_T_QUAT)
+    fn = lib.rigid_pose3d_from_quaternion_and_translation
+    for k, (x, y, z, qr, qx, qy, qz) in enumerate(a.tolist()):
+        q.qr, q.qx, q.qy, q.qz = qr, qx, qy, qz
+        st = fn(q, x, y, z, dst + k)
+        if st:
+            check("rigid_pose3d_from_quaternion_and_translation", st)
+    return out
+
+
+def poses_to_xyzq(poses) -> np.ndarray:
+    """POSE3D_DTYPE records as an (N, 7) array of [x y z qr qx qy qz] (MRPT
+    `CPose3DQuat(CPose3D)` per record, qr ≥ 0 not enforced, as MRPT)."""
+    p, pp = struct_array(poses, POSE3D_DTYPE, "rigid_pose3d", "poses")
+    out = np.empty((p.shape[0], 7))
+    dst = ffi.cast("rigid_pose3d_quat *", ffi.from_buffer(out, require_writable=True))
+    fn = lib.rigid_pose3d_quat_from_pose3d
+    for k in range(p.shape[0]):
+        st = fn(pp + k, dst + k)
+        if st:
+            check("rigid_pose3d_quat_from_pose3d", st)
+    return out
+
+
 def compose_n(a, b, out=None) -> np.ndarray:
     """out[k] = a[k] ⊕ b[k] over POSE3D_DTYPE arrays (`rigid_pose3d_compose_from_n`)."""
     a, pa = struct_array(a, POSE3D_DTYPE, "rigid_pose3d", "a")
@@ -902,13 +940,20 @@ class PoseInterpolator:
             path[name] = v[:, k]
         if method not in INTERPOLATION_METHODS:
             raise ValueError(f"method: one of {sorted(INTERPOLATION_METHODS)}")
-        self.path = path
+        path.flags.writeable = False
+        self._path = path
         self.method = method
         self.max_dt = float(max_dt)
+        # A pointer into self._path, which nothing replaces: `path` is read-only.
         self._p = ffi.cast("rigid_stamped_pose *", ffi.from_buffer(path))
 
+    @property
+    def path(self) -> np.ndarray:
+        """The stamped poses, a read-only STAMPED_POSE_DTYPE array."""
+        return self._path
+
     def __len__(self):
-        return self.path.shape[0]
+        return self._path.shape[0]
 
     def interpolate(self, t, method: str = None):
         """MRPT `interpolate(t, out, valid)`: (Pose3D, valid) for one time; for an

@@ -44,15 +44,18 @@ def out_array(out, shape, name: str = "out") -> np.ndarray:
 def _point_layout(arr: np.ndarray, name: str):
     """(x, y, z addresses, stride in doubles) of an (N, 3) float64 array, or None."""
     s0, s1 = arr.strides
-    if s0 < 0 or s1 < 0 or s0 % 8 or s1 % 8:
-        return None
+    if arr.shape[0] <= 1:
+        s0 = 24  # one point: the stride is never used, and rigid wants it > 0
+    if s0 <= 0 or s1 < 0 or s0 % 8 or s1 % 8:
+        return None  # reversed or broadcast rows, or strides inside a double
     base = arr.__array_interface__["data"][0]
     return base, base + s1, base + 2 * s1, s0 // 8
 
 
 def points_in(points, name: str = "points"):
     """An (N, 3) array of points as (array, rigid_points view): no copy for float64
-    in any layout with non-negative strides that are whole doubles."""
+    with a positive row stride and a non-negative column stride, whole doubles
+    (else one contiguous copy)."""
     arr = points if isinstance(points, np.ndarray) and points.dtype == F64 else None
     if arr is None:
         try:
@@ -77,7 +80,7 @@ def points_out(out, n: int, name: str = "out"):
     arr = out_array(out, (n, 3), name)
     layout = _point_layout(arr, name)
     if layout is None:
-        raise ValueError(f"{name}: strides must be non-negative multiples of 8 bytes")
+        raise ValueError(f"{name}: row strides must be positive multiples of 8 bytes")
     x, y, z, stride = layout
     view = ffi.new("rigid_points_mut *", (ffi.cast("double *", x), ffi.cast("double *", y),
                                           ffi.cast("double *", z), stride))

@@ -304,6 +304,14 @@ def test_bad_shapes_and_dtypes_raise():
     # int and float32 inputs are converted, reversed views copied
     assert np.array_equal(p.compose_points(np.ones((2, 3), dtype=np.int32)), np.ones((2, 3)))
     assert np.array_equal(p.compose_points(np.ones((2, 3), dtype=np.float32)[::-1]), np.ones((2, 3)))
+    # broadcast rows (stride 0) are copied; one point has no stride to check
+    assert np.array_equal(p.compose_points(np.broadcast_to(np.arange(3.0), (4, 3))), np.tile(np.arange(3.0), (4, 1)))
+    assert np.array_equal(p.compose_points(np.arange(3.0)[None, :]), np.arange(3.0)[None, :])
+    # in place is allowed; a partial overlap is not
+    pts = np.arange(12.0).reshape(4, 3)
+    assert p.compose_points(pts, out=pts) is pts
+    with pytest.raises(rigid.InvalidArgumentError):
+        p.compose_points(pts[:3], out=pts[1:])
     with pytest.raises(AttributeError):
         p.x = 3.0
 
@@ -382,3 +390,188 @@ def test_interpolator_and_average():
     a, b = rigid.Pose3D(0, 0, 0, 0.2), rigid.Pose3D(2, 0, 0, 0.6)
     assert a.slerp(b, 0.5).allclose(rigid.Pose3D(1, 0, 0, 0.4), 1e-12, 1e-12)
     assert a.geodesic(b, 0.0).allclose(a, 1e-15, 1e-15) and a.geodesic(b, 1.0).allclose(b, 1e-12, 1e-12)
+
+
+def test_quaternion_pose_matches_c(cases):
+    rng = np.random.default_rng(RNG_SEED + 7)
+    for a, b in zip(cases, cases[1:] + cases[:1]):
+        qa, qb = rigid.Pose3D(*a).to_quat(), rigid.Pose3D(*b).to_quat()
+        out = ffi.new("rigid_pose3d_quat *")
+        assert lib.rigid_pose3d_quat_compose_from(qa._c, qb._c, out) == 0
+        assert struct_bytes((qa + qb)._c) == struct_bytes(out)
+        assert lib.rigid_pose3d_quat_inverse_compose_from(qa._c, qb._c, out) == 0
+        assert struct_bytes((qa - qb)._c) == struct_bytes(out)
+        assert lib.rigid_pose3d_quat_inverse(qa._c, out) == 0
+        assert struct_bytes((-qa)._c) == struct_bytes(out)
+        ja, jb = ffi.new("double[49]"), ffi.new("double[49]")
+        assert lib.rigid_pose3d_quat_pdf_jacobians_pose_composition(qa._c, qb._c, ja, jb, out) == 0
+        _, pja, pjb = qa.compose(qb, jacobians=True)
+        assert pja.ravel().tolist() == list(ja) and pjb.ravel().tolist() == list(jb)
+        q = rng.uniform(-5, 5, 3)
+        g = ffi.new("rigid_point3d *")
+        dp, dx = ffi.new("double[9]"), ffi.new("double[21]")
+        assert lib.rigid_pose3d_quat_compose_point(qa._c, ffi.new("rigid_point3d *", tuple(q)), g, dp, dx) == 0
+        pg, pdp, pdx = qa.compose_point(q, jacobians=True)
+        assert pg.tolist() == [g.x, g.y, g.z] and pdx.ravel().tolist() == list(dx)
+        assert (qa + q).tolist() == pg.tolist()
+        assert np.array_equal(qa.compose_points(q[None, :])[0], pg)
+        assert lib.rigid_pose3d_quat_inverse_compose_point(qa._c, ffi.new("rigid_point3d *", tuple(q)), g, dp, dx) == 0
+        assert qa.inverse_compose_point(q).tolist() == [g.x, g.y, g.z]
+        d = ffi.new("double *")
+        assert lib.rigid_pose3d_quat_distance_to(qa._c, qb._c, d) == 0 and qa.distance_to(qb) == d[0]
+        m = ffi.new("double[16]")
+        assert lib.rigid_pose3d_quat_get_homogeneous_matrix(qa._c, m) == 0
+        assert np.asarray(qa).ravel().tolist() == list(m)
+        assert rigid.Pose3DQuat.from_matrix(np.asarray(qa)).allclose(qa, 1e-15)
+        assert pickle.loads(pickle.dumps(qa)) == qa
+        assert (qa + rigid.Pose3D(*b)).allclose(qa + qb, 0)
+
+
+def test_quaternion_operations_match_c():
+    rng = np.random.default_rng(RNG_SEED + 8)
+    for _ in range(100):
+        v = rng.standard_normal(4)
+        q, c = rigid.Quaternion(*v).normalized(), None
+        c = q._c
+        w = ffi.new("double[3]")
+        assert lib.rigid_quaternion_ln(c, w) == 0
+        assert q.ln().tolist() == list(w)
+        e = ffi.new("rigid_quaternion *")
+        assert lib.rigid_quaternion_exp(w, e) == 0
+        assert tuple(rigid.Quaternion.exp(q.ln())) == (e.qr, e.qx, e.qy, e.qz)
+        r, p, y, j = ffi.new("double *"), ffi.new("double *"), ffi.new("double *"), ffi.new("double[12]")
+        assert lib.rigid_quaternion_rpy_and_jacobian(c, r, p, y, j) == 0
+        (pr_, pp, py), pj = q.rpy(jacobians=True)
+        assert (pr_, pp, py) == (r[0], p[0], y[0]) and pj.ravel().tolist() == list(j)
+        other = rigid.Quaternion(*rng.standard_normal(4)).normalized()
+        assert lib.rigid_quaternion_slerp(c, other._c, 0.3, e) == 0
+        assert tuple(q.slerp(other, 0.3)) == (e.qr, e.qx, e.qy, e.qz)
+        assert lib.rigid_quaternion_conj(c, e) == 0 and tuple(q.conj()) == (e.qr, e.qx, e.qy, e.qz)
+        m = q.rotation_matrix()
+        assert lib.rigid_quaternion_from_rotation_matrix(ffi.from_buffer("double[]", m), e) == 0
+        assert tuple(rigid.Quaternion.from_rotation_matrix(m)) == (e.qr, e.qx, e.qy, e.qz)
+        nj = ffi.new("double[16]")
+        assert lib.rigid_quaternion_normalization_jacobian(rigid.Quaternion(*v)._c, nj) == 0
+        assert rigid.Quaternion(*v).normalization_jacobian().ravel().tolist() == list(nj)
+
+
+def test_geometry_and_interpolation_match_c(cases):
+    rng = np.random.default_rng(RNG_SEED + 9)
+    for a, b in zip(cases, cases[1:] + cases[:1]):
+        pa, pb = rigid.Pose3D(*a), rigid.Pose3D(*b)
+        ca, cb = ffi.addressof(pa._c), ffi.addressof(pb._c)
+        out = ffi.new("rigid_pose3d *")
+        assert lib.rigid_pose3d_slerp(ca, cb, 0.25, out) == 0
+        assert struct_bytes(pa.slerp(pb, 0.25)._c) == struct_bytes(out)
+        assert lib.rigid_pose3d_geodesic(ca, cb, 0.25, out) == 0
+        assert struct_bytes(pa.geodesic(pb, 0.25)._c) == struct_bytes(out)
+        q = rng.uniform(-5, 5, 3)
+        r, y, p = ffi.new("double *"), ffi.new("double *"), ffi.new("double *")
+        assert lib.rigid_pose3d_spherical_coordinates(ca, ffi.new("rigid_point3d *", tuple(q)), r, y, p) == 0
+        assert pa.spherical_coordinates(q) == (r[0], y[0], p[0])
+        h = ffi.new("int32_t *")
+        assert lib.rigid_pose3d_is_horizontal(ca, 0.1, h) == 0 and pa.is_horizontal(0.1) == bool(h[0])
+        v = ffi.new("rigid_point3d *")
+        assert lib.rigid_pose3d_rotate_vector(ca, ffi.new("rigid_point3d *", tuple(q)), v) == 0
+        assert pa.rotate_vector(q).tolist() == [v.x, v.y, v.z]
+        m = ffi.new("double[16]")
+        assert lib.rigid_pose3d_get_inverse_homogeneous_matrix(ca, m) == 0
+        assert pa.inverse_matrix().ravel().tolist() == list(m)
+        qq = ffi.new("rigid_quaternion *")
+        dq = ffi.new("double[12]")
+        assert lib.rigid_pose3d_get_as_quaternion(ca, qq, dq) == 0
+        pq, pdq = pa.as_quaternion(jacobians=True)
+        assert tuple(pq) == (qq.qr, qq.qx, qq.qy, qq.qz) and pdq.ravel().tolist() == list(dq)
+        assert (pa == pb) == (a == b) and pa == rigid.Pose3D(*a)
+    assert rigid.Pose3D(0, 0, 0, 1.0, 0.0, 0.0).is_horizontal() is True
+
+
+def test_lie_jacobians_match_c():
+    rng = np.random.default_rng(RNG_SEED + 10)
+    for _ in range(100):
+        w = rng.uniform(-1, 1, 3) * 2.5
+        cw = ffi.from_buffer("double[]", w)
+        for name, shape in (("left_jacobian", 9), ("right_jacobian", 9), ("left_jacobian_inverse", 9),
+                            ("right_jacobian_inverse", 9), ("jacob_dexpe_de", 27), ("hat", 9)):
+            out = ffi.new("double[]", shape)
+            assert getattr(lib, "rigid_so3_" + name)(cw, out) == 0
+            assert getattr(rigid.so3, name)(w).ravel().tolist() == list(out)
+        r = rigid.so3.exp(w)
+        out = ffi.new("double[27]")
+        assert lib.rigid_so3_jacob_dlogv_dv(ffi.from_buffer("double[]", r), out) == 0
+        assert rigid.so3.jacob_dlogv_dv(r).ravel().tolist() == list(out)
+        a, b = rigid.Pose3D(*rng.uniform(-1, 1, 6)), rigid.Pose3D(*rng.uniform(-1, 1, 6))
+        big = ffi.new("double[144]")
+        assert lib.rigid_se3_jacob_dab_da(ffi.addressof(a._c), ffi.addressof(b._c), big) == 0
+        assert rigid.se3.jacob_dab_da(a, b).ravel().tolist() == list(big)
+        assert lib.rigid_se3_jacob_dab_db(ffi.addressof(a._c), ffi.addressof(b._c), big) == 0
+        assert rigid.se3.jacob_dab_db(a, b).ravel().tolist() == list(big)
+        out = ffi.new("double[72]")
+        assert lib.rigid_se3_jacob_dlogv_dv(ffi.addressof(a._c), out) == 0
+        assert rigid.se3.jacob_dlogv_dv(a).ravel().tolist() == list(out)
+        xi = np.concatenate([rng.uniform(-2, 2, 3), w])
+        pose = ffi.new("rigid_pose3d *")
+        assert lib.rigid_se3_pseudo_exp(ffi.from_buffer("double[]", xi), pose) == 0
+        assert struct_bytes(rigid.se3.pseudo_exp(xi)._c) == struct_bytes(pose)
+        six = ffi.new("double[6]")
+        assert lib.rigid_se3_pseudo_log(pose, six) == 0
+        assert rigid.se3.pseudo_log(rigid.se3.pseudo_exp(xi)).tolist() == list(six)
+    out = ffi.new("double[72]")
+    assert lib.rigid_se3_jacob_dexpe_de(out) == 0 and rigid.se3.jacob_dexpe_de().ravel().tolist() == list(out)
+
+
+def test_pinhole_matches_c():
+    rng = np.random.default_rng(RNG_SEED + 11)
+    cam = rigid.Pinhole(500.0, 510.0, 320.0, 240.0)
+    for a in random_poses(rng, 50):
+        q = rng.uniform(-2, 2, 3) + [0, 0, 5]
+        px, dp, dx, di = ffi.new("double[2]"), ffi.new("double[6]"), ffi.new("double[12]"), ffi.new("double[8]")
+        assert lib.rigid_pinhole_project(cam._c, ffi.new("rigid_point3d *", tuple(q)), px, dp, di) == 0
+        u, jp, ji = cam.project(q, jacobians=True)
+        assert u.tolist() == list(px) and jp.ravel().tolist() == list(dp) and ji.ravel().tolist() == list(di)
+        st = lib.rigid_pinhole_project_composed(cam._c, ffi.addressof(a._c), ffi.new("rigid_point3d *", tuple(q)),
+                                                px, dp, dx, di)
+        if st == 0:
+            u, jp, jx, ji = cam.project_composed(a, q, jacobians=True)
+            assert u.tolist() == list(px) and jx.ravel().tolist() == list(dx)
+        else:
+            with pytest.raises(rigid.RigidError):
+                cam.project_composed(a, q)
+
+
+def test_quaternion_gaussian_and_xyzq_match_c():
+    rng = np.random.default_rng(RNG_SEED + 12)
+    ps = random_poses(rng, 20)
+    for a, b in zip(ps, ps[1:]):
+        ga = rigid.Pose3DPDFGaussian(a, random_cov(rng, 6)).to_quat()
+        gb = rigid.Pose3DPDFGaussian(b, random_cov(rng, 6)).to_quat()
+        out = ffi.new("rigid_pose3d_quat_pdf_gaussian *")
+        assert lib.rigid_pose3d_quat_pdf_gaussian_compose(ga._c, gb._c, out) == 0
+        assert struct_bytes((ga + gb)._c) == struct_bytes(out)
+        assert lib.rigid_pose3d_quat_pdf_gaussian_inverse(ga._c, out) == 0
+        assert struct_bytes((-ga)._c) == struct_bytes(out)
+        assert lib.rigid_pose3d_quat_pdf_gaussian_compose_pose(ga._c, b.to_quat()._c, out) == 0
+        assert struct_bytes((ga + b.to_quat())._c) == struct_bytes(out)
+        assert lib.rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(ga._c, gb._c, out) == 0
+        assert struct_bytes(ga.inverse_composition_cross_correlation(gb)._c) == struct_bytes(out)
+        d = ffi.new("double *")
+        assert lib.rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(ga._c, gb._c, d) == 0
+        assert ga.mahalanobis_distance_to(gb) == d[0]
+        z = rng.standard_normal(7)
+        s = ffi.new("rigid_pose3d_quat *")
+        assert lib.rigid_pose3d_quat_pdf_gaussian_draw_single_sample(ga._c, ffi.from_buffer("double[]", z), s) == 0
+        assert struct_bytes(ga.sample(z)._c) == struct_bytes(s)
+        back = ffi.new("rigid_pose3d_pdf_gaussian *")
+        assert lib.rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(ga._c, 0, ffi.NULL, back) == 0
+        assert struct_bytes(ga.to_pose3d()._c) == struct_bytes(back)
+    arr = rigid.pose_array(ps)
+    v = rigid.poses_to_xyzq(arr)
+    for k, p in enumerate(ps):
+        assert v[k].tolist() == p.to_quat().as_vector().tolist() or np.allclose(v[k], p.to_quat().as_vector())
+    again = rigid.poses_from_xyzq(v)
+    for k, p in enumerate(ps):
+        assert rigid.pose_at(again, k).allclose(p, 1e-14, 1e-14)
+    with pytest.raises(rigid.ZeroQuaternionError):
+        rigid.poses_from_xyzq(np.zeros((1, 7)))
+    with pytest.raises(ValueError):
+        rigid.poses_from_xyzq(np.zeros((2, 6)))

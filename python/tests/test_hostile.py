@@ -1,0 +1,85 @@
+"""Hostile input from Python never crashes the interpreter: every public
+entry point, fed wrong types, shapes, dtypes, layouts, NaN, infinities and
+the ends of the double range, returns or raises a Python exception."""
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import rigid
+
+BAD_SCALARS = [float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 5e-324, 0.0, -0.0]
+BAD_OBJECTS = [None, "abc", b"\x00", [], [1.0], [1.0, 2.0], {}, object(), np.zeros((2, 2)),
+               np.zeros(3, dtype=np.complex128), np.array(["a", "b", "c"]), np.zeros((0, 3)),
+               np.full((5, 3), np.nan), np.zeros((3, 3))[:, ::2], np.ones((4, 3), dtype=np.int8),
+               np.broadcast_to(np.ones(3), (3, 3))]
+
+
+def _pose():
+    return rigid.Pose3D(1, 2, 3, 0.1, 0.2, 0.3)
+
+
+def entry_points():
+    p, q = _pose(), _pose().to_quat()
+    g = rigid.Pose3DPDFGaussian(p, np.eye(6) * 1e-2)
+    cam = rigid.Pinhole(500, 500, 320, 240)
+    it = rigid.PoseInterpolator(np.arange(4.0), np.zeros((4, 6)))
+    return [
+        rigid.Pose3D, rigid.Pose3D.from_matrix, rigid.Pose3D.from_string, rigid.Pose3D.from_12_vector,
+        rigid.Pose3D.from_rotation_translation, rigid.Pose3DQuat, rigid.Pose3DQuat.from_string,
+        rigid.Quaternion, rigid.Quaternion.from_rotation_matrix, rigid.Quaternion.exp,
+        p.compose, p.__add__, p.__sub__, p.compose_point, p.inverse_compose_point, p.compose_points,
+        p.inverse_compose_points, p.distance_to, p.distance_3d_to, p.spherical_coordinates,
+        p.is_horizontal, p.slerp, p.geodesic, p.allclose, q.compose, q.__add__, q.compose_point,
+        q.compose_points, rigid.so3.exp, rigid.so3.log, rigid.so3.hat, rigid.so3.vee_RmRt,
+        rigid.so3.left_jacobian, rigid.so3.jacob_dlogv_dv, rigid.se3.exp, rigid.se3.log,
+        rigid.se3.hat, rigid.se3.vee, rigid.se3.adjoint, rigid.se3.left_jacobian_inverse,
+        rigid.se3.exp_n, rigid.se3.log_n, rigid.compose_n, rigid.poses_from_matrices,
+        rigid.poses_from_xyzq, rigid.poses_to_matrices, rigid.average, g.compose, g.__add__,
+        g.sample, g.samples, g.evaluate_pdf, g.mahalanobis_distance_to, cam.project,
+        cam.project_n, it.interpolate, rigid.Pose3DPDFGaussian, rigid.Point3DPDFGaussian,
+    ]
+
+
+ENTRY = entry_points()
+values = st.one_of(st.sampled_from(BAD_SCALARS), st.sampled_from(BAD_OBJECTS),
+                   st.floats(allow_nan=True, allow_infinity=True),
+                   st.lists(st.floats(allow_nan=True, allow_infinity=True), min_size=0, max_size=8))
+
+
+@settings(max_examples=600, deadline=None, derandomize=True, database=None)
+@given(st.sampled_from(range(len(ENTRY))), st.lists(values, min_size=0, max_size=3))
+def test_hostile_arguments_raise_python_exceptions(k, args):
+    f = ENTRY[k]
+    args = [np.array(a) if isinstance(a, list) and len(a) in (3, 6, 9, 16) else a for a in args]
+    try:
+        f(*args)
+    except (TypeError, ValueError, AttributeError, OverflowError, KeyError, IndexError):
+        pass
+
+
+@pytest.mark.parametrize("v", BAD_SCALARS)
+def test_scalar_ends_of_the_range(v):
+    """Each result is finite, or the call raises: never OK with NaN or inf."""
+    for args in [(v, 0, 0, 0, 0, 0), (0, 0, 0, v, 0, 0), (0, 0, 0, 0, v, 0)]:
+        try:
+            p = rigid.Pose3D(*args)
+        except rigid.NonFiniteError:
+            assert not math.isfinite(v)
+            continue
+        assert np.isfinite(p.as_matrix()).all()
+        for op in (lambda: p + p, lambda: -p, lambda: p - p, lambda: rigid.se3.log(p)):
+            try:
+                r = op()
+            except rigid.NotRepresentableError:
+                assert abs(v) >= 1e300
+                continue
+            assert np.isfinite(np.asarray(r)).all()
+
+
+def test_distances_at_the_end_of_the_range():
+    assert rigid.Pose3D(1e300, 0, 0).distance_to(rigid.Pose3D(-1e300, 0, 0)) == 2e300
+    with pytest.raises(rigid.NotRepresentableError):
+        rigid.Pose3D(1e308, 0, 0).distance_to(rigid.Pose3D(-1e308, 0, 0))
