@@ -823,8 +823,9 @@ rigid_status rigid_pose3d_geodesic(const struct rigid_pose3d *a,
  * the identity (MRPT's zero `TPose3D`) where MRPT's `valid` is false:
  * before the first or after the last time, without the points the method
  * needs, or across a gap between them longer than `max_dt` (s; 0 or less:
- * no limit, MRPT's default). A binary search: the call reads and checks
- * only the points it uses (finite, increasing; INVALID_ARGUMENT else), so
+ * no limit, MRPT's default). An interpolation search (a guess from the
+ * first and last times, then galloping and bisection near it); the call
+ * checks only the points it interpolates (finite, increasing; INVALID_ARGUMENT else), so
  * an unsorted path gives a wrong pose, never a crash; `rigid_pose3d_interpolate_n`
  * checks the whole path. Statuses: OK,
  * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (method, path, n),

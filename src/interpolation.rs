@@ -134,41 +134,58 @@ fn linear(t: f64, x0: f64, y0: f64, x1: f64, y1: f64, wrap: bool) -> f64 {
 }
 
 /// MRPT `spline(t, x, y, wrap2pi)`: the natural cubic spline through the 4
-/// points, on the segment that holds `t`.
-fn spline(t: f64, x: &[f64; 4], y: &[f64; 4], wrap: bool) -> f64 {
-    let h = [x[1] - x[0], x[2] - x[1], x[3] - x[2]];
-    let k = 1.0 / (4.0 * h[0] * h[1] + 4.0 * h[0] * h[2] + 3.0 * h[1] * h[1] + 4.0 * h[1] * h[2]);
-    let (a11, a12, a22) = (2.0 * (h[1] + h[2]) * k, -h[1] * k, 2.0 * (h[0] + h[1]) * k);
-    let mut y = *y;
-    if wrap {
-        for v in y.iter_mut() {
-            *v = wrap_to_pi(*v);
-        }
-        for i in 1..4 {
-            let d = y[i] - y[i - 1];
-            if d > PI {
-                y[i] -= 2.0 * PI;
-            } else if d < -PI {
-                y[i] += 2.0 * PI;
+/// points, on the segment that holds `t`. What depends on the abscissae and
+/// `t` alone is computed once per query ([`Spline::new`]), then each of the
+/// six coordinates costs [`Spline::at`]; the arithmetic is MRPT's, term by term.
+struct Spline {
+    h: [f64; 3],
+    a: (f64, f64, f64),
+    /// The segment that holds `t`, and `t − x[i]`, `x[i+1] − t`, their cubes.
+    i: usize,
+    d: (f64, f64),
+    d3: (f64, f64),
+}
+
+impl Spline {
+    fn new(t: f64, x: &[f64; 4]) -> Self {
+        let h = [x[1] - x[0], x[2] - x[1], x[3] - x[2]];
+        let k = 1.0 / (4.0 * h[0] * h[1] + 4.0 * h[0] * h[2] + 3.0 * h[1] * h[1] + 4.0 * h[1] * h[2]);
+        let a = (2.0 * (h[1] + h[2]) * k, -h[1] * k, 2.0 * (h[0] + h[1]) * k);
+        let i = if t < x[1] {
+            0
+        } else if t < x[2] {
+            1
+        } else {
+            2
+        };
+        let d = (t - x[i], x[i + 1] - t);
+        Spline { h, a, i, d, d3: (d.0.powi(3), d.1.powi(3)) }
+    }
+
+    fn at(&self, y: &[f64; 4], wrap: bool) -> f64 {
+        let (h, (a11, a12, a22), i) = (&self.h, self.a, self.i);
+        let mut y = *y;
+        if wrap {
+            for v in y.iter_mut() {
+                *v = wrap_to_pi(*v);
+            }
+            for i in 1..4 {
+                let d = y[i] - y[i - 1];
+                if d > PI {
+                    y[i] -= 2.0 * PI;
+                } else if d < -PI {
+                    y[i] += 2.0 * PI;
+                }
             }
         }
+        let b1 = (y[2] - y[1]) / h[1] - (y[1] - y[0]) / h[0];
+        let b2 = (y[3] - y[2]) / h[2] - (y[2] - y[1]) / h[1];
+        let z = [0.0, 6.0 * (a11 * b1 + a12 * b2), 6.0 * (a12 * b1 + a22 * b2), 0.0];
+        let r = (z[i + 1] * self.d3.0 + z[i] * self.d3.1) / (6.0 * h[i])
+            + (y[i + 1] / h[i] - h[i] / 6.0 * z[i + 1]) * self.d.0
+            + (y[i] / h[i] - h[i] / 6.0 * z[i]) * self.d.1;
+        if wrap { wrap_to_pi(r) } else { r }
     }
-    let b1 = (y[2] - y[1]) / h[1] - (y[1] - y[0]) / h[0];
-    let b2 = (y[3] - y[2]) / h[2] - (y[2] - y[1]) / h[1];
-    let z = [0.0, 6.0 * (a11 * b1 + a12 * b2), 6.0 * (a12 * b1 + a22 * b2), 0.0];
-    let seg = |i: usize| {
-        (z[i + 1] * (t - x[i]).powi(3) + z[i] * (x[i + 1] - t).powi(3)) / (6.0 * h[i])
-            + (y[i + 1] / h[i] - h[i] / 6.0 * z[i + 1]) * (t - x[i])
-            + (y[i] / h[i] - h[i] / 6.0 * z[i]) * (x[i + 1] - t)
-    };
-    let r = if t < x[1] {
-        seg(0)
-    } else if t < x[2] {
-        seg(1)
-    } else {
-        seg(2)
-    };
-    if wrap { wrap_to_pi(r) } else { r }
 }
 
 /// MRPT `leastSquareLinearFit<…, 4>(t, x, y, wrap2pi)`: the least-squares
@@ -211,20 +228,63 @@ impl Path for [Stamped] {
     }
 }
 
-/// The first index whose time is not below `t`: a branch-free binary
-/// search (the path must be sorted; any order gives some index ≤ len).
+/// The first index whose time is not below `t` (the path must be sorted; any
+/// order gives some index ≤ len). An interpolation search: the guess from
+/// the first and last times, then a galloping search from it and a binary
+/// search in the bracket found, so a path with near-uniform stamps costs a
+/// few reads near the answer instead of log₂ n spread over the path.
 pub fn locate(path: &(impl Path + ?Sized), t: f64) -> usize {
     let n = path.len();
-    if n == 0 {
+    // `before(i)`: time(i) < t, false for a NaN time.
+    let before = |i: usize| path.at(i).0 < t;
+    if n == 0 || !before(0) {
         return 0;
     }
-    let (mut base, mut len) = (0, n);
-    while len > 1 {
-        let half = len / 2;
-        base = if path.at(base + half).0 < t { base + half } else { base };
-        len -= half;
+    if before(n - 1) {
+        return n;
     }
-    base + usize::from(path.at(base).0 < t)
+    // Now time(0) < t ≤ time(n − 1): the answer is in 1..n.
+    let (t0, t1) = (path.at(0).0, path.at(n - 1).0);
+    // A saturating cast: NaN gives 0, beyond the range n − 1.
+    let guess = ((t - t0) / (t1 - t0) * (n - 1) as f64) as usize;
+    let g = guess.clamp(1, n - 1);
+    // Find lo < hi with time(lo) < t ≤ time(hi), galloping from g.
+    let (mut lo, mut hi);
+    if before(g) {
+        lo = g;
+        let mut step = 1;
+        loop {
+            let next = lo.saturating_add(step).min(n - 1);
+            if !before(next) {
+                hi = next;
+                break;
+            }
+            lo = next;
+            step *= 2;
+        }
+    } else {
+        hi = g;
+        let mut step = 1;
+        loop {
+            let next = hi.saturating_sub(step);
+            if before(next) || next == 0 {
+                lo = next;
+                break;
+            }
+            hi = next;
+            step *= 2;
+        }
+    }
+    // Binary search: the invariant holds for a sorted path; any order ends.
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if before(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
 }
 
 /// The indices of the points `interpolate` reads at `t` (p1..p4, or the
@@ -311,7 +371,9 @@ fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated 
         unwrap_2pi(&mut roll);
     }
     let lin = |v: &[f64; 4], wrap| linear(t, ts[1], v[1], ts[2], v[2], wrap);
-    let spl = |v: &[f64; 4], wrap| spline(t, &ts, v, wrap);
+    let spline_methods = !matches!(method, Method::Linear2Neig | Method::Linear4Neig | Method::LinearSlerp);
+    let basis = if spline_methods { Some(Spline::new(t, &ts)) } else { None };
+    let spl = |v: &[f64; 4], wrap| basis.as_ref().map_or(0.0, |b| b.at(v, wrap));
     let fit = |v: &[f64; 4], wrap| line_fit(t, &ts, v, wrap);
     let slerp_rot = || {
         let ratio = (t - ts[1]) / (ts[2] - ts[1]);
@@ -437,6 +499,40 @@ mod tests {
         for k in 0..=40 {
             let t = k as f64 / 8.0 - 0.5;
             assert_eq!(locate(&path[..], t), path.iter().position(|p| p.0 >= t).unwrap_or(path.len()), "{t}");
+        }
+    }
+
+    #[test]
+    fn locate_is_the_partition_point_on_any_spacing() {
+        // Uniform, geometric (the interpolation guess far off) and clustered
+        // stamps, each against the first index whose time is not below t.
+        let mut s = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let spacings: [&dyn Fn(usize) -> f64; 3] =
+            [&|i| i as f64, &|i| 1.05f64.powi(i as i32), &|i| (i / 50) as f64 * 1e3 + (i % 50) as f64 * 1e-3];
+        for n in [1usize, 2, 3, 7, 100, 1000] {
+            for f in spacings {
+                let path: Vec<Stamped> = (0..n).map(|i| (f(i), [0.0; 6])).collect();
+                let (lo, hi) = (path[0].0, path[n - 1].0);
+                for _ in 0..500 {
+                    let t = lo - 1.0 + (hi - lo + 2.0) * next();
+                    assert_eq!(locate(&path[..], t), path.partition_point(|p| p.0 < t), "n {n} t {t}");
+                }
+                for p in &path {
+                    assert_eq!(locate(&path[..], p.0), path.partition_point(|q| q.0 < p.0));
+                }
+            }
+        }
+        // Any order, NaN and infinite stamps: some index ≤ len, no panic.
+        let wild: Vec<Stamped> =
+            [3.0, f64::NAN, -1.0, f64::INFINITY, 2.0, f64::NEG_INFINITY, 0.5].iter().map(|&t| (t, [0.0; 6])).collect();
+        for t in [-2.0, 0.0, 0.7, 2.5, 10.0] {
+            assert!(locate(&wild[..], t) <= wild.len());
         }
     }
 }
