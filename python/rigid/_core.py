@@ -384,7 +384,7 @@ class Pose3D:
         r._c = c
         return r
 
-    def inverse(self, _inverse=_inverse, _obj=_obj) -> "Pose3D":
+    def inverse(self) -> "Pose3D":
         """MRPT `inverse` / unary `operator-`: [Rᵀ | −Rᵀt]."""
         c = _inverse(self._c)
         if c.reserved:
@@ -462,9 +462,9 @@ class Pose3D:
         check("rigid_pose3d_inverse_rotate_vector", lib.rigid_pose3d_inverse_rotate_vector(_addr(self._c), point3d(v), out))
         return np.array((out.x, out.y, out.z))
 
-    def __add__(self, other, _compose=_compose, _obj=_obj, _type=type):
-        # The per-call hot path: its globals bound as defaults (local lookups).
-        if _type(other) is _type(self):
+    def __add__(self, other):
+        # The per-call hot path (module globals: cached by the interpreter).
+        if other.__class__ is Pose3D:
             c = _compose(self._c, other._c)
             if c.reserved:
                 check("rigid_pose3d_compose_from", c.reserved)
