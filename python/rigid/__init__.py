@@ -43,13 +43,20 @@ from ._errors import (
     ZeroQuaternionError,
 )
 from ._ffi import ffi, lib
-from .gaussian import Point3DPDFGaussian, Pose3DPDFGaussian, Pose3DQuatPDFGaussian
+from .gaussian import (
+    Point3DPDFGaussian,
+    Pose3DPDFGaussian,
+    Pose3DPDFGaussianInf,
+    Pose3DQuatPDFGaussian,
+    Pose3DQuatPDFGaussianInf,
+)
 
 __version__ = ffi.string(lib.rigid_version()).decode()
 
 __all__ = [
     "se3", "so3", "Quaternion", "Pose3D", "Pose3DQuat", "Pinhole", "PoseInterpolator",
-    "Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Point3DPDFGaussian",
+    "Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Pose3DPDFGaussianInf", "Pose3DQuatPDFGaussianInf",
+    "Point3DPDFGaussian",
     "POSE3D_DTYPE", "STAMPED_POSE_DTYPE", "INTERPOLATION_METHODS",
     "average", "compose_n", "pose_array", "pose_at", "poses_from_matrices", "poses_to_matrices",
     "poses_from_xyzq", "poses_to_xyzq",

@@ -12,7 +12,8 @@ from ._core import Pose3D, Pose3DQuat
 from ._ffi import ffi, lib
 from ._util import F64, check, f64, ptr
 
-__all__ = ["Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Point3DPDFGaussian"]
+__all__ = ["Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Pose3DPDFGaussianInf", "Pose3DQuatPDFGaussianInf",
+           "Point3DPDFGaussian"]
 
 _new = ffi.new
 _METHODS = {"linear": lib.RIGID_CONVERSION_LINEAR, "unscented": lib.RIGID_CONVERSION_UNSCENTED}
@@ -66,22 +67,24 @@ class Point3DPDFGaussian:
         return f"Point3DPDFGaussian(mean={self.mean.tolist()}, cov={self.cov.tolist()})"
 
 
-class _PoseGaussian:
-    """The template of the 6D and 7D Gaussian poses; see the subclasses."""
+class _GaussianBase:
+    """What the four Gaussian pose classes share: a mean and a matrix (the
+    covariance, or its inverse for the `Inf` forms), and the compositions."""
 
     __slots__ = ("_c",)
     _prefix = ""
     _ctype = ""
     _pose = None
     _dim = 0
+    _field = "cov"
 
-    def __init__(self, mean, cov):
+    def __init__(self, mean, matrix):
         if not isinstance(mean, self._pose):
             raise TypeError(f"mean: expected a {self._pose.__name__}")
-        c = f64(cov, (self._dim, self._dim), "cov")
+        c = f64(matrix, (self._dim, self._dim), self._field)
         self._c = _new(self._ctype + " *")
         self._c.mean = _record(mean)
-        _fill(self._c, "cov", c)
+        _fill(self._c, self._field, c)
 
     @classmethod
     def _wrap(cls, c):
@@ -102,10 +105,6 @@ class _PoseGaussian:
         c[0] = self._c.mean
         return self._pose._wrap(c)
 
-    @property
-    def cov(self) -> np.ndarray:
-        return _read(self._c, "cov", self._dim)
-
     def compose(self, other):
         """MRPT `operator+`: self ⊕ other, for an independent Gaussian or an exact pose."""
         if isinstance(other, type(self)):
@@ -125,6 +124,36 @@ class _PoseGaussian:
     def change_coordinates_reference(self, base):
         """MRPT `changeCoordinatesReference(base)`: base ⊕ self, base exact."""
         return self._call("_change_coordinates_reference", _pointer(base))
+
+    def __add__(self, other):
+        if isinstance(other, Point3DPDFGaussian) and hasattr(self, "compose_point"):
+            return self.compose_point(other)
+        try:
+            return self.compose(other)
+        except TypeError:
+            return NotImplemented
+
+    def __sub__(self, other):
+        if isinstance(other, type(self)):
+            return self.inverse_compose(other)
+        return NotImplemented
+
+    def __neg__(self):
+        return self.inverse()
+
+    def __repr__(self):
+        m = _read(self._c, self._field, self._dim)
+        return f"{type(self).__name__}(mean={self.mean!r}, {self._field}={m.tolist()})"
+
+
+class _PoseGaussian(_GaussianBase):
+    """The template of the 6D and 7D Gaussian poses in covariance form."""
+
+    __slots__ = ()
+
+    @property
+    def cov(self) -> np.ndarray:
+        return _read(self._c, "cov", self._dim)
 
     def compose_point(self, point: Point3DPDFGaussian) -> Point3DPDFGaussian:
         """The Gaussian of pose ⊕ point (tutorial §5.4; MRPT `CPoint3DPDFGaussian`
@@ -192,25 +221,6 @@ class _PoseGaussian:
             return self.sample(rng.standard_normal(self._dim))
         return self.samples(rng.standard_normal((n, self._dim)))
 
-    def __add__(self, other):
-        if isinstance(other, Point3DPDFGaussian):
-            return self.compose_point(other)
-        try:
-            return self.compose(other)
-        except TypeError:
-            return NotImplemented
-
-    def __sub__(self, other):
-        if isinstance(other, type(self)):
-            return self.inverse_compose(other)
-        return NotImplemented
-
-    def __neg__(self):
-        return self.inverse()
-
-    def __repr__(self):
-        return f"{type(self).__name__}(mean={self.mean!r}, cov={self.cov.tolist()})"
-
 
 class Pose3DPDFGaussian(_PoseGaussian):
     """MRPT `CPose3DPDFGaussian`: a `Pose3D` mean and a 6x6 covariance over
@@ -264,6 +274,69 @@ class Pose3DQuatPDFGaussian(_PoseGaussian):
         """MRPT `inverseCompositionCrossCorrelation`: the displacement d with
         pose_to = self ⊕ d, correlated with self through that composition."""
         return self._call("_inverse_composition_cross_correlation", pose_to._c)
+
+
+class _PoseGaussianInf(_GaussianBase):
+    """The template of the 6D and 7D Gaussian poses in information form."""
+
+    __slots__ = ()
+    _field = "cov_inv"
+
+    @property
+    def cov_inv(self) -> np.ndarray:
+        """The information matrix (the inverse covariance)."""
+        return _read(self._c, "cov_inv", self._dim)
+
+
+class Pose3DPDFGaussianInf(_PoseGaussianInf):
+    """MRPT `CPose3DPDFGaussianInf`: a `Pose3D` mean and a 6x6 information matrix."""
+
+    __slots__ = ()
+    _prefix = "rigid_pose3d_pdf_gaussian_inf"
+    _ctype = "rigid_pose3d_pdf_gaussian_inf"
+    _pose = Pose3D
+    _dim = 6
+
+    @classmethod
+    def from_cov(cls, g: "Pose3DPDFGaussian") -> "Pose3DPDFGaussianInf":
+        """MRPT `CPose3DPDFGaussianInf(CPose3DPDFGaussian)`: C⁻¹ (SINGULAR where C is)."""
+        out = _new("rigid_pose3d_pdf_gaussian_inf *")
+        check("rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian",
+              lib.rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(g._c, out))
+        return cls._wrap(out)
+
+    def to_cov(self) -> "Pose3DPDFGaussian":
+        """MRPT `CPose3DPDFGaussian(CPose3DPDFGaussianInf)`."""
+        out = _new("rigid_pose3d_pdf_gaussian *")
+        check("rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian",
+              lib.rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(self._c, out))
+        return Pose3DPDFGaussian._wrap(out)
+
+
+class Pose3DQuatPDFGaussianInf(_PoseGaussianInf):
+    """MRPT `CPose3DQuatPDFGaussianInf`: a `Pose3DQuat` mean and a 7x7 information matrix."""
+
+    __slots__ = ()
+    _prefix = "rigid_pose3d_quat_pdf_gaussian_inf"
+    _ctype = "rigid_pose3d_quat_pdf_gaussian_inf"
+    _pose = Pose3DQuat
+    _dim = 7
+
+    @classmethod
+    def from_cov(cls, g: "Pose3DQuatPDFGaussian") -> "Pose3DQuatPDFGaussianInf":
+        """MRPT `CPose3DQuatPDFGaussianInf(CPose3DQuatPDFGaussian)`: the pseudo-inverse of
+        the rank-6 7x7, as rigid's C function documents."""
+        out = _new("rigid_pose3d_quat_pdf_gaussian_inf *")
+        check("rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian",
+              lib.rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(g._c, out))
+        return cls._wrap(out)
+
+    def to_cov(self) -> "Pose3DQuatPDFGaussian":
+        """MRPT `CPose3DQuatPDFGaussian(CPose3DQuatPDFGaussianInf)`."""
+        out = _new("rigid_pose3d_quat_pdf_gaussian *")
+        check("rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian",
+              lib.rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(self._c, out))
+        return Pose3DQuatPDFGaussian._wrap(out)
 
 
 Pose3D._ctype_ptr = "rigid_pose3d *"

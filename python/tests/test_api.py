@@ -575,3 +575,39 @@ def test_quaternion_gaussian_and_xyzq_match_c():
         rigid.poses_from_xyzq(np.zeros((1, 7)))
     with pytest.raises(ValueError):
         rigid.poses_from_xyzq(np.zeros((2, 6)))
+
+
+def test_information_forms_match_c():
+    rng = np.random.default_rng(RNG_SEED + 13)
+    ps = random_poses(rng, 20)
+    for a, b in zip(ps, ps[1:]):
+        ga, gb = rigid.Pose3DPDFGaussian(a, random_cov(rng, 6)), rigid.Pose3DPDFGaussian(b, random_cov(rng, 6))
+        ia, ib = rigid.Pose3DPDFGaussianInf.from_cov(ga), rigid.Pose3DPDFGaussianInf.from_cov(gb)
+        out = ffi.new("rigid_pose3d_pdf_gaussian_inf *")
+        assert lib.rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(ga._c, out) == 0
+        assert struct_bytes(ia._c) == struct_bytes(out)
+        assert np.allclose(ia.cov_inv @ ga.cov, np.eye(6), atol=1e-8)
+        for name, got, args in (("compose", ia + ib, (ib._c,)), ("inverse_compose", ia - ib, (ib._c,)),
+                                ("inverse", -ia, ()), ("compose_pose", ia + b, (ffi.addressof(b._c),)),
+                                ("change_coordinates_reference", ia.change_coordinates_reference(b),
+                                 (ffi.addressof(b._c),))):
+            assert getattr(lib, "rigid_pose3d_pdf_gaussian_inf_" + name)(ia._c, *args, out) == 0, name
+            assert struct_bytes(got._c) == struct_bytes(out), name
+        back = ia.to_cov()
+        assert np.allclose(back.cov, ga.cov, rtol=1e-8, atol=1e-12) and back.mean.allclose(a, 0, 5e-324)
+        qa, qb = ga.to_quat(), gb.to_quat()
+        ja, jb = rigid.Pose3DQuatPDFGaussianInf.from_cov(qa), rigid.Pose3DQuatPDFGaussianInf.from_cov(qb)
+        qo = ffi.new("rigid_pose3d_quat_pdf_gaussian_inf *")
+        assert lib.rigid_pose3d_quat_pdf_gaussian_inf_compose(ja._c, jb._c, qo) == 0
+        assert struct_bytes((ja + jb)._c) == struct_bytes(qo)
+        assert lib.rigid_pose3d_quat_pdf_gaussian_inf_compose_pose(ja._c, b.to_quat()._c, qo) == 0
+        assert struct_bytes((ja + b.to_quat())._c) == struct_bytes(qo)
+        assert lib.rigid_pose3d_quat_pdf_gaussian_inf_inverse(ja._c, qo) == 0
+        assert struct_bytes((-ja)._c) == struct_bytes(qo)
+        qc = ffi.new("rigid_pose3d_quat_pdf_gaussian *")
+        assert lib.rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(ja._c, qc) == 0
+        assert struct_bytes(ja.to_cov()._c) == struct_bytes(qc)
+    with pytest.raises(rigid.SingularError):
+        rigid.Pose3DPDFGaussianInf.from_cov(rigid.Pose3DPDFGaussian(rigid.Pose3D(), np.zeros((6, 6))))
+    with pytest.raises(TypeError):
+        rigid.Pose3DPDFGaussianInf(rigid.Pose3D(), np.eye(6)) + rigid.Point3DPDFGaussian([0, 0, 0], np.eye(3))
