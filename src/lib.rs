@@ -21,6 +21,7 @@ pub mod ypr;
 pub mod average;
 pub mod batch;
 pub mod camera;
+pub mod factors;
 pub mod gaussian;
 pub mod interpolation;
 pub mod jacobians;

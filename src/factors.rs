@@ -1,0 +1,82 @@
+//! Factors of on-manifold least squares (tutorial §10): residuals of SE(3)
+//! poses and R³ points with their exact Jacobians with respect to the ⊞
+//! increments of the variables (the groundwork of the §10 solver).
+//!
+//! A pose is incremented on the left, `x ← e^ε·x` (tutorial eq. 10.6), or on
+//! the right, `x ← x·e^ε` (eq. 10.7); ε = (t, ω), rigid's se(3) order. A
+//! point is incremented in R³, `p ← p + δ`. The SE(3) residuals are the true
+//! logarithm, and their Jacobians use the exact inverses of the SE(3) left
+//! and right Jacobians (`se3::left_jacobian_inverse`), not the small-angle
+//! value I that g2o's and Ceres's SE(3) examples linearize with.
+#![forbid(unsafe_code)]
+
+use crate::se3::{self, Mat6, Vec6};
+use crate::so3;
+use crate::{Mat3, Pose3D, Vec3};
+
+/// Which side of a pose its increment multiplies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Increment {
+    /// `x ← e^ε·x` (tutorial eq. 10.6).
+    Left,
+    /// `x ← x·e^ε` (tutorial eq. 10.7).
+    Right,
+}
+
+/// The 3x6 matrix `[A | B]`.
+type Mat3x6 = nalgebra::SMatrix<f64, 3, 6>;
+
+/// The SE(3) relative-pose (between) factor: `r = log(Z⁻¹·Xᵢ⁻¹·Xⱼ)` for the
+/// measurement `Z` of `Xᵢ⁻¹·Xⱼ`, and `∂r/∂εᵢ`, `∂r/∂εⱼ` (6x6 each).
+///
+/// With `E = Z⁻¹·Xᵢ⁻¹·Xⱼ` and `r = log E`:
+/// - left: `Xⱼ ← e^ε·Xⱼ` gives `E ← e^(A ε)·E` with `A = Ad(Z⁻¹·Xᵢ⁻¹)`, so
+///   `∂r/∂εⱼ = J_l⁻¹(r)·A` and `∂r/∂εᵢ = −J_l⁻¹(r)·A`;
+/// - right: `Xⱼ ← Xⱼ·e^ε` gives `E ← E·e^ε`, so `∂r/∂εⱼ = J_r⁻¹(r)`, and
+///   `Xᵢ ← Xᵢ·e^ε` gives `E ← e^(−Ad(Z⁻¹) ε)·E`, so `∂r/∂εᵢ = −J_l⁻¹(r)·Ad(Z⁻¹)`.
+pub fn between(xi: &Pose3D, xj: &Pose3D, z: &Pose3D, increment: Increment) -> (Vec6, Mat6, Mat6) {
+    let zinv = z.inverse();
+    // Xᵢ⁻¹·Xⱼ is `xj ⊖ xi`.
+    let e = zinv.compose(&xj.inverse_compose(xi));
+    let r = se3::log(&e);
+    let jl_inv = se3::left_jacobian_inverse(&r);
+    match increment {
+        Increment::Left => {
+            let dj = jl_inv * se3::adjoint(&zinv.compose(&xi.inverse()));
+            (r, -dj, dj)
+        }
+        Increment::Right => (r, -(jl_inv * se3::adjoint(&zinv)), se3::right_jacobian_inverse(&r)),
+    }
+}
+
+/// A pose prior: `r = log(Z⁻¹·X)` and `∂r/∂ε` (6x6): left, `J_l⁻¹(r)·Ad(Z⁻¹)`;
+/// right, `J_r⁻¹(r)`.
+pub fn prior(x: &Pose3D, z: &Pose3D, increment: Increment) -> (Vec6, Mat6) {
+    let zinv = z.inverse();
+    let r = se3::log(&zinv.compose(x));
+    let j = match increment {
+        Increment::Left => se3::left_jacobian_inverse(&r) * se3::adjoint(&zinv),
+        Increment::Right => se3::right_jacobian_inverse(&r),
+    };
+    (r, j)
+}
+
+/// A point seen from a pose: `r = (p ⊖ X) − z = Rᵀ(p − t) − z` (tutorial
+/// eq. 10.25 / 10.32), `∂r/∂ε` (3x6) and `∂r/∂p` = Rᵀ (3x3). With `l = Rᵀ(p − t)`:
+/// left, `∂r/∂ε = Rᵀ·[−I | [p]×]` (eq. 10.25); right, `[−I | [l]×]`.
+pub fn point_observation(x: &Pose3D, p: &Vec3, z: &Vec3, increment: Increment) -> (Vec3, Mat3x6, Mat3) {
+    let rt = x.rot.transpose();
+    let l = rt * (p - x.t);
+    let mut j = Mat3x6::zeros();
+    match increment {
+        Increment::Left => {
+            j.fixed_view_mut::<3, 3>(0, 0).copy_from(&-rt);
+            j.fixed_view_mut::<3, 3>(0, 3).copy_from(&(rt * so3::hat(p)));
+        }
+        Increment::Right => {
+            j.fixed_view_mut::<3, 3>(0, 0).copy_from(&-Mat3::identity());
+            j.fixed_view_mut::<3, 3>(0, 3).copy_from(&so3::hat(&l));
+        }
+    }
+    (l - z, j, rt)
+}
