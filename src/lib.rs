@@ -22,6 +22,7 @@ pub mod average;
 pub mod batch;
 pub mod camera;
 pub mod factors;
+pub mod g2o;
 pub mod gaussian;
 pub mod interpolation;
 pub mod jacobians;

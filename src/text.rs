@@ -180,7 +180,7 @@ fn is_space(b: u8) -> bool {
 /// The length of the decimal number at the start of `s` (`[+-]`, digits with
 /// an optional point, an optional exponent), or 0 if there is none: what
 /// `strtod` reads, without `inf`, `nan` and hexadecimal.
-fn number_len(s: &[u8]) -> usize {
+pub(crate) fn number_len(s: &[u8]) -> usize {
     let digits = |from: usize| s[from..].iter().take_while(|b| b.is_ascii_digit()).count();
     let mut i = usize::from(matches!(s.first(), Some(b'+' | b'-')));
     let int = digits(i);
