@@ -27,6 +27,7 @@ pub mod gaussian;
 pub mod interpolation;
 pub mod jacobians;
 pub mod manifold;
+pub mod pose_graph;
 pub mod simd;
 
 pub mod ffi;

@@ -1,0 +1,135 @@
+//! `rigid::pose_graph` on a synthetic ring of 60 poses with odometry and loop
+//! closures (fixed seed, noise in rotation and translation, the initial
+//! estimate composed from the noisy odometry): Levenberg–Marquardt and
+//! Gauss–Newton reach the χ² that the noise predicts and the ground truth
+//! within a few σ; the fixed pose stays; the gauge and bad ids are reported.
+
+mod common;
+use common::*;
+use rigid::Pose3D;
+use rigid::g2o::{self, Edge, PoseGraph, Vertex};
+use rigid::pose_graph::{self, GraphError, Options, Stop};
+use rigid::se3::{self, Mat6, Vec6};
+
+const N: usize = 60;
+const SIGMA_T: f64 = 0.05;
+const SIGMA_R: f64 = 0.01;
+
+fn noise(rng: &mut Rng) -> Pose3D {
+    let n = Vec6::new(
+        rng.normal() * SIGMA_T,
+        rng.normal() * SIGMA_T,
+        rng.normal() * SIGMA_T,
+        rng.normal() * SIGMA_R,
+        rng.normal() * SIGMA_R,
+        rng.normal() * SIGMA_R,
+    );
+    se3::exp(&n)
+}
+
+/// The ground truth and the problem: poses on a rising circle, edges k→k+1
+/// and a loop closure k→k+10 every 5 poses, each measurement the truth
+/// perturbed as e^n·Z (the left increment of the residual).
+fn ring() -> (Vec<Pose3D>, PoseGraph) {
+    let mut rng = Rng::new(1800);
+    let truth: Vec<Pose3D> = (0..N)
+        .map(|k| {
+            let a = k as f64 * 2.0 * std::f64::consts::PI / N as f64;
+            Pose3D::from_xyz_ypr(10.0 * a.cos(), 10.0 * a.sin(), 0.05 * k as f64, a + 1.5, 0.1 * a.sin(), 0.05)
+        })
+        .collect();
+    let info = Mat6::from_diagonal(&Vec6::new(
+        SIGMA_T.powi(-2),
+        SIGMA_T.powi(-2),
+        SIGMA_T.powi(-2),
+        SIGMA_R.powi(-2),
+        SIGMA_R.powi(-2),
+        SIGMA_R.powi(-2),
+    ));
+    let mut edges = Vec::new();
+    let measure = |i: usize, j: usize, rng: &mut Rng| {
+        let z = truth[j].inverse_compose(&truth[i]);
+        Edge { from: i as u64, to: j as u64, measurement: z.compose(&noise(rng)), information: info }
+    };
+    for k in 0..N - 1 {
+        edges.push(measure(k, k + 1, &mut rng));
+    }
+    for k in (0..N - 10).step_by(5) {
+        edges.push(measure(k, k + 10, &mut rng));
+    }
+    // The initial estimate: the noisy odometry composed from the first pose.
+    let mut init = vec![truth[0]];
+    for e in edges.iter().take(N - 1) {
+        let last = *init.last().unwrap();
+        init.push(last.compose(&e.measurement));
+    }
+    let vertices = init.iter().enumerate().map(|(k, p)| Vertex { id: k as u64, pose: *p }).collect();
+    (truth, PoseGraph { vertices, edges, fixed: vec![0] })
+}
+
+fn worst_error(truth: &[Pose3D], g: &PoseGraph) -> (f64, f64) {
+    let (mut t, mut r) = (0.0f64, 0.0f64);
+    for (a, v) in truth.iter().zip(&g.vertices) {
+        let d = se3::log(&a.inverse_compose(&v.pose));
+        t = t.max(d.fixed_rows::<3>(0).norm());
+        r = r.max(d.fixed_rows::<3>(3).norm());
+    }
+    (t, r)
+}
+
+#[test]
+fn levenberg_marquardt_and_gauss_newton_reach_the_noise_floor() {
+    for lm in [true, false] {
+        let (truth, mut g) = ring();
+        let m = g.edges.len();
+        let dof = 6 * m - 6 * (N - 1);
+        let before = worst_error(&truth, &g);
+        let s = pose_graph::optimize(&mut g, &Options { levenberg_marquardt: lm, ..Options::default() }).unwrap();
+        let chi2 = 2.0 * s.final_cost;
+        assert!(s.final_cost < s.initial_cost, "lm {lm}");
+        assert!(chi2 > 0.4 * dof as f64 && chi2 < 1.8 * dof as f64, "lm {lm}: χ² {chi2} for {dof} dof");
+        assert!(matches!(s.stop, Stop::Gradient | Stop::Step | Stop::Cost), "lm {lm}: {:?}", s.stop);
+        let after = worst_error(&truth, &g);
+        assert!(after.0 < 0.5 * before.0 && after.0 < 30.0 * SIGMA_T, "lm {lm}: {after:?} from {before:?}");
+        assert!(after.1 < 30.0 * SIGMA_R, "lm {lm}: {after:?}");
+        assert_eq!(g.vertices[0].pose, truth[0], "the fixed pose stays");
+        // Each step Levenberg–Marquardt accepts lowers the cost (Gauss–Newton
+        // takes every step).
+        let mut last = s.initial_cost;
+        for it in s.iterations.iter().filter(|i| i.accepted && lm) {
+            assert!(it.cost < last);
+            last = it.cost;
+        }
+    }
+}
+
+#[test]
+fn both_methods_agree_and_survive_a_g2o_round_trip() {
+    let (_, g) = ring();
+    let mut text = String::new();
+    g2o::write_g2o(&g, &mut text).unwrap();
+    let mut a = g2o::read_g2o(&text).unwrap();
+    let mut b = g.clone();
+    let sa = pose_graph::optimize(&mut a, &Options::default()).unwrap();
+    let sb = pose_graph::optimize(&mut b, &Options { levenberg_marquardt: false, ..Options::default() }).unwrap();
+    assert!((sa.final_cost - sb.final_cost).abs() <= 1e-6 * sb.final_cost, "{} {}", sa.final_cost, sb.final_cost);
+    for (u, v) in a.vertices.iter().zip(&b.vertices) {
+        assert!(se3::log(&u.pose.inverse_compose(&v.pose)).amax() < 1e-6);
+    }
+}
+
+#[test]
+fn the_gauge_and_bad_graphs_are_reported() {
+    let (_, mut g) = ring();
+    g.fixed.clear();
+    let before = g.vertices.clone();
+    let s = pose_graph::optimize(&mut g, &Options { levenberg_marquardt: false, ..Options::default() }).unwrap();
+    assert_eq!(s.stop, Stop::Singular);
+    assert_eq!(g.vertices, before, "nothing moves when the first system is singular");
+    let (_, mut g) = ring();
+    g.edges[3].to = 999;
+    assert_eq!(pose_graph::optimize(&mut g, &Options::default()), Err(GraphError::UnknownVertex(999)));
+    let (_, mut g) = ring();
+    g.edges.clear();
+    assert_eq!(pose_graph::optimize(&mut g, &Options::default()).unwrap().stop, Stop::NothingToDo);
+}
