@@ -133,3 +133,81 @@ fn the_gauge_and_bad_graphs_are_reported() {
     g.edges.clear();
     assert_eq!(pose_graph::optimize(&mut g, &Options::default()).unwrap().stop, Stop::NothingToDo);
 }
+
+#[test]
+fn robust_kernels_resist_outliers() {
+    use rigid::pose_graph::Robust;
+    for k in [Robust::Huber(2.0), Robust::Cauchy(2.0)] {
+        // ρ' against central differences of ρ.
+        for s in [0.1, 3.9, 4.1, 50.0, 1e4] {
+            let h = 1e-6 * s;
+            let num = (k.rho(s + h).0 - k.rho(s - h).0) / (2.0 * h);
+            assert!((num - k.rho(s).1).abs() < 1e-6 * (1.0 + num.abs()), "{k:?} at {s}");
+        }
+    }
+    // Five loop closures replaced by gross outliers (1 m, 0.5 rad off).
+    let outlier = se3::exp(&Vec6::new(1.0, -1.0, 0.5, 0.5, 0.0, -0.3));
+    let (truth, mut plain) = ring();
+    for k in 0..5 {
+        let e = &mut plain.edges[N - 1 + 2 * k];
+        e.measurement = e.measurement.compose(&outlier);
+    }
+    let mut robust = plain.clone();
+    pose_graph::optimize(&mut plain, &Options::default()).unwrap();
+    let s = pose_graph::optimize(&mut robust, &Options { robust: Robust::Cauchy(3.0), ..Options::default() }).unwrap();
+    let (bad, good) = (worst_error(&truth, &plain), worst_error(&truth, &robust));
+    assert!(good.0 < 0.5 * bad.0 && good.1 < 0.5 * bad.1, "robust {good:?} vs plain {bad:?}");
+    assert!(s.final_cost < s.initial_cost);
+}
+
+#[test]
+fn marginals_match_monte_carlo() {
+    // A chain of 6 poses with one loop closure: re-solved for 400 draws of
+    // the measurement noise, the spread of the last pose about the truth (in
+    // the left increment) against the marginal covariance.
+    let mut rng = Rng::new(1801);
+    let truth: Vec<Pose3D> =
+        (0..6).map(|k| Pose3D::from_xyz_ypr(k as f64, 0.3 * k as f64, 0.0, 0.2 * k as f64, 0.05, 0.0)).collect();
+    let info = Mat6::from_diagonal(&Vec6::new(
+        SIGMA_T.powi(-2),
+        SIGMA_T.powi(-2),
+        SIGMA_T.powi(-2),
+        SIGMA_R.powi(-2),
+        SIGMA_R.powi(-2),
+        SIGMA_R.powi(-2),
+    ));
+    let pairs = [(0usize, 1usize), (1, 2), (2, 3), (3, 4), (4, 5), (0, 5)];
+    let problem = |rng: &mut Rng| {
+        let edges = pairs
+            .iter()
+            .map(|&(i, j)| Edge {
+                from: i as u64,
+                to: j as u64,
+                measurement: truth[j].inverse_compose(&truth[i]).compose(&noise(rng)),
+                information: info,
+            })
+            .collect();
+        let vertices = truth.iter().enumerate().map(|(k, p)| Vertex { id: k as u64, pose: *p }).collect();
+        PoseGraph { vertices, edges, fixed: vec![0] }
+    };
+    let g = problem(&mut rng);
+    let cov = pose_graph::marginal_covariances(&g, &Options::default(), &[0, 5]).unwrap();
+    assert!(cov[0].is_none(), "a fixed pose has no marginal");
+    let c = cov[1].unwrap();
+    let mut sum = Mat6::zeros();
+    let draws = 400;
+    for _ in 0..draws {
+        let mut g = problem(&mut rng);
+        pose_graph::optimize(&mut g, &Options::default()).unwrap();
+        let e = se3::log(&g.vertices[5].pose.compose(&truth[5].inverse()));
+        sum += e * e.transpose();
+    }
+    let mc = sum / draws as f64;
+    for k in 0..6 {
+        let ratio = mc[(k, k)] / c[(k, k)];
+        assert!((0.8..1.25).contains(&ratio), "variance {k}: Monte Carlo / marginal = {ratio}");
+    }
+    let (_, mut free) = ring();
+    free.fixed.clear();
+    assert_eq!(pose_graph::marginal_covariances(&free, &Options::default(), &[3]), Err(GraphError::Singular));
+}
