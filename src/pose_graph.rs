@@ -261,7 +261,6 @@ pub fn optimize(graph: &mut PoseGraph, options: &Options) -> Result<Summary, Gra
             break;
         };
         let step_norm = delta.norm();
-        let x_norm: f64 = poses.iter().map(|p| se3::log(p).norm_squared()).sum::<f64>().sqrt();
         let trial: Vec<Pose3D> = poses
             .iter()
             .zip(&column)
@@ -284,6 +283,7 @@ pub fn optimize(graph: &mut PoseGraph, options: &Options) -> Result<Summary, Gra
         });
         if accepted {
             let decrease = f - f_new;
+            let x_norm: f64 = poses.iter().map(|p| se3::log(p).norm_squared()).sum::<f64>().sqrt();
             poses = trial;
             f = f_new;
             if options.levenberg_marquardt {

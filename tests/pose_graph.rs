@@ -15,6 +15,12 @@ const N: usize = 60;
 const SIGMA_T: f64 = 0.05;
 const SIGMA_R: f64 = 0.01;
 
+/// The information of the measurement noise: diag(σ_t⁻², σ_r⁻²).
+fn information() -> Mat6 {
+    let (t, r) = (SIGMA_T.powi(-2), SIGMA_R.powi(-2));
+    Mat6::from_diagonal(&Vec6::new(t, t, t, r, r, r))
+}
+
 fn noise(rng: &mut Rng) -> Pose3D {
     let n = Vec6::new(
         rng.normal() * SIGMA_T,
@@ -38,14 +44,7 @@ fn ring() -> (Vec<Pose3D>, PoseGraph) {
             Pose3D::from_xyz_ypr(10.0 * a.cos(), 10.0 * a.sin(), 0.05 * k as f64, a + 1.5, 0.1 * a.sin(), 0.05)
         })
         .collect();
-    let info = Mat6::from_diagonal(&Vec6::new(
-        SIGMA_T.powi(-2),
-        SIGMA_T.powi(-2),
-        SIGMA_T.powi(-2),
-        SIGMA_R.powi(-2),
-        SIGMA_R.powi(-2),
-        SIGMA_R.powi(-2),
-    ));
+    let info = information();
     let mut edges = Vec::new();
     let measure = |i: usize, j: usize, rng: &mut Rng| {
         let z = truth[j].inverse_compose(&truth[i]);
@@ -168,14 +167,7 @@ fn marginals_match_monte_carlo() {
     let mut rng = Rng::new(1801);
     let truth: Vec<Pose3D> =
         (0..6).map(|k| Pose3D::from_xyz_ypr(k as f64, 0.3 * k as f64, 0.0, 0.2 * k as f64, 0.05, 0.0)).collect();
-    let info = Mat6::from_diagonal(&Vec6::new(
-        SIGMA_T.powi(-2),
-        SIGMA_T.powi(-2),
-        SIGMA_T.powi(-2),
-        SIGMA_R.powi(-2),
-        SIGMA_R.powi(-2),
-        SIGMA_R.powi(-2),
-    ));
+    let info = information();
     let pairs = [(0usize, 1usize), (1, 2), (2, 3), (3, 4), (4, 5), (0, 5)];
     let problem = |rng: &mut Rng| {
         let edges = pairs

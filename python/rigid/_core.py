@@ -22,7 +22,6 @@ _T_POSE = ffi.typeof("rigid_pose3d *")
 _T_POSEQ = ffi.typeof("rigid_pose3d_quat *")
 _T_POINT = ffi.typeof("rigid_point3d *")
 _T_QUAT = ffi.typeof("rigid_quaternion *")
-_T_POSE_V = ffi.typeof("rigid_pose3d")
 _addr = ffi.addressof
 _typeof = ffi.typeof
 _value = lib.rigidpy_pose3d_value

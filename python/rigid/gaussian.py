@@ -277,15 +277,34 @@ class Pose3DQuatPDFGaussian(_PoseGaussian):
 
 
 class _PoseGaussianInf(_GaussianBase):
-    """The template of the 6D and 7D Gaussian poses in information form."""
+    """The template of the 6D and 7D Gaussian poses in information form;
+    `_cov` is the covariance form it converts to and from."""
 
     __slots__ = ()
     _field = "cov_inv"
+    _cov = None
 
     @property
     def cov_inv(self) -> np.ndarray:
         """The information matrix (the inverse covariance)."""
         return _read(self._c, "cov_inv", self._dim)
+
+    @classmethod
+    def from_cov(cls, g):
+        """MRPT `CPose3D[Quat]PDFGaussianInf(CPose3D[Quat]PDFGaussian)`: C⁻¹
+        (SINGULAR where C is; for 7D the pseudo-inverse of the rank-6 7x7,
+        as rigid's C function documents)."""
+        out = _new(cls._ctype + " *")
+        fn = f"{cls._prefix}_from_{cls._cov._prefix[len('rigid_'):]}"
+        check(fn, getattr(lib, fn)(g._c, out))
+        return cls._wrap(out)
+
+    def to_cov(self):
+        """MRPT `CPose3D[Quat]PDFGaussian(CPose3D[Quat]PDFGaussianInf)`."""
+        out = _new(self._cov._ctype + " *")
+        fn = f"{self._prefix}_to_{self._cov._prefix[len('rigid_'):]}"
+        check(fn, getattr(lib, fn)(self._c, out))
+        return self._cov._wrap(out)
 
 
 class Pose3DPDFGaussianInf(_PoseGaussianInf):
@@ -296,21 +315,7 @@ class Pose3DPDFGaussianInf(_PoseGaussianInf):
     _ctype = "rigid_pose3d_pdf_gaussian_inf"
     _pose = Pose3D
     _dim = 6
-
-    @classmethod
-    def from_cov(cls, g: "Pose3DPDFGaussian") -> "Pose3DPDFGaussianInf":
-        """MRPT `CPose3DPDFGaussianInf(CPose3DPDFGaussian)`: C⁻¹ (SINGULAR where C is)."""
-        out = _new("rigid_pose3d_pdf_gaussian_inf *")
-        check("rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian",
-              lib.rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(g._c, out))
-        return cls._wrap(out)
-
-    def to_cov(self) -> "Pose3DPDFGaussian":
-        """MRPT `CPose3DPDFGaussian(CPose3DPDFGaussianInf)`."""
-        out = _new("rigid_pose3d_pdf_gaussian *")
-        check("rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian",
-              lib.rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(self._c, out))
-        return Pose3DPDFGaussian._wrap(out)
+    _cov = Pose3DPDFGaussian
 
 
 class Pose3DQuatPDFGaussianInf(_PoseGaussianInf):
@@ -321,22 +326,7 @@ class Pose3DQuatPDFGaussianInf(_PoseGaussianInf):
     _ctype = "rigid_pose3d_quat_pdf_gaussian_inf"
     _pose = Pose3DQuat
     _dim = 7
-
-    @classmethod
-    def from_cov(cls, g: "Pose3DQuatPDFGaussian") -> "Pose3DQuatPDFGaussianInf":
-        """MRPT `CPose3DQuatPDFGaussianInf(CPose3DQuatPDFGaussian)`: the pseudo-inverse of
-        the rank-6 7x7, as rigid's C function documents."""
-        out = _new("rigid_pose3d_quat_pdf_gaussian_inf *")
-        check("rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian",
-              lib.rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(g._c, out))
-        return cls._wrap(out)
-
-    def to_cov(self) -> "Pose3DQuatPDFGaussian":
-        """MRPT `CPose3DQuatPDFGaussian(CPose3DQuatPDFGaussianInf)`."""
-        out = _new("rigid_pose3d_quat_pdf_gaussian *")
-        check("rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian",
-              lib.rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(self._c, out))
-        return Pose3DQuatPDFGaussian._wrap(out)
+    _cov = Pose3DQuatPDFGaussian
 
 
 Pose3D._ctype_ptr = "rigid_pose3d *"
