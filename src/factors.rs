@@ -10,6 +10,7 @@
 //! value I that g2o's and Ceres's SE(3) examples linearize with.
 #![forbid(unsafe_code)]
 
+use crate::camera::{Mat2x3, Mat2x6, Pinhole, Vec2};
 use crate::se3::{self, Mat6, Vec6};
 use crate::so3;
 use crate::{Mat3, Pose3D, Vec3};
@@ -36,9 +37,7 @@ type Mat3x6 = nalgebra::SMatrix<f64, 3, 6>;
 ///   `Xᵢ ← Xᵢ·e^ε` gives `E ← e^(−Ad(Z⁻¹) ε)·E`, so `∂r/∂εᵢ = −J_l⁻¹(r)·Ad(Z⁻¹)`.
 pub fn between(xi: &Pose3D, xj: &Pose3D, z: &Pose3D, increment: Increment) -> (Vec6, Mat6, Mat6) {
     let zinv = z.inverse();
-    // Xᵢ⁻¹·Xⱼ is `xj ⊖ xi`.
-    let e = zinv.compose(&xj.inverse_compose(xi));
-    let r = se3::log(&e);
+    let r = between_residual(xi, xj, z);
     let jl_inv = se3::left_jacobian_inverse(&r);
     match increment {
         Increment::Left => {
@@ -47,6 +46,12 @@ pub fn between(xi: &Pose3D, xj: &Pose3D, z: &Pose3D, increment: Increment) -> (V
         }
         Increment::Right => (r, -(jl_inv * se3::adjoint(&zinv)), se3::right_jacobian_inverse(&r)),
     }
+}
+
+/// The residual of [`between`] alone, `log(Z⁻¹·Xᵢ⁻¹·Xⱼ)`.
+pub fn between_residual(xi: &Pose3D, xj: &Pose3D, z: &Pose3D) -> Vec6 {
+    // Xᵢ⁻¹·Xⱼ is `xj ⊖ xi`.
+    se3::log(&z.inverse().compose(&xj.inverse_compose(xi)))
 }
 
 /// A pose prior: `r = log(Z⁻¹·X)` and `∂r/∂ε` (6x6): left, `J_l⁻¹(r)·Ad(Z⁻¹)`;
@@ -79,4 +84,20 @@ pub fn point_observation(x: &Pose3D, p: &Vec3, z: &Vec3, increment: Increment) -
         }
     }
     (l - z, j, rt)
+}
+
+/// A pixel `z` of a point seen by a pinhole camera at pose X (the camera's
+/// pose in the world; tutorial §11.2–11.3): `r = h(p ⊖ X) − z`, `∂r/∂ε` (2x6)
+/// and `∂r/∂p` (2x3), by the chain rule through [`point_observation`] and
+/// ∂h/∂l (eq. A.3). None when p ⊖ X is not in front of the camera (z ≤ 0).
+pub fn projection(
+    x: &Pose3D,
+    p: &Vec3,
+    camera: &Pinhole,
+    z: &Vec2,
+    increment: Increment,
+) -> Option<(Vec2, Mat2x6, Mat2x3)> {
+    let (l, jx, jp) = point_observation(x, p, &Vec3::zeros(), increment);
+    let jh = camera.jacobian(&l)?;
+    Some((camera.project(&l)? - z, jh * jx, jh * jp))
 }

@@ -29,6 +29,7 @@ pub mod jacobians;
 pub mod manifold;
 pub mod pose_graph;
 pub mod simd;
+pub mod solver;
 
 pub mod ffi;
 

@@ -157,3 +157,40 @@ fn point_observation_jacobians_are_the_derivatives_of_the_residual() {
         }
     }
 }
+
+#[test]
+fn projection_jacobians_are_the_derivatives_of_the_residual() {
+    use rigid::camera::{Pinhole, Vec2};
+    let mut rng = Rng::new(1604);
+    let camera = Pinhole { fx: 520.0, fy: 510.0, cx: 320.0, cy: 240.0 };
+    let mut tested = 0;
+    for inc in [Increment::Left, Increment::Right] {
+        for (x, _, _) in configurations() {
+            // A point 1..10 m in front of the camera, off its axis.
+            let l = Vec3::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(1.0, 10.0));
+            let p = x.rot * l + x.t;
+            let z = Vec2::new(rng.uniform(0.0, 640.0), rng.uniform(0.0, 480.0));
+            let (r, jx, jp) = factors::projection(&x, &p, &camera, &z, inc).unwrap();
+            let h = camera.project(&l).unwrap() - z;
+            assert!((r - h).abs().max() < 1e-9 * (1.0 + h.abs().max()));
+            let scale = 1.0 + jx.abs().max().max(jp.abs().max());
+            for k in 0..6 {
+                let f = |s: f64| factors::projection(&bump(&x, &unit(k, s), inc), &p, &camera, &z, inc).unwrap().0;
+                let col = (f(H) - f(-H)) / (2.0 * H);
+                assert!((col - jx.column(k)).abs().max() < TOL * scale, "{inc:?} pose {k}");
+            }
+            for k in 0..3 {
+                let mut d = Vec3::zeros();
+                d[k] = H;
+                let f = |q: Vec3| factors::projection(&x, &q, &camera, &z, inc).unwrap().0;
+                let col = (f(p + d) - f(p - d)) / (2.0 * H);
+                assert!((col - jp.column(k)).abs().max() < TOL * scale, "{inc:?} point {k}");
+            }
+            tested += 1;
+        }
+    }
+    assert!(tested > 2000);
+    // Behind the camera: no residual.
+    let x = Pose3D::identity();
+    assert!(factors::projection(&x, &Vec3::new(0.0, 0.0, -1.0), &camera, &Vec2::zeros(), Increment::Left).is_none());
+}

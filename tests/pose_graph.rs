@@ -8,7 +8,7 @@ mod common;
 use common::*;
 use rigid::Pose3D;
 use rigid::g2o::{self, Edge, PoseGraph, Vertex};
-use rigid::pose_graph::{self, GraphError, Options, Stop};
+use rigid::pose_graph::{self, GraphError, Options, ProblemError, Stop};
 use rigid::se3::{self, Mat6, Vec6};
 
 const N: usize = 60;
@@ -122,15 +122,19 @@ fn the_gauge_and_bad_graphs_are_reported() {
     let (_, mut g) = ring();
     g.fixed.clear();
     let before = g.vertices.clone();
-    let s = pose_graph::optimize(&mut g, &Options { levenberg_marquardt: false, ..Options::default() }).unwrap();
-    assert_eq!(s.stop, Stop::Singular);
-    assert_eq!(g.vertices, before, "nothing moves when the first system is singular");
+    let gauge = Err(GraphError::Problem(ProblemError::Unconstrained(0)));
+    assert_eq!(pose_graph::optimize(&mut g, &Options { levenberg_marquardt: false, ..Options::default() }), gauge);
+    assert_eq!(g.vertices, before, "nothing moves when the gauge is free");
     let (_, mut g) = ring();
     g.edges[3].to = 999;
     assert_eq!(pose_graph::optimize(&mut g, &Options::default()), Err(GraphError::UnknownVertex(999)));
     let (_, mut g) = ring();
-    g.edges.clear();
+    g.fixed = g.vertices.iter().map(|v| v.id).collect();
     assert_eq!(pose_graph::optimize(&mut g, &Options::default()).unwrap().stop, Stop::NothingToDo);
+    g.fixed = vec![0];
+    g.edges.clear();
+    let lone = Err(GraphError::Problem(ProblemError::Unconstrained(1)));
+    assert_eq!(pose_graph::optimize(&mut g, &Options::default()), lone, "a free pose without factors");
 }
 
 #[test]
@@ -201,5 +205,6 @@ fn marginals_match_monte_carlo() {
     }
     let (_, mut free) = ring();
     free.fixed.clear();
-    assert_eq!(pose_graph::marginal_covariances(&free, &Options::default(), &[3]), Err(GraphError::Singular));
+    let gauge = Err(GraphError::Problem(ProblemError::Unconstrained(0)));
+    assert_eq!(pose_graph::marginal_covariances(&free, &Options::default(), &[3]), gauge);
 }
