@@ -1,7 +1,23 @@
-//! g2o's 3D pose-graph text format, for the §10 solver: `VERTEX_SE3:QUAT id
-//! x y z qx qy qz qw`, `EDGE_SE3:QUAT i j x y z qx qy qz qw` followed by the 21
-//! upper-triangular entries of the 6x6 information matrix (row by row), and
-//! `FIX id`. A strict reader with line-numbered errors and a lossless writer.
+//! The 3D pose-graph text formats of g2o and TORO, for the §10 solver. A
+//! strict reader with line-numbered errors and a lossless writer for each.
+//!
+//! g2o: `VERTEX_SE3:QUAT id x y z qx qy qz qw`, `EDGE_SE3:QUAT i j x y z qx
+//! qy qz qw` followed by the 21 upper-triangular entries of the 6x6
+//! information matrix (row by row), and `FIX id`.
+//!
+//! TORO: `VERTEX3 id x y z roll pitch yaw` and `EDGE3 i j x y z roll pitch
+//! yaw` followed by 21 upper-triangular entries. The order of those entries
+//! is read two ways: over (x, y, z, roll, pitch, yaw), translation first, as
+//! MRPT reads them ([`InfoOrder::TranslationFirst`], the default here), or
+//! over (roll, pitch, yaw, x, y, z), rotation first, as GTSAM reads them
+//! ([`InfoOrder::RotationFirst`]). Roll, pitch and yaw increments are ω's x,
+//! y and z to first order, so the matrix is used as rigid's (t, ω)
+//! information unscaled. TORO has no `FIX`: nothing is fixed.
+//!
+//! A file without vertex lines gets its initial estimate by composing the
+//! edges' measurements along a breadth-first spanning tree from the least
+//! id (the odometry, for a file whose edges k → k+1 come first), each
+//! further component from its own least id at the identity.
 //!
 //! The information matrices are stored for rigid's residual
 //! `r = log(Z⁻¹·Xᵢ⁻¹·Xⱼ)` in the (t, ω) order of [`crate::factors::between`].
@@ -144,20 +160,68 @@ fn information(upper: &[f64; 21]) -> Result<Mat6, ReadErrorKind> {
             k += 1;
         }
     }
-    let eig = nalgebra::SymmetricEigen::new(m).eigenvalues;
-    let (lo, hi) = (eig.min(), eig.abs().max());
-    // False for a NaN eigenvalue (an overflow on the way).
-    let psd = hi.is_finite() && lo >= -1e-12 * hi;
-    if !psd {
-        return Err(ReadErrorKind::NotPositiveSemiDefinite);
-    }
-    Ok(m)
+    check_psd(m)
 }
 
-/// Reads a g2o 3D pose graph. Blank lines and lines starting with `#` are
-/// skipped; fields are separated by spaces or tabs. Every id an edge or
-/// `FIX` names must be a vertex of the file (in any order).
-pub fn read_g2o(text: &str) -> Result<PoseGraph, ReadError> {
+fn check_psd(m: Mat6) -> Result<Mat6, ReadErrorKind> {
+    if crate::solver::is_psd(nalgebra::DMatrix::from_column_slice(6, 6, m.as_slice())) {
+        Ok(m)
+    } else {
+        Err(ReadErrorKind::NotPositiveSemiDefinite)
+    }
+}
+
+/// Which TORO reading of the 21 information entries (see the module
+/// documentation).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum InfoOrder {
+    /// Over (x, y, z, roll, pitch, yaw): MRPT's reading.
+    #[default]
+    TranslationFirst,
+    /// Over (roll, pitch, yaw, x, y, z): GTSAM's reading.
+    RotationFirst,
+}
+
+const TORO_VERTEX: &str = "VERTEX3";
+const TORO_EDGE: &str = "EDGE3";
+
+/// The file formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    G2o,
+    Toro(InfoOrder),
+}
+
+/// The index in TORO's 21 entries of rigid's (r, c), r ≤ c, in `order`.
+fn toro_entry(order: InfoOrder, r: usize, c: usize) -> usize {
+    let map = |k: usize| match order {
+        InfoOrder::TranslationFirst => k,
+        InfoOrder::RotationFirst => (k + 3) % 6,
+    };
+    let (a, b) = (map(r).min(map(c)), map(r).max(map(c)));
+    a * 6 - a * (a + 1) / 2 + b
+}
+
+/// The pose of `x y z roll pitch yaw`.
+fn toro_pose(v: &[f64; 6]) -> Pose3D {
+    Pose3D::from_xyz_ypr(v[0], v[1], v[2], v[5], v[4], v[3])
+}
+
+fn read(text: &str, format: Format) -> Result<PoseGraph, ReadError> {
+    let (vertex_tag, edge_tag) = match format {
+        Format::G2o => (VERTEX, EDGE),
+        Format::Toro(_) => (TORO_VERTEX, TORO_EDGE),
+    };
+    let (pose_len, edge_len) = match format {
+        Format::G2o => (7, 30),
+        Format::Toro(_) => (6, 29),
+    };
+    let parse_pose = |rest: &[&str], first: usize| -> Result<Pose3D, ReadErrorKind> {
+        match format {
+            Format::G2o => pose(&numbers::<7>(rest, first)?),
+            Format::Toro(_) => Ok(toro_pose(&numbers::<6>(rest, first)?)),
+        }
+    };
     let mut g = PoseGraph::default();
     let mut index: HashMap<u64, usize> = HashMap::new();
     let mut refs: Vec<(usize, u64)> = Vec::new();
@@ -175,38 +239,107 @@ pub fn read_g2o(text: &str) -> Result<PoseGraph, ReadError> {
                 Err(at(ReadErrorKind::FieldCount { expected: count, found: rest.len() }))
             }
         };
-        match tag {
-            VERTEX => {
-                expect(8)?;
-                let v = id(rest[0], 0).map_err(at)?;
-                let p = pose(&numbers::<7>(rest, 1).map_err(at)?).map_err(at)?;
-                if index.insert(v, g.vertices.len()).is_some() {
-                    return Err(at(ReadErrorKind::DuplicateVertex(v)));
+        if tag == vertex_tag {
+            expect(pose_len + 1)?;
+            let v = id(rest[0], 0).map_err(at)?;
+            let p = parse_pose(rest, 1).map_err(at)?;
+            if index.insert(v, g.vertices.len()).is_some() {
+                return Err(at(ReadErrorKind::DuplicateVertex(v)));
+            }
+            g.vertices.push(Vertex { id: v, pose: p });
+        } else if tag == edge_tag {
+            expect(edge_len)?;
+            let (from, to) = (id(rest[0], 0).map_err(at)?, id(rest[1], 1).map_err(at)?);
+            let z = parse_pose(rest, 2).map_err(at)?;
+            let upper = numbers::<21>(rest, 2 + pose_len).map_err(at)?;
+            let info = match format {
+                Format::G2o => information(&upper),
+                Format::Toro(order) => {
+                    let mut m = Mat6::zeros();
+                    for r in 0..6 {
+                        for c in 0..6 {
+                            m[(r, c)] = upper[toro_entry(order, r.min(c), r.max(c))];
+                        }
+                    }
+                    check_psd(m)
                 }
-                g.vertices.push(Vertex { id: v, pose: p });
             }
-            EDGE => {
-                expect(30)?;
-                let (from, to) = (id(rest[0], 0).map_err(at)?, id(rest[1], 1).map_err(at)?);
-                let z = pose(&numbers::<7>(rest, 2).map_err(at)?).map_err(at)?;
-                let info = information(&numbers::<21>(rest, 9).map_err(at)?).map_err(at)?;
-                refs.push((n + 1, from));
-                refs.push((n + 1, to));
-                g.edges.push(Edge { from, to, measurement: z, information: info });
-            }
-            FIX => {
-                expect(1)?;
-                let v = id(rest[0], 0).map_err(at)?;
-                refs.push((n + 1, v));
-                g.fixed.push(v);
-            }
-            other => return Err(at(ReadErrorKind::UnknownTag(other.chars().take(64).collect()))),
+            .map_err(at)?;
+            refs.push((n + 1, from));
+            refs.push((n + 1, to));
+            g.edges.push(Edge { from, to, measurement: z, information: info });
+        } else if tag == FIX && format == Format::G2o {
+            expect(1)?;
+            let v = id(rest[0], 0).map_err(at)?;
+            refs.push((n + 1, v));
+            g.fixed.push(v);
+        } else {
+            return Err(at(ReadErrorKind::UnknownTag(tag.chars().take(64).collect())));
         }
+    }
+    if g.vertices.is_empty() {
+        g.vertices = compose_odometry(&g.edges);
+        index = g.vertices.iter().enumerate().map(|(k, v)| (v.id, k)).collect();
     }
     if let Some(&(line, v)) = refs.iter().find(|(_, v)| !index.contains_key(v)) {
         return Err(ReadError { line, kind: ReadErrorKind::UnknownVertex(v) });
     }
     Ok(g)
+}
+
+/// The vertices of the ids the edges name, in increasing id order, posed by
+/// composing the measurements along a breadth-first spanning tree from the
+/// least id of each connected component (at the identity).
+pub fn compose_odometry(edges: &[Edge]) -> Vec<Vertex> {
+    let mut ids: Vec<u64> = edges.iter().flat_map(|e| [e.from, e.to]).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    let index: HashMap<u64, usize> = ids.iter().enumerate().map(|(k, &id)| (id, k)).collect();
+    let mut adjacent: Vec<Vec<usize>> = vec![Vec::new(); ids.len()];
+    for (k, e) in edges.iter().enumerate() {
+        adjacent[index[&e.from]].push(k);
+        adjacent[index[&e.to]].push(k);
+    }
+    let mut pose: Vec<Option<Pose3D>> = vec![None; ids.len()];
+    let mut queue = std::collections::VecDeque::new();
+    for root in 0..ids.len() {
+        if pose[root].is_some() {
+            continue;
+        }
+        pose[root] = Some(Pose3D::identity());
+        queue.push_back(root);
+        while let Some(a) = queue.pop_front() {
+            let pa = pose[a].unwrap_or_else(Pose3D::identity);
+            for &k in &adjacent[a] {
+                let e = &edges[k];
+                let (from, to) = (index[&e.from], index[&e.to]);
+                let (b, pb) = if from == a {
+                    (to, pa.compose(&e.measurement))
+                } else {
+                    (from, pa.compose(&e.measurement.inverse()))
+                };
+                if pose[b].is_none() {
+                    pose[b] = Some(pb);
+                    queue.push_back(b);
+                }
+            }
+        }
+    }
+    ids.iter().zip(pose).map(|(&id, p)| Vertex { id, pose: p.unwrap_or_else(Pose3D::identity) }).collect()
+}
+
+/// Reads a g2o 3D pose graph. Blank lines and lines starting with `#` are
+/// skipped; fields are separated by spaces or tabs. Every id an edge or
+/// `FIX` names must be a vertex of the file (in any order), unless the file
+/// has no vertex lines ([`compose_odometry`]).
+pub fn read_g2o(text: &str) -> Result<PoseGraph, ReadError> {
+    read(text, Format::G2o)
+}
+
+/// Reads a TORO 3D pose graph (`VERTEX3`, `EDGE3`), the information entries
+/// in `order`; otherwise as [`read_g2o`].
+pub fn read_toro(text: &str, order: InfoOrder) -> Result<PoseGraph, ReadError> {
+    read(text, Format::Toro(order))
 }
 
 fn write_pose(w: &mut impl Write, p: &Pose3D) -> fmt::Result {
@@ -242,6 +375,43 @@ pub fn write_g2o(g: &PoseGraph, w: &mut impl Write) -> fmt::Result {
     }
     for v in &g.fixed {
         writeln!(w, "{FIX} {v}")?;
+    }
+    Ok(())
+}
+
+fn write_toro_pose(w: &mut impl Write, p: &Pose3D) -> fmt::Result {
+    let [yaw, pitch, roll] = p.yaw_pitch_roll();
+    for v in [p.t.x, p.t.y, p.t.z, roll, pitch, yaw] {
+        w.write_char(' ')?;
+        write_g17(w, v)?;
+    }
+    Ok(())
+}
+
+/// Writes `g` in TORO's format, the information entries in `order`, every
+/// number as `%.17g` (`FIX` lines are not part of the format and are left
+/// out). Poses go through yaw, pitch and roll, so they read back within a
+/// few ulp away from pitch = ±90°.
+pub fn write_toro(g: &PoseGraph, order: InfoOrder, w: &mut impl Write) -> fmt::Result {
+    for v in &g.vertices {
+        write!(w, "{TORO_VERTEX} {}", v.id)?;
+        write_toro_pose(w, &v.pose)?;
+        w.write_char('\n')?;
+    }
+    for e in &g.edges {
+        write!(w, "{TORO_EDGE} {} {}", e.from, e.to)?;
+        write_toro_pose(w, &e.measurement)?;
+        let mut upper = [0.0; 21];
+        for r in 0..6 {
+            for c in r..6 {
+                upper[toro_entry(order, r, c)] = e.information[(r, c)];
+            }
+        }
+        for v in upper {
+            w.write_char(' ')?;
+            write_g17(w, v)?;
+        }
+        w.write_char('\n')?;
     }
     Ok(())
 }

@@ -142,3 +142,137 @@ fn hostile_inputs_never_panic() {
         }
     }
 }
+
+/// An information matrix with distinct entries everywhere (SPD).
+fn distinct_information() -> Mat6 {
+    let mut m = Mat6::identity() * 40.0;
+    for r in 0..6 {
+        for c in 0..6 {
+            if r != c {
+                m[(r, c)] = 0.1 * (r * 6 + c + c * 6 + r) as f64;
+            }
+        }
+    }
+    m
+}
+
+#[test]
+fn toro_reads_both_information_orders() {
+    // The 21 entries 1..21, row by row: entry (a, b) of the file's order.
+    let upper: Vec<String> = (1..=21)
+        .map(|k| format!("{}", 100 * (k == 1 || k == 7 || k == 12 || k == 16 || k == 19 || k == 21) as i32 + k))
+        .collect();
+    let text = format!(
+        "VERTEX3 0 0 0 0 0 0 0\nVERTEX3 1 1 2 3 0.1 0.2 0.3\nEDGE3 0 1 1 2 3 0.1 0.2 0.3 {}\n",
+        upper.join(" ")
+    );
+    let file = |a: usize, b: usize| -> f64 {
+        let (a, b) = (a.min(b), a.max(b));
+        upper[a * 6 - a * (a + 1) / 2 + b].parse().unwrap()
+    };
+    let t = g2o::read_toro(&text, g2o::InfoOrder::TranslationFirst).unwrap();
+    let r = g2o::read_toro(&text, g2o::InfoOrder::RotationFirst).unwrap();
+    for a in 0..6 {
+        for b in 0..6 {
+            assert_eq!(t.edges[0].information[(a, b)], file(a, b), "MRPT's order is rigid's");
+            // GTSAM's: the file's first three are rotation (rigid's 3..6).
+            assert_eq!(r.edges[0].information[(a, b)], file((a + 3) % 6, (b + 3) % 6));
+        }
+    }
+    // x y z roll pitch yaw.
+    let want = rigid::Pose3D::from_xyz_ypr(1.0, 2.0, 3.0, 0.3, 0.2, 0.1);
+    assert!(se3::log(&t.vertices[1].pose.inverse_compose(&want)).amax() < 1e-15);
+    assert!(t.fixed.is_empty());
+    for order in [g2o::InfoOrder::TranslationFirst, g2o::InfoOrder::RotationFirst] {
+        let mut g = t.clone();
+        g.edges[0].information = distinct_information();
+        let mut out = String::new();
+        g2o::write_toro(&g, order, &mut out).unwrap();
+        let back = g2o::read_toro(&out, order).unwrap();
+        assert_eq!(back.edges[0].information, g.edges[0].information, "{order:?}");
+        assert!(se3::log(&back.vertices[1].pose.inverse_compose(&g.vertices[1].pose)).amax() < 1e-15);
+        let other = if order == g2o::InfoOrder::TranslationFirst {
+            g2o::InfoOrder::RotationFirst
+        } else {
+            g2o::InfoOrder::TranslationFirst
+        };
+        assert_ne!(g2o::read_toro(&out, other).unwrap().edges[0].information, g.edges[0].information);
+    }
+}
+
+#[test]
+fn files_without_vertices_compose_the_odometry() {
+    let mut rng = Rng::new(1702);
+    let truth: Vec<rigid::Pose3D> = (0..30).map(|_| rng.pose()).collect();
+    let mut g = PoseGraph::default();
+    for k in 0..29u64 {
+        let (a, b) = (k as usize, k as usize + 1);
+        g.edges.push(Edge {
+            from: k + 10,
+            to: k + 11,
+            measurement: truth[b].inverse_compose(&truth[a]),
+            information: Mat6::identity(),
+        });
+    }
+    // A loop closure written backwards, which the tree must not follow twice.
+    g.edges.push(Edge {
+        from: 39,
+        to: 10,
+        measurement: truth[0].inverse_compose(&truth[29]),
+        information: Mat6::identity(),
+    });
+    for (write, read) in [
+        (
+            &(|g: &PoseGraph, s: &mut String| g2o::write_g2o(g, s))
+                as &dyn Fn(&PoseGraph, &mut String) -> std::fmt::Result,
+            &(|s: &str| g2o::read_g2o(s)) as &dyn Fn(&str) -> Result<PoseGraph, g2o::ReadError>,
+        ),
+        (&|g: &PoseGraph, s: &mut String| g2o::write_toro(g, g2o::InfoOrder::TranslationFirst, s), &|s: &str| {
+            g2o::read_toro(s, g2o::InfoOrder::TranslationFirst)
+        }),
+    ] {
+        let mut text = String::new();
+        write(&g, &mut text).unwrap();
+        let back = read(&text).unwrap();
+        assert_eq!(back.vertices.len(), 30);
+        for (k, v) in back.vertices.iter().enumerate() {
+            assert_eq!(v.id, k as u64 + 10);
+            // Relative to the first, the composed poses are the truth's.
+            let want = truth[k].inverse_compose(&truth[0]);
+            assert!(se3::log(&v.pose.inverse_compose(&want)).amax() < 1e-9, "{k}");
+        }
+    }
+}
+
+#[test]
+fn malformed_toro_lines_are_errors_with_their_line() {
+    let order = g2o::InfoOrder::TranslationFirst;
+    let err = |t: &str| {
+        let e = g2o::read_toro(t, order).unwrap_err();
+        (e.line, e.kind)
+    };
+    let info = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1";
+    assert_eq!(err("VERTEX3 0 0 0 0 0 0\n"), (1, ReadErrorKind::FieldCount { expected: 7, found: 6 }));
+    assert_eq!(err("VERTEX3 0 0 0 0 0 0 inf\n"), (1, ReadErrorKind::BadNumber { field: 6 }));
+    assert_eq!(err("VERTEX3 0 0 0 0 0 0 0\nFIX 0\n"), (2, ReadErrorKind::UnknownTag("FIX".into())));
+    assert_eq!(
+        err(&format!("VERTEX3 0 0 0 0 0 0 0\nEDGE3 0 4 0 0 0 0 0 0{info}\n")),
+        (2, ReadErrorKind::UnknownVertex(4))
+    );
+    let neg = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 -1 0 0 1 0 1";
+    assert_eq!(err(&format!("EDGE3 0 1 0 0 0 0 0 0{neg}\n")), (1, ReadErrorKind::NotPositiveSemiDefinite));
+    assert_eq!(err("EDGE_SE3:QUAT 0 1\n"), (1, ReadErrorKind::UnknownTag("EDGE_SE3:QUAT".into())));
+    // Hostile bytes: no panic, finite poses.
+    let mut rng = Rng::new(1703);
+    let base = format!("VERTEX3 0 0 0 0 0 0 0\nEDGE3 0 1 1 2 3 0.1 0.2 0.3{info}\n").into_bytes();
+    for _ in 0..10_000 {
+        let mut bytes = base.clone();
+        for _ in 0..1 + rng.next_u64() % 6 {
+            let i = (rng.next_u64() % bytes.len() as u64) as usize;
+            bytes[i] = b" \n-.e019EGDVX3"[(rng.next_u64() % 14) as usize];
+        }
+        if let Ok(g) = g2o::read_toro(std::str::from_utf8(&bytes).unwrap(), order) {
+            assert!(g.vertices.iter().all(|v| v.pose.rot.iter().chain(v.pose.t.iter()).all(|x| x.is_finite())));
+        }
+    }
+}
