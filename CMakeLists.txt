@@ -82,8 +82,15 @@ set_target_properties(rigid_example PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED
 target_compile_options(rigid_example PRIVATE -Wall -Wextra -pedantic -Werror)
 target_link_libraries(rigid_example PRIVATE rigid::rigid m)
 
+# rigid-optimize: the pose-graph optimizer over the C ABI (installed).
+add_executable(rigid-optimize tools/rigid-optimize.c)
+set_target_properties(rigid-optimize PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(rigid-optimize PRIVATE -Wall -Wextra -pedantic -Werror)
+target_link_libraries(rigid-optimize PRIVATE rigid::static)
+
 # Installation: libraries, header, pkg-config file and CMake package.
 include(GNUInstallDirs)
+install(PROGRAMS "$<TARGET_FILE:rigid-optimize>" DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 # Two components, packaged as librigid0 (runtime) and librigid-dev.
 install(FILES "${RIGID_STAGE}/${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}"
         DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime)
@@ -173,6 +180,19 @@ if(RIGID_BUILD_TESTS)
   target_link_libraries(api_test_shared PRIVATE rigid::rigid m)
   rigid_add_test(rigid_example)
 
+  # The least-squares handle, and rigid-optimize on a generated sphere
+  # (2,500 poses) read as g2o and as TORO without vertices.
+  add_executable(problem_test c_tests/problem_test.c)
+  set_target_properties(problem_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(problem_test PRIVATE ${RIGID_TEST_FLAGS} -pedantic)
+  target_link_options(problem_test PRIVATE ${RIGID_TEST_LINK_FLAGS})
+  target_link_libraries(problem_test PRIVATE rigid::rigid m)
+  rigid_add_test(problem_test)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME rigid_optimize
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_rigid_optimize.sh" $<TARGET_FILE:rigid-optimize>
+                   "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_pose_graph.py")
+
   # The ABI contract of every export and its documented statuses, driven from
   # the table generated out of the header (no valgrind run: ~4e5 calls).
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -222,6 +242,17 @@ if(RIGID_BUILD_TESTS)
     target_link_libraries(bench_hpp PRIVATE rigid::static)
     # rigid, MRPT and Eigen near each singularity, against mpmath references
     # (its CSV is plotted by scripts/docs.sh).
+    # The pose-graph comparison with MRPT's graphslam and Ceres
+    # (scripts/solver_bench.sh), when both are installed.
+    find_package(mrpt-graphslam CONFIG QUIET)
+    find_package(Ceres QUIET)
+    if(mrpt-graphslam_FOUND AND Ceres_FOUND)
+      add_executable(pose_graph_peers benches/pose_graph_peers.cpp)
+      set_target_properties(pose_graph_peers PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+      target_compile_options(pose_graph_peers PRIVATE -O2 -Wno-deprecated-declarations)
+      target_link_libraries(pose_graph_peers PRIVATE rigid::static mrpt::graphslam Ceres::ceres Eigen3::Eigen)
+    endif()
+
     add_executable(singularity_sweep c_tests/mrpt/singularity_sweep.cpp)
     set_target_properties(singularity_sweep PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
     target_compile_options(singularity_sweep PRIVATE ${RIGID_TEST_FLAGS} -Wno-deprecated-declarations)

@@ -10,7 +10,8 @@
  *  - Outputs are written only on success, and may alias inputs.
  *  - Optional outputs (Jacobians) may be NULL and are then skipped.
  *  - Every matrix is a row-major array of doubles with its shape documented.
- *  - Nothing allocates; every function is reentrant and thread-safe.
+ *  - Nothing allocates but the rigid_problem handle functions (docs/abi.md);
+ *    every other function is reentrant and thread-safe.
  */
 
 #ifndef RIGID_H
@@ -98,6 +99,106 @@
 #define RIGID_CONVERSION_UNSCENTED 1
 
 /**
+ * `method` of `rigid_solver_options`: Levenberg–Marquardt (Nielsen's
+ * damping update on λ·diag(H)).
+ */
+#define RIGID_SOLVER_LM 0
+
+/**
+ * `method` of `rigid_solver_options`: Gauss–Newton (undamped).
+ */
+#define RIGID_SOLVER_GN 1
+
+/**
+ * `robust` of `rigid_solver_options`: plain least squares.
+ */
+#define RIGID_ROBUST_NONE 0
+
+/**
+ * `robust`: Huber's kernel of width `robust_width` (in σ).
+ */
+#define RIGID_ROBUST_HUBER 1
+
+/**
+ * `robust`: Cauchy's kernel of width `robust_width` (in σ).
+ */
+#define RIGID_ROBUST_CAUCHY 2
+
+/**
+ * `increment`: poses updated as x ← e^ε·x (tutorial eq. 10.6).
+ */
+#define RIGID_INCREMENT_LEFT 0
+
+/**
+ * `increment`: poses updated as x ← x·e^ε (tutorial eq. 10.7).
+ */
+#define RIGID_INCREMENT_RIGHT 1
+
+/**
+ * `format` of the file functions: g2o's `VERTEX_SE3:QUAT` / `EDGE_SE3:QUAT`
+ * / `FIX`.
+ */
+#define RIGID_FORMAT_G2O 0
+
+/**
+ * `format`: TORO's `VERTEX3` / `EDGE3`, information entries over (x, y, z,
+ * roll, pitch, yaw), translation first, as MRPT reads them.
+ */
+#define RIGID_FORMAT_TORO 1
+
+/**
+ * `format`: TORO, information entries over (roll, pitch, yaw, x, y, z),
+ * rotation first, as GTSAM reads them.
+ */
+#define RIGID_FORMAT_TORO_ROTATION_FIRST 2
+
+/**
+ * `kind` of `rigid_problem_variable`: an SE(3) pose.
+ */
+#define RIGID_VARIABLE_POSE 0
+
+/**
+ * `kind`: an R³ point.
+ */
+#define RIGID_VARIABLE_POINT 1
+
+/**
+ * `stop` of `rigid_solver_summary`: ‖g‖∞ ≤ gradient_tolerance.
+ */
+#define RIGID_STOP_GRADIENT 0
+
+/**
+ * `stop`: ‖δ‖ ≤ step_tolerance·(‖x‖ + step_tolerance).
+ */
+#define RIGID_STOP_STEP 1
+
+/**
+ * `stop`: an accepted step lowered the cost by at most cost_tolerance·F.
+ */
+#define RIGID_STOP_COST 2
+
+/**
+ * `stop`: max_iterations reached.
+ */
+#define RIGID_STOP_MAX_ITERATIONS 3
+
+/**
+ * `stop`: no free variable or no factor; nothing was done.
+ */
+#define RIGID_STOP_NOTHING_TO_DO 4
+
+/**
+ * `stop`: the normal equations could not be factored even damped by 1e16
+ * (LM) or undamped (GN); the last accepted estimate is kept.
+ */
+#define RIGID_STOP_SINGULAR 5
+
+/**
+ * `stop`: the callback returned non-zero.
+ */
+#define RIGID_STOP_INTERRUPTED 6
+
+/**
  * `format` of the text writers: MRPT's `asString`, `"[%f %f ...]"` (6
  * decimals; a `rigid_pose3d`'s angles in degrees), byte for byte.
  */
@@ -183,6 +284,16 @@ enum rigid_status
    * written (query the length with size 0).
    */
   RIGID_STATUS_BUFFER_TOO_SMALL = 12,
+  /**
+   * A least-squares call names a variable the problem does not have.
+   */
+  RIGID_STATUS_UNKNOWN_VARIABLE = 13,
+  /**
+   * A least-squares problem leaves a direction free: a group of free
+   * variables with no fixed variable and no prior (the gauge), or a free
+   * variable without factors. Fix a variable or add a prior.
+   */
+  RIGID_STATUS_UNCONSTRAINED = 14,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -191,6 +302,12 @@ typedef enum rigid_status rigid_status;
 typedef int32_t rigid_status;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
+
+/**
+ * A least-squares problem: its variables (poses and points, each free or
+ * fixed), its factors, and the file id of each variable. Opaque.
+ */
+typedef struct rigid_problem rigid_problem;
 
 /**
  * The running sums of an average (MRPT `SO_average<3>` / `SE_average<3>`):
@@ -545,6 +662,123 @@ typedef struct rigid_pose3d_quat_pdf_gaussian_inf {
    */
   double cov_inv[49];
 } rigid_pose3d_quat_pdf_gaussian_inf;
+
+/**
+ * The method and its stopping rules; `rigid_solver_options_default` writes
+ * the defaults.
+ */
+typedef struct rigid_solver_options {
+  /**
+   * `RIGID_SOLVER_LM` (default) or `RIGID_SOLVER_GN`.
+   */
+  int32_t method;
+  /**
+   * `RIGID_ROBUST_NONE` (default), `_HUBER` or `_CAUCHY`.
+   */
+  int32_t robust;
+  /**
+   * The kernel's width δ (> 0; default 1), on the Mahalanobis norm.
+   */
+  double robust_width;
+  /**
+   * `RIGID_INCREMENT_LEFT` (default) or `_RIGHT`.
+   */
+  int32_t increment;
+  /**
+   * At most this many iterations (≥ 0; default 100).
+   */
+  int32_t max_iterations;
+  /**
+   * Stop when ‖g‖∞ ≤ this (default 1e-10).
+   */
+  double gradient_tolerance;
+  /**
+   * Stop when ‖δ‖ ≤ this·(‖x‖ + this) (default 1e-12).
+   */
+  double step_tolerance;
+  /**
+   * Stop when an accepted step lowers the cost by at most this·F
+   * (default 1e-12).
+   */
+  double cost_tolerance;
+  /**
+   * λ₀ on diag(H) (> 0; default 1e-4).
+   */
+  double initial_damping;
+} rigid_solver_options;
+
+/**
+ * What a solve did (χ² = 2·cost without a robust kernel), and where its
+ * time went, in seconds.
+ */
+typedef struct rigid_solver_summary {
+  double initial_cost;
+  double final_cost;
+  /**
+   * Iterations run (accepted or not).
+   */
+  int32_t iterations;
+  /**
+   * A `RIGID_STOP_*`.
+   */
+  int32_t stop;
+  /**
+   * Unknowns of the normal equations; entries of the sparse Cholesky
+   * factor (0 when factored densely, at 96 unknowns or fewer).
+   */
+  size_t unknowns;
+  size_t factor_entries;
+  /**
+   * The sparsity pattern, the fill-reducing ordering and the symbolic
+   * factorization.
+   */
+  double time_symbolic;
+  /**
+   * Residuals, Jacobians and assembly of H and g.
+   */
+  double time_linearize;
+  /**
+   * Numeric factorizations and solves.
+   */
+  double time_factorize;
+  /**
+   * The costs of the trial steps.
+   */
+  double time_evaluate;
+  double time_total;
+} rigid_solver_summary;
+
+/**
+ * One iteration: the cost F = ½Σρ(rᵀΩr) after it, ‖g‖∞ and ‖δ‖ of its
+ * linearization, λ, whether its step was accepted (1) or not (0), and the
+ * seconds since the solve began.
+ */
+typedef struct rigid_solver_iteration {
+  double cost;
+  double gradient_norm;
+  double step_norm;
+  double damping;
+  double seconds;
+  int32_t accepted;
+  /**
+   * 0-based.
+   */
+  int32_t index;
+} rigid_solver_iteration;
+
+/**
+ * Called after each iteration with the iteration and the caller's `user`
+ * pointer; return 0 to go on, non-zero to stop (`RIGID_STOP_INTERRUPTED`).
+ */
+typedef int32_t (*rigid_solver_callback)(const struct rigid_solver_iteration *iteration, void *user);
+
+/**
+ * Where a file is malformed: its 1-based line and a NUL-terminated message.
+ */
+typedef struct rigid_read_error {
+  size_t line;
+  char message[128];
+} rigid_read_error;
 
 #ifdef __cplusplus
 extern "C" {
@@ -2106,6 +2340,243 @@ rigid_status rigid_so3_jacob_dlogv_dv(const double *rot,
  * so(3) (tutorial eq. 9.6). Statuses: OK, NULL_ARGUMENT.
  */
 RIGID_MUST_USE rigid_status rigid_so3_generators(double *out);
+
+/**
+ * Writes the defaults of every option into `out`. Statuses: OK,
+ * NULL_ARGUMENT.
+ */
+RIGID_MUST_USE rigid_status rigid_solver_options_default(struct rigid_solver_options *out);
+
+/**
+ * A new, empty problem into `*out` (allocates; free it with
+ * `rigid_problem_free`). Statuses: OK, NULL_ARGUMENT.
+ */
+RIGID_MUST_USE rigid_status rigid_problem_new(struct rigid_problem **out);
+
+/**
+ * Frees a problem of `rigid_problem_new` or `rigid_problem_read`; NULL does
+ * nothing. The handle must not be used afterwards.
+ */
+void rigid_problem_free(struct rigid_problem *p);
+
+/**
+ * Adds a pose variable at `initial`, fixed (1) or free (0); its id (0, 1,
+ * ... in the order of addition, shared with points) into `out_id`
+ * (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+ * INVALID_ARGUMENT (flag, record).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_pose(struct rigid_problem *p,
+                                    const struct rigid_pose3d *initial,
+                                    int32_t fixed,
+                                    size_t *out_id);
+
+/**
+ * Adds a point variable at `xyz` (3 doubles), fixed (1) or free (0); its id
+ * into `out_id` (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * INVALID_ARGUMENT (flag).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_point(struct rigid_problem *p,
+                                     const double *xyz,
+                                     int32_t fixed,
+                                     size_t *out_id);
+
+/**
+ * Fixes (1) or frees (0) variable `id`. Statuses: OK, NULL_ARGUMENT,
+ * UNKNOWN_VARIABLE, INVALID_ARGUMENT (flag).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_set_fixed(struct rigid_problem *p,
+                                     size_t id,
+                                     int32_t fixed);
+
+/**
+ * Adds the relative-pose factor `r = log(Z⁻¹·X_from⁻¹·X_to)` with the 6x6
+ * row-major information `info` over rigid's (t, ω) order (tutorial §10.3).
+ * Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, UNKNOWN_VARIABLE,
+ * INVALID_ARGUMENT (a point id, from = to, record), NOT_SYMMETRIC_PSD.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_between(struct rigid_problem *p,
+                                       size_t from,
+                                       size_t to,
+                                       const struct rigid_pose3d *z,
+                                       const double *info);
+
+/**
+ * Adds the pose prior `r = log(Z⁻¹·X)` with the 6x6 information `info`.
+ * Statuses: as `rigid_problem_add_between`.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_prior(struct rigid_problem *p,
+                                     size_t pose,
+                                     const struct rigid_pose3d *z,
+                                     const double *info);
+
+/**
+ * Adds a point seen in a pose's frame, `r = (p ⊖ X) − z` (tutorial eq.
+ * 10.25), `z` 3 doubles, `info` 3x3. Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose where a point is
+ * needed or the reverse), NOT_SYMMETRIC_PSD.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_point_observation(struct rigid_problem *p,
+                                                 size_t pose,
+                                                 size_t point,
+                                                 const double *z,
+                                                 const double *info);
+
+/**
+ * Adds the pixel `uv` (2 doubles) of a point seen by the pinhole `camera`
+ * at a pose (the camera's pose in the world; tutorial §11.2–11.3): `r =
+ * h(p ⊖ X) − uv`, `info` 2x2 (px⁻²). Statuses: as
+ * `rigid_problem_add_point_observation`.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_projection(struct rigid_problem *p,
+                                          size_t pose,
+                                          size_t point,
+                                          const struct rigid_pinhole *camera,
+                                          const double *uv,
+                                          const double *info);
+
+/**
+ * The numbers of variables and factors (each output optional). Statuses:
+ * OK, NULL_ARGUMENT.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_counts(const struct rigid_problem *p,
+                                  size_t *out_variables,
+                                  size_t *out_factors);
+
+/**
+ * Variable `id`: its kind (`RIGID_VARIABLE_*`), whether fixed (1/0), and
+ * its id in the file it was read from (else `id`); each output optional.
+ * Statuses: OK, NULL_ARGUMENT, UNKNOWN_VARIABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_variable(const struct rigid_problem *p,
+                                    size_t id,
+                                    int32_t *out_kind,
+                                    int32_t *out_fixed,
+                                    uint64_t *out_file_id);
+
+/**
+ * The current value of pose `id` into `out`. Statuses: OK, NULL_ARGUMENT,
+ * UNKNOWN_VARIABLE, INVALID_ARGUMENT (a point).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_pose(const struct rigid_problem *p,
+                                size_t id,
+                                struct rigid_pose3d *out);
+
+/**
+ * Sets pose `id` to `value` (a start, or a peer's estimate to evaluate).
+ * Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, UNKNOWN_VARIABLE,
+ * INVALID_ARGUMENT (a point, record).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_set_pose(struct rigid_problem *p,
+                                    size_t id,
+                                    const struct rigid_pose3d *value);
+
+/**
+ * Sets point `id` to `xyz` (3 doubles). Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_set_point(struct rigid_problem *p,
+                                     size_t id,
+                                     const double *xyz);
+
+/**
+ * The current value of point `id` into `out` (3 doubles). Statuses: OK,
+ * NULL_ARGUMENT, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_point(const struct rigid_problem *p,
+                                 size_t id,
+                                 double *out);
+
+/**
+ * The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel and
+ * increment of `options` (NULL: the defaults), into `out` (χ² = 2F without
+ * a kernel). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
+ * (options), BEHIND_CAMERA, NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_cost(const struct rigid_problem *p,
+                                const struct rigid_solver_options *options,
+                                double *out);
+
+/**
+ * Minimizes the cost over the free variables (tutorial §10), in place, with
+ * `options` (NULL: the defaults). `summary` (optional) receives what
+ * happened; `iterations` (optional, `capacity` records) the first
+ * `capacity` iterations; `callback` (optional) is called after each
+ * iteration with `user`. A stop for singularity or by the callback is OK
+ * with its `stop` code: the problem then holds the last accepted estimate.
+ * Statuses: OK, NULL_ARGUMENT, NON_FINITE (options, or an initial cost
+ * beyond the double range), INVALID_ARGUMENT (options, or `iterations`
+ * NULL with `capacity` > 0), UNCONSTRAINED, BEHIND_CAMERA (a projection at
+ * the initial values).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_optimize(struct rigid_problem *p,
+                                    const struct rigid_solver_options *options,
+                                    struct rigid_solver_summary *summary,
+                                    struct rigid_solver_iteration *iterations,
+                                    size_t capacity,
+                                    rigid_solver_callback callback,
+                                    void *user);
+
+/**
+ * The marginal covariance of variable `id` at the current values, over its
+ * increment (6x6 row-major for a pose, in (t, ω) order; 3x3 for a point),
+ * into `out`: the block of H⁻¹, H = Σ w Jᵀ Ω J with the kernel's weights of
+ * `options` (NULL: the defaults). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * INVALID_ARGUMENT (options, or a fixed variable), UNKNOWN_VARIABLE,
+ * UNCONSTRAINED, BEHIND_CAMERA, SINGULAR (H not positive definite).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_marginal(const struct rigid_problem *p,
+                                    const struct rigid_solver_options *options,
+                                    size_t id,
+                                    double *out);
+
+/**
+ * A new problem from the `len` bytes of a g2o or TORO file at `text`
+ * (`RIGID_FORMAT_*`) into `*out` (allocates; free it with
+ * `rigid_problem_free`): a pose variable per vertex, in file order (the
+ * file's ids kept, `rigid_problem_variable`), a relative-pose factor per
+ * edge, the `FIX` vertices fixed. g2o's information is converted to
+ * rigid's residual (docs/solver.md). A file without vertices is posed by
+ * composing its edges. On PARSE_ERROR, `error` (optional) receives the
+ * line and what is wrong there. Statuses: OK, NULL_ARGUMENT,
+ * INVALID_ARGUMENT (format), PARSE_ERROR (not UTF-8, or a malformed line).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_read(const char *text,
+                                size_t len,
+                                int32_t format,
+                                struct rigid_problem **out,
+                                struct rigid_read_error *error);
+
+/**
+ * The problem's poses (with their file ids) and relative-pose factors as a
+ * g2o or TORO file (points and other factors are not part of these
+ * formats and are left out), into `buf` (`size` bytes, with a NUL) and its
+ * length into `out_len` (optional when `size` > 0), as `snprintf`: `size`
+ * 0 queries the length. Statuses: OK, NULL_ARGUMENT, INVALID_ARGUMENT
+ * (format), BUFFER_TOO_SMALL.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_write(const struct rigid_problem *p,
+                                 int32_t format,
+                                 char *buf,
+                                 size_t size,
+                                 size_t *out_len);
 
 /**
  * MRPT `CPose3D::sphericalCoordinates(point, range, yaw, pitch)`: of

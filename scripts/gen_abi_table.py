@@ -13,7 +13,8 @@ import sys
 STATUSES = [
     "OK", "NULL_ARGUMENT", "NON_FINITE", "ZERO_QUATERNION", "NOT_A_ROTATION",
     "NOT_SYMMETRIC_PSD", "INVALID_ARGUMENT", "PANIC", "BEHIND_CAMERA", "SINGULAR",
-    "NOT_REPRESENTABLE", "PARSE_ERROR", "BUFFER_TOO_SMALL",
+    "NOT_REPRESENTABLE", "PARSE_ERROR", "BUFFER_TOO_SMALL", "UNKNOWN_VARIABLE",
+    "UNCONSTRAINED",
 ]
 
 # How the harness fills or passes each parameter type.
@@ -69,6 +70,11 @@ def parse(header):
     )
     out = []
     for m in decl.finditer(text):
+        # The problem handle's exports (rigid_problem_*, rigid_solver_*) keep
+        # a handle between calls: c_tests/problem_test.c drives them and
+        # checks their statuses.
+        if m.group(3).startswith(("rigid_problem_", "rigid_solver_")):
+            continue
         doc = re.sub(r"^\s*(///?|/\*\*?|\*/?)", "", m.group(1), flags=re.M)
         doc = " ".join(doc.split())
         params = []

@@ -394,6 +394,14 @@ impl Problem {
         Ok(())
     }
 
+    /// The relative-pose factors: (from, to, Z, Ω).
+    pub fn between_factors(&self) -> impl Iterator<Item = (usize, usize, &Pose3D, &Mat6)> {
+        self.factors.iter().filter_map(|f| match &f.kind {
+            Kind::Between { from, to, z } => Some((*from, *to, z, &f.information)),
+            _ => None,
+        })
+    }
+
     fn check_kind(&self, k: usize, pose: bool) -> Result<(), ProblemError> {
         match self.values.get(k) {
             None => Err(ProblemError::UnknownVariable(k)),

@@ -30,6 +30,8 @@ from ._core import (
 from ._errors import (
     BehindCameraError,
     BufferTooSmallError,
+    UnconstrainedError,
+    UnknownVariableError,
     InvalidArgumentError,
     NonFiniteError,
     NotARotationError,
@@ -63,5 +65,6 @@ __all__ = [
     "RigidError", "NullArgumentError", "NonFiniteError", "ZeroQuaternionError", "NotARotationError",
     "NotSymmetricPSDError", "InvalidArgumentError", "PanicError", "BehindCameraError",
     "SingularError", "NotRepresentableError", "ParseError", "BufferTooSmallError",
+    "UnknownVariableError", "UnconstrainedError",
     "ffi", "lib",
 ]

@@ -91,12 +91,25 @@ class BufferTooSmallError(RigidError):
     status = lib.RIGID_STATUS_BUFFER_TOO_SMALL
 
 
+class UnknownVariableError(RigidError):
+    """RIGID_STATUS_UNKNOWN_VARIABLE: a least-squares call named no variable."""
+
+    status = lib.RIGID_STATUS_UNKNOWN_VARIABLE
+
+
+class UnconstrainedError(RigidError):
+    """RIGID_STATUS_UNCONSTRAINED: a least-squares problem leaves a direction free."""
+
+    status = lib.RIGID_STATUS_UNCONSTRAINED
+
+
 ERRORS = {
     cls.status: cls
     for cls in (
         NullArgumentError, NonFiniteError, ZeroQuaternionError, NotARotationError,
         NotSymmetricPSDError, InvalidArgumentError, PanicError, BehindCameraError,
         SingularError, NotRepresentableError, ParseError, BufferTooSmallError,
+        UnknownVariableError, UnconstrainedError,
     )
 }
 

@@ -62,6 +62,7 @@ pub mod pose3d_quat_pdf;
 pub mod quaternion;
 pub mod se3;
 pub mod so3;
+pub mod solver;
 pub mod spherical;
 pub mod status;
 pub mod text;

@@ -40,6 +40,12 @@ pub enum rigid_status {
     /// The caller's buffer is shorter than the text and its NUL; nothing is
     /// written (query the length with size 0).
     RIGID_STATUS_BUFFER_TOO_SMALL = 12,
+    /// A least-squares call names a variable the problem does not have.
+    RIGID_STATUS_UNKNOWN_VARIABLE = 13,
+    /// A least-squares problem leaves a direction free: a group of free
+    /// variables with no fixed variable and no prior (the gauge), or a free
+    /// variable without factors. Fix a variable or add a prior.
+    RIGID_STATUS_UNCONSTRAINED = 14,
 }
 
 impl rigid_status {
@@ -61,6 +67,10 @@ impl rigid_status {
             rigid_status::RIGID_STATUS_NOT_REPRESENTABLE => "the result (or a step to it) is beyond the double range\0",
             rigid_status::RIGID_STATUS_PARSE_ERROR => "text is not in the documented form\0",
             rigid_status::RIGID_STATUS_BUFFER_TOO_SMALL => "buffer too small for the text and its NUL\0",
+            rigid_status::RIGID_STATUS_UNKNOWN_VARIABLE => "no such variable in the problem\0",
+            rigid_status::RIGID_STATUS_UNCONSTRAINED => {
+                "a free variable is unconstrained (no fixed variable or prior in its group, or no factor)\0"
+            }
         }
     }
 
@@ -81,6 +91,8 @@ impl rigid_status {
             RIGID_STATUS_NOT_REPRESENTABLE,
             RIGID_STATUS_PARSE_ERROR,
             RIGID_STATUS_BUFFER_TOO_SMALL,
+            RIGID_STATUS_UNKNOWN_VARIABLE,
+            RIGID_STATUS_UNCONSTRAINED,
         ]
         .into_iter()
         .find(|s| *s as i32 == code)
@@ -101,12 +113,12 @@ mod tests {
 
     #[test]
     fn codes_are_fixed_and_messages_static() {
-        for code in 0..13 {
+        for code in 0..15 {
             let s = rigid_status::from_code(code).unwrap();
             assert_eq!(s as i32, code);
             assert!(s.message().ends_with('\0') && s.message().len() > 1);
         }
-        assert!(rigid_status::from_code(13).is_none());
+        assert!(rigid_status::from_code(15).is_none());
         // SAFETY: `rigid_status_str` returns a static NUL-terminated string.
         let unknown = unsafe { std::ffi::CStr::from_ptr(rigid_status_str(-5)) };
         assert_eq!(unknown.to_str().unwrap(), "unknown status");

@@ -1,0 +1,272 @@
+// One pose-graph solve by one solver, for scripts/solver_bench.sh: rigid
+// (GN or LM, over the C ABI), MRPT 2.5.8's optimize_graph_spa_levmarq, or
+// Ceres 2.1 with the formulation of its pose_graph_3d example. Prints one
+// line: solver, final chi² of the solution under rigid's cost (the same
+// metric for every solver), the solver's own iterations, wall seconds of the
+// solve (file reading excluded), and the peak RSS of the process in KiB.
+//
+//   pose_graph_peers FILE.g2o rigid-lm|rigid-gn|mrpt|ceres [postorder]
+//
+// Ceres: quaternion manifold (EigenQuaternionManifold), the relative-pose
+// cost of its example (residual [p_ab − p̂; 2·vec(q̂·q_ab⁻¹)], autodiff),
+// the first pose constant, SPARSE_NORMAL_CHOLESKY with SuiteSparse, one
+// thread, LM, max 100 iterations, function/gradient/parameter tolerances
+// 1e-12/1e-10/1e-12, CHOLMOD's own choice of ordering (Ceres 2.1 has no
+// ordering option for it), and postordering as named.
+// The example feeds the file's information to a residual of 2·q_v ≈ θ,
+// while g2o's is for q_v ≈ θ/2; it is passed S·Ω·S, S = diag(1,1,1,½,½,½),
+// so that Ceres minimizes the cost the file means, as rigid does.
+#include <rigid.h>
+
+#include <ceres/ceres.h>
+#include <mrpt/graphs/CNetworkOfPoses.h>
+#include <mrpt/graphslam/levmarq.h>
+#include <sys/resource.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+long peak_kib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+std::string slurp(const char* path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void check(rigid_status s, const char* what) {
+  if (s != RIGID_STATUS_OK) {
+    std::fprintf(stderr, "%s: %s\n", what, rigid_status_str(s));
+    std::exit(1);
+  }
+}
+
+// The estimate of a peer: file id → (R row-major, t).
+struct Pose {
+  double rot[9];
+  double t[3];
+};
+
+// χ² under rigid's cost of the file with the poses `est` (by file id).
+double rigid_chi2(const std::string& text, const std::map<long, Pose>& est) {
+  rigid_problem* p = nullptr;
+  check(rigid_problem_read(text.data(), text.size(), RIGID_FORMAT_G2O, &p, nullptr), "read");
+  size_t n = 0;
+  check(rigid_problem_counts(p, &n, nullptr), "counts");
+  for (size_t k = 0; k < n; k++) {
+    uint64_t id = 0;
+    check(rigid_problem_variable(p, k, nullptr, nullptr, &id), "variable");
+    const Pose& e = est.at(long(id));
+    rigid_pose3d x;
+    check(rigid_pose3d_from_rotation_and_translation(e.rot, e.t, &x), "pose");
+    check(rigid_problem_set_pose(p, k, &x), "set_pose");
+  }
+  double f = 0;
+  check(rigid_problem_cost(p, nullptr, &f), "cost");
+  rigid_problem_free(p);
+  return 2 * f;
+}
+
+struct Result {
+  int iterations;
+  double seconds;
+  long kib;
+  std::map<long, Pose> est;
+};
+
+Result run_rigid(const std::string& text, bool lm) {
+  Result r{};
+  double t0 = now();
+  rigid_problem* p = nullptr;
+  check(rigid_problem_read(text.data(), text.size(), RIGID_FORMAT_G2O, &p, nullptr), "read");
+  rigid_solver_options o;
+  check(rigid_solver_options_default(&o), "options");
+  o.method = lm ? RIGID_SOLVER_LM : RIGID_SOLVER_GN;
+  rigid_solver_summary s;
+  double t1 = now();
+  check(rigid_problem_optimize(p, &o, &s, nullptr, 0, nullptr, nullptr), "optimize");
+  r.seconds = now() - t1;
+  (void)t0;
+  r.kib = peak_kib();
+  r.iterations = s.iterations;
+  size_t n = 0;
+  check(rigid_problem_counts(p, &n, nullptr), "counts");
+  for (size_t k = 0; k < n; k++) {
+    uint64_t id = 0;
+    rigid_pose3d x;
+    check(rigid_problem_variable(p, k, nullptr, nullptr, &id), "variable");
+    check(rigid_problem_pose(p, k, &x), "pose");
+    Pose e;
+    std::memcpy(e.rot, x.rot, sizeof e.rot);
+    e.t[0] = x.x, e.t[1] = x.y, e.t[2] = x.z;
+    r.est[long(id)] = e;
+  }
+  rigid_problem_free(p);
+  return r;
+}
+
+Result run_mrpt(const char* path) {
+  Result r{};
+  mrpt::graphs::CNetworkOfPoses3DInf graph;
+  graph.loadFromTextFile(path);
+  mrpt::graphslam::TResultInfoSpaLevMarq info;
+  mrpt::containers::yaml params;
+  params["max_iterations"] = 100;
+  double t1 = now();
+  mrpt::graphslam::optimize_graph_spa_levmarq(graph, info, nullptr, params);
+  r.seconds = now() - t1;
+  r.kib = peak_kib();
+  r.iterations = int(info.num_iters);
+  for (const auto& [id, x] : graph.nodes) {
+    Pose e;
+    const auto R = x.getRotationMatrix();
+    for (int i = 0; i < 9; i++) e.rot[i] = R(i / 3, i % 3);
+    e.t[0] = x.x(), e.t[1] = x.y(), e.t[2] = x.z();
+    r.est[long(id)] = e;
+  }
+  return r;
+}
+
+// Ceres's pose_graph_3d example: the relative-pose error term.
+struct RelativePoseError {
+  Eigen::Vector3d p_ab;
+  Eigen::Quaterniond q_ab;
+  Eigen::Matrix<double, 6, 6> sqrt_info;
+  template <typename T>
+  bool operator()(const T* pa, const T* qa, const T* pb, const T* qb, T* res) const {
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_a(pa), p_b(pb);
+    Eigen::Map<const Eigen::Quaternion<T>> q_a(qa), q_b(qb);
+    Eigen::Quaternion<T> q_a_inv = q_a.conjugate();
+    Eigen::Quaternion<T> q_ab_est = q_a_inv * q_b;
+    Eigen::Matrix<T, 3, 1> p_ab_est = q_a_inv * (p_b - p_a);
+    Eigen::Quaternion<T> dq = q_ab.template cast<T>() * q_ab_est.conjugate();
+    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(res);
+    r.template head<3>() = p_ab_est - p_ab.template cast<T>();
+    r.template tail<3>() = T(2.0) * dq.vec();
+    r.applyOnTheLeft(sqrt_info.template cast<T>());
+    return true;
+  }
+};
+
+Result run_ceres(const std::string& text, const char* ordering) {
+  Result r{};
+  struct Node {
+    Eigen::Vector3d p;
+    Eigen::Quaterniond q;
+  };
+  std::map<long, Node> nodes;
+  struct EdgeIn {
+    long a, b;
+    RelativePoseError e;
+  };
+  std::vector<EdgeIn> edges;
+  long first = -1;
+  std::istringstream in(text);
+  std::string tag;
+  while (in >> tag) {
+    if (tag == "VERTEX_SE3:QUAT") {
+      long id;
+      double v[7];
+      in >> id;
+      for (double& x : v) in >> x;
+      nodes[id] = {Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized()};
+      if (first < 0) first = id;
+    } else if (tag == "EDGE_SE3:QUAT") {
+      EdgeIn e;
+      double v[7];
+      in >> e.a >> e.b;
+      for (double& x : v) in >> x;
+      e.e.p_ab = Eigen::Vector3d(v[0], v[1], v[2]);
+      e.e.q_ab = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized();
+      Eigen::Matrix<double, 6, 6> info;
+      for (int i = 0; i < 6; i++)
+        for (int j = i; j < 6; j++) {
+          double x;
+          in >> x;
+          double s = (i >= 3 ? 0.5 : 1.0) * (j >= 3 ? 0.5 : 1.0);
+          info(i, j) = info(j, i) = x * s;
+        }
+      e.e.sqrt_info = info.llt().matrixL().transpose();
+      edges.push_back(e);
+    } else {
+      std::string rest;
+      std::getline(in, rest);
+    }
+  }
+  ceres::Problem problem;
+  ceres::Manifold* quat = new ceres::EigenQuaternionManifold;
+  for (const auto& e : edges) {
+    auto* cost = new ceres::AutoDiffCostFunction<RelativePoseError, 6, 3, 4, 3, 4>(new RelativePoseError(e.e));
+    Node &a = nodes.at(e.a), &b = nodes.at(e.b);
+    problem.AddResidualBlock(cost, nullptr, a.p.data(), a.q.coeffs().data(), b.p.data(), b.q.coeffs().data());
+    problem.SetManifold(a.q.coeffs().data(), quat);
+    problem.SetManifold(b.q.coeffs().data(), quat);
+  }
+  problem.SetParameterBlockConstant(nodes.at(first).p.data());
+  problem.SetParameterBlockConstant(nodes.at(first).q.coeffs().data());
+  ceres::Solver::Options o;
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  o.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  // Ceres 2.1 leaves the fill-reducing ordering to CHOLMOD, which tries
+  // AMD and (when built with METIS) nested dissection and keeps the best.
+  o.use_postordering = std::strcmp(ordering, "postorder") == 0;
+  o.num_threads = 1;
+  o.max_num_iterations = 100;
+  o.function_tolerance = 1e-12;
+  o.gradient_tolerance = 1e-10;
+  o.parameter_tolerance = 1e-12;
+  ceres::Solver::Summary s;
+  double t1 = now();
+  ceres::Solve(o, &problem, &s);
+  r.seconds = now() - t1;
+  r.kib = peak_kib();
+  r.iterations = int(s.iterations.size()) - 1;
+  for (const auto& [id, n] : nodes) {
+    Pose e;
+    const Eigen::Matrix3d R = n.q.toRotationMatrix();
+    for (int i = 0; i < 9; i++) e.rot[i] = R(i / 3, i % 3);
+    e.t[0] = n.p.x(), e.t[1] = n.p.y(), e.t[2] = n.p.z();
+    r.est[id] = e;
+  }
+  std::fprintf(stderr, "ceres: %s, %d iterations, linear solver %.3f s, jacobians %.3f s\n",
+               s.termination_type == ceres::CONVERGENCE ? "converged" : "stopped", r.iterations,
+               s.linear_solver_time_in_seconds, s.jacobian_evaluation_time_in_seconds);
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: pose_graph_peers FILE.g2o rigid-lm|rigid-gn|mrpt|ceres [postorder]\n");
+    return 2;
+  }
+  const std::string text = slurp(argv[1]);
+  const std::string who = argv[2];
+  Result r;
+  if (who == "rigid-lm" || who == "rigid-gn") r = run_rigid(text, who == "rigid-lm");
+  else if (who == "mrpt") r = run_mrpt(argv[1]);
+  else if (who == "ceres") r = run_ceres(text, argc > 3 ? argv[3] : "amd");
+  else return 2;
+  std::printf("%s %.12g %d %.4f %ld\n", who.c_str(), rigid_chi2(text, r.est), r.iterations, r.seconds, r.kib);
+  return 0;
+}

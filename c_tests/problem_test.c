@@ -1,0 +1,465 @@
+/* The least-squares handle (rigid_problem_*, rigid_solver_*), in strict C99:
+ * a ring of poses with odometry and loop closures solved by LM and GN to
+ * the chi² its noise predicts and near its ground truth; a camera pose from
+ * 40 pixels (PnP on the same engine); points seen from poses; the marginal
+ * against the covariance of the estimate's error over 200 noise draws; the
+ * callback, the iteration records and the stop codes; g2o and TORO text
+ * round trips with line-numbered errors; and every documented bad input,
+ * each returning its status and leaving the problem as it was (counts,
+ * cost and values compared before and after). Exit 1 on any failure. */
+#include <rigid.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static int failures;
+#define CHECK(c)                                                     \
+  do {                                                               \
+    if (!(c)) {                                                      \
+      failures++;                                                    \
+      fprintf(stderr, "%s:%d: CHECK(%s) failed\n", __FILE__, __LINE__, #c); \
+    }                                                                \
+  } while (0)
+#define IS(call, status) CHECK((call) == (status))
+
+static unsigned long long seed = 88172645463325252ull;
+static double uniform(void) { /* xorshift64 */
+  seed ^= seed << 13;
+  seed ^= seed >> 7;
+  seed ^= seed << 17;
+  return (double)(seed >> 11) / 9007199254740992.0;
+}
+static double normal(void) {
+  double u = uniform(), v = uniform();
+  return sqrt(-2.0 * log(u + 1e-300)) * cos(6.283185307179586 * v);
+}
+
+static rigid_pose3d pose(double x, double y, double z, double yaw, double pitch, double roll) {
+  rigid_pose3d p;
+  if (rigid_pose3d_from_xyz_yaw_pitch_roll(x, y, z, yaw, pitch, roll, &p) != RIGID_STATUS_OK) failures++;
+  return p;
+}
+static rigid_pose3d compose(const rigid_pose3d *a, const rigid_pose3d *b) {
+  rigid_pose3d c;
+  if (rigid_pose3d_compose_from(a, b, &c) != RIGID_STATUS_OK) failures++;
+  return c;
+}
+static rigid_pose3d between(const rigid_pose3d *a, const rigid_pose3d *b) { /* a⁻¹·b */
+  rigid_pose3d c;
+  if (rigid_pose3d_inverse_compose_from(b, a, &c) != RIGID_STATUS_OK) failures++;
+  return c;
+}
+/* The distance of a and b in se(3): |log(a⁻¹·b)|∞. */
+static double distance(const rigid_pose3d *a, const rigid_pose3d *b) {
+  rigid_pose3d d = between(a, b);
+  double xi[6], m = 0;
+  int k;
+  if (rigid_se3_log(&d, xi) != RIGID_STATUS_OK) failures++;
+  for (k = 0; k < 6; k++) m = fabs(xi[k]) > m ? fabs(xi[k]) : m;
+  return m;
+}
+static rigid_pose3d noisy(const rigid_pose3d *z, double st, double sr) {
+  double xi[6];
+  rigid_pose3d e;
+  int k;
+  for (k = 0; k < 6; k++) xi[k] = normal() * (k < 3 ? st : sr);
+  if (rigid_se3_exp(xi, &e) != RIGID_STATUS_OK) failures++;
+  return compose(z, &e);
+}
+
+#define N 40
+#define ST 0.05
+#define SR 0.01
+static rigid_pose3d truth[N];
+static double info6[36];
+
+/* A ring of N poses, odometry k→k+1 and closures k→k+8 every 4, measured
+ * with noise; the initial estimate composes the odometry; pose 0 fixed. */
+static rigid_problem *ring(size_t *edges) {
+  rigid_problem *p = NULL;
+  rigid_pose3d init[N], z[N];
+  int k;
+  size_t id;
+  IS(rigid_problem_new(&p), RIGID_STATUS_OK);
+  for (k = 0; k < N; k++) {
+    double a = 6.283185307179586 * k / N;
+    truth[k] = pose(8 * cos(a), 8 * sin(a), 0.1 * k, a + 1.57, 0.05 * sin(a), 0.02);
+  }
+  for (k = 0; k + 1 < N; k++) {
+    rigid_pose3d t = between(&truth[k], &truth[k + 1]);
+    z[k] = noisy(&t, ST, SR);
+  }
+  init[0] = truth[0];
+  for (k = 1; k < N; k++) init[k] = compose(&init[k - 1], &z[k - 1]);
+  for (k = 0; k < N; k++) {
+    IS(rigid_problem_add_pose(p, &init[k], k == 0, &id), RIGID_STATUS_OK);
+    CHECK(id == (size_t)k);
+  }
+  *edges = 0;
+  for (k = 0; k + 1 < N; k++, ++*edges) IS(rigid_problem_add_between(p, k, k + 1, &z[k], info6), RIGID_STATUS_OK);
+  for (k = 0; k + 8 < N; k += 4, ++*edges) {
+    rigid_pose3d t = between(&truth[k], &truth[k + 8]);
+    rigid_pose3d m = noisy(&t, ST, SR);
+    IS(rigid_problem_add_between(p, k, k + 8, &m, info6), RIGID_STATUS_OK);
+  }
+  return p;
+}
+
+static int stop_after_two(const rigid_solver_iteration *it, void *user) {
+  ++*(int *)user;
+  return it->index >= 1;
+}
+
+/* What a failed call must leave: counts, cost and every value. */
+typedef struct {
+  size_t vars, factors;
+  double cost;
+  rigid_pose3d poses[N];
+} snapshot;
+static void snap(const rigid_problem *p, snapshot *s) {
+  size_t k;
+  memset(s, 0, sizeof *s);
+  IS(rigid_problem_counts(p, &s->vars, &s->factors), RIGID_STATUS_OK);
+  IS(rigid_problem_cost(p, NULL, &s->cost), RIGID_STATUS_OK);
+  for (k = 0; k < s->vars && k < N; k++) IS(rigid_problem_pose(p, k, &s->poses[k]), RIGID_STATUS_OK);
+}
+static void unchanged(const rigid_problem *p, const snapshot *a, int line) {
+  snapshot b;
+  snap(p, &b);
+  if (memcmp(a, &b, sizeof b) != 0) {
+    failures++;
+    fprintf(stderr, "line %d: a failed call changed the problem\n", line);
+  }
+}
+
+static void solve_rings(void) {
+  int lm;
+  for (lm = 0; lm < 2; lm++) {
+    size_t edges, k;
+    rigid_problem *p = ring(&edges);
+    rigid_solver_options o;
+    rigid_solver_summary s;
+    rigid_solver_iteration its[100];
+    double chi2, dof, worst = 0;
+    IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
+    o.method = lm ? RIGID_SOLVER_LM : RIGID_SOLVER_GN;
+    IS(rigid_problem_optimize(p, &o, &s, its, 100, NULL, NULL), RIGID_STATUS_OK);
+    chi2 = 2 * s.final_cost;
+    dof = 6.0 * (double)edges - 6.0 * (N - 1);
+    /* chi² of the optimum: dof ± 4σ (σ = √(2·dof)). */
+    CHECK(fabs(chi2 - dof) < 4 * sqrt(2 * dof));
+    CHECK(s.initial_cost > 10 * s.final_cost);
+    CHECK(s.stop == RIGID_STOP_COST || s.stop == RIGID_STOP_GRADIENT || s.stop == RIGID_STOP_STEP);
+    CHECK(s.iterations > 0 && s.iterations < 100 && its[s.iterations - 1].index == s.iterations - 1);
+    CHECK(fabs(its[s.iterations - 1].cost - s.final_cost) <= 1e-12 * s.final_cost);
+    CHECK(s.unknowns == 6 * (N - 1) && s.factor_entries > 0 && s.time_total >= s.time_factorize);
+    for (k = 0; k < N; k++) {
+      rigid_pose3d x;
+      double d;
+      IS(rigid_problem_pose(p, k, &x), RIGID_STATUS_OK);
+      d = distance(&x, &truth[k]);
+      worst = d > worst ? d : worst;
+    }
+    CHECK(worst < 0.5);
+    {
+      double c;
+      IS(rigid_problem_cost(p, NULL, &c), RIGID_STATUS_OK);
+      CHECK(c == s.final_cost);
+    }
+    rigid_problem_free(p);
+  }
+}
+
+static void callback_and_stops(void) {
+  size_t edges;
+  rigid_problem *p = ring(&edges);
+  rigid_solver_summary s;
+  rigid_solver_iteration its[1];
+  int calls = 0;
+  IS(rigid_problem_optimize(p, NULL, &s, its, 1, stop_after_two, &calls), RIGID_STATUS_OK);
+  CHECK(s.stop == RIGID_STOP_INTERRUPTED && s.iterations == 2 && calls == 2 && its[0].index == 0);
+  /* Everything fixed: nothing to do, nothing moves. */
+  {
+    snapshot a;
+    size_t k;
+    for (k = 0; k < N; k++) IS(rigid_problem_set_fixed(p, k, 1), RIGID_STATUS_OK);
+    snap(p, &a);
+    IS(rigid_problem_optimize(p, NULL, &s, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+    CHECK(s.stop == RIGID_STOP_NOTHING_TO_DO);
+    unchanged(p, &a, __LINE__);
+  }
+  rigid_problem_free(p);
+}
+
+static void bad_inputs(void) {
+  size_t edges, id = 99;
+  rigid_problem *p = ring(&edges);
+  rigid_pose3d z = pose(1, 0, 0, 0, 0, 0), bad = z;
+  double nan_info[36], neg[36], asym[36], xyz[3] = {1, 2, 3}, cov[36];
+  rigid_solver_options o;
+  snapshot a;
+  int k;
+  memcpy(nan_info, info6, sizeof info6);
+  memcpy(neg, info6, sizeof info6);
+  memcpy(asym, info6, sizeof info6);
+  nan_info[7] = NAN;
+  neg[14] = -1;
+  asym[1] = 5;
+  snap(p, &a);
+  IS(rigid_problem_add_between(p, 0, N + 5, &z, info6), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_add_between(p, 3, 3, &z, info6), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_between(p, 0, 1, &z, nan_info), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_add_between(p, 0, 1, &z, neg), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  IS(rigid_problem_add_between(p, 0, 1, &z, asym), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  IS(rigid_problem_add_between(p, 0, 1, NULL, info6), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_between(p, 0, 1, &z, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_between(NULL, 0, 1, &z, info6), RIGID_STATUS_NULL_ARGUMENT);
+  bad.x = NAN;
+  IS(rigid_problem_add_between(p, 0, 1, &bad, info6), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_add_pose(p, &bad, 0, &id), RIGID_STATUS_NON_FINITE);
+  memset(&bad, 0, sizeof bad);
+  IS(rigid_problem_add_pose(p, &bad, 0, &id), RIGID_STATUS_NOT_A_ROTATION);
+  IS(rigid_problem_add_pose(p, &z, 2, &id), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_prior(p, N, &z, info6), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_set_fixed(p, N, 1), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_set_fixed(p, 0, -1), RIGID_STATUS_INVALID_ARGUMENT);
+  xyz[1] = INFINITY;
+  IS(rigid_problem_add_point(p, xyz, 0, &id), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_point(p, 0, xyz), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_point(p, N, xyz), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_pose(p, N, &bad), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_set_pose(p, N, &z), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_set_pose(p, 1, &bad), RIGID_STATUS_NOT_A_ROTATION);
+  IS(rigid_problem_set_point(p, 1, xyz), RIGID_STATUS_NON_FINITE);
+  xyz[1] = 0;
+  IS(rigid_problem_set_point(p, 1, xyz), RIGID_STATUS_INVALID_ARGUMENT);
+  xyz[1] = INFINITY;
+  {
+    double z3[3] = {0, 0, 1}, i3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    IS(rigid_problem_add_point_observation(p, 0, 1, z3, i3), RIGID_STATUS_INVALID_ARGUMENT);
+  }
+  CHECK(id == 99);
+  IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
+  o.method = 7;
+  IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
+  o.gradient_tolerance = -1;
+  IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  o.gradient_tolerance = NAN;
+  IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_NON_FINITE);
+  IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
+  o.robust = RIGID_ROBUST_HUBER;
+  o.robust_width = 0;
+  IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_optimize(p, NULL, NULL, NULL, 3, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_marginal(p, NULL, 0, cov), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_marginal(p, NULL, N, cov), RIGID_STATUS_UNKNOWN_VARIABLE);
+  unchanged(p, &a, __LINE__);
+  /* The gauge: no fixed pose and no prior. */
+  IS(rigid_problem_set_fixed(p, 0, 0), RIGID_STATUS_OK);
+  snap(p, &a);
+  IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_UNCONSTRAINED);
+  IS(rigid_problem_marginal(p, NULL, 3, cov), RIGID_STATUS_UNCONSTRAINED);
+  unchanged(p, &a, __LINE__);
+  /* A prior fixes the gauge as well as a fixed pose. */
+  IS(rigid_problem_add_prior(p, 0, &truth[0], info6), RIGID_STATUS_OK);
+  IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+  /* A lone free pose, without factors. */
+  IS(rigid_problem_add_pose(p, &z, 0, &id), RIGID_STATUS_OK);
+  IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_UNCONSTRAINED);
+  rigid_problem_free(p);
+  rigid_problem_free(NULL);
+  IS(rigid_problem_new(NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_solver_options_default(NULL), RIGID_STATUS_NULL_ARGUMENT);
+  for (k = 0; k < 15; k++) CHECK(strlen(rigid_status_str(k)) > 1);
+}
+
+/* PnP on the engine: one free camera pose, 40 fixed points, pixels with
+ * 0.5 px noise; the pose from a 10 cm, 3° wrong start. */
+static void pnp(void) {
+  rigid_pinhole cam = {500, 500, 320, 240};
+  rigid_pose3d cam_truth = pose(0.3, -0.2, 0.1, 0.2, -0.1, 0.05), start, est;
+  rigid_problem *p = NULL;
+  double info2[4] = {4, 0, 0, 4}, cov[36];
+  size_t cam_id, k;
+  IS(rigid_problem_new(&p), RIGID_STATUS_OK);
+  start = pose(0.4, -0.15, 0.05, 0.25, -0.08, 0.05);
+  IS(rigid_problem_add_pose(p, &start, 0, &cam_id), RIGID_STATUS_OK);
+  for (k = 0; k < 40; k++) {
+    rigid_point3d l = {uniform() * 4 - 2, uniform() * 3 - 1.5, 2 + uniform() * 6}, w;
+    double xyz[3], uv[2];
+    size_t pid;
+    IS(rigid_pose3d_compose_point(&cam_truth, &l, &w, NULL, NULL, NULL, 0), RIGID_STATUS_OK);
+    xyz[0] = w.x, xyz[1] = w.y, xyz[2] = w.z;
+    IS(rigid_problem_add_point(p, xyz, 1, &pid), RIGID_STATUS_OK);
+    uv[0] = cam.fx * l.x / l.z + cam.cx + 0.5 * normal();
+    uv[1] = cam.fy * l.y / l.z + cam.cy + 0.5 * normal();
+    IS(rigid_problem_add_projection(p, cam_id, pid, &cam, uv, info2), RIGID_STATUS_OK);
+  }
+  IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_pose(p, cam_id, &est), RIGID_STATUS_OK);
+  CHECK(distance(&est, &cam_truth) < 0.02);
+  IS(rigid_problem_marginal(p, NULL, cam_id, cov), RIGID_STATUS_OK);
+  for (k = 0; k < 6; k++) CHECK(cov[k * 7] > 0 && cov[k * 7] < 1e-3 && cov[k * 6 + (k + 1) % 6] == cov[((k + 1) % 6) * 6 + k]);
+  /* A point behind the camera at the start. */
+  {
+    double xyz[3] = {0.4, -0.15, -5}, uv[2] = {320, 240};
+    size_t pid;
+    IS(rigid_problem_add_point(p, xyz, 1, &pid), RIGID_STATUS_OK);
+    IS(rigid_problem_add_projection(p, cam_id, pid, &cam, uv, info2), RIGID_STATUS_OK);
+    IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_BEHIND_CAMERA);
+  }
+  rigid_problem_free(p);
+}
+
+/* Points observed from fixed poses (a landmark map), and a free pose that
+ * sees them. */
+static void points(void) {
+  rigid_problem *p = NULL;
+  rigid_pose3d a = pose(0, 0, 0, 0, 0, 0), b = pose(2, 0, 0, 0.3, 0, 0), x;
+  double i3[9] = {100, 0, 0, 0, 100, 0, 0, 0, 100}, l[3];
+  size_t pa, pb, k;
+  IS(rigid_problem_new(&p), RIGID_STATUS_OK);
+  IS(rigid_problem_add_pose(p, &a, 1, &pa), RIGID_STATUS_OK);
+  x = pose(1.8, 0.2, 0.1, 0.2, 0.05, 0);
+  IS(rigid_problem_add_pose(p, &x, 0, &pb), RIGID_STATUS_OK);
+  for (k = 0; k < 10; k++) {
+    rigid_point3d w = {uniform() * 10, uniform() * 10 - 5, uniform() * 3}, la, lb;
+    double xyz[3] = {w.x + 0.3, w.y - 0.2, w.z}, za[3], zb[3];
+    size_t id;
+    IS(rigid_pose3d_inverse_compose_point(&a, &w, &la, NULL, NULL, NULL), RIGID_STATUS_OK);
+    IS(rigid_pose3d_inverse_compose_point(&b, &w, &lb, NULL, NULL, NULL), RIGID_STATUS_OK);
+    za[0] = la.x, za[1] = la.y, za[2] = la.z;
+    zb[0] = lb.x, zb[1] = lb.y, zb[2] = lb.z;
+    IS(rigid_problem_add_point(p, xyz, 0, &id), RIGID_STATUS_OK);
+    IS(rigid_problem_add_point_observation(p, pa, id, za, i3), RIGID_STATUS_OK);
+    IS(rigid_problem_add_point_observation(p, pb, id, zb, i3), RIGID_STATUS_OK);
+    if (k == 0) {
+      IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+    }
+  }
+  IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_pose(p, pb, &x), RIGID_STATUS_OK);
+  CHECK(distance(&x, &b) < 1e-8);
+  IS(rigid_problem_point(p, 2, l), RIGID_STATUS_OK);
+  l[0] += 1;
+  IS(rigid_problem_set_point(p, 2, l), RIGID_STATUS_OK);
+  IS(rigid_problem_point(p, 2, l + 0), RIGID_STATUS_OK);
+  IS(rigid_problem_set_pose(p, pb, &b), RIGID_STATUS_OK);
+  IS(rigid_problem_pose(p, pb, &x), RIGID_STATUS_OK);
+  CHECK(distance(&x, &b) == 0);
+  rigid_problem_free(p);
+}
+
+static void files(void) {
+  static const char g2o[] =
+      "VERTEX_SE3:QUAT 7 0 0 0 0 0 0 1\n"
+      "VERTEX_SE3:QUAT 9 1 0 0 0 0 0 1\n"
+      "EDGE_SE3:QUAT 7 9 1 0 0 0 0 0 1 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 4 0 0 4 0 4\n"
+      "FIX 7\n";
+  static const char bad[] = "VERTEX_SE3:QUAT 7 0 0 0 0 0 0 1\n# ok\nEDGE_SE3:QUAT 7 9 1\n";
+  rigid_problem *p = NULL, *q = NULL;
+  rigid_read_error e;
+  char buf[4096], small[8];
+  size_t len = 0, len2 = 0, nv, nf;
+  uint64_t fid = 0;
+  int fixed = 0, kind = -1, f;
+  IS(rigid_problem_read(g2o, sizeof g2o - 1, RIGID_FORMAT_G2O, &p, &e), RIGID_STATUS_OK);
+  IS(rigid_problem_counts(p, &nv, &nf), RIGID_STATUS_OK);
+  CHECK(nv == 2 && nf == 1);
+  IS(rigid_problem_variable(p, 1, &kind, &fixed, &fid), RIGID_STATUS_OK);
+  CHECK(kind == RIGID_VARIABLE_POSE && fixed == 0 && fid == 9);
+  IS(rigid_problem_variable(p, 0, NULL, &fixed, NULL), RIGID_STATUS_OK);
+  CHECK(fixed == 1);
+  IS(rigid_problem_variable(p, 2, NULL, NULL, NULL), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_write(p, RIGID_FORMAT_G2O, NULL, 0, &len), RIGID_STATUS_OK);
+  IS(rigid_problem_write(p, RIGID_FORMAT_G2O, small, sizeof small, &len2), RIGID_STATUS_BUFFER_TOO_SMALL);
+  CHECK(len2 == 0);
+  IS(rigid_problem_write(p, RIGID_FORMAT_G2O, buf, sizeof buf, &len2), RIGID_STATUS_OK);
+  CHECK(len == len2 && strlen(buf) == len && strstr(buf, "FIX 7") && strstr(buf, "EDGE_SE3:QUAT 7 9"));
+  /* g2o → TORO → problem: the same cost. */
+  for (f = RIGID_FORMAT_TORO; f <= RIGID_FORMAT_TORO_ROTATION_FIRST; f++) {
+    double c1, c2;
+    IS(rigid_problem_write(p, f, buf, sizeof buf, &len), RIGID_STATUS_OK);
+    CHECK(strncmp(buf, "VERTEX3 7 ", 10) == 0);
+    IS(rigid_problem_read(buf, len, f, &q, &e), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(p, NULL, &c1), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(q, NULL, &c2), RIGID_STATUS_OK);
+    CHECK(c1 == c2);
+    rigid_problem_free(q);
+    q = NULL;
+  }
+  rigid_problem_free(p);
+  p = NULL;
+  memset(&e, 0, sizeof e);
+  IS(rigid_problem_read(bad, sizeof bad - 1, RIGID_FORMAT_G2O, &p, &e), RIGID_STATUS_PARSE_ERROR);
+  CHECK(p == NULL && e.line == 3 && strstr(e.message, "fields"));
+  IS(rigid_problem_read("EDGE3 0 0 0 0 0 0 0 0 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1", 63, RIGID_FORMAT_TORO, &p, &e),
+     RIGID_STATUS_PARSE_ERROR);
+  CHECK(p == NULL && e.line == 0 && strstr(e.message, "itself"));
+  IS(rigid_problem_read("\xff\n", 2, RIGID_FORMAT_G2O, &p, NULL), RIGID_STATUS_PARSE_ERROR);
+  IS(rigid_problem_read(g2o, sizeof g2o - 1, 9, &p, &e), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_read(NULL, 0, RIGID_FORMAT_G2O, &p, &e), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_read(g2o, 0, RIGID_FORMAT_G2O, NULL, &e), RIGID_STATUS_NULL_ARGUMENT);
+  CHECK(p == NULL);
+  /* An empty text is an empty problem. */
+  IS(rigid_problem_read(g2o, 0, RIGID_FORMAT_G2O, &p, &e), RIGID_STATUS_OK);
+  IS(rigid_problem_counts(p, &nv, NULL), RIGID_STATUS_OK);
+  CHECK(nv == 0);
+  rigid_problem_free(p);
+}
+
+/* The marginal of a pose against the spread of its estimate over 200
+ * noise draws of the same ring (within 25 % on each variance). */
+#ifndef DRAWS
+#define DRAWS 400
+#endif
+static void marginal(void) {
+  double cov[36], sum[6] = {0}, c;
+  int draw, k;
+  size_t edges;
+  for (draw = 0; draw <= DRAWS; draw++) {
+    rigid_problem *p = ring(&edges);
+    rigid_pose3d x;
+    double xi[6];
+    IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+    if (draw == 0) IS(rigid_problem_marginal(p, NULL, N / 2, cov), RIGID_STATUS_OK);
+    IS(rigid_problem_pose(p, N / 2, &x), RIGID_STATUS_OK);
+    /* The left increment: x = e^ε·truth. */
+    {
+      rigid_pose3d inv, e;
+      IS(rigid_pose3d_inverse(&truth[N / 2], &inv), RIGID_STATUS_OK);
+      e = compose(&x, &inv);
+      IS(rigid_se3_log(&e, xi), RIGID_STATUS_OK);
+    }
+    if (draw > 0)
+      for (k = 0; k < 6; k++) sum[k] += xi[k] * xi[k];
+    rigid_problem_free(p);
+  }
+  for (k = 0; k < 6; k++) {
+    c = sum[k] / DRAWS / cov[k * 7];
+    if (!(c > 0.75 && c < 1.33)) {
+      failures++;
+      fprintf(stderr, "marginal %d: Monte Carlo / marginal = %g\n", k, c);
+    }
+  }
+}
+
+int main(void) {
+  int k;
+  for (k = 0; k < 36; k++) info6[k] = k % 7 ? 0 : (k < 21 ? 1 / (ST * ST) : 1 / (SR * SR));
+  solve_rings();
+  callback_and_stops();
+  bad_inputs();
+  pnp();
+  points();
+  files();
+  marginal();
+  if (failures) {
+    fprintf(stderr, "problem_test: %d failures\n", failures);
+    return 1;
+  }
+  printf("problem_test: ok\n");
+  return 0;
+}

@@ -1,0 +1,33 @@
+#!/bin/sh
+# rigid-optimize on generated sphere graphs (2,500 poses, 4,949 edges): the
+# g2o file with its vertices, and the TORO file without vertices (posed by
+# composing the odometry); both must reach the same final chi² and rewrite
+# a file that reads back. Usage: test_rigid_optimize.sh RIGID_OPTIMIZE PYTHON GEN
+set -eu
+ro=$1 py=$2 gen=$3
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+"$py" "$gen" sphere --poses 2500 -o "$d/s.g2o"
+"$py" "$gen" sphere --poses 2500 --format toro --no-vertices -o "$d/s.toro"
+"$ro" "$d/s.g2o" -o "$d/out.g2o" > "$d/g2o.log"
+"$ro" "$d/s.toro" --quiet --solver gn -o "$d/out.toro" > "$d/toro.log"
+cat "$d/g2o.log" "$d/toro.log"
+a=$(sed -n 's/^final chi2 \([^ ]*\) .*/\1/p' "$d/g2o.log")
+b=$(sed -n 's/^final chi2 \([^ ]*\) .*/\1/p' "$d/toro.log")
+# The expected minimum: 6·(edges − poses + 1) = 14694 ± 4σ (σ = √(2·14694)).
+"$py" - "$a" "$b" <<'PY'
+import sys
+a, b = map(float, sys.argv[1:])
+assert abs(a - 14694) < 4 * (2 * 14694) ** 0.5, a
+assert abs(a - b) <= 1e-6 * a, (a, b)
+PY
+# The rewritten file is at the optimum: one iteration, the same chi².
+"$ro" "$d/out.g2o" --quiet > "$d/again.log"
+c=$(sed -n 's/^initial chi2 \([^ ]*\)$/\1/p' "$d/again.log")
+"$py" -c "import sys; a, c = map(float, sys.argv[1:]); assert abs(a - c) <= 1e-9 * a, (a, c)" "$a" "$c"
+# Bad usage and bad files: exit 2 and 1, with the line.
+if "$ro" 2>/dev/null; then exit 1; fi
+printf 'VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nEDGE_SE3:QUAT 0 1 2\n' > "$d/bad.g2o"
+if "$ro" "$d/bad.g2o" 2> "$d/err"; then exit 1; fi
+grep -q "bad.g2o:2: " "$d/err"
+echo "rigid_optimize: ok"

@@ -1,0 +1,843 @@
+//! The least-squares problem handle (tutorial §10): create → add variables
+//! and factors → optimize → read back → destroy, and the g2o / TORO files.
+//!
+//! The only exports that allocate. The handle contract (docs/abi.md): a
+//! `rigid_problem *` comes from `rigid_problem_new` or `rigid_problem_read`
+//! and is passed to `rigid_problem_free` once; a call that changes a problem
+//! must not run concurrently with any other call on the same handle (calls
+//! that only read it may); every call returns a status, and a failed call
+//! leaves the problem as it was. `rigid_problem_free(NULL)` does nothing.
+
+use super::camera::{camera_in, rigid_pinhole};
+use super::guard::{FfiResult, flag, guard, read, read_finite, read_matrix_any, required, write};
+use super::status::rigid_status;
+use super::status::rigid_status::*;
+use super::types::*;
+use crate::Vec3;
+use crate::camera::Vec2;
+use crate::factors::Increment;
+use crate::g2o::{self, Edge, InfoOrder, PoseGraph, Vertex};
+use crate::pose_graph::GraphError;
+use crate::solver::{self, Mat2, Options, Problem, ProblemError, Robust, Stop, Variable};
+use std::ffi::{c_char, c_void};
+
+/// A least-squares problem: its variables (poses and points, each free or
+/// fixed), its factors, and the file id of each variable. Opaque.
+pub struct rigid_problem {
+    problem: Problem,
+    ids: Vec<u64>,
+}
+
+/// `method` of `rigid_solver_options`: Levenberg–Marquardt (Nielsen's
+/// damping update on λ·diag(H)).
+pub const RIGID_SOLVER_LM: i32 = 0;
+/// `method` of `rigid_solver_options`: Gauss–Newton (undamped).
+pub const RIGID_SOLVER_GN: i32 = 1;
+/// `robust` of `rigid_solver_options`: plain least squares.
+pub const RIGID_ROBUST_NONE: i32 = 0;
+/// `robust`: Huber's kernel of width `robust_width` (in σ).
+pub const RIGID_ROBUST_HUBER: i32 = 1;
+/// `robust`: Cauchy's kernel of width `robust_width` (in σ).
+pub const RIGID_ROBUST_CAUCHY: i32 = 2;
+/// `increment`: poses updated as x ← e^ε·x (tutorial eq. 10.6).
+pub const RIGID_INCREMENT_LEFT: i32 = 0;
+/// `increment`: poses updated as x ← x·e^ε (tutorial eq. 10.7).
+pub const RIGID_INCREMENT_RIGHT: i32 = 1;
+/// `format` of the file functions: g2o's `VERTEX_SE3:QUAT` / `EDGE_SE3:QUAT`
+/// / `FIX`.
+pub const RIGID_FORMAT_G2O: i32 = 0;
+/// `format`: TORO's `VERTEX3` / `EDGE3`, information entries over (x, y, z,
+/// roll, pitch, yaw), translation first, as MRPT reads them.
+pub const RIGID_FORMAT_TORO: i32 = 1;
+/// `format`: TORO, information entries over (roll, pitch, yaw, x, y, z),
+/// rotation first, as GTSAM reads them.
+pub const RIGID_FORMAT_TORO_ROTATION_FIRST: i32 = 2;
+/// `kind` of `rigid_problem_variable`: an SE(3) pose.
+pub const RIGID_VARIABLE_POSE: i32 = 0;
+/// `kind`: an R³ point.
+pub const RIGID_VARIABLE_POINT: i32 = 1;
+/// `stop` of `rigid_solver_summary`: ‖g‖∞ ≤ gradient_tolerance.
+pub const RIGID_STOP_GRADIENT: i32 = 0;
+/// `stop`: ‖δ‖ ≤ step_tolerance·(‖x‖ + step_tolerance).
+pub const RIGID_STOP_STEP: i32 = 1;
+/// `stop`: an accepted step lowered the cost by at most cost_tolerance·F.
+pub const RIGID_STOP_COST: i32 = 2;
+/// `stop`: max_iterations reached.
+pub const RIGID_STOP_MAX_ITERATIONS: i32 = 3;
+/// `stop`: no free variable or no factor; nothing was done.
+pub const RIGID_STOP_NOTHING_TO_DO: i32 = 4;
+/// `stop`: the normal equations could not be factored even damped by 1e16
+/// (LM) or undamped (GN); the last accepted estimate is kept.
+pub const RIGID_STOP_SINGULAR: i32 = 5;
+/// `stop`: the callback returned non-zero.
+pub const RIGID_STOP_INTERRUPTED: i32 = 6;
+
+/// The method and its stopping rules; `rigid_solver_options_default` writes
+/// the defaults.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct rigid_solver_options {
+    /// `RIGID_SOLVER_LM` (default) or `RIGID_SOLVER_GN`.
+    pub method: i32,
+    /// `RIGID_ROBUST_NONE` (default), `_HUBER` or `_CAUCHY`.
+    pub robust: i32,
+    /// The kernel's width δ (> 0; default 1), on the Mahalanobis norm.
+    pub robust_width: f64,
+    /// `RIGID_INCREMENT_LEFT` (default) or `_RIGHT`.
+    pub increment: i32,
+    /// At most this many iterations (≥ 0; default 100).
+    pub max_iterations: i32,
+    /// Stop when ‖g‖∞ ≤ this (default 1e-10).
+    pub gradient_tolerance: f64,
+    /// Stop when ‖δ‖ ≤ this·(‖x‖ + this) (default 1e-12).
+    pub step_tolerance: f64,
+    /// Stop when an accepted step lowers the cost by at most this·F
+    /// (default 1e-12).
+    pub cost_tolerance: f64,
+    /// λ₀ on diag(H) (> 0; default 1e-4).
+    pub initial_damping: f64,
+}
+
+/// One iteration: the cost F = ½Σρ(rᵀΩr) after it, ‖g‖∞ and ‖δ‖ of its
+/// linearization, λ, whether its step was accepted (1) or not (0), and the
+/// seconds since the solve began.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct rigid_solver_iteration {
+    pub cost: f64,
+    pub gradient_norm: f64,
+    pub step_norm: f64,
+    pub damping: f64,
+    pub seconds: f64,
+    pub accepted: i32,
+    /// 0-based.
+    pub index: i32,
+}
+
+/// What a solve did (χ² = 2·cost without a robust kernel), and where its
+/// time went, in seconds.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct rigid_solver_summary {
+    pub initial_cost: f64,
+    pub final_cost: f64,
+    /// Iterations run (accepted or not).
+    pub iterations: i32,
+    /// A `RIGID_STOP_*`.
+    pub stop: i32,
+    /// Unknowns of the normal equations; entries of the sparse Cholesky
+    /// factor (0 when factored densely, at 96 unknowns or fewer).
+    pub unknowns: size_t,
+    pub factor_entries: size_t,
+    /// The sparsity pattern, the fill-reducing ordering and the symbolic
+    /// factorization.
+    pub time_symbolic: f64,
+    /// Residuals, Jacobians and assembly of H and g.
+    pub time_linearize: f64,
+    /// Numeric factorizations and solves.
+    pub time_factorize: f64,
+    /// The costs of the trial steps.
+    pub time_evaluate: f64,
+    pub time_total: f64,
+}
+
+#[allow(non_camel_case_types)]
+type size_t = usize;
+
+/// Called after each iteration with the iteration and the caller's `user`
+/// pointer; return 0 to go on, non-zero to stop (`RIGID_STOP_INTERRUPTED`).
+pub type rigid_solver_callback =
+    Option<unsafe extern "C" fn(iteration: *const rigid_solver_iteration, user: *mut c_void) -> i32>;
+
+/// Where a file is malformed: its 1-based line and a NUL-terminated message.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct rigid_read_error {
+    pub line: size_t,
+    pub message: [c_char; 128],
+}
+
+fn status_of(e: ProblemError) -> rigid_status {
+    match e {
+        ProblemError::UnknownVariable(_) => RIGID_STATUS_UNKNOWN_VARIABLE,
+        ProblemError::WrongKind(_) | ProblemError::SameVariable(_) | ProblemError::InvalidOption => {
+            RIGID_STATUS_INVALID_ARGUMENT
+        }
+        ProblemError::NonFinite => RIGID_STATUS_NON_FINITE,
+        ProblemError::NotPositiveSemiDefinite => RIGID_STATUS_NOT_SYMMETRIC_PSD,
+        ProblemError::Unconstrained(_) => RIGID_STATUS_UNCONSTRAINED,
+        ProblemError::BehindCamera(_) => RIGID_STATUS_BEHIND_CAMERA,
+        ProblemError::Singular => RIGID_STATUS_SINGULAR,
+    }
+}
+
+impl rigid_solver_options {
+    fn defaults() -> Self {
+        let d = Options::default();
+        rigid_solver_options {
+            method: RIGID_SOLVER_LM,
+            robust: RIGID_ROBUST_NONE,
+            robust_width: 1.0,
+            increment: RIGID_INCREMENT_LEFT,
+            max_iterations: d.max_iterations as i32,
+            gradient_tolerance: d.gradient_tolerance,
+            step_tolerance: d.step_tolerance,
+            cost_tolerance: d.cost_tolerance,
+            initial_damping: d.initial_damping,
+        }
+    }
+
+    fn to_core(self) -> FfiResult<Options> {
+        let bad = RIGID_STATUS_INVALID_ARGUMENT;
+        let robust = match self.robust {
+            RIGID_ROBUST_NONE => Robust::None,
+            RIGID_ROBUST_HUBER => Robust::Huber(self.robust_width),
+            RIGID_ROBUST_CAUCHY => Robust::Cauchy(self.robust_width),
+            _ => return Err(bad),
+        };
+        let increment = match self.increment {
+            RIGID_INCREMENT_LEFT => Increment::Left,
+            RIGID_INCREMENT_RIGHT => Increment::Right,
+            _ => return Err(bad),
+        };
+        let levenberg_marquardt = match self.method {
+            RIGID_SOLVER_LM => true,
+            RIGID_SOLVER_GN => false,
+            _ => return Err(bad),
+        };
+        let max_iterations = usize::try_from(self.max_iterations).map_err(|_| bad)?;
+        let o = Options {
+            levenberg_marquardt,
+            max_iterations,
+            gradient_tolerance: self.gradient_tolerance,
+            step_tolerance: self.step_tolerance,
+            cost_tolerance: self.cost_tolerance,
+            initial_damping: self.initial_damping,
+            robust,
+            increment,
+        };
+        let doubles = [self.robust_width, o.gradient_tolerance, o.step_tolerance, o.cost_tolerance, o.initial_damping];
+        if doubles.iter().any(|v| v.is_nan()) {
+            return Err(RIGID_STATUS_NON_FINITE);
+        }
+        Ok(o)
+    }
+}
+
+/// The options at `options`, or the defaults for NULL.
+unsafe fn options_in(options: *const rigid_solver_options) -> FfiResult<Options> {
+    if options.is_null() {
+        return rigid_solver_options::defaults().to_core();
+    }
+    // SAFETY: `options` is not NULL (checked) and valid for reads (ffi contract 1).
+    unsafe { read(options)? }.to_core()
+}
+
+/// The problem behind a handle, for reading.
+unsafe fn problem_ref<'a>(p: *const rigid_problem) -> FfiResult<&'a rigid_problem> {
+    // SAFETY: `p` is NULL (rejected) or a live handle not being changed by another call (handle contract).
+    unsafe { p.as_ref() }.ok_or(RIGID_STATUS_NULL_ARGUMENT)
+}
+
+/// The problem behind a handle, for changing.
+unsafe fn problem_mut<'a>(p: *mut rigid_problem) -> FfiResult<&'a mut rigid_problem> {
+    // SAFETY: `p` is NULL (rejected) or a live handle no other call is using (handle contract).
+    unsafe { p.as_mut() }.ok_or(RIGID_STATUS_NULL_ARGUMENT)
+}
+
+fn new_handle(problem: Problem, ids: Vec<u64>) -> *mut rigid_problem {
+    Box::into_raw(Box::new(rigid_problem { problem, ids }))
+}
+
+/// Writes the defaults of every option into `out`. Statuses: OK,
+/// NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_solver_options_default(out: *mut rigid_solver_options) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
+        unsafe { write(out, rigid_solver_options::defaults()) };
+        Ok(())
+    })
+}
+
+/// A new, empty problem into `*out` (allocates; free it with
+/// `rigid_problem_free`). Statuses: OK, NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_new(out: *mut *mut rigid_problem) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
+        unsafe { write(out, new_handle(Problem::new(), Vec::new())) };
+        Ok(())
+    })
+}
+
+/// Frees a problem of `rigid_problem_new` or `rigid_problem_read`; NULL does
+/// nothing. The handle must not be used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_free(p: *mut rigid_problem) {
+    if !p.is_null() {
+        // SAFETY: `p` came from `Box::into_raw` in `new_handle` and is freed once (handle contract).
+        drop(unsafe { Box::from_raw(p) });
+    }
+}
+
+/// Adds a pose variable at `initial`, fixed (1) or free (0); its id (0, 1,
+/// ... in the order of addition, shared with points) into `out_id`
+/// (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
+/// INVALID_ARGUMENT (flag, record).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_pose(
+    p: *mut rigid_problem,
+    initial: *const rigid_pose3d,
+    fixed: i32,
+    out_id: *mut size_t,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: `initial` is NULL (rejected) or valid for reads (ffi contract 1).
+        let x = unsafe { read(initial)? }.to_core()?;
+        let fixed = flag(fixed)?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        let id = h.problem.add_pose(&x, fixed).map_err(status_of)?;
+        h.ids.push(id as u64);
+        if !out_id.is_null() {
+            // SAFETY: `out_id` is not NULL (checked) and valid for writes (ffi contract 1).
+            unsafe { write(out_id, id) };
+        }
+        Ok(())
+    })
+}
+
+/// Adds a point variable at `xyz` (3 doubles), fixed (1) or free (0); its id
+/// into `out_id` (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// INVALID_ARGUMENT (flag).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_point(
+    p: *mut rigid_problem,
+    xyz: *const f64,
+    fixed: i32,
+    out_id: *mut size_t,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: `xyz` is NULL (rejected) or valid for reads of 3 doubles (ffi contract 1).
+        let v = unsafe { read_finite::<3>(xyz)? };
+        let fixed = flag(fixed)?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        let id = h.problem.add_point(&Vec3::from(v), fixed).map_err(status_of)?;
+        h.ids.push(id as u64);
+        if !out_id.is_null() {
+            // SAFETY: `out_id` is not NULL (checked) and valid for writes (ffi contract 1).
+            unsafe { write(out_id, id) };
+        }
+        Ok(())
+    })
+}
+
+/// Fixes (1) or frees (0) variable `id`. Statuses: OK, NULL_ARGUMENT,
+/// UNKNOWN_VARIABLE, INVALID_ARGUMENT (flag).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_set_fixed(p: *mut rigid_problem, id: size_t, fixed: i32) -> rigid_status {
+    guard(|| {
+        let fixed = flag(fixed)?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.set_fixed(id, fixed).map_err(status_of)
+    })
+}
+
+/// Adds the relative-pose factor `r = log(Z⁻¹·X_from⁻¹·X_to)` with the 6x6
+/// row-major information `info` over rigid's (t, ω) order (tutorial §10.3).
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, UNKNOWN_VARIABLE,
+/// INVALID_ARGUMENT (a point id, from = to, record), NOT_SYMMETRIC_PSD.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_between(
+    p: *mut rigid_problem,
+    from: size_t,
+    to: size_t,
+    z: *const rigid_pose3d,
+    info: *const f64,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (z, info) = unsafe { (read(z)?.to_core()?, read_matrix_any::<6, 6>(info)?) };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.add_between(from, to, &z, &info).map_err(status_of)
+    })
+}
+
+/// Adds the pose prior `r = log(Z⁻¹·X)` with the 6x6 information `info`.
+/// Statuses: as `rigid_problem_add_between`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_prior(
+    p: *mut rigid_problem,
+    pose: size_t,
+    z: *const rigid_pose3d,
+    info: *const f64,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (z, info) = unsafe { (read(z)?.to_core()?, read_matrix_any::<6, 6>(info)?) };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.add_prior(pose, &z, &info).map_err(status_of)
+    })
+}
+
+/// Adds a point seen in a pose's frame, `r = (p ⊖ X) − z` (tutorial eq.
+/// 10.25), `z` 3 doubles, `info` 3x3. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose where a point is
+/// needed or the reverse), NOT_SYMMETRIC_PSD.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_point_observation(
+    p: *mut rigid_problem,
+    pose: size_t,
+    point: size_t,
+    z: *const f64,
+    info: *const f64,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (z, info) = unsafe { (read_finite::<3>(z)?, read_matrix_any::<3, 3>(info)?) };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.add_point_observation(pose, point, &Vec3::from(z), &info).map_err(status_of)
+    })
+}
+
+/// Adds the pixel `uv` (2 doubles) of a point seen by the pinhole `camera`
+/// at a pose (the camera's pose in the world; tutorial §11.2–11.3): `r =
+/// h(p ⊖ X) − uv`, `info` 2x2 (px⁻²). Statuses: as
+/// `rigid_problem_add_point_observation`.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_projection(
+    p: *mut rigid_problem,
+    pose: size_t,
+    point: size_t,
+    camera: *const rigid_pinhole,
+    uv: *const f64,
+    info: *const f64,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        let (c, uv, info) = unsafe { (camera_in(camera)?, read_finite::<2>(uv)?, read_matrix_any::<2, 2>(info)?) };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.add_projection(pose, point, &c, &Vec2::from(uv), &Mat2::from(info)).map_err(status_of)
+    })
+}
+
+/// The numbers of variables and factors (each output optional). Statuses:
+/// OK, NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_counts(
+    p: *const rigid_problem,
+    out_variables: *mut size_t,
+    out_factors: *mut size_t,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_ref(p)? };
+        for (out, v) in [(out_variables, h.problem.variable_count()), (out_factors, h.problem.factor_count())] {
+            if !out.is_null() {
+                // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
+                unsafe { write(out, v) };
+            }
+        }
+        Ok(())
+    })
+}
+
+/// Variable `id`: its kind (`RIGID_VARIABLE_*`), whether fixed (1/0), and
+/// its id in the file it was read from (else `id`); each output optional.
+/// Statuses: OK, NULL_ARGUMENT, UNKNOWN_VARIABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_variable(
+    p: *const rigid_problem,
+    id: size_t,
+    out_kind: *mut i32,
+    out_fixed: *mut i32,
+    out_file_id: *mut u64,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_ref(p)? };
+        let v = h.problem.variable(id).ok_or(RIGID_STATUS_UNKNOWN_VARIABLE)?;
+        let kind = if matches!(v, Variable::Pose(_)) { RIGID_VARIABLE_POSE } else { RIGID_VARIABLE_POINT };
+        let fixed = h.problem.is_fixed(id).unwrap_or(false) as i32;
+        for (out, v) in [(out_kind, kind), (out_fixed, fixed)] {
+            if !out.is_null() {
+                // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
+                unsafe { write(out, v) };
+            }
+        }
+        if !out_file_id.is_null() {
+            // SAFETY: `out_file_id` is not NULL (checked) and valid for writes (ffi contract 1).
+            unsafe { write(out_file_id, h.ids[id]) };
+        }
+        Ok(())
+    })
+}
+
+/// The current value of pose `id` into `out`. Statuses: OK, NULL_ARGUMENT,
+/// UNKNOWN_VARIABLE, INVALID_ARGUMENT (a point).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_pose(
+    p: *const rigid_problem,
+    id: size_t,
+    out: *mut rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_ref(p)? };
+        match h.problem.variable(id) {
+            None => Err(RIGID_STATUS_UNKNOWN_VARIABLE),
+            Some(Variable::Point(_)) => Err(RIGID_STATUS_INVALID_ARGUMENT),
+            Some(Variable::Pose(x)) => {
+                // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
+                unsafe { write(out, rigid_pose3d::from_core(x)) };
+                Ok(())
+            }
+        }
+    })
+}
+
+/// Sets pose `id` to `value` (a start, or a peer's estimate to evaluate).
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, UNKNOWN_VARIABLE,
+/// INVALID_ARGUMENT (a point, record).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_set_pose(
+    p: *mut rigid_problem,
+    id: size_t,
+    value: *const rigid_pose3d,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: `value` is NULL (rejected) or valid for reads (ffi contract 1).
+        let x = unsafe { read(value)? }.to_core()?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.set_variable(id, &Variable::Pose(x)).map_err(status_of)
+    })
+}
+
+/// Sets point `id` to `xyz` (3 doubles). Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_set_point(p: *mut rigid_problem, id: size_t, xyz: *const f64) -> rigid_status {
+    guard(|| {
+        // SAFETY: `xyz` is NULL (rejected) or valid for reads of 3 doubles (ffi contract 1).
+        let v = unsafe { read_finite::<3>(xyz)? };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.set_variable(id, &Variable::Point(Vec3::from(v))).map_err(status_of)
+    })
+}
+
+/// The current value of point `id` into `out` (3 doubles). Statuses: OK,
+/// NULL_ARGUMENT, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_point(p: *const rigid_problem, id: size_t, out: *mut f64) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_ref(p)? };
+        match h.problem.variable(id) {
+            None => Err(RIGID_STATUS_UNKNOWN_VARIABLE),
+            Some(Variable::Pose(_)) => Err(RIGID_STATUS_INVALID_ARGUMENT),
+            Some(Variable::Point(v)) => {
+                // SAFETY: `out` is not NULL (checked) and valid for writes of 3 doubles (ffi contract 1).
+                unsafe { write(out.cast::<[f64; 3]>(), [v.x, v.y, v.z]) };
+                Ok(())
+            }
+        }
+    })
+}
+
+/// The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel and
+/// increment of `options` (NULL: the defaults), into `out` (χ² = 2F without
+/// a kernel). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
+/// (options), BEHIND_CAMERA, NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_cost(
+    p: *const rigid_problem,
+    options: *const rigid_solver_options,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the handle contract; `options` is NULL or valid for reads (ffi contract 1).
+        let (h, o) = unsafe { (problem_ref(p)?, options_in(options)?) };
+        let f = h.problem.cost(o.robust, o.increment).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
+        if !f.is_finite() {
+            return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+        }
+        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
+        unsafe { write(out, f) };
+        Ok(())
+    })
+}
+
+fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
+    rigid_solver_summary {
+        initial_cost: s.initial_cost,
+        final_cost: s.final_cost,
+        iterations: s.iterations.len() as i32,
+        stop: match s.stop {
+            Stop::Gradient => RIGID_STOP_GRADIENT,
+            Stop::Step => RIGID_STOP_STEP,
+            Stop::Cost => RIGID_STOP_COST,
+            Stop::MaxIterations => RIGID_STOP_MAX_ITERATIONS,
+            Stop::NothingToDo => RIGID_STOP_NOTHING_TO_DO,
+            Stop::Singular => RIGID_STOP_SINGULAR,
+            Stop::Interrupted => RIGID_STOP_INTERRUPTED,
+        },
+        unknowns: s.unknowns,
+        factor_entries: s.factor_entries,
+        time_symbolic: s.timing.symbolic,
+        time_linearize: s.timing.linearize,
+        time_factorize: s.timing.factorize,
+        time_evaluate: s.timing.evaluate,
+        time_total: s.timing.total,
+    }
+}
+
+/// Minimizes the cost over the free variables (tutorial §10), in place, with
+/// `options` (NULL: the defaults). `summary` (optional) receives what
+/// happened; `iterations` (optional, `capacity` records) the first
+/// `capacity` iterations; `callback` (optional) is called after each
+/// iteration with `user`. A stop for singularity or by the callback is OK
+/// with its `stop` code: the problem then holds the last accepted estimate.
+/// Statuses: OK, NULL_ARGUMENT, NON_FINITE (options, or an initial cost
+/// beyond the double range), INVALID_ARGUMENT (options, or `iterations`
+/// NULL with `capacity` > 0), UNCONSTRAINED, BEHIND_CAMERA (a projection at
+/// the initial values).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_optimize(
+    p: *mut rigid_problem,
+    options: *const rigid_solver_options,
+    summary: *mut rigid_solver_summary,
+    iterations: *mut rigid_solver_iteration,
+    capacity: size_t,
+    callback: rigid_solver_callback,
+    user: *mut c_void,
+) -> rigid_status {
+    guard(|| {
+        if iterations.is_null() && capacity > 0 {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        // SAFETY: `options` is NULL or valid for reads (ffi contract 1).
+        let o = unsafe { options_in(options)? };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        let mut index = 0usize;
+        let mut on_iteration = |it: &solver::Iteration| {
+            let rec = rigid_solver_iteration {
+                cost: it.cost,
+                gradient_norm: it.gradient_norm,
+                step_norm: it.step_norm,
+                damping: it.damping,
+                seconds: it.seconds,
+                accepted: it.accepted as i32,
+                index: index as i32,
+            };
+            if index < capacity {
+                // SAFETY: `iterations` holds `capacity` > index records (ffi contract 1, 3).
+                unsafe { write(iterations.add(index), rec) };
+            }
+            index += 1;
+            // SAFETY: the caller's callback, called as its documentation gives.
+            callback.is_none_or(|f| unsafe { f(&rec, user) } == 0)
+        };
+        let s = h.problem.optimize_with(&o, &mut on_iteration).map_err(status_of)?;
+        if !summary.is_null() {
+            // SAFETY: `summary` is not NULL (checked) and valid for writes (ffi contract 1).
+            unsafe { write(summary, summary_out(&s)) };
+        }
+        Ok(())
+    })
+}
+
+/// The marginal covariance of variable `id` at the current values, over its
+/// increment (6x6 row-major for a pose, in (t, ω) order; 3x3 for a point),
+/// into `out`: the block of H⁻¹, H = Σ w Jᵀ Ω J with the kernel's weights of
+/// `options` (NULL: the defaults). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// INVALID_ARGUMENT (options, or a fixed variable), UNKNOWN_VARIABLE,
+/// UNCONSTRAINED, BEHIND_CAMERA, SINGULAR (H not positive definite).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_marginal(
+    p: *const rigid_problem,
+    options: *const rigid_solver_options,
+    id: size_t,
+    out: *mut f64,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the handle contract; `options` is NULL or valid for reads (ffi contract 1).
+        let (h, o) = unsafe { (problem_ref(p)?, options_in(options)?) };
+        let cov = h.problem.marginal_covariances(&o, &[id]).map_err(status_of)?;
+        let m = cov.into_iter().next().flatten().ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
+        for r in 0..m.nrows() {
+            for c in 0..m.ncols() {
+                // SAFETY: `out` is not NULL (checked) and valid for writes of 36 (pose) or 9 (point) doubles (ffi contract 1).
+                unsafe { write(out.add(r * m.ncols() + c), m[(r, c)]) };
+            }
+        }
+        Ok(())
+    })
+}
+
+fn format_in(format: i32) -> FfiResult<Option<InfoOrder>> {
+    match format {
+        RIGID_FORMAT_G2O => Ok(None),
+        RIGID_FORMAT_TORO => Ok(Some(InfoOrder::TranslationFirst)),
+        RIGID_FORMAT_TORO_ROTATION_FIRST => Ok(Some(InfoOrder::RotationFirst)),
+        _ => Err(RIGID_STATUS_INVALID_ARGUMENT),
+    }
+}
+
+fn read_error(line: usize, message: &str) -> rigid_read_error {
+    let mut e = rigid_read_error { line, message: [0; 128] };
+    for (slot, b) in e.message.iter_mut().zip(message.bytes().take(127)) {
+        *slot = b as c_char;
+    }
+    e
+}
+
+/// A new problem from the `len` bytes of a g2o or TORO file at `text`
+/// (`RIGID_FORMAT_*`) into `*out` (allocates; free it with
+/// `rigid_problem_free`): a pose variable per vertex, in file order (the
+/// file's ids kept, `rigid_problem_variable`), a relative-pose factor per
+/// edge, the `FIX` vertices fixed. g2o's information is converted to
+/// rigid's residual (docs/solver.md). A file without vertices is posed by
+/// composing its edges. On PARSE_ERROR, `error` (optional) receives the
+/// line and what is wrong there. Statuses: OK, NULL_ARGUMENT,
+/// INVALID_ARGUMENT (format), PARSE_ERROR (not UTF-8, or a malformed line).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_read(
+    text: *const c_char,
+    len: size_t,
+    format: i32,
+    out: *mut *mut rigid_problem,
+    error: *mut rigid_read_error,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        if text.is_null() {
+            return Err(RIGID_STATUS_NULL_ARGUMENT);
+        }
+        let order = format_in(format)?;
+        // SAFETY: `text` is not NULL (checked) and valid for reads of `len` bytes (ffi contract 1, 3).
+        let bytes = unsafe { std::slice::from_raw_parts(text.cast::<u8>(), len) };
+        let fail = |line: usize, msg: &str| {
+            if !error.is_null() {
+                // SAFETY: `error` is not NULL (checked) and valid for writes (ffi contract 1).
+                unsafe { write(error, read_error(line, msg)) };
+            }
+            RIGID_STATUS_PARSE_ERROR
+        };
+        let Ok(s) = std::str::from_utf8(bytes) else {
+            let line = 1 + bytes.iter().take_while(|&&b| b != 0).filter(|&&b| b == b'\n').count();
+            return Err(fail(line, "not UTF-8 text"));
+        };
+        let read = match order {
+            None => g2o::read_g2o(s),
+            Some(o) => g2o::read_toro(s, o),
+        };
+        let graph = read.map_err(|e| {
+            let msg = e.to_string();
+            let what = msg.split_once(": ").map_or(msg.as_str(), |(_, w)| w);
+            fail(e.line, what)
+        })?;
+        // Line 0: the graph is read but cannot be a problem.
+        let (problem, _) = crate::pose_graph::problem(&graph).map_err(|e| match e {
+            GraphError::Problem(ProblemError::SameVariable(_)) => fail(0, "an edge joins a vertex to itself"),
+            _ => fail(0, "the graph cannot be a problem"),
+        })?;
+        let ids = graph.vertices.iter().map(|v| v.id).collect();
+        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
+        unsafe { write(out, new_handle(problem, ids)) };
+        Ok(())
+    })
+}
+
+/// The problem's poses (with their file ids) and relative-pose factors as a
+/// g2o or TORO file (points and other factors are not part of these
+/// formats and are left out), into `buf` (`size` bytes, with a NUL) and its
+/// length into `out_len` (optional when `size` > 0), as `snprintf`: `size`
+/// 0 queries the length. Statuses: OK, NULL_ARGUMENT, INVALID_ARGUMENT
+/// (format), BUFFER_TOO_SMALL.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_write(
+    p: *const rigid_problem,
+    format: i32,
+    buf: *mut c_char,
+    size: size_t,
+    out_len: *mut size_t,
+) -> rigid_status {
+    guard(|| {
+        let order = format_in(format)?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_ref(p)? };
+        let mut g = PoseGraph::default();
+        for k in 0..h.problem.variable_count() {
+            if let Some(Variable::Pose(x)) = h.problem.variable(k) {
+                g.vertices.push(Vertex { id: h.ids[k], pose: *x });
+                if h.problem.is_fixed(k) == Some(true) {
+                    g.fixed.push(h.ids[k]);
+                }
+            }
+        }
+        for (from, to, z, info) in h.problem.between_factors() {
+            g.edges.push(Edge { from: h.ids[from], to: h.ids[to], measurement: *z, information: *info });
+        }
+        let mut text = String::new();
+        match order {
+            None => g2o::write_g2o(&g, &mut text),
+            Some(o) => g2o::write_toro(&g, o, &mut text),
+        }
+        .map_err(|_| RIGID_STATUS_PANIC)?;
+        let n = text.len();
+        if size == 0 {
+            required(out_len)?;
+        } else {
+            required(buf)?;
+            if size <= n {
+                return Err(RIGID_STATUS_BUFFER_TOO_SMALL);
+            }
+            // SAFETY: `buf` is not NULL (checked) and valid for writes of `size` > n bytes (ffi contract 1, 3).
+            unsafe {
+                std::ptr::copy_nonoverlapping(text.as_ptr(), buf.cast::<u8>(), n);
+                buf.add(n).write(0);
+            }
+        }
+        if !out_len.is_null() {
+            // SAFETY: `out_len` is not NULL (checked) and valid for writes (ffi contract 1).
+            unsafe { write(out_len, n) };
+        }
+        Ok(())
+    })
+}
