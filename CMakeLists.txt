@@ -90,7 +90,9 @@ target_link_libraries(rigid-optimize PRIVATE rigid::static)
 
 # Installation: libraries, header, pkg-config file and CMake package.
 include(GNUInstallDirs)
-install(PROGRAMS "$<TARGET_FILE:rigid-optimize>" DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
+# rigid-optimize is its own component (the rigid-tools package): librigid0
+# holds the shared library alone.
+install(PROGRAMS "$<TARGET_FILE:rigid-optimize>" DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT tools)
 # Two components, packaged as librigid0 (runtime) and librigid-dev.
 install(FILES "${RIGID_STAGE}/${RIGID_REAL}" "${RIGID_STAGE}/${RIGID_SONAME}"
         DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime)
@@ -133,7 +135,7 @@ if(RIGID_TOP_LEVEL)
   set(CPACK_GENERATOR DEB)
   set(CPACK_STRIP_FILES ON)
   set(CPACK_PACKAGING_INSTALL_PREFIX "${CMAKE_INSTALL_PREFIX}")
-  set(CPACK_COMPONENTS_ALL runtime development)
+  set(CPACK_COMPONENTS_ALL runtime development tools)
   set(CPACK_DEB_COMPONENT_INSTALL ON)
   set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
   set(CPACK_DEBIAN_PACKAGE_SECTION libs)
@@ -144,6 +146,10 @@ if(RIGID_TOP_LEVEL)
   set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME librigid-dev)
   set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
   set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "librigid0 (= ${PROJECT_VERSION})")
+  set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME rigid-tools)
+  set(CPACK_DEBIAN_TOOLS_PACKAGE_SECTION science)
+  set(CPACK_DEBIAN_TOOLS_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_COMPONENT_TOOLS_DESCRIPTION "rigid's command-line tools.\nThis package holds rigid-optimize, a g2o and TORO 3D pose-graph optimizer (statically linked).")
   set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "rigid mirrors MRPT 2.5.8's CPose3D, CPose3DQuat and CQuaternion.\nThis package holds the shared library librigid.so.${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}.")
   set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION "rigid mirrors MRPT 2.5.8's CPose3D, CPose3DQuat and CQuaternion.\nThis package holds rigid.h, librigid.a, the CMake package rigid and rigid.pc.")
   include(CPack)

@@ -19,6 +19,7 @@
 #include <rigid.h>
 
 #include <ceres/ceres.h>
+#include <ceres/rotation.h>
 #include <mrpt/graphs/CNetworkOfPoses.h>
 #include <mrpt/graphslam/levmarq.h>
 #include <sys/resource.h>
@@ -26,6 +27,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -253,11 +256,130 @@ Result run_ceres(const std::string& text, const char* ordering) {
   return r;
 }
 
+// PnP and registration beside Ceres: the same matches, the same residuals
+// (pixels for PnP; world − (R·local + t) for registration), time per solve
+// over `reps` problems of fixed seeds. rigid's call includes its closed-form
+// start (DLT, Horn) and the covariance; Ceres starts 5 cm and ~1° from the
+// truth (near what a closed form gives), DENSE_QR, one thread, its default
+// tolerances, no covariance.
+struct ReprojectionError {
+  double u, v, X, Y, Z, fx, fy, cx, cy;
+  template <typename T>
+  bool operator()(const T* cam, T* r) const {
+    T p[3] = {T(X), T(Y), T(Z)}, q[3];
+    ceres::AngleAxisRotatePoint(cam, p, q);
+    for (int k = 0; k < 3; k++) q[k] += cam[3 + k];
+    r[0] = T(fx) * q[0] / q[2] + T(cx) - T(u);
+    r[1] = T(fy) * q[1] / q[2] + T(cy) - T(v);
+    return true;
+  }
+};
+
+struct PointError {
+  double l[3], w[3];
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    T p[3] = {T(l[0]), T(l[1]), T(l[2])}, q[3];
+    ceres::AngleAxisRotatePoint(x, p, q);
+    for (int k = 0; k < 3; k++) r[k] = T(w[k]) - (q[k] + x[3 + k]);
+    return true;
+  }
+};
+
+unsigned long long rng_state = 0x9E3779B97F4A7C15ull;
+double uniform() {
+  rng_state ^= rng_state << 13;
+  rng_state ^= rng_state >> 7;
+  rng_state ^= rng_state << 17;
+  return double(rng_state >> 11) / 9007199254740992.0;
+}
+double normal() {
+  return std::sqrt(-2 * std::log(uniform() + 1e-300)) * std::cos(6.283185307179586 * uniform());
+}
+
+int single_pose(const std::string& what, int n, int reps) {
+  rigid_pinhole cam = {520, 510, 320, 240};
+  double t_rigid = 0, t_ceres = 0, e_rigid = 0, e_ceres = 0;
+  for (int rep = 0; rep < reps; rep++) {
+    rigid_pose3d x;
+    check(rigid_pose3d_from_xyz_yaw_pitch_roll(uniform(), uniform(), uniform(), uniform() * 3, uniform() - 0.5,
+                                               uniform() - 0.5, &x),
+          "pose");
+    std::vector<double> uv(2 * n), world(3 * n), local(3 * n);
+    for (int k = 0; k < n; k++) {
+      rigid_point3d l = {uniform() * 4 - 2, uniform() * 3 - 1.5, 2 + uniform() * 8}, w;
+      check(rigid_pose3d_compose_point(&x, &l, &w, nullptr, nullptr, nullptr, 0), "point");
+      world[3 * k] = w.x, world[3 * k + 1] = w.y, world[3 * k + 2] = w.z;
+      local[3 * k] = l.x + 0.01 * normal(), local[3 * k + 1] = l.y + 0.01 * normal();
+      local[3 * k + 2] = l.z + 0.01 * normal();
+      uv[2 * k] = cam.fx * l.x / l.z + cam.cx + 0.5 * normal();
+      uv[2 * k + 1] = cam.fy * l.y / l.z + cam.cy + 0.5 * normal();
+    }
+    rigid_pose3d est;
+    double cov[36];
+    double t0 = now();
+    if (what == "pnp")
+      check(rigid_solver_pnp(uv.data(), world.data(), n, &cam, 0.5, nullptr, &est, cov, nullptr), "pnp");
+    else
+      check(rigid_solver_register(local.data(), world.data(), n, 0.01, &est, cov, nullptr), "register");
+    t_rigid += now() - t0;
+    double xi[6];
+    rigid_pose3d d;
+    check(rigid_pose3d_inverse_compose_from(&est, &x, &d), "d");
+    check(rigid_se3_log(&d, xi), "log");
+    e_rigid += std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
+    // Ceres: the camera-from-world transform for PnP (angle-axis, t), the
+    // world-from-local transform for registration; started off the truth.
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 9; i++) R(i / 3, i % 3) = x.rot[i];
+    Eigen::Vector3d t(x.x, x.y, x.z);
+    if (what == "pnp") {
+      t = -(R.transpose() * t);
+      R = R.transpose().eval();
+    }
+    Eigen::AngleAxisd aa(Eigen::AngleAxisd(0.02, Eigen::Vector3d(1, 1, 1).normalized()) * Eigen::Quaterniond(R));
+    double param[6];
+    Eigen::Vector3d v = aa.angle() * aa.axis();
+    for (int k = 0; k < 3; k++) param[k] = v[k], param[3 + k] = t[k] + 0.03;
+    t0 = now();
+    ceres::Problem problem;
+    for (int k = 0; k < n; k++) {
+      if (what == "pnp") {
+        auto* c = new ceres::AutoDiffCostFunction<ReprojectionError, 2, 6>(new ReprojectionError{
+            uv[2 * k], uv[2 * k + 1], world[3 * k], world[3 * k + 1], world[3 * k + 2], cam.fx, cam.fy, cam.cx, cam.cy});
+        problem.AddResidualBlock(c, nullptr, param);
+      } else {
+        auto* c = new ceres::AutoDiffCostFunction<PointError, 3, 6>(new PointError{
+            {local[3 * k], local[3 * k + 1], local[3 * k + 2]}, {world[3 * k], world[3 * k + 1], world[3 * k + 2]}});
+        problem.AddResidualBlock(c, nullptr, param);
+      }
+    }
+    ceres::Solver::Options o;
+    o.linear_solver_type = ceres::DENSE_QR;
+    o.num_threads = 1;
+    ceres::Solver::Summary s;
+    ceres::Solve(o, &problem, &s);
+    t_ceres += now() - t0;
+    Eigen::Vector3d w(param[0], param[1], param[2]);
+    Eigen::Vector3d tc(param[3], param[4], param[5]);
+    Eigen::Vector3d te = (what == "pnp") ? Eigen::Vector3d(-(Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix().transpose() * tc)) : tc;
+    e_ceres += (te - Eigen::Vector3d(x.x, x.y, x.z)).norm();
+  }
+  std::printf("%s %d points: rigid %.1f us (translation error %.2e m), ceres %.1f us (%.2e m), ratio %.2f\n",
+              what.c_str(), n, 1e6 * t_rigid / reps, e_rigid / reps, 1e6 * t_ceres / reps, e_ceres / reps,
+              t_rigid / t_ceres);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && (std::string(argv[1]) == "pnp" || std::string(argv[1]) == "register"))
+    return single_pose(argv[1], argc > 2 ? std::atoi(argv[2]) : 100, argc > 3 ? std::atoi(argv[3]) : 200);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: pose_graph_peers FILE.g2o rigid-lm|rigid-gn|mrpt|ceres [postorder]\n");
+    std::fprintf(stderr,
+                 "usage: pose_graph_peers FILE.g2o rigid-lm|rigid-gn|mrpt|ceres [postorder]\n"
+                 "       pose_graph_peers pnp|register [N [REPS]]\n");
     return 2;
   }
   const std::string text = slurp(argv[1]);

@@ -446,6 +446,51 @@ static void marginal(void) {
   }
 }
 
+/* rigid_solver_pnp (DLT start and a given start) and
+ * rigid_solver_register (Horn start) on 100 noisy matches, and their bad
+ * inputs. */
+static void single_pose(void) {
+  rigid_pinhole cam = {520, 510, 320, 240};
+  rigid_pose3d x = pose(1, -2, 0.5, 0.4, -0.3, 0.2), est, start, untouched;
+  double uv[200], world[300], local[300], cov[36];
+  rigid_solver_summary s;
+  int k;
+  for (k = 0; k < 100; k++) {
+    rigid_point3d l = {uniform() * 4 - 2, uniform() * 3 - 1.5, 2 + uniform() * 8}, w;
+    IS(rigid_pose3d_compose_point(&x, &l, &w, NULL, NULL, NULL, 0), RIGID_STATUS_OK);
+    world[3 * k] = w.x, world[3 * k + 1] = w.y, world[3 * k + 2] = w.z;
+    local[3 * k] = l.x + 0.01 * normal(), local[3 * k + 1] = l.y + 0.01 * normal(), local[3 * k + 2] = l.z + 0.01 * normal();
+    uv[2 * k] = cam.fx * l.x / l.z + cam.cx + 0.5 * normal();
+    uv[2 * k + 1] = cam.fy * l.y / l.z + cam.cy + 0.5 * normal();
+  }
+  IS(rigid_solver_pnp(uv, world, 100, &cam, 0.5, NULL, &est, cov, &s), RIGID_STATUS_OK);
+  CHECK(distance(&est, &x) < 0.02 && s.iterations > 0 && cov[0] > 0 && cov[0] < 1e-3);
+  start = pose(1.1, -1.9, 0.45, 0.45, -0.25, 0.2);
+  IS(rigid_solver_pnp(uv, world, 100, &cam, 0.5, &start, &est, NULL, NULL), RIGID_STATUS_OK);
+  CHECK(distance(&est, &x) < 0.02);
+  IS(rigid_solver_register(local, world, 100, 0.01, &est, cov, NULL), RIGID_STATUS_OK);
+  CHECK(distance(&est, &x) < 0.01 && cov[35] > 0);
+  untouched = est;
+  IS(rigid_solver_pnp(uv, world, 5, &cam, 0.5, NULL, &est, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_solver_pnp(uv, world, 100, &cam, 0, NULL, &est, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_solver_pnp(uv, world, 100, &cam, 0.5, NULL, NULL, NULL, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_solver_pnp(NULL, world, 100, &cam, 0.5, NULL, &est, NULL, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_solver_pnp(uv, world, 100, NULL, 0.5, NULL, &est, NULL, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_solver_register(local, world, 2, 0.01, &est, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_solver_register(local, world, (size_t)-1, 0.01, &est, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_solver_register(local, world, 100, NAN, &est, NULL, NULL), RIGID_STATUS_NON_FINITE);
+  world[7] = INFINITY;
+  IS(rigid_solver_register(local, world, 100, 0.01, &est, NULL, NULL), RIGID_STATUS_NON_FINITE);
+  IS(rigid_solver_pnp(uv, world, 100, &cam, 0.5, NULL, &est, NULL, NULL), RIGID_STATUS_NON_FINITE);
+  /* Collinear points: SINGULAR. */
+  for (k = 0; k < 100; k++) {
+    world[3 * k] = k, world[3 * k + 1] = 2.0 * k, world[3 * k + 2] = 1;
+    local[3 * k] = k, local[3 * k + 1] = 2.0 * k, local[3 * k + 2] = 1;
+  }
+  IS(rigid_solver_register(local, world, 100, 0.01, &est, NULL, NULL), RIGID_STATUS_SINGULAR);
+  CHECK(memcmp(&est, &untouched, sizeof est) == 0);
+}
+
 int main(void) {
   int k;
   for (k = 0; k < 36; k++) info6[k] = k % 7 ? 0 : (k < 21 ? 1 / (ST * ST) : 1 / (SR * SR));
@@ -456,6 +501,7 @@ int main(void) {
   points();
   files();
   marginal();
+  single_pose();
   if (failures) {
     fprintf(stderr, "problem_test: %d failures\n", failures);
     return 1;

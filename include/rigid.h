@@ -2579,6 +2579,49 @@ rigid_status rigid_problem_write(const struct rigid_problem *p,
                                  size_t *out_len);
 
 /**
+ * PnP (tutorial §11): the camera pose `out` (the camera's pose in the
+ * world) from `n` pixels `uv` (n x 2) of the world points `xyz` (n x 3)
+ * seen by `camera`, minimizing Σ‖h(p ⊖ X) − uv‖²/σ² by Levenberg–Marquardt
+ * from `initial`, or when it is NULL from the DLT of the matches (6 or more
+ * points, not all on one plane). `out_cov` (optional, 6x6 row-major over
+ * the left increment, (t, ω)) is the covariance for pixels of standard
+ * deviation `sigma` px; `summary` (optional) the refinement's. Allocates
+ * while it runs (the solver), keeps nothing. Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (n < 3, or n < 6 without a
+ * start; σ ≤ 0; record), SINGULAR (degenerate matches), BEHIND_CAMERA (a
+ * point behind the camera at the start), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_solver_pnp(const double *uv,
+                              const double *xyz,
+                              size_t n,
+                              const struct rigid_pinhole *camera,
+                              double sigma,
+                              const struct rigid_pose3d *initial,
+                              struct rigid_pose3d *out,
+                              double *out_cov,
+                              struct rigid_solver_summary *summary);
+
+/**
+ * Registration: the pose `out` with `world ≈ out ⊕ local` for `n` matched
+ * points (n x 3 each), minimizing Σ‖(w ⊖ X) − l‖²/σ² (tutorial eq. 10.25)
+ * from Horn's closed form (the SVD of the cross-covariance), refined by
+ * Levenberg–Marquardt. `out_cov` (optional, 6x6) is the covariance for
+ * coordinates of standard deviation `sigma`; `summary` (optional) the
+ * refinement's. Allocates while it runs, keeps nothing. Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n < 3, σ ≤ 0), SINGULAR
+ * (collinear points), NOT_REPRESENTABLE.
+ */
+RIGID_MUST_USE
+rigid_status rigid_solver_register(const double *local,
+                                   const double *world,
+                                   size_t n,
+                                   double sigma,
+                                   struct rigid_pose3d *out,
+                                   double *out_cov,
+                                   struct rigid_solver_summary *summary);
+
+/**
  * MRPT `CPose3D::sphericalCoordinates(point, range, yaw, pitch)`: of
  * `l = point ⊖ p` (`rigid_pose3d_inverse_compose_point`), range ‖l‖, yaw
  * atan2(ly, lx) (0 on the z axis), pitch −atan2(lz, √(lx²+ly²)) (0 at the

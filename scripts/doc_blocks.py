@@ -6,7 +6,9 @@ A fenced block right after a `<!-- file: NAME -->` line is written to NAME
 in a scratch folder of its document; a fenced block right after
 `<!-- run -->` is run there, line by line, with bash (-e, -o pipefail).
 The installed rigid is found as a user's installed one would be:
-pkg-config, CMake and the loader are pointed at PREFIX.
+pkg-config, CMake, the loader and PATH are pointed at PREFIX; `scripts/` of
+the clone is linked into the scratch folder, as a block run from the
+clone's root sees it.
 
 Usage: doc_blocks.py PREFIX LIBDIR OUT_DIR
 """
@@ -50,6 +52,7 @@ def main():
     env["PKG_CONFIG_PATH"] = str(lib / "pkgconfig")
     env["CMAKE_PREFIX_PATH"] = str(prefix)
     env["LD_LIBRARY_PATH"] = str(lib)
+    env["PATH"] = f"{prefix / 'bin'}:{env.get('PATH', '')}"
     docs = [root / "README.md"] + sorted((root / "docs").glob("*.md"))
     total = 0
     for doc in docs:
@@ -58,6 +61,9 @@ def main():
             continue
         work = out / doc.stem
         work.mkdir(parents=True, exist_ok=True)
+        # The blocks run as from a clone's root: its scripts are there.
+        if not (work / "scripts").exists():
+            (work / "scripts").symlink_to(root / "scripts")
         for kind, name, body in marked:
             if kind == "file":
                 (work / name).write_text(body)

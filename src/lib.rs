@@ -21,6 +21,7 @@ pub mod ypr;
 pub mod average;
 pub mod batch;
 pub mod camera;
+pub mod estimation;
 pub mod factors;
 pub mod g2o;
 pub mod gaussian;

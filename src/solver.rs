@@ -292,11 +292,35 @@ impl Factor {
     }
 }
 
-/// Whether the symmetric `m` is positive semi-definite: its least
-/// eigenvalue ≥ −1e-12 of its largest (false when not finite).
+/// Whether the symmetric n x n `m` (n ≤ 6) has a Cholesky factor: positive
+/// definite, the common case, decided without an eigensolver.
+fn positive_definite(m: &[f64], n: usize) -> bool {
+    let mut l = [0.0f64; 36];
+    for j in 0..n {
+        let d = m[j * n + j] - (0..j).map(|k| l[j * n + k] * l[j * n + k]).sum::<f64>();
+        // False for NaN as well.
+        let pivot = d > 0.0;
+        if !pivot {
+            return false;
+        }
+        l[j * n + j] = d.sqrt();
+        for i in j + 1..n {
+            let s = m[i * n + j] - (0..j).map(|k| l[i * n + k] * l[j * n + k]).sum::<f64>();
+            l[i * n + j] = s / l[j * n + j];
+        }
+    }
+    true
+}
+
+/// Whether the symmetric `m` (at most 6x6) is positive semi-definite: a
+/// Cholesky factor, or else its least eigenvalue ≥ −1e-12 of its largest
+/// (false when not finite).
 pub(crate) fn is_psd(m: DMatrix<f64>) -> bool {
     if !m.iter().all(|v| v.is_finite()) {
         return false;
+    }
+    if m.nrows() <= 6 && positive_definite(m.as_slice(), m.nrows()) {
+        return true;
     }
     let eig = nalgebra::SymmetricEigen::new(m).eigenvalues;
     let (lo, hi) = (eig.min(), eig.abs().max());
@@ -310,7 +334,7 @@ fn symmetric_psd<const N: usize>(m: &nalgebra::SMatrix<f64, N, N>) -> Result<(),
     }
     let scale = m.abs().max();
     let symmetric = (m - m.transpose()).abs().max() <= 1e-12 * scale;
-    if symmetric && is_psd(DMatrix::from_column_slice(N, N, m.as_slice())) {
+    if symmetric && (positive_definite(m.as_slice(), N) || is_psd(DMatrix::from_column_slice(N, N, m.as_slice()))) {
         Ok(())
     } else {
         Err(ProblemError::NotPositiveSemiDefinite)
@@ -583,7 +607,7 @@ impl Problem {
             return Ok(summary);
         }
         let t = Instant::now();
-        let solver = Solver::new(&layout);
+        let mut solver = Solver::new(&layout);
         summary.factor_entries = solver.factor_entries();
         summary.timing.symbolic = t.elapsed().as_secs_f64();
         let mut x = self.values.clone();
@@ -592,7 +616,11 @@ impl Problem {
         let mut lambda = if lm { options.initial_damping } else { 0.0 };
         let mut nu = 2.0;
         let t = Instant::now();
-        let (mut h, mut g) = layout.linearize(&self.factors, &x, options);
+        // `a` is H + λ_a·D: damped in place, re-damped by the change of λ
+        // after a rejected step; `d` is D, from the undamped diagonal.
+        let (mut a, mut g) = layout.linearize(&self.factors, &x, options);
+        let mut d = layout.damping_diagonal(&a);
+        let mut lambda_a = 0.0;
         summary.timing.linearize += t.elapsed().as_secs_f64();
         for _ in 0..options.max_iterations {
             let gradient_norm = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -601,8 +629,9 @@ impl Problem {
                 break;
             }
             let t = Instant::now();
-            let damped = layout.damped(&h, lambda);
-            let step = solver.factor(&layout, &damped).and_then(|c| c.solve(&g.iter().map(|v| -v).collect::<Vec<_>>()));
+            layout.damp(&mut a, &d, lambda - lambda_a);
+            lambda_a = lambda;
+            let step = solver.factor(&layout, &a).and_then(|c| c.solve(&g.iter().map(|v| -v).collect::<Vec<_>>()));
             summary.timing.factorize += t.elapsed().as_secs_f64();
             let Some(delta) = step else {
                 if lm && lambda < 1e16 {
@@ -621,8 +650,7 @@ impl Problem {
             // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ, which is
             // ½(−gᵀδ + λ δᵀDδ) since (H + λD)δ = −g.
             let g_delta: f64 = g.iter().zip(&delta).map(|(a, b)| a * b).sum();
-            let d_term: f64 =
-                layout.diag.iter().map(|&k| Layout::clamp(h[k])).zip(&delta).map(|(d, v)| d * v * v).sum();
+            let d_term: f64 = d.iter().zip(&delta).map(|(d, v)| d * v * v).sum();
             let predicted = 0.5 * (-g_delta + lambda * d_term);
             let rho = if predicted > 0.0 { (f - f_new) / predicted } else { -1.0 };
             let accepted = f_new.is_finite() && (!lm || rho > 0.0);
@@ -661,7 +689,9 @@ impl Problem {
             }
             if accepted {
                 let t = Instant::now();
-                (h, g) = layout.linearize(&self.factors, &x, options);
+                (a, g) = layout.linearize(&self.factors, &x, options);
+                d = layout.damping_diagonal(&a);
+                lambda_a = 0.0;
                 summary.timing.linearize += t.elapsed().as_secs_f64();
             }
         }
@@ -688,9 +718,9 @@ impl Problem {
         if layout.dim == 0 {
             return Ok(vec![None; ids.len()]);
         }
-        let solver = Solver::new(&layout);
+        let mut solver = Solver::new(&layout);
         let (h, _) = layout.linearize(&self.factors, &self.values, options);
-        let chol = solver.factor(&layout, &h).ok_or(ProblemError::Singular)?;
+        let mut chol = solver.factor(&layout, &h).ok_or(ProblemError::Singular)?;
         let covariances = ids
             .iter()
             .map(|&k| {
@@ -848,19 +878,18 @@ impl Layout {
         (h, g)
     }
 
-    fn clamp(d: f64) -> f64 {
-        d.clamp(1e-6, 1e32)
+    /// D = diag(H) clamped to [1e-6, 1e32], of the entries `h` of H.
+    fn damping_diagonal(&self, h: &[f64]) -> Vec<f64> {
+        self.diag.iter().map(|&k| h[k].clamp(1e-6, 1e32)).collect()
     }
 
-    /// H + λ·D, D = diag(H) clamped to [1e-6, 1e32].
-    fn damped(&self, h: &[f64], lambda: f64) -> Vec<f64> {
-        let mut a = h.to_vec();
-        if lambda > 0.0 {
-            for &k in &self.diag {
-                a[k] += lambda * Self::clamp(h[k]);
+    /// Adds `dlambda`·D to the diagonal of the entries `a`.
+    fn damp(&self, a: &mut [f64], d: &[f64], dlambda: f64) {
+        if dlambda != 0.0 {
+            for (&k, &dk) in self.diag.iter().zip(d) {
+                a[k] += dlambda * dk;
             }
         }
-        a
     }
 
     /// The variables moved by the step δ.
@@ -883,15 +912,24 @@ impl Layout {
 }
 
 /// The factorization of a pattern: dense below [`DENSE_MAX`] unknowns, else
-/// faer's symbolic sparse Cholesky (AMD ordering), computed once.
+/// faer's symbolic sparse Cholesky (AMD ordering), computed once, with the
+/// factor's entries and the scratch memory kept for every numeric
+/// factorization of the solve.
 enum Solver {
     Dense,
-    Sparse(Box<(SymbolicSparseColMat<usize>, SymbolicCholesky<usize>)>),
+    Sparse(Box<Sparse>),
+}
+
+struct Sparse {
+    pattern: SymbolicSparseColMat<usize>,
+    symbolic: SymbolicCholesky<usize>,
+    l: Vec<f64>,
+    scratch: MemBuffer,
 }
 
 enum Factorization<'a> {
     Dense(nalgebra::Cholesky<f64, nalgebra::Dyn>),
-    Sparse(&'a SymbolicCholesky<usize>, Vec<f64>),
+    Sparse(&'a SymbolicCholesky<usize>, &'a [f64], &'a mut MemBuffer),
 }
 
 impl Solver {
@@ -907,7 +945,15 @@ impl Solver {
             layout.row_idx.clone(),
         );
         match factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, Default::default(), Default::default()) {
-            Ok(symbolic) => Solver::Sparse(Box::new((pattern, symbolic))),
+            Ok(symbolic) => {
+                let l = vec![0.0; symbolic.len_val()];
+                let scratch = MemBuffer::new(
+                    symbolic
+                        .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
+                        .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
+                );
+                Solver::Sparse(Box::new(Sparse { pattern, symbolic, l, scratch }))
+            }
             Err(_) => Solver::Dense,
         }
     }
@@ -915,13 +961,13 @@ impl Solver {
     fn factor_entries(&self) -> usize {
         match self {
             Solver::Dense => 0,
-            Solver::Sparse(s) => s.1.len_val(),
+            Solver::Sparse(s) => s.l.len(),
         }
     }
 
     /// The Cholesky factor of the lower-triangle entries `values`; None when
     /// not positive definite.
-    fn factor(&self, layout: &Layout, values: &[f64]) -> Option<Factorization<'_>> {
+    fn factor(&mut self, layout: &Layout, values: &[f64]) -> Option<Factorization<'_>> {
         match self {
             Solver::Dense => {
                 let mut m = DMatrix::zeros(layout.dim, layout.dim);
@@ -934,42 +980,38 @@ impl Solver {
                 }
                 m.cholesky().map(Factorization::Dense)
             }
-            Solver::Sparse(sparse) => {
-                let (pattern, symbolic) = &**sparse;
+            Solver::Sparse(s) => {
+                let Sparse { pattern, symbolic, l, scratch } = &mut **s;
                 let a = SparseColMatRef::new(pattern.as_ref(), values);
-                let mut l = vec![0.0; symbolic.len_val()];
-                let mut mem =
-                    MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()));
                 symbolic
                     .factorize_numeric_llt(
-                        &mut l,
+                        l,
                         a,
                         Side::Lower,
                         Default::default(),
                         Par::Seq,
-                        MemStack::new(&mut mem),
+                        MemStack::new(scratch),
                         Default::default(),
                     )
                     .ok()?;
-                Some(Factorization::Sparse(symbolic, l))
+                Some(Factorization::Sparse(symbolic, l, scratch))
             }
         }
     }
 }
 
 impl Factorization<'_> {
-    fn sparse_solve(symbolic: &SymbolicCholesky<usize>, l: &[f64], rhs: &mut faer::Mat<f64>) {
-        let mut mem = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(rhs.ncols(), Par::Seq));
-        LltRef::new(symbolic, l).solve_in_place_with_conj(Conj::No, rhs.as_mut(), Par::Seq, MemStack::new(&mut mem));
+    fn sparse_solve(symbolic: &SymbolicCholesky<usize>, l: &[f64], scratch: &mut MemBuffer, rhs: &mut faer::Mat<f64>) {
+        LltRef::new(symbolic, l).solve_in_place_with_conj(Conj::No, rhs.as_mut(), Par::Seq, MemStack::new(scratch));
     }
 
     /// H⁻¹·b; None when the solution is not finite.
-    fn solve(&self, b: &[f64]) -> Option<Vec<f64>> {
+    fn solve(self, b: &[f64]) -> Option<Vec<f64>> {
         let x: Vec<f64> = match self {
             Factorization::Dense(c) => c.solve(&nalgebra::DVector::from_column_slice(b)).as_slice().to_vec(),
-            Factorization::Sparse(symbolic, l) => {
+            Factorization::Sparse(symbolic, l, scratch) => {
                 let mut rhs = faer::Mat::from_fn(b.len(), 1, |i, _| b[i]);
-                Self::sparse_solve(symbolic, l, &mut rhs);
+                Self::sparse_solve(symbolic, l, scratch, &mut rhs);
                 (0..b.len()).map(|i| rhs[(i, 0)]).collect()
             }
         };
@@ -977,16 +1019,16 @@ impl Factorization<'_> {
     }
 
     /// The columns a..a+d of H⁻¹ (n x d).
-    fn solve_block(&self, a: usize, d: usize) -> DMatrix<f64> {
+    fn solve_block(&mut self, a: usize, d: usize) -> DMatrix<f64> {
         match self {
             Factorization::Dense(c) => {
                 let n = c.l_dirty().nrows();
                 c.solve(&DMatrix::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 }))
             }
-            Factorization::Sparse(symbolic, l) => {
+            Factorization::Sparse(symbolic, l, scratch) => {
                 let n = symbolic.nrows();
                 let mut rhs = faer::Mat::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 });
-                Self::sparse_solve(symbolic, l, &mut rhs);
+                Self::sparse_solve(symbolic, l, scratch, &mut rhs);
                 DMatrix::from_fn(n, d, |r, k| rhs[(r, k)])
             }
         }

@@ -841,3 +841,119 @@ pub unsafe extern "C" fn rigid_problem_write(
         Ok(())
     })
 }
+
+fn estimation_status(e: crate::estimation::EstimationError) -> rigid_status {
+    use crate::estimation::EstimationError as E;
+    match e {
+        E::TooFew => RIGID_STATUS_INVALID_ARGUMENT,
+        E::Degenerate => RIGID_STATUS_SINGULAR,
+        E::NonFinite => RIGID_STATUS_NON_FINITE,
+        E::BehindCamera => RIGID_STATUS_BEHIND_CAMERA,
+        E::Solver(e) => status_of(e),
+    }
+}
+
+/// `n` points of `n` x `k` doubles at `p` (NULL: NULL_ARGUMENT; n beyond
+/// the address space: INVALID_ARGUMENT).
+unsafe fn points_in<const K: usize>(p: *const f64, n: size_t) -> FfiResult<Vec<nalgebra::SVector<f64, K>>> {
+    if p.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    if n.checked_mul(K * size_of::<f64>()).is_none_or(|b| b > isize::MAX as usize) {
+        return Err(RIGID_STATUS_INVALID_ARGUMENT);
+    }
+    // SAFETY: `p` is not NULL (checked) and valid for reads of n·K doubles (ffi contract 1, 3).
+    let values = unsafe { std::slice::from_raw_parts(p, n * K) };
+    Ok(values.chunks_exact(K).map(nalgebra::SVector::<f64, K>::from_column_slice).collect())
+}
+
+unsafe fn estimate_out(
+    e: &crate::estimation::Estimate,
+    out: *mut rigid_pose3d,
+    out_cov: *mut f64,
+    summary: *mut rigid_solver_summary,
+) -> FfiResult<()> {
+    let pose = rigid_pose3d::checked_from_core(&e.pose)?;
+    if !e.covariance.iter().all(|v| v.is_finite()) {
+        return Err(RIGID_STATUS_NOT_REPRESENTABLE);
+    }
+    // SAFETY: `out` is not NULL (checked by the caller) and valid for writes (ffi contract 1).
+    unsafe { write(out, pose) };
+    // SAFETY: `out_cov` is NULL (skipped) or valid for writes of 36 doubles (ffi contract 1).
+    unsafe { super::guard::write_optional(out_cov, &e.covariance) };
+    if !summary.is_null() {
+        // SAFETY: `summary` is not NULL (checked) and valid for writes (ffi contract 1).
+        unsafe { write(summary, summary_out(&e.summary)) };
+    }
+    Ok(())
+}
+
+/// PnP (tutorial §11): the camera pose `out` (the camera's pose in the
+/// world) from `n` pixels `uv` (n x 2) of the world points `xyz` (n x 3)
+/// seen by `camera`, minimizing Σ‖h(p ⊖ X) − uv‖²/σ² by Levenberg–Marquardt
+/// from `initial`, or when it is NULL from the DLT of the matches (6 or more
+/// points, not all on one plane). `out_cov` (optional, 6x6 row-major over
+/// the left increment, (t, ω)) is the covariance for pixels of standard
+/// deviation `sigma` px; `summary` (optional) the refinement's. Allocates
+/// while it runs (the solver), keeps nothing. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (n < 3, or n < 6 without a
+/// start; σ ≤ 0; record), SINGULAR (degenerate matches), BEHIND_CAMERA (a
+/// point behind the camera at the start), NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_solver_pnp(
+    uv: *const f64,
+    xyz: *const f64,
+    n: size_t,
+    camera: *const rigid_pinhole,
+    sigma: f64,
+    initial: *const rigid_pose3d,
+    out: *mut rigid_pose3d,
+    out_cov: *mut f64,
+    summary: *mut rigid_solver_summary,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer is NULL (rejected or, for `initial`, absent) or valid for reads (ffi contract 1, 3).
+        let (pixels, points, cam) = unsafe { (points_in::<2>(uv, n)?, points_in::<3>(xyz, n)?, camera_in(camera)?) };
+        let start = if initial.is_null() {
+            None
+        } else {
+            // SAFETY: `initial` is not NULL (checked) and valid for reads (ffi contract 1).
+            Some(unsafe { read(initial)? }.to_core()?)
+        };
+        let e = crate::estimation::pnp(&pixels, &points, &cam, sigma, start.as_ref(), &Options::default())
+            .map_err(estimation_status)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { estimate_out(&e, out, out_cov, summary) }
+    })
+}
+
+/// Registration: the pose `out` with `world ≈ out ⊕ local` for `n` matched
+/// points (n x 3 each), minimizing Σ‖(w ⊖ X) − l‖²/σ² (tutorial eq. 10.25)
+/// from Horn's closed form (the SVD of the cross-covariance), refined by
+/// Levenberg–Marquardt. `out_cov` (optional, 6x6) is the covariance for
+/// coordinates of standard deviation `sigma`; `summary` (optional) the
+/// refinement's. Allocates while it runs, keeps nothing. Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n < 3, σ ≤ 0), SINGULAR
+/// (collinear points), NOT_REPRESENTABLE.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_solver_register(
+    local: *const f64,
+    world: *const f64,
+    n: size_t,
+    sigma: f64,
+    out: *mut rigid_pose3d,
+    out_cov: *mut f64,
+    summary: *mut rigid_solver_summary,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: each pointer is NULL (rejected) or valid for reads of n x 3 doubles (ffi contract 1, 3).
+        let (l, w) = unsafe { (points_in::<3>(local, n)?, points_in::<3>(world, n)?) };
+        let e = crate::estimation::register(&l, &w, sigma, &Options::default()).map_err(estimation_status)?;
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { estimate_out(&e, out, out_cov, summary) }
+    })
+}
