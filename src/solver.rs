@@ -76,8 +76,8 @@ pub struct Options {
     pub max_iterations: usize,
     /// Stop when ‖g‖∞ ≤ this (g = Σ w Jᵀ Ω r, the cost's gradient).
     pub gradient_tolerance: f64,
-    /// Stop when ‖δ‖ ≤ this · (‖x‖ + this), x the stacked logs of the poses
-    /// and the points.
+    /// Stop when ‖δ‖ ≤ this · (‖x‖ + this), x the stacked logs of the free
+    /// poses and the free points.
     pub step_tolerance: f64,
     /// Stop when an accepted step lowers F by at most this · F.
     pub cost_tolerance: f64,
@@ -644,8 +644,10 @@ impl Problem {
             };
             let step_norm = delta.iter().map(|v| v * v).sum::<f64>().sqrt();
             let t = Instant::now();
-            let trial = layout.retract(&x, &delta, options.increment);
-            let f_new = cost(&self.factors, &trial, options.robust, options.increment).unwrap_or(f64::INFINITY);
+            // x moves in place; `backup` holds the free variables before.
+            let backup: Vec<Variable> = layout.free.iter().map(|&k| x[k]).collect();
+            layout.retract(&mut x, &delta, options.increment);
+            let f_new = cost(&self.factors, &x, options.robust, options.increment).unwrap_or(f64::INFINITY);
             summary.timing.evaluate += t.elapsed().as_secs_f64();
             // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ, which is
             // ½(−gᵀδ + λ δᵀDδ) since (H + λD)δ = −g.
@@ -665,8 +667,7 @@ impl Problem {
             summary.iterations.push(it);
             if accepted {
                 let decrease = f - f_new;
-                let x_norm = norm_of(&x);
-                x = trial;
+                let x_norm = norm_of(&backup);
                 f = f_new;
                 if lm {
                     lambda *= (1.0f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3));
@@ -678,6 +679,9 @@ impl Problem {
                     summary.stop = Stop::Cost;
                 }
             } else {
+                for (&k, v) in layout.free.iter().zip(backup) {
+                    x[k] = v;
+                }
                 lambda *= nu;
                 nu *= 2.0;
             }
@@ -747,7 +751,7 @@ fn cost(factors: &[Factor], x: &[Variable], robust: Robust, increment: Increment
     Some(sum)
 }
 
-/// ‖x‖ of the stacked logs of the poses and the points.
+/// ‖x‖ of the stacked logs of poses and points.
 fn norm_of(x: &[Variable]) -> f64 {
     x.iter()
         .map(|v| match v {
@@ -773,6 +777,8 @@ struct Layout {
     /// Per factor (used when its two variables are free): the offset of the
     /// higher one's rows in the lower one's columns, after its own rows.
     offsets: Vec<usize>,
+    /// The free variables, in column order.
+    free: Vec<usize>,
 }
 
 impl Layout {
@@ -832,7 +838,8 @@ impl Layout {
                 col_ptr.push(row_idx.len());
             }
         }
-        Layout { column, dims, dim, col_ptr, row_idx, diag, offsets }
+        let free = (0..n).filter(|&k| column[k].is_some()).collect();
+        Layout { column, dims, dim, col_ptr, row_idx, diag, offsets, free }
     }
 
     /// The entries of the lower triangle of H and g, at `x`.
@@ -840,42 +847,65 @@ impl Layout {
         let mut h = vec![0.0; self.row_idx.len()];
         let mut g = vec![0.0; self.dim];
         for (f, &off) in factors.iter().zip(&self.offsets) {
-            let vars = f.variables();
             let Some((r, j)) = f.evaluate(x, options.increment, true) else { continue };
             let w = options.robust.rho(r.dot(&(f.information * r))).1;
-            let wi = f.information * w;
+            let vars = f.variables();
             let free: [Option<(usize, usize)>; 2] =
                 std::array::from_fn(|s| vars[s].and_then(|v| self.column[v].map(|c| (v, c))));
-            let mut jt_w = [Mat6::zeros(); 2];
-            for s in 0..2 {
-                let Some((v, c)) = free[s] else { continue };
-                jt_w[s] = j[s].transpose() * wi;
-                let gs = jt_w[s] * r;
-                for (k, gk) in g[c..c + self.dims[v]].iter_mut().enumerate() {
-                    *gk += gs[k];
-                }
-                let hss = jt_w[s] * j[s];
-                for jj in 0..self.dims[v] {
-                    let p = self.col_ptr[c + jj];
-                    for ii in jj..self.dims[v] {
-                        h[p + ii - jj] += hss[(ii, jj)];
-                    }
-                }
-            }
-            if let [Some((a, ca)), Some((b, cb))] = free {
-                // Lower block (hi, lo): rows of the higher variable.
-                let (lo, clo, hi, s_lo, s_hi) = if a < b { (a, ca, b, 0, 1) } else { (b, cb, a, 1, 0) };
-                let block = jt_w[s_hi] * j[s_lo];
-                let (dlo, dhi) = (self.dims[lo], self.dims[hi]);
-                for jj in 0..dlo {
-                    let p = self.col_ptr[clo + jj] + (dlo - jj) + off;
-                    for ii in 0..dhi {
-                        h[p + ii] += block[(ii, jj)];
-                    }
-                }
+            let sums = (&mut h[..], &mut g[..]);
+            match f.kind {
+                Kind::Between { .. } | Kind::Prior { .. } => self.accumulate::<6>(sums, f, w, &r, &j, free, off),
+                Kind::PointObservation { .. } => self.accumulate::<3>(sums, f, w, &r, &j, free, off),
+                Kind::Projection { .. } => self.accumulate::<2>(sums, f, w, &r, &j, free, off),
             }
         }
         (h, g)
+    }
+
+    /// Adds one factor's w·JᵀΩJ and w·JᵀΩr, its residual of dimension M
+    /// (the first M rows of the padded r and J).
+    #[allow(clippy::too_many_arguments)]
+    fn accumulate<const M: usize>(
+        &self,
+        (h, g): (&mut [f64], &mut [f64]),
+        f: &Factor,
+        w: f64,
+        r: &Vec6,
+        j: &[Mat6; 2],
+        free: [Option<(usize, usize)>; 2],
+        off: usize,
+    ) {
+        let wi = f.information.fixed_view::<M, M>(0, 0) * w;
+        let r = r.fixed_rows::<M>(0);
+        let jm = [j[0].fixed_rows::<M>(0), j[1].fixed_rows::<M>(0)];
+        let mut jt_w = [nalgebra::SMatrix::<f64, 6, M>::zeros(); 2];
+        for s in 0..2 {
+            let Some((v, c)) = free[s] else { continue };
+            jt_w[s] = jm[s].transpose() * wi;
+            let gs = jt_w[s] * r;
+            for (k, gk) in g[c..c + self.dims[v]].iter_mut().enumerate() {
+                *gk += gs[k];
+            }
+            let hss = jt_w[s] * jm[s];
+            for jj in 0..self.dims[v] {
+                let p = self.col_ptr[c + jj];
+                for ii in jj..self.dims[v] {
+                    h[p + ii - jj] += hss[(ii, jj)];
+                }
+            }
+        }
+        if let [Some((a, ca)), Some((b, cb))] = free {
+            // Lower block (hi, lo): rows of the higher variable.
+            let (lo, clo, hi, s_lo, s_hi) = if a < b { (a, ca, b, 0, 1) } else { (b, cb, a, 1, 0) };
+            let block = jt_w[s_hi] * jm[s_lo];
+            let (dlo, dhi) = (self.dims[lo], self.dims[hi]);
+            for jj in 0..dlo {
+                let p = self.col_ptr[clo + jj] + (dlo - jj) + off;
+                for ii in 0..dhi {
+                    h[p + ii] += block[(ii, jj)];
+                }
+            }
+        }
     }
 
     /// D = diag(H) clamped to [1e-6, 1e32], of the entries `h` of H.
@@ -892,22 +922,21 @@ impl Layout {
         }
     }
 
-    /// The variables moved by the step δ.
-    fn retract(&self, x: &[Variable], delta: &[f64], increment: Increment) -> Vec<Variable> {
-        x.iter()
-            .zip(&self.column)
-            .map(|(v, c)| match (v, c) {
-                (Variable::Pose(p), Some(a)) => {
-                    let e = se3::exp(&Vec6::from_column_slice(&delta[*a..*a + 6]));
+    /// Moves the free variables of `x` by the step δ.
+    fn retract(&self, x: &mut [Variable], delta: &[f64], increment: Increment) {
+        for &k in &self.free {
+            let a = self.column[k].unwrap_or(0);
+            x[k] = match x[k] {
+                Variable::Pose(p) => {
+                    let e = se3::exp(&Vec6::from_column_slice(&delta[a..a + 6]));
                     Variable::Pose(match increment {
-                        Increment::Left => e.compose(p),
+                        Increment::Left => e.compose(&p),
                         Increment::Right => p.compose(&e),
                     })
                 }
-                (Variable::Point(p), Some(a)) => Variable::Point(p + Vec3::from_column_slice(&delta[*a..*a + 3])),
-                (v, None) => *v,
-            })
-            .collect()
+                Variable::Point(p) => Variable::Point(p + Vec3::from_column_slice(&delta[a..a + 3])),
+            };
+        }
     }
 }
 
