@@ -712,7 +712,13 @@ typedef struct rigid_solver_options {
  * time went, in seconds.
  */
 typedef struct rigid_solver_summary {
+  /**
+   * The cost F at the start.
+   */
   double initial_cost;
+  /**
+   * The cost F at the end.
+   */
   double final_cost;
   /**
    * Iterations run (accepted or not).
@@ -723,10 +729,13 @@ typedef struct rigid_solver_summary {
    */
   int32_t stop;
   /**
-   * Unknowns of the normal equations; entries of the sparse Cholesky
-   * factor (0 when factored densely, at 96 unknowns or fewer).
+   * Unknowns of the normal equations.
    */
   size_t unknowns;
+  /**
+   * Entries of the sparse Cholesky factor (0 when factored densely, at
+   * 96 unknowns or fewer).
+   */
   size_t factor_entries;
   /**
    * The sparsity pattern, the fill-reducing ordering and the symbolic
@@ -745,6 +754,9 @@ typedef struct rigid_solver_summary {
    * The costs of the trial steps.
    */
   double time_evaluate;
+  /**
+   * The whole solve.
+   */
   double time_total;
 } rigid_solver_summary;
 
@@ -754,11 +766,29 @@ typedef struct rigid_solver_summary {
  * seconds since the solve began.
  */
 typedef struct rigid_solver_iteration {
+  /**
+   * The cost F after the iteration (the previous one when rejected).
+   */
   double cost;
+  /**
+   * ‖g‖∞ of the linearization the step solved.
+   */
   double gradient_norm;
+  /**
+   * ‖δ‖ of the step.
+   */
   double step_norm;
+  /**
+   * λ of the step (0 for Gauss–Newton).
+   */
   double damping;
+  /**
+   * Seconds since the solve began.
+   */
   double seconds;
+  /**
+   * 1 when the step was accepted, else 0.
+   */
   int32_t accepted;
   /**
    * 0-based.
@@ -776,7 +806,14 @@ typedef int32_t (*rigid_solver_callback)(const struct rigid_solver_iteration *it
  * Where a file is malformed: its 1-based line and a NUL-terminated message.
  */
 typedef struct rigid_read_error {
+  /**
+   * 1-based; 0 when the file reads but is not a problem (an edge from a
+   * vertex to itself).
+   */
   size_t line;
+  /**
+   * What is wrong there, NUL-terminated.
+   */
   char message[128];
 } rigid_read_error;
 

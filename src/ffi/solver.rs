@@ -104,11 +104,17 @@ pub struct rigid_solver_options {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_solver_iteration {
+    /// The cost F after the iteration (the previous one when rejected).
     pub cost: f64,
+    /// ‖g‖∞ of the linearization the step solved.
     pub gradient_norm: f64,
+    /// ‖δ‖ of the step.
     pub step_norm: f64,
+    /// λ of the step (0 for Gauss–Newton).
     pub damping: f64,
+    /// Seconds since the solve began.
     pub seconds: f64,
+    /// 1 when the step was accepted, else 0.
     pub accepted: i32,
     /// 0-based.
     pub index: i32,
@@ -119,15 +125,18 @@ pub struct rigid_solver_iteration {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_solver_summary {
+    /// The cost F at the start.
     pub initial_cost: f64,
+    /// The cost F at the end.
     pub final_cost: f64,
     /// Iterations run (accepted or not).
     pub iterations: i32,
     /// A `RIGID_STOP_*`.
     pub stop: i32,
-    /// Unknowns of the normal equations; entries of the sparse Cholesky
-    /// factor (0 when factored densely, at 96 unknowns or fewer).
+    /// Unknowns of the normal equations.
     pub unknowns: size_t,
+    /// Entries of the sparse Cholesky factor (0 when factored densely, at
+    /// 96 unknowns or fewer).
     pub factor_entries: size_t,
     /// The sparsity pattern, the fill-reducing ordering and the symbolic
     /// factorization.
@@ -138,6 +147,7 @@ pub struct rigid_solver_summary {
     pub time_factorize: f64,
     /// The costs of the trial steps.
     pub time_evaluate: f64,
+    /// The whole solve.
     pub time_total: f64,
 }
 
@@ -153,7 +163,10 @@ pub type rigid_solver_callback =
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_read_error {
+    /// 1-based; 0 when the file reads but is not a problem (an edge from a
+    /// vertex to itself).
     pub line: size_t,
+    /// What is wrong there, NUL-terminated.
     pub message: [c_char; 128],
 }
 
