@@ -63,8 +63,13 @@ cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.start
 rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
 stamp = (f"Written by `{command}` on {datetime.date.today().isoformat()}, commit `{rev}`, "
          f"{platform.machine()} ({cpu}), {subprocess.run(['nproc'], capture_output=True, text=True).stdout.strip()} cores.")
-where = "\n".join(f"- {g}: {t}" for g, t in times.items())
-body = "\n".join([stamp, "", *table, "", "Where rigid LM's time goes (its own summary):", "", where, "",
+def per_iteration(g, t):
+    its = rows[(g, "rigid-lm")][0][1]
+    parts = dict(re.findall(r"(\w+) ([0-9.]+) s", t))
+    each = ", ".join(f"{k} {1e3 * float(v) / its:.1f} ms" for k, v in parts.items() if k != "symbolic")
+    return f"{t}; per iteration ({its}): {each}"
+where = "\n".join(f"- {g}: {per_iteration(g, t)}" for g, t in times.items())
+body = "\n".join([stamp, "", *table, "", "Where rigid LM's time goes (its own summary; the symbolic analysis, with the AMD ordering, is once per solve):", "", where, "",
                   "Single-pose estimation, per solve:", "", *[f"- {s}" for s in single]])
 text = doc.read_text()
 head, rest = text.split("<!-- begin solver-bench -->", 1)
