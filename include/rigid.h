@@ -2537,8 +2537,8 @@ rigid_status rigid_problem_point(const struct rigid_problem *p,
                                  double *out);
 
 /**
- * The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel and
- * increment of `options` (NULL: the defaults), into `out` (χ² = 2F without
+ * The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel of
+ * `options` (NULL: the defaults), into `out` (χ² = 2F without
  * a kernel). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
  * (options), BEHIND_CAMERA, NOT_REPRESENTABLE.
  */

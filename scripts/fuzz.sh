@@ -7,8 +7,10 @@
 #
 #   scripts/fuzz.sh [SECONDS] [CORPUS_DIR]
 #
-# SECONDS (default 120) bounds the run; CORPUS_DIR (default: a scratch copy of
-# fuzz/corpus) receives the new inputs; `-merge=1` into fuzz/corpus keeps it
+# SECONDS (default 120) bounds the ABI run, and a quarter of it (at least
+# 20 s) the run of the least-squares handle on hostile files
+# (fuzz/problem_fuzz.c); CORPUS_DIR (default: a scratch copy of fuzz/corpus)
+# receives the ABI run's new inputs; `-merge=1` into fuzz/corpus keeps it
 # small. Prints libFuzzer's final statistics; exits non-zero on a crash or a
 # broken contract (the reproducer is written to build/fuzz/).
 set -euo pipefail
@@ -38,3 +40,14 @@ clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
   -o "$out/abi_fuzz"
 "$out/abi_fuzz" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
   -artifact_prefix="$out/" "$corpus"
+
+# The least-squares handle on hostile files (fuzz/problem_fuzz.c): a quarter
+# of the time, at least 20 s, from the seed files of fuzz/problem_corpus.
+pcorpus="$out/problem_corpus"
+rm -rf "$pcorpus"
+mkdir -p "$pcorpus"
+cp fuzz/problem_corpus/* "$pcorpus"/
+clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+  -Iinclude fuzz/problem_fuzz.c target/fuzz/"$triple"/release/librigid.a -lm -lpthread -ldl -o "$out/problem_fuzz"
+"$out/problem_fuzz" -max_total_time="$(( seconds / 4 > 20 ? seconds / 4 : 20 ))" -print_final_stats=1 -timeout=10 \
+  -rss_limit_mb=2048 -max_len=8192 -artifact_prefix="$out/problem-" "$pcorpus"

@@ -258,34 +258,57 @@ impl Factor {
         }
     }
 
-    /// The residual, with its Jacobians when `jacobians`; None when a
-    /// projected point is behind the camera.
-    fn evaluate(&self, x: &[Variable], increment: Increment, jacobians: bool) -> Option<Linear> {
-        let pose = |k: usize| match &x[k] {
+    /// The factor's pose and point arguments.
+    fn pose(x: &[Variable], k: usize) -> &Pose3D {
+        match &x[k] {
             Variable::Pose(p) => p,
             Variable::Point(_) => unreachable!("factor variables are checked when added"),
-        };
-        let point = |k: usize| match &x[k] {
+        }
+    }
+
+    fn point(x: &[Variable], k: usize) -> &Vec3 {
+        match &x[k] {
             Variable::Point(p) => p,
             Variable::Pose(_) => unreachable!("factor variables are checked when added"),
-        };
-        let zero = Mat6::zeros();
+        }
+    }
+
+    /// The residual alone (padded to 6); None when a projected point is
+    /// behind the camera.
+    fn residual(&self, x: &[Variable]) -> Option<Vec6> {
+        let (pose, point) = (Self::pose, Self::point);
         Some(match &self.kind {
-            Kind::Between { from, to, z } if jacobians => {
-                let (r, ji, jj) = factors::between(pose(*from), pose(*to), z, increment);
+            Kind::Between { from, to, z } => factors::between_residual(pose(x, *from), pose(x, *to), z),
+            Kind::Prior { pose: k, z } => se3::log(&z.inverse().compose(pose(x, *k))),
+            Kind::PointObservation { pose: a, point: b, z } => {
+                pad_vec(&(pose(x, *a).inverse_compose_point(point(x, *b), None, None, None) - z))
+            }
+            Kind::Projection { pose: a, point: b, camera, z } => {
+                let l = pose(x, *a).inverse_compose_point(point(x, *b), None, None, None);
+                pad_vec(&(camera.project(&l)? - z))
+            }
+        })
+    }
+
+    /// The residual and its Jacobians; None when a projected point is
+    /// behind the camera.
+    fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
+        let (pose, point) = (Self::pose, Self::point);
+        Some(match &self.kind {
+            Kind::Between { from, to, z } => {
+                let (r, ji, jj) = factors::between(pose(x, *from), pose(x, *to), z, increment);
                 (r, [ji, jj])
             }
-            Kind::Between { from, to, z } => (factors::between_residual(pose(*from), pose(*to), z), [zero; 2]),
             Kind::Prior { pose: k, z } => {
-                let (r, j) = factors::prior(pose(*k), z, increment);
-                (r, [j, zero])
+                let (r, j) = factors::prior(pose(x, *k), z, increment);
+                (r, [j, Mat6::zeros()])
             }
             Kind::PointObservation { pose: a, point: b, z } => {
-                let (r, jx, jp) = factors::point_observation(pose(*a), point(*b), z, increment);
+                let (r, jx, jp) = factors::point_observation(pose(x, *a), point(x, *b), z, increment);
                 (pad_vec(&r), [pad(&jx), pad(&jp)])
             }
             Kind::Projection { pose: a, point: b, camera, z } => {
-                let (r, jx, jp) = factors::projection(pose(*a), point(*b), camera, z, increment)?;
+                let (r, jx, jp) = factors::projection(pose(x, *a), point(x, *b), camera, z, increment)?;
                 (pad_vec(&r), [pad(&jx), pad(&jp)])
             }
         })
@@ -507,8 +530,8 @@ impl Problem {
 
     /// The cost `½ Σ ρ(rᵀΩr)` at the current values; None when a projected
     /// point is behind its camera.
-    pub fn cost(&self, robust: Robust, increment: Increment) -> Option<f64> {
-        cost(&self.factors, &self.values, robust, increment)
+    pub fn cost(&self, robust: Robust) -> Option<f64> {
+        cost(&self.factors, &self.values, robust)
     }
 
     /// Every free variable must reach a fixed variable or a prior through the
@@ -566,7 +589,7 @@ impl Problem {
         }
         for (k, f) in self.factors.iter().enumerate() {
             if let Kind::Projection { .. } = f.kind
-                && f.evaluate(&self.values, options.increment, false).is_none()
+                && f.residual(&self.values).is_none()
             {
                 return Err(ProblemError::BehindCamera(k));
             }
@@ -588,8 +611,7 @@ impl Problem {
     ) -> Result<Summary, ProblemError> {
         let start = Instant::now();
         self.check(options)?;
-        let f0 =
-            self.cost(options.robust, options.increment).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
+        let f0 = self.cost(options.robust).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
         let mut summary = Summary {
             initial_cost: f0,
             final_cost: f0,
@@ -647,7 +669,7 @@ impl Problem {
             // x moves in place; `backup` holds the free variables before.
             let backup: Vec<Variable> = layout.free.iter().map(|&k| x[k]).collect();
             layout.retract(&mut x, &delta, options.increment);
-            let f_new = cost(&self.factors, &x, options.robust, options.increment).unwrap_or(f64::INFINITY);
+            let f_new = cost(&self.factors, &x, options.robust).unwrap_or(f64::INFINITY);
             summary.timing.evaluate += t.elapsed().as_secs_f64();
             // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ, which is
             // ½(−gᵀδ + λ δᵀDδ) since (H + λD)δ = −g.
@@ -742,10 +764,10 @@ impl Problem {
     }
 }
 
-fn cost(factors: &[Factor], x: &[Variable], robust: Robust, increment: Increment) -> Option<f64> {
+fn cost(factors: &[Factor], x: &[Variable], robust: Robust) -> Option<f64> {
     let mut sum = 0.0;
     for f in factors {
-        let (r, _) = f.evaluate(x, increment, false)?;
+        let r = f.residual(x)?;
         sum += 0.5 * robust.rho(r.dot(&(f.information * r))).0;
     }
     Some(sum)
@@ -847,7 +869,7 @@ impl Layout {
         let mut h = vec![0.0; self.row_idx.len()];
         let mut g = vec![0.0; self.dim];
         for (f, &off) in factors.iter().zip(&self.offsets) {
-            let Some((r, j)) = f.evaluate(x, options.increment, true) else { continue };
+            let Some((r, j)) = f.linearize(x, options.increment) else { continue };
             let w = options.robust.rho(r.dot(&(f.information * r))).1;
             let vars = f.variables();
             let free: [Option<(usize, usize)>; 2] =

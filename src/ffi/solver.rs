@@ -585,8 +585,8 @@ pub unsafe extern "C" fn rigid_problem_point(p: *const rigid_problem, id: size_t
     })
 }
 
-/// The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel and
-/// increment of `options` (NULL: the defaults), into `out` (χ² = 2F without
+/// The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel of
+/// `options` (NULL: the defaults), into `out` (χ² = 2F without
 /// a kernel). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
 /// (options), BEHIND_CAMERA, NOT_REPRESENTABLE.
 #[must_use]
@@ -600,7 +600,7 @@ pub unsafe extern "C" fn rigid_problem_cost(
         required(out)?;
         // SAFETY: the handle contract; `options` is NULL or valid for reads (ffi contract 1).
         let (h, o) = unsafe { (problem_ref(p)?, options_in(options)?) };
-        let f = h.problem.cost(o.robust, o.increment).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
+        let f = h.problem.cost(o.robust).ok_or(RIGID_STATUS_BEHIND_CAMERA)?;
         if !f.is_finite() {
             return Err(RIGID_STATUS_NOT_REPRESENTABLE);
         }
