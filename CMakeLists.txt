@@ -25,17 +25,21 @@ set(RIGID_LIB_DIR "${RIGID_CARGO_TARGET_DIR}/release")
 set(RIGID_SONAME "librigid.so.${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 file(GLOB_RECURSE RIGID_RUST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
 
-# Build paths are kept out of the binaries (panic messages name source files).
+# Build paths are kept out of the binaries (panic messages name source files):
+# cargo's home for every crate (the same flags in every build, python/setup.py
+# included, so that all of them share the dependencies' artifacts), and this
+# source directory for rigid alone (cargo rustc's own flags).
 if(DEFINED ENV{CARGO_HOME})
   set(RIGID_CARGO_HOME "$ENV{CARGO_HOME}")
 else()
   set(RIGID_CARGO_HOME "$ENV{HOME}/.cargo")
 endif()
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/cargo-config.toml"
-  "build.rustflags = ['--remap-path-prefix=${CMAKE_CURRENT_SOURCE_DIR}=rigid', '--remap-path-prefix=${RIGID_CARGO_HOME}=cargo']\n")
+  "build.rustflags = ['--remap-path-prefix=${RIGID_CARGO_HOME}=cargo']\n")
 add_custom_command(
   OUTPUT "${RIGID_LIB_DIR}/librigid.a"
-  COMMAND "${CARGO}" build --release --locked --lib --target-dir "${RIGID_CARGO_TARGET_DIR}" --config "${CMAKE_CURRENT_BINARY_DIR}/cargo-config.toml"
+  COMMAND "${CARGO}" rustc --release --locked --lib --target-dir "${RIGID_CARGO_TARGET_DIR}" --config "${CMAKE_CURRENT_BINARY_DIR}/cargo-config.toml"
+          -- "--remap-path-prefix=${CMAKE_CURRENT_SOURCE_DIR}=rigid"
   WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
   DEPENDS ${RIGID_RUST_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
           "${CMAKE_CURRENT_SOURCE_DIR}/build.rs"

@@ -18,10 +18,14 @@ class CargoBuildExt(build_ext):
         cargo = shutil.which("cargo")
         if cargo is None:
             raise RuntimeError("building rigid needs the Rust toolchain (cargo on PATH)")
+        # The flags of the CMake build (CMakeLists.txt): cargo's home kept out
+        # of the binaries, and the dependencies' artifacts shared with it.
+        home = os.environ.get("CARGO_HOME") or os.path.join(os.path.expanduser("~"), ".cargo")
         subprocess.run(
             [cargo, "build", "--release", "--lib", "--locked",
              "--manifest-path", str(build_ffi.ROOT / "Cargo.toml"),
-             "--target-dir", str(build_ffi.target_dir())],
+             "--target-dir", str(build_ffi.target_dir()),
+             "--config", f"build.rustflags = ['--remap-path-prefix={home}=cargo']"],
             check=True,
         )
         super().run()
