@@ -164,11 +164,7 @@ fn information(upper: &[f64; 21]) -> Result<Mat6, ReadErrorKind> {
 }
 
 fn check_psd(m: Mat6) -> Result<Mat6, ReadErrorKind> {
-    if crate::solver::is_psd(nalgebra::DMatrix::from_column_slice(6, 6, m.as_slice())) {
-        Ok(m)
-    } else {
-        Err(ReadErrorKind::NotPositiveSemiDefinite)
-    }
+    crate::gaussian::check_information(&m).map(|()| m).map_err(|_| ReadErrorKind::NotPositiveSemiDefinite)
 }
 
 /// Which TORO reading of the 21 information entries (see the module

@@ -207,6 +207,13 @@ pub enum Variable {
 }
 
 impl Variable {
+    fn is_finite(&self) -> bool {
+        match self {
+            Variable::Pose(p) => finite_pose(p),
+            Variable::Point(p) => p.iter().all(|v| v.is_finite()),
+        }
+    }
+
     fn dim(&self) -> usize {
         match self {
             Variable::Pose(_) => 6,
@@ -315,53 +322,13 @@ impl Factor {
     }
 }
 
-/// Whether the symmetric n x n `m` (n ≤ 6) has a Cholesky factor: positive
-/// definite, the common case, decided without an eigensolver.
-fn positive_definite(m: &[f64], n: usize) -> bool {
-    let mut l = [0.0f64; 36];
-    for j in 0..n {
-        let d = m[j * n + j] - (0..j).map(|k| l[j * n + k] * l[j * n + k]).sum::<f64>();
-        // False for NaN as well.
-        let pivot = d > 0.0;
-        if !pivot {
-            return false;
-        }
-        l[j * n + j] = d.sqrt();
-        for i in j + 1..n {
-            let s = m[i * n + j] - (0..j).map(|k| l[i * n + k] * l[j * n + k]).sum::<f64>();
-            l[i * n + j] = s / l[j * n + j];
-        }
-    }
-    true
-}
-
-/// Whether the symmetric `m` (at most 6x6) is positive semi-definite: a
-/// Cholesky factor, or else its least eigenvalue ≥ −1e-12 of its largest
-/// (false when not finite).
-pub(crate) fn is_psd(m: DMatrix<f64>) -> bool {
-    if !m.iter().all(|v| v.is_finite()) {
-        return false;
-    }
-    if m.nrows() <= 6 && positive_definite(m.as_slice(), m.nrows()) {
-        return true;
-    }
-    let eig = nalgebra::SymmetricEigen::new(m).eigenvalues;
-    let (lo, hi) = (eig.min(), eig.abs().max());
-    // False for a NaN eigenvalue (an overflow on the way).
-    hi.is_finite() && lo >= -1e-12 * hi
-}
-
+/// A factor's information: finite (else NonFinite), symmetric positive
+/// semi-definite ([`crate::gaussian::check_information`]).
 fn symmetric_psd<const N: usize>(m: &nalgebra::SMatrix<f64, N, N>) -> Result<(), ProblemError> {
     if !m.iter().all(|v| v.is_finite()) {
         return Err(ProblemError::NonFinite);
     }
-    let scale = m.abs().max();
-    let symmetric = (m - m.transpose()).abs().max() <= 1e-12 * scale;
-    if symmetric && (positive_definite(m.as_slice(), N) || is_psd(DMatrix::from_column_slice(N, N, m.as_slice()))) {
-        Ok(())
-    } else {
-        Err(ProblemError::NotPositiveSemiDefinite)
-    }
+    crate::gaussian::check_information(m).map_err(|_| ProblemError::NotPositiveSemiDefinite)
 }
 
 fn finite_pose(p: &Pose3D) -> bool {
@@ -382,24 +349,24 @@ impl Problem {
         Self::default()
     }
 
-    /// Adds a pose variable and returns its index.
-    pub fn add_pose(&mut self, pose: &Pose3D, fixed: bool) -> Result<usize, ProblemError> {
-        if !finite_pose(pose) {
+    /// Adds a variable and returns its index.
+    pub fn add_variable(&mut self, value: &Variable, fixed: bool) -> Result<usize, ProblemError> {
+        if !value.is_finite() {
             return Err(ProblemError::NonFinite);
         }
-        self.values.push(Variable::Pose(*pose));
+        self.values.push(*value);
         self.fixed.push(fixed);
         Ok(self.values.len() - 1)
     }
 
+    /// Adds a pose variable and returns its index.
+    pub fn add_pose(&mut self, pose: &Pose3D, fixed: bool) -> Result<usize, ProblemError> {
+        self.add_variable(&Variable::Pose(*pose), fixed)
+    }
+
     /// Adds a point variable and returns its index.
     pub fn add_point(&mut self, point: &Vec3, fixed: bool) -> Result<usize, ProblemError> {
-        if !point.iter().all(|v| v.is_finite()) {
-            return Err(ProblemError::NonFinite);
-        }
-        self.values.push(Variable::Point(*point));
-        self.fixed.push(fixed);
-        Ok(self.values.len() - 1)
+        self.add_variable(&Variable::Point(*point), fixed)
     }
 
     pub fn variable_count(&self) -> usize {
@@ -427,14 +394,10 @@ impl Problem {
     /// Replaces the value of variable `k` by one of the same kind.
     pub fn set_variable(&mut self, k: usize, value: &Variable) -> Result<(), ProblemError> {
         let slot = self.values.get_mut(k).ok_or(ProblemError::UnknownVariable(k))?;
-        let finite = match value {
-            Variable::Pose(p) => finite_pose(p),
-            Variable::Point(p) => p.iter().all(|v| v.is_finite()),
-        };
         if std::mem::discriminant(slot) != std::mem::discriminant(value) {
             return Err(ProblemError::WrongKind(k));
         }
-        if !finite {
+        if !value.is_finite() {
             return Err(ProblemError::NonFinite);
         }
         *slot = *value;
@@ -792,8 +755,7 @@ struct Layout {
     column: Vec<Option<usize>>,
     dims: Vec<usize>,
     dim: usize,
-    col_ptr: Vec<usize>,
-    row_idx: Vec<usize>,
+    pattern: SymbolicSparseColMat<usize>,
     /// The entry of each diagonal element of H.
     diag: Vec<usize>,
     /// Per factor (used when its two variables are free): the offset of the
@@ -861,12 +823,13 @@ impl Layout {
             }
         }
         let free = (0..n).filter(|&k| column[k].is_some()).collect();
-        Layout { column, dims, dim, col_ptr, row_idx, diag, offsets, free }
+        let pattern = SymbolicSparseColMat::new_checked(dim, dim, col_ptr, None, row_idx);
+        Layout { column, dims, dim, pattern, diag, offsets, free }
     }
 
     /// The entries of the lower triangle of H and g, at `x`.
     fn linearize(&self, factors: &[Factor], x: &[Variable], options: &Options) -> (Vec<f64>, Vec<f64>) {
-        let mut h = vec![0.0; self.row_idx.len()];
+        let mut h = vec![0.0; self.pattern.row_idx().len()];
         let mut g = vec![0.0; self.dim];
         for (f, &off) in factors.iter().zip(&self.offsets) {
             let Some((r, j)) = f.linearize(x, options.increment) else { continue };
@@ -910,7 +873,7 @@ impl Layout {
             }
             let hss = jt_w[s] * jm[s];
             for jj in 0..self.dims[v] {
-                let p = self.col_ptr[c + jj];
+                let p = self.pattern.col_ptr()[c + jj];
                 for ii in jj..self.dims[v] {
                     h[p + ii - jj] += hss[(ii, jj)];
                 }
@@ -922,7 +885,7 @@ impl Layout {
             let block = jt_w[s_hi] * jm[s_lo];
             let (dlo, dhi) = (self.dims[lo], self.dims[hi]);
             for jj in 0..dlo {
-                let p = self.col_ptr[clo + jj] + (dlo - jj) + off;
+                let p = self.pattern.col_ptr()[clo + jj] + (dlo - jj) + off;
                 for ii in 0..dhi {
                     h[p + ii] += block[(ii, jj)];
                 }
@@ -972,7 +935,6 @@ enum Solver {
 }
 
 struct Sparse {
-    pattern: SymbolicSparseColMat<usize>,
     symbolic: SymbolicCholesky<usize>,
     l: Vec<f64>,
     scratch: MemBuffer,
@@ -988,14 +950,8 @@ impl Solver {
         if layout.dim <= DENSE_MAX {
             return Solver::Dense;
         }
-        let pattern = SymbolicSparseColMat::new_checked(
-            layout.dim,
-            layout.dim,
-            layout.col_ptr.clone(),
-            None,
-            layout.row_idx.clone(),
-        );
-        match factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, Default::default(), Default::default()) {
+        match factorize_symbolic_cholesky(layout.pattern.as_ref(), Side::Lower, Default::default(), Default::default())
+        {
             Ok(symbolic) => {
                 let l = vec![0.0; symbolic.len_val()];
                 let scratch = MemBuffer::new(
@@ -1003,7 +959,7 @@ impl Solver {
                         .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
                         .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
                 );
-                Solver::Sparse(Box::new(Sparse { pattern, symbolic, l, scratch }))
+                Solver::Sparse(Box::new(Sparse { symbolic, l, scratch }))
             }
             Err(_) => Solver::Dense,
         }
@@ -1023,8 +979,8 @@ impl Solver {
             Solver::Dense => {
                 let mut m = DMatrix::zeros(layout.dim, layout.dim);
                 for c in 0..layout.dim {
-                    let span = layout.col_ptr[c]..layout.col_ptr[c + 1];
-                    for (&r, &v) in layout.row_idx[span.clone()].iter().zip(&values[span]) {
+                    let span = layout.pattern.col_ptr()[c]..layout.pattern.col_ptr()[c + 1];
+                    for (&r, &v) in layout.pattern.row_idx()[span.clone()].iter().zip(&values[span]) {
                         m[(r, c)] = v;
                         m[(c, r)] = v;
                     }
@@ -1032,8 +988,8 @@ impl Solver {
                 m.cholesky().map(Factorization::Dense)
             }
             Solver::Sparse(s) => {
-                let Sparse { pattern, symbolic, l, scratch } = &mut **s;
-                let a = SparseColMatRef::new(pattern.as_ref(), values);
+                let Sparse { symbolic, l, scratch } = &mut **s;
+                let a = SparseColMatRef::new(layout.pattern.as_ref(), values);
                 symbolic
                     .factorize_numeric_llt(
                         l,

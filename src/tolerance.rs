@@ -60,6 +60,10 @@ pub const NEWTON_UNIT_BAND: f64 = 3.725_290_298_461_914e-9;
 /// this times its largest diagonal entry, and no eigenvalue below minus that.
 pub const COVARIANCE_TOLERANCE: f64 = 1e-9;
 
+/// The same tolerance for the information matrix of a least-squares factor
+/// (`rigid::solver`, the g2o and TORO readers).
+pub const INFORMATION_TOLERANCE: f64 = 1e-12;
+
 /// A matrix to invert is singular when a Cholesky pivot falls below this times
 /// its diagonal entry (cond ≳ 1e12: the inverse would have no correct digit
 /// left after the rounding of a rank-deficient matrix).

@@ -22,7 +22,7 @@ pub use pose3d::{Pose3DGaussian, Pose3DGaussianInf};
 pub use pose3d_quat::{Pose3DQuatGaussian, Pose3DQuatGaussianInf};
 
 use crate::Mat3;
-use crate::tolerance::{COVARIANCE_TOLERANCE, SINGULAR_PIVOT_RATIO};
+use crate::tolerance::{COVARIANCE_TOLERANCE, INFORMATION_TOLERANCE, SINGULAR_PIVOT_RATIO};
 use nalgebra::SMatrix;
 
 /// 6x6 matrix (covariance over `x y z yaw pitch roll`).
@@ -211,12 +211,26 @@ pub fn sandwich<const R: usize, const C: usize>(j: &SMatrix<f64, R, C>, c: &SMat
 /// semi-definite within the same tolerance (every eigenvalue ≥ −tol·max Cᵢᵢ,
 /// checked as: `C + tol·max Cᵢᵢ·I` has positive LDLᵀ pivots). The zero matrix
 /// passes; a NaN or infinite entry fails.
+#[inline]
 pub fn check_covariance<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
+    check_symmetric_psd(c, COVARIANCE_TOLERANCE)
+}
+
+/// An information matrix of a least-squares factor: [`check_covariance`]
+/// with the tighter relative tolerance `INFORMATION_TOLERANCE`.
+pub fn check_information<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<(), CovarianceError> {
+    check_symmetric_psd(c, INFORMATION_TOLERANCE)
+}
+
+/// Symmetric within `tolerance · max Cᵢᵢ` and `C + tolerance·max Cᵢᵢ·I`
+/// positive definite (or C = 0).
+#[inline(always)]
+fn check_symmetric_psd<const N: usize>(c: &SMatrix<f64, N, N>, tolerance: f64) -> Result<(), CovarianceError> {
     if let Some(s) = rescaled_if_extreme(c) {
-        return check_covariance(&s);
+        return check_symmetric_psd(&s, tolerance);
     }
     let mut a = [[0.0f64; N]; N];
-    if prepare(c, &mut a)? && !ldlt_pivots_positive(&mut a) {
+    if prepare(c, &mut a, tolerance)? && !ldlt_pivots_positive(&mut a) {
         return Err(CovarianceError::NotSymmetricPsd);
     }
     Ok(())
@@ -232,7 +246,7 @@ pub fn check_covariance_pair<const N: usize>(
         return check_covariance(c1).and(check_covariance(c2));
     }
     let (mut a, mut b) = ([[0.0f64; N]; N], [[0.0f64; N]; N]);
-    let (la, lb) = (prepare(c1, &mut a)?, prepare(c2, &mut b)?);
+    let (la, lb) = (prepare(c1, &mut a, COVARIANCE_TOLERANCE)?, prepare(c2, &mut b, COVARIANCE_TOLERANCE)?);
     let (oa, ob) = (!la || ldlt_pivots_positive(&mut a), !lb || ldlt_pivots_positive(&mut b));
     if oa && ob { Ok(()) } else { Err(CovarianceError::NotSymmetricPsd) }
 }
@@ -260,14 +274,18 @@ fn scaled_to_unit<const N: usize>(c: &SMatrix<f64, N, N>, m: f64) -> SMatrix<f64
 
 /// The checks of [`check_covariance`] short of the LDLᵀ; true when the LDLᵀ of
 /// the shifted symmetric part, left in `a`, must settle it.
-fn prepare<const N: usize>(c: &SMatrix<f64, N, N>, a: &mut [[f64; N]; N]) -> Result<bool, CovarianceError> {
+fn prepare<const N: usize>(
+    c: &SMatrix<f64, N, N>,
+    a: &mut [[f64; N]; N],
+    tolerance: f64,
+) -> Result<bool, CovarianceError> {
     let mut scale = 0.0f64;
     let mut bad = false;
     for i in 0..N {
         scale = scale.max(c[(i, i)]);
         a[i][i] = c[(i, i)];
     }
-    let tol = COVARIANCE_TOLERANCE * scale;
+    let tol = tolerance * scale;
     // One pass over the strict lower triangle: symmetry, the symmetric part and
     // the Gershgorin row sums.
     let mut off = [0.0f64; N];
