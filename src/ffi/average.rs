@@ -1,7 +1,7 @@
 //! Exports for the weighted averages of rotations and poses (MRPT
 //! `SO_average<3>`, `SE_average<3>`).
 
-use super::guard::{FfiResult, finite, finite_out, guard, read, read_finite, required, write};
+use super::guard::{FfiResult, array_bytes, finite, finite_out, guard, read, read_finite, required, write};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -153,9 +153,10 @@ pub unsafe extern "C" fn rigid_pose3d_average_n(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        if n == 0 || n.checked_mul(size_of::<rigid_pose3d>()).is_none_or(|b| b > isize::MAX as usize) {
+        if n == 0 {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
+        array_bytes::<rigid_pose3d>(n)?;
         if poses.is_null() {
             return Err(RIGID_STATUS_NULL_ARGUMENT);
         }

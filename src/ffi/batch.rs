@@ -22,7 +22,7 @@
 //!   NaN (a memory-bound batch would pay a second pass): a non-finite point gives
 //!   non-finite results for that point only.
 
-use super::guard::{FfiResult, finite, finite_out, guard, kernel, required, write, write_matrix};
+use super::guard::{FfiResult, array_bytes, finite, finite_out, guard, kernel, required, write, write_matrix};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{Element, read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
@@ -531,11 +531,8 @@ unsafe fn quat_points(
 /// Whether the arrays `a[0..na]` and `b[0..nb]` overlap; INVALID_ARGUMENT
 /// for a count whose byte size could not be one allocation (it overflows).
 pub(crate) fn array_overlap<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> FfiResult<bool> {
-    let bytes = |n: usize, size: usize| {
-        n.checked_mul(size).filter(|v| *v <= isize::MAX as usize).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
-    };
     let (a0, b0) = (a as usize, b as usize);
-    let (a1, b1) = (a0 + bytes(na, size_of::<A>())?, b0 + bytes(nb, size_of::<B>())?);
+    let (a1, b1) = (a0 + array_bytes::<A>(na)?, b0 + array_bytes::<B>(nb)?);
     Ok(a0 < b1 && b0 < a1)
 }
 

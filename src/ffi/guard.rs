@@ -191,6 +191,22 @@ pub(crate) unsafe fn write<T>(p: *mut T, v: T) {
     unsafe { p.write_unaligned(v) }
 }
 
+/// Writes `v` to an optional output: skipped when `p` is NULL.
+#[inline(always)]
+pub(crate) unsafe fn write_if<T>(p: *mut T, v: T) {
+    if !p.is_null() {
+        // SAFETY: `p` is not NULL (checked); the caller passes it valid for writes (ffi contract 1).
+        unsafe { write(p, v) }
+    }
+}
+
+/// The bytes of `n` elements of `T`, INVALID_ARGUMENT when they could not be
+/// one allocation (more than `isize::MAX` bytes, or the product overflows).
+#[inline(always)]
+pub(crate) fn array_bytes<T>(n: usize) -> FfiResult<usize> {
+    n.checked_mul(size_of::<T>()).filter(|b| *b <= isize::MAX as usize).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
+}
+
 /// Writes `m` row-major to `p` (R·C doubles, any alignment).
 #[inline(always)]
 pub(crate) unsafe fn write_matrix<const R: usize, const C: usize>(p: *mut f64, m: &SMatrix<f64, R, C>) {

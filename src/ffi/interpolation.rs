@@ -2,7 +2,7 @@
 //! `mrpt::math::slerp`, `slerp_ypr`, `CPose3DInterpolator::interpolate`).
 
 use super::batch::array_overlap;
-use super::guard::{FfiResult, finite, guard, read, required, write};
+use super::guard::{FfiResult, array_bytes, finite, guard, read, required, write};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -191,9 +191,7 @@ fn path_in(path: *const rigid_stamped_pose, n: usize) -> FfiResult<CPath> {
     if n > 0 && path.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
-    if n.checked_mul(size_of::<rigid_stamped_pose>()).is_none_or(|b| b > isize::MAX as usize) {
-        return Err(RIGID_STATUS_INVALID_ARGUMENT);
-    }
+    array_bytes::<rigid_stamped_pose>(n)?;
     Ok(CPath { p: path, n })
 }
 

@@ -9,9 +9,12 @@
 //! leaves the problem as it was. `rigid_problem_free(NULL)` does nothing.
 
 use super::camera::{camera_in, rigid_pinhole};
-use super::guard::{FfiResult, flag, guard, read, read_finite, read_matrix_any, required, write};
+use super::guard::{
+    FfiResult, array_bytes, flag, guard, read, read_finite, read_matrix_any, required, write, write_if,
+};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
+use super::text::{text_in, text_out};
 use super::types::*;
 use crate::Vec3;
 use crate::camera::Vec2;
@@ -262,6 +265,18 @@ fn new_handle(problem: Problem, ids: Vec<u64>) -> *mut rigid_problem {
     Box::into_raw(Box::new(rigid_problem { problem, ids }))
 }
 
+/// Adds `value`, fixed (1) or free (0), its id into `out_id` (optional).
+unsafe fn add_variable(p: *mut rigid_problem, value: Variable, fixed: i32, out_id: *mut size_t) -> FfiResult<()> {
+    let fixed = flag(fixed)?;
+    // SAFETY: the handle contract.
+    let h = unsafe { problem_mut(p)? };
+    let id = h.problem.add_variable(&value, fixed).map_err(status_of)?;
+    h.ids.push(id as u64);
+    // SAFETY: `out_id` is NULL (skipped) or valid for writes (ffi contract 1).
+    unsafe { write_if(out_id, id) };
+    Ok(())
+}
+
 /// Writes the defaults of every option into `out`. Statuses: OK,
 /// NULL_ARGUMENT.
 #[must_use]
@@ -313,16 +328,8 @@ pub unsafe extern "C" fn rigid_problem_add_pose(
     guard(|| {
         // SAFETY: `initial` is NULL (rejected) or valid for reads (ffi contract 1).
         let x = unsafe { read(initial)? }.to_core()?;
-        let fixed = flag(fixed)?;
-        // SAFETY: the handle contract.
-        let h = unsafe { problem_mut(p)? };
-        let id = h.problem.add_pose(&x, fixed).map_err(status_of)?;
-        h.ids.push(id as u64);
-        if !out_id.is_null() {
-            // SAFETY: `out_id` is not NULL (checked) and valid for writes (ffi contract 1).
-            unsafe { write(out_id, id) };
-        }
-        Ok(())
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { add_variable(p, Variable::Pose(x), fixed, out_id) }
     })
 }
 
@@ -340,16 +347,8 @@ pub unsafe extern "C" fn rigid_problem_add_point(
     guard(|| {
         // SAFETY: `xyz` is NULL (rejected) or valid for reads of 3 doubles (ffi contract 1).
         let v = unsafe { read_finite::<3>(xyz)? };
-        let fixed = flag(fixed)?;
-        // SAFETY: the handle contract.
-        let h = unsafe { problem_mut(p)? };
-        let id = h.problem.add_point(&Vec3::from(v), fixed).map_err(status_of)?;
-        h.ids.push(id as u64);
-        if !out_id.is_null() {
-            // SAFETY: `out_id` is not NULL (checked) and valid for writes (ffi contract 1).
-            unsafe { write(out_id, id) };
-        }
-        Ok(())
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { add_variable(p, Variable::Point(Vec3::from(v)), fixed, out_id) }
     })
 }
 
@@ -464,11 +463,10 @@ pub unsafe extern "C" fn rigid_problem_counts(
     guard(|| {
         // SAFETY: the handle contract.
         let h = unsafe { problem_ref(p)? };
-        for (out, v) in [(out_variables, h.problem.variable_count()), (out_factors, h.problem.factor_count())] {
-            if !out.is_null() {
-                // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
-                unsafe { write(out, v) };
-            }
+        // SAFETY: each output is NULL (skipped) or valid for writes (ffi contract 1).
+        unsafe {
+            write_if(out_variables, h.problem.variable_count());
+            write_if(out_factors, h.problem.factor_count());
         }
         Ok(())
     })
@@ -492,15 +490,11 @@ pub unsafe extern "C" fn rigid_problem_variable(
         let v = h.problem.variable(id).ok_or(RIGID_STATUS_UNKNOWN_VARIABLE)?;
         let kind = if matches!(v, Variable::Pose(_)) { RIGID_VARIABLE_POSE } else { RIGID_VARIABLE_POINT };
         let fixed = h.problem.is_fixed(id).unwrap_or(false) as i32;
-        for (out, v) in [(out_kind, kind), (out_fixed, fixed)] {
-            if !out.is_null() {
-                // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
-                unsafe { write(out, v) };
-            }
-        }
-        if !out_file_id.is_null() {
-            // SAFETY: `out_file_id` is not NULL (checked) and valid for writes (ffi contract 1).
-            unsafe { write(out_file_id, h.ids[id]) };
+        // SAFETY: each output is NULL (skipped) or valid for writes (ffi contract 1).
+        unsafe {
+            write_if(out_kind, kind);
+            write_if(out_fixed, fixed);
+            write_if(out_file_id, h.ids[id]);
         }
         Ok(())
     })
@@ -683,10 +677,8 @@ pub unsafe extern "C" fn rigid_problem_optimize(
             callback.is_none_or(|f| unsafe { f(&rec, user) } == 0)
         };
         let s = h.problem.optimize_with(&o, &mut on_iteration).map_err(status_of)?;
-        if !summary.is_null() {
-            // SAFETY: `summary` is not NULL (checked) and valid for writes (ffi contract 1).
-            unsafe { write(summary, summary_out(&s)) };
-        }
+        // SAFETY: `summary` is NULL (skipped) or valid for writes (ffi contract 1).
+        unsafe { write_if(summary, summary_out(&s)) };
         Ok(())
     })
 }
@@ -758,17 +750,12 @@ pub unsafe extern "C" fn rigid_problem_read(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        if text.is_null() {
-            return Err(RIGID_STATUS_NULL_ARGUMENT);
-        }
+        // SAFETY: `text` is NULL (rejected) or valid for reads of `len` bytes (ffi contract 1, 3).
+        let bytes = unsafe { text_in(text, len)? };
         let order = format_in(format)?;
-        // SAFETY: `text` is not NULL (checked) and valid for reads of `len` bytes (ffi contract 1, 3).
-        let bytes = unsafe { std::slice::from_raw_parts(text.cast::<u8>(), len) };
         let fail = |line: usize, msg: &str| {
-            if !error.is_null() {
-                // SAFETY: `error` is not NULL (checked) and valid for writes (ffi contract 1).
-                unsafe { write(error, read_error(line, msg)) };
-            }
+            // SAFETY: `error` is NULL (skipped) or valid for writes (ffi contract 1).
+            unsafe { write_if(error, read_error(line, msg)) };
             RIGID_STATUS_PARSE_ERROR
         };
         let Ok(s) = std::str::from_utf8(bytes) else {
@@ -833,25 +820,8 @@ pub unsafe extern "C" fn rigid_problem_write(
             Some(o) => g2o::write_toro(&g, o, &mut text),
         }
         .map_err(|_| RIGID_STATUS_PANIC)?;
-        let n = text.len();
-        if size == 0 {
-            required(out_len)?;
-        } else {
-            required(buf)?;
-            if size <= n {
-                return Err(RIGID_STATUS_BUFFER_TOO_SMALL);
-            }
-            // SAFETY: `buf` is not NULL (checked) and valid for writes of `size` > n bytes (ffi contract 1, 3).
-            unsafe {
-                std::ptr::copy_nonoverlapping(text.as_ptr(), buf.cast::<u8>(), n);
-                buf.add(n).write(0);
-            }
-        }
-        if !out_len.is_null() {
-            // SAFETY: `out_len` is not NULL (checked) and valid for writes (ffi contract 1).
-            unsafe { write(out_len, n) };
-        }
-        Ok(())
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { text_out(text.as_bytes(), buf, size, out_len) }
     })
 }
 
@@ -872,9 +842,7 @@ unsafe fn points_in<const K: usize>(p: *const f64, n: size_t) -> FfiResult<Vec<n
     if p.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
-    if n.checked_mul(K * size_of::<f64>()).is_none_or(|b| b > isize::MAX as usize) {
-        return Err(RIGID_STATUS_INVALID_ARGUMENT);
-    }
+    array_bytes::<[f64; K]>(n)?;
     // SAFETY: `p` is not NULL (checked) and valid for reads of n·K doubles (ffi contract 1, 3).
     let values = unsafe { std::slice::from_raw_parts(p, n * K) };
     Ok(values.chunks_exact(K).map(nalgebra::SVector::<f64, K>::from_column_slice).collect())
@@ -894,10 +862,8 @@ unsafe fn estimate_out(
     unsafe { write(out, pose) };
     // SAFETY: `out_cov` is NULL (skipped) or valid for writes of 36 doubles (ffi contract 1).
     unsafe { super::guard::write_optional(out_cov, &e.covariance) };
-    if !summary.is_null() {
-        // SAFETY: `summary` is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(summary, summary_out(&e.summary)) };
-    }
+    // SAFETY: `summary` is NULL (skipped) or valid for writes (ffi contract 1).
+    unsafe { write_if(summary, summary_out(&e.summary)) };
     Ok(())
 }
 

@@ -2,7 +2,7 @@
 //! `fromString`). The writers take a caller's buffer and its size, as
 //! `snprintf`; the readers take a text and its length (no NUL needed).
 
-use super::guard::{FfiResult, guard, read, required, write};
+use super::guard::{FfiResult, guard, read, required, write, write_if};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -42,7 +42,14 @@ unsafe fn write_text(
     let mut tmp = [0u8; RIGID_TEXT_CAPACITY];
     let mut w = ByteWriter::new(&mut tmp[..RIGID_TEXT_CAPACITY - 1]);
     write_row(&mut w, values, format).map_err(|_| RIGID_STATUS_PANIC)?;
-    let text = w.written();
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { text_out(w.written(), buf, size, out_len) }
+}
+
+/// Copies `text` and a NUL into `buf` (`size` bytes) and its length into
+/// `out_len` (optional when `size` > 0), as `snprintf`: `size` 0 queries the
+/// length; BUFFER_TOO_SMALL (nothing written) when `size` ≤ the length.
+pub(crate) unsafe fn text_out(text: &[u8], buf: *mut c_char, size: usize, out_len: *mut usize) -> FfiResult<()> {
     let n = text.len();
     if size == 0 {
         required(out_len)?;
@@ -57,15 +64,13 @@ unsafe fn write_text(
             buf.add(n).write(0);
         }
     }
-    if !out_len.is_null() {
-        // SAFETY: `out_len` is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out_len, n) };
-    }
+    // SAFETY: `out_len` is NULL (skipped) or valid for writes (ffi contract 1).
+    unsafe { write_if(out_len, n) };
     Ok(())
 }
 
 /// The `len` bytes at `text`.
-unsafe fn text_in<'a>(text: *const c_char, len: usize) -> FfiResult<&'a [u8]> {
+pub(crate) unsafe fn text_in<'a>(text: *const c_char, len: usize) -> FfiResult<&'a [u8]> {
     if text.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
