@@ -8,8 +8,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 rows="$(mktemp)"
 lie="$(mktemp)"
+trig="$(mktemp)"
 RIGID_ACCURACY_TABLE="$rows" cargo test --locked --release --test conversion_accuracy -q >/dev/null
 RIGID_LIE_TABLE="$lie" cargo test --locked --release --test lie_accuracy -q >/dev/null
+RIGID_TRIG_TABLE="$trig" cargo test --locked --release --test trig_accuracy -q >/dev/null
 cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
 {
   echo "# Accuracy of the conversions and pose operations"
@@ -47,6 +49,20 @@ cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
   echo "contract: 1e-15, and 2e-15 absolute near π."
   echo
   cat "$lie"
+  echo
+  echo "## sin and cos"
+  echo
+  echo "\`trig::sin_cos\`, which every rotation the core builds from angles uses"
+  echo "(yaw-pitch-roll, exp, SLERP), against sin and cos at 60 digits"
+  echo "(\`scripts/trig_reference.py\`, mpmath; \`tests/data/trig_reference.txt\`)"
+  echo "as \`tests/trig_accuracy.rs\` measures it, in ulp of the exact value:"
+  echo "pose angles and half angles, tiny and huge inputs, the doubles nearest"
+  echo "k·π/2 for k < 2²⁰ and both sides of the quadrant boundaries. The"
+  echo "contract: below 1 ulp. Beside it, glibc's \`sincos\` on the same inputs."
+  echo
+  echo "| function | cases | rigid worst (ulp) | libm worst (ulp) |"
+  echo "|---|---:|---:|---:|"
+  cat "$trig"
 } > docs/accuracy.md
-rm -f "$rows" "$lie"
+rm -f "$rows" "$lie" "$trig"
 echo "wrote docs/accuracy.md"

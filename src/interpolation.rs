@@ -20,12 +20,12 @@ use core::f64::consts::PI;
 pub fn slerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Option<Quaternion> {
     let unit = |q: &Quaternion| if crate::quaternion::in_unit_band(q.norm_sqr()) { Some(*q) } else { q.unit() };
     let a = unit(q0)?;
-    let mut b = unit(q1)?;
-    let mut c = a.r * b.r + a.x * b.x + a.y * b.y + a.z * b.z;
-    if c < 0.0 {
-        b = b.scaled(-1.0);
-        c = -c;
-    }
+    let b = unit(q1)?;
+    let dot = a.r * b.r + a.x * b.x + a.y * b.y + a.z * b.z;
+    // The shorter arc: b negated where a·b < 0 (not at −0), by an exact
+    // ±1 product, a select rather than a branch on the data.
+    let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+    let (b, c) = (b.scaled(sign), dot.abs());
     // ‖a − b‖ = 2 sin(h/2), ‖a + b‖ = 2 cos(h/2): sin h = ‖a − b‖·‖a + b‖/2
     // without cancellation, cos h = a·b; h by asin where sin h < cos h
     // (h < π/4, where acos would lose digits), else by acos.
@@ -36,7 +36,7 @@ pub fn slerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Option<Quaternion> {
     let s2 = Quaternion::new(a.r + b.r, a.x + b.x, a.y + b.y, a.z + b.z).norm_sqr();
     let sin_h = 0.5 * (d2 * s2).sqrt();
     let h = if sin_h < c { sin_h.asin() } else { c.min(1.0).acos() };
-    let (st, ct) = (t * h).sin_cos();
+    let (st, ct) = crate::trig::sin_cos(t * h);
     // sin((1−t)h)/sin h = cos(th) − cos h·sin(th)/sin h.
     let wb = st / sin_h;
     let wa = ct - c * wb;
@@ -108,23 +108,28 @@ impl Method {
     pub fn needs_4_points(self) -> bool {
         !matches!(self, Method::Linear2Neig | Method::LinearSlerp | Method::SplineSlerp)
     }
+
+    /// Whether the method reads p2 and p3 alone (imSplineSlerp reads p1 and
+    /// p4 where the path has them).
+    pub fn reads_neighbours_only(self) -> bool {
+        matches!(self, Method::Linear2Neig | Method::LinearSlerp)
+    }
 }
 
 /// MRPT `unwrap2PiSequence`: each angle wrapped to [−π, π), then moved by
 /// one 2π towards the one before it when they are more than π apart.
-fn unwrap_2pi(v: &mut [f64; 4]) {
-    for i in 0..4 {
+#[inline(always)]
+fn unwrap_2pi(mut v: [f64; 4]) -> [f64; 4] {
+    v[0] = wrap_to_pi(v[0]);
+    for i in 1..4 {
         v[i] = wrap_to_pi(v[i]);
-        if i > 0 {
-            let d = v[i] - v[i - 1];
-            if d > PI {
-                v[i] -= 2.0 * PI;
-            }
-            if d < -PI {
-                v[i] += 2.0 * PI;
-            }
-        }
+        let d = v[i] - v[i - 1];
+        // MRPT's `v −= 2π` when d > π, `v += 2π` when d < −π, without a
+        // branch on the data: the other step adds an exact 0.
+        let (down, up) = (f64::from(u8::from(d > PI)), f64::from(u8::from(d < -PI)));
+        v[i] = (v[i] - down * (2.0 * PI)) + up * (2.0 * PI);
     }
+    v
 }
 
 /// MRPT `interpolate2points(t, x0, y0, x1, y1, wrap2pi)`.
@@ -135,13 +140,17 @@ fn linear(t: f64, x0: f64, y0: f64, x1: f64, y1: f64, wrap: bool) -> f64 {
 
 /// MRPT `spline(t, x, y, wrap2pi)`: the natural cubic spline through the 4
 /// points, on the segment that holds `t`. What depends on the abscissae and
-/// `t` alone is computed once per query ([`Spline::new`]), then each of the
-/// six coordinates costs [`Spline::at`]; the arithmetic is MRPT's, term by term.
+/// `t` alone, the reciprocals of the spacings included, is computed once per
+/// query ([`Spline::new`]); each of the six coordinates then costs
+/// [`Spline::at`], MRPT's formula with its divisions by h as products.
 struct Spline {
-    h: [f64; 3],
+    inv_h: [f64; 3],
     a: (f64, f64, f64),
-    /// The segment that holds `t`, and `t − x[i]`, `x[i+1] − t`, their cubes.
+    /// The segment that holds `t`; h/6 and 1/(6h) of it; `t − x[i]`,
+    /// `x[i+1] − t` and their cubes.
     i: usize,
+    h6: f64,
+    inv_6h: f64,
     d: (f64, f64),
     d3: (f64, f64),
 }
@@ -159,31 +168,32 @@ impl Spline {
             2
         };
         let d = (t - x[i], x[i + 1] - t);
-        Spline { h, a, i, d, d3: (d.0.powi(3), d.1.powi(3)) }
+        Spline {
+            inv_h: [1.0 / h[0], 1.0 / h[1], 1.0 / h[2]],
+            a,
+            i,
+            h6: h[i] / 6.0,
+            inv_6h: 1.0 / (6.0 * h[i]),
+            d,
+            d3: (d.0 * d.0 * d.0, d.1 * d.1 * d.1),
+        }
     }
 
     fn at(&self, y: &[f64; 4], wrap: bool) -> f64 {
-        let (h, (a11, a12, a22), i) = (&self.h, self.a, self.i);
-        let mut y = *y;
-        if wrap {
-            for v in y.iter_mut() {
-                *v = wrap_to_pi(*v);
-            }
-            for i in 1..4 {
-                let d = y[i] - y[i - 1];
-                if d > PI {
-                    y[i] -= 2.0 * PI;
-                } else if d < -PI {
-                    y[i] += 2.0 * PI;
-                }
-            }
-        }
-        let b1 = (y[2] - y[1]) / h[1] - (y[1] - y[0]) / h[0];
-        let b2 = (y[3] - y[2]) / h[2] - (y[2] - y[1]) / h[1];
-        let z = [0.0, 6.0 * (a11 * b1 + a12 * b2), 6.0 * (a12 * b1 + a22 * b2), 0.0];
-        let r = (z[i + 1] * self.d3.0 + z[i] * self.d3.1) / (6.0 * h[i])
-            + (y[i + 1] / h[i] - h[i] / 6.0 * z[i + 1]) * self.d.0
-            + (y[i] / h[i] - h[i] / 6.0 * z[i]) * self.d.1;
+        let (ih, (a11, a12, a22), i) = (&self.inv_h, self.a, self.i);
+        let y = if wrap { unwrap_2pi(*y) } else { *y };
+        let b1 = (y[2] - y[1]) * ih[1] - (y[1] - y[0]) * ih[0];
+        let b2 = (y[3] - y[2]) * ih[2] - (y[2] - y[1]) * ih[1];
+        let (z1, z2) = (6.0 * (a11 * b1 + a12 * b2), 6.0 * (a12 * b1 + a22 * b2));
+        // z = [0, z1, z2, 0] at i, i + 1, without a store to index.
+        let (zi, zj) = match i {
+            0 => (0.0, z1),
+            1 => (z1, z2),
+            _ => (z2, 0.0),
+        };
+        let r = (zj * self.d3.0 + zi * self.d3.1) * self.inv_6h
+            + (y[i + 1] * ih[i] - self.h6 * zj) * self.d.0
+            + (y[i] * ih[i] - self.h6 * zi) * self.d.1;
         if wrap { wrap_to_pi(r) } else { r }
     }
 }
@@ -229,10 +239,11 @@ impl Path for [Stamped] {
 }
 
 /// The first index whose time is not below `t` (the path must be sorted; any
-/// order gives some index ≤ len). An interpolation search: the guess from
-/// the first and last times, then a galloping search from it and a binary
-/// search in the bracket found, so a path with near-uniform stamps costs a
-/// few reads near the answer instead of log₂ n spread over the path.
+/// order gives some index ≤ len). An interpolation search: a guess from
+/// the first and last times, refined once from the time at the guess, then
+/// a galloping search from it and a binary search in the bracket found, so
+/// a path with near-uniform stamps costs a few reads near the answer
+/// instead of log₂ n spread over the path.
 pub fn locate(path: &(impl Path + ?Sized), t: f64) -> usize {
     let n = path.len();
     // `before(i)`: time(i) < t, false for a NaN time.
@@ -243,11 +254,20 @@ pub fn locate(path: &(impl Path + ?Sized), t: f64) -> usize {
     if before(n - 1) {
         return n;
     }
-    // Now time(0) < t ≤ time(n − 1): the answer is in 1..n.
+    // Now time(0) < t ≤ time(n − 1): the answer is in 1..n. Two steps of
+    // interpolation: the index t would have at the mean spacing from the
+    // first time, then from the time found there (saturating casts: NaN
+    // gives 0).
     let (t0, t1) = (path.at(0).0, path.at(n - 1).0);
-    // A saturating cast: NaN gives 0, beyond the range n − 1.
-    let guess = ((t - t0) / (t1 - t0) * (n - 1) as f64) as usize;
-    let g = guess.clamp(1, n - 1);
+    let per_time = (n - 1) as f64 / (t1 - t0);
+    let g = (((t - t0) * per_time) as usize).clamp(1, n - 1);
+    let tg = path.at(g).0;
+    let g = if tg < t {
+        g.saturating_add(((t - tg) * per_time) as usize)
+    } else {
+        g.saturating_sub(((tg - t) * per_time) as usize)
+    }
+    .clamp(1, n - 1);
     // Find lo < hi with time(lo) < t ≤ time(hi), galloping from g.
     let (mut lo, mut hi);
     if before(g) {
@@ -299,6 +319,9 @@ pub fn support(path: &(impl Path + ?Sized), i3: usize, t: f64, method: Method) -
     if method.needs_4_points() && (i3 + 1 == path.len() || i3 == 1) {
         return 0..0;
     }
+    if method.reads_neighbours_only() {
+        return i3 - 1..i3 + 1;
+    }
     i3.saturating_sub(2)..(i3 + 2).min(path.len())
 }
 
@@ -337,12 +360,14 @@ pub fn interpolate_at(
     if four && (i3 + 1 == path.len() || i3 == 1) {
         return Err(Invalid::NotValid);
     }
-    // MRPT's placeholders for a missing p1 / p4: time 0, pose 0.
+    // MRPT's placeholders for a missing p1 / p4: time 0, pose 0 (also
+    // where the method reads the two neighbours alone).
     let zero: Stamped = (0.0, [0.0; 6]);
-    let p1 = if i3 >= 2 { path.at(i3 - 2) } else { zero };
+    let outer = !method.reads_neighbours_only();
+    let p1 = if outer && i3 >= 2 { path.at(i3 - 2) } else { zero };
     let p2 = path.at(i3 - 1);
     let p3 = path.at(i3);
-    let p4 = if i3 + 1 < path.len() { path.at(i3 + 1) } else { zero };
+    let p4 = if outer && i3 + 1 < path.len() { path.at(i3 + 1) } else { zero };
     if max_dt > 0.0 {
         let gaps = if four { [p2.0 - p1.0, p3.0 - p2.0, p4.0 - p3.0] } else { [0.0, p3.0 - p2.0, 0.0] };
         if gaps.iter().any(|&g| g > max_dt) {
@@ -364,11 +389,10 @@ fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated 
     let col = |k: usize| [p[0].1[k], p[1].1[k], p[2].1[k], p[3].1[k]];
     let (x, y, z) = (col(0), col(1), col(2));
     let (mut yaw, mut pitch, mut roll) = (col(3), col(4), col(5));
-    // The slerp methods read the rotations only, which 2π steps keep.
-    if !matches!(method, Method::LinearSlerp | Method::SplineSlerp) {
-        unwrap_2pi(&mut yaw);
-        unwrap_2pi(&mut pitch);
-        unwrap_2pi(&mut roll);
+    // The slerp methods read the rotations only, which 2π steps keep;
+    // imSpline unwraps each angle again in `Spline::at`.
+    if !matches!(method, Method::LinearSlerp | Method::SplineSlerp | Method::Spline) {
+        (yaw, pitch, roll) = (unwrap_2pi(yaw), unwrap_2pi(pitch), unwrap_2pi(roll));
     }
     let lin = |v: &[f64; 4], wrap| linear(t, ts[1], v[1], ts[2], v[2], wrap);
     let spline_methods = !matches!(method, Method::Linear2Neig | Method::Linear4Neig | Method::LinearSlerp);
@@ -377,8 +401,7 @@ fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated 
     let fit = |v: &[f64; 4], wrap| line_fit(t, &ts, v, wrap);
     let slerp_rot = || {
         let ratio = (t - ts[1]) / (ts[2] - ts[1]);
-        let a = Quaternion::from_ypr(yaw[1], pitch[1], roll[1], None);
-        let b = Quaternion::from_ypr(yaw[2], pitch[2], roll[2], None);
+        let (a, b) = Quaternion::from_ypr_pair([yaw[1], pitch[1], roll[1]], [yaw[2], pitch[2], roll[2]]);
         slerp(&a, &b, ratio).unwrap_or(a)
     };
     Interpolated::Angles(match method {

@@ -16,6 +16,7 @@ pub mod so3;
 pub mod spherical;
 pub mod text;
 pub mod tolerance;
+pub mod trig;
 pub mod ypr;
 
 pub mod average;

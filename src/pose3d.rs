@@ -72,7 +72,7 @@ impl Pose3D {
             };
             (c1 * k, c0 * k)
         } else {
-            self.yaw_pitch_roll()[0].sin_cos()
+            crate::trig::sin_cos(self.yaw_pitch_roll()[0])
         }
     }
 

@@ -356,9 +356,25 @@ impl Quaternion {
     /// as in MRPT. Optionally the 4x3 Jacobian `∂q/∂(yaw, pitch, roll)` (eq. 2.8).
     #[inline]
     pub fn from_ypr(yaw: f64, pitch: f64, roll: f64, dq_dypr: Option<&mut Mat4x3>) -> Self {
-        let (sy, cy) = (0.5 * yaw).sin_cos();
-        let (sp, cp) = (0.5 * pitch).sin_cos();
-        let (sr, cr) = (0.5 * roll).sin_cos();
+        let (s, c) = crate::trig::sin_cos_n([0.5 * yaw, 0.5 * pitch, 0.5 * roll]);
+        Self::from_half_angles(s, c, dq_dypr)
+    }
+
+    /// [`Self::from_ypr`] of two triples of angles, their six sines and
+    /// cosines in one [`crate::trig::sin_cos_n`].
+    #[inline]
+    pub fn from_ypr_pair(a: [f64; 3], b: [f64; 3]) -> (Self, Self) {
+        let (s, c) = crate::trig::sin_cos_n([a[0], a[1], a[2], b[0], b[1], b[2]].map(|v| 0.5 * v));
+        (
+            Self::from_half_angles([s[0], s[1], s[2]], [c[0], c[1], c[2]], None),
+            Self::from_half_angles([s[3], s[4], s[5]], [c[3], c[4], c[5]], None),
+        )
+    }
+
+    /// Eq. 2.3–2.6 (and 2.8) from the sines and cosines of the half angles.
+    #[inline(always)]
+    fn from_half_angles(s: [f64; 3], c: [f64; 3], dq_dypr: Option<&mut Mat4x3>) -> Self {
+        let ([sy, sp, sr], [cy, cp, cr]) = (s, c);
         let (ccc, ccs, csc, css) = (cr * cp * cy, cr * cp * sy, cr * sp * cy, cr * sp * sy);
         let (scc, scs, ssc, sss) = (sr * cp * cy, sr * cp * sy, sr * sp * cy, sr * sp * sy);
         if let Some(j) = dq_dypr {
@@ -497,13 +513,14 @@ impl Quaternion {
     #[inline]
     pub fn exp(w: &Vec3) -> Self {
         let th = w.norm();
+        let (sh, ch) = crate::trig::sin_cos(0.5 * th);
         let k = if th < QUAT_EXP_SERIES_BELOW {
             let t2 = th * th;
             0.5 - t2 / 48.0 + t2 * t2 / 3840.0
         } else {
-            (0.5 * th).sin() / th
+            sh / th
         };
-        Quaternion::new((0.5 * th).cos(), k * w.x, k * w.y, k * w.z)
+        Quaternion::new(ch, k * w.x, k * w.y, k * w.z)
     }
 
     /// `∂(R_h(q)·l)/∂q` (3x4) of the homogeneous quadratic form of tutorial

@@ -143,7 +143,7 @@ pub fn coefficients_ab(theta: f64) -> (f64, f64) {
             0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)),
         )
     } else {
-        let (s, c) = theta.sin_cos();
+        let (s, c) = crate::trig::sin_cos(theta);
         // 1 − cos θ without cancellation from one sin_cos: sin²θ/(1 + cos θ) while
         // cos θ > 0, else 1 − cos θ directly (errata N2: never 1 − cos θ near 0).
         let one_minus_cos = if c > 0.0 { s * s / (1.0 + c) } else { 1.0 - c };
@@ -155,7 +155,11 @@ pub fn coefficients_ab(theta: f64) -> (f64, f64) {
 #[inline(always)]
 pub fn coefficient_c(theta: f64) -> f64 {
     let t2 = theta * theta;
-    if theta < LONG_SERIES_BELOW { horner(&C1_SERIES, t2) } else { (theta - theta.sin()) / (t2 * theta) }
+    if theta < LONG_SERIES_BELOW {
+        horner(&C1_SERIES, t2)
+    } else {
+        (theta - crate::trig::sin_cos(theta).0) / (t2 * theta)
+    }
 }
 
 /// D = (1 − (θ/2)·cot(θ/2))/θ² of [`Coefficients`].
@@ -165,7 +169,7 @@ pub fn coefficient_d(theta: f64) -> f64 {
     if theta < LONG_SERIES_BELOW {
         horner(&D_SERIES, t2)
     } else {
-        let (sh, ch) = (0.5 * theta).sin_cos();
+        let (sh, ch) = crate::trig::sin_cos(0.5 * theta);
         (1.0 - 0.5 * theta * ch / sh) / t2
     }
 }
@@ -206,7 +210,7 @@ pub(crate) fn coefficients_abc(theta: f64) -> (f64, f64, f64) {
         return (a, b, horner(&C1_SERIES, theta * theta));
     }
     let t2 = theta * theta;
-    let (s, c) = theta.sin_cos();
+    let (s, c) = crate::trig::sin_cos(theta);
     let one_minus_cos = if c > 0.0 { s * s / (1.0 + c) } else { 1.0 - c };
     (s / theta, one_minus_cos / t2, (theta - s) / (t2 * theta))
 }

@@ -32,9 +32,7 @@ pub fn wrap_to_pi(a: f64) -> f64 {
 /// Rotation matrix from yaw, pitch, roll (tutorial eq. 2.18).
 #[inline]
 pub fn rotation_from_ypr(yaw: f64, pitch: f64, roll: f64) -> Mat3 {
-    let (sy, cy) = yaw.sin_cos();
-    let (sp, cp) = pitch.sin_cos();
-    let (sr, cr) = roll.sin_cos();
+    let ([sy, sp, sr], [cy, cp, cr]) = crate::trig::sin_cos_n([yaw, pitch, roll]);
     Mat3::new(
         cy * cp,
         cy * sp * sr - sy * cr,
@@ -51,9 +49,7 @@ pub fn rotation_from_ypr(yaw: f64, pitch: f64, roll: f64) -> Mat3 {
 /// `∂R/∂yaw`, `∂R/∂pitch`, `∂R/∂roll` of eq. 2.18.
 #[inline]
 pub fn rotation_ypr_derivatives(yaw: f64, pitch: f64, roll: f64) -> [Mat3; 3] {
-    let (sy, cy) = yaw.sin_cos();
-    let (sp, cp) = pitch.sin_cos();
-    let (sr, cr) = roll.sin_cos();
+    let ([sy, sp, sr], [cy, cp, cr]) = crate::trig::sin_cos_n([yaw, pitch, roll]);
     [
         Mat3::new(
             -sy * cp,

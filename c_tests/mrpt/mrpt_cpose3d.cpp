@@ -230,7 +230,7 @@ int main() {
       mrpt::math::CVectorFixedDouble<12> mv;
       mp[i].getAs12Vector(mv);
       for (int k = 0; k < 12; k++) m12[k] = mv[k];
-      rep.values("get_as_12_vector (getAs12Vector)", v12, m12, 12, 0);
+      rep.values("get_as_12_vector (getAs12Vector)", v12, m12, 12);
       rigid_pose3d back;
       rep.ok("from_12_vector", rigid_pose3d_from_12_vector(m12, &back));
       CPose3D mb(mv);

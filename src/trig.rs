@@ -1,0 +1,158 @@
+//! sin and cos of one angle together, for every rotation the core builds
+//! (yaw-pitch-roll, exp, SLERP): one reduction by π/2 and two short
+//! polynomials, inlined where the angles are, in place of two libm calls.
+//! Within 1 ulp of the exact values (`tests/trig_accuracy.rs`, against
+//! mpmath).
+#![forbid(unsafe_code)]
+
+/// Beyond this |x| (and for NaN, ±∞), libm's `sin_cos`: the reduction
+/// below needs |k| < 2²⁰ for `k·PIO2_1` to be exact.
+const FAST_MAX: f64 = 1.0e6;
+
+/// π/2 = PIO2_1 + PIO2_2 + PIO2_3 to 119 bits (mpmath); the first two
+/// have 33 significant bits, so `k·PIO2_1` and `k·PIO2_2` are exact.
+const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+const PIO2_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000);
+const PIO2_3: f64 = f64::from_bits(0x3BA3_198A_2E03_7073);
+
+/// 1.5·2⁵²: `(v + ROUND) − ROUND` is v rounded to the nearest integer
+/// (ties to even) for |v| < 2⁵¹, without SSE4.1's `roundsd`.
+const ROUND: f64 = 6_755_399_441_055_744.0;
+
+/// (sin x/x − 1)/x² as a polynomial in z = x² on z ≤ (π/4)²: the Chebyshev
+/// fit of degree 6 (`python3 scripts/trig_reference.py --coefficients`,
+/// mpmath), within 2⁻⁵⁷ of sin x relative with its coefficients as doubles.
+const SIN: [f64; 7] = [
+    -0.16666666666666666,
+    0.008333333333333331,
+    -0.00019841269841265063,
+    2.7557319219337312e-06,
+    -2.5052106231802837e-08,
+    1.6058531516797758e-10,
+    -7.586691094197958e-13,
+];
+
+/// (cos x − 1 + x²/2)/x⁴ in z = x², the fit of degree 5: within 2⁻⁵⁹ of
+/// cos x relative.
+const COS: [f64; 6] = [
+    0.041666666666666664,
+    -0.0013888888888887398,
+    2.480158729876456e-05,
+    -2.7557317271145144e-07,
+    2.087614614655861e-09,
+    -1.1382623647474604e-11,
+];
+
+/// Estrin's scheme for the two polynomials (independent products, not
+/// Horner's chain), z² and z⁴ shared.
+#[inline(always)]
+fn sin_poly(z: f64, z2: f64, z4: f64) -> f64 {
+    let c = &SIN;
+    (c[0] + c[1] * z) + (c[2] + c[3] * z) * z2 + ((c[4] + c[5] * z) + c[6] * z2) * z4
+}
+
+#[inline(always)]
+fn cos_poly(z: f64, z2: f64, z4: f64) -> f64 {
+    let c = &COS;
+    (c[0] + c[1] * z) + (c[2] + c[3] * z) * z2 + (c[4] + c[5] * z) * z4
+}
+
+/// `(sin x, cos x)`, as `f64::sin_cos` (libm) gives them, within 1 ulp:
+/// [`sin_cos_n`] of one angle.
+#[inline(always)]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    let (s, c) = sin_cos_n([x]);
+    (s[0], c[0])
+}
+
+/// `(sin xᵢ, cos xᵢ)` of N angles at once, each within 1 ulp. The same
+/// straight-line code runs in every lane, so the compiler packs the lanes
+/// into vector registers: the 3 angles of a yaw-pitch-roll, or the 6 of
+/// two, cost about what 2 or 3 scalar calls would.
+///
+/// x = k·π/2 + r with r = hi + lo (Cody–Waite in three parts, the last
+/// rounding recovered by a two-sum), |r| ≤ π/4; then the polynomials at
+/// hi, corrected to first order in lo, and the quadrant k mod 4 by bit
+/// selection. ±0 gives (±0, 1); NaN, ±∞ and |x| > 10⁶ take libm's path.
+#[inline(always)]
+pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    let fast = x.iter().all(|v| v.abs() <= FAST_MAX);
+    if !fast {
+        for i in 0..N {
+            (sin[i], cos[i]) = x[i].sin_cos();
+        }
+        return (sin, cos);
+    }
+    for i in 0..N {
+        let x = x[i];
+        // k = round(2x/π); the low bits of `shifted` hold k mod 4.
+        let shifted = x * core::f64::consts::FRAC_2_PI + ROUND;
+        let kf = shifted - ROUND;
+        // Exact: kf·PIO2_1 has at most 53 bits and is within a factor 2 of x.
+        let a = x - kf * PIO2_1;
+        let w = kf * PIO2_2;
+        let hi = a - w;
+        // Two-sum: the rounding error of a − w, then the last part of π/2.
+        let v = hi - a;
+        let lo = ((a - (hi - v)) - (w + v)) - kf * PIO2_3;
+        let z = hi * hi;
+        let z2 = z * z;
+        let z4 = z2 * z2;
+        let hz = 0.5 * z;
+        // sin r has the sign of r: the sign of hi also for hi = ±0.
+        let s = (hi + (hi * z * sin_poly(z, z2, z4) + lo * (1.0 - hz))).copysign(hi);
+        // cos hi = w1 + (1 − w1 − z/2) + z²·C(z), the rounding of
+        // w1 = 1 − z/2 carried; cos(hi + lo) ≈ cos hi − lo·hi.
+        let w1 = 1.0 - hz;
+        let c = w1 + (((1.0 - w1) - hz) + (z2 * cos_poly(z, z2, z4) - hi * lo));
+        // (s, c), (c, −s), (−s, −c), (−c, s) for k mod 4 = 0, 1, 2, 3.
+        let q = shifted.to_bits();
+        let swap = 0u64.wrapping_sub(q & 1);
+        let (sb, cb) = (s.to_bits(), c.to_bits());
+        sin[i] = f64::from_bits(((sb & !swap) | (cb & swap)) ^ ((q & 2) << 62));
+        cos[i] = f64::from_bits(((cb & !swap) | (sb & swap)) ^ ((q.wrapping_add(1) & 2) << 62));
+    }
+    (sin, cos)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_parts_of_pi_over_2_sum_to_it() {
+        // π/2 to 2⁻¹¹⁰ by the parts; the f64 constant is their rounding.
+        assert_eq!(PIO2_1 + PIO2_2, core::f64::consts::FRAC_PI_2);
+        assert_eq!(PIO2_1.to_bits() & 0xF_FFFF, 0);
+        assert_eq!(PIO2_2.to_bits() & 0xF_FFFF, 0);
+    }
+
+    #[test]
+    fn signs_zeros_and_the_libm_range() {
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+        assert!(sin_cos(-0.0).0.is_sign_negative());
+        let (s, c) = sin_cos(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        let (s, c) = sin_cos(f64::INFINITY);
+        assert!(s.is_nan() && c.is_nan());
+        assert_eq!(sin_cos(1e300), 1e300f64.sin_cos());
+        // cos(π/2 as a double) is the tail of π/2, as libm.
+        assert_eq!(sin_cos(core::f64::consts::FRAC_PI_2), (1.0, 6.123233995736766e-17));
+    }
+
+    #[test]
+    fn the_lanes_are_the_scalar_function() {
+        let x = [0.3, -2.9, 0.0, -0.0, 1e7, core::f64::consts::FRAC_PI_2];
+        let (s, c) = sin_cos_n(x);
+        let (s0, c0) = sin_cos_n([x[0], x[1], x[2], x[3], 4.0, x[5]]);
+        for i in 0..6 {
+            // A lane beyond 10⁶ sends every lane to libm.
+            assert_eq!((s[i].to_bits(), c[i].to_bits()), (x[i].sin_cos().0.to_bits(), x[i].sin_cos().1.to_bits()));
+            if i != 4 {
+                assert_eq!((s0[i].to_bits(), c0[i].to_bits()), (sin_cos(x[i]).0.to_bits(), sin_cos(x[i]).1.to_bits()));
+            }
+        }
+    }
+}
