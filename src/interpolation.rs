@@ -17,6 +17,7 @@ use core::f64::consts::PI;
 /// not, and MRPT switches to an unnormalized linear blend below 0.001 rad);
 /// the weights `sin((1−t)h)/sin h`, `sin(t h)/sin h`. Equal rotations give
 /// `q0`. `None` for a zero quaternion.
+#[inline(always)]
 pub fn slerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Option<Quaternion> {
     let unit = |q: &Quaternion| if crate::quaternion::in_unit_band(q.norm_sqr()) { Some(*q) } else { q.unit() };
     let a = unit(q0)?;
@@ -35,10 +36,12 @@ pub fn slerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Option<Quaternion> {
     }
     let s2 = Quaternion::new(a.r + b.r, a.x + b.x, a.y + b.y, a.z + b.z).norm_sqr();
     let sin_h = 0.5 * (d2 * s2).sqrt();
+    // 1/sin h while h is computed: off the chain of dependent operations.
+    let inv_sin_h = 1.0 / sin_h;
     let h = if sin_h < c { sin_h.asin() } else { c.min(1.0).acos() };
     let (st, ct) = crate::trig::sin_cos(t * h);
     // sin((1−t)h)/sin h = cos(th) − cos h·sin(th)/sin h.
-    let wb = st / sin_h;
+    let wb = st * inv_sin_h;
     let wa = ct - c * wb;
     Some(Quaternion::new(wa * a.r + wb * b.r, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z))
 }
@@ -71,6 +74,7 @@ fn slerp_rotation(p0: &Pose3D, p1: &Pose3D, t: f64) -> Quaternion {
 }
 
 /// The pose of the unit rotation `q` and translation `t`.
+#[inline(always)]
 fn from_quaternion(q: &Quaternion, t: crate::Vec3) -> Pose3D {
     Pose3D { rot: q.rotation_matrix(), t, ypr: None }
 }
@@ -343,6 +347,7 @@ pub fn interpolate(path: &(impl Path + ?Sized), t: f64, method: Method, max_dt: 
 }
 
 /// [`interpolate`] with `i3 = locate(path, t)` already found.
+#[inline(always)]
 pub fn interpolate_at(
     path: &(impl Path + ?Sized),
     i3: usize,
@@ -384,6 +389,7 @@ pub fn interpolate_at(
 
 /// MRPT `CPoseInterpolatorBase<3>::impl_interpolation`: `method` at `t` on
 /// the 4 points (the angles unwrapped first).
+#[inline(always)]
 fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated {
     let ts = [p[0].0, p[1].0, p[2].0, p[3].0];
     let col = |k: usize| [p[0].1[k], p[1].1[k], p[2].1[k], p[3].1[k]];
@@ -441,6 +447,7 @@ pub enum Interpolated {
 
 impl Interpolated {
     /// The pose, as MRPT's `CPose3D(TPose3D)` of the result.
+    #[inline(always)]
     pub fn pose(&self) -> Pose3D {
         match *self {
             Interpolated::Angles([x, y, z, yaw, pitch, roll]) => Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll),

@@ -223,6 +223,7 @@ fn check_path(path: &CPath, range: core::ops::Range<usize>) -> FfiResult<bool> {
 
 /// One query on a checked path at index `i3 = locate(path, t)`: the pose
 /// and whether it is valid.
+#[inline(always)]
 fn query(path: &CPath, i3: usize, t: f64, method: Method, max_dt: f64) -> FfiResult<(rigid_pose3d, i32)> {
     match interpolation::interpolate_at(path, i3, t, method, max_dt) {
         Ok(p) => Ok((rigid_pose3d::checked_from_core(&p.pose())?, 1)),
