@@ -167,6 +167,53 @@ int main() {
       [&](int i) { double d; chk(rigid_pose3d_distance_euclidean_6d(&rp[i], &rp[n(i)], &d)); return d; });
   add("Lie::SO<3>::vee_RmRt / rigid_so3_vee_rmrt", [&](int i) { return SO3::vee_RmRt(mp[i].getRotationMatrix())[0]; },
       [&](int i) { double v[3]; chk(rigid_so3_vee_rmrt(rp[i].rot, v)); return v[0]; });
+  add("CPose3D::sqrDistanceTo / rigid_pose3d_sqr_distance_to", [&](int i) { return mp[i].sqrDistanceTo(mp[n(i)]); },
+      [&](int i) { double d; chk(rigid_pose3d_sqr_distance_to(&rp[i], &rp[n(i)], &d)); return d; });
+  add("CPose3D::distance3DTo / rigid_pose3d_distance3d_to",
+      [&](int i) { return mp[i].distance3DTo(pts[i].x, pts[i].y, pts[i].z); },
+      [&](int i) { double d; chk(rigid_pose3d_distance3d_to(&rp[i], pts[i].x, pts[i].y, pts[i].z, &d)); return d; });
+  add("CPose3DQuat::distanceTo / rigid_pose3d_quat_distance_to", [&](int i) { return mq[i].distanceTo(mq[n(i)]); },
+      [&](int i) { double d; chk(rigid_pose3d_quat_distance_to(&rq[i], &rq[n(i)], &d)); return d; });
+  add("CPose3D == / rigid_pose3d_equal", [&](int i) { return double(mp[i] == mp[n(i) & ~1]); },
+      [&](int i) { int32_t e; chk(rigid_pose3d_equal(&rp[i], &rp[n(i) & ~1], 0, 1e-6, &e)); return double(e); });
+  add("CPose3DQuat == / rigid_pose3d_quat_equal", [&](int i) { return double(mq[i] == mq[n(i) & ~1]); },
+      [&](int i) { int32_t e; chk(rigid_pose3d_quat_equal(&rq[i], &rq[n(i) & ~1], 0, &e)); return double(e); });
+  add("CPose3D::getAs12Vector / rigid_pose3d_get_as_12_vector",
+      [&](int i) { mrpt::math::CVectorFixedDouble<12> v; mp[i].getAs12Vector(v); return v[3]; },
+      [&](int i) { double v[12]; chk(rigid_pose3d_get_as_12_vector(&rp[i], v)); return v[3]; });
+  add("CPose3DQuat::asString / rigid_pose3d_quat_as_string",
+      [&](int i) { return double(mq[i].asString().size()); },
+      [&](int i) { char b[RIGID_TEXT_CAPACITY]; size_t l; chk(rigid_pose3d_quat_as_string(&rq[i], RIGID_TEXT_MRPT, b, sizeof b, &l)); return double(l); },
+      ITERS / 10);
+  {
+    std::vector<std::string> texts;
+    for (int i = 0; i < RING; i++) texts.push_back(mq[i].asString());
+    add("CPose3DQuat::fromString / rigid_pose3d_quat_from_string",
+        [&](int i) { CPose3DQuat p; p.fromString(texts[i]); return p.x(); },
+        [&](int i) { rigid_pose3d_quat p; chk(rigid_pose3d_quat_from_string(texts[i].data(), texts[i].size(), &p)); return p.x; },
+        ITERS / 10);
+  }
+  add("mrpt::math::slerp_ypr / rigid_pose3d_slerp_ypr",
+      [&](int i) { mrpt::math::TPose3D p; mrpt::math::slerp_ypr(mp[i].asTPose(), mp[n(i)].asTPose(), 0.3, p); return kept(p, p.yaw); },
+      [&](int i) { rigid_pose3d p; chk(rigid_pose3d_slerp_ypr(&rp[i], &rp[n(i)], 0.3, &p)); return p.rot[0]; });
+  add("8 rotations: SO_average<3> append+get_average / rigid_so3_average_*",
+      [&](int i) {
+        mrpt::poses::SO_average<3> a;
+        for (int k = 0; k < 8; k++) a.append(mp[(i + k) & (RING - 1)].getRotationMatrix(), 1.0 + 0.1 * k);
+        return a.get_average()(0, 0);
+      },
+      [&](int i) {
+        rigid_pose3d_average a;
+        std::memset(&a, 0, sizeof a);
+        for (int k = 0; k < 8; k++) chk(rigid_so3_average_append(&a, rp[(i + k) & (RING - 1)].rot, 1.0 + 0.1 * k));
+        double r[9];
+        chk(rigid_so3_average_get(&a, r));
+        return r[0];
+      },
+      ITERS / 10);
+  add("CPose3D::getAsQuaternion dq_dr / rigid_pose3d_to_quat_jacobian (7x6)",
+      [&](int i) { mrpt::math::CQuaternionDouble q; mrpt::math::CMatrixDouble43 j; mp[i].getAsQuaternion(q, j); return kept(j, kept(q, q.r() + j(0, 0))); },
+      [&](int i) { double j[42]; chk(rigid_pose3d_to_quat_jacobian(&rp[i], j)); return j[21]; });
   add("CPose3D::asString / rigid_pose3d_as_string",
       [&](int i) { return double(mp[i].asString().size()); },
       [&](int i) { char b[RIGID_TEXT_CAPACITY]; size_t l; chk(rigid_pose3d_as_string(&rp[i], RIGID_TEXT_MRPT, b, sizeof b, &l)); return double(l); },
@@ -525,6 +572,26 @@ int main() {
         [&](int i) { auto c = mgq[i] - mgq[n(i)]; return c.cov(0, 0); },
         [&](int i) { rigid_pose3d_quat_pdf_gaussian c; chk(rigid_pose3d_quat_pdf_gaussian_inverse_compose(&rgq[i], &rgq[n(i)], &c)); return c.cov[0]; },
         PDF_ITERS);
+#ifndef RIGID_BENCH_AB
+    add("CPose3DPDFGaussian::getCovarianceEntropy / rigid_pose3d_pdf_gaussian_get_covariance_entropy",
+        [&](int i) { return mg[i].getCovarianceEntropy(); },
+        [&](int i) { double e; chk(rigid_pose3d_pdf_gaussian_get_covariance_entropy(&rg[i], &e)); return e; }, PDF_ITERS);
+    {
+      // evaluatePDF needs a full-rank 7x7: the converted covariance + 1e-4·I.
+      std::vector<mrpt::poses::CPose3DQuatPDFGaussian> m7(mgq);
+      std::vector<rigid_pose3d_quat_pdf_gaussian> r7(rgq);
+      for (int i = 0; i < RING; i++)
+        for (int k = 0; k < 7; k++) m7[i].cov(k, k) += 1e-4, r7[i].cov[8 * k] += 1e-4;
+      add("CPose3DQuatPDFGaussian::evaluatePDF (7D) / rigid_pose3d_quat_pdf_gaussian_evaluate_pdf",
+          [&](int i) { return m7[i].evaluatePDF(mq[n(i)]); },
+          [&](int i) { double v; chk(rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(&r7[i], &rq[n(i)], 0, &v)); return v; },
+          PDF_ITERS);
+      add("CPose3DQuatPDFGaussian::getCovarianceEntropy / rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy",
+          [&](int i) { return m7[i].getCovarianceEntropy(); },
+          [&](int i) { double e; chk(rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(&r7[i], &e)); return e; },
+          PDF_ITERS);
+    }
+#endif
     add("CPose3DQuatPDFGaussian::inverseJacobian", [&](int i) { return mgq[i].inverseJacobian()(0, 3); },
         [&](int i) { double j[49]; chk(rigid_pose3d_quat_pdf_inverse_jacobian(&rq[i], j)); return j[3]; }, PDF_ITERS);
     {

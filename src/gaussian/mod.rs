@@ -453,15 +453,14 @@ pub fn normal_pdf<const N: usize>(
 ) -> Result<f64, CovarianceError> {
     let l = cholesky_spd(&c.symmetric_part())?;
     let mut y = [0.0f64; N];
-    let mut log_det = 0.0;
     for j in 0..N {
         let mut v = d[j];
         for (lk, yk) in l[j][..j].iter().zip(&y[..j]) {
             v -= lk * yk;
         }
         y[j] = v / l[j][j];
-        log_det += 2.0 * l[j][j].ln();
     }
+    let log_det = 2.0 * ln_product((0..N).map(|j| l[j][j]));
     let q: f64 = y.iter().map(|v| v * v).sum();
     let e = -0.5 * q;
     if scaled {
@@ -483,35 +482,57 @@ pub fn covariance_entropy<const N: usize>(c: &SMatrix<f64, N, N>) -> f64 {
 /// ln det C by Gaussian elimination with partial pivoting (as Eigen's LU),
 /// summing the pivots' logarithms; `None` when det C ≤ 0.
 fn log_determinant<const N: usize>(c: &SMatrix<f64, N, N>) -> Option<f64> {
-    // Scaled by the power of two 2^e nearest its largest entry (exact), so that
-    // no step overflows: ln det C = ln det(C/2^e) + N·e·ln 2.
-    let top = c.abs().max();
+    // Scaled by the power of two 2^e of its largest entry (exact), so that no
+    // step overflows: ln det C = ln det(C/2^e) + N·e·ln 2. (A NaN entry
+    // makes `top` NaN.)
+    let top = c.iter().fold(0.0f64, |m, v| if v.abs() > m || v.is_nan() { v.abs() } else { m });
     if top == 0.0 || !top.is_finite() {
         return None;
     }
-    let e = top.log2().round() as i32;
-    let mut a = c.map(|v| crate::scale::times_pow2(v, -e));
-    let (mut log_det, mut negative) = (N as f64 * e as f64 * core::f64::consts::LN_2, false);
+    let e = crate::scale::exponent(top);
+    // Rows of C/2^e: a row swap moves one array element.
+    let mut a: [[f64; N]; N] =
+        core::array::from_fn(|i| core::array::from_fn(|k| crate::scale::times_pow2(c[(i, k)], -e)));
+    let mut negative = false;
+    let mut pivots = [0.0f64; N];
     for j in 0..N {
-        let p = (j..N).fold(j, |m, i| if a[(i, j)].abs() > a[(m, j)].abs() { i } else { m });
-        let pivot = a[(p, j)];
+        let p = (j..N).fold(j, |m, i| if a[i][j].abs() > a[m][j].abs() { i } else { m });
+        let pivot = a[p][j];
         if pivot == 0.0 {
             return None;
         }
         if p != j {
-            a.swap_rows(p, j);
+            a.swap(p, j);
             negative = !negative;
         }
         negative ^= pivot < 0.0;
-        log_det += pivot.abs().ln();
-        for i in j + 1..N {
-            let f = a[(i, j)] / pivot;
+        pivots[j] = pivot;
+        let row = a[j];
+        for r in a.iter_mut().skip(j + 1) {
+            let f = r[j] / pivot;
             for k in j + 1..N {
-                a[(i, k)] -= f * a[(j, k)];
+                r[k] -= f * row[k];
             }
         }
     }
-    if negative { None } else { Some(log_det) }
+    if negative { None } else { Some(N as f64 * e as f64 * core::f64::consts::LN_2 + ln_product(pivots)) }
+}
+
+/// ln ∏|vᵢ| of nonzero finite values with one logarithm: the product kept
+/// as a mantissa in [1, 2) and a power of two, so that it neither overflows
+/// nor underflows (each step rounds once, as a sum of logarithms would).
+fn ln_product(values: impl IntoIterator<Item = f64>) -> f64 {
+    use crate::scale::{exponent, times_pow2};
+    let (mut m, mut e) = (1.0f64, 0i32);
+    for v in values {
+        let a = v.abs();
+        let k = exponent(a);
+        m *= times_pow2(a, -k);
+        let j = exponent(m);
+        m = times_pow2(m, -j);
+        e += k + j;
+    }
+    m.ln() + f64::from(e) * core::f64::consts::LN_2
 }
 
 /// The Cholesky factor `L` (`L Lᵀ = S`, row-indexed `l[i][j]`, i ≥ j) of a
