@@ -81,13 +81,19 @@ pub unsafe extern "C" fn rigid_pose3d_equal(
     guard(|| {
         required(out)?;
         // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read(a)?.to_core()?, read(b)?.to_core()?) };
+        let (a, b) = unsafe { (read(a)?, read(b)?) };
+        // The statuses of an invalid record, as every reader gives them.
+        a.to_core()?;
+        b.to_core()?;
         super::guard::finite(&[tol_t, tol_rot])?;
         if tol_t < 0.0 || tol_rot <= 0.0 {
             return Err(rigid_status::RIGID_STATUS_INVALID_ARGUMENT);
         }
-        let t_eq = a.t.iter().zip(b.t.iter()).all(|(p, q)| (p - q).abs() <= tol_t);
-        let r_eq = a.rot.iter().zip(b.rot.iter()).all(|(p, q)| (p - q).abs() < tol_rot);
+        // The largest differences, without a branch per entry (finite
+        // records: a difference is finite or ±∞, never NaN).
+        let largest = |d: &[f64]| d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let t_eq = largest(&[a.x - b.x, a.y - b.y, a.z - b.z]) <= tol_t;
+        let r_eq = largest(&core::array::from_fn::<f64, 9, _>(|k| a.rot[k] - b.rot[k])) < tol_rot;
         // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1).
         unsafe { write(out, i32::from(t_eq && r_eq)) };
         Ok(())
