@@ -19,9 +19,7 @@ use core::f64::consts::PI;
 /// `q0`. `None` for a zero quaternion.
 #[inline(always)]
 pub fn slerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Option<Quaternion> {
-    let unit = |q: &Quaternion| if crate::quaternion::in_unit_band(q.norm_sqr()) { Some(*q) } else { q.unit() };
-    let a = unit(q0)?;
-    let b = unit(q1)?;
+    let (a, b) = (unit_of(q0)?, unit_of(q1)?);
     let dot = a.r * b.r + a.x * b.x + a.y * b.y + a.z * b.z;
     // The shorter arc: b negated where a·b < 0 (not at −0), by an exact
     // ±1 product, a select rather than a branch on the data.
@@ -44,6 +42,12 @@ pub fn slerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Option<Quaternion> {
     let wb = st * inv_sin_h;
     let wa = ct - c * wb;
     Some(Quaternion::new(wa * a.r + wb * b.r, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z))
+}
+
+/// `q` itself where it is unit to rounding, else `q/‖q‖` (`None` for 0).
+#[inline(always)]
+fn unit_of(q: &Quaternion) -> Option<Quaternion> {
+    if crate::quaternion::in_unit_band(q.norm_sqr()) { Some(*q) } else { q.unit() }
 }
 
 /// MRPT `slerp(TPose3D p0, TPose3D p1, t, p)` on poses: the translation
@@ -137,6 +141,7 @@ fn unwrap_2pi(mut v: [f64; 4]) -> [f64; 4] {
 }
 
 /// MRPT `interpolate2points(t, x0, y0, x1, y1, wrap2pi)`.
+#[inline(always)]
 fn linear(t: f64, x0: f64, y0: f64, x1: f64, y1: f64, wrap: bool) -> f64 {
     let r = y0 + (y1 - y0) * (t - x0) / (x1 - x0);
     if wrap { wrap_to_pi(r) } else { r }
@@ -160,6 +165,7 @@ struct Spline {
 }
 
 impl Spline {
+    #[inline(always)]
     fn new(t: f64, x: &[f64; 4]) -> Self {
         let h = [x[1] - x[0], x[2] - x[1], x[3] - x[2]];
         let k = 1.0 / (4.0 * h[0] * h[1] + 4.0 * h[0] * h[2] + 3.0 * h[1] * h[1] + 4.0 * h[1] * h[2]);
@@ -183,6 +189,7 @@ impl Spline {
         }
     }
 
+    #[inline(always)]
     fn at(&self, y: &[f64; 4], wrap: bool) -> f64 {
         let (ih, (a11, a12, a22), i) = (&self.inv_h, self.a, self.i);
         let y = if wrap { unwrap_2pi(*y) } else { *y };
@@ -204,6 +211,7 @@ impl Spline {
 
 /// MRPT `leastSquareLinearFit<…, 4>(t, x, y, wrap2pi)`: the least-squares
 /// line through the 4 points, at `t` (abscissae from their minimum).
+#[inline(always)]
 fn line_fit(t: f64, x: &[f64; 4], y: &[f64; 4], wrap: bool) -> f64 {
     let x0 = x.iter().copied().fold(f64::INFINITY, f64::min);
     let (mut s1, mut s2, mut sy, mut sxy) = (0.0, 0.0, 0.0, 0.0);
@@ -272,7 +280,16 @@ pub fn locate(path: &(impl Path + ?Sized), t: f64) -> usize {
         g.saturating_sub(((tg - t) * per_time) as usize)
     }
     .clamp(1, n - 1);
-    // Find lo < hi with time(lo) < t ≤ time(hi), galloping from g.
+    // Usually the answer is within 2 of g: with time(g − 2) < t and
+    // t ≤ time(g + 2), it is g − 1 plus the count of g − 1, g, g + 1 before
+    // t (a sum, not a branch per read).
+    if g >= 2 && g + 2 < n && before(g - 2) {
+        let last_before = before(g + 2);
+        if !last_before {
+            return g - 1 + usize::from(before(g - 1)) + usize::from(before(g)) + usize::from(before(g + 1));
+        }
+    }
+    // Else find lo < hi with time(lo) < t ≤ time(hi), galloping from g.
     let (mut lo, mut hi);
     if before(g) {
         lo = g;
@@ -400,19 +417,26 @@ fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated 
     if !matches!(method, Method::LinearSlerp | Method::SplineSlerp | Method::Spline) {
         (yaw, pitch, roll) = (unwrap_2pi(yaw), unwrap_2pi(pitch), unwrap_2pi(roll));
     }
+    // Direct calls of the inlined `Spline::at`, not a closure the compiler
+    // would outline (its arrays would then pass through the stack).
     let lin = |v: &[f64; 4], wrap| linear(t, ts[1], v[1], ts[2], v[2], wrap);
-    let spline_methods = !matches!(method, Method::Linear2Neig | Method::Linear4Neig | Method::LinearSlerp);
-    let basis = if spline_methods { Some(Spline::new(t, &ts)) } else { None };
-    let spl = |v: &[f64; 4], wrap| basis.as_ref().map_or(0.0, |b| b.at(v, wrap));
     let fit = |v: &[f64; 4], wrap| line_fit(t, &ts, v, wrap);
-    let slerp_rot = || {
+    if let Method::LinearSlerp | Method::SplineSlerp = method {
         let ratio = (t - ts[1]) / (ts[2] - ts[1]);
         let (a, b) = Quaternion::from_ypr_pair([yaw[1], pitch[1], roll[1]], [yaw[2], pitch[2], roll[2]]);
-        slerp(&a, &b, ratio).unwrap_or(a)
-    };
+        let q = slerp(&a, &b, ratio).unwrap_or(a);
+        let xyz = if method == Method::LinearSlerp {
+            [lin(&x, false), lin(&y, false), lin(&z, false)]
+        } else {
+            let s = Spline::new(t, &ts);
+            [s.at(&x, false), s.at(&y, false), s.at(&z, false)]
+        };
+        return Interpolated::Slerped(xyz, q);
+    }
     Interpolated::Angles(match method {
         Method::Spline => {
-            [spl(&x, false), spl(&y, false), spl(&z, false), spl(&yaw, true), spl(&pitch, true), spl(&roll, true)]
+            let s = Spline::new(t, &ts);
+            [s.at(&x, false), s.at(&y, false), s.at(&z, false), s.at(&yaw, true), s.at(&pitch, true), s.at(&roll, true)]
         }
         Method::Linear2Neig => {
             [lin(&x, false), lin(&y, false), lin(&z, false), lin(&yaw, true), lin(&pitch, true), lin(&roll, true)]
@@ -421,19 +445,14 @@ fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated 
             [fit(&x, false), fit(&y, false), fit(&z, false), fit(&yaw, true), fit(&pitch, true), fit(&roll, true)]
         }
         Method::Ssllll => {
-            [spl(&x, false), spl(&y, false), fit(&z, false), fit(&yaw, true), fit(&pitch, true), fit(&roll, true)]
+            let s = Spline::new(t, &ts);
+            [s.at(&x, false), s.at(&y, false), fit(&z, false), fit(&yaw, true), fit(&pitch, true), fit(&roll, true)]
         }
         Method::Sslsll => {
-            [spl(&x, false), spl(&y, false), fit(&z, false), spl(&yaw, true), fit(&pitch, true), fit(&roll, true)]
+            let s = Spline::new(t, &ts);
+            [s.at(&x, false), s.at(&y, false), fit(&z, false), s.at(&yaw, true), fit(&pitch, true), fit(&roll, true)]
         }
-        Method::LinearSlerp => {
-            let q = slerp_rot();
-            return Interpolated::Slerped([lin(&x, false), lin(&y, false), lin(&z, false)], q);
-        }
-        Method::SplineSlerp => {
-            let q = slerp_rot();
-            return Interpolated::Slerped([spl(&x, false), spl(&y, false), spl(&z, false)], q);
-        }
+        Method::LinearSlerp | Method::SplineSlerp => unreachable!("returned above"),
     })
 }
 
@@ -543,8 +562,12 @@ mod tests {
             s ^= s << 17;
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
-        let spacings: [&dyn Fn(usize) -> f64; 3] =
-            [&|i| i as f64, &|i| 1.05f64.powi(i as i32), &|i| (i / 50) as f64 * 1e3 + (i % 50) as f64 * 1e-3];
+        // Uniform, jittered (the guess within the window of ±2), geometric
+        // and clustered stamps.
+        let spacings: [&dyn Fn(usize) -> f64; 4] =
+            [&|i| i as f64, &|i| i as f64 + 0.4 * (i as f64 * 1.7).sin(), &|i| 1.05f64.powi(i as i32), &|i| {
+                (i / 50) as f64 * 1e3 + (i % 50) as f64 * 1e-3
+            }];
         for n in [1usize, 2, 3, 7, 100, 1000] {
             for f in spacings {
                 let path: Vec<Stamped> = (0..n).map(|i| (f(i), [0.0; 6])).collect();

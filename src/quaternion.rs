@@ -362,7 +362,7 @@ impl Quaternion {
 
     /// [`Self::from_ypr`] of two triples of angles, their six sines and
     /// cosines in one [`crate::trig::sin_cos_n`].
-    #[inline]
+    #[inline(always)]
     pub fn from_ypr_pair(a: [f64; 3], b: [f64; 3]) -> (Self, Self) {
         let (s, c) = crate::trig::sin_cos_n([a[0], a[1], a[2], b[0], b[1], b[2]].map(|v| 0.5 * v));
         (

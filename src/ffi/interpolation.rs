@@ -178,6 +178,7 @@ impl Path for CPath {
     fn len(&self) -> usize {
         self.n
     }
+    #[inline(always)]
     fn at(&self, i: usize) -> Stamped {
         assert!(i < self.n);
         // SAFETY: i < n records behind `p` (checked by `path_in`; ffi contract 1, 3).
