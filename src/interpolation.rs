@@ -268,11 +268,13 @@ pub fn locate(path: &(impl Path + ?Sized), t: f64) -> usize {
     }
     // Now time(0) < t ≤ time(n − 1): the answer is in 1..n. Two steps of
     // interpolation: the index t would have at the mean spacing from the
-    // first time, then from the time found there (saturating casts: NaN
+    // first time, rounded down to a multiple of 16 (so that the first read
+    // is of one of n/16 records, which stay in the cache over many
+    // queries), then from the time found there (saturating casts: NaN
     // gives 0).
     let (t0, t1) = (path.at(0).0, path.at(n - 1).0);
     let per_time = (n - 1) as f64 / (t1 - t0);
-    let g = (((t - t0) * per_time) as usize).clamp(1, n - 1);
+    let g = ((((t - t0) * per_time) as usize) & !15).clamp(1, n - 1);
     let tg = path.at(g).0;
     let g = if tg < t {
         g.saturating_add(((t - tg) * per_time) as usize)
