@@ -252,9 +252,10 @@ impl Path for [Stamped] {
 
 /// The first index whose time is not below `t` (the path must be sorted; any
 /// order gives some index ≤ len). An interpolation search: a guess from
-/// the first and last times, refined once from the time at the guess, then
-/// a galloping search from it and a binary search in the bracket found, so
-/// a path with near-uniform stamps costs a few reads near the answer
+/// the first and last times, refined once from the time at the guess; then
+/// a count of the records around it where the answer is within 2 of it,
+/// else a galloping search from it and a binary search in the bracket
+/// found. A path with near-uniform stamps costs a few reads near the answer
 /// instead of log₂ n spread over the path.
 pub fn locate(path: &(impl Path + ?Sized), t: f64) -> usize {
     let n = path.len();
@@ -419,23 +420,24 @@ fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated 
     if !matches!(method, Method::LinearSlerp | Method::SplineSlerp | Method::Spline) {
         (yaw, pitch, roll) = (unwrap_2pi(yaw), unwrap_2pi(pitch), unwrap_2pi(roll));
     }
-    // Direct calls of the inlined `Spline::at`, not a closure the compiler
-    // would outline (its arrays would then pass through the stack).
     let lin = |v: &[f64; 4], wrap| linear(t, ts[1], v[1], ts[2], v[2], wrap);
     let fit = |v: &[f64; 4], wrap| line_fit(t, &ts, v, wrap);
-    if let Method::LinearSlerp | Method::SplineSlerp = method {
-        let ratio = (t - ts[1]) / (ts[2] - ts[1]);
-        let (a, b) = Quaternion::from_ypr_pair([yaw[1], pitch[1], roll[1]], [yaw[2], pitch[2], roll[2]]);
-        let q = slerp(&a, &b, ratio).unwrap_or(a);
-        let xyz = if method == Method::LinearSlerp {
-            [lin(&x, false), lin(&y, false), lin(&z, false)]
-        } else {
-            let s = Spline::new(t, &ts);
-            [s.at(&x, false), s.at(&y, false), s.at(&z, false)]
-        };
-        return Interpolated::Slerped(xyz, q);
-    }
+    // The spline and the SLERP are written out in their arms, not called
+    // through closures: the compiler outlined those, and their arrays then
+    // went through the stack.
     Interpolated::Angles(match method {
+        Method::LinearSlerp | Method::SplineSlerp => {
+            let ratio = (t - ts[1]) / (ts[2] - ts[1]);
+            let (a, b) = Quaternion::from_ypr_pair([yaw[1], pitch[1], roll[1]], [yaw[2], pitch[2], roll[2]]);
+            let q = slerp(&a, &b, ratio).unwrap_or(a);
+            let xyz = if method == Method::LinearSlerp {
+                [lin(&x, false), lin(&y, false), lin(&z, false)]
+            } else {
+                let s = Spline::new(t, &ts);
+                [s.at(&x, false), s.at(&y, false), s.at(&z, false)]
+            };
+            return Interpolated::Slerped(xyz, q);
+        }
         Method::Spline => {
             let s = Spline::new(t, &ts);
             [s.at(&x, false), s.at(&y, false), s.at(&z, false), s.at(&yaw, true), s.at(&pitch, true), s.at(&roll, true)]
@@ -454,7 +456,6 @@ fn interpolate_points(p: [&Stamped; 4], t: f64, method: Method) -> Interpolated 
             let s = Spline::new(t, &ts);
             [s.at(&x, false), s.at(&y, false), fit(&z, false), s.at(&yaw, true), fit(&pitch, true), fit(&roll, true)]
         }
-        Method::LinearSlerp | Method::SplineSlerp => unreachable!("returned above"),
     })
 }
 

@@ -121,8 +121,7 @@ fn q_block(t: &Vec3, w: &Vec3) -> Mat3 {
     let (c2, c3) = if theta < LONG_SERIES_BELOW {
         (horner(&C2_SERIES, t2), horner(&C3_SERIES, t2))
     } else {
-        let (s, c) = crate::trig::sin_cos(theta);
-        let sh = crate::trig::sin_cos(0.5 * theta).0;
+        let ([s, sh], [c, _]) = crate::trig::sin_cos_n([theta, 0.5 * theta]);
         ((t2 - 4.0 * sh * sh) / (2.0 * t2 * t2), (2.0 * theta - 3.0 * s + theta * c) / (2.0 * t2 * t2 * theta))
     };
     let tm = so3::hat(t);

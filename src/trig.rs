@@ -1,6 +1,7 @@
-//! sin and cos of one angle together, for every rotation the core builds
-//! (yaw-pitch-roll, exp, SLERP): one reduction by π/2 and two short
-//! polynomials, inlined where the angles are, in place of two libm calls.
+//! sin and cos together, of one angle or of several as lanes, for every
+//! rotation the core builds (yaw-pitch-roll, exp, SLERP): one reduction by
+//! π/2 and two short polynomials, inlined where the angles are, in place of
+//! libm calls.
 //! Within 1 ulp of the exact values (`tests/trig_accuracy.rs`, against
 //! mpmath).
 #![forbid(unsafe_code)]

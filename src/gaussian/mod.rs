@@ -480,7 +480,8 @@ pub fn covariance_entropy<const N: usize>(c: &SMatrix<f64, N, N>) -> f64 {
 }
 
 /// ln det C by Gaussian elimination with partial pivoting (as Eigen's LU),
-/// summing the pivots' logarithms; `None` when det C ≤ 0.
+/// the logarithm of the pivots' product ([`ln_product`]); `None` when
+/// det C ≤ 0.
 fn log_determinant<const N: usize>(c: &SMatrix<f64, N, N>) -> Option<f64> {
     // Scaled by the power of two 2^e of its largest entry (exact), so that no
     // step overflows: ln det C = ln det(C/2^e) + N·e·ln 2. (A NaN entry
