@@ -105,9 +105,42 @@
 #define RIGID_SOLVER_LM 0
 
 /**
- * `method` of `rigid_solver_options`: Gauss–Newton (undamped).
+ * `method` of `rigid_solver_options`: Gauss–Newton (undamped); a step
+ * that does not lower the cost stops the solve (`RIGID_STOP_NO_DECREASE`).
  */
 #define RIGID_SOLVER_GN 1
+
+/**
+ * `method`: Powell's dogleg in a trust region (docs/solver.md): the
+ * Gauss–Newton step where it fits in the radius, which grows and shrinks
+ * with how well the linear model predicts the cost.
+ */
+#define RIGID_SOLVER_DOGLEG 2
+
+/**
+ * `damping` of `rigid_solver_options`: λ·diag(H), the diagonal clamped to
+ * [1e-6, 1e32] (Marquardt's scaling, as Ceres).
+ */
+#define RIGID_DAMPING_MARQUARDT 0
+
+/**
+ * `damping`: λ·I (GTSAM's default).
+ */
+#define RIGID_DAMPING_IDENTITY 1
+
+/**
+ * `initialization` of `rigid_solver_options`: the poses start where the
+ * problem holds them.
+ */
+#define RIGID_INITIALIZE_NONE 0
+
+/**
+ * `initialization`: the free poses of a pure pose graph (relative-pose
+ * factors and priors only) start from the chordal relaxation of the
+ * rotations and then linear translations (Carlone et al., ICRA 2015);
+ * other problems start where they are.
+ */
+#define RIGID_INITIALIZE_CHORDAL 1
 
 /**
  * `robust` of `rigid_solver_options`: plain least squares.
@@ -136,7 +169,8 @@
 
 /**
  * `format` of the file functions: g2o's `VERTEX_SE3:QUAT` / `EDGE_SE3:QUAT`
- * / `FIX`.
+ * / `FIX`, the information for g2o's own error `[t; q_v]` (files written
+ * by g2o): its rotation block is read as `S·Ω·S`, S = diag(1,1,1,½,½,½).
  */
 #define RIGID_FORMAT_G2O 0
 
@@ -151,6 +185,13 @@
  * rotation first, as GTSAM reads them.
  */
 #define RIGID_FORMAT_TORO_ROTATION_FIRST 2
+
+/**
+ * `format`: g2o's lines, the information on the rotation's log ω, used as
+ * is: how GTSAM, Ceres's `pose_graph_3d` and SE-Sync read the public
+ * benchmark files (docs/solver.md).
+ */
+#define RIGID_FORMAT_G2O_LOG 3
 
 /**
  * `kind` of `rigid_problem_variable`: an SE(3) pose.
@@ -197,6 +238,12 @@
  * `stop`: the callback returned non-zero.
  */
 #define RIGID_STOP_INTERRUPTED 6
+
+/**
+ * `stop`: a Gauss–Newton step did not lower the cost; it was refused and
+ * the last estimate kept.
+ */
+#define RIGID_STOP_NO_DECREASE 7
 
 /**
  * `format` of the text writers: MRPT's `asString`, `"[%f %f ...]"` (6
@@ -294,6 +341,11 @@ enum rigid_status
    * variable without factors. Fix a variable or add a prior.
    */
   RIGID_STATUS_UNCONSTRAINED = 14,
+  /**
+   * The factorization of a least-squares problem's normal equations does
+   * not fit in memory; nothing was changed.
+   */
+  RIGID_STATUS_OUT_OF_MEMORY = 15,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -664,12 +716,20 @@ typedef struct rigid_pose3d_quat_pdf_gaussian_inf {
 } rigid_pose3d_quat_pdf_gaussian_inf;
 
 /**
- * The method and its stopping rules; `rigid_solver_options_default` writes
- * the defaults.
+ * The method, its start and its stopping rules;
+ * `rigid_solver_options_default` writes the defaults, `size` included.
+ * The struct grows at its end: a caller built against an older header
+ * passes its smaller `size`, and the fields beyond it take their defaults.
  */
 typedef struct rigid_solver_options {
   /**
-   * `RIGID_SOLVER_LM` (default) or `RIGID_SOLVER_GN`.
+   * `sizeof(rigid_solver_options)` of the caller's header (set by
+   * `rigid_solver_options_default`): from the size through
+   * `initial_damping` up to this header's size.
+   */
+  size_t size;
+  /**
+   * `RIGID_SOLVER_DOGLEG` (default), `RIGID_SOLVER_LM` or `RIGID_SOLVER_GN`.
    */
   int32_t method;
   /**
@@ -681,7 +741,7 @@ typedef struct rigid_solver_options {
    */
   double robust_width;
   /**
-   * `RIGID_INCREMENT_LEFT` (default) or `_RIGHT`.
+   * `RIGID_INCREMENT_RIGHT` (default) or `_LEFT`.
    */
   int32_t increment;
   /**
@@ -697,14 +757,26 @@ typedef struct rigid_solver_options {
    */
   double step_tolerance;
   /**
-   * Stop when an accepted step lowers the cost by at most this·F
-   * (default 1e-12).
+   * Stop when an accepted step lowers the cost by at most this·F, or a
+   * full Gauss–Newton step changes it by at most this·F (default 1e-9).
    */
   double cost_tolerance;
   /**
-   * λ₀ on diag(H) (> 0; default 1e-4).
+   * λ₀ (> 0; default 1e-4).
    */
   double initial_damping;
+  /**
+   * `RIGID_DAMPING_MARQUARDT` (default) or `_IDENTITY`.
+   */
+  int32_t damping;
+  /**
+   * `RIGID_INITIALIZE_CHORDAL` (default) or `_NONE`.
+   */
+  int32_t initialization;
+  /**
+   * Δ₀, the dogleg's first trust radius on ‖δ‖ (> 0; default 1e4).
+   */
+  double initial_radius;
 } rigid_solver_options;
 
 /**
@@ -721,13 +793,27 @@ typedef struct rigid_solver_summary {
    */
   double final_cost;
   /**
+   * The cost F the iterations started from (after the initialization).
+   */
+  double start_cost;
+  /**
    * Iterations run (accepted or not).
    */
   int32_t iterations;
   /**
+   * Iterations whose step was accepted.
+   */
+  int32_t accepted;
+  /**
    * A `RIGID_STOP_*`.
    */
   int32_t stop;
+  /**
+   * The initialization the solve started from (`RIGID_INITIALIZE_*`;
+   * NONE when it was not asked for or does not apply). `initial_cost` is
+   * the cost before it.
+   */
+  int32_t initialization;
   /**
    * Unknowns of the normal equations.
    */
@@ -737,6 +823,10 @@ typedef struct rigid_solver_summary {
    * 96 unknowns or fewer).
    */
   size_t factor_entries;
+  /**
+   * The initialization.
+   */
+  double time_initialize;
   /**
    * The sparsity pattern, the fill-reducing ordering and the symbolic
    * factorization.
@@ -779,7 +869,7 @@ typedef struct rigid_solver_iteration {
    */
   double step_norm;
   /**
-   * λ of the step (0 for Gauss–Newton).
+   * λ of the step (0 for Gauss–Newton; the trust radius Δ for the dogleg).
    */
   double damping;
   /**
@@ -2606,7 +2696,9 @@ rigid_status rigid_problem_read(const char *text,
  * formats and are left out), into `buf` (`size` bytes, with a NUL) and its
  * length into `out_len` (optional when `size` > 0), as `snprintf`: `size`
  * 0 queries the length. Statuses: OK, NULL_ARGUMENT, INVALID_ARGUMENT
- * (format), BUFFER_TOO_SMALL.
+ * (format), BUFFER_TOO_SMALL, NOT_REPRESENTABLE (an information entry
+ * beyond the double range in the format's convention: above DBL_MAX/4 in
+ * a rotation row for `RIGID_FORMAT_G2O`).
  */
 RIGID_MUST_USE
 rigid_status rigid_problem_write(const struct rigid_problem *p,

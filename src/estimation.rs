@@ -127,8 +127,11 @@ pub fn dlt(pixels: &[Vec2], points: &[Vec3], camera: &Pinhole) -> Result<Pose3D,
     Ok(Pose3D::from_rotation_translation(rot, -(rot * t_cw)))
 }
 
+/// The pose's covariance over the left increment, whatever side `options`
+/// solved with.
 fn covariance(p: &Problem, options: &Options) -> Result<Mat6, EstimationError> {
-    let cov = p.marginal_covariances(options, &[0]).map_err(EstimationError::Solver)?;
+    let left = Options { increment: crate::factors::Increment::Left, ..*options };
+    let cov = p.marginal_covariances(&left, &[0]).map_err(EstimationError::Solver)?;
     let m: DMatrix<f64> = cov.into_iter().next().flatten().ok_or(EstimationError::Solver(ProblemError::Singular))?;
     Ok(Mat6::from_fn(|r, c| m[(r, c)]))
 }

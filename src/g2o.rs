@@ -21,11 +21,14 @@
 //!
 //! The information matrices are stored for rigid's residual
 //! `r = log(Z⁻¹·Xᵢ⁻¹·Xⱼ)` in the (t, ω) order of [`crate::factors::between`].
-//! g2o's error is `[t; q_v]`, the vector part of the error quaternion, which
-//! is ω/2 to first order, so the reader scales the rotation rows and columns
-//! by ½ (`Ω = S·Ω_g2o·S`, `S = diag(1, 1, 1, ½, ½, ½)`) and the writer undoes
-//! it, exactly (powers of two). A graph's χ² in rigid and in g2o agree to
-//! first order in the residuals.
+//! What a g2o file's rotation block is for is not in the file, and the
+//! field reads it two ways ([`Information`]): on the rotation's log ω, as
+//! GTSAM's `readG2o`, Ceres's `pose_graph_3d` and SE-Sync read the public
+//! benchmark files, used as is; or on g2o's own error `[t; q_v]`, the
+//! vector part of the error quaternion, which is ω/2 to first order, so the
+//! rotation rows and columns are scaled by ½ (`Ω = S·Ω_g2o·S`,
+//! `S = diag(1, 1, 1, ½, ½, ½)`) and the writer undoes it, exactly (powers of
+//! two): then a graph's χ² in rigid and in g2o agree to first order.
 //!
 //! Memory grows with the text only: one vertex or edge per line, nothing
 //! sized by a number read from the file.
@@ -112,8 +115,26 @@ impl fmt::Display for ReadError {
 const VERTEX: &str = "VERTEX_SE3:QUAT";
 const EDGE: &str = "EDGE_SE3:QUAT";
 const FIX: &str = "FIX";
-/// The scale of the rotation rows and columns, g2o's q_v to rigid's ω.
-const ROT_SCALE: f64 = 0.5;
+/// What the rotation block of a g2o file's information is for (see the
+/// module documentation).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Information {
+    /// On the rotation's log ω: GTSAM's, Ceres's and SE-Sync's reading of
+    /// the public benchmark files. Used unscaled.
+    #[default]
+    Log,
+    /// On g2o's error `[t; q_v]`, q_v ≈ ω/2: files that g2o itself wrote.
+    /// Read as `S·Ω·S`, `S = diag(1, 1, 1, ½, ½, ½)`.
+    QuaternionVector,
+}
+
+impl Information {
+    /// The factor of entry (r, c) from the file's matrix to rigid's.
+    fn scale(self, r: usize, c: usize) -> f64 {
+        let s = |k: usize| if k >= 3 && self == Information::QuaternionVector { 0.5 } else { 1.0 };
+        s(r) * s(c)
+    }
+}
 
 fn number(field: &str, index: usize) -> Result<f64, ReadErrorKind> {
     let bad = ReadErrorKind::BadNumber { field: index };
@@ -148,13 +169,13 @@ fn numbers<const N: usize>(fields: &[&str], first: usize) -> Result<[f64; N], Re
 }
 
 /// The information matrix of g2o's 21 upper-triangular entries, converted to
-/// rigid's residual (`S·Ω·S`), checked positive semi-definite.
-fn information(upper: &[f64; 21]) -> Result<Mat6, ReadErrorKind> {
+/// rigid's residual as `info` says, checked positive semi-definite.
+fn information(upper: &[f64; 21], info: Information) -> Result<Mat6, ReadErrorKind> {
     let mut m = Mat6::zeros();
     let mut k = 0;
     for r in 0..6 {
         for c in r..6 {
-            let s = if r >= 3 { ROT_SCALE } else { 1.0 } * if c >= 3 { ROT_SCALE } else { 1.0 };
+            let s = info.scale(r, c);
             m[(r, c)] = upper[k] * s;
             m[(c, r)] = upper[k] * s;
             k += 1;
@@ -184,7 +205,7 @@ const TORO_EDGE: &str = "EDGE3";
 /// The file formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Format {
-    G2o,
+    G2o(Information),
     Toro(InfoOrder),
 }
 
@@ -205,16 +226,16 @@ fn toro_pose(v: &[f64; 6]) -> Pose3D {
 
 fn read(text: &str, format: Format) -> Result<PoseGraph, ReadError> {
     let (vertex_tag, edge_tag) = match format {
-        Format::G2o => (VERTEX, EDGE),
+        Format::G2o(_) => (VERTEX, EDGE),
         Format::Toro(_) => (TORO_VERTEX, TORO_EDGE),
     };
     let (pose_len, edge_len) = match format {
-        Format::G2o => (7, 30),
+        Format::G2o(_) => (7, 30),
         Format::Toro(_) => (6, 29),
     };
     let parse_pose = |rest: &[&str], first: usize| -> Result<Pose3D, ReadErrorKind> {
         match format {
-            Format::G2o => pose(&numbers::<7>(rest, first)?),
+            Format::G2o(_) => pose(&numbers::<7>(rest, first)?),
             Format::Toro(_) => Ok(toro_pose(&numbers::<6>(rest, first)?)),
         }
     };
@@ -249,7 +270,7 @@ fn read(text: &str, format: Format) -> Result<PoseGraph, ReadError> {
             let z = parse_pose(rest, 2).map_err(at)?;
             let upper = numbers::<21>(rest, 2 + pose_len).map_err(at)?;
             let info = match format {
-                Format::G2o => information(&upper),
+                Format::G2o(info) => information(&upper, info),
                 Format::Toro(order) => {
                     let mut m = Mat6::zeros();
                     for r in 0..6 {
@@ -264,7 +285,7 @@ fn read(text: &str, format: Format) -> Result<PoseGraph, ReadError> {
             refs.push((n + 1, from));
             refs.push((n + 1, to));
             g.edges.push(Edge { from, to, measurement: z, information: info });
-        } else if tag == FIX && format == Format::G2o {
+        } else if tag == FIX && matches!(format, Format::G2o(_)) {
             expect(1)?;
             let v = id(rest[0], 0).map_err(at)?;
             refs.push((n + 1, v));
@@ -324,12 +345,13 @@ pub fn compose_odometry(edges: &[Edge]) -> Vec<Vertex> {
     ids.iter().zip(pose).map(|(&id, p)| Vertex { id, pose: p.unwrap_or_else(Pose3D::identity) }).collect()
 }
 
-/// Reads a g2o 3D pose graph. Blank lines and lines starting with `#` are
-/// skipped; fields are separated by spaces or tabs. Every id an edge or
-/// `FIX` names must be a vertex of the file (in any order), unless the file
-/// has no vertex lines ([`compose_odometry`]).
-pub fn read_g2o(text: &str) -> Result<PoseGraph, ReadError> {
-    read(text, Format::G2o)
+/// Reads a g2o 3D pose graph, its information for rigid's residual as
+/// `info` says. Blank lines and lines starting with `#` are skipped; fields
+/// are separated by spaces or tabs. Every id an edge or `FIX` names must be
+/// a vertex of the file (in any order), unless the file has no vertex lines
+/// ([`compose_odometry`]).
+pub fn read_g2o(text: &str, info: Information) -> Result<PoseGraph, ReadError> {
+    read(text, Format::G2o(info))
 }
 
 /// Reads a TORO 3D pose graph (`VERTEX3`, `EDGE3`), the information entries
@@ -347,11 +369,14 @@ fn write_pose(w: &mut impl Write, p: &Pose3D) -> fmt::Result {
     Ok(())
 }
 
-/// Writes `g` in g2o's format, every number as `%.17g` (the information
-/// converted back to g2o's error, exactly). The reader reads it back with
-/// the same ids, the same information, and poses within a few ulp (through
-/// the quaternion).
-pub fn write_g2o(g: &PoseGraph, w: &mut impl Write) -> fmt::Result {
+/// Writes `g` in g2o's format, every number as `%.17g`, the information
+/// converted back as `info` says, exactly. [`read_g2o`] with the same `info`
+/// reads it back with the same ids, the same information, and poses within
+/// a few ulp (through the quaternion). An error, with part of the text
+/// written, when an information entry is beyond the double range in the
+/// file's convention (above `f64::MAX / 4` in a rotation row for
+/// [`Information::QuaternionVector`]).
+pub fn write_g2o(g: &PoseGraph, info: Information, w: &mut impl Write) -> fmt::Result {
     for v in &g.vertices {
         write!(w, "{VERTEX} {}", v.id)?;
         write_pose(w, &v.pose)?;
@@ -362,9 +387,12 @@ pub fn write_g2o(g: &PoseGraph, w: &mut impl Write) -> fmt::Result {
         write_pose(w, &e.measurement)?;
         for r in 0..6 {
             for c in r..6 {
-                let s = if r >= 3 { ROT_SCALE } else { 1.0 } * if c >= 3 { ROT_SCALE } else { 1.0 };
+                let v = e.information[(r, c)] / info.scale(r, c);
+                if !v.is_finite() {
+                    return Err(fmt::Error);
+                }
                 w.write_char(' ')?;
-                write_g17(w, e.information[(r, c)] / s)?;
+                write_g17(w, v)?;
             }
         }
         w.write_char('\n')?;

@@ -5,6 +5,7 @@
 
 mod common;
 use common::*;
+use rigid::g2o::Information::{self, QuaternionVector as QV};
 use rigid::g2o::{self, Edge, PoseGraph, ReadErrorKind, Vertex};
 use rigid::se3::{self, Mat6, Vec6};
 
@@ -20,7 +21,7 @@ FIX 0
 
 #[test]
 fn reads_a_small_file() {
-    let g = g2o::read_g2o(SMALL).unwrap();
+    let g = g2o::read_g2o(SMALL, QV).unwrap();
     assert_eq!(g.vertices.len(), 2);
     assert_eq!(g.fixed, vec![0]);
     let v = &g.vertices[1];
@@ -32,6 +33,35 @@ fn reads_a_small_file() {
     // g2o's rotation error is q_v ≈ ω/2: the rotation block is scaled by ¼.
     let want = Mat6::from_diagonal(&Vec6::new(1.0, 1.0, 1.0, 1.0, 1.0, 1.0));
     assert_eq!(e.information, want);
+}
+
+#[test]
+fn log_information_is_read_unscaled() {
+    let g = g2o::read_g2o(SMALL, Information::Log).unwrap();
+    let want = Mat6::from_diagonal(&Vec6::new(1.0, 1.0, 1.0, 4.0, 4.0, 4.0));
+    assert_eq!(g.edges[0].information, want);
+    let mut text = String::new();
+    g2o::write_g2o(&g, Information::Log, &mut text).unwrap();
+    assert_eq!(g2o::read_g2o(&text, Information::Log).unwrap().edges[0].information, want);
+    // The same file in g2o's convention weighs the rotation by ¼.
+    let q = g2o::read_g2o(&text, QV).unwrap();
+    assert_eq!(q.edges[0].information, Mat6::identity());
+}
+
+#[test]
+fn an_entry_beyond_the_range_of_the_file_is_an_error() {
+    let mut g = g2o::read_g2o(SMALL, Information::Log).unwrap();
+    g.edges[0].information[(4, 4)] = f64::MAX / 2.0;
+    let mut text = String::new();
+    // In the log convention the entry is written as it is.
+    g2o::write_g2o(&g, Information::Log, &mut text).unwrap();
+    // g2o's convention needs 4x the entry: beyond the double range.
+    text.clear();
+    assert!(g2o::write_g2o(&g, QV, &mut text).is_err());
+    g.edges[0].information[(4, 4)] = f64::MAX / 4.0;
+    text.clear();
+    g2o::write_g2o(&g, QV, &mut text).unwrap();
+    assert_eq!(g2o::read_g2o(&text, QV).unwrap().edges[0].information[(4, 4)], f64::MAX / 4.0);
 }
 
 #[test]
@@ -52,8 +82,8 @@ fn round_trip_is_lossless() {
     }
     g.fixed.push(3);
     let mut text = String::new();
-    g2o::write_g2o(&g, &mut text).unwrap();
-    let back = g2o::read_g2o(&text).unwrap();
+    g2o::write_g2o(&g, QV, &mut text).unwrap();
+    let back = g2o::read_g2o(&text, QV).unwrap();
     assert_eq!(back.fixed, g.fixed);
     for (a, b) in g.vertices.iter().zip(&back.vertices) {
         assert_eq!(a.id, b.id);
@@ -69,7 +99,7 @@ fn round_trip_is_lossless() {
 }
 
 fn error_of(text: &str) -> (usize, ReadErrorKind) {
-    let e = g2o::read_g2o(text).unwrap_err();
+    let e = g2o::read_g2o(text, QV).unwrap_err();
     (e.line, e.kind)
 }
 
@@ -105,8 +135,8 @@ fn malformed_lines_are_errors_with_their_line() {
     );
     // Edges may come before their vertices; a semi-definite information is accepted.
     let semi = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 0 0 0 0 0 0";
-    assert!(g2o::read_g2o(&format!("EDGE_SE3:QUAT 0 0 0 0 0 0 0 0 1{semi}\n{v0}")).is_ok());
-    let e = g2o::read_g2o("FIX x\n").unwrap_err();
+    assert!(g2o::read_g2o(&format!("EDGE_SE3:QUAT 0 0 0 0 0 0 0 0 1{semi}\n{v0}"), QV).is_ok());
+    let e = g2o::read_g2o("FIX x\n", QV).unwrap_err();
     assert_eq!(e.to_string(), "line 1: field 1 is not an id");
 }
 
@@ -133,7 +163,7 @@ fn hostile_inputs_never_panic() {
             }
         }
         if let Ok(text) = std::str::from_utf8(&bytes)
-            && let Ok(g) = g2o::read_g2o(text)
+            && let Ok(g) = g2o::read_g2o(text, QV)
         {
             // Whatever reads is a valid graph: finite poses.
             for v in &g.vertices {
@@ -223,9 +253,9 @@ fn files_without_vertices_compose_the_odometry() {
     });
     for (write, read) in [
         (
-            &(|g: &PoseGraph, s: &mut String| g2o::write_g2o(g, s))
+            &(|g: &PoseGraph, s: &mut String| g2o::write_g2o(g, QV, s))
                 as &dyn Fn(&PoseGraph, &mut String) -> std::fmt::Result,
-            &(|s: &str| g2o::read_g2o(s)) as &dyn Fn(&str) -> Result<PoseGraph, g2o::ReadError>,
+            &(|s: &str| g2o::read_g2o(s, QV)) as &dyn Fn(&str) -> Result<PoseGraph, g2o::ReadError>,
         ),
         (&|g: &PoseGraph, s: &mut String| g2o::write_toro(g, g2o::InfoOrder::TranslationFirst, s), &|s: &str| {
             g2o::read_toro(s, g2o::InfoOrder::TranslationFirst)

@@ -7,8 +7,11 @@
 mod common;
 use common::*;
 use rigid::Pose3D;
+use rigid::g2o::Information::QuaternionVector as QV;
 use rigid::g2o::{self, Edge, PoseGraph, Vertex};
 use rigid::pose_graph::{self, GraphError, Options, ProblemError, Stop};
+use rigid::solver::{Initialization, Method, Problem, Variable, initialize};
+use rigid::Vec3;
 use rigid::se3::{self, Mat6, Vec6};
 
 const N: usize = 60;
@@ -77,13 +80,18 @@ fn worst_error(truth: &[Pose3D], g: &PoseGraph) -> (f64, f64) {
 }
 
 #[test]
-fn levenberg_marquardt_and_gauss_newton_reach_the_noise_floor() {
-    for lm in [true, false] {
+fn every_method_and_start_reaches_the_noise_floor() {
+    let methods = [Method::Dogleg, Method::LevenbergMarquardt, Method::GaussNewton];
+    let starts = [Initialization::Chordal, Initialization::None];
+    for (method, initialization) in methods.into_iter().flat_map(|m| starts.map(|i| (m, i))) {
+        let lm = format!("{method:?} from {initialization:?}");
         let (truth, mut g) = ring();
         let m = g.edges.len();
         let dof = 6 * m - 6 * (N - 1);
         let before = worst_error(&truth, &g);
-        let s = pose_graph::optimize(&mut g, &Options { levenberg_marquardt: lm, ..Options::default() }).unwrap();
+        let options = Options { method, initialization, ..Options::default() };
+        let s = pose_graph::optimize(&mut g, &options).unwrap();
+        assert_eq!(s.initialization, initialization, "a pure pose graph is initialized as asked");
         let chi2 = 2.0 * s.final_cost;
         assert!(s.final_cost < s.initial_cost, "lm {lm}");
         assert!(chi2 > 0.4 * dof as f64 && chi2 < 1.8 * dof as f64, "lm {lm}: χ² {chi2} for {dof} dof");
@@ -92,13 +100,13 @@ fn levenberg_marquardt_and_gauss_newton_reach_the_noise_floor() {
         assert!(after.0 < 0.5 * before.0 && after.0 < 30.0 * SIGMA_T, "lm {lm}: {after:?} from {before:?}");
         assert!(after.1 < 30.0 * SIGMA_R, "lm {lm}: {after:?}");
         assert_eq!(g.vertices[0].pose, truth[0], "the fixed pose stays");
-        // Each step Levenberg–Marquardt accepts lowers the cost (Gauss–Newton
-        // takes every step).
-        let mut last = s.initial_cost;
-        for it in s.iterations.iter().filter(|i| i.accepted && lm) {
-            assert!(it.cost < last);
+        // Each accepted step lowers the cost, from where the iterations start.
+        let mut last = s.start_cost;
+        for it in s.iterations.iter().filter(|i| i.accepted) {
+            assert!(it.cost < last, "{lm}");
             last = it.cost;
         }
+        assert_eq!(s.accepted(), s.iterations.iter().filter(|i| i.accepted).count());
     }
 }
 
@@ -106,11 +114,11 @@ fn levenberg_marquardt_and_gauss_newton_reach_the_noise_floor() {
 fn both_methods_agree_and_survive_a_g2o_round_trip() {
     let (_, g) = ring();
     let mut text = String::new();
-    g2o::write_g2o(&g, &mut text).unwrap();
-    let mut a = g2o::read_g2o(&text).unwrap();
+    g2o::write_g2o(&g, QV, &mut text).unwrap();
+    let mut a = g2o::read_g2o(&text, QV).unwrap();
     let mut b = g.clone();
     let sa = pose_graph::optimize(&mut a, &Options::default()).unwrap();
-    let sb = pose_graph::optimize(&mut b, &Options { levenberg_marquardt: false, ..Options::default() }).unwrap();
+    let sb = pose_graph::optimize(&mut b, &Options { method: Method::GaussNewton, ..Options::default() }).unwrap();
     assert!((sa.final_cost - sb.final_cost).abs() <= 1e-6 * sb.final_cost, "{} {}", sa.final_cost, sb.final_cost);
     for (u, v) in a.vertices.iter().zip(&b.vertices) {
         assert!(se3::log(&u.pose.inverse_compose(&v.pose)).amax() < 1e-6);
@@ -123,7 +131,7 @@ fn the_gauge_and_bad_graphs_are_reported() {
     g.fixed.clear();
     let before = g.vertices.clone();
     let gauge = Err(GraphError::Problem(ProblemError::Unconstrained(0)));
-    assert_eq!(pose_graph::optimize(&mut g, &Options { levenberg_marquardt: false, ..Options::default() }), gauge);
+    assert_eq!(pose_graph::optimize(&mut g, &Options { method: Method::GaussNewton, ..Options::default() }), gauge);
     assert_eq!(g.vertices, before, "nothing moves when the gauge is free");
     let (_, mut g) = ring();
     g.edges[3].to = 999;
@@ -167,7 +175,7 @@ fn robust_kernels_resist_outliers() {
 fn marginals_match_monte_carlo() {
     // A chain of 6 poses with one loop closure: re-solved for 400 draws of
     // the measurement noise, the spread of the last pose about the truth (in
-    // the left increment) against the marginal covariance.
+    // the default right increment, X = X̄·e^ε) against the marginal covariance.
     let mut rng = Rng::new(1801);
     let truth: Vec<Pose3D> =
         (0..6).map(|k| Pose3D::from_xyz_ypr(k as f64, 0.3 * k as f64, 0.0, 0.2 * k as f64, 0.05, 0.0)).collect();
@@ -195,7 +203,7 @@ fn marginals_match_monte_carlo() {
     for _ in 0..draws {
         let mut g = problem(&mut rng);
         pose_graph::optimize(&mut g, &Options::default()).unwrap();
-        let e = se3::log(&g.vertices[5].pose.compose(&truth[5].inverse()));
+        let e = se3::log(&truth[5].inverse().compose(&g.vertices[5].pose));
         sum += e * e.transpose();
     }
     let mc = sum / draws as f64;
@@ -207,4 +215,130 @@ fn marginals_match_monte_carlo() {
     free.fixed.clear();
     let gauge = Err(GraphError::Problem(ProblemError::Unconstrained(0)));
     assert_eq!(pose_graph::marginal_covariances(&free, &Options::default(), &[3]), gauge);
+}
+
+/// A graph of random poses (rotations of any angle) joined by exact
+/// measurements: a chain and random chords.
+fn exact_graph(rng: &mut Rng, n: usize) -> (Vec<Pose3D>, Problem) {
+    let truth: Vec<Pose3D> = (0..n).map(|_| rng.pose()).collect();
+    let mut p = Problem::new();
+    for (k, x) in truth.iter().enumerate() {
+        // Every free pose starts at the identity: far from the truth.
+        p.add_pose(&if k == 0 { *x } else { Pose3D::identity() }, k == 0).unwrap();
+    }
+    let mut info = information();
+    info[(0, 4)] = 3.0;
+    info[(4, 0)] = 3.0;
+    for k in 1..n {
+        p.add_between(k - 1, k, &truth[k].inverse_compose(&truth[k - 1]), &info).unwrap();
+    }
+    for _ in 0..n {
+        let (i, j) = ((rng.next_u64() as usize) % n, (rng.next_u64() as usize) % n);
+        if i != j {
+            p.add_between(i, j, &truth[j].inverse_compose(&truth[i]), &info).unwrap();
+        }
+    }
+    (truth, p)
+}
+
+fn pose_at(p: &[Variable], k: usize) -> Pose3D {
+    match p[k] {
+        Variable::Pose(x) => x,
+        Variable::Point(_) => panic!("a point"),
+    }
+}
+
+#[test]
+fn the_chordal_initialization_is_exact_on_exact_graphs() {
+    let mut rng = Rng::new(1803);
+    for n in [2, 5, 40, 300] {
+        let (truth, p) = exact_graph(&mut rng, n);
+        let x = initialize(&p).expect("a pure pose graph");
+        for (k, t) in truth.iter().enumerate() {
+            let e = se3::log(&t.inverse_compose(&pose_at(&x, k))).amax();
+            assert!(e < 1e-9, "{n} poses, pose {k}: {e:e}");
+        }
+        assert_eq!(pose_at(&x, 0), truth[0], "the fixed pose keeps its value");
+    }
+}
+
+#[test]
+fn priors_anchor_the_chordal_initialization() {
+    // No fixed pose: a prior on pose 2 holds the gauge.
+    let mut rng = Rng::new(1804);
+    let (truth, mut p) = exact_graph(&mut rng, 30);
+    p.set_fixed(0, false).unwrap();
+    p.add_prior(2, &truth[2], &information()).unwrap();
+    let x = initialize(&p).unwrap();
+    for (k, t) in truth.iter().enumerate() {
+        assert!(se3::log(&t.inverse_compose(&pose_at(&x, k))).amax() < 1e-9, "pose {k}");
+    }
+    // Optimized from there, the exact graph is at its minimum at once.
+    let s = p.optimize(&Options::default()).unwrap();
+    assert_eq!(s.initialization, Initialization::Chordal);
+    assert!(s.start_cost < 1e-12 && s.final_cost < 1e-12, "{s:?}");
+}
+
+#[test]
+fn the_chordal_initialization_applies_to_pose_graphs_only() {
+    let mut rng = Rng::new(1805);
+    let (_, mut p) = exact_graph(&mut rng, 10);
+    let q = p.add_point(&Vec3::new(1.0, 2.0, 3.0), false).unwrap();
+    p.add_point_observation(3, q, &Vec3::new(0.5, 0.0, 1.0), &rigid::Mat3::identity()).unwrap();
+    assert!(initialize(&p).is_none());
+    let s = p.optimize(&Options::default()).unwrap();
+    assert_eq!(s.initialization, Initialization::None, "started where it was");
+    assert_eq!(s.start_cost, s.initial_cost);
+    // A rotation without information where it is the only link: singular.
+    let mut p = Problem::new();
+    p.add_pose(&Pose3D::identity(), true).unwrap();
+    p.add_pose(&Pose3D::identity(), false).unwrap();
+    let mut info = information();
+    for k in 3..6 {
+        info[(k, k)] = 0.0;
+    }
+    p.add_between(0, 1, &Pose3D::from_xyz_ypr(1.0, 0.0, 0.0, 0.3, 0.0, 0.0), &info).unwrap();
+    assert!(initialize(&p).is_none());
+}
+
+/// The rotation noise (rad) of the odometry the ring's start composes.
+const WIND: f64 = 1.0;
+
+#[test]
+fn the_chordal_start_reaches_the_minimum_the_file_start_misses() {
+    // A ring whose start composes odometry with 1 rad of rotation noise.
+    let mut rng = Rng::new(1806);
+    let n = 200;
+    let truth: Vec<Pose3D> = (0..n)
+        .map(|k| {
+            let a = k as f64 * 2.0 * std::f64::consts::PI / n as f64;
+            Pose3D::from_xyz_ypr(10.0 * a.cos(), 10.0 * a.sin(), 0.0, a + 1.5, 0.0, 0.0)
+        })
+        .collect();
+    let mut p = Problem::new();
+    let mut start = truth[0];
+    for k in 0..n {
+        p.add_pose(&start, k == 0).unwrap();
+        let z = truth[(k + 1) % n].inverse_compose(&truth[k]).compose(&se3::exp(&Vec6::new(
+            0.0,
+            0.0,
+            0.0,
+            WIND * rng.normal(),
+            WIND * rng.normal(),
+            WIND * rng.normal(),
+        )));
+        start = start.compose(&z);
+    }
+    let info = information();
+    for k in 0..n {
+        let z = truth[(k + 1) % n].inverse_compose(&truth[k]);
+        p.add_between(k, (k + 1) % n, &z.compose(&noise(&mut rng)), &info).unwrap();
+    }
+    let mut from_file = p.clone();
+    let chordal = p.optimize(&Options::default()).unwrap();
+    let file = from_file.optimize(&Options { initialization: Initialization::None, ..Options::default() }).unwrap();
+    assert!(chordal.stop.converged(), "{:?}", chordal.stop);
+    // From the wound-up start the local method stops in a far worse minimum.
+    assert!(chordal.final_cost * 10.0 < file.final_cost, "{} {}", chordal.final_cost, file.final_cost);
+    assert!(chordal.iterations.len() < 10, "{}", chordal.iterations.len());
 }

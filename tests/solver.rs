@@ -9,7 +9,7 @@ use common::*;
 use rigid::camera::{Pinhole, Vec2};
 use rigid::factors::Increment;
 use rigid::se3::{self, Mat6, Vec6};
-use rigid::solver::{Mat2, Options, Problem, ProblemError, Robust, Stop, Variable};
+use rigid::solver::{Mat2, Method, Options, Problem, ProblemError, Robust, Stop, Variable};
 use rigid::{Mat3, Pose3D, Vec3};
 
 fn pose_of(p: &Problem, k: usize) -> Pose3D {
@@ -72,15 +72,18 @@ fn left_and_right_increments_find_the_same_optimum() {
     let mut b = a.clone();
     let mut a = a;
     let sa = a.optimize(&Options::default()).unwrap();
-    let sb = b.optimize(&Options { increment: Increment::Right, ..Options::default() }).unwrap();
+    let sb = b.optimize(&Options { increment: Increment::Left, ..Options::default() }).unwrap();
     assert!((sa.final_cost - sb.final_cost).abs() <= 1e-9 * sa.final_cost);
     for k in 0..5 {
         assert!(se3::log(&pose_of(&a, k).inverse_compose(&pose_of(&b, k))).amax() < 1e-7);
     }
-    // Gauss–Newton from the same start, and with a kernel.
-    let (mut c, _, _) = scene(5, 40, 2200);
-    let sc = c.optimize(&Options { levenberg_marquardt: false, ..Options::default() }).unwrap();
-    assert!((sa.final_cost - sc.final_cost).abs() <= 1e-9 * sa.final_cost);
+    // Gauss–Newton and Levenberg–Marquardt from the same start, and with a kernel.
+    for method in [Method::GaussNewton, Method::LevenbergMarquardt] {
+        let (mut c, _, _) = scene(5, 40, 2200);
+        let sc = c.optimize(&Options { method, ..Options::default() }).unwrap();
+        assert!((sa.final_cost - sc.final_cost).abs() <= 1e-9 * sa.final_cost, "{method:?}");
+        assert!(sc.stop.converged(), "{method:?}: {:?}", sc.stop);
+    }
     let (mut d, _, _) = scene(5, 40, 2200);
     let sd = d.optimize(&Options { robust: Robust::Huber(3.0), ..Options::default() }).unwrap();
     assert!(sd.final_cost <= sa.final_cost);

@@ -31,6 +31,7 @@ from ._errors import (
     BehindCameraError,
     BufferTooSmallError,
     UnconstrainedError,
+    OutOfMemoryError,
     UnknownVariableError,
     InvalidArgumentError,
     NonFiniteError,
@@ -65,6 +66,6 @@ __all__ = [
     "RigidError", "NullArgumentError", "NonFiniteError", "ZeroQuaternionError", "NotARotationError",
     "NotSymmetricPSDError", "InvalidArgumentError", "PanicError", "BehindCameraError",
     "SingularError", "NotRepresentableError", "ParseError", "BufferTooSmallError",
-    "UnknownVariableError", "UnconstrainedError",
+    "UnknownVariableError", "UnconstrainedError", "OutOfMemoryError",
     "ffi", "lib",
 ]

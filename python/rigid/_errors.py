@@ -103,13 +103,19 @@ class UnconstrainedError(RigidError):
     status = lib.RIGID_STATUS_UNCONSTRAINED
 
 
+class OutOfMemoryError(RigidError, MemoryError):
+    """RIGID_STATUS_OUT_OF_MEMORY: a problem's factorization does not fit in memory."""
+
+    status = lib.RIGID_STATUS_OUT_OF_MEMORY
+
+
 ERRORS = {
     cls.status: cls
     for cls in (
         NullArgumentError, NonFiniteError, ZeroQuaternionError, NotARotationError,
         NotSymmetricPSDError, InvalidArgumentError, PanicError, BehindCameraError,
         SingularError, NotRepresentableError, ParseError, BufferTooSmallError,
-        UnknownVariableError, UnconstrainedError,
+        UnknownVariableError, UnconstrainedError, OutOfMemoryError,
     )
 }
 

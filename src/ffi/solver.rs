@@ -19,9 +19,11 @@ use super::types::*;
 use crate::Vec3;
 use crate::camera::Vec2;
 use crate::factors::Increment;
-use crate::g2o::{self, Edge, InfoOrder, PoseGraph, Vertex};
+use crate::g2o::{self, Edge, InfoOrder, Information, PoseGraph, Vertex};
 use crate::pose_graph::GraphError;
-use crate::solver::{self, Mat2, Options, Problem, ProblemError, Robust, Stop, Variable};
+use crate::solver::{
+    self, Damping, Initialization, Mat2, Method, Options, Problem, ProblemError, Robust, Stop, Variable,
+};
 use std::ffi::{c_char, c_void};
 
 /// A least-squares problem: its variables (poses and points, each free or
@@ -34,8 +36,26 @@ pub struct rigid_problem {
 /// `method` of `rigid_solver_options`: Levenberg–Marquardt (Nielsen's
 /// damping update on λ·diag(H)).
 pub const RIGID_SOLVER_LM: i32 = 0;
-/// `method` of `rigid_solver_options`: Gauss–Newton (undamped).
+/// `method` of `rigid_solver_options`: Gauss–Newton (undamped); a step
+/// that does not lower the cost stops the solve (`RIGID_STOP_NO_DECREASE`).
 pub const RIGID_SOLVER_GN: i32 = 1;
+/// `method`: Powell's dogleg in a trust region (docs/solver.md): the
+/// Gauss–Newton step where it fits in the radius, which grows and shrinks
+/// with how well the linear model predicts the cost.
+pub const RIGID_SOLVER_DOGLEG: i32 = 2;
+/// `damping` of `rigid_solver_options`: λ·diag(H), the diagonal clamped to
+/// [1e-6, 1e32] (Marquardt's scaling, as Ceres).
+pub const RIGID_DAMPING_MARQUARDT: i32 = 0;
+/// `damping`: λ·I (GTSAM's default).
+pub const RIGID_DAMPING_IDENTITY: i32 = 1;
+/// `initialization` of `rigid_solver_options`: the poses start where the
+/// problem holds them.
+pub const RIGID_INITIALIZE_NONE: i32 = 0;
+/// `initialization`: the free poses of a pure pose graph (relative-pose
+/// factors and priors only) start from the chordal relaxation of the
+/// rotations and then linear translations (Carlone et al., ICRA 2015);
+/// other problems start where they are.
+pub const RIGID_INITIALIZE_CHORDAL: i32 = 1;
 /// `robust` of `rigid_solver_options`: plain least squares.
 pub const RIGID_ROBUST_NONE: i32 = 0;
 /// `robust`: Huber's kernel of width `robust_width` (in σ).
@@ -47,7 +67,8 @@ pub const RIGID_INCREMENT_LEFT: i32 = 0;
 /// `increment`: poses updated as x ← x·e^ε (tutorial eq. 10.7).
 pub const RIGID_INCREMENT_RIGHT: i32 = 1;
 /// `format` of the file functions: g2o's `VERTEX_SE3:QUAT` / `EDGE_SE3:QUAT`
-/// / `FIX`.
+/// / `FIX`, the information for g2o's own error `[t; q_v]` (files written
+/// by g2o): its rotation block is read as `S·Ω·S`, S = diag(1,1,1,½,½,½).
 pub const RIGID_FORMAT_G2O: i32 = 0;
 /// `format`: TORO's `VERTEX3` / `EDGE3`, information entries over (x, y, z,
 /// roll, pitch, yaw), translation first, as MRPT reads them.
@@ -55,6 +76,10 @@ pub const RIGID_FORMAT_TORO: i32 = 1;
 /// `format`: TORO, information entries over (roll, pitch, yaw, x, y, z),
 /// rotation first, as GTSAM reads them.
 pub const RIGID_FORMAT_TORO_ROTATION_FIRST: i32 = 2;
+/// `format`: g2o's lines, the information on the rotation's log ω, used as
+/// is: how GTSAM, Ceres's `pose_graph_3d` and SE-Sync read the public
+/// benchmark files (docs/solver.md).
+pub const RIGID_FORMAT_G2O_LOG: i32 = 3;
 /// `kind` of `rigid_problem_variable`: an SE(3) pose.
 pub const RIGID_VARIABLE_POSE: i32 = 0;
 /// `kind`: an R³ point.
@@ -74,19 +99,28 @@ pub const RIGID_STOP_NOTHING_TO_DO: i32 = 4;
 pub const RIGID_STOP_SINGULAR: i32 = 5;
 /// `stop`: the callback returned non-zero.
 pub const RIGID_STOP_INTERRUPTED: i32 = 6;
+/// `stop`: a Gauss–Newton step did not lower the cost; it was refused and
+/// the last estimate kept.
+pub const RIGID_STOP_NO_DECREASE: i32 = 7;
 
-/// The method and its stopping rules; `rigid_solver_options_default` writes
-/// the defaults.
+/// The method, its start and its stopping rules;
+/// `rigid_solver_options_default` writes the defaults, `size` included.
+/// The struct grows at its end: a caller built against an older header
+/// passes its smaller `size`, and the fields beyond it take their defaults.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_solver_options {
-    /// `RIGID_SOLVER_LM` (default) or `RIGID_SOLVER_GN`.
+    /// `sizeof(rigid_solver_options)` of the caller's header (set by
+    /// `rigid_solver_options_default`): from the size through
+    /// `initial_damping` up to this header's size.
+    pub size: size_t,
+    /// `RIGID_SOLVER_DOGLEG` (default), `RIGID_SOLVER_LM` or `RIGID_SOLVER_GN`.
     pub method: i32,
     /// `RIGID_ROBUST_NONE` (default), `_HUBER` or `_CAUCHY`.
     pub robust: i32,
     /// The kernel's width δ (> 0; default 1), on the Mahalanobis norm.
     pub robust_width: f64,
-    /// `RIGID_INCREMENT_LEFT` (default) or `_RIGHT`.
+    /// `RIGID_INCREMENT_RIGHT` (default) or `_LEFT`.
     pub increment: i32,
     /// At most this many iterations (≥ 0; default 100).
     pub max_iterations: i32,
@@ -94,11 +128,17 @@ pub struct rigid_solver_options {
     pub gradient_tolerance: f64,
     /// Stop when ‖δ‖ ≤ this·(‖x‖ + this) (default 1e-12).
     pub step_tolerance: f64,
-    /// Stop when an accepted step lowers the cost by at most this·F
-    /// (default 1e-12).
+    /// Stop when an accepted step lowers the cost by at most this·F, or a
+    /// full Gauss–Newton step changes it by at most this·F (default 1e-9).
     pub cost_tolerance: f64,
-    /// λ₀ on diag(H) (> 0; default 1e-4).
+    /// λ₀ (> 0; default 1e-4).
     pub initial_damping: f64,
+    /// `RIGID_DAMPING_MARQUARDT` (default) or `_IDENTITY`.
+    pub damping: i32,
+    /// `RIGID_INITIALIZE_CHORDAL` (default) or `_NONE`.
+    pub initialization: i32,
+    /// Δ₀, the dogleg's first trust radius on ‖δ‖ (> 0; default 1e4).
+    pub initial_radius: f64,
 }
 
 /// One iteration: the cost F = ½Σρ(rᵀΩr) after it, ‖g‖∞ and ‖δ‖ of its
@@ -113,7 +153,7 @@ pub struct rigid_solver_iteration {
     pub gradient_norm: f64,
     /// ‖δ‖ of the step.
     pub step_norm: f64,
-    /// λ of the step (0 for Gauss–Newton).
+    /// λ of the step (0 for Gauss–Newton; the trust radius Δ for the dogleg).
     pub damping: f64,
     /// Seconds since the solve began.
     pub seconds: f64,
@@ -132,15 +172,25 @@ pub struct rigid_solver_summary {
     pub initial_cost: f64,
     /// The cost F at the end.
     pub final_cost: f64,
+    /// The cost F the iterations started from (after the initialization).
+    pub start_cost: f64,
     /// Iterations run (accepted or not).
     pub iterations: i32,
+    /// Iterations whose step was accepted.
+    pub accepted: i32,
     /// A `RIGID_STOP_*`.
     pub stop: i32,
+    /// The initialization the solve started from (`RIGID_INITIALIZE_*`;
+    /// NONE when it was not asked for or does not apply). `initial_cost` is
+    /// the cost before it.
+    pub initialization: i32,
     /// Unknowns of the normal equations.
     pub unknowns: size_t,
     /// Entries of the sparse Cholesky factor (0 when factored densely, at
     /// 96 unknowns or fewer).
     pub factor_entries: size_t,
+    /// The initialization.
+    pub time_initialize: f64,
     /// The sparsity pattern, the fill-reducing ordering and the symbolic
     /// factorization.
     pub time_symbolic: f64,
@@ -184,6 +234,7 @@ fn status_of(e: ProblemError) -> rigid_status {
         ProblemError::Unconstrained(_) => RIGID_STATUS_UNCONSTRAINED,
         ProblemError::BehindCamera(_) => RIGID_STATUS_BEHIND_CAMERA,
         ProblemError::Singular => RIGID_STATUS_SINGULAR,
+        ProblemError::OutOfMemory => RIGID_STATUS_OUT_OF_MEMORY,
     }
 }
 
@@ -191,15 +242,19 @@ impl rigid_solver_options {
     fn defaults() -> Self {
         let d = Options::default();
         rigid_solver_options {
-            method: RIGID_SOLVER_LM,
+            size: size_of::<rigid_solver_options>(),
+            method: RIGID_SOLVER_DOGLEG,
             robust: RIGID_ROBUST_NONE,
             robust_width: 1.0,
-            increment: RIGID_INCREMENT_LEFT,
+            increment: RIGID_INCREMENT_RIGHT,
             max_iterations: d.max_iterations as i32,
             gradient_tolerance: d.gradient_tolerance,
             step_tolerance: d.step_tolerance,
             cost_tolerance: d.cost_tolerance,
             initial_damping: d.initial_damping,
+            damping: RIGID_DAMPING_MARQUARDT,
+            initialization: RIGID_INITIALIZE_CHORDAL,
+            initial_radius: d.initial_radius,
         }
     }
 
@@ -216,23 +271,44 @@ impl rigid_solver_options {
             RIGID_INCREMENT_RIGHT => Increment::Right,
             _ => return Err(bad),
         };
-        let levenberg_marquardt = match self.method {
-            RIGID_SOLVER_LM => true,
-            RIGID_SOLVER_GN => false,
+        let method = match self.method {
+            RIGID_SOLVER_LM => Method::LevenbergMarquardt,
+            RIGID_SOLVER_GN => Method::GaussNewton,
+            RIGID_SOLVER_DOGLEG => Method::Dogleg,
+            _ => return Err(bad),
+        };
+        let damping = match self.damping {
+            RIGID_DAMPING_MARQUARDT => Damping::Marquardt,
+            RIGID_DAMPING_IDENTITY => Damping::Identity,
+            _ => return Err(bad),
+        };
+        let initialization = match self.initialization {
+            RIGID_INITIALIZE_NONE => Initialization::None,
+            RIGID_INITIALIZE_CHORDAL => Initialization::Chordal,
             _ => return Err(bad),
         };
         let max_iterations = usize::try_from(self.max_iterations).map_err(|_| bad)?;
         let o = Options {
-            levenberg_marquardt,
+            method,
+            damping,
+            initialization,
             max_iterations,
             gradient_tolerance: self.gradient_tolerance,
             step_tolerance: self.step_tolerance,
             cost_tolerance: self.cost_tolerance,
             initial_damping: self.initial_damping,
+            initial_radius: self.initial_radius,
             robust,
             increment,
         };
-        let doubles = [self.robust_width, o.gradient_tolerance, o.step_tolerance, o.cost_tolerance, o.initial_damping];
+        let doubles = [
+            self.robust_width,
+            o.gradient_tolerance,
+            o.step_tolerance,
+            o.cost_tolerance,
+            o.initial_damping,
+            o.initial_radius,
+        ];
         if doubles.iter().any(|v| v.is_nan()) {
             return Err(RIGID_STATUS_NON_FINITE);
         }
@@ -240,14 +316,28 @@ impl rigid_solver_options {
     }
 }
 
-/// The options at `options`, or the defaults for NULL.
+/// The options at `options`, or the defaults for NULL: the caller's first
+/// `size` bytes over the defaults (INVALID_ARGUMENT for a size below the
+/// first version's or above this one's), checked.
 unsafe fn options_in(options: *const rigid_solver_options) -> FfiResult<Options> {
-    if options.is_null() {
-        return rigid_solver_options::defaults().to_core();
+    let mut o = rigid_solver_options::defaults();
+    if !options.is_null() {
+        // SAFETY: `options` is not NULL (checked) and valid for reads of its leading `size` field (ffi contract 1).
+        let size: size_t = unsafe { read(options.cast::<size_t>())? };
+        if !(OPTIONS_MIN_SIZE..=size_of::<rigid_solver_options>()).contains(&size) {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        // SAFETY: the caller's struct is valid for reads of its `size` bytes (its own header's
+        // sizeof, ffi contract 1); `o` is a plain-old-data struct of at least `size` bytes, every
+        // bit pattern of whose fields is valid, and the two do not overlap.
+        unsafe { std::ptr::copy_nonoverlapping(options.cast::<u8>(), (&raw mut o).cast::<u8>(), size) };
     }
-    // SAFETY: `options` is not NULL (checked) and valid for reads (ffi contract 1).
-    unsafe { read(options)? }.to_core()
+    o.to_core()
 }
+
+/// The size of the options through `initial_damping`, the first version.
+const OPTIONS_MIN_SIZE: usize =
+    std::mem::offset_of!(rigid_solver_options, initial_damping) + size_of::<f64>();
 
 /// The problem behind a handle, for reading.
 unsafe fn problem_ref<'a>(p: *const rigid_problem) -> FfiResult<&'a rigid_problem> {
@@ -608,7 +698,13 @@ fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
     rigid_solver_summary {
         initial_cost: s.initial_cost,
         final_cost: s.final_cost,
+        start_cost: s.start_cost,
         iterations: s.iterations.len() as i32,
+        accepted: s.accepted() as i32,
+        initialization: match s.initialization {
+            Initialization::None => RIGID_INITIALIZE_NONE,
+            Initialization::Chordal => RIGID_INITIALIZE_CHORDAL,
+        },
         stop: match s.stop {
             Stop::Gradient => RIGID_STOP_GRADIENT,
             Stop::Step => RIGID_STOP_STEP,
@@ -617,9 +713,11 @@ fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
             Stop::NothingToDo => RIGID_STOP_NOTHING_TO_DO,
             Stop::Singular => RIGID_STOP_SINGULAR,
             Stop::Interrupted => RIGID_STOP_INTERRUPTED,
+            Stop::NoDecrease => RIGID_STOP_NO_DECREASE,
         },
         unknowns: s.unknowns,
         factor_entries: s.factor_entries,
+        time_initialize: s.timing.initialize,
         time_symbolic: s.timing.symbolic,
         time_linearize: s.timing.linearize,
         time_factorize: s.timing.factorize,
@@ -713,11 +811,19 @@ pub unsafe extern "C" fn rigid_problem_marginal(
     })
 }
 
-fn format_in(format: i32) -> FfiResult<Option<InfoOrder>> {
+/// A file format: g2o with its information convention, or TORO with its
+/// entry order.
+enum FileFormat {
+    G2o(Information),
+    Toro(InfoOrder),
+}
+
+fn format_in(format: i32) -> FfiResult<FileFormat> {
     match format {
-        RIGID_FORMAT_G2O => Ok(None),
-        RIGID_FORMAT_TORO => Ok(Some(InfoOrder::TranslationFirst)),
-        RIGID_FORMAT_TORO_ROTATION_FIRST => Ok(Some(InfoOrder::RotationFirst)),
+        RIGID_FORMAT_G2O => Ok(FileFormat::G2o(Information::QuaternionVector)),
+        RIGID_FORMAT_G2O_LOG => Ok(FileFormat::G2o(Information::Log)),
+        RIGID_FORMAT_TORO => Ok(FileFormat::Toro(InfoOrder::TranslationFirst)),
+        RIGID_FORMAT_TORO_ROTATION_FIRST => Ok(FileFormat::Toro(InfoOrder::RotationFirst)),
         _ => Err(RIGID_STATUS_INVALID_ARGUMENT),
     }
 }
@@ -763,8 +869,8 @@ pub unsafe extern "C" fn rigid_problem_read(
             return Err(fail(line, "not UTF-8 text"));
         };
         let read = match order {
-            None => g2o::read_g2o(s),
-            Some(o) => g2o::read_toro(s, o),
+            FileFormat::G2o(info) => g2o::read_g2o(s, info),
+            FileFormat::Toro(o) => g2o::read_toro(s, o),
         };
         let graph = read.map_err(|e| {
             let msg = e.to_string();
@@ -788,7 +894,9 @@ pub unsafe extern "C" fn rigid_problem_read(
 /// formats and are left out), into `buf` (`size` bytes, with a NUL) and its
 /// length into `out_len` (optional when `size` > 0), as `snprintf`: `size`
 /// 0 queries the length. Statuses: OK, NULL_ARGUMENT, INVALID_ARGUMENT
-/// (format), BUFFER_TOO_SMALL.
+/// (format), BUFFER_TOO_SMALL, NOT_REPRESENTABLE (an information entry
+/// beyond the double range in the format's convention: above DBL_MAX/4 in
+/// a rotation row for `RIGID_FORMAT_G2O`).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_write(
@@ -815,11 +923,12 @@ pub unsafe extern "C" fn rigid_problem_write(
             g.edges.push(Edge { from: h.ids[from], to: h.ids[to], measurement: *z, information: *info });
         }
         let mut text = String::new();
+        // Writing to a String fails only on an entry beyond the double range.
         match order {
-            None => g2o::write_g2o(&g, &mut text),
-            Some(o) => g2o::write_toro(&g, o, &mut text),
+            FileFormat::G2o(info) => g2o::write_g2o(&g, info, &mut text),
+            FileFormat::Toro(o) => g2o::write_toro(&g, o, &mut text),
         }
-        .map_err(|_| RIGID_STATUS_PANIC)?;
+        .map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
         // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
         unsafe { text_out(text.as_bytes(), buf, size, out_len) }
     })

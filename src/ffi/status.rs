@@ -46,6 +46,9 @@ pub enum rigid_status {
     /// variables with no fixed variable and no prior (the gauge), or a free
     /// variable without factors. Fix a variable or add a prior.
     RIGID_STATUS_UNCONSTRAINED = 14,
+    /// The factorization of a least-squares problem's normal equations does
+    /// not fit in memory; nothing was changed.
+    RIGID_STATUS_OUT_OF_MEMORY = 15,
 }
 
 impl rigid_status {
@@ -71,6 +74,7 @@ impl rigid_status {
             rigid_status::RIGID_STATUS_UNCONSTRAINED => {
                 "a free variable is unconstrained (no fixed variable or prior in its group, or no factor)\0"
             }
+            rigid_status::RIGID_STATUS_OUT_OF_MEMORY => "the problem's factorization does not fit in memory\0",
         }
     }
 
@@ -93,6 +97,7 @@ impl rigid_status {
             RIGID_STATUS_BUFFER_TOO_SMALL,
             RIGID_STATUS_UNKNOWN_VARIABLE,
             RIGID_STATUS_UNCONSTRAINED,
+            RIGID_STATUS_OUT_OF_MEMORY,
         ]
         .into_iter()
         .find(|s| *s as i32 == code)
@@ -113,12 +118,12 @@ mod tests {
 
     #[test]
     fn codes_are_fixed_and_messages_static() {
-        for code in 0..15 {
+        for code in 0..16 {
             let s = rigid_status::from_code(code).unwrap();
             assert_eq!(s as i32, code);
             assert!(s.message().ends_with('\0') && s.message().len() > 1);
         }
-        assert!(rigid_status::from_code(15).is_none());
+        assert!(rigid_status::from_code(16).is_none());
         // SAFETY: `rigid_status_str` returns a static NUL-terminated string.
         let unknown = unsafe { std::ffi::CStr::from_ptr(rigid_status_str(-5)) };
         assert_eq!(unknown.to_str().unwrap(), "unknown status");

@@ -21,17 +21,17 @@ use crate::camera::{Pinhole, Vec2};
 use crate::factors::{self, Increment};
 use crate::se3::{self, Mat6, Vec6};
 use crate::{Mat3, Pose3D, Vec3};
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::sparse::linalg::cholesky::{LltRef, SymbolicCholesky, factorize_symbolic_cholesky};
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, Par, Side};
+use linear::{Layout, Solver};
 use nalgebra::{DMatrix, Matrix2};
 use std::time::Instant;
 
-pub type Mat2 = Matrix2<f64>;
+mod initialize;
+mod linear;
 
-/// Systems of at most this many unknowns are factored densely.
-pub const DENSE_MAX: usize = 96;
+pub use initialize::initialize;
+pub use linear::DENSE_MAX;
+
+pub type Mat2 = Matrix2<f64>;
 
 /// A robust kernel ρ on the squared Mahalanobis norm `s = rᵀΩr` of a factor:
 /// the cost is `½ Σ ρ(sₖ)`, linearized by the weights `ρ'(sₖ)` (iteratively
@@ -68,11 +68,49 @@ impl Robust {
     }
 }
 
+/// How a step is found from the linearization.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Levenberg–Marquardt: `(H + λD)δ = −g`, λ by Nielsen's rule.
+    LevenbergMarquardt,
+    /// Gauss–Newton, undamped: `Hδ = −g`. A step that does not lower the
+    /// cost is refused and the solve stops ([`Stop::NoDecrease`]).
+    GaussNewton,
+    /// Powell's dogleg in a trust region of radius Δ (on ‖δ‖): the
+    /// Gauss–Newton step where it fits, else towards it from the
+    /// steepest-descent (Cauchy) step; Δ grows to 3‖δ‖ when the model
+    /// predicts the decrease well (ρ > ¾) and shrinks to ‖δ‖/4 when not
+    /// (ρ < ¼). A rejected step costs no factorization.
+    Dogleg,
+}
+
+/// The D of Levenberg–Marquardt's `(H + λD)δ = −g`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Damping {
+    /// D = diag(H), clamped to [1e-6, 1e32]: Marquardt's scaling (Ceres's).
+    Marquardt,
+    /// D = I (GTSAM's default).
+    Identity,
+}
+
+/// Where the free poses start.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initialization {
+    /// At their values in the problem.
+    None,
+    /// From the chordal relaxation of the rotations (Carlone et al., ICRA
+    /// 2015) and the translations then linear, when every factor is a
+    /// relative pose or a pose prior; else at their values
+    /// ([`initialize`]).
+    Chordal,
+}
+
 /// The method and its stopping rules.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    /// Levenberg–Marquardt (else Gauss–Newton, undamped).
-    pub levenberg_marquardt: bool,
+    pub method: Method,
+    pub damping: Damping,
+    pub initialization: Initialization,
     pub max_iterations: usize,
     /// Stop when ‖g‖∞ ≤ this (g = Σ w Jᵀ Ω r, the cost's gradient).
     pub gradient_tolerance: f64,
@@ -81,8 +119,10 @@ pub struct Options {
     pub step_tolerance: f64,
     /// Stop when an accepted step lowers F by at most this · F.
     pub cost_tolerance: f64,
-    /// λ₀, the first damping (on diag(H), so dimensionless).
+    /// λ₀, the first damping (dimensionless on diag(H)).
     pub initial_damping: f64,
+    /// Δ₀, the first trust radius of the dogleg (on ‖δ‖; Ceres's default).
+    pub initial_radius: f64,
     /// The kernel of every factor.
     pub robust: Robust,
     /// The side of the pose increment.
@@ -92,14 +132,17 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Self {
         Options {
-            levenberg_marquardt: true,
+            method: Method::Dogleg,
+            damping: Damping::Marquardt,
+            initialization: Initialization::Chordal,
             max_iterations: 100,
             gradient_tolerance: 1e-10,
             step_tolerance: 1e-12,
-            cost_tolerance: 1e-12,
+            cost_tolerance: 1e-9,
             initial_damping: 1e-4,
+            initial_radius: 1e4,
             robust: Robust::None,
-            increment: Increment::Left,
+            increment: Increment::Right,
         }
     }
 }
@@ -112,12 +155,15 @@ impl Options {
             && tol(self.cost_tolerance)
             && self.initial_damping.is_finite()
             && self.initial_damping > 0.0
+            && self.initial_radius.is_finite()
+            && self.initial_radius > 0.0
             && self.robust.valid()
     }
 }
 
-/// One iteration: the cost after it, ‖g‖∞ and ‖δ‖ of its linearization, λ,
-/// whether its step was accepted, and the seconds since the solve began.
+/// One iteration: the cost after it, ‖g‖∞ and ‖δ‖ of its linearization, λ
+/// (the dogleg's radius Δ), whether its step was accepted, and the seconds
+/// since the solve began.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Iteration {
     pub cost: f64,
@@ -128,12 +174,14 @@ pub struct Iteration {
     pub seconds: f64,
 }
 
-/// Why the optimization stopped.
+/// Why the optimization stopped. The first three are convergence; the
+/// others are not.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stop {
     Gradient,
     Step,
     Cost,
+    /// The iterations ran out before a convergence rule held.
     MaxIterations,
     /// No free variable, or no factor.
     NothingToDo,
@@ -143,11 +191,24 @@ pub enum Stop {
     Singular,
     /// The per-iteration callback asked to stop.
     Interrupted,
+    /// A Gauss–Newton step did not lower the cost: it is refused and the
+    /// last estimate kept.
+    NoDecrease,
+}
+
+impl Stop {
+    /// Whether a convergence rule stopped the solve (or there was nothing
+    /// to do).
+    pub fn converged(self) -> bool {
+        matches!(self, Stop::Gradient | Stop::Step | Stop::Cost | Stop::NothingToDo)
+    }
 }
 
 /// Where the time of a solve went, in seconds.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Timing {
+    /// The initialization (the chordal relaxation and its linear solves).
+    pub initialize: f64,
     /// The sparsity pattern, the fill-reducing ordering and the symbolic
     /// factorization (once per solve).
     pub symbolic: f64,
@@ -163,14 +224,27 @@ pub struct Timing {
 /// What a solve did.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Summary {
+    /// The cost at the problem's values.
     pub initial_cost: f64,
     pub final_cost: f64,
+    /// The cost the iterations started from (after the initialization).
+    pub start_cost: f64,
     pub iterations: Vec<Iteration>,
     pub stop: Stop,
     pub timing: Timing,
     /// Unknowns, and the entries of the Cholesky factor (0 when dense).
     pub unknowns: usize,
     pub factor_entries: usize,
+    /// The initialization the solve started from: [`Initialization::None`]
+    /// when it was not asked for or does not apply.
+    pub initialization: Initialization,
+}
+
+impl Summary {
+    /// The iterations whose step was accepted.
+    pub fn accepted(&self) -> usize {
+        self.iterations.iter().filter(|i| i.accepted).count()
+    }
 }
 
 /// Why a problem cannot be built or solved; the problem is unchanged.
@@ -197,6 +271,8 @@ pub enum ProblemError {
     InvalidOption,
     /// The normal equations are not positive definite (marginals).
     Singular,
+    /// The factorization of the normal equations does not fit in memory.
+    OutOfMemory,
 }
 
 /// A variable and its value.
@@ -565,6 +641,12 @@ impl Problem {
         self.optimize_with(options, &mut |_| true)
     }
 
+    /// The layout of the problem's normal equations.
+    fn layout(&self) -> Layout {
+        let pairs: Vec<_> = self.factors.iter().map(Factor::variables).collect();
+        Layout::new(self.values.iter().map(Variable::dim).collect(), &self.fixed, &pairs)
+    }
+
     /// As [`Problem::optimize`], calling `on_iteration` after each iteration;
     /// it returns false to stop ([`Stop::Interrupted`]).
     pub fn optimize_with(
@@ -574,38 +656,66 @@ impl Problem {
     ) -> Result<Summary, ProblemError> {
         let start = Instant::now();
         self.check(options)?;
-        let f0 = self.cost(options.robust).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
+        let f_file = self.cost(options.robust).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
+        let mut x = self.values.clone();
+        let mut timing = Timing::default();
+        let mut initialization = Initialization::None;
+        if options.initialization == Initialization::Chordal {
+            let t = Instant::now();
+            if let Some(start) = initialize(self)
+                && cost(&self.factors, &start, options.robust).is_some_and(f64::is_finite)
+            {
+                x = start;
+                initialization = Initialization::Chordal;
+            }
+            timing.initialize = t.elapsed().as_secs_f64();
+        }
+        let f0 = if initialization == Initialization::None {
+            f_file
+        } else {
+            cost(&self.factors, &x, options.robust).unwrap_or(f_file)
+        };
         let mut summary = Summary {
-            initial_cost: f0,
+            initial_cost: f_file,
             final_cost: f0,
+            start_cost: f0,
             iterations: Vec::new(),
             stop: Stop::MaxIterations,
-            timing: Timing::default(),
+            timing,
             unknowns: 0,
             factor_entries: 0,
+            initialization,
         };
-        let layout = Layout::new(&self.values, &self.fixed, &self.factors);
+        let layout = self.layout();
         summary.unknowns = layout.dim;
         if layout.dim == 0 || self.factors.is_empty() {
             summary.stop = Stop::NothingToDo;
+            summary.final_cost = f_file;
             summary.timing.total = start.elapsed().as_secs_f64();
             return Ok(summary);
         }
         let t = Instant::now();
-        let mut solver = Solver::new(&layout);
+        let mut solver = Solver::new(&layout).ok_or(ProblemError::OutOfMemory)?;
         summary.factor_entries = solver.factor_entries();
         summary.timing.symbolic = t.elapsed().as_secs_f64();
-        let mut x = self.values.clone();
         let mut f = f0;
-        let lm = options.levenberg_marquardt;
+        let method = options.method;
+        let lm = method == Method::LevenbergMarquardt;
         let mut lambda = if lm { options.initial_damping } else { 0.0 };
         let mut nu = 2.0;
+        let mut radius = options.initial_radius;
         let t = Instant::now();
         // `a` is H + λ_a·D: damped in place, re-damped by the change of λ
-        // after a rejected step; `d` is D, from the undamped diagonal.
-        let (mut a, mut g) = layout.linearize(&self.factors, &x, options);
-        let mut d = layout.damping_diagonal(&a);
+        // after a rejected step; `d` is D.
+        let (mut a, mut g) = self.linearize(&layout, &x, options);
+        let diagonal = |a: &[f64]| match options.damping {
+            Damping::Marquardt => layout.damping_diagonal(a),
+            Damping::Identity => vec![1.0; layout.dim],
+        };
+        let mut d = diagonal(&a);
         let mut lambda_a = 0.0;
+        // Dogleg: the Gauss–Newton and Cauchy steps of the linearization.
+        let mut steps: Option<(Vec<f64>, Vec<f64>)> = None;
         summary.timing.linearize += t.elapsed().as_secs_f64();
         for _ in 0..options.max_iterations {
             let gradient_norm = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -614,9 +724,17 @@ impl Problem {
                 break;
             }
             let t = Instant::now();
-            layout.damp(&mut a, &d, lambda - lambda_a);
-            lambda_a = lambda;
-            let step = solver.factor(&layout, &a).and_then(|c| c.solve(&g.iter().map(|v| -v).collect::<Vec<_>>()));
+            let step = if method == Method::Dogleg {
+                if steps.is_none() {
+                    steps = dogleg_steps(&layout, &mut solver, &mut a, &d, &mut lambda_a, &g);
+                }
+                steps.as_ref().map(|(gn, sd)| dogleg(gn, sd, radius))
+            } else {
+                layout.damp(&mut a, &d, lambda - lambda_a);
+                lambda_a = lambda;
+                let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
+                solver.factor(&layout, &a).and_then(|mut c| c.solve(&minus_g))
+            };
             summary.timing.factorize += t.elapsed().as_secs_f64();
             let Some(delta) = step else {
                 if lm && lambda < 1e16 {
@@ -627,48 +745,77 @@ impl Problem {
                 summary.stop = Stop::Singular;
                 break;
             };
-            let step_norm = delta.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let step_norm = norm(&delta);
             let t = Instant::now();
             // x moves in place; `backup` holds the free variables before.
             let backup: Vec<Variable> = layout.free.iter().map(|&k| x[k]).collect();
-            layout.retract(&mut x, &delta, options.increment);
+            retract(&layout, &mut x, &delta, options.increment);
             let f_new = cost(&self.factors, &x, options.robust).unwrap_or(f64::INFINITY);
             summary.timing.evaluate += t.elapsed().as_secs_f64();
-            // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ, which is
-            // ½(−gᵀδ + λ δᵀDδ) since (H + λD)δ = −g.
-            let g_delta: f64 = g.iter().zip(&delta).map(|(a, b)| a * b).sum();
-            let d_term: f64 = d.iter().zip(&delta).map(|(d, v)| d * v * v).sum();
-            let predicted = 0.5 * (-g_delta + lambda * d_term);
+            // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ: for
+            // (H + λD)δ = −g, ½(−gᵀδ + λ δᵀDδ).
+            let g_delta = dot(&g, &delta);
+            let predicted = if method == Method::Dogleg {
+                let h_delta = layout.multiply(&a, &delta);
+                let d_term: f64 = d.iter().zip(&delta).map(|(d, v)| d * v * v).sum();
+                -g_delta - 0.5 * (dot(&h_delta, &delta) - lambda_a * d_term)
+            } else {
+                let d_term: f64 = d.iter().zip(&delta).map(|(d, v)| d * v * v).sum();
+                0.5 * (-g_delta + lambda * d_term)
+            };
             let rho = if predicted > 0.0 { (f - f_new) / predicted } else { -1.0 };
-            let accepted = f_new.is_finite() && (!lm || rho > 0.0);
+            let accepted = f_new.is_finite() && if method == Method::GaussNewton { f_new < f } else { rho > 0.0 };
             let it = Iteration {
                 cost: if accepted { f_new } else { f },
                 gradient_norm,
                 step_norm,
-                damping: lambda,
+                damping: if method == Method::Dogleg { radius } else { lambda },
                 accepted,
                 seconds: start.elapsed().as_secs_f64(),
             };
             summary.iterations.push(it);
+            let x_norm = norm_of(&backup);
+            let small_step = step_norm <= options.step_tolerance * (x_norm + options.step_tolerance);
+            let within_tolerance = (f - f_new).abs() <= options.cost_tolerance * f.max(f64::MIN_POSITIVE);
             if accepted {
-                let decrease = f - f_new;
-                let x_norm = norm_of(&backup);
                 f = f_new;
-                if lm {
-                    lambda *= (1.0f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3));
-                    nu = 2.0;
+                match method {
+                    Method::LevenbergMarquardt => {
+                        lambda *= (1.0f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3));
+                        nu = 2.0;
+                    }
+                    Method::Dogleg if rho > 0.75 => radius = radius.max(3.0 * step_norm),
+                    Method::Dogleg if rho < 0.25 => radius = step_norm / 4.0,
+                    _ => {}
                 }
-                if step_norm <= options.step_tolerance * (x_norm + options.step_tolerance) {
+                if small_step {
                     summary.stop = Stop::Step;
-                } else if decrease.abs() <= options.cost_tolerance * f.max(f64::MIN_POSITIVE) {
+                } else if within_tolerance {
                     summary.stop = Stop::Cost;
                 }
             } else {
                 for (&k, v) in layout.free.iter().zip(backup) {
                     x[k] = v;
                 }
-                lambda *= nu;
-                nu *= 2.0;
+                match method {
+                    Method::LevenbergMarquardt => {
+                        lambda *= nu;
+                        nu *= 2.0;
+                    }
+                    // A full Gauss–Newton step that changes the cost by
+                    // less than the tolerance either way is at the minimum.
+                    Method::GaussNewton if within_tolerance && f_new.is_finite() => summary.stop = Stop::Cost,
+                    Method::GaussNewton => summary.stop = Stop::NoDecrease,
+                    Method::Dogleg => {
+                        let full = steps.as_ref().is_some_and(|(gn, _)| norm(gn) <= radius);
+                        if full && within_tolerance && f_new.is_finite() {
+                            summary.stop = Stop::Cost;
+                        } else if small_step {
+                            summary.stop = Stop::Step;
+                        }
+                        radius = step_norm / 4.0;
+                    }
+                }
             }
             if !on_iteration(&it) && summary.stop == Stop::MaxIterations {
                 summary.stop = Stop::Interrupted;
@@ -678,9 +825,10 @@ impl Problem {
             }
             if accepted {
                 let t = Instant::now();
-                (a, g) = layout.linearize(&self.factors, &x, options);
-                d = layout.damping_diagonal(&a);
+                (a, g) = self.linearize(&layout, &x, options);
+                d = diagonal(&a);
                 lambda_a = 0.0;
+                steps = None;
                 summary.timing.linearize += t.elapsed().as_secs_f64();
             }
         }
@@ -688,6 +836,22 @@ impl Problem {
         summary.final_cost = f;
         summary.timing.total = start.elapsed().as_secs_f64();
         Ok(summary)
+    }
+
+    /// The entries of the lower triangle of H and g, at `x`.
+    fn linearize(&self, layout: &Layout, x: &[Variable], options: &Options) -> (Vec<f64>, Vec<f64>) {
+        let (mut h, mut g) = layout.zeros();
+        for (k, f) in self.factors.iter().enumerate() {
+            let Some((r, j)) = f.linearize(x, options.increment) else { continue };
+            let w = options.robust.rho(r.dot(&(f.information * r))).1;
+            let sums = (&mut h[..], &mut g[..]);
+            match f.kind {
+                Kind::Between { .. } | Kind::Prior { .. } => accumulate::<6>(layout, sums, f, k, w, &r, &j),
+                Kind::PointObservation { .. } => accumulate::<3>(layout, sums, f, k, w, &r, &j),
+                Kind::Projection { .. } => accumulate::<2>(layout, sums, f, k, w, &r, &j),
+            }
+        }
+        (h, g)
     }
 
     /// The marginal covariances of the variables `ids` at the current values
@@ -703,12 +867,12 @@ impl Problem {
         if let Some(&k) = ids.iter().find(|&&k| k >= self.values.len()) {
             return Err(ProblemError::UnknownVariable(k));
         }
-        let layout = Layout::new(&self.values, &self.fixed, &self.factors);
+        let layout = self.layout();
         if layout.dim == 0 {
             return Ok(vec![None; ids.len()]);
         }
-        let mut solver = Solver::new(&layout);
-        let (h, _) = layout.linearize(&self.factors, &self.values, options);
+        let mut solver = Solver::new(&layout).ok_or(ProblemError::OutOfMemory)?;
+        let (h, _) = self.linearize(&layout, &self.values, options);
         let mut chol = solver.factor(&layout, &h).ok_or(ProblemError::Singular)?;
         let covariances = ids
             .iter()
@@ -736,6 +900,71 @@ fn cost(factors: &[Factor], x: &[Variable], robust: Robust) -> Option<f64> {
     Some(sum)
 }
 
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
+}
+
+fn norm(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// Powell's dogleg steps of the linearization (H in `a`, g): the
+/// Gauss–Newton step `−H⁻¹g` and the Cauchy step `−α g`, α = gᵀg / gᵀHg
+/// (the model's minimum along −g). When H is not positive definite it is
+/// damped by μ·D, μ from 1e-12 up by 100 to 1e16 (`lambda_a` receives μ);
+/// None beyond.
+fn dogleg_steps(
+    layout: &Layout,
+    solver: &mut Solver,
+    a: &mut [f64],
+    d: &[f64],
+    lambda_a: &mut f64,
+    g: &[f64],
+) -> Option<(Vec<f64>, Vec<f64>)> {
+    let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
+    let mut mu = 0.0;
+    let gn = loop {
+        layout.damp(a, d, mu - *lambda_a);
+        *lambda_a = mu;
+        if let Some(step) = solver.factor(layout, a).and_then(|mut c| c.solve(&minus_g)) {
+            break step;
+        }
+        mu = if mu == 0.0 { 1e-12 } else { mu * 100.0 };
+        if mu > 1e16 {
+            return None;
+        }
+    };
+    let hg = layout.multiply(a, g);
+    let g2 = dot(g, g);
+    let ghg = dot(&hg, g) - *lambda_a * d.iter().zip(g).map(|(d, v)| d * v * v).sum::<f64>();
+    let alpha = if ghg > 0.0 { g2 / ghg } else { f64::INFINITY };
+    let sd = if alpha.is_finite() { g.iter().map(|v| -alpha * v).collect() } else { minus_g };
+    Some((gn, sd))
+}
+
+/// The dogleg step of radius Δ: the Gauss–Newton step inside the region;
+/// else the Cauchy step cut to the boundary when it reaches it; else the
+/// point of the boundary on the segment from the Cauchy step to the
+/// Gauss–Newton step.
+fn dogleg(gn: &[f64], sd: &[f64], radius: f64) -> Vec<f64> {
+    let n_gn = norm(gn);
+    if n_gn <= radius {
+        return gn.to_vec();
+    }
+    let n_sd = norm(sd);
+    if n_sd >= radius || !n_sd.is_finite() {
+        let s = if n_sd.is_finite() { radius / n_sd } else { 0.0 };
+        return sd.iter().map(|v| s * v).collect();
+    }
+    // ‖sd + β(gn − sd)‖ = Δ, β in (0, 1].
+    let p: Vec<f64> = gn.iter().zip(sd).map(|(a, b)| a - b).collect();
+    let (a, b, c) = (dot(&p, &p), 2.0 * dot(sd, &p), n_sd * n_sd - radius * radius);
+    let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
+    // The positive root, without cancellation.
+    let beta = if b > 0.0 { -2.0 * c / (b + disc) } else { (disc - b) / (2.0 * a) };
+    sd.iter().zip(&p).map(|(s, p)| s + beta * p).collect()
+}
+
 /// ‖x‖ of the stacked logs of poses and points.
 fn norm_of(x: &[Variable]) -> f64 {
     x.iter()
@@ -747,297 +976,49 @@ fn norm_of(x: &[Variable]) -> f64 {
         .sqrt()
 }
 
-/// The unknowns of a problem and the pattern of the lower triangle of H in
-/// compressed columns: free variable k owns columns `column[k]..+dim`; the
-/// column of its local index j holds its own rows j.. first, then the rows
-/// of each neighbour of higher index, in order.
-struct Layout {
-    column: Vec<Option<usize>>,
-    dims: Vec<usize>,
-    dim: usize,
-    pattern: SymbolicSparseColMat<usize>,
-    /// The entry of each diagonal element of H.
-    diag: Vec<usize>,
-    /// Per factor (used when its two variables are free): the offset of the
-    /// higher one's rows in the lower one's columns, after its own rows.
-    offsets: Vec<usize>,
-    /// The free variables, in column order.
-    free: Vec<usize>,
+/// Adds one factor's w·JᵀΩJ and w·JᵀΩr, its residual of dimension M (the
+/// first M rows of the padded r and J); `k` is the factor's index.
+fn accumulate<const M: usize>(
+    layout: &Layout,
+    (h, g): (&mut [f64], &mut [f64]),
+    f: &Factor,
+    k: usize,
+    w: f64,
+    r: &Vec6,
+    j: &[Mat6; 2],
+) {
+    let wi = f.information.fixed_view::<M, M>(0, 0) * w;
+    let r = r.fixed_rows::<M>(0);
+    let jm = [j[0].fixed_rows::<M>(0), j[1].fixed_rows::<M>(0)];
+    let vars = f.variables();
+    let free = |s: usize| vars[s].filter(|&v| layout.column[v].is_some());
+    let mut jt_w = [nalgebra::SMatrix::<f64, 6, M>::zeros(); 2];
+    for s in 0..2 {
+        let Some(v) = free(s) else { continue };
+        jt_w[s] = jm[s].transpose() * wi;
+        layout.add_gradient(g, v, &(jt_w[s] * r));
+        layout.add_diagonal(h, v, &(jt_w[s] * jm[s]));
+    }
+    if let (Some(a), Some(b)) = (free(0), free(1)) {
+        // The lower block (hi, lo): rows of the higher variable.
+        let (lo, hi, s_lo, s_hi) = if a < b { (a, b, 0, 1) } else { (b, a, 1, 0) };
+        layout.add_lower(h, k, lo, hi, &(jt_w[s_hi] * jm[s_lo]));
+    }
 }
 
-impl Layout {
-    fn new(values: &[Variable], fixed: &[bool], factors: &[Factor]) -> Layout {
-        let n = values.len();
-        let dims: Vec<usize> = values.iter().map(Variable::dim).collect();
-        let mut column = vec![None; n];
-        let mut dim = 0;
-        for k in 0..n {
-            if !fixed[k] {
-                column[k] = Some(dim);
-                dim += dims[k];
+/// Moves the free variables of `x` by the step δ.
+fn retract(layout: &Layout, x: &mut [Variable], delta: &[f64], increment: Increment) {
+    for &k in &layout.free {
+        let a = layout.column[k].unwrap_or(0);
+        x[k] = match x[k] {
+            Variable::Pose(p) => {
+                let e = se3::exp(&Vec6::from_column_slice(&delta[a..a + 6]));
+                Variable::Pose(match increment {
+                    Increment::Left => e.compose(&p),
+                    Increment::Right => p.compose(&e),
+                })
             }
-        }
-        let pair = |f: &Factor| match f.variables() {
-            [Some(a), Some(b)] if column[a].is_some() && column[b].is_some() => Some((a.min(b), a.max(b))),
-            _ => None,
+            Variable::Point(p) => Variable::Point(p + Vec3::from_column_slice(&delta[a..a + 3])),
         };
-        let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for (lo, hi) in factors.iter().filter_map(pair) {
-            neighbours[lo].push(hi);
-        }
-        for v in &mut neighbours {
-            v.sort_unstable();
-            v.dedup();
-        }
-        // offset[lo][i]: where neighbour i's rows start after lo's own.
-        let starts: Vec<Vec<usize>> = neighbours
-            .iter()
-            .map(|v| {
-                v.iter()
-                    .scan(0, |acc, &hi| {
-                        let s = *acc;
-                        *acc += dims[hi];
-                        Some(s)
-                    })
-                    .collect()
-            })
-            .collect();
-        let offsets = factors
-            .iter()
-            .map(|f| pair(f).map_or(0, |(lo, hi)| starts[lo][neighbours[lo].binary_search(&hi).unwrap_or(0)]))
-            .collect();
-        let mut col_ptr = Vec::with_capacity(dim + 1);
-        let mut row_idx = Vec::new();
-        let mut diag = Vec::with_capacity(dim);
-        col_ptr.push(0);
-        for k in 0..n {
-            let Some(c0) = column[k] else { continue };
-            for j in 0..dims[k] {
-                diag.push(row_idx.len());
-                row_idx.extend(c0 + j..c0 + dims[k]);
-                for &hi in &neighbours[k] {
-                    let r0 = column[hi].unwrap_or(0);
-                    row_idx.extend(r0..r0 + dims[hi]);
-                }
-                col_ptr.push(row_idx.len());
-            }
-        }
-        let free = (0..n).filter(|&k| column[k].is_some()).collect();
-        let pattern = SymbolicSparseColMat::new_checked(dim, dim, col_ptr, None, row_idx);
-        Layout { column, dims, dim, pattern, diag, offsets, free }
-    }
-
-    /// The entries of the lower triangle of H and g, at `x`.
-    fn linearize(&self, factors: &[Factor], x: &[Variable], options: &Options) -> (Vec<f64>, Vec<f64>) {
-        let mut h = vec![0.0; self.pattern.row_idx().len()];
-        let mut g = vec![0.0; self.dim];
-        for (f, &off) in factors.iter().zip(&self.offsets) {
-            let Some((r, j)) = f.linearize(x, options.increment) else { continue };
-            let w = options.robust.rho(r.dot(&(f.information * r))).1;
-            let vars = f.variables();
-            let free: [Option<(usize, usize)>; 2] =
-                std::array::from_fn(|s| vars[s].and_then(|v| self.column[v].map(|c| (v, c))));
-            let sums = (&mut h[..], &mut g[..]);
-            match f.kind {
-                Kind::Between { .. } | Kind::Prior { .. } => self.accumulate::<6>(sums, f, w, &r, &j, free, off),
-                Kind::PointObservation { .. } => self.accumulate::<3>(sums, f, w, &r, &j, free, off),
-                Kind::Projection { .. } => self.accumulate::<2>(sums, f, w, &r, &j, free, off),
-            }
-        }
-        (h, g)
-    }
-
-    /// Adds one factor's w·JᵀΩJ and w·JᵀΩr, its residual of dimension M
-    /// (the first M rows of the padded r and J).
-    #[allow(clippy::too_many_arguments)]
-    fn accumulate<const M: usize>(
-        &self,
-        (h, g): (&mut [f64], &mut [f64]),
-        f: &Factor,
-        w: f64,
-        r: &Vec6,
-        j: &[Mat6; 2],
-        free: [Option<(usize, usize)>; 2],
-        off: usize,
-    ) {
-        let wi = f.information.fixed_view::<M, M>(0, 0) * w;
-        let r = r.fixed_rows::<M>(0);
-        let jm = [j[0].fixed_rows::<M>(0), j[1].fixed_rows::<M>(0)];
-        let mut jt_w = [nalgebra::SMatrix::<f64, 6, M>::zeros(); 2];
-        for s in 0..2 {
-            let Some((v, c)) = free[s] else { continue };
-            jt_w[s] = jm[s].transpose() * wi;
-            let gs = jt_w[s] * r;
-            for (k, gk) in g[c..c + self.dims[v]].iter_mut().enumerate() {
-                *gk += gs[k];
-            }
-            let hss = jt_w[s] * jm[s];
-            for jj in 0..self.dims[v] {
-                let p = self.pattern.col_ptr()[c + jj];
-                for ii in jj..self.dims[v] {
-                    h[p + ii - jj] += hss[(ii, jj)];
-                }
-            }
-        }
-        if let [Some((a, ca)), Some((b, cb))] = free {
-            // Lower block (hi, lo): rows of the higher variable.
-            let (lo, clo, hi, s_lo, s_hi) = if a < b { (a, ca, b, 0, 1) } else { (b, cb, a, 1, 0) };
-            let block = jt_w[s_hi] * jm[s_lo];
-            let (dlo, dhi) = (self.dims[lo], self.dims[hi]);
-            for jj in 0..dlo {
-                let p = self.pattern.col_ptr()[clo + jj] + (dlo - jj) + off;
-                for ii in 0..dhi {
-                    h[p + ii] += block[(ii, jj)];
-                }
-            }
-        }
-    }
-
-    /// D = diag(H) clamped to [1e-6, 1e32], of the entries `h` of H.
-    fn damping_diagonal(&self, h: &[f64]) -> Vec<f64> {
-        self.diag.iter().map(|&k| h[k].clamp(1e-6, 1e32)).collect()
-    }
-
-    /// Adds `dlambda`·D to the diagonal of the entries `a`.
-    fn damp(&self, a: &mut [f64], d: &[f64], dlambda: f64) {
-        if dlambda != 0.0 {
-            for (&k, &dk) in self.diag.iter().zip(d) {
-                a[k] += dlambda * dk;
-            }
-        }
-    }
-
-    /// Moves the free variables of `x` by the step δ.
-    fn retract(&self, x: &mut [Variable], delta: &[f64], increment: Increment) {
-        for &k in &self.free {
-            let a = self.column[k].unwrap_or(0);
-            x[k] = match x[k] {
-                Variable::Pose(p) => {
-                    let e = se3::exp(&Vec6::from_column_slice(&delta[a..a + 6]));
-                    Variable::Pose(match increment {
-                        Increment::Left => e.compose(&p),
-                        Increment::Right => p.compose(&e),
-                    })
-                }
-                Variable::Point(p) => Variable::Point(p + Vec3::from_column_slice(&delta[a..a + 3])),
-            };
-        }
-    }
-}
-
-/// The factorization of a pattern: dense below [`DENSE_MAX`] unknowns, else
-/// faer's symbolic sparse Cholesky (AMD ordering), computed once, with the
-/// factor's entries and the scratch memory kept for every numeric
-/// factorization of the solve.
-enum Solver {
-    Dense,
-    Sparse(Box<Sparse>),
-}
-
-struct Sparse {
-    symbolic: SymbolicCholesky<usize>,
-    l: Vec<f64>,
-    scratch: MemBuffer,
-}
-
-enum Factorization<'a> {
-    Dense(nalgebra::Cholesky<f64, nalgebra::Dyn>),
-    Sparse(&'a SymbolicCholesky<usize>, &'a [f64], &'a mut MemBuffer),
-}
-
-impl Solver {
-    fn new(layout: &Layout) -> Solver {
-        if layout.dim <= DENSE_MAX {
-            return Solver::Dense;
-        }
-        match factorize_symbolic_cholesky(layout.pattern.as_ref(), Side::Lower, Default::default(), Default::default())
-        {
-            Ok(symbolic) => {
-                let l = vec![0.0; symbolic.len_val()];
-                let scratch = MemBuffer::new(
-                    symbolic
-                        .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
-                        .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
-                );
-                Solver::Sparse(Box::new(Sparse { symbolic, l, scratch }))
-            }
-            Err(_) => Solver::Dense,
-        }
-    }
-
-    fn factor_entries(&self) -> usize {
-        match self {
-            Solver::Dense => 0,
-            Solver::Sparse(s) => s.l.len(),
-        }
-    }
-
-    /// The Cholesky factor of the lower-triangle entries `values`; None when
-    /// not positive definite.
-    fn factor(&mut self, layout: &Layout, values: &[f64]) -> Option<Factorization<'_>> {
-        match self {
-            Solver::Dense => {
-                let mut m = DMatrix::zeros(layout.dim, layout.dim);
-                for c in 0..layout.dim {
-                    let span = layout.pattern.col_ptr()[c]..layout.pattern.col_ptr()[c + 1];
-                    for (&r, &v) in layout.pattern.row_idx()[span.clone()].iter().zip(&values[span]) {
-                        m[(r, c)] = v;
-                        m[(c, r)] = v;
-                    }
-                }
-                m.cholesky().map(Factorization::Dense)
-            }
-            Solver::Sparse(s) => {
-                let Sparse { symbolic, l, scratch } = &mut **s;
-                let a = SparseColMatRef::new(layout.pattern.as_ref(), values);
-                symbolic
-                    .factorize_numeric_llt(
-                        l,
-                        a,
-                        Side::Lower,
-                        Default::default(),
-                        Par::Seq,
-                        MemStack::new(scratch),
-                        Default::default(),
-                    )
-                    .ok()?;
-                Some(Factorization::Sparse(symbolic, l, scratch))
-            }
-        }
-    }
-}
-
-impl Factorization<'_> {
-    fn sparse_solve(symbolic: &SymbolicCholesky<usize>, l: &[f64], scratch: &mut MemBuffer, rhs: &mut faer::Mat<f64>) {
-        LltRef::new(symbolic, l).solve_in_place_with_conj(Conj::No, rhs.as_mut(), Par::Seq, MemStack::new(scratch));
-    }
-
-    /// H⁻¹·b; None when the solution is not finite.
-    fn solve(self, b: &[f64]) -> Option<Vec<f64>> {
-        let x: Vec<f64> = match self {
-            Factorization::Dense(c) => c.solve(&nalgebra::DVector::from_column_slice(b)).as_slice().to_vec(),
-            Factorization::Sparse(symbolic, l, scratch) => {
-                let mut rhs = faer::Mat::from_fn(b.len(), 1, |i, _| b[i]);
-                Self::sparse_solve(symbolic, l, scratch, &mut rhs);
-                (0..b.len()).map(|i| rhs[(i, 0)]).collect()
-            }
-        };
-        x.iter().all(|v| v.is_finite()).then_some(x)
-    }
-
-    /// The columns a..a+d of H⁻¹ (n x d).
-    fn solve_block(&mut self, a: usize, d: usize) -> DMatrix<f64> {
-        match self {
-            Factorization::Dense(c) => {
-                let n = c.l_dirty().nrows();
-                c.solve(&DMatrix::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 }))
-            }
-            Factorization::Sparse(symbolic, l, scratch) => {
-                let n = symbolic.nrows();
-                let mut rhs = faer::Mat::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 });
-                Self::sparse_solve(symbolic, l, scratch, &mut rhs);
-                DMatrix::from_fn(n, d, |r, k| rhs[(r, k)])
-            }
-        }
     }
 }

@@ -1,0 +1,290 @@
+//! The normal equations of the solver: the unknowns of the free variables,
+//! the pattern of the lower triangle of H in compressed columns, built once
+//! per solve from the pairs of variables the factors join, and its Cholesky
+//! factorization, dense at [`DENSE_MAX`] unknowns or fewer, else faer's
+//! sparse one (AMD ordering, the symbolic analysis once per pattern,
+//! supernodal when the fill pays for it).
+#![forbid(unsafe_code)]
+
+use crate::se3::{Mat6, Vec6};
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::linalg::cholesky::{LltRef, SymbolicCholesky, factorize_symbolic_cholesky};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use faer::{Conj, Par, Side};
+use nalgebra::DMatrix;
+
+/// Systems of at most this many unknowns are factored densely.
+pub const DENSE_MAX: usize = 96;
+
+/// The unknowns of a problem and the pattern of the lower triangle of H in
+/// compressed columns: free variable k owns columns `column[k]..+dims[k]`;
+/// the column of its local index j holds its own rows j.. first, then the
+/// rows of each neighbour of higher index, in order.
+pub(super) struct Layout {
+    pub column: Vec<Option<usize>>,
+    pub dims: Vec<usize>,
+    pub dim: usize,
+    pattern: SymbolicSparseColMat<usize>,
+    /// The entry of each diagonal element of H.
+    diag: Vec<usize>,
+    /// Per pair (used when both its variables are free): the offset of the
+    /// higher one's rows in the lower one's columns, after its own rows.
+    offsets: Vec<usize>,
+    /// The free variables, in column order.
+    pub free: Vec<usize>,
+}
+
+impl Layout {
+    /// The layout of variables of dimensions `dims` (each at most 6), the
+    /// `fixed` ones left out, joined by `pairs` (one per factor; a prior's
+    /// second variable is None).
+    pub fn new(dims: Vec<usize>, fixed: &[bool], pairs: &[[Option<usize>; 2]]) -> Layout {
+        let n = dims.len();
+        let mut column = vec![None; n];
+        let mut dim = 0;
+        for k in 0..n {
+            if !fixed[k] {
+                column[k] = Some(dim);
+                dim += dims[k];
+            }
+        }
+        let pair = |p: &[Option<usize>; 2]| match *p {
+            [Some(a), Some(b)] if column[a].is_some() && column[b].is_some() => Some((a.min(b), a.max(b))),
+            _ => None,
+        };
+        let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (lo, hi) in pairs.iter().filter_map(pair) {
+            neighbours[lo].push(hi);
+        }
+        for v in &mut neighbours {
+            v.sort_unstable();
+            v.dedup();
+        }
+        // starts[lo][i]: where neighbour i's rows start after lo's own.
+        let starts: Vec<Vec<usize>> = neighbours
+            .iter()
+            .map(|v| {
+                v.iter()
+                    .scan(0, |acc, &hi| {
+                        let s = *acc;
+                        *acc += dims[hi];
+                        Some(s)
+                    })
+                    .collect()
+            })
+            .collect();
+        let offsets = pairs
+            .iter()
+            .map(|p| pair(p).map_or(0, |(lo, hi)| starts[lo][neighbours[lo].binary_search(&hi).unwrap_or(0)]))
+            .collect();
+        let mut col_ptr = Vec::with_capacity(dim + 1);
+        let mut row_idx = Vec::new();
+        let mut diag = Vec::with_capacity(dim);
+        col_ptr.push(0);
+        for k in 0..n {
+            let Some(c0) = column[k] else { continue };
+            for j in 0..dims[k] {
+                diag.push(row_idx.len());
+                row_idx.extend(c0 + j..c0 + dims[k]);
+                for &hi in &neighbours[k] {
+                    let r0 = column[hi].unwrap_or(0);
+                    row_idx.extend(r0..r0 + dims[hi]);
+                }
+                col_ptr.push(row_idx.len());
+            }
+        }
+        let free = (0..n).filter(|&k| column[k].is_some()).collect();
+        let pattern = SymbolicSparseColMat::new_checked(dim, dim, col_ptr, None, row_idx);
+        Layout { column, dims, dim, pattern, diag, offsets, free }
+    }
+
+    /// Zeroed entries of H's lower triangle, and of g.
+    pub fn zeros(&self) -> (Vec<f64>, Vec<f64>) {
+        (vec![0.0; self.pattern.row_idx().len()], vec![0.0; self.dim])
+    }
+
+    /// g[v] += the first dims[v] entries of `b`, for a free `v`.
+    pub fn add_gradient(&self, g: &mut [f64], v: usize, b: &Vec6) {
+        let Some(c) = self.column[v] else { return };
+        for (k, gk) in g[c..c + self.dims[v]].iter_mut().enumerate() {
+            *gk += b[k];
+        }
+    }
+
+    /// H[v, v] += the lower triangle of `block`'s leading dims[v] square,
+    /// for a free `v`.
+    pub fn add_diagonal(&self, h: &mut [f64], v: usize, block: &Mat6) {
+        let Some(c) = self.column[v] else { return };
+        let d = self.dims[v];
+        for jj in 0..d {
+            let p = self.pattern.col_ptr()[c + jj];
+            for ii in jj..d {
+                h[p + ii - jj] += block[(ii, jj)];
+            }
+        }
+    }
+
+    /// H[hi, lo] += `block` (rows of `hi`, columns of `lo`), for the pair
+    /// `pair` of free variables `lo` < `hi`.
+    pub fn add_lower(&self, h: &mut [f64], pair: usize, lo: usize, hi: usize, block: &Mat6) {
+        let (Some(clo), Some(_)) = (self.column[lo], self.column[hi]) else { return };
+        let (dlo, dhi) = (self.dims[lo], self.dims[hi]);
+        for jj in 0..dlo {
+            let p = self.pattern.col_ptr()[clo + jj] + (dlo - jj) + self.offsets[pair];
+            for ii in 0..dhi {
+                h[p + ii] += block[(ii, jj)];
+            }
+        }
+    }
+
+    /// D = diag(H) clamped to [1e-6, 1e32], of the entries `h` of H.
+    pub fn damping_diagonal(&self, h: &[f64]) -> Vec<f64> {
+        self.diag.iter().map(|&k| h[k].clamp(1e-6, 1e32)).collect()
+    }
+
+    /// Adds `dlambda`·D to the diagonal of the entries `a`.
+    pub fn damp(&self, a: &mut [f64], d: &[f64], dlambda: f64) {
+        if dlambda != 0.0 {
+            for (&k, &dk) in self.diag.iter().zip(d) {
+                a[k] += dlambda * dk;
+            }
+        }
+    }
+
+    /// H·x from the lower-triangle entries `h`.
+    pub fn multiply(&self, h: &[f64], x: &[f64]) -> Vec<f64> {
+        let mut y = vec![0.0; self.dim];
+        let (cp, ri) = (self.pattern.col_ptr(), self.pattern.row_idx());
+        for c in 0..self.dim {
+            for k in cp[c]..cp[c + 1] {
+                let r = ri[k];
+                y[r] += h[k] * x[c];
+                if r != c {
+                    y[c] += h[k] * x[r];
+                }
+            }
+        }
+        y
+    }
+}
+
+/// The factorization of a pattern: dense below [`DENSE_MAX`] unknowns, else
+/// faer's symbolic sparse Cholesky (AMD ordering), computed once, with the
+/// factor's entries and the scratch memory kept for every numeric
+/// factorization of the solve.
+pub(super) enum Solver {
+    Dense,
+    Sparse(Box<Sparse>),
+}
+
+pub(super) struct Sparse {
+    symbolic: SymbolicCholesky<usize>,
+    l: Vec<f64>,
+    scratch: MemBuffer,
+}
+
+pub(super) enum Factorization<'a> {
+    Dense(nalgebra::Cholesky<f64, nalgebra::Dyn>),
+    Sparse(&'a SymbolicCholesky<usize>, &'a [f64], &'a mut MemBuffer),
+}
+
+impl Solver {
+    /// None when the symbolic analysis of a large pattern fails (its factor
+    /// does not fit in memory): no dense fallback of that size.
+    pub fn new(layout: &Layout) -> Option<Solver> {
+        if layout.dim <= DENSE_MAX {
+            return Some(Solver::Dense);
+        }
+        let symbolic = factorize_symbolic_cholesky(
+            layout.pattern.as_ref(),
+            Side::Lower,
+            Default::default(),
+            Default::default(),
+        )
+        .ok()?;
+        let l = vec![0.0; symbolic.len_val()];
+        let scratch = MemBuffer::try_new(
+            symbolic
+                .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
+                .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
+        )
+        .ok()?;
+        Some(Solver::Sparse(Box::new(Sparse { symbolic, l, scratch })))
+    }
+
+    pub fn factor_entries(&self) -> usize {
+        match self {
+            Solver::Dense => 0,
+            Solver::Sparse(s) => s.l.len(),
+        }
+    }
+
+    /// The Cholesky factor of the lower-triangle entries `values`; None when
+    /// not positive definite.
+    pub fn factor(&mut self, layout: &Layout, values: &[f64]) -> Option<Factorization<'_>> {
+        match self {
+            Solver::Dense => {
+                let mut m = DMatrix::zeros(layout.dim, layout.dim);
+                for c in 0..layout.dim {
+                    let span = layout.pattern.col_ptr()[c]..layout.pattern.col_ptr()[c + 1];
+                    for (&r, &v) in layout.pattern.row_idx()[span.clone()].iter().zip(&values[span]) {
+                        m[(r, c)] = v;
+                        m[(c, r)] = v;
+                    }
+                }
+                m.cholesky().map(Factorization::Dense)
+            }
+            Solver::Sparse(s) => {
+                let Sparse { symbolic, l, scratch } = &mut **s;
+                let a = SparseColMatRef::new(layout.pattern.as_ref(), values);
+                symbolic
+                    .factorize_numeric_llt(
+                        l,
+                        a,
+                        Side::Lower,
+                        Default::default(),
+                        Par::Seq,
+                        MemStack::new(scratch),
+                        Default::default(),
+                    )
+                    .ok()?;
+                Some(Factorization::Sparse(symbolic, l, scratch))
+            }
+        }
+    }
+}
+
+impl Factorization<'_> {
+    fn sparse_solve(symbolic: &SymbolicCholesky<usize>, l: &[f64], scratch: &mut MemBuffer, rhs: &mut faer::Mat<f64>) {
+        LltRef::new(symbolic, l).solve_in_place_with_conj(Conj::No, rhs.as_mut(), Par::Seq, MemStack::new(scratch));
+    }
+
+    /// H⁻¹·b; None when the solution is not finite.
+    pub fn solve(&mut self, b: &[f64]) -> Option<Vec<f64>> {
+        let x: Vec<f64> = match self {
+            Factorization::Dense(c) => c.solve(&nalgebra::DVector::from_column_slice(b)).as_slice().to_vec(),
+            Factorization::Sparse(symbolic, l, scratch) => {
+                let mut rhs = faer::Mat::from_fn(b.len(), 1, |i, _| b[i]);
+                Self::sparse_solve(symbolic, l, scratch, &mut rhs);
+                (0..b.len()).map(|i| rhs[(i, 0)]).collect()
+            }
+        };
+        x.iter().all(|v| v.is_finite()).then_some(x)
+    }
+
+    /// The columns a..a+d of H⁻¹ (n x d).
+    pub fn solve_block(&mut self, a: usize, d: usize) -> DMatrix<f64> {
+        match self {
+            Factorization::Dense(c) => {
+                let n = c.l_dirty().nrows();
+                c.solve(&DMatrix::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 }))
+            }
+            Factorization::Sparse(symbolic, l, scratch) => {
+                let n = symbolic.nrows();
+                let mut rhs = faer::Mat::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 });
+                Self::sparse_solve(symbolic, l, scratch, &mut rhs);
+                DMatrix::from_fn(n, d, |r, k| rhs[(r, k)])
+            }
+        }
+    }
+}
