@@ -9,7 +9,9 @@
  * cost and values compared before and after). Exit 1 on any failure. */
 #include <rigid.h>
 
+#include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -134,8 +136,9 @@ static void unchanged(const rigid_problem *p, const snapshot *a, int line) {
 }
 
 static void solve_rings(void) {
-  int lm;
-  for (lm = 0; lm < 2; lm++) {
+  int m;
+  for (m = 0; m < 6; m++) {
+    static const int METHODS[3] = {RIGID_SOLVER_DOGLEG, RIGID_SOLVER_LM, RIGID_SOLVER_GN};
     size_t edges, k;
     rigid_problem *p = ring(&edges);
     rigid_solver_options o;
@@ -143,7 +146,9 @@ static void solve_rings(void) {
     rigid_solver_iteration its[100];
     double chi2, dof, worst = 0;
     IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
-    o.method = lm ? RIGID_SOLVER_LM : RIGID_SOLVER_GN;
+    CHECK(o.size == sizeof o && o.method == RIGID_SOLVER_DOGLEG && o.initialization == RIGID_INITIALIZE_CHORDAL);
+    o.method = METHODS[m % 3];
+    o.initialization = m < 3 ? RIGID_INITIALIZE_CHORDAL : RIGID_INITIALIZE_NONE;
     IS(rigid_problem_optimize(p, &o, &s, its, 100, NULL, NULL), RIGID_STATUS_OK);
     chi2 = 2 * s.final_cost;
     dof = 6.0 * (double)edges - 6.0 * (N - 1);
@@ -154,6 +159,9 @@ static void solve_rings(void) {
     CHECK(s.iterations > 0 && s.iterations < 100 && its[s.iterations - 1].index == s.iterations - 1);
     CHECK(fabs(its[s.iterations - 1].cost - s.final_cost) <= 1e-12 * s.final_cost);
     CHECK(s.unknowns == 6 * (N - 1) && s.factor_entries > 0 && s.time_total >= s.time_factorize);
+    CHECK(s.initialization == o.initialization && s.rank_deficient == 0);
+    CHECK(s.accepted > 0 && s.accepted <= s.iterations);
+    CHECK(s.start_cost >= s.final_cost && (m >= 3 ? s.start_cost == s.initial_cost : 1));
     for (k = 0; k < N; k++) {
       rigid_pose3d x;
       double d;
@@ -253,6 +261,31 @@ static void bad_inputs(void) {
   o.robust_width = 0;
   IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
   IS(rigid_problem_optimize(p, NULL, NULL, NULL, 3, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  {
+    /* The cost checks the kernel as optimize does. */
+    double c = 42;
+    o.robust_width = -1;
+    IS(rigid_problem_cost(p, &o, &c), RIGID_STATUS_INVALID_ARGUMENT);
+    CHECK(c == 42);
+  }
+  /* The options' size: below the first version or above this header's is
+   * refused; the first version's size takes the later fields' defaults. */
+  IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
+  o.size = sizeof o + 8;
+  IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  o.size = offsetof(rigid_solver_options, initial_damping);
+  IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  o.size = offsetof(rigid_solver_options, damping);
+  o.damping = 99; /* beyond the caller's size: not read */
+  o.initial_radius = -1;
+  {
+    double c;
+    IS(rigid_problem_cost(p, &o, &c), RIGID_STATUS_OK);
+  }
+  o.size = sizeof o;
+  IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  o.damping = RIGID_DAMPING_IDENTITY;
+  IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
   IS(rigid_problem_marginal(p, NULL, 0, cov), RIGID_STATUS_INVALID_ARGUMENT);
   IS(rigid_problem_marginal(p, NULL, N, cov), RIGID_STATUS_UNKNOWN_VARIABLE);
   unchanged(p, &a, __LINE__);
@@ -272,7 +305,7 @@ static void bad_inputs(void) {
   rigid_problem_free(NULL);
   IS(rigid_problem_new(NULL), RIGID_STATUS_NULL_ARGUMENT);
   IS(rigid_solver_options_default(NULL), RIGID_STATUS_NULL_ARGUMENT);
-  for (k = 0; k < 15; k++) CHECK(strlen(rigid_status_str(k)) > 1);
+  for (k = 0; k < 16; k++) CHECK(strlen(rigid_status_str(k)) > 1);
 }
 
 /* PnP on the engine: one free camera pose, 40 fixed points, pixels with
@@ -395,10 +428,47 @@ static void files(void) {
   memset(&e, 0, sizeof e);
   IS(rigid_problem_read(bad, sizeof bad - 1, RIGID_FORMAT_G2O, &p, &e), RIGID_STATUS_PARSE_ERROR);
   CHECK(p == NULL && e.line == 3 && strstr(e.message, "fields"));
-  IS(rigid_problem_read("EDGE3 0 0 0 0 0 0 0 0 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1", 63, RIGID_FORMAT_TORO, &p, &e),
+  IS(rigid_problem_read("\nEDGE3 0 0 0 0 0 0 0 0 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1", 64, RIGID_FORMAT_TORO, &p,
+                        &e),
      RIGID_STATUS_PARSE_ERROR);
-  CHECK(p == NULL && e.line == 0 && strstr(e.message, "itself"));
+  CHECK(p == NULL && e.line == 2 && strstr(e.message, "itself"));
   IS(rigid_problem_read("\xff\n", 2, RIGID_FORMAT_G2O, &p, NULL), RIGID_STATUS_PARSE_ERROR);
+  /* The line of the first byte that is not UTF-8, NULs before it or not. */
+  IS(rigid_problem_read("# a\0b\n# c\n# \xff\n", 15, RIGID_FORMAT_G2O, &p, &e), RIGID_STATUS_PARSE_ERROR);
+  CHECK(p == NULL && e.line == 3 && strstr(e.message, "UTF-8"));
+  /* The information convention of g2o files: on the log, the rotation block
+   * as written; g2o's own, a quarter of it. */
+  {
+    double c_log, c_g2o, huge[36];
+    rigid_pose3d x = pose(0.1, 0, 0, 0.2, 0, 0);
+    IS(rigid_problem_read(g2o, sizeof g2o - 1, RIGID_FORMAT_G2O_LOG, &p, &e), RIGID_STATUS_OK);
+    IS(rigid_problem_read(g2o, sizeof g2o - 1, RIGID_FORMAT_G2O, &q, &e), RIGID_STATUS_OK);
+    IS(rigid_problem_set_pose(p, 1, &x), RIGID_STATUS_OK);
+    IS(rigid_problem_set_pose(q, 1, &x), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(p, NULL, &c_log), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(q, NULL, &c_g2o), RIGID_STATUS_OK);
+    /* Translation error 0.9 (weight 1), rotation 0.2 (weight 4 or 1). */
+    CHECK(fabs(c_log - 0.5 * (0.81 * 1.0 + 0.04 * 4)) < 1e-2 && fabs(c_g2o - 0.5 * (0.81 + 0.04)) < 1e-2);
+    CHECK(c_log > c_g2o);
+    IS(rigid_problem_write(p, RIGID_FORMAT_G2O_LOG, buf, sizeof buf, &len), RIGID_STATUS_OK);
+    CHECK(strstr(buf, " 4 0 0 4 0 4\n") != NULL);
+    rigid_problem_free(q);
+    q = NULL;
+    /* A rotation entry above DBL_MAX/4 is written on the log, and is beyond
+     * the double range in g2o's convention: NOT_REPRESENTABLE, also for the
+     * size query. */
+    memset(huge, 0, sizeof huge);
+    for (f = 0; f < 6; f++) huge[7 * f] = 1;
+    huge[21] = 0.5 * DBL_MAX;
+    IS(rigid_problem_add_between(p, 0, 1, &x, huge), RIGID_STATUS_OK);
+    IS(rigid_problem_write(p, RIGID_FORMAT_G2O_LOG, NULL, 0, &len), RIGID_STATUS_OK);
+    len2 = 7;
+    IS(rigid_problem_write(p, RIGID_FORMAT_G2O, NULL, 0, &len2), RIGID_STATUS_NOT_REPRESENTABLE);
+    IS(rigid_problem_write(p, RIGID_FORMAT_G2O, buf, sizeof buf, &len2), RIGID_STATUS_NOT_REPRESENTABLE);
+    CHECK(len2 == 7);
+    rigid_problem_free(p);
+    p = NULL;
+  }
   IS(rigid_problem_read(g2o, sizeof g2o - 1, 9, &p, &e), RIGID_STATUS_INVALID_ARGUMENT);
   IS(rigid_problem_read(NULL, 0, RIGID_FORMAT_G2O, &p, &e), RIGID_STATUS_NULL_ARGUMENT);
   IS(rigid_problem_read(g2o, 0, RIGID_FORMAT_G2O, NULL, &e), RIGID_STATUS_NULL_ARGUMENT);
@@ -426,11 +496,11 @@ static void marginal(void) {
     IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
     if (draw == 0) IS(rigid_problem_marginal(p, NULL, N / 2, cov), RIGID_STATUS_OK);
     IS(rigid_problem_pose(p, N / 2, &x), RIGID_STATUS_OK);
-    /* The left increment: x = e^ε·truth. */
+    /* The default right increment: x = truth·e^ε. */
     {
       rigid_pose3d inv, e;
       IS(rigid_pose3d_inverse(&truth[N / 2], &inv), RIGID_STATUS_OK);
-      e = compose(&x, &inv);
+      e = compose(&inv, &x);
       IS(rigid_se3_log(&e, xi), RIGID_STATUS_OK);
     }
     if (draw > 0)
@@ -478,6 +548,9 @@ static void single_pose(void) {
   IS(rigid_solver_pnp(uv, world, 100, NULL, 0.5, NULL, &est, NULL, NULL), RIGID_STATUS_NULL_ARGUMENT);
   IS(rigid_solver_register(local, world, 2, 0.01, &est, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
   IS(rigid_solver_register(local, world, (size_t)-1, 0.01, &est, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  /* n whose pixels fit in the address space and whose points do not: refused before any copy. */
+  IS(rigid_solver_pnp(uv, world, SIZE_MAX / 40, &cam, 0.5, NULL, &est, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_solver_pnp(uv, world, (size_t)-1, &cam, 0.5, NULL, &est, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
   IS(rigid_solver_register(local, world, 100, NAN, &est, NULL, NULL), RIGID_STATUS_NON_FINITE);
   world[7] = INFINITY;
   IS(rigid_solver_register(local, world, 100, 0.01, &est, NULL, NULL), RIGID_STATUS_NON_FINITE);

@@ -815,6 +815,12 @@ typedef struct rigid_solver_summary {
    */
   int32_t initialization;
   /**
+   * 1 when the normal equations were singular at a linearization (an
+   * unknown no factor informs, or the dogleg's step needed damping): the
+   * directions the factors leave free stay near where they started.
+   */
+  int32_t rank_deficient;
+  /**
    * Unknowns of the normal equations.
    */
   size_t unknowns;
@@ -2630,7 +2636,8 @@ rigid_status rigid_problem_point(const struct rigid_problem *p,
  * The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel of
  * `options` (NULL: the defaults), into `out` (χ² = 2F without
  * a kernel). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
- * (options), BEHIND_CAMERA, NOT_REPRESENTABLE.
+ * (options out of their ranges, a kernel's width ≤ 0 among them),
+ * BEHIND_CAMERA, NOT_REPRESENTABLE.
  */
 RIGID_MUST_USE
 rigid_status rigid_problem_cost(const struct rigid_problem *p,
@@ -2647,7 +2654,7 @@ rigid_status rigid_problem_cost(const struct rigid_problem *p,
  * Statuses: OK, NULL_ARGUMENT, NON_FINITE (options, or an initial cost
  * beyond the double range), INVALID_ARGUMENT (options, or `iterations`
  * NULL with `capacity` > 0), UNCONSTRAINED, BEHIND_CAMERA (a projection at
- * the initial values).
+ * the initial values), OUT_OF_MEMORY (the factorization; nothing changed).
  */
 RIGID_MUST_USE
 rigid_status rigid_problem_optimize(struct rigid_problem *p,
@@ -2664,7 +2671,8 @@ rigid_status rigid_problem_optimize(struct rigid_problem *p,
  * into `out`: the block of H⁻¹, H = Σ w Jᵀ Ω J with the kernel's weights of
  * `options` (NULL: the defaults). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
  * INVALID_ARGUMENT (options, or a fixed variable), UNKNOWN_VARIABLE,
- * UNCONSTRAINED, BEHIND_CAMERA, SINGULAR (H not positive definite).
+ * UNCONSTRAINED, BEHIND_CAMERA, SINGULAR (H not positive definite),
+ * OUT_OF_MEMORY.
  */
 RIGID_MUST_USE
 rigid_status rigid_problem_marginal(const struct rigid_problem *p,
@@ -2710,15 +2718,16 @@ rigid_status rigid_problem_write(const struct rigid_problem *p,
 /**
  * PnP (tutorial §11): the camera pose `out` (the camera's pose in the
  * world) from `n` pixels `uv` (n x 2) of the world points `xyz` (n x 3)
- * seen by `camera`, minimizing Σ‖h(p ⊖ X) − uv‖²/σ² by Levenberg–Marquardt
- * from `initial`, or when it is NULL from the DLT of the matches (6 or more
+ * seen by `camera`, minimizing Σ‖h(p ⊖ X) − uv‖²/σ² with the solver's
+ * defaults from `initial`, or when it is NULL from the DLT of the matches (6 or more
  * points, not all on one plane). `out_cov` (optional, 6x6 row-major over
  * the left increment, (t, ω)) is the covariance for pixels of standard
  * deviation `sigma` px; `summary` (optional) the refinement's. Allocates
  * while it runs (the solver), keeps nothing. Statuses: OK, NULL_ARGUMENT,
  * NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (n < 3, or n < 6 without a
- * start; σ ≤ 0; record), SINGULAR (degenerate matches), BEHIND_CAMERA (a
- * point behind the camera at the start), NOT_REPRESENTABLE.
+ * start; n beyond the address space; σ ≤ 0; record), SINGULAR (degenerate
+ * matches), BEHIND_CAMERA (a point behind the camera at the start),
+ * NOT_REPRESENTABLE, OUT_OF_MEMORY (the copies of the matches).
  */
 RIGID_MUST_USE
 rigid_status rigid_solver_pnp(const double *uv,
@@ -2734,12 +2743,13 @@ rigid_status rigid_solver_pnp(const double *uv,
 /**
  * Registration: the pose `out` with `world ≈ out ⊕ local` for `n` matched
  * points (n x 3 each), minimizing Σ‖(w ⊖ X) − l‖²/σ² (tutorial eq. 10.25)
- * from Horn's closed form (the SVD of the cross-covariance), refined by
- * Levenberg–Marquardt. `out_cov` (optional, 6x6) is the covariance for
+ * from Horn's closed form (the SVD of the cross-covariance), refined with
+ * the solver's defaults. `out_cov` (optional, 6x6) is the covariance for
  * coordinates of standard deviation `sigma`; `summary` (optional) the
  * refinement's. Allocates while it runs, keeps nothing. Statuses: OK,
- * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n < 3, σ ≤ 0), SINGULAR
- * (collinear points), NOT_REPRESENTABLE.
+ * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n < 3, n beyond the address
+ * space, σ ≤ 0), SINGULAR (collinear points), NOT_REPRESENTABLE,
+ * OUT_OF_MEMORY (the copies of the matches).
  */
 RIGID_MUST_USE
 rigid_status rigid_solver_register(const double *local,

@@ -1,15 +1,17 @@
 #!/bin/sh
 # rigid-optimize on generated sphere graphs (2,500 poses, 4,949 edges): the
-# g2o file with its vertices, and the TORO file without vertices (posed by
-# composing the odometry); both must reach the same final chi² and rewrite
-# a file that reads back. Usage: test_rigid_optimize.sh RIGID_OPTIMIZE PYTHON GEN
+# g2o file with its vertices (its information in g2o's own convention), and
+# the TORO file without vertices (posed by composing the odometry); both
+# must reach the same final chi² and rewrite a file that reads back; the
+# exit codes of convergence, of running out of iterations and of bad usage.
+# Usage: test_rigid_optimize.sh RIGID_OPTIMIZE PYTHON GEN
 set -eu
 ro=$1 py=$2 gen=$3
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 "$py" "$gen" sphere --poses 2500 -o "$d/s.g2o"
 "$py" "$gen" sphere --poses 2500 --format toro --no-vertices -o "$d/s.toro"
-"$ro" "$d/s.g2o" -o "$d/out.g2o" > "$d/g2o.log"
+"$ro" "$d/s.g2o" --information g2o -o "$d/out.g2o" > "$d/g2o.log"
 "$ro" "$d/s.toro" --quiet --solver gn -o "$d/out.toro" > "$d/toro.log"
 cat "$d/g2o.log" "$d/toro.log"
 a=$(sed -n 's/^final chi2 \([^ ]*\) .*/\1/p' "$d/g2o.log")
@@ -22,11 +24,32 @@ assert abs(a - 14694) < 4 * (2 * 14694) ** 0.5, a
 assert abs(a - b) <= 1e-6 * a, (a, b)
 PY
 # The rewritten file is at the optimum: one iteration, the same chi².
-"$ro" "$d/out.g2o" --quiet > "$d/again.log"
+"$ro" "$d/out.g2o" --information g2o --init none --quiet > "$d/again.log"
 c=$(sed -n 's/^initial chi2 \([^ ]*\)$/\1/p' "$d/again.log")
 "$py" -c "import sys; a, c = map(float, sys.argv[1:]); assert abs(a - c) <= 1e-9 * a, (a, c)" "$a" "$c"
+# The same graph read on the log weighs the rotations 4x: another minimum.
+"$ro" "$d/s.g2o" --quiet > "$d/log.log"
+grep -q "information on the rotation's log" "$d/log.log"
+e=$(sed -n 's/^final chi2 \([^ ]*\) .*/\1/p' "$d/log.log")
+"$py" -c "import sys; a, e = map(float, sys.argv[1:]); assert e > 1.5 * a, (a, e)" "$a" "$e"
+# Out of iterations: exit 3, or 0 when asked; the output in another format.
+set +e
+"$ro" "$d/s.g2o" --quiet -n 1 > /dev/null; rc=$?
+set -e
+[ "$rc" -eq 3 ]
+"$ro" "$d/s.g2o" --quiet -n 1 --accept-max-iterations --output-format toro -o "$d/one.toro" > /dev/null
+head -1 "$d/one.toro" | grep -q '^VERTEX3 '
+"$ro" --help | grep -q -- "--information"
+"$ro" --version | grep -q "^rigid-optimize [0-9]"
 # Bad usage and bad files: exit 2 and 1, with the line.
-if "$ro" 2>/dev/null; then exit 1; fi
+for bad in "" "--max-iterations x $d/s.g2o" "--robust-width -1 $d/s.g2o" "--cost-tolerance 1e999 $d/s.g2o" \
+           "--solver newton $d/s.g2o" "--bogus $d/s.g2o" "$d/s.g2o $d/s.g2o" "$d/s.g2o -o"; do
+  set +e
+  # shellcheck disable=SC2086
+  "$ro" $bad > /dev/null 2>&1; rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "rigid-optimize $bad: exit $rc, expected 2"; exit 1; }
+done
 printf 'VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nEDGE_SE3:QUAT 0 1 2\n' > "$d/bad.g2o"
 if "$ro" "$d/bad.g2o" 2> "$d/err"; then exit 1; fi
 grep -q "bad.g2o:2: " "$d/err"

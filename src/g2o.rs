@@ -85,6 +85,8 @@ pub enum ReadErrorKind {
     DuplicateVertex(u64),
     /// An edge or `FIX` naming an id that no vertex defines.
     UnknownVertex(u64),
+    /// An edge from a vertex to itself.
+    SelfLoop(u64),
 }
 
 /// A malformed file: the 1-based line and what is wrong there.
@@ -108,6 +110,7 @@ impl fmt::Display for ReadError {
             }
             ReadErrorKind::DuplicateVertex(id) => write!(f, "vertex {id} is defined twice"),
             ReadErrorKind::UnknownVertex(id) => write!(f, "no vertex {id}"),
+            ReadErrorKind::SelfLoop(id) => write!(f, "an edge joins vertex {id} to itself"),
         }
     }
 }
@@ -115,6 +118,8 @@ impl fmt::Display for ReadError {
 const VERTEX: &str = "VERTEX_SE3:QUAT";
 const EDGE: &str = "EDGE_SE3:QUAT";
 const FIX: &str = "FIX";
+/// The most fields after the tag of any line (g2o's edge).
+const MAX_FIELDS: usize = 30;
 /// What the rotation block of a g2o file's information is for (see the
 /// module documentation).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -244,17 +249,23 @@ fn read(text: &str, format: Format) -> Result<PoseGraph, ReadError> {
     let mut refs: Vec<(usize, u64)> = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let at = |kind| ReadError { line: n + 1, kind };
-        let fields: Vec<&str> = line.split_ascii_whitespace().collect();
-        let Some((&tag, rest)) = fields.split_first() else { continue };
+        // At most MAX_FIELDS fields are kept; the rest are only counted.
+        let mut split = line.split_ascii_whitespace();
+        let Some(tag) = split.next() else { continue };
         if tag.starts_with('#') {
             continue;
         }
-        let expect = |count: usize| {
-            if rest.len() == count {
-                Ok(())
-            } else {
-                Err(at(ReadErrorKind::FieldCount { expected: count, found: rest.len() }))
+        let mut kept = [""; MAX_FIELDS];
+        let mut count = 0;
+        for field in split {
+            if let Some(slot) = kept.get_mut(count) {
+                *slot = field;
             }
+            count += 1;
+        }
+        let rest = &kept[..count.min(MAX_FIELDS)];
+        let expect = |expected: usize| {
+            if count == expected { Ok(()) } else { Err(at(ReadErrorKind::FieldCount { expected, found: count })) }
         };
         if tag == vertex_tag {
             expect(pose_len + 1)?;
@@ -267,6 +278,9 @@ fn read(text: &str, format: Format) -> Result<PoseGraph, ReadError> {
         } else if tag == edge_tag {
             expect(edge_len)?;
             let (from, to) = (id(rest[0], 0).map_err(at)?, id(rest[1], 1).map_err(at)?);
+            if from == to {
+                return Err(at(ReadErrorKind::SelfLoop(from)));
+            }
             let z = parse_pose(rest, 2).map_err(at)?;
             let upper = numbers::<21>(rest, 2 + pose_len).map_err(at)?;
             let info = match format {

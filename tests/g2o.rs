@@ -126,16 +126,21 @@ fn malformed_lines_are_errors_with_their_line() {
     assert_eq!(error_of(&format!("{v0}FIX 2\n")), (2, ReadErrorKind::UnknownVertex(2)));
     let neg = " -1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1";
     assert_eq!(
-        error_of(&format!("{v0}EDGE_SE3:QUAT 0 0 0 0 0 0 0 0 1{neg}\n")),
+        error_of(&format!("{v0}EDGE_SE3:QUAT 0 1 0 0 0 0 0 0 1{neg}\n")),
         (2, ReadErrorKind::NotPositiveSemiDefinite)
     );
     assert_eq!(
         error_of(&format!("{v0}EDGE_SE3:QUAT 0 0 0 0 0 0 0 0 1{info} 7\n")),
         (2, ReadErrorKind::FieldCount { expected: 30, found: 31 })
     );
+    assert_eq!(error_of(&format!("{v0}\n\nEDGE_SE3:QUAT 0 0 0 0 0 0 0 0 1{info}\n")), (4, ReadErrorKind::SelfLoop(0)));
+    // A line of a million short fields: counted, not kept.
+    let long = format!("{v0}EDGE_SE3:QUAT{}\n", " 1".repeat(1_000_000));
+    assert_eq!(error_of(&long), (2, ReadErrorKind::FieldCount { expected: 30, found: 1_000_000 }));
     // Edges may come before their vertices; a semi-definite information is accepted.
     let semi = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 0 0 0 0 0 0";
-    assert!(g2o::read_g2o(&format!("EDGE_SE3:QUAT 0 0 0 0 0 0 0 0 1{semi}\n{v0}"), QV).is_ok());
+    let v1 = "VERTEX_SE3:QUAT 1 0 0 0 0 0 0 1\n";
+    assert!(g2o::read_g2o(&format!("EDGE_SE3:QUAT 0 1 0 0 0 0 0 0 1{semi}\n{v0}{v1}"), QV).is_ok());
     let e = g2o::read_g2o("FIX x\n", QV).unwrap_err();
     assert_eq!(e.to_string(), "line 1: field 1 is not an id");
 }

@@ -7,12 +7,12 @@
 mod common;
 use common::*;
 use rigid::Pose3D;
+use rigid::Vec3;
 use rigid::g2o::Information::QuaternionVector as QV;
 use rigid::g2o::{self, Edge, PoseGraph, Vertex};
 use rigid::pose_graph::{self, GraphError, Options, ProblemError, Stop};
-use rigid::solver::{Initialization, Method, Problem, Variable, initialize};
-use rigid::Vec3;
 use rigid::se3::{self, Mat6, Vec6};
+use rigid::solver::{Initialization, Method, Problem, Variable, initialize};
 
 const N: usize = 60;
 const SIGMA_T: f64 = 0.05;
@@ -341,4 +341,42 @@ fn the_chordal_start_reaches_the_minimum_the_file_start_misses() {
     // From the wound-up start the local method stops in a far worse minimum.
     assert!(chordal.final_cost * 10.0 < file.final_cost, "{} {}", chordal.final_cost, file.final_cost);
     assert!(chordal.iterations.len() < 10, "{}", chordal.iterations.len());
+}
+
+#[test]
+fn undetermined_directions_are_reported() {
+    // Pose 1 is tied to the fixed pose 0 by an edge without rotation
+    // information: its rotation is not determined.
+    // The dogleg says so; Gauss–Newton cannot factor H and stops; LM's
+    // damping hides it (only an unknown without any information shows).
+    for method in [Method::Dogleg, Method::LevenbergMarquardt, Method::GaussNewton] {
+        let mut p = Problem::new();
+        p.add_pose(&Pose3D::identity(), true).unwrap();
+        let start = Pose3D::from_xyz_ypr(0.5, 0.2, 0.0, 0.3, 0.1, 0.0);
+        p.add_pose(&start, false).unwrap();
+        let mut info = information();
+        for k in 3..6 {
+            info[(k, k)] = 0.0;
+        }
+        p.add_between(0, 1, &Pose3D::from_xyz_ypr(1.0, 0.0, 0.0, 0.0, 0.0, 0.0), &info).unwrap();
+        let options = Options { method, ..Options::default() };
+        let s = p.optimize(&options).unwrap();
+        match method {
+            Method::Dogleg => assert!(s.rank_deficient && s.stop.converged(), "{s:?}"),
+            Method::GaussNewton => assert_eq!(s.stop, Stop::Singular),
+            Method::LevenbergMarquardt => assert!(!s.rank_deficient && s.stop.converged(), "{s:?}"),
+        }
+        if method != Method::GaussNewton {
+            assert!(s.final_cost < 1e-12, "{method:?}: the determined directions are solved");
+        }
+    }
+    // A pose no factor informs at all: a zero diagonal, whatever the method.
+    let mut p = Problem::new();
+    p.add_pose(&Pose3D::identity(), true).unwrap();
+    p.add_pose(&Pose3D::identity(), false).unwrap();
+    p.add_between(0, 1, &Pose3D::identity(), &Mat6::zeros()).unwrap();
+    let s = p.optimize(&Options { method: Method::LevenbergMarquardt, ..Options::default() }).unwrap();
+    assert!(s.rank_deficient, "{s:?}");
+    let (_, mut g) = ring();
+    assert!(!pose_graph::optimize(&mut g, &Options::default()).unwrap().rank_deficient);
 }

@@ -299,6 +299,8 @@ int main(int argc, char **argv) {
     printf("chordal initialization: %s %.12g, %.3f s\n", name, 2.0 * sum.start_cost, sum.time_initialize);
   printf("final %s %.12g after %d iterations, %d accepted (%s), %.3f s\n", name, 2.0 * sum.final_cost,
          sum.iterations, sum.accepted, sum.stop >= 0 && sum.stop < 8 ? STOPS[sum.stop] : "?", sum.time_total);
+  if (sum.rank_deficient)
+    printf("warning: the normal equations are singular (directions no edge informs stay where they started)\n");
   printf("time: initialize %.3f s, symbolic %.3f s, linearize %.3f s, factorize %.3f s, evaluate %.3f s; "
          "%lu unknowns, %lu entries in the Cholesky factor\n",
          sum.time_initialize, sum.time_symbolic, sum.time_linearize, sum.time_factorize, sum.time_evaluate,

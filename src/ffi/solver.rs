@@ -184,6 +184,10 @@ pub struct rigid_solver_summary {
     /// NONE when it was not asked for or does not apply). `initial_cost` is
     /// the cost before it.
     pub initialization: i32,
+    /// 1 when the normal equations were singular at a linearization (an
+    /// unknown no factor informs, or the dogleg's step needed damping): the
+    /// directions the factors leave free stay near where they started.
+    pub rank_deficient: i32,
     /// Unknowns of the normal equations.
     pub unknowns: size_t,
     /// Entries of the sparse Cholesky factor (0 when factored densely, at
@@ -312,6 +316,9 @@ impl rigid_solver_options {
         if doubles.iter().any(|v| v.is_nan()) {
             return Err(RIGID_STATUS_NON_FINITE);
         }
+        if !o.is_valid() {
+            return Err(bad);
+        }
         Ok(o)
     }
 }
@@ -336,8 +343,7 @@ unsafe fn options_in(options: *const rigid_solver_options) -> FfiResult<Options>
 }
 
 /// The size of the options through `initial_damping`, the first version.
-const OPTIONS_MIN_SIZE: usize =
-    std::mem::offset_of!(rigid_solver_options, initial_damping) + size_of::<f64>();
+const OPTIONS_MIN_SIZE: usize = std::mem::offset_of!(rigid_solver_options, initial_damping) + size_of::<f64>();
 
 /// The problem behind a handle, for reading.
 unsafe fn problem_ref<'a>(p: *const rigid_problem) -> FfiResult<&'a rigid_problem> {
@@ -672,7 +678,8 @@ pub unsafe extern "C" fn rigid_problem_point(p: *const rigid_problem, id: size_t
 /// The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel of
 /// `options` (NULL: the defaults), into `out` (χ² = 2F without
 /// a kernel). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
-/// (options), BEHIND_CAMERA, NOT_REPRESENTABLE.
+/// (options out of their ranges, a kernel's width ≤ 0 among them),
+/// BEHIND_CAMERA, NOT_REPRESENTABLE.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_cost(
@@ -715,6 +722,7 @@ fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
             Stop::Interrupted => RIGID_STOP_INTERRUPTED,
             Stop::NoDecrease => RIGID_STOP_NO_DECREASE,
         },
+        rank_deficient: s.rank_deficient as i32,
         unknowns: s.unknowns,
         factor_entries: s.factor_entries,
         time_initialize: s.timing.initialize,
@@ -735,7 +743,7 @@ fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE (options, or an initial cost
 /// beyond the double range), INVALID_ARGUMENT (options, or `iterations`
 /// NULL with `capacity` > 0), UNCONSTRAINED, BEHIND_CAMERA (a projection at
-/// the initial values).
+/// the initial values), OUT_OF_MEMORY (the factorization; nothing changed).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_optimize(
@@ -786,7 +794,8 @@ pub unsafe extern "C" fn rigid_problem_optimize(
 /// into `out`: the block of H⁻¹, H = Σ w Jᵀ Ω J with the kernel's weights of
 /// `options` (NULL: the defaults). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT (options, or a fixed variable), UNKNOWN_VARIABLE,
-/// UNCONSTRAINED, BEHIND_CAMERA, SINGULAR (H not positive definite).
+/// UNCONSTRAINED, BEHIND_CAMERA, SINGULAR (H not positive definite),
+/// OUT_OF_MEMORY.
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_marginal(
@@ -864,10 +873,10 @@ pub unsafe extern "C" fn rigid_problem_read(
             unsafe { write_if(error, read_error(line, msg)) };
             RIGID_STATUS_PARSE_ERROR
         };
-        let Ok(s) = std::str::from_utf8(bytes) else {
-            let line = 1 + bytes.iter().take_while(|&&b| b != 0).filter(|&&b| b == b'\n').count();
-            return Err(fail(line, "not UTF-8 text"));
-        };
+        let s = std::str::from_utf8(bytes).map_err(|e| {
+            let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
+            fail(line, "not UTF-8 text")
+        })?;
         let read = match order {
             FileFormat::G2o(info) => g2o::read_g2o(s, info),
             FileFormat::Toro(o) => g2o::read_toro(s, o),
@@ -954,7 +963,10 @@ unsafe fn points_in<const K: usize>(p: *const f64, n: size_t) -> FfiResult<Vec<n
     array_bytes::<[f64; K]>(n)?;
     // SAFETY: `p` is not NULL (checked) and valid for reads of n·K doubles (ffi contract 1, 3).
     let values = unsafe { std::slice::from_raw_parts(p, n * K) };
-    Ok(values.chunks_exact(K).map(nalgebra::SVector::<f64, K>::from_column_slice).collect())
+    let mut out = Vec::new();
+    out.try_reserve_exact(n).map_err(|_| RIGID_STATUS_OUT_OF_MEMORY)?;
+    out.extend(values.chunks_exact(K).map(nalgebra::SVector::<f64, K>::from_column_slice));
+    Ok(out)
 }
 
 unsafe fn estimate_out(
@@ -978,15 +990,16 @@ unsafe fn estimate_out(
 
 /// PnP (tutorial §11): the camera pose `out` (the camera's pose in the
 /// world) from `n` pixels `uv` (n x 2) of the world points `xyz` (n x 3)
-/// seen by `camera`, minimizing Σ‖h(p ⊖ X) − uv‖²/σ² by Levenberg–Marquardt
-/// from `initial`, or when it is NULL from the DLT of the matches (6 or more
+/// seen by `camera`, minimizing Σ‖h(p ⊖ X) − uv‖²/σ² with the solver's
+/// defaults from `initial`, or when it is NULL from the DLT of the matches (6 or more
 /// points, not all on one plane). `out_cov` (optional, 6x6 row-major over
 /// the left increment, (t, ω)) is the covariance for pixels of standard
 /// deviation `sigma` px; `summary` (optional) the refinement's. Allocates
 /// while it runs (the solver), keeps nothing. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (n < 3, or n < 6 without a
-/// start; σ ≤ 0; record), SINGULAR (degenerate matches), BEHIND_CAMERA (a
-/// point behind the camera at the start), NOT_REPRESENTABLE.
+/// start; n beyond the address space; σ ≤ 0; record), SINGULAR (degenerate
+/// matches), BEHIND_CAMERA (a point behind the camera at the start),
+/// NOT_REPRESENTABLE, OUT_OF_MEMORY (the copies of the matches).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_solver_pnp(
@@ -1002,6 +1015,8 @@ pub unsafe extern "C" fn rigid_solver_pnp(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
+        // Both sizes are checked before either array is copied.
+        array_bytes::<[f64; 3]>(n)?;
         // SAFETY: each pointer is NULL (rejected or, for `initial`, absent) or valid for reads (ffi contract 1, 3).
         let (pixels, points, cam) = unsafe { (points_in::<2>(uv, n)?, points_in::<3>(xyz, n)?, camera_in(camera)?) };
         let start = if initial.is_null() {
@@ -1019,12 +1034,13 @@ pub unsafe extern "C" fn rigid_solver_pnp(
 
 /// Registration: the pose `out` with `world ≈ out ⊕ local` for `n` matched
 /// points (n x 3 each), minimizing Σ‖(w ⊖ X) − l‖²/σ² (tutorial eq. 10.25)
-/// from Horn's closed form (the SVD of the cross-covariance), refined by
-/// Levenberg–Marquardt. `out_cov` (optional, 6x6) is the covariance for
+/// from Horn's closed form (the SVD of the cross-covariance), refined with
+/// the solver's defaults. `out_cov` (optional, 6x6) is the covariance for
 /// coordinates of standard deviation `sigma`; `summary` (optional) the
 /// refinement's. Allocates while it runs, keeps nothing. Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n < 3, σ ≤ 0), SINGULAR
-/// (collinear points), NOT_REPRESENTABLE.
+/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n < 3, n beyond the address
+/// space, σ ≤ 0), SINGULAR (collinear points), NOT_REPRESENTABLE,
+/// OUT_OF_MEMORY (the copies of the matches).
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_solver_register(

@@ -142,6 +142,11 @@ impl Layout {
         self.diag.iter().map(|&k| h[k].clamp(1e-6, 1e32)).collect()
     }
 
+    /// Whether a diagonal entry of the entries `h` is zero.
+    pub fn zero_diagonal(&self, h: &[f64]) -> bool {
+        self.diag.iter().any(|&k| h[k] == 0.0)
+    }
+
     /// Adds `dlambda`·D to the diagonal of the entries `a`.
     pub fn damp(&self, a: &mut [f64], d: &[f64], dlambda: f64) {
         if dlambda != 0.0 {
@@ -195,13 +200,9 @@ impl Solver {
         if layout.dim <= DENSE_MAX {
             return Some(Solver::Dense);
         }
-        let symbolic = factorize_symbolic_cholesky(
-            layout.pattern.as_ref(),
-            Side::Lower,
-            Default::default(),
-            Default::default(),
-        )
-        .ok()?;
+        let symbolic =
+            factorize_symbolic_cholesky(layout.pattern.as_ref(), Side::Lower, Default::default(), Default::default())
+                .ok()?;
         let l = vec![0.0; symbolic.len_val()];
         let scratch = MemBuffer::try_new(
             symbolic

@@ -148,7 +148,9 @@ impl Default for Options {
 }
 
 impl Options {
-    fn valid(&self) -> bool {
+    /// Whether every option is in its range (tolerances finite and ≥ 0, λ₀
+    /// and Δ₀ finite and > 0, a kernel's width finite and > 0).
+    pub fn is_valid(&self) -> bool {
         let tol = |t: f64| t.is_finite() && t >= 0.0;
         tol(self.gradient_tolerance)
             && tol(self.step_tolerance)
@@ -238,6 +240,12 @@ pub struct Summary {
     /// The initialization the solve started from: [`Initialization::None`]
     /// when it was not asked for or does not apply.
     pub initialization: Initialization,
+    /// The normal equations were singular at a linearization: a diagonal
+    /// entry of H was zero (an unknown no factor informs), or the dogleg's
+    /// Gauss–Newton step needed damping. The directions the factors do not
+    /// determine stay near where they started: the solve may stop on a
+    /// convergence rule, but the estimate is not unique there.
+    pub rank_deficient: bool,
 }
 
 impl Summary {
@@ -623,7 +631,7 @@ impl Problem {
     }
 
     fn check(&self, options: &Options) -> Result<(), ProblemError> {
-        if !options.valid() {
+        if !options.is_valid() {
             return Err(ProblemError::InvalidOption);
         }
         for (k, f) in self.factors.iter().enumerate() {
@@ -685,6 +693,7 @@ impl Problem {
             unknowns: 0,
             factor_entries: 0,
             initialization,
+            rank_deficient: false,
         };
         let layout = self.layout();
         summary.unknowns = layout.dim;
@@ -713,6 +722,7 @@ impl Problem {
             Damping::Identity => vec![1.0; layout.dim],
         };
         let mut d = diagonal(&a);
+        summary.rank_deficient |= layout.zero_diagonal(&a);
         let mut lambda_a = 0.0;
         // Dogleg: the Gauss–Newton and Cauchy steps of the linearization.
         let mut steps: Option<(Vec<f64>, Vec<f64>)> = None;
@@ -727,6 +737,7 @@ impl Problem {
             let step = if method == Method::Dogleg {
                 if steps.is_none() {
                     steps = dogleg_steps(&layout, &mut solver, &mut a, &d, &mut lambda_a, &g);
+                    summary.rank_deficient |= lambda_a > 0.0;
                 }
                 steps.as_ref().map(|(gn, sd)| dogleg(gn, sd, radius))
             } else {
@@ -827,6 +838,7 @@ impl Problem {
                 let t = Instant::now();
                 (a, g) = self.linearize(&layout, &x, options);
                 d = diagonal(&a);
+                summary.rank_deficient |= layout.zero_diagonal(&a);
                 lambda_a = 0.0;
                 steps = None;
                 summary.timing.linearize += t.elapsed().as_secs_f64();
