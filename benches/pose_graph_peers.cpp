@@ -1,21 +1,34 @@
-// One pose-graph solve by one solver, for scripts/solver_bench.sh: rigid
-// (GN or LM, over the C ABI), MRPT 2.5.8's optimize_graph_spa_levmarq, or
-// Ceres 2.1 with the formulation of its pose_graph_3d example. Prints one
-// line: solver, final chi² of the solution under rigid's cost (the same
-// metric for every solver), the solver's own iterations, wall seconds of the
-// solve (file reading excluded), and the peak RSS of the process in KiB.
+// One pose-graph solve by one solver, for scripts/solver_bench.sh and
+// scripts/pose_graph_bench.sh: rigid (its defaults, or LM, GN, the dogleg
+// from the file's start, over the C ABI), MRPT 2.5.8's
+// optimize_graph_spa_levmarq, or Ceres 2.1 with the formulation of its
+// pose_graph_3d example. Prints one line: solver, final chi² of the
+// solution under rigid's cost (the same metric for every solver), the
+// solver's own iterations, wall seconds of the solve (file reading
+// excluded), and the peak RSS of the process in KiB. `eval` scores another
+// program's solution (a g2o file of vertices) the same way.
 //
-//   pose_graph_peers FILE.g2o rigid-lm|rigid-gn|mrpt|ceres [postorder]
+//   pose_graph_peers FILE.g2o SOLVER [log|g2o] [postorder]
+//     SOLVER: rigid | rigid-lm | rigid-gn | rigid-file (dogleg, no chordal
+//             start) | rigid-tight (the defaults to cost tolerance 1e-15:
+//             the reference minimum) | mrpt | ceres
+//   pose_graph_peers FILE.g2o eval SOLUTION.g2o [log|g2o]
+//   pose_graph_peers pnp|register [N [REPS]]
+//
+// log|g2o: what FILE's rotation information is for (RIGID_FORMAT_G2O_LOG,
+// the default, or RIGID_FORMAT_G2O).
 //
 // Ceres: quaternion manifold (EigenQuaternionManifold), the relative-pose
 // cost of its example (residual [p_ab − p̂; 2·vec(q̂·q_ab⁻¹)], autodiff),
 // the first pose constant, SPARSE_NORMAL_CHOLESKY with SuiteSparse, one
-// thread, LM, max 100 iterations, function/gradient/parameter tolerances
-// 1e-12/1e-10/1e-12, CHOLMOD's own choice of ordering (Ceres 2.1 has no
-// ordering option for it), and postordering as named.
-// The example feeds the file's information to a residual of 2·q_v ≈ θ,
-// while g2o's is for q_v ≈ θ/2; it is passed S·Ω·S, S = diag(1,1,1,½,½,½),
-// so that Ceres minimizes the cost the file means, as rigid does.
+// thread, LM, the example's 200 iterations and Ceres's default tolerances
+// (function 1e-6, gradient 1e-10, parameter 1e-8), CHOLMOD's own choice of
+// ordering (Ceres 2.1 has no ordering option for it), and postordering as
+// named. Its residual's rotation part, 2·q_v, is ω to first order: a file
+// on the log is given to it as it is; a file in g2o's convention (for
+// q_v ≈ ω/2) is given S·Ω·S, S = diag(1,1,1,½,½,½), so that Ceres
+// minimizes the cost the file means, as rigid does. MRPT reads the file
+// itself (g2o's convention).
 #include <rigid.h>
 
 #include <ceres/ceres.h>
@@ -69,10 +82,13 @@ struct Pose {
   double t[3];
 };
 
+// The file's information convention (RIGID_FORMAT_G2O_LOG or _G2O).
+int g_format = RIGID_FORMAT_G2O_LOG;
+
 // χ² under rigid's cost of the file with the poses `est` (by file id).
 double rigid_chi2(const std::string& text, const std::map<long, Pose>& est) {
   rigid_problem* p = nullptr;
-  check(rigid_problem_read(text.data(), text.size(), RIGID_FORMAT_G2O, &p, nullptr), "read");
+  check(rigid_problem_read(text.data(), text.size(), g_format, &p, nullptr), "read");
   size_t n = 0;
   check(rigid_problem_counts(p, &n, nullptr), "counts");
   for (size_t k = 0; k < n; k++) {
@@ -96,21 +112,9 @@ struct Result {
   std::map<long, Pose> est;
 };
 
-Result run_rigid(const std::string& text, bool lm) {
-  Result r{};
-  double t0 = now();
-  rigid_problem* p = nullptr;
-  check(rigid_problem_read(text.data(), text.size(), RIGID_FORMAT_G2O, &p, nullptr), "read");
-  rigid_solver_options o;
-  check(rigid_solver_options_default(&o), "options");
-  o.method = lm ? RIGID_SOLVER_LM : RIGID_SOLVER_GN;
-  rigid_solver_summary s;
-  double t1 = now();
-  check(rigid_problem_optimize(p, &o, &s, nullptr, 0, nullptr, nullptr), "optimize");
-  r.seconds = now() - t1;
-  (void)t0;
-  r.kib = peak_kib();
-  r.iterations = s.iterations;
+// The poses of a problem by file id.
+std::map<long, Pose> poses_of(const rigid_problem* p) {
+  std::map<long, Pose> est;
   size_t n = 0;
   check(rigid_problem_counts(p, &n, nullptr), "counts");
   for (size_t k = 0; k < n; k++) {
@@ -121,8 +125,53 @@ Result run_rigid(const std::string& text, bool lm) {
     Pose e;
     std::memcpy(e.rot, x.rot, sizeof e.rot);
     e.t[0] = x.x, e.t[1] = x.y, e.t[2] = x.z;
-    r.est[long(id)] = e;
+    est[long(id)] = e;
   }
+  return est;
+}
+
+// rigid with its defaults, or with `method` (and no chordal start for
+// rigid-file). The first vertex is fixed when the file fixes none, as
+// rigid-optimize and Ceres's example do.
+Result run_rigid(const std::string& text, const std::string& who) {
+  Result r{};
+  rigid_problem* p = nullptr;
+  check(rigid_problem_read(text.data(), text.size(), g_format, &p, nullptr), "read");
+  int any_fixed = 0;
+  size_t n = 0;
+  check(rigid_problem_counts(p, &n, nullptr), "counts");
+  for (size_t k = 0; k < n && !any_fixed; k++) check(rigid_problem_variable(p, k, nullptr, &any_fixed, nullptr), "var");
+  if (!any_fixed) check(rigid_problem_set_fixed(p, 0, 1), "fix");
+  rigid_solver_options o;
+  check(rigid_solver_options_default(&o), "options");
+  if (who == "rigid-lm") o.method = RIGID_SOLVER_LM;
+  if (who == "rigid-gn") o.method = RIGID_SOLVER_GN;
+  if (who == "rigid-file") o.initialization = RIGID_INITIALIZE_NONE;
+  if (who == "rigid-tight") {
+    o.max_iterations = 1000;
+    o.cost_tolerance = 1e-15;
+    o.gradient_tolerance = 1e-12;
+  }
+  rigid_solver_summary s;
+  double t1 = now();
+  check(rigid_problem_optimize(p, &o, &s, nullptr, 0, nullptr, nullptr), "optimize");
+  r.seconds = now() - t1;
+  r.kib = peak_kib();
+  r.iterations = s.iterations;
+  r.est = poses_of(p);
+  std::fprintf(stderr, "%s: stop %d, %d iterations (%d accepted), initialize %.3f s\n", who.c_str(), s.stop,
+               s.iterations, s.accepted, s.time_initialize);
+  rigid_problem_free(p);
+  return r;
+}
+
+// Another program's solution: the vertices of a g2o file.
+Result read_solution(const char* path) {
+  Result r{};
+  const std::string text = slurp(path);
+  rigid_problem* p = nullptr;
+  check(rigid_problem_read(text.data(), text.size(), RIGID_FORMAT_G2O_LOG, &p, nullptr), "read solution");
+  r.est = poses_of(p);
   rigid_problem_free(p);
   return r;
 }
@@ -205,7 +254,8 @@ Result run_ceres(const std::string& text, const char* ordering) {
         for (int j = i; j < 6; j++) {
           double x;
           in >> x;
-          double s = (i >= 3 ? 0.5 : 1.0) * (j >= 3 ? 0.5 : 1.0);
+          const double half = g_format == RIGID_FORMAT_G2O ? 0.5 : 1.0;
+          double s = (i >= 3 ? half : 1.0) * (j >= 3 ? half : 1.0);
           info(i, j) = info(j, i) = x * s;
         }
       e.e.sqrt_info = info.llt().matrixL().transpose();
@@ -233,10 +283,7 @@ Result run_ceres(const std::string& text, const char* ordering) {
   // AMD and (when built with METIS) nested dissection and keeps the best.
   o.use_postordering = std::strcmp(ordering, "postorder") == 0;
   o.num_threads = 1;
-  o.max_num_iterations = 100;
-  o.function_tolerance = 1e-12;
-  o.gradient_tolerance = 1e-10;
-  o.parameter_tolerance = 1e-12;
+  o.max_num_iterations = 200;
   ceres::Solver::Summary s;
   double t1 = now();
   ceres::Solve(o, &problem, &s);
@@ -378,16 +425,20 @@ int main(int argc, char** argv) {
     return single_pose(argv[1], argc > 2 ? std::atoi(argv[2]) : 100, argc > 3 ? std::atoi(argv[3]) : 200);
   if (argc < 3) {
     std::fprintf(stderr,
-                 "usage: pose_graph_peers FILE.g2o rigid-lm|rigid-gn|mrpt|ceres [postorder]\n"
+                 "usage: pose_graph_peers FILE.g2o rigid|rigid-lm|rigid-gn|rigid-file|mrpt|ceres [log|g2o] [postorder]\n"
+                 "       pose_graph_peers FILE.g2o eval SOLUTION.g2o [log|g2o]\n"
                  "       pose_graph_peers pnp|register [N [REPS]]\n");
     return 2;
   }
   const std::string text = slurp(argv[1]);
   const std::string who = argv[2];
+  const int conv = who == "eval" ? 4 : 3;
+  if (argc > conv) g_format = std::strcmp(argv[conv], "g2o") == 0 ? RIGID_FORMAT_G2O : RIGID_FORMAT_G2O_LOG;
   Result r;
-  if (who == "rigid-lm" || who == "rigid-gn") r = run_rigid(text, who == "rigid-lm");
+  if (who.rfind("rigid", 0) == 0) r = run_rigid(text, who);
   else if (who == "mrpt") r = run_mrpt(argv[1]);
-  else if (who == "ceres") r = run_ceres(text, argc > 3 ? argv[3] : "amd");
+  else if (who == "ceres") r = run_ceres(text, argc > conv + 1 ? argv[conv + 1] : "amd");
+  else if (who == "eval" && argc > 3) r = read_solution(argv[3]);
   else return 2;
   std::printf("%s %.12g %d %.4f %ld\n", who.c_str(), rigid_chi2(text, r.est), r.iterations, r.seconds, r.kib);
   return 0;

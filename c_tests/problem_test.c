@@ -258,7 +258,7 @@ static void bad_inputs(void) {
   IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_NON_FINITE);
   IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
   o.robust = RIGID_ROBUST_HUBER;
-  o.robust_width = 0;
+  o.robust_width = -1; /* 0 is the factor's own width */
   IS(rigid_problem_optimize(p, &o, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
   IS(rigid_problem_optimize(p, NULL, NULL, NULL, 3, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
   {
@@ -480,6 +480,112 @@ static void files(void) {
   rigid_problem_free(p);
 }
 
+/* The open engine's exports: vector variables and their prior, a point on
+ * a plane, a kernel per factor, the marginals of many variables from one
+ * factorization, and where the gauge is free. */
+static void open_engine(void) {
+  size_t edges, v = 99, q = 99, bad = 0, ids[3];
+  rigid_problem *p = ring(&edges);
+  double x3[3] = {1, 2, 3}, got[6], info3[9] = {4, 0, 0, 0, 4, 0, 0, 0, 4}, one = 1e8, n_up[3] = {0, 0, 1};
+  double cov1[36], cov2[36 + 9 + 36];
+  rigid_solver_summary s;
+  snapshot a;
+  int k, kind = -1;
+  IS(rigid_problem_unconstrained(p, &bad), RIGID_STATUS_OK);
+  CHECK(bad == SIZE_MAX);
+  /* A vector of 3 and its prior: the solve moves it onto the prior. */
+  IS(rigid_problem_add_vector(p, x3, 3, 0, &v), RIGID_STATUS_OK);
+  IS(rigid_problem_variable(p, v, &kind, NULL, NULL), RIGID_STATUS_OK);
+  CHECK(kind == RIGID_VARIABLE_VECTOR);
+  IS(rigid_problem_unconstrained(p, &bad), RIGID_STATUS_OK);
+  CHECK(bad == v);
+  IS(rigid_problem_optimize(p, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_UNCONSTRAINED);
+  {
+    double z[3] = {-1, 0.5, 7};
+    IS(rigid_problem_add_vector_prior(p, v, z, 3, info3), RIGID_STATUS_OK);
+    IS(rigid_problem_optimize(p, NULL, &s, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+    IS(rigid_problem_vector(p, v, got, 3), RIGID_STATUS_OK);
+    CHECK(fabs(got[0] + 1) < 1e-12 && fabs(got[1] - 0.5) < 1e-12 && fabs(got[2] - 7) < 1e-12);
+  }
+  /* A point held on the plane z = 2 of pose 0's frame, and seen from pose 1. */
+  IS(rigid_problem_add_point(p, x3, 0, &q), RIGID_STATUS_OK);
+  IS(rigid_problem_add_point_on_plane(p, 0, q, n_up, 2.0, &one), RIGID_STATUS_OK);
+  IS(rigid_problem_add_point_observation(p, 1, q, x3, info3), RIGID_STATUS_OK);
+  IS(rigid_problem_optimize(p, NULL, &s, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+  CHECK(s.stop == RIGID_STOP_COST || s.stop == RIGID_STOP_GRADIENT || s.stop == RIGID_STOP_STEP);
+  {
+    rigid_pose3d x0;
+    rigid_point3d pt, l;
+    IS(rigid_problem_point(p, q, got), RIGID_STATUS_OK);
+    IS(rigid_problem_pose(p, 0, &x0), RIGID_STATUS_OK);
+    pt.x = got[0], pt.y = got[1], pt.z = got[2];
+    IS(rigid_pose3d_inverse_compose_point(&x0, &pt, &l, NULL, NULL, NULL), RIGID_STATUS_OK);
+    CHECK(fabs(l.z - 2.0) < 1e-3);
+  }
+  /* The marginals of a pose, the point and the vector from one call equal
+   * the single calls. */
+  ids[0] = 3, ids[1] = q, ids[2] = v;
+  IS(rigid_problem_marginals(p, NULL, ids, 3, cov2, 36 + 9 + 9), RIGID_STATUS_OK);
+  IS(rigid_problem_marginal(p, NULL, 3, cov1), RIGID_STATUS_OK);
+  for (k = 0; k < 36; k++) CHECK(fabs(cov1[k] - cov2[k]) <= 1e-12 * fabs(cov1[k]) + 1e-300);
+  IS(rigid_problem_marginal(p, NULL, v, cov1), RIGID_STATUS_OK);
+  for (k = 0; k < 9; k++) CHECK(fabs(cov1[k] - cov2[45 + k]) <= 1e-12 * fabs(cov1[k]) + 1e-300);
+  CHECK(fabs(cov1[0] - 0.25) < 1e-9); /* the prior's information 4 alone */
+  /* Bad inputs leave the problem as it was. */
+  snap(p, &a);
+  cov2[0] = 42;
+  IS(rigid_problem_marginals(p, NULL, ids, 3, cov2, 36 + 9 + 8), RIGID_STATUS_BUFFER_TOO_SMALL);
+  CHECK(cov2[0] == 42);
+  ids[1] = 0; /* fixed */
+  IS(rigid_problem_marginals(p, NULL, ids, 3, cov2, 100), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_marginals(p, NULL, NULL, 3, cov2, 100), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_marginals(p, NULL, ids, (size_t)-1, cov2, 100), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_vector(p, x3, 0, 0, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_vector(p, x3, 7, 0, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_vector(p, NULL, 3, 0, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  x3[1] = NAN;
+  IS(rigid_problem_add_vector(p, x3, 3, 0, NULL), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_set_vector(p, v, x3, 3), RIGID_STATUS_NON_FINITE);
+  x3[1] = 0;
+  IS(rigid_problem_set_vector(p, v, x3, 2), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_set_vector(p, 0, x3, 3), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_vector(p, v, got, 4), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_vector(p, q, got, 3), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_vector(p, 9999, got, 3), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_add_vector_prior(p, v, x3, 2, info3), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_vector_prior(p, q, x3, 3, info3), RIGID_STATUS_INVALID_ARGUMENT);
+  info3[1] = 1;
+  IS(rigid_problem_add_vector_prior(p, v, x3, 3, info3), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  info3[1] = 0;
+  n_up[2] = 2;
+  IS(rigid_problem_add_point_on_plane(p, 0, q, n_up, 2.0, &one), RIGID_STATUS_INVALID_ARGUMENT);
+  n_up[2] = 1;
+  IS(rigid_problem_add_point_on_plane(p, q, 0, n_up, 2.0, &one), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_point_on_plane(p, 0, q, n_up, NAN, &one), RIGID_STATUS_NON_FINITE);
+  one = -1;
+  IS(rigid_problem_add_point_on_plane(p, 0, q, n_up, 2.0, &one), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  IS(rigid_problem_set_robust(p, 99999, RIGID_ROBUST_CAUCHY, 0), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_set_robust(p, 0, 7, 0), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_set_robust(p, 0, RIGID_ROBUST_HUBER, -1), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_set_robust(p, 0, RIGID_ROBUST_HUBER, NAN), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_unconstrained(p, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  unchanged(p, &a, __LINE__);
+  /* A kernel on the loop closures (the factors after the N - 1 odometry
+   * edges) changes the cost they add, not the odometry's. */
+  {
+    double before, after;
+    size_t f;
+    IS(rigid_problem_cost(p, NULL, &before), RIGID_STATUS_OK);
+    for (f = N - 1; f < edges; f++) IS(rigid_problem_set_robust(p, f, RIGID_ROBUST_CAUCHY, 0.1), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(p, NULL, &after), RIGID_STATUS_OK);
+    CHECK(after < before);
+    for (f = N - 1; f < edges; f++) IS(rigid_problem_set_robust(p, f, -1, 0), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(p, NULL, &after), RIGID_STATUS_OK);
+    CHECK(after == before);
+  }
+  rigid_problem_free(p);
+}
+
 /* The marginal of a pose against the spread of its estimate over 200
  * noise draws of the same ring (within 25 % on each variance). */
 #ifndef DRAWS
@@ -573,6 +679,7 @@ int main(void) {
   pnp();
   points();
   files();
+  open_engine();
   marginal();
   single_pose();
   if (failures) {

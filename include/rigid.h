@@ -204,6 +204,11 @@
 #define RIGID_VARIABLE_POINT 1
 
 /**
+ * `kind`: a vector of 1 to 6 entries (`rigid_problem_add_vector`).
+ */
+#define RIGID_VARIABLE_VECTOR 2
+
+/**
  * `stop` of `rigid_solver_summary`: ‖g‖∞ ≤ gradient_tolerance.
  */
 #define RIGID_STOP_GRADIENT 0
@@ -737,7 +742,9 @@ typedef struct rigid_solver_options {
    */
   int32_t robust;
   /**
-   * The kernel's width δ (> 0; default 1), on the Mahalanobis norm.
+   * The kernel's width δ on the Mahalanobis norm (≥ 0; default 0: each
+   * factor's own, δ² the 95 % quantile of χ² with its dimension, 12.59
+   * for a 6-row residual).
    */
   double robust_width;
   /**
@@ -2561,6 +2568,85 @@ rigid_status rigid_problem_add_point_observation(struct rigid_problem *p,
                                                  const double *info);
 
 /**
+ * Adds a vector variable of `dim` (1 to 6) entries `values` (camera
+ * intrinsics, biases; moved by `v ← v + δ`), fixed (1) or free (0), its id
+ * into `out_id` (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * INVALID_ARGUMENT (dim, fixed).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_vector(struct rigid_problem *p,
+                                      const double *values,
+                                      size_t dim,
+                                      int32_t fixed,
+                                      size_t *out_id);
+
+/**
+ * The current value of vector `id` into `out` (`dim` doubles, the
+ * vector's length). Statuses: OK, NULL_ARGUMENT, UNKNOWN_VARIABLE,
+ * INVALID_ARGUMENT (not a vector, or another length).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_vector(const struct rigid_problem *p,
+                                  size_t id,
+                                  double *out,
+                                  size_t dim);
+
+/**
+ * Sets vector `id` to the `dim` doubles `values` (its length). Statuses:
+ * OK, NULL_ARGUMENT, NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (not a
+ * vector, or another length).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_set_vector(struct rigid_problem *p,
+                                      size_t id,
+                                      const double *values,
+                                      size_t dim);
+
+/**
+ * Adds a prior on vector `id`, `r = v − z` (`z` and the `dim` x `dim`
+ * `info` of its length `dim`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+ * UNKNOWN_VARIABLE, INVALID_ARGUMENT (not a vector of length `dim`),
+ * NOT_SYMMETRIC_PSD.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_vector_prior(struct rigid_problem *p,
+                                            size_t id,
+                                            const double *z,
+                                            size_t dim,
+                                            const double *info);
+
+/**
+ * Adds a point seen from a pose on a plane of the pose's frame: `r =
+ * n·(p ⊖ X) − d`, `normal` the plane's unit normal n (3 doubles), `offset`
+ * d, `info` the residual's 1x1 information (1 double). Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose
+ * where a point is needed or the reverse; a normal not of unit length
+ * within 1e-9), NOT_SYMMETRIC_PSD.
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_point_on_plane(struct rigid_problem *p,
+                                              size_t pose,
+                                              size_t point,
+                                              const double *normal,
+                                              double offset,
+                                              const double *info);
+
+/**
+ * Gives factor `factor` (0-based, in the order added) its own kernel
+ * `robust` (`RIGID_ROBUST_*`) of width `width` (≥ 0 on the Mahalanobis
+ * norm; 0: the factor's own, δ² the 95 % quantile of χ² with its
+ * dimension), or −1 for `robust`: the options' kernel again. The usual
+ * SLAM setup: no kernel on odometry, Cauchy on loop closures. Statuses:
+ * OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (no such factor, kind,
+ * width < 0).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_set_robust(struct rigid_problem *p,
+                                      size_t factor,
+                                      int32_t robust,
+                                      double width);
+
+/**
  * Adds the pixel `uv` (2 doubles) of a point seen by the pinhole `camera`
  * at a pose (the camera's pose in the world; tutorial §11.2–11.3): `r =
  * h(p ⊖ X) − uv`, `info` 2x2 (px⁻²). Statuses: as
@@ -2633,6 +2719,15 @@ rigid_status rigid_problem_point(const struct rigid_problem *p,
                                  double *out);
 
 /**
+ * Where the gauge is free: the id of the first free variable that no
+ * fixed variable or prior reaches through the factors, or that no factor
+ * names (what makes `rigid_problem_optimize` return UNCONSTRAINED), into
+ * `out`; SIZE_MAX when every free variable is held. Statuses: OK,
+ * NULL_ARGUMENT.
+ */
+RIGID_MUST_USE rigid_status rigid_problem_unconstrained(const struct rigid_problem *p, size_t *out);
+
+/**
  * The cost F = ½Σρ(rᵀΩr) at the current values, with the kernel of
  * `options` (NULL: the defaults), into `out` (χ² = 2F without
  * a kernel). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
@@ -2667,7 +2762,8 @@ rigid_status rigid_problem_optimize(struct rigid_problem *p,
 
 /**
  * The marginal covariance of variable `id` at the current values, over its
- * increment (6x6 row-major for a pose, in (t, ω) order; 3x3 for a point),
+ * increment (6x6 row-major for a pose, in (t, ω) order, on the side of
+ * `options`' increment; 3x3 for a point; d x d for a vector of length d),
  * into `out`: the block of H⁻¹, H = Σ w Jᵀ Ω J with the kernel's weights of
  * `options` (NULL: the defaults). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
  * INVALID_ARGUMENT (options, or a fixed variable), UNKNOWN_VARIABLE,
@@ -2679,6 +2775,22 @@ rigid_status rigid_problem_marginal(const struct rigid_problem *p,
                                     const struct rigid_solver_options *options,
                                     size_t id,
                                     double *out);
+
+/**
+ * The marginal covariances of the `n` variables `ids` from one
+ * factorization, as `rigid_problem_marginal` gives each: their blocks one
+ * after the other into `out` (`size` doubles: 36 per pose, 9 per point,
+ * d² per vector of length d; all or nothing). Statuses: as
+ * `rigid_problem_marginal`, and BUFFER_TOO_SMALL (`size` below the blocks'
+ * total; nothing written).
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_marginals(const struct rigid_problem *p,
+                                     const struct rigid_solver_options *options,
+                                     const size_t *ids,
+                                     size_t n,
+                                     double *out,
+                                     size_t size);
 
 /**
  * A new problem from the `len` bytes of a g2o or TORO file at `text`

@@ -169,6 +169,30 @@ fn robust_kernels_resist_outliers() {
     let (bad, good) = (worst_error(&truth, &plain), worst_error(&truth, &robust));
     assert!(good.0 < 0.5 * bad.0 && good.1 < 0.5 * bad.1, "robust {good:?} vs plain {bad:?}");
     assert!(s.final_cost < s.initial_cost);
+    // The SLAM setup: a kernel on the loop closures only, of the width of
+    // a 6-row residual's 95 % χ² quantile (width 0).
+    let (_, mut graph) = ring();
+    for k in 0..5 {
+        let e = &mut graph.edges[N - 1 + 2 * k];
+        e.measurement = e.measurement.compose(&outlier);
+    }
+    let (mut p, _) = pose_graph::problem(&graph).unwrap();
+    for k in N - 1..graph.edges.len() {
+        p.set_robust(k, Some(Robust::Cauchy(0.0))).unwrap();
+    }
+    let s = p.optimize(&Options::default()).unwrap();
+    assert!(s.stop.converged());
+    for (k, v) in graph.vertices.iter_mut().enumerate() {
+        if let Some(rigid::solver::Variable::Pose(x)) = p.variable(k) {
+            v.pose = *x;
+        }
+    }
+    let per_factor = worst_error(&truth, &graph);
+    assert!(per_factor.0 < 0.5 * bad.0 && per_factor.1 < 0.5 * bad.1, "{per_factor:?} vs plain {bad:?}");
+    assert_eq!(Robust::Cauchy(0.0).for_dimension(6), Robust::Cauchy(12.591587f64.sqrt()));
+    assert_eq!(Robust::Huber(2.0).for_dimension(3), Robust::Huber(2.0));
+    assert_eq!(p.set_robust(graph.edges.len(), None), Err(ProblemError::UnknownFactor(graph.edges.len())));
+    assert_eq!(p.set_robust(0, Some(Robust::Huber(-1.0))), Err(ProblemError::InvalidOption));
 }
 
 #[test]
@@ -244,7 +268,7 @@ fn exact_graph(rng: &mut Rng, n: usize) -> (Vec<Pose3D>, Problem) {
 fn pose_at(p: &[Variable], k: usize) -> Pose3D {
     match p[k] {
         Variable::Pose(x) => x,
-        Variable::Point(_) => panic!("a point"),
+        _ => panic!("not a pose"),
     }
 }
 

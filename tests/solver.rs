@@ -116,7 +116,9 @@ fn rejected_inputs_leave_the_problem_unchanged() {
         Options { gradient_tolerance: -1.0, ..Options::default() },
         Options { step_tolerance: f64::NAN, ..Options::default() },
         Options { initial_damping: 0.0, ..Options::default() },
-        Options { robust: Robust::Cauchy(0.0), ..Options::default() },
+        Options { initial_radius: 0.0, ..Options::default() },
+        Options { robust: Robust::Cauchy(-1.0), ..Options::default() },
+        Options { robust: Robust::Huber(f64::INFINITY), ..Options::default() },
     ] {
         assert_eq!(p.optimize(&bad), Err(ProblemError::InvalidOption));
     }

@@ -42,7 +42,8 @@ static const char USAGE[] =
     "                            translations; default) | none (the file's poses)\n"
     "      --increment S         right (x <- x*exp(e), default) | left\n"
     "      --robust K            none (default) | huber | cauchy\n"
-    "      --robust-width W      the kernel's width on the Mahalanobis norm (1)\n"
+    "      --robust-width W      the kernel's width on the Mahalanobis norm (default 0:\n"
+    "                            sqrt of chi2's 95% quantile for the residual's rows)\n"
     "  -n, --max-iterations N    at most N iterations (100)\n"
     "      --gradient-tolerance T  stop when |g|inf <= T (1e-10)\n"
     "      --cost-tolerance T    stop when a step lowers the cost by <= T*cost (1e-9)\n"
@@ -218,8 +219,8 @@ int main(int argc, char **argv) {
         opt.robust = v == 0 ? RIGID_ROBUST_NONE : v == 1 ? RIGID_ROBUST_HUBER : RIGID_ROBUST_CAUCHY;
         break;
       case OPT_WIDTH:
-        if (!parse_double(optarg, &opt.robust_width) || opt.robust_width <= 0)
-          return usage("--robust-width is a number > 0", optarg);
+        if (!parse_double(optarg, &opt.robust_width) || opt.robust_width < 0)
+          return usage("--robust-width is a number >= 0", optarg);
         break;
       case 'n':
         if (!parse_count(optarg, &opt.max_iterations)) return usage("--max-iterations is a count", optarg);
@@ -291,6 +292,14 @@ int main(int argc, char **argv) {
     printf("%5s  %18s  %10s  %10s  %9s  %-8s  %8s\n", "iter", name, "|g|inf", "|step|", "lambda", "accepted",
            "time (s)");
   s = rigid_problem_optimize(p, &opt, &sum, NULL, 0, progress, quiet ? NULL : (void *)p);
+  if (s == RIGID_STATUS_UNCONSTRAINED) {
+    size_t bad = 0;
+    uint64_t id = 0;
+    if (rigid_problem_unconstrained(p, &bad) == RIGID_STATUS_OK &&
+        rigid_problem_variable(p, bad, NULL, NULL, &id) == RIGID_STATUS_OK)
+      fprintf(stderr, "rigid-optimize: vertex %llu is not held: its part of the graph has no FIX vertex\n",
+              (unsigned long long)id);
+  }
   if (s != RIGID_STATUS_OK) {
     rigid_problem_free(p);
     return fail("optimize", s);

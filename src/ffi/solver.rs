@@ -84,6 +84,8 @@ pub const RIGID_FORMAT_G2O_LOG: i32 = 3;
 pub const RIGID_VARIABLE_POSE: i32 = 0;
 /// `kind`: an R³ point.
 pub const RIGID_VARIABLE_POINT: i32 = 1;
+/// `kind`: a vector of 1 to 6 entries (`rigid_problem_add_vector`).
+pub const RIGID_VARIABLE_VECTOR: i32 = 2;
 /// `stop` of `rigid_solver_summary`: ‖g‖∞ ≤ gradient_tolerance.
 pub const RIGID_STOP_GRADIENT: i32 = 0;
 /// `stop`: ‖δ‖ ≤ step_tolerance·(‖x‖ + step_tolerance).
@@ -118,7 +120,9 @@ pub struct rigid_solver_options {
     pub method: i32,
     /// `RIGID_ROBUST_NONE` (default), `_HUBER` or `_CAUCHY`.
     pub robust: i32,
-    /// The kernel's width δ (> 0; default 1), on the Mahalanobis norm.
+    /// The kernel's width δ on the Mahalanobis norm (≥ 0; default 0: each
+    /// factor's own, δ² the 95 % quantile of χ² with its dimension, 12.59
+    /// for a 6-row residual).
     pub robust_width: f64,
     /// `RIGID_INCREMENT_RIGHT` (default) or `_LEFT`.
     pub increment: i32,
@@ -230,6 +234,7 @@ pub struct rigid_read_error {
 fn status_of(e: ProblemError) -> rigid_status {
     match e {
         ProblemError::UnknownVariable(_) => RIGID_STATUS_UNKNOWN_VARIABLE,
+        ProblemError::UnknownFactor(_) => RIGID_STATUS_INVALID_ARGUMENT,
         ProblemError::WrongKind(_) | ProblemError::SameVariable(_) | ProblemError::InvalidOption => {
             RIGID_STATUS_INVALID_ARGUMENT
         }
@@ -249,7 +254,7 @@ impl rigid_solver_options {
             size: size_of::<rigid_solver_options>(),
             method: RIGID_SOLVER_DOGLEG,
             robust: RIGID_ROBUST_NONE,
-            robust_width: 1.0,
+            robust_width: 0.0,
             increment: RIGID_INCREMENT_RIGHT,
             max_iterations: d.max_iterations as i32,
             gradient_tolerance: d.gradient_tolerance,
@@ -524,6 +529,201 @@ pub unsafe extern "C" fn rigid_problem_add_point_observation(
     })
 }
 
+/// `dim` (1 to 6) doubles at `p`, finite (NULL: NULL_ARGUMENT).
+unsafe fn vector_in(p: *const f64, dim: size_t) -> FfiResult<solver::Vector> {
+    if p.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    if !(1..=6).contains(&dim) {
+        return Err(RIGID_STATUS_INVALID_ARGUMENT);
+    }
+    let mut v = [0.0; 6];
+    for (k, slot) in v.iter_mut().enumerate().take(dim) {
+        // SAFETY: `p` is not NULL (checked) and valid for reads of `dim` doubles (ffi contract 1, 3).
+        *slot = unsafe { p.add(k).read_unaligned() };
+    }
+    super::guard::finite(&v)?;
+    solver::Vector::new(&v[..dim]).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
+}
+
+/// A `dim` x `dim` row-major information at `p`, padded to 6x6.
+unsafe fn information_in(p: *const f64, dim: usize) -> FfiResult<crate::se3::Mat6> {
+    if p.is_null() {
+        return Err(RIGID_STATUS_NULL_ARGUMENT);
+    }
+    let mut m = crate::se3::Mat6::zeros();
+    for r in 0..dim {
+        for c in 0..dim {
+            // SAFETY: `p` is not NULL (checked) and valid for reads of dim² doubles (ffi contract 1).
+            m[(r, c)] = unsafe { p.add(r * dim + c).read_unaligned() };
+        }
+    }
+    Ok(m)
+}
+
+/// Adds a vector variable of `dim` (1 to 6) entries `values` (camera
+/// intrinsics, biases; moved by `v ← v + δ`), fixed (1) or free (0), its id
+/// into `out_id` (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// INVALID_ARGUMENT (dim, fixed).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_vector(
+    p: *mut rigid_problem,
+    values: *const f64,
+    dim: size_t,
+    fixed: i32,
+    out_id: *mut size_t,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: `values` is NULL (rejected) or valid for reads of `dim` doubles (ffi contract 1, 3).
+        let v = unsafe { vector_in(values, dim)? };
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { add_variable(p, Variable::Vector(v), fixed, out_id) }
+    })
+}
+
+/// The current value of vector `id` into `out` (`dim` doubles, the
+/// vector's length). Statuses: OK, NULL_ARGUMENT, UNKNOWN_VARIABLE,
+/// INVALID_ARGUMENT (not a vector, or another length).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_vector(
+    p: *const rigid_problem,
+    id: size_t,
+    out: *mut f64,
+    dim: size_t,
+) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_ref(p)? };
+        match h.problem.variable(id) {
+            None => Err(RIGID_STATUS_UNKNOWN_VARIABLE),
+            Some(Variable::Vector(v)) if v.dim() == dim => {
+                for (k, &e) in v.as_slice().iter().enumerate() {
+                    // SAFETY: `out` is not NULL (checked) and valid for writes of `dim` doubles (ffi contract 1).
+                    unsafe { write(out.add(k), e) };
+                }
+                Ok(())
+            }
+            Some(_) => Err(RIGID_STATUS_INVALID_ARGUMENT),
+        }
+    })
+}
+
+/// Sets vector `id` to the `dim` doubles `values` (its length). Statuses:
+/// OK, NULL_ARGUMENT, NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (not a
+/// vector, or another length).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_set_vector(
+    p: *mut rigid_problem,
+    id: size_t,
+    values: *const f64,
+    dim: size_t,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: `values` is NULL (rejected) or valid for reads of `dim` doubles (ffi contract 1, 3).
+        let v = unsafe { vector_in(values, dim)? };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.set_variable(id, &Variable::Vector(v)).map_err(|e| match e {
+            ProblemError::WrongKind(_) => RIGID_STATUS_INVALID_ARGUMENT,
+            e => status_of(e),
+        })
+    })
+}
+
+/// Adds a prior on vector `id`, `r = v − z` (`z` and the `dim` x `dim`
+/// `info` of its length `dim`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// UNKNOWN_VARIABLE, INVALID_ARGUMENT (not a vector of length `dim`),
+/// NOT_SYMMETRIC_PSD.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_vector_prior(
+    p: *mut rigid_problem,
+    id: size_t,
+    z: *const f64,
+    dim: size_t,
+    info: *const f64,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: each pointer is NULL (rejected) or valid for reads of dim, dim² doubles (ffi contract 1, 3).
+        let (z, info) = unsafe { (vector_in(z, dim)?, information_in(info, dim)?) };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        let mut zv = crate::se3::Vec6::zeros();
+        zv.as_mut_slice()[..dim].copy_from_slice(z.as_slice());
+        let f = solver::factor::VectorPrior { vector: id, z: zv, dim };
+        h.problem.add_factor(f, &info).map(drop).map_err(status_of)
+    })
+}
+
+/// Adds a point seen from a pose on a plane of the pose's frame: `r =
+/// n·(p ⊖ X) − d`, `normal` the plane's unit normal n (3 doubles), `offset`
+/// d, `info` the residual's 1x1 information (1 double). Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose
+/// where a point is needed or the reverse; a normal not of unit length
+/// within 1e-9), NOT_SYMMETRIC_PSD.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_point_on_plane(
+    p: *mut rigid_problem,
+    pose: size_t,
+    point: size_t,
+    normal: *const f64,
+    offset: f64,
+    info: *const f64,
+) -> rigid_status {
+    guard(|| {
+        // SAFETY: each pointer is NULL (rejected) or valid for reads of 3 and 1 doubles (ffi contract 1).
+        let (n, info) = unsafe { (read_finite::<3>(normal)?, information_in(info, 1)?) };
+        if !offset.is_finite() {
+            return Err(RIGID_STATUS_NON_FINITE);
+        }
+        let normal = Vec3::from(n);
+        if (normal.norm() - 1.0).abs() > 1e-9 {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        let f = solver::factor::PointOnPlane { pose, point, normal, offset };
+        h.problem.add_factor(f, &info).map(drop).map_err(status_of)
+    })
+}
+
+/// Gives factor `factor` (0-based, in the order added) its own kernel
+/// `robust` (`RIGID_ROBUST_*`) of width `width` (≥ 0 on the Mahalanobis
+/// norm; 0: the factor's own, δ² the 95 % quantile of χ² with its
+/// dimension), or −1 for `robust`: the options' kernel again. The usual
+/// SLAM setup: no kernel on odometry, Cauchy on loop closures. Statuses:
+/// OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (no such factor, kind,
+/// width < 0).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_set_robust(
+    p: *mut rigid_problem,
+    factor: size_t,
+    robust: i32,
+    width: f64,
+) -> rigid_status {
+    guard(|| {
+        if width.is_nan() {
+            return Err(RIGID_STATUS_NON_FINITE);
+        }
+        let kernel = match robust {
+            -1 => None,
+            RIGID_ROBUST_NONE => Some(Robust::None),
+            RIGID_ROBUST_HUBER => Some(Robust::Huber(width)),
+            RIGID_ROBUST_CAUCHY => Some(Robust::Cauchy(width)),
+            _ => return Err(RIGID_STATUS_INVALID_ARGUMENT),
+        };
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.set_robust(factor, kernel).map_err(status_of)
+    })
+}
+
 /// Adds the pixel `uv` (2 doubles) of a point seen by the pinhole `camera`
 /// at a pose (the camera's pose in the world; tutorial §11.2–11.3): `r =
 /// h(p ⊖ X) − uv`, `info` 2x2 (px⁻²). Statuses: as
@@ -584,7 +784,11 @@ pub unsafe extern "C" fn rigid_problem_variable(
         // SAFETY: the handle contract.
         let h = unsafe { problem_ref(p)? };
         let v = h.problem.variable(id).ok_or(RIGID_STATUS_UNKNOWN_VARIABLE)?;
-        let kind = if matches!(v, Variable::Pose(_)) { RIGID_VARIABLE_POSE } else { RIGID_VARIABLE_POINT };
+        let kind = match v {
+            Variable::Pose(_) => RIGID_VARIABLE_POSE,
+            Variable::Point(_) => RIGID_VARIABLE_POINT,
+            Variable::Vector(_) => RIGID_VARIABLE_VECTOR,
+        };
         let fixed = h.problem.is_fixed(id).unwrap_or(false) as i32;
         // SAFETY: each output is NULL (skipped) or valid for writes (ffi contract 1).
         unsafe {
@@ -611,7 +815,7 @@ pub unsafe extern "C" fn rigid_problem_pose(
         let h = unsafe { problem_ref(p)? };
         match h.problem.variable(id) {
             None => Err(RIGID_STATUS_UNKNOWN_VARIABLE),
-            Some(Variable::Point(_)) => Err(RIGID_STATUS_INVALID_ARGUMENT),
+            Some(Variable::Point(_) | Variable::Vector(_)) => Err(RIGID_STATUS_INVALID_ARGUMENT),
             Some(Variable::Pose(x)) => {
                 // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
                 unsafe { write(out, rigid_pose3d::from_core(x)) };
@@ -665,13 +869,31 @@ pub unsafe extern "C" fn rigid_problem_point(p: *const rigid_problem, id: size_t
         let h = unsafe { problem_ref(p)? };
         match h.problem.variable(id) {
             None => Err(RIGID_STATUS_UNKNOWN_VARIABLE),
-            Some(Variable::Pose(_)) => Err(RIGID_STATUS_INVALID_ARGUMENT),
+            Some(Variable::Pose(_) | Variable::Vector(_)) => Err(RIGID_STATUS_INVALID_ARGUMENT),
             Some(Variable::Point(v)) => {
                 // SAFETY: `out` is not NULL (checked) and valid for writes of 3 doubles (ffi contract 1).
                 unsafe { write(out.cast::<[f64; 3]>(), [v.x, v.y, v.z]) };
                 Ok(())
             }
         }
+    })
+}
+
+/// Where the gauge is free: the id of the first free variable that no
+/// fixed variable or prior reaches through the factors, or that no factor
+/// names (what makes `rigid_problem_optimize` return UNCONSTRAINED), into
+/// `out`; SIZE_MAX when every free variable is held. Statuses: OK,
+/// NULL_ARGUMENT.
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_unconstrained(p: *const rigid_problem, out: *mut size_t) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_ref(p)? };
+        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
+        unsafe { write(out, h.problem.unconstrained().unwrap_or(size_t::MAX)) };
+        Ok(())
     })
 }
 
@@ -790,7 +1012,8 @@ pub unsafe extern "C" fn rigid_problem_optimize(
 }
 
 /// The marginal covariance of variable `id` at the current values, over its
-/// increment (6x6 row-major for a pose, in (t, ω) order; 3x3 for a point),
+/// increment (6x6 row-major for a pose, in (t, ω) order, on the side of
+/// `options`' increment; 3x3 for a point; d x d for a vector of length d),
 /// into `out`: the block of H⁻¹, H = Σ w Jᵀ Ω J with the kernel's weights of
 /// `options` (NULL: the defaults). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT (options, or a fixed variable), UNKNOWN_VARIABLE,
@@ -804,16 +1027,50 @@ pub unsafe extern "C" fn rigid_problem_marginal(
     id: size_t,
     out: *mut f64,
 ) -> rigid_status {
+    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+    unsafe { rigid_problem_marginals(p, options, &id, 1, out, size_t::MAX) }
+}
+
+/// The marginal covariances of the `n` variables `ids` from one
+/// factorization, as `rigid_problem_marginal` gives each: their blocks one
+/// after the other into `out` (`size` doubles: 36 per pose, 9 per point,
+/// d² per vector of length d; all or nothing). Statuses: as
+/// `rigid_problem_marginal`, and BUFFER_TOO_SMALL (`size` below the blocks'
+/// total; nothing written).
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_marginals(
+    p: *const rigid_problem,
+    options: *const rigid_solver_options,
+    ids: *const size_t,
+    n: size_t,
+    out: *mut f64,
+    size: size_t,
+) -> rigid_status {
     guard(|| {
         required(out)?;
+        if ids.is_null() {
+            return Err(RIGID_STATUS_NULL_ARGUMENT);
+        }
+        array_bytes::<size_t>(n)?;
+        // SAFETY: `ids` is not NULL (checked) and valid for reads of `n` ids (ffi contract 1, 3).
+        let ids = unsafe { std::slice::from_raw_parts(ids, n) };
         // SAFETY: the handle contract; `options` is NULL or valid for reads (ffi contract 1).
         let (h, o) = unsafe { (problem_ref(p)?, options_in(options)?) };
-        let cov = h.problem.marginal_covariances(&o, &[id]).map_err(status_of)?;
-        let m = cov.into_iter().next().flatten().ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
-        for r in 0..m.nrows() {
-            for c in 0..m.ncols() {
-                // SAFETY: `out` is not NULL (checked) and valid for writes of 36 (pose) or 9 (point) doubles (ffi contract 1).
-                unsafe { write(out.add(r * m.ncols() + c), m[(r, c)]) };
+        let cov = h.problem.marginal_covariances(&o, ids).map_err(status_of)?;
+        let blocks = cov.into_iter().collect::<Option<Vec<_>>>().ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
+        let total: usize = blocks.iter().map(|m| m.len()).sum();
+        if total > size {
+            return Err(RIGID_STATUS_BUFFER_TOO_SMALL);
+        }
+        let mut k = 0;
+        for m in &blocks {
+            for r in 0..m.nrows() {
+                for c in 0..m.ncols() {
+                    // SAFETY: `out` is not NULL (checked) and valid for writes of the blocks' `total` ≤ `size` doubles (ffi contract 1).
+                    unsafe { write(out.add(k), m[(r, c)]) };
+                    k += 1;
+                }
             }
         }
         Ok(())

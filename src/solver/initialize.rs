@@ -9,8 +9,9 @@
 //! file's start stall (torus3D, sphere_bignoise_vertex3: docs/solver.md).
 #![forbid(unsafe_code)]
 
+use super::factor::{Between, Prior};
 use super::linear::{Layout, Solver};
-use super::{Kind, Problem, Variable};
+use super::{Problem, Variable};
 use crate::average::nearest_rotation;
 use crate::se3::Mat6;
 use crate::{Mat3, Pose3D, Vec3};
@@ -34,20 +35,15 @@ fn edges(p: &Problem) -> Option<Vec<Edge<'_>>> {
     }
     p.factors
         .iter()
-        .map(|f| match &f.kind {
-            Kind::Between { from, to, z } => Some((*from, Some(*to), z, &f.information)),
-            Kind::Prior { pose, z } => Some((*pose, None, z, &f.information)),
-            _ => None,
+        .map(|f| {
+            let any = f.residual.as_any();
+            if let Some(b) = any.downcast_ref::<Between>() {
+                Some((b.from, Some(b.to), &b.z, &f.information))
+            } else {
+                any.downcast_ref::<Prior>().map(|q| (q.pose, None, &q.z, &f.information))
+            }
         })
         .collect()
-}
-
-/// Solves `H X = B` for the three right-hand sides `b`, H from `h` over
-/// `layout`; None when H is not positive definite.
-fn solve3(layout: &Layout, h: &[f64], b: &[Vec<f64>; 3]) -> Option<[Vec<f64>; 3]> {
-    let mut solver = Solver::new(layout)?;
-    let mut chol = solver.factor(layout, h)?;
-    Some([chol.solve(&b[0])?, chol.solve(&b[1])?, chol.solve(&b[2])?])
 }
 
 /// The poses of a pure pose graph (relative-pose factors and pose priors,
@@ -70,7 +66,7 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
     let n = p.values.len();
     let pose = |k: usize| match &p.values[k] {
         Variable::Pose(x) => *x,
-        Variable::Point(_) => Pose3D::identity(),
+        _ => Pose3D::identity(),
     };
     let pairs: Vec<_> = edges.iter().map(|&(i, j, _, _)| [Some(i), j]).collect();
     let layout = Layout::new(vec![3; n], &p.fixed, &pairs);
@@ -122,7 +118,12 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
             }
         }
     }
-    let rows = solve3(&layout, &h, &b)?;
+    // One symbolic analysis for the two systems, which share a pattern.
+    let mut solver = Solver::new(&layout)?;
+    let rows = {
+        let mut chol = solver.factor(&layout, &h)?;
+        [chol.solve(&b[0])?, chol.solve(&b[1])?, chol.solve(&b[2])?]
+    };
     let mut rot: Vec<Mat3> = (0..n).map(|k| pose(k).rot).collect();
     for (k, r) in rot.iter_mut().enumerate() {
         if let Some(c) = col(k) {
@@ -159,7 +160,6 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
             (_, None) => add_rhs(&mut b, i, &(w * (pose(j).t - c))),
         }
     }
-    let mut solver = Solver::new(&layout)?;
     let t = solver.factor(&layout, &h)?.solve(&b)?;
     let mut out = p.values.clone();
     for (k, v) in out.iter_mut().enumerate() {

@@ -18,16 +18,19 @@
 #![forbid(unsafe_code)]
 
 use crate::camera::{Pinhole, Vec2};
-use crate::factors::{self, Increment};
+use crate::factors::Increment;
 use crate::se3::{self, Mat6, Vec6};
 use crate::{Mat3, Pose3D, Vec3};
+use factor::{Between, DynResidual, PointObservation, Prior, Projection, pad};
 use linear::{Layout, Solver};
 use nalgebra::{DMatrix, Matrix2};
 use std::time::Instant;
 
+pub mod factor;
 mod initialize;
 mod linear;
 
+pub use factor::Residual;
 pub use initialize::initialize;
 pub use linear::DENSE_MAX;
 
@@ -35,7 +38,10 @@ pub type Mat2 = Matrix2<f64>;
 
 /// A robust kernel ρ on the squared Mahalanobis norm `s = rᵀΩr` of a factor:
 /// the cost is `½ Σ ρ(sₖ)`, linearized by the weights `ρ'(sₖ)` (iteratively
-/// reweighted least squares).
+/// reweighted least squares). A width δ of 0 stands for the factor's own:
+/// δ² the 95 % quantile of χ² with the residual's dimension (3.84, 5.99,
+/// 7.81, 9.49, 11.07, 12.59 for 1 to 6 rows), so that an inlier of any
+/// dimension is weighted 1 nineteen times in twenty.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Robust {
     /// ρ(s) = s.
@@ -63,7 +69,20 @@ impl Robust {
     fn valid(self) -> bool {
         match self {
             Robust::None => true,
-            Robust::Huber(d) | Robust::Cauchy(d) => d.is_finite() && d > 0.0,
+            Robust::Huber(d) | Robust::Cauchy(d) => d.is_finite() && d >= 0.0,
+        }
+    }
+
+    /// The kernel with a width of 0 replaced by the factor's own for a
+    /// residual of `dim` rows.
+    pub fn for_dimension(self, dim: usize) -> Robust {
+        /// χ²'s 95 % quantiles for 1 to 6 degrees of freedom.
+        const CHI2_95: [f64; 6] = [3.841459, 5.991465, 7.814728, 9.487729, 11.070498, 12.591587];
+        let auto = |d: f64| if d == 0.0 { CHI2_95[dim.clamp(1, 6) - 1].sqrt() } else { d };
+        match self {
+            Robust::None => Robust::None,
+            Robust::Huber(d) => Robust::Huber(auto(d)),
+            Robust::Cauchy(d) => Robust::Cauchy(auto(d)),
         }
     }
 }
@@ -260,6 +279,8 @@ impl Summary {
 pub enum ProblemError {
     /// A factor or a call names no variable of the problem.
     UnknownVariable(usize),
+    /// A call names no factor of the problem.
+    UnknownFactor(usize),
     /// A factor names a point where it needs a pose, or the reverse.
     WrongKind(usize),
     /// A relative-pose factor between a pose and itself.
@@ -283,11 +304,48 @@ pub enum ProblemError {
     OutOfMemory,
 }
 
+/// A vector variable of 1 to 6 entries (camera intrinsics, biases), moved
+/// by `v ← v + δ`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vector {
+    dim: usize,
+    data: [f64; 6],
+}
+
+impl Vector {
+    /// The vector of `v`'s entries; None for fewer than 1 or more than 6.
+    pub fn new(v: &[f64]) -> Option<Vector> {
+        if v.is_empty() || v.len() > 6 {
+            return None;
+        }
+        let mut data = [0.0; 6];
+        data[..v.len()].copy_from_slice(v);
+        Some(Vector { dim: v.len(), data })
+    }
+
+    pub fn as_slice(&self) -> &[f64] {
+        &self.data[..self.dim]
+    }
+
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+}
+
 /// A variable and its value.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Variable {
     Pose(Pose3D),
     Point(Vec3),
+    Vector(Vector),
+}
+
+/// The kind of a variable, a vector's with its length.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VariableKind {
+    Pose,
+    Point,
+    Vector(usize),
 }
 
 impl Variable {
@@ -295,114 +353,54 @@ impl Variable {
         match self {
             Variable::Pose(p) => finite_pose(p),
             Variable::Point(p) => p.iter().all(|v| v.is_finite()),
+            Variable::Vector(v) => v.as_slice().iter().all(|v| v.is_finite()),
         }
     }
 
-    fn dim(&self) -> usize {
+    /// The dimension of its increment.
+    pub fn dim(&self) -> usize {
         match self {
             Variable::Pose(_) => 6,
             Variable::Point(_) => 3,
+            Variable::Vector(v) => v.dim,
+        }
+    }
+
+    pub fn kind(&self) -> VariableKind {
+        match self {
+            Variable::Pose(_) => VariableKind::Pose,
+            Variable::Point(_) => VariableKind::Point,
+            Variable::Vector(v) => VariableKind::Vector(v.dim),
         }
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Kind {
-    Between { from: usize, to: usize, z: Pose3D },
-    Prior { pose: usize, z: Pose3D },
-    PointObservation { pose: usize, point: usize, z: Vec3 },
-    Projection { pose: usize, point: usize, camera: Pinhole, z: Vec2 },
-}
-
-/// A factor: its kind and its information, padded to 6x6 with zeros.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A factor of the problem: its residual, its information (padded to 6x6
+/// with zeros) and its own kernel (None: the kernel of the options).
+#[derive(Clone, Debug)]
 struct Factor {
-    kind: Kind,
+    residual: Box<dyn DynResidual>,
     information: Mat6,
+    robust: Option<Robust>,
 }
 
-/// A residual (padded to 6 with zeros) and its Jacobian blocks (rows padded
-/// likewise, columns the variable's dimension).
-type Linear = (Vec6, [Mat6; 2]);
-
-fn pad<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Mat6 {
-    let mut out = Mat6::zeros();
-    out.fixed_view_mut::<R, C>(0, 0).copy_from(m);
-    out
-}
-
-fn pad_vec<const R: usize>(v: &nalgebra::SVector<f64, R>) -> Vec6 {
-    let mut out = Vec6::zeros();
-    out.fixed_rows_mut::<R>(0).copy_from(v);
-    out
+impl PartialEq for Factor {
+    fn eq(&self, other: &Self) -> bool {
+        self.residual.eq_dyn(other.residual.as_ref())
+            && self.information == other.information
+            && self.robust == other.robust
+    }
 }
 
 impl Factor {
-    /// The factor's variables; the second is None for a prior.
     fn variables(&self) -> [Option<usize>; 2] {
-        match self.kind {
-            Kind::Between { from, to, .. } => [Some(from), Some(to)],
-            Kind::Prior { pose, .. } => [Some(pose), None],
-            Kind::PointObservation { pose, point, .. } | Kind::Projection { pose, point, .. } => {
-                [Some(pose), Some(point)]
-            }
-        }
+        self.residual.variables()
     }
 
-    /// The factor's pose and point arguments.
-    fn pose(x: &[Variable], k: usize) -> &Pose3D {
-        match &x[k] {
-            Variable::Pose(p) => p,
-            Variable::Point(_) => unreachable!("factor variables are checked when added"),
-        }
-    }
-
-    fn point(x: &[Variable], k: usize) -> &Vec3 {
-        match &x[k] {
-            Variable::Point(p) => p,
-            Variable::Pose(_) => unreachable!("factor variables are checked when added"),
-        }
-    }
-
-    /// The residual alone (padded to 6); None when a projected point is
-    /// behind the camera.
-    fn residual(&self, x: &[Variable]) -> Option<Vec6> {
-        let (pose, point) = (Self::pose, Self::point);
-        Some(match &self.kind {
-            Kind::Between { from, to, z } => factors::between_residual(pose(x, *from), pose(x, *to), z),
-            Kind::Prior { pose: k, z } => se3::log(&z.inverse().compose(pose(x, *k))),
-            Kind::PointObservation { pose: a, point: b, z } => {
-                pad_vec(&(pose(x, *a).inverse_compose_point(point(x, *b), None, None, None) - z))
-            }
-            Kind::Projection { pose: a, point: b, camera, z } => {
-                let l = pose(x, *a).inverse_compose_point(point(x, *b), None, None, None);
-                pad_vec(&(camera.project(&l)? - z))
-            }
-        })
-    }
-
-    /// The residual and its Jacobians; None when a projected point is
-    /// behind the camera.
-    fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
-        let (pose, point) = (Self::pose, Self::point);
-        Some(match &self.kind {
-            Kind::Between { from, to, z } => {
-                let (r, ji, jj) = factors::between(pose(x, *from), pose(x, *to), z, increment);
-                (r, [ji, jj])
-            }
-            Kind::Prior { pose: k, z } => {
-                let (r, j) = factors::prior(pose(x, *k), z, increment);
-                (r, [j, Mat6::zeros()])
-            }
-            Kind::PointObservation { pose: a, point: b, z } => {
-                let (r, jx, jp) = factors::point_observation(pose(x, *a), point(x, *b), z, increment);
-                (pad_vec(&r), [pad(&jx), pad(&jp)])
-            }
-            Kind::Projection { pose: a, point: b, camera, z } => {
-                let (r, jx, jp) = factors::projection(pose(x, *a), point(x, *b), camera, z, increment)?;
-                (pad_vec(&r), [pad(&jx), pad(&jp)])
-            }
-        })
+    /// The kernel of the factor under `options`' kernel `default`, with its
+    /// width for the factor's dimension.
+    fn kernel(&self, default: Robust) -> Robust {
+        self.robust.unwrap_or(default).for_dimension(self.residual.dim())
     }
 }
 
@@ -419,8 +417,8 @@ fn finite_pose(p: &Pose3D) -> bool {
     p.rot.iter().chain(p.t.iter()).all(|v| v.is_finite())
 }
 
-/// A least-squares problem: variables (poses and points, each free or fixed)
-/// and the factors between them.
+/// A least-squares problem: variables (poses, points and vectors, each free
+/// or fixed) and the factors between them.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Problem {
     values: Vec<Variable>,
@@ -478,7 +476,7 @@ impl Problem {
     /// Replaces the value of variable `k` by one of the same kind.
     pub fn set_variable(&mut self, k: usize, value: &Variable) -> Result<(), ProblemError> {
         let slot = self.values.get_mut(k).ok_or(ProblemError::UnknownVariable(k))?;
-        if std::mem::discriminant(slot) != std::mem::discriminant(value) {
+        if slot.kind() != value.kind() {
             return Err(ProblemError::WrongKind(k));
         }
         if !value.is_finite() {
@@ -488,48 +486,100 @@ impl Problem {
         Ok(())
     }
 
-    /// The relative-pose factors: (from, to, Z, Ω).
-    pub fn between_factors(&self) -> impl Iterator<Item = (usize, usize, &Pose3D, &Mat6)> {
-        self.factors.iter().filter_map(|f| match &f.kind {
-            Kind::Between { from, to, z } => Some((*from, *to, z, &f.information)),
-            _ => None,
-        })
+    /// The factors of kind `R`, with their information (padded to 6x6).
+    pub fn factors_of<R: Residual>(&self) -> impl Iterator<Item = (&R, &Mat6)> {
+        self.factors.iter().filter_map(|f| f.residual.as_any().downcast_ref::<R>().map(|r| (r, &f.information)))
     }
 
-    fn check_kind(&self, k: usize, pose: bool) -> Result<(), ProblemError> {
-        match self.values.get(k) {
-            None => Err(ProblemError::UnknownVariable(k)),
-            Some(Variable::Pose(_)) if pose => Ok(()),
-            Some(Variable::Point(_)) if !pose => Ok(()),
-            Some(_) => Err(ProblemError::WrongKind(k)),
+    /// The relative-pose factors: (from, to, Z, Ω).
+    pub fn between_factors(&self) -> impl Iterator<Item = (usize, usize, &Pose3D, &Mat6)> {
+        self.factors_of::<Between>().map(|(b, info)| (b.from, b.to, &b.z, info))
+    }
+
+    /// Adds the factor `residual` with the information `information` (its
+    /// leading dim x dim block; the rest must be zero) and returns the
+    /// factor's index. The factor's variables must exist and be of the
+    /// kinds it names, and differ; the information finite and symmetric
+    /// positive semi-definite.
+    pub fn add_factor<R: Residual + Clone + PartialEq>(
+        &mut self,
+        residual: R,
+        information: &Mat6,
+    ) -> Result<usize, ProblemError> {
+        self.check_factor(&residual, information)?;
+        self.factors.push(Factor { residual: Box::new(residual), information: *information, robust: None });
+        Ok(self.factors.len() - 1)
+    }
+
+    /// The factor's variables exist, are of the kinds it names, and differ.
+    fn check_variables(&self, residual: &dyn Residual) -> Result<(), ProblemError> {
+        let vars = residual.variables();
+        for (v, kind) in vars.iter().zip(residual.kinds()) {
+            let Some(v) = *v else { continue };
+            match self.values.get(v) {
+                None => return Err(ProblemError::UnknownVariable(v)),
+                Some(x) if x.kind() != kind => return Err(ProblemError::WrongKind(v)),
+                Some(_) => {}
+            }
         }
+        if let [Some(a), Some(b)] = vars
+            && a == b
+        {
+            return Err(ProblemError::SameVariable(a));
+        }
+        Ok(())
+    }
+
+    /// What [`Problem::add_factor`] checks.
+    fn check_factor(&self, residual: &dyn Residual, information: &Mat6) -> Result<(), ProblemError> {
+        let dim = residual.dim();
+        if !(1..=6).contains(&dim) {
+            return Err(ProblemError::InvalidOption);
+        }
+        self.check_variables(residual)?;
+        if !information.iter().all(|v| v.is_finite()) {
+            return Err(ProblemError::NonFinite);
+        }
+        let outside = (0..36).any(|k| (k / 6 >= dim || k % 6 >= dim) && information[(k / 6, k % 6)] != 0.0);
+        if outside {
+            return Err(ProblemError::InvalidOption);
+        }
+        symmetric_psd(information)
+    }
+
+    /// Adds a factor whose measurement must be finite: its variables are
+    /// checked first, then `finite`, then the rest.
+    fn add_measured<R: Residual + Clone + PartialEq>(
+        &mut self,
+        residual: R,
+        finite: bool,
+        information: &Mat6,
+    ) -> Result<(), ProblemError> {
+        self.check_variables(&residual)?;
+        if !finite {
+            return Err(ProblemError::NonFinite);
+        }
+        self.add_factor(residual, information).map(drop)
+    }
+
+    /// Gives factor `k` its own kernel (None: the options' kernel).
+    pub fn set_robust(&mut self, k: usize, robust: Option<Robust>) -> Result<(), ProblemError> {
+        if robust.is_some_and(|r| !r.valid()) {
+            return Err(ProblemError::InvalidOption);
+        }
+        self.factors.get_mut(k).ok_or(ProblemError::UnknownFactor(k))?.robust = robust;
+        Ok(())
     }
 
     /// A relative-pose factor, `r = log(Z⁻¹·Xᵢ⁻¹·Xⱼ)` (6x6 information over
     /// rigid's (t, ω) order).
     pub fn add_between(&mut self, from: usize, to: usize, z: &Pose3D, information: &Mat6) -> Result<(), ProblemError> {
-        self.check_kind(from, true)?;
-        self.check_kind(to, true)?;
-        if from == to {
-            return Err(ProblemError::SameVariable(from));
-        }
-        if !finite_pose(z) {
-            return Err(ProblemError::NonFinite);
-        }
-        symmetric_psd(information)?;
-        self.factors.push(Factor { kind: Kind::Between { from, to, z: *z }, information: *information });
-        Ok(())
+        self.add_measured(Between { from, to, z: *z }, finite_pose(z), information)
     }
 
     /// A pose prior, `r = log(Z⁻¹·X)`.
     pub fn add_prior(&mut self, pose: usize, z: &Pose3D, information: &Mat6) -> Result<(), ProblemError> {
-        self.check_kind(pose, true)?;
-        if !finite_pose(z) {
-            return Err(ProblemError::NonFinite);
-        }
-        symmetric_psd(information)?;
-        self.factors.push(Factor { kind: Kind::Prior { pose, z: *z }, information: *information });
-        Ok(())
+        self.add_measured(Prior { pose, z: *z }, finite_pose(z), information)
     }
 
     /// A point observed in a pose's frame, `r = (p ⊖ X) − z` (eq. 10.25).
@@ -540,15 +590,8 @@ impl Problem {
         z: &Vec3,
         information: &Mat3,
     ) -> Result<(), ProblemError> {
-        self.check_kind(pose, true)?;
-        self.check_kind(point, false)?;
-        if !z.iter().all(|v| v.is_finite()) {
-            return Err(ProblemError::NonFinite);
-        }
-        symmetric_psd(information)?;
-        self.factors
-            .push(Factor { kind: Kind::PointObservation { pose, point, z: *z }, information: pad(information) });
-        Ok(())
+        let finite = z.iter().all(|v| v.is_finite());
+        self.add_measured(PointObservation { pose, point, z: *z }, finite, &pad(information))
     }
 
     /// A pixel `z` of a point seen by a pinhole camera at a pose (the pose is
@@ -561,22 +604,14 @@ impl Problem {
         z: &Vec2,
         information: &Mat2,
     ) -> Result<(), ProblemError> {
-        self.check_kind(pose, true)?;
-        self.check_kind(point, false)?;
         let intrinsics = [camera.fx, camera.fy, camera.cx, camera.cy];
-        if !intrinsics.iter().chain(z.iter()).all(|v| v.is_finite()) {
-            return Err(ProblemError::NonFinite);
-        }
-        symmetric_psd(information)?;
-        self.factors.push(Factor {
-            kind: Kind::Projection { pose, point, camera: *camera, z: *z },
-            information: pad(information),
-        });
-        Ok(())
+        let finite = intrinsics.iter().chain(z.iter()).all(|v| v.is_finite());
+        self.add_measured(Projection { pose, point, camera: *camera, z: *z }, finite, &pad(information))
     }
 
-    /// The cost `½ Σ ρ(rᵀΩr)` at the current values; None when a projected
-    /// point is behind its camera.
+    /// The cost `½ Σ ρ(rᵀΩr)` at the current values, each factor with its
+    /// own kernel or else `robust`; None where a residual is not defined (a
+    /// projected point behind its camera).
     pub fn cost(&self, robust: Robust) -> Option<f64> {
         cost(&self.factors, &self.values, robust)
     }
@@ -593,20 +628,20 @@ impl Problem {
             }
             k
         }
-        let mut anchored = self.fixed.clone();
+        let mut touched = vec![false; n];
         for f in &self.factors {
-            match f.variables() {
-                [Some(a), Some(b)] => {
-                    let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
-                    if ra != rb {
-                        parent[ra] = rb;
-                        anchored[rb] |= anchored[ra];
-                    }
+            let vars = f.variables();
+            for v in vars.into_iter().flatten() {
+                touched[v] = true;
+            }
+            if let [Some(a), Some(b)] = vars {
+                let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+                if ra != rb {
+                    parent[ra] = rb;
                 }
-                [Some(a), None] => anchored[a] = true,
-                _ => {}
             }
         }
+        let mut anchored = vec![false; n];
         for f in &self.factors {
             if let [Some(a), None] = f.variables() {
                 let r = root(&mut parent, a);
@@ -619,27 +654,31 @@ impl Problem {
                 anchored[r] = true;
             }
         }
-        for k in 0..n {
+        for (k, &seen) in touched.iter().enumerate() {
             let r = root(&mut parent, k);
-            if !self.fixed[k]
-                && (!anchored[r] || r == k && !self.factors.iter().any(|f| f.variables().contains(&Some(k))))
-            {
+            if !self.fixed[k] && (!anchored[r] || !seen) {
                 return Err(ProblemError::Unconstrained(k));
             }
         }
         Ok(())
     }
 
+    /// The first free variable that no fixed variable or prior reaches
+    /// through the factors, or that no factor names; None when the gauge is
+    /// held.
+    pub fn unconstrained(&self) -> Option<usize> {
+        match self.check_gauge() {
+            Err(ProblemError::Unconstrained(k)) => Some(k),
+            _ => None,
+        }
+    }
+
     fn check(&self, options: &Options) -> Result<(), ProblemError> {
         if !options.is_valid() {
             return Err(ProblemError::InvalidOption);
         }
-        for (k, f) in self.factors.iter().enumerate() {
-            if let Kind::Projection { .. } = f.kind
-                && f.residual(&self.values).is_none()
-            {
-                return Err(ProblemError::BehindCamera(k));
-            }
+        if let Some(k) = self.factors.iter().position(|f| f.residual.residual(&self.values).is_none()) {
+            return Err(ProblemError::BehindCamera(k));
         }
         self.check_gauge()
     }
@@ -854,13 +893,16 @@ impl Problem {
     fn linearize(&self, layout: &Layout, x: &[Variable], options: &Options) -> (Vec<f64>, Vec<f64>) {
         let (mut h, mut g) = layout.zeros();
         for (k, f) in self.factors.iter().enumerate() {
-            let Some((r, j)) = f.linearize(x, options.increment) else { continue };
-            let w = options.robust.rho(r.dot(&(f.information * r))).1;
+            let Some((r, j)) = f.residual.linearize(x, options.increment) else { continue };
+            let w = f.kernel(options.robust).rho(r.dot(&(f.information * r))).1;
             let sums = (&mut h[..], &mut g[..]);
-            match f.kind {
-                Kind::Between { .. } | Kind::Prior { .. } => accumulate::<6>(layout, sums, f, k, w, &r, &j),
-                Kind::PointObservation { .. } => accumulate::<3>(layout, sums, f, k, w, &r, &j),
-                Kind::Projection { .. } => accumulate::<2>(layout, sums, f, k, w, &r, &j),
+            match f.residual.dim() {
+                1 => accumulate::<1>(layout, sums, f, k, w, &r, &j),
+                2 => accumulate::<2>(layout, sums, f, k, w, &r, &j),
+                3 => accumulate::<3>(layout, sums, f, k, w, &r, &j),
+                4 => accumulate::<4>(layout, sums, f, k, w, &r, &j),
+                5 => accumulate::<5>(layout, sums, f, k, w, &r, &j),
+                _ => accumulate::<6>(layout, sums, f, k, w, &r, &j),
             }
         }
         (h, g)
@@ -906,8 +948,8 @@ impl Problem {
 fn cost(factors: &[Factor], x: &[Variable], robust: Robust) -> Option<f64> {
     let mut sum = 0.0;
     for f in factors {
-        let r = f.residual(x)?;
-        sum += 0.5 * robust.rho(r.dot(&(f.information * r))).0;
+        let r = f.residual.residual(x)?;
+        sum += 0.5 * f.kernel(robust).rho(r.dot(&(f.information * r))).0;
     }
     Some(sum)
 }
@@ -983,6 +1025,7 @@ fn norm_of(x: &[Variable]) -> f64 {
         .map(|v| match v {
             Variable::Pose(p) => se3::log(p).norm_squared(),
             Variable::Point(p) => p.norm_squared(),
+            Variable::Vector(v) => v.as_slice().iter().map(|e| e * e).sum(),
         })
         .sum::<f64>()
         .sqrt()
@@ -1031,6 +1074,12 @@ fn retract(layout: &Layout, x: &mut [Variable], delta: &[f64], increment: Increm
                 })
             }
             Variable::Point(p) => Variable::Point(p + Vec3::from_column_slice(&delta[a..a + 3])),
+            Variable::Vector(mut v) => {
+                for (e, d) in v.data[..v.dim].iter_mut().zip(&delta[a..]) {
+                    *e += d;
+                }
+                Variable::Vector(v)
+            }
         };
     }
 }
