@@ -24,7 +24,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   int format, fixed = 0;
   char *buf;
   if (size < 1) return 0;
-  format = data[0] % 3;
+  format = data[0] % 4; /* the four RIGID_FORMAT_* codes */
   s = rigid_problem_read((const char *)data + 1, size - 1, format, &p, &e);
   if (s == RIGID_STATUS_PARSE_ERROR) {
     if (p != NULL || memchr(e.message, 0, sizeof e.message) == NULL) abort();

@@ -764,8 +764,9 @@ typedef struct rigid_solver_options {
    */
   double step_tolerance;
   /**
-   * Stop when an accepted step lowers the cost by at most this·F, or a
-   * full Gauss–Newton step changes it by at most this·F (default 1e-9).
+   * Stop when an accepted step lowers the cost by at most this·F, when
+   * after a full Gauss–Newton step the next is predicted to, or when a
+   * full Gauss–Newton step changes it by at most this·F (default 1e-7).
    */
   double cost_tolerance;
   /**

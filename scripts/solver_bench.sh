@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The §10 solver beside MRPT 2.5.8's graphslam and Ceres 2.1 (Debian), on
-# the generated sphere (2,500 poses) and grid (10,000 poses): final chi²
-# under rigid's cost, iterations, wall time of the solve and peak RSS, each
-# solver in its own process, the median of RUNS runs (default 3); then PnP
-# of 100 points and registration of 10⁴ points beside Ceres. Rewrites the
-# tables of docs/solver.md. About 5 minutes on 2 cores.
+# our generated sphere (2,500 poses; not the public sphere2500, which
+# scripts/pose_graph_bench.sh runs) and grid (10,000 poses), their
+# information in g2o's own convention: final chi² under rigid's cost,
+# iterations, wall time of the solve and peak RSS, each solver in its own
+# process, the median of RUNS runs (default 3); then PnP of 100 points and
+# registration of 10⁴ points beside Ceres. Rewrites the tables of
+# docs/solver.md. About 5 minutes on 2 cores.
 #
 # Usage: scripts/solver_bench.sh [RUNS]
 set -euo pipefail
@@ -16,18 +18,18 @@ b=build/solver-bench
 cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$PWD/target" > /dev/null
 cmake --build "$b" --target pose_graph_peers rigid-optimize -j "$(nproc)" > /dev/null
 mkdir -p "$b/graphs"
-python3 scripts/gen_pose_graph.py sphere --poses 2500 -o "$b/graphs/sphere2500.g2o"
-python3 scripts/gen_pose_graph.py grid --poses 10000 -o "$b/graphs/grid10000.g2o"
+python3 scripts/gen_pose_graph.py sphere --poses 2500 -o "$b/graphs/gen-sphere2500.g2o"
+python3 scripts/gen_pose_graph.py grid --poses 10000 -o "$b/graphs/gen-grid10000.g2o"
 out="$b/results.txt"
 : > "$out"
-for g in sphere2500 grid10000; do
-  for s in rigid-gn rigid-lm ceres mrpt; do
+for g in gen-sphere2500 gen-grid10000; do
+  for s in rigid rigid-lm ceres mrpt; do
     for _ in $(seq "$runs"); do
-      echo "$g $("$b/pose_graph_peers" "$b/graphs/$g.g2o" "$s" 2> /dev/null)" | tee -a "$out"
+      echo "$g $("$b/pose_graph_peers" "$b/graphs/$g.g2o" "$s" g2o 2> /dev/null)" | tee -a "$out"
     done
   done
   # Where rigid's time goes, from its own report.
-  "$b/rigid-optimize" "$b/graphs/$g.g2o" --quiet | sed -n "s/^time: /$g time: /p" | tee -a "$out"
+  "$b/rigid-optimize" "$b/graphs/$g.g2o" --information g2o --quiet | sed -n "s/^time: /$g time: /p" | tee -a "$out"
 done
 "$b/pose_graph_peers" pnp 100 500 | tee -a "$out"
 "$b/pose_graph_peers" register 10000 20 | tee -a "$out"
@@ -40,18 +42,18 @@ doc = Path("docs/solver.md")
 rows, times, single = {}, {}, []
 for line in Path(results).read_text().splitlines():
     f = line.split()
-    if len(f) == 6 and f[1] in ("rigid-gn", "rigid-lm", "ceres", "mrpt"):
+    if len(f) == 6 and f[1] in ("rigid", "rigid-lm", "ceres", "mrpt"):
         rows.setdefault((f[0], f[1]), []).append((float(f[2]), int(f[3]), float(f[4]), int(f[5])))
     elif " time: " in line:
         g, t = line.split(" time: ", 1)
         times[g] = t
     elif line.startswith(("pnp", "register")):
         single.append(line)
-names = {"rigid-gn": "rigid GN", "rigid-lm": "rigid LM", "ceres": "Ceres 2.1", "mrpt": "MRPT 2.5.8"}
-table = ["| problem | solver | final χ² | iterations | time (s) | peak RSS (MiB) | time / rigid LM |",
+names = {"rigid": "rigid (defaults)", "rigid-lm": "rigid LM", "ceres": "Ceres 2.1", "mrpt": "MRPT 2.5.8"}
+table = ["| problem | solver | final χ² | iterations | time (s) | peak RSS (MiB) | time / rigid |",
          "|---|---|---:|---:|---:|---:|---:|"]
-for g in ("sphere2500", "grid10000"):
-    lm = statistics.median(r[2] for r in rows[(g, "rigid-lm")])
+for g in ("gen-sphere2500", "gen-grid10000"):
+    lm = statistics.median(r[2] for r in rows[(g, "rigid")])
     best = min(r[0] for s in names for r in rows[(g, s)])
     for s in names:
         rs = rows[(g, s)]
@@ -64,12 +66,12 @@ rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=Tru
 stamp = (f"Written by `{command}` on {datetime.date.today().isoformat()}, commit `{rev}`, "
          f"{platform.machine()} ({cpu}), {subprocess.run(['nproc'], capture_output=True, text=True).stdout.strip()} cores.")
 def per_iteration(g, t):
-    its = rows[(g, "rigid-lm")][0][1]
+    its = rows[(g, "rigid")][0][1]
     parts = dict(re.findall(r"(\w+) ([0-9.]+) s", t))
     each = ", ".join(f"{k} {1e3 * float(v) / its:.1f} ms" for k, v in parts.items() if k != "symbolic")
     return f"{t}; per iteration ({its}): {each}"
 where = "\n".join(f"- {g}: {per_iteration(g, t)}" for g, t in times.items())
-body = "\n".join([stamp, "", *table, "", "Where rigid LM's time goes (its own summary; the symbolic analysis, with the AMD ordering, is once per solve):", "", where, "",
+body = "\n".join([stamp, "", *table, "", "Where rigid's time goes (its own summary; the initialization and the symbolic analysis, with the AMD ordering, are once per solve):", "", where, "",
                   "Single-pose estimation, per solve:", "", *[f"- {s}" for s in single]])
 text = doc.read_text()
 head, rest = text.split("<!-- begin solver-bench -->", 1)

@@ -35,23 +35,32 @@ type Mat3x6 = nalgebra::SMatrix<f64, 3, 6>;
 ///   `∂r/∂εⱼ = J_l⁻¹(r)·A` and `∂r/∂εᵢ = −J_l⁻¹(r)·A`;
 /// - right: `Xⱼ ← Xⱼ·e^ε` gives `E ← E·e^ε`, so `∂r/∂εⱼ = J_r⁻¹(r)`, and
 ///   `Xᵢ ← Xᵢ·e^ε` gives `E ← e^(−Ad(Z⁻¹) ε)·E`, so `∂r/∂εᵢ = −J_l⁻¹(r)·Ad(Z⁻¹)`.
+///
+/// `J_r⁻¹(r)` is computed as `J_l⁻¹(r)·Ad(E)` (from `J_l(ξ) = Ad(e^ξ)·J_r(ξ)`,
+/// E = e^r), which reuses the one `J_l⁻¹(r)` both blocks need.
 pub fn between(xi: &Pose3D, xj: &Pose3D, z: &Pose3D, increment: Increment) -> (Vec6, Mat6, Mat6) {
     let zinv = z.inverse();
-    let r = between_residual(xi, xj, z);
+    let e = between_error(xi, xj, &zinv);
+    let r = se3::log(&e);
     let jl_inv = se3::left_jacobian_inverse(&r);
     match increment {
         Increment::Left => {
             let dj = jl_inv * se3::adjoint(&zinv.compose(&xi.inverse()));
             (r, -dj, dj)
         }
-        Increment::Right => (r, -(jl_inv * se3::adjoint(&zinv)), se3::right_jacobian_inverse(&r)),
+        Increment::Right => (r, -(jl_inv * se3::adjoint(&zinv)), jl_inv * se3::adjoint(&e)),
     }
+}
+
+/// `E = Z⁻¹·Xᵢ⁻¹·Xⱼ` from `Z⁻¹`.
+fn between_error(xi: &Pose3D, xj: &Pose3D, zinv: &Pose3D) -> Pose3D {
+    // Xᵢ⁻¹·Xⱼ is `xj ⊖ xi`.
+    zinv.compose(&xj.inverse_compose(xi))
 }
 
 /// The residual of [`between`] alone, `log(Z⁻¹·Xᵢ⁻¹·Xⱼ)`.
 pub fn between_residual(xi: &Pose3D, xj: &Pose3D, z: &Pose3D) -> Vec6 {
-    // Xᵢ⁻¹·Xⱼ is `xj ⊖ xi`.
-    se3::log(&z.inverse().compose(&xj.inverse_compose(xi)))
+    se3::log(&between_error(xi, xj, &z.inverse()))
 }
 
 /// A pose prior: `r = log(Z⁻¹·X)` and `∂r/∂ε` (6x6): left, `J_l⁻¹(r)·Ad(Z⁻¹)`;

@@ -404,3 +404,21 @@ fn undetermined_directions_are_reported() {
     let (_, mut g) = ring();
     assert!(!pose_graph::optimize(&mut g, &Options::default()).unwrap().rank_deficient);
 }
+
+#[test]
+fn the_default_tolerance_stops_within_it_of_the_minimum() {
+    // The defaults (with the Newton-decrement look-ahead) against a solve to
+    // round-off, from the file's start and from the chordal start.
+    for initialization in [Initialization::Chordal, Initialization::None] {
+        let (_, mut a) = ring();
+        let mut b = a.clone();
+        let defaults = Options { initialization, ..Options::default() };
+        let tight = Options { cost_tolerance: 1e-15, gradient_tolerance: 1e-13, max_iterations: 500, ..defaults };
+        let sa = pose_graph::optimize(&mut a, &defaults).unwrap();
+        let sb = pose_graph::optimize(&mut b, &tight).unwrap();
+        assert_eq!(sa.stop, Stop::Cost, "{sa:?}");
+        let gap = (sa.final_cost - sb.final_cost) / sb.final_cost;
+        assert!((0.0..=defaults.cost_tolerance).contains(&gap), "{initialization:?}: {gap:e}");
+        assert!(sa.iterations.len() < sb.iterations.len(), "the look-ahead saves iterations");
+    }
+}

@@ -46,7 +46,7 @@ static const char USAGE[] =
     "                            sqrt of chi2's 95% quantile for the residual's rows)\n"
     "  -n, --max-iterations N    at most N iterations (100)\n"
     "      --gradient-tolerance T  stop when |g|inf <= T (1e-10)\n"
-    "      --cost-tolerance T    stop when a step lowers the cost by <= T*cost (1e-9)\n"
+    "      --cost-tolerance T    stop when a step lowers the cost by <= T*cost (1e-7)\n"
     "      --step-tolerance T    stop when |step| <= T*(|x| + T) (1e-12)\n"
     "      --accept-max-iterations  exit 0 when the iterations run out\n"
     "  -q, --quiet               no line per iteration\n"

@@ -132,8 +132,9 @@ pub struct rigid_solver_options {
     pub gradient_tolerance: f64,
     /// Stop when ‖δ‖ ≤ this·(‖x‖ + this) (default 1e-12).
     pub step_tolerance: f64,
-    /// Stop when an accepted step lowers the cost by at most this·F, or a
-    /// full Gauss–Newton step changes it by at most this·F (default 1e-9).
+    /// Stop when an accepted step lowers the cost by at most this·F, when
+    /// after a full Gauss–Newton step the next is predicted to, or when a
+    /// full Gauss–Newton step changes it by at most this·F (default 1e-7).
     pub cost_tolerance: f64,
     /// λ₀ (> 0; default 1e-4).
     pub initial_damping: f64,

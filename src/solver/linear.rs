@@ -2,13 +2,17 @@
 //! the pattern of the lower triangle of H in compressed columns, built once
 //! per solve from the pairs of variables the factors join, and its Cholesky
 //! factorization, dense at [`DENSE_MAX`] unknowns or fewer, else faer's
-//! sparse one (AMD ordering, the symbolic analysis once per pattern,
-//! supernodal when the fill pays for it).
+//! sparse one (AMD ordering of the variables' blocks, the symbolic analysis
+//! once per pattern, supernodal when the fill pays for it).
 #![forbid(unsafe_code)]
 
 use crate::se3::{Mat6, Vec6};
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::sparse::linalg::cholesky::{LltRef, SymbolicCholesky, factorize_symbolic_cholesky};
+use faer::perm::PermRef;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+};
+use faer::sparse::linalg::{SupernodalThreshold, amd};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Par, Side};
 use nalgebra::DMatrix;
@@ -32,6 +36,9 @@ pub(super) struct Layout {
     offsets: Vec<usize>,
     /// The free variables, in column order.
     pub free: Vec<usize>,
+    /// The pattern of the lower triangle of H by blocks, over the indices
+    /// of `free`: the graph a fill-reducing ordering works on.
+    blocks: SymbolicSparseColMat<usize>,
 }
 
 impl Layout {
@@ -93,14 +100,56 @@ impl Layout {
                 col_ptr.push(row_idx.len());
             }
         }
-        let free = (0..n).filter(|&k| column[k].is_some()).collect();
+        let free: Vec<usize> = (0..n).filter(|&k| column[k].is_some()).collect();
         let pattern = SymbolicSparseColMat::new_checked(dim, dim, col_ptr, None, row_idx);
-        Layout { column, dims, dim, pattern, diag, offsets, free }
+        let mut block_of = vec![0; n];
+        for (b, &k) in free.iter().enumerate() {
+            block_of[k] = b;
+        }
+        let (mut block_ptr, mut block_rows) = (vec![0], Vec::new());
+        for &k in &free {
+            block_rows.push(block_of[k]);
+            block_rows.extend(neighbours[k].iter().map(|&hi| block_of[hi]));
+            block_ptr.push(block_rows.len());
+        }
+        let blocks = SymbolicSparseColMat::new_checked(free.len(), free.len(), block_ptr, None, block_rows);
+        Layout { column, dims, dim, pattern, diag, offsets, free, blocks }
     }
 
     /// Zeroed entries of H's lower triangle, and of g.
     pub fn zeros(&self) -> (Vec<f64>, Vec<f64>) {
         (vec![0.0; self.pattern.row_idx().len()], vec![0.0; self.dim])
+    }
+
+    /// The fill-reducing ordering of the unknowns: AMD on the graph of the
+    /// blocks (a variable's unknowns stay together, and the graph is up to
+    /// 36 times smaller than the scalar one), each block's unknowns in
+    /// order. (forward, inverse); None when its memory cannot be had.
+    fn ordering(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        let nb = self.free.len();
+        let mut bperm = vec![0; nb];
+        let mut bperm_inv = vec![0; nb];
+        let nnz = self.blocks.row_idx().len();
+        let mut mem = MemBuffer::try_new(amd::order_maybe_unsorted_scratch::<usize>(nb, nnz)).ok()?;
+        amd::order_maybe_unsorted(
+            &mut bperm,
+            &mut bperm_inv,
+            self.blocks.as_ref(),
+            Default::default(),
+            MemStack::new(&mut mem),
+        )
+        .ok()?;
+        let mut perm = Vec::with_capacity(self.dim);
+        for &b in &bperm {
+            let k = self.free[b];
+            let c = self.column[k].unwrap_or(0);
+            perm.extend(c..c + self.dims[k]);
+        }
+        let mut perm_inv = vec![0; self.dim];
+        for (new, &old) in perm.iter().enumerate() {
+            perm_inv[old] = new;
+        }
+        Some((perm, perm_inv))
     }
 
     /// g[v] += the first dims[v] entries of `b`, for a free `v`.
@@ -178,7 +227,8 @@ impl Layout {
 /// factor's entries and the scratch memory kept for every numeric
 /// factorization of the solve.
 pub(super) enum Solver {
-    Dense,
+    /// The last successful factorization.
+    Dense(Option<nalgebra::Cholesky<f64, nalgebra::Dyn>>),
     Sparse(Box<Sparse>),
 }
 
@@ -186,10 +236,12 @@ pub(super) struct Sparse {
     symbolic: SymbolicCholesky<usize>,
     l: Vec<f64>,
     scratch: MemBuffer,
+    /// `l` holds the factor of the last call, which succeeded.
+    factored: bool,
 }
 
 pub(super) enum Factorization<'a> {
-    Dense(nalgebra::Cholesky<f64, nalgebra::Dyn>),
+    Dense(&'a nalgebra::Cholesky<f64, nalgebra::Dyn>),
     Sparse(&'a SymbolicCholesky<usize>, &'a [f64], &'a mut MemBuffer),
 }
 
@@ -198,11 +250,19 @@ impl Solver {
     /// does not fit in memory): no dense fallback of that size.
     pub fn new(layout: &Layout) -> Option<Solver> {
         if layout.dim <= DENSE_MAX {
-            return Some(Solver::Dense);
+            return Some(Solver::Dense(None));
         }
-        let symbolic =
-            factorize_symbolic_cholesky(layout.pattern.as_ref(), Side::Lower, Default::default(), Default::default())
-                .ok()?;
+        let (perm, perm_inv) = layout.ordering()?;
+        let symbolic = factorize_symbolic_cholesky(
+            layout.pattern.as_ref(),
+            Side::Lower,
+            SymmetricOrdering::Custom(PermRef::new_checked(&perm, &perm_inv, layout.dim)),
+            CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            },
+        )
+        .ok()?;
         let l = vec![0.0; symbolic.len_val()];
         let scratch = MemBuffer::try_new(
             symbolic
@@ -210,12 +270,12 @@ impl Solver {
                 .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
         )
         .ok()?;
-        Some(Solver::Sparse(Box::new(Sparse { symbolic, l, scratch })))
+        Some(Solver::Sparse(Box::new(Sparse { symbolic, l, scratch, factored: false })))
     }
 
     pub fn factor_entries(&self) -> usize {
         match self {
-            Solver::Dense => 0,
+            Solver::Dense(_) => 0,
             Solver::Sparse(s) => s.l.len(),
         }
     }
@@ -224,7 +284,7 @@ impl Solver {
     /// not positive definite.
     pub fn factor(&mut self, layout: &Layout, values: &[f64]) -> Option<Factorization<'_>> {
         match self {
-            Solver::Dense => {
+            Solver::Dense(last) => {
                 let mut m = DMatrix::zeros(layout.dim, layout.dim);
                 for c in 0..layout.dim {
                     let span = layout.pattern.col_ptr()[c]..layout.pattern.col_ptr()[c + 1];
@@ -233,11 +293,13 @@ impl Solver {
                         m[(c, r)] = v;
                     }
                 }
-                m.cholesky().map(Factorization::Dense)
+                *last = m.cholesky();
+                last.as_ref().map(Factorization::Dense)
             }
             Solver::Sparse(s) => {
-                let Sparse { symbolic, l, scratch } = &mut **s;
+                let Sparse { symbolic, l, scratch, factored } = &mut **s;
                 let a = SparseColMatRef::new(layout.pattern.as_ref(), values);
+                *factored = false;
                 symbolic
                     .factorize_numeric_llt(
                         l,
@@ -249,7 +311,20 @@ impl Solver {
                         Default::default(),
                     )
                     .ok()?;
+                *factored = true;
                 Some(Factorization::Sparse(symbolic, l, scratch))
+            }
+        }
+    }
+
+    /// The factorization of the last call to [`Solver::factor`]; None when
+    /// it failed or there was none.
+    pub fn last(&mut self) -> Option<Factorization<'_>> {
+        match self {
+            Solver::Dense(last) => last.as_ref().map(Factorization::Dense),
+            Solver::Sparse(s) => {
+                let Sparse { symbolic, l, scratch, factored } = &mut **s;
+                factored.then_some(Factorization::Sparse(symbolic, l, scratch))
             }
         }
     }

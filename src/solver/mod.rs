@@ -136,7 +136,8 @@ pub struct Options {
     /// Stop when ‖δ‖ ≤ this · (‖x‖ + this), x the stacked logs of the free
     /// poses and the free points.
     pub step_tolerance: f64,
-    /// Stop when an accepted step lowers F by at most this · F.
+    /// Stop when an accepted step lowers F by at most this · F, or (after a
+    /// full Gauss–Newton step) the next one is predicted to.
     pub cost_tolerance: f64,
     /// λ₀, the first damping (dimensionless on diag(H)).
     pub initial_damping: f64,
@@ -157,7 +158,7 @@ impl Default for Options {
             max_iterations: 100,
             gradient_tolerance: 1e-10,
             step_tolerance: 1e-12,
-            cost_tolerance: 1e-9,
+            cost_tolerance: 1e-7,
             initial_damping: 1e-4,
             initial_radius: 1e4,
             robust: Robust::None,
@@ -755,7 +756,8 @@ impl Problem {
         let t = Instant::now();
         // `a` is H + λ_a·D: damped in place, re-damped by the change of λ
         // after a rejected step; `d` is D.
-        let (mut a, mut g) = self.linearize(&layout, &x, options);
+        let (mut a, mut g) = layout.zeros();
+        self.linearize(&layout, &x, options, &mut a, &mut g);
         let diagonal = |a: &[f64]| match options.damping {
             Damping::Marquardt => layout.damping_diagonal(a),
             Damping::Identity => vec![1.0; layout.dim],
@@ -764,8 +766,10 @@ impl Problem {
         summary.rank_deficient |= layout.zero_diagonal(&a);
         let mut lambda_a = 0.0;
         // Dogleg: the Gauss–Newton and Cauchy steps of the linearization.
-        let mut steps: Option<(Vec<f64>, Vec<f64>)> = None;
+        let mut steps: Option<Dogleg> = None;
         summary.timing.linearize += t.elapsed().as_secs_f64();
+        // The last accepted step was a full, undamped Gauss–Newton step.
+        let mut newton = false;
         for _ in 0..options.max_iterations {
             let gradient_norm = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             if gradient_norm <= options.gradient_tolerance {
@@ -773,12 +777,25 @@ impl Problem {
                 break;
             }
             let t = Instant::now();
+            // After a full Gauss–Newton step, the decrease the next one would
+            // make, ½gᵀH⁻¹g (the Newton decrement), with the factor of the
+            // last H (two triangular solves, no factorization): to first
+            // order in the change of H, which is second order near the
+            // minimum. Within the cost tolerance the solve has converged.
+            if std::mem::take(&mut newton)
+                && let Some(h_g) = solver.last().and_then(|mut c| c.solve(&g))
+                && 0.5 * dot(&g, &h_g) <= options.cost_tolerance * f
+            {
+                summary.timing.factorize += t.elapsed().as_secs_f64();
+                summary.stop = Stop::Cost;
+                break;
+            }
             let step = if method == Method::Dogleg {
                 if steps.is_none() {
-                    steps = dogleg_steps(&layout, &mut solver, &mut a, &d, &mut lambda_a, &g);
+                    steps = Dogleg::new(&layout, &mut solver, &mut a, &d, &mut lambda_a, &g);
                     summary.rank_deficient |= lambda_a > 0.0;
                 }
-                steps.as_ref().map(|(gn, sd)| dogleg(gn, sd, radius))
+                steps.as_mut().map(|s| s.step(radius, || cauchy(&layout, &a, &d, lambda_a, &g)))
             } else {
                 layout.damp(&mut a, &d, lambda - lambda_a);
                 lambda_a = lambda;
@@ -805,13 +822,16 @@ impl Problem {
             // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ: for
             // (H + λD)δ = −g, ½(−gᵀδ + λ δᵀDδ).
             let g_delta = dot(&g, &delta);
-            let predicted = if method == Method::Dogleg {
+            let gauss_newton = steps.as_ref().is_some_and(|s| s.fits(radius));
+            let predicted = if method == Method::Dogleg && !gauss_newton {
                 let h_delta = layout.multiply(&a, &delta);
                 let d_term: f64 = d.iter().zip(&delta).map(|(d, v)| d * v * v).sum();
                 -g_delta - 0.5 * (dot(&h_delta, &delta) - lambda_a * d_term)
             } else {
+                // (H + λD)δ = −g, λ = μ for the dogleg's Gauss–Newton step.
+                let damping = if method == Method::Dogleg { lambda_a } else { lambda };
                 let d_term: f64 = d.iter().zip(&delta).map(|(d, v)| d * v * v).sum();
-                0.5 * (-g_delta + lambda * d_term)
+                0.5 * (-g_delta + damping * d_term)
             };
             let rho = if predicted > 0.0 { (f - f_new) / predicted } else { -1.0 };
             let accepted = f_new.is_finite() && if method == Method::GaussNewton { f_new < f } else { rho > 0.0 };
@@ -828,6 +848,12 @@ impl Problem {
             let small_step = step_norm <= options.step_tolerance * (x_norm + options.step_tolerance);
             let within_tolerance = (f - f_new).abs() <= options.cost_tolerance * f.max(f64::MIN_POSITIVE);
             if accepted {
+                newton = lambda_a == 0.0
+                    && match method {
+                        Method::GaussNewton => true,
+                        Method::Dogleg => steps.as_ref().is_some_and(|s| s.fits(radius)),
+                        Method::LevenbergMarquardt => false,
+                    };
                 f = f_new;
                 match method {
                     Method::LevenbergMarquardt => {
@@ -857,7 +883,7 @@ impl Problem {
                     Method::GaussNewton if within_tolerance && f_new.is_finite() => summary.stop = Stop::Cost,
                     Method::GaussNewton => summary.stop = Stop::NoDecrease,
                     Method::Dogleg => {
-                        let full = steps.as_ref().is_some_and(|(gn, _)| norm(gn) <= radius);
+                        let full = steps.as_ref().is_some_and(|s| s.fits(radius));
                         if full && within_tolerance && f_new.is_finite() {
                             summary.stop = Stop::Cost;
                         } else if small_step {
@@ -875,7 +901,7 @@ impl Problem {
             }
             if accepted {
                 let t = Instant::now();
-                (a, g) = self.linearize(&layout, &x, options);
+                self.linearize(&layout, &x, options, &mut a, &mut g);
                 d = diagonal(&a);
                 summary.rank_deficient |= layout.zero_diagonal(&a);
                 lambda_a = 0.0;
@@ -889,13 +915,14 @@ impl Problem {
         Ok(summary)
     }
 
-    /// The entries of the lower triangle of H and g, at `x`.
-    fn linearize(&self, layout: &Layout, x: &[Variable], options: &Options) -> (Vec<f64>, Vec<f64>) {
-        let (mut h, mut g) = layout.zeros();
+    /// The entries of the lower triangle of H and g at `x`, into `h` and `g`.
+    fn linearize(&self, layout: &Layout, x: &[Variable], options: &Options, h: &mut [f64], g: &mut [f64]) {
+        h.fill(0.0);
+        g.fill(0.0);
         for (k, f) in self.factors.iter().enumerate() {
             let Some((r, j)) = f.residual.linearize(x, options.increment) else { continue };
             let w = f.kernel(options.robust).rho(r.dot(&(f.information * r))).1;
-            let sums = (&mut h[..], &mut g[..]);
+            let sums = (&mut *h, &mut *g);
             match f.residual.dim() {
                 1 => accumulate::<1>(layout, sums, f, k, w, &r, &j),
                 2 => accumulate::<2>(layout, sums, f, k, w, &r, &j),
@@ -905,7 +932,6 @@ impl Problem {
                 _ => accumulate::<6>(layout, sums, f, k, w, &r, &j),
             }
         }
-        (h, g)
     }
 
     /// The marginal covariances of the variables `ids` at the current values
@@ -926,7 +952,8 @@ impl Problem {
             return Ok(vec![None; ids.len()]);
         }
         let mut solver = Solver::new(&layout).ok_or(ProblemError::OutOfMemory)?;
-        let (h, _) = self.linearize(&layout, &self.values, options);
+        let (mut h, mut g) = layout.zeros();
+        self.linearize(&layout, &self.values, options, &mut h, &mut g);
         let mut chol = solver.factor(&layout, &h).ok_or(ProblemError::Singular)?;
         let covariances = ids
             .iter()
@@ -962,61 +989,78 @@ fn norm(a: &[f64]) -> f64 {
     dot(a, a).sqrt()
 }
 
-/// Powell's dogleg steps of the linearization (H in `a`, g): the
-/// Gauss–Newton step `−H⁻¹g` and the Cauchy step `−α g`, α = gᵀg / gᵀHg
-/// (the model's minimum along −g). When H is not positive definite it is
-/// damped by μ·D, μ from 1e-12 up by 100 to 1e16 (`lambda_a` receives μ);
-/// None beyond.
-fn dogleg_steps(
-    layout: &Layout,
-    solver: &mut Solver,
-    a: &mut [f64],
-    d: &[f64],
-    lambda_a: &mut f64,
-    g: &[f64],
-) -> Option<(Vec<f64>, Vec<f64>)> {
-    let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
-    let mut mu = 0.0;
-    let gn = loop {
-        layout.damp(a, d, mu - *lambda_a);
-        *lambda_a = mu;
-        if let Some(step) = solver.factor(layout, a).and_then(|mut c| c.solve(&minus_g)) {
-            break step;
-        }
-        mu = if mu == 0.0 { 1e-12 } else { mu * 100.0 };
-        if mu > 1e16 {
-            return None;
-        }
-    };
-    let hg = layout.multiply(a, g);
-    let g2 = dot(g, g);
-    let ghg = dot(&hg, g) - *lambda_a * d.iter().zip(g).map(|(d, v)| d * v * v).sum::<f64>();
-    let alpha = if ghg > 0.0 { g2 / ghg } else { f64::INFINITY };
-    let sd = if alpha.is_finite() { g.iter().map(|v| -alpha * v).collect() } else { minus_g };
-    Some((gn, sd))
+/// Powell's dogleg at one linearization (H in `a`, g): the Gauss–Newton
+/// step `−H⁻¹g`, and the Cauchy step `−α g`, α = gᵀg / gᵀHg (the model's
+/// minimum along −g), computed when first needed.
+struct Dogleg {
+    gn: Vec<f64>,
+    gn_norm: f64,
+    sd: Option<Vec<f64>>,
 }
 
-/// The dogleg step of radius Δ: the Gauss–Newton step inside the region;
-/// else the Cauchy step cut to the boundary when it reaches it; else the
-/// point of the boundary on the segment from the Cauchy step to the
-/// Gauss–Newton step.
-fn dogleg(gn: &[f64], sd: &[f64], radius: f64) -> Vec<f64> {
-    let n_gn = norm(gn);
-    if n_gn <= radius {
-        return gn.to_vec();
+impl Dogleg {
+    /// The Gauss–Newton step; when H is not positive definite it is damped
+    /// by μ·D, μ from 1e-12 up by 100 to 1e16 (`lambda_a` receives μ); None
+    /// beyond.
+    fn new(
+        layout: &Layout,
+        solver: &mut Solver,
+        a: &mut [f64],
+        d: &[f64],
+        lambda_a: &mut f64,
+        g: &[f64],
+    ) -> Option<Dogleg> {
+        let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
+        let mut mu = 0.0;
+        loop {
+            layout.damp(a, d, mu - *lambda_a);
+            *lambda_a = mu;
+            if let Some(gn) = solver.factor(layout, a).and_then(|mut c| c.solve(&minus_g)) {
+                return Some(Dogleg { gn_norm: norm(&gn), gn, sd: None });
+            }
+            mu = if mu == 0.0 { 1e-12 } else { mu * 100.0 };
+            if mu > 1e16 {
+                return None;
+            }
+        }
     }
-    let n_sd = norm(sd);
-    if n_sd >= radius || !n_sd.is_finite() {
-        let s = if n_sd.is_finite() { radius / n_sd } else { 0.0 };
-        return sd.iter().map(|v| s * v).collect();
+
+    /// Whether the Gauss–Newton step fits in the radius.
+    fn fits(&self, radius: f64) -> bool {
+        self.gn_norm <= radius
     }
-    // ‖sd + β(gn − sd)‖ = Δ, β in (0, 1].
-    let p: Vec<f64> = gn.iter().zip(sd).map(|(a, b)| a - b).collect();
-    let (a, b, c) = (dot(&p, &p), 2.0 * dot(sd, &p), n_sd * n_sd - radius * radius);
-    let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
-    // The positive root, without cancellation.
-    let beta = if b > 0.0 { -2.0 * c / (b + disc) } else { (disc - b) / (2.0 * a) };
-    sd.iter().zip(&p).map(|(s, p)| s + beta * p).collect()
+
+    /// The step of radius Δ: the Gauss–Newton step inside the region; else
+    /// the Cauchy step cut to the boundary when it reaches it; else the
+    /// point of the boundary on the segment from the Cauchy step to the
+    /// Gauss–Newton step.
+    fn step(&mut self, radius: f64, cauchy: impl FnOnce() -> Vec<f64>) -> Vec<f64> {
+        if self.fits(radius) {
+            return self.gn.clone();
+        }
+        let sd = self.sd.get_or_insert_with(cauchy);
+        let n_sd = norm(sd);
+        if n_sd >= radius || !n_sd.is_finite() {
+            let s = if n_sd.is_finite() { radius / n_sd } else { 0.0 };
+            return sd.iter().map(|v| s * v).collect();
+        }
+        // ‖sd + β(gn − sd)‖ = Δ, β in (0, 1].
+        let p: Vec<f64> = self.gn.iter().zip(sd.iter()).map(|(a, b)| a - b).collect();
+        let (a, b, c) = (dot(&p, &p), 2.0 * dot(sd, &p), n_sd * n_sd - radius * radius);
+        let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
+        // The positive root, without cancellation.
+        let beta = if b > 0.0 { -2.0 * c / (b + disc) } else { (disc - b) / (2.0 * a) };
+        sd.iter().zip(&p).map(|(s, p)| s + beta * p).collect()
+    }
+}
+
+/// The Cauchy step −α g, α = gᵀg / gᵀHg, H the undamped matrix of the
+/// entries `a` (H + μD); −g itself where gᵀHg ≤ 0.
+fn cauchy(layout: &Layout, a: &[f64], d: &[f64], mu: f64, g: &[f64]) -> Vec<f64> {
+    let hg = layout.multiply(a, g);
+    let ghg = dot(&hg, g) - mu * d.iter().zip(g).map(|(d, v)| d * v * v).sum::<f64>();
+    let alpha = if ghg > 0.0 { dot(g, g) / ghg } else { 1.0 };
+    g.iter().map(|v| -alpha * v).collect()
 }
 
 /// ‖x‖ of the stacked logs of poses and points.
