@@ -190,9 +190,11 @@ if(RIGID_BUILD_TESTS)
   target_link_libraries(api_test_shared PRIVATE rigid::rigid m)
   rigid_add_test(rigid_example)
 
-  # The least-squares handle, and rigid-optimize on a generated sphere
+  # The least-squares handle (its statuses against their lists, generated
+  # with the ABI table below), and rigid-optimize on a generated sphere
   # (2,500 poses) read as g2o and as TORO without vertices.
-  add_executable(problem_test c_tests/problem_test.c)
+  add_executable(problem_test c_tests/problem_test.c "${CMAKE_CURRENT_BINARY_DIR}/abi_handles.h")
+  target_include_directories(problem_test PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
   set_target_properties(problem_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(problem_test PRIVATE ${RIGID_TEST_FLAGS} -pedantic)
   target_link_options(problem_test PRIVATE ${RIGID_TEST_LINK_FLAGS})
@@ -207,9 +209,10 @@ if(RIGID_BUILD_TESTS)
   # the table generated out of the header (no valgrind run: ~4e5 calls).
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_custom_command(
-    OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/abi_table.h"
+    OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/abi_table.h" "${CMAKE_CURRENT_BINARY_DIR}/abi_handles.h"
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_abi_table.py"
             "${CMAKE_CURRENT_SOURCE_DIR}/include/rigid.h" "${CMAKE_CURRENT_BINARY_DIR}/abi_table.h"
+            "${CMAKE_CURRENT_BINARY_DIR}/abi_handles.h"
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_abi_table.py" "${CMAKE_CURRENT_SOURCE_DIR}/include/rigid.h")
   add_executable(abi_contract c_tests/abi_contract.c "${CMAKE_CURRENT_BINARY_DIR}/abi_table.h")
   set_target_properties(abi_contract PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)

@@ -9,6 +9,8 @@
  * cost and values compared before and after). Exit 1 on any failure. */
 #include <rigid.h>
 
+#include "abi_handles.h"
+
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
@@ -23,7 +25,43 @@ static int failures;
       fprintf(stderr, "%s:%d: CHECK(%s) failed\n", __FILE__, __LINE__, #c); \
     }                                                                \
   } while (0)
-#define IS(call, status) CHECK((call) == (status))
+#define IS(call, status) is_((int)(call), (int)(status), #call, __LINE__)
+
+/* The statuses each handle export returned here (bit s: status s), against
+ * the lists of include/rigid.h (abi_handles.h, generated): every documented
+ * status but OUT_OF_MEMORY (which no test can bring about) must be seen,
+ * and nothing else. */
+static unsigned observed[ABI_N_HANDLE_EXPORTS];
+
+static void is_(int got, int want, const char *call, int line) {
+  size_t k, n = strcspn(call, "(");
+  for (k = 0; k < ABI_N_HANDLE_EXPORTS; k++)
+    if (strlen(ABI_HANDLE_EXPORTS[k].name) == n && strncmp(call, ABI_HANDLE_EXPORTS[k].name, n) == 0 && got >= 0 &&
+        got < 32)
+      observed[k] |= 1u << got;
+  if (got != want) {
+    failures++;
+    fprintf(stderr, "%s:%d: %s returned %s, expected %s\n", __FILE__, line, call, rigid_status_str(got),
+            rigid_status_str(want));
+  }
+}
+
+static void statuses_match_their_lists(void) {
+  size_t k;
+  int s;
+  for (k = 0; k < ABI_N_HANDLE_EXPORTS; k++) {
+    unsigned doc = ABI_HANDLE_EXPORTS[k].documented, obs = observed[k];
+    unsigned must = doc & ~(1u << RIGID_STATUS_OUT_OF_MEMORY);
+    if ((obs & ~doc) == 0 && (must & ~obs) == 0) continue;
+    failures++;
+    fprintf(stderr, "STATUSES %s:", ABI_HANDLE_EXPORTS[k].name);
+    for (s = 0; s < 16; s++) {
+      if ((obs & ~doc) >> s & 1) fprintf(stderr, " +%s(not listed)", ABI_STATUS_NAMES[s]);
+      if ((must & ~obs) >> s & 1) fprintf(stderr, " -%s(never seen)", ABI_STATUS_NAMES[s]);
+    }
+    fprintf(stderr, "\n");
+  }
+}
 
 static unsigned long long seed = 88172645463325252ull;
 static double uniform(void) { /* xorshift64 */
@@ -586,6 +624,194 @@ static void open_engine(void) {
   rigid_problem_free(p);
 }
 
+/* A small problem: poses 0 (fixed), 1 and 2 joined in a chain, point 3
+ * seen from pose 1 (z = 4 in front of it, in its camera too), vector 4 (3
+ * entries) with its prior. */
+static rigid_problem *small(void) {
+  rigid_problem *p = NULL;
+  rigid_pose3d a = pose(0, 0, 0, 0, 0, 0), b = pose(1, 0, 0, 0.1, 0, 0), c = pose(2, 0.2, 0, 0.2, 0, 0);
+  rigid_pose3d z = between(&a, &b);
+  double xyz[3] = {1, 0, 4}, z3[3] = {0, 0, 4}, v[3] = {1, 2, 3}, i3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  IS(rigid_problem_new(&p), RIGID_STATUS_OK);
+  IS(rigid_problem_add_pose(p, &a, 1, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_add_pose(p, &b, 0, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_add_pose(p, &c, 0, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_add_point(p, xyz, 0, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_add_vector(p, v, 3, 0, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_add_between(p, 0, 1, &z, info6), RIGID_STATUS_OK);
+  z = between(&b, &c);
+  IS(rigid_problem_add_between(p, 1, 2, &z, info6), RIGID_STATUS_OK);
+  IS(rigid_problem_add_point_observation(p, 1, 3, z3, i3), RIGID_STATUS_OK);
+  IS(rigid_problem_add_vector_prior(p, 4, v, 3, i3), RIGID_STATUS_OK);
+  return p;
+}
+
+/* Every status each handle export lists, brought about once: NULL for each
+ * pointer, unknown ids, wrong kinds, NaN, non-rotations, bad information,
+ * and the problem states (a free gauge, a point behind its camera, a
+ * singular system) the solving calls report. */
+static void every_listed_status(void) {
+  rigid_problem *p = small(), *q = NULL;
+  rigid_pose3d x = pose(0.5, 0, 0, 0, 0, 0), bad = x, nan_pose = x;
+  rigid_pinhole cam = {500, 500, 320, 240};
+  rigid_solver_options o;
+  double v3[3] = {1, 2, 3}, nan3[3] = {1, NAN, 3}, i3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, nan_i3[9], neg_i3[9];
+  double i2[4] = {1, 0, 0, 1}, neg_i2[4] = {-1, 0, 0, 1}, uv[2] = {320, 240}, nan_uv[2] = {NAN, 0}, nan_info6[36];
+  double i1 = 1, out[81], cov[36], n_up[3] = {0, 0, 1};
+  size_t n = 0, ids[2] = {1, 9};
+  uint64_t fid;
+  int32_t kind;
+  memcpy(nan_i3, i3, sizeof i3);
+  memcpy(neg_i3, i3, sizeof i3);
+  memcpy(nan_info6, info6, sizeof info6);
+  nan_i3[4] = NAN, neg_i3[4] = -1, nan_info6[0] = NAN;
+  memset(&bad, 0, sizeof bad); /* a zeroed record: not a rotation */
+  nan_pose.x = NAN;
+  IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
+  /* Variables. */
+  IS(rigid_problem_add_pose(NULL, &x, 0, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_point(NULL, v3, 0, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_point(p, NULL, 0, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_point(p, v3, 5, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_set_fixed(NULL, 1, 1), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_vector(NULL, 4, out, 3), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_vector(p, 4, NULL, 3), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_set_vector(p, 4, v3, 3), RIGID_STATUS_OK);
+  IS(rigid_problem_set_vector(NULL, 4, v3, 3), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_set_vector(p, 4, NULL, 3), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_set_vector(p, 99, v3, 3), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_counts(NULL, &n, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_variable(NULL, 0, &kind, NULL, &fid), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_pose(NULL, 1, &x), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_pose(p, 1, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_pose(p, 3, &x), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_set_pose(NULL, 1, &x), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_set_pose(p, 1, &nan_pose), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_set_pose(p, 3, &x), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_set_point(NULL, 3, v3), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_set_point(p, 99, v3), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_point(NULL, 3, out), RIGID_STATUS_NULL_ARGUMENT);
+  /* Factors. */
+  IS(rigid_problem_add_between(p, 1, 2, &bad, info6), RIGID_STATUS_NOT_A_ROTATION);
+  IS(rigid_problem_add_prior(NULL, 1, &x, info6), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_prior(p, 1, &nan_pose, info6), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_add_prior(p, 1, &bad, info6), RIGID_STATUS_NOT_A_ROTATION);
+  IS(rigid_problem_add_prior(p, 1, &x, nan_info6), RIGID_STATUS_NON_FINITE);
+  {
+    double neg6[36];
+    memcpy(neg6, info6, sizeof neg6);
+    neg6[7] = -1;
+    IS(rigid_problem_add_prior(p, 1, &x, neg6), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  }
+  IS(rigid_problem_add_prior(p, 3, &x, info6), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_point_observation(NULL, 1, 3, v3, i3), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_point_observation(p, 1, 3, nan3, i3), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_add_point_observation(p, 1, 3, v3, neg_i3), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  IS(rigid_problem_add_point_observation(p, 1, 99, v3, i3), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_add_vector_prior(NULL, 4, v3, 3, i3), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_vector_prior(p, 4, nan3, 3, i3), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_add_vector_prior(p, 99, v3, 3, i3), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_add_point_on_plane(NULL, 1, 3, n_up, 1, &i1), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_point_on_plane(p, 1, 99, n_up, 1, &i1), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_set_robust(NULL, 0, RIGID_ROBUST_HUBER, 1), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_projection(NULL, 1, 3, &cam, uv, i2), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_add_projection(p, 1, 3, &cam, nan_uv, i2), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_add_projection(p, 1, 3, &cam, uv, neg_i2), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+  IS(rigid_problem_add_projection(p, 3, 1, &cam, uv, i2), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_problem_add_projection(p, 1, 99, &cam, uv, i2), RIGID_STATUS_UNKNOWN_VARIABLE);
+  (void)nan_i3;
+  /* Costs and solves. */
+  IS(rigid_problem_cost(NULL, NULL, out), RIGID_STATUS_NULL_ARGUMENT);
+  o.cost_tolerance = NAN;
+  IS(rigid_problem_cost(p, &o, out), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_marginal(p, &o, 1, cov), RIGID_STATUS_NON_FINITE);
+  IS(rigid_problem_marginals(p, &o, ids, 1, out, 81), RIGID_STATUS_NON_FINITE);
+  IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
+  IS(rigid_problem_optimize(NULL, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_marginal(NULL, NULL, 1, cov), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_marginals(p, NULL, ids, 2, out, 81), RIGID_STATUS_UNKNOWN_VARIABLE);
+  IS(rigid_problem_write(NULL, RIGID_FORMAT_G2O, (char *)out, sizeof out, NULL), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_problem_write(p, 99, (char *)out, sizeof out, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  /* A cost beyond the double range. */
+  {
+    rigid_pose3d far = pose(1e200, 0, 0, 0, 0, 0);
+    IS(rigid_problem_read("", 0, RIGID_FORMAT_G2O_LOG, &q, NULL), RIGID_STATUS_OK);
+    IS(rigid_problem_add_pose(q, &x, 1, NULL), RIGID_STATUS_OK);
+    IS(rigid_problem_add_pose(q, &far, 0, NULL), RIGID_STATUS_OK);
+    IS(rigid_problem_add_between(q, 0, 1, &x, info6), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(q, NULL, out), RIGID_STATUS_NOT_REPRESENTABLE);
+    rigid_problem_free(q);
+    q = NULL;
+  }
+  /* A point behind its camera. */
+  {
+    double behind[3] = {0, 0, -5};
+    size_t b;
+    IS(rigid_problem_add_point(p, behind, 1, &b), RIGID_STATUS_OK);
+    IS(rigid_problem_add_projection(p, 1, b, &cam, uv, i2), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(p, NULL, out), RIGID_STATUS_BEHIND_CAMERA);
+    IS(rigid_problem_marginal(p, NULL, 1, cov), RIGID_STATUS_BEHIND_CAMERA);
+    IS(rigid_problem_marginals(p, NULL, ids, 1, out, 81), RIGID_STATUS_BEHIND_CAMERA);
+  }
+  rigid_problem_free(p);
+  /* A free gauge, and a singular system. */
+  p = small();
+  IS(rigid_problem_set_fixed(p, 0, 0), RIGID_STATUS_OK);
+  IS(rigid_problem_marginals(p, NULL, ids, 1, out, 81), RIGID_STATUS_UNCONSTRAINED);
+  rigid_problem_free(p);
+  {
+    double zero6[36] = {0};
+    IS(rigid_problem_new(&p), RIGID_STATUS_OK);
+    IS(rigid_problem_add_pose(p, &x, 1, NULL), RIGID_STATUS_OK);
+    IS(rigid_problem_add_pose(p, &x, 0, NULL), RIGID_STATUS_OK);
+    IS(rigid_problem_add_between(p, 0, 1, &x, zero6), RIGID_STATUS_OK);
+    IS(rigid_problem_marginal(p, NULL, 1, cov), RIGID_STATUS_SINGULAR);
+    IS(rigid_problem_marginals(p, NULL, ids, 1, out, 81), RIGID_STATUS_SINGULAR);
+    rigid_problem_free(p);
+  }
+  /* The single-pose calls. */
+  {
+    double pix[20], world[30], loc[30], huge_uv[20];
+    rigid_pose3d cam_pose = pose(0, 0, -6, 0, 0, 0), est;
+    int k;
+    for (k = 0; k < 10; k++) {
+      rigid_point3d w = {uniform() * 2 - 1, uniform() * 2 - 1, 0.5 * uniform()}, l;
+      IS(rigid_pose3d_inverse_compose_point(&cam_pose, &w, &l, NULL, NULL, NULL), RIGID_STATUS_OK);
+      world[3 * k] = w.x, world[3 * k + 1] = w.y, world[3 * k + 2] = w.z;
+      loc[3 * k] = l.x, loc[3 * k + 1] = l.y, loc[3 * k + 2] = l.z;
+      pix[2 * k] = cam.fx * l.x / l.z + cam.cx, pix[2 * k + 1] = cam.fy * l.y / l.z + cam.cy;
+      huge_uv[2 * k] = 1e300, huge_uv[2 * k + 1] = -1e300;
+    }
+    IS(rigid_solver_pnp(pix, world, 10, &cam, 0.5, &bad, &est, NULL, NULL), RIGID_STATUS_NOT_A_ROTATION);
+    {
+      rigid_pose3d flipped = pose(0, 0, 6, 0, 0, 0); /* every point behind it */
+      IS(rigid_solver_pnp(pix, world, 10, &cam, 0.5, &flipped, &est, NULL, NULL), RIGID_STATUS_BEHIND_CAMERA);
+    }
+    {
+      double flat[30];
+      memcpy(flat, world, sizeof flat);
+      for (k = 0; k < 10; k++) flat[3 * k + 2] = 0; /* coplanar: a degenerate DLT */
+      IS(rigid_solver_pnp(pix, flat, 10, &cam, 0.5, NULL, &est, NULL, NULL), RIGID_STATUS_SINGULAR);
+    }
+    /* A covariance beyond the double range: σ = 1e152 px for points 1e6 m
+     * away (the translation's variance is σ²·z²/(n·f²)), and σ = 1e152 m for
+     * points 1 mm across (the rotation's is σ²/(n·|l|²)). */
+    {
+      double far[30], tiny[30];
+      rigid_pose3d origin = pose(0, 0, 0, 0, 0, 0);
+      for (k = 0; k < 10; k++) {
+        far[3 * k] = 1e6 * (pix[2 * k] - cam.cx) / cam.fx, far[3 * k + 1] = 1e6 * (pix[2 * k + 1] - cam.cy) / cam.fy;
+        far[3 * k + 2] = 1e6;
+        tiny[3 * k] = 1e-3 * loc[3 * k], tiny[3 * k + 1] = 1e-3 * loc[3 * k + 1], tiny[3 * k + 2] = 1e-3 * (loc[3 * k + 2] - 6);
+      }
+      IS(rigid_solver_pnp(pix, far, 10, &cam, 1e152, &origin, &est, cov, NULL), RIGID_STATUS_NOT_REPRESENTABLE);
+      IS(rigid_solver_register(tiny, tiny, 10, 1e152, &est, cov, NULL), RIGID_STATUS_NOT_REPRESENTABLE);
+    }
+    IS(rigid_solver_register(NULL, world, 10, 0.01, &est, NULL, NULL), RIGID_STATUS_NULL_ARGUMENT);
+    (void)huge_uv;
+  }
+}
+
 /* The marginal of a pose against the spread of its estimate over 200
  * noise draws of the same ring (within 25 % on each variance). */
 #ifndef DRAWS
@@ -682,6 +908,8 @@ int main(void) {
   open_engine();
   marginal();
   single_pose();
+  every_listed_status();
+  statuses_match_their_lists();
   if (failures) {
     fprintf(stderr, "problem_test: %d failures\n", failures);
     return 1;

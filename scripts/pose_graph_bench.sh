@@ -53,9 +53,11 @@ for g in pose3example pose3example-grid; do
 done
 
 # The BLAS that Ceres's CHOLMOD binds dgemm to.
-blas=$(LD_DEBUG=bindings "$peers" "$b/graphs/tinyGrid3D.g2o" ceres 2>&1 > /dev/null |
-  sed -n "s/.*normal symbol \`dgemm_'.*to file \`\([^']*\)'.*/\1/p" | sort -u | head -1)
-echo "blas ${blas:-unknown}" | tee -a "$out"
+# (smallGrid3D: large enough for CHOLMOD's supernodal path, which calls it.)
+blas=$(LD_DEBUG=bindings "$peers" "$b/graphs/smallGrid3D.g2o" ceres 2>&1 > /dev/null |
+  sed -n "s/.*binding file [^ ]* \[0\] to \([^ ]*\) \[0\]: normal symbol \`dgemm_'.*/\1/p" | sort -u | head -1)
+blas_pkg=$( [ -n "$blas" ] && dpkg -S "$(readlink -f "$blas")" 2> /dev/null | cut -d: -f1 || true)
+echo "blas ${blas:-unknown} ${blas_pkg:-}" | tee -a "$out"
 
 for g in "${files[@]}"; do
   f="$b/graphs/$g.g2o"
@@ -99,7 +101,7 @@ rows, refused, process, blas, order = {}, {}, [], "unknown", []
 for line in Path(results).read_text().splitlines():
     f = line.split()
     if f[0] == "blas":
-        blas = f[1] if len(f) > 1 else "unknown"
+        blas = f"`{f[1]}` ({f[2]})" if len(f) > 2 else f"`{f[1]}`" if len(f) > 1 else "unknown"
     elif f[0] == "process":
         process.append(float(f[2]))
     elif f[1] == "refused":
@@ -139,7 +141,7 @@ cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.start
 rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
 cores = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
 stamp = (f"Written by `{command}` on {datetime.date.today().isoformat()}, commit `{rev}`, "
-         f"{platform.machine()} ({cpu}), {cores} cores. Ceres's CHOLMOD binds `dgemm_` to `{blas}`.")
+         f"{platform.machine()} ({cpu}), {cores} cores. Ceres's CHOLMOD binds `dgemm_` to {blas}.")
 body = "\n".join([stamp, "", *table, "",
                   f"`rigid-optimize sphere2500.g2o -o OUT` (SE-Sync's file), the whole process: "
                   f"{statistics.median(process):.3f} s (median of {len(process)})."])

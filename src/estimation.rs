@@ -28,7 +28,8 @@ pub enum EstimationError {
 }
 
 /// A pose, its 6x6 covariance over the left increment (rigid's (t, ω)
-/// order), and what the refinement did.
+/// order; infinite entries where σ²·(JᵀJ)⁻¹ is beyond the double range),
+/// and what the refinement did.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Estimate {
     pub pose: Pose3D,
@@ -128,23 +129,35 @@ pub fn dlt(pixels: &[Vec2], points: &[Vec3], camera: &Pinhole) -> Result<Pose3D,
 }
 
 /// The pose's covariance over the left increment, whatever side `options`
-/// solved with.
-fn covariance(p: &Problem, options: &Options) -> Result<Mat6, EstimationError> {
+/// solved with, for the unit information of `unit` scaled by σ²: the
+/// factorization never sees 1/σ² (which underflows for a large σ), and a
+/// covariance beyond the double range comes out infinite.
+fn covariance(unit: &Problem, options: &Options, sigma: f64) -> Result<Mat6, EstimationError> {
     let left = Options { increment: crate::factors::Increment::Left, ..*options };
-    let cov = p.marginal_covariances(&left, &[0]).map_err(EstimationError::Solver)?;
+    let cov = unit.marginal_covariances(&left, &[0]).map_err(EstimationError::Solver)?;
     let m: DMatrix<f64> = cov.into_iter().next().flatten().ok_or(EstimationError::Solver(ProblemError::Singular))?;
-    Ok(Mat6::from_fn(|r, c| m[(r, c)]))
+    Ok(Mat6::from_fn(|r, c| m[(r, c)] * sigma * sigma))
 }
 
-fn estimate(mut p: Problem, options: &Options) -> Result<Estimate, EstimationError> {
+/// Solves the problem `build` makes with the information weight 1/σ², and
+/// takes the covariance from the one it makes with weight 1 at the solution.
+fn estimate(
+    build: impl Fn(f64) -> Result<Problem, ProblemError>,
+    sigma: f64,
+    options: &Options,
+) -> Result<Estimate, EstimationError> {
+    let mut p = build(1.0 / (sigma * sigma)).map_err(EstimationError::Solver)?;
     let summary = p.optimize(options).map_err(|e| match e {
         ProblemError::BehindCamera(_) => EstimationError::BehindCamera,
         e => EstimationError::Solver(e),
     })?;
-    let covariance = covariance(&p, options)?;
-    let Some(Variable::Pose(pose)) = p.variable(0).copied() else {
+    let Some(solved) = p.variable(0).copied() else {
         return Err(EstimationError::Solver(ProblemError::WrongKind(0)));
     };
+    let Variable::Pose(pose) = solved else { return Err(EstimationError::Solver(ProblemError::WrongKind(0))) };
+    let mut unit = build(1.0).map_err(EstimationError::Solver)?;
+    unit.set_variable(0, &solved).map_err(EstimationError::Solver)?;
+    let covariance = covariance(&unit, options, sigma)?;
     Ok(Estimate { pose, covariance, summary })
 }
 
@@ -170,14 +183,16 @@ pub fn pnp(
         Some(x) => *x,
         None => dlt(pixels, points, camera)?,
     };
-    let mut p = Problem::new();
-    p.add_pose(&start, false).map_err(EstimationError::Solver)?;
-    let info = Mat2::identity() / (sigma * sigma);
-    for (uv, w) in pixels.iter().zip(points) {
-        let id = p.add_point(w, true).map_err(EstimationError::Solver)?;
-        p.add_projection(0, id, camera, uv, &info).map_err(EstimationError::Solver)?;
-    }
-    estimate(p, options)
+    let build = |weight: f64| {
+        let mut p = Problem::new();
+        p.add_pose(&start, false)?;
+        for (uv, w) in pixels.iter().zip(points) {
+            let id = p.add_point(w, true)?;
+            p.add_projection(0, id, camera, uv, &(Mat2::identity() * weight))?;
+        }
+        Ok(p)
+    };
+    estimate(build, sigma, options)
 }
 
 /// Registration: the pose X minimizing Σ‖(wᵢ ⊖ X) − lᵢ‖²/σ² (eq. 10.25)
@@ -193,12 +208,14 @@ pub fn register(local: &[Vec3], world: &[Vec3], sigma: f64, options: &Options) -
         return Err(EstimationError::TooFew);
     }
     let start = horn(local, world)?;
-    let mut p = Problem::new();
-    p.add_pose(&start, false).map_err(EstimationError::Solver)?;
-    let info = Mat3::identity() / (sigma * sigma);
-    for (l, w) in local.iter().zip(world) {
-        let id = p.add_point(w, true).map_err(EstimationError::Solver)?;
-        p.add_point_observation(0, id, l, &info).map_err(EstimationError::Solver)?;
-    }
-    estimate(p, options)
+    let build = |weight: f64| {
+        let mut p = Problem::new();
+        p.add_pose(&start, false)?;
+        for (l, w) in local.iter().zip(world) {
+            let id = p.add_point(w, true)?;
+            p.add_point_observation(0, id, l, &(Mat3::identity() * weight))?;
+        }
+        Ok(p)
+    };
+    estimate(build, sigma, options)
 }

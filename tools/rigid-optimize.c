@@ -306,8 +306,11 @@ int main(int argc, char **argv) {
   }
   if (sum.initialization == RIGID_INITIALIZE_CHORDAL)
     printf("chordal initialization: %s %.12g, %.3f s\n", name, 2.0 * sum.start_cost, sum.time_initialize);
-  printf("final %s %.12g after %d iterations, %d accepted (%s), %.3f s\n", name, 2.0 * sum.final_cost,
-         sum.iterations, sum.accepted, sum.stop >= 0 && sum.stop < 8 ? STOPS[sum.stop] : "?", sum.time_total);
+  printf("final %s %.12g after %d iterations, %d accepted (%s), %.3f s%s\n", name, 2.0 * sum.final_cost,
+         sum.iterations, sum.accepted, sum.stop >= 0 && sum.stop < 8 ? STOPS[sum.stop] : "?", sum.time_total,
+         format == RIGID_FORMAT_G2O_LOG ? "; information on the rotation's log"
+         : format == RIGID_FORMAT_G2O   ? "; information on g2o's [t; q_v]"
+                                        : "");
   if (sum.rank_deficient)
     printf("warning: the normal equations are singular (directions no edge informs stay where they started)\n");
   printf("time: initialize %.3f s, symbolic %.3f s, linearize %.3f s, factorize %.3f s, evaluate %.3f s; "
