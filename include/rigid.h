@@ -834,7 +834,7 @@ typedef struct rigid_solver_summary {
   size_t unknowns;
   /**
    * Entries of the sparse Cholesky factor (0 when factored densely, at
-   * 96 unknowns or fewer).
+   * 200 unknowns or fewer).
    */
   size_t factor_entries;
   /**

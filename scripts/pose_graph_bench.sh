@@ -5,8 +5,8 @@
 # and the GTSAM wheel's sphere2500.txt, pose3example.txt and
 # pose3example-grid.txt, all read with the information on the rotation's
 # log (how GTSAM, SE-Sync and Ceres's example read them). Each solver runs
-# in its own process, one thread, RUNS times (default 3; the median time,
-# the largest peak RSS); every solution is scored by one evaluator, rigid's
+# in its own process, one thread, RUNS times (default 3; the median time
+# and peak RSS); every solution is scored by one evaluator, rigid's
 # χ² of the file (benches/pose_graph_peers.cpp `eval`). Rewrites the table
 # of docs/solver.md. About 10 minutes on 2 cores.
 #
@@ -134,7 +134,7 @@ for g in order:
             continue
         chi2, its = rs[0][0], rs[0][1]
         t = statistics.median(r[2] for r in rs)
-        mem = max(r[3] for r in rs) / 1024
+        mem = statistics.median(r[3] for r in rs) / 1024
         above = (chi2 - best) / best
         table.append(f"| {g} | {label} | {chi2:.10g} | {above:.1e} | {its} | {t:.3f} | {mem:.1f} | {t / base:.2f} |")
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")

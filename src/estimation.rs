@@ -129,18 +129,19 @@ pub fn dlt(pixels: &[Vec2], points: &[Vec3], camera: &Pinhole) -> Result<Pose3D,
 }
 
 /// The pose's covariance over the left increment, whatever side `options`
-/// solved with, for the unit information of `unit` scaled by σ²: the
-/// factorization never sees 1/σ² (which underflows for a large σ), and a
-/// covariance beyond the double range comes out infinite.
-fn covariance(unit: &Problem, options: &Options, sigma: f64) -> Result<Mat6, EstimationError> {
+/// solved with, scaled by σ² (a covariance beyond the double range comes
+/// out infinite).
+fn covariance(p: &Problem, options: &Options, sigma: f64) -> Result<Mat6, EstimationError> {
     let left = Options { increment: crate::factors::Increment::Left, ..*options };
-    let cov = unit.marginal_covariances(&left, &[0]).map_err(EstimationError::Solver)?;
+    let cov = p.marginal_covariances(&left, &[0]).map_err(EstimationError::Solver)?;
     let m: DMatrix<f64> = cov.into_iter().next().flatten().ok_or(EstimationError::Solver(ProblemError::Singular))?;
     Ok(Mat6::from_fn(|r, c| m[(r, c)] * sigma * sigma))
 }
 
 /// Solves the problem `build` makes with the information weight 1/σ², and
-/// takes the covariance from the one it makes with weight 1 at the solution.
+/// takes the covariance from its factorization, or, where 1/σ² underflows
+/// the factorization, from the problem `build` makes with weight 1 at the
+/// solution, scaled by σ².
 fn estimate(
     build: impl Fn(f64) -> Result<Problem, ProblemError>,
     sigma: f64,
@@ -155,9 +156,16 @@ fn estimate(
         return Err(EstimationError::Solver(ProblemError::WrongKind(0)));
     };
     let Variable::Pose(pose) = solved else { return Err(EstimationError::Solver(ProblemError::WrongKind(0))) };
-    let mut unit = build(1.0).map_err(EstimationError::Solver)?;
-    unit.set_variable(0, &solved).map_err(EstimationError::Solver)?;
-    let covariance = covariance(&unit, options, sigma)?;
+    // The covariance of the weighted problem, unless its information
+    // underflows (a singular or non-finite result): then the unit one's.
+    let covariance = match covariance(&p, options, 1.0) {
+        Ok(c) if c.iter().all(|v| v.is_finite()) => c,
+        _ => {
+            let mut unit = build(1.0).map_err(EstimationError::Solver)?;
+            unit.set_variable(0, &solved).map_err(EstimationError::Solver)?;
+            covariance(&unit, options, sigma)?
+        }
+    };
     Ok(Estimate { pose, covariance, summary })
 }
 

@@ -196,7 +196,7 @@ pub struct rigid_solver_summary {
     /// Unknowns of the normal equations.
     pub unknowns: size_t,
     /// Entries of the sparse Cholesky factor (0 when factored densely, at
-    /// 96 unknowns or fewer).
+    /// 200 unknowns or fewer).
     pub factor_entries: size_t,
     /// The initialization.
     pub time_initialize: f64,

@@ -17,8 +17,9 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Par, Side};
 use nalgebra::DMatrix;
 
-/// Systems of at most this many unknowns are factored densely.
-pub const DENSE_MAX: usize = 96;
+/// Systems of at most this many unknowns (33 poses) are factored densely:
+/// below it the sparse path's buffers cost more memory than they save time.
+pub const DENSE_MAX: usize = 200;
 
 /// The unknowns of a problem and the pattern of the lower triangle of H in
 /// compressed columns: free variable k owns columns `column[k]..+dims[k]`;
