@@ -12,7 +12,8 @@ use rigid::camera::{Pinhole, Vec2};
 use rigid::factors::Increment;
 use rigid::se3::{self, Mat6, Vec6};
 use rigid::solver::factor::{
-    Between, Linear, PointObservation, PointOnPlane, Prior, Projection, VectorPrior, pad, pad_vec, point, pose,
+    Between, Linear, POSE_POINT, PointObservation, PointOnPlane, Prior, Projection, VectorPrior, local, pad, pad_vec,
+    point, pose,
 };
 use rigid::solver::{Options, Problem, Residual, Variable, VariableKind, Vector};
 use rigid::{Pose3D, Vec3};
@@ -124,11 +125,10 @@ impl Residual for Range {
         [Some(self.pose), Some(self.point)]
     }
     fn kinds(&self) -> [VariableKind; 2] {
-        [VariableKind::Pose, VariableKind::Point]
+        POSE_POINT
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
-        let l = pose(x, self.pose).inverse_compose_point(point(x, self.point), None, None, None);
-        Some(pad_vec(&nalgebra::Vector1::new(l.norm() - self.d)))
+        Some(pad_vec(&nalgebra::Vector1::new(local(x, self.pose, self.point).norm() - self.d)))
     }
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
         let (l, jx, jp) =

@@ -248,6 +248,11 @@ fn status_of(e: ProblemError) -> rigid_status {
     }
 }
 
+/// The value a C code stands for in `table`; INVALID_ARGUMENT for another.
+fn code<T: Copy>(value: i32, table: &[(i32, T)]) -> FfiResult<T> {
+    table.iter().find(|(c, _)| *c == value).map(|&(_, t)| t).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
+}
+
 impl rigid_solver_options {
     fn defaults() -> Self {
         let d = Options::default();
@@ -276,27 +281,26 @@ impl rigid_solver_options {
             RIGID_ROBUST_CAUCHY => Robust::Cauchy(self.robust_width),
             _ => return Err(bad),
         };
-        let increment = match self.increment {
-            RIGID_INCREMENT_LEFT => Increment::Left,
-            RIGID_INCREMENT_RIGHT => Increment::Right,
-            _ => return Err(bad),
-        };
-        let method = match self.method {
-            RIGID_SOLVER_LM => Method::LevenbergMarquardt,
-            RIGID_SOLVER_GN => Method::GaussNewton,
-            RIGID_SOLVER_DOGLEG => Method::Dogleg,
-            _ => return Err(bad),
-        };
-        let damping = match self.damping {
-            RIGID_DAMPING_MARQUARDT => Damping::Marquardt,
-            RIGID_DAMPING_IDENTITY => Damping::Identity,
-            _ => return Err(bad),
-        };
-        let initialization = match self.initialization {
-            RIGID_INITIALIZE_NONE => Initialization::None,
-            RIGID_INITIALIZE_CHORDAL => Initialization::Chordal,
-            _ => return Err(bad),
-        };
+        let increment = code(
+            self.increment,
+            &[(RIGID_INCREMENT_LEFT, Increment::Left), (RIGID_INCREMENT_RIGHT, Increment::Right)],
+        )?;
+        let method = code(
+            self.method,
+            &[
+                (RIGID_SOLVER_LM, Method::LevenbergMarquardt),
+                (RIGID_SOLVER_GN, Method::GaussNewton),
+                (RIGID_SOLVER_DOGLEG, Method::Dogleg),
+            ],
+        )?;
+        let damping = code(
+            self.damping,
+            &[(RIGID_DAMPING_MARQUARDT, Damping::Marquardt), (RIGID_DAMPING_IDENTITY, Damping::Identity)],
+        )?;
+        let initialization = code(
+            self.initialization,
+            &[(RIGID_INITIALIZE_NONE, Initialization::None), (RIGID_INITIALIZE_CHORDAL, Initialization::Chordal)],
+        )?;
         let max_iterations = usize::try_from(self.max_iterations).map_err(|_| bad)?;
         let o = Options {
             method,

@@ -109,6 +109,14 @@ pub fn vector(x: &[Variable], k: usize) -> &[f64] {
     }
 }
 
+/// The kinds of a factor of a pose and a point.
+pub const POSE_POINT: [VariableKind; 2] = [VariableKind::Pose, VariableKind::Point];
+
+/// Point `point` of `x` in the frame of pose `pose`: `p ⊖ X`.
+pub fn local(x: &[Variable], pose_id: usize, point_id: usize) -> Vec3 {
+    pose(x, pose_id).inverse_compose_point(point(x, point_id), None, None, None)
+}
+
 /// The relative pose `r = log(Z⁻¹·Xᵢ⁻¹·Xⱼ)` ([`factors::between`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Between {
@@ -179,11 +187,10 @@ impl Residual for PointObservation {
         [Some(self.pose), Some(self.point)]
     }
     fn kinds(&self) -> [VariableKind; 2] {
-        [VariableKind::Pose, VariableKind::Point]
+        POSE_POINT
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
-        let l = pose(x, self.pose).inverse_compose_point(point(x, self.point), None, None, None);
-        Some(pad_vec(&(l - self.z)))
+        Some(pad_vec(&(local(x, self.pose, self.point) - self.z)))
     }
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
         let (r, jx, jp) = factors::point_observation(pose(x, self.pose), point(x, self.point), &self.z, increment);
@@ -209,11 +216,10 @@ impl Residual for Projection {
         [Some(self.pose), Some(self.point)]
     }
     fn kinds(&self) -> [VariableKind; 2] {
-        [VariableKind::Pose, VariableKind::Point]
+        POSE_POINT
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
-        let l = pose(x, self.pose).inverse_compose_point(point(x, self.point), None, None, None);
-        Some(pad_vec(&(self.camera.project(&l)? - self.z)))
+        Some(pad_vec(&(self.camera.project(&local(x, self.pose, self.point))? - self.z)))
     }
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
         let (r, jx, jp) =
@@ -271,11 +277,10 @@ impl Residual for PointOnPlane {
         [Some(self.pose), Some(self.point)]
     }
     fn kinds(&self) -> [VariableKind; 2] {
-        [VariableKind::Pose, VariableKind::Point]
+        POSE_POINT
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
-        let l = pose(x, self.pose).inverse_compose_point(point(x, self.point), None, None, None);
-        Some(pad_vec(&nalgebra::Vector1::new(self.normal.dot(&l) - self.offset)))
+        Some(pad_vec(&nalgebra::Vector1::new(self.normal.dot(&local(x, self.pose, self.point)) - self.offset)))
     }
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
         let (l, jx, jp) =
