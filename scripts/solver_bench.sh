@@ -68,7 +68,7 @@ stamp = (f"Written by `{command}` on {datetime.date.today().isoformat()}, commit
 def per_iteration(g, t):
     its = rows[(g, "rigid")][0][1]
     parts = dict(re.findall(r"(\w+) ([0-9.]+) s", t))
-    each = ", ".join(f"{k} {1e3 * float(v) / its:.1f} ms" for k, v in parts.items() if k != "symbolic")
+    each = ", ".join(f"{k} {1e3 * float(v) / its:.1f} ms" for k, v in parts.items() if k not in ("symbolic", "initialize"))
     return f"{t}; per iteration ({its}): {each}"
 where = "\n".join(f"- {g}: {per_iteration(g, t)}" for g, t in times.items())
 body = "\n".join([stamp, "", *table, "", "Where rigid's time goes (its own summary; the initialization and the symbolic analysis, with the AMD ordering, are once per solve):", "", where, "",
