@@ -152,10 +152,9 @@ fn estimate(
         ProblemError::BehindCamera(_) => EstimationError::BehindCamera,
         e => EstimationError::Solver(e),
     })?;
-    let Some(solved) = p.variable(0).copied() else {
+    let Some(&solved @ Variable::Pose(pose)) = p.variable(0) else {
         return Err(EstimationError::Solver(ProblemError::WrongKind(0)));
     };
-    let Variable::Pose(pose) = solved else { return Err(EstimationError::Solver(ProblemError::WrongKind(0))) };
     // The covariance of the weighted problem, unless its information
     // underflows (a singular or non-finite result): then the unit one's.
     let covariance = match covariance(&p, options, 1.0) {

@@ -67,12 +67,12 @@ static int fail(const char *what, rigid_status s) {
   return 1;
 }
 
-/* A finite double, all of `text`. */
-static int parse_double(const char *text, double *out) {
+/* A finite double >= 0, all of `text` (every number option's range). */
+static int parse_nonnegative(const char *text, double *out) {
   char *end = NULL;
   errno = 0;
   *out = strtod(text, &end);
-  return end != text && *end == '\0' && errno == 0 && *out == *out && *out - *out == 0.0;
+  return end != text && *end == '\0' && errno == 0 && *out - *out == 0.0 && *out >= 0;
 }
 
 /* An int in [0, INT_MAX], all of `text`. */
@@ -219,23 +219,19 @@ int main(int argc, char **argv) {
         opt.robust = v == 0 ? RIGID_ROBUST_NONE : v == 1 ? RIGID_ROBUST_HUBER : RIGID_ROBUST_CAUCHY;
         break;
       case OPT_WIDTH:
-        if (!parse_double(optarg, &opt.robust_width) || opt.robust_width < 0)
-          return usage("--robust-width is a number >= 0", optarg);
+        if (!parse_nonnegative(optarg, &opt.robust_width)) return usage("--robust-width is a number >= 0", optarg);
         break;
       case 'n':
         if (!parse_count(optarg, &opt.max_iterations)) return usage("--max-iterations is a count", optarg);
         break;
       case OPT_GTOL:
-        if (!parse_double(optarg, &opt.gradient_tolerance) || opt.gradient_tolerance < 0)
-          return usage("--gradient-tolerance is a number >= 0", optarg);
+        if (!parse_nonnegative(optarg, &opt.gradient_tolerance)) return usage("--gradient-tolerance is a number >= 0", optarg);
         break;
       case OPT_CTOL:
-        if (!parse_double(optarg, &opt.cost_tolerance) || opt.cost_tolerance < 0)
-          return usage("--cost-tolerance is a number >= 0", optarg);
+        if (!parse_nonnegative(optarg, &opt.cost_tolerance)) return usage("--cost-tolerance is a number >= 0", optarg);
         break;
       case OPT_STOL:
-        if (!parse_double(optarg, &opt.step_tolerance) || opt.step_tolerance < 0)
-          return usage("--step-tolerance is a number >= 0", optarg);
+        if (!parse_nonnegative(optarg, &opt.step_tolerance)) return usage("--step-tolerance is a number >= 0", optarg);
         break;
       case OPT_ACCEPT: accept_max = 1; break;
       case 'q': quiet = 1; break;

@@ -632,10 +632,7 @@ pub unsafe extern "C" fn rigid_problem_set_vector(
         let v = unsafe { vector_in(values, dim)? };
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
-        h.problem.set_variable(id, &Variable::Vector(v)).map_err(|e| match e {
-            ProblemError::WrongKind(_) => RIGID_STATUS_INVALID_ARGUMENT,
-            e => status_of(e),
-        })
+        h.problem.set_variable(id, &Variable::Vector(v)).map_err(status_of)
     })
 }
 

@@ -1,20 +1,21 @@
-//! On-manifold least squares (tutorial §10): Gauss–Newton and
-//! Levenberg–Marquardt over a product of SE(3) poses and R³ points (§10.2),
-//! with the factors of [`crate::factors`] and pinhole projections (§11),
-//! robust kernels, fixed variables (the gauge), a per-iteration report, and
-//! marginal covariances from the factorization of the normal equations.
+//! On-manifold least squares (tutorial §10): Powell's dogleg,
+//! Levenberg–Marquardt and Gauss–Newton over a product of SE(3) poses, R³
+//! points and small vectors (§10.2), with the factor kinds of [`factor`]
+//! (the residuals of [`crate::factors`] and pinhole projections, §11),
+//! robust kernels, fixed variables (the gauge), the chordal start of
+//! [`initialize`], a per-iteration report, and marginal covariances from
+//! the factorization of the normal equations.
 //!
 //! The cost is `F = ½ Σ ρ(rₖᵀ Ωₖ rₖ)`; χ² = 2F without a kernel. A pose is
-//! updated by `x ← e^ε·x` (eq. 10.6; [`Increment::Right`] for eq. 10.7), a
-//! point by `p ← p + δ`. Levenberg–Marquardt damps with `λ·diag(H)`
-//! (Marquardt's scaling, the diagonal clamped to [1e-6, 1e32] as in Ceres)
-//! and updates λ by Nielsen's rule; a rejected step keeps the linearization.
+//! updated by `x ← x·e^ε` (eq. 10.7, [`Increment::Right`]) or `x ← e^ε·x`
+//! (eq. 10.6), a point or a vector by `v ← v + δ`. docs/solver.md gives
+//! the methods, their stopping rules and the measurements behind the
+//! defaults.
 //!
 //! The normal equations `H δ = −g` are assembled in the lower triangle of a
-//! sparse matrix whose pattern is computed once per solve; faer's sparse
-//! Cholesky orders it (AMD), analyses it once and factors it numerically at
-//! each trial (supernodal when the fill pays for it). Systems of at most
-//! [`DENSE_MAX`] unknowns are factored densely.
+//! sparse matrix whose pattern is computed once per solve and factored by
+//! [`linear`]: faer's supernodal Cholesky on an AMD ordering of the
+//! variables' blocks, dense at [`DENSE_MAX`] unknowns or fewer.
 #![forbid(unsafe_code)]
 
 use crate::camera::{Pinhole, Vec2};
@@ -169,7 +170,7 @@ impl Default for Options {
 
 impl Options {
     /// Whether every option is in its range (tolerances finite and ≥ 0, λ₀
-    /// and Δ₀ finite and > 0, a kernel's width finite and > 0).
+    /// and Δ₀ finite and > 0, a kernel's width finite and ≥ 0).
     pub fn is_valid(&self) -> bool {
         let tol = |t: f64| t.is_finite() && t >= 0.0;
         tol(self.gradient_tolerance)
@@ -296,8 +297,9 @@ pub enum ProblemError {
     /// A projection factor's point is not in front of its camera at the
     /// initial estimate.
     BehindCamera(usize),
-    /// An option out of its range (a negative or NaN tolerance, λ₀ ≤ 0, a
-    /// kernel width ≤ 0).
+    /// An option out of its range (a negative or NaN tolerance, λ₀ or Δ₀
+    /// ≤ 0, a kernel width < 0), or a factor of no row or more than 6, or
+    /// information outside its leading dim x dim block.
     InvalidOption,
     /// The normal equations are not positive definite (marginals).
     Singular,
@@ -706,23 +708,19 @@ impl Problem {
         self.check(options)?;
         let f_file = self.cost(options.robust).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
         let mut x = self.values.clone();
+        let mut f0 = f_file;
         let mut timing = Timing::default();
         let mut initialization = Initialization::None;
         if options.initialization == Initialization::Chordal {
             let t = Instant::now();
             if let Some(start) = initialize(self)
-                && cost(&self.factors, &start, options.robust).is_some_and(f64::is_finite)
+                && let Some(f) = cost(&self.factors, &start, options.robust).filter(|f| f.is_finite())
             {
-                x = start;
+                (x, f0) = (start, f);
                 initialization = Initialization::Chordal;
             }
             timing.initialize = t.elapsed().as_secs_f64();
         }
-        let f0 = if initialization == Initialization::None {
-            f_file
-        } else {
-            cost(&self.factors, &x, options.robust).unwrap_or(f_file)
-        };
         let mut summary = Summary {
             initial_cost: f_file,
             final_cost: f0,
@@ -819,18 +817,22 @@ impl Problem {
             retract(&layout, &mut x, &delta, options.increment);
             let f_new = cost(&self.factors, &x, options.robust).unwrap_or(f64::INFINITY);
             summary.timing.evaluate += t.elapsed().as_secs_f64();
+            // The step solved (H + λD)δ = −g: Gauss–Newton's (λ = 0, or the
+            // dogleg's μ) when it fit in the dogleg's radius.
+            let gauss_newton = match method {
+                Method::GaussNewton => true,
+                Method::Dogleg => steps.as_ref().is_some_and(|s| s.fits(radius)),
+                Method::LevenbergMarquardt => false,
+            };
             // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ: for
             // (H + λD)δ = −g, ½(−gᵀδ + λ δᵀDδ).
             let g_delta = dot(&g, &delta);
-            let gauss_newton = steps.as_ref().is_some_and(|s| s.fits(radius));
+            let d_term = weighted_square(&d, &delta);
             let predicted = if method == Method::Dogleg && !gauss_newton {
                 let h_delta = layout.multiply(&a, &delta);
-                let d_term: f64 = d.iter().zip(&delta).map(|(d, v)| d * v * v).sum();
                 -g_delta - 0.5 * (dot(&h_delta, &delta) - lambda_a * d_term)
             } else {
-                // (H + λD)δ = −g, λ = μ for the dogleg's Gauss–Newton step.
                 let damping = if method == Method::Dogleg { lambda_a } else { lambda };
-                let d_term: f64 = d.iter().zip(&delta).map(|(d, v)| d * v * v).sum();
                 0.5 * (-g_delta + damping * d_term)
             };
             let rho = if predicted > 0.0 { (f - f_new) / predicted } else { -1.0 };
@@ -848,12 +850,7 @@ impl Problem {
             let small_step = step_norm <= options.step_tolerance * (x_norm + options.step_tolerance);
             let within_tolerance = (f - f_new).abs() <= options.cost_tolerance * f.max(f64::MIN_POSITIVE);
             if accepted {
-                newton = lambda_a == 0.0
-                    && match method {
-                        Method::GaussNewton => true,
-                        Method::Dogleg => steps.as_ref().is_some_and(|s| s.fits(radius)),
-                        Method::LevenbergMarquardt => false,
-                    };
+                newton = gauss_newton && lambda_a == 0.0;
                 f = f_new;
                 match method {
                     Method::LevenbergMarquardt => {
@@ -883,8 +880,7 @@ impl Problem {
                     Method::GaussNewton if within_tolerance && f_new.is_finite() => summary.stop = Stop::Cost,
                     Method::GaussNewton => summary.stop = Stop::NoDecrease,
                     Method::Dogleg => {
-                        let full = steps.as_ref().is_some_and(|s| s.fits(radius));
-                        if full && within_tolerance && f_new.is_finite() {
+                        if gauss_newton && within_tolerance && f_new.is_finite() {
                             summary.stop = Stop::Cost;
                         } else if small_step {
                             summary.stop = Stop::Step;
@@ -935,7 +931,8 @@ impl Problem {
     }
 
     /// The marginal covariances of the variables `ids` at the current values
-    /// (over their increments: 6x6 for a pose, 3x3 for a point): the diagonal
+    /// (over their increments: 6x6 for a pose, 3x3 for a point, d x d for a
+    /// vector of d entries): the diagonal
     /// blocks of H⁻¹, H = Σ w Jᵀ Ω J with the robust weights at the current
     /// residuals. None for a fixed variable.
     pub fn marginal_covariances(
@@ -987,6 +984,11 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 fn norm(a: &[f64]) -> f64 {
     dot(a, a).sqrt()
+}
+
+/// vᵀ·diag(d)·v.
+fn weighted_square(d: &[f64], v: &[f64]) -> f64 {
+    d.iter().zip(v).map(|(d, x)| d * x * x).sum()
 }
 
 /// Powell's dogleg at one linearization (H in `a`, g): the Gauss–Newton
@@ -1058,7 +1060,7 @@ impl Dogleg {
 /// entries `a` (H + μD); −g itself where gᵀHg ≤ 0.
 fn cauchy(layout: &Layout, a: &[f64], d: &[f64], mu: f64, g: &[f64]) -> Vec<f64> {
     let hg = layout.multiply(a, g);
-    let ghg = dot(&hg, g) - mu * d.iter().zip(g).map(|(d, v)| d * v * v).sum::<f64>();
+    let ghg = dot(&hg, g) - mu * weighted_square(d, g);
     let alpha = if ghg > 0.0 { dot(g, g) / ghg } else { 1.0 };
     g.iter().map(|v| -alpha * v).collect()
 }
