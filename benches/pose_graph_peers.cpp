@@ -159,8 +159,11 @@ Result run_rigid(const std::string& text, const std::string& who) {
   r.kib = peak_kib();
   r.iterations = s.iterations;
   r.est = poses_of(p);
-  std::fprintf(stderr, "%s: stop %d, %d iterations (%d accepted), initialize %.3f s\n", who.c_str(), s.stop,
-               s.iterations, s.accepted, s.time_initialize);
+  std::fprintf(stderr,
+               "%s: stop %d, %d iterations (%d accepted, %zu factorizations), initialize %.4f symbolic %.4f "
+               "linearize %.4f factorize %.4f evaluate %.4f total %.4f s\n",
+               who.c_str(), s.stop, s.iterations, s.accepted, s.factorizations, s.time_initialize, s.time_symbolic,
+               s.time_linearize, s.time_factorize, s.time_evaluate, s.time_total);
   rigid_problem_free(p);
   return r;
 }

@@ -199,6 +199,8 @@ static void solve_rings(void) {
     CHECK(s.unknowns == 6 * (N - 1) && s.factor_entries > 0 && s.time_total >= s.time_factorize);
     CHECK(s.initialization == o.initialization && s.rank_deficient == 0);
     CHECK(s.accepted > 0 && s.accepted <= s.iterations);
+    /* One factorization per accepted step at most, more only where LM refused steps. */
+    CHECK(s.factorizations > 0 && (o.method == RIGID_SOLVER_LM || s.factorizations <= (size_t)s.accepted));
     CHECK(s.start_cost >= s.final_cost && (m >= 3 ? s.start_cost == s.initial_cost : 1));
     for (k = 0; k < N; k++) {
       rigid_pose3d x;

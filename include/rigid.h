@@ -766,7 +766,7 @@ typedef struct rigid_solver_options {
   /**
    * Stop when an accepted step lowers the cost by at most this·F, when
    * after a full Gauss–Newton step the next is predicted to, or when a
-   * full Gauss–Newton step changes it by at most this·F (default 1e-7).
+   * full Gauss–Newton step changes it by at most this·F (default 2e-7).
    */
   double cost_tolerance;
   /**
@@ -834,9 +834,15 @@ typedef struct rigid_solver_summary {
   size_t unknowns;
   /**
    * Entries of the sparse Cholesky factor (0 when factored densely, at
-   * 200 unknowns or fewer).
+   * 60 unknowns or fewer).
    */
   size_t factor_entries;
+  /**
+   * Numeric factorizations of H (the initialization's not counted):
+   * fewer than the iterations where the dogleg re-uses a factor after a
+   * refused step or a chord step re-uses the last one.
+   */
+  size_t factorizations;
   /**
    * The initialization.
    */

@@ -37,18 +37,21 @@ type Mat3x6 = nalgebra::SMatrix<f64, 3, 6>;
 ///   `Xᵢ ← Xᵢ·e^ε` gives `E ← e^(−Ad(Z⁻¹) ε)·E`, so `∂r/∂εᵢ = −J_l⁻¹(r)·Ad(Z⁻¹)`.
 ///
 /// `J_r⁻¹(r)` is computed as `J_l⁻¹(r)·Ad(E)` (from `J_l(ξ) = Ad(e^ξ)·J_r(ξ)`,
-/// E = e^r), which reuses the one `J_l⁻¹(r)` both blocks need.
+/// E = e^r), so that both blocks are products `J_l⁻¹(r)·Ad(T)`, formed by
+/// 3x3 blocks from one J_l⁻¹ ([`se3::left_jacobian_inverse_adjoints`]).
 pub fn between(xi: &Pose3D, xj: &Pose3D, z: &Pose3D, increment: Increment) -> (Vec6, Mat6, Mat6) {
     let zinv = z.inverse();
     let e = between_error(xi, xj, &zinv);
     let r = se3::log(&e);
-    let jl_inv = se3::left_jacobian_inverse(&r);
     match increment {
         Increment::Left => {
-            let dj = jl_inv * se3::adjoint(&zinv.compose(&xi.inverse()));
+            let [dj] = se3::left_jacobian_inverse_adjoints(&r, [&zinv.compose(&xi.inverse())]);
             (r, -dj, dj)
         }
-        Increment::Right => (r, -(jl_inv * se3::adjoint(&zinv)), jl_inv * se3::adjoint(&e)),
+        Increment::Right => {
+            let [di, dj] = se3::left_jacobian_inverse_adjoints(&r, [&zinv, &e]);
+            (r, -di, dj)
+        }
     }
 }
 

@@ -160,6 +160,29 @@ pub fn left_jacobian_inverse(xi: &Vec6) -> Mat6 {
     m
 }
 
+/// `J_l⁻¹(ξ)·Ad(Tₖ)` for each pose Tₖ, by 3x3 blocks: with A = J_l⁻¹(ω)
+/// and P = A·R, `[[P, A·([t]×R − Q·P)], [0, P]]` (the SE(3) J_l⁻¹ is
+/// `[[A, −AQA], [0, A]]`, Ad(T) is `[[R, [t]×R], [0, R]]`), A and Q formed
+/// once. The relative-pose Jacobians (tutorial §10.3.7) are such products.
+pub fn left_jacobian_inverse_adjoints<const N: usize>(xi: &Vec6, poses: [&Pose3D; N]) -> [Mat6; N] {
+    let (t, w) = split(xi);
+    let a = so3::left_jacobian_inverse(&w);
+    let q = q_block(&t, &w);
+    let mut out = [Mat6::zeros(); N];
+    for (m, x) in out.iter_mut().zip(poses) {
+        let p = a * x.rot;
+        let s = a * (so3::hat(&x.t) * x.rot - q * p);
+        for c in 0..3 {
+            for r in 0..3 {
+                m[(r, c)] = p[(r, c)];
+                m[(r + 3, c + 3)] = p[(r, c)];
+                m[(r, c + 3)] = s[(r, c)];
+            }
+        }
+    }
+    out
+}
+
 /// `J_r⁻¹(ξ) = J_l⁻¹(−ξ)`.
 pub fn right_jacobian_inverse(xi: &Vec6) -> Mat6 {
     left_jacobian_inverse(&-xi)

@@ -290,8 +290,27 @@ impl Group for Se3 {
                 f: Box::new(move |d| s6(&se3::log(&t.compose(&se3::exp(&v6(d)))))),
                 x: vec![0.0; 6],
             },
+            // J_l⁻¹(ξ)·Ad(A), by blocks: ∂ log(A·e^δ·A⁻¹·T)/∂δ, for a
+            // second pose A (the relative-pose Jacobians' form).
+            Jacobian {
+                name: "J_l⁻¹·Ad",
+                analytic: dm(&se3::left_jacobian_inverse_adjoints(&xi, [&other(&t)])[0]),
+                f: Box::new(move |d| {
+                    let a = other(&t);
+                    s6(&se3::log(&a.compose(&se3::exp(&v6(d))).compose(&a.inverse()).compose(&t)))
+                }),
+                x: vec![0.0; 6],
+            },
         ]
     }
+}
+
+/// A pose other than `t` derived from it: rotated about another axis and
+/// moved away from it.
+fn other(t: &Pose3D) -> Pose3D {
+    Pose3D::from_xyz_ypr(1.0, -2.0, 0.5, 0.7, -0.3, 1.1)
+        .compose(&t.inverse())
+        .compose(&Pose3D::from_xyz_ypr(3.0, 0.2, -1.0, -0.4, 0.2, 0.3))
 }
 
 /// The YPR pose (MRPT `CPose3D`), its Jacobians with respect to the point,

@@ -422,3 +422,43 @@ fn the_default_tolerance_stops_within_it_of_the_minimum() {
         assert!(sa.iterations.len() < sb.iterations.len(), "the look-ahead saves iterations");
     }
 }
+
+/// A graph whose measurements disagree far beyond their information (χ²
+/// ≈ 10³ per degree of freedom, like GTSAM's pose3example): Gauss–Newton
+/// converges only linearly there.
+fn large_residual_graph(seed: u64) -> Problem {
+    let mut rng = Rng::new(seed);
+    let truth: Vec<Pose3D> = (0..6).map(|_| rng.pose()).collect();
+    let mut p = Problem::new();
+    for (k, x) in truth.iter().enumerate() {
+        p.add_pose(x, k == 0).unwrap();
+    }
+    let info = Mat6::from_diagonal(&Vec6::new(1e4, 1e4, 1e4, 1e5, 1e5, 1e5));
+    for (i, j) in [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5), (0, 2), (1, 3), (2, 4), (0, 5), (1, 4)] {
+        let big = se3::exp(&Vec6::from_fn(|r, _| rng.normal() * if r < 3 { 3.0 } else { 0.8 }));
+        p.add_between(i, j, &truth[j].inverse_compose(&truth[i]).compose(&big), &info).unwrap();
+    }
+    p
+}
+
+#[test]
+fn large_residuals_converge_within_the_accuracy() {
+    // Gauss–Newton's rate here is 0.2–0.9 per step (up to 170 steps to
+    // round-off); the extrapolated steps of a steady rate (Aitken) take the
+    // defaults to 1e-6 of the minimum on every seed in 98 iterations in all,
+    // where plain steps need 141 and stop 2.3e-6 above it on seed 2.
+    let tight = Options { cost_tolerance: 1e-15, gradient_tolerance: 1e-13, max_iterations: 500, ..Options::default() };
+    let mut total = 0;
+    for seed in 4000..4008 {
+        let mut a = large_residual_graph(seed);
+        let mut b = a.clone();
+        let sa = a.optimize(&Options::default()).unwrap();
+        let sb = b.optimize(&tight).unwrap();
+        assert!(sb.final_cost > 1e5, "{seed}: a large-residual problem ({})", sb.final_cost);
+        let gap = (sa.final_cost - sb.final_cost) / sb.final_cost;
+        assert!((0.0..=1e-6).contains(&gap), "{seed}: {gap:e}");
+        assert_eq!(sa.stop, Stop::Cost, "{seed}");
+        total += sa.iterations.len();
+    }
+    assert!(total <= 110, "{total} iterations");
+}

@@ -71,8 +71,10 @@ fn left_and_right_increments_find_the_same_optimum() {
     let (a, _, _) = scene(5, 40, 2200);
     let mut b = a.clone();
     let mut a = a;
-    let sa = a.optimize(&Options::default()).unwrap();
-    let sb = b.optimize(&Options { increment: Increment::Left, ..Options::default() }).unwrap();
+    // Tight enough that the two stopping points agree to 1e-9.
+    let tight = Options { cost_tolerance: 1e-12, ..Options::default() };
+    let sa = a.optimize(&tight).unwrap();
+    let sb = b.optimize(&Options { increment: Increment::Left, ..tight }).unwrap();
     assert!((sa.final_cost - sb.final_cost).abs() <= 1e-9 * sa.final_cost);
     for k in 0..5 {
         assert!(se3::log(&pose_of(&a, k).inverse_compose(&pose_of(&b, k))).amax() < 1e-7);
@@ -80,7 +82,7 @@ fn left_and_right_increments_find_the_same_optimum() {
     // Gauss–Newton and Levenberg–Marquardt from the same start, and with a kernel.
     for method in [Method::GaussNewton, Method::LevenbergMarquardt] {
         let (mut c, _, _) = scene(5, 40, 2200);
-        let sc = c.optimize(&Options { method, ..Options::default() }).unwrap();
+        let sc = c.optimize(&Options { method, ..tight }).unwrap();
         assert!((sa.final_cost - sc.final_cost).abs() <= 1e-9 * sa.final_cost, "{method:?}");
         assert!(sc.stop.converged(), "{method:?}: {:?}", sc.stop);
     }

@@ -46,7 +46,7 @@ static const char USAGE[] =
     "                            sqrt of chi2's 95% quantile for the residual's rows)\n"
     "  -n, --max-iterations N    at most N iterations (100)\n"
     "      --gradient-tolerance T  stop when |g|inf <= T (1e-10)\n"
-    "      --cost-tolerance T    stop when a step lowers the cost by <= T*cost (1e-7)\n"
+    "      --cost-tolerance T    stop when a step lowers the cost by <= T*cost (2e-7)\n"
     "      --step-tolerance T    stop when |step| <= T*(|x| + T) (1e-12)\n"
     "      --accept-max-iterations  exit 0 when the iterations run out\n"
     "  -q, --quiet               no line per iteration\n"
@@ -310,9 +310,9 @@ int main(int argc, char **argv) {
   if (sum.rank_deficient)
     printf("warning: the normal equations are singular (directions no edge informs stay where they started)\n");
   printf("time: initialize %.3f s, symbolic %.3f s, linearize %.3f s, factorize %.3f s, evaluate %.3f s; "
-         "%lu unknowns, %lu entries in the Cholesky factor\n",
+         "%lu unknowns, %lu factorizations, %lu entries in the Cholesky factor\n",
          sum.time_initialize, sum.time_symbolic, sum.time_linearize, sum.time_factorize, sum.time_evaluate,
-         (unsigned long)sum.unknowns, (unsigned long)sum.factor_entries);
+         (unsigned long)sum.unknowns, (unsigned long)sum.factorizations, (unsigned long)sum.factor_entries);
   if (out) {
     size_t need = 0;
     char *buf;

@@ -134,7 +134,7 @@ pub struct rigid_solver_options {
     pub step_tolerance: f64,
     /// Stop when an accepted step lowers the cost by at most this·F, when
     /// after a full Gauss–Newton step the next is predicted to, or when a
-    /// full Gauss–Newton step changes it by at most this·F (default 1e-7).
+    /// full Gauss–Newton step changes it by at most this·F (default 2e-7).
     pub cost_tolerance: f64,
     /// λ₀ (> 0; default 1e-4).
     pub initial_damping: f64,
@@ -196,8 +196,12 @@ pub struct rigid_solver_summary {
     /// Unknowns of the normal equations.
     pub unknowns: size_t,
     /// Entries of the sparse Cholesky factor (0 when factored densely, at
-    /// 200 unknowns or fewer).
+    /// 60 unknowns or fewer).
     pub factor_entries: size_t,
+    /// Numeric factorizations of H (the initialization's not counted):
+    /// fewer than the iterations where the dogleg re-uses a factor after a
+    /// refused step or a chord step re-uses the last one.
+    pub factorizations: size_t,
     /// The initialization.
     pub time_initialize: f64,
     /// The sparsity pattern, the fill-reducing ordering and the symbolic
@@ -949,6 +953,7 @@ fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
         rank_deficient: s.rank_deficient as i32,
         unknowns: s.unknowns,
         factor_entries: s.factor_entries,
+        factorizations: s.factorizations,
         time_initialize: s.timing.initialize,
         time_symbolic: s.timing.symbolic,
         time_linearize: s.timing.linearize,

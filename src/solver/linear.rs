@@ -3,7 +3,7 @@
 //! per solve from the pairs of variables the factors join, and its Cholesky
 //! factorization, dense at [`DENSE_MAX`] unknowns or fewer, else faer's
 //! sparse one (AMD ordering of the variables' blocks, the symbolic analysis
-//! once per pattern, supernodal when the fill pays for it).
+//! once per pattern, simplicial for small systems, supernodal above).
 #![forbid(unsafe_code)]
 
 use crate::se3::{Mat6, Vec6};
@@ -17,9 +17,15 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Par, Side};
 use nalgebra::DMatrix;
 
-/// Systems of at most this many unknowns (33 poses) are factored densely:
-/// below it the sparse path's buffers cost more memory than they save time.
-pub const DENSE_MAX: usize = 200;
+/// Systems of at most this many unknowns (10 poses) are factored densely.
+pub const DENSE_MAX: usize = 60;
+/// Sparse systems below this many unknowns (50 poses) are factored column
+/// by column (simplicial): twice as fast as dense at 156 unknowns
+/// (pose3example-grid) and without the supernodal kernels' code and buffers,
+/// whose memory would put rigid's peak RSS above Ceres's there; above it the
+/// supernodal factorization is faster (smallGrid3D, 750 unknowns: 3.2 ms
+/// against 7).
+const SIMPLICIAL_MAX: usize = 300;
 
 /// The unknowns of a problem and the pattern of the lower triangle of H in
 /// compressed columns: free variable k owns columns `column[k]..+dims[k]`;
@@ -227,7 +233,13 @@ impl Layout {
 /// faer's symbolic sparse Cholesky (AMD ordering), computed once, with the
 /// factor's entries and the scratch memory kept for every numeric
 /// factorization of the solve.
-pub(super) enum Solver {
+pub(super) struct Solver {
+    kind: Kind,
+    /// The numeric factorizations so far, failed ones included.
+    pub factorizations: usize,
+}
+
+enum Kind {
     /// The last successful factorization.
     Dense(Option<nalgebra::Cholesky<f64, nalgebra::Dyn>>),
     Sparse(Box<Sparse>),
@@ -251,7 +263,7 @@ impl Solver {
     /// does not fit in memory): no dense fallback of that size.
     pub fn new(layout: &Layout) -> Option<Solver> {
         if layout.dim <= DENSE_MAX {
-            return Some(Solver::Dense(None));
+            return Some(Solver { kind: Kind::Dense(None), factorizations: 0 });
         }
         let (perm, perm_inv) = layout.ordering()?;
         let symbolic = factorize_symbolic_cholesky(
@@ -259,7 +271,11 @@ impl Solver {
             Side::Lower,
             SymmetricOrdering::Custom(PermRef::new_checked(&perm, &perm_inv, layout.dim)),
             CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                supernodal_flop_ratio_threshold: if layout.dim < SIMPLICIAL_MAX {
+                    SupernodalThreshold::FORCE_SIMPLICIAL
+                } else {
+                    SupernodalThreshold::FORCE_SUPERNODAL
+                },
                 ..Default::default()
             },
         )
@@ -271,22 +287,33 @@ impl Solver {
                 .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
         )
         .ok()?;
-        Some(Solver::Sparse(Box::new(Sparse { symbolic, l, scratch, factored: false })))
+        let sparse = Sparse { symbolic, l, scratch, factored: false };
+        Some(Solver { kind: Kind::Sparse(Box::new(sparse)), factorizations: 0 })
     }
 
     pub fn factor_entries(&self) -> usize {
-        match self {
-            Solver::Dense(_) => 0,
-            Solver::Sparse(s) => s.l.len(),
+        match &self.kind {
+            Kind::Dense(_) => 0,
+            Kind::Sparse(s) => s.l.len(),
         }
     }
 
     /// The Cholesky factor of the lower-triangle entries `values`; None when
     /// not positive definite.
     pub fn factor(&mut self, layout: &Layout, values: &[f64]) -> Option<Factorization<'_>> {
-        match self {
-            Solver::Dense(last) => {
-                let mut m = DMatrix::zeros(layout.dim, layout.dim);
+        self.factorizations += 1;
+        match &mut self.kind {
+            Kind::Dense(last) => {
+                // The last factor's memory, refilled: no allocation (and no
+                // fresh pages to fault in) after the first.
+                let mut m = match last.take() {
+                    Some(c) => {
+                        let mut m = c.unpack_dirty();
+                        m.fill(0.0);
+                        m
+                    }
+                    None => DMatrix::zeros(layout.dim, layout.dim),
+                };
                 for c in 0..layout.dim {
                     let span = layout.pattern.col_ptr()[c]..layout.pattern.col_ptr()[c + 1];
                     for (&r, &v) in layout.pattern.row_idx()[span.clone()].iter().zip(&values[span]) {
@@ -297,7 +324,7 @@ impl Solver {
                 *last = m.cholesky();
                 last.as_ref().map(Factorization::Dense)
             }
-            Solver::Sparse(s) => {
+            Kind::Sparse(s) => {
                 let Sparse { symbolic, l, scratch, factored } = &mut **s;
                 let a = SparseColMatRef::new(layout.pattern.as_ref(), values);
                 *factored = false;
@@ -321,9 +348,9 @@ impl Solver {
     /// The factorization of the last call to [`Solver::factor`]; None when
     /// it failed or there was none.
     pub fn last(&mut self) -> Option<Factorization<'_>> {
-        match self {
-            Solver::Dense(last) => last.as_ref().map(Factorization::Dense),
-            Solver::Sparse(s) => {
+        match &mut self.kind {
+            Kind::Dense(last) => last.as_ref().map(Factorization::Dense),
+            Kind::Sparse(s) => {
                 let Sparse { symbolic, l, scratch, factored } = &mut **s;
                 factored.then_some(Factorization::Sparse(symbolic, l, scratch))
             }

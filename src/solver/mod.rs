@@ -37,6 +37,13 @@ pub use linear::DENSE_MAX;
 
 pub type Mat2 = Matrix2<f64>;
 
+/// After a full Gauss–Newton step, a Newton decrement of at most CHORD of
+/// the cost and CHORD_RATE of that step's decrease (convergence seen to be
+/// quadratic) marks the region where H changes little: the next step is
+/// tried on the last factor before H is factored again.
+const CHORD: f64 = 1e-4;
+const CHORD_RATE: f64 = 1e-2;
+
 /// A robust kernel ρ on the squared Mahalanobis norm `s = rᵀΩr` of a factor:
 /// the cost is `½ Σ ρ(sₖ)`, linearized by the weights `ρ'(sₖ)` (iteratively
 /// reweighted least squares). A width δ of 0 stands for the factor's own:
@@ -138,7 +145,8 @@ pub struct Options {
     /// poses and the free points.
     pub step_tolerance: f64,
     /// Stop when an accepted step lowers F by at most this · F, or (after a
-    /// full Gauss–Newton step) the next one is predicted to.
+    /// full Gauss–Newton step) the next one is predicted to (default 2e-7,
+    /// five times inside the 1e-6 to which the benchmarks are checked).
     pub cost_tolerance: f64,
     /// λ₀, the first damping (dimensionless on diag(H)).
     pub initial_damping: f64,
@@ -159,7 +167,7 @@ impl Default for Options {
             max_iterations: 100,
             gradient_tolerance: 1e-10,
             step_tolerance: 1e-12,
-            cost_tolerance: 1e-7,
+            cost_tolerance: 2e-7,
             initial_damping: 1e-4,
             initial_radius: 1e4,
             robust: Robust::None,
@@ -258,6 +266,9 @@ pub struct Summary {
     /// Unknowns, and the entries of the Cholesky factor (0 when dense).
     pub unknowns: usize,
     pub factor_entries: usize,
+    /// The numeric factorizations of H (the chord steps and the dogleg's
+    /// re-used factor save them).
+    pub factorizations: usize,
     /// The initialization the solve started from: [`Initialization::None`]
     /// when it was not asked for or does not apply.
     pub initialization: Initialization,
@@ -730,6 +741,7 @@ impl Problem {
             timing,
             unknowns: 0,
             factor_entries: 0,
+            factorizations: 0,
             initialization,
             rank_deficient: false,
         };
@@ -768,6 +780,10 @@ impl Problem {
         summary.timing.linearize += t.elapsed().as_secs_f64();
         // The last accepted step was a full, undamped Gauss–Newton step.
         let mut newton = false;
+        // The decrease of the last accepted step.
+        let mut decrease = f64::INFINITY;
+        // The last accepted step when it was a full Gauss–Newton step.
+        let mut last_full: Option<Vec<f64>> = None;
         for _ in 0..options.max_iterations {
             let gradient_norm = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             if gradient_norm <= options.gradient_tolerance {
@@ -779,16 +795,28 @@ impl Problem {
             // make, ½gᵀH⁻¹g (the Newton decrement), with the factor of the
             // last H (two triangular solves, no factorization): to first
             // order in the change of H, which is second order near the
-            // minimum. Within the cost tolerance the solve has converged.
+            // minimum. Within the cost tolerance the solve has converged;
+            // within CHORD of it, that step −H⁻¹g is tried first (the chord
+            // method: a Newton step on the last factor), kept when it makes
+            // at least half the decrease its model predicts.
+            let mut chord = None;
             if std::mem::take(&mut newton)
                 && let Some(h_g) = solver.last().and_then(|mut c| c.solve(&g))
-                && 0.5 * dot(&g, &h_g) <= options.cost_tolerance * f
             {
-                summary.timing.factorize += t.elapsed().as_secs_f64();
-                summary.stop = Stop::Cost;
-                break;
+                let decrement = 0.5 * dot(&g, &h_g);
+                if decrement <= options.cost_tolerance * f {
+                    summary.timing.factorize += t.elapsed().as_secs_f64();
+                    summary.stop = Stop::Cost;
+                    break;
+                }
+                if decrement <= CHORD * f && decrement <= CHORD_RATE * decrease {
+                    chord = Some(h_g.iter().map(|v| -v).collect::<Vec<f64>>());
+                }
             }
-            let step = if method == Method::Dogleg {
+            let is_chord = chord.is_some();
+            let step = if is_chord {
+                chord
+            } else if method == Method::Dogleg {
                 if steps.is_none() {
                     steps = Dogleg::new(&layout, &mut solver, &mut a, &d, &mut lambda_a, &g);
                     summary.rank_deficient |= lambda_a > 0.0;
@@ -819,11 +847,12 @@ impl Problem {
             summary.timing.evaluate += t.elapsed().as_secs_f64();
             // The step solved (H + λD)δ = −g: Gauss–Newton's (λ = 0, or the
             // dogleg's μ) when it fit in the dogleg's radius.
-            let gauss_newton = match method {
-                Method::GaussNewton => true,
-                Method::Dogleg => steps.as_ref().is_some_and(|s| s.fits(radius)),
-                Method::LevenbergMarquardt => false,
-            };
+            let gauss_newton = is_chord
+                || match method {
+                    Method::GaussNewton => true,
+                    Method::Dogleg => steps.as_ref().is_some_and(|s| s.fits(radius)),
+                    Method::LevenbergMarquardt => false,
+                };
             // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ: for
             // (H + λD)δ = −g, ½(−gᵀδ + λ δᵀDδ).
             let g_delta = dot(&g, &delta);
@@ -836,7 +865,36 @@ impl Problem {
                 0.5 * (-g_delta + damping * d_term)
             };
             let rho = if predicted > 0.0 { (f - f_new) / predicted } else { -1.0 };
-            let accepted = f_new.is_finite() && if method == Method::GaussNewton { f_new < f } else { rho > 0.0 };
+            let accepted = f_new.is_finite()
+                && if is_chord {
+                    rho >= 0.5
+                } else if method == Method::GaussNewton {
+                    f_new < f
+                } else {
+                    rho > 0.0
+                };
+            // Linear convergence (large residuals: GN's rate is the
+            // curvature the residuals' second derivatives add): where this
+            // full Gauss–Newton step continues the last one at a steady
+            // ratio c, its geometric series δ/(1 − c) (Aitken) is tried too
+            // and kept when it lowers the cost further.
+            let (mut f_new, mut step_norm, mut extrapolated) = (f_new, step_norm, false);
+            let full = accepted && gauss_newton && lambda_a == 0.0;
+            if full && let Some(alpha) = last_full.as_deref().and_then(|p| aitken(p, &delta)) {
+                let t = Instant::now();
+                let plain: Vec<Variable> = layout.free.iter().map(|&k| x[k]).collect();
+                restore(&layout, &mut x, &backup);
+                let longer: Vec<f64> = delta.iter().map(|v| alpha * v).collect();
+                retract(&layout, &mut x, &longer, options.increment);
+                let f_ext = cost(&self.factors, &x, options.robust).unwrap_or(f64::INFINITY);
+                if f_ext < f_new {
+                    (f_new, step_norm, extrapolated) = (f_ext, alpha * step_norm, true);
+                } else {
+                    restore(&layout, &mut x, &plain);
+                }
+                summary.timing.evaluate += t.elapsed().as_secs_f64();
+            }
+            last_full = (full && !extrapolated).then(|| delta.clone());
             let it = Iteration {
                 cost: if accepted { f_new } else { f },
                 gradient_norm,
@@ -851,8 +909,10 @@ impl Problem {
             let within_tolerance = (f - f_new).abs() <= options.cost_tolerance * f.max(f64::MIN_POSITIVE);
             if accepted {
                 newton = gauss_newton && lambda_a == 0.0;
+                decrease = f - f_new;
                 f = f_new;
                 match method {
+                    _ if is_chord => {}
                     Method::LevenbergMarquardt => {
                         lambda *= (1.0f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3));
                         nu = 2.0;
@@ -867,10 +927,11 @@ impl Problem {
                     summary.stop = Stop::Cost;
                 }
             } else {
-                for (&k, v) in layout.free.iter().zip(backup) {
-                    x[k] = v;
-                }
+                restore(&layout, &mut x, &backup);
                 match method {
+                    // The last factor no longer models the cost well: the
+                    // next step factors H at x.
+                    _ if is_chord => {}
                     Method::LevenbergMarquardt => {
                         lambda *= nu;
                         nu *= 2.0;
@@ -906,6 +967,7 @@ impl Problem {
             }
         }
         self.values = x;
+        summary.factorizations = solver.factorizations;
         summary.final_cost = f;
         summary.timing.total = start.elapsed().as_secs_f64();
         Ok(summary)
@@ -1093,18 +1155,37 @@ fn accumulate<const M: usize>(
     let jm = [j[0].fixed_rows::<M>(0), j[1].fixed_rows::<M>(0)];
     let vars = f.variables();
     let free = |s: usize| vars[s].filter(|&v| layout.column[v].is_some());
-    let mut jt_w = [nalgebra::SMatrix::<f64, 6, M>::zeros(); 2];
+    // W·J, so that every block is a product Jᵀ(WJ) of contiguous columns.
+    let mut w_j = [nalgebra::SMatrix::<f64, M, 6>::zeros(); 2];
+    let w_r = wi * r;
     for s in 0..2 {
         let Some(v) = free(s) else { continue };
-        jt_w[s] = jm[s].transpose() * wi;
-        layout.add_gradient(g, v, &(jt_w[s] * r));
-        layout.add_diagonal(h, v, &(jt_w[s] * jm[s]));
+        w_j[s] = wi * jm[s];
+        layout.add_gradient(g, v, &jm[s].tr_mul(&w_r));
+        layout.add_diagonal(h, v, &jm[s].tr_mul(&w_j[s]));
     }
     if let (Some(a), Some(b)) = (free(0), free(1)) {
         // The lower block (hi, lo): rows of the higher variable.
         let (lo, hi, s_lo, s_hi) = if a < b { (a, b, 0, 1) } else { (b, a, 1, 0) };
-        layout.add_lower(h, k, lo, hi, &(jt_w[s_hi] * jm[s_lo]));
+        layout.add_lower(h, k, lo, hi, &jm[s_hi].tr_mul(&w_j[s_lo]));
     }
+}
+
+/// The free variables of `x` set back to `saved` (in `layout.free` order).
+fn restore(layout: &Layout, x: &mut [Variable], saved: &[Variable]) {
+    for (&k, v) in layout.free.iter().zip(saved) {
+        x[k] = *v;
+    }
+}
+
+/// The factor 1/(1 − c) that sums the geometric series of steps when `step`
+/// continues `last` at a steady ratio c = ⟨step, last⟩/‖last‖² (their angle
+/// within 25°, c in [0.2, 0.9]); None otherwise.
+fn aitken(last: &[f64], step: &[f64]) -> Option<f64> {
+    let (dot_ls, last2, step2) = (dot(last, step), dot(last, last), dot(step, step));
+    let c = dot_ls / last2;
+    let aligned = dot_ls >= 0.9 * (last2 * step2).sqrt();
+    (aligned && (0.2..=0.9).contains(&c)).then(|| 1.0 / (1.0 - c))
 }
 
 /// Moves the free variables of `x` by the step δ.
