@@ -178,16 +178,24 @@ if(RIGID_BUILD_TESTS)
     endif()
   endfunction()
 
-  # Strict-C99 API tests, against the static and the shared library.
-  foreach(kind static shared)
+  # Strict-C99 API tests, against the static and the shared library, and
+  # as C11 (where the header's layout static_asserts are compiled).
+  foreach(kind static shared c11)
     add_executable(api_test_${kind} c_tests/api_test.c)
     set_target_properties(api_test_${kind} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
     target_compile_options(api_test_${kind} PRIVATE ${RIGID_TEST_FLAGS} -pedantic)
     target_link_options(api_test_${kind} PRIVATE ${RIGID_TEST_LINK_FLAGS})
     rigid_add_test(api_test_${kind})
   endforeach()
+  set_target_properties(api_test_c11 PROPERTIES C_STANDARD 11)
   target_link_libraries(api_test_static PRIVATE rigid::static m)
   target_link_libraries(api_test_shared PRIVATE rigid::rigid m)
+  target_link_libraries(api_test_c11 PRIVATE rigid::static m)
+  # rigid.h compiles warning-free as C++17 (built, not run).
+  add_library(header_cpp17 OBJECT c_tests/header_cpp17.cpp)
+  set_target_properties(header_cpp17 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(header_cpp17 PRIVATE ${RIGID_TEST_FLAGS} -pedantic)
+  target_include_directories(header_cpp17 PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/include")
   rigid_add_test(rigid_example)
 
   # The least-squares handle (its statuses against their lists, generated

@@ -1,4 +1,4 @@
-//! Gives the shared library the soname `librigid.so.<major>.<minor>` (DESIGN.md, "Names").
+//! Gives the shared library the soname `librigid.so.<major>.<minor>` (docs/abi.md, "Linking").
 fn main() {
     let major = std::env::var("CARGO_PKG_VERSION_MAJOR").unwrap();
     let minor = std::env::var("CARGO_PKG_VERSION_MINOR").unwrap();

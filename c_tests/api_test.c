@@ -1,8 +1,9 @@
 /* Strict-C99 tests of rigid's C ABI contract: version macros, layout, NULL
  * arguments, bad input, outputs untouched on error, aliasing of outputs and
- * inputs. Built by `cargo test` (tests/c_api.rs) and by CMake (with ASan/UBSan
- * and under valgrind). Prints "N passed, N failed" and exits non-zero on any
- * failure. */
+ * inputs. Built by CMake as C99 against the static and the shared library and
+ * as C11 (the layout checks below become _Static_assert), and run by ctest,
+ * under valgrind and with ASan/UBSan. Prints "N passed, N failed" and exits
+ * non-zero on any failure. */
 #include "rigid.h"
 
 #include <float.h>

@@ -11,8 +11,8 @@
  * compiled both ways and the outputs compared). A status other than OK
  * throws `rigid::status_error` (a `std::logic_error`, as MRPT's asserts).
  * Where rigid's result differs from MRPT's (docs/deviations.md), these give
- * rigid's. Covered so far: the members of the three classes that the C ABI
- * has (docs/mrpt-mapping.md).
+ * rigid's. Covered: the members of these classes that the C ABI has
+ * (docs/mrpt-mapping.md, docs/coverage.md).
  */
 #ifndef RIGID_HPP
 #define RIGID_HPP

@@ -66,7 +66,7 @@ impl Pinhole {
     }
 
     /// h(e^ε ⊕ A ⊕ p) at ε = 0, A the world-to-camera transform: the Jacobians
-    /// Jh(g)·R_A w.r.t. p (2x3, eq. A.6) and Jh(g)·[I | −[g]×] w.r.t. ε (2x6,
+    /// Jh(g)·R_A w.r.t. p (2x3, eq. A.6) and Jh(g)·[I | −\[g\]×] w.r.t. ε (2x6,
     /// eq. A.8), g = A ⊕ p.
     pub fn project_composed(&self, a: &Pose3D, p: &Vec3) -> Option<Projection> {
         let g = a.compose_point(p, None, None, None, false);
@@ -76,7 +76,7 @@ impl Pinhole {
 
     /// h(p ⊖ (e^ε ⊕ A)) at ε = 0, A the camera pose in the world: the Jacobians
     /// Jh(l)·R_Aᵀ w.r.t. p (2x3, eq. A.11, evaluated at l = p ⊖ A) and
-    /// Jh(l)·[−R_Aᵀ | R_Aᵀ[p]×] w.r.t. ε (2x6, eq. A.13 = Jh · eq. 10.25).
+    /// Jh(l)·[−R_Aᵀ | R_Aᵀ\[p\]×] w.r.t. ε (2x6, eq. A.13 = Jh · eq. 10.25).
     pub fn project_inverse_composed(&self, a: &Pose3D, p: &Vec3) -> Option<Projection> {
         let l = a.inverse_compose_point(p, None, None, None);
         let rt: Mat3 = a.rot.transpose();

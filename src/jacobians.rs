@@ -142,7 +142,7 @@ pub fn jacob_dexpe_de() -> Mat12x6 {
 }
 
 /// ∂vec(e^ε·D)/∂ε at 0, left increment (12x6, tutorial eq. 10.15; MRPT
-/// `jacob_dexpeD_de`): blocks [0 | −[d_ci]×] and [I₃ | −[t_D]×].
+/// `jacob_dexpeD_de`): blocks [0 | −\[d_ci\]×] and [I₃ | −\[t_D\]×].
 #[inline]
 pub fn jacob_dexped_de(d: &Pose3D) -> Mat12x6 {
     let mut j = Mat12x6::zeros();
@@ -156,7 +156,7 @@ pub fn jacob_dexped_de(d: &Pose3D) -> Mat12x6 {
 }
 
 /// ∂vec(D·e^ε)/∂ε at 0, right increment (12x6, tutorial eq. 10.18–10.19 as
-/// corrected; MRPT `jacob_dDexpe_de`): blocks [0 | −R_D[e_i]×] and [R_D | 0].
+/// corrected; MRPT `jacob_dDexpe_de`): blocks [0 | −R_D\[e_i\]×] and [R_D | 0].
 #[inline]
 pub fn jacob_ddexpe_de(d: &Pose3D) -> Mat12x6 {
     // −R_D[e_i]× column by column: [e_i]× e_j = e_i × e_j, so its columns are
@@ -176,7 +176,7 @@ pub fn jacob_ddexpe_de(d: &Pose3D) -> Mat12x6 {
 }
 
 /// ∂vec(A·e^ε·D)/∂ε at 0 (12x6, tutorial eq. 10.26–10.28; MRPT `jacob_dAexpeD_de`):
-/// blocks [0 | −R_A[d_ci]×] and [R_A | −R_A[t_D]×].
+/// blocks [0 | −R_A\[d_ci\]×] and [R_A | −R_A\[t_D\]×].
 #[inline]
 pub fn jacob_daexped_de(a: &Pose3D, d: &Pose3D) -> Mat12x6 {
     let mut j = jacob_dexped_de(d);
@@ -195,7 +195,7 @@ pub fn jacob_dexpedp_de(d: &Pose3D, p: &Vec3) -> Mat3x6 {
     j
 }
 
-/// ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (3x6, tutorial eq. 10.24–10.25,
+/// ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ\[p\]×] (3x6, tutorial eq. 10.24–10.25,
 /// left increment; MRPT's `inverseComposePoint` `df_dse3` is the right one).
 #[inline]
 pub fn jacob_dp_inv_expd_de(d: &Pose3D, p: &Vec3) -> Mat3x6 {

@@ -2,8 +2,8 @@
 //! transformation parameterizations and on-manifold optimization*, mirroring
 //! MRPT 2.5.8's `CPose3D`, `CPose3DQuat` and `CQuaternion`, with a C ABI.
 //!
-//! The core (every module but [`ffi`]) is safe Rust on nalgebra, organised by the
-//! tutorial's concepts. Matrices in the core are nalgebra (column-major) types;
+//! The core (every module but [`ffi`] and the AVX2 kernels of [`simd`]) is
+//! safe Rust on nalgebra, organised by the tutorial's concepts. Matrices in the core are nalgebra (column-major) types;
 //! the C ABI converts them to row-major arrays in `src/ffi/`.
 
 pub mod pose3d;

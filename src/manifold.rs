@@ -39,7 +39,7 @@ pub fn plus(x: &[f64; 7], delta: &[f64; 6]) -> Option<[f64; 7]> {
     Some([t.x, t.y, t.z, q.r, q.x, q.y, q.z])
 }
 
-/// ∂(x ⊞ δ)/∂δ at δ = 0 (7x6): [[I, −[t]×], [0, ½·Q_R(q)[:, 1..4]]].
+/// ∂(x ⊞ δ)/∂δ at δ = 0 (7x6): [[I, −\[t\]×], [0, ½·Q_R(q)[:, 1..4]]].
 pub fn plus_jacobian(x: &[f64; 7]) -> Mat7x6 {
     let p = pose(x);
     let mut j = Mat7x6::zeros();
@@ -58,7 +58,7 @@ pub fn minus(y: &[f64; 7], x: &[f64; 7]) -> Option<[f64; 6]> {
     Some([v[0], v[1], v[2], v[3], v[4], v[5]])
 }
 
-/// ∂(y ⊟ x)/∂y at y = x (6x7): [[I, [t]×Φ], [0, Φ]] with Φ = 2·Q_R(n*)[1..4, :]/‖q‖,
+/// ∂(y ⊟ x)/∂y at y = x (6x7): [[I, \[t\]×Φ], [0, Φ]] with Φ = 2·Q_R(n*)[1..4, :]/‖q‖,
 /// n = q/‖q‖. For a unit q, MinusJacobian · PlusJacobian = I₆.
 pub fn minus_jacobian(x: &[f64; 7]) -> Option<Mat6x7> {
     let p = pose(x);

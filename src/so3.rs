@@ -1,7 +1,7 @@
 //! SO(3): hat/vee, generators, exp/log and their Jacobians (tutorial §8–10;
 //! MRPT `Lie::SO<3>`), accurate at θ → 0 and θ → π (errata N1, N2, N5).
 //!
-//! With θ = ‖ω‖ and W = [ω]×, every map here is written with four
+//! With θ = ‖ω‖ and W = \[ω\]×, every map here is written with four
 //! coefficient functions, evaluated by series below [`SERIES_BELOW`]:
 //! R = I + A·W + B·W², J_l = V = I + B·W + C·W², J_l⁻¹ = V⁻¹ = I − ½W + D·W².
 #![forbid(unsafe_code)]

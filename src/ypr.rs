@@ -95,7 +95,7 @@ pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
 
 /// `E(yaw, R)`, the map from (yaw, pitch, roll) rates to the world-frame angular
 /// velocity of `R = Rz(yaw)·Ry(pitch)·Rx(roll)`: columns `ẑ`, `Rz(yaw)·ŷ`, `R·x̂`
-/// (∂R/∂yaw = [ẑ]×R, ∂R/∂pitch = [Rz ŷ]×R, ∂R/∂roll = [R x̂]×R); the yaw given
+/// (∂R/∂yaw = \[ẑ\]×R, ∂R/∂pitch = [Rz ŷ]×R, ∂R/∂roll = [R x̂]×R); the yaw given
 /// as `(sin, cos)`.
 #[inline]
 pub fn euler_rate_matrix((sy, cy): (f64, f64), rot: &Mat3) -> Mat3 {

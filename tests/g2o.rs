@@ -1,7 +1,10 @@
-//! The g2o reader and writer (`rigid::g2o`): the values of a small file, the
-//! information scaling to rigid's residual, a lossless round trip of 500
-//! fixed-seed poses and edges, an error with its line for each malformed
-//! case, and no panic on 20,000 mutated or random inputs.
+//! The g2o and TORO readers and the g2o writer (`rigid::g2o`): the values of
+//! a small file, the information in both g2o conventions (scaled to rigid's
+//! residual, or read on the log unscaled), an entry beyond the double range,
+//! a lossless round trip of 500 fixed-seed poses and edges, TORO's two
+//! information orders and its files without vertices, an error with its
+//! line for each malformed g2o and TORO case, and no panic on 20,000 mutated
+//! or random g2o inputs and 10,000 mutated TORO ones.
 
 mod common;
 use common::*;

@@ -11,6 +11,8 @@
 mod data {
     include!("data/lie_reference.rs");
 }
+mod common;
+use common::Rng;
 use data::{SE3, SO3};
 use rigid::se3::{self, Vec6};
 use rigid::{Mat3, Pose3D, Vec3, so3};
@@ -130,11 +132,8 @@ fn so3_and_se3_accuracy_table() {
 
 #[test]
 fn log_of_exp_is_identity_on_random_rotation_vectors() {
-    let mut s = 0x1234_5678u64;
-    let mut u = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = Rng::new(0x1234_5678);
+    let mut u = || rng.uniform(0.0, 1.0);
     for _ in 0..10_000 {
         let axis = Vec3::new(u() - 0.5, u() - 0.5, u() - 0.5).normalize();
         let th = std::f64::consts::PI * u();

@@ -3,6 +3,8 @@
 //! nearest k·π/2 for k < 2²⁰ and both sides of every quadrant boundary.
 //! Error in ulps of the exact value, with the fraction the reference keeps.
 
+mod common;
+use common::Rng;
 use rigid::trig::sin_cos;
 
 fn ulps(got: f64, rounded: f64, rest: f64) -> f64 {
@@ -46,12 +48,9 @@ fn within_one_ulp_of_mpmath() {
 
 #[test]
 fn within_one_ulp_of_libm_on_a_million_pose_angles() {
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut rng = Rng::new(0x9E37_79B9_7F4A_7C15);
     for _ in 0..1_000_000 {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        let x = ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 4.0 * core::f64::consts::PI;
+        let x = rng.uniform(-2.0, 2.0) * core::f64::consts::PI;
         let (s, c) = sin_cos(x);
         let (ls, lc) = x.sin_cos();
         for (a, b) in [(s, ls), (c, lc)] {

@@ -1,7 +1,9 @@
 //! Exports for the weighted averages of rotations and poses (MRPT
 //! `SO_average<3>`, `SE_average<3>`).
 
-use super::guard::{FfiResult, array_bytes, finite, finite_out, guard, read, read_finite, required, write};
+use super::guard::{
+    FfiResult, array_bytes, finite, finite_out, guard, input, output, pass, read, read_finite, required, write,
+};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -11,6 +13,8 @@ use crate::{Mat3, Pose3D, Vec3};
 /// The running sums of an average (MRPT `SO_average<3>` / `SE_average<3>`):
 /// `count` = Σw, `sum_t` = Σw·t, `sum_rot` = Σw·R (row-major). A
 /// zero-initialized record is the empty average.
+///
+/// \ingroup average
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_average {
@@ -52,8 +56,7 @@ fn undetermined(e: Undetermined) -> rigid_status {
 unsafe fn append(acc: *mut rigid_pose3d_average, rot: &Mat3, t: &Vec3, weight: f64) -> FfiResult<()> {
     required(acc)?;
     finite(&[weight])?;
-    // SAFETY: `acc` is not NULL (checked) and valid for reads (ffi contract 1).
-    let sums = unsafe { read(acc.cast_const())? }.to_core()?;
+    let sums = input!(read(acc.cast_const())?).to_core()?;
     let r = rigid_pose3d_average::checked_from_core(&sums.append(rot, t, weight))?;
     // SAFETY: `acc` is valid for writes (ffi contract 1); every input was read before (2).
     unsafe { write(acc, r) };
@@ -64,6 +67,8 @@ unsafe fn append(acc: *mut rigid_pose3d_average, rot: &Mat3, t: &Vec3, weight: f
 /// `weight·R` of `p` to `*acc` (in place; `weight` any finite value, as
 /// MRPT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT (record), NOT_REPRESENTABLE (a sum overflows).
+///
+/// \ingroup average
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_average_append(
@@ -72,16 +77,16 @@ pub unsafe extern "C" fn rigid_pose3d_average_append(
     weight: f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read(p)? }.to_core()?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { append(acc, &p.rot, &p.t, weight) }
+        let p = input!(read(p)?).to_core()?;
+        pass!(append(acc, &p.rot, &p.t, weight))
     })
 }
 
 /// MRPT `SO_average<3>::append(R, weight)`: adds `weight` and `weight·R`
 /// (row-major 3x3 rotation `rot`) to `*acc`. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION (tolerance 1e-9), NOT_REPRESENTABLE.
+///
+/// \ingroup average
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_average_append(
@@ -90,10 +95,8 @@ pub unsafe extern "C" fn rigid_so3_average_append(
     weight: f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let r = unsafe { read_rotation(rot)? };
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { append(acc, &r, &Vec3::zeros(), weight) }
+        let r = input!(read_rotation(rot)?);
+        pass!(append(acc, &r, &Vec3::zeros(), weight))
     })
 }
 
@@ -103,16 +106,16 @@ pub unsafe extern "C" fn rigid_so3_average_append(
 /// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (count ≤ 0, where MRPT
 /// asserts), SINGULAR (Σw·R of rank below 2: no unique average, where MRPT
 /// returns inf or NaN).
+///
+/// \ingroup average
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_average_get(acc: *const rigid_pose3d_average, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let sums = unsafe { read(acc)? }.to_core()?;
+        let sums = input!(read(acc)?).to_core()?;
         let r = sums.rotation().map_err(undetermined)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes of 9 doubles (ffi contract 1); every input was read before (2).
-        unsafe { super::guard::write_matrix(out, &r) };
+        output!(super::guard::write_matrix(out, &r));
         Ok(())
     })
 }
@@ -120,6 +123,8 @@ pub unsafe extern "C" fn rigid_so3_average_get(acc: *const rigid_pose3d_average,
 /// MRPT `SE_average<3>::get_average`: `out` = (R of `rigid_so3_average_get`,
 /// t = `sum_t / count`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT (count ≤ 0), SINGULAR, NOT_REPRESENTABLE.
+///
+/// \ingroup average
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_average_get(
@@ -128,12 +133,10 @@ pub unsafe extern "C" fn rigid_pose3d_average_get(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let sums = unsafe { read(acc)? }.to_core()?;
+        let sums = input!(read(acc)?).to_core()?;
         let (r, t) = sums.pose().map_err(undetermined)?;
         let p = rigid_pose3d::checked_from_core(&Pose3D::from_rotation_translation(r, t))?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, p) };
+        output!(write(out, p));
         Ok(())
     })
 }
@@ -143,6 +146,8 @@ pub unsafe extern "C" fn rigid_pose3d_average_get(
 /// `rigid_pose3d_average_get`. `out` may alias an element. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (n = 0,
 /// n too large, Σw ≤ 0, record), SINGULAR, NOT_REPRESENTABLE.
+///
+/// \ingroup average
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_average_n(
@@ -171,8 +176,7 @@ pub unsafe extern "C" fn rigid_pose3d_average_n(
         rigid_pose3d_average::checked_from_core(&sums)?;
         let (r, t) = sums.pose().map_err(undetermined)?;
         let p = rigid_pose3d::checked_from_core(&Pose3D::from_rotation_translation(r, t))?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, p) };
+        output!(write(out, p));
         Ok(())
     })
 }

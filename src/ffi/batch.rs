@@ -22,7 +22,9 @@
 //!   NaN (a memory-bound batch would pay a second pass): a non-finite point gives
 //!   non-finite results for that point only.
 
-use super::guard::{FfiResult, array_bytes, finite, finite_out, guard, kernel, required, write, write_matrix};
+use super::guard::{
+    FfiResult, array_bytes, finite, finite_out, guard, input, kernel, output, pass, required, write, write_matrix,
+};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::{Element, read_pose3d, read_pose3d_quat, rigid_pose3d, rigid_pose3d_quat};
@@ -44,6 +46,8 @@ use nalgebra::SMatrix;
 /// INVALID_ARGUMENT; the pose is checked as in the single calls, the points are
 /// not scanned for NaN (a non-finite point gives non-finite results for that
 /// point only). Results are bit-for-bit those of N single calls.
+///
+/// \ingroup batch
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct rigid_points {
@@ -58,6 +62,8 @@ pub struct rigid_points {
 }
 
 /// A writable strided view of N points.
+///
+/// \ingroup batch
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct rigid_points_mut {
@@ -238,8 +244,7 @@ unsafe fn views(
     input: *const rigid_points,
     output: *const rigid_points_mut,
 ) -> FfiResult<(rigid_points, rigid_points_mut)> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { Ok((super::guard::read(input)?, super::guard::read(output)?)) }
+    input!(Ok((super::guard::read(input)?, super::guard::read(output)?)))
 }
 
 /// `out[k] = p ⊕ in[k]` for k < n (MRPT `composePoint` in a loop). Optional
@@ -247,6 +252,8 @@ unsafe fn views(
 /// n×(3x6), row-major, as `rigid_pose3d_compose_point` (df_dpoint is R for every
 /// point). Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), NOT_A_ROTATION, INVALID_ARGUMENT
 /// (strides, overlap, `ypr_cached`), NOT_REPRESENTABLE.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_points(
@@ -257,13 +264,14 @@ pub unsafe extern "C" fn rigid_pose3d_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, false) }
+    pass!(pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, false))
 }
 
 /// `out[k] = in[k] ⊖ p` for k < n (MRPT `inverseComposePoint` in a loop), with
 /// optional n×(3x3) and n×(3x6) Jacobians as `rigid_pose3d_inverse_compose_point`.
 /// Statuses: as `rigid_pose3d_compose_points`.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse_compose_points(
@@ -274,8 +282,7 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, true) }
+    pass!(pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, true))
 }
 
 /// The per-point Jacobian writer of the batch point functions: df_dpoint (3x3)
@@ -293,17 +300,17 @@ unsafe fn points_op<const C: usize>(
     out_df_dpose: *mut f64,
     op: impl FnOnce(&RawIn, &mut RawOut, Option<JacobianSink<'_, C>>) -> FfiResult<()>,
 ) -> FfiResult<()> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let (i, o) = unsafe { views(input, output)? };
+    let (i, o) = input!(views(input, output)?);
     check(n, &i, &o, &[(out_df_dpoint, 9), (out_df_dpose, 3 * C)])?;
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    let mut write_jac = |k: usize, a: &Mat3, b: &SMatrix<f64, 3, C>| unsafe {
-        if !out_df_dpoint.is_null() {
-            write_matrix(out_df_dpoint.add(9 * k), a);
-        }
-        if !out_df_dpose.is_null() {
-            write_matrix(out_df_dpose.add(3 * C * k), b);
-        }
+    let mut write_jac = |k: usize, a: &Mat3, b: &SMatrix<f64, 3, C>| {
+        output!({
+            if !out_df_dpoint.is_null() {
+                write_matrix(out_df_dpoint.add(9 * k), a);
+            }
+            if !out_df_dpose.is_null() {
+                write_matrix(out_df_dpose.add(3 * C * k), b);
+            }
+        })
     };
     let want = !out_df_dpoint.is_null() || !out_df_dpose.is_null();
     op(&RawIn(i, n), &mut RawOut(o), want.then_some(&mut write_jac))
@@ -340,8 +347,7 @@ unsafe fn overflow_prepass<const C: usize>(
     extra: [(*mut f64, usize); 2],
     op: impl FnOnce(&RawIn, &mut OverflowCheck, Option<JacobianSink<'_, C>>) -> FfiResult<()>,
 ) -> FfiResult<()> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let (i, o) = unsafe { views(input, output)? };
+    let (i, o) = input!(views(input, output)?);
     check(n, &i, &o, &extra)?;
     let (src, bad) = (RawIn(i, n), std::cell::Cell::new(false));
     let mut jac = |k: usize, a: &Mat3, b: &SMatrix<f64, 3, C>| {
@@ -368,13 +374,11 @@ unsafe fn pose_points(
         if n == 0 {
             return Ok(());
         }
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let record = unsafe { super::guard::read(p)? };
+        let record = input!(super::guard::read(p)?);
         let pose = record.to_core()?;
         if !record.is_plain() {
             let extra = [(out_df_dpoint, 9), (out_df_dpose, 18)];
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            unsafe {
+            pass!({
                 overflow_prepass::<6>(n, input, output, extra, |src, dst, jac| {
                     if inverse {
                         batch::pose3d_inverse_compose_points(&pose, src, dst, jac);
@@ -383,18 +387,16 @@ unsafe fn pose_points(
                     }
                     Ok(())
                 })?
-            };
+            });
         }
         if out_df_dpoint.is_null()
             && out_df_dpose.is_null()
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            && let Some(points) = unsafe { packed_aos(n, input, output)? }
+            && let Some(points) = pass!(packed_aos(n, input, output)?)
         {
             batch::pose3d_points_packed(&pose, inverse, points);
             return Ok(());
         }
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
+        pass!({
             points_op::<6>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
                 if inverse {
                     batch::pose3d_inverse_compose_points(&pose, src, dst, jac);
@@ -403,7 +405,7 @@ unsafe fn pose_points(
                 }
                 Ok(())
             })
-        }
+        })
     })
 }
 
@@ -415,8 +417,7 @@ unsafe fn packed_aos<'a>(
     input: *const rigid_points,
     output: *const rigid_points_mut,
 ) -> FfiResult<Option<batch::PackedAos<'a>>> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let (i, o) = unsafe { views(input, output)? };
+    let (i, o) = input!(views(input, output)?);
     let packed = |x: *const f64, y: *const f64, z: *const f64| {
         y == x.wrapping_add(1) && z == x.wrapping_add(2) && x.is_aligned()
     };
@@ -445,6 +446,8 @@ unsafe fn packed_aos<'a>(
 /// `CPose3DQuat::composePoint` in a loop), optional n×(3x3) and n×(3x7)
 /// Jacobians. Statuses: OK, NULL_ARGUMENT, NON_FINITE (pose), ZERO_QUATERNION,
 /// INVALID_ARGUMENT.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_compose_points(
@@ -455,12 +458,13 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, false) }
+    pass!(quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, false))
 }
 
 /// `out[k] = in[k] ⊖ p` for the quaternion pose, k < n. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_points(
@@ -471,8 +475,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, true) }
+    pass!(quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, true))
 }
 
 #[inline(always)]
@@ -489,13 +492,11 @@ unsafe fn quat_points(
         if n == 0 {
             return Ok(());
         }
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let record = unsafe { super::guard::read(p)? };
+        let record = input!(super::guard::read(p)?);
         let pose = record.to_core()?;
         if !record.is_plain() {
             let extra = [(out_df_dpoint, 9), (out_df_dpose, 21)];
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            unsafe {
+            pass!({
                 overflow_prepass::<7>(n, input, output, extra, |src, dst, jac| {
                     if inverse {
                         batch::pose3d_quat_inverse_compose_points(&pose, src, dst, jac)
@@ -504,18 +505,16 @@ unsafe fn quat_points(
                     }
                     .ok_or(RIGID_STATUS_ZERO_QUATERNION)
                 })?
-            };
+            });
         }
         if out_df_dpoint.is_null()
             && out_df_dpose.is_null()
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            && let Some(points) = unsafe { packed_aos(n, input, output)? }
+            && let Some(points) = pass!(packed_aos(n, input, output)?)
         {
             batch::pose3d_quat_points_packed(&pose, inverse, points);
             return Ok(());
         }
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
+        pass!({
             points_op::<7>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
                 if inverse {
                     batch::pose3d_quat_inverse_compose_points(&pose, src, dst, jac)
@@ -524,7 +523,7 @@ unsafe fn quat_points(
                 }
                 .ok_or(RIGID_STATUS_ZERO_QUATERNION)
             })
-        }
+        })
     })
 }
 
@@ -614,6 +613,8 @@ unsafe fn pairwise<C: Element>(
 /// INVALID_ARGUMENT. Every pair is checked before anything is written.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
@@ -627,8 +628,7 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from_n(
         // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2, after
         // `pairwise` checked the arrays; n records behind each (ffi contract 3).
         let kernel = kernel!(unsafe { simd::pose3d_compose_n(a.cast(), b.cast(), out.cast(), n) });
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { pairwise(pairs, read_pose3d, pose3d_op, kernel) }
+        pass!(pairwise(pairs, read_pose3d, pose3d_op, kernel))
     })
 }
 
@@ -644,14 +644,15 @@ pub unsafe fn compose_from_n_portable(
     out: *mut rigid_pose3d,
     n: usize,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe { pairwise(Pairs { a, b, out, n }, read_pose3d, pose3d_op, || false) })
+    guard(|| pass!(pairwise(Pairs { a, b, out, n }, read_pose3d, pose3d_op, || false)))
 }
 
 /// `out[k] = a[k] ⊕ b[k]` for quaternion poses, k < n
 /// (`rigid_pose3d_quat_compose_from` per element). Aliasing as
 /// `rigid_pose3d_compose_from_n`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_compose_from_n(
@@ -660,8 +661,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from_n(
     out: *mut rigid_pose3d_quat,
     n: usize,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    guard(|| unsafe { pairwise(Pairs { a, b, out, n }, read_pose3d_quat, quat_op, || false) })
+    guard(|| input!(pairwise(Pairs { a, b, out, n }, read_pose3d_quat, quat_op, || false)))
 }
 
 fn quat_op(x: &Pose3DQuat, y: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {
@@ -672,6 +672,8 @@ fn quat_op(x: &Pose3DQuat, y: &Pose3DQuat) -> FfiResult<rigid_pose3d_quat> {
 /// true exponential). `xi` and `out` must not overlap. Every ξ is checked
 /// before anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT (overlap, n, ‖ω‖ > 1e150), NOT_REPRESENTABLE.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d, n: usize) -> rigid_status {
@@ -693,10 +695,8 @@ pub unsafe extern "C" fn rigid_se3_exp_n(xi: *const f64, out: *mut rigid_pose3d,
             }
         }
         for k in 0..n {
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let v = crate::se3::Vec6::from(unsafe { super::guard::read_finite::<6>(xi.add(6 * k))? });
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out.add(k), rigid_pose3d::from_core(&crate::se3::exp(&v))) };
+            let v = crate::se3::Vec6::from(input!(super::guard::read_finite::<6>(xi.add(6 * k))?));
+            output!(write(out.add(k), rigid_pose3d::from_core(&crate::se3::exp(&v))));
         }
         Ok(())
     })
@@ -756,6 +756,8 @@ fn exp_is_plain(v: &[f64; 6]) -> bool {
 /// logarithm). `p` and `out` must not overlap. Every pose is checked before
 /// anything is written. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT (overlap, n, `ypr_cached`), NOT_REPRESENTABLE.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, n: usize) -> rigid_status {
@@ -782,8 +784,7 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
             // SAFETY: k < n records behind `p` (ffi contract 3), each read as a copy; all were checked.
             let record = unsafe { p.add(k).read_unaligned() };
             let v = crate::se3::log(&if plain { record.to_core_valid() } else { record.to_core()? });
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out.add(6 * k).cast::<[f64; 6]>(), [v[0], v[1], v[2], v[3], v[4], v[5]]) };
+            output!(write(out.add(6 * k).cast::<[f64; 6]>(), [v[0], v[1], v[2], v[3], v[4], v[5]]));
         }
         Ok(())
     })
@@ -799,6 +800,8 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
 /// overlap the views or the arrays. n = 0 touches nothing. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (strides, overlap),
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup batch
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pinhole_project_n(
@@ -814,10 +817,8 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
             return Ok(());
         }
         required(out_pixels)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let cam = unsafe { super::camera::camera_in(camera)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let i = unsafe { super::guard::read(input)? };
+        let cam = input!(super::camera::camera_in(camera)?);
+        let i = input!(super::guard::read(input)?);
         let ins = streams(i.x, i.y, i.z, i.stride, n)?;
         let px = contiguous(out_pixels, doubles_of(n, 2)?)?;
         let mut jac_stream = None;
@@ -860,17 +861,15 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
                 behind += 1;
                 continue;
             };
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            unsafe {
+            pass!({
                 write(out_pixels.add(2 * k).cast::<[f64; 2]>(), [pixel.x, pixel.y]);
                 if want_jacobian {
                     write_matrix(out_df_dpoint.add(6 * k), &jac);
                 }
-            }
+            })
         }
         if !out_n_behind.is_null() {
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out_n_behind, behind) };
+            output!(write(out_n_behind, behind));
         }
         Ok(())
     })

@@ -32,6 +32,43 @@ pub(crate) fn with_kernel(kernel: impl FnOnce() -> bool, portable: impl FnOnce()
     }
 }
 
+// The three kinds of raw-pointer access an export makes, each argued once
+// here: an export's body names the kind (`input!`, `output!`, `pass!`) and
+// holds no `unsafe` of its own. Every other `unsafe` block of `src/ffi`
+// carries its own argument (the handle, the iteration records, `addr_of!`
+// reads, the kernels).
+
+/// Reads through an export's input pointers with the checked readers of
+/// this module and `types` (`read`, `read_finite`, `read_pose3d`, …), which
+/// reject NULL before any access.
+macro_rules! input {
+    ($e:expr) => {{
+        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
+        unsafe { $e }
+    }};
+}
+pub(crate) use input;
+
+/// Writes an export's output after it was checked not NULL and every input
+/// was read, so that aliasing cannot change a result.
+macro_rules! output {
+    ($e:expr) => {{
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { $e }
+    }};
+}
+pub(crate) use output;
+
+/// Hands an export's pointers, unchanged, to a helper whose `# Safety` is
+/// the ffi contract itself (the shared body of several exports).
+macro_rules! pass {
+    ($e:expr) => {{
+        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
+        unsafe { $e }
+    }};
+}
+pub(crate) use pass;
+
 /// A kernel call for [`with_kernel`]: the call on x86-64, not taken elsewhere.
 macro_rules! kernel {
     ($call:expr) => {{
@@ -84,11 +121,36 @@ pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
     if ok { Ok(()) } else { Err(RIGID_STATUS_NON_FINITE) }
 }
 
-/// The finiteness check of inputs that reach every output through sums and
-/// products only, so that a NaN or ∞ input makes some output NaN or ∞: the
-/// `out` values are scanned, and `inputs` (the full checked reads again) only
-/// when one of them is not finite: their status for a bad input, else
+/// The deferred finiteness check: the inputs are read unchecked
+/// (`read_pose3d_deferred`, …), the result is computed, and only the `out`
+/// values are scanned; when one is not finite, `inputs` (the full checked
+/// reads again) decide the status: theirs for a bad input, else
 /// NOT_REPRESENTABLE (finite inputs that overflowed).
+///
+/// Why a bad input cannot pass: in IEEE arithmetic an expression built of
+/// `+`, `−`, `×` (and fused multiply-adds) with a NaN or ±∞ leaf is NaN or
+/// ±∞, whatever the other leaves: by induction on the tree, since NaN
+/// absorbs every operation, ∞ + finite and ∞ × nonzero are ±∞, and ∞ − ∞
+/// and ∞ × 0 are NaN. So the check is exact when every deferred input entry
+/// is a leaf of some scanned output computed that way (no division, square
+/// root, comparison or branch on it). The exports that use it, and what
+/// they scan:
+/// - `rigid_pose3d_compose_from`, `_inverse_compose_from`,
+///   `rigid_pose3d_quat_compose_from`, `_inverse_compose_from` (where the
+///   AVX2 kernel does not take the call): every entry of the product pose
+///   (each entry of both rotations and translations is a leaf of it);
+/// - `rigid_pose3d_compose_point`, `_inverse_compose_point`,
+///   `rigid_pose3d_quat_compose_point`, `_inverse_compose_point` (without
+///   Jacobians): the point, `R·l + t` or `Rᵀ(g − t)`, whose leaves are every
+///   entry of R, t and the point (the quaternion's rotation matrix is formed
+///   from q by products and sums);
+/// - `rigid_pose3d_inverse`, `rigid_pose3d_get_inverse_homogeneous_matrix`:
+///   the translation `−Rᵀt` alone, whose leaves are every entry of R and t
+///   (the rotation Rᵀ is copied);
+/// - `rigid_pose3d_rotate_vector`, `_inverse_rotate_vector`: `R·v`, with t
+///   (not a leaf) checked before.
+/// `tests/nonfinite_inputs.rs` puts a NaN or ±∞ in each double of each input
+/// of these exports, beside exact zeros that turn ∞·0 into NaN.
 #[inline(always)]
 pub(crate) fn finite_through(out: &[f64], inputs: impl FnOnce() -> FfiResult<()>) -> FfiResult<()> {
     // The sum is NaN or ±∞ if a value is (or if finite values overflow, which

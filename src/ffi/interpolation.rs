@@ -2,7 +2,7 @@
 //! `mrpt::math::slerp`, `slerp_ypr`, `CPose3DInterpolator::interpolate`).
 
 use super::batch::array_overlap;
-use super::guard::{FfiResult, array_bytes, finite, guard, read, required, write};
+use super::guard::{FfiResult, array_bytes, finite, guard, input, output, pass, read, required, write};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -11,6 +11,8 @@ use crate::interpolation::{self, Method, Path, Stamped};
 
 /// A pose at a time, as MRPT's `CPose3DInterpolator` stores it (a
 /// `TPose3D`): `t` (s) and `x y z yaw pitch roll` (m, rad).
+///
+/// \ingroup interpolation
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_stamped_pose {
@@ -32,18 +34,32 @@ pub struct rigid_stamped_pose {
 
 /// `method` of the interpolators: MRPT `imSpline` (a cubic spline through
 /// 4 points for each coordinate).
+///
+/// \ingroup interpolation
 pub const RIGID_INTERP_SPLINE: i32 = 0;
 /// MRPT `imLinear2Neig`: linear between the two neighbours.
+///
+/// \ingroup interpolation
 pub const RIGID_INTERP_LINEAR_2_NEIG: i32 = 1;
 /// MRPT `imLinear4Neig`: the least-squares line of the 4 nearest points.
+///
+/// \ingroup interpolation
 pub const RIGID_INTERP_LINEAR_4_NEIG: i32 = 2;
 /// MRPT `imSSLLLL`: spline for x, y; least-squares line for z and the angles.
+///
+/// \ingroup interpolation
 pub const RIGID_INTERP_SSLLLL: i32 = 3;
 /// MRPT `imSSLSLL`: spline for x, y, yaw; least-squares line for z, pitch, roll.
+///
+/// \ingroup interpolation
 pub const RIGID_INTERP_SSLSLL: i32 = 4;
 /// MRPT `imLinearSlerp` (its default): linear x, y, z; SLERP of the rotation.
+///
+/// \ingroup interpolation
 pub const RIGID_INTERP_LINEAR_SLERP: i32 = 5;
 /// MRPT `imSplineSlerp`: spline x, y, z; SLERP of the rotation.
+///
+/// \ingroup interpolation
 pub const RIGID_INTERP_SPLINE_SLERP: i32 = 6;
 
 fn method_of(m: i32) -> FfiResult<Method> {
@@ -71,6 +87,8 @@ fn fraction(t: f64) -> FfiResult<f64> {
 /// at every angle (MRPT blends linearly, unnormalized, below 0.001 rad:
 /// docs/deviations.md). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION, INVALID_ARGUMENT (t).
+///
+/// \ingroup interpolation
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_slerp(
@@ -81,20 +99,17 @@ pub unsafe extern "C" fn rigid_quaternion_slerp(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read(q0)?, read(q1)?) };
+        let (a, b) = input!((read(q0)?, read(q1)?));
         let (a, b) = (rotation_quaternion(&a)?, rotation_quaternion(&b)?);
         let t = fraction(t)?;
         let q = interpolation::slerp(&a, &b, t).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_quaternion::from_core(&q)) };
+        output!(write(out, rigid_quaternion::from_core(&q)));
         Ok(())
     })
 }
 
 unsafe fn read_two(p0: *const rigid_pose3d, p1: *const rigid_pose3d) -> FfiResult<(Pose3D, Pose3D)> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { Ok((read(p0)?.to_core()?, read(p1)?.to_core()?)) }
+    input!(Ok((read(p0)?.to_core()?, read(p1)?.to_core()?)))
 }
 
 /// `out` = MRPT `slerp(TPose3D p0, TPose3D p1, t, p)`: translation
@@ -103,6 +118,8 @@ unsafe fn read_two(p0: *const rigid_pose3d, p1: *const rigid_pose3d) -> FfiResul
 /// result, read by `rigid_pose3d_get_yaw_pitch_roll`, are accurate at
 /// gimbal lock, where MRPT's `rpy` snaps. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, INVALID_ARGUMENT (t, record).
+///
+/// \ingroup interpolation
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_slerp(
@@ -113,11 +130,9 @@ pub unsafe extern "C" fn rigid_pose3d_slerp(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        let (a, b) = unsafe { read_two(p0, p1)? };
+        let (a, b) = pass!(read_two(p0, p1)?);
         let r = rigid_pose3d::from_core(&interpolation::slerp_pose(&a, &b, fraction(t)?));
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, r) };
+        output!(write(out, r));
         Ok(())
     })
 }
@@ -125,6 +140,8 @@ pub unsafe extern "C" fn rigid_pose3d_slerp(
 /// `out` = MRPT `slerp_ypr`: the rotation of `rigid_pose3d_slerp`, with
 /// zero translation. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, INVALID_ARGUMENT (t, record).
+///
+/// \ingroup interpolation
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_slerp_ypr(
@@ -135,10 +152,8 @@ pub unsafe extern "C" fn rigid_pose3d_slerp_ypr(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        let (a, b) = unsafe { read_two(p0, p1)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&interpolation::slerp_ypr(&a, &b, fraction(t)?))) };
+        let (a, b) = pass!(read_two(p0, p1)?);
+        output!(write(out, rigid_pose3d::from_core(&interpolation::slerp_ypr(&a, &b, fraction(t)?))));
         Ok(())
     })
 }
@@ -148,6 +163,8 @@ pub unsafe extern "C" fn rigid_pose3d_slerp_ypr(
 /// `a` to `b`, the rotation as SLERP, the translation along the screw.
 /// Beyond MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT (t, record), NOT_REPRESENTABLE.
+///
+/// \ingroup interpolation
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_geodesic(
@@ -158,12 +175,10 @@ pub unsafe extern "C" fn rigid_pose3d_geodesic(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read(a)?.to_core()?, read(b)?.to_core()?) };
+        let (a, b) = input!((read(a)?.to_core()?, read(b)?.to_core()?));
         let t = fraction(t)?;
         let r = rigid_pose3d::checked_from_core(&interpolation::geodesic(&a, &b, t))?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, r) };
+        output!(write(out, r));
         Ok(())
     })
 }
@@ -247,6 +262,8 @@ fn query(path: &CPath, i3: usize, t: f64, method: Method, max_dt: f64) -> FfiRes
 /// checks the whole path. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (method, path, n),
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup interpolation
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_interpolate(
@@ -267,11 +284,10 @@ pub unsafe extern "C" fn rigid_pose3d_interpolate(
         let i3 = interpolation::locate(&path, t);
         check_path(&path, interpolation::support(&path, i3, t, method))?;
         let (p, valid) = query(&path, i3, t, method, max_dt)?;
-        // SAFETY: the outputs are not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe {
+        output!({
             write(out, p);
             write(out_valid, valid);
-        }
+        });
         Ok(())
     })
 }
@@ -281,6 +297,8 @@ pub unsafe extern "C" fn rigid_pose3d_interpolate(
 /// strictly increasing) and of every time. The outputs must not overlap the
 /// inputs. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
 /// (method, path, n, m, overlap), NOT_REPRESENTABLE.
+///
+/// \ingroup interpolation
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_interpolate_n(

@@ -2,15 +2,14 @@
 //! x = [x y z qr qx qy qz] (AmbientSize 7), δ = (t, ω) (TangentSize 6), every
 //! Jacobian row-major. x ⊞ δ = e^δ·x (left increment, true SE(3) exponential).
 
-use super::guard::{finite_out, guard, matrix_out, read_finite, required, rotation_vector, write};
+use super::guard::{finite_out, guard, input, matrix_out, output, pass, read_finite, required, rotation_vector, write};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use crate::manifold;
 use crate::quaternion::Quaternion;
 
 unsafe fn x_in(x: *const f64) -> Result<[f64; 7], rigid_status> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let x = unsafe { read_finite::<7>(x)? };
+    let x = input!(read_finite::<7>(x)?);
     if Quaternion::new(x[3], x[4], x[5], x[6]).to_array().iter().all(|v| *v == 0.0) {
         return Err(RIGID_STATUS_ZERO_QUATERNION);
     }
@@ -20,6 +19,8 @@ unsafe fn x_in(x: *const f64) -> Result<[f64; 7], rigid_status> {
 /// Ceres `Manifold::Plus`: `out` (7) = x ⊞ δ: t' = R(ω)t + V(ω)t_δ, q' = q(ω) ⊗ q
 /// (‖q‖ kept, so x ⊞ 0 = x). `out` may alias `x`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus(
@@ -29,41 +30,40 @@ pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (x, d) = unsafe { (x_in(x)?, read_finite::<6>(delta)?) };
+        let (x, d) = input!((x_in(x)?, read_finite::<6>(delta)?));
         rotation_vector(&d[3..])?;
         let r = manifold::plus(&x, &d).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         finite_out(&r)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out.cast::<[f64; 7]>(), r) };
+        output!(write(out.cast::<[f64; 7]>(), r));
         Ok(())
     })
 }
 
 /// Ceres `Manifold::PlusJacobian`: `out` (7x6) = ∂(x ⊞ δ)/∂δ at δ = 0 =
-/// [[I, −[t]×], [0, ½·Q_R(q)[:, 1..4]]]. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// [[I, −\[t\]×], [0, ½·Q_R(q)[:, 1..4]]]. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus_jacobian(x: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(manifold::plus_jacobian(&unsafe { x_in(x)? })))
+    matrix_out(out, || Ok(manifold::plus_jacobian(&pass!(x_in(x)?))))
 }
 
 /// Ceres `Manifold::Minus`: `out` (6) = y ⊟ x = log(y·x⁻¹), so that
 /// x ⊞ (y ⊟ x) = y. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_manifold_minus(y: *const f64, x: *const f64, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        let (y, x) = unsafe { (x_in(y)?, x_in(x)?) };
+        let (y, x) = pass!((x_in(y)?, x_in(x)?));
         let r = manifold::minus(&y, &x).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         finite_out(&r)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out.cast::<[f64; 6]>(), r) };
+        output!(write(out.cast::<[f64; 6]>(), r));
         Ok(())
     })
 }
@@ -71,9 +71,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_manifold_minus(y: *const f64, x: *con
 /// Ceres `Manifold::MinusJacobian`: `out` (6x7) = ∂(y ⊟ x)/∂y at y = x; for a unit
 /// q, MinusJacobian·PlusJacobian = I₆. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_manifold_minus_jacobian(x: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || manifold::minus_jacobian(&unsafe { x_in(x)? }).ok_or(RIGID_STATUS_ZERO_QUATERNION))
+    matrix_out(out, || manifold::minus_jacobian(&pass!(x_in(x)?)).ok_or(RIGID_STATUS_ZERO_QUATERNION))
 }

@@ -2,11 +2,13 @@
 //! the transposition permutation, on caller-sized row-major arrays. These take
 //! sizes, so their output may not overlap an input (INVALID_ARGUMENT if it does).
 
-use super::guard::{guard, required};
+use super::guard::{guard, input, output, required};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 
 /// Largest number of entries of any matrix these functions write (2²⁴).
+///
+/// \ingroup matrix
 pub const RIGID_MAX_MATRIX_ENTRIES: usize = 1 << 24;
 
 fn entries(dims: &[usize]) -> Result<usize, rigid_status> {
@@ -24,8 +26,7 @@ fn disjoint(a: *const f64, na: usize, b: *const f64, nb: usize) -> Result<(), ri
 
 fn all_finite(p: *const f64, n: usize) -> Result<(), rigid_status> {
     for i in 0..n {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        if !unsafe { p.add(i).read_unaligned() }.is_finite() {
+        if !input!(p.add(i).read_unaligned()).is_finite() {
             return Err(RIGID_STATUS_NON_FINITE);
         }
     }
@@ -35,6 +36,8 @@ fn all_finite(p: *const f64, n: usize) -> Result<(), rigid_status> {
 /// `out` (rows·cols) = vec(M), the columns of the row-major `rows`×`cols` `m`
 /// stacked (tutorial eq. 7.1). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT (a zero size, more than 2²⁴ entries, `out` overlapping `m`).
+///
+/// \ingroup matrix
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_vec(m: *const f64, rows: usize, cols: usize, out: *mut f64) -> rigid_status {
@@ -59,6 +62,8 @@ pub unsafe extern "C" fn rigid_vec(m: *const f64, rows: usize, cols: usize, out:
 /// `out` ((ra·rb)×(ca·cb), row-major) = A ⊗ B for row-major A (ra×ca) and B
 /// (rb×cb) (tutorial eq. 7.2). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup matrix
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_kronecker(
@@ -81,23 +86,19 @@ pub unsafe extern "C" fn rigid_kronecker(
         all_finite(a, na)?;
         all_finite(b, nb)?;
         // The largest product is that of the largest magnitudes.
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
         let max_abs =
-            |p: *const f64, n: usize| (0..n).fold(0.0f64, |m, i| m.max(unsafe { p.add(i).read_unaligned() }.abs()));
+            |p: *const f64, n: usize| (0..n).fold(0.0f64, |m, i| m.max(input!(p.add(i).read_unaligned()).abs()));
         if !(max_abs(a, na) * max_abs(b, nb)).is_finite() {
             return Err(RIGID_STATUS_NOT_REPRESENTABLE);
         }
         let cols = ca * cb;
         for i in 0..ra {
             for j in 0..ca {
-                // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-                let aij = unsafe { a.add(i * ca + j).read_unaligned() };
+                let aij = input!(a.add(i * ca + j).read_unaligned());
                 for k in 0..rb {
                     for l in 0..cb {
-                        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-                        let v = aij * unsafe { b.add(k * cb + l).read_unaligned() };
-                        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-                        unsafe { out.add((i * rb + k) * cols + j * cb + l).write_unaligned(v) };
+                        let v = aij * input!(b.add(k * cb + l).read_unaligned());
+                        output!(out.add((i * rb + k) * cols + j * cb + l).write_unaligned(v));
                     }
                 }
             }
@@ -109,6 +110,8 @@ pub unsafe extern "C" fn rigid_kronecker(
 /// `out` ((mn)×(mn), row-major) = T(m,n), the permutation with vec(Aᵀ) =
 /// T(m,n)·vec(A) for any m×n A (tutorial eq. 7.3). Statuses: OK, NULL_ARGUMENT,
 /// INVALID_ARGUMENT (a zero size or more than 2²⁴ entries).
+///
+/// \ingroup matrix
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_transposition_permutation(m: usize, n: usize, out: *mut f64) -> rigid_status {
@@ -117,13 +120,11 @@ pub unsafe extern "C" fn rigid_transposition_permutation(m: usize, n: usize, out
         let k = entries(&[m, n])?;
         entries(&[k, k])?;
         for i in 0..k * k {
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { out.add(i).write_unaligned(0.0) };
+            output!(out.add(i).write_unaligned(0.0));
         }
         for r in 0..m {
             for c in 0..n {
-                // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-                unsafe { out.add((r * n + c) * k + c * m + r).write_unaligned(1.0) };
+                output!(out.add((r * n + c) * k + c * m + r).write_unaligned(1.0));
             }
         }
         Ok(())

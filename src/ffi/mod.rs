@@ -1,6 +1,7 @@
 //! The C ABI: `#[repr(C)]` types, the status enum and every `extern "C"` export.
-//! All `unsafe` code of the crate is here; each export checks and copies its
-//! arguments, calls the safe core, and writes its outputs only on success.
+//! The crate's `unsafe` code is here and in the AVX2 kernels
+//! (`src/simd/avx2.rs`, called only from here); each export checks and copies
+//! its arguments, calls the safe core, and writes its outputs only on success.
 //!
 //! # Safety: the contract of every export
 //! The exports are `unsafe extern "C"` functions; the caller promises, and
@@ -18,7 +19,7 @@
 //!    overlaps they accept, and check for the others.
 //! 3. **Counts.** A count `n` with its arrays means `n` elements behind each
 //!    (for a strided view, the elements its stride reaches).
-//! 4. **No unwinding.** Every body runs inside [`guard::guard`]; a panic becomes
+//! 4. **No unwinding.** Every body runs inside `guard::guard`; a panic becomes
 //!    `RIGID_STATUS_PANIC` and never crosses into C.
 //! 5. **Kernels.** A SIMD kernel ([`crate::simd`]) runs only through
 //!    `simd::took`, which checks first that the CPU has the feature it is
@@ -29,9 +30,11 @@
 //!   NaN or infinite output: a result beyond the double range (or a step to
 //!   it) is `RIGID_STATUS_NOT_REPRESENTABLE`. The one exception is the point
 //!   batches' pass-through of a non-finite point (or one beyond 1e150).
-//! - Each export's comment lists exactly the statuses it returns
-//!   (`c_tests/abi_contract.c` proves the lists); `RIGID_STATUS_PANIC` is
-//!   never listed: it is a bug.
+//! - Each export's comment lists exactly the statuses it returns:
+//!   `c_tests/abi_contract.c` proves the lists of the value functions, and
+//!   `c_tests/problem_test.c` those of the `rigid_problem_*` handle exports
+//!   (every status each returns in the test against its list, and every
+//!   listed one returned). `RIGID_STATUS_PANIC` is never listed: it is a bug.
 //! - Fields that are not read: the angles of a `rigid_pose3d` whose
 //!   `ypr_cached` is 0. `reserved` must be 0; a first rotation row of zeros
 //!   (a zero-initialized record) is `RIGID_STATUS_NOT_A_ROTATION`.

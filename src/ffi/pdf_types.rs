@@ -2,7 +2,7 @@
 //! `CPose3DQuatPDFGaussian`, their `Inf` twins, `CPoint3DPDFGaussian`) and their
 //! one conversion each to the core. Matrices are row-major.
 
-use super::guard::{FfiResult, finite, finite_out, read, read_matrix_any, write, write_matrix};
+use super::guard::{FfiResult, finite, finite_out, input, pass, read, read_matrix_any, write, write_matrix};
 use super::status::rigid_status::{self, *};
 use super::types::{rigid_point3d, rigid_pose3d, rigid_pose3d_quat};
 use crate::gaussian::{
@@ -15,6 +15,8 @@ use std::ptr::{addr_of, addr_of_mut};
 
 /// A Gaussian 3D pose (MRPT `CPose3DPDFGaussian`): `mean` and the row-major 6x6
 /// covariance `cov` over `x y z yaw pitch roll` (m², m·rad, rad²).
+///
+/// \ingroup gaussian
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_pdf_gaussian {
@@ -27,6 +29,8 @@ pub struct rigid_pose3d_pdf_gaussian {
 /// A Gaussian 3D pose in information form (MRPT `CPose3DPDFGaussianInf`):
 /// `mean` and the row-major 6x6 information matrix `cov_inv` (the inverse
 /// covariance over `x y z yaw pitch roll`).
+///
+/// \ingroup gaussian
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_pdf_gaussian_inf {
@@ -38,6 +42,8 @@ pub struct rigid_pose3d_pdf_gaussian_inf {
 
 /// A Gaussian quaternion pose (MRPT `CPose3DQuatPDFGaussian`): `mean` and the
 /// row-major 7x7 covariance over `x y z qr qx qy qz`.
+///
+/// \ingroup gaussian
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_quat_pdf_gaussian {
@@ -49,6 +55,8 @@ pub struct rigid_pose3d_quat_pdf_gaussian {
 
 /// A Gaussian quaternion pose in information form (MRPT
 /// `CPose3DQuatPDFGaussianInf`): `mean` and the row-major 7x7 `cov_inv`.
+///
+/// \ingroup gaussian
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_pose3d_quat_pdf_gaussian_inf {
@@ -60,6 +68,8 @@ pub struct rigid_pose3d_quat_pdf_gaussian_inf {
 
 /// A Gaussian 3D point (MRPT `CPoint3DPDFGaussian`): `mean` and the row-major
 /// 3x3 covariance.
+///
+/// \ingroup gaussian
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_point3d_pdf_gaussian {
@@ -144,10 +154,8 @@ unsafe fn unchecked<T: HasMean, const N: usize>(
     if p.is_null() {
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let mean = unsafe { read(T::mean_ptr(p))? };
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let m = unsafe { read_matrix_any::<N, N>(matrix(p))? };
+    let mean = input!(read(T::mean_ptr(p))?);
+    let m = input!(read_matrix_any::<N, N>(matrix(p))?);
     Ok((mean, m))
 }
 
@@ -212,11 +220,10 @@ macro_rules! pdf_io {
         pub(crate) unsafe fn $write(out: *mut $ty, g: &$core) -> FfiResult<()> {
             let mean = $mean_out(&g.mean)?;
             finite_out(g.$core_field.as_slice())?;
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            unsafe {
+            pass!({
                 write(addr_of_mut!((*out).mean), mean);
                 write_matrix(addr_of_mut!((*out).$field).cast::<f64>(), &g.$core_field);
-            }
+            });
             Ok(())
         }
     };

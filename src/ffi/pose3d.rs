@@ -1,8 +1,8 @@
 //! Exports for `rigid_pose3d` (MRPT `CPose3D`).
 
 use super::guard::{
-    FfiResult, cold, finite, finite_out, finite_requested, finite_through, flag, guard, kernel, levers_bounded, read,
-    read_finite, required, with_kernel, write, write_matrix, write_optional,
+    FfiResult, cold, finite, finite_out, finite_requested, finite_through, flag, guard, input, kernel, levers_bounded,
+    output, pass, read, read_finite, required, with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::RIGID_STATUS_OK;
@@ -14,20 +14,20 @@ use crate::{Mat3, Mat3x6, Mat4x3, Pose3D, PoseOrPoint, Vec3};
 #[inline(always)]
 unsafe fn write_pose(out: *mut rigid_pose3d, p: &Pose3D) -> FfiResult<()> {
     let r = rigid_pose3d::checked_from_core(p)?;
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write(out, r) };
+    output!(write(out, r));
     Ok(())
 }
 
 /// `out` = the identity pose, as `RIGID_POSE3D_IDENTITY` (MRPT `CPose3D()`):
 /// R = I, t = 0, the YPR cache (0, 0, 0). Statuses: OK, NULL_ARGUMENT.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_identity(out: *mut rigid_pose3d) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::identity())) };
+        output!(write(out, rigid_pose3d::from_core(&Pose3D::identity())));
         Ok(())
     })
 }
@@ -37,6 +37,8 @@ pub unsafe extern "C" fn rigid_pose3d_identity(out: *mut rigid_pose3d) -> rigid_
 /// The angles are wrapped to [−π, π) exactly as MRPT's `wrapToPi` and read back
 /// by `rigid_pose3d_get_yaw_pitch_roll`; pitch is not folded into [−π/2, π/2].
 /// Statuses: OK, NULL_ARGUMENT (out), NON_FINITE.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_from_xyz_yaw_pitch_roll(
@@ -51,8 +53,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_xyz_yaw_pitch_roll(
     guard(|| {
         required(out)?;
         finite(&[x, y, z, yaw, pitch, roll])?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll))? };
+        output!(write_pose(out, &Pose3D::from_xyz_ypr(x, y, z, yaw, pitch, roll))?);
         Ok(())
     })
 }
@@ -62,16 +63,16 @@ pub unsafe extern "C" fn rigid_pose3d_from_xyz_yaw_pitch_roll(
 /// stored as given, not re-orthonormalized. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION (|RᵀR − I| or |det R − 1| beyond 1e-9),
 /// INVALID_ARGUMENT (last row not (0,0,0,1) within 1e-9).
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_from_homogeneous_matrix(m: *const f64, out: *mut rigid_pose3d) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (rot, t) = unsafe { read_homogeneous(m)? };
+        let (rot, t) = input!(read_homogeneous(m)?);
         // A rotation that passed the test and a finite t: a valid record.
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::from_rotation_translation(rot, t))) };
+        output!(write(out, rigid_pose3d::from_core(&Pose3D::from_rotation_translation(rot, t))));
         Ok(())
     })
 }
@@ -79,6 +80,8 @@ pub unsafe extern "C" fn rigid_pose3d_from_homogeneous_matrix(m: *const f64, out
 /// Pose from a row-major 3x3 rotation `rot` (9 doubles) and a translation `t`
 /// (3 doubles) (MRPT `CPose3D(rot, xyz)` / `FromRotationAndTranslation`).
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION (tolerance 1e-9).
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_from_rotation_and_translation(
@@ -88,13 +91,10 @@ pub unsafe extern "C" fn rigid_pose3d_from_rotation_and_translation(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let r = unsafe { read_rotation(rot)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let t = unsafe { read_finite::<3>(t)? };
+        let r = input!(read_rotation(rot)?);
+        let t = input!(read_finite::<3>(t)?);
         // A rotation that passed the test and a finite t: a valid record.
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::from_rotation_translation(r, Vec3::from(t)))) };
+        output!(write(out, rigid_pose3d::from_core(&Pose3D::from_rotation_translation(r, Vec3::from(t)))));
         Ok(())
     })
 }
@@ -102,6 +102,8 @@ pub unsafe extern "C" fn rigid_pose3d_from_rotation_and_translation(
 /// Pose from a quaternion pose, R = R(q/‖q‖) directly (MRPT
 /// `CPose3D(const CPose3DQuat&)`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_from_pose3d_quat(
@@ -112,12 +114,10 @@ pub unsafe extern "C" fn rigid_pose3d_from_pose3d_quat(
     if let Some(v) = unsafe { unit_band_pose3d_quat(p) }
         && !out.is_null()
     {
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&Pose3D::from_pose3d_quat(&v))) };
+        output!(write(out, rigid_pose3d::from_core(&Pose3D::from_pose3d_quat(&v))));
         return RIGID_STATUS_OK;
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { pose3d_from_pose3d_quat_checked(p, out) }
+    pass!(pose3d_from_pose3d_quat_checked(p, out))
 }
 
 /// [`rigid_pose3d_from_pose3d_quat`] off the fast path.
@@ -129,10 +129,8 @@ unsafe extern "C" fn pose3d_from_pose3d_quat_checked(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d_quat(p)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3D::from_pose3d_quat(&p))? };
+        let p = input!(read_pose3d_quat(p)?);
+        output!(write_pose(out, &Pose3D::from_pose3d_quat(&p))?);
         Ok(())
     })
 }
@@ -142,6 +140,8 @@ unsafe extern "C" fn pose3d_from_pose3d_quat_checked(
 /// q → YPR → R and is off by up to 6e-3 rad within 0.37° of pitch ±90°; rigid
 /// takes R = R(q/‖q‖) and caches the accurate YPR of q. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_from_quaternion_and_translation(
@@ -153,12 +153,10 @@ pub unsafe extern "C" fn rigid_pose3d_from_quaternion_and_translation(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read_rotation_quaternion(q)? };
+        let q = input!(read_rotation_quaternion(q)?);
         finite(&[x, y, z])?;
         let p = Pose3D::from_quaternion_translation(&q, Vec3::new(x, y, z));
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &p)? };
+        output!(write_pose(out, &p)?);
         Ok(())
     })
 }
@@ -169,6 +167,8 @@ pub unsafe extern "C" fn rigid_pose3d_from_quaternion_and_translation(
 /// gimbal lock; yaw, roll in (−π, π], pitch in [−π/2, π/2]; at the exact lock
 /// roll = 0). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT
 /// (ypr_cached not 0 or 1).
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
@@ -181,14 +181,12 @@ pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
         required(yaw)?;
         required(pitch)?;
         required(roll)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let a = unsafe { read_pose3d(p)? }.yaw_pitch_roll();
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
+        let a = input!(read_pose3d(p)?).yaw_pitch_roll();
+        pass!({
             write(yaw, a[0]);
             write(pitch, a[1]);
             write(roll, a[2]);
-        }
+        });
         Ok(())
     })
 }
@@ -196,15 +194,15 @@ pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
 /// The row-major 4x4 homogeneous matrix `[R t; 0 0 0 1]` into `out` (16
 /// doubles) (MRPT `getHomogeneousMatrix`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, INVALID_ARGUMENT.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { read_pose3d(p)? }.homogeneous_matrix();
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &m) };
+        let m = input!(read_pose3d(p)?).homogeneous_matrix();
+        output!(write_matrix(out, &m));
         Ok(())
     })
 }
@@ -212,6 +210,8 @@ pub unsafe extern "C" fn rigid_pose3d_get_homogeneous_matrix(p: *const rigid_pos
 /// The row-major 4x4 inverse `[Rᵀ −Rᵀt; 0 0 0 1]` into `out` (16 doubles)
 /// (MRPT `getInverseHomogeneousMatrix`; tutorial eq. 6.5). Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
@@ -221,12 +221,9 @@ pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
     guard(|| {
         required(out)?;
         // As `rigid_pose3d_inverse`: −Rᵀt is the only check.
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { read_pose3d_deferred(p)? }.inverse_homogeneous_matrix();
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        finite_through(&[m[(0, 3)], m[(1, 3)], m[(2, 3)]], || unsafe { read_pose3d(p) }.map(drop))?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &m) };
+        let m = input!(read_pose3d_deferred(p)?).inverse_homogeneous_matrix();
+        finite_through(&[m[(0, 3)], m[(1, 3)], m[(2, 3)]], || input!(read_pose3d(p)).map(drop))?;
+        output!(write_matrix(out, &m));
         Ok(())
     })
 }
@@ -235,6 +232,8 @@ pub unsafe extern "C" fn rigid_pose3d_get_inverse_homogeneous_matrix(
 /// tutorial eq. 2.3–2.6); qr may be negative, as in MRPT. If `out_dq_dr` is not
 /// NULL it receives the row-major 4x3 Jacobian ∂(qr,qx,qy,qz)/∂(yaw,pitch,roll)
 /// (eq. 2.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
@@ -244,16 +243,14 @@ pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d(p)? };
+        let p = input!(read_pose3d(p)?);
         let mut j = Mat4x3::zeros();
         let q = p.as_quaternion((!out_dq_dr.is_null()).then_some(&mut j));
         finite_out(&q.to_array())?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
+        pass!({
             write(out, rigid_quaternion::from_core(&q));
             write_optional(out_dq_dr, &j);
-        }
+        });
         Ok(())
     })
 }
@@ -264,10 +261,12 @@ pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
 /// `out_df_dpose` 3x6, columns (x, y, z, yaw, pitch, roll), eq. 3.2 at the pose's
 /// yaw/pitch/roll, or with `use_small_rot_approx` = 1 its value at yaw = pitch =
 /// roll = 0 (eq. 3.4, as MRPT);
-/// `out_df_dse3` 3x6 = [I | −[global]×], the left increment e^ε ⊕ p ⊕ local,
+/// `out_df_dse3` 3x6 = [I | −\[global\]×], the left increment e^ε ⊕ p ⊕ local,
 /// ε = (t, ω) (eq. 10.23).
 /// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`), NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_point(
@@ -283,22 +282,17 @@ pub unsafe extern "C" fn rigid_pose3d_compose_point(
         return guard(|| {
             required(out_global)?;
             flag(use_small_rot_approx)?;
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let pose = unsafe { read_pose3d_deferred(p)? };
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let l = unsafe { read(local)? };
+            let pose = input!(read_pose3d_deferred(p)?);
+            let l = input!(read(local)?);
             let g = pose.compose_point(&l.to_vec(), None, None, None, false);
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            finite_through(g.as_slice(), || unsafe { read_pose3d(p).and(read_point(local)).map(drop) })?;
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out_global, rigid_point3d::from_vec(&g)) };
+            finite_through(g.as_slice(), || input!(read_pose3d(p).and(read_point(local)).map(drop)))?;
+            output!(write(out_global, rigid_point3d::from_vec(&g)));
             Ok(())
         });
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe {
+    pass!({
         compose_point_jacobians(p, local, out_global, out_df_dpoint, out_df_dpose, out_df_dse3, use_small_rot_approx)
-    }
+    })
 }
 
 #[inline(never)]
@@ -314,10 +308,8 @@ unsafe fn compose_point_jacobians(
     guard(|| {
         required(out_global)?;
         let small = flag(use_small_rot_approx)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d(p)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let l = unsafe { read_point(local)? };
+        let p = input!(read_pose3d(p)?);
+        let l = input!(read_point(local)?);
         let outs = (out_global, out_df_dpoint, out_df_dpose, out_df_dse3);
         // The checks before the Jacobians, so that nothing can fail between
         // computing and writing them (an exit there costs a third): the
@@ -325,11 +317,9 @@ unsafe fn compose_point_jacobians(
         // cross-product matrix of the checked result, finite for a bounded
         // point.
         if finite((p.rot * l + p.t).as_slice()).is_err() || !levers_bounded(&[&l]) {
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            return cold(|| unsafe { compose_point_out::<true>(&p, &l, small, outs) });
+            return cold(|| pass!(compose_point_out::<true>(&p, &l, small, outs)));
         }
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { compose_point_out::<false>(&p, &l, small, outs) }
+        pass!(compose_point_out::<false>(&p, &l, small, outs))
     })
 }
 
@@ -350,8 +340,7 @@ unsafe fn compose_point_out<const CHECK: bool>(
         (!d3.is_null()).then_some(&mut j3),
         small,
     );
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { write_point_and_jacobians::<CHECK>(out, &g, (d1, &j1), (d2, &j2), (d3, &j3)) }
+    pass!(write_point_and_jacobians::<CHECK>(out, &g, (d1, &j1), (d2, &j2), (d3, &j3)))
 }
 
 /// Writes a point and its requested Jacobians (df_dpoint 3x3, df_dpose and
@@ -373,13 +362,12 @@ unsafe fn write_point_and_jacobians<const CHECK: bool>(
             (j3.as_slice(), !p3.is_null()),
         ])?;
     }
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe {
+    output!({
         write(out, rigid_point3d::from_vec(v));
         write_optional(p1, j1);
         write_optional(p2, j2);
         write_optional(p3, j3);
-    }
+    });
     Ok(())
 }
 
@@ -387,10 +375,12 @@ unsafe fn write_point_and_jacobians<const CHECK: bool>(
 /// eq. 4.1). Optional row-major Jacobians, each skipped when NULL:
 /// `out_df_dpoint` 3x3 = Rᵀ;
 /// `out_df_dpose` 3x6 = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)·(global − t)];
-/// `out_df_dse3` 3x6 = [−I | [local]×]: MRPT's convention, the right increment
+/// `out_df_dse3` 3x6 = [−I | \[local\]×]: MRPT's convention, the right increment
 /// (p ⊕ e^ε)⁻¹ ⊕ global, not the left one of eq. 10.25.
 /// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse_compose_point(
@@ -404,20 +394,15 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_point(
     if out_df_dpoint.is_null() && out_df_dpose.is_null() && out_df_dse3.is_null() {
         return guard(|| {
             required(out_local)?;
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let pose = unsafe { read_pose3d_deferred(p)? };
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            let g = unsafe { read(global)? };
+            let pose = input!(read_pose3d_deferred(p)?);
+            let g = input!(read(global)?);
             let l = pose.inverse_compose_point(&g.to_vec(), None, None, None);
-            // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-            finite_through(l.as_slice(), || unsafe { read_pose3d(p).and(read_point(global)).map(drop) })?;
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out_local, rigid_point3d::from_vec(&l)) };
+            finite_through(l.as_slice(), || input!(read_pose3d(p).and(read_point(global)).map(drop)))?;
+            output!(write(out_local, rigid_point3d::from_vec(&l)));
             Ok(())
         });
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { inverse_compose_point_jacobians(p, global, out_local, out_df_dpoint, out_df_dpose, out_df_dse3) }
+    pass!(inverse_compose_point_jacobians(p, global, out_local, out_df_dpoint, out_df_dpose, out_df_dse3))
 }
 
 #[inline(never)]
@@ -431,18 +416,14 @@ unsafe fn inverse_compose_point_jacobians(
 ) -> rigid_status {
     guard(|| {
         required(out_local)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d(p)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { read_point(global)? };
+        let p = input!(read_pose3d(p)?);
+        let g = input!(read_point(global)?);
         let outs = (out_local, out_df_dpoint, out_df_dpose, out_df_dse3);
         // The checks first, as in `compose_point_jacobians`.
         if finite(p.rot.tr_mul(&(g - p.t)).as_slice()).is_err() || !levers_bounded(&[&g, &p.t]) {
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            return cold(|| unsafe { inverse_compose_point_out::<true>(&p, &g, outs) });
+            return cold(|| pass!(inverse_compose_point_out::<true>(&p, &g, outs)));
         }
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { inverse_compose_point_out::<false>(&p, &g, outs) }
+        pass!(inverse_compose_point_out::<false>(&p, &g, outs))
     })
 }
 
@@ -461,8 +442,7 @@ unsafe fn inverse_compose_point_out<const CHECK: bool>(
         (!d2.is_null()).then_some(&mut j2),
         (!d3.is_null()).then_some(&mut j3),
     );
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { write_point_and_jacobians::<CHECK>(out, &l, (d1, &j1), (d2, &j2), (d3, &j3)) }
+    pass!(write_point_and_jacobians::<CHECK>(out, &l, (d1, &j1), (d2, &j2), (d3, &j3)))
 }
 
 #[inline(always)]
@@ -477,15 +457,12 @@ unsafe fn binary(
     // translation (which every translation entry reaches), shows any of them.
     {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (pa, pb) = unsafe { (read_pose3d_deferred(a)?, read_pose3d_deferred(b)?) };
+        let (pa, pb) = input!((read_pose3d_deferred(a)?, read_pose3d_deferred(b)?));
         let c = op(&pa, &pb);
         let r = &c.rot;
         let v = [r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], c.t.x, c.t.y, c.t.z];
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        finite_through(&v, || unsafe { read_pose3d(a).and(read_pose3d(b)).map(drop) })?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&c)) };
+        finite_through(&v, || input!(read_pose3d(a).and(read_pose3d(b)).map(drop)))?;
+        output!(write(out, rigid_pose3d::from_core(&c)));
         Ok(())
     }
 }
@@ -493,6 +470,8 @@ unsafe fn binary(
 /// `out = a ⊕ b = [R_a R_b | R_a t_b + t_a]` (MRPT `composeFrom(a, b)` /
 /// `operator+`; tutorial eq. 5.1). `out` may alias `a` or `b`. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_compose_from(
@@ -503,8 +482,7 @@ pub unsafe extern "C" fn rigid_pose3d_compose_from(
     with_kernel(
         // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
         kernel!(unsafe { crate::simd::pose3d_compose(a.cast(), b.cast(), out.cast()) }),
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { compose_from_portable(a, b, out) },
+        || pass!(compose_from_portable(a, b, out)),
     )
 }
 
@@ -515,13 +493,14 @@ pub unsafe fn compose_from_portable(
     b: *const rigid_pose3d,
     out: *mut rigid_pose3d,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe { binary(a, b, out, Pose3D::compose) })
+    guard(|| pass!(binary(a, b, out, Pose3D::compose)))
 }
 
 /// `out = a ⊖ b = b⁻¹ ⊕ a = [R_bᵀ R_a | R_bᵀ(t_a − t_b)]` (MRPT
 /// `inverseComposeFrom(a, b)` / `operator-`). `out` may alias `a` or `b`.
 /// Statuses: as `rigid_pose3d_compose_from`.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
@@ -529,13 +508,14 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_compose_from(
     b: *const rigid_pose3d,
     out: *mut rigid_pose3d,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe { binary(a, b, out, Pose3D::inverse_compose) })
+    guard(|| pass!(binary(a, b, out, Pose3D::inverse_compose)))
 }
 
 /// `out = p⁻¹ = [Rᵀ | −Rᵀt]` (MRPT `inverse()`; tutorial eq. 6.5). `out` may
 /// alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse(p: *const rigid_pose3d, out: *mut rigid_pose3d) -> rigid_status {
@@ -543,12 +523,9 @@ pub unsafe extern "C" fn rigid_pose3d_inverse(p: *const rigid_pose3d, out: *mut 
     // rotation is copied: the new translation is the only check.
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let inv = unsafe { read_pose3d_deferred(p)? }.inverse();
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        finite_through(inv.t.as_slice(), || unsafe { read_pose3d(p) }.map(drop))?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&inv)) };
+        let inv = input!(read_pose3d_deferred(p)?).inverse();
+        finite_through(inv.t.as_slice(), || input!(read_pose3d(p)).map(drop))?;
+        output!(write(out, rigid_pose3d::from_core(&inv)));
         Ok(())
     })
 }
@@ -563,15 +540,11 @@ unsafe fn vector_op(
     // R and v reach R·v through sums and products; the translation does not.
     guard(|| -> FfiResult<()> {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let pose = unsafe { read_pose3d_deferred(p)? };
+        let pose = input!(read_pose3d_deferred(p)?);
         finite(pose.t.as_slice())?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let r = op(&pose, &unsafe { read(v)? }.to_vec());
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        finite_through(r.as_slice(), || unsafe { read_pose3d(p).and(read_point(v)).map(drop) })?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_point3d::from_vec(&r)) };
+        let r = op(&pose, &input!(read(v)?).to_vec());
+        finite_through(r.as_slice(), || input!(read_pose3d(p).and(read_point(v)).map(drop)))?;
+        output!(write(out, rigid_point3d::from_vec(&r)));
         Ok(())
     })
 }
@@ -579,6 +552,8 @@ unsafe fn vector_op(
 /// `out = R·v`, the rotation alone (MRPT `rotateVector`). `out` may alias `v`.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_rotate_vector(
@@ -586,12 +561,13 @@ pub unsafe extern "C" fn rigid_pose3d_rotate_vector(
     v: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { vector_op(p, v, out, Pose3D::rotate_vector) }
+    pass!(vector_op(p, v, out, Pose3D::rotate_vector))
 }
 
 /// `out = Rᵀ·v` (MRPT `inverseRotateVector`). `out` may alias `v`. Statuses: as
 /// `rigid_pose3d_rotate_vector`.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_inverse_rotate_vector(
@@ -599,12 +575,13 @@ pub unsafe extern "C" fn rigid_pose3d_inverse_rotate_vector(
     v: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { vector_op(p, v, out, Pose3D::inverse_rotate_vector) }
+    pass!(vector_op(p, v, out, Pose3D::inverse_rotate_vector))
 }
 
 /// `out` = ‖t_a − t_b‖² (MRPT `sqrDistanceTo`). Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_sqr_distance_to(
@@ -612,12 +589,13 @@ pub unsafe extern "C" fn rigid_pose3d_sqr_distance_to(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { scalar_of_pair(a, b, out, read_pose3d, Pose3D::sqr_distance_to) }
+    pass!(scalar_of_pair(a, b, out, read_pose3d, Pose3D::sqr_distance_to))
 }
 
 /// `out` = ‖t_a − t_b‖ (MRPT `distanceTo`), finite whenever representable.
 /// Statuses: as `rigid_pose3d_sqr_distance_to`.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_distance_to(
@@ -625,12 +603,13 @@ pub unsafe extern "C" fn rigid_pose3d_distance_to(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { scalar_of_pair(a, b, out, read_pose3d, Pose3D::distance_to) }
+    pass!(scalar_of_pair(a, b, out, read_pose3d, Pose3D::distance_to))
 }
 
 /// `out` = ‖t − (x, y, z)‖ (MRPT `distance3DTo`). Statuses: as
 /// `rigid_pose3d_sqr_distance_to`.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_distance3d_to(
@@ -640,27 +619,29 @@ pub unsafe extern "C" fn rigid_pose3d_distance3d_to(
     z: f64,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe {
+    pass!({
         scalar_of(p, out, read_pose3d, |p| {
             finite(&[x, y, z])?;
             Ok(p.distance_3d_to(&Vec3::new(x, y, z)))
         })
-    }
+    })
 }
 
 /// `out` = ‖t‖ (MRPT `norm`). Statuses: as `rigid_pose3d_sqr_distance_to`.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_norm(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { scalar_of(p, out, read_pose3d, |p| Ok(p.norm())) }
+    pass!(scalar_of(p, out, read_pose3d, |p| Ok(p.norm())))
 }
 
 /// `out` = the distance of the 6-vectors `[x y z yaw pitch roll]`, each angle
 /// difference wrapped to [−π, π) (MRPT `distanceEuclidean6D`; the angles as
 /// `rigid_pose3d_get_yaw_pitch_roll` gives them). Statuses: as
 /// `rigid_pose3d_sqr_distance_to`.
+///
+/// \ingroup pose3d
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_distance_euclidean_6d(
@@ -668,6 +649,5 @@ pub unsafe extern "C" fn rigid_pose3d_distance_euclidean_6d(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { scalar_of_pair(a, b, out, read_pose3d, Pose3D::distance_euclidean_6d) }
+    pass!(scalar_of_pair(a, b, out, read_pose3d, Pose3D::distance_euclidean_6d))
 }

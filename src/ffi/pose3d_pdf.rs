@@ -6,7 +6,7 @@
 //! semi-definite within 1e-9 of its largest diagonal entry, else
 //! `RIGID_STATUS_NOT_SYMMETRIC_PSD`. Outputs may alias inputs.
 
-use super::guard::{FfiResult, guard, read, read_finite, required, write};
+use super::guard::{FfiResult, guard, input, output, pass, read, read_finite, required, write};
 use super::pdf_types::*;
 use super::pdf_types::{read_pdf6 as in6, read_pdf6_inf as in6i, write_pdf6 as out6, write_pdf6_inf as out6i};
 use super::status::rigid_status;
@@ -15,13 +15,19 @@ use super::types::*;
 use crate::gaussian::{Conversion, Pose3DGaussian, Pose3DGaussianInf, SutParameters, pose3d};
 
 /// `method` of the 6D ↔ 7D conversions: first-order, `C' = J C Jᵀ`.
+///
+/// \ingroup gaussian
 pub const RIGID_CONVERSION_LINEAR: i32 = 0;
 /// `method` of the 6D ↔ 7D conversions: the scaled unscented transform.
+///
+/// \ingroup gaussian
 pub const RIGID_CONVERSION_UNSCENTED: i32 = 1;
 
 /// Parameters of the scaled unscented transform (MRPT
 /// `transform_gaussian_unscented`): `alpha > 0`, `kappa > −n` (n = input
 /// dimension), `beta`. A NULL pointer means MRPT's 1e-3, 0, 2.
+///
+/// \ingroup gaussian
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_sut_parameters {
@@ -41,8 +47,7 @@ pub(crate) unsafe fn conversion_in(method: i32, sut: *const rigid_sut_parameters
     let params = if sut.is_null() {
         SutParameters::default()
     } else {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let s = unsafe { read(sut)? };
+        let s = input!(read(sut)?);
         super::guard::finite(&[s.alpha, s.kappa, s.beta])?;
         if !(s.alpha > 0.0 && s.kappa > -n) {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
@@ -62,6 +67,8 @@ pub(crate) unsafe fn conversion_in(method: i32, sut: *const rigid_sut_parameters
 /// and converts back; rigid composes in 6D (equal to ≤ 1e-10 relative outside
 /// MRPT's q→YPR band, exact in it). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose(
@@ -71,15 +78,15 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf6_pair(a, b)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6(out, &a.compose(&b)) }
+        let (a, b) = input!(read_pdf6_pair(a, b)?);
+        output!(out6(out, &a.compose(&b)))
     })
 }
 
 /// `out = a ⊕ u` for a fixed pose `u` (MRPT `operator+=(const CPose3D&)`):
 /// `C = J_a C_a J_aᵀ`. Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_pose(
@@ -89,15 +96,15 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_pose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, u) = unsafe { (in6(a)?, read_pose3d(u)?) };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6(out, &a.compose_pose(&u)) }
+        let (a, u) = input!((in6(a)?, read_pose3d(u)?));
+        output!(out6(out, &a.compose_pose(&u)))
     })
 }
 
 /// `out = a ⊖ b = b⁻¹ ⊕ a` for independent Gaussians (MRPT `operator-` / `-=`).
 /// Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose(
@@ -107,16 +114,16 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf6_pair(a, b)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6(out, &a.inverse_compose(&b)) }
+        let (a, b) = input!(read_pdf6_pair(a, b)?);
+        output!(out6(out, &a.inverse_compose(&b)))
     })
 }
 
 /// `out = a⁻¹`, `C = J C Jᵀ` with `rigid_pose3d_pdf_inverse_jacobian` (MRPT
 /// `inverse()` / unary `operator-`; tutorial eq. 6.5). Statuses: as
 /// `rigid_pose3d_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse(
@@ -125,15 +132,15 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let a = unsafe { in6(a)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6(out, &a.inverse()) }
+        let a = input!(in6(a)?);
+        output!(out6(out, &a.inverse()))
     })
 }
 
 /// `out = base ⊕ a`, `C = J_u C Jᵤᵀ` (MRPT `changeCoordinatesReference`).
 /// Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_change_coordinates_reference(
@@ -143,10 +150,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_change_coordinates_reference(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, base) = unsafe { (in6(a)?, read_pose3d(base)?) };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6(out, &a.change_coordinates_reference(&base)) }
+        let (a, base) = input!((in6(a)?, read_pose3d(base)?));
+        output!(out6(out, &a.change_coordinates_reference(&base)))
     })
 }
 
@@ -154,6 +159,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_change_coordinates_reference(
 /// 12x12 covariance `joint_cov` over `[x; u]` (each `x y z yaw pitch roll`):
 /// `C = [J_x J_u] Σ [J_x J_u]ᵀ`. Beyond MRPT, which assumes independence.
 /// Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_correlated(
@@ -164,12 +171,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_correlated(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (x, u) = unsafe { (read_pose3d(x)?, read_pose3d(u)?) };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let joint = covariance_in::<12>(&unsafe { read_finite::<144>(joint_cov)? })?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6(out, &Pose3DGaussian::compose_correlated(&x, &u, &joint)) }
+        let (x, u) = input!((read_pose3d(x)?, read_pose3d(u)?));
+        let joint = covariance_in::<12>(&input!(read_finite::<144>(joint_cov)?))?;
+        output!(out6(out, &Pose3DGaussian::compose_correlated(&x, &u, &joint)))
     })
 }
 
@@ -178,6 +182,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_correlated(
 /// dimension where `C_a + C_b` has zero variance counts only if Δ is non-zero
 /// there, and then the distance is +∞. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
@@ -187,11 +193,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf6_pair(a, b)? };
+        let (a, b) = input!(read_pdf6_pair(a, b)?);
         let d = a.mahalanobis_distance_to(&b)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, d) };
+        output!(write(out, d));
         Ok(())
     })
 }
@@ -201,6 +205,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_mahalanobis_distance_to(
 /// `L Lᵀ = C` (Cholesky; a zero-variance direction gets no noise), angles
 /// wrapped as `rigid_pose3d_from_xyz_yaw_pitch_roll`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
@@ -210,17 +216,13 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let a = unsafe { in6(a)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let z = unsafe { read_finite::<6>(z)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        let a = input!(in6(a)?);
+        let z = input!(read_finite::<6>(z)?);
         let s = rigid_pose3d::from_core(&a.sample(&z));
         if !s.is_valid() {
             return Err(RIGID_STATUS_NOT_REPRESENTABLE);
         }
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, s) };
+        output!(write(out, s));
         Ok(())
     })
 }
@@ -231,6 +233,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_single_sample(
 /// `sut` (NULL: MRPT's parameters; checked whenever not NULL), chosen per call where MRPT reads the global
 /// `USE_SUT_QUAT2EULER_CONVERSION`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (method, sut), NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian(
@@ -241,13 +245,10 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { conversion_in(method, sut, 7.0)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { read_pdf7(g)? };
+        let m = input!(conversion_in(method, sut, 7.0)?);
+        let g = input!(read_pdf7(g)?);
         let r = crate::gaussian::quat_to_pose3d(&g, m).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6(out, &r) }
+        output!(out6(out, &r))
     })
 }
 
@@ -255,6 +256,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_from_pose3d_quat_pdf_gaussian
 /// (`out_df_dx`) and of `u` (`out_df_du`), row-major, both required (MRPT
 /// `CPose3DPDF::jacobiansPoseComposition`; tutorial eq. 5.3–5.4). Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
@@ -266,17 +269,15 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
     guard(|| {
         required(out_df_dx)?;
         required(out_df_du)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (x, u) = unsafe { (read_pose3d(x)?, read_pose3d(u)?) };
+        let (x, u) = input!((read_pose3d(x)?, read_pose3d(u)?));
         let (jx, ju) = pose3d::composition_jacobians(&x, &u);
         let (mut ax, mut au) = ([0.0; 36], [0.0; 36]);
         matrix_rows::<6>(&jx.to_matrix(), &mut ax)?;
         matrix_rows::<6>(&ju.to_matrix(), &mut au)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
+        pass!({
             write(out_df_dx.cast::<[f64; 36]>(), ax);
             write(out_df_du.cast::<[f64; 36]>(), au);
-        }
+        });
         Ok(())
     })
 }
@@ -284,16 +285,19 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_jacobians_pose_composition(
 /// The row-major 6x6 Jacobian of `[t; ypr](p⁻¹)` with respect to `[t; ypr](p)`
 /// (the propagation of `rigid_pose3d_pdf_gaussian_inverse`). Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_inverse_jacobian(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    super::guard::matrix_out(out, || Ok(pose3d::inverse_jacobian(&unsafe { read_pose3d(p)? }).to_matrix::<6>()))
+    super::guard::matrix_out(out, || Ok(pose3d::inverse_jacobian(&input!(read_pose3d(p)?)).to_matrix::<6>()))
 }
 
 /// `out = p ⊕ l`, pose and point independent Gaussians: `C = J_p C_p J_pᵀ +
 /// R C_l Rᵀ` (tutorial eq. 3.1–3.3). Beyond MRPT, whose point PDFs take a
 /// fixed pose. Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_point(
@@ -303,17 +307,17 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_compose_point(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (p, l) = unsafe { (in6(p)?, read(l)?.to_core()?) };
+        let (p, l) = input!((in6(p)?, read(l)?.to_core()?));
         let o = rigid_point3d_pdf_gaussian::from_core(&crate::gaussian::Point3DGaussian::compose_from(&p, &l))?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, o) };
+        output!(write(out, o));
         Ok(())
     })
 }
 
 /// `out = g ⊖ p = Rᵀ(g − t)`, independent Gaussians (tutorial eq. 4.1–4.2).
 /// Statuses: as `rigid_pose3d_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose_point(
@@ -323,11 +327,9 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose_point(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (p, g) = unsafe { (in6(p)?, read(g)?.to_core()?) };
+        let (p, g) = input!((in6(p)?, read(g)?.to_core()?));
         let o = rigid_point3d_pdf_gaussian::from_core(&crate::gaussian::Point3DGaussian::inverse_compose_from(&g, &p))?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, o) };
+        output!(write(out, o));
         Ok(())
     })
 }
@@ -335,6 +337,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inverse_compose_point(
 /// Information form of `g` (MRPT `CPose3DPDFGaussianInf::copyFrom`):
 /// `cov_inv = cov⁻¹`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR (cov not positive definite).
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(
@@ -343,15 +347,15 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in6(g)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6i(out, &Pose3DGaussianInf::from_gaussian(&g)?) }
+        let g = input!(in6(g)?);
+        output!(out6i(out, &Pose3DGaussianInf::from_gaussian(&g)?))
     })
 }
 
 /// Covariance form of `g` (MRPT `CPose3DPDFGaussianInf::getCovarianceAndMean`).
 /// Statuses: as `rigid_pose3d_pdf_gaussian_inf_from_pose3d_pdf_gaussian`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(
@@ -360,16 +364,16 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_to_pose3d_pdf_gaussian(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in6i(g)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6(out, &g.to_gaussian()?) }
+        let g = input!(in6i(g)?);
+        output!(out6(out, &g.to_gaussian()?))
     })
 }
 
 /// `out = a ⊕ b` in information form (MRPT `CPose3DPDFGaussianInf::operator+=`,
 /// through the covariance forms). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose(
@@ -379,15 +383,15 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf6_inf_pair(a, b)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6i(out, &a.compose(&b)?) }
+        let (a, b) = input!(read_pdf6_inf_pair(a, b)?);
+        output!(out6i(out, &a.compose(&b)?))
     })
 }
 
 /// `out = a ⊖ b` in information form (MRPT `operator-=`). Statuses: as
 /// `rigid_pose3d_pdf_gaussian_inf_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse_compose(
@@ -397,10 +401,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf6_inf_pair(a, b)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6i(out, &a.inverse_compose(&b)?) }
+        let (a, b) = input!(read_pdf6_inf_pair(a, b)?);
+        output!(out6i(out, &a.inverse_compose(&b)?))
     })
 }
 
@@ -408,6 +410,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse_compose(
 /// `CPose3DPDFGaussianInf::operator+=(const CPose3D&)` applies `J Λ Jᵀ`, the
 /// covariance formula, to the information matrix. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT, SINGULAR, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose_pose(
@@ -417,16 +421,16 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_compose_pose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, u) = unsafe { (in6i(a)?, read_pose3d(u)?) };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6i(out, &a.compose_pose(&u)?) }
+        let (a, u) = input!((in6i(a)?, read_pose3d(u)?));
+        output!(out6i(out, &a.compose_pose(&u)?))
     })
 }
 
 /// `out = a⁻¹`: `Λ' = J⁻ᵀ Λ J⁻¹`. Deviation: MRPT
 /// `CPose3DPDFGaussianInf::inverse()` inverts a zero matrix and returns NaN.
 /// Statuses: as `rigid_pose3d_pdf_gaussian_inf_compose_pose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse(
@@ -435,15 +439,15 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let a = unsafe { in6i(a)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6i(out, &a.inverse()?) }
+        let a = input!(in6i(a)?);
+        output!(out6i(out, &a.inverse()?))
     })
 }
 
 /// `out = base ⊕ a`: `Λ' = J_u⁻ᵀ Λ J_u⁻¹` (MRPT `changeCoordinatesReference`).
 /// Statuses: as `rigid_pose3d_pdf_gaussian_inf_compose_pose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_change_coordinates_reference(
@@ -453,9 +457,7 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_inf_change_coordinates_refere
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, base) = unsafe { (in6i(a)?, read_pose3d(base)?) };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out6i(out, &a.change_coordinates_reference(&base)?) }
+        let (a, base) = input!((in6i(a)?, read_pose3d(base)?));
+        output!(out6i(out, &a.change_coordinates_reference(&base)?))
     })
 }

@@ -3,8 +3,8 @@
 //! Every function takes the stored quaternion as the rotation of `q/‖q‖`.
 
 use super::guard::{
-    FfiResult, cold, finite, finite_out, finite_requested, finite_through, guard, kernel, levers_bounded, read,
-    required, with_kernel, write, write_matrix, write_optional,
+    FfiResult, cold, finite, finite_out, finite_requested, finite_through, guard, input, kernel, levers_bounded,
+    output, pass, read, required, with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -19,20 +19,20 @@ use crate::{Mat3, Mat3x7, Pose3DQuat, PoseOrPoint, Vec3};
 #[inline(always)]
 unsafe fn write_pose(out: *mut rigid_pose3d_quat, p: &Pose3DQuat) -> FfiResult<()> {
     finite_out(p.t.as_slice())?;
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write(out, rigid_pose3d_quat::from_core(p)) };
+    output!(write(out, rigid_pose3d_quat::from_core(p)));
     Ok(())
 }
 
 /// `out` = the identity, as `RIGID_POSE3D_QUAT_IDENTITY` (MRPT `CPose3DQuat()`):
 /// t = 0, q = (1, 0, 0, 0). Statuses: OK, NULL_ARGUMENT.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_identity(out: *mut rigid_pose3d_quat) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d_quat::from_core(&Pose3DQuat::identity())) };
+        output!(write(out, rigid_pose3d_quat::from_core(&Pose3DQuat::identity())));
         Ok(())
     })
 }
@@ -40,6 +40,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_identity(out: *mut rigid_pose3d_quat)
 /// Quaternion pose from a YPR pose (MRPT `CPose3DQuat(const CPose3D&)`): q by
 /// tutorial eq. 2.3–2.6 from the pose's yaw, pitch, roll; qr may be negative, as
 /// in MRPT. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_from_pose3d(
@@ -48,10 +50,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_pose3d(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d(p)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3DQuat::from_pose3d(&p))? };
+        let p = input!(read_pose3d(p)?);
+        output!(write_pose(out, &Pose3DQuat::from_pose3d(&p))?);
         Ok(())
     })
 }
@@ -61,6 +61,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_pose3d(
 /// YPR → q; rigid uses Shepperd's method, accurate at gimbal lock, with qr ≥ 0.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT
 /// (last row not (0,0,0,1)).
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_from_homogeneous_matrix(
@@ -69,10 +71,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_homogeneous_matrix(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (rot, t) = unsafe { read_homogeneous(m)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &Pose3DQuat::from_rotation_translation(&rot, t))? };
+        let (rot, t) = input!(read_homogeneous(m)?);
+        output!(write_pose(out, &Pose3DQuat::from_rotation_translation(&rot, t))?);
         Ok(())
     })
 }
@@ -80,6 +80,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_homogeneous_matrix(
 /// Quaternion pose from translation and quaternion `q` of any non-zero norm
 /// (MRPT `CPose3DQuat(x, y, z, q)`): q is normalized with qr ≥ 0. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
@@ -95,12 +97,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_xyz_quaternion(
         && !out.is_null()
         && let Some(p) = Pose3DQuat::from_xyz_quaternion(Vec3::new(x, y, z), &v)
     {
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d_quat::from_core(&p)) };
+        output!(write(out, rigid_pose3d_quat::from_core(&p)));
         return RIGID_STATUS_OK;
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { pose3d_quat_from_xyz_quaternion_checked(x, y, z, q, out) }
+    pass!(pose3d_quat_from_xyz_quaternion_checked(x, y, z, q, out))
 }
 
 /// [`rigid_pose3d_quat_from_xyz_quaternion`] off the fast path.
@@ -116,11 +116,9 @@ unsafe extern "C" fn pose3d_quat_from_xyz_quaternion_checked(
     guard(|| {
         required(out)?;
         finite(&[x, y, z])?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read_rotation_quaternion(q)? };
+        let q = input!(read_rotation_quaternion(q)?);
         let p = Pose3DQuat::from_xyz_quaternion(Vec3::new(x, y, z), &q).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &p)? };
+        output!(write_pose(out, &p)?);
         Ok(())
     })
 }
@@ -128,6 +126,8 @@ unsafe extern "C" fn pose3d_quat_from_xyz_quaternion_checked(
 /// The row-major 4x4 homogeneous matrix into `out` (16 doubles) (MRPT
 /// `getHomogeneousMatrix`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_get_homogeneous_matrix(
@@ -138,12 +138,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_get_homogeneous_matrix(
     if let Some(v) = unsafe { unit_band_pose3d_quat(p) }
         && !out.is_null()
     {
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &v.homogeneous_matrix()) };
+        output!(write_matrix(out, &v.homogeneous_matrix()));
         return RIGID_STATUS_OK;
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { pose3d_quat_get_homogeneous_matrix_checked(p, out) }
+    pass!(pose3d_quat_get_homogeneous_matrix_checked(p, out))
 }
 
 /// [`rigid_pose3d_quat_get_homogeneous_matrix`] off the fast path.
@@ -155,10 +153,8 @@ unsafe extern "C" fn pose3d_quat_get_homogeneous_matrix_checked(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { read_pose3d_quat(p)? }.homogeneous_matrix();
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &m) };
+        let m = input!(read_pose3d_quat(p)?).homogeneous_matrix();
+        output!(write_matrix(out, &m));
         Ok(())
     })
 }
@@ -173,15 +169,11 @@ unsafe fn point_body(
     op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
 ) -> FfiResult<()> {
     required(out)?;
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let pose = unsafe { read_pose3d_quat_deferred(p)? };
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let v = unsafe { read(input)? };
+    let pose = input!(read_pose3d_quat_deferred(p)?);
+    let v = input!(read(input)?);
     let r = op(&pose, &v.to_vec(), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    finite_through(r.as_slice(), || unsafe { read_pose3d_quat(p).and(read_point(input)).map(drop) })?;
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write(out, rigid_point3d::from_vec(&r)) };
+    finite_through(r.as_slice(), || input!(read_pose3d_quat(p).and(read_point(input)).map(drop)))?;
+    output!(write(out, rigid_point3d::from_vec(&r)));
     Ok(())
 }
 
@@ -200,12 +192,10 @@ unsafe fn point_op<const INVERSE: bool>(
         return with_kernel(
             // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
             kernel!(unsafe { simd::pose3d_quat_point::<INVERSE>(p.cast(), input.cast(), out.cast()) }),
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            || guard(|| unsafe { point_body(p, input, out, op) }),
+            || guard(|| pass!(point_body(p, input, out, op))),
         );
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op_jacobians(p, input, out, out_df_dpoint, out_df_dpose, op) }
+    pass!(point_op_jacobians(p, input, out, out_df_dpoint, out_df_dpose, op))
 }
 
 #[inline(never)]
@@ -219,21 +209,17 @@ unsafe fn point_op_jacobians(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d_quat(p)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let v = unsafe { read_point(input)? };
+        let p = input!(read_pose3d_quat(p)?);
+        let v = input!(read_point(input)?);
         let outs = (out, out_df_dpoint, out_df_dpose);
         // A unit-band q and bounded levers keep the point and the Jacobians
         // finite: no check between computing and writing them (as in the
         // YPR pose's `compose_point_jacobians`); the rest is checked off the
         // hot path.
         if !(crate::quaternion::in_unit_band(p.q.norm_sqr()) & levers_bounded(&[&v, &p.t])) {
-            // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-            return cold(|| unsafe { point_jacobians_out::<true>(&p, &v, outs, &op) });
+            return cold(|| pass!(point_jacobians_out::<true>(&p, &v, outs, &op)));
         }
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { point_jacobians_out::<false>(&p, &v, outs, &op) }
+        pass!(point_jacobians_out::<false>(&p, &v, outs, &op))
     })
 }
 
@@ -253,12 +239,11 @@ unsafe fn point_jacobians_out<const CHECK: bool>(
         finite_out(r.as_slice())?;
         finite_requested(&[(j1.as_slice(), !d1.is_null()), (j2.as_slice(), !d2.is_null())])?;
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe {
+    pass!({
         write(out, rigid_point3d::from_vec(&r));
         write_optional(d1, &j1);
         write_optional(d2, &j2);
-    }
+    });
     Ok(())
 }
 
@@ -268,6 +253,8 @@ unsafe fn point_jacobians_out<const CHECK: bool>(
 /// (x, y, z, qr, qx, qy, qz) = [I | ∂(R l)/∂q · J_norm(q)] (eq. 3.8–3.9), the
 /// derivative with respect to the raw, unnormalized 7 numbers. `out_global` may
 /// alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
@@ -277,8 +264,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op::<false>(p, local, out_global, out_df_dpoint, out_df_dpose, Pose3DQuat::compose_point) }
+    pass!(point_op::<false>(p, local, out_global, out_df_dpoint, out_df_dpose, Pose3DQuat::compose_point))
 }
 
 /// `local = global ⊖ p = R(q)ᵀ(global − t)` (MRPT
@@ -287,6 +273,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_point(
 /// NULL: `out_df_dpoint` 3x3 = R(q)ᵀ (eq. 4.3); `out_df_dpose` 3x7 =
 /// [−R(q)ᵀ | ∂(Rᵀd)/∂q · J_norm(q)] (eq. 4.4–4.5 as corrected). `out_local` may
 /// alias `global`. Statuses: as `rigid_pose3d_quat_compose_point`.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
@@ -296,8 +284,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_point(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op::<true>(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point) }
+    pass!(point_op::<true>(p, global, out_local, out_df_dpoint, out_df_dpose, Pose3DQuat::inverse_compose_point))
 }
 
 /// [`rigid_pose3d_quat_compose_point`] / [`rigid_pose3d_quat_inverse_compose_point`]
@@ -309,13 +296,14 @@ pub unsafe fn quat_point_portable(
     out: *mut rigid_point3d,
     inverse: bool,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe {
-        if inverse {
-            point_body(p, l, out, Pose3DQuat::inverse_compose_point)
-        } else {
-            point_body(p, l, out, Pose3DQuat::compose_point)
-        }
+    guard(|| {
+        pass!({
+            if inverse {
+                point_body(p, l, out, Pose3DQuat::inverse_compose_point)
+            } else {
+                point_body(p, l, out, Pose3DQuat::compose_point)
+            }
+        })
     })
 }
 
@@ -329,13 +317,10 @@ unsafe fn binary(
     // Both translations reach the result's through sums and products.
     {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (pa, pb) = unsafe { (read_pose3d_quat_deferred(a)?, read_pose3d_quat_deferred(b)?) };
+        let (pa, pb) = input!((read_pose3d_quat_deferred(a)?, read_pose3d_quat_deferred(b)?));
         let r = op(&pa, &pb).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        finite_through(r.t.as_slice(), || unsafe { read_pose3d_quat(a).and(read_pose3d_quat(b)).map(drop) })?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d_quat::from_core(&r)) };
+        finite_through(r.t.as_slice(), || input!(read_pose3d_quat(a).and(read_pose3d_quat(b)).map(drop)))?;
+        output!(write(out, rigid_pose3d_quat::from_core(&r)));
         Ok(())
     }
 }
@@ -343,6 +328,8 @@ unsafe fn binary(
 /// `out = a ⊕ b = [t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`, qr ≥ 0 (MRPT
 /// `CPose3DQuat::composeFrom` / `operator+`; tutorial eq. 5.5). `out` may alias
 /// `a` or `b`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
@@ -353,8 +340,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_from(
     with_kernel(
         // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
         kernel!(unsafe { simd::pose3d_quat_compose(a.cast(), b.cast(), out.cast()) }),
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { quat_compose_from_portable(a, b, out) },
+        || pass!(quat_compose_from_portable(a, b, out)),
     )
 }
 
@@ -365,13 +351,14 @@ pub unsafe fn quat_compose_from_portable(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe { binary(a, b, out, Pose3DQuat::compose) })
+    guard(|| pass!(binary(a, b, out, Pose3DQuat::compose)))
 }
 
 /// `out = a ⊖ b = b⁻¹ ⊕ a = [R(q_b)ᵀ(t_a − t_b) ; normalize(q_b* ⊗ q_a)]`
 /// (MRPT `CPose3DQuat::inverseComposeFrom` / `operator-`). `out` may alias `a`
 /// or `b`. Statuses: as `rigid_pose3d_quat_compose_from`.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_from(
@@ -379,13 +366,14 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_from(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe { binary(a, b, out, Pose3DQuat::inverse_compose) })
+    guard(|| pass!(binary(a, b, out, Pose3DQuat::inverse_compose)))
 }
 
 /// `out = p⁻¹ = [−R(q)ᵀt ; q*]`, the sign of qr kept (MRPT
 /// `CPose3DQuat::inverse()`; tutorial eq. 6.1 with eq. 4.1 corrected). `out`
 /// may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_inverse(
@@ -398,13 +386,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse(
     {
         let inv = v.inverse();
         if nan_probe(inv.t.x + inv.t.y + inv.t.z) == 0.0 {
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out, rigid_pose3d_quat::from_core(&inv)) };
+            output!(write(out, rigid_pose3d_quat::from_core(&inv)));
             return RIGID_STATUS_OK;
         }
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { pose3d_quat_inverse_checked(p, out) }
+    pass!(pose3d_quat_inverse_checked(p, out))
 }
 
 /// [`rigid_pose3d_quat_inverse`] off the fast path.
@@ -416,16 +402,16 @@ unsafe extern "C" fn pose3d_quat_inverse_checked(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d_quat(p)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_pose(out, &p.inverse())? };
+        let p = input!(read_pose3d_quat(p)?);
+        output!(write_pose(out, &p.inverse())?);
         Ok(())
     })
 }
 
 /// `out` = ‖t_a − t_b‖² (MRPT `CPose3DQuat::sqrDistanceTo`). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_sqr_distance_to(
@@ -433,12 +419,13 @@ pub unsafe extern "C" fn rigid_pose3d_quat_sqr_distance_to(
     b: *const rigid_pose3d_quat,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { scalar_of_pair(a, b, out, read_pose3d_quat, Pose3DQuat::sqr_distance_to) }
+    pass!(scalar_of_pair(a, b, out, read_pose3d_quat, Pose3DQuat::sqr_distance_to))
 }
 
 /// `out` = ‖t_a − t_b‖ (MRPT `CPose3DQuat::distanceTo`), finite whenever
 /// representable. Statuses: as `rigid_pose3d_quat_sqr_distance_to`.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_distance_to(
@@ -446,12 +433,13 @@ pub unsafe extern "C" fn rigid_pose3d_quat_distance_to(
     b: *const rigid_pose3d_quat,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { scalar_of_pair(a, b, out, read_pose3d_quat, Pose3DQuat::distance_to) }
+    pass!(scalar_of_pair(a, b, out, read_pose3d_quat, Pose3DQuat::distance_to))
 }
 
 /// `out` = ‖t − (x, y, z)‖ (MRPT `CPose3DQuat::distance3DTo`). Statuses: as
 /// `rigid_pose3d_quat_sqr_distance_to`.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_distance3d_to(
@@ -461,20 +449,20 @@ pub unsafe extern "C" fn rigid_pose3d_quat_distance3d_to(
     z: f64,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe {
+    pass!({
         scalar_of(p, out, read_pose3d_quat, |p| {
             finite(&[x, y, z])?;
             Ok(p.distance_3d_to(&Vec3::new(x, y, z)))
         })
-    }
+    })
 }
 
 /// `out` = ‖t‖ (MRPT `CPose3DQuat::norm`). Statuses: as
 /// `rigid_pose3d_quat_sqr_distance_to`.
+///
+/// \ingroup pose3d_quat
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_norm(p: *const rigid_pose3d_quat, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { scalar_of(p, out, read_pose3d_quat, |p| Ok(p.norm())) }
+    pass!(scalar_of(p, out, read_pose3d_quat, |p| Ok(p.norm())))
 }

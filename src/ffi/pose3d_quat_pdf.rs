@@ -2,7 +2,7 @@
 //! and its information form. Inputs are checked as in `pose3d_pdf`; the mean's
 //! quaternion is the rotation of `q/‖q‖`.
 
-use super::guard::{FfiResult, guard, read_finite, required, write};
+use super::guard::{FfiResult, guard, input, output, read_finite, required, write};
 use super::pdf_types::read_pdf6 as in6;
 use super::pdf_types::*;
 use super::pose3d_pdf::{conversion_in, rigid_sut_parameters};
@@ -15,14 +15,12 @@ use super::pdf_types::{read_pdf7 as in7, read_pdf7_inf as in7i, read_pdf7_inf_pa
 
 #[inline(always)]
 unsafe fn out7(out: *mut rigid_pose3d_quat_pdf_gaussian, g: Option<Pose3DQuatGaussian>) -> FfiResult<()> {
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write_pdf7(out, &g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?) }
+    output!(write_pdf7(out, &g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?))
 }
 
 #[inline(always)]
 unsafe fn out7i(out: *mut rigid_pose3d_quat_pdf_gaussian_inf, g: Option<Pose3DQuatGaussianInf>) -> FfiResult<()> {
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write_pdf7_inf(out, &g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?) }
+    output!(write_pdf7_inf(out, &g.ok_or(RIGID_STATUS_ZERO_QUATERNION)?))
 }
 
 /// `out = a ⊕ b`, independent (MRPT `operator+` / `+=`; tutorial eq. 5.8–5.10):
@@ -30,6 +28,8 @@ unsafe fn out7i(out: *mut rigid_pose3d_quat_pdf_gaussian_inf, g: Option<Pose3DQu
 /// `rigid_pose3d_quat_pdf_jacobians_pose_composition`; the mean's qr ≥ 0.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose(
@@ -39,15 +39,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf7_pair(a, b)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7(out, a.compose(&b)) }
+        let (a, b) = input!(read_pdf7_pair(a, b)?);
+        output!(out7(out, a.compose(&b)))
     })
 }
 
 /// `out = a ⊕ u`, `u` fixed (MRPT `operator+=(const CPose3DQuat&)`). Statuses:
 /// as `rigid_pose3d_quat_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose_pose(
@@ -57,15 +57,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose_pose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, u) = unsafe { (in7(a)?, read_pose3d_quat(u)?) };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7(out, a.compose_pose(&u)) }
+        let (a, u) = input!((in7(a)?, read_pose3d_quat(u)?));
+        output!(out7(out, a.compose_pose(&u)))
     })
 }
 
 /// `out = a ⊖ b = b⁻¹ ⊕ a`, independent (MRPT `operator-` / `-=`). Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_compose(
@@ -75,16 +75,16 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf7_pair(a, b)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7(out, a.inverse_compose(&b)) }
+        let (a, b) = input!(read_pdf7_pair(a, b)?);
+        output!(out7(out, a.inverse_compose(&b)))
     })
 }
 
 /// `out = a⁻¹ = (−R(q)ᵀt, q*)`, `C = J C Jᵀ` with
 /// `rigid_pose3d_quat_pdf_inverse_jacobian` (MRPT `inverse()` / unary
 /// `operator-`). Statuses: as `rigid_pose3d_quat_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse(
@@ -93,15 +93,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let a = unsafe { in7(a)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7(out, a.inverse()) }
+        let a = input!(in7(a)?);
+        output!(out7(out, a.inverse()))
     })
 }
 
 /// `out = base ⊕ a` (MRPT `changeCoordinatesReference(const CPose3DQuat&)`).
 /// Statuses: as `rigid_pose3d_quat_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_change_coordinates_reference(
@@ -111,10 +111,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_change_coordinates_refer
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, base) = unsafe { (in7(a)?, read_pose3d_quat(base)?) };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7(out, a.change_coordinates_reference(&base)) }
+        let (a, base) = input!((in7(a)?, read_pose3d_quat(base)?));
+        output!(out7(out, a.change_coordinates_reference(&base)))
     })
 }
 
@@ -122,6 +120,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_change_coordinates_refer
 /// with `a` through that composition (MRPT
 /// `inverseCompositionCrossCorrelation`, PR #1243). Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(
@@ -131,10 +131,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_composition_cros
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, to) = unsafe { read_pdf7_pair(a, pose_to)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7(out, a.inverse_composition_cross_correlation(&to)) }
+        let (a, to) = input!(read_pdf7_pair(a, pose_to)?);
+        output!(out7(out, a.inverse_composition_cross_correlation(&to)))
     })
 }
 
@@ -143,6 +141,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_composition_cros
 /// (every covariance converted from 6D has rank ≤ 6) is SINGULAR, where MRPT
 /// returns a meaningless number. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_SYMMETRIC_PSD, SINGULAR.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(
@@ -152,11 +152,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf7_pair(a, b)? };
+        let (a, b) = input!(read_pdf7_pair(a, b)?);
         let d = a.mahalanobis_distance_to(&b)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, d) };
+        output!(write(out, d));
         Ok(())
     })
 }
@@ -165,6 +163,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to(
 /// (MRPT `drawSingleSample`): the 7-vector `μ + L z`, `L Lᵀ = C`; the quaternion
 /// is not renormalized (as MRPT). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
@@ -174,15 +174,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let a = unsafe { in7(a)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let z = unsafe { read_finite::<7>(z)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        let a = input!(in7(a)?);
+        let z = input!(read_finite::<7>(z)?);
         let s = a.sample(&z);
         super::guard::finite_out(&[s.t.x, s.t.y, s.t.z, s.q.r, s.q.x, s.q.y, s.q.z])?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d_quat::from_core(&s)) };
+        output!(write(out, rigid_pose3d_quat::from_core(&s)));
         Ok(())
     })
 }
@@ -194,6 +190,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_single_sample(
 /// call where MRPT reads the global `USE_SUT_EULER2QUAT_CONVERSION`. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE (a covariance near the end of the double range).
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian(
@@ -204,12 +202,9 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { conversion_in(method, sut, 6.0)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in6(g)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7(out, Some(crate::gaussian::pose3d_to_quat(&g, m))) }
+        let m = input!(conversion_in(method, sut, 6.0)?);
+        let g = input!(in6(g)?);
+        output!(out7(out, Some(crate::gaussian::pose3d_to_quat(&g, m))))
     })
 }
 
@@ -220,6 +215,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_from_pose3d_pdf_gaussian
 /// carry that sign (MRPT omits it, so its cross-covariance of t and q has the
 /// wrong sign there). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
@@ -232,20 +229,18 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
     guard(|| {
         required(out_df_dx)?;
         required(out_df_du)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (x, u) = unsafe { (read_pose3d_quat(x)?, read_pose3d_quat(u)?) };
+        let (x, u) = input!((read_pose3d_quat(x)?, read_pose3d_quat(u)?));
         let (jx, ju, c) = pose3d_quat::composition_jacobians(&x, &u).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         let (mut ax, mut au) = ([0.0; 49], [0.0; 49]);
         matrix_rows::<7>(&jx.to_matrix(), &mut ax)?;
         matrix_rows::<7>(&ju.to_matrix(), &mut au)?;
-        // SAFETY: the outputs are not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe {
+        output!({
             write(out_df_dx.cast::<[f64; 49]>(), ax);
             write(out_df_du.cast::<[f64; 49]>(), au);
             if !out_x_oplus_u.is_null() {
                 write(out_x_oplus_u, rigid_pose3d_quat::from_core(&c));
             }
-        }
+        });
         Ok(())
     })
 }
@@ -253,6 +248,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
 /// The row-major 7x7 Jacobian of `p⁻¹ = (−R(q/‖q‖)ᵀt, (q/‖q‖)*)` (MRPT
 /// `CPose3DQuatPDFGaussian::inverseJacobian`, which reads only the mean).
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
@@ -260,8 +257,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
     out: *mut f64,
 ) -> rigid_status {
     super::guard::matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        pose3d_quat::inverse_jacobian(&unsafe { read_pose3d_quat(p)? })
+        pose3d_quat::inverse_jacobian(&input!(read_pose3d_quat(p)?))
             .map(|j| j.to_matrix::<7>())
             .ok_or(RIGID_STATUS_ZERO_QUATERNION)
     })
@@ -271,6 +267,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
 /// `CPose3DQuatPDFGaussianInf::copyFrom` inverts: a rank-6 covariance gives
 /// entries of 1e8 or NaN). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf_gaussian(
@@ -279,15 +277,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_from_pose3d_quat_pdf
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in7(g)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7i(out, Some(Pose3DQuatGaussianInf::from_gaussian(&g))) }
+        let g = input!(in7(g)?);
+        output!(out7i(out, Some(Pose3DQuatGaussianInf::from_gaussian(&g))))
     })
 }
 
 /// Covariance form of `g`: `cov = cov_inv⁺`. Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_gaussian(
@@ -296,10 +294,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_g
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in7i(g)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7(out, Some(g.to_gaussian())) }
+        let g = input!(in7i(g)?);
+        output!(out7(out, Some(g.to_gaussian())))
     })
 }
 
@@ -307,6 +303,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_to_pose3d_quat_pdf_g
 /// pseudo-inverses. Deviation: MRPT inverts the rank-6 result (NaN at identity
 /// rotation, garbage elsewhere). Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_compose(
@@ -316,15 +314,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf7_inf_pair(a, b)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7i(out, a.compose(&b)) }
+        let (a, b) = input!(read_pdf7_inf_pair(a, b)?);
+        output!(out7i(out, a.compose(&b)))
     })
 }
 
 /// `out = a ⊖ b` in information form. Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_inf_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_inverse_compose(
@@ -334,15 +332,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_inverse_compose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { read_pdf7_inf_pair(a, b)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7i(out, a.inverse_compose(&b)) }
+        let (a, b) = input!(read_pdf7_inf_pair(a, b)?);
+        output!(out7i(out, a.inverse_compose(&b)))
     })
 }
 
 /// `out = a ⊕ u`, `u` fixed, in information form. Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_inf_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_compose_pose(
@@ -352,16 +350,16 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_compose_pose(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, u) = unsafe { (in7i(a)?, read_pose3d_quat(u)?) };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7i(out, a.compose_pose(&u)) }
+        let (a, u) = input!((in7i(a)?, read_pose3d_quat(u)?));
+        output!(out7i(out, a.compose_pose(&u)))
     })
 }
 
 /// `out = a⁻¹` in information form, with the `J_norm` factor MRPT's
 /// `CPose3DQuatPDFGaussianInf::inverse()` omits. Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_inf_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_inverse(
@@ -370,15 +368,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_inverse(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let a = unsafe { in7i(a)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7i(out, a.inverse()) }
+        let a = input!(in7i(a)?);
+        output!(out7i(out, a.inverse()))
     })
 }
 
 /// `out = base ⊕ a` in information form. Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_inf_compose`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_reference(
@@ -388,9 +386,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inf_change_coordinates_r
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, base) = unsafe { (in7i(a)?, read_pose3d_quat(base)?) };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { out7i(out, a.change_coordinates_reference(&base)) }
+        let (a, base) = input!((in7i(a)?, read_pose3d_quat(base)?));
+        output!(out7i(out, a.change_coordinates_reference(&base)))
     })
 }

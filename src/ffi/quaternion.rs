@@ -4,8 +4,8 @@
 //! and return ZERO_QUATERNION for (0, 0, 0, 0).
 
 use super::guard::{
-    FfiResult, finite, finite_out, guard, kernel, matrix_out, read, read_finite, required, rotation_vector,
-    with_kernel, write, write_matrix, write_optional,
+    FfiResult, finite, finite_out, guard, input, kernel, matrix_out, output, pass, read, read_finite, required,
+    rotation_vector, with_kernel, write, write_matrix, write_optional,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -16,25 +16,27 @@ use crate::{Quaternion, Vec3};
 
 #[inline(always)]
 unsafe fn write_quat(out: *mut rigid_quaternion, q: &Quaternion) {
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write(out, rigid_quaternion::from_core(q)) }
+    output!(write(out, rigid_quaternion::from_core(q)))
 }
 
 /// `out` = (1, 0, 0, 0), as `RIGID_QUATERNION_IDENTITY` (MRPT `CQuaternion()`).
 /// Statuses: OK, NULL_ARGUMENT.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_identity(out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_quat(out, &Quaternion::IDENTITY) };
+        output!(write_quat(out, &Quaternion::IDENTITY));
         Ok(())
     })
 }
 
 /// `out = q/‖q‖` with qr ≥ 0 (MRPT `CQuaternion::normalize`; tutorial eq. 1.6).
 /// `out` may alias `q`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_normalize(
@@ -46,12 +48,10 @@ pub unsafe extern "C" fn rigid_quaternion_normalize(
         && let Some(n) = v.normalize()
         && !out.is_null()
     {
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_quat(out, &n) };
+        output!(write_quat(out, &n));
         return RIGID_STATUS_OK;
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { normalize_checked(q, out) }
+    pass!(normalize_checked(q, out))
 }
 
 /// [`rigid_quaternion_normalize`] off the fast path.
@@ -60,11 +60,9 @@ pub unsafe extern "C" fn rigid_quaternion_normalize(
 unsafe extern "C" fn normalize_checked(q: *const rigid_quaternion, out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read_rotation_quaternion(q)? };
+        let q = input!(read_rotation_quaternion(q)?);
         let n = q.normalize().ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_quat(out, &n) };
+        output!(write_quat(out, &n));
         Ok(())
     })
 }
@@ -74,6 +72,8 @@ unsafe extern "C" fn normalize_checked(q: *const rigid_quaternion, out: *mut rig
 /// ‖q‖ = 1 it is I − qqᵀ, not I. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION, NOT_REPRESENTABLE (‖q‖ below ~1e-308: entries beyond the
 /// double range).
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
@@ -82,15 +82,12 @@ pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
 ) -> rigid_status {
     if !q.is_null()
         && !out.is_null()
-        // SAFETY: `q` is not NULL (checked) and valid for reads (ffi contract 1).
-        && let Some(j) = unsafe { q.read_unaligned() }.to_core().normalization_jacobian_direct()
+        && let Some(j) = input!(q.read_unaligned()).to_core().normalization_jacobian_direct()
     {
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &j) };
+        output!(write_matrix(out, &j));
         return RIGID_STATUS_OK;
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { normalization_jacobian_checked(q, out) }
+    pass!(normalization_jacobian_checked(q, out))
 }
 
 /// [`rigid_quaternion_normalization_jacobian`] off the fast path.
@@ -98,8 +95,7 @@ pub unsafe extern "C" fn rigid_quaternion_normalization_jacobian(
 #[inline(never)]
 unsafe extern "C" fn normalization_jacobian_checked(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read(q)? }.to_core();
+        let q = input!(read(q)?).to_core();
         finite(&q.to_array())?;
         q.normalization_jacobian_any().ok_or(RIGID_STATUS_ZERO_QUATERNION)
     })
@@ -108,6 +104,8 @@ unsafe extern "C" fn normalization_jacobian_checked(q: *const rigid_quaternion, 
 /// `out = normalize(a ⊗ b)` (Hamilton product), qr ≥ 0 (MRPT
 /// `CQuaternion::crossProduct`). `out` may alias `a` or `b`. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_cross_product(
@@ -118,8 +116,7 @@ pub unsafe extern "C" fn rigid_quaternion_cross_product(
     with_kernel(
         // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
         kernel!(unsafe { simd::quaternion_cross_product(a.cast(), b.cast(), out.cast()) }),
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        || unsafe { cross_product_portable(a, b, out) },
+        || pass!(cross_product_portable(a, b, out)),
     )
 }
 
@@ -130,8 +127,7 @@ pub unsafe fn cross_product_portable(
     b: *const rigid_quaternion,
     out: *mut rigid_quaternion,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    guard(|| unsafe { cross_product(a, b, out) })
+    guard(|| pass!(cross_product(a, b, out)))
 }
 
 #[inline(always)]
@@ -141,11 +137,9 @@ unsafe fn cross_product(
     out: *mut rigid_quaternion,
 ) -> FfiResult<()> {
     required(out)?;
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let (a, b) = unsafe { (read_rotation_quaternion(a)?, read_rotation_quaternion(b)?) };
+    let (a, b) = input!((read_rotation_quaternion(a)?, read_rotation_quaternion(b)?));
     let r = Quaternion::cross_product(&a, &b).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { write_quat(out, &r) };
+    output!(write_quat(out, &r));
     Ok(())
 }
 
@@ -163,16 +157,13 @@ unsafe fn point_op<F: Fn(&Quaternion, &Vec3) -> Vec3>(
         && !p.is_null()
         && !out.is_null()
     {
-        // SAFETY: `p` is not NULL (checked) and valid for reads (ffi contract 1).
-        let r = op(&v, &unsafe { p.read_unaligned() }.to_vec());
+        let r = op(&v, &input!(p.read_unaligned()).to_vec());
         if crate::tolerance::nan_probe(r.x + r.y + r.z) == 0.0 {
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { write(out, rigid_point3d::from_vec(&r)) };
+            output!(write(out, rigid_point3d::from_vec(&r)));
             return RIGID_STATUS_OK;
         }
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op_checked(q, p, out, op) }
+    pass!(point_op_checked(q, p, out, op))
 }
 
 /// [`point_op`] off the fast path.
@@ -186,14 +177,11 @@ unsafe extern "C" fn point_op_checked<F: Fn(&Quaternion, &Vec3) -> Vec3>(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read_rotation_quaternion(q)? };
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_point(p)? };
+        let q = input!(read_rotation_quaternion(q)?);
+        let p = input!(read_point(p)?);
         let r = op(&q, &p);
         finite_out(r.as_slice())?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_point3d::from_vec(&r)) };
+        output!(write(out, rigid_point3d::from_vec(&r)));
         Ok(())
     })
 }
@@ -201,6 +189,8 @@ unsafe extern "C" fn point_op_checked<F: Fn(&Quaternion, &Vec3) -> Vec3>(
 /// `out = q p q*`, the rotation of `p` by `q/‖q‖` (MRPT `CQuaternion::rotatePoint`).
 /// `out` may alias `p`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_rotate_point(
@@ -208,12 +198,13 @@ pub unsafe extern "C" fn rigid_quaternion_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op(q, p, out, Quaternion::rotate_point) }
+    pass!(point_op(q, p, out, Quaternion::rotate_point))
 }
 
 /// `out = q* p q`, the inverse rotation (MRPT `CQuaternion::inverseRotatePoint`).
 /// `out` may alias `p`. Statuses: as `rigid_quaternion_rotate_point`.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
@@ -221,13 +212,14 @@ pub unsafe extern "C" fn rigid_quaternion_inverse_rotate_point(
     p: *const rigid_point3d,
     out: *mut rigid_point3d,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { point_op(q, p, out, Quaternion::inverse_rotate_point) }
+    pass!(point_op(q, p, out, Quaternion::inverse_rotate_point))
 }
 
 /// The row-major 3x3 rotation matrix of `q/‖q‖` into `out` (9 doubles) (MRPT
 /// `CQuaternion::rotationMatrix`; tutorial eq. 2.19 with entry (1,1) corrected to
 /// qr²+qx²−qy²−qz²). Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
@@ -235,12 +227,10 @@ pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(q: *const rigid_quater
     if let Some(v) = unsafe { unit_band_quaternion(q) }
         && !out.is_null()
     {
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &v.rotation_matrix()) };
+        output!(write_matrix(out, &v.rotation_matrix()));
         return RIGID_STATUS_OK;
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { rotation_matrix_checked(q, out) }
+    pass!(rotation_matrix_checked(q, out))
 }
 
 /// [`rigid_quaternion_rotation_matrix`] off the fast path.
@@ -249,10 +239,8 @@ pub unsafe extern "C" fn rigid_quaternion_rotation_matrix(q: *const rigid_quater
 unsafe extern "C" fn rotation_matrix_checked(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read_rotation_quaternion(q)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &q.rotation_matrix()) };
+        let q = input!(read_rotation_quaternion(q)?);
+        output!(write_matrix(out, &q.rotation_matrix()));
         Ok(())
     })
 }
@@ -261,6 +249,8 @@ unsafe extern "C" fn rotation_matrix_checked(q: *const rigid_quaternion, out: *m
 /// by Shepperd's method: accurate at θ = π and at gimbal lock, where the
 /// trace-only formula and the tutorial's §2.6 YPR route lose digits (errata N4).
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION (tolerance 1e-9).
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_from_rotation_matrix(
@@ -269,10 +259,8 @@ pub unsafe extern "C" fn rigid_quaternion_from_rotation_matrix(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { read_rotation(rot)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_quat(out, &Quaternion::from_rotation_matrix(&m)) };
+        let m = input!(read_rotation(rot)?);
+        output!(write_quat(out, &Quaternion::from_rotation_matrix(&m)));
         Ok(())
     })
 }
@@ -288,6 +276,8 @@ pub unsafe extern "C" fn rigid_quaternion_from_rotation_matrix(
 /// exact lock it is finite: row yaw = (±2qx, ∓2qr, 0, 0)/(qr²+qx²), others 0
 /// (MRPT 2.5.8 returns inf there, bug #1289). Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, ZERO_QUATERNION.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_rpy_and_jacobian(
@@ -301,32 +291,30 @@ pub unsafe extern "C" fn rigid_quaternion_rpy_and_jacobian(
         required(roll)?;
         required(pitch)?;
         required(yaw)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read_rotation_quaternion(q)? };
+        let q = input!(read_rotation_quaternion(q)?);
         let (ypr, j) = q.rpy_and_jacobian().ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
+        pass!({
             write(yaw, ypr[0]);
             write(pitch, ypr[1]);
             write(roll, ypr[2]);
             write_optional(out_dr_dq, &j);
-        }
+        });
         Ok(())
     })
 }
 
 /// `out = (qr, −qx, −qy, −qz)` (MRPT `CQuaternion::conj`). `out` may alias `q`.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_conj(q: *const rigid_quaternion, out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read(q)? }.to_core();
+        let q = input!(read(q)?).to_core();
         finite(&q.to_array())?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_quat(out, &q.conj()) };
+        output!(write_quat(out, &q.conj()));
         Ok(())
     })
 }
@@ -337,16 +325,16 @@ pub unsafe extern "C" fn rigid_quaternion_conj(q: *const rigid_quaternion, out: 
 /// θ = 1e-6) and returns 2·q_v for ‖q_v‖ < 1e-7 even when qr < 0; rigid is
 /// accurate to the last digits everywhere. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, ZERO_QUATERNION.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_ln(q: *const rigid_quaternion, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let q = unsafe { read_rotation_quaternion(q)? };
+        let q = input!(read_rotation_quaternion(q)?);
         let w = q.ln();
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out.cast::<[f64; 3]>(), [w.x, w.y, w.z]) };
+        output!(write(out.cast::<[f64; 3]>(), [w.x, w.y, w.z]));
         Ok(())
     })
 }
@@ -354,16 +342,16 @@ pub unsafe extern "C" fn rigid_quaternion_ln(q: *const rigid_quaternion, out: *m
 /// The unit quaternion (cos(θ/2), sin(θ/2)·ω/θ) of the rotation vector `w` (3
 /// doubles), θ = ‖w‖ (MRPT `CQuaternion::exp` / `fromRodriguesVector`). qr ≥ 0
 /// for θ ≤ π. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+///
+/// \ingroup quaternion
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_quaternion_exp(w: *const f64, out: *mut rigid_quaternion) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let w = unsafe { read_finite::<3>(w)? };
+        let w = input!(read_finite::<3>(w)?);
         rotation_vector(&w)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write_quat(out, &Quaternion::exp(&Vec3::from(w))) };
+        output!(write_quat(out, &Quaternion::exp(&Vec3::from(w))));
         Ok(())
     })
 }

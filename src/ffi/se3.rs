@@ -2,8 +2,8 @@
 //! `rigid_pose3d`; tangent vectors ξ = (t, ω) are 6 doubles, translation first.
 
 use super::guard::{
-    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, finite_out, guard, matrix_out, read_finite,
-    read_matrix, required, rotation_vector, write,
+    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, finite_out, guard, input, matrix_out, output, pass,
+    read_finite, read_matrix, required, rotation_vector, write,
 };
 use super::status::rigid_status;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
@@ -12,8 +12,7 @@ use crate::jacobians as jac;
 use crate::se3::{self, Vec6};
 
 unsafe fn xi_in(xi: *const f64) -> FfiResult<Vec6> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let xi = unsafe { read_finite::<6>(xi)? };
+    let xi = input!(read_finite::<6>(xi)?);
     rotation_vector(&xi[3..])?;
     Ok(Vec6::from(xi))
 }
@@ -25,124 +24,131 @@ unsafe fn pose_out(out: *mut rigid_pose3d, f: impl FnOnce() -> FfiResult<Pose3D>
         required(out)?;
         let p = rigid_pose3d::from_core(&f()?);
         finite_out(&[p.x, p.y, p.z])?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, p) };
+        output!(write(out, p));
         Ok(())
     })
 }
 
-/// `out` (4x4) = ξ^ = [[ω]× t; 0 0] (tutorial eq. 9.21). Statuses: OK,
+/// `out` (4x4) = ξ^ = [\[ω\]× t; 0 0] (tutorial eq. 9.21). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_hat(xi: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    exact_matrix_out(out, || Ok(se3::hat(&Vec6::from(unsafe { read_finite::<6>(xi)? }))))
+    exact_matrix_out(out, || Ok(se3::hat(&Vec6::from(input!(read_finite::<6>(xi)?)))))
 }
 
 /// `out` (6) = (m₀₃, m₁₃, m₂₃, [½(W − Wᵀ)]∇) of the row-major 4x4 `m`, W its
 /// top-left 3x3. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_vee(m: *const f64, out: *mut f64) -> rigid_status {
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let mut m = unsafe { read_matrix::<4, 4>(m)? };
+        let mut m = input!(read_matrix::<4, 4>(m)?);
         let w = m.fixed_view::<3, 3>(0, 0).into_owned();
         m.fixed_view_mut::<3, 3>(0, 0).copy_from(&((w - w.transpose()) * 0.5));
         Ok(se3::vee(&m))
     })
 }
 
-/// `out` = e^ξ = [e^[ω]×, V(ω)·t; 0 1], the true exponential of SE(3)
+/// `out` = e^ξ = [e^\[ω\]×, V(ω)·t; 0 1], the true exponential of SE(3)
 /// (tutorial eq. 9.23–9.24). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_exp(xi: *const f64, out: *mut rigid_pose3d) -> rigid_status {
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { pose_out(out, || Ok(se3::exp(&xi_in(xi)?))) }
+    output!(pose_out(out, || Ok(se3::exp(&xi_in(xi)?))))
 }
 
 /// `out` (6) = log(p) = (V⁻¹(ω)·t, ω) with ω = log R (tutorial eq. 9.25–9.27,
 /// robust at θ → 0 and θ → π). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_log(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || Ok(se3::log(&unsafe { read_pose3d(p)? })))
+    matrix_out(out, || Ok(se3::log(&input!(read_pose3d(p)?))))
 }
 
-/// `out` = (e^[ω]×, t): MRPT's `Lie::SE<3>::exp`, the translation passed through
+/// `out` = (e^\[ω\]×, t): MRPT's `Lie::SE<3>::exp`, the translation passed through
 /// (not the exponential of SE(3)). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_pseudo_exp(xi: *const f64, out: *mut rigid_pose3d) -> rigid_status {
-    // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-    unsafe { pose_out(out, || Ok(se3::pseudo_exp(&xi_in(xi)?))) }
+    output!(pose_out(out, || Ok(se3::pseudo_exp(&xi_in(xi)?))))
 }
 
 /// `out` (6) = (t, log R): MRPT's `Lie::SE<3>::log`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_pseudo_log(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || Ok(se3::pseudo_log(&unsafe { read_pose3d(p)? })))
+    matrix_out(out, || Ok(se3::pseudo_log(&input!(read_pose3d(p)?))))
 }
 
-/// `out` (6x6) = Ad_p = [[R, [t]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
+/// `out` (6x6) = Ad_p = [[R, \[t\]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_adjoint(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || Ok(se3::adjoint(&unsafe { read_pose3d(p)? })))
+    matrix_out(out, || Ok(se3::adjoint(&input!(read_pose3d(p)?))))
 }
 
 /// `out` (6x6) = J_l(ξ) = [[J_l(ω), Q(t, ω)], [0, J_l(ω)]]: e^(ξ+δ) ≈ e^(J_l δ)·e^ξ.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_left_jacobian(xi: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(se3::left_jacobian(&unsafe { xi_in(xi)? })))
+    matrix_out(out, || Ok(se3::left_jacobian(&pass!(xi_in(xi)?))))
 }
 
 /// `out` (6x6) = J_r(ξ) = J_l(−ξ): e^(ξ+δ) ≈ e^ξ·e^(J_r δ). Statuses: as
 /// `rigid_se3_left_jacobian`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_right_jacobian(xi: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(se3::right_jacobian(&unsafe { xi_in(xi)? })))
+    matrix_out(out, || Ok(se3::right_jacobian(&pass!(xi_in(xi)?))))
 }
 
 /// `out` (6x6) = J_l⁻¹(ξ). Singular at ‖ω‖ = 2πk, k ≥ 1: INVALID_ARGUMENT
 /// within a relative 1e-8 of one, as `rigid_so3_left_jacobian_inverse`.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_left_jacobian_inverse(xi: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let xi = unsafe { xi_in(xi)? };
+        let xi = input!(xi_in(xi)?);
         away_from_2pi_k(xi.fixed_rows::<3>(3).norm())?;
         Ok(se3::left_jacobian_inverse(&xi))
     })
 }
 
 /// `out` (6x6) = J_r⁻¹(ξ) = J_l⁻¹(−ξ). Statuses: as `rigid_se3_left_jacobian_inverse`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_right_jacobian_inverse(xi: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let xi = unsafe { xi_in(xi)? };
+        let xi = input!(xi_in(xi)?);
         away_from_2pi_k(xi.fixed_rows::<3>(3).norm())?;
         Ok(se3::right_jacobian_inverse(&xi))
     })
@@ -151,6 +157,8 @@ pub unsafe extern "C" fn rigid_se3_right_jacobian_inverse(xi: *const f64, out: *
 /// `out` (12x6) = ∂vec(e^ε)/∂ε at ε = 0 (tutorial eq. 10.10; MRPT
 /// `SE<3>::jacob_dexpe_de` at 0). Rows: vec([R | t]) column-major. Statuses: OK,
 /// NULL_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexpe_de(out: *mut f64) -> rigid_status {
@@ -160,25 +168,29 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpe_de(out: *mut f64) -> rigid_status
 /// `out` (12x6) = ∂vec(e^ε·D)/∂ε at 0, left increment (tutorial eq. 10.15; MRPT
 /// `jacob_dexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexped_de(d: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    exact_matrix_out(out, || Ok(jac::jacob_dexped_de(&unsafe { read_pose3d(d)? })))
+    exact_matrix_out(out, || Ok(jac::jacob_dexped_de(&input!(read_pose3d(d)?))))
 }
 
 /// `out` (12x6) = ∂vec(D·e^ε)/∂ε at 0, right increment (tutorial eq. 10.18–10.19
 /// as corrected; MRPT `jacob_dDexpe_de`). Statuses: as `rigid_se3_jacob_dexped_de`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_ddexpe_de(d: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    exact_matrix_out(out, || Ok(jac::jacob_ddexpe_de(&unsafe { read_pose3d(d)? })))
+    exact_matrix_out(out, || Ok(jac::jacob_ddexpe_de(&input!(read_pose3d(d)?))))
 }
 
 /// `out` (12x6) = ∂vec(A·e^ε·D)/∂ε at 0 (tutorial eq. 10.26–10.28; MRPT
 /// `jacob_dAexpeD_de`). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_daexped_de(
@@ -186,12 +198,13 @@ pub unsafe extern "C" fn rigid_se3_jacob_daexped_de(
     d: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || unsafe { Ok(jac::jacob_daexped_de(&read_pose3d(a)?, &read_pose3d(d)?)) })
+    matrix_out(out, || input!(Ok(jac::jacob_daexped_de(&read_pose3d(a)?, &read_pose3d(d)?))))
 }
 
 /// `out` (12x12) = ∂vec(A·B)/∂vec(A) = T_Bᵀ ⊗ I₃ (tutorial eq. 7.11; MRPT
 /// `jacob_dAB_dA`). Statuses: as `rigid_se3_jacob_dexped_de`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dab_da(
@@ -199,12 +212,13 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_da(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    exact_matrix_out(out, || unsafe { Ok(jac::jacob_dab_da(&read_pose3d(a)?, &read_pose3d(b)?)) })
+    exact_matrix_out(out, || input!(Ok(jac::jacob_dab_da(&read_pose3d(a)?, &read_pose3d(b)?))))
 }
 
 /// `out` (12x12) = ∂vec(A·B)/∂vec(B) = I₄ ⊗ R_A (tutorial eq. 7.12; MRPT
 /// `jacob_dAB_dB`). Statuses: as `rigid_se3_jacob_dexped_de`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dab_db(
@@ -212,30 +226,33 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_db(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    exact_matrix_out(out, || unsafe { Ok(jac::jacob_dab_db(&read_pose3d(a)?, &read_pose3d(b)?)) })
+    exact_matrix_out(out, || input!(Ok(jac::jacob_dab_db(&read_pose3d(a)?, &read_pose3d(b)?))))
 }
 
 /// `out` (12x12) = ∂vec(A⁻¹)/∂vec(A) (tutorial eq. 7.15 as corrected). Statuses:
 /// as `rigid_se3_jacob_dexped_de`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dinv_da(a: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    exact_matrix_out(out, || Ok(jac::jacob_dinv_da(&unsafe { read_pose3d(a)? })))
+    exact_matrix_out(out, || Ok(jac::jacob_dinv_da(&input!(read_pose3d(a)?))))
 }
 
 /// `out` (3x12) = ∂(A ⊕ p)/∂vec(A) = (pᵀ 1) ⊗ I₃ (tutorial eq. 7.14). Statuses:
 /// OK, NULL_ARGUMENT, NON_FINITE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dap_da(p: *const rigid_point3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    exact_matrix_out(out, || Ok(jac::jacob_dap_da(&unsafe { read_point(p)? })))
+    exact_matrix_out(out, || Ok(jac::jacob_dap_da(&input!(read_point(p)?))))
 }
 
 /// `out` (3x12) = ∂(p ⊖ A)/∂vec(A) = [I₃ ⊗ (p − t_A)ᵀ | −R_Aᵀ] (tutorial eq.
 /// 7.16–7.18). Statuses: as `rigid_se3_jacob_dexped_de`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dpa_da(
@@ -243,13 +260,14 @@ pub unsafe extern "C" fn rigid_se3_jacob_dpa_da(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || unsafe { Ok(jac::jacob_dpa_da(&read_pose3d(a)?, &read_point(p)?)) })
+    matrix_out(out, || input!(Ok(jac::jacob_dpa_da(&read_pose3d(a)?, &read_point(p)?))))
 }
 
 /// `out` (3x6) = ∂(e^ε ⊕ D ⊕ p)/∂ε at 0 = [I₃ | −[D ⊕ p]×] (tutorial eq.
 /// 10.20–10.23). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dexpedp_de(
@@ -257,14 +275,15 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpedp_de(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || unsafe { Ok(jac::jacob_dexpedp_de(&read_pose3d(d)?, &read_point(p)?)) })
+    matrix_out(out, || input!(Ok(jac::jacob_dexpedp_de(&read_pose3d(d)?, &read_point(p)?))))
 }
 
-/// `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (tutorial eq.
+/// `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ\[p\]×] (tutorial eq.
 /// 10.24–10.25, left increment; `rigid_pose3d_inverse_compose_point`'s df_dse3 is
 /// MRPT's right one). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_expd_de(
@@ -272,13 +291,14 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_expd_de(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || unsafe { Ok(jac::jacob_dp_inv_expd_de(&read_pose3d(d)?, &read_point(p)?)) })
+    matrix_out(out, || input!(Ok(jac::jacob_dp_inv_expd_de(&read_pose3d(d)?, &read_point(p)?))))
 }
 
 /// `out` (3x6) = ∂(A ⊕ e^ε ⊕ D ⊕ p)/∂ε at 0 = R_A·[I₃ | −[D ⊕ p]×] (tutorial eq.
 /// 10.29–10.30). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_daexpedp_de(
@@ -287,13 +307,14 @@ pub unsafe extern "C" fn rigid_se3_jacob_daexpedp_de(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || unsafe { Ok(jac::jacob_daexpedp_de(&read_pose3d(a)?, &read_pose3d(d)?, &read_point(p)?)) })
+    matrix_out(out, || input!(Ok(jac::jacob_daexpedp_de(&read_pose3d(a)?, &read_pose3d(d)?, &read_point(p)?))))
 }
 
 /// `out` (3x6) = ∂(p ⊖ (A ⊕ e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p ⊖ A]×]
 /// (tutorial eq. 10.31–10.32 as corrected). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
@@ -302,21 +323,20 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
     p: *const rigid_point3d,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || unsafe { Ok(jac::jacob_dp_inv_aexpd_de(&read_pose3d(a)?, &read_pose3d(d)?, &read_point(p)?)) })
+    matrix_out(out, || input!(Ok(jac::jacob_dp_inv_aexpd_de(&read_pose3d(a)?, &read_pose3d(d)?, &read_point(p)?))))
 }
 
 /// `out` (6x12) = ∂ pseudo-log(p)/∂vec(p) (MRPT `SE<3>::jacob_dlogv_dv`): rows t =
 /// [0 | I₃], rows ω = [eq. 10.11 | 0]; INVALID_ARGUMENT within a relative 1e-8
 /// below θ = π, as `rigid_so3_jacob_dlogv_dv`. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION, INVALID_ARGUMENT (θ, `ypr_cached`), NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dlogv_dv(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read_pose3d(p)? };
+        let p = input!(read_pose3d(p)?);
         away_from_pi(&p.rot)?;
         Ok(jac::jacob_dlogv_dv(&p))
     })
@@ -326,6 +346,8 @@ pub unsafe extern "C" fn rigid_se3_jacob_dlogv_dv(p: *const rigid_pose3d, out: *
 /// derivatives of pseudo-log(Dinv·(P1·e^ε₁)⁻¹·(P2·e^ε₂)) w.r.t. ε₁ and ε₂ at 0
 /// (right increments; the first argument is D⁻¹). Either output may be NULL.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_ddinvp1invp2_de1e2(
@@ -336,31 +358,30 @@ pub unsafe extern "C" fn rigid_se3_jacob_ddinvp1invp2_de1e2(
     out_df_de2: *mut f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (d, a, b) = unsafe { (read_pose3d(dinv)?, read_pose3d(p1)?, read_pose3d(p2)?) };
+        let (d, a, b) = input!((read_pose3d(dinv)?, read_pose3d(p1)?, read_pose3d(p2)?));
         let (j1, j2) = jac::jacob_ddinvp1invp2_de1e2(&d, &a, &b);
         super::guard::finite(j1.as_slice())
             .and(super::guard::finite(j2.as_slice()))
             .map_err(|_| rigid_status::RIGID_STATUS_INVALID_ARGUMENT)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe {
+        pass!({
             super::guard::write_optional(out_df_de1, &j1);
             super::guard::write_optional(out_df_de2, &j2);
-        }
+        });
         Ok(())
     })
 }
 
 /// `out` (6 row-major 4x4 matrices, 96 doubles) = the generators G_i = (e_i)^ of
 /// se(3), i over (t, ω) (tutorial eq. 9.22). Statuses: OK, NULL_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_generators(out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
         for (i, g) in se3::generators().iter().enumerate() {
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { super::guard::write_matrix(out.add(16 * i), g) };
+            output!(super::guard::write_matrix(out.add(16 * i), g));
         }
         Ok(())
     })

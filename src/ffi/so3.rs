@@ -2,7 +2,8 @@
 //! row-major 3x3 arrays, rotation vectors ω are 3 doubles.
 
 use super::guard::{
-    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, matrix_out, read_finite, rotation_vector,
+    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, input, matrix_out, output, pass, read_finite,
+    rotation_vector,
 };
 use super::status::rigid_status::{self, RIGID_STATUS_OK};
 use super::types::read_rotation;
@@ -12,14 +13,12 @@ use nalgebra::SMatrix;
 
 /// ω for the exact maps (hat), without the range of [`w_in`].
 unsafe fn any_w_in(w: *const f64) -> FfiResult<Vec3> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    Ok(Vec3::from(unsafe { read_finite::<3>(w)? }))
+    Ok(Vec3::from(input!(read_finite::<3>(w)?)))
 }
 
 /// ω within the documented range (‖ω‖ ≤ 1e150, else INVALID_ARGUMENT).
 unsafe fn w_in(w: *const f64) -> FfiResult<Vec3> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let w = unsafe { read_finite::<3>(w)? };
+    let w = input!(read_finite::<3>(w)?);
     rotation_vector(&w)?;
     Ok(Vec3::from(w))
 }
@@ -28,24 +27,26 @@ fn col(v: Vec3) -> SMatrix<f64, 3, 1> {
     v
 }
 
-/// `out` (3x3) = [w]×, the skew matrix with [w]× v = w × v (tutorial eq. 9.7).
+/// `out` (3x3) = \[w\]×, the skew matrix with \[w\]× v = w × v (tutorial eq. 9.7).
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_hat(w: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    exact_matrix_out(out, || Ok(so3::hat(&unsafe { any_w_in(w)? })))
+    exact_matrix_out(out, || Ok(so3::hat(&pass!(any_w_in(w)?))))
 }
 
-/// `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
+/// `out` (3) = \[M\]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
 /// (tutorial §9); finite for every finite `m`. MRPT's `SO<3>::vee_RmRt` is
 /// twice it (`rigid_so3_vee_rmrt`). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_status {
     exact_matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { super::guard::read_matrix::<3, 3>(m)? };
+        let m = input!(super::guard::read_matrix::<3, 3>(m)?);
         Ok(col(so3::vee_skew_part(&m)))
     })
 }
@@ -53,23 +54,22 @@ pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_st
 /// `out` (3) = [M − Mᵀ]∇ = (m₂₁ − m₁₂, m₀₂ − m₂₀, m₁₀ − m₀₁) of the row-major
 /// 3x3 `m` (MRPT `SO<3>::vee_RmRt`): twice `rigid_so3_vee`, ≈ 2ω for a small
 /// rotation. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_REPRESENTABLE.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_vee_rmrt(m: *const f64, out: *mut f64) -> rigid_status {
     if !m.is_null() && !out.is_null() {
-        // SAFETY: `m` is not NULL (checked) and valid for reads of 9 doubles (ffi contract 1).
-        let a = unsafe { m.cast::<[f64; 9]>().read_unaligned() };
+        let a = input!(m.cast::<[f64; 9]>().read_unaligned());
         let v = so3::vee_r_minus_rt(&crate::Mat3::from_row_slice(&a));
         // The inputs' probes and the outputs' ORed: zero exactly when all are finite.
         let probe = a.iter().chain(v.iter()).fold(0u64, |b, x| b | nan_probe(*x).to_bits());
         if probe == 0 {
-            // SAFETY: `out` is not NULL (checked) and valid for writes of 3 doubles (ffi contract 1); the input was read before (2).
-            unsafe { out.cast::<[f64; 3]>().write_unaligned([v.x, v.y, v.z]) };
+            output!(out.cast::<[f64; 3]>().write_unaligned([v.x, v.y, v.z]));
             return RIGID_STATUS_OK;
         }
     }
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { so3_vee_rmrt_checked(m, out) }
+    pass!(so3_vee_rmrt_checked(m, out))
 }
 
 /// [`rigid_so3_vee_rmrt`] off the fast path: the status of what failed.
@@ -77,20 +77,20 @@ pub unsafe extern "C" fn rigid_so3_vee_rmrt(m: *const f64, out: *mut f64) -> rig
 #[inline(never)]
 unsafe extern "C" fn so3_vee_rmrt_checked(m: *const f64, out: *mut f64) -> rigid_status {
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let m = unsafe { super::guard::read_matrix::<3, 3>(m)? };
+        let m = input!(super::guard::read_matrix::<3, 3>(m)?);
         Ok(col(so3::vee_r_minus_rt(&m)))
     })
 }
 
-/// `out` (3x3) = e^[w]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),
+/// `out` (3x3) = e^\[w\]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),
 /// accurate to 1 ulp-level at every θ, exact at 0. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_exp(w: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(so3::exp(&unsafe { w_in(w)? })))
+    matrix_out(out, || Ok(so3::exp(&pass!(w_in(w)?))))
 }
 
 /// `out` (3) = the rotation vector of `rot`, ‖ω‖ ∈ [0, π] (tutorial eq. 9.19
@@ -98,70 +98,74 @@ pub unsafe extern "C" fn rigid_so3_exp(w: *const f64, out: *mut f64) -> rigid_st
 /// either sign at exactly π). Deviation: MRPT `SO<3>::log` goes through YPR and
 /// snaps to π within 2e-7 rad. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// NOT_A_ROTATION.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_log(rot: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    matrix_out(out, || Ok(col(so3::log(&unsafe { read_rotation(rot)? }))))
+    matrix_out(out, || Ok(col(so3::log(&input!(read_rotation(rot)?)))))
 }
 
-/// `out` (3x3) = J_l(w) = V(w) = I + B[w]× + C[w]×² (tutorial eq. 9.24): e^(w+δ) ≈
+/// `out` (3x3) = J_l(w) = V(w) = I + B\[w\]× + C\[w\]×² (tutorial eq. 9.24): e^(w+δ) ≈
 /// e^(J_l δ)·e^w. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_left_jacobian(w: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(so3::left_jacobian(&unsafe { w_in(w)? })))
+    matrix_out(out, || Ok(so3::left_jacobian(&pass!(w_in(w)?))))
 }
 
 /// `out` (3x3) = J_r(w) = J_l(−w): e^(w+δ) ≈ e^w·e^(J_r δ). Statuses: as
 /// `rigid_so3_left_jacobian`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_right_jacobian(w: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(so3::right_jacobian(&unsafe { w_in(w)? })))
+    matrix_out(out, || Ok(so3::right_jacobian(&pass!(w_in(w)?))))
 }
 
-/// `out` (3x3) = J_l⁻¹(w) = V⁻¹(w) = I − ½[w]× + D[w]×² (tutorial eq. 9.27; the
+/// `out` (3x3) = J_l⁻¹(w) = V⁻¹(w) = I − ½\[w\]× + D\[w\]×² (tutorial eq. 9.27; the
 /// on-manifold replacement of eq. 10.11, errata N5). Singular at ‖w‖ = 2πk,
 /// k ≥ 1: INVALID_ARGUMENT within a relative 1e-8 of one (entries beyond ~1e8,
 /// condition number beyond 1e8; so for every ‖w‖ above ~3e8) and for
 /// ‖w‖ > 1e150. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_left_jacobian_inverse(w: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let w = unsafe { w_in(w)? };
+        let w = input!(w_in(w)?);
         away_from_2pi_k(w.norm())?;
         Ok(so3::left_jacobian_inverse(&w))
     })
 }
 
 /// `out` (3x3) = J_r⁻¹(w) = J_l⁻¹(−w). Statuses: as `rigid_so3_left_jacobian_inverse`.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_right_jacobian_inverse(w: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let w = unsafe { w_in(w)? };
+        let w = input!(w_in(w)?);
         away_from_2pi_k(w.norm())?;
         Ok(so3::right_jacobian_inverse(&w))
     })
 }
 
-/// `out` (9x3, rows vec(R) column-major) = ∂vec(e^[w]×)/∂w at any w: blocks
-/// −[r_i]×·J_l(w); at w = 0 the generators of tutorial eq. 10.10. Deviation: MRPT
+/// `out` (9x3, rows vec(R) column-major) = ∂vec(e^\[w\]×)/∂w at any w: blocks
+/// −\[r_i\]×·J_l(w); at w = 0 the generators of tutorial eq. 10.10. Deviation: MRPT
 /// `SO<3>::jacob_dexpe_de(x)` returns the w = 0 value whatever x. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, INVALID_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    matrix_out(out, || Ok(so3::jacob_dexp_dw(&unsafe { w_in(w)? })))
+    matrix_out(out, || Ok(so3::jacob_dexp_dw(&pass!(w_in(w)?))))
 }
 
 /// `out` (3x9, columns vec(R) column-major) = tutorial eq. 10.11 as corrected:
@@ -170,28 +174,29 @@ pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) 
 /// θ = π: INVALID_ARGUMENT within a relative 1e-8 below π; prefer
 /// `rigid_so3_left_jacobian_inverse` on the manifold. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_jacob_dlogv_dv(rot: *const f64, out: *mut f64) -> rigid_status {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
     matrix_out(out, || {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let r = unsafe { read_rotation(rot)? };
+        let r = input!(read_rotation(rot)?);
         away_from_pi(&r)?;
         Ok(so3::jacob_dlogv_dv(&r))
     })
 }
 
-/// `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = [e_i]× of
+/// `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = \[e_i\]× of
 /// so(3) (tutorial eq. 9.6). Statuses: OK, NULL_ARGUMENT.
+///
+/// \ingroup lie
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_generators(out: *mut f64) -> rigid_status {
     super::guard::guard(|| {
         super::guard::required(out)?;
         for (i, g) in so3::generators().iter().enumerate() {
-            // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-            unsafe { super::guard::write_matrix(out.add(9 * i), g) };
+            output!(super::guard::write_matrix(out.add(9 * i), g));
         }
         Ok(())
     })

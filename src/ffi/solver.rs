@@ -10,7 +10,8 @@
 
 use super::camera::{camera_in, rigid_pinhole};
 use super::guard::{
-    FfiResult, array_bytes, flag, guard, read, read_finite, read_matrix_any, required, write, write_if,
+    FfiResult, array_bytes, flag, guard, input, output, pass, read, read_finite, read_matrix_any, required, write,
+    write_if,
 };
 use super::status::rigid_status;
 use super::status::rigid_status::*;
@@ -28,6 +29,8 @@ use std::ffi::{c_char, c_void};
 
 /// A least-squares problem: its variables (poses and points, each free or
 /// fixed), its factors, and the file id of each variable. Opaque.
+///
+/// \ingroup solver
 pub struct rigid_problem {
     problem: Problem,
     ids: Vec<u64>,
@@ -35,80 +38,136 @@ pub struct rigid_problem {
 
 /// `method` of `rigid_solver_options`: Levenberg–Marquardt (Nielsen's
 /// damping update on λ·diag(H)).
+///
+/// \ingroup solver
 pub const RIGID_SOLVER_LM: i32 = 0;
 /// `method` of `rigid_solver_options`: Gauss–Newton (undamped); a step
 /// that does not lower the cost stops the solve (`RIGID_STOP_NO_DECREASE`).
+///
+/// \ingroup solver
 pub const RIGID_SOLVER_GN: i32 = 1;
 /// `method`: Powell's dogleg in a trust region (docs/solver.md): the
 /// Gauss–Newton step where it fits in the radius, which grows and shrinks
 /// with how well the linear model predicts the cost.
+///
+/// \ingroup solver
 pub const RIGID_SOLVER_DOGLEG: i32 = 2;
 /// `damping` of `rigid_solver_options`: λ·diag(H), the diagonal clamped to
 /// [1e-6, 1e32] (Marquardt's scaling, as Ceres).
+///
+/// \ingroup solver
 pub const RIGID_DAMPING_MARQUARDT: i32 = 0;
 /// `damping`: λ·I (GTSAM's default).
+///
+/// \ingroup solver
 pub const RIGID_DAMPING_IDENTITY: i32 = 1;
 /// `initialization` of `rigid_solver_options`: the poses start where the
 /// problem holds them.
+///
+/// \ingroup solver
 pub const RIGID_INITIALIZE_NONE: i32 = 0;
 /// `initialization`: the free poses of a pure pose graph (relative-pose
 /// factors and priors only) start from the chordal relaxation of the
 /// rotations and then linear translations (Carlone et al., ICRA 2015);
 /// other problems start where they are.
+///
+/// \ingroup solver
 pub const RIGID_INITIALIZE_CHORDAL: i32 = 1;
 /// `robust` of `rigid_solver_options`: plain least squares.
+///
+/// \ingroup solver
 pub const RIGID_ROBUST_NONE: i32 = 0;
 /// `robust`: Huber's kernel of width `robust_width` (in σ).
+///
+/// \ingroup solver
 pub const RIGID_ROBUST_HUBER: i32 = 1;
 /// `robust`: Cauchy's kernel of width `robust_width` (in σ).
+///
+/// \ingroup solver
 pub const RIGID_ROBUST_CAUCHY: i32 = 2;
 /// `increment`: poses updated as x ← e^ε·x (tutorial eq. 10.6).
+///
+/// \ingroup solver
 pub const RIGID_INCREMENT_LEFT: i32 = 0;
 /// `increment`: poses updated as x ← x·e^ε (tutorial eq. 10.7).
+///
+/// \ingroup solver
 pub const RIGID_INCREMENT_RIGHT: i32 = 1;
 /// `format` of the file functions: g2o's `VERTEX_SE3:QUAT` / `EDGE_SE3:QUAT`
 /// / `FIX`, the information for g2o's own error `[t; q_v]` (files written
 /// by g2o): its rotation block is read as `S·Ω·S`, S = diag(1,1,1,½,½,½).
+///
+/// \ingroup solver
 pub const RIGID_FORMAT_G2O: i32 = 0;
 /// `format`: TORO's `VERTEX3` / `EDGE3`, information entries over (x, y, z,
 /// roll, pitch, yaw), translation first, as MRPT reads them.
+///
+/// \ingroup solver
 pub const RIGID_FORMAT_TORO: i32 = 1;
 /// `format`: TORO, information entries over (roll, pitch, yaw, x, y, z),
 /// rotation first, as GTSAM reads them.
+///
+/// \ingroup solver
 pub const RIGID_FORMAT_TORO_ROTATION_FIRST: i32 = 2;
 /// `format`: g2o's lines, the information on the rotation's log ω, used as
 /// is: how GTSAM, Ceres's `pose_graph_3d` and SE-Sync read the public
 /// benchmark files (docs/solver.md).
+///
+/// \ingroup solver
 pub const RIGID_FORMAT_G2O_LOG: i32 = 3;
 /// `kind` of `rigid_problem_variable`: an SE(3) pose.
+///
+/// \ingroup solver
 pub const RIGID_VARIABLE_POSE: i32 = 0;
 /// `kind`: an R³ point.
+///
+/// \ingroup solver
 pub const RIGID_VARIABLE_POINT: i32 = 1;
 /// `kind`: a vector of 1 to 6 entries (`rigid_problem_add_vector`).
+///
+/// \ingroup solver
 pub const RIGID_VARIABLE_VECTOR: i32 = 2;
 /// `stop` of `rigid_solver_summary`: ‖g‖∞ ≤ gradient_tolerance.
+///
+/// \ingroup solver
 pub const RIGID_STOP_GRADIENT: i32 = 0;
 /// `stop`: ‖δ‖ ≤ step_tolerance·(‖x‖ + step_tolerance).
+///
+/// \ingroup solver
 pub const RIGID_STOP_STEP: i32 = 1;
 /// `stop`: an accepted step lowered the cost by at most cost_tolerance·F.
+///
+/// \ingroup solver
 pub const RIGID_STOP_COST: i32 = 2;
 /// `stop`: max_iterations reached.
+///
+/// \ingroup solver
 pub const RIGID_STOP_MAX_ITERATIONS: i32 = 3;
 /// `stop`: no free variable or no factor; nothing was done.
+///
+/// \ingroup solver
 pub const RIGID_STOP_NOTHING_TO_DO: i32 = 4;
 /// `stop`: the normal equations could not be factored even damped by 1e16
 /// (LM) or undamped (GN); the last accepted estimate is kept.
+///
+/// \ingroup solver
 pub const RIGID_STOP_SINGULAR: i32 = 5;
 /// `stop`: the callback returned non-zero.
+///
+/// \ingroup solver
 pub const RIGID_STOP_INTERRUPTED: i32 = 6;
 /// `stop`: a Gauss–Newton step did not lower the cost; it was refused and
 /// the last estimate kept.
+///
+/// \ingroup solver
 pub const RIGID_STOP_NO_DECREASE: i32 = 7;
 
 /// The method, its start and its stopping rules;
 /// `rigid_solver_options_default` writes the defaults, `size` included.
 /// The struct grows at its end: a caller built against an older header
 /// passes its smaller `size`, and the fields beyond it take their defaults.
+///
+/// \ingroup solver
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_solver_options {
@@ -149,6 +208,8 @@ pub struct rigid_solver_options {
 /// One iteration: the cost F = ½Σρ(rᵀΩr) after it, ‖g‖∞ and ‖δ‖ of its
 /// linearization, λ, whether its step was accepted (1) or not (0), and the
 /// seconds since the solve began.
+///
+/// \ingroup solver
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_solver_iteration {
@@ -170,6 +231,8 @@ pub struct rigid_solver_iteration {
 
 /// What a solve did (χ² = 2·cost without a robust kernel), and where its
 /// time went, in seconds.
+///
+/// \ingroup solver
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_solver_summary {
@@ -222,10 +285,14 @@ type size_t = usize;
 
 /// Called after each iteration with the iteration and the caller's `user`
 /// pointer; return 0 to go on, non-zero to stop (`RIGID_STOP_INTERRUPTED`).
+///
+/// \ingroup solver
 pub type rigid_solver_callback =
     Option<unsafe extern "C" fn(iteration: *const rigid_solver_iteration, user: *mut c_void) -> i32>;
 
 /// Where a file is malformed: its 1-based line and a NUL-terminated message.
+///
+/// \ingroup solver
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct rigid_read_error {
@@ -343,8 +410,7 @@ impl rigid_solver_options {
 unsafe fn options_in(options: *const rigid_solver_options) -> FfiResult<Options> {
     let mut o = rigid_solver_options::defaults();
     if !options.is_null() {
-        // SAFETY: `options` is not NULL (checked) and valid for reads of its leading `size` field (ffi contract 1).
-        let size: size_t = unsafe { read(options.cast::<size_t>())? };
+        let size: size_t = input!(read(options.cast::<size_t>())?);
         if !(OPTIONS_MIN_SIZE..=size_of::<rigid_solver_options>()).contains(&size) {
             return Err(RIGID_STATUS_INVALID_ARGUMENT);
         }
@@ -389,32 +455,36 @@ unsafe fn add_variable(p: *mut rigid_problem, value: Variable, fixed: i32, out_i
 
 /// Writes the defaults of every option into `out`. Statuses: OK,
 /// NULL_ARGUMENT.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_solver_options_default(out: *mut rigid_solver_options) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out, rigid_solver_options::defaults()) };
+        output!(write(out, rigid_solver_options::defaults()));
         Ok(())
     })
 }
 
 /// A new, empty problem into `*out` (allocates; free it with
 /// `rigid_problem_free`). Statuses: OK, NULL_ARGUMENT.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_new(out: *mut *mut rigid_problem) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out, new_handle(Problem::new(), Vec::new())) };
+        output!(write(out, new_handle(Problem::new(), Vec::new())));
         Ok(())
     })
 }
 
 /// Frees a problem of `rigid_problem_new` or `rigid_problem_read`; NULL does
 /// nothing. The handle must not be used afterwards.
+///
+/// \ingroup solver
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_free(p: *mut rigid_problem) {
     if !p.is_null() {
@@ -427,6 +497,8 @@ pub unsafe extern "C" fn rigid_problem_free(p: *mut rigid_problem) {
 /// ... in the order of addition, shared with points) into `out_id`
 /// (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT (flag, record).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_pose(
@@ -436,16 +508,16 @@ pub unsafe extern "C" fn rigid_problem_add_pose(
     out_id: *mut size_t,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: `initial` is NULL (rejected) or valid for reads (ffi contract 1).
-        let x = unsafe { read(initial)? }.to_core()?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { add_variable(p, Variable::Pose(x), fixed, out_id) }
+        let x = input!(read(initial)?).to_core()?;
+        pass!(add_variable(p, Variable::Pose(x), fixed, out_id))
     })
 }
 
 /// Adds a point variable at `xyz` (3 doubles), fixed (1) or free (0); its id
 /// into `out_id` (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT (flag).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_point(
@@ -455,15 +527,15 @@ pub unsafe extern "C" fn rigid_problem_add_point(
     out_id: *mut size_t,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: `xyz` is NULL (rejected) or valid for reads of 3 doubles (ffi contract 1).
-        let v = unsafe { read_finite::<3>(xyz)? };
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { add_variable(p, Variable::Point(Vec3::from(v)), fixed, out_id) }
+        let v = input!(read_finite::<3>(xyz)?);
+        pass!(add_variable(p, Variable::Point(Vec3::from(v)), fixed, out_id))
     })
 }
 
 /// Fixes (1) or frees (0) variable `id`. Statuses: OK, NULL_ARGUMENT,
 /// UNKNOWN_VARIABLE, INVALID_ARGUMENT (flag).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_set_fixed(p: *mut rigid_problem, id: size_t, fixed: i32) -> rigid_status {
@@ -479,6 +551,8 @@ pub unsafe extern "C" fn rigid_problem_set_fixed(p: *mut rigid_problem, id: size
 /// row-major information `info` over rigid's (t, ω) order (tutorial §10.3).
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, UNKNOWN_VARIABLE,
 /// INVALID_ARGUMENT (a point id, from = to, record), NOT_SYMMETRIC_PSD.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_between(
@@ -489,8 +563,7 @@ pub unsafe extern "C" fn rigid_problem_add_between(
     info: *const f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (z, info) = unsafe { (read(z)?.to_core()?, read_matrix_any::<6, 6>(info)?) };
+        let (z, info) = input!((read(z)?.to_core()?, read_matrix_any::<6, 6>(info)?));
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
         h.problem.add_between(from, to, &z, &info).map_err(status_of)
@@ -499,6 +572,8 @@ pub unsafe extern "C" fn rigid_problem_add_between(
 
 /// Adds the pose prior `r = log(Z⁻¹·X)` with the 6x6 information `info`.
 /// Statuses: as `rigid_problem_add_between`.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_prior(
@@ -508,8 +583,7 @@ pub unsafe extern "C" fn rigid_problem_add_prior(
     info: *const f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (z, info) = unsafe { (read(z)?.to_core()?, read_matrix_any::<6, 6>(info)?) };
+        let (z, info) = input!((read(z)?.to_core()?, read_matrix_any::<6, 6>(info)?));
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
         h.problem.add_prior(pose, &z, &info).map_err(status_of)
@@ -520,6 +594,8 @@ pub unsafe extern "C" fn rigid_problem_add_prior(
 /// 10.25), `z` 3 doubles, `info` 3x3. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose where a point is
 /// needed or the reverse), NOT_SYMMETRIC_PSD.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_point_observation(
@@ -530,8 +606,7 @@ pub unsafe extern "C" fn rigid_problem_add_point_observation(
     info: *const f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (z, info) = unsafe { (read_finite::<3>(z)?, read_matrix_any::<3, 3>(info)?) };
+        let (z, info) = input!((read_finite::<3>(z)?, read_matrix_any::<3, 3>(info)?));
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
         h.problem.add_point_observation(pose, point, &Vec3::from(z), &info).map_err(status_of)
@@ -548,8 +623,7 @@ unsafe fn vector_in(p: *const f64, dim: size_t) -> FfiResult<solver::Vector> {
     }
     let mut v = [0.0; 6];
     for (k, slot) in v.iter_mut().enumerate().take(dim) {
-        // SAFETY: `p` is not NULL (checked) and valid for reads of `dim` doubles (ffi contract 1, 3).
-        *slot = unsafe { p.add(k).read_unaligned() };
+        *slot = input!(p.add(k).read_unaligned());
     }
     super::guard::finite(&v)?;
     solver::Vector::new(&v[..dim]).ok_or(RIGID_STATUS_INVALID_ARGUMENT)
@@ -563,8 +637,7 @@ unsafe fn information_in(p: *const f64, dim: usize) -> FfiResult<crate::se3::Mat
     let mut m = crate::se3::Mat6::zeros();
     for r in 0..dim {
         for c in 0..dim {
-            // SAFETY: `p` is not NULL (checked) and valid for reads of dim² doubles (ffi contract 1).
-            m[(r, c)] = unsafe { p.add(r * dim + c).read_unaligned() };
+            m[(r, c)] = input!(p.add(r * dim + c).read_unaligned());
         }
     }
     Ok(m)
@@ -574,6 +647,8 @@ unsafe fn information_in(p: *const f64, dim: usize) -> FfiResult<crate::se3::Mat
 /// intrinsics, biases; moved by `v ← v + δ`), fixed (1) or free (0), its id
 /// into `out_id` (optional). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT (dim, fixed).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_vector(
@@ -584,16 +659,16 @@ pub unsafe extern "C" fn rigid_problem_add_vector(
     out_id: *mut size_t,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: `values` is NULL (rejected) or valid for reads of `dim` doubles (ffi contract 1, 3).
-        let v = unsafe { vector_in(values, dim)? };
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { add_variable(p, Variable::Vector(v), fixed, out_id) }
+        let v = input!(vector_in(values, dim)?);
+        pass!(add_variable(p, Variable::Vector(v), fixed, out_id))
     })
 }
 
 /// The current value of vector `id` into `out` (`dim` doubles, the
 /// vector's length). Statuses: OK, NULL_ARGUMENT, UNKNOWN_VARIABLE,
 /// INVALID_ARGUMENT (not a vector, or another length).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_vector(
@@ -610,8 +685,7 @@ pub unsafe extern "C" fn rigid_problem_vector(
             None => Err(RIGID_STATUS_UNKNOWN_VARIABLE),
             Some(Variable::Vector(v)) if v.dim() == dim => {
                 for (k, &e) in v.as_slice().iter().enumerate() {
-                    // SAFETY: `out` is not NULL (checked) and valid for writes of `dim` doubles (ffi contract 1).
-                    unsafe { write(out.add(k), e) };
+                    output!(write(out.add(k), e));
                 }
                 Ok(())
             }
@@ -623,6 +697,8 @@ pub unsafe extern "C" fn rigid_problem_vector(
 /// Sets vector `id` to the `dim` doubles `values` (its length). Statuses:
 /// OK, NULL_ARGUMENT, NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (not a
 /// vector, or another length).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_set_vector(
@@ -632,8 +708,7 @@ pub unsafe extern "C" fn rigid_problem_set_vector(
     dim: size_t,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: `values` is NULL (rejected) or valid for reads of `dim` doubles (ffi contract 1, 3).
-        let v = unsafe { vector_in(values, dim)? };
+        let v = input!(vector_in(values, dim)?);
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
         h.problem.set_variable(id, &Variable::Vector(v)).map_err(status_of)
@@ -644,6 +719,8 @@ pub unsafe extern "C" fn rigid_problem_set_vector(
 /// `info` of its length `dim`). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// UNKNOWN_VARIABLE, INVALID_ARGUMENT (not a vector of length `dim`),
 /// NOT_SYMMETRIC_PSD.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_vector_prior(
@@ -654,8 +731,7 @@ pub unsafe extern "C" fn rigid_problem_add_vector_prior(
     info: *const f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer is NULL (rejected) or valid for reads of dim, dim² doubles (ffi contract 1, 3).
-        let (z, info) = unsafe { (vector_in(z, dim)?, information_in(info, dim)?) };
+        let (z, info) = input!((vector_in(z, dim)?, information_in(info, dim)?));
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
         let mut zv = crate::se3::Vec6::zeros();
@@ -671,6 +747,8 @@ pub unsafe extern "C" fn rigid_problem_add_vector_prior(
 /// NULL_ARGUMENT, NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose
 /// where a point is needed or the reverse; a normal not of unit length
 /// within 1e-9), NOT_SYMMETRIC_PSD.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_point_on_plane(
@@ -682,8 +760,7 @@ pub unsafe extern "C" fn rigid_problem_add_point_on_plane(
     info: *const f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer is NULL (rejected) or valid for reads of 3 and 1 doubles (ffi contract 1).
-        let (n, info) = unsafe { (read_finite::<3>(normal)?, information_in(info, 1)?) };
+        let (n, info) = input!((read_finite::<3>(normal)?, information_in(info, 1)?));
         if !offset.is_finite() {
             return Err(RIGID_STATUS_NON_FINITE);
         }
@@ -705,6 +782,8 @@ pub unsafe extern "C" fn rigid_problem_add_point_on_plane(
 /// SLAM setup: no kernel on odometry, Cauchy on loop closures. Statuses:
 /// OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (no such factor, kind,
 /// width < 0).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_set_robust(
@@ -734,6 +813,8 @@ pub unsafe extern "C" fn rigid_problem_set_robust(
 /// at a pose (the camera's pose in the world; tutorial §11.2–11.3): `r =
 /// h(p ⊖ X) − uv`, `info` 2x2 (px⁻²). Statuses: as
 /// `rigid_problem_add_point_observation`.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_add_projection(
@@ -745,8 +826,7 @@ pub unsafe extern "C" fn rigid_problem_add_projection(
     info: *const f64,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (c, uv, info) = unsafe { (camera_in(camera)?, read_finite::<2>(uv)?, read_matrix_any::<2, 2>(info)?) };
+        let (c, uv, info) = input!((camera_in(camera)?, read_finite::<2>(uv)?, read_matrix_any::<2, 2>(info)?));
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
         h.problem.add_projection(pose, point, &c, &Vec2::from(uv), &Mat2::from(info)).map_err(status_of)
@@ -755,6 +835,8 @@ pub unsafe extern "C" fn rigid_problem_add_projection(
 
 /// The numbers of variables and factors (each output optional). Statuses:
 /// OK, NULL_ARGUMENT.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_counts(
@@ -777,6 +859,8 @@ pub unsafe extern "C" fn rigid_problem_counts(
 /// Variable `id`: its kind (`RIGID_VARIABLE_*`), whether fixed (1/0), and
 /// its id in the file it was read from (else `id`); each output optional.
 /// Statuses: OK, NULL_ARGUMENT, UNKNOWN_VARIABLE.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_variable(
@@ -808,6 +892,8 @@ pub unsafe extern "C" fn rigid_problem_variable(
 
 /// The current value of pose `id` into `out`. Statuses: OK, NULL_ARGUMENT,
 /// UNKNOWN_VARIABLE, INVALID_ARGUMENT (a point).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_pose(
@@ -823,8 +909,7 @@ pub unsafe extern "C" fn rigid_problem_pose(
             None => Err(RIGID_STATUS_UNKNOWN_VARIABLE),
             Some(Variable::Point(_) | Variable::Vector(_)) => Err(RIGID_STATUS_INVALID_ARGUMENT),
             Some(Variable::Pose(x)) => {
-                // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
-                unsafe { write(out, rigid_pose3d::from_core(x)) };
+                output!(write(out, rigid_pose3d::from_core(x)));
                 Ok(())
             }
         }
@@ -834,6 +919,8 @@ pub unsafe extern "C" fn rigid_problem_pose(
 /// Sets pose `id` to `value` (a start, or a peer's estimate to evaluate).
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, UNKNOWN_VARIABLE,
 /// INVALID_ARGUMENT (a point, record).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_set_pose(
@@ -842,8 +929,7 @@ pub unsafe extern "C" fn rigid_problem_set_pose(
     value: *const rigid_pose3d,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: `value` is NULL (rejected) or valid for reads (ffi contract 1).
-        let x = unsafe { read(value)? }.to_core()?;
+        let x = input!(read(value)?).to_core()?;
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
         h.problem.set_variable(id, &Variable::Pose(x)).map_err(status_of)
@@ -852,12 +938,13 @@ pub unsafe extern "C" fn rigid_problem_set_pose(
 
 /// Sets point `id` to `xyz` (3 doubles). Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_set_point(p: *mut rigid_problem, id: size_t, xyz: *const f64) -> rigid_status {
     guard(|| {
-        // SAFETY: `xyz` is NULL (rejected) or valid for reads of 3 doubles (ffi contract 1).
-        let v = unsafe { read_finite::<3>(xyz)? };
+        let v = input!(read_finite::<3>(xyz)?);
         // SAFETY: the handle contract.
         let h = unsafe { problem_mut(p)? };
         h.problem.set_variable(id, &Variable::Point(Vec3::from(v))).map_err(status_of)
@@ -866,6 +953,8 @@ pub unsafe extern "C" fn rigid_problem_set_point(p: *mut rigid_problem, id: size
 
 /// The current value of point `id` into `out` (3 doubles). Statuses: OK,
 /// NULL_ARGUMENT, UNKNOWN_VARIABLE, INVALID_ARGUMENT (a pose).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_point(p: *const rigid_problem, id: size_t, out: *mut f64) -> rigid_status {
@@ -877,8 +966,7 @@ pub unsafe extern "C" fn rigid_problem_point(p: *const rigid_problem, id: size_t
             None => Err(RIGID_STATUS_UNKNOWN_VARIABLE),
             Some(Variable::Pose(_) | Variable::Vector(_)) => Err(RIGID_STATUS_INVALID_ARGUMENT),
             Some(Variable::Point(v)) => {
-                // SAFETY: `out` is not NULL (checked) and valid for writes of 3 doubles (ffi contract 1).
-                unsafe { write(out.cast::<[f64; 3]>(), [v.x, v.y, v.z]) };
+                output!(write(out.cast::<[f64; 3]>(), [v.x, v.y, v.z]));
                 Ok(())
             }
         }
@@ -890,6 +978,8 @@ pub unsafe extern "C" fn rigid_problem_point(p: *const rigid_problem, id: size_t
 /// names (what makes `rigid_problem_optimize` return UNCONSTRAINED), into
 /// `out`; SIZE_MAX when every free variable is held. Statuses: OK,
 /// NULL_ARGUMENT.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_unconstrained(p: *const rigid_problem, out: *mut size_t) -> rigid_status {
@@ -897,8 +987,7 @@ pub unsafe extern "C" fn rigid_problem_unconstrained(p: *const rigid_problem, ou
         required(out)?;
         // SAFETY: the handle contract.
         let h = unsafe { problem_ref(p)? };
-        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out, h.problem.unconstrained().unwrap_or(size_t::MAX)) };
+        output!(write(out, h.problem.unconstrained().unwrap_or(size_t::MAX)));
         Ok(())
     })
 }
@@ -908,6 +997,8 @@ pub unsafe extern "C" fn rigid_problem_unconstrained(p: *const rigid_problem, ou
 /// a kernel). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT
 /// (options out of their ranges, a kernel's width ≤ 0 among them),
 /// BEHIND_CAMERA, NOT_REPRESENTABLE.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_cost(
@@ -923,8 +1014,7 @@ pub unsafe extern "C" fn rigid_problem_cost(
         if !f.is_finite() {
             return Err(RIGID_STATUS_NOT_REPRESENTABLE);
         }
-        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out, f) };
+        output!(write(out, f));
         Ok(())
     })
 }
@@ -973,6 +1063,8 @@ fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
 /// beyond the double range), INVALID_ARGUMENT (options, or `iterations`
 /// NULL with `capacity` > 0), UNCONSTRAINED, BEHIND_CAMERA (a projection at
 /// the initial values), OUT_OF_MEMORY (the factorization; nothing changed).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_optimize(
@@ -1026,6 +1118,8 @@ pub unsafe extern "C" fn rigid_problem_optimize(
 /// INVALID_ARGUMENT (options, or a fixed variable), UNKNOWN_VARIABLE,
 /// UNCONSTRAINED, BEHIND_CAMERA, SINGULAR (H not positive definite),
 /// OUT_OF_MEMORY.
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_marginal(
@@ -1034,8 +1128,7 @@ pub unsafe extern "C" fn rigid_problem_marginal(
     id: size_t,
     out: *mut f64,
 ) -> rigid_status {
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { rigid_problem_marginals(p, options, &id, 1, out, size_t::MAX) }
+    pass!(rigid_problem_marginals(p, options, &id, 1, out, size_t::MAX))
 }
 
 /// The marginal covariances of the `n` variables `ids` from one
@@ -1044,6 +1137,8 @@ pub unsafe extern "C" fn rigid_problem_marginal(
 /// d² per vector of length d; all or nothing). Statuses: as
 /// `rigid_problem_marginal`, and BUFFER_TOO_SMALL (`size` below the blocks'
 /// total; nothing written).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_marginals(
@@ -1060,8 +1155,7 @@ pub unsafe extern "C" fn rigid_problem_marginals(
             return Err(RIGID_STATUS_NULL_ARGUMENT);
         }
         array_bytes::<size_t>(n)?;
-        // SAFETY: `ids` is not NULL (checked) and valid for reads of `n` ids (ffi contract 1, 3).
-        let ids = unsafe { std::slice::from_raw_parts(ids, n) };
+        let ids = input!(std::slice::from_raw_parts(ids, n));
         // SAFETY: the handle contract; `options` is NULL or valid for reads (ffi contract 1).
         let (h, o) = unsafe { (problem_ref(p)?, options_in(options)?) };
         let cov = h.problem.marginal_covariances(&o, ids).map_err(status_of)?;
@@ -1074,8 +1168,7 @@ pub unsafe extern "C" fn rigid_problem_marginals(
         for m in &blocks {
             for r in 0..m.nrows() {
                 for c in 0..m.ncols() {
-                    // SAFETY: `out` is not NULL (checked) and valid for writes of the blocks' `total` ≤ `size` doubles (ffi contract 1).
-                    unsafe { write(out.add(k), m[(r, c)]) };
+                    output!(write(out.add(k), m[(r, c)]));
                     k += 1;
                 }
             }
@@ -1118,6 +1211,8 @@ fn read_error(line: usize, message: &str) -> rigid_read_error {
 /// composing its edges. On PARSE_ERROR, `error` (optional) receives the
 /// line and what is wrong there. Statuses: OK, NULL_ARGUMENT,
 /// INVALID_ARGUMENT (format), PARSE_ERROR (not UTF-8, or a malformed line).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_read(
@@ -1129,8 +1224,7 @@ pub unsafe extern "C" fn rigid_problem_read(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: `text` is NULL (rejected) or valid for reads of `len` bytes (ffi contract 1, 3).
-        let bytes = unsafe { text_in(text, len)? };
+        let bytes = input!(text_in(text, len)?);
         let order = format_in(format)?;
         let fail = |line: usize, msg: &str| {
             // SAFETY: `error` is NULL (skipped) or valid for writes (ffi contract 1).
@@ -1156,8 +1250,7 @@ pub unsafe extern "C" fn rigid_problem_read(
             _ => fail(0, "the graph cannot be a problem"),
         })?;
         let ids = graph.vertices.iter().map(|v| v.id).collect();
-        // SAFETY: `out` is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out, new_handle(problem, ids)) };
+        output!(write(out, new_handle(problem, ids)));
         Ok(())
     })
 }
@@ -1170,6 +1263,8 @@ pub unsafe extern "C" fn rigid_problem_read(
 /// (format), BUFFER_TOO_SMALL, NOT_REPRESENTABLE (an information entry
 /// beyond the double range in the format's convention: above DBL_MAX/4 in
 /// a rotation row for `RIGID_FORMAT_G2O`).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_problem_write(
@@ -1202,8 +1297,7 @@ pub unsafe extern "C" fn rigid_problem_write(
             FileFormat::Toro(o) => g2o::write_toro(&g, o, &mut text),
         }
         .map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { text_out(text.as_bytes(), buf, size, out_len) }
+        pass!(text_out(text.as_bytes(), buf, size, out_len))
     })
 }
 
@@ -1225,8 +1319,7 @@ unsafe fn points_in<const K: usize>(p: *const f64, n: size_t) -> FfiResult<Vec<n
         return Err(RIGID_STATUS_NULL_ARGUMENT);
     }
     array_bytes::<[f64; K]>(n)?;
-    // SAFETY: `p` is not NULL (checked) and valid for reads of n·K doubles (ffi contract 1, 3).
-    let values = unsafe { std::slice::from_raw_parts(p, n * K) };
+    let values = input!(std::slice::from_raw_parts(p, n * K));
     let mut out = Vec::new();
     out.try_reserve_exact(n).map_err(|_| RIGID_STATUS_OUT_OF_MEMORY)?;
     out.extend(values.chunks_exact(K).map(nalgebra::SVector::<f64, K>::from_column_slice));
@@ -1264,6 +1357,8 @@ unsafe fn estimate_out(
 /// start; n beyond the address space; σ ≤ 0; record), SINGULAR (degenerate
 /// matches), BEHIND_CAMERA (a point behind the camera at the start),
 /// NOT_REPRESENTABLE, OUT_OF_MEMORY (the copies of the matches).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_solver_pnp(
@@ -1283,16 +1378,10 @@ pub unsafe extern "C" fn rigid_solver_pnp(
         array_bytes::<[f64; 3]>(n)?;
         // SAFETY: each pointer is NULL (rejected or, for `initial`, absent) or valid for reads (ffi contract 1, 3).
         let (pixels, points, cam) = unsafe { (points_in::<2>(uv, n)?, points_in::<3>(xyz, n)?, camera_in(camera)?) };
-        let start = if initial.is_null() {
-            None
-        } else {
-            // SAFETY: `initial` is not NULL (checked) and valid for reads (ffi contract 1).
-            Some(unsafe { read(initial)? }.to_core()?)
-        };
+        let start = if initial.is_null() { None } else { Some(input!(read(initial)?).to_core()?) };
         let e = crate::estimation::pnp(&pixels, &points, &cam, sigma, start.as_ref(), &Options::default())
             .map_err(estimation_status)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { estimate_out(&e, out, out_cov, summary) }
+        pass!(estimate_out(&e, out, out_cov, summary))
     })
 }
 
@@ -1305,6 +1394,8 @@ pub unsafe extern "C" fn rigid_solver_pnp(
 /// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n < 3, n beyond the address
 /// space, σ ≤ 0), SINGULAR (collinear points), NOT_REPRESENTABLE,
 /// OUT_OF_MEMORY (the copies of the matches).
+///
+/// \ingroup solver
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_solver_register(
@@ -1318,10 +1409,8 @@ pub unsafe extern "C" fn rigid_solver_register(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer is NULL (rejected) or valid for reads of n x 3 doubles (ffi contract 1, 3).
-        let (l, w) = unsafe { (points_in::<3>(local, n)?, points_in::<3>(world, n)?) };
+        let (l, w) = input!((points_in::<3>(local, n)?, points_in::<3>(world, n)?));
         let e = crate::estimation::register(&l, &w, sigma, &Options::default()).map_err(estimation_status)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { estimate_out(&e, out, out_cov, summary) }
+        pass!(estimate_out(&e, out, out_cov, summary))
     })
 }

@@ -1,7 +1,7 @@
 //! Exports for spherical coordinates of a point seen from a pose and
 //! `isHorizontal` (MRPT `CPose3D` / `CPose3DQuat` members).
 
-use super::guard::{FfiResult, finite, finite_out, guard, read, required, write, write_optional};
+use super::guard::{FfiResult, finite, finite_out, guard, input, output, read, required, write, write_optional};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -29,6 +29,8 @@ fn point_of(p: &rigid_point3d) -> FfiResult<Vec3> {
 /// origin; MRPT's −asin(lz/range) loses digits within 1e-4 rad of ±90°).
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT
 /// (record), NOT_REPRESENTABLE.
+///
+/// \ingroup spherical
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_spherical_coordinates(
@@ -42,8 +44,7 @@ pub unsafe extern "C" fn rigid_pose3d_spherical_coordinates(
         required(out_range)?;
         required(out_yaw)?;
         required(out_pitch)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (p, g) = unsafe { (read(p)?.to_core()?, read(point)?) };
+        let (p, g) = input!((read(p)?.to_core()?, read(point)?));
         let l = p.inverse_compose_point(&point_of(&g)?, None, None, None);
         finite_out(l.as_slice())?;
         let v = range_yaw_pitch(&l);
@@ -63,6 +64,8 @@ pub unsafe extern "C" fn rigid_pose3d_spherical_coordinates(
 /// NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT (a Jacobian requested for a
 /// point on the pose's z axis, where yaw has none; MRPT throws at range 0
 /// and divides by zero on the axis), NOT_REPRESENTABLE.
+///
+/// \ingroup spherical
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_spherical_coordinates(
@@ -78,8 +81,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_spherical_coordinates(
         required(out_range)?;
         required(out_yaw)?;
         required(out_pitch)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (p, g) = unsafe { (read(p)?.to_core()?, read(point)?) };
+        let (p, g) = input!((read(p)?.to_core()?, read(point)?));
         let g = point_of(&g)?;
         let jacobians = !out_dryp_dpoint.is_null() || !out_dryp_dpose.is_null();
         let (mut dl_dpoint, mut dl_dpose) = (Mat3::zeros(), Mat3x7::zeros());
@@ -99,12 +101,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_spherical_coordinates(
             finite_out(a.as_slice())?;
             finite_out(b.as_slice())?;
         }
-        // SAFETY: the outputs are not NULL (checked) or optional (NULL skipped), valid for writes (ffi contract 1); every input was read before (2).
-        unsafe {
+        output!({
             write_ryp(v, out_range, out_yaw, out_pitch);
             write_optional(out_dryp_dpoint, &a);
             write_optional(out_dryp_dpose, &b);
-        }
+        });
         Ok(())
     })
 }
@@ -113,6 +114,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_spherical_coordinates(
 /// `tolerance` (rad) of 0 or ±π and roll within it of 0 or ±π (the angles of
 /// `rigid_pose3d_get_yaw_pitch_roll`), else 0. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (record).
+///
+/// \ingroup spherical
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_is_horizontal(
@@ -122,11 +125,9 @@ pub unsafe extern "C" fn rigid_pose3d_is_horizontal(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read(p)? }.to_core()?;
+        let p = input!(read(p)?).to_core()?;
         finite(&[tolerance])?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out, i32::from(is_horizontal(&p, tolerance))) };
+        output!(write(out, i32::from(is_horizontal(&p, tolerance))));
         Ok(())
     })
 }

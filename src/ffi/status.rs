@@ -4,6 +4,8 @@ use std::ffi::c_char;
 
 /// Result of a rigid call. `RIGID_STATUS_OK` is 0; the other codes are fixed
 /// and never reused. On any status but OK the outputs are left untouched.
+///
+/// \ingroup status
 #[repr(i32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum rigid_status {
@@ -106,6 +108,8 @@ impl rigid_status {
 
 /// A static, NUL-terminated English message for a status code; "unknown status"
 /// for a code that is not a `rigid_status`. Never NULL; do not free.
+///
+/// \ingroup status
 #[unsafe(no_mangle)]
 pub extern "C" fn rigid_status_str(status: i32) -> *const c_char {
     let msg = rigid_status::from_code(status).map_or("unknown status\0", |s| s.message());

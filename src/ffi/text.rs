@@ -2,7 +2,7 @@
 //! `fromString`). The writers take a caller's buffer and its size, as
 //! `snprintf`; the readers take a text and its length (no NUL needed).
 
-use super::guard::{FfiResult, guard, read, required, write, write_if};
+use super::guard::{FfiResult, guard, input, output, pass, read, required, write, write_if};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
@@ -11,12 +11,18 @@ use std::ffi::c_char;
 
 /// `format` of the text writers: MRPT's `asString`, `"[%f %f ...]"` (6
 /// decimals; a `rigid_pose3d`'s angles in degrees), byte for byte.
+///
+/// \ingroup text
 pub const RIGID_TEXT_MRPT: i32 = 0;
 /// `format` of the text writers: every number as C's `%.17g`, so that the
 /// readers return the same doubles (docs/conventions.md says where a pose's
 /// angles cannot: a double of degrees does not name every double of radians).
+///
+/// \ingroup text
 pub const RIGID_TEXT_EXACT: i32 = 1;
 /// Bytes, with the terminating NUL, that hold any text the writers produce.
+///
+/// \ingroup text
 pub const RIGID_TEXT_CAPACITY: usize = 2560;
 
 fn text_format(format: i32) -> FfiResult<TextFormat> {
@@ -42,8 +48,7 @@ unsafe fn write_text(
     let mut tmp = [0u8; RIGID_TEXT_CAPACITY];
     let mut w = ByteWriter::new(&mut tmp[..RIGID_TEXT_CAPACITY - 1]);
     write_row(&mut w, values, format).map_err(|_| RIGID_STATUS_PANIC)?;
-    // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-    unsafe { text_out(w.written(), buf, size, out_len) }
+    pass!(text_out(w.written(), buf, size, out_len))
 }
 
 /// Copies `text` and a NUL into `buf` (`size` bytes) and its length into
@@ -95,6 +100,8 @@ fn parse_status(e: ParseError) -> rigid_status {
 /// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (format,
 /// record), BUFFER_TOO_SMALL (`size` ≤ the length), NOT_REPRESENTABLE (a
 /// cached angle beyond 1e306 rad, whose degrees overflow).
+///
+/// \ingroup text
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_as_string(
@@ -105,11 +112,9 @@ pub unsafe extern "C" fn rigid_pose3d_as_string(
     out_len: *mut usize,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: `p` is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read(p)? }.to_core()?;
+        let p = input!(read(p)?).to_core()?;
         let format = text_format(format)?;
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { write_text(&pose3d_row(&p, format), format, buf, size, out_len) }
+        pass!(write_text(&pose3d_row(&p, format), format, buf, size, out_len))
     })
 }
 
@@ -117,6 +122,8 @@ pub unsafe extern "C" fn rigid_pose3d_as_string(
 /// `CPose3DQuat::asString`), into `buf`, as `rigid_pose3d_as_string`.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT
 /// (format), BUFFER_TOO_SMALL.
+///
+/// \ingroup text
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_as_string(
@@ -127,13 +134,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_as_string(
     out_len: *mut usize,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: `p` is NULL (rejected) or valid for reads (ffi contract 1).
-        let r = unsafe { read(p)? };
+        let r = input!(read(p)?);
         r.to_core()?;
         let format = text_format(format)?;
         let values = [r.x, r.y, r.z, r.qr, r.qx, r.qy, r.qz];
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { write_text(&values, format, buf, size, out_len) }
+        pass!(write_text(&values, format, buf, size, out_len))
     })
 }
 
@@ -145,6 +150,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_as_string(
 /// hexadecimal); nothing else may follow it (MRPT ignores the rest of a
 /// row: docs/deviations.md). Statuses: OK, NULL_ARGUMENT, PARSE_ERROR,
 /// NOT_REPRESENTABLE (a number, or its radians, beyond the double range).
+///
+/// \ingroup text
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_from_string(
@@ -154,11 +161,9 @@ pub unsafe extern "C" fn rigid_pose3d_from_string(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: `text` is NULL (rejected) or valid for reads of `len` bytes (ffi contract 1, 3).
-        let p = pose3d_from_text(unsafe { text_in(text, len)? }).map_err(parse_status)?;
+        let p = pose3d_from_text(input!(text_in(text, len)?)).map_err(parse_status)?;
         let r = rigid_pose3d::checked_from_core(&p)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, r) };
+        output!(write(out, r));
         Ok(())
     })
 }
@@ -167,6 +172,8 @@ pub unsafe extern "C" fn rigid_pose3d_from_string(
 /// qz]"`, the quaternion stored as given (MRPT `CPose3DQuat::fromString`;
 /// not normalized). The grammar of `rigid_pose3d_from_string`. Statuses:
 /// OK, NULL_ARGUMENT, PARSE_ERROR, ZERO_QUATERNION, NOT_REPRESENTABLE.
+///
+/// \ingroup text
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_from_string(
@@ -176,10 +183,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_from_string(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: `text` is NULL (rejected) or valid for reads of `len` bytes (ffi contract 1, 3).
-        let p = pose3d_quat_from_text(unsafe { text_in(text, len)? }).map_err(parse_status)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d_quat::from_core(&p)) };
+        let p = pose3d_quat_from_text(input!(text_in(text, len)?)).map_err(parse_status)?;
+        output!(write(out, rigid_pose3d_quat::from_core(&p)));
         Ok(())
     })
 }

@@ -1,12 +1,14 @@
 //! The `#[repr(C)]` types of the ABI and their one conversion each to the core.
 
-use super::guard::{FfiResult, finite, read, scalar_out};
+use super::guard::{FfiResult, finite, input, read, scalar_out};
 use super::status::rigid_status::{self, *};
 use crate::quaternion::in_unit_band;
 use crate::tolerance::{QUAT_COMPONENT_RANGE, QUAT_NORM_SQR_RANGE, nan_probe};
 use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
 
 /// A 3D point or vector (MRPT `TPoint3D`).
+///
+/// \ingroup records
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_point3d {
@@ -20,6 +22,8 @@ pub struct rigid_point3d {
 
 /// A quaternion `qr + qx i + qy j + qz k`, scalar first (MRPT `CQuaternionDouble`).
 /// Functions that use it as a rotation take the rotation of `q/‖q‖`.
+///
+/// \ingroup records
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_quaternion {
@@ -43,6 +47,8 @@ pub struct rigid_quaternion {
 /// zero-initialized record) is `RIGID_STATUS_NOT_A_ROTATION`. Build poses with
 /// `RIGID_POSE3D_IDENTITY` or the `rigid_pose3d_identity` and
 /// `rigid_pose3d_from_*` functions.
+///
+/// \ingroup records
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_pose3d {
@@ -68,6 +74,8 @@ pub struct rigid_pose3d {
 
 /// A 3D pose as translation and quaternion `[x y z qr qx qy qz]` (MRPT
 /// `CPose3DQuat`). rigid's constructors store a unit quaternion.
+///
+/// \ingroup records
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct rigid_pose3d_quat {
@@ -201,7 +209,7 @@ impl rigid_pose3d {
         (s == 0.0) & (self.flag_word() <= 1) & !self.zero_first_row()
     }
     /// [`Self::to_core`] without the finiteness of `x, y, z, rot`: for exports
-    /// that check them through their output ([`super::guard::finite_through`]).
+    /// that check them through their output (`guard::finite_through`).
     #[inline(always)]
     pub fn to_core_deferred(&self) -> FfiResult<Pose3D> {
         match self.flag_word() {
@@ -325,8 +333,7 @@ pub(crate) unsafe fn unit_band_quaternion(q: *const rigid_quaternion) -> Option<
     if q.is_null() {
         return None;
     }
-    // SAFETY: `q` is not NULL (checked) and valid for reads (ffi contract 1).
-    let q = unsafe { q.read_unaligned() }.to_core();
+    let q = input!(q.read_unaligned()).to_core();
     in_unit_band(q.norm_sqr()).then_some(q)
 }
 
@@ -338,8 +345,7 @@ pub(crate) unsafe fn unit_band_pose3d_quat(p: *const rigid_pose3d_quat) -> Optio
     if p.is_null() {
         return None;
     }
-    // SAFETY: `p` is not NULL (checked) and valid for reads (ffi contract 1).
-    let r = unsafe { p.read_unaligned() };
+    let r = input!(p.read_unaligned());
     let q = Quaternion::new(r.qr, r.qx, r.qy, r.qz);
     let t_finite = nan_probe(r.x) + nan_probe(r.y) + nan_probe(r.z) == 0.0;
     (t_finite & in_unit_band(q.norm_sqr())).then(|| Pose3DQuat { t: Vec3::new(r.x, r.y, r.z), q })
@@ -385,34 +391,29 @@ fn cold_rescaling(r: f64, x: f64, y: f64, z: f64) -> FfiResult<i32> {
 /// A pose whose `x, y, z, rot` are checked later ([`rigid_pose3d::to_core_deferred`]).
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d_deferred(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { read(p)? }.to_core_deferred()
+    input!(read(p)?).to_core_deferred()
 }
 
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d_quat_deferred(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { read(p)? }.to_core_deferred()
+    input!(read(p)?).to_core_deferred()
 }
 
 #[inline(always)]
 pub(crate) unsafe fn read_point(p: *const rigid_point3d) -> FfiResult<Vec3> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let v = unsafe { read(p)? };
+    let v = input!(read(p)?);
     finite(&[v.x, v.y, v.z])?;
     Ok(v.to_vec())
 }
 
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { read(p)? }.to_core()
+    input!(read(p)?).to_core()
 }
 
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d_quat(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    unsafe { read(p)? }.to_core()
+    input!(read(p)?).to_core()
 }
 
 /// `out` = `f` of the record at `p`, read by `read` ([`scalar_out`]).
@@ -453,15 +454,13 @@ pub(crate) unsafe fn scalar_of_pair<R, T>(
 
 #[inline(always)]
 pub(crate) unsafe fn read_rotation_quaternion(p: *const rigid_quaternion) -> FfiResult<Quaternion> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    rotation_quaternion(&unsafe { read(p)? })
+    rotation_quaternion(&input!(read(p)?))
 }
 
 /// A row-major 3x3 rotation (checked by [`crate::so3::is_rotation`]).
 #[inline(always)]
 pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let m = unsafe { super::guard::read_matrix::<3, 3>(p)? };
+    let m = input!(super::guard::read_matrix::<3, 3>(p)?);
     if !crate::so3::is_rotation(&m) {
         return Err(RIGID_STATUS_NOT_A_ROTATION);
     }
@@ -472,8 +471,7 @@ pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
 /// (0, 0, 0, 1) within the rotation tolerance, else `INVALID_ARGUMENT`.
 #[inline(always)]
 pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> {
-    // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-    let m = unsafe { super::guard::read_matrix::<4, 4>(p)? };
+    let m = input!(super::guard::read_matrix::<4, 4>(p)?);
     let tol = crate::tolerance::ROTATION_TOLERANCE;
     let last = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)] - 1.0];
     if last.iter().any(|v| v.abs() > tol) {

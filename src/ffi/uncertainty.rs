@@ -4,7 +4,9 @@
 //! point through a Gaussian quaternion pose, and the conversion Jacobians.
 
 use super::batch::array_overlap;
-use super::guard::{FfiResult, finite_out, guard, read, read_finite, required, write, write_matrix};
+use super::guard::{
+    FfiResult, finite_out, guard, input, output, pass, read, read_finite, required, write, write_matrix,
+};
 use super::pdf_types::*;
 use super::pdf_types::{read_pdf6 as in6, read_pdf7 as in7};
 use super::status::rigid_status;
@@ -23,6 +25,8 @@ fn scaled_flag(normalized: i32) -> FfiResult<bool> {
 /// 2.5.8). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (normalized, record), SINGULAR (C not
 /// positive definite), NOT_REPRESENTABLE (a density beyond the double range).
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_evaluate_pdf(
@@ -33,12 +37,10 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_evaluate_pdf(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (g, x) = unsafe { (in6(g)?, read(x)?.to_core()?) };
+        let (g, x) = input!((in6(g)?, read(x)?.to_core()?));
         let v = g.evaluate_pdf(&x, scaled_flag(normalized)?)?;
         finite_out(&[v])?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, v) };
+        output!(write(out, v));
         Ok(())
     })
 }
@@ -50,6 +52,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_evaluate_pdf(
 /// (MRPT returns garbage there, 8e13 at the mean). Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD, INVALID_ARGUMENT
 /// (normalized), SINGULAR, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(
@@ -60,8 +64,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (g, xr) = unsafe { (in7(g)?, read(x)?) };
+        let (g, xr) = input!((in7(g)?, read(x)?));
         xr.to_core()?;
         let x = crate::Pose3DQuat {
             t: crate::Vec3::new(xr.x, xr.y, xr.z),
@@ -69,8 +72,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(
         };
         let v = g.evaluate_pdf(&x, scaled_flag(normalized)?)?;
         finite_out(&[v])?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, v) };
+        output!(write(out, v));
         Ok(())
     })
 }
@@ -79,6 +81,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_evaluate_pdf(
 /// `getCovarianceEntropy`, ε the double epsilon as MRPT's floor). Statuses:
 /// OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, NOT_SYMMETRIC_PSD,
 /// INVALID_ARGUMENT (record).
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_get_covariance_entropy(
@@ -87,10 +91,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_get_covariance_entropy(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in6(g)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, covariance_entropy(&g.cov)) };
+        let g = input!(in6(g)?);
+        output!(write(out, covariance_entropy(&g.cov)));
         Ok(())
     })
 }
@@ -98,6 +100,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_get_covariance_entropy(
 /// `½(7 + 7·ln 2π + ln max(det C, ε))` into `out` (MRPT
 /// `CPose3DQuatPDFGaussian::getCovarianceEntropy`). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(
@@ -106,10 +110,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in7(g)? };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, covariance_entropy(&g.cov)) };
+        let g = input!(in7(g)?);
+        output!(write(out, covariance_entropy(&g.cov)));
         Ok(())
     })
 }
@@ -152,6 +154,8 @@ unsafe fn draw_many<const D: usize, R>(
 /// must not overlap. Every sample is checked before any is written.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// NOT_SYMMETRIC_PSD, INVALID_ARGUMENT (n, overlap, record), NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_many_samples(
@@ -161,15 +165,13 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_many_samples(
     out: *mut rigid_pose3d,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in6(g)? };
+        let g = input!(in6(g)?);
         let l = cholesky_psd(&g.cov);
         let sample = |z: &[f64; 6]| {
             let s = rigid_pose3d::from_core(&g.sample_with(&l, z));
             if s.is_valid() { Ok(s) } else { Err(RIGID_STATUS_NOT_REPRESENTABLE) }
         };
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { draw_many(z, n, out, sample) }
+        pass!(draw_many(z, n, out, sample))
     })
 }
 
@@ -178,6 +180,8 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_draw_many_samples(
 /// renormalized, as MRPT). `z` and `out` must not overlap. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, NOT_SYMMETRIC_PSD,
 /// INVALID_ARGUMENT (n, overlap), NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_many_samples(
@@ -187,16 +191,14 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_many_samples(
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
     guard(|| {
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let g = unsafe { in7(g)? };
+        let g = input!(in7(g)?);
         let l = cholesky_psd(&g.cov);
         let sample = |z: &[f64; 7]| {
             let s = g.sample_with(&l, z);
             finite_out(&[s.t.x, s.t.y, s.t.z, s.q.r, s.q.x, s.q.y, s.q.z])?;
             Ok(rigid_pose3d_quat::from_core(&s))
         };
-        // SAFETY: the export's pointers are passed on unchanged, as the ffi contract (1-3) gives them.
-        unsafe { draw_many(z, n, out, sample) }
+        pass!(draw_many(z, n, out, sample))
     })
 }
 
@@ -205,6 +207,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_draw_many_samples(
 /// `rigid_pose3d_quat_compose_point` (tutorial eq. 3.8–3.10). Beyond MRPT.
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION,
 /// NOT_SYMMETRIC_PSD, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose_point(
@@ -214,12 +218,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose_point(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (p, l) = unsafe { (in7(p)?, read(l)?.to_core()?) };
+        let (p, l) = input!((in7(p)?, read(l)?.to_core()?));
         let g = Point3DGaussian::compose_from_quat(&p, &l).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         let o = rigid_point3d_pdf_gaussian::from_core(&g)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, o) };
+        output!(write(out, o));
         Ok(())
     })
 }
@@ -227,6 +229,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_compose_point(
 /// `out = g ⊖ p = R(q)ᵀ(g − t)` for independent Gaussians (tutorial eq.
 /// 4.3–4.5). Beyond MRPT. Statuses: as
 /// `rigid_pose3d_quat_pdf_gaussian_compose_point`.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_compose_point(
@@ -236,12 +240,10 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_compose_point(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (p, g) = unsafe { (in7(p)?, read(g)?.to_core()?) };
+        let (p, g) = input!((in7(p)?, read(g)?.to_core()?));
         let l = Point3DGaussian::inverse_compose_from_quat(&g, &p).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         let o = rigid_point3d_pdf_gaussian::from_core(&l)?;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, o) };
+        output!(write(out, o));
         Ok(())
     })
 }
@@ -251,15 +253,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_inverse_compose_point(
 /// 2.8), as MRPT's linear `CPose3DQuatPDFGaussian(const CPose3DPDFGaussian&)`
 /// uses. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT (record).
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_to_quat_jacobian(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read(p)? }.to_core()?;
-        // SAFETY: the output is not NULL (checked) and valid for writes of 42 doubles (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &conversion::pose3d_to_quat_jacobian(&p)) };
+        let p = input!(read(p)?).to_core()?;
+        output!(write_matrix(out, &conversion::pose3d_to_quat_jacobian(&p)));
         Ok(())
     })
 }
@@ -269,6 +271,8 @@ pub unsafe extern "C" fn rigid_pose3d_to_quat_jacobian(p: *const rigid_pose3d, o
 /// `CPose3DPDFGaussian(const CPose3DQuatPDFGaussian&)` uses (exact at gimbal
 /// lock, where MRPT's is not). Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION, NOT_REPRESENTABLE.
+///
+/// \ingroup gaussian
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_to_pose3d_jacobian(
@@ -277,8 +281,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_to_pose3d_jacobian(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let r = unsafe { read(p)? };
+        let r = input!(read(p)?);
         let p = r.to_core()?;
         let mut j = conversion::quat_to_pose3d_jacobian(&p).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         // A quaternion beyond the normal range was rescaled by an exact power
@@ -294,8 +297,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_to_pose3d_jacobian(
             }
         }
         finite_out(j.as_slice())?;
-        // SAFETY: the output is not NULL (checked) and valid for writes of 42 doubles (ffi contract 1); every input was read before (2).
-        unsafe { write_matrix(out, &j) };
+        output!(write_matrix(out, &j));
         Ok(())
     })
 }

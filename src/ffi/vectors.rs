@@ -1,7 +1,7 @@
 //! Exports for the vector forms and the equality of the pose types (MRPT
 //! `asVectorVal`, `getAs12Vector`, `setFrom12Vector`, `operator==`).
 
-use super::guard::{guard, read, read_finite, required, write};
+use super::guard::{guard, input, output, read, read_finite, required, write};
 use super::status::rigid_status;
 use super::types::*;
 use crate::{Mat3, Pose3D, Vec3};
@@ -9,16 +9,16 @@ use crate::{Mat3, Pose3D, Vec3};
 /// `out` (6) = `[x y z yaw pitch roll]` (MRPT `CPose3D::asVectorVal` /
 /// `asVector`; the angles of `rigid_pose3d_get_yaw_pitch_roll`). Statuses:
 /// OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+///
+/// \ingroup matrix
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_as_vector(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read(p)? }.to_core()?;
+        let p = input!(read(p)?).to_core()?;
         let [y, pi, r] = p.yaw_pitch_roll();
-        // SAFETY: the output is not NULL (checked) and valid for writes of 6 doubles (ffi contract 1); every input was read before (2).
-        unsafe { write(out.cast::<[f64; 6]>(), [p.t.x, p.t.y, p.t.z, y, pi, r]) };
+        output!(write(out.cast::<[f64; 6]>(), [p.t.x, p.t.y, p.t.z, y, pi, r]));
         Ok(())
     })
 }
@@ -26,18 +26,18 @@ pub unsafe extern "C" fn rigid_pose3d_as_vector(p: *const rigid_pose3d, out: *mu
 /// `out` (12) = `[r11 r21 r31 r12 r22 r32 r13 r23 r33 tx ty tz]`, R by
 /// columns, then t (MRPT `CPose3D::getAs12Vector`). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT.
+///
+/// \ingroup matrix
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_get_as_12_vector(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let p = unsafe { read(p)? }.to_core()?;
+        let p = input!(read(p)?).to_core()?;
         let mut v = [0.0; 12];
         v[..9].copy_from_slice(p.rot.as_slice()); // nalgebra stores by columns
         v[9..].copy_from_slice(p.t.as_slice());
-        // SAFETY: the output is not NULL (checked) and valid for writes of 12 doubles (ffi contract 1); every input was read before (2).
-        unsafe { write(out.cast::<[f64; 12]>(), v) };
+        output!(write(out.cast::<[f64; 12]>(), v));
         Ok(())
     })
 }
@@ -46,20 +46,20 @@ pub unsafe extern "C" fn rigid_pose3d_get_as_12_vector(p: *const rigid_pose3d, o
 /// `CPose3D::setFrom12Vector`, `CPose3D(CVectorFixedDouble<12>)`); R stored
 /// as given. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION (R
 /// beyond the 1e-9 tolerance; MRPT does not check).
+///
+/// \ingroup matrix
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_from_12_vector(v: *const f64, out: *mut rigid_pose3d) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let v = unsafe { read_finite::<12>(v)? };
+        let v = input!(read_finite::<12>(v)?);
         let rot = Mat3::from_column_slice(&v[..9]);
         if !crate::so3::is_rotation(&rot) {
             return Err(rigid_status::RIGID_STATUS_NOT_A_ROTATION);
         }
         let p = Pose3D::from_rotation_translation(rot, Vec3::new(v[9], v[10], v[11]));
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
-        unsafe { write(out, rigid_pose3d::from_core(&p)) };
+        output!(write(out, rigid_pose3d::from_core(&p)));
         Ok(())
     })
 }
@@ -69,6 +69,8 @@ pub unsafe extern "C" fn rigid_pose3d_from_12_vector(v: *const f64, out: *mut ri
 /// MRPT's `operator==` is `tol_t` = 0, `tol_rot` = 1e-6. Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT (a tolerance
 /// out of range, record).
+///
+/// \ingroup matrix
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_equal(
@@ -80,8 +82,7 @@ pub unsafe extern "C" fn rigid_pose3d_equal(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (a, b) = unsafe { (read(a)?, read(b)?) };
+        let (a, b) = input!((read(a)?, read(b)?));
         // The statuses of an invalid record, as every reader gives them.
         a.to_core()?;
         b.to_core()?;
@@ -94,8 +95,7 @@ pub unsafe extern "C" fn rigid_pose3d_equal(
         let largest = |d: &[f64]| d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let t_eq = largest(&[a.x - b.x, a.y - b.y, a.z - b.z]) <= tol_t;
         let r_eq = largest(&core::array::from_fn::<f64, 9, _>(|k| a.rot[k] - b.rot[k])) < tol_rot;
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out, i32::from(t_eq && r_eq)) };
+        output!(write(out, i32::from(t_eq && r_eq)));
         Ok(())
     })
 }
@@ -104,6 +104,8 @@ pub unsafe extern "C" fn rigid_pose3d_equal(
 /// exactly (MRPT `operator==`); tolerance > 0, t within it and the
 /// quaternions within it up to sign (the same rotation). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, ZERO_QUATERNION, INVALID_ARGUMENT (tolerance < 0).
+///
+/// \ingroup matrix
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_pose3d_quat_equal(
@@ -114,8 +116,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_equal(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        // SAFETY: each pointer read is NULL (rejected) or valid for reads (ffi contract 1).
-        let (ra, rb) = unsafe { (read(a)?, read(b)?) };
+        let (ra, rb) = input!((read(a)?, read(b)?));
         ra.to_core()?;
         rb.to_core()?;
         super::guard::finite(&[tolerance])?;
@@ -129,8 +130,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_equal(
             let near = |s: f64| (0..7).all(|k| (x[k] - if k < 3 { y[k] } else { s * y[k] }).abs() <= tolerance);
             near(1.0) || near(-1.0)
         };
-        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1).
-        unsafe { write(out, i32::from(eq)) };
+        output!(write(out, i32::from(eq)));
         Ok(())
     })
 }

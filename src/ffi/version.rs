@@ -6,6 +6,8 @@ use std::ffi::c_char;
 
 /// The library version as a static string "MAJOR.MINOR.PATCH", equal to the
 /// header's `RIGID_VERSION_MAJOR`, `_MINOR` and `_PATCH`. Never NULL; do not free.
+///
+/// \ingroup status
 #[unsafe(no_mangle)]
 pub extern "C" fn rigid_version() -> *const c_char {
     concat!(env!("CARGO_PKG_VERSION"), "\0").as_ptr().cast()

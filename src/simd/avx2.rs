@@ -55,7 +55,7 @@ pub unsafe fn pose3d_compose(a: *const f64, b: *const f64, out: *mut f64) -> boo
 
 /// `out[k] = a[k] ⊕ b[k]` for k < n `rigid_pose3d` records by
 /// [`pose3d_compose`]'s arithmetic, when all 2n inputs pass
-/// [`pose3d_all_plain`]; false, nothing written, otherwise.
+/// `pose3d_all_plain`; false, nothing written, otherwise.
 ///
 /// # Safety
 /// The CPU has AVX2; n records behind each pointer; `out` is disjoint from

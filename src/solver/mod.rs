@@ -14,8 +14,9 @@
 //!
 //! The normal equations `H δ = −g` are assembled in the lower triangle of a
 //! sparse matrix whose pattern is computed once per solve and factored by
-//! [`linear`]: faer's supernodal Cholesky on an AMD ordering of the
-//! variables' blocks, dense at [`DENSE_MAX`] unknowns or fewer.
+//! `linear`: faer's sparse Cholesky (simplicial for small systems,
+//! supernodal above) on an AMD ordering of the variables' blocks, dense at
+//! [`DENSE_MAX`] unknowns or fewer.
 #![forbid(unsafe_code)]
 
 use crate::camera::{Pinhole, Vec2};
