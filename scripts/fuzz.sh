@@ -6,6 +6,7 @@
 # libFuzzer with AddressSanitizer on the harness.
 #
 #   scripts/fuzz.sh [SECONDS] [CORPUS_DIR]
+#   scripts/fuzz.sh --minimize
 #
 # SECONDS (default 120) bounds the ABI run, and a quarter of it (at least
 # 20 s) the run of the least-squares handle on hostile files
@@ -13,10 +14,17 @@
 # receives the ABI run's new inputs; `-merge=1` into fuzz/corpus keeps it
 # small. Prints libFuzzer's final statistics; exits non-zero on a crash or a
 # broken contract (the reproducer is written to build/fuzz/).
+# --minimize rewrites fuzz/corpus as the smallest subset that keeps its
+# coverage (libFuzzer's -merge=1) and prints the counts before and after.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/packages.sh
 ensure_packages clang-19 libclang-rt-19-dev libfuzzer-19-dev python3
+minimize=0
+if [ "${1:-}" = "--minimize" ]; then
+  minimize=1
+  shift
+fi
 seconds="${1:-120}"
 out=build/fuzz
 mkdir -p "$out"
@@ -38,6 +46,22 @@ python3 scripts/gen_abi_table.py include/rigid.h "$out/abi_table.h"
 clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -Iinclude -I"$out" -Ic_tests fuzz/abi_fuzz.c target/fuzz/"$triple"/release/librigid.a -lm -lpthread -ldl \
   -o "$out/abi_fuzz"
+clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+  -Iinclude fuzz/problem_fuzz.c target/fuzz/"$triple"/release/librigid.a -lm -lpthread -ldl -o "$out/problem_fuzz"
+
+if [ "$minimize" = 1 ]; then
+  # The ABI corpus (fuzz/problem_corpus holds three named seed files).
+  merged="$out/merged"
+  rm -rf "$merged"
+  mkdir -p "$merged"
+  before=$(ls fuzz/corpus | wc -l)
+  "$out/abi_fuzz" -merge=1 -timeout=10 -rss_limit_mb=2048 "$merged" fuzz/corpus > "$out/merge.log" 2>&1
+  rm -rf fuzz/corpus
+  mv "$merged" fuzz/corpus
+  echo "fuzz/corpus: $before inputs, $(ls fuzz/corpus | wc -l) after -merge=1 (commit the change)"
+  exit 0
+fi
+
 "$out/abi_fuzz" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
   -artifact_prefix="$out/" "$corpus"
 
@@ -47,7 +71,5 @@ pcorpus="$out/problem_corpus"
 rm -rf "$pcorpus"
 mkdir -p "$pcorpus"
 cp fuzz/problem_corpus/* "$pcorpus"/
-clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -Iinclude fuzz/problem_fuzz.c target/fuzz/"$triple"/release/librigid.a -lm -lpthread -ldl -o "$out/problem_fuzz"
 "$out/problem_fuzz" -max_total_time="$(( seconds / 4 > 20 ? seconds / 4 : 20 ))" -print_final_stats=1 -timeout=10 \
   -rss_limit_mb=2048 -max_len=8192 -artifact_prefix="$out/problem-" "$pcorpus"

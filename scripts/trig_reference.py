@@ -11,7 +11,7 @@ sides of the π/4 quadrant boundaries, and the ends of the polynomial path.
 
 Run: python3 scripts/trig_reference.py > tests/data/trig_reference.txt
 
-With --coefficients it prints instead the polynomials of src/trig.rs:
+With --coefficients it prints instead the polynomials of src/geometry/trig.rs:
 Chebyshev fits (mpmath's chebyfit) in z = x² on [0, (π/4)²] of
 (sin x/x − 1)/z (degree 6) and (cos x − 1 + z/2)/z² (degree 5), their
 coefficients rounded to doubles, and the worst relative error each then

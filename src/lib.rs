@@ -2,38 +2,37 @@
 //! transformation parameterizations and on-manifold optimization*, mirroring
 //! MRPT 2.5.8's `CPose3D`, `CPose3DQuat` and `CQuaternion`, with a C ABI.
 //!
-//! The core (every module but [`ffi`] and the AVX2 kernels of [`simd`]) is
-//! safe Rust on nalgebra, organised by the tutorial's concepts. Matrices in the core are nalgebra (column-major) types;
-//! the C ABI converts them to row-major arrays in `src/ffi/`.
+//! Three products over one C ABI, each a folder of safe Rust on nalgebra,
+//! organised by the tutorial's concepts:
+//! - [`geometry`]: the SE(3) core (rotations, poses, SO(3)/SE(3), Jacobians,
+//!   the manifold ⊕/⊖);
+//! - [`extras`]: what MRPT offers around its poses (Gaussian poses and
+//!   their propagation, interpolation, averages, text, the pinhole camera,
+//!   batches);
+//! - [`solver`]: on-manifold least squares (tutorial §10): the problem and
+//!   its factors, pose graphs, g2o and TORO files, PnP and registration.
+//!
+//! Every module of the three is also at the crate root (`rigid::se3`,
+//! `rigid::g2o`, …): that is the Rust API. [`ffi`] is the C ABI (rigid.h),
+//! the only place with `unsafe` code besides the AVX2 kernels it calls
+//! (`simd`, hidden here); matrices in the core are nalgebra (column-major)
+//! types, which the C ABI converts to row-major arrays.
 
-pub mod pose3d;
-pub mod pose3d_quat;
-pub mod pose_or_point;
-pub mod quaternion;
-mod scale;
-pub mod se3;
-pub mod so3;
-pub mod spherical;
-pub mod text;
-pub mod tolerance;
-pub mod trig;
-pub mod ypr;
-
-pub mod average;
-pub mod batch;
-pub mod camera;
-pub mod estimation;
-pub mod factors;
-pub mod g2o;
-pub mod gaussian;
-pub mod interpolation;
-pub mod jacobians;
-pub mod manifold;
-pub mod pose_graph;
-pub mod simd;
+pub mod extras;
+pub mod geometry;
 pub mod solver;
 
 pub mod ffi;
+#[doc(hidden)]
+pub mod simd;
+
+// Every module at the root, whichever product it belongs to.
+pub use extras::{average, batch, camera, gaussian, interpolation, spherical, text};
+pub(crate) use geometry::scale;
+pub use geometry::{
+    jacobians, manifold, pose_or_point, pose3d, pose3d_quat, quaternion, se3, so3, tolerance, trig, ypr,
+};
+pub use solver::{estimation, factors, g2o, pose_graph};
 
 pub use pose_or_point::PoseOrPoint;
 pub use pose3d::Pose3D;

@@ -21,10 +21,10 @@ fn fresh(script: &str, checked_in: &str) {
 
 #[test]
 fn ldlt_kernels_are_fresh() {
-    fresh("scripts/gen_ldlt.py", "src/gaussian/ldlt_unrolled.rs");
+    fresh("scripts/gen_ldlt.py", "src/extras/gaussian/ldlt_unrolled.rs");
 }
 
 #[test]
 fn composition_covariance_kernels_are_fresh() {
-    fresh("scripts/gen_compose_cov.py", "src/gaussian/compose_unrolled.rs");
+    fresh("scripts/gen_compose_cov.py", "src/extras/gaussian/compose_unrolled.rs");
 }

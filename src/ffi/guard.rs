@@ -149,6 +149,7 @@ pub(crate) fn finite(values: &[f64]) -> FfiResult<()> {
 ///   (the rotation Rᵀ is copied);
 /// - `rigid_pose3d_rotate_vector`, `_inverse_rotate_vector`: `R·v`, with t
 ///   (not a leaf) checked before.
+///
 /// `tests/nonfinite_inputs.rs` puts a NaN or ±∞ in each double of each input
 /// of these exports, beside exact zeros that turn ∞·0 into NaN.
 #[inline(always)]

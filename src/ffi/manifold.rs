@@ -40,7 +40,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_manifold_plus(
 }
 
 /// Ceres `Manifold::PlusJacobian`: `out` (7x6) = ∂(x ⊞ δ)/∂δ at δ = 0 =
-/// [[I, −\[t\]×], [0, ½·Q_R(q)[:, 1..4]]]. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
+/// [[I, −[t]×], [0, ½·Q_R(q)[:, 1..4]]]. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// ZERO_QUATERNION.
 ///
 /// \ingroup lie

@@ -46,6 +46,10 @@
 //! pitch, roll), `out_dr_dq` its converse). An optional one may be NULL.
 #![allow(non_camel_case_types)]
 #![allow(
+    rustdoc::broken_intra_doc_links,
+    reason = "the exports' comments are rigid.h's Doxygen text, where [ω]× is math, not a link"
+)]
+#![allow(
     clippy::missing_safety_doc,
     reason = "the exports share one safety contract, written once in this module's documentation"
 )]

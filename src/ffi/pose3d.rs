@@ -261,7 +261,7 @@ pub unsafe extern "C" fn rigid_pose3d_get_as_quaternion(
 /// `out_df_dpose` 3x6, columns (x, y, z, yaw, pitch, roll), eq. 3.2 at the pose's
 /// yaw/pitch/roll, or with `use_small_rot_approx` = 1 its value at yaw = pitch =
 /// roll = 0 (eq. 3.4, as MRPT);
-/// `out_df_dse3` 3x6 = [I | −\[global\]×], the left increment e^ε ⊕ p ⊕ local,
+/// `out_df_dse3` 3x6 = [I | −[global]×], the left increment e^ε ⊕ p ⊕ local,
 /// ε = (t, ω) (eq. 10.23).
 /// `out_global` may alias `local`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT (`use_small_rot_approx` not 0 or 1, bad `ypr_cached`), NOT_REPRESENTABLE.
@@ -375,7 +375,7 @@ unsafe fn write_point_and_jacobians<const CHECK: bool>(
 /// eq. 4.1). Optional row-major Jacobians, each skipped when NULL:
 /// `out_df_dpoint` 3x3 = Rᵀ;
 /// `out_df_dpose` 3x6 = [−Rᵀ | ∂Rᵀ/∂(yaw,pitch,roll)·(global − t)];
-/// `out_df_dse3` 3x6 = [−I | \[local\]×]: MRPT's convention, the right increment
+/// `out_df_dse3` 3x6 = [−I | [local]×]: MRPT's convention, the right increment
 /// (p ⊕ e^ε)⁻¹ ⊕ global, not the left one of eq. 10.25.
 /// `out_local` may alias `global`. Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT, NOT_REPRESENTABLE.

@@ -29,7 +29,7 @@ unsafe fn pose_out(out: *mut rigid_pose3d, f: impl FnOnce() -> FfiResult<Pose3D>
     })
 }
 
-/// `out` (4x4) = ξ^ = [\[ω\]× t; 0 0] (tutorial eq. 9.21). Statuses: OK,
+/// `out` (4x4) = ξ^ = [[ω]× t; 0 0] (tutorial eq. 9.21). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE.
 ///
 /// \ingroup lie
@@ -54,7 +54,7 @@ pub unsafe extern "C" fn rigid_se3_vee(m: *const f64, out: *mut f64) -> rigid_st
     })
 }
 
-/// `out` = e^ξ = [e^\[ω\]×, V(ω)·t; 0 1], the true exponential of SE(3)
+/// `out` = e^ξ = [e^[ω]×, V(ω)·t; 0 1], the true exponential of SE(3)
 /// (tutorial eq. 9.23–9.24). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT,
 /// NOT_REPRESENTABLE.
 ///
@@ -76,7 +76,7 @@ pub unsafe extern "C" fn rigid_se3_log(p: *const rigid_pose3d, out: *mut f64) ->
     matrix_out(out, || Ok(se3::log(&input!(read_pose3d(p)?))))
 }
 
-/// `out` = (e^\[ω\]×, t): MRPT's `Lie::SE<3>::exp`, the translation passed through
+/// `out` = (e^[ω]×, t): MRPT's `Lie::SE<3>::exp`, the translation passed through
 /// (not the exponential of SE(3)). Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 ///
 /// \ingroup lie
@@ -96,7 +96,7 @@ pub unsafe extern "C" fn rigid_se3_pseudo_log(p: *const rigid_pose3d, out: *mut 
     matrix_out(out, || Ok(se3::pseudo_log(&input!(read_pose3d(p)?))))
 }
 
-/// `out` (6x6) = Ad_p = [[R, \[t\]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
+/// `out` (6x6) = Ad_p = [[R, [t]×R], [0, R]]: p·e^ξ·p⁻¹ = e^(Ad_p ξ). Statuses: OK,
 /// NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION, INVALID_ARGUMENT, NOT_REPRESENTABLE.
 ///
 /// \ingroup lie
@@ -278,7 +278,7 @@ pub unsafe extern "C" fn rigid_se3_jacob_dexpedp_de(
     matrix_out(out, || input!(Ok(jac::jacob_dexpedp_de(&read_pose3d(d)?, &read_point(p)?))))
 }
 
-/// `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ\[p\]×] (tutorial eq.
+/// `out` (3x6) = ∂(p ⊖ (e^ε ⊕ D))/∂ε at 0 = [−R_Dᵀ | R_Dᵀ[p]×] (tutorial eq.
 /// 10.24–10.25, left increment; `rigid_pose3d_inverse_compose_point`'s df_dse3 is
 /// MRPT's right one). Statuses: OK, NULL_ARGUMENT, NON_FINITE, NOT_A_ROTATION,
 /// INVALID_ARGUMENT, NOT_REPRESENTABLE.

@@ -27,7 +27,7 @@ fn col(v: Vec3) -> SMatrix<f64, 3, 1> {
     v
 }
 
-/// `out` (3x3) = \[w\]×, the skew matrix with \[w\]× v = w × v (tutorial eq. 9.7).
+/// `out` (3x3) = [w]×, the skew matrix with [w]× v = w × v (tutorial eq. 9.7).
 /// Statuses: OK, NULL_ARGUMENT, NON_FINITE.
 ///
 /// \ingroup lie
@@ -37,7 +37,7 @@ pub unsafe extern "C" fn rigid_so3_hat(w: *const f64, out: *mut f64) -> rigid_st
     exact_matrix_out(out, || Ok(so3::hat(&pass!(any_w_in(w)?))))
 }
 
-/// `out` (3) = \[M\]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
+/// `out` (3) = [M]∇ of the skew part ½(M − Mᵀ) of the row-major 3x3 `m`
 /// (tutorial §9); finite for every finite `m`. MRPT's `SO<3>::vee_RmRt` is
 /// twice it (`rigid_so3_vee_rmrt`). Statuses: OK, NULL_ARGUMENT, NON_FINITE.
 ///
@@ -82,7 +82,7 @@ unsafe extern "C" fn so3_vee_rmrt_checked(m: *const f64, out: *mut f64) -> rigid
     })
 }
 
-/// `out` (3x3) = e^\[w\]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),
+/// `out` (3x3) = e^[w]× by Rodrigues (tutorial eq. 9.16; MRPT `SO<3>::exp`),
 /// accurate to 1 ulp-level at every θ, exact at 0. Statuses: OK, NULL_ARGUMENT, NON_FINITE,
 /// INVALID_ARGUMENT.
 ///
@@ -106,7 +106,7 @@ pub unsafe extern "C" fn rigid_so3_log(rot: *const f64, out: *mut f64) -> rigid_
     matrix_out(out, || Ok(col(so3::log(&input!(read_rotation(rot)?)))))
 }
 
-/// `out` (3x3) = J_l(w) = V(w) = I + B\[w\]× + C\[w\]×² (tutorial eq. 9.24): e^(w+δ) ≈
+/// `out` (3x3) = J_l(w) = V(w) = I + B[w]× + C[w]×² (tutorial eq. 9.24): e^(w+δ) ≈
 /// e^(J_l δ)·e^w. Statuses: OK, NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT.
 ///
 /// \ingroup lie
@@ -126,7 +126,7 @@ pub unsafe extern "C" fn rigid_so3_right_jacobian(w: *const f64, out: *mut f64) 
     matrix_out(out, || Ok(so3::right_jacobian(&pass!(w_in(w)?))))
 }
 
-/// `out` (3x3) = J_l⁻¹(w) = V⁻¹(w) = I − ½\[w\]× + D\[w\]×² (tutorial eq. 9.27; the
+/// `out` (3x3) = J_l⁻¹(w) = V⁻¹(w) = I − ½[w]× + D[w]×² (tutorial eq. 9.27; the
 /// on-manifold replacement of eq. 10.11, errata N5). Singular at ‖w‖ = 2πk,
 /// k ≥ 1: INVALID_ARGUMENT within a relative 1e-8 of one (entries beyond ~1e8,
 /// condition number beyond 1e8; so for every ‖w‖ above ~3e8) and for
@@ -156,8 +156,8 @@ pub unsafe extern "C" fn rigid_so3_right_jacobian_inverse(w: *const f64, out: *m
     })
 }
 
-/// `out` (9x3, rows vec(R) column-major) = ∂vec(e^\[w\]×)/∂w at any w: blocks
-/// −\[r_i\]×·J_l(w); at w = 0 the generators of tutorial eq. 10.10. Deviation: MRPT
+/// `out` (9x3, rows vec(R) column-major) = ∂vec(e^[w]×)/∂w at any w: blocks
+/// −[r_i]×·J_l(w); at w = 0 the generators of tutorial eq. 10.10. Deviation: MRPT
 /// `SO<3>::jacob_dexpe_de(x)` returns the w = 0 value whatever x. Statuses: OK, NULL_ARGUMENT,
 /// NON_FINITE, INVALID_ARGUMENT.
 ///
@@ -186,7 +186,7 @@ pub unsafe extern "C" fn rigid_so3_jacob_dlogv_dv(rot: *const f64, out: *mut f64
     })
 }
 
-/// `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = \[e_i\]× of
+/// `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = [e_i]× of
 /// so(3) (tutorial eq. 9.6). Statuses: OK, NULL_ARGUMENT.
 ///
 /// \ingroup lie

@@ -28,9 +28,13 @@ use linear::{Layout, Solver};
 use nalgebra::{DMatrix, Matrix2};
 use std::time::Instant;
 
+pub mod estimation;
 pub mod factor;
+pub mod factors;
+pub mod g2o;
 mod initialize;
 mod linear;
+pub mod pose_graph;
 
 pub use factor::Residual;
 pub use initialize::initialize;
