@@ -204,3 +204,27 @@ fn gaussian_exports_survive_garbage() {
     // The mix exercises both outcomes.
     assert!(ok > 800 && ok < 7_200, "{ok} successes of 8,000");
 }
+
+#[test]
+fn a_composition_beyond_the_double_range_is_not_representable() {
+    // Found by scripts/fuzz.sh: x ⊕ u overflows (x_t + R_x·u_t beyond
+    // f64::MAX) where its Jacobians do not. Asked for, it is
+    // NOT_REPRESENTABLE and nothing is written; not asked for, the
+    // Jacobians are.
+    let x = rigid_pose3d_quat { x: 1.7e308, y: 0.0, z: 0.0, qr: 1.0, qx: 0.0, qy: 0.0, qz: 0.0 };
+    let u = rigid_pose3d_quat { x: 1.5e307, y: 0.0, z: 0.0, qr: 1.0, qx: 0.0, qy: 0.0, qz: 0.0 };
+    let (mut dx, mut du) = ([7.0f64; 49], [7.0f64; 49]);
+    let mut c = rigid_pose3d_quat { x: 7.0, y: 7.0, z: 7.0, qr: 7.0, qx: 7.0, qy: 7.0, qz: 7.0 };
+    let before = c;
+    // SAFETY: every pointer is to a live local of the documented size.
+    let s =
+        unsafe { rigid_pose3d_quat_pdf_jacobians_pose_composition(&x, &u, dx.as_mut_ptr(), du.as_mut_ptr(), &mut c) };
+    assert_eq!(s, RIGID_STATUS_NOT_REPRESENTABLE);
+    assert_eq!((c, dx, du), (before, [7.0; 49], [7.0; 49]));
+    // SAFETY: as above; the composed pose is not asked for.
+    let s = unsafe {
+        rigid_pose3d_quat_pdf_jacobians_pose_composition(&x, &u, dx.as_mut_ptr(), du.as_mut_ptr(), std::ptr::null_mut())
+    };
+    assert_eq!(s, RIGID_STATUS_OK);
+    assert!(dx.iter().chain(&du).all(|v| v.is_finite()));
+}

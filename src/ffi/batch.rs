@@ -360,9 +360,80 @@ unsafe fn overflow_prepass<const C: usize>(
     if bad.get() { Err(RIGID_STATUS_NOT_REPRESENTABLE) } else { Ok(()) }
 }
 
+/// What the point batches need of a pose record: its checked pose, the map
+/// of points (or its inverse) with C columns of ∂f/∂pose (6 for
+/// `rigid_pose3d`'s se(3) increment, 7 for `rigid_pose3d_quat`'s), and the
+/// packed loop.
+trait PointMap<const C: usize>: Element {
+    fn checked(&self) -> FfiResult<Self::Core>;
+    fn map(
+        pose: &Self::Core,
+        inverse: bool,
+        src: &impl PointSource,
+        dst: &mut impl PointSink,
+        jac: Option<JacobianSink<'_, C>>,
+    ) -> FfiResult<()>;
+    fn packed(pose: &Self::Core, inverse: bool, points: batch::PackedAos<'_>);
+}
+
+impl PointMap<6> for rigid_pose3d {
+    #[inline(always)]
+    fn checked(&self) -> FfiResult<Pose3D> {
+        self.to_core()
+    }
+    #[inline(always)]
+    fn map(
+        pose: &Pose3D,
+        inverse: bool,
+        src: &impl PointSource,
+        dst: &mut impl PointSink,
+        jac: Option<JacobianSink<'_, 6>>,
+    ) -> FfiResult<()> {
+        if inverse {
+            batch::pose3d_inverse_compose_points(pose, src, dst, jac);
+        } else {
+            batch::pose3d_compose_points(pose, src, dst, jac);
+        }
+        Ok(())
+    }
+    #[inline(always)]
+    fn packed(pose: &Pose3D, inverse: bool, points: batch::PackedAos<'_>) {
+        batch::pose3d_points_packed(pose, inverse, points);
+    }
+}
+
+impl PointMap<7> for rigid_pose3d_quat {
+    #[inline(always)]
+    fn checked(&self) -> FfiResult<Pose3DQuat> {
+        self.to_core()
+    }
+    #[inline(always)]
+    fn map(
+        pose: &Pose3DQuat,
+        inverse: bool,
+        src: &impl PointSource,
+        dst: &mut impl PointSink,
+        jac: Option<JacobianSink<'_, 7>>,
+    ) -> FfiResult<()> {
+        if inverse {
+            batch::pose3d_quat_inverse_compose_points(pose, src, dst, jac)
+        } else {
+            batch::pose3d_quat_compose_points(pose, src, dst, jac)
+        }
+        .ok_or(RIGID_STATUS_ZERO_QUATERNION)
+    }
+    #[inline(always)]
+    fn packed(pose: &Pose3DQuat, inverse: bool, points: batch::PackedAos<'_>) {
+        batch::pose3d_quat_points_packed(pose, inverse, points);
+    }
+}
+
+/// The body of the four point-batch exports of both pose records: a pose
+/// that is not plain first runs the overflow pre-pass; packed AoS points
+/// without Jacobians take the packed loop; any other layout the strided one.
 #[inline(always)]
-unsafe fn pose_points(
-    p: *const rigid_pose3d,
+unsafe fn pose_points<const C: usize, P: PointMap<C>>(
+    p: *const P,
     n: usize,
     input: *const rigid_points,
     output: *const rigid_points_mut,
@@ -375,37 +446,23 @@ unsafe fn pose_points(
             return Ok(());
         }
         let record = input!(super::guard::read(p)?);
-        let pose = record.to_core()?;
+        let pose = record.checked()?;
         if !record.is_plain() {
-            let extra = [(out_df_dpoint, 9), (out_df_dpose, 18)];
-            pass!({
-                overflow_prepass::<6>(n, input, output, extra, |src, dst, jac| {
-                    if inverse {
-                        batch::pose3d_inverse_compose_points(&pose, src, dst, jac);
-                    } else {
-                        batch::pose3d_compose_points(&pose, src, dst, jac);
-                    }
-                    Ok(())
-                })?
-            });
+            let extra = [(out_df_dpoint, 9), (out_df_dpose, 3 * C)];
+            pass!(overflow_prepass::<C>(n, input, output, extra, |src, dst, jac| P::map(
+                &pose, inverse, src, dst, jac
+            ))?);
         }
         if out_df_dpoint.is_null()
             && out_df_dpose.is_null()
             && let Some(points) = pass!(packed_aos(n, input, output)?)
         {
-            batch::pose3d_points_packed(&pose, inverse, points);
+            P::packed(&pose, inverse, points);
             return Ok(());
         }
-        pass!({
-            points_op::<6>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
-                if inverse {
-                    batch::pose3d_inverse_compose_points(&pose, src, dst, jac);
-                } else {
-                    batch::pose3d_compose_points(&pose, src, dst, jac);
-                }
-                Ok(())
-            })
-        })
+        pass!(points_op::<C>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| P::map(
+            &pose, inverse, src, dst, jac
+        )))
     })
 }
 
@@ -458,7 +515,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    pass!(quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, false))
+    pass!(pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, false))
 }
 
 /// `out[k] = in[k] ⊖ p` for the quaternion pose, k < n. Statuses: OK, NULL_ARGUMENT,
@@ -475,56 +532,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_points(
     out_df_dpoint: *mut f64,
     out_df_dpose: *mut f64,
 ) -> rigid_status {
-    pass!(quat_points(p, n, input, output, out_df_dpoint, out_df_dpose, true))
-}
-
-#[inline(always)]
-unsafe fn quat_points(
-    p: *const rigid_pose3d_quat,
-    n: usize,
-    input: *const rigid_points,
-    output: *const rigid_points_mut,
-    out_df_dpoint: *mut f64,
-    out_df_dpose: *mut f64,
-    inverse: bool,
-) -> rigid_status {
-    guard(|| {
-        if n == 0 {
-            return Ok(());
-        }
-        let record = input!(super::guard::read(p)?);
-        let pose = record.to_core()?;
-        if !record.is_plain() {
-            let extra = [(out_df_dpoint, 9), (out_df_dpose, 21)];
-            pass!({
-                overflow_prepass::<7>(n, input, output, extra, |src, dst, jac| {
-                    if inverse {
-                        batch::pose3d_quat_inverse_compose_points(&pose, src, dst, jac)
-                    } else {
-                        batch::pose3d_quat_compose_points(&pose, src, dst, jac)
-                    }
-                    .ok_or(RIGID_STATUS_ZERO_QUATERNION)
-                })?
-            });
-        }
-        if out_df_dpoint.is_null()
-            && out_df_dpose.is_null()
-            && let Some(points) = pass!(packed_aos(n, input, output)?)
-        {
-            batch::pose3d_quat_points_packed(&pose, inverse, points);
-            return Ok(());
-        }
-        pass!({
-            points_op::<7>(n, input, output, out_df_dpoint, out_df_dpose, |src, dst, jac| {
-                if inverse {
-                    batch::pose3d_quat_inverse_compose_points(&pose, src, dst, jac)
-                } else {
-                    batch::pose3d_quat_compose_points(&pose, src, dst, jac)
-                }
-                .ok_or(RIGID_STATUS_ZERO_QUATERNION)
-            })
-        })
-    })
+    pass!(pose_points(p, n, input, output, out_df_dpoint, out_df_dpose, true))
 }
 
 /// Whether the arrays `a[0..na]` and `b[0..nb]` overlap; INVALID_ARGUMENT

@@ -2,7 +2,7 @@
 //! and its information form. Inputs are checked as in `pose3d_pdf`; the mean's
 //! quaternion is the rotation of `q/‖q‖`.
 
-use super::guard::{FfiResult, guard, input, output, read_finite, required, write};
+use super::guard::{FfiResult, finite_out, guard, input, output, read_finite, required, write};
 use super::pdf_types::read_pdf6 as in6;
 use super::pdf_types::*;
 use super::pose3d_pdf::{conversion_in, rigid_sut_parameters};
@@ -234,11 +234,17 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
         let (mut ax, mut au) = ([0.0; 49], [0.0; 49]);
         matrix_rows::<7>(&jx.to_matrix(), &mut ax)?;
         matrix_rows::<7>(&ju.to_matrix(), &mut au)?;
+        // x ⊕ u overflows where the Jacobians need not (a translation near
+        // the end of the double range): checked when it is asked for.
+        let c = rigid_pose3d_quat::from_core(&c);
+        if !out_x_oplus_u.is_null() {
+            finite_out(&[c.x, c.y, c.z, c.qr, c.qx, c.qy, c.qz])?;
+        }
         output!({
             write(out_df_dx.cast::<[f64; 49]>(), ax);
             write(out_df_du.cast::<[f64; 49]>(), au);
             if !out_x_oplus_u.is_null() {
-                write(out_x_oplus_u, rigid_pose3d_quat::from_core(&c));
+                write(out_x_oplus_u, c);
             }
         });
         Ok(())
