@@ -846,7 +846,7 @@ impl Problem {
             let step_norm = norm(&delta);
             let t = Instant::now();
             // x moves in place; `backup` holds the free variables before.
-            let backup: Vec<Variable> = layout.free.iter().map(|&k| x[k]).collect();
+            let backup = snapshot(&layout, &x);
             retract(&layout, &mut x, &delta, options.increment);
             let f_new = cost(&self.factors, &x, options.robust).unwrap_or(f64::INFINITY);
             summary.timing.evaluate += t.elapsed().as_secs_f64();
@@ -887,7 +887,7 @@ impl Problem {
             let full = accepted && gauss_newton && lambda_a == 0.0;
             if full && let Some(alpha) = last_full.as_deref().and_then(|p| aitken(p, &delta)) {
                 let t = Instant::now();
-                let plain: Vec<Variable> = layout.free.iter().map(|&k| x[k]).collect();
+                let plain = snapshot(&layout, &x);
                 restore(&layout, &mut x, &backup);
                 let longer: Vec<f64> = delta.iter().map(|v| alpha * v).collect();
                 retract(&layout, &mut x, &longer, options.increment);
@@ -913,7 +913,7 @@ impl Problem {
             let small_step = step_norm <= options.step_tolerance * (x_norm + options.step_tolerance);
             let within_tolerance = (f - f_new).abs() <= options.cost_tolerance * f.max(f64::MIN_POSITIVE);
             if accepted {
-                newton = gauss_newton && lambda_a == 0.0;
+                newton = full;
                 decrease = f - f_new;
                 f = f_new;
                 match method {
@@ -1176,7 +1176,12 @@ fn accumulate<const M: usize>(
     }
 }
 
-/// The free variables of `x` set back to `saved` (in `layout.free` order).
+/// The free variables of `x`, in `layout.free` order.
+fn snapshot(layout: &Layout, x: &[Variable]) -> Vec<Variable> {
+    layout.free.iter().map(|&k| x[k]).collect()
+}
+
+/// The free variables of `x` set back to `saved` (a [`snapshot`]).
 fn restore(layout: &Layout, x: &mut [Variable], saved: &[Variable]) {
     for (&k, v) in layout.free.iter().zip(saved) {
         x[k] = *v;
