@@ -114,7 +114,7 @@ foreach(_rigid_strip IN ITEMS "runtime;${RIGID_REAL};--strip-unneeded" "developm
         \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${_file}\" COMMAND_ERROR_IS_FATAL ANY)
     endif()" COMPONENT ${_component})
 endforeach()
-install(FILES include/rigid.h include/rigid.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" COMPONENT development)
+install(FILES include/rigid.h include/rigid.hpp include/rigid_mrpt.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" COMPONENT development)
 # The .pc finds the prefix from its own folder, however deep the libdir is
 # (lib, lib64, lib/x86_64-linux-gnu): relocatable under any prefix or DESTDIR.
 file(RELATIVE_PATH RIGID_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
@@ -150,6 +150,8 @@ if(RIGID_TOP_LEVEL)
   set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME librigid-dev)
   set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
   set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "librigid0 (= ${PROJECT_VERSION})")
+  # rigid.hpp and rigid_mrpt.hpp (the C++ face) are built on Eigen; rigid.h needs nothing.
+  set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_RECOMMENDS "libeigen3-dev (>= 3.3)")
   set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME rigid-tools)
   set(CPACK_DEBIAN_TOOLS_PACKAGE_SECTION science)
   set(CPACK_DEBIAN_TOOLS_PACKAGE_SHLIBDEPS ON)
@@ -248,7 +250,7 @@ if(RIGID_BUILD_TESTS)
     target_compile_options(dropin_mrpt PRIVATE -Wno-array-bounds)  # a gcc 12 false positive inside MRPT's CMatrixFixed
     target_link_libraries(dropin_mrpt PRIVATE mrpt::poses)
     add_executable(dropin_rigid c_tests/dropin/dropin.cpp)
-    target_link_libraries(dropin_rigid PRIVATE rigid::static)
+    target_link_libraries(dropin_rigid PRIVATE rigid::static Eigen3::Eigen)
     foreach(t dropin_mrpt dropin_rigid)
       set_target_properties(${t} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
       target_compile_options(${t} PRIVATE ${RIGID_TEST_FLAGS} -Wno-deprecated-declarations)
@@ -256,11 +258,19 @@ if(RIGID_BUILD_TESTS)
     endforeach()
     add_test(NAME dropin COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_dropin.py"
                                  $<TARGET_FILE:dropin_mrpt> $<TARGET_FILE:dropin_rigid>)
+    # rigid.hpp's MRPT face where there is no MRPT output to compare: its checks,
+    # the random generator's moments, the switch header rigid_mrpt.hpp.
+    add_executable(hpp_face c_tests/dropin/hpp_face.cpp)
+    set_target_properties(hpp_face PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+    target_compile_options(hpp_face PRIVATE ${RIGID_TEST_FLAGS} -pedantic)
+    target_link_options(hpp_face PRIVATE ${RIGID_TEST_LINK_FLAGS})
+    target_link_libraries(hpp_face PRIVATE rigid::static Eigen3::Eigen)
+    rigid_add_test(hpp_face)
     # What rigid.hpp adds over the C calls (not a test: scripts/bench.sh runs it).
     add_executable(bench_hpp c_tests/dropin/bench_hpp.cpp)
     set_target_properties(bench_hpp PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
     target_compile_options(bench_hpp PRIVATE -O2)
-    target_link_libraries(bench_hpp PRIVATE rigid::static)
+    target_link_libraries(bench_hpp PRIVATE rigid::static Eigen3::Eigen)
     # rigid, MRPT and Eigen near each singularity, against mpmath references
     # (its CSV is plotted by scripts/docs.sh).
     # The pose-graph comparison with MRPT's graphslam and Ceres

@@ -31,6 +31,13 @@
 #include <tuple>
 #include <type_traits>
 #include <vector>
+#include <cstdio>
+#include <cstdlib>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include <Eigen/Dense>
 
 #include "rigid.h"
 
@@ -100,93 +107,882 @@ std::array<double, N> normal_draws() {
 template <class T>
 using optional_ref = std::optional<std::reference_wrapper<T>>;
 
+/** MRPT's angle and number helpers (`mrpt/core/bits_math.h`). */
+namespace detail {
+template <class V, class = void>
+struct has_resize1 : std::false_type {};
+template <class V>
+struct has_resize1<V, std::void_t<decltype(std::declval<V&>().resize(std::size_t(1)))>> : std::true_type {};
+template <class V, class = void>
+struct has_size : std::false_type {};
+template <class V>
+struct has_size<V, std::void_t<decltype(std::declval<const V&>().size())>> : std::true_type {};
+template <class M, class = void>
+struct has_resize2 : std::false_type {};
+template <class M>
+struct has_resize2<M, std::void_t<decltype(std::declval<M&>().resize(std::size_t(1), std::size_t(1)))>>
+    : std::true_type {};
+
+/** Makes an out-vector hold n entries: resized where it can be (a fixed one
+ * throws unless it has n), else checked to have at least n (a C array by its
+ * extent at compile time). */
+template <std::size_t N, class V>
+void fit_vector(V& v) {
+  if constexpr (std::is_array<V>::value) {
+    static_assert(std::extent<V>::value >= N, "the output array is too short");
+  } else if constexpr (has_resize1<V>::value) {
+    v.resize(N);
+  } else if constexpr (has_size<V>::value) {
+    if (std::size_t(v.size()) < N) throw std::length_error("rigid: the output vector is too short");
+  }
+}
+/** Makes an out-matrix R x C: resized where it can be (a fixed one throws
+ * unless it is R x C), else checked to be at least R x C. */
+template <std::size_t R, std::size_t C, class M>
+void fit_matrix(M& m) {
+  if constexpr (has_resize2<M>::value) {
+    m.resize(R, C);
+  } else {
+    if (std::size_t(m.rows()) < R || std::size_t(m.cols()) < C)
+      throw std::length_error("rigid: the output matrix is too small");
+  }
+}
+}  // namespace detail
+
+/** Degrees to radians (MRPT `DEG2RAD`). */
+constexpr double DEG2RAD(double deg) { return deg * (M_PI / 180.0); }
+/** Degrees to radians (MRPT `DEG2RAD`). */
+constexpr float DEG2RAD(float deg) { return deg * float(M_PI / 180.0); }
+/** Degrees to radians (MRPT `DEG2RAD`). */
+constexpr double DEG2RAD(int deg) { return deg * (M_PI / 180.0); }
+/** Radians to degrees (MRPT `RAD2DEG`). */
+constexpr double RAD2DEG(double rad) { return rad * (180.0 / M_PI); }
+/** Radians to degrees (MRPT `RAD2DEG`). */
+constexpr float RAD2DEG(float rad) { return rad * float(180.0 / M_PI); }
+/** Radians to degrees (MRPT `RAD2DEG`). */
+constexpr double RAD2DEG(int rad) { return rad * (180.0 / M_PI); }
+/** MRPT's literals (`mrpt::literals`), also visible in `rigid`. */
+namespace literals {
+/** `45.0_deg`: degrees to radians (MRPT `operator""_deg`). */
+constexpr double operator"" _deg(long double v) { return static_cast<double>(v) * (M_PI / 180.0); }
+/** `45_deg`: degrees to radians (beyond MRPT, which takes only `45.0_deg`). */
+constexpr double operator"" _deg(unsigned long long v) { return static_cast<double>(v) * (M_PI / 180.0); }
+}  // namespace literals
+using namespace literals;
+/** x² (MRPT `square`). */
+template <class T>
+constexpr T square(const T x) {
+  return x * x;
+}
+/** x·x as `RET` (MRPT `square`'s two-type form). */
+template <class T, class RET>
+constexpr RET square(const T x) {
+  return static_cast<RET>(x) * static_cast<RET>(x);
+}
+/** The sign of x, 1 for 0 (MRPT `sign`). */
+template <typename T>
+int sign(T x) {
+  return x < 0 ? -1 : 1;
+}
+
 namespace math {
 
 /** MRPT's flag for an uninitialized matrix. */
 enum TConstructorFlags_Matrices { UNINITIALIZED_MATRIX = 0 };
 
-/** A fixed-size row-major matrix (MRPT `CMatrixFixed<double, R, C>`). */
-template <typename T, std::size_t R, std::size_t C>
-class CMatrixFixed {
-  static_assert(std::is_same<T, double>::value, "rigid's matrices hold doubles");
+template <typename T>
+class CMatrixDynamic;
+
+/** Members MRPT's matrices and vectors share (MRPT `MatrixVectorBase`,
+ * `MatrixBase`) beyond Eigen's, for each rigid matrix type `D` (an Eigen
+ * matrix). */
+template <class D, typename T>
+class MatrixOps {
+  D& self() { return static_cast<D&>(*this); }
+  const D& self() const { return static_cast<const D&>(*this); }
 
  public:
-  /** Zero-initialized. */
-  CMatrixFixed() : m_data{} {}
+  /** Σ|aᵢⱼ| (MRPT `sum_abs`). */
+  auto sum_abs() const { return self().array().abs().sum(); }
+  /** max |aᵢⱼ| (MRPT `norm_inf`). */
+  auto norm_inf() const { return self().array().abs().maxCoeff(); }
+  /** No entries (MRPT `empty`). */
+  bool empty() const { return self().size() == 0; }
+  /** Rows equal columns (MRPT `isSquare`). */
+  bool isSquare() const { return self().rows() == self().cols(); }
+  /** The entries of `m` into rows r… and columns c… (MRPT `insertMatrix`). */
+  template <class M>
+  void insertMatrix(int r, int c, const M& m) {
+    check_block(r, c, m.rows(), m.cols());
+    for (int i = 0; i < int(m.rows()); i++)
+      for (int j = 0; j < int(m.cols()); j++) self()(r + i, c + j) = m(i, j);
+  }
+  /** mᵀ into rows r… and columns c… (MRPT `insertMatrixTransposed`). */
+  template <class M>
+  void insertMatrixTransposed(int r, int c, const M& m) {
+    check_block(r, c, m.cols(), m.rows());
+    for (int i = 0; i < int(m.cols()); i++)
+      for (int j = 0; j < int(m.rows()); j++) self()(r + i, c + j) = m(j, i);
+  }
+  /** The BR x BC block at (r, c) (MRPT `extractMatrix`). */
+  template <std::size_t BR, std::size_t BC>
+  auto extractMatrix(int r = 0, int c = 0) const;
+  /** The BR x BC block at (r, c) (MRPT `blockCopy`). */
+  template <std::size_t BR, std::size_t BC>
+  auto blockCopy(int r = 0, int c = 0) const {
+    return extractMatrix<BR, BC>(r, c);
+  }
+  /** The br x bc block at (r, c) (MRPT `extractMatrix`). */
+  CMatrixDynamic<T> extractMatrix(int br, int bc, int r, int c) const;
+  /** Row `i` into `v`, resized (MRPT `extractRow`). */
+  template <class V>
+  void extractRow(int i, V& v) const {
+    v.resize(self().cols());
+    for (int j = 0; j < int(self().cols()); j++) v[j] = self()(i, j);
+  }
+  /** Column `j` into `v`, resized (MRPT `extractColumn`). */
+  template <class V>
+  void extractColumn(int j, V& v) const {
+    v.resize(self().rows());
+    for (int i = 0; i < int(self().rows()); i++) v[i] = self()(i, j);
+  }
+  /** this = A·Aᵀ (MRPT `matProductOf_AAt`). */
+  template <class A>
+  void matProductOf_AAt(const A& a) {
+    self() = a * a.transpose();
+  }
+  /** this = Aᵀ·A (MRPT `matProductOf_AtA`). */
+  template <class A>
+  void matProductOf_AtA(const A& a) {
+    self() = a.transpose() * a;
+  }
+  /** this = A·B (MRPT `matProductOf_AB`). */
+  template <class A, class B>
+  void matProductOf_AB(const A& a, const B& b) {
+    self() = a * b;
+  }
+  /** this = A·b (MRPT `matProductOf_Ab`). */
+  template <class A, class B>
+  void matProductOf_Ab(const A& a, const B& b) {
+    self() = a * b;
+  }
+  /** this = Aᵀ·b (MRPT `matProductOf_Atb`). */
+  template <class A, class B>
+  void matProductOf_Atb(const A& a, const B& b) {
+    self() = a.transpose() * b;
+  }
+  /** Every diagonal entry `v`, the rest 0 (MRPT `setDiagonal`). */
+  void setDiagonal(T v) {
+    self().setZero();
+    self().diagonal().setConstant(v);
+  }
+  /** The largest diagonal entry (MRPT `maximumDiagonal`). */
+  auto maximumDiagonal() const { return self().diagonal().maxCoeff(); }
+  /** The smallest diagonal entry (MRPT `minimumDiagonal`). */
+  auto minimumDiagonal() const { return self().diagonal().minCoeff(); }
+  /** The determinant (MRPT `det`). */
+  auto det() const { return self().determinant(); }
+  /** The upper factor U of this = UᵀU; false if not positive definite (MRPT `chol`). */
+  bool chol(D& U) const {
+    Eigen::LLT<typename D::PlainObject> llt(self());
+    if (llt.info() != Eigen::Success) return false;
+    U = llt.matrixU();
+    return true;
+  }
+  /** The inverse of a positive-definite matrix by Cholesky (MRPT `inverse_LLt`). */
+  D inverse_LLt() const {
+    D out = self();
+    out = Eigen::LLT<typename D::PlainObject>(self()).solve(D::PlainObject::Identity(self().rows(), self().cols()));
+    return out;
+  }
+  /** This matrix (MRPT's CRTP accessor). */
+  D& mvbDerived() { return self(); }
+  /** This matrix (MRPT's CRTP accessor). */
+  const D& mvbDerived() const { return self(); }
+  /** This matrix (MRPT's CRTP accessor). */
+  D& mbDerived() { return self(); }
+  /** This matrix (MRPT's CRTP accessor). */
+  const D& mbDerived() const { return self(); }
+  /** n entries, each `v` (MRPT `assign`: resize, then fill). */
+  void assign(std::size_t n, T v) {
+    self().resize(n);
+    self().fill(v);
+  }
+  /** this += Aᵀ for a square matrix (MRPT `sum_At`). */
+  template <class A>
+  void sum_At(const A& a) {
+    if (self().rows() != self().cols()) throw std::logic_error("sum_At(): matrix must be square.");
+    self() += a.transpose();
+  }
+  /** The entries of any matrix with `(i, j)`, `rows()`, `cols()`, resized (MRPT `setFromMatrixLike`). */
+  template <class M>
+  void setFromMatrixLike(const M& m) {
+    self().resize(std::size_t(m.rows()), std::size_t(m.cols()));
+    for (int i = 0; i < int(m.rows()); i++)
+      for (int j = 0; j < int(m.cols()); j++) self()(i, j) = m(i, j);
+  }
+  /** The rank by full-pivoting LU, pivots ≤ `threshold` (if > 0) counted as zero (MRPT `rank`). */
+  int rank(T threshold = 0) const {
+    Eigen::FullPivLU<Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> lu(self());
+    if (threshold > 0) lu.setThreshold(threshold);
+    return int(lu.rank());
+  }
+  /** Eigenvectors (columns of `eVecs`) and eigenvalues of a matrix with a real
+   * spectrum, ascending if `sorted`; false if they are not real (MRPT `eig`). */
+  bool eig(D& eVecs, std::vector<T>& eVals, bool sorted = true) const {
+    Eigen::EigenSolver<Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> es(self());
+    if (es.info() != Eigen::Success || (es.eigenvalues().imag().array().abs() > 0).any()) return false;
+    return spectrum(es.eigenvalues().real(), es.eigenvectors().real(), eVecs, eVals, sorted);
+  }
+  /** As `eig` for a symmetric matrix, reading its lower triangle; sorted, a
+   * negative smallest eigenvalue from rounding is set to 0 (MRPT `eig_symmetric`). */
+  bool eig_symmetric(D& eVecs, std::vector<T>& eVals, bool sorted = true) const {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> es(self());
+    if (es.info() != Eigen::Success) return false;
+    if (!spectrum(es.eigenvalues(), es.eigenvectors(), eVecs, eVals, sorted)) return false;
+    if (sorted && !eVals.empty() && eVals[0] < 0) eVals[0] = 0;
+    return true;
+  }
+  /** Eigen's text of the entries, rows by line (MRPT `asString`). */
+  std::string asString() const {
+    std::ostringstream ss;
+    ss << self();
+    return ss.str();
+  }
+  /** `[a b ;c d ]`, each entry `%.{decimal_digits}e` and a space, rows ended by `;`
+   * but the last (MRPT `inMatlabFormat`). */
+  std::string inMatlabFormat(std::size_t decimal_digits = 6) const {
+    std::string out = "[";
+    char b[64];
+    for (int i = 0; i < int(self().rows()); i++) {
+      for (int j = 0; j < int(self().cols()); j++) {
+        std::snprintf(b, sizeof b, "%.*e ", int(decimal_digits), double(self()(i, j)));
+        out += b;
+      }
+      if (i + 1 < int(self().rows())) out += ";";
+    }
+    return out + "]";
+  }
+  /** From `[a b; c d]` (rows by `;`, entries by spaces, tabs or commas); false on a
+   * malformed text or a size a fixed matrix cannot take, the matrix then untouched
+   * (MRPT `fromMatlabStringFormat`). */
+  bool fromMatlabStringFormat(const std::string& s, optional_ref<std::ostream> dump_errors = std::nullopt) {
+    std::vector<std::vector<double>> rows;
+    const auto a = s.find('['), b = s.rfind(']');
+    if (a == std::string::npos || b == std::string::npos || b < a) return fail(dump_errors, "missing [ or ]");
+    std::string body = s.substr(a + 1, b - a - 1);
+    std::size_t p = 0;
+    while (true) {
+      const std::size_t q = body.find(';', p);
+      std::string row = body.substr(p, q == std::string::npos ? std::string::npos : q - p);
+      for (char& ch : row)
+        if (ch == ',' || ch == '\t') ch = ' ';
+      std::istringstream rs(row);
+      std::vector<double> vals;
+      std::string tok;
+      while (rs >> tok) {
+        char* end = nullptr;
+        const double v = std::strtod(tok.c_str(), &end);
+        if (end == tok.c_str() || *end != '\0') return fail(dump_errors, "not a number: " + tok);
+        vals.push_back(v);
+      }
+      if (!vals.empty() || q != std::string::npos) rows.push_back(vals);
+      if (q == std::string::npos) break;
+      p = q + 1;
+    }
+    const std::size_t nr = rows.size(), nc = nr ? rows[0].size() : 0;
+    for (const auto& r : rows)
+      if (r.size() != nc) return fail(dump_errors, "rows of different lengths");
+    constexpr int RC = D::RowsAtCompileTime, CC = D::ColsAtCompileTime;
+    const bool vec = RC == 1 || CC == 1;
+    if (vec && (nr == 1 || nc == 1)) {
+      const std::size_t n = nr * nc;
+      if ((RC != Eigen::Dynamic && CC != Eigen::Dynamic && std::size_t(RC * CC) != n)) return fail(dump_errors, "size");
+      self().resize(RC == 1 ? 1 : Eigen::Index(n), RC == 1 ? Eigen::Index(n) : 1);
+      for (std::size_t k = 0; k < n; k++) self()(Eigen::Index(k)) = nr == 1 ? rows[0][k] : rows[k][0];
+      return true;
+    }
+    if ((RC != Eigen::Dynamic && std::size_t(RC) != nr) || (CC != Eigen::Dynamic && std::size_t(CC) != nc))
+      return fail(dump_errors, "size");
+    self().resize(Eigen::Index(nr), Eigen::Index(nc));
+    for (std::size_t i = 0; i < nr; i++)
+      for (std::size_t j = 0; j < nc; j++) self()(Eigen::Index(i), Eigen::Index(j)) = rows[i][j];
+    return true;
+  }
+  /** Adds `s` to every entry (MRPT `operator+=(Scalar)`). */
+  void add_scalar(T s) { self().array() += s; }
+
+ private:
+  template <class VALS, class VECS>
+  static bool spectrum(const VALS& vals, const VECS& vecs, D& eVecs, std::vector<T>& eVals, bool sorted) {
+    const Eigen::Index n = vals.size();
+    std::vector<Eigen::Index> order(std::size_t(n), 0);
+    for (Eigen::Index i = 0; i < n; i++) order[std::size_t(i)] = i;
+    if (sorted) std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return vals[a] < vals[b]; });
+    eVecs.resize(std::size_t(n), std::size_t(n));
+    eVals.resize(std::size_t(n));
+    for (Eigen::Index k = 0; k < n; k++) {
+      eVals[std::size_t(k)] = vals[order[std::size_t(k)]];
+      for (Eigen::Index i = 0; i < n; i++) eVecs(i, k) = vecs(i, order[std::size_t(k)]);
+    }
+    return true;
+  }
+  void check_block(int r, int c, Eigen::Index nr, Eigen::Index nc) const {
+    if (r < 0 || c < 0 || r + nr > Eigen::Index(self().rows()) || c + nc > Eigen::Index(self().cols()))
+      throw std::logic_error("block out of the matrix");
+  }
+  static bool fail(optional_ref<std::ostream> e, const std::string& why) {
+    if (e) e->get() << "fromMatlabStringFormat: " << why << "\n";
+    return false;
+  }
+};
+
+namespace detail {
+/** Eigen's options for an R x C rigid matrix: row-major (as the C ABI), column
+ * vectors column-major, never over-aligned (so records keep their C layout). */
+constexpr int options_of(std::size_t R, std::size_t C) {
+  return ((C == 1 && R != 1) ? Eigen::ColMajor : Eigen::RowMajor) | Eigen::DontAlign;
+}
+}  // namespace detail
+
+/** A fixed-size matrix, row-major (MRPT `CMatrixFixed<T, R, C>`): an Eigen
+ * matrix with MRPT's members; zero-initialized. */
+template <typename T, std::size_t R, std::size_t C>
+class CMatrixFixed : public Eigen::Matrix<T, int(R), int(C), detail::options_of(R, C)>,
+                     public MatrixOps<CMatrixFixed<T, R, C>, T> {
+ public:
+  /** The Eigen matrix it is. */
+  using Base = Eigen::Matrix<T, int(R), int(C), detail::options_of(R, C)>;
+  /** MRPT's name for it. */
+  using eigen_t = Base;
+  /** The entry type. */
+  using value_type = T;
+  /** MRPT's compile-time rows. */
+  static constexpr std::size_t RowsAtCompileTime = R;
+  /** MRPT's compile-time columns. */
+  static constexpr std::size_t ColsAtCompileTime = C;
+  /** MRPT's compile-time entries. */
+  static constexpr std::size_t SizeAtCompileTime = R * C;
+  /** Eigen's storage order of the entries (row-major but for column vectors). */
+  static constexpr int StorageOrder = (C == 1 && R != 1) ? Eigen::ColMajor : Eigen::RowMajor;
+  /** An MRPT matrix type: 1 (MRPT `is_mrpt_type`). */
+  static constexpr int is_mrpt_type = 1;
+  /** Zeros. */
+  CMatrixFixed() { Base::setZero(); }
   /** Uninitialized (MRPT's `UNINITIALIZED_MATRIX`). */
   explicit CMatrixFixed(TConstructorFlags_Matrices) {}
-  /** Entry (r, c). */
-  double& operator()(std::size_t r, std::size_t c) { return m_data[r * C + c]; }
-  /** Entry (r, c). */
-  double operator()(std::size_t r, std::size_t c) const { return m_data[r * C + c]; }
-  /** Entry i of a vector (R or C is 1). */
-  double& operator[](std::size_t i) {
-    static_assert(R == 1 || C == 1, "operator[] is for vectors");
-    return m_data[i];
+  /** R·C values, row by row (MRPT's constructor from a C array). */
+  template <std::size_t N>
+  explicit CMatrixFixed(const T (&vals)[N]) {
+    static_assert(N == R * C, "R*C values");
+    loadFromArray(vals);
   }
-  /** Entry i of a vector (R or C is 1). */
-  double operator[](std::size_t i) const {
-    static_assert(R == 1 || C == 1, "operator[] is for vectors");
-    return m_data[i];
+  /** R·C values, row by row, from `vals` (MRPT's constructor from a pointer). */
+  explicit CMatrixFixed(const T* vals) { loadFromArray(vals); }
+  /** Zeros; the sizes must be R and C (MRPT). */
+  CMatrixFixed(std::size_t rows, std::size_t cols) {
+    if (rows != R || cols != C) throw std::logic_error("CMatrixFixed: wrong size");
+    Base::setZero();
   }
+  /** From any Eigen expression of R x C. */
+  template <class O>
+  CMatrixFixed(const Eigen::MatrixBase<O>& o) : Base(o) {}
+  /** From another R x C matrix type with `(i, j)` (MRPT's converting constructor). */
+  template <class M, class = decltype(std::declval<const M&>()(0, 0)),
+            class = std::enable_if_t<!std::is_base_of<Eigen::EigenBase<M>, M>::value>>
+  explicit CMatrixFixed(const M& m) {
+    for (std::size_t i = 0; i < R; i++)
+      for (std::size_t j = 0; j < C; j++) (*this)(i, j) = m(i, j);
+  }
+  /** Assigns an Eigen expression of R x C. */
+  template <class O>
+  CMatrixFixed& operator=(const Eigen::MatrixBase<O>& o) {
+    Base::operator=(o);
+    return *this;
+  }
+  /** A view of the entries as Eigen's matrix (MRPT `asEigen`: `auto` keeps the view). */
+  Eigen::Map<Base> asEigen() { return Eigen::Map<Base>(this->data()); }
+  /** A view of the entries as Eigen's matrix. */
+  Eigen::Map<const Base> asEigen() const { return Eigen::Map<const Base>(this->data()); }
+  /** The identity (MRPT `Identity`, a matrix, not Eigen's expression). */
+  static CMatrixFixed Identity() { return CMatrixFixed(Base::Identity()); }
+  /** The identity; n must be R (MRPT). */
+  static CMatrixFixed Identity(std::size_t n) {
+    if (n != R) throw std::logic_error("CMatrixFixed::Identity: wrong size");
+    return Identity();
+  }
+  /** Zeros (MRPT `Zero`). */
+  static CMatrixFixed Zero() { return CMatrixFixed(); }
+  /** Zeros; the sizes must be R and C (MRPT). */
+  static CMatrixFixed Zero(std::size_t rows, std::size_t cols) { return CMatrixFixed(rows, cols); }
+  using Base::setIdentity;
+  /** The identity; n must be R (MRPT `setIdentity(N)`). */
+  void setIdentity(std::size_t n) {
+    if (n != R) throw std::logic_error("CMatrixFixed::setIdentity: wrong size");
+    Base::setIdentity();
+  }
+  /** Only R·C fits (MRPT asserts it). */
+  void resize(std::size_t n) {
+    if (n != R * C) throw std::logic_error("CMatrixFixed::resize: wrong size");
+  }
+  /** Only R x C fits (MRPT asserts it). */
+  void resize(std::size_t rows, std::size_t cols) { setSize(rows, cols); }
+  /** Only R x C fits (MRPT asserts it). */
+  void setSize(std::size_t rows, std::size_t cols, bool /*zero_new*/ = false) {
+    if (rows != R || cols != C) throw std::logic_error("CMatrixFixed::setSize: wrong size");
+  }
+  /** R·C values, row by row (MRPT `loadFromArray`). */
+  void loadFromArray(const T* vals) { loadFromRawPointer(vals); }
+  /** R·C values, row by row, from a buffer of at least R·C (MRPT `loadFromRawPointer`). */
+  void loadFromRawPointer(const T* vals) {
+    for (std::size_t i = 0; i < R; i++)
+      for (std::size_t j = 0; j < C; j++) (*this)(i, j) = vals[i * C + j];
+  }
+  /** Only R x C fits (MRPT `conservativeResize` asserts it). */
+  void conservativeResize(std::size_t rows, std::size_t cols) { setSize(rows, cols); }
+  /** The first entry; the R·C entries are contiguous in storage order (MRPT `begin`). */
+  T* begin() { return this->data(); }
+  /** Past the last entry (MRPT `end`). */
+  T* end() { return this->data() + R * C; }
+  /** The first entry (MRPT `begin`). */
+  const T* begin() const { return this->data(); }
+  /** Past the last entry (MRPT `end`). */
+  const T* end() const { return this->data() + R * C; }
+  /** The first entry (MRPT `cbegin`). */
+  const T* cbegin() const { return this->data(); }
+  /** Past the last entry (MRPT `cend`). */
+  const T* cend() const { return this->data() + R * C; }
+  /** The entries as doubles (MRPT `cast_double`). */
+  CMatrixFixed<double, R, C> cast_double() const { return CMatrixFixed<double, R, C>(this->template cast<double>()); }
+  /** The entries as floats (MRPT `cast_float`). */
+  CMatrixFixed<float, R, C> cast_float() const { return CMatrixFixed<float, R, C>(this->template cast<float>()); }
+  /** x with this·x = b by Cholesky, this positive definite (MRPT `llt_solve`). */
+  CMatrixFixed<T, R, 1> llt_solve(const CMatrixFixed<T, R, 1>& b) const {
+    return CMatrixFixed<T, R, 1>(typename CMatrixFixed<T, R, 1>::Base(this->llt().solve(b.asEigen())));
+  }
+  /** x with this·x = b by partial-pivoting LU (MRPT `lu_solve`). */
+  CMatrixFixed<T, R, 1> lu_solve(const CMatrixFixed<T, R, 1>& b) const {
+    return CMatrixFixed<T, R, 1>(typename CMatrixFixed<T, R, 1>::Base(this->lu().solve(b.asEigen())));
+  }
+  /** Number of entries. */
+  static constexpr std::size_t size() { return R * C; }
   /** Number of rows. */
   static constexpr std::size_t rows() { return R; }
   /** Number of columns. */
   static constexpr std::size_t cols() { return C; }
-  /** The R·C entries, row-major. */
-  double* data() { return m_data; }
-  /** The R·C entries, row-major. */
-  const double* data() const { return m_data; }
-  /** All entries zero. */
-  void setZero() {
-    for (double& v : m_data) v = 0;
-  }
-  /** The identity (ones on the diagonal). */
-  void setIdentity() {
-    setZero();
-    for (std::size_t i = 0; i < (R < C ? R : C); i++) (*this)(i, i) = 1;
-  }
-#ifdef EIGEN_WORLD_VERSION
-  /** A view as an Eigen matrix (Eigen included before this header). */
-  Eigen::Map<Eigen::Matrix<double, R, C, (C == 1 ? Eigen::ColMajor : Eigen::RowMajor)>> asEigen() {
-    return Eigen::Map<Eigen::Matrix<double, R, C, (C == 1 ? Eigen::ColMajor : Eigen::RowMajor)>>(m_data);
-  }
-#endif
-
- private:
-  double m_data[R * C];
+  using Base::operator+;
+  using Base::operator-;
+  using Base::operator*;
+  using Base::operator+=;
+  using Base::operator-=;
+  using Base::operator*=;
+  /** this + b, a matrix (MRPT). */
+  CMatrixFixed operator+(const CMatrixFixed& b) const { return CMatrixFixed(Base(asEigen() + b.asEigen())); }
+  /** this − b, a matrix (MRPT). */
+  CMatrixFixed operator-(const CMatrixFixed& b) const { return CMatrixFixed(Base(asEigen() - b.asEigen())); }
+  /** Adds `s` to every entry (MRPT). */
+  void operator+=(T s) { this->add_scalar(s); }
+  /** Subtracts `s` from every entry (MRPT). */
+  void operator-=(T s) { this->add_scalar(-s); }
 };
 
-/** 3x3 (MRPT `CMatrixDouble33`). */
-using CMatrixDouble33 = CMatrixFixed<double, 3, 3>;
-/** 4x4 (MRPT `CMatrixDouble44`). */
-using CMatrixDouble44 = CMatrixFixed<double, 4, 4>;
-/** 3x6 (MRPT `CMatrixDouble36`). */
-using CMatrixDouble36 = CMatrixFixed<double, 3, 6>;
-/** 4x3 (MRPT `CMatrixDouble43`). */
-using CMatrixDouble43 = CMatrixFixed<double, 4, 3>;
-/** 6x6 (MRPT `CMatrixDouble66`). */
-using CMatrixDouble66 = CMatrixFixed<double, 6, 6>;
-/** A vector of doubles (MRPT `CVectorDouble`: `size`, `resize`, `operator[]`). */
-using CVectorDouble = std::vector<double>;
+template <class D, typename T>
+template <std::size_t BR, std::size_t BC>
+auto MatrixOps<D, T>::extractMatrix(int r, int c) const {
+  CMatrixFixed<T, BR, BC> out(UNINITIALIZED_MATRIX);
+  if (r < 0 || c < 0 || r + int(BR) > int(self().rows()) || c + int(BC) > int(self().cols()))
+    throw std::logic_error("block out of the matrix");
+  for (std::size_t i = 0; i < BR; i++)
+    for (std::size_t j = 0; j < BC; j++) out(i, j) = self()(r + int(i), c + int(j));
+  return out;
+}
 
-/** A fixed-size column vector (MRPT `CVectorFixedDouble<N>`). */
+/** A dynamic-size matrix, row-major (MRPT `CMatrixDynamic<T>`): an Eigen
+ * matrix with MRPT's members; new entries zero. */
+template <typename T>
+class CMatrixDynamic : public Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>,
+                       public MatrixOps<CMatrixDynamic<T>, T> {
+ public:
+  /** The Eigen matrix it is. */
+  using Base = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  /** MRPT's name for it. */
+  using eigen_t = Base;
+  /** The entry type. */
+  using value_type = T;
+  /** Empty. */
+  CMatrixDynamic() = default;
+  /** rows x cols zeros. */
+  CMatrixDynamic(std::size_t rows, std::size_t cols) : Base(Base::Zero(Eigen::Index(rows), Eigen::Index(cols))) {}
+  /** rows x cols, row by row from `vals`. */
+  CMatrixDynamic(std::size_t rows, std::size_t cols, const T* vals) : CMatrixDynamic(rows, cols) {
+    for (std::size_t i = 0; i < rows * cols; i++) this->data()[i] = vals[i];
+  }
+  /** From any Eigen expression. */
+  template <class O>
+  CMatrixDynamic(const Eigen::MatrixBase<O>& o) : Base(o) {}
+  /** Assigns an Eigen expression. */
+  template <class O>
+  CMatrixDynamic& operator=(const Eigen::MatrixBase<O>& o) {
+    Base::operator=(o);
+    return *this;
+  }
+  /** A view of the entries as Eigen's matrix (MRPT `asEigen`: `auto` keeps the view). */
+  Eigen::Map<Base> asEigen() { return Eigen::Map<Base>(this->data(), this->rows(), this->cols()); }
+  /** A view of the entries as Eigen's matrix. */
+  Eigen::Map<const Base> asEigen() const { return Eigen::Map<const Base>(this->data(), this->rows(), this->cols()); }
+  /** The n x n identity. */
+  static CMatrixDynamic Identity(std::size_t n) { return CMatrixDynamic(Base::Identity(Eigen::Index(n), Eigen::Index(n))); }
+  /** rows x cols zeros. */
+  static CMatrixDynamic Zero(std::size_t rows, std::size_t cols) { return CMatrixDynamic(rows, cols); }
+  using Base::setIdentity;
+  /** The n x n identity (MRPT `setIdentity(N)`). */
+  void setIdentity(std::size_t n) { *this = Identity(n); }
+  /** Resizes keeping the entries that stay, new ones zero (MRPT `setSize`, `resize`). */
+  void setSize(std::size_t rows, std::size_t cols, bool /*zero_new*/ = true) {
+    CMatrixDynamic m(rows, cols);
+    const Eigen::Index r = std::min<Eigen::Index>(this->rows(), Eigen::Index(rows));
+    const Eigen::Index c = std::min<Eigen::Index>(this->cols(), Eigen::Index(cols));
+    m.topLeftCorner(r, c) = this->topLeftCorner(r, c);
+    Base::swap(m);
+  }
+  /** As `setSize`. */
+  void resize(std::size_t rows, std::size_t cols) { setSize(rows, cols); }
+  using Base::operator+;
+  using Base::operator-;
+  using Base::operator*;
+  using Base::operator+=;
+  using Base::operator-=;
+  /** this + b, a matrix (MRPT). */
+  CMatrixDynamic operator+(const CMatrixDynamic& b) const { return CMatrixDynamic(Base(asEigen() + b.asEigen())); }
+  /** this − b, a matrix (MRPT). */
+  CMatrixDynamic operator-(const CMatrixDynamic& b) const { return CMatrixDynamic(Base(asEigen() - b.asEigen())); }
+  /** Adds `s` to every entry (MRPT). */
+  void operator+=(T s) { this->add_scalar(s); }
+  /** Subtracts `s` from every entry (MRPT). */
+  void operator-=(T s) { this->add_scalar(-s); }
+};
+
+template <class D, typename T>
+CMatrixDynamic<T> MatrixOps<D, T>::extractMatrix(int br, int bc, int r, int c) const {
+  if (r < 0 || c < 0 || br < 0 || bc < 0 || r + br > int(self().rows()) || c + bc > int(self().cols()))
+    throw std::logic_error("block out of the matrix");
+  return CMatrixDynamic<T>(self().block(r, c, br, bc));
+}
+
+/** A dynamic-size column vector (MRPT `CVectorDynamic<T>`): an Eigen vector
+ * with MRPT's members; new entries zero. */
+template <typename T>
+class CVectorDynamic : public Eigen::Matrix<T, Eigen::Dynamic, 1>, public MatrixOps<CVectorDynamic<T>, T> {
+ public:
+  /** The Eigen vector it is. */
+  using Base = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+  /** MRPT's name for it. */
+  using eigen_t = Base;
+  /** The entry type. */
+  using value_type = T;
+  /** Empty. */
+  CVectorDynamic() = default;
+  /** n entries, each `init`. */
+  explicit CVectorDynamic(std::size_t n, T init = T(0)) : Base(Base::Constant(Eigen::Index(n), init)) {}
+  /** From any Eigen expression. */
+  template <class O>
+  CVectorDynamic(const Eigen::MatrixBase<O>& o) : Base(o) {}
+  /** From a std::vector. */
+  explicit CVectorDynamic(const std::vector<T>& v) : Base(Eigen::Map<const Base>(v.data(), Eigen::Index(v.size()))) {}
+  /** Assigns an Eigen expression. */
+  template <class O>
+  CVectorDynamic& operator=(const Eigen::MatrixBase<O>& o) {
+    Base::operator=(o);
+    return *this;
+  }
+  /** A view of the entries as Eigen's vector (MRPT `asEigen`). */
+  Eigen::Map<Base> asEigen() { return Eigen::Map<Base>(this->data(), this->size()); }
+  /** A view of the entries as Eigen's vector. */
+  Eigen::Map<const Base> asEigen() const { return Eigen::Map<const Base>(this->data(), this->size()); }
+  /** n entries, the old ones kept, new ones zero (MRPT `resize`). */
+  void resize(std::size_t n) {
+    const Eigen::Index old = this->size();
+    this->conservativeResize(Eigen::Index(n));
+    if (Eigen::Index(n) > old) this->tail(Eigen::Index(n) - old).setZero();
+  }
+  /** Only one column fits. */
+  void resize(std::size_t rows, std::size_t cols) {
+    if (cols != 1) throw std::logic_error("CVectorDynamic: one column");
+    resize(rows);
+  }
+  /** Appends `v` (MRPT `push_back`). */
+  void push_back(T v) {
+    resize(std::size_t(this->size()) + 1);
+    (*this)[this->size() - 1] = v;
+  }
+  /** Sets every entry to `v` (MRPT `assign`). */
+  void assign(std::size_t n, T v) { *this = CVectorDynamic(n, v); }
+  using Base::operator+;
+  using Base::operator-;
+  using Base::operator*;
+  using Base::operator+=;
+  using Base::operator-=;
+  /** this + b, a vector (MRPT). */
+  CVectorDynamic operator+(const CVectorDynamic& b) const { return CVectorDynamic(Base(asEigen() + b.asEigen())); }
+  /** this − b, a vector (MRPT). */
+  CVectorDynamic operator-(const CVectorDynamic& b) const { return CVectorDynamic(Base(asEigen() - b.asEigen())); }
+};
+
+/** MRPT's matrix and vector names. */
+using CMatrixDouble = CMatrixDynamic<double>;             /**< MRPT `CMatrixDouble`. */
+using CMatrixFloat = CMatrixDynamic<float>;               /**< MRPT `CMatrixFloat`. */
+using CVectorDouble = CVectorDynamic<double>;             /**< MRPT `CVectorDouble`. */
+using CVectorFloat = CVectorDynamic<float>;               /**< MRPT `CVectorFloat`. */
+/** A fixed-size column vector (MRPT `CVectorFixed<T, N>`). */
+template <typename T, std::size_t N>
+using CVectorFixed = CMatrixFixed<T, N, 1>;
+/** A fixed-size column vector of doubles (MRPT `CVectorFixedDouble<N>`). */
 template <std::size_t N>
-using CVectorFixedDouble = CMatrixFixed<double, N, 1>;
+using CVectorFixedDouble = CVectorFixed<double, N>;
+/** A fixed-size column vector of floats (MRPT `CVectorFixedFloat<N>`). */
+template <std::size_t N>
+using CVectorFixedFloat = CVectorFixed<float, N>;
+using CMatrixDouble22 = CMatrixFixed<double, 2, 2>;       /**< MRPT's name. */
+using CMatrixDouble23 = CMatrixFixed<double, 2, 3>;       /**< MRPT's name. */
+using CMatrixDouble32 = CMatrixFixed<double, 3, 2>;       /**< MRPT's name. */
+using CMatrixDouble33 = CMatrixFixed<double, 3, 3>;       /**< MRPT's name. */
+using CMatrixDouble44 = CMatrixFixed<double, 4, 4>;       /**< MRPT's name. */
+using CMatrixDouble66 = CMatrixFixed<double, 6, 6>;       /**< MRPT's name. */
+using CMatrixDouble77 = CMatrixFixed<double, 7, 7>;       /**< MRPT's name. */
+using CMatrixDouble13 = CMatrixFixed<double, 1, 3>;       /**< MRPT's name. */
+using CMatrixDouble31 = CMatrixFixed<double, 3, 1>;       /**< MRPT's name. */
+using CMatrixDouble34 = CMatrixFixed<double, 3, 4>;       /**< MRPT's name. */
+using CMatrixDouble36 = CMatrixFixed<double, 3, 6>;       /**< MRPT's name. */
+using CMatrixDouble12 = CMatrixFixed<double, 1, 2>;       /**< MRPT's name. */
+using CMatrixDouble21 = CMatrixFixed<double, 2, 1>;       /**< MRPT's name. */
+using CMatrixDouble61 = CMatrixFixed<double, 6, 1>;       /**< MRPT's name. */
+using CMatrixDouble16 = CMatrixFixed<double, 1, 6>;       /**< MRPT's name. */
+using CMatrixDouble71 = CMatrixFixed<double, 7, 1>;       /**< MRPT's name. */
+using CMatrixDouble17 = CMatrixFixed<double, 1, 7>;       /**< MRPT's name. */
+using CMatrixDouble51 = CMatrixFixed<double, 5, 1>;       /**< MRPT's name. */
+using CMatrixDouble15 = CMatrixFixed<double, 1, 5>;       /**< MRPT's name. */
+using CMatrixDouble41 = CMatrixFixed<double, 4, 1>;       /**< MRPT's name. */
+using CMatrixDouble43 = CMatrixFixed<double, 4, 3>;       /**< MRPT's name. */
+using CMatrixDouble6_12 = CMatrixFixed<double, 6, 12>;    /**< MRPT's name. */
+using CMatrixDouble12_6 = CMatrixFixed<double, 12, 6>;    /**< MRPT's name. */
+using CMatrixDouble39 = CMatrixFixed<double, 3, 9>;       /**< MRPT's name. */
+using CMatrixDouble93 = CMatrixFixed<double, 9, 3>;       /**< MRPT's name. */
 
-/** A 3D point (MRPT `TPoint3D`). */
+/** `a` wrapped to [−π, π) (MRPT `wrapToPi`; the same rule as the angles rigid stores). */
+template <class T>
+T wrapToPi(T a) {
+  if (a >= -T(M_PI) && a < T(M_PI)) return a;
+  T r = std::fmod(a + T(M_PI), T(2 * M_PI));
+  if (r < 0) r += T(2 * M_PI);
+  return r - T(M_PI);
+}
+/** `a` wrapped to [0, 2π) (MRPT `wrapTo2Pi`). */
+template <class T>
+T wrapTo2Pi(T a) {
+  T r = std::fmod(a, T(2 * M_PI));
+  return r < 0 ? r + T(2 * M_PI) : r;
+}
+/** `a = wrapToPi(a)` (MRPT `wrapToPiInPlace`). */
+template <class T>
+void wrapToPiInPlace(T& a) {
+  a = wrapToPi(a);
+}
+
+/** The Jacobian of `functor(x, userParam, out)` at `x` by central differences,
+ * `(f(x + hⱼeⱼ) − f(x − hⱼeⱼ)) / 2hⱼ`, hⱼ = `increments[j]` > 0; `out_Jacobian`
+ * resized to m x n (MRPT `estimateJacobian`). */
+template <class VECTORLIKE, class VECTORLIKE2, class VECTORLIKE3, class MATRIXLIKE, class USERPARAM>
+void estimateJacobian(const VECTORLIKE& x,
+                      const std::function<void(const VECTORLIKE& x, const USERPARAM& y, VECTORLIKE3& out)>& functor,
+                      const VECTORLIKE2& increments, const USERPARAM& userParam, MATRIXLIKE& out_Jacobian) {
+  const std::size_t n = std::size_t(x.size());
+  if (n == 0 || std::size_t(increments.size()) != n) throw std::logic_error("estimateJacobian: sizes");
+  for (std::size_t j = 0; j < n; j++)
+    if (!(increments[j] > 0)) throw std::logic_error("estimateJacobian: increments must be > 0");
+  VECTORLIKE xj(x);
+  VECTORLIKE3 fp, fm;
+  for (std::size_t j = 0; j < n; j++) {
+    xj[j] = x[j] + increments[j];
+    functor(xj, userParam, fp);
+    xj[j] = x[j] - increments[j];
+    functor(xj, userParam, fm);
+    xj[j] = x[j];
+    if (j == 0) out_Jacobian.resize(std::size_t(fp.size()), n);
+    for (std::size_t i = 0; i < std::size_t(fp.size()); i++)
+      out_Jacobian(i, j) = (fp[i] - fm[i]) / (2 * increments[j]);
+  }
+}
+
+/** y = f(x) and its covariance H·Σ·Hᵀ, H by `estimateJacobian` with steps
+ * `x_increments` (MRPT `transform_gaussian_linear`). */
+template <class VECTORLIKE1, class MATLIKE1, class USERPARAM, class VECTORLIKE2, class VECTORLIKE3, class MATLIKE2>
+void transform_gaussian_linear(const VECTORLIKE1& x_mean, const MATLIKE1& x_cov,
+                               void (*functor)(const VECTORLIKE1& x, const USERPARAM& fixed_param, VECTORLIKE3& y),
+                               const USERPARAM& fixed_param, VECTORLIKE2& y_mean, MATLIKE2& y_cov,
+                               const VECTORLIKE1& x_increments) {
+  functor(x_mean, fixed_param, y_mean);
+  CMatrixDynamic<double> H;
+  estimateJacobian(x_mean, std::function<void(const VECTORLIKE1&, const USERPARAM&, VECTORLIKE3&)>(functor),
+                   x_increments, fixed_param, H);
+  y_cov = H.asEigen() * x_cov.asEigen() * H.asEigen().transpose();
+}
+
+/** The scaled unscented transform of y = f(x): 2n + 1 sigma points x̄ ± (√((n+λ)Σ))ᵢ,
+ * λ = α²(n + κ) − n, weights w₀ = λ/(n+λ) for the mean and w₀ + 1 − α² + β for the
+ * covariance, 1/2(n+λ) else (MRPT `transform_gaussian_unscented`). Components
+ * flagged in `elem_do_wrap2pi` are averaged as angles, atan2 of the weighted
+ * sines and cosines, and their deviations wrapped each by its own flag: MRPT
+ * averages by half-planes and wraps both factors by the row's flag
+ * (docs/deviations.md). */
+template <class VECTORLIKE1, class MATLIKE1, class USERPARAM, class VECTORLIKE2, class VECTORLIKE3, class MATLIKE2>
+void transform_gaussian_unscented(const VECTORLIKE1& x_mean, const MATLIKE1& x_cov,
+                                  void (*functor)(const VECTORLIKE1& x, const USERPARAM& fixed_param, VECTORLIKE3& y),
+                                  const USERPARAM& fixed_param, VECTORLIKE2& y_mean, MATLIKE2& y_cov,
+                                  const bool* elem_do_wrap2pi = nullptr, const double alpha = 1e-3,
+                                  const double K = 0, const double beta = 2.0) {
+  const std::size_t n = std::size_t(x_mean.size());
+  const double lambda = alpha * alpha * (double(n) + K) - double(n), c = double(n) + lambda;
+  Eigen::LLT<Eigen::MatrixXd> llt((c * x_cov.asEigen()).template cast<double>());
+  if (llt.info() != Eigen::Success) throw std::logic_error("transform_gaussian_unscented: covariance not positive definite");
+  const Eigen::MatrixXd L = llt.matrixU();
+  std::vector<VECTORLIKE3> ys(2 * n + 1);
+  functor(x_mean, fixed_param, ys[0]);
+  for (std::size_t i = 0; i < n; i++) {
+    VECTORLIKE1 xp(x_mean), xm(x_mean);
+    for (std::size_t k = 0; k < n; k++) xp[k] += L(Eigen::Index(i), Eigen::Index(k)), xm[k] -= L(Eigen::Index(i), Eigen::Index(k));
+    functor(xm, fixed_param, ys[1 + 2 * i]);
+    functor(xp, fixed_param, ys[2 + 2 * i]);
+  }
+  const std::size_t m = std::size_t(ys[0].size());
+  const double w0m = lambda / c, w0c = w0m + 1 - alpha * alpha + beta, wi = 0.5 / c;
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(Eigen::Index(m));
+  for (std::size_t k = 0; k < m; k++) {
+    if (elem_do_wrap2pi && elem_do_wrap2pi[k]) {
+      double s = w0m * std::sin(ys[0][k]), co = w0m * std::cos(ys[0][k]);
+      for (std::size_t j = 1; j < ys.size(); j++) s += wi * std::sin(ys[j][k]), co += wi * std::cos(ys[j][k]);
+      mean[Eigen::Index(k)] = std::atan2(s, co);
+    } else {
+      double s = w0m * ys[0][k];
+      for (std::size_t j = 1; j < ys.size(); j++) s += wi * ys[j][k];
+      mean[Eigen::Index(k)] = s;
+    }
+  }
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(Eigen::Index(m), Eigen::Index(m));
+  for (std::size_t j = 0; j < ys.size(); j++) {
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(Eigen::Index(m));
+    for (std::size_t k = 0; k < m; k++) {
+      d[Eigen::Index(k)] = ys[j][k] - mean[Eigen::Index(k)];
+      if (elem_do_wrap2pi && elem_do_wrap2pi[k]) d[Eigen::Index(k)] = wrapToPi(d[Eigen::Index(k)]);
+    }
+    cov += (j == 0 ? w0c : wi) * d * d.transpose();
+  }
+  y_mean.resize(m);
+  for (std::size_t k = 0; k < m; k++) y_mean[k] = mean[Eigen::Index(k)];
+  y_cov = cov;
+}
+
+/** A 3D point (MRPT `TPoint3D`): x, y, z with vector arithmetic. */
 struct TPoint3D {
   double x = 0; /**< x coordinate. */
   double y = 0; /**< y coordinate. */
   double z = 0; /**< z coordinate. */
-  TPoint3D() = default;
+  constexpr TPoint3D() = default;
   /** (x, y, z). */
-  TPoint3D(double x_, double y_, double z_) : x(x_), y(y_), z(z_) {}
+  constexpr TPoint3D(double x_, double y_, double z_) : x(x_), y(y_), z(z_) {}
+  /** Coordinate i (0, 1, 2); throws otherwise (MRPT). */
+  double& operator[](std::size_t i) { return i == 0 ? x : i == 1 ? y : i == 2 ? z : out_of_range(); }
+  /** Coordinate i (0, 1, 2); throws otherwise (MRPT). */
+  double operator[](std::size_t i) const { return i == 0 ? x : i == 1 ? y : i == 2 ? z : out_of_range(); }
+  /** Number of coordinates, 3. */
+  static constexpr std::size_t size() { return 3; }
+  /** ‖p‖ (MRPT `norm`). */
+  double norm() const { return std::sqrt(sqrNorm()); }
+  /** ‖p‖² (MRPT `sqrNorm`). */
+  constexpr double sqrNorm() const { return x * x + y * y + z * z; }
+  /** ‖p − o‖ (MRPT `distanceTo`). */
+  double distanceTo(const TPoint3D& o) const { return (*this - o).norm(); }
+  /** ‖p − o‖² (MRPT `sqrDistanceTo`). */
+  constexpr double sqrDistanceTo(const TPoint3D& o) const { return (*this - o).sqrNorm(); }
+  /** p/‖p‖ (MRPT `unitarize`; throws at 0). */
+  TPoint3D unitarize() const {
+    const double n = norm();
+    if (!(n > 0)) throw std::logic_error("TPoint3D::unitarize of a zero vector");
+    return {x / n, y / n, z / n};
+  }
+  /** `[x y z]`, `%f` (MRPT `asString`). */
+  std::string asString() const {
+    char b[128];
+    std::snprintf(b, sizeof b, "[%f %f %f]", x, y, z);
+    return b;
+  }
+  /** From `v[0..2]` (MRPT `FromVector`). */
+  template <class Vector>
+  static TPoint3D FromVector(const Vector& v) {
+    return {double(v[0]), double(v[1]), double(v[2])};
+  }
+  /** `[x y z]` into `v`, resized to 3 (MRPT `asVector`). */
+  template <class Vector>
+  void asVector(Vector& v) const {
+    v.resize(3);
+    v[0] = x, v[1] = y, v[2] = z;
+  }
+  /** `[x y z]` (MRPT `asVector`). */
+  template <class Vector>
+  Vector asVector() const {
+    Vector v;
+    asVector(v);
+    return v;
+  }
+  /** From `"[x y z]"`; throws on a malformed text (MRPT `fromString`). */
+  void fromString(const std::string& s);
+  /** The point of `"[x y z]"` (MRPT `FromString`). */
+  static TPoint3D FromString(const std::string& s) {
+    TPoint3D p;
+    p.fromString(s);
+    return p;
+  }
+  /** The same point in type U; rigid's points hold doubles, so U is double (MRPT `cast`). */
+  template <typename U>
+  TPoint3D cast() const {
+    static_assert(std::is_same<U, double>::value, "rigid's TPoint3D holds doubles");
+    return *this;
+  }
+  /** p + o. */
+  constexpr TPoint3D operator+(const TPoint3D& o) const { return {x + o.x, y + o.y, z + o.z}; }
+  /** p − o. */
+  constexpr TPoint3D operator-(const TPoint3D& o) const { return {x - o.x, y - o.y, z - o.z}; }
+  /** −p. */
+  constexpr TPoint3D operator-() const { return {-x, -y, -z}; }
+  /** s·p. */
+  constexpr TPoint3D operator*(double s) const { return {x * s, y * s, z * s}; }
+  /** p/s. */
+  constexpr TPoint3D operator/(double s) const { return {x / s, y / s, z / s}; }
+  /** p += o. */
+  TPoint3D& operator+=(const TPoint3D& o) { return *this = *this + o; }
+  /** p −= o. */
+  TPoint3D& operator-=(const TPoint3D& o) { return *this = *this - o; }
+  /** p *= s. */
+  TPoint3D& operator*=(double s) { return *this = *this * s; }
+  /** Exactly equal coordinates. */
+  constexpr bool operator==(const TPoint3D& o) const { return x == o.x && y == o.y && z == o.z; }
+  /** Not `==`. */
+  constexpr bool operator!=(const TPoint3D& o) const { return !(*this == o); }
+  /** Lexicographic order (MRPT `operator<`). */
+  constexpr bool operator<(const TPoint3D& o) const {
+    return x != o.x ? x < o.x : y != o.y ? y < o.y : z < o.z;
+  }
+
+ private:
+  [[noreturn]] static double& out_of_range() { throw std::out_of_range("TPoint3D: index out of range"); }
 };
+/** s·p. */
+constexpr TPoint3D operator*(double s, const TPoint3D& p) { return p * s; }
+/** `[x y z]`. */
+inline std::ostream& operator<<(std::ostream& o, const TPoint3D& p) { return o << p.asString(); }
 /** A 3D vector (MRPT `TVector3D`). */
 using TVector3D = TPoint3D;
 
-/** A pose as x, y, z, yaw, pitch, roll (MRPT `TPose3D`; angles in rad). */
+/** A pose as x, y, z, yaw, pitch, roll (MRPT `TPose3D`; angles in rad, stored as given). */
 struct TPose3D {
   double x = 0;     /**< x coordinate. */
   double y = 0;     /**< y coordinate. */
@@ -194,11 +990,128 @@ struct TPose3D {
   double yaw = 0;   /**< Yaw, rad. */
   double pitch = 0; /**< Pitch, rad. */
   double roll = 0;  /**< Roll, rad. */
-  TPose3D() = default;
+  constexpr TPose3D() = default;
   /** (x, y, z, yaw, pitch, roll). */
-  TPose3D(double x_, double y_, double z_, double yaw_, double pitch_, double roll_)
+  constexpr TPose3D(double x_, double y_, double z_, double yaw_, double pitch_, double roll_)
       : x(x_), y(y_), z(z_), yaw(yaw_), pitch(pitch_), roll(roll_) {}
+  /** The identity. */
+  static constexpr TPose3D Identity() { return TPose3D(); }
+  /** Component i of `[x y z yaw pitch roll]`; throws past 5 (MRPT). */
+  double& operator[](std::size_t i) { return const_cast<double&>(at(i)); }
+  /** Component i of `[x y z yaw pitch roll]`; throws past 5 (MRPT). */
+  double operator[](std::size_t i) const { return at(i); }
+  /** Number of components, 6. */
+  static constexpr std::size_t size() { return 6; }
+  /** The translation. */
+  constexpr TPoint3D translation() const { return {x, y, z}; }
+  /** ‖t‖ (MRPT `norm`). */
+  double norm() const { return std::sqrt(x * x + y * y + z * z); }
+  /** `[x y z yaw pitch roll]`, `%f`, angles in degrees as stored (MRPT `asString`). */
+  std::string asString() const {
+    char b[256];
+    std::snprintf(b, sizeof b, "[%f %f %f %f %f %f]", x, y, z, RAD2DEG(yaw), RAD2DEG(pitch), RAD2DEG(roll));
+    return b;
+  }
+  /** R of yaw, pitch, roll (MRPT `getRotationMatrix`; `rigid_pose3d_from_xyz_yaw_pitch_roll`). */
+  void getRotationMatrix(CMatrixDouble33& R) const;
+  /** R of yaw, pitch, roll. */
+  CMatrixDouble33 getRotationMatrix() const {
+    CMatrixDouble33 R;
+    getRotationMatrix(R);
+    return R;
+  }
+  /** `[R | t]` (MRPT `getHomogeneousMatrix`). */
+  void getHomogeneousMatrix(CMatrixDouble44& HG) const;
+  /** `[R | t]`. */
+  CMatrixDouble44 getHomogeneousMatrix() const {
+    CMatrixDouble44 HG;
+    getHomogeneousMatrix(HG);
+    return HG;
+  }
+  /** `[Rᵀ | −Rᵀt]` (MRPT `getInverseHomogeneousMatrix`). */
+  void getInverseHomogeneousMatrix(CMatrixDouble44& HG) const;
+  /** `g = R l + t` (MRPT `composePoint`). */
+  void composePoint(const TPoint3D& l, TPoint3D& g) const;
+  /** `R l + t`. */
+  TPoint3D composePoint(const TPoint3D& l) const {
+    TPoint3D g;
+    composePoint(l, g);
+    return g;
+  }
+  /** `l = Rᵀ(g − t)` (MRPT `inverseComposePoint`). */
+  void inverseComposePoint(const TPoint3D& g, TPoint3D& l) const;
+  /** `Rᵀ(g − t)`. */
+  TPoint3D inverseComposePoint(const TPoint3D& g) const {
+    TPoint3D l;
+    inverseComposePoint(g, l);
+    return l;
+  }
+  /** From `v[0..5]` = x, y, z, yaw, pitch, roll (MRPT `FromVector`). */
+  template <class Vector>
+  static TPose3D FromVector(const Vector& v) {
+    return TPose3D(v[0], v[1], v[2], v[3], v[4], v[5]);
+  }
+  /** `[x y z yaw pitch roll]` into `v`, resized to 6 (MRPT `asVector`). */
+  template <class Vector>
+  void asVector(Vector& v) const {
+    v.resize(6);
+    for (std::size_t i = 0; i < 6; i++) v[i] = (*this)[i];
+  }
+  /** `[x y z yaw pitch roll]` (MRPT `asVector`). */
+  template <class Vector>
+  Vector asVector() const {
+    Vector v;
+    asVector(v);
+    return v;
+  }
+  /** From `"[x y z yaw pitch roll]"`, angles in degrees, stored as given; throws on
+   * a malformed text (MRPT `fromString`). */
+  void fromString(const std::string& s);
+  /** The pose of `"[x y z yaw pitch roll]"` (MRPT `FromString`). */
+  static TPose3D FromString(const std::string& s) {
+    TPose3D p;
+    p.fromString(s);
+    return p;
+  }
+  /** yaw, pitch, roll of a rotation (MRPT `SO3_to_yaw_pitch_roll`; rigid rejects a non-rotation,
+   * `rigid_pose3d_from_rotation_and_translation`, `rigid_pose3d_get_yaw_pitch_roll`). */
+  static void SO3_to_yaw_pitch_roll(const CMatrixDouble33& R, double& yaw, double& pitch, double& roll);
+  /** From `[R | t]` (MRPT `fromHomogeneousMatrix`; `rigid_pose3d_from_homogeneous_matrix`, rejects a non-rotation). */
+  void fromHomogeneousMatrix(const CMatrixDouble44& HG);
+  /** `result = this ⊕ other` (MRPT `composePose`; `rigid_pose3d_compose_from`). */
+  void composePose(const TPose3D other, TPose3D& result) const;
+  /** `this ⊕ b` (MRPT `operator+`). */
+  TPose3D operator+(const TPose3D& b) const {
+    TPose3D r;
+    composePose(b, r);
+    return r;
+  }
+  /** The quaternion of yaw, pitch, roll and the optional 4x3 Jacobian (MRPT
+   * `getAsQuaternion`; `rigid_pose3d_get_as_quaternion`). Defined after CQuaternion. */
+  template <class QUAT>
+  void getAsQuaternion(QUAT& q, optional_ref<CMatrixFixed<double, 4, 3>> out_dq_dr = std::nullopt) const;
+  /** Exactly equal components. */
+  constexpr bool operator==(const TPose3D& o) const {
+    return x == o.x && y == o.y && z == o.z && yaw == o.yaw && pitch == o.pitch && roll == o.roll;
+  }
+  /** Not `==`. */
+  constexpr bool operator!=(const TPose3D& o) const { return !(*this == o); }
+
+ private:
+  const double& at(std::size_t i) const {
+    switch (i) {
+      case 0: return x;
+      case 1: return y;
+      case 2: return z;
+      case 3: return yaw;
+      case 4: return pitch;
+      case 5: return roll;
+      default: throw std::out_of_range("TPose3D: index out of range");
+    }
+  }
 };
+/** `[x y z yaw pitch roll]`. */
+inline std::ostream& operator<<(std::ostream& o, const TPose3D& p) { return o << p.asString(); }
 
 /** The C pose of `p` (`rigid_pose3d_from_xyz_yaw_pitch_roll`). */
 inline rigid_pose3d pose_of(const TPose3D& p) {
@@ -214,82 +1127,169 @@ inline TPose3D tpose_of(const rigid_pose3d& p) {
   return t;
 }
 
+inline void TPoint3D::fromString(const std::string& s) {
+  CMatrixFixed<double, 1, 3> v;
+  if (!v.fromMatlabStringFormat(s)) throw std::logic_error("TPoint3D::fromString: malformed \"" + s + "\"");
+  *this = FromVector(v);
+}
+inline void TPose3D::fromString(const std::string& s) {
+  CMatrixFixed<double, 1, 6> v;
+  if (!v.fromMatlabStringFormat(s)) throw std::logic_error("TPose3D::fromString: malformed \"" + s + "\"");
+  *this = TPose3D(v[0], v[1], v[2], DEG2RAD(v[3]), DEG2RAD(v[4]), DEG2RAD(v[5]));
+}
+inline void TPose3D::SO3_to_yaw_pitch_roll(const CMatrixDouble33& R, double& yaw, double& pitch, double& roll) {
+  const double t[3] = {0, 0, 0};
+  rigid_pose3d p;
+  check(rigid_pose3d_from_rotation_and_translation(R.data(), t, &p));
+  check(rigid_pose3d_get_yaw_pitch_roll(&p, &yaw, &pitch, &roll));
+}
+inline void TPose3D::fromHomogeneousMatrix(const CMatrixDouble44& HG) {
+  rigid_pose3d p;
+  check(rigid_pose3d_from_homogeneous_matrix(HG.data(), &p));
+  *this = tpose_of(p);
+}
+inline void TPose3D::composePose(const TPose3D other, TPose3D& result) const {
+  const rigid_pose3d a = pose_of(*this), b = pose_of(other);
+  rigid_pose3d r;
+  check(rigid_pose3d_compose_from(&a, &b, &r));
+  result = tpose_of(r);
+}
+inline void TPose3D::getRotationMatrix(CMatrixDouble33& R) const {
+  const rigid_pose3d p = pose_of(*this);
+  for (int i = 0; i < 9; i++) R.data()[i] = p.rot[i];
+}
+inline void TPose3D::getHomogeneousMatrix(CMatrixDouble44& HG) const {
+  const rigid_pose3d p = pose_of(*this);
+  check(rigid_pose3d_get_homogeneous_matrix(&p, HG.data()));
+}
+inline void TPose3D::getInverseHomogeneousMatrix(CMatrixDouble44& HG) const {
+  const rigid_pose3d p = pose_of(*this);
+  check(rigid_pose3d_get_inverse_homogeneous_matrix(&p, HG.data()));
+}
+inline void TPose3D::composePoint(const TPoint3D& l, TPoint3D& g) const {
+  const rigid_pose3d p = pose_of(*this);
+  const rigid_point3d a = {l.x, l.y, l.z};
+  rigid_point3d b;
+  check(rigid_pose3d_compose_point(&p, &a, &b, nullptr, nullptr, nullptr, 0));
+  g = {b.x, b.y, b.z};
+}
+inline void TPose3D::inverseComposePoint(const TPoint3D& g, TPoint3D& l) const {
+  const rigid_pose3d p = pose_of(*this);
+  const rigid_point3d a = {g.x, g.y, g.z};
+  rigid_point3d b;
+  check(rigid_pose3d_inverse_compose_point(&p, &a, &b, nullptr, nullptr, nullptr));
+  l = {b.x, b.y, b.z};
+}
+
 /** MRPT's flag for an uninitialized quaternion. */
 enum TConstructorFlags_Quaternions { UNINITIALIZED_QUATERNION = 0 };
 
-/** A quaternion `r + x i + y j + z k` (MRPT `CQuaternion<double>`). */
+/** A quaternion `r + x i + y j + z k` (MRPT `CQuaternion<double>`): a 4-vector
+ * `[r x y z]` (MRPT's order) with the quaternion members. */
 template <typename T>
-class CQuaternion {
+class CQuaternion : public CVectorFixed<T, 4> {
   static_assert(std::is_same<T, double>::value, "rigid's quaternions hold doubles");
+  using V = CVectorFixed<T, 4>;
 
  public:
   /** The identity (1, 0, 0, 0). */
-  CQuaternion() : m_q{1, 0, 0, 0} {}
+  CQuaternion() : V(UNINITIALIZED_MATRIX) { set({1, 0, 0, 0}); }
   /** Uninitialized, as MRPT's (here zero). */
-  explicit CQuaternion(TConstructorFlags_Quaternions) : m_q{0, 0, 0, 0} {}
+  explicit CQuaternion(TConstructorFlags_Quaternions) {}
   /** (r, x, y, z), flipped to r ≥ 0; throws unless |‖q‖² − 1| < 1e-3, as MRPT. */
-  CQuaternion(double r_, double x_, double y_, double z_) : m_q{r_, x_, y_, z_} {
+  CQuaternion(double r_, double x_, double y_, double z_) : V(UNINITIALIZED_MATRIX) {
+    set({r_, x_, y_, z_});
     ensurePositiveRealPart();
     if (!(std::fabs(normSqr() - 1.0) < 1e-3))
       throw std::logic_error("Initialization data for quaternion is not normalized");
   }
+  /** From a 4-vector `[r x y z]`, as it is. */
+  template <class O>
+  CQuaternion(const Eigen::MatrixBase<O>& v) : V(v) {}
+  /** Assigns a 4-vector `[r x y z]`. */
+  template <class O>
+  CQuaternion& operator=(const Eigen::MatrixBase<O>& v) {
+    V::operator=(v);
+    return *this;
+  }
   /** Scalar part. */
-  double r() const { return m_q.qr; }
+  T r() const { return (*this)[0]; }
   /** Scalar part (MRPT's alias). */
-  double w() const { return m_q.qr; }
+  T w() const { return (*this)[0]; }
   /** i component. */
-  double x() const { return m_q.qx; }
+  T x() const { return (*this)[1]; }
   /** j component. */
-  double y() const { return m_q.qy; }
+  T y() const { return (*this)[2]; }
   /** k component. */
-  double z() const { return m_q.qz; }
+  T z() const { return (*this)[3]; }
+  /** Scalar part, writable. */
+  T& r() { return (*this)[0]; }
+  /** Scalar part, writable. */
+  T& w() { return (*this)[0]; }
+  /** i component, writable. */
+  T& x() { return (*this)[1]; }
+  /** j component, writable. */
+  T& y() { return (*this)[2]; }
+  /** k component, writable. */
+  T& z() { return (*this)[3]; }
   /** Sets the scalar part. */
-  void r(double v) { m_q.qr = v; }
+  void r(T v) { (*this)[0] = v; }
   /** Sets the scalar part. */
-  void w(double v) { m_q.qr = v; }
+  void w(T v) { (*this)[0] = v; }
   /** Sets the i component. */
-  void x(double v) { m_q.qx = v; }
+  void x(T v) { (*this)[1] = v; }
   /** Sets the j component. */
-  void y(double v) { m_q.qy = v; }
+  void y(T v) { (*this)[2] = v; }
   /** Sets the k component. */
-  void z(double v) { m_q.qz = v; }
-  /** Component i in the order r, x, y, z. */
-  double operator[](std::size_t i) const { return (&m_q.qr)[i]; }
+  void z(T v) { (*this)[3] = v; }
   /** Negates every component if r < 0 (r = 0 left alone). */
   void ensurePositiveRealPart() {
-    if (m_q.qr < 0) m_q = {-m_q.qr, -m_q.qx, -m_q.qy, -m_q.qz};
+    if (r() < 0) *this = CQuaternion(-this->asEigen());
   }
   /** ‖q‖². */
-  double normSqr() const { return m_q.qr * m_q.qr + m_q.qx * m_q.qx + m_q.qy * m_q.qy + m_q.qz * m_q.qz; }
+  double normSqr() const { return this->asEigen().squaredNorm(); }
   /** q/‖q‖ with r ≥ 0 (`rigid_quaternion_normalize`). */
-  void normalize() { check(rigid_quaternion_normalize(&m_q, &m_q)); }
+  void normalize() { apply(rigid_quaternion_normalize); }
   /** `this = normalize(q1 ⊗ q2)`, r ≥ 0 (`rigid_quaternion_cross_product`). */
   void crossProduct(const CQuaternion& q1, const CQuaternion& q2) {
-    check(rigid_quaternion_cross_product(&q1.m_q, &q2.m_q, &m_q));
+    const rigid_quaternion a = q1.c(), b = q2.c();
+    rigid_quaternion o;
+    check(rigid_quaternion_cross_product(&a, &b, &o));
+    set(o);
   }
   /** `g = R(q/‖q‖) l` (`rigid_quaternion_rotate_point`). */
   void rotatePoint(double lx, double ly, double lz, double& gx, double& gy, double& gz) const {
+    const rigid_quaternion q = c();
     rigid_point3d l = {lx, ly, lz}, g;
-    check(rigid_quaternion_rotate_point(&m_q, &l, &g));
+    check(rigid_quaternion_rotate_point(&q, &l, &g));
     gx = g.x, gy = g.y, gz = g.z;
   }
   /** `l = R(q/‖q‖)ᵀ g` (`rigid_quaternion_inverse_rotate_point`). */
   void inverseRotatePoint(double gx, double gy, double gz, double& lx, double& ly, double& lz) const {
+    const rigid_quaternion q = c();
     rigid_point3d g = {gx, gy, gz}, l;
-    check(rigid_quaternion_inverse_rotate_point(&m_q, &g, &l));
+    check(rigid_quaternion_inverse_rotate_point(&q, &g, &l));
     lx = l.x, ly = l.y, lz = l.z;
   }
   /** R(q/‖q‖) (`rigid_quaternion_rotation_matrix`). */
-  void rotationMatrix(CMatrixDouble33& m) const { check(rigid_quaternion_rotation_matrix(&m_q, m.data())); }
+  void rotationMatrix(CMatrixDouble33& m) const {
+    const rigid_quaternion q = c();
+    check(rigid_quaternion_rotation_matrix(&q, m.data()));
+  }
   /** R(q/‖q‖) (`rigid_quaternion_rotation_matrix`). */
   template <class MATRIX = CMatrixDouble33>
   MATRIX rotationMatrix() const {
-    MATRIX m;
+    CMatrixDouble33 m(UNINITIALIZED_MATRIX);
     rotationMatrix(m);
-    return m;
+    return MATRIX(m);
   }
   /** (r, −x, −y, −z). */
-  void conj(CQuaternion& out) const { check(rigid_quaternion_conj(&m_q, &out.m_q)); }
+  void conj(CQuaternion& out) const {
+    const rigid_quaternion q = c();
+    rigid_quaternion o;
+    check(rigid_quaternion_conj(&q, &o));
+    out.set(o);
+  }
   /** (r, −x, −y, −z). */
   CQuaternion conj() const {
     CQuaternion out(UNINITIALIZED_QUATERNION);
@@ -298,20 +1298,27 @@ class CQuaternion {
   }
   /** roll, pitch, yaw of q/‖q‖, MRPT's argument order (`rigid_quaternion_rpy_and_jacobian`). */
   void rpy(double& roll, double& pitch, double& yaw) const {
-    check(rigid_quaternion_rpy_and_jacobian(&m_q, &roll, &pitch, &yaw, nullptr));
+    const rigid_quaternion q = c();
+    check(rigid_quaternion_rpy_and_jacobian(&q, &roll, &pitch, &yaw, nullptr));
   }
   /** roll, pitch, yaw and the 3x4 Jacobian, rows (yaw, pitch, roll) (`rigid_quaternion_rpy_and_jacobian`). */
   template <class MATRIX = CMatrixFixed<double, 3, 4>>
   void rpy_and_jacobian(double& roll, double& pitch, double& yaw, MATRIX* out_dr_dq = nullptr,
-                        bool /*resize_out_dr_dq_to3x4*/ = true) const {
-    check(rigid_quaternion_rpy_and_jacobian(&m_q, &roll, &pitch, &yaw, out_dr_dq ? out_dr_dq->data() : nullptr));
+                        bool resize_out_dr_dq_to3x4 = true) const {
+    const rigid_quaternion q = c();
+    CMatrixFixed<double, 3, 4> J(UNINITIALIZED_MATRIX);
+    check(rigid_quaternion_rpy_and_jacobian(&q, &roll, &pitch, &yaw, out_dr_dq ? J.data() : nullptr));
+    if (out_dr_dq) {
+      if (resize_out_dr_dq_to3x4) out_dr_dq->resize(3, 4);
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 4; j++) (*out_dr_dq)(i, j) = J(i, j);
+    }
   }
-  /** The rotation vector θu (`rigid_quaternion_ln`). */
+  /** The rotation vector θu into `out`, resized to 3 as MRPT's (`rigid_quaternion_ln`). */
   template <class ARRAYLIKE3>
   void ln(ARRAYLIKE3& out) const {
-    double w[3];
-    check(rigid_quaternion_ln(&m_q, w));
-    out[0] = w[0], out[1] = w[1], out[2] = w[2];
+    rigid::detail::fit_vector<3>(out);
+    ln_noresize(out);
   }
   /** The rotation vector θu (`rigid_quaternion_ln`). */
   template <class ARRAYLIKE3>
@@ -323,8 +1330,10 @@ class CQuaternion {
   /** `this = exp(v)` (`rigid_quaternion_exp`). */
   template <class ARRAYLIKE3>
   void fromRodriguesVector(const ARRAYLIKE3& v) {
-    const double w[3] = {v[0], v[1], v[2]};
-    check(rigid_quaternion_exp(w, &m_q));
+    const double w[3] = {double(v[0]), double(v[1]), double(v[2])};
+    rigid_quaternion o;
+    check(rigid_quaternion_exp(w, &o));
+    set(o);
   }
   /** exp(v) (`rigid_quaternion_exp`). */
   template <class ARRAYLIKE3>
@@ -333,40 +1342,77 @@ class CQuaternion {
     q.fromRodriguesVector(v);
     return q;
   }
-  /** `ln` into `out` (MRPT's non-resizing variant). */
+  /** `this = exp(v)` into `out` (MRPT's static-into form). */
+  template <class ARRAYLIKE3>
+  static void exp(const ARRAYLIKE3& v, CQuaternion& out) {
+    out.fromRodriguesVector(v);
+  }
+  /** `ln` into the first three entries of `out`, not resized (MRPT `ln_noresize`;
+   * throws if `out` has fewer than 3). */
   template <class ARRAYLIKE3>
   void ln_noresize(ARRAYLIKE3& out) const {
-    ln(out);
+    if constexpr (rigid::detail::has_size<ARRAYLIKE3>::value) {
+      if (std::size_t(out.size()) < 3) throw std::length_error("rigid: the output vector is too short");
+    }
+    const rigid_quaternion q = c();
+    double w[3];
+    check(rigid_quaternion_ln(&q, w));
+    out[0] = w[0], out[1] = w[1], out[2] = w[2];
   }
   /** R(q/‖q‖) into `m` (MRPT's non-resizing variant). */
   template <class MATRIXLIKE>
   void rotationMatrixNoResize(MATRIXLIKE& m) const {
-    CMatrixDouble33 r;
+    if (std::size_t(m.rows()) < 3 || std::size_t(m.cols()) < 3)
+      throw std::length_error("rigid: the output matrix is too small");
+    CMatrixDouble33 r(UNINITIALIZED_MATRIX);
     rotationMatrix(r);
     for (int i = 0; i < 3; i++)
       for (int j = 0; j < 3; j++) m(i, j) = r(i, j);
   }
   /** The components times `s` (MRPT `operator*`). */
-  CQuaternion operator*(double s) const {
-    return from_c({m_q.qr * s, m_q.qx * s, m_q.qy * s, m_q.qz * s});
-  }
+  CQuaternion operator*(double s) const { return CQuaternion(typename V::Base(this->asEigen() * s)); }
+  /** q − o, as 4-vectors (MRPT). */
+  CQuaternion operator-(const CQuaternion& o) const { return CQuaternion(typename V::Base(this->asEigen() - o.asEigen())); }
+  /** q + o, as 4-vectors (MRPT). */
+  CQuaternion operator+(const CQuaternion& o) const { return CQuaternion(typename V::Base(this->asEigen() + o.asEigen())); }
   /** ∂(q/‖q‖)/∂q, 4x4 (`rigid_quaternion_normalization_jacobian`). */
   template <class MATRIX>
   void normalizationJacobian(MATRIX& J) const {
-    check(rigid_quaternion_normalization_jacobian(&m_q, J.data()));
+    const rigid_quaternion q = c();
+    CMatrixFixed<double, 4, 4> j(UNINITIALIZED_MATRIX);
+    check(rigid_quaternion_normalization_jacobian(&q, j.data()));
+    rigid::detail::fit_matrix<4, 4>(J);
+    for (int r = 0; r < 4; r++)
+      for (int k = 0; k < 4; k++) J(r, k) = j(r, k);
   }
   /** The C record. */
-  const rigid_quaternion& c() const { return m_q; }
+  rigid_quaternion c() const { return {(*this)[0], (*this)[1], (*this)[2], (*this)[3]}; }
   /** From the C record, as it is. */
   static CQuaternion from_c(const rigid_quaternion& q) {
     CQuaternion out(UNINITIALIZED_QUATERNION);
-    out.m_q = q;
+    out.set(q);
     return out;
   }
 
  private:
-  rigid_quaternion m_q;
+  void set(const rigid_quaternion& q) {
+    (*this)[0] = q.qr, (*this)[1] = q.qx, (*this)[2] = q.qy, (*this)[3] = q.qz;
+  }
+  void apply(rigid_status (*f)(const rigid_quaternion*, rigid_quaternion*)) {
+    const rigid_quaternion q = c();
+    rigid_quaternion o;
+    check(f(&q, &o));
+    set(o);
+  }
 };
+
+template <class QUAT>
+void TPose3D::getAsQuaternion(QUAT& q, optional_ref<CMatrixFixed<double, 4, 3>> out_dq_dr) const {
+  const rigid_pose3d p = pose_of(*this);
+  rigid_quaternion c;
+  check(rigid_pose3d_get_as_quaternion(&p, &c, out_dq_dr ? out_dq_dr->get().data() : nullptr));
+  q = QUAT::from_c(c);
+}
 
 /** MRPT `CQuaternionDouble`. */
 using CQuaternionDouble = CQuaternion<double>;
@@ -374,8 +1420,9 @@ using CQuaternionDouble = CQuaternion<double>;
 /** MRPT `mrpt::math::slerp(q0, q1, t, q)`, t ∈ [0, 1] (`rigid_quaternion_slerp`). */
 template <typename T>
 void slerp(const CQuaternion<T>& q0, const CQuaternion<T>& q1, double t, CQuaternion<T>& q) {
+  const rigid_quaternion a = q0.c(), b = q1.c();
   rigid_quaternion r;
-  check(rigid_quaternion_slerp(&q0.c(), &q1.c(), t, &r));
+  check(rigid_quaternion_slerp(&a, &b, t, &r));
   q = CQuaternion<T>::from_c(r);
 }
 
@@ -396,6 +1443,105 @@ inline void slerp_ypr(const TPose3D& p0, const TPose3D& p1, double t, TPose3D& p
 }
 
 }  // namespace math
+
+/** MRPT's random-number API (`mrpt::random`), over `rigid::random_engine()`. */
+namespace random {
+
+/** A pseudo-random generator with MRPT's draws (MRPT `CRandomGenerator`; any
+ * good generator: MRPT's own sequence is not reproduced). The one of
+ * `getRandomGenerator()` draws from this thread's `rigid::random_engine()`, as
+ * the PDFs' samplers do. */
+class CRandomGenerator {
+ public:
+  /** A generator of its own, seeded with 5489. */
+  CRandomGenerator() : m_own(5489u) {}
+  /** A generator of its own, seeded with `seed`. */
+  explicit CRandomGenerator(uint64_t seed) : m_own(seed) {}
+  /** Reseeds (MRPT `randomize(seed)`). */
+  void randomize(uint64_t seed) { engine().seed(seed); }
+  /** Reseeds from the clock (MRPT `randomize()`). */
+  void randomize() { randomize(uint64_t(std::chrono::steady_clock::now().time_since_epoch().count())); }
+  /** A uniform 32-bit integer (MRPT `drawUniform32bit`). */
+  uint32_t drawUniform32bit() { return uint32_t(engine()() >> 32); }
+  /** A uniform draw in [min, max) (MRPT `drawUniform`). */
+  template <typename T, typename U, typename V>
+  T drawUniform(U min_val, V max_val) {
+    return T(std::uniform_real_distribution<double>(double(min_val), double(max_val))(engine()));
+  }
+  /** A uniform draw in [min, max) (MRPT `drawUniform`). */
+  double drawUniform(double min_val, double max_val) {
+    return std::uniform_real_distribution<double>(min_val, max_val)(engine());
+  }
+  /** A standard-normal draw (MRPT `drawGaussian1D_normalized`). */
+  double drawGaussian1D_normalized() { return std::normal_distribution<double>(0.0, 1.0)(engine()); }
+  /** A normal draw (MRPT `drawGaussian1D`). */
+  double drawGaussian1D(double mean, double std) { return mean + std * drawGaussian1D_normalized(); }
+  /** Every entry of `m` a normal draw (MRPT `drawGaussian1DMatrix`). */
+  template <class MAT>
+  void drawGaussian1DMatrix(MAT& m, double mean = 0, double std = 1) {
+    for (Eigen::Index i = 0; i < Eigen::Index(m.rows()); i++)
+      for (Eigen::Index j = 0; j < Eigen::Index(m.cols()); j++) m(i, j) = drawGaussian1D(mean, std);
+  }
+  /** Every entry of `v` a normal draw (MRPT `drawGaussian1DVector`). */
+  template <class VEC>
+  void drawGaussian1DVector(VEC& v, double mean = 0, double std = 1) {
+    for (std::size_t i = 0; i < std::size_t(v.size()); i++) v[i] = drawGaussian1D(mean, std);
+  }
+  /** Every entry of `m` a uniform draw in [min, max) (MRPT `drawUniformMatrix`). */
+  template <class MAT>
+  void drawUniformMatrix(MAT& m, double min_val = 0, double max_val = 1) {
+    for (Eigen::Index i = 0; i < Eigen::Index(m.rows()); i++)
+      for (Eigen::Index j = 0; j < Eigen::Index(m.cols()); j++) m(i, j) = drawUniform(min_val, max_val);
+  }
+  /** A draw of N(mean, cov) by the Cholesky factor of `cov` (positive
+   * semi-definite: LDLᵀ); zero mean without `mean` (MRPT `drawGaussianMultivariate`). */
+  template <class VEC, class COV>
+  void drawGaussianMultivariate(VEC& out, const COV& cov, const VEC* mean = nullptr) {
+    const Eigen::Index n = Eigen::Index(cov.rows());
+    const Eigen::MatrixXd L = factor(cov);
+    Eigen::VectorXd z(n);
+    for (Eigen::Index i = 0; i < n; i++) z[i] = drawGaussian1D_normalized();
+    const Eigen::VectorXd y = L * z;
+    out.resize(std::size_t(n));
+    for (Eigen::Index i = 0; i < n; i++) out[std::size_t(i)] = y[i] + (mean ? double((*mean)[std::size_t(i)]) : 0.0);
+  }
+  /** N draws of N(mean, cov) (MRPT `drawGaussianMultivariateMany`). */
+  template <class VEC, class COV>
+  void drawGaussianMultivariateMany(std::vector<VEC>& out, std::size_t N, const COV& cov, const VEC* mean = nullptr) {
+    out.resize(N);
+    for (auto& v : out) drawGaussianMultivariate(v, cov, mean);
+  }
+  /** The engine the draws come from. */
+  std::mt19937_64& engine() { return m_global ? random_engine() : m_own; }
+
+ private:
+  template <class COV>
+  static Eigen::MatrixXd factor(const COV& cov) {
+    const Eigen::MatrixXd c = cov;
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(c);
+    if (ldlt.info() != Eigen::Success || (ldlt.vectorD().array() < -1e-12 * c.diagonal().cwiseAbs().maxCoeff()).any())
+      throw std::logic_error("drawGaussianMultivariate: covariance not positive semi-definite");
+    const Eigen::VectorXd d = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt();
+    Eigen::MatrixXd L = ldlt.matrixL();
+    L = ldlt.transpositionsP().transpose() * (L * d.asDiagonal());
+    return L;
+  }
+  friend CRandomGenerator& getRandomGenerator();
+  struct global_tag {};
+  explicit CRandomGenerator(global_tag) : m_global(true) {}
+  bool m_global = false;
+  std::mt19937_64 m_own;
+};
+
+/** This thread's generator, over `rigid::random_engine()` (MRPT `getRandomGenerator`). */
+inline CRandomGenerator& getRandomGenerator() {
+  thread_local CRandomGenerator g{CRandomGenerator::global_tag{}};
+  return g;
+}
+/** Reseeds this thread's generator (MRPT `mrpt::random::Randomize`). */
+inline void Randomize(uint32_t seed) { getRandomGenerator().randomize(seed); }
+
+}  // namespace random
 
 namespace poses {
 
@@ -425,7 +1571,8 @@ class CPose3D {
   }
   /** From q (any non-zero norm) and t; R = R(q/‖q‖) directly (MRPT goes through yaw/pitch/roll). */
   CPose3D(const CQuaternionDouble& q, double x, double y, double z) {
-    check(rigid_pose3d_from_quaternion_and_translation(&q.c(), x, y, z, &m_p));
+    const rigid_quaternion c = q.c();
+    check(rigid_pose3d_from_quaternion_and_translation(&c, x, y, z, &m_p));
   }
   /** From a 4x4 homogeneous matrix; rejects a non-rotation (MRPT does not check). */
   explicit CPose3D(const CMatrixDouble44& m) { check(rigid_pose3d_from_homogeneous_matrix(m.data(), &m_p)); }
@@ -440,16 +1587,23 @@ class CPose3D {
   /** `[r11 r21 r31 r12 … r33 tx ty tz]`, R by columns (`rigid_pose3d_get_as_12_vector`). */
   template <class ARRAYORVECTOR>
   void getAs12Vector(ARRAYORVECTOR& vec12) const {
+    rigid::detail::fit_vector<12>(vec12);
     double v[12];
     check(rigid_pose3d_get_as_12_vector(&m_p, v));
     for (int k = 0; k < 12; k++) vec12[k] = v[k];
   }
-  /** From a 12-vector in `getAs12Vector`'s order (`rigid_pose3d_from_12_vector`; rejects a non-rotation). */
+  /** From a 12-vector in `getAs12Vector`'s order, R stored as given, as MRPT
+   * (its numeric Jacobians perturb single entries): only finiteness is checked;
+   * the C function `rigid_pose3d_from_12_vector` also checks R. */
   template <class ARRAYORVECTOR>
   void setFrom12Vector(const ARRAYORVECTOR& vec12) {
-    double v[12];
-    for (int k = 0; k < 12; k++) v[k] = vec12[k];
-    check(rigid_pose3d_from_12_vector(v, &m_p));
+    rigid_pose3d p = RIGID_POSE3D_IDENTITY_VALUE();
+    for (int k = 0; k < 12; k++)
+      if (!std::isfinite(double(vec12[k]))) throw status_error(RIGID_STATUS_NON_FINITE);
+    for (int c = 0; c < 3; c++)
+      for (int r = 0; r < 3; r++) p.rot[r * 3 + c] = vec12[c * 3 + r];
+    p.x = vec12[9], p.y = vec12[10], p.z = vec12[11];
+    m_p = p;
   }
   /** `[x y z yaw pitch roll]` (`rigid_pose3d_as_vector`). */
   math::CVectorFixedDouble<6> asVectorVal() const {
@@ -495,7 +1649,8 @@ class CPose3D {
   /** Sets t and R = R(q) (`rigid_pose3d_from_quaternion_and_translation`). */
   void setFromXYZQ(const math::CVectorFixedDouble<7>& v) {
     const math::CQuaternionDouble q = math::CQuaternionDouble::from_c({v[3], v[4], v[5], v[6]});
-    check(rigid_pose3d_from_quaternion_and_translation(&q.c(), v[0], v[1], v[2], &m_p));
+    const rigid_quaternion c = q.c();
+    check(rigid_pose3d_from_quaternion_and_translation(&c, v[0], v[1], v[2], &m_p));
   }
   /** The translation. */
   TPoint3D translation() const { return TPoint3D(m_p.x, m_p.y, m_p.z); }
@@ -503,6 +1658,8 @@ class CPose3D {
   const CPose3D& getPoseMean() const { return *this; }
   /** A 3D pose: true. */
   static constexpr bool is_3D() { return true; }
+  /** Rotation parameters, 3 (MRPT `rotation_dimensions`). */
+  static constexpr std::size_t rotation_dimensions = 3;
   /** Not a PDF: false. */
   static constexpr bool is_PDF() { return false; }
   /** Number of components of `[x y z yaw pitch roll]`, 6. */
@@ -805,7 +1962,8 @@ class CPose3DQuat {
   CPose3DQuat() : m_x(0), m_y(0), m_z(0) {}
   /** From t and q, normalized with r ≥ 0 (`rigid_pose3d_quat_from_xyz_quaternion`). */
   CPose3DQuat(double x, double y, double z, const CQuaternionDouble& q) {
-    check(rigid_pose3d_quat_from_xyz_quaternion(x, y, z, &q.c(), cp()));
+    const rigid_quaternion c = q.c();
+    check(rigid_pose3d_quat_from_xyz_quaternion(x, y, z, &c, cp()));
   }
   /** From a YPR pose; r may be negative, as MRPT's (`rigid_pose3d_quat_from_pose3d`). */
   explicit CPose3DQuat(const CPose3D& p) { check(rigid_pose3d_quat_from_pose3d(&p.m_p, cp())); }
@@ -910,6 +2068,8 @@ class CPose3DQuat {
   const CPose3DQuat& getPoseMean() const { return *this; }
   /** A 3D pose: true. */
   static constexpr bool is_3D() { return true; }
+  /** Rotation parameters as MRPT counts them, 3 (MRPT `rotation_dimensions`). */
+  static constexpr std::size_t rotation_dimensions = 3;
   /** Not a PDF: false. */
   static constexpr bool is_PDF() { return false; }
   /** Scales the 7 components by `s` (MRPT's, a component-wise product). */
@@ -1056,6 +2216,179 @@ inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
 inline bool operator!=(const CPose3DQuat& a, const CPose3DQuat& b) { return !(a == b); }
 
 inline CPose3D::CPose3D(const CPose3DQuat& p) { check(rigid_pose3d_from_pose3d_quat(p.cp(), &m_p)); }
+
+/** A 3D point (MRPT `CPoint3D`): its coordinates in `m_coords`, composed with
+ * poses by `+` and `-`. */
+class CPoint3D {
+ public:
+  /** (x, y, z). */
+  CPoint3D(double x = 0, double y = 0, double z = 0) : m_coords(std::array<double, 3>{x, y, z}.data()) {}
+  /** From a `TPoint3D`. */
+  explicit CPoint3D(const TPoint3D& p) : CPoint3D(p.x, p.y, p.z) {}
+  /** The translation of a pose (MRPT). */
+  explicit CPoint3D(const CPose3D& p) : CPoint3D(p.x(), p.y(), p.z()) {}
+  /** x. */
+  double x() const { return m_coords[0]; }
+  /** y. */
+  double y() const { return m_coords[1]; }
+  /** z. */
+  double z() const { return m_coords[2]; }
+  /** x, writable. */
+  double& x() { return m_coords[0]; }
+  /** y, writable. */
+  double& y() { return m_coords[1]; }
+  /** z, writable. */
+  double& z() { return m_coords[2]; }
+  /** Sets x. */
+  void x(double v) { m_coords[0] = v; }
+  /** Sets y. */
+  void y(double v) { m_coords[1] = v; }
+  /** Sets z. */
+  void z(double v) { m_coords[2] = v; }
+  /** Coordinate i (0, 1, 2). */
+  double& operator[](std::size_t i) { return m_coords[Eigen::Index(at(i))]; }
+  /** Coordinate i (0, 1, 2). */
+  double operator[](std::size_t i) const { return m_coords[Eigen::Index(at(i))]; }
+  /** Number of coordinates, 3. */
+  static constexpr std::size_t size() { return 3; }
+  /** A 3D point: true. */
+  static constexpr bool is3DPoseOrPoint() { return true; }
+  /** Not a PDF: false. */
+  static constexpr bool is_PDF() { return false; }
+  /** `[x y z]` (MRPT `asVectorVal`). */
+  math::CVectorFixedDouble<3> asVectorVal() const { return m_coords; }
+  /** `[x y z]` into `v` (MRPT `asVector`). */
+  void asVector(math::CVectorFixedDouble<3>& v) const { v = m_coords; }
+  /** As a `TPoint3D`. */
+  TPoint3D asTPoint() const { return {x(), y(), z()}; }
+  /** ‖p‖. */
+  double norm() const { return m_coords.norm(); }
+  /** ‖p − o‖ (MRPT `distanceTo`). */
+  double distanceTo(const CPoint3D& o) const { return (m_coords - o.m_coords).norm(); }
+  /** ‖p − o‖ to a pose's translation (MRPT `distanceTo`). */
+  double distanceTo(const CPose3D& o) const { return std::sqrt(distance3DToSquare(o.x(), o.y(), o.z())); }
+  /** ‖p − (ax, ay, az)‖ (MRPT `distance3DTo`). */
+  double distance3DTo(double ax, double ay, double az) const { return std::sqrt(distance3DToSquare(ax, ay, az)); }
+  /** ‖p − (ax, ay, az)‖² (MRPT `distance3DToSquare`). */
+  double distance3DToSquare(double ax, double ay, double az) const {
+    return square(x() - ax) + square(y() - ay) + square(z() - az);
+  }
+  /** ‖(x, y) − (ax, ay)‖ (MRPT `distance2DTo`). */
+  double distance2DTo(double ax, double ay) const { return std::hypot(x() - ax, y() - ay); }
+  /** ‖p − o‖² (MRPT `sqrDistanceTo`). */
+  double sqrDistanceTo(const CPoint3D& o) const { return (m_coords - o.m_coords).squaredNorm(); }
+  /** Δx² + Δy² to (ax, ay) (MRPT `distance2DToSquare`). */
+  double distance2DToSquare(double ax, double ay) const { return square(x() - ax) + square(y() - ay); }
+  /** Adds `b`'s x, y, z (MRPT `AddComponents`). */
+  template <class OTHER>
+  void AddComponents(const OTHER& b) {
+    x() += b.x(), y() += b.y(), z() += b.z();
+  }
+  /** Scales the coordinates (MRPT `operator*=`). */
+  void operator*=(double s) { m_coords *= s; }
+  /** x += v. */
+  void x_incr(double v) { x() += v; }
+  /** y += v. */
+  void y_incr(double v) { y() += v; }
+  /** A 3D point: true. */
+  static constexpr bool is_3D() { return true; }
+  /** Never empty. */
+  static constexpr bool empty() { return false; }
+  /** 3. */
+  static constexpr std::size_t max_size() { return 3; }
+  /** Only 3 is valid (MRPT asserts it). */
+  static void resize(std::size_t n) {
+    if (n != 3) throw std::logic_error("CPoint3D has 3 components");
+  }
+  /** This object (MRPT's CRTP accessor). */
+  const CPoint3D& derived() const { return *this; }
+  /** `[I | p]` (MRPT `getHomogeneousMatrix`). */
+  void getHomogeneousMatrix(math::CMatrixDouble44& m) const {
+    m.setIdentity();
+    m(0, 3) = x(), m(1, 3) = y(), m(2, 3) = z();
+  }
+  /** `[I | p]`. */
+  template <class MATRIX44 = math::CMatrixDouble44>
+  MATRIX44 getHomogeneousMatrixVal() const {
+    MATRIX44 m;
+    getHomogeneousMatrix(m);
+    return m;
+  }
+  /** `[I | −p]` (MRPT `getInverseHomogeneousMatrix`). */
+  void getInverseHomogeneousMatrix(math::CMatrixDouble44& m) const {
+    m.setIdentity();
+    m(0, 3) = -x(), m(1, 3) = -y(), m(2, 3) = -z();
+  }
+  /** `[I | −p]`. */
+  template <class MATRIX44 = math::CMatrixDouble44>
+  MATRIX44 getInverseHomogeneousMatrixVal() const {
+    MATRIX44 m;
+    getInverseHomogeneousMatrix(m);
+    return m;
+  }
+  /** p + o. */
+  CPoint3D operator+(const CPoint3D& o) const { return {x() + o.x(), y() + o.y(), z() + o.z()}; }
+  /** p − o. */
+  CPoint3D operator-(const CPoint3D& o) const { return {x() - o.x(), y() - o.y(), z() - o.z()}; }
+  /** The point in the frame of pose `b`: `b⁻¹ ⊕ p` (MRPT `CPoint3D - CPose3D`; `rigid_pose3d_inverse_compose_point`). */
+  CPoint3D operator-(const CPose3D& b) const {
+    CPoint3D l;
+    b.inverseComposePoint(x(), y(), z(), l.x(), l.y(), l.z());
+    return l;
+  }
+  /** `b⁻¹ ⊕ p` for a quaternion pose (`rigid_pose3d_quat_inverse_compose_point`). */
+  CPoint3D operator-(const CPose3DQuat& b) const;
+  /** The pose (x, y, z) + b's translation, b's rotation (MRPT `CPoint3D + CPose3D`). */
+  CPose3D operator+(const CPose3D& b) const {
+    CPose3D out = b;
+    out.x() += x(), out.y() += y(), out.z() += z();
+    return out;
+  }
+  /** Exactly equal coordinates. */
+  bool operator==(const CPoint3D& o) const { return x() == o.x() && y() == o.y() && z() == o.z(); }
+  /** Not `==`. */
+  bool operator!=(const CPoint3D& o) const { return !(*this == o); }
+  /** `[x y z]`, `%f` (MRPT `asString`). */
+  std::string asString() const { return asTPoint().asString(); }
+  /** From `"[x y z]"` (MRPT `fromString`; throws on a malformed text). */
+  void fromString(const std::string& s) {
+    math::CMatrixFixed<double, 1, 3> v;
+    if (!v.fromMatlabStringFormat(s)) throw std::logic_error("CPoint3D::fromString: malformed \"" + s + "\"");
+    m_coords = v.transpose();
+  }
+  /** The coordinates (MRPT's public member). */
+  math::CVectorFixedDouble<3> m_coords;
+
+ private:
+  static std::size_t at(std::size_t i) {
+    if (i > 2) throw std::out_of_range("CPoint3D: index out of range");
+    return i;
+  }
+};
+
+/** `a ⊕ p`: p in the world frame (MRPT `CPose3D + CPoint3D`; `rigid_pose3d_compose_point`). */
+inline CPoint3D operator+(const CPose3D& a, const CPoint3D& p) {
+  CPoint3D g;
+  a.composePoint(p.x(), p.y(), p.z(), g.x(), g.y(), g.z());
+  return g;
+}
+/** `a ⊕ p` for a quaternion pose (`rigid_pose3d_quat_compose_point`). */
+inline CPoint3D operator+(const CPose3DQuat& a, const CPoint3D& p) {
+  CPoint3D g;
+  a.composePoint(p.x(), p.y(), p.z(), g.x(), g.y(), g.z());
+  return g;
+}
+inline CPoint3D CPoint3D::operator-(const CPose3DQuat& b) const {
+  CPoint3D l;
+  b.inverseComposePoint(x(), y(), z(), l.x(), l.y(), l.z());
+  return l;
+}
+/** `[x y z]`. */
+inline std::ostream& operator<<(std::ostream& o, const CPoint3D& p) { return o << p.asString(); }
+/** `asString()`'s text (MRPT prints its own format). */
+inline std::ostream& operator<<(std::ostream& o, const CPose3D& p) { return o << p.asString(); }
+/** `asString()`'s text (MRPT prints its own format). */
+inline std::ostream& operator<<(std::ostream& o, const CPose3DQuat& p) { return o << p.asString(); }
 inline void CPose3DQuat::getInverseHomogeneousMatrix(CMatrixDouble44& m) const {
   CPose3D(*this).getInverseHomogeneousMatrix(m);
 }
@@ -1220,7 +2553,36 @@ class CPose3DQuatPDFGaussian;
 
 /** A Gaussian 3D pose (MRPT `CPose3DPDFGaussian`): `mean` and the 6x6 `cov` over
  * `x y z yaw pitch roll`; first-order propagation over the C functions. */
-class CPose3DPDFGaussian {
+/** The base of the 6D pose PDFs (MRPT `CPose3DPDF`): what they share. */
+class CPose3DPDF {
+ public:
+  /** ∂(x ⊕ u)/∂x and ∂(x ⊕ u)/∂u (`rigid_pose3d_pdf_jacobians_pose_composition`). */
+  static void jacobiansPoseComposition(const CPose3D& x, const CPose3D& u, math::CMatrixDouble66& df_dx,
+                                       math::CMatrixDouble66& df_du) {
+    check(rigid_pose3d_pdf_jacobians_pose_composition(&x.c(), &u.c(), df_dx.data(), df_du.data()));
+  }
+  /** A 3D PDF: true. */
+  static constexpr bool is_3D() { return true; }
+  /** A PDF: true. */
+  static constexpr bool is_PDF() { return true; }
+};
+
+/** The base of the 7D pose PDFs (MRPT `CPose3DQuatPDF`): what they share. */
+class CPose3DQuatPDF {
+ public:
+  /** ∂(x ⊕ u)/∂x, ∂(x ⊕ u)/∂u and optionally x ⊕ u (`rigid_pose3d_quat_pdf_jacobians_pose_composition`). */
+  static void jacobiansPoseComposition(const CPose3DQuat& x, const CPose3DQuat& u, math::CMatrixDouble77& df_dx,
+                                       math::CMatrixDouble77& df_du, CPose3DQuat* out_x_oplus_u = nullptr) {
+    check(rigid_pose3d_quat_pdf_jacobians_pose_composition(x.cp(), u.cp(), df_dx.data(), df_du.data(),
+                                                           out_x_oplus_u ? out_x_oplus_u->cp() : nullptr));
+  }
+  /** A 3D PDF: true. */
+  static constexpr bool is_3D() { return true; }
+  /** A PDF: true. */
+  static constexpr bool is_PDF() { return true; }
+};
+
+class CPose3DPDFGaussian : public CPose3DPDF {
  public:
   /** The mean. */
   CPose3D mean;
@@ -1289,15 +2651,6 @@ class CPose3DPDFGaussian {
   }
   /** 6. */
   static constexpr std::size_t state_length = 6;
-  /** A 3D PDF: true. */
-  static constexpr bool is_3D() { return true; }
-  /** A PDF: true. */
-  static constexpr bool is_PDF() { return true; }
-  /** ∂(x ⊕ u)/∂x and ∂(x ⊕ u)/∂u (`rigid_pose3d_pdf_jacobians_pose_composition`). */
-  static void jacobiansPoseComposition(const CPose3D& x, const CPose3D& u, math::CMatrixDouble66& df_dx,
-                                       math::CMatrixDouble66& df_du) {
-    check(rigid_pose3d_pdf_jacobians_pose_composition(&x.c(), &u.c(), df_dx.data(), df_du.data()));
-  }
   /** A covariance form: false. */
   static constexpr bool isInfType() { return false; }
   /** The density at `x` (`rigid_pose3d_pdf_gaussian_evaluate_pdf`; a stub in MRPT). */
@@ -1363,7 +2716,7 @@ inline CPose3DPDFGaussian operator-(const CPose3DPDFGaussian& x, const CPose3DPD
 
 /** A Gaussian quaternion pose (MRPT `CPose3DQuatPDFGaussian`): `mean` and the 7x7
  * `cov` over `x y z qr qx qy qz`. */
-class CPose3DQuatPDFGaussian {
+class CPose3DQuatPDFGaussian : public CPose3DQuatPDF {
  public:
   /** The mean. */
   CPose3DQuat mean;
@@ -1433,13 +2786,6 @@ class CPose3DQuatPDFGaussian {
   }
   /** 7. */
   static constexpr std::size_t state_length = 7;
-  /** ∂(x ⊕ u)/∂x, ∂(x ⊕ u)/∂u and optionally x ⊕ u (`rigid_pose3d_quat_pdf_jacobians_pose_composition`). */
-  static void jacobiansPoseComposition(const CPose3DQuat& x, const CPose3DQuat& u,
-                                       math::CMatrixFixed<double, 7, 7>& df_dx, math::CMatrixFixed<double, 7, 7>& df_du,
-                                       CPose3DQuat* out_x_oplus_u = nullptr) {
-    check(rigid_pose3d_quat_pdf_jacobians_pose_composition(x.cp(), u.cp(), df_dx.data(), df_du.data(),
-                                                           out_x_oplus_u ? out_x_oplus_u->cp() : nullptr));
-  }
   /** A covariance form: false. */
   static constexpr bool isInfType() { return false; }
   /** Mahalanobis distance (`rigid_pose3d_quat_pdf_gaussian_mahalanobis_distance_to`). */
@@ -1450,8 +2796,10 @@ class CPose3DQuatPDFGaussian {
   }
   /** `out = this⁻¹ ⊕ pose_to`, correlated through `pose_to = this ⊕ out`
    * (`rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation`). */
-  void inverseCompositionCrossCorrelation(const CPose3DQuatPDFGaussian& pose_to, CPose3DQuatPDFGaussian& out) const {
+  CPose3DQuatPDFGaussian inverseCompositionCrossCorrelation(const CPose3DQuatPDFGaussian& pose_to) const {
+    CPose3DQuatPDFGaussian out;
     check(rigid_pose3d_quat_pdf_gaussian_inverse_composition_cross_correlation(cp(), pose_to.cp(), out.cp()));
+    return out;
   }
   /** The density at `x` over the raw 7-vector (`rigid_pose3d_quat_pdf_gaussian_evaluate_pdf`). */
   double evaluatePDF(const CPose3DQuat& x) const { return density(x, 0); }
@@ -1520,7 +2868,7 @@ inline void CPose3DPDFGaussian::copyFrom(const CPose3DQuatPDFGaussian& o) {
 
 /** MRPT `CPose3DPDFGaussianInf`: a Gaussian pose in information form over
  * `rigid_pose3d_pdf_gaussian_inf` (same layout). */
-class CPose3DPDFGaussianInf {
+class CPose3DPDFGaussianInf : public CPose3DPDF {
  public:
   /** The mean. */
   CPose3D mean;
@@ -1573,15 +2921,6 @@ class CPose3DPDFGaussianInf {
   CPose3D getMeanVal() const { return mean; }
   /** 6. */
   static constexpr std::size_t state_length = 6;
-  /** A 3D PDF: true. */
-  static constexpr bool is_3D() { return true; }
-  /** A PDF: true. */
-  static constexpr bool is_PDF() { return true; }
-  /** As `CPose3DPDFGaussian::jacobiansPoseComposition`. */
-  static void jacobiansPoseComposition(const CPose3D& x, const CPose3D& u, math::CMatrixDouble66& df_dx,
-                                       math::CMatrixDouble66& df_du) {
-    CPose3DPDFGaussian::jacobiansPoseComposition(x, u, df_dx, df_du);
-  }
   /** An information form: true. */
   static constexpr bool isInfType() { return true; }
   /** The 3x3 information of (x, y, yaw) (MRPT `getInvCovSubmatrix2D`). */
@@ -1626,7 +2965,7 @@ class CPose3DPDFGaussianInf {
 /** MRPT `CPose3DQuatPDFGaussianInf`: a Gaussian quaternion pose in
  * information form over `rigid_pose3d_quat_pdf_gaussian_inf`. rigid's
  * conversions use the pseudo-inverse (a converted 7x7 has rank 6). */
-class CPose3DQuatPDFGaussianInf {
+class CPose3DQuatPDFGaussianInf : public CPose3DQuatPDF {
  public:
   /** The mean. */
   CPose3DQuat mean;
@@ -1681,12 +3020,6 @@ class CPose3DQuatPDFGaussianInf {
   CPose3DQuat getMeanVal() const { return mean; }
   /** 7. */
   static constexpr std::size_t state_length = 7;
-  /** As `CPose3DQuatPDFGaussian::jacobiansPoseComposition`. */
-  static void jacobiansPoseComposition(const CPose3DQuat& x, const CPose3DQuat& u,
-                                       math::CMatrixFixed<double, 7, 7>& df_dx, math::CMatrixFixed<double, 7, 7>& df_du,
-                                       CPose3DQuat* out_x_oplus_u = nullptr) {
-    CPose3DQuatPDFGaussian::jacobiansPoseComposition(x, u, df_dx, df_du, out_x_oplus_u);
-  }
   /** An information form: true. */
   static constexpr bool isInfType() { return true; }
   /** A sample, through the covariance form. */
@@ -1741,6 +3074,23 @@ static_assert(std::is_standard_layout<CPose3DQuatPDFGaussianInf>::value &&
               "CPose3DQuatPDFGaussianInf is laid out as rigid_pose3d_quat_pdf_gaussian_inf");
 
 /** MRPT's Lie groups (`mrpt::poses::Lie`). */
+/** The mean and the covariance, as MRPT's `operator<<`. */
+inline std::ostream& operator<<(std::ostream& o, const CPose3DPDFGaussian& p) {
+  return o << "Mean: " << p.mean << "\nCovariance:\n" << p.cov << "\n";
+}
+/** The mean and the covariance, as MRPT's `operator<<`. */
+inline std::ostream& operator<<(std::ostream& o, const CPose3DQuatPDFGaussian& p) {
+  return o << "Mean: " << p.mean << "\nCovariance:\n" << p.cov << "\n";
+}
+/** The mean and the information matrix, as MRPT's `operator<<`. */
+inline std::ostream& operator<<(std::ostream& o, const CPose3DPDFGaussianInf& p) {
+  return o << "Mean: " << p.mean << "\nInformation:\n" << p.cov_inv << "\n";
+}
+/** The mean and the information matrix, as MRPT's `operator<<`. */
+inline std::ostream& operator<<(std::ostream& o, const CPose3DQuatPDFGaussianInf& p) {
+  return o << "Mean: " << p.mean << "\nInformation:\n" << p.cov_inv << "\n";
+}
+
 namespace Lie {
 
 /** SO(N); rigid has N = 3. */
@@ -1825,7 +3175,7 @@ struct SE<3> {
     pose.getAs12Vector(v);
     return v;
   }
-  /** The pose of vec([R | t]) (`rigid_pose3d_from_12_vector`; rejects a non-rotation). */
+  /** The pose of vec([R | t]), R stored as given (`CPose3D::setFrom12Vector`). */
   static type fromManifoldVector(const manifold_vector& v) { return type(v); }
 
   /** (e^[ω]×, t), translation passed through (`rigid_se3_pseudo_exp`). */

@@ -29,6 +29,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "docs", "coverage.md")
 REASONS = os.path.join(ROOT, "docs", "data", "coverage_reasons.csv")
+UNITTESTS_BEGIN, UNITTESTS_END = "<!-- mrpt-unittests: begin -->", "<!-- mrpt-unittests: end -->"
 
 # (MRPT class as the AST names it, its rigid.hpp class, the AST filter).
 CLASSES = [
@@ -41,6 +42,10 @@ CLASSES = [
     ("CPose3DPDFGaussianInf", "CPose3DPDFGaussianInf", "CPose3D"),
     ("CPose3DQuatPDFGaussian", "CPose3DQuatPDFGaussian", "CPose3D"),
     ("CPose3DQuatPDFGaussianInf", "CPose3DQuatPDFGaussianInf", "CPose3D"),
+    ("CMatrixFixed", "CMatrixFixed", "CMatrixFixed"),
+    ("CPoint3D", "CPoint3D", "CPoint3D"),
+    ("TPoint3D_", "TPoint3D", "TPoint3D_"),
+    ("TPose3D", "TPose3D", "TPose3D"),
 ]
 
 # The MRPT base classes whose public members each class inherits.
@@ -51,10 +56,37 @@ BASES = {
     "CPose3DPDFGaussianInf": ["CPose3DPDF", "CProbabilityDensityFunction"],
     "CPose3DQuatPDFGaussian": ["CPose3DQuatPDF", "CProbabilityDensityFunction"],
     "CPose3DQuatPDFGaussianInf": ["CPose3DQuatPDF", "CProbabilityDensityFunction"],
+    "CMatrixFixed": ["MatrixBase", "MatrixVectorBase"],
+    "CPoint3D": ["CPoint", "CPoseOrPoint"],
+    "TPoint3D_": ["TPoint3D_data", "TPoseOrPoint"],
+    "TPose3D": ["TPoseOrPoint"],
+}
+
+# The rigid.hpp base classes whose members each rigid.hpp class inherits.
+RIGID_BASES = {
+    "CPose3DPDFGaussian": ["CPose3DPDF"],
+    "CPose3DPDFGaussianInf": ["CPose3DPDF"],
+    "CPose3DQuatPDFGaussian": ["CPose3DQuatPDF"],
+    "CPose3DQuatPDFGaussianInf": ["CPose3DQuatPDF"],
+    "CMatrixFixed": ["MatrixOps"],
+}
+
+# MRPT matrix members that rigid's CMatrixFixed takes from its base class
+# Eigen::Matrix: MRPT's own are thin wrappers of these same Eigen members
+# (MatrixVectorBase, MatrixBase), so name, arguments and behaviour agree.
+EIGEN_MEMBERS = {
+    "CMatrixFixed": {"array", "block", "coeff", "coeffRef", "col", "row", "data", "fill", "head", "tail",
+                     "maxCoeff", "minCoeff", "norm", "operator()", "operator[]", "operator*", "operator*=",
+                     "operator==", "operator!=", "setConstant", "setZero", "sum", "swap", "trace", "transpose",
+                     "inverse", "Constant", "derived", "dot"},
 }
 
 SOURCE = """
+#include <mrpt/math/CMatrixFixed.h>
 #include <mrpt/math/CQuaternion.h>
+#include <mrpt/math/TPoint3D.h>
+#include <mrpt/math/TPose3D.h>
+#include <mrpt/poses/CPoint3D.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPose3DPDFGaussianInf.h>
@@ -137,7 +169,9 @@ def mrpt_declared(filters, wanted):
                 if n.get("kind") == "ClassTemplateDecl":
                     stack.extend(n.get("inner", []))
     for c in wanted:
-        found.setdefault(c, set()).difference_update({c.split("<")[0], c.split("<")[0] + "<T>"})  # constructors
+        base = c.split("<")[0]
+        found.setdefault(c, set())
+        found[c] = {m for m in found[c] if m != base and not m.startswith(base + "<")}  # constructors
     return found
 
 
@@ -180,6 +214,10 @@ def hpp_classes():
                 members[current].extend(re.findall(r"\b(rigid_[a-z0-9_]+)\(", line))
             depth += line.count("{") - line.count("}")
         classes.setdefault(name, {}).update(members)
+    for cls, bases in RIGID_BASES.items():
+        for b in bases:
+            for member, funcs in classes.get(b, {}).items():
+                classes.setdefault(cls, {}).setdefault(member, funcs)
     free = {}
     for m in re.finditer(r"^inline [\w:<>&\s]+?\b(operator\S+?)\(\s*const (\w+)&", text, re.M):
         free.setdefault(m.group(2), set()).add(m.group(1))
@@ -206,6 +244,9 @@ def table():
             if member in have or member in free.get(rcls, set()):
                 status, note = "covered", ""
                 hpp_name = f"`{rcls}::{member}`"
+            elif member in EIGEN_MEMBERS.get(rcls, set()):
+                status, note = "covered", ""
+                hpp_name = f"`Eigen::Matrix::{member}` (base of `{rcls}`)"
             else:
                 status = "not provided"
                 note = why.get((cls, member)) or why.get((base, member)) or why.get(("*", member))
@@ -255,8 +296,13 @@ def main():
         "|---|---|---|",
         *beyond,
     ]
+    current = open(OUT, encoding="utf-8").read() if os.path.exists(OUT) else ""
+    unittests = ""  # the section scripts/mrpt_unittests.py writes, kept as it is
+    if UNITTESTS_BEGIN in current and UNITTESTS_END in current:
+        unittests = current[current.index(UNITTESTS_BEGIN):current.index(UNITTESTS_END) + len(UNITTESTS_END)]
+        current = current[:current.index(UNITTESTS_BEGIN)].rstrip("\n") + "\n"
     if "--check" in sys.argv:
-        old = open(OUT, encoding="utf-8").read().split("\n")
+        old = current.rstrip("\n").split("\n") + [""]
         start = next((i for i, line in enumerate(old) if line == body[0]), None)
         if start is None or old[start:] != body + [""]:
             sys.exit("docs/coverage.md is out of date: run python3 scripts/coverage.py")
@@ -269,7 +315,10 @@ def main():
         "clang-19 reading Debian's MRPT 2.5.8 headers).",
         "",
     ]
-    open(OUT, "w", encoding="utf-8").write("\n".join(head + body) + "\n")
+    text = "\n".join(head + body) + "\n"
+    if unittests:
+        text += "\n" + unittests + "\n"
+    open(OUT, "w", encoding="utf-8").write(text)
     print(f"coverage: {total} members, {counts.get('covered', 0)} covered -> docs/coverage.md")
 
 

@@ -58,7 +58,7 @@ int main() {
        [&](int i) { rigid_pose3d_quat a = q[i].c(), b = q[n(i)].c(), o; chk(rigid_pose3d_quat_compose_from(&a, &b, &o)); return o.x; },
        [&](int i) { return (q[i] + q[n(i)]).x(); }, 1000000},
       {"CQuaternionDouble::crossProduct / rigid_quaternion_cross_product",
-       [&](int i) { rigid_quaternion o; chk(rigid_quaternion_cross_product(&q[i].quat().c(), &q[n(i)].quat().c(), &o)); return o.qr; },
+       [&](int i) { rigid_quaternion a = q[i].quat().c(), b = q[n(i)].quat().c(), o; chk(rigid_quaternion_cross_product(&a, &b, &o)); return o.qr; },
        [&](int i) { CQuaternionDouble o; o.crossProduct(q[i].quat(), q[n(i)].quat()); return o.r(); }, 1000000},
       {"Lie::SO<3>::exp / rigid_so3_exp",
        [&](int i) { double w[3] = {p[i].x() / 10, p[i].y() / 10, p[i].z() / 10}, r[9]; chk(rigid_so3_exp(w, r)); return r[0]; },
@@ -85,7 +85,7 @@ int main() {
        [&](int i) { rigid_point3d g3 = {1, 2, 3}; double r, y, z; chk(rigid_pose3d_spherical_coordinates(&p[i].c(), &g3, &r, &y, &z)); return r; },
        [&](int i) { double r, y, z; p[i].sphericalCoordinates(rigid::math::TPoint3D(1, 2, 3), r, y, z); return r; }, 1000000},
       {"math::slerp(CQuaternionDouble) / rigid_quaternion_slerp",
-       [&](int i) { rigid_quaternion o; chk(rigid_quaternion_slerp(&q[i].quat().c(), &q[n(i)].quat().c(), 0.3, &o)); return o.qr; },
+       [&](int i) { rigid_quaternion a = q[i].quat().c(), b = q[n(i)].quat().c(), o; chk(rigid_quaternion_slerp(&a, &b, 0.3, &o)); return o.qr; },
        [&](int i) { CQuaternionDouble o; rigid::math::slerp(q[i].quat(), q[n(i)].quat(), 0.3, o); return o.r(); }, 1000000},
       {"SE_average<3> append x2 + get_average / rigid_pose3d_average_*",
        [&](int i) {

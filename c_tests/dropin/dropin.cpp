@@ -27,10 +27,22 @@
 #include <mrpt/math/slerp.h>
 #include <mrpt/poses/CPose3DInterpolator.h>
 #include <mrpt/poses/SO_SE_average.h>
+#include <mrpt/core/bits_math.h>
+#include <mrpt/math/CMatrixDynamic.h>
+#include <mrpt/math/CVectorDynamic.h>
+#include <mrpt/math/TPose3D.h>
+#include <mrpt/math/num_jacobian.h>
+#include <mrpt/math/transform_gaussian.h>
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt/poses/CPoint3D.h>
+
+#include <Eigen/Dense>
 namespace P = mrpt::poses;
 namespace M = mrpt::math;
 namespace K = mrpt;
 #else
+#include <Eigen/Dense>
+
 #include "rigid.hpp"
 namespace P = rigid::poses;
 namespace M = rigid::math;
@@ -71,6 +83,163 @@ static void out_quat_pose(const char* label, const P::CPose3DQuat& p) {
   out(label, {p.x(), p.y(), p.z(), p.quat().r(), p.quat().x(), p.quat().y(), p.quat().z()});
 }
 
+static bool away_from_lock(double pitch) { return std::fabs(std::fabs(pitch) - M_PI / 2) > 1.0 * DEG; }
+
+// The MRPT members rigid.hpp adds for MRPT's own code (MRPT's unit tests use
+// them): points, TPose3D, the quaternion as a 4-vector, the matrix members,
+// templated outputs of any container, the 12-vector of a perturbed R.
+static void mrpt_face(const P::CPose3D& a, const P::CPose3D& b) {
+  const P::CPoint3D p(b.x(), -b.z(), b.y());
+  const P::CPoint3D ap = a + p, pa = p - a;
+  out("CPose3D + CPoint3D, CPoint3D - CPose3D", {ap.x(), ap.y(), ap.z(), pa.x(), pa.y(), pa.z()});
+  const P::CPose3DQuat qa(a);
+  const P::CPoint3D qp = qa + p, pq = p - qa;
+  out("CPose3DQuat + CPoint3D, CPoint3D - CPose3DQuat", {qp.x(), qp.y(), qp.z(), pq.x(), pq.y(), pq.z()});
+  const P::CPose3D pb = p + b;
+  out_pose("CPoint3D + CPose3D", pb);
+  const P::CPoint3D sum = p + ap, dif = p - ap;
+  out("CPoint3D +, -, distanceTo, norm",
+      {sum.x(), sum.y(), sum.z(), dif.x(), dif.y(), dif.z(), p.distanceTo(ap), p.norm(), p.distance3DTo(1, 2, 3)});
+  const auto pv = p.asVectorVal();
+  out("CPoint3D::asVectorVal", {pv[0], pv[1], pv[2]});
+
+  const M::TPose3D t = a.asTPose();
+  M::CMatrixDouble44 h, hi;
+  t.getHomogeneousMatrix(h);
+  t.getInverseHomogeneousMatrix(hi);
+  out_matrix("TPose3D::getHomogeneousMatrix", h, 4, 4);
+  out_matrix("TPose3D::getInverseHomogeneousMatrix", hi, 4, 4);
+  M::CMatrixDouble33 r;
+  t.getRotationMatrix(r);
+  out_matrix("TPose3D::getRotationMatrix", r, 3, 3);
+  const M::TPoint3D l(0.3, -1.2, 2.5);
+  const M::TPoint3D g = t.composePoint(l), li = t.inverseComposePoint(g);
+  out("TPose3D::composePoint, inverseComposePoint", {g.x, g.y, g.z, li.x, li.y, li.z});
+  M::TPose3D tc;
+  t.composePose(b.asTPose(), tc);
+  if (away_from_lock(tc.pitch)) out_pose("TPose3D::composePose", P::CPose3D(tc));
+  M::CQuaternionDouble tq;
+  t.getAsQuaternion(tq);
+  out("TPose3D::getAsQuaternion", {tq.r(), tq.x(), tq.y(), tq.z()});
+  out("TPose3D::operator[], norm", {t[0], t[1], t[2], t[3], t[4], t[5], t.norm()});
+  if (away_from_lock(t.pitch)) {
+    M::TPose3D th;
+    th.fromHomogeneousMatrix(h);
+    double yaw, pitch, roll;
+    M::TPose3D::SO3_to_yaw_pitch_roll(r, yaw, pitch, roll);
+    out("TPose3D::fromHomogeneousMatrix, SO3_to_yaw_pitch_roll", {th.x, th.y, th.z, th.yaw, th.pitch, th.roll, yaw, pitch, roll});
+  }
+  const M::TPoint3D s = g + l, d = g - l, m = g * 2.5;
+  out("TPoint3D +, -, *, norm, sqrNorm, distanceTo", {s.x, s.y, s.z, d.x, d.y, d.z, m.x, m.y, m.z, g.norm(), g.sqrNorm(), g.distanceTo(l)});
+  out("TPoint3D ==, !=", {double(g == g), double(g == l), double(g != l)});
+
+  // The quaternion as a 4-vector; ln into containers that must be resized.
+  M::CQuaternionDouble q1, q2;
+  a.getAsQuaternion(q1);
+  b.getAsQuaternion(q2);
+  const auto qd = q1 - q2;
+  out("CQuaternion - CQuaternion, sum_abs, norm", {qd[0], qd[1], qd[2], qd[3], (q1 - q2).array().abs().sum(), q1.norm()});
+  std::vector<double> lnv;
+  q1.ln(lnv);
+  const auto lnr = q1.ln<std::vector<double>>();
+  M::CVectorDouble lnd;
+  q1.ln(lnd);
+  out("CQuaternion::ln<std::vector>, <CVectorDouble>", {double(lnv.size()), lnv[0], lnv[1], lnv[2], lnr[2], double(lnd.size()), lnd[1]});
+  M::CQuaternionDouble qw = q1;
+  qw.r() = q2.r();
+  qw[1] = q2.x();
+  out("CQuaternion r() =, [1] =", {qw.r(), qw.x(), qw.y(), qw.z()});
+  std::vector<double> v12(12);
+  a.getAs12Vector(v12);
+  out("getAs12Vector<std::vector>", {v12[0], v12[4], v12[8], v12[9], v12[11]});
+
+  // A 12-vector off SO(3) by 1e-6 (MRPT's numeric Jacobians): R stored as given.
+  M::CVectorFixedDouble<12> v;
+  a.getAs12Vector(v);
+  v[4] += 1e-6;
+  P::CPose3D off;
+  off.setFrom12Vector(v);
+  out_matrix("setFrom12Vector(R + 1e-6)", off.getRotationMatrix(), 3, 3);
+
+  // Matrix members.
+  const M::CMatrixDouble44 ha = a.getHomogeneousMatrixVal<M::CMatrixDouble44>(),
+                           hb = b.getHomogeneousMatrixVal<M::CMatrixDouble44>();
+  const M::CMatrixDouble44 hs = ha + hb, hd = ha - hb;
+  out("CMatrixFixed +, -, sum_abs, norm_inf, sum, det", {hs(0, 1), hd(2, 3), (ha - hb).sum_abs(), hd.norm_inf(), hd.sum(), ha.det()});
+  M::CMatrixDouble44 hp;
+  hp = ha.asEigen() * hb.asEigen();
+  out_matrix("CMatrixFixed asEigen() * asEigen()", hp, 4, 4);
+  M::CMatrixDouble66 big;
+  big.setZero();
+  big.insertMatrix(1, 2, r);
+  big.insertMatrixTransposed(3, 0, r);
+  out_matrix("CMatrixFixed::insertMatrix, insertMatrixTransposed", big, 6, 6);
+  const auto blk = ha.extractMatrix<2, 3>(1, 1);
+  out_matrix("CMatrixFixed::extractMatrix<2, 3>(1, 1)", blk, 2, 3);
+  M::CMatrixFixed<double, 6, 2> A;
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 2; j++) A(i, j) = ha(i % 4, (i + j) % 4) - 0.5 * j;
+  M::CMatrixDouble66 aat;
+  aat.matProductOf_AAt(A);
+  out_matrix("CMatrixFixed::matProductOf_AAt", aat, 6, 6);
+  M::CMatrixDouble33 rt = r;
+  rt.sum_At(r);
+  out_matrix("CMatrixFixed::sum_At", rt, 3, 3);
+  out("CMatrixFixed::maximumDiagonal, minimumDiagonal, trace", {ha.maximumDiagonal(), ha.minimumDiagonal(), ha.trace()});
+  const M::CMatrixDouble44 I4 = M::CMatrixDouble44::Identity();
+  out("(HM * HMi - I).array().abs().sum()", {(ha.asEigen() * a.getInverseHomogeneousMatrixVal<M::CMatrixDouble44>().asEigen() - I4.asEigen()).array().abs().sum()});
+}
+
+// Matrix text, numeric Jacobians and the Gaussian transforms (MRPT's
+// functions of mrpt-math that its pose tests call).
+static void square_fn(const M::CVectorFixedDouble<3>& x, const double& k, M::CVectorFixedDouble<2>& y) {
+  y[0] = k * x[0] * x[1] + std::sin(x[2]);
+  y[1] = x[0] * x[0] - std::cos(x[1] * x[2]);
+}
+
+static void math_helpers() {
+  M::CMatrixDouble22 I2;
+  I2.setIdentity();
+  out(("CMatrixFixed::asString " + I2.asString()).c_str(), {});
+  M::CMatrixDouble33 mm;
+  const bool ok = mm.fromMatlabStringFormat("[1 2 3; 4 5 6; 7 8 10]");
+  out_matrix("fromMatlabStringFormat", mm, 3, 3);
+  M::CMatrixDouble22 m2;
+  const bool bad = m2.fromMatlabStringFormat("[1 2 3; 4 5 6]");
+  out("fromMatlabStringFormat ok, wrong size", {double(ok), double(bad)});
+  out(("inMatlabFormat " + mm.inMatlabFormat()).c_str(), {});
+  const double vals[] = {1, 2, 3, 4, 5, 6};
+  const M::CMatrixFixed<double, 2, 3> fromArray(vals);
+  out_matrix("CMatrixFixed(const double[6])", fromArray, 2, 3);
+  const M::CVectorFixedDouble<3> b3(mm.asEigen().col(0));
+  const auto xs = mm.lu_solve(b3);
+  out("lu_solve", {xs[0], xs[1], xs[2]});
+  M::CMatrixDouble dyn(2, 3);
+  dyn(1, 2) = 5;
+  out("CMatrixDouble(2, 3)", {double(dyn.rows()), double(dyn.cols()), dyn(1, 2), dyn.sum_abs()});
+  for (double ang : {-10.0, -M_PI, -3.0, 0.0, 3.0, M_PI, 7.5, 1e6})
+    out("wrapToPi wrapTo2Pi", {ang, M::wrapToPi(ang), M::wrapTo2Pi(ang)});
+  using namespace K::literals;
+  out("DEG2RAD RAD2DEG _deg square", {K::DEG2RAD(30.0), K::RAD2DEG(0.5), 45.0_deg, K::square(1.5)});
+
+  const M::CVectorFixedDouble<3> x0(std::array<double, 3>{0.3, -0.7, 1.1}.data());
+  const M::CVectorFixedDouble<3> inc(std::array<double, 3>{1e-6, 1e-6, 1e-6}.data());
+  M::CMatrixFixed<double, 2, 3> J;
+  M::estimateJacobian(x0,
+                      std::function<void(const M::CVectorFixedDouble<3>&, const double&, M::CVectorFixedDouble<2>&)>(&square_fn),
+                      inc, 2.0, J);
+  out_matrix("estimateJacobian", J, 2, 3);
+  M::CMatrixDouble33 cov;
+  cov.setZero();
+  cov(0, 0) = 0.04, cov(1, 1) = 0.09, cov(2, 2) = 0.01, cov(0, 1) = cov(1, 0) = 0.01;
+  M::CVectorFixedDouble<2> ym;
+  M::CMatrixDouble22 yc;
+  M::transform_gaussian_linear(x0, cov, &square_fn, 2.0, ym, yc, inc);
+  out("transform_gaussian_linear", {ym[0], ym[1], yc(0, 0), yc(0, 1), yc(1, 1)});
+  M::transform_gaussian_unscented(x0, cov, &square_fn, 2.0, ym, yc);
+  out("transform_gaussian_unscented", {ym[0], ym[1], yc(0, 0), yc(0, 1), yc(1, 1)});
+}
+
 // The same fixed-seed sequence in both builds.
 struct Lcg {
   uint64_t s;
@@ -79,8 +248,6 @@ struct Lcg {
     return a + (b - a) * double(s >> 11) * (1.0 / 9007199254740992.0);
   }
 };
-
-static bool away_from_lock(double pitch) { return std::fabs(std::fabs(pitch) - M_PI / 2) > 1.0 * DEG; }
 
 static void pose_pair(const P::CPose3D& a, const P::CPose3D& b) {
   out_pose("a+b", a + b);
@@ -434,6 +601,7 @@ int main() {
                             {-10, 4, -8, 20, 9, 0},   {1, 2, 3, 10, -50, -40},   {0, 0, 0, 10, 30, -20},
                             {0, 0, 0, 30, -20, 10},   {0, 0, 0, 20, 30, 40},     {0, 0, 0, -30, 10, 60},
                             {0, 0, 0, -10, -20, -30}, {1, 2, 3, 200, -100, 400}};
+  math_helpers();
   std::vector<P::CPose3D> poses;
   for (auto& v : list) poses.emplace_back(v[0], v[1], v[2], v[3] * DEG, v[4] * DEG, v[5] * DEG);
   Lcg rng{2025};
@@ -444,6 +612,7 @@ int main() {
   }
   for (size_t i = 0; i < poses.size(); i++) {
     pose_pair(poses[i], poses[(i * 7 + 3) % poses.size()]);
+    mrpt_face(poses[i], poses[(i * 7 + 3) % poses.size()]);
     lie(poses[i], poses[(i * 7 + 3) % poses.size()], poses[(i * 13 + 5) % poses.size()]);
     gaussians(rng, poses[i], poses[(i * 7 + 3) % poses.size()]);
   }

@@ -1,0 +1,126 @@
+// rigid.hpp's MRPT face where no MRPT output can be compared: its checks
+// (templated outputs too short, malformed text, indices past the end), the
+// random generator's moments, and the switch header rigid_mrpt.hpp. Each
+// CHECK prints what failed; the exit status is the number of failures.
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rigid_mrpt.hpp"
+
+static int failures = 0;
+#define CHECK(cond)                                                  \
+  do {                                                               \
+    if (!(cond)) {                                                   \
+      std::printf("FAIL %s:%d: %s\n", __FILE__, __LINE__, #cond);    \
+      failures++;                                                    \
+    }                                                                \
+  } while (0)
+
+template <class E, class F>
+static bool throws(F f) {
+  try {
+    f();
+  } catch (const E&) {
+    return true;
+  }
+  return false;
+}
+
+int main() {
+  using namespace mrpt::math;
+  using namespace mrpt::poses;
+
+  // Templated outputs: resized where they can be, else checked.
+  const CQuaternionDouble q = CQuaternionDouble::exp(std::vector<double>{0.1, -0.2, 0.3});
+  std::vector<double> v;
+  q.ln(v);
+  CHECK(v.size() == 3 && std::fabs(v[2] - 0.3) < 1e-15);
+  std::vector<double> shortv(2);
+  CHECK(throws<std::length_error>([&] { q.ln_noresize(shortv); }));
+  CVectorFixedDouble<2> fixed2;
+  CHECK(throws<std::logic_error>([&] { q.ln(fixed2); }));
+  std::vector<double> v12;
+  CPose3D(1, 2, 3, 0.1, 0.2, 0.3).getAs12Vector(v12);
+  CHECK(v12.size() == 12 && v12[9] == 1 && v12[11] == 3);
+  CMatrixDouble J;
+  q.normalizationJacobian(J);
+  CHECK(J.rows() == 4 && J.cols() == 4);
+  CMatrixDouble22 small;
+  CHECK(throws<std::length_error>([&] { q.rotationMatrixNoResize(small); }));
+
+  // setFrom12Vector trusts R but not NaN.
+  CVectorFixedDouble<12> p12;
+  CPose3D().getAs12Vector(p12);
+  p12[0] = NAN;
+  CPose3D p;
+  CHECK(throws<rigid::status_error>([&] { p.setFrom12Vector(p12); }));
+
+  // Matrices: blocks out of range, malformed text, size checks.
+  CMatrixDouble33 m;
+  CHECK(throws<std::logic_error>([&] { m.insertMatrix(2, 2, CMatrixDouble22::Identity()); }));
+  CHECK(throws<std::logic_error>([&] { (void)m.extractMatrix<2, 2>(2, 0); }));
+  CHECK(!m.fromMatlabStringFormat("[1 2 3; 4 5 6]"));
+  CHECK(!m.fromMatlabStringFormat("[1 2 x; 4 5 6; 7 8 9]"));
+  CHECK(!m.fromMatlabStringFormat("1 2 3"));
+  CHECK(m.sum_abs() == 0);  // untouched by the failures
+  CMatrixDouble d;
+  CHECK(d.fromMatlabStringFormat("[1, 2; 3, 4; 5, 6]") && d.rows() == 3 && d.cols() == 2 && d(2, 1) == 6);
+  CHECK(throws<std::logic_error>([&] { m.resize(4, 4); }));
+  auto view = m.asEigen();
+  view(1, 2) = 7;
+  CHECK(m(1, 2) == 7);
+
+  // Points and poses: indices past the end throw.
+  CPoint3D pt(1, 2, 3);
+  CHECK(throws<std::out_of_range>([&] { (void)pt[3]; }));
+  TPose3D tp(1, 2, 3, 0.1, 0.2, 0.3);
+  CHECK(throws<std::out_of_range>([&] { (void)tp[6]; }));
+  CHECK(tp[5] == 0.3);
+  TPoint3D tpt(1, 2, 3);
+  CHECK(throws<std::out_of_range>([&] { (void)tpt[3]; }));
+  CHECK(throws<std::logic_error>([&] { tp.fromString("[1 2 3]"); }));
+  CHECK(TPose3D::FromString("[1 2 3 90 0 0]").yaw == M_PI / 2);
+
+  // The random generator: moments of N(m, Σ) from drawGaussianMultivariate.
+  auto& g = mrpt::random::getRandomGenerator();
+  g.randomize(7);
+  CMatrixDouble33 cov;
+  cov.setZero();
+  cov(0, 0) = 4, cov(1, 1) = 1, cov(2, 2) = 0.25, cov(0, 1) = cov(1, 0) = 1.2;
+  const CVectorFixedDouble<3> mean(std::array<double, 3>{1, -2, 3}.data());
+  const int n = 200000;
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < n; i++) {
+    CVectorFixedDouble<3> x;
+    g.drawGaussianMultivariate(x, cov, &mean);
+    s += x.asEigen();
+    ss += x.asEigen() * x.asEigen().transpose();
+  }
+  const Eigen::Vector3d mu = s / n;
+  const Eigen::Matrix3d c = ss / n - mu * mu.transpose();
+  CHECK((mu - mean.asEigen()).cwiseAbs().maxCoeff() < 0.02);    // 4.5σ of the mean of x₀
+  CHECK((c - cov.asEigen()).cwiseAbs().maxCoeff() < 0.06);      // 4.5σ of var(x₀)
+  double u = 0;
+  for (int i = 0; i < n; i++) u += g.drawUniform(2.0, 4.0);
+  CHECK(std::fabs(u / n - 3) < 0.006);
+  CMatrixDouble33 singular;  // rank 1: positive semi-definite, drawn along it
+  singular.setConstant(1);
+  CVectorFixedDouble<3> x;
+  g.drawGaussianMultivariate(x, singular);
+  CHECK(std::fabs(x[0] - x[1]) < 1e-9 && std::fabs(x[1] - x[2]) < 1e-9);
+  CMatrixDouble33 indefinite = CMatrixDouble33::Identity();
+  indefinite(2, 2) = -1;
+  CHECK(throws<std::logic_error>([&] { g.drawGaussianMultivariate(x, indefinite); }));
+
+  // The helpers.
+  using namespace mrpt::literals;
+  CHECK(90.0_deg == M_PI / 2 && mrpt::DEG2RAD(180.0) == M_PI && mrpt::square(3) == 9);
+  CHECK(wrapToPi(M_PI) == -M_PI && wrapToPi(3 * M_PI) == -M_PI);
+
+  std::printf("%s: %d failures\n", failures ? "FAIL" : "ok", failures);
+  return failures;
+}
