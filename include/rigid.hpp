@@ -147,6 +147,11 @@ void fit_matrix(M& m) {
       throw std::length_error("rigid: the output matrix is too small");
   }
 }
+/** a² + b² + c², summed left to right as the C functions sum. */
+inline double sqr3(double a, double b, double c) { return a * a + b * b + c * c; }
+/** Whether `n` = √(Σ d²) is the C functions' norm: they rescale only beyond
+ * this range (src/geometry/scale.rs, `euclidean_norm`). */
+inline bool plain_norm(double n) { return std::isfinite(n) && n > 1e-150; }
 }  // namespace detail
 
 /** Degrees to radians (MRPT `DEG2RAD`). */
@@ -768,19 +773,20 @@ using CMatrixDouble12_6 = CMatrixFixed<double, 12, 6>;    /**< MRPT's name. */
 using CMatrixDouble39 = CMatrixFixed<double, 3, 9>;       /**< MRPT's name. */
 using CMatrixDouble93 = CMatrixFixed<double, 9, 3>;       /**< MRPT's name. */
 
-/** `a` wrapped to [−π, π) (MRPT `wrapToPi`; the same rule as the angles rigid stores). */
-template <class T>
-T wrapToPi(T a) {
-  if (a >= -T(M_PI) && a < T(M_PI)) return a;
-  T r = std::fmod(a + T(M_PI), T(2 * M_PI));
-  if (r < 0) r += T(2 * M_PI);
-  return r - T(M_PI);
-}
-/** `a` wrapped to [0, 2π) (MRPT `wrapTo2Pi`). */
+/** `a` wrapped to [0, 2π]: fmod(a, 2π), plus 2π where a < 0 (MRPT `wrapTo2Pi`,
+ * the same operations). */
 template <class T>
 T wrapTo2Pi(T a) {
-  T r = std::fmod(a, T(2 * M_PI));
-  return r < 0 ? r + T(2 * M_PI) : r;
+  const bool was_neg = a < 0;
+  T r = T(std::fmod(a, T(2.0 * M_PI)));
+  if (was_neg) r += T(2.0 * M_PI);
+  return r;
+}
+/** `wrapTo2Pi(a + π) − π`, in [−π, π) (MRPT `wrapToPi`, the same operations; the
+ * rule by which rigid wraps the angles it stores). */
+template <class T>
+T wrapToPi(T a) {
+  return wrapTo2Pi(a + T(M_PI)) - T(M_PI);
 }
 /** `a = wrapToPi(a)` (MRPT `wrapToPiInPlace`). */
 template <class T>
@@ -1588,9 +1594,10 @@ class CPose3D {
   template <class ARRAYORVECTOR>
   void getAs12Vector(ARRAYORVECTOR& vec12) const {
     rigid::detail::fit_vector<12>(vec12);
-    double v[12];
-    check(rigid_pose3d_get_as_12_vector(&m_p, v));
-    for (int k = 0; k < 12; k++) vec12[k] = v[k];
+    if (!std::isfinite(m_p.x * 0 + m_p.y * 0 + m_p.z * 0)) check(RIGID_STATUS_NON_FINITE);
+    for (int c = 0; c < 3; c++)
+      for (int r = 0; r < 3; r++) vec12[c * 3 + r] = m_p.rot[r * 3 + c];
+    vec12[9] = m_p.x, vec12[10] = m_p.y, vec12[11] = m_p.z;
   }
   /** From a 12-vector in `getAs12Vector`'s order, R stored as given, as MRPT
    * (its numeric Jacobians perturb single entries): only finiteness is checked;
@@ -1862,18 +1869,30 @@ class CPose3D {
   }
   /** `this ⊕ l`, a point. */
   TPoint3D operator+(const TPoint3D& l) const { return composePoint(l); }
-  /** ‖t − b.t‖² (`rigid_pose3d_sqr_distance_to`). */
-  double sqrDistanceTo(const CPose3D& b) const { return scalar(rigid_pose3d_sqr_distance_to, b); }
-  /** ‖t − b.t‖ (`rigid_pose3d_distance_to`). */
-  double distanceTo(const CPose3D& b) const { return scalar(rigid_pose3d_distance_to, b); }
-  /** ‖t − (ax, ay, az)‖ (`rigid_pose3d_distance3d_to`). */
+  /** ‖t − b.t‖², inline as MRPT's: the formula of `rigid_pose3d_sqr_distance_to`,
+   * which it calls where the result is not finite (a status then). */
+  double sqrDistanceTo(const CPose3D& b) const {
+    const double d = detail::sqr3(m_p.x - b.m_p.x, m_p.y - b.m_p.y, m_p.z - b.m_p.z);
+    return std::isfinite(d) ? d : scalar(rigid_pose3d_sqr_distance_to, b);
+  }
+  /** ‖t − b.t‖, inline as MRPT's: the formula of `rigid_pose3d_distance_to`,
+   * which it calls for the rescaled norm beyond the plain one's range. */
+  double distanceTo(const CPose3D& b) const {
+    const double n = std::sqrt(detail::sqr3(m_p.x - b.m_p.x, m_p.y - b.m_p.y, m_p.z - b.m_p.z));
+    return detail::plain_norm(n) ? n : scalar(rigid_pose3d_distance_to, b);
+  }
+  /** ‖t − (ax, ay, az)‖, inline as MRPT's (`rigid_pose3d_distance3d_to` beyond the plain range). */
   double distance3DTo(double ax, double ay, double az) const {
+    const double n = std::sqrt(detail::sqr3(m_p.x - ax, m_p.y - ay, m_p.z - az));
+    if (detail::plain_norm(n)) return n;
     double d;
     check(rigid_pose3d_distance3d_to(&m_p, ax, ay, az, &d));
     return d;
   }
-  /** ‖t‖ (`rigid_pose3d_norm`). */
+  /** ‖t‖, inline (`rigid_pose3d_norm` beyond the plain range). */
   double norm() const {
+    const double n = std::sqrt(detail::sqr3(m_p.x, m_p.y, m_p.z));
+    if (detail::plain_norm(n)) return n;
     double d;
     check(rigid_pose3d_norm(&m_p, &d));
     return d;
@@ -1885,8 +1904,14 @@ class CPose3D {
     const rigid_point3d g = {point.x, point.y, point.z};
     check(rigid_pose3d_spherical_coordinates(&m_p, &g, &out_range, &out_yaw, &out_pitch));
   }
-  /** Pitch and roll within `tolerance` of 0 or ±π (`rigid_pose3d_is_horizontal`). */
+  /** Pitch and roll within `tolerance` of 0 or ±π: inline on cached angles, as
+   * MRPT's (the formula of `rigid_pose3d_is_horizontal`, called otherwise). */
   bool isHorizontal(double tolerance = 0) const {
+    if (m_p.ypr_cached == 1 && std::isfinite(tolerance)) {
+      const double p = std::fabs(m_p.pitch), r = m_p.roll;
+      return (p <= tolerance || M_PI - p <= tolerance) &&
+             (std::fabs(r) <= tolerance || std::fabs(math::wrapToPi(r - M_PI)) <= tolerance);
+    }
     int32_t h = 0;
     check(rigid_pose3d_is_horizontal(&m_p, tolerance, &h));
     return h != 0;
@@ -1931,6 +1956,7 @@ class CPose3D {
     return m ? m->get().data() : nullptr;
   }
   double ypr(int i) const {
+    if (m_p.ypr_cached == 1) return i == 0 ? m_p.yaw : i == 1 ? m_p.pitch : m_p.roll;
     double a[3];
     getYawPitchRoll(a[0], a[1], a[2]);
     return a[i];
@@ -1946,10 +1972,20 @@ inline CPose3D operator-(const CPose3D& p) {
   return out;
 }
 
-/** MRPT's equality: translations exactly equal, rotations within 1e-6 entry-wise. */
+/** MRPT's equality: translations exactly equal, rotations within 1e-6
+ * entry-wise; inline as MRPT's (`rigid_pose3d_equal`'s rule, called where a
+ * difference is not finite, for its status). */
 inline bool operator==(const CPose3D& a, const CPose3D& b) {
+  const rigid_pose3d &p = a.c(), &q = b.c();
+  double largest = 0, probe = (p.x - q.x) * 0 + (p.y - q.y) * 0 + (p.z - q.z) * 0;
+  for (int k = 0; k < 9; k++) {
+    const double d = std::fabs(p.rot[k] - q.rot[k]);
+    largest = d > largest ? d : largest;
+    probe += d * 0;
+  }
+  if (probe == 0) return p.x == q.x && p.y == q.y && p.z == q.z && largest < 1e-6;
   int32_t e = 0;
-  check(rigid_pose3d_equal(&a.c(), &b.c(), 0, 1e-6, &e));
+  check(rigid_pose3d_equal(&p, &q, 0, 1e-6, &e));
   return e != 0;
 }
 /** Not `==`. */
@@ -2135,18 +2171,29 @@ class CPose3DQuat {
     composePoint(l.x, l.y, l.z, g.x, g.y, g.z);
     return g;
   }
-  /** ‖t − b.t‖² (`rigid_pose3d_quat_sqr_distance_to`). */
-  double sqrDistanceTo(const CPose3DQuat& b) const { return scalar(rigid_pose3d_quat_sqr_distance_to, b); }
-  /** ‖t − b.t‖ (`rigid_pose3d_quat_distance_to`). */
-  double distanceTo(const CPose3DQuat& b) const { return scalar(rigid_pose3d_quat_distance_to, b); }
-  /** ‖t − (ax, ay, az)‖ (`rigid_pose3d_quat_distance3d_to`). */
+  /** ‖t − b.t‖², inline on the translations as MRPT's (`rigid_pose3d_quat_sqr_distance_to`
+   * where the result is not finite). */
+  double sqrDistanceTo(const CPose3DQuat& b) const {
+    const double d = detail::sqr3(m_x - b.m_x, m_y - b.m_y, m_z - b.m_z);
+    return std::isfinite(d) ? d : scalar(rigid_pose3d_quat_sqr_distance_to, b);
+  }
+  /** ‖t − b.t‖, inline as MRPT's (`rigid_pose3d_quat_distance_to` beyond the plain range). */
+  double distanceTo(const CPose3DQuat& b) const {
+    const double n = std::sqrt(detail::sqr3(m_x - b.m_x, m_y - b.m_y, m_z - b.m_z));
+    return detail::plain_norm(n) ? n : scalar(rigid_pose3d_quat_distance_to, b);
+  }
+  /** ‖t − (ax, ay, az)‖, inline as MRPT's (`rigid_pose3d_quat_distance3d_to` beyond the plain range). */
   double distance3DTo(double ax, double ay, double az) const {
+    const double n = std::sqrt(detail::sqr3(m_x - ax, m_y - ay, m_z - az));
+    if (detail::plain_norm(n)) return n;
     double d;
     check(rigid_pose3d_quat_distance3d_to(cp(), ax, ay, az, &d));
     return d;
   }
-  /** ‖t‖ (`rigid_pose3d_quat_norm`). */
+  /** ‖t‖, inline (`rigid_pose3d_quat_norm` beyond the plain range). */
   double norm() const {
+    const double n = std::sqrt(detail::sqr3(m_x, m_y, m_z));
+    if (detail::plain_norm(n)) return n;
     double d;
     check(rigid_pose3d_quat_norm(cp(), &d));
     return d;
@@ -2383,12 +2430,24 @@ inline CPoint3D CPoint3D::operator-(const CPose3DQuat& b) const {
   b.inverseComposePoint(x(), y(), z(), l.x(), l.y(), l.z());
   return l;
 }
-/** `[x y z]`. */
-inline std::ostream& operator<<(std::ostream& o, const CPoint3D& p) { return o << p.asString(); }
-/** `asString()`'s text (MRPT prints its own format). */
-inline std::ostream& operator<<(std::ostream& o, const CPose3D& p) { return o << p.asString(); }
-/** `asString()`'s text (MRPT prints its own format). */
-inline std::ostream& operator<<(std::ostream& o, const CPose3DQuat& p) { return o << p.asString(); }
+/** `(x,y,z)` in the stream's format, as MRPT's. */
+inline std::ostream& operator<<(std::ostream& o, const CPoint3D& p) {
+  return o << "(" << p[0] << "," << p[1] << "," << p[2] << ")";
+}
+/** `(x,y,z,yaw,pitch,roll)=(%.4f,%.4f,%.4f,%.2fdeg,%.2fdeg,%.2fdeg)`, as MRPT's. */
+inline std::ostream& operator<<(std::ostream& o, const CPose3D& p) {
+  char b[256];
+  std::snprintf(b, sizeof b, "(x,y,z,yaw,pitch,roll)=(%.4f,%.4f,%.4f,%.2fdeg,%.2fdeg,%.2fdeg)", p.x(), p.y(), p.z(),
+                RAD2DEG(p.yaw()), RAD2DEG(p.pitch()), RAD2DEG(p.roll()));
+  return o << b;
+}
+/** `(x,y,z,qr,qx,qy,qz)=(%.4f,…)`, as MRPT's. */
+inline std::ostream& operator<<(std::ostream& o, const CPose3DQuat& p) {
+  char b[256];
+  std::snprintf(b, sizeof b, "(x,y,z,qr,qx,qy,qz)=(%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f)", p.x(), p.y(), p.z(),
+                p.quat().r(), p.quat().x(), p.quat().y(), p.quat().z());
+  return o << b;
+}
 inline void CPose3DQuat::getInverseHomogeneousMatrix(CMatrixDouble44& m) const {
   CPose3D(*this).getInverseHomogeneousMatrix(m);
 }
@@ -2551,8 +2610,6 @@ class SE_average<3> {
 
 class CPose3DQuatPDFGaussian;
 
-/** A Gaussian 3D pose (MRPT `CPose3DPDFGaussian`): `mean` and the 6x6 `cov` over
- * `x y z yaw pitch roll`; first-order propagation over the C functions. */
 /** The base of the 6D pose PDFs (MRPT `CPose3DPDF`): what they share. */
 class CPose3DPDF {
  public:
@@ -2582,6 +2639,8 @@ class CPose3DQuatPDF {
   static constexpr bool is_PDF() { return true; }
 };
 
+/** A Gaussian 3D pose (MRPT `CPose3DPDFGaussian`): `mean` and the 6x6 `cov` over
+ * `x y z yaw pitch roll`; first-order propagation over the C functions. */
 class CPose3DPDFGaussian : public CPose3DPDF {
  public:
   /** The mean. */

@@ -37,7 +37,7 @@ DESTDIR="$root/dest" cmake --install "$root/lib" --strip > /dev/null
 # What is installed: names, links, no debug info, no build paths.
 check_installed() { # prefix, label
   local lib="$1/$libdir" f
-  for f in "librigid.so.$version" "$soname" librigid.so librigid.a include/rigid.h include/rigid.hpp pkgconfig/rigid.pc \
+  for f in "librigid.so.$version" "$soname" librigid.so librigid.a include/rigid.h include/rigid.hpp include/rigid_mrpt.hpp pkgconfig/rigid.pc \
            cmake/rigid/rigidConfig.cmake cmake/rigid/rigidConfigVersion.cmake; do
     case $f in include/*) f="$1/$f" ;; *) f="$lib/$f" ;; esac
     [ -e "$f" ] || fail "$2: $f missing"

@@ -52,6 +52,7 @@ namespace K = rigid;
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -132,6 +133,11 @@ static void mrpt_face(const P::CPose3D& a, const P::CPose3D& b) {
   const M::TPoint3D s = g + l, d = g - l, m = g * 2.5;
   out("TPoint3D +, -, *, norm, sqrNorm, distanceTo", {s.x, s.y, s.z, d.x, d.y, d.z, m.x, m.y, m.z, g.norm(), g.sqrNorm(), g.distanceTo(l)});
   out("TPoint3D ==, !=", {double(g == g), double(g == l), double(g != l)});
+  {
+    std::ostringstream os;  // the text is a label: compared byte for byte
+    os << "operator<< " << a << " " << qa << " " << p << " " << t;
+    out(os.str().c_str(), {});
+  }
 
   // The quaternion as a 4-vector; ln into containers that must be resized.
   M::CQuaternionDouble q1, q2;

@@ -2,7 +2,10 @@
 // (templated outputs too short, malformed text, indices past the end), the
 // random generator's moments, and the switch header rigid_mrpt.hpp. Each
 // CHECK prints what failed; the exit status is the number of failures.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -115,6 +118,74 @@ int main() {
   CMatrixDouble33 indefinite = CMatrixDouble33::Identity();
   indefinite(2, 2) = -1;
   CHECK(throws<std::logic_error>([&] { g.drawGaussianMultivariate(x, indefinite); }));
+
+  // The members inline as MRPT's equal their C functions bit for bit, or
+  // throw the status the C function returns.
+  {
+    uint64_t st = 0x9E3779B97F4A7C15u;
+    auto uni = [&](double a, double b) {
+      st = st * 6364136223846793005u + 1442695040888963407u;
+      return a + (b - a) * double(st >> 11) * (1.0 / 9007199254740992.0);
+    };
+    const double scales[] = {1, 1e-160, 1e-300, 1e150, 1e200, 1e307};
+    int compared = 0;
+    for (int i = 0; i < 6000; i++) {
+      const double sc = scales[i % 6];
+      const double ang[3] = {uni(-M_PI, M_PI), i % 7 == 0 ? 0.0 : uni(-1.5, 1.5), i % 5 == 0 ? M_PI : uni(-M_PI, M_PI)};
+      CPose3D a(sc * uni(-1, 1), sc * uni(-1, 1), sc * uni(-1, 1), ang[0], ang[1], ang[2]);
+      CPose3D b = i % 11 == 0 ? a : CPose3D(sc * uni(-1, 1), sc * uni(-1, 1), sc * uni(-1, 1), ang[0], ang[1] + 1e-9 * (i % 3), ang[2]);
+      if (i % 13 == 0) b = CPose3D::from_c([&] { rigid_pose3d r = a.c(); r.ypr_cached = 0; return r; }());
+      const double ax = sc * uni(-1, 1), ay = sc * uni(-1, 1), az = sc * uni(-1, 1);
+      auto same = [&](double inl, rigid_status (*f)(const rigid_pose3d*, const rigid_pose3d*, double*)) {
+        double d = 0;
+        const rigid_status s = f(&a.c(), &b.c(), &d);
+        return s == RIGID_STATUS_OK ? inl == d : false;
+      };
+      auto call = [&](auto fn) -> std::pair<bool, double> {
+        try {
+          return {true, fn()};
+        } catch (const rigid::status_error&) {
+          return {false, 0};
+        }
+      };
+      // sqrDistanceTo overflows at 1e200 and 1e307: both then report NOT_REPRESENTABLE.
+      const auto sq = call([&] { return a.sqrDistanceTo(b); });
+      double d = 0;
+      const bool sq_ok = rigid_pose3d_sqr_distance_to(&a.c(), &b.c(), &d) == RIGID_STATUS_OK;
+      CHECK(sq.first == sq_ok && (!sq_ok || sq.second == d));
+      CHECK(same(a.distanceTo(b), rigid_pose3d_distance_to));
+      CHECK(rigid_pose3d_distance3d_to(&a.c(), ax, ay, az, &d) == RIGID_STATUS_OK && a.distance3DTo(ax, ay, az) == d);
+      CHECK(rigid_pose3d_norm(&a.c(), &d) == RIGID_STATUS_OK && a.norm() == d);
+      const CPose3DQuat qa(a), qb(b);
+      const rigid_pose3d_quat cqa = qa.c(), cqb = qb.c();
+      CHECK(rigid_pose3d_quat_distance_to(&cqa, &cqb, &d) == RIGID_STATUS_OK && qa.distanceTo(qb) == d);
+      CHECK(rigid_pose3d_quat_distance3d_to(&cqa, ax, ay, az, &d) == RIGID_STATUS_OK && qa.distance3DTo(ax, ay, az) == d);
+      CHECK(rigid_pose3d_quat_norm(&cqa, &d) == RIGID_STATUS_OK && qa.norm() == d);
+      int32_t e = -1;
+      CHECK(rigid_pose3d_equal(&a.c(), &b.c(), 0, 1e-6, &e) == RIGID_STATUS_OK && (a == b) == (e != 0));
+      double v[12];
+      std::vector<double> w;
+      CHECK(rigid_pose3d_get_as_12_vector(&a.c(), v) == RIGID_STATUS_OK);
+      a.getAs12Vector(w);
+      CHECK(std::equal(v, v + 12, w.begin()));
+      for (double tol : {0.0, 1e-12, 1e-9, 0.05, 0.5, 1.6, 3.2}) {
+        for (const CPose3D* p : {&a, &b}) {
+          int32_t h = -1;
+          CHECK(rigid_pose3d_is_horizontal(&p->c(), tol, &h) == RIGID_STATUS_OK && p->isHorizontal(tol) == (h != 0));
+        }
+      }
+      double yaw, pitch, roll;
+      CHECK(rigid_pose3d_get_yaw_pitch_roll(&b.c(), &yaw, &pitch, &roll) == RIGID_STATUS_OK);
+      CHECK(b.yaw() == yaw && b.pitch() == pitch && b.roll() == roll && b[3] == yaw && b[5] == roll);
+      compared++;
+    }
+    CHECK(compared == 6000);
+    CPose3D nan_t;
+    nan_t.x() = NAN;
+    CHECK(throws<rigid::status_error>([&] { (void)nan_t.distanceTo(CPose3D()); }));
+    CHECK(throws<rigid::status_error>([&] { (void)(nan_t == CPose3D()); }));
+    CHECK(throws<rigid::status_error>([&] { std::vector<double> w; nan_t.getAs12Vector(w); }));
+  }
 
   // The helpers.
   using namespace mrpt::literals;
