@@ -210,6 +210,16 @@ if(RIGID_BUILD_TESTS)
   target_link_options(problem_test PRIVATE ${RIGID_TEST_LINK_FLAGS})
   target_link_libraries(problem_test PRIVATE rigid::rigid m)
   rigid_add_test(problem_test)
+  # rigid::Problem, the handle's C++ face (rigid.hpp needs Eigen).
+  find_package(Eigen3 CONFIG)
+  if(Eigen3_FOUND)
+    add_executable(problem_cpp c_tests/problem_cpp.cpp)
+    set_target_properties(problem_cpp PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+    target_compile_options(problem_cpp PRIVATE ${RIGID_TEST_FLAGS} -pedantic)
+    target_link_options(problem_cpp PRIVATE ${RIGID_TEST_LINK_FLAGS})
+    target_link_libraries(problem_cpp PRIVATE rigid::static Eigen3::Eigen)
+    rigid_add_test(problem_cpp)
+  endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME rigid_optimize
            COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_rigid_optimize.sh" $<TARGET_FILE:rigid-optimize>

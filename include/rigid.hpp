@@ -23,19 +23,21 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
 #include <functional>
+#include <iomanip>
 #include <optional>
+#include <ostream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 #include <type_traits>
 #include <vector>
-#include <cstdio>
-#include <cstdlib>
-#include <iomanip>
-#include <ostream>
-#include <sstream>
 
 #include <Eigen/Dense>
 
@@ -3311,6 +3313,342 @@ inline SE<3>::mat2tang_jacob SE<3>::jacob_dlogv_dv(const type& P) {
 
 }  // namespace Lie
 }  // namespace poses
+
+/** The least-squares solver of tutorial §10 (rigid's C handle `rigid_problem`)
+ * as C++ values: `Problem` owns the handle (move-only), `Options` and
+ * `Summary` are the C structs with their defaults. A status other than OK
+ * throws `status_error`; a malformed file throws `read_error`. */
+namespace solver {
+
+/** The solver's options with their defaults (`rigid_solver_options_default`);
+ * the fields are the C struct's (`method`, `robust`, `robust_width`,
+ * `max_iterations`, `cost_tolerance`, …). */
+struct Options : rigid_solver_options {
+  Options() : rigid_solver_options() { check(rigid_solver_options_default(this)); }
+};
+
+/** What a solve did (the C struct's fields: `initial_cost`, `final_cost`,
+ * `iterations`, `accepted`, `stop`, the times, …) and its per-iteration
+ * records. */
+struct Summary : rigid_solver_summary {
+  Summary() : rigid_solver_summary() {}
+  /** One record per iteration, in order. */
+  std::vector<rigid_solver_iteration> records;
+  /** Why the solve stopped, as a word (`RIGID_STOP_*`). */
+  const char* stop_reason() const {
+    static const char* const names[] = {"gradient", "step", "cost", "max iterations", "nothing to do",
+                                        "singular", "interrupted", "no decrease"};
+    return stop >= 0 && stop < 8 ? names[stop] : "unknown";
+  }
+};
+
+/** A file that does not parse: its status, 1-based line and message. */
+class read_error : public status_error {
+ public:
+  /** The error `e` of status `s`. */
+  read_error(rigid_status s, const rigid_read_error& e)
+      : status_error(s), line_(e.line), message_(e.message, strnlen(e.message, sizeof e.message)) {}
+  /** The 1-based line (0: not a line's fault). */
+  std::size_t line() const noexcept { return line_; }
+  /** The reader's message. */
+  const std::string& message() const noexcept { return message_; }
+  /** `line N: message`. */
+  const char* what() const noexcept override {
+    if (text_.empty()) text_ = "line " + std::to_string(line_) + ": " + message_;
+    return text_.c_str();
+  }
+
+ private:
+  std::size_t line_;
+  std::string message_;
+  mutable std::string text_;
+};
+
+/** The information Ω = diag(1/σᵢ²) of standard deviations σᵢ > 0 (throws otherwise). */
+template <std::size_t N>
+math::CMatrixFixed<double, N, N> information_from_sigmas(const std::array<double, N>& sigma) {
+  math::CMatrixFixed<double, N, N> info;
+  for (std::size_t i = 0; i < N; i++) {
+    if (!(sigma[i] > 0) || !std::isfinite(1 / (sigma[i] * sigma[i])))
+      throw status_error(RIGID_STATUS_INVALID_ARGUMENT);
+    info(i, i) = 1 / (sigma[i] * sigma[i]);
+  }
+  return info;
+}
+/** The 6x6 information of a relative pose from σ of x, y, z (m) and of the rotation (rad). */
+inline math::CMatrixDouble66 information_from_sigmas(double sigma_t, double sigma_r) {
+  return information_from_sigmas<6>({sigma_t, sigma_t, sigma_t, sigma_r, sigma_r, sigma_r});
+}
+/** Ω = C⁻¹ of a positive-definite covariance (Cholesky; throws `SINGULAR` otherwise). */
+template <std::size_t N>
+math::CMatrixFixed<double, N, N> information_from_covariance(const math::CMatrixFixed<double, N, N>& cov) {
+  Eigen::LLT<Eigen::Matrix<double, int(N), int(N)>> llt(cov.asEigen());
+  if (llt.info() != Eigen::Success) throw status_error(RIGID_STATUS_SINGULAR);
+  math::CMatrixFixed<double, N, N> info(llt.solve(Eigen::Matrix<double, int(N), int(N)>::Identity()));
+  if (!info.allFinite()) throw status_error(RIGID_STATUS_SINGULAR);
+  return math::CMatrixFixed<double, N, N>(0.5 * (info.asEigen() + info.asEigen().transpose()));
+}
+
+/** Marginal covariances of several variables from one factorization
+ * (`rigid_problem_marginals`): `at(id)` is the block of variable `id`. */
+class Marginals {
+ public:
+  /** The block of variable `id` (6x6 for a pose over (t, ω), 3x3 for a point, d x d for a vector). */
+  const math::CMatrixDouble& at(std::size_t id) const {
+    for (std::size_t k = 0; k < ids_.size(); k++)
+      if (ids_[k] == id) return blocks_[k];
+    throw status_error(RIGID_STATUS_UNKNOWN_VARIABLE);
+  }
+  /** The ids, in the order asked. */
+  const std::vector<std::size_t>& ids() const { return ids_; }
+
+ private:
+  friend class Problem;
+  std::vector<std::size_t> ids_;
+  std::vector<math::CMatrixDouble> blocks_;
+};
+
+/** A least-squares problem over poses, points and vectors (`rigid_problem`):
+ * variables and factors are numbered from 0 in the order they are added.
+ * Move-only; the handle is freed with the object. */
+class Problem {
+ public:
+  /** An empty problem (`rigid_problem_new`). */
+  Problem() { check(rigid_problem_new(&p_)); }
+  /** Frees the handle (`rigid_problem_free`). */
+  ~Problem() { rigid_problem_free(p_); }
+  Problem(const Problem&) = delete;
+  Problem& operator=(const Problem&) = delete;
+  /** Takes `o`'s handle; `o` is left empty (every call on it throws NULL_ARGUMENT). */
+  Problem(Problem&& o) noexcept : p_(o.p_), vector_dims_(std::move(o.vector_dims_)) { o.p_ = nullptr; }
+  /** Takes `o`'s handle, freeing this one's. */
+  Problem& operator=(Problem&& o) noexcept {
+    if (this != &o) {
+      rigid_problem_free(p_);
+      p_ = o.p_;
+      vector_dims_ = std::move(o.vector_dims_);
+      o.p_ = nullptr;
+    }
+    return *this;
+  }
+
+  /** The problem of a g2o or TORO text (`RIGID_FORMAT_*`; `rigid_problem_read`). */
+  static Problem read(const std::string& text, int32_t format = RIGID_FORMAT_G2O) {
+    rigid_read_error e{};
+    rigid_problem* p = nullptr;
+    const rigid_status s = rigid_problem_read(text.data(), text.size(), format, &p, &e);
+    if (s != RIGID_STATUS_OK) throw read_error(s, e);
+    return Problem(p);
+  }
+  /** The problem's poses and relative-pose factors as a g2o or TORO text (`rigid_problem_write`). */
+  std::string write(int32_t format = RIGID_FORMAT_G2O) const {
+    std::size_t n = 0;
+    check(rigid_problem_write(p_, format, nullptr, 0, &n));
+    std::string out(n + 1, '\0');
+    check(rigid_problem_write(p_, format, &out[0], out.size(), &n));
+    out.resize(n);
+    return out;
+  }
+
+  /** A pose variable, free unless `fixed`; its id (`rigid_problem_add_pose`). */
+  std::size_t add_pose(const poses::CPose3D& initial, bool fixed = false) {
+    std::size_t id = 0;
+    check(rigid_problem_add_pose(p_, &initial.c(), fixed ? 1 : 0, &id));
+    return id;
+  }
+  /** A 3D point variable; its id (`rigid_problem_add_point`). */
+  std::size_t add_point(const math::TPoint3D& initial, bool fixed = false) {
+    const double xyz[3] = {initial.x, initial.y, initial.z};
+    std::size_t id = 0;
+    check(rigid_problem_add_point(p_, xyz, fixed ? 1 : 0, &id));
+    return id;
+  }
+  /** A vector variable of `values.size()` entries (intrinsics, …); its id (`rigid_problem_add_vector`). */
+  std::size_t add_vector(const std::vector<double>& values, bool fixed = false) {
+    std::size_t id = 0;
+    check(rigid_problem_add_vector(p_, values.data(), values.size(), fixed ? 1 : 0, &id));
+    vector_dims_.emplace_back(id, values.size());
+    return id;
+  }
+  /** Fixes or frees variable `id` (`rigid_problem_set_fixed`). */
+  void set_fixed(std::size_t id, bool fixed = true) { check(rigid_problem_set_fixed(p_, id, fixed ? 1 : 0)); }
+
+  /** The relative-pose factor `from ⊖ to = z` with the 6x6 information over
+   * (t, ω); its factor id (`rigid_problem_add_between`). */
+  std::size_t add_between(std::size_t from, std::size_t to, const poses::CPose3D& z, const math::CMatrixDouble66& info) {
+    check(rigid_problem_add_between(p_, from, to, &z.c(), info.data()));
+    return last_factor();
+  }
+  /** A prior `pose = z` (`rigid_problem_add_prior`); its factor id. */
+  std::size_t add_prior(std::size_t pose, const poses::CPose3D& z, const math::CMatrixDouble66& info) {
+    check(rigid_problem_add_prior(p_, pose, &z.c(), info.data()));
+    return last_factor();
+  }
+  /** Point `point` seen at `z` in the frame of `pose` (`rigid_problem_add_point_observation`); its factor id. */
+  std::size_t add_point_observation(std::size_t pose, std::size_t point, const math::TPoint3D& z,
+                                    const math::CMatrixDouble33& info) {
+    const double zz[3] = {z.x, z.y, z.z};
+    check(rigid_problem_add_point_observation(p_, pose, point, zz, info.data()));
+    return last_factor();
+  }
+  /** Point `point` on the plane n·p = offset of `pose`'s frame (`rigid_problem_add_point_on_plane`); its factor id. */
+  std::size_t add_point_on_plane(std::size_t pose, std::size_t point, const math::TPoint3D& normal, double offset,
+                                 double info) {
+    const double n[3] = {normal.x, normal.y, normal.z};
+    check(rigid_problem_add_point_on_plane(p_, pose, point, n, offset, &info));
+    return last_factor();
+  }
+  /** Point `point` projected by `camera` at `pose` to pixel `uv` (`rigid_problem_add_projection`); its factor id. */
+  std::size_t add_projection(std::size_t pose, std::size_t point, const rigid_pinhole& camera,
+                             const std::array<double, 2>& uv, const math::CMatrixDouble22& info) {
+    check(rigid_problem_add_projection(p_, pose, point, &camera, uv.data(), info.data()));
+    return last_factor();
+  }
+  /** A prior `vector id = z` with the d x d information (`rigid_problem_add_vector_prior`); its factor id. */
+  std::size_t add_vector_prior(std::size_t id, const std::vector<double>& z, const math::CMatrixDouble& info) {
+    if (std::size_t(info.rows()) != z.size() || std::size_t(info.cols()) != z.size())
+      throw status_error(RIGID_STATUS_INVALID_ARGUMENT);
+    check(rigid_problem_add_vector_prior(p_, id, z.data(), z.size(), info.data()));
+    return last_factor();
+  }
+  /** The robust kernel of factor `factor` (`RIGID_ROBUST_*`; width 0: its χ² quantile) (`rigid_problem_set_robust`). */
+  void set_robust(std::size_t factor, int32_t robust, double width = 0) {
+    check(rigid_problem_set_robust(p_, factor, robust, width));
+  }
+
+  /** Number of variables. */
+  std::size_t num_variables() const { return counts().first; }
+  /** Number of factors. */
+  std::size_t num_factors() const { return counts().second; }
+  /** The current value of pose `id` (`rigid_problem_pose`). */
+  poses::CPose3D pose(std::size_t id) const {
+    rigid_pose3d out;
+    check(rigid_problem_pose(p_, id, &out));
+    return poses::CPose3D::from_c(out);
+  }
+  /** Sets pose `id` (`rigid_problem_set_pose`). */
+  void set_pose(std::size_t id, const poses::CPose3D& value) { check(rigid_problem_set_pose(p_, id, &value.c())); }
+  /** The current value of point `id` (`rigid_problem_point`). */
+  math::TPoint3D point(std::size_t id) const {
+    double xyz[3];
+    check(rigid_problem_point(p_, id, xyz));
+    return {xyz[0], xyz[1], xyz[2]};
+  }
+  /** Sets point `id` (`rigid_problem_set_point`). */
+  void set_point(std::size_t id, const math::TPoint3D& value) {
+    const double xyz[3] = {value.x, value.y, value.z};
+    check(rigid_problem_set_point(p_, id, xyz));
+  }
+  /** The current value of vector `id`, of `dim` entries (`rigid_problem_vector`). */
+  std::vector<double> vector(std::size_t id, std::size_t dim) const {
+    std::vector<double> out(dim);
+    check(rigid_problem_vector(p_, id, out.data(), dim));
+    return out;
+  }
+  /** Sets vector `id` (`rigid_problem_set_vector`). */
+  void set_vector(std::size_t id, const std::vector<double>& values) {
+    check(rigid_problem_set_vector(p_, id, values.data(), values.size()));
+  }
+  /** The first free variable nothing holds, or none (`rigid_problem_unconstrained`). */
+  std::optional<std::size_t> unconstrained() const {
+    std::size_t id = 0;
+    check(rigid_problem_unconstrained(p_, &id));
+    return id == SIZE_MAX ? std::nullopt : std::optional<std::size_t>(id);
+  }
+
+  /** F = ½Σρ(rᵀΩr) at the current values (`rigid_problem_cost`). */
+  double cost(const Options& options = Options()) const {
+    double f = 0;
+    check(rigid_problem_cost(p_, &options, &f));
+    return f;
+  }
+  /** Minimizes the cost in place (`rigid_problem_optimize`). `progress`, if
+   * given, is called after each iteration; returning false stops the solve
+   * (`RIGID_STOP_INTERRUPTED`). An exception it throws stops the solve and is
+   * rethrown here, the problem holding the last accepted estimate. */
+  Summary optimize(const Options& options = Options(),
+                   const std::function<bool(const rigid_solver_iteration&)>& progress = nullptr) {
+    Summary s;
+    Trampoline t{&progress, &s.records, nullptr};
+    const rigid_status st = rigid_problem_optimize(p_, &options, &s, nullptr, 0, &Trampoline::call, &t);
+    if (t.error) std::rethrow_exception(t.error);
+    check(st);
+    return s;
+  }
+  /** The marginal covariance of variable `id` (`rigid_problem_marginal`). */
+  math::CMatrixDouble marginal(std::size_t id, const Options& options = Options()) const {
+    return marginals({id}, options).at(id);
+  }
+  /** The marginal covariances of `ids` from one factorization (`rigid_problem_marginals`). */
+  Marginals marginals(const std::vector<std::size_t>& ids, const Options& options = Options()) const {
+    Marginals m;
+    std::size_t total = 0;
+    std::vector<std::size_t> dims;
+    for (std::size_t id : ids) {
+      dims.push_back(dim_of(id));
+      total += dims.back() * dims.back();
+    }
+    std::vector<double> out(total);
+    check(rigid_problem_marginals(p_, &options, ids.data(), ids.size(), out.data(), out.size()));
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < ids.size(); k++) {
+      m.ids_.push_back(ids[k]);
+      m.blocks_.emplace_back(dims[k], dims[k], out.data() + at);
+      at += dims[k] * dims[k];
+    }
+    return m;
+  }
+  /** The C handle (for the C functions; still owned by this object). */
+  rigid_problem* get() noexcept { return p_; }
+  /** The C handle. */
+  const rigid_problem* get() const noexcept { return p_; }
+
+ private:
+  explicit Problem(rigid_problem* p) : p_(p) {}
+  std::pair<std::size_t, std::size_t> counts() const {
+    std::size_t v = 0, f = 0;
+    check(rigid_problem_counts(p_, &v, &f));
+    return {v, f};
+  }
+  std::size_t last_factor() const { return counts().second - 1; }
+  std::size_t dim_of(std::size_t id) const {
+    int32_t kind = 0, fixed = 0;
+    uint64_t file_id = 0;
+    check(rigid_problem_variable(p_, id, &kind, &fixed, &file_id));
+    if (kind == RIGID_VARIABLE_POSE) return 6;
+    if (kind == RIGID_VARIABLE_POINT) return 3;
+    for (const auto& v : vector_dims_)
+      if (v.first == id) return v.second;
+    // A vector added through the C handle: the length rigid_problem_vector accepts.
+    for (std::size_t d = 1; d <= 64; d++) {
+      std::vector<double> v(d);
+      if (rigid_problem_vector(p_, id, v.data(), d) == RIGID_STATUS_OK) return d;
+    }
+    throw status_error(RIGID_STATUS_INVALID_ARGUMENT);
+  }
+  struct Trampoline {
+    const std::function<bool(const rigid_solver_iteration&)>* progress;
+    std::vector<rigid_solver_iteration>* records;
+    std::exception_ptr error;
+    static int32_t call(const rigid_solver_iteration* it, void* user) noexcept {
+      auto* t = static_cast<Trampoline*>(user);
+      try {
+        t->records->push_back(*it);
+        return (*t->progress && !(*t->progress)(*it)) ? 1 : 0;
+      } catch (...) {
+        t->error = std::current_exception();
+        return 1;
+      }
+    }
+  };
+  rigid_problem* p_ = nullptr;
+  std::vector<std::pair<std::size_t, std::size_t>> vector_dims_;  // (id, length) of add_vector
+};
+
+}  // namespace solver
+
+/** rigid's solver classes under the names the issue and the C calls use. */
+using solver::Problem;
 }  // namespace rigid
 
 #endif  // RIGID_HPP

@@ -21,6 +21,9 @@
 #include <cstring>
 #include <functional>
 
+#ifndef RIGID_BENCH_AB
+#include "../../include/rigid.hpp"
+#endif
 #include "../bench_common.hpp"
 #include "compare.hpp"
 #ifdef RIGID_BENCH_AB
@@ -258,6 +261,34 @@ int main() {
       });
   add("CPose3D::isHorizontal / rigid_pose3d_is_horizontal", [&](int i) { return double(mp[i].isHorizontal(0.1)); },
       [&](int i) { int32_t h; chk(rigid_pose3d_is_horizontal(&rp[i], 0.1, &h)); return double(h); });
+#ifndef RIGID_BENCH_AB
+  // The members MRPT defines in its headers, which rigid.hpp computes inline
+  // from the record (the C function where the inline result would differ).
+  {
+    std::vector<rigid::poses::CPose3D> hp;
+    std::vector<rigid::poses::CPose3DQuat> hq;
+    for (int i = 0; i < RING; i++) hp.push_back(rigid::poses::CPose3D::from_c(rp[i])), hq.emplace_back(hp.back());
+    add("CPose3D::distanceTo / rigid.hpp inline", [&](int i) { return mp[i].distanceTo(mp[n(i)]); },
+        [&](int i) { return hp[i].distanceTo(hp[n(i)]); });
+    add("CPose3D::sqrDistanceTo / rigid.hpp inline", [&](int i) { return mp[i].sqrDistanceTo(mp[n(i)]); },
+        [&](int i) { return hp[i].sqrDistanceTo(hp[n(i)]); });
+    add("CPose3D::distance3DTo / rigid.hpp inline", [&](int i) { return mp[i].distance3DTo(pts[i].x, pts[i].y, pts[i].z); },
+        [&](int i) { return hp[i].distance3DTo(pts[i].x, pts[i].y, pts[i].z); });
+    add("CPose3DQuat::distanceTo / rigid.hpp inline", [&](int i) { return mq[i].distanceTo(mq[n(i)]); },
+        [&](int i) { return hq[i].distanceTo(hq[n(i)]); });
+    add("CPose3D == / rigid.hpp inline", [&](int i) { return double(mp[i] == mp[n(i) & ~1]); },
+        [&](int i) { return double(hp[i] == hp[n(i) & ~1]); });
+    add("CPose3D::getAs12Vector / rigid.hpp inline",
+        [&](int i) { mrpt::math::CVectorFixedDouble<12> v; mp[i].getAs12Vector(v); return v[3]; },
+        [&](int i) { rigid::math::CVectorFixedDouble<12> v; hp[i].getAs12Vector(v); return v[3]; });
+    add("CPose3D::isHorizontal / rigid.hpp inline", [&](int i) { return double(mp[i].isHorizontal(0.1)); },
+        [&](int i) { return double(hp[i].isHorizontal(0.1)); });
+    add("CPose3D::yaw() / rigid.hpp inline (cached angles)", [&](int i) { return mp[i].yaw() + mp[n(i)].roll(); },
+        [&](int i) { return hp[i].yaw() + hp[n(i)].roll(); });
+    add("CPose3D::x() / rigid.hpp inline", [&](int i) { return mp[i].x() + mp[n(i)][1]; },
+        [&](int i) { return hp[i].x() + hp[n(i)][1]; });
+  }
+#endif
   add("8 poses: SE_average<3> append+get_average / rigid_pose3d_average_n",
       [&](int i) {
         mrpt::poses::SE_average<3> a;

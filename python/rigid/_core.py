@@ -7,7 +7,7 @@ point) or an (N, 3) array (a batch).
 """
 import numpy as np
 
-from ._errors import raise_status
+from ._errors import RigidError, raise_status
 from ._ffi import ffi, lib
 from ._util import F64, check, f64, out_array, point3d, points_in, points_out, ptr, struct_array
 
@@ -102,6 +102,8 @@ class Quaternion:
     construction (as MRPT); `normalized()` gives the unit one with qr ≥ 0."""
 
     __slots__ = ("_c",)
+    # numpy defers to the class: `np.float64(2) * p` raises instead of acting on the matrix.
+    __array_ufunc__ = None
 
     def __init__(self, qr: float = 1.0, qx: float = 0.0, qy: float = 0.0, qz: float = 0.0):
         self._c = _new("rigid_quaternion *", (qr, qx, qy, qz))
@@ -230,6 +232,8 @@ class Pose3D:
     `np.asarray(pose)` is the 4x4 homogeneous matrix; `repr` the MRPT text."""
 
     __slots__ = ("_c",)
+    # numpy defers to the class: `np.float64(2) * p` raises instead of acting on the matrix.
+    __array_ufunc__ = None
 
     def __init__(self, x: float = 0.0, y: float = 0.0, z: float = 0.0,
                  yaw: float = 0.0, pitch: float = 0.0, roll: float = 0.0):
@@ -482,6 +486,8 @@ class Pose3D:
             return self.compose_points(other)
         try:
             return self.compose_point(other)
+        except RigidError:
+            raise  # a point with a bad value (NaN, …): its status, not "unsupported operand"
         except ValueError:
             return NotImplemented
 
@@ -585,6 +591,8 @@ class Pose3DQuat:
     (qr may be negative). Operators as `Pose3D`."""
 
     __slots__ = ("_c",)
+    # numpy defers to the class: `np.float64(2) * p` raises instead of acting on the matrix.
+    __array_ufunc__ = None
 
     def __init__(self, x: float = 0.0, y: float = 0.0, z: float = 0.0,
                  qr: float = 1.0, qx: float = 0.0, qy: float = 0.0, qz: float = 0.0):
@@ -702,6 +710,8 @@ class Pose3DQuat:
             return self.compose_points(other)
         try:
             return self.compose_point(other)
+        except RigidError:
+            raise  # a point with a bad value (NaN, …): its status, not "unsupported operand"
         except ValueError:
             return NotImplemented
 
@@ -760,6 +770,8 @@ class Pinhole:
     """A pinhole camera (fx, fy, cx, cy) without distortion (tutorial §11)."""
 
     __slots__ = ("_c",)
+    # numpy defers to the class: `np.float64(2) * p` raises instead of acting on the matrix.
+    __array_ufunc__ = None
 
     def __init__(self, fx: float, fy: float, cx: float, cy: float):
         self._c = _new("rigid_pinhole *", (fx, fy, cx, cy))
@@ -927,6 +939,9 @@ class PoseInterpolator:
         t = np.asarray(times, dtype=F64)
         if t.ndim != 1:
             raise ValueError("times: expected a 1-D array")
+        if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+            # The C functions read the path as sorted: an unsorted one gives wrong poses flagged valid.
+            raise ValueError("times: expected finite, strictly increasing times")
         if isinstance(poses, np.ndarray):
             v = f64(poses, (t.shape[0], 6), "poses")
         else:

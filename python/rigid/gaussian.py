@@ -41,6 +41,8 @@ class Point3DPDFGaussian:
     """A Gaussian point: mean (3,) and covariance 3x3 (MRPT `CPoint3DPDFGaussian`)."""
 
     __slots__ = ("_c",)
+    # numpy defers to the class (its operators, not the array it converts to).
+    __array_ufunc__ = None
 
     def __init__(self, mean, cov):
         m, c = f64(mean, (3,), "mean"), f64(cov, (3, 3), "cov")
@@ -72,6 +74,8 @@ class _GaussianBase:
     covariance, or its inverse for the `Inf` forms), and the compositions."""
 
     __slots__ = ("_c",)
+    # numpy defers to the class (its operators, not the array it converts to).
+    __array_ufunc__ = None
     _prefix = ""
     _ctype = ""
     _pose = None

@@ -83,3 +83,36 @@ def test_distances_at_the_end_of_the_range():
     assert rigid.Pose3D(1e300, 0, 0).distance_to(rigid.Pose3D(-1e300, 0, 0)) == 2e300
     with pytest.raises(rigid.NotRepresentableError):
         rigid.Pose3D(1e308, 0, 0).distance_to(rigid.Pose3D(-1e308, 0, 0))
+
+
+def test_numpy_operands_do_not_act_on_the_matrix():
+    # numpy treated a pose as its 4x4 matrix: `p + np.float64(1)` was a 4x4 array.
+    p = _pose()
+    for pose in (p, p.to_quat()):
+        for bad in (np.float64(1), np.ones(4), np.int32(2)):
+            with pytest.raises(TypeError):
+                pose + bad
+            with pytest.raises(TypeError):
+                bad + pose
+        with pytest.raises(TypeError):
+            np.float64(2) * pose
+    g = rigid.Pose3DPDFGaussian(p, np.eye(6) * 1e-2)
+    with pytest.raises(TypeError):
+        np.float64(1) + g
+
+
+def test_a_point_with_nan_raises_its_status():
+    # The NaN error was swallowed by `__add__`'s fallback ("unsupported operand").
+    for pose in (_pose(), _pose().to_quat()):
+        for point in ([float("nan"), 0.0, 0.0], (0.0, float("inf"), 0.0), np.array([0.0, 0.0, np.nan])):
+            with pytest.raises(rigid.NonFiniteError):
+                pose + point
+
+
+def test_interpolator_times_must_increase():
+    # Unsorted times gave a wrong pose flagged valid.
+    for t in ([2.0, 1.0, 3.0], [0.0, 0.0, 1.0], [0.0, float("nan"), 1.0], [0.0, 1.0, float("inf")]):
+        with pytest.raises(ValueError):
+            rigid.PoseInterpolator(t, np.zeros((3, 6)))
+    it = rigid.PoseInterpolator([0.0, 1.0, 2.0], np.zeros((3, 6)))
+    assert it.interpolate(0.5)[1]
