@@ -5,9 +5,11 @@ raises the matching RigidError subclass and nothing is returned. Angles are
 radians, matrices row-major numpy arrays, points anything of 3 numbers (one
 point) or an (N, 3) array (a batch).
 """
+import math
+
 import numpy as np
 
-from ._errors import RigidError, raise_status
+from ._errors import InvalidArgumentError, NonFiniteError, RigidError, raise_status
 from ._ffi import ffi, lib
 from ._util import F64, check, f64, out_array, point3d, points_in, points_out, ptr, struct_array
 
@@ -106,7 +108,13 @@ class Quaternion:
     __array_ufunc__ = None
 
     def __init__(self, qr: float = 1.0, qx: float = 0.0, qy: float = 0.0, qz: float = 0.0):
-        self._c = _new("rigid_quaternion *", (qr, qx, qy, qz))
+        v = (float(qr), float(qx), float(qy), float(qz))
+        if not all(map(math.isfinite, v)):
+            raise NonFiniteError("Quaternion", lib.RIGID_STATUS_NON_FINITE)
+        self._c = _new("rigid_quaternion *", v)
+
+    def __reduce__(self):
+        return (Quaternion, (self.qr, self.qx, self.qy, self.qz))
 
     @classmethod
     def _wrap(cls, c):
@@ -480,6 +488,8 @@ class Pose3D:
             if c.status:
                 check("rigid_pose3d_compose_point", c.status)
             return _array((c.x, c.y, c.z))
+        if isinstance(other, Pose3D):  # a subclass
+            return self.compose(other)
         if isinstance(other, Pose3DQuat):
             return self.to_quat() + other
         if _is_batch(other):
@@ -582,7 +592,9 @@ class Pose3D:
         return m if dtype is None else m.astype(dtype)
 
     def __reduce__(self):
-        return (Pose3D.from_12_vector, (self.as_12_vector(),))
+        # The record as it is: the cached angles too (at the gimbal lock R alone
+        # gives other angles).
+        return (_pose3d_record, (bytes(ffi.buffer(_addr(self._c))),))
 
 
 class Pose3DQuat:
@@ -702,7 +714,7 @@ class Pose3DQuat:
         return dst
 
     def __add__(self, other):
-        if type(other) is Pose3DQuat:
+        if isinstance(other, Pose3DQuat):
             return self.compose(other)
         if isinstance(other, Pose3D):
             return self.compose(other.to_quat())
@@ -761,6 +773,17 @@ class Pose3DQuat:
         return (_pose3d_quat_record, tuple(self.as_vector().tolist()))
 
 
+def _pose3d_record(data: bytes) -> Pose3D:
+    """The Pose3D of a record's bytes (unpickling); its fields are checked by
+    every call that reads it, as any record's."""
+    c = _new("rigid_pose3d *")
+    if len(data) != ffi.sizeof("rigid_pose3d"):
+        raise ValueError("a rigid_pose3d record has %d bytes" % ffi.sizeof("rigid_pose3d"))
+    ffi.memmove(c, data, len(data))
+    check("rigid_pose3d_get_yaw_pitch_roll", lib.rigid_pose3d_get_yaw_pitch_roll(c, _new("double *"), _new("double *"), _new("double *")))
+    return Pose3D._wrap(c)
+
+
 def _pose3d_quat_record(*v) -> Pose3DQuat:
     """The Pose3DQuat of the 7 numbers of a record, as they are (unpickling)."""
     return Pose3DQuat._wrap(_new(_T_POSEQ, v))
@@ -774,7 +797,16 @@ class Pinhole:
     __array_ufunc__ = None
 
     def __init__(self, fx: float, fy: float, cx: float, cy: float):
-        self._c = _new("rigid_pinhole *", (fx, fy, cx, cy))
+        v = (float(fx), float(fy), float(cx), float(cy))
+        if not all(map(math.isfinite, v)):
+            raise NonFiniteError("Pinhole", lib.RIGID_STATUS_NON_FINITE)
+        if not (v[0] > 0 and v[1] > 0):
+            raise InvalidArgumentError("Pinhole (fx, fy must be > 0)", lib.RIGID_STATUS_INVALID_ARGUMENT)
+        self._c = _new("rigid_pinhole *", v)
+
+    def __reduce__(self):
+        c = self._c
+        return (Pinhole, (c.fx, c.fy, c.cx, c.cy))
 
     def project(self, point, jacobians: bool = False):
         """The pixel (u, v) of a camera-frame point (tutorial eq. 11.1); with
@@ -960,6 +992,10 @@ class PoseInterpolator:
         self.max_dt = float(max_dt)
         # A pointer into self._path, which nothing replaces: `path` is read-only.
         self._p = ffi.cast("rigid_stamped_pose *", ffi.from_buffer(path))
+
+    def __reduce__(self):
+        v = np.stack([self._path[k] for k in ("x", "y", "z", "yaw", "pitch", "roll")], axis=1)
+        return (PoseInterpolator, (self._path["t"].copy(), v, self.method, self.max_dt))
 
     @property
     def path(self) -> np.ndarray:

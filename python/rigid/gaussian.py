@@ -10,6 +10,7 @@ import numpy as np
 
 from ._core import Pose3D, Pose3DQuat
 from ._ffi import ffi, lib
+from ._errors import NonFiniteError
 from ._util import F64, check, f64, ptr
 
 __all__ = ["Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Pose3DPDFGaussianInf", "Pose3DQuatPDFGaussianInf",
@@ -46,6 +47,8 @@ class Point3DPDFGaussian:
 
     def __init__(self, mean, cov):
         m, c = f64(mean, (3,), "mean"), f64(cov, (3, 3), "cov")
+        if not (np.all(np.isfinite(m)) and np.all(np.isfinite(c))):
+            raise NonFiniteError("Point3DPDFGaussian", lib.RIGID_STATUS_NON_FINITE)
         self._c = _new("rigid_point3d_pdf_gaussian *")
         self._c.mean.x, self._c.mean.y, self._c.mean.z = (float(v) for v in m)
         _fill(self._c, "cov", c)
@@ -68,6 +71,9 @@ class Point3DPDFGaussian:
     def __repr__(self):
         return f"Point3DPDFGaussian(mean={self.mean.tolist()}, cov={self.cov.tolist()})"
 
+    def __reduce__(self):
+        return (Point3DPDFGaussian, (self.mean, self.cov))
+
 
 class _GaussianBase:
     """What the four Gaussian pose classes share: a mean and a matrix (the
@@ -82,13 +88,23 @@ class _GaussianBase:
     _dim = 0
     _field = "cov"
 
+    # The C function that reads (and so checks) a record of the class, or None.
+    _check = None
+
     def __init__(self, mean, matrix):
         if not isinstance(mean, self._pose):
             raise TypeError(f"mean: expected a {self._pose.__name__}")
         c = f64(matrix, (self._dim, self._dim), self._field)
+        if not np.all(np.isfinite(c)):
+            raise NonFiniteError(type(self).__name__, lib.RIGID_STATUS_NON_FINITE)
         self._c = _new(self._ctype + " *")
         self._c.mean = _record(mean)
         _fill(self._c, self._field, c)
+        if self._check is not None:  # a covariance: symmetric PSD, checked now rather than at first use
+            check(self._check, getattr(lib, self._check)(self._c, _new("double *")))
+
+    def __reduce__(self):
+        return (type(self), (self.mean, _read(self._c, self._field, self._dim)))
 
     @classmethod
     def _wrap(cls, c):
@@ -234,6 +250,7 @@ class Pose3DPDFGaussian(_PoseGaussian):
     _prefix = "rigid_pose3d_pdf_gaussian"
     _ctype = "rigid_pose3d_pdf_gaussian"
     _pose = Pose3D
+    _check = "rigid_pose3d_pdf_gaussian_get_covariance_entropy"
     _dim = 6
 
     def to_quat(self, method: str = "linear") -> "Pose3DQuatPDFGaussian":
@@ -265,6 +282,7 @@ class Pose3DQuatPDFGaussian(_PoseGaussian):
     _prefix = "rigid_pose3d_quat_pdf_gaussian"
     _ctype = "rigid_pose3d_quat_pdf_gaussian"
     _pose = Pose3DQuat
+    _check = "rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy"
     _dim = 7
 
     def to_pose3d(self, method: str = "linear") -> Pose3DPDFGaussian:

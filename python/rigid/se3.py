@@ -41,8 +41,19 @@ def exp(xi, _exp=lib.rigidpy_se3_exp, _obj=object.__new__) -> Pose3D:
     return r
 
 
-def log(pose: Pose3D) -> np.ndarray:
-    """The true logarithm (V⁻¹(ω)·t, ω), robust at θ → 0 and θ → π (eq. 9.25–9.27)."""
+def _pose(pose) -> Pose3D:
+    """A Pose3D, or the pose of a 4x4 homogeneous matrix."""
+    if isinstance(pose, Pose3D):
+        return pose
+    if np.shape(pose) == (4, 4):
+        return Pose3D.from_matrix(pose)
+    raise TypeError("pose: expected a Pose3D or a 4x4 homogeneous matrix")
+
+
+def log(pose) -> np.ndarray:
+    """The true logarithm (V⁻¹(ω)·t, ω), robust at θ → 0 and θ → π (eq. 9.25–9.27),
+    of a Pose3D or a 4x4 homogeneous matrix."""
+    pose = _pose(pose)
     out = np.empty(6)
     check("rigid_se3_log", lib.rigid_se3_log(_addr(pose._c), ptr(out)))
     return out
@@ -56,8 +67,9 @@ def pseudo_exp(xi) -> Pose3D:
     return Pose3D._wrap(out)
 
 
-def pseudo_log(pose: Pose3D) -> np.ndarray:
-    """MRPT `Lie::SE<3>::log`: (t, log R)."""
+def pseudo_log(pose) -> np.ndarray:
+    """MRPT `Lie::SE<3>::log`: (t, log R), of a Pose3D or a 4x4 homogeneous matrix."""
+    pose = _pose(pose)
     out = np.empty(6)
     check("rigid_se3_pseudo_log", lib.rigid_se3_pseudo_log(_addr(pose._c), ptr(out)))
     return out

@@ -116,3 +116,55 @@ def test_interpolator_times_must_increase():
             rigid.PoseInterpolator(t, np.zeros((3, 6)))
     it = rigid.PoseInterpolator([0.0, 1.0, 2.0], np.zeros((3, 6)))
     assert it.interpolate(0.5)[1]
+
+
+def test_bad_values_are_refused_at_construction():
+    # They were accepted until first use.
+    with pytest.raises(rigid.NonFiniteError):
+        rigid.Quaternion(float("nan"), 0, 0, 0)
+    with pytest.raises(rigid.InvalidArgumentError):
+        rigid.Pinhole(0, 0, 0, 0)
+    with pytest.raises(rigid.NonFiniteError):
+        rigid.Pinhole(500, 500, float("inf"), 240)
+    bad_cov = np.eye(6)
+    bad_cov[0, 0] = -1
+    with pytest.raises(rigid.NotSymmetricPSDError):
+        rigid.Pose3DPDFGaussian(_pose(), bad_cov)
+    with pytest.raises(rigid.NonFiniteError):
+        rigid.Pose3DPDFGaussian(_pose(), np.full((6, 6), np.nan))
+    asym = np.eye(7)
+    asym[0, 1] = 1
+    with pytest.raises(rigid.NotSymmetricPSDError):
+        rigid.Pose3DQuatPDFGaussian(_pose().to_quat(), asym)
+
+
+def test_everything_pickles_as_it_was():
+    import pickle
+    lock = rigid.Pose3D(1, 2, 3, 0.7, math.pi / 2, -0.4)  # R alone gives other angles at the lock
+    back = pickle.loads(pickle.dumps(lock))
+    assert back.as_vector().tolist() == lock.as_vector().tolist()
+    objs = [rigid.Quaternion(0.5, 0.5, -0.5, 0.5), rigid.Pinhole(500, 510, 320, 240),
+            rigid.Pose3DPDFGaussian(_pose(), np.eye(6) * 1e-2),
+            rigid.Pose3DQuatPDFGaussian(_pose().to_quat(), np.eye(7) * 1e-2),
+            rigid.PoseInterpolator([0.0, 1.0, 2.0], np.arange(18.0).reshape(3, 6) / 10, method="linear2neig")]
+    for o in objs[:-1]:
+        b = pickle.loads(pickle.dumps(o))
+        assert type(b) is type(o) and repr(b) == repr(o)
+    it = pickle.loads(pickle.dumps(objs[-1]))
+    assert it.method == objs[-1].method and np.array_equal(it.path, objs[-1].path)
+    assert it.interpolate(0.5)[0].as_vector().tolist() == objs[-1].interpolate(0.5)[0].as_vector().tolist()
+    with pytest.raises(ValueError):
+        rigid._core._pose3d_record(b"short")
+
+
+def test_subclasses_compose_and_log_takes_a_matrix():
+    class Mine(rigid.Pose3D):
+        pass
+
+    a, b = Mine(1, 2, 3, 0.1, 0.2, 0.3), Mine(0, 0, 1)
+    assert (a + b).as_vector().tolist() == (rigid.Pose3D(1, 2, 3, 0.1, 0.2, 0.3) + rigid.Pose3D(0, 0, 1)).as_vector().tolist()
+    p = _pose()
+    assert np.array_equal(rigid.se3.log(p.as_matrix()), rigid.se3.log(p))
+    assert np.array_equal(rigid.se3.pseudo_log(p.as_matrix()), rigid.se3.pseudo_log(p))
+    with pytest.raises(TypeError):
+        rigid.se3.log(np.eye(3))
