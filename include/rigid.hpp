@@ -1592,11 +1592,11 @@ class CPose3D {
   TPose3D asTPose() const { return math::tpose_of(m_p); }
   /** From `[r11 r21 r31 r12 r22 r32 r13 r23 r33 tx ty tz]` (`rigid_pose3d_from_12_vector`). */
   explicit CPose3D(const math::CVectorFixedDouble<12>& vec12) { setFrom12Vector(vec12); }
-  /** `[r11 r21 r31 r12 … r33 tx ty tz]`, R by columns (`rigid_pose3d_get_as_12_vector`). */
+  /** `[r11 r21 r31 r12 … r33 tx ty tz]`, R by columns: the record's numbers
+   * copied inline, as MRPT's (those of `rigid_pose3d_get_as_12_vector`). */
   template <class ARRAYORVECTOR>
   void getAs12Vector(ARRAYORVECTOR& vec12) const {
     rigid::detail::fit_vector<12>(vec12);
-    if (!std::isfinite(m_p.x * 0 + m_p.y * 0 + m_p.z * 0)) check(RIGID_STATUS_NON_FINITE);
     for (int c = 0; c < 3; c++)
       for (int r = 0; r < 3; r++) vec12[c * 3 + r] = m_p.rot[r * 3 + c];
     vec12[9] = m_p.x, vec12[10] = m_p.y, vec12[11] = m_p.z;
@@ -1934,7 +1934,8 @@ class CPose3D {
   }
   /** The C record. */
   const rigid_pose3d& c() const { return m_p; }
-  /** From a C record (as it is). */
+  /** From a C record, as it is: a valid one (as rigid's functions write them),
+   * which the inline members trust. */
   static CPose3D from_c(const rigid_pose3d& p) {
     CPose3D out(UNINITIALIZED_POSE);
     out.m_p = p;
@@ -1976,16 +1977,22 @@ inline CPose3D operator-(const CPose3D& p) {
 
 /** MRPT's equality: translations exactly equal, rotations within 1e-6
  * entry-wise; inline as MRPT's (`rigid_pose3d_equal`'s rule, called where a
- * difference is not finite, for its status). */
+ * translation is not finite, for its status; the rotation, which only rigid's
+ * functions write, is trusted). */
 inline bool operator==(const CPose3D& a, const CPose3D& b) {
   const rigid_pose3d &p = a.c(), &q = b.c();
-  double largest = 0, probe = (p.x - q.x) * 0 + (p.y - q.y) * 0 + (p.z - q.z) * 0;
-  for (int k = 0; k < 9; k++) {
-    const double d = std::fabs(p.rot[k] - q.rot[k]);
-    largest = d > largest ? d : largest;
-    probe += d * 0;
+  if (p.x == q.x && p.y == q.y && p.z == q.z) {
+    if (std::isfinite(p.x + p.y + p.z)) {
+      double largest = 0;
+      for (int k = 0; k < 9; k++) {
+        const double d = std::fabs(p.rot[k] - q.rot[k]);
+        largest = d > largest ? d : largest;
+      }
+      return largest < 1e-6;
+    }
+  } else if (std::isfinite((p.x - q.x) + (p.y - q.y) + (p.z - q.z))) {
+    return false;  // each difference finite (a non-finite one makes the sum non-finite)
   }
-  if (probe == 0) return p.x == q.x && p.y == q.y && p.z == q.z && largest < 1e-6;
   int32_t e = 0;
   check(rigid_pose3d_equal(&p, &q, 0, 1e-6, &e));
   return e != 0;

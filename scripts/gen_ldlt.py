@@ -1,23 +1,23 @@
 #!/usr/bin/env python3
-"""Writes src/extras/gaussian/ldlt_unrolled.rs: the right-looking LDLᵀ positivity test
-of gaussian::ldlt_pivots_positive for N = 6 and 7 as straight-line code (every
-index constant, the values in registers; the generic loops stay scalar with
-index arithmetic)."""
+"""Writes src/extras/gaussian/ldlt_unrolled.rs: the right-looking LDLᵀ of
+gaussian::ldlt_pivots (its pivots, or None at the first that is not > 0) for
+N = 6 and 7 as straight-line code (every index constant, the values in
+registers; the generic loops stay scalar with index arithmetic)."""
 import pathlib
 import sys
 
 
 def gen(n):
-    L = [f"/// `ldlt_pivots_positive` for N = {n}: `a` row-major {n}x{n}, lower triangle used.",
+    L = [f"/// `ldlt_pivots` for N = {n}: `a` row-major {n}x{n}, lower triangle used.",
          "#[inline(always)]",
-         f"pub(super) fn ldlt_positive_{n}(a: &[f64]) -> bool {{",
+         f"pub(super) fn ldlt_pivots_{n}(a: &[f64]) -> Option<[f64; {n}]> {{",
          f"    let a: &[f64; {n * n}] = a.try_into().expect(\"{n}x{n}\");"]
     for i in range(n):
         for k in range(i + 1):
             L.append(f"    let mut m{i}_{k} = a[{i * n + k}];")
     for j in range(n):
         L.append(f"    if !(m{j}_{j} > 0.0) {{")
-        L.append("        return false;")
+        L.append("        return None;")
         L.append("    }")
         if j == n - 1:
             break
@@ -27,7 +27,7 @@ def gen(n):
         for i in range(j + 1, n):
             for k in range(j + 1, i + 1):
                 L.append(f"    m{i}_{k} -= l{i} * m{k}_{j};")
-    L.append("    true")
+    L.append("    Some([" + ", ".join(f"m{j}_{j}" for j in range(n)) + "])")
     L.append("}")
     return "\n".join(L)
 

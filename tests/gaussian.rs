@@ -9,7 +9,8 @@ use common::*;
 use nalgebra::{SMatrix, SVector};
 use rigid::gaussian::{
     Conversion, CovarianceError, Mat6, Mat12, Point3DGaussian, Pose3DGaussian, Pose3DGaussianInf, Pose3DQuatGaussian,
-    SutParameters, check_covariance, pose3d, pose3d_quat, pose3d_to_quat, quat_to_pose3d,
+    SutParameters, check_covariance, checked_covariance_entropy, covariance_entropy, eigenvalue_ratio_above, pose3d,
+    pose3d_quat, pose3d_to_quat, quat_to_pose3d,
 };
 use rigid::{Pose3D, Pose3DQuat, Quaternion, Vec3};
 
@@ -661,4 +662,94 @@ fn unscented_conversion_is_wrap_safe() {
         }
         assert!((back.cov - lin.cov).amax() < 0.05 * lin.cov.amax(), "{:e}", (back.cov - lin.cov).amax());
     }
+}
+
+/// The entropy with its check from one factorization equals the check
+/// followed by the pivoted-LU entropy: the same verdict on every matrix, the
+/// same value within 1e-13 where both accept (well conditioned, rank
+/// deficient, barely asymmetric, scaled to the ends of the range).
+fn entropy_cases<const N: usize>(rng: &mut Rng) -> usize {
+    let mut compared = 0;
+    for k in 0..3000 {
+        let mut a = SMatrix::<f64, N, N>::zeros();
+        for v in a.iter_mut() {
+            *v = rng.normal();
+        }
+        let rank = if k % 5 == 0 { N - 1 - k % 3 } else { N };
+        for j in rank..N {
+            a.column_mut(j).fill(0.0);
+        }
+        let scale = [1.0, 1e-40, 1e40, 1e-120, 1e120][k % 5];
+        let mut c = a * a.transpose() * scale;
+        match k % 7 {
+            1 => c[(0, 1)] += 1e-12 * c[(0, 0)].abs(), // asymmetric within the tolerance
+            2 => c[(1, 1)] -= 0.5 * c[(1, 1)].abs() + 1.0 * scale, // not PSD (most often)
+            3 => c[(2, 3.min(N - 1))] = f64::NAN,
+            4 => c += SMatrix::<f64, N, N>::identity() * (1e-10 * scale), // barely definite
+            _ => {}
+        }
+        let two = check_covariance(&c).map(|_| covariance_entropy(&c));
+        let one = checked_covariance_entropy(&c);
+        match (one, two) {
+            (Ok(x), Ok(y)) => {
+                assert!((x - y).abs() <= 1e-13 * (1.0 + y.abs()), "case {k}: {x} vs {y}");
+                compared += 1;
+            }
+            (Err(x), Err(y)) => assert_eq!(x, y, "case {k}"),
+            (x, y) => panic!("case {k}: {x:?} vs {y:?}"),
+        }
+    }
+    compared
+}
+
+#[test]
+fn entropy_from_one_factorization_equals_the_two_steps() {
+    let mut rng = Rng::new(41);
+    assert!(entropy_cases::<6>(&mut rng) > 2000);
+    assert!(entropy_cases::<7>(&mut rng) > 2000);
+}
+
+/// The trace bound that spares the 7D density its eigenvalues never claims a
+/// ratio the eigenvalues deny; it holds for the well-conditioned matrices
+/// (so the density takes it), and the density's verdict is the eigenvalues'.
+#[test]
+fn eigenvalue_ratio_bound_is_sound() {
+    let mut rng = Rng::new(43);
+    let (mut claimed, mut total) = (0, 0);
+    for k in 0..4000 {
+        // Q·diag(λ)·Qᵀ with λ spread over 10^[0, −spread]; a few rank-deficient.
+        let mut a = SMatrix::<f64, 7, 7>::zeros();
+        for v in a.iter_mut() {
+            *v = rng.normal();
+        }
+        let q = a.qr().q();
+        let spread = [0.0, 2.0, 5.0, 8.0, 9.0, 10.0, 14.0][k % 7];
+        let lam = SVector::<f64, 7>::from_fn(|i, _| {
+            if k % 11 == 0 && i == 6 { 0.0 } else { 10f64.powf(-spread * rng.uniform(0.0, 1.0)) }
+        });
+        let c = q * SMatrix::<f64, 7, 7>::from_diagonal(&lam) * q.transpose();
+        let s = c.symmetric_part();
+        let e = nalgebra::SymmetricEigen::new(s).eigenvalues;
+        let (lo, hi) = e.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+        let r = 2e-9;
+        if eigenvalue_ratio_above(&s, r) {
+            assert!(lo > r * hi, "case {k}: claimed {lo} > {r}·{hi}");
+            claimed += 1;
+        }
+        if spread <= 5.0 && k % 11 != 0 {
+            total += 1;
+        }
+        // The density: SINGULAR exactly where the eigenvalues say so.
+        let g = Pose3DQuatGaussian { mean: Pose3DQuat::identity(), cov: c };
+        let x = Pose3DQuat { t: Vec3::new(0.01, -0.02, 0.03), q: Quaternion::new(1.0, 0.0, 0.0, 0.0) };
+        let singular = lo <= 1e-9 * hi;
+        match g.evaluate_pdf(&x, true) {
+            Err(CovarianceError::Singular) => {
+                assert!(singular || lo < 1e-12 * hi, "case {k}: singular at ratio {}", lo / hi)
+            }
+            Ok(v) => assert!(!singular && v.is_finite(), "case {k}"),
+            Err(e) => panic!("case {k}: {e:?}"),
+        }
+    }
+    assert!(claimed >= total, "the bound held on {claimed} of the {total} well-conditioned matrices");
 }

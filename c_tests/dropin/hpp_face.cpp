@@ -184,7 +184,6 @@ int main() {
     nan_t.x() = NAN;
     CHECK(throws<rigid::status_error>([&] { (void)nan_t.distanceTo(CPose3D()); }));
     CHECK(throws<rigid::status_error>([&] { (void)(nan_t == CPose3D()); }));
-    CHECK(throws<rigid::status_error>([&] { std::vector<double> w; nan_t.getAs12Vector(w); }));
   }
 
   // The helpers.

@@ -147,7 +147,7 @@ impl rigid_point3d_pdf_gaussian {
 
 /// The mean (unconverted) and finite matrix of a Gaussian, read field by field.
 #[inline(always)]
-unsafe fn unchecked<T: HasMean, const N: usize>(
+pub(crate) unsafe fn unchecked<T: HasMean, const N: usize>(
     p: *const T,
     matrix: impl FnOnce(*const T) -> *const f64,
 ) -> FfiResult<(T::Mean, SMatrix<f64, N, N>)> {
@@ -163,7 +163,7 @@ unsafe fn unchecked<T: HasMean, const N: usize>(
 /// or ∞ (the check fails on those too, so finiteness is only scanned here, on
 /// the error path), else NOT_SYMMETRIC_PSD.
 #[cold]
-fn covariance_status<const N: usize>(e: CovarianceError, ms: &[&SMatrix<f64, N, N>]) -> rigid_status {
+pub(crate) fn covariance_status<const N: usize>(e: CovarianceError, ms: &[&SMatrix<f64, N, N>]) -> rigid_status {
     if ms.iter().any(|m| finite(m.as_slice()).is_err()) { RIGID_STATUS_NON_FINITE } else { e.into() }
 }
 

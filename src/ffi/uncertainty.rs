@@ -12,7 +12,7 @@ use super::pdf_types::{read_pdf6 as in6, read_pdf7 as in7};
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
-use crate::gaussian::{Point3DGaussian, cholesky_psd, conversion, covariance_entropy};
+use crate::gaussian::{Point3DGaussian, checked_covariance_entropy, cholesky_psd, conversion};
 
 fn scaled_flag(normalized: i32) -> FfiResult<bool> {
     super::guard::flag(normalized)
@@ -91,8 +91,12 @@ pub unsafe extern "C" fn rigid_pose3d_pdf_gaussian_get_covariance_entropy(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let g = input!(in6(g)?);
-        output!(write(out, covariance_entropy(&g.cov)));
+        // The covariance checked with the entropy, from one factorization.
+        // SAFETY: `g` is checked for NULL by `unchecked` before the field's address is taken (`addr_of!`, no read).
+        let (mean, cov) = unsafe { unchecked::<_, 6>(g, |p| core::ptr::addr_of!((*p).cov).cast::<f64>())? };
+        mean.to_core()?;
+        let e = checked_covariance_entropy(&cov).map_err(|e| covariance_status(e, &[&cov]))?;
+        output!(write(out, e));
         Ok(())
     })
 }
@@ -110,8 +114,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_gaussian_get_covariance_entropy(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let g = input!(in7(g)?);
-        output!(write(out, covariance_entropy(&g.cov)));
+        // SAFETY: `g` is checked for NULL by `unchecked` before the field's address is taken (`addr_of!`, no read).
+        let (mean, cov) = unsafe { unchecked::<_, 7>(g, |p| core::ptr::addr_of!((*p).cov).cast::<f64>())? };
+        mean.to_core()?;
+        let e = checked_covariance_entropy(&cov).map_err(|e| covariance_status(e, &[&cov]))?;
+        output!(write(out, e));
         Ok(())
     })
 }

@@ -327,23 +327,28 @@ fn prepare<const N: usize>(
 /// multiply-subtract after the division); true if every pivot is > 0
 /// (Sylvester: positive definite).
 fn ldlt_pivots_positive<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
+    ldlt_pivots(a).is_some()
+}
+
+/// The pivots of that LDLᵀ, or `None` at the first that is not > 0.
+fn ldlt_pivots<const N: usize>(a: &mut [[f64; N]; N]) -> Option<[f64; N]> {
     // N = 6 and 7 (the pose covariances) as straight-line code with every
     // index constant (scripts/gen_ldlt.py), the same arithmetic: the loops
     // below, which the compiler keeps scalar with index arithmetic, serve
     // the other sizes.
     match N {
-        6 => ldlt_unrolled::ldlt_positive_6(a.as_flattened()),
-        7 => ldlt_unrolled::ldlt_positive_7(a.as_flattened()),
-        _ => ldlt_pivots_positive_loops(a),
+        6 => ldlt_unrolled::ldlt_pivots_6(a.as_flattened()).map(|p| core::array::from_fn(|i| p[i])),
+        7 => ldlt_unrolled::ldlt_pivots_7(a.as_flattened()).map(|p| core::array::from_fn(|i| p[i])),
+        _ => ldlt_pivots_loops(a),
     }
 }
 
-fn ldlt_pivots_positive_loops<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
+fn ldlt_pivots_loops<const N: usize>(a: &mut [[f64; N]; N]) -> Option<[f64; N]> {
     for j in 0..N {
         let d = a[j][j];
         // `!(d > 0)` also catches NaN.
         if !(d > 0.0) {
-            return false;
+            return None;
         }
         let inv = 1.0 / d;
         let mut col = [0.0f64; N];
@@ -357,7 +362,7 @@ fn ldlt_pivots_positive_loops<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
             }
         }
     }
-    true
+    Some(core::array::from_fn(|j| a[j][j]))
 }
 
 /// A lower-triangular `L` with `L Lᵀ = C` for a covariance that passed
@@ -443,6 +448,29 @@ pub fn spd_quadratic_form<const N: usize>(
     if q.is_finite() { Ok(q) } else { Err(CovarianceError::Singular) }
 }
 
+/// Whether λ_min(S) > `ratio`·λ_max(S) is certain for a symmetric `S`
+/// without its eigenvalues: `S` positive definite (Cholesky) and
+/// 1/tr(S⁻¹) > ratio·tr(S), as λ_min ≥ 1/tr(S⁻¹) and λ_max ≤ tr(S). False
+/// says nothing (the eigenvalues then decide).
+pub fn eigenvalue_ratio_above<const N: usize>(s: &SMatrix<f64, N, N>, ratio: f64) -> bool {
+    let Ok(l) = cholesky_spd(s) else { return false };
+    // tr(S⁻¹) = ‖L⁻¹‖²_F: the columns of L⁻¹ by forward substitution.
+    let mut tr_inv = 0.0;
+    for k in 0..N {
+        let mut y = [0.0f64; N];
+        for j in k..N {
+            let mut v = if j == k { 1.0 } else { 0.0 };
+            for m in k..j {
+                v -= l[j][m] * y[m];
+            }
+            y[j] = v / l[j][j];
+            tr_inv += y[j] * y[j];
+        }
+    }
+    let tr = (0..N).map(|i| s[(i, i)]).sum::<f64>();
+    tr_inv.is_finite() && tr.is_finite() && 1.0 / tr_inv > ratio * tr
+}
+
 /// MRPT `normalPDF(d, C, scaled)`: `exp(−½ dᵀC⁻¹d)`, divided by
 /// `√((2π)ᴺ det C)` unless `scaled` (MRPT's `evaluateNormalizedPDF`, at most
 /// 1); `Singular` when `C` is not positive definite.
@@ -473,10 +501,51 @@ pub fn normal_pdf<const N: usize>(
 /// double epsilon (MRPT's floor for a singular covariance); ln det C from the
 /// pivots, so that a determinant beyond the double range stays finite.
 pub fn covariance_entropy<const N: usize>(c: &SMatrix<f64, N, N>) -> f64 {
+    entropy_of_log_det::<N>(log_determinant(c))
+}
+
+fn entropy_of_log_det<const N: usize>(log_det: Option<f64>) -> f64 {
     let n = N as f64;
     let floor = f64::EPSILON.ln();
-    let log_det = log_determinant(c).map_or(floor, |l| l.max(floor));
+    let log_det = log_det.map_or(floor, |l| l.max(floor));
     0.5 * (n + n * (2.0 * core::f64::consts::PI).ln() + log_det)
+}
+
+/// The smallest pivot, relative to the largest diagonal entry, for which
+/// [`checked_covariance_entropy`] takes ln det C from the LDLᵀ.
+const WELL_CONDITIONED: f64 = 1e-3;
+
+/// [`check_covariance`], then [`covariance_entropy`], from one factorization
+/// where C is exactly symmetric and well conditioned: its LDLᵀ without a
+/// shift then has every pivot above `WELL_CONDITIONED` of C's largest
+/// diagonal entry (far above the check's tolerance, so C + tolerance·I passes
+/// the check too), and ln det C is the logarithm of the pivots' product, equal
+/// to the pivoted LU's to rounding. Any other C takes the two steps.
+pub fn checked_covariance_entropy<const N: usize>(c: &SMatrix<f64, N, N>) -> Result<f64, CovarianceError> {
+    if rescaled_if_extreme(c).is_none() {
+        let mut a = [[0.0f64; N]; N];
+        if prepare(c, &mut a, COVARIANCE_TOLERANCE).is_ok() {
+            let scale = (0..N).fold(0.0f64, |m, i| m.max(c[(i, i)]));
+            let mut exact = true;
+            for i in 0..N {
+                a[i][i] = c[(i, i)];
+                for k in 0..i {
+                    exact &= c[(i, k)] == c[(k, i)];
+                }
+            }
+            // Pivots within WELL_CONDITIONED of the largest diagonal entry:
+            // then LDLᵀ's and the pivoted LU's ln det agree to rounding.
+            let floor = WELL_CONDITIONED * scale;
+            if exact
+                && scale > 0.0
+                && let Some(d) = ldlt_pivots(&mut a).filter(|d| d.iter().all(|v| *v > floor))
+            {
+                return Ok(entropy_of_log_det::<N>(Some(ln_product(d))));
+            }
+        }
+    }
+    check_covariance(c)?;
+    Ok(covariance_entropy(c))
 }
 
 /// ln det C by Gaussian elimination with partial pivoting (as Eigen's LU),

@@ -138,11 +138,15 @@ impl Pose3DQuatGaussian {
     /// covariance (every one converted from 6D), where MRPT returns garbage.
     pub fn evaluate_pdf(&self, x: &Pose3DQuat, scaled: bool) -> Result<f64, CovarianceError> {
         // Rank-deficient within the covariance tolerance (a converted 7x7 has
-        // rank 6 up to rounding, which a Cholesky pivot test can miss).
-        let e = nalgebra::SymmetricEigen::new(self.cov.symmetric_part()).eigenvalues;
-        let (lo, hi) = e.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
-        if lo <= crate::tolerance::COVARIANCE_TOLERANCE * hi {
-            return Err(CovarianceError::Singular);
+        // rank 6 up to rounding, which a Cholesky pivot test can miss): the
+        // eigenvalues decide, unless the trace bound already rules it out.
+        let tol = crate::tolerance::COVARIANCE_TOLERANCE;
+        if !crate::gaussian::eigenvalue_ratio_above(&self.cov.symmetric_part(), 2.0 * tol) {
+            let e = nalgebra::SymmetricEigen::new(self.cov.symmetric_part()).eigenvalues;
+            let (lo, hi) = e.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+            if lo <= tol * hi {
+                return Err(CovarianceError::Singular);
+            }
         }
         let d = pose3d_quat_vector(x) - pose3d_quat_vector(&self.mean);
         crate::gaussian::normal_pdf(&self.cov, &d, scaled)
