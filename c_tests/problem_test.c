@@ -463,6 +463,33 @@ static void files(void) {
     rigid_problem_free(q);
     q = NULL;
   }
+  /* A prior: written as g2o's EDGE_SE3_PRIOR and read back (the same factors,
+   * the same cost, still held without the FIX line); TORO has none: refused. */
+  {
+    double info[36] = {0}, c1, c2;
+    size_t v1, f1, bad_id = 0;
+    int k;
+    rigid_pose3d z;
+    for (k = 0; k < 6; k++) info[7 * k] = 2.0 + k;
+    IS(rigid_pose3d_from_xyz_yaw_pitch_roll(0.1, -0.2, 0.3, 0.05, 0.02, -0.01, &z), RIGID_STATUS_OK);
+    IS(rigid_problem_set_fixed(p, 0, 0), RIGID_STATUS_OK);
+    IS(rigid_problem_add_prior(p, 0, &z, info), RIGID_STATUS_OK);
+    IS(rigid_problem_write(p, RIGID_FORMAT_G2O_LOG, buf, sizeof buf, &len), RIGID_STATUS_OK);
+    CHECK(strstr(buf, "PARAMS_SE3OFFSET 0 0 0 0 0 0 0 1\n") == buf && strstr(buf, "EDGE_SE3_PRIOR 7 0 "));
+    IS(rigid_problem_read(buf, len, RIGID_FORMAT_G2O_LOG, &q, &e), RIGID_STATUS_OK);
+    IS(rigid_problem_counts(q, &v1, &f1), RIGID_STATUS_OK);
+    CHECK(v1 == 2 && f1 == 2);
+    IS(rigid_problem_unconstrained(q, &bad_id), RIGID_STATUS_OK);
+    CHECK(bad_id == SIZE_MAX);
+    IS(rigid_problem_cost(p, NULL, &c1), RIGID_STATUS_OK);
+    IS(rigid_problem_cost(q, NULL, &c2), RIGID_STATUS_OK);
+    CHECK(fabs(c1 - c2) <= 1e-12 * (1 + c1));
+    rigid_problem_free(q);
+    q = NULL;
+    len = 77;
+    IS(rigid_problem_write(p, RIGID_FORMAT_TORO, buf, sizeof buf, &len), RIGID_STATUS_INVALID_ARGUMENT);
+    CHECK(len == 77);
+  }
   rigid_problem_free(p);
   p = NULL;
   memset(&e, 0, sizeof e);

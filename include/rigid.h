@@ -3327,14 +3327,18 @@ rigid_status rigid_problem_read(const char *text,
                                 struct rigid_read_error *error);
 
 /**
- * The problem's poses (with their file ids) and relative-pose factors as a
- * g2o or TORO file (points and other factors are not part of these
- * formats and are left out), into `buf` (`size` bytes, with a NUL) and its
- * length into `out_len` (optional when `size` > 0), as `snprintf`: `size`
- * 0 queries the length. Statuses: OK, NULL_ARGUMENT, INVALID_ARGUMENT
- * (format), BUFFER_TOO_SMALL, NOT_REPRESENTABLE (an information entry
- * beyond the double range in the format's convention: above DBL_MAX/4 in
- * a rotation row for `RIGID_FORMAT_G2O`).
+ * The problem's poses (with their file ids), relative-pose factors and, in
+ * g2o, pose priors (`EDGE_SE3_PRIOR` through an identity
+ * `PARAMS_SE3OFFSET 0`, as g2o writes them; `rigid_problem_read` reads
+ * them back) as a g2o or TORO file (points and the other factors are not
+ * part of these formats and are left out), into `buf` (`size` bytes, with a
+ * NUL) and its length into `out_len` (optional when `size` > 0), as
+ * `snprintf`: `size` 0 queries the length. Statuses: OK, NULL_ARGUMENT,
+ * INVALID_ARGUMENT (format; TORO for a problem with priors, which TORO
+ * cannot hold: refused rather than dropped), BUFFER_TOO_SMALL,
+ * NOT_REPRESENTABLE (an information entry beyond the double range in the
+ * format's convention: above DBL_MAX/4 in a rotation row for
+ * `RIGID_FORMAT_G2O`).
  *
  * \ingroup solver
  */

@@ -2,14 +2,16 @@
 //! a small file, the information in both g2o conventions (scaled to rigid's
 //! residual, or read on the log unscaled), an entry beyond the double range,
 //! a lossless round trip of 500 fixed-seed poses and edges, TORO's two
-//! information orders and its files without vertices, an error with its
+//! information orders and its files without vertices, pose priors
+//! (`EDGE_SE3_PRIOR` through an identity `PARAMS_SE3OFFSET`) written, read
+//! back and refused by TORO, an error with its
 //! line for each malformed g2o and TORO case, and no panic on 20,000 mutated
 //! or random g2o inputs and 10,000 mutated TORO ones.
 
 mod common;
 use common::*;
 use rigid::g2o::Information::{self, QuaternionVector as QV};
-use rigid::g2o::{self, Edge, PoseGraph, ReadErrorKind, Vertex};
+use rigid::g2o::{self, Edge, PoseGraph, Prior, ReadErrorKind, Vertex};
 use rigid::se3::{self, Mat6, Vec6};
 
 const SMALL: &str = "\
@@ -313,4 +315,61 @@ fn malformed_toro_lines_are_errors_with_their_line() {
             assert!(g.vertices.iter().all(|v| v.pose.rot.iter().chain(v.pose.t.iter()).all(|x| x.is_finite())));
         }
     }
+}
+
+/// Priors are written as g2o's `EDGE_SE3_PRIOR` through one identity offset
+/// and read back as they were, in both information conventions; TORO, which
+/// has no priors, refuses the graph rather than drop them.
+#[test]
+fn priors_round_trip_and_toro_refuses_them() {
+    let mut rng = Rng::new(1701);
+    let mut g = PoseGraph::default();
+    for id in 0..20u64 {
+        g.vertices.push(Vertex { id, pose: rng.pose() });
+    }
+    for k in 0..19u64 {
+        g.edges.push(Edge { from: k, to: k + 1, measurement: rng.pose(), information: Mat6::identity() * 4.0 });
+    }
+    for id in [0u64, 7, 19] {
+        let v = Vec6::new(rng.normal(), rng.normal(), rng.normal(), rng.normal(), rng.normal(), rng.normal());
+        let info = Mat6::identity() + v * v.transpose();
+        g.priors.push(Prior { id, measurement: rng.pose(), information: info });
+    }
+    for conv in [QV, Information::Log] {
+        let mut text = String::new();
+        g2o::write_g2o(&g, conv, &mut text).unwrap();
+        assert_eq!(text.matches("EDGE_SE3_PRIOR").count(), 3);
+        assert!(text.starts_with("PARAMS_SE3OFFSET 0 0 0 0 0 0 0 1\n"));
+        let back = g2o::read_g2o(&text, conv).unwrap();
+        assert_eq!(back.priors.len(), 3);
+        for (a, b) in g.priors.iter().zip(&back.priors) {
+            assert_eq!(a.id, b.id);
+            let d = se3::log(&a.measurement.inverse_compose(&b.measurement));
+            assert!(d.abs().max() <= 8.0 * f64::EPSILON, "{:e}", d.abs().max());
+            assert_eq!(a.information, b.information, "the ½ scaling is exact");
+        }
+    }
+    let mut toro = String::new();
+    assert!(g2o::write_toro(&g, g2o::InfoOrder::default(), &mut toro).is_err());
+    assert!(toro.is_empty(), "nothing written");
+    let info = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1";
+    let v0 = "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\n";
+    let offset = "PARAMS_SE3OFFSET 3 0 0 0 0 0 0 1\n";
+    assert_eq!(
+        error_of(&format!("{v0}EDGE_SE3_PRIOR 0 3 0 0 0 0 0 0 1{info}\n")),
+        (2, ReadErrorKind::UnknownParameter(3))
+    );
+    assert_eq!(
+        error_of(&format!("{v0}PARAMS_SE3OFFSET 3 1 0 0 0 0 0 1\nEDGE_SE3_PRIOR 0 3 0 0 0 0 0 0 1{info}\n")),
+        (3, ReadErrorKind::OffsetNotIdentity(3))
+    );
+    assert_eq!(
+        error_of(&format!("{v0}{offset}EDGE_SE3_PRIOR 4 3 0 0 0 0 0 0 1{info}\n")),
+        (3, ReadErrorKind::UnknownVertex(4))
+    );
+    assert_eq!(
+        error_of(&format!("{v0}{offset}EDGE_SE3_PRIOR 0 3 0 0 0 0 0 0 1\n")).1,
+        ReadErrorKind::FieldCount { expected: 30, found: 9 }
+    );
+    assert!(g2o::read_toro(offset, g2o::InfoOrder::default()).is_err(), "not a TORO tag");
 }

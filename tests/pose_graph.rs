@@ -66,7 +66,7 @@ fn ring() -> (Vec<Pose3D>, PoseGraph) {
         init.push(last.compose(&e.measurement));
     }
     let vertices = init.iter().enumerate().map(|(k, p)| Vertex { id: k as u64, pose: *p }).collect();
-    (truth, PoseGraph { vertices, edges, fixed: vec![0] })
+    (truth, PoseGraph { vertices, edges, fixed: vec![0], priors: Vec::new() })
 }
 
 fn worst_error(truth: &[Pose3D], g: &PoseGraph) -> (f64, f64) {
@@ -216,7 +216,7 @@ fn marginals_match_monte_carlo() {
             })
             .collect();
         let vertices = truth.iter().enumerate().map(|(k, p)| Vertex { id: k as u64, pose: *p }).collect();
-        PoseGraph { vertices, edges, fixed: vec![0] }
+        PoseGraph { vertices, edges, fixed: vec![0], priors: Vec::new() }
     };
     let g = problem(&mut rng);
     let cov = pose_graph::marginal_covariances(&g, &Options::default(), &[0, 5]).unwrap();

@@ -3,7 +3,10 @@
 //!
 //! g2o: `VERTEX_SE3:QUAT id x y z qx qy qz qw`, `EDGE_SE3:QUAT i j x y z qx
 //! qy qz qw` followed by the 21 upper-triangular entries of the 6x6
-//! information matrix (row by row), and `FIX id`.
+//! information matrix (row by row), `FIX id`, and pose priors as g2o writes
+//! them: `EDGE_SE3_PRIOR id param x y z qx qy qz qw` and 21 entries, `param`
+//! a `PARAMS_SE3OFFSET param x y z qx qy qz qw` line before it whose offset
+//! is the identity (a prior on `X·offset` with another offset is refused).
 //!
 //! TORO: `VERTEX3 id x y z roll pitch yaw` and `EDGE3 i j x y z roll pitch
 //! yaw` followed by 21 upper-triangular entries. The order of those entries
@@ -58,12 +61,22 @@ pub struct Edge {
     pub information: Mat6,
 }
 
-/// The contents of a file: vertices and edges in file order, and the fixed ids.
+/// A pose prior `Z ≈ X` with its information matrix (for rigid's residual
+/// `log(Z⁻¹·X)`; converted as the edges' are).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prior {
+    pub id: u64,
+    pub measurement: Pose3D,
+    pub information: Mat6,
+}
+
+/// The contents of a file: vertices, edges and priors in file order, and the fixed ids.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PoseGraph {
     pub vertices: Vec<Vertex>,
     pub edges: Vec<Edge>,
     pub fixed: Vec<u64>,
+    pub priors: Vec<Prior>,
 }
 
 /// What is wrong with a line.
@@ -87,6 +100,10 @@ pub enum ReadErrorKind {
     UnknownVertex(u64),
     /// An edge from a vertex to itself.
     SelfLoop(u64),
+    /// A prior naming a `PARAMS_SE3OFFSET` id no earlier line defines.
+    UnknownParameter(u64),
+    /// A prior through an offset that is not the identity.
+    OffsetNotIdentity(u64),
 }
 
 /// A malformed file: the 1-based line and what is wrong there.
@@ -111,6 +128,10 @@ impl fmt::Display for ReadError {
             ReadErrorKind::DuplicateVertex(id) => write!(f, "vertex {id} is defined twice"),
             ReadErrorKind::UnknownVertex(id) => write!(f, "no vertex {id}"),
             ReadErrorKind::SelfLoop(id) => write!(f, "an edge joins vertex {id} to itself"),
+            ReadErrorKind::UnknownParameter(id) => write!(f, "no PARAMS_SE3OFFSET {id} before this prior"),
+            ReadErrorKind::OffsetNotIdentity(id) => {
+                write!(f, "the prior's offset {id} is not the identity (only identity offsets are read)")
+            }
         }
     }
 }
@@ -118,6 +139,8 @@ impl fmt::Display for ReadError {
 const VERTEX: &str = "VERTEX_SE3:QUAT";
 const EDGE: &str = "EDGE_SE3:QUAT";
 const FIX: &str = "FIX";
+const PRIOR: &str = "EDGE_SE3_PRIOR";
+const OFFSET: &str = "PARAMS_SE3OFFSET";
 /// The most fields after the tag of any line (g2o's edge).
 const MAX_FIELDS: usize = 30;
 /// What the rotation block of a g2o file's information is for (see the
@@ -247,6 +270,8 @@ fn read(text: &str, format: Format) -> Result<PoseGraph, ReadError> {
     let mut g = PoseGraph::default();
     let mut index: HashMap<u64, usize> = HashMap::new();
     let mut refs: Vec<(usize, u64)> = Vec::new();
+    // PARAMS_SE3OFFSET id → whether its offset is the identity.
+    let mut offsets: HashMap<u64, bool> = HashMap::new();
     for (n, line) in text.lines().enumerate() {
         let at = |kind| ReadError { line: n + 1, kind };
         // At most MAX_FIELDS fields are kept; the rest are only counted.
@@ -299,6 +324,26 @@ fn read(text: &str, format: Format) -> Result<PoseGraph, ReadError> {
             refs.push((n + 1, from));
             refs.push((n + 1, to));
             g.edges.push(Edge { from, to, measurement: z, information: info });
+        } else if tag == OFFSET && matches!(format, Format::G2o(_)) {
+            expect(8)?;
+            let k = id(rest[0], 0).map_err(at)?;
+            let v = numbers::<7>(rest, 1).map_err(at)?;
+            pose(&v).map_err(at)?;
+            offsets.insert(k, v == [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+        } else if tag == PRIOR
+            && let Format::G2o(info) = format
+        {
+            expect(30)?;
+            let (v, k) = (id(rest[0], 0).map_err(at)?, id(rest[1], 1).map_err(at)?);
+            match offsets.get(&k) {
+                None => return Err(at(ReadErrorKind::UnknownParameter(k))),
+                Some(false) => return Err(at(ReadErrorKind::OffsetNotIdentity(k))),
+                Some(true) => {}
+            }
+            let z = pose(&numbers::<7>(rest, 2).map_err(at)?).map_err(at)?;
+            let information = information(&numbers::<21>(rest, 9).map_err(at)?, info).map_err(at)?;
+            refs.push((n + 1, v));
+            g.priors.push(Prior { id: v, measurement: z, information });
         } else if tag == FIX && matches!(format, Format::G2o(_)) {
             expect(1)?;
             let v = id(rest[0], 0).map_err(at)?;
@@ -374,6 +419,21 @@ pub fn read_toro(text: &str, order: InfoOrder) -> Result<PoseGraph, ReadError> {
     read(text, Format::Toro(order))
 }
 
+/// The 21 upper-triangular entries of `m` in the file's convention, and the line's end.
+fn write_upper(w: &mut impl Write, m: &Mat6, info: Information) -> fmt::Result {
+    for r in 0..6 {
+        for c in r..6 {
+            let v = m[(r, c)] / info.scale(r, c);
+            if !v.is_finite() {
+                return Err(fmt::Error);
+            }
+            w.write_char(' ')?;
+            write_g17(w, v)?;
+        }
+    }
+    w.write_char('\n')
+}
+
 fn write_pose(w: &mut impl Write, p: &Pose3D) -> fmt::Result {
     let q = Quaternion::from_rotation_matrix(&p.rot);
     for v in [p.t.x, p.t.y, p.t.z, q.x, q.y, q.z, q.r] {
@@ -384,13 +444,17 @@ fn write_pose(w: &mut impl Write, p: &Pose3D) -> fmt::Result {
 }
 
 /// Writes `g` in g2o's format, every number as `%.17g`, the information
-/// converted back as `info` says, exactly. [`read_g2o`] with the same `info`
+/// converted back as `info` says, exactly; the priors as `EDGE_SE3_PRIOR`
+/// through one identity `PARAMS_SE3OFFSET 0`. [`read_g2o`] with the same `info`
 /// reads it back with the same ids, the same information, and poses within
 /// a few ulp (through the quaternion). An error, with part of the text
 /// written, when an information entry is beyond the double range in the
 /// file's convention (above `f64::MAX / 4` in a rotation row for
 /// [`Information::QuaternionVector`]).
 pub fn write_g2o(g: &PoseGraph, info: Information, w: &mut impl Write) -> fmt::Result {
+    if !g.priors.is_empty() {
+        writeln!(w, "{OFFSET} 0 0 0 0 0 0 0 1")?;
+    }
     for v in &g.vertices {
         write!(w, "{VERTEX} {}", v.id)?;
         write_pose(w, &v.pose)?;
@@ -399,17 +463,12 @@ pub fn write_g2o(g: &PoseGraph, info: Information, w: &mut impl Write) -> fmt::R
     for e in &g.edges {
         write!(w, "{EDGE} {} {}", e.from, e.to)?;
         write_pose(w, &e.measurement)?;
-        for r in 0..6 {
-            for c in r..6 {
-                let v = e.information[(r, c)] / info.scale(r, c);
-                if !v.is_finite() {
-                    return Err(fmt::Error);
-                }
-                w.write_char(' ')?;
-                write_g17(w, v)?;
-            }
-        }
-        w.write_char('\n')?;
+        write_upper(w, &e.information, info)?;
+    }
+    for p in &g.priors {
+        write!(w, "{PRIOR} {} 0", p.id)?;
+        write_pose(w, &p.measurement)?;
+        write_upper(w, &p.information, info)?;
     }
     for v in &g.fixed {
         writeln!(w, "{FIX} {v}")?;
@@ -428,9 +487,13 @@ fn write_toro_pose(w: &mut impl Write, p: &Pose3D) -> fmt::Result {
 
 /// Writes `g` in TORO's format, the information entries in `order`, every
 /// number as `%.17g` (`FIX` lines are not part of the format and are left
-/// out). Poses go through yaw, pitch and roll, so they read back within a
+/// out; nor are priors, so a graph with priors is refused: an error, with
+/// nothing written). Poses go through yaw, pitch and roll, so they read back within a
 /// few ulp away from pitch = ±90°.
 pub fn write_toro(g: &PoseGraph, order: InfoOrder, w: &mut impl Write) -> fmt::Result {
+    if !g.priors.is_empty() {
+        return Err(fmt::Error);
+    }
     for v in &g.vertices {
         write!(w, "{TORO_VERTEX} {}", v.id)?;
         write_toro_pose(w, &v.pose)?;

@@ -515,6 +515,11 @@ impl Problem {
         self.factors_of::<Between>().map(|(b, info)| (b.from, b.to, &b.z, info))
     }
 
+    /// The pose priors: (pose, Z, Ω).
+    pub fn prior_factors(&self) -> impl Iterator<Item = (usize, &Pose3D, &Mat6)> {
+        self.factors_of::<Prior>().map(|(p, info)| (p.pose, &p.z, info))
+    }
+
     /// Adds the factor `residual` with the information `information` (its
     /// leading dim x dim block; the rest must be zero) and returns the
     /// factor's index. The factor's variables must exist and be of the

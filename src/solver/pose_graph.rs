@@ -1,6 +1,6 @@
 //! SE(3) pose graphs (tutorial §10) read from g2o or TORO files, solved by
 //! [`crate::solver`]: each vertex a pose variable, each edge a relative-pose
-//! factor, the `FIX` ids fixed.
+//! factor, each prior a prior factor, the `FIX` ids fixed.
 #![forbid(unsafe_code)]
 
 use crate::g2o::PoseGraph;
@@ -38,6 +38,9 @@ pub fn problem(graph: &PoseGraph) -> Result<(Problem, HashMap<u64, usize>), Grap
     }
     for e in &graph.edges {
         p.add_between(at(e.from)?, at(e.to)?, &e.measurement, &e.information)?;
+    }
+    for r in &graph.priors {
+        p.add_prior(at(r.id)?, &r.measurement, &r.information)?;
     }
     Ok((p, index))
 }
