@@ -31,4 +31,12 @@ class CargoBuildExt(build_ext):
         super().run()
 
 
-setup(cffi_modules=["build_ffi.py:ffibuilder"], cmdclass={"build_ext": CargoBuildExt})
+def cargo_version() -> str:
+    """The crate's version (Cargo.toml's `version`, the project's one source)."""
+    import re
+
+    text = (build_ffi.ROOT / "Cargo.toml").read_text(encoding="utf-8")
+    return re.search(r'^version = "([^"]+)"', text, re.M).group(1)
+
+
+setup(version=cargo_version(), cffi_modules=["build_ffi.py:ffibuilder"], cmdclass={"build_ext": CargoBuildExt})

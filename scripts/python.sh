@@ -27,4 +27,13 @@ PY
 "${pip[@]}" -r python/requirements-test.txt
 # From the repository root, so that `import rigid` is the installed package.
 "$venv/bin/python" -c "import rigid; print(rigid.Pose3D(1, 2, 3, 0.1, 0.2, 0.3) + rigid.Pose3D(0, 0, 1))"
+# One version: the package's metadata and the library's are Cargo.toml's.
+source scripts/lib/version.sh
+"$venv/bin/python" - "$(rigid_version)" <<'PY'
+import sys
+from importlib.metadata import version
+import rigid
+assert version("rigid") == rigid.__version__ == sys.argv[1], (version("rigid"), rigid.__version__, sys.argv[1])
+print("version:", sys.argv[1])
+PY
 "$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests

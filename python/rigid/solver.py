@@ -15,7 +15,8 @@ from ._errors import ParseError, raise_status
 from ._ffi import ffi, lib
 from ._util import check, f64, ptr
 
-__all__ = ["Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "information_from_sigmas"]
+__all__ = ["Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "information_from_sigmas", "pnp",
+           "register"]
 
 _METHODS = {"lm": lib.RIGID_SOLVER_LM, "gn": lib.RIGID_SOLVER_GN, "dogleg": lib.RIGID_SOLVER_DOGLEG}
 _KERNELS = {None: lib.RIGID_ROBUST_NONE, "none": lib.RIGID_ROBUST_NONE, "huber": lib.RIGID_ROBUST_HUBER,
@@ -374,3 +375,40 @@ def read_toro(path, rotation_first: bool = False, fix_first: bool = True) -> Pro
     the first vertex fixed as in `read_g2o`."""
     fmt = lib.RIGID_FORMAT_TORO_ROTATION_FIRST if rotation_first else lib.RIGID_FORMAT_TORO
     return _read_file(path, fmt, fix_first)
+
+
+def _matches(a, cols: int, name: str) -> np.ndarray:
+    m = np.ascontiguousarray(a, dtype=np.float64)
+    if m.ndim != 2 or m.shape[1] != cols:
+        raise ValueError(f"{name}: expected an (N, {cols}) array")
+    return m
+
+
+def pnp(uv, xyz, camera: Pinhole, sigma: float = 1.0, initial: Optional[Pose3D] = None):
+    """The camera's pose in the world from N pixels `uv` (N, 2) of the world
+    points `xyz` (N, 3) (tutorial §11; `rigid_solver_pnp`): from `initial`, or
+    from the DLT of the matches (6 or more, not all on one plane). Returns
+    (pose, covariance 6x6 over the left increment (t, ω) for pixels of standard
+    deviation `sigma`, Summary of the refinement)."""
+    px, pts = _matches(uv, 2, "uv"), _matches(xyz, 3, "xyz")
+    if px.shape[0] != pts.shape[0]:
+        raise ValueError("uv and xyz differ in length")
+    out, cov, summary = ffi.new("rigid_pose3d *"), np.empty((6, 6)), ffi.new("rigid_solver_summary *")
+    start = _pose_ptr(initial) if initial is not None else ffi.NULL
+    check("rigid_solver_pnp", lib.rigid_solver_pnp(ptr(px), ptr(pts), px.shape[0], camera._c, float(sigma), start,
+                                                   out, ptr(cov), summary))
+    return Pose3D._wrap(out), cov, Summary(summary, [])
+
+
+def register(local, world, sigma: float = 1.0):
+    """The pose X with `world ≈ X ⊕ local` for N matched points, (N, 3) each
+    (Horn's closed form refined by the solver; `rigid_solver_register`).
+    Returns (pose, covariance 6x6 for coordinates of standard deviation
+    `sigma`, Summary of the refinement)."""
+    a, b = _matches(local, 3, "local"), _matches(world, 3, "world")
+    if a.shape[0] != b.shape[0]:
+        raise ValueError("local and world differ in length")
+    out, cov, summary = ffi.new("rigid_pose3d *"), np.empty((6, 6)), ffi.new("rigid_solver_summary *")
+    check("rigid_solver_register", lib.rigid_solver_register(ptr(a), ptr(b), a.shape[0], float(sigma), out, ptr(cov),
+                                                             summary))
+    return Pose3D._wrap(out), cov, Summary(summary, [])

@@ -166,3 +166,28 @@ def test_the_gil_is_released_during_a_solve():
         stop.set()
         t.join()
     assert during > 0
+
+
+def test_pnp_and_register_take_arrays():
+    rng = np.random.default_rng(5)
+    truth = rigid.Pose3D(0.3, -0.2, -4.0, 0.2, -0.1, 0.05)  # the camera in the world
+    xyz = np.column_stack([rng.uniform(-1, 1, 30), rng.uniform(-1, 1, 30), rng.uniform(-0.5, 0.5, 30)])
+    cam = rigid.Pinhole(500, 500, 320, 240)
+    uv = np.array([cam.project(truth.inverse_compose_point(p)) for p in xyz])
+    pose, cov, s = rigid.pnp(uv, xyz, cam)
+    assert np.allclose(pose.as_vector(), truth.as_vector(), atol=1e-6)
+    assert cov.shape == (6, 6) and np.all(np.linalg.eigvalsh(cov) > 0)
+    world = truth.compose_points(xyz)
+    reg, rcov, _ = rigid.register(xyz, world, sigma=0.01)
+    assert np.allclose(reg.as_vector(), truth.as_vector(), atol=1e-9)
+    assert rcov.shape == (6, 6)
+    with pytest.raises(ValueError):
+        rigid.pnp(uv[:, :1], xyz, cam)
+    with pytest.raises(ValueError):
+        rigid.register(xyz, world[:5])
+    with pytest.raises(rigid.InvalidArgumentError):
+        rigid.register(xyz[:2], world[:2])
+    with pytest.raises(rigid.NonFiniteError):
+        bad = xyz.copy()
+        bad[0, 0] = np.nan
+        rigid.register(bad, world)
