@@ -846,6 +846,36 @@ static void every_listed_status(void) {
 #ifndef DRAWS
 #define DRAWS 400
 #endif
+/* The information helpers: diag(1/σ²) and C⁻¹, their statuses, outputs untouched on error. */
+static void information_helpers(void) {
+  const double sig[6] = {0.5, 0.5, 0.5, 2.0, 2.0, 2.0}, cov[4] = {4, 1, 1, 1};
+  double out[36], inv[4], keep = -7;
+  int r, c;
+  IS(rigid_information_from_sigmas(sig, 6, out), RIGID_STATUS_OK);
+  for (r = 0; r < 6; r++)
+    for (c = 0; c < 6; c++) CHECK(out[6 * r + c] == (r != c ? 0.0 : r < 3 ? 4.0 : 0.25));
+  IS(rigid_information_from_covariance(cov, 2, inv), RIGID_STATUS_OK);
+  CHECK(fabs(inv[0] * 4 + inv[1] * 1 - 1) < 1e-15 && fabs(inv[0] * 1 + inv[1] * 1) < 1e-15);
+  CHECK(inv[1] == inv[2]);
+  out[0] = keep;
+  IS(rigid_information_from_sigmas(sig, 0, out), RIGID_STATUS_INVALID_ARGUMENT);
+  IS(rigid_information_from_sigmas(sig, 7, out), RIGID_STATUS_INVALID_ARGUMENT);
+  {
+    const double bad[2] = {1.0, -1.0}, tiny[1] = {1e-200}, nan_[1] = {NAN};
+    IS(rigid_information_from_sigmas(bad, 2, out), RIGID_STATUS_INVALID_ARGUMENT);
+    IS(rigid_information_from_sigmas(tiny, 1, out), RIGID_STATUS_NOT_REPRESENTABLE);
+    IS(rigid_information_from_sigmas(nan_, 1, out), RIGID_STATUS_NON_FINITE);
+  }
+  {
+    const double neg[4] = {-1, 0, 0, 1}, zero[4] = {0, 0, 0, 0};
+    IS(rigid_information_from_covariance(neg, 2, out), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+    IS(rigid_information_from_covariance(zero, 2, out), RIGID_STATUS_SINGULAR);
+  }
+  CHECK(out[0] == keep);
+  IS(rigid_information_from_sigmas(NULL, 6, out), RIGID_STATUS_NULL_ARGUMENT);
+  IS(rigid_information_from_covariance(cov, 2, NULL), RIGID_STATUS_NULL_ARGUMENT);
+}
+
 static void marginal(void) {
   double cov[36], sum[6] = {0}, c;
   int draw, k;
@@ -936,6 +966,7 @@ int main(void) {
   files();
   open_engine();
   marginal();
+  information_helpers();
   single_pose();
   every_listed_status();
   statuses_match_their_lists();

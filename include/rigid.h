@@ -3307,6 +3307,36 @@ rigid_status rigid_problem_marginals(const struct rigid_problem *p,
                                      size_t size);
 
 /**
+ * The information `Ω = diag(1/σᵢ²)` of `n` (1 to 6) standard deviations
+ * `sigmas` into `out` (n x n row-major): for a relative pose, σ of x, y, z
+ * (m) and of the rotation's ω (rad) give the 36 doubles of
+ * `rigid_problem_add_between`'s `info`. Statuses: OK, NULL_ARGUMENT,
+ * NON_FINITE, INVALID_ARGUMENT (n outside 1..6, a σ ≤ 0),
+ * NOT_REPRESENTABLE (a 1/σ² beyond the double range).
+ *
+ * \ingroup solver
+ */
+RIGID_MUST_USE
+rigid_status rigid_information_from_sigmas(const double *sigmas,
+                                           size_t n,
+                                           double *out);
+
+/**
+ * The information `Ω = C⁻¹` of an `n` x `n` (1 to 6) row-major covariance
+ * `cov` into `out` (n x n): C symmetric positive definite (checked as the
+ * Gaussians' covariances are, then by its Cholesky pivots). Statuses: OK,
+ * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n outside 1..6),
+ * NOT_SYMMETRIC_PSD, SINGULAR (C only semi-definite, or C⁻¹ beyond the
+ * double range).
+ *
+ * \ingroup solver
+ */
+RIGID_MUST_USE
+rigid_status rigid_information_from_covariance(const double *cov,
+                                               size_t n,
+                                               double *out);
+
+/**
  * A new problem from the `len` bytes of a g2o or TORO file at `text`
  * (`RIGID_FORMAT_*`) into `*out` (allocates; free it with
  * `rigid_problem_free`): a pose variable per vertex, in file order (the

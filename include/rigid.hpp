@@ -3371,29 +3371,26 @@ class read_error : public status_error {
   mutable std::string text_;
 };
 
-/** The information Ω = diag(1/σᵢ²) of standard deviations σᵢ > 0 (throws otherwise). */
+/** The information Ω = diag(1/σᵢ²) of N (1 to 6) standard deviations σᵢ > 0
+ * (`rigid_information_from_sigmas`). */
 template <std::size_t N>
 math::CMatrixFixed<double, N, N> information_from_sigmas(const std::array<double, N>& sigma) {
-  math::CMatrixFixed<double, N, N> info;
-  for (std::size_t i = 0; i < N; i++) {
-    if (!(sigma[i] > 0) || !std::isfinite(1 / (sigma[i] * sigma[i])))
-      throw status_error(RIGID_STATUS_INVALID_ARGUMENT);
-    info(i, i) = 1 / (sigma[i] * sigma[i]);
-  }
+  static_assert(N >= 1 && N <= 6, "1 to 6 standard deviations");
+  math::CMatrixFixed<double, N, N> info(math::UNINITIALIZED_MATRIX);
+  check(rigid_information_from_sigmas(sigma.data(), N, info.data()));
   return info;
 }
 /** The 6x6 information of a relative pose from σ of x, y, z (m) and of the rotation (rad). */
 inline math::CMatrixDouble66 information_from_sigmas(double sigma_t, double sigma_r) {
   return information_from_sigmas<6>({sigma_t, sigma_t, sigma_t, sigma_r, sigma_r, sigma_r});
 }
-/** Ω = C⁻¹ of a positive-definite covariance (Cholesky; throws `SINGULAR` otherwise). */
+/** Ω = C⁻¹ of a positive-definite N x N covariance (`rigid_information_from_covariance`). */
 template <std::size_t N>
 math::CMatrixFixed<double, N, N> information_from_covariance(const math::CMatrixFixed<double, N, N>& cov) {
-  Eigen::LLT<Eigen::Matrix<double, int(N), int(N)>> llt(cov.asEigen());
-  if (llt.info() != Eigen::Success) throw status_error(RIGID_STATUS_SINGULAR);
-  math::CMatrixFixed<double, N, N> info(llt.solve(Eigen::Matrix<double, int(N), int(N)>::Identity()));
-  if (!info.allFinite()) throw status_error(RIGID_STATUS_SINGULAR);
-  return math::CMatrixFixed<double, N, N>(0.5 * (info.asEigen() + info.asEigen().transpose()));
+  static_assert(N >= 1 && N <= 6, "1 to 6 rows");
+  math::CMatrixFixed<double, N, N> info(math::UNINITIALIZED_MATRIX);
+  check(rigid_information_from_covariance(cov.data(), N, info.data()));
+  return info;
 }
 
 /** Marginal covariances of several variables from one factorization

@@ -46,7 +46,17 @@ from ._errors import (
     ZeroQuaternionError,
 )
 from ._ffi import ffi, lib
-from .solver import ITERATION_DTYPE, Problem, Summary, information_from_sigmas, pnp, read_g2o, read_toro, register
+from .solver import (
+    ITERATION_DTYPE,
+    Problem,
+    Summary,
+    information_from_covariance,
+    information_from_sigmas,
+    pnp,
+    read_g2o,
+    read_toro,
+    register,
+)
 from .gaussian import (
     Point3DPDFGaussian,
     Pose3DPDFGaussian,
@@ -61,7 +71,8 @@ __all__ = [
     "se3", "so3", "Quaternion", "Pose3D", "Pose3DQuat", "Pinhole", "PoseInterpolator",
     "Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Pose3DPDFGaussianInf", "Pose3DQuatPDFGaussianInf",
     "Point3DPDFGaussian",
-    "Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "information_from_sigmas", "pnp", "register",
+    "Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "information_from_sigmas", "information_from_covariance",
+    "pnp", "register",
     "POSE3D_DTYPE", "STAMPED_POSE_DTYPE", "INTERPOLATION_METHODS",
     "average", "compose_n", "pose_array", "pose_at", "poses_from_matrices", "poses_to_matrices",
     "poses_from_xyzq", "poses_to_xyzq",

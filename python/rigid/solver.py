@@ -15,7 +15,8 @@ from ._errors import ParseError, raise_status
 from ._ffi import ffi, lib
 from ._util import check, f64, ptr
 
-__all__ = ["Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "information_from_sigmas", "pnp",
+__all__ = ["Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "information_from_sigmas",
+           "information_from_covariance", "pnp",
            "register"]
 
 _METHODS = {"lm": lib.RIGID_SOLVER_LM, "gn": lib.RIGID_SOLVER_GN, "dogleg": lib.RIGID_SOLVER_DOGLEG}
@@ -81,14 +82,26 @@ class Summary:
 
 
 def information_from_sigmas(*sigmas: float) -> np.ndarray:
-    """diag(1/σᵢ²); `information_from_sigmas(σ_t, σ_r)` is the 6x6 of a relative
-    pose (σ_t for x, y, z in m, σ_r for the rotation in rad)."""
-    s = np.array(sigmas, dtype=np.float64)
-    if len(s) == 2:
+    """diag(1/σᵢ²) of 1 to 6 σ's (`rigid_information_from_sigmas`);
+    `information_from_sigmas(σ_t, σ_r)` is the 6x6 of a relative pose (σ_t for
+    x, y, z in m, σ_r for the rotation in rad)."""
+    s = np.array(sigmas, dtype=np.float64).ravel()
+    if s.shape[0] == 2:
         s = np.repeat(s, 3)
-    if s.ndim != 1 or not np.all(np.isfinite(s)) or np.any(s <= 0):
-        raise ValueError("sigmas: finite and > 0")
-    return np.diag(1.0 / (s * s))
+    out = np.empty((s.shape[0], s.shape[0]))
+    check("rigid_information_from_sigmas", lib.rigid_information_from_sigmas(ptr(s), s.shape[0], ptr(out)))
+    return out
+
+
+def information_from_covariance(cov) -> np.ndarray:
+    """C⁻¹ of a symmetric positive-definite covariance of 1 to 6 rows
+    (`rigid_information_from_covariance`)."""
+    c = np.ascontiguousarray(cov, dtype=np.float64)
+    if c.ndim != 2 or c.shape[0] != c.shape[1]:
+        raise ValueError("cov: expected a square matrix")
+    out = np.empty(c.shape)
+    check("rigid_information_from_covariance", lib.rigid_information_from_covariance(ptr(c), c.shape[0], ptr(out)))
+    return out
 
 
 class Problem:

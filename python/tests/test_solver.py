@@ -142,8 +142,15 @@ def test_bad_input_raises_its_status():
     assert p.unconstrained() is not None
     with pytest.raises(rigid.UnconstrainedError):
         p.optimize()
-    with pytest.raises(ValueError):
+    with pytest.raises(rigid.InvalidArgumentError):
         rigid.information_from_sigmas(0.1, 0.0)
+    with pytest.raises(rigid.NotRepresentableError):
+        rigid.information_from_sigmas(1e-200)
+    cov = np.array([[4.0, 1.0], [1.0, 1.0]])
+    assert np.allclose(rigid.information_from_covariance(cov) @ cov, np.eye(2), atol=1e-15)
+    with pytest.raises(rigid.NotSymmetricPSDError):
+        rigid.information_from_covariance(-np.eye(3))
+    assert np.array_equal(rigid.information_from_sigmas(0.5, 2.0), np.diag([4, 4, 4, 0.25, 0.25, 0.25]))
 
 
 def test_the_gil_is_released_during_a_solve():

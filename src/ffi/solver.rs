@@ -1177,6 +1177,86 @@ pub unsafe extern "C" fn rigid_problem_marginals(
     })
 }
 
+/// The information `Ω = diag(1/σᵢ²)` of `n` (1 to 6) standard deviations
+/// `sigmas` into `out` (n x n row-major): for a relative pose, σ of x, y, z
+/// (m) and of the rotation's ω (rad) give the 36 doubles of
+/// `rigid_problem_add_between`'s `info`. Statuses: OK, NULL_ARGUMENT,
+/// NON_FINITE, INVALID_ARGUMENT (n outside 1..6, a σ ≤ 0),
+/// NOT_REPRESENTABLE (a 1/σ² beyond the double range).
+///
+/// \ingroup solver
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_information_from_sigmas(sigmas: *const f64, n: size_t, out: *mut f64) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        let v = input!(vector_in(sigmas, n)?);
+        let s = v.as_slice();
+        if s.iter().any(|x| *x <= 0.0) {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        let mut inv = [0.0f64; 6];
+        for (slot, x) in inv.iter_mut().zip(s) {
+            *slot = 1.0 / (x * x);
+        }
+        super::guard::finite_out(&inv[..n])?;
+        for (r, d) in inv.iter().enumerate().take(n) {
+            for c in 0..n {
+                output!(write(out.add(r * n + c), if r == c { *d } else { 0.0 }));
+            }
+        }
+        Ok(())
+    })
+}
+
+/// The information `Ω = C⁻¹` of an `n` x `n` (1 to 6) row-major covariance
+/// `cov` into `out` (n x n): C symmetric positive definite (checked as the
+/// Gaussians' covariances are, then by its Cholesky pivots). Statuses: OK,
+/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (n outside 1..6),
+/// NOT_SYMMETRIC_PSD, SINGULAR (C only semi-definite, or C⁻¹ beyond the
+/// double range).
+///
+/// \ingroup solver
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_information_from_covariance(cov: *const f64, n: size_t, out: *mut f64) -> rigid_status {
+    guard(|| {
+        required(out)?;
+        if cov.is_null() {
+            return Err(RIGID_STATUS_NULL_ARGUMENT);
+        }
+        if !(1..=6).contains(&n) {
+            return Err(RIGID_STATUS_INVALID_ARGUMENT);
+        }
+        let m = input!(information_in(cov, n)?);
+        let info = match n {
+            1 => inverse_of::<1>(&m),
+            2 => inverse_of::<2>(&m),
+            3 => inverse_of::<3>(&m),
+            4 => inverse_of::<4>(&m),
+            5 => inverse_of::<5>(&m),
+            _ => inverse_of::<6>(&m),
+        }?; // finite: `spd_inverse` checks it
+        for r in 0..n {
+            for c in 0..n {
+                output!(write(out.add(r * n + c), info[(r, c)]));
+            }
+        }
+        Ok(())
+    })
+}
+
+/// C⁻¹ of the leading N x N block of `m` (a covariance), padded to 6x6.
+fn inverse_of<const N: usize>(m: &crate::se3::Mat6) -> FfiResult<crate::se3::Mat6> {
+    let c: nalgebra::SMatrix<f64, N, N> = m.fixed_view::<N, N>(0, 0).into_owned();
+    super::guard::finite(c.as_slice())?;
+    crate::gaussian::check_covariance(&c).map_err(|_| RIGID_STATUS_NOT_SYMMETRIC_PSD)?;
+    let inv = crate::gaussian::spd_inverse(&c).map_err(|_| RIGID_STATUS_SINGULAR)?;
+    let mut out = crate::se3::Mat6::zeros();
+    out.fixed_view_mut::<N, N>(0, 0).copy_from(&inv);
+    Ok(out)
+}
+
 /// A file format: g2o with its information convention, or TORO with its
 /// entry order.
 enum FileFormat {
