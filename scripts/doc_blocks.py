@@ -3,8 +3,9 @@
 marked as programs, exactly as written, against an installed rigid.
 
 A fenced block right after a `<!-- file: NAME -->` line is written to NAME
-in a scratch folder of its document; a fenced block right after
-`<!-- run -->` is run there, line by line, with bash (-e, -o pipefail).
+(a path under it: `ring/main.cpp`) in a scratch folder of its document; a
+fenced block right after `<!-- run -->` is run there, line by line, with
+bash (-e, -o pipefail).
 The installed rigid is found as a user's installed one would be:
 pkg-config, CMake, the loader and PATH are pointed at PREFIX; `scripts/` of
 the clone is linked into the scratch folder, as a block run from the
@@ -66,7 +67,11 @@ def main():
             (work / "scripts").symlink_to(root / "scripts")
         for kind, name, body in marked:
             if kind == "file":
-                (work / name).write_text(body)
+                path = (work / name).resolve()
+                if work.resolve() not in path.parents:
+                    sys.exit(f"{doc.relative_to(root)}: file {name} is outside its scratch folder")
+                path.parent.mkdir(parents=True, exist_ok=True)  # `ring/main.cpp` makes `ring/`
+                path.write_text(body)
                 continue
             r = subprocess.run(["bash", "-e", "-o", "pipefail", "-c", body], cwd=work, env=env,
                                capture_output=True, text=True)
