@@ -11,14 +11,8 @@
 
 #include "rigid.hpp"
 
-static int failures = 0;
-#define CHECK(cond)                                                  \
-  do {                                                               \
-    if (!(cond)) {                                                   \
-      std::printf("FAIL %s:%d: %s\n", __FILE__, __LINE__, #cond);    \
-      failures++;                                                    \
-    }                                                                \
-  } while (0)
+#include "check.hpp"
+
 
 using rigid::poses::CPose3D;
 

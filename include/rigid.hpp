@@ -889,8 +889,35 @@ void transform_gaussian_unscented(const VECTORLIKE1& x_mean, const MATLIKE1& x_c
   y_cov = cov;
 }
 
+namespace detail {
+/** What MRPT's `TPoint3D` and `TPose3D` share: their N components as a
+ * vector and their text (`D` has `operator[]` and `fromString`). */
+template <class D, std::size_t N>
+struct VectorForm {
+  /** The N components into `v`, resized to N (MRPT `asVector`). */
+  template <class Vector>
+  void asVector(Vector& v) const {
+    v.resize(N);
+    for (std::size_t i = 0; i < N; i++) v[i] = static_cast<const D&>(*this)[i];
+  }
+  /** The N components (MRPT `asVector`). */
+  template <class Vector>
+  Vector asVector() const {
+    Vector v;
+    asVector(v);
+    return v;
+  }
+  /** The value of `D::fromString(s)` (MRPT `FromString`). */
+  static D FromString(const std::string& s) {
+    D p;
+    p.fromString(s);
+    return p;
+  }
+};
+}  // namespace detail
+
 /** A 3D point (MRPT `TPoint3D`): x, y, z with vector arithmetic. */
-struct TPoint3D {
+struct TPoint3D : detail::VectorForm<TPoint3D, 3> {
   double x = 0; /**< x coordinate. */
   double y = 0; /**< y coordinate. */
   double z = 0; /**< z coordinate. */
@@ -928,27 +955,8 @@ struct TPoint3D {
   static TPoint3D FromVector(const Vector& v) {
     return {double(v[0]), double(v[1]), double(v[2])};
   }
-  /** `[x y z]` into `v`, resized to 3 (MRPT `asVector`). */
-  template <class Vector>
-  void asVector(Vector& v) const {
-    v.resize(3);
-    v[0] = x, v[1] = y, v[2] = z;
-  }
-  /** `[x y z]` (MRPT `asVector`). */
-  template <class Vector>
-  Vector asVector() const {
-    Vector v;
-    asVector(v);
-    return v;
-  }
   /** From `"[x y z]"`; throws on a malformed text (MRPT `fromString`). */
   void fromString(const std::string& s);
-  /** The point of `"[x y z]"` (MRPT `FromString`). */
-  static TPoint3D FromString(const std::string& s) {
-    TPoint3D p;
-    p.fromString(s);
-    return p;
-  }
   /** The same point in type U; rigid's points hold doubles, so U is double (MRPT `cast`). */
   template <typename U>
   TPoint3D cast() const {
@@ -991,7 +999,7 @@ inline std::ostream& operator<<(std::ostream& o, const TPoint3D& p) { return o <
 using TVector3D = TPoint3D;
 
 /** A pose as x, y, z, yaw, pitch, roll (MRPT `TPose3D`; angles in rad, stored as given). */
-struct TPose3D {
+struct TPose3D : detail::VectorForm<TPose3D, 6> {
   double x = 0;     /**< x coordinate. */
   double y = 0;     /**< y coordinate. */
   double z = 0;     /**< z coordinate. */
@@ -1059,28 +1067,9 @@ struct TPose3D {
   static TPose3D FromVector(const Vector& v) {
     return TPose3D(v[0], v[1], v[2], v[3], v[4], v[5]);
   }
-  /** `[x y z yaw pitch roll]` into `v`, resized to 6 (MRPT `asVector`). */
-  template <class Vector>
-  void asVector(Vector& v) const {
-    v.resize(6);
-    for (std::size_t i = 0; i < 6; i++) v[i] = (*this)[i];
-  }
-  /** `[x y z yaw pitch roll]` (MRPT `asVector`). */
-  template <class Vector>
-  Vector asVector() const {
-    Vector v;
-    asVector(v);
-    return v;
-  }
   /** From `"[x y z yaw pitch roll]"`, angles in degrees, stored as given; throws on
    * a malformed text (MRPT `fromString`). */
   void fromString(const std::string& s);
-  /** The pose of `"[x y z yaw pitch roll]"` (MRPT `FromString`). */
-  static TPose3D FromString(const std::string& s) {
-    TPose3D p;
-    p.fromString(s);
-    return p;
-  }
   /** yaw, pitch, roll of a rotation (MRPT `SO3_to_yaw_pitch_roll`; rigid rejects a non-rotation,
    * `rigid_pose3d_from_rotation_and_translation`, `rigid_pose3d_get_yaw_pitch_roll`). */
   static void SO3_to_yaw_pitch_roll(const CMatrixDouble33& R, double& yaw, double& pitch, double& roll);

@@ -5,22 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <utility>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rigid_mrpt.hpp"
 
-static int failures = 0;
-#define CHECK(cond)                                                  \
-  do {                                                               \
-    if (!(cond)) {                                                   \
-      std::printf("FAIL %s:%d: %s\n", __FILE__, __LINE__, #cond);    \
-      failures++;                                                    \
-    }                                                                \
-  } while (0)
+#include "../check.hpp"
+
 
 template <class E, class F>
 static bool throws(F f) {
