@@ -69,6 +69,8 @@ RIGID_BASES = {
     "CPose3DQuatPDFGaussian": ["CPose3DQuatPDF"],
     "CPose3DQuatPDFGaussianInf": ["CPose3DQuatPDF"],
     "CMatrixFixed": ["MatrixOps"],
+    "TPoint3D": ["VectorForm"],
+    "TPose3D": ["VectorForm"],
 }
 
 # MRPT matrix members that rigid's CMatrixFixed takes from its base class
