@@ -507,6 +507,8 @@ class Pose3D:
         return NotImplemented
 
     __neg__ = inverse
+    # `a @ b` is `a + b`: composition, as for the 4x4 matrices (a point too: `a @ p`).
+    __matmul__ = __add__
 
     # -- distances, predicates, text --------------------------------------------
     def distance_to(self, other: "Pose3D") -> float:
@@ -734,6 +736,9 @@ class Pose3DQuat:
 
     def __neg__(self):
         return self.inverse()
+
+    # `a @ b` is `a + b`: composition, as for the 4x4 matrices.
+    __matmul__ = __add__
 
     def distance_to(self, other: "Pose3DQuat") -> float:
         out = _new("double *")

@@ -611,3 +611,12 @@ def test_information_forms_match_c():
         rigid.Pose3DPDFGaussianInf.from_cov(rigid.Pose3DPDFGaussian(rigid.Pose3D(), np.zeros((6, 6))))
     with pytest.raises(TypeError):
         rigid.Pose3DPDFGaussianInf(rigid.Pose3D(), np.eye(6)) + rigid.Point3DPDFGaussian([0, 0, 0], np.eye(3))
+
+
+def test_matmul_is_composition():
+    a, b = rigid.Pose3D(1, 2, 3, 0.1, 0.2, 0.3), rigid.Pose3D(-1, 0.5, 2, -0.3, 0.1, 0.2)
+    assert np.allclose((a @ b).as_matrix(), a.as_matrix() @ b.as_matrix(), atol=1e-14)
+    assert (a @ b).as_vector().tolist() == (a + b).as_vector().tolist()
+    assert np.allclose(a @ np.array([1.0, 2.0, 3.0]), a + np.array([1.0, 2.0, 3.0]))
+    qa, qb = a.to_quat(), b.to_quat()
+    assert np.allclose((qa @ qb).as_matrix(), (a @ b).as_matrix(), atol=1e-14)
