@@ -190,6 +190,20 @@ class Quaternion:
               lib.rigid_quaternion_inverse_rotate_point(self._c, _point_in(point), out))
         return _point_out(out)
 
+    @classmethod
+    def from_scipy(cls, rotation) -> "Quaternion":
+        """The quaternion of a `scipy.spatial.transform.Rotation` (one rotation).
+        scipy orders (x, y, z, w), scalar last; rigid (qr, qx, qy, qz), scalar first."""
+        x, y, z, w = np.asarray(rotation.as_quat(), dtype=np.float64).reshape(4)
+        return cls(w, x, y, z)
+
+    def to_scipy(self):
+        """This rotation as a `scipy.spatial.transform.Rotation` (q/‖q‖; scipy's
+        (x, y, z, w) order)."""
+        from scipy.spatial.transform import Rotation
+
+        return Rotation.from_quat([self.qx, self.qy, self.qz, self.qr])
+
     def rotation_matrix(self) -> np.ndarray:
         """MRPT `CQuaternion::rotationMatrix` (tutorial eq. 2.9)."""
         out = _mat(3)
@@ -279,6 +293,18 @@ class Pose3D:
         check("rigid_pose3d_from_rotation_and_translation",
               lib.rigid_pose3d_from_rotation_and_translation(ptr(r), ptr(v), out))
         return cls._wrap(out)
+
+    @classmethod
+    def from_scipy(cls, rotation, t=(0.0, 0.0, 0.0)) -> "Pose3D":
+        """The pose of a `scipy.spatial.transform.Rotation` and a translation, R
+        taken from scipy's matrix (`rigid_pose3d_from_rotation_and_translation`)."""
+        return cls.from_rotation_translation(np.asarray(rotation.as_matrix(), dtype=np.float64).reshape(3, 3), t)
+
+    def to_scipy(self):
+        """The rotation as a `scipy.spatial.transform.Rotation` (from R)."""
+        from scipy.spatial.transform import Rotation
+
+        return Rotation.from_matrix(self.rotation_matrix)
 
     @classmethod
     def from_quaternion(cls, q: Quaternion, t=(0.0, 0.0, 0.0)) -> "Pose3D":

@@ -127,3 +127,17 @@ def test_gimbal_lock_conventions():
     assert e[2] == 0.0 and abs(e[0] - 0.2) < 1e-12
     y, p, r = rigid.Pose3D.from_rotation_translation(q.rotation_matrix, [0, 0, 0]).ypr()
     assert abs((y - r) - 0.2) < 1e-12 and p == pytest.approx(math.pi / 2)
+
+
+def test_scipy_rotation_in_and_out():
+    from scipy.spatial.transform import Rotation
+
+    r = Rotation.from_euler("zyx", [0.3, -0.2, 0.1])
+    q = rigid.Quaternion.from_scipy(r)
+    x, y, z, w = r.as_quat()  # scipy: scalar last
+    assert (q.qr, q.qx, q.qy, q.qz) == (w, x, y, z)
+    assert np.allclose(q.to_scipy().as_matrix(), r.as_matrix(), atol=1e-15)
+    p = rigid.Pose3D.from_scipy(r, [1.0, 2.0, 3.0])
+    assert np.allclose(p.rotation_matrix, r.as_matrix(), atol=1e-15) and p.x == 1.0
+    assert np.allclose(p.to_scipy().as_quat(), r.as_quat(), atol=1e-15) or np.allclose(
+        p.to_scipy().as_quat(), -r.as_quat(), atol=1e-15)
