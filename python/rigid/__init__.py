@@ -16,6 +16,7 @@ from ._core import (
     Pinhole,
     Pose3D,
     Pose3DQuat,
+    PoseArray,
     PoseInterpolator,
     Quaternion,
     average,
@@ -68,7 +69,7 @@ from .gaussian import (
 __version__ = ffi.string(lib.rigid_version()).decode()
 
 __all__ = [
-    "se3", "so3", "Quaternion", "Pose3D", "Pose3DQuat", "Pinhole", "PoseInterpolator",
+    "se3", "so3", "Quaternion", "Pose3D", "Pose3DQuat", "Pinhole", "PoseArray", "PoseInterpolator",
     "Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Pose3DPDFGaussianInf", "Pose3DQuatPDFGaussianInf",
     "Point3DPDFGaussian",
     "Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "information_from_sigmas", "information_from_covariance",

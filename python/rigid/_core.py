@@ -993,6 +993,106 @@ def average(poses, weights=None) -> Pose3D:
     return Pose3D._wrap(out)
 
 
+class PoseArray:
+    """N poses as one POSE3D_DTYPE array: made from Pose3Ds, records, (N, 4, 4)
+    matrices or (N, 7) [x y z qr qx qy qz] rows (each checked as the single
+    constructors check); indexing gives a Pose3D (an int) or a PoseArray (a
+    slice or an index array); `a @ b` composes element by element (a PoseArray
+    of the same length, or one Pose3D on either side); `inverse()`,
+    `transform_points` (pose k moves point k), `as_matrices`, `as_xyzq`."""
+
+    __slots__ = ("_a",)
+    __array_ufunc__ = None
+
+    def __init__(self, poses=()):
+        if isinstance(poses, PoseArray):
+            a = poses._a.copy()
+        elif isinstance(poses, np.ndarray) and poses.dtype == POSE3D_DTYPE:
+            a, _ = struct_array(poses.reshape(-1), POSE3D_DTYPE, "rigid_pose3d", "poses")
+            a = a.copy()
+            for k in range(a.shape[0]):  # every record readable (finite, valid flags)
+                _pose_record(a, k)
+        elif isinstance(poses, np.ndarray) and poses.ndim == 3:
+            a = poses_from_matrices(poses)
+        elif isinstance(poses, np.ndarray) and poses.ndim == 2:
+            a = poses_from_xyzq(poses)
+        else:
+            items = list(poses)
+            if not all(isinstance(p, Pose3D) for p in items):
+                raise TypeError("poses: Pose3Ds, POSE3D_DTYPE records, (N, 4, 4) or (N, 7)")
+            a = pose_array(items)
+        a.flags.writeable = False
+        self._a = a
+
+    @classmethod
+    def from_matrices(cls, m) -> "PoseArray":
+        return cls(np.asarray(m, dtype=F64).reshape(-1, 4, 4))
+
+    @classmethod
+    def from_xyzq(cls, v) -> "PoseArray":
+        return cls(np.asarray(v, dtype=F64).reshape(-1, 7))
+
+    @property
+    def records(self) -> np.ndarray:
+        """The POSE3D_DTYPE records (read-only)."""
+        return self._a
+
+    def as_matrices(self) -> np.ndarray:
+        return poses_to_matrices(self._a)
+
+    def as_xyzq(self) -> np.ndarray:
+        return poses_to_xyzq(self._a)
+
+    def __len__(self):
+        return self._a.shape[0]
+
+    def __getitem__(self, k):
+        if isinstance(k, (int, np.integer)):
+            return _pose_record(self._a, int(k))
+        return PoseArray(self._a[k])
+
+    def __iter__(self):
+        return (_pose_record(self._a, k) for k in range(len(self)))
+
+    def compose(self, other) -> "PoseArray":
+        """self[k] ⊕ other[k] (`rigid_pose3d_compose_from_n`); one Pose3D is used for every k."""
+        b = other._a if isinstance(other, PoseArray) else np.repeat(pose_array([other]), len(self)) \
+            if isinstance(other, Pose3D) else None
+        if b is None:
+            return NotImplemented
+        return PoseArray(compose_n(self._a, b))
+
+    __matmul__ = compose
+
+    def __rmatmul__(self, other):
+        if isinstance(other, Pose3D):
+            return PoseArray(compose_n(np.repeat(pose_array([other]), len(self)), self._a))
+        return NotImplemented
+
+    def inverse(self) -> "PoseArray":
+        """Each pose's inverse (`rigid_pose3d_inverse`)."""
+        return PoseArray([p.inverse() for p in self])
+
+    def transform_points(self, points) -> np.ndarray:
+        """Point k moved by pose k, (N, 3) (`rigid_pose3d_compose_point`)."""
+        pts = f64(points, (len(self), 3), "points")
+        return np.array([p.compose_point(x) for p, x in zip(self, pts)]).reshape(-1, 3)
+
+    def __repr__(self):
+        return f"PoseArray({len(self)} poses)"
+
+    def __reduce__(self):
+        return (PoseArray, (self._a.copy(),))
+
+
+def _pose_record(a: np.ndarray, k: int) -> Pose3D:
+    """Record k of a POSE3D_DTYPE array as a Pose3D, as it is (checked readable)."""
+    if not -a.shape[0] <= k < a.shape[0]:
+        raise IndexError("pose index out of range")
+    rec = np.ascontiguousarray(a[k:k + 1] if k >= 0 else a[k:k + 1 or None])
+    return _pose3d_record(rec.tobytes())
+
+
 class PoseInterpolator:
     """MRPT `CPose3DInterpolator` over a time-sorted array of stamped poses:
     `times` (N, s) and `poses` (N Pose3D, or an (N, 6) array of x y z yaw pitch

@@ -620,3 +620,43 @@ def test_matmul_is_composition():
     assert np.allclose(a @ np.array([1.0, 2.0, 3.0]), a + np.array([1.0, 2.0, 3.0]))
     qa, qb = a.to_quat(), b.to_quat()
     assert np.allclose((qa @ qb).as_matrix(), (a @ b).as_matrix(), atol=1e-14)
+
+
+def test_pose_array():
+    rng = np.random.default_rng(9)
+    poses = [rigid.Pose3D(*rng.uniform(-5, 5, 3), *rng.uniform(-1, 1, 3)) for _ in range(50)]
+    a = rigid.PoseArray(poses)
+    assert len(a) == 50 and repr(a) == "PoseArray(50 poses)"
+    assert a[3].as_vector().tolist() == poses[3].as_vector().tolist()  # cached angles kept
+    assert a[-1].as_vector().tolist() == poses[-1].as_vector().tolist()
+    assert len(a[10:20]) == 10 and len(a[np.array([1, 4, 9])]) == 3
+    with pytest.raises(IndexError):
+        a[50]
+    m = a.as_matrices()
+    assert m.shape == (50, 4, 4)
+    b = rigid.PoseArray.from_matrices(m)
+    assert np.allclose(b.as_matrices(), m, atol=0)
+    q = rigid.PoseArray.from_xyzq(a.as_xyzq())
+    assert np.allclose(q.as_matrices(), m, atol=1e-14)
+    # Composition element by element, and with one pose on either side.
+    c = a @ b
+    for k in (0, 17, 49):
+        assert np.allclose(c[k].as_matrix(), poses[k].as_matrix() @ poses[k].as_matrix(), atol=1e-12)
+    p = rigid.Pose3D(1, 0, 0, 0.5, 0, 0)
+    assert np.allclose((a @ p)[5].as_matrix(), (poses[5] @ p).as_matrix(), atol=1e-14)
+    assert np.allclose((p @ a)[5].as_matrix(), (p @ poses[5]).as_matrix(), atol=1e-14)
+    inv = a.inverse()
+    assert np.allclose((a @ inv).as_matrices(), np.eye(4), atol=1e-12)
+    pts = rng.uniform(-1, 1, (50, 3))
+    assert np.allclose(a.transform_points(pts)[7], poses[7].compose_point(pts[7]))
+    assert pickle.loads(pickle.dumps(a)).as_matrices().tolist() == m.tolist()
+    with pytest.raises(ValueError):
+        a @ rigid.PoseArray(poses[:3])
+    with pytest.raises(TypeError):
+        rigid.PoseArray([1, 2, 3])
+    bad = m.copy()
+    bad[0, 0, 0] = 2
+    with pytest.raises(rigid.NotARotationError):
+        rigid.PoseArray(bad)
+    with pytest.raises(TypeError):
+        np.float64(1) + a
