@@ -1,6 +1,7 @@
 """Property tests (hypothesis): group axioms, exp/log round trips, every
-Jacobian the package returns against central differences, and Gaussian
-composition against Monte Carlo."""
+Jacobian the package returns against central differences, Gaussian
+composition against Monte Carlo, PoseArray against its poses, and solved
+chains against their exact measurements."""
 import math
 
 import numpy as np
@@ -169,3 +170,38 @@ def test_gaussian_composition_against_monte_carlo():
     # 6D → 7D → 6D keeps the Gaussian
     back = g.to_quat().to_pose3d()
     assert np.allclose(back.cov, g.cov, atol=1e-12) and close(back.mean, g.mean, 1e-12)
+
+
+@given(st.lists(poses(), min_size=1, max_size=12), poses())
+def test_pose_array_agrees_with_its_poses(ps, b):
+    import pickle
+
+    a = rigid.PoseArray(ps)
+    assert all(x.as_vector().tolist() == p.as_vector().tolist() for x, p in zip(a, ps))
+    for k, p in enumerate(ps):
+        assert close((a @ b)[k], p + b, 1e-12) and close((b @ a)[k], b + p, 1e-12)
+        assert close((a @ a.inverse())[k], rigid.Pose3D(), 1e-9)
+    assert np.allclose(rigid.PoseArray.from_matrices(a.as_matrices()).as_matrices(), a.as_matrices(), atol=0)
+    back = pickle.loads(pickle.dumps(a))
+    assert back.records.tobytes() == a.records.tobytes()
+
+
+@given(st.lists(poses(), min_size=2, max_size=8))
+def test_a_solved_chain_matches_its_measurements(ps):
+    # A chain whose measurements are the true relative poses, from a perturbed
+    # start: the optimum is the truth (the first pose fixed), cost 0.
+    p = rigid.Problem()
+    info = rigid.information_from_sigmas(0.1, 0.05)
+    for k, x in enumerate(ps):
+        p.add_pose(x if k == 0 else x + rigid.Pose3D(0.05, -0.03, 0.02, 0.02, -0.01, 0.015), fixed=(k == 0))
+    for k in range(len(ps) - 1):
+        p.add_between(k, k + 1, ps[k + 1] - ps[k], info)
+    s = p.optimize(method="lm", initialization=None, max_iterations=100)
+    assert s.final_cost < 1e-14 and s.final_cost <= s.initial_cost
+    for k, x in enumerate(ps):
+        assert close(p.pose(k), x, 1e-6)
+    # The marginals are symmetric positive definite.
+    m = p.marginals(range(1, len(ps)))
+    for k in range(1, len(ps)):
+        assert np.allclose(m[k], m[k].T, atol=1e-12 * np.abs(m[k]).max())
+        assert np.all(np.linalg.eigvalsh(m[k]) > 0)
