@@ -436,16 +436,22 @@ pub fn spd_quadratic_form<const N: usize>(
     d: &nalgebra::SVector<f64, N>,
 ) -> Result<f64, CovarianceError> {
     let l = cholesky_spd(&c.symmetric_part())?;
+    let q: f64 = forward_substitute(&l, |j| d[j]).iter().map(|v| v * v).sum();
+    if q.is_finite() { Ok(q) } else { Err(CovarianceError::Singular) }
+}
+
+/// y with L·y = d for a lower-triangular `l` (Cholesky's), d(j) the j-th entry.
+#[inline(always)]
+fn forward_substitute<const N: usize>(l: &[[f64; N]; N], d: impl Fn(usize) -> f64) -> [f64; N] {
     let mut y = [0.0f64; N];
     for j in 0..N {
-        let mut v = d[j];
+        let mut v = d(j);
         for (lk, yk) in l[j][..j].iter().zip(&y[..j]) {
             v -= lk * yk;
         }
         y[j] = v / l[j][j];
     }
-    let q: f64 = y.iter().map(|v| v * v).sum();
-    if q.is_finite() { Ok(q) } else { Err(CovarianceError::Singular) }
+    y
 }
 
 /// Whether λ_min(S) > `ratio`·λ_max(S) is certain for a symmetric `S`
@@ -453,19 +459,15 @@ pub fn spd_quadratic_form<const N: usize>(
 /// 1/tr(S⁻¹) > ratio·tr(S), as λ_min ≥ 1/tr(S⁻¹) and λ_max ≤ tr(S). False
 /// says nothing (the eigenvalues then decide).
 pub fn eigenvalue_ratio_above<const N: usize>(s: &SMatrix<f64, N, N>, ratio: f64) -> bool {
-    let Ok(l) = cholesky_spd(s) else { return false };
+    cholesky_spd(s).is_ok_and(|l| factor_ratio_above(&l, s, ratio))
+}
+
+/// [`eigenvalue_ratio_above`] from `S`'s Cholesky factor `l`.
+fn factor_ratio_above<const N: usize>(l: &[[f64; N]; N], s: &SMatrix<f64, N, N>, ratio: f64) -> bool {
     // tr(S⁻¹) = ‖L⁻¹‖²_F: the columns of L⁻¹ by forward substitution.
     let mut tr_inv = 0.0;
     for k in 0..N {
-        let mut y = [0.0f64; N];
-        for j in k..N {
-            let mut v = if j == k { 1.0 } else { 0.0 };
-            for m in k..j {
-                v -= l[j][m] * y[m];
-            }
-            y[j] = v / l[j][j];
-            tr_inv += y[j] * y[j];
-        }
+        tr_inv += forward_substitute(l, |j| if j == k { 1.0 } else { 0.0 }).iter().map(|v| v * v).sum::<f64>();
     }
     let tr = (0..N).map(|i| s[(i, i)]).sum::<f64>();
     tr_inv.is_finite() && tr.is_finite() && 1.0 / tr_inv > ratio * tr
@@ -479,17 +481,17 @@ pub fn normal_pdf<const N: usize>(
     d: &nalgebra::SVector<f64, N>,
     scaled: bool,
 ) -> Result<f64, CovarianceError> {
-    let l = cholesky_spd(&c.symmetric_part())?;
-    let mut y = [0.0f64; N];
-    for j in 0..N {
-        let mut v = d[j];
-        for (lk, yk) in l[j][..j].iter().zip(&y[..j]) {
-            v -= lk * yk;
-        }
-        y[j] = v / l[j][j];
-    }
+    normal_pdf_of_factor(&cholesky_spd(&c.symmetric_part())?, d, scaled)
+}
+
+/// [`normal_pdf`] from the Cholesky factor `l` of C's symmetric part.
+fn normal_pdf_of_factor<const N: usize>(
+    l: &[[f64; N]; N],
+    d: &nalgebra::SVector<f64, N>,
+    scaled: bool,
+) -> Result<f64, CovarianceError> {
     let log_det = 2.0 * ln_product((0..N).map(|j| l[j][j]));
-    let q: f64 = y.iter().map(|v| v * v).sum();
+    let q: f64 = forward_substitute(l, |j| d[j]).iter().map(|v| v * v).sum();
     let e = -0.5 * q;
     if scaled {
         return Ok(e.exp());

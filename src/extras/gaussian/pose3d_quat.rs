@@ -140,16 +140,19 @@ impl Pose3DQuatGaussian {
         // Rank-deficient within the covariance tolerance (a converted 7x7 has
         // rank 6 up to rounding, which a Cholesky pivot test can miss): the
         // eigenvalues decide, unless the trace bound already rules it out.
+        // One Cholesky factor serves the bound and the density.
         let tol = crate::tolerance::COVARIANCE_TOLERANCE;
-        if !crate::gaussian::eigenvalue_ratio_above(&self.cov.symmetric_part(), 2.0 * tol) {
-            let e = nalgebra::SymmetricEigen::new(self.cov.symmetric_part()).eigenvalues;
+        let s = self.cov.symmetric_part();
+        let factor = super::cholesky_spd(&s);
+        if !factor.as_ref().is_ok_and(|l| super::factor_ratio_above(l, &s, 2.0 * tol)) {
+            let e = nalgebra::SymmetricEigen::new(s).eigenvalues;
             let (lo, hi) = e.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
             if lo <= tol * hi {
                 return Err(CovarianceError::Singular);
             }
         }
         let d = pose3d_quat_vector(x) - pose3d_quat_vector(&self.mean);
-        crate::gaussian::normal_pdf(&self.cov, &d, scaled)
+        super::normal_pdf_of_factor(&factor?, &d, scaled)
     }
 }
 
