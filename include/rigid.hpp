@@ -722,8 +722,6 @@ class CVectorDynamic : public Eigen::Matrix<T, Eigen::Dynamic, 1>, public Matrix
     resize(std::size_t(this->size()) + 1);
     (*this)[this->size() - 1] = v;
   }
-  /** Sets every entry to `v` (MRPT `assign`). */
-  void assign(std::size_t n, T v) { *this = CVectorDynamic(n, v); }
   using Base::operator+;
   using Base::operator-;
   using Base::operator*;
@@ -3413,13 +3411,12 @@ class Problem {
   Problem(const Problem&) = delete;
   Problem& operator=(const Problem&) = delete;
   /** Takes `o`'s handle; `o` is left empty (every call on it throws NULL_ARGUMENT). */
-  Problem(Problem&& o) noexcept : p_(o.p_), vector_dims_(std::move(o.vector_dims_)) { o.p_ = nullptr; }
+  Problem(Problem&& o) noexcept : p_(o.p_) { o.p_ = nullptr; }
   /** Takes `o`'s handle, freeing this one's. */
   Problem& operator=(Problem&& o) noexcept {
     if (this != &o) {
       rigid_problem_free(p_);
       p_ = o.p_;
-      vector_dims_ = std::move(o.vector_dims_);
       o.p_ = nullptr;
     }
     return *this;
@@ -3460,7 +3457,6 @@ class Problem {
   std::size_t add_vector(const std::vector<double>& values, bool fixed = false) {
     std::size_t id = 0;
     check(rigid_problem_add_vector(p_, values.data(), values.size(), fixed ? 1 : 0, &id));
-    vector_dims_.emplace_back(id, values.size());
     return id;
   }
   /** Fixes or frees variable `id` (`rigid_problem_set_fixed`). */
@@ -3610,10 +3606,8 @@ class Problem {
     check(rigid_problem_variable(p_, id, &kind, &fixed, &file_id));
     if (kind == RIGID_VARIABLE_POSE) return 6;
     if (kind == RIGID_VARIABLE_POINT) return 3;
-    for (const auto& v : vector_dims_)
-      if (v.first == id) return v.second;
-    // A vector added through the C handle: the length rigid_problem_vector accepts.
-    for (std::size_t d = 1; d <= 64; d++) {
+    // A vector (1 to 6 entries): the length rigid_problem_vector accepts.
+    for (std::size_t d = 1; d <= 6; d++) {
       std::vector<double> v(d);
       if (rigid_problem_vector(p_, id, v.data(), d) == RIGID_STATUS_OK) return d;
     }
@@ -3635,7 +3629,6 @@ class Problem {
     }
   };
   rigid_problem* p_ = nullptr;
-  std::vector<std::pair<std::size_t, std::size_t>> vector_dims_;  // (id, length) of add_vector
 };
 
 }  // namespace solver

@@ -6,7 +6,7 @@ public benchmark files. Every status other than OK raises its RigidError."""
 from __future__ import annotations
 
 import os
-from typing import Callable, Dict, Iterable, List, Optional, Sequence, Union
+from typing import Callable, Dict, Iterable, List, Optional, Union
 
 import numpy as np
 
@@ -115,7 +115,6 @@ class Problem:
             check("rigid_problem_new", lib.rigid_problem_new(p))
             _handle = p[0]
         self._p = ffi.gc(_handle, lib.rigid_problem_free)
-        self._dims: Dict[int, int] = {}
 
     # -- files ---------------------------------------------------------------
     @classmethod
@@ -161,7 +160,6 @@ class Problem:
         v = np.ascontiguousarray(values, dtype=np.float64).ravel()
         out = ffi.new("size_t *")
         check("rigid_problem_add_vector", lib.rigid_problem_add_vector(self._p, ptr(v), v.shape[0], int(fixed), out))
-        self._dims[out[0]] = v.shape[0]
         return out[0]
 
     def set_fixed(self, id: int, fixed: bool = True) -> None:
@@ -349,9 +347,7 @@ class Problem:
             return 6
         if kind[0] == lib.RIGID_VARIABLE_POINT:
             return 3
-        if id in self._dims:
-            return self._dims[id]
-        probe = np.empty(6)  # a vector made through the C handle: the length it accepts
+        probe = np.empty(6)  # a vector (1 to 6 entries): the length rigid_problem_vector accepts
         for d in range(1, 7):
             if lib.rigid_problem_vector(self._p, id, ptr(probe), d) == 0:
                 return d

@@ -1249,8 +1249,7 @@ pub unsafe extern "C" fn rigid_information_from_covariance(cov: *const f64, n: s
 /// C⁻¹ of the leading N x N block of `m` (a covariance), padded to 6x6.
 fn inverse_of<const N: usize>(m: &crate::se3::Mat6) -> FfiResult<crate::se3::Mat6> {
     let c: nalgebra::SMatrix<f64, N, N> = m.fixed_view::<N, N>(0, 0).into_owned();
-    super::guard::finite(c.as_slice())?;
-    crate::gaussian::check_covariance(&c).map_err(|_| RIGID_STATUS_NOT_SYMMETRIC_PSD)?;
+    crate::gaussian::check_covariance(&c).map_err(|e| super::pdf_types::covariance_status(e, &[&c]))?;
     let inv = crate::gaussian::spd_inverse(&c).map_err(|_| RIGID_STATUS_SINGULAR)?;
     let mut out = crate::se3::Mat6::zeros();
     out.fixed_view_mut::<N, N>(0, 0).copy_from(&inv);
