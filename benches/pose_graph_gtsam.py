@@ -53,7 +53,7 @@ def main() -> int:
     seconds = time.perf_counter() - t0
     write_vertices(result, out)
     kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    print(f"gtsam-{mode} {optimizer.iterations()} {seconds:.4f} {kib}")
+    print(f"gtsam-{mode} {optimizer.iterations()} {seconds:.6f} {kib}")
     return 0
 
 

@@ -443,6 +443,6 @@ int main(int argc, char** argv) {
   else if (who == "ceres") r = run_ceres(text, argc > conv + 1 ? argv[conv + 1] : "amd");
   else if (who == "eval" && argc > 3) r = read_solution(argv[3]);
   else return 2;
-  std::printf("%s %.12g %d %.4f %ld\n", who.c_str(), rigid_chi2(text, r.est), r.iterations, r.seconds, r.kib);
+  std::printf("%s %.12g %d %.6f %ld\n", who.c_str(), rigid_chi2(text, r.est), r.iterations, r.seconds, r.kib);
   return 0;
 }

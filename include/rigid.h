@@ -970,8 +970,7 @@ typedef struct rigid_solver_summary {
    */
   size_t unknowns;
   /**
-   * Entries of the sparse Cholesky factor (0 when factored densely, at
-   * 60 unknowns or fewer).
+   * Entries of the Cholesky factor.
    */
   size_t factor_entries;
   /**

@@ -53,13 +53,13 @@ fn scene(n_poses: usize, n_points: usize, seed: u64) -> (Problem, Vec<Pose3D>, u
 #[test]
 fn points_and_pixels_reach_the_noise_floor() {
     for (poses, points) in [(3, 8), (6, 60)] {
-        // 3 poses, 8 points: 36 unknowns, dense; 6 and 60: 210, sparse.
+        // 3 poses, 8 points: 36 unknowns; 6 and 60: 210.
         let (mut p, truth, dof) = scene(poses, points, 2100 + poses as u64);
         let s = p.optimize(&Options::default()).unwrap();
         let chi2 = 2.0 * s.final_cost;
         assert!((chi2 - dof as f64).abs() < 4.0 * (2.0 * dof as f64).sqrt(), "{poses}: χ² {chi2} dof {dof}");
         assert!(matches!(s.stop, Stop::Cost | Stop::Gradient | Stop::Step), "{:?}", s.stop);
-        assert_eq!(s.factor_entries == 0, s.unknowns <= rigid::solver::DENSE_MAX);
+        assert!(s.factor_entries >= s.unknowns);
         for (k, x) in truth.iter().enumerate() {
             assert!(se3::log(&x.inverse_compose(&pose_of(&p, k))).amax() < 0.02);
         }

@@ -258,8 +258,7 @@ pub struct rigid_solver_summary {
     pub rank_deficient: i32,
     /// Unknowns of the normal equations.
     pub unknowns: size_t,
-    /// Entries of the sparse Cholesky factor (0 when factored densely, at
-    /// 60 unknowns or fewer).
+    /// Entries of the Cholesky factor.
     pub factor_entries: size_t,
     /// Numeric factorizations of H (the initialization's not counted):
     /// fewer than the iterations where the dogleg re-uses a factor after a

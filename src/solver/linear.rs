@@ -1,11 +1,12 @@
 //! The normal equations of the solver: the unknowns of the free variables,
 //! the pattern of the lower triangle of H in compressed columns, built once
 //! per solve from the pairs of variables the factors join, and its Cholesky
-//! factorization, dense at [`DENSE_MAX`] unknowns or fewer, else faer's
-//! sparse one (AMD ordering of the variables' blocks, the symbolic analysis
-//! once per pattern, simplicial for small systems, supernodal above).
+//! factorization on an AMD ordering of the variables' blocks, the symbolic
+//! analysis once per pattern: by variable blocks below [`BLOCKS_MAX`]
+//! unknowns, faer's supernodal one above.
 #![forbid(unsafe_code)]
 
+use super::blocks::{BlockCholesky, Pattern};
 use crate::se3::{Mat6, Vec6};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::perm::PermRef;
@@ -17,15 +18,9 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Par, Side};
 use nalgebra::DMatrix;
 
-/// Systems of at most this many unknowns (10 poses) are factored densely.
-pub const DENSE_MAX: usize = 60;
-/// Sparse systems below this many unknowns (50 poses) are factored column
-/// by column (simplicial): twice as fast as dense at 156 unknowns
-/// (pose3example-grid) and without the supernodal kernels' code and buffers,
-/// whose memory would put rigid's peak RSS above Ceres's there; above it the
-/// supernodal factorization is faster (smallGrid3D, 750 unknowns: 3.2 ms
-/// against 7).
-const SIMPLICIAL_MAX: usize = 300;
+/// Systems below this many unknowns are factored by variable blocks
+/// ([`BlockCholesky`]), above it by faer's supernodes.
+pub const BLOCKS_MAX: usize = 300;
 
 /// The unknowns of a problem and the pattern of the lower triangle of H in
 /// compressed columns: free variable k owns columns `column[k]..+dims[k]`;
@@ -128,11 +123,11 @@ impl Layout {
         (vec![0.0; self.pattern.row_idx().len()], vec![0.0; self.dim])
     }
 
-    /// The fill-reducing ordering of the unknowns: AMD on the graph of the
-    /// blocks (a variable's unknowns stay together, and the graph is up to
-    /// 36 times smaller than the scalar one), each block's unknowns in
-    /// order. (forward, inverse); None when its memory cannot be had.
-    fn ordering(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+    /// The fill-reducing ordering of the free variables: AMD on the graph
+    /// of the blocks (a variable's unknowns stay together, and the graph is
+    /// up to 36 times smaller than the scalar one), as indices of `free`;
+    /// None when its memory cannot be had.
+    fn block_ordering(&self) -> Option<Vec<usize>> {
         let nb = self.free.len();
         let mut bperm = vec![0; nb];
         let mut bperm_inv = vec![0; nb];
@@ -146,8 +141,14 @@ impl Layout {
             MemStack::new(&mut mem),
         )
         .ok()?;
+        Some(bperm)
+    }
+
+    /// The block ordering as one of the unknowns, each block's unknowns in
+    /// order: (forward, inverse).
+    fn ordering(&self) -> Option<(Vec<usize>, Vec<usize>)> {
         let mut perm = Vec::with_capacity(self.dim);
-        for &b in &bperm {
+        for b in self.block_ordering()? {
             let k = self.free[b];
             let c = self.column[k].unwrap_or(0);
             perm.extend(c..c + self.dims[k]);
@@ -229,19 +230,21 @@ impl Layout {
     }
 }
 
-/// The factorization of a pattern: dense below [`DENSE_MAX`] unknowns, else
-/// faer's symbolic sparse Cholesky (AMD ordering), computed once, with the
+/// The factorization of a pattern: by variable blocks ([`BlockCholesky`])
+/// below [`BLOCKS_MAX`] unknowns, else faer's supernodal one, both on the
+/// AMD ordering of the blocks; the symbolic analysis once, with the
 /// factor's entries and the scratch memory kept for every numeric
 /// factorization of the solve.
 pub(super) struct Solver {
     kind: Kind,
     /// The numeric factorizations so far, failed ones included.
     pub factorizations: usize,
+    /// The factor holds the last call's factorization, which succeeded.
+    factored: bool,
 }
 
 enum Kind {
-    /// The last successful factorization.
-    Dense(Option<nalgebra::Cholesky<f64, nalgebra::Dyn>>),
+    Blocks(Box<BlockCholesky>),
     Sparse(Box<Sparse>),
 }
 
@@ -249,51 +252,58 @@ pub(super) struct Sparse {
     symbolic: SymbolicCholesky<usize>,
     l: Vec<f64>,
     scratch: MemBuffer,
-    /// `l` holds the factor of the last call, which succeeded.
-    factored: bool,
 }
 
 pub(super) enum Factorization<'a> {
-    Dense(&'a nalgebra::Cholesky<f64, nalgebra::Dyn>),
+    Blocks(&'a mut BlockCholesky),
     Sparse(&'a SymbolicCholesky<usize>, &'a [f64], &'a mut MemBuffer),
 }
 
 impl Solver {
-    /// None when the symbolic analysis of a large pattern fails (its factor
-    /// does not fit in memory): no dense fallback of that size.
+    /// None when the symbolic analysis fails (the factor does not fit in
+    /// memory).
     pub fn new(layout: &Layout) -> Option<Solver> {
-        if layout.dim <= DENSE_MAX {
-            return Some(Solver { kind: Kind::Dense(None), factorizations: 0 });
-        }
-        let (perm, perm_inv) = layout.ordering()?;
-        let symbolic = factorize_symbolic_cholesky(
-            layout.pattern.as_ref(),
-            Side::Lower,
-            SymmetricOrdering::Custom(PermRef::new_checked(&perm, &perm_inv, layout.dim)),
-            CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: if layout.dim < SIMPLICIAL_MAX {
-                    SupernodalThreshold::FORCE_SIMPLICIAL
-                } else {
-                    SupernodalThreshold::FORCE_SUPERNODAL
+        let kind = if layout.dim < BLOCKS_MAX {
+            let order = layout.block_ordering()?;
+            let dims: Vec<usize> = layout.free.iter().map(|&k| layout.dims[k]).collect();
+            let pattern = Pattern {
+                dims: &dims,
+                order: &order,
+                block_ptr: layout.blocks.col_ptr(),
+                block_rows: layout.blocks.row_idx(),
+                col_ptr: layout.pattern.col_ptr(),
+                row_idx: layout.pattern.row_idx(),
+            };
+            Kind::Blocks(Box::new(BlockCholesky::new(&pattern)?))
+        } else {
+            let (perm, perm_inv) = layout.ordering()?;
+            let symbolic = factorize_symbolic_cholesky(
+                layout.pattern.as_ref(),
+                Side::Lower,
+                SymmetricOrdering::Custom(PermRef::new_checked(&perm, &perm_inv, layout.dim)),
+                CholeskySymbolicParams {
+                    supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                    ..Default::default()
                 },
-                ..Default::default()
-            },
-        )
-        .ok()?;
-        let l = vec![0.0; symbolic.len_val()];
-        let scratch = MemBuffer::try_new(
-            symbolic
-                .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
-                .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
-        )
-        .ok()?;
-        let sparse = Sparse { symbolic, l, scratch, factored: false };
-        Some(Solver { kind: Kind::Sparse(Box::new(sparse)), factorizations: 0 })
+            )
+            .ok()?;
+            let mut l = Vec::new();
+            l.try_reserve_exact(symbolic.len_val()).ok()?;
+            l.resize(symbolic.len_val(), 0.0);
+            let scratch = MemBuffer::try_new(
+                symbolic
+                    .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
+                    .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
+            )
+            .ok()?;
+            Kind::Sparse(Box::new(Sparse { symbolic, l, scratch }))
+        };
+        Some(Solver { kind, factorizations: 0, factored: false })
     }
 
     pub fn factor_entries(&self) -> usize {
         match &self.kind {
-            Kind::Dense(_) => 0,
+            Kind::Blocks(b) => b.len(),
             Kind::Sparse(s) => s.l.len(),
         }
     }
@@ -302,32 +312,11 @@ impl Solver {
     /// not positive definite.
     pub fn factor(&mut self, layout: &Layout, values: &[f64]) -> Option<Factorization<'_>> {
         self.factorizations += 1;
-        match &mut self.kind {
-            Kind::Dense(last) => {
-                // The last factor's memory, refilled: no allocation (and no
-                // fresh pages to fault in) after the first.
-                let mut m = match last.take() {
-                    Some(c) => {
-                        let mut m = c.unpack_dirty();
-                        m.fill(0.0);
-                        m
-                    }
-                    None => DMatrix::zeros(layout.dim, layout.dim),
-                };
-                for c in 0..layout.dim {
-                    let span = layout.pattern.col_ptr()[c]..layout.pattern.col_ptr()[c + 1];
-                    for (&r, &v) in layout.pattern.row_idx()[span.clone()].iter().zip(&values[span]) {
-                        m[(r, c)] = v;
-                        m[(c, r)] = v;
-                    }
-                }
-                *last = m.cholesky();
-                last.as_ref().map(Factorization::Dense)
-            }
+        self.factored = match &mut self.kind {
+            Kind::Blocks(b) => b.factor(values),
             Kind::Sparse(s) => {
-                let Sparse { symbolic, l, scratch, factored } = &mut **s;
+                let Sparse { symbolic, l, scratch } = &mut **s;
                 let a = SparseColMatRef::new(layout.pattern.as_ref(), values);
-                *factored = false;
                 symbolic
                     .factorize_numeric_llt(
                         l,
@@ -338,57 +327,62 @@ impl Solver {
                         MemStack::new(scratch),
                         Default::default(),
                     )
-                    .ok()?;
-                *factored = true;
-                Some(Factorization::Sparse(symbolic, l, scratch))
+                    .is_ok()
             }
-        }
+        };
+        self.last()
     }
 
     /// The factorization of the last call to [`Solver::factor`]; None when
     /// it failed or there was none.
     pub fn last(&mut self) -> Option<Factorization<'_>> {
-        match &mut self.kind {
-            Kind::Dense(last) => last.as_ref().map(Factorization::Dense),
-            Kind::Sparse(s) => {
-                let Sparse { symbolic, l, scratch, factored } = &mut **s;
-                factored.then_some(Factorization::Sparse(symbolic, l, scratch))
-            }
+        if !self.factored {
+            return None;
         }
+        Some(match &mut self.kind {
+            Kind::Blocks(b) => Factorization::Blocks(b),
+            Kind::Sparse(s) => {
+                let Sparse { symbolic, l, scratch } = &mut **s;
+                Factorization::Sparse(symbolic, l, scratch)
+            }
+        })
     }
 }
 
 impl Factorization<'_> {
-    fn sparse_solve(symbolic: &SymbolicCholesky<usize>, l: &[f64], scratch: &mut MemBuffer, rhs: &mut faer::Mat<f64>) {
-        LltRef::new(symbolic, l).solve_in_place_with_conj(Conj::No, rhs.as_mut(), Par::Seq, MemStack::new(scratch));
+    /// The columns of `x` (n x k), each replaced by H⁻¹ times it.
+    fn solve_in_place(&mut self, x: &mut DMatrix<f64>) {
+        match self {
+            Factorization::Blocks(b) => {
+                for mut c in x.column_iter_mut() {
+                    b.solve(c.as_mut_slice());
+                }
+            }
+            Factorization::Sparse(symbolic, l, scratch) => {
+                let mut rhs = faer::Mat::from_fn(x.nrows(), x.ncols(), |r, k| x[(r, k)]);
+                LltRef::new(symbolic, l).solve_in_place_with_conj(
+                    Conj::No,
+                    rhs.as_mut(),
+                    Par::Seq,
+                    MemStack::new(scratch),
+                );
+                let n = x.nrows();
+                x.iter_mut().enumerate().for_each(|(i, v)| *v = rhs[(i % n, i / n)]);
+            }
+        }
     }
 
     /// H⁻¹·b; None when the solution is not finite.
     pub fn solve(&mut self, b: &[f64]) -> Option<Vec<f64>> {
-        let x: Vec<f64> = match self {
-            Factorization::Dense(c) => c.solve(&nalgebra::DVector::from_column_slice(b)).as_slice().to_vec(),
-            Factorization::Sparse(symbolic, l, scratch) => {
-                let mut rhs = faer::Mat::from_fn(b.len(), 1, |i, _| b[i]);
-                Self::sparse_solve(symbolic, l, scratch, &mut rhs);
-                (0..b.len()).map(|i| rhs[(i, 0)]).collect()
-            }
-        };
-        x.iter().all(|v| v.is_finite()).then_some(x)
+        let mut x = DMatrix::from_column_slice(b.len(), 1, b);
+        self.solve_in_place(&mut x);
+        x.iter().all(|v| v.is_finite()).then(|| x.data.into())
     }
 
     /// The columns a..a+d of H⁻¹ (n x d).
-    pub fn solve_block(&mut self, a: usize, d: usize) -> DMatrix<f64> {
-        match self {
-            Factorization::Dense(c) => {
-                let n = c.l_dirty().nrows();
-                c.solve(&DMatrix::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 }))
-            }
-            Factorization::Sparse(symbolic, l, scratch) => {
-                let n = symbolic.nrows();
-                let mut rhs = faer::Mat::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 });
-                Self::sparse_solve(symbolic, l, scratch, &mut rhs);
-                DMatrix::from_fn(n, d, |r, k| rhs[(r, k)])
-            }
-        }
+    pub fn solve_block(&mut self, n: usize, a: usize, d: usize) -> DMatrix<f64> {
+        let mut x = DMatrix::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 });
+        self.solve_in_place(&mut x);
+        x
     }
 }

@@ -14,9 +14,8 @@
 //!
 //! The normal equations `H δ = −g` are assembled in the lower triangle of a
 //! sparse matrix whose pattern is computed once per solve and factored by
-//! `linear`: faer's sparse Cholesky (simplicial for small systems,
-//! supernodal above) on an AMD ordering of the variables' blocks, dense at
-//! [`DENSE_MAX`] unknowns or fewer.
+//! `linear` on an AMD ordering of the variables' blocks: by variable blocks
+//! below [`BLOCKS_MAX`] unknowns, by faer's supernodal Cholesky above.
 #![forbid(unsafe_code)]
 
 use crate::camera::{Pinhole, Vec2};
@@ -28,6 +27,7 @@ use linear::{Layout, Solver};
 use nalgebra::{DMatrix, Matrix2};
 use std::time::Instant;
 
+mod blocks;
 pub mod estimation;
 pub mod factor;
 pub mod factors;
@@ -38,7 +38,7 @@ pub mod pose_graph;
 
 pub use factor::Residual;
 pub use initialize::initialize;
-pub use linear::DENSE_MAX;
+pub use linear::BLOCKS_MAX;
 
 pub type Mat2 = Matrix2<f64>;
 
@@ -989,7 +989,10 @@ impl Problem {
         g.fill(0.0);
         for (k, f) in self.factors.iter().enumerate() {
             let Some((r, j)) = f.residual.linearize(x, options.increment) else { continue };
-            let w = f.kernel(options.robust).rho(r.dot(&(f.information * r))).1;
+            let w = match f.kernel(options.robust) {
+                Robust::None => 1.0,
+                kernel => kernel.rho(r.dot(&(f.information * r))).1,
+            };
             let sums = (&mut *h, &mut *g);
             match f.residual.dim() {
                 1 => accumulate::<1>(layout, sums, f, k, w, &r, &j),
@@ -1029,7 +1032,7 @@ impl Problem {
             .map(|&k| {
                 layout.column[k].map(|a| {
                     let d = self.values[k].dim();
-                    let block = chol.solve_block(a, d);
+                    let block = chol.solve_block(layout.dim, a, d);
                     DMatrix::from_fn(d, d, |r, c| 0.5 * (block[(a + r, c)] + block[(a + c, r)]))
                 })
             })
