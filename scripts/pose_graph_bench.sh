@@ -136,7 +136,8 @@ for g in order:
         t = statistics.median(r[2] for r in rs)
         mem = statistics.median(r[3] for r in rs) / 1024
         above = (chi2 - best) / best
-        table.append(f"| {g} | {label} | {chi2:.10g} | {above:.1e} | {its} | {t:.3f} | {mem:.1f} | {t / base:.2f} |")
+        ts = f"{t:.3f}" if t >= 0.1 else f"{t:.6f}"
+        table.append(f"| {g} | {label} | {chi2:.10g} | {above:.1e} | {its} | {ts} | {mem:.1f} | {t / base:.2f} |")
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
 rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
 cores = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
