@@ -196,6 +196,30 @@
 #define RIGID_INITIALIZE_CHORDAL 1
 
 /**
+ * `elimination` of `rigid_solver_options`: the free points are eliminated
+ * by the Schur complement when they are at least half the unknowns
+ * (bundle adjustment), else nothing is.
+ *
+ * \ingroup solver
+ */
+#define RIGID_ELIMINATE_AUTO 0
+
+/**
+ * `elimination`: nothing is eliminated; the full normal equations.
+ *
+ * \ingroup solver
+ */
+#define RIGID_ELIMINATE_NONE 1
+
+/**
+ * `elimination`: the free points are eliminated by the Schur complement
+ * whenever there are any.
+ *
+ * \ingroup solver
+ */
+#define RIGID_ELIMINATE_POINTS 2
+
+/**
  * `robust` of `rigid_solver_options`: plain least squares.
  *
  * \ingroup solver
@@ -920,6 +944,10 @@ typedef struct rigid_solver_options {
    * Δ₀, the dogleg's first trust radius on ‖δ‖ (> 0; default 1e4).
    */
   double initial_radius;
+  /**
+   * `RIGID_ELIMINATE_AUTO` (default), `_NONE` or `_POINTS`.
+   */
+  int32_t elimination;
 } rigid_solver_options;
 
 /**

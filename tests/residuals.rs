@@ -12,10 +12,10 @@ use rigid::camera::{Pinhole, Vec2};
 use rigid::factors::Increment;
 use rigid::se3::{self, Mat6, Vec6};
 use rigid::solver::factor::{
-    Between, Linear, POSE_POINT, PointObservation, PointOnPlane, Prior, Projection, VectorPrior, local, pad, pad_vec,
-    point, pose,
+    Between, Kinds, Linear, POSE_POINT, PointObservation, PointOnPlane, Prior, Projection, Variables, VectorPrior,
+    local, pad, pad_vec, point, pose,
 };
-use rigid::solver::{Options, Problem, Residual, Variable, VariableKind, Vector};
+use rigid::solver::{Options, Problem, Residual, Variable, Vector};
 use rigid::{Pose3D, Vec3};
 
 const H: f64 = 1e-6;
@@ -121,10 +121,10 @@ impl Residual for Range {
     fn dim(&self) -> usize {
         1
     }
-    fn variables(&self) -> [Option<usize>; 2] {
-        [Some(self.pose), Some(self.point)]
+    fn variables(&self) -> Variables {
+        [Some(self.pose), Some(self.point), None]
     }
-    fn kinds(&self) -> [VariableKind; 2] {
+    fn kinds(&self) -> Kinds {
         POSE_POINT
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
@@ -134,7 +134,7 @@ impl Residual for Range {
         let (l, jx, jp) =
             rigid::factors::point_observation(pose(x, self.pose), point(x, self.point), &Vec3::zeros(), increment);
         let u = (l / l.norm()).transpose();
-        Some((self.residual(x)?, [pad(&(u * jx)), pad(&(u * jp))]))
+        Some((self.residual(x)?, [pad(&(u * jx)), pad(&(u * jp)), Mat6::zeros()]))
     }
 }
 

@@ -153,3 +153,57 @@ fn a_trial_step_behind_a_camera_is_rejected_not_fatal() {
     assert!(s.final_cost < 1e-12, "{:?}", s);
     assert!(se3::log(&pose_of(&p, cam)).amax() < 1e-6);
 }
+
+/// Every variable of `p` as one vector: poses by their 12 entries, points
+/// by 3.
+fn flat(p: &Problem) -> Vec<f64> {
+    (0..p.variable_count())
+        .flat_map(|k| match p.variable(k) {
+            Some(Variable::Pose(x)) => x.rot.iter().chain(x.t.iter()).copied().collect::<Vec<_>>(),
+            Some(Variable::Point(v)) => v.iter().copied().collect(),
+            _ => Vec::new(),
+        })
+        .collect()
+}
+
+#[test]
+fn the_schur_complement_takes_the_full_systems_steps() {
+    use rigid::solver::Elimination;
+    for (poses, points) in [(3, 8), (6, 60)] {
+        let (mut full, _, _) = scene(poses, points, 4100 + poses as u64);
+        // A fixed point (not eliminated) and a point only one pose sees.
+        let fixed = full.add_point(&Vec3::new(0.5, 0.2, 6.0), true).unwrap();
+        full.add_point_observation(1, fixed, &Vec3::new(0.1, 0.2, 6.1), &(Mat3::identity() * 100.0)).unwrap();
+        let lone = full.add_point(&Vec3::new(-0.5, 0.4, 5.0), false).unwrap();
+        full.add_point_observation(1, lone, &Vec3::new(-0.4, 0.3, 5.2), &(Mat3::identity() * 100.0)).unwrap();
+        for method in [Method::Dogleg, Method::LevenbergMarquardt, Method::GaussNewton] {
+            for iterations in [1, 2, 100] {
+                let run = |elimination| {
+                    let mut p = full.clone();
+                    let o = Options { method, elimination, max_iterations: iterations, ..Default::default() };
+                    let s = p.optimize(&o).unwrap();
+                    (p, s)
+                };
+                let (a, sa) = run(Elimination::None);
+                let (b, sb) = run(Elimination::Points);
+                assert_eq!(sa.iterations.len(), sb.iterations.len(), "{poses} {points} {method:?} {iterations}");
+                let (fa, fb) = (flat(&a), flat(&b));
+                let scale = fa.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                let diff = fa.iter().zip(&fb).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                assert!(diff <= 1e-12 * scale, "{poses} {points} {method:?} {iterations}: {diff:e}");
+                assert!((sa.final_cost - sb.final_cost).abs() <= 1e-12 * sa.final_cost);
+                // The Schur path's factor holds the reduced system, C⁻¹ and F.
+                assert!(sb.factor_entries > 0);
+            }
+        }
+        // Marginals of a pose and of points, from both paths.
+        let ids = [1, poses, lone];
+        let o = |elimination| Options { elimination, ..Default::default() };
+        let ma = full.marginal_covariances(&o(Elimination::None), &ids).unwrap();
+        let mb = full.marginal_covariances(&o(Elimination::Points), &ids).unwrap();
+        for (x, y) in ma.iter().zip(&mb) {
+            let (x, y) = (x.as_ref().unwrap(), y.as_ref().unwrap());
+            assert!((x - y).amax() <= 1e-10 * x.amax(), "{poses} {points}: {:e}", (x - y).amax());
+        }
+    }
+}

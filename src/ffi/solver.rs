@@ -23,7 +23,7 @@ use crate::factors::Increment;
 use crate::g2o::{self, Edge, InfoOrder, Information, PoseGraph, Vertex};
 use crate::pose_graph::GraphError;
 use crate::solver::{
-    self, Damping, Initialization, Mat2, Method, Options, Problem, ProblemError, Robust, Stop, Variable,
+    self, Damping, Elimination, Initialization, Mat2, Method, Options, Problem, ProblemError, Robust, Stop, Variable,
 };
 use std::ffi::{c_char, c_void};
 
@@ -73,6 +73,21 @@ pub const RIGID_INITIALIZE_NONE: i32 = 0;
 ///
 /// \ingroup solver
 pub const RIGID_INITIALIZE_CHORDAL: i32 = 1;
+/// `elimination` of `rigid_solver_options`: the free points are eliminated
+/// by the Schur complement when they are at least half the unknowns
+/// (bundle adjustment), else nothing is.
+///
+/// \ingroup solver
+pub const RIGID_ELIMINATE_AUTO: i32 = 0;
+/// `elimination`: nothing is eliminated; the full normal equations.
+///
+/// \ingroup solver
+pub const RIGID_ELIMINATE_NONE: i32 = 1;
+/// `elimination`: the free points are eliminated by the Schur complement
+/// whenever there are any.
+///
+/// \ingroup solver
+pub const RIGID_ELIMINATE_POINTS: i32 = 2;
 /// `robust` of `rigid_solver_options`: plain least squares.
 ///
 /// \ingroup solver
@@ -203,6 +218,8 @@ pub struct rigid_solver_options {
     pub initialization: i32,
     /// Δ₀, the dogleg's first trust radius on ‖δ‖ (> 0; default 1e4).
     pub initial_radius: f64,
+    /// `RIGID_ELIMINATE_AUTO` (default), `_NONE` or `_POINTS`.
+    pub elimination: i32,
 }
 
 /// One iteration: the cost F = ½Σρ(rᵀΩr) after it, ‖g‖∞ and ‖δ‖ of its
@@ -340,6 +357,7 @@ impl rigid_solver_options {
             damping: RIGID_DAMPING_MARQUARDT,
             initialization: RIGID_INITIALIZE_CHORDAL,
             initial_radius: d.initial_radius,
+            elimination: RIGID_ELIMINATE_AUTO,
         }
     }
 
@@ -371,8 +389,17 @@ impl rigid_solver_options {
             self.initialization,
             &[(RIGID_INITIALIZE_NONE, Initialization::None), (RIGID_INITIALIZE_CHORDAL, Initialization::Chordal)],
         )?;
+        let elimination = code(
+            self.elimination,
+            &[
+                (RIGID_ELIMINATE_AUTO, Elimination::Auto),
+                (RIGID_ELIMINATE_NONE, Elimination::None),
+                (RIGID_ELIMINATE_POINTS, Elimination::Points),
+            ],
+        )?;
         let max_iterations = usize::try_from(self.max_iterations).map_err(|_| bad)?;
         let o = Options {
+            elimination,
             method,
             damping,
             initialization,

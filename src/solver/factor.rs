@@ -3,10 +3,10 @@
 //! one type here with its residual, its Jacobians and its variables; the
 //! engine (assembly, kernels, gauge, marginals) needs nothing else.
 //!
-//! Residuals have at most 6 rows and join one or two variables; each
-//! Jacobian block is the residual's derivative with respect to the ⊞
-//! increment of its variable (eq. 10.6 or 10.7 for a pose, `+` for points
-//! and vectors), padded to 6x6 with zeros.
+//! Residuals have at most 6 rows and join one to [`MAX_VARIABLES`]
+//! variables; each Jacobian block is the residual's derivative with respect
+//! to the ⊞ increment of its variable (eq. 10.6 or 10.7 for a pose, `+` for
+//! points and vectors), padded to 6x6 with zeros.
 #![forbid(unsafe_code)]
 
 use super::{Variable, VariableKind};
@@ -17,10 +17,19 @@ use crate::{Pose3D, Vec3};
 use std::any::Any;
 use std::fmt::Debug;
 
-/// A residual (padded to 6 rows with zeros) and its two Jacobian blocks
-/// (rows padded likewise; columns the variable's dimension, the rest zero;
-/// the second block zero for a factor of one variable).
-pub type Linear = (Vec6, [Mat6; 2]);
+/// The most variables a factor joins.
+pub const MAX_VARIABLES: usize = 3;
+
+/// A factor's variables: the used slots first, the rest None.
+pub type Variables = [Option<usize>; MAX_VARIABLES];
+
+/// The kind of each of a factor's variables (any kind in an unused slot).
+pub type Kinds = [VariableKind; MAX_VARIABLES];
+
+/// A residual (padded to 6 rows with zeros) and its Jacobian blocks, one
+/// per variable slot (rows padded likewise; columns the variable's
+/// dimension, the rest zero; zero for an unused slot).
+pub type Linear = (Vec6, [Mat6; MAX_VARIABLES]);
 
 /// A factor kind: `r(x)` of dimension [`Residual::dim`] over the variables
 /// [`Residual::variables`], with its exact Jacobians. Derive `Clone`,
@@ -29,11 +38,10 @@ pub type Linear = (Vec6, [Mat6; 2]);
 pub trait Residual: Debug + Send + Sync + 'static {
     /// The residual's dimension, 1 to 6.
     fn dim(&self) -> usize;
-    /// The variables the residual depends on; the second None for a
-    /// factor of one variable.
-    fn variables(&self) -> [Option<usize>; 2];
+    /// The variables the residual depends on, the used slots first.
+    fn variables(&self) -> Variables;
     /// The kind each variable must be.
-    fn kinds(&self) -> [VariableKind; 2];
+    fn kinds(&self) -> Kinds;
     /// The residual at `x` (padded to 6); None where it is not defined (a
     /// point behind its camera).
     fn residual(&self, x: &[Variable]) -> Option<Vec6>;
@@ -110,7 +118,7 @@ pub fn vector(x: &[Variable], k: usize) -> &[f64] {
 }
 
 /// The kinds of a factor of a pose and a point.
-pub const POSE_POINT: [VariableKind; 2] = [VariableKind::Pose, VariableKind::Point];
+pub const POSE_POINT: Kinds = [VariableKind::Pose, VariableKind::Point, VariableKind::Point];
 
 /// Point `point` of `x` in the frame of pose `pose`: `p ⊖ X`.
 pub fn local(x: &[Variable], pose_id: usize, point_id: usize) -> Vec3 {
@@ -129,18 +137,18 @@ impl Residual for Between {
     fn dim(&self) -> usize {
         6
     }
-    fn variables(&self) -> [Option<usize>; 2] {
-        [Some(self.from), Some(self.to)]
+    fn variables(&self) -> Variables {
+        [Some(self.from), Some(self.to), None]
     }
-    fn kinds(&self) -> [VariableKind; 2] {
-        [VariableKind::Pose, VariableKind::Pose]
+    fn kinds(&self) -> Kinds {
+        [VariableKind::Pose; MAX_VARIABLES]
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
         Some(factors::between_residual(pose(x, self.from), pose(x, self.to), &self.z))
     }
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
         let (r, ji, jj) = factors::between(pose(x, self.from), pose(x, self.to), &self.z, increment);
-        Some((r, [ji, jj]))
+        Some((r, [ji, jj, Mat6::zeros()]))
     }
 }
 
@@ -155,18 +163,18 @@ impl Residual for Prior {
     fn dim(&self) -> usize {
         6
     }
-    fn variables(&self) -> [Option<usize>; 2] {
-        [Some(self.pose), None]
+    fn variables(&self) -> Variables {
+        [Some(self.pose), None, None]
     }
-    fn kinds(&self) -> [VariableKind; 2] {
-        [VariableKind::Pose, VariableKind::Pose]
+    fn kinds(&self) -> Kinds {
+        [VariableKind::Pose; MAX_VARIABLES]
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
         Some(se3::log(&self.z.inverse().compose(pose(x, self.pose))))
     }
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
         let (r, j) = factors::prior(pose(x, self.pose), &self.z, increment);
-        Some((r, [j, Mat6::zeros()]))
+        Some((r, [j, Mat6::zeros(), Mat6::zeros()]))
     }
 }
 
@@ -183,10 +191,10 @@ impl Residual for PointObservation {
     fn dim(&self) -> usize {
         3
     }
-    fn variables(&self) -> [Option<usize>; 2] {
-        [Some(self.pose), Some(self.point)]
+    fn variables(&self) -> Variables {
+        [Some(self.pose), Some(self.point), None]
     }
-    fn kinds(&self) -> [VariableKind; 2] {
+    fn kinds(&self) -> Kinds {
         POSE_POINT
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
@@ -194,7 +202,7 @@ impl Residual for PointObservation {
     }
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
         let (r, jx, jp) = factors::point_observation(pose(x, self.pose), point(x, self.point), &self.z, increment);
-        Some((pad_vec(&r), [pad(&jx), pad(&jp)]))
+        Some((pad_vec(&r), [pad(&jx), pad(&jp), Mat6::zeros()]))
     }
 }
 
@@ -212,10 +220,10 @@ impl Residual for Projection {
     fn dim(&self) -> usize {
         2
     }
-    fn variables(&self) -> [Option<usize>; 2] {
-        [Some(self.pose), Some(self.point)]
+    fn variables(&self) -> Variables {
+        [Some(self.pose), Some(self.point), None]
     }
-    fn kinds(&self) -> [VariableKind; 2] {
+    fn kinds(&self) -> Kinds {
         POSE_POINT
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
@@ -224,7 +232,7 @@ impl Residual for Projection {
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
         let (r, jx, jp) =
             factors::projection(pose(x, self.pose), point(x, self.point), &self.camera, &self.z, increment)?;
-        Some((pad_vec(&r), [pad(&jx), pad(&jp)]))
+        Some((pad_vec(&r), [pad(&jx), pad(&jp), Mat6::zeros()]))
     }
 }
 
@@ -241,11 +249,11 @@ impl Residual for VectorPrior {
     fn dim(&self) -> usize {
         self.dim
     }
-    fn variables(&self) -> [Option<usize>; 2] {
-        [Some(self.vector), None]
+    fn variables(&self) -> Variables {
+        [Some(self.vector), None, None]
     }
-    fn kinds(&self) -> [VariableKind; 2] {
-        [VariableKind::Vector(self.dim), VariableKind::Vector(self.dim)]
+    fn kinds(&self) -> Kinds {
+        [VariableKind::Vector(self.dim); MAX_VARIABLES]
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
         let v = vector(x, self.vector);
@@ -253,7 +261,7 @@ impl Residual for VectorPrior {
     }
     fn linearize(&self, x: &[Variable], _: Increment) -> Option<Linear> {
         let j = Mat6::from_fn(|r, c| if r == c && r < self.dim { 1.0 } else { 0.0 });
-        Some((self.residual(x)?, [j, Mat6::zeros()]))
+        Some((self.residual(x)?, [j, Mat6::zeros(), Mat6::zeros()]))
     }
 }
 
@@ -273,10 +281,10 @@ impl Residual for PointOnPlane {
     fn dim(&self) -> usize {
         1
     }
-    fn variables(&self) -> [Option<usize>; 2] {
-        [Some(self.pose), Some(self.point)]
+    fn variables(&self) -> Variables {
+        [Some(self.pose), Some(self.point), None]
     }
-    fn kinds(&self) -> [VariableKind; 2] {
+    fn kinds(&self) -> Kinds {
         POSE_POINT
     }
     fn residual(&self, x: &[Variable]) -> Option<Vec6> {
@@ -287,6 +295,6 @@ impl Residual for PointOnPlane {
             factors::point_observation(pose(x, self.pose), point(x, self.point), &Vec3::zeros(), increment);
         let nt = self.normal.transpose();
         let r = nalgebra::Vector1::new(self.normal.dot(&l) - self.offset);
-        Some((pad_vec(&r), [pad(&(nt * jx)), pad(&(nt * jp))]))
+        Some((pad_vec(&r), [pad(&(nt * jx)), pad(&(nt * jp)), Mat6::zeros()]))
     }
 }

@@ -10,7 +10,7 @@
 #![forbid(unsafe_code)]
 
 use super::factor::{Between, Prior};
-use super::linear::{Layout, Solver};
+use super::linear::{Layout, SLOT_PAIRS, Solver};
 use super::{Problem, Variable};
 use crate::average::nearest_rotation;
 use crate::se3::Mat6;
@@ -68,7 +68,7 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
         Variable::Pose(x) => *x,
         _ => Pose3D::identity(),
     };
-    let pairs: Vec<_> = edges.iter().map(|&(i, j, _, _)| [Some(i), j]).collect();
+    let pairs: Vec<_> = edges.iter().map(|&(i, j, _, _)| [Some(i), j, None]).collect();
     let layout = Layout::new(vec![3; n], &p.fixed, &pairs);
     if layout.dim == 0 {
         return None;
@@ -84,9 +84,9 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
     let lower = |h: &mut [f64], e: usize, i: usize, j: usize, block_ji: &Mat3| {
         // block_ji is H[j, i]; the layout holds the block of the higher index.
         if i < j {
-            layout.add_lower(h, e, i, j, &pad3(block_ji));
+            layout.add_lower(h, SLOT_PAIRS.len() * e, i, j, &pad3(block_ji));
         } else {
-            layout.add_lower(h, e, j, i, &pad3(&block_ji.transpose()));
+            layout.add_lower(h, SLOT_PAIRS.len() * e, j, i, &pad3(&block_ji.transpose()));
         }
     };
 
@@ -119,7 +119,7 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
         }
     }
     // One symbolic analysis for the two systems, which share a pattern.
-    let mut solver = Solver::new(&layout)?;
+    let mut solver = Solver::new(&layout, &[])?;
     let rows = {
         let mut chol = solver.factor(&layout, &h)?;
         [chol.solve(&b[0])?, chol.solve(&b[1])?, chol.solve(&b[2])?]

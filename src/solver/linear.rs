@@ -7,6 +7,8 @@
 #![forbid(unsafe_code)]
 
 use super::blocks::{BlockCholesky, Pattern};
+use super::factor::Variables;
+use super::schur::Schur;
 use crate::se3::{Mat6, Vec6};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::perm::PermRef;
@@ -22,6 +24,10 @@ use nalgebra::DMatrix;
 /// ([`BlockCholesky`]), above it by faer's supernodes.
 pub const BLOCKS_MAX: usize = 300;
 
+/// The pairs of a factor's variable slots, in the order of
+/// [`Layout::new`]'s offsets: factor k's pair i is entry `k·3 + i`.
+pub const SLOT_PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
+
 /// The unknowns of a problem and the pattern of the lower triangle of H in
 /// compressed columns: free variable k owns columns `column[k]..+dims[k]`;
 /// the column of its local index j holds its own rows j.. first, then the
@@ -33,9 +39,14 @@ pub(super) struct Layout {
     pattern: SymbolicSparseColMat<usize>,
     /// The entry of each diagonal element of H.
     diag: Vec<usize>,
-    /// Per pair (used when both its variables are free): the offset of the
-    /// higher one's rows in the lower one's columns, after its own rows.
+    /// Per factor and slot pair ([`SLOT_PAIRS`]; used when both its
+    /// variables are free): the offset of the higher one's rows in the
+    /// lower one's columns, after its own rows.
     offsets: Vec<usize>,
+    /// Per variable: its free neighbours of higher index, ascending, and
+    /// where each one's rows start after its own in its columns.
+    neighbours: Vec<Vec<usize>>,
+    starts: Vec<Vec<usize>>,
     /// The free variables, in column order.
     pub free: Vec<usize>,
     /// The pattern of the lower triangle of H by blocks, over the indices
@@ -45,9 +56,9 @@ pub(super) struct Layout {
 
 impl Layout {
     /// The layout of variables of dimensions `dims` (each at most 6), the
-    /// `fixed` ones left out, joined by `pairs` (one per factor; a prior's
-    /// second variable is None).
-    pub fn new(dims: Vec<usize>, fixed: &[bool], pairs: &[[Option<usize>; 2]]) -> Layout {
+    /// `fixed` ones left out, joined by factors of the variables `factors`
+    /// (each factor's slots, unused ones None).
+    pub fn new(dims: Vec<usize>, fixed: &[bool], factors: &[Variables]) -> Layout {
         let n = dims.len();
         let mut column = vec![None; n];
         let mut dim = 0;
@@ -57,13 +68,15 @@ impl Layout {
                 dim += dims[k];
             }
         }
-        let pair = |p: &[Option<usize>; 2]| match *p {
-            [Some(a), Some(b)] if column[a].is_some() && column[b].is_some() => Some((a.min(b), a.max(b))),
+        let pair = |vars: &Variables, (s, t): (usize, usize)| match (vars[s], vars[t]) {
+            (Some(a), Some(b)) if column[a].is_some() && column[b].is_some() => Some((a.min(b), a.max(b))),
             _ => None,
         };
         let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for (lo, hi) in pairs.iter().filter_map(pair) {
-            neighbours[lo].push(hi);
+        for vars in factors {
+            for (lo, hi) in SLOT_PAIRS.iter().filter_map(|&st| pair(vars, st)) {
+                neighbours[lo].push(hi);
+            }
         }
         for v in &mut neighbours {
             v.sort_unstable();
@@ -82,9 +95,10 @@ impl Layout {
                     .collect()
             })
             .collect();
-        let offsets = pairs
+        let offsets = factors
             .iter()
-            .map(|p| pair(p).map_or(0, |(lo, hi)| starts[lo][neighbours[lo].binary_search(&hi).unwrap_or(0)]))
+            .flat_map(|vars| SLOT_PAIRS.map(|st| pair(vars, st)))
+            .map(|p| p.map_or(0, |(lo, hi)| starts[lo][neighbours[lo].binary_search(&hi).unwrap_or(0)]))
             .collect();
         let mut col_ptr = Vec::with_capacity(dim + 1);
         let mut row_idx = Vec::new();
@@ -115,7 +129,7 @@ impl Layout {
             block_ptr.push(block_rows.len());
         }
         let blocks = SymbolicSparseColMat::new_checked(free.len(), free.len(), block_ptr, None, block_rows);
-        Layout { column, dims, dim, pattern, diag, offsets, free, blocks }
+        Layout { column, dims, dim, pattern, diag, offsets, neighbours, starts, free, blocks }
     }
 
     /// Zeroed entries of H's lower triangle, and of g.
@@ -194,6 +208,24 @@ impl Layout {
         }
     }
 
+    /// The entry of element (r, c) of block H[hi, lo] in the lower
+    /// triangle's entries, for free variables `lo` ≤ `hi` that share a
+    /// factor (r ≥ c on the diagonal, lo = hi); None when they share none.
+    pub fn entry(&self, hi: usize, lo: usize, r: usize, c: usize) -> Option<usize> {
+        let clo = self.column[lo]?;
+        let col = self.pattern.col_ptr()[clo + c];
+        if hi == lo {
+            return Some(col + r - c);
+        }
+        let i = self.neighbours[lo].binary_search(&hi).ok()?;
+        Some(col + (self.dims[lo] - c) + self.starts[lo][i] + r)
+    }
+
+    /// The free neighbours of variable `v` (of higher index).
+    pub fn higher_neighbours(&self, v: usize) -> &[usize] {
+        &self.neighbours[v]
+    }
+
     /// D = diag(H) clamped to [1e-6, 1e32], of the entries `h` of H.
     pub fn damping_diagonal(&self, h: &[f64]) -> Vec<f64> {
         self.diag.iter().map(|&k| h[k].clamp(1e-6, 1e32)).collect()
@@ -246,6 +278,7 @@ pub(super) struct Solver {
 enum Kind {
     Blocks(Box<BlockCholesky>),
     Sparse(Box<Sparse>),
+    Schur(Box<Schur>),
 }
 
 pub(super) struct Sparse {
@@ -256,14 +289,18 @@ pub(super) struct Sparse {
 
 pub(super) enum Factorization<'a> {
     Blocks(&'a mut BlockCholesky),
+    Schur(&'a mut Schur),
     Sparse(&'a SymbolicCholesky<usize>, &'a [f64], &'a mut MemBuffer),
 }
 
 impl Solver {
     /// None when the symbolic analysis fails (the factor does not fit in
-    /// memory).
-    pub fn new(layout: &Layout) -> Option<Solver> {
-        let kind = if layout.dim < BLOCKS_MAX {
+    /// memory). The free variables flagged in `eliminate` (points) are
+    /// eliminated by the Schur complement ([`Schur`]).
+    pub fn new(layout: &Layout, eliminate: &[bool]) -> Option<Solver> {
+        let kind = if let Some(schur) = Schur::new(layout, eliminate) {
+            Kind::Schur(Box::new(schur))
+        } else if layout.dim < BLOCKS_MAX {
             let order = layout.block_ordering()?;
             let dims: Vec<usize> = layout.free.iter().map(|&k| layout.dims[k]).collect();
             let pattern = Pattern {
@@ -305,6 +342,7 @@ impl Solver {
         match &self.kind {
             Kind::Blocks(b) => b.len(),
             Kind::Sparse(s) => s.l.len(),
+            Kind::Schur(s) => s.len(),
         }
     }
 
@@ -314,6 +352,7 @@ impl Solver {
         self.factorizations += 1;
         self.factored = match &mut self.kind {
             Kind::Blocks(b) => b.factor(values),
+            Kind::Schur(s) => s.factor(layout, values),
             Kind::Sparse(s) => {
                 let Sparse { symbolic, l, scratch } = &mut **s;
                 let a = SparseColMatRef::new(layout.pattern.as_ref(), values);
@@ -341,6 +380,7 @@ impl Solver {
         }
         Some(match &mut self.kind {
             Kind::Blocks(b) => Factorization::Blocks(b),
+            Kind::Schur(s) => Factorization::Schur(s),
             Kind::Sparse(s) => {
                 let Sparse { symbolic, l, scratch } = &mut **s;
                 Factorization::Sparse(symbolic, l, scratch)
@@ -350,9 +390,17 @@ impl Solver {
 }
 
 impl Factorization<'_> {
-    /// The columns of `x` (n x k), each replaced by H⁻¹ times it.
+    /// The columns of `x` (n x k), each replaced by H⁻¹ times it (not
+    /// finite where the solve fails).
     fn solve_in_place(&mut self, x: &mut DMatrix<f64>) {
         match self {
+            Factorization::Schur(s) => {
+                for mut c in x.column_iter_mut() {
+                    if !s.solve(c.as_mut_slice()) {
+                        c.fill(f64::NAN);
+                    }
+                }
+            }
             Factorization::Blocks(b) => {
                 for mut c in x.column_iter_mut() {
                     b.solve(c.as_mut_slice());

@@ -35,6 +35,7 @@ pub mod g2o;
 mod initialize;
 mod linear;
 pub mod pose_graph;
+mod schur;
 
 pub use factor::Residual;
 pub use initialize::initialize;
@@ -125,6 +126,20 @@ pub enum Damping {
     Identity,
 }
 
+/// Which unknowns the normal equations eliminate before the Cholesky
+/// factorization.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Elimination {
+    /// The free points by the Schur complement when they are at least half
+    /// the unknowns (bundle adjustment), else none.
+    Auto,
+    /// None: the full system.
+    None,
+    /// The free points by the Schur complement whenever there are any
+    /// (those that share no factor with another point).
+    Points,
+}
+
 /// Where the free poses start.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Initialization {
@@ -161,6 +176,8 @@ pub struct Options {
     pub robust: Robust,
     /// The side of the pose increment.
     pub increment: Increment,
+    /// Which unknowns the normal equations eliminate.
+    pub elimination: Elimination,
 }
 
 impl Default for Options {
@@ -177,6 +194,7 @@ impl Default for Options {
             initial_radius: 1e4,
             robust: Robust::None,
             increment: Increment::Right,
+            elimination: Elimination::Auto,
         }
     }
 }
@@ -412,7 +430,7 @@ impl PartialEq for Factor {
 }
 
 impl Factor {
-    fn variables(&self) -> [Option<usize>; 2] {
+    fn variables(&self) -> factor::Variables {
         self.residual.variables()
     }
 
@@ -546,10 +564,12 @@ impl Problem {
                 Some(_) => {}
             }
         }
-        if let [Some(a), Some(b)] = vars
-            && a == b
-        {
-            return Err(ProblemError::SameVariable(a));
+        for (s, a) in vars.iter().enumerate() {
+            if let Some(a) = *a
+                && vars[s + 1..].contains(&Some(a))
+            {
+                return Err(ProblemError::SameVariable(a));
+            }
         }
         Ok(())
     }
@@ -658,16 +678,19 @@ impl Problem {
             for v in vars.into_iter().flatten() {
                 touched[v] = true;
             }
-            if let [Some(a), Some(b)] = vars {
-                let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
-                if ra != rb {
-                    parent[ra] = rb;
+            let mut used = vars.into_iter().flatten();
+            if let Some(a) = used.next() {
+                for b in used {
+                    let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+                    if ra != rb {
+                        parent[ra] = rb;
+                    }
                 }
             }
         }
         let mut anchored = vec![false; n];
         for f in &self.factors {
-            if let [Some(a), None] = f.variables() {
+            if let [Some(a), None, None] = f.variables() {
                 let r = root(&mut parent, a);
                 anchored[r] = true;
             }
@@ -713,9 +736,22 @@ impl Problem {
     }
 
     /// The layout of the problem's normal equations.
+    /// The variables the solver eliminates under `elimination` (flags
+    /// over the variables; empty for none).
+    fn eliminated(&self, layout: &Layout, elimination: Elimination) -> Vec<bool> {
+        let points: Vec<bool> =
+            self.values.iter().zip(&self.fixed).map(|(v, &f)| !f && matches!(v, Variable::Point(_))).collect();
+        let share = 3 * points.iter().filter(|&&p| p).count();
+        match elimination {
+            Elimination::None => Vec::new(),
+            Elimination::Auto if 2 * share < layout.dim => Vec::new(),
+            _ => points,
+        }
+    }
+
     fn layout(&self) -> Layout {
-        let pairs: Vec<_> = self.factors.iter().map(Factor::variables).collect();
-        Layout::new(self.values.iter().map(Variable::dim).collect(), &self.fixed, &pairs)
+        let vars: Vec<_> = self.factors.iter().map(Factor::variables).collect();
+        Layout::new(self.values.iter().map(Variable::dim).collect(), &self.fixed, &vars)
     }
 
     /// As [`Problem::optimize`], calling `on_iteration` after each iteration;
@@ -764,7 +800,8 @@ impl Problem {
             return Ok(summary);
         }
         let t = Instant::now();
-        let mut solver = Solver::new(&layout).ok_or(ProblemError::OutOfMemory)?;
+        let eliminated = self.eliminated(&layout, options.elimination);
+        let mut solver = Solver::new(&layout, &eliminated).ok_or(ProblemError::OutOfMemory)?;
         summary.factor_entries = solver.factor_entries();
         summary.timing.symbolic = t.elapsed().as_secs_f64();
         let mut f = f0;
@@ -1023,7 +1060,8 @@ impl Problem {
         if layout.dim == 0 {
             return Ok(vec![None; ids.len()]);
         }
-        let mut solver = Solver::new(&layout).ok_or(ProblemError::OutOfMemory)?;
+        let eliminated = self.eliminated(&layout, options.elimination);
+        let mut solver = Solver::new(&layout, &eliminated).ok_or(ProblemError::OutOfMemory)?;
         let (mut h, mut g) = layout.zeros();
         self.linearize(&layout, &self.values, options, &mut h, &mut g);
         let mut chol = solver.factor(&layout, &h).ok_or(ProblemError::Singular)?;
@@ -1161,26 +1199,29 @@ fn accumulate<const M: usize>(
     k: usize,
     w: f64,
     r: &Vec6,
-    j: &[Mat6; 2],
+    j: &[Mat6; factor::MAX_VARIABLES],
 ) {
     let wi = f.information.fixed_view::<M, M>(0, 0) * w;
     let r = r.fixed_rows::<M>(0);
-    let jm = [j[0].fixed_rows::<M>(0), j[1].fixed_rows::<M>(0)];
+    let jm: [_; factor::MAX_VARIABLES] = std::array::from_fn(|s| j[s].fixed_rows::<M>(0));
     let vars = f.variables();
-    let free = |s: usize| vars[s].filter(|&v| layout.column[v].is_some());
+    let free: [Option<usize>; factor::MAX_VARIABLES] =
+        std::array::from_fn(|s| vars[s].filter(|&v| layout.column[v].is_some()));
     // W·J, so that every block is a product Jᵀ(WJ) of contiguous columns.
-    let mut w_j = [nalgebra::SMatrix::<f64, M, 6>::zeros(); 2];
+    let mut w_j = [nalgebra::SMatrix::<f64, M, 6>::zeros(); factor::MAX_VARIABLES];
     let w_r = wi * r;
-    for s in 0..2 {
-        let Some(v) = free(s) else { continue };
+    for s in 0..factor::MAX_VARIABLES {
+        let Some(v) = free[s] else { continue };
         w_j[s] = wi * jm[s];
         layout.add_gradient(g, v, &jm[s].tr_mul(&w_r));
         layout.add_diagonal(h, v, &jm[s].tr_mul(&w_j[s]));
     }
-    if let (Some(a), Some(b)) = (free(0), free(1)) {
-        // The lower block (hi, lo): rows of the higher variable.
-        let (lo, hi, s_lo, s_hi) = if a < b { (a, b, 0, 1) } else { (b, a, 1, 0) };
-        layout.add_lower(h, k, lo, hi, &jm[s_hi].tr_mul(&w_j[s_lo]));
+    for (pair, (s, t)) in linear::SLOT_PAIRS.into_iter().enumerate() {
+        if let (Some(a), Some(b)) = (free[s], free[t]) {
+            // The lower block (hi, lo): rows of the higher variable.
+            let (lo, hi, s_lo, s_hi) = if a < b { (a, b, s, t) } else { (b, a, t, s) };
+            layout.add_lower(h, k * linear::SLOT_PAIRS.len() + pair, lo, hi, &jm[s_hi].tr_mul(&w_j[s_lo]));
+        }
     }
 }
 

@@ -1,0 +1,334 @@
+//! The Schur complement of the points (Triggs, McLauchlan, Hartley,
+//! Fitzgibbon, "Bundle adjustment — a modern synthesis", 2000, §6.1): with
+//! the unknowns split into the variables that stay (cameras, intrinsics,
+//! any pose) and points that share no factor with each other,
+//!
+//! ```text
+//! [B  E] [x_c]   [b_c]        S = B − E C⁻¹ Eᵀ
+//! [Eᵀ C] [x_p] = [b_p],       S x_c = b_c − E C⁻¹ b_p
+//!                             x_p = C⁻¹ (b_p − Eᵀ x_c)
+//! ```
+//!
+//! where C is block diagonal (one 3x3 block per point), so C⁻¹ is exact
+//! and cheap, and S (the reduced camera system) is small: one block per
+//! pair of cameras that see a common point. S is factored by the same
+//! solver as any system ([`Solver`]).
+#![forbid(unsafe_code)]
+
+use super::linear::{Layout, Solver};
+use crate::Mat3;
+
+pub(super) struct Schur {
+    /// The eliminated points (variable indices) and, per point, its
+    /// neighbours (ascending): `kept[kept_ptr[i]..kept_ptr[i + 1]]`.
+    points: Vec<usize>,
+    kept_ptr: Vec<usize>,
+    kept: Vec<usize>,
+    /// The full system's columns and every variable's dimension.
+    column: Vec<Option<usize>>,
+    dims: Vec<usize>,
+    /// The reduced system over the variables that stay, and its solver.
+    reduced: Layout,
+    inner: Solver,
+    /// B's entries: (reduced entry, full entry).
+    copy: Vec<(usize, usize)>,
+    /// Of the last factorization: C⁻¹ per point, and F = E·C⁻¹ per (point,
+    /// neighbour), d x 3 column-major at `f_ptr` of the neighbour's slot.
+    cinv: Vec<Mat3>,
+    f: Vec<f64>,
+    f_ptr: Vec<usize>,
+    /// Scratch: the entries of S, the current point's E blocks (laid out
+    /// as its F blocks), and the reduced right-hand side.
+    s: Vec<f64>,
+    e: Vec<f64>,
+    rhs: Vec<f64>,
+}
+
+impl Schur {
+    /// The elimination of the free variables flagged in `eliminate` (each
+    /// of dimension 3) that share no factor with another eliminated one
+    /// (first come, first eliminated); None when there is none, or when
+    /// the reduced system's symbolic analysis fails.
+    pub fn new(layout: &Layout, eliminate: &[bool]) -> Option<Schur> {
+        if !eliminate.contains(&true) {
+            return None;
+        }
+        let n = layout.dims.len();
+        let free = |v: usize| layout.column[v].is_some();
+        let candidate: Vec<bool> =
+            (0..n).map(|v| free(v) && eliminate.get(v) == Some(&true) && layout.dims[v] == 3).collect();
+        let mut adjacent: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for lo in 0..n {
+            for &hi in layout.higher_neighbours(lo) {
+                if candidate[lo] {
+                    adjacent[lo].push(hi);
+                }
+                if candidate[hi] {
+                    adjacent[hi].push(lo);
+                }
+            }
+        }
+        let mut eliminated = vec![false; n];
+        for v in 0..n {
+            if candidate[v] && adjacent[v].iter().all(|&u| !eliminated[u]) {
+                eliminated[v] = true;
+            }
+        }
+        let points: Vec<usize> = (0..n).filter(|&v| eliminated[v]).collect();
+        if points.is_empty() {
+            return None;
+        }
+        let (mut kept_ptr, mut kept) = (vec![0], Vec::new());
+        for &p in &points {
+            let mut list = std::mem::take(&mut adjacent[p]);
+            list.sort_unstable();
+            list.dedup();
+            kept.extend(list);
+            kept_ptr.push(kept.len());
+        }
+        // The reduced pattern: B's blocks, and every pair of a point's
+        // neighbours (the fill of its elimination).
+        let mut pairs: Vec<(usize, usize)> = Vec::new();
+        for lo in (0..n).filter(|&v| free(v) && !eliminated[v]) {
+            pairs.extend(layout.higher_neighbours(lo).iter().filter(|&&hi| !eliminated[hi]).map(|&hi| (lo, hi)));
+        }
+        for i in 0..points.len() {
+            let list = &kept[kept_ptr[i]..kept_ptr[i + 1]];
+            for (k, &a) in list.iter().enumerate() {
+                pairs.extend(list[k + 1..].iter().map(|&b| (a, b)));
+            }
+        }
+        pairs.sort_unstable();
+        pairs.dedup();
+        let factors: Vec<_> = pairs.iter().map(|&(a, b)| [Some(a), Some(b), None]).collect();
+        let fixed: Vec<bool> = (0..n).map(|v| !free(v) || eliminated[v]).collect();
+        let reduced = Layout::new(layout.dims.clone(), &fixed, &factors);
+        let inner = Solver::new(&reduced, &[])?;
+        let mut copy = Vec::new();
+        for v in (0..n).filter(|&v| free(v) && !eliminated[v]) {
+            let d = layout.dims[v];
+            for c in 0..d {
+                for r in c..d {
+                    copy.push((reduced.entry(v, v, r, c)?, layout.entry(v, v, r, c)?));
+                }
+            }
+            for &hi in layout.higher_neighbours(v).iter().filter(|&&hi| !eliminated[hi]) {
+                for c in 0..d {
+                    for r in 0..layout.dims[hi] {
+                        copy.push((reduced.entry(hi, v, r, c)?, layout.entry(hi, v, r, c)?));
+                    }
+                }
+            }
+        }
+        let mut f_ptr = Vec::with_capacity(kept.len() + 1);
+        let mut len = 0;
+        for &a in &kept {
+            f_ptr.push(len);
+            len += 3 * layout.dims[a];
+        }
+        f_ptr.push(len);
+        let widest = (0..points.len()).map(|i| f_ptr[kept_ptr[i + 1]] - f_ptr[kept_ptr[i]]).max().unwrap_or(0);
+        let (s, rhs) = reduced.zeros();
+        Some(Schur {
+            cinv: vec![Mat3::zeros(); points.len()],
+            points,
+            kept_ptr,
+            kept,
+            column: layout.column.clone(),
+            dims: layout.dims.clone(),
+            reduced,
+            inner,
+            copy,
+            f: vec![0.0; len],
+            f_ptr,
+            s,
+            e: vec![0.0; widest],
+            rhs,
+        })
+    }
+
+    /// The entries of the last factorization: the reduced system's factor,
+    /// C⁻¹ and F.
+    pub fn len(&self) -> usize {
+        self.inner.factor_entries() + 9 * self.points.len() + self.f.len()
+    }
+
+    /// Factors the full system of entries `values` (of `layout`): S, then
+    /// its Cholesky factor; false when a point's block or S is not
+    /// positive definite.
+    pub fn factor(&mut self, layout: &Layout, values: &[f64]) -> bool {
+        let Schur { points, kept_ptr, kept, dims, reduced, inner, copy, cinv, f, f_ptr, s, e, .. } = self;
+        s.fill(0.0);
+        for &(to, from) in copy.iter() {
+            s[to] = values[from];
+        }
+        // An entry both layouts have, by construction.
+        let at = |l: &Layout, hi: usize, lo: usize, r: usize, c: usize| l.entry(hi, lo, r, c).unwrap_or(0);
+        for (i, &p) in points.iter().enumerate() {
+            let c = Mat3::from_fn(|r, q| values[at(layout, p, p, r.max(q), r.min(q))]);
+            let Some(inverse) = c.cholesky().map(|ch| ch.inverse()) else { return false };
+            if !inverse.iter().all(|v| v.is_finite()) {
+                return false;
+            }
+            cinv[i] = inverse;
+            let slots = kept_ptr[i]..kept_ptr[i + 1];
+            let base = f_ptr[slots.start];
+            // E_a = H[a, p] (d_a x 3), read from whichever triangle holds it.
+            for slot in slots.clone() {
+                let (a, o, d) = (kept[slot], f_ptr[slot] - base, dims[kept[slot]]);
+                for q in 0..3 {
+                    for r in 0..d {
+                        let entry = if a > p { at(layout, a, p, r, q) } else { at(layout, p, a, q, r) };
+                        e[o + q * d + r] = values[entry];
+                    }
+                }
+                for q in 0..3 {
+                    for r in 0..d {
+                        f[base + o + q * d + r] = (0..3).map(|k| e[o + k * d + r] * inverse[(k, q)]).sum();
+                    }
+                }
+            }
+            // S[b, a] −= F_b·E_aᵀ for the neighbours a ≤ b.
+            for sa in slots.clone() {
+                let (a, oa, da) = (kept[sa], f_ptr[sa] - base, dims[kept[sa]]);
+                for sb in sa..slots.end {
+                    let (b, ob, db) = (kept[sb], f_ptr[sb] - base, dims[kept[sb]]);
+                    for c in 0..da {
+                        for r in (if a == b { c } else { 0 })..db {
+                            let v: f64 = (0..3).map(|k| f[base + ob + k * db + r] * e[oa + k * da + c]).sum();
+                            s[at(reduced, b, a, r, c)] -= v;
+                        }
+                    }
+                }
+            }
+        }
+        inner.factor(reduced, s).is_some()
+    }
+
+    /// x = H⁻¹x with the last successful factorization, in place; false
+    /// when the result is not finite.
+    pub fn solve(&mut self, x: &mut [f64]) -> bool {
+        let Schur { points, kept_ptr, kept, column, dims, reduced, inner, cinv, f, f_ptr, rhs, .. } = self;
+        for v in 0..dims.len() {
+            if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
+                rhs[cr..cr + dims[v]].copy_from_slice(&x[cf..cf + dims[v]]);
+            }
+        }
+        let point_rhs = |x: &[f64], p: usize| {
+            let c = column[p].unwrap_or(0);
+            [x[c], x[c + 1], x[c + 2]]
+        };
+        // b_c − F b_p.
+        for (i, &p) in points.iter().enumerate() {
+            let bp = point_rhs(x, p);
+            for slot in kept_ptr[i]..kept_ptr[i + 1] {
+                let (a, o) = (kept[slot], f_ptr[slot]);
+                let (d, ca) = (dims[a], reduced.column[a].unwrap_or(0));
+                for r in 0..d {
+                    rhs[ca + r] -= (0..3).map(|k| f[o + k * d + r] * bp[k]).sum::<f64>();
+                }
+            }
+        }
+        let Some(xc) = inner.last().and_then(|mut c| c.solve(rhs)) else { return false };
+        for v in 0..dims.len() {
+            if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
+                x[cf..cf + dims[v]].copy_from_slice(&xc[cr..cr + dims[v]]);
+            }
+        }
+        // x_p = C⁻¹ b_p − Fᵀ x_c.
+        for (i, &p) in points.iter().enumerate() {
+            let bp = point_rhs(x, p);
+            let mut xp: [f64; 3] = std::array::from_fn(|k| (0..3).map(|j| cinv[i][(k, j)] * bp[j]).sum());
+            for slot in kept_ptr[i]..kept_ptr[i + 1] {
+                let (a, o) = (kept[slot], f_ptr[slot]);
+                let (d, ca) = (dims[a], reduced.column[a].unwrap_or(0));
+                for (k, out) in xp.iter_mut().enumerate() {
+                    *out -= (0..d).map(|r| f[o + k * d + r] * xc[ca + r]).sum::<f64>();
+                }
+            }
+            let c = column[p].unwrap_or(0);
+            x[c..c + 3].copy_from_slice(&xp);
+        }
+        x.iter().all(|v| v.is_finite())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::se3::Mat6;
+
+    /// The full system's solution and the Schur path's, of a random
+    /// diagonally dominant H on the pattern of `factors`.
+    fn both(dims: Vec<usize>, fixed: &[bool], factors: &[[Option<usize>; 3]]) -> (Vec<f64>, Vec<f64>, usize) {
+        let layout = Layout::new(dims.clone(), fixed, factors);
+        let (mut h, _) = layout.zeros();
+        let mut seed = 1u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for (k, f) in factors.iter().enumerate() {
+            let (a, b) = (f[0].unwrap(), f[1].unwrap());
+            let (lo, hi) = (a.min(b), a.max(b));
+            let m = Mat6::from_fn(|_, _| next());
+            layout.add_lower(&mut h, 3 * k, lo, hi, &m);
+        }
+        for v in 0..dims.len() {
+            layout.add_diagonal(&mut h, v, &(Mat6::identity() * 20.0 + Mat6::from_fn(|r, c| 0.1 * (r + c) as f64)));
+        }
+        let b: Vec<f64> = (0..layout.dim).map(|_| next()).collect();
+        let mut full = Solver::new(&layout, &[]).unwrap();
+        let expected = full.factor(&layout, &h).unwrap().solve(&b).unwrap();
+        let eliminate: Vec<bool> = dims.iter().map(|&d| d == 3).collect();
+        let mut schur = Schur::new(&layout, &eliminate).unwrap();
+        assert!(schur.factor(&layout, &h));
+        let mut x = b.clone();
+        assert!(schur.solve(&mut x));
+        (expected, x, schur.points.len())
+    }
+
+    #[test]
+    fn solves_as_the_full_system() {
+        // Poses 0..4 (0 fixed), points 4..10, each point seen by 2-3 poses,
+        // plus pose-pose factors.
+        let dims = vec![6, 6, 6, 6, 3, 3, 3, 3, 3, 3];
+        let mut fixed = vec![false; 10];
+        fixed[0] = true;
+        let mut factors = vec![[Some(0), Some(1), None], [Some(1), Some(2), None], [Some(2), Some(3), None]];
+        for p in 4..10 {
+            factors.push([Some(1 + p % 3), Some(p), None]);
+            factors.push([Some(p), Some(1 + (p + 1) % 3), None]);
+            if p % 2 == 0 {
+                factors.push([Some(0), Some(p), None]);
+            }
+        }
+        let cases = [
+            (dims, fixed, factors),
+            // Two factors on one pair, a fixed point, points before poses.
+            (
+                vec![6, 6, 3, 3, 3],
+                vec![true, false, false, true, false],
+                vec![
+                    [Some(0), Some(2), None],
+                    [Some(1), Some(2), None],
+                    [Some(0), Some(2), None],
+                    [Some(2), Some(1), None],
+                    [Some(1), Some(3), None],
+                    [Some(1), Some(4), None],
+                ],
+            ),
+            (
+                vec![3, 6, 3, 6],
+                vec![false; 4],
+                vec![[Some(0), Some(1), None], [Some(3), Some(0), None], [Some(2), Some(3), None]],
+            ),
+        ];
+        for (dims, fixed, factors) in cases {
+            let (expected, x, eliminated) = both(dims, &fixed, &factors);
+            assert!(eliminated > 0);
+            let err = x.iter().zip(&expected).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            assert!(err < 1e-13, "{err:e}");
+        }
+    }
+}
