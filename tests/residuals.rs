@@ -12,8 +12,8 @@ use rigid::camera::{Pinhole, Vec2};
 use rigid::factors::Increment;
 use rigid::se3::{self, Mat6, Vec6};
 use rigid::solver::factor::{
-    Between, Kinds, Linear, POSE_POINT, PointObservation, PointOnPlane, Prior, Projection, Variables, VectorPrior,
-    local, pad, pad_vec, point, pose,
+    Between, BundlerProjection, Kinds, Linear, POSE_POINT, PointObservation, PointOnPlane, Prior, Projection,
+    Variables, VectorPrior, local, pad, pad_vec, point, pose,
 };
 use rigid::solver::{Options, Problem, Residual, Variable, Vector};
 use rigid::{Pose3D, Vec3};
@@ -49,6 +49,11 @@ fn bumped(x: &[Variable], k: usize, j: usize, h: f64, inc: Increment) -> Vec<Var
 /// each Jacobian block matches central differences within `tol` (relative
 /// to the block's size).
 fn check(f: &dyn Residual, x: &[Variable], tol: f64) {
+    check_with_step(f, x, H, tol)
+}
+
+/// [`check`] with central differences of step `h`.
+fn check_with_step(f: &dyn Residual, x: &[Variable], h: f64, tol: f64) {
     for inc in [Increment::Left, Increment::Right] {
         let Some((r, j)): Option<Linear> = f.linearize(x, inc) else { continue };
         assert_eq!(Some(r), f.residual(x), "{f:?}");
@@ -59,9 +64,9 @@ fn check(f: &dyn Residual, x: &[Variable], tol: f64) {
             };
             let mut numeric = Mat6::zeros();
             for c in 0..x[v].dim() {
-                let plus = f.residual(&bumped(x, v, c, H, inc)).unwrap();
-                let minus = f.residual(&bumped(x, v, c, -H, inc)).unwrap();
-                numeric.set_column(c, &((plus - minus) / (2.0 * H)));
+                let plus = f.residual(&bumped(x, v, c, h, inc)).unwrap();
+                let minus = f.residual(&bumped(x, v, c, -h, inc)).unwrap();
+                numeric.set_column(c, &((plus - minus) / (2.0 * h)));
             }
             let err = (numeric - j[s]).abs().max();
             let scale = 1.0f64.max(j[s].abs().max());
@@ -89,11 +94,15 @@ fn every_factor_kind_has_its_exact_jacobians() {
         let p = a.rot * local + a.t;
         let dim = 1 + (rng.next_u64() % 6) as usize;
         let values: Vec<f64> = (0..dim).map(|_| rng.normal()).collect();
+        let intrinsics = [rng.uniform(300.0, 900.0), rng.uniform(-0.3, 0.3), rng.uniform(-0.05, 0.05)];
         let x = vec![
             Variable::Pose(a),
             Variable::Pose(b),
             Variable::Point(p),
             Variable::Vector(Vector::new(&values).unwrap()),
+            Variable::Vector(Vector::new(&intrinsics).unwrap()),
+            // In front of a Bundler camera at a (looking down −z).
+            Variable::Point(a.rot * Vec3::new(local.x, local.y, -local.z) + a.t),
         ];
         let z = b.inverse_compose(&a).compose(&se3::exp(&(Vec6::from_fn(|_, _| rng.normal()) * 0.3)));
         check(&Between { from: 0, to: 1, z }, &x, 1e-6);
@@ -105,6 +114,33 @@ fn every_factor_kind_has_its_exact_jacobians() {
         check(&PointOnPlane { pose: 0, point: 2, normal, offset: rng.normal() }, &x, 1e-6);
         let zv = Vec6::from_fn(|_, _| rng.normal());
         check(&VectorPrior { vector: 3, z: zv, dim }, &x, 1e-7);
+        let uv = Vec2::new(rng.uniform(-300.0, 300.0), rng.uniform(-200.0, 200.0));
+        check(&BundlerProjection { pose: 0, point: 5, intrinsics: 4, z: uv }, &x, 1e-5);
+    }
+}
+
+/// The Bundler camera (BAL's model) where its Jacobians are hardest: on
+/// and near the optical axis, at depths 1e-3 and 1e6, without and with
+/// radial distortion; steps scaled to the depth.
+#[test]
+fn bundler_projection_jacobians_at_the_extremes() {
+    let mut rng = Rng::new(2602);
+    for _ in 0..200 {
+        let a = rng.pose();
+        for depth in [1e-3, 1.0, 1e6] {
+            for offset in [0.0, 1e-9, 0.3] {
+                for k in [[500.0, 0.0, 0.0], [500.0, -0.2, 0.03]] {
+                    let local = Vec3::new(offset * depth * rng.normal(), offset * depth * rng.normal(), -depth);
+                    let x = vec![
+                        Variable::Pose(a),
+                        Variable::Point(a.rot * local + a.t),
+                        Variable::Vector(Vector::new(&k).unwrap()),
+                    ];
+                    let f = BundlerProjection { pose: 0, point: 1, intrinsics: 2, z: Vec2::new(1.0, -2.0) };
+                    check_with_step(&f, &x, 1e-6 * depth.min(1.0), 2e-5);
+                }
+            }
+        }
     }
 }
 

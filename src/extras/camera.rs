@@ -1,4 +1,5 @@
-//! Pinhole projection and its Jacobians (tutorial §11 / appendix A).
+//! Pinhole projection and its Jacobians (tutorial §11 / appendix A), and
+//! the radial camera of Snavely's Bundler that the BAL problems use.
 #![forbid(unsafe_code)]
 
 use crate::jacobians::{jacob_dexpedp_de, jacob_dp_inv_expd_de};
@@ -16,6 +17,54 @@ pub struct Pinhole {
     pub fy: f64,
     pub cx: f64,
     pub cy: f64,
+}
+
+/// The camera model of Bundler (Snavely, Seitz, Szeliski 2006) and of the
+/// BAL problems (Agarwal et al., "Bundle Adjustment in the Large", 2010):
+/// the camera looks down −z; a point l in the camera's frame projects to
+/// `f·ρ(q)·q`, `q = −(l_x, l_y)/l_z`, `ρ = 1 + k1‖q‖² + k2‖q‖⁴`, in pixels
+/// from the image centre. Undefined unless the point is in front, l_z < 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bundler {
+    pub f: f64,
+    pub k1: f64,
+    pub k2: f64,
+}
+
+impl Bundler {
+    /// The camera of the intrinsics `[f, k1, k2]`.
+    pub fn from_slice(k: &[f64]) -> Bundler {
+        Bundler { f: k[0], k1: k[1], k2: k[2] }
+    }
+
+    /// q and ‖q‖²; None unless l_z < 0.
+    fn normalized(l: &Vec3) -> Option<(Vec2, f64)> {
+        (l.z < 0.0).then(|| {
+            let q = Vec2::new(-l.x / l.z, -l.y / l.z);
+            (q, q.norm_squared())
+        })
+    }
+
+    /// The pixel `f·ρ(q)·q` of l (camera frame); None unless l_z < 0.
+    pub fn project(&self, l: &Vec3) -> Option<Vec2> {
+        let (q, s) = Self::normalized(l)?;
+        Some(q * (self.f * (1.0 + s * (self.k1 + self.k2 * s))))
+    }
+
+    /// ∂pixel/∂l (2x3) and ∂pixel/∂(f, k1, k2) (2x3): with u = f·ρ·q,
+    /// ∂u/∂q = f·(ρI + (2k1 + 4k2‖q‖²)·q qᵀ), ∂q/∂l = −[I | q]/l_z
+    /// (q = −l_xy/l_z), and ∂u/∂(f, k1, k2) = [ρq | f‖q‖²q | f‖q‖⁴q].
+    pub fn jacobians(&self, l: &Vec3) -> Option<(Mat2x3, Mat2x3)> {
+        let (q, s) = Self::normalized(l)?;
+        let rho = 1.0 + s * (self.k1 + self.k2 * s);
+        let du_dq =
+            (nalgebra::Matrix2::identity() * rho + q * q.transpose() * (2.0 * self.k1 + 4.0 * self.k2 * s)) * self.f;
+        let iz = 1.0 / l.z;
+        let dq_dl = Mat2x3::new(-iz, 0.0, -q.x * iz, 0.0, -iz, -q.y * iz);
+        let fq = q * self.f;
+        let dk = Mat2x3::from_columns(&[q * rho, fq * s, fq * (s * s)]);
+        Some((du_dq * dq_dl, dk))
+    }
 }
 
 /// A projection with its Jacobians; `None` from the functions when the point

@@ -10,7 +10,7 @@
 #![forbid(unsafe_code)]
 
 use super::{Variable, VariableKind};
-use crate::camera::{Pinhole, Vec2};
+use crate::camera::{Bundler, Pinhole, Vec2};
 use crate::factors::{self, Increment};
 use crate::se3::{self, Mat6, Vec6};
 use crate::{Pose3D, Vec3};
@@ -296,5 +296,43 @@ impl Residual for PointOnPlane {
         let nt = self.normal.transpose();
         let r = nalgebra::Vector1::new(self.normal.dot(&l) - self.offset);
         Some((pad_vec(&r), [pad(&(nt * jx)), pad(&(nt * jp)), Mat6::zeros()]))
+    }
+}
+
+/// A pixel of a point seen by a Bundler camera (BAL's model), `r = u(p ⊖ X)
+/// − z` ([`factors::bundler_projection`]): the camera's pose, the point and
+/// the camera's intrinsics `[f, k1, k2]` (a vector of 3, which cameras may
+/// share); undefined behind the camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BundlerProjection {
+    pub pose: usize,
+    pub point: usize,
+    pub intrinsics: usize,
+    pub z: Vec2,
+}
+
+impl BundlerProjection {
+    fn camera(&self, x: &[Variable]) -> Bundler {
+        Bundler::from_slice(vector(x, self.intrinsics))
+    }
+}
+
+impl Residual for BundlerProjection {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn variables(&self) -> Variables {
+        [Some(self.pose), Some(self.point), Some(self.intrinsics)]
+    }
+    fn kinds(&self) -> Kinds {
+        [VariableKind::Pose, VariableKind::Point, VariableKind::Vector(3)]
+    }
+    fn residual(&self, x: &[Variable]) -> Option<Vec6> {
+        Some(pad_vec(&(self.camera(x).project(&local(x, self.pose, self.point))? - self.z)))
+    }
+    fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
+        let (r, jx, jp, jk) =
+            factors::bundler_projection(pose(x, self.pose), point(x, self.point), &self.camera(x), &self.z, increment)?;
+        Some((pad_vec(&r), [pad(&jx), pad(&jp), pad(&jk)]))
     }
 }

@@ -10,7 +10,7 @@
 //! value I that g2o's and Ceres's SE(3) examples linearize with.
 #![forbid(unsafe_code)]
 
-use crate::camera::{Mat2x3, Mat2x6, Pinhole, Vec2};
+use crate::camera::{Bundler, Mat2x3, Mat2x6, Pinhole, Vec2};
 use crate::se3::{self, Mat6, Vec6};
 use crate::so3;
 use crate::{Mat3, Pose3D, Vec3};
@@ -112,4 +112,21 @@ pub fn projection(
     let (l, jx, jp) = point_observation(x, p, &Vec3::zeros(), increment);
     let jh = camera.jacobian(&l)?;
     Some((camera.project(&l)? - z, jh * jx, jh * jp))
+}
+
+/// A pixel `z` of a point seen by a Bundler camera ([`Bundler`], BAL's
+/// model) at pose X (the camera's pose in the world) with intrinsics
+/// `camera`: `r = u(p ⊖ X) − z`, and `∂r/∂ε` (2x6), `∂r/∂p` (2x3) and
+/// `∂r/∂(f, k1, k2)` (2x3), by the chain rule through
+/// [`point_observation`]. None unless p ⊖ X is in front (z < 0).
+pub fn bundler_projection(
+    x: &Pose3D,
+    p: &Vec3,
+    camera: &Bundler,
+    z: &Vec2,
+    increment: Increment,
+) -> Option<(Vec2, Mat2x6, Mat2x3, Mat2x3)> {
+    let (l, jx, jp) = point_observation(x, p, &Vec3::zeros(), increment);
+    let (ju, jk) = camera.jacobians(&l)?;
+    Some((camera.project(&l)? - z, ju * jx, ju * jp, jk))
 }

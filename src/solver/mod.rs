@@ -27,6 +27,7 @@ use linear::{Layout, Solver};
 use nalgebra::{DMatrix, Matrix2};
 use std::time::Instant;
 
+pub mod bal;
 mod blocks;
 pub mod estimation;
 pub mod factor;
@@ -651,6 +652,21 @@ impl Problem {
         let intrinsics = [camera.fx, camera.fy, camera.cx, camera.cy];
         let finite = intrinsics.iter().chain(z.iter()).all(|v| v.is_finite());
         self.add_measured(Projection { pose, point, camera: *camera, z: *z }, finite, &pad(information))
+    }
+
+    /// A pixel of point `point` seen by a Bundler camera (BAL's model) at
+    /// pose `pose` with the intrinsics `[f, k1, k2]` of vector `intrinsics`
+    /// ([`factor::BundlerProjection`]).
+    pub fn add_bundler_projection(
+        &mut self,
+        pose: usize,
+        point: usize,
+        intrinsics: usize,
+        z: &Vec2,
+        information: &Mat2,
+    ) -> Result<(), ProblemError> {
+        let finite = z.iter().all(|v| v.is_finite());
+        self.add_measured(factor::BundlerProjection { pose, point, intrinsics, z: *z }, finite, &pad(information))
     }
 
     /// The cost `½ Σ ρ(rᵀΩr)` at the current values, each factor with its

@@ -1,0 +1,208 @@
+//! Bundle adjustment on BAL files (`rigid::solver::bal`): the reader's
+//! errors and round trip, the cost against an evaluator of the format's
+//! own definition, the Schur path against the full normal equations, and
+//! convergence to the noise floor on generated scenes.
+
+mod common;
+use common::*;
+use rigid::camera::Vec2;
+use rigid::solver::bal::{self, BalErrorKind, BalProblem, Camera, Observation};
+use rigid::solver::{Elimination, Method, Options, Stop};
+use rigid::{Mat3, Vec3, so3};
+
+/// ½Σ‖u − z‖² by the format's definition: P = R(ω)·X + t, p = −P/P_z,
+/// u = f·(1 + k1‖p‖² + k2‖p‖⁴)·p.
+fn bal_cost(b: &BalProblem) -> f64 {
+    b.observations
+        .iter()
+        .map(|o| {
+            let c = &b.cameras[o.camera];
+            let p = so3::exp(&c.rotation) * b.points[o.point] + c.translation;
+            let q = Vec2::new(-p.x / p.z, -p.y / p.z);
+            let s = q.norm_squared();
+            let [f, k1, k2] = c.intrinsics;
+            let u = q * (f * (1.0 + k1 * s + k2 * s * s));
+            0.5 * (u - o.pixel).norm_squared()
+        })
+        .sum()
+}
+
+/// Cameras on a circle around a box of points, looking at its centre
+/// (down their −z); each point seen by every camera it is in front of and
+/// within 500 px of the centre for, the pixels with noise of σ = `sigma`;
+/// the truth, and the start: cameras 0.05 rad and 0.1 off, points 0.1 off,
+/// f 2 % off.
+fn scene(cameras: usize, points: usize, sigma: f64, seed: u64) -> (BalProblem, BalProblem) {
+    let mut rng = Rng::new(seed);
+    let mut truth = BalProblem::default();
+    for k in 0..cameras {
+        let a = 2.0 * std::f64::consts::PI * k as f64 / cameras as f64;
+        let centre = Vec3::new(10.0 * a.cos(), 10.0 * a.sin(), rng.uniform(-1.0, 1.0));
+        let z = centre.normalize();
+        let x = Vec3::z().cross(&z).normalize();
+        let y = z.cross(&x);
+        let r = Mat3::from_rows(&[x.transpose(), y.transpose(), z.transpose()]);
+        let f = rng.uniform(400.0, 600.0);
+        truth.cameras.push(Camera {
+            rotation: so3::log(&r),
+            translation: -(r * centre),
+            intrinsics: [f, rng.uniform(-0.1, 0.1), rng.uniform(-0.01, 0.01)],
+        });
+    }
+    while truth.points.len() < points {
+        let x = Vec3::new(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), rng.uniform(-2.0, 2.0));
+        let seen: Vec<(usize, Vec2)> = truth
+            .cameras
+            .iter()
+            .enumerate()
+            .filter_map(|(k, c)| {
+                let b = BalProblem { cameras: vec![*c], points: vec![x], observations: Vec::new() };
+                let p = so3::exp(&c.rotation) * x + c.translation;
+                let q = Vec2::new(-p.x / p.z, -p.y / p.z);
+                let s = q.norm_squared();
+                let u = q * (c.intrinsics[0] * (1.0 + c.intrinsics[1] * s + c.intrinsics[2] * s * s));
+                drop(b);
+                (p.z < 0.0 && u.norm() < 500.0).then_some((k, u))
+            })
+            .collect();
+        if seen.len() < 2 {
+            continue;
+        }
+        let j = truth.points.len();
+        truth.points.push(x);
+        for (k, u) in seen {
+            let noise = Vec2::new(rng.normal(), rng.normal()) * sigma;
+            truth.observations.push(Observation { camera: k, point: j, pixel: u + noise });
+        }
+    }
+    let mut start = truth.clone();
+    for (k, c) in start.cameras.iter_mut().enumerate().skip(1) {
+        c.rotation += rng.vec3(0.05 / 3f64.sqrt());
+        c.translation += rng.vec3(0.1);
+        c.intrinsics[0] *= 1.0 + 0.02 * if k % 2 == 0 { 1.0 } else { -1.0 };
+    }
+    for x in &mut start.points {
+        *x += rng.vec3(0.1);
+    }
+    (truth, start)
+}
+
+#[test]
+fn the_cost_is_the_formats_and_the_round_trip_exact() {
+    let (_, start) = scene(6, 80, 1.0, 2700);
+    let mut text = String::new();
+    bal::write_bal(&start, &mut text).unwrap();
+    let back = bal::read_bal(&text).unwrap();
+    assert_eq!(back, start);
+    for shared in [false, true] {
+        let (p, vars) = bal::problem(&start, shared).unwrap();
+        let cost = p.cost(rigid::solver::Robust::None).unwrap();
+        let mut expected = start.clone();
+        if shared {
+            let k = expected.cameras[0].intrinsics;
+            expected.cameras.iter_mut().for_each(|c| c.intrinsics = k);
+        }
+        let reference = bal_cost(&expected);
+        assert!((cost - reference).abs() <= 1e-10 * reference, "{cost} {reference}");
+        // The problem's values written back are the file's.
+        let mut b = expected.clone();
+        bal::update(&mut b, &p, &vars);
+        for (c, e) in b.cameras.iter().zip(&expected.cameras) {
+            assert!((c.translation - e.translation).amax() < 1e-12 * (1.0 + e.translation.amax()));
+            assert!((so3::exp(&c.rotation) - so3::exp(&e.rotation)).amax() < 1e-14);
+        }
+    }
+}
+
+#[test]
+fn bundle_adjustment_reaches_the_noise_floor() {
+    for (cameras, points, seed) in [(5, 60, 2701), (12, 300, 2702)] {
+        let (truth, start) = scene(cameras, points, 1.0, seed);
+        let (mut p, vars) = bal::problem(&start, false).unwrap();
+        let o = Options { method: Method::LevenbergMarquardt, ..Default::default() };
+        let s = p.optimize(&o).unwrap();
+        assert!(matches!(s.stop, Stop::Cost | Stop::Gradient | Stop::Step), "{:?}", s.stop);
+        // 2 residuals per observation; 9 per camera and 3 per point, less
+        // the 7 of the similarity (one pose fixed, the scale free).
+        let dof = 2 * start.observations.len() - (9 * cameras + 3 * start.points.len() - 7);
+        let chi2 = 2.0 * s.final_cost;
+        assert!((chi2 - dof as f64).abs() < 4.0 * (2.0 * dof as f64).sqrt(), "χ² {chi2} dof {dof}");
+        let mut b = start.clone();
+        bal::update(&mut b, &p, &vars);
+        assert!((bal_cost(&b) - s.final_cost).abs() <= 1e-9 * s.final_cost);
+        // At most the truth's cost (the truth is one point of the
+        // objective; the optimum is below it).
+        assert!(s.final_cost <= bal_cost(&truth));
+    }
+}
+
+/// With one camera fixed, H is singular along the scale, and the two paths
+/// may resolve it differently where nothing damps it (the dogleg's
+/// Gauss–Newton step): there camera 1 is fixed too.
+#[test]
+fn the_schur_path_takes_the_full_systems_steps() {
+    let (_, start) = scene(4, 30, 1.0, 2703);
+    for shared in [false, true] {
+        for method in [Method::LevenbergMarquardt, Method::Dogleg] {
+            for iterations in [1, 3] {
+                let run = |elimination| {
+                    let (mut p, vars) = bal::problem(&start, shared).unwrap();
+                    if method == Method::Dogleg {
+                        p.set_fixed(vars.pose(1), true).unwrap();
+                    }
+                    let o = Options { method, elimination, max_iterations: iterations, ..Default::default() };
+                    p.optimize(&o).unwrap();
+                    let mut b = start.clone();
+                    bal::update(&mut b, &p, &vars);
+                    b
+                };
+                let (a, b) = (run(Elimination::None), run(Elimination::Points));
+                for (x, y) in a.points.iter().zip(&b.points) {
+                    assert!((x - y).amax() <= 1e-11 * x.amax(), "{shared} {method:?} {iterations}");
+                }
+                for (x, y) in a.cameras.iter().zip(&b.cameras) {
+                    assert!((x.translation - y.translation).amax() <= 1e-11 * (1.0 + x.translation.amax()));
+                    assert!((x.intrinsics[0] - y.intrinsics[0]).abs() <= 1e-11 * x.intrinsics[0]);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn malformed_files_are_refused_at_their_line() {
+    let good = "2 2 3\n0 0 1.5 -2\n1 0 3 4\n1 1 5 6\n";
+    let values: String = (0..24).map(|k| format!("{}\n", 0.5 + k as f64)).collect();
+    assert!(bal::read_bal(&format!("{good}{values}")).is_ok());
+    let cases: Vec<(String, usize, BalErrorKind)> = vec![
+        (String::new(), 1, BalErrorKind::BadCount { field: 0 }),
+        ("2 2\n".into(), 1, BalErrorKind::BadCount { field: 2 }),
+        ("2 x 3\n".into(), 1, BalErrorKind::BadCount { field: 1 }),
+        ("2 -2 3\n".into(), 1, BalErrorKind::BadCount { field: 1 }),
+        (format!("{} 1 0\n", u64::MAX), 1, BalErrorKind::TooLarge),
+        ("2 2 3\n0 0 1.5 -2\n".into(), 2, BalErrorKind::Truncated { expected: 24, found: 0 }),
+        ("2 2 1\n2 0 1 1\n".into(), 2, BalErrorKind::CameraOutOfRange(2)),
+        ("2 2 1\n0 7 1 1\n".into(), 2, BalErrorKind::PointOutOfRange(7)),
+        ("2 2 1\n0 0 nan 1\n".into(), 2, BalErrorKind::BadNumber { field: 2 }),
+        ("2 2 1\n0 0 1 inf\n".into(), 2, BalErrorKind::BadNumber { field: 3 }),
+        ("2 2 1\n0 0 1\n".into(), 2, BalErrorKind::FieldCount { found: 3 }),
+        ("2 2 1\n0 0 1 2 3\n".into(), 2, BalErrorKind::FieldCount { found: 5 }),
+        ("2 2 1\n0 -1 1 2\n".into(), 2, BalErrorKind::BadIndex { field: 1 }),
+        (format!("{good}{}", &values[..values.len() - 5]), 27, BalErrorKind::Truncated { expected: 24, found: 23 }),
+        (format!("{good}{values}1\n"), 29, BalErrorKind::TrailingData),
+        (format!("{good}{}", values.replacen("3.5", "3.5e999", 1)), 8, BalErrorKind::BadNumber { field: 0 }),
+        // Counts far beyond the text: refused when the text ends, nothing
+        // sized by them.
+        (
+            "1000000000000 1000000000 0\n".into(),
+            1,
+            BalErrorKind::Truncated { expected: 9_000_000_000_000 + 3_000_000_000, found: 0 },
+        ),
+        ("3 3 1000000000000000000\n0 0 1 1\n".into(), 2, BalErrorKind::Truncated { expected: 36, found: 0 }),
+    ];
+    for (text, line, kind) in cases {
+        let e = bal::read_bal(&text).unwrap_err();
+        assert_eq!((e.line, &e.kind), (line, &kind), "{text:?}: {e}");
+        assert!(!e.to_string().is_empty());
+    }
+}
