@@ -656,6 +656,116 @@ static void open_engine(void) {
 /* A small problem: poses 0 (fixed), 1 and 2 joined in a chain, point 3
  * seen from pose 1 (z = 4 in front of it, in its camera too), vector 4 (3
  * entries) with its prior. */
+static rigid_problem *small(void);
+
+/* ½Σ‖u − z‖² of a BAL text by the format's definition, written here
+ * independently of the library: P = R(ω)X + t (Rodrigues), p = −P/P_z,
+ * u = f(1 + k1|p|² + k2|p|⁴)p. */
+static double bal_cost(const char *text) {
+  int nc, np, no, k, i;
+  int cam[16], pt[16];
+  double obs[16][2], c[4][9], x[8][3], sum = 0;
+  const char *s = text;
+  int used;
+  sscanf(s, "%d %d %d%n", &nc, &np, &no, &used), s += used;
+  for (k = 0; k < no; k++) sscanf(s, "%d %d %lf %lf%n", &cam[k], &pt[k], &obs[k][0], &obs[k][1], &used), s += used;
+  for (k = 0; k < nc; k++)
+    for (i = 0; i < 9; i++) sscanf(s, "%lf%n", &c[k][i], &used), s += used;
+  for (k = 0; k < np; k++)
+    for (i = 0; i < 3; i++) sscanf(s, "%lf%n", &x[k][i], &used), s += used;
+  for (k = 0; k < no; k++) {
+    const double *w = c[cam[k]], *X = x[pt[k]];
+    double th = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), a[3], P[3], d, q0, q1, r2, g;
+    for (i = 0; i < 3; i++) a[i] = w[i] / th;
+    d = a[0] * X[0] + a[1] * X[1] + a[2] * X[2];
+    /* X cosθ + (a × X) sinθ + a (a·X)(1 − cosθ) + t */
+    P[0] = X[0] * cos(th) + (a[1] * X[2] - a[2] * X[1]) * sin(th) + a[0] * d * (1 - cos(th)) + w[3];
+    P[1] = X[1] * cos(th) + (a[2] * X[0] - a[0] * X[2]) * sin(th) + a[1] * d * (1 - cos(th)) + w[4];
+    P[2] = X[2] * cos(th) + (a[0] * X[1] - a[1] * X[0]) * sin(th) + a[2] * d * (1 - cos(th)) + w[5];
+    q0 = -P[0] / P[2], q1 = -P[1] / P[2], r2 = q0 * q0 + q1 * q1;
+    g = w[6] * (1 + w[7] * r2 + w[8] * r2 * r2);
+    sum += 0.5 * ((g * q0 - obs[k][0]) * (g * q0 - obs[k][0]) + (g * q1 - obs[k][1]) * (g * q1 - obs[k][1]));
+  }
+  return sum;
+}
+
+/* A BAL file: read (cameras' poses and intrinsics, points, one factor per
+ * observation, camera 0 fixed), its cost the format's, written back and
+ * read again with the same cost, solved; malformed files refused at their
+ * line; the factor's own statuses. */
+static void bundle(void) {
+  static const char bal[] =
+      "2 3 6\n"
+      "0 0 -10.5 3.25\n0 1 20 -4.5\n0 2 3 30\n1 0 -30 5\n1 1 4 -6\n1 2 -12 25\n"
+      "0.01\n0.02\n0.03\n0.1\n-0.2\n-10\n500\n0.05\n-0.01\n"
+      "0.2\n-0.3\n0.05\n1.5\n0.1\n-9\n480\n-0.02\n0.001\n"
+      "-0.1\n0.05\n0.2\n0.2\n-0.1\n-0.3\n0.05\n0.3\n0.1\n";
+  rigid_problem *p = NULL, *q = NULL;
+  rigid_read_error e;
+  rigid_solver_options o;
+  rigid_solver_summary s;
+  char buf[8192];
+  size_t len = 0, nv = 0, nf = 0;
+  int kind = -1, fixed = -1;
+  double c1 = 0, c2 = 0, uv[2] = {1, 2}, nan_uv[2] = {NAN, 0}, i2[4] = {1, 0, 0, 1}, neg_i2[4] = {-1, 0, 0, 1};
+  double k3[3] = {500, 0, 0}, xyz[3] = {0, 0, -5};
+  rigid_pose3d x = pose(0, 0, 0, 0, 0, 0);
+  IS(rigid_problem_read(bal, sizeof bal - 1, RIGID_FORMAT_BAL, &p, &e), RIGID_STATUS_OK);
+  IS(rigid_problem_counts(p, &nv, &nf), RIGID_STATUS_OK);
+  CHECK(nv == 2 * 2 + 3 && nf == 6);
+  IS(rigid_problem_variable(p, 0, &kind, &fixed, NULL), RIGID_STATUS_OK);
+  CHECK(kind == RIGID_VARIABLE_POSE && fixed == 1);
+  IS(rigid_problem_variable(p, 3, &kind, &fixed, NULL), RIGID_STATUS_OK);
+  CHECK(kind == RIGID_VARIABLE_VECTOR && fixed == 0);
+  IS(rigid_problem_cost(p, NULL, &c1), RIGID_STATUS_OK);
+  CHECK(fabs(c1 - bal_cost(bal)) <= 1e-12 * c1);
+  IS(rigid_problem_write(p, RIGID_FORMAT_BAL, buf, sizeof buf, &len), RIGID_STATUS_OK);
+  CHECK(strncmp(buf, "2 3 6\n0 0 ", 10) == 0 && fabs(bal_cost(buf) - c1) <= 1e-12 * c1);
+  IS(rigid_problem_read(buf, len, RIGID_FORMAT_BAL, &q, &e), RIGID_STATUS_OK);
+  IS(rigid_problem_cost(q, NULL, &c2), RIGID_STATUS_OK);
+  CHECK(fabs(c1 - c2) <= 1e-12 * c1);
+  IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
+  o.method = RIGID_SOLVER_LM;
+  o.elimination = RIGID_ELIMINATE_POINTS;
+  IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_cost(q, NULL, &c2), RIGID_STATUS_OK);
+  CHECK(c2 < 1e-3 * c1 && s.final_cost == c2);
+  IS(rigid_problem_write(q, RIGID_FORMAT_BAL, buf, sizeof buf, &len), RIGID_STATUS_OK);
+  CHECK(fabs(bal_cost(buf) - c2) <= 1e-9 * c1);
+  o.elimination = 7;
+  IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  rigid_problem_free(q);
+  q = NULL;
+  /* Malformed: the line of the fault. */
+  IS(rigid_problem_read("2 3 1\n0 5 1 1\n", 14, RIGID_FORMAT_BAL, &q, &e), RIGID_STATUS_PARSE_ERROR);
+  CHECK(q == NULL && e.line == 2 && strstr(e.message, "point 5"));
+  IS(rigid_problem_read("1 1 1\n0 0 1 1\n1\n", 16, RIGID_FORMAT_BAL, &q, &e), RIGID_STATUS_PARSE_ERROR);
+  CHECK(q == NULL && e.line == 3 && strstr(e.message, "ends after 1 of the 12"));
+  /* The factor on its own: every status it lists. */
+  {
+    size_t pose_id = 0, point_id = 0, k_id = 0;
+    IS(rigid_problem_new(&q), RIGID_STATUS_OK);
+    IS(rigid_problem_add_pose(q, &x, 1, &pose_id), RIGID_STATUS_OK);
+    IS(rigid_problem_add_point(q, xyz, 0, &point_id), RIGID_STATUS_OK);
+    IS(rigid_problem_add_vector(q, k3, 3, 1, &k_id), RIGID_STATUS_OK);
+    IS(rigid_problem_add_bundler_projection(q, pose_id, point_id, k_id, uv, i2), RIGID_STATUS_OK);
+    IS(rigid_problem_add_bundler_projection(NULL, pose_id, point_id, k_id, uv, i2), RIGID_STATUS_NULL_ARGUMENT);
+    IS(rigid_problem_add_bundler_projection(q, pose_id, point_id, k_id, NULL, i2), RIGID_STATUS_NULL_ARGUMENT);
+    IS(rigid_problem_add_bundler_projection(q, pose_id, point_id, k_id, nan_uv, i2), RIGID_STATUS_NON_FINITE);
+    IS(rigid_problem_add_bundler_projection(q, pose_id, point_id, k_id, uv, neg_i2), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+    IS(rigid_problem_add_bundler_projection(q, pose_id, point_id, pose_id, uv, i2), RIGID_STATUS_INVALID_ARGUMENT);
+    IS(rigid_problem_add_bundler_projection(q, pose_id, point_id, 99, uv, i2), RIGID_STATUS_UNKNOWN_VARIABLE);
+    IS(rigid_problem_counts(q, &nv, &nf), RIGID_STATUS_OK);
+    CHECK(nf == 1);
+    /* A problem of other factors is not a BAL file. */
+    rigid_problem_free(q);
+    q = small();
+    IS(rigid_problem_write(q, RIGID_FORMAT_BAL, buf, sizeof buf, &len), RIGID_STATUS_INVALID_ARGUMENT);
+    rigid_problem_free(q);
+  }
+  rigid_problem_free(p);
+}
+
 static rigid_problem *small(void) {
   rigid_problem *p = NULL;
   rigid_pose3d a = pose(0, 0, 0, 0, 0, 0), b = pose(1, 0, 0, 0.1, 0, 0), c = pose(2, 0.2, 0, 0.2, 0, 0);
@@ -965,6 +1075,7 @@ int main(void) {
   points();
   files();
   open_engine();
+  bundle();
   marginal();
   information_helpers();
   single_pose();

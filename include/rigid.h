@@ -289,6 +289,17 @@
 #define RIGID_FORMAT_G2O_LOG 3
 
 /**
+ * `format`: the BAL bundle-adjustment problems (Agarwal et al., ECCV
+ * 2010): per camera a pose variable (the camera's pose in the world) and
+ * its intrinsics `[f, k1, k2]` (a vector of 3), then a point per point, and
+ * a `rigid_problem_add_bundler_projection` factor of information I per
+ * observation; camera 0's pose fixed (docs/solver.md).
+ *
+ * \ingroup solver
+ */
+#define RIGID_FORMAT_BAL 4
+
+/**
  * `kind` of `rigid_problem_variable`: an SE(3) pose.
  *
  * \ingroup solver
@@ -3180,6 +3191,27 @@ rigid_status rigid_problem_add_projection(struct rigid_problem *p,
                                           const double *info);
 
 /**
+ * Adds the pixel `uv` (2 doubles, from the image centre) of point `point`
+ * seen by a Bundler camera (the BAL problems' model: it looks down −z and
+ * projects to `f·(1 + k1‖q‖² + k2‖q‖⁴)·q`, `q = −(l_x, l_y)/l_z`) at pose
+ * `pose` (the camera's pose in the world) whose intrinsics `[f, k1, k2]`
+ * are the vector variable `intrinsics` (of 3; cameras may share one):
+ * `r = u(p ⊖ X) − uv`, `info` 2x2 (px⁻²). Statuses: as
+ * `rigid_problem_add_point_observation`, INVALID_ARGUMENT also for an
+ * intrinsics variable that is not a vector of 3, or a variable named
+ * twice.
+ *
+ * \ingroup solver
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_bundler_projection(struct rigid_problem *p,
+                                                  size_t pose,
+                                                  size_t point,
+                                                  size_t intrinsics,
+                                                  const double *uv,
+                                                  const double *info);
+
+/**
  * The numbers of variables and factors (each output optional). Statuses:
  * OK, NULL_ARGUMENT.
  *
@@ -3364,14 +3396,15 @@ rigid_status rigid_information_from_covariance(const double *cov,
                                                double *out);
 
 /**
- * A new problem from the `len` bytes of a g2o or TORO file at `text`
+ * A new problem from the `len` bytes of a g2o, TORO or BAL file at `text`
  * (`RIGID_FORMAT_*`) into `*out` (allocates; free it with
- * `rigid_problem_free`): a pose variable per vertex, in file order (the
- * file's ids kept, `rigid_problem_variable`), a relative-pose factor per
- * edge, the `FIX` vertices fixed. g2o's information is converted to
- * rigid's residual (docs/solver.md). A file without vertices is posed by
- * composing its edges. On PARSE_ERROR, `error` (optional) receives the
- * line and what is wrong there. Statuses: OK, NULL_ARGUMENT,
+ * `rigid_problem_free`). g2o and TORO: a pose variable per vertex, in file
+ * order (the file's ids kept, `rigid_problem_variable`), a relative-pose
+ * factor per edge, the `FIX` vertices fixed; g2o's information is
+ * converted to rigid's residual (docs/solver.md); a file without vertices
+ * is posed by composing its edges. BAL: as `RIGID_FORMAT_BAL` says, the
+ * ids the variables' indices. On PARSE_ERROR, `error` (optional) receives
+ * the line and what is wrong there. Statuses: OK, NULL_ARGUMENT,
  * INVALID_ARGUMENT (format), PARSE_ERROR (not UTF-8, or a malformed line).
  *
  * \ingroup solver
@@ -3388,11 +3421,15 @@ rigid_status rigid_problem_read(const char *text,
  * g2o, pose priors (`EDGE_SE3_PRIOR` through an identity
  * `PARAMS_SE3OFFSET 0`, as g2o writes them; `rigid_problem_read` reads
  * them back) as a g2o or TORO file (points and the other factors are not
- * part of these formats and are left out), into `buf` (`size` bytes, with a
- * NUL) and its length into `out_len` (optional when `size` > 0), as
- * `snprintf`: `size` 0 queries the length. Statuses: OK, NULL_ARGUMENT,
- * INVALID_ARGUMENT (format; TORO for a problem with priors, which TORO
- * cannot hold: refused rather than dropped), BUFFER_TOO_SMALL,
+ * part of these formats and are left out); or, in BAL, a problem of
+ * Bundler projections only: its poses as the cameras (each with the
+ * intrinsics its observations use), its points, its factors as the
+ * observations. Into `buf` (`size` bytes, with a NUL) and its length into
+ * `out_len` (optional when `size` > 0), as `snprintf`: `size` 0 queries
+ * the length. Statuses: OK, NULL_ARGUMENT, INVALID_ARGUMENT (format; TORO
+ * for a problem with priors, which TORO cannot hold: refused rather than
+ * dropped; BAL for a problem with another factor or variable, or a camera
+ * seen through two intrinsics or never), BUFFER_TOO_SMALL,
  * NOT_REPRESENTABLE (an information entry beyond the double range in the
  * format's convention: above DBL_MAX/4 in a rotation row for
  * `RIGID_FORMAT_G2O`).

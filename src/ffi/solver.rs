@@ -22,6 +22,7 @@ use crate::camera::Vec2;
 use crate::factors::Increment;
 use crate::g2o::{self, Edge, InfoOrder, Information, PoseGraph, Vertex};
 use crate::pose_graph::GraphError;
+use crate::solver::bal;
 use crate::solver::{
     self, Damping, Elimination, Initialization, Mat2, Method, Options, Problem, ProblemError, Robust, Stop, Variable,
 };
@@ -130,6 +131,14 @@ pub const RIGID_FORMAT_TORO_ROTATION_FIRST: i32 = 2;
 ///
 /// \ingroup solver
 pub const RIGID_FORMAT_G2O_LOG: i32 = 3;
+/// `format`: the BAL bundle-adjustment problems (Agarwal et al., ECCV
+/// 2010): per camera a pose variable (the camera's pose in the world) and
+/// its intrinsics `[f, k1, k2]` (a vector of 3), then a point per point, and
+/// a `rigid_problem_add_bundler_projection` factor of information I per
+/// observation; camera 0's pose fixed (docs/solver.md).
+///
+/// \ingroup solver
+pub const RIGID_FORMAT_BAL: i32 = 4;
 /// `kind` of `rigid_problem_variable`: an SE(3) pose.
 ///
 /// \ingroup solver
@@ -859,6 +868,35 @@ pub unsafe extern "C" fn rigid_problem_add_projection(
     })
 }
 
+/// Adds the pixel `uv` (2 doubles, from the image centre) of point `point`
+/// seen by a Bundler camera (the BAL problems' model: it looks down −z and
+/// projects to `f·(1 + k1‖q‖² + k2‖q‖⁴)·q`, `q = −(l_x, l_y)/l_z`) at pose
+/// `pose` (the camera's pose in the world) whose intrinsics `[f, k1, k2]`
+/// are the vector variable `intrinsics` (of 3; cameras may share one):
+/// `r = u(p ⊖ X) − uv`, `info` 2x2 (px⁻²). Statuses: as
+/// `rigid_problem_add_point_observation`, INVALID_ARGUMENT also for an
+/// intrinsics variable that is not a vector of 3, or a variable named
+/// twice.
+///
+/// \ingroup solver
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_bundler_projection(
+    p: *mut rigid_problem,
+    pose: size_t,
+    point: size_t,
+    intrinsics: size_t,
+    uv: *const f64,
+    info: *const f64,
+) -> rigid_status {
+    guard(|| {
+        let (uv, info) = input!((read_finite::<2>(uv)?, read_matrix_any::<2, 2>(info)?));
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem.add_bundler_projection(pose, point, intrinsics, &Vec2::from(uv), &Mat2::from(info)).map_err(status_of)
+    })
+}
+
 /// The numbers of variables and factors (each output optional). Statuses:
 /// OK, NULL_ARGUMENT.
 ///
@@ -1282,11 +1320,12 @@ fn inverse_of<const N: usize>(m: &crate::se3::Mat6) -> FfiResult<crate::se3::Mat
     Ok(out)
 }
 
-/// A file format: g2o with its information convention, or TORO with its
-/// entry order.
+/// A file format: g2o with its information convention, TORO with its
+/// entry order, or BAL.
 enum FileFormat {
     G2o(Information),
     Toro(InfoOrder),
+    Bal,
 }
 
 fn format_in(format: i32) -> FfiResult<FileFormat> {
@@ -1295,6 +1334,7 @@ fn format_in(format: i32) -> FfiResult<FileFormat> {
         RIGID_FORMAT_G2O_LOG => Ok(FileFormat::G2o(Information::Log)),
         RIGID_FORMAT_TORO => Ok(FileFormat::Toro(InfoOrder::TranslationFirst)),
         RIGID_FORMAT_TORO_ROTATION_FIRST => Ok(FileFormat::Toro(InfoOrder::RotationFirst)),
+        RIGID_FORMAT_BAL => Ok(FileFormat::Bal),
         _ => Err(RIGID_STATUS_INVALID_ARGUMENT),
     }
 }
@@ -1307,14 +1347,15 @@ fn read_error(line: usize, message: &str) -> rigid_read_error {
     e
 }
 
-/// A new problem from the `len` bytes of a g2o or TORO file at `text`
+/// A new problem from the `len` bytes of a g2o, TORO or BAL file at `text`
 /// (`RIGID_FORMAT_*`) into `*out` (allocates; free it with
-/// `rigid_problem_free`): a pose variable per vertex, in file order (the
-/// file's ids kept, `rigid_problem_variable`), a relative-pose factor per
-/// edge, the `FIX` vertices fixed. g2o's information is converted to
-/// rigid's residual (docs/solver.md). A file without vertices is posed by
-/// composing its edges. On PARSE_ERROR, `error` (optional) receives the
-/// line and what is wrong there. Statuses: OK, NULL_ARGUMENT,
+/// `rigid_problem_free`). g2o and TORO: a pose variable per vertex, in file
+/// order (the file's ids kept, `rigid_problem_variable`), a relative-pose
+/// factor per edge, the `FIX` vertices fixed; g2o's information is
+/// converted to rigid's residual (docs/solver.md); a file without vertices
+/// is posed by composing its edges. BAL: as `RIGID_FORMAT_BAL` says, the
+/// ids the variables' indices. On PARSE_ERROR, `error` (optional) receives
+/// the line and what is wrong there. Statuses: OK, NULL_ARGUMENT,
 /// INVALID_ARGUMENT (format), PARSE_ERROR (not UTF-8, or a malformed line).
 ///
 /// \ingroup solver
@@ -1343,6 +1384,16 @@ pub unsafe extern "C" fn rigid_problem_read(
         let read = match order {
             FileFormat::G2o(info) => g2o::read_g2o(s, info),
             FileFormat::Toro(o) => g2o::read_toro(s, o),
+            FileFormat::Bal => {
+                let b = bal::read_bal(s).map_err(|e| {
+                    let msg = e.to_string();
+                    fail(e.line, msg.split_once(": ").map_or(msg.as_str(), |(_, w)| w))
+                })?;
+                let (problem, _) = bal::problem(&b, false).map_err(|_| fail(0, "the file cannot be a problem"))?;
+                let ids = (0..problem.variable_count() as u64).collect();
+                output!(write(out, new_handle(problem, ids)));
+                return Ok(());
+            }
         };
         let graph = read.map_err(|e| {
             let msg = e.to_string();
@@ -1364,11 +1415,15 @@ pub unsafe extern "C" fn rigid_problem_read(
 /// g2o, pose priors (`EDGE_SE3_PRIOR` through an identity
 /// `PARAMS_SE3OFFSET 0`, as g2o writes them; `rigid_problem_read` reads
 /// them back) as a g2o or TORO file (points and the other factors are not
-/// part of these formats and are left out), into `buf` (`size` bytes, with a
-/// NUL) and its length into `out_len` (optional when `size` > 0), as
-/// `snprintf`: `size` 0 queries the length. Statuses: OK, NULL_ARGUMENT,
-/// INVALID_ARGUMENT (format; TORO for a problem with priors, which TORO
-/// cannot hold: refused rather than dropped), BUFFER_TOO_SMALL,
+/// part of these formats and are left out); or, in BAL, a problem of
+/// Bundler projections only: its poses as the cameras (each with the
+/// intrinsics its observations use), its points, its factors as the
+/// observations. Into `buf` (`size` bytes, with a NUL) and its length into
+/// `out_len` (optional when `size` > 0), as `snprintf`: `size` 0 queries
+/// the length. Statuses: OK, NULL_ARGUMENT, INVALID_ARGUMENT (format; TORO
+/// for a problem with priors, which TORO cannot hold: refused rather than
+/// dropped; BAL for a problem with another factor or variable, or a camera
+/// seen through two intrinsics or never), BUFFER_TOO_SMALL,
 /// NOT_REPRESENTABLE (an information entry beyond the double range in the
 /// format's convention: above DBL_MAX/4 in a rotation row for
 /// `RIGID_FORMAT_G2O`).
@@ -1387,6 +1442,12 @@ pub unsafe extern "C" fn rigid_problem_write(
         let order = format_in(format)?;
         // SAFETY: the handle contract.
         let h = unsafe { problem_ref(p)? };
+        if let FileFormat::Bal = order {
+            let b = bal::from_problem(&h.problem).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
+            let mut text = String::new();
+            bal::write_bal(&b, &mut text).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
+            return pass!(text_out(text.as_bytes(), buf, size, out_len));
+        }
         let mut g = PoseGraph::default();
         for k in 0..h.problem.variable_count() {
             if let Some(Variable::Pose(x)) = h.problem.variable(k) {
@@ -1410,6 +1471,7 @@ pub unsafe extern "C" fn rigid_problem_write(
         match order {
             FileFormat::G2o(info) => g2o::write_g2o(&g, info, &mut text),
             FileFormat::Toro(o) => g2o::write_toro(&g, o, &mut text),
+            FileFormat::Bal => Err(core::fmt::Error), // written above
         }
         .map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
         pass!(text_out(text.as_bytes(), buf, size, out_len))

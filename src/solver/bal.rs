@@ -350,3 +350,56 @@ pub fn update(b: &mut BalProblem, p: &Problem, vars: &Variables) {
         }
     }
 }
+
+/// The BAL file of a problem whose factors are all Bundler projections
+/// ([`super::factor::BundlerProjection`]): the cameras are its pose
+/// variables in order, each with the intrinsics of its observations, the
+/// points its point variables in order, the observations its factors.
+/// None when another factor kind or variable is there, when a camera's
+/// observations use two intrinsics vectors, or when a camera has none.
+pub fn from_problem(p: &Problem) -> Option<BalProblem> {
+    use super::factor::BundlerProjection;
+    let n = p.variable_count();
+    if p.factors_of::<BundlerProjection>().count() != p.factor_count() {
+        return None;
+    }
+    let (mut camera, mut point) = (vec![usize::MAX; n], vec![usize::MAX; n]);
+    let mut b = BalProblem::default();
+    let mut poses = Vec::new();
+    for k in 0..n {
+        match p.variable(k)? {
+            Variable::Pose(x) => {
+                camera[k] = poses.len();
+                poses.push(*x);
+            }
+            Variable::Point(x) => {
+                point[k] = b.points.len();
+                b.points.push(*x);
+            }
+            Variable::Vector(_) => {}
+        }
+    }
+    let mut intrinsics: Vec<Option<usize>> = vec![None; poses.len()];
+    for (f, _) in p.factors_of::<BundlerProjection>() {
+        let c = camera[f.pose];
+        match intrinsics[c] {
+            None => intrinsics[c] = Some(f.intrinsics),
+            Some(k) if k != f.intrinsics => return None,
+            Some(_) => {}
+        }
+        b.observations.push(Observation { camera: c, point: point[f.point], pixel: f.z });
+    }
+    // Every vector variable is some camera's intrinsics.
+    let used = |k: usize| intrinsics.contains(&Some(k));
+    if (0..n).any(|k| matches!(p.variable(k), Some(Variable::Vector(_))) && !used(k)) {
+        return None;
+    }
+    for (x, k) in poses.iter().zip(&intrinsics) {
+        let Some(Variable::Vector(v)) = p.variable((*k)?) else { return None };
+        let none = Camera { rotation: Vec3::zeros(), translation: Vec3::zeros(), intrinsics: [0.0; 3] };
+        let mut c = none.with_pose(x);
+        c.intrinsics.copy_from_slice(v.as_slice());
+        b.cameras.push(c);
+    }
+    Some(b)
+}
