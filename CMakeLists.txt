@@ -293,6 +293,13 @@ if(RIGID_BUILD_TESTS)
       target_compile_options(pose_graph_peers PRIVATE -O2 -Wno-deprecated-declarations)
       target_link_libraries(pose_graph_peers PRIVATE rigid::static mrpt::graphslam Ceres::ceres Eigen3::Eigen)
     endif()
+    if(Ceres_FOUND)
+      # Bundle adjustment beside Ceres (not a test: scripts/ba_bench.sh runs it).
+      add_executable(ba_peers benches/ba_peers.cpp)
+      set_target_properties(ba_peers PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+      target_compile_options(ba_peers PRIVATE -O2)
+      target_link_libraries(ba_peers PRIVATE rigid::static Ceres::ceres)
+    endif()
 
     add_executable(singularity_sweep c_tests/mrpt/singularity_sweep.cpp)
     set_target_properties(singularity_sweep PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)

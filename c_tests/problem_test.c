@@ -713,9 +713,12 @@ static void bundle(void) {
   IS(rigid_problem_read(bal, sizeof bal - 1, RIGID_FORMAT_BAL, &p, &e), RIGID_STATUS_OK);
   IS(rigid_problem_counts(p, &nv, &nf), RIGID_STATUS_OK);
   CHECK(nv == 2 * 2 + 3 && nf == 6);
+  /* The points first, then camera 0's pose (fixed) and intrinsics. */
   IS(rigid_problem_variable(p, 0, &kind, &fixed, NULL), RIGID_STATUS_OK);
-  CHECK(kind == RIGID_VARIABLE_POSE && fixed == 1);
+  CHECK(kind == RIGID_VARIABLE_POINT && fixed == 0);
   IS(rigid_problem_variable(p, 3, &kind, &fixed, NULL), RIGID_STATUS_OK);
+  CHECK(kind == RIGID_VARIABLE_POSE && fixed == 1);
+  IS(rigid_problem_variable(p, 4, &kind, &fixed, NULL), RIGID_STATUS_OK);
   CHECK(kind == RIGID_VARIABLE_VECTOR && fixed == 0);
   IS(rigid_problem_cost(p, NULL, &c1), RIGID_STATUS_OK);
   CHECK(fabs(c1 - bal_cost(bal)) <= 1e-12 * c1);

@@ -1,6 +1,7 @@
-/* rigid-optimize: optimizes a g2o or TORO 3D pose graph over rigid's C ABI
- * (tutorial §10) and prints the cost before and after, the iterations and
- * where the time went, with a progress line per iteration. `--help` lists
+/* rigid-optimize: optimizes a g2o or TORO 3D pose graph, or a BAL bundle
+ * adjustment problem, over rigid's C ABI (tutorial §10) and prints the cost
+ * before and after, the iterations and where the time went, with a progress
+ * line per iteration. `--help` lists
  * the options; docs/solver.md says what each does.
  *
  * Exit status: 0 when a convergence rule stopped the solve; 3 when it
@@ -21,12 +22,13 @@ static const char USAGE[] =
     "usage: rigid-optimize IN [-o OUT] [options]\n"
     "\n"
     "Optimizes the 3D pose graph IN (g2o VERTEX_SE3:QUAT/EDGE_SE3:QUAT/FIX, or TORO\n"
-    "VERTEX3/EDGE3) over the relative-pose residuals log(Z^-1 Xi^-1 Xj) and writes\n"
-    "the result to OUT.\n"
+    "VERTEX3/EDGE3) over the relative-pose residuals log(Z^-1 Xi^-1 Xj), or the\n"
+    "bundle adjustment problem IN (BAL: Bundler cameras, points, pixels) over its\n"
+    "reprojection errors, and writes the result to OUT.\n"
     "\n"
     "  -o, --output OUT          write the optimized graph to OUT\n"
-    "  -f, --format F            g2o | toro | toro-rotation-first (default: from\n"
-    "                            IN's extension, .g2o is g2o, else toro)\n"
+    "  -f, --format F            g2o | toro | toro-rotation-first | bal (default: from\n"
+    "                            IN's extension, .g2o is g2o, .bal is bal, else toro)\n"
     "      --output-format F     the format of OUT (default: IN's)\n"
     "  -I, --information C       what a g2o file's rotation information is for:\n"
     "                              log  the rotation's log, as GTSAM, Ceres's\n"
@@ -38,6 +40,8 @@ static const char USAGE[] =
     "  -s, --solver M            dogleg (Powell's, default) | lm (Levenberg-Marquardt)\n"
     "                            | gn (Gauss-Newton)\n"
     "      --damping D           lm's: marquardt (lambda*diag(H), default) | identity\n"
+    "      --eliminate E         auto (the points by the Schur complement when they are\n"
+    "                            half the unknowns or more, default) | none | points\n"
     "      --init I              chordal (rotations by the chordal relaxation, then\n"
     "                            translations; default) | none (the file's poses)\n"
     "      --increment S         right (x <- x*exp(e), default) | left\n"
@@ -52,6 +56,9 @@ static const char USAGE[] =
     "  -q, --quiet               no line per iteration\n"
     "  -h, --help                this text\n"
     "  -V, --version             rigid's version\n"
+    "\n"
+    "For a pose graph the costs printed are chi2 = sum r'Info r (2x the cost); for\n"
+    "BAL the cost 1/2 sum |r|^2 in pixels^2, as BAL and Ceres report it.\n"
     "\n"
     "Exit status: 0 converged, 3 stopped without converging, 1 bad file or\n"
     "failed call, 2 bad usage.\n";
@@ -97,6 +104,7 @@ static int pick(const char *value, const char *const *names) {
 /* The RIGID_FORMAT_* of a --format name, g2o's with its information convention. */
 static int format_code(const char *fmt, const char *info) {
   if (!strcmp(fmt, "g2o")) return strcmp(info, "g2o") ? RIGID_FORMAT_G2O_LOG : RIGID_FORMAT_G2O;
+  if (!strcmp(fmt, "bal")) return RIGID_FORMAT_BAL;
   return strcmp(fmt, "toro") ? RIGID_FORMAT_TORO_ROTATION_FIRST : RIGID_FORMAT_TORO;
 }
 
@@ -125,9 +133,12 @@ static char *slurp(const char *path, size_t *len) {
   return buf;
 }
 
+/* The printed multiple of the cost F: 2 (chi2) for a pose graph, 1 for BAL. */
+static double g_scale = 2.0;
+
 static int progress(const rigid_solver_iteration *it, void *user) {
   if (user)
-    printf("%5d  %18.12g  %10.3e  %10.3e  %9.2e  %-8s  %8.3f\n", it->index + 1, 2.0 * it->cost,
+    printf("%5d  %18.12g  %10.3e  %10.3e  %9.2e  %-8s  %8.3f\n", it->index + 1, g_scale * it->cost,
            it->gradient_norm, it->step_norm, it->damping, it->accepted ? "yes" : "no", it->seconds);
   return 0;
 }
@@ -141,7 +152,7 @@ static const char *const STOPS[] = {"gradient tolerance",
                                     "interrupted",
                                     "a Gauss-Newton step raised the cost: not converged"};
 
-enum { OPT_OUTFMT = 256, OPT_DAMPING, OPT_INIT, OPT_INCREMENT, OPT_ROBUST, OPT_WIDTH, OPT_GTOL, OPT_CTOL, OPT_STOL, OPT_ACCEPT };
+enum { OPT_OUTFMT = 256, OPT_DAMPING, OPT_ELIMINATE, OPT_INIT, OPT_INCREMENT, OPT_ROBUST, OPT_WIDTH, OPT_GTOL, OPT_CTOL, OPT_STOL, OPT_ACCEPT };
 
 int main(int argc, char **argv) {
   static const struct option LONG[] = {{"output", required_argument, NULL, 'o'},
@@ -150,6 +161,7 @@ int main(int argc, char **argv) {
                                        {"information", required_argument, NULL, 'I'},
                                        {"solver", required_argument, NULL, 's'},
                                        {"damping", required_argument, NULL, OPT_DAMPING},
+                                       {"eliminate", required_argument, NULL, OPT_ELIMINATE},
                                        {"init", required_argument, NULL, OPT_INIT},
                                        {"increment", required_argument, NULL, OPT_INCREMENT},
                                        {"robust", required_argument, NULL, OPT_ROBUST},
@@ -163,7 +175,8 @@ int main(int argc, char **argv) {
                                        {"help", no_argument, NULL, 'h'},
                                        {"version", no_argument, NULL, 'V'},
                                        {NULL, 0, NULL, 0}};
-  static const char *const FORMATS[] = {"g2o", "toro", "toro-rotation-first", NULL};
+  static const char *const FORMATS[] = {"g2o", "toro", "toro-rotation-first", "bal", NULL};
+  static const char *const ELIMINATIONS[] = {"auto", "none", "points", NULL};
   static const char *const INFOS[] = {"log", "g2o", NULL};
   static const char *const SOLVERS[] = {"lm", "gn", "dogleg", NULL};
   static const char *const DAMPINGS[] = {"marquardt", "identity", NULL};
@@ -187,11 +200,12 @@ int main(int argc, char **argv) {
     switch (c) {
       case 'o': out = optarg; break;
       case 'f':
-        if (pick(optarg, FORMATS) < 0) return usage("--format is g2o, toro or toro-rotation-first", optarg);
+        if (pick(optarg, FORMATS) < 0) return usage("--format is g2o, toro, toro-rotation-first or bal", optarg);
         fmt = optarg;
         break;
       case OPT_OUTFMT:
-        if (pick(optarg, FORMATS) < 0) return usage("--output-format is g2o, toro or toro-rotation-first", optarg);
+        if (pick(optarg, FORMATS) < 0)
+          return usage("--output-format is g2o, toro, toro-rotation-first or bal", optarg);
         out_fmt = optarg;
         break;
       case 'I':
@@ -205,6 +219,10 @@ int main(int argc, char **argv) {
       case OPT_DAMPING:
         if ((v = pick(optarg, DAMPINGS)) < 0) return usage("--damping is marquardt or identity", optarg);
         opt.damping = v ? RIGID_DAMPING_IDENTITY : RIGID_DAMPING_MARQUARDT;
+        break;
+      case OPT_ELIMINATE:
+        if ((v = pick(optarg, ELIMINATIONS)) < 0) return usage("--eliminate is auto, none or points", optarg);
+        opt.elimination = v == 0 ? RIGID_ELIMINATE_AUTO : v == 1 ? RIGID_ELIMINATE_NONE : RIGID_ELIMINATE_POINTS;
         break;
       case OPT_INIT:
         if ((v = pick(optarg, INITS)) < 0) return usage("--init is chordal or none", optarg);
@@ -248,7 +266,7 @@ int main(int argc, char **argv) {
   if (!in) return usage("no input file", NULL);
   if (!fmt) {
     size_t n = strlen(in);
-    fmt = n >= 4 && !strcmp(in + n - 4, ".g2o") ? "g2o" : "toro";
+    fmt = n >= 4 && !strcmp(in + n - 4, ".g2o") ? "g2o" : n >= 4 && !strcmp(in + n - 4, ".bal") ? "bal" : "toro";
   }
   format = format_code(fmt, info);
   out_format = format_code(out_fmt ? out_fmt : fmt, info);
@@ -268,10 +286,21 @@ int main(int argc, char **argv) {
   if (rigid_problem_counts(p, &nvars, &nfactors) != RIGID_STATUS_OK) return 1;
   for (k = 0; k < nvars && !any_fixed; k++)
     if (rigid_problem_variable(p, k, NULL, &any_fixed, NULL) != RIGID_STATUS_OK) return 1;
-  printf("%s: %lu poses, %lu edges (%s", in, (unsigned long)nvars, (unsigned long)nfactors, fmt);
+  if (format == RIGID_FORMAT_BAL) {
+    size_t cameras = 0;
+    int kind = 0;
+    for (k = 0; k < nvars; k++) {
+      if (rigid_problem_variable(p, k, &kind, NULL, NULL) != RIGID_STATUS_OK) return 1;
+      cameras += kind == RIGID_VARIABLE_POSE;
+    }
+    g_scale = 1.0;
+    printf("%s: %lu cameras, %lu points, %lu observations (bal; camera 0 fixed)\n", in, (unsigned long)cameras,
+           (unsigned long)(nvars - 2 * cameras), (unsigned long)nfactors);
+  } else
+    printf("%s: %lu poses, %lu edges (%s", in, (unsigned long)nvars, (unsigned long)nfactors, fmt);
   if (format == RIGID_FORMAT_G2O_LOG) printf(", information on the rotation's log");
   if (format == RIGID_FORMAT_G2O) printf(", information on g2o's [t; q_v]");
-  printf(")\n");
+  if (format != RIGID_FORMAT_BAL) printf(")\n");
   if (!any_fixed && nvars > 0) {
     uint64_t id = 0;
     if (rigid_problem_variable(p, 0, NULL, NULL, &id) != RIGID_STATUS_OK ||
@@ -282,8 +311,8 @@ int main(int argc, char **argv) {
   s = rigid_problem_cost(p, &opt, &f0);
   if (s != RIGID_STATUS_OK) return fail("cost", s);
   /* With a kernel the objective is the robust cost 2F = sum rho(r'Info r), not a chi². */
-  const char *name = opt.robust == RIGID_ROBUST_NONE ? "chi2" : "robust cost";
-  printf("initial %s %.12g\n", name, 2.0 * f0);
+  const char *name = opt.robust != RIGID_ROBUST_NONE ? "robust cost" : g_scale == 1.0 ? "cost" : "chi2";
+  printf("initial %s %.12g\n", name, g_scale * f0);
   if (!quiet)
     printf("%5s  %18s  %10s  %10s  %9s  %-8s  %8s\n", "iter", name, "|g|inf", "|step|", "lambda", "accepted",
            "time (s)");
@@ -301,8 +330,8 @@ int main(int argc, char **argv) {
     return fail("optimize", s);
   }
   if (sum.initialization == RIGID_INITIALIZE_CHORDAL)
-    printf("chordal initialization: %s %.12g, %.3f s\n", name, 2.0 * sum.start_cost, sum.time_initialize);
-  printf("final %s %.12g after %d iterations, %d accepted (%s), %.3f s%s\n", name, 2.0 * sum.final_cost,
+    printf("chordal initialization: %s %.12g, %.3f s\n", name, g_scale * sum.start_cost, sum.time_initialize);
+  printf("final %s %.12g after %d iterations, %d accepted (%s), %.3f s%s\n", name, g_scale * sum.final_cost,
          sum.iterations, sum.accepted, sum.stop >= 0 && sum.stop < 8 ? STOPS[sum.stop] : "?", sum.time_total,
          format == RIGID_FORMAT_G2O_LOG ? "; information on the rotation's log"
          : format == RIGID_FORMAT_G2O   ? "; information on g2o's [t; q_v]"

@@ -132,10 +132,10 @@ pub const RIGID_FORMAT_TORO_ROTATION_FIRST: i32 = 2;
 /// \ingroup solver
 pub const RIGID_FORMAT_G2O_LOG: i32 = 3;
 /// `format`: the BAL bundle-adjustment problems (Agarwal et al., ECCV
-/// 2010): per camera a pose variable (the camera's pose in the world) and
-/// its intrinsics `[f, k1, k2]` (a vector of 3), then a point per point, and
-/// a `rigid_problem_add_bundler_projection` factor of information I per
-/// observation; camera 0's pose fixed (docs/solver.md).
+/// 2010): a point variable per point, then per camera a pose variable (the
+/// camera's pose in the world) and its intrinsics `[f, k1, k2]` (a vector of
+/// 3), and a `rigid_problem_add_bundler_projection` factor of information I
+/// per observation; camera 0's pose fixed (docs/solver.md).
 ///
 /// \ingroup solver
 pub const RIGID_FORMAT_BAL: i32 = 4;

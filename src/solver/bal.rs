@@ -276,29 +276,32 @@ pub fn write_bal(b: &BalProblem, w: &mut impl Write) -> fmt::Result {
     Ok(())
 }
 
-/// Where the variables of [`problem`] are: per camera its pose and its
-/// intrinsics (one shared vector, or one per camera), then the points.
+/// Where the variables of [`problem`] are: the points first, then per
+/// camera its pose and its intrinsics (one shared vector after the poses,
+/// or one per camera). Points first keep each point's blocks of H in its
+/// own columns, together, for the Schur complement to read.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Variables {
     pub cameras: usize,
+    pub points: usize,
     pub shared_intrinsics: bool,
 }
 
 impl Variables {
     pub fn pose(&self, camera: usize) -> usize {
-        if self.shared_intrinsics { camera } else { 2 * camera }
+        self.points + if self.shared_intrinsics { camera } else { 2 * camera }
     }
 
     pub fn intrinsics(&self, camera: usize) -> usize {
-        if self.shared_intrinsics { self.cameras } else { 2 * camera + 1 }
+        self.points + if self.shared_intrinsics { self.cameras } else { 2 * camera + 1 }
     }
 
     pub fn point(&self, point: usize) -> usize {
-        if self.shared_intrinsics { self.cameras + 1 + point } else { 2 * self.cameras + point }
+        point
     }
 }
 
-/// The bundle adjustment of `b`: per camera its pose (the camera in the
+/// The bundle adjustment of `b` ([`Variables`]): per camera its pose (the camera in the
 /// world, [`Camera::pose`]) and its intrinsics `[f, k1, k2]` (or, with
 /// `shared_intrinsics`, camera 0's for all), per point a point, per
 /// observation a [`super::factor::BundlerProjection`] of information I, so
@@ -307,8 +310,11 @@ impl Variables {
 /// takes 6 of those 7 freedoms without changing the minimum (the scale
 /// stays free; the damping holds it).
 pub fn problem(b: &BalProblem, shared_intrinsics: bool) -> Result<(Problem, Variables), ProblemError> {
-    let vars = Variables { cameras: b.cameras.len(), shared_intrinsics };
+    let vars = Variables { cameras: b.cameras.len(), points: b.points.len(), shared_intrinsics };
     let mut p = Problem::new();
+    for x in &b.points {
+        p.add_point(x, false)?;
+    }
     let intrinsics = |c: &Camera| Vector::new(&c.intrinsics).map(Variable::Vector).ok_or(ProblemError::InvalidOption);
     for (k, c) in b.cameras.iter().enumerate() {
         p.add_pose(&c.pose(), k == 0)?;
@@ -318,9 +324,6 @@ pub fn problem(b: &BalProblem, shared_intrinsics: bool) -> Result<(Problem, Vari
     }
     if shared_intrinsics && let Some(c) = b.cameras.first() {
         p.add_variable(&intrinsics(c)?, false)?;
-    }
-    for x in &b.points {
-        p.add_point(x, false)?;
     }
     for o in &b.observations {
         p.add_bundler_projection(

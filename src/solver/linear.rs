@@ -221,6 +221,19 @@ impl Layout {
         Some(col + (self.dims[lo] - c) + self.starts[lo][i] + r)
     }
 
+    /// Where block H[hi, lo]'s rows start in each of lo's columns, after
+    /// lo's own rows, for free neighbours `lo` < `hi`: element (r, c) is
+    /// entry `col_ptr()[column[lo] + c] + (dims[lo] − c) + start + r`.
+    pub fn pair_start(&self, lo: usize, hi: usize) -> Option<usize> {
+        let i = self.neighbours[lo].binary_search(&hi).ok()?;
+        Some(self.starts[lo][i])
+    }
+
+    /// Where each column's entries start (and the end), in compressed columns.
+    pub fn col_ptr(&self) -> &[usize] {
+        self.pattern.col_ptr()
+    }
+
     /// The free neighbours of variable `v` (of higher index).
     pub fn higher_neighbours(&self, v: usize) -> &[usize] {
         &self.neighbours[v]
@@ -250,13 +263,15 @@ impl Layout {
         let mut y = vec![0.0; self.dim];
         let (cp, ri) = (self.pattern.col_ptr(), self.pattern.row_idx());
         for c in 0..self.dim {
-            for k in cp[c]..cp[c + 1] {
-                let r = ri[k];
-                y[r] += h[k] * x[c];
-                if r != c {
-                    y[c] += h[k] * x[r];
-                }
+            // Each column's first entry is its diagonal (`Layout::new`).
+            let (span, xc) = (cp[c]..cp[c + 1], x[c]);
+            y[c] += h[span.start] * xc;
+            let mut sum = 0.0;
+            for (&r, &v) in ri[span.start + 1..span.end].iter().zip(&h[span.start + 1..span.end]) {
+                y[r] += v * xc;
+                sum += v * x[r];
             }
+            y[c] += sum;
         }
         y
     }

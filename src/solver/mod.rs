@@ -838,8 +838,11 @@ impl Problem {
         let mut d = diagonal(&a);
         summary.rank_deficient |= layout.zero_diagonal(&a);
         let mut lambda_a = 0.0;
-        // Dogleg: the Gauss–Newton and Cauchy steps of the linearization.
+        // Dogleg: the Gauss–Newton and Cauchy steps of the linearization,
+        // and the μ its last factorization needed (a singular H stays
+        // singular: the next linearization starts there).
         let mut steps: Option<Dogleg> = None;
+        let mut mu_start = 0.0;
         summary.timing.linearize += t.elapsed().as_secs_f64();
         // The last accepted step was a full, undamped Gauss–Newton step.
         let mut newton = false;
@@ -881,8 +884,9 @@ impl Problem {
                 chord
             } else if method == Method::Dogleg {
                 if steps.is_none() {
-                    steps = Dogleg::new(&layout, &mut solver, &mut a, &d, &mut lambda_a, &g);
+                    steps = Dogleg::new(&layout, &mut solver, &mut a, &d, &mut lambda_a, mu_start, &g);
                     summary.rank_deficient |= lambda_a > 0.0;
+                    mu_start = lambda_a;
                 }
                 steps.as_mut().map(|s| s.step(radius, || cauchy(&layout, &a, &d, lambda_a, &g)))
             } else {
@@ -1132,17 +1136,19 @@ struct Dogleg {
 impl Dogleg {
     /// The Gauss–Newton step; when H is not positive definite it is damped
     /// by μ·D, μ from 1e-12 up by 100 to 1e16 (`lambda_a` receives μ); None
-    /// beyond.
+    /// beyond. The first try is μ = `start` (0, or the μ a singular H of
+    /// the same problem needed).
     fn new(
         layout: &Layout,
         solver: &mut Solver,
         a: &mut [f64],
         d: &[f64],
         lambda_a: &mut f64,
+        start: f64,
         g: &[f64],
     ) -> Option<Dogleg> {
         let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
-        let mut mu = 0.0;
+        let mut mu = start;
         loop {
             layout.damp(a, d, mu - *lambda_a);
             *lambda_a = mu;

@@ -32,6 +32,14 @@ pub(super) struct Schur {
     inner: Solver,
     /// B's entries: (reduced entry, full entry).
     copy: Vec<(usize, usize)>,
+    /// Per (point, neighbour) slot: where the block of the pair starts in
+    /// the full layout's columns ([`Layout::pair_start`]).
+    e_start: Vec<usize>,
+    /// Per point, per pair of its neighbours a < b (in slot order): where
+    /// S[b, a] starts in the reduced layout's columns, at
+    /// `s_start[pair_ptr[i]..pair_ptr[i + 1]]`.
+    pair_ptr: Vec<usize>,
+    s_start: Vec<usize>,
     /// Of the last factorization: C⁻¹ per point, and F = E·C⁻¹ per (point,
     /// neighbour), d x 3 column-major at `f_ptr` of the neighbour's slot.
     cinv: Vec<Mat3>,
@@ -120,6 +128,20 @@ impl Schur {
                 }
             }
         }
+        let mut e_start = Vec::with_capacity(kept.len());
+        let (mut pair_ptr, mut s_start) = (vec![0], Vec::new());
+        for (i, &p) in points.iter().enumerate() {
+            let list = &kept[kept_ptr[i]..kept_ptr[i + 1]];
+            for &a in list {
+                e_start.push(layout.pair_start(a.min(p), a.max(p))?);
+            }
+            for (k, &a) in list.iter().enumerate() {
+                for &b in &list[k + 1..] {
+                    s_start.push(reduced.pair_start(a, b)?);
+                }
+            }
+            pair_ptr.push(s_start.len());
+        }
         let mut f_ptr = Vec::with_capacity(kept.len() + 1);
         let mut len = 0;
         for &a in &kept {
@@ -139,6 +161,9 @@ impl Schur {
             reduced,
             inner,
             copy,
+            e_start,
+            pair_ptr,
+            s_start,
             f: vec![0.0; len],
             f_ptr,
             s,
@@ -157,15 +182,38 @@ impl Schur {
     /// its Cholesky factor; false when a point's block or S is not
     /// positive definite.
     pub fn factor(&mut self, layout: &Layout, values: &[f64]) -> bool {
-        let Schur { points, kept_ptr, kept, dims, reduced, inner, copy, cinv, f, f_ptr, s, e, .. } = self;
+        let Schur {
+            points,
+            kept_ptr,
+            kept,
+            column,
+            dims,
+            reduced,
+            inner,
+            copy,
+            e_start,
+            pair_ptr,
+            s_start,
+            cinv,
+            f,
+            f_ptr,
+            s,
+            e,
+            ..
+        } = self;
         s.fill(0.0);
         for &(to, from) in copy.iter() {
             s[to] = values[from];
         }
-        // An entry both layouts have, by construction.
-        let at = |l: &Layout, hi: usize, lo: usize, r: usize, c: usize| l.entry(hi, lo, r, c).unwrap_or(0);
+        let (full_cols, reduced_cols) = (layout.col_ptr(), reduced.col_ptr());
+        let col = |v: usize| column[v].unwrap_or(0);
+        let rcol = |v: usize| reduced.column[v].unwrap_or(0);
         for (i, &p) in points.iter().enumerate() {
-            let c = Mat3::from_fn(|r, q| values[at(layout, p, p, r.max(q), r.min(q))]);
+            let cp = col(p);
+            let c = Mat3::from_fn(|r, q| {
+                let (r, q) = (r.max(q), r.min(q));
+                values[full_cols[cp + q] + r - q]
+            });
             let Some(inverse) = c.cholesky().map(|ch| ch.inverse()) else { return false };
             if !inverse.iter().all(|v| v.is_finite()) {
                 return false;
@@ -173,31 +221,58 @@ impl Schur {
             cinv[i] = inverse;
             let slots = kept_ptr[i]..kept_ptr[i + 1];
             let base = f_ptr[slots.start];
-            // E_a = H[a, p] (d_a x 3), read from whichever triangle holds it.
+            // E_a = H[a, p] (d_a x 3, column-major), from whichever
+            // triangle holds it; F_a = E_a·C⁻¹.
             for slot in slots.clone() {
-                let (a, o, d) = (kept[slot], f_ptr[slot] - base, dims[kept[slot]]);
-                for q in 0..3 {
+                let (a, o) = (kept[slot], f_ptr[slot] - base);
+                let (d, start) = (dims[a], e_start[slot]);
+                let e = &mut e[o..o + 3 * d];
+                if a < p {
+                    let ca = col(a);
                     for r in 0..d {
-                        let entry = if a > p { at(layout, a, p, r, q) } else { at(layout, p, a, q, r) };
-                        e[o + q * d + r] = values[entry];
+                        let at = full_cols[ca + r] + (d - r) + start;
+                        for q in 0..3 {
+                            e[q * d + r] = values[at + q];
+                        }
+                    }
+                } else {
+                    for q in 0..3 {
+                        let at = full_cols[cp + q] + (3 - q) + start;
+                        e[q * d..q * d + d].copy_from_slice(&values[at..at + d]);
                     }
                 }
+                let f = &mut f[base + o..base + o + 3 * d];
                 for q in 0..3 {
                     for r in 0..d {
-                        f[base + o + q * d + r] = (0..3).map(|k| e[o + k * d + r] * inverse[(k, q)]).sum();
+                        f[q * d + r] =
+                            e[r] * inverse[(0, q)] + e[d + r] * inverse[(1, q)] + e[2 * d + r] * inverse[(2, q)];
                     }
                 }
             }
             // S[b, a] −= F_b·E_aᵀ for the neighbours a ≤ b.
+            let mut pair = pair_ptr[i];
             for sa in slots.clone() {
-                let (a, oa, da) = (kept[sa], f_ptr[sa] - base, dims[kept[sa]]);
+                let (a, oa) = (kept[sa], f_ptr[sa] - base);
+                let (da, ra) = (dims[a], rcol(a));
                 for sb in sa..slots.end {
-                    let (b, ob, db) = (kept[sb], f_ptr[sb] - base, dims[kept[sb]]);
-                    for c in 0..da {
-                        for r in (if a == b { c } else { 0 })..db {
-                            let v: f64 = (0..3).map(|k| f[base + ob + k * db + r] * e[oa + k * da + c]).sum();
-                            s[at(reduced, b, a, r, c)] -= v;
-                        }
+                    let (b, ob) = (kept[sb], f_ptr[sb] - base);
+                    let db = dims[b];
+                    let fb = &f[base + ob..base + ob + 3 * db];
+                    let ea = &e[oa..oa + 3 * da];
+                    let diagonal = sb == sa;
+                    let start = if diagonal { 0 } else { s_start[pair] };
+                    let at = |c: usize| {
+                        if diagonal { reduced_cols[ra + c] - c } else { reduced_cols[ra + c] + (da - c) + start }
+                    };
+                    match (da, db) {
+                        (6, 6) => subtract::<6, 6>(s, at, fb, ea, diagonal),
+                        (6, 3) => subtract::<6, 3>(s, at, fb, ea, diagonal),
+                        (3, 6) => subtract::<3, 6>(s, at, fb, ea, diagonal),
+                        (3, 3) => subtract::<3, 3>(s, at, fb, ea, diagonal),
+                        _ => subtract_any(s, at, fb, ea, da, db, diagonal),
+                    }
+                    if !diagonal {
+                        pair += 1;
                     }
                 }
             }
@@ -250,6 +325,47 @@ impl Schur {
             x[c..c + 3].copy_from_slice(&xp);
         }
         x.iter().all(|v| v.is_finite())
+    }
+}
+
+/// S[b, a] −= F_b·E_aᵀ, F_b (DB x 3) and E_a (DA x 3) column-major, column
+/// c of the block at entry `at(c)` + row (rows from c on, on the diagonal).
+#[inline(always)]
+fn subtract<const DA: usize, const DB: usize>(
+    s: &mut [f64],
+    at: impl Fn(usize) -> usize,
+    fb: &[f64],
+    ea: &[f64],
+    diagonal: bool,
+) {
+    let (f0, f1, f2) = (&fb[..DB], &fb[DB..2 * DB], &fb[2 * DB..3 * DB]);
+    for c in 0..DA {
+        let (e0, e1, e2) = (ea[c], ea[DA + c], ea[2 * DA + c]);
+        let first = if diagonal { c } else { 0 };
+        let out = &mut s[at(c)..at(c) + DB];
+        for r in first..DB {
+            out[r] -= f0[r] * e0 + f1[r] * e1 + f2[r] * e2;
+        }
+    }
+}
+
+/// [`subtract`] for any dimensions.
+fn subtract_any(
+    s: &mut [f64],
+    at: impl Fn(usize) -> usize,
+    fb: &[f64],
+    ea: &[f64],
+    da: usize,
+    db: usize,
+    diagonal: bool,
+) {
+    for c in 0..da {
+        let (e0, e1, e2) = (ea[c], ea[da + c], ea[2 * da + c]);
+        let first = if diagonal { c } else { 0 };
+        let at = at(c);
+        for r in first..db {
+            s[at + r] -= fb[r] * e0 + fb[db + r] * e1 + fb[2 * db + r] * e2;
+        }
     }
 }
 
