@@ -2,14 +2,17 @@
 // process (the script runs each in its own, for its time and peak RSS):
 //
 //   ba_peers FILE SOLVER [OUT]
-//     SOLVER: rigid | rigid-dogleg | ceres-sparse-schur | ceres-iterative-schur
+//     SOLVER: rigid (its defaults: dogleg) | rigid-lm | rigid-tight (the
+//             reference minimum: far tighter tolerances) | ceres-sparse-schur
+//             | ceres-iterative-schur
 //
 // Both minimize BAL's ½Σ‖r‖² over the same variables: every camera's 9
 // parameters and every point, camera 0's rotation and translation held
 // (rigid's BAL reader fixes that pose; Ceres holds them by a subset
-// manifold), one thread, LM, stopping on a relative cost decrease of 2e-7
+// manifold), one thread, stopping on a relative cost decrease of 2e-7
 // (rigid's cost tolerance; Ceres's function_tolerance), |g|∞ ≤ 1e-10, at
-// most 100 iterations. Ceres's setup follows its examples/bundle_adjuster
+// most 100 iterations; Ceres by its default LM, rigid by its defaults
+// (dogleg) or LM. Ceres's setup follows its examples/bundle_adjuster
 // (the Snavely reprojection error by automatic differentiation, points
 // eliminated first), written here from its description. Prints
 // `SOLVER cost iterations seconds peak_kib`, the cost of the solution by
@@ -160,13 +163,18 @@ Result run_ceres(const Bal& file, bool iterative) {
   return r;
 }
 
-Result run_rigid(const std::string& text, bool dogleg) {
+Result run_rigid(const std::string& text, const std::string& who) {
   Result r{};
   rigid_problem* p = nullptr;
   check(rigid_problem_read(text.data(), text.size(), RIGID_FORMAT_BAL, &p, nullptr), "read");
   rigid_solver_options o;
   check(rigid_solver_options_default(&o), "options");
-  if (!dogleg) o.method = RIGID_SOLVER_LM;
+  if (who == "rigid-lm") o.method = RIGID_SOLVER_LM;
+  if (who == "rigid-tight") {
+    o.max_iterations = 500;
+    o.cost_tolerance = 1e-15;
+    o.gradient_tolerance = 1e-14;
+  }
   rigid_solver_summary s;
   const double t0 = now();
   check(rigid_problem_optimize(p, &o, &s, nullptr, 0, nullptr, nullptr), "optimize");
@@ -181,7 +189,7 @@ Result run_rigid(const std::string& text, bool dogleg) {
   std::fprintf(stderr,
                "%s: stop %d, %d iterations (%d accepted, %zu factorizations), symbolic %.3f linearize %.3f "
                "factorize %.3f evaluate %.3f total %.3f s\n",
-               dogleg ? "rigid-dogleg" : "rigid", s.stop, s.iterations, s.accepted, s.factorizations,
+               who.c_str(), s.stop, s.iterations, s.accepted, s.factorizations,
                s.time_symbolic, s.time_linearize, s.time_factorize, s.time_evaluate, s.time_total);
   rigid_problem_free(p);
   return r;
@@ -202,7 +210,8 @@ void write_bal(const Bal& b, const char* path) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: ba_peers FILE rigid|rigid-dogleg|ceres-sparse-schur|ceres-iterative-schur [OUT]\n");
+    std::fprintf(stderr,
+                 "usage: ba_peers FILE rigid|rigid-lm|rigid-tight|ceres-sparse-schur|ceres-iterative-schur [OUT]\n");
     return 2;
   }
   const std::string text = slurp(argv[1]), who = argv[2];
@@ -216,7 +225,7 @@ int main(int argc, char** argv) {
   rigid_problem_free(p);
   const Bal file = parse(text);
   Result r;
-  if (who == "rigid" || who == "rigid-dogleg") r = run_rigid(text, who == "rigid-dogleg");
+  if (who == "rigid" || who == "rigid-lm" || who == "rigid-tight") r = run_rigid(text, who);
   else if (who == "ceres-sparse-schur" || who == "ceres-iterative-schur")
     r = run_ceres(file, who == "ceres-iterative-schur");
   else return 2;

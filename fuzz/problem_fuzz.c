@@ -4,10 +4,11 @@
  * PARSE_ERROR with no handle and a NUL-terminated message, a read one must
  * hold no more variables than the text has bytes (memory grows with the
  * text). A read problem is then solved for at most 3 iterations (the first
- * pose fixed when the file fixes none), which may only return OK,
- * NON_FINITE (an initial cost beyond the double range) or UNCONSTRAINED,
- * with finite poses after OK; then written and read back to the same
- * counts. Any other outcome aborts, which libFuzzer reports. */
+ * variable fixed when the file fixes none), which may only return OK,
+ * NON_FINITE (an initial cost beyond the double range), UNCONSTRAINED or,
+ * for BAL, BEHIND_CAMERA (a point behind a camera at the start), with
+ * finite poses after OK; then written and read back to the same counts.
+ * Any other outcome aborts, which libFuzzer reports. */
 #include <rigid.h>
 
 #include <stdint.h>
@@ -24,7 +25,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   int format, fixed = 0;
   char *buf;
   if (size < 1) return 0;
-  format = data[0] % 4; /* the four RIGID_FORMAT_* codes */
+  format = data[0] % 5; /* the five RIGID_FORMAT_* codes */
   s = rigid_problem_read((const char *)data + 1, size - 1, format, &p, &e);
   if (s == RIGID_STATUS_PARSE_ERROR) {
     if (p != NULL || memchr(e.message, 0, sizeof e.message) == NULL) abort();
@@ -38,11 +39,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (rigid_solver_options_default(&o) != RIGID_STATUS_OK) abort();
   o.max_iterations = 3;
   s = rigid_problem_optimize(p, &o, &sum, NULL, 0, NULL, NULL);
-  if (s != RIGID_STATUS_OK && s != RIGID_STATUS_NON_FINITE && s != RIGID_STATUS_UNCONSTRAINED) abort();
+  if (s != RIGID_STATUS_OK && s != RIGID_STATUS_NON_FINITE && s != RIGID_STATUS_UNCONSTRAINED &&
+      !(s == RIGID_STATUS_BEHIND_CAMERA && format == RIGID_FORMAT_BAL))
+    abort();
   if (s == RIGID_STATUS_OK) {
     for (k = 0; k < nv; k++) {
       rigid_pose3d x;
-      int i;
+      int i, kind = -1;
+      if (rigid_problem_variable(p, k, &kind, NULL, NULL) != RIGID_STATUS_OK) abort();
+      if (kind != RIGID_VARIABLE_POSE) continue;
       if (rigid_problem_pose(p, k, &x) != RIGID_STATUS_OK) abort();
       for (i = 0; i < 9; i++)
         if (!(x.rot[i] == x.rot[i] && x.rot[i] - x.rot[i] == 0)) abort();

@@ -3,7 +3,9 @@
 # g2o file with its vertices (its information in g2o's own convention), and
 # the TORO file without vertices (posed by composing the odometry); both
 # must reach the same final chi² and rewrite a file that reads back; the
-# exit codes of convergence, of running out of iterations and of bad usage.
+# exit codes of convergence, of running out of iterations and of bad usage;
+# and a generated BAL scene (scripts/gen_bal.py along49), solved to the
+# cost its noise predicts, with and without eliminating the points.
 # Usage: test_rigid_optimize.sh RIGID_OPTIMIZE PYTHON GEN
 set -eu
 ro=$1 py=$2 gen=$3
@@ -53,4 +55,28 @@ done
 printf 'VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nEDGE_SE3:QUAT 0 1 2\n' > "$d/bad.g2o"
 if "$ro" "$d/bad.g2o" 2> "$d/err"; then exit 1; fi
 grep -q "bad.g2o:2: " "$d/err"
+# Bundle adjustment: 49 cameras, 7,800 points, σ = 1 px. The expected
+# minimum cost: half the degrees of freedom, 2·observations − (9·cameras +
+# 3·points − 7), within 4σ of χ²/2 (σ = √(2·dof)/2).
+"$py" "$(dirname "$gen")/gen_bal.py" along49 "$d/a.bal" > /dev/null
+"$ro" "$d/a.bal" --quiet -o "$d/out.bal" > "$d/bal.log"
+"$ro" "$d/a.bal" --format bal --eliminate none --quiet > "$d/bal_full.log"
+cat "$d/bal.log"
+grep -q "49 cameras, 7800 points" "$d/bal.log"
+f=$(sed -n 's/^final cost \([^ ]*\) .*/\1/p' "$d/bal.log")
+g=$(sed -n 's/^final cost \([^ ]*\) .*/\1/p' "$d/bal_full.log")
+"$ro" "$d/out.bal" --quiet -n 0 --accept-max-iterations > "$d/bal_again.log"
+h=$(sed -n 's/^initial cost \([^ ]*\)$/\1/p' "$d/bal_again.log")
+"$py" - "$(head -1 "$d/a.bal")" "$f" "$g" "$h" <<'PY'
+import sys
+cameras, points, observations = map(int, sys.argv[1].split())
+f, g, h = map(float, sys.argv[2:])
+dof = 2 * observations - (9 * cameras + 3 * points - 7)
+assert abs(f - dof / 2) < 4 * (2 * dof) ** 0.5 / 2, (f, dof)
+assert abs(f - g) <= 1e-5 * f, (f, g)
+assert abs(f - h) <= 1e-9 * f, (f, h)
+PY
+printf '2 1 1\n0 0 1 1\n' > "$d/bad.bal"
+if "$ro" "$d/bad.bal" 2> "$d/err"; then exit 1; fi
+grep -q "bad.bal:2: the file ends after 0 of the 21" "$d/err"
 echo "rigid_optimize: ok"

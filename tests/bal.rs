@@ -172,6 +172,7 @@ fn the_schur_path_takes_the_full_systems_steps() {
 #[test]
 fn malformed_files_are_refused_at_their_line() {
     let good = "2 2 3\n0 0 1.5 -2\n1 0 3 4\n1 1 5 6\n";
+    // 9 values per camera, 3 per point.
     let values: String = (0..24).map(|k| format!("{}\n", 0.5 + k as f64)).collect();
     assert!(bal::read_bal(&format!("{good}{values}")).is_ok());
     let cases: Vec<(String, usize, BalErrorKind)> = vec![
@@ -199,6 +200,9 @@ fn malformed_files_are_refused_at_their_line() {
             BalErrorKind::Truncated { expected: 9_000_000_000_000 + 3_000_000_000, found: 0 },
         ),
         ("3 3 1000000000000000000\n0 0 1 1\n".into(), 2, BalErrorKind::Truncated { expected: 36, found: 0 }),
+        // Nothing holds a camera or a point in no observation.
+        (format!("2 2 2\n0 0 1 1\n0 1 1 1\n{values}"), 1, BalErrorKind::UnobservedCamera(1)),
+        (format!("2 2 2\n0 0 1 1\n1 0 1 1\n{values}"), 1, BalErrorKind::UnobservedPoint(1)),
     ];
     for (text, line, kind) in cases {
         let e = bal::read_bal(&text).unwrap_err();

@@ -336,7 +336,9 @@ int main(int argc, char **argv) {
          format == RIGID_FORMAT_G2O_LOG ? "; information on the rotation's log"
          : format == RIGID_FORMAT_G2O   ? "; information on g2o's [t; q_v]"
                                         : "");
-  if (sum.rank_deficient)
+  if (sum.rank_deficient && format == RIGID_FORMAT_BAL)
+    printf("note: the normal equations are singular along the scene's scale, which no pixel informs (damped)\n");
+  else if (sum.rank_deficient)
     printf("warning: the normal equations are singular (directions no edge informs stay where they started)\n");
   printf("time: initialize %.3f s, symbolic %.3f s, linearize %.3f s, factorize %.3f s, evaluate %.3f s; "
          "%lu unknowns, %lu factorizations, %lu entries in the Cholesky factor\n",

@@ -93,6 +93,9 @@ pub enum BalErrorKind {
     },
     /// Text after the last value.
     TrailingData,
+    /// A camera or a point in no observation (nothing would hold it).
+    UnobservedCamera(usize),
+    UnobservedPoint(usize),
 }
 
 /// A malformed file: the 1-based line and what is wrong there.
@@ -117,6 +120,8 @@ impl fmt::Display for BalError {
                 write!(f, "the file ends after {found} of the {expected} camera and point values")
             }
             BalErrorKind::TrailingData => f.write_str("text after the last value"),
+            BalErrorKind::UnobservedCamera(c) => write!(f, "camera {c} is in no observation"),
+            BalErrorKind::UnobservedPoint(p) => write!(f, "point {p} is in no observation"),
         }
     }
 }
@@ -140,7 +145,8 @@ fn number(field: &str, at: usize) -> Result<f64, BalErrorKind> {
 }
 
 /// Reads a BAL file. Blank lines are skipped; fields are separated by
-/// spaces or tabs.
+/// spaces or tabs. Every camera and every point must be in an observation
+/// (else the error names the first that is not, at the header's line).
 pub fn read_bal(text: &str) -> Result<BalProblem, BalError> {
     let mut lines = text.lines().enumerate().map(|(n, l)| (n + 1, l)).filter(|(_, l)| !l.trim().is_empty());
     let err = |line, kind| BalError { line, kind };
@@ -205,10 +211,21 @@ pub fn read_bal(text: &str) -> Result<BalProblem, BalError> {
     for _ in 0..n_points {
         b.points.push(Vec3::new(v.next()?, v.next()?, v.next()?));
     }
-    match v.token() {
-        Some((line, _)) => Err(err(line, BalErrorKind::TrailingData)),
-        None => Ok(b),
+    if let Some((line, _)) = v.token() {
+        return Err(err(line, BalErrorKind::TrailingData));
     }
+    let (mut cameras, mut points) = (vec![false; b.cameras.len()], vec![false; b.points.len()]);
+    for o in &b.observations {
+        cameras[o.camera] = true;
+        points[o.point] = true;
+    }
+    if let Some(c) = cameras.iter().position(|&seen| !seen) {
+        return Err(err(line, BalErrorKind::UnobservedCamera(c)));
+    }
+    if let Some(p) = points.iter().position(|&seen| !seen) {
+        return Err(err(line, BalErrorKind::UnobservedPoint(p)));
+    }
+    Ok(b)
 }
 
 /// The whitespace-separated tokens of the lines after the observations.
@@ -312,6 +329,8 @@ impl Variables {
 pub fn problem(b: &BalProblem, shared_intrinsics: bool) -> Result<(Problem, Variables), ProblemError> {
     let vars = Variables { cameras: b.cameras.len(), points: b.points.len(), shared_intrinsics };
     let mut p = Problem::new();
+    let n_intrinsics = if shared_intrinsics { usize::from(!b.cameras.is_empty()) } else { b.cameras.len() };
+    p.reserve(b.points.len() + b.cameras.len() + n_intrinsics, b.observations.len());
     for x in &b.points {
         p.add_point(x, false)?;
     }

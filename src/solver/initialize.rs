@@ -38,9 +38,9 @@ fn edges(p: &Problem) -> Option<Vec<Edge<'_>>> {
         .map(|f| {
             let any = f.residual.as_any();
             if let Some(b) = any.downcast_ref::<Between>() {
-                Some((b.from, Some(b.to), &b.z, &f.information))
+                Some((b.from, Some(b.to), &b.z, &*f.information))
             } else {
-                any.downcast_ref::<Prior>().map(|q| (q.pose, None, &q.z, &f.information))
+                any.downcast_ref::<Prior>().map(|q| (q.pose, None, &q.z, &*f.information))
             }
         })
         .collect()

@@ -101,7 +101,11 @@ impl Layout {
             .map(|p| p.map_or(0, |(lo, hi)| starts[lo][neighbours[lo].binary_search(&hi).unwrap_or(0)]))
             .collect();
         let mut col_ptr = Vec::with_capacity(dim + 1);
-        let mut row_idx = Vec::new();
+        let entries: usize = (0..n)
+            .filter(|&k| column[k].is_some())
+            .map(|k| dims[k] * (dims[k] + 1) / 2 + dims[k] * neighbours[k].iter().map(|&hi| dims[hi]).sum::<usize>())
+            .sum();
+        let mut row_idx = Vec::with_capacity(entries);
         let mut diag = Vec::with_capacity(dim);
         col_ptr.push(0);
         for k in 0..n {

@@ -418,7 +418,9 @@ impl Variable {
 #[derive(Clone, Debug)]
 struct Factor {
     residual: Box<dyn DynResidual>,
-    information: Mat6,
+    /// Shared with the factor added before it when equal (bundle
+    /// adjustment's I for every pixel: one matrix, not one per factor).
+    information: std::sync::Arc<Mat6>,
     robust: Option<Robust>,
 }
 
@@ -467,6 +469,13 @@ pub struct Problem {
 impl Problem {
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Room for `variables` more variables and `factors` more factors.
+    pub fn reserve(&mut self, variables: usize, factors: usize) {
+        self.values.reserve_exact(variables);
+        self.fixed.reserve_exact(variables);
+        self.factors.reserve_exact(factors);
     }
 
     /// Adds a variable and returns its index.
@@ -526,7 +535,7 @@ impl Problem {
 
     /// The factors of kind `R`, with their information (padded to 6x6).
     pub fn factors_of<R: Residual>(&self) -> impl Iterator<Item = (&R, &Mat6)> {
-        self.factors.iter().filter_map(|f| f.residual.as_any().downcast_ref::<R>().map(|r| (r, &f.information)))
+        self.factors.iter().filter_map(|f| f.residual.as_any().downcast_ref::<R>().map(|r| (r, &*f.information)))
     }
 
     /// The relative-pose factors: (from, to, Z, Ω).
@@ -550,7 +559,11 @@ impl Problem {
         information: &Mat6,
     ) -> Result<usize, ProblemError> {
         self.check_factor(&residual, information)?;
-        self.factors.push(Factor { residual: Box::new(residual), information: *information, robust: None });
+        let information = match self.factors.last() {
+            Some(f) if *f.information == *information => f.information.clone(),
+            _ => std::sync::Arc::new(*information),
+        };
+        self.factors.push(Factor { residual: Box::new(residual), information, robust: None });
         Ok(self.factors.len() - 1)
     }
 
@@ -1048,7 +1061,7 @@ impl Problem {
             let Some((r, j)) = f.residual.linearize(x, options.increment) else { continue };
             let w = match f.kernel(options.robust) {
                 Robust::None => 1.0,
-                kernel => kernel.rho(r.dot(&(f.information * r))).1,
+                kernel => kernel.rho(r.dot(&(*f.information * r))).1,
             };
             let sums = (&mut *h, &mut *g);
             match f.residual.dim() {
@@ -1106,7 +1119,7 @@ fn cost(factors: &[Factor], x: &[Variable], robust: Robust) -> Option<f64> {
     let mut sum = 0.0;
     for f in factors {
         let r = f.residual.residual(x)?;
-        sum += 0.5 * f.kernel(robust).rho(r.dot(&(f.information * r))).0;
+        sum += 0.5 * f.kernel(robust).rho(r.dot(&(*f.information * r))).0;
     }
     Some(sum)
 }

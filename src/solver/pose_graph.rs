@@ -33,6 +33,7 @@ pub fn problem(graph: &PoseGraph) -> Result<(Problem, HashMap<u64, usize>), Grap
         fixed[at(id)?] = true;
     }
     let mut p = Problem::new();
+    p.reserve(graph.vertices.len(), graph.edges.len() + graph.priors.len());
     for (v, &f) in graph.vertices.iter().zip(&fixed) {
         p.add_pose(&v.pose, f)?;
     }

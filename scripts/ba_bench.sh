@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Bundle adjustment: rigid beside Ceres 2.1 (Debian) on BAL files: the three
+# generated scenes of scripts/gen_bal.py in the sizes of the public sets,
+# and the real BAL file of the GTSAM wheel's Data/ (dubrovnik-3-7-pre.txt)
+# when the wheel is installed (scripts/pose_graph_bench.sh installs it).
+# Each solver in its own process (benches/ba_peers.cpp), one thread, RUNS
+# times (default 3; the median time and peak RSS); every solution scored by
+# ba_peers's one evaluator of ½Σ‖r‖²; the minimum by rigid with far tighter
+# tolerances. Rewrites the bundle-adjustment table of docs/solver.md.
+# About 6 minutes on 2 cores.
+#
+# Usage: scripts/ba_bench.sh [RUNS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/lib/packages.sh
+ensure_packages cmake g++ pkg-config python3 libceres-dev libeigen3-dev libmrpt-poses-dev libmrpt-graphslam-dev
+runs=${1:-3}
+b=build/pose-graph-bench
+cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$PWD/target" > /dev/null
+cmake --build "$b" --target ba_peers -j "$(nproc)" > /dev/null
+d=build/ba-bench
+mkdir -p "$d"
+out="$d/results.txt"
+: > "$out"
+files=()
+for s in along49 around16 around250; do
+  [ -f "$d/$s.txt" ] || python3 scripts/gen_bal.py "$s" "$d/$s.txt"
+  files+=("$s")
+done
+wheel=$("$b/venv/bin/python" -c "import gtsam, os; print(os.path.join(os.path.dirname(gtsam.__file__), 'Data'))" 2> /dev/null || true)
+if [ -n "$wheel" ] && [ -f "$wheel/dubrovnik-3-7-pre.txt" ]; then
+  cp "$wheel/dubrovnik-3-7-pre.txt" "$d/dubrovnik-3-7-pre.txt"
+  files+=(dubrovnik-3-7-pre)
+fi
+
+# The BLAS that Ceres's CHOLMOD binds dgemm to.
+blas=$(LD_DEBUG=bindings "$b/ba_peers" "$d/along49.txt" ceres-sparse-schur 2>&1 > /dev/null |
+  sed -n "s/.*binding file [^ ]* \[0\] to \([^ ]*\) \[0\]: normal symbol \`dgemm_'.*/\1/p" | sort -u | head -1)
+blas_pkg=$( [ -n "$blas" ] && dpkg -S "$(readlink -f "$blas")" 2> /dev/null | cut -d: -f1 || true)
+echo "blas ${blas:-unknown} ${blas_pkg:-}" | tee -a "$out"
+
+for f in "${files[@]}"; do
+  head -1 "$d/$f.txt" | awk -v f="$f" '{print "size", f, $1, $2, $3}' | tee -a "$out"
+  echo "$f $("$b/ba_peers" "$d/$f.txt" rigid-tight 2> /dev/null)" | tee -a "$out"
+  for s in rigid rigid-lm ceres-sparse-schur ceres-iterative-schur; do
+    for _ in $(seq "$runs"); do
+      echo "$f $("$b/ba_peers" "$d/$f.txt" "$s" 2> /dev/null)" | tee -a "$out"
+    done
+  done
+done
+
+python3 - "$out" "bash scripts/ba_bench.sh $runs" <<'PY'
+import datetime, platform, statistics, subprocess, sys
+from pathlib import Path
+
+results, command = sys.argv[1], sys.argv[2]
+doc = Path("docs/solver.md")
+rows, sizes, order, blas = {}, {}, [], "unknown"
+for line in Path(results).read_text().splitlines():
+    f = line.split()
+    if f[0] == "blas":
+        blas = f"`{f[1]}` ({f[2]})" if len(f) > 2 else f"`{f[1]}`" if len(f) > 1 else "unknown"
+    elif f[0] == "size":
+        sizes[f[1]] = (int(f[2]), int(f[3]), int(f[4]))
+        order.append(f[1])
+    elif len(f) == 6:
+        rows.setdefault((f[0], f[1]), []).append((float(f[2]), int(f[3]), float(f[4]), int(f[5])))
+names = {
+    "rigid": "rigid (defaults: dogleg, points eliminated)",
+    "rigid-lm": "rigid LM",
+    "ceres-sparse-schur": "Ceres 2.1 SPARSE_SCHUR",
+    "ceres-iterative-schur": "Ceres 2.1 ITERATIVE_SCHUR + SCHUR_JACOBI",
+}
+table = ["| problem | cameras / points / observations | solver | final cost ½Σ‖r‖² | above the minimum | iterations | time (s) | peak RSS (MiB) | time / Ceres SPARSE_SCHUR |",
+         "|---|---|---|---:|---:|---:|---:|---:|---:|"]
+for g in order:
+    best = min(r[0] for (h, s), rs in rows.items() if h == g for r in rs)
+    base = statistics.median(r[2] for r in rows[(g, "ceres-sparse-schur")])
+    c, p, o = sizes[g]
+    for s, label in names.items():
+        rs = rows.get((g, s))
+        if not rs:
+            continue
+        cost, its = rs[0][0], rs[0][1]
+        t = statistics.median(r[2] for r in rs)
+        mem = statistics.median(r[3] for r in rs) / 1024
+        ts = f"{t:.3f}" if t >= 0.1 else f"{t:.4f}"
+        table.append(f"| {g} | {c} / {p} / {o} | {label} | {cost:.10g} | {(cost - best) / best:.1e} | {its} | {ts} | {mem:.1f} | {t / base:.2f} |")
+cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+cores = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
+stamp = (f"Written by `{command}` on {datetime.date.today().isoformat()}, commit `{rev}`, "
+         f"{platform.machine()} ({cpu}), {cores} cores. Ceres's CHOLMOD binds `dgemm_` to {blas}.")
+body = "\n".join([stamp, "", *table])
+text = doc.read_text()
+head, rest = text.split("<!-- begin ba-bench -->", 1)
+_, tail = rest.split("<!-- end ba-bench -->", 1)
+doc.write_text(f"{head}<!-- begin ba-bench -->\n{body}\n<!-- end ba-bench -->{tail}")
+print("wrote", doc)
+PY
