@@ -15,7 +15,7 @@ from ._errors import ParseError, raise_status
 from ._ffi import ffi, lib
 from ._util import check, f64, ptr
 
-__all__ = ["Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "information_from_sigmas",
+__all__ = ["Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "read_bal", "information_from_sigmas",
            "information_from_covariance", "pnp",
            "register"]
 
@@ -26,12 +26,14 @@ _INCREMENTS = {"left": lib.RIGID_INCREMENT_LEFT, "right": lib.RIGID_INCREMENT_RI
 _INITS = {None: lib.RIGID_INITIALIZE_NONE, "none": lib.RIGID_INITIALIZE_NONE,
           "chordal": lib.RIGID_INITIALIZE_CHORDAL}
 _DAMPINGS = {"marquardt": lib.RIGID_DAMPING_MARQUARDT, "identity": lib.RIGID_DAMPING_IDENTITY}
+_ELIMINATIONS = {"auto": lib.RIGID_ELIMINATE_AUTO, "none": lib.RIGID_ELIMINATE_NONE,
+                 "points": lib.RIGID_ELIMINATE_POINTS}
 _STOPS = {lib.RIGID_STOP_GRADIENT: "gradient", lib.RIGID_STOP_STEP: "step", lib.RIGID_STOP_COST: "cost",
           lib.RIGID_STOP_MAX_ITERATIONS: "max iterations", lib.RIGID_STOP_NOTHING_TO_DO: "nothing to do",
           lib.RIGID_STOP_SINGULAR: "singular", lib.RIGID_STOP_INTERRUPTED: "interrupted",
           lib.RIGID_STOP_NO_DECREASE: "no decrease"}
 _ENUMS = {"method": _METHODS, "robust": _KERNELS, "increment": _INCREMENTS, "initialization": _INITS,
-          "damping": _DAMPINGS}
+          "damping": _DAMPINGS, "elimination": _ELIMINATIONS}
 _SUMMARY_FIELDS = ("initial_cost", "final_cost", "start_cost", "iterations", "accepted", "stop", "initialization",
                    "rank_deficient", "unknowns", "factor_entries", "factorizations", "time_initialize",
                    "time_symbolic", "time_linearize", "time_factorize", "time_evaluate", "time_total")
@@ -45,7 +47,8 @@ ITERATION_DTYPE = np.dtype([("index", np.int32), ("cost", np.float64), ("gradien
 def _options(options: Optional[dict]):
     """A `rigid_solver_options *` with the defaults and `options` over them:
     the C fields by name, the enumerations also by word ("lm", "gn",
-    "dogleg"; "huber", "cauchy"; "left", "right"; "chordal", "none")."""
+    "dogleg"; "huber", "cauchy"; "left", "right"; "chordal", "none"; the
+    elimination "auto", "none", "points")."""
     o = ffi.new("rigid_solver_options *")
     check("rigid_solver_options_default", lib.rigid_solver_options_default(o))
     for key, value in (options or {}).items():
@@ -119,7 +122,7 @@ class Problem:
     # -- files ---------------------------------------------------------------
     @classmethod
     def read(cls, text: Union[str, bytes], format: int = lib.RIGID_FORMAT_G2O_LOG) -> "Problem":
-        """The problem of a g2o or TORO text (`RIGID_FORMAT_*`; `rigid_problem_read`).
+        """The problem of a g2o, TORO or BAL text (`RIGID_FORMAT_*`; `rigid_problem_read`).
         A malformed text raises ParseError with its line (`.line`)."""
         data = text.encode() if isinstance(text, str) else bytes(text)
         out, err = ffi.new("rigid_problem **"), ffi.new("rigid_read_error *")
@@ -134,7 +137,8 @@ class Problem:
         return cls(out[0])
 
     def write(self, format: int = lib.RIGID_FORMAT_G2O_LOG) -> str:
-        """The poses and relative-pose factors as a g2o or TORO text (`rigid_problem_write`)."""
+        """The poses and relative-pose factors as a g2o or TORO text, or a problem of Bundler
+        pixels as a BAL text (`rigid_problem_write`)."""
         n = ffi.new("size_t *")
         check("rigid_problem_write", lib.rigid_problem_write(self._p, format, ffi.NULL, 0, n))
         buf = ffi.new("char[]", n[0] + 1)
@@ -192,6 +196,17 @@ class Problem:
         px, info = f64(uv, (2,), "uv"), f64(information, (2, 2), "information")
         check("rigid_problem_add_projection",
               lib.rigid_problem_add_projection(self._p, pose, point, camera._c, ptr(px), ptr(info)))
+        return self.num_factors - 1
+
+    def add_bundler_projection(self, pose: int, point: int, intrinsics: int, uv, information=None) -> int:
+        """Point `point` seen by a Bundler camera (BAL's model: it looks down −z) at `pose`
+        (its pose in the world), its intrinsics [f, k1, k2] the vector variable
+        `intrinsics`, at pixel `uv` from the image centre; `information` 2x2 (default I)
+        (`rigid_problem_add_bundler_projection`)."""
+        px = f64(uv, (2,), "uv")
+        info = f64(np.eye(2) if information is None else information, (2, 2), "information")
+        check("rigid_problem_add_bundler_projection",
+              lib.rigid_problem_add_bundler_projection(self._p, pose, point, intrinsics, ptr(px), ptr(info)))
         return self.num_factors - 1
 
     def add_point_on_plane(self, pose: int, point: int, normal, offset: float, information: float) -> int:
@@ -377,6 +392,14 @@ def read_g2o(path, information: str = "log", fix_first: bool = True) -> Problem:
     if information not in formats:
         raise ValueError("information: 'log' or 'g2o'")
     return _read_file(path, formats[information], fix_first)
+
+
+def read_bal(path) -> Problem:
+    """A BAL bundle-adjustment file (Agarwal et al., ECCV 2010): the points first, then
+    per camera its pose (the camera in the world) and its intrinsics vector [f, k1, k2],
+    a Bundler pixel factor per observation; camera 0's pose fixed. Its cost is BAL's
+    ½Σ‖r‖²; `write(lib.RIGID_FORMAT_BAL)` gives the file back."""
+    return _read_file(path, lib.RIGID_FORMAT_BAL, False)
 
 
 def read_toro(path, rotation_first: bool = False, fix_first: bool = True) -> Problem:

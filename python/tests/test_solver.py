@@ -198,3 +198,63 @@ def test_pnp_and_register_take_arrays():
         bad = xyz.copy()
         bad[0, 0] = np.nan
         rigid.register(bad, world)
+
+
+BAL = ("2 3 6\n0 0 -10.5 3.25\n0 1 20 -4.5\n0 2 3 30\n1 0 -30 5\n1 1 4 -6\n1 2 -12 25\n"
+       + "\n".join(["0.01", "0.02", "0.03", "0.1", "-0.2", "-10", "500", "0.05", "-0.01",
+                    "0.2", "-0.3", "0.05", "1.5", "0.1", "-9", "480", "-0.02", "0.001",
+                    "-0.1", "0.05", "0.2", "0.2", "-0.1", "-0.3", "0.05", "0.3", "0.1"]) + "\n")
+
+
+def bal_cost(text):
+    """½Σ‖u − z‖² by the BAL format's definition (Rodrigues, p = −P/P_z, radial f)."""
+    values = text.split()
+    nc, np_, no = map(int, values[:3])
+    obs = [(int(values[3 + 4 * k]), int(values[4 + 4 * k]), float(values[5 + 4 * k]), float(values[6 + 4 * k]))
+           for k in range(no)]
+    rest = list(map(float, values[3 + 4 * no:]))
+    cams = [rest[9 * c:9 * c + 9] for c in range(nc)]
+    pts = [rest[9 * nc + 3 * j:9 * nc + 3 * j + 3] for j in range(np_)]
+    total = 0.0
+    for c, j, u, v in obs:
+        w, t, (f, k1, k2) = np.array(cams[c][:3]), np.array(cams[c][3:6]), cams[c][6:]
+        th = np.linalg.norm(w)
+        a, x = w / th, np.array(pts[j])
+        p = x * np.cos(th) + np.cross(a, x) * np.sin(th) + a * a.dot(x) * (1 - np.cos(th)) + t
+        q = -p[:2] / p[2]
+        s = q.dot(q)
+        total += 0.5 * np.sum((f * (1 + k1 * s + k2 * s * s) * q - [u, v]) ** 2)
+    return total
+
+
+def test_read_bal_solve_and_write(tmp_path):
+    path = tmp_path / "scene.bal"
+    path.write_text(BAL)
+    p = rigid.read_bal(path)
+    assert (p.num_variables, p.num_factors) == (3 + 2 * 2, 6)
+    assert p.cost() == pytest.approx(bal_cost(BAL), rel=1e-12)
+    s = p.optimize(method="lm", elimination="points")
+    assert s.final_cost < 1e-3 * bal_cost(BAL)
+    out = p.write(rigid.lib.RIGID_FORMAT_BAL)
+    assert bal_cost(out) == pytest.approx(s.final_cost, rel=1e-9)
+    with pytest.raises(ValueError):
+        p.optimize(elimination="schur")
+    bad = tmp_path / "bad.bal"
+    bad.write_text("2 3 1\n0 5 1 1\n")
+    with pytest.raises(rigid.ParseError) as e:
+        rigid.read_bal(bad)
+    assert e.value.line == 2
+
+
+def test_bundler_projection_factor():
+    p = rigid.Problem()
+    pose = p.add_pose(rigid.Pose3D(), fixed=True)
+    point = p.add_point([0.1, -0.2, -5.0])
+    k = p.add_vector([500.0, 0.0, 0.0], fixed=True)
+    uv = 500.0 * np.array([0.1, -0.2]) / 5.0
+    assert p.add_bundler_projection(pose, point, k, uv) == 0
+    assert p.cost() == pytest.approx(0.0, abs=1e-20)
+    with pytest.raises(rigid.RigidError):
+        p.add_bundler_projection(pose, point, pose, uv)
+    with pytest.raises(rigid.NonFiniteError):
+        p.add_bundler_projection(pose, point, k, [np.nan, 0.0])
