@@ -9,7 +9,7 @@
 use super::blocks::{BlockCholesky, Pattern};
 use super::factor::Variables;
 use super::schur::Schur;
-use crate::se3::{Mat6, Vec6};
+use crate::se3::Mat6;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
@@ -178,23 +178,21 @@ impl Layout {
         Some((perm, perm_inv))
     }
 
-    /// g[v] += the first dims[v] entries of `b`, for a free `v`.
-    pub fn add_gradient(&self, g: &mut [f64], v: usize, b: &Vec6) {
-        let Some(c) = self.column[v] else { return };
-        for (k, gk) in g[c..c + self.dims[v]].iter_mut().enumerate() {
-            *gk += b[k];
-        }
-    }
-
     /// H[v, v] += the lower triangle of `block`'s leading dims[v] square,
     /// for a free `v`.
     pub fn add_diagonal(&self, h: &mut [f64], v: usize, block: &Mat6) {
+        self.add_diagonal_with(h, v, |ii, jj| block[(ii, jj)]);
+    }
+
+    /// H[v, v](ii, jj) += `block(ii, jj)` for ii ≥ jj, for a free `v`.
+    #[inline(always)]
+    pub fn add_diagonal_with(&self, h: &mut [f64], v: usize, block: impl Fn(usize, usize) -> f64) {
         let Some(c) = self.column[v] else { return };
         let d = self.dims[v];
         for jj in 0..d {
             let p = self.pattern.col_ptr()[c + jj];
             for ii in jj..d {
-                h[p + ii - jj] += block[(ii, jj)];
+                h[p + ii - jj] += block(ii, jj);
             }
         }
     }
@@ -202,12 +200,26 @@ impl Layout {
     /// H[hi, lo] += `block` (rows of `hi`, columns of `lo`), for the pair
     /// `pair` of free variables `lo` < `hi`.
     pub fn add_lower(&self, h: &mut [f64], pair: usize, lo: usize, hi: usize, block: &Mat6) {
+        self.add_lower_with(h, pair, lo, hi, |ii, jj| block[(ii, jj)]);
+    }
+
+    /// H[hi, lo](ii, jj) += `block(ii, jj)`, for the pair `pair` of free
+    /// variables `lo` < `hi`.
+    #[inline(always)]
+    pub fn add_lower_with(
+        &self,
+        h: &mut [f64],
+        pair: usize,
+        lo: usize,
+        hi: usize,
+        block: impl Fn(usize, usize) -> f64,
+    ) {
         let (Some(clo), Some(_)) = (self.column[lo], self.column[hi]) else { return };
         let (dlo, dhi) = (self.dims[lo], self.dims[hi]);
         for jj in 0..dlo {
             let p = self.pattern.col_ptr()[clo + jj] + (dlo - jj) + self.offsets[pair];
             for ii in 0..dhi {
-                h[p + ii] += block[(ii, jj)];
+                h[p + ii] += block(ii, jj);
             }
         }
     }

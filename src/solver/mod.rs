@@ -1226,7 +1226,8 @@ fn norm_of(x: &[Variable]) -> f64 {
 }
 
 /// Adds one factor's w·JᵀΩJ and w·JᵀΩr, its residual of dimension M (the
-/// first M rows of the padded r and J); `k` is the factor's index.
+/// first M rows of the padded r and J); `k` is the factor's index. Each
+/// block is formed for its variables' dimensions only, straight into H.
 fn accumulate<const M: usize>(
     layout: &Layout,
     (h, g): (&mut [f64], &mut [f64]),
@@ -1236,26 +1237,43 @@ fn accumulate<const M: usize>(
     r: &Vec6,
     j: &[Mat6; factor::MAX_VARIABLES],
 ) {
-    let wi = f.information.fixed_view::<M, M>(0, 0) * w;
-    let r = r.fixed_rows::<M>(0);
-    let jm: [_; factor::MAX_VARIABLES] = std::array::from_fn(|s| j[s].fixed_rows::<M>(0));
+    const N: usize = factor::MAX_VARIABLES;
     let vars = f.variables();
-    let free: [Option<usize>; factor::MAX_VARIABLES] =
-        std::array::from_fn(|s| vars[s].filter(|&v| layout.column[v].is_some()));
-    // W·J, so that every block is a product Jᵀ(WJ) of contiguous columns.
-    let mut w_j = [nalgebra::SMatrix::<f64, M, 6>::zeros(); factor::MAX_VARIABLES];
-    let w_r = wi * r;
-    for s in 0..factor::MAX_VARIABLES {
+    let free: [Option<usize>; N] = std::array::from_fn(|s| vars[s].filter(|&v| layout.column[v].is_some()));
+    let dims: [usize; N] = std::array::from_fn(|s| free[s].map_or(0, |v| layout.dims[v]));
+    // Column c of J_s (its first M rows), and of (wΩ)·J_s.
+    let jc = |s: usize, c: usize| -> &[f64] { &j[s].as_slice()[6 * c..6 * c + M] };
+    let omega: [[f64; M]; M] = std::array::from_fn(|q| std::array::from_fn(|p| w * f.information[(p, q)]));
+    let times_omega = |x: &[f64]| -> [f64; M] {
+        let mut out = [0.0; M];
+        for (q, col) in omega.iter().enumerate() {
+            for (o, &v) in out.iter_mut().zip(col) {
+                *o += v * x[q];
+            }
+        }
+        out
+    };
+    let dot = |a: &[f64], b: &[f64; M]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let w_r = times_omega(&r.as_slice()[..M]);
+    let mut w_j = [[[0.0; M]; 6]; N];
+    for s in 0..N {
         let Some(v) = free[s] else { continue };
-        w_j[s] = wi * jm[s];
-        layout.add_gradient(g, v, &jm[s].tr_mul(&w_r));
-        layout.add_diagonal(h, v, &jm[s].tr_mul(&w_j[s]));
+        for (c, col) in w_j[s].iter_mut().enumerate().take(dims[s]) {
+            *col = times_omega(jc(s, c));
+        }
+        if let Some(col) = layout.column[v] {
+            for (c, gc) in g[col..col + dims[s]].iter_mut().enumerate() {
+                *gc += dot(jc(s, c), &w_r);
+            }
+        }
+        layout.add_diagonal_with(h, v, |ii, jj| dot(jc(s, ii), &w_j[s][jj]));
     }
     for (pair, (s, t)) in linear::SLOT_PAIRS.into_iter().enumerate() {
         if let (Some(a), Some(b)) = (free[s], free[t]) {
             // The lower block (hi, lo): rows of the higher variable.
             let (lo, hi, s_lo, s_hi) = if a < b { (a, b, s, t) } else { (b, a, t, s) };
-            layout.add_lower(h, k * linear::SLOT_PAIRS.len() + pair, lo, hi, &jm[s_hi].tr_mul(&w_j[s_lo]));
+            let at = k * linear::SLOT_PAIRS.len() + pair;
+            layout.add_lower_with(h, at, lo, hi, |ii, jj| dot(jc(s_hi, ii), &w_j[s_lo][jj]));
         }
     }
 }

@@ -210,14 +210,10 @@ impl Schur {
         let rcol = |v: usize| reduced.column[v].unwrap_or(0);
         for (i, &p) in points.iter().enumerate() {
             let cp = col(p);
-            let c = Mat3::from_fn(|r, q| {
-                let (r, q) = (r.max(q), r.min(q));
-                values[full_cols[cp + q] + r - q]
-            });
-            let Some(inverse) = c.cholesky().map(|ch| ch.inverse()) else { return false };
-            if !inverse.iter().all(|v| v.is_finite()) {
+            let at = |r: usize, q: usize| values[full_cols[cp + q] + r - q];
+            let Some(inverse) = spd_inverse3([at(0, 0), at(1, 0), at(2, 0), at(1, 1), at(2, 1), at(2, 2)]) else {
                 return false;
-            }
+            };
             cinv[i] = inverse;
             let slots = kept_ptr[i]..kept_ptr[i + 1];
             let base = f_ptr[slots.start];
@@ -328,6 +324,20 @@ impl Schur {
     }
 }
 
+/// The inverse of the symmetric 3x3 matrix of lower entries `[c00, c10,
+/// c20, c11, c21, c22]` by its cofactors; None unless it is positive
+/// definite (positive leading minors) with a finite inverse.
+fn spd_inverse3([a, b, c, d, e, f]: [f64; 6]) -> Option<Mat3> {
+    let (m00, m01, m02) = (d * f - e * e, c * e - b * f, b * e - c * d);
+    let det = a * m00 + b * m01 + c * m02;
+    if !(a > 0.0 && a * d - b * b > 0.0 && det > 0.0) {
+        return None;
+    }
+    let (m11, m12, m22) = (a * f - c * c, b * c - a * e, a * d - b * b);
+    let inv = Mat3::new(m00, m01, m02, m01, m11, m12, m02, m12, m22) / det;
+    inv.iter().all(|v| v.is_finite()).then_some(inv)
+}
+
 /// S[b, a] −= F_b·E_aᵀ, F_b (DB x 3) and E_a (DA x 3) column-major, column
 /// c of the block at entry `at(c)` + row (rows from c on, on the diagonal).
 #[inline(always)]
@@ -341,10 +351,15 @@ fn subtract<const DA: usize, const DB: usize>(
     let (f0, f1, f2) = (&fb[..DB], &fb[DB..2 * DB], &fb[2 * DB..3 * DB]);
     for c in 0..DA {
         let (e0, e1, e2) = (ea[c], ea[DA + c], ea[2 * DA + c]);
-        let first = if diagonal { c } else { 0 };
         let out = &mut s[at(c)..at(c) + DB];
-        for r in first..DB {
-            out[r] -= f0[r] * e0 + f1[r] * e1 + f2[r] * e2;
+        if diagonal {
+            for r in c..DB {
+                out[r] -= f0[r] * e0 + f1[r] * e1 + f2[r] * e2;
+            }
+        } else {
+            for (((o, a), b), d) in out.iter_mut().zip(f0).zip(f1).zip(f2) {
+                *o -= a * e0 + b * e1 + d * e2;
+            }
         }
     }
 }
