@@ -10,18 +10,23 @@
 # About 6 minutes on 2 cores.
 #
 # Usage: scripts/ba_bench.sh [RUNS]
+#        scripts/ba_bench.sh --table   (the table again from the last results)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+d=build/ba-bench
+out="$d/results.txt"
+if [ "${1:-}" = "--table" ]; then
+  runs=$(sed -n 's/^runs //p' "$out")
+else
 source scripts/lib/packages.sh
 ensure_packages cmake g++ pkg-config python3 libceres-dev libeigen3-dev libmrpt-poses-dev libmrpt-graphslam-dev
 runs=${1:-3}
 b=build/pose-graph-bench
 cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$PWD/target" > /dev/null
 cmake --build "$b" --target ba_peers -j "$(nproc)" > /dev/null
-d=build/ba-bench
 mkdir -p "$d"
-out="$d/results.txt"
 : > "$out"
+echo "runs $runs" >> "$out"
 files=()
 for s in along49 around16 around250; do
   [ -f "$d/$s.txt" ] || python3 scripts/gen_bal.py "$s" "$d/$s.txt"
@@ -48,6 +53,7 @@ for f in "${files[@]}"; do
     done
   done
 done
+fi
 
 python3 - "$out" "bash scripts/ba_bench.sh $runs" <<'PY'
 import datetime, platform, statistics, subprocess, sys
@@ -58,6 +64,8 @@ doc = Path("docs/solver.md")
 rows, sizes, order, blas = {}, {}, [], "unknown"
 for line in Path(results).read_text().splitlines():
     f = line.split()
+    if f[0] == "runs":
+        continue
     if f[0] == "blas":
         blas = f"`{f[1]}` ({f[2]})" if len(f) > 2 else f"`{f[1]}`" if len(f) > 1 else "unknown"
     elif f[0] == "size":
@@ -85,7 +93,9 @@ for g in order:
         t = statistics.median(r[2] for r in rs)
         mem = statistics.median(r[3] for r in rs) / 1024
         ts = f"{t:.3f}" if t >= 0.1 else f"{t:.4f}"
-        table.append(f"| {g} | {c} / {p} / {o} | {label} | {cost:.10g} | {(cost - best) / best:.1e} | {its} | {ts} | {mem:.1f} | {t / base:.2f} |")
+        # A file whose minimum is zero (noise-free pixels): the cost itself.
+        above = f"{(cost - best) / best:.1e}" if best > 1e-9 * max(cost, 1.0) else "(minimum 0)"
+        table.append(f"| {g} | {c} / {p} / {o} | {label} | {cost:.10g} | {above} | {its} | {ts} | {mem:.1f} | {t / base:.2f} |")
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
 rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
 cores = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
