@@ -277,7 +277,9 @@ static void abi_fill_all(int fn, uint64_t *s, abi_case *c) {
 }
 
 /* Whether export e passes non-finite points through (the point batches). */
-static int abi_passes_points(const abi_export *e) { return strstr(e->name, "_compose_points") != NULL; }
+static int abi_passes_points(const abi_export *e) {
+  return strstr(e->name, "_compose_points") != NULL || strcmp(e->name, "rigid_pinhole_project_n") == 0;
+}
 
 /* Runs case c on the filled buffers. Returns the status (-1 for a
  * non-status export); `why` gets the broken rule, or "" if none. */

@@ -1293,12 +1293,14 @@ RIGID_MUST_USE rigid_status rigid_se3_log_n(const struct rigid_pose3d *p, double
  * `out_df_dpoint` n×(2x3) (`rigid_pinhole_project` per point). A point with
  * z ≤ 0 is counted in `*out_n_behind` (may be NULL) and its pixels and
  * Jacobian are not written (they keep what the caller put there, NaN say, to
- * mark it); the call still returns OK. The points are checked before anything
- * is written: a non-finite point is NON_FINITE, a point whose projection (or
- * requested Jacobian) overflows NOT_REPRESENTABLE. `out_n_behind` must not
- * overlap the views or the arrays. n = 0 touches nothing. Statuses: OK,
- * NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (strides, overlap),
- * NOT_REPRESENTABLE.
+ * mark it); the call still returns OK. As every point batch, a point that is
+ * not finite or of 1e150 or more in magnitude passes through: its pixels and
+ * Jacobian as computed (NaN for a NaN point, which is not counted behind).
+ * The other points are checked before anything is written: one whose
+ * projection (or requested Jacobian) overflows is NOT_REPRESENTABLE.
+ * `out_n_behind` must not overlap the views or the arrays. n = 0 touches
+ * nothing. Statuses: OK, NULL_ARGUMENT, NON_FINITE (camera),
+ * INVALID_ARGUMENT (strides, overlap), NOT_REPRESENTABLE.
  *
  * \ingroup batch
  */

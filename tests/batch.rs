@@ -295,6 +295,32 @@ fn pairwise_compositions_exp_log_and_projections() {
     }
     assert_eq!(behind, count);
     assert!(count > 0);
+    // As every point batch, a point not finite or of 1e150 or more passes
+    // through as computed (PCL's missing point, all NaN, is not behind);
+    // the others are projected as before.
+    let mut odd = Buf::new(4, 4, 0);
+    for (k, v) in [[f64::NAN; 3], [1e300, 0.0, 1e-10], [0.5, -0.5, 2.0], [1e200, 0.0, -1.0]].iter().enumerate() {
+        odd.set(k, *v);
+    }
+    let (mut px, mut behind) = (vec![-7.5; 8], 0usize);
+    assert_eq!(
+        // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL where the test says so.
+        unsafe { rigid_pinhole_project_n(&cam, 4, &odd.view(), px.as_mut_ptr(), std::ptr::null_mut(), &mut behind) },
+        RIGID_STATUS_OK
+    );
+    assert!(px[0].is_nan() && px[1].is_nan(), "{px:?}");
+    assert_eq!((px[2], px[3]), (f64::INFINITY, 240.0));
+    assert_eq!((px[4], px[5]), (320.0 + 500.0 * 0.25, 240.0 - 510.0 * 0.25));
+    assert_eq!((px[6], px[7], behind), (-7.5, -7.5, 1));
+    // A plain point whose projection overflows is still refused, nothing written.
+    odd.set(2, [1e100, 0.0, 1e-300]);
+    let mut px2 = vec![-7.5; 8];
+    assert_eq!(
+        // SAFETY: as above.
+        unsafe { rigid_pinhole_project_n(&cam, 4, &odd.view(), px2.as_mut_ptr(), std::ptr::null_mut(), &mut behind) },
+        RIGID_STATUS_NOT_REPRESENTABLE
+    );
+    assert_eq!(px2, vec![-7.5; 8]);
 }
 
 /// Without Jacobians, packed AoS (`double[N][3]` on aligned memory) runs a

@@ -860,7 +860,8 @@ class Pinhole:
 
     def project_n(self, points, out=None):
         """Pixels of an (N, 3) array of camera-frame points, (N, 2); points with
-        z ≤ 0 are NaN. Returns (pixels, number behind the camera)."""
+        z ≤ 0 are NaN, and a missing point (NaN, as PCL marks it) passes through
+        as every point batch's does. Returns (pixels, number behind the camera)."""
         src, view = points_in(points)
         n = src.shape[0]
         dst = out_array(out, (n, 2))

@@ -660,3 +660,19 @@ def test_pose_array():
         rigid.PoseArray(bad)
     with pytest.raises(TypeError):
         np.float64(1) + a
+
+
+def test_point_batches_pass_missing_points_through():
+    """One rule for the point batches (PCL's): a NaN point gives NaN, in
+    compose_points as in project_n; the single calls raise."""
+    p = rigid.Pose3D(1, 2, 3, 0.1, 0.2, 0.3)
+    cam = rigid.Pinhole(500, 500, 320, 240)
+    pts = np.array([[np.nan, np.nan, np.nan], [0.1, 0.2, 2.0]])
+    assert np.isnan(p.compose_points(pts)[0]).all() and np.isfinite(p.compose_points(pts)[1]).all()
+    px, behind = cam.project_n(pts)
+    assert np.isnan(px[0]).all() and behind == 0
+    assert np.allclose(px[1], cam.project(pts[1]))
+    with pytest.raises(rigid.NonFiniteError):
+        cam.project(pts[0])
+    with pytest.raises(rigid.NonFiniteError):
+        p.compose_point(pts[0])

@@ -802,12 +802,14 @@ pub unsafe extern "C" fn rigid_se3_log_n(p: *const rigid_pose3d, out: *mut f64, 
 /// `out_df_dpoint` n×(2x3) (`rigid_pinhole_project` per point). A point with
 /// z ≤ 0 is counted in `*out_n_behind` (may be NULL) and its pixels and
 /// Jacobian are not written (they keep what the caller put there, NaN say, to
-/// mark it); the call still returns OK. The points are checked before anything
-/// is written: a non-finite point is NON_FINITE, a point whose projection (or
-/// requested Jacobian) overflows NOT_REPRESENTABLE. `out_n_behind` must not
-/// overlap the views or the arrays. n = 0 touches nothing. Statuses: OK,
-/// NULL_ARGUMENT, NON_FINITE, INVALID_ARGUMENT (strides, overlap),
-/// NOT_REPRESENTABLE.
+/// mark it); the call still returns OK. As every point batch, a point that is
+/// not finite or of 1e150 or more in magnitude passes through: its pixels and
+/// Jacobian as computed (NaN for a NaN point, which is not counted behind).
+/// The other points are checked before anything is written: one whose
+/// projection (or requested Jacobian) overflows is NOT_REPRESENTABLE.
+/// `out_n_behind` must not overlap the views or the arrays. n = 0 touches
+/// nothing. Statuses: OK, NULL_ARGUMENT, NON_FINITE (camera),
+/// INVALID_ARGUMENT (strides, overlap), NOT_REPRESENTABLE.
 ///
 /// \ingroup batch
 #[must_use]
@@ -851,7 +853,23 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
         // checks them all, the second writes.
         let project = |k: usize| -> FfiResult<Option<(Vec2, crate::camera::Mat2x3)>> {
             let p = src.get(k);
-            finite(p.as_slice())?;
+            if !point_is_plain(&p) {
+                // Passed through: as computed, behind only for z ≤ 0.
+                if p.z <= 0.0 {
+                    return Ok(None);
+                }
+                let iz = 1.0 / p.z;
+                let pixel = Vec2::new(cam.fx * p.x * iz + cam.cx, cam.fy * p.y * iz + cam.cy);
+                let jac = crate::camera::Mat2x3::new(
+                    cam.fx * iz,
+                    0.0,
+                    -cam.fx * p.x * iz * iz,
+                    0.0,
+                    cam.fy * iz,
+                    -cam.fy * p.y * iz * iz,
+                );
+                return Ok(Some((pixel, jac)));
+            }
             let Some(pixel) = cam.project(&p) else { return Ok(None) };
             let jac = cam.jacobian(&p).unwrap_or_default();
             finite_out(pixel.as_slice())?;
