@@ -20,8 +20,9 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Par, Side};
 use nalgebra::DMatrix;
 
-/// Systems below this many unknowns are factored by variable blocks
-/// ([`BlockCholesky`]), above it by faer's supernodes.
+/// Systems below this many unknowns are factored by variable blocks (one
+/// dense panel per variable's block column), above it by faer's
+/// supernodes.
 pub const BLOCKS_MAX: usize = 300;
 
 /// The pairs of a factor's variable slots, in the order of
