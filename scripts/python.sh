@@ -37,3 +37,6 @@ assert version("rigid") == rigid.__version__ == sys.argv[1], (version("rigid"), 
 print("version:", sys.argv[1])
 PY
 "$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
+# The plotting example (python/examples/pose_graph_plot.py) on a generated sphere.
+python3 scripts/gen_pose_graph.py sphere --poses 500 -o build/python-wheel/sphere500.g2o > /dev/null
+"$venv/bin/python" python/examples/pose_graph_plot.py build/python-wheel/sphere500.g2o build/python-wheel/sphere500.png
