@@ -41,7 +41,22 @@ def out_array(out, shape, name: str = "out") -> np.ndarray:
     return out
 
 
-def _point_layout(arr: np.ndarray, name: str):
+def _view(arr: np.ndarray, ctype: str):
+    """A `ctype` (rigid_points or rigid_points_mut) over an (N, 3) float64 array
+    whose row stride is a positive whole number of doubles; None otherwise. A
+    C-contiguous array's pointers come from its buffer (no `__array_interface__`
+    dict per call: the fixed cost of a small batch)."""
+    if arr.flags.c_contiguous and arr.size:
+        p = ffi.cast("double *", ffi.from_buffer(arr))
+        return ffi.new(ctype, (p, p + 1, p + 2, 3))
+    layout = _point_layout(arr)
+    if layout is None:
+        return None
+    x, y, z, stride = layout
+    return ffi.new(ctype, (ffi.cast("double *", x), ffi.cast("double *", y), ffi.cast("double *", z), stride))
+
+
+def _point_layout(arr: np.ndarray):
     """(x, y, z addresses, stride in doubles) of an (N, 3) float64 array, or None."""
     s0, s1 = arr.strides
     if arr.shape[0] <= 1:
@@ -64,13 +79,10 @@ def points_in(points, name: str = "points"):
             raise TypeError(f"{name}: expected an (N, 3) array of float64: {e}") from None
     if arr.ndim != 2 or arr.shape[1] != 3:
         raise ValueError(f"{name}: expected shape (N, 3), got {arr.shape}")
-    layout = _point_layout(arr, name)
-    if layout is None:
+    view = _view(arr, "rigid_points *")
+    if view is None:
         arr = np.ascontiguousarray(arr)
-        layout = _point_layout(arr, name)
-    x, y, z, stride = layout
-    view = ffi.new("rigid_points *", (ffi.cast("double *", x), ffi.cast("double *", y),
-                                      ffi.cast("double *", z), stride))
+        view = _view(arr, "rigid_points *")
     return arr, view
 
 
@@ -78,12 +90,9 @@ def points_out(out, n: int, name: str = "out"):
     """(array, rigid_points_mut view) for n output points: a fresh (n, 3) array, or
     the caller's float64 (n, 3) `out` in place (any non-negative whole-double strides)."""
     arr = out_array(out, (n, 3), name)
-    layout = _point_layout(arr, name)
-    if layout is None:
+    view = _view(arr, "rigid_points_mut *")
+    if view is None:
         raise ValueError(f"{name}: row strides must be positive multiples of 8 bytes")
-    x, y, z, stride = layout
-    view = ffi.new("rigid_points_mut *", (ffi.cast("double *", x), ffi.cast("double *", y),
-                                          ffi.cast("double *", z), stride))
     return arr, view
 
 
