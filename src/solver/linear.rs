@@ -321,7 +321,8 @@ pub(super) struct Sparse {
 
 pub(super) enum Factorization<'a> {
     Blocks(&'a mut BlockCholesky),
-    Schur(&'a mut Schur),
+    /// With the entries of H whose point blocks E the solves read.
+    Schur(&'a mut Schur, &'a [f64]),
     Sparse(&'a SymbolicCholesky<usize>, &'a [f64], &'a mut MemBuffer),
 }
 
@@ -380,7 +381,7 @@ impl Solver {
 
     /// The Cholesky factor of the lower-triangle entries `values`; None when
     /// not positive definite.
-    pub fn factor(&mut self, layout: &Layout, values: &[f64]) -> Option<Factorization<'_>> {
+    pub fn factor<'a>(&'a mut self, layout: &Layout, values: &'a [f64]) -> Option<Factorization<'a>> {
         self.factorizations += 1;
         self.factored = match &mut self.kind {
             Kind::Blocks(b) => b.factor(values),
@@ -401,18 +402,22 @@ impl Solver {
                     .is_ok()
             }
         };
-        self.last()
+        self.last(values)
     }
 
-    /// The factorization of the last call to [`Solver::factor`]; None when
-    /// it failed or there was none.
-    pub fn last(&mut self) -> Option<Factorization<'_>> {
+    /// The factorization of the last call to [`Solver::factor`], with the
+    /// entries `values` of the current H (the Schur complement's solves
+    /// read its point blocks E there: after a new linearization, the last
+    /// factors of S and C with the new E, the inverse of an approximation
+    /// of the new H as the old factor is); None when it failed or there
+    /// was none.
+    pub fn last<'a>(&'a mut self, values: &'a [f64]) -> Option<Factorization<'a>> {
         if !self.factored {
             return None;
         }
         Some(match &mut self.kind {
             Kind::Blocks(b) => Factorization::Blocks(b),
-            Kind::Schur(s) => Factorization::Schur(s),
+            Kind::Schur(s) => Factorization::Schur(s, values),
             Kind::Sparse(s) => {
                 let Sparse { symbolic, l, scratch } = &mut **s;
                 Factorization::Sparse(symbolic, l, scratch)
@@ -426,9 +431,9 @@ impl Factorization<'_> {
     /// finite where the solve fails).
     fn solve_in_place(&mut self, x: &mut DMatrix<f64>) {
         match self {
-            Factorization::Schur(s) => {
+            Factorization::Schur(s, values) => {
                 for mut c in x.column_iter_mut() {
-                    if !s.solve(c.as_mut_slice()) {
+                    if !s.solve(values, c.as_mut_slice()) {
                         c.fill(f64::NAN);
                     }
                 }

@@ -880,7 +880,7 @@ impl Problem {
             // at least half the decrease its model predicts.
             let mut chord = None;
             if std::mem::take(&mut newton)
-                && let Some(h_g) = solver.last().and_then(|mut c| c.solve(&g))
+                && let Some(h_g) = solver.last(&a).and_then(|mut c| c.solve(&g))
             {
                 let decrement = 0.5 * dot(&g, &h_g);
                 if decrement <= options.cost_tolerance * f {

@@ -40,15 +40,19 @@ pub(super) struct Schur {
     /// `s_start[pair_ptr[i]..pair_ptr[i + 1]]`.
     pair_ptr: Vec<usize>,
     s_start: Vec<usize>,
-    /// Of the last factorization: C⁻¹ per point, and F = E·C⁻¹ per (point,
-    /// neighbour), d x 3 column-major at `f_ptr` of the neighbour's slot.
+    /// The full system's column starts (to read E in H's entries).
+    full_cols: Vec<usize>,
+    /// Of the last factorization: C⁻¹ per point. F = E·C⁻¹ is not kept:
+    /// the solves read E from H and apply C⁻¹.
     cinv: Vec<Mat3>,
-    f: Vec<f64>,
+    /// Where each (point, neighbour) slot's d x 3 block starts in a point's
+    /// scratch (relative to the point's first slot).
     f_ptr: Vec<usize>,
-    /// Scratch: the entries of S, the current point's E blocks (laid out
-    /// as its F blocks), and the reduced right-hand side.
+    /// Scratch: the entries of S, the current point's E and F blocks, and
+    /// the reduced right-hand side.
     s: Vec<f64>,
     e: Vec<f64>,
+    f: Vec<f64>,
     rhs: Vec<f64>,
 }
 
@@ -158,24 +162,25 @@ impl Schur {
             kept,
             column: layout.column.clone(),
             dims: layout.dims.clone(),
+            full_cols: layout.col_ptr().to_vec(),
             reduced,
             inner,
             copy,
             e_start,
             pair_ptr,
             s_start,
-            f: vec![0.0; len],
             f_ptr,
             s,
             e: vec![0.0; widest],
+            f: vec![0.0; widest],
             rhs,
         })
     }
 
-    /// The entries of the last factorization: the reduced system's factor,
-    /// C⁻¹ and F.
+    /// The entries of the last factorization: the reduced system's factor
+    /// and C⁻¹.
     pub fn len(&self) -> usize {
-        self.inner.factor_entries() + 9 * self.points.len() + self.f.len()
+        self.inner.factor_entries() + 9 * self.points.len()
     }
 
     /// Factors the full system of entries `values` (of `layout`): S, then
@@ -223,21 +228,8 @@ impl Schur {
                 let (a, o) = (kept[slot], f_ptr[slot] - base);
                 let (d, start) = (dims[a], e_start[slot]);
                 let e = &mut e[o..o + 3 * d];
-                if a < p {
-                    let ca = col(a);
-                    for r in 0..d {
-                        let at = full_cols[ca + r] + (d - r) + start;
-                        for q in 0..3 {
-                            e[q * d + r] = values[at + q];
-                        }
-                    }
-                } else {
-                    for q in 0..3 {
-                        let at = full_cols[cp + q] + (3 - q) + start;
-                        e[q * d..q * d + d].copy_from_slice(&values[at..at + d]);
-                    }
-                }
-                let f = &mut f[base + o..base + o + 3 * d];
+                gather(values, full_cols, (col(a), cp), d, start, a < p, e);
+                let f = &mut f[o..o + 3 * d];
                 for q in 0..3 {
                     for r in 0..d {
                         f[q * d + r] =
@@ -253,7 +245,7 @@ impl Schur {
                 for sb in sa..slots.end {
                     let (b, ob) = (kept[sb], f_ptr[sb] - base);
                     let db = dims[b];
-                    let fb = &f[base + ob..base + ob + 3 * db];
+                    let fb = &f[ob..ob + 3 * db];
                     let ea = &e[oa..oa + 3 * da];
                     let diagonal = sb == sa;
                     let start = if diagonal { 0 } else { s_start[pair] };
@@ -276,51 +268,89 @@ impl Schur {
         inner.factor(reduced, s).is_some()
     }
 
-    /// x = H⁻¹x with the last successful factorization, in place; false
-    /// when the result is not finite.
-    pub fn solve(&mut self, x: &mut [f64]) -> bool {
-        let Schur { points, kept_ptr, kept, column, dims, reduced, inner, cinv, f, f_ptr, rhs, .. } = self;
+    /// x = H⁻¹x with the last successful factorization (C⁻¹ and S's
+    /// factor) and the point blocks E of the entries `values`, in place;
+    /// false when the result is not finite.
+    pub fn solve(&mut self, values: &[f64], x: &mut [f64]) -> bool {
+        let Schur { points, kept_ptr, kept, column, dims, full_cols, reduced, inner, cinv, e_start, s, e, rhs, .. } =
+            self;
         for v in 0..dims.len() {
             if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
                 rhs[cr..cr + dims[v]].copy_from_slice(&x[cf..cf + dims[v]]);
             }
         }
+        let col = |v: usize| column[v].unwrap_or(0);
+        let rcol = |v: usize| reduced.column[v].unwrap_or(0);
         let point_rhs = |x: &[f64], p: usize| {
-            let c = column[p].unwrap_or(0);
+            let c = col(p);
             [x[c], x[c + 1], x[c + 2]]
         };
-        // b_c − F b_p.
+        let times =
+            |m: &Mat3, v: &[f64; 3]| -> [f64; 3] { std::array::from_fn(|k| (0..3).map(|j| m[(k, j)] * v[j]).sum()) };
+        // b_c − E (C⁻¹ b_p).
         for (i, &p) in points.iter().enumerate() {
-            let bp = point_rhs(x, p);
+            let w = times(&cinv[i], &point_rhs(x, p));
             for slot in kept_ptr[i]..kept_ptr[i + 1] {
-                let (a, o) = (kept[slot], f_ptr[slot]);
-                let (d, ca) = (dims[a], reduced.column[a].unwrap_or(0));
+                let a = kept[slot];
+                let (d, ca) = (dims[a], rcol(a));
+                let e = &mut e[..3 * d];
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot], a < p, e);
                 for r in 0..d {
-                    rhs[ca + r] -= (0..3).map(|k| f[o + k * d + r] * bp[k]).sum::<f64>();
+                    rhs[ca + r] -= e[r] * w[0] + e[d + r] * w[1] + e[2 * d + r] * w[2];
                 }
             }
         }
-        let Some(xc) = inner.last().and_then(|mut c| c.solve(rhs)) else { return false };
+        let Some(xc) = inner.last(s).and_then(|mut c| c.solve(rhs)) else { return false };
+        // x_p = C⁻¹ (b_p − Eᵀ x_c), before x_c overwrites the cameras' b.
+        for (i, &p) in points.iter().enumerate() {
+            let mut t = point_rhs(x, p);
+            for slot in kept_ptr[i]..kept_ptr[i + 1] {
+                let a = kept[slot];
+                let (d, ca) = (dims[a], rcol(a));
+                let e = &mut e[..3 * d];
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot], a < p, e);
+                for (k, out) in t.iter_mut().enumerate() {
+                    *out -= (0..d).map(|r| e[k * d + r] * xc[ca + r]).sum::<f64>();
+                }
+            }
+            let c = col(p);
+            x[c..c + 3].copy_from_slice(&times(&cinv[i], &t));
+        }
         for v in 0..dims.len() {
             if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
                 x[cf..cf + dims[v]].copy_from_slice(&xc[cr..cr + dims[v]]);
             }
         }
-        // x_p = C⁻¹ b_p − Fᵀ x_c.
-        for (i, &p) in points.iter().enumerate() {
-            let bp = point_rhs(x, p);
-            let mut xp: [f64; 3] = std::array::from_fn(|k| (0..3).map(|j| cinv[i][(k, j)] * bp[j]).sum());
-            for slot in kept_ptr[i]..kept_ptr[i + 1] {
-                let (a, o) = (kept[slot], f_ptr[slot]);
-                let (d, ca) = (dims[a], reduced.column[a].unwrap_or(0));
-                for (k, out) in xp.iter_mut().enumerate() {
-                    *out -= (0..d).map(|r| f[o + k * d + r] * xc[ca + r]).sum::<f64>();
-                }
-            }
-            let c = column[p].unwrap_or(0);
-            x[c..c + 3].copy_from_slice(&xp);
-        }
         x.iter().all(|v| v.is_finite())
+    }
+}
+
+/// E_a = H[a, p] (d x 3, column-major) into `e`, from the entries `values`
+/// whose columns start at `cols`: in a's columns when a comes first
+/// (`before`), else in p's; `(ca, cp)` their first columns, `start` the
+/// pair's rows' start ([`Layout::pair_start`]).
+#[inline(always)]
+fn gather(
+    values: &[f64],
+    cols: &[usize],
+    (ca, cp): (usize, usize),
+    d: usize,
+    start: usize,
+    before: bool,
+    e: &mut [f64],
+) {
+    if before {
+        for r in 0..d {
+            let at = cols[ca + r] + (d - r) + start;
+            for q in 0..3 {
+                e[q * d + r] = values[at + q];
+            }
+        }
+    } else {
+        for q in 0..3 {
+            let at = cols[cp + q] + (3 - q) + start;
+            e[q * d..q * d + d].copy_from_slice(&values[at..at + d]);
+        }
     }
 }
 
@@ -415,7 +445,7 @@ mod tests {
         let mut schur = Schur::new(&layout, &eliminate).unwrap();
         assert!(schur.factor(&layout, &h));
         let mut x = b.clone();
-        assert!(schur.solve(&mut x));
+        assert!(schur.solve(&h, &mut x));
         (expected, x, schur.points.len())
     }
 
