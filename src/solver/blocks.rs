@@ -51,7 +51,7 @@ pub(super) struct Pattern<'a> {
     pub block_ptr: &'a [usize],
     pub block_rows: &'a [usize],
     pub col_ptr: &'a [usize],
-    pub row_idx: &'a [usize],
+    pub row_idx: &'a [u32],
 }
 
 impl BlockCholesky {
@@ -150,6 +150,7 @@ impl BlockCholesky {
         scatter.try_reserve_exact(p.row_idx.len()).ok()?;
         for c in 0..acc {
             for &r in &p.row_idx[p.col_ptr[c]..p.col_ptr[c + 1]] {
+                let r = r as usize;
                 let (br, bc) = (block_of[r], block_of[c]);
                 // In elimination order the entry is (row ≥ column) or its
                 // transpose.
@@ -378,7 +379,7 @@ mod tests {
         block_ptr: Vec<usize>,
         block_rows: Vec<usize>,
         col_ptr: Vec<usize>,
-        row_idx: Vec<usize>,
+        row_idx: Vec<u32>,
         values: Vec<f64>,
         dense: DMatrix<f64>,
     }
@@ -421,7 +422,7 @@ mod tests {
                 for &b in list {
                     let rows = if b == a { c..dims[a] } else { 0..dims[b] };
                     for r in rows {
-                        row_idx.push(start[b] + r);
+                        row_idx.push((start[b] + r) as u32);
                         values.push(dense[(start[b] + r, start[a] + c)]);
                     }
                 }

@@ -37,17 +37,23 @@ pub(super) struct Layout {
     pub column: Vec<Option<usize>>,
     pub dims: Vec<usize>,
     pub dim: usize,
-    pattern: SymbolicSparseColMat<usize>,
+    /// H's lower triangle in compressed columns: each column's entries
+    /// start at `col_ptr`, their rows in `row_idx` (32 bits: half the
+    /// memory of a bundle adjustment's pattern).
+    col_ptr: Vec<usize>,
+    row_idx: Vec<u32>,
     /// The entry of each diagonal element of H.
     diag: Vec<usize>,
     /// Per factor and slot pair ([`SLOT_PAIRS`]; used when both its
     /// variables are free): the offset of the higher one's rows in the
     /// lower one's columns, after its own rows.
-    offsets: Vec<usize>,
+    offsets: Vec<u32>,
     /// Per variable: its free neighbours of higher index, ascending, and
     /// where each one's rows start after its own in its columns.
-    neighbours: Vec<Vec<usize>>,
-    starts: Vec<Vec<usize>>,
+    /// (Compressed: variable v's at `nb_ptr[v]..nb_ptr[v + 1]`.)
+    nb_ptr: Vec<usize>,
+    neighbours: Vec<u32>,
+    starts: Vec<u32>,
     /// The free variables, in column order.
     pub free: Vec<usize>,
     /// The pattern of the lower triangle of H by blocks, over the indices
@@ -99,7 +105,7 @@ impl Layout {
         let offsets = factors
             .iter()
             .flat_map(|vars| SLOT_PAIRS.map(|st| pair(vars, st)))
-            .map(|p| p.map_or(0, |(lo, hi)| starts[lo][neighbours[lo].binary_search(&hi).unwrap_or(0)]))
+            .map(|p| p.map_or(0, |(lo, hi)| starts[lo][neighbours[lo].binary_search(&hi).unwrap_or(0)] as u32))
             .collect();
         let mut col_ptr = Vec::with_capacity(dim + 1);
         let entries: usize = (0..n)
@@ -113,16 +119,15 @@ impl Layout {
             let Some(c0) = column[k] else { continue };
             for j in 0..dims[k] {
                 diag.push(row_idx.len());
-                row_idx.extend(c0 + j..c0 + dims[k]);
+                row_idx.extend((c0 + j..c0 + dims[k]).map(|r| r as u32));
                 for &hi in &neighbours[k] {
                     let r0 = column[hi].unwrap_or(0);
-                    row_idx.extend(r0..r0 + dims[hi]);
+                    row_idx.extend((r0..r0 + dims[hi]).map(|r| r as u32));
                 }
                 col_ptr.push(row_idx.len());
             }
         }
         let free: Vec<usize> = (0..n).filter(|&k| column[k].is_some()).collect();
-        let pattern = SymbolicSparseColMat::new_checked(dim, dim, col_ptr, None, row_idx);
         let mut block_of = vec![0; n];
         for (b, &k) in free.iter().enumerate() {
             block_of[k] = b;
@@ -134,12 +139,19 @@ impl Layout {
             block_ptr.push(block_rows.len());
         }
         let blocks = SymbolicSparseColMat::new_checked(free.len(), free.len(), block_ptr, None, block_rows);
-        Layout { column, dims, dim, pattern, diag, offsets, neighbours, starts, free, blocks }
+        let mut nb_ptr = Vec::with_capacity(n + 1);
+        nb_ptr.push(0);
+        for v in &neighbours {
+            nb_ptr.push(nb_ptr[nb_ptr.len() - 1] + v.len());
+        }
+        let starts = starts.concat().into_iter().map(|s| s as u32).collect();
+        let neighbours = neighbours.concat().into_iter().map(|v| v as u32).collect();
+        Layout { column, dims, dim, col_ptr, row_idx, diag, offsets, nb_ptr, neighbours, starts, free, blocks }
     }
 
     /// Zeroed entries of H's lower triangle, and of g.
     pub fn zeros(&self) -> (Vec<f64>, Vec<f64>) {
-        (vec![0.0; self.pattern.row_idx().len()], vec![0.0; self.dim])
+        (vec![0.0; self.row_idx.len()], vec![0.0; self.dim])
     }
 
     /// The fill-reducing ordering of the free variables: AMD on the graph
@@ -191,7 +203,7 @@ impl Layout {
         let Some(c) = self.column[v] else { return };
         let d = self.dims[v];
         for jj in 0..d {
-            let p = self.pattern.col_ptr()[c + jj];
+            let p = self.col_ptr[c + jj];
             for ii in jj..d {
                 h[p + ii - jj] += block(ii, jj);
             }
@@ -218,7 +230,7 @@ impl Layout {
         let (Some(clo), Some(_)) = (self.column[lo], self.column[hi]) else { return };
         let (dlo, dhi) = (self.dims[lo], self.dims[hi]);
         for jj in 0..dlo {
-            let p = self.pattern.col_ptr()[clo + jj] + (dlo - jj) + self.offsets[pair];
+            let p = self.col_ptr[clo + jj] + (dlo - jj) + self.offsets[pair] as usize;
             for ii in 0..dhi {
                 h[p + ii] += block(ii, jj);
             }
@@ -230,30 +242,30 @@ impl Layout {
     /// factor (r ≥ c on the diagonal, lo = hi); None when they share none.
     pub fn entry(&self, hi: usize, lo: usize, r: usize, c: usize) -> Option<usize> {
         let clo = self.column[lo]?;
-        let col = self.pattern.col_ptr()[clo + c];
+        let col = self.col_ptr[clo + c];
         if hi == lo {
             return Some(col + r - c);
         }
-        let i = self.neighbours[lo].binary_search(&hi).ok()?;
-        Some(col + (self.dims[lo] - c) + self.starts[lo][i] + r)
+        Some(col + (self.dims[lo] - c) + self.pair_start(lo, hi)? + r)
     }
 
     /// Where block H[hi, lo]'s rows start in each of lo's columns, after
     /// lo's own rows, for free neighbours `lo` < `hi`: element (r, c) is
     /// entry `col_ptr()[column[lo] + c] + (dims[lo] − c) + start + r`.
     pub fn pair_start(&self, lo: usize, hi: usize) -> Option<usize> {
-        let i = self.neighbours[lo].binary_search(&hi).ok()?;
-        Some(self.starts[lo][i])
+        let span = self.nb_ptr[lo]..self.nb_ptr[lo + 1];
+        let i = self.neighbours[span.clone()].binary_search(&u32::try_from(hi).ok()?).ok()?;
+        Some(self.starts[span.start + i] as usize)
     }
 
     /// Where each column's entries start (and the end), in compressed columns.
     pub fn col_ptr(&self) -> &[usize] {
-        self.pattern.col_ptr()
+        &self.col_ptr
     }
 
-    /// The free neighbours of variable `v` (of higher index).
-    pub fn higher_neighbours(&self, v: usize) -> &[usize] {
-        &self.neighbours[v]
+    /// The free neighbours of variable `v` (of higher index), ascending.
+    pub fn higher_neighbours(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
+        self.neighbours[self.nb_ptr[v]..self.nb_ptr[v + 1]].iter().map(|&hi| hi as usize)
     }
 
     /// D = diag(H) clamped to [1e-6, 1e32], of the entries `h` of H.
@@ -278,13 +290,14 @@ impl Layout {
     /// H·x from the lower-triangle entries `h`.
     pub fn multiply(&self, h: &[f64], x: &[f64]) -> Vec<f64> {
         let mut y = vec![0.0; self.dim];
-        let (cp, ri) = (self.pattern.col_ptr(), self.pattern.row_idx());
+        let (cp, ri) = (&self.col_ptr, &self.row_idx);
         for c in 0..self.dim {
             // Each column's first entry is its diagonal (`Layout::new`).
             let (span, xc) = (cp[c]..cp[c + 1], x[c]);
             y[c] += h[span.start] * xc;
             let mut sum = 0.0;
             for (&r, &v) in ri[span.start + 1..span.end].iter().zip(&h[span.start + 1..span.end]) {
+                let r = r as usize;
                 y[r] += v * xc;
                 sum += v * x[r];
             }
@@ -314,6 +327,8 @@ enum Kind {
 }
 
 pub(super) struct Sparse {
+    /// H's pattern in faer's form (its row indices as usize).
+    pattern: SymbolicSparseColMat<usize>,
     symbolic: SymbolicCholesky<usize>,
     l: Vec<f64>,
     scratch: MemBuffer,
@@ -331,6 +346,10 @@ impl Solver {
     /// memory). The free variables flagged in `eliminate` (points) are
     /// eliminated by the Schur complement ([`Schur`]).
     pub fn new(layout: &Layout, eliminate: &[bool]) -> Option<Solver> {
+        // Rows are 32-bit (never reached: H's pattern would not fit in memory).
+        if layout.dim > u32::MAX as usize {
+            return None;
+        }
         let kind = if let Some(schur) = Schur::new(layout, eliminate) {
             Kind::Schur(Box::new(schur))
         } else if layout.dim < BLOCKS_MAX {
@@ -341,14 +360,18 @@ impl Solver {
                 order: &order,
                 block_ptr: layout.blocks.col_ptr(),
                 block_rows: layout.blocks.row_idx(),
-                col_ptr: layout.pattern.col_ptr(),
-                row_idx: layout.pattern.row_idx(),
+                col_ptr: &layout.col_ptr,
+                row_idx: &layout.row_idx,
             };
             Kind::Blocks(Box::new(BlockCholesky::new(&pattern)?))
         } else {
             let (perm, perm_inv) = layout.ordering()?;
+            let mut rows = Vec::new();
+            rows.try_reserve_exact(layout.row_idx.len()).ok()?;
+            rows.extend(layout.row_idx.iter().map(|&r| r as usize));
+            let pattern = SymbolicSparseColMat::new_checked(layout.dim, layout.dim, layout.col_ptr.clone(), None, rows);
             let symbolic = factorize_symbolic_cholesky(
-                layout.pattern.as_ref(),
+                pattern.as_ref(),
                 Side::Lower,
                 SymmetricOrdering::Custom(PermRef::new_checked(&perm, &perm_inv, layout.dim)),
                 CholeskySymbolicParams {
@@ -366,7 +389,7 @@ impl Solver {
                     .or(symbolic.solve_in_place_scratch::<f64>(6, Par::Seq)),
             )
             .ok()?;
-            Kind::Sparse(Box::new(Sparse { symbolic, l, scratch }))
+            Kind::Sparse(Box::new(Sparse { pattern, symbolic, l, scratch }))
         };
         Some(Solver { kind, factorizations: 0, factored: false })
     }
@@ -387,8 +410,8 @@ impl Solver {
             Kind::Blocks(b) => b.factor(values),
             Kind::Schur(s) => s.factor(layout, values),
             Kind::Sparse(s) => {
-                let Sparse { symbolic, l, scratch } = &mut **s;
-                let a = SparseColMatRef::new(layout.pattern.as_ref(), values);
+                let Sparse { pattern, symbolic, l, scratch } = &mut **s;
+                let a = SparseColMatRef::new(pattern.as_ref(), values);
                 symbolic
                     .factorize_numeric_llt(
                         l,
@@ -419,7 +442,7 @@ impl Solver {
             Kind::Blocks(b) => Factorization::Blocks(b),
             Kind::Schur(s) => Factorization::Schur(s, values),
             Kind::Sparse(s) => {
-                let Sparse { symbolic, l, scratch } = &mut **s;
+                let Sparse { symbolic, l, scratch, .. } = &mut **s;
                 Factorization::Sparse(symbolic, l, scratch)
             }
         })

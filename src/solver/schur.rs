@@ -34,20 +34,20 @@ pub(super) struct Schur {
     copy: Vec<(usize, usize)>,
     /// Per (point, neighbour) slot: where the block of the pair starts in
     /// the full layout's columns ([`Layout::pair_start`]).
-    e_start: Vec<usize>,
+    e_start: Vec<u32>,
     /// Per point, per pair of its neighbours a < b (in slot order): where
     /// S[b, a] starts in the reduced layout's columns, at
     /// `s_start[pair_ptr[i]..pair_ptr[i + 1]]`.
     pair_ptr: Vec<usize>,
-    s_start: Vec<usize>,
+    s_start: Vec<u32>,
     /// The full system's column starts (to read E in H's entries).
     full_cols: Vec<usize>,
     /// Of the last factorization: C⁻¹ per point. F = E·C⁻¹ is not kept:
     /// the solves read E from H and apply C⁻¹.
     cinv: Vec<Mat3>,
-    /// Where each (point, neighbour) slot's d x 3 block starts in a point's
-    /// scratch (relative to the point's first slot).
-    f_ptr: Vec<usize>,
+    /// Scratch: where each of the current point's slots starts in `e` and
+    /// `f` (its d x 3 block).
+    offsets: Vec<usize>,
     /// Scratch: the entries of S, the current point's E and F blocks, and
     /// the reduced right-hand side.
     s: Vec<f64>,
@@ -71,7 +71,7 @@ impl Schur {
             (0..n).map(|v| free(v) && eliminate.get(v) == Some(&true) && layout.dims[v] == 3).collect();
         let mut adjacent: Vec<Vec<usize>> = vec![Vec::new(); n];
         for lo in 0..n {
-            for &hi in layout.higher_neighbours(lo) {
+            for hi in layout.higher_neighbours(lo) {
                 if candidate[lo] {
                     adjacent[lo].push(hi);
                 }
@@ -102,7 +102,7 @@ impl Schur {
         // neighbours (the fill of its elimination).
         let mut pairs: Vec<(usize, usize)> = Vec::new();
         for lo in (0..n).filter(|&v| free(v) && !eliminated[v]) {
-            pairs.extend(layout.higher_neighbours(lo).iter().filter(|&&hi| !eliminated[hi]).map(|&hi| (lo, hi)));
+            pairs.extend(layout.higher_neighbours(lo).filter(|&hi| !eliminated[hi]).map(|hi| (lo, hi)));
         }
         for i in 0..points.len() {
             let list = &kept[kept_ptr[i]..kept_ptr[i + 1]];
@@ -124,7 +124,7 @@ impl Schur {
                     copy.push((reduced.entry(v, v, r, c)?, layout.entry(v, v, r, c)?));
                 }
             }
-            for &hi in layout.higher_neighbours(v).iter().filter(|&&hi| !eliminated[hi]) {
+            for hi in layout.higher_neighbours(v).filter(|&hi| !eliminated[hi]) {
                 for c in 0..d {
                     for r in 0..layout.dims[hi] {
                         copy.push((reduced.entry(hi, v, r, c)?, layout.entry(hi, v, r, c)?));
@@ -137,23 +137,18 @@ impl Schur {
         for (i, &p) in points.iter().enumerate() {
             let list = &kept[kept_ptr[i]..kept_ptr[i + 1]];
             for &a in list {
-                e_start.push(layout.pair_start(a.min(p), a.max(p))?);
+                e_start.push(u32::try_from(layout.pair_start(a.min(p), a.max(p))?).ok()?);
             }
             for (k, &a) in list.iter().enumerate() {
                 for &b in &list[k + 1..] {
-                    s_start.push(reduced.pair_start(a, b)?);
+                    s_start.push(u32::try_from(reduced.pair_start(a, b)?).ok()?);
                 }
             }
             pair_ptr.push(s_start.len());
         }
-        let mut f_ptr = Vec::with_capacity(kept.len() + 1);
-        let mut len = 0;
-        for &a in &kept {
-            f_ptr.push(len);
-            len += 3 * layout.dims[a];
-        }
-        f_ptr.push(len);
-        let widest = (0..points.len()).map(|i| f_ptr[kept_ptr[i + 1]] - f_ptr[kept_ptr[i]]).max().unwrap_or(0);
+        let block = |i: usize| kept[kept_ptr[i]..kept_ptr[i + 1]].iter().map(|&a| 3 * layout.dims[a]).sum::<usize>();
+        let widest = (0..points.len()).map(block).max().unwrap_or(0);
+        let most = (0..points.len()).map(|i| kept_ptr[i + 1] - kept_ptr[i]).max().unwrap_or(0);
         let (s, rhs) = reduced.zeros();
         Some(Schur {
             cinv: vec![Mat3::zeros(); points.len()],
@@ -169,7 +164,7 @@ impl Schur {
             e_start,
             pair_ptr,
             s_start,
-            f_ptr,
+            offsets: vec![0; most],
             s,
             e: vec![0.0; widest],
             f: vec![0.0; widest],
@@ -201,7 +196,7 @@ impl Schur {
             s_start,
             cinv,
             f,
-            f_ptr,
+            offsets,
             s,
             e,
             ..
@@ -221,12 +216,17 @@ impl Schur {
             };
             cinv[i] = inverse;
             let slots = kept_ptr[i]..kept_ptr[i + 1];
-            let base = f_ptr[slots.start];
+            let mut acc = 0;
+            for (o, &a) in offsets.iter_mut().zip(&kept[slots.clone()]) {
+                *o = acc;
+                acc += 3 * dims[a];
+            }
+            let base = slots.start;
             // E_a = H[a, p] (d_a x 3, column-major), from whichever
             // triangle holds it; F_a = E_a·C⁻¹.
             for slot in slots.clone() {
-                let (a, o) = (kept[slot], f_ptr[slot] - base);
-                let (d, start) = (dims[a], e_start[slot]);
+                let (a, o) = (kept[slot], offsets[slot - base]);
+                let (d, start) = (dims[a], e_start[slot] as usize);
                 let e = &mut e[o..o + 3 * d];
                 gather(values, full_cols, (col(a), cp), d, start, a < p, e);
                 let f = &mut f[o..o + 3 * d];
@@ -240,15 +240,15 @@ impl Schur {
             // S[b, a] −= F_b·E_aᵀ for the neighbours a ≤ b.
             let mut pair = pair_ptr[i];
             for sa in slots.clone() {
-                let (a, oa) = (kept[sa], f_ptr[sa] - base);
+                let (a, oa) = (kept[sa], offsets[sa - base]);
                 let (da, ra) = (dims[a], rcol(a));
                 for sb in sa..slots.end {
-                    let (b, ob) = (kept[sb], f_ptr[sb] - base);
+                    let (b, ob) = (kept[sb], offsets[sb - base]);
                     let db = dims[b];
                     let fb = &f[ob..ob + 3 * db];
                     let ea = &e[oa..oa + 3 * da];
                     let diagonal = sb == sa;
-                    let start = if diagonal { 0 } else { s_start[pair] };
+                    let start = if diagonal { 0 } else { s_start[pair] as usize };
                     let at = |c: usize| {
                         if diagonal { reduced_cols[ra + c] - c } else { reduced_cols[ra + c] + (da - c) + start }
                     };
@@ -294,7 +294,7 @@ impl Schur {
                 let a = kept[slot];
                 let (d, ca) = (dims[a], rcol(a));
                 let e = &mut e[..3 * d];
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot], a < p, e);
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, e);
                 for r in 0..d {
                     rhs[ca + r] -= e[r] * w[0] + e[d + r] * w[1] + e[2 * d + r] * w[2];
                 }
@@ -308,7 +308,7 @@ impl Schur {
                 let a = kept[slot];
                 let (d, ca) = (dims[a], rcol(a));
                 let e = &mut e[..3 * d];
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot], a < p, e);
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, e);
                 for (k, out) in t.iter_mut().enumerate() {
                     *out -= (0..d).map(|r| e[k * d + r] * xc[ca + r]).sum::<f64>();
                 }
