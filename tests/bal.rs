@@ -10,20 +10,21 @@ use rigid::solver::bal::{self, BalErrorKind, BalProblem, Camera, Observation};
 use rigid::solver::{Elimination, Method, Options, Stop};
 use rigid::{Mat3, Vec3, so3};
 
-/// ½Σ‖u − z‖² by the format's definition: P = R(ω)·X + t, p = −P/P_z,
-/// u = f·(1 + k1‖p‖² + k2‖p‖⁴)·p.
+/// The format's definition of a projection: P = R(ω)·X + t, p = −P/P_z,
+/// u = f·(1 + k1‖p‖² + k2‖p‖⁴)·p; with P_z (negative in front).
+fn bal_project(c: &Camera, x: &Vec3) -> (Vec2, f64) {
+    let p = so3::exp(&c.rotation) * x + c.translation;
+    let q = Vec2::new(-p.x / p.z, -p.y / p.z);
+    let s = q.norm_squared();
+    let [f, k1, k2] = c.intrinsics;
+    (q * (f * (1.0 + k1 * s + k2 * s * s)), p.z)
+}
+
+/// ½Σ‖u − z‖² by the format's definition.
 fn bal_cost(b: &BalProblem) -> f64 {
     b.observations
         .iter()
-        .map(|o| {
-            let c = &b.cameras[o.camera];
-            let p = so3::exp(&c.rotation) * b.points[o.point] + c.translation;
-            let q = Vec2::new(-p.x / p.z, -p.y / p.z);
-            let s = q.norm_squared();
-            let [f, k1, k2] = c.intrinsics;
-            let u = q * (f * (1.0 + k1 * s + k2 * s * s));
-            0.5 * (u - o.pixel).norm_squared()
-        })
+        .map(|o| 0.5 * (bal_project(&b.cameras[o.camera], &b.points[o.point]).0 - o.pixel).norm_squared())
         .sum()
 }
 
@@ -56,13 +57,8 @@ fn scene(cameras: usize, points: usize, sigma: f64, seed: u64) -> (BalProblem, B
             .iter()
             .enumerate()
             .filter_map(|(k, c)| {
-                let b = BalProblem { cameras: vec![*c], points: vec![x], observations: Vec::new() };
-                let p = so3::exp(&c.rotation) * x + c.translation;
-                let q = Vec2::new(-p.x / p.z, -p.y / p.z);
-                let s = q.norm_squared();
-                let u = q * (c.intrinsics[0] * (1.0 + c.intrinsics[1] * s + c.intrinsics[2] * s * s));
-                drop(b);
-                (p.z < 0.0 && u.norm() < 500.0).then_some((k, u))
+                let (u, z) = bal_project(c, &x);
+                (z < 0.0 && u.norm() < 500.0).then_some((k, u))
             })
             .collect();
         if seen.len() < 2 {
