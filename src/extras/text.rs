@@ -177,6 +177,24 @@ fn is_space(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | b'\r' | b'\n')
 }
 
+/// The whole of `field` as a finite decimal number (what [`number_len`]
+/// accepts, all of it), or None: the number fields of the solver's files.
+pub(crate) fn finite_decimal(field: &str) -> Option<f64> {
+    if number_len(field.as_bytes()) != field.len() {
+        return None;
+    }
+    field.parse::<f64>().ok().filter(|v| v.is_finite())
+}
+
+/// The whole of `field` as decimal digits that fit a u64, or None: the id
+/// and count fields of the solver's files.
+pub(crate) fn decimal_u64(field: &str) -> Option<u64> {
+    if field.is_empty() || !field.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    field.parse().ok()
+}
+
 /// The length of the decimal number at the start of `s` (`[+-]`, digits with
 /// an optional point, an optional exponent), or 0 if there is none: what
 /// `strtod` reads, without `inf`, `nan` and hexadecimal.

@@ -16,7 +16,7 @@
 
 use super::{Mat2, Problem, ProblemError, Variable, Vector};
 use crate::camera::Vec2;
-use crate::text::{number_len, write_g17};
+use crate::text::{decimal_u64, finite_decimal, write_g17};
 use crate::{Pose3D, Vec3, so3};
 use core::fmt::{self, Write};
 
@@ -127,21 +127,11 @@ impl fmt::Display for BalError {
 }
 
 fn index(field: &str, at: usize) -> Result<u64, BalErrorKind> {
-    if field.is_empty() || !field.bytes().all(|b| b.is_ascii_digit()) {
-        return Err(BalErrorKind::BadIndex { field: at });
-    }
-    field.parse().map_err(|_| BalErrorKind::BadIndex { field: at })
+    decimal_u64(field).ok_or(BalErrorKind::BadIndex { field: at })
 }
 
 fn number(field: &str, at: usize) -> Result<f64, BalErrorKind> {
-    let bad = BalErrorKind::BadNumber { field: at };
-    if number_len(field.as_bytes()) != field.len() {
-        return Err(bad);
-    }
-    match field.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(bad),
-    }
+    finite_decimal(field).ok_or(BalErrorKind::BadNumber { field: at })
 }
 
 /// Reads a BAL file. Blank lines are skipped; fields are separated by

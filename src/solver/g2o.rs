@@ -39,7 +39,7 @@
 
 use crate::quaternion::Quaternion;
 use crate::se3::Mat6;
-use crate::text::{number_len, write_g17};
+use crate::text::{decimal_u64, finite_decimal, write_g17};
 use crate::{Pose3D, Vec3};
 use core::fmt::{self, Write};
 use std::collections::HashMap;
@@ -165,21 +165,11 @@ impl Information {
 }
 
 fn number(field: &str, index: usize) -> Result<f64, ReadErrorKind> {
-    let bad = ReadErrorKind::BadNumber { field: index };
-    if number_len(field.as_bytes()) != field.len() {
-        return Err(bad);
-    }
-    match field.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(bad),
-    }
+    finite_decimal(field).ok_or(ReadErrorKind::BadNumber { field: index })
 }
 
 fn id(field: &str, index: usize) -> Result<u64, ReadErrorKind> {
-    if field.is_empty() || !field.bytes().all(|b| b.is_ascii_digit()) {
-        return Err(ReadErrorKind::BadId { field: index });
-    }
-    field.parse().map_err(|_| ReadErrorKind::BadId { field: index })
+    decimal_u64(field).ok_or(ReadErrorKind::BadId { field: index })
 }
 
 /// The pose of `x y z qx qy qz qw` (g2o's order, w last; any non-zero norm).
