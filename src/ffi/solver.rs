@@ -1381,31 +1381,30 @@ pub unsafe extern "C" fn rigid_problem_read(
             let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
             fail(line, "not UTF-8 text")
         })?;
-        let read = match order {
-            FileFormat::G2o(info) => g2o::read_g2o(s, info),
-            FileFormat::Toro(o) => g2o::read_toro(s, o),
+        // A reader's error is "line N: what"; the line goes to its own field.
+        let reported = |line: usize, e: &dyn std::fmt::Display| {
+            let msg = e.to_string();
+            fail(line, msg.split_once(": ").map_or(msg.as_str(), |(_, what)| what))
+        };
+        // Line 0: the graph is read but cannot be a problem.
+        let graph_problem = |read: Result<PoseGraph, g2o::ReadError>| {
+            let graph = read.map_err(|e| reported(e.line, &e))?;
+            let (problem, _) = crate::pose_graph::problem(&graph).map_err(|e| match e {
+                GraphError::Problem(ProblemError::SameVariable(_)) => fail(0, "an edge joins a vertex to itself"),
+                _ => fail(0, "the graph cannot be a problem"),
+            })?;
+            Ok::<_, rigid_status>((problem, graph.vertices.iter().map(|v| v.id).collect()))
+        };
+        let (problem, ids): (Problem, Vec<u64>) = match order {
+            FileFormat::G2o(info) => graph_problem(g2o::read_g2o(s, info))?,
+            FileFormat::Toro(o) => graph_problem(g2o::read_toro(s, o))?,
             FileFormat::Bal => {
-                let b = bal::read_bal(s).map_err(|e| {
-                    let msg = e.to_string();
-                    fail(e.line, msg.split_once(": ").map_or(msg.as_str(), |(_, w)| w))
-                })?;
+                let b = bal::read_bal(s).map_err(|e| reported(e.line, &e))?;
                 let (problem, _) = bal::problem(&b, false).map_err(|_| fail(0, "the file cannot be a problem"))?;
                 let ids = (0..problem.variable_count() as u64).collect();
-                output!(write(out, new_handle(problem, ids)));
-                return Ok(());
+                (problem, ids)
             }
         };
-        let graph = read.map_err(|e| {
-            let msg = e.to_string();
-            let what = msg.split_once(": ").map_or(msg.as_str(), |(_, w)| w);
-            fail(e.line, what)
-        })?;
-        // Line 0: the graph is read but cannot be a problem.
-        let (problem, _) = crate::pose_graph::problem(&graph).map_err(|e| match e {
-            GraphError::Problem(ProblemError::SameVariable(_)) => fail(0, "an edge joins a vertex to itself"),
-            _ => fail(0, "the graph cannot be a problem"),
-        })?;
-        let ids = graph.vertices.iter().map(|v| v.id).collect();
         output!(write(out, new_handle(problem, ids)));
         Ok(())
     })
@@ -1442,40 +1441,46 @@ pub unsafe extern "C" fn rigid_problem_write(
         let order = format_in(format)?;
         // SAFETY: the handle contract.
         let h = unsafe { problem_ref(p)? };
-        if let FileFormat::Bal = order {
-            let b = bal::from_problem(&h.problem).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
-            let mut text = String::new();
-            bal::write_bal(&b, &mut text).map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
-            return pass!(text_out(text.as_bytes(), buf, size, out_len));
-        }
-        let mut g = PoseGraph::default();
-        for k in 0..h.problem.variable_count() {
-            if let Some(Variable::Pose(x)) = h.problem.variable(k) {
-                g.vertices.push(Vertex { id: h.ids[k], pose: *x });
-                if h.problem.is_fixed(k) == Some(true) {
-                    g.fixed.push(h.ids[k]);
-                }
-            }
-        }
-        for (from, to, z, info) in h.problem.between_factors() {
-            g.edges.push(Edge { from: h.ids[from], to: h.ids[to], measurement: *z, information: *info });
-        }
-        for (pose, z, info) in h.problem.prior_factors() {
-            g.priors.push(g2o::Prior { id: h.ids[pose], measurement: *z, information: *info });
-        }
-        if !g.priors.is_empty() && matches!(order, FileFormat::Toro(_)) {
-            return Err(RIGID_STATUS_INVALID_ARGUMENT); // TORO has no priors: refused, not dropped
-        }
         let mut text = String::new();
         // Writing to a String fails only on an entry beyond the double range.
         match order {
-            FileFormat::G2o(info) => g2o::write_g2o(&g, info, &mut text),
-            FileFormat::Toro(o) => g2o::write_toro(&g, o, &mut text),
-            FileFormat::Bal => Err(core::fmt::Error), // written above
+            FileFormat::G2o(info) => g2o::write_g2o(&pose_graph_of(h), info, &mut text),
+            FileFormat::Toro(o) => {
+                let g = pose_graph_of(h);
+                if !g.priors.is_empty() {
+                    return Err(RIGID_STATUS_INVALID_ARGUMENT); // TORO has no priors: refused, not dropped
+                }
+                g2o::write_toro(&g, o, &mut text)
+            }
+            FileFormat::Bal => {
+                let b = bal::from_problem(&h.problem).ok_or(RIGID_STATUS_INVALID_ARGUMENT)?;
+                bal::write_bal(&b, &mut text)
+            }
         }
         .map_err(|_| RIGID_STATUS_NOT_REPRESENTABLE)?;
         pass!(text_out(text.as_bytes(), buf, size, out_len))
     })
+}
+
+/// The poses (with their file ids, the fixed ones listed), relative-pose
+/// factors and pose priors of a problem, as a pose graph.
+fn pose_graph_of(h: &rigid_problem) -> PoseGraph {
+    let mut g = PoseGraph::default();
+    for k in 0..h.problem.variable_count() {
+        if let Some(Variable::Pose(x)) = h.problem.variable(k) {
+            g.vertices.push(Vertex { id: h.ids[k], pose: *x });
+            if h.problem.is_fixed(k) == Some(true) {
+                g.fixed.push(h.ids[k]);
+            }
+        }
+    }
+    for (from, to, z, info) in h.problem.between_factors() {
+        g.edges.push(Edge { from: h.ids[from], to: h.ids[to], measurement: *z, information: *info });
+    }
+    for (pose, z, info) in h.problem.prior_factors() {
+        g.priors.push(g2o::Prior { id: h.ids[pose], measurement: *z, information: *info });
+    }
+    g
 }
 
 fn estimation_status(e: crate::estimation::EstimationError) -> rigid_status {
