@@ -83,15 +83,23 @@ pub struct Projection {
 impl Pinhole {
     /// h(p) = (fx·x/z + cx, fy·y/z + cy) (tutorial eq. A.2); `None` for z ≤ 0.
     pub fn project(&self, p: &Vec3) -> Option<Vec2> {
-        (p.z > 0.0).then(|| Vec2::new(self.fx * p.x / p.z + self.cx, self.fy * p.y / p.z + self.cy))
+        (p.z > 0.0).then(|| self.project_any(p))
     }
 
     /// ∂h/∂p (2x3, tutorial eq. A.3).
     pub fn jacobian(&self, p: &Vec3) -> Option<Mat2x3> {
-        (p.z > 0.0).then(|| {
-            let iz = 1.0 / p.z;
-            Mat2x3::new(self.fx * iz, 0.0, -self.fx * p.x * iz * iz, 0.0, self.fy * iz, -self.fy * p.y * iz * iz)
-        })
+        (p.z > 0.0).then(|| self.jacobian_any(p))
+    }
+
+    /// h(p) as computed, wherever p is (NaN in, NaN out).
+    pub(crate) fn project_any(&self, p: &Vec3) -> Vec2 {
+        Vec2::new(self.fx * p.x / p.z + self.cx, self.fy * p.y / p.z + self.cy)
+    }
+
+    /// ∂h/∂p as computed, wherever p is.
+    pub(crate) fn jacobian_any(&self, p: &Vec3) -> Mat2x3 {
+        let iz = 1.0 / p.z;
+        Mat2x3::new(self.fx * iz, 0.0, -self.fx * p.x * iz * iz, 0.0, self.fy * iz, -self.fy * p.y * iz * iz)
     }
 
     /// ∂h/∂(fx, fy, cx, cy) (2x4).

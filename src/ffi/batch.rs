@@ -858,17 +858,7 @@ pub unsafe extern "C" fn rigid_pinhole_project_n(
                 if p.z <= 0.0 {
                     return Ok(None);
                 }
-                let iz = 1.0 / p.z;
-                let pixel = Vec2::new(cam.fx * p.x * iz + cam.cx, cam.fy * p.y * iz + cam.cy);
-                let jac = crate::camera::Mat2x3::new(
-                    cam.fx * iz,
-                    0.0,
-                    -cam.fx * p.x * iz * iz,
-                    0.0,
-                    cam.fy * iz,
-                    -cam.fy * p.y * iz * iz,
-                );
-                return Ok(Some((pixel, jac)));
+                return Ok(Some((cam.project_any(&p), cam.jacobian_any(&p))));
             }
             let Some(pixel) = cam.project(&p) else { return Ok(None) };
             let jac = cam.jacobian(&p).unwrap_or_default();
