@@ -121,7 +121,7 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
     // One symbolic analysis for the two systems, which share a pattern.
     let mut solver = Solver::new(&layout, &[])?;
     let rows = {
-        let mut chol = solver.factor(&layout, &h)?;
+        let mut chol = solver.factor(&h)?;
         [chol.solve(&b[0])?, chol.solve(&b[1])?, chol.solve(&b[2])?]
     };
     let mut rot: Vec<Mat3> = (0..n).map(|k| pose(k).rot).collect();
@@ -160,7 +160,7 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
             (_, None) => add_rhs(&mut b, i, &(w * (pose(j).t - c))),
         }
     }
-    let t = solver.factor(&layout, &h)?.solve(&b)?;
+    let t = solver.factor(&h)?.solve(&b)?;
     let mut out = p.values.clone();
     for (k, v) in out.iter_mut().enumerate() {
         if let Some(c) = col(k) {

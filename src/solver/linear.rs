@@ -404,11 +404,11 @@ impl Solver {
 
     /// The Cholesky factor of the lower-triangle entries `values`; None when
     /// not positive definite.
-    pub fn factor<'a>(&'a mut self, layout: &Layout, values: &'a [f64]) -> Option<Factorization<'a>> {
+    pub fn factor<'a>(&'a mut self, values: &'a [f64]) -> Option<Factorization<'a>> {
         self.factorizations += 1;
         self.factored = match &mut self.kind {
             Kind::Blocks(b) => b.factor(values),
-            Kind::Schur(s) => s.factor(layout, values),
+            Kind::Schur(s) => s.factor(values),
             Kind::Sparse(s) => {
                 let Sparse { pattern, symbolic, l, scratch } = &mut **s;
                 let a = SparseColMatRef::new(pattern.as_ref(), values);

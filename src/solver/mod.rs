@@ -906,7 +906,7 @@ impl Problem {
                 layout.damp(&mut a, &d, lambda - lambda_a);
                 lambda_a = lambda;
                 let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
-                solver.factor(&layout, &a).and_then(|mut c| c.solve(&minus_g))
+                solver.factor(&a).and_then(|mut c| c.solve(&minus_g))
             };
             summary.timing.factorize += t.elapsed().as_secs_f64();
             let Some(delta) = step else {
@@ -1097,7 +1097,7 @@ impl Problem {
         let mut solver = Solver::new(&layout, &eliminated).ok_or(ProblemError::OutOfMemory)?;
         let (mut h, mut g) = layout.zeros();
         self.linearize(&layout, &self.values, options, &mut h, &mut g);
-        let mut chol = solver.factor(&layout, &h).ok_or(ProblemError::Singular)?;
+        let mut chol = solver.factor(&h).ok_or(ProblemError::Singular)?;
         let covariances = ids
             .iter()
             .map(|&k| {
@@ -1165,7 +1165,7 @@ impl Dogleg {
         loop {
             layout.damp(a, d, mu - *lambda_a);
             *lambda_a = mu;
-            if let Some(gn) = solver.factor(layout, a).and_then(|mut c| c.solve(&minus_g)) {
+            if let Some(gn) = solver.factor(a).and_then(|mut c| c.solve(&minus_g)) {
                 return Some(Dogleg { gn_norm: norm(&gn), gn, sd: None });
             }
             mu = if mu == 0.0 { 1e-12 } else { mu * 100.0 };

@@ -178,10 +178,11 @@ impl Schur {
         self.inner.factor_entries() + 9 * self.points.len()
     }
 
-    /// Factors the full system of entries `values` (of `layout`): S, then
+    /// Factors the full system of entries `values` (of the layout it was
+    /// made for): S, then
     /// its Cholesky factor; false when a point's block or S is not
     /// positive definite.
-    pub fn factor(&mut self, layout: &Layout, values: &[f64]) -> bool {
+    pub fn factor(&mut self, values: &[f64]) -> bool {
         let Schur {
             points,
             kept_ptr,
@@ -198,6 +199,7 @@ impl Schur {
             f,
             offsets,
             s,
+            full_cols,
             e,
             ..
         } = self;
@@ -205,7 +207,7 @@ impl Schur {
         for &(to, from) in copy.iter() {
             s[to] = values[from];
         }
-        let (full_cols, reduced_cols) = (layout.col_ptr(), reduced.col_ptr());
+        let reduced_cols = reduced.col_ptr();
         let col = |v: usize| column[v].unwrap_or(0);
         let rcol = |v: usize| reduced.column[v].unwrap_or(0);
         for (i, &p) in points.iter().enumerate() {
@@ -265,7 +267,7 @@ impl Schur {
                 }
             }
         }
-        inner.factor(reduced, s).is_some()
+        inner.factor(s).is_some()
     }
 
     /// x = H⁻¹x with the last successful factorization (C⁻¹ and S's
@@ -440,10 +442,10 @@ mod tests {
         }
         let b: Vec<f64> = (0..layout.dim).map(|_| next()).collect();
         let mut full = Solver::new(&layout, &[]).unwrap();
-        let expected = full.factor(&layout, &h).unwrap().solve(&b).unwrap();
+        let expected = full.factor(&h).unwrap().solve(&b).unwrap();
         let eliminate: Vec<bool> = dims.iter().map(|&d| d == 3).collect();
         let mut schur = Schur::new(&layout, &eliminate).unwrap();
-        assert!(schur.factor(&layout, &h));
+        assert!(schur.factor(&h));
         let mut x = b.clone();
         assert!(schur.solve(&h, &mut x));
         (expected, x, schur.points.len())
