@@ -21,44 +21,24 @@
 
 #include <rigid.h>
 
+#include "peers.hpp"
+
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
-#include <sys/resource.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-long peak_kib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss;
-}
-
-std::string slurp(const char* path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-void check(rigid_status s, const char* what) {
-  if (s != RIGID_STATUS_OK) {
-    std::fprintf(stderr, "%s: %s\n", what, rigid_status_str(s));
-    std::exit(1);
-  }
-}
+using peers::check;
+using peers::now;
+using peers::peak_kib;
+using peers::slurp;
 
 // A BAL file's numbers (the reader trusts the file: rigid's reader is the
 // strict one, and it reads every file first).

@@ -31,20 +31,19 @@
 // itself (g2o's convention).
 #include <rigid.h>
 
+#include "peers.hpp"
+
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <mrpt/graphs/CNetworkOfPoses.h>
 #include <mrpt/graphslam/levmarq.h>
-#include <sys/resource.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -52,29 +51,10 @@
 
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-long peak_kib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss;
-}
-
-std::string slurp(const char* path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-void check(rigid_status s, const char* what) {
-  if (s != RIGID_STATUS_OK) {
-    std::fprintf(stderr, "%s: %s\n", what, rigid_status_str(s));
-    std::exit(1);
-  }
-}
+using peers::check;
+using peers::now;
+using peers::peak_kib;
+using peers::slurp;
 
 // The estimate of a peer: file id → (R row-major, t).
 struct Pose {

@@ -19,6 +19,7 @@ if [ "${1:-}" = "--table" ]; then
   runs=$(sed -n 's/^runs //p' "$out")
 else
 source scripts/lib/packages.sh
+source scripts/lib/ceres_blas.sh
 ensure_packages cmake g++ pkg-config python3 libceres-dev libeigen3-dev libmrpt-poses-dev libmrpt-graphslam-dev
 runs=${1:-3}
 b=build/pose-graph-bench
@@ -39,10 +40,7 @@ if [ -n "$wheel" ] && [ -f "$wheel/dubrovnik-3-7-pre.txt" ]; then
 fi
 
 # The BLAS that Ceres's CHOLMOD binds dgemm to.
-blas=$(LD_DEBUG=bindings "$b/ba_peers" "$d/along49.txt" ceres-sparse-schur 2>&1 > /dev/null |
-  sed -n "s/.*binding file [^ ]* \[0\] to \([^ ]*\) \[0\]: normal symbol \`dgemm_'.*/\1/p" | sort -u | head -1)
-blas_pkg=$( [ -n "$blas" ] && dpkg -S "$(readlink -f "$blas")" 2> /dev/null | cut -d: -f1 || true)
-echo "blas ${blas:-unknown} ${blas_pkg:-}" | tee -a "$out"
+ceres_blas "$b/ba_peers" "$d/along49.txt" ceres-sparse-schur | tee -a "$out"
 
 for f in "${files[@]}"; do
   head -1 "$d/$f.txt" | awk -v f="$f" '{print "size", f, $1, $2, $3}' | tee -a "$out"
@@ -56,8 +54,11 @@ done
 fi
 
 python3 - "$out" "bash scripts/ba_bench.sh $runs" <<'PY'
-import datetime, platform, statistics, subprocess, sys
+import statistics, sys
 from pathlib import Path
+
+sys.path.insert(0, "scripts/lib")
+from bench_doc import blas_name, replace_section, stamp
 
 results, command = sys.argv[1], sys.argv[2]
 doc = Path("docs/solver.md")
@@ -67,7 +68,7 @@ for line in Path(results).read_text().splitlines():
     if f[0] == "runs":
         continue
     if f[0] == "blas":
-        blas = f"`{f[1]}` ({f[2]})" if len(f) > 2 else f"`{f[1]}`" if len(f) > 1 else "unknown"
+        blas = blas_name(f)
     elif f[0] == "size":
         sizes[f[1]] = (int(f[2]), int(f[3]), int(f[4]))
         order.append(f[1])
@@ -96,15 +97,5 @@ for g in order:
         # A file whose minimum is zero (noise-free pixels): the cost itself.
         above = f"{(cost - best) / best:.1e}" if best > 1e-9 * max(cost, 1.0) else "(minimum 0)"
         table.append(f"| {g} | {c} / {p} / {o} | {label} | {cost:.10g} | {above} | {its} | {ts} | {mem:.1f} | {t / base:.2f} |")
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
-rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-cores = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
-stamp = (f"Written by `{command}` on {datetime.date.today().isoformat()}, commit `{rev}`, "
-         f"{platform.machine()} ({cpu}), {cores} cores. Ceres's CHOLMOD binds `dgemm_` to {blas}.")
-body = "\n".join([stamp, "", *table])
-text = doc.read_text()
-head, rest = text.split("<!-- begin ba-bench -->", 1)
-_, tail = rest.split("<!-- end ba-bench -->", 1)
-doc.write_text(f"{head}<!-- begin ba-bench -->\n{body}\n<!-- end ba-bench -->{tail}")
-print("wrote", doc)
+replace_section(doc, "ba-bench", "\n".join([stamp(command, blas), "", *table]))
 PY

@@ -16,6 +16,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/packages.sh
+source scripts/lib/ceres_blas.sh
 ensure_packages cmake g++ pkg-config python3 python3-venv libmrpt-poses-dev libmrpt-graphslam-dev libceres-dev \
   libeigen3-dev
 runs=${1:-3}
@@ -54,10 +55,7 @@ done
 
 # The BLAS that Ceres's CHOLMOD binds dgemm to.
 # (smallGrid3D: large enough for CHOLMOD's supernodal path, which calls it.)
-blas=$(LD_DEBUG=bindings "$peers" "$b/graphs/smallGrid3D.g2o" ceres 2>&1 > /dev/null |
-  sed -n "s/.*binding file [^ ]* \[0\] to \([^ ]*\) \[0\]: normal symbol \`dgemm_'.*/\1/p" | sort -u | head -1)
-blas_pkg=$( [ -n "$blas" ] && dpkg -S "$(readlink -f "$blas")" 2> /dev/null | cut -d: -f1 || true)
-echo "blas ${blas:-unknown} ${blas_pkg:-}" | tee -a "$out"
+ceres_blas "$peers" "$b/graphs/smallGrid3D.g2o" ceres | tee -a "$out"
 
 for g in "${files[@]}"; do
   f="$b/graphs/$g.g2o"
@@ -92,8 +90,11 @@ for _ in 1 2 3 4 5; do
 done
 
 python3 - "$out" "bash scripts/pose_graph_bench.sh $runs" <<'PY'
-import datetime, platform, statistics, subprocess, sys
+import statistics, sys
 from pathlib import Path
+
+sys.path.insert(0, "scripts/lib")
+from bench_doc import blas_name, replace_section, stamp
 
 results, command = sys.argv[1], sys.argv[2]
 doc = Path("docs/solver.md")
@@ -101,7 +102,7 @@ rows, refused, process, blas, order = {}, {}, [], "unknown", []
 for line in Path(results).read_text().splitlines():
     f = line.split()
     if f[0] == "blas":
-        blas = f"`{f[1]}` ({f[2]})" if len(f) > 2 else f"`{f[1]}`" if len(f) > 1 else "unknown"
+        blas = blas_name(f)
     elif f[0] == "process":
         process.append(float(f[2]))
     elif f[1] == "refused":
@@ -138,17 +139,8 @@ for g in order:
         above = (chi2 - best) / best
         ts = f"{t:.3f}" if t >= 0.1 else f"{t:.6f}"
         table.append(f"| {g} | {label} | {chi2:.10g} | {above:.1e} | {its} | {ts} | {mem:.1f} | {t / base:.2f} |")
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
-rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-cores = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
-stamp = (f"Written by `{command}` on {datetime.date.today().isoformat()}, commit `{rev}`, "
-         f"{platform.machine()} ({cpu}), {cores} cores. Ceres's CHOLMOD binds `dgemm_` to {blas}.")
-body = "\n".join([stamp, "", *table, "",
+body = "\n".join([stamp(command, blas), "", *table, "",
                   f"`rigid-optimize sphere2500.g2o -o OUT` (SE-Sync's file), the whole process: "
                   f"{statistics.median(process):.3f} s (median of {len(process)})."])
-text = doc.read_text()
-head, rest = text.split("<!-- begin pose-graph-bench -->", 1)
-_, tail = rest.split("<!-- end pose-graph-bench -->", 1)
-doc.write_text(head + "<!-- begin pose-graph-bench -->\n" + body + "\n<!-- end pose-graph-bench -->" + tail)
-print(f"wrote {doc}")
+replace_section(doc, "pose-graph-bench", body)
 PY
