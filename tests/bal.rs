@@ -132,6 +132,36 @@ fn bundle_adjustment_reaches_the_noise_floor() {
     }
 }
 
+/// The dogleg where H is singular along the scale (one camera fixed) and
+/// on a point that one camera sees (its block singular too): on both
+/// paths it damps what it must (a damped reduced system on the Schur
+/// path, the whole diagonal once a point's block fails) and stops at the
+/// same minimum.
+#[test]
+fn the_dogleg_damps_the_free_scale_and_an_unseen_depth() {
+    let (_, mut start) = scene(8, 120, 1.0, 2704);
+    start.points.push(Vec3::new(0.5, -0.5, 0.3));
+    let pixel = bal_project(&start.cameras[3], start.points.last().unwrap()).0;
+    start.observations.push(Observation { camera: 3, point: start.points.len() - 1, pixel });
+    for lone in [false, true] {
+        let mut b = start.clone();
+        if !lone {
+            b.points.pop();
+            b.observations.pop();
+        }
+        let costs: Vec<f64> = [Elimination::None, Elimination::Points]
+            .into_iter()
+            .map(|elimination| {
+                let (mut p, _) = bal::problem(&b, false).unwrap();
+                let s = p.optimize(&Options { elimination, ..Default::default() }).unwrap();
+                assert!(s.stop.converged() && s.rank_deficient, "{lone} {elimination:?} {s:?}");
+                s.final_cost
+            })
+            .collect();
+        assert!((costs[0] - costs[1]).abs() <= 1e-6 * costs[0], "{lone} {costs:?}");
+    }
+}
+
 /// With one camera fixed, H is singular along the scale, and the two paths
 /// may resolve it differently where nothing damps it (the dogleg's
 /// Gauss–Newton step): there camera 1 is fixed too.

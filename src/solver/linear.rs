@@ -428,6 +428,29 @@ impl Solver {
         self.last(values)
     }
 
+    /// [`Solver::factor`] of entries `values` that differ from the last
+    /// call's only on the diagonal of variables that are not eliminated:
+    /// the Schur complement reuses its S ([`Schur::refactor`]); the other
+    /// solvers factor anew.
+    pub fn refactor<'a>(&'a mut self, values: &'a [f64]) -> Option<Factorization<'a>> {
+        let Kind::Schur(s) = &mut self.kind else { return self.factor(values) };
+        self.factorizations += 1;
+        self.factored = s.refactor(values);
+        self.last(values)
+    }
+
+    /// Whether the free variable `v` is eliminated (by the Schur
+    /// complement).
+    pub fn eliminates(&self, v: usize) -> bool {
+        matches!(&self.kind, Kind::Schur(s) if s.eliminates(v))
+    }
+
+    /// Whether the last factorization failed on an eliminated point's
+    /// block (the reduced system was not reached).
+    pub fn points_failed(&self) -> bool {
+        matches!(&self.kind, Kind::Schur(s) if !self.factored && !s.assembled())
+    }
+
     /// The factorization of the last call to [`Solver::factor`], with the
     /// entries `values` of the current H (the Schur complement's solves
     /// read its point blocks E there: after a new linearization, the last

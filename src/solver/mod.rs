@@ -114,7 +114,11 @@ pub enum Method {
     /// Gauss–Newton step where it fits, else towards it from the
     /// steepest-descent (Cauchy) step; Δ grows to 3‖δ‖ when the model
     /// predicts the decrease well (ρ > ¾) and shrinks to ‖δ‖/4 when not
-    /// (ρ < ¼). A rejected step costs no factorization.
+    /// (ρ < ¼). A rejected step costs no factorization. Where H is
+    /// singular the Gauss–Newton step is damped by the least μ·D (μ from
+    /// 1e-12 up by 100) that factors; when the points are eliminated, D is
+    /// the cameras' diagonal only (a point's singular block brings back
+    /// the whole of it).
     Dogleg,
 }
 
@@ -849,6 +853,8 @@ impl Problem {
             Damping::Identity => vec![1.0; layout.dim],
         };
         let mut d = diagonal(&a);
+        // The dogleg's D ([`Dogleg::new`]).
+        let mut d_gn = kept_diagonal(&layout, &solver, &d);
         summary.rank_deficient |= layout.zero_diagonal(&a);
         let mut lambda_a = 0.0;
         // Dogleg: the Gauss–Newton and Cauchy steps of the linearization,
@@ -897,11 +903,11 @@ impl Problem {
                 chord
             } else if method == Method::Dogleg {
                 if steps.is_none() {
-                    steps = Dogleg::new(&layout, &mut solver, &mut a, &d, &mut lambda_a, mu_start, &g);
+                    steps = Dogleg::new(&layout, &mut solver, &mut a, &d, &mut d_gn, &mut lambda_a, mu_start, &g);
                     summary.rank_deficient |= lambda_a > 0.0;
                     mu_start = lambda_a;
                 }
-                steps.as_mut().map(|s| s.step(radius, || cauchy(&layout, &a, &d, lambda_a, &g)))
+                steps.as_mut().map(|s| s.step(radius, || cauchy(&layout, &a, &d_gn, lambda_a, &g)))
             } else {
                 layout.damp(&mut a, &d, lambda - lambda_a);
                 lambda_a = lambda;
@@ -936,7 +942,7 @@ impl Problem {
             // The decrease the linear model predicts, −gᵀδ − ½δᵀHδ: for
             // (H + λD)δ = −g, ½(−gᵀδ + λ δᵀDδ).
             let g_delta = dot(&g, &delta);
-            let d_term = weighted_square(&d, &delta);
+            let d_term = weighted_square(if method == Method::Dogleg { &d_gn } else { &d }, &delta);
             let predicted = if method == Method::Dogleg && !gauss_newton {
                 let h_delta = layout.multiply(&a, &delta);
                 -g_delta - 0.5 * (dot(&h_delta, &delta) - lambda_a * d_term)
@@ -1040,6 +1046,7 @@ impl Problem {
                 let t = Instant::now();
                 self.linearize(&layout, &x, options, &mut a, &mut g);
                 d = diagonal(&a);
+                d_gn = kept_diagonal(&layout, &solver, &d);
                 summary.rank_deficient |= layout.zero_diagonal(&a);
                 lambda_a = 0.0;
                 steps = None;
@@ -1148,30 +1155,44 @@ struct Dogleg {
 
 impl Dogleg {
     /// The Gauss–Newton step; when H is not positive definite it is damped
-    /// by μ·D, μ from 1e-12 up by 100 to 1e16 (`lambda_a` receives μ); None
-    /// beyond. The first try is μ = `start` (0, or the μ a singular H of
-    /// the same problem needed).
+    /// by μ·D', μ from 1e-12 up by 100 to 1e16 (`lambda_a` receives μ);
+    /// None beyond. The first try is μ = `start` (0, or the μ a singular H
+    /// of the same problem needed). D' (`d_gn`, in and out) is D on the
+    /// variables that are not eliminated, 0 on the eliminated points (a
+    /// singular reduced system is damped without assembling it again:
+    /// [`Solver::refactor`]), and D itself once a point's block fails.
+    #[allow(clippy::too_many_arguments)]
     fn new(
         layout: &Layout,
         solver: &mut Solver,
         a: &mut [f64],
         d: &[f64],
+        d_gn: &mut Vec<f64>,
         lambda_a: &mut f64,
         start: f64,
         g: &[f64],
     ) -> Option<Dogleg> {
         let minus_g: Vec<f64> = g.iter().map(|v| -v).collect();
         let mut mu = start;
+        layout.damp(a, d_gn, mu - *lambda_a);
+        *lambda_a = mu;
+        let mut first = true;
         loop {
-            layout.damp(a, d, mu - *lambda_a);
-            *lambda_a = mu;
-            if let Some(gn) = solver.factor(a).and_then(|mut c| c.solve(&minus_g)) {
+            let factor = if std::mem::take(&mut first) { solver.factor(a) } else { solver.refactor(a) };
+            if let Some(gn) = factor.and_then(|mut c| c.solve(&minus_g)) {
                 return Some(Dogleg { gn_norm: norm(&gn), gn, sd: None });
+            }
+            if solver.points_failed() && d_gn.as_slice() != d {
+                layout.damp(a, d_gn, -*lambda_a);
+                *lambda_a = 0.0;
+                d_gn.copy_from_slice(d);
             }
             mu = if mu == 0.0 { 1e-12 } else { mu * 100.0 };
             if mu > 1e16 {
                 return None;
             }
+            layout.damp(a, d_gn, mu - *lambda_a);
+            *lambda_a = mu;
         }
     }
 
@@ -1276,6 +1297,17 @@ fn accumulate<const M: usize>(
             layout.add_lower_with(h, at, lo, hi, |ii, jj| dot(jc(s_hi, ii), &w_j[s_lo][jj]));
         }
     }
+}
+
+/// `d` (one entry per column) with 0 on the columns `solver` eliminates.
+fn kept_diagonal(layout: &Layout, solver: &Solver, d: &[f64]) -> Vec<f64> {
+    let mut out = d.to_vec();
+    for &k in &layout.free {
+        if let Some(c) = layout.column[k].filter(|_| solver.eliminates(k)) {
+            out[c..c + layout.dims[k]].fill(0.0);
+        }
+    }
+    out
 }
 
 /// The free variables of `x`, in `layout.free` order.

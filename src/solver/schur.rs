@@ -32,6 +32,15 @@ pub(super) struct Schur {
     inner: Solver,
     /// B's entries: (reduced entry, full entry).
     copy: Vec<(usize, usize)>,
+    /// B's diagonal entries (reduced entry, full entry), and their values
+    /// in the last factorization ([`Schur::refactor`]).
+    diagonal: Vec<(usize, usize)>,
+    diagonal_values: Vec<f64>,
+    /// The diagonal of each point's block in the last factorization.
+    point_diagonal: Vec<f64>,
+    /// Whether `s` holds the last factorization's S (complete: no point
+    /// block failed).
+    assembled: bool,
     /// Per (point, neighbour) slot: where the block of the pair starts in
     /// the full layout's columns ([`Layout::pair_start`]).
     e_start: Vec<u32>,
@@ -116,10 +125,11 @@ impl Schur {
         let fixed: Vec<bool> = (0..n).map(|v| !free(v) || eliminated[v]).collect();
         let reduced = Layout::new(layout.dims.clone(), &fixed, &factors);
         let inner = Solver::new(&reduced, &[])?;
-        let mut copy = Vec::new();
+        let (mut copy, mut diagonal) = (Vec::new(), Vec::new());
         for v in (0..n).filter(|&v| free(v) && !eliminated[v]) {
             let d = layout.dims[v];
             for c in 0..d {
+                diagonal.push((reduced.entry(v, v, c, c)?, layout.entry(v, v, c, c)?));
                 for r in c..d {
                     copy.push((reduced.entry(v, v, r, c)?, layout.entry(v, v, r, c)?));
                 }
@@ -152,6 +162,10 @@ impl Schur {
         let (s, rhs) = reduced.zeros();
         Some(Schur {
             cinv: vec![Mat3::zeros(); points.len()],
+            diagonal_values: vec![0.0; diagonal.len()],
+            diagonal,
+            point_diagonal: vec![0.0; 3 * points.len()],
+            assembled: false,
             points,
             kept_ptr,
             kept,
@@ -201,8 +215,13 @@ impl Schur {
             s,
             full_cols,
             e,
+            diagonal,
+            diagonal_values,
+            point_diagonal,
+            assembled,
             ..
         } = self;
+        *assembled = false;
         s.fill(0.0);
         for &(to, from) in copy.iter() {
             s[to] = values[from];
@@ -213,6 +232,7 @@ impl Schur {
         for (i, &p) in points.iter().enumerate() {
             let cp = col(p);
             let at = |r: usize, q: usize| values[full_cols[cp + q] + r - q];
+            point_diagonal[3 * i..3 * i + 3].copy_from_slice(&[at(0, 0), at(1, 1), at(2, 2)]);
             let Some(inverse) = spd_inverse3([at(0, 0), at(1, 0), at(2, 0), at(1, 1), at(2, 1), at(2, 2)]) else {
                 return false;
             };
@@ -267,7 +287,41 @@ impl Schur {
                 }
             }
         }
+        for (value, &(_, from)) in diagonal_values.iter_mut().zip(diagonal.iter()) {
+            *value = values[from];
+        }
+        *assembled = true;
         inner.factor(s).is_some()
+    }
+
+    /// [`Schur::factor`] of entries `values` that differ from the last
+    /// call's only on the diagonal of the variables that stay (a damping
+    /// of the reduced system): S changes by the same amounts, and is
+    /// factored without being assembled again. Where a point's diagonal
+    /// changed, or the last S is not complete, S is assembled anew.
+    pub fn refactor(&mut self, values: &[f64]) -> bool {
+        let same_points = self.points.iter().enumerate().all(|(i, &p)| {
+            let c = self.column[p].unwrap_or(0);
+            (0..3).all(|k| values[self.full_cols[c + k]] == self.point_diagonal[3 * i + k])
+        });
+        if !(self.assembled && same_points) {
+            return self.factor(values);
+        }
+        for (old, &(to, from)) in self.diagonal_values.iter_mut().zip(&self.diagonal) {
+            self.s[to] += values[from] - *old;
+            *old = values[from];
+        }
+        self.inner.factor(&self.s).is_some()
+    }
+
+    /// Whether the last factorization assembled S (no point block failed).
+    pub fn assembled(&self) -> bool {
+        self.assembled
+    }
+
+    /// Whether variable `v` is eliminated.
+    pub fn eliminates(&self, v: usize) -> bool {
+        self.points.binary_search(&v).is_ok()
     }
 
     /// x = H⁻¹x with the last successful factorization (C⁻¹ and S's
@@ -332,7 +386,44 @@ impl Schur {
 /// (`before`), else in p's; `(ca, cp)` their first columns, `start` the
 /// pair's rows' start ([`Layout::pair_start`]).
 #[inline(always)]
-fn gather(
+fn gather(values: &[f64], cols: &[usize], at: (usize, usize), d: usize, start: usize, before: bool, e: &mut [f64]) {
+    match d {
+        6 => gather_fixed::<6>(values, cols, at, start, before, e),
+        3 => gather_fixed::<3>(values, cols, at, start, before, e),
+        _ => gather_any(values, cols, at, d, start, before, e),
+    }
+}
+
+/// [`gather`] for d = D: copies of a known length (inlined, not a call to
+/// `memcpy` per column).
+#[inline(always)]
+fn gather_fixed<const D: usize>(
+    values: &[f64],
+    cols: &[usize],
+    (ca, cp): (usize, usize),
+    start: usize,
+    before: bool,
+    e: &mut [f64],
+) {
+    let e = &mut e[..3 * D];
+    if before {
+        for r in 0..D {
+            let at = cols[ca + r] + (D - r) + start;
+            let from = &values[at..at + 3];
+            for q in 0..3 {
+                e[q * D + r] = from[q];
+            }
+        }
+    } else {
+        for q in 0..3 {
+            let at = cols[cp + q] + (3 - q) + start;
+            e[q * D..q * D + D].copy_from_slice(&values[at..at + D]);
+        }
+    }
+}
+
+/// [`gather`] for any d.
+fn gather_any(
     values: &[f64],
     cols: &[usize],
     (ca, cp): (usize, usize),
@@ -449,6 +540,56 @@ mod tests {
         let mut x = b.clone();
         assert!(schur.solve(&h, &mut x));
         (expected, x, schur.points.len())
+    }
+
+    /// A damping of the cameras' diagonal factored from the last S, and a
+    /// change of a point's diagonal (assembled anew), solve as a fresh
+    /// factorization of the same entries.
+    #[test]
+    fn refactors_as_a_fresh_factorization() {
+        let dims = vec![6, 6, 3, 3, 3, 6];
+        let fixed = vec![true, false, false, false, false, false];
+        let factors: Vec<_> = [(0, 2), (1, 2), (1, 3), (5, 3), (5, 4), (0, 4), (1, 5)]
+            .iter()
+            .map(|&(a, b)| [Some(a), Some(b), None])
+            .collect();
+        let layout = Layout::new(dims.clone(), &fixed, &factors);
+        let (mut h, _) = layout.zeros();
+        for (k, f) in factors.iter().enumerate() {
+            let (a, b) = (f[0].unwrap(), f[1].unwrap());
+            let m = Mat6::from_fn(|r, c| ((7 * k + 3 * r + c) % 11) as f64 * 0.1 - 0.5);
+            layout.add_lower(&mut h, 3 * k, a.min(b), a.max(b), &m);
+        }
+        for v in 0..dims.len() {
+            layout.add_diagonal(&mut h, v, &(Mat6::identity() * 20.0));
+        }
+        let b: Vec<f64> = (0..layout.dim).map(|i| (i as f64 * 0.37).sin()).collect();
+        let eliminate: Vec<bool> = dims.iter().map(|&d| d == 3).collect();
+        let mut schur = Schur::new(&layout, &eliminate).unwrap();
+        assert!(schur.factor(&h));
+        let mut d = vec![0.0; layout.dim];
+        for v in [1, 5] {
+            let c = layout.column[v].unwrap();
+            d[c..c + 6].iter_mut().enumerate().for_each(|(k, x)| *x = 1.0 + k as f64);
+        }
+        let point = layout.column[3].unwrap();
+        for change in [d.clone(), (0..layout.dim).map(|c| if c == point + 1 { 2.0 } else { 0.0 }).collect()] {
+            layout.damp(&mut h, &change, 1.5);
+            assert!(schur.refactor(&h));
+            let mut x = b.clone();
+            assert!(schur.solve(&h, &mut x));
+            let mut fresh = Schur::new(&layout, &eliminate).unwrap();
+            assert!(fresh.factor(&h));
+            let mut y = b.clone();
+            assert!(fresh.solve(&h, &mut y));
+            let err = x.iter().zip(&y).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            assert!(err < 1e-14, "{err:e}");
+        }
+        // A point block that is not positive definite stops the assembly.
+        let c = layout.column[2].unwrap();
+        h[layout.col_ptr()[c]] = -1.0;
+        assert!(!schur.refactor(&h));
+        assert!(!schur.assembled());
     }
 
     #[test]
