@@ -2,15 +2,16 @@
 // process (the script runs each in its own, for its time and peak RSS):
 //
 //   ba_peers FILE SOLVER [OUT]
-//     SOLVER: rigid (its defaults: dogleg) | rigid-lm | rigid-tight (the
-//             reference minimum: far tighter tolerances) | ceres-sparse-schur
-//             | ceres-iterative-schur
+//     SOLVER: rigid (its defaults: dogleg) | rigid-2threads (the same on 2
+//             threads) | rigid-lm | rigid-tight (the reference minimum: far
+//             tighter tolerances) | ceres-sparse-schur | ceres-iterative-schur
 //
 // Both minimize BAL's ½Σ‖r‖² over the same variables: every camera's 9
 // parameters and every point, camera 0's rotation and translation held
 // (rigid's BAL reader fixes that pose; Ceres holds them by a subset
-// manifold), one thread, stopping on a relative cost decrease of 2e-7
-// (rigid's cost tolerance; Ceres's function_tolerance), |g|∞ ≤ 1e-10, at
+// manifold), one thread (rigid-2threads: two), stopping on a relative
+// cost decrease of 2e-7 (rigid's cost tolerance; Ceres's
+// function_tolerance), |g|∞ ≤ 1e-10, at
 // most 100 iterations; Ceres by its default LM, rigid by its defaults
 // (dogleg) or LM. Ceres's setup follows its examples/bundle_adjuster
 // (the Snavely reprojection error by automatic differentiation, points
@@ -150,6 +151,7 @@ Result run_rigid(const std::string& text, const std::string& who) {
   rigid_solver_options o;
   check(rigid_solver_options_default(&o), "options");
   if (who == "rigid-lm") o.method = RIGID_SOLVER_LM;
+  if (who == "rigid-2threads") o.threads = 2;
   if (who == "rigid-tight") {
     o.max_iterations = 500;
     o.cost_tolerance = 1e-15;
@@ -191,7 +193,8 @@ void write_bal(const Bal& b, const char* path) {
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
-                 "usage: ba_peers FILE rigid|rigid-lm|rigid-tight|ceres-sparse-schur|ceres-iterative-schur [OUT]\n");
+                 "usage: ba_peers FILE rigid|rigid-2threads|rigid-lm|rigid-tight|ceres-sparse-schur|"
+                 "ceres-iterative-schur [OUT]\n");
     return 2;
   }
   const std::string text = slurp(argv[1]), who = argv[2];
@@ -205,7 +208,7 @@ int main(int argc, char** argv) {
   rigid_problem_free(p);
   const Bal file = parse(text);
   Result r;
-  if (who == "rigid" || who == "rigid-lm" || who == "rigid-tight") r = run_rigid(text, who);
+  if (who == "rigid" || who == "rigid-2threads" || who == "rigid-lm" || who == "rigid-tight") r = run_rigid(text, who);
   else if (who == "ceres-sparse-schur" || who == "ceres-iterative-schur")
     r = run_ceres(file, who == "ceres-iterative-schur");
   else return 2;

@@ -737,6 +737,20 @@ static void bundle(void) {
   CHECK(fabs(bal_cost(buf) - c2) <= 1e-9 * c1);
   o.elimination = 7;
   IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  /* Threads: 1 to 64; the version before them (its size ends at
+   * `elimination`, padded) takes the default, 1. */
+  o.elimination = RIGID_ELIMINATE_POINTS;
+  o.threads = 0;
+  IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  o.threads = 65;
+  IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
+  o.size = offsetof(rigid_solver_options, threads);
+  IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+  o.size = sizeof o;
+  o.threads = 2;
+  IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_cost(q, NULL, &c1), RIGID_STATUS_OK);
+  CHECK(fabs(c1 - c2) <= 1e-9 * c2);
   rigid_problem_free(q);
   q = NULL;
   /* Malformed: the line of the fault. */

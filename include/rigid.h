@@ -959,6 +959,13 @@ typedef struct rigid_solver_options {
    * `RIGID_ELIMINATE_AUTO` (default), `_NONE` or `_POINTS`.
    */
   int32_t elimination;
+  /**
+   * The threads that linearize the factors and assemble the Schur
+   * complement (1 to 64; default 1). Each thread beyond the first sums
+   * into its own copy of the normal equations (more memory); the result
+   * changes by rounding with the number.
+   */
+  size_t threads;
 } rigid_solver_options;
 
 /**

@@ -3,11 +3,11 @@
 # generated scenes of scripts/gen_bal.py in the sizes of the public sets,
 # and the real BAL file of the GTSAM wheel's Data/ (dubrovnik-3-7-pre.txt)
 # when the wheel is installed (scripts/pose_graph_bench.sh installs it).
-# Each solver in its own process (benches/ba_peers.cpp), one thread, RUNS
+# Each solver in its own process (benches/ba_peers.cpp), one thread (and rigid on two), RUNS
 # times (default 3; the median time and peak RSS); every solution scored by
 # ba_peers's one evaluator of ½Σ‖r‖²; the minimum by rigid with far tighter
 # tolerances. Rewrites the bundle-adjustment table of docs/solver.md.
-# About 6 minutes on 2 cores.
+# About 7 minutes on 2 cores.
 #
 # Usage: scripts/ba_bench.sh [RUNS]
 #        scripts/ba_bench.sh --table   (the table again from the last results)
@@ -45,7 +45,7 @@ ceres_blas "$b/ba_peers" "$d/along49.txt" ceres-sparse-schur | tee -a "$out"
 for f in "${files[@]}"; do
   head -1 "$d/$f.txt" | awk -v f="$f" '{print "size", f, $1, $2, $3}' | tee -a "$out"
   echo "$f $("$b/ba_peers" "$d/$f.txt" rigid-tight 2> /dev/null)" | tee -a "$out"
-  for s in rigid rigid-lm ceres-sparse-schur ceres-iterative-schur; do
+  for s in rigid rigid-2threads rigid-lm ceres-sparse-schur ceres-iterative-schur; do
     for _ in $(seq "$runs"); do
       echo "$f $("$b/ba_peers" "$d/$f.txt" "$s" 2> /dev/null)" | tee -a "$out"
     done
@@ -76,6 +76,7 @@ for line in Path(results).read_text().splitlines():
         rows.setdefault((f[0], f[1]), []).append((float(f[2]), int(f[3]), float(f[4]), int(f[5])))
 names = {
     "rigid": "rigid (defaults: dogleg, points eliminated)",
+    "rigid-2threads": "rigid, 2 threads",
     "rigid-lm": "rigid LM",
     "ceres-sparse-schur": "Ceres 2.1 SPARSE_SCHUR",
     "ceres-iterative-schur": "Ceres 2.1 ITERATIVE_SCHUR + SCHUR_JACOBI",

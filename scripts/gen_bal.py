@@ -9,7 +9,8 @@ sizes of the public sets:
   around250  250 cameras on a ring                    (Trafalgar-257 size: 60k points, 230k observations)
 
 Each point is seen by 2 to 20 of the cameras it is in front of (down
-their −z) and within 600 px of the centre for (about 4 on average); the
+their −z) and within 600 px of the centre for (about 4 on average, as
+in the public sets); the
 cameras are Bundler's (f 400 to 800 px, k1 within ±0.1, k2 within
 ±0.01). The start: each camera but the first rotated by 0.01 rad about a
 random axis and moved 0.05, f 1 % off, each point moved 0.05 (the scene
@@ -22,10 +23,11 @@ import random
 import sys
 
 SCENES = {
-    # name: (layout, cameras, points, seed)
-    "around16": ("around", 16, 22000, 16),
-    "along49": ("along", 49, 7800, 49),
-    "around250": ("around", 250, 60000, 250),
+    # name: (layout, cameras, points, seed, the mean of the observations
+    # per point beyond 2 before the cut at 20 and at those that see it)
+    "around16": ("around", 16, 22000, 16, 2.4),
+    "along49": ("along", 49, 7800, 49, 2.9),
+    "around250": ("around", 250, 60000, 250, 2.4),
 }
 
 
@@ -98,7 +100,7 @@ def project(cam, x):
     return u if abs(u[0]) < 600 and abs(u[1]) < 600 else None
 
 
-def scene(layout, n_cameras, n_points, seed):
+def scene(layout, n_cameras, n_points, seed, extra):
     rng = random.Random(seed)
     cameras = []
     for k in range(n_cameras):
@@ -123,7 +125,7 @@ def scene(layout, n_cameras, n_points, seed):
         seen = [(k, u) for k in near if (u := project(cameras[k], x)) is not None]
         if len(seen) < 2:
             continue
-        want = min(len(seen), 20, 2 + int(rng.expovariate(1 / 2.4)))
+        want = min(len(seen), 20, 2 + int(rng.expovariate(1 / extra)))
         j = len(points)
         points.append(x)
         for k, u in sorted(rng.sample(seen, want)):

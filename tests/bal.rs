@@ -162,6 +162,40 @@ fn the_dogleg_damps_the_free_scale_and_an_unseen_depth() {
     }
 }
 
+/// Two and three threads (factors and points split between them) take
+/// the steps one thread takes, to rounding (camera 1 fixed too: along a
+/// free scale, rounding is all that decides); 0 and 65 threads are
+/// refused.
+#[test]
+fn threads_take_the_same_steps() {
+    let (_, start) = scene(12, 600, 1.0, 2705);
+    assert!(start.observations.len() >= 3 * 2048, "{}", start.observations.len());
+    for elimination in [Elimination::Points, Elimination::None] {
+        let run = |threads| {
+            let (mut p, vars) = bal::problem(&start, false).unwrap();
+            p.set_fixed(vars.pose(1), true).unwrap();
+            let o = Options { elimination, threads, max_iterations: 3, ..Default::default() };
+            let s = p.optimize(&o).unwrap();
+            let mut b = start.clone();
+            bal::update(&mut b, &p, &vars);
+            (s.final_cost, b)
+        };
+        let (cost, one) = run(1);
+        for threads in [2, 3] {
+            let (c, b) = run(threads);
+            assert!((c - cost).abs() <= 1e-9 * cost, "{threads} {c} {cost}");
+            for (x, y) in one.points.iter().zip(&b.points) {
+                assert!((x - y).amax() <= 1e-8 * (1.0 + x.amax()), "{threads} {elimination:?}");
+            }
+        }
+    }
+    let (mut p, _) = bal::problem(&start, false).unwrap();
+    for threads in [0, 65] {
+        let o = Options { threads, ..Default::default() };
+        assert!(matches!(p.optimize(&o), Err(rigid::solver::ProblemError::InvalidOption)));
+    }
+}
+
 /// With one camera fixed, H is singular along the scale, and the two paths
 /// may resolve it differently where nothing damps it (the dogleg's
 /// Gauss–Newton step): there camera 1 is fixed too.

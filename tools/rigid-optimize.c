@@ -42,6 +42,8 @@ static const char USAGE[] =
     "      --damping D           lm's: marquardt (lambda*diag(H), default) | identity\n"
     "      --eliminate E         auto (the points by the Schur complement when they are\n"
     "                            half the unknowns or more, default) | none | points\n"
+    "  -j, --threads N           linearize and assemble the Schur complement on N\n"
+    "                            threads, 1 to 64 (default 1)\n"
     "      --init I              chordal (rotations by the chordal relaxation, then\n"
     "                            translations; default) | none (the file's poses)\n"
     "      --increment S         right (x <- x*exp(e), default) | left\n"
@@ -162,6 +164,7 @@ int main(int argc, char **argv) {
                                        {"solver", required_argument, NULL, 's'},
                                        {"damping", required_argument, NULL, OPT_DAMPING},
                                        {"eliminate", required_argument, NULL, OPT_ELIMINATE},
+                                       {"threads", required_argument, NULL, 'j'},
                                        {"init", required_argument, NULL, OPT_INIT},
                                        {"increment", required_argument, NULL, OPT_INCREMENT},
                                        {"robust", required_argument, NULL, OPT_ROBUST},
@@ -196,7 +199,7 @@ int main(int argc, char **argv) {
 
   if (rigid_solver_options_default(&opt) != RIGID_STATUS_OK) return 1;
   opterr = 0;
-  while ((c = getopt_long(argc, argv, ":o:f:I:s:n:qhV", LONG, NULL)) != -1) {
+  while ((c = getopt_long(argc, argv, ":o:f:I:s:n:j:qhV", LONG, NULL)) != -1) {
     switch (c) {
       case 'o': out = optarg; break;
       case 'f':
@@ -238,6 +241,10 @@ int main(int argc, char **argv) {
         break;
       case OPT_WIDTH:
         if (!parse_nonnegative(optarg, &opt.robust_width)) return usage("--robust-width is a number >= 0", optarg);
+        break;
+      case 'j':
+        if (!parse_count(optarg, &v) || v < 1 || v > 64) return usage("--threads is 1 to 64", optarg);
+        opt.threads = (size_t)v;
         break;
       case 'n':
         if (!parse_count(optarg, &opt.max_iterations)) return usage("--max-iterations is a count", optarg);

@@ -239,6 +239,11 @@ def test_read_bal_solve_and_write(tmp_path):
     assert bal_cost(out) == pytest.approx(s.final_cost, rel=1e-9)
     with pytest.raises(ValueError):
         p.optimize(elimination="schur")
+    q = rigid.read_bal(path)
+    assert q.optimize(method="lm", elimination="points", threads=2).final_cost == pytest.approx(s.final_cost,
+                                                                                                  rel=1e-9)
+    with pytest.raises(rigid.RigidError):
+        q.optimize(threads=0)
     bad = tmp_path / "bad.bal"
     bad.write_text("2 3 1\n0 5 1 1\n")
     with pytest.raises(rigid.ParseError) as e:

@@ -229,6 +229,11 @@ pub struct rigid_solver_options {
     pub initial_radius: f64,
     /// `RIGID_ELIMINATE_AUTO` (default), `_NONE` or `_POINTS`.
     pub elimination: i32,
+    /// The threads that linearize the factors and assemble the Schur
+    /// complement (1 to 64; default 1). Each thread beyond the first sums
+    /// into its own copy of the normal equations (more memory); the result
+    /// changes by rounding with the number.
+    pub threads: size_t,
 }
 
 /// One iteration: the cost F = ½Σρ(rᵀΩr) after it, ‖g‖∞ and ‖δ‖ of its
@@ -367,6 +372,7 @@ impl rigid_solver_options {
             initialization: RIGID_INITIALIZE_CHORDAL,
             initial_radius: d.initial_radius,
             elimination: RIGID_ELIMINATE_AUTO,
+            threads: d.threads,
         }
     }
 
@@ -409,6 +415,7 @@ impl rigid_solver_options {
         let max_iterations = usize::try_from(self.max_iterations).map_err(|_| bad)?;
         let o = Options {
             elimination,
+            threads: self.threads,
             method,
             damping,
             initialization,

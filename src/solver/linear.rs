@@ -439,6 +439,14 @@ impl Solver {
         self.last(values)
     }
 
+    /// Spreads the Schur complement's assembly over `threads` threads
+    /// ([`Schur::set_threads`]); the other solvers use one.
+    pub fn set_threads(&mut self, threads: usize) {
+        if let Kind::Schur(s) = &mut self.kind {
+            s.set_threads(threads);
+        }
+    }
+
     /// Whether the free variable `v` is eliminated (by the Schur
     /// complement).
     pub fn eliminates(&self, v: usize) -> bool {

@@ -37,6 +37,7 @@ mod initialize;
 mod linear;
 pub mod pose_graph;
 mod schur;
+mod threads;
 
 pub use factor::Residual;
 pub use initialize::initialize;
@@ -49,6 +50,8 @@ pub type Mat2 = Matrix2<f64>;
 /// quadratic) marks the region where H changes little: the next step is
 /// tried on the last factor before H is factored again.
 const CHORD: f64 = 1e-4;
+/// Below this many factors per thread, linearize on one.
+const FACTORS_PER_THREAD: usize = 2048;
 const CHORD_RATE: f64 = 1e-2;
 
 /// A robust kernel ρ on the squared Mahalanobis norm `s = rᵀΩr` of a factor:
@@ -183,6 +186,11 @@ pub struct Options {
     pub increment: Increment,
     /// Which unknowns the normal equations eliminate.
     pub elimination: Elimination,
+    /// The threads that linearize the factors and assemble the Schur
+    /// complement (1 to 64; default 1). Each thread beyond the first
+    /// sums into its own copy of H (more memory), and the sums in another
+    /// order change the result by rounding.
+    pub threads: usize,
 }
 
 impl Default for Options {
@@ -200,13 +208,15 @@ impl Default for Options {
             robust: Robust::None,
             increment: Increment::Right,
             elimination: Elimination::Auto,
+            threads: 1,
         }
     }
 }
 
 impl Options {
     /// Whether every option is in its range (tolerances finite and ≥ 0, λ₀
-    /// and Δ₀ finite and > 0, a kernel's width finite and ≥ 0).
+    /// and Δ₀ finite and > 0, a kernel's width finite and ≥ 0, threads 1
+    /// to 64).
     pub fn is_valid(&self) -> bool {
         let tol = |t: f64| t.is_finite() && t >= 0.0;
         tol(self.gradient_tolerance)
@@ -217,6 +227,7 @@ impl Options {
             && self.initial_radius.is_finite()
             && self.initial_radius > 0.0
             && self.robust.valid()
+            && (1..=threads::MAX_THREADS).contains(&self.threads)
     }
 }
 
@@ -337,8 +348,8 @@ pub enum ProblemError {
     /// initial estimate.
     BehindCamera(usize),
     /// An option out of its range (a negative or NaN tolerance, λ₀ or Δ₀
-    /// ≤ 0, a kernel width < 0), or a factor of no row or more than 6, or
-    /// information outside its leading dim x dim block.
+    /// ≤ 0, a kernel width < 0, threads not 1 to 64), or a factor of no row
+    /// or more than 6, or information outside its leading dim x dim block.
     InvalidOption,
     /// The normal equations are not positive definite (marginals).
     Singular,
@@ -835,6 +846,7 @@ impl Problem {
         let t = Instant::now();
         let eliminated = self.eliminated(&layout, options.elimination);
         let mut solver = Solver::new(&layout, &eliminated).ok_or(ProblemError::OutOfMemory)?;
+        solver.set_threads(options.threads);
         summary.factor_entries = solver.factor_entries();
         summary.timing.symbolic = t.elapsed().as_secs_f64();
         let mut f = f0;
@@ -847,7 +859,9 @@ impl Problem {
         // `a` is H + λ_a·D: damped in place, re-damped by the change of λ
         // after a rejected step; `d` is D.
         let (mut a, mut g) = layout.zeros();
-        self.linearize(&layout, &x, options, &mut a, &mut g);
+        // The other threads' copies of H and g.
+        let mut spare = Vec::new();
+        self.linearize(&layout, &x, options, (&mut a, &mut g), &mut spare);
         let diagonal = |a: &[f64]| match options.damping {
             Damping::Marquardt => layout.damping_diagonal(a),
             Damping::Identity => vec![1.0; layout.dim],
@@ -1044,7 +1058,7 @@ impl Problem {
             }
             if accepted {
                 let t = Instant::now();
-                self.linearize(&layout, &x, options, &mut a, &mut g);
+                self.linearize(&layout, &x, options, (&mut a, &mut g), &mut spare);
                 d = diagonal(&a);
                 d_gn = kept_diagonal(&layout, &solver, &d);
                 summary.rank_deficient |= layout.zero_diagonal(&a);
@@ -1061,10 +1075,51 @@ impl Problem {
     }
 
     /// The entries of the lower triangle of H and g at `x`, into `h` and `g`.
-    fn linearize(&self, layout: &Layout, x: &[Variable], options: &Options, h: &mut [f64], g: &mut [f64]) {
+    /// Over `options.threads` threads when there are enough factors, the
+    /// factors split evenly, each thread beyond the first summing into its
+    /// own copy of H and g (`spare`, kept between calls), added after.
+    fn linearize(
+        &self,
+        layout: &Layout,
+        x: &[Variable],
+        options: &Options,
+        (h, g): (&mut [f64], &mut [f64]),
+        spare: &mut Vec<(Vec<f64>, Vec<f64>)>,
+    ) {
+        let n = self.factors.len();
+        let threads = options.threads.min(n / FACTORS_PER_THREAD).max(1);
+        if threads == 1 {
+            return self.linearize_factors(0..n, layout, x, options, h, g);
+        }
+        spare.resize_with(threads - 1, || layout.zeros());
+        let bounds = |j: usize| j * n / threads;
+        let mut jobs: Vec<threads::Job<'_, ()>> = Vec::with_capacity(threads);
+        let first = (&mut *h, &mut *g);
+        jobs.push(Box::new(move || self.linearize_factors(0..bounds(1), layout, x, options, first.0, first.1)));
+        for (j, (hj, gj)) in spare.iter_mut().enumerate() {
+            let range = bounds(j + 1)..bounds(j + 2);
+            jobs.push(Box::new(move || self.linearize_factors(range, layout, x, options, hj, gj)));
+        }
+        threads::run_all(jobs);
+        for (hj, gj) in spare.iter() {
+            h.iter_mut().zip(hj).for_each(|(a, b)| *a += b);
+            g.iter_mut().zip(gj).for_each(|(a, b)| *a += b);
+        }
+    }
+
+    /// H and g of the factors `range` alone, into `h` and `g`.
+    fn linearize_factors(
+        &self,
+        range: std::ops::Range<usize>,
+        layout: &Layout,
+        x: &[Variable],
+        options: &Options,
+        h: &mut [f64],
+        g: &mut [f64],
+    ) {
         h.fill(0.0);
         g.fill(0.0);
-        for (k, f) in self.factors.iter().enumerate() {
+        for (k, f) in self.factors.iter().enumerate().skip(range.start).take(range.len()) {
             let Some((r, j)) = f.residual.linearize(x, options.increment) else { continue };
             let w = match f.kernel(options.robust) {
                 Robust::None => 1.0,
@@ -1102,8 +1157,9 @@ impl Problem {
         }
         let eliminated = self.eliminated(&layout, options.elimination);
         let mut solver = Solver::new(&layout, &eliminated).ok_or(ProblemError::OutOfMemory)?;
+        solver.set_threads(options.threads);
         let (mut h, mut g) = layout.zeros();
-        self.linearize(&layout, &self.values, options, &mut h, &mut g);
+        self.linearize(&layout, &self.values, options, (&mut h, &mut g), &mut Vec::new());
         let mut chol = solver.factor(&h).ok_or(ProblemError::Singular)?;
         let covariances = ids
             .iter()

@@ -16,6 +16,7 @@
 #![forbid(unsafe_code)]
 
 use super::linear::{Layout, Solver};
+use super::threads::{Job, run_all};
 use crate::Mat3;
 
 pub(super) struct Schur {
@@ -54,15 +55,40 @@ pub(super) struct Schur {
     /// Of the last factorization: C⁻¹ per point. F = E·C⁻¹ is not kept:
     /// the solves read E from H and apply C⁻¹.
     cinv: Vec<Mat3>,
-    /// Scratch: where each of the current point's slots starts in `e` and
-    /// `f` (its d x 3 block).
-    offsets: Vec<usize>,
-    /// Scratch: the entries of S, the current point's E and F blocks, and
-    /// the reduced right-hand side.
+    /// The entries of S, and the reduced right-hand side.
     s: Vec<f64>,
+    rhs: Vec<f64>,
+    /// Per thread of the assembly, its scratch ([`Schur::set_threads`]).
+    scratch: Vec<Scratch>,
+}
+
+/// One thread's scratch for the assembly of S.
+struct Scratch {
+    /// Where each of the current point's slots starts in `e` and `f` (its
+    /// d x 3 block).
+    offsets: Vec<usize>,
+    /// The current point's E and F blocks.
     e: Vec<f64>,
     f: Vec<f64>,
-    rhs: Vec<f64>,
+    /// Its share of S (empty for the first thread, which adds to S
+    /// itself).
+    s: Vec<f64>,
+}
+
+/// What the assembly of S reads: the points, their neighbours and where
+/// their blocks are (the fields of [`Schur`] of those names).
+#[derive(Clone, Copy)]
+struct Points<'a> {
+    points: &'a [usize],
+    kept_ptr: &'a [usize],
+    kept: &'a [usize],
+    column: &'a [Option<usize>],
+    dims: &'a [usize],
+    reduced: &'a Layout,
+    e_start: &'a [u32],
+    pair_ptr: &'a [usize],
+    s_start: &'a [u32],
+    full_cols: &'a [usize],
 }
 
 impl Schur {
@@ -178,12 +204,27 @@ impl Schur {
             e_start,
             pair_ptr,
             s_start,
-            offsets: vec![0; most],
             s,
-            e: vec![0.0; widest],
-            f: vec![0.0; widest],
             rhs,
+            scratch: vec![Scratch {
+                offsets: vec![0; most],
+                e: vec![0.0; widest],
+                f: vec![0.0; widest],
+                s: Vec::new(),
+            }],
         })
+    }
+
+    /// Assembles S over `threads` threads (1 or more), each with its own
+    /// share of S, summed after.
+    pub fn set_threads(&mut self, threads: usize) {
+        let first = &self.scratch[0];
+        let (most, widest, len) = (first.offsets.len(), first.e.len(), self.s.len());
+        self.scratch.truncate(threads.max(1));
+        while self.scratch.len() < threads {
+            let s = vec![0.0; len];
+            self.scratch.push(Scratch { offsets: vec![0; most], e: vec![0.0; widest], f: vec![0.0; widest], s });
+        }
     }
 
     /// The entries of the last factorization: the reduced system's factor
@@ -209,34 +250,200 @@ impl Schur {
             e_start,
             pair_ptr,
             s_start,
-            cinv,
-            f,
-            offsets,
-            s,
             full_cols,
-            e,
+            cinv,
+            s,
+            scratch,
             diagonal,
             diagonal_values,
             point_diagonal,
             assembled,
             ..
         } = self;
+        let pattern = Points { points, kept_ptr, kept, column, dims, reduced, e_start, pair_ptr, s_start, full_cols };
         *assembled = false;
         s.fill(0.0);
         for &(to, from) in copy.iter() {
             s[to] = values[from];
         }
+        let (n, threads) = (points.len(), scratch.len());
+        let ok = if threads == 1 {
+            pattern.assemble(0..n, values, s, cinv, point_diagonal, &mut scratch[0])
+        } else {
+            // Points split evenly: thread j takes bounds(j)..bounds(j + 1).
+            let bounds = |j: usize| j * n / threads;
+            let (mut rest_c, mut rest_d) = (&mut cinv[..], &mut point_diagonal[..]);
+            let mut parts = Vec::with_capacity(threads);
+            for j in 0..threads {
+                let len = bounds(j + 1) - bounds(j);
+                let (c, c_rest) = std::mem::take(&mut rest_c).split_at_mut(len);
+                let (d, d_rest) = std::mem::take(&mut rest_d).split_at_mut(3 * len);
+                (rest_c, rest_d) = (c_rest, d_rest);
+                parts.push((bounds(j)..bounds(j + 1), c, d));
+            }
+            let (first, others) = scratch.split_first_mut().unwrap_or_else(|| unreachable!());
+            let mut parts = parts.into_iter();
+            let mut jobs: Vec<Job<'_, bool>> = Vec::with_capacity(threads);
+            if let Some((range, c, d)) = parts.next() {
+                let s = &mut **s;
+                jobs.push(Box::new(move || pattern.assemble(range, values, s, c, d, first)));
+            }
+            for (mine, (range, c, d)) in others.iter_mut().zip(parts) {
+                jobs.push(Box::new(move || {
+                    let mut share = std::mem::take(&mut mine.s);
+                    share.fill(0.0);
+                    let ok = pattern.assemble(range, values, &mut share, c, d, mine);
+                    mine.s = share;
+                    ok
+                }));
+            }
+            let ok = run_all(jobs).into_iter().all(|ok| ok);
+            for mine in &scratch[1..] {
+                s.iter_mut().zip(&mine.s).for_each(|(a, b)| *a += b);
+            }
+            ok
+        };
+        if !ok {
+            return false;
+        }
+        for (value, &(_, from)) in diagonal_values.iter_mut().zip(diagonal.iter()) {
+            *value = values[from];
+        }
+        *assembled = true;
+        inner.factor(s).is_some()
+    }
+
+    /// [`Schur::factor`] of entries `values` that differ from the last
+    /// call's only on the diagonal of the variables that stay (a damping
+    /// of the reduced system): S changes by the same amounts, and is
+    /// factored without being assembled again. Where a point's diagonal
+    /// changed, or the last S is not complete, S is assembled anew.
+    pub fn refactor(&mut self, values: &[f64]) -> bool {
+        let same_points = self.points.iter().enumerate().all(|(i, &p)| {
+            let c = self.column[p].unwrap_or(0);
+            (0..3).all(|k| values[self.full_cols[c + k]] == self.point_diagonal[3 * i + k])
+        });
+        if !(self.assembled && same_points) {
+            return self.factor(values);
+        }
+        for (old, &(to, from)) in self.diagonal_values.iter_mut().zip(&self.diagonal) {
+            self.s[to] += values[from] - *old;
+            *old = values[from];
+        }
+        self.inner.factor(&self.s).is_some()
+    }
+
+    /// Whether the last factorization assembled S (no point block failed).
+    pub fn assembled(&self) -> bool {
+        self.assembled
+    }
+
+    /// Whether variable `v` is eliminated.
+    pub fn eliminates(&self, v: usize) -> bool {
+        self.points.binary_search(&v).is_ok()
+    }
+
+    /// x = H⁻¹x with the last successful factorization (C⁻¹ and S's
+    /// factor) and the point blocks E of the entries `values`, in place;
+    /// false when the result is not finite.
+    pub fn solve(&mut self, values: &[f64], x: &mut [f64]) -> bool {
+        let Schur {
+            points,
+            kept_ptr,
+            kept,
+            column,
+            dims,
+            full_cols,
+            reduced,
+            inner,
+            cinv,
+            e_start,
+            s,
+            rhs,
+            scratch,
+            ..
+        } = self;
+        let e = &mut scratch[0].e;
+        for v in 0..dims.len() {
+            if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
+                rhs[cr..cr + dims[v]].copy_from_slice(&x[cf..cf + dims[v]]);
+            }
+        }
+        let col = |v: usize| column[v].unwrap_or(0);
+        let rcol = |v: usize| reduced.column[v].unwrap_or(0);
+        let point_rhs = |x: &[f64], p: usize| {
+            let c = col(p);
+            [x[c], x[c + 1], x[c + 2]]
+        };
+        let times =
+            |m: &Mat3, v: &[f64; 3]| -> [f64; 3] { std::array::from_fn(|k| (0..3).map(|j| m[(k, j)] * v[j]).sum()) };
+        // b_c − E (C⁻¹ b_p).
+        for (i, &p) in points.iter().enumerate() {
+            let w = times(&cinv[i], &point_rhs(x, p));
+            for slot in kept_ptr[i]..kept_ptr[i + 1] {
+                let a = kept[slot];
+                let (d, ca) = (dims[a], rcol(a));
+                let e = &mut e[..3 * d];
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, e);
+                for r in 0..d {
+                    rhs[ca + r] -= e[r] * w[0] + e[d + r] * w[1] + e[2 * d + r] * w[2];
+                }
+            }
+        }
+        let Some(xc) = inner.last(s).and_then(|mut c| c.solve(rhs)) else { return false };
+        // x_p = C⁻¹ (b_p − Eᵀ x_c), before x_c overwrites the cameras' b.
+        for (i, &p) in points.iter().enumerate() {
+            let mut t = point_rhs(x, p);
+            for slot in kept_ptr[i]..kept_ptr[i + 1] {
+                let a = kept[slot];
+                let (d, ca) = (dims[a], rcol(a));
+                let e = &mut e[..3 * d];
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, e);
+                for (k, out) in t.iter_mut().enumerate() {
+                    *out -= (0..d).map(|r| e[k * d + r] * xc[ca + r]).sum::<f64>();
+                }
+            }
+            let c = col(p);
+            x[c..c + 3].copy_from_slice(&times(&cinv[i], &t));
+        }
+        for v in 0..dims.len() {
+            if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
+                x[cf..cf + dims[v]].copy_from_slice(&xc[cr..cr + dims[v]]);
+            }
+        }
+        x.iter().all(|v| v.is_finite())
+    }
+}
+
+impl Points<'_> {
+    /// S −= E_i C_i⁻¹ E_iᵀ into `s` for the points i in `range`, with their
+    /// C⁻¹ into `cinv` and their blocks' diagonals into `point_diagonal`
+    /// (both from the range's start); false when a point's block is not
+    /// positive definite.
+    fn assemble(
+        &self,
+        range: std::ops::Range<usize>,
+        values: &[f64],
+        s: &mut [f64],
+        cinv: &mut [Mat3],
+        point_diagonal: &mut [f64],
+        scratch: &mut Scratch,
+    ) -> bool {
+        let Points { points, kept_ptr, kept, column, dims, reduced, e_start, pair_ptr, s_start, full_cols } = *self;
+        let Scratch { offsets, e, f, .. } = scratch;
         let reduced_cols = reduced.col_ptr();
         let col = |v: usize| column[v].unwrap_or(0);
         let rcol = |v: usize| reduced.column[v].unwrap_or(0);
-        for (i, &p) in points.iter().enumerate() {
+        let first = range.start;
+        for i in range {
+            let (p, local) = (points[i], i - first);
             let cp = col(p);
             let at = |r: usize, q: usize| values[full_cols[cp + q] + r - q];
-            point_diagonal[3 * i..3 * i + 3].copy_from_slice(&[at(0, 0), at(1, 1), at(2, 2)]);
+            point_diagonal[3 * local..3 * local + 3].copy_from_slice(&[at(0, 0), at(1, 1), at(2, 2)]);
             let Some(inverse) = spd_inverse3([at(0, 0), at(1, 0), at(2, 0), at(1, 1), at(2, 1), at(2, 2)]) else {
                 return false;
             };
-            cinv[i] = inverse;
+            cinv[local] = inverse;
             let slots = kept_ptr[i]..kept_ptr[i + 1];
             let mut acc = 0;
             for (o, &a) in offsets.iter_mut().zip(&kept[slots.clone()]) {
@@ -287,97 +494,7 @@ impl Schur {
                 }
             }
         }
-        for (value, &(_, from)) in diagonal_values.iter_mut().zip(diagonal.iter()) {
-            *value = values[from];
-        }
-        *assembled = true;
-        inner.factor(s).is_some()
-    }
-
-    /// [`Schur::factor`] of entries `values` that differ from the last
-    /// call's only on the diagonal of the variables that stay (a damping
-    /// of the reduced system): S changes by the same amounts, and is
-    /// factored without being assembled again. Where a point's diagonal
-    /// changed, or the last S is not complete, S is assembled anew.
-    pub fn refactor(&mut self, values: &[f64]) -> bool {
-        let same_points = self.points.iter().enumerate().all(|(i, &p)| {
-            let c = self.column[p].unwrap_or(0);
-            (0..3).all(|k| values[self.full_cols[c + k]] == self.point_diagonal[3 * i + k])
-        });
-        if !(self.assembled && same_points) {
-            return self.factor(values);
-        }
-        for (old, &(to, from)) in self.diagonal_values.iter_mut().zip(&self.diagonal) {
-            self.s[to] += values[from] - *old;
-            *old = values[from];
-        }
-        self.inner.factor(&self.s).is_some()
-    }
-
-    /// Whether the last factorization assembled S (no point block failed).
-    pub fn assembled(&self) -> bool {
-        self.assembled
-    }
-
-    /// Whether variable `v` is eliminated.
-    pub fn eliminates(&self, v: usize) -> bool {
-        self.points.binary_search(&v).is_ok()
-    }
-
-    /// x = H⁻¹x with the last successful factorization (C⁻¹ and S's
-    /// factor) and the point blocks E of the entries `values`, in place;
-    /// false when the result is not finite.
-    pub fn solve(&mut self, values: &[f64], x: &mut [f64]) -> bool {
-        let Schur { points, kept_ptr, kept, column, dims, full_cols, reduced, inner, cinv, e_start, s, e, rhs, .. } =
-            self;
-        for v in 0..dims.len() {
-            if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
-                rhs[cr..cr + dims[v]].copy_from_slice(&x[cf..cf + dims[v]]);
-            }
-        }
-        let col = |v: usize| column[v].unwrap_or(0);
-        let rcol = |v: usize| reduced.column[v].unwrap_or(0);
-        let point_rhs = |x: &[f64], p: usize| {
-            let c = col(p);
-            [x[c], x[c + 1], x[c + 2]]
-        };
-        let times =
-            |m: &Mat3, v: &[f64; 3]| -> [f64; 3] { std::array::from_fn(|k| (0..3).map(|j| m[(k, j)] * v[j]).sum()) };
-        // b_c − E (C⁻¹ b_p).
-        for (i, &p) in points.iter().enumerate() {
-            let w = times(&cinv[i], &point_rhs(x, p));
-            for slot in kept_ptr[i]..kept_ptr[i + 1] {
-                let a = kept[slot];
-                let (d, ca) = (dims[a], rcol(a));
-                let e = &mut e[..3 * d];
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, e);
-                for r in 0..d {
-                    rhs[ca + r] -= e[r] * w[0] + e[d + r] * w[1] + e[2 * d + r] * w[2];
-                }
-            }
-        }
-        let Some(xc) = inner.last(s).and_then(|mut c| c.solve(rhs)) else { return false };
-        // x_p = C⁻¹ (b_p − Eᵀ x_c), before x_c overwrites the cameras' b.
-        for (i, &p) in points.iter().enumerate() {
-            let mut t = point_rhs(x, p);
-            for slot in kept_ptr[i]..kept_ptr[i + 1] {
-                let a = kept[slot];
-                let (d, ca) = (dims[a], rcol(a));
-                let e = &mut e[..3 * d];
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, e);
-                for (k, out) in t.iter_mut().enumerate() {
-                    *out -= (0..d).map(|r| e[k * d + r] * xc[ca + r]).sum::<f64>();
-                }
-            }
-            let c = col(p);
-            x[c..c + 3].copy_from_slice(&times(&cinv[i], &t));
-        }
-        for v in 0..dims.len() {
-            if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
-                x[cf..cf + dims[v]].copy_from_slice(&xc[cr..cr + dims[v]]);
-            }
-        }
-        x.iter().all(|v| v.is_finite())
+        true
     }
 }
 
