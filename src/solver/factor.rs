@@ -48,6 +48,14 @@ pub trait Residual: Debug + Send + Sync + 'static {
     /// The residual and its Jacobians at `x`, the poses incremented on the
     /// side `increment`; None where the residual is not defined.
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear>;
+    /// [`Residual::linearize`] into `out`; false where the residual is not
+    /// defined (`out` then unspecified). The engine reads only the rows
+    /// below [`Residual::dim`] and, of each block, the columns below its
+    /// variable's dimension, and passes the same `out` from factor to
+    /// factor: a kind may write those entries alone (no padding, no copy).
+    fn linearize_into(&self, x: &[Variable], increment: Increment, out: &mut Linear) -> bool {
+        self.linearize(x, increment).map(|l| *out = l).is_some()
+    }
 }
 
 /// What the problem needs of a factor beyond [`Residual`]: cloning and
@@ -331,8 +339,20 @@ impl Residual for BundlerProjection {
         Some(pad_vec(&(self.camera(x).project(&local(x, self.pose, self.point))? - self.z)))
     }
     fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
-        let (r, jx, jp, jk) =
-            factors::bundler_projection(pose(x, self.pose), point(x, self.point), &self.camera(x), &self.z, increment)?;
-        Some((pad_vec(&r), [pad(&jx), pad(&jp), pad(&jk)]))
+        let mut out = (Vec6::zeros(), [Mat6::zeros(); MAX_VARIABLES]);
+        self.linearize_into(x, increment, &mut out).then_some(out)
+    }
+    fn linearize_into(&self, x: &[Variable], increment: Increment, out: &mut Linear) -> bool {
+        let camera = self.camera(x);
+        let Some((r, jx, jp, jk)) =
+            factors::bundler_projection(pose(x, self.pose), point(x, self.point), &camera, &self.z, increment)
+        else {
+            return false;
+        };
+        out.0.fixed_rows_mut::<2>(0).copy_from(&r);
+        out.1[0].fixed_view_mut::<2, 6>(0, 0).copy_from(&jx);
+        out.1[1].fixed_view_mut::<2, 3>(0, 0).copy_from(&jp);
+        out.1[2].fixed_view_mut::<2, 3>(0, 0).copy_from(&jk);
+        true
     }
 }

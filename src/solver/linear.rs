@@ -89,23 +89,30 @@ impl Layout {
             v.sort_unstable();
             v.dedup();
         }
-        // starts[lo][i]: where neighbour i's rows start after lo's own.
-        let starts: Vec<Vec<usize>> = neighbours
-            .iter()
-            .map(|v| {
-                v.iter()
-                    .scan(0, |acc, &hi| {
-                        let s = *acc;
-                        *acc += dims[hi];
-                        Some(s)
-                    })
-                    .collect()
-            })
-            .collect();
+        // Flat: lo's neighbours at nb_ptr[lo]..nb_ptr[lo + 1], and where
+        // each one's rows start after lo's own.
+        let mut nb_ptr = Vec::with_capacity(n + 1);
+        nb_ptr.push(0);
+        for v in &neighbours {
+            nb_ptr.push(nb_ptr[nb_ptr.len() - 1] + v.len());
+        }
+        let flat: Vec<u32> = neighbours.iter().flatten().map(|&v| v as u32).collect();
+        let mut starts = Vec::with_capacity(flat.len());
+        for v in &neighbours {
+            let mut acc = 0u32;
+            for &hi in v {
+                starts.push(acc);
+                acc += dims[hi] as u32;
+            }
+        }
+        let start_of = |lo: usize, hi: usize| {
+            let span = nb_ptr[lo]..nb_ptr[lo + 1];
+            flat[span.clone()].binary_search(&(hi as u32)).map_or(0, |i| starts[span.start + i])
+        };
         let offsets = factors
             .iter()
             .flat_map(|vars| SLOT_PAIRS.map(|st| pair(vars, st)))
-            .map(|p| p.map_or(0, |(lo, hi)| starts[lo][neighbours[lo].binary_search(&hi).unwrap_or(0)] as u32))
+            .map(|p| p.map_or(0, |(lo, hi)| start_of(lo, hi)))
             .collect();
         let mut col_ptr = Vec::with_capacity(dim + 1);
         let entries: usize = (0..n)
@@ -114,16 +121,20 @@ impl Layout {
             .sum();
         let mut row_idx = Vec::with_capacity(entries);
         let mut diag = Vec::with_capacity(dim);
+        // The rows of k's neighbours, the same in each of k's columns.
+        let mut below = Vec::new();
         col_ptr.push(0);
         for k in 0..n {
             let Some(c0) = column[k] else { continue };
+            below.clear();
+            for &hi in &neighbours[k] {
+                let r0 = column[hi].unwrap_or(0);
+                below.extend((r0..r0 + dims[hi]).map(|r| r as u32));
+            }
             for j in 0..dims[k] {
                 diag.push(row_idx.len());
                 row_idx.extend((c0 + j..c0 + dims[k]).map(|r| r as u32));
-                for &hi in &neighbours[k] {
-                    let r0 = column[hi].unwrap_or(0);
-                    row_idx.extend((r0..r0 + dims[hi]).map(|r| r as u32));
-                }
+                row_idx.extend_from_slice(&below);
                 col_ptr.push(row_idx.len());
             }
         }
@@ -139,13 +150,7 @@ impl Layout {
             block_ptr.push(block_rows.len());
         }
         let blocks = SymbolicSparseColMat::new_checked(free.len(), free.len(), block_ptr, None, block_rows);
-        let mut nb_ptr = Vec::with_capacity(n + 1);
-        nb_ptr.push(0);
-        for v in &neighbours {
-            nb_ptr.push(nb_ptr[nb_ptr.len() - 1] + v.len());
-        }
-        let starts = starts.concat().into_iter().map(|s| s as u32).collect();
-        let neighbours = neighbours.concat().into_iter().map(|v| v as u32).collect();
+        let neighbours = flat;
         Layout { column, dims, dim, col_ptr, row_idx, diag, offsets, nb_ptr, neighbours, starts, free, blocks }
     }
 
@@ -256,6 +261,12 @@ impl Layout {
         let span = self.nb_ptr[lo]..self.nb_ptr[lo + 1];
         let i = self.neighbours[span.clone()].binary_search(&u32::try_from(hi).ok()?).ok()?;
         Some(self.starts[span.start + i] as usize)
+    }
+
+    /// Where the blocks of `v`'s higher neighbours start after its own rows
+    /// ([`Layout::pair_start`]), in their order.
+    pub fn higher_starts(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
+        self.starts[self.nb_ptr[v]..self.nb_ptr[v + 1]].iter().map(|&s| s as usize)
     }
 
     /// Where each column's entries start (and the end), in compressed columns.

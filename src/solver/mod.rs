@@ -1119,20 +1119,29 @@ impl Problem {
     ) {
         h.fill(0.0);
         g.fill(0.0);
+        let mut linear: factor::Linear = (Vec6::zeros(), [Mat6::zeros(); factor::MAX_VARIABLES]);
         for (k, f) in self.factors.iter().enumerate().skip(range.start).take(range.len()) {
-            let Some((r, j)) = f.residual.linearize(x, options.increment) else { continue };
+            if !f.residual.linearize_into(x, options.increment, &mut linear) {
+                continue;
+            }
+            let (r, j) = (&linear.0, &linear.1);
             let w = match f.kernel(options.robust) {
                 Robust::None => 1.0,
-                kernel => kernel.rho(r.dot(&(*f.information * r))).1,
+                kernel => {
+                    // The rows below the dimension only (`linearize_into`).
+                    let m = f.residual.dim();
+                    let r = r.rows(0, m);
+                    kernel.rho(r.dot(&(f.information.view((0, 0), (m, m)) * r))).1
+                }
             };
             let sums = (&mut *h, &mut *g);
             match f.residual.dim() {
-                1 => accumulate::<1>(layout, sums, f, k, w, &r, &j),
-                2 => accumulate::<2>(layout, sums, f, k, w, &r, &j),
-                3 => accumulate::<3>(layout, sums, f, k, w, &r, &j),
-                4 => accumulate::<4>(layout, sums, f, k, w, &r, &j),
-                5 => accumulate::<5>(layout, sums, f, k, w, &r, &j),
-                _ => accumulate::<6>(layout, sums, f, k, w, &r, &j),
+                1 => accumulate::<1>(layout, sums, f, k, w, r, j),
+                2 => accumulate::<2>(layout, sums, f, k, w, r, j),
+                3 => accumulate::<3>(layout, sums, f, k, w, r, j),
+                4 => accumulate::<4>(layout, sums, f, k, w, r, j),
+                5 => accumulate::<5>(layout, sums, f, k, w, r, j),
+                _ => accumulate::<6>(layout, sums, f, k, w, r, j),
             }
         }
     }

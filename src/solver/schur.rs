@@ -64,15 +64,35 @@ pub(super) struct Schur {
 
 /// One thread's scratch for the assembly of S.
 struct Scratch {
-    /// Where each of the current point's slots starts in `e` and `f` (its
-    /// d x 3 block).
+    /// Where each of the current point's slots starts in its rows (and
+    /// the end), and where each of its groups starts in its slots (and the
+    /// end).
     offsets: Vec<usize>,
-    /// The current point's E and F blocks.
+    groups: Vec<usize>,
+    /// Per row of the current group: its slot and the rows of that slot's
+    /// own block from there on.
+    columns: Vec<(usize, usize)>,
+    /// The current point's E and F (rows x 3, column-major).
     e: Vec<f64>,
     f: Vec<f64>,
     /// Its share of S (empty for the first thread, which adds to S
     /// itself).
     s: Vec<f64>,
+}
+
+impl Scratch {
+    /// For points of at most `most` neighbours of `rows` rows in all, and
+    /// a share of S of `len` entries.
+    fn new(most: usize, rows: usize, len: usize) -> Scratch {
+        Scratch {
+            offsets: vec![0; most + 1],
+            groups: Vec::with_capacity(most + 1),
+            columns: vec![(0, 0); rows],
+            e: vec![0.0; 3 * rows],
+            f: vec![0.0; 3 * rows],
+            s: vec![0.0; len],
+        }
+    }
 }
 
 /// What the assembly of S reads: the points, their neighbours and where
@@ -104,20 +124,36 @@ impl Schur {
         let free = |v: usize| layout.column[v].is_some();
         let candidate: Vec<bool> =
             (0..n).map(|v| free(v) && eliminate.get(v) == Some(&true) && layout.dims[v] == 3).collect();
-        let mut adjacent: Vec<Vec<usize>> = vec![Vec::new(); n];
+        // The candidates' neighbours, flat: the lower ones (ascending), then
+        // the higher ones (ascending), so each list is sorted and distinct.
+        let mut adj_ptr = vec![0usize; n + 1];
         for lo in 0..n {
             for hi in layout.higher_neighbours(lo) {
-                if candidate[lo] {
-                    adjacent[lo].push(hi);
-                }
-                if candidate[hi] {
-                    adjacent[hi].push(lo);
-                }
+                adj_ptr[lo + 1] += usize::from(candidate[lo]);
+                adj_ptr[hi + 1] += usize::from(candidate[hi]);
             }
         }
+        for v in 0..n {
+            adj_ptr[v + 1] += adj_ptr[v];
+        }
+        let mut adjacent = vec![0usize; adj_ptr[n]];
+        let mut fill = adj_ptr.clone();
+        for lo in 0..n {
+            for hi in layout.higher_neighbours(lo).filter(|&hi| candidate[hi]) {
+                adjacent[fill[hi]] = lo;
+                fill[hi] += 1;
+            }
+        }
+        for lo in (0..n).filter(|&v| candidate[v]) {
+            for hi in layout.higher_neighbours(lo) {
+                adjacent[fill[lo]] = hi;
+                fill[lo] += 1;
+            }
+        }
+        let adjacent_of = |v: usize| &adjacent[adj_ptr[v]..adj_ptr[v + 1]];
         let mut eliminated = vec![false; n];
         for v in 0..n {
-            if candidate[v] && adjacent[v].iter().all(|&u| !eliminated[u]) {
+            if candidate[v] && adjacent_of(v).iter().all(|&u| !eliminated[u]) {
                 eliminated[v] = true;
             }
         }
@@ -127,32 +163,56 @@ impl Schur {
         }
         let (mut kept_ptr, mut kept) = (vec![0], Vec::new());
         for &p in &points {
-            let mut list = std::mem::take(&mut adjacent[p]);
-            list.sort_unstable();
-            list.dedup();
-            kept.extend(list);
+            kept.extend_from_slice(adjacent_of(p));
             kept_ptr.push(kept.len());
         }
-        // The reduced pattern: B's blocks, and every pair of a point's
-        // neighbours (the fill of its elimination).
-        let mut pairs: Vec<(usize, usize)> = Vec::new();
-        for lo in (0..n).filter(|&v| free(v) && !eliminated[v]) {
-            pairs.extend(layout.higher_neighbours(lo).filter(|&hi| !eliminated[hi]).map(|hi| (lo, hi)));
+        // Per variable that stays, the (point, slot) where it is a point's
+        // neighbour.
+        let mut seen_ptr = vec![0usize; n + 1];
+        for &a in &kept {
+            seen_ptr[a + 1] += 1;
         }
+        for v in 0..n {
+            seen_ptr[v + 1] += seen_ptr[v];
+        }
+        let mut seen = vec![(0usize, 0usize); kept.len()];
+        let mut fill = seen_ptr.clone();
         for i in 0..points.len() {
-            let list = &kept[kept_ptr[i]..kept_ptr[i + 1]];
-            for (k, &a) in list.iter().enumerate() {
-                pairs.extend(list[k + 1..].iter().map(|&b| (a, b)));
+            for (k, &a) in kept[kept_ptr[i]..kept_ptr[i + 1]].iter().enumerate() {
+                seen[fill[a]] = (i, k);
+                fill[a] += 1;
             }
         }
-        pairs.sort_unstable();
-        pairs.dedup();
+        let seen_of = |a: usize| &seen[seen_ptr[a]..seen_ptr[a + 1]];
+        // The reduced pattern: B's blocks, and every pair of a point's
+        // neighbours (the fill of its elimination), distinct by a marker
+        // per lower variable; `pairs[pairs_ptr[a]..pairs_ptr[a + 1]]` are
+        // a's, ascending.
+        let stays = |v: usize| free(v) && !eliminated[v];
+        let (mut pairs, mut pairs_ptr, mut mark) = (Vec::new(), vec![0usize; n + 1], vec![usize::MAX; n]);
+        for a in 0..n {
+            if stays(a) {
+                let first = pairs.len();
+                let mut add = |b: usize| {
+                    if mark[b] != a {
+                        mark[b] = a;
+                        pairs.push((a, b));
+                    }
+                };
+                layout.higher_neighbours(a).filter(|&hi| !eliminated[hi]).for_each(&mut add);
+                for &(i, k) in seen_of(a) {
+                    kept[kept_ptr[i] + k + 1..kept_ptr[i + 1]].iter().for_each(|&b| add(b));
+                }
+                pairs[first..].sort_unstable();
+            }
+            pairs_ptr[a + 1] = pairs.len();
+        }
         let factors: Vec<_> = pairs.iter().map(|&(a, b)| [Some(a), Some(b), None]).collect();
-        let fixed: Vec<bool> = (0..n).map(|v| !free(v) || eliminated[v]).collect();
+        let fixed: Vec<bool> = (0..n).map(|v| !stays(v)).collect();
         let reduced = Layout::new(layout.dims.clone(), &fixed, &factors);
         let inner = Solver::new(&reduced, &[])?;
         let (mut copy, mut diagonal) = (Vec::new(), Vec::new());
-        for v in (0..n).filter(|&v| free(v) && !eliminated[v]) {
+        for v in (0..n).filter(|&v| stays(v)) {
             let d = layout.dims[v];
             for c in 0..d {
                 diagonal.push((reduced.entry(v, v, c, c)?, layout.entry(v, v, c, c)?));
@@ -168,19 +228,43 @@ impl Schur {
                 }
             }
         }
+        // E's blocks: a point's higher neighbours are its own list's tail,
+        // in the order of their rows; a lower one's by search.
         let mut e_start = Vec::with_capacity(kept.len());
-        let (mut pair_ptr, mut s_start) = (vec![0], Vec::new());
         for (i, &p) in points.iter().enumerate() {
             let list = &kept[kept_ptr[i]..kept_ptr[i + 1]];
-            for &a in list {
-                e_start.push(u32::try_from(layout.pair_start(a.min(p), a.max(p))?).ok()?);
+            let lower = list.partition_point(|&a| a < p);
+            for &a in &list[..lower] {
+                e_start.push(u32::try_from(layout.pair_start(a, p)?).ok()?);
             }
-            for (k, &a) in list.iter().enumerate() {
-                for &b in &list[k + 1..] {
-                    s_start.push(u32::try_from(reduced.pair_start(a, b)?).ok()?);
+            for start in layout.higher_starts(p) {
+                e_start.push(u32::try_from(start).ok()?);
+            }
+        }
+        if e_start.len() != kept.len() {
+            return None;
+        }
+        // S's blocks, per point in slot order (a = slot k, b = slot l > k
+        // at k·(2m − k − 1)/2 + l − k − 1 of its m(m − 1)/2), filled per a
+        // from the start of each of a's pairs.
+        let mut pair_ptr = vec![0usize];
+        for i in 0..points.len() {
+            let m = kept_ptr[i + 1] - kept_ptr[i];
+            pair_ptr.push(pair_ptr[i] + m * m.saturating_sub(1) / 2);
+        }
+        let mut s_start = vec![0u32; pair_ptr[points.len()]];
+        let mut start_of = vec![0u32; n];
+        for a in (0..n).filter(|&v| stays(v)) {
+            for &(_, b) in &pairs[pairs_ptr[a]..pairs_ptr[a + 1]] {
+                start_of[b] = u32::try_from(reduced.pair_start(a, b)?).ok()?;
+            }
+            for &(i, k) in seen_of(a) {
+                let m = kept_ptr[i + 1] - kept_ptr[i];
+                let row = pair_ptr[i] + k * (2 * m - k - 1) / 2;
+                for (l, &b) in kept[kept_ptr[i] + k + 1..kept_ptr[i + 1]].iter().enumerate() {
+                    s_start[row + l] = start_of[b];
                 }
             }
-            pair_ptr.push(s_start.len());
         }
         let block = |i: usize| kept[kept_ptr[i]..kept_ptr[i + 1]].iter().map(|&a| 3 * layout.dims[a]).sum::<usize>();
         let widest = (0..points.len()).map(block).max().unwrap_or(0);
@@ -206,12 +290,7 @@ impl Schur {
             s_start,
             s,
             rhs,
-            scratch: vec![Scratch {
-                offsets: vec![0; most],
-                e: vec![0.0; widest],
-                f: vec![0.0; widest],
-                s: Vec::new(),
-            }],
+            scratch: vec![Scratch::new(most, widest / 3, 0)],
         })
     }
 
@@ -219,11 +298,10 @@ impl Schur {
     /// share of S, summed after.
     pub fn set_threads(&mut self, threads: usize) {
         let first = &self.scratch[0];
-        let (most, widest, len) = (first.offsets.len(), first.e.len(), self.s.len());
+        let (most, rows, len) = (first.offsets.len() - 1, first.columns.len(), self.s.len());
         self.scratch.truncate(threads.max(1));
         while self.scratch.len() < threads {
-            let s = vec![0.0; len];
-            self.scratch.push(Scratch { offsets: vec![0; most], e: vec![0.0; widest], f: vec![0.0; widest], s });
+            self.scratch.push(Scratch::new(most, rows, len));
         }
     }
 
@@ -384,7 +462,7 @@ impl Schur {
                 let a = kept[slot];
                 let (d, ca) = (dims[a], rcol(a));
                 let e = &mut e[..3 * d];
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, e);
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, (&mut *e, d, 0));
                 for r in 0..d {
                     rhs[ca + r] -= e[r] * w[0] + e[d + r] * w[1] + e[2 * d + r] * w[2];
                 }
@@ -398,7 +476,7 @@ impl Schur {
                 let a = kept[slot];
                 let (d, ca) = (dims[a], rcol(a));
                 let e = &mut e[..3 * d];
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, e);
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, (&mut *e, d, 0));
                 for (k, out) in t.iter_mut().enumerate() {
                     *out -= (0..d).map(|r| e[k * d + r] * xc[ca + r]).sum::<f64>();
                 }
@@ -430,7 +508,7 @@ impl Points<'_> {
         scratch: &mut Scratch,
     ) -> bool {
         let Points { points, kept_ptr, kept, column, dims, reduced, e_start, pair_ptr, s_start, full_cols } = *self;
-        let Scratch { offsets, e, f, .. } = scratch;
+        let Scratch { offsets, groups, columns, e, f, .. } = scratch;
         let reduced_cols = reduced.col_ptr();
         let col = |v: usize| column[v].unwrap_or(0);
         let rcol = |v: usize| reduced.column[v].unwrap_or(0);
@@ -444,52 +522,73 @@ impl Points<'_> {
                 return false;
             };
             cinv[local] = inverse;
-            let slots = kept_ptr[i]..kept_ptr[i + 1];
-            let mut acc = 0;
-            for (o, &a) in offsets.iter_mut().zip(&kept[slots.clone()]) {
-                *o = acc;
-                acc += 3 * dims[a];
+            let base = kept_ptr[i];
+            let list = &kept[base..kept_ptr[i + 1]];
+            let m = list.len();
+            offsets[0] = 0;
+            for (k, &a) in list.iter().enumerate() {
+                offsets[k + 1] = offsets[k] + dims[a];
             }
-            let base = slots.start;
-            // E_a = H[a, p] (d_a x 3, column-major), from whichever
-            // triangle holds it; F_a = E_a·C⁻¹.
-            for slot in slots.clone() {
-                let (a, o) = (kept[slot], offsets[slot - base]);
-                let (d, start) = (dims[a], e_start[slot] as usize);
-                let e = &mut e[o..o + 3 * d];
-                gather(values, full_cols, (col(a), cp), d, start, a < p, e);
-                let f = &mut f[o..o + 3 * d];
-                for q in 0..3 {
-                    for r in 0..d {
-                        f[q * d + r] =
-                            e[r] * inverse[(0, q)] + e[d + r] * inverse[(1, q)] + e[2 * d + r] * inverse[(2, q)];
-                    }
+            let t = offsets[m];
+            // E = H[kept, p] (t x 3, column-major), from whichever triangle
+            // holds each block; F = E·C⁻¹.
+            let (e, f) = (&mut e[..3 * t], &mut f[..3 * t]);
+            for (k, &a) in list.iter().enumerate() {
+                let start = e_start[base + k] as usize;
+                gather(values, full_cols, (col(a), cp), dims[a], start, a < p, (e, t, offsets[k]));
+            }
+            for q in 0..3 {
+                let (c0, c1, c2) = (inverse[(0, q)], inverse[(1, q)], inverse[(2, q)]);
+                for r in 0..t {
+                    f[q * t + r] = e[r] * c0 + e[t + r] * c1 + e[2 * t + r] * c2;
                 }
             }
-            // S[b, a] −= F_b·E_aᵀ for the neighbours a ≤ b.
-            let mut pair = pair_ptr[i];
-            for sa in slots.clone() {
-                let (a, oa) = (kept[sa], offsets[sa - base]);
-                let (da, ra) = (dims[a], rcol(a));
-                for sb in sa..slots.end {
-                    let (b, ob) = (kept[sb], offsets[sb - base]);
-                    let db = dims[b];
-                    let fb = &f[ob..ob + 3 * db];
-                    let ea = &e[oa..oa + 3 * da];
-                    let diagonal = sb == sa;
-                    let start = if diagonal { 0 } else { s_start[pair] as usize };
+            // Groups: runs of neighbours that follow each other in S's
+            // columns (a camera's pose and intrinsics), whose rows then
+            // follow each other in every column of S (its neighbours are
+            // sorted): one block each.
+            groups.clear();
+            for k in 0..m {
+                let joined =
+                    k > 0 && list[k] == list[k - 1] + 1 && rcol(list[k]) == rcol(list[k - 1]) + dims[list[k - 1]];
+                if !joined {
+                    groups.push(k);
+                }
+            }
+            groups.push(m);
+            // Slot pair (k, l), k < l: at pair_ptr[i] + k·(2m − k − 1)/2 + l − k − 1.
+            let pair_at = |k: usize, l: usize| pair_ptr[i] + k * (2 * m - k - 1) / 2 + l - k - 1;
+            // S[b, a] −= F_b·E_aᵀ for the groups a ≤ b.
+            for ga in 0..groups.len() - 1 {
+                let (ka, ka_end) = (groups[ga], groups[ga + 1]);
+                let (oa, da, ra) = (offsets[ka], offsets[ka_end] - offsets[ka], rcol(list[ka]));
+                for k in ka..ka_end {
+                    for c in offsets[k]..offsets[k + 1] {
+                        columns[c - oa] = (k, offsets[k + 1] - c);
+                    }
+                }
+                let ea = [&e[oa..oa + da], &e[t + oa..t + oa + da], &e[2 * t + oa..2 * t + oa + da]];
+                for gb in ga..groups.len() - 1 {
+                    let (kb, ob) = (groups[gb], offsets[groups[gb]]);
+                    let db = offsets[groups[gb + 1]] - ob;
+                    let fb = [&f[ob..ob + db], &f[t + ob..t + ob + db], &f[2 * t + ob..2 * t + ob + db]];
+                    let diagonal = ga == gb;
+                    let columns = &columns[..da];
                     let at = |c: usize| {
-                        if diagonal { reduced_cols[ra + c] - c } else { reduced_cols[ra + c] + (da - c) + start }
+                        if diagonal {
+                            reduced_cols[ra + c] - c
+                        } else {
+                            let (k, own) = columns[c];
+                            reduced_cols[ra + c] + own + s_start[pair_at(k, kb)] as usize
+                        }
                     };
                     match (da, db) {
+                        (9, 9) => subtract::<9, 9>(s, at, fb, ea, diagonal),
                         (6, 6) => subtract::<6, 6>(s, at, fb, ea, diagonal),
                         (6, 3) => subtract::<6, 3>(s, at, fb, ea, diagonal),
                         (3, 6) => subtract::<3, 6>(s, at, fb, ea, diagonal),
                         (3, 3) => subtract::<3, 3>(s, at, fb, ea, diagonal),
                         _ => subtract_any(s, at, fb, ea, da, db, diagonal),
-                    }
-                    if !diagonal {
-                        pair += 1;
                     }
                 }
             }
@@ -498,12 +597,21 @@ impl Points<'_> {
     }
 }
 
-/// E_a = H[a, p] (d x 3, column-major) into `e`, from the entries `values`
-/// whose columns start at `cols`: in a's columns when a comes first
-/// (`before`), else in p's; `(ca, cp)` their first columns, `start` the
-/// pair's rows' start ([`Layout::pair_start`]).
+/// E_a = H[a, p] (d x 3) into rows o..o + d of `e` (column-major, ld
+/// rows per column), from the entries `values` whose columns start at
+/// `cols`: in a's columns when a comes first (`before`), else in p's;
+/// `(ca, cp)` their first columns, `start` the pair's rows' start
+/// ([`Layout::pair_start`]).
 #[inline(always)]
-fn gather(values: &[f64], cols: &[usize], at: (usize, usize), d: usize, start: usize, before: bool, e: &mut [f64]) {
+fn gather(
+    values: &[f64],
+    cols: &[usize],
+    at: (usize, usize),
+    d: usize,
+    start: usize,
+    before: bool,
+    e: (&mut [f64], usize, usize),
+) {
     match d {
         6 => gather_fixed::<6>(values, cols, at, start, before, e),
         3 => gather_fixed::<3>(values, cols, at, start, before, e),
@@ -520,21 +628,20 @@ fn gather_fixed<const D: usize>(
     (ca, cp): (usize, usize),
     start: usize,
     before: bool,
-    e: &mut [f64],
+    (e, ld, o): (&mut [f64], usize, usize),
 ) {
-    let e = &mut e[..3 * D];
     if before {
         for r in 0..D {
             let at = cols[ca + r] + (D - r) + start;
             let from = &values[at..at + 3];
             for q in 0..3 {
-                e[q * D + r] = from[q];
+                e[q * ld + o + r] = from[q];
             }
         }
     } else {
         for q in 0..3 {
             let at = cols[cp + q] + (3 - q) + start;
-            e[q * D..q * D + D].copy_from_slice(&values[at..at + D]);
+            e[q * ld + o..q * ld + o + D].copy_from_slice(&values[at..at + D]);
         }
     }
 }
@@ -547,19 +654,19 @@ fn gather_any(
     d: usize,
     start: usize,
     before: bool,
-    e: &mut [f64],
+    (e, ld, o): (&mut [f64], usize, usize),
 ) {
     if before {
         for r in 0..d {
             let at = cols[ca + r] + (d - r) + start;
             for q in 0..3 {
-                e[q * d + r] = values[at + q];
+                e[q * ld + o + r] = values[at + q];
             }
         }
     } else {
         for q in 0..3 {
             let at = cols[cp + q] + (3 - q) + start;
-            e[q * d..q * d + d].copy_from_slice(&values[at..at + d]);
+            e[q * ld + o..q * ld + o + d].copy_from_slice(&values[at..at + d]);
         }
     }
 }
@@ -578,19 +685,20 @@ fn spd_inverse3([a, b, c, d, e, f]: [f64; 6]) -> Option<Mat3> {
     inv.iter().all(|v| v.is_finite()).then_some(inv)
 }
 
-/// S[b, a] −= F_b·E_aᵀ, F_b (DB x 3) and E_a (DA x 3) column-major, column
+/// S[b, a] −= F_b·E_aᵀ, F_b (DB x 3) and E_a (DA x 3) by columns, column
 /// c of the block at entry `at(c)` + row (rows from c on, on the diagonal).
 #[inline(always)]
 fn subtract<const DA: usize, const DB: usize>(
     s: &mut [f64],
     at: impl Fn(usize) -> usize,
-    fb: &[f64],
-    ea: &[f64],
+    fb: [&[f64]; 3],
+    ea: [&[f64]; 3],
     diagonal: bool,
 ) {
-    let (f0, f1, f2) = (&fb[..DB], &fb[DB..2 * DB], &fb[2 * DB..3 * DB]);
+    let (f0, f1, f2) = (&fb[0][..DB], &fb[1][..DB], &fb[2][..DB]);
+    let (a0, a1, a2) = (&ea[0][..DA], &ea[1][..DA], &ea[2][..DA]);
     for c in 0..DA {
-        let (e0, e1, e2) = (ea[c], ea[DA + c], ea[2 * DA + c]);
+        let (e0, e1, e2) = (a0[c], a1[c], a2[c]);
         let out = &mut s[at(c)..at(c) + DB];
         if diagonal {
             for r in c..DB {
@@ -608,18 +716,19 @@ fn subtract<const DA: usize, const DB: usize>(
 fn subtract_any(
     s: &mut [f64],
     at: impl Fn(usize) -> usize,
-    fb: &[f64],
-    ea: &[f64],
+    fb: [&[f64]; 3],
+    ea: [&[f64]; 3],
     da: usize,
     db: usize,
     diagonal: bool,
 ) {
-    for c in 0..da {
-        let (e0, e1, e2) = (ea[c], ea[da + c], ea[2 * da + c]);
+    let columns = ea[0][..da].iter().zip(&ea[1][..da]).zip(&ea[2][..da]);
+    for (c, ((&e0, &e1), &e2)) in columns.enumerate() {
         let first = if diagonal { c } else { 0 };
         let at = at(c);
-        for r in first..db {
-            s[at + r] -= fb[r] * e0 + fb[db + r] * e1 + fb[2 * db + r] * e2;
+        let rows = fb[0][first..db].iter().zip(&fb[1][first..db]).zip(&fb[2][first..db]);
+        for (o, ((a, b), d)) in s[at + first..at + db].iter_mut().zip(rows) {
+            *o -= a * e0 + b * e1 + d * e2;
         }
     }
 }
