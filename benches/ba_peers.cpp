@@ -3,8 +3,10 @@
 //
 //   ba_peers FILE SOLVER [OUT]
 //     SOLVER: rigid (its defaults: dogleg) | rigid-2threads (the same on 2
-//             threads) | rigid-lm | rigid-tight (the reference minimum: far
-//             tighter tolerances) | ceres-sparse-schur | ceres-iterative-schur
+//             threads) | rigid-cg (the reduced system by conjugate
+//             gradients) | rigid-lm | rigid-lm-cg | rigid-tight (the
+//             reference minimum: far tighter tolerances) | ceres-sparse-schur
+//             | ceres-iterative-schur
 //
 // Both minimize BAL's ½Σ‖r‖² over the same variables: every camera's 9
 // parameters and every point, camera 0's rotation and translation held
@@ -150,8 +152,9 @@ Result run_rigid(const std::string& text, const std::string& who) {
   check(rigid_problem_read(text.data(), text.size(), RIGID_FORMAT_BAL, &p, nullptr), "read");
   rigid_solver_options o;
   check(rigid_solver_options_default(&o), "options");
-  if (who == "rigid-lm") o.method = RIGID_SOLVER_LM;
   if (who == "rigid-2threads") o.threads = 2;
+  if (who == "rigid-cg" || who == "rigid-lm-cg") o.reduced_solver = RIGID_REDUCED_CG;
+  if (who == "rigid-lm" || who == "rigid-lm-cg") o.method = RIGID_SOLVER_LM;
   if (who == "rigid-tight") {
     o.max_iterations = 500;
     o.cost_tolerance = 1e-15;
@@ -193,7 +196,7 @@ void write_bal(const Bal& b, const char* path) {
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
-                 "usage: ba_peers FILE rigid|rigid-2threads|rigid-lm|rigid-tight|ceres-sparse-schur|"
+                 "usage: ba_peers FILE rigid|rigid-2threads|rigid-cg|rigid-lm|rigid-lm-cg|rigid-tight|ceres-sparse-schur|"
                  "ceres-iterative-schur [OUT]\n");
     return 2;
   }
@@ -208,7 +211,9 @@ int main(int argc, char** argv) {
   rigid_problem_free(p);
   const Bal file = parse(text);
   Result r;
-  if (who == "rigid" || who == "rigid-2threads" || who == "rigid-lm" || who == "rigid-tight") r = run_rigid(text, who);
+  if (who == "rigid" || who == "rigid-2threads" || who == "rigid-cg" || who == "rigid-lm" || who == "rigid-lm-cg" ||
+      who == "rigid-tight")
+    r = run_rigid(text, who);
   else if (who == "ceres-sparse-schur" || who == "ceres-iterative-schur")
     r = run_ceres(file, who == "ceres-iterative-schur");
   else return 2;

@@ -751,6 +751,14 @@ static void bundle(void) {
   IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
   IS(rigid_problem_cost(q, NULL, &c1), RIGID_STATUS_OK);
   CHECK(fabs(c1 - c2) <= 1e-9 * c2);
+  /* The reduced system by conjugate gradients; a code of no solver. */
+  o.threads = 1;
+  o.reduced_solver = RIGID_REDUCED_CG;
+  IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+  IS(rigid_problem_cost(q, NULL, &c1), RIGID_STATUS_OK);
+  CHECK(c1 <= c2 * (1 + 1e-9));
+  o.reduced_solver = 7;
+  IS(rigid_problem_optimize(q, &o, &s, NULL, 0, NULL, NULL), RIGID_STATUS_INVALID_ARGUMENT);
   rigid_problem_free(q);
   q = NULL;
   /* Malformed: the line of the fault. */

@@ -212,6 +212,23 @@
 #define RIGID_ELIMINATE_NONE 1
 
 /**
+ * `reduced_solver`: the reduced system by its Cholesky factor (the
+ * default).
+ *
+ * \ingroup solver
+ */
+#define RIGID_REDUCED_CHOLESKY 0
+
+/**
+ * `reduced_solver`: the reduced system by conjugate gradients with the
+ * inverses of its diagonal blocks as preconditioner (Schur–Jacobi, Ceres's
+ * ITERATIVE_SCHUR); S is never assembled.
+ *
+ * \ingroup solver
+ */
+#define RIGID_REDUCED_CG 1
+
+/**
  * `elimination`: the free points are eliminated by the Schur complement
  * whenever there are any.
  *
@@ -966,6 +983,11 @@ typedef struct rigid_solver_options {
    * changes by rounding with the number.
    */
   size_t threads;
+  /**
+   * How the reduced system is solved when points are eliminated:
+   * `RIGID_REDUCED_CHOLESKY` (default) or `RIGID_REDUCED_CG`.
+   */
+  int32_t reduced_solver;
 } rigid_solver_options;
 
 /**

@@ -7,7 +7,7 @@
 # times (default 3; the median time and peak RSS); every solution scored by
 # ba_peers's one evaluator of ½Σ‖r‖²; the minimum by rigid with far tighter
 # tolerances. Rewrites the bundle-adjustment table of docs/solver.md.
-# About 7 minutes on 2 cores.
+# About 10 minutes on 2 cores.
 #
 # Usage: scripts/ba_bench.sh [RUNS]
 #        scripts/ba_bench.sh --table   (the table again from the last results)
@@ -45,7 +45,7 @@ ceres_blas "$b/ba_peers" "$d/along49.txt" ceres-sparse-schur | tee -a "$out"
 for f in "${files[@]}"; do
   head -1 "$d/$f.txt" | awk -v f="$f" '{print "size", f, $1, $2, $3}' | tee -a "$out"
   echo "$f $("$b/ba_peers" "$d/$f.txt" rigid-tight 2> /dev/null)" | tee -a "$out"
-  for s in rigid rigid-2threads rigid-lm ceres-sparse-schur ceres-iterative-schur; do
+  for s in rigid rigid-2threads rigid-cg rigid-lm rigid-lm-cg ceres-sparse-schur ceres-iterative-schur; do
     for _ in $(seq "$runs"); do
       echo "$f $("$b/ba_peers" "$d/$f.txt" "$s" 2> /dev/null)" | tee -a "$out"
     done
@@ -77,7 +77,9 @@ for line in Path(results).read_text().splitlines():
 names = {
     "rigid": "rigid (defaults: dogleg, points eliminated)",
     "rigid-2threads": "rigid, 2 threads",
+    "rigid-cg": "rigid, reduced system by CG",
     "rigid-lm": "rigid LM",
+    "rigid-lm-cg": "rigid LM, reduced system by CG",
     "ceres-sparse-schur": "Ceres 2.1 SPARSE_SCHUR",
     "ceres-iterative-schur": "Ceres 2.1 ITERATIVE_SCHUR + SCHUR_JACOBI",
 }

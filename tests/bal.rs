@@ -7,7 +7,7 @@ mod common;
 use common::*;
 use rigid::camera::Vec2;
 use rigid::solver::bal::{self, BalErrorKind, BalProblem, Camera, Observation};
-use rigid::solver::{Elimination, Method, Options, Stop};
+use rigid::solver::{Elimination, Method, Options, ReducedSolver, Stop};
 use rigid::{Mat3, Vec3, so3};
 
 /// The format's definition of a projection: P = R(ω)·X + t, p = −P/P_z,
@@ -194,6 +194,32 @@ fn threads_take_the_same_steps() {
         let o = Options { threads, ..Default::default() };
         assert!(matches!(p.optimize(&o), Err(rigid::solver::ProblemError::InvalidOption)));
     }
+}
+
+/// The reduced system by conjugate gradients (with LM, whose damping
+/// conditions it) reaches the noise floor and the direct path's minimum.
+#[test]
+fn conjugate_gradients_reach_the_minimum() {
+    let (_, start) = scene(8, 200, 1.0, 2706);
+    let costs: Vec<f64> = [ReducedSolver::Cholesky, ReducedSolver::ConjugateGradients]
+        .into_iter()
+        .map(|reduced_solver| {
+            let (mut p, _) = bal::problem(&start, false).unwrap();
+            let o = Options {
+                method: Method::LevenbergMarquardt,
+                elimination: Elimination::Points,
+                reduced_solver,
+                cost_tolerance: 1e-12,
+                ..Default::default()
+            };
+            let s = p.optimize(&o).unwrap();
+            assert!(s.stop.converged(), "{reduced_solver:?} {s:?}");
+            s.final_cost
+        })
+        .collect();
+    let dof = 2 * start.observations.len() - (9 * 8 + 3 * start.points.len() - 7);
+    assert!((2.0 * costs[1] - dof as f64).abs() < 4.0 * (2.0 * dof as f64).sqrt(), "{costs:?} {dof}");
+    assert!((costs[0] - costs[1]).abs() <= 1e-8 * costs[0], "{costs:?}");
 }
 
 /// With one camera fixed, H is singular along the scale, and the two paths

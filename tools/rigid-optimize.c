@@ -42,6 +42,9 @@ static const char USAGE[] =
     "      --damping D           lm's: marquardt (lambda*diag(H), default) | identity\n"
     "      --eliminate E         auto (the points by the Schur complement when they are\n"
     "                            half the unknowns or more, default) | none | points\n"
+    "      --reduced R           the reduced system of the Schur complement by\n"
+    "                            cholesky (its factor, default) | cg (conjugate\n"
+    "                            gradients, for systems too large to factor)\n"
     "  -j, --threads N           linearize and assemble the Schur complement on N\n"
     "                            threads, 1 to 64 (default 1)\n"
     "      --init I              chordal (rotations by the chordal relaxation, then\n"
@@ -154,7 +157,7 @@ static const char *const STOPS[] = {"gradient tolerance",
                                     "interrupted",
                                     "a Gauss-Newton step raised the cost: not converged"};
 
-enum { OPT_OUTFMT = 256, OPT_DAMPING, OPT_ELIMINATE, OPT_INIT, OPT_INCREMENT, OPT_ROBUST, OPT_WIDTH, OPT_GTOL, OPT_CTOL, OPT_STOL, OPT_ACCEPT };
+enum { OPT_OUTFMT = 256, OPT_DAMPING, OPT_ELIMINATE, OPT_INIT, OPT_INCREMENT, OPT_ROBUST, OPT_WIDTH, OPT_GTOL, OPT_CTOL, OPT_STOL, OPT_ACCEPT, OPT_REDUCED };
 
 int main(int argc, char **argv) {
   static const struct option LONG[] = {{"output", required_argument, NULL, 'o'},
@@ -165,6 +168,7 @@ int main(int argc, char **argv) {
                                        {"damping", required_argument, NULL, OPT_DAMPING},
                                        {"eliminate", required_argument, NULL, OPT_ELIMINATE},
                                        {"threads", required_argument, NULL, 'j'},
+                                       {"reduced", required_argument, NULL, OPT_REDUCED},
                                        {"init", required_argument, NULL, OPT_INIT},
                                        {"increment", required_argument, NULL, OPT_INCREMENT},
                                        {"robust", required_argument, NULL, OPT_ROBUST},
@@ -180,6 +184,7 @@ int main(int argc, char **argv) {
                                        {NULL, 0, NULL, 0}};
   static const char *const FORMATS[] = {"g2o", "toro", "toro-rotation-first", "bal", NULL};
   static const char *const ELIMINATIONS[] = {"auto", "none", "points", NULL};
+  static const char *const REDUCEDS[] = {"cholesky", "cg", NULL};
   static const char *const INFOS[] = {"log", "g2o", NULL};
   static const char *const SOLVERS[] = {"lm", "gn", "dogleg", NULL};
   static const char *const DAMPINGS[] = {"marquardt", "identity", NULL};
@@ -241,6 +246,10 @@ int main(int argc, char **argv) {
         break;
       case OPT_WIDTH:
         if (!parse_nonnegative(optarg, &opt.robust_width)) return usage("--robust-width is a number >= 0", optarg);
+        break;
+      case OPT_REDUCED:
+        if ((v = pick(optarg, REDUCEDS)) < 0) return usage("--reduced is cholesky or cg", optarg);
+        opt.reduced_solver = v == 0 ? RIGID_REDUCED_CHOLESKY : RIGID_REDUCED_CG;
         break;
       case 'j':
         if (!parse_count(optarg, &v) || v < 1 || v > 64) return usage("--threads is 1 to 64", optarg);

@@ -28,12 +28,13 @@ _INITS = {None: lib.RIGID_INITIALIZE_NONE, "none": lib.RIGID_INITIALIZE_NONE,
 _DAMPINGS = {"marquardt": lib.RIGID_DAMPING_MARQUARDT, "identity": lib.RIGID_DAMPING_IDENTITY}
 _ELIMINATIONS = {"auto": lib.RIGID_ELIMINATE_AUTO, "none": lib.RIGID_ELIMINATE_NONE,
                  "points": lib.RIGID_ELIMINATE_POINTS}
+_REDUCED = {"cholesky": lib.RIGID_REDUCED_CHOLESKY, "cg": lib.RIGID_REDUCED_CG}
 _STOPS = {lib.RIGID_STOP_GRADIENT: "gradient", lib.RIGID_STOP_STEP: "step", lib.RIGID_STOP_COST: "cost",
           lib.RIGID_STOP_MAX_ITERATIONS: "max iterations", lib.RIGID_STOP_NOTHING_TO_DO: "nothing to do",
           lib.RIGID_STOP_SINGULAR: "singular", lib.RIGID_STOP_INTERRUPTED: "interrupted",
           lib.RIGID_STOP_NO_DECREASE: "no decrease"}
 _ENUMS = {"method": _METHODS, "robust": _KERNELS, "increment": _INCREMENTS, "initialization": _INITS,
-          "damping": _DAMPINGS, "elimination": _ELIMINATIONS}
+          "damping": _DAMPINGS, "elimination": _ELIMINATIONS, "reduced_solver": _REDUCED}
 _SUMMARY_FIELDS = ("initial_cost", "final_cost", "start_cost", "iterations", "accepted", "stop", "initialization",
                    "rank_deficient", "unknowns", "factor_entries", "factorizations", "time_initialize",
                    "time_symbolic", "time_linearize", "time_factorize", "time_evaluate", "time_total")
@@ -48,7 +49,8 @@ def _options(options: Optional[dict]):
     """A `rigid_solver_options *` with the defaults and `options` over them:
     the C fields by name, the enumerations also by word ("lm", "gn",
     "dogleg"; "huber", "cauchy"; "left", "right"; "chordal", "none"; the
-    elimination "auto", "none", "points")."""
+    elimination "auto", "none", "points"; the reduced solver "cholesky",
+    "cg")."""
     o = ffi.new("rigid_solver_options *")
     check("rigid_solver_options_default", lib.rigid_solver_options_default(o))
     for key, value in (options or {}).items():

@@ -244,6 +244,10 @@ def test_read_bal_solve_and_write(tmp_path):
                                                                                                   rel=1e-9)
     with pytest.raises(rigid.RigidError):
         q.optimize(threads=0)
+    r = rigid.read_bal(path)
+    assert r.optimize(method="lm", elimination="points", reduced_solver="cg").final_cost < 1e-3 * bal_cost(BAL)
+    with pytest.raises(ValueError):
+        r.optimize(reduced_solver="qr")
     bad = tmp_path / "bad.bal"
     bad.write_text("2 3 1\n0 5 1 1\n")
     with pytest.raises(rigid.ParseError) as e:

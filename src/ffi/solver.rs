@@ -24,7 +24,8 @@ use crate::g2o::{self, Edge, InfoOrder, Information, PoseGraph, Vertex};
 use crate::pose_graph::GraphError;
 use crate::solver::bal;
 use crate::solver::{
-    self, Damping, Elimination, Initialization, Mat2, Method, Options, Problem, ProblemError, Robust, Stop, Variable,
+    self, Damping, Elimination, Initialization, Mat2, Method, Options, Problem, ProblemError, ReducedSolver, Robust,
+    Stop, Variable,
 };
 use std::ffi::{c_char, c_void};
 
@@ -84,6 +85,17 @@ pub const RIGID_ELIMINATE_AUTO: i32 = 0;
 ///
 /// \ingroup solver
 pub const RIGID_ELIMINATE_NONE: i32 = 1;
+/// `reduced_solver`: the reduced system by its Cholesky factor (the
+/// default).
+///
+/// \ingroup solver
+pub const RIGID_REDUCED_CHOLESKY: i32 = 0;
+/// `reduced_solver`: the reduced system by conjugate gradients with the
+/// inverses of its diagonal blocks as preconditioner (Schur–Jacobi, Ceres's
+/// ITERATIVE_SCHUR); S is never assembled.
+///
+/// \ingroup solver
+pub const RIGID_REDUCED_CG: i32 = 1;
 /// `elimination`: the free points are eliminated by the Schur complement
 /// whenever there are any.
 ///
@@ -234,6 +246,9 @@ pub struct rigid_solver_options {
     /// into its own copy of the normal equations (more memory); the result
     /// changes by rounding with the number.
     pub threads: size_t,
+    /// How the reduced system is solved when points are eliminated:
+    /// `RIGID_REDUCED_CHOLESKY` (default) or `RIGID_REDUCED_CG`.
+    pub reduced_solver: i32,
 }
 
 /// One iteration: the cost F = ½Σρ(rᵀΩr) after it, ‖g‖∞ and ‖δ‖ of its
@@ -373,6 +388,7 @@ impl rigid_solver_options {
             initial_radius: d.initial_radius,
             elimination: RIGID_ELIMINATE_AUTO,
             threads: d.threads,
+            reduced_solver: RIGID_REDUCED_CHOLESKY,
         }
     }
 
@@ -412,9 +428,14 @@ impl rigid_solver_options {
                 (RIGID_ELIMINATE_POINTS, Elimination::Points),
             ],
         )?;
+        let reduced_solver = code(
+            self.reduced_solver,
+            &[(RIGID_REDUCED_CHOLESKY, ReducedSolver::Cholesky), (RIGID_REDUCED_CG, ReducedSolver::ConjugateGradients)],
+        )?;
         let max_iterations = usize::try_from(self.max_iterations).map_err(|_| bad)?;
         let o = Options {
             elimination,
+            reduced_solver,
             threads: self.threads,
             method,
             damping,

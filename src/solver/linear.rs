@@ -458,6 +458,14 @@ impl Solver {
         }
     }
 
+    /// Solves the Schur complement's reduced system by conjugate gradients
+    /// ([`Schur::set_iterative`]); the other solvers are direct.
+    pub fn set_iterative(&mut self, iterative: bool) {
+        if let Kind::Schur(s) = &mut self.kind {
+            s.set_iterative(iterative);
+        }
+    }
+
     /// Whether the free variable `v` is eliminated (by the Schur
     /// complement).
     pub fn eliminates(&self, v: usize) -> bool {

@@ -148,6 +148,22 @@ pub enum Elimination {
     Points,
 }
 
+/// How the reduced camera system `S x_c = b` of the Schur complement is
+/// solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ReducedSolver {
+    /// By S's Cholesky factor (dense blocks or supernodal).
+    Cholesky,
+    /// By conjugate gradients to a relative residual of 1e-2 (an inexact
+    /// step, as Ceres's ITERATIVE_SCHUR), preconditioned by the inverses of
+    /// S's diagonal blocks (a camera's pose and intrinsics together:
+    /// Schur–Jacobi), with products by S formed from B, E and C⁻¹: S is
+    /// never assembled, only its diagonal blocks. For reduced systems too
+    /// large to factor; it pairs with Levenberg–Marquardt, whose damping
+    /// conditions S. Marginals are always solved by the factor.
+    ConjugateGradients,
+}
+
 /// Where the free poses start.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Initialization {
@@ -186,6 +202,8 @@ pub struct Options {
     pub increment: Increment,
     /// Which unknowns the normal equations eliminate.
     pub elimination: Elimination,
+    /// How the reduced system is solved when points are eliminated.
+    pub reduced_solver: ReducedSolver,
     /// The threads that linearize the factors and assemble the Schur
     /// complement (1 to 64; default 1). Each thread beyond the first
     /// sums into its own copy of H (more memory), and the sums in another
@@ -208,6 +226,7 @@ impl Default for Options {
             robust: Robust::None,
             increment: Increment::Right,
             elimination: Elimination::Auto,
+            reduced_solver: ReducedSolver::Cholesky,
             threads: 1,
         }
     }
@@ -847,6 +866,7 @@ impl Problem {
         let eliminated = self.eliminated(&layout, options.elimination);
         let mut solver = Solver::new(&layout, &eliminated).ok_or(ProblemError::OutOfMemory)?;
         solver.set_threads(options.threads);
+        solver.set_iterative(options.reduced_solver == ReducedSolver::ConjugateGradients);
         summary.factor_entries = solver.factor_entries();
         summary.timing.symbolic = t.elapsed().as_secs_f64();
         let mut f = f0;
@@ -1166,6 +1186,7 @@ impl Problem {
         }
         let eliminated = self.eliminated(&layout, options.elimination);
         let mut solver = Solver::new(&layout, &eliminated).ok_or(ProblemError::OutOfMemory)?;
+        // Marginals need exact solves: the reduced system by its factor.
         solver.set_threads(options.threads);
         let (mut h, mut g) = layout.zeros();
         self.linearize(&layout, &self.values, options, (&mut h, &mut g), &mut Vec::new());

@@ -60,6 +60,16 @@ pub(super) struct Schur {
     rhs: Vec<f64>,
     /// Per thread of the assembly, its scratch ([`Schur::set_threads`]).
     scratch: Vec<Scratch>,
+    /// Whether S x_c = b is solved by conjugate gradients
+    /// ([`Schur::set_iterative`]): then `s` holds B alone, `blocks` the
+    /// diagonal blocks of S, and `preconditioner` their inverses, one per
+    /// variable that stays, at `diagonal_blocks` (its reduced column, its
+    /// dimension, where its entries are listed in `block_entries`).
+    iterative: bool,
+    blocks: Vec<f64>,
+    diagonal_blocks: Vec<(usize, usize, usize)>,
+    block_entries: Vec<usize>,
+    preconditioner: Vec<f64>,
 }
 
 /// One thread's scratch for the assembly of S.
@@ -109,6 +119,9 @@ struct Points<'a> {
     pair_ptr: &'a [usize],
     s_start: &'a [u32],
     full_cols: &'a [usize],
+    /// Only the blocks of S within a group (the diagonal blocks of the
+    /// iterative solve's preconditioner).
+    diagonal_only: bool,
 }
 
 impl Schur {
@@ -228,6 +241,35 @@ impl Schur {
                 }
             }
         }
+        // The preconditioner's blocks: runs of variables that stay, follow
+        // each other in S's columns and share a factor (a camera's pose
+        // and intrinsics), with their entries' places (column-major).
+        let (mut diagonal_blocks, mut block_entries) = (Vec::new(), Vec::new());
+        let kept_vars: Vec<usize> = (0..n).filter(|&v| stays(v)).collect();
+        let mut j = 0;
+        while j < kept_vars.len() {
+            let mut end = j + 1;
+            while end < kept_vars.len() && {
+                let (u, v) = (kept_vars[end - 1], kept_vars[end]);
+                v == u + 1
+                    && reduced.column[v]? == reduced.column[u]? + layout.dims[u]
+                    && layout.higher_neighbours(u).any(|w| w == v)
+            } {
+                end += 1;
+            }
+            let run = &kept_vars[j..end];
+            let d: usize = run.iter().map(|&v| layout.dims[v]).sum();
+            diagonal_blocks.push((reduced.column[run[0]]?, d, block_entries.len()));
+            // Block coordinate → (variable, its row).
+            let at: Vec<(usize, usize)> = run.iter().flat_map(|&v| (0..layout.dims[v]).map(move |r| (v, r))).collect();
+            for &(b, c) in &at {
+                for &(a, r) in &at {
+                    let entry = if (a, r) >= (b, c) { reduced.entry(a, b, r, c) } else { reduced.entry(b, a, c, r) };
+                    block_entries.push(entry?);
+                }
+            }
+            j = end;
+        }
         // E's blocks: a point's higher neighbours are its own list's tail,
         // in the order of their rows; a lower one's by search.
         let mut e_start = Vec::with_capacity(kept.len());
@@ -291,6 +333,11 @@ impl Schur {
             s,
             rhs,
             scratch: vec![Scratch::new(most, widest / 3, 0)],
+            iterative: false,
+            blocks: Vec::new(),
+            preconditioner: vec![0.0; block_entries.len()],
+            diagonal_blocks,
+            block_entries,
         })
     }
 
@@ -303,6 +350,16 @@ impl Schur {
         while self.scratch.len() < threads {
             self.scratch.push(Scratch::new(most, rows, len));
         }
+    }
+
+    /// Solves the reduced system by conjugate gradients preconditioned by
+    /// its diagonal blocks (Schur–Jacobi, as Ceres's ITERATIVE_SCHUR),
+    /// with products by S formed from B, E and C⁻¹ (S is never assembled),
+    /// or (false) by the Cholesky factor of S.
+    pub fn set_iterative(&mut self, iterative: bool) {
+        self.iterative = iterative;
+        self.blocks = if iterative { vec![0.0; self.s.len()] } else { Vec::new() };
+        self.assembled = false;
     }
 
     /// The entries of the last factorization: the reduced system's factor
@@ -336,14 +393,37 @@ impl Schur {
             diagonal_values,
             point_diagonal,
             assembled,
+            iterative: self_iterative,
+            blocks,
+            diagonal_blocks,
+            block_entries,
+            preconditioner,
             ..
         } = self;
-        let pattern = Points { points, kept_ptr, kept, column, dims, reduced, e_start, pair_ptr, s_start, full_cols };
+        let iterative = *self_iterative;
+        let pattern = Points {
+            points,
+            kept_ptr,
+            kept,
+            column,
+            dims,
+            reduced,
+            e_start,
+            pair_ptr,
+            s_start,
+            full_cols,
+            diagonal_only: iterative,
+        };
         *assembled = false;
         s.fill(0.0);
         for &(to, from) in copy.iter() {
             s[to] = values[from];
         }
+        // Iterative: S's diagonal blocks into `blocks`, B stays in `s`.
+        if iterative {
+            blocks.copy_from_slice(s);
+        }
+        let s = if iterative { &mut *blocks } else { &mut *s };
         let (n, threads) = (points.len(), scratch.len());
         let ok = if threads == 1 {
             pattern.assemble(0..n, values, s, cinv, point_diagonal, &mut scratch[0])
@@ -388,7 +468,11 @@ impl Schur {
             *value = values[from];
         }
         *assembled = true;
-        inner.factor(s).is_some()
+        if iterative {
+            invert_blocks(blocks, diagonal_blocks, block_entries, preconditioner)
+        } else {
+            inner.factor(s).is_some()
+        }
     }
 
     /// [`Schur::factor`] of entries `values` that differ from the last
@@ -405,10 +489,18 @@ impl Schur {
             return self.factor(values);
         }
         for (old, &(to, from)) in self.diagonal_values.iter_mut().zip(&self.diagonal) {
-            self.s[to] += values[from] - *old;
+            let change = values[from] - *old;
+            self.s[to] += change;
+            if self.iterative {
+                self.blocks[to] += change;
+            }
             *old = values[from];
         }
-        self.inner.factor(&self.s).is_some()
+        if self.iterative {
+            invert_blocks(&self.blocks, &self.diagonal_blocks, &self.block_entries, &mut self.preconditioner)
+        } else {
+            self.inner.factor(&self.s).is_some()
+        }
     }
 
     /// Whether the last factorization assembled S (no point block failed).
@@ -439,6 +531,9 @@ impl Schur {
             s,
             rhs,
             scratch,
+            iterative,
+            diagonal_blocks,
+            preconditioner,
             ..
         } = self;
         let e = &mut scratch[0].e;
@@ -468,7 +563,14 @@ impl Schur {
                 }
             }
         }
-        let Some(xc) = inner.last(s).and_then(|mut c| c.solve(rhs)) else { return false };
+        let xc = if *iterative {
+            let product =
+                Product { values, points, kept_ptr, kept, column, dims, full_cols, reduced, cinv, e_start, b: s };
+            conjugate_gradients(&product, diagonal_blocks, preconditioner, rhs, e)
+        } else {
+            inner.last(s).and_then(|mut c| c.solve(rhs))
+        };
+        let Some(xc) = xc else { return false };
         // x_p = C⁻¹ (b_p − Eᵀ x_c), before x_c overwrites the cameras' b.
         for (i, &p) in points.iter().enumerate() {
             let mut t = point_rhs(x, p);
@@ -507,7 +609,19 @@ impl Points<'_> {
         point_diagonal: &mut [f64],
         scratch: &mut Scratch,
     ) -> bool {
-        let Points { points, kept_ptr, kept, column, dims, reduced, e_start, pair_ptr, s_start, full_cols } = *self;
+        let Points {
+            points,
+            kept_ptr,
+            kept,
+            column,
+            dims,
+            reduced,
+            e_start,
+            pair_ptr,
+            s_start,
+            full_cols,
+            diagonal_only,
+        } = *self;
         let Scratch { offsets, groups, columns, e, f, .. } = scratch;
         let reduced_cols = reduced.col_ptr();
         let col = |v: usize| column[v].unwrap_or(0);
@@ -568,7 +682,8 @@ impl Points<'_> {
                     }
                 }
                 let ea = [&e[oa..oa + da], &e[t + oa..t + oa + da], &e[2 * t + oa..2 * t + oa + da]];
-                for gb in ga..groups.len() - 1 {
+                let last = if diagonal_only { ga + 1 } else { groups.len() - 1 };
+                for gb in ga..last {
                     let (kb, ob) = (groups[gb], offsets[groups[gb]]);
                     let db = offsets[groups[gb + 1]] - ob;
                     let fb = [&f[ob..ob + db], &f[t + ob..t + ob + db], &f[2 * t + ob..2 * t + ob + db]];
@@ -595,6 +710,130 @@ impl Points<'_> {
         }
         true
     }
+}
+
+/// The inverses of the diagonal blocks (`blocks`: reduced column,
+/// dimension d, where its d x d entries' places are in `entries` and its
+/// inverse goes in `out`) of the entries `s`; false unless each is positive
+/// definite.
+fn invert_blocks(s: &[f64], blocks: &[(usize, usize, usize)], entries: &[usize], out: &mut [f64]) -> bool {
+    for &(_, d, at) in blocks {
+        let m = nalgebra::DMatrix::from_fn(d, d, |r, c| s[entries[at + c * d + r]]);
+        let Some(chol) = m.cholesky() else { return false };
+        out[at..at + d * d].copy_from_slice(chol.inverse().as_slice());
+    }
+    true
+}
+
+/// What a product by S = B − E C⁻¹ Eᵀ reads (the fields of [`Schur`] of
+/// those names; B's entries in the reduced layout, H's in `values`).
+struct Product<'a> {
+    values: &'a [f64],
+    points: &'a [usize],
+    kept_ptr: &'a [usize],
+    kept: &'a [usize],
+    column: &'a [Option<usize>],
+    dims: &'a [usize],
+    full_cols: &'a [usize],
+    reduced: &'a Layout,
+    cinv: &'a [Mat3],
+    e_start: &'a [u32],
+    b: &'a [f64],
+}
+
+impl Product<'_> {
+    /// S·x; `e` scratch.
+    fn times(&self, x: &[f64], e: &mut [f64]) -> Vec<f64> {
+        let Product { values, points, kept_ptr, kept, column, dims, full_cols, reduced, cinv, e_start, b } = *self;
+        let mut y = reduced.multiply(b, x);
+        let col = |v: usize| column[v].unwrap_or(0);
+        let rcol = |v: usize| reduced.column[v].unwrap_or(0);
+        for (i, &p) in points.iter().enumerate() {
+            let list = kept_ptr[i]..kept_ptr[i + 1];
+            let t: usize = kept[list.clone()].iter().map(|&a| dims[a]).sum();
+            let e = &mut e[..3 * t];
+            // E_pᵀ x, then C⁻¹ of it.
+            let (mut o, mut w) = (0, [0.0; 3]);
+            for slot in list.clone() {
+                let a = kept[slot];
+                let (d, ca) = (dims[a], rcol(a));
+                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, (&mut *e, t, o));
+                for (q, wq) in w.iter_mut().enumerate() {
+                    *wq += (0..d).map(|r| e[q * t + o + r] * x[ca + r]).sum::<f64>();
+                }
+                o += d;
+            }
+            let c = &cinv[i];
+            let w: [f64; 3] = std::array::from_fn(|k| c[(k, 0)] * w[0] + c[(k, 1)] * w[1] + c[(k, 2)] * w[2]);
+            let mut o = 0;
+            for slot in list {
+                let a = kept[slot];
+                let (d, ca) = (dims[a], rcol(a));
+                for r in 0..d {
+                    y[ca + r] -= e[o + r] * w[0] + e[t + o + r] * w[1] + e[2 * t + o + r] * w[2];
+                }
+                o += d;
+            }
+        }
+        y
+    }
+}
+
+/// The relative residual ‖S x − b‖ / ‖b‖ at which the conjugate gradients
+/// stop: an inexact Newton step, as Ceres's ITERATIVE_SCHUR takes (its η
+/// is 0.1); the outer method's ratio ρ measures the step it gets. They
+/// take at most as many iterations as there are unknowns (the bound of
+/// exact arithmetic) and this many more.
+const CG_TOLERANCE: f64 = 1e-2;
+const CG_SLACK: usize = 10;
+
+/// x with S x = b by conjugate gradients from 0, preconditioned by the
+/// inverses of S's diagonal blocks; None when S·p is not positive along a
+/// search direction, the result is not finite, or the residual stays above
+/// the tolerance.
+fn conjugate_gradients(
+    s: &Product<'_>,
+    blocks: &[(usize, usize, usize)],
+    inverses: &[f64],
+    b: &[f64],
+    e: &mut [f64],
+) -> Option<Vec<f64>> {
+    let precondition = |r: &[f64]| {
+        let mut z = vec![0.0; r.len()];
+        for &(c, d, at) in blocks {
+            let m = &inverses[at..at + d * d];
+            for i in 0..d {
+                z[c + i] = (0..d).map(|j| m[j * d + i] * r[c + j]).sum();
+            }
+        }
+        z
+    };
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let n = b.len();
+    let target = CG_TOLERANCE * dot(b, b).sqrt();
+    let (mut x, mut r): (Vec<f64>, Vec<f64>) = (vec![0.0; n], b.to_vec());
+    let mut z = precondition(&r);
+    let mut p = z.clone();
+    let mut rz = dot(&r, &z);
+    for _ in 0..n + CG_SLACK {
+        if dot(&r, &r).sqrt() <= target {
+            return x.iter().all(|v| v.is_finite()).then_some(x);
+        }
+        let q = s.times(&p, e);
+        let pq = dot(&p, &q);
+        if pq.is_nan() || pq <= 0.0 {
+            return None;
+        }
+        let alpha = rz / pq;
+        x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
+        r.iter_mut().zip(&q).for_each(|(r, q)| *r -= alpha * q);
+        z = precondition(&r);
+        let rz_new = dot(&r, &z);
+        let beta = rz_new / rz;
+        rz = rz_new;
+        p.iter_mut().zip(&z).for_each(|(p, z)| *p = z + beta * *p);
+    }
+    None
 }
 
 /// E_a = H[a, p] (d x 3) into rows o..o + d of `e` (column-major, ld
@@ -816,6 +1055,68 @@ mod tests {
         h[layout.col_ptr()[c]] = -1.0;
         assert!(!schur.refactor(&h));
         assert!(!schur.assembled());
+    }
+
+    /// The conjugate gradients solve to their tolerance: the full system's
+    /// residual (the points' rows are exact) within it of the reduced
+    /// right-hand side's norm, and the solution near the direct one.
+    #[test]
+    fn conjugate_gradients_solve_to_their_tolerance() {
+        let dims = vec![6, 3, 6, 3, 6, 3, 3, 3, 3, 3];
+        let fixed = vec![true, true, false, false, false, false, false, false, false, false];
+        let mut factors = Vec::new();
+        for p in 6..10 {
+            for c in [0, 2, 4] {
+                factors.push([Some(c), Some(p), Some(c + 1)]);
+            }
+        }
+        let layout = Layout::new(dims.clone(), &fixed, &factors);
+        let (mut h, _) = layout.zeros();
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for (k, f) in factors.iter().enumerate() {
+            for (pair, (a, b)) in super::super::linear::SLOT_PAIRS.into_iter().enumerate() {
+                let (u, v) = (f[a].unwrap(), f[b].unwrap());
+                if layout.column[u].is_some() && layout.column[v].is_some() {
+                    let m = Mat6::from_fn(|_, _| next());
+                    layout.add_lower(&mut h, 3 * k + pair, u.min(v), u.max(v), &m);
+                }
+            }
+        }
+        for v in 2..dims.len() {
+            layout.add_diagonal(&mut h, v, &(Mat6::identity() * 12.0));
+        }
+        let b: Vec<f64> = (0..layout.dim).map(|_| next()).collect();
+        let eliminate: Vec<bool> = (0..dims.len()).map(|v| v >= 6).collect();
+        let mut direct = Schur::new(&layout, &eliminate).unwrap();
+        assert!(direct.factor(&h));
+        let mut expected = b.clone();
+        assert!(direct.solve(&h, &mut expected));
+        let mut cg = Schur::new(&layout, &eliminate).unwrap();
+        cg.set_iterative(true);
+        // Cameras 1 and 2 (pose and intrinsics each): two blocks of 9.
+        assert_eq!(cg.diagonal_blocks.iter().map(|b| b.1).collect::<Vec<_>>(), vec![9, 9]);
+        assert!(cg.factor(&h));
+        let mut x = b.clone();
+        assert!(cg.solve(&h, &mut x));
+        let hx = layout.multiply(&h, &x);
+        let residual = hx.iter().zip(&b).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        assert!(residual <= CG_TOLERANCE * norm(&b) * 2.0, "{residual:e}");
+        let error = x.iter().zip(&expected).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
+        // Near the direct solution, and not it (an inexact solve).
+        assert!(error <= 0.1 * norm(&expected) && error > 1e-12 * norm(&expected), "{error:e}");
+        // A damping of the cameras' diagonal: the blocks follow.
+        let d = vec![1.0; layout.dim];
+        layout.damp(&mut h, &d, 3.0);
+        assert!(cg.refactor(&h) && direct.refactor(&h));
+        let (mut x, mut y) = (b.clone(), b.clone());
+        assert!(cg.solve(&h, &mut x) && direct.solve(&h, &mut y));
+        let error = x.iter().zip(&y).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
+        assert!(error <= 0.1 * norm(&y), "{error:e}");
     }
 
     #[test]
