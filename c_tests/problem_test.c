@@ -375,6 +375,30 @@ static void pnp(void) {
   CHECK(distance(&est, &cam_truth) < 0.02);
   IS(rigid_problem_marginal(p, NULL, cam_id, cov), RIGID_STATUS_OK);
   for (k = 0; k < 6; k++) CHECK(cov[k * 7] > 0 && cov[k * 7] < 1e-3 && cov[k * 6 + (k + 1) % 6] == cov[((k + 1) % 6) * 6 + k]);
+  /* A point anchored in a fixed pose (relative bundle adjustment), seen
+   * from its anchor and from the camera without noise: the two rays
+   * meet at it again. */
+  {
+    rigid_problem *r = NULL;
+    rigid_pose3d anchor = pose(0.1, 0.2, 0.0, 0.1, 0.0, 0.0);
+    rigid_point3d q = {0.2, -0.1, 4.0}, w, l;
+    double start_q[3] = {0.3, 0.0, 3.5}, uv_a[2], uv_c[2], got[3];
+    size_t a_id, c_id, q_id;
+    IS(rigid_problem_new(&r), RIGID_STATUS_OK);
+    IS(rigid_problem_add_pose(r, &anchor, 1, &a_id), RIGID_STATUS_OK);
+    IS(rigid_problem_add_pose(r, &cam_truth, 1, &c_id), RIGID_STATUS_OK);
+    IS(rigid_problem_add_point(r, start_q, 0, &q_id), RIGID_STATUS_OK);
+    IS(rigid_pose3d_compose_point(&anchor, &q, &w, NULL, NULL, NULL, 0), RIGID_STATUS_OK);
+    IS(rigid_pose3d_inverse_compose_point(&cam_truth, &w, &l, NULL, NULL, NULL), RIGID_STATUS_OK);
+    uv_a[0] = cam.fx * q.x / q.z + cam.cx, uv_a[1] = cam.fy * q.y / q.z + cam.cy;
+    uv_c[0] = cam.fx * l.x / l.z + cam.cx, uv_c[1] = cam.fy * l.y / l.z + cam.cy;
+    IS(rigid_problem_add_anchored_projection(r, a_id, a_id, q_id, &cam, uv_a, info2), RIGID_STATUS_OK);
+    IS(rigid_problem_add_anchored_projection(r, a_id, c_id, q_id, &cam, uv_c, info2), RIGID_STATUS_OK);
+    IS(rigid_problem_optimize(r, NULL, NULL, NULL, 0, NULL, NULL), RIGID_STATUS_OK);
+    IS(rigid_problem_point(r, q_id, got), RIGID_STATUS_OK);
+    CHECK(fabs(got[0] - q.x) < 1e-6 && fabs(got[1] - q.y) < 1e-6 && fabs(got[2] - q.z) < 1e-6);
+    rigid_problem_free(r);
+  }
   /* A point behind the camera at the start. */
   {
     double xyz[3] = {0.4, -0.15, -5}, uv[2] = {320, 240};
@@ -883,6 +907,22 @@ static void every_listed_status(void) {
   IS(rigid_problem_add_projection(p, 1, 3, &cam, uv, neg_i2), RIGID_STATUS_NOT_SYMMETRIC_PSD);
   IS(rigid_problem_add_projection(p, 3, 1, &cam, uv, i2), RIGID_STATUS_INVALID_ARGUMENT);
   IS(rigid_problem_add_projection(p, 1, 99, &cam, uv, i2), RIGID_STATUS_UNKNOWN_VARIABLE);
+  {
+    /* The anchored projection: every status, the problem unchanged. */
+    size_t before, after;
+    IS(rigid_problem_counts(p, NULL, &before), RIGID_STATUS_OK);
+    IS(rigid_problem_add_anchored_projection(NULL, 0, 1, 3, &cam, uv, i2), RIGID_STATUS_NULL_ARGUMENT);
+    IS(rigid_problem_add_anchored_projection(p, 0, 1, 3, NULL, uv, i2), RIGID_STATUS_NULL_ARGUMENT);
+    IS(rigid_problem_add_anchored_projection(p, 0, 1, 3, &cam, nan_uv, i2), RIGID_STATUS_NON_FINITE);
+    IS(rigid_problem_add_anchored_projection(p, 0, 1, 3, &cam, uv, neg_i2), RIGID_STATUS_NOT_SYMMETRIC_PSD);
+    IS(rigid_problem_add_anchored_projection(p, 3, 1, 3, &cam, uv, i2), RIGID_STATUS_INVALID_ARGUMENT);
+    IS(rigid_problem_add_anchored_projection(p, 3, 3, 3, &cam, uv, i2), RIGID_STATUS_INVALID_ARGUMENT);
+    IS(rigid_problem_add_anchored_projection(p, 0, 1, 2, &cam, uv, i2), RIGID_STATUS_INVALID_ARGUMENT);
+    IS(rigid_problem_add_anchored_projection(p, 99, 1, 3, &cam, uv, i2), RIGID_STATUS_UNKNOWN_VARIABLE);
+    IS(rigid_problem_add_anchored_projection(p, 0, 1, 99, &cam, uv, i2), RIGID_STATUS_UNKNOWN_VARIABLE);
+    IS(rigid_problem_counts(p, NULL, &after), RIGID_STATUS_OK);
+    CHECK(after == before);
+  }
   (void)nan_i3;
   /* Costs and solves. */
   IS(rigid_problem_cost(NULL, NULL, out), RIGID_STATUS_NULL_ARGUMENT);

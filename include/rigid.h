@@ -3222,6 +3222,27 @@ rigid_status rigid_problem_add_projection(struct rigid_problem *p,
                                           const double *info);
 
 /**
+ * Adds the pixel `uv` (2 doubles) of a point anchored in a camera
+ * (relative bundle adjustment): the point variable `point` holds it in
+ * the frame of pose `anchor`, seen by the pinhole `camera` at pose `pose`
+ * (the camera's pose in the world): `r = h(X_pose⁻¹ ⊕ (X_anchor ⊕ q)) −
+ * uv`, `info` 2x2 (px⁻²). `pose` may be `anchor` (the anchor's own pixel,
+ * `h(q) − uv`). Statuses: as `rigid_problem_add_point_observation`
+ * (UNKNOWN_VARIABLE, INVALID_ARGUMENT for an anchor or a pose that is not
+ * a pose, a point that is not a point, or the point named as a pose).
+ *
+ * \ingroup solver
+ */
+RIGID_MUST_USE
+rigid_status rigid_problem_add_anchored_projection(struct rigid_problem *p,
+                                                   size_t anchor,
+                                                   size_t pose,
+                                                   size_t point,
+                                                   const struct rigid_pinhole *camera,
+                                                   const double *uv,
+                                                   const double *info);
+
+/**
  * Adds the pixel `uv` (2 doubles, from the image centre) of point `point`
  * seen by a Bundler camera (the BAL problems' model: it looks down −z and
  * projects to `f·(1 + k1‖q‖² + k2‖q‖⁴)·q`, `q = −(l_x, l_y)/l_z`) at pose

@@ -45,8 +45,10 @@ ceres_blas "$b/ba_peers" "$d/along49.txt" ceres-sparse-schur | tee -a "$out"
 for f in "${files[@]}"; do
   head -1 "$d/$f.txt" | awk -v f="$f" '{print "size", f, $1, $2, $3}' | tee -a "$out"
   echo "$f $("$b/ba_peers" "$d/$f.txt" rigid-tight 2> /dev/null)" | tee -a "$out"
-  for s in rigid rigid-2threads rigid-cg rigid-lm rigid-lm-cg ceres-sparse-schur ceres-iterative-schur; do
-    for _ in $(seq "$runs"); do
+  # Runs interleaved (each solver once per round), so that a change of
+  # the machine's load falls on every solver alike.
+  for _ in $(seq "$runs"); do
+    for s in rigid rigid-2threads rigid-cg rigid-lm rigid-lm-cg ceres-sparse-schur ceres-iterative-schur; do
       echo "$f $("$b/ba_peers" "$d/$f.txt" "$s" 2> /dev/null)" | tee -a "$out"
     done
   done

@@ -222,6 +222,86 @@ fn conjugate_gradients_reach_the_minimum() {
     assert!((costs[0] - costs[1]).abs() <= 1e-8 * costs[0], "{costs:?}");
 }
 
+/// Relative bundle adjustment (Sibley et al.): each point held in the
+/// frame of an anchor camera, seen through `add_anchored_projection`, is
+/// the absolute problem reparametrized, so both reach one minimum (cameras
+/// 0 and 1 fixed: no gauge), by the full system and by the Schur path.
+#[test]
+fn relative_bundle_adjustment_reaches_the_absolute_minimum() {
+    use rigid::Pose3D;
+    use rigid::camera::Pinhole;
+    use rigid::solver::{Mat2, Problem};
+    let mut rng = Rng::new(2707);
+    let camera = Pinhole { fx: 500.0, fy: 500.0, cx: 0.0, cy: 0.0 };
+    let cams: Vec<Pose3D> = (0..6)
+        .map(|k| {
+            let a = 2.0 * std::f64::consts::PI * k as f64 / 6.0;
+            let c = Vec3::new(10.0 * a.cos(), 10.0 * a.sin(), rng.uniform(-1.0, 1.0));
+            let z = (-c).normalize();
+            let x = Vec3::z().cross(&z).normalize();
+            Pose3D::from_rotation_translation(Mat3::from_columns(&[x, z.cross(&x), z]), c)
+        })
+        .collect();
+    let points: Vec<Vec3> = (0..60).map(|_| rng.vec3(2.0)).collect();
+    let pixels: Vec<Vec<Vec2>> = points
+        .iter()
+        .map(|p| {
+            cams.iter()
+                .map(|c| {
+                    let l = c.inverse_compose_point(p, None, None, None);
+                    camera.project(&l).unwrap() + Vec2::new(rng.normal(), rng.normal())
+                })
+                .collect()
+        })
+        .collect();
+    let jitter =
+        |p: &Pose3D, rng: &mut Rng| p.compose(&rigid::se3::exp(&rigid::se3::Vec6::from_fn(|_, _| 0.01 * rng.normal())));
+    let start: Vec<Pose3D> =
+        cams.iter().enumerate().map(|(k, c)| if k < 2 { *c } else { jitter(c, &mut rng) }).collect();
+    let moved: Vec<Vec3> = points.iter().map(|p| p + rng.vec3(0.05)).collect();
+    let info = Mat2::identity();
+    let mut costs = Vec::new();
+    for relative in [false, true] {
+        for elimination in [Elimination::None, Elimination::Points] {
+            let mut pb = Problem::new();
+            let poses: Vec<usize> = start.iter().enumerate().map(|(k, c)| pb.add_pose(c, k < 2).unwrap()).collect();
+            for (j, p) in moved.iter().enumerate() {
+                let anchor = j % 6;
+                let q = if relative { start[anchor].inverse_compose_point(p, None, None, None) } else { *p };
+                let v = pb.add_point(&q, false).unwrap();
+                for (k, uv) in pixels[j].iter().enumerate() {
+                    if relative {
+                        pb.add_anchored_projection(poses[anchor], poses[k], v, &camera, uv, &info).unwrap();
+                    } else {
+                        pb.add_projection(poses[k], v, &camera, uv, &info).unwrap();
+                    }
+                }
+            }
+            let o = Options { elimination, cost_tolerance: 1e-14, ..Default::default() };
+            let s = pb.optimize(&o).unwrap();
+            assert!(s.stop.converged(), "{relative} {elimination:?} {s:?}");
+            costs.push(s.final_cost);
+        }
+    }
+    let dof = 2 * 60 * 6 - (6 * 4 + 3 * 60);
+    assert!((2.0 * costs[0] - dof as f64).abs() < 4.0 * (2.0 * dof as f64).sqrt(), "{costs:?}");
+    for c in &costs[1..] {
+        assert!((c - costs[0]).abs() <= 1e-9 * costs[0], "{costs:?}");
+    }
+    // The anchor named as a point, or a point as the anchor, is refused.
+    let mut pb = Problem::new();
+    let (a, b, q) = (
+        pb.add_pose(&cams[0], true).unwrap(),
+        pb.add_pose(&cams[1], false).unwrap(),
+        pb.add_point(&points[0], false).unwrap(),
+    );
+    let uv = pixels[0][1];
+    assert!(pb.add_anchored_projection(q, b, q, &camera, &uv, &info).is_err());
+    assert!(pb.add_anchored_projection(a, b, a, &camera, &uv, &info).is_err());
+    assert!(pb.add_anchored_projection(9, b, q, &camera, &uv, &info).is_err());
+    assert!(pb.add_anchored_projection(b, b, q, &camera, &uv, &info).is_ok());
+}
+
 /// With one camera fixed, H is singular along the scale, and the two paths
 /// may resolve it differently where nothing damps it (the dogleg's
 /// Gauss–Newton step): there camera 1 is fixed too.

@@ -12,8 +12,8 @@ use rigid::camera::{Pinhole, Vec2};
 use rigid::factors::Increment;
 use rigid::se3::{self, Mat6, Vec6};
 use rigid::solver::factor::{
-    Between, BundlerProjection, Kinds, Linear, POSE_POINT, PointObservation, PointOnPlane, Prior, Projection,
-    Variables, VectorPrior, local, pad, pad_vec, point, pose,
+    AnchoredProjection, Between, BundlerProjection, Kinds, Linear, POSE_POINT, PointObservation, PointOnPlane, Prior,
+    Projection, Variables, VectorPrior, local, pad, pad_vec, point, pose,
 };
 use rigid::solver::{Options, Problem, Residual, Variable, Vector};
 use rigid::{Pose3D, Vec3};
@@ -57,6 +57,16 @@ fn check_with_step(f: &dyn Residual, x: &[Variable], h: f64, tol: f64) {
     for inc in [Increment::Left, Increment::Right] {
         let Some((r, j)): Option<Linear> = f.linearize(x, inc) else { continue };
         assert_eq!(Some(r), f.residual(x), "{f:?}");
+        // `linearize_into` a buffer of NaN: the same rows and columns.
+        let mut dirty: Linear = (Vec6::repeat(f64::NAN), [Mat6::repeat(f64::NAN); 3]);
+        assert!(f.linearize_into(x, inc, &mut dirty), "{f:?}");
+        assert_eq!(dirty.0.rows(0, f.dim()), r.rows(0, f.dim()), "{f:?}");
+        for (s, v) in f.variables().into_iter().enumerate() {
+            if let Some(v) = v {
+                let (m, d) = (f.dim(), x[v].dim());
+                assert_eq!(dirty.1[s].view((0, 0), (m, d)), j[s].view((0, 0), (m, d)), "{f:?} block {s}");
+            }
+        }
         for (s, v) in f.variables().into_iter().enumerate() {
             let Some(v) = v else {
                 assert_eq!(j[s], Mat6::zeros(), "{f:?}: no second variable");
@@ -103,6 +113,10 @@ fn every_factor_kind_has_its_exact_jacobians() {
             Variable::Vector(Vector::new(&intrinsics).unwrap()),
             // In front of a Bundler camera at a (looking down −z).
             Variable::Point(a.rot * Vec3::new(local.x, local.y, -local.z) + a.t),
+            // Point 2 in b's frame (anchored in b, in front of a), and a
+            // point in front of a in a's own frame.
+            Variable::Point(b.inverse_compose_point(&p, None, None, None)),
+            Variable::Point(local),
         ];
         let z = b.inverse_compose(&a).compose(&se3::exp(&(Vec6::from_fn(|_, _| rng.normal()) * 0.3)));
         check(&Between { from: 0, to: 1, z }, &x, 1e-6);
@@ -116,6 +130,9 @@ fn every_factor_kind_has_its_exact_jacobians() {
         check(&VectorPrior { vector: 3, z: zv, dim }, &x, 1e-7);
         let uv = Vec2::new(rng.uniform(-300.0, 300.0), rng.uniform(-200.0, 200.0));
         check(&BundlerProjection { pose: 0, point: 5, intrinsics: 4, z: uv }, &x, 1e-5);
+        let uv = Vec2::new(rng.uniform(0.0, 640.0), rng.uniform(0.0, 480.0));
+        check(&AnchoredProjection { anchor: 1, pose: 0, point: 6, camera, z: uv }, &x, 1e-5);
+        check(&AnchoredProjection { anchor: 0, pose: 0, point: 7, camera, z: uv }, &x, 1e-5);
     }
 }
 

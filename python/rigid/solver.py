@@ -200,6 +200,17 @@ class Problem:
               lib.rigid_problem_add_projection(self._p, pose, point, camera._c, ptr(px), ptr(info)))
         return self.num_factors - 1
 
+    def add_anchored_projection(self, anchor: int, pose: int, point: int, camera: Pinhole, uv,
+                                information) -> int:
+        """Point `point`, held in the frame of pose `anchor` (relative bundle adjustment),
+        projected by `camera` at `pose` (which may be the anchor) to pixel `uv`
+        (`rigid_problem_add_anchored_projection`)."""
+        px, info = f64(uv, (2,), "uv"), f64(information, (2, 2), "information")
+        check("rigid_problem_add_anchored_projection",
+              lib.rigid_problem_add_anchored_projection(self._p, anchor, pose, point, camera._c, ptr(px),
+                                                        ptr(info)))
+        return self.num_factors - 1
+
     def add_bundler_projection(self, pose: int, point: int, intrinsics: int, uv, information=None) -> int:
         """Point `point` seen by a Bundler camera (BAL's model: it looks down −z) at `pose`
         (its pose in the world), its intrinsics [f, k1, k2] the vector variable

@@ -267,3 +267,19 @@ def test_bundler_projection_factor():
         p.add_bundler_projection(pose, point, pose, uv)
     with pytest.raises(rigid.NonFiniteError):
         p.add_bundler_projection(pose, point, k, [np.nan, 0.0])
+
+
+def test_anchored_projection_factor():
+    p = rigid.Problem()
+    cam = rigid.Pinhole(500, 500, 320, 240)
+    anchor = p.add_pose(rigid.Pose3D(), fixed=True)
+    other = p.add_pose(rigid.Pose3D(1.0, 0.0, 0.0, 0.0, 0.0, 0.0), fixed=True)
+    q = p.add_point([0.5, -0.2, 4.0])
+    # Seen from the anchor at q's own projection, and from the other pose
+    # (1 m along x) at q − (1, 0, 0)'s: a zero cost.
+    assert p.add_anchored_projection(anchor, anchor, q, cam, [320 + 500 * 0.5 / 4, 240 - 500 * 0.2 / 4], np.eye(2)) == 0
+    p.add_anchored_projection(anchor, other, q, cam, [320 - 500 * 0.5 / 4, 240 - 500 * 0.2 / 4], np.eye(2))
+    assert p.cost() == pytest.approx(0.0, abs=1e-18)
+    with pytest.raises(rigid.RigidError):
+        p.add_anchored_projection(q, other, q, cam, [320, 240], np.eye(2))
+    assert p.num_factors == 2

@@ -896,6 +896,37 @@ pub unsafe extern "C" fn rigid_problem_add_projection(
     })
 }
 
+/// Adds the pixel `uv` (2 doubles) of a point anchored in a camera
+/// (relative bundle adjustment): the point variable `point` holds it in
+/// the frame of pose `anchor`, seen by the pinhole `camera` at pose `pose`
+/// (the camera's pose in the world): `r = h(X_pose⁻¹ ⊕ (X_anchor ⊕ q)) −
+/// uv`, `info` 2x2 (px⁻²). `pose` may be `anchor` (the anchor's own pixel,
+/// `h(q) − uv`). Statuses: as `rigid_problem_add_point_observation`
+/// (UNKNOWN_VARIABLE, INVALID_ARGUMENT for an anchor or a pose that is not
+/// a pose, a point that is not a point, or the point named as a pose).
+///
+/// \ingroup solver
+#[must_use]
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rigid_problem_add_anchored_projection(
+    p: *mut rigid_problem,
+    anchor: size_t,
+    pose: size_t,
+    point: size_t,
+    camera: *const rigid_pinhole,
+    uv: *const f64,
+    info: *const f64,
+) -> rigid_status {
+    guard(|| {
+        let (c, uv, info) = input!((camera_in(camera)?, read_finite::<2>(uv)?, read_matrix_any::<2, 2>(info)?));
+        // SAFETY: the handle contract.
+        let h = unsafe { problem_mut(p)? };
+        h.problem
+            .add_anchored_projection(anchor, pose, point, &c, &Vec2::from(uv), &Mat2::from(info))
+            .map_err(status_of)
+    })
+}
+
 /// Adds the pixel `uv` (2 doubles, from the image centre) of point `point`
 /// seen by a Bundler camera (the BAL problems' model: it looks down −z and
 /// projects to `f·(1 + k1‖q‖² + k2‖q‖⁴)·q`, `q = −(l_x, l_y)/l_z`) at pose

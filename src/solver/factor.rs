@@ -244,6 +244,72 @@ impl Residual for Projection {
     }
 }
 
+/// A pinhole pixel of a point anchored in a camera (relative bundle
+/// adjustment, [`factors::anchored_projection`]): `point` holds the point
+/// in the frame of pose `anchor`, seen from pose `pose`. Seen from its
+/// anchor itself (`anchor == pose`) the pixel is `h(q) − z`, a function of
+/// the point alone. Undefined behind the camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AnchoredProjection {
+    pub anchor: usize,
+    pub pose: usize,
+    pub point: usize,
+    pub camera: Pinhole,
+    pub z: Vec2,
+}
+
+impl AnchoredProjection {
+    fn seen_by_anchor(&self) -> bool {
+        self.anchor == self.pose
+    }
+}
+
+impl Residual for AnchoredProjection {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn variables(&self) -> Variables {
+        if self.seen_by_anchor() {
+            [Some(self.point), None, None]
+        } else {
+            [Some(self.anchor), Some(self.pose), Some(self.point)]
+        }
+    }
+    fn kinds(&self) -> Kinds {
+        if self.seen_by_anchor() {
+            [VariableKind::Point; MAX_VARIABLES]
+        } else {
+            [VariableKind::Pose, VariableKind::Pose, VariableKind::Point]
+        }
+    }
+    fn residual(&self, x: &[Variable]) -> Option<Vec6> {
+        let q = point(x, self.point);
+        let l = if self.seen_by_anchor() {
+            *q
+        } else {
+            let w = pose(x, self.anchor).compose_point(q, None, None, None, false);
+            pose(x, self.pose).inverse_compose_point(&w, None, None, None)
+        };
+        Some(pad_vec(&(self.camera.project(&l)? - self.z)))
+    }
+    fn linearize(&self, x: &[Variable], increment: Increment) -> Option<Linear> {
+        let q = point(x, self.point);
+        if self.seen_by_anchor() {
+            let r = self.camera.project(q)? - self.z;
+            return Some((pad_vec(&r), [pad(&self.camera.jacobian(q)?), Mat6::zeros(), Mat6::zeros()]));
+        }
+        let (r, ja, jc, jq) = factors::anchored_projection(
+            pose(x, self.anchor),
+            pose(x, self.pose),
+            q,
+            &self.camera,
+            &self.z,
+            increment,
+        )?;
+        Some((pad_vec(&r), [pad(&ja), pad(&jc), pad(&jq)]))
+    }
+}
+
 /// A prior on a vector variable, `r = v − z` (`z` as long as the vector);
 /// its Jacobian is I.
 #[derive(Clone, Debug, PartialEq)]

@@ -114,6 +114,40 @@ pub fn projection(
     Some((camera.project(&l)? - z, jh * jx, jh * jp))
 }
 
+/// A pixel `z` of a point anchored in a camera (relative bundle
+/// adjustment, Sibley, Mei, Reid, Newman 2009): the point `q` in the frame
+/// of the anchor pose A, seen by a pinhole camera at pose C (both the
+/// camera's pose in the world): `r = h(C⁻¹ ⊕ (A ⊕ q)) − z`, and `∂r/∂ε_A`,
+/// `∂r/∂ε_C` (2x6) and `∂r/∂q` (2x3). With w = A ⊕ q, ∂l/∂w = R_Cᵀ (eq.
+/// 10.25's R block) and ∂w/∂ε_A = `[R_A | −R_A·hat(q)]` for the right
+/// increment (A·e^ε), `[I | −hat(w)]` for the left (eq. 10.27's block,
+/// e^ε·A); C's block is [`point_observation`]'s. None unless C⁻¹ ⊕ w is in front (z > 0).
+pub fn anchored_projection(
+    a: &Pose3D,
+    c: &Pose3D,
+    q: &Vec3,
+    camera: &Pinhole,
+    z: &Vec2,
+    increment: Increment,
+) -> Option<(Vec2, Mat2x6, Mat2x6, Mat2x3)> {
+    let w = a.rot * q + a.t;
+    let (l, jc, dl_dw) = point_observation(c, &w, &Vec3::zeros(), increment);
+    let mut dw_da = Mat3x6::zeros();
+    match increment {
+        Increment::Left => {
+            dw_da.fixed_view_mut::<3, 3>(0, 0).copy_from(&Mat3::identity());
+            dw_da.fixed_view_mut::<3, 3>(0, 3).copy_from(&-so3::hat(&w));
+        }
+        Increment::Right => {
+            dw_da.fixed_view_mut::<3, 3>(0, 0).copy_from(&a.rot);
+            dw_da.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-a.rot * so3::hat(q)));
+        }
+    }
+    let jh = camera.jacobian(&l)?;
+    let jw = jh * dl_dw;
+    Some((camera.project(&l)? - z, jw * dw_da, jh * jc, jw * a.rot))
+}
+
 /// A pixel `z` of a point seen by a Bundler camera ([`Bundler`], BAL's
 /// model) at pose X (the camera's pose in the world) with intrinsics
 /// `camera`: `r = u(p ⊖ X) − z`, and `∂r/∂ε` (2x6), `∂r/∂p` (2x3) and

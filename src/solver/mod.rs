@@ -701,6 +701,32 @@ impl Problem {
         self.add_measured(Projection { pose, point, camera: *camera, z: *z }, finite, &pad(information))
     }
 
+    /// A pixel of a point anchored in a camera (relative bundle
+    /// adjustment): `point` in the frame of pose `anchor`, seen by the
+    /// pinhole `camera` at pose `pose` (which may be the anchor)
+    /// ([`factor::AnchoredProjection`]).
+    pub fn add_anchored_projection(
+        &mut self,
+        anchor: usize,
+        pose: usize,
+        point: usize,
+        camera: &Pinhole,
+        z: &Vec2,
+        information: &Mat2,
+    ) -> Result<(), ProblemError> {
+        // Seen from the anchor, the factor's variables are the point's
+        // alone: the anchor is checked here.
+        match self.values.get(anchor) {
+            None => return Err(ProblemError::UnknownVariable(anchor)),
+            Some(v) if v.kind() != VariableKind::Pose => return Err(ProblemError::WrongKind(anchor)),
+            Some(_) => {}
+        }
+        let intrinsics = [camera.fx, camera.fy, camera.cx, camera.cy];
+        let finite = intrinsics.iter().chain(z.iter()).all(|v| v.is_finite());
+        let f = factor::AnchoredProjection { anchor, pose, point, camera: *camera, z: *z };
+        self.add_measured(f, finite, &pad(information))
+    }
+
     /// A pixel of point `point` seen by a Bundler camera (BAL's model) at
     /// pose `pose` with the intrinsics `[f, k1, k2]` of vector `intrinsics`
     /// ([`factor::BundlerProjection`]).
