@@ -168,7 +168,7 @@ fn the_dogleg_damps_the_free_scale_and_an_unseen_depth() {
 /// refused.
 #[test]
 fn threads_take_the_same_steps() {
-    let (_, start) = scene(12, 600, 1.0, 2705);
+    let (_, start) = scene(12, 800, 1.0, 2705);
     assert!(start.observations.len() >= 3 * 2048, "{}", start.observations.len());
     for elimination in [Elimination::Points, Elimination::None] {
         let run = |threads| {

@@ -72,6 +72,9 @@ pub(super) struct Schur {
     preconditioner: Vec<f64>,
 }
 
+/// Below this many points a thread, one thread assembles S.
+const POINTS_PER_THREAD: usize = 256;
+
 /// One thread's scratch for the assembly of S.
 struct Scratch {
     /// Where each of the current point's slots starts in its rows (and
@@ -424,7 +427,8 @@ impl Schur {
             blocks.copy_from_slice(s);
         }
         let s = if iterative { &mut *blocks } else { &mut *s };
-        let (n, threads) = (points.len(), scratch.len());
+        let n = points.len();
+        let threads = scratch.len().min(n / POINTS_PER_THREAD).max(1);
         let ok = if threads == 1 {
             pattern.assemble(0..n, values, s, cinv, point_diagonal, &mut scratch[0])
         } else {
@@ -456,7 +460,7 @@ impl Schur {
                 }));
             }
             let ok = run_all(jobs).into_iter().all(|ok| ok);
-            for mine in &scratch[1..] {
+            for mine in &scratch[1..threads] {
                 s.iter_mut().zip(&mine.s).for_each(|(a, b)| *a += b);
             }
             ok
