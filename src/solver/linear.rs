@@ -199,16 +199,16 @@ impl Layout {
     /// H[v, v] += the lower triangle of `block`'s leading dims[v] square,
     /// for a free `v`.
     pub fn add_diagonal(&self, h: &mut [f64], v: usize, block: &Mat6) {
-        self.add_diagonal_with(h, v, |ii, jj| block[(ii, jj)]);
+        self.add_diagonal_with((h, 0), v, |ii, jj| block[(ii, jj)]);
     }
 
     /// H[v, v](ii, jj) += `block(ii, jj)` for ii ≥ jj, for a free `v`.
     #[inline(always)]
-    pub fn add_diagonal_with(&self, h: &mut [f64], v: usize, block: impl Fn(usize, usize) -> f64) {
+    pub fn add_diagonal_with(&self, (h, at): (&mut [f64], usize), v: usize, block: impl Fn(usize, usize) -> f64) {
         let Some(c) = self.column[v] else { return };
         let d = self.dims[v];
         for jj in 0..d {
-            let p = self.col_ptr[c + jj];
+            let p = self.col_ptr[c + jj] - at;
             for ii in jj..d {
                 h[p + ii - jj] += block(ii, jj);
             }
@@ -218,7 +218,7 @@ impl Layout {
     /// H[hi, lo] += `block` (rows of `hi`, columns of `lo`), for the pair
     /// `pair` of free variables `lo` < `hi`.
     pub fn add_lower(&self, h: &mut [f64], pair: usize, lo: usize, hi: usize, block: &Mat6) {
-        self.add_lower_with(h, pair, lo, hi, |ii, jj| block[(ii, jj)]);
+        self.add_lower_with((h, 0), pair, lo, hi, |ii, jj| block[(ii, jj)]);
     }
 
     /// H[hi, lo](ii, jj) += `block(ii, jj)`, for the pair `pair` of free
@@ -226,7 +226,7 @@ impl Layout {
     #[inline(always)]
     pub fn add_lower_with(
         &self,
-        h: &mut [f64],
+        (h, at): (&mut [f64], usize),
         pair: usize,
         lo: usize,
         hi: usize,
@@ -235,7 +235,7 @@ impl Layout {
         let (Some(clo), Some(_)) = (self.column[lo], self.column[hi]) else { return };
         let (dlo, dhi) = (self.dims[lo], self.dims[hi]);
         for jj in 0..dlo {
-            let p = self.col_ptr[clo + jj] + (dlo - jj) + self.offsets[pair] as usize;
+            let p = self.col_ptr[clo + jj] + (dlo - jj) + self.offsets[pair] as usize - at;
             for ii in 0..dhi {
                 h[p + ii] += block(ii, jj);
             }

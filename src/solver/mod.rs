@@ -905,9 +905,8 @@ impl Problem {
         // `a` is H + λ_a·D: damped in place, re-damped by the change of λ
         // after a rejected step; `d` is D.
         let (mut a, mut g) = layout.zeros();
-        // The other threads' copies of H and g.
-        let mut spare = Vec::new();
-        self.linearize(&layout, &x, options, (&mut a, &mut g), &mut spare);
+        let mut partition = self.partition(&layout, options.threads);
+        self.linearize(&layout, &x, options, (&mut a, &mut g), &mut partition);
         let diagonal = |a: &[f64]| match options.damping {
             Damping::Marquardt => layout.damping_diagonal(a),
             Damping::Identity => vec![1.0; layout.dim],
@@ -1104,7 +1103,7 @@ impl Problem {
             }
             if accepted {
                 let t = Instant::now();
-                self.linearize(&layout, &x, options, (&mut a, &mut g), &mut spare);
+                self.linearize(&layout, &x, options, (&mut a, &mut g), &mut partition);
                 d = diagonal(&a);
                 d_gn = kept_diagonal(&layout, &solver, &d);
                 summary.rank_deficient |= layout.zero_diagonal(&a);
@@ -1121,52 +1120,128 @@ impl Problem {
     }
 
     /// The entries of the lower triangle of H and g at `x`, into `h` and `g`.
-    /// Over `options.threads` threads when there are enough factors, the
-    /// factors split evenly, each thread beyond the first summing into its
-    /// own copy of H and g (`spare`, kept between calls), added after.
+    /// Over the threads of `partition` when there is one ([`Partition`]).
     fn linearize(
         &self,
         layout: &Layout,
         x: &[Variable],
         options: &Options,
         (h, g): (&mut [f64], &mut [f64]),
-        spare: &mut Vec<(Vec<f64>, Vec<f64>)>,
+        partition: &mut Option<Partition>,
     ) {
-        let n = self.factors.len();
-        let threads = options.threads.min(n / FACTORS_PER_THREAD).max(1);
-        if threads == 1 {
-            return self.linearize_factors(0..n, layout, x, options, h, g);
-        }
-        spare.resize_with(threads - 1, || layout.zeros());
-        let bounds = |j: usize| j * n / threads;
-        let mut jobs: Vec<threads::Job<'_, ()>> = Vec::with_capacity(threads);
-        let first = (&mut *h, &mut *g);
-        jobs.push(Box::new(move || self.linearize_factors(0..bounds(1), layout, x, options, first.0, first.1)));
-        for (j, (hj, gj)) in spare.iter_mut().enumerate() {
-            let range = bounds(j + 1)..bounds(j + 2);
-            jobs.push(Box::new(move || self.linearize_factors(range, layout, x, options, hj, gj)));
+        let Some(part) = partition else {
+            h.fill(0.0);
+            g.fill(0.0);
+            let mut sums = Sums::whole(h, g);
+            return self.linearize_factors(0..self.factors.len() as u32, layout, x, options, &mut sums);
+        };
+        let (tail_at, tail_column) = (part.entries[part.factors.len()], part.columns[part.factors.len()]);
+        let (mut head, tail) = h.split_at_mut(tail_at);
+        let (mut g_head, g_tail) = g.split_at_mut(tail_column);
+        let mut jobs: Vec<threads::Job<'_, ()>> = Vec::with_capacity(part.factors.len());
+        let mut tails = part.tails.iter_mut();
+        let mut first = Some((tail, g_tail));
+        for (t, list) in part.factors.iter().enumerate() {
+            let (e, c) = (part.entries[t + 1] - part.entries[t], part.columns[t + 1] - part.columns[t]);
+            let (mine, rest) = std::mem::take(&mut head).split_at_mut(e);
+            let (g_mine, g_rest) = std::mem::take(&mut g_head).split_at_mut(c);
+            (head, g_head) = (rest, g_rest);
+            // The first thread sums into H's own tail; each other into its copy.
+            let (tail, g_tail) = match first.take() {
+                Some(own) => own,
+                None => tails.next().map(|(h, g)| (h.as_mut_slice(), g.as_mut_slice())).unwrap_or_default(),
+            };
+            let (head_at, g_head_at) = (part.entries[t], part.columns[t]);
+            jobs.push(Box::new(move || {
+                for v in [&mut *mine, &mut *tail, &mut *g_mine, &mut *g_tail] {
+                    v.fill(0.0);
+                }
+                let mut sums = Sums {
+                    head: (mine, head_at),
+                    tail: (tail, tail_at),
+                    g_head: (g_mine, g_head_at),
+                    g_tail: (g_tail, tail_column),
+                    tail_column,
+                };
+                self.linearize_factors(list.iter().copied(), layout, x, options, &mut sums);
+            }));
         }
         threads::run_all(jobs);
-        for (hj, gj) in spare.iter() {
-            h.iter_mut().zip(hj).for_each(|(a, b)| *a += b);
-            g.iter_mut().zip(gj).for_each(|(a, b)| *a += b);
+        for (h_copy, g_copy) in &part.tails {
+            h[tail_at..].iter_mut().zip(h_copy).for_each(|(a, b)| *a += b);
+            g[tail_column..].iter_mut().zip(g_copy).for_each(|(a, b)| *a += b);
         }
     }
 
-    /// H and g of the factors `range` alone, into `h` and `g`.
+    /// The split of the linearization over `threads` threads, when it has
+    /// one: the free points come before every other free variable and each
+    /// factor joins at most one of them (bundle adjustment), and there are
+    /// at least [`FACTORS_PER_THREAD`] factors a thread. Each thread takes
+    /// the factors of a range of points (about as many factors each), so
+    /// that it alone writes those points' columns of H and rows of g; what
+    /// it adds to the other variables' columns (the cameras') goes to its
+    /// own copy of them, added after. Factors of no point go to the first.
+    fn partition(&self, layout: &Layout, threads: usize) -> Option<Partition> {
+        let (n, nf) = (self.values.len(), self.factors.len());
+        let threads = threads.min(nf / FACTORS_PER_THREAD);
+        if threads < 2 {
+            return None;
+        }
+        let free = |v: usize| layout.column[v].is_some();
+        let point = |v: usize| free(v) && matches!(self.values[v], Variable::Point(_));
+        let tail = (0..n).find(|&v| free(v) && !point(v))?;
+        if (tail..n).any(point) {
+            return None;
+        }
+        let mut of = Vec::with_capacity(nf);
+        let mut count = vec![0usize; tail + 1];
+        for f in &self.factors {
+            let mut points = f.variables().into_iter().flatten().filter(|&v| point(v));
+            let head = points.next();
+            if points.next().is_some() {
+                return None;
+            }
+            count[head.map_or(tail, |v| v)] += 1;
+            of.push(head);
+        }
+        // Thread t takes the points below[t]..below[t + 1].
+        let mut below = vec![0];
+        let mut acc = 0;
+        for (v, &c) in count[..tail].iter().enumerate() {
+            if acc * threads >= below.len() * nf && below.len() < threads {
+                below.push(v);
+            }
+            acc += c;
+        }
+        below.resize(threads, tail);
+        below.push(tail);
+        let thread_of = |v: usize| below.partition_point(|&b| b <= v) - 1;
+        let mut factors = vec![Vec::new(); threads];
+        for (k, head) in of.iter().enumerate() {
+            factors[head.map_or(0, thread_of)].push(k as u32);
+        }
+        // The first column at or after variable v (the tail's for none).
+        let first_column = |v: usize| (v..n).find_map(|u| layout.column[u]).unwrap_or(layout.dim);
+        let columns: Vec<usize> = below.iter().map(|&v| first_column(v)).collect();
+        let entries: Vec<usize> = columns.iter().map(|&c| layout.col_ptr()[c]).collect();
+        let (tail_entries, tail_rows) =
+            (layout.col_ptr()[layout.dim] - entries[threads], layout.dim - columns[threads]);
+        let tails = (1..threads).map(|_| (vec![0.0; tail_entries], vec![0.0; tail_rows])).collect();
+        Some(Partition { factors, entries, columns, tails })
+    }
+
+    /// H and g of the factors `list` alone, into `sums`.
     fn linearize_factors(
         &self,
-        range: std::ops::Range<usize>,
+        list: impl Iterator<Item = u32>,
         layout: &Layout,
         x: &[Variable],
         options: &Options,
-        h: &mut [f64],
-        g: &mut [f64],
+        sums: &mut Sums<'_>,
     ) {
-        h.fill(0.0);
-        g.fill(0.0);
         let mut linear: factor::Linear = (Vec6::zeros(), [Mat6::zeros(); factor::MAX_VARIABLES]);
-        for (k, f) in self.factors.iter().enumerate().skip(range.start).take(range.len()) {
+        for k in list {
+            let (k, f) = (k as usize, &self.factors[k as usize]);
             if !f.residual.linearize_into(x, options.increment, &mut linear) {
                 continue;
             }
@@ -1180,7 +1255,6 @@ impl Problem {
                     kernel.rho(r.dot(&(f.information.view((0, 0), (m, m)) * r))).1
                 }
             };
-            let sums = (&mut *h, &mut *g);
             match f.residual.dim() {
                 1 => accumulate::<1>(layout, sums, f, k, w, r, j),
                 2 => accumulate::<2>(layout, sums, f, k, w, r, j),
@@ -1215,7 +1289,7 @@ impl Problem {
         // Marginals need exact solves: the reduced system by its factor.
         solver.set_threads(options.threads);
         let (mut h, mut g) = layout.zeros();
-        self.linearize(&layout, &self.values, options, (&mut h, &mut g), &mut Vec::new());
+        self.linearize(&layout, &self.values, options, (&mut h, &mut g), &mut None);
         let mut chol = solver.factor(&h).ok_or(ProblemError::Singular)?;
         let covariances = ids
             .iter()
@@ -1363,7 +1437,7 @@ fn norm_of(x: &[Variable]) -> f64 {
 /// block is formed for its variables' dimensions only, straight into H.
 fn accumulate<const M: usize>(
     layout: &Layout,
-    (h, g): (&mut [f64], &mut [f64]),
+    sums: &mut Sums<'_>,
     f: &Factor,
     k: usize,
     w: f64,
@@ -1395,19 +1469,69 @@ fn accumulate<const M: usize>(
             *col = times_omega(jc(s, c));
         }
         if let Some(col) = layout.column[v] {
-            for (c, gc) in g[col..col + dims[s]].iter_mut().enumerate() {
+            let (g, at) = sums.g(col);
+            for (c, gc) in g[col - at..col - at + dims[s]].iter_mut().enumerate() {
                 *gc += dot(jc(s, c), &w_r);
             }
+            layout.add_diagonal_with(sums.h(col), v, |ii, jj| dot(jc(s, ii), &w_j[s][jj]));
         }
-        layout.add_diagonal_with(h, v, |ii, jj| dot(jc(s, ii), &w_j[s][jj]));
     }
     for (pair, (s, t)) in linear::SLOT_PAIRS.into_iter().enumerate() {
         if let (Some(a), Some(b)) = (free[s], free[t]) {
             // The lower block (hi, lo): rows of the higher variable.
             let (lo, hi, s_lo, s_hi) = if a < b { (a, b, s, t) } else { (b, a, t, s) };
             let at = k * linear::SLOT_PAIRS.len() + pair;
-            layout.add_lower_with(h, at, lo, hi, |ii, jj| dot(jc(s_hi, ii), &w_j[s_lo][jj]));
+            let column = layout.column[lo].unwrap_or(0);
+            layout.add_lower_with(sums.h(column), at, lo, hi, |ii, jj| dot(jc(s_hi, ii), &w_j[s_lo][jj]));
         }
+    }
+}
+
+/// The split of a linearization over threads ([`Problem::partition`]):
+/// per thread its factors, and where its points' entries of H and rows of
+/// g start (`entries[t]`, `columns[t]`; the tail's at `[threads]`); per
+/// thread beyond the first its copy of the tail of H and of g.
+struct Partition {
+    factors: Vec<Vec<u32>>,
+    entries: Vec<usize>,
+    columns: Vec<usize>,
+    tails: Vec<(Vec<f64>, Vec<f64>)>,
+}
+
+/// Where a linearization adds: slices of H's entries and of g, each with
+/// the index of its first element, the head (columns before
+/// `tail_column`) and the tail.
+struct Sums<'a> {
+    head: (&'a mut [f64], usize),
+    tail: (&'a mut [f64], usize),
+    g_head: (&'a mut [f64], usize),
+    g_tail: (&'a mut [f64], usize),
+    tail_column: usize,
+}
+
+impl<'a> Sums<'a> {
+    /// All of H and g.
+    fn whole(h: &'a mut [f64], g: &'a mut [f64]) -> Sums<'a> {
+        Sums {
+            head: (h, 0),
+            tail: (&mut [], usize::MAX),
+            g_head: (g, 0),
+            g_tail: (&mut [], usize::MAX),
+            tail_column: usize::MAX,
+        }
+    }
+
+    /// The entries of the slice that holds column `c`, and its first
+    /// entry's index.
+    fn h(&mut self, c: usize) -> (&mut [f64], usize) {
+        let (s, at) = if c >= self.tail_column { &mut self.tail } else { &mut self.head };
+        (s, *at)
+    }
+
+    /// The rows of g's slice that holds row `c`, and its first row.
+    fn g(&mut self, c: usize) -> (&mut [f64], usize) {
+        let (s, at) = if c >= self.tail_column { &mut self.g_tail } else { &mut self.g_head };
+        (s, *at)
     }
 }
 
