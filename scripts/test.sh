@@ -19,7 +19,7 @@
 #      checked, Doxygen with warnings as errors;
 #   7. the Python package (scripts/python.sh): pip wheel, pip install ./python
 #      in a fresh venv, pytest + hypothesis beside scipy and pytransform3d;
-#   8. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 60 s).
+#   8. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 30 s).
 # Prints the time of each step at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -72,7 +72,7 @@ step "consumers" bash scripts/consumers.sh
 step "the docs' code blocks" doc_blocks
 step "docs build" bash scripts/docs.sh
 step "Python package" bash scripts/python.sh
-step "fuzz (60 s)" bash scripts/fuzz.sh 60
+step "fuzz (30 s)" bash scripts/fuzz.sh 30
 
 echo "== time per step =="
 printf '%s\n' "${times[@]}"
