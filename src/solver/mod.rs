@@ -605,11 +605,8 @@ impl Problem {
     fn check_variables(&self, residual: &dyn Residual) -> Result<(), ProblemError> {
         let vars = residual.variables();
         for (v, kind) in vars.iter().zip(residual.kinds()) {
-            let Some(v) = *v else { continue };
-            match self.values.get(v) {
-                None => return Err(ProblemError::UnknownVariable(v)),
-                Some(x) if x.kind() != kind => return Err(ProblemError::WrongKind(v)),
-                Some(_) => {}
+            if let Some(v) = *v {
+                self.check_kind(v, kind)?;
             }
         }
         for (s, a) in vars.iter().enumerate() {
@@ -620,6 +617,15 @@ impl Problem {
             }
         }
         Ok(())
+    }
+
+    /// That variable `v` exists and is of `kind`.
+    fn check_kind(&self, v: usize, kind: VariableKind) -> Result<(), ProblemError> {
+        match self.values.get(v) {
+            None => Err(ProblemError::UnknownVariable(v)),
+            Some(x) if x.kind() != kind => Err(ProblemError::WrongKind(v)),
+            Some(_) => Ok(()),
+        }
     }
 
     /// What [`Problem::add_factor`] checks.
@@ -696,8 +702,7 @@ impl Problem {
         z: &Vec2,
         information: &Mat2,
     ) -> Result<(), ProblemError> {
-        let intrinsics = [camera.fx, camera.fy, camera.cx, camera.cy];
-        let finite = intrinsics.iter().chain(z.iter()).all(|v| v.is_finite());
+        let finite = pinhole_finite(camera, z);
         self.add_measured(Projection { pose, point, camera: *camera, z: *z }, finite, &pad(information))
     }
 
@@ -716,13 +721,8 @@ impl Problem {
     ) -> Result<(), ProblemError> {
         // Seen from the anchor, the factor's variables are the point's
         // alone: the anchor is checked here.
-        match self.values.get(anchor) {
-            None => return Err(ProblemError::UnknownVariable(anchor)),
-            Some(v) if v.kind() != VariableKind::Pose => return Err(ProblemError::WrongKind(anchor)),
-            Some(_) => {}
-        }
-        let intrinsics = [camera.fx, camera.fy, camera.cx, camera.cy];
-        let finite = intrinsics.iter().chain(z.iter()).all(|v| v.is_finite());
+        self.check_kind(anchor, VariableKind::Pose)?;
+        let finite = pinhole_finite(camera, z);
         let f = factor::AnchoredProjection { anchor, pose, point, camera: *camera, z: *z };
         self.add_measured(f, finite, &pad(information))
     }
@@ -1485,6 +1485,11 @@ fn accumulate<const M: usize>(
             layout.add_lower_with(sums.h(column), at, lo, hi, |ii, jj| dot(jc(s_hi, ii), &w_j[s_lo][jj]));
         }
     }
+}
+
+/// Whether a pinhole's intrinsics and a pixel are finite.
+fn pinhole_finite(camera: &Pinhole, z: &Vec2) -> bool {
+    [camera.fx, camera.fy, camera.cx, camera.cy].iter().chain(z.iter()).all(|v| v.is_finite())
 }
 
 /// The split of a linearization over threads ([`Problem::partition`]):

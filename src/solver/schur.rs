@@ -532,6 +532,8 @@ impl Schur {
             inner,
             cinv,
             e_start,
+            pair_ptr,
+            s_start,
             s,
             rhs,
             scratch,
@@ -540,6 +542,19 @@ impl Schur {
             preconditioner,
             ..
         } = self;
+        let pattern = Points {
+            points,
+            kept_ptr,
+            kept,
+            column,
+            dims,
+            reduced,
+            e_start,
+            pair_ptr,
+            s_start,
+            full_cols,
+            diagonal_only: false,
+        };
         let e = &mut scratch[0].e;
         for v in 0..dims.len() {
             if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
@@ -547,7 +562,6 @@ impl Schur {
             }
         }
         let col = |v: usize| column[v].unwrap_or(0);
-        let rcol = |v: usize| reduced.column[v].unwrap_or(0);
         let point_rhs = |x: &[f64], p: usize| {
             let c = col(p);
             [x[c], x[c + 1], x[c + 2]]
@@ -557,19 +571,11 @@ impl Schur {
         // b_c − E (C⁻¹ b_p).
         for (i, &p) in points.iter().enumerate() {
             let w = times(&cinv[i], &point_rhs(x, p));
-            for slot in kept_ptr[i]..kept_ptr[i + 1] {
-                let a = kept[slot];
-                let (d, ca) = (dims[a], rcol(a));
-                let e = &mut e[..3 * d];
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, (&mut *e, d, 0));
-                for r in 0..d {
-                    rhs[ca + r] -= e[r] * w[0] + e[d + r] * w[1] + e[2 * d + r] * w[2];
-                }
-            }
+            let t = pattern.gather_point(values, i, e);
+            pattern.sub_e_times(i, (e, t), w, rhs);
         }
         let xc = if *iterative {
-            let product =
-                Product { values, points, kept_ptr, kept, column, dims, full_cols, reduced, cinv, e_start, b: s };
+            let product = Product { pattern, values, cinv, b: s };
             conjugate_gradients(&product, diagonal_blocks, preconditioner, rhs, e)
         } else {
             inner.last(s).and_then(|mut c| c.solve(rhs))
@@ -577,18 +583,11 @@ impl Schur {
         let Some(xc) = xc else { return false };
         // x_p = C⁻¹ (b_p − Eᵀ x_c), before x_c overwrites the cameras' b.
         for (i, &p) in points.iter().enumerate() {
-            let mut t = point_rhs(x, p);
-            for slot in kept_ptr[i]..kept_ptr[i + 1] {
-                let a = kept[slot];
-                let (d, ca) = (dims[a], rcol(a));
-                let e = &mut e[..3 * d];
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, (&mut *e, d, 0));
-                for (k, out) in t.iter_mut().enumerate() {
-                    *out -= (0..d).map(|r| e[k * d + r] * xc[ca + r]).sum::<f64>();
-                }
-            }
+            let mut t_p = point_rhs(x, p);
+            let t = pattern.gather_point(values, i, e);
+            pattern.add_et_times(i, (e, t), &xc, -1.0, &mut t_p);
             let c = col(p);
-            x[c..c + 3].copy_from_slice(&times(&cinv[i], &t));
+            x[c..c + 3].copy_from_slice(&times(&cinv[i], &t_p));
         }
         for v in 0..dims.len() {
             if let (Some(cf), Some(cr)) = (column[v], reduced.column[v]) {
@@ -600,6 +599,49 @@ impl Schur {
 }
 
 impl Points<'_> {
+    /// E_i = H[kept, p] of point i (t x 3, column-major, t the rows of its
+    /// neighbours) into `e`, from whichever triangle holds each block;
+    /// returns t.
+    fn gather_point(&self, values: &[f64], i: usize, e: &mut [f64]) -> usize {
+        let (p, base) = (self.points[i], self.kept_ptr[i]);
+        let list = &self.kept[base..self.kept_ptr[i + 1]];
+        let t = list.iter().map(|&a| self.dims[a]).sum();
+        let col = |v: usize| self.column[v].unwrap_or(0);
+        let mut o = 0;
+        for (k, &a) in list.iter().enumerate() {
+            let (d, start) = (self.dims[a], self.e_start[base + k] as usize);
+            gather(values, self.full_cols, (col(a), col(p)), d, start, a < p, (&mut *e, t, o));
+            o += d;
+        }
+        t
+    }
+
+    /// y −= E_i·w on the reduced rows of point i's neighbours (E_i of t
+    /// rows from [`Points::gather_point`]).
+    fn sub_e_times(&self, i: usize, (e, t): (&[f64], usize), w: [f64; 3], y: &mut [f64]) {
+        let mut o = 0;
+        for &a in &self.kept[self.kept_ptr[i]..self.kept_ptr[i + 1]] {
+            let (d, ca) = (self.dims[a], self.reduced.column[a].unwrap_or(0));
+            for r in 0..d {
+                y[ca + r] -= e[o + r] * w[0] + e[t + o + r] * w[1] + e[2 * t + o + r] * w[2];
+            }
+            o += d;
+        }
+    }
+
+    /// out += scale·E_iᵀ·x, neighbour by neighbour, x over the reduced
+    /// columns.
+    fn add_et_times(&self, i: usize, (e, t): (&[f64], usize), x: &[f64], scale: f64, out: &mut [f64; 3]) {
+        let mut o = 0;
+        for &a in &self.kept[self.kept_ptr[i]..self.kept_ptr[i + 1]] {
+            let (d, ca) = (self.dims[a], self.reduced.column[a].unwrap_or(0));
+            for (q, w) in out.iter_mut().enumerate() {
+                *w += scale * (0..d).map(|r| e[q * t + o + r] * x[ca + r]).sum::<f64>();
+            }
+            o += d;
+        }
+    }
+
     /// S −= E_i C_i⁻¹ E_iᵀ into `s` for the points i in `range`, with their
     /// C⁻¹ into `cinv` and their blocks' diagonals into `point_diagonal`
     /// (both from the range's start); false when a point's block is not
@@ -620,7 +662,7 @@ impl Points<'_> {
             column,
             dims,
             reduced,
-            e_start,
+            e_start: _,
             pair_ptr,
             s_start,
             full_cols,
@@ -647,14 +689,9 @@ impl Points<'_> {
             for (k, &a) in list.iter().enumerate() {
                 offsets[k + 1] = offsets[k] + dims[a];
             }
-            let t = offsets[m];
-            // E = H[kept, p] (t x 3, column-major), from whichever triangle
-            // holds each block; F = E·C⁻¹.
+            // E (t x 3, column-major); F = E·C⁻¹.
+            let t = self.gather_point(values, i, e);
             let (e, f) = (&mut e[..3 * t], &mut f[..3 * t]);
-            for (k, &a) in list.iter().enumerate() {
-                let start = e_start[base + k] as usize;
-                gather(values, full_cols, (col(a), cp), dims[a], start, a < p, (e, t, offsets[k]));
-            }
             for q in 0..3 {
                 let (c0, c1, c2) = (inverse[(0, q)], inverse[(1, q)], inverse[(2, q)]);
                 for r in 0..t {
@@ -729,55 +766,26 @@ fn invert_blocks(s: &[f64], blocks: &[(usize, usize, usize)], entries: &[usize],
     true
 }
 
-/// What a product by S = B − E C⁻¹ Eᵀ reads (the fields of [`Schur`] of
-/// those names; B's entries in the reduced layout, H's in `values`).
+/// What a product by S = B − E C⁻¹ Eᵀ reads: the points' pattern, H's
+/// entries `values`, C⁻¹, and B's entries in the reduced layout.
 struct Product<'a> {
+    pattern: Points<'a>,
     values: &'a [f64],
-    points: &'a [usize],
-    kept_ptr: &'a [usize],
-    kept: &'a [usize],
-    column: &'a [Option<usize>],
-    dims: &'a [usize],
-    full_cols: &'a [usize],
-    reduced: &'a Layout,
     cinv: &'a [Mat3],
-    e_start: &'a [u32],
     b: &'a [f64],
 }
 
 impl Product<'_> {
     /// S·x; `e` scratch.
     fn times(&self, x: &[f64], e: &mut [f64]) -> Vec<f64> {
-        let Product { values, points, kept_ptr, kept, column, dims, full_cols, reduced, cinv, e_start, b } = *self;
-        let mut y = reduced.multiply(b, x);
-        let col = |v: usize| column[v].unwrap_or(0);
-        let rcol = |v: usize| reduced.column[v].unwrap_or(0);
-        for (i, &p) in points.iter().enumerate() {
-            let list = kept_ptr[i]..kept_ptr[i + 1];
-            let t: usize = kept[list.clone()].iter().map(|&a| dims[a]).sum();
-            let e = &mut e[..3 * t];
-            // E_pᵀ x, then C⁻¹ of it.
-            let (mut o, mut w) = (0, [0.0; 3]);
-            for slot in list.clone() {
-                let a = kept[slot];
-                let (d, ca) = (dims[a], rcol(a));
-                gather(values, full_cols, (col(a), col(p)), d, e_start[slot] as usize, a < p, (&mut *e, t, o));
-                for (q, wq) in w.iter_mut().enumerate() {
-                    *wq += (0..d).map(|r| e[q * t + o + r] * x[ca + r]).sum::<f64>();
-                }
-                o += d;
-            }
-            let c = &cinv[i];
+        let Product { pattern, values, cinv, b } = self;
+        let mut y = pattern.reduced.multiply(b, x);
+        for (i, c) in cinv.iter().enumerate() {
+            let t = pattern.gather_point(values, i, e);
+            let mut w = [0.0; 3];
+            pattern.add_et_times(i, (e, t), x, 1.0, &mut w);
             let w: [f64; 3] = std::array::from_fn(|k| c[(k, 0)] * w[0] + c[(k, 1)] * w[1] + c[(k, 2)] * w[2]);
-            let mut o = 0;
-            for slot in list {
-                let a = kept[slot];
-                let (d, ca) = (dims[a], rcol(a));
-                for r in 0..d {
-                    y[ca + r] -= e[o + r] * w[0] + e[t + o + r] * w[1] + e[2 * t + o + r] * w[2];
-                }
-                o += d;
-            }
+            pattern.sub_e_times(i, (e, t), w, &mut y);
         }
         y
     }
