@@ -38,7 +38,15 @@ pub(super) struct BlockCholesky {
     y: Vec<f64>,
     /// Scratch: the largest panel.
     w: Vec<f64>,
+    /// Scratch: a block's diagonal before its updates.
+    diagonal: Vec<f64>,
 }
+
+/// A pivot at most this fraction of its diagonal entry in A is taken as
+/// zero: its column is a combination of the others to within rounding
+/// (a singular matrix's pivots are the rounding errors of the others,
+/// of either sign).
+const PIVOT: f64 = 1e-13;
 
 /// The input of [`BlockCholesky::new`]: blocks of `dims` unknowns
 /// (consecutive in the caller's order), the elimination order `order` of
@@ -148,6 +156,8 @@ impl BlockCholesky {
         }
         let mut scatter = Vec::new();
         scatter.try_reserve_exact(p.row_idx.len()).ok()?;
+        // A column's rows come in runs of one block: one search per run.
+        let mut last = (usize::MAX, usize::MAX, 0);
         for c in 0..acc {
             for &r in &p.row_idx[p.col_ptr[c]..p.col_ptr[c + 1]] {
                 let r = r as usize;
@@ -161,13 +171,18 @@ impl BlockCholesky {
                 };
                 let base = if pj == pq {
                     0
+                } else if (last.0, last.1) == (pj, pq) {
+                    last.2
                 } else {
                     let list = &rows[rows_ptr[pj]..rows_ptr[pj + 1]];
-                    offset[rows_ptr[pj] + list.binary_search(&pq).ok()?]
+                    let base = offset[rows_ptr[pj] + list.binary_search(&pq).ok()?];
+                    last = (pj, pq, base);
+                    base
                 };
                 scatter.push(panel[pj] + col * height[pj] + base + row);
             }
         }
+        let widest_block = dims.iter().max().copied().unwrap_or(0);
         let mut l = Vec::new();
         l.try_reserve_exact(len).ok()?;
         l.resize(len, 0.0);
@@ -187,6 +202,7 @@ impl BlockCholesky {
             at: vec![0; nb],
             y: vec![0.0; acc],
             w: vec![0.0; widest],
+            diagonal: vec![0.0; widest_block],
         })
     }
 
@@ -197,16 +213,35 @@ impl BlockCholesky {
 
     /// Factors the matrix whose lower-triangle entries (in the pattern
     /// given to [`BlockCholesky::new`]) are `values`; false when it is not
-    /// positive definite (a pivot that is not positive and finite).
+    /// positive definite (a pivot that is not finite, or at most
+    /// [`PIVOT`] times its diagonal entry).
     pub fn factor(&mut self, values: &[f64]) -> bool {
-        let BlockCholesky { dims, rows_ptr, rows, offset, panel, height, users_ptr, users, scatter, l, at, w, .. } =
-            self;
+        let BlockCholesky {
+            dims,
+            rows_ptr,
+            rows,
+            offset,
+            panel,
+            height,
+            users_ptr,
+            users,
+            scatter,
+            l,
+            at,
+            w,
+            diagonal,
+            ..
+        } = self;
         l.fill(0.0);
         for (&s, &v) in scatter.iter().zip(values) {
             l[s] += v;
         }
         for j in 0..dims.len() {
             let (dj, hj, pj) = (dims[j], height[j], panel[j]);
+            // A's diagonal, against which a pivot's cancellation is judged.
+            for (c, d) in diagonal[..dj].iter_mut().enumerate() {
+                *d = l[pj + c * hj + c];
+            }
             at[j] = 0;
             for i in rows_ptr[j]..rows_ptr[j + 1] {
                 at[rows[i]] = offset[i];
@@ -227,17 +262,11 @@ impl BlockCholesky {
                 if !direct {
                     out.fill(0.0);
                 }
-                for c in 0..dj {
-                    let o = &mut out[c * ld..c * ld + m];
-                    for t in 0..dk {
-                        let col = &src[t * hk + row_j..t * hk + hk];
-                        let f = col[c];
-                        if direct {
-                            o.iter_mut().zip(col).for_each(|(o, &v)| *o -= v * f);
-                        } else {
-                            o.iter_mut().zip(col).for_each(|(o, &v)| *o += v * f);
-                        }
-                    }
+                let sign = if direct { -1.0 } else { 1.0 };
+                match dk {
+                    6 => update::<6>(out, ld, src, hk, row_j, dj, sign),
+                    3 => update::<3>(out, ld, src, hk, row_j, dj, sign),
+                    _ => update_any(out, ld, src, hk, row_j, dk, dj, sign),
                 }
                 if direct {
                     continue;
@@ -259,7 +288,7 @@ impl BlockCholesky {
                 for t in 0..c {
                     pivot -= target[t * hj + c] * target[t * hj + c];
                 }
-                if !(pivot > 0.0 && pivot.is_finite()) {
+                if !(pivot > PIVOT * diagonal[c] && pivot.is_finite()) {
                     return false;
                 }
                 let pivot = pivot.sqrt();
@@ -309,11 +338,17 @@ impl BlockCholesky {
             }
             let m = hj - dj;
             let w = &mut w[..m];
-            w.fill(0.0);
-            for c in 0..dj {
-                let f = y[yj + c];
-                for (o, &v) in w.iter_mut().zip(&lj[c * hj + dj..c * hj + hj]) {
-                    *o += v * f;
+            match dj {
+                6 => below::<6>(w, lj, hj, &y[yj..yj + 6]),
+                3 => below::<3>(w, lj, hj, &y[yj..yj + 3]),
+                _ => {
+                    w.fill(0.0);
+                    for c in 0..dj {
+                        let f = y[yj + c];
+                        for (o, &v) in w.iter_mut().zip(&lj[c * hj + dj..c * hj + hj]) {
+                            *o += v * f;
+                        }
+                    }
                 }
             }
             for i in rows_ptr[j]..rows_ptr[j + 1] {
@@ -333,9 +368,15 @@ impl BlockCholesky {
                 let (q, o) = (rows[i], offset[i] - dj);
                 w[o..o + dims[q]].copy_from_slice(&y[ys[q]..ys[q] + dims[q]]);
             }
-            for c in 0..dj {
-                let below: f64 = w.iter().zip(&lj[c * hj + dj..c * hj + hj]).map(|(a, b)| a * b).sum();
-                y[yj + c] -= below;
+            match dj {
+                6 => transposed::<6>(&mut y[yj..yj + 6], lj, hj, w),
+                3 => transposed::<3>(&mut y[yj..yj + 3], lj, hj, w),
+                _ => {
+                    for c in 0..dj {
+                        let below: f64 = w.iter().zip(&lj[c * hj + dj..c * hj + hj]).map(|(a, b)| a * b).sum();
+                        y[yj + c] -= below;
+                    }
+                }
             }
             for c in (0..dj).rev() {
                 let mut v = y[yj + c];
@@ -347,6 +388,66 @@ impl BlockCholesky {
         }
         for j in 0..dims.len() {
             x[first[j]..first[j] + dims[j]].copy_from_slice(&y[ys[j]..ys[j] + dims[j]]);
+        }
+    }
+}
+
+/// `out[:, c] += sign · L_k[row_j.., :] · L_k[row_j + c, :]ᵀ` for the dj
+/// columns c of one update, `L_k` the hk x DK panel `src`: the DK columns'
+/// products summed in registers, one pass over each output column.
+fn update<const DK: usize>(out: &mut [f64], ld: usize, src: &[f64], hk: usize, row_j: usize, dj: usize, sign: f64) {
+    let m = hk - row_j;
+    let cols: [&[f64]; DK] = std::array::from_fn(|t| &src[t * hk + row_j..t * hk + hk]);
+    for c in 0..dj {
+        let f: [f64; DK] = std::array::from_fn(|t| sign * cols[t][c]);
+        let o = &mut out[c * ld..c * ld + m];
+        for (r, o) in o.iter_mut().enumerate() {
+            let mut s = 0.0;
+            for t in 0..DK {
+                s += cols[t][r] * f[t];
+            }
+            *o += s;
+        }
+    }
+}
+
+/// `w = L_j[below the diagonal block, :] · y`, `L_j` the hj x D panel `lj`.
+fn below<const D: usize>(w: &mut [f64], lj: &[f64], hj: usize, y: &[f64]) {
+    let cols: [&[f64]; D] = std::array::from_fn(|c| &lj[c * hj + D..c * hj + hj]);
+    for (r, o) in w.iter_mut().enumerate() {
+        let mut s = 0.0;
+        for c in 0..D {
+            s += cols[c][r] * y[c];
+        }
+        *o = s;
+    }
+}
+
+/// `y −= L_j[below the diagonal block, :]ᵀ · w`, `L_j` the hj x D panel
+/// `lj`: one pass over the rows, D sums side by side.
+fn transposed<const D: usize>(y: &mut [f64], lj: &[f64], hj: usize, w: &[f64]) {
+    let cols: [&[f64]; D] = std::array::from_fn(|c| &lj[c * hj + D..c * hj + hj]);
+    let mut sums = [0.0; D];
+    for (r, &v) in w.iter().enumerate() {
+        for c in 0..D {
+            sums[c] += cols[c][r] * v;
+        }
+    }
+    for (y, s) in y.iter_mut().zip(sums) {
+        *y -= s;
+    }
+}
+
+/// [`update`] for a panel of any width.
+#[allow(clippy::too_many_arguments)]
+fn update_any(out: &mut [f64], ld: usize, src: &[f64], hk: usize, row_j: usize, dk: usize, dj: usize, sign: f64) {
+    let m = hk - row_j;
+    for c in 0..dj {
+        let o = &mut out[c * ld..c * ld + m];
+        for t in 0..dk {
+            let col = &src[t * hk + row_j..t * hk + hk];
+            let f = sign * col[c];
+            o.iter_mut().zip(col).for_each(|(o, &v)| *o += v * f);
         }
     }
 }
@@ -386,6 +487,11 @@ mod tests {
 
     fn case(rng: &mut Rng, nb: usize) -> Case {
         let dims: Vec<usize> = (0..nb).map(|_| [1, 2, 3, 6][rng.below(4)]).collect();
+        case_of(rng, dims)
+    }
+
+    fn case_of(rng: &mut Rng, dims: Vec<usize>) -> Case {
+        let nb = dims.len();
         let mut neighbours: Vec<Vec<usize>> = (0..nb).map(|b| vec![b]).collect();
         for b in 1..nb {
             // A chain keeps it connected; random chords make fill.
@@ -496,5 +602,45 @@ mod tests {
         values[c.col_ptr[0]] = 1e-9;
         assert!(!f.factor(&values));
         assert!(f.factor(&c.values));
+    }
+
+    /// A weighted graph Laplacian ⊗ I₆ on the case's graph (singular: each
+    /// component of a constant vector is in its kernel), whatever the sign
+    /// its last pivot's rounding takes; and the same plus 10⁻⁶·I, factored.
+    #[test]
+    fn refuses_a_singular_matrix() {
+        let mut rng = Rng(11);
+        for nb in [2, 5, 17, 40] {
+            let mut c = case_of(&mut rng, vec![6; nb]);
+            let n = 6 * nb;
+            let mut dense = DMatrix::<f64>::zeros(n, n);
+            for a in 0..nb {
+                for &b in &c.block_rows[c.block_ptr[a]..c.block_ptr[a + 1]] {
+                    if b == a {
+                        continue;
+                    }
+                    let w = 0.1 + 10.0 * rng.next();
+                    for i in 0..6 {
+                        let (p, q) = (6 * a + i, 6 * b + i);
+                        dense[(p, p)] += w;
+                        dense[(q, q)] += w;
+                        dense[(p, q)] -= w;
+                        dense[(q, p)] -= w;
+                    }
+                }
+            }
+            let order: Vec<usize> = (0..nb).collect();
+            let mut f = factor(&c, &order);
+            for shift in [0.0, 1e-6] {
+                let mut k = 0;
+                for col in 0..n {
+                    for &r in &c.row_idx[c.col_ptr[col]..c.col_ptr[col + 1]] {
+                        c.values[k] = dense[(r as usize, col)] + if r as usize == col { shift } else { 0.0 };
+                        k += 1;
+                    }
+                }
+                assert_eq!(f.factor(&c.values), shift > 0.0, "{nb} blocks, shift {shift}");
+            }
+        }
     }
 }

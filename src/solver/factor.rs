@@ -158,6 +158,10 @@ impl Residual for Between {
         let (r, ji, jj) = factors::between(pose(x, self.from), pose(x, self.to), &self.z, increment);
         Some((r, [ji, jj, Mat6::zeros()]))
     }
+    fn linearize_into(&self, x: &[Variable], increment: Increment, out: &mut Linear) -> bool {
+        (out.0, out.1[0], out.1[1]) = factors::between(pose(x, self.from), pose(x, self.to), &self.z, increment);
+        true
+    }
 }
 
 /// A pose prior `r = log(Z⁻¹·X)` ([`factors::prior`]).

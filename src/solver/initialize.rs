@@ -62,6 +62,12 @@ fn edges(p: &Problem) -> Option<Vec<Edge<'_>>> {
 /// (the residual's translation is `(RᵢR_z)ᵀ(tⱼ − tᵢ − Rᵢt_z)` to first
 /// order). Priors `log(Z⁻¹X)` enter as edges from a fixed Z.
 pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
+    chordal(p, None)
+}
+
+/// [`initialize`], leaving its fill-reducing ordering to `then`, the
+/// problem's layout ([`Layout::adopt_ordering`]).
+pub(super) fn chordal(p: &Problem, then: Option<&Layout>) -> Option<Vec<Variable>> {
     let edges = edges(p)?;
     let n = p.values.len();
     let pose = |k: usize| match &p.values[k] {
@@ -120,6 +126,9 @@ pub fn initialize(p: &Problem) -> Option<Vec<Variable>> {
     }
     // One symbolic analysis for the two systems, which share a pattern.
     let mut solver = Solver::new(&layout, &[])?;
+    if let Some(then) = then {
+        then.adopt_ordering(&layout);
+    }
     let rows = {
         let mut chol = solver.factor(&h)?;
         [chol.solve(&b[0])?, chol.solve(&b[1])?, chol.solve(&b[2])?]

@@ -19,6 +19,7 @@ use faer::sparse::linalg::{SupernodalThreshold, amd};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Par, Side};
 use nalgebra::DMatrix;
+use std::sync::OnceLock;
 
 /// Systems below this many unknowns are factored by variable blocks (one
 /// dense panel per variable's block column), above it by faer's
@@ -59,6 +60,8 @@ pub(super) struct Layout {
     /// The pattern of the lower triangle of H by blocks, over the indices
     /// of `free`: the graph a fill-reducing ordering works on.
     blocks: SymbolicSparseColMat<usize>,
+    /// Its fill-reducing ordering, once computed ([`Layout::block_ordering`]).
+    order: OnceLock<Vec<usize>>,
 }
 
 impl Layout {
@@ -151,7 +154,21 @@ impl Layout {
         }
         let blocks = SymbolicSparseColMat::new_checked(free.len(), free.len(), block_ptr, None, block_rows);
         let neighbours = flat;
-        Layout { column, dims, dim, col_ptr, row_idx, diag, offsets, nb_ptr, neighbours, starts, free, blocks }
+        let order = OnceLock::new();
+        Layout { column, dims, dim, col_ptr, row_idx, diag, offsets, nb_ptr, neighbours, starts, free, blocks, order }
+    }
+
+    /// Takes `other`'s block ordering when it has one and the same free
+    /// variables joined the same way (the chordal start's layout of a pose
+    /// graph and the problem's: one AMD for both).
+    pub fn adopt_ordering(&self, other: &Layout) {
+        if let Some(order) = other.order.get()
+            && self.free == other.free
+            && self.blocks.col_ptr() == other.blocks.col_ptr()
+            && self.blocks.row_idx() == other.blocks.row_idx()
+        {
+            let _ = self.order.set(order.clone());
+        }
     }
 
     /// Zeroed entries of H's lower triangle, and of g.
@@ -164,6 +181,9 @@ impl Layout {
     /// up to 36 times smaller than the scalar one), as indices of `free`;
     /// None when its memory cannot be had.
     fn block_ordering(&self) -> Option<Vec<usize>> {
+        if let Some(order) = self.order.get() {
+            return Some(order.clone());
+        }
         let nb = self.free.len();
         let mut bperm = vec![0; nb];
         let mut bperm_inv = vec![0; nb];
@@ -177,6 +197,7 @@ impl Layout {
             MemStack::new(&mut mem),
         )
         .ok()?;
+        let _ = self.order.set(bperm.clone());
         Some(bperm)
     }
 

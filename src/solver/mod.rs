@@ -857,9 +857,10 @@ impl Problem {
         let mut f0 = f_file;
         let mut timing = Timing::default();
         let mut initialization = Initialization::None;
+        let layout = self.layout();
         if options.initialization == Initialization::Chordal {
             let t = Instant::now();
-            if let Some(start) = initialize(self)
+            if let Some(start) = initialize::chordal(self, Some(&layout))
                 && let Some(f) = cost(&self.factors, &start, options.robust).filter(|f| f.is_finite())
             {
                 (x, f0) = (start, f);
@@ -880,7 +881,6 @@ impl Problem {
             initialization,
             rank_deficient: false,
         };
-        let layout = self.layout();
         summary.unknowns = layout.dim;
         if layout.dim == 0 || self.factors.is_empty() {
             summary.stop = Stop::NothingToDo;
