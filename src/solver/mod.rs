@@ -94,8 +94,6 @@ impl Robust {
     /// The kernel with a width of 0 replaced by the factor's own for a
     /// residual of `dim` rows.
     pub fn for_dimension(self, dim: usize) -> Robust {
-        /// χ²'s 95 % quantiles for 1 to 6 degrees of freedom.
-        const CHI2_95: [f64; 6] = [3.841459, 5.991465, 7.814728, 9.487729, 11.070498, 12.591587];
         let auto = |d: f64| if d == 0.0 { CHI2_95[dim.clamp(1, 6) - 1].sqrt() } else { d };
         match self {
             Robust::None => Robust::None,
@@ -104,6 +102,9 @@ impl Robust {
         }
     }
 }
+
+/// χ²'s 95 % quantiles for 1 to 6 degrees of freedom.
+const CHI2_95: [f64; 6] = [3.841459, 5.991465, 7.814728, 9.487729, 11.070498, 12.591587];
 
 /// How a step is found from the linearization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -476,6 +477,11 @@ impl Factor {
     fn kernel(&self, default: Robust) -> Robust {
         self.robust.unwrap_or(default).for_dimension(self.residual.dim())
     }
+
+    /// ½ρ(rᵀΩr), the factor's cost at the residual `r`.
+    fn cost(&self, r: &Vec6, default: Robust) -> f64 {
+        0.5 * self.kernel(default).rho(r.dot(&(*self.information * r))).0
+    }
 }
 
 /// A factor's information: finite (else NonFinite), symmetric positive
@@ -809,14 +815,16 @@ impl Problem {
         }
     }
 
-    fn check(&self, options: &Options) -> Result<(), ProblemError> {
+    fn check(&self, options: &Options) -> Result<f64, ProblemError> {
         if !options.is_valid() {
             return Err(ProblemError::InvalidOption);
         }
-        if let Some(k) = self.factors.iter().position(|f| f.residual.residual(&self.values).is_none()) {
-            return Err(ProblemError::BehindCamera(k));
+        let mut f = 0.0;
+        for (k, factor) in self.factors.iter().enumerate() {
+            let r = factor.residual.residual(&self.values).ok_or(ProblemError::BehindCamera(k))?;
+            f += factor.cost(&r, options.robust);
         }
-        self.check_gauge()
+        self.check_gauge().map(|()| f)
     }
 
     /// Minimizes the cost over the free variables, in place.
@@ -851,14 +859,13 @@ impl Problem {
         on_iteration: &mut dyn FnMut(&Iteration) -> bool,
     ) -> Result<Summary, ProblemError> {
         let start = Instant::now();
-        self.check(options)?;
-        let f_file = self.cost(options.robust).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
+        let f_file = Some(self.check(options)?).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
         let mut x = self.values.clone();
         let mut f0 = f_file;
         let mut timing = Timing::default();
         let mut initialization = Initialization::None;
         let layout = self.layout();
-        if options.initialization == Initialization::Chordal {
+        if options.initialization == Initialization::Chordal && !initialize::rotations_agree(self) {
             let t = Instant::now();
             if let Some(start) = initialize::chordal(self, Some(&layout))
                 && let Some(f) = cost(&self.factors, &start, options.robust).filter(|f| f.is_finite())
@@ -1049,8 +1056,10 @@ impl Problem {
                 seconds: start.elapsed().as_secs_f64(),
             };
             summary.iterations.push(it);
-            let x_norm = norm_of(&backup);
-            let small_step = step_norm <= options.step_tolerance * (x_norm + options.step_tolerance);
+            let tol = options.step_tolerance;
+            // ‖x‖ only where the step is below tol·(a bound of ‖x‖ + tol).
+            let small_step =
+                step_norm <= tol * (norm_bound(&backup) + tol) && step_norm <= tol * (norm_of(&backup) + tol);
             let within_tolerance = (f - f_new).abs() <= options.cost_tolerance * f.max(f64::MIN_POSITIVE);
             if accepted {
                 newton = full;
@@ -1311,8 +1320,7 @@ impl Problem {
 fn cost(factors: &[Factor], x: &[Variable], robust: Robust) -> Option<f64> {
     let mut sum = 0.0;
     for f in factors {
-        let r = f.residual.residual(x)?;
-        sum += 0.5 * f.kernel(robust).rho(r.dot(&(*f.information * r))).0;
+        sum += f.cost(&f.residual.residual(x)?, robust);
     }
     Some(sum)
 }
@@ -1418,6 +1426,21 @@ fn cauchy(layout: &Layout, a: &[f64], d: &[f64], mu: f64, g: &[f64]) -> Vec<f64>
     let ghg = dot(&hg, g) - mu * weighted_square(d, g);
     let alpha = if ghg > 0.0 { dot(g, g) / ghg } else { 1.0 };
     g.iter().map(|v| -alpha * v).collect()
+}
+
+/// An upper bound of [`norm_of`]: ‖log X‖² ≤ π² + (π/2)²‖t‖² (|ω| ≤ π,
+/// and ‖V⁻¹(ω)‖ ≤ π/2, reached at θ = π).
+fn norm_bound(x: &[Variable]) -> f64 {
+    const PI2: f64 = std::f64::consts::PI * std::f64::consts::PI;
+    x.iter()
+        .map(|v| match v {
+            Variable::Pose(p) => PI2 + 0.25 * PI2 * p.t.norm_squared(),
+            Variable::Point(p) => p.norm_squared(),
+            Variable::Vector(v) => v.as_slice().iter().map(|e| e * e).sum(),
+        })
+        .sum::<f64>()
+        .sqrt()
+        * (1.0 + 1e-12)
 }
 
 /// ‖x‖ of the stacked logs of poses and points.
