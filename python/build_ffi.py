@@ -1,5 +1,8 @@
 """cffi builder for rigid._ffi: the C declarations come from include/rigid.h.
 
+The crate is found beside python/ in the repository, or in crate/ inside an
+sdist (setup.py copies it there), so that an sdist builds on its own.
+
 The header is the one source of truth. At build time it is run through the C
 preprocessor (as C99, without its #include lines and compiler macros, so
 `rigid_status` is the int32_t typedef and `RIGID_MUST_USE` is empty); its
@@ -19,7 +22,9 @@ from pathlib import Path
 from cffi import FFI
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
+# The crate: the repository around python/, or the copy an sdist carries
+# in crate/ (setup.py's sdist command puts it there).
+ROOT = HERE / "crate" if (HERE / "crate" / "Cargo.toml").is_file() else HERE.parent
 HEADER = ROOT / "include" / "rigid.h"
 
 

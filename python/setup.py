@@ -6,6 +6,7 @@ import sys
 
 from setuptools import setup
 from setuptools.command.build_ext import build_ext
+from setuptools.command.sdist import sdist
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import build_ffi  # noqa: E402
@@ -31,6 +32,26 @@ class CargoBuildExt(build_ext):
         super().run()
 
 
+# What cargo needs to build the library, copied into an sdist's crate/.
+CRATE_FILES = ["Cargo.toml", "Cargo.lock", "build.rs", "LICENSE", "include/rigid.h", "benches/core.rs"]
+CRATE_TREES = ["src"]
+
+
+class CrateSdist(sdist):
+    """An sdist that builds alone: the Rust crate (sources, lock file, header)
+    in crate/, where build_ffi.py looks first."""
+
+    def make_release_tree(self, base_dir, files):
+        super().make_release_tree(base_dir, files)
+        root = build_ffi.ROOT
+        dest = os.path.join(base_dir, "crate")
+        for name in CRATE_FILES:
+            os.makedirs(os.path.dirname(os.path.join(dest, name)), exist_ok=True)
+            shutil.copy2(root / name, os.path.join(dest, name))
+        for tree in CRATE_TREES:
+            shutil.copytree(root / tree, os.path.join(dest, tree))
+
+
 def cargo_version() -> str:
     """The crate's version (Cargo.toml's `version`, the project's one source)."""
     import re
@@ -39,4 +60,4 @@ def cargo_version() -> str:
     return re.search(r'^version = "([^"]+)"', text, re.M).group(1)
 
 
-setup(version=cargo_version(), cffi_modules=["build_ffi.py:ffibuilder"], cmdclass={"build_ext": CargoBuildExt})
+setup(version=cargo_version(), cffi_modules=["build_ffi.py:ffibuilder"], cmdclass={"build_ext": CargoBuildExt, "sdist": CrateSdist})

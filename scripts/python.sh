@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# The Python package (python/): `pip wheel` and `pip install ./python` in a
-# fresh virtual environment (cargo builds librigid.a inside the build), then
-# the pytest + hypothesis suite against the installed package, beside scipy
-# and pytransform3d (python/requirements-test.txt).
+# The Python package (python/) in a fresh virtual environment: an sdist of
+# python/ (setup.py copies the Rust crate into it), unpacked outside the
+# repository and built into a wheel there (cargo builds librigid.a inside
+# the build), the wheel's contents and platform tag checked (auditwheel),
+# the wheel installed, then the pytest + hypothesis suite against it,
+# beside scipy and pytransform3d (python/requirements-test.txt).
 #
 #   scripts/python.sh
 set -euo pipefail
@@ -11,11 +13,23 @@ source scripts/lib/packages.sh
 ensure_packages python3 python3-venv python3-dev
 export RIGID_CARGO_TARGET_DIR="${RIGID_CARGO_TARGET_DIR:-$PWD/target}"
 venv=build/python-venv
-rm -rf "$venv" build/python-wheel
+rm -rf "$venv" build/python-wheel build/python-sdist
 python3 -m venv "$venv"
 pip=("$venv/bin/pip" install -q --disable-pip-version-check)
-"$venv/bin/pip" wheel -q --disable-pip-version-check --no-deps -w build/python-wheel ./python
-wheel="$(ls build/python-wheel/rigid-*.whl)"
+"${pip[@]}" build auditwheel patchelf
+"$venv/bin/python" -m build -q --sdist -o build/python-sdist python > /dev/null
+sdist="$(ls build/python-sdist/rigid-*.tar.gz)"
+unpacked="$(mktemp -d)"
+trap 'rm -rf "$unpacked"' EXIT
+tar -xzf "$sdist" -C "$unpacked"
+"$venv/bin/pip" wheel -q --disable-pip-version-check --no-deps -w build/python-wheel "$unpacked"/rigid-*/
+raw="$(ls build/python-wheel/rigid-*.whl)"
+# The manylinux tag the wheel satisfies (it links only glibc: librigid.a is
+# inside the extension), given to it by auditwheel.
+"$venv/bin/auditwheel" show "$raw" | tee build/python-wheel/auditwheel.txt
+plat="$(grep -o 'manylinux_[0-9]*_[0-9]*_x86_64' build/python-wheel/auditwheel.txt | head -1)"
+PATH="$PWD/$venv/bin:$PATH" "$venv/bin/auditwheel" repair --plat "$plat" -w build/python-wheel/repaired "$raw"
+wheel="$(ls build/python-wheel/repaired/rigid-*.whl)"
 python3 - "$wheel" <<'PY'
 import sys, zipfile
 names = zipfile.ZipFile(sys.argv[1]).namelist()
@@ -23,7 +37,7 @@ assert any(n.startswith("rigid/_ffi") and n.endswith(".so") for n in names), nam
 assert "rigid/py.typed" in names and "rigid/_ffi.pyi" in names, names
 print("wheel:", sys.argv[1], len(names), "files")
 PY
-"${pip[@]}" ./python
+"${pip[@]}" "$wheel"
 "${pip[@]}" -r python/requirements-test.txt
 # From the repository root, so that `import rigid` is the installed package.
 "$venv/bin/python" -c "import rigid; print(rigid.Pose3D(1, 2, 3, 0.1, 0.2, 0.3) + rigid.Pose3D(0, 0, 1))"

@@ -108,6 +108,7 @@ class Quaternion:
     __array_ufunc__ = None
 
     def __init__(self, qr: float = 1.0, qx: float = 0.0, qy: float = 0.0, qz: float = 0.0):
+        """(qr, qx, qy, qz), finite; NonFiniteError otherwise."""
         v = (float(qr), float(qx), float(qy), float(qz))
         if not all(map(math.isfinite, v)):
             raise NonFiniteError("Quaternion", lib.RIGID_STATUS_NON_FINITE)
@@ -122,10 +123,10 @@ class Quaternion:
         q._c = c
         return q
 
-    qr = property(lambda s: s._c.qr)
-    qx = property(lambda s: s._c.qx)
-    qy = property(lambda s: s._c.qy)
-    qz = property(lambda s: s._c.qz)
+    qr = property(lambda s: s._c.qr, doc="The scalar part (MRPT `r()`).")
+    qx = property(lambda s: s._c.qx, doc="The x of the vector part (MRPT `x()`).")
+    qy = property(lambda s: s._c.qy, doc="The y of the vector part (MRPT `y()`).")
+    qz = property(lambda s: s._c.qz, doc="The z of the vector part (MRPT `z()`).")
     w, x, y, z = qr, qx, qy, qz
 
     @classmethod
@@ -230,10 +231,12 @@ class Quaternion:
         return np.array((self._c.qr, self._c.qx, self._c.qy, self._c.qz), dtype=dtype)
 
     def __iter__(self):
+        """qr, qx, qy, qz in turn."""
         c = self._c
         return iter((c.qr, c.qx, c.qy, c.qz))
 
     def __eq__(self, other):
+        """Equal entries (not the same rotation: q and −q differ)."""
         if not isinstance(other, Quaternion):
             return NotImplemented
         return tuple(self) == tuple(other)
@@ -275,6 +278,7 @@ class Pose3D:
     # -- construction ----------------------------------------------------------
     @classmethod
     def identity(cls) -> "Pose3D":
+        """The identity pose."""
         return cls()
 
     @classmethod
@@ -329,9 +333,9 @@ class Pose3D:
         return cls._wrap(out)
 
     # -- components ------------------------------------------------------------
-    x = property(lambda s: s._c.x)
-    y = property(lambda s: s._c.y)
-    z = property(lambda s: s._c.z)
+    x = property(lambda s: s._c.x, doc="The translation's x (MRPT `x()`).")
+    y = property(lambda s: s._c.y, doc="The translation's y (MRPT `y()`).")
+    z = property(lambda s: s._c.z, doc="The translation's z (MRPT `z()`).")
 
     def ypr(self):
         """MRPT `getYawPitchRoll`: (yaw, pitch, roll), pitch in [−π/2, π/2] (tutorial eq. 2.21)."""
@@ -339,12 +343,13 @@ class Pose3D:
         check("rigid_pose3d_get_yaw_pitch_roll", lib.rigid_pose3d_get_yaw_pitch_roll(_addr(self._c), y, p, r))
         return y[0], p[0], r[0]
 
-    yaw = property(lambda s: s.ypr()[0])
-    pitch = property(lambda s: s.ypr()[1])
-    roll = property(lambda s: s.ypr()[2])
+    yaw = property(lambda s: s.ypr()[0], doc="MRPT `yaw()`: the rotation about z (rad).")
+    pitch = property(lambda s: s.ypr()[1], doc="MRPT `pitch()`: the rotation about y (rad).")
+    roll = property(lambda s: s.ypr()[2], doc="MRPT `roll()`: the rotation about x (rad).")
 
     @property
     def translation(self) -> np.ndarray:
+        """The translation (x, y, z), a new array."""
         return np.array((self._c.x, self._c.y, self._c.z))
 
     @property
@@ -500,6 +505,7 @@ class Pose3D:
         return np.array((out.x, out.y, out.z))
 
     def __add__(self, other):
+        """MRPT `operator+`: this ⊕ a pose (`Pose3D`), or a point (3,) or points (N, 3) composed."""
         # The per-call hot path (module globals: cached by the interpreter).
         if other.__class__ is Pose3D:
             c = _compose(self._c, other._c)
@@ -528,6 +534,7 @@ class Pose3D:
             return NotImplemented
 
     def __sub__(self, other):
+        """MRPT `operator-`: this ⊖ a pose, `other⁻¹ ⊕ this`."""
         if isinstance(other, Pose3D):
             return self.inverse_compose(other)
         return NotImplemented
@@ -649,6 +656,7 @@ class Pose3DQuat:
 
     @classmethod
     def from_matrix(cls, m) -> "Pose3DQuat":
+        """The pose of a 4x4 homogeneous matrix [R t; 0 1] (R a rotation)."""
         a = f64(m, (4, 4), "m")
         out = _new("rigid_pose3d_quat *")
         check("rigid_pose3d_quat_from_homogeneous_matrix", lib.rigid_pose3d_quat_from_homogeneous_matrix(ptr(a), out))
@@ -659,17 +667,19 @@ class Pose3DQuat:
         """MRPT `CPose3DQuat::FromString`: "[x y z qr qx qy qz]"."""
         return cls._wrap(_parse(lib.rigid_pose3d_quat_from_string, "rigid_pose3d_quat *", text))
 
-    x = property(lambda s: s._c.x)
-    y = property(lambda s: s._c.y)
-    z = property(lambda s: s._c.z)
+    x = property(lambda s: s._c.x, doc="The translation's x (MRPT `x()`).")
+    y = property(lambda s: s._c.y, doc="The translation's y (MRPT `y()`).")
+    z = property(lambda s: s._c.z, doc="The translation's z (MRPT `z()`).")
 
     @property
     def quat(self) -> Quaternion:
+        """The unit quaternion (qr ≥ 0 not enforced: as stored)."""
         c = self._c
         return Quaternion(c.qr, c.qx, c.qy, c.qz)
 
     @property
     def translation(self) -> np.ndarray:
+        """The translation (x, y, z), a new array."""
         return np.array((self._c.x, self._c.y, self._c.z))
 
     def as_vector(self) -> np.ndarray:
@@ -678,6 +688,7 @@ class Pose3DQuat:
         return np.array((c.x, c.y, c.z, c.qr, c.qx, c.qy, c.qz))
 
     def as_matrix(self) -> np.ndarray:
+        """MRPT `getHomogeneousMatrix`: the 4x4 [R t; 0 1]."""
         out = _mat(4)
         check("rigid_pose3d_quat_get_homogeneous_matrix",
               lib.rigid_pose3d_quat_get_homogeneous_matrix(self._c, ptr(out)))
@@ -706,12 +717,14 @@ class Pose3DQuat:
         return self._wrap(out), ja, jb
 
     def inverse_compose(self, other: "Pose3DQuat") -> "Pose3DQuat":
+        """MRPT `inverseComposeFrom`: `other⁻¹ ⊕ this`."""
         out = _new("rigid_pose3d_quat *")
         check("rigid_pose3d_quat_inverse_compose_from",
               lib.rigid_pose3d_quat_inverse_compose_from(self._c, other._c, out))
         return self._wrap(out)
 
     def inverse(self) -> "Pose3DQuat":
+        """MRPT `inverse`: the inverse pose."""
         out = _new("rigid_pose3d_quat *")
         check("rigid_pose3d_quat_inverse", lib.rigid_pose3d_quat_inverse(self._c, out))
         return self._wrap(out)
@@ -735,6 +748,7 @@ class Pose3DQuat:
         return (g, jp, jx) if jacobians else g
 
     def compose_points(self, points, out=None) -> np.ndarray:
+        """MRPT `composePoint` over an (N, 3) array; into `out` (N, 3) float64 when given."""
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_quat_compose_points", lib.rigid_pose3d_quat_compose_points(
@@ -742,6 +756,7 @@ class Pose3DQuat:
         return dst
 
     def __add__(self, other):
+        """MRPT `operator+`: this ⊕ a pose, or a point (3,) or points (N, 3) composed."""
         if isinstance(other, Pose3DQuat):
             return self.compose(other)
         if isinstance(other, Pose3D):
@@ -756,27 +771,32 @@ class Pose3DQuat:
             return NotImplemented
 
     def __sub__(self, other):
+        """MRPT `operator-`: this ⊖ a pose, `other⁻¹ ⊕ this`."""
         if isinstance(other, Pose3DQuat):
             return self.inverse_compose(other)
         return NotImplemented
 
     def __neg__(self):
+        """The inverse pose."""
         return self.inverse()
 
     # `a @ b` is `a + b`: composition, as for the 4x4 matrices.
     __matmul__ = __add__
 
     def distance_to(self, other: "Pose3DQuat") -> float:
+        """MRPT `distanceTo`: the Euclidean distance between the translations."""
         out = _new("double *")
         check("rigid_pose3d_quat_distance_to", lib.rigid_pose3d_quat_distance_to(self._c, other._c, out))
         return out[0]
 
     def norm(self) -> float:
+        """MRPT `norm`: the translation's length."""
         out = _new("double *")
         check("rigid_pose3d_quat_norm", lib.rigid_pose3d_quat_norm(self._c, out))
         return out[0]
 
     def allclose(self, other: "Pose3DQuat", tol: float = 1e-9) -> bool:
+        """Whether the two poses agree within `tol` entrywise (translation and quaternion)."""
         out = _new("int32_t *")
         check("rigid_pose3d_quat_equal", lib.rigid_pose3d_quat_equal(self._c, other._c, tol, out))
         return bool(out[0])
@@ -828,6 +848,7 @@ class Pinhole:
     __array_ufunc__ = None
 
     def __init__(self, fx: float, fy: float, cx: float, cy: float):
+        """fx, fy, cx, cy in pixels, finite, fx and fy positive; an error otherwise."""
         v = (float(fx), float(fy), float(cx), float(cy))
         if not all(map(math.isfinite, v)):
             raise NonFiniteError("Pinhole", lib.RIGID_STATUS_NON_FINITE)
@@ -1006,6 +1027,8 @@ class PoseArray:
     __array_ufunc__ = None
 
     def __init__(self, poses=()):
+        """A copy of `poses`: a PoseArray, a POSE3D_DTYPE array, (N, 4, 4) matrices,
+        (N, 7) x y z qr qx qy qz rows, or a sequence of `Pose3D`."""
         if isinstance(poses, PoseArray):
             a = poses._a.copy()
         elif isinstance(poses, np.ndarray) and poses.dtype == POSE3D_DTYPE:
@@ -1027,10 +1050,12 @@ class PoseArray:
 
     @classmethod
     def from_matrices(cls, m) -> "PoseArray":
+        """From an (N, 4, 4) array of homogeneous matrices."""
         return cls(np.asarray(m, dtype=F64).reshape(-1, 4, 4))
 
     @classmethod
     def from_xyzq(cls, v) -> "PoseArray":
+        """From an (N, 7) array of x, y, z, qr, qx, qy, qz."""
         return cls(np.asarray(v, dtype=F64).reshape(-1, 7))
 
     @property
@@ -1039,20 +1064,25 @@ class PoseArray:
         return self._a
 
     def as_matrices(self) -> np.ndarray:
+        """The (N, 4, 4) homogeneous matrices."""
         return poses_to_matrices(self._a)
 
     def as_xyzq(self) -> np.ndarray:
+        """The (N, 7) x, y, z, qr, qx, qy, qz (qr ≥ 0)."""
         return poses_to_xyzq(self._a)
 
     def __len__(self):
+        """The number of poses."""
         return self._a.shape[0]
 
     def __getitem__(self, k):
+        """A pose (an integer) or a PoseArray (a slice or an index array)."""
         if isinstance(k, (int, np.integer)):
             return _pose_record(self._a, int(k))
         return PoseArray(self._a[k])
 
     def __iter__(self):
+        """Each pose, as a `Pose3D`."""
         return (_pose_record(self._a, k) for k in range(len(self)))
 
     def compose(self, other) -> "PoseArray":
@@ -1100,6 +1130,8 @@ class PoseInterpolator:
     roll). Queries never allocate in C; `interpolate` takes one time or an array."""
 
     def __init__(self, times, poses, method: str = "linear2neig", max_dt: float = 0.0):
+        """`times` finite and strictly increasing, `poses` as many; `method` one of
+        INTERPOLATION_METHODS (MRPT's), `max_dt` MRPT's maximum gap (0: none)."""
         t = np.asarray(times, dtype=F64)
         if t.ndim != 1:
             raise ValueError("times: expected a 1-D array")
@@ -1135,6 +1167,7 @@ class PoseInterpolator:
         return self._path
 
     def __len__(self):
+        """The number of stored poses."""
         return self._path.shape[0]
 
     def interpolate(self, t, method: str = None):

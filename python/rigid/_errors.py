@@ -13,6 +13,7 @@ class RigidError(ValueError):
     status = -1
 
     def __init__(self, function: str, status: int):
+        """The error of `function`, which returned `status`."""
         self.function = function
         self.message = ffi.string(lib.rigid_status_str(status)).decode()
         super().__init__(f"{function}: {self.message}")

@@ -46,6 +46,7 @@ class Point3DPDFGaussian:
     __array_ufunc__ = None
 
     def __init__(self, mean, cov):
+        """`mean` (3,) and `cov` 3x3, finite; NonFiniteError otherwise."""
         m, c = f64(mean, (3,), "mean"), f64(cov, (3, 3), "cov")
         if not (np.all(np.isfinite(m)) and np.all(np.isfinite(c))):
             raise NonFiniteError("Point3DPDFGaussian", lib.RIGID_STATUS_NON_FINITE)
@@ -61,11 +62,13 @@ class Point3DPDFGaussian:
 
     @property
     def mean(self) -> np.ndarray:
+        """The mean (3,), a new array."""
         m = self._c.mean
         return np.array((m.x, m.y, m.z))
 
     @property
     def cov(self) -> np.ndarray:
+        """The 3x3 covariance, a new array."""
         return _read(self._c, "cov", 3)
 
     def __repr__(self):

@@ -71,6 +71,7 @@ class Summary:
     as a word, and `records`, one ITERATION_DTYPE row per iteration."""
 
     def __init__(self, c, records: List[tuple]):
+        """From a `rigid_solver_summary` and its per-iteration records."""
         for name in _SUMMARY_FIELDS:
             setattr(self, name, getattr(c, name))
         self.stop_reason = _STOPS.get(c.stop, "unknown")
@@ -115,6 +116,7 @@ class Problem:
     `add_*` factor methods return the factor's id (for `set_robust`)."""
 
     def __init__(self, _handle=None):
+        """An empty problem (`rigid_problem_new`); freed with the object."""
         if _handle is None:
             p = ffi.new("rigid_problem **")
             check("rigid_problem_new", lib.rigid_problem_new(p))
@@ -250,10 +252,12 @@ class Problem:
     # -- values --------------------------------------------------------------
     @property
     def num_variables(self) -> int:
+        """The number of variables (poses, points, vectors)."""
         return self._counts()[0]
 
     @property
     def num_factors(self) -> int:
+        """The number of factors."""
         return self._counts()[1]
 
     def pose(self, id: int) -> Pose3D:
@@ -263,6 +267,7 @@ class Problem:
         return Pose3D._wrap(out)
 
     def set_pose(self, id: int, value: Pose3D) -> None:
+        """Sets the value of pose `id` (`rigid_problem_set_pose`)."""
         check("rigid_problem_set_pose", lib.rigid_problem_set_pose(self._p, id, _pose_ptr(value)))
 
     def point(self, id: int) -> np.ndarray:
@@ -272,6 +277,7 @@ class Problem:
         return out
 
     def set_point(self, id: int, xyz) -> None:
+        """Sets the value of point `id` to `xyz` (3,) (`rigid_problem_set_point`)."""
         v = f64(xyz, (3,), "xyz")
         check("rigid_problem_set_point", lib.rigid_problem_set_point(self._p, id, ptr(v)))
 
