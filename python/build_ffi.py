@@ -63,6 +63,10 @@ rigid_pose3d rigidpy_pose3d_inverse(rigid_pose3d a);
 rigidpy_point rigidpy_pose3d_compose_point(rigid_pose3d a, double x, double y, double z);
 rigidpy_point rigidpy_pose3d_inverse_compose_point(rigid_pose3d a, double x, double y, double z);
 rigid_pose3d rigidpy_se3_exp(double tx, double ty, double tz, double wx, double wy, double wz);
+typedef struct rigidpy_vec6 { double v[6]; int32_t status; } rigidpy_vec6;
+rigidpy_vec6 rigidpy_se3_log(rigid_pose3d a);
+int32_t rigidpy_pose3d_compose_packed(rigid_pose3d a, const double *in, double *out, size_t n);
+int32_t rigidpy_pose3d_inverse_compose_packed(rigid_pose3d a, const double *in, double *out, size_t n);
 """
 
 HELPERS_SOURCE = r"""
@@ -95,6 +99,24 @@ static rigid_pose3d rigidpy_se3_exp(double tx, double ty, double tz, double wx, 
   rigid_pose3d out;
   rigid_status s = rigid_se3_exp(xi, &out);
   return s ? rigidpy_failed(s) : out;
+}
+typedef struct rigidpy_vec6 { double v[6]; int32_t status; } rigidpy_vec6;
+static rigidpy_vec6 rigidpy_se3_log(rigid_pose3d a) {
+  rigidpy_vec6 r = {{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, 0};
+  r.status = rigid_se3_log(&a, r.v);
+  return r;
+}
+/* n packed (x, y, z) rows: the views the batch functions take, built here
+   rather than by an ffi.new per call. */
+static int32_t rigidpy_pose3d_compose_packed(rigid_pose3d a, const double *in, double *out, size_t n) {
+  const rigid_points src = {in, in + 1, in + 2, 3};
+  const rigid_points_mut dst = {out, out + 1, out + 2, 3};
+  return rigid_pose3d_compose_points(&a, n, &src, &dst, NULL, NULL);
+}
+static int32_t rigidpy_pose3d_inverse_compose_packed(rigid_pose3d a, const double *in, double *out, size_t n) {
+  const rigid_points src = {in, in + 1, in + 2, 3};
+  const rigid_points_mut dst = {out, out + 1, out + 2, 3};
+  return rigid_pose3d_inverse_compose_points(&a, n, &src, &dst, NULL, NULL);
 }
 static rigidpy_point rigidpy_pose3d_compose_point(rigid_pose3d a, double x, double y, double z) {
   rigid_point3d in = {x, y, z}, out = {0.0, 0.0, 0.0};

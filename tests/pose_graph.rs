@@ -462,35 +462,3 @@ fn large_residuals_converge_within_the_accuracy() {
     }
     assert!(total <= 110, "{total} iterations");
 }
-
-/// The chordal start is skipped where the values already agree with every
-/// measured rotation to within its noise (ωᵀΩ_ωω ω ≤ 7.81 on each factor):
-/// the translations far off, the rotations right, the solve from there
-/// reaches the minimum that the chordal start reaches. One rotation 10σ
-/// off brings the relaxation back.
-#[test]
-fn the_chordal_start_waits_for_a_rotation_that_disagrees() {
-    let (_, g) = ring();
-    let mut minimum = g.clone();
-    let forced = Options { initialization: Initialization::Chordal, ..Options::default() };
-    let reference = pose_graph::optimize(&mut minimum, &forced).unwrap();
-    assert_eq!(reference.initialization, Initialization::Chordal);
-    // The minimum's rotations, translations 1 m off.
-    let mut start = minimum.clone();
-    for (k, v) in start.vertices.iter_mut().enumerate().skip(1) {
-        let t = v.pose.t + Vec3::new(1.0, -0.5, 0.25 * k as f64 / N as f64);
-        v.pose = Pose3D::from_rotation_translation(v.pose.rot, t);
-    }
-    let mut agreed = start.clone();
-    let s = pose_graph::optimize(&mut agreed, &Options::default()).unwrap();
-    assert_eq!(s.initialization, Initialization::None, "the rotations agree");
-    assert!(s.stop.converged(), "{s:?}");
-    assert!((s.final_cost - reference.final_cost).abs() <= 1e-6 * reference.final_cost, "{s:?}");
-    // One pose's rotation 10σ off about z.
-    let mut off = start.clone();
-    let v = &mut off.vertices[N / 2].pose;
-    *v = v.compose(&se3::exp(&Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 10.0 * SIGMA_R)));
-    let s = pose_graph::optimize(&mut off, &Options::default()).unwrap();
-    assert_eq!(s.initialization, Initialization::Chordal, "one rotation disagrees");
-    assert!((s.final_cost - reference.final_cost).abs() <= 1e-6 * reference.final_cost, "{s:?}");
-}

@@ -79,10 +79,21 @@ def main():
          [("sophuspy `inverse()`", lambda: sa.inverse()), ("scipy `r.inv()`", lambda: ra.inv())]),
         ("se(3) exp: `se3.exp(ξ)`", lambda: rigid.se3.exp(xi),
          [("sophuspy `SE3.exp`", lambda: sp.SE3.exp(xi))]),
+        ("pose ⊕ pose: `a @ b`", lambda: a @ b, [("sophuspy `SE3 * SE3`", lambda: sa * sb)]),
+        ("se(3) log: `se3.log(a)`", lambda: rigid.se3.log(a), [("sophuspy `log()`", lambda: sa.log())]),
     ]
+    assert np.allclose(rigid.se3.log(a), sa.log(), atol=1e-12)
     for what, ours, peers in cases:
         times = race([ours] + [f for _, f in peers], number)
         row(what, times[0], [(name, t) for (name, _), t in zip(peers, times[1:])])
+
+    # small batches: per call, round-robin against numpy
+    r, t = a.rotation_matrix, a.translation
+    for n in (10, 100, 1_000, 10_000):
+        pts = rng.uniform(-10, 10, (n, 3))
+        assert np.allclose(a + pts, pts @ r.T + t, atol=1e-12)
+        times = race([lambda: a + pts, lambda: pts @ r.T + t], max(100, number // n))
+        row(f"{n:,} points, `a + P`", times[0], [("numpy `P @ R.T + t`", times[1])])
 
     # batches
     n = 1_000_000

@@ -32,6 +32,18 @@ _inverse_compose = lib.rigidpy_pose3d_inverse_compose
 _inverse = lib.rigidpy_pose3d_inverse
 _compose_xyz = lib.rigidpy_pose3d_compose_point
 _inverse_compose_xyz = lib.rigidpy_pose3d_inverse_compose_point
+_compose_packed = lib.rigidpy_pose3d_compose_packed
+_inverse_compose_packed = lib.rigidpy_pose3d_inverse_compose_packed
+_empty = np.empty
+
+
+def _packed(points):
+    """The rows of a C-contiguous float64 (N, 3) array, N ≥ 1; None for any
+    other input (the general path then checks it, copies or refuses it)."""
+    if type(points) is _ndarray and points.dtype is F64 and points.ndim == 2 and points.shape[1] == 3 \
+            and points.flags.c_contiguous and points.shape[0]:
+        return points.shape[0]
+    return None
 
 #: The numpy dtype of `struct rigid_pose3d` (batches of poses: `compose_n`, `se3.exp_n`).
 POSE3D_DTYPE = np.dtype([
@@ -478,6 +490,13 @@ class Pose3D:
     def compose_points(self, points, out=None) -> np.ndarray:
         """MRPT `composePoint` over an (N, 3) array (any whole-double strides, no
         copy); into `out` (N, 3) float64 when given."""
+        n = _packed(points) if out is None else None
+        if n:  # the small-batch path: no view records, one by-value call
+            dst = _empty((n, 3))
+            status = _compose_packed(self._c, _from_buffer("double[]", points), _from_buffer("double[]", dst), n)
+            if status:
+                check("rigid_pose3d_compose_points", status)
+            return dst
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_compose_points", lib.rigid_pose3d_compose_points(
@@ -486,6 +505,13 @@ class Pose3D:
 
     def inverse_compose_points(self, points, out=None) -> np.ndarray:
         """MRPT `inverseComposePoint` over an (N, 3) array, as `compose_points`."""
+        n = _packed(points) if out is None else None
+        if n:
+            dst = _empty((n, 3))
+            status = _inverse_compose_packed(self._c, _from_buffer("double[]", points), _from_buffer("double[]", dst), n)
+            if status:
+                check("rigid_pose3d_inverse_compose_points", status)
+            return dst
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_inverse_compose_points", lib.rigid_pose3d_inverse_compose_points(

@@ -18,6 +18,10 @@ __all__ = [
 
 _new = ffi.new
 _addr = ffi.addressof
+_log = lib.rigidpy_se3_log
+_buffer = ffi.buffer
+_frombuffer = np.frombuffer
+_F64 = F64
 
 
 def _tangent(xi):
@@ -53,10 +57,12 @@ def _pose(pose) -> Pose3D:
 def log(pose) -> np.ndarray:
     """The true logarithm (V⁻¹(ω)·t, ω), robust at θ → 0 and θ → π (eq. 9.25–9.27),
     of a Pose3D or a 4x4 homogeneous matrix."""
-    pose = _pose(pose)
-    out = np.empty(6)
-    check("rigid_se3_log", lib.rigid_se3_log(_addr(pose._c), ptr(out)))
-    return out
+    c = pose._c if pose.__class__ is Pose3D else _pose(pose)._c
+    r = _log(c)
+    if r.status:
+        check("rigid_se3_log", r.status)
+    # A view of the returned record itself (the buffer keeps it alive).
+    return _frombuffer(_buffer(r), _F64, 6)
 
 
 def pseudo_exp(xi) -> Pose3D:

@@ -14,7 +14,6 @@ use super::linear::{Layout, SLOT_PAIRS, Solver};
 use super::{Problem, Variable};
 use crate::average::nearest_rotation;
 use crate::se3::Mat6;
-use crate::so3;
 use crate::{Mat3, Pose3D, Vec3};
 
 /// A 3x3 block padded to the layout's 6x6.
@@ -45,32 +44,6 @@ fn edges(p: &Problem) -> Option<Vec<Edge<'_>>> {
             }
         })
         .collect()
-}
-
-/// Whether the problem's values already agree with every rotation that its
-/// relative-pose factors and pose priors measure, each to within its
-/// noise: `ωᵀΩ_ωω ω` at most χ²₃'s 95 % quantile, ω the rotation of the
-/// factor's residual and Ω_ωω its information's rotation block (at least
-/// the rotation's marginal information, so the test errs towards the
-/// relaxation). The chordal relaxation corrects the rotations; with them
-/// right the remaining problem is nearly linear in the translations, and
-/// the solver needs no new start. False when the problem is not a pure
-/// pose graph.
-pub(super) fn rotations_agree(p: &Problem) -> bool {
-    let Some(edges) = edges(p) else { return false };
-    let rotation = |k: usize| match &p.values[k] {
-        Variable::Pose(x) => x.rot,
-        _ => Mat3::identity(),
-    };
-    edges.iter().all(|&(i, j, z, info)| {
-        let between = match j {
-            Some(j) => rotation(i).transpose() * rotation(j),
-            None => rotation(i),
-        };
-        let w = so3::log(&(z.rot.transpose() * between));
-        let omega = info.fixed_view::<3, 3>(3, 3);
-        w.dot(&(omega * w)) <= super::CHI2_95[2]
-    })
 }
 
 /// The poses of a pure pose graph (relative-pose factors and pose priors,

@@ -865,7 +865,7 @@ impl Problem {
         let mut timing = Timing::default();
         let mut initialization = Initialization::None;
         let layout = self.layout();
-        if options.initialization == Initialization::Chordal && !initialize::rotations_agree(self) {
+        if options.initialization == Initialization::Chordal {
             let t = Instant::now();
             if let Some(start) = initialize::chordal(self, Some(&layout))
                 && let Some(f) = cost(&self.factors, &start, options.robust).filter(|f| f.is_finite())
