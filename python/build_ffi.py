@@ -63,8 +63,7 @@ rigid_pose3d rigidpy_pose3d_inverse(rigid_pose3d a);
 rigidpy_point rigidpy_pose3d_compose_point(rigid_pose3d a, double x, double y, double z);
 rigidpy_point rigidpy_pose3d_inverse_compose_point(rigid_pose3d a, double x, double y, double z);
 rigid_pose3d rigidpy_se3_exp(double tx, double ty, double tz, double wx, double wy, double wz);
-typedef struct rigidpy_vec6 { double v[6]; int32_t status; } rigidpy_vec6;
-rigidpy_vec6 rigidpy_se3_log(rigid_pose3d a);
+int32_t rigidpy_se3_log(rigid_pose3d a, double *out);
 int32_t rigidpy_pose3d_compose_packed(rigid_pose3d a, const double *in, double *out, size_t n);
 int32_t rigidpy_pose3d_inverse_compose_packed(rigid_pose3d a, const double *in, double *out, size_t n);
 """
@@ -100,12 +99,7 @@ static rigid_pose3d rigidpy_se3_exp(double tx, double ty, double tz, double wx, 
   rigid_status s = rigid_se3_exp(xi, &out);
   return s ? rigidpy_failed(s) : out;
 }
-typedef struct rigidpy_vec6 { double v[6]; int32_t status; } rigidpy_vec6;
-static rigidpy_vec6 rigidpy_se3_log(rigid_pose3d a) {
-  rigidpy_vec6 r = {{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, 0};
-  r.status = rigid_se3_log(&a, r.v);
-  return r;
-}
+static int32_t rigidpy_se3_log(rigid_pose3d a, double *out) { return rigid_se3_log(&a, out); }
 /* n packed (x, y, z) rows: the views the batch functions take, built here
    rather than by an ffi.new per call. */
 static int32_t rigidpy_pose3d_compose_packed(rigid_pose3d a, const double *in, double *out, size_t n) {

@@ -35,15 +35,27 @@ _inverse_compose_xyz = lib.rigidpy_pose3d_inverse_compose_point
 _compose_packed = lib.rigidpy_pose3d_compose_packed
 _inverse_compose_packed = lib.rigidpy_pose3d_inverse_compose_packed
 _empty = np.empty
+_T_DOUBLES = ffi.typeof("double[]")
 
 
 def _packed(points):
     """The rows of a C-contiguous float64 (N, 3) array, N ≥ 1; None for any
     other input (the general path then checks it, copies or refuses it)."""
-    if type(points) is _ndarray and points.dtype is F64 and points.ndim == 2 and points.shape[1] == 3 \
-            and points.flags.c_contiguous and points.shape[0]:
-        return points.shape[0]
+    if type(points) is _ndarray and points.dtype is F64:
+        shape = points.shape
+        if len(shape) == 2 and shape[1] == 3 and shape[0] and points.flags.c_contiguous:
+            return shape[0]
     return None
+
+
+def _rows(kernel, function, c, points, n):
+    """`kernel` (a packed-rows helper) of the pose record `c` over n packed
+    rows, into a fresh (n, 3) array: the small-batch path, no view records."""
+    dst = _empty((n, 3))
+    status = kernel(c, _from_buffer(_T_DOUBLES, points), _from_buffer(_T_DOUBLES, dst), n)
+    if status:
+        check(function, status)
+    return dst
 
 #: The numpy dtype of `struct rigid_pose3d` (batches of poses: `compose_n`, `se3.exp_n`).
 POSE3D_DTYPE = np.dtype([
@@ -491,12 +503,8 @@ class Pose3D:
         """MRPT `composePoint` over an (N, 3) array (any whole-double strides, no
         copy); into `out` (N, 3) float64 when given."""
         n = _packed(points) if out is None else None
-        if n:  # the small-batch path: no view records, one by-value call
-            dst = _empty((n, 3))
-            status = _compose_packed(self._c, _from_buffer("double[]", points), _from_buffer("double[]", dst), n)
-            if status:
-                check("rigid_pose3d_compose_points", status)
-            return dst
+        if n:
+            return _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, points, n)
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_compose_points", lib.rigid_pose3d_compose_points(
@@ -507,11 +515,7 @@ class Pose3D:
         """MRPT `inverseComposePoint` over an (N, 3) array, as `compose_points`."""
         n = _packed(points) if out is None else None
         if n:
-            dst = _empty((n, 3))
-            status = _inverse_compose_packed(self._c, _from_buffer("double[]", points), _from_buffer("double[]", dst), n)
-            if status:
-                check("rigid_pose3d_inverse_compose_points", status)
-            return dst
+            return _rows(_inverse_compose_packed, "rigid_pose3d_inverse_compose_points", self._c, points, n)
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_inverse_compose_points", lib.rigid_pose3d_inverse_compose_points(
@@ -540,12 +544,19 @@ class Pose3D:
             r = _obj(Pose3D)
             r._c = c
             return r
-        if type(other) is _ndarray and other.shape == (3,):
-            x, y, z = _xyz(other)
-            c = _compose_xyz(self._c, x, y, z)
-            if c.status:
-                check("rigid_pose3d_compose_point", c.status)
-            return _array((c.x, c.y, c.z))
+        if type(other) is _ndarray:
+            shape = other.shape
+            if shape == (3,):
+                x, y, z = _xyz(other)
+                c = _compose_xyz(self._c, x, y, z)
+                if c.status:
+                    check("rigid_pose3d_compose_point", c.status)
+                return _array((c.x, c.y, c.z))
+            if len(shape) == 2:
+                n = _packed(other)
+                if n:
+                    return _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, other, n)
+                return self.compose_points(other)
         if isinstance(other, Pose3D):  # a subclass
             return self.compose(other)
         if isinstance(other, Pose3DQuat):

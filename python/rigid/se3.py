@@ -19,9 +19,9 @@ __all__ = [
 _new = ffi.new
 _addr = ffi.addressof
 _log = lib.rigidpy_se3_log
-_buffer = ffi.buffer
-_frombuffer = np.frombuffer
-_F64 = F64
+_empty = np.empty
+_from_buffer = ffi.from_buffer
+_T_DOUBLES = ffi.typeof("double[]")
 
 
 def _tangent(xi):
@@ -58,11 +58,11 @@ def log(pose) -> np.ndarray:
     """The true logarithm (V⁻¹(ω)·t, ω), robust at θ → 0 and θ → π (eq. 9.25–9.27),
     of a Pose3D or a 4x4 homogeneous matrix."""
     c = pose._c if pose.__class__ is Pose3D else _pose(pose)._c
-    r = _log(c)
-    if r.status:
-        check("rigid_se3_log", r.status)
-    # A view of the returned record itself (the buffer keeps it alive).
-    return _frombuffer(_buffer(r), _F64, 6)
+    out = _empty(6)
+    status = _log(c, _from_buffer(_T_DOUBLES, out))
+    if status:
+        check("rigid_se3_log", status)
+    return out
 
 
 def pseudo_exp(xi) -> Pose3D:
