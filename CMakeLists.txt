@@ -252,6 +252,9 @@ if(RIGID_BUILD_TESTS)
       target_link_options(mrpt_${family} PRIVATE ${RIGID_TEST_LINK_FLAGS})
       target_link_libraries(mrpt_${family} PRIVATE rigid::static mrpt::poses Eigen3::Eigen quadmath)
       rigid_add_test(mrpt_${family})
+      if(RIGID_VALGRIND)
+        set_tests_properties(valgrind_mrpt_${family} PROPERTIES ENVIRONMENT RIGID_TEST_CASES=2000)
+      endif()
     endforeach()
     # The drop-in proof: one program against MRPT and against rigid.hpp, the
     # outputs compared (scripts/compare_dropin.py).

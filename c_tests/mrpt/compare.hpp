@@ -35,7 +35,14 @@ inline hp hp_cos(hp x) { return cosq(x); }
 inline hp hp_abs(hp x) { return fabsq(x); }
 
 constexpr double TOL = 1e-12;  // |rigid − MRPT| ≤ TOL·max(1, |MRPT|)
-constexpr int N_RANDOM = 10000;
+// Random cases per comparison: 10,000, or RIGID_TEST_CASES when set (the
+// valgrind runs take 2,000: they look for memory errors; the plain runs
+// check the numbers on all 10,000).
+inline const int N_RANDOM = [] {
+  const char* s = std::getenv("RIGID_TEST_CASES");
+  const int n = s ? std::atoi(s) : 0;
+  return n > 0 ? n : 10000;
+}();
 const double DEG = M_PI / 180.0;
 
 struct Rng {
