@@ -1,4 +1,6 @@
 """rigid's statuses as exceptions: one subclass of RigidError per `rigid_status`."""
+from typing import NoReturn
+
 from ._ffi import ffi, lib
 
 
@@ -121,6 +123,6 @@ ERRORS = {
 }
 
 
-def raise_status(function: str, status: int):
+def raise_status(function: str, status: int) -> NoReturn:
     """Raises the RigidError subclass of `status` (called only when status != 0)."""
     raise ERRORS.get(status, RigidError)(function, status)

@@ -1,5 +1,10 @@
 """Array plumbing between numpy and the C ABI."""
+from __future__ import annotations
+
+from typing import Any, Optional, Tuple
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ._errors import raise_status
 from ._ffi import ffi, lib
@@ -12,7 +17,7 @@ def check(function: str, status: int) -> None:
         raise_status(function, status)
 
 
-def f64(a, shape, name: str) -> np.ndarray:
+def f64(a: ArrayLike, shape: Tuple[int, ...], name: str) -> NDArray[np.float64]:
     """`a` as a C-contiguous float64 array of exactly `shape` (a copy only if needed)."""
     try:
         arr = np.ascontiguousarray(a, dtype=F64)
@@ -23,12 +28,12 @@ def f64(a, shape, name: str) -> np.ndarray:
     return arr
 
 
-def ptr(arr: np.ndarray):
+def ptr(arr: NDArray[np.float64]) -> Any:
     """A `double *` into a C-contiguous float64 array (the array must stay alive)."""
     return ffi.from_buffer("double[]", arr)
 
 
-def out_array(out, shape, name: str = "out") -> np.ndarray:
+def out_array(out: Optional[NDArray[np.float64]], shape: Tuple[int, ...], name: str = "out") -> NDArray[np.float64]:
     """A fresh float64 array of `shape`, or the caller's `out` after checking it."""
     if out is None:
         return np.empty(shape, dtype=F64)
@@ -41,7 +46,7 @@ def out_array(out, shape, name: str = "out") -> np.ndarray:
     return out
 
 
-def _view(arr: np.ndarray, ctype: str):
+def _view(arr: NDArray[np.float64], ctype: str) -> Any:
     """A `ctype` (rigid_points or rigid_points_mut) over an (N, 3) float64 array
     whose row stride is a positive whole number of doubles; None otherwise. A
     C-contiguous array's pointers come from its buffer (no `__array_interface__`
@@ -56,7 +61,7 @@ def _view(arr: np.ndarray, ctype: str):
     return ffi.new(ctype, (ffi.cast("double *", x), ffi.cast("double *", y), ffi.cast("double *", z), stride))
 
 
-def _point_layout(arr: np.ndarray):
+def _point_layout(arr: NDArray[np.float64]) -> Optional[Tuple[int, int, int, int]]:
     """(x, y, z addresses, stride in doubles) of an (N, 3) float64 array, or None."""
     s0, s1 = arr.strides
     if arr.shape[0] <= 1:
@@ -67,7 +72,7 @@ def _point_layout(arr: np.ndarray):
     return base, base + s1, base + 2 * s1, s0 // 8
 
 
-def points_in(points, name: str = "points"):
+def points_in(points: ArrayLike, name: str = "points") -> Tuple[NDArray[np.float64], Any]:
     """An (N, 3) array of points as (array, rigid_points view): no copy for float64
     with a positive row stride and a non-negative column stride, whole doubles
     (else one contiguous copy)."""
@@ -86,7 +91,7 @@ def points_in(points, name: str = "points"):
     return arr, view
 
 
-def points_out(out, n: int, name: str = "out"):
+def points_out(out: Optional[NDArray[np.float64]], n: int, name: str = "out") -> Tuple[NDArray[np.float64], Any]:
     """(array, rigid_points_mut view) for n output points: a fresh (n, 3) array, or
     the caller's float64 (n, 3) `out` in place (any non-negative whole-double strides)."""
     arr = out_array(out, (n, 3), name)
@@ -96,7 +101,7 @@ def points_out(out, n: int, name: str = "out"):
     return arr, view
 
 
-def point3d(p, name: str = "point"):
+def point3d(p: Any, name: str = "point") -> Any:
     """A `rigid_point3d *` from 3 numbers."""
     try:
         x, y, z = p
@@ -105,7 +110,7 @@ def point3d(p, name: str = "point"):
         raise ValueError(f"{name}: expected 3 numbers") from None
 
 
-def struct_array(arr, dtype: np.dtype, ctype: str, name: str):
+def struct_array(arr: Any, dtype: np.dtype[Any], ctype: str, name: str) -> Tuple[NDArray[Any], Any]:
     """A C-contiguous structured array of `dtype` and a `ctype *` to its first element."""
     if not isinstance(arr, np.ndarray) or arr.dtype != dtype:
         raise TypeError(f"{name}: expected a numpy array of dtype {ctype} (see rigid.POSE3D_DTYPE)")
