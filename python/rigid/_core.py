@@ -553,9 +553,6 @@ class Pose3D:
                     check("rigid_pose3d_compose_point", c.status)
                 return _array((c.x, c.y, c.z))
             if len(shape) == 2:
-                n = _packed(other)
-                if n:
-                    return _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, other, n)
                 return self.compose_points(other)
         if isinstance(other, Pose3D):  # a subclass
             return self.compose(other)

@@ -94,6 +94,8 @@ impl Robust {
     /// The kernel with a width of 0 replaced by the factor's own for a
     /// residual of `dim` rows.
     pub fn for_dimension(self, dim: usize) -> Robust {
+        /// χ²'s 95 % quantiles for 1 to 6 degrees of freedom.
+        const CHI2_95: [f64; 6] = [3.841459, 5.991465, 7.814728, 9.487729, 11.070498, 12.591587];
         let auto = |d: f64| if d == 0.0 { CHI2_95[dim.clamp(1, 6) - 1].sqrt() } else { d };
         match self {
             Robust::None => Robust::None,
@@ -102,9 +104,6 @@ impl Robust {
         }
     }
 }
-
-/// χ²'s 95 % quantiles for 1 to 6 degrees of freedom.
-const CHI2_95: [f64; 6] = [3.841459, 5.991465, 7.814728, 9.487729, 11.070498, 12.591587];
 
 /// How a step is found from the linearization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -1432,22 +1431,19 @@ fn cauchy(layout: &Layout, a: &[f64], d: &[f64], mu: f64, g: &[f64]) -> Vec<f64>
 /// and ‖V⁻¹(ω)‖ ≤ π/2, reached at θ = π).
 fn norm_bound(x: &[Variable]) -> f64 {
     const PI2: f64 = std::f64::consts::PI * std::f64::consts::PI;
-    x.iter()
-        .map(|v| match v {
-            Variable::Pose(p) => PI2 + 0.25 * PI2 * p.t.norm_squared(),
-            Variable::Point(p) => p.norm_squared(),
-            Variable::Vector(v) => v.as_slice().iter().map(|e| e * e).sum(),
-        })
-        .sum::<f64>()
-        .sqrt()
-        * (1.0 + 1e-12)
+    stacked_norm(x, |p| PI2 + 0.25 * PI2 * p.t.norm_squared()) * (1.0 + 1e-12)
 }
 
 /// ‖x‖ of the stacked logs of poses and points.
 fn norm_of(x: &[Variable]) -> f64 {
+    stacked_norm(x, |p| se3::log(p).norm_squared())
+}
+
+/// ‖x‖ of the variables stacked, a pose counting `pose_squared` of it.
+fn stacked_norm(x: &[Variable], pose_squared: impl Fn(&Pose3D) -> f64) -> f64 {
     x.iter()
         .map(|v| match v {
-            Variable::Pose(p) => se3::log(p).norm_squared(),
+            Variable::Pose(p) => pose_squared(p),
             Variable::Point(p) => p.norm_squared(),
             Variable::Vector(v) => v.as_slice().iter().map(|e| e * e).sum(),
         })
