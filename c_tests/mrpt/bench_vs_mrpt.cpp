@@ -483,7 +483,7 @@ int main() {
       [&](int i) { double j[72]; chk(rigid_se3_jacob_daexped_de(&rp[i], &rp[n(i)], j)); return j[4]; });
   add("Lie::SE<3>::jacob_dAB_dB", [&](int i) { return SE3::jacob_dAB_dB(mp[i], mp[n(i)])(0, 0); },
       [&](int i) { double j[144]; chk(rigid_se3_jacob_dab_db(&rp[i], &rp[n(i)], j)); return j[0]; });
-  add("Lie::SE<3>::jacob_dlogv_dv (rigid: of the true log)", [&](int i) { return SE3::jacob_dlogv_dv(mp[i])(3, 0); },
+  add("Lie::SE<3>::jacob_dlogv_dv", [&](int i) { return SE3::jacob_dlogv_dv(mp[i])(3, 0); },
       [&](int i) { double j[72]; chk(rigid_se3_jacob_dlogv_dv(&rp[i], j)); return j[36]; });
   add("Lie::SE<3>::jacob_dDinvP1invP2_de1e2",
       [&](int i) {

@@ -3,6 +3,7 @@
 //! matrices (Moakher 2002, eq. 3.7), the translation the weighted mean.
 #![forbid(unsafe_code)]
 
+use crate::geometry::fixed;
 use crate::{Mat3, Vec3};
 
 /// The running sums of `SO_average<3>` / `SE_average<3>`: Σw, Σw·t, Σw·R.
@@ -86,9 +87,9 @@ fn polar_newton(x: &Mat3) -> Option<Mat3> {
     let mut scaled = true;
     let mut last = f64::INFINITY;
     for _ in 0..40 {
-        let c0 = x.column(0).into_owned();
-        let c1 = x.column(1).into_owned();
-        let c2 = x.column(2).into_owned();
+        let c0: Vec3 = fixed::column(&x, 0);
+        let c1: Vec3 = fixed::column(&x, 1);
+        let c2: Vec3 = fixed::column(&x, 2);
         // Columns of the cofactor matrix: cross products of X's columns.
         let cof = Mat3::from_columns(&[c1.cross(&c2), c2.cross(&c0), c0.cross(&c1)]);
         let det = c0.dot(&cof.column(0));

@@ -8,6 +8,7 @@ use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
 use crate::average::{Sums, Undetermined};
+use crate::geometry::fixed;
 use crate::{Mat3, Pose3D, Vec3};
 
 /// The running sums of an average (MRPT `SO_average<3>` / `SE_average<3>`):
@@ -31,7 +32,7 @@ impl rigid_pose3d_average {
         finite(&[self.count])?;
         finite(&self.sum_t)?;
         finite(&self.sum_rot)?;
-        Ok(Sums { count: self.count, t: Vec3::from(self.sum_t), rot: Mat3::from_row_slice(&self.sum_rot) })
+        Ok(Sums { count: self.count, t: Vec3::from(self.sum_t), rot: fixed::from_rows::<3, 3>(&self.sum_rot) })
     }
     fn checked_from_core(s: &Sums) -> FfiResult<Self> {
         let mut rot = [0.0; 9];

@@ -9,6 +9,7 @@ use crate::gaussian::{
     CovarianceError, Point3DGaussian, Pose3DGaussian, Pose3DGaussianInf, Pose3DQuatGaussian, Pose3DQuatGaussianInf,
     check_covariance, check_covariance_pair,
 };
+use crate::geometry::fixed;
 use crate::{Pose3D, Pose3DQuat};
 use nalgebra::SMatrix;
 use std::ptr::{addr_of, addr_of_mut};
@@ -101,7 +102,7 @@ impl From<CovarianceError> for rigid_status {
 #[inline(always)]
 pub(crate) fn covariance_in<const N: usize>(rows: &[f64]) -> FfiResult<SMatrix<f64, N, N>> {
     finite(rows)?;
-    let m = SMatrix::<f64, N, N>::from_row_slice(rows);
+    let m = fixed::from_rows::<N, N>(rows);
     check_covariance(&m)?;
     Ok(m)
 }

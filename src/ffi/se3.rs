@@ -8,6 +8,7 @@ use super::guard::{
 use super::status::rigid_status;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
 use crate::Pose3D;
+use crate::geometry::fixed;
 use crate::jacobians as jac;
 use crate::se3::{self, Vec6};
 
@@ -48,7 +49,7 @@ pub unsafe extern "C" fn rigid_se3_hat(xi: *const f64, out: *mut f64) -> rigid_s
 pub unsafe extern "C" fn rigid_se3_vee(m: *const f64, out: *mut f64) -> rigid_status {
     matrix_out(out, || {
         let mut m = input!(read_matrix::<4, 4>(m)?);
-        let w = m.fixed_view::<3, 3>(0, 0).into_owned();
+        let w = fixed::block::<3, 3>(&m, 0, 0);
         m.fixed_view_mut::<3, 3>(0, 0).copy_from(&((w - w.transpose()) * 0.5));
         Ok(se3::vee(&m))
     })

@@ -7,6 +7,7 @@ use super::guard::{
 };
 use super::status::rigid_status::{self, RIGID_STATUS_OK};
 use super::types::read_rotation;
+use crate::geometry::fixed;
 use crate::tolerance::nan_probe;
 use crate::{Vec3, so3};
 use nalgebra::SMatrix;
@@ -61,7 +62,7 @@ pub unsafe extern "C" fn rigid_so3_vee(m: *const f64, out: *mut f64) -> rigid_st
 pub unsafe extern "C" fn rigid_so3_vee_rmrt(m: *const f64, out: *mut f64) -> rigid_status {
     if !m.is_null() && !out.is_null() {
         let a = input!(m.cast::<[f64; 9]>().read_unaligned());
-        let v = so3::vee_r_minus_rt(&crate::Mat3::from_row_slice(&a));
+        let v = so3::vee_r_minus_rt(&fixed::from_rows::<3, 3>(&a));
         // The inputs' probes and the outputs' ORed: zero exactly when all are finite.
         let probe = a.iter().chain(v.iter()).fold(0u64, |b, x| b | nan_probe(*x).to_bits());
         if probe == 0 {

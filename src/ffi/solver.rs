@@ -21,6 +21,7 @@ use crate::Vec3;
 use crate::camera::Vec2;
 use crate::factors::Increment;
 use crate::g2o::{self, Edge, InfoOrder, Information, PoseGraph, Vertex};
+use crate::geometry::fixed;
 use crate::pose_graph::GraphError;
 use crate::solver::bal;
 use crate::solver::{
@@ -1371,7 +1372,7 @@ pub unsafe extern "C" fn rigid_information_from_covariance(cov: *const f64, n: s
 
 /// C⁻¹ of the leading N x N block of `m` (a covariance), padded to 6x6.
 fn inverse_of<const N: usize>(m: &crate::se3::Mat6) -> FfiResult<crate::se3::Mat6> {
-    let c: nalgebra::SMatrix<f64, N, N> = m.fixed_view::<N, N>(0, 0).into_owned();
+    let c: nalgebra::SMatrix<f64, N, N> = fixed::block::<N, N>(m, 0, 0);
     crate::gaussian::check_covariance(&c).map_err(|e| super::pdf_types::covariance_status(e, &[&c]))?;
     let inv = crate::gaussian::spd_inverse(&c).map_err(|_| RIGID_STATUS_SINGULAR)?;
     let mut out = crate::se3::Mat6::zeros();
@@ -1563,7 +1564,7 @@ unsafe fn points_in<const K: usize>(p: *const f64, n: size_t) -> FfiResult<Vec<n
     let values = input!(std::slice::from_raw_parts(p, n * K));
     let mut out = Vec::new();
     out.try_reserve_exact(n).map_err(|_| RIGID_STATUS_OUT_OF_MEMORY)?;
-    out.extend(values.chunks_exact(K).map(nalgebra::SVector::<f64, K>::from_column_slice));
+    out.extend(values.chunks_exact(K).map(fixed::from_cols::<K, 1>));
     Ok(out)
 }
 

@@ -2,6 +2,7 @@
 
 use super::guard::{FfiResult, finite, input, read, scalar_out};
 use super::status::rigid_status::{self, *};
+use crate::geometry::fixed;
 use crate::quaternion::in_unit_band;
 use crate::tolerance::{QUAT_COMPONENT_RANGE, QUAT_NORM_SQR_RANGE, nan_probe};
 use crate::{Mat3, Pose3D, Pose3DQuat, Quaternion, Vec3};
@@ -290,7 +291,7 @@ impl Element for rigid_pose3d {
     #[inline(always)]
     fn to_core_valid(&self) -> Pose3D {
         Pose3D {
-            rot: Mat3::from_row_slice(&self.rot),
+            rot: fixed::from_rows::<3, 3>(&self.rot),
             t: Vec3::new(self.x, self.y, self.z),
             ypr: (self.ypr_cached == 1).then_some([self.yaw, self.pitch, self.roll]),
         }
@@ -477,7 +478,7 @@ pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> 
     if last.iter().any(|v| v.abs() > tol) {
         return Err(RIGID_STATUS_INVALID_ARGUMENT);
     }
-    let rot: Mat3 = m.fixed_view::<3, 3>(0, 0).into_owned();
+    let rot: Mat3 = fixed::block::<3, 3>(&m, 0, 0);
     if !crate::so3::is_rotation(&rot) {
         return Err(RIGID_STATUS_NOT_A_ROTATION);
     }

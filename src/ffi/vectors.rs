@@ -4,7 +4,8 @@
 use super::guard::{guard, input, output, read, read_finite, required, write};
 use super::status::rigid_status;
 use super::types::*;
-use crate::{Mat3, Pose3D, Vec3};
+use crate::geometry::fixed;
+use crate::{Pose3D, Vec3};
 
 /// `out` (6) = `[x y z yaw pitch roll]` (MRPT `CPose3D::asVectorVal` /
 /// `asVector`; the angles of `rigid_pose3d_get_yaw_pitch_roll`). Statuses:
@@ -54,7 +55,7 @@ pub unsafe extern "C" fn rigid_pose3d_from_12_vector(v: *const f64, out: *mut ri
     guard(|| {
         required(out)?;
         let v = input!(read_finite::<12>(v)?);
-        let rot = Mat3::from_column_slice(&v[..9]);
+        let rot = fixed::from_cols::<3, 3>(&v[..9]);
         if !crate::so3::is_rotation(&rot) {
             return Err(rigid_status::RIGID_STATUS_NOT_A_ROTATION);
         }

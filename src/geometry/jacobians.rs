@@ -3,6 +3,7 @@
 //! r11 r21 r31 r12 … r33 t1 t2 t3); ε = (t, ω) is a tangent vector.
 #![forbid(unsafe_code)]
 
+use crate::geometry::fixed;
 use crate::so3::{self, hat};
 use crate::{Mat3, Mat3x6, Pose3D, Vec3};
 
@@ -147,7 +148,7 @@ pub fn jacob_dexpe_de() -> Mat12x6 {
 pub fn jacob_dexped_de(d: &Pose3D) -> Mat12x6 {
     let mut j = Mat12x6::zeros();
     for i in 0..3 {
-        let col: Vec3 = d.rot.column(i).into_owned();
+        let col: Vec3 = fixed::column(&d.rot, i);
         j.fixed_view_mut::<3, 3>(3 * i, 3).copy_from(&(-hat(&col)));
     }
     j.fixed_view_mut::<3, 3>(9, 0).copy_from(&Mat3::identity());
@@ -161,7 +162,7 @@ pub fn jacob_dexped_de(d: &Pose3D) -> Mat12x6 {
 pub fn jacob_ddexpe_de(d: &Pose3D) -> Mat12x6 {
     // −R_D[e_i]× column by column: [e_i]× e_j = e_i × e_j, so its columns are
     // R_D's columns, negated or zero (no products).
-    let c = |k: usize| -> Vec3 { d.rot.column(k).into_owned() };
+    let c = |k: usize| -> Vec3 { fixed::column(&d.rot, k) };
     let blocks = [[None, Some(-c(2)), Some(c(1))], [Some(c(2)), None, Some(-c(0))], [Some(-c(1)), Some(c(0)), None]];
     let mut j = Mat12x6::zeros();
     for (i, cols) in blocks.iter().enumerate() {

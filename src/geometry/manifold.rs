@@ -5,6 +5,7 @@
 //! exponential); y ⊟ x = log(y · x⁻¹).
 #![forbid(unsafe_code)]
 
+use crate::geometry::fixed;
 use crate::quaternion::Quaternion;
 use crate::so3::hat;
 use crate::{Mat3, Pose3D, Pose3DQuat, Vec3, se3};
@@ -32,7 +33,7 @@ fn q_right(q: &Quaternion) -> nalgebra::SMatrix<f64, 4, 4> {
 pub fn plus(x: &[f64; 7], delta: &[f64; 6]) -> Option<[f64; 7]> {
     let p = pose(x);
     p.q.unit()?;
-    let e = se3::exp(&se3::Vec6::from_column_slice(delta));
+    let e = se3::exp(&fixed::from_cols::<6, 1>(delta));
     let t = e.rot * p.t + e.t;
     let dq = Quaternion::exp(&Vec3::new(delta[3], delta[4], delta[5]));
     let q = Quaternion::hamilton(&dq, &p.q);

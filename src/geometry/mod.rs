@@ -7,6 +7,7 @@
 //! Rust throughout; the crate root re-exports every module.
 #![forbid(unsafe_code)]
 
+pub(crate) mod fixed;
 pub mod jacobians;
 pub mod manifold;
 pub mod pose3d;

@@ -98,14 +98,14 @@ impl Pose3DQuat {
 
     /// MRPT `composeFrom` / `operator+`: `[t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`
     /// (tutorial eq. 5.5), `qr ≥ 0`.
-    #[inline]
+    #[inline(always)]
     pub fn compose(&self, b: &Pose3DQuat) -> Option<Pose3DQuat> {
         Some(Pose3DQuat { t: self.q.rotate_point(&b.t) + self.t, q: Quaternion::cross_product(&self.q, &b.q)? })
     }
 
     /// MRPT `inverseComposeFrom` / `operator-`: `self ⊖ b = b⁻¹ ⊕ self`
     /// = `[R(q_b)ᵀ (t_a − t_b) ; normalize(q_b* ⊗ q_a)]`.
-    #[inline]
+    #[inline(always)]
     pub fn inverse_compose(&self, b: &Pose3DQuat) -> Option<Pose3DQuat> {
         Some(Pose3DQuat {
             t: b.q.inverse_rotate_point(&(self.t - b.t)),

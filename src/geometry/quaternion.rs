@@ -510,7 +510,7 @@ impl Quaternion {
 
     /// MRPT `CQuaternion::exp` / `fromRodriguesVector`: the unit quaternion
     /// `(cos(θ/2), sin(θ/2)/θ · ω)` of the rotation vector ω, θ = ‖ω‖.
-    #[inline]
+    #[inline(always)]
     pub fn exp(w: &Vec3) -> Self {
         let th = w.norm();
         let (sh, ch) = crate::trig::sin_cos(0.5 * th);

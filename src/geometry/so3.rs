@@ -6,6 +6,7 @@
 //! R = I + A·W + B·W², J_l = V = I + B·W + C·W², J_l⁻¹ = V⁻¹ = I − ½W + D·W².
 #![forbid(unsafe_code)]
 
+use crate::geometry::fixed;
 use crate::tolerance::{DLOGV_SERIES_BELOW, LOG_SERIES_BELOW, LONG_SERIES_BELOW, SERIES_BELOW};
 use crate::{Mat3, Vec3};
 
@@ -237,7 +238,7 @@ pub fn log(r: &Mat3) -> Vec3 {
     // B = ½(R + Rᵀ) − cI = (1 − c) n nᵀ.
     let b = 0.5 * (r + r.transpose()) - Mat3::identity() * c;
     let i = (0..3).max_by(|&x, &y| b[(x, x)].total_cmp(&b[(y, y)])).unwrap_or(0);
-    let mut n: Vec3 = b.column(i).into_owned();
+    let mut n: Vec3 = fixed::column(&b, i);
     let nn = n.norm();
     if nn > 0.0 {
         n /= nn;
@@ -291,7 +292,7 @@ pub fn jacob_dexp_dw(w: &Vec3) -> Mat9x3 {
     let jl = left_jacobian(w);
     let mut out = Mat9x3::zeros();
     for i in 0..3 {
-        let col: Vec3 = r.column(i).into_owned();
+        let col: Vec3 = fixed::column(&r, i);
         out.fixed_view_mut::<3, 3>(3 * i, 0).copy_from(&(-hat(&col) * jl));
     }
     out

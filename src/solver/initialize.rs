@@ -13,6 +13,7 @@ use super::factor::{Between, Prior};
 use super::linear::{Layout, SLOT_PAIRS, Solver};
 use super::{Problem, Variable};
 use crate::average::nearest_rotation;
+use crate::geometry::fixed;
 use crate::se3::Mat6;
 use crate::{Mat3, Pose3D, Vec3};
 
@@ -145,7 +146,7 @@ pub(super) fn chordal(p: &Problem, then: Option<&Layout>) -> Option<Vec<Variable
     let (mut h, _) = layout.zeros();
     let mut b = vec![0.0; layout.dim];
     for (e, &(i, j, z, info)) in edges.iter().enumerate() {
-        let omega = info.fixed_view::<3, 3>(0, 0).into_owned();
+        let omega = fixed::block::<3, 3>(info, 0, 0);
         let Some(j) = j else {
             let w = z.rot * omega * z.rot.transpose();
             layout.add_diagonal(&mut h, i, &pad3(&w));

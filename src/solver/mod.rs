@@ -20,6 +20,7 @@
 
 use crate::camera::{Pinhole, Vec2};
 use crate::factors::Increment;
+use crate::geometry::fixed;
 use crate::se3::{self, Mat6, Vec6};
 use crate::{Mat3, Pose3D, Vec3};
 use factor::{Between, DynResidual, PointObservation, Prior, Projection, pad};
@@ -1598,13 +1599,13 @@ fn retract(layout: &Layout, x: &mut [Variable], delta: &[f64], increment: Increm
         let a = layout.column[k].unwrap_or(0);
         x[k] = match x[k] {
             Variable::Pose(p) => {
-                let e = se3::exp(&Vec6::from_column_slice(&delta[a..a + 6]));
+                let e = se3::exp(&fixed::from_cols::<6, 1>(&delta[a..a + 6]));
                 Variable::Pose(match increment {
                     Increment::Left => e.compose(&p),
                     Increment::Right => p.compose(&e),
                 })
             }
-            Variable::Point(p) => Variable::Point(p + Vec3::from_column_slice(&delta[a..a + 3])),
+            Variable::Point(p) => Variable::Point(p + fixed::from_cols::<3, 1>(&delta[a..a + 3])),
             Variable::Vector(mut v) => {
                 for (e, d) in v.data[..v.dim].iter_mut().zip(&delta[a..]) {
                     *e += d;

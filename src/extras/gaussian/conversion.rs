@@ -4,6 +4,7 @@
 //! by a global flag, rigid per call).
 
 use super::{Pose3DGaussian, Pose3DQuatGaussian, cholesky_psd, diag_sandwich};
+use crate::geometry::fixed;
 use crate::ypr::wrap_to_pi;
 use crate::{Pose3D, Pose3DQuat, Quaternion, Vec3};
 use nalgebra::{SMatrix, SVector};
@@ -53,7 +54,7 @@ pub(crate) fn unscented<const N: usize, const M: usize>(
     let y0 = f(mean);
     let mut ys = [[SVector::<f64, M>::zeros(); 2]; N];
     for (i, pair) in ys.iter_mut().enumerate() {
-        let d = l.column(i).into_owned();
+        let d = fixed::column(&l, i);
         pair[0] = f(&(mean - d));
         pair[1] = f(&(mean + d));
     }

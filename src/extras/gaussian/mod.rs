@@ -22,6 +22,7 @@ pub use pose3d::{Pose3DGaussian, Pose3DGaussianInf};
 pub use pose3d_quat::{Pose3DQuatGaussian, Pose3DQuatGaussianInf};
 
 use crate::Mat3;
+use crate::geometry::fixed;
 use crate::tolerance::{COVARIANCE_TOLERANCE, INFORMATION_TOLERANCE, SINGULAR_PIVOT_RATIO};
 use nalgebra::SMatrix;
 
@@ -125,9 +126,9 @@ impl<const M: usize> BlockJacobian<M> {
     /// multiplications for 6D where the full product takes 432).
     pub fn sandwich<const D: usize>(&self, c: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
         assert_eq!(D, 3 + M);
-        let p: Mat3 = c.fixed_view::<3, 3>(0, 0).into_owned();
-        let q: SMatrix<f64, 3, M> = c.fixed_view::<3, M>(0, 3).into_owned();
-        let s: SMatrix<f64, M, M> = c.fixed_view::<M, M>(3, 3).into_owned();
+        let p: Mat3 = fixed::block::<3, 3>(c, 0, 0);
+        let q: SMatrix<f64, 3, M> = fixed::block::<3, M>(c, 0, 3);
+        let s: SMatrix<f64, M, M> = fixed::block::<M, M>(c, 3, 3);
         let (tp, tq) = match &self.t {
             Some(t) => (mul(t, &p), mul(t, &q)),
             None => (p, q),
@@ -171,8 +172,8 @@ pub fn composition_covariance<const M: usize, const D: usize>(
         let (a, bx, cx, r, bu, cu) =
             (a.as_slice(), jx.b.as_slice(), cx.as_slice(), r.as_slice(), ju.b.as_slice(), cu.as_slice());
         match M {
-            3 => return SMatrix::from_column_slice(&compose_unrolled::compose_cov_6(a, bx, cx, r, bu, cu)),
-            4 => return SMatrix::from_column_slice(&compose_unrolled::compose_cov_7(a, bx, cx, r, bu, cu)),
+            3 => return fixed::from_cols::<D, D>(&compose_unrolled::compose_cov_6(a, bx, cx, r, bu, cu)),
+            4 => return fixed::from_cols::<D, D>(&compose_unrolled::compose_cov_7(a, bx, cx, r, bu, cu)),
             _ => {}
         }
     }
@@ -189,8 +190,8 @@ pub(crate) fn diag_sandwich<const K: usize, const M: usize, const DI: usize, con
     h: &SMatrix<f64, M, K>,
 ) -> SMatrix<f64, DO, DO> {
     assert!(DI == 3 + K && DO == 3 + M);
-    let q: SMatrix<f64, 3, K> = c.fixed_view::<3, K>(0, 3).into_owned();
-    let s: SMatrix<f64, K, K> = c.fixed_view::<K, K>(3, 3).into_owned();
+    let q: SMatrix<f64, 3, K> = fixed::block::<3, K>(c, 0, 3);
+    let s: SMatrix<f64, K, K> = fixed::block::<K, K>(c, 3, 3);
     let tr = mul_t(&q, h);
     let br = mul_t_sym(&mul(h, &s), h);
     let mut out = SMatrix::<f64, DO, DO>::zeros();
