@@ -4,7 +4,8 @@
 # repository and built into a wheel there (cargo builds librigid.a inside
 # the build), the wheel's contents and platform tag checked (auditwheel),
 # the wheel installed, then the pytest + hypothesis suite against it,
-# beside scipy and pytransform3d (python/requirements-test.txt).
+# beside scipy and pytransform3d (python/requirements-test.txt), and
+# mypy --strict over the package.
 #
 #   scripts/python.sh
 set -euo pipefail
@@ -51,6 +52,9 @@ assert version("rigid") == rigid.__version__ == sys.argv[1], (version("rigid"), 
 print("version:", sys.argv[1])
 PY
 "$venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
+# The public API's static types: the package and python/tests/typecheck_api.py
+# pass mypy --strict (the assert_types there fail where a type is Any or wrong).
+(cd python && "../$venv/bin/mypy" --strict --no-incremental rigid tests/typecheck_api.py)
 # The plotting example (python/examples/pose_graph_plot.py) on a generated sphere.
 python3 scripts/gen_pose_graph.py sphere --poses 500 -o build/python-wheel/sphere500.g2o > /dev/null
 "$venv/bin/python" python/examples/pose_graph_plot.py build/python-wheel/sphere500.g2o build/python-wheel/sphere500.png

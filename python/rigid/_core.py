@@ -5,9 +5,13 @@ raises the matching RigidError subclass and nothing is returned. Angles are
 radians, matrices row-major numpy arrays, points anything of 3 numbers (one
 point) or an (N, 3) array (a batch).
 """
+from __future__ import annotations
+
 import math
+from typing import Any, Iterator, Literal, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ._errors import InvalidArgumentError, NonFiniteError, RigidError, raise_status
 from ._ffi import ffi, lib
@@ -37,18 +41,22 @@ _inverse_compose_packed = lib.rigidpy_pose3d_inverse_compose_packed
 _empty = np.empty
 _T_DOUBLES = ffi.typeof("double[]")
 
+_Array = NDArray[np.float64]
+#: One point: 3 numbers or a (3,) array.
+_Point = Union[Sequence[float], NDArray[Any]]
 
-def _packed(points):
+
+def _packed(points: Any) -> Optional[int]:
     """The rows of a C-contiguous float64 (N, 3) array, N ≥ 1; None for any
     other input (the general path then checks it, copies or refuses it)."""
     if type(points) is _ndarray and points.dtype is F64:
         shape = points.shape
         if len(shape) == 2 and shape[1] == 3 and shape[0] and points.flags.c_contiguous:
-            return shape[0]
+            return int(shape[0])
     return None
 
 
-def _rows(kernel, function, c, points, n):
+def _rows(kernel: Any, function: str, c: Any, points: Any, n: int) -> _Array:
     """`kernel` (a packed-rows helper) of the pose record `c` over n packed
     rows, into a fresh (n, 3) array: the small-batch path, no view records."""
     dst = _empty((n, 3))
@@ -79,22 +87,22 @@ INTERPOLATION_METHODS = {
 }
 
 
-def _mat(n, m=None):
+def _mat(n: int, m: Optional[int] = None) -> _Array:
     return np.empty((n, n if m is None else m), dtype=F64)
 
 
-def _is_batch(p):
+def _is_batch(p: Any) -> bool:
     return isinstance(p, np.ndarray) and p.ndim == 2
 
 
-def _point_in(p):
+def _point_in(p: Any) -> Any:
     """A `rigid_point3d *` over a float64 (3,) array (no copy), or from 3 numbers."""
     if type(p) is _ndarray and p.dtype == F64 and p.shape == (3,) and p.flags.c_contiguous:
         return _from_buffer(_T_POINT, p)
     return point3d(p)
 
 
-def _xyz(p):
+def _xyz(p: Any) -> Tuple[float, float, float]:
     """Three floats of a point: a (3,) array, or any 3 numbers."""
     try:
         x, y, z = p.tolist() if type(p) is _ndarray else p
@@ -103,20 +111,20 @@ def _xyz(p):
         raise ValueError("point: expected 3 numbers") from None
 
 
-def _point_out(c):
+def _point_out(c: Any) -> _Array:
     """The (3,) float64 array over a `rigid_point3d` result (no copy)."""
     return _frombuffer(_buffer(c), F64)
 
 
-def _text(fn, c, exact):
+def _text(fn: Any, c: Any, exact: bool) -> str:
     buf = _new("char[]", lib.RIGID_TEXT_CAPACITY)
     n = _new("size_t *")
     check(fn.__name__, fn(c, lib.RIGID_TEXT_EXACT if exact else lib.RIGID_TEXT_MRPT, buf,
                           lib.RIGID_TEXT_CAPACITY, n))
-    return ffi.string(buf, n[0]).decode()
+    return str(ffi.string(buf, n[0]).decode())
 
 
-def _parse(fn, ctype, text):
+def _parse(fn: Any, ctype: str, text: Union[str, bytes]) -> Any:
     data = text.encode() if isinstance(text, str) else bytes(text)
     out = _new(ctype)
     check(fn.__name__, fn(data, len(data), out))
@@ -128,33 +136,54 @@ class Quaternion:
     construction (as MRPT); `normalized()` gives the unit one with qr ≥ 0."""
 
     __slots__ = ("_c",)
+    _c: Any
     # numpy defers to the class: `np.float64(2) * p` raises instead of acting on the matrix.
     __array_ufunc__ = None
 
-    def __init__(self, qr: float = 1.0, qx: float = 0.0, qy: float = 0.0, qz: float = 0.0):
+    def __init__(self, qr: float = 1.0, qx: float = 0.0, qy: float = 0.0, qz: float = 0.0) -> None:
         """(qr, qx, qy, qz), finite; NonFiniteError otherwise."""
         v = (float(qr), float(qx), float(qy), float(qz))
         if not all(map(math.isfinite, v)):
             raise NonFiniteError("Quaternion", lib.RIGID_STATUS_NON_FINITE)
         self._c = _new("rigid_quaternion *", v)
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, ...]:
         return (Quaternion, (self.qr, self.qx, self.qy, self.qz))
 
     @classmethod
-    def _wrap(cls, c):
+    def _wrap(cls, c: Any) -> Quaternion:
         q = object.__new__(cls)
         q._c = c
         return q
 
-    qr = property(lambda s: s._c.qr, doc="The scalar part (MRPT `r()`).")
-    qx = property(lambda s: s._c.qx, doc="The x of the vector part (MRPT `x()`).")
-    qy = property(lambda s: s._c.qy, doc="The y of the vector part (MRPT `y()`).")
-    qz = property(lambda s: s._c.qz, doc="The z of the vector part (MRPT `z()`).")
+    @property
+    def qr(self) -> float:
+        """The scalar part (MRPT `r()`)."""
+        v: float = self._c.qr
+        return v
+
+    @property
+    def qx(self) -> float:
+        """The x of the vector part (MRPT `x()`)."""
+        v: float = self._c.qx
+        return v
+
+    @property
+    def qy(self) -> float:
+        """The y of the vector part (MRPT `y()`)."""
+        v: float = self._c.qy
+        return v
+
+    @property
+    def qz(self) -> float:
+        """The z of the vector part (MRPT `z()`)."""
+        v: float = self._c.qz
+        return v
+
     w, x, y, z = qr, qx, qy, qz
 
     @classmethod
-    def from_rotation_matrix(cls, rot) -> "Quaternion":
+    def from_rotation_matrix(cls, rot: ArrayLike) -> Quaternion:
         """MRPT `CPose3D::getAsQuaternion` of a rotation matrix (tutorial eq. 2.13)."""
         r = f64(rot, (3, 3), "rot")
         out = _new("rigid_quaternion *")
@@ -162,39 +191,39 @@ class Quaternion:
         return cls._wrap(out)
 
     @classmethod
-    def exp(cls, w) -> "Quaternion":
+    def exp(cls, w: ArrayLike) -> Quaternion:
         """MRPT `CQuaternion::exp`: the unit quaternion of the rotation vector `w`."""
         v = f64(w, (3,), "w")
         out = _new("rigid_quaternion *")
         check("rigid_quaternion_exp", lib.rigid_quaternion_exp(ptr(v), out))
         return cls._wrap(out)
 
-    def ln(self) -> np.ndarray:
+    def ln(self) -> _Array:
         """MRPT `CQuaternion::ln`: the rotation vector of this (normalized) quaternion."""
         out = np.empty(3)
         check("rigid_quaternion_ln", lib.rigid_quaternion_ln(self._c, ptr(out)))
         return out
 
-    def normalized(self) -> "Quaternion":
+    def normalized(self) -> Quaternion:
         """MRPT `CQuaternion::normalize`: q/‖q‖ with qr ≥ 0 (tutorial eq. 1.6)."""
         out = _new("rigid_quaternion *")
         check("rigid_quaternion_normalize", lib.rigid_quaternion_normalize(self._c, out))
         return self._wrap(out)
 
-    def normalization_jacobian(self) -> np.ndarray:
+    def normalization_jacobian(self) -> _Array:
         """MRPT `CQuaternion::normalizationJacobian`: 4x4 ∂(q/‖q‖)/∂q (tutorial eq. 1.7)."""
         out = _mat(4)
         check("rigid_quaternion_normalization_jacobian",
               lib.rigid_quaternion_normalization_jacobian(self._c, ptr(out)))
         return out
 
-    def conj(self) -> "Quaternion":
+    def conj(self) -> Quaternion:
         """MRPT `CQuaternion::conj`: (qr, −qx, −qy, −qz)."""
         out = _new("rigid_quaternion *")
         check("rigid_quaternion_conj", lib.rigid_quaternion_conj(self._c, out))
         return self._wrap(out)
 
-    def __mul__(self, other: "Quaternion") -> "Quaternion":
+    def __mul__(self, other: Quaternion) -> Quaternion:
         """MRPT `CQuaternion::crossProduct`: the Hamilton product (tutorial eq. 1.4)."""
         if not isinstance(other, Quaternion):
             return NotImplemented
@@ -202,13 +231,13 @@ class Quaternion:
         check("rigid_quaternion_cross_product", lib.rigid_quaternion_cross_product(self._c, other._c, out))
         return self._wrap(out)
 
-    def rotate(self, point) -> np.ndarray:
+    def rotate(self, point: _Point) -> _Array:
         """MRPT `CQuaternion::rotatePoint`: q·p·q* (tutorial eq. 1.8)."""
         out = _new("rigid_point3d *")
         check("rigid_quaternion_rotate_point", lib.rigid_quaternion_rotate_point(self._c, _point_in(point), out))
         return _point_out(out)
 
-    def inverse_rotate(self, point) -> np.ndarray:
+    def inverse_rotate(self, point: _Point) -> _Array:
         """MRPT `CQuaternion::inverseRotatePoint`: q*·p·q."""
         out = _new("rigid_point3d *")
         check("rigid_quaternion_inverse_rotate_point",
@@ -216,58 +245,65 @@ class Quaternion:
         return _point_out(out)
 
     @classmethod
-    def from_scipy(cls, rotation) -> "Quaternion":
+    def from_scipy(cls, rotation: Any) -> Quaternion:
         """The quaternion of a `scipy.spatial.transform.Rotation` (one rotation).
         scipy orders (x, y, z, w), scalar last; rigid (qr, qx, qy, qz), scalar first."""
         x, y, z, w = np.asarray(rotation.as_quat(), dtype=np.float64).reshape(4)
         return cls(w, x, y, z)
 
-    def to_scipy(self):
+    def to_scipy(self) -> Any:
         """This rotation as a `scipy.spatial.transform.Rotation` (q/‖q‖; scipy's
         (x, y, z, w) order)."""
         from scipy.spatial.transform import Rotation
 
         return Rotation.from_quat([self.qx, self.qy, self.qz, self.qr])
 
-    def rotation_matrix(self) -> np.ndarray:
+    def rotation_matrix(self) -> _Array:
         """MRPT `CQuaternion::rotationMatrix` (tutorial eq. 2.9)."""
         out = _mat(3)
         check("rigid_quaternion_rotation_matrix", lib.rigid_quaternion_rotation_matrix(self._c, ptr(out)))
         return out
 
-    def rpy(self, jacobians: bool = False):
+    @overload
+    def rpy(self, jacobians: Literal[False] = ...) -> Tuple[float, float, float]: ...
+    @overload
+    def rpy(self, jacobians: Literal[True]) -> Tuple[Tuple[float, float, float], _Array]: ...
+    @overload
+    def rpy(self, jacobians: bool) -> Union[Tuple[float, float, float], Tuple[Tuple[float, float, float], _Array]]: ...
+
+    def rpy(self, jacobians: bool = False) -> Union[Tuple[float, float, float], Tuple[Tuple[float, float, float], _Array]]:
         """MRPT `CQuaternion::rpy_and_jacobian`: (roll, pitch, yaw), and with
         `jacobians` the 3x4 ∂(roll, pitch, yaw)/∂q (tutorial eq. 2.15)."""
         r, p, y = _new("double *"), _new("double *"), _new("double *")
         jac = _mat(3, 4) if jacobians else None
         check("rigid_quaternion_rpy_and_jacobian", lib.rigid_quaternion_rpy_and_jacobian(
-            self._c, r, p, y, ptr(jac) if jacobians else ffi.NULL))
-        rpy = (r[0], p[0], y[0])
-        return (rpy, jac) if jacobians else rpy
+            self._c, r, p, y, ptr(jac) if jac is not None else ffi.NULL))
+        rpy = (float(r[0]), float(p[0]), float(y[0]))
+        return (rpy, jac) if jac is not None else rpy
 
-    def slerp(self, other: "Quaternion", t: float) -> "Quaternion":
+    def slerp(self, other: Quaternion, t: float) -> Quaternion:
         """MRPT `mrpt::math::slerp(q0, q1, t, q)`: the shorter arc, exact at every angle."""
         out = _new("rigid_quaternion *")
         check("rigid_quaternion_slerp", lib.rigid_quaternion_slerp(self._c, other._c, t, out))
         return self._wrap(out)
 
-    def __array__(self, dtype=None, copy=None):
+    def __array__(self, dtype: Any = None, copy: Any = None) -> NDArray[Any]:
         return np.array((self._c.qr, self._c.qx, self._c.qy, self._c.qz), dtype=dtype)
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[float]:
         """qr, qx, qy, qz in turn."""
         c = self._c
         return iter((c.qr, c.qx, c.qy, c.qz))
 
-    def __eq__(self, other):
+    def __eq__(self, other: object) -> bool:
         """Equal entries (not the same rotation: q and −q differ)."""
         if not isinstance(other, Quaternion):
             return NotImplemented
         return tuple(self) == tuple(other)
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         c = self._c
         return f"Quaternion({c.qr!r}, {c.qx!r}, {c.qy!r}, {c.qz!r})"
 
@@ -281,11 +317,12 @@ class Pose3D:
     `np.asarray(pose)` is the 4x4 homogeneous matrix; `repr` the MRPT text."""
 
     __slots__ = ("_c",)
+    _c: Any
     # numpy defers to the class: `np.float64(2) * p` raises instead of acting on the matrix.
     __array_ufunc__ = None
 
     def __init__(self, x: float = 0.0, y: float = 0.0, z: float = 0.0,
-                 yaw: float = 0.0, pitch: float = 0.0, roll: float = 0.0):
+                 yaw: float = 0.0, pitch: float = 0.0, roll: float = 0.0) -> None:
         """MRPT `CPose3D(x, y, z, yaw, pitch, roll)`, angles in radians."""
         out = _new(_T_POSE)
         check("rigid_pose3d_from_xyz_yaw_pitch_roll",
@@ -293,7 +330,7 @@ class Pose3D:
         self._c = _value(out)
 
     @classmethod
-    def _wrap(cls, c):
+    def _wrap(cls, c: Any) -> Pose3D:
         """A Pose3D over a `rigid_pose3d *` result (copied) or a by-value record."""
         p = _obj(cls)
         p._c = _value(c) if _typeof(c) is _T_POSE else c
@@ -301,12 +338,12 @@ class Pose3D:
 
     # -- construction ----------------------------------------------------------
     @classmethod
-    def identity(cls) -> "Pose3D":
+    def identity(cls) -> Pose3D:
         """The identity pose."""
         return cls()
 
     @classmethod
-    def from_matrix(cls, m) -> "Pose3D":
+    def from_matrix(cls, m: ArrayLike) -> Pose3D:
         """MRPT `CPose3D(CMatrixDouble44)`: from a homogeneous matrix (its rotation checked)."""
         a = f64(m, (4, 4), "m")
         out = _new("rigid_pose3d *")
@@ -314,7 +351,7 @@ class Pose3D:
         return cls._wrap(out)
 
     @classmethod
-    def from_rotation_translation(cls, rot, t) -> "Pose3D":
+    def from_rotation_translation(cls, rot: ArrayLike, t: ArrayLike) -> Pose3D:
         """MRPT `CPose3D(rot, t)`."""
         r, v = f64(rot, (3, 3), "rot"), f64(t, (3,), "t")
         out = _new("rigid_pose3d *")
@@ -323,19 +360,19 @@ class Pose3D:
         return cls._wrap(out)
 
     @classmethod
-    def from_scipy(cls, rotation, t=(0.0, 0.0, 0.0)) -> "Pose3D":
+    def from_scipy(cls, rotation: Any, t: ArrayLike = (0.0, 0.0, 0.0)) -> Pose3D:
         """The pose of a `scipy.spatial.transform.Rotation` and a translation, R
         taken from scipy's matrix (`rigid_pose3d_from_rotation_and_translation`)."""
         return cls.from_rotation_translation(np.asarray(rotation.as_matrix(), dtype=np.float64).reshape(3, 3), t)
 
-    def to_scipy(self):
+    def to_scipy(self) -> Any:
         """The rotation as a `scipy.spatial.transform.Rotation` (from R)."""
         from scipy.spatial.transform import Rotation
 
         return Rotation.from_matrix(self.rotation_matrix)
 
     @classmethod
-    def from_quaternion(cls, q: Quaternion, t=(0.0, 0.0, 0.0)) -> "Pose3D":
+    def from_quaternion(cls, q: Quaternion, t: _Point = (0.0, 0.0, 0.0)) -> Pose3D:
         """MRPT `CPose3D(CQuaternionDouble, x, y, z)`."""
         x, y, z = (float(v) for v in t)
         out = _new("rigid_pose3d *")
@@ -344,12 +381,12 @@ class Pose3D:
         return cls._wrap(out)
 
     @classmethod
-    def from_string(cls, text: str) -> "Pose3D":
+    def from_string(cls, text: str) -> Pose3D:
         """MRPT `CPose3D::FromString`: "[x y z yaw pitch roll]", angles in degrees."""
         return cls._wrap(_parse(lib.rigid_pose3d_from_string, "rigid_pose3d *", text))
 
     @classmethod
-    def from_12_vector(cls, v) -> "Pose3D":
+    def from_12_vector(cls, v: ArrayLike) -> Pose3D:
         """MRPT `CPose3D::setFrom12Vector`: the rotation's columns, then t."""
         a = f64(v, (12,), "v")
         out = _new("rigid_pose3d *")
@@ -357,73 +394,112 @@ class Pose3D:
         return cls._wrap(out)
 
     # -- components ------------------------------------------------------------
-    x = property(lambda s: s._c.x, doc="The translation's x (MRPT `x()`).")
-    y = property(lambda s: s._c.y, doc="The translation's y (MRPT `y()`).")
-    z = property(lambda s: s._c.z, doc="The translation's z (MRPT `z()`).")
+    @property
+    def x(self) -> float:
+        """The translation's x (MRPT `x()`)."""
+        v: float = self._c.x
+        return v
 
-    def ypr(self):
+    @property
+    def y(self) -> float:
+        """The translation's y (MRPT `y()`)."""
+        v: float = self._c.y
+        return v
+
+    @property
+    def z(self) -> float:
+        """The translation's z (MRPT `z()`)."""
+        v: float = self._c.z
+        return v
+
+    def ypr(self) -> Tuple[float, float, float]:
         """MRPT `getYawPitchRoll`: (yaw, pitch, roll), pitch in [−π/2, π/2] (tutorial eq. 2.21)."""
         y, p, r = _new("double *"), _new("double *"), _new("double *")
         check("rigid_pose3d_get_yaw_pitch_roll", lib.rigid_pose3d_get_yaw_pitch_roll(_addr(self._c), y, p, r))
-        return y[0], p[0], r[0]
-
-    yaw = property(lambda s: s.ypr()[0], doc="MRPT `yaw()`: the rotation about z (rad).")
-    pitch = property(lambda s: s.ypr()[1], doc="MRPT `pitch()`: the rotation about y (rad).")
-    roll = property(lambda s: s.ypr()[2], doc="MRPT `roll()`: the rotation about x (rad).")
+        return float(y[0]), float(p[0]), float(r[0])
 
     @property
-    def translation(self) -> np.ndarray:
+    def yaw(self) -> float:
+        """MRPT `yaw()`: the rotation about z (rad)."""
+        return self.ypr()[0]
+
+    @property
+    def pitch(self) -> float:
+        """MRPT `pitch()`: the rotation about y (rad)."""
+        return self.ypr()[1]
+
+    @property
+    def roll(self) -> float:
+        """MRPT `roll()`: the rotation about x (rad)."""
+        return self.ypr()[2]
+
+    @property
+    def translation(self) -> _Array:
         """The translation (x, y, z), a new array."""
         return np.array((self._c.x, self._c.y, self._c.z))
 
     @property
-    def rotation_matrix(self) -> np.ndarray:
+    def rotation_matrix(self) -> _Array:
         """MRPT `getRotationMatrix`."""
         return np.frombuffer(ffi.buffer(self._c.rot), dtype=F64).reshape(3, 3).copy()
 
-    def as_matrix(self) -> np.ndarray:
+    def as_matrix(self) -> _Array:
         """MRPT `getHomogeneousMatrix`: the 4x4 [R t; 0 1]."""
         out = _mat(4)
         check("rigid_pose3d_get_homogeneous_matrix", lib.rigid_pose3d_get_homogeneous_matrix(_addr(self._c), ptr(out)))
         return out
 
-    def inverse_matrix(self) -> np.ndarray:
+    def inverse_matrix(self) -> _Array:
         """MRPT `getInverseHomogeneousMatrix`: [Rᵀ −Rᵀt; 0 1]."""
         out = _mat(4)
         check("rigid_pose3d_get_inverse_homogeneous_matrix",
               lib.rigid_pose3d_get_inverse_homogeneous_matrix(_addr(self._c), ptr(out)))
         return out
 
-    def as_vector(self) -> np.ndarray:
+    def as_vector(self) -> _Array:
         """MRPT `asVectorVal`: [x y z yaw pitch roll]."""
         out = np.empty(6)
         check("rigid_pose3d_as_vector", lib.rigid_pose3d_as_vector(_addr(self._c), ptr(out)))
         return out
 
-    def as_12_vector(self) -> np.ndarray:
+    def as_12_vector(self) -> _Array:
         """MRPT `getAs12Vector`: the rotation's columns, then t."""
         out = np.empty(12)
         check("rigid_pose3d_get_as_12_vector", lib.rigid_pose3d_get_as_12_vector(_addr(self._c), ptr(out)))
         return out
 
-    def as_quaternion(self, jacobians: bool = False):
+    @overload
+    def as_quaternion(self, jacobians: Literal[False] = ...) -> Quaternion: ...
+    @overload
+    def as_quaternion(self, jacobians: Literal[True]) -> Tuple[Quaternion, _Array]: ...
+    @overload
+    def as_quaternion(self, jacobians: bool) -> Union[Quaternion, Tuple[Quaternion, _Array]]: ...
+
+    def as_quaternion(self, jacobians: bool = False) -> Union[Quaternion, Tuple[Quaternion, _Array]]:
         """MRPT `getAsQuaternion` (tutorial eq. 2.3–2.6); with `jacobians`, also the
         4x3 ∂q/∂(yaw, pitch, roll) (eq. 2.8)."""
         out = _new("rigid_quaternion *")
         jac = _mat(4, 3) if jacobians else None
         check("rigid_pose3d_get_as_quaternion", lib.rigid_pose3d_get_as_quaternion(
-            _addr(self._c), out, ptr(jac) if jacobians else ffi.NULL))
+            _addr(self._c), out, ptr(jac) if jac is not None else ffi.NULL))
         q = Quaternion._wrap(out)
-        return (q, jac) if jacobians else q
+        return (q, jac) if jac is not None else q
 
-    def to_quat(self) -> "Pose3DQuat":
+    def to_quat(self) -> Pose3DQuat:
         """MRPT `CPose3DQuat(CPose3D)`."""
         out = _new("rigid_pose3d_quat *")
         check("rigid_pose3d_quat_from_pose3d", lib.rigid_pose3d_quat_from_pose3d(_addr(self._c), out))
         return Pose3DQuat._wrap(out)
 
     # -- algebra ---------------------------------------------------------------
-    def compose(self, other: "Pose3D", jacobians: bool = False):
+    @overload
+    def compose(self, other: Pose3D, jacobians: Literal[False] = ...) -> Pose3D: ...
+    @overload
+    def compose(self, other: Pose3D, jacobians: Literal[True]) -> Tuple[Pose3D, _Array, _Array]: ...
+    @overload
+    def compose(self, other: Pose3D, jacobians: bool) -> Union[Pose3D, Tuple[Pose3D, _Array, _Array]]: ...
+
+    def compose(self, other: Pose3D, jacobians: bool = False) -> Union[Pose3D, Tuple[Pose3D, _Array, _Array]]:
         """MRPT `composeFrom` / `operator+`: self ⊕ other (tutorial eq. 5.1). With
         `jacobians`, also the 6x6 ∂(x ⊕ u)/∂x and ∂(x ⊕ u)/∂u over [t; ypr]
         (MRPT `CPose3DPDF::jacobiansPoseComposition`, eq. 5.3–5.4)."""
@@ -431,7 +507,7 @@ class Pose3D:
             c = _compose(self._c, other._c)
             if c.reserved:
                 check("rigid_pose3d_compose_from", c.reserved)
-            r = _obj(Pose3D)
+            r: Pose3D = _obj(Pose3D)
             r._c = c
             return r
         out = _new(_T_POSE)
@@ -441,25 +517,32 @@ class Pose3D:
               lib.rigid_pose3d_pdf_jacobians_pose_composition(_addr(self._c), _addr(other._c), ptr(ja), ptr(jb)))
         return self._wrap(out), ja, jb
 
-    def inverse_compose(self, other: "Pose3D") -> "Pose3D":
+    def inverse_compose(self, other: Pose3D) -> Pose3D:
         """MRPT `inverseComposeFrom` / `operator-`: self ⊖ other = other⁻¹ ⊕ self."""
         c = _inverse_compose(self._c, other._c)
         if c.reserved:
             check("rigid_pose3d_inverse_compose_from", c.reserved)
-        r = _obj(Pose3D)
+        r: Pose3D = _obj(Pose3D)
         r._c = c
         return r
 
-    def inverse(self) -> "Pose3D":
+    def inverse(self) -> Pose3D:
         """MRPT `inverse` / unary `operator-`: [Rᵀ | −Rᵀt]."""
         c = _inverse(self._c)
         if c.reserved:
             check("rigid_pose3d_inverse", c.reserved)
-        r = _obj(Pose3D)
+        r: Pose3D = _obj(Pose3D)
         r._c = c
         return r
 
-    def compose_point(self, point, jacobians: bool = False, se3_jacobian: bool = False):
+    @overload
+    def compose_point(self, point: _Point, jacobians: Literal[False] = ..., se3_jacobian: Literal[False] = ...) -> _Array: ...
+    @overload
+    def compose_point(self, point: _Point, jacobians: Literal[True], se3_jacobian: Literal[False] = ...) -> Tuple[_Array, _Array, _Array]: ...
+    @overload
+    def compose_point(self, point: _Point, jacobians: bool = ..., se3_jacobian: bool = ...) -> Union[_Array, Tuple[_Array, ...]]: ...
+
+    def compose_point(self, point: _Point, jacobians: bool = False, se3_jacobian: bool = False) -> Union[_Array, Tuple[_Array, ...]]:
         """MRPT `composePoint`: R·p + t (tutorial eq. 3.1). With `jacobians`, also
         ∂/∂point (3x3, eq. 3.3) and ∂/∂pose over [t; ypr] (3x6, eq. 3.2); with
         `se3_jacobian`, ∂/∂ε of e^ε ⊕ pose ⊕ p (3x6, eq. 10.23) last."""
@@ -475,13 +558,21 @@ class Pose3D:
         jx = _mat(3, 6) if jacobians else None
         je = _mat(3, 6) if se3_jacobian else None
         check("rigid_pose3d_compose_point", lib.rigid_pose3d_compose_point(
-            _addr(self._c), _point_in(point), out, ptr(jp) if jacobians else null,
-            ptr(jx) if jacobians else null, ptr(je) if se3_jacobian else null, 0))
+            _addr(self._c), _point_in(point), out, ptr(jp) if jp is not None else null,
+            ptr(jx) if jx is not None else null, ptr(je) if je is not None else null, 0))
         g = _point_out(out)
-        res = (g,) + ((jp, jx) if jacobians else ()) + ((je,) if se3_jacobian else ())
+        res: Tuple[_Array, ...] = (g,) + ((jp, jx) if jp is not None and jx is not None else ()) + (
+            (je,) if je is not None else ())
         return res if len(res) > 1 else g
 
-    def inverse_compose_point(self, point, jacobians: bool = False):
+    @overload
+    def inverse_compose_point(self, point: _Point, jacobians: Literal[False] = ...) -> _Array: ...
+    @overload
+    def inverse_compose_point(self, point: _Point, jacobians: Literal[True]) -> Tuple[_Array, _Array, _Array, _Array]: ...
+    @overload
+    def inverse_compose_point(self, point: _Point, jacobians: bool) -> Union[_Array, Tuple[_Array, _Array, _Array, _Array]]: ...
+
+    def inverse_compose_point(self, point: _Point, jacobians: bool = False) -> Union[_Array, Tuple[_Array, _Array, _Array, _Array]]:
         """MRPT `inverseComposePoint`: Rᵀ(p − t) (tutorial eq. 4.1); with `jacobians`,
         ∂/∂point (3x3), ∂/∂pose (3x6) and ∂/∂ε of (pose ⊕ e^ε)⁻¹ ⊕ p (3x6, MRPT's
         right increment, not the left one of eq. 10.25)."""
@@ -492,14 +583,12 @@ class Pose3D:
                 check("rigid_pose3d_inverse_compose_point", c.status)
             return _array((c.x, c.y, c.z))
         out = _new(_T_POINT)
-        jac = [_mat(3), _mat(3, 6), _mat(3, 6)] if jacobians else None
-        null = ffi.NULL
+        jp, jx, je = _mat(3), _mat(3, 6), _mat(3, 6)
         check("rigid_pose3d_inverse_compose_point", lib.rigid_pose3d_inverse_compose_point(
-            _addr(self._c), _point_in(point), out, *((ptr(j) for j in jac) if jacobians else (null, null, null))))
-        g = _point_out(out)
-        return (g, *jac) if jacobians else g
+            _addr(self._c), _point_in(point), out, ptr(jp), ptr(jx), ptr(je)))
+        return _point_out(out), jp, jx, je
 
-    def compose_points(self, points, out=None) -> np.ndarray:
+    def compose_points(self, points: ArrayLike, out: Optional[_Array] = None) -> _Array:
         """MRPT `composePoint` over an (N, 3) array (any whole-double strides, no
         copy); into `out` (N, 3) float64 when given."""
         n = _packed(points) if out is None else None
@@ -511,7 +600,7 @@ class Pose3D:
             _addr(self._c), src.shape[0], view, oview, ffi.NULL, ffi.NULL))
         return dst
 
-    def inverse_compose_points(self, points, out=None) -> np.ndarray:
+    def inverse_compose_points(self, points: ArrayLike, out: Optional[_Array] = None) -> _Array:
         """MRPT `inverseComposePoint` over an (N, 3) array, as `compose_points`."""
         n = _packed(points) if out is None else None
         if n:
@@ -522,19 +611,26 @@ class Pose3D:
             _addr(self._c), src.shape[0], view, oview, ffi.NULL, ffi.NULL))
         return dst
 
-    def rotate_vector(self, v) -> np.ndarray:
+    def rotate_vector(self, v: _Point) -> _Array:
         """MRPT `rotateVector`: R·v."""
         out = _new("rigid_point3d *")
         check("rigid_pose3d_rotate_vector", lib.rigid_pose3d_rotate_vector(_addr(self._c), point3d(v), out))
         return np.array((out.x, out.y, out.z))
 
-    def inverse_rotate_vector(self, v) -> np.ndarray:
+    def inverse_rotate_vector(self, v: _Point) -> _Array:
         """MRPT `inverseRotateVector`: Rᵀ·v."""
         out = _new("rigid_point3d *")
         check("rigid_pose3d_inverse_rotate_vector", lib.rigid_pose3d_inverse_rotate_vector(_addr(self._c), point3d(v), out))
         return np.array((out.x, out.y, out.z))
 
-    def __add__(self, other):
+    @overload
+    def __add__(self, other: Pose3D) -> Pose3D: ...
+    @overload
+    def __add__(self, other: Pose3DQuat) -> Pose3DQuat: ...
+    @overload
+    def __add__(self, other: _Point) -> _Array: ...
+
+    def __add__(self, other: Any) -> Any:
         """MRPT `operator+`: this ⊕ a pose (`Pose3D`), or a point (3,) or points (N, 3) composed."""
         # The per-call hot path (module globals: cached by the interpreter).
         if other.__class__ is Pose3D:
@@ -567,7 +663,7 @@ class Pose3D:
         except ValueError:
             return NotImplemented
 
-    def __sub__(self, other):
+    def __sub__(self, other: Pose3D) -> Pose3D:
         """MRPT `operator-`: this ⊖ a pose, `other⁻¹ ⊕ this`."""
         if isinstance(other, Pose3D):
             return self.inverse_compose(other)
@@ -578,36 +674,41 @@ class Pose3D:
     __matmul__ = __add__
 
     # -- distances, predicates, text --------------------------------------------
-    def distance_to(self, other: "Pose3D") -> float:
+    def distance_to(self, other: Pose3D) -> float:
         """MRPT `distanceTo`: ‖t_a − t_b‖."""
         out = _new("double *")
         check("rigid_pose3d_distance_to", lib.rigid_pose3d_distance_to(_addr(self._c), _addr(other._c), out))
-        return out[0]
+        d: float = out[0]
+        return d
 
-    def sqr_distance_to(self, other: "Pose3D") -> float:
+    def sqr_distance_to(self, other: Pose3D) -> float:
         """MRPT `sqrDistanceTo`: ‖t_a − t_b‖²."""
         out = _new("double *")
         check("rigid_pose3d_sqr_distance_to", lib.rigid_pose3d_sqr_distance_to(_addr(self._c), _addr(other._c), out))
-        return out[0]
+        d: float = out[0]
+        return d
 
-    def distance_3d_to(self, point) -> float:
+    def distance_3d_to(self, point: _Point) -> float:
         """MRPT `distance3DTo(x, y, z)`."""
         x, y, z = (float(v) for v in point)
         out = _new("double *")
         check("rigid_pose3d_distance3d_to", lib.rigid_pose3d_distance3d_to(_addr(self._c), x, y, z, out))
-        return out[0]
+        d: float = out[0]
+        return d
 
-    def distance_euclidean_6d(self, other: "Pose3D") -> float:
+    def distance_euclidean_6d(self, other: Pose3D) -> float:
         """MRPT `distanceEuclidean6D`: over (x, y, z, yaw, pitch, roll)."""
         out = _new("double *")
         check("rigid_pose3d_distance_euclidean_6d", lib.rigid_pose3d_distance_euclidean_6d(_addr(self._c), _addr(other._c), out))
-        return out[0]
+        d: float = out[0]
+        return d
 
     def norm(self) -> float:
         """MRPT `norm`: ‖t‖."""
         out = _new("double *")
         check("rigid_pose3d_norm", lib.rigid_pose3d_norm(_addr(self._c), out))
-        return out[0]
+        d: float = out[0]
+        return d
 
     def is_horizontal(self, tolerance: float = 0.0) -> bool:
         """MRPT `isHorizontal(tolerance)`."""
@@ -615,35 +716,35 @@ class Pose3D:
         check("rigid_pose3d_is_horizontal", lib.rigid_pose3d_is_horizontal(_addr(self._c), tolerance, out))
         return bool(out[0])
 
-    def spherical_coordinates(self, point):
+    def spherical_coordinates(self, point: _Point) -> Tuple[float, float, float]:
         """MRPT `sphericalCoordinates`: (range, yaw, pitch) of `point` seen from the pose."""
         r, y, p = _new("double *"), _new("double *"), _new("double *")
         check("rigid_pose3d_spherical_coordinates",
               lib.rigid_pose3d_spherical_coordinates(_addr(self._c), point3d(point), r, y, p))
-        return r[0], y[0], p[0]
+        return float(r[0]), float(y[0]), float(p[0])
 
-    def allclose(self, other: "Pose3D", tol_t: float = 1e-9, tol_rot: float = 1e-9) -> bool:
+    def allclose(self, other: Pose3D, tol_t: float = 1e-9, tol_rot: float = 1e-9) -> bool:
         """Translation entries within `tol_t` (≥ 0) and rotation entries less than
         `tol_rot` (> 0) apart (`rigid_pose3d_equal`)."""
         out = _new("int32_t *")
         check("rigid_pose3d_equal", lib.rigid_pose3d_equal(_addr(self._c), _addr(other._c), tol_t, tol_rot, out))
         return bool(out[0])
 
-    def __eq__(self, other):
+    def __eq__(self, other: object) -> bool:
         """MRPT `operator==`: equal translations, rotation entries within 1e-6."""
         if not isinstance(other, Pose3D):
             return NotImplemented
         return self.allclose(other, 0.0, 1e-6)
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]
 
-    def slerp(self, other: "Pose3D", t: float) -> "Pose3D":
+    def slerp(self, other: Pose3D, t: float) -> Pose3D:
         """MRPT `mrpt::math::slerp(p0, p1, t)`: linear t, quaternion slerp of R."""
         out = _new("rigid_pose3d *")
         check("rigid_pose3d_slerp", lib.rigid_pose3d_slerp(_addr(self._c), _addr(other._c), t, out))
         return self._wrap(out)
 
-    def geodesic(self, other: "Pose3D", t: float) -> "Pose3D":
+    def geodesic(self, other: Pose3D, t: float) -> Pose3D:
         """The SE(3) geodesic a·exp(t·log(a⁻¹b)) (tutorial §9.4)."""
         out = _new("rigid_pose3d *")
         check("rigid_pose3d_geodesic", lib.rigid_pose3d_geodesic(_addr(self._c), _addr(other._c), t, out))
@@ -653,14 +754,14 @@ class Pose3D:
         """MRPT `asString`: "[x y z yaw pitch roll]", degrees, %f; `exact`: %.17g."""
         return _text(lib.rigid_pose3d_as_string, _addr(self._c), exact)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return self.to_string()
 
-    def __array__(self, dtype=None, copy=None):
+    def __array__(self, dtype: Any = None, copy: Any = None) -> NDArray[Any]:
         m = self.as_matrix()
         return m if dtype is None else m.astype(dtype)
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, ...]:
         # The record as it is: the cached angles too (at the gimbal lock R alone
         # gives other angles).
         return (_pose3d_record, (bytes(ffi.buffer(_addr(self._c))),))
@@ -672,24 +773,25 @@ class Pose3DQuat:
     (qr may be negative). Operators as `Pose3D`."""
 
     __slots__ = ("_c",)
+    _c: Any
     # numpy defers to the class: `np.float64(2) * p` raises instead of acting on the matrix.
     __array_ufunc__ = None
 
     def __init__(self, x: float = 0.0, y: float = 0.0, z: float = 0.0,
-                 qr: float = 1.0, qx: float = 0.0, qy: float = 0.0, qz: float = 0.0):
+                 qr: float = 1.0, qx: float = 0.0, qy: float = 0.0, qz: float = 0.0) -> None:
         """MRPT `CPose3DQuat(x, y, z, CQuaternionDouble(qr, qx, qy, qz))`."""
         self._c = _new("rigid_pose3d_quat *")
         q = _new("rigid_quaternion *", (qr, qx, qy, qz))
         check("rigid_pose3d_quat_from_xyz_quaternion", lib.rigid_pose3d_quat_from_xyz_quaternion(x, y, z, q, self._c))
 
     @classmethod
-    def _wrap(cls, c):
+    def _wrap(cls, c: Any) -> Pose3DQuat:
         p = object.__new__(cls)
         p._c = c
         return p
 
     @classmethod
-    def from_matrix(cls, m) -> "Pose3DQuat":
+    def from_matrix(cls, m: ArrayLike) -> Pose3DQuat:
         """The pose of a 4x4 homogeneous matrix [R t; 0 1] (R a rotation)."""
         a = f64(m, (4, 4), "m")
         out = _new("rigid_pose3d_quat *")
@@ -697,13 +799,27 @@ class Pose3DQuat:
         return cls._wrap(out)
 
     @classmethod
-    def from_string(cls, text: str) -> "Pose3DQuat":
+    def from_string(cls, text: str) -> Pose3DQuat:
         """MRPT `CPose3DQuat::FromString`: "[x y z qr qx qy qz]"."""
         return cls._wrap(_parse(lib.rigid_pose3d_quat_from_string, "rigid_pose3d_quat *", text))
 
-    x = property(lambda s: s._c.x, doc="The translation's x (MRPT `x()`).")
-    y = property(lambda s: s._c.y, doc="The translation's y (MRPT `y()`).")
-    z = property(lambda s: s._c.z, doc="The translation's z (MRPT `z()`).")
+    @property
+    def x(self) -> float:
+        """The translation's x (MRPT `x()`)."""
+        v: float = self._c.x
+        return v
+
+    @property
+    def y(self) -> float:
+        """The translation's y (MRPT `y()`)."""
+        v: float = self._c.y
+        return v
+
+    @property
+    def z(self) -> float:
+        """The translation's z (MRPT `z()`)."""
+        v: float = self._c.z
+        return v
 
     @property
     def quat(self) -> Quaternion:
@@ -712,16 +828,16 @@ class Pose3DQuat:
         return Quaternion(c.qr, c.qx, c.qy, c.qz)
 
     @property
-    def translation(self) -> np.ndarray:
+    def translation(self) -> _Array:
         """The translation (x, y, z), a new array."""
         return np.array((self._c.x, self._c.y, self._c.z))
 
-    def as_vector(self) -> np.ndarray:
+    def as_vector(self) -> _Array:
         """MRPT `asVectorVal`: [x y z qr qx qy qz]."""
         c = self._c
         return np.array((c.x, c.y, c.z, c.qr, c.qx, c.qy, c.qz))
 
-    def as_matrix(self) -> np.ndarray:
+    def as_matrix(self) -> _Array:
         """MRPT `getHomogeneousMatrix`: the 4x4 [R t; 0 1]."""
         out = _mat(4)
         check("rigid_pose3d_quat_get_homogeneous_matrix",
@@ -734,7 +850,14 @@ class Pose3DQuat:
         check("rigid_pose3d_from_pose3d_quat", lib.rigid_pose3d_from_pose3d_quat(self._c, out))
         return Pose3D._wrap(out)
 
-    def compose(self, other: "Pose3DQuat", jacobians: bool = False):
+    @overload
+    def compose(self, other: Pose3DQuat, jacobians: Literal[False] = ...) -> Pose3DQuat: ...
+    @overload
+    def compose(self, other: Pose3DQuat, jacobians: Literal[True]) -> Tuple[Pose3DQuat, _Array, _Array]: ...
+    @overload
+    def compose(self, other: Pose3DQuat, jacobians: bool) -> Union[Pose3DQuat, Tuple[Pose3DQuat, _Array, _Array]]: ...
+
+    def compose(self, other: Pose3DQuat, jacobians: bool = False) -> Union[Pose3DQuat, Tuple[Pose3DQuat, _Array, _Array]]:
         """MRPT `composeFrom`; with `jacobians`, the 7x7 ∂/∂x, ∂/∂u of
         `CPose3DQuatPDF::jacobiansPoseComposition` (tutorial eq. 5.7–5.8)."""
         out = _new(_T_POSEQ)
@@ -742,7 +865,7 @@ class Pose3DQuat:
             st = lib.rigid_pose3d_quat_compose_from(self._c, other._c, out)
             if st:
                 check("rigid_pose3d_quat_compose_from", st)
-            r = _obj(Pose3DQuat)
+            r: Pose3DQuat = _obj(Pose3DQuat)
             r._c = out
             return r
         ja, jb = _mat(7), _mat(7)
@@ -750,38 +873,52 @@ class Pose3DQuat:
               lib.rigid_pose3d_quat_pdf_jacobians_pose_composition(self._c, other._c, ptr(ja), ptr(jb), out))
         return self._wrap(out), ja, jb
 
-    def inverse_compose(self, other: "Pose3DQuat") -> "Pose3DQuat":
+    def inverse_compose(self, other: Pose3DQuat) -> Pose3DQuat:
         """MRPT `inverseComposeFrom`: `other⁻¹ ⊕ this`."""
         out = _new("rigid_pose3d_quat *")
         check("rigid_pose3d_quat_inverse_compose_from",
               lib.rigid_pose3d_quat_inverse_compose_from(self._c, other._c, out))
         return self._wrap(out)
 
-    def inverse(self) -> "Pose3DQuat":
+    def inverse(self) -> Pose3DQuat:
         """MRPT `inverse`: the inverse pose."""
         out = _new("rigid_pose3d_quat *")
         check("rigid_pose3d_quat_inverse", lib.rigid_pose3d_quat_inverse(self._c, out))
         return self._wrap(out)
 
-    def compose_point(self, point, jacobians: bool = False):
+    @overload
+    def compose_point(self, point: _Point, jacobians: Literal[False] = ...) -> _Array: ...
+    @overload
+    def compose_point(self, point: _Point, jacobians: Literal[True]) -> Tuple[_Array, _Array, _Array]: ...
+    @overload
+    def compose_point(self, point: _Point, jacobians: bool) -> Union[_Array, Tuple[_Array, _Array, _Array]]: ...
+
+    def compose_point(self, point: _Point, jacobians: bool = False) -> Union[_Array, Tuple[_Array, _Array, _Array]]:
         """MRPT `composePoint`; with `jacobians`, ∂/∂point (3x3) and ∂/∂pose (3x7, eq. 3.8)."""
         out = _new(_T_POINT)
         jp, jx = (_mat(3), _mat(3, 7)) if jacobians else (None, None)
         check("rigid_pose3d_quat_compose_point", lib.rigid_pose3d_quat_compose_point(
-            self._c, _point_in(point), out, ptr(jp) if jacobians else ffi.NULL, ptr(jx) if jacobians else ffi.NULL))
+            self._c, _point_in(point), out, ptr(jp) if jp is not None else ffi.NULL, ptr(jx) if jx is not None else ffi.NULL))
         g = _point_out(out)
-        return (g, jp, jx) if jacobians else g
+        return (g, jp, jx) if jp is not None and jx is not None else g
 
-    def inverse_compose_point(self, point, jacobians: bool = False):
+    @overload
+    def inverse_compose_point(self, point: _Point, jacobians: Literal[False] = ...) -> _Array: ...
+    @overload
+    def inverse_compose_point(self, point: _Point, jacobians: Literal[True]) -> Tuple[_Array, _Array, _Array]: ...
+    @overload
+    def inverse_compose_point(self, point: _Point, jacobians: bool) -> Union[_Array, Tuple[_Array, _Array, _Array]]: ...
+
+    def inverse_compose_point(self, point: _Point, jacobians: bool = False) -> Union[_Array, Tuple[_Array, _Array, _Array]]:
         """MRPT `inverseComposePoint`; with `jacobians`, ∂/∂point (3x3) and ∂/∂pose (3x7)."""
         out = _new(_T_POINT)
         jp, jx = (_mat(3), _mat(3, 7)) if jacobians else (None, None)
         check("rigid_pose3d_quat_inverse_compose_point", lib.rigid_pose3d_quat_inverse_compose_point(
-            self._c, _point_in(point), out, ptr(jp) if jacobians else ffi.NULL, ptr(jx) if jacobians else ffi.NULL))
+            self._c, _point_in(point), out, ptr(jp) if jp is not None else ffi.NULL, ptr(jx) if jx is not None else ffi.NULL))
         g = _point_out(out)
-        return (g, jp, jx) if jacobians else g
+        return (g, jp, jx) if jp is not None and jx is not None else g
 
-    def compose_points(self, points, out=None) -> np.ndarray:
+    def compose_points(self, points: ArrayLike, out: Optional[_Array] = None) -> _Array:
         """MRPT `composePoint` over an (N, 3) array; into `out` (N, 3) float64 when given."""
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
@@ -789,7 +926,12 @@ class Pose3DQuat:
             self._c, src.shape[0], view, oview, ffi.NULL, ffi.NULL))
         return dst
 
-    def __add__(self, other):
+    @overload
+    def __add__(self, other: Union[Pose3DQuat, Pose3D]) -> Pose3DQuat: ...
+    @overload
+    def __add__(self, other: _Point) -> _Array: ...
+
+    def __add__(self, other: Any) -> Any:
         """MRPT `operator+`: this ⊕ a pose, or a point (3,) or points (N, 3) composed."""
         if isinstance(other, Pose3DQuat):
             return self.compose(other)
@@ -804,57 +946,59 @@ class Pose3DQuat:
         except ValueError:
             return NotImplemented
 
-    def __sub__(self, other):
+    def __sub__(self, other: Pose3DQuat) -> Pose3DQuat:
         """MRPT `operator-`: this ⊖ a pose, `other⁻¹ ⊕ this`."""
         if isinstance(other, Pose3DQuat):
             return self.inverse_compose(other)
         return NotImplemented
 
-    def __neg__(self):
+    def __neg__(self) -> Pose3DQuat:
         """The inverse pose."""
         return self.inverse()
 
     # `a @ b` is `a + b`: composition, as for the 4x4 matrices.
     __matmul__ = __add__
 
-    def distance_to(self, other: "Pose3DQuat") -> float:
+    def distance_to(self, other: Pose3DQuat) -> float:
         """MRPT `distanceTo`: the Euclidean distance between the translations."""
         out = _new("double *")
         check("rigid_pose3d_quat_distance_to", lib.rigid_pose3d_quat_distance_to(self._c, other._c, out))
-        return out[0]
+        d: float = out[0]
+        return d
 
     def norm(self) -> float:
         """MRPT `norm`: the translation's length."""
         out = _new("double *")
         check("rigid_pose3d_quat_norm", lib.rigid_pose3d_quat_norm(self._c, out))
-        return out[0]
+        d: float = out[0]
+        return d
 
-    def allclose(self, other: "Pose3DQuat", tol: float = 1e-9) -> bool:
+    def allclose(self, other: Pose3DQuat, tol: float = 1e-9) -> bool:
         """Whether the two poses agree within `tol` entrywise (translation and quaternion)."""
         out = _new("int32_t *")
         check("rigid_pose3d_quat_equal", lib.rigid_pose3d_quat_equal(self._c, other._c, tol, out))
         return bool(out[0])
 
-    def __eq__(self, other):
+    def __eq__(self, other: object) -> bool:
         """MRPT `operator==`: all seven components equal."""
         if not isinstance(other, Pose3DQuat):
             return NotImplemented
         return self.allclose(other, 0.0)
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]
 
     def to_string(self, exact: bool = False) -> str:
         """MRPT `asString`: "[x y z qr qx qy qz]"; `exact`: %.17g."""
         return _text(lib.rigid_pose3d_quat_as_string, self._c, exact)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return self.to_string()
 
-    def __array__(self, dtype=None, copy=None):
+    def __array__(self, dtype: Any = None, copy: Any = None) -> NDArray[Any]:
         m = self.as_matrix()
         return m if dtype is None else m.astype(dtype)
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, ...]:
         return (_pose3d_quat_record, tuple(self.as_vector().tolist()))
 
 
@@ -869,7 +1013,7 @@ def _pose3d_record(data: bytes) -> Pose3D:
     return Pose3D._wrap(c)
 
 
-def _pose3d_quat_record(*v) -> Pose3DQuat:
+def _pose3d_quat_record(*v: float) -> Pose3DQuat:
     """The Pose3DQuat of the 7 numbers of a record, as they are (unpickling)."""
     return Pose3DQuat._wrap(_new(_T_POSEQ, v))
 
@@ -878,10 +1022,11 @@ class Pinhole:
     """A pinhole camera (fx, fy, cx, cy) without distortion (tutorial §11)."""
 
     __slots__ = ("_c",)
+    _c: Any
     # numpy defers to the class: `np.float64(2) * p` raises instead of acting on the matrix.
     __array_ufunc__ = None
 
-    def __init__(self, fx: float, fy: float, cx: float, cy: float):
+    def __init__(self, fx: float, fy: float, cx: float, cy: float) -> None:
         """fx, fy, cx, cy in pixels, finite, fx and fy positive; an error otherwise."""
         v = (float(fx), float(fy), float(cx), float(cy))
         if not all(map(math.isfinite, v)):
@@ -890,30 +1035,48 @@ class Pinhole:
             raise InvalidArgumentError("Pinhole (fx, fy must be > 0)", lib.RIGID_STATUS_INVALID_ARGUMENT)
         self._c = _new("rigid_pinhole *", v)
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, ...]:
         c = self._c
         return (Pinhole, (c.fx, c.fy, c.cx, c.cy))
 
-    def project(self, point, jacobians: bool = False):
+    @overload
+    def project(self, point: _Point, jacobians: Literal[False] = ...) -> _Array: ...
+    @overload
+    def project(self, point: _Point, jacobians: Literal[True]) -> Tuple[_Array, _Array, _Array]: ...
+    @overload
+    def project(self, point: _Point, jacobians: bool) -> Union[_Array, Tuple[_Array, _Array, _Array]]: ...
+
+    def project(self, point: _Point, jacobians: bool = False) -> Union[_Array, Tuple[_Array, _Array, _Array]]:
         """The pixel (u, v) of a camera-frame point (tutorial eq. 11.1); with
         `jacobians`, ∂/∂point (2x3, eq. 11.2) and ∂/∂(fx, fy, cx, cy) (2x4)."""
         px = np.empty(2)
         jp, ji = (_mat(2, 3), _mat(2, 4)) if jacobians else (None, None)
         check("rigid_pinhole_project", lib.rigid_pinhole_project(
-            self._c, point3d(point), ptr(px), ptr(jp) if jacobians else ffi.NULL, ptr(ji) if jacobians else ffi.NULL))
-        return (px, jp, ji) if jacobians else px
+            self._c, point3d(point), ptr(px), ptr(jp) if jp is not None else ffi.NULL,
+            ptr(ji) if ji is not None else ffi.NULL))
+        return (px, jp, ji) if jp is not None and ji is not None else px
 
-    def project_composed(self, pose: Pose3D, point, jacobians: bool = False):
+    @overload
+    def project_composed(self, pose: Pose3D, point: _Point, jacobians: Literal[False] = ...) -> _Array: ...
+    @overload
+    def project_composed(self, pose: Pose3D, point: _Point, jacobians: Literal[True]) -> Tuple[_Array, _Array, _Array, _Array]: ...
+    @overload
+    def project_composed(self, pose: Pose3D, point: _Point, jacobians: bool) -> Union[_Array, Tuple[_Array, _Array, _Array, _Array]]: ...
+
+    def project_composed(self, pose: Pose3D, point: _Point, jacobians: bool = False) -> Union[_Array, Tuple[_Array, _Array, _Array, _Array]]:
         """The pixel of `pose ⊕ point`; with `jacobians`, ∂/∂point (2x3), ∂/∂ε of
         the left increment (2x6, eq. 11.3) and ∂/∂intrinsics (2x4)."""
         px = np.empty(2)
-        jac = (_mat(2, 3), _mat(2, 6), _mat(2, 4)) if jacobians else None
-        args = (ptr(j) for j in jac) if jacobians else (ffi.NULL,) * 3
+        if not jacobians:
+            check("rigid_pinhole_project_composed", lib.rigid_pinhole_project_composed(
+                self._c, _addr(pose._c), point3d(point), ptr(px), ffi.NULL, ffi.NULL, ffi.NULL))
+            return px
+        jp, je, ji = _mat(2, 3), _mat(2, 6), _mat(2, 4)
         check("rigid_pinhole_project_composed", lib.rigid_pinhole_project_composed(
-            self._c, _addr(pose._c), point3d(point), ptr(px), *args))
-        return (px, *jac) if jacobians else px
+            self._c, _addr(pose._c), point3d(point), ptr(px), ptr(jp), ptr(je), ptr(ji)))
+        return px, jp, je, ji
 
-    def project_n(self, points, out=None):
+    def project_n(self, points: ArrayLike, out: Optional[_Array] = None) -> Tuple[_Array, int]:
         """Pixels of an (N, 3) array of camera-frame points, (N, 2); points with
         z ≤ 0 are NaN, and a missing point (NaN, as PCL marks it) passes through
         as every point batch's does. Returns (pixels, number behind the camera)."""
@@ -928,13 +1091,13 @@ class Pinhole:
             self._c, n, view, ptr(dst), ffi.NULL, behind))
         return dst, int(behind[0])
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         c = self._c
         return f"Pinhole(fx={c.fx!r}, fy={c.fy!r}, cx={c.cx!r}, cy={c.cy!r})"
 
 
 # -- batches of poses -----------------------------------------------------------
-def poses_from_matrices(m) -> np.ndarray:
+def poses_from_matrices(m: ArrayLike) -> NDArray[Any]:
     """An (N, 4, 4) array of homogeneous matrices as POSE3D_DTYPE records (yaw,
     pitch, roll not cached), checked as `rigid_pose3d_from_homogeneous_matrix`
     checks one: finite, last row (0, 0, 0, 1), RᵀR − I and det R − 1 within 1e-9
@@ -957,7 +1120,7 @@ def poses_from_matrices(m) -> np.ndarray:
     return out
 
 
-def poses_to_matrices(poses) -> np.ndarray:
+def poses_to_matrices(poses: ArrayLike) -> _Array:
     """POSE3D_DTYPE records as an (N, 4, 4) array."""
     p = np.asarray(poses)
     if p.dtype != POSE3D_DTYPE:
@@ -969,7 +1132,7 @@ def poses_to_matrices(poses) -> np.ndarray:
     return out
 
 
-def poses_from_xyzq(v) -> np.ndarray:
+def poses_from_xyzq(v: ArrayLike) -> NDArray[Any]:
     """An (N, 7) array of [x y z qr qx qy qz] as POSE3D_DTYPE records: MRPT
     `CPose3D(CQuaternionDouble, x, y, z)` per row (`rigid_pose3d_from_quaternion_and_translation`;
     any non-zero norm, either sign)."""
@@ -988,7 +1151,7 @@ def poses_from_xyzq(v) -> np.ndarray:
     return out
 
 
-def poses_to_xyzq(poses) -> np.ndarray:
+def poses_to_xyzq(poses: ArrayLike) -> _Array:
     """POSE3D_DTYPE records as an (N, 7) array of [x y z qr qx qy qz] (MRPT
     `CPose3DQuat(CPose3D)` per record, qr ≥ 0 not enforced, as MRPT)."""
     p, pp = struct_array(poses, POSE3D_DTYPE, "rigid_pose3d", "poses")
@@ -1002,23 +1165,23 @@ def poses_to_xyzq(poses) -> np.ndarray:
     return out
 
 
-def compose_n(a, b, out=None) -> np.ndarray:
+def compose_n(a: ArrayLike, b: ArrayLike, out: Optional[NDArray[Any]] = None) -> NDArray[Any]:
     """out[k] = a[k] ⊕ b[k] over POSE3D_DTYPE arrays (`rigid_pose3d_compose_from_n`)."""
-    a, pa = struct_array(a, POSE3D_DTYPE, "rigid_pose3d", "a")
-    b, pb = struct_array(b, POSE3D_DTYPE, "rigid_pose3d", "b")
-    if a.shape != b.shape:
-        raise ValueError(f"a and b differ in length: {a.shape[0]} and {b.shape[0]}")
+    ra, pa = struct_array(a, POSE3D_DTYPE, "rigid_pose3d", "a")
+    rb, pb = struct_array(b, POSE3D_DTYPE, "rigid_pose3d", "b")
+    if ra.shape != rb.shape:
+        raise ValueError(f"a and b differ in length: {ra.shape[0]} and {rb.shape[0]}")
     if out is None:
-        out = np.empty_like(a)
-    elif not (isinstance(out, np.ndarray) and out.dtype == POSE3D_DTYPE and out.shape == a.shape
+        out = np.empty_like(ra)
+    elif not (isinstance(out, np.ndarray) and out.dtype == POSE3D_DTYPE and out.shape == ra.shape
               and out.flags.c_contiguous and out.flags.writeable):
         raise ValueError("out: expected a writable C-contiguous POSE3D_DTYPE array of the inputs' length")
     po = ffi.cast("rigid_pose3d *", ffi.from_buffer(out, require_writable=True))
-    check("rigid_pose3d_compose_from_n", lib.rigid_pose3d_compose_from_n(pa, pb, po, a.shape[0]))
+    check("rigid_pose3d_compose_from_n", lib.rigid_pose3d_compose_from_n(pa, pb, po, ra.shape[0]))
     return out
 
 
-def pose_array(poses) -> np.ndarray:
+def pose_array(poses: Sequence[Pose3D]) -> NDArray[Any]:
     """A POSE3D_DTYPE array of a sequence of `Pose3D`."""
     out = np.empty(len(poses), dtype=POSE3D_DTYPE)
     buf = ffi.from_buffer(out, require_writable=True)
@@ -1028,13 +1191,13 @@ def pose_array(poses) -> np.ndarray:
     return out
 
 
-def pose_at(poses, k: int) -> Pose3D:
+def pose_at(poses: ArrayLike, k: int) -> Pose3D:
     """Element k of a POSE3D_DTYPE array as a `Pose3D` (checked)."""
     rec = np.asarray(poses)[k]
     return Pose3D.from_rotation_translation(rec["rot"], (rec["x"], rec["y"], rec["z"]))
 
 
-def average(poses, weights=None) -> Pose3D:
+def average(poses: Union[NDArray[Any], Sequence[Pose3D]], weights: Optional[ArrayLike] = None) -> Pose3D:
     """MRPT `SE_average<3>`: the weighted mean translation and the rotation nearest
     (Frobenius) to the weighted mean matrix. SINGULAR where that is not unique."""
     arr = poses if isinstance(poses, np.ndarray) else pose_array(list(poses))
@@ -1058,16 +1221,16 @@ class PoseArray:
     `transform_points` (pose k moves point k), `as_matrices`, `as_xyzq`."""
 
     __slots__ = ("_a",)
+    _a: NDArray[Any]
     __array_ufunc__ = None
 
-    def __init__(self, poses=()):
+    def __init__(self, poses: Union[PoseArray, NDArray[Any], Sequence[Pose3D]] = ()) -> None:
         """A copy of `poses`: a PoseArray, a POSE3D_DTYPE array, (N, 4, 4) matrices,
         (N, 7) x y z qr qx qy qz rows, or a sequence of `Pose3D`."""
         if isinstance(poses, PoseArray):
             a = poses._a.copy()
         elif isinstance(poses, np.ndarray) and poses.dtype == POSE3D_DTYPE:
-            a, _ = struct_array(poses.reshape(-1), POSE3D_DTYPE, "rigid_pose3d", "poses")
-            a = a.copy()
+            a = struct_array(poses.reshape(-1), POSE3D_DTYPE, "rigid_pose3d", "poses")[0].copy()
             for k in range(a.shape[0]):  # every record readable (finite, valid flags)
                 _pose_record(a, k)
         elif isinstance(poses, np.ndarray) and poses.ndim == 3:
@@ -1083,43 +1246,48 @@ class PoseArray:
         self._a = a
 
     @classmethod
-    def from_matrices(cls, m) -> "PoseArray":
+    def from_matrices(cls, m: ArrayLike) -> PoseArray:
         """From an (N, 4, 4) array of homogeneous matrices."""
         return cls(np.asarray(m, dtype=F64).reshape(-1, 4, 4))
 
     @classmethod
-    def from_xyzq(cls, v) -> "PoseArray":
+    def from_xyzq(cls, v: ArrayLike) -> PoseArray:
         """From an (N, 7) array of x, y, z, qr, qx, qy, qz."""
         return cls(np.asarray(v, dtype=F64).reshape(-1, 7))
 
     @property
-    def records(self) -> np.ndarray:
+    def records(self) -> NDArray[Any]:
         """The POSE3D_DTYPE records (read-only)."""
         return self._a
 
-    def as_matrices(self) -> np.ndarray:
+    def as_matrices(self) -> _Array:
         """The (N, 4, 4) homogeneous matrices."""
         return poses_to_matrices(self._a)
 
-    def as_xyzq(self) -> np.ndarray:
+    def as_xyzq(self) -> _Array:
         """The (N, 7) x, y, z, qr, qx, qy, qz (qr ≥ 0)."""
         return poses_to_xyzq(self._a)
 
-    def __len__(self):
+    def __len__(self) -> int:
         """The number of poses."""
-        return self._a.shape[0]
+        return int(self._a.shape[0])
 
-    def __getitem__(self, k):
+    @overload
+    def __getitem__(self, k: Union[int, np.integer[Any]]) -> Pose3D: ...
+    @overload
+    def __getitem__(self, k: Union[slice, ArrayLike]) -> PoseArray: ...
+
+    def __getitem__(self, k: Any) -> Union[Pose3D, PoseArray]:
         """A pose (an integer) or a PoseArray (a slice or an index array)."""
         if isinstance(k, (int, np.integer)):
             return _pose_record(self._a, int(k))
         return PoseArray(self._a[k])
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Pose3D]:
         """Each pose, as a `Pose3D`."""
         return (_pose_record(self._a, k) for k in range(len(self)))
 
-    def compose(self, other) -> "PoseArray":
+    def compose(self, other: Union[PoseArray, Pose3D]) -> PoseArray:
         """self[k] ⊕ other[k] (`rigid_pose3d_compose_from_n`); one Pose3D is used for every k."""
         b = other._a if isinstance(other, PoseArray) else np.repeat(pose_array([other]), len(self)) \
             if isinstance(other, Pose3D) else None
@@ -1129,28 +1297,28 @@ class PoseArray:
 
     __matmul__ = compose
 
-    def __rmatmul__(self, other):
+    def __rmatmul__(self, other: Pose3D) -> PoseArray:
         if isinstance(other, Pose3D):
             return PoseArray(compose_n(np.repeat(pose_array([other]), len(self)), self._a))
         return NotImplemented
 
-    def inverse(self) -> "PoseArray":
+    def inverse(self) -> PoseArray:
         """Each pose's inverse (`rigid_pose3d_inverse`)."""
         return PoseArray([p.inverse() for p in self])
 
-    def transform_points(self, points) -> np.ndarray:
+    def transform_points(self, points: ArrayLike) -> _Array:
         """Point k moved by pose k, (N, 3) (`rigid_pose3d_compose_point`)."""
         pts = f64(points, (len(self), 3), "points")
         return np.array([p.compose_point(x) for p, x in zip(self, pts)]).reshape(-1, 3)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"PoseArray({len(self)} poses)"
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, ...]:
         return (PoseArray, (self._a.copy(),))
 
 
-def _pose_record(a: np.ndarray, k: int) -> Pose3D:
+def _pose_record(a: NDArray[Any], k: int) -> Pose3D:
     """Record k of a POSE3D_DTYPE array as a Pose3D, as it is (checked readable)."""
     if not -a.shape[0] <= k < a.shape[0]:
         raise IndexError("pose index out of range")
@@ -1163,7 +1331,8 @@ class PoseInterpolator:
     `times` (N, s) and `poses` (N Pose3D, or an (N, 6) array of x y z yaw pitch
     roll). Queries never allocate in C; `interpolate` takes one time or an array."""
 
-    def __init__(self, times, poses, method: str = "linear2neig", max_dt: float = 0.0):
+    def __init__(self, times: ArrayLike, poses: Union[NDArray[Any], Sequence[Pose3D]], method: str = "linear2neig",
+                 max_dt: float = 0.0) -> None:
         """`times` finite and strictly increasing, `poses` as many; `method` one of
         INTERPOLATION_METHODS (MRPT's), `max_dt` MRPT's maximum gap (0: none)."""
         t = np.asarray(times, dtype=F64)
@@ -1191,20 +1360,25 @@ class PoseInterpolator:
         # A pointer into self._path, which nothing replaces: `path` is read-only.
         self._p = ffi.cast("rigid_stamped_pose *", ffi.from_buffer(path))
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, ...]:
         v = np.stack([self._path[k] for k in ("x", "y", "z", "yaw", "pitch", "roll")], axis=1)
         return (PoseInterpolator, (self._path["t"].copy(), v, self.method, self.max_dt))
 
     @property
-    def path(self) -> np.ndarray:
+    def path(self) -> NDArray[Any]:
         """The stamped poses, a read-only STAMPED_POSE_DTYPE array."""
         return self._path
 
-    def __len__(self):
+    def __len__(self) -> int:
         """The number of stored poses."""
-        return self._path.shape[0]
+        return int(self._path.shape[0])
 
-    def interpolate(self, t, method: str = None):
+    @overload
+    def interpolate(self, t: float, method: Optional[str] = None) -> Tuple[Pose3D, bool]: ...
+    @overload
+    def interpolate(self, t: Union[Sequence[float], NDArray[Any]], method: Optional[str] = None) -> Tuple[NDArray[Any], NDArray[np.bool_]]: ...
+
+    def interpolate(self, t: Any, method: Optional[str] = None) -> Union[Tuple[Pose3D, bool], Tuple[NDArray[Any], NDArray[np.bool_]]]:
         """MRPT `interpolate(t, out, valid)`: (Pose3D, valid) for one time; for an
         array of times, (POSE3D_DTYPE array, bool array)."""
         m = INTERPOLATION_METHODS[method or self.method]

@@ -4,7 +4,12 @@ Tangent vectors ξ = (t, ω) are length-6 arrays in rigid's order (translation
 part first, as MRPT's `Lie::SE<3>`); poses are `rigid.Pose3D`. The `*_n`
 batches take (N, 6) arrays and POSE3D_DTYPE arrays.
 """
+from __future__ import annotations
+
+from typing import Any, Optional, Union
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ._core import POSE3D_DTYPE, Pose3D
 from ._ffi import ffi, lib
@@ -22,16 +27,20 @@ _log = lib.rigidpy_se3_log
 _empty = np.empty
 _from_buffer = ffi.from_buffer
 _T_DOUBLES = ffi.typeof("double[]")
+_Array = NDArray[np.float64]
+#: A pose: a Pose3D or a 4x4 homogeneous matrix.
+_PoseLike = Union[Pose3D, ArrayLike]
 
 
-def _tangent(xi):
+def _tangent(xi: ArrayLike) -> _Array:
     return f64(xi, (6,), "xi")
 
 
-def exp(xi, _exp=lib.rigidpy_se3_exp, _obj=object.__new__) -> Pose3D:
+def exp(xi: ArrayLike, _exp: Any = lib.rigidpy_se3_exp, _obj: Any = object.__new__) -> Pose3D:
     """The true exponential e^ξ = [e^[ω]×, V(ω)·t; 0 1] (tutorial eq. 9.23–9.24)."""
+    x: Any = xi
     try:
-        v = xi.tolist() if type(xi) is np.ndarray else list(xi)
+        v = x.tolist() if type(x) is np.ndarray else list(x)
         c = _exp(*v) if len(v) == 6 else None
     except TypeError:
         c = None
@@ -40,12 +49,12 @@ def exp(xi, _exp=lib.rigidpy_se3_exp, _obj=object.__new__) -> Pose3D:
         c = _exp(*v.tolist())
     if c.reserved:
         check("rigid_se3_exp", c.reserved)
-    r = _obj(Pose3D)
+    r: Pose3D = _obj(Pose3D)
     r._c = c
     return r
 
 
-def _pose(pose) -> Pose3D:
+def _pose(pose: _PoseLike) -> Pose3D:
     """A Pose3D, or the pose of a 4x4 homogeneous matrix."""
     if isinstance(pose, Pose3D):
         return pose
@@ -54,7 +63,7 @@ def _pose(pose) -> Pose3D:
     raise TypeError("pose: expected a Pose3D or a 4x4 homogeneous matrix")
 
 
-def log(pose) -> np.ndarray:
+def log(pose: _PoseLike) -> _Array:
     """The true logarithm (V⁻¹(ω)·t, ω), robust at θ → 0 and θ → π (eq. 9.25–9.27),
     of a Pose3D or a 4x4 homogeneous matrix."""
     c = pose._c if pose.__class__ is Pose3D else _pose(pose)._c
@@ -65,7 +74,7 @@ def log(pose) -> np.ndarray:
     return out
 
 
-def pseudo_exp(xi) -> Pose3D:
+def pseudo_exp(xi: ArrayLike) -> Pose3D:
     """MRPT `Lie::SE<3>::exp`: (e^[ω]×, t), the translation passed through."""
     v = _tangent(xi)
     out = _new("rigid_pose3d *")
@@ -73,15 +82,15 @@ def pseudo_exp(xi) -> Pose3D:
     return Pose3D._wrap(out)
 
 
-def pseudo_log(pose) -> np.ndarray:
+def pseudo_log(pose: _PoseLike) -> _Array:
     """MRPT `Lie::SE<3>::log`: (t, log R), of a Pose3D or a 4x4 homogeneous matrix."""
-    pose = _pose(pose)
+    p = _pose(pose)
     out = np.empty(6)
-    check("rigid_se3_pseudo_log", lib.rigid_se3_pseudo_log(_addr(pose._c), ptr(out)))
+    check("rigid_se3_pseudo_log", lib.rigid_se3_pseudo_log(_addr(p._c), ptr(out)))
     return out
 
 
-def hat(xi) -> np.ndarray:
+def hat(xi: ArrayLike) -> _Array:
     """ξ^ = [[ω]× t; 0 0] (tutorial eq. 9.21)."""
     v = _tangent(xi)
     out = np.empty((4, 4))
@@ -89,7 +98,7 @@ def hat(xi) -> np.ndarray:
     return out
 
 
-def vee(m) -> np.ndarray:
+def vee(m: ArrayLike) -> _Array:
     """ξ of a 4x4 [[ω]× t; 0 0]."""
     a = f64(m, (4, 4), "m")
     out = np.empty(6)
@@ -97,76 +106,76 @@ def vee(m) -> np.ndarray:
     return out
 
 
-def adjoint(pose: Pose3D) -> np.ndarray:
+def adjoint(pose: Pose3D) -> _Array:
     """Ad(T) (6x6), T·e^ξ = e^{Ad(T)ξ}·T, in the (t, ω) order (tutorial §9.4)."""
     out = np.empty((6, 6))
     check("rigid_se3_adjoint", lib.rigid_se3_adjoint(_addr(pose._c), ptr(out)))
     return out
 
 
-def _jac(fn, name, xi):
+def _jac(fn: Any, name: str, xi: ArrayLike) -> _Array:
     v = _tangent(xi)
     out = np.empty((6, 6))
     check(name, fn(ptr(v), ptr(out)))
     return out
 
 
-def left_jacobian(xi) -> np.ndarray:
+def left_jacobian(xi: ArrayLike) -> _Array:
     """The left Jacobian J_l(ξ) of SE(3)."""
     return _jac(lib.rigid_se3_left_jacobian, "rigid_se3_left_jacobian", xi)
 
 
-def right_jacobian(xi) -> np.ndarray:
+def right_jacobian(xi: ArrayLike) -> _Array:
     """The right Jacobian J_r(ξ) = J_l(−ξ)."""
     return _jac(lib.rigid_se3_right_jacobian, "rigid_se3_right_jacobian", xi)
 
 
-def left_jacobian_inverse(xi) -> np.ndarray:
+def left_jacobian_inverse(xi: ArrayLike) -> _Array:
     """J_l(ξ)⁻¹, exact."""
     return _jac(lib.rigid_se3_left_jacobian_inverse, "rigid_se3_left_jacobian_inverse", xi)
 
 
-def right_jacobian_inverse(xi) -> np.ndarray:
+def right_jacobian_inverse(xi: ArrayLike) -> _Array:
     """J_r(ξ)⁻¹, exact."""
     return _jac(lib.rigid_se3_right_jacobian_inverse, "rigid_se3_right_jacobian_inverse", xi)
 
 
-def jacob_dexpe_de() -> np.ndarray:
+def jacob_dexpe_de() -> _Array:
     """MRPT `SE<3>::jacob_dexpe_de` at 0: 12x6 ∂vec(e^ε)/∂ε (tutorial eq. 10.10)."""
     out = np.empty((12, 6))
     check("rigid_se3_jacob_dexpe_de", lib.rigid_se3_jacob_dexpe_de(ptr(out)))
     return out
 
 
-def jacob_dlogv_dv(pose: Pose3D) -> np.ndarray:
+def jacob_dlogv_dv(pose: Pose3D) -> _Array:
     """MRPT `SE<3>::jacob_dlogv_dv`: 6x12 ∂ pseudo-log(p)/∂vec(p)."""
     out = np.empty((6, 12))
     check("rigid_se3_jacob_dlogv_dv", lib.rigid_se3_jacob_dlogv_dv(_addr(pose._c), ptr(out)))
     return out
 
 
-def jacob_dab_da(a: Pose3D, b: Pose3D) -> np.ndarray:
+def jacob_dab_da(a: Pose3D, b: Pose3D) -> _Array:
     """MRPT `SE<3>::jacob_dAB_dA`: 12x12 ∂vec(A·B)/∂vec(A) (tutorial eq. 7.11)."""
     out = np.empty((12, 12))
     check("rigid_se3_jacob_dab_da", lib.rigid_se3_jacob_dab_da(_addr(a._c), _addr(b._c), ptr(out)))
     return out
 
 
-def jacob_dab_db(a: Pose3D, b: Pose3D) -> np.ndarray:
+def jacob_dab_db(a: Pose3D, b: Pose3D) -> _Array:
     """MRPT `SE<3>::jacob_dAB_dB`: 12x12 ∂vec(A·B)/∂vec(B) (tutorial eq. 7.13)."""
     out = np.empty((12, 12))
     check("rigid_se3_jacob_dab_db", lib.rigid_se3_jacob_dab_db(_addr(a._c), _addr(b._c), ptr(out)))
     return out
 
 
-def generators() -> np.ndarray:
+def generators() -> _Array:
     """The six generators of se(3), a (6, 4, 4) array, i over (t, ω) (tutorial eq. 9.22)."""
     out = np.empty((6, 4, 4))
     check("rigid_se3_generators", lib.rigid_se3_generators(ptr(out)))
     return out
 
 
-def exp_n(xi, out=None) -> np.ndarray:
+def exp_n(xi: ArrayLike, out: Optional[NDArray[Any]] = None) -> NDArray[Any]:
     """`exp` of each row of an (N, 6) array, into a POSE3D_DTYPE array."""
     v = np.ascontiguousarray(xi, dtype=F64)
     if v.ndim != 2 or v.shape[1] != 6:
@@ -182,7 +191,7 @@ def exp_n(xi, out=None) -> np.ndarray:
     return out
 
 
-def log_n(poses, out=None) -> np.ndarray:
+def log_n(poses: ArrayLike, out: Optional[_Array] = None) -> _Array:
     """`log` of each element of a POSE3D_DTYPE array, into an (N, 6) array."""
     p, pp = struct_array(poses, POSE3D_DTYPE, "rigid_pose3d", "poses")
     n = p.shape[0]
