@@ -46,24 +46,26 @@ _Array = NDArray[np.float64]
 _Point = Union[Sequence[float], NDArray[Any]]
 
 
-def _packed(points: Any) -> Optional[int]:
-    """The rows of a C-contiguous float64 (N, 3) array, N ≥ 1; None for any
-    other input (the general path then checks it, copies or refuses it)."""
+def _rows(kernel: Any, function: str, c: Any, points: Any) -> Optional[_Array]:
+    """`kernel` (a packed-rows helper) of the pose record `c` over the rows of
+    a C-contiguous float64 (N, 3) array, N ≥ 1, into a fresh (N, 3) array: the
+    small-batch path, no view records. None for any other input (the general
+    path then checks it, copies or refuses it)."""
     if type(points) is _ndarray and points.dtype is F64:
         shape = points.shape
-        if len(shape) == 2 and shape[1] == 3 and shape[0] and points.flags.c_contiguous:
-            return int(shape[0])
+        if len(shape) == 2 and shape[1] == 3 and shape[0]:
+            try:
+                src = _from_buffer(_T_DOUBLES, points)
+            except ValueError:  # not C-contiguous
+                return None
+            n = shape[0]
+            dst = _empty((n, 3))
+            status = kernel(c, src, _from_buffer(_T_DOUBLES, dst), n)
+            if status:
+                check(function, status)
+            return dst
     return None
 
-
-def _rows(kernel: Any, function: str, c: Any, points: Any, n: int) -> _Array:
-    """`kernel` (a packed-rows helper) of the pose record `c` over n packed
-    rows, into a fresh (n, 3) array: the small-batch path, no view records."""
-    dst = _empty((n, 3))
-    status = kernel(c, _from_buffer(_T_DOUBLES, points), _from_buffer(_T_DOUBLES, dst), n)
-    if status:
-        check(function, status)
-    return dst
 
 #: The numpy dtype of `struct rigid_pose3d` (batches of poses: `compose_n`, `se3.exp_n`).
 POSE3D_DTYPE = np.dtype([
@@ -591,9 +593,10 @@ class Pose3D:
     def compose_points(self, points: ArrayLike, out: Optional[_Array] = None) -> _Array:
         """MRPT `composePoint` over an (N, 3) array (any whole-double strides, no
         copy); into `out` (N, 3) float64 when given."""
-        n = _packed(points) if out is None else None
-        if n:
-            return _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, points, n)
+        if out is None:
+            rows = _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, points)
+            if rows is not None:
+                return rows
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_compose_points", lib.rigid_pose3d_compose_points(
@@ -602,9 +605,10 @@ class Pose3D:
 
     def inverse_compose_points(self, points: ArrayLike, out: Optional[_Array] = None) -> _Array:
         """MRPT `inverseComposePoint` over an (N, 3) array, as `compose_points`."""
-        n = _packed(points) if out is None else None
-        if n:
-            return _rows(_inverse_compose_packed, "rigid_pose3d_inverse_compose_points", self._c, points, n)
+        if out is None:
+            rows = _rows(_inverse_compose_packed, "rigid_pose3d_inverse_compose_points", self._c, points)
+            if rows is not None:
+                return rows
         src, view = points_in(points)
         dst, oview = points_out(out, src.shape[0])
         check("rigid_pose3d_inverse_compose_points", lib.rigid_pose3d_inverse_compose_points(
