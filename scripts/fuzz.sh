@@ -42,8 +42,9 @@ export RUSTFLAGS="-C passes=sancov-module -C llvm-args=-sanitizer-coverage-level
 # library alone (the cdylib would not link without the libFuzzer runtime).
 triple="$(rustc -vV | sed -n 's/^host: //p')"
 # Without the release profile's whole-program LTO: an instrumented build
-# gains nothing from it and takes longer.
-export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
+# gains nothing from it and takes longer. At opt-level 1: the build takes
+# 85 s instead of 125 s on 2 cores, for 13 % fewer executions per second.
+export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_OPT_LEVEL=1
 cargo rustc --locked --release --lib --crate-type staticlib --target "$triple" --target-dir target/fuzz
 python3 scripts/gen_abi_table.py include/rigid.h "$out/abi_table.h"
 clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
