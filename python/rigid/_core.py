@@ -15,7 +15,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._errors import InvalidArgumentError, NonFiniteError, RigidError, raise_status
 from ._ffi import ffi, lib
-from ._util import F64, check, f64, out_array, point3d, points_in, points_out, ptr, struct_array
+from ._util import (F64, check, f64, optional_ptr, out_array, point3d, points_in, points_out, ptr, scalar_out,
+                    struct_array)
 
 _new = ffi.new
 _obj = object.__new__
@@ -279,7 +280,7 @@ class Quaternion:
         r, p, y = _new("double *"), _new("double *"), _new("double *")
         jac = _mat(3, 4) if jacobians else None
         check("rigid_quaternion_rpy_and_jacobian", lib.rigid_quaternion_rpy_and_jacobian(
-            self._c, r, p, y, ptr(jac) if jac is not None else ffi.NULL))
+            self._c, r, p, y, optional_ptr(jac)))
         rpy = (float(r[0]), float(p[0]), float(y[0]))
         return (rpy, jac) if jac is not None else rpy
 
@@ -310,7 +311,38 @@ class Quaternion:
         return f"Quaternion({c.qr!r}, {c.qx!r}, {c.qy!r}, {c.qz!r})"
 
 
-class Pose3D:
+class _Translated:
+    """The translation of a pose record `_c` (its fields x, y, z), as Pose3D
+    and Pose3DQuat read it."""
+
+    __slots__ = ()
+    _c: Any
+
+    @property
+    def x(self) -> float:
+        """The translation's x (MRPT `x()`)."""
+        v: float = self._c.x
+        return v
+
+    @property
+    def y(self) -> float:
+        """The translation's y (MRPT `y()`)."""
+        v: float = self._c.y
+        return v
+
+    @property
+    def z(self) -> float:
+        """The translation's z (MRPT `z()`)."""
+        v: float = self._c.z
+        return v
+
+    @property
+    def translation(self) -> _Array:
+        """The translation (x, y, z), a new array."""
+        return np.array((self._c.x, self._c.y, self._c.z))
+
+
+class Pose3D(_Translated):
     """An SE(3) pose (x, y, z, yaw, pitch, roll), MRPT `CPose3D` (tutorial §2.1):
     a rotation matrix with its yaw/pitch/roll cached when given.
 
@@ -396,24 +428,6 @@ class Pose3D:
         return cls._wrap(out)
 
     # -- components ------------------------------------------------------------
-    @property
-    def x(self) -> float:
-        """The translation's x (MRPT `x()`)."""
-        v: float = self._c.x
-        return v
-
-    @property
-    def y(self) -> float:
-        """The translation's y (MRPT `y()`)."""
-        v: float = self._c.y
-        return v
-
-    @property
-    def z(self) -> float:
-        """The translation's z (MRPT `z()`)."""
-        v: float = self._c.z
-        return v
-
     def ypr(self) -> Tuple[float, float, float]:
         """MRPT `getYawPitchRoll`: (yaw, pitch, roll), pitch in [−π/2, π/2] (tutorial eq. 2.21)."""
         y, p, r = _new("double *"), _new("double *"), _new("double *")
@@ -434,11 +448,6 @@ class Pose3D:
     def roll(self) -> float:
         """MRPT `roll()`: the rotation about x (rad)."""
         return self.ypr()[2]
-
-    @property
-    def translation(self) -> _Array:
-        """The translation (x, y, z), a new array."""
-        return np.array((self._c.x, self._c.y, self._c.z))
 
     @property
     def rotation_matrix(self) -> _Array:
@@ -483,7 +492,7 @@ class Pose3D:
         out = _new("rigid_quaternion *")
         jac = _mat(4, 3) if jacobians else None
         check("rigid_pose3d_get_as_quaternion", lib.rigid_pose3d_get_as_quaternion(
-            _addr(self._c), out, ptr(jac) if jac is not None else ffi.NULL))
+            _addr(self._c), out, optional_ptr(jac)))
         q = Quaternion._wrap(out)
         return (q, jac) if jac is not None else q
 
@@ -555,13 +564,12 @@ class Pose3D:
                 check("rigid_pose3d_compose_point", c.status)
             return _array((c.x, c.y, c.z))
         out = _new(_T_POINT)
-        null = ffi.NULL
         jp = _mat(3) if jacobians else None
         jx = _mat(3, 6) if jacobians else None
         je = _mat(3, 6) if se3_jacobian else None
         check("rigid_pose3d_compose_point", lib.rigid_pose3d_compose_point(
-            _addr(self._c), _point_in(point), out, ptr(jp) if jp is not None else null,
-            ptr(jx) if jx is not None else null, ptr(je) if je is not None else null, 0))
+            _addr(self._c), _point_in(point), out, optional_ptr(jp),
+            optional_ptr(jx), optional_ptr(je), 0))
         g = _point_out(out)
         res: Tuple[_Array, ...] = (g,) + ((jp, jx) if jp is not None and jx is not None else ()) + (
             (je,) if je is not None else ())
@@ -680,39 +688,24 @@ class Pose3D:
     # -- distances, predicates, text --------------------------------------------
     def distance_to(self, other: Pose3D) -> float:
         """MRPT `distanceTo`: ‖t_a − t_b‖."""
-        out = _new("double *")
-        check("rigid_pose3d_distance_to", lib.rigid_pose3d_distance_to(_addr(self._c), _addr(other._c), out))
-        d: float = out[0]
-        return d
+        return scalar_out(lib.rigid_pose3d_distance_to, _addr(self._c), _addr(other._c))
 
     def sqr_distance_to(self, other: Pose3D) -> float:
         """MRPT `sqrDistanceTo`: ‖t_a − t_b‖²."""
-        out = _new("double *")
-        check("rigid_pose3d_sqr_distance_to", lib.rigid_pose3d_sqr_distance_to(_addr(self._c), _addr(other._c), out))
-        d: float = out[0]
-        return d
+        return scalar_out(lib.rigid_pose3d_sqr_distance_to, _addr(self._c), _addr(other._c))
 
     def distance_3d_to(self, point: _Point) -> float:
         """MRPT `distance3DTo(x, y, z)`."""
         x, y, z = (float(v) for v in point)
-        out = _new("double *")
-        check("rigid_pose3d_distance3d_to", lib.rigid_pose3d_distance3d_to(_addr(self._c), x, y, z, out))
-        d: float = out[0]
-        return d
+        return scalar_out(lib.rigid_pose3d_distance3d_to, _addr(self._c), x, y, z)
 
     def distance_euclidean_6d(self, other: Pose3D) -> float:
         """MRPT `distanceEuclidean6D`: over (x, y, z, yaw, pitch, roll)."""
-        out = _new("double *")
-        check("rigid_pose3d_distance_euclidean_6d", lib.rigid_pose3d_distance_euclidean_6d(_addr(self._c), _addr(other._c), out))
-        d: float = out[0]
-        return d
+        return scalar_out(lib.rigid_pose3d_distance_euclidean_6d, _addr(self._c), _addr(other._c))
 
     def norm(self) -> float:
         """MRPT `norm`: ‖t‖."""
-        out = _new("double *")
-        check("rigid_pose3d_norm", lib.rigid_pose3d_norm(_addr(self._c), out))
-        d: float = out[0]
-        return d
+        return scalar_out(lib.rigid_pose3d_norm, _addr(self._c))
 
     def is_horizontal(self, tolerance: float = 0.0) -> bool:
         """MRPT `isHorizontal(tolerance)`."""
@@ -771,7 +764,7 @@ class Pose3D:
         return (_pose3d_record, (bytes(ffi.buffer(_addr(self._c))),))
 
 
-class Pose3DQuat:
+class Pose3DQuat(_Translated):
     """An SE(3) pose (x, y, z, qr, qx, qy, qz), MRPT `CPose3DQuat`: the constructor
     normalizes the quaternion with qr ≥ 0; `Pose3D.to_quat` keeps MRPT's sign
     (qr may be negative). Operators as `Pose3D`."""
@@ -808,33 +801,10 @@ class Pose3DQuat:
         return cls._wrap(_parse(lib.rigid_pose3d_quat_from_string, "rigid_pose3d_quat *", text))
 
     @property
-    def x(self) -> float:
-        """The translation's x (MRPT `x()`)."""
-        v: float = self._c.x
-        return v
-
-    @property
-    def y(self) -> float:
-        """The translation's y (MRPT `y()`)."""
-        v: float = self._c.y
-        return v
-
-    @property
-    def z(self) -> float:
-        """The translation's z (MRPT `z()`)."""
-        v: float = self._c.z
-        return v
-
-    @property
     def quat(self) -> Quaternion:
         """The unit quaternion (qr ≥ 0 not enforced: as stored)."""
         c = self._c
         return Quaternion(c.qr, c.qx, c.qy, c.qz)
-
-    @property
-    def translation(self) -> _Array:
-        """The translation (x, y, z), a new array."""
-        return np.array((self._c.x, self._c.y, self._c.z))
 
     def as_vector(self) -> _Array:
         """MRPT `asVectorVal`: [x y z qr qx qy qz]."""
@@ -899,12 +869,7 @@ class Pose3DQuat:
 
     def compose_point(self, point: _Point, jacobians: bool = False) -> Union[_Array, Tuple[_Array, _Array, _Array]]:
         """MRPT `composePoint`; with `jacobians`, ∂/∂point (3x3) and ∂/∂pose (3x7, eq. 3.8)."""
-        out = _new(_T_POINT)
-        jp, jx = (_mat(3), _mat(3, 7)) if jacobians else (None, None)
-        check("rigid_pose3d_quat_compose_point", lib.rigid_pose3d_quat_compose_point(
-            self._c, _point_in(point), out, ptr(jp) if jp is not None else ffi.NULL, ptr(jx) if jx is not None else ffi.NULL))
-        g = _point_out(out)
-        return (g, jp, jx) if jp is not None and jx is not None else g
+        return self._point_op(lib.rigid_pose3d_quat_compose_point, point, jacobians)
 
     @overload
     def inverse_compose_point(self, point: _Point, jacobians: Literal[False] = ...) -> _Array: ...
@@ -915,12 +880,18 @@ class Pose3DQuat:
 
     def inverse_compose_point(self, point: _Point, jacobians: bool = False) -> Union[_Array, Tuple[_Array, _Array, _Array]]:
         """MRPT `inverseComposePoint`; with `jacobians`, ∂/∂point (3x3) and ∂/∂pose (3x7)."""
+        return self._point_op(lib.rigid_pose3d_quat_inverse_compose_point, point, jacobians)
+
+    def _point_op(self, fn: Any, point: _Point, jacobians: bool) -> Union[_Array, Tuple[_Array, _Array, _Array]]:
+        """`fn` (`rigid_pose3d_quat_[inverse_]compose_point`) of one point, and
+        with `jacobians` its ∂/∂point (3x3) and ∂/∂pose (3x7)."""
         out = _new(_T_POINT)
-        jp, jx = (_mat(3), _mat(3, 7)) if jacobians else (None, None)
-        check("rigid_pose3d_quat_inverse_compose_point", lib.rigid_pose3d_quat_inverse_compose_point(
-            self._c, _point_in(point), out, ptr(jp) if jp is not None else ffi.NULL, ptr(jx) if jx is not None else ffi.NULL))
-        g = _point_out(out)
-        return (g, jp, jx) if jp is not None and jx is not None else g
+        if not jacobians:
+            check(fn.__name__, fn(self._c, _point_in(point), out, ffi.NULL, ffi.NULL))
+            return _point_out(out)
+        jp, jx = _mat(3), _mat(3, 7)
+        check(fn.__name__, fn(self._c, _point_in(point), out, ptr(jp), ptr(jx)))
+        return _point_out(out), jp, jx
 
     def compose_points(self, points: ArrayLike, out: Optional[_Array] = None) -> _Array:
         """MRPT `composePoint` over an (N, 3) array; into `out` (N, 3) float64 when given."""
@@ -965,17 +936,11 @@ class Pose3DQuat:
 
     def distance_to(self, other: Pose3DQuat) -> float:
         """MRPT `distanceTo`: the Euclidean distance between the translations."""
-        out = _new("double *")
-        check("rigid_pose3d_quat_distance_to", lib.rigid_pose3d_quat_distance_to(self._c, other._c, out))
-        d: float = out[0]
-        return d
+        return scalar_out(lib.rigid_pose3d_quat_distance_to, self._c, other._c)
 
     def norm(self) -> float:
         """MRPT `norm`: the translation's length."""
-        out = _new("double *")
-        check("rigid_pose3d_quat_norm", lib.rigid_pose3d_quat_norm(self._c, out))
-        d: float = out[0]
-        return d
+        return scalar_out(lib.rigid_pose3d_quat_norm, self._c)
 
     def allclose(self, other: Pose3DQuat, tol: float = 1e-9) -> bool:
         """Whether the two poses agree within `tol` entrywise (translation and quaternion)."""
@@ -1056,8 +1021,7 @@ class Pinhole:
         px = np.empty(2)
         jp, ji = (_mat(2, 3), _mat(2, 4)) if jacobians else (None, None)
         check("rigid_pinhole_project", lib.rigid_pinhole_project(
-            self._c, point3d(point), ptr(px), ptr(jp) if jp is not None else ffi.NULL,
-            ptr(ji) if ji is not None else ffi.NULL))
+            self._c, point3d(point), ptr(px), optional_ptr(jp), optional_ptr(ji)))
         return (px, jp, ji) if jp is not None and ji is not None else px
 
     @overload

@@ -33,6 +33,19 @@ def ptr(arr: NDArray[np.float64]) -> Any:
     return ffi.from_buffer("double[]", arr)
 
 
+def optional_ptr(arr: Optional[NDArray[np.float64]]) -> Any:
+    """`ptr(arr)`, or NULL for an output not asked for (None)."""
+    return ffi.NULL if arr is None else ptr(arr)
+
+
+def scalar_out(fn: Any, *args: Any) -> float:
+    """The double a C function writes through its last argument, `fn(*args, &out)`."""
+    out = ffi.new("double *")
+    check(fn.__name__, fn(*args, out))
+    d: float = out[0]
+    return d
+
+
 def out_array(out: Optional[NDArray[np.float64]], shape: Tuple[int, ...], name: str = "out") -> NDArray[np.float64]:
     """A fresh float64 array of `shape`, or the caller's `out` after checking it."""
     if out is None:

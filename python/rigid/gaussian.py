@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 from ._core import Pose3D, Pose3DQuat
 from ._ffi import ffi, lib
 from ._errors import NonFiniteError
-from ._util import F64, check, f64, ptr
+from ._util import F64, check, f64, ptr, scalar_out
 
 __all__ = ["Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Pose3DPDFGaussianInf", "Pose3DQuatPDFGaussianInf",
            "Point3DPDFGaussian"]
@@ -219,27 +219,15 @@ class _PoseGaussian(_GaussianBase[_P]):
 
     def mahalanobis_distance_to(self: _G, other: _G) -> float:
         """MRPT `mahalanobisDistanceTo`: over the sum of both covariances."""
-        out = _new("double *")
-        fn = self._prefix + "_mahalanobis_distance_to"
-        check(fn, getattr(lib, fn)(self._c, other._c, out))
-        d: float = out[0]
-        return d
+        return scalar_out(getattr(lib, self._prefix + "_mahalanobis_distance_to"), self._c, other._c)
 
     def evaluate_pdf(self, x: _P, normalized: bool = False) -> float:
         """MRPT `evaluatePDF` / `evaluateNormalizedPDF` at the pose `x`."""
-        out = _new("double *")
-        fn = self._prefix + "_evaluate_pdf"
-        check(fn, getattr(lib, fn)(self._c, _pointer(x), 1 if normalized else 0, out))
-        d: float = out[0]
-        return d
+        return scalar_out(getattr(lib, self._prefix + "_evaluate_pdf"), self._c, _pointer(x), 1 if normalized else 0)
 
     def entropy(self) -> float:
         """MRPT `getCovarianceEntropy`: ½·log((2πe)ⁿ det C)."""
-        out = _new("double *")
-        fn = self._prefix + "_get_covariance_entropy"
-        check(fn, getattr(lib, fn)(self._c, out))
-        d: float = out[0]
-        return d
+        return scalar_out(getattr(lib, self._prefix + "_get_covariance_entropy"), self._c)
 
     def sample(self, z: ArrayLike) -> _P:
         """MRPT `drawSingleSample` from standard-normal draws `z` (6 or 7,): μ + L·z."""
