@@ -15,8 +15,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._errors import InvalidArgumentError, NonFiniteError, RigidError, raise_status
 from ._ffi import ffi, lib
-from ._util import (F64, check, f64, optional_ptr, out_array, point3d, points_in, points_out, ptr, scalar_out,
-                    struct_array)
+from ._util import (F64, T_DOUBLES, check, f64, optional_ptr, out_array, point3d, points_in, points_out, ptr,
+                    scalar_out, struct_array)
 
 _new = ffi.new
 _obj = object.__new__
@@ -40,7 +40,6 @@ _inverse_compose_xyz = lib.rigidpy_pose3d_inverse_compose_point
 _compose_packed = lib.rigidpy_pose3d_compose_packed
 _inverse_compose_packed = lib.rigidpy_pose3d_inverse_compose_packed
 _empty = np.empty
-_T_DOUBLES = ffi.typeof("double[]")
 
 _Array = NDArray[np.float64]
 #: One point: 3 numbers or a (3,) array.
@@ -56,12 +55,12 @@ def _rows(kernel: Any, function: str, c: Any, points: Any) -> Optional[_Array]:
         shape = points.shape
         if len(shape) == 2 and shape[1] == 3 and shape[0]:
             try:
-                src = _from_buffer(_T_DOUBLES, points)
+                src = _from_buffer(T_DOUBLES, points)
             except ValueError:  # not C-contiguous
                 return None
             n = shape[0]
             dst = _empty((n, 3))
-            status = kernel(c, src, _from_buffer(_T_DOUBLES, dst), n)
+            status = kernel(c, src, _from_buffer(T_DOUBLES, dst), n)
             if status:
                 check(function, status)
             return dst

@@ -28,9 +28,13 @@ def f64(a: ArrayLike, shape: Tuple[int, ...], name: str) -> NDArray[np.float64]:
     return arr
 
 
+#: cffi's `double[]`, for `ffi.from_buffer` (the type, not its name, on the hot paths).
+T_DOUBLES = ffi.typeof("double[]")
+
+
 def ptr(arr: NDArray[np.float64]) -> Any:
     """A `double *` into a C-contiguous float64 array (the array must stay alive)."""
-    return ffi.from_buffer("double[]", arr)
+    return ffi.from_buffer(T_DOUBLES, arr)
 
 
 def optional_ptr(arr: Optional[NDArray[np.float64]]) -> Any:

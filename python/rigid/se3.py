@@ -13,7 +13,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._core import POSE3D_DTYPE, Pose3D
 from ._ffi import ffi, lib
-from ._util import F64, check, f64, out_array, ptr, struct_array
+from ._util import F64, T_DOUBLES, check, f64, out_array, ptr, struct_array
 
 __all__ = [
     "exp", "log", "pseudo_exp", "pseudo_log", "hat", "vee", "adjoint",
@@ -26,7 +26,6 @@ _addr = ffi.addressof
 _log = lib.rigidpy_se3_log
 _empty = np.empty
 _from_buffer = ffi.from_buffer
-_T_DOUBLES = ffi.typeof("double[]")
 _Array = NDArray[np.float64]
 #: A pose: a Pose3D or a 4x4 homogeneous matrix.
 _PoseLike = Union[Pose3D, ArrayLike]
@@ -68,7 +67,7 @@ def log(pose: _PoseLike) -> _Array:
     of a Pose3D or a 4x4 homogeneous matrix."""
     c = pose._c if pose.__class__ is Pose3D else _pose(pose)._c
     out = _empty(6)
-    status = _log(c, _from_buffer(_T_DOUBLES, out))
+    status = _log(c, _from_buffer(T_DOUBLES, out))
     if status:
         check("rigid_se3_log", status)
     return out
