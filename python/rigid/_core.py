@@ -660,7 +660,9 @@ class Pose3D(_Translated):
                     check("rigid_pose3d_compose_point", c.status)
                 return _array((c.x, c.y, c.z))
             if len(shape) == 2:
-                return self.compose_points(other)
+                # compose_points's small-batch path without its frame.
+                rows = _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, other)
+                return self.compose_points(other) if rows is None else rows
         if isinstance(other, Pose3D):  # a subclass
             return self.compose(other)
         if isinstance(other, Pose3DQuat):
