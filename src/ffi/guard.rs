@@ -347,6 +347,28 @@ fn checked_matrix_out<const SCAN: bool, const R: usize, const C: usize>(
     })
 }
 
+/// Writes `m`, zero off its N×N diagonal blocks (I ⊗ B, as
+/// `jacob_dab_db`), row-major: the zeros by one memset, then the blocks,
+/// rather than every entry of a matrix built on the stack.
+///
+/// # Safety
+/// `p` is not NULL and valid for writes of R·R doubles, aligned or not
+/// (ffi contract 1).
+#[inline(always)]
+pub(crate) unsafe fn write_block_diagonal<const R: usize, const N: usize>(p: *mut f64, m: &SMatrix<f64, R, R>) {
+    const { assert!(N > 0 && R.is_multiple_of(N)) };
+    // SAFETY: as the caller guarantees; bytes, so alignment does not matter.
+    unsafe { p.cast::<u8>().write_bytes(0, R * R * size_of::<f64>()) };
+    for k in 0..R / N {
+        for r in N * k..N * (k + 1) {
+            for c in N * k..N * (k + 1) {
+                // SAFETY: as above, r and c below R.
+                unsafe { p.add(r * R + c).write_unaligned(m[(r, c)]) };
+            }
+        }
+    }
+}
+
 /// Reads a row-major R×C matrix of finite doubles.
 #[inline(always)]
 pub(crate) unsafe fn read_matrix<const R: usize, const C: usize>(p: *const f64) -> FfiResult<SMatrix<f64, R, C>> {

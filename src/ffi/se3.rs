@@ -3,7 +3,7 @@
 
 use super::guard::{
     FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, finite_out, guard, input, matrix_out, output, pass,
-    read_finite, read_matrix, required, rotation_vector, write,
+    read_finite, read_matrix, required, rotation_vector, write, write_block_diagonal,
 };
 use super::status::rigid_status;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
@@ -227,7 +227,13 @@ pub unsafe extern "C" fn rigid_se3_jacob_dab_db(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    exact_matrix_out(out, || input!(Ok(jac::jacob_dab_db(&read_pose3d(a)?, &read_pose3d(b)?))))
+    guard(|| {
+        required(out)?;
+        let j = input!(jac::jacob_dab_db(&read_pose3d(a)?, &read_pose3d(b)?));
+        // SAFETY: the output is not NULL (checked) and valid for writes (ffi contract 1); every input was read before (2).
+        unsafe { write_block_diagonal::<12, 3>(out, &j) };
+        Ok(())
+    })
 }
 
 /// `out` (12x12) = ∂vec(A⁻¹)/∂vec(A) (tutorial eq. 7.15 as corrected). Statuses:
