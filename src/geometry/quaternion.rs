@@ -402,12 +402,13 @@ impl Quaternion {
     /// 1e150 (the C ABI rescales into it). Angles in (−π, π], pitch in
     /// [−π/2, π/2]. At the exact lock `roll = 0` (tutorial eq. 2.10).
     ///
-    /// pitch = atan2(2(qr·qy − qx·qz), a·b) with a·b = ‖q‖² cos(pitch) from the
-    /// half-angle norms (no cancellation anywhere). While |sin pitch| < ½, yaw
-    /// and roll by eq. 2.9's atan2 of R's entries times ‖q‖² (relative
-    /// accuracy for small angles, either sign of q); nearer the lock by the
-    /// half-angle atan2s, whose sum and difference are wrapped without
-    /// rounding 2π.
+    /// While |sin pitch| < ½: pitch = asin(2(qr·qy − qx·qz)/‖q‖²) (eq. 2.9;
+    /// asin's condition number is at most 1.1 there), yaw and roll by eq.
+    /// 2.9's atan2 of R's entries times ‖q‖² (relative accuracy for small
+    /// angles, either sign of q). Nearer the lock pitch = atan2(2(qr·qy −
+    /// qx·qz), a·b) with a·b = ‖q‖² cos(pitch) from the half-angle norms (no
+    /// cancellation anywhere), yaw and roll by the half-angle atan2s, whose
+    /// sum and difference are wrapped without rounding 2π.
     #[inline]
     pub fn rpy(&self) -> [f64; 3] {
         self.rpy_parts().0
@@ -425,13 +426,13 @@ impl Quaternion {
         let b = (u * u + v * v).sqrt();
         // −R₃₁·‖q‖² and cos(pitch)·‖q‖² = a·b.
         let s = 2.0 * (r * y - x * z);
-        let pitch = s.atan2(a * b);
         let n2 = (r * r + x * x) + (y * y + z * z);
         if s.abs() < 0.5 * n2 {
             let (r11, r21) = ((r * r + x * x) - (y * y + z * z), 2.0 * (x * y + r * z));
             let (r32, r33) = (2.0 * (y * z + r * x), (r * r + z * z) - (x * x + y * y));
-            return ([r21.atan2(r11), pitch, r32.atan2(r33)], a, b);
+            return ([r21.atan2(r11), (s / n2).asin(), r32.atan2(r33)], a, b);
         }
+        let pitch = s.atan2(a * b);
         let h_minus = (z - x).atan2(r + y);
         let h_plus = (z + x).atan2(r - y);
         let ypr = if b == 0.0 {
