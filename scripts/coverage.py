@@ -16,6 +16,7 @@ writing it.
 
 Usage: coverage.py [--check]
 """
+import concurrent.futures
 import csv
 import datetime
 import glob
@@ -159,8 +160,11 @@ def mrpt_members():
 
 def mrpt_declared(filters, wanted):
     found = {}
-    for filt in filters:
-        for node in ast_nodes(filt):
+    # One clang per filter, as many at once as there are cores (in order).
+    with concurrent.futures.ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+        dumps = list(pool.map(ast_nodes, filters))
+    for nodes in dumps:
+        for node in nodes:
             stack = [node]
             while stack:
                 n = stack.pop()

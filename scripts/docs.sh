@@ -17,9 +17,15 @@ if ! "$venv/bin/python" -c "import matplotlib" 2> /dev/null; then
   python3 -m venv "$venv"
   "$venv/bin/pip" install -q --disable-pip-version-check -r docs/requirements.txt
 fi
-cmake -S . -B build/docs-sweep -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$PWD/target" > /dev/null
-cmake --build build/docs-sweep --target singularity_sweep -j "$(nproc)" > /dev/null
-./build/docs-sweep/singularity_sweep tests/data/singularity_reference.txt docs/data/singularity_errors.csv
+# The sweep of the test command's Release tree where there is one (built
+# there already), else of a tree of its own.
+sweep=build/release
+if [ ! -f "$sweep/CMakeCache.txt" ]; then
+  sweep=build/docs-sweep
+  cmake -S . -B "$sweep" -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$PWD/target" > /dev/null
+fi
+cmake --build "$sweep" --target singularity_sweep -j "$(nproc)" > /dev/null
+"./$sweep/singularity_sweep" tests/data/singularity_reference.txt docs/data/singularity_errors.csv
 mkdir -p docs/img
 MPLCONFIGDIR="$PWD/build/docs-venv/mpl" "$venv/bin/python" scripts/docs/plot.py \
   docs/data/singularity_errors.csv docs/data/bench_vs_mrpt.csv docs/img
