@@ -35,26 +35,25 @@ if [ -z "${2:-}" ]; then
   cp fuzz/corpus/* "$corpus"/ 2>/dev/null || true
 fi
 
-# The flags go to rigid's crate alone (`cargo rustc -- …`): nalgebra's and
-# faer's own code is neither instrumented nor checked (a quarter less build);
-# their generics that rigid instantiates are compiled, and covered, in rigid.
-sancov=(-C passes=sancov-module -C llvm-args=-sanitizer-coverage-level=3
+# The flags go to rigid's crate alone (`cargo rustc -- …`), built on the dev
+# profile's dependencies (those `cargo test` builds: no second build of
+# faer and nalgebra; their own code is neither instrumented nor optimized,
+# their generics that rigid instantiates are compiled, optimized and covered
+# in rigid), at opt-level 1 with line tables: the fuzz build is rigid alone.
+# The static library alone (the cdylib would not link without the libFuzzer
+# runtime).
+sancov=(-C opt-level=1 -C debuginfo=line-tables-only
+  -C passes=sancov-module -C llvm-args=-sanitizer-coverage-level=3
   -C llvm-args=-sanitizer-coverage-inline-8bit-counters -C llvm-args=-sanitizer-coverage-pc-table
   -C llvm-args=-sanitizer-coverage-trace-compares -C overflow-checks=on -C debug-assertions=on)
-# The static library alone (the cdylib would not link without the libFuzzer
-# runtime), for the host triple (the path below names it).
-triple="$(rustc -vV | sed -n 's/^host: //p')"
-# Without the release profile's whole-program LTO: an instrumented build
-# gains nothing from it and takes longer. At opt-level 1: about a third
-# less build than at 3 on 2 cores, for 13 % fewer executions per second.
-export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_OPT_LEVEL=1
-cargo rustc --locked --release --lib --crate-type staticlib --target "$triple" --target-dir target/fuzz -- "${sancov[@]}"
+CARGO_INCREMENTAL=0 cargo rustc --locked --lib --crate-type staticlib -- "${sancov[@]}"
+lib=target/debug/librigid.a
 python3 scripts/gen_abi_table.py include/rigid.h "$out/abi_table.h"
 clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -Iinclude -I"$out" -Ic_tests fuzz/abi_fuzz.c target/fuzz/"$triple"/release/librigid.a -lm -lpthread -ldl \
+  -Iinclude -I"$out" -Ic_tests fuzz/abi_fuzz.c "$lib" -lm -lpthread -ldl \
   -o "$out/abi_fuzz"
 clang-19 -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -Iinclude fuzz/problem_fuzz.c target/fuzz/"$triple"/release/librigid.a -lm -lpthread -ldl -o "$out/problem_fuzz"
+  -Iinclude fuzz/problem_fuzz.c "$lib" -lm -lpthread -ldl -o "$out/problem_fuzz"
 
 if [ "$minimize" = 1 ]; then
   # The ABI corpus (fuzz/problem_corpus holds three named seed files).

@@ -1,43 +1,57 @@
 #!/usr/bin/env bash
-# Runs every test of rigid on a Debian machine, installing what it needs:
-#   0. the lint gate: cargo fmt --check, cargo clippy --all-targets -D warnings,
-#      cargo doc with warnings as errors;
-#   1. cargo test: Rust tests (finite differences, round trips, errata) and the
-#      header freshness test;
-#   2. CMake + ctest, Release: the C API tests (C99 against both libraries,
-#      C11, the header as C++17), the ABI contract test of every
-#      export (abi_contract) and the C++ programs that compare rigid with MRPT
-#      2.5.8, each but abi_contract also under valgrind --error-exitcode=1;
-#   3. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer;
-#   4. the consumer projects and packages (scripts/consumers.sh): the
-#      installed files and their exports (nm), find_package and pkg-config
-#      after an install with libdir lib/x86_64-linux-gnu and from the .deb
-#      packages, add_subdirectory, FetchContent, each shared and static;
-#   5. the code blocks of README.md and docs/ marked as programs, compiled and
-#      run as written against that install (scripts/doc_blocks.py);
-#   6. the docs build (scripts/docs.sh): the pictures redrawn, every reference
-#      checked, Doxygen with warnings as errors;
-#   7. the Python package (scripts/python.sh): pip wheel, pip install ./python
-#      in a fresh venv, pytest + hypothesis beside scipy and pytransform3d;
-#   8. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh, 30 s).
+# Runs every test of rigid on a Debian machine, installing what it needs.
+# Two lanes run side by side (each step of one lane is sequential; many are
+# single-threaded for long stretches: the one-unit LTO build, libFuzzer, pip,
+# Doxygen):
+#   rust lane:
+#     1. the lint gate: cargo fmt --check, cargo clippy --all-targets -D
+#        warnings, cargo doc with warnings as errors;
+#     2. cargo test: Rust tests (finite differences, round trips, errata) and
+#        the header freshness test;
+#     3. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh).
+#   C lane:
+#     4. CMake + ctest, Release: the C API tests (C99 against both libraries,
+#        C11, the header as C++17), the ABI contract test of every export
+#        (abi_contract) and the C++ programs that compare rigid with MRPT
+#        2.5.8, each but abi_contract also under valgrind --error-exitcode=1;
+#     5. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer;
+#     6. the consumer projects and packages (scripts/consumers.sh): the
+#        installed files and their exports (nm), find_package and pkg-config
+#        after an install with libdir lib/x86_64-linux-gnu and from the .deb
+#        packages, add_subdirectory, FetchContent, each shared and static;
+#     7. the code blocks of README.md and docs/ marked as programs, compiled
+#        and run as written against that install (scripts/doc_blocks.py);
+#     8. the docs build (scripts/docs.sh): the pictures redrawn, every
+#        reference checked, Doxygen with warnings as errors;
+#     9. the Python package (scripts/python.sh): pip wheel, pip install
+#        ./python in a fresh venv, pytest + hypothesis beside scipy and
+#        pytransform3d.
+# The lanes' output goes to build/ci/rust.log and build/ci/c.log and is
+# followed here as it comes; a failing lane's end is printed again last.
 # Prints the time of each step at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 source scripts/lib/packages.sh
-ensure_packages cmake g++ pkg-config python3 libmrpt-poses-dev libeigen3-dev valgrind
+# Every step's packages at once (the lanes must not run apt-get side by side).
+ensure_packages cmake g++ gcc pkg-config git binutils dpkg-dev python3 python3-venv python3-dev \
+  libmrpt-poses-dev libeigen3-dev valgrind doxygen clang-19 libclang-rt-19-dev libfuzzer-19-dev
 
+# Fresh builds: no incremental caches to write.
+export CARGO_INCREMENTAL=0
 jobs="$(nproc)"
 target="$PWD/target"
+ci=build/ci
+rm -rf "$ci"
+mkdir -p "$ci"
 
-# Each step timed; the times are printed at the end.
-times=()
+# Each step timed; a lane's times are written to $ci/LANE.times.
 step() {
   local name="$1" t0=$SECONDS
   shift
   echo "== $name =="
   "$@"
-  times+=("$(printf '%-28s %4d s' "$name" $((SECONDS - t0)))")
+  printf '%-28s %4d s\n' "$name" $((SECONDS - t0)) >> "$ci/$lane.times"
 }
 
 lint() {
@@ -64,16 +78,51 @@ doc_blocks() {
   python3 scripts/doc_blocks.py build/consumers/dest/usr lib/x86_64-linux-gnu build/doc_blocks
 }
 
-step "lint (fmt, clippy)" lint
-step "cargo test" cargo test --locked
-step "ctest (Release, valgrind)" ctest_release
-step "ctest (ASan + UBSan)" ctest_sanitize
-step "consumers" bash scripts/consumers.sh
-step "the docs' code blocks" doc_blocks
-step "docs build" bash scripts/docs.sh
-step "Python package" bash scripts/python.sh
-step "fuzz (30 s)" bash scripts/fuzz.sh 30
+rust_lane() {
+  step "lint (fmt, clippy)" lint
+  step "cargo test" cargo test --locked
+  step "fuzz (30 s)" bash scripts/fuzz.sh 30
+}
 
+c_lane() {
+  step "ctest (Release, valgrind)" ctest_release
+  step "ctest (ASan + UBSan)" ctest_sanitize
+  step "consumers" bash scripts/consumers.sh
+  step "the docs' code blocks" doc_blocks
+  step "docs build" bash scripts/docs.sh
+  step "Python package" bash scripts/python.sh
+}
+
+# Cargo locks a profile's directory (target/debug, target/release), not the
+# whole target directory: the lanes' builds do not wait for each other.
+touch "$ci/rust.log" "$ci/c.log"
+(lane=rust; rust_lane) > "$ci/rust.log" 2>&1 &
+rust_pid=$!
+(lane=c; c_lane) > "$ci/c.log" 2>&1 &
+c_pid=$!
+tail -n +1 -f "$ci/rust.log" "$ci/c.log" &
+tail_pid=$!
+trap 'kill "$rust_pid" "$c_pid" "$tail_pid" 2>/dev/null || true' EXIT
+rust_rc=0
+c_rc=0
+wait "$rust_pid" || rust_rc=$?
+wait "$c_pid" || c_rc=$?
+sleep 1
+kill "$tail_pid" 2>/dev/null || true
+wait "$tail_pid" 2>/dev/null || true
+trap - EXIT
+
+for lane in rust c; do
+  rc_var="${lane}_rc"
+  if [ "${!rc_var}" -ne 0 ]; then
+    echo "== the $lane lane failed (exit ${!rc_var}); the end of $ci/$lane.log =="
+    tail -n 60 "$ci/$lane.log"
+  fi
+done
 echo "== time per step =="
-printf '%s\n' "${times[@]}"
+for lane in rust c; do
+  echo "$lane lane:"
+  cat "$ci/$lane.times" 2>/dev/null || true
+done
 echo "total $SECONDS s"
+[ "$rust_rc" -eq 0 ] && [ "$c_rc" -eq 0 ]

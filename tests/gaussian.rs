@@ -8,9 +8,9 @@ mod common;
 use common::*;
 use nalgebra::{SMatrix, SVector};
 use rigid::gaussian::{
-    Conversion, CovarianceError, Mat6, Mat12, Point3DGaussian, Pose3DGaussian, Pose3DGaussianInf, Pose3DQuatGaussian,
-    SutParameters, check_covariance, checked_covariance_entropy, covariance_entropy, eigenvalue_ratio_above, pose3d,
-    pose3d_quat, pose3d_to_quat, quat_to_pose3d,
+    Conversion, CovarianceError, Mat6, Mat7, Mat12, Point3DGaussian, Pose3DGaussian, Pose3DGaussianInf,
+    Pose3DQuatGaussian, SutParameters, check_covariance, checked_covariance_entropy, covariance_entropy,
+    eigenvalue_ratio_above, pose3d, pose3d_quat, pose3d_to_quat, quat_to_pose3d,
 };
 use rigid::{Pose3D, Pose3DQuat, Quaternion, Vec3};
 
@@ -63,29 +63,42 @@ fn random_pose_away_from_lock(rng: &mut Rng) -> Pose3D {
 }
 
 /// Sample covariance of `n`-vectors produced by `draw`, angles (indices in
-/// `angles`) taken relative to `center` and wrapped.
+/// `angles`) taken relative to `center` and wrapped (sums in plain arrays:
+/// the unoptimized test build spends its time in nalgebra's indexing).
 fn sample_cov<const N: usize>(
     draw: &mut dyn FnMut() -> [f64; N],
     center: &[f64; N],
     angles: &[usize],
 ) -> (SVector<f64, N>, SMatrix<f64, N, N>) {
-    let mut sum = SVector::<f64, N>::zeros();
-    let mut sq = SMatrix::<f64, N, N>::zeros();
+    let mut sum = [0.0; N];
+    let mut sq = [[0.0; N]; N];
     for _ in 0..SAMPLES {
-        let mut v = SVector::<f64, N>::from(draw());
+        let mut v = draw();
         for k in 0..N {
             v[k] -= center[k];
             if angles.contains(&k) {
                 v[k] = angle_diff(v[k], 0.0);
             }
+            sum[k] += v[k];
         }
-        sum += v;
-        sq += v * v.transpose();
+        for (row, vi) in sq.iter_mut().zip(v) {
+            for (s, vj) in row.iter_mut().zip(v) {
+                *s += vi * vj;
+            }
+        }
     }
     let n = SAMPLES as f64;
-    let mean = sum / n;
-    let cov = (sq - mean * mean.transpose() * n) / (n - 1.0);
+    let mean = SVector::<f64, N>::from(sum) / n;
+    let cov = (SMatrix::<f64, N, N>::from_fn(|i, j| sq[i][j]) - mean * mean.transpose() * n) / (n - 1.0);
     (mean + SVector::<f64, N>::from(*center), cov)
+}
+
+/// Draws of `g`, its covariance factored once (`sample_with`, MRPT
+/// `drawManySamples`); `sample` itself is checked by
+/// `samples_have_the_mean_and_covariance`.
+fn sampler(g: &Pose3DGaussian) -> impl Fn(&mut Rng) -> Pose3D + '_ {
+    let l = rigid::gaussian::cholesky_psd(&g.cov);
+    move |rng| g.sample_with(&l, &normals(rng))
 }
 
 /// |S − C| ≤ 2 % of √(Sᵢᵢ Sⱼⱼ) entry-wise.
@@ -252,30 +265,26 @@ fn pose3d_compositions_match_monte_carlo() {
     let mut rng = Rng::new(310);
     let x = Pose3DGaussian { mean: pose6(&[1.0, 2.0, 3.0, 0.5, 0.2, -0.3]), cov: random_cov(&mut rng, &S6) };
     let u = Pose3DGaussian { mean: pose6(&[4.0, -5.0, 6.0, -0.35, 0.7, 0.09]), cov: random_cov(&mut rng, &S6) };
+    let (sx, su) = (sampler(&x), sampler(&u));
     let r = x.compose(&u);
     let c = vec6(&r.mean);
-    let (_, mc) =
-        sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.sample(&normals(&mut rng)))), &c, &[3, 4, 5]);
+    let (_, mc) = sample_cov(&mut || vec6(&sx(&mut rng).compose(&su(&mut rng))), &c, &[3, 4, 5]);
     assert_close_to_mc("x ⊕ u", &r.cov, &mc);
 
     let r = x.compose_pose(&u.mean);
-    let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.mean)), &vec6(&r.mean), &[3, 4, 5]);
+    let (_, mc) = sample_cov(&mut || vec6(&sx(&mut rng).compose(&u.mean)), &vec6(&r.mean), &[3, 4, 5]);
     assert_close_to_mc("x ⊕ fixed u", &r.cov, &mc);
 
     let r = x.change_coordinates_reference(&u.mean);
-    let (_, mc) = sample_cov(&mut || vec6(&u.mean.compose(&x.sample(&normals(&mut rng)))), &vec6(&r.mean), &[3, 4, 5]);
+    let (_, mc) = sample_cov(&mut || vec6(&u.mean.compose(&sx(&mut rng))), &vec6(&r.mean), &[3, 4, 5]);
     assert_close_to_mc("base ⊕ x", &r.cov, &mc);
 
     let r = x.inverse();
-    let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).inverse()), &vec6(&r.mean), &[3, 4, 5]);
+    let (_, mc) = sample_cov(&mut || vec6(&sx(&mut rng).inverse()), &vec6(&r.mean), &[3, 4, 5]);
     assert_close_to_mc("x⁻¹", &r.cov, &mc);
 
     let r = x.inverse_compose(&u);
-    let (_, mc) = sample_cov(
-        &mut || vec6(&x.sample(&normals(&mut rng)).inverse_compose(&u.sample(&normals(&mut rng)))),
-        &vec6(&r.mean),
-        &[3, 4, 5],
-    );
+    let (_, mc) = sample_cov(&mut || vec6(&sx(&mut rng).inverse_compose(&su(&mut rng))), &vec6(&r.mean), &[3, 4, 5]);
     assert_close_to_mc("x ⊖ u", &r.cov, &mc);
 }
 
@@ -289,15 +298,12 @@ fn pose3d_composition_with_a_flipped_quaternion_product_matches_monte_carlo() {
     let u = Pose3DGaussian { mean: pose6(&[4.0, -5.0, 6.0, 2.9, 0.7, 2.5]), cov: random_cov(&mut rng, &S6) };
     let q = |p: &Pose3D| p.as_quaternion(None);
     assert!(Quaternion::hamilton(&q(&x.mean), &q(&u.mean)).r < 0.0);
+    let (sx, su) = (sampler(&x), sampler(&u));
     let r = x.compose(&u);
-    let (_, mc) = sample_cov(
-        &mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.sample(&normals(&mut rng)))),
-        &vec6(&r.mean),
-        &[3, 4, 5],
-    );
+    let (_, mc) = sample_cov(&mut || vec6(&sx(&mut rng).compose(&su(&mut rng))), &vec6(&r.mean), &[3, 4, 5]);
     assert_close_to_mc("x ⊕ u, flipped product", &r.cov, &mc);
     let r = x.compose_pose(&u.mean);
-    let (_, mc) = sample_cov(&mut || vec6(&x.sample(&normals(&mut rng)).compose(&u.mean)), &vec6(&r.mean), &[3, 4, 5]);
+    let (_, mc) = sample_cov(&mut || vec6(&sx(&mut rng).compose(&u.mean)), &vec6(&r.mean), &[3, 4, 5]);
     assert_close_to_mc("x ⊕ fixed u, flipped product", &r.cov, &mc);
 }
 
@@ -340,8 +346,9 @@ fn pose3d_quat_compositions_match_monte_carlo() {
     let u = pose3d_to_quat(&g6(&mut rng, &[4.0, -5.0, 6.0, 2.9, 0.7, 2.5]), Conversion::Linear);
     // Samples of a rank-6 7D Gaussian: through the 6D parameterization, so the
     // quaternions stay unit (the linearized 7D covariance lives on that tangent).
-    let draw7 = |g: &Pose3DQuatGaussian, rng: &mut Rng| -> Pose3DQuat {
-        let v = g.sample(&normals(rng));
+    let (lx, lu) = (rigid::gaussian::cholesky_psd(&x.cov), rigid::gaussian::cholesky_psd(&u.cov));
+    let draw7 = |g: &Pose3DQuatGaussian, l: &Mat7, rng: &mut Rng| -> Pose3DQuat {
+        let v = g.sample_with(l, &normals(rng));
         Pose3DQuat { t: v.t, q: v.q.normalize().unwrap() }
     };
     let sign = |p: Pose3DQuat, reference: &[f64; 7]| -> [f64; 7] {
@@ -353,17 +360,18 @@ fn pose3d_quat_compositions_match_monte_carlo() {
     assert!(Quaternion::hamilton(&x.mean.q, &u.mean.q).r < 0.0);
     let r = x.compose(&u).unwrap();
     let c = vec7(&r.mean);
-    let (_, mc) = sample_cov(&mut || sign(draw7(&x, &mut rng).compose(&draw7(&u, &mut rng)).unwrap(), &c), &c, &[]);
+    let (_, mc) =
+        sample_cov(&mut || sign(draw7(&x, &lx, &mut rng).compose(&draw7(&u, &lu, &mut rng)).unwrap(), &c), &c, &[]);
     assert_close_to_mc("x ⊕ u (7D)", &r.cov, &mc);
 
     let r = x.inverse().unwrap();
     let c = vec7(&r.mean);
-    let (_, mc) = sample_cov(&mut || sign(draw7(&x, &mut rng).inverse(), &c), &c, &[]);
+    let (_, mc) = sample_cov(&mut || sign(draw7(&x, &lx, &mut rng).inverse(), &c), &c, &[]);
     assert_close_to_mc("x⁻¹ (7D)", &r.cov, &mc);
 
     let r = x.change_coordinates_reference(&u.mean).unwrap();
     let c = vec7(&r.mean);
-    let (_, mc) = sample_cov(&mut || sign(u.mean.compose(&draw7(&x, &mut rng)).unwrap(), &c), &c, &[]);
+    let (_, mc) = sample_cov(&mut || sign(u.mean.compose(&draw7(&x, &lx, &mut rng)).unwrap(), &c), &c, &[]);
     assert_close_to_mc("base ⊕ x (7D)", &r.cov, &mc);
 }
 
@@ -371,12 +379,13 @@ fn pose3d_quat_compositions_match_monte_carlo() {
 fn conversions_match_monte_carlo() {
     let mut rng = Rng::new(313);
     let g = Pose3DGaussian { mean: pose6(&[1.0, 2.0, 3.0, 0.5, 0.2, -0.3]), cov: random_cov(&mut rng, &S6) };
+    let sg = sampler(&g);
     for method in [Conversion::Linear, Conversion::Unscented(SutParameters::default())] {
         let q = pose3d_to_quat(&g, method);
         let c = vec7(&q.mean);
         let (_, mc) = sample_cov(
             &mut || {
-                let p = g.sample(&normals(&mut rng));
+                let p = sg(&mut rng);
                 vec7(&Pose3DQuat { t: p.t, q: p.as_quaternion(None) })
             },
             &c,
@@ -440,11 +449,12 @@ fn point_propagation_matches_monte_carlo() {
     let l = Point3DGaussian { mean: Vec3::new(10.0, 11.0, 12.0), cov: random_cov(&mut rng, &[0.1, 0.2, 0.05]) };
     let ll = rigid::gaussian::cholesky_psd(&l.cov);
     let draw_point = |rng: &mut Rng| l.mean + ll * Vec3::from(normals::<3>(rng));
+    let sp = sampler(&p);
     let g = Point3DGaussian::compose_from(&p, &l);
     let c = [g.mean.x, g.mean.y, g.mean.z];
     let (_, mc) = sample_cov(
         &mut || {
-            let v = p.sample(&normals(&mut rng)).compose_point(&draw_point(&mut rng), None, None, None, false);
+            let v = sp(&mut rng).compose_point(&draw_point(&mut rng), None, None, None, false);
             [v.x, v.y, v.z]
         },
         &c,
@@ -455,7 +465,7 @@ fn point_propagation_matches_monte_carlo() {
     let c = [back.mean.x, back.mean.y, back.mean.z];
     let (_, mc) = sample_cov(
         &mut || {
-            let v = p.sample(&normals(&mut rng)).inverse_compose_point(&draw_point(&mut rng), None, None, None);
+            let v = sp(&mut rng).inverse_compose_point(&draw_point(&mut rng), None, None, None);
             [v.x, v.y, v.z]
         },
         &c,

@@ -36,7 +36,7 @@ inline hp hp_abs(hp x) { return fabsq(x); }
 
 constexpr double TOL = 1e-12;  // |rigid − MRPT| ≤ TOL·max(1, |MRPT|)
 // Random cases per comparison: 10,000, or RIGID_TEST_CASES when set (the
-// valgrind runs take 2,000: they look for memory errors; the plain runs
+// valgrind runs take 500: they look for memory errors; the plain runs
 // check the numbers on all 10,000).
 inline const int N_RANDOM = [] {
   const char* s = std::getenv("RIGID_TEST_CASES");
