@@ -31,19 +31,11 @@
 # Prints the time of each step at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-source scripts/lib/packages.sh
-# Every step's packages at once (the lanes must not run apt-get side by side).
-ensure_packages cmake g++ gcc pkg-config git binutils dpkg-dev python3 python3-venv python3-dev \
-  libmrpt-poses-dev libeigen3-dev valgrind doxygen clang-19 libclang-rt-19-dev libfuzzer-19-dev
-
 # Fresh builds: no incremental caches to write.
 export CARGO_INCREMENTAL=0
 jobs="$(nproc)"
 target="$PWD/target"
 ci=build/ci
-rm -rf "$ci"
-mkdir -p "$ci"
 
 # Each step timed; a lane's times are written to $ci/LANE.times.
 step() {
@@ -93,30 +85,46 @@ c_lane() {
   step "Python package" bash scripts/python.sh
 }
 
+# `scripts/test.sh --lane rust|c` runs one lane (the parent starts both).
+if [ "${1:-}" = "--lane" ]; then
+  lane="$2"
+  "${lane}_lane"
+  exit 0
+fi
+
+source scripts/lib/packages.sh
+# Every step's packages at once (the lanes must not run apt-get side by side).
+ensure_packages cmake g++ gcc pkg-config git binutils dpkg-dev python3 python3-venv python3-dev \
+  libmrpt-poses-dev libeigen3-dev valgrind doxygen clang-19 libclang-rt-19-dev libfuzzer-19-dev
+
+rm -rf "$ci"
+mkdir -p "$ci"
+
 # Cargo locks a profile's directory (target/debug, target/release), not the
 # whole target directory: the lanes' builds do not wait for each other.
-touch "$ci/rust.log" "$ci/c.log"
-(lane=rust; rust_lane) > "$ci/rust.log" 2>&1 &
-rust_pid=$!
-(lane=c; c_lane) > "$ci/c.log" 2>&1 &
-c_pid=$!
-tail -n +1 -f "$ci/rust.log" "$ci/c.log" &
-tail_pid=$!
-trap 'kill "$rust_pid" "$c_pid" "$tail_pid" 2>/dev/null || true' EXIT
-rust_rc=0
-c_rc=0
-wait "$rust_pid" || rust_rc=$?
-wait "$c_pid" || c_rc=$?
-sleep 1
-kill "$tail_pid" 2>/dev/null || true
-wait "$tail_pid" 2>/dev/null || true
+lane_job() {
+  bash scripts/test.sh --lane "$1" > "$ci/$1.log" 2>&1 && echo 0 > "$ci/$1.rc" || echo $? > "$ci/$1.rc"
+}
+pids=()
+for lane in rust c; do
+  : > "$ci/$lane.log"
+  lane_job "$lane" &
+  pid=$!
+  pids+=("$pid")
+  # Each lane's output as it comes, its lines prefixed with its name.
+  tail --pid="$pid" -n +1 -f "$ci/$lane.log" | sed -u "s/^/[$lane] /" &
+done
+trap 'kill "${pids[@]}" 2>/dev/null || true' EXIT
+wait
 trap - EXIT
 
+failed=0
 for lane in rust c; do
-  rc_var="${lane}_rc"
-  if [ "${!rc_var}" -ne 0 ]; then
-    echo "== the $lane lane failed (exit ${!rc_var}); the end of $ci/$lane.log =="
+  rc="$(cat "$ci/$lane.rc" 2>/dev/null || echo 1)"
+  if [ "$rc" -ne 0 ]; then
+    echo "== the $lane lane failed (exit $rc); the end of $ci/$lane.log =="
     tail -n 60 "$ci/$lane.log"
+    failed=1
   fi
 done
 echo "== time per step =="
@@ -125,4 +133,4 @@ for lane in rust c; do
   cat "$ci/$lane.times" 2>/dev/null || true
 done
 echo "total $SECONDS s"
-[ "$rust_rc" -eq 0 ] && [ "$c_rc" -eq 0 ]
+exit "$failed"

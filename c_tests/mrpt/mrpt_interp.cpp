@@ -225,7 +225,7 @@ void path_cases(Rng& rng) {
           rep.values(name + ": R of the angles", r.rot, rm, 9);
         }
       }
-      if (valid_count < 1000) {
+      if (valid_count < size_t(N_RANDOM) / 10) {  // 1,000 of the default 10,000
         std::fprintf(stderr, "%s: only %zu valid queries\n", name.c_str(), valid_count);
         std::abort();
       }
