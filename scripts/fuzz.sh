@@ -35,12 +35,13 @@ if [ -z "${2:-}" ]; then
   cp fuzz/corpus/* "$corpus"/ 2>/dev/null || true
 fi
 
-# The flags go to rigid's crate alone (`cargo rustc -- …`), built on the dev
-# profile's dependencies (those `cargo test` builds: no second build of
-# faer and nalgebra; their own code is neither instrumented nor optimized,
-# their generics that rigid instantiates are compiled, optimized and covered
-# in rigid), at opt-level 1 with line tables: the fuzz build is rigid alone.
-# The static library alone (the cdylib would not link without the libFuzzer
+# The flags go to rigid's crate alone (`cargo rustc -- …`), built at
+# opt-level 1 with line tables on the dev profile's dependencies (built in
+# target/debug beside `cargo test`'s: without the dev-dependencies, bitflags
+# and syn have fewer features, so faer's tree is built once more). nalgebra's
+# and faer's own code is neither instrumented nor optimized; their generics
+# that rigid instantiates are compiled, optimized and covered in rigid. The
+# static library alone (the cdylib would not link without the libFuzzer
 # runtime).
 sancov=(-C opt-level=1 -C debuginfo=line-tables-only
   -C passes=sancov-module -C llvm-args=-sanitizer-coverage-level=3

@@ -8,27 +8,31 @@
 #        warnings, cargo doc with warnings as errors;
 #     2. cargo test: Rust tests (finite differences, round trips, errata) and
 #        the header freshness test;
-#     3. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh).
-#   C lane:
-#     4. CMake + ctest, Release: the C API tests (C99 against both libraries,
+#     3. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh);
+#     4. the docs build (scripts/docs.sh): the pictures redrawn, every
+#        reference checked, Doxygen with warnings as errors (its sweep in a
+#        tree of its own: the other lane builds build/release).
+#   c lane:
+#     5. CMake + ctest, Release: the C API tests (C99 against both libraries,
 #        C11, the header as C++17), the ABI contract test of every export
 #        (abi_contract) and the C++ programs that compare rigid with MRPT
 #        2.5.8, each but abi_contract also under valgrind --error-exitcode=1;
-#     5. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer;
-#     6. the consumer projects and packages (scripts/consumers.sh): the
+#     6. CMake + ctest with gcc's AddressSanitizer + UndefinedBehaviorSanitizer;
+#     7. the consumer projects and packages (scripts/consumers.sh): the
 #        installed files and their exports (nm), find_package and pkg-config
 #        after an install with libdir lib/x86_64-linux-gnu and from the .deb
 #        packages, add_subdirectory, FetchContent, each shared and static;
-#     7. the code blocks of README.md and docs/ marked as programs, compiled
+#     8. the code blocks of README.md and docs/ marked as programs, compiled
 #        and run as written against that install (scripts/doc_blocks.py);
-#     8. the docs build (scripts/docs.sh): the pictures redrawn, every
-#        reference checked, Doxygen with warnings as errors;
 #     9. the Python package (scripts/python.sh): pip wheel, pip install
 #        ./python in a fresh venv, pytest + hypothesis beside scipy and
 #        pytransform3d.
 # The lanes' output goes to build/ci/rust.log and build/ci/c.log and is
-# followed here as it comes; a failing lane's end is printed again last.
-# Prints the time of each step at the end.
+# shown here as it comes, each line prefixed with its lane; a failing lane's
+# end is printed again last. Prints the time of each step at the end.
+#
+#   scripts/test.sh              both lanes
+#   scripts/test.sh --lane rust  one lane (rust or c)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Fresh builds: no incremental caches to write.
@@ -74,6 +78,7 @@ rust_lane() {
   step "lint (fmt, clippy)" lint
   step "cargo test" cargo test --locked
   step "fuzz (30 s)" bash scripts/fuzz.sh 30
+  step "docs build" env RIGID_SWEEP_TREE=build/docs-sweep bash scripts/docs.sh
 }
 
 c_lane() {
@@ -81,7 +86,6 @@ c_lane() {
   step "ctest (ASan + UBSan)" ctest_sanitize
   step "consumers" bash scripts/consumers.sh
   step "the docs' code blocks" doc_blocks
-  step "docs build" bash scripts/docs.sh
   step "Python package" bash scripts/python.sh
 }
 

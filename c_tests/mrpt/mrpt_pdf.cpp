@@ -21,6 +21,7 @@
 
 #include "compare.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -38,7 +39,8 @@ using namespace cmp;
 
 static Report rep("PDF");
 constexpr double RTOL = 1e-10;  // means and covariances, relative
-constexpr int N_PDF = 2000;
+// Random Gaussians per operation: 2,000, or RIGID_TEST_CASES when fewer.
+static const int N_PDF = std::min(2000, N_RANDOM);
 
 static void check(rigid_status s, const char* what) { rep.ok(what, s); }
 
