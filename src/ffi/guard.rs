@@ -357,6 +357,10 @@ fn checked_matrix_out<const SCAN: bool, const R: usize, const C: usize>(
 #[inline(always)]
 pub(crate) unsafe fn write_block_diagonal<const R: usize, const N: usize>(p: *mut f64, m: &SMatrix<f64, R, R>) {
     const { assert!(N > 0 && R.is_multiple_of(N)) };
+    debug_assert!(
+        (0..R).all(|r| (0..R).all(|c| r / N == c / N || m[(r, c)] == 0.0)),
+        "write_block_diagonal: an entry off the diagonal blocks is not zero"
+    );
     // SAFETY: as the caller guarantees; bytes, so alignment does not matter.
     unsafe { p.cast::<u8>().write_bytes(0, R * R * size_of::<f64>()) };
     for k in 0..R / N {

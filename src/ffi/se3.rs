@@ -393,3 +393,31 @@ pub unsafe extern "C" fn rigid_se3_generators(out: *mut f64) -> rigid_status {
         Ok(())
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::rigid_status::RIGID_STATUS_OK;
+
+    /// The export writes the core's matrix entry for entry over whatever the
+    /// buffer held (in a debug build `write_block_diagonal` also asserts the
+    /// off-block zeros).
+    #[test]
+    fn jacob_dab_db_writes_the_cores_matrix() {
+        for k in 0..64 {
+            let f = k as f64;
+            let a = Pose3D::from_xyz_ypr(f, -2.0, 0.5 * f, 0.1 * f - 3.0, 0.02 * f - 0.6, 1.0 - 0.05 * f);
+            let b = Pose3D::from_xyz_ypr(1.0, f, -f, 0.3, -0.2, 0.05 * f);
+            let (ra, rb) = (rigid_pose3d::from_core(&a), rigid_pose3d::from_core(&b));
+            let mut out = [f64::NAN; 144];
+            // SAFETY: the records are live locals and `out` holds the 144 doubles the function writes.
+            assert_eq!(unsafe { rigid_se3_jacob_dab_db(&ra, &rb, out.as_mut_ptr()) }, RIGID_STATUS_OK);
+            let j = jac::jacob_dab_db(&a, &b);
+            for r in 0..12 {
+                for c in 0..12 {
+                    assert_eq!(out[r * 12 + c].to_bits(), j[(r, c)].to_bits(), "{k}: ({r}, {c})");
+                }
+            }
+        }
+    }
+}
