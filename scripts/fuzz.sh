@@ -36,13 +36,13 @@ if [ -z "${2:-}" ]; then
 fi
 
 # The flags go to rigid's crate alone (`cargo rustc -- …`), built at
-# opt-level 1 with line tables on the dev profile's dependencies (built in
-# target/debug beside `cargo test`'s: without the dev-dependencies, bitflags
-# and syn have fewer features, so faer's tree is built once more). nalgebra's
-# and faer's own code is neither instrumented nor optimized; their generics
-# that rigid instantiates are compiled, optimized and covered in rigid. The
-# static library alone (the cdylib would not link without the libFuzzer
-# runtime).
+# opt-level 1 with line tables on the dev profile's dependencies: those
+# `cargo test` built (the same features: cbindgen, whose dependencies would
+# change bitflags's and syn's, is in tools/header, not a dev-dependency).
+# nalgebra's and faer's own code is neither instrumented nor optimized;
+# their generics that rigid instantiates are compiled, optimized and covered
+# in rigid. The static library alone (the cdylib would not link without the
+# libFuzzer runtime).
 sancov=(-C opt-level=1 -C debuginfo=line-tables-only
   -C passes=sancov-module -C llvm-args=-sanitizer-coverage-level=3
   -C llvm-args=-sanitizer-coverage-inline-8bit-counters -C llvm-args=-sanitizer-coverage-pc-table

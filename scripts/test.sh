@@ -53,6 +53,9 @@ step() {
 lint() {
   cargo fmt --check
   cargo clippy --locked --all-targets -- -D warnings
+  # tools/header, the header generator (a crate of its own).
+  cargo fmt --check --manifest-path tools/header/Cargo.toml
+  cargo clippy --locked --manifest-path tools/header/Cargo.toml --target-dir target/header -- -D warnings
   RUSTDOCFLAGS="-D warnings" cargo doc --locked --no-deps
 }
 
