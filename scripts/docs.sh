@@ -17,14 +17,10 @@ if ! "$venv/bin/python" -c "import matplotlib" 2> /dev/null; then
   python3 -m venv "$venv"
   "$venv/bin/pip" install -q --disable-pip-version-check -r docs/requirements.txt
 fi
-# The sweep of the Release tree build/release where there is one (built
-# there already), else of the tree RIGID_SWEEP_TREE names (the test command:
-# another lane may be building build/release), else of build/docs-sweep.
-sweep="${RIGID_SWEEP_TREE:-build/release}"
-if [ -n "${RIGID_SWEEP_TREE:-}" ] || [ ! -f "$sweep/CMakeCache.txt" ]; then
-  sweep="${RIGID_SWEEP_TREE:-build/docs-sweep}"
-  cmake -S . -B "$sweep" -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$PWD/target" > /dev/null
-fi
+# The sweep in a tree of its own (the test command's other lane builds
+# build/release meanwhile).
+sweep=build/docs-sweep
+cmake -S . -B "$sweep" -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$PWD/target" > /dev/null
 cmake --build "$sweep" --target singularity_sweep -j "$(nproc)" > /dev/null
 "./$sweep/singularity_sweep" tests/data/singularity_reference.txt docs/data/singularity_errors.csv
 mkdir -p docs/img

@@ -81,7 +81,7 @@ rust_lane() {
   step "lint (fmt, clippy)" lint
   step "cargo test" cargo test --locked
   step "fuzz (30 s)" bash scripts/fuzz.sh 30
-  step "docs build" env RIGID_SWEEP_TREE=build/docs-sweep bash scripts/docs.sh
+  step "docs build" bash scripts/docs.sh
 }
 
 c_lane() {
