@@ -3,7 +3,7 @@
 //! version macros from `ROOT/Cargo.toml` (the version's one source).
 //! tests/header.rs runs it and compares OUT with `include/rigid.h`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// `version = "MAJOR.MINOR.PATCH"` of the `[package]` table's first lines.
@@ -15,48 +15,40 @@ fn version(manifest: &str) -> Option<[String; 3]> {
     parts.next().is_none().then_some(out)
 }
 
-fn main() -> ExitCode {
-    let args: Vec<PathBuf> = std::env::args_os().skip(1).map(PathBuf::from).collect();
-    let [root, out] = args.as_slice() else {
-        eprintln!("usage: rigid-header ROOT OUT");
-        return ExitCode::from(2);
-    };
-    let manifest = match std::fs::read_to_string(root.join("Cargo.toml")) {
-        Ok(m) => m,
-        Err(e) => {
-            eprintln!("rigid-header: {}: {e}", root.join("Cargo.toml").display());
-            return ExitCode::FAILURE;
-        }
-    };
-    let Some([major, minor, patch]) = version(&manifest) else {
-        eprintln!("rigid-header: no `version = \"X.Y.Z\"` line in Cargo.toml");
-        return ExitCode::FAILURE;
-    };
-    let mut config = match cbindgen::Config::from_file(root.join("cbindgen.toml")) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("rigid-header: cbindgen.toml: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
+/// The header for the crate at `root`, written to `out`.
+fn run(root: &Path, out: &Path) -> Result<(), String> {
+    let manifest_path = root.join("Cargo.toml");
+    let manifest = std::fs::read_to_string(&manifest_path).map_err(|e| format!("{}: {e}", manifest_path.display()))?;
+    let [major, minor, patch] = version(&manifest).ok_or("no `version = \"X.Y.Z\"` line in Cargo.toml")?;
+    let mut config =
+        cbindgen::Config::from_file(root.join("cbindgen.toml")).map_err(|e| format!("cbindgen.toml: {e}"))?;
     let macros = format!(
         "\n\n/** Major version of the header (Cargo.toml's). */\n#define RIGID_VERSION_MAJOR {major}\n\n\
          /** Minor version; the soname is `librigid.so.<major>.<minor>` while major is 0. */\n\
          #define RIGID_VERSION_MINOR {minor}\n\n/** Patch version. */\n#define RIGID_VERSION_PATCH {patch}"
     );
     config.after_includes = Some(config.after_includes.unwrap_or_default() + &macros);
-    let bindings = match cbindgen::Builder::new().with_src(root.join("src/ffi/mod.rs")).with_config(config).generate() {
-        Ok(b) => b,
-        Err(e) => {
-            eprintln!("rigid-header: cbindgen failed: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
+    let bindings = cbindgen::Builder::new()
+        .with_src(root.join("src/ffi/mod.rs"))
+        .with_config(config)
+        .generate()
+        .map_err(|e| format!("cbindgen failed: {e}"))?;
     let mut generated = Vec::new();
     bindings.write(&mut generated);
-    if let Err(e) = std::fs::write(out, &generated) {
-        eprintln!("rigid-header: {}: {e}", out.display());
-        return ExitCode::FAILURE;
+    std::fs::write(out, &generated).map_err(|e| format!("{}: {e}", out.display()))
+}
+
+fn main() -> ExitCode {
+    let args: Vec<PathBuf> = std::env::args_os().skip(1).map(PathBuf::from).collect();
+    let [root, out] = args.as_slice() else {
+        eprintln!("usage: rigid-header ROOT OUT");
+        return ExitCode::from(2);
+    };
+    match run(root, out) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("rigid-header: {e}");
+            ExitCode::FAILURE
+        }
     }
-    ExitCode::SUCCESS
 }
