@@ -321,13 +321,14 @@ if(RIGID_BUILD_TESTS)
     target_compile_options(bench_vs_mrpt PRIVATE -O2 -Wno-deprecated-declarations)
     target_link_libraries(bench_vs_mrpt PRIVATE rigid::static mrpt::poses Eigen3::Eigen quadmath)
     # The same rows timing two builds of rigid in one process, through
-    # pointers into two shared libraries (scripts/bench_regress.sh runs it).
+    # pointers into two shared libraries (scripts/bench_regress.sh builds and
+    # runs it; bench_vs_mrpt, the same source, is the build every tree checks).
     add_custom_command(
       OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/ab/rigid_ab_rename.h" "${CMAKE_CURRENT_BINARY_DIR}/ab/rigid_ab_table.h"
       COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_bench_ab.py"
               "${CMAKE_CURRENT_SOURCE_DIR}/include/rigid.h" "${CMAKE_CURRENT_BINARY_DIR}/ab"
       DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_bench_ab.py" "${CMAKE_CURRENT_SOURCE_DIR}/include/rigid.h")
-    add_executable(bench_ab ${RIGID_BENCH_ALL} c_tests/mrpt/bench_vs_mrpt.cpp "${CMAKE_CURRENT_BINARY_DIR}/ab/rigid_ab_table.h")
+    add_executable(bench_ab EXCLUDE_FROM_ALL c_tests/mrpt/bench_vs_mrpt.cpp "${CMAKE_CURRENT_BINARY_DIR}/ab/rigid_ab_table.h")
     set_target_properties(bench_ab PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
     target_compile_definitions(bench_ab PRIVATE RIGID_BENCH_AB)
     target_include_directories(bench_ab PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/include" "${CMAKE_CURRENT_BINARY_DIR}/ab")

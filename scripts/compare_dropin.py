@@ -18,14 +18,14 @@ def run(exe):
 def split(line):
     """The label (the words that are not numbers) and the numbers."""
     words = line.split()
-    i = len(words)
-    while i > 0:
+    values = []
+    for w in reversed(words):
         try:
-            float(words[i - 1])
+            values.append(float(w))
         except ValueError:
             break
-        i -= 1
-    return " ".join(words[:i]), [float(w) for w in words[i:]]
+    values.reverse()
+    return " ".join(words[: len(words) - len(values)]), values
 
 
 def main():
@@ -37,16 +37,22 @@ def main():
     worst, values, labels = {}, 0, set()
     for k, (a, b) in enumerate(zip(mrpt, rigid)):
         la, va = split(a)
+        if a == b and "nan" not in a and "inf" not in a:
+            # The same text: every number equal and finite.
+            labels.add(la)
+            values += len(va)
+            worst.setdefault(la, 0.0)
+            continue
         lb, vb = split(b)
         if la != lb or len(va) != len(vb):
             sys.exit(f"FAIL line {k + 1}: MRPT '{a[:80]}' / rigid '{b[:80]}'")
         labels.add(la)
-        for x, y in zip(va, vb):
-            e = abs(x - y) / max(1.0, abs(x))
-            values += 1
-            worst[la] = max(worst.get(la, 0.0), e)
+        values += len(va)
+        errors = [abs(x - y) / max(1.0, abs(x)) for x, y in zip(va, vb)]
+        for x, y, e in zip(va, vb, errors):
             if not e <= TOL:
                 sys.exit(f"FAIL line {k + 1} ({la}): MRPT {x!r}, rigid {y!r}, error {e:.3g}")
+        worst[la] = max(worst.get(la, 0.0), *errors) if errors else worst.get(la, 0.0)
     for la in sorted(worst, key=worst.get, reverse=True)[:5]:
         print(f"  {la}: worst {worst[la]:.3g}")
     print(f"ok    {len(mrpt)} lines, {len(labels)} kinds, {values} numbers: MRPT and rigid.hpp agree within {TOL:g}")

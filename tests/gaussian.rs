@@ -14,7 +14,10 @@ use rigid::gaussian::{
 };
 use rigid::{Pose3D, Pose3DQuat, Quaternion, Vec3};
 
-const SAMPLES: usize = 200_000;
+/// Samples per Monte Carlo covariance: a sample covariance entry has a standard
+/// error of at most √(2/n) = 0.45 % of √(Sᵢᵢ Sⱼⱼ), so the 2 % bound of
+/// `assert_close_to_mc` is over 4σ away.
+const SAMPLES: usize = 100_000;
 
 fn vec6(p: &Pose3D) -> [f64; 6] {
     let a = p.yaw_pitch_roll();

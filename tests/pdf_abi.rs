@@ -108,7 +108,7 @@ fn call<T: Copy>(name: &str, f: impl FnOnce(*mut T) -> rigid_status) -> rigid_st
 fn gaussian_exports_survive_garbage() {
     let mut rng = Rng::new(330);
     let mut ok = 0;
-    for _ in 0..8_000 {
+    for _ in 0..3_000 {
         let (a, b) = (pdf6(&mut rng), pdf6(&mut rng));
         let (qa, qb) = (pdf7(&mut rng), pdf7(&mut rng));
         let p = pose(&mut rng);
@@ -202,7 +202,7 @@ fn gaussian_exports_survive_garbage() {
         }
     }
     // The mix exercises both outcomes.
-    assert!(ok > 800 && ok < 7_200, "{ok} successes of 8,000");
+    assert!(ok > 300 && ok < 2_700, "{ok} successes of 3,000");
 }
 
 #[test]

@@ -289,10 +289,12 @@ int main() {
     }
   }
 
-  // jacob_dDinvP1invP2_de1e2 on all 13^3 triples of MRPT's test. Where rigid and
-  // MRPT differ, both are checked against central differences of the definition
+  // jacob_dDinvP1invP2_de1e2 on all 13^3 triples of MRPT's test (every fourth
+  // D in a reduced run: valgrind's). Where rigid and MRPT differ, both are
+  // checked against central differences of the definition
   // pseudo-log(Dinv (P1 e^e1)^-1 (P2 e^e2)) (h = 1e-6, truncation ~1e-11).
   auto lp = lie_poses();
+  const size_t d_step = N_RANDOM < 10000 ? 4 : 1;
   auto plog = [&](const rigid_pose3d& a, const rigid_pose3d& p1, const rigid_pose3d& p2, double* out) {
     rigid_pose3d t1, t2;
     rep.ok("inverse_compose", rigid_pose3d_inverse_compose_from(&p2, &p1, &t1));  // p1^-1 p2
@@ -307,10 +309,10 @@ int main() {
     rep.ok("compose", rigid_pose3d_compose_from(&p, &e, &out));
     return out;
   };
-  for (auto& dm : lp)
+  for (size_t di = 0; di < lp.size(); di += d_step)
     for (auto& p1 : lp)
       for (auto& p2 : lp) {
-        CPose3D dinv = -dm;
+        CPose3D dinv = -lp[di];
         rigid_pose3d a = rpose(dinv), b = rpose(p1), c = rpose(p2);
         double j1[36], j2[36];
         rep.ok("ddinvp1invp2", rigid_se3_jacob_ddinvp1invp2_de1e2(&a, &b, &c, j1, j2));
