@@ -46,25 +46,33 @@ _Array = NDArray[np.float64]
 _Point = Union[Sequence[float], NDArray[Any]]
 
 
-def _rows(kernel: Any, function: str, c: Any, points: Any) -> Optional[_Array]:
+def _rows(kernel: Any, function: str, c: Any, points: _Array, shape: Tuple[int, ...]) -> Optional[_Array]:
     """`kernel` (a packed-rows helper) of the pose record `c` over the rows of
-    a C-contiguous float64 (N, 3) array, N ≥ 1, into a fresh (N, 3) array: the
-    small-batch path, no view records. None for any other input (the general
-    path then checks it, copies or refuses it)."""
-    if type(points) is _ndarray and points.dtype is F64:
-        shape = points.shape
-        if len(shape) == 2 and shape[1] == 3 and shape[0]:
-            try:
-                src = _from_buffer(T_DOUBLES, points)
-            except ValueError:  # not C-contiguous
-                return None
-            n = shape[0]
-            dst = _empty((n, 3))
-            status = kernel(c, src, _from_buffer(T_DOUBLES, dst), n)
-            if status:
-                check(function, status)
-            return dst
+    `points`, an ndarray of shape `shape`, when it is a C-contiguous float64
+    (N, 3), N ≥ 1, into a fresh (N, 3) array: the small-batch path, no view
+    records. None for any other array (the general path then checks it,
+    copies or refuses it)."""
+    if len(shape) == 2 and shape[1] == 3 and shape[0] and points.dtype is F64:
+        try:
+            src = _from_buffer(T_DOUBLES, points)
+        except ValueError:  # not C-contiguous
+            return None
+        dst = _empty(shape)
+        status = kernel(c, src, _from_buffer(T_DOUBLES, dst), shape[0])
+        if status:
+            check(function, status)
+        return dst
     return None
+
+
+def _points(function: Any, name: str, c: Any, points: ArrayLike, out: Optional[_Array]) -> _Array:
+    """`function` (`rigid_pose3d_compose_points` or its inverse) of the pose
+    record `c` over any (N, 3) array-like, through view records (any
+    whole-double strides, no copy); into `out` when given."""
+    src, view = points_in(points)
+    dst, oview = points_out(out, src.shape[0])
+    check(name, function(_addr(c), src.shape[0], view, oview, ffi.NULL, ffi.NULL))
+    return dst
 
 
 #: The numpy dtype of `struct rigid_pose3d` (batches of poses: `compose_n`, `se3.exp_n`).
@@ -600,27 +608,20 @@ class Pose3D(_Translated):
     def compose_points(self, points: ArrayLike, out: Optional[_Array] = None) -> _Array:
         """MRPT `composePoint` over an (N, 3) array (any whole-double strides, no
         copy); into `out` (N, 3) float64 when given."""
-        if out is None:
-            rows = _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, points)
+        if out is None and type(points) is _ndarray:
+            rows = _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, points, points.shape)
             if rows is not None:
                 return rows
-        src, view = points_in(points)
-        dst, oview = points_out(out, src.shape[0])
-        check("rigid_pose3d_compose_points", lib.rigid_pose3d_compose_points(
-            _addr(self._c), src.shape[0], view, oview, ffi.NULL, ffi.NULL))
-        return dst
+        return _points(lib.rigid_pose3d_compose_points, "rigid_pose3d_compose_points", self._c, points, out)
 
     def inverse_compose_points(self, points: ArrayLike, out: Optional[_Array] = None) -> _Array:
         """MRPT `inverseComposePoint` over an (N, 3) array, as `compose_points`."""
-        if out is None:
-            rows = _rows(_inverse_compose_packed, "rigid_pose3d_inverse_compose_points", self._c, points)
+        if out is None and type(points) is _ndarray:
+            rows = _rows(_inverse_compose_packed, "rigid_pose3d_inverse_compose_points", self._c, points, points.shape)
             if rows is not None:
                 return rows
-        src, view = points_in(points)
-        dst, oview = points_out(out, src.shape[0])
-        check("rigid_pose3d_inverse_compose_points", lib.rigid_pose3d_inverse_compose_points(
-            _addr(self._c), src.shape[0], view, oview, ffi.NULL, ffi.NULL))
-        return dst
+        return _points(lib.rigid_pose3d_inverse_compose_points, "rigid_pose3d_inverse_compose_points",
+                       self._c, points, out)
 
     def rotate_vector(self, v: _Point) -> _Array:
         """MRPT `rotateVector`: R·v."""
@@ -653,16 +654,18 @@ class Pose3D(_Translated):
             return r
         if type(other) is _ndarray:
             shape = other.shape
+            if len(shape) == 2:
+                # compose_points's small-batch path without its frame.
+                rows = _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, other, shape)
+                if rows is None:
+                    return _points(lib.rigid_pose3d_compose_points, "rigid_pose3d_compose_points", self._c, other, None)
+                return rows
             if shape == (3,):
                 x, y, z = _xyz(other)
                 c = _compose_xyz(self._c, x, y, z)
                 if c.status:
                     check("rigid_pose3d_compose_point", c.status)
                 return _array((c.x, c.y, c.z))
-            if len(shape) == 2:
-                # compose_points's small-batch path without its frame.
-                rows = _rows(_compose_packed, "rigid_pose3d_compose_points", self._c, other)
-                return self.compose_points(other) if rows is None else rows
         if isinstance(other, Pose3D):  # a subclass
             return self.compose(other)
         if isinstance(other, Pose3DQuat):
