@@ -633,6 +633,51 @@ fn cholesky_spd<const N: usize>(s: &SMatrix<f64, N, N>) -> Result<[[f64; N]; N],
     Ok(l)
 }
 
+/// [`psd_pseudo_inverse`] of a 7D quaternion-pose covariance or information
+/// `c` whose mean has the quaternion `q`, by one Cholesky factorization where
+/// that gives the same matrix:
+/// - `c·n` rounding noise for `n = [0; q/‖q‖]` (every 7D matrix propagated
+///   with `J_norm`, and their pseudo-inverses): `P (c + s·nnᵀ)⁻¹ P`,
+///   `P = I − nnᵀ`, `s = tr c / 6` (for `c·n = 0`, `(c + s·nnᵀ)⁻¹ = c⁺ + nnᵀ/s`);
+/// - otherwise `c⁻¹` (MRPT's inverse) when `c` is positive definite.
+///
+/// Each only when `M` (`c + s·nnᵀ` or `c`) is conditioned so that the
+/// eigenvalue threshold of [`psd_pseudo_inverse`] keeps every eigenvalue off
+/// `n`: `1/‖M⁻¹‖_F > COVARIANCE_TOLERANCE · tr c` (`1/‖M⁻¹‖_F ≤ λ_min(M)`,
+/// `tr c ≥ λ_max(c)`), and, on the first path, `c·n` too small to move the
+/// result (`2‖c·n‖·‖M⁻¹‖_F ≤ 10⁻¹⁰`, Wedin's bound); else the eigendecomposition.
+pub fn quat_pose_pseudo_inverse(c: &Mat7, q: &crate::Quaternion) -> Mat7 {
+    by_cholesky(&c.symmetric_part(), q).unwrap_or_else(|| psd_pseudo_inverse(c))
+}
+
+/// [`quat_pose_pseudo_inverse`]'s Cholesky paths; `None` sends `c` to the
+/// eigendecomposition.
+fn by_cholesky(c: &Mat7, q: &crate::Quaternion) -> Option<Mat7> {
+    let tr = c.trace();
+    let nq = q.norm();
+    if !((1e-100..=1e100).contains(&tr) && nq > 0.0 && nq.is_finite()) {
+        return None;
+    }
+    let n = [0.0, 0.0, 0.0, q.r / nq, q.x / nq, q.y / nq, q.z / nq];
+    let cn: [f64; 7] = std::array::from_fn(|i| (3..7).map(|k| c[(i, k)] * n[k]).sum());
+    let cn_norm = cn.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let null = cn_norm <= 1e-12 * tr;
+    let m = if null { c + Mat7::from_fn(|i, j| (tr / 6.0) * n[i] * n[j]) } else { *c };
+    let inv = spd_inverse(&m).ok()?;
+    let inv_norm = inv.norm();
+    let conditioned = COVARIANCE_TOLERANCE * tr * inv_norm < 1.0;
+    let unmoved = !null || 2.0 * cn_norm * inv_norm <= 1e-10;
+    (conditioned && unmoved).then(|| if null { project_out(&inv, &n) } else { inv })
+}
+
+/// `P X P`, `P = I − nnᵀ` (`n` unit), for a symmetric `X`:
+/// `X − n yᵀ − y nᵀ + (nᵀy) nnᵀ` with `y = X n`.
+fn project_out(x: &Mat7, n: &[f64; 7]) -> Mat7 {
+    let y: [f64; 7] = std::array::from_fn(|i| (0..7).map(|k| x[(i, k)] * n[k]).sum());
+    let a: f64 = (0..7).map(|k| n[k] * y[k]).sum();
+    Mat7::from_fn(|i, j| x[(i, j)] - n[i] * y[j] - y[i] * n[j] + a * n[i] * n[j]).symmetric_part()
+}
+
 /// The Moore–Penrose pseudo-inverse of a symmetric PSD matrix: eigenvalues
 /// below `COVARIANCE_TOLERANCE · λ_max` count as zero. For a 7D quaternion-pose
 /// covariance of rank 6 (every one propagated with `J_norm`) it is the
@@ -643,4 +688,80 @@ pub fn psd_pseudo_inverse(c: &Mat7) -> Mat7 {
     let inv = e.eigenvalues.map(|v| if v > COVARIANCE_TOLERANCE * top { 1.0 / v } else { 0.0 });
     let m = e.eigenvectors * Mat7::from_diagonal(&inv) * e.eigenvectors.transpose();
     m.symmetric_part()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Pose3D;
+
+    /// A fixed-seed uniform draw in [-1, 1).
+    fn uniform(s: &mut u64) -> f64 {
+        *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (*s >> 11) as f64 * (2.0 / 9007199254740992.0) - 1.0
+    }
+
+    /// A random SPD 6x6 with standard deviations `sd` and random correlations.
+    fn cov6(s: &mut u64, sd: f64) -> Mat6 {
+        let a = Mat6::from_fn(|_, _| uniform(s));
+        (a * a.transpose() + Mat6::identity() * 0.5) * (sd * sd)
+    }
+
+    /// `quat_pose_pseudo_inverse` is `psd_pseudo_inverse` to rounding, by
+    /// Cholesky on the 7D matrices propagated from 6D ones (rank 6, null
+    /// along the quaternion), their pseudo-inverses and full-rank ones; the
+    /// eigendecomposition on the rest (rank 5, ill-conditioned, zero, a
+    /// quaternion that is not the null direction).
+    #[test]
+    fn quat_pose_pseudo_inverse_is_the_eigendecomposition_s() {
+        let mut s = 341u64;
+        let (mut by_factor, mut by_eigen, mut worst) = (0, 0, 0.0f64);
+        for i in 0..600 {
+            let w: [f64; 6] = std::array::from_fn(|_| uniform(&mut s) * 3.0);
+            let mean = Pose3D::from_xyz_ypr(
+                w[0],
+                w[1],
+                w[2],
+                w[3],
+                if i % 10 == 0 { std::f64::consts::FRAC_PI_2 } else { w[4] / 2.0 },
+                w[5],
+            );
+            let sd = [1.0, 1e-3, 1e3, 1e-40][i % 4];
+            let g = pose3d_to_quat(&Pose3DGaussian { mean, cov: cov6(&mut s, sd) }, Conversion::Linear);
+            let (c, q) = (g.cov, g.mean.q);
+            let v: [f64; 7] = std::array::from_fn(|_| uniform(&mut s));
+            let vv = Mat7::from_fn(|a, b| v[a] * v[b]);
+            let cases = [
+                // At pitch ±90° the 6D → 7D Jacobian has rank 2 on the angles: rank 5.
+                (c, i % 10 != 0),
+                (psd_pseudo_inverse(&c), true),
+                (c + Mat7::identity() * (0.1 * c.trace()), true),
+                (c - vv * (1.0 / (vv * psd_pseudo_inverse(&c)).trace()), false), // roughly rank 5: not PSD either way
+                (c + vv * (1e-11 * c.trace()), false),                           // cond > 1e9
+                (Mat7::zeros(), false),
+            ];
+            for (k, (m, factored)) in cases.into_iter().enumerate() {
+                let fast = by_cholesky(&m.symmetric_part(), &q);
+                let exact = psd_pseudo_inverse(&m);
+                let got = quat_pose_pseudo_inverse(&m, &q);
+                // The eigendecomposition's pseudo-inverse (k = 1) is null along q
+                // only to its own rounding, and c + 1e-11·vvᵀ (k = 4) nearly so
+                // where v ⊥ q: either path.
+                if k != 1 && k != 4 {
+                    assert_eq!(fast.is_some(), factored, "case {i}/{k}");
+                }
+                if fast.is_some() {
+                    by_factor += 1;
+                } else {
+                    by_eigen += 1;
+                }
+                let scale = exact.amax().max(f64::MIN_POSITIVE);
+                let e = (got - exact).amax() / scale;
+                worst = worst.max(e);
+                assert!(e <= 1e-9, "case {i}/{k}: {e:e}");
+            }
+        }
+        assert!(by_factor >= 1500 && by_eigen >= 1500, "{by_factor} {by_eigen}");
+        eprintln!("worst relative difference {worst:e}");
+    }
 }

@@ -3,7 +3,8 @@
 
 use super::conversion::pose3d_quat_vector;
 use super::{
-    BlockJacobian, CovarianceError, Mat7, cholesky_psd, composition_covariance, psd_pseudo_inverse, spd_quadratic_form,
+    BlockJacobian, CovarianceError, Mat7, cholesky_psd, composition_covariance, quat_pose_pseudo_inverse,
+    spd_quadratic_form,
 };
 use crate::{Pose3DQuat, Quaternion, Vec3};
 use nalgebra::{SVector, Vector4};
@@ -169,12 +170,12 @@ pub struct Pose3DQuatGaussianInf {
 impl Pose3DQuatGaussianInf {
     /// MRPT `copyFrom(const CPose3DQuatPDF&)`: `info = cov⁺`.
     pub fn from_gaussian(g: &Pose3DQuatGaussian) -> Self {
-        Pose3DQuatGaussianInf { mean: g.mean, info: psd_pseudo_inverse(&g.cov) }
+        Pose3DQuatGaussianInf { mean: g.mean, info: quat_pose_pseudo_inverse(&g.cov, &g.mean.q) }
     }
 
     /// MRPT `getCovarianceAndMean`: `cov = info⁺`.
     pub fn to_gaussian(&self) -> Pose3DQuatGaussian {
-        Pose3DQuatGaussian { mean: self.mean, cov: psd_pseudo_inverse(&self.info) }
+        Pose3DQuatGaussian { mean: self.mean, cov: quat_pose_pseudo_inverse(&self.info, &self.mean.q) }
     }
 
     fn through(&self, op: impl FnOnce(&Pose3DQuatGaussian) -> Option<Pose3DQuatGaussian>) -> Option<Self> {
