@@ -9,9 +9,10 @@ cd "$(dirname "$0")/.."
 rows="$(mktemp)"
 lie="$(mktemp)"
 trig="$(mktemp)"
+atan="$(mktemp)"
 RIGID_ACCURACY_TABLE="$rows" cargo test --locked --release --test conversion_accuracy -q >/dev/null
 RIGID_LIE_TABLE="$lie" cargo test --locked --release --test lie_accuracy -q >/dev/null
-RIGID_TRIG_TABLE="$trig" cargo test --locked --release --test trig_accuracy -q >/dev/null
+RIGID_TRIG_TABLE="$trig" RIGID_ATAN2_TABLE="$atan" cargo test --locked --release --test trig_accuracy -q >/dev/null
 cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
 {
   echo "# Accuracy of the conversions and pose operations"
@@ -63,6 +64,20 @@ cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
   echo "| function | cases | rigid worst (ulp) | libm worst (ulp) |"
   echo "|---|---:|---:|---:|"
   cat "$trig"
+  echo
+  echo "## atan2"
+  echo
+  echo "\`trig::atan2\`, which every angle the core extracts uses (log, yaw-pitch-roll,"
+  echo "spherical coordinates): libm's \`atan\` of the smaller magnitude over the"
+  echo "larger, then ±π or π/2 − it, against atan2 at 60 digits"
+  echo "(\`scripts/trig_reference.py --atan2\`; \`tests/data/atan2_reference.txt\`)"
+  echo "over the circle at scales 1e-300 to 1e300, both sides of |y| = |x|, near"
+  echo "the axes and ±π and at subnormal ratios. The contract: at most 2 ulp."
+  echo "Beside it, glibc's \`atan2\` on the same inputs."
+  echo
+  echo "| function | cases | rigid worst (ulp) | libm worst (ulp) |"
+  echo "|---|---:|---:|---:|"
+  cat "$atan"
 } > docs/accuracy.md
-rm -f "$rows" "$lie" "$trig"
+rm -f "$rows" "$lie" "$trig" "$atan"
 echo "wrote docs/accuracy.md"

@@ -14,8 +14,8 @@ use core::f64::consts::PI;
 /// the origin), as MRPT's, whose `−asin(lz/range)` loses digits near ±90°.
 pub fn range_yaw_pitch(l: &Vec3) -> [f64; 3] {
     let range = norm3(l);
-    let yaw = if l.x != 0.0 || l.y != 0.0 { l.y.atan2(l.x) } else { 0.0 };
-    let pitch = if range != 0.0 { -l.z.atan2(euclidean_norm(&[l.x, l.y])) } else { 0.0 };
+    let yaw = if l.x != 0.0 || l.y != 0.0 { crate::trig::atan2(l.y, l.x) } else { 0.0 };
+    let pitch = if range != 0.0 { -crate::trig::atan2(l.z, euclidean_norm(&[l.x, l.y])) } else { 0.0 };
     [range, yaw, pitch]
 }
 

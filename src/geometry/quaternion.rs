@@ -430,11 +430,11 @@ impl Quaternion {
         if s.abs() < 0.5 * n2 {
             let (r11, r21) = ((r * r + x * x) - (y * y + z * z), 2.0 * (x * y + r * z));
             let (r32, r33) = (2.0 * (y * z + r * x), (r * r + z * z) - (x * x + y * y));
-            return ([r21.atan2(r11), (s / n2).asin(), r32.atan2(r33)], a, b);
+            return ([crate::trig::atan2(r21, r11), (s / n2).asin(), crate::trig::atan2(r32, r33)], a, b);
         }
-        let pitch = s.atan2(a * b);
-        let h_minus = (z - x).atan2(r + y);
-        let h_plus = (z + x).atan2(r - y);
+        let pitch = crate::trig::atan2(s, a * b);
+        let h_minus = crate::trig::atan2(z - x, r + y);
+        let h_plus = crate::trig::atan2(z + x, r - y);
         let ypr = if b == 0.0 {
             [wrapped_sum(h_minus, h_minus), FRAC_PI_2, 0.0]
         } else if a == 0.0 {
@@ -506,7 +506,7 @@ impl Quaternion {
         if nv == 0.0 {
             return Vec3::zeros();
         }
-        v * (2.0 * nv.atan2(self.r) / nv)
+        v * (2.0 * crate::trig::atan2(nv, self.r) / nv)
     }
 
     /// MRPT `CQuaternion::exp` / `fromRodriguesVector`: the unit quaternion

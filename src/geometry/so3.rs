@@ -225,7 +225,7 @@ pub fn log(r: &Mat3) -> Vec3 {
     let v = vee_r_minus_rt(r);
     let s = 0.5 * v.norm();
     let c = 0.5 * (r.trace() - 1.0);
-    let theta = s.atan2(c);
+    let theta = crate::trig::atan2(s, c);
     if c >= 0.0 {
         let k = if theta < LOG_SERIES_BELOW {
             let t2 = theta * theta;
@@ -252,7 +252,7 @@ pub fn log(r: &Mat3) -> Vec3 {
 /// The rotation angle θ ∈ [0, π] of R, as [`log`] computes it.
 #[inline]
 pub fn angle(r: &Mat3) -> f64 {
-    (0.5 * vee_r_minus_rt(r).norm()).atan2(0.5 * (r.trace() - 1.0))
+    crate::trig::atan2(0.5 * vee_r_minus_rt(r).norm(), 0.5 * (r.trace() - 1.0))
 }
 
 /// Left Jacobian `J_l(ω) = V(ω) = I + B·W + C·W²` (tutorial eq. 9.24):
@@ -307,7 +307,7 @@ pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
     let v = vee_r_minus_rt(r);
     let s = 0.5 * v.norm();
     let c = 0.5 * (r.trace() - 1.0);
-    let theta = s.atan2(c);
+    let theta = crate::trig::atan2(s, c);
     let t2 = theta * theta;
     // sin θ of θ = atan2(s, c) without the sine: s/√(s² + c²).
     let st = s / (s * s + c * c).sqrt();

@@ -1,9 +1,9 @@
 //! sin and cos together, of one angle or of several as lanes, for every
 //! rotation the core builds (yaw-pitch-roll, exp, SLERP): one reduction by
 //! π/2 and two short polynomials, inlined where the angles are, in place of
-//! libm calls.
-//! Within 1 ulp of the exact values (`tests/trig_accuracy.rs`, against
-//! mpmath).
+//! libm calls. Within 1 ulp of the exact values (`tests/trig_accuracy.rs`,
+//! against mpmath). And `atan2` for every angle the core extracts (log,
+//! yaw-pitch-roll, spherical coordinates), through libm's `atan`.
 #![forbid(unsafe_code)]
 
 /// Beyond this |x| (and for NaN, ±∞), libm's `sin_cos`: the reduction
@@ -116,6 +116,37 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         cos[i] = f64::from_bits(((cb & !swap) | (sb & swap)) ^ ((q.wrapping_add(1) & 2) << 62));
     }
     (sin, cos)
+}
+
+/// `atan2(y, x)` through libm's `atan` of the smaller magnitude over the
+/// larger, `atan(y/x)` (± π for x < 0) when |y| ≤ |x|, else `±π/2 − atan(x/y)`:
+/// glibc's `atan` and a division take about half of its `atan2`. Within
+/// 2 ulp of the exact value (`tests/trig_accuracy.rs`, against mpmath); the
+/// signs of zeros as `f64::atan2`. Zero over zero, infinities and NaN take
+/// libm's path.
+#[inline(always)]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    let (ay, ax) = (y.abs(), x.abs());
+    if !(ay.max(ax) < f64::INFINITY && ay.max(ax) > 0.0) {
+        return atan2_libm(y, x);
+    }
+    // π and π/2 in two parts (the second the first's rounding, mpmath):
+    // the low part joins the small term before the large one rounds.
+    const PI_LO: f64 = 1.2246467991473532e-16;
+    const PIO2_LO: f64 = 6.123233995736766e-17;
+    if ay <= ax {
+        let r = (y / x).atan();
+        if x < 0.0 { (r + PI_LO.copysign(y)) + core::f64::consts::PI.copysign(y) } else { r }
+    } else {
+        (PIO2_LO.copysign(y) - (x / y).atan()) + core::f64::consts::FRAC_PI_2.copysign(y)
+    }
+}
+
+/// [`atan2`] off its path: libm's.
+#[cold]
+#[inline(never)]
+fn atan2_libm(y: f64, x: f64) -> f64 {
+    y.atan2(x)
 }
 
 #[cfg(test)]

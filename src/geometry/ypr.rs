@@ -88,7 +88,11 @@ pub fn ypr_from_rotation(m: &Mat3) -> [f64; 3] {
     let s = -m[(2, 0)];
     let c = (m[(0, 0)] * m[(0, 0)] + m[(1, 0)] * m[(1, 0)]).sqrt();
     if c >= YPR_LOCK_COS {
-        return [m[(1, 0)].atan2(m[(0, 0)]), s.atan2(c), m[(2, 1)].atan2(m[(2, 2)])];
+        return [
+            crate::trig::atan2(m[(1, 0)], m[(0, 0)]),
+            crate::trig::atan2(s, c),
+            crate::trig::atan2(m[(2, 1)], m[(2, 2)]),
+        ];
     }
     Quaternion::from_rotation_matrix(m).rpy()
 }
