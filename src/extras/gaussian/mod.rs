@@ -710,8 +710,8 @@ mod tests {
     /// `quat_pose_pseudo_inverse` is `psd_pseudo_inverse` to rounding, by
     /// Cholesky on the 7D matrices propagated from 6D ones (rank 6, null
     /// along the quaternion), their pseudo-inverses and full-rank ones; the
-    /// eigendecomposition on the rest (rank 5, ill-conditioned, zero, a
-    /// quaternion that is not the null direction).
+    /// eigendecomposition on the rest (rank 5 at gimbal lock, indefinite,
+    /// condition above 1e9, zero).
     #[test]
     fn quat_pose_pseudo_inverse_is_the_eigendecomposition_s() {
         let mut s = 341u64;
@@ -736,7 +736,7 @@ mod tests {
                 (c, i % 10 != 0),
                 (psd_pseudo_inverse(&c), true),
                 (c + Mat7::identity() * (0.1 * c.trace()), true),
-                (c - vv * (1.0 / (vv * psd_pseudo_inverse(&c)).trace()), false), // roughly rank 5: not PSD either way
+                (c - vv * (1.0 / (vv * psd_pseudo_inverse(&c)).trace()), false), // indefinite (v ∉ range c)
                 (c + vv * (1e-11 * c.trace()), false),                           // cond > 1e9
                 (Mat7::zeros(), false),
             ];
