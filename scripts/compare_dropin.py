@@ -52,7 +52,7 @@ def main():
         for x, y, e in zip(va, vb, errors):
             if not e <= TOL:
                 sys.exit(f"FAIL line {k + 1} ({la}): MRPT {x!r}, rigid {y!r}, error {e:.3g}")
-        worst[la] = max(worst.get(la, 0.0), *errors) if errors else worst.get(la, 0.0)
+        worst[la] = max([worst.get(la, 0.0), *errors])
     for la in sorted(worst, key=worst.get, reverse=True)[:5]:
         print(f"  {la}: worst {worst[la]:.3g}")
     print(f"ok    {len(mrpt)} lines, {len(labels)} kinds, {values} numbers: MRPT and rigid.hpp agree within {TOL:g}")

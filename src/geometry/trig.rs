@@ -127,7 +127,8 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     let (ay, ax) = (y.abs(), x.abs());
-    if !(ay.max(ax) < f64::INFINITY && ay.max(ax) > 0.0) {
+    // NaN fails the first two tests (`f64::max` would have dropped it).
+    if !(ay < f64::INFINITY && ax < f64::INFINITY && (ay > 0.0 || ax > 0.0)) {
         return atan2_libm(y, x);
     }
     // π and π/2 in two parts (the second the first's rounding, mpmath):

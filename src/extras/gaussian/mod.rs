@@ -729,15 +729,16 @@ mod tests {
             let sd = [1.0, 1e-3, 1e3, 1e-40][i % 4];
             let g = pose3d_to_quat(&Pose3DGaussian { mean, cov: cov6(&mut s, sd) }, Conversion::Linear);
             let (c, q) = (g.cov, g.mean.q);
+            let c_pinv = psd_pseudo_inverse(&c);
             let v: [f64; 7] = std::array::from_fn(|_| uniform(&mut s));
             let vv = Mat7::from_fn(|a, b| v[a] * v[b]);
             let cases = [
                 // At pitch ±90° the 6D → 7D Jacobian has rank 2 on the angles: rank 5.
                 (c, i % 10 != 0),
-                (psd_pseudo_inverse(&c), true),
+                (c_pinv, true),
                 (c + Mat7::identity() * (0.1 * c.trace()), true),
-                (c - vv * (1.0 / (vv * psd_pseudo_inverse(&c)).trace()), false), // indefinite (v ∉ range c)
-                (c + vv * (1e-11 * c.trace()), false),                           // cond > 1e9
+                (c - vv * (1.0 / (vv * c_pinv).trace()), false), // indefinite (v ∉ range c)
+                (c + vv * (1e-11 * c.trace()), false),           // cond > 1e9
                 (Mat7::zeros(), false),
             ];
             for (k, (m, factored)) in cases.into_iter().enumerate() {
