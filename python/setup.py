@@ -4,7 +4,7 @@ import shutil
 import subprocess
 import sys
 
-from setuptools import setup
+from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 from setuptools.command.sdist import sdist
 
@@ -60,4 +60,10 @@ def cargo_version() -> str:
     return re.search(r'^version = "([^"]+)"', text, re.M).group(1)
 
 
-setup(version=cargo_version(), cffi_modules=["build_ffi.py:ffibuilder"], cmdclass={"build_ext": CargoBuildExt, "sdist": CrateSdist})
+# The C hot paths of Pose3D and se3 (rigid/_native.c): rigid.h's types only,
+# rigid's functions are the cffi module's.
+NATIVE = Extension("rigid._native", ["rigid/_native.c"], include_dirs=[str(build_ffi.ROOT / "include")],
+                   extra_compile_args=["-O2", "-std=c99", "-Wall", "-Wextra", "-Werror"])
+
+setup(version=cargo_version(), cffi_modules=["build_ffi.py:ffibuilder"], ext_modules=[NATIVE],
+      cmdclass={"build_ext": CargoBuildExt, "sdist": CrateSdist})

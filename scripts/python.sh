@@ -35,6 +35,7 @@ python3 - "$wheel" <<'PY'
 import sys, zipfile
 names = zipfile.ZipFile(sys.argv[1]).namelist()
 assert any(n.startswith("rigid/_ffi") and n.endswith(".so") for n in names), names
+assert any(n.startswith("rigid/_native") and n.endswith(".so") for n in names), names
 assert "rigid/py.typed" in names and "rigid/_ffi.pyi" in names, names
 print("wheel:", sys.argv[1], len(names), "files")
 PY

@@ -13,6 +13,7 @@ from typing import Any, Iterator, Literal, Optional, Sequence, Tuple, Union, ove
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _native
 from ._errors import InvalidArgumentError, NonFiniteError, RigidError, raise_status
 from ._ffi import ffi, lib
 from ._util import (F64, T_DOUBLES, check, f64, optional_ptr, out_array, point3d, points_in, points_out, ptr,
@@ -766,6 +767,28 @@ class Pose3D(_Translated):
         # The record as it is: the cached angles too (at the gimbal lock R alone
         # gives other angles).
         return (_pose3d_record, (bytes(ffi.buffer(_addr(self._c))),))
+
+
+def _symbol(name: str) -> int:
+    """The address of the C function `name` in the cffi module."""
+    return int(ffi.cast("uintptr_t", ffi.addressof(lib, name)))
+
+
+def _accelerate() -> None:
+    """`a + b`, `a @ b` (a pose, a (3,) or (N, 3) float64 array) and `-a` of Pose3D by C
+    functions (_native.c), over the methods above, which stay their fallback."""
+    _native.setup(_typeof("rigid_pose3d"), Pose3D, _ndarray, _empty,
+                  _symbol("rigid_pose3d_compose_from"), _symbol("rigid_pose3d_inverse"),
+                  _symbol("rigid_pose3d_compose_point"), _symbol("rigid_pose3d_compose_points"),
+                  _symbol("rigid_se3_log"), _symbol("rigid_se3_exp"))
+    for name, signature in (("__add__", "($self, other, /)"), ("__matmul__", "($self, other, /)"),
+                            ("__neg__", "($self, /)")):
+        python = getattr(Pose3D, name)
+        doc = f"{name}{signature}\n--\n\n{python.__doc__}"
+        setattr(Pose3D, name, _native.accelerate(f"Pose3D.{name}", python, doc))
+
+
+_accelerate()
 
 
 class Pose3DQuat(_Translated):

@@ -11,6 +11,7 @@ from typing import Any, Optional, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _native
 from ._core import POSE3D_DTYPE, Pose3D
 from ._ffi import ffi, lib
 from ._util import F64, T_DOUBLES, check, f64, out_array, ptr, struct_array
@@ -23,7 +24,7 @@ __all__ = [
 
 _new = ffi.new
 _addr = ffi.addressof
-_log = lib.rigidpy_se3_log
+_log_record = lib.rigidpy_se3_log
 _empty = np.empty
 _from_buffer = ffi.from_buffer
 _Array = NDArray[np.float64]
@@ -35,7 +36,7 @@ def _tangent(xi: ArrayLike) -> _Array:
     return f64(xi, (6,), "xi")
 
 
-def exp(xi: ArrayLike, _exp: Any = lib.rigidpy_se3_exp, _obj: Any = object.__new__) -> Pose3D:
+def _python_exp(xi: ArrayLike, _exp: Any = lib.rigidpy_se3_exp, _obj: Any = object.__new__) -> Pose3D:
     """The true exponential e^ξ = [e^[ω]×, V(ω)·t; 0 1] (tutorial eq. 9.23–9.24)."""
     x: Any = xi
     try:
@@ -62,15 +63,20 @@ def _pose(pose: _PoseLike) -> Pose3D:
     raise TypeError("pose: expected a Pose3D or a 4x4 homogeneous matrix")
 
 
-def log(pose: _PoseLike) -> _Array:
+def _python_log(pose: _PoseLike) -> _Array:
     """The true logarithm (V⁻¹(ω)·t, ω), robust at θ → 0 and θ → π (eq. 9.25–9.27),
     of a Pose3D or a 4x4 homogeneous matrix."""
     c = pose._c if pose.__class__ is Pose3D else _pose(pose)._c
     out = _empty(6)
-    status = _log(c, _from_buffer(T_DOUBLES, out))
+    status = _log_record(c, _from_buffer(T_DOUBLES, out))
     if status:
         check("rigid_se3_log", status)
     return out
+
+
+# The C functions over the two above (_native.c: the same result, faster).
+exp = _native.accelerate("se3.exp", _python_exp, f"exp(xi, /)\n--\n\n{_python_exp.__doc__}")
+log = _native.accelerate("se3.log", _python_log, f"log(pose, /)\n--\n\n{_python_log.__doc__}")
 
 
 def pseudo_exp(xi: ArrayLike) -> Pose3D:
