@@ -477,6 +477,10 @@ int main() {
   add("Lie::SO<3>::jacob_dexpe_de (MRPT: at 0 only; rigid: at ω)",
       [&](int i) { mrpt::math::CVectorFixedDouble<3> w; w[0] = xi[i][3]; w[1] = xi[i][4]; w[2] = xi[i][5]; return SO3::jacob_dexpe_de(w)(1, 0); },
       [&](int i) { double j[27]; chk(rigid_so3_jacob_dexpe_de(&xi[i][3], j)); return j[3]; });
+  // The same operation: MRPT's value at any ω is rigid's at ω = 0.
+  add("Lie::SO<3>::jacob_dexpe_de (both at 0: the same operation)",
+      [&](int i) { mrpt::math::CVectorFixedDouble<3> w; w[0] = xi[i][3]; w[1] = xi[i][4]; w[2] = xi[i][5]; return SO3::jacob_dexpe_de(w)(1, 0); },
+      [&](int) { const double zero[3] = {0.0, 0.0, 0.0}; double j[27]; chk(rigid_so3_jacob_dexpe_de(zero, j)); return j[3]; });
   add("Lie::SE<3>::jacob_dDexpe_de", [&](int i) { return SE3::jacob_dDexpe_de(mp[i])(0, 4); },
       [&](int i) { double j[72]; chk(rigid_se3_jacob_ddexpe_de(&rp[i], j)); return j[4]; });
   add("Lie::SE<3>::jacob_dAexpeD_de", [&](int i) { return SE3::jacob_dAexpeD_de(mp[i], mp[n(i)])(0, 4); },

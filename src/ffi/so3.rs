@@ -166,7 +166,11 @@ pub unsafe extern "C" fn rigid_so3_right_jacobian_inverse(w: *const f64, out: *m
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) -> rigid_status {
-    matrix_out(out, || Ok(so3::jacob_dexp_dw(&pass!(w_in(w)?))))
+    match pass!(w_in(w)) {
+        // The generators: constants, no output to scan.
+        Ok(v) if v == Vec3::zeros() => exact_matrix_out(out, || Ok(so3::jacob_dexp_dw(&v))),
+        w => matrix_out(out, || Ok(so3::jacob_dexp_dw(&w?))),
+    }
 }
 
 /// `out` (3x9, columns vec(R) column-major) = tutorial eq. 10.11 as corrected:

@@ -288,9 +288,16 @@ pub fn right_jacobian_inverse(w: &Vec3) -> Mat3 {
 /// for the columns r_i of R. At ω = 0 it is the generator stack of tutorial
 /// eq. 10.10 (MRPT `SO<3>::jacob_dexpe_de`, which returns that value for every ω).
 pub fn jacob_dexp_dw(w: &Vec3) -> Mat9x3 {
+    let mut out = Mat9x3::zeros();
+    if *w == Vec3::zeros() {
+        // R = J_l = I: the blocks are −[e_i]× (eq. 10.10), no trigonometry.
+        for i in 0..3 {
+            out.fixed_view_mut::<3, 3>(3 * i, 0).copy_from(&-hat(&Vec3::ith(i, 1.0)));
+        }
+        return out;
+    }
     let r = exp(w);
     let jl = left_jacobian(w);
-    let mut out = Mat9x3::zeros();
     for i in 0..3 {
         let col: Vec3 = fixed::column(&r, i);
         out.fixed_view_mut::<3, 3>(3 * i, 0).copy_from(&(-hat(&col) * jl));
@@ -346,6 +353,31 @@ pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn jacob_dexp_dw_at_zero_is_the_general_formula_there() {
+        // ω = 0 skips the trigonometry; the general path at 0 and next to it agrees.
+        let general = |w: &Vec3| {
+            let (r, jl) = (exp(w), left_jacobian(w));
+            let mut out = Mat9x3::zeros();
+            for i in 0..3 {
+                out.fixed_view_mut::<3, 3>(3 * i, 0).copy_from(&(-hat(&fixed::column(&r, i)) * jl));
+            }
+            out
+        };
+        for w in [Vec3::zeros(), -Vec3::zeros()] {
+            assert_eq!(jacob_dexp_dw(&w), general(&w));
+        }
+        let tiny = Vec3::new(1e-300, -1e-300, 0.0);
+        assert!((jacob_dexp_dw(&tiny) - jacob_dexp_dw(&Vec3::zeros())).abs().max() <= 1e-299);
+        // Block i, column j: d(R e_i)/dω_j = G_j e_i.
+        let at_zero = jacob_dexp_dw(&Vec3::zeros());
+        for i in 0..3 {
+            for (j, gj) in generators().iter().enumerate() {
+                assert_eq!(at_zero.fixed_view::<3, 1>(3 * i, j).into_owned(), gj.column(i).into_owned());
+            }
+        }
+    }
 
     #[test]
     fn vee_skew_part_is_half_of_vee_r_minus_rt_and_exact_at_overflow() {
