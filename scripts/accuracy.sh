@@ -47,7 +47,12 @@ cpu="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
   echo "of the closed forms; \`tests/data/lie_reference.rs\`), as"
   echo "\`tests/lie_accuracy.rs\` measures them: the worst max |rigid − ref| / max"
   echo "|ref| over the entries (log: ‖Δω‖/‖ω‖) in each regime of θ = ‖ω‖. The"
-  echo "contract: 1e-15, and 2e-15 absolute near π."
+  echo "contract: 1e-15, and 2e-15 absolute near π. \`SO3 ∂log/∂vec(R)\` (MRPT"
+  echo "\`SO<3>::jacob_dlogv_dv\`, eq. 10.11) is the derivative in R's nine entries"
+  echo "taken as independent, against mpmath's numerical derivative of"
+  echo "θ/(2 sin θ)·vee(R − Rᵀ), θ = acos((tr R − 1)/2), at the rounded exp: off"
+  echo "SO(3) by that rounding it is conditioned as (π − θ)⁻², its bound"
+  echo "1e-15/(π − θ)²; the C ABI refuses the band of 1e-8·π below π."
   echo
   cat "$lie"
   echo

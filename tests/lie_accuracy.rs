@@ -1,10 +1,12 @@
-//! SO(3) and SE(3) exp, log, V, V⁻¹, J_l, J_l⁻¹ against references computed at
+//! SO(3) and SE(3) exp, log, V, V⁻¹, J_l, J_l⁻¹ and the SO(3) log's ∂/∂vec(R)
+//! (eq. 10.11) against references computed at
 //! 80 digits by `scripts/lie_reference.py` (power series, independent of the
 //! closed forms), at θ = 0, 10⁻¹²…10⁻¹, the bulk, π − 10⁻ᵏ (k = 1..12), π and
 //! both series switch points. Prints the accuracy table (`--nocapture`).
 //!
 //! Error measure: max |rigid − ref| / max |ref| over the entries (for log:
-//! ‖Δω‖/‖ω‖); bound 1e-15, and 2e-15 absolute for θ > 3 (near π).
+//! ‖Δω‖/‖ω‖); bound 1e-15, and 2e-15 absolute for θ > 3 (near π); for the
+//! SO(3) log's derivative in vec(R) (eq. 10.11), 1e-15/(π − θ)².
 
 #[allow(dead_code)]
 #[allow(clippy::approx_constant, reason = "mpmath values of the test angles, not the constants")]
@@ -54,9 +56,12 @@ struct Table(BTreeMap<(String, &'static str), f64>);
 
 impl Table {
     fn add(&mut self, name: &str, theta: f64, err: f64) {
+        self.add_within(name, theta, err, bound(theta));
+    }
+    fn add_within(&mut self, name: &str, theta: f64, err: f64, bound: f64) {
         let e = self.0.entry((name.to_string(), regime(theta))).or_insert(0.0);
         *e = e.max(err);
-        assert!(err <= bound(theta), "{name} at θ = {theta:e}: error {err:e}");
+        assert!(err <= bound, "{name} at θ = {theta:e}: error {err:e}");
     }
     /// Prints the table; with `RIGID_LIE_TABLE=path` also writes it there as
     /// Markdown rows (scripts/accuracy.sh puts them in docs/accuracy.md).
@@ -102,6 +107,14 @@ fn so3_and_se3_accuracy_table() {
             (l - w).norm() / th
         };
         t.add("SO3 log", th, e);
+        // The formal derivative in R's 9 entries, at an R off SO(3) by its
+        // rounding: conditioned as (π − θ)⁻², so the bound grows as that; the
+        // C ABI refuses the band of SINGULAR_BAND below π (the last rows).
+        let pi = std::f64::consts::PI;
+        if let Some(d) = c.dlogv.filter(|_| pi - th > rigid::tolerance::SINGULAR_BAND * pi) {
+            let err = rel(&row_major(&so3::jacob_dlogv_dv(&mat(&c.exp))), &d);
+            t.add_within("SO3 ∂log/∂vec(R)", th, err, (1e-15 / ((pi - th) * (pi - th))).max(1e-15));
+        }
     }
     for c in SE3 {
         let xi = Vec6::from(c.xi);

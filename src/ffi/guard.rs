@@ -220,16 +220,12 @@ pub(crate) fn away_from_2pi_k(theta: f64) -> FfiResult<()> {
     Ok(())
 }
 
-/// The angle θ ∈ [0, π] of the rotation `r` outside the band of
-/// [`SINGULAR_BAND`] below π (of ∂log/∂R), else `INVALID_ARGUMENT`. The
-/// angle, an atan2, is formed only where cos θ = (tr R − 1)/2 is below −0.9.
+/// A rotation angle θ ∈ [0, π] outside the band of [`SINGULAR_BAND`] below π
+/// (of ∂log/∂R), else `INVALID_ARGUMENT`.
 #[inline(always)]
-pub(crate) fn away_from_pi(r: &crate::Mat3) -> FfiResult<()> {
-    if 0.5 * (r.trace() - 1.0) > -0.9 {
-        return Ok(());
-    }
+pub(crate) fn away_from_pi(theta: f64) -> FfiResult<()> {
     let pi = std::f64::consts::PI;
-    if pi - crate::so3::angle(r) <= SINGULAR_BAND * pi { Err(RIGID_STATUS_INVALID_ARGUMENT) } else { Ok(()) }
+    if pi - theta <= SINGULAR_BAND * pi { Err(RIGID_STATUS_INVALID_ARGUMENT) } else { Ok(()) }
 }
 
 /// A required output must not be NULL.

@@ -2,8 +2,8 @@
 //! `rigid_pose3d`; tangent vectors ξ = (t, ω) are 6 doubles, translation first.
 
 use super::guard::{
-    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, finite_out, guard, input, matrix_out, output, pass,
-    read_finite, read_matrix, required, rotation_vector, write, write_block_diagonal,
+    FfiResult, away_from_2pi_k, exact_matrix_out, finite_out, guard, input, matrix_out, output, pass, read_finite,
+    read_matrix, required, rotation_vector, write, write_block_diagonal,
 };
 use super::status::rigid_status;
 use super::types::{read_point, read_pose3d, rigid_point3d, rigid_pose3d};
@@ -342,10 +342,18 @@ pub unsafe extern "C" fn rigid_se3_jacob_dp_inv_aexpd_de(
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_se3_jacob_dlogv_dv(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
-    matrix_out(out, || {
+    guard(|| {
+        required(out)?;
         let p = input!(read_pose3d(p)?);
-        away_from_pi(&p.rot)?;
-        Ok(jac::jacob_dlogv_dv(&p))
+        let (a, b) = super::so3::dlogv_dv_in(&p.rot)?;
+        // jac::jacob_dlogv_dv: rows t = [0₃ₓ₉ I₃], rows ω = [so3 3x9 | 0].
+        output!({
+            super::so3::write_dlogv_dv::<6, 12>(out, 3, &a, b);
+            for r in 0..3 {
+                out.add(12 * r + 9 + r).write_unaligned(1.0);
+            }
+        });
+        Ok(())
     })
 }
 

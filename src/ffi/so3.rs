@@ -2,8 +2,8 @@
 //! row-major 3x3 arrays, rotation vectors ω are 3 doubles.
 
 use super::guard::{
-    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, input, matrix_out, output, pass, read_finite,
-    rotation_vector,
+    FfiResult, away_from_2pi_k, away_from_pi, exact_matrix_out, finite_out, guard, input, matrix_out, output, pass,
+    read_finite, required, rotation_vector,
 };
 use super::status::rigid_status::{self, RIGID_STATUS_OK};
 use super::types::read_rotation;
@@ -184,11 +184,42 @@ pub unsafe extern "C" fn rigid_so3_jacob_dexpe_de(w: *const f64, out: *mut f64) 
 #[must_use]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rigid_so3_jacob_dlogv_dv(rot: *const f64, out: *mut f64) -> rigid_status {
-    matrix_out(out, || {
+    guard(|| {
+        required(out)?;
         let r = input!(read_rotation(rot)?);
-        away_from_pi(&r)?;
-        Ok(so3::jacob_dlogv_dv(&r))
+        let (a, b) = dlogv_dv_in(&r)?;
+        output!(write_dlogv_dv::<3, 9>(out, 0, &a, b));
+        Ok(())
     })
+}
+
+/// The coefficients of [`so3::jacob_dlogv_dv`] for a rotation away from π
+/// ([`away_from_pi`]), finite (else NOT_REPRESENTABLE): the only
+/// entries an output scan would see.
+pub(super) fn dlogv_dv_in(r: &crate::Mat3) -> FfiResult<(Vec3, f64)> {
+    let (a, b, theta) = so3::dlogv_dv_coefficients(r);
+    away_from_pi(theta)?;
+    finite_out(&[a.x, a.y, a.z, b])?;
+    Ok((a, b))
+}
+
+/// Writes a row-major R×C matrix that is zero but for the 3x9
+/// [`so3::jacob_dlogv_dv`] at rows `row0..row0 + 3`, columns 0..9: one memset
+/// and its 15 entries.
+///
+/// # Safety
+/// `out` is not NULL and valid for writes of R·C doubles, aligned or not
+/// (ffi contract 1).
+#[inline(always)]
+pub(super) unsafe fn write_dlogv_dv<const R: usize, const C: usize>(out: *mut f64, row0: usize, a: &Vec3, b: f64) {
+    const { assert!(R >= 3 && C >= 9) };
+    debug_assert!(row0 + 3 <= R);
+    // SAFETY: as the caller guarantees; bytes, so alignment does not matter.
+    unsafe { out.cast::<u8>().write_bytes(0, R * C * size_of::<f64>()) };
+    for (r, c, v) in so3::dlogv_dv_entries(a, b) {
+        // SAFETY: as above, row0 + r below R and c below 9 ≤ C.
+        unsafe { out.add((row0 + r) * C + c).write_unaligned(v) };
+    }
 }
 
 /// `out` (3 row-major 3x3 matrices, 27 doubles) = the generators G_i = [e_i]× of

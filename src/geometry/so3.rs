@@ -311,43 +311,63 @@ pub fn jacob_dexp_dw(w: &Vec3) -> Mat9x3 {
 /// the series of errata N5 (extended) below [`DLOGV_SERIES_BELOW`]. Near θ = π it grows as
 /// 1/(π−θ)² and is infinite at π; use [`left_jacobian_inverse`] on the manifold.
 pub fn jacob_dlogv_dv(r: &Mat3) -> Mat3x9 {
+    let (a, b, _) = dlogv_dv_coefficients(r);
+    let mut j = Mat3x9::zeros();
+    for (row, col, value) in dlogv_dv_entries(&a, b) {
+        j[(row, col)] = value;
+    }
+    j
+}
+
+/// The two coefficients of [`jacob_dlogv_dv`], `a` = k_a·vee(R−Rᵀ) on the
+/// diagonal entries R₀₀, R₁₁, R₂₂ and `b` on the skew ones (±b), and θ.
+#[inline]
+pub(crate) fn dlogv_dv_coefficients(r: &Mat3) -> (Vec3, f64, f64) {
     let v = vee_r_minus_rt(r);
     let s = 0.5 * v.norm();
     let c = 0.5 * (r.trace() - 1.0);
     let theta = crate::trig::atan2(s, c);
     let t2 = theta * theta;
-    // sin θ of θ = atan2(s, c) without the sine: s/√(s² + c²).
-    let st = s / (s * s + c * c).sqrt();
+    // sin θ of θ = atan2(s, c) without the sine: s/h, h = √(s² + c²); one
+    // division, 1/s, in parallel with √. s = 0 above the series is θ = π
+    // exactly, where the formal derivative is infinite: 1/s = ∞ makes both ∞
+    // (sin π rounds to 1.2e-16, which would give a finite but meaningless 1e16).
+    let h = (s * s + c * c).sqrt();
+    let inv_s = 1.0 / s;
     let ka = if theta < DLOGV_SERIES_BELOW {
         horner(&KA_SERIES, t2)
     } else {
-        // s = 0 here means θ = π exactly, where the formal derivative is infinite
-        // (sin π rounds to 1.2e-16, which would give a finite but meaningless 1e16).
-        (theta * c - st) / (4.0 * st * st * st)
+        // (θc − sin θ)/(4 sin³θ)
+        let hs = h * inv_s;
+        0.25 * (theta * c * h - s) * (hs * hs * inv_s)
     };
     let b = if theta < SERIES_BELOW {
         0.5 + t2 / 12.0 + 7.0 * t2 * t2 / 720.0 + 31.0 * t2 * t2 * t2 / 30240.0
-    } else if s == 0.0 {
-        f64::INFINITY
     } else {
-        theta / (2.0 * st)
+        // θ/(2 sin θ)
+        0.5 * theta * h * inv_s
     };
-    let a = v * ka;
-    let mut j = Mat3x9::zeros();
+    (v * ka, b, theta)
+}
+
+/// The 15 entries of [`jacob_dlogv_dv`] that are not structurally zero, as
+/// (row, column, value); the column is the vec index 3·c + r of R's entry (r, c).
+#[inline(always)]
+pub(crate) fn dlogv_dv_entries(a: &Vec3, b: f64) -> [(usize, usize, f64); 15] {
+    let idx = |row: usize, col: usize| 3 * col + row;
+    let mut e = [(0, 0, 0.0); 15];
     for i in 0..3 {
-        for d in [0, 4, 8] {
-            j[(i, d)] = a[i];
+        for (k, d) in [0, 4, 8].into_iter().enumerate() {
+            e[3 * i + k] = (i, d, a[i]);
         }
     }
-    // vec index of R(row, col) is 3·col + row.
-    let idx = |row: usize, col: usize| 3 * col + row;
-    j[(0, idx(2, 1))] = b;
-    j[(0, idx(1, 2))] = -b;
-    j[(1, idx(0, 2))] = b;
-    j[(1, idx(2, 0))] = -b;
-    j[(2, idx(1, 0))] = b;
-    j[(2, idx(0, 1))] = -b;
-    j
+    e[9] = (0, idx(2, 1), b);
+    e[10] = (0, idx(1, 2), -b);
+    e[11] = (1, idx(0, 2), b);
+    e[12] = (1, idx(2, 0), -b);
+    e[13] = (2, idx(1, 0), b);
+    e[14] = (2, idx(0, 1), -b);
+    e
 }
 
 #[cfg(test)]
