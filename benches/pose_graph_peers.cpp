@@ -10,7 +10,8 @@
 //
 //   pose_graph_peers FILE.g2o SOLVER [log|g2o] [postorder]
 //     SOLVER: rigid | rigid-lm | rigid-gn | rigid-file (dogleg, no chordal
-//             start) | rigid-tight (the defaults to cost tolerance 1e-15:
+//             start) | rigid-chordal (dogleg, always the chordal start) |
+//             rigid-tight (from the chordal start to cost tolerance 1e-15:
 //             the reference minimum) | mrpt | ceres
 //   pose_graph_peers FILE.g2o eval SOLUTION.g2o [log|g2o]
 //   pose_graph_peers pnp|register [N [REPS]]
@@ -110,9 +111,10 @@ std::map<long, Pose> poses_of(const rigid_problem* p) {
   return est;
 }
 
-// rigid with its defaults, or with `method` (and no chordal start for
-// rigid-file). The first vertex is fixed when the file fixes none, as
-// rigid-optimize and Ceres's example do.
+// rigid with its defaults, or with `method` (no chordal start for
+// rigid-file, always the chordal start for rigid-chordal and rigid-tight).
+// The first vertex is fixed when the file fixes none, as rigid-optimize
+// and Ceres's example do.
 Result run_rigid(const std::string& text, const std::string& who) {
   Result r{};
   rigid_problem* p = nullptr;
@@ -127,6 +129,7 @@ Result run_rigid(const std::string& text, const std::string& who) {
   if (who == "rigid-lm") o.method = RIGID_SOLVER_LM;
   if (who == "rigid-gn") o.method = RIGID_SOLVER_GN;
   if (who == "rigid-file") o.initialization = RIGID_INITIALIZE_NONE;
+  if (who == "rigid-chordal" || who == "rigid-tight") o.initialization = RIGID_INITIALIZE_CHORDAL;
   if (who == "rigid-tight") {
     o.max_iterations = 1000;
     o.cost_tolerance = 1e-15;
@@ -408,7 +411,8 @@ int main(int argc, char** argv) {
     return single_pose(argv[1], argc > 2 ? std::atoi(argv[2]) : 100, argc > 3 ? std::atoi(argv[3]) : 200);
   if (argc < 3) {
     std::fprintf(stderr,
-                 "usage: pose_graph_peers FILE.g2o rigid|rigid-lm|rigid-gn|rigid-file|mrpt|ceres [log|g2o] [postorder]\n"
+                 "usage: pose_graph_peers FILE.g2o rigid|rigid-lm|rigid-gn|rigid-file|rigid-chordal|rigid-tight|mrpt|ceres\n"
+                 "       [log|g2o] [postorder]\n"
                  "       pose_graph_peers FILE.g2o eval SOLUTION.g2o [log|g2o]\n"
                  "       pose_graph_peers pnp|register [N [REPS]]\n");
     return 2;

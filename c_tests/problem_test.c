@@ -184,7 +184,7 @@ static void solve_rings(void) {
     rigid_solver_iteration its[100];
     double chi2, dof, worst = 0;
     IS(rigid_solver_options_default(&o), RIGID_STATUS_OK);
-    CHECK(o.size == sizeof o && o.method == RIGID_SOLVER_DOGLEG && o.initialization == RIGID_INITIALIZE_CHORDAL);
+    CHECK(o.size == sizeof o && o.method == RIGID_SOLVER_DOGLEG && o.initialization == RIGID_INITIALIZE_AUTO);
     o.method = METHODS[m % 3];
     o.initialization = m < 3 ? RIGID_INITIALIZE_CHORDAL : RIGID_INITIALIZE_NONE;
     IS(rigid_problem_optimize(p, &o, &s, its, 100, NULL, NULL), RIGID_STATUS_OK);

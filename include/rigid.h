@@ -196,6 +196,16 @@
 #define RIGID_INITIALIZE_CHORDAL 1
 
 /**
+ * `initialization` (default): `RIGID_INITIALIZE_CHORDAL` unless the start
+ * already fits the factors, its χ² (no robust kernel) at most the 99 %
+ * quantile of χ² with as many degrees of freedom as residual entries; then
+ * the poses start where they are. The summary says which was used.
+ *
+ * \ingroup solver
+ */
+#define RIGID_INITIALIZE_AUTO 2
+
+/**
  * `elimination` of `rigid_solver_options`: the free points are eliminated
  * by the Schur complement when they are at least half the unknowns
  * (bundle adjustment), else nothing is.
@@ -965,7 +975,7 @@ typedef struct rigid_solver_options {
    */
   int32_t damping;
   /**
-   * `RIGID_INITIALIZE_CHORDAL` (default) or `_NONE`.
+   * `RIGID_INITIALIZE_AUTO` (default), `_CHORDAL` or `_NONE`.
    */
   int32_t initialization;
   /**
@@ -1022,9 +1032,9 @@ typedef struct rigid_solver_summary {
    */
   int32_t stop;
   /**
-   * The initialization the solve started from (`RIGID_INITIALIZE_*`;
-   * NONE when it was not asked for or does not apply). `initial_cost` is
-   * the cost before it.
+   * The initialization the solve started from (`RIGID_INITIALIZE_CHORDAL`
+   * or `_NONE`: NONE when it was not asked for, does not apply, or the
+   * start fit under `_AUTO`). `initial_cost` is the cost before it.
    */
   int32_t initialization;
   /**

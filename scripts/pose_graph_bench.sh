@@ -66,7 +66,7 @@ for g in "${files[@]}"; do
   fi
   # The reference minimum: rigid from the chordal start, far tighter tolerances.
   echo "$g $("$peers" "$f" rigid-tight 2> /dev/null)" | tee -a "$out"
-  for s in rigid rigid-file rigid-lm ceres; do
+  for s in rigid rigid-file rigid-chordal rigid-lm ceres; do
     for _ in $(seq "$runs"); do
       echo "$g $("$peers" "$f" "$s" 2> /dev/null)" | tee -a "$out"
     done
@@ -113,9 +113,10 @@ for line in Path(results).read_text().splitlines():
             order.append(f[0])
         rows.setdefault((f[0], f[1]), []).append((float(f[2]), int(f[3]), float(f[4]), int(f[5])))
 names = {
-    "rigid": "rigid (defaults: chordal start, dogleg)",
+    "rigid": "rigid (defaults: auto start, dogleg)",
     "rigid-file": "rigid, dogleg from the file's start",
-    "rigid-lm": "rigid LM (Marquardt damping), chordal start",
+    "rigid-chordal": "rigid, dogleg from the chordal start",
+    "rigid-lm": "rigid LM (Marquardt damping), auto start",
     "gtsam-lm": "GTSAM 4.3 LM (defaults)",
     "gtsam-gn": "GTSAM 4.3 GN (defaults)",
     "gtsam-lm-init": "GTSAM 4.3 InitializePose3 + LM",

@@ -273,6 +273,44 @@ fn pose_at(p: &[Variable], k: usize) -> Pose3D {
 }
 
 #[test]
+fn auto_starts_from_the_chordal_relaxation_unless_the_start_fits() {
+    let run = |g: &PoseGraph, initialization| {
+        let mut g = g.clone();
+        let s = pose_graph::optimize(&mut g, &Options { initialization, ..Options::default() }).unwrap();
+        (s, g.vertices)
+    };
+    // The 99 % quantile of χ² with m = 6·edges degrees of freedom is about
+    // m + z√(2m) + 2(z² − 1)/3 (Wilson–Hilferty is within 0.2 % of it here).
+    let (truth, g) = ring();
+    let dof = (6 * g.edges.len()) as f64;
+    let quantile = dof + 2.33 * (2.0 * dof).sqrt() + 3.0;
+    // The noisy odometry's start: χ² above the quantile.
+    let (auto, x_auto) = run(&g, Initialization::Auto);
+    let (chordal, x_chordal) = run(&g, Initialization::Chordal);
+    assert!(2.0 * auto.initial_cost > 1.5 * quantile, "{}", auto.initial_cost);
+    assert_eq!(auto.initialization, Initialization::Chordal);
+    assert_eq!((auto.final_cost, &x_auto), (chordal.final_cost, &x_chordal));
+    // At the truth, χ² is a draw of χ² with 6·edges degrees of freedom:
+    // within the quantile, the solve starts there, as Initialization::None.
+    let mut at_truth = g.clone();
+    for (v, t) in at_truth.vertices.iter_mut().zip(&truth) {
+        v.pose = *t;
+    }
+    let (auto, x_auto) = run(&at_truth, Initialization::Auto);
+    let (none, x_none) = run(&at_truth, Initialization::None);
+    assert!(2.0 * auto.initial_cost < 0.95 * quantile, "{}", auto.initial_cost);
+    assert_eq!(auto.initialization, Initialization::None);
+    assert_eq!((auto.final_cost, &x_auto), (none.final_cost, &x_none));
+    // 5 % above the quantile it is relaxed: the information scaled up moves
+    // the same start past it.
+    let scale = 1.05 * quantile / (2.0 * auto.initial_cost);
+    for e in &mut at_truth.edges {
+        e.information *= scale;
+    }
+    assert_eq!(run(&at_truth, Initialization::Auto).0.initialization, Initialization::Chordal);
+}
+
+#[test]
 fn the_chordal_initialization_is_exact_on_exact_graphs() {
     let mut rng = Rng::new(1803);
     for n in [2, 5, 40, 300] {

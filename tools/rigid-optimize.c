@@ -47,8 +47,10 @@ static const char USAGE[] =
     "                            gradients, for systems too large to factor)\n"
     "  -j, --threads N           linearize and assemble the Schur complement on N\n"
     "                            threads, 1 to 64 (default 1)\n"
-    "      --init I              chordal (rotations by the chordal relaxation, then\n"
-    "                            translations; default) | none (the file's poses)\n"
+    "      --init I              auto (chordal unless the file's poses already fit:\n"
+    "                            chi2 within its 99% quantile; default) | chordal\n"
+    "                            (rotations by the chordal relaxation, then\n"
+    "                            translations) | none (the file's poses)\n"
     "      --increment S         right (x <- x*exp(e), default) | left\n"
     "      --robust K            none (default) | huber | cauchy\n"
     "      --robust-width W      the kernel's width on the Mahalanobis norm (default 0:\n"
@@ -188,7 +190,7 @@ int main(int argc, char **argv) {
   static const char *const INFOS[] = {"log", "g2o", NULL};
   static const char *const SOLVERS[] = {"lm", "gn", "dogleg", NULL};
   static const char *const DAMPINGS[] = {"marquardt", "identity", NULL};
-  static const char *const INITS[] = {"none", "chordal", NULL};
+  static const char *const INITS[] = {"none", "chordal", "auto", NULL};
   static const char *const INCREMENTS[] = {"left", "right", NULL};
   static const char *const ROBUSTS[] = {"none", "huber", "cauchy", NULL};
   const char *in = NULL, *out = NULL, *fmt = NULL, *out_fmt = NULL, *info = "log";
@@ -233,8 +235,8 @@ int main(int argc, char **argv) {
         opt.elimination = v == 0 ? RIGID_ELIMINATE_AUTO : v == 1 ? RIGID_ELIMINATE_NONE : RIGID_ELIMINATE_POINTS;
         break;
       case OPT_INIT:
-        if ((v = pick(optarg, INITS)) < 0) return usage("--init is chordal or none", optarg);
-        opt.initialization = v ? RIGID_INITIALIZE_CHORDAL : RIGID_INITIALIZE_NONE;
+        if ((v = pick(optarg, INITS)) < 0) return usage("--init is auto, chordal or none", optarg);
+        opt.initialization = v == 2 ? RIGID_INITIALIZE_AUTO : v ? RIGID_INITIALIZE_CHORDAL : RIGID_INITIALIZE_NONE;
         break;
       case OPT_INCREMENT:
         if ((v = pick(optarg, INCREMENTS)) < 0) return usage("--increment is right or left", optarg);

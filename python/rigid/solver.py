@@ -25,7 +25,7 @@ _KERNELS = {None: lib.RIGID_ROBUST_NONE, "none": lib.RIGID_ROBUST_NONE, "huber":
             "cauchy": lib.RIGID_ROBUST_CAUCHY}
 _INCREMENTS = {"left": lib.RIGID_INCREMENT_LEFT, "right": lib.RIGID_INCREMENT_RIGHT}
 _INITS = {None: lib.RIGID_INITIALIZE_NONE, "none": lib.RIGID_INITIALIZE_NONE,
-          "chordal": lib.RIGID_INITIALIZE_CHORDAL}
+          "chordal": lib.RIGID_INITIALIZE_CHORDAL, "auto": lib.RIGID_INITIALIZE_AUTO}
 _DAMPINGS = {"marquardt": lib.RIGID_DAMPING_MARQUARDT, "identity": lib.RIGID_DAMPING_IDENTITY}
 _ELIMINATIONS = {"auto": lib.RIGID_ELIMINATE_AUTO, "none": lib.RIGID_ELIMINATE_NONE,
                  "points": lib.RIGID_ELIMINATE_POINTS}
@@ -51,7 +51,7 @@ ITERATION_DTYPE = np.dtype([("index", np.int32), ("cost", np.float64), ("gradien
 def _options(options: Optional[Dict[str, Any]]) -> Any:
     """A `rigid_solver_options *` with the defaults and `options` over them:
     the C fields by name, the enumerations also by word ("lm", "gn",
-    "dogleg"; "huber", "cauchy"; "left", "right"; "chordal", "none"; the
+    "dogleg"; "huber", "cauchy"; "left", "right"; "auto", "chordal", "none"; the
     elimination "auto", "none", "points"; the reduced solver "cholesky",
     "cg")."""
     o = ffi.new("rigid_solver_options *")

@@ -42,6 +42,21 @@ def test_a_ring_is_solved():
     assert len(p.poses()) == 8
 
 
+def test_the_start_by_name():
+    # The ring's start is far from fitting: "auto", the default, relaxes it.
+    runs = {name: ring().optimize(initialization=name) for name in ("auto", "chordal", "none")}
+    assert ring().optimize().initialization == rigid.lib.RIGID_INITIALIZE_CHORDAL
+    assert runs["auto"].initialization == rigid.lib.RIGID_INITIALIZE_CHORDAL
+    assert runs["auto"].final_cost == runs["chordal"].final_cost
+    assert runs["none"].initialization == rigid.lib.RIGID_INITIALIZE_NONE
+    # Started at its own optimum it fits: "auto" starts there.
+    p = ring()
+    p.optimize()
+    assert p.optimize(initialization="auto").initialization == rigid.lib.RIGID_INITIALIZE_NONE
+    with pytest.raises(ValueError):
+        ring().optimize(initialization="spanning")
+
+
 def test_marginals_from_one_factorization():
     p = ring()
     p.optimize()

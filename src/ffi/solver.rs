@@ -76,6 +76,13 @@ pub const RIGID_INITIALIZE_NONE: i32 = 0;
 ///
 /// \ingroup solver
 pub const RIGID_INITIALIZE_CHORDAL: i32 = 1;
+/// `initialization` (default): `RIGID_INITIALIZE_CHORDAL` unless the start
+/// already fits the factors, its χ² (no robust kernel) at most the 99 %
+/// quantile of χ² with as many degrees of freedom as residual entries; then
+/// the poses start where they are. The summary says which was used.
+///
+/// \ingroup solver
+pub const RIGID_INITIALIZE_AUTO: i32 = 2;
 /// `elimination` of `rigid_solver_options`: the free points are eliminated
 /// by the Schur complement when they are at least half the unknowns
 /// (bundle adjustment), else nothing is.
@@ -236,7 +243,7 @@ pub struct rigid_solver_options {
     pub initial_damping: f64,
     /// `RIGID_DAMPING_MARQUARDT` (default) or `_IDENTITY`.
     pub damping: i32,
-    /// `RIGID_INITIALIZE_CHORDAL` (default) or `_NONE`.
+    /// `RIGID_INITIALIZE_AUTO` (default), `_CHORDAL` or `_NONE`.
     pub initialization: i32,
     /// Δ₀, the dogleg's first trust radius on ‖δ‖ (> 0; default 1e4).
     pub initial_radius: f64,
@@ -295,9 +302,9 @@ pub struct rigid_solver_summary {
     pub accepted: i32,
     /// A `RIGID_STOP_*`.
     pub stop: i32,
-    /// The initialization the solve started from (`RIGID_INITIALIZE_*`;
-    /// NONE when it was not asked for or does not apply). `initial_cost` is
-    /// the cost before it.
+    /// The initialization the solve started from (`RIGID_INITIALIZE_CHORDAL`
+    /// or `_NONE`: NONE when it was not asked for, does not apply, or the
+    /// start fit under `_AUTO`). `initial_cost` is the cost before it.
     pub initialization: i32,
     /// 1 when the normal equations were singular at a linearization (an
     /// unknown no factor informs, or the dogleg's step needed damping): the
@@ -385,7 +392,7 @@ impl rigid_solver_options {
             cost_tolerance: d.cost_tolerance,
             initial_damping: d.initial_damping,
             damping: RIGID_DAMPING_MARQUARDT,
-            initialization: RIGID_INITIALIZE_CHORDAL,
+            initialization: RIGID_INITIALIZE_AUTO,
             initial_radius: d.initial_radius,
             elimination: RIGID_ELIMINATE_AUTO,
             threads: d.threads,
@@ -419,7 +426,11 @@ impl rigid_solver_options {
         )?;
         let initialization = code(
             self.initialization,
-            &[(RIGID_INITIALIZE_NONE, Initialization::None), (RIGID_INITIALIZE_CHORDAL, Initialization::Chordal)],
+            &[
+                (RIGID_INITIALIZE_NONE, Initialization::None),
+                (RIGID_INITIALIZE_CHORDAL, Initialization::Chordal),
+                (RIGID_INITIALIZE_AUTO, Initialization::Auto),
+            ],
         )?;
         let elimination = code(
             self.elimination,
@@ -1153,6 +1164,7 @@ fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
         initialization: match s.initialization {
             Initialization::None => RIGID_INITIALIZE_NONE,
             Initialization::Chordal => RIGID_INITIALIZE_CHORDAL,
+            Initialization::Auto => RIGID_INITIALIZE_AUTO,
         },
         stop: match s.stop {
             Stop::Gradient => RIGID_STOP_GRADIENT,

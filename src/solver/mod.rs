@@ -175,6 +175,31 @@ pub enum Initialization {
     /// relative pose or a pose prior; else at their values
     /// ([`initialize`]).
     Chordal,
+    /// [`Initialization::Chordal`] unless the start already fits the
+    /// factors: its χ² (no robust kernel) at most the 99 % quantile of χ²
+    /// with as many degrees of freedom as residual entries ([`fits`]).
+    Auto,
+}
+
+/// Whether the values `x` fit the factors: Σ rᵀΩr at most the 99 %
+/// quantile of χ² with Σ dim(r) degrees of freedom (Wilson–Hilferty, within
+/// 0.2 % from 6 degrees of freedom on).
+fn fits(factors: &[Factor], x: &[Variable]) -> bool {
+    let (mut chi2, mut dof) = (0.0, 0usize);
+    for f in factors {
+        let Some(r) = f.residual.residual(x) else { return false };
+        chi2 += r.dot(&(*f.information * r));
+        dof += f.residual.dim();
+    }
+    chi2 <= chi2_quantile_99(dof)
+}
+
+/// The 99 % quantile of χ² with `dof` degrees of freedom (Wilson–Hilferty).
+fn chi2_quantile_99(dof: usize) -> f64 {
+    const Z99: f64 = 2.326_347_874_040_840_8;
+    let m = dof.max(1) as f64;
+    let a = 2.0 / (9.0 * m);
+    m * (1.0 - a + Z99 * a.sqrt()).powi(3)
 }
 
 /// The method and its stopping rules.
@@ -217,7 +242,7 @@ impl Default for Options {
         Options {
             method: Method::Dogleg,
             damping: Damping::Marquardt,
-            initialization: Initialization::Chordal,
+            initialization: Initialization::Auto,
             max_iterations: 100,
             gradient_tolerance: 1e-10,
             step_tolerance: 1e-12,
@@ -329,7 +354,8 @@ pub struct Summary {
     /// re-used factor save them).
     pub factorizations: usize,
     /// The initialization the solve started from: [`Initialization::None`]
-    /// when it was not asked for or does not apply.
+    /// when it was not asked for, does not apply, or the start fit
+    /// ([`Initialization::Auto`]); never `Auto`.
     pub initialization: Initialization,
     /// The normal equations were singular at a linearization: a diagonal
     /// entry of H was zero (an unknown no factor informs), or the dogleg's
@@ -865,7 +891,12 @@ impl Problem {
         let mut timing = Timing::default();
         let mut initialization = Initialization::None;
         let layout = self.layout();
-        if options.initialization == Initialization::Chordal {
+        let chordal = match options.initialization {
+            Initialization::None => false,
+            Initialization::Chordal => true,
+            Initialization::Auto => !fits(&self.factors, &x),
+        };
+        if chordal {
             let t = Instant::now();
             if let Some(start) = initialize::chordal(self, Some(&layout))
                 && let Some(f) = cost(&self.factors, &start, options.robust).filter(|f| f.is_finite())
@@ -1613,5 +1644,28 @@ fn retract(layout: &Layout, x: &mut [Variable], delta: &[f64], increment: Increm
                 Variable::Vector(v)
             }
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::chi2_quantile_99;
+
+    #[test]
+    fn the_chi2_quantile_is_within_its_documented_error() {
+        // mpmath: findroot of gammainc(m/2, 0, x/2, regularized) = 0.99.
+        let exact = [
+            (6, 16.8118938297709),
+            (12, 26.2169673055359),
+            (36, 58.6192145016871),
+            (66, 95.6257190001129),
+            (264, 320.37684100512),
+            (1000, 1106.96899435222),
+            (37650, 38291.3092778399),
+        ];
+        for (dof, q) in exact {
+            let rel = (chi2_quantile_99(dof) - q).abs() / q;
+            assert!(rel < 2e-3, "{dof} dof: {rel:e}");
+        }
     }
 }
