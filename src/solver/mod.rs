@@ -177,7 +177,8 @@ pub enum Initialization {
     Chordal,
     /// [`Initialization::Chordal`] unless the start already fits the
     /// factors: its χ² (no robust kernel) at most the 99 % quantile of χ²
-    /// with as many degrees of freedom as residual entries ([`fits`]).
+    /// with as many degrees of freedom as residual entries
+    /// (Wilson–Hilferty's approximation, within 0.2 % from 6 on).
     Auto,
 }
 
