@@ -37,7 +37,12 @@ pub fn range_yaw_pitch_jacobian(l: &Vec3) -> Option<Mat3> {
 /// ±π, and roll within it of 0 or ±π (the angles of
 /// [`Pose3D::yaw_pitch_roll`]).
 pub fn is_horizontal(p: &Pose3D, tolerance: f64) -> bool {
-    let [_, pitch, roll] = p.yaw_pitch_roll();
+    is_horizontal_angles(&p.yaw_pitch_roll(), tolerance)
+}
+
+/// [`is_horizontal`] of the pose's angles `[yaw, pitch, roll]`.
+#[inline]
+pub fn is_horizontal_angles(&[_, pitch, roll]: &[f64; 3], tolerance: f64) -> bool {
     (pitch.abs() <= tolerance || PI - pitch.abs() <= tolerance)
         && (roll.abs() <= tolerance || wrap_to_pi(roll - PI).abs() <= tolerance)
 }

@@ -181,7 +181,7 @@ pub unsafe extern "C" fn rigid_pose3d_get_yaw_pitch_roll(
         required(yaw)?;
         required(pitch)?;
         required(roll)?;
-        let a = input!(read_pose3d(p)?).yaw_pitch_roll();
+        let (_, a) = input!(read_pose3d_and_angles(p)?);
         pass!({
             write(yaw, a[0]);
             write(pitch, a[1]);
@@ -649,5 +649,8 @@ pub unsafe extern "C" fn rigid_pose3d_distance_euclidean_6d(
     b: *const rigid_pose3d,
     out: *mut f64,
 ) -> rigid_status {
-    pass!(scalar_of_pair(a, b, out, read_pose3d, Pose3D::distance_euclidean_6d))
+    super::guard::scalar_out(out, || {
+        let ((pa, ya), (pb, yb)) = input!((read_pose3d_and_angles(a)?, read_pose3d_and_angles(b)?));
+        Ok(crate::pose3d::distance_euclidean_6d(&pa.t, &ya, &pb.t, &yb))
+    })
 }

@@ -5,7 +5,7 @@ use super::guard::{FfiResult, finite, finite_out, guard, input, output, read, re
 use super::status::rigid_status;
 use super::status::rigid_status::*;
 use super::types::*;
-use crate::spherical::{is_horizontal, range_yaw_pitch, range_yaw_pitch_jacobian};
+use crate::spherical::{is_horizontal_angles, range_yaw_pitch, range_yaw_pitch_jacobian};
 use crate::{Mat3, Mat3x7, Vec3};
 
 /// Writes (range, yaw, pitch), each output required.
@@ -125,9 +125,9 @@ pub unsafe extern "C" fn rigid_pose3d_is_horizontal(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let p = input!(read(p)?).to_core()?;
+        let (_, angles) = input!(read_pose3d_and_angles(p)?);
         finite(&[tolerance])?;
-        output!(write(out, i32::from(is_horizontal(&p, tolerance))));
+        output!(write(out, i32::from(is_horizontal_angles(&angles, tolerance))));
         Ok(())
     })
 }

@@ -412,6 +412,17 @@ pub(crate) unsafe fn read_pose3d(p: *const rigid_pose3d) -> FfiResult<Pose3D> {
     input!(read(p)?).to_core()
 }
 
+/// [`read_pose3d`] and the pose's [`Pose3D::yaw_pitch_roll`], the cached
+/// angles taken from the record itself: read back from the core pose's
+/// `Option` just built, they stall on store forwarding (about 12 ns a pose).
+#[inline(always)]
+pub(crate) unsafe fn read_pose3d_and_angles(p: *const rigid_pose3d) -> FfiResult<(Pose3D, [f64; 3])> {
+    let r = input!(read(p)?);
+    let pose = r.to_core()?;
+    let angles = if r.ypr_cached == 1 { [r.yaw, r.pitch, r.roll] } else { pose.yaw_pitch_roll() };
+    Ok((pose, angles))
+}
+
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d_quat(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
     input!(read(p)?).to_core()
@@ -488,6 +499,23 @@ pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `read_pose3d_and_angles` is `read_pose3d` and its `yaw_pitch_roll`:
+    /// cached angles as stored (a pitch past ±π/2 too), else from R; the
+    /// statuses of `to_core`.
+    #[test]
+    fn angles_read_from_the_record_are_the_core_pose_angles() {
+        let good = rigid_pose3d::from_core(&Pose3D::from_xyz_ypr(1.0, -2.0, 3.0, 0.3, -0.2, 0.1));
+        use std::f64::consts::PI;
+        let far = rigid_pose3d { yaw: 0.3 - PI, pitch: PI + 0.2, roll: 0.1 - PI, ..good };
+        let bad = rigid_pose3d { ypr_cached: 1, pitch: f64::NAN, ..good };
+        for r in [good, far, rigid_pose3d { ypr_cached: 0, ..good }, bad, rigid_pose3d { ypr_cached: 2, ..good }] {
+            // SAFETY: a reference is a valid pointer.
+            let got = unsafe { read_pose3d_and_angles(&r) };
+            let want = r.to_core().map(|p| (p, p.yaw_pitch_roll()));
+            assert_eq!(got, want);
+        }
+    }
 
     /// `to_core`, which checks field by field for the status, applies the rule
     /// of `is_valid`: NaN or ±∞ in each double, each cache flag.

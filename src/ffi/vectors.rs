@@ -17,8 +17,7 @@ use crate::{Pose3D, Vec3};
 pub unsafe extern "C" fn rigid_pose3d_as_vector(p: *const rigid_pose3d, out: *mut f64) -> rigid_status {
     guard(|| {
         required(out)?;
-        let p = input!(read(p)?).to_core()?;
-        let [y, pi, r] = p.yaw_pitch_roll();
+        let (p, [y, pi, r]) = input!(read_pose3d_and_angles(p)?);
         output!(write(out.cast::<[f64; 6]>(), [p.t.x, p.t.y, p.t.z, y, pi, r]));
         Ok(())
     })

@@ -209,9 +209,14 @@ impl Pose3D {
     /// difference wrapped by [`wrap_to_pi`] (MRPT's arithmetic), the angles the
     /// poses' [`Pose3D::yaw_pitch_roll`].
     pub fn distance_euclidean_6d(&self, o: &Pose3D) -> f64 {
-        let (a, b) = (self.yaw_pitch_roll(), o.yaw_pitch_roll());
-        let d = o.t - self.t;
-        let w = |k: usize| wrap_to_pi(b[k] - a[k]);
-        euclidean_norm(&[d.x, d.y, d.z, w(0), w(1), w(2)])
+        distance_euclidean_6d(&self.t, &self.yaw_pitch_roll(), &o.t, &o.yaw_pitch_roll())
     }
+}
+
+/// [`Pose3D::distance_euclidean_6d`] of the poses (t_a, angles a) and (t_b, b).
+#[inline(always)]
+pub fn distance_euclidean_6d(ta: &Vec3, a: &[f64; 3], tb: &Vec3, b: &[f64; 3]) -> f64 {
+    let d = tb - ta;
+    let w = |k: usize| wrap_to_pi(b[k] - a[k]);
+    euclidean_norm(&[d.x, d.y, d.z, w(0), w(1), w(2)])
 }

@@ -15,18 +15,12 @@ pub fn wrap_to_pi(a: f64) -> f64 {
     let b = a + std::f64::consts::PI;
     let was_neg = b < 0.0;
     // fmod(b, 2π) is b itself for |b| < 2π, and b ∓ 2π (exact: Sterbenz)
-    // for 2π ≤ |b| < 4π: the call only beyond.
-    let mut w = if b.abs() < two_pi {
-        b
-    } else if b.abs() < 2.0 * two_pi {
-        b - two_pi.copysign(b)
-    } else {
-        b % two_pi
-    };
-    if was_neg {
-        w += two_pi;
-    }
-    w - std::f64::consts::PI
+    // for 2π ≤ |b| < 4π: the call only beyond. Selects of 0 rather than
+    // branches on the data: b − 0 is b (−0 included), and w + 0 differs from
+    // w only for w = −0, which the final − π makes −π as it does +0.
+    let ab = b.abs();
+    let w = if ab < 2.0 * two_pi { b - if ab < two_pi { 0.0 } else { two_pi.copysign(b) } } else { b % two_pi };
+    (w + if was_neg { two_pi } else { 0.0 }) - std::f64::consts::PI
 }
 
 /// Rotation matrix from yaw, pitch, roll (tutorial eq. 2.18).
