@@ -29,6 +29,11 @@ PY
 "$ro" "$d/out.g2o" --information g2o --init none --quiet > "$d/again.log"
 c=$(sed -n 's/^initial chi2 \([^ ]*\)$/\1/p' "$d/again.log")
 "$py" -c "import sys; a, c = map(float, sys.argv[1:]); assert abs(a - c) <= 1e-9 * a, (a, c)" "$a" "$c"
+# There the default start (auto) keeps the file's poses; from the generated
+# file's start it takes the chordal relaxation.
+"$ro" "$d/out.g2o" --information g2o --quiet > "$d/auto.log"
+grep -q "^no chordal initialization: the file's poses fit" "$d/auto.log"
+grep -q "^chordal initialization: " "$d/toro.log"
 # The same graph read on the log weighs the rotations 4x: another minimum.
 "$ro" "$d/s.g2o" --quiet > "$d/log.log"
 grep -q "information on the rotation's log" "$d/log.log"
