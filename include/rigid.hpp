@@ -29,6 +29,7 @@
 #include <exception>
 #include <functional>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <random>
@@ -1887,7 +1888,19 @@ class CPose3D {
     return d;
   }
   /** The 6-vectors' distance, angle differences wrapped (`rigid_pose3d_distance_euclidean_6d`). */
-  double distanceEuclidean6D(const CPose3D& o) const { return scalar(rigid_pose3d_distance_euclidean_6d, o); }
+  /** The distance of the 6-vectors `[x y z yaw pitch roll]`, each angle
+   * difference by `wrapToPi`: inline as MRPT's where both poses have cached
+   * angles (the formula of `rigid_pose3d_distance_euclidean_6d`, which it
+   * calls otherwise and for the rescaled norm beyond the plain range). */
+  double distanceEuclidean6D(const CPose3D& o) const {
+    if (m_p.ypr_cached == 1 && o.m_p.ypr_cached == 1) {
+      const double a = math::wrapToPi(o.m_p.yaw - m_p.yaw), b = math::wrapToPi(o.m_p.pitch - m_p.pitch),
+                   c = math::wrapToPi(o.m_p.roll - m_p.roll);
+      const double n = std::sqrt(detail::sqr3(o.m_p.x - m_p.x, o.m_p.y - m_p.y, o.m_p.z - m_p.z) + a * a + b * b + c * c);
+      if (detail::plain_norm(n)) return n;
+    }
+    return scalar(rigid_pose3d_distance_euclidean_6d, o);
+  }
   /** Range, yaw and pitch of `point` seen from this pose (`rigid_pose3d_spherical_coordinates`). */
   void sphericalCoordinates(const TPoint3D& point, double& out_range, double& out_yaw, double& out_pitch) const {
     const rigid_point3d g = {point.x, point.y, point.z};
@@ -2249,8 +2262,22 @@ inline CPose3DQuat operator-(const CPose3DQuat& p) {
   return out;
 }
 
-/** MRPT's equality: all 7 numbers exactly equal (`rigid_pose3d_quat_equal`, tolerance 0). */
+/** MRPT's equality: all 7 numbers exactly equal (`rigid_pose3d_quat_equal`,
+ * tolerance 0), inline where the C function would return OK (every number
+ * finite, no zero quaternion; a sum or ‖q‖² that overflows or underflows takes
+ * the C path too); the C function otherwise, which throws its status. */
 inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
+  const rigid_pose3d_quat &p = *a.cp(), &q = *b.cp();
+  // ‖q‖² in (0, DBL_MAX]: finite and not zero (or off the C function's fast
+  // path, which it takes then); a NaN or ±∞ in t makes the sum non-finite.
+  const double np = p.qr * p.qr + p.qx * p.qx + p.qy * p.qy + p.qz * p.qz;
+  const double nq = q.qr * q.qr + q.qx * q.qx + q.qy * q.qy + q.qz * q.qz;
+  const bool valid = std::isfinite((p.x + p.y + p.z) - (q.x + q.y + q.z)) & (np > 0) & (np <= std::numeric_limits<double>::max()) &
+                     (nq > 0) & (nq <= std::numeric_limits<double>::max());
+  // Bitwise, not short-circuit: no branch on the data but this one.
+  if (valid)
+    return (p.x == q.x) & (p.y == q.y) & (p.z == q.z) & (p.qr == q.qr) & (p.qx == q.qx) & (p.qy == q.qy) &
+           (p.qz == q.qz);
   int32_t e = 0;
   check(rigid_pose3d_quat_equal(a.cp(), b.cp(), 0, &e));
   return e != 0;

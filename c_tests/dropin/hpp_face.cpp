@@ -148,6 +148,7 @@ int main() {
       const bool sq_ok = rigid_pose3d_sqr_distance_to(&a.c(), &b.c(), &d) == RIGID_STATUS_OK;
       CHECK(sq.first == sq_ok && (!sq_ok || sq.second == d));
       CHECK(same(a.distanceTo(b), rigid_pose3d_distance_to));
+      CHECK(same(a.distanceEuclidean6D(b), rigid_pose3d_distance_euclidean_6d));
       CHECK(rigid_pose3d_distance3d_to(&a.c(), ax, ay, az, &d) == RIGID_STATUS_OK && a.distance3DTo(ax, ay, az) == d);
       CHECK(rigid_pose3d_norm(&a.c(), &d) == RIGID_STATUS_OK && a.norm() == d);
       const CPose3DQuat qa(a), qb(b);
@@ -155,6 +156,21 @@ int main() {
       CHECK(rigid_pose3d_quat_distance_to(&cqa, &cqb, &d) == RIGID_STATUS_OK && qa.distanceTo(qb) == d);
       CHECK(rigid_pose3d_quat_distance3d_to(&cqa, ax, ay, az, &d) == RIGID_STATUS_OK && qa.distance3DTo(ax, ay, az) == d);
       CHECK(rigid_pose3d_quat_norm(&cqa, &d) == RIGID_STATUS_OK && qa.norm() == d);
+      {
+        // == on equal records, on each of the 7 numbers changed, and beyond the fast test's range.
+        CPose3DQuat qc = qa;
+        const CPose3DQuat& kc = qc;
+        double* f = &qc.cp()->x;
+        if (i % 8 < 7) f[i % 8] = std::nextafter(f[i % 8], 2.0);
+        if (i % 97 == 0) qc.cp()->qr = qc.cp()->qx = qc.cp()->qy = qc.cp()->qz = 1e-160;
+        const rigid_pose3d_quat cqc = qc.c();
+        int32_t e = -1;
+        for (const auto& pr : {std::make_pair(&qa, &qb), std::make_pair(&qa, &kc), std::make_pair(&kc, &qa)}) {
+          const rigid_pose3d_quat ca = pr.first->c(), cb = pr.second->c();
+          CHECK(rigid_pose3d_quat_equal(&ca, &cb, 0, &e) == RIGID_STATUS_OK && (*pr.first == *pr.second) == (e != 0));
+        }
+        CHECK(rigid_pose3d_quat_equal(&cqa, &cqc, 0, &e) == RIGID_STATUS_OK && (qa == qc) == (i % 8 == 7 && i % 97));
+      }
       int32_t e = -1;
       CHECK(rigid_pose3d_equal(&a.c(), &b.c(), 0, 1e-6, &e) == RIGID_STATUS_OK && (a == b) == (e != 0));
       double v[12];
@@ -174,10 +190,27 @@ int main() {
       compared++;
     }
     CHECK(compared == 6000);
+    // distanceEuclidean6D on poses whose angles differ, across the wrap at ±π.
+    for (int i = 0; i < 6000; i++) {
+      const double sc = scales[i % 6];
+      const double near = i % 4 == 0 ? M_PI - 1e-12 * (i % 3) : uni(-M_PI, M_PI);
+      const CPose3D a(sc * uni(-1, 1), sc * uni(-1, 1), sc * uni(-1, 1), near, uni(-1.5, 1.5), uni(-M_PI, M_PI));
+      const CPose3D b(sc * uni(-1, 1), sc * uni(-1, 1), sc * uni(-1, 1), i % 4 == 0 ? -near : uni(-M_PI, M_PI),
+                      uni(-1.5, 1.5), i % 3 == 0 ? -a.roll() : uni(-M_PI, M_PI));
+      double d = 0;
+      CHECK(rigid_pose3d_distance_euclidean_6d(&a.c(), &b.c(), &d) == RIGID_STATUS_OK && a.distanceEuclidean6D(b) == d);
+    }
     CPose3D nan_t;
     nan_t.x() = NAN;
     CHECK(throws<rigid::status_error>([&] { (void)nan_t.distanceTo(CPose3D()); }));
+    CHECK(throws<rigid::status_error>([&] { (void)nan_t.distanceEuclidean6D(CPose3D()); }));
     CHECK(throws<rigid::status_error>([&] { (void)(nan_t == CPose3D()); }));
+    CPose3DQuat nan_q, zero_q;
+    nan_q.cp()->qx = NAN;
+    zero_q.cp()->qr = 0;
+    CHECK(throws<rigid::status_error>([&] { (void)(nan_q == CPose3DQuat()); }));
+    CHECK(throws<rigid::status_error>([&] { (void)(CPose3DQuat() == zero_q); }));
+    CHECK(throws<rigid::status_error>([&] { (void)(zero_q == CPose3DQuat()); }));
   }
 
   // The helpers.

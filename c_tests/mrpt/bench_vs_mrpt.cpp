@@ -278,9 +278,13 @@ int main() {
         [&](int i) { return hq[i].distanceTo(hq[n(i)]); });
     add("CPose3D == / rigid.hpp inline", [&](int i) { return double(mp[i] == mp[n(i) & ~1]); },
         [&](int i) { return double(hp[i] == hp[n(i) & ~1]); });
+    add("CPose3DQuat == / rigid.hpp inline", [&](int i) { return double(mq[i] == mq[n(i) & ~1]); },
+        [&](int i) { return double(hq[i] == hq[n(i) & ~1]); });
     add("CPose3D::getAs12Vector / rigid.hpp inline",
         [&](int i) { mrpt::math::CVectorFixedDouble<12> v; mp[i].getAs12Vector(v); return v[3]; },
         [&](int i) { rigid::math::CVectorFixedDouble<12> v; hp[i].getAs12Vector(v); return v[3]; });
+    add("CPose3D::distanceEuclidean6D / rigid.hpp inline", [&](int i) { return mp[i].distanceEuclidean6D(mp[n(i)]); },
+        [&](int i) { return hp[i].distanceEuclidean6D(hp[n(i)]); });
     add("CPose3D::isHorizontal / rigid.hpp inline", [&](int i) { return double(mp[i].isHorizontal(0.1)); },
         [&](int i) { return double(hp[i].isHorizontal(0.1)); });
     add("CPose3D::yaw() / rigid.hpp inline (cached angles)", [&](int i) { return mp[i].yaw() + mp[n(i)].roll(); },
