@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _native
 from ._errors import InvalidArgumentError, NonFiniteError, RigidError, raise_status
 from ._ffi import ffi, lib
-from ._util import (F64, T_DOUBLES, check, f64, optional_ptr, out_array, point3d, points_in, points_out, ptr,
+from ._util import (F64, T_DOUBLES, check, f64, optional_ptr, out_array, point3d, points_in, points_out, ptr, real,
                     scalar_out, struct_array)
 
 _new = ffi.new
@@ -1097,7 +1097,7 @@ def poses_from_matrices(m: ArrayLike) -> NDArray[Any]:
     pitch, roll not cached), checked as `rigid_pose3d_from_homogeneous_matrix`
     checks one: finite, last row (0, 0, 0, 1), RᵀR − I and det R − 1 within 1e-9
     (the C batches trust a record's rotation)."""
-    a = np.asarray(m, dtype=F64)
+    a = real(m, "m", contiguous=False)
     if a.ndim != 3 or a.shape[1:] != (4, 4):
         raise ValueError(f"expected shape (N, 4, 4), got {a.shape}")
     fn = "poses_from_matrices"
@@ -1131,7 +1131,7 @@ def poses_from_xyzq(v: ArrayLike) -> NDArray[Any]:
     """An (N, 7) array of [x y z qr qx qy qz] as POSE3D_DTYPE records: MRPT
     `CPose3D(CQuaternionDouble, x, y, z)` per row (`rigid_pose3d_from_quaternion_and_translation`;
     any non-zero norm, either sign)."""
-    a = np.ascontiguousarray(v, dtype=F64)
+    a = real(v, "v")
     if a.ndim != 2 or a.shape[1] != 7:
         raise ValueError(f"expected shape (N, 7), got {a.shape}")
     out = np.empty(a.shape[0], dtype=POSE3D_DTYPE)
@@ -1243,12 +1243,12 @@ class PoseArray:
     @classmethod
     def from_matrices(cls, m: ArrayLike) -> PoseArray:
         """From an (N, 4, 4) array of homogeneous matrices."""
-        return cls(np.asarray(m, dtype=F64).reshape(-1, 4, 4))
+        return cls(real(m, "m", contiguous=False).reshape(-1, 4, 4))
 
     @classmethod
     def from_xyzq(cls, v: ArrayLike) -> PoseArray:
         """From an (N, 7) array of x, y, z, qr, qx, qy, qz."""
-        return cls(np.asarray(v, dtype=F64).reshape(-1, 7))
+        return cls(real(v, "v", contiguous=False).reshape(-1, 7))
 
     @property
     def records(self) -> NDArray[Any]:
@@ -1330,7 +1330,7 @@ class PoseInterpolator:
                  max_dt: float = 0.0) -> None:
         """`times` finite and strictly increasing, `poses` as many; `method` one of
         INTERPOLATION_METHODS (MRPT's), `max_dt` MRPT's maximum gap (0: none)."""
-        t = np.asarray(times, dtype=F64)
+        t = real(times, "times", contiguous=False)
         if t.ndim != 1:
             raise ValueError("times: expected a 1-D array")
         if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
@@ -1382,7 +1382,7 @@ class PoseInterpolator:
             check("rigid_pose3d_interpolate", lib.rigid_pose3d_interpolate(
                 self._p, len(self), float(t), m, self.max_dt, out, valid))
             return Pose3D._wrap(out), bool(valid[0])
-        ts = np.ascontiguousarray(t, dtype=F64).ravel()
+        ts = real(t, "t").ravel()
         out = np.empty(ts.shape[0], dtype=POSE3D_DTYPE)
         valid = np.empty(ts.shape[0], dtype=np.int32)
         check("rigid_pose3d_interpolate_n", lib.rigid_pose3d_interpolate_n(

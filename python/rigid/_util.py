@@ -17,10 +17,20 @@ def check(function: str, status: int) -> None:
         raise_status(function, status)
 
 
+def real(a: ArrayLike, name: str, contiguous: bool = True) -> NDArray[np.float64]:
+    """`a` as a float64 array, C-contiguous unless `contiguous` is False (a copy
+    only if needed). Complex input is a TypeError: numpy's cast would drop the
+    imaginary parts with a warning."""
+    arr = a if isinstance(a, np.ndarray) else np.asarray(a)
+    if arr.dtype.kind == "c":
+        raise TypeError(f"{name}: expected real numbers, got {arr.dtype}")
+    return np.ascontiguousarray(arr, dtype=F64) if contiguous else np.asarray(arr, dtype=F64)
+
+
 def f64(a: ArrayLike, shape: Tuple[int, ...], name: str) -> NDArray[np.float64]:
     """`a` as a C-contiguous float64 array of exactly `shape` (a copy only if needed)."""
     try:
-        arr = np.ascontiguousarray(a, dtype=F64)
+        arr = real(a, name)
     except (TypeError, ValueError) as e:
         raise TypeError(f"{name}: expected an array of float64 of shape {shape}: {e}") from None
     if arr.shape != shape:
@@ -96,7 +106,7 @@ def points_in(points: ArrayLike, name: str = "points") -> Tuple[NDArray[np.float
     arr = points if isinstance(points, np.ndarray) and points.dtype == F64 else None
     if arr is None:
         try:
-            arr = np.asarray(points, dtype=F64)
+            arr = real(points, name, contiguous=False)
         except (TypeError, ValueError) as e:
             raise TypeError(f"{name}: expected an (N, 3) array of float64: {e}") from None
     if arr.ndim != 2 or arr.shape[1] != 3:
@@ -137,4 +147,4 @@ def struct_array(arr: Any, dtype: np.dtype[Any], ctype: str, name: str) -> Tuple
     return arr, ffi.cast(ctype + " *", ffi.from_buffer(arr))
 
 
-__all__ = ["check", "f64", "ptr", "out_array", "points_in", "points_out", "point3d", "struct_array", "lib", "ffi"]
+__all__ = ["check", "real", "f64", "ptr", "out_array", "points_in", "points_out", "point3d", "struct_array", "lib", "ffi"]

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 from ._core import Pose3D, Pose3DQuat
 from ._ffi import ffi, lib
 from ._errors import NonFiniteError
-from ._util import F64, check, f64, ptr, scalar_out
+from ._util import F64, check, f64, ptr, real, scalar_out
 
 __all__ = ["Pose3DPDFGaussian", "Pose3DQuatPDFGaussian", "Pose3DPDFGaussianInf", "Pose3DQuatPDFGaussianInf",
            "Point3DPDFGaussian"]
@@ -240,7 +240,7 @@ class _PoseGaussian(_GaussianBase[_P]):
 
     def samples(self, z: ArrayLike) -> List[_P]:
         """MRPT `drawManySamples` from an (N, 6 or 7) array of standard-normal draws."""
-        v = np.ascontiguousarray(z, dtype=F64)
+        v = real(z, "z")
         if v.ndim != 2 or v.shape[1] != self._dim:
             raise ValueError(f"z: expected shape (N, {self._dim}), got {v.shape}")
         n = v.shape[0]

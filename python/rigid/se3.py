@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _native
 from ._core import POSE3D_DTYPE, Pose3D
 from ._ffi import ffi, lib
-from ._util import F64, T_DOUBLES, check, f64, out_array, ptr, struct_array
+from ._util import F64, T_DOUBLES, check, f64, out_array, ptr, real, struct_array
 
 __all__ = [
     "exp", "log", "pseudo_exp", "pseudo_log", "hat", "vee", "adjoint",
@@ -182,7 +182,7 @@ def generators() -> _Array:
 
 def exp_n(xi: ArrayLike, out: Optional[NDArray[Any]] = None) -> NDArray[Any]:
     """`exp` of each row of an (N, 6) array, into a POSE3D_DTYPE array."""
-    v = np.ascontiguousarray(xi, dtype=F64)
+    v = real(xi, "xi")
     if v.ndim != 2 or v.shape[1] != 6:
         raise ValueError(f"xi: expected shape (N, 6), got {v.shape}")
     n = v.shape[0]

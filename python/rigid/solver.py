@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 from ._core import Pinhole, Pose3D
 from ._errors import ParseError, raise_status
 from ._ffi import ffi, lib
-from ._util import check, f64, ptr
+from ._util import check, f64, ptr, real
 
 __all__ = ["Problem", "Summary", "ITERATION_DTYPE", "read_g2o", "read_toro", "read_bal", "information_from_sigmas",
            "information_from_covariance", "pnp",
@@ -114,7 +114,7 @@ def information_from_sigmas(*sigmas: float) -> _Array:
     """diag(1/σᵢ²) of 1 to 6 σ's (`rigid_information_from_sigmas`);
     `information_from_sigmas(σ_t, σ_r)` is the 6x6 of a relative pose (σ_t for
     x, y, z in m, σ_r for the rotation in rad)."""
-    s = np.array(sigmas, dtype=np.float64).ravel()
+    s = real(sigmas, "sigmas").ravel()
     if s.shape[0] == 2:
         s = np.repeat(s, 3)
     out = np.empty((s.shape[0], s.shape[0]))
@@ -125,7 +125,7 @@ def information_from_sigmas(*sigmas: float) -> _Array:
 def information_from_covariance(cov: ArrayLike) -> _Array:
     """C⁻¹ of a symmetric positive-definite covariance of 1 to 6 rows
     (`rigid_information_from_covariance`)."""
-    c = np.ascontiguousarray(cov, dtype=np.float64)
+    c = real(cov, "cov")
     if c.ndim != 2 or c.shape[0] != c.shape[1]:
         raise ValueError("cov: expected a square matrix")
     out = np.empty(c.shape)
@@ -190,7 +190,7 @@ class Problem:
 
     def add_vector(self, values: ArrayLike, fixed: bool = False) -> int:
         """A vector variable (intrinsics, biases: 1 to 6 entries); its id (`rigid_problem_add_vector`)."""
-        v = np.ascontiguousarray(values, dtype=np.float64).ravel()
+        v = real(values, "values").ravel()
         out = ffi.new("size_t *")
         check("rigid_problem_add_vector", lib.rigid_problem_add_vector(self._p, ptr(v), v.shape[0], int(fixed), out))
         k: int = out[0]
@@ -261,7 +261,7 @@ class Problem:
 
     def add_vector_prior(self, id: int, z: ArrayLike, information: ArrayLike) -> int:
         """A prior `v_id = z` (`rigid_problem_add_vector_prior`)."""
-        zz = np.ascontiguousarray(z, dtype=np.float64).ravel()
+        zz = real(z, "z").ravel()
         info = f64(information, (zz.shape[0], zz.shape[0]), "information")
         check("rigid_problem_add_vector_prior",
               lib.rigid_problem_add_vector_prior(self._p, id, ptr(zz), zz.shape[0], ptr(info)))
@@ -460,7 +460,7 @@ def read_toro(path: _Path, rotation_first: bool = False, fix_first: bool = True)
 
 
 def _matches(a: ArrayLike, cols: int, name: str) -> _Array:
-    m = np.ascontiguousarray(a, dtype=np.float64)
+    m = real(a, name)
     if m.ndim != 2 or m.shape[1] != cols:
         raise ValueError(f"{name}: expected an (N, {cols}) array")
     return m

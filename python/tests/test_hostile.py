@@ -168,3 +168,32 @@ def test_subclasses_compose_and_log_takes_a_matrix():
     assert np.array_equal(rigid.se3.pseudo_log(p.as_matrix()), rigid.se3.pseudo_log(p))
     with pytest.raises(TypeError):
         rigid.se3.log(np.eye(3))
+
+
+def test_complex_arrays_are_refused_not_cast():
+    # numpy's cast to float64 drops the imaginary parts with a warning: rigid
+    # raises instead, whatever the entry point (and 0j parts too: a dtype rule).
+    p = _pose()
+    g = rigid.Pose3DPDFGaussian(p, np.eye(6) * 1e-2)
+    calls = [
+        lambda z: p.compose_points(np.ones((4, 3), dtype=z)),
+        lambda z: rigid.Pose3D.from_matrix(np.eye(4, dtype=z)),
+        lambda z: rigid.poses_from_xyzq(np.array([[0, 0, 0, 1, 0, 0, 0]], dtype=z)),
+        lambda z: rigid.poses_from_matrices(np.eye(4, dtype=z)[None]),
+        lambda z: rigid.PoseArray.from_xyzq(np.array([[0, 0, 0, 1, 0, 0, 0]], dtype=z)),
+        lambda z: rigid.se3.exp_n(np.zeros((2, 6), dtype=z)),
+        lambda z: rigid.se3.log(np.eye(4, dtype=z)),
+        lambda z: g.samples(np.zeros((2, 6), dtype=z)),
+        lambda z: rigid.PoseInterpolator(np.arange(4.0, dtype=z), np.zeros((4, 6))),
+        lambda z: rigid.information_from_covariance(np.eye(6, dtype=z)),
+        lambda z: rigid.information_from_sigmas(np.ones(6, dtype=z)),
+    ]
+    for call in calls:
+        call(np.float64)
+        with pytest.raises(TypeError, match="complex"):
+            call(np.complex128)
+    for z in ([1 + 1j, 2, 3], np.array([1, 2, 3], dtype=np.complex64)):
+        with pytest.raises(TypeError):
+            p.compose_points(np.array([z]))
+        with pytest.raises(ValueError, match="3 numbers"):
+            p + np.array(z)
