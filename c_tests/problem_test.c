@@ -197,7 +197,7 @@ static void solve_rings(void) {
     CHECK(s.iterations > 0 && s.iterations < 100 && its[s.iterations - 1].index == s.iterations - 1);
     CHECK(fabs(its[s.iterations - 1].cost - s.final_cost) <= 1e-12 * s.final_cost);
     CHECK(s.unknowns == 6 * (N - 1) && s.factor_entries > 0 && s.time_total >= s.time_factorize);
-    CHECK(s.initialization == o.initialization && s.rank_deficient == 0);
+    CHECK(s.initialization == o.initialization && s.rank_deficient == 0 && s.start_fit == 0);
     CHECK(s.accepted > 0 && s.accepted <= s.iterations);
     /* One factorization per accepted step at most, more only where LM refused steps. */
     CHECK(s.factorizations > 0 && (o.method == RIGID_SOLVER_LM || s.factorizations <= (size_t)s.accepted));

@@ -1044,6 +1044,12 @@ typedef struct rigid_solver_summary {
    */
   int32_t rank_deficient;
   /**
+   * 1 when `RIGID_INITIALIZE_AUTO` kept the problem's values because
+   * their χ² was within its 99 % quantile (no chordal start tried); 0
+   * when one was tried and failed, and under the other initializations.
+   */
+  int32_t start_fit;
+  /**
    * Unknowns of the normal equations.
    */
   size_t unknowns;

@@ -289,6 +289,7 @@ fn auto_starts_from_the_chordal_relaxation_unless_the_start_fits() {
     let (chordal, x_chordal) = run(&g, Initialization::Chordal);
     assert!(2.0 * auto.initial_cost > 1.5 * quantile, "{}", auto.initial_cost);
     assert_eq!(auto.initialization, Initialization::Chordal);
+    assert!(!auto.start_fit && !chordal.start_fit);
     assert_eq!((auto.final_cost, &x_auto), (chordal.final_cost, &x_chordal));
     // At the truth, χ² is a draw of χ² with 6·edges degrees of freedom:
     // within the quantile, the solve starts there, as Initialization::None.
@@ -300,6 +301,7 @@ fn auto_starts_from_the_chordal_relaxation_unless_the_start_fits() {
     let (none, x_none) = run(&at_truth, Initialization::None);
     assert!(2.0 * auto.initial_cost < 0.95 * quantile, "{}", auto.initial_cost);
     assert_eq!(auto.initialization, Initialization::None);
+    assert!(auto.start_fit && !none.start_fit);
     assert_eq!((auto.final_cost, &x_auto), (none.final_cost, &x_none));
     // 5 % above the quantile it is relaxed: the information scaled up moves
     // the same start past it.
@@ -307,7 +309,8 @@ fn auto_starts_from_the_chordal_relaxation_unless_the_start_fits() {
     for e in &mut at_truth.edges {
         e.information *= scale;
     }
-    assert_eq!(run(&at_truth, Initialization::Auto).0.initialization, Initialization::Chordal);
+    let relaxed = run(&at_truth, Initialization::Auto).0;
+    assert_eq!((relaxed.initialization, relaxed.start_fit), (Initialization::Chordal, false));
 }
 
 #[test]

@@ -349,9 +349,10 @@ int main(int argc, char **argv) {
   }
   if (sum.initialization == RIGID_INITIALIZE_CHORDAL)
     printf("chordal initialization: %s %.12g, %.3f s\n", name, g_scale * sum.start_cost, sum.time_initialize);
-  else if (opt.initialization == RIGID_INITIALIZE_AUTO && format != RIGID_FORMAT_BAL)
-    printf("no chordal initialization: the file's poses fit (chi2 within its 99%% quantile)"
-           " or the relaxation is singular\n");
+  else if (sum.start_fit)
+    printf("no chordal initialization: the file's poses fit (chi2 within its 99%% quantile)\n");
+  else if (opt.initialization != RIGID_INITIALIZE_NONE && format != RIGID_FORMAT_BAL)
+    printf("no chordal initialization: the relaxation is singular; started from the file's poses\n");
   printf("final %s %.12g after %d iterations, %d accepted (%s), %.3f s%s\n", name, g_scale * sum.final_cost,
          sum.iterations, sum.accepted, sum.stop >= 0 && sum.stop < 8 ? STOPS[sum.stop] : "?", sum.time_total,
          format == RIGID_FORMAT_G2O_LOG ? "; information on the rotation's log"

@@ -37,7 +37,7 @@ _STOPS = {lib.RIGID_STOP_GRADIENT: "gradient", lib.RIGID_STOP_STEP: "step", lib.
 _ENUMS: Dict[str, Dict[Any, int]] = {"method": _METHODS, "robust": _KERNELS, "increment": _INCREMENTS, "initialization": _INITS,
           "damping": _DAMPINGS, "elimination": _ELIMINATIONS, "reduced_solver": _REDUCED}
 _SUMMARY_FIELDS = ("initial_cost", "final_cost", "start_cost", "iterations", "accepted", "stop", "initialization",
-                   "rank_deficient", "unknowns", "factor_entries", "factorizations", "time_initialize",
+                   "rank_deficient", "start_fit", "unknowns", "factor_entries", "factorizations", "time_initialize",
                    "time_symbolic", "time_linearize", "time_factorize", "time_evaluate", "time_total")
 _RECORD_FIELDS = ("index", "cost", "gradient_norm", "step_norm", "damping", "seconds", "accepted")
 _SIZE_MAX = (1 << (8 * ffi.sizeof("size_t"))) - 1
@@ -81,6 +81,7 @@ class Summary:
     stop: int
     initialization: int
     rank_deficient: int
+    start_fit: int
     unknowns: int
     factor_entries: int
     factorizations: int

@@ -52,7 +52,9 @@ def test_the_start_by_name():
     # Started at its own optimum it fits: "auto" starts there.
     p = ring()
     p.optimize()
-    assert p.optimize(initialization="auto").initialization == rigid.lib.RIGID_INITIALIZE_NONE
+    kept = p.optimize(initialization="auto")
+    assert kept.initialization == rigid.lib.RIGID_INITIALIZE_NONE and kept.start_fit == 1
+    assert runs["auto"].start_fit == 0 and runs["none"].start_fit == 0
     with pytest.raises(ValueError):
         ring().optimize(initialization="spanning")
 

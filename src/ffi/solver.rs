@@ -310,6 +310,10 @@ pub struct rigid_solver_summary {
     /// unknown no factor informs, or the dogleg's step needed damping): the
     /// directions the factors leave free stay near where they started.
     pub rank_deficient: i32,
+    /// 1 when `RIGID_INITIALIZE_AUTO` kept the problem's values because
+    /// their χ² was within its 99 % quantile (no chordal start tried); 0
+    /// when one was tried and failed, and under the other initializations.
+    pub start_fit: i32,
     /// Unknowns of the normal equations.
     pub unknowns: size_t,
     /// Entries of the Cholesky factor.
@@ -332,6 +336,11 @@ pub struct rigid_solver_summary {
     /// The whole solve.
     pub time_total: f64,
 }
+
+// On 64-bit targets `start_fit` took the padding after `rank_deficient`: the
+// size and every other field's offset are those of the summary without it.
+#[cfg(target_pointer_width = "64")]
+const _: () = assert!(std::mem::offset_of!(rigid_solver_summary, unknowns) == 48);
 
 #[allow(non_camel_case_types)]
 type size_t = usize;
@@ -1177,6 +1186,7 @@ fn summary_out(s: &solver::Summary) -> rigid_solver_summary {
             Stop::NoDecrease => RIGID_STOP_NO_DECREASE,
         },
         rank_deficient: s.rank_deficient as i32,
+        start_fit: s.start_fit as i32,
         unknowns: s.unknowns,
         factor_entries: s.factor_entries,
         factorizations: s.factorizations,

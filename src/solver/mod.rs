@@ -364,6 +364,10 @@ pub struct Summary {
     /// determine stay near where they started: the solve may stop on a
     /// convergence rule, but the estimate is not unique there.
     pub rank_deficient: bool,
+    /// [`Initialization::Auto`] kept the problem's values: their χ² was
+    /// within its 99 % quantile, so no chordal start was tried (false when
+    /// one was tried and failed, and under the other initializations).
+    pub start_fit: bool,
 }
 
 impl Summary {
@@ -892,10 +896,11 @@ impl Problem {
         let mut timing = Timing::default();
         let mut initialization = Initialization::None;
         let layout = self.layout();
+        let start_fit = options.initialization == Initialization::Auto && fits(&self.factors, &x);
         let chordal = match options.initialization {
             Initialization::None => false,
             Initialization::Chordal => true,
-            Initialization::Auto => !fits(&self.factors, &x),
+            Initialization::Auto => !start_fit,
         };
         if chordal {
             let t = Instant::now();
@@ -919,6 +924,7 @@ impl Problem {
             factorizations: 0,
             initialization,
             rank_deficient: false,
+            start_fit,
         };
         summary.unknowns = layout.dim;
         if layout.dim == 0 || self.factors.is_empty() {
