@@ -469,11 +469,14 @@ pub(crate) unsafe fn read_rotation_quaternion(p: *const rigid_quaternion) -> Ffi
     rotation_quaternion(&input!(read(p)?))
 }
 
-/// A row-major 3x3 rotation (checked by [`crate::so3::is_rotation`]).
+/// A row-major 3x3 rotation (checked by [`crate::so3::is_rotation`], which
+/// fails on a NaN or ±∞ entry too: the finiteness test runs only then, for
+/// its status, NON_FINITE rather than NOT_A_ROTATION).
 #[inline(always)]
 pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
-    let m = input!(super::guard::read_matrix::<3, 3>(p)?);
+    let m = input!(super::guard::read_matrix_any::<3, 3>(p)?);
     if !crate::so3::is_rotation(&m) {
+        finite(m.as_slice())?;
         return Err(RIGID_STATUS_NOT_A_ROTATION);
     }
     Ok(m)
@@ -499,6 +502,34 @@ pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `read_rotation`: a rotation as it is; NON_FINITE for a NaN or ±∞ at
+    /// any entry (the rotation test fails on it first), NOT_A_ROTATION for a
+    /// finite matrix that is not one, NULL_ARGUMENT for NULL.
+    #[test]
+    fn a_rotation_read_is_checked_finite_then_orthonormal() {
+        let r = Pose3D::from_xyz_ypr(0.0, 0.0, 0.0, 0.3, -1.2, 2.0).rot;
+        let rows: [f64; 9] = std::array::from_fn(|k| r[(k / 3, k % 3)]);
+        // SAFETY: each pointer is to 9 readable doubles, or NULL.
+        let read = |m: &[f64; 9]| unsafe { read_rotation(m.as_ptr()) };
+        assert_eq!(read(&rows), Ok(r));
+        for k in 0..9 {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut m = rows;
+                m[k] = bad;
+                assert_eq!(read(&m), Err(RIGID_STATUS_NON_FINITE), "entry {k} = {bad}");
+            }
+            let mut m = rows;
+            m[k] += 1e-6;
+            assert_eq!(read(&m), Err(RIGID_STATUS_NOT_A_ROTATION), "entry {k}");
+        }
+        // A reflection (the last row negated): orthonormal, det −1.
+        let mut flipped = rows;
+        flipped[6..9].copy_from_slice(&[-rows[6], -rows[7], -rows[8]]);
+        assert_eq!(read(&flipped), Err(RIGID_STATUS_NOT_A_ROTATION));
+        // SAFETY: NULL is rejected before any read.
+        assert_eq!(unsafe { read_rotation(std::ptr::null()) }, Err(RIGID_STATUS_NULL_ARGUMENT));
+    }
 
     /// `read_pose3d_and_angles` is `read_pose3d` and its `yaw_pitch_roll`:
     /// cached angles as stored (a pitch past ±π/2 too), else from R; the
