@@ -486,22 +486,64 @@ pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
 /// (0, 0, 0, 1) within the rotation tolerance, else `INVALID_ARGUMENT`.
 #[inline(always)]
 pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> {
-    let m = input!(super::guard::read_matrix::<4, 4>(p)?);
+    let m = input!(super::guard::read_matrix_any::<4, 4>(p)?);
     let tol = crate::tolerance::ROTATION_TOLERANCE;
-    let last = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)] - 1.0];
-    if last.iter().any(|v| v.abs() > tol) {
+    let rot: Mat3 = fixed::block::<3, 3>(&m, 0, 0);
+    let t = Vec3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]);
+    // The entries the rotation test does not see; R's own only where a test
+    // fails (it fails on a NaN or ±∞ of R), so that any non-finite entry is
+    // NON_FINITE before the other statuses, as one pass over all 16 gave.
+    let last = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)]];
+    finite(&[t.x, t.y, t.z, last[0], last[1], last[2], last[3]])?;
+    if last.iter().zip([0.0, 0.0, 0.0, 1.0]).any(|(v, e)| (v - e).abs() > tol) {
+        finite(rot.as_slice())?;
         return Err(RIGID_STATUS_INVALID_ARGUMENT);
     }
-    let rot: Mat3 = fixed::block::<3, 3>(&m, 0, 0);
     if !crate::so3::is_rotation(&rot) {
+        finite(rot.as_slice())?;
         return Err(RIGID_STATUS_NOT_A_ROTATION);
     }
-    Ok((rot, Vec3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)])))
+    Ok((rot, t))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `read_homogeneous`: NON_FINITE for a NaN or ±∞ at any of the 16
+    /// entries whatever else is wrong, then INVALID_ARGUMENT for a last row
+    /// off (0, 0, 0, 1), then NOT_A_ROTATION.
+    #[test]
+    fn a_homogeneous_matrix_read_reports_non_finite_first() {
+        let p = Pose3D::from_xyz_ypr(1.0, -2.0, 3.0, 0.3, -1.2, 2.0);
+        let good: [f64; 16] = std::array::from_fn(|k| match (k / 4, k % 4) {
+            (3, c) => f64::from(c == 3),
+            (r, 3) => p.t[r],
+            (r, c) => p.rot[(r, c)],
+        });
+        // SAFETY: each pointer is to 16 readable doubles.
+        let read = |m: &[f64; 16]| unsafe { read_homogeneous(m.as_ptr()) };
+        assert_eq!(read(&good), Ok((p.rot, p.t)));
+        let with = |changes: &[(usize, f64)]| {
+            let mut m = good;
+            for &(k, v) in changes {
+                m[k] = v;
+            }
+            read(&m)
+        };
+        for k in 0..16 {
+            for bad in [f64::NAN, f64::INFINITY] {
+                assert_eq!(with(&[(k, bad)]), Err(RIGID_STATUS_NON_FINITE), "entry {k}");
+                // With a wrong last row, or a matrix that is not a rotation, too.
+                for other in [(12, 0.5), (0, good[0] + 0.1)].into_iter().filter(|o| o.0 != k) {
+                    assert_eq!(with(&[(k, bad), other]), Err(RIGID_STATUS_NON_FINITE), "entry {k}, {other:?}");
+                }
+            }
+        }
+        assert_eq!(with(&[(15, 1.1)]), Err(RIGID_STATUS_INVALID_ARGUMENT));
+        assert_eq!(with(&[(13, 0.5), (0, good[0] + 0.1)]), Err(RIGID_STATUS_INVALID_ARGUMENT));
+        assert_eq!(with(&[(5, good[5] + 1e-6)]), Err(RIGID_STATUS_NOT_A_ROTATION));
+    }
 
     /// `read_rotation`: a rotation as it is; NON_FINITE for a NaN or ±∞ at
     /// any entry (the rotation test fails on it first), NOT_A_ROTATION for a
