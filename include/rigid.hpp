@@ -2272,8 +2272,9 @@ inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
   // path, which it takes then); a NaN or ±∞ in t makes the sum non-finite.
   const double np = p.qr * p.qr + p.qx * p.qx + p.qy * p.qy + p.qz * p.qz;
   const double nq = q.qr * q.qr + q.qx * q.qx + q.qy * q.qy + q.qz * q.qz;
-  const bool valid = std::isfinite((p.x + p.y + p.z) - (q.x + q.y + q.z)) & (np > 0) & (np <= std::numeric_limits<double>::max()) &
-                     (nq > 0) & (nq <= std::numeric_limits<double>::max());
+  const double most = std::numeric_limits<double>::max();
+  const bool valid = std::isfinite((p.x + p.y + p.z) - (q.x + q.y + q.z)) & (np > 0) & (np <= most) & (nq > 0) &
+                     (nq <= most);
   // Bitwise, not short-circuit: no branch on the data but this one.
   if (valid)
     return (p.x == q.x) & (p.y == q.y) & (p.z == q.z) & (p.qr == q.qr) & (p.qx == q.qx) & (p.qy == q.qy) &

@@ -469,17 +469,24 @@ pub(crate) unsafe fn read_rotation_quaternion(p: *const rigid_quaternion) -> Ffi
     rotation_quaternion(&input!(read(p)?))
 }
 
-/// A row-major 3x3 rotation (checked by [`crate::so3::is_rotation`], which
-/// fails on a NaN or ±∞ entry too: the finiteness test runs only then, for
-/// its status, NON_FINITE rather than NOT_A_ROTATION).
+/// A row-major 3x3 rotation (checked by [`rotation`]).
 #[inline(always)]
 pub(crate) unsafe fn read_rotation(p: *const f64) -> FfiResult<Mat3> {
     let m = input!(super::guard::read_matrix_any::<3, 3>(p)?);
-    if !crate::so3::is_rotation(&m) {
-        finite(m.as_slice())?;
-        return Err(RIGID_STATUS_NOT_A_ROTATION);
-    }
+    rotation(&m)?;
     Ok(m)
+}
+
+/// [`crate::so3::is_rotation`] as a status: NON_FINITE for a NaN or ±∞
+/// entry (tested only where the rotation test fails, which they make it do),
+/// else NOT_A_ROTATION.
+#[inline(always)]
+fn rotation(m: &Mat3) -> FfiResult<()> {
+    if crate::so3::is_rotation(m) {
+        return Ok(());
+    }
+    finite(m.as_slice())?;
+    Err(RIGID_STATUS_NOT_A_ROTATION)
 }
 
 /// A row-major 4x4 rigid transform `[R t; 0 0 0 1]`: the last row must be
@@ -499,10 +506,7 @@ pub(crate) unsafe fn read_homogeneous(p: *const f64) -> FfiResult<(Mat3, Vec3)> 
         finite(rot.as_slice())?;
         return Err(RIGID_STATUS_INVALID_ARGUMENT);
     }
-    if !crate::so3::is_rotation(&rot) {
-        finite(rot.as_slice())?;
-        return Err(RIGID_STATUS_NOT_A_ROTATION);
-    }
+    rotation(&rot)?;
     Ok((rot, t))
 }
 
