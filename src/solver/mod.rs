@@ -182,16 +182,11 @@ pub enum Initialization {
     Auto,
 }
 
-/// Whether the values `x` fit the factors: Σ rᵀΩr at most the 99 %
-/// quantile of χ² with Σ dim(r) degrees of freedom (Wilson–Hilferty, within
-/// 0.2 % from 6 degrees of freedom on).
-fn fits(factors: &[Factor], x: &[Variable]) -> bool {
-    let (mut chi2, mut dof) = (0.0, 0usize);
-    for f in factors {
-        let Some(r) = f.residual.residual(x) else { return false };
-        chi2 += r.dot(&(*f.information * r));
-        dof += f.residual.dim();
-    }
+/// Whether a χ² of `dof` degrees of freedom (Σ rᵀΩr over residuals of Σ
+/// dim(r) entries) fits: at most the 99 % quantile of χ² with `dof`
+/// degrees of freedom (Wilson–Hilferty, within 0.2 % from 6 degrees of
+/// freedom on).
+fn fits((chi2, dof): (f64, usize)) -> bool {
     chi2 <= chi2_quantile_99(dof)
 }
 
@@ -509,9 +504,19 @@ impl Factor {
         self.robust.unwrap_or(default).for_dimension(self.residual.dim())
     }
 
+    /// rᵀΩr at the residual `r`.
+    fn chi2(&self, r: &Vec6) -> f64 {
+        r.dot(&(*self.information * r))
+    }
+
     /// ½ρ(rᵀΩr), the factor's cost at the residual `r`.
     fn cost(&self, r: &Vec6, default: Robust) -> f64 {
-        0.5 * self.kernel(default).rho(r.dot(&(*self.information * r))).0
+        self.cost_of(self.chi2(r), default)
+    }
+
+    /// ½ρ(s), the factor's cost where rᵀΩr = s.
+    fn cost_of(&self, s: f64, default: Robust) -> f64 {
+        0.5 * self.kernel(default).rho(s).0
     }
 }
 
@@ -846,16 +851,22 @@ impl Problem {
         }
     }
 
-    fn check(&self, options: &Options) -> Result<f64, ProblemError> {
+    /// The options valid, every residual defined and the gauge fixed: the
+    /// cost at the problem's values, and their χ² (Σ rᵀΩr, no kernel) with
+    /// its degrees of freedom (Σ dim r), for [`fits`].
+    fn check(&self, options: &Options) -> Result<(f64, (f64, usize)), ProblemError> {
         if !options.is_valid() {
             return Err(ProblemError::InvalidOption);
         }
-        let mut f = 0.0;
+        let (mut f, mut chi2, mut dof) = (0.0, 0.0, 0);
         for (k, factor) in self.factors.iter().enumerate() {
             let r = factor.residual.residual(&self.values).ok_or(ProblemError::BehindCamera(k))?;
-            f += factor.cost(&r, options.robust);
+            let s = factor.chi2(&r);
+            f += factor.cost_of(s, options.robust);
+            chi2 += s;
+            dof += factor.residual.dim();
         }
-        self.check_gauge().map(|()| f)
+        self.check_gauge().map(|()| (f, (chi2, dof)))
     }
 
     /// Minimizes the cost over the free variables, in place.
@@ -890,13 +901,14 @@ impl Problem {
         on_iteration: &mut dyn FnMut(&Iteration) -> bool,
     ) -> Result<Summary, ProblemError> {
         let start = Instant::now();
-        let f_file = Some(self.check(options)?).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
+        let (f_file, start_chi2) = self.check(options)?;
+        let f_file = Some(f_file).filter(|f| f.is_finite()).ok_or(ProblemError::NonFinite)?;
         let mut x = self.values.clone();
         let mut f0 = f_file;
         let mut timing = Timing::default();
         let mut initialization = Initialization::None;
         let layout = self.layout();
-        let start_fit = options.initialization == Initialization::Auto && fits(&self.factors, &x);
+        let start_fit = options.initialization == Initialization::Auto && fits(start_chi2);
         let chordal = match options.initialization {
             Initialization::None => false,
             Initialization::Chordal => true,
