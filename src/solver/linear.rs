@@ -1,8 +1,9 @@
 //! The normal equations of the solver: the unknowns of the free variables,
 //! the pattern of the lower triangle of H in compressed columns, built once
 //! per solve from the pairs of variables the factors join, and its Cholesky
-//! factorization on an AMD ordering of the variables' blocks, the symbolic
-//! analysis once per pattern: by variable blocks below [`BLOCKS_MAX`]
+//! factorization on a fill-reducing ordering of the variables' blocks (the
+//! exact minimum degree up to 64 blocks, AMD above), the symbolic analysis
+//! once per pattern: by variable blocks below [`BLOCKS_MAX`]
 //! unknowns, faer's supernodal one above.
 #![forbid(unsafe_code)]
 
@@ -25,6 +26,46 @@ use std::sync::OnceLock;
 /// dense panel per variable's block column), above it by faer's
 /// supernodes.
 pub const BLOCKS_MAX: usize = 300;
+
+/// Block graphs of at most this many blocks are ordered by [`min_degree`]
+/// (one 64-bit word per block's neighbours).
+const MIN_DEGREE_MAX: usize = 64;
+
+/// The exact minimum-degree elimination order of a graph of at most 64
+/// vertices, `adjacency[v]` the bit set of v's neighbours (v's own bit
+/// clear; overwritten): each step eliminates the remaining vertex of
+/// fewest remaining neighbours (the lowest index among equals) and joins
+/// its neighbours into a clique, the fill its elimination makes. On the
+/// few dozen blocks of a small problem the exact degrees cost less than
+/// AMD's approximate ones take to set up.
+fn min_degree(adjacency: &mut [u64]) -> Vec<usize> {
+    let n = adjacency.len();
+    debug_assert!(n <= MIN_DEGREE_MAX);
+    let mut remaining = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
+    let mut order = Vec::with_capacity(n);
+    while remaining != 0 {
+        let (mut best, mut fewest) = (0, u32::MAX);
+        let mut m = remaining;
+        while m != 0 {
+            let v = m.trailing_zeros() as usize;
+            m &= m - 1;
+            let degree = (adjacency[v] & remaining).count_ones();
+            if degree < fewest {
+                (best, fewest) = (v, degree);
+            }
+        }
+        remaining &= !(1u64 << best);
+        let clique = adjacency[best] & remaining;
+        let mut m = clique;
+        while m != 0 {
+            let u = m.trailing_zeros() as usize;
+            m &= m - 1;
+            adjacency[u] |= clique & !(1u64 << u);
+        }
+        order.push(best);
+    }
+    order
+}
 
 /// The pairs of a factor's variable slots, in the order of
 /// [`Layout::new`]'s offsets: factor k's pair i is entry `k·3 + i`.
@@ -160,7 +201,7 @@ impl Layout {
 
     /// Takes `other`'s block ordering when it has one and the same free
     /// variables joined the same way (the chordal start's layout of a pose
-    /// graph and the problem's: one AMD for both).
+    /// graph and the problem's: one ordering for both).
     pub fn adopt_ordering(&self, other: &Layout) {
         if let Some(order) = other.order.get()
             && self.free == other.free
@@ -176,15 +217,30 @@ impl Layout {
         (vec![0.0; self.row_idx.len()], vec![0.0; self.dim])
     }
 
-    /// The fill-reducing ordering of the free variables: AMD on the graph
-    /// of the blocks (a variable's unknowns stay together, and the graph is
-    /// up to 36 times smaller than the scalar one), as indices of `free`;
-    /// None when its memory cannot be had.
+    /// The fill-reducing ordering of the free variables on the graph of
+    /// the blocks (a variable's unknowns stay together, and the graph is
+    /// up to 36 times smaller than the scalar one), as indices of `free`:
+    /// the exact minimum degree up to [`MIN_DEGREE_MAX`] blocks
+    /// ([`min_degree`]), AMD above; None when its memory cannot be had.
     fn block_ordering(&self) -> Option<Vec<usize>> {
         if let Some(order) = self.order.get() {
             return Some(order.clone());
         }
         let nb = self.free.len();
+        if nb <= MIN_DEGREE_MAX {
+            let mut adjacency = [0u64; MIN_DEGREE_MAX];
+            for b in 0..nb {
+                for &c in &self.blocks.row_idx()[self.blocks.col_ptr()[b]..self.blocks.col_ptr()[b + 1]] {
+                    if c != b {
+                        adjacency[b] |= 1 << c;
+                        adjacency[c] |= 1 << b;
+                    }
+                }
+            }
+            let order = min_degree(&mut adjacency[..nb]);
+            let _ = self.order.set(order.clone());
+            return Some(order);
+        }
         let mut bperm = vec![0; nb];
         let mut bperm_inv = vec![0; nb];
         let nnz = self.blocks.row_idx().len();
@@ -341,7 +397,7 @@ impl Layout {
 
 /// The factorization of a pattern: by variable blocks ([`BlockCholesky`])
 /// below [`BLOCKS_MAX`] unknowns, else faer's supernodal one, both on the
-/// AMD ordering of the blocks; the symbolic analysis once, with the
+/// ordering of the blocks ([`Layout::block_ordering`]); the symbolic analysis once, with the
 /// factor's entries and the scratch memory kept for every numeric
 /// factorization of the solve.
 pub(super) struct Solver {
@@ -563,5 +619,102 @@ impl Factorization<'_> {
         let mut x = DMatrix::from_fn(n, d, |r, k| if r == a + k { 1.0 } else { 0.0 });
         self.solve_in_place(&mut x);
         x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The entries an elimination in `order` adds to the graph `adjacency`,
+    /// and whether `order` is a permutation of its vertices.
+    fn fill(adjacency: &[u64], order: &[usize]) -> (u32, bool) {
+        let mut adj = adjacency.to_vec();
+        let (mut remaining, mut added) = (if adj.len() == 64 { u64::MAX } else { (1u64 << adj.len()) - 1 }, 0);
+        for &v in order {
+            if remaining & (1 << v) == 0 {
+                return (added, false);
+            }
+            remaining &= !(1 << v);
+            let clique = adj[v] & remaining;
+            for (u, a) in adj.iter_mut().enumerate() {
+                if clique & (1 << u) != 0 {
+                    added += (clique & !*a & !(1 << u)).count_ones();
+                    *a |= clique & !(1 << u);
+                }
+            }
+        }
+        (added / 2, remaining == 0 && order.len() == adj.len())
+    }
+
+    fn graph(n: usize, edges: impl IntoIterator<Item = (usize, usize)>) -> Vec<u64> {
+        let mut adj = vec![0u64; n];
+        for (a, b) in edges {
+            adj[a] |= 1 << b;
+            adj[b] |= 1 << a;
+        }
+        adj
+    }
+
+    #[test]
+    fn min_degree_eliminates_a_tree_without_fill() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for n in [1, 2, 3, 10, 33, 63, 64] {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let parent = |b: usize| ((state >> 17) as usize).wrapping_mul(b + 7) % b;
+            let adj = graph(n, (1..n).map(|b| (parent(b), b)));
+            let order = min_degree(&mut adj.clone());
+            assert_eq!(fill(&adj, &order), (0, true), "n = {n}");
+        }
+        // A star: the centre once at most one leaf is left.
+        let star = graph(9, (1..9).map(|b| (0, b)));
+        assert!(min_degree(&mut star.clone()).iter().position(|&v| v == 0).unwrap() >= 7);
+    }
+
+    #[test]
+    fn min_degree_fills_grids_about_as_amd() {
+        // k x k grids and the 3x3x3 grid of pose3example-grid: the fill of
+        // the exact minimum degree within 5 % of faer's AMD on the same graph
+        // (less on 6x6 and 7x7, 3 % more on 8x8).
+        let grid2 = |k: usize| {
+            let e = (0..k * k).flat_map(move |v| {
+                let (r, c) = (v / k, v % k);
+                [(c + 1 < k).then(|| (v, v + 1)), (r + 1 < k).then(|| (v, v + k))].into_iter().flatten()
+            });
+            graph(k * k, e)
+        };
+        let grid3 = graph(
+            27,
+            (0..27usize).flat_map(|v| {
+                let (x, y, z) = (v % 3, v / 3 % 3, v / 9);
+                [(x < 2).then(|| (v, v + 1)), (y < 2).then(|| (v, v + 3)), (z < 2).then(|| (v, v + 9))]
+                    .into_iter()
+                    .flatten()
+            }),
+        );
+        for adj in (2..=8).map(grid2).chain([grid3]) {
+            let n = adj.len();
+            let (mut ptr, mut rows) = (vec![0], Vec::new());
+            for (v, &a) in adj.iter().enumerate() {
+                rows.push(v);
+                rows.extend((v + 1..n).filter(|&u| a & (1 << u) != 0));
+                ptr.push(rows.len());
+            }
+            let pattern = SymbolicSparseColMat::new_checked(n, n, ptr, None, rows);
+            let (mut perm, mut perm_inv) = (vec![0; n], vec![0; n]);
+            let mut mem = MemBuffer::new(amd::order_maybe_unsorted_scratch::<usize>(n, pattern.row_idx().len()));
+            amd::order_maybe_unsorted(
+                &mut perm,
+                &mut perm_inv,
+                pattern.as_ref(),
+                Default::default(),
+                MemStack::new(&mut mem),
+            )
+            .unwrap();
+            let (ours, ok) = fill(&adj, &min_degree(&mut adj.clone()));
+            assert!(ok);
+            let theirs = fill(&adj, &perm).0;
+            assert!(20 * ours <= 21 * theirs, "{n} blocks: {ours} against AMD's {theirs}");
+        }
     }
 }

@@ -14,7 +14,7 @@
 //!
 //! The normal equations `H δ = −g` are assembled in the lower triangle of a
 //! sparse matrix whose pattern is computed once per solve and factored by
-//! `linear` on an AMD ordering of the variables' blocks: by variable blocks
+//! `linear` on a fill-reducing ordering of the variables' blocks: by variable blocks
 //! below [`BLOCKS_MAX`] unknowns, by faer's supernodal Cholesky above.
 #![forbid(unsafe_code)]
 
