@@ -30,7 +30,7 @@ pub(super) struct BlockCholesky {
     users_ptr: Vec<usize>,
     users: Vec<(usize, usize)>,
     /// Where each entry of the input's lower-triangle pattern goes in `l`.
-    scatter: Vec<usize>,
+    scatter: Vec<u32>,
     l: Vec<f64>,
     /// Per position: the row of that block in the panel being factored.
     at: Vec<usize>,
@@ -154,32 +154,40 @@ impl BlockCholesky {
         for (b, &d) in p.dims.iter().enumerate() {
             block_of.extend(std::iter::repeat_n(b, d));
         }
+        // L's entries are indexed in 32 bits (a system of fewer than
+        // BLOCKS_MAX unknowns has far fewer).
+        u32::try_from(len).ok()?;
         let mut scatter = Vec::new();
         scatter.try_reserve_exact(p.row_idx.len()).ok()?;
-        // A column's rows come in runs of one block: one search per run.
-        let mut last = (usize::MAX, usize::MAX, 0);
+        // A column's rows come in runs of one block: the run's block of L is
+        // found once, and its entries are a linear function of the row there
+        // (consecutive rows of one panel column, or in the transposed block,
+        // one panel height apart).
         for c in 0..acc {
-            for &r in &p.row_idx[p.col_ptr[c]..p.col_ptr[c + 1]] {
-                let r = r as usize;
-                let (br, bc) = (block_of[r], block_of[c]);
-                // In elimination order the entry is (row ≥ column) or its
-                // transpose.
-                let (pj, pq, row, col) = if pos[br] >= pos[bc] {
-                    (pos[bc], pos[br], r - start[br], c - start[bc])
-                } else {
-                    (pos[br], pos[bc], c - start[bc], r - start[br])
-                };
+            let (bc, list) = (block_of[c], &p.row_idx[p.col_ptr[c]..p.col_ptr[c + 1]]);
+            let mut i = 0;
+            while i < list.len() {
+                let r = list[i] as usize;
+                let br = block_of[r];
+                let (pj, pq) = (pos[bc].min(pos[br]), pos[bc].max(pos[br]));
                 let base = if pj == pq {
                     0
-                } else if (last.0, last.1) == (pj, pq) {
-                    last.2
                 } else {
                     let list = &rows[rows_ptr[pj]..rows_ptr[pj + 1]];
-                    let base = offset[rows_ptr[pj] + list.binary_search(&pq).ok()?];
-                    last = (pj, pq, base);
-                    base
+                    offset[rows_ptr[pj] + list.binary_search(&pq).ok()?]
                 };
-                scatter.push(panel[pj] + col * height[pj] + base + row);
+                // In elimination order the entry is (row ≥ column) or its
+                // transpose.
+                let (first, stride) = if pos[br] >= pos[bc] {
+                    (panel[pj] + (c - start[bc]) * height[pj] + base + (r - start[br]), 1)
+                } else {
+                    (panel[pj] + (r - start[br]) * height[pj] + base + (c - start[bc]), height[pj])
+                };
+                let rows_of_br = start[br] as u32..(start[br] + p.dims[br]) as u32;
+                for &q in list[i..].iter().take_while(|q| rows_of_br.contains(q)) {
+                    scatter.push((first + (q as usize - r) * stride) as u32);
+                    i += 1;
+                }
             }
         }
         let widest_block = dims.iter().max().copied().unwrap_or(0);
@@ -234,7 +242,7 @@ impl BlockCholesky {
         } = self;
         l.fill(0.0);
         for (&s, &v) in scatter.iter().zip(values) {
-            l[s] += v;
+            l[s as usize] += v;
         }
         for j in 0..dims.len() {
             let (dj, hj, pj) = (dims[j], height[j], panel[j]);
