@@ -18,9 +18,10 @@ the axes, results near ±π, and tiny and subnormal ratios.
 
 With --coefficients it prints instead the polynomials of src/geometry/trig.rs:
 Chebyshev fits (mpmath's chebyfit) in z = x² on [0, (π/4)²] of
-(sin x/x − 1)/z (degree 6) and (cos x − 1 + z/2)/z² (degree 5), their
-coefficients rounded to doubles, and the worst relative error each then
-leaves in sin x or cos x.
+(sin x/x − 1)/z (degree 6) and (cos x − 1 + z/2)/z² (degree 5), and on
+[0, (7/16)²] of (atan u/u − 1)/z (degree 11), their coefficients rounded to
+doubles, and the worst relative error each then leaves in sin x, cos x or
+atan u; then atan(1/2) and π/4 as a double and its rounding.
 """
 import math
 import random
@@ -68,6 +69,14 @@ def atan2_inputs():
     for _ in range(1000):  # near the axes: results near 0, ±π/2, ±π
         a, e = rng.uniform(0.1, 10), 10.0 ** rng.uniform(-320, -1)
         pairs += [(e, -a), (-e, -a), (e, a), (a, e), (a, -e), (-a, e)]
+    for t in (7 / 16, 11 / 16):  # where atan_unit changes its reduction
+        for _ in range(200):
+            x = 10.0 ** rng.uniform(-150, 150)
+            y = t * x
+            for _ in range(rng.randrange(0, 4)):
+                y = math.nextafter(y, rng.choice([0.0, math.inf]))
+            sy, sx = rng.choice([-1, 1]), rng.choice([-1, 1])
+            pairs += [(sy * y, sx * x), (sx * x, sy * y)]
     pairs += [(5e-324, 1.0), (1.0, 5e-324), (5e-324, -1.0), (-5e-324, -1.0), (1e-300, 1e300), (1e300, -1e-300),
               (1.7976931348623157e308, 1.7976931348623157e308), (1.0, 1.0), (1.0, -1.0), (0.0, 1.0), (0.0, -1.0)]
     return pairs
@@ -88,9 +97,15 @@ def coefficients():
     def cos_part(z):
         return (mp.cos(mp.sqrt(z)) - 1 + z / 2) / z**2 if z else mp.mpf(1) / 24
 
-    for name, f, terms, weight in (
-        ("SIN", sin_part, 7, lambda z: mp.sqrt(z) * z / mp.sin(mp.sqrt(z)) if z else 0),
-        ("COS", cos_part, 6, lambda z: z * z / mp.cos(mp.sqrt(z))),
+    def atan_part(z):
+        u = mp.sqrt(z)
+        return (mp.atan(u) / u - 1) / z if z else mp.mpf(-1) / 3
+
+    atan_top = (mp.mpf(7) / 16) ** 2 * mp.mpf("1.0001")
+    for name, f, terms, weight, top in (
+        ("SIN", sin_part, 7, lambda z: mp.sqrt(z) * z / mp.sin(mp.sqrt(z)) if z else 0, top),
+        ("COS", cos_part, 6, lambda z: z * z / mp.cos(mp.sqrt(z)), top),
+        ("ATAN", atan_part, 12, lambda z: mp.sqrt(z) * z / mp.atan(mp.sqrt(z)) if z else 0, atan_top),
     ):
         poly = mp.chebyfit(f, [0, top], terms)
         c = [float(v) for v in reversed(poly)]
@@ -99,6 +114,8 @@ def coefficients():
             for z in (top * i / 2000 for i in range(2001))
         )
         print(f"{name}: {c}  (worst {mp.nstr(worst, 3)} = 2^{mp.nstr(mp.log(worst, 2), 4)} relative)")
+    for name, v in (("ATAN_HALF", mp.atan(mp.mpf(1) / 2)), ("PIO4", mp.pi / 4)):
+        print(f"{name}: ({float(v)!r}, {float(v - mp.mpf(float(v)))!r})")
 
 
 def main():

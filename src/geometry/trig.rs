@@ -3,7 +3,7 @@
 //! π/2 and two short polynomials, inlined where the angles are, in place of
 //! libm calls. Within 1 ulp of the exact values (`tests/trig_accuracy.rs`,
 //! against mpmath). And `atan2` for every angle the core extracts (log,
-//! yaw-pitch-roll, spherical coordinates), through libm's `atan`.
+//! yaw-pitch-roll, spherical coordinates), with a polynomial of its own.
 #![forbid(unsafe_code)]
 
 /// Beyond this |x| (and for NaN, ±∞), libm's `sin_cos`: the reduction
@@ -118,12 +118,11 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     (sin, cos)
 }
 
-/// `atan2(y, x)` through libm's `atan` of the smaller magnitude over the
-/// larger, `atan(y/x)` (± π for x < 0) when |y| ≤ |x|, else `±π/2 − atan(x/y)`:
-/// glibc's `atan` and a division take about half of its `atan2`. Within
-/// 2 ulp of the exact value (`tests/trig_accuracy.rs`, against mpmath); the
-/// signs of zeros as `f64::atan2`. Zero over zero, infinities and NaN take
-/// libm's path.
+/// `atan2(y, x)` through [`atan_unit`] of the smaller magnitude over the
+/// larger, `atan(y/x)` (± π for x < 0) when |y| ≤ |x|, else `±π/2 − atan(x/y)`.
+/// Within 2 ulp of the exact value (`tests/trig_accuracy.rs`, against
+/// mpmath); the signs of zeros as `f64::atan2`. Zero over zero, infinities
+/// and NaN take libm's path.
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     let (ay, ax) = (y.abs(), x.abs());
@@ -135,12 +134,75 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     // the low part joins the small term before the large one rounds.
     const PI_LO: f64 = 1.2246467991473532e-16;
     const PIO2_LO: f64 = 6.123233995736766e-17;
+    let atan = |v: f64| atan_unit(v.abs()).copysign(v);
     if ay <= ax {
-        let r = (y / x).atan();
+        let r = atan(y / x);
         if x < 0.0 { (r + PI_LO.copysign(y)) + core::f64::consts::PI.copysign(y) } else { r }
     } else {
-        (PIO2_LO.copysign(y) - (x / y).atan()) + core::f64::consts::FRAC_PI_2.copysign(y)
+        (PIO2_LO.copysign(y) - atan(x / y)) + core::f64::consts::FRAC_PI_2.copysign(y)
     }
+}
+
+/// (atan u/u − 1)/z as a polynomial in z = u² on z ≤ (7/16)²: the
+/// Chebyshev fit of degree 11 (`python3 scripts/trig_reference.py
+/// --coefficients`, mpmath), within 2⁻⁵⁷ of atan u relative with its
+/// coefficients as doubles.
+const ATAN: [f64; 12] = [
+    -0.3333333333333333,
+    0.1999999999999941,
+    -0.14285714285566672,
+    0.1111111109663336,
+    -0.09090908355081977,
+    0.07692285541401948,
+    -0.06666241706297325,
+    0.05876944220330461,
+    -0.052166649790788854,
+    0.044921989571273566,
+    -0.03312674367384146,
+    0.014771803541259421,
+];
+
+/// atan(1/2) and π/4 in two parts (the second the first's rounding, mpmath).
+const ATAN_HALF: (f64, f64) = (0.4636476090008061, 2.2698777452961687e-17);
+const PIO4: (f64, f64) = (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17);
+
+/// `atan t` for t in [0, 1] (and +0), with no libm call: the argument
+/// brought within 7/16 of 0 by atan t = atan(1/2) + atan((2t − 1)/(2 + t))
+/// from t = 7/16 and π/4 + atan((t − 1)/(t + 1)) from 11/16 (both
+/// numerators exact), then u + u·z·P(z), P of [`ATAN`] by Estrin's scheme.
+/// The three cases are selections of constants, not branches.
+#[inline(always)]
+pub fn atan_unit(t: f64) -> f64 {
+    let (mid, high) = (t >= 7.0 / 16.0, t >= 11.0 / 16.0);
+    let num = if high {
+        t - 1.0
+    } else if mid {
+        2.0 * t - 1.0
+    } else {
+        t
+    };
+    let den = if high {
+        t + 1.0
+    } else if mid {
+        2.0 + t
+    } else {
+        1.0
+    };
+    let (hi, lo) = if high {
+        PIO4
+    } else if mid {
+        ATAN_HALF
+    } else {
+        (0.0, 0.0)
+    };
+    let u = num / den;
+    let z = u * u;
+    let (z2, c) = (z * z, &ATAN);
+    let z4 = z2 * z2;
+    let p = ((c[0] + c[1] * z) + (c[2] + c[3] * z) * z2)
+        + ((c[4] + c[5] * z) + (c[6] + c[7] * z) * z2) * z4
+        + ((c[8] + c[9] * z) + (c[10] + c[11] * z) * z2) * (z4 * z4);
+    hi + (u + (lo + u * z * p))
 }
 
 /// [`atan2`] off its path: libm's.
@@ -173,6 +235,32 @@ mod tests {
         assert_eq!(sin_cos(1e300), 1e300f64.sin_cos());
         // cos(π/2 as a double) is the tail of π/2, as libm.
         assert_eq!(sin_cos(core::f64::consts::FRAC_PI_2), (1.0, 6.123233995736766e-17));
+    }
+
+    #[test]
+    fn atan_unit_is_monotone_and_libm_s_across_its_reductions() {
+        // At the switches 7/16 and 11/16, and at 0 and 1, a few ulps either
+        // side: non-decreasing, and within 1 ulp of libm's atan.
+        for t0 in [0.0f64, 7.0 / 16.0, 11.0 / 16.0, 1.0] {
+            let mut t = t0;
+            for _ in 0..8 {
+                t = f64::from_bits(t.to_bits().saturating_sub(1)).max(0.0);
+            }
+            let mut last = atan_unit(t);
+            for _ in 0..16 {
+                t = f64::from_bits(t.to_bits() + 1);
+                if t > 1.0 {
+                    break;
+                }
+                let (a, b) = (atan_unit(t), t.atan());
+                assert!(a >= last, "atan_unit falls at {t:e}");
+                assert!((a - b).abs() <= f64::EPSILON * b, "atan_unit({t:e}) = {a:e}, libm {b:e}");
+                last = a;
+            }
+        }
+        assert_eq!(atan_unit(0.0).to_bits(), 0);
+        assert_eq!(atan_unit(1.0), core::f64::consts::FRAC_PI_4);
+        assert_eq!(atan_unit(1e-300), 1e-300);
     }
 
     #[test]
