@@ -2,9 +2,11 @@
 # The three sub-millisecond files of docs/solver.md (tinyGrid3D,
 # pose3example, pose3example-grid): rigid's defaults and Ceres 2.1's
 # pose_graph_3d alternated RUNS times (default 21), each solve the first in
-# its own process (benches/pose_graph_peers.cpp), and the ratio of the median
-# times. On a noisy machine this is steadier than the table of
-# scripts/pose_graph_bench.sh, which runs each solver 3 times in a row.
+# its own process (benches/pose_graph_peers.cpp): the ratio of the median
+# times, and the median of the ratios of each run's pair (the two solves
+# next to each other in time, under the same load). On a noisy machine this
+# is steadier than the table of scripts/pose_graph_bench.sh, which runs
+# each solver 3 times in a row.
 # Prints; writes nothing. Not part of the test command.
 #
 #   scripts/pose_graph_tiny.sh [RUNS] [DATA_DIR]
@@ -36,6 +38,8 @@ for line in open(sys.argv[1]):
     t.setdefault((g, s), []).append(float(secs))
 print(f"median of {sys.argv[2]} alternated single-solve processes")
 for g in ("tinyGrid3D", "pose3example", "pose3example-grid"):
-    r, c = statistics.median(t[(g, "rigid")]), statistics.median(t[(g, "ceres")])
-    print(f"{g:18s} rigid {r * 1e6:8.1f} us  ceres {c * 1e6:8.1f} us  rigid / ceres {r / c:.3f}")
+    rs, cs = t[(g, "rigid")], t[(g, "ceres")]
+    r, c = statistics.median(rs), statistics.median(cs)
+    paired = statistics.median(a / b for a, b in zip(rs, cs))
+    print(f"{g:18s} rigid {r * 1e6:8.1f} us  ceres {c * 1e6:8.1f} us  rigid / ceres {r / c:.3f}  paired {paired:.3f}")
 PY

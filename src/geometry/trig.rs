@@ -169,7 +169,7 @@ const PIO4: (f64, f64) = (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17);
 /// `atan t` for t in [0, 1] (and +0), with no libm call: the argument
 /// brought within 7/16 of 0 by atan t = atan(1/2) + atan((2t − 1)/(2 + t))
 /// from t = 7/16 and π/4 + atan((t − 1)/(t + 1)) from 11/16 (both
-/// numerators exact), then u + u·z·P(z), P of [`ATAN`] by Estrin's scheme.
+/// numerators exact), then u + u·z·P(z), P of `ATAN` by Estrin's scheme.
 /// The three cases are selections of constants, not branches.
 #[inline(always)]
 pub fn atan_unit(t: f64) -> f64 {
