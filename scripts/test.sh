@@ -9,9 +9,9 @@
 #     2. cargo test: Rust tests (finite differences, round trips, errata) and
 #        the header freshness test;
 #     3. a bounded coverage-guided fuzz run of the whole ABI (scripts/fuzz.sh);
-#     4. the docs build (scripts/docs.sh): the pictures redrawn, every
-#        reference checked, Doxygen with warnings as errors (its sweep in a
-#        tree of its own: the other lane builds build/release).
+#     4. the Python package (scripts/python.sh): pip wheel, pip install
+#        ./python in a fresh venv, pytest + hypothesis beside scipy and
+#        pytransform3d.
 #   c lane:
 #     5. CMake + ctest, Release: the C API tests (C99 against both libraries,
 #        C11, the header as C++17), the ABI contract test of every export
@@ -24,9 +24,11 @@
 #        packages, add_subdirectory, FetchContent, each shared and static;
 #     8. the code blocks of README.md and docs/ marked as programs, compiled
 #        and run as written against that install (scripts/doc_blocks.py);
-#     9. the Python package (scripts/python.sh): pip wheel, pip install
-#        ./python in a fresh venv, pytest + hypothesis beside scipy and
-#        pytransform3d.
+#     9. the docs build (scripts/docs.sh): the pictures redrawn, every
+#        reference checked, Doxygen with warnings as errors (its sweep in a
+#        tree of its own, away from build/release).
+# The c lane is the longer: the Python package runs in the rust lane and
+# the docs build in the c lane, which keeps the two about even.
 # The lanes' output goes to build/ci/rust.log and build/ci/c.log and is
 # shown here as it comes, each line prefixed with its lane; a failing lane's
 # end is printed again last. Prints the time of each step at the end.
@@ -81,7 +83,7 @@ rust_lane() {
   step "lint (fmt, clippy)" lint
   step "cargo test" cargo test --locked
   step "fuzz (30 s)" bash scripts/fuzz.sh 30
-  step "docs build" bash scripts/docs.sh
+  step "Python package" bash scripts/python.sh
 }
 
 c_lane() {
@@ -89,7 +91,7 @@ c_lane() {
   step "ctest (ASan + UBSan)" ctest_sanitize
   step "consumers" bash scripts/consumers.sh
   step "the docs' code blocks" doc_blocks
-  step "Python package" bash scripts/python.sh
+  step "docs build" bash scripts/docs.sh
 }
 
 # `scripts/test.sh --lane rust|c` runs one lane (the parent starts both).
