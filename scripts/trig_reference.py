@@ -88,7 +88,7 @@ def split(v):
 
 
 def coefficients():
-    top = (mp.pi / 4) ** 2 * mp.mpf("1.0001")
+    trig_top = (mp.pi / 4) ** 2 * mp.mpf("1.0001")
 
     def sin_part(z):
         x = mp.sqrt(z)
@@ -103,8 +103,8 @@ def coefficients():
 
     atan_top = (mp.mpf(7) / 16) ** 2 * mp.mpf("1.0001")
     for name, f, terms, weight, top in (
-        ("SIN", sin_part, 7, lambda z: mp.sqrt(z) * z / mp.sin(mp.sqrt(z)) if z else 0, top),
-        ("COS", cos_part, 6, lambda z: z * z / mp.cos(mp.sqrt(z)), top),
+        ("SIN", sin_part, 7, lambda z: mp.sqrt(z) * z / mp.sin(mp.sqrt(z)) if z else 0, trig_top),
+        ("COS", cos_part, 6, lambda z: z * z / mp.cos(mp.sqrt(z)), trig_top),
         ("ATAN", atan_part, 12, lambda z: mp.sqrt(z) * z / mp.atan(mp.sqrt(z)) if z else 0, atan_top),
     ):
         poly = mp.chebyfit(f, [0, top], terms)

@@ -173,8 +173,8 @@ impl BlockCholesky {
                 let base = if pj == pq {
                     0
                 } else {
-                    let list = &rows[rows_ptr[pj]..rows_ptr[pj + 1]];
-                    offset[rows_ptr[pj] + list.binary_search(&pq).ok()?]
+                    let below = &rows[rows_ptr[pj]..rows_ptr[pj + 1]];
+                    offset[rows_ptr[pj] + below.binary_search(&pq).ok()?]
                 };
                 // In elimination order the entry is (row ≥ column) or its
                 // transpose.

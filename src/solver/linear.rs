@@ -227,7 +227,7 @@ impl Layout {
             return Some(order.clone());
         }
         let nb = self.free.len();
-        if nb <= MIN_DEGREE_MAX {
+        let order = if nb <= MIN_DEGREE_MAX {
             let mut adjacency = [0u64; MIN_DEGREE_MAX];
             for b in 0..nb {
                 for &c in &self.blocks.row_idx()[self.blocks.col_ptr()[b]..self.blocks.col_ptr()[b + 1]] {
@@ -237,24 +237,24 @@ impl Layout {
                     }
                 }
             }
-            let order = min_degree(&mut adjacency[..nb]);
-            let _ = self.order.set(order.clone());
-            return Some(order);
-        }
-        let mut bperm = vec![0; nb];
-        let mut bperm_inv = vec![0; nb];
-        let nnz = self.blocks.row_idx().len();
-        let mut mem = MemBuffer::try_new(amd::order_maybe_unsorted_scratch::<usize>(nb, nnz)).ok()?;
-        amd::order_maybe_unsorted(
-            &mut bperm,
-            &mut bperm_inv,
-            self.blocks.as_ref(),
-            Default::default(),
-            MemStack::new(&mut mem),
-        )
-        .ok()?;
-        let _ = self.order.set(bperm.clone());
-        Some(bperm)
+            min_degree(&mut adjacency[..nb])
+        } else {
+            let mut bperm = vec![0; nb];
+            let mut bperm_inv = vec![0; nb];
+            let nnz = self.blocks.row_idx().len();
+            let mut mem = MemBuffer::try_new(amd::order_maybe_unsorted_scratch::<usize>(nb, nnz)).ok()?;
+            amd::order_maybe_unsorted(
+                &mut bperm,
+                &mut bperm_inv,
+                self.blocks.as_ref(),
+                Default::default(),
+                MemStack::new(&mut mem),
+            )
+            .ok()?;
+            bperm
+        };
+        let _ = self.order.set(order.clone());
+        Some(order)
     }
 
     /// The block ordering as one of the unknowns, each block's unknowns in
