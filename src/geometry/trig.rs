@@ -118,11 +118,11 @@ pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     (sin, cos)
 }
 
-/// `atan2(y, x)` through [`atan_unit`] of the smaller magnitude over the
-/// larger, `atan(y/x)` (± π for x < 0) when |y| ≤ |x|, else `±π/2 − atan(x/y)`.
-/// Within 2 ulp of the exact value (`tests/trig_accuracy.rs`, against
-/// mpmath); the signs of zeros as `f64::atan2`. Zero over zero, infinities
-/// and NaN take libm's path.
+/// `atan2(y, x)` through [`atan_ratio`] of the smaller magnitude and the
+/// larger: `atan(y/x)` (± π for x < 0) when |y| ≤ |x|, else
+/// `±π/2 − atan(x/y)`. Within 2 ulp of the exact value
+/// (`tests/trig_accuracy.rs`, against mpmath); the signs of zeros as
+/// `f64::atan2`. Zero over zero, infinities and NaN take libm's path.
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     let (ay, ax) = (y.abs(), x.abs());
@@ -134,12 +134,14 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     // the low part joins the small term before the large one rounds.
     const PI_LO: f64 = 1.2246467991473532e-16;
     const PIO2_LO: f64 = 6.123233995736766e-17;
-    let atan = |v: f64| atan_unit(v.abs()).copysign(v);
+    // atan(v) for v = ±lo/hi, its sign that of y/x (a zero's too).
+    let sign = (y.to_bits() ^ x.to_bits()) & (1 << 63);
+    let atan = |lo: f64, hi: f64| f64::from_bits(atan_ratio(lo, hi).to_bits() ^ sign);
     if ay <= ax {
-        let r = atan(y / x);
+        let r = atan(ay, ax);
         if x < 0.0 { (r + PI_LO.copysign(y)) + core::f64::consts::PI.copysign(y) } else { r }
     } else {
-        (PIO2_LO.copysign(y) - atan(x / y)) + core::f64::consts::FRAC_PI_2.copysign(y)
+        (PIO2_LO.copysign(y) - atan(ax, ay)) + core::f64::consts::FRAC_PI_2.copysign(y)
     }
 }
 
@@ -166,29 +168,44 @@ const ATAN: [f64; 12] = [
 const ATAN_HALF: (f64, f64) = (0.4636476090008061, 2.2698777452961687e-17);
 const PIO4: (f64, f64) = (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17);
 
-/// `atan t` for t in [0, 1] (and +0), with no libm call: the argument
-/// brought within 7/16 of 0 by atan t = atan(1/2) + atan((2t − 1)/(2 + t))
-/// from t = 7/16 and π/4 + atan((t − 1)/(t + 1)) from 11/16 (both
-/// numerators exact), then u + u·z·P(z), P of `ATAN` by Estrin's scheme.
-/// The three cases are selections of constants, not branches.
+/// `atan t` for t in [0, 1] (and +0): [`atan_ratio`]`(t, 1)`.
 #[inline(always)]
 pub fn atan_unit(t: f64) -> f64 {
-    let (mid, high) = (t >= 7.0 / 16.0, t >= 11.0 / 16.0);
+    atan_ratio(t, 1.0)
+}
+
+/// `atan(lo/hi)` for finite 0 ≤ lo ≤ hi, hi > 0, with one division and no
+/// libm call: the ratio t = lo/hi brought within 7/16 of 0 by
+/// atan t = atan(1/2) + atan((2lo − hi)/(2hi + lo)) from t = 7/16 and
+/// π/4 + atan((lo − hi)/(lo + hi)) from 11/16 (both numerators exact, by
+/// Sterbenz's lemma), then u + u·z·P(z), P of `ATAN` by Estrin's scheme.
+/// The three cases are selections, not branches. hi beyond [2⁻¹⁰⁰⁰, 2¹⁰¹⁸]
+/// is first brought to 1 by a power of two (both exactly, but for a
+/// subnormal lo whose ratio is below 2⁻¹⁰⁷⁴ anyway), so that 16lo, 7hi and
+/// 2hi + lo neither overflow nor round.
+#[inline(always)]
+pub fn atan_ratio(lo: f64, hi: f64) -> f64 {
+    if !(ATAN_RATIO_HI.contains(&hi)) {
+        return atan_ratio_rescaled(lo, hi);
+    }
+    // 16lo exact; a rounded 7hi or 11hi moves a switch by an ulp, where both
+    // sides of it are accurate.
+    let (mid, high) = (16.0 * lo >= 7.0 * hi, 16.0 * lo >= 11.0 * hi);
     let num = if high {
-        t - 1.0
+        lo - hi
     } else if mid {
-        2.0 * t - 1.0
+        2.0 * lo - hi
     } else {
-        t
+        lo
     };
     let den = if high {
-        t + 1.0
+        lo + hi
     } else if mid {
-        2.0 + t
+        2.0 * hi + lo
     } else {
-        1.0
+        hi
     };
-    let (hi, lo) = if high {
+    let (c_hi, c_lo) = if high {
         PIO4
     } else if mid {
         ATAN_HALF
@@ -202,7 +219,19 @@ pub fn atan_unit(t: f64) -> f64 {
     let p = ((c[0] + c[1] * z) + (c[2] + c[3] * z) * z2)
         + ((c[4] + c[5] * z) + (c[6] + c[7] * z) * z2) * z4
         + ((c[8] + c[9] * z) + (c[10] + c[11] * z) * z2) * (z4 * z4);
-    hi + (u + (lo + u * z * p))
+    c_hi + (u + (c_lo + u * z * p))
+}
+
+/// The range of hi that [`atan_ratio`] takes as it is: [2⁻¹⁰⁰⁰, 2¹⁰¹⁸].
+const ATAN_RATIO_HI: core::ops::RangeInclusive<f64> =
+    f64::from_bits(0x0170_0000_0000_0000)..=f64::from_bits(0x7F90_0000_0000_0000);
+
+/// [`atan_ratio`] of `lo·2⁻ᵉ, hi·2⁻ᵉ`, 2ᵉ ≤ hi < 2ᵉ⁺¹: the same ratio.
+#[cold]
+#[inline(never)]
+fn atan_ratio_rescaled(lo: f64, hi: f64) -> f64 {
+    let e = crate::scale::exponent(hi);
+    atan_ratio(crate::scale::times_pow2(lo, -e), crate::scale::times_pow2(hi, -e))
 }
 
 /// [`atan2`] off its path: libm's.
@@ -261,6 +290,42 @@ mod tests {
         assert_eq!(atan_unit(0.0).to_bits(), 0);
         assert_eq!(atan_unit(1.0), core::f64::consts::FRAC_PI_4);
         assert_eq!(atan_unit(1e-300), 1e-300);
+    }
+
+    #[test]
+    fn atan2_is_scale_free_to_the_ends_of_the_range() {
+        // A power of two scales every operation of atan_ratio exactly, its
+        // prescaling above 2¹⁰¹⁸ included: the same bits at every scale, up
+        // to DBL_MAX and down to where the smaller magnitude is subnormal.
+        let ratios = [0.0, 1e-3, 0.3, 0.4375, 0.5, 0.6875, 0.9, 1.0];
+        for k in [-1000, -500, 0, 500, 1000, 1017, 1018, 1019, 1022] {
+            let s = 2f64.powi(k);
+            for t in ratios {
+                for (y, x) in [(t, 1.0), (1.0, t), (-t, 1.0), (t, -1.0), (-1.0, -t)] {
+                    let (a, b) = (atan2(y * s, x * s), atan2(y, x));
+                    assert_eq!(a.to_bits(), b.to_bits(), "2^{k}: atan2({y}, {x}) {a:e} vs {b:e}");
+                }
+            }
+        }
+        // Below 2⁻¹⁰⁰⁰ (atan_ratio's rescaled path), among subnormals too:
+        // ratios of few bits, exact there.
+        for k in [-1001, -1010, -1022, -1040] {
+            let s = 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
+            for t in [0.0, 0.25, 0.4375, 0.5, 0.6875, 0.75, 1.0] {
+                for (y, x) in [(t, 1.0), (1.0, t), (-t, -1.0)] {
+                    let (a, b) = (atan2(y * s, x * s), atan2(y, x));
+                    assert_eq!(a.to_bits(), b.to_bits(), "2^{k}: atan2({y}, {x}) {a:e} vs {b:e}");
+                }
+            }
+        }
+        let max = f64::MAX;
+        assert_eq!(atan2(max, max), core::f64::consts::FRAC_PI_4);
+        assert_eq!(atan2(-max, -max), -3.0 * core::f64::consts::FRAC_PI_4);
+        for (y, x) in [(max, 0.9 * max), (0.6 * max, max), (max, 5e-324), (5e-324, 1e-323), (3e-323, 5e-323)] {
+            let (a, b) = (atan2(y, x), y.atan2(x));
+            assert!((a - b).abs() <= 2.0 * f64::EPSILON * b.abs(), "atan2({y:e}, {x:e}) = {a:e}, libm {b:e}");
+        }
+        assert_eq!(atan2(0.0, 5e-324).to_bits(), 0);
     }
 
     #[test]
