@@ -18,10 +18,13 @@ in the file, by the textbook formula of the function (not rigid's algorithm):
   point    R l + t (eq. 3.1);  invpoint  Rᵀ (g − t) (eq. 4.1)
   qcompose [t_a + R(q_a) t_b, normalize(q_a ⊗ q_b), qr ≥ 0] (eq. 5.5)
   qpoint   R(q/‖q‖) l + t (eq. 3.6)
+  slerp    q0, q1, t → sin((1−t)h)/sin h·a + sin(t h)/sin h·b, a = q0/‖q0‖,
+           b = ±q1/‖q1‖ (a·b ≥ 0), h = acos(a·b) (MRPT `mrpt::math::slerp`)
 The inputs: tiny rotations (θ = 10⁻ᵏ, k = 1..15, either sign of q), pitch at
 ±(π/2 − 10⁻ᵏ), yaw and roll at ±(π − 10⁻ᵏ), each angle alone at ±10⁻ᵏ,
 unnormalized quaternions (scales 1e-100 … 1e100), a fixed-seed bulk, and
-translations from 1e-300 to 1e300.
+translations from 1e-300 to 1e300; for slerp, pairs 10⁻ᵏ rad apart, π − 10⁻ᵏ
+apart (a·b near 0), opposite signs, unnormalized, and a bulk, at t from 0 to 1.
 
 Line format: `op input... | output...` (shortest round-trip doubles).
 Run: python3 scripts/conversion_reference.py > tests/data/conversion_reference.txt
@@ -187,6 +190,51 @@ def main():
         sign = -1 if h[0] < 0 else 1
         tq = [a + b for a, b in zip(mv(rot_q(mpf(qa)), mpf(tb)), mpf(ta))]
         line("qcompose", ta + qa + tb + qb, tq + [sign * v / nh for v in h])
+
+    slerps(random.Random(20261225))
+
+
+def slerp(q0, q1, t):
+    a = [v / mp.sqrt(sum(w * w for w in q0)) for v in q0]
+    b = [v / mp.sqrt(sum(w * w for w in q1)) for v in q1]
+    c = sum(x * y for x, y in zip(a, b))
+    if c < 0:
+        b, c = [-v for v in b], -c
+    h = mp.acos(min(c, mp.mpf(1)))
+    if h == 0:
+        return a
+    wa, wb = mp.sin((1 - t) * h) / mp.sin(h), mp.sin(t * h) / mp.sin(h)
+    return [wa * x + wb * y for x, y in zip(a, b)]
+
+
+def slerps(rng):
+    """slerp lines: q1 = q0 ⊗ exp of a rotation by θ about a random axis."""
+    def unit_axis():
+        v = [rng.gauss(0, 1) for _ in range(3)]
+        n = mp.sqrt(sum(mp.mpf(x) ** 2 for x in v))
+        return [mp.mpf(x) / n for x in v]
+
+    def rotated(q, theta):
+        u = unit_axis()
+        e = [mp.cos(theta / 2)] + [mp.sin(theta / 2) * x for x in u]
+        return hamilton(mpf(q), e)
+
+    thetas = []
+    for k in range(1, 16):
+        e = mp.mpf(10) ** -k
+        thetas += [e, PI - e, PI / 2 + e]
+    thetas += [mp.mpf(0), PI, PI / 2, 2 * PI / 3] + [mp.mpf(rng.uniform(0, 3.14)) for _ in range(60)]
+    ts = [0.0, 1e-10, 0.25, 0.5, 0.7, 1.0 - 1e-10, 1.0]
+    for k, theta in enumerate(thetas):
+        q0 = [rng.gauss(0, 1) for _ in range(4)]
+        n = mp.sqrt(sum(mp.mpf(v) ** 2 for v in q0))
+        q0 = [d(mp.mpf(v) / n) for v in q0]
+        q1 = [d(v) for v in rotated(q0, theta)]
+        # Either sign of q1, scales off the unit band and inside it (‖q‖² within 2⁻²⁸ of 1).
+        q1 = [v * [1.0, -1.0, 0.5, -3.0, 1e-100, 1.0 - 1e-9][k % 6] for v in q1]
+        q0 = [v * [1.0, 1.0, 2.0, 1.0 + 1e-9, 1.0, 1e-30][k % 6] for v in q0]
+        for t in ts:
+            line("slerp", q0 + q1 + [t], slerp(mpf(q0), mpf(q1), mp.mpf(t)))
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@
 //! `RIGID_ACCURACY_TABLE=<file>` also writes it as markdown rows
 //! (`scripts/accuracy.sh` writes docs/accuracy.md from them).
 
+use rigid::ffi::interpolation::*;
 use rigid::ffi::pose3d::*;
 use rigid::ffi::pose3d_quat::*;
 use rigid::ffi::quaternion::*;
@@ -177,14 +178,24 @@ fn evaluate(op: &str, x: &[f64], r: &[f64]) -> Vec<(&'static str, f64)> {
                 );
                 vec![("quat pose ⊕ point", ulps(&[g.x, g.y, g.z], r))]
             }
+            "slerp" => {
+                let mut q = quat(&[0.0; 4]);
+                assert_eq!(rigid_quaternion_slerp(&quat(&x[..4]), &quat(&x[4..8]), x[8], &mut q), RIGID_STATUS_OK);
+                vec![("slerp(q0, q1, t)", ulps(&[q.qr, q.qx, q.qy, q.qz], r))]
+            }
             other => panic!("unknown op {other}"),
         }
     }
 }
 
-/// The contract: 4 ulp for a conversion, 8 for a composite pose operation.
+/// The contract: 4 ulp for a conversion, 8 for a composite pose operation
+/// (and an interpolation).
 fn bound(name: &str) -> f64 {
-    if name.contains('⊕') || name.contains('⊖') || name.contains('⁻') { 8.0 } else { 4.0 }
+    if name.contains('⊕') || name.contains('⊖') || name.contains('⁻') || name.starts_with("slerp") {
+        8.0
+    } else {
+        4.0
+    }
 }
 
 #[test]

@@ -44,10 +44,24 @@ pub fn slerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Option<Quaternion> {
     Some(Quaternion::new(wa * a.r + wb * b.r, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z))
 }
 
-/// `q` itself where it is unit to rounding, else `q/‖q‖` (`None` for 0).
+/// `q/‖q‖` (`None` for 0): `q` itself where ‖q‖² is within 2⁻⁵⁰ of 1 (the
+/// result then moves by under ‖q‖² − 1 relative: an ulp), else normalized.
+/// Taken as stored within the wider unit band of the rotation formulas, a
+/// `q` of ‖q‖² = 1 + 10⁻⁹ moved the result by 10⁻⁹.
 #[inline(always)]
 fn unit_of(q: &Quaternion) -> Option<Quaternion> {
-    if crate::quaternion::in_unit_band(q.norm_sqr()) { Some(*q) } else { q.unit() }
+    if (1.0 - q.norm_sqr()).abs() < crate::tolerance::UNIT_TO_ROUNDING { Some(*q) } else { unit_cold(q) }
+}
+
+/// [`unit_of`] off its fast path: [`Quaternion::normalize`]'s scale
+/// (Newton's within the unit band), keeping the sign.
+#[cold]
+#[inline(never)]
+fn unit_cold(q: &Quaternion) -> Option<Quaternion> {
+    match q.inv_norm() {
+        Some(k) => Some(q.scaled(k)),
+        None => q.unit(),
+    }
 }
 
 /// MRPT `slerp(TPose3D p0, TPose3D p1, t, p)` on poses: the translation

@@ -51,6 +51,11 @@ pub const YPR_DIRECT_BELOW: f64 = 0.99;
 /// they make is determined.
 pub const YPR_LOCK_COS: f64 = 1e-3;
 
+/// `|1 − ‖q‖²|` below which a quaternion is unit to rounding (2⁻⁵⁰): SLERP
+/// takes it as stored, where the angle between two quaternions needs both
+/// unit (the result then moves by under that, relative).
+pub const UNIT_TO_ROUNDING: f64 = 8.881_784_197_001_252e-16;
+
 /// `|1 − ‖q‖²|` below which `1/‖q‖²` is taken as `2 − ‖q‖²` (2⁻²⁸; the
 /// neglected term is under 2⁻⁵⁶) and `1/‖q‖` as `1 + e/2 + 3e²/8` (neglected
 /// under 2⁻⁸⁵), e = 1 − ‖q‖².
