@@ -44,9 +44,15 @@ static int rigid_ab_load() {{
                    path[k] ? dlerror() : "unset");
       std::exit(2);
     }}
-    // An export the base lacks stays NULL: the rows call only the old ones.
     for (int i = 0; i < RIGID_AB_N; i++) rigid_ab_addr[k][i] = dlsym(lib, rigid_ab_exports[i].name);
   }}
+  // An export the base lacks is the new build's on both sides (its rows then
+  // read 1.0), named on stderr.
+  for (int i = 0; i < RIGID_AB_N; i++)
+    if (!rigid_ab_addr[0][i]) {{
+      std::fprintf(stderr, "bench_ab: the base lacks %s (timed as the new build's)\\n", rigid_ab_exports[i].name);
+      rigid_ab_addr[0][i] = rigid_ab_addr[1][i];
+    }}
   rigid_ab_select(1);
   return 0;
 }}

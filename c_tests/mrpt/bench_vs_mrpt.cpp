@@ -162,7 +162,6 @@ int main() {
       [&](int i) { double r[9]; chk(rigid_so3_exp(&xi[i][3], r)); return r[0]; });
   add("Lie::SO<3>::log / rigid_so3_log", [&](int i) { return SO3::log(mp[i].getRotationMatrix())[0]; },
       [&](int i) { double w[3]; chk(rigid_so3_log(rp[i].rot, w)); return w[0]; });
-#ifndef RIGID_BENCH_AB  // not in the base build of bench_ab
   add("CPose3D::distanceTo / rigid_pose3d_distance_to", [&](int i) { return mp[i].distanceTo(mp[n(i)]); },
       [&](int i) { double d; chk(rigid_pose3d_distance_to(&rp[i], &rp[n(i)], &d)); return d; });
   add("CPose3D::distanceEuclidean6D / rigid_pose3d_distance_euclidean_6d",
@@ -359,7 +358,6 @@ int main() {
           2, NQ);
     }
   }
-#endif
   add("Lie::SE<3>::exp / rigid_se3_pseudo_exp", [&](int i) { auto p = SE3::exp(mxi[i]); return kept(p, p.x()); },
       [&](int i) { rigid_pose3d p; chk(rigid_se3_pseudo_exp(xi[i].data(), &p)); return p.x; });
   add("Lie::SE<3>::exp / rigid_se3_exp (true exp)", [&](int i) { auto p = SE3::exp(mxi[i]); return kept(p, p.x()); },
