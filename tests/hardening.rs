@@ -164,6 +164,83 @@ fn rotation_vectors_beyond_1e150_are_invalid_argument_everywhere() {
     assert!((n - 1.0).abs() < 1e-15, "{qo:?}");
 }
 
+/// The Jacobians in the raw 7 numbers of a quaternion pose, where the
+/// reader rescales a quaternion beyond the normal range by a power of two:
+/// still the derivative in the raw q (its columns 1/s those at unit scale),
+/// not in the rescaled one. Or NOT_REPRESENTABLE where that derivative is
+/// beyond the double range.
+#[test]
+fn raw_quaternion_jacobians_at_the_ends_of_the_range() {
+    use rigid::ffi::pose3d_quat_pdf::{
+        rigid_pose3d_quat_pdf_inverse_jacobian, rigid_pose3d_quat_pdf_jacobians_pose_composition,
+    };
+    use rigid::ffi::spherical::rigid_pose3d_quat_spherical_coordinates;
+    use rigid::ffi::uncertainty::rigid_pose3d_quat_to_pose3d_jacobian;
+    let q = [0.6, 0.48, 0.0, 0.64];
+    let pose = |s: f64, t: [f64; 3]| rigid_pose3d_quat {
+        x: t[0],
+        y: t[1],
+        z: t[2],
+        qr: q[0] * s,
+        qx: q[1] * s,
+        qy: q[2] * s,
+        qz: q[3] * s,
+    };
+    let l = rigid_point3d { x: 0.5, y: -1.0, z: 2.0 };
+    // Each export's Jacobian, row-major, and its number of columns.
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL.
+    let jacobians = |s: f64| unsafe {
+        let (p, u) = (pose(s, [1.0, 2.0, 3.0]), pose(1.0, [0.3, -0.2, 0.1]));
+        let (mut g, mut r) = (rigid_point3d::default(), [0.0; 3]);
+        let mut out: Vec<(&str, Vec<f64>, rigid::ffi::status::rigid_status)> = Vec::new();
+        let mut j = vec![0.0; 21];
+        let st = rigid_pose3d_quat_compose_point(&p, &l, &mut g, null_mut(), j.as_mut_ptr());
+        out.push(("compose_point", j, st));
+        let mut j = vec![0.0; 21];
+        let st = rigid_pose3d_quat_inverse_compose_point(&p, &l, &mut g, null_mut(), j.as_mut_ptr());
+        out.push(("inverse_compose_point", j, st));
+        let mut j = vec![0.0; 21];
+        let st = rigid_pose3d_quat_spherical_coordinates(
+            &p,
+            &l,
+            &mut r[0],
+            &mut r[1],
+            &mut r[2],
+            null_mut(),
+            j.as_mut_ptr(),
+        );
+        out.push(("spherical_coordinates", j, st));
+        let (mut jx, mut ju) = (vec![0.0; 49], vec![0.0; 49]);
+        let st = rigid_pose3d_quat_pdf_jacobians_pose_composition(&p, &u, jx.as_mut_ptr(), ju.as_mut_ptr(), null_mut());
+        out.push(("pdf_jacobians_pose_composition", jx, st));
+        let mut j = vec![0.0; 49];
+        let st = rigid_pose3d_quat_pdf_inverse_jacobian(&p, j.as_mut_ptr());
+        out.push(("pdf_inverse_jacobian", j, st));
+        let mut j = vec![0.0; 42];
+        let st = rigid_pose3d_quat_to_pose3d_jacobian(&p, j.as_mut_ptr());
+        out.push(("to_pose3d_jacobian", j, st));
+        out
+    };
+    let unit = jacobians(1.0);
+    for s in [2.0, 1e100, 1e160, 1e-160, 1e300, 1e-300] {
+        for ((name, j, st), (_, j1, _)) in jacobians(s).iter().zip(&unit) {
+            assert_eq!(*st, RIGID_STATUS_OK, "{name} at {s:e}");
+            // The quaternion's columns 3..7 of each row of 7 scale by 1/s;
+            // each entry within 1e-14 of the largest of its kind.
+            let is_q = |k: usize| k % 7 >= 3;
+            let largest =
+                |q: bool| j1.iter().enumerate().filter(|(k, _)| is_q(*k) == q).fold(0.0f64, |m, (_, v)| m.max(v.abs()));
+            let (mq, mt) = (largest(true) / s, largest(false));
+            for (k, (a, b)) in j.iter().zip(j1).enumerate() {
+                let (want, m) = if is_q(k) { (b / s, mq) } else { (*b, mt) };
+                assert!((a - want).abs() <= 1e-14 * m, "{name} at {s:e}, entry {k}: {a:e}, want {want:e}");
+            }
+        }
+    }
+    // A derivative of 1/‖q‖ ≈ 10³²³: beyond the double range.
+    assert_eq!(jacobians(5e-324)[0].2, RIGID_STATUS_NOT_REPRESENTABLE);
+}
+
 #[test]
 fn overflow_is_not_representable_and_writes_nothing() {
     let p = pose(1e308, 0.0, 0.0, [0.0; 3]);

@@ -209,32 +209,35 @@ unsafe fn point_op_jacobians(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let p = input!(read_pose3d_quat(p)?);
+        let (p, e) = input!(read(p)?).to_core_exponent()?;
         let v = input!(read_point(input)?);
         let outs = (out, out_df_dpoint, out_df_dpose);
         // A unit-band q and bounded levers keep the point and the Jacobians
         // finite: no check between computing and writing them (as in the
         // YPR pose's `compose_point_jacobians`); the rest is checked off the
-        // hot path.
+        // hot path, where q may have been rescaled (q stored is unit-band).
         if !(crate::quaternion::in_unit_band(p.q.norm_sqr()) & levers_bounded(&[&v, &p.t])) {
-            return cold(|| pass!(point_jacobians_out::<true>(&p, &v, outs, &op)));
+            return cold(|| pass!(point_jacobians_out::<true>(&p, &v, outs, &op, e)));
         }
-        pass!(point_jacobians_out::<false>(&p, &v, outs, &op))
+        pass!(point_jacobians_out::<false>(&p, &v, outs, &op, 0))
     })
 }
 
 /// The point and the requested Jacobians of [`point_op_jacobians`], checked
-/// first where `CHECK`.
+/// first where `CHECK`; `e` the exponent of q's rescaling (0 on the fast
+/// path: see [`raw_q_columns`]).
 #[inline(always)]
 unsafe fn point_jacobians_out<const CHECK: bool>(
     p: &Pose3DQuat,
     v: &Vec3,
     (out, d1, d2): (*mut rigid_point3d, *mut f64, *mut f64),
     op: &impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
+    e: i32,
 ) -> FfiResult<()> {
     let (mut j1, mut j2) = (Mat3::zeros(), Mat3x7::zeros());
     let r = op(p, v, (!d1.is_null()).then_some(&mut j1), (!d2.is_null()).then_some(&mut j2))
         .ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+    raw_q_columns(&mut j2, e);
     if CHECK {
         finite_out(r.as_slice())?;
         finite_requested(&[(j1.as_slice(), !d1.is_null()), (j2.as_slice(), !d2.is_null())])?;

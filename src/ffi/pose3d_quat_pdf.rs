@@ -2,7 +2,7 @@
 //! and its information form. Inputs are checked as in `pose3d_pdf`; the mean's
 //! quaternion is the rotation of `q/‖q‖`.
 
-use super::guard::{FfiResult, finite_out, guard, input, output, read_finite, required, write};
+use super::guard::{FfiResult, finite_out, guard, input, output, read, read_finite, required, write};
 use super::pdf_types::read_pdf6 as in6;
 use super::pdf_types::*;
 use super::pose3d_pdf::{conversion_in, rigid_sut_parameters};
@@ -229,11 +229,15 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
     guard(|| {
         required(out_df_dx)?;
         required(out_df_du)?;
-        let (x, u) = input!((read_pose3d_quat(x)?, read_pose3d_quat(u)?));
+        let (rx, ru) = input!((read(x)?, read(u)?));
+        let ((x, ex), (u, eu)) = (rx.to_core_exponent()?, ru.to_core_exponent()?);
         let (jx, ju, c) = pose3d_quat::composition_jacobians(&x, &u).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        let (mut jx, mut ju) = (jx.to_matrix(), ju.to_matrix());
+        raw_q_columns(&mut jx, ex);
+        raw_q_columns(&mut ju, eu);
         let (mut ax, mut au) = ([0.0; 49], [0.0; 49]);
-        matrix_rows::<7>(&jx.to_matrix(), &mut ax)?;
-        matrix_rows::<7>(&ju.to_matrix(), &mut au)?;
+        matrix_rows::<7>(&jx, &mut ax)?;
+        matrix_rows::<7>(&ju, &mut au)?;
         // x ⊕ u overflows where the Jacobians need not (a translation near
         // the end of the double range): checked when it is asked for.
         let c = rigid_pose3d_quat::from_core(&c);
@@ -263,9 +267,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_inverse_jacobian(
     out: *mut f64,
 ) -> rigid_status {
     super::guard::matrix_out(out, || {
-        pose3d_quat::inverse_jacobian(&input!(read_pose3d_quat(p)?))
-            .map(|j| j.to_matrix::<7>())
-            .ok_or(RIGID_STATUS_ZERO_QUATERNION)
+        let (p, e) = input!(read(p)?).to_core_exponent()?;
+        let mut j =
+            pose3d_quat::inverse_jacobian(&p).map(|j| j.to_matrix::<7>()).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        raw_q_columns(&mut j, e);
+        Ok(j)
     })
 }
 

@@ -259,6 +259,16 @@ impl rigid_pose3d_quat {
         let q = rotation_quaternion(&rigid_quaternion { qr: self.qr, qx: self.qx, qy: self.qy, qz: self.qz })?;
         Ok(Pose3DQuat { t: Vec3::new(self.x, self.y, self.z), q })
     }
+    /// [`Self::to_core`] and the exponent e of the quaternion's rescaling
+    /// (used q = q·2⁻ᵉ, 0 where taken as stored): a derivative in the raw
+    /// q is 2⁻ᵉ times the one in the used q (`raw_q_columns`).
+    #[inline(always)]
+    pub fn to_core_exponent(&self) -> FfiResult<(Pose3DQuat, i32)> {
+        finite(&[self.x, self.y, self.z])?;
+        let (q, e) =
+            rotation_quaternion_exponent(&rigid_quaternion { qr: self.qr, qx: self.qx, qy: self.qy, qz: self.qz })?;
+        Ok((Pose3DQuat { t: Vec3::new(self.x, self.y, self.z), q }, e))
+    }
 }
 
 /// A pose record read without per-field branches: the validity test of
@@ -357,6 +367,13 @@ pub(crate) unsafe fn unit_band_pose3d_quat(p: *const rigid_pose3d_quat) -> Optio
 /// (exact), which leaves the rotation unchanged.
 #[inline(always)]
 pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion> {
+    Ok(rotation_quaternion_exponent(q)?.0)
+}
+
+/// [`rotation_quaternion`] and the exponent e it divided q by (q used =
+/// q·2⁻ᵉ; 0 on the fast path, where the compiler then knows it).
+#[inline(always)]
+pub(crate) fn rotation_quaternion_exponent(q: &rigid_quaternion) -> FfiResult<(Quaternion, i32)> {
     let q = q.to_core();
     // Fast path: ‖q‖² in [1e-300, 1e300] means every component is finite, q is
     // not zero and no component exceeds 1e150 (NaN and ∞ fail the range test).
@@ -364,11 +381,12 @@ pub(crate) fn rotation_quaternion(q: &rigid_quaternion) -> FfiResult<Quaternion>
     // the compiler then knows the answer of (one branch for a stored unit q).
     let n2 = q.norm_sqr();
     if in_unit_band(n2) || QUAT_NORM_SQR_RANGE.contains(&n2) {
-        return Ok(q);
+        return Ok((q, 0));
     }
     // The cold checks return an exponent (a register): a returned or borrowed
     // quaternion would keep the fast path's q in memory.
-    Ok(q.times_pow2(-cold_rescaling(q.r, q.x, q.y, q.z)?))
+    let e = cold_rescaling(q.r, q.x, q.y, q.z)?;
+    Ok((q.times_pow2(-e), e))
 }
 
 /// [`rotation_quaternion`] off the fast path: NON_FINITE, ZERO_QUATERNION, or
@@ -426,6 +444,24 @@ pub(crate) unsafe fn read_pose3d_and_angles(p: *const rigid_pose3d) -> FfiResult
 #[inline(always)]
 pub(crate) unsafe fn read_pose3d_quat(p: *const rigid_pose3d_quat) -> FfiResult<Pose3DQuat> {
     input!(read(p)?).to_core()
+}
+
+/// Columns 3..7 (the quaternion's) of `j`, a derivative in the used q of
+/// [`rigid_pose3d_quat::to_core_exponent`], made the derivative in the raw
+/// q: times 2⁻ᵉ (∞ or 0 where that leaves the double range, which the
+/// caller's finiteness check reports). Nothing where e = 0.
+#[inline(always)]
+pub(crate) fn raw_q_columns<const R: usize>(j: &mut nalgebra::SMatrix<f64, R, 7>, e: i32) {
+    if e != 0 {
+        rescaled_q_columns(j, e);
+    }
+}
+
+/// [`raw_q_columns`] of a rescaled quaternion.
+#[cold]
+#[inline(never)]
+fn rescaled_q_columns<const R: usize>(j: &mut nalgebra::SMatrix<f64, R, 7>, e: i32) {
+    j.fixed_columns_mut::<4>(3).iter_mut().for_each(|v| *v = crate::scale::times_pow2(*v, -e));
 }
 
 /// `out` = `f` of the record at `p`, read by `read` ([`scalar_out`]).

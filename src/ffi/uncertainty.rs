@@ -288,21 +288,11 @@ pub unsafe extern "C" fn rigid_pose3d_quat_to_pose3d_jacobian(
 ) -> rigid_status {
     guard(|| {
         required(out)?;
-        let r = input!(read(p)?);
-        let p = r.to_core()?;
-        let mut j = conversion::quat_to_pose3d_jacobian(&p).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        let (p, e) = input!(read(p)?).to_core_exponent()?;
         // A quaternion beyond the normal range was rescaled by an exact power
-        // of two s (q_s = s·q): the derivative in q is s times that in q_s.
-        let raw = [r.qr, r.qx, r.qy, r.qz];
-        let i = (0..4).fold(0, |m, k| if raw[k].abs() > raw[m].abs() { k } else { m });
-        let s = [p.q.r, p.q.x, p.q.y, p.q.z][i] / raw[i];
-        if s != 1.0 {
-            for c in 3..7 {
-                for row in 3..6 {
-                    j[(row, c)] *= s;
-                }
-            }
-        }
+        // of two (q_s = 2⁻ᵉ·q): the derivative in q is 2⁻ᵉ times that in q_s.
+        let mut j = conversion::quat_to_pose3d_jacobian(&p).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+        raw_q_columns(&mut j, e);
         finite_out(j.as_slice())?;
         output!(write_matrix(out, &j));
         Ok(())
