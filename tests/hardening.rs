@@ -239,6 +239,29 @@ fn raw_quaternion_jacobians_at_the_ends_of_the_range() {
     }
     // A derivative of 1/‖q‖ ≈ 10³²³: beyond the double range.
     assert_eq!(jacobians(5e-324)[0].2, RIGID_STATUS_NOT_REPRESENTABLE);
+    // The first pose is converted before the next argument is read, as
+    // before the exponent was kept: its status comes first.
+    let bad = pose(1.0, [f64::NAN, 0.0, 0.0]);
+    let (mut r, mut j) = ([0.0; 3], [0.0; 49]);
+    // SAFETY: every pointer is to a live local value or buffer of the size the function documents, or NULL.
+    unsafe {
+        assert_eq!(
+            rigid_pose3d_quat_spherical_coordinates(
+                &bad,
+                null(),
+                &mut r[0],
+                &mut r[1],
+                &mut r[2],
+                null_mut(),
+                null_mut()
+            ),
+            RIGID_STATUS_NON_FINITE
+        );
+        assert_eq!(
+            rigid_pose3d_quat_pdf_jacobians_pose_composition(&bad, null(), j.as_mut_ptr(), j.as_mut_ptr(), null_mut()),
+            RIGID_STATUS_NON_FINITE
+        );
+    }
 }
 
 #[test]

@@ -229,8 +229,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_pdf_jacobians_pose_composition(
     guard(|| {
         required(out_df_dx)?;
         required(out_df_du)?;
-        let (rx, ru) = input!((read(x)?, read(u)?));
-        let ((x, ex), (u, eu)) = (rx.to_core_exponent()?, ru.to_core_exponent()?);
+        let ((x, ex), (u, eu)) = input!((read(x)?.to_core_exponent()?, read(u)?.to_core_exponent()?));
         let (jx, ju, c) = pose3d_quat::composition_jacobians(&x, &u).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         let (mut jx, mut ju) = (jx.to_matrix(), ju.to_matrix());
         raw_q_columns(&mut jx, ex);

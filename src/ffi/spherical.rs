@@ -81,8 +81,8 @@ pub unsafe extern "C" fn rigid_pose3d_quat_spherical_coordinates(
         required(out_range)?;
         required(out_yaw)?;
         required(out_pitch)?;
-        let (raw, g) = input!((read(p)?, read(point)?));
-        let ((p, e), g) = (raw.to_core_exponent()?, point_of(&g)?);
+        let ((p, e), g) = input!((read(p)?.to_core_exponent()?, read(point)?));
+        let g = point_of(&g)?;
         let jacobians = !out_dryp_dpoint.is_null() || !out_dryp_dpose.is_null();
         let (mut dl_dpoint, mut dl_dpose) = (Mat3::zeros(), Mat3x7::zeros());
         let l = if jacobians {

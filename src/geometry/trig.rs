@@ -185,7 +185,7 @@ pub fn atan_unit(t: f64) -> f64 {
 /// 2hi + lo neither overflow nor round.
 #[inline(always)]
 pub fn atan_ratio(lo: f64, hi: f64) -> f64 {
-    if !(ATAN_RATIO_HI.contains(&hi)) {
+    if !ATAN_RATIO_HI.contains(&hi) {
         return atan_ratio_rescaled(lo, hi);
     }
     // 16lo exact; a rounded 7hi or 11hi moves a switch by an ulp, where both
