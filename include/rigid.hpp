@@ -17,6 +17,14 @@
 #ifndef RIGID_HPP
 #define RIGID_HPP
 
+/* The C call behind an inline member's fast path: kept out of line, so that
+ * the fast path needs no stack frame. */
+#if defined(__GNUC__) || defined(__clang__)
+#define RIGID_HPP_COLD __attribute__((noinline, cold))
+#else
+#define RIGID_HPP_COLD
+#endif
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -152,9 +160,25 @@ void fit_matrix(M& m) {
 }
 /** a² + b² + c², summed left to right as the C functions sum. */
 inline double sqr3(double a, double b, double c) { return a * a + b * b + c * c; }
-/** Whether `n` = √(Σ d²) is the C functions' norm: they rescale only beyond
- * this range (src/geometry/scale.rs, `euclidean_norm`). */
-inline bool plain_norm(double n) { return std::isfinite(n) && n > 1e-150; }
+/** Whether √s, s = Σ d², is the C functions' norm: they take √s where it is
+ * finite and above 1e-150 and rescale beyond (src/geometry/scale.rs,
+ * `euclidean_norm`); s above 1.0000001e-300 (√s > 1e-150) and finite is
+ * within that, and tested before the root, so that the root is the last step. */
+inline bool plain_square(double s) { return s > 1.0000001e-300 && s <= std::numeric_limits<double>::max(); }
+/** `f(a…, &d)`'s d, its status thrown: the C call behind an inline member. */
+template <class F, class... A>
+RIGID_HPP_COLD double scalar_call(F f, A... a) {
+  double d;
+  check(f(a..., &d));
+  return d;
+}
+/** `f(a…, &e)`'s flag e, its status thrown (as `scalar_call`). */
+template <class F, class... A>
+RIGID_HPP_COLD bool flag_call(F f, A... a) {
+  int32_t e = 0;
+  check(f(a..., &e));
+  return e != 0;
+}
 }  // namespace detail
 
 /** Degrees to radians (MRPT `DEG2RAD`). */
@@ -1279,12 +1303,15 @@ class CQuaternion : public CVectorFixed<T, 4> {
     rotationMatrix(m);
     return MATRIX(m);
   }
-  /** (r, −x, −y, −z). */
+  /** (r, −x, −y, −z), inline as MRPT's where the four numbers are finite
+   * (`rigid_quaternion_conj`, called otherwise for its status). */
   void conj(CQuaternion& out) const {
-    const rigid_quaternion q = c();
-    rigid_quaternion o;
-    check(rigid_quaternion_conj(&q, &o));
-    out.set(o);
+    const double r = (*this)[0], x = (*this)[1], y = (*this)[2], z = (*this)[3];
+    // Finite only where each is (a sum that overflows takes the C path).
+    if (std::fabs(r) + std::fabs(x) + std::fabs(y) + std::fabs(z) <= std::numeric_limits<double>::max())
+      out.set({r, -x, -y, -z});
+    else
+      conj_checked(*this, out);
   }
   /** (r, −x, −y, −z). */
   CQuaternion conj() const {
@@ -1393,6 +1420,12 @@ class CQuaternion : public CVectorFixed<T, 4> {
  private:
   void set(const rigid_quaternion& q) {
     (*this)[0] = q.qr, (*this)[1] = q.qx, (*this)[2] = q.qy, (*this)[3] = q.qz;
+  }
+  RIGID_HPP_COLD static void conj_checked(const CQuaternion& in, CQuaternion& out) {
+    const rigid_quaternion q = in.c();
+    rigid_quaternion o;
+    check(rigid_quaternion_conj(&q, &o));
+    out.set(o);
   }
   void apply(rigid_status (*f)(const rigid_quaternion*, rigid_quaternion*)) {
     const rigid_quaternion q = c();
@@ -1585,8 +1618,10 @@ class CPose3D {
   template <class ARRAYORVECTOR>
   void getAs12Vector(ARRAYORVECTOR& vec12) const {
     rigid::detail::fit_vector<12>(vec12);
-    for (int c = 0; c < 3; c++)
-      for (int r = 0; r < 3; r++) vec12[c * 3 + r] = m_p.rot[r * 3 + c];
+    const double* r = m_p.rot;  // row-major; written by columns, unrolled as MRPT's
+    vec12[0] = r[0], vec12[1] = r[3], vec12[2] = r[6];
+    vec12[3] = r[1], vec12[4] = r[4], vec12[5] = r[7];
+    vec12[6] = r[2], vec12[7] = r[5], vec12[8] = r[8];
     vec12[9] = m_p.x, vec12[10] = m_p.y, vec12[11] = m_p.z;
   }
   /** From a 12-vector in `getAs12Vector`'s order, R stored as given, as MRPT
@@ -1868,26 +1903,19 @@ class CPose3D {
   /** ‖t − b.t‖, inline as MRPT's: the formula of `rigid_pose3d_distance_to`,
    * which it calls for the rescaled norm beyond the plain one's range. */
   double distanceTo(const CPose3D& b) const {
-    const double n = std::sqrt(detail::sqr3(m_p.x - b.m_p.x, m_p.y - b.m_p.y, m_p.z - b.m_p.z));
-    return detail::plain_norm(n) ? n : scalar(rigid_pose3d_distance_to, b);
+    const double s = detail::sqr3(m_p.x - b.m_p.x, m_p.y - b.m_p.y, m_p.z - b.m_p.z);
+    return detail::plain_square(s) ? std::sqrt(s) : scalar(rigid_pose3d_distance_to, b);
   }
   /** ‖t − (ax, ay, az)‖, inline as MRPT's (`rigid_pose3d_distance3d_to` beyond the plain range). */
   double distance3DTo(double ax, double ay, double az) const {
-    const double n = std::sqrt(detail::sqr3(m_p.x - ax, m_p.y - ay, m_p.z - az));
-    if (detail::plain_norm(n)) return n;
-    double d;
-    check(rigid_pose3d_distance3d_to(&m_p, ax, ay, az, &d));
-    return d;
+    const double s = detail::sqr3(m_p.x - ax, m_p.y - ay, m_p.z - az);
+    return detail::plain_square(s) ? std::sqrt(s) : detail::scalar_call(rigid_pose3d_distance3d_to, &m_p, ax, ay, az);
   }
   /** ‖t‖, inline (`rigid_pose3d_norm` beyond the plain range). */
   double norm() const {
-    const double n = std::sqrt(detail::sqr3(m_p.x, m_p.y, m_p.z));
-    if (detail::plain_norm(n)) return n;
-    double d;
-    check(rigid_pose3d_norm(&m_p, &d));
-    return d;
+    const double s = detail::sqr3(m_p.x, m_p.y, m_p.z);
+    return detail::plain_square(s) ? std::sqrt(s) : detail::scalar_call(rigid_pose3d_norm, &m_p);
   }
-  /** The 6-vectors' distance, angle differences wrapped (`rigid_pose3d_distance_euclidean_6d`). */
   /** The distance of the 6-vectors `[x y z yaw pitch roll]`, each angle
    * difference by `wrapToPi`: inline as MRPT's where both poses have cached
    * angles (the formula of `rigid_pose3d_distance_euclidean_6d`, which it
@@ -1896,8 +1924,8 @@ class CPose3D {
     if (m_p.ypr_cached == 1 && o.m_p.ypr_cached == 1) {
       const double a = math::wrapToPi(o.m_p.yaw - m_p.yaw), b = math::wrapToPi(o.m_p.pitch - m_p.pitch),
                    c = math::wrapToPi(o.m_p.roll - m_p.roll);
-      const double n = std::sqrt(detail::sqr3(o.m_p.x - m_p.x, o.m_p.y - m_p.y, o.m_p.z - m_p.z) + a * a + b * b + c * c);
-      if (detail::plain_norm(n)) return n;
+      const double s = detail::sqr3(o.m_p.x - m_p.x, o.m_p.y - m_p.y, o.m_p.z - m_p.z) + a * a + b * b + c * c;
+      if (detail::plain_square(s)) return std::sqrt(s);
     }
     return scalar(rigid_pose3d_distance_euclidean_6d, o);
   }
@@ -1949,7 +1977,8 @@ class CPose3D {
     rigid_pose3d p = RIGID_POSE3D_IDENTITY;
     return p;
   }
-  double scalar(rigid_status (*f)(const rigid_pose3d*, const rigid_pose3d*, double*), const CPose3D& b) const {
+  RIGID_HPP_COLD double scalar(rigid_status (*f)(const rigid_pose3d*, const rigid_pose3d*, double*),
+                               const CPose3D& b) const {
     double d;
     check(f(&m_p, &b.m_p, &d));
     return d;
@@ -1993,9 +2022,7 @@ inline bool operator==(const CPose3D& a, const CPose3D& b) {
   } else if (std::isfinite((p.x - q.x) + (p.y - q.y) + (p.z - q.z))) {
     return false;  // each difference finite (a non-finite one makes the sum non-finite)
   }
-  int32_t e = 0;
-  check(rigid_pose3d_equal(&p, &q, 0, 1e-6, &e));
-  return e != 0;
+  return detail::flag_call(rigid_pose3d_equal, &p, &q, 0.0, 1e-6);
 }
 /** Not `==`. */
 inline bool operator!=(const CPose3D& a, const CPose3D& b) { return !(a == b); }
@@ -2188,24 +2215,18 @@ class CPose3DQuat {
   }
   /** ‖t − b.t‖, inline as MRPT's (`rigid_pose3d_quat_distance_to` beyond the plain range). */
   double distanceTo(const CPose3DQuat& b) const {
-    const double n = std::sqrt(detail::sqr3(m_x - b.m_x, m_y - b.m_y, m_z - b.m_z));
-    return detail::plain_norm(n) ? n : scalar(rigid_pose3d_quat_distance_to, b);
+    const double s = detail::sqr3(m_x - b.m_x, m_y - b.m_y, m_z - b.m_z);
+    return detail::plain_square(s) ? std::sqrt(s) : scalar(rigid_pose3d_quat_distance_to, b);
   }
   /** ‖t − (ax, ay, az)‖, inline as MRPT's (`rigid_pose3d_quat_distance3d_to` beyond the plain range). */
   double distance3DTo(double ax, double ay, double az) const {
-    const double n = std::sqrt(detail::sqr3(m_x - ax, m_y - ay, m_z - az));
-    if (detail::plain_norm(n)) return n;
-    double d;
-    check(rigid_pose3d_quat_distance3d_to(cp(), ax, ay, az, &d));
-    return d;
+    const double s = detail::sqr3(m_x - ax, m_y - ay, m_z - az);
+    return detail::plain_square(s) ? std::sqrt(s) : detail::scalar_call(rigid_pose3d_quat_distance3d_to, cp(), ax, ay, az);
   }
   /** ‖t‖, inline (`rigid_pose3d_quat_norm` beyond the plain range). */
   double norm() const {
-    const double n = std::sqrt(detail::sqr3(m_x, m_y, m_z));
-    if (detail::plain_norm(n)) return n;
-    double d;
-    check(rigid_pose3d_quat_norm(cp(), &d));
-    return d;
+    const double s = detail::sqr3(m_x, m_y, m_z);
+    return detail::plain_square(s) ? std::sqrt(s) : detail::scalar_call(rigid_pose3d_quat_norm, cp());
   }
   /** Range, yaw and pitch of `point` seen from this pose, with the optional
    * 3x3 and 3x7 Jacobians (`rigid_pose3d_quat_spherical_coordinates`). */
@@ -2245,8 +2266,8 @@ class CPose3DQuat {
   rigid_pose3d_quat* cp() { return reinterpret_cast<rigid_pose3d_quat*>(this); }
 
  private:
-  double scalar(rigid_status (*f)(const rigid_pose3d_quat*, const rigid_pose3d_quat*, double*),
-                const CPose3DQuat& b) const {
+  RIGID_HPP_COLD double scalar(rigid_status (*f)(const rigid_pose3d_quat*, const rigid_pose3d_quat*, double*),
+                               const CPose3DQuat& b) const {
     double d;
     check(f(cp(), b.cp(), &d));
     return d;
@@ -2264,24 +2285,20 @@ inline CPose3DQuat operator-(const CPose3DQuat& p) {
 
 /** MRPT's equality: all 7 numbers exactly equal (`rigid_pose3d_quat_equal`,
  * tolerance 0), inline where the C function would return OK (every number
- * finite, no zero quaternion; a sum or ‖q‖² that overflows or underflows takes
- * the C path too); the C function otherwise, which throws its status. */
+ * finite, no zero quaternion); the C function otherwise, which throws its
+ * status. */
 inline bool operator==(const CPose3DQuat& a, const CPose3DQuat& b) {
   const rigid_pose3d_quat &p = *a.cp(), &q = *b.cp();
-  // ‖q‖² in (0, DBL_MAX]: finite and not zero (or off the C function's fast
-  // path, which it takes then); a NaN or ±∞ in t makes the sum non-finite.
-  const double np = p.qr * p.qr + p.qx * p.qx + p.qy * p.qy + p.qz * p.qz;
-  const double nq = q.qr * q.qr + q.qx * q.qx + q.qy * q.qy + q.qz * q.qz;
-  const double most = std::numeric_limits<double>::max();
-  const bool valid = std::isfinite((p.x + p.y + p.z) - (q.x + q.y + q.z)) & (np > 0) & (np <= most) & (nq > 0) &
-                     (nq <= most);
+  // Σ|Δ| is finite only where all 14 numbers are (∞ − ∞ and NaN give NaN,
+  // ∞ − x gives ∞; a difference that overflows takes the C path), and then 0
+  // only where each pair is equal (with subnormals, x − y = 0 only for x = y).
+  const double d = std::fabs(p.x - q.x) + std::fabs(p.y - q.y) + std::fabs(p.z - q.z) + std::fabs(p.qr - q.qr) +
+                   std::fabs(p.qx - q.qx) + std::fabs(p.qy - q.qy) + std::fabs(p.qz - q.qz);
+  const double np = std::fabs(p.qr) + std::fabs(p.qx) + std::fabs(p.qy) + std::fabs(p.qz);
+  const double nq = std::fabs(q.qr) + std::fabs(q.qx) + std::fabs(q.qy) + std::fabs(q.qz);
   // Bitwise, not short-circuit: no branch on the data but this one.
-  if (valid)
-    return (p.x == q.x) & (p.y == q.y) & (p.z == q.z) & (p.qr == q.qr) & (p.qx == q.qx) & (p.qy == q.qy) &
-           (p.qz == q.qz);
-  int32_t e = 0;
-  check(rigid_pose3d_quat_equal(a.cp(), b.cp(), 0, &e));
-  return e != 0;
+  if ((d <= std::numeric_limits<double>::max()) & (np > 0) & (nq > 0)) return d == 0;
+  return detail::flag_call(rigid_pose3d_quat_equal, a.cp(), b.cp(), 0.0);
 }
 /** Not `==`. */
 inline bool operator!=(const CPose3DQuat& a, const CPose3DQuat& b) { return !(a == b); }

@@ -49,7 +49,9 @@ if [ -z "${RIGID_BENCH_ONLY:-}" ]; then
     echo "The same numbers are in \`docs/data/bench_vs_mrpt.csv\`, charted in"
     echo "\`docs/img/bench_ratios.svg\` by the docs build. On a shared machine a row"
     echo "moves by up to ±30 % between runs; compare two builds of rigid with"
-    echo "\`bash scripts/bench_regress.sh REV\` instead (both in one process)."
+    echo "\`bash scripts/bench_regress.sh REV\` instead (both in one process). The"
+    echo "same rows as instructions per call, which the load does not move, are in"
+    echo "[instructions.md](instructions.md) (\`bash scripts/bench_count.sh\`)."
     echo
     echo "Where rigid is slower, the row's function does more than MRPT's:"
     echo "it checks every input (NaN, a rotation that is one, a covariance that is"

@@ -4,7 +4,7 @@
 # column) calls both shared libraries through pointers, alternating 420 short
 # rounds per side, and is run RUNS times; each side keeps its best round.
 #   bash scripts/bench_regress.sh BASE_REV [RUNS] [ROW_SUBSTRING]
-# Prints `operation | base ns | new ns | new/base`, then the worst row.
+# (RUNS = 0 only builds, for scripts/bench_count.sh --ab). Prints `operation | base ns | new ns | new/base`, then the worst row.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 base=${1:?usage: bench_regress.sh BASE_REV [RUNS] [ROW_SUBSTRING]}
@@ -22,6 +22,7 @@ cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DRIGID_CARGO_TARGET_DIR="$
 cmake --build build/bench --target bench_ab -j "$(nproc)"
 export RIGID_AB_BASE="$PWD/build/regress/target-$rev/release/librigid.so"
 export RIGID_AB_NEW="$PWD/target/release/librigid.so"
+[ "$runs" -gt 0 ] || exit 0
 [ -n "${3:-}" ] && export RIGID_BENCH_ONLY="$3"
 for k in $(seq "$runs"); do ./build/bench/bench_ab; done | python3 -c '
 import sys

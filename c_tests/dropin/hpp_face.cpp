@@ -121,10 +121,10 @@ int main() {
       st = st * 6364136223846793005u + 1442695040888963407u;
       return a + (b - a) * double(st >> 11) * (1.0 / 9007199254740992.0);
     };
-    const double scales[] = {1, 1e-160, 1e-300, 1e150, 1e200, 1e307};
+    const double scales[] = {1, 1e-160, 1e-300, 1e150, 1e200, 1e307, 1.1e-150, 9e-151};
     int compared = 0;
     for (int i = 0; i < 6000; i++) {
-      const double sc = scales[i % 6];
+      const double sc = scales[i % 8];
       const double ang[3] = {uni(-M_PI, M_PI), i % 7 == 0 ? 0.0 : uni(-1.5, 1.5), i % 5 == 0 ? M_PI : uni(-M_PI, M_PI)};
       CPose3D a(sc * uni(-1, 1), sc * uni(-1, 1), sc * uni(-1, 1), ang[0], ang[1], ang[2]);
       CPose3D b = i % 11 == 0 ? a : CPose3D(sc * uni(-1, 1), sc * uni(-1, 1), sc * uni(-1, 1), ang[0], ang[1] + 1e-9 * (i % 3), ang[2]);
@@ -156,6 +156,20 @@ int main() {
       CHECK(rigid_pose3d_quat_distance_to(&cqa, &cqb, &d) == RIGID_STATUS_OK && qa.distanceTo(qb) == d);
       CHECK(rigid_pose3d_quat_distance3d_to(&cqa, ax, ay, az, &d) == RIGID_STATUS_OK && qa.distance3DTo(ax, ay, az) == d);
       CHECK(rigid_pose3d_quat_norm(&cqa, &d) == RIGID_STATUS_OK && qa.norm() == d);
+      {
+        // conj: the C function's numbers, in place too; a sum beyond DBL_MAX
+        // (1e307) takes the C path.
+        CQuaternionDouble q;
+        q[0] = sc * cqa.qr, q[1] = sc * cqa.qx, q[2] = sc * cqa.qy, q[3] = sc * cqa.qz;
+        const rigid_quaternion cq = q.c();
+        rigid_quaternion co;
+        CQuaternionDouble out, self = q;
+        static_cast<const CQuaternionDouble&>(q).conj(out);
+        self.conj(self);
+        CHECK(rigid_quaternion_conj(&cq, &co) == RIGID_STATUS_OK);
+        for (const CQuaternionDouble* r : {&out, &self})
+          CHECK(r->r() == co.qr && r->x() == co.qx && r->y() == co.qy && r->z() == co.qz);
+      }
       {
         // == on equal records, on each of the 7 numbers changed, and beyond the fast test's range.
         CPose3DQuat qc = qa;
@@ -192,7 +206,7 @@ int main() {
     CHECK(compared == 6000);
     // distanceEuclidean6D on poses whose angles differ, across the wrap at ±π.
     for (int i = 0; i < 6000; i++) {
-      const double sc = scales[i % 6];
+      const double sc = scales[i % 8];
       const double near = i % 4 == 0 ? M_PI - 1e-12 * (i % 3) : uni(-M_PI, M_PI);
       const CPose3D a(sc * uni(-1, 1), sc * uni(-1, 1), sc * uni(-1, 1), near, uni(-1.5, 1.5), uni(-M_PI, M_PI));
       const CPose3D b(sc * uni(-1, 1), sc * uni(-1, 1), sc * uni(-1, 1), i % 4 == 0 ? -near : uni(-M_PI, M_PI),
@@ -211,6 +225,13 @@ int main() {
     CHECK(throws<rigid::status_error>([&] { (void)(nan_q == CPose3DQuat()); }));
     CHECK(throws<rigid::status_error>([&] { (void)(CPose3DQuat() == zero_q); }));
     CHECK(throws<rigid::status_error>([&] { (void)(zero_q == CPose3DQuat()); }));
+    for (double bad : {double(NAN), double(INFINITY), -double(INFINITY)})
+      for (int k = 0; k < 4; k++) {
+        CQuaternionDouble q(1, 0, 0, 0), out(0.5, 0.5, 0.5, 0.5);
+        q[k] = bad;
+        CHECK(throws<rigid::status_error>([&] { q.conj(out); }));
+        CHECK(out.r() == 0.5 && out.x() == 0.5 && out.y() == 0.5 && out.z() == 0.5);
+      }
   }
 
   // The helpers.

@@ -5,7 +5,9 @@
 // with scripts/bench.sh. Prints `operation | MRPT ns | rigid ns | ratio`.
 // Built with RIGID_BENCH_AB (the bench_ab target, scripts/bench_regress.sh) the
 // first column is an earlier build of rigid instead of MRPT, both called through
-// pointers into two shared libraries (scripts/gen_bench_ab.py).
+// pointers into two shared libraries (scripts/gen_bench_ab.py). Run under
+// callgrind with RIGID_BENCH_COUNT=<calls> it counts instructions instead
+// (scripts/bench_count.sh).
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/poses/CPose3DQuatPDFGaussian.h>
 #include <mrpt/poses/CPose3DPDFGaussianInf.h>
@@ -20,6 +22,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_ZERO_STATS
+#define CALLGRIND_DUMP_STATS_AT(name) (void)(name)
+#endif
 
 #ifndef RIGID_BENCH_AB
 #include "../../include/rigid.hpp"
@@ -88,11 +96,39 @@ int main() {
   // RIGID_BENCH_ONLY=<substring> times only the matching rows.
   const char* only = std::getenv("RIGID_BENCH_ONLY");
   auto wanted = [&](const std::string& op) { return !only || op.find(only) != std::string::npos; };
+  // RIGID_BENCH_COUNT=<calls>, run under callgrind (scripts/bench_count.sh):
+  // each side's loop once, its instruction count dumped with the side, the
+  // number of operations and the row; no timing, no batch rows.
+  const char* count_env = std::getenv("RIGID_BENCH_COUNT");
+  const int count_calls = count_env ? std::atoi(count_env) : 0;
   // `iters` calls per round (fewer for the slow operations); `per` operations
   // per call (the batch rows), so the table is in ns per operation.
   auto add = [&](const std::string& op, const std::function<double(int)>& m, const std::function<double(int)>& r,
                  int iters = ITERS, int per = 1) {
     if (!wanted(op)) return;
+    if (count_calls > 0) {
+      // The slow rows (fewer iters) make fewer calls, one at least.
+      const int calls = std::max(1, int(double(count_calls) * iters / ITERS));
+      for (int side = 0; side < 2; side++) {
+#ifdef RIGID_BENCH_AB
+        // bench_ab: the base build, then the new one, both through `r`.
+        rigid_ab_select(side);
+        const std::function<double(int)>& f = r;
+        const char* label = side ? "new:" : "base:";
+#else
+        const std::function<double(int)>& f = side ? r : m;
+        const char* label = side ? "rigid:" : "mrpt:";
+#endif
+        // "<side>:<operations>:<op>"; the request takes a pointer: a live string.
+        const std::string name = label + std::to_string(double(calls) * per) + ":" + op;
+        double acc = 0;
+        CALLGRIND_ZERO_STATS;
+        for (int i = 0; i < calls; i++) acc += f(i & (RING - 1));
+        CALLGRIND_DUMP_STATS_AT(name.c_str());
+        sink = acc;
+      }
+      return;
+    }
     double bm = 1e300, br = 1e300;
     int rounds = ROUNDS;
 #ifdef RIGID_BENCH_AB
@@ -181,7 +217,7 @@ int main() {
   add("CPose3DQuat == / rigid_pose3d_quat_equal", [&](int i) { return double(mq[i] == mq[n(i) & ~1]); },
       [&](int i) { int32_t e; chk(rigid_pose3d_quat_equal(&rq[i], &rq[n(i) & ~1], 0, &e)); return double(e); });
   add("CPose3D::getAs12Vector / rigid_pose3d_get_as_12_vector",
-      [&](int i) { mrpt::math::CVectorFixedDouble<12> v; mp[i].getAs12Vector(v); return v[3]; },
+      [&](int i) { mrpt::math::CVectorFixedDouble<12> v; mp[i].getAs12Vector(v); return kept(v, v[3]); },
       [&](int i) { double v[12]; chk(rigid_pose3d_get_as_12_vector(&rp[i], v)); return v[3]; });
   add("CPose3DQuat::asString / rigid_pose3d_quat_as_string",
       [&](int i) { return double(mq[i].asString().size()); },
@@ -279,9 +315,12 @@ int main() {
         [&](int i) { return double(hp[i] == hp[n(i) & ~1]); });
     add("CPose3DQuat == / rigid.hpp inline", [&](int i) { return double(mq[i] == mq[n(i) & ~1]); },
         [&](int i) { return double(hq[i] == hq[n(i) & ~1]); });
+    add("CQuaternion::conj / rigid.hpp inline",
+        [&](int i) { mrpt::math::CQuaternionDouble c; mq[i].quat().conj(c); return kept(c, c.x()); },
+        [&](int i) { rigid::math::CQuaternionDouble c; hq[i].quat().conj(c); return kept(c, c.x()); });
     add("CPose3D::getAs12Vector / rigid.hpp inline",
-        [&](int i) { mrpt::math::CVectorFixedDouble<12> v; mp[i].getAs12Vector(v); return v[3]; },
-        [&](int i) { rigid::math::CVectorFixedDouble<12> v; hp[i].getAs12Vector(v); return v[3]; });
+        [&](int i) { mrpt::math::CVectorFixedDouble<12> v; mp[i].getAs12Vector(v); return kept(v, v[3]); },
+        [&](int i) { rigid::math::CVectorFixedDouble<12> v; hp[i].getAs12Vector(v); return kept(v, v[3]); });
     add("CPose3D::distanceEuclidean6D / rigid.hpp inline", [&](int i) { return mp[i].distanceEuclidean6D(mp[n(i)]); },
         [&](int i) { return hp[i].distanceEuclidean6D(hp[n(i)]); });
     add("CPose3D::isHorizontal / rigid.hpp inline", [&](int i) { return double(mp[i].isHorizontal(0.1)); },
@@ -678,7 +717,7 @@ int main() {
 
   // Batches: 1e6 points, ns per point; memcpy of the same input and output bytes
   // is the physical limit.
-  if (wanted("1e6 points")) {
+  if (wanted("1e6 points") && count_calls == 0) {
     const size_t N = 1000000;
     std::vector<double> in(3 * N), out(3 * N), in4(4 * N), out4(4 * N), sx(N), sy(N), sz(N), ox(N), oy(N), oz(N);
     for (size_t k = 0; k < 3 * N; k++) in[k] = rng.uniform(-10, 10);
