@@ -5,6 +5,7 @@
 #![forbid(unsafe_code)]
 
 use crate::camera::{Pinhole, Vec2};
+use crate::extras::average::nearest_rotation;
 use crate::se3::Mat6;
 use crate::solver::{Mat2, Options, Problem, ProblemError, Summary, Variable};
 use crate::{Mat3, Pose3D, Vec3};
@@ -41,15 +42,6 @@ fn finite<const N: usize>(v: &[SMatrix<f64, N, 1>]) -> bool {
     v.iter().all(|p| p.iter().all(|x| x.is_finite()))
 }
 
-/// The rotation nearest `m` (Frobenius): U·diag(1, 1, det(UVᵀ))·Vᵀ.
-fn nearest_rotation(m: &Mat3) -> Option<Mat3> {
-    let svd = m.svd(true, true);
-    let (u, vt) = (svd.u?, svd.v_t?);
-    let mut d = Mat3::identity();
-    d[(2, 2)] = (u * vt).determinant().signum();
-    Some(u * d * vt)
-}
-
 /// Horn's closed form (Umeyama's, without scale): the pose X minimizing
 /// Σ‖wᵢ − X⊕lᵢ‖², from the SVD of the centred cross-covariance.
 pub fn horn(local: &[Vec3], world: &[Vec3]) -> Result<Pose3D, EstimationError> {
@@ -71,7 +63,7 @@ pub fn horn(local: &[Vec3], world: &[Vec3]) -> Result<Pose3D, EstimationError> {
     if !spread {
         return Err(EstimationError::Degenerate);
     }
-    let r = nearest_rotation(&h).ok_or(EstimationError::Degenerate)?;
+    let r = nearest_rotation(&h).map_err(|_| EstimationError::Degenerate)?;
     Ok(Pose3D::from_rotation_translation(r, cw - r * cl))
 }
 
@@ -121,7 +113,7 @@ pub fn dlt(pixels: &[Vec2], points: &[Vec3], camera: &Pinhole) -> Result<Pose3D,
         b = -b;
     }
     let s = a.singular_values().mean();
-    let r_cw = nearest_rotation(&a).ok_or(EstimationError::Degenerate)?;
+    let r_cw = nearest_rotation(&a).map_err(|_| EstimationError::Degenerate)?;
     // [A | b] acts on the normalized point (p − c)/scale.
     let t_cw = b / s * scale - r_cw * c;
     let rot = r_cw.transpose();
