@@ -312,6 +312,75 @@ fn overflow_is_not_representable_and_writes_nothing() {
     assert_eq!(j, [SENTINEL; 18]);
 }
 
+/// Within `ulps` ulp of the largest magnitude of `want`.
+fn near(got: [f64; 3], want: [f64; 3], ulps: f64) -> bool {
+    let m = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    got.iter().zip(want).all(|(g, w)| (g - w).abs() <= ulps * m * f64::EPSILON)
+}
+
+#[test]
+fn rotations_by_a_quaternion_that_overflow_midway_are_representable() {
+    let xyz = |p: rigid_point3d| [p.x, p.y, p.z];
+    let mut o = rigid_point3d::default();
+    // SAFETY: every pointer is to a live local value.
+    unsafe {
+        // Half a turn of a point near DBL_MAX: the plain formula's p + 2(u×(u×p))
+        // passes through −2p; the result is −p exactly.
+        let (half, big) = (q(0.0, 0.0, 0.0, 1.0), rigid_point3d { x: 1.5e308, y: 0.0, z: 0.0 });
+        assert_eq!(rigid_quaternion_rotate_point(&half, &big, &mut o), RIGID_STATUS_OK);
+        assert_eq!(xyz(o), [-1.5e308, 0.0, 0.0]);
+        assert_eq!(rigid_quaternion_inverse_rotate_point(&half, &big, &mut o), RIGID_STATUS_OK);
+        assert_eq!(xyz(o), [-1.5e308, 0.0, 0.0]);
+        // ‖q‖ = 1e100 with ‖p‖ = 1e300: u×p is 1e400 on the way.
+        let (c, s) = (0.3f64.cos(), 0.3f64.sin());
+        let unit = q(c, s * 0.6, -s * 0.8, 0.0);
+        let scaled = q(c * 1e100, s * 0.6e100, -s * 0.8e100, 0.0);
+        let p = rigid_point3d { x: 1e300, y: -2e300, z: 3e299 };
+        let mut want = rigid_point3d::default();
+        for (f, name) in [
+            (rigid_quaternion_rotate_point as unsafe extern "C" fn(_, _, _) -> _, "rotate"),
+            (rigid_quaternion_inverse_rotate_point, "inverse rotate"),
+        ] {
+            assert_eq!(f(&unit, &p, &mut want), RIGID_STATUS_OK, "{name}");
+            assert_eq!(f(&scaled, &p, &mut o), RIGID_STATUS_OK, "{name}");
+            assert!(near(xyz(o), xyz(want), 4.0), "{name}: {o:?} against {want:?}");
+        }
+        // The same through the quaternion poses (the repro).
+        let qp = |t: [f64; 3], q: rigid_quaternion| rigid_pose3d_quat {
+            x: t[0],
+            y: t[1],
+            z: t[2],
+            qr: q.qr,
+            qx: q.qx,
+            qy: q.qy,
+            qz: q.qz,
+        };
+        let (a_unit, a_scaled) = (qp([1.0, 2.0, 3.0], unit), qp([1.0, 2.0, 3.0], scaled));
+        let b = qp([1e300, -2e299, 5e299], q(1.0, 0.0, 0.0, 0.0));
+        let (mut want_c, mut got_c) = (rigid_pose3d_quat::default(), rigid_pose3d_quat::default());
+        assert_eq!(rigid_pose3d_quat_compose_from(&a_unit, &b, &mut want_c), RIGID_STATUS_OK);
+        assert_eq!(rigid_pose3d_quat_compose_from(&a_scaled, &b, &mut got_c), RIGID_STATUS_OK);
+        assert!(near([got_c.x, got_c.y, got_c.z], [want_c.x, want_c.y, want_c.z], 4.0), "{got_c:?}");
+        assert_eq!(rigid_pose3d_quat_inverse_compose_from(&b, &a_unit, &mut want_c), RIGID_STATUS_OK);
+        assert_eq!(rigid_pose3d_quat_inverse_compose_from(&b, &a_scaled, &mut got_c), RIGID_STATUS_OK);
+        assert!(near([got_c.x, got_c.y, got_c.z], [want_c.x, want_c.y, want_c.z], 4.0), "{got_c:?}");
+        let l = rigid_point3d { x: 1e300, y: 2e300, z: -1e300 };
+        assert_eq!(rigid_pose3d_quat_compose_point(&a_unit, &l, &mut want, null_mut(), null_mut()), RIGID_STATUS_OK);
+        assert_eq!(rigid_pose3d_quat_compose_point(&a_scaled, &l, &mut o, null_mut(), null_mut()), RIGID_STATUS_OK);
+        assert!(near(xyz(o), xyz(want), 4.0), "{o:?} against {want:?}");
+        let inverse = rigid_pose3d_quat_inverse_compose_point;
+        assert_eq!(inverse(&a_unit, &l, &mut want, null_mut(), null_mut()), RIGID_STATUS_OK);
+        assert_eq!(inverse(&a_scaled, &l, &mut o, null_mut(), null_mut()), RIGID_STATUS_OK);
+        assert!(near(xyz(o), xyz(want), 4.0), "{o:?} against {want:?}");
+        // A result beyond the range is still NOT_REPRESENTABLE, written nowhere.
+        let beyond = rigid_point3d { x: 1.5e308, y: 1.5e308, z: 0.0 };
+        let mut kept = rigid_point3d { x: SENTINEL, y: SENTINEL, z: SENTINEL };
+        let eighth = q((PI / 8.0).cos(), 0.0, 0.0, (PI / 8.0).sin());
+        assert_eq!(rigid_quaternion_rotate_point(&eighth, &beyond, &mut kept), RIGID_STATUS_NOT_REPRESENTABLE);
+        assert_eq!(xyz(kept), [SENTINEL; 3]);
+    }
+}
+
 #[test]
 fn nan_angles_reserved_bits_and_sut_no_longer_get_in() {
     let p = pose(1.0, 2.0, 3.0, [0.3, -0.2, 0.1]);

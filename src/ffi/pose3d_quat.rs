@@ -172,9 +172,25 @@ unsafe fn point_body(
     let pose = input!(read_pose3d_quat_deferred(p)?);
     let v = input!(read(input)?);
     let r = op(&pose, &v.to_vec(), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-    finite_through(r.as_slice(), || input!(read_pose3d_quat(p).and(read_point(input)).map(drop)))?;
+    let r = match finite_through(r.as_slice(), || input!(read_pose3d_quat(p).and(read_point(input)).map(drop))) {
+        Err(RIGID_STATUS_NOT_REPRESENTABLE) => point_rescaled(&pose, &v.to_vec(), &op)?,
+        done => done.map(|()| r)?,
+    };
     output!(write(out, rigid_point3d::from_vec(&r)));
     Ok(())
+}
+
+/// [`point_body`]'s map where it overflowed midway on valid inputs
+/// ([`Rescaled`]).
+#[cold]
+#[inline(never)]
+fn point_rescaled(
+    pose: &Pose3DQuat,
+    v: &Vec3,
+    op: &impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
+) -> FfiResult<Vec3> {
+    let s = Rescaled::of(&[&pose.t, v]);
+    s.back(&op(&s.pose(pose), &s.vector(v), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?)
 }
 
 /// `op` (the point map, or with `INVERSE` its inverse) of the point exports:
@@ -316,16 +332,48 @@ unsafe fn binary(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
     op: impl Fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>,
+    cold_op: BinaryOp,
 ) -> FfiResult<()> {
     // Both translations reach the result's through sums and products.
-    {
+    let plain = || -> FfiResult<()> {
         required(out)?;
         let (pa, pb) = input!((read_pose3d_quat_deferred(a)?, read_pose3d_quat_deferred(b)?));
         let r = op(&pa, &pb).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
         finite_through(r.t.as_slice(), || input!(read_pose3d_quat(a).and(read_pose3d_quat(b)).map(drop)))?;
         output!(write(out, rigid_pose3d_quat::from_core(&r)));
         Ok(())
+    };
+    match plain() {
+        // SAFETY: the pointers as the caller guarantees (ffi contract 1, 2).
+        Err(RIGID_STATUS_NOT_REPRESENTABLE) => unsafe { binary_rescaled(a, b, out, cold_op) },
+        done => done,
     }
+}
+
+/// [`binary`]'s map again, as a pointer: a second use of the generic `op`
+/// would cost it its inlining on the hot path (49 instructions a call).
+type BinaryOp = fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>;
+
+/// [`binary`] where the result is not representable on valid inputs: the
+/// map again on rescaled inputs ([`Rescaled`]), which nothing has written
+/// (outputs are written only on success).
+///
+/// # Safety
+/// As [`binary`]'s.
+#[cold]
+#[inline(never)]
+unsafe fn binary_rescaled(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+    op: BinaryOp,
+) -> FfiResult<()> {
+    let (a, b) = input!((read_pose3d_quat(a)?, read_pose3d_quat(b)?));
+    let s = Rescaled::of(&[&a.t, &b.t]);
+    let r = op(&s.pose(&a), &s.pose(&b)).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+    let r = Pose3DQuat { t: s.back(&r.t)?, q: r.q };
+    output!(write(out, rigid_pose3d_quat::from_core(&r)));
+    Ok(())
 }
 
 /// `out = a ⊕ b = [t_a + R(q_a) t_b ; normalize(q_a ⊗ q_b)]`, qr ≥ 0 (MRPT
@@ -354,7 +402,7 @@ pub unsafe fn quat_compose_from_portable(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
-    guard(|| pass!(binary(a, b, out, Pose3DQuat::compose)))
+    guard(|| pass!(binary(a, b, out, Pose3DQuat::compose, Pose3DQuat::compose)))
 }
 
 /// `out = a ⊖ b = b⁻¹ ⊕ a = [R(q_b)ᵀ(t_a − t_b) ; normalize(q_b* ⊗ q_a)]`
@@ -369,7 +417,7 @@ pub unsafe extern "C" fn rigid_pose3d_quat_inverse_compose_from(
     b: *const rigid_pose3d_quat,
     out: *mut rigid_pose3d_quat,
 ) -> rigid_status {
-    guard(|| pass!(binary(a, b, out, Pose3DQuat::inverse_compose)))
+    guard(|| pass!(binary(a, b, out, Pose3DQuat::inverse_compose, Pose3DQuat::inverse_compose)))
 }
 
 /// `out = p⁻¹ = [−R(q)ᵀt ; q*]`, the sign of qr kept (MRPT

@@ -180,7 +180,13 @@ unsafe extern "C" fn point_op_checked<F: Fn(&Quaternion, &Vec3) -> Vec3>(
         let q = input!(read_rotation_quaternion(q)?);
         let p = input!(read_point(p)?);
         let r = op(&q, &p);
-        finite_out(r.as_slice())?;
+        // Overflowed midway on valid inputs: again on rescaled ones (`Rescaled`).
+        let r = if finite_out(r.as_slice()).is_ok() {
+            r
+        } else {
+            let s = Rescaled::of(&[&p]);
+            s.back(&op(&Rescaled::quaternion(&q), &s.vector(&p)))?
+        };
         output!(write(out, rigid_point3d::from_vec(&r)));
         Ok(())
     })

@@ -446,6 +446,55 @@ pub(crate) unsafe fn read_pose3d_quat(p: *const rigid_pose3d_quat) -> FfiResult<
     input!(read(p)?).to_core()
 }
 
+/// The maps of quaternion poses and points that are linear in the
+/// translations and points and blind to ‖q‖ (compose, inverse compose, a
+/// point through a pose or a quaternion) overflow midway where ‖q‖·‖t‖ or
+/// 2‖t‖ leaves the double range, though the result may be representable.
+/// Their cold paths retry on these inputs: each q brought below 2, every
+/// translation and point by one power of two 2⁻ᵏ, k the exponent of the
+/// largest of them, all exact; the result's translation times 2ᵏ.
+pub(crate) struct Rescaled {
+    pub(crate) k: i32,
+}
+
+impl Rescaled {
+    /// The rescaling of these translations and points.
+    pub(crate) fn of(vectors: &[&Vec3]) -> Self {
+        let m = vectors.iter().flat_map(|v| v.iter()).fold(0.0f64, |m, v| m.max(v.abs()));
+        Rescaled { k: if m > 0.0 && m.is_finite() { crate::scale::exponent(m) } else { 0 } }
+    }
+
+    /// `v`·2⁻ᵏ.
+    pub(crate) fn vector(&self, v: &Vec3) -> Vec3 {
+        v.map(|x| crate::scale::times_pow2(x, -self.k))
+    }
+
+    /// `q` by the power of two that brings its largest component into [1, 2).
+    pub(crate) fn quaternion(q: &Quaternion) -> Quaternion {
+        let a = q.to_array();
+        let m = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(m > 0.0 && m.is_finite()) {
+            return *q;
+        }
+        let e = crate::scale::exponent(m);
+        let [r, x, y, z] = a.map(|v| crate::scale::times_pow2(v, -e));
+        Quaternion::new(r, x, y, z)
+    }
+
+    /// `p` with t·2⁻ᵏ and q as [`Rescaled::quaternion`].
+    pub(crate) fn pose(&self, p: &Pose3DQuat) -> Pose3DQuat {
+        Pose3DQuat { t: self.vector(&p.t), q: Self::quaternion(&p.q) }
+    }
+
+    /// A result's translation or point scaled back: `v`·2ᵏ, finite or
+    /// NOT_REPRESENTABLE.
+    pub(crate) fn back(&self, v: &Vec3) -> FfiResult<Vec3> {
+        let r = v.map(|x| crate::scale::times_pow2(x, self.k));
+        super::guard::finite_out(r.as_slice())?;
+        Ok(r)
+    }
+}
+
 /// Columns 3..7 (the quaternion's) of `j`, a derivative in the used q of
 /// [`rigid_pose3d_quat::to_core_exponent`], made the derivative in the raw
 /// q: times 2⁻ᵉ (∞ or 0 where that leaves the double range, which the
