@@ -1898,13 +1898,13 @@ class CPose3D {
    * which it calls where the result is not finite (a status then). */
   double sqrDistanceTo(const CPose3D& b) const {
     const double d = detail::sqr3(m_p.x - b.m_p.x, m_p.y - b.m_p.y, m_p.z - b.m_p.z);
-    return std::isfinite(d) ? d : scalar(rigid_pose3d_sqr_distance_to, b);
+    return std::isfinite(d) ? d : detail::scalar_call(rigid_pose3d_sqr_distance_to, &m_p, &b.m_p);
   }
   /** ‖t − b.t‖, inline as MRPT's: the formula of `rigid_pose3d_distance_to`,
    * which it calls for the rescaled norm beyond the plain one's range. */
   double distanceTo(const CPose3D& b) const {
     const double s = detail::sqr3(m_p.x - b.m_p.x, m_p.y - b.m_p.y, m_p.z - b.m_p.z);
-    return detail::plain_square(s) ? std::sqrt(s) : scalar(rigid_pose3d_distance_to, b);
+    return detail::plain_square(s) ? std::sqrt(s) : detail::scalar_call(rigid_pose3d_distance_to, &m_p, &b.m_p);
   }
   /** ‖t − (ax, ay, az)‖, inline as MRPT's (`rigid_pose3d_distance3d_to` beyond the plain range). */
   double distance3DTo(double ax, double ay, double az) const {
@@ -1927,7 +1927,7 @@ class CPose3D {
       const double s = detail::sqr3(o.m_p.x - m_p.x, o.m_p.y - m_p.y, o.m_p.z - m_p.z) + a * a + b * b + c * c;
       if (detail::plain_square(s)) return std::sqrt(s);
     }
-    return scalar(rigid_pose3d_distance_euclidean_6d, o);
+    return detail::scalar_call(rigid_pose3d_distance_euclidean_6d, &m_p, &o.m_p);
   }
   /** Range, yaw and pitch of `point` seen from this pose (`rigid_pose3d_spherical_coordinates`). */
   void sphericalCoordinates(const TPoint3D& point, double& out_range, double& out_yaw, double& out_pitch) const {
@@ -1976,12 +1976,6 @@ class CPose3D {
   static rigid_pose3d RIGID_POSE3D_IDENTITY_VALUE() {
     rigid_pose3d p = RIGID_POSE3D_IDENTITY;
     return p;
-  }
-  RIGID_HPP_COLD double scalar(rigid_status (*f)(const rigid_pose3d*, const rigid_pose3d*, double*),
-                               const CPose3D& b) const {
-    double d;
-    check(f(&m_p, &b.m_p, &d));
-    return d;
   }
   template <class M>
   static double* data_of(optional_ref<M>& m) {
@@ -2211,12 +2205,12 @@ class CPose3DQuat {
    * where the result is not finite). */
   double sqrDistanceTo(const CPose3DQuat& b) const {
     const double d = detail::sqr3(m_x - b.m_x, m_y - b.m_y, m_z - b.m_z);
-    return std::isfinite(d) ? d : scalar(rigid_pose3d_quat_sqr_distance_to, b);
+    return std::isfinite(d) ? d : detail::scalar_call(rigid_pose3d_quat_sqr_distance_to, cp(), b.cp());
   }
   /** ‖t − b.t‖, inline as MRPT's (`rigid_pose3d_quat_distance_to` beyond the plain range). */
   double distanceTo(const CPose3DQuat& b) const {
     const double s = detail::sqr3(m_x - b.m_x, m_y - b.m_y, m_z - b.m_z);
-    return detail::plain_square(s) ? std::sqrt(s) : scalar(rigid_pose3d_quat_distance_to, b);
+    return detail::plain_square(s) ? std::sqrt(s) : detail::scalar_call(rigid_pose3d_quat_distance_to, cp(), b.cp());
   }
   /** ‖t − (ax, ay, az)‖, inline as MRPT's (`rigid_pose3d_quat_distance3d_to` beyond the plain range). */
   double distance3DTo(double ax, double ay, double az) const {
@@ -2266,12 +2260,6 @@ class CPose3DQuat {
   rigid_pose3d_quat* cp() { return reinterpret_cast<rigid_pose3d_quat*>(this); }
 
  private:
-  RIGID_HPP_COLD double scalar(rigid_status (*f)(const rigid_pose3d_quat*, const rigid_pose3d_quat*, double*),
-                               const CPose3DQuat& b) const {
-    double d;
-    check(f(cp(), b.cp(), &d));
-    return d;
-  }
   double m_x, m_y, m_z;
   CQuaternionDouble m_quat;
 };

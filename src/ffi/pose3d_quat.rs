@@ -351,7 +351,7 @@ unsafe fn binary(
 }
 
 /// [`binary`]'s map again, as a pointer: a second use of the generic `op`
-/// would cost it its inlining on the hot path (49 instructions a call).
+/// would cost it its inlining on the hot path.
 type BinaryOp = fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>;
 
 /// [`binary`] where the result is not representable on valid inputs: the

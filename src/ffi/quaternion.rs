@@ -185,7 +185,7 @@ unsafe extern "C" fn point_op_checked<F: Fn(&Quaternion, &Vec3) -> Vec3>(
             r
         } else {
             let s = Rescaled::of(&[&p]);
-            s.back(&op(&Rescaled::quaternion(&q), &s.vector(&p)))?
+            s.back(&op(&q.rescaled().unwrap_or(q), &s.vector(&p)))?
         };
         output!(write(out, rigid_point3d::from_vec(&r)));
         Ok(())

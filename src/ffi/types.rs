@@ -469,21 +469,9 @@ impl Rescaled {
         v.map(|x| crate::scale::times_pow2(x, -self.k))
     }
 
-    /// `q` by the power of two that brings its largest component into [1, 2).
-    pub(crate) fn quaternion(q: &Quaternion) -> Quaternion {
-        let a = q.to_array();
-        let m = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if !(m > 0.0 && m.is_finite()) {
-            return *q;
-        }
-        let e = crate::scale::exponent(m);
-        let [r, x, y, z] = a.map(|v| crate::scale::times_pow2(v, -e));
-        Quaternion::new(r, x, y, z)
-    }
-
-    /// `p` with t·2⁻ᵏ and q as [`Rescaled::quaternion`].
+    /// `p` with t·2⁻ᵏ and q [`Quaternion::rescaled`] (a valid q: never `None`).
     pub(crate) fn pose(&self, p: &Pose3DQuat) -> Pose3DQuat {
-        Pose3DQuat { t: self.vector(&p.t), q: Self::quaternion(&p.q) }
+        Pose3DQuat { t: self.vector(&p.t), q: p.q.rescaled().unwrap_or(p.q) }
     }
 
     /// A result's translation or point scaled back: `v`·2ᵏ, finite or
