@@ -167,30 +167,57 @@ unsafe fn point_body(
     input: *const rigid_point3d,
     out: *mut rigid_point3d,
     op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
+    cold_op: PointOp,
+) -> FfiResult<()> {
+    // SAFETY: the pointers as the caller guarantees (ffi contract 1, 2).
+    match unsafe { point_plain(p, input, out, op) } {
+        // SAFETY: as above.
+        Err(RIGID_STATUS_NOT_REPRESENTABLE) => unsafe { point_rescaled(p, input, out, cold_op) },
+        done => done,
+    }
+}
+
+/// [`point_body`] on the inputs as they are (a function, not a closure:
+/// LLVM left the closure out of line).
+#[inline(always)]
+unsafe fn point_plain(
+    p: *const rigid_pose3d_quat,
+    input: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    op: impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
 ) -> FfiResult<()> {
     required(out)?;
     let pose = input!(read_pose3d_quat_deferred(p)?);
     let v = input!(read(input)?);
     let r = op(&pose, &v.to_vec(), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-    let r = match finite_through(r.as_slice(), || input!(read_pose3d_quat(p).and(read_point(input)).map(drop))) {
-        Err(RIGID_STATUS_NOT_REPRESENTABLE) => point_rescaled(&pose, &v.to_vec(), &op)?,
-        done => done.map(|()| r)?,
-    };
+    finite_through(r.as_slice(), || input!(read_pose3d_quat(p).and(read_point(input)).map(drop)))?;
     output!(write(out, rigid_point3d::from_vec(&r)));
     Ok(())
 }
 
-/// [`point_body`]'s map where it overflowed midway on valid inputs
-/// ([`Rescaled`]).
+/// [`point_body`]'s map again without Jacobians, as a pointer (as
+/// [`BinaryOp`]; a pointer to the map itself, Jacobians and all, cost it its
+/// inlining on the hot path).
+type PointOp = fn(&Pose3DQuat, &Vec3) -> Option<Vec3>;
+
+/// [`point_body`] where the point is not representable on valid inputs: the
+/// map again on rescaled inputs ([`Rescaled`]), which nothing has written.
+///
+/// # Safety
+/// As [`point_body`]'s.
 #[cold]
 #[inline(never)]
-fn point_rescaled(
-    pose: &Pose3DQuat,
-    v: &Vec3,
-    op: &impl Fn(&Pose3DQuat, &Vec3, Option<&mut Mat3>, Option<&mut Mat3x7>) -> Option<Vec3>,
-) -> FfiResult<Vec3> {
-    let s = Rescaled::of(&[&pose.t, v]);
-    s.back(&op(&s.pose(pose), &s.vector(v), None, None).ok_or(RIGID_STATUS_ZERO_QUATERNION)?)
+unsafe fn point_rescaled(
+    p: *const rigid_pose3d_quat,
+    input: *const rigid_point3d,
+    out: *mut rigid_point3d,
+    op: PointOp,
+) -> FfiResult<()> {
+    let (pose, v) = input!((read_pose3d_quat(p)?, read_point(input)?));
+    let s = Rescaled::of(&[&pose.t, &v]);
+    let r = s.back(&op(&s.pose(&pose), &s.vector(&v)).ok_or(RIGID_STATUS_ZERO_QUATERNION)?)?;
+    output!(write(out, rigid_point3d::from_vec(&r)));
+    Ok(())
 }
 
 /// `op` (the point map, or with `INVERSE` its inverse) of the point exports:
@@ -208,7 +235,14 @@ unsafe fn point_op<const INVERSE: bool>(
         return with_kernel(
             // SAFETY: `simd::took` runs the kernel only where the CPU has AVX2; the pointers are the export's (ffi contract 1, 2).
             kernel!(unsafe { simd::pose3d_quat_point::<INVERSE>(p.cast(), input.cast(), out.cast()) }),
-            || guard(|| pass!(point_body(p, input, out, op))),
+            || {
+                let cold_op: PointOp = if INVERSE {
+                    |p, g| p.inverse_compose_point(g, None, None)
+                } else {
+                    |p, l| p.compose_point(l, None, None)
+                };
+                guard(|| pass!(point_body(p, input, out, op, cold_op)))
+            },
         );
     }
     pass!(point_op_jacobians(p, input, out, out_df_dpoint, out_df_dpose, op))
@@ -318,9 +352,9 @@ pub unsafe fn quat_point_portable(
     guard(|| {
         pass!({
             if inverse {
-                point_body(p, l, out, Pose3DQuat::inverse_compose_point)
+                point_body(p, l, out, Pose3DQuat::inverse_compose_point, |p, g| p.inverse_compose_point(g, None, None))
             } else {
-                point_body(p, l, out, Pose3DQuat::compose_point)
+                point_body(p, l, out, Pose3DQuat::compose_point, |p, l| p.compose_point(l, None, None))
             }
         })
     })
@@ -334,20 +368,29 @@ unsafe fn binary(
     op: impl Fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>,
     cold_op: BinaryOp,
 ) -> FfiResult<()> {
-    // Both translations reach the result's through sums and products.
-    let plain = || -> FfiResult<()> {
-        required(out)?;
-        let (pa, pb) = input!((read_pose3d_quat_deferred(a)?, read_pose3d_quat_deferred(b)?));
-        let r = op(&pa, &pb).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
-        finite_through(r.t.as_slice(), || input!(read_pose3d_quat(a).and(read_pose3d_quat(b)).map(drop)))?;
-        output!(write(out, rigid_pose3d_quat::from_core(&r)));
-        Ok(())
-    };
-    match plain() {
-        // SAFETY: the pointers as the caller guarantees (ffi contract 1, 2).
+    // SAFETY: the pointers as the caller guarantees (ffi contract 1, 2).
+    match unsafe { binary_plain(a, b, out, op) } {
+        // SAFETY: as above.
         Err(RIGID_STATUS_NOT_REPRESENTABLE) => unsafe { binary_rescaled(a, b, out, cold_op) },
         done => done,
     }
+}
+
+/// [`binary`] on the inputs as they are (as [`point_plain`]).
+#[inline(always)]
+unsafe fn binary_plain(
+    a: *const rigid_pose3d_quat,
+    b: *const rigid_pose3d_quat,
+    out: *mut rigid_pose3d_quat,
+    op: impl Fn(&Pose3DQuat, &Pose3DQuat) -> Option<Pose3DQuat>,
+) -> FfiResult<()> {
+    // Both translations reach the result's through sums and products.
+    required(out)?;
+    let (pa, pb) = input!((read_pose3d_quat_deferred(a)?, read_pose3d_quat_deferred(b)?));
+    let r = op(&pa, &pb).ok_or(RIGID_STATUS_ZERO_QUATERNION)?;
+    finite_through(r.t.as_slice(), || input!(read_pose3d_quat(a).and(read_pose3d_quat(b)).map(drop)))?;
+    output!(write(out, rigid_pose3d_quat::from_core(&r)));
+    Ok(())
 }
 
 /// [`binary`]'s map again, as a pointer: a second use of the generic `op`
